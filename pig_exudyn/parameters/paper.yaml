@@ -1,0 +1,63 @@
+# Named parameter set "paper": the PIG of the reference paper
+# ("Dynamic characteristics of the pipeline inspection gauge under girth weld excitation in
+# submarine pipeline"). Every value carries its unit and its source: a table or equation of the
+# paper, or "assumption: why" where the paper gives no number. Units are converted to SI at load.
+name: paper
+description: >-
+  Table 1 of the paper; the values the paper does not state are assumptions chosen from the
+  paper's figures, its spectra and the physics of a polyurethane disc, each explained below.
+parameters:
+  body:
+    mass: {value: 3.14 kg, source: "Table 1 (model mass)"}
+    length: {value: 200 mm, source: "Table 1 (model length)"}
+    inertia_axial: {value: 3614.14 kg*mm^2, source: "Table 1 ('mm^4' read as kg*mm^2; the smaller value belongs to the long axis of a 200 mm x 150 mm body)"}
+    inertia_transverse: {value: 9496.21 kg*mm^2, source: "Table 1 (x and y axis values, pitch and yaw)"}
+    com_offset: {value: 0 mm, source: "Table 1 centre of mass (0, 0, 0) = middle; positive towards the front disc"}
+    front_mark: {value: 100 mm, source: "assumption: the 'front mark point' of Sec. 5.2 is the front end of the body, half the Table 1 length ahead of its centre"}
+  pipe:
+    inner_diameter: {value: 150 mm, source: "Table 1"}
+  weld:
+    height: {value: 2 mm, source: "Table 1"}
+    length: {value: 10 mm, source: "Table 1"}
+    position: {value: 0.5 m, source: "assumption: Sec. 4.1 places the weld in the middle of the pipe; 0.5 m ahead of the body centre lets both discs pass it within 0.27 s at 1.5 m/s"}
+  disc:
+    segments: {value: 8, source: "Sec. 4.1 (eight mass-block/rod systems per disc)"}
+    front_position: {value: 80 mm, source: "assumption: discs 160 mm apart, inferred from the 9.4 Hz fundamental of the axial spectrum at 1.5 m/s (Sec. 5.1: 1.5 m/s / 9.4 Hz = 0.16 m)"}
+    rear_position: {value: -80 mm, source: "assumption: symmetric to the front disc about the body centre"}
+    interference: {value: 0.5 mm, source: "assumption: radial oversize of the free disc over the pipe bore; gives ~70 N of sliding friction for the 3.14 kg body"}
+    rod_length: {value: 20 mm, source: "assumption: free lip length of a 150 mm sealing disc"}
+    block_mass: {value: 5 g, source: "assumption: an eighth of the ~80 g polyurethane disc body"}
+    rod_mass: {value: 5 g, source: "assumption: an eighth of the ~40 g disc lip"}
+    rod_thickness: {value: 4 mm, source: "assumption: lip thickness; only sets the rod's small inertia about its own axis"}
+    k_radial: {value: 50 N/mm, source: "Table 1 (radial spring stiffness k1)"}
+    c_radial: {value: 0.01 N*s/mm, source: "Table 1 (radial spring damping c1)"}
+    k_axial: {value: 20 N*mm/deg, source: "Table 1 (axial spring stiffness k3, a rotational spring of the rod hinge)"}
+    c_axial: {value: 0.01 N*mm*s/deg, source: "assumption: Table 1 prints 0.01 N*s/deg, which is a torque damping only as N*mm*s/deg"}
+    k_circumferential: {value: 50 N/mm, source: "Table 1 (circumferential spring stiffness k2)"}
+    c_circumferential: {value: 0.01 N*s/mm, source: "Table 1 (circumferential spring damping c2)"}
+  contact:
+    tip_radius: {value: 3 mm, source: "assumption: rounded lip edge"}
+    stiffness: {value: 1.0e5 N/m, source: "assumption: Hertz contact of a 3 mm polyurethane tip (E ~ 40 MPa) on steel, linearised at ~15 N"}
+    damping: {value: 30 N*s/m, source: "assumption: about half critical damping of a 10 g block+rod on the contact stiffness"}
+    mu_static: {value: 0.3, source: "Sec. 4.1 (static friction coefficient)"}
+    mu_dynamic: {value: 0.25, source: "Sec. 4.1 (dynamic friction coefficient)"}
+    stribeck_velocity: {value: 0.01 m/s, source: "assumption: width of the static-to-dynamic friction transition"}
+    regularization_velocity: {value: 1 mm/s, source: "assumption: slip velocity at which regularised Coulomb friction reaches 76 % of its value (tanh)"}
+  drive:
+    mode: {value: paper, source: "Sec. 4.2 / Fig. 5a: force equal to the steady friction plus two triangular pulses at the weld"}
+    velocity: {value: 1.5 m/s, source: "Sec. 4.2 (1.5, 2.5, 3.5 m/s studied)"}
+    force: {value: 0 N, source: "assumption: extra force over the steady friction in constant_force mode"}
+    pulse_amplitude: {value: 60 N, source: "assumption: Fig. 5a gives no scale; about the mean axial resistance of one disc climbing the bead"}
+    gain_velocity: {value: 300 N*s/m, source: "assumption: velocity-mode proportional gain (constant-flow drive, ~0.1 s time constant on 3.14 kg)"}
+    gain_position: {value: 3000 N/m, source: "assumption: velocity-mode integral gain (on position error), critically damped with gain_velocity"}
+  environment:
+    gravity: {value: 9.81 m/s^2, source: "standard gravity, acting in -z"}
+  solver:
+    type: {value: generalized_alpha, source: "Exudyn implicit generalized-alpha (the paper used ADAMS WSTIFF/SI2, Sec. 4.2)"}
+    spectral_radius: {value: 0.8, source: "assumption: mild numerical damping; 1.0 was unstable on this model"}
+    step: {value: 5e-5 s, source: "assumption: resolves the ~1 ms weld contact of a disc tip at 3.5 m/s"}
+    end_time: {value: 1 s, source: "Sec. 4.2 (simulation time 1 s)"}
+    output_step: {value: 0 s, source: "0 = every integration step (the weld spike is ~1 ms wide)"}
+    newton_relative_tolerance: {value: 1e-8, source: "Exudyn default"}
+    newton_absolute_tolerance: {value: 1e-10, source: "Exudyn default"}
+    linear_solver: {value: sparse, source: "measured: Eigen sparse LU ~4x faster than dense on this model"}
