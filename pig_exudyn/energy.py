@@ -43,17 +43,6 @@ class EnergySeries:
     dissipated: np.ndarray   #: [J] since t = 0
     drive_work: np.ndarray   #: [J] since t = 0
 
-    @property
-    def balance(self) -> np.ndarray:
-        """kinetic + potential + dissipated - drive work [J]; constant for an exact solution."""
-        return self.kinetic + self.potential + self.dissipated - self.drive_work
-
-    def relative_residual(self) -> float:
-        """Largest drift of the balance, relative to the energy that flowed (drive work or dissipation)."""
-        drift = np.max(np.abs(self.balance - self.balance[0]))
-        scale = max(np.max(np.abs(self.drive_work)), np.max(self.dissipated), 1e-12)
-        return float(drift / scale)
-
 
 def contact_series(system: PigSystem) -> ContactSeries:
     """Evaluate every tip's contact law on the stored tip positions and velocities."""

@@ -47,7 +47,7 @@ parameters:
     mode: {value: paper, source: "Sec. 4.2 / Fig. 5a: force equal to the steady friction plus two triangular pulses at the weld"}
     velocity: {value: 1.5 m/s, source: "Sec. 4.2 (1.5, 2.5, 3.5 m/s studied)"}
     force: {value: 0 N, source: "assumption: extra force over the steady friction in constant_force mode"}
-    pulse_amplitude: {value: 60 N, source: "assumption: Fig. 5a gives no scale; about the mean axial resistance of one disc climbing the bead"}
+    pulse_amplitude: {value: 120 N, source: "assumption: Fig. 5a gives no scale; sized so the PIG leaves the weld near its motion velocity at 1.5 m/s (measured 1.33-1.55 m/s)"}
     gain_velocity: {value: 300 N*s/m, source: "assumption: velocity-mode proportional gain (constant-flow drive, ~0.1 s time constant on 3.14 kg)"}
     gain_position: {value: 3000 N/m, source: "assumption: velocity-mode integral gain (on position error), critically damped with gain_velocity"}
   environment:
