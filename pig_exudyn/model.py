@@ -106,7 +106,7 @@ def build_pig_system(cfg: PigConfig) -> PigSystem:
     body, body_node = _add_body(mbs, cfg, gravity)
     segments = []
     for disc, x_plane in (("front", cfg.disc.front_position), ("rear", cfg.disc.rear_position)):
-        segments += _add_disc(mbs, cfg, body, disc, x_plane - cfg.body.com_offset, gravity)
+        segments += _add_disc(mbs, cfg, body, disc, x_plane, gravity)
     ground = mbs.CreateGround(referencePosition=[0.0, 0.0, 0.0])
     for seg in segments:
         seg.contact = _add_tip_contact(mbs, cfg, ground, seg)
@@ -116,6 +116,28 @@ def build_pig_system(cfg: PigConfig) -> PigSystem:
     add_sensors(system)
     mbs.Assemble()
     return system
+
+
+def add_sliding_kelvin(mbs: exu.MainSystem, base: int, slider: int, position, axis, stiffness: float,
+                       damping: float) -> int:
+    """Prismatic joint along ``axis`` plus a linear Kelvin element (k [N/m], c [N s/m]) in parallel.
+
+    The element is unloaded in the reference configuration. Returns the spring-damper's index.
+    """
+    mbs.CreatePrismaticJoint(itemNumbers=[base, slider], position=list(position), axis=list(axis), useGlobalFrame=True, show=False)
+    return mbs.CreateLinearSpringDamper(itemNumbers=[base, slider], position=list(position), axis=list(axis),
+                                        stiffness=stiffness, damping=damping, show=False)
+
+
+def add_hinged_kelvin(mbs: exu.MainSystem, base: int, rod: int, position, axis, stiffness: float,
+                      damping: float) -> int:
+    """Revolute joint about ``axis`` plus a rotational Kelvin element (k [N m/rad], c [N m s/rad]).
+
+    Returns the torsional spring-damper's index.
+    """
+    mbs.CreateRevoluteJoint(itemNumbers=[base, rod], position=list(position), axis=list(axis), useGlobalFrame=True, show=False)
+    return mbs.CreateTorsionalSpringDamper(itemNumbers=[base, rod], position=list(position), axis=list(axis),
+                                           stiffness=stiffness, damping=damping, show=False)
 
 
 def _add_body(mbs: exu.MainSystem, cfg: PigConfig, gravity: list[float]) -> tuple[int, int]:
@@ -142,12 +164,11 @@ def _block_inertia(cfg: PigConfig) -> RigidBodyInertia:
     return RigidBodyInertia(mass=d.block_mass, inertiaTensor=np.diag([j, j, j]))
 
 
-def _add_disc(mbs: exu.MainSystem, cfg: PigConfig, body: int, disc: str, x_com_frame: float,
+def _add_disc(mbs: exu.MainSystem, cfg: PigConfig, body: int, disc: str, x_plane: float,
               gravity: list[float]) -> list[Segment]:
-    """Add one disc whose hinge plane lies at body-centre-of-mass coordinate ``x_com_frame``."""
+    """Add one disc whose hinge plane lies at global ``x_plane`` (the geometric centre is at x = 0)."""
     d = cfg.disc
     n = d.segments
-    x_plane = cfg.body.com_offset + x_com_frame  # global x of the hinge plane at t = 0
     velocity = [cfg.drive.velocity, 0.0, 0.0]
     segments = []
     for i in range(n):
@@ -162,12 +183,8 @@ def _add_disc(mbs: exu.MainSystem, cfg: PigConfig, body: int, disc: str, x_com_f
         rod = mbs.CreateRigidBody(name=f"{disc}_rod{i}", referencePosition=hinge + 0.5 * d.rod_length * e_r,
                                   referenceRotationMatrix=frame, inertia=_rod_inertia(cfg), initialVelocity=velocity,
                                   gravity=gravity, nodeType=exu.NodeType.RotationRxyz)
-        mbs.CreatePrismaticJoint(itemNumbers=[body, block], position=hinge, axis=e_r, useGlobalFrame=True, show=False)
-        mbs.CreateRevoluteJoint(itemNumbers=[block, rod], position=hinge, axis=e_t, useGlobalFrame=True, show=False)
-        radial = mbs.CreateLinearSpringDamper(itemNumbers=[body, block], position=hinge, axis=e_r,
-                                              stiffness=d.k_radial, damping=d.c_radial, show=False)
-        axial = mbs.CreateTorsionalSpringDamper(itemNumbers=[block, rod], position=hinge, axis=e_t,
-                                                stiffness=d.k_axial, damping=d.c_axial, show=False)
+        radial = add_sliding_kelvin(mbs, body, block, hinge, e_r, d.k_radial, d.c_radial)
+        axial = add_hinged_kelvin(mbs, block, rod, hinge, e_t, d.k_axial, d.c_axial)
         segments.append(Segment(disc, angle, block, rod, radial, axial, -1, ContactLaw(cfg)))
     for i, seg in enumerate(segments):
         neighbour = segments[(i + 1) % n]

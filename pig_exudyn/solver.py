@@ -70,8 +70,8 @@ def dynamic_settings(cfg: PigConfig) -> exu.SimulationSettings:
 def _silent_settings(sol: SolverConfig) -> exu.SimulationSettings:
     ss = exu.SimulationSettings()
     ss.linearSolver.solverType = LINEAR_SOLVERS[sol.linear_solver]
-    ss.displayComputationTime = False
-    ss.displayStatistics = False
+    ss.show.computationTime = False
+    ss.show.statistics = False
     ss.solution.file.write = False
     ss.solution.file.writeInitialValues = True
     return ss
