@@ -5,6 +5,7 @@ Conversion happens once, when a study or parameter set is loaded; everything dow
 from __future__ import annotations
 
 import math
+import re
 from functools import lru_cache
 
 import pint
@@ -55,23 +56,38 @@ def to_si(value: object, si_unit: str, *, key: str, source: str | None = None) -
     return magnitude
 
 
+# "<number> [<unit>]". pint's own string parser evaluates arbitrary expressions ("1,5 m" -> 15 m,
+# "m" -> 1 m, "2 3 m" -> 6 m, "9^9^9" never returns), so the text is matched here first: a float
+# literal, then a unit expression of unit names, * / and spaces, small exponents, one level of ().
+_NUMBER = r"[+-]?(?:(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?|(?i:nan|inf(?:inity)?)(?![^\W\d]))"
+_ATOM = r"(?:[^\W\d]\w*|%|°)"
+_POWER = r"(?:\s*(?:\^|\*\*)\s*(?:[+-]?\d{1,3}(?:\.\d{1,3})?|\([+-]?\d{1,3}(?:\.\d{1,3})?\)))?"
+_TERM = rf"{_ATOM}{_POWER}"
+_PRODUCT = rf"{_TERM}(?:\s*[*/]\s*{_TERM}|\s+{_TERM})*"
+_FACTOR = rf"(?:{_TERM}|\(\s*{_PRODUCT}\s*\){_POWER})"
+_UNIT = rf"(?:1\s*/\s*)?{_FACTOR}(?:\s*[*/]\s*{_FACTOR}|\s+{_FACTOR})*"
+_QUANTITY = re.compile(rf"\s*({_NUMBER})\s*({_UNIT})?\s*")
+
+
 def _parse_quantity(value: object, *, key: str, source: str | None) -> pint.Quantity:
     ureg = unit_registry()
     if isinstance(value, bool) or value is None:
         raise ConfigError(f"{value!r} is not a number", source=source, key=key)
     if isinstance(value, (int, float)):
-        return ureg.Quantity(float(value))
-    if not isinstance(value, str) or not value.strip():
+        try:
+            return ureg.Quantity(float(value))
+        except OverflowError:  # an int too large for a float
+            raise ConfigError(f"{value!r} is not a finite number", source=source, key=key) from None
+    match = _QUANTITY.fullmatch(value) if isinstance(value, str) else None
+    if match is None:
         raise ConfigError(f"{value!r} is not a number with a unit", source=source, key=key)
     try:
-        quantity = ureg.Quantity(value.strip())
+        unit = ureg.parse_units(match.group(2)) if match.group(2) else ureg.dimensionless
     except pint.UndefinedUnitError as exc:
         raise ConfigError(f"{value!r} has an unknown unit ({exc})", source=source, key=key) from None
-    except Exception:  # pint raises several parser errors for text that is not a quantity
+    except Exception:  # pint raises several parser errors for text that is not a unit
         raise ConfigError(f"{value!r} is not a number with a unit", source=source, key=key) from None
-    if not isinstance(quantity, ureg.Quantity) or not isinstance(quantity.magnitude, (int, float)):
-        raise ConfigError(f"{value!r} is not a number with a unit", source=source, key=key)
-    return quantity
+    return ureg.Quantity(float(match.group(1)), unit)
 
 
 def _is_zero(quantity: pint.Quantity) -> bool:

@@ -1,0 +1,78 @@
+"""Running studies through the CLI: every shipped study (shortened), outputs, failures, atomicity."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from pig_exudyn import runner
+from pig_exudyn.cli import main
+from pig_exudyn.study import load_study
+from pig_exudyn.timeseries import COLUMNS, TimeSeries
+
+STUDIES = sorted(Path(__file__).resolve().parents[2].glob("studies/*.yaml"))
+
+
+@pytest.mark.parametrize("study", STUDIES, ids=[p.stem for p in STUDIES])
+def test_every_shipped_study_runs_shortened(study, tmp_path):
+    out = tmp_path / "result"
+    code = main(["run", str(study), "--out", str(out), "--set", "solver.end_time=0.01 s", "--jobs", "2", "--no-progress"])
+    assert code == 0
+    summary = json.loads((out / "summary.json").read_text())
+    names = [c.name for c in load_study(study).cases]
+    assert [c["name"] for c in summary["cases"]] == names
+    for case in summary["cases"]:
+        assert case["status"] == "ok", case.get("error")
+        series = TimeSeries.from_csv(out / case["name"] / "timeseries.csv")
+        assert list(series.columns) == list(COLUMNS)
+        assert np.all(np.isfinite(np.column_stack(list(series.columns.values()))))
+        assert np.allclose(np.diff(series.time), np.diff(series.time)[0])  # uniform sampling
+        config = json.loads((out / case["name"] / "config.json").read_text())
+        assert all(entry["source"] for entry in config.values())
+    assert summary["versions"]["exudyn"].startswith("1.13")
+
+
+def test_failing_case_exits_1_and_the_others_still_run(tmp_path):
+    study = tmp_path / "mixed.yaml"
+    # a 20 ms step with a penalty of 1e9 N/m cannot converge; the other case is ordinary
+    study.write_text(
+        "name: mixed\nparameters: paper\nsolver: {end_time: 0.04 s}\n"
+        "cases:\n  - {name: good, set: {solver.step: 5e-5 s}}\n"
+        "  - {name: bad, set: {solver.step: 0.02 s, contact.stiffness: 1e9 N/m, solver.spectral_radius: 1.0}}\n")
+    out = tmp_path / "out"
+    code = main(["run", str(study), "--out", str(out), "--jobs", "2", "--no-progress"])
+    summary = json.loads((out / "summary.json").read_text())
+    status = {c["name"]: c["status"] for c in summary["cases"]}
+    assert status["good"] == "ok"
+    if status["bad"] == "ok":
+        pytest.skip("the stiff case happened to converge; no failure to observe")
+    assert code == 1
+    assert summary["cases"][1]["error"]
+
+
+def test_interrupted_run_leaves_no_result_folder(tmp_path, monkeypatch):
+    study = load_study(STUDIES[0], {"solver.end_time": "0.01 s"})
+
+    def interrupted(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(runner, "_run_cases", interrupted)
+    out = tmp_path / "result"
+    with pytest.raises(KeyboardInterrupt):
+        runner.run_study(study, out, show_progress=False)
+    assert not out.exists()
+    assert list(tmp_path.iterdir()) == []  # the staging folder is gone too
+
+
+def test_force_replaces_an_existing_result(tmp_path):
+    study = STUDIES[0]
+    out = tmp_path / "result"
+    out.mkdir()
+    (out / "old.txt").write_text("old")
+    args = ["run", str(study), "--out", str(out), "--set", "solver.end_time=0.005 s", "--no-progress", "--jobs", "2"]
+    assert main(args) == 2
+    assert (out / "old.txt").read_text() == "old"
+    assert main(args + ["--force"]) == 0
+    assert not (out / "old.txt").exists() and (out / "summary.json").exists()
