@@ -74,7 +74,7 @@ def main(argv: list[str] | None = None) -> int:
     except ConfigError as exc:
         if args.debug:
             raise
-        print(f"pig-exudyn: error: {exc}", file=sys.stderr)
+        print(f"pig-exudyn: error: {' '.join(str(exc).splitlines())}", file=sys.stderr)  # always one line
         return 2
     except PigError as exc:
         if args.debug:

@@ -13,6 +13,7 @@ import difflib
 import hashlib
 import json
 import math
+import numbers
 from dataclasses import dataclass
 from importlib import resources
 from typing import Any, Mapping
@@ -220,7 +221,7 @@ class PigConfig:
         for key, value in dotted.items():
             if key not in values:
                 raise ConfigError(_unknown_key_message(key), key=key)
-            values[key] = value
+            values[key] = _check_si_value(key, value, source="replace()")
         return _build_config(values, source="replace()")
 
 
@@ -312,6 +313,23 @@ def convert_value(key: str, value: Any, *, source: str | None = None) -> Any:
     return number
 
 
+def _check_si_value(key: str, value: Any, *, source: str | None) -> Any:
+    """Check a value that is already SI (``PigConfig.replace``): type, finiteness and range."""
+    spec = PARAMETER_SPECS[key]
+    if spec.kind == "choice":
+        return convert_value(key, value, source=source)
+    if isinstance(value, bool) or not isinstance(value, numbers.Real) or not math.isfinite(value):
+        raise ConfigError(f"{value!r} is not a finite SI number", source=source, key=key)
+    if spec.kind == "int":
+        if value != int(value):
+            raise ConfigError(f"{value!r} is not a whole number", source=source, key=key)
+        value = int(value)
+    else:
+        value = float(value)
+    _check_range(key, spec, value, value, source)
+    return value
+
+
 def _check_range(key: str, spec: ParamSpec, number: float, raw: Any, source: str | None) -> None:
     unit = f" {spec.unit}" if spec.unit else ""
     if spec.minimum is not None:
@@ -358,6 +376,6 @@ def _check_cross_fields(cfg: PigConfig, origins: Mapping[str, str | None]) -> No
 
 
 def _unknown_key_message(key: str) -> str:
-    close = difflib.get_close_matches(key, PARAMETER_SPECS, n=3)
+    close = difflib.get_close_matches(str(key), PARAMETER_SPECS, n=3)  # a YAML key may be an int
     hint = f"; did you mean {', '.join(close)}?" if close else f"; known sections: {', '.join(_SECTIONS)}"
     return f"unknown key{hint}"

@@ -70,11 +70,11 @@ def load_study(path: str | Path, cli_overrides: Mapping[str, Any] | None = None)
     """
     source = str(path)
     data = _read_yaml(Path(path))
-    unknown = sorted(set(data) - set(STUDY_KEYS))
+    unknown = sorted(map(str, set(data) - set(STUDY_KEYS)))  # YAML keys may be ints
     if unknown:
         raise ConfigError(f"unknown study key; allowed: {', '.join(STUDY_KEYS)}", source=source, key=unknown[0])
     name = _require_str(data, "name", source)
-    if not re.fullmatch(r"[A-Za-z0-9_.-]+", name):
+    if not re.fullmatch(r"[A-Za-z0-9_.-]+", name) or name in (".", ".."):  # "..": a folder outside results/
         raise ConfigError(f"{name!r} is not a valid folder name (letters, digits, _ . -)", source=source, key="name")
     parameter_set = _load_set(data.get("parameters", "paper"), source)
     common = _mapping(data.get("set", {}), "set", source)
@@ -86,9 +86,12 @@ def load_study(path: str | Path, cli_overrides: Mapping[str, Any] | None = None)
     for case_name, overrides in case_layers:
         config = resolve_config(parameter_set, common, overrides, cli, sources=(source, source, "--set"))
         cases.append(StudyCase(case_name, overrides, config))
-    compare = tuple(data.get("compare", ()) or ())
+    compare = data.get("compare") or []
+    if not isinstance(compare, list):
+        raise ConfigError(f"{compare!r} must be a list of dotted keys", source=source, key="compare")
+    compare = tuple(compare)
     for key in compare:
-        if key not in PARAMETER_SPECS:
+        if not isinstance(key, str) or key not in PARAMETER_SPECS:
             raise ConfigError("unknown key in compare", source=source, key=str(key))
     return Study(name, str(data.get("description", "")), parameter_set, {**common, **cli}, tuple(cases), compare, source)
 
@@ -97,11 +100,16 @@ def _read_yaml(path: Path) -> dict:
     if not path.is_file():
         raise ConfigError("study file not found", source=str(path))
     try:
-        data = yaml.safe_load(path.read_text())
+        text = path.read_text()
+    except (OSError, UnicodeDecodeError) as exc:  # unreadable, or not UTF-8 text
+        raise ConfigError(f"cannot read the study file ({exc})", source=str(path)) from None
+    try:
+        data = yaml.safe_load(text)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-        raise ConfigError(f"YAML syntax error{where}: {getattr(exc, 'problem', exc)}", source=str(path)) from None
+        problem = " ".join(str(getattr(exc, "problem", None) or exc).split())  # one line (ReaderError spans two)
+        raise ConfigError(f"YAML syntax error{where}: {problem}", source=str(path)) from None
     if not isinstance(data, dict):
         raise ConfigError("a study file must be a mapping of keys (name, parameters, solver, ...)", source=str(path))
     return data
@@ -144,10 +152,15 @@ def _case_layers(data: dict, source: str) -> list[tuple[str, dict[str, Any]]]:
         if not isinstance(values, list) or not values:
             raise ConfigError(f"{values!r} must be a non-empty list of values", source=source, key=f"sweep.{key}")
     keys = list(sweep)
-    layers = []
+    layers, seen = [], set()
     for combination in itertools.product(*(sweep[k] for k in keys)):
         overrides = dict(zip(keys, combination))
-        layers.append(("_".join(_label(k, v) for k, v in overrides.items()), overrides))
+        name = "_".join(_label(k, v) for k, v in overrides.items())
+        if name in seen:  # the cases would share one result folder
+            raise ConfigError(f"two swept values give the same case name {name!r}; sweep distinct values",
+                              source=source, key="sweep")
+        seen.add(name)
+        layers.append((name, overrides))
     return layers
 
 
@@ -162,7 +175,7 @@ def _explicit_cases(cases: Any, source: str) -> list[tuple[str, dict[str, Any]]]
         if extra:
             raise ConfigError(f"unknown case key; allowed: {', '.join(CASE_KEYS)}", source=source, key=f"cases[{i}].{extra[0]}")
         name = str(case["name"])
-        if not re.fullmatch(r"[A-Za-z0-9_.=-]+", name) or name in seen:
+        if not re.fullmatch(r"[A-Za-z0-9_.=-]+", name) or name in (".", "..") or name in seen:
             raise ConfigError(f"{name!r} must be a unique folder name", source=source, key=f"cases[{i}].name")
         seen.add(name)
         layers.append((name, _mapping(case.get("set", {}), f"cases[{i}].set", source)))
@@ -171,7 +184,7 @@ def _explicit_cases(cases: Any, source: str) -> list[tuple[str, dict[str, Any]]]
 
 def _label(key: str, value: Any) -> str:
     """Folder-safe case label from a swept key and value, e.g. ``velocity-1.5m_s``."""
-    text = f"{key.split('.')[-1]}-{value}".replace(" ", "").replace("/", "_").replace("*", "")
+    text = f"{str(key).split('.')[-1]}-{value}".replace(" ", "").replace("/", "_").replace("*", "")
     return re.sub(r"[^A-Za-z0-9_.=-]", "", text)
 
 

@@ -41,16 +41,18 @@ def to_si(value: object, si_unit: str, *, key: str, source: str | None = None) -
     ureg = unit_registry()
     target = ureg.Unit(si_unit) if si_unit else ureg.dimensionless
     quantity = _parse_quantity(value, key=key, source=source)
-    if quantity.dimensionless and not target.dimensionless:
-        if _is_zero(quantity):
-            return 0.0  # a bare 0 needs no unit
-        raise ConfigError(f"{value!r} has no unit; give one of dimension {target.dimensionality}, e.g. '{quantity.magnitude} {si_unit}'",
-                          source=source, key=key)
     try:
+        if quantity.dimensionless and not target.dimensionless:
+            if _is_zero(quantity):
+                return 0.0  # a bare 0 needs no unit
+            raise ConfigError(f"{value!r} has no unit; give one of dimension {target.dimensionality}, e.g. '{quantity.magnitude} {si_unit}'",
+                              source=source, key=key)
         magnitude = float(quantity.to(target).magnitude)
     except pint.DimensionalityError:
         raise ConfigError(f"{value!r} has the wrong dimension {quantity.dimensionality}; expected a quantity in {si_unit or 'dimensionless'} "
                           f"({target.dimensionality})", source=source, key=key) from None
+    except OverflowError:  # e.g. "1 minute^999": pint's integer scale factor does not fit a float
+        raise ConfigError(f"{value!r} is not a finite number", source=source, key=key) from None
     if not math.isfinite(magnitude):
         raise ConfigError(f"{value!r} is not a finite number", source=source, key=key)
     return magnitude

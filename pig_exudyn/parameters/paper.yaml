@@ -58,6 +58,6 @@ parameters:
     step: {value: 5e-5 s, source: "assumption: resolves the ~1 ms weld contact of a disc tip at 3.5 m/s"}
     end_time: {value: 1 s, source: "Sec. 4.2 (simulation time 1 s)"}
     output_step: {value: 0 s, source: "0 = every integration step (the weld spike is ~1 ms wide)"}
-    newton_relative_tolerance: {value: 1e-8, source: "Exudyn default"}
-    newton_absolute_tolerance: {value: 1e-10, source: "Exudyn default"}
+    newton_relative_tolerance: {value: 1e-6, source: "measured: peaks within 0.03 % of 1e-8 on the 1.5 m/s case, 8 % less wall time (1e-5 moved a pitch peak by 3.6 % in another case)"}
+    newton_absolute_tolerance: {value: 1e-8, source: "measured together with the relative tolerance"}
     linear_solver: {value: sparse, source: "measured: Eigen sparse LU ~4x faster than dense on this model"}

@@ -1,0 +1,154 @@
+"""The command line in-process (`pig_exudyn.cli.main`): exit codes and one-line errors (no simulation)."""
+from __future__ import annotations
+
+import os
+import textwrap
+from pathlib import Path
+
+import pytest
+
+from pig_exudyn.cli import main
+from pig_exudyn.errors import ConfigError
+
+STUDIES = Path(__file__).resolve().parents[2] / "studies"
+SHIPPED = sorted(STUDIES.glob("*.yaml"))
+
+
+def cli(capsys, argv: list[str]) -> tuple[int, str, list[str]]:
+    code = main([str(a) for a in argv])
+    captured = capsys.readouterr()
+    return code, captured.out, captured.err.splitlines()
+
+
+def write(tmp_path: Path, text: str) -> Path:
+    path = tmp_path / "bad_study.yaml"
+    path.write_text(textwrap.dedent(text))
+    return path
+
+
+def assert_one_line_error(code: int, err: list[str], *fragments: str) -> str:
+    assert code == 2
+    assert len(err) == 1, err
+    line = err[0]
+    assert line.startswith("pig-exudyn: error: ")
+    assert "Traceback" not in line
+    for fragment in fragments:
+        assert fragment in line, (fragment, line)
+    return line
+
+
+# ----------------------------------------------------------------- validate
+
+def test_shipped_studies_are_the_ones_expected():
+    assert {p.name for p in SHIPPED} >= {"paper_velocity.yaml", "paper_com_position.yaml"}
+
+
+@pytest.mark.parametrize("study", ["paper_velocity.yaml", "paper_com_position.yaml"])
+def test_validate_shipped_study(capsys, study):
+    code, out, err = cli(capsys, ["validate", STUDIES / study])
+    assert code == 0
+    assert err == []
+    assert "valid, 3 case(s)" in out
+
+
+def test_validate_with_set(capsys):
+    code, out, err = cli(capsys, ["validate", STUDIES / "paper_velocity.yaml", "--set", "solver.end_time=0.1 s",
+                                  "--set", "disc.segments=6"])
+    assert (code, err) == (0, [])
+    assert "valid" in out
+
+
+# ----------------------------------------------------------------- bad input: one line, exit 2
+
+BAD_FILES = [
+    # (id, study text, fragments the error line must contain besides the file name: key and value)
+    ("unknown key", "name: x\nset: {bdy.mass: 3 kg}\n", ["bdy.mass", "body.mass"]),
+    ("unknown top-level key", "name: x\nsweeps: {drive.velocity: [1 m/s]}\n", ["sweeps", "unknown study key"]),
+    ("unknown parameter set", "name: x\nparameters: papr\n", ["parameters", "'papr'", "paper"]),
+    ("unknown unit", "name: x\nset: {body.mass: 3 klg}\n", ["body.mass", "'3 klg'", "unknown unit"]),
+    ("wrong dimension", "name: x\nset: {body.mass: 3 m}\n", ["body.mass", "'3 m'", "wrong dimension"]),
+    ("not a number", "name: x\nset: {body.mass: heavy}\n", ["body.mass", "'heavy'", "not a number"]),
+    ("missing unit", "name: x\nset: {body.mass: 3}\n", ["body.mass", "3", "no unit"]),
+    ("nan", "name: x\nset: {contact.mu_static: .nan}\n", ["contact.mu_static", "nan", "not a finite"]),
+    ("negative mass", "name: x\nset: {body.mass: -1 kg}\n", ["body.mass", "'-1 kg'", "out of range"]),
+    ("zero segments", "name: x\nset: {disc.segments: 0}\n", ["disc.segments", "0 is out of range"]),
+    ("negative step", "name: x\nsolver: {step: -1e-5 s}\n", ["solver.step", "'-1e-5 s'", "out of range"]),
+    ("weld above radius", "name: x\nset: {weld.height: 80 mm}\n", ["weld.height", "0.08 m", "pipe radius"]),
+    ("unknown solver", "name: x\nsolver: {type: rk4}\n", ["solver.type", "'rk4'", "generalized_alpha"]),
+    ("unknown drive mode", "name: x\nset: {drive.mode: turbo}\n", ["drive.mode", "'turbo'", "velocity"]),
+    ("sweep and cases", "name: x\nsweep: {drive.velocity: [1 m/s]}\ncases: [{name: a}]\n", ["sweep", "cases"]),
+    ("bad case value", "name: x\ncases: [{name: a, set: {drive.velocity: 0 m/s}}]\n", ["drive.velocity", "'0 m/s'"]),
+    ("yaml syntax", "name: x\nset: {body.mass: 3 kg\n", ["YAML syntax error at line 3"]),
+    ("yaml control character", "name: x\nset: {a: \x01}\n", ["YAML syntax error", "#x0001"]),
+]
+
+
+@pytest.mark.parametrize("command", ["validate", "run"])
+@pytest.mark.parametrize(("text", "fragments"), [b[1:] for b in BAD_FILES], ids=[b[0] for b in BAD_FILES])
+def test_bad_study_file_one_line_exit_2(capsys, tmp_path, command, text, fragments):
+    path = write(tmp_path, text)
+    extra = ["--out", tmp_path / "out", "--no-progress"] if command == "run" else []
+    code, out, err = cli(capsys, [command, path, *extra])
+    assert_one_line_error(code, err, str(path), *fragments)
+    assert out == ""
+    assert not (tmp_path / "out").exists()  # validation fails before any result folder is made
+
+
+def test_missing_file_one_line(capsys, tmp_path):
+    path = tmp_path / "nowhere.yaml"
+    code, _, err = cli(capsys, ["validate", path])
+    assert_one_line_error(code, err, str(path), "not found")
+
+
+def test_binary_file_one_line(capsys, tmp_path):
+    path = tmp_path / "binary.yaml"
+    path.write_bytes(b"\xff\xfe\x00garbage")
+    code, _, err = cli(capsys, ["validate", path])
+    assert_one_line_error(code, err, str(path), "cannot read")
+
+
+@pytest.mark.parametrize(("item", "fragments"), [
+    ("body.mass=-2 kg", ["--set", "body.mass", "'-2 kg'", "out of range"]),
+    ("bdy.mass=2 kg", ["--set", "bdy.mass", "body.mass"]),
+    ("solver.type=rk4", ["--set", "solver.type", "'rk4'"]),
+    ("body.mass", ["--set", "'body.mass'", "KEY=VALUE"]),
+])
+def test_bad_set_one_line(capsys, item, fragments):
+    code, _, err = cli(capsys, ["validate", STUDIES / "paper_velocity.yaml", "--set", item])
+    assert_one_line_error(code, err, *fragments)
+
+
+def test_jobs_below_one_one_line(capsys, tmp_path):
+    code, _, err = cli(capsys, ["run", STUDIES / "paper_velocity.yaml", "--out", tmp_path / "out", "--jobs", "0"])
+    assert_one_line_error(code, err, "--jobs", "0 is out of range")
+    assert not (tmp_path / "out").exists()
+
+
+def test_debug_shows_the_exception(tmp_path):
+    with pytest.raises(ConfigError):
+        main(["--debug", "validate", str(tmp_path / "nowhere.yaml")])
+
+
+def test_usage_errors_exit_2(capsys):
+    assert main(["validate"]) == 2          # argparse: the study argument is missing
+    assert main(["frobnicate"]) == 2        # argparse: unknown subcommand
+    assert "usage" in capsys.readouterr().err
+
+
+# ----------------------------------------------------------------- run into an existing folder
+
+def test_run_leaves_an_existing_result_folder_untouched(capsys, tmp_path):
+    folder = tmp_path / "results" / "paper_velocity"
+    folder.mkdir(parents=True)
+    kept = folder / "summary.json"
+    kept.write_bytes(b'{"study": "an earlier run"}\n')
+    os.utime(kept, ns=(1_000_000_000_000_000_000, 1_000_000_000_000_000_000))  # a fixed, recognisable mtime
+    before = (kept.read_bytes(), kept.stat().st_mtime_ns, folder.stat().st_mtime_ns)
+    listing = sorted(p.relative_to(tmp_path) for p in tmp_path.rglob("*"))
+
+    code, out, err = cli(capsys, ["run", STUDIES / "paper_velocity.yaml", "--out", folder, "--no-progress"])
+
+    assert_one_line_error(code, err, "--force", str(folder), "exists")
+    assert out == ""
+    assert (kept.read_bytes(), kept.stat().st_mtime_ns, folder.stat().st_mtime_ns) == before
+    assert sorted(p.relative_to(tmp_path) for p in tmp_path.rglob("*")) == listing  # no staging folder left
