@@ -33,6 +33,8 @@ def build_parser() -> argparse.ArgumentParser:
                      help="override a dotted key for every case, e.g. --set solver.end_time='0.1 s'")
     run.add_argument("--jobs", type=int, default=1, help="cases run in parallel (one process each)")
     run.add_argument("--no-progress", action="store_true", help="no progress bars")
+    run.add_argument("--solution", action="store_true",
+                     help="also write an Exudyn solution file per case (same as --set output.solution_file=true)")
     return parser
 
 
@@ -45,7 +47,10 @@ def cmd_validate(args: argparse.Namespace) -> int:
 def cmd_run(args: argparse.Namespace) -> int:
     from .runner import run_study  # heavy imports (exudyn) only when running
 
-    study = load_study(args.study, parse_cli_overrides(args.overrides))
+    overrides = parse_cli_overrides(args.overrides)
+    if args.solution:
+        overrides["output.solution_file"] = True
+    study = load_study(args.study, overrides)
     if args.jobs < 1:
         raise ConfigError(f"{args.jobs} is out of range; must be >= 1", key="--jobs")
     out = args.out or Path("results") / study.name

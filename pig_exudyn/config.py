@@ -28,7 +28,7 @@ from .units import to_si
 class ParamSpec:
     """What a dotted key accepts.
 
-    ``kind`` is ``"quantity"`` (float converted to ``unit``), ``"int"`` or ``"choice"``.
+    ``kind`` is ``"quantity"`` (float converted to ``unit``), ``"int"``, ``"bool"`` or ``"choice"``.
     ``minimum``/``maximum`` are SI bounds; ``exclusive_minimum`` forbids the bound itself.
     """
 
@@ -96,6 +96,8 @@ PARAMETER_SPECS: dict[str, ParamSpec] = {
     "solver.newton_relative_tolerance": _q("", positive=True),
     "solver.newton_absolute_tolerance": _q("", positive=True),
     "solver.linear_solver": ParamSpec("choice", choices=LINEAR_SOLVERS),
+    "output.solution_file": ParamSpec("bool"),
+    "output.solution_write_period": _q("s", 0.0),
 }
 
 
@@ -188,6 +190,12 @@ class SolverConfig:
 
 
 @dataclass(frozen=True)
+class OutputConfig:
+    solution_file: bool            #: write an Exudyn solution file (binary) for the viewer
+    solution_write_period: float   #: [s], 0 = every step
+
+
+@dataclass(frozen=True)
 class PigConfig:
     """The resolved, SI configuration of one case."""
 
@@ -199,6 +207,7 @@ class PigConfig:
     drive: DriveConfig
     environment: EnvironmentConfig
     solver: SolverConfig
+    output: OutputConfig
 
     @property
     def hinge_radius(self) -> float:
@@ -227,7 +236,7 @@ class PigConfig:
 
 _SECTIONS = {"body": BodyConfig, "pipe": PipeConfig, "weld": WeldConfig, "disc": DiscConfig,
              "contact": ContactConfig, "drive": DriveConfig, "environment": EnvironmentConfig,
-             "solver": SolverConfig}
+             "solver": SolverConfig, "output": OutputConfig}
 
 
 # ---------------------------------------------------------------- parameter sets
@@ -300,6 +309,10 @@ def convert_value(key: str, value: Any, *, source: str | None = None) -> Any:
     spec = PARAMETER_SPECS.get(key)
     if spec is None:
         raise ConfigError(_unknown_key_message(key), source=source, key=key)
+    if spec.kind == "bool":
+        if not isinstance(value, bool):
+            raise ConfigError(f"{value!r} is not allowed; use true or false", source=source, key=key)
+        return value
     if spec.kind == "choice":
         if not isinstance(value, str) or value not in spec.choices:
             raise ConfigError(f"{value!r} is not allowed; choose one of {', '.join(spec.choices)}", source=source, key=key)
@@ -316,7 +329,7 @@ def convert_value(key: str, value: Any, *, source: str | None = None) -> Any:
 def _check_si_value(key: str, value: Any, *, source: str | None) -> Any:
     """Check a value that is already SI (``PigConfig.replace``): type, finiteness and range."""
     spec = PARAMETER_SPECS[key]
-    if spec.kind == "choice":
+    if spec.kind in ("choice", "bool"):
         return convert_value(key, value, source=source)
     if isinstance(value, bool) or not isinstance(value, numbers.Real) or not math.isfinite(value):
         raise ConfigError(f"{value!r} is not a finite SI number", source=source, key=key)

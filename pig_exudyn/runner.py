@@ -6,6 +6,7 @@ Layout of ``results/<study>/``::
     study.yaml               copy of the study file that produced it
     <case>/config.json       resolved SI configuration with the source of every value
     <case>/timeseries.csv    step-resolution time series (columns in SI, see timeseries.COLUMNS)
+    <case>/solution.sol      Exudyn binary solution file, when output.solution_file is true
 
 The folder is assembled in a hidden temporary sibling and renamed into place at the end, so an
 interrupted run leaves no half-written result; an existing folder is replaced only with
@@ -38,6 +39,8 @@ from .errors import ConfigError
 from .study import Study
 
 log = logging.getLogger("pig_exudyn")
+
+SOLUTION_FILE = "solution.sol"  #: Exudyn binary solution file of a case (output.solution_file: true)
 
 #: keys whose resolved values each summary entry lists under "parameters"
 SUMMARY_PARAMETERS = (
@@ -116,7 +119,8 @@ def run_case_to_folder(name: str, config: PigConfig, sources: dict[str, str], ov
             progress_queue.put((name, fraction))
 
     try:
-        result = run_case(config, name=name, progress=progress)
+        solution = str(out / SOLUTION_FILE) if config.output.solution_file else None
+        result = run_case(config, name=name, progress=progress, solution_path=solution)
     except PigError as exc:
         entry.update(status="failed", error=str(exc))
         return entry

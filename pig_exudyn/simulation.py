@@ -97,8 +97,12 @@ def _weld_window(cfg: PigConfig, tip_x: float) -> tuple[float, float]:
     return ((cfg.weld.position - half - tip_x) / v, (cfg.weld.position + half - tip_x) / v)
 
 
-def run_case(cfg: PigConfig, name: str = "case", progress: ProgressCallback | None = None) -> CaseResult:
+def run_case(cfg: PigConfig, name: str = "case", progress: ProgressCallback | None = None,
+             solution_path: str | None = None) -> CaseResult:
     """Build, preload and solve one case; return its time series and statistics.
+
+    With ``solution_path`` an Exudyn solution file is written there (see ``output.*`` keys);
+    :func:`pig_exudyn.model.build_pig_system` on the same configuration rebuilds the system it fits.
 
     Raises
     ------
@@ -107,7 +111,7 @@ def run_case(cfg: PigConfig, name: str = "case", progress: ProgressCallback | No
     """
     system = build_pig_system(cfg)
     steady = find_steady_state(system)
-    settings = dynamic_settings(cfg)
+    settings = dynamic_settings(cfg, solution_path)
     if progress is not None:
         _attach_progress(system.mbs, cfg.solver.end_time, progress)
     start = time.perf_counter()

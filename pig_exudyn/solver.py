@@ -48,10 +48,12 @@ def static_settings(cfg: PigConfig) -> exu.SimulationSettings:
     return ss
 
 
-def dynamic_settings(cfg: PigConfig) -> exu.SimulationSettings:
-    """Settings of the dynamic solve from ``cfg.solver``."""
+def dynamic_settings(cfg: PigConfig, solution_path: str | None = None) -> exu.SimulationSettings:
+    """Settings of the dynamic solve from ``cfg.solver``; a solution file is written to ``solution_path``."""
     sol = cfg.solver
     ss = _silent_settings(sol)
+    if solution_path is not None:
+        _solution_file_settings(ss, cfg, solution_path)
     ti = ss.timeIntegration
     ti.endTime = sol.end_time
     ti.numberOfSteps = max(1, round(sol.end_time / sol.step))
@@ -65,6 +67,22 @@ def dynamic_settings(cfg: PigConfig) -> exu.SimulationSettings:
     ti.discontinuous.ignoreMaxIterations = False
     ss.solution.sensors.writePeriod = sol.output_step if sol.output_step > 0 else sol.step
     return ss
+
+
+def _solution_file_settings(ss: exu.SimulationSettings, cfg: PigConfig, path: str) -> None:
+    """Binary solution file of the position coordinates only (all a replay needs), in doubles."""
+    f = ss.solution.file
+    f.write = True
+    f.binary = True
+    f.name = path
+    f.writePeriod = cfg.output.solution_write_period if cfg.output.solution_write_period > 0 else cfg.solver.step
+    f.writeInitialValues = True
+    f.export.velocities = False
+    f.export.accelerations = False
+    f.export.algebraicCoordinates = False
+    f.export.dataCoordinates = False
+    f.export.ODE1Velocities = False
+    ss.outputPrecision = 16
 
 
 def _silent_settings(sol: SolverConfig) -> exu.SimulationSettings:

@@ -61,3 +61,6 @@ parameters:
     newton_relative_tolerance: {value: 1e-6, source: "measured: peaks within 0.03 % of 1e-8 on the 1.5 m/s case, 8 % less wall time (1e-5 moved a pitch peak by 3.6 % in another case)"}
     newton_absolute_tolerance: {value: 1e-8, source: "measured together with the relative tolerance"}
     linear_solver: {value: sparse, source: "measured: Eigen sparse LU ~4x faster than dense on this model"}
+  output:
+    solution_file: {value: false, source: "off by default: positions of a 1 s case at the default period are ~8 MB"}
+    solution_write_period: {value: 2e-4 s, source: "assumption: 5 kHz replay resolves a disc's ~5 ms weld passage at 3.5 m/s with ~15 frames"}
