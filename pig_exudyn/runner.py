@@ -163,7 +163,7 @@ def run_study(study: Study, out_dir: Path, *, force: bool = False, jobs: int = 1
         entries = _run_cases(study, staging, jobs, show_progress)
         summary = {
             "study": study.name, "description": study.description, "parameter_set": study.parameter_set.name,
-            "versions": versions(), "config_hash": study_hash(study),
+            "versions": versions(), "config_hash": study_hash(study), "compare": list(study.compare),
             "created": datetime.now(timezone.utc).isoformat(timespec="seconds"),
             "wall_time_s": time.perf_counter() - started, "cases": entries,
         }
