@@ -28,6 +28,7 @@ from exudyn.rigidBodyUtilities import RigidBodyInertia
 from .config import PigConfig
 from .contact import ContactLaw
 from .drive import DriveLaw
+from .sensors import add_sensors
 
 AXIS_X = np.array([1.0, 0.0, 0.0])
 
@@ -66,9 +67,6 @@ class PigSystem:
     @property
     def bodies(self) -> list[int]:
         return [self.body] + [s.block for s in self.segments] + [s.rod for s in self.segments]
-
-    def disc_segments(self, disc: str) -> list[Segment]:
-        return [s for s in self.segments if s.disc == disc]
 
 
 def radial_axis(angle: float) -> np.ndarray:
@@ -112,7 +110,6 @@ def build_pig_system(cfg: PigConfig) -> PigSystem:
         seg.contact = _add_tip_contact(mbs, cfg, ground, seg)
     drive, drive_law, pins = _add_drive_and_pins(mbs, cfg, body_node)
     system = PigSystem(cfg, sc, mbs, body, body_node, segments, drive, drive_law, pins)
-    from .sensors import add_sensors  # sensors read the handles; imported here to keep layers one-way
     add_sensors(system)
     mbs.Assemble()
     return system

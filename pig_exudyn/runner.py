@@ -111,7 +111,8 @@ def run_case_to_folder(name: str, config: PigConfig, sources: dict[str, str], ov
     out = Path(folder)
     out.mkdir(parents=True, exist_ok=True)
     write_json_atomic(out / "config.json", config_record(config, sources, overrides))
-    entry: dict[str, Any] = {"name": name, "parameters": {k: config.flat()[k] for k in SUMMARY_PARAMETERS},
+    flat = config.flat()
+    entry: dict[str, Any] = {"name": name, "parameters": {k: flat[k] for k in SUMMARY_PARAMETERS},
                              "solver": asdict(config.solver), "status": "ok", "error": None}
 
     def progress(fraction: float) -> None:
