@@ -35,6 +35,11 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--no-progress", action="store_true", help="no progress bars")
     run.add_argument("--solution", action="store_true",
                      help="also write an Exudyn solution file per case (same as --set output.solution_file=true)")
+
+    report = sub.add_parser("report", help="write report.md/report.html of a result folder (no simulation)")
+    report.add_argument("result_dir", type=Path)
+    report.add_argument("--option", dest="options", action="append", default=[], metavar="KEY=VALUE",
+                        help="report option (pig_exudyn.report.ReportOptions), e.g. --option psd_segment_s=0.5")
     return parser
 
 
@@ -63,7 +68,15 @@ def cmd_run(args: argparse.Namespace) -> int:
     return 1 if failed else 0
 
 
-COMMANDS = {"validate": cmd_validate, "run": cmd_run}
+def cmd_report(args: argparse.Namespace) -> int:
+    from .report import write_report  # matplotlib and jinja2 only when reporting
+
+    written = write_report(args.result_dir, parse_cli_overrides(args.options))
+    print(f"report: {written['html']} ({len(written['figures'])} figures)")
+    return 0
+
+
+COMMANDS = {"validate": cmd_validate, "run": cmd_run, "report": cmd_report}
 
 
 def main(argv: list[str] | None = None) -> int:

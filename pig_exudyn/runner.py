@@ -144,8 +144,10 @@ def run_case_to_folder(name: str, config: PigConfig, sources: dict[str, str], ov
 
 
 def run_study(study: Study, out_dir: Path, *, force: bool = False, jobs: int = 1,
-              show_progress: bool = True) -> dict[str, Any]:
+              show_progress: bool = True, report: bool = True) -> dict[str, Any]:
     """Run all cases of ``study`` into ``out_dir``; returns the summary (also written to summary.json).
+
+    With ``report`` the study report (report.md, report.html, figures) is written at the end.
 
     Raises
     ------
@@ -169,11 +171,23 @@ def run_study(study: Study, out_dir: Path, *, force: bool = False, jobs: int = 1
             "wall_time_s": time.perf_counter() - started, "cases": entries,
         }
         write_json_atomic(staging / "summary.json", summary)
+        if report:
+            _write_report(staging)
         _replace_folder(staging, out_dir)
     except BaseException:
         shutil.rmtree(staging, ignore_errors=True)
         raise
     return summary
+
+
+def _write_report(folder: Path) -> None:
+    """Write the study report; a report failure must not discard the simulation results."""
+    from .report import write_report  # matplotlib and jinja2 only when reporting
+
+    try:
+        write_report(folder)
+    except Exception as exc:
+        log.error("report not written (%s: %s); run `pig-exudyn report` on the result folder", type(exc).__name__, exc)
 
 
 def _replace_folder(staging: Path, out_dir: Path) -> None:

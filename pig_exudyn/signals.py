@@ -312,9 +312,11 @@ def fundamental_frequency(spectrum: Spectrum, rel_height: float = 0.1) -> float:
     For a pulse train (two discs passing the weld) this is the repetition frequency; for a sine its
     frequency. NaN if there is no such peak.
     """
+    if spectrum.amplitude.size < 3:
+        return math.nan
     amplitude = spectrum.amplitude.copy()
-    amplitude[0] = 0.0
-    top = float(np.max(amplitude)) if amplitude.size else 0.0
+    amplitude[0] = amplitude[1]  # the first bin above DC is a peak only if it rises from its neighbours
+    top = float(np.max(amplitude[1:]))
     if top <= 0.0:
         return math.nan
     index, _ = sps.find_peaks(np.concatenate([amplitude, [0.0]]), height=rel_height * top)
@@ -358,7 +360,9 @@ def energy_band(frequency_hz: np.ndarray, power: np.ndarray, share: float = 0.8,
         ends = np.searchsorted(cumulative, before + target, side="left")
         valid = ends < cumulative.size
         widths = np.where(valid, ends - np.arange(cumulative.size), np.iinfo(np.int64).max)
-        low = int(np.argmin(widths))
+        ties = np.flatnonzero(widths == widths.min())  # on a smooth peak many starts give the same width:
+        held = cumulative[ends[ties]] - before[ties]      # take the one that holds the most energy
+        low = int(ties[np.argmax(held)])
         high = int(ends[low])
     else:
         raise SamplingError(f"unknown energy band method {method!r}; use 'narrowest' or 'central'")

@@ -63,7 +63,8 @@ class TimeSeries:
     def from_csv(cls, path: Path) -> "TimeSeries":
         """Read a file written by :meth:`to_csv`."""
         data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-        header = Path(path).open().readline().strip().split(",")
+        with Path(path).open() as handle:
+            header = handle.readline().strip().split(",")
         return cls({name: data[:, i] for i, name in enumerate(header)})
 
 
