@@ -1,0 +1,309 @@
+"""The report of a small synthetic result folder (same layout as pig-exudyn run writes; no Exudyn)."""
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from pig_exudyn import report as rep
+from pig_exudyn.claims import NOT_APPLICABLE
+from pig_exudyn.comparison import COMPARE_PEAKS, compare_cases, observed_order
+from pig_exudyn.errors import ConfigError
+from pig_exudyn.report_data import QUANTITIES, QUANTITY_BY_KEY
+from pig_exudyn.signals import STANDARD_GRAVITY
+from pig_exudyn.timeseries import COLUMNS, TimeSeries
+
+STEP, END = 5e-4, 0.5          # [s] 2 kHz, short record: fast tests
+FRONT_HIT, REAR_HIT = 0.25, 0.36  # [s]
+CASES = {"v1.5_mid": (1.5, 0.0), "v1.5_front": (1.5, 0.04), "v2.5_mid": (2.5, 0.0)}
+
+
+def pulse(t, t0, amp, freq=60.0, decay=40.0):
+    """A narrow pulse at t0 followed by damped ringing."""
+    after = t >= t0
+    ring = np.where(after, amp * np.exp(-decay * (t - t0)) * np.sin(2 * np.pi * freq * (t - t0)), 0.0)
+    return ring + amp * np.exp(-0.5 * ((t - t0) / 1e-3) ** 2)
+
+
+def synthetic_series(scale: float) -> TimeSeries:
+    t = np.arange(0.0, END + 0.5 * STEP, STEP)
+    columns = {name: np.zeros_like(t) for name in COLUMNS}
+    columns["time_s"] = t
+    columns["axial_position_m"] = 1.5 * t
+    columns["axial_velocity_m_s"] = np.full_like(t, 1.5)
+    columns["axial_acc_com_m_s2"] = pulse(t, FRONT_HIT, 40 * scale) + pulse(t, REAR_HIT, 30 * scale, freq=75)
+    columns["vertical_acc_com_m_s2"] = pulse(t, FRONT_HIT, 30 * scale, freq=45) + pulse(t, REAR_HIT, 20 * scale)
+    columns["pitch_acc_com_rad_s2"] = -pulse(t, FRONT_HIT, 800 * scale, freq=95) + pulse(t, REAR_HIT, 900 * scale)
+    columns["axial_acc_front_m_s2"] = columns["axial_acc_com_m_s2"] * 1.01
+    columns["vertical_acc_front_m_s2"] = columns["vertical_acc_com_m_s2"] + 0.1 * columns["pitch_acc_com_rad_s2"]
+    columns["drive_force_n"] = 72.0 + pulse(t, FRONT_HIT, 100.0, decay=400) + pulse(t, REAR_HIT, 100.0, decay=400)
+    columns["normal_force_front_disc_n"] = 143.0 + pulse(t, FRONT_HIT, 200.0)
+    columns["normal_force_rear_disc_n"] = 144.0 + pulse(t, REAR_HIT, 200.0)
+    return TimeSeries(columns)
+
+
+def summary_entry(name: str, series: TimeSeries, velocity: float, com: float, step: float = STEP) -> dict:
+    peak = lambda column: float(np.max(np.abs(series[column])))  # noqa: E731
+    return {
+        "name": name, "status": "ok", "error": None,
+        "parameters": {"body.mass": 3.14, "body.com_offset": com, "weld.height": 0.002, "drive.velocity": velocity,
+                       "solver.type": "generalized_alpha", "solver.step": step, "solver.end_time": END},
+        "solver": {"type": "generalized_alpha", "spectral_radius": 0.8, "step": step, "end_time": END,
+                   "output_step": 0.0},
+        "wall_time_s": 1.25 + velocity, "steps": 1000, "newton_iterations": 2500 + int(10 * velocity),
+        "jacobian_updates": 12, "rejected_steps": 0,
+        "peak_axial_acc_com_g": peak("axial_acc_com_m_s2") / STANDARD_GRAVITY,
+        "peak_vertical_acc_com_g": peak("vertical_acc_com_m_s2") / STANDARD_GRAVITY,
+        "peak_pitch_acc_com_deg_s2": math.degrees(peak("pitch_acc_com_rad_s2")),
+        "peak_axial_acc_front_g": peak("axial_acc_front_m_s2") / STANDARD_GRAVITY,
+        "peak_vertical_acc_front_g": peak("vertical_acc_front_m_s2") / STANDARD_GRAVITY,
+        "front_disc_weld_time_s": FRONT_HIT, "rear_disc_weld_time_s": REAR_HIT,
+        "predicted_front_weld_window_s": [FRONT_HIT - 0.004, FRONT_HIT + 0.004],
+        "predicted_rear_weld_window_s": [REAR_HIT - 0.004, REAR_HIT + 0.004],
+        "energy_balance_residual": 1.7e-4, "steady_drive_force_n": 71.91, "steady_friction_force_n": 71.9,
+    }
+
+
+def config_record(velocity: float, com: float) -> dict:
+    return {"drive.velocity": {"value": velocity, "source": f"study/CLI override '{velocity} m/s'"},
+            "body.com_offset": {"value": com, "source": "study/CLI override"},
+            "body.mass": {"value": 3.14, "source": "Table 1 (model mass)"},
+            "solver.step": {"value": STEP, "source": "study"}}
+
+
+@pytest.fixture(scope="module")
+def result_dir(tmp_path_factory) -> Path:
+    folder = tmp_path_factory.mktemp("results") / "synthetic"
+    folder.mkdir()
+    entries = []
+    for i, (name, (velocity, com)) in enumerate(CASES.items()):
+        series = synthetic_series(1.0 + 0.3 * i)
+        (folder / name).mkdir()
+        series.to_csv(folder / name / "timeseries.csv")
+        (folder / name / "config.json").write_text(json.dumps(config_record(velocity, com)))
+        entries.append(summary_entry(name, series, velocity, com))
+    (folder / "broken").mkdir()
+    (folder / "broken" / "config.json").write_text(json.dumps(config_record(3.5, 0.0)))
+    entries.append({"name": "broken", "status": "failed", "error": "dynamic solve failed: Newton",
+                    "parameters": {"drive.velocity": 3.5, "body.com_offset": 0.0}, "solver": {"step": STEP}})
+    summary = {"study": "synthetic", "description": "synthetic test study", "parameter_set": "paper",
+               "versions": {"pig_exudyn": "0.1.0", "exudyn": "1.13.6"}, "config_hash": "0123456789abcdef",
+               "created": "2026-01-01T00:00:00+00:00", "wall_time_s": 9.5, "cases": entries}
+    (folder / "summary.json").write_text(json.dumps(summary))
+    (folder / "study.yaml").write_text(yaml.safe_dump({"name": "synthetic", "compare": ["solver.step"]}))
+    return folder
+
+
+@pytest.fixture(scope="module")
+def written(result_dir) -> dict:
+    return rep.write_report(result_dir)
+
+
+def _summary(result_dir: Path) -> dict:
+    return json.loads((result_dir / "summary.json").read_text())
+
+
+def _case_tables(written, name) -> dict[str, rep.Table]:
+    section = next(c for c in written["context"]["cases"] if c["name"] == name)
+    return {t.title: t for t in section["tables"]}
+
+
+# ---------------------------------------------------------------- files
+
+
+EXPECTED_FIGURES = {f"{kind}_{q.key}.png" for kind in ("grid", "overlay") for q in QUANTITIES} | {"forces.png"}
+
+
+def test_report_files_and_every_figure_exist(result_dir, written):
+    assert written["markdown"] == result_dir / "report.md" and written["markdown"].is_file()
+    assert written["html"] == result_dir / "report.html" and written["html"].is_file()
+    assert {p.name for p in written["figures"]} == EXPECTED_FIGURES
+    md, html = written["markdown"].read_text(), written["html"].read_text()
+    for path in written["figures"]:
+        assert path.is_file() and path.parent == result_dir / rep.FIGURE_DIR
+        assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+        assert 5_000 < path.stat().st_size < 600_000       # moderate sizes: results are committed
+        assert f"report_figures/{path.name}" in md and f'src="report_figures/{path.name}"' in html
+
+
+def test_header_lists_study_versions_hash_and_sources(written):
+    md = written["markdown"].read_text()
+    for text in ("synthetic test study", "0123456789abcdef", "1.13.6", "2026-01-01T00:00:00+00:00",
+                 "Table 1 (model mass)", "generalized_alpha", "psd_segment_s", "paper_output_rate_hz"):
+        assert text in md
+
+
+# ---------------------------------------------------------------- tables equal the summary
+
+
+def test_overview_table_values_equal_the_summary(result_dir, written):
+    overview = written["context"]["overview"]
+    md = written["markdown"].read_text()
+    for entry, row in zip(_summary(result_dir)["cases"], overview.rows):
+        assert row[0] == entry["name"]
+        for (key, _), cell in zip(rep.RUN_KEYS, row[3:]):
+            assert cell == entry.get(key), (entry["name"], key)
+            assert rep.format_value(cell) in md
+
+
+def test_case_tables_equal_the_summary(result_dir, written):
+    md = written["markdown"].read_text()
+    for entry in _summary(result_dir)["cases"]:
+        if entry["status"] != "ok":
+            continue
+        tables = _case_tables(written, entry["name"])
+        for key, value, _ in tables["Run"].rows:
+            assert value == entry[key]
+            assert rep.format_value(value) in md
+        records = [r for r in tables["Peaks"].rows if r[2] == "record"]
+        assert len(records) == len(QUANTITIES)
+        for row in records:
+            assert row[8] == entry[QUANTITY_BY_KEY[row[0]].summary_key]
+
+
+def test_peaks_per_disc_event_and_at_the_paper_rate(written):
+    rows = {(r[0], r[2]): r for r in _case_tables(written, "v1.5_mid")["Peaks"].rows}
+    front, rear = rows[("pitch_com", "front disc")], rows[("pitch_com", "rear disc")]
+    assert front[7] == pytest.approx(FRONT_HIT, abs=2 * STEP)        # minimum at the front pulse
+    assert rear[5] == pytest.approx(REAR_HIT, abs=2 * STEP)          # maximum at the rear pulse
+    pitch = np.degrees(synthetic_series(1.0)["pitch_acc_com_rad_s2"])     # v1.5_mid is the first case
+    assert front[6] == pytest.approx(pitch.min(), rel=1e-8)
+    assert rear[4] == pytest.approx(pitch.max(), rel=1e-8)
+    for row in rows.values():
+        assert row[9] <= row[8] * (1 + 1e-9)                          # sampling at 250 Hz never reads more
+    spectra = _case_tables(written, "v1.5_mid")["Spectra"].rows
+    assert {round(r[2], 6) for r in spectra} == {1 / STEP, 250.0}     # every spectrum states its rate
+
+
+def test_paper_values_beside_ours(written):
+    values = rep.load_paper_values()
+    table = _case_tables(written, "v1.5_mid")["Comparison with the paper"]
+    middle = [v for v in values if v.velocity == 1.5 and v.com == "middle"]
+    assert {r[0] for r in table.rows} == {v.where for v in middle}
+    assert 9.09 in [r[4] for r in table.rows] and -7.01e4 in [r[4] for r in table.rows]
+    front = {r[0] for r in _case_tables(written, "v1.5_front")["Comparison with the paper"].rows}
+    assert front == {v.where for v in values if v.com == "front"}
+    (row,) = _case_tables(written, "v2.5_mid")["Comparison with the paper"].rows
+    summary_peak = next(c for c in written["context"]["summary"]["cases"] if c["name"] == "v2.5_mid")
+    assert row[4] == 19.63 and row[5] == summary_peak["peak_axial_acc_com_g"]
+    assert row[6] == pytest.approx((row[5] - 19.63) / 19.63)
+
+
+def test_claims_and_failed_case_are_reported(written):
+    md = written["markdown"].read_text()
+    statuses = {c.id: c.status for c in written["context"]["claims"]}
+    assert statuses["com_axial_little"] != NOT_APPLICABLE        # v1.5_mid vs v1.5_front
+    assert statuses["pitch_falls_with_velocity"] != NOT_APPLICABLE
+    assert "broken" in md and "dynamic solve failed: Newton" in md
+    for claim in written["context"]["claims"]:
+        assert claim.claim in md
+
+
+def test_compare_section_from_study_yaml(written):
+    comparison = written["context"]["comparison"]
+    assert comparison is not None and comparison.keys == ("solver.step",)
+    assert comparison.reference == "v1.5_mid"                        # equal steps: the first one listed
+    assert "Compare solver.step: peaks vs reference v1.5_mid" in written["markdown"].read_text()
+
+
+# ---------------------------------------------------------------- paper values, options, CLI
+
+
+def test_paper_values_cite_section_and_figure():
+    values = rep.load_paper_values()
+    assert len(values) == 26 and len({v.id for v in values}) == 26
+    for v in values:
+        assert v.where.startswith("Sec. 5.") and "Fig." in v.where and v.text
+        assert v.quantity in QUANTITY_BY_KEY and v.com in ("front", "middle", "rear")
+        assert isinstance(v.value, float) or v.frequency_hz is not None or v.low_hz is not None
+    by_id = {v.id: v for v in values}
+    assert by_id["pitch_psd_peak_v1.5"].value == 7.86e5 and by_id["pitch_psd_peak_v1.5"].frequency_hz == 93.32
+
+
+def test_paper_values_match_cases_by_velocity_and_com():
+    values = rep.load_paper_values()
+    assert len(rep.paper_values_for({"parameters": {"drive.velocity": 3.5, "body.com_offset": 0.0}}, values)) == 1
+    assert rep.paper_values_for({"parameters": {"drive.velocity": 3.5, "body.com_offset": -0.04}}, values) == []
+
+
+def test_report_options():
+    options = rep.report_options({"psd_segment_s": 0.1, "claims": {"little_spread": 0.05}})
+    assert options.psd_segment_s == 0.1 and options.claims.little_spread == 0.05
+    with pytest.raises(ConfigError, match="psd_segment_s"):
+        rep.report_options({"psd_segment": 0.1})
+
+
+def test_non_uniform_series_is_resampled_with_a_note():
+    series = synthetic_series(1.0)
+    keep = np.ones(series.time.size, dtype=bool)
+    keep[5::7] = False
+    uneven = TimeSeries({k: v[keep] for k, v in series.columns.items()})
+    entry = summary_entry("uneven", series, 1.5, 0.0)
+    case = rep.analyse_case(entry, uneven, rep.ReportOptions())
+    assert case.notes and "resampled" in case.notes[0]
+
+
+def test_cli_report_regenerates(result_dir, written):
+    from pig_exudyn.cli import main
+
+    (result_dir / "report.md").unlink()
+    assert main(["report", str(result_dir), "--option", "paper_output_rate_hz=500"]) == 0
+    assert "paper_output_rate_hz | 500" in (result_dir / "report.md").read_text()
+    assert main(["report", str(result_dir.parent / "missing")]) == 2
+
+
+# ---------------------------------------------------------------- compare: ladder of steps
+
+
+def test_compare_cases_ladder_order_and_recommendation():
+    steps = (4e-4, 2e-4, 1e-4, 5e-5)
+    t = np.arange(0.0, 0.2, 1e-5)
+    entries, series = [], {}
+    for i, h in enumerate(steps):
+        name = f"h{i}"
+        entry = {"name": name, "status": "ok", "parameters": {"solver.type": "generalized_alpha", "solver.step": h},
+                 "solver": {"type": "generalized_alpha", "step": h}, "wall_time_s": 1.0 * 2**i,
+                 "newton_iterations": 100 * 2**i, "steps": int(0.2 / h)}
+        for j, key in enumerate(COMPARE_PEAKS):
+            entry[key] = 10.0 + (j + 1) * 1e6 * h**2          # f0 + C h^2: second order
+        entries.append(entry)
+        columns = {c: np.sin(2 * np.pi * 50 * t) * (1 + 1e4 * h**2) for c in COLUMNS}
+        columns["time_s"] = t
+        series[name] = TimeSeries(columns)
+    entries.append({"name": "bad", "status": "failed", "parameters": {"solver.step": 1e-3}})
+    comp = compare_cases(entries, ["solver.type", "solver.step"], series, tolerance=0.02)
+    assert comp.reference == "h3"                                   # the finest step
+    orders = {o.metric: o.order for o in comp.orders}
+    for key in COMPARE_PEAKS:
+        assert orders[key] == pytest.approx(2.0, abs=1e-9)
+    assert orders["RMS axial_com"] == pytest.approx(2.0, abs=0.02)
+    rows = {r.name: r for r in comp.rows}
+    assert rows["h3"].max_peak_rel_diff == 0.0 and rows["bad"].status == "failed"
+    assert rows["h0"].max_peak_rel_diff == pytest.approx(5e6 * (16e-8 - 0.25e-8) / (10 + 5e6 * 0.25e-8))
+    # h0 is 7.9 % off, h1 1.9 %: the cheapest within 2 % is h1
+    assert comp.recommended == "h1"
+    assert rows["h1"].settings == {"solver.type": "generalized_alpha", "solver.step": 2e-4}
+    assert rows["h0"].rms_rel_diff["axial_com"] > rows["h1"].rms_rel_diff["axial_com"] > 0
+    assert rows["h0"].frequency_shift_hz["axial_com"] == 0.0
+    assert len(rep.comparison_tables(comp)) == 4
+
+
+def test_observed_order():
+    h = np.array([8e-4, 4e-4, 2e-4])
+    assert observed_order(h, 3.0 * h**1.5) == pytest.approx(1.5)
+    assert math.isnan(observed_order(h[:1], h[:1]))
+
+
+def test_report_of_a_study_whose_cases_all_failed(tmp_path):
+    entry = {"name": "only", "status": "failed", "error": "preload solve failed",
+             "parameters": {"drive.velocity": 1.5, "body.com_offset": 0.0}, "solver": {"step": STEP}}
+    (tmp_path / "summary.json").write_text(json.dumps({"study": "empty", "cases": [entry], "compare": ["solver.step"]}))
+    written = rep.write_report(tmp_path)
+    assert written["figures"] == [] and "preload solve failed" in written["markdown"].read_text()
+    assert {c.status for c in written["context"]["claims"]} == {NOT_APPLICABLE}
+    with pytest.raises(ConfigError, match="summary.json"):
+        rep.write_report(tmp_path / "nowhere")
