@@ -19,7 +19,7 @@ parameters:
   weld:
     height: {value: 2 mm, source: "Table 1"}
     length: {value: 10 mm, source: "Table 1"}
-    position: {value: 0.5 m, source: "assumption: Sec. 4.1 places the weld in the middle of the pipe; 0.5 m ahead of the body centre lets both discs pass it within 0.27 s at 1.5 m/s"}
+    position: {value: 0.5 m, source: "assumption: Sec. 4.1 places the weld in the middle of the pipe; 0.5 m ahead of the body centre, the front disc meets it at ~0.28 s and the rear at ~0.40 s at 1.5 m/s"}
   disc:
     segments: {value: 8, source: "Sec. 4.1 (eight mass-block/rod systems per disc)"}
     front_position: {value: 80 mm, source: "assumption: discs 160 mm apart, inferred from the 9.4 Hz fundamental of the axial spectrum at 1.5 m/s (Sec. 5.1: 1.5 m/s / 9.4 Hz = 0.16 m)"}
@@ -60,7 +60,7 @@ parameters:
     output_step: {value: 0 s, source: "0 = every integration step (the weld spike is ~1 ms wide)"}
     newton_relative_tolerance: {value: 1e-6, source: "measured: peaks within 0.03 % of 1e-8 on the 1.5 m/s case, 8 % less wall time (1e-5 moved a pitch peak by 3.6 % in another case)"}
     newton_absolute_tolerance: {value: 1e-8, source: "measured together with the relative tolerance"}
-    linear_solver: {value: sparse, source: "measured: Eigen sparse LU ~4x faster than dense on this model"}
+    linear_solver: {value: sparse, source: "measured (benchmarks/solver_speed.py): Eigen sparse LU faster than dense on this model"}
   output:
     solution_file: {value: false, source: "off by default: positions of a 1 s case at the default period are ~8 MB"}
     solution_write_period: {value: 2e-4 s, source: "assumption: 5 kHz replay resolves a disc's ~5 ms weld passage at 3.5 m/s with ~15 frames"}
