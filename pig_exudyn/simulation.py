@@ -9,6 +9,7 @@ force is read from the contact forces; the drive's base force is set to it.
 """
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import dataclass, field
 from typing import Callable
@@ -19,7 +20,7 @@ import numpy as np
 from .config import PigConfig
 from .contact import weld_contact_half_width
 from .errors import SimulationError
-from .model import PigSystem, build_pig_system
+from .model import PigSystem, build_pig_system, radial_axis
 from .solver import SolverStatistics, dynamic_settings, solve_dynamic, solver_statistics, static_settings
 from .timeseries import TimeSeries, collect_time_series
 
@@ -57,10 +58,8 @@ def find_steady_state(system: PigSystem) -> SteadyState:
     for law in laws:
         law.sliding_velocity_bias = cfg.drive.velocity
     system.drive_law.active = False
-    try:
-        mbs.SolveStatic(static_settings(cfg))
-    except exu.ExudynError as exc:
-        raise SimulationError(f"preload (steady sliding) solve failed: {exc}") from None
+    _precompress_discs(system)
+    _solve_preload(system)
     forces = {"front": [], "rear": []}
     tips_x = {"front": [], "rear": []}
     friction = 0.0
@@ -81,6 +80,51 @@ def find_steady_state(system: PigSystem) -> SteadyState:
     system.drive_law.active = True
     return SteadyState(friction, float(np.sum(forces["front"])), float(np.sum(forces["rear"])),
                        float(np.mean(tips_x["front"])), float(np.mean(tips_x["rear"])), windows)
+
+
+FRICTION_RAMP = (0.0, 0.25, 0.5, 0.75, 1.0)  #: friction fractions of the staged preload solve
+
+
+def _solve_preload(system: PigSystem) -> None:
+    """Static solves with the friction ramped up, each starting from the previous equilibrium.
+
+    The sliding friction leans the rods back; applied at once on a large interference, Newton
+    overshoots, so the friction is switched on in stages.
+    """
+    cfg, mbs = system.config, system.mbs
+    settings = static_settings(cfg)
+    for fraction in FRICTION_RAMP:
+        for seg in system.segments:
+            seg.contact_law.mu_static = fraction * cfg.contact.mu_static
+            seg.contact_law.mu_dynamic = fraction * cfg.contact.mu_dynamic
+        try:
+            mbs.SolveStatic(settings)
+        except exu.ExudynError as exc:
+            raise SimulationError(f"preload (steady sliding) solve failed at {fraction:.0%} friction: {exc}") from None
+        _make_initial(mbs)
+
+
+def _precompress_discs(system: PigSystem) -> None:
+    """Start Newton near the preloaded state: move every block and rod radially inward.
+
+    The unloaded disc penetrates the wall by the interference; the share taken by the disc springs
+    (contact and disc in series, uniform compression: k1 + 2 k2 sin^2(theta/2) ... per segment) is
+    applied as the initial guess, so the static solve starts with the tips just penetrating.
+    """
+    cfg, mbs = system.config, system.mbs
+    d = cfg.disc
+    half_angle = math.pi / d.segments
+    k_disc = d.k_radial + 4.0 * d.k_circumferential * math.sin(half_angle) ** 2
+    k_contact = cfg.contact.stiffness
+    inward = cfg.disc.interference * k_contact / (k_contact + k_disc)
+    q = mbs.systemData.GetODE2Coordinates(configuration=exu.ConfigurationType.Initial)
+    for seg in system.segments:
+        shift = -inward * radial_axis(seg.angle)
+        for body in (seg.block, seg.rod):
+            first = mbs.GetNodeODE2Index(mbs.GetObject(body)["nodeNumber"])
+            q[first:first + 3] += shift
+    mbs.systemData.SetODE2Coordinates(q, configuration=exu.ConfigurationType.Initial)
+    mbs.systemData.SetODE2Coordinates(q, configuration=exu.ConfigurationType.Current)
 
 
 def _make_initial(mbs: exu.MainSystem) -> None:

@@ -41,7 +41,10 @@ def static_settings(cfg: PigConfig) -> exu.SimulationSettings:
     """Settings of the preload (static) solve: full Newton, tight tolerance, silent."""
     ss = _silent_settings(cfg.solver)
     ss.staticSolver.newton.useModifiedNewton = False
-    ss.staticSolver.newton.relativeTolerance = 1e-10
+    # friction makes the numerical Jacobian unsymmetric and stalls Newton near 1e-9; 1e-8 of ~300 N
+    # leaves a force imbalance of ~3e-6 N (accelerations ~1e-6 m/s^2), far below any result
+    ss.staticSolver.newton.relativeTolerance = 1e-8
+    ss.staticSolver.newton.maxIterations = 50
     ss.staticSolver.numberOfLoadSteps = 1
     ss.staticSolver.adaptiveStep = True
     ss.staticSolver.verboseMode = 0

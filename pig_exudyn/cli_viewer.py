@@ -1,0 +1,101 @@
+"""Command line of the replay tools: ``pig-exudyn view CASE`` and ``pig-exudyn animate CASE``.
+
+:func:`add_viewer_commands` registers both subcommands on the main parser's subparsers;
+:data:`VIEWER_COMMANDS` maps their names to thin handlers ``cmd_x(args) -> int`` that parse the
+options and call :func:`pig_exudyn.viewer.view_case` / :func:`pig_exudyn.animation.animate_case`.
+Bad input raises :class:`pig_exudyn.errors.ConfigError` (the main CLI prints it as one line and
+exits 2), including "no display" for ``view``.
+"""
+from __future__ import annotations
+
+import argparse
+import re
+from pathlib import Path
+
+from .errors import ConfigError
+
+
+def add_viewer_commands(subparsers) -> None:
+    """Add the ``view`` and ``animate`` subcommands to ``subparsers`` (from ``add_subparsers``)."""
+    view = subparsers.add_parser("view", help="replay a solved case in Exudyn's SolutionViewer (needs a display)",
+                                 description="Rebuild the system of RESULT_DIR/CASE from its config.json, load its "
+                                             "solution.sol (run with --solution) and open Exudyn's SolutionViewer.")
+    view.add_argument("case", type=Path, metavar="RESULT_DIR/CASE")
+    view.add_argument("--contact-forces", action="store_true", help="draw the tips' elastic contact forces")
+    view.add_argument("--every", type=int, default=1, metavar="N", help="show every N-th stored row (default 1)")
+    view.add_argument("--no-track", action="store_true", help="fixed camera instead of following the PIG")
+
+    animate = subparsers.add_parser(
+        "animate", help="render the weld passage of a solved case headless to GIF or MP4",
+        description="Render frames of RESULT_DIR/CASE (needs solution.sol) and encode them. Default time window: "
+                    "the disc's predicted weld passage, widened a little; default slow motion: one frame per "
+                    "stored row.")
+    animate.add_argument("case", type=Path, metavar="RESULT_DIR/CASE")
+    animate.add_argument("--out", type=Path, default=None, help="output file (default CASE/animation.FORMAT)")
+    animate.add_argument("--format", dest="fmt", choices=("gif", "mp4"), default=None,
+                         help="gif (Pillow) or mp4 (ffmpeg); default from --out's suffix, else gif")
+    animate.add_argument("--from", dest="t_start", default=None, metavar="T0", help="first time, e.g. 0.2 or '200 ms'")
+    animate.add_argument("--to", dest="t_end", default=None, metavar="T1", help="last time, e.g. 0.25 or '250 ms'")
+    animate.add_argument("--slowmo", type=float, default=None, metavar="K",
+                         help="video seconds per simulated second (default: one frame per stored row)")
+    animate.add_argument("--fps", type=float, default=25.0, help="frames per second of the video (default 25)")
+    animate.add_argument("--view", choices=("both", "side", "zoom"), default="both",
+                         help="both: side view, zoomed disc and acceleration trace (matplotlib); "
+                              "side: the PIG; zoom: one disc at the bead (default both)")
+    animate.add_argument("--disc", choices=("front", "rear"), default="front",
+                         help="disc of the default time window and the zoomed view (default front)")
+    animate.add_argument("--renderer", choices=("auto", "matplotlib", "exudyn"), default="auto",
+                         help="exudyn: Exudyn's OpenGL renderer (under xvfb-run without a display), side or zoom "
+                              "view only; auto: exudyn where possible, else matplotlib (default auto)")
+    animate.add_argument("--exaggerate", type=float, default=10.0, metavar="E",
+                         help="matplotlib side view: radial deviations and bead drawn E times larger (default 10)")
+    animate.add_argument("--size", default="960x720", metavar="WxH", help="frame size in pixels (default 960x720)")
+
+
+def parse_time(text: str | None, key: str) -> float | None:
+    """A time option: a bare number in seconds or a quantity with a unit ('250 ms') -> [s]."""
+    if text is None:
+        return None
+    try:
+        return float(text)
+    except ValueError:
+        from .units import to_si
+        return to_si(text, "s", key=key)
+
+
+def parse_size(text: str) -> tuple[int, int]:
+    """'960x720' -> (960, 720)."""
+    match = re.fullmatch(r"\s*(\d+)\s*[xX]\s*(\d+)\s*", text)
+    if match is None:
+        raise ConfigError(f"{text!r} is not a size; use WIDTHxHEIGHT, e.g. 960x720", key="--size")
+    return int(match.group(1)), int(match.group(2))
+
+
+def cmd_view(args: argparse.Namespace) -> int:
+    from .viewer import view_case
+
+    view_case(args.case, show_contact_forces=args.contact_forces, row_increment=args.every, track=not args.no_track)
+    return 0
+
+
+def cmd_animate(args: argparse.Namespace) -> int:
+    from .animation import AnimationOptions, animate_case
+
+    width, height = parse_size(args.size)
+    fmt = args.fmt
+    if fmt is None:
+        suffix = args.out.suffix.lower().lstrip(".") if args.out is not None else ""
+        fmt = suffix if suffix in ("gif", "mp4") else "gif"
+    elif args.out is not None and args.out.suffix.lower().lstrip(".") in ("gif", "mp4") \
+            and args.out.suffix.lower().lstrip(".") != fmt:
+        raise ConfigError(f"{str(args.out)!r} does not end in .{fmt}", key="--out")
+    options = AnimationOptions(t_start=parse_time(args.t_start, "--from"), t_end=parse_time(args.t_end, "--to"),
+                               slowmo=args.slowmo, fps=args.fps, fmt=fmt, view=args.view, renderer=args.renderer,
+                               disc=args.disc, exaggeration=args.exaggerate, width=width, height=height)
+    result = animate_case(args.case, args.out, options)
+    print(f"animation: {result.path} ({result.frames} frames, {result.renderer}, t = {result.t_start:.4f}-"
+          f"{result.t_end:.4f} s, slow motion x{result.slowmo:.0f} at {result.fps:g} fps)")
+    return 0
+
+
+VIEWER_COMMANDS = {"view": cmd_view, "animate": cmd_animate}

@@ -1,0 +1,273 @@
+"""Replay of a solved case: solution-file round trip, refusal of a foreign file, viewer without a
+display, headless animations (GIF, MP4, Exudyn renderer under Xvfb). No test needs a display."""
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from pig_exudyn.animation import AnimationOptions, animate_case, ffmpeg_executable, frame_geometry, frame_times
+from pig_exudyn.cli import main
+from pig_exudyn.cli_viewer import VIEWER_COMMANDS, add_viewer_commands
+from pig_exudyn.errors import ConfigError
+from pig_exudyn.timeseries import TimeSeries
+from pig_exudyn.viewer import load_case
+
+STUDY = """\
+name: viewer_test
+parameters: paper
+set: {weld.position: 0.1 m, drive.velocity: 1.5 m/s}
+solver: {end_time: 0.026 s}
+cases:
+  - {name: v15}
+"""
+
+
+@pytest.fixture(scope="module")
+def case_dir(tmp_path_factory) -> Path:
+    """A 26 ms case whose front disc passes a weld at 0.1 m, with its solution file."""
+    root = tmp_path_factory.mktemp("viewer")
+    study = root / "viewer_test.yaml"
+    study.write_text(STUDY)
+    out = root / "result"
+    assert main(["run", str(study), "--out", str(out), "--solution", "--no-progress"]) == 0
+    return out / "v15"
+
+
+@pytest.fixture(scope="module")
+def replay(case_dir):
+    return load_case(case_dir)
+
+
+def viewer_cli(argv: list[str]) -> int:
+    """The viewer subcommands on a parser of their own, with the main CLI's error handling."""
+    parser = argparse.ArgumentParser(prog="pig-exudyn")
+    add_viewer_commands(parser.add_subparsers(dest="command", required=True))
+    args = parser.parse_args([str(a) for a in argv])
+    try:
+        return VIEWER_COMMANDS[args.command](args)
+    except ConfigError as exc:
+        print(f"pig-exudyn: error: {exc}", file=sys.stderr)
+        return 2
+
+
+def copy_case(case_dir: Path, tmp_path: Path, **config_changes) -> Path:
+    """A copy of the case folder with some config.json values changed (SI)."""
+    copy = tmp_path / "study" / case_dir.name
+    shutil.copytree(case_dir, copy)
+    record = json.loads((copy / "config.json").read_text())
+    for key, value in config_changes.items():
+        record[key]["value"] = value
+    (copy / "config.json").write_text(json.dumps(record))
+    return copy
+
+
+# ----------------------------------------------------------------- round trip
+
+
+def test_solution_coordinates_match_the_sensors_of_the_same_run(case_dir, replay):
+    series = TimeSeries.from_csv(case_dir / "timeseries.csv")
+    cfg = replay.config
+    data = replay.solution["data"]
+    assert data.shape[1] == 1 + replay.system.mbs.systemData.ODE2Size()
+    for t in (0.004, 0.012, 0.024):
+        row = int(np.argmin(np.abs(data[:, 0] - t)))
+        k = int(np.argmin(np.abs(series.time - data[row, 0])))
+        assert series.time[k] == pytest.approx(data[row, 0], abs=1e-9)
+        # the CSV holds the centre of mass; the body node sits there, at reference x = com_offset
+        stored = cfg.body.com_offset + data[row, 1]
+        assert stored == pytest.approx(series["axial_position_m"][k], abs=2e-9)  # CSV has 9 digits
+        # the same through the rebuilt system's state (the drawing path)
+        geometry = frame_geometry(replay, float(data[row, 0]))
+        centre = geometry.body_x + cfg.body.com_offset  # drawn point: the geometric centre
+        assert centre == pytest.approx(series["axial_position_m"][k], abs=2e-9)
+
+
+def test_first_row_is_the_preloaded_state_and_the_pig_moves(replay):
+    times = replay.times
+    assert times[0] == 0.0 and times[-1] == pytest.approx(0.026)
+    assert np.allclose(np.diff(times), 2e-4)  # output.solution_write_period of the paper set
+    travel = replay.solution["data"][-1, 1] - replay.solution["data"][0, 1]
+    assert travel == pytest.approx(1.5 * 0.026, rel=0.05)
+
+
+def test_a_file_with_another_coordinate_count_is_refused(case_dir, tmp_path):
+    other = copy_case(case_dir, tmp_path, **{"disc.segments": 6})
+    with pytest.raises(ConfigError, match="holds 198 position coordinates but the rebuilt system has 150"):
+        load_case(other)
+
+
+def test_a_file_from_another_preload_is_refused(case_dir, tmp_path):
+    other = copy_case(case_dir, tmp_path, **{"body.mass": 3.3})
+    with pytest.raises(ConfigError, match="first row differs from the rebuilt preloaded state"):
+        load_case(other)
+
+
+def test_a_study_folder_is_refused_with_its_case_names(case_dir, capsys):
+    assert viewer_cli(["view", case_dir.parent]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "this is a study folder, give one of its cases: v15" in err[0]
+
+
+# ----------------------------------------------------------------- viewer without a display
+
+VIEW_IN_CHILD = textwrap.dedent("""
+    import argparse, sys
+    from pig_exudyn.cli_viewer import VIEWER_COMMANDS, add_viewer_commands
+    from pig_exudyn.errors import ConfigError
+    parser = argparse.ArgumentParser(prog="pig-exudyn")
+    add_viewer_commands(parser.add_subparsers(dest="command", required=True))
+    args = parser.parse_args(["view", {case!r}])
+    try:
+        sys.exit(VIEWER_COMMANDS[args.command](args))
+    except ConfigError as exc:
+        print(f"pig-exudyn: error: {{exc}}", file=sys.stderr)
+        sys.exit(2)
+""")
+
+
+@pytest.mark.parametrize("env_change, message", [
+    ({"DISPLAY": None, "WAYLAND_DISPLAY": None}, "no display (DISPLAY is not set)"),
+    ({"DISPLAY": ":97", "WAYLAND_DISPLAY": None}, "cannot connect to the X display ':97'"),
+], ids=["unset", "unreachable"])
+def test_view_without_a_display_exits_2_with_one_line(case_dir, env_change, message):
+    import os
+
+    env = dict(os.environ)
+    for key, value in env_change.items():
+        env.pop(key, None) if value is None else env.__setitem__(key, value)
+    code = VIEW_IN_CHILD.format(case=str(case_dir))
+    done = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=60)
+    assert done.returncode == 2, done.stderr  # not -6 (SIGABRT) or 134: the process was not aborted
+    lines = done.stderr.strip().splitlines()
+    assert len(lines) == 1, lines
+    assert message in lines[0]
+    assert "xvfb-run" in lines[0] and "pig-exudyn animate" in lines[0]
+
+
+def test_view_runs_through_with_exudyn_windows_suppressed(case_dir):
+    """The whole viewer path (rebuild, graphics, settings, SolutionViewer) with Exudyn's UI suppressed."""
+    code = textwrap.dedent(f"""
+        import exudyn as exu
+        from pig_exudyn import viewer
+        exu.special.userInterface.SuppressAll(True)
+        viewer.display_problem = lambda environ=None: None  # pretend a display; nothing opens
+        viewer.view_case({str(case_dir)!r}, show_contact_forces=True)
+        print("viewer returned")
+    """)
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr
+    assert "viewer returned" in done.stdout
+
+
+# ----------------------------------------------------------------- animations
+
+
+def gif_frames(path: Path) -> list[np.ndarray]:
+    from PIL import Image
+
+    frames = []
+    with Image.open(path) as image:
+        for i in range(image.n_frames):
+            image.seek(i)
+            frames.append(np.asarray(image.convert("RGB")))
+    return frames
+
+
+def test_gif_of_the_weld_passage_has_the_expected_frames(case_dir, tmp_path, capsys):
+    out = tmp_path / "weld.gif"
+    code = viewer_cli(["animate", case_dir, "--out", out, "--from", "12 ms", "--to", "0.02", "--slowmo", "100",
+                       "--renderer", "matplotlib", "--size", "640x480"])
+    assert code == 0
+    assert "animation:" in capsys.readouterr().out
+    expected = frame_times(0.012, 0.02, 25.0, 100.0)
+    assert expected.size == 21
+    frames = gif_frames(out)
+    assert len(frames) == expected.size
+    assert frames[0].shape == (480, 640, 3)
+    assert any(not np.array_equal(frames[0], f) for f in frames[1:])
+    # below the title, the drawing itself changes: the PIG moves and the disc meets the bead
+    assert not np.array_equal(frames[0][60:], frames[-1][60:])
+
+
+def test_default_window_is_the_front_disc_weld_passage(replay, case_dir, tmp_path):
+    result = animate_case(case_dir, tmp_path / "default.gif",
+                          AnimationOptions(renderer="matplotlib", view="zoom", width=320, height=240))
+    window = replay.summary["predicted_front_weld_window_s"]
+    assert result.t_start < window[0] and result.t_end > window[1] - 2e-4
+    assert result.t_end - result.t_start < 3.0 * (window[1] - window[0])
+    assert result.slowmo == pytest.approx(1.0 / (25.0 * 2e-4))  # one frame per stored row
+    assert len(gif_frames(result.path)) == result.frames
+
+
+def test_zoomed_tip_is_pushed_in_by_the_bead(replay):
+    """The front disc's top tip moves radially inwards by about the bead height at the weld."""
+    seg = next(i for i, s in enumerate(replay.system.segments) if s.disc == "front" and s.angle == 0.0)
+    before = frame_geometry(replay, 0.004).tips[seg]
+    window = replay.summary["predicted_front_weld_window_s"]
+    lifts = [np.hypot(*before[1:]) - np.hypot(*frame_geometry(replay, t).tips[seg][1:])
+             for t in np.linspace(window[0], window[1], 12)]
+    assert 0.5 * replay.config.weld.height < max(lifts) < 1.5 * replay.config.weld.height
+
+
+def test_bad_animation_options_exit_2(case_dir, tmp_path, capsys):
+    assert viewer_cli(["animate", case_dir, "--from", "0.5", "--renderer", "matplotlib"]) == 2
+    assert "--from: 0.5 s is out of range; the solution holds 0 s to 0.026 s" in capsys.readouterr().err
+    assert viewer_cli(["animate", case_dir, "--out", tmp_path / "x.mp4", "--format", "gif"]) == 2
+    assert "does not end in .gif" in capsys.readouterr().err
+
+
+@pytest.mark.skipif(ffmpeg_executable() is None, reason="no ffmpeg (apt-get install ffmpeg)")
+def test_mp4_is_a_valid_video_with_the_expected_frames(case_dir, tmp_path):
+    out = tmp_path / "weld.mp4"
+    options = AnimationOptions(t_start=0.014, t_end=0.018, slowmo=100, fmt="mp4", renderer="matplotlib", view="side",
+                               width=480, height=360)
+    result = animate_case(case_dir, out, options)
+    assert result.frames == frame_times(0.014, 0.018, 25.0, 100.0).size == 11
+    assert out.read_bytes()[4:8] == b"ftyp"
+    ffprobe = shutil.which("ffprobe")
+    if ffprobe:
+        probe = subprocess.run([ffprobe, "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
+                                "stream=nb_read_frames,width,height", "-of", "json", str(out)],
+                               capture_output=True, text=True, check=True)
+        stream = json.loads(probe.stdout)["streams"][0]
+        assert (int(stream["nb_read_frames"]), stream["width"], stream["height"]) == (11, 480, 360)
+
+
+def _exudyn_can_render() -> bool:
+    from pig_exudyn.viewer import display_problem
+
+    return display_problem() is None or shutil.which("xvfb-run") is not None
+
+
+@pytest.mark.skipif(not _exudyn_can_render(), reason="neither a display nor xvfb-run (apt-get install xvfb)")
+def test_exudyn_renderer_under_xvfb(case_dir, tmp_path):
+    options = AnimationOptions(t_start=0.012, t_end=0.016, slowmo=100, renderer="exudyn", view="side",
+                               width=480, height=360)
+    result = animate_case(case_dir, tmp_path / "exudyn.gif", options)
+    assert result.renderer == "exudyn"
+    frames = gif_frames(result.path)
+    assert len(frames) == result.frames == 11
+    assert frames[0].shape == (360, 480, 3)
+    assert not np.array_equal(frames[0], frames[-1])
+
+
+def test_auto_renderer_falls_back_to_matplotlib_without_opengl(case_dir, tmp_path, monkeypatch):
+    from pig_exudyn import animation
+
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    monkeypatch.setattr(animation.shutil, "which", lambda name: None)  # no xvfb-run
+    options = AnimationOptions(t_start=0.012, t_end=0.013, slowmo=250, renderer="auto", view="zoom",
+                               width=320, height=240)
+    result = animate_case(case_dir, tmp_path / "auto.gif", options)
+    assert result.renderer == "matplotlib" and result.frames == 7
+    with pytest.raises(ConfigError, match="--renderer: the Exudyn renderer cannot run here"):
+        animate_case(case_dir, tmp_path / "exudyn.gif", AnimationOptions(renderer="exudyn", view="zoom"))
