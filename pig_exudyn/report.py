@@ -583,6 +583,11 @@ def compare_keys(result: StudyResult, options: ReportOptions) -> tuple[str, ...]
     return tuple(result.summary.get("compare") or result.study.get("compare") or ())
 
 
+def case_animations(folder: Path, case: str) -> list[str]:
+    """Relative paths of the GIFs that ``pig-exudyn animate`` left in a case folder."""
+    return sorted(f"{case}/{p.name}" for p in (Path(folder) / case).glob("*.gif"))
+
+
 def build_context(result: StudyResult, cases: Sequence[CaseAnalysis], notes: Sequence[str],
                   figures: list[dict[str, str]], options: ReportOptions) -> dict[str, Any]:
     """Everything the templates render."""
@@ -594,7 +599,8 @@ def build_context(result: StudyResult, cases: Sequence[CaseAnalysis], notes: Seq
         matches = compare_with_paper(case, values, options)
         if matches:
             tables.append(paper_table(matches, rate))
-        case_sections.append({"name": case.name, "tables": tables, "notes": list(case.notes)})
+        case_sections.append({"name": case.name, "tables": tables, "notes": list(case.notes),
+                              "animations": case_animations(result.folder, case.name)})
     claims = evaluate_claims([claim_record(c) for c in cases] +
                              [e for e in result.summary.get("cases", []) if e.get("status") != "ok"], options.claims)
     keys = compare_keys(result, options)

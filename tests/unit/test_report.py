@@ -307,3 +307,13 @@ def test_report_of_a_study_whose_cases_all_failed(tmp_path):
     assert {c.status for c in written["context"]["claims"]} == {NOT_APPLICABLE}
     with pytest.raises(ConfigError, match="summary.json"):
         rep.write_report(tmp_path / "nowhere")
+
+
+def test_report_embeds_the_gif_a_case_folder_holds(tmp_path):
+    from pig_exudyn.report import case_animations
+
+    (tmp_path / "caseA").mkdir()
+    (tmp_path / "caseA" / "weld_passage.gif").write_bytes(b"GIF89a")
+    (tmp_path / "caseB").mkdir()
+    assert case_animations(tmp_path, "caseA") == ["caseA/weld_passage.gif"]
+    assert case_animations(tmp_path, "caseB") == []
