@@ -96,6 +96,7 @@ PARAMETER_SPECS: dict[str, ParamSpec] = {
     "solver.newton_relative_tolerance": _q("", positive=True),
     "solver.newton_absolute_tolerance": _q("", positive=True),
     "solver.linear_solver": ParamSpec("choice", choices=LINEAR_SOLVERS),
+    "solver.newton_contractivity": _q("", 0.0, 1.0, positive=True),
     "output.solution_file": ParamSpec("bool"),
     "output.solution_write_period": _q("s", 0.0),
 }
@@ -187,6 +188,7 @@ class SolverConfig:
     newton_relative_tolerance: float
     newton_absolute_tolerance: float
     linear_solver: str
+    newton_contractivity: float  #: modified Newton refreshes its Jacobian when an iteration contracts less
 
 
 @dataclass(frozen=True)

@@ -64,6 +64,7 @@ def dynamic_settings(cfg: PigConfig, solution_path: str | None = None) -> exu.Si
     ti.newton.useModifiedNewton = True
     ti.newton.relativeTolerance = sol.newton_relative_tolerance
     ti.newton.absoluteTolerance = sol.newton_absolute_tolerance
+    ti.newton.modifiedNewtonContractivity = sol.newton_contractivity
     ti.generalizedAlpha.spectralRadius = sol.spectral_radius
     ti.generalizedAlpha.computeInitialAccelerations = True
     # contact switching must converge like every other step, not be waved through

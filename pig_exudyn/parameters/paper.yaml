@@ -60,6 +60,7 @@ parameters:
     output_step: {value: 0 s, source: "0 = every integration step (the weld spike is ~1 ms wide)"}
     newton_relative_tolerance: {value: 1e-6, source: "measured: peaks within 0.03 % of 1e-8 on the 1.5 m/s case, 8 % less wall time (1e-5 moved a pitch peak by 3.6 % in another case)"}
     newton_absolute_tolerance: {value: 1e-8, source: "measured together with the relative tolerance"}
+    newton_contractivity: {value: 0.2, source: "measured: 0.2 instead of Exudyn's 0.5 halves the Newton iterations at 2.5 m/s (61207 -> 30021, wall 14.3 -> 7.9 s for 0.6 s), peaks within 0.01 %"}
     linear_solver: {value: sparse, source: "measured (benchmarks/solver_speed.py): Eigen sparse LU faster than dense on this model"}
   output:
     solution_file: {value: false, source: "off by default: positions of a 1 s case at the default period are ~8 MB"}
