@@ -10,6 +10,7 @@ import logging
 import sys
 from pathlib import Path
 
+from .cli_modes import MODES_COMMANDS, add_modes_commands
 from .cli_viewer import VIEWER_COMMANDS, add_viewer_commands
 from .errors import ConfigError, PigError
 from .study import load_study, parse_cli_overrides
@@ -42,6 +43,7 @@ def build_parser() -> argparse.ArgumentParser:
     report.add_argument("--option", dest="options", action="append", default=[], metavar="KEY=VALUE",
                         help="report option (pig_exudyn.report.ReportOptions), e.g. --option psd_segment_s=0.5")
     add_viewer_commands(sub)
+    add_modes_commands(sub)
     return parser
 
 
@@ -78,7 +80,7 @@ def cmd_report(args: argparse.Namespace) -> int:
     return 0
 
 
-COMMANDS = {"validate": cmd_validate, "run": cmd_run, "report": cmd_report, **VIEWER_COMMANDS}
+COMMANDS = {"validate": cmd_validate, "run": cmd_run, "report": cmd_report, **VIEWER_COMMANDS, **MODES_COMMANDS}
 
 
 def main(argv: list[str] | None = None) -> int:

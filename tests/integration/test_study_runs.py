@@ -12,7 +12,8 @@ from pig_exudyn.cli import main
 from pig_exudyn.study import load_study
 from pig_exudyn.timeseries import COLUMNS, TimeSeries
 
-STUDIES = sorted(Path(__file__).resolve().parents[2].glob("studies/*.yaml"))
+# calibrate_*.yaml are calibration files (pig-exudyn calibrate), tested in test_calibration.py
+STUDIES = sorted(p for p in Path(__file__).resolve().parents[2].glob("studies/*.yaml") if not p.name.startswith("calibrate_"))
 
 
 @pytest.mark.parametrize("study", STUDIES, ids=[p.stem for p in STUDIES])

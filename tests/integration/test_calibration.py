@@ -1,0 +1,177 @@
+"""Calibration (pig_exudyn.calibration): recovering known parameters, the file format, the CLI, the shipped set."""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import textwrap
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from pig_exudyn.calibration import calibrate, evaluate_point, load_calibration
+from pig_exudyn.cli_modes import MODES_COMMANDS, add_modes_commands
+from pig_exudyn.config import PARAMETER_SPECS, ParameterSet, available_parameter_sets, load_parameter_set, resolve_config
+from pig_exudyn.errors import ConfigError
+from pig_exudyn.modes import compute_modes
+
+ROOT = Path(__file__).resolve().parents[2]
+SHIPPED = ROOT / "studies" / "calibrate_table2.yaml"
+TRUE = {"contact.stiffness": 6.0e4, "disc.rod_mass": 2.5e-3}  # SI, what the fit must find
+
+
+def write(tmp_path: Path, text: str, name: str = "calibration.yaml") -> Path:
+    path = tmp_path / name
+    path.write_text(textwrap.dedent(text))
+    return path
+
+
+def synthetic_targets() -> dict[str, float]:
+    """Frequencies [Hz] the model itself gives at TRUE."""
+    cfg = resolve_config(load_parameter_set("paper")).replace(**TRUE)
+    modes = compute_modes(cfg, sliding=False).modes
+    heave = next(m for m in modes if m.kind in ("heave", "lateral"))
+    tilt = next(m for m in modes if m.kind in ("pitch", "yaw"))
+    disc = next(m for m in modes if m.kind in ("rod flapping", "disc breathing", "disc radial"))
+    return {"heave": heave.frequency_hz, "tilt": tilt.frequency_hz, "disc": disc.frequency_hz}
+
+
+def synthetic_file(tmp_path: Path, targets: dict[str, float], name: str = "recovered", max_evaluations: int = 40) -> Path:
+    return write(tmp_path, f"""\
+        name: {name}
+        description: synthetic targets made by the model at known parameters
+        parameters: paper
+        fit:
+          contact.stiffness: {{start: 1e5 N/m, min: 1e4 N/m, max: 1e6 N/m}}
+          disc.rod_mass: {{start: 5 g, min: 0.5 g, max: 20 g}}
+        targets:
+          - {{name: heave, frequency: {targets['heave']!r} Hz, modes: [heave, lateral], rank: 1, source: model}}
+          - {{name: tilt, frequency: {targets['tilt']!r} Hz, modes: [pitch, yaw], rank: 1, source: model}}
+          - {{name: disc, frequency: {targets['disc']!r} Hz, modes: [disc], rank: 1, source: model}}
+        optimizer: {{max_evaluations: {max_evaluations}, relative_step: 0.01, tolerance: 1e-8}}
+        """)
+
+
+def test_calibration_recovers_known_parameters_from_the_models_own_frequencies(tmp_path):
+    spec = load_calibration(synthetic_file(tmp_path, synthetic_targets()))
+    result = calibrate(spec, jobs=0)  # in this process: the test's time budget, not the CLI's process isolation
+    for key, value in TRUE.items():
+        assert result.values[key] == pytest.approx(value, rel=5e-3), key
+    assert result.weighted_rms() < 1e-3
+    sensitivity = np.array(result.sensitivity)
+    # the body modes hang on the contact stiffness, the disc (rod flapping) mode on the rod mass (~ -1/2)
+    assert sensitivity[0, 0] > 0.1 and abs(sensitivity[0, 1]) < 0.05
+    assert sensitivity[2, 1] == pytest.approx(-0.5, abs=0.1)
+
+
+def test_calibration_file_errors_name_the_key(tmp_path):
+    base = "name: x1\nparameters: paper\nfit: {disc.rod_mass: {start: 5 g, min: 1 g, max: 9 g}}\n" \
+           "targets: [{name: t, frequency: 40 Hz, modes: [heave]}]\n"
+    cases = [
+        (base + "fits: 1\n", "unknown calibration key"),
+        (base.replace("min: 1 g", "min: 6 g"), "outside"),
+        (base.replace("disc.rod_mass", "disc.segments"), "fittable"),
+        (base.replace("modes: [heave]", "modes: [wobble]"), "modes must list kinds"),
+        (base.replace("40 Hz", "40 m"), "wrong dimension"),
+        (base.replace("name: x1", "name: paper"), "overwrite the base"),
+        (base.replace("frequency: 40 Hz, modes: [heave]", "metric: peak_axial_acc_com_g, value: 9"), None),  # valid
+        (base.replace("frequency: 40 Hz, modes: [heave]", "metric: peak_jerk, value: 9"), "not a peak metric"),
+        (base.replace("modes: [heave]", "modes: [heave], weight: 0"), "weight > 0"),
+        (base.replace("{start: 5 g, min: 1 g, max: 9 g}", "{start: 5 g, min: 1 g, max: 9 g, link: {disc.rod_length: 1}}"),
+         "linked key must be a quantity in kg"),
+    ]
+    for text, message in cases:
+        path = write(tmp_path, text)
+        if message is None:
+            assert load_calibration(path).targets[0].metric == "peak_axial_acc_com_g"
+            continue
+        with pytest.raises(ConfigError, match=message) as info:
+            load_calibration(path)
+        assert str(path) in str(info.value)
+
+
+def test_linked_parameter_moves_both_discs(tmp_path):
+    path = write(tmp_path, """\
+        name: linked
+        parameters: paper
+        fit: {disc.front_position: {start: 90 mm, min: 60 mm, max: 99 mm, link: {disc.rear_position: -1}}}
+        targets: [{name: tilt, frequency: 70 Hz, modes: [pitch]}]
+        """)
+    spec = load_calibration(path)
+    assert spec.config.disc.rear_position == pytest.approx(-0.09)
+    assert spec.parameters[0].expand(0.095) == {"disc.front_position": 0.095, "disc.rear_position": -0.095}
+    model = evaluate_point(spec.config, spec.parameters[0].expand(0.095), spec.targets)["model"][0]
+    assert model > evaluate_point(spec.config, spec.parameters[0].expand(0.085), spec.targets)["model"][0]  # longer arms
+
+
+def run_cli(argv: list[str]) -> int:
+    parser = argparse.ArgumentParser(prog="pig-exudyn")
+    add_modes_commands(parser.add_subparsers(dest="command", required=True))
+    args = parser.parse_args([str(a) for a in argv])
+    return MODES_COMMANDS[args.command](args)
+
+
+def test_calibrate_command_one_evaluation_per_process(tmp_path):
+    targets = synthetic_targets()
+    path = synthetic_file(tmp_path, targets, name="cli_set", max_evaluations=2)
+    out, params = tmp_path / "report", tmp_path / "parameters"
+    assert run_cli(["calibrate", path, "--out", out, "--jobs", "2", "--parameters-dir", params]) == 0
+    record = json.loads((out / "calibration.json").read_text())
+    assert [t["name"] for t in record["targets"]] == ["heave", "tilt", "disc"]
+    assert set(record["sensitivity"]["rows"]) == {"heave", "tilt", "disc"}
+    assert (out / "calibration.md").exists() and (out / "calibration.yaml").exists()
+    document = yaml.safe_load((params / "cli_set.yaml").read_text())
+    # the written set is a complete parameter set: every key, with a unit string and a source
+    values = {f"{s}.{k}": e["value"] for s, entries in document["parameters"].items() for k, e in entries.items()}
+    sources = {f"{s}.{k}": e["source"] for s, entries in document["parameters"].items() for k, e in entries.items()}
+    assert set(values) == set(PARAMETER_SPECS)
+    assert "calibrated" in sources["contact.stiffness"] and "residual" in sources["contact.stiffness"]
+    cfg = resolve_config(ParameterSet("cli_set", document["description"], values, sources))
+    assert cfg.contact.stiffness == pytest.approx(record["parameters"][0]["fitted"], rel=1e-5)
+    # nothing is replaced without --force, and the check comes before the work
+    with pytest.raises(ConfigError, match="--force"):
+        run_cli(["calibrate", path, "--out", out, "--jobs", "1", "--parameters-dir", params])
+    with pytest.raises(ConfigError, match="--jobs"):
+        run_cli(["calibrate", path, "--out", tmp_path / "other", "--jobs", "0"])
+
+
+# ----------------------------------------------------------------------------- the shipped calibration
+
+def test_shipped_calibration_file_is_valid():
+    spec = load_calibration(SHIPPED)
+    assert spec.name == "paper_table2" and spec.parameter_set.name == "paper"
+    fitted = [t.value for t in spec.targets if t.weight > 0]
+    assert fitted == [38.55, 40.77, 63.55, 67.25, 470.16]  # Table 2's non-rigid entries; 2.75 Hz has weight 0
+    assert [t.value for t in spec.targets if t.weight == 0] == [2.75]
+
+
+@pytest.mark.skipif("paper_table2" not in available_parameter_sets(), reason="run pig-exudyn calibrate studies/calibrate_table2.yaml")
+def test_shipped_calibrated_set_reproduces_its_recorded_frequencies():
+    parameter_set = load_parameter_set("paper_table2")
+    cfg = resolve_config(parameter_set)
+    text = (ROOT / "pig_exudyn" / "parameters" / "paper_table2.yaml").read_text()
+    record = yaml.safe_load(text)["calibration"]
+    spec = load_calibration(SHIPPED)
+    model = evaluate_point(cfg, {}, spec.targets)["model"]
+    for target, value in zip(record["targets"], model):
+        assert value == pytest.approx(target["model_fitted"], rel=1e-4), target["name"]
+        if target["weight"] > 0:
+            assert abs(value / target["target"] - 1) < 0.05, target["name"]  # Table 2 within 5 %
+    assert math.isclose(cfg.disc.rear_position, -cfg.disc.front_position)
+
+
+def test_peak_target_runs_the_case(tmp_path):
+    # a metric target costs a time integration; here a 10 ms run (the weld is not reached: a small peak)
+    path = write(tmp_path, """\
+        name: peaks
+        parameters: paper
+        fit: {contact.stiffness: {start: 1e5 N/m, min: 1e4 N/m, max: 1e6 N/m}}
+        targets:
+          - {name: axial, metric: peak_axial_acc_com_g, value: 9.09, case: {solver.end_time: 0.01 s}, source: "Sec. 5.1"}
+        """)
+    spec = load_calibration(path)
+    assert spec.targets[0].case_config.solver.end_time == pytest.approx(0.01)
+    result = evaluate_point(spec.config, {"contact.stiffness": 2e5}, spec.targets)
+    assert "error" not in result and 0.0 <= result["model"][0] < 1.0  # steady sliding before the weld [g]
