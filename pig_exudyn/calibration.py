@@ -518,27 +518,25 @@ def fitted_source(result: CalibrationResult, key: str) -> str:
 
 
 def parameter_set_document(result: CalibrationResult) -> dict[str, Any]:
-    """The new parameter set as a YAML document (the base set's layout, fitted values replaced)."""
+    """The new parameter set as a YAML document: ``base`` names the start set, ``parameters`` holds
+    only what the calibration fixed or fitted (so the set follows later additions to its base)."""
     spec = result.spec
-    base_text = (resources.files("pig_exudyn") / "parameters" / f"{spec.parameter_set.name}.yaml").read_text()
-    document = yaml.safe_load(base_text)
-    document["name"] = spec.name
-    document["description"] = (spec.description.strip() or f"{spec.parameter_set.name} calibrated") + (
-        f" Base set: {spec.parameter_set.name}; fitted: {', '.join(p.key for p in spec.parameters)}.")
-    sections = document["parameters"]
-    for key, raw in spec.fixed.items():
+    sections: dict[str, dict[str, Any]] = {}
+
+    def put(key: str, value: Any, source: str) -> None:
         section, name = key.split(".", 1)
-        sections[section][name] = {"value": raw, "source": f"fixed for the calibration ({spec.source or spec.name})"}
+        sections.setdefault(section, {})[name] = {"value": value, "source": source}
+
+    for key, raw in spec.fixed.items():
+        put(key, raw, f"fixed for the calibration ({spec.source or spec.name})")
     for parameter in spec.parameters:
-        section, name = parameter.key.split(".", 1)
-        sections[section][name] = {"value": _si_text(result.values[parameter.key], parameter.unit),
-                                   "source": fitted_source(result, parameter.key)}
+        put(parameter.key, _si_text(result.values[parameter.key], parameter.unit), fitted_source(result, parameter.key))
         for other, factor in parameter.links:
-            section, name = other.split(".", 1)
-            sections[section][name] = {"value": _si_text(result.values[other], parameter.unit),
-                                       "source": f"linked to the calibrated {parameter.key} (x {factor:g})"}
-    document["calibration"] = calibration_record(result, brief=True)
-    return document
+            put(other, _si_text(result.values[other], parameter.unit), f"linked to the calibrated {parameter.key} (x {factor:g})")
+    description = (spec.description.strip() or f"{spec.parameter_set.name} calibrated") + (
+        f" Base set: {spec.parameter_set.name}; fitted: {', '.join(p.key for p in spec.parameters)}.")
+    return {"name": spec.name, "description": description, "base": spec.parameter_set.name, "parameters": sections,
+            "calibration": calibration_record(result, brief=True)}
 
 
 def calibration_record(result: CalibrationResult, brief: bool = False) -> dict[str, Any]:

@@ -274,6 +274,11 @@ def load_parameter_set(name: str) -> ParameterSet:
     path = resources.files("pig_exudyn") / "parameters" / f"{name}.yaml"
     data = yaml.safe_load(path.read_text())
     values, sources = {}, {}
+    if data.get("base"):  # a derived set (e.g. a calibration): its base's values, then its own
+        if data["base"] == name:
+            raise ConfigError(f"parameter set {name!r} names itself as its base", key="parameters")
+        base = load_parameter_set(data["base"])
+        values, sources = dict(base.values), dict(base.sources)
     for section, entries in data["parameters"].items():
         for field, entry in entries.items():
             key = f"{section}.{field}"

@@ -123,12 +123,15 @@ def test_calibrate_command_one_evaluation_per_process(tmp_path):
     assert set(record["sensitivity"]["rows"]) == {"heave", "tilt", "disc"}
     assert (out / "calibration.md").exists() and (out / "calibration.yaml").exists()
     document = yaml.safe_load((params / "cli_set.yaml").read_text())
-    # the written set is a complete parameter set: every key, with a unit string and a source
+    # the written set names its base and holds what was fitted or fixed, each with a unit and a source
+    assert document["base"] == "paper"
     values = {f"{s}.{k}": e["value"] for s, entries in document["parameters"].items() for k, e in entries.items()}
     sources = {f"{s}.{k}": e["source"] for s, entries in document["parameters"].items() for k, e in entries.items()}
-    assert set(values) == set(PARAMETER_SPECS)
+    assert "contact.stiffness" in values and set(values) <= set(PARAMETER_SPECS)
     assert "calibrated" in sources["contact.stiffness"] and "residual" in sources["contact.stiffness"]
-    cfg = resolve_config(ParameterSet("cli_set", document["description"], values, sources))
+    base = load_parameter_set("paper")
+    merged = ParameterSet("cli_set", document["description"], {**base.values, **values}, {**base.sources, **sources})
+    cfg = resolve_config(merged)
     assert cfg.contact.stiffness == pytest.approx(record["parameters"][0]["fitted"], rel=1e-5)
     # nothing is replaced without --force, and the check comes before the work
     with pytest.raises(ConfigError, match="--force"):

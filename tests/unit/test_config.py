@@ -281,3 +281,12 @@ def test_config_hash_changes_with_any_value(cfg, dotted):
 
 def test_config_hash_changes_through_overrides(paper, cfg):
     assert resolve_config(paper, {"drive.velocity": "2.5 m/s"}).config_hash() != cfg.config_hash()
+
+
+def test_a_derived_parameter_set_takes_its_base_and_overrides_it():
+    # paper_table2 (written by `pig-exudyn calibrate`) names `base: paper` and holds the fitted values
+    derived, base = load_parameter_set("paper_table2"), load_parameter_set("paper")
+    assert set(derived.values) == set(base.values)
+    assert derived.values["disc.k_radial"] == base.values["disc.k_radial"]  # inherited (Table 1)
+    assert derived.values["contact.stiffness"] != base.values["contact.stiffness"]  # calibrated
+    assert "calibrated" in derived.sources["contact.stiffness"]
