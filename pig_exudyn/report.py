@@ -19,8 +19,6 @@ import dataclasses
 import json
 import logging
 import math
-import os
-import tempfile
 from dataclasses import dataclass, field
 from datetime import datetime, timezone
 from importlib import resources
@@ -34,6 +32,7 @@ from . import plots
 from .claims import ClaimResult, ClaimThresholds, claim_record, evaluate_claims
 from .comparison import COMPARE_PEAKS, COMPARE_QUANTITIES, Comparison, compare_cases
 from .errors import ConfigError
+from .files import write_text_atomic
 from .report_data import QUANTITIES, CaseAnalysis, Quantity, SignalAnalysis, com_position, uniform_series
 from .signals import (EnergyBand, SpectralPeak, amplitude_spectrum, disc_event_windows, energy_band, energy_share_below,
                       fundamental_frequency, peak_event, power_spectral_density, require_uniform, sample_at_rate,
@@ -550,19 +549,6 @@ def _environment():
     return env
 
 
-def _write_text(path: Path, text: str) -> None:
-    """Write through a temporary file in the same folder and rename it into place."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as handle:
-            handle.write(text)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
 def analyse_study(result: StudyResult, options: ReportOptions) -> tuple[list[CaseAnalysis], list[str]]:
     """Analyse every ok case that has a time series; notes for the ones skipped."""
     cases, notes = [], []
@@ -647,7 +633,7 @@ def write_report(result_dir: Path, options: ReportOptions | Mapping[str, Any] | 
     context = build_context(result, cases, notes, figures, options)
     env = _environment()
     paths = {"markdown": result.folder / "report.md", "html": result.folder / "report.html"}
-    _write_text(paths["markdown"], env.get_template("report.md.j2").render(**context))
-    _write_text(paths["html"], env.get_template("report.html.j2").render(**context))
+    write_text_atomic(paths["markdown"], env.get_template("report.md.j2").render(**context))
+    write_text_atomic(paths["html"], env.get_template("report.html.j2").render(**context))
     log.debug("report written: %s (%d figures)", paths["html"], len(figures))
     return {**paths, "figures": [result.folder / f["path"] for f in figures], "context": context}
