@@ -605,7 +605,8 @@ def write_calibration(result: CalibrationResult, out_dir: Path, parameter_dir: P
         ``out_dir`` or the parameter set exists and ``force`` is False (nothing is written then).
     """
     from .modes import write_result_folder
-    from .runner import versions, write_json_atomic, write_text_atomic
+    from .files import write_json_atomic, write_text_atomic
+    from .runner import versions
 
     out_dir = Path(out_dir)
     target = Path(parameter_dir or parameter_directory()) / f"{result.spec.name}.yaml"

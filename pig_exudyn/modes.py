@@ -655,7 +655,8 @@ def run_modes_study(study: Study, out_dir: Path, *, force: bool = False, sliding
     ConfigError
         ``out_dir`` exists and ``force`` is False (nothing is touched then).
     """
-    from .runner import study_hash, versions, write_json_atomic, write_text_atomic
+    from .files import write_json_atomic, write_text_atomic
+    from .runner import study_hash, versions
 
     out_dir = Path(out_dir)
     if out_dir.exists() and not force:

@@ -36,7 +36,7 @@ from . import __version__
 from .analysis import case_metrics
 from .config import PigConfig
 from .errors import ConfigError
-from .files import write_json_atomic, write_text_atomic  # noqa: F401  (re-exported for modes/calibration)
+from .files import write_json_atomic
 from .study import Study
 
 log = logging.getLogger("pig_exudyn")
