@@ -1,8 +1,10 @@
-"""Command line of the replay tools: ``pig-exudyn view CASE`` and ``pig-exudyn animate CASE``.
+"""Command line of the replay tools: ``pig-exudyn view CASE``, ``pig-exudyn animate CASE`` and
+``pig-exudyn animate-modes STUDY.yaml``.
 
-:func:`add_viewer_commands` registers both subcommands on the main parser's subparsers;
+:func:`add_viewer_commands` registers the subcommands on the main parser's subparsers;
 :data:`VIEWER_COMMANDS` maps their names to thin handlers ``cmd_x(args) -> int`` that parse the
-options and call :func:`pig_exudyn.viewer.view_case` / :func:`pig_exudyn.animation.animate_case`.
+options and call :func:`pig_exudyn.viewer.view_case` / :func:`pig_exudyn.animation.animate_case` /
+:func:`pig_exudyn.mode_animation.animate_modes`.
 Bad input raises :class:`pig_exudyn.errors.ConfigError` (the main CLI prints it as one line and
 exits 2), including "no display" for ``view``.
 """
@@ -50,6 +52,34 @@ def add_viewer_commands(subparsers) -> None:
     animate.add_argument("--exaggerate", type=float, default=10.0, metavar="E",
                          help="matplotlib side view: radial deviations and bead drawn E times larger (default 10)")
     animate.add_argument("--size", default="960x720", metavar="WxH", help="frame size in pixels (default 960x720)")
+    add_animate_modes_command(subparsers)
+
+
+def add_animate_modes_command(subparsers) -> None:
+    """Add ``animate-modes`` (mode-shape animations of a study's cases) to ``subparsers``."""
+    modes = subparsers.add_parser(
+        "animate-modes", help="render the full model's mode shapes headless, one GIF/MP4 per mode",
+        description="Linearise every case (or --case) at its preloaded equilibrium like 'pig-exudyn modes', then "
+                    "render one cycle q0 + A sin(2 pi k/K) phi of each chosen mode (side view and a section of the "
+                    "mode's disc) into OUT/<case>_modeNN.gif|mp4, and list the files in OUT/modes_animation.md.")
+    modes.add_argument("study", type=Path, metavar="STUDY.yaml")
+    modes.add_argument("--case", default=None, metavar="NAME", help="one case of the study (default: every case)")
+    modes.add_argument("--modes", default=None, metavar="LIST",
+                       help="1-based mode numbers, e.g. 1,2,5-7 (see 'pig-exudyn modes' for the numbering)")
+    modes.add_argument("--first", type=int, default=None, metavar="N",
+                       help="the first N modes (default: the first 8; not with --modes)")
+    modes.add_argument("--out", type=Path, default=None, help="output folder (default results/<study>_modes)")
+    modes.add_argument("--format", dest="fmt", choices=("gif", "mp4"), default="gif",
+                       help="gif (Pillow) or mp4 (ffmpeg) (default gif)")
+    modes.add_argument("--amplitude", default="1 mm", metavar="A",
+                       help="largest true displacement of a drawn point, with a unit (default '1 mm')")
+    modes.add_argument("--frames-per-cycle", type=int, default=24, metavar="K", help="frames of one cycle (default 24)")
+    modes.add_argument("--exaggerate", type=float, default=None, metavar="E",
+                       help="every displacement drawn E times larger (default: A drawn as 10 mm, x10 for 1 mm)")
+    modes.add_argument("--fps", type=float, default=12.0, help="frames per second of the video (default 12)")
+    modes.add_argument("--size", default="1000x440", metavar="WxH", help="frame size in pixels (default 1000x440)")
+    modes.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
+                       help="override a dotted key for every case")
 
 
 def parse_time(text: str | None, key: str) -> float | None:
@@ -98,4 +128,29 @@ def cmd_animate(args: argparse.Namespace) -> int:
     return 0
 
 
-VIEWER_COMMANDS = {"view": cmd_view, "animate": cmd_animate}
+def cmd_animate_modes(args: argparse.Namespace) -> int:
+    from .mode_animation import INDEX_MD, ModeAnimationOptions, animate_modes, format_hz, parse_mode_list
+    from .study import load_study, parse_cli_overrides
+    from .units import to_si
+
+    width, height = parse_size(args.size)
+    orders = parse_mode_list(args.modes) if args.modes is not None else None
+    if orders is not None and args.first is not None:
+        raise ConfigError("give either --modes or --first, not both", key="--modes")
+    options = ModeAnimationOptions(amplitude=to_si(args.amplitude, "m", key="--amplitude"),
+                                   frames_per_cycle=args.frames_per_cycle, fmt=args.fmt, fps=args.fps,
+                                   exaggeration=args.exaggerate, width=width, height=height)
+    options.check()  # before the study's cases are resolved and linearised
+    study = load_study(args.study, parse_cli_overrides(args.overrides))
+    out = args.out or Path("results") / f"{study.name}_modes"
+
+    def report(entry) -> None:
+        print(f"{entry.case} mode {entry.mode}: {format_hz(entry.frequency_hz)} Hz, {entry.label} -> {out / entry.file}")
+
+    written = animate_modes(study, out, case=args.case, orders=orders, first=args.first, options=options,
+                            progress=report)
+    print(f"{study.name}: {len(written)} mode animation(s), index {out / INDEX_MD}")
+    return 0
+
+
+VIEWER_COMMANDS = {"view": cmd_view, "animate": cmd_animate, "animate-modes": cmd_animate_modes}

@@ -43,10 +43,10 @@ from matplotlib.patches import Circle, Wedge
 
 # Private helpers of animation.py, reused on purpose (one renderer, not two): the tracked points
 # (_tracked_points) and their split into a FrameGeometry (_geometry).
-from .animation import (FORMATS, AnimationOptions, MatplotlibRenderer, _geometry, _tracked_points, ffmpeg_executable,
+from .animation import (AnimationOptions, MatplotlibRenderer, _geometry, _tracked_points, ffmpeg_executable,
                         open_writer, point_positions, writer_abort)
 from .config import PigConfig
-from .errors import ConfigError, PigError, SimulationError
+from .errors import ConfigError, SimulationError
 from .modes import LINEARISATION, Mode, ModeShapeReader, classify_mode, equilibrium_system, linearise
 from .modes import _undamped  # private: the undamped eigen-solution compute_modes uses (same frequencies, and the vectors)
 from .study import Study
@@ -311,25 +311,31 @@ class ModeRenderer(MatplotlibRenderer):
 
     def _layout(self) -> None:
         fig = self.figure
-        self.side_ax = fig.add_axes([0.06, 0.13, 0.58, 0.68])
-        self.section_ax = fig.add_axes([0.69, 0.13, 0.29, 0.68])
+        self.side_ax = fig.add_axes([0.065, 0.13, 0.6, 0.68])
+        self.section_ax = fig.add_axes([0.7, 0.13, 0.28, 0.68])
 
     def _static(self) -> None:
         super()._static()  # title, highlighted segments, side view (pipe, bead, lines)
+        self.title.set_y(0.975)
         e, a = self.options.exaggeration, self.amplitude
-        self.side_ax.set_title(f"side view, section y = 0 (out-of-plane segments grey); every displacement x{e:.3g}"
-                               f" (largest true amplitude {1e3 * a:.3g} mm)", fontsize=9)
+        self.subtitle = self.figure.text(0.5, 0.895, "", ha="center", fontsize=9)
+        self.exaggeration_note = (f"every displacement drawn x{e:.3g} (largest true displacement {1e3 * a:.3g} mm); "
+                                  "dotted: equilibrium")
+        self.side_ax.set_title("side view, section y = 0 (out-of-plane segments grey)", fontsize=9)
+        rest = _geometry(self.case, self.nominal, 0.0)
+        self.side_ax.plot(rest.body_outline[:, 0], rest.body_outline[:, 2], color="0.55", lw=0.8, ls=":", zorder=1)
         span = 0.5 * self.case.config.body.length + 0.12
-        centre = float(_geometry(self.case, self.nominal, 0.0).body_x)
-        self.side_xlim = (centre - span, centre + span)
-        self._static_section()
+        self.side_xlim = (rest.body_x - span, rest.body_x + span)
+        self._static_section(rest)
 
-    def _static_section(self) -> None:
+    def _static_section(self, rest) -> None:
         ax, cfg = self.section_ax, self.case.config
         r = cfg.pipe.radius
         ax.add_patch(Wedge((0.0, 0.0), r + 0.006, 0.0, 360.0, width=0.006, color="0.6", lw=0))
         ax.add_patch(Circle((0.0, 0.0), r, fill=False, color="0.3", lw=0.8))
         self.section_segments = [i for i, s in enumerate(self.case.system.segments) if s.disc == self.disc]
+        hub = rest.hubs[0 if self.disc == "front" else 1].mean(axis=0)
+        ax.add_patch(Circle((hub[1], hub[2]), cfg.hinge_radius, fill=False, color="0.55", lw=0.8, ls=":", zorder=6))
         self.section_hub = Circle((0.0, 0.0), cfg.hinge_radius, color="tab:blue", alpha=0.25, lw=0)
         ax.add_patch(self.section_hub)
         self.section_rods = [ax.plot([], [], color="goldenrod", lw=1.8, zorder=3)[0] for _ in self.section_segments]
@@ -345,9 +351,9 @@ class ModeRenderer(MatplotlibRenderer):
         ax.set_aspect("equal")
         ax.set_xlabel("y [m]")
         ax.set_ylabel("z [m]")
-        ax.set_title(f"{self.disc} disc, y-z section seen from ahead (x{self.options.exaggeration:.3g})", fontsize=9)
-        ax.text(0.5, -0.3, "tip axial motion: red forward, blue back; dot size ~ |u_x|", transform=ax.transAxes,
-                ha="center", va="top", fontsize=8)
+        ax.set_title(f"{self.disc} disc, y-z section seen from ahead", fontsize=9)
+        self.figure.text(0.84, 0.015, "tips' axial motion: red +x, blue -x, size ~ |u_x|", ha="center",
+                         va="bottom", fontsize=8)
 
     def render(self, t: float) -> np.ndarray:
         """RGB image (height, width, 3) of frame ``k = t`` of the cycle."""
@@ -356,7 +362,8 @@ class ModeRenderer(MatplotlibRenderer):
         m = self.mode
         unstable = "" if m.stable else ", UNSTABLE (omega^2 < 0)"
         self.title.set_text(f"{case.name}: mode {m.order} of {self.n_modes}, {format_hz(m.frequency_hz)} Hz, "
-                            f"{m.label}{unstable}    phase {360.0 * k / self.frames:3.0f} deg")
+                            f"{m.label}{unstable}")
+        self.subtitle.set_text(f"{self.exaggeration_note};  phase {360.0 * k / self.frames:3.0f} deg")
         true = point_positions(case, case.coordinates_at(t), t)
         drawn = self.nominal + e * (true - self.nominal)
         self._draw_side(_geometry(case, drawn, t))
@@ -392,12 +399,12 @@ def render_mode(shapes: ModeShapes, order: int, path: Path, options: ModeAnimati
     case = shapes.replay(rows)
     anim = options.animation_options()
     path = Path(path)
+    renderer = ModeRenderer(case, anim, mode, len(shapes.modes), options.amplitude)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.partial-", suffix=path.suffix)
     os.close(fd)
-    writer = open_writer(Path(tmp), anim)
-    renderer = ModeRenderer(case, anim, mode, len(shapes.modes), options.amplitude)
-    count = 0
+    count, writer = 0, None
     try:
+        writer = open_writer(Path(tmp), anim)
         for k in range(rows.shape[0]):
             writer.add(renderer.render(float(k)))
             count += 1
@@ -405,7 +412,8 @@ def render_mode(shapes: ModeShapes, order: int, path: Path, options: ModeAnimati
         os.chmod(tmp, 0o644)
         os.replace(tmp, path)
     except BaseException:
-        writer_abort(writer)
+        if writer is not None:
+            writer_abort(writer)
         Path(tmp).unlink(missing_ok=True)
         raise
     finally:
@@ -517,7 +525,7 @@ def read_index(out_dir: Path) -> list[dict[str, Any]]:
 
 def update_index(out_dir: Path, written: Iterable[ModeAnimation]) -> None:
     """Merge ``written`` into the folder's index (same file name: replaced) and rewrite both index files."""
-    from .runner import write_json_atomic, write_text_atomic
+    from .files import write_json_atomic, write_text_atomic
 
     entries = {e["file"]: e for e in read_index(out_dir)}
     entries.update({w.file: asdict(w) for w in written})
