@@ -80,8 +80,13 @@ def energy_series(system: PigSystem, time: np.ndarray, drive_force: np.ndarray, 
 
     v_radial = read_sensor_values(mbs, es["radial_velocity"])[:, :, 0]
     w_axial = read_sensor_values(mbs, es["axial_angular_velocity"])[:, :, 0]
-    disp = read_sensor_values(mbs, es["circumferential_displacement"])
-    vel = read_sensor_values(mbs, es["circumferential_velocity"])
+    # ring springs join the rods' centres: their stretch rate is the relative velocity along the chord
+    n = len(system.segments)
+    rod_position = read_sensor_values(mbs, es["body_position"])[1 + n:]
+    rod_velocity = read_sensor_values(mbs, es["rod_velocity"])
+    neighbour = [seg.ring_neighbour for seg in system.segments]
+    disp = rod_position[neighbour] - rod_position
+    vel = rod_velocity[neighbour] - rod_velocity
     v_circ = np.einsum("kij,kij->ki", disp, vel) / np.linalg.norm(disp, axis=2)
     damper_power = (d.c_radial * v_radial**2).sum(axis=0) + (d.c_axial * w_axial**2).sum(axis=0) \
         + (d.c_circumferential * v_circ**2).sum(axis=0)

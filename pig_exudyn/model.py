@@ -46,6 +46,7 @@ class Segment:
     contact: int
     contact_law: ContactLaw
     circumferential_spring: int = -1
+    ring_neighbour: int = -1  #: index (in PigSystem.segments) of the segment the ring spring ties this one to
 
 
 @dataclass
@@ -67,6 +68,16 @@ class PigSystem:
     @property
     def bodies(self) -> list[int]:
         return [self.body] + [s.block for s in self.segments] + [s.rod for s in self.segments]
+
+    @property
+    def tip_local_position(self) -> list[float]:
+        """Tip-sphere centre in each rod's frame [m]."""
+        return tip_local_position(self.config)
+
+
+def tip_local_position(cfg: PigConfig) -> list[float]:
+    """Centre of a rod's tip sphere in the rod's frame (local y = radial, rod centre at the origin) [m]."""
+    return [0.0, 0.5 * cfg.disc.rod_length, 0.0]
 
 
 def radial_axis(angle: float) -> np.ndarray:
@@ -104,7 +115,11 @@ def build_pig_system(cfg: PigConfig) -> PigSystem:
     body, body_node = _add_body(mbs, cfg, gravity)
     segments = []
     for disc, x_plane in (("front", cfg.disc.front_position), ("rear", cfg.disc.rear_position)):
-        segments += _add_disc(mbs, cfg, body, disc, x_plane, gravity)
+        offset = len(segments)
+        disc_segments = _add_disc(mbs, cfg, body, disc, x_plane, gravity)
+        for i, seg in enumerate(disc_segments):
+            seg.ring_neighbour = offset + (i + 1) % len(disc_segments)
+        segments += disc_segments
     ground = mbs.CreateGround(referencePosition=[0.0, 0.0, 0.0])
     for seg in segments:
         seg.contact = _add_tip_contact(mbs, cfg, ground, seg)
@@ -194,7 +209,7 @@ def _add_disc(mbs: exu.MainSystem, cfg: PigConfig, body: int, disc: str, x_plane
 def _add_tip_contact(mbs: exu.MainSystem, cfg: PigConfig, ground: int, seg: Segment) -> int:
     """Cartesian spring-damper from the ground origin to the rod tip; its user function is the contact law."""
     m_ground = mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=ground, localPosition=[0.0, 0.0, 0.0]))
-    m_tip = mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=seg.rod, localPosition=[0.0, 0.5 * cfg.disc.rod_length, 0.0]))
+    m_tip = mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=seg.rod, localPosition=tip_local_position(cfg)))
     return mbs.AddObject(eii.ObjectConnectorCartesianSpringDamper(
         name=f"{seg.disc}_contact{round(seg.angle * 180 / math.pi)}", markerNumbers=[m_ground, m_tip],
         stiffness=[0.0, 0.0, 0.0], damping=[0.0, 0.0, 0.0],
