@@ -77,6 +77,8 @@ def add_animate_modes_command(subparsers) -> None:
     modes.add_argument("--exaggerate", type=float, default=None, metavar="E",
                        help="every displacement drawn E times larger (default: A drawn as 10 mm, x10 for 1 mm)")
     modes.add_argument("--fps", type=float, default=12.0, help="frames per second of the video (default 12)")
+    modes.add_argument("--interactive", action="store_true",
+                       help="open Exudyn's AnimateModes dialog on one case instead of writing files (needs a display)")
     modes.add_argument("--size", default="1000x440", metavar="WxH", help="frame size in pixels (default 1000x440)")
     modes.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                        help="override a dotted key for every case")
@@ -142,6 +144,12 @@ def cmd_animate_modes(args: argparse.Namespace) -> int:
                                    exaggeration=args.exaggerate, width=width, height=height)
     options.check()  # before the study's cases are resolved and linearised
     study = load_study(args.study, parse_cli_overrides(args.overrides))
+    if args.interactive:
+        from .mode_animation import select_cases, view_modes
+
+        case = select_cases(study, args.case)[0]
+        view_modes(case.config, case.name, amplitude=options.amplitude)
+        return 0
     out = args.out or Path("results") / f"{study.name}_modes"
 
     def report(entry) -> None:

@@ -36,7 +36,7 @@ import tempfile
 from dataclasses import asdict, dataclass
 from datetime import datetime, timezone
 from pathlib import Path
-from typing import Any, Iterable, Sequence
+from typing import Any, Iterable, Mapping, Sequence
 
 import numpy as np
 from matplotlib.patches import Circle, Wedge
@@ -552,3 +552,45 @@ def index_markdown(entries: Sequence[dict[str, Any]]) -> str:
                      f"{e['frames']} | {e['section_disc']} disc |")
     lines.append("")
     return "\n".join(lines)
+
+
+# ---------------------------------------------------------------- interactive (needs a display)
+
+
+def view_modes(cfg: PigConfig, name: str, *, amplitude: float = 1e-3, environ: Mapping[str, str] | None = None) -> None:
+    """Open Exudyn's interactive ``AnimateModes`` on the modes of one case.
+
+    The display is checked first (Exudyn aborts the process when it opens a window headless).
+
+    Parameters
+    ----------
+    cfg : PigConfig
+        The case.
+    amplitude : float
+        [m] largest displacement of a drawn point at scale 1 in the dialog.
+
+    Raises
+    ------
+    ConfigError
+        No usable display.
+    """
+    from . import viewer
+
+    problem = viewer.display_problem(environ)
+    if problem:
+        raise ConfigError(f"cannot open the mode viewer: {problem}; "
+                          "run it on a desktop session or under xvfb-run, or export files with 'pig-exudyn animate-modes' without --interactive")
+    import exudyn.interactive as interactive
+
+    shapes = compute_mode_shapes(cfg, name)
+    vectors = np.column_stack([normalised_shape(shapes, m.order, amplitude) for m in shapes.modes])
+    system = shapes.system
+    weld = cfg.weld.position
+    viewer.add_graphics(system, (min(-0.25, weld - 0.25), max(0.25, weld + 0.25)))
+    sc = system.system_container
+    viewer.configure_visualization(sc, system, track=False)
+    sc.renderer.Start()
+    try:
+        interactive.AnimateModes(sc, system.mbs, None, systemEigenVectors=vectors, title=f"pig-exudyn modes: {name}")
+    finally:
+        sc.renderer.Stop()

@@ -7,10 +7,12 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import re
 import shutil
 import subprocess
 import sys
+import textwrap
 from pathlib import Path
 
 import numpy as np
@@ -222,3 +224,38 @@ def test_the_installed_command_reports_an_unknown_case_in_one_line(study_file, t
     assert done.returncode == 2
     assert len(done.stderr.strip().splitlines()) == 1, done.stderr
     assert "v15, v25" in done.stderr
+
+
+# ----------------------------------------------------------------- interactive AnimateModes
+
+_INTERACTIVE_IN_CHILD = """
+import sys
+from pig_exudyn.cli import main
+sys.exit(main(["animate-modes", {study!r}, "--case", "velocity-1.5m_s", "--interactive"]))
+"""
+
+
+def test_interactive_mode_viewer_without_a_display_exits_2_with_one_line():
+    study = str(Path(__file__).resolve().parents[2] / "studies" / "paper_velocity.yaml")
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    done = subprocess.run([sys.executable, "-c", _INTERACTIVE_IN_CHILD.format(study=study)], env=env,
+                          capture_output=True, text=True, timeout=120)
+    assert done.returncode == 2, done.stderr  # not an abort (SIGABRT) from a window opened headless
+    lines = done.stderr.strip().splitlines()
+    assert len(lines) == 1 and "cannot open the mode viewer" in lines[0], lines
+
+
+def test_interactive_mode_viewer_runs_through_with_exudyn_windows_suppressed():
+    study = str(Path(__file__).resolve().parents[2] / "studies" / "paper_velocity.yaml")
+    code = textwrap.dedent(f"""
+        import exudyn as exu
+        from pig_exudyn import viewer
+        from pig_exudyn.cli import main
+        exu.special.userInterface.SuppressAll(True)
+        viewer.display_problem = lambda environ=None: None  # pretend a display; nothing opens
+        code = main(["animate-modes", {study!r}, "--case", "velocity-1.5m_s", "--interactive"])
+        print("returned", code)
+    """)
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert "returned 0" in done.stdout
