@@ -52,6 +52,7 @@ import yaml
 
 from .config import PARAMETER_SPECS, ParameterSet, PigConfig, convert_value, load_parameter_set, resolve_config
 from .errors import ConfigError, SimulationError
+from .files import refuse_existing_folder
 from .modes import DISC_KINDS, ModeSelector
 
 log = logging.getLogger("pig_exudyn")
@@ -604,8 +605,7 @@ def write_calibration(result: CalibrationResult, out_dir: Path, parameter_dir: P
     ConfigError
         ``out_dir`` or the parameter set exists and ``force`` is False (nothing is written then).
     """
-    from .modes import write_result_folder
-    from .files import write_json_atomic, write_text_atomic
+    from .files import write_json_atomic, write_result_folder, write_text_atomic
     from .runner import versions
 
     out_dir = Path(out_dir)
@@ -631,8 +631,7 @@ def write_calibration(result: CalibrationResult, out_dir: Path, parameter_dir: P
 
 def check_outputs(out_dir: Path, parameter_file: Path, force: bool) -> None:
     """Refuse existing outputs unless ``force`` (checked before any work is done)."""
-    if Path(out_dir).exists() and not force:
-        raise ConfigError(f"result folder {out_dir} exists; use --force to replace it", key="--out")
+    refuse_existing_folder(out_dir, force)
     if Path(parameter_file).exists() and not force:
         raise ConfigError(f"parameter set {parameter_file} exists; use --force to replace it", key="name")
 

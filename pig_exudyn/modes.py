@@ -45,9 +45,7 @@ from __future__ import annotations
 
 import logging
 import math
-import os
 import shutil
-import tempfile
 from dataclasses import asdict, dataclass, field
 from datetime import datetime, timezone
 from pathlib import Path
@@ -56,7 +54,7 @@ from typing import Any
 import numpy as np
 
 from .config import PigConfig
-from .errors import ConfigError, PigError, SimulationError
+from .errors import PigError, SimulationError
 from .study import Study
 from .theory import analytic_pig_modes
 
@@ -655,12 +653,11 @@ def run_modes_study(study: Study, out_dir: Path, *, force: bool = False, sliding
     ConfigError
         ``out_dir`` exists and ``force`` is False (nothing is touched then).
     """
-    from .files import write_json_atomic, write_text_atomic
+    from .files import refuse_existing_folder, write_json_atomic, write_result_folder, write_text_atomic
     from .runner import study_hash, versions
 
     out_dir = Path(out_dir)
-    if out_dir.exists() and not force:
-        raise ConfigError(f"result folder {out_dir} exists; use --force to replace it", key="--out")
+    refuse_existing_folder(out_dir, force)
     records = []
     for case in study.cases:
         try:
@@ -686,20 +683,3 @@ def run_modes_study(study: Study, out_dir: Path, *, force: bool = False, sliding
     return summary
 
 
-def write_result_folder(out_dir: Path, write) -> None:
-    """Call ``write(staging)`` on a hidden sibling of ``out_dir``, then move it into place (replacing)."""
-    out_dir.parent.mkdir(parents=True, exist_ok=True)
-    staging = Path(tempfile.mkdtemp(dir=out_dir.parent, prefix=f".{out_dir.name}.partial-"))
-    staging.chmod(0o755)
-    try:
-        write(staging)
-        if out_dir.exists():
-            old = out_dir.with_name(f".{out_dir.name}.old-{os.getpid()}")
-            os.replace(out_dir, old)
-            os.replace(staging, out_dir)
-            shutil.rmtree(old, ignore_errors=True)
-        else:
-            os.replace(staging, out_dir)
-    except BaseException:
-        shutil.rmtree(staging, ignore_errors=True)
-        raise

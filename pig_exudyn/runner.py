@@ -21,7 +21,6 @@ import multiprocessing as mp
 import os
 import platform
 import shutil
-import tempfile
 import time
 import traceback
 from dataclasses import asdict
@@ -35,8 +34,7 @@ import numpy as np
 from . import __version__
 from .analysis import case_metrics
 from .config import PigConfig
-from .errors import ConfigError
-from .files import write_json_atomic
+from .files import refuse_existing_folder, write_json_atomic, write_result_folder
 from .study import Study
 
 log = logging.getLogger("pig_exudyn")
@@ -132,28 +130,24 @@ def run_study(study: Study, out_dir: Path, *, force: bool = False, jobs: int = 1
         ``out_dir`` exists and ``force`` is False (nothing is touched then).
     """
     out_dir = Path(out_dir)
-    if out_dir.exists() and not force:
-        raise ConfigError(f"result folder {out_dir} exists; use --force to replace it", key="--out")
-    out_dir.parent.mkdir(parents=True, exist_ok=True)
-    staging = Path(tempfile.mkdtemp(dir=out_dir.parent, prefix=f".{out_dir.name}.partial-"))
-    staging.chmod(0o755)
-    try:
+    refuse_existing_folder(out_dir, force)
+    summary: dict[str, Any] = {}
+
+    def write(staging: Path) -> None:
         shutil.copyfile(study.source, staging / "study.yaml")
         started = time.perf_counter()
         entries = _run_cases(study, staging, jobs, show_progress)
-        summary = {
+        summary.update({
             "study": study.name, "description": study.description, "parameter_set": study.parameter_set.name,
             "versions": versions(), "config_hash": study_hash(study), "compare": list(study.compare),
             "created": datetime.now(timezone.utc).isoformat(timespec="seconds"),
             "wall_time_s": time.perf_counter() - started, "cases": entries,
-        }
+        })
         write_json_atomic(staging / "summary.json", summary)
         if report:
             _write_report(staging)
-        _replace_folder(staging, out_dir)
-    except BaseException:
-        shutil.rmtree(staging, ignore_errors=True)
-        raise
+
+    write_result_folder(out_dir, write)
     return summary
 
 
@@ -165,17 +159,6 @@ def _write_report(folder: Path) -> None:
         write_report(folder)
     except Exception as exc:
         log.error("report not written (%s: %s); run `pig-exudyn report` on the result folder", type(exc).__name__, exc)
-
-
-def _replace_folder(staging: Path, out_dir: Path) -> None:
-    """Move the finished staging folder to ``out_dir``, replacing an old one only at the last moment."""
-    if out_dir.exists():
-        old = out_dir.with_name(f".{out_dir.name}.old-{os.getpid()}")
-        os.replace(out_dir, old)
-        os.replace(staging, out_dir)
-        shutil.rmtree(old, ignore_errors=True)
-    else:
-        os.replace(staging, out_dir)
 
 
 def _run_cases(study: Study, staging: Path, jobs: int, show_progress: bool) -> list[dict[str, Any]]:
