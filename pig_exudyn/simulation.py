@@ -4,14 +4,16 @@ The PIG starts already sliding at the motion velocity in its preloaded steady st
 transient is left when the front disc reaches the weld. That state is found by a static solve in
 which the body's axial position and roll angle are pinned and the friction law sees the steady slip
 velocity (``ContactLaw.sliding_velocity_bias``): the tips then carry their interference preload,
-the rods lean back under the sliding friction, the body sags under gravity. The steady friction
-force is read from the contact forces; the drive's base force is set to it.
+the rods lean back under the sliding friction, the body sags under gravity. Newton starts from a
+disc pre-compressed by its expected share of the interference, and the friction is ramped up over
+a few static solves (a large interference with full friction at once makes Newton overshoot). The
+steady friction force is read from the contact forces; the drive's base force is set to it.
 """
 from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Callable
 
 import exudyn as exu
@@ -48,7 +50,6 @@ class CaseResult:
     steady: SteadyState
     statistics: SolverStatistics
     series: TimeSeries
-    extra: dict = field(default_factory=dict)
 
 
 def find_steady_state(system: PigSystem) -> SteadyState:
@@ -108,7 +109,7 @@ def _precompress_discs(system: PigSystem) -> None:
     """Start Newton near the preloaded state: move every block and rod radially inward.
 
     The unloaded disc penetrates the wall by the interference; the share taken by the disc springs
-    (contact and disc in series, uniform compression: k1 + 2 k2 sin^2(theta/2) ... per segment) is
+    (contact and disc in series; uniform compression: k1 + 4 k2 sin^2(theta/2) per segment) is
     applied as the initial guess, so the static solve starts with the tips just penetrating.
     """
     cfg, mbs = system.config, system.mbs
