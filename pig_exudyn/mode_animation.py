@@ -47,8 +47,7 @@ from .animation import (AnimationOptions, MatplotlibRenderer, _geometry, _tracke
                         open_writer, point_positions, writer_abort)
 from .config import PigConfig
 from .errors import ConfigError, SimulationError
-from .modes import LINEARISATION, Mode, ModeShapeReader, classify_mode, equilibrium_system, linearise
-from .modes import _undamped  # private: the undamped eigen-solution compute_modes uses (same frequencies, and the vectors)
+from .modes import LINEARISATION, Mode, classified_modes, equilibrium_system, linearise, undamped_eigen
 from .study import Study
 from .viewer import ReplayCase
 
@@ -216,21 +215,11 @@ def compute_mode_shapes(cfg: PigConfig, name: str = "case") -> ModeShapes:
 
     system, q0 = equilibrium_system(cfg)
     try:
-        lin = linearise(system, q0)
-        eigenvalues, vectors, _ = _undamped(lin)
+        eigenvalues, vectors, _ = undamped_eigen(linearise(system, q0))
     except exu.ExudynError as exc:
         raise SimulationError(f"linearisation failed: {exc}") from None
-    if not np.all(np.isfinite(eigenvalues)):
-        raise SimulationError("non-finite eigenvalues")
-    frequencies = np.sqrt(np.abs(eigenvalues)) / (2.0 * math.pi)
-    order = np.argsort(frequencies)
-    reader = ModeShapeReader(system, q0)
-    modes = []
-    for rank, k in enumerate(order, start=1):
-        energy, pattern = reader.energy_groups(vectors[:, k])
-        kind, label, disc, nodal = classify_mode(energy, float(frequencies[k]), pattern)
-        modes.append(Mode(rank, float(frequencies[k]), float(eigenvalues[k]), kind, label, disc, nodal, energy))
-    return ModeShapes(name, cfg, system, q0, tuple(modes), vectors[:, order])
+    modes, shapes = classified_modes(system, q0, eigenvalues, vectors)
+    return ModeShapes(name, cfg, system, q0, modes, shapes)
 
 
 def point_displacements(shapes: ModeShapes, vector: np.ndarray) -> np.ndarray:

@@ -55,6 +55,7 @@ import numpy as np
 
 from .config import PigConfig
 from .errors import PigError, SimulationError
+from .model import PigSystem
 from .study import Study
 from .theory import analytic_pig_modes
 
@@ -388,7 +389,7 @@ def _ov():
     return exu.OutputVariableType
 
 
-def _undamped(lin: Linearisation) -> tuple[np.ndarray, np.ndarray, float]:
+def undamped_eigen(lin: Linearisation) -> tuple[np.ndarray, np.ndarray, float]:
     """(omega^2 [1/s^2], full mode shapes as columns, relative asymmetry of the projected K)."""
     import scipy.linalg as sla
 
@@ -452,25 +453,38 @@ def compute_modes(cfg: PigConfig, name: str = "case", *, sliding: bool = True, c
     mbs = system.mbs
     try:
         lin = linearise(system, q0)
-        eigenvalues, vectors, asymmetry = _undamped(lin)
+        eigenvalues, vectors, asymmetry = undamped_eigen(lin)
         exudyn_hz = _exudyn_frequencies(mbs) if compare_exudyn else []
         damped: tuple[DampedMode, ...] = ()
         if sliding:
             damped = _damped(linearise(system, q0, _sliding_velocities(system, q0)))
     except exu.ExudynError as exc:
         raise SimulationError(f"linearisation failed: {exc}") from None
+    modes, _ = classified_modes(system, q0, eigenvalues, vectors)
+    return ModalAnalysis(name, cfg, int(mbs.systemData.ODE2Size()), int(mbs.systemData.AEsize()), tuple(modes),
+                         damped, tuple(exudyn_hz), asymmetry)
+
+
+def classified_modes(system: PigSystem, q0: np.ndarray, eigenvalues: np.ndarray,
+                     vectors: np.ndarray) -> tuple[tuple[Mode, ...], np.ndarray]:
+    """Modes sorted by frequency and classified, with their shape vectors as columns in that order.
+
+    Raises
+    ------
+    SimulationError
+        A frequency is not finite.
+    """
     if not np.all(np.isfinite(eigenvalues)):
         raise SimulationError("non-finite eigenvalues")
     frequencies = np.sqrt(np.abs(eigenvalues)) / (2.0 * math.pi)
     order = np.argsort(frequencies)
-    shapes = ModeShapeReader(system, q0)
+    reader = ModeShapeReader(system, q0)
     modes = []
     for rank, k in enumerate(order, start=1):
-        energy, pattern = shapes.energy_groups(vectors[:, k])
+        energy, pattern = reader.energy_groups(vectors[:, k])
         kind, label, disc, nodal = classify_mode(energy, float(frequencies[k]), pattern)
         modes.append(Mode(rank, float(frequencies[k]), float(eigenvalues[k]), kind, label, disc, nodal, energy))
-    return ModalAnalysis(name, cfg, int(mbs.systemData.ODE2Size()), int(mbs.systemData.AEsize()), tuple(modes),
-                         damped, tuple(exudyn_hz), asymmetry)
+    return tuple(modes), vectors[:, order]
 
 
 def _damped_modes(values: np.ndarray) -> tuple[DampedMode, ...]:
