@@ -10,9 +10,9 @@ from __future__ import annotations
 import argparse
 import time
 
-from pig_exudyn.analysis import case_metrics
-from pig_exudyn.config import load_parameter_set, resolve_config
-from pig_exudyn.simulation import run_case
+from pig_exudyn.analysis.metrics import case_metrics
+from pig_exudyn.config.specs import load_parameter_set, resolve_config
+from pig_exudyn.simulate.run import run_case
 
 SETTINGS = [
     ("generalized_alpha", "sparse"),

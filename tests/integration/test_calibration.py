@@ -1,4 +1,4 @@
-"""Calibration (pig_exudyn.calibration): recovering known parameters, the file format, the CLI, the shipped set."""
+"""Calibration (pig_exudyn.workflows.calibrate): recovering known parameters, the file format, the CLI, the shipped set."""
 from __future__ import annotations
 
 import argparse
@@ -11,11 +11,11 @@ import numpy as np
 import pytest
 import yaml
 
-from pig_exudyn.calibration import calibrate, evaluate_point, load_calibration
-from pig_exudyn.cli_modes import MODES_COMMANDS, add_modes_commands
-from pig_exudyn.config import PARAMETER_SPECS, ParameterSet, available_parameter_sets, load_parameter_set, resolve_config
+from pig_exudyn.workflows.calibrate import calibrate, evaluate_point, load_calibration
+from pig_exudyn.cli.modes import MODES_COMMANDS, add_modes_commands
+from pig_exudyn.config.specs import PARAMETER_SPECS, ParameterSet, available_parameter_sets, load_parameter_set, resolve_config
 from pig_exudyn.errors import ConfigError
-from pig_exudyn.modes import compute_modes
+from pig_exudyn.workflows.modes import compute_modes
 
 ROOT = Path(__file__).resolve().parents[2]
 SHIPPED = ROOT / "studies" / "calibrate_table2.yaml"

@@ -9,10 +9,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from pig_exudyn.analysis import case_metrics
-from pig_exudyn.config import load_parameter_set, resolve_config
-from pig_exudyn.contact import weld_contact_half_width
-from pig_exudyn.simulation import run_case
+from pig_exudyn.analysis.metrics import case_metrics
+from pig_exudyn.config.specs import load_parameter_set, resolve_config
+from pig_exudyn.model.contact import weld_contact_half_width
+from pig_exudyn.simulate.run import run_case
 
 SHORT = {"weld.position": "0.2 m", "solver.end_time": "0.25 s", "drive.velocity": "1.5 m/s"}
 

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 from exudyn.rigidBodyUtilities import InertiaCuboid
 
-from pig_exudyn.model import add_hinged_kelvin, add_sliding_kelvin
+from pig_exudyn.model.builder import add_hinged_kelvin, add_sliding_kelvin
 
 MASS, K, C, X0, END = 1.0, 400.0, 2.0, 0.01, 0.5  # kg, N/m, N s/m, m, s (w = 20 rad/s, zeta = 0.05)
 

@@ -19,13 +19,13 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from pig_exudyn.animation import _tracked_points, ffmpeg_executable
+from pig_exudyn.viz.weld_animation import _tracked_points, ffmpeg_executable
 from pig_exudyn.cli import main
-from pig_exudyn.mode_animation import (INDEX_JSON, INDEX_MD, compute_mode_shapes, mode_coordinates, mode_file_name,
+from pig_exudyn.viz.mode_animation import (INDEX_JSON, INDEX_MD, compute_mode_shapes, mode_coordinates, mode_file_name,
                                        mode_frame_points, parse_mode_list)
 from pig_exudyn.errors import ConfigError
-from pig_exudyn.modes import DISC_KINDS, compute_modes
-from pig_exudyn.study import load_study
+from pig_exudyn.workflows.modes import DISC_KINDS, compute_modes
+from pig_exudyn.config.study import load_study
 
 STUDY = """\
 name: mode_animation_test
@@ -249,7 +249,7 @@ def test_interactive_mode_viewer_runs_through_with_exudyn_windows_suppressed():
     study = str(Path(__file__).resolve().parents[2] / "studies" / "paper_velocity.yaml")
     code = textwrap.dedent(f"""
         import exudyn as exu
-        from pig_exudyn import viewer
+        from pig_exudyn.viz import replay as viewer
         from pig_exudyn.cli import main
         exu.special.userInterface.SuppressAll(True)
         viewer.display_problem = lambda environ=None: None  # pretend a display; nothing opens

@@ -1,7 +1,7 @@
 """Modal analysis in Exudyn: reduced systems against the theory, the full model's modes, the CLI.
 
 Part 1 builds the paper's reduced systems from Exudyn bodies, joints and Kelvin elements (the
-package's own helpers) and compares them with :mod:`pig_exudyn.theory`:
+package's own helpers) and compares them with :mod:`pig_exudyn.analysis.theory`:
 
 * one sealing disc on a fixed hub (Eqs. 10-16): eigenfrequencies;
 * one disc of the PIG passing the bead with the body constrained to axial motion, radial springs
@@ -22,12 +22,12 @@ import numpy as np
 import pytest
 from exudyn.rigidBodyUtilities import RigidBodyInertia
 
-from pig_exudyn import theory as th
-from pig_exudyn.cli_modes import MODES_COMMANDS, add_modes_commands
-from pig_exudyn.config import load_parameter_set, resolve_config
+from pig_exudyn.analysis import theory as th
+from pig_exudyn.cli.modes import MODES_COMMANDS, add_modes_commands
+from pig_exudyn.config.specs import load_parameter_set, resolve_config
 from pig_exudyn.errors import ConfigError
-from pig_exudyn.model import add_hinged_kelvin, add_sliding_kelvin, radial_axis, segment_frame
-from pig_exudyn.modes import (TABLE2_MATCHING, ModeSelector, classify_mode, compute_modes, equilibrium_system,
+from pig_exudyn.model.builder import add_hinged_kelvin, add_sliding_kelvin, radial_axis, segment_frame
+from pig_exudyn.workflows.modes import (TABLE2_MATCHING, ModeSelector, classify_mode, compute_modes, equilibrium_system,
                               linearise, match_table2, nodal_diameter)
 
 CFG = resolve_config(load_parameter_set("paper"))

@@ -7,10 +7,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pig_exudyn import runner
+from pig_exudyn.workflows import study as runner
 from pig_exudyn.cli import main
-from pig_exudyn.study import load_study
-from pig_exudyn.timeseries import COLUMNS, TimeSeries
+from pig_exudyn.config.study import load_study
+from pig_exudyn.results.timeseries import COLUMNS, TimeSeries
 
 # calibrate_*.yaml are calibration files (pig-exudyn calibrate), tested in test_calibration.py
 STUDIES = sorted(p for p in Path(__file__).resolve().parents[2].glob("studies/*.yaml") if not p.name.startswith("calibrate_"))

@@ -13,12 +13,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pig_exudyn.animation import AnimationOptions, animate_case, ffmpeg_executable, frame_geometry, frame_times
+from pig_exudyn.viz.weld_animation import AnimationOptions, animate_case, ffmpeg_executable, frame_geometry, frame_times
 from pig_exudyn.cli import main
-from pig_exudyn.cli_viewer import VIEWER_COMMANDS, add_viewer_commands
+from pig_exudyn.cli.viz import VIEWER_COMMANDS, add_viewer_commands
 from pig_exudyn.errors import ConfigError
-from pig_exudyn.timeseries import TimeSeries
-from pig_exudyn.viewer import load_case
+from pig_exudyn.results.timeseries import TimeSeries
+from pig_exudyn.viz.replay import load_case
 
 STUDY = """\
 name: viewer_test
@@ -120,7 +120,7 @@ def test_a_study_folder_is_refused_with_its_case_names(case_dir, capsys):
 
 VIEW_IN_CHILD = textwrap.dedent("""
     import argparse, sys
-    from pig_exudyn.cli_viewer import VIEWER_COMMANDS, add_viewer_commands
+    from pig_exudyn.cli.viz import VIEWER_COMMANDS, add_viewer_commands
     from pig_exudyn.errors import ConfigError
     parser = argparse.ArgumentParser(prog="pig-exudyn")
     add_viewer_commands(parser.add_subparsers(dest="command", required=True))
@@ -156,7 +156,7 @@ def test_view_runs_through_with_exudyn_windows_suppressed(case_dir):
     """The whole viewer path (rebuild, graphics, settings, SolutionViewer) with Exudyn's UI suppressed."""
     code = textwrap.dedent(f"""
         import exudyn as exu
-        from pig_exudyn import viewer
+        from pig_exudyn.viz import replay as viewer
         exu.special.userInterface.SuppressAll(True)
         viewer.display_problem = lambda environ=None: None  # pretend a display; nothing opens
         viewer.view_case({str(case_dir)!r}, show_contact_forces=True)
@@ -242,7 +242,7 @@ def test_mp4_is_a_valid_video_with_the_expected_frames(case_dir, tmp_path):
 
 
 def _exudyn_can_render() -> bool:
-    from pig_exudyn.viewer import display_problem
+    from pig_exudyn.viz.replay import display_problem
 
     return display_problem() is None or shutil.which("xvfb-run") is not None
 
@@ -260,7 +260,7 @@ def test_exudyn_renderer_under_xvfb(case_dir, tmp_path):
 
 
 def test_auto_renderer_falls_back_to_matplotlib_without_opengl(case_dir, tmp_path, monkeypatch):
-    from pig_exudyn import animation
+    from pig_exudyn.viz import weld_animation as animation
 
     monkeypatch.delenv("DISPLAY", raising=False)
     monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)

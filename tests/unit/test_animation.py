@@ -8,11 +8,11 @@ import math
 import numpy as np
 import pytest
 
-from pig_exudyn.animation import AnimationOptions, GifWriter, frame_times
-from pig_exudyn.cli_viewer import VIEWER_COMMANDS, add_viewer_commands, parse_size, parse_time
-from pig_exudyn.config import load_parameter_set, resolve_config
+from pig_exudyn.viz.weld_animation import AnimationOptions, GifWriter, frame_times
+from pig_exudyn.cli.viz import VIEWER_COMMANDS, add_viewer_commands, parse_size, parse_time
+from pig_exudyn.config.specs import load_parameter_set, resolve_config
 from pig_exudyn.errors import ConfigError
-from pig_exudyn.viewer import bead_height_at, config_from_record, display_problem, revolved_surface
+from pig_exudyn.viz.replay import bead_height_at, config_from_record, display_problem, revolved_surface
 
 
 @pytest.fixture(scope="module")

@@ -3,8 +3,8 @@ from __future__ import annotations
 
 import pytest
 
-from pig_exudyn.claims import FAILS, HOLDS, NOT_APPLICABLE, ClaimThresholds, evaluate_claims, vary_groups
-from pig_exudyn.report_data import com_position
+from pig_exudyn.analysis.claims import FAILS, HOLDS, NOT_APPLICABLE, ClaimThresholds, evaluate_claims, vary_groups
+from pig_exudyn.analysis.case_analysis import com_position
 
 BASE = {"weld.height": 0.002, "solver.step": 5e-5, "solver.end_time": 1.0}
 

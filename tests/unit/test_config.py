@@ -1,4 +1,4 @@
-"""Parameter sets, override layering and validation of `pig_exudyn.config` (no simulation)."""
+"""Parameter sets, override layering and validation of `pig_exudyn.config.specs` (no simulation)."""
 from __future__ import annotations
 
 import dataclasses
@@ -7,7 +7,7 @@ import re
 
 import pytest
 
-from pig_exudyn.config import (DRIVE_MODES, PARAMETER_SPECS, SOLVER_TYPES, PigConfig, available_parameter_sets,
+from pig_exudyn.config.specs import (DRIVE_MODES, PARAMETER_SPECS, SOLVER_TYPES, PigConfig, available_parameter_sets,
                                convert_value, load_parameter_set, resolve_config)
 from pig_exudyn.errors import ConfigError
 

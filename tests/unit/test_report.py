@@ -9,13 +9,13 @@ import numpy as np
 import pytest
 import yaml
 
-from pig_exudyn import report as rep
-from pig_exudyn.claims import NOT_APPLICABLE
-from pig_exudyn.comparison import COMPARE_PEAKS, compare_cases, observed_order
+from pig_exudyn.report import study_report as rep
+from pig_exudyn.analysis.claims import NOT_APPLICABLE
+from pig_exudyn.analysis.comparison import COMPARE_PEAKS, compare_cases, observed_order
 from pig_exudyn.errors import ConfigError
-from pig_exudyn.report_data import QUANTITIES, QUANTITY_BY_KEY
-from pig_exudyn.signals import STANDARD_GRAVITY
-from pig_exudyn.timeseries import COLUMNS, TimeSeries
+from pig_exudyn.analysis.case_analysis import QUANTITIES, QUANTITY_BY_KEY
+from pig_exudyn.analysis.signals import STANDARD_GRAVITY
+from pig_exudyn.results.timeseries import COLUMNS, TimeSeries
 
 STEP, END = 5e-4, 0.5          # [s] 2 kHz, short record: fast tests
 FRONT_HIT, REAR_HIT = 0.25, 0.36  # [s]
@@ -310,7 +310,7 @@ def test_report_of_a_study_whose_cases_all_failed(tmp_path):
 
 
 def test_report_embeds_the_gif_a_case_folder_holds(tmp_path):
-    from pig_exudyn.report import case_animations
+    from pig_exudyn.report.study_report import case_animations
 
     (tmp_path / "caseA").mkdir()
     (tmp_path / "caseA" / "weld_passage.gif").write_bytes(b"GIF89a")

@@ -1,4 +1,4 @@
-"""Signal analysis on synthetic signals with analytic answers (pig_exudyn.signals)."""
+"""Signal analysis on synthetic signals with analytic answers (pig_exudyn.analysis.signals)."""
 from __future__ import annotations
 
 import math
@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from pig_exudyn import signals as sig
+from pig_exudyn.analysis import signals as sig
 
 FS = 1000.0  # [Hz]
 

@@ -1,4 +1,4 @@
-"""Study files (`pig_exudyn.study`): sweeps, explicit cases, --set overrides and bad input (no simulation)."""
+"""Study files (`pig_exudyn.config.study`): sweeps, explicit cases, --set overrides and bad input (no simulation)."""
 from __future__ import annotations
 
 import itertools
@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from pig_exudyn.errors import ConfigError
-from pig_exudyn.study import load_study, parse_cli_overrides
+from pig_exudyn.config.study import load_study, parse_cli_overrides
 
 RTOL = 1e-12
 STUDIES = Path(__file__).resolve().parents[2] / "studies"

@@ -1,4 +1,4 @@
-"""The paper's analytic models (pig_exudyn.theory): Eqs. 10-16 by hand, bead and rod geometry, reduced ODEs.
+"""The paper's analytic models (pig_exudyn.analysis.theory): Eqs. 10-16 by hand, bead and rod geometry, reduced ODEs.
 
 No Exudyn here; the Exudyn counterparts of these systems are in tests/integration/test_modes.py.
 """
@@ -9,9 +9,9 @@ import math
 import numpy as np
 import pytest
 
-from pig_exudyn import theory as th
-from pig_exudyn.config import load_parameter_set, resolve_config
-from pig_exudyn.contact import weld_contact_half_width
+from pig_exudyn.analysis import theory as th
+from pig_exudyn.config.specs import load_parameter_set, resolve_config
+from pig_exudyn.model.contact import weld_contact_half_width
 
 CFG = resolve_config(load_parameter_set("paper"))
 # Table 1 in SI (k3 = 20 N mm/deg, c3 read as 0.01 N mm s/deg, see the paper parameter set)

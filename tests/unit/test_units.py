@@ -1,4 +1,4 @@
-"""Unit strings -> SI floats (`pig_exudyn.units.to_si`): known conversions, every bad-input class, properties."""
+"""Unit strings -> SI floats (`pig_exudyn.config.units.to_si`): known conversions, every bad-input class, properties."""
 from __future__ import annotations
 
 import math
@@ -10,7 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from pig_exudyn.errors import ConfigError
-from pig_exudyn.units import to_si
+from pig_exudyn.config.units import to_si
 
 KEY = "test.key"
 RTOL = 1e-12

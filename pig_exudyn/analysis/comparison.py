@@ -1,0 +1,216 @@
+"""Comparison of solver and parameter settings (a study's ``compare:`` list).
+
+:func:`compare_cases` sets each case against a reference case: relative peak differences, RMS
+differences of the time histories, shifts of the spectral peak, observed convergence orders of
+ladders of solver steps, and the cheapest setting within a tolerance of the reference.
+"""
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+
+from pig_exudyn.analysis.case_analysis import QUANTITY_BY_KEY, values_known, uniform_series
+from pig_exudyn.analysis.signals import amplitude_spectrum, spectral_peak
+from pig_exudyn.results.timeseries import TimeSeries
+
+COMPARE_PEAKS = ("peak_axial_acc_com_g", "peak_vertical_acc_com_g", "peak_pitch_acc_com_deg_s2",
+                 "peak_axial_acc_front_g", "peak_vertical_acc_front_g")
+COMPARE_QUANTITIES = ("axial_com", "vertical_com", "pitch_com", "axial_front", "vertical_front")
+
+
+def case_setting(entry: Mapping[str, Any], key: str, config: Mapping[str, Any] | None = None) -> Any:
+    """Value of dotted ``key`` for a case: its summary parameters, its solver record, or its config.json."""
+    if key in entry.get("parameters", {}):
+        return entry["parameters"][key]
+    section, _, name = key.partition(".")
+    if section == "solver" and name in (entry.get("solver") or {}):
+        return entry["solver"][name]
+    item = (config or {}).get(key)
+    return item.get("value") if isinstance(item, Mapping) else item
+
+
+@dataclass(frozen=True)
+class CompareRow:
+    """One case against the reference case."""
+
+    name: str
+    settings: dict[str, Any]             #: compare key -> value
+    status: str
+    wall_time_s: float | None            #: [s]
+    newton_iterations: int | None
+    steps: int | None
+    peak_rel_diff: dict[str, float]      #: summary peak -> (case - ref) / |ref| [-]
+    rms_rel_diff: dict[str, float]       #: quantity -> RMS(case - ref) / RMS(ref) on the reference grid [-]
+    frequency_shift_hz: dict[str, float]  #: quantity -> amplitude-spectrum peak frequency minus the reference's [Hz]
+
+    @property
+    def max_peak_rel_diff(self) -> float:
+        finite = [abs(v) for v in self.peak_rel_diff.values() if math.isfinite(v)]
+        return max(finite) if finite else math.nan
+
+
+@dataclass(frozen=True)
+class ConvergenceOrder:
+    """Observed order p of a ladder of steps from the differences of consecutive solutions, |f(h_i) - f(h_i+1)| ~ h_i^p."""
+
+    group: str
+    steps_s: tuple[float, ...]       #: [s] coarse to fine
+    metric: str
+    differences: tuple[float, ...]   #: between consecutive steps, coarse to fine
+    order: float
+
+
+@dataclass(frozen=True)
+class Comparison:
+    """The ``compare:`` section of a study."""
+
+    keys: tuple[str, ...]
+    reference: str | None
+    tolerance: float
+    rows: list[CompareRow]
+    orders: list[ConvergenceOrder]
+    recommended: str | None      #: cheapest case within ``tolerance`` of the reference on all peaks
+    resolution_hz: float = math.nan  #: [Hz] amplitude-spectrum resolution of the reference (for the shifts)
+
+
+def _step_of(entry: Mapping[str, Any]) -> float:
+    value = case_setting(entry, "solver.step")
+    return float(value) if value is not None else math.inf
+
+
+def _rms_rel(reference: TimeSeries, other: TimeSeries, column: str) -> float:
+    t = reference.time
+    mask = (t >= other.time[0]) & (t <= other.time[-1])
+    ref = reference[column][mask]
+    diff = np.interp(t[mask], other.time, other[column]) - ref
+    scale = float(np.sqrt(np.mean(ref**2))) if ref.size else 0.0
+    return float(np.sqrt(np.mean(diff**2))) / scale if scale > 0 else math.nan
+
+
+def _peak_frequency(series: TimeSeries, column: str) -> float:
+    series, _ = uniform_series(series)
+    spectrum = amplitude_spectrum(series[column], 1.0 / series.sample_step)
+    return spectral_peak(spectrum.frequency_hz, spectrum.amplitude, fmin_hz=spectrum.resolution_hz).frequency_hz
+
+
+def observed_order(steps: Sequence[float], differences: Sequence[float]) -> float:
+    """Observed convergence order from a ladder of steps [-].
+
+    Parameters
+    ----------
+    steps : sequence of float
+        Steps h_i [s], coarse to fine, one per difference (the coarser step of each pair).
+    differences : sequence of float
+        |f(h_i) - f(h_i+1)| of a result f between consecutive steps. For f = f0 + C h^p and a
+        constant step ratio these are C (1 - r^-p) h_i^p, so the slope of log(difference) over
+        log(step) is p exactly.
+
+    Returns
+    -------
+    float
+        The least-squares slope; NaN with fewer than two positive differences.
+    """
+    pairs = [(h, e) for h, e in zip(steps, differences) if h > 0 and e > 0 and math.isfinite(e)]
+    if len(pairs) < 2:
+        return math.nan
+    h, e = np.log(np.array(pairs)).T
+    return float(np.polyfit(h, e, 1)[0])
+
+
+def _ladders(entries: Sequence[Mapping]) -> dict[str, list[Mapping]]:
+    """Cases that differ only in solver.step (>= 3 distinct steps), coarse to fine, keyed by the rest."""
+    groups: dict[str, list[Mapping]] = {}
+    for entry in entries:
+        rest = {k: v for k, v in entry.get("parameters", {}).items() if k not in ("solver.step", "solver.end_time")}
+        rest.update({f"solver.{k}": v for k, v in (entry.get("solver") or {}).items()
+                     if k not in ("step", "end_time", "output_step")})
+        groups.setdefault(json.dumps(rest, sort_keys=True, default=str), []).append(entry)
+    ladders = {}
+    for members in groups.values():
+        if len({_step_of(m) for m in members}) >= 3:
+            label = ", ".join(f"solver.{k}={v}" for k, v in (members[0].get("solver") or {}).items()
+                              if k in ("type", "spectral_radius"))
+            label = label or members[0]["name"]
+            ladders[label if label not in ladders else f"{label} ({members[0]['name']})"] = \
+                sorted(members, key=_step_of, reverse=True)
+    return ladders
+
+
+def _ladder_orders(label: str, ladder: list[Mapping], series: Mapping[str, TimeSeries] | None) -> list[ConvergenceOrder]:
+    steps = tuple(_step_of(m) for m in ladder)
+    pairs = list(zip(ladder, ladder[1:]))
+    orders = []
+    for metric in COMPARE_PEAKS:
+        if values_known(ladder, metric):
+            diffs = tuple(abs(a[metric] - b[metric]) for a, b in pairs)
+            orders.append(ConvergenceOrder(label, steps, metric, diffs, observed_order(steps[:-1], diffs)))
+    if series and all(m["name"] in series for m in ladder):
+        for key in COMPARE_QUANTITIES:
+            column = QUANTITY_BY_KEY[key].column
+            # relative RMS of each solution against the next finer one, on the finer one's grid
+            diffs = tuple(_rms_rel(series[b["name"]], series[a["name"]], column) for a, b in pairs)
+            orders.append(ConvergenceOrder(label, steps, f"RMS {key}", diffs, observed_order(steps[:-1], diffs)))
+    return orders
+
+
+def compare_cases(entries: Sequence[Mapping[str, Any]], keys: Sequence[str],
+                  series: Mapping[str, TimeSeries] | None = None, *, reference: str | None = None,
+                  tolerance: float = 0.02, configs: Mapping[str, Mapping] | None = None) -> Comparison:
+    """Compare each case with the reference case on the settings named by ``keys``.
+
+    Parameters
+    ----------
+    entries : sequence of mapping
+        Summary case entries.
+    keys : sequence of str
+        The study's ``compare:`` dotted keys (e.g. ``solver.type``, ``solver.step``).
+    series : mapping, optional
+        Case name -> time series; without it RMS differences, spectral shifts and RMS orders are skipped.
+    reference : str, optional
+        Name of the reference case; default the ok case with the finest ``solver.step`` (first listed on ties).
+    tolerance : float
+        [-] largest relative peak difference of a recommended setting.
+    configs : mapping, optional
+        Case name -> config.json, for compare keys the summary does not list.
+
+    Returns
+    -------
+    Comparison
+        Rows per case, observed convergence orders of step ladders, the recommended case.
+    """
+    ok = [e for e in entries if e.get("status") == "ok"]
+    if reference is None and ok:
+        reference = min(ok, key=_step_of)["name"]
+    ref = next((e for e in ok if e["name"] == reference), None)
+    if ref is None:
+        return Comparison(tuple(keys), reference, tolerance, [], [], None)
+    series = series or {}
+    ref_freq = {q: _peak_frequency(series[ref["name"]], QUANTITY_BY_KEY[q].column)
+                for q in COMPARE_QUANTITIES} if ref["name"] in series else {}
+    rows = [_compare_row(e, ref, keys, series, ref_freq, configs or {}) for e in entries]
+    orders = [o for label, ladder in _ladders(ok).items() for o in _ladder_orders(label, ladder, series)]
+    within = [r for r in rows if r.status == "ok" and r.max_peak_rel_diff <= tolerance and r.wall_time_s is not None]
+    recommended = min(within, key=lambda r: r.wall_time_s).name if within else None
+    resolution = 1.0 / (series[ref["name"]].time[-1] - series[ref["name"]].time[0]) if ref["name"] in series else math.nan
+    return Comparison(tuple(keys), reference, tolerance, rows, orders, recommended, resolution)
+
+
+def _compare_row(entry, ref, keys, series, ref_freq, configs) -> CompareRow:
+    name = entry["name"]
+    settings = {k: case_setting(entry, k, configs.get(name)) for k in keys}
+    peaks, rms, shift = {}, {}, {}
+    if entry.get("status") == "ok":
+        for metric in COMPARE_PEAKS:
+            if values_known([entry, ref], metric) and ref[metric]:
+                peaks[metric] = (entry[metric] - ref[metric]) / abs(ref[metric])
+        if name in series and ref["name"] in series:
+            for q in COMPARE_QUANTITIES:
+                column = QUANTITY_BY_KEY[q].column
+                rms[q] = _rms_rel(series[ref["name"]], series[name], column)
+                shift[q] = _peak_frequency(series[name], column) - ref_freq[q]
+    return CompareRow(name, settings, entry.get("status", "?"), entry.get("wall_time_s"),
+                      entry.get("newton_iterations"), entry.get("steps"), peaks, rms, shift)

@@ -1,0 +1,429 @@
+"""Signal analysis of sampled results: uniform-sampling check, spectra, PSD, energy bands, peaks.
+
+Pure functions on numpy arrays; results are frozen dataclasses whose fields carry their units.
+Conventions (the paper's, Sec. 5):
+
+* accelerations are quoted in g, pitch accelerations in deg/s^2;
+* the amplitude spectrum is single-sided and scaled so that a sine of amplitude ``A`` shows ``A``;
+* the power spectral density is Welch's one-sided density of the signal in m/s^2 (or deg/s^2),
+  so its unit is m^2/(Hz s^4) (or deg^2/(Hz s^4));
+* an FFT or PSD is only ever taken of uniformly sampled data (:func:`require_uniform` refuses the
+  rest; :func:`resample_uniform` makes it uniform on request).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import signal as sps
+
+from pig_exudyn.errors import PigError
+
+#: [m/s^2] one g; the same constant as :data:`pig_exudyn.analysis.metrics.STANDARD_GRAVITY`, repeated here
+#: so that signal analysis does not import the Exudyn-bound simulation modules.
+STANDARD_GRAVITY = 9.80665
+#: [deg/rad]
+DEG_PER_RAD = 180.0 / math.pi
+
+
+class SamplingError(PigError):
+    """A signal is not uniformly sampled (or too short) for the requested analysis."""
+
+
+# ---------------------------------------------------------------- sampling
+
+
+def require_uniform(time: np.ndarray, rtol: float = 1e-6) -> float:
+    """Return the sampling step of ``time`` [s]; raise if the samples are not uniformly spaced.
+
+    Parameters
+    ----------
+    time : ndarray
+        Sample times [s], increasing.
+    rtol : float
+        Largest allowed relative deviation of any step from the median step [-].
+
+    Returns
+    -------
+    float
+        The (median) sampling step [s].
+
+    Raises
+    ------
+    SamplingError
+        Fewer than two samples, a non-increasing time, or a step off the median by more than ``rtol``.
+    """
+    time = np.asarray(time, dtype=float)
+    if time.size < 2:
+        raise SamplingError(f"{time.size} sample(s): a spectrum needs at least two")
+    steps = np.diff(time)
+    step = float(np.median(steps))
+    if step <= 0.0 or np.any(steps <= 0.0):
+        raise SamplingError("sample times must increase strictly")
+    worst = float(np.max(np.abs(steps - step))) / step
+    if worst > rtol:
+        raise SamplingError(f"non-uniform sampling: a step deviates {worst:.3g} (relative) from the median "
+                            f"{step:.6g} s (allowed {rtol:.1e}); resample first (resample_uniform)")
+    return step
+
+
+def resample_uniform(time: np.ndarray, values: np.ndarray, step: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Linearly interpolate ``values`` onto a uniform grid from ``time[0]`` to ``time[-1]``.
+
+    Parameters
+    ----------
+    time : ndarray
+        Sample times [s], increasing, possibly non-uniform.
+    values : ndarray
+        Samples, same length as ``time`` [any unit].
+    step : float, optional
+        Grid step [s]; default the median step of ``time``.
+
+    Returns
+    -------
+    (ndarray, ndarray)
+        Uniform grid [s] and the interpolated values [same unit].
+    """
+    time = np.asarray(time, dtype=float)
+    step = float(np.median(np.diff(time))) if step is None else float(step)
+    count = int(math.floor((time[-1] - time[0]) / step + 1e-9)) + 1
+    grid = time[0] + step * np.arange(count)
+    return grid, np.interp(grid, time, values)
+
+
+def sample_at_rate(time: np.ndarray, values: np.ndarray, rate_hz: float) -> tuple[np.ndarray, np.ndarray]:
+    """Read a signal at a coarser output rate, without filtering, as a solver's output does.
+
+    The output times are ``time[0] + k / rate_hz``; a value is the (linearly interpolated) signal
+    at that instant, so a spike between two output times is simply missed (and its energy aliases).
+
+    Parameters
+    ----------
+    time : ndarray
+        Sample times [s], increasing.
+    values : ndarray
+        Samples [any unit].
+    rate_hz : float
+        Output rate [Hz], e.g. the paper's 250 steps per second (Sec. 4.2).
+
+    Returns
+    -------
+    (ndarray, ndarray)
+        Output times [s] and values [same unit].
+    """
+    if rate_hz <= 0.0:
+        raise SamplingError(f"output rate {rate_hz} Hz must be positive")
+    return resample_uniform(time, values, step=1.0 / rate_hz)
+
+
+# ---------------------------------------------------------------- results
+
+
+@dataclass(frozen=True)
+class SpectralPeak:
+    """One peak of a spectrum."""
+
+    frequency_hz: float  #: [Hz]
+    value: float         #: [unit of the spectrum]
+
+
+@dataclass(frozen=True)
+class EnergyBand:
+    """The frequency band that holds a share of a spectrum's energy."""
+
+    low_hz: float   #: [Hz]
+    high_hz: float  #: [Hz]
+    share: float    #: [-] requested share of the energy (the band holds at least this)
+    method: str     #: "narrowest" (shortest band) or "central" (equal tails)
+
+
+@dataclass(frozen=True)
+class Spectrum:
+    """Single-sided amplitude spectrum of a uniformly sampled signal."""
+
+    frequency_hz: np.ndarray  #: [Hz] 0 ... Nyquist
+    amplitude: np.ndarray     #: [unit] a sine of amplitude A shows A
+    unit: str                 #: unit of ``amplitude`` (the signal's unit)
+    sample_rate_hz: float     #: [Hz]
+    resolution_hz: float      #: [Hz] bin spacing, sample_rate / samples
+    samples: int              #: signal length [-]
+    window: str               #: scipy window name
+
+    @property
+    def nyquist_hz(self) -> float:
+        """Half the sampling rate [Hz]."""
+        return 0.5 * self.sample_rate_hz
+
+
+@dataclass(frozen=True)
+class PsdResult:
+    """One-sided power spectral density (Welch)."""
+
+    frequency_hz: np.ndarray  #: [Hz]
+    density: np.ndarray       #: [unit^2/Hz]
+    unit: str                 #: unit of ``density``, e.g. "m^2/(Hz s^4)"
+    sample_rate_hz: float     #: [Hz]
+    resolution_hz: float      #: [Hz] sample_rate / segment_samples
+    samples: int              #: signal length [-]
+    window: str               #: scipy window name
+    segment_samples: int      #: Welch segment length [-]
+    overlap_samples: int      #: Welch segment overlap [-]
+
+
+@dataclass(frozen=True)
+class PeakEvent:
+    """Extreme values of a signal inside one time window (a disc's weld passage or the whole record)."""
+
+    event: str          #: "record", "front disc" or "rear disc"
+    start_s: float      #: [s] window start
+    end_s: float        #: [s] window end
+    max_value: float    #: [unit]
+    max_time_s: float   #: [s]
+    min_value: float    #: [unit]
+    min_time_s: float   #: [s]
+    unit: str
+
+    @property
+    def peak_abs(self) -> float:
+        """Largest magnitude in the window [unit]."""
+        return max(abs(self.max_value), abs(self.min_value))
+
+    @property
+    def peak_abs_time_s(self) -> float:
+        """Time of the largest magnitude [s]."""
+        return self.max_time_s if abs(self.max_value) >= abs(self.min_value) else self.min_time_s
+
+
+# ---------------------------------------------------------------- spectra
+
+
+def amplitude_spectrum(values: np.ndarray, sample_rate_hz: float, *, unit: str = "", window: str = "boxcar",
+                       detrend: bool = True) -> Spectrum:
+    """Single-sided amplitude spectrum, scaled so that a sine of amplitude ``A`` shows ``A``.
+
+    Parameters
+    ----------
+    values : ndarray
+        Uniformly sampled signal [unit].
+    sample_rate_hz : float
+        Sampling rate [Hz].
+    unit : str
+        Unit of the signal (and of the amplitudes).
+    window : str
+        scipy window name; the amplitude is divided by the window's coherent gain.
+    detrend : bool
+        Remove the mean first (the DC bin then holds no offset).
+
+    Returns
+    -------
+    Spectrum
+    """
+    values = np.asarray(values, dtype=float)
+    n = values.size
+    if n < 2:
+        raise SamplingError(f"{n} sample(s): a spectrum needs at least two")
+    if detrend:
+        values = values - np.mean(values)
+    weights = sps.get_window(window, n, fftbins=True)
+    amplitude = np.abs(np.fft.rfft(values * weights)) / np.sum(weights)
+    amplitude[1:] *= 2.0
+    if n % 2 == 0:
+        amplitude[-1] /= 2.0  # the Nyquist bin has no mirror image
+    frequency = np.fft.rfftfreq(n, d=1.0 / sample_rate_hz)
+    return Spectrum(frequency, amplitude, unit, float(sample_rate_hz), float(sample_rate_hz) / n, n, window)
+
+
+def power_spectral_density(values: np.ndarray, sample_rate_hz: float, *, unit: str = "", window: str = "hann",
+                           segment_s: float = 0.25, overlap: float = 0.5) -> PsdResult:
+    """One-sided PSD by Welch's method (``scipy.signal.welch``, mean removed per segment).
+
+    Parameters
+    ----------
+    values : ndarray
+        Uniformly sampled signal [u].
+    sample_rate_hz : float
+        Sampling rate [Hz].
+    unit : str
+        Unit of the density, e.g. ``"m^2/(Hz s^4)"`` for an acceleration in m/s^2.
+    window : str
+        scipy window name.
+    segment_s : float
+        Segment length [s]; cut to the signal length if longer.
+    overlap : float
+        Overlap of consecutive segments as a fraction of the segment [-], 0 <= overlap < 1.
+
+    Returns
+    -------
+    PsdResult
+        Density in [u^2/Hz].
+    """
+    values = np.asarray(values, dtype=float)
+    if not 0.0 <= overlap < 1.0:
+        raise SamplingError(f"overlap {overlap} must be in [0, 1)")
+    nperseg = int(min(values.size, max(2, round(segment_s * sample_rate_hz))))
+    noverlap = int(min(nperseg - 1, round(overlap * nperseg)))
+    frequency, density = sps.welch(values, fs=sample_rate_hz, window=window, nperseg=nperseg, noverlap=noverlap,
+                                   detrend="constant", scaling="density", return_onesided=True)
+    return PsdResult(frequency, density, unit, float(sample_rate_hz), float(sample_rate_hz) / nperseg,
+                     values.size, window, nperseg, noverlap)
+
+
+def spectral_peak(frequency_hz: np.ndarray, values: np.ndarray, *, fmin_hz: float = 0.0,
+                  fmax_hz: float = math.inf) -> SpectralPeak:
+    """Largest value of a spectrum in ``[fmin_hz, fmax_hz]`` and its frequency [Hz]."""
+    mask = (frequency_hz >= fmin_hz) & (frequency_hz <= fmax_hz)
+    if not mask.any():
+        return SpectralPeak(math.nan, math.nan)
+    i = int(np.argmax(np.where(mask, values, -np.inf)))
+    return SpectralPeak(float(frequency_hz[i]), float(values[i]))
+
+
+def spectral_peaks(frequency_hz: np.ndarray, values: np.ndarray, count: int, *,
+                   min_separation_hz: float = 10.0) -> list[SpectralPeak]:
+    """The ``count`` highest local maxima at least ``min_separation_hz`` apart, in order of frequency.
+
+    Parameters
+    ----------
+    frequency_hz : ndarray
+        Uniform frequency axis [Hz].
+    values : ndarray
+        Spectrum [unit].
+    count : int
+        Number of peaks wanted; fewer are returned if the spectrum has fewer.
+    min_separation_hz : float
+        Smallest distance between two reported peaks [Hz].
+
+    Returns
+    -------
+    list of SpectralPeak
+        Sorted by increasing frequency (the paper's "first peak", "second peak").
+    """
+    step = float(frequency_hz[1] - frequency_hz[0]) if frequency_hz.size > 1 else 1.0
+    distance = max(1, int(round(min_separation_hz / step)))
+    index, _ = sps.find_peaks(values, distance=distance)
+    best = sorted(index, key=lambda i: values[i], reverse=True)[:count]
+    return [SpectralPeak(float(frequency_hz[i]), float(values[i])) for i in sorted(best)]
+
+
+def fundamental_frequency(spectrum: Spectrum, rel_height: float = 0.1) -> float:
+    """Lowest local maximum of the amplitude spectrum above DC reaching ``rel_height`` of its maximum [Hz].
+
+    For a pulse train (two discs passing the weld) this is the repetition frequency; for a sine its
+    frequency. NaN if there is no such peak.
+    """
+    if spectrum.amplitude.size < 3:
+        return math.nan
+    amplitude = spectrum.amplitude.copy()
+    amplitude[0] = amplitude[1]  # the first bin above DC is a peak only if it rises from its neighbours
+    top = float(np.max(amplitude[1:]))
+    if top <= 0.0:
+        return math.nan
+    index, _ = sps.find_peaks(np.concatenate([amplitude, [0.0]]), height=rel_height * top)
+    return float(spectrum.frequency_hz[index[0]]) if index.size else math.nan
+
+
+def energy_band(frequency_hz: np.ndarray, power: np.ndarray, share: float = 0.8,
+                method: str = "narrowest") -> EnergyBand:
+    """The frequency band that holds ``share`` of the energy of a spectrum.
+
+    Parameters
+    ----------
+    frequency_hz : ndarray
+        Uniform frequency axis [Hz].
+    power : ndarray
+        Energy per bin: a PSD, or the squared amplitude spectrum [any unit].
+    share : float
+        Share of the total energy the band must hold, 0 < share <= 1 [-].
+    method : str
+        ``"narrowest"``: the shortest run of bins holding the share (where the energy is "mainly
+        distributed"); ``"central"``: cut ``(1 - share) / 2`` of the energy off each end.
+
+    Returns
+    -------
+    EnergyBand
+        Edges at bin centres [Hz]; NaN edges for a spectrum without energy.
+    """
+    if not 0.0 < share <= 1.0:
+        raise SamplingError(f"energy share {share} must be in (0, 1]")
+    cumulative = np.cumsum(np.clip(np.asarray(power, dtype=float), 0.0, None))
+    total = cumulative[-1] if cumulative.size else 0.0
+    if total <= 0.0:
+        return EnergyBand(math.nan, math.nan, share, method)
+    target = share * total * (1.0 - 1e-12)  # a share of 1 must not fail on rounding
+    if method == "central":
+        tail = 0.5 * (total - target)
+        low = int(np.searchsorted(cumulative, tail, side="right"))
+        high = int(np.searchsorted(cumulative, total - tail, side="left"))
+    elif method == "narrowest":
+        before = np.concatenate([[0.0], cumulative[:-1]])  # energy below each start bin
+        ends = np.searchsorted(cumulative, before + target, side="left")
+        valid = ends < cumulative.size
+        widths = np.where(valid, ends - np.arange(cumulative.size), np.iinfo(np.int64).max)
+        ties = np.flatnonzero(widths == widths.min())  # on a smooth peak many starts give the same width:
+        held = cumulative[ends[ties]] - before[ties]      # take the one that holds the most energy
+        low = int(ties[np.argmax(held)])
+        high = int(ends[low])
+    else:
+        raise SamplingError(f"unknown energy band method {method!r}; use 'narrowest' or 'central'")
+    high = min(high, cumulative.size - 1)
+    return EnergyBand(float(frequency_hz[low]), float(frequency_hz[high]), share, method)
+
+
+def energy_share_below(frequency_hz: np.ndarray, power: np.ndarray, fmax_hz: float) -> float:
+    """Share of a spectrum's energy at frequencies up to ``fmax_hz`` [-] (NaN without energy)."""
+    power = np.clip(np.asarray(power, dtype=float), 0.0, None)
+    total = float(np.sum(power))
+    return float(np.sum(power[frequency_hz <= fmax_hz])) / total if total > 0.0 else math.nan
+
+
+# ---------------------------------------------------------------- peaks
+
+
+def peak_event(time: np.ndarray, values: np.ndarray, start_s: float, end_s: float, *, event: str = "record",
+               unit: str = "") -> PeakEvent | None:
+    """Maximum and minimum of ``values`` for ``start_s <= time <= end_s`` and their times.
+
+    Returns
+    -------
+    PeakEvent or None
+        None if no sample lies in the window.
+    """
+    mask = (time >= start_s) & (time <= end_s)
+    if not mask.any():
+        return None
+    t, v = time[mask], values[mask]
+    i, j = int(np.argmax(v)), int(np.argmin(v))
+    return PeakEvent(event, float(start_s), float(end_s), float(v[i]), float(t[i]), float(v[j]), float(t[j]), unit)
+
+
+def disc_event_windows(end_s: float, front_start_s: float | None, rear_start_s: float | None,
+                       margin_s: float = 0.005) -> dict[str, tuple[float, float]]:
+    """Time windows that attribute the response to the disc that caused it.
+
+    The front-disc window runs from ``margin_s`` before the front disc reaches the weld to
+    ``margin_s`` before the rear disc does (it holds the front pulse and its ringing); the
+    rear-disc window from there to the end of the record.
+
+    Parameters
+    ----------
+    end_s : float
+        End of the record [s].
+    front_start_s, rear_start_s : float or None
+        When each disc first touches the weld [s]; None if it never does.
+    margin_s : float
+        Lead before each contact [s].
+
+    Returns
+    -------
+    dict
+        ``{"front disc": (start, end), "rear disc": (start, end)}`` [s], only the discs that touch.
+    """
+    windows: dict[str, tuple[float, float]] = {}
+    rear = None if rear_start_s is None else max(0.0, rear_start_s - margin_s)
+    if front_start_s is not None:
+        front = max(0.0, front_start_s - margin_s)
+        windows["front disc"] = (front, end_s if rear is None else rear)
+    if rear is not None:
+        windows["rear disc"] = (rear, end_s)
+    return windows

@@ -1,0 +1,109 @@
+"""Command line: ``pig-exudyn validate|run STUDY.yaml``.
+
+Each subcommand parses its options and calls the public API. Exit codes: 0 success, 1 a simulation
+failed (the other cases still ran), 2 bad input (one line on stderr, no traceback unless --debug).
+"""
+from __future__ import annotations
+
+import argparse
+import logging
+import sys
+from pathlib import Path
+
+from pig_exudyn.cli.modes import MODES_COMMANDS, add_modes_commands
+from pig_exudyn.cli.viz import VIEWER_COMMANDS, add_viewer_commands
+from pig_exudyn.errors import ConfigError, PigError
+from pig_exudyn.config.study import load_study, parse_cli_overrides
+
+log = logging.getLogger("pig_exudyn")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="pig-exudyn", description="PIG girth-weld studies with Exudyn")
+    parser.add_argument("--debug", action="store_true", help="show tracebacks")
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    validate = sub.add_parser("validate", help="check a study file without running it")
+    validate.add_argument("study", type=Path)
+    validate.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
+
+    run = sub.add_parser("run", help="run every case of a study")
+    run.add_argument("study", type=Path)
+    run.add_argument("--out", type=Path, default=None, help="result folder (default results/<name>)")
+    run.add_argument("--force", action="store_true", help="replace an existing result folder")
+    run.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
+                     help="override a dotted key for every case, e.g. --set solver.end_time='0.1 s'")
+    run.add_argument("--jobs", type=int, default=1, help="cases run in parallel (one process each)")
+    run.add_argument("--no-progress", action="store_true", help="no progress bars")
+    run.add_argument("--solution", action="store_true",
+                     help="also write an Exudyn solution file per case (same as --set output.solution_file=true)")
+
+    report = sub.add_parser("report", help="write report.md/report.html of a result folder (no simulation)")
+    report.add_argument("result_dir", type=Path)
+    report.add_argument("--option", dest="options", action="append", default=[], metavar="KEY=VALUE",
+                        help="report option (pig_exudyn.report.study_report.ReportOptions), e.g. --option psd_segment_s=0.5")
+    add_viewer_commands(sub)
+    add_modes_commands(sub)
+    return parser
+
+
+def cmd_validate(args: argparse.Namespace) -> int:
+    study = load_study(args.study, parse_cli_overrides(args.overrides))
+    print(f"{args.study}: valid, {len(study.cases)} case(s): {', '.join(c.name for c in study.cases)}")
+    return 0
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    from pig_exudyn.workflows.study import run_study  # heavy imports (exudyn) only when running
+
+    overrides = parse_cli_overrides(args.overrides)
+    if args.solution:
+        overrides["output.solution_file"] = True
+    study = load_study(args.study, overrides)
+    if args.jobs < 1:
+        raise ConfigError(f"{args.jobs} is out of range; must be >= 1", key="--jobs")
+    out = args.out or Path("results") / study.name
+    summary = run_study(study, out, force=args.force, jobs=args.jobs,
+                        show_progress=not args.no_progress and sys.stderr.isatty())
+    failed = [c for c in summary["cases"] if c["status"] != "ok"]
+    for case in failed:
+        print(f"pig-exudyn: case {case['name']} failed: {case['error']}", file=sys.stderr)
+    print(f"{study.name}: {len(summary['cases']) - len(failed)}/{len(summary['cases'])} case(s) ok -> {out}")
+    return 1 if failed else 0
+
+
+def cmd_report(args: argparse.Namespace) -> int:
+    from pig_exudyn.report.study_report import write_report  # matplotlib and jinja2 only when reporting
+
+    written = write_report(args.result_dir, parse_cli_overrides(args.options))
+    print(f"report: {written['html']} ({len(written['figures'])} figures)")
+    return 0
+
+
+COMMANDS = {"validate": cmd_validate, "run": cmd_run, "report": cmd_report, **VIEWER_COMMANDS, **MODES_COMMANDS}
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point; returns the exit code instead of exiting (testable in-process)."""
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:  # argparse exits 2 on bad usage, 0 on --help
+        return int(exc.code or 0)
+    logging.basicConfig(level=logging.INFO, format="%(message)s", stream=sys.stderr)
+    try:
+        return COMMANDS[args.command](args)
+    except ConfigError as exc:
+        if args.debug:
+            raise
+        print(f"pig-exudyn: error: {' '.join(str(exc).splitlines())}", file=sys.stderr)  # always one line
+        return 2
+    except PigError as exc:
+        if args.debug:
+            raise
+        print(f"pig-exudyn: simulation error: {exc}", file=sys.stderr)
+        return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,69 @@
+"""Command line: ``pig-exudyn modes STUDY.yaml`` and ``pig-exudyn calibrate CALIBRATION.yaml``.
+
+Thin handlers over :mod:`pig_exudyn.workflows.modes` and :mod:`pig_exudyn.workflows.calibrate`, registered on the
+main parser's subparsers by :func:`add_modes_commands`; :data:`MODES_COMMANDS` maps the command
+names to their handlers. Bad input raises :class:`pig_exudyn.errors.ConfigError` (exit 2 in the
+main CLI); a failed case or model evaluation gives exit 1.
+"""
+from __future__ import annotations
+
+import argparse
+import logging
+import sys
+from pathlib import Path
+
+from pig_exudyn.errors import ConfigError
+
+log = logging.getLogger("pig_exudyn")
+
+
+def add_modes_commands(subparsers) -> None:
+    """Register ``modes`` and ``calibrate`` on an ``argparse`` subparsers object."""
+    modes = subparsers.add_parser("modes", help="eigenfrequencies and classified mode shapes of every case")
+    modes.add_argument("study", type=Path)
+    modes.add_argument("--out", type=Path, default=None, help="result folder (default results/<name>_modes)")
+    modes.add_argument("--force", action="store_true", help="replace an existing result folder")
+    modes.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
+                       help="override a dotted key for every case")
+    modes.add_argument("--no-sliding", action="store_true", help="skip the damped modes at steady sliding")
+
+    calibrate = subparsers.add_parser("calibrate", help="fit unstated parameters to the paper's numbers")
+    calibrate.add_argument("calibration", type=Path)
+    calibrate.add_argument("--out", type=Path, default=None, help="report folder (default results/<name>_calibration)")
+    calibrate.add_argument("--jobs", type=int, default=1, help="worker processes, one model evaluation each")
+    calibrate.add_argument("--force", action="store_true", help="replace an existing report folder and parameter set")
+    calibrate.add_argument("--parameters-dir", type=Path, default=None,
+                           help="folder for the new parameter set (default: the package's, loadable by name)")
+
+
+def cmd_modes(args: argparse.Namespace) -> int:
+    from pig_exudyn.workflows.modes import run_modes_study
+    from pig_exudyn.config.study import load_study, parse_cli_overrides
+
+    study = load_study(args.study, parse_cli_overrides(args.overrides))
+    out = args.out or Path("results") / f"{study.name}_modes"
+    summary = run_modes_study(study, out, force=args.force, sliding=not args.no_sliding)
+    failed = [c for c in summary["cases"] if c["status"] != "ok"]
+    for case in failed:
+        print(f"pig-exudyn: case {case['name']} failed: {case['error']}", file=sys.stderr)
+    print(f"{study.name}: modes of {len(summary['cases']) - len(failed)}/{len(summary['cases'])} case(s) -> {out}")
+    return 1 if failed else 0
+
+
+def cmd_calibrate(args: argparse.Namespace) -> int:
+    from pig_exudyn.workflows.calibrate import calibrate, check_outputs, load_calibration, parameter_directory, write_calibration
+
+    if args.jobs < 1:
+        raise ConfigError(f"{args.jobs} is out of range; must be >= 1", key="--jobs")
+    spec = load_calibration(args.calibration)
+    out = args.out or Path("results") / f"{spec.name}_calibration"
+    parameter_dir = args.parameters_dir or parameter_directory()
+    check_outputs(out, Path(parameter_dir) / f"{spec.name}.yaml", args.force)  # before the work, not after
+    result = calibrate(spec, jobs=args.jobs, progress=log.info)
+    path = write_calibration(result, out, parameter_dir, force=args.force)
+    print(f"{spec.name}: {result.evaluations} evaluations, weighted rms residual {100 * result.weighted_rms():.2f} % "
+          f"-> {path}, report {out}")
+    return 0
+
+
+MODES_COMMANDS = {"modes": cmd_modes, "calibrate": cmd_calibrate}

@@ -1,0 +1,401 @@
+"""Validated, SI-only configuration of one PIG simulation case.
+
+A case is described by dotted keys (``disc.k_radial``, ``solver.step`` ...). Their values come from a
+named parameter set (package data, each value with unit and source), then from the study's ``set``,
+then from the case's own overrides. :func:`resolve_config` checks every key against
+:data:`PARAMETER_SPECS` (unknown keys, units, ranges, cross-field rules) and returns a frozen
+:class:`PigConfig` in SI units.
+"""
+from __future__ import annotations
+
+import dataclasses
+import difflib
+import hashlib
+import json
+import math
+import numbers
+from dataclasses import dataclass
+from importlib import resources
+from typing import Any, Mapping
+
+import yaml
+
+from pig_exudyn.errors import ConfigError
+from pig_exudyn.config.units import to_si
+
+
+@dataclass(frozen=True)
+class ParamSpec:
+    """What a dotted key accepts.
+
+    ``kind`` is ``"quantity"`` (float converted to ``unit``), ``"int"``, ``"bool"`` or ``"choice"``.
+    ``minimum``/``maximum`` are SI bounds; ``exclusive_minimum`` forbids the bound itself.
+    """
+
+    kind: str
+    unit: str = ""
+    minimum: float | None = None
+    maximum: float | None = None
+    exclusive_minimum: bool = False
+    choices: tuple[str, ...] = ()
+
+
+def _q(unit: str, minimum: float | None = None, maximum: float | None = None, *, positive: bool = False) -> ParamSpec:
+    return ParamSpec("quantity", unit, 0.0 if positive else minimum, maximum, exclusive_minimum=positive)
+
+
+SOLVER_TYPES = ("generalized_alpha", "trapezoidal")
+DRIVE_MODES = ("paper", "velocity", "constant_force")
+LINEAR_SOLVERS = ("sparse", "dense")
+
+#: Every dotted key a study may set, with its SI unit and physical range.
+PARAMETER_SPECS: dict[str, ParamSpec] = {
+    "body.mass": _q("kg", positive=True),
+    "body.length": _q("m", positive=True),
+    "body.inertia_axial": _q("kg*m^2", positive=True),
+    "body.inertia_transverse": _q("kg*m^2", positive=True),
+    "body.com_offset": _q("m"),
+    "body.front_mark": _q("m"),
+    "pipe.inner_diameter": _q("m", positive=True),
+    "weld.height": _q("m", 0.0),
+    "weld.length": _q("m", positive=True),
+    "weld.position": _q("m"),
+    "disc.segments": ParamSpec("int", minimum=3, maximum=64),
+    "disc.front_position": _q("m"),
+    "disc.rear_position": _q("m"),
+    "disc.interference": _q("m", 0.0),
+    "disc.rod_length": _q("m", positive=True),
+    "disc.block_mass": _q("kg", positive=True),
+    "disc.rod_mass": _q("kg", positive=True),
+    "disc.rod_thickness": _q("m", positive=True),
+    "disc.k_radial": _q("N/m", positive=True),
+    "disc.c_radial": _q("N*s/m", 0.0),
+    "disc.k_axial": _q("N*m/rad", positive=True),
+    "disc.c_axial": _q("N*m*s/rad", 0.0),
+    "disc.k_circumferential": _q("N/m", 0.0),
+    "disc.c_circumferential": _q("N*s/m", 0.0),
+    "contact.tip_radius": _q("m", positive=True),
+    "contact.stiffness": _q("N/m", positive=True),
+    "contact.damping": _q("N*s/m", 0.0),
+    "contact.mu_static": _q("", 0.0, 2.0),
+    "contact.mu_dynamic": _q("", 0.0, 2.0),
+    "contact.stribeck_velocity": _q("m/s", positive=True),
+    "contact.regularization_velocity": _q("m/s", positive=True),
+    "drive.mode": ParamSpec("choice", choices=DRIVE_MODES),
+    "drive.velocity": _q("m/s", positive=True),
+    "drive.force": _q("N"),
+    "drive.pulse_amplitude": _q("N"),
+    "drive.gain_velocity": _q("N*s/m", 0.0),
+    "drive.gain_position": _q("N/m", 0.0),
+    "environment.gravity": _q("m/s^2", 0.0),
+    "solver.type": ParamSpec("choice", choices=SOLVER_TYPES),
+    "solver.spectral_radius": _q("", 0.0, 1.0),
+    "solver.step": _q("s", positive=True),
+    "solver.end_time": _q("s", positive=True),
+    "solver.output_step": _q("s", 0.0),
+    "solver.newton_relative_tolerance": _q("", positive=True),
+    "solver.newton_absolute_tolerance": _q("", positive=True),
+    "solver.linear_solver": ParamSpec("choice", choices=LINEAR_SOLVERS),
+    "solver.newton_contractivity": _q("", 0.0, 1.0, positive=True),
+    "output.solution_file": ParamSpec("bool"),
+    "output.solution_write_period": _q("s", 0.0),
+}
+
+
+@dataclass(frozen=True)
+class BodyConfig:
+    mass: float                #: [kg]
+    length: float              #: [m]
+    inertia_axial: float       #: [kg m^2] about the pipe axis x
+    inertia_transverse: float  #: [kg m^2] about y (pitch) and z (yaw)
+    com_offset: float          #: [m] centre of mass ahead of the geometric centre
+    front_mark: float          #: [m] front mark point ahead of the geometric centre
+
+
+@dataclass(frozen=True)
+class PipeConfig:
+    inner_diameter: float  #: [m]
+
+    @property
+    def radius(self) -> float:
+        """Inner radius [m]."""
+        return 0.5 * self.inner_diameter
+
+
+@dataclass(frozen=True)
+class WeldConfig:
+    height: float    #: [m] bead height h above the wall
+    length: float    #: [m] bead length L along the pipe
+    position: float  #: [m] axial position of the bead crest
+
+    @property
+    def equivalent_radius(self) -> float:
+        """Radius R_w = (L^2/4 + h^2)/(2h) of the circular arc through the bead (paper Eq. 17) [m]."""
+        return (0.25 * self.length**2 + self.height**2) / (2.0 * self.height) if self.height > 0 else math.inf
+
+
+@dataclass(frozen=True)
+class DiscConfig:
+    segments: int
+    front_position: float     #: [m] hinge plane ahead of the geometric centre
+    rear_position: float      #: [m]
+    interference: float       #: [m] free tip radius minus pipe radius
+    rod_length: float         #: [m] hinge to tip-sphere centre
+    block_mass: float         #: [kg]
+    rod_mass: float           #: [kg]
+    rod_thickness: float      #: [m]
+    k_radial: float           #: [N/m] k1
+    c_radial: float           #: [N s/m] c1
+    k_axial: float            #: [N m/rad] k3
+    c_axial: float            #: [N m s/rad] c3
+    k_circumferential: float  #: [N/m] k2
+    c_circumferential: float  #: [N s/m] c2
+
+
+@dataclass(frozen=True)
+class ContactConfig:
+    tip_radius: float               #: [m]
+    stiffness: float                #: [N/m]
+    damping: float                  #: [N s/m]
+    mu_static: float                #: [-]
+    mu_dynamic: float               #: [-]
+    stribeck_velocity: float        #: [m/s]
+    regularization_velocity: float  #: [m/s]
+
+
+@dataclass(frozen=True)
+class DriveConfig:
+    mode: str
+    velocity: float         #: [m/s] motion velocity (initial and, in velocity mode, held)
+    force: float            #: [N] extra force over the steady friction (constant_force mode)
+    pulse_amplitude: float  #: [N] triangular pulses at the weld (paper mode)
+    gain_velocity: float    #: [N s/m]
+    gain_position: float    #: [N/m]
+
+
+@dataclass(frozen=True)
+class EnvironmentConfig:
+    gravity: float  #: [m/s^2] acting in -z
+
+
+@dataclass(frozen=True)
+class SolverConfig:
+    type: str
+    spectral_radius: float
+    step: float                       #: [s]
+    end_time: float                   #: [s]
+    output_step: float                #: [s], 0 = every step
+    newton_relative_tolerance: float
+    newton_absolute_tolerance: float
+    linear_solver: str
+    newton_contractivity: float  #: modified Newton refreshes its Jacobian when an iteration contracts less
+
+
+@dataclass(frozen=True)
+class OutputConfig:
+    solution_file: bool            #: write an Exudyn solution file (binary) for the viewer
+    solution_write_period: float   #: [s], 0 = every step
+
+
+@dataclass(frozen=True)
+class PigConfig:
+    """The resolved, SI configuration of one case."""
+
+    body: BodyConfig
+    pipe: PipeConfig
+    weld: WeldConfig
+    disc: DiscConfig
+    contact: ContactConfig
+    drive: DriveConfig
+    environment: EnvironmentConfig
+    solver: SolverConfig
+    output: OutputConfig
+
+    @property
+    def hinge_radius(self) -> float:
+        """Radius of the block/rod hinges in the unloaded disc [m] (tip sphere touches R + interference)."""
+        return self.pipe.radius + self.disc.interference - self.contact.tip_radius - self.disc.rod_length
+
+    def flat(self) -> dict[str, Any]:
+        """Dotted key -> SI value."""
+        return {f"{section}.{name}": value
+                for section, fields in dataclasses.asdict(self).items() for name, value in fields.items()}
+
+    def config_hash(self) -> str:
+        """Short SHA-256 of the resolved values, to trace a result to its configuration."""
+        text = json.dumps(self.flat(), sort_keys=True)
+        return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+    def replace(self, **dotted: Any) -> "PigConfig":
+        """A copy with some SI values replaced (dotted keys), validated again."""
+        values = self.flat()
+        for key, value in dotted.items():
+            if key not in values:
+                raise ConfigError(_unknown_key_message(key), key=key)
+            values[key] = _check_si_value(key, value, source="replace()")
+        return _build_config(values, source="replace()")
+
+
+_SECTIONS = {"body": BodyConfig, "pipe": PipeConfig, "weld": WeldConfig, "disc": DiscConfig,
+             "contact": ContactConfig, "drive": DriveConfig, "environment": EnvironmentConfig,
+             "solver": SolverConfig, "output": OutputConfig}
+
+
+# ---------------------------------------------------------------- parameter sets
+
+
+def available_parameter_sets() -> list[str]:
+    """Names of the parameter sets shipped as package data."""
+    folder = resources.files("pig_exudyn.config") / "parameters"
+    return sorted(p.name[:-5] for p in folder.iterdir() if p.name.endswith(".yaml"))
+
+
+@dataclass(frozen=True)
+class ParameterSet:
+    """A named parameter set: raw (unit-string) values and their sources, by dotted key."""
+
+    name: str
+    description: str
+    values: dict[str, Any]
+    sources: dict[str, str]
+
+
+def load_parameter_set(name: str) -> ParameterSet:
+    """Load a named parameter set shipped in ``pig_exudyn/parameters``.
+
+    Raises
+    ------
+    ConfigError
+        Unknown name (the message lists the available ones) or a malformed file.
+    """
+    names = available_parameter_sets()
+    if name not in names:
+        raise ConfigError(f"unknown parameter set {name!r}; available: {', '.join(names)}", key="parameters")
+    path = resources.files("pig_exudyn.config") / "parameters" / f"{name}.yaml"
+    data = yaml.safe_load(path.read_text())
+    values, sources = {}, {}
+    if data.get("base"):  # a derived set (e.g. a calibration): its base's values, then its own
+        if data["base"] == name:
+            raise ConfigError(f"parameter set {name!r} names itself as its base", key="parameters")
+        base = load_parameter_set(data["base"])
+        values, sources = dict(base.values), dict(base.sources)
+    for section, entries in data["parameters"].items():
+        for field, entry in entries.items():
+            key = f"{section}.{field}"
+            values[key] = entry["value"]
+            sources[key] = entry["source"]
+    missing = sorted(set(PARAMETER_SPECS) - set(values))
+    if missing:
+        raise ConfigError(f"parameter set {name!r} lacks {', '.join(missing)}", key="parameters")
+    return ParameterSet(name, data.get("description", ""), values, sources)
+
+
+# ---------------------------------------------------------------- resolution
+
+
+def resolve_config(parameter_set: ParameterSet, *overrides: Mapping[str, Any],
+                   sources: tuple[str | None, ...] = ()) -> PigConfig:
+    """Apply override layers (dotted key -> raw value) to a parameter set and validate.
+
+    ``sources`` names the file of each override layer, for error messages.
+    """
+    raw: dict[str, tuple[Any, str | None]] = {k: (v, f"parameter set {parameter_set.name!r}")
+                                              for k, v in parameter_set.values.items()}
+    for i, layer in enumerate(overrides):
+        origin = sources[i] if i < len(sources) else None
+        for key, value in layer.items():
+            if key not in PARAMETER_SPECS:
+                raise ConfigError(_unknown_key_message(key), source=origin, key=key)
+            raw[key] = (value, origin)
+    values = {key: convert_value(key, value, source=origin) for key, (value, origin) in raw.items()}
+    return _build_config(values, source=None, origins={k: o for k, (_, o) in raw.items()})
+
+
+def convert_value(key: str, value: Any, *, source: str | None = None) -> Any:
+    """Convert one raw value of a dotted key to SI and check its range."""
+    spec = PARAMETER_SPECS.get(key)
+    if spec is None:
+        raise ConfigError(_unknown_key_message(key), source=source, key=key)
+    if spec.kind == "bool":
+        if not isinstance(value, bool):
+            raise ConfigError(f"{value!r} is not allowed; use true or false", source=source, key=key)
+        return value
+    if spec.kind == "choice":
+        if not isinstance(value, str) or value not in spec.choices:
+            raise ConfigError(f"{value!r} is not allowed; choose one of {', '.join(spec.choices)}", source=source, key=key)
+        return value
+    number = to_si(value, spec.unit, key=key, source=source)
+    if spec.kind == "int":
+        if number != int(number):
+            raise ConfigError(f"{value!r} is not a whole number", source=source, key=key)
+        number = int(number)
+    _check_range(key, spec, number, value, source)
+    return number
+
+
+def _check_si_value(key: str, value: Any, *, source: str | None) -> Any:
+    """Check a value that is already SI (``PigConfig.replace``): type, finiteness and range."""
+    spec = PARAMETER_SPECS[key]
+    if spec.kind in ("choice", "bool"):
+        return convert_value(key, value, source=source)
+    if isinstance(value, bool) or not isinstance(value, numbers.Real) or not math.isfinite(value):
+        raise ConfigError(f"{value!r} is not a finite SI number", source=source, key=key)
+    if spec.kind == "int":
+        if value != int(value):
+            raise ConfigError(f"{value!r} is not a whole number", source=source, key=key)
+        value = int(value)
+    else:
+        value = float(value)
+    _check_range(key, spec, value, value, source)
+    return value
+
+
+def _check_range(key: str, spec: ParamSpec, number: float, raw: Any, source: str | None) -> None:
+    unit = f" {spec.unit}" if spec.unit else ""
+    if spec.minimum is not None:
+        if number < spec.minimum or (spec.exclusive_minimum and number == spec.minimum):
+            relation = ">" if spec.exclusive_minimum else ">="
+            raise ConfigError(f"{raw!r} is out of range; must be {relation} {spec.minimum:g}{unit}", source=source, key=key)
+    if spec.maximum is not None and number > spec.maximum:
+        raise ConfigError(f"{raw!r} is out of range; must be <= {spec.maximum:g}{unit}", source=source, key=key)
+
+
+def _build_config(values: dict[str, Any], *, source: str | None,
+                  origins: Mapping[str, str | None] | None = None) -> PigConfig:
+    sections: dict[str, dict[str, Any]] = {name: {} for name in _SECTIONS}
+    for key, value in values.items():
+        section, field = key.split(".", 1)
+        sections[section][field] = value
+    config = PigConfig(**{name: cls(**sections[name]) for name, cls in _SECTIONS.items()})
+    _check_cross_fields(config, origins or {})
+    return config
+
+
+def _check_cross_fields(cfg: PigConfig, origins: Mapping[str, str | None]) -> None:
+    """Rules that involve more than one key: a bead inside the bore, a disc that fits, ..."""
+
+    def fail(key: str, message: str) -> None:
+        raise ConfigError(message, source=origins.get(key), key=key)
+
+    if cfg.weld.height >= cfg.pipe.radius:
+        fail("weld.height", f"{cfg.weld.height:g} m is out of range; the bead must be lower than the pipe radius {cfg.pipe.radius:g} m")
+    if cfg.weld.height >= 0.5 * cfg.weld.length:
+        fail("weld.height", f"{cfg.weld.height:g} m is out of range; a circular bead needs height < length/2 = {0.5 * cfg.weld.length:g} m")
+    if cfg.hinge_radius <= 0.2 * cfg.pipe.radius:
+        fail("disc.rod_length", f"{cfg.disc.rod_length:g} m leaves no room for the disc hub; hinge radius would be {cfg.hinge_radius:g} m")
+    if cfg.disc.interference >= cfg.disc.rod_length:
+        fail("disc.interference", f"{cfg.disc.interference:g} m is out of range; must be smaller than disc.rod_length {cfg.disc.rod_length:g} m")
+    if cfg.contact.mu_dynamic > cfg.contact.mu_static:
+        fail("contact.mu_dynamic", f"{cfg.contact.mu_dynamic:g} is out of range; must not exceed contact.mu_static {cfg.contact.mu_static:g}")
+    if cfg.disc.front_position <= cfg.disc.rear_position:
+        fail("disc.front_position", "the front disc must lie ahead of the rear disc")
+    if cfg.solver.step >= cfg.solver.end_time:
+        fail("solver.step", f"{cfg.solver.step:g} s is out of range; must be smaller than solver.end_time {cfg.solver.end_time:g} s")
+    if 0 < cfg.solver.output_step < cfg.solver.step:
+        fail("solver.output_step", f"{cfg.solver.output_step:g} s is out of range; must be 0 (every step) or >= solver.step")
+
+
+def _unknown_key_message(key: str) -> str:
+    close = difflib.get_close_matches(str(key), PARAMETER_SPECS, n=3)  # a YAML key may be an int
+    hint = f"; did you mean {', '.join(close)}?" if close else f"; known sections: {', '.join(_SECTIONS)}"
+    return f"unknown key{hint}"

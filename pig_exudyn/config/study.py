@@ -1,0 +1,202 @@
+"""Study files: a YAML that names a parameter set, overrides, a solver and a set of cases.
+
+```yaml
+name: paper_velocity
+description: Paper section 5.1 - three motion velocities, centre of mass in the middle
+parameters: paper                 # a named parameter set
+set: {weld.height: 2 mm}          # overrides for every case, dotted keys
+solver: {type: generalized_alpha, spectral_radius: 0.8, step: 5e-5 s, end_time: 1 s}
+sweep: {drive.velocity: [1.5 m/s, 2.5 m/s, 3.5 m/s]}   # cartesian product over dotted keys
+# or cases: [{name: v1.5, set: {drive.velocity: 1.5 m/s}}, ...]
+compare: [solver.type, solver.step]   # optional: keys whose effect the report compares
+```
+
+:func:`load_study` validates everything (every case's configuration is resolved) before anything
+runs, so a typo fails in a second, not after an hour of simulation.
+"""
+from __future__ import annotations
+
+import itertools
+import re
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Mapping
+
+import yaml
+
+from pig_exudyn.config.specs import PARAMETER_SPECS, ParameterSet, PigConfig, load_parameter_set, resolve_config
+from pig_exudyn.errors import ConfigError
+
+STUDY_KEYS = ("name", "description", "parameters", "set", "solver", "sweep", "cases", "compare")
+CASE_KEYS = ("name", "set")
+
+
+@dataclass(frozen=True)
+class StudyCase:
+    """One case of a study: its name, its own raw overrides, its resolved configuration."""
+
+    name: str
+    overrides: dict[str, Any]
+    config: PigConfig
+
+
+@dataclass(frozen=True)
+class Study:
+    """A validated study."""
+
+    name: str
+    description: str
+    parameter_set: ParameterSet
+    common: dict[str, Any]        #: raw overrides applied to every case (set, solver, CLI --set)
+    cases: tuple[StudyCase, ...]
+    compare: tuple[str, ...]
+    source: str                   #: the study file
+
+
+def load_study(path: str | Path, cli_overrides: Mapping[str, Any] | None = None) -> Study:
+    """Read and validate a study file.
+
+    Parameters
+    ----------
+    path : str or Path
+        The study YAML.
+    cli_overrides : mapping, optional
+        Dotted key -> raw value from ``--set``; applied to every case, after the study's own.
+
+    Raises
+    ------
+    ConfigError
+        Missing file, YAML syntax error, unknown key, bad value: the message names file and key.
+    """
+    source = str(path)
+    data = _read_yaml(Path(path))
+    unknown = sorted(map(str, set(data) - set(STUDY_KEYS)))  # YAML keys may be ints
+    if unknown:
+        raise ConfigError(f"unknown study key; allowed: {', '.join(STUDY_KEYS)}", source=source, key=unknown[0])
+    name = _require_str(data, "name", source)
+    if not re.fullmatch(r"[A-Za-z0-9_.-]+", name) or name in (".", ".."):  # "..": a folder outside results/
+        raise ConfigError(f"{name!r} is not a valid folder name (letters, digits, _ . -)", source=source, key="name")
+    parameter_set = _load_set(data.get("parameters", "paper"), source)
+    common = _mapping(data.get("set", {}), "set", source)
+    solver = _mapping(data.get("solver", {}), "solver", source)
+    common.update({f"solver.{key}": value for key, value in solver.items()})
+    cli = dict(cli_overrides or {})
+    case_layers = _case_layers(data, source)
+    cases = []
+    for case_name, overrides in case_layers:
+        config = resolve_config(parameter_set, common, overrides, cli, sources=(source, source, "--set"))
+        cases.append(StudyCase(case_name, overrides, config))
+    compare = data.get("compare") or []
+    if not isinstance(compare, list):
+        raise ConfigError(f"{compare!r} must be a list of dotted keys", source=source, key="compare")
+    compare = tuple(compare)
+    for key in compare:
+        if not isinstance(key, str) or key not in PARAMETER_SPECS:
+            raise ConfigError("unknown key in compare", source=source, key=str(key))
+    return Study(name, str(data.get("description", "")), parameter_set, {**common, **cli}, tuple(cases), compare, source)
+
+
+def _read_yaml(path: Path) -> dict:
+    if not path.is_file():
+        raise ConfigError("study file not found", source=str(path))
+    try:
+        text = path.read_text()
+    except (OSError, UnicodeDecodeError) as exc:  # unreadable, or not UTF-8 text
+        raise ConfigError(f"cannot read the study file ({exc})", source=str(path)) from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        problem = " ".join(str(getattr(exc, "problem", None) or exc).split())  # one line (ReaderError spans two)
+        raise ConfigError(f"YAML syntax error{where}: {problem}", source=str(path)) from None
+    if not isinstance(data, dict):
+        raise ConfigError("a study file must be a mapping of keys (name, parameters, solver, ...)", source=str(path))
+    return data
+
+
+def _require_str(data: dict, key: str, source: str) -> str:
+    value = data.get(key)
+    if not isinstance(value, str) or not value:
+        raise ConfigError(f"{value!r} must be a non-empty string", source=source, key=key)
+    return value
+
+
+def _load_set(name: Any, source: str) -> ParameterSet:
+    if not isinstance(name, str):
+        raise ConfigError(f"{name!r} must name a parameter set", source=source, key="parameters")
+    try:
+        return load_parameter_set(name)
+    except ConfigError as exc:
+        raise ConfigError(str(exc).split(": ", 1)[-1], source=source, key="parameters") from None
+
+
+def _mapping(value: Any, key: str, source: str) -> dict[str, Any]:
+    if value is None:
+        return {}
+    if not isinstance(value, dict):
+        raise ConfigError(f"{value!r} must be a mapping of dotted keys to values", source=source, key=key)
+    return dict(value)
+
+
+def _case_layers(data: dict, source: str) -> list[tuple[str, dict[str, Any]]]:
+    """(case name, raw overrides) for a ``sweep`` (cartesian product) or a ``cases`` list."""
+    if "sweep" in data and "cases" in data:
+        raise ConfigError("give either sweep or cases, not both", source=source, key="sweep")
+    if "cases" in data:
+        return _explicit_cases(data["cases"], source)
+    sweep = _mapping(data.get("sweep", {}), "sweep", source)
+    if not sweep:
+        return [("base", {})]
+    for key, values in sweep.items():
+        if not isinstance(values, list) or not values:
+            raise ConfigError(f"{values!r} must be a non-empty list of values", source=source, key=f"sweep.{key}")
+    keys = list(sweep)
+    layers, seen = [], set()
+    for combination in itertools.product(*(sweep[k] for k in keys)):
+        overrides = dict(zip(keys, combination))
+        name = "_".join(_label(k, v) for k, v in overrides.items())
+        if name in seen:  # the cases would share one result folder
+            raise ConfigError(f"two swept values give the same case name {name!r}; sweep distinct values",
+                              source=source, key="sweep")
+        seen.add(name)
+        layers.append((name, overrides))
+    return layers
+
+
+def _explicit_cases(cases: Any, source: str) -> list[tuple[str, dict[str, Any]]]:
+    if not isinstance(cases, list) or not cases:
+        raise ConfigError("cases must be a non-empty list of {name, set}", source=source, key="cases")
+    layers, seen = [], set()
+    for i, case in enumerate(cases):
+        if not isinstance(case, dict) or "name" not in case:
+            raise ConfigError("each case needs a name", source=source, key=f"cases[{i}]")
+        extra = sorted(set(case) - set(CASE_KEYS))
+        if extra:
+            raise ConfigError(f"unknown case key; allowed: {', '.join(CASE_KEYS)}", source=source, key=f"cases[{i}].{extra[0]}")
+        name = str(case["name"])
+        if not re.fullmatch(r"[A-Za-z0-9_.=-]+", name) or name in (".", "..") or name in seen:
+            raise ConfigError(f"{name!r} must be a unique folder name", source=source, key=f"cases[{i}].name")
+        seen.add(name)
+        layers.append((name, _mapping(case.get("set", {}), f"cases[{i}].set", source)))
+    return layers
+
+
+def _label(key: str, value: Any) -> str:
+    """Folder-safe case label from a swept key and value, e.g. ``velocity-1.5m_s``."""
+    text = f"{str(key).split('.')[-1]}-{value}".replace(" ", "").replace("/", "_").replace("*", "")
+    return re.sub(r"[^A-Za-z0-9_.=-]", "", text)
+
+
+def parse_cli_overrides(items: list[str]) -> dict[str, Any]:
+    """``["drive.velocity=2 m/s", "disc.segments=6"]`` -> dotted mapping (values read as YAML scalars)."""
+    overrides = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep or not key.strip():
+            raise ConfigError(f"{item!r} must look like KEY=VALUE", source="--set")
+        try:
+            overrides[key.strip()] = yaml.safe_load(value) if value.strip() else value
+        except yaml.YAMLError:
+            overrides[key.strip()] = value
+    return overrides

@@ -1,0 +1,96 @@
+"""Conversion of unit strings ("50 N/mm", "20 N*mm/deg", "1e-5 s") to SI floats, with pint.
+
+Conversion happens once, when a study or parameter set is loaded; everything downstream is SI.
+"""
+from __future__ import annotations
+
+import math
+import re
+from functools import lru_cache
+
+import pint
+
+from pig_exudyn.errors import ConfigError
+
+
+@lru_cache(maxsize=1)
+def unit_registry() -> pint.UnitRegistry:
+    """The package's one pint registry (created lazily, shared)."""
+    return pint.UnitRegistry()
+
+
+def to_si(value: object, si_unit: str, *, key: str, source: str | None = None) -> float:
+    """Convert a YAML value to a float in ``si_unit``.
+
+    Parameters
+    ----------
+    value : str | int | float
+        ``"50 N/mm"``, ``"1e-5 s"`` or, for a dimensionless quantity, a bare number. PyYAML reads
+        ``1e5`` (no dot) as a string; it is parsed here like any other number.
+    si_unit : str
+        Target unit, e.g. ``"N/m"``, ``"N*m/rad"``, ``""`` for dimensionless.
+    key, source : str
+        Dotted key and file, used in the error message only.
+
+    Raises
+    ------
+    ConfigError
+        Unknown unit, wrong dimension, missing unit on a dimensional quantity, not a number, NaN
+        or infinite.
+    """
+    ureg = unit_registry()
+    target = ureg.Unit(si_unit) if si_unit else ureg.dimensionless
+    quantity = _parse_quantity(value, key=key, source=source)
+    try:
+        if quantity.dimensionless and not target.dimensionless:
+            if _is_zero(quantity):
+                return 0.0  # a bare 0 needs no unit
+            raise ConfigError(f"{value!r} has no unit; give one of dimension {target.dimensionality}, e.g. '{quantity.magnitude} {si_unit}'",
+                              source=source, key=key)
+        magnitude = float(quantity.to(target).magnitude)
+    except pint.DimensionalityError:
+        raise ConfigError(f"{value!r} has the wrong dimension {quantity.dimensionality}; expected a quantity in {si_unit or 'dimensionless'} "
+                          f"({target.dimensionality})", source=source, key=key) from None
+    except OverflowError:  # e.g. "1 minute^999": pint's integer scale factor does not fit a float
+        raise ConfigError(f"{value!r} is not a finite number", source=source, key=key) from None
+    if not math.isfinite(magnitude):
+        raise ConfigError(f"{value!r} is not a finite number", source=source, key=key)
+    return magnitude
+
+
+# "<number> [<unit>]". pint's own string parser evaluates arbitrary expressions ("1,5 m" -> 15 m,
+# "m" -> 1 m, "2 3 m" -> 6 m, "9^9^9" never returns), so the text is matched here first: a float
+# literal, then a unit expression of unit names, * / and spaces, small exponents, one level of ().
+_NUMBER = r"[+-]?(?:(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?|(?i:nan|inf(?:inity)?)(?![^\W\d]))"
+_ATOM = r"(?:[^\W\d]\w*|%|°)"
+_POWER = r"(?:\s*(?:\^|\*\*)\s*(?:[+-]?\d{1,3}(?:\.\d{1,3})?|\([+-]?\d{1,3}(?:\.\d{1,3})?\)))?"
+_TERM = rf"{_ATOM}{_POWER}"
+_PRODUCT = rf"{_TERM}(?:\s*[*/]\s*{_TERM}|\s+{_TERM})*"
+_FACTOR = rf"(?:{_TERM}|\(\s*{_PRODUCT}\s*\){_POWER})"
+_UNIT = rf"(?:1\s*/\s*)?{_FACTOR}(?:\s*[*/]\s*{_FACTOR}|\s+{_FACTOR})*"
+_QUANTITY = re.compile(rf"\s*({_NUMBER})\s*({_UNIT})?\s*")
+
+
+def _parse_quantity(value: object, *, key: str, source: str | None) -> pint.Quantity:
+    ureg = unit_registry()
+    if isinstance(value, bool) or value is None:
+        raise ConfigError(f"{value!r} is not a number", source=source, key=key)
+    if isinstance(value, (int, float)):
+        try:
+            return ureg.Quantity(float(value))
+        except OverflowError:  # an int too large for a float
+            raise ConfigError(f"{value!r} is not a finite number", source=source, key=key) from None
+    match = _QUANTITY.fullmatch(value) if isinstance(value, str) else None
+    if match is None:
+        raise ConfigError(f"{value!r} is not a number with a unit", source=source, key=key)
+    try:
+        unit = ureg.parse_units(match.group(2)) if match.group(2) else ureg.dimensionless
+    except pint.UndefinedUnitError as exc:
+        raise ConfigError(f"{value!r} has an unknown unit ({exc})", source=source, key=key) from None
+    except Exception:  # pint raises several parser errors for text that is not a unit
+        raise ConfigError(f"{value!r} is not a number with a unit", source=source, key=key) from None
+    return ureg.Quantity(float(match.group(1)), unit)
+
+
+def _is_zero(quantity: pint.Quantity) -> bool:
+    return float(quantity.magnitude) == 0.0

@@ -1,0 +1,236 @@
+"""Exudyn model of the PIG: rigid body, two segmented sealing discs, wall/weld contact, drive.
+
+Frame: x along the pipe axis (direction of motion), z up (gravity -z), pitch about y. The body's
+node sits at its centre of mass; the disc planes and the front mark are placed relative to the
+geometric centre, which lies ``com_offset`` behind the centre of mass.
+
+Each disc has ``n`` segments (paper Sec. 2, Fig. 2). Segment i at angle phi_i carries
+
+* a mass block on a radial prismatic joint, tied to the body by the radial Kelvin element (k1, c1);
+* a rod on a revolute joint about the tangential axis, tied to the block by the rotational Kelvin
+  element (k3, c3), with a contact sphere at its tip;
+* a circumferential Kelvin element (k2, c2) between the centres of mass of rod i and rod i+1, closing
+  the ring (paper Eqs. 1-4, 8).
+
+:func:`build_pig_system` returns a fresh system and the handles of everything a solver, a sensor
+reader or a viewer needs; it never solves.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import exudyn as exu
+import exudyn.itemInterface as eii
+import numpy as np
+from exudyn.rigidBodyUtilities import RigidBodyInertia
+
+from pig_exudyn.config.specs import PigConfig
+from pig_exudyn.model.contact import ContactLaw
+from pig_exudyn.model.drive import DriveLaw
+from pig_exudyn.model.sensors import add_sensors
+
+AXIS_X = np.array([1.0, 0.0, 0.0])
+
+
+@dataclass
+class Segment:
+    """Exudyn indices of one mass-block/rod segment."""
+
+    disc: str            #: "front" or "rear"
+    angle: float         #: [rad] from +z towards +y
+    block: int
+    rod: int
+    radial_spring: int
+    axial_spring: int
+    contact: int
+    contact_law: ContactLaw
+    circumferential_spring: int = -1
+    ring_neighbour: int = -1  #: index (in PigSystem.segments) of the segment the ring spring ties this one to
+
+
+@dataclass
+class PigSystem:
+    """A built (assembled, not solved) PIG system and its handles."""
+
+    config: PigConfig
+    system_container: exu.SystemContainer
+    mbs: exu.MainSystem
+    body: int
+    body_node: int
+    segments: list[Segment]
+    drive: int
+    drive_law: DriveLaw
+    preload_constraints: list[int]
+    sensors: dict[str, int] = field(default_factory=dict)
+    energy_sensors: dict[str, list[int]] = field(default_factory=dict)
+
+    @property
+    def bodies(self) -> list[int]:
+        return [self.body] + [s.block for s in self.segments] + [s.rod for s in self.segments]
+
+    @property
+    def tip_local_position(self) -> list[float]:
+        """Tip-sphere centre in each rod's frame [m]."""
+        return tip_local_position(self.config)
+
+
+def tip_local_position(cfg: PigConfig) -> list[float]:
+    """Centre of a rod's tip sphere in the rod's frame (local y = radial, rod centre at the origin) [m]."""
+    return [0.0, 0.5 * cfg.disc.rod_length, 0.0]
+
+
+def radial_axis(angle: float) -> np.ndarray:
+    """Unit radial direction of a segment at ``angle`` (0 = top, +z)."""
+    return np.array([0.0, math.sin(angle), math.cos(angle)])
+
+
+def segment_frame(angle: float) -> np.ndarray:
+    """Rotation matrix with columns (axial, radial, tangential): local x = pipe axis, y = radial.
+
+    It is a pure rotation about x, which keeps the Tait-Bryan (Rxyz) nodes of blocks and rods far
+    from their singularity (second angle +-90 deg).
+    """
+    e_r = radial_axis(angle)
+    e_t = np.cross(AXIS_X, e_r)
+    return np.column_stack([AXIS_X, e_r, e_t])
+
+
+def build_pig_system(cfg: PigConfig) -> PigSystem:
+    """Build and assemble the Exudyn system of one case.
+
+    Parameters
+    ----------
+    cfg : PigConfig
+        Resolved SI configuration.
+
+    Returns
+    -------
+    PigSystem
+        Fresh system container, main system and handles (bodies, connectors, sensors, laws).
+    """
+    sc = exu.SystemContainer()
+    mbs = sc.AddSystem()
+    gravity = [0.0, 0.0, -cfg.environment.gravity]
+    body, body_node = _add_body(mbs, cfg, gravity)
+    segments = []
+    for disc, x_plane in (("front", cfg.disc.front_position), ("rear", cfg.disc.rear_position)):
+        offset = len(segments)
+        disc_segments = _add_disc(mbs, cfg, body, disc, x_plane, gravity)
+        for i, seg in enumerate(disc_segments):
+            seg.ring_neighbour = offset + (i + 1) % len(disc_segments)
+        segments += disc_segments
+    ground = mbs.CreateGround(referencePosition=[0.0, 0.0, 0.0])
+    for seg in segments:
+        seg.contact = _add_tip_contact(mbs, cfg, ground, seg)
+    drive, drive_law, pins = _add_drive_and_pins(mbs, cfg, body_node)
+    system = PigSystem(cfg, sc, mbs, body, body_node, segments, drive, drive_law, pins)
+    add_sensors(system)
+    mbs.Assemble()
+    return system
+
+
+def add_sliding_kelvin(mbs: exu.MainSystem, base: int, slider: int, position, axis, stiffness: float,
+                       damping: float) -> int:
+    """Prismatic joint along ``axis`` plus a linear Kelvin element (k [N/m], c [N s/m]) in parallel.
+
+    The element is unloaded in the reference configuration. Returns the spring-damper's index.
+    """
+    mbs.CreatePrismaticJoint(itemNumbers=[base, slider], position=list(position), axis=list(axis), useGlobalFrame=True, show=False)
+    return mbs.CreateLinearSpringDamper(itemNumbers=[base, slider], position=list(position), axis=list(axis),
+                                        stiffness=stiffness, damping=damping, show=False)
+
+
+def add_hinged_kelvin(mbs: exu.MainSystem, base: int, rod: int, position, axis, stiffness: float,
+                      damping: float) -> int:
+    """Revolute joint about ``axis`` plus a rotational Kelvin element (k [N m/rad], c [N m s/rad]).
+
+    Returns the torsional spring-damper's index.
+    """
+    mbs.CreateRevoluteJoint(itemNumbers=[base, rod], position=list(position), axis=list(axis), useGlobalFrame=True, show=False)
+    return mbs.CreateTorsionalSpringDamper(itemNumbers=[base, rod], position=list(position), axis=list(axis),
+                                           stiffness=stiffness, damping=damping, show=False)
+
+
+def _add_body(mbs: exu.MainSystem, cfg: PigConfig, gravity: list[float]) -> tuple[int, int]:
+    b = cfg.body
+    inertia = RigidBodyInertia(mass=b.mass, inertiaTensor=np.diag([b.inertia_axial, b.inertia_transverse, b.inertia_transverse]))
+    created = mbs.CreateRigidBody(name="pig_body", referencePosition=[b.com_offset, 0.0, 0.0], inertia=inertia,
+                                  initialVelocity=[cfg.drive.velocity, 0.0, 0.0], gravity=gravity,
+                                  nodeType=exu.NodeType.RotationRxyz, returnDict=True)
+    return created["bodyNumber"], created["nodeNumber"]
+
+
+def _rod_inertia(cfg: PigConfig) -> RigidBodyInertia:
+    d = cfg.disc
+    l, t = d.rod_length, d.rod_thickness
+    transverse = d.rod_mass * l * l / 12.0  # slender rod about its centre (paper Eq. 7: M l^2/3 about the hinge)
+    along = d.rod_mass * t * t / 8.0
+    return RigidBodyInertia(mass=d.rod_mass, inertiaTensor=np.diag([transverse, along, transverse]))
+
+
+def _block_inertia(cfg: PigConfig) -> RigidBodyInertia:
+    d = cfg.disc
+    side = d.rod_thickness  # a small cube; its rotation is locked to the body by the prismatic joint
+    j = d.block_mass * side * side / 6.0
+    return RigidBodyInertia(mass=d.block_mass, inertiaTensor=np.diag([j, j, j]))
+
+
+def _add_disc(mbs: exu.MainSystem, cfg: PigConfig, body: int, disc: str, x_plane: float,
+              gravity: list[float]) -> list[Segment]:
+    """Add one disc whose hinge plane lies at global ``x_plane`` (the geometric centre is at x = 0)."""
+    d = cfg.disc
+    n = d.segments
+    velocity = [cfg.drive.velocity, 0.0, 0.0]
+    segments = []
+    for i in range(n):
+        angle = 2.0 * math.pi * i / n
+        e_r = radial_axis(angle)
+        frame = segment_frame(angle)
+        e_t = frame[:, 2]
+        hinge = np.array([x_plane, 0.0, 0.0]) + cfg.hinge_radius * e_r
+        block = mbs.CreateRigidBody(name=f"{disc}_block{i}", referencePosition=hinge, referenceRotationMatrix=frame,
+                                    inertia=_block_inertia(cfg), initialVelocity=velocity, gravity=gravity,
+                                    nodeType=exu.NodeType.RotationRxyz)
+        rod = mbs.CreateRigidBody(name=f"{disc}_rod{i}", referencePosition=hinge + 0.5 * d.rod_length * e_r,
+                                  referenceRotationMatrix=frame, inertia=_rod_inertia(cfg), initialVelocity=velocity,
+                                  gravity=gravity, nodeType=exu.NodeType.RotationRxyz)
+        radial = add_sliding_kelvin(mbs, body, block, hinge, e_r, d.k_radial, d.c_radial)
+        axial = add_hinged_kelvin(mbs, block, rod, hinge, e_t, d.k_axial, d.c_axial)
+        segments.append(Segment(disc, angle, block, rod, radial, axial, -1, ContactLaw(cfg)))
+    for i, seg in enumerate(segments):
+        neighbour = segments[(i + 1) % n]
+        # the rest length is the chord between the rods' centres in the unloaded disc (paper Eq. 1)
+        seg.circumferential_spring = mbs.CreateSpringDamper(itemNumbers=[seg.rod, neighbour.rod], stiffness=d.k_circumferential,
+                                                            damping=d.c_circumferential, show=False)
+    return segments
+
+
+def _add_tip_contact(mbs: exu.MainSystem, cfg: PigConfig, ground: int, seg: Segment) -> int:
+    """Cartesian spring-damper from the ground origin to the rod tip; its user function is the contact law."""
+    m_ground = mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=ground, localPosition=[0.0, 0.0, 0.0]))
+    m_tip = mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=seg.rod, localPosition=tip_local_position(cfg)))
+    return mbs.AddObject(eii.ObjectConnectorCartesianSpringDamper(
+        name=f"{seg.disc}_contact{round(seg.angle * 180 / math.pi)}", markerNumbers=[m_ground, m_tip],
+        stiffness=[0.0, 0.0, 0.0], damping=[0.0, 0.0, 0.0],
+        springForceUserFunction=seg.contact_law.exudyn_force, visualization=eii.VCartesianSpringDamper(show=False)))
+
+
+def _add_drive_and_pins(mbs: exu.MainSystem, cfg: PigConfig, body_node: int) -> tuple[int, DriveLaw, list[int]]:
+    """Drive force on the body's axial coordinate, and the two pins used by the preload solve.
+
+    The pins hold the body's axial position and roll angle while the steady sliding state is found
+    (both are free rigid-body motions); they are switched off before the dynamic solve.
+    """
+    ground_node = mbs.AddNode(eii.NodePointGround(referenceCoordinates=[0.0, 0.0, 0.0]))
+    m_ground = mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=ground_node, coordinate=0))
+    m_axial = mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=body_node, coordinate=0))
+    m_roll = mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=body_node, coordinate=3))
+    law = DriveLaw(cfg)
+    drive = mbs.AddObject(eii.ObjectConnectorCoordinateSpringDamper(
+        name="drive", markerNumbers=[m_ground, m_axial], stiffness=0.0, damping=0.0,
+        springForceUserFunction=law.exudyn_force, visualization=eii.VCoordinateSpringDamper(show=False)))
+    pins = [mbs.AddObject(eii.CoordinateConstraint(name=f"preload_pin_{what}", markerNumbers=[m_ground, marker],
+                                                   visualization=eii.VCoordinateConstraint(show=False)))
+            for what, marker in (("axial", m_axial), ("roll", m_roll))]
+    return drive, law, pins

@@ -1,0 +1,60 @@
+"""Drive laws: the axial force that pushes the PIG body (acting at its centre of mass).
+
+Modes (``drive.mode``):
+
+* ``paper`` - paper Sec. 4.2 / Fig. 5a: the steady friction force, plus a triangular pulse of
+  ``drive.pulse_amplitude`` while each disc's tips pass the bead (start to end of the geometric
+  contact window, peak in its middle).
+* ``velocity`` - a constant-flow drive holding the motion velocity: steady friction plus a PI
+  controller, ``F = F0 + Kv (v_ref - v) + Kx (x_ref(t) - x)``; the position error is the integral
+  of the velocity error, so no extra state is needed.
+* ``constant_force`` - the steady friction plus ``drive.force``.
+
+The steady friction ``F0`` and the pulse windows are found by the preload solve (see
+:mod:`pig_exudyn.simulate.run`) and set here before the dynamic solve.
+"""
+from __future__ import annotations
+
+from pig_exudyn.config.specs import PigConfig
+
+
+class DriveLaw:
+    """Axial drive force F(t, x, v) [N] on the body, per the configured mode."""
+
+    def __init__(self, cfg: PigConfig):
+        d = cfg.drive
+        self.mode = d.mode
+        self.velocity = d.velocity
+        self.extra_force = d.force
+        self.pulse_amplitude = d.pulse_amplitude
+        self.gain_velocity = d.gain_velocity
+        self.gain_position = d.gain_position
+        self.steady_force = 0.0                      #: [N] set after the preload solve
+        self.pulse_windows: list[tuple[float, float]] = []  #: [s] (start, end) per disc
+        self.active = True
+
+    def force(self, t: float, displacement: float, velocity: float) -> float:
+        """Drive force [N] at time t for body axial displacement [m] and velocity [m/s]."""
+        if not self.active:
+            return 0.0
+        if self.mode == "velocity":
+            return (self.steady_force + self.gain_velocity * (self.velocity - velocity)
+                    + self.gain_position * (self.velocity * t - displacement))
+        if self.mode == "constant_force":
+            return self.steady_force + self.extra_force
+        return self.steady_force + self.pulse(t)
+
+    def pulse(self, t: float) -> float:
+        """Triangular pulses of the paper drive [N]."""
+        for start, end in self.pulse_windows:
+            if start < t < end:
+                half = 0.5 * (end - start)
+                return self.pulse_amplitude * (1.0 - abs(t - start - half) / half)
+        return 0.0
+
+    def exudyn_force(self, mbs, t, itemNumber, displacement, velocity, *args):
+        """springForceUserFunction of the drive's CoordinateSpringDamper.
+
+        The connector applies -f to marker 1 (the body's axial coordinate), so -F is returned.
+        """
+        return -self.force(t, displacement, velocity)

@@ -1,0 +1,181 @@
+"""Figures of a study report: time history / amplitude spectrum / PSD grids, overlays, forces.
+
+Figures are built on ``matplotlib.figure.Figure`` (Agg rendering, no pyplot state) inside a
+``matplotlib.style.context``, so no global ``rcParams`` change survives a call. Panel functions
+take ``ax=None`` and return the axes; figure functions return the figure, which
+:func:`save_figure` writes and clears.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Sequence
+
+import numpy as np
+from matplotlib import style
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
+
+from pig_exudyn.analysis.signals import PsdResult, Spectrum
+
+#: Local style of every report figure (applied with ``matplotlib.style.context``).
+REPORT_STYLE = {
+    "font.size": 8, "axes.titlesize": 8, "axes.labelsize": 8, "legend.fontsize": 7,
+    "xtick.labelsize": 7, "ytick.labelsize": 7, "axes.grid": True, "grid.alpha": 0.3, "lines.linewidth": 0.8,
+}
+STEP_COLOR, COARSE_COLOR = "C0", "C3"
+
+
+@dataclass(frozen=True)
+class Trace:
+    """One signal of one case, ready to plot (values already in the unit shown)."""
+
+    label: str                 #: case name
+    time_s: np.ndarray         #: [s]
+    values: np.ndarray         #: [unit]
+    spectrum: Spectrum         #: amplitude spectrum [unit]
+    psd: PsdResult             #: PSD [psd unit]
+    markers_s: tuple[float, ...] = ()   #: [s] weld contact times, drawn as dotted lines
+    coarse: "Trace | None" = None       #: the same signal read at the paper's output rate
+    coarse_label: str = ""
+
+
+@dataclass(frozen=True)
+class ForceTrace:
+    """Drive force and disc normal forces of one case [N]."""
+
+    label: str
+    time_s: np.ndarray
+    forces: dict[str, np.ndarray] = field(default_factory=dict)  #: panel title -> force [N]
+
+
+def _margins(fig: Figure, top_in: float = 0.7, bottom_in: float = 0.45, hspace: float = 0.45) -> None:
+    """Fixed margins in inches (cheaper than constrained layout, same look for every row count)."""
+    height = fig.get_figheight()
+    fig.subplots_adjust(left=0.065, right=0.99, wspace=0.27, hspace=hspace,
+                        top=1.0 - top_in / height, bottom=bottom_in / height)
+
+
+def _title(fig: Figure, text: str) -> None:
+    fig.suptitle(text, y=1.0 - 0.12 / fig.get_figheight(), va="top", fontsize=9)
+
+
+def _new_axes(ax: Axes | None) -> Axes:
+    return ax if ax is not None else Figure(figsize=(5, 3), layout="constrained").subplots()
+
+
+def _band(frequency: np.ndarray, values: np.ndarray, fmax_hz: float) -> tuple[np.ndarray, np.ndarray]:
+    keep = frequency <= fmax_hz
+    return frequency[keep], values[keep]
+
+
+def plot_time_history(trace: Trace, ax: Axes | None = None, *, ylabel: str = "", color: str = STEP_COLOR,
+                      label: str | None = None, show_coarse: bool = True, show_markers: bool = True) -> Axes:
+    """Time history of ``trace`` (and, thin, its paper-rate samples); returns the axes."""
+    ax = _new_axes(ax)
+    ax.plot(trace.time_s, trace.values, color=color, lw=0.6,
+            label=label or f"step resolution ({trace.spectrum.sample_rate_hz:.6g} Hz)")
+    if show_coarse and trace.coarse is not None:
+        ax.plot(trace.coarse.time_s, trace.coarse.values, color=COARSE_COLOR, lw=0.7, marker=".", ms=2,
+                label=trace.coarse_label or "paper output rate")
+    for t in trace.markers_s if show_markers else ():
+        ax.axvline(t, color="0.4", ls=":", lw=0.7)
+    ax.set_ylabel(ylabel)
+    return ax
+
+
+def plot_amplitude_spectrum(spectrum: Spectrum, ax: Axes | None = None, *, fmax_hz: float = 300.0,
+                            color: str = STEP_COLOR, label: str | None = None) -> Axes:
+    """Single-sided amplitude spectrum up to ``fmax_hz``; returns the axes."""
+    ax = _new_axes(ax)
+    f, a = _band(spectrum.frequency_hz, spectrum.amplitude, fmax_hz)
+    ax.plot(f, a, color=color, label=label or f"fs {spectrum.sample_rate_hz:.6g} Hz, Δf {spectrum.resolution_hz:.3g} Hz")
+    ax.set_xlim(0.0, fmax_hz)
+    ax.set_ylabel(f"amplitude [{spectrum.unit}]")
+    return ax
+
+
+def plot_psd(psd: PsdResult, ax: Axes | None = None, *, fmax_hz: float = 300.0, color: str = STEP_COLOR,
+             label: str | None = None) -> Axes:
+    """Welch PSD up to ``fmax_hz``; returns the axes."""
+    ax = _new_axes(ax)
+    f, p = _band(psd.frequency_hz, psd.density, fmax_hz)
+    ax.plot(f, p, color=color, label=label or f"fs {psd.sample_rate_hz:.6g} Hz, Δf {psd.resolution_hz:.3g} Hz")
+    ax.set_xlim(0.0, fmax_hz)
+    ax.set_ylabel(f"PSD [{psd.unit}]")
+    return ax
+
+
+def quantity_grid_figure(traces: Sequence[Trace], title: str, ylabel: str, *, fmax_hz: float = 300.0) -> Figure:
+    """Rows = cases, columns = time history / amplitude spectrum / PSD, axes shared per column."""
+    with style.context(REPORT_STYLE):
+        fig = Figure(figsize=(11.0, 0.9 + 2.1 * len(traces)))
+        _margins(fig)
+        axes = fig.subplots(len(traces), 3, sharex="col", sharey="col", squeeze=False)
+        for row, trace in zip(axes, traces):
+            _grid_row(row, trace, ylabel, fmax_hz)
+        for ax, xlabel in zip(axes[-1], ("time [s]", "frequency [Hz]", "frequency [Hz]")):
+            ax.set_xlabel(xlabel)
+        _title(fig, title)
+    return fig
+
+
+def _grid_row(row: Sequence[Axes], trace: Trace, ylabel: str, fmax_hz: float) -> None:
+    plot_time_history(trace, row[0], ylabel=ylabel)
+    plot_amplitude_spectrum(trace.spectrum, row[1], fmax_hz=fmax_hz)
+    plot_psd(trace.psd, row[2], fmax_hz=fmax_hz)
+    if trace.coarse is not None:
+        plot_amplitude_spectrum(trace.coarse.spectrum, row[1], fmax_hz=fmax_hz, color=COARSE_COLOR)
+        plot_psd(trace.coarse.psd, row[2], fmax_hz=fmax_hz, color=COARSE_COLOR)
+    for ax, what in zip(row, ("time history", "amplitude spectrum", "power spectral density")):
+        ax.set_title(f"{trace.label}: {what}", loc="left")
+        ax.legend(loc="upper right")
+
+
+def quantity_overlay_figure(traces: Sequence[Trace], title: str, ylabel: str, *, fmax_hz: float = 300.0) -> Figure:
+    """All cases in one row of three panels (step resolution only)."""
+    with style.context(REPORT_STYLE):
+        fig = Figure(figsize=(11.0, 3.4))
+        _margins(fig)
+        axes = fig.subplots(1, 3)
+        for i, trace in enumerate(traces):
+            color = f"C{i % 10}"
+            plot_time_history(trace, axes[0], ylabel=ylabel, color=color, label=trace.label, show_coarse=False,
+                              show_markers=False)
+            plot_amplitude_spectrum(trace.spectrum, axes[1], fmax_hz=fmax_hz, color=color, label=trace.label)
+            plot_psd(trace.psd, axes[2], fmax_hz=fmax_hz, color=color, label=trace.label)
+        for ax, xlabel, what in zip(axes, ("time [s]", "frequency [Hz]", "frequency [Hz]"),
+                                    ("time history", "amplitude spectrum", "power spectral density")):
+            ax.set_xlabel(xlabel)
+            ax.set_title(what, loc="left")
+            ax.legend(loc="upper right")
+        _title(fig, f"{title}: all cases (step resolution)")
+    return fig
+
+
+def forces_figure(traces: Sequence[ForceTrace]) -> Figure:
+    """One panel per force (drive, front disc normal, rear disc normal), all cases overlaid."""
+    names = list(traces[0].forces) if traces else []
+    with style.context(REPORT_STYLE):
+        fig = Figure(figsize=(11.0, 0.9 + 2.0 * max(1, len(names))))
+        _margins(fig, hspace=0.35)
+        axes = fig.subplots(max(1, len(names)), 1, sharex=True, squeeze=False)[:, 0]
+        for ax, name in zip(axes, names):
+            for i, trace in enumerate(traces):
+                ax.plot(trace.time_s, trace.forces[name], color=f"C{i % 10}", lw=0.7, label=trace.label)
+            ax.set_title(name, loc="left")
+            ax.set_ylabel("force [N]")
+            ax.legend(loc="upper right")
+        axes[-1].set_xlabel("time [s]")
+        _title(fig, "Drive force and disc normal forces")
+    return fig
+
+
+def save_figure(fig: Figure, path: Path, dpi: int = 100) -> Path:
+    """Write ``fig`` as PNG and release its artists; returns ``path``."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with style.context(REPORT_STYLE):
+        fig.savefig(path, dpi=dpi)
+    fig.clear()
+    return path

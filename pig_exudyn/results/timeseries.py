@@ -1,0 +1,118 @@
+"""The solved time series of one case: fixed columns, SI units, uniform sampling, CSV round trip."""
+from __future__ import annotations
+
+import io
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from pig_exudyn.simulate.extract import contact_series, energy_series
+from pig_exudyn.model.builder import PigSystem
+from pig_exudyn.model.sensors import read_sensor
+
+#: Column name -> unit, in file order (the column names carry their SI unit).
+COLUMNS: dict[str, str] = {
+    "time_s": "s",
+    "axial_position_m": "m",
+    "axial_velocity_m_s": "m/s",
+    "axial_acc_com_m_s2": "m/s^2",
+    "vertical_acc_com_m_s2": "m/s^2",
+    "pitch_acc_com_rad_s2": "rad/s^2",
+    "axial_acc_front_m_s2": "m/s^2",
+    "vertical_acc_front_m_s2": "m/s^2",
+    "drive_force_n": "N",
+    "normal_force_front_disc_n": "N",
+    "normal_force_rear_disc_n": "N",
+    "kinetic_energy_j": "J",
+    "potential_energy_j": "J",
+    "dissipated_energy_j": "J",
+    "drive_work_j": "J",
+}
+
+#: Extra columns kept in memory for analysis (not written to the CSV).
+EXTRA_COLUMNS = ("weld_force_front_disc_n", "weld_force_rear_disc_n")
+
+
+@dataclass(frozen=True)
+class TimeSeries:
+    """Columns of one case, all of equal length, sampled uniformly (SI units, see :data:`COLUMNS`)."""
+
+    columns: dict[str, np.ndarray]
+
+    @property
+    def time(self) -> np.ndarray:
+        return self.columns["time_s"]
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        return self.columns[name]
+
+    @property
+    def sample_step(self) -> float:
+        """Sampling step [s]."""
+        return float(np.median(np.diff(self.time)))
+
+    def to_csv(self, path: Path) -> None:
+        """Write the :data:`COLUMNS` to ``path`` (the caller makes the write atomic)."""
+        data = np.column_stack([self.columns[name] for name in COLUMNS])
+        buffer = io.StringIO()
+        np.savetxt(buffer, data, delimiter=",", header=",".join(COLUMNS), comments="", fmt="%.9g")
+        Path(path).write_text(buffer.getvalue())
+
+    @classmethod
+    def from_csv(cls, path: Path) -> "TimeSeries":
+        """Read a file written by :meth:`to_csv`."""
+        data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+        with Path(path).open() as handle:
+            header = handle.readline().strip().split(",")
+        return cls({name: data[:, i] for i, name in enumerate(header)})
+
+
+def collect_time_series(system: PigSystem) -> TimeSeries:
+    """Read all sensors of a solved system into a uniformly sampled :class:`TimeSeries`."""
+    mbs, s = system.mbs, system.sensors
+    position = read_sensor(mbs, s["com_position"])
+    time = position[:, 0]
+    velocity = read_sensor(mbs, s["com_velocity"])[:, 1:]
+    acc = read_sensor(mbs, s["com_acceleration"])[:, 1:]
+    angular = read_sensor(mbs, s["angular_acceleration"])[:, 1:]
+    front = read_sensor(mbs, s["front_acceleration"])[:, 1:]
+    drive_force = -read_sensor(mbs, s["drive_force"])[:, 1]  # the connector reports the reaction on the body
+    contact = contact_series(system)
+    energy = energy_series(system, time, drive_force, velocity[:, 0], contact)
+    columns = {
+        "time_s": time,
+        "axial_position_m": position[:, 1],
+        "axial_velocity_m_s": velocity[:, 0],
+        "axial_acc_com_m_s2": acc[:, 0],
+        "vertical_acc_com_m_s2": acc[:, 2],
+        "pitch_acc_com_rad_s2": angular[:, 1],
+        "axial_acc_front_m_s2": front[:, 0],
+        "vertical_acc_front_m_s2": front[:, 2],
+        "drive_force_n": drive_force,
+        "normal_force_front_disc_n": contact.normal_force_front,
+        "normal_force_rear_disc_n": contact.normal_force_rear,
+        "kinetic_energy_j": energy.kinetic,
+        "potential_energy_j": energy.potential,
+        "dissipated_energy_j": energy.dissipated,
+        "drive_work_j": energy.drive_work,
+        "weld_force_front_disc_n": contact.weld_force_front,
+        "weld_force_rear_disc_n": contact.weld_force_rear,
+    }
+    return TimeSeries(resample_uniform(columns))
+
+
+def resample_uniform(columns: dict[str, np.ndarray], rtol: float = 1e-6) -> dict[str, np.ndarray]:
+    """Return the columns on a uniform time grid; unchanged if already uniform.
+
+    Exudyn's implicit solvers cut the step when Newton fails, which leaves non-uniform samples;
+    those are linearly interpolated onto the nominal (smallest regular) step.
+    """
+    time = columns["time_s"]
+    steps = np.diff(time)
+    if steps.size == 0 or np.allclose(steps, steps[0], rtol=rtol, atol=1e-12):
+        return columns
+    step = float(np.median(steps))
+    grid = np.arange(time[0], time[-1] + 0.5 * step, step)
+    grid = grid[grid <= time[-1] + 1e-12]
+    return {name: (grid if name == "time_s" else np.interp(grid, time, values)) for name, values in columns.items()}

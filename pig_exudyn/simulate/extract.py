@@ -1,0 +1,95 @@
+"""Energy balance of a solved PIG case, from the sensors of every body, spring, damper and contact.
+
+``kinetic + potential + dissipated - drive_work`` is constant for an exact solution. Each term is
+formed independently:
+
+* kinetic: Exudyn's KineticEnergy output of every body;
+* potential: gravity ``m g z`` of every body, Exudyn's PotentialEnergy of every spring, and the
+  contact penalty energy ``1/2 k pen^2`` of every tip (contact law);
+* dissipated: the time integral of the dissipative power of the dampers (``c v^2`` of the radial,
+  rotational and circumferential Kelvin elements), of the contact damping and of friction - taken
+  from those forces themselves, never from the balance;
+* drive work: the integral of drive force times body axial velocity.
+
+The integrals use the trapezoidal rule on the step-resolution sensor data.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.integrate import cumulative_trapezoid
+
+from pig_exudyn.model.builder import PigSystem
+from pig_exudyn.model.sensors import read_sensor_values
+
+
+@dataclass(frozen=True)
+class ContactSeries:
+    """Per-sample contact quantities summed over the tips of each disc."""
+
+    normal_force_front: np.ndarray   #: [N]
+    normal_force_rear: np.ndarray    #: [N]
+    weld_force_front: np.ndarray     #: [N] bead normal force only
+    weld_force_rear: np.ndarray      #: [N]
+    potential_energy: np.ndarray     #: [J] all tips
+    dissipation_power: np.ndarray    #: [W] all tips
+
+
+@dataclass(frozen=True)
+class EnergySeries:
+    kinetic: np.ndarray      #: [J]
+    potential: np.ndarray    #: [J]
+    dissipated: np.ndarray   #: [J] since t = 0
+    drive_work: np.ndarray   #: [J] since t = 0
+
+
+def contact_series(system: PigSystem) -> ContactSeries:
+    """Evaluate every tip's contact law on the stored tip positions and velocities."""
+    mbs = system.mbs
+    positions = read_sensor_values(mbs, system.energy_sensors["tip_position"])
+    velocities = read_sensor_values(mbs, system.energy_sensors["tip_velocity"])
+    n_samples = positions.shape[1]
+    normal = {"front": np.zeros(n_samples), "rear": np.zeros(n_samples)}
+    weld = {"front": np.zeros(n_samples), "rear": np.zeros(n_samples)}
+    energy = np.zeros(n_samples)
+    power = np.zeros(n_samples)
+    for k, seg in enumerate(system.segments):
+        evaluate = seg.contact_law.evaluate
+        for j in range(n_samples):
+            p, v = positions[k, j], velocities[k, j]
+            state = evaluate(p[0], p[1], p[2], v[0], v[1], v[2])
+            normal[seg.disc][j] += state.normal_force
+            weld[seg.disc][j] += state.weld_normal_force
+            energy[j] += state.potential_energy
+            power[j] += state.dissipation_power
+    return ContactSeries(normal["front"], normal["rear"], weld["front"], weld["rear"], energy, power)
+
+
+def energy_series(system: PigSystem, time: np.ndarray, drive_force: np.ndarray, axial_velocity: np.ndarray,
+                  contact: ContactSeries) -> EnergySeries:
+    """Form the four energy terms of the balance on the sensor samples."""
+    mbs, cfg, es = system.mbs, system.config, system.energy_sensors
+    d = cfg.disc
+    kinetic = read_sensor_values(mbs, es["kinetic"])[:, :, 0].sum(axis=0)
+    masses = np.array([cfg.body.mass] + [d.block_mass] * len(system.segments) + [d.rod_mass] * len(system.segments))
+    heights = read_sensor_values(mbs, es["body_position"])[:, :, 2]
+    gravity = cfg.environment.gravity * (masses[:, None] * heights).sum(axis=0)
+    springs = read_sensor_values(mbs, es["spring_potential"])[:, :, 0].sum(axis=0)
+    potential = gravity + springs + contact.potential_energy
+
+    v_radial = read_sensor_values(mbs, es["radial_velocity"])[:, :, 0]
+    w_axial = read_sensor_values(mbs, es["axial_angular_velocity"])[:, :, 0]
+    # ring springs join the rods' centres: their stretch rate is the relative velocity along the chord
+    n = len(system.segments)
+    rod_position = read_sensor_values(mbs, es["body_position"])[1 + n:]
+    rod_velocity = read_sensor_values(mbs, es["rod_velocity"])
+    neighbour = [seg.ring_neighbour for seg in system.segments]
+    disp = rod_position[neighbour] - rod_position
+    vel = rod_velocity[neighbour] - rod_velocity
+    v_circ = np.einsum("kij,kij->ki", disp, vel) / np.linalg.norm(disp, axis=2)
+    damper_power = (d.c_radial * v_radial**2).sum(axis=0) + (d.c_axial * w_axial**2).sum(axis=0) \
+        + (d.c_circumferential * v_circ**2).sum(axis=0)
+    dissipated = cumulative_trapezoid(damper_power + contact.dissipation_power, time, initial=0.0)
+    drive_work = cumulative_trapezoid(drive_force * axial_velocity, time, initial=0.0)
+    return EnergySeries(kinetic, potential, dissipated, drive_work)

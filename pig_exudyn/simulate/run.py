@@ -1,0 +1,186 @@
+"""Run one case: build the system, find the steady sliding state, solve, collect the time series.
+
+The PIG starts already sliding at the motion velocity in its preloaded steady state, so no start-up
+transient is left when the front disc reaches the weld. That state is found by a static solve in
+which the body's axial position and roll angle are pinned and the friction law sees the steady slip
+velocity (``ContactLaw.sliding_velocity_bias``): the tips then carry their interference preload,
+the rods lean back under the sliding friction, the body sags under gravity. Newton starts from a
+disc pre-compressed by its expected share of the interference, and the friction is ramped up over
+a few static solves (a large interference with full friction at once makes Newton overshoot). The
+steady friction force is read from the contact forces; the drive's base force is set to it.
+"""
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+from typing import Callable
+
+import exudyn as exu
+import numpy as np
+
+from pig_exudyn.config.specs import PigConfig
+from pig_exudyn.model.contact import weld_contact_half_width
+from pig_exudyn.errors import SimulationError
+from pig_exudyn.model.builder import PigSystem, build_pig_system, radial_axis
+from pig_exudyn.simulate.solver import SolverStatistics, dynamic_settings, solve_dynamic, solver_statistics, static_settings
+from pig_exudyn.results.timeseries import TimeSeries, collect_time_series
+
+ProgressCallback = Callable[[float], None]  #: called with the fraction of simulated time done
+
+
+@dataclass(frozen=True)
+class SteadyState:
+    """The preloaded steady sliding state found before the dynamic solve."""
+
+    friction_force_n: float          #: [N] total axial friction of all tips at the motion velocity
+    normal_force_front_n: float      #: [N] summed tip normal force, front disc
+    normal_force_rear_n: float       #: [N]
+    tip_axial_position_front_m: float  #: [m] mean axial position of the front disc's tip centres
+    tip_axial_position_rear_m: float   #: [m]
+    pulse_windows_s: tuple[tuple[float, float], ...]  #: [s] predicted weld contact windows, front then rear
+
+
+@dataclass(frozen=True)
+class CaseResult:
+    """Everything one solved case produced (SI units)."""
+
+    name: str
+    config: PigConfig
+    steady: SteadyState
+    statistics: SolverStatistics
+    series: TimeSeries
+
+
+def find_steady_state(system: PigSystem) -> SteadyState:
+    """Static solve of the steady sliding state; leaves it as the system's initial configuration."""
+    cfg, mbs = system.config, system.mbs
+    laws = [seg.contact_law for seg in system.segments]
+    for law in laws:
+        law.sliding_velocity_bias = cfg.drive.velocity
+    system.drive_law.active = False
+    _precompress_discs(system)
+    _solve_preload(system)
+    forces = {"front": [], "rear": []}
+    tips_x = {"front": [], "rear": []}
+    friction = 0.0
+    for seg in system.segments:
+        position = mbs.GetObjectOutput(seg.contact, exu.OutputVariableType.Displacement)
+        state = seg.contact_law.evaluate(*position, 0.0, 0.0, 0.0)
+        friction -= state.force[0]
+        forces[seg.disc].append(state.normal_force)
+        tips_x[seg.disc].append(position[0])
+    _make_initial(mbs)
+    for law in laws:
+        law.sliding_velocity_bias = 0.0
+    for pin in system.preload_constraints:
+        mbs.SetObjectParameter(pin, "activeConnector", False)
+    windows = tuple(_weld_window(cfg, float(np.mean(tips_x[d]))) for d in ("front", "rear"))
+    system.drive_law.steady_force = friction
+    system.drive_law.pulse_windows = list(windows)
+    system.drive_law.active = True
+    return SteadyState(friction, float(np.sum(forces["front"])), float(np.sum(forces["rear"])),
+                       float(np.mean(tips_x["front"])), float(np.mean(tips_x["rear"])), windows)
+
+
+FRICTION_RAMP = (0.0, 0.25, 0.5, 0.75, 1.0)  #: friction fractions of the staged preload solve
+
+
+def _solve_preload(system: PigSystem) -> None:
+    """Static solves with the friction ramped up, each starting from the previous equilibrium.
+
+    The sliding friction leans the rods back; applied at once on a large interference, Newton
+    overshoots, so the friction is switched on in stages.
+    """
+    cfg, mbs = system.config, system.mbs
+    settings = static_settings(cfg)
+    for fraction in FRICTION_RAMP:
+        for seg in system.segments:
+            seg.contact_law.mu_static = fraction * cfg.contact.mu_static
+            seg.contact_law.mu_dynamic = fraction * cfg.contact.mu_dynamic
+        try:
+            mbs.SolveStatic(settings)
+        except exu.ExudynError as exc:
+            raise SimulationError(f"preload (steady sliding) solve failed at {fraction:.0%} friction: {exc}") from None
+        _make_initial(mbs)
+
+
+def _precompress_discs(system: PigSystem) -> None:
+    """Start Newton near the preloaded state: move every block and rod radially inward.
+
+    The unloaded disc penetrates the wall by the interference; the share taken by the disc springs
+    (contact and disc in series; uniform compression: k1 + 4 k2 sin^2(theta/2) per segment) is
+    applied as the initial guess, so the static solve starts with the tips just penetrating.
+    """
+    cfg, mbs = system.config, system.mbs
+    d = cfg.disc
+    half_angle = math.pi / d.segments
+    k_disc = d.k_radial + 4.0 * d.k_circumferential * math.sin(half_angle) ** 2
+    k_contact = cfg.contact.stiffness
+    inward = cfg.disc.interference * k_contact / (k_contact + k_disc)
+    q = mbs.systemData.GetODE2Coordinates(configuration=exu.ConfigurationType.Initial)
+    for seg in system.segments:
+        shift = -inward * radial_axis(seg.angle)
+        for body in (seg.block, seg.rod):
+            first = mbs.GetNodeODE2Index(mbs.GetObject(body)["nodeNumber"])
+            q[first:first + 3] += shift
+    mbs.systemData.SetODE2Coordinates(q, configuration=exu.ConfigurationType.Initial)
+    mbs.systemData.SetODE2Coordinates(q, configuration=exu.ConfigurationType.Current)
+
+
+def _make_initial(mbs: exu.MainSystem) -> None:
+    """Copy the current (static) coordinates to the initial configuration of the dynamic solve."""
+    data = mbs.systemData
+    data.SetODE2Coordinates(data.GetODE2Coordinates(), configuration=exu.ConfigurationType.Initial)
+    data.SetAECoordinates(data.GetAECoordinates(), configuration=exu.ConfigurationType.Initial)
+
+
+def _weld_window(cfg: PigConfig, tip_x: float) -> tuple[float, float]:
+    """Times [s] at which a tip sliding at the motion velocity enters and leaves the bead."""
+    half = weld_contact_half_width(cfg)
+    v = cfg.drive.velocity
+    return ((cfg.weld.position - half - tip_x) / v, (cfg.weld.position + half - tip_x) / v)
+
+
+def run_case(cfg: PigConfig, name: str = "case", progress: ProgressCallback | None = None,
+             solution_path: str | None = None) -> CaseResult:
+    """Build, preload and solve one case; return its time series and statistics.
+
+    With ``solution_path`` an Exudyn solution file is written there (see ``output.*`` keys);
+    :func:`pig_exudyn.model.builder.build_pig_system` on the same configuration rebuilds the system it fits.
+
+    Raises
+    ------
+    SimulationError
+        The preload or dynamic solve failed, or a result is not finite.
+    """
+    system = build_pig_system(cfg)
+    steady = find_steady_state(system)
+    settings = dynamic_settings(cfg, solution_path)
+    if progress is not None:
+        _attach_progress(system.mbs, cfg.solver.end_time, progress)
+    start = time.perf_counter()
+    try:
+        solve_dynamic(system.mbs, cfg, settings)
+    except exu.ExudynError as exc:
+        raise SimulationError(f"dynamic solve ({cfg.solver.type}) failed: {exc}") from None
+    stats = solver_statistics(system.mbs, time.perf_counter() - start)
+    series = collect_time_series(system)
+    bad = [column for column, values in series.columns.items() if not np.all(np.isfinite(values))]
+    if bad:
+        raise SimulationError(f"non-finite values in {', '.join(bad)}")
+    return CaseResult(name, cfg, steady, stats, series)
+
+
+def _attach_progress(mbs: exu.MainSystem, end_time: float, progress: ProgressCallback, every: float = 0.02) -> None:
+    """Report the simulated fraction every ``every`` of the run (one Python call per step)."""
+    state = {"next": every}
+
+    def pre_step(mbs_, t):
+        fraction = t / end_time
+        if fraction >= state["next"]:
+            state["next"] = fraction + every
+            progress(min(fraction, 1.0))
+        return True
+
+    mbs.SetPreStepUserFunction(pre_step)

@@ -1,0 +1,111 @@
+"""Solver choice: Exudyn simulation settings and the solve call named by ``solver.type``.
+
+* ``generalized_alpha`` - Exudyn's implicit generalized-alpha (index 2 constraints), with
+  ``solver.spectral_radius`` (rho_inf).
+* ``trapezoidal`` - Exudyn's implicit trapezoidal rule (``TrapezoidalIndex2``), no numerical damping.
+
+Explicit integrators are not offered: the joint model carries 160 algebraic constraints, which
+Exudyn's explicit solvers do not handle.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import exudyn as exu
+
+from pig_exudyn.config.specs import PigConfig, SolverConfig
+
+SOLVER_TYPES = {
+    "generalized_alpha": exu.DynamicSolverType.GeneralizedAlpha,
+    "trapezoidal": exu.DynamicSolverType.TrapezoidalIndex2,
+}
+
+LINEAR_SOLVERS = {
+    "sparse": exu.LinearSolverType.EigenSparse,
+    "dense": exu.LinearSolverType.EXUdense,
+}
+
+
+@dataclass(frozen=True)
+class SolverStatistics:
+    """Counters of one dynamic solve."""
+
+    wall_time_s: float        #: [s] wall-clock time of the dynamic solve
+    steps: int                #: accepted time steps
+    newton_iterations: int    #: Newton iterations, all steps
+    jacobian_updates: int     #: Jacobian evaluations (modified Newton reuses them)
+    rejected_steps: int       #: steps cut back after Newton failures
+
+
+def static_settings(cfg: PigConfig) -> exu.SimulationSettings:
+    """Settings of the preload (static) solve: full Newton, tight tolerance, silent."""
+    ss = _silent_settings(cfg.solver)
+    ss.staticSolver.newton.useModifiedNewton = False
+    # friction makes the numerical Jacobian unsymmetric and stalls Newton near 1e-9; 1e-8 of ~300 N
+    # leaves a force imbalance of ~3e-6 N (accelerations ~1e-6 m/s^2), far below any result
+    ss.staticSolver.newton.relativeTolerance = 1e-8
+    ss.staticSolver.newton.maxIterations = 50
+    ss.staticSolver.numberOfLoadSteps = 1
+    ss.staticSolver.adaptiveStep = True
+    ss.staticSolver.verboseMode = 0
+    return ss
+
+
+def dynamic_settings(cfg: PigConfig, solution_path: str | None = None) -> exu.SimulationSettings:
+    """Settings of the dynamic solve from ``cfg.solver``; a solution file is written to ``solution_path``."""
+    sol = cfg.solver
+    ss = _silent_settings(sol)
+    if solution_path is not None:
+        _solution_file_settings(ss, cfg, solution_path)
+    ti = ss.timeIntegration
+    ti.endTime = sol.end_time
+    ti.numberOfSteps = max(1, round(sol.end_time / sol.step))
+    ti.verboseMode = 0
+    ti.newton.useModifiedNewton = True
+    ti.newton.relativeTolerance = sol.newton_relative_tolerance
+    ti.newton.absoluteTolerance = sol.newton_absolute_tolerance
+    ti.newton.modifiedNewtonContractivity = sol.newton_contractivity
+    ti.generalizedAlpha.spectralRadius = sol.spectral_radius
+    ti.generalizedAlpha.computeInitialAccelerations = True
+    # contact switching must converge like every other step, not be waved through
+    ti.discontinuous.ignoreMaxIterations = False
+    ss.solution.sensors.writePeriod = sol.output_step if sol.output_step > 0 else sol.step
+    return ss
+
+
+def _solution_file_settings(ss: exu.SimulationSettings, cfg: PigConfig, path: str) -> None:
+    """Binary solution file of the position coordinates only (all a replay needs), in doubles."""
+    f = ss.solution.file
+    f.write = True
+    f.binary = True
+    f.name = path
+    f.writePeriod = cfg.output.solution_write_period if cfg.output.solution_write_period > 0 else cfg.solver.step
+    f.writeInitialValues = True
+    f.export.velocities = False
+    f.export.accelerations = False
+    f.export.algebraicCoordinates = False
+    f.export.dataCoordinates = False
+    f.export.ODE1Velocities = False
+    ss.outputPrecision = 16
+
+
+def _silent_settings(sol: SolverConfig) -> exu.SimulationSettings:
+    ss = exu.SimulationSettings()
+    ss.linearSolver.solverType = LINEAR_SOLVERS[sol.linear_solver]
+    ss.show.computationTime = False
+    ss.show.statistics = False
+    ss.solution.file.write = False
+    ss.solution.file.writeInitialValues = True
+    return ss
+
+
+def solve_dynamic(mbs: exu.MainSystem, cfg: PigConfig, settings: exu.SimulationSettings) -> None:
+    """Run Exudyn's dynamic solver named by ``cfg.solver.type`` (raises exudyn errors on failure)."""
+    mbs.SolveDynamic(settings, solverType=SOLVER_TYPES[cfg.solver.type])
+
+
+def solver_statistics(mbs: exu.MainSystem, wall_time_s: float) -> SolverStatistics:
+    """Read the step and Newton counters of the last dynamic solve."""
+    it = mbs.sys["dynamicSolver"].it
+    return SolverStatistics(wall_time_s=wall_time_s, steps=int(it.currentStepIndex), newton_iterations=int(it.newtonStepsCount),
+                            jacobian_updates=int(it.newtonJacobiCount), rejected_steps=int(it.rejectedAutomaticStepSizeSteps))
