@@ -9,7 +9,7 @@ import math
 
 import numpy as np
 
-from pig_exudyn.simulate.run import CaseResult
+from pig_exudyn.results.records import CaseResult
 
 STANDARD_GRAVITY = 9.80665  #: [m/s^2] for accelerations quoted in g
 

@@ -7,9 +7,6 @@ from pathlib import Path
 
 import numpy as np
 
-from pig_exudyn.simulate.extract import contact_series, energy_series
-from pig_exudyn.model.builder import PigSystem
-from pig_exudyn.model.sensors import read_sensor
 
 #: Column name -> unit, in file order (the column names carry their SI unit).
 COLUMNS: dict[str, str] = {
@@ -66,40 +63,6 @@ class TimeSeries:
         with Path(path).open() as handle:
             header = handle.readline().strip().split(",")
         return cls({name: data[:, i] for i, name in enumerate(header)})
-
-
-def collect_time_series(system: PigSystem) -> TimeSeries:
-    """Read all sensors of a solved system into a uniformly sampled :class:`TimeSeries`."""
-    mbs, s = system.mbs, system.sensors
-    position = read_sensor(mbs, s["com_position"])
-    time = position[:, 0]
-    velocity = read_sensor(mbs, s["com_velocity"])[:, 1:]
-    acc = read_sensor(mbs, s["com_acceleration"])[:, 1:]
-    angular = read_sensor(mbs, s["angular_acceleration"])[:, 1:]
-    front = read_sensor(mbs, s["front_acceleration"])[:, 1:]
-    drive_force = -read_sensor(mbs, s["drive_force"])[:, 1]  # the connector reports the reaction on the body
-    contact = contact_series(system)
-    energy = energy_series(system, time, drive_force, velocity[:, 0], contact)
-    columns = {
-        "time_s": time,
-        "axial_position_m": position[:, 1],
-        "axial_velocity_m_s": velocity[:, 0],
-        "axial_acc_com_m_s2": acc[:, 0],
-        "vertical_acc_com_m_s2": acc[:, 2],
-        "pitch_acc_com_rad_s2": angular[:, 1],
-        "axial_acc_front_m_s2": front[:, 0],
-        "vertical_acc_front_m_s2": front[:, 2],
-        "drive_force_n": drive_force,
-        "normal_force_front_disc_n": contact.normal_force_front,
-        "normal_force_rear_disc_n": contact.normal_force_rear,
-        "kinetic_energy_j": energy.kinetic,
-        "potential_energy_j": energy.potential,
-        "dissipated_energy_j": energy.dissipated,
-        "drive_work_j": energy.drive_work,
-        "weld_force_front_disc_n": contact.weld_force_front,
-        "weld_force_rear_disc_n": contact.weld_force_rear,
-    }
-    return TimeSeries(resample_uniform(columns))
 
 
 def resample_uniform(columns: dict[str, np.ndarray], rtol: float = 1e-6) -> dict[str, np.ndarray]:

@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass
 from typing import Callable
 
 import exudyn as exu
@@ -23,33 +22,12 @@ from pig_exudyn.config.specs import PigConfig
 from pig_exudyn.model.contact import weld_contact_half_width
 from pig_exudyn.errors import SimulationError
 from pig_exudyn.model.builder import PigSystem, build_pig_system, radial_axis
-from pig_exudyn.simulate.solver import SolverStatistics, dynamic_settings, solve_dynamic, solver_statistics, static_settings
-from pig_exudyn.results.timeseries import TimeSeries, collect_time_series
+from pig_exudyn.results.records import CaseResult, SolverStatistics, SteadyState
+from pig_exudyn.simulate.solver import dynamic_settings, solve_dynamic, solver_statistics, static_settings
+from pig_exudyn.results.timeseries import TimeSeries
+from pig_exudyn.simulate.extract import collect_time_series
 
 ProgressCallback = Callable[[float], None]  #: called with the fraction of simulated time done
-
-
-@dataclass(frozen=True)
-class SteadyState:
-    """The preloaded steady sliding state found before the dynamic solve."""
-
-    friction_force_n: float          #: [N] total axial friction of all tips at the motion velocity
-    normal_force_front_n: float      #: [N] summed tip normal force, front disc
-    normal_force_rear_n: float       #: [N]
-    tip_axial_position_front_m: float  #: [m] mean axial position of the front disc's tip centres
-    tip_axial_position_rear_m: float   #: [m]
-    pulse_windows_s: tuple[tuple[float, float], ...]  #: [s] predicted weld contact windows, front then rear
-
-
-@dataclass(frozen=True)
-class CaseResult:
-    """Everything one solved case produced (SI units)."""
-
-    name: str
-    config: PigConfig
-    steady: SteadyState
-    statistics: SolverStatistics
-    series: TimeSeries
 
 
 def find_steady_state(system: PigSystem) -> SteadyState:

@@ -9,11 +9,10 @@ Exudyn's explicit solvers do not handle.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import exudyn as exu
 
 from pig_exudyn.config.specs import PigConfig, SolverConfig
+from pig_exudyn.results.records import SolverStatistics
 
 SOLVER_TYPES = {
     "generalized_alpha": exu.DynamicSolverType.GeneralizedAlpha,
@@ -24,17 +23,6 @@ LINEAR_SOLVERS = {
     "sparse": exu.LinearSolverType.EigenSparse,
     "dense": exu.LinearSolverType.EXUdense,
 }
-
-
-@dataclass(frozen=True)
-class SolverStatistics:
-    """Counters of one dynamic solve."""
-
-    wall_time_s: float        #: [s] wall-clock time of the dynamic solve
-    steps: int                #: accepted time steps
-    newton_iterations: int    #: Newton iterations, all steps
-    jacobian_updates: int     #: Jacobian evaluations (modified Newton reuses them)
-    rejected_steps: int       #: steps cut back after Newton failures
 
 
 def static_settings(cfg: PigConfig) -> exu.SimulationSettings:
