@@ -72,6 +72,7 @@ import scipy.linalg as sla
 from scipy.integrate import solve_ivp
 
 from pig_exudyn.config.specs import PigConfig
+from pig_exudyn.geometry import WeldBead, bead_equivalent_radius
 
 FloatArray = np.ndarray
 
@@ -215,7 +216,7 @@ class BeadProfile:
     @property
     def equivalent_radius(self) -> float:
         """R_w = (L^2/4 + h^2) / (2 h) [m], the arc through the bead's ends and crest."""
-        return (0.25 * self.length**2 + self.height**2) / (2.0 * self.height)
+        return bead_equivalent_radius(self.height, self.length)
 
     @property
     def _rho(self) -> float:
@@ -228,7 +229,7 @@ class BeadProfile:
     @property
     def half_width(self) -> float:
         """Axial distance from the crest at which the tip centre's path meets the wall [m]."""
-        return math.sqrt(self._rho**2 - self._centre_depth**2)
+        return WeldBead(self.height, self.length, self.position).contact_half_width(self.tip_radius)
 
     @classmethod
     def from_config(cls, cfg: PigConfig, with_tip: bool = True) -> "BeadProfile":

@@ -21,6 +21,7 @@ from typing import Any, Mapping
 import yaml
 
 from pig_exudyn.errors import ConfigError
+from pig_exudyn.geometry import bead_equivalent_radius
 from pig_exudyn.config.units import to_si
 
 
@@ -131,7 +132,7 @@ class WeldConfig:
     @property
     def equivalent_radius(self) -> float:
         """Radius R_w = (L^2/4 + h^2)/(2h) of the circular arc through the bead (paper Eq. 17) [m]."""
-        return (0.25 * self.length**2 + self.height**2) / (2.0 * self.height) if self.height > 0 else math.inf
+        return bead_equivalent_radius(self.height, self.length)
 
 
 @dataclass(frozen=True)

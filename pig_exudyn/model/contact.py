@@ -20,6 +20,7 @@ import math
 from dataclasses import dataclass
 
 from pig_exudyn.config.specs import PigConfig
+from pig_exudyn.geometry import WeldBead
 
 
 @dataclass
@@ -51,10 +52,11 @@ class ContactLaw:
         self.mu_dynamic = c.mu_dynamic
         self.stribeck_velocity = c.stribeck_velocity
         self.regularization_velocity = c.regularization_velocity
-        self.has_weld = cfg.weld.height > 0.0
-        self.weld_x = cfg.weld.position
-        self.weld_radius = cfg.weld.equivalent_radius if self.has_weld else 0.0
-        self.weld_circle_radius = self.pipe_radius + self.weld_radius - cfg.weld.height
+        bead = WeldBead.from_config(cfg)
+        self.has_weld = bead.exists
+        self.weld_x = bead.position
+        self.weld_radius = bead.equivalent_radius if self.has_weld else 0.0
+        self.weld_circle_radius = bead.centre_circle_radius(self.pipe_radius) if self.has_weld else 0.0
         self.sliding_velocity_bias = 0.0
 
     # The Exudyn user function; marker 0 is the ground origin, so 'displacement' is the tip position.
@@ -112,7 +114,4 @@ class ContactLaw:
 
 def weld_contact_half_width(cfg: PigConfig) -> float:
     """Axial distance from the bead crest at which a tip sliding on the wall first touches the bead [m]."""
-    if cfg.weld.height <= 0.0:
-        return 0.0
-    rw, rt, h = cfg.weld.equivalent_radius, cfg.contact.tip_radius, cfg.weld.height
-    return math.sqrt((rw + rt) ** 2 - (rw - h + rt) ** 2)
+    return WeldBead.from_config(cfg).contact_half_width(cfg.contact.tip_radius)

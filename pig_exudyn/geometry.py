@@ -1,0 +1,75 @@
+"""The girth-weld bead: the one place its geometry is written (SI units).
+
+The bead is a ring of height h and axial length L on the pipe wall, crest at ``x = position``. Its
+cross-section is the circular arc through the bead's two ends and its crest, of radius
+
+    R_w = (L^2/4 + h^2) / (2 h)                                   (paper Eq. 17: 7.25 mm for 2 x 10 mm)
+
+whose centre circle lies ``R_w - h`` outside the wall. A tip sphere of radius r_t sliding on the wall
+touches the bead at an axial distance ``sqrt((R_w + r_t)^2 - (R_w - h + r_t)^2)`` from the crest; over
+the bead its centre follows the arc of radius ``R_w + r_t`` (the corrected Eq. 17 of
+:mod:`pig_exudyn.analysis.theory`).
+
+Every function takes plain numbers, so the configuration, the contact law, the analytic theory and
+the graphics share one definition without importing each other.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class WeldBead:
+    """A girth-weld bead (SI). ``height = 0`` means no weld."""
+
+    height: float      #: h [m]
+    length: float      #: L [m]
+    position: float    #: crest x_w [m]
+
+    @classmethod
+    def from_config(cls, cfg) -> "WeldBead":
+        """The bead of a resolved configuration (anything with ``weld.height/length/position``)."""
+        w = cfg.weld
+        return cls(w.height, w.length, w.position)
+
+    @property
+    def exists(self) -> bool:
+        return self.height > 0.0
+
+    @property
+    def equivalent_radius(self) -> float:
+        """R_w [m] of the arc through the bead's ends and crest (paper Eq. 17); inf without a bead."""
+        return bead_equivalent_radius(self.height, self.length)
+
+    def centre_circle_radius(self, pipe_radius: float) -> float:
+        """Radius [m] of the circle (around the pipe axis) on which the arc's centre lies."""
+        return pipe_radius + self.equivalent_radius - self.height
+
+    def contact_half_width(self, tip_radius: float) -> float:
+        """Axial distance [m] from the crest at which a tip sphere sliding on the wall first touches the bead."""
+        if not self.exists:
+            return 0.0
+        rw = self.equivalent_radius
+        return math.sqrt((rw + tip_radius) ** 2 - (rw - self.height + tip_radius) ** 2)
+
+    def height_at(self, x: float | np.ndarray) -> float | np.ndarray:
+        """Height [m] of the bead surface above the wall at axial position ``x`` [m]."""
+        scalar = np.ndim(x) == 0
+        if not self.exists:
+            return 0.0 if scalar else np.zeros_like(np.asarray(x, dtype=float))
+        rw = self.equivalent_radius
+        dx = np.asarray(x, dtype=float) - self.position
+        inside = np.abs(dx) < 0.5 * self.length
+        height = np.where(inside, np.sqrt(np.maximum(rw * rw - dx * dx, 0.0)) - (rw - self.height), 0.0)
+        height = np.maximum(height, 0.0)
+        return float(height) if scalar else height
+
+
+def bead_equivalent_radius(height: float, length: float) -> float:
+    """R_w = (L^2/4 + h^2) / (2 h) [m] (paper Eq. 17); inf for ``height <= 0`` (no bead)."""
+    if height <= 0.0:
+        return math.inf
+    return (0.25 * length**2 + height**2) / (2.0 * height)

@@ -1,0 +1,136 @@
+"""The preloaded steady sliding state of a PIG, found before any dynamic solve.
+
+The PIG starts already sliding at the motion velocity in its preloaded steady state, so no start-up
+transient is left when the front disc reaches the weld. That state is found by a static solve in
+which the body's axial position and roll angle are pinned and the friction law sees the steady slip
+velocity (``ContactLaw.sliding_velocity_bias``): the tips then carry their interference preload,
+the rods lean back under the sliding friction, the body sags under gravity. Newton starts from a
+disc pre-compressed by its expected share of the interference, and the friction is ramped up over
+a few static solves (a large interference with full friction at once makes Newton overshoot). The
+steady friction force is read from the contact forces; the drive's base force is set to it.
+
+:func:`preloaded_system` is the one way to get a system ready for a dynamic solve, a linearisation or
+a replay: it builds, preloads, and returns the system with its :class:`SteadyState`.
+"""
+from __future__ import annotations
+
+import math
+
+import exudyn as exu
+import numpy as np
+
+from pig_exudyn.config.specs import PigConfig
+from pig_exudyn.errors import SimulationError
+from pig_exudyn.model.builder import PigSystem, build_pig_system, radial_axis
+from pig_exudyn.model.contact import weld_contact_half_width
+from pig_exudyn.results.records import SteadyState
+from pig_exudyn.simulate.solver import static_settings
+
+
+def preloaded_system(cfg: PigConfig) -> tuple[PigSystem, SteadyState]:
+    """Build the system of ``cfg`` and bring it to its preloaded steady sliding state.
+
+    Returns
+    -------
+    (PigSystem, SteadyState)
+        The system, its initial configuration the steady state, the preload pins off, the contact
+        laws back at their dynamic settings and the drive set to the steady friction and the
+        predicted weld windows; and the steady state's numbers.
+
+    Raises
+    ------
+    SimulationError
+        The static preload solve failed.
+    """
+    system = build_pig_system(cfg)
+    return system, find_steady_state(system)
+
+
+def find_steady_state(system: PigSystem) -> SteadyState:
+    """Static solve of the steady sliding state; leaves it as the system's initial configuration."""
+    cfg, mbs = system.config, system.mbs
+    laws = [seg.contact_law for seg in system.segments]
+    for law in laws:
+        law.sliding_velocity_bias = cfg.drive.velocity
+    system.drive_law.active = False
+    _precompress_discs(system)
+    _solve_preload(system)
+    forces = {"front": [], "rear": []}
+    tips_x = {"front": [], "rear": []}
+    friction = 0.0
+    for seg in system.segments:
+        position = mbs.GetObjectOutput(seg.contact, exu.OutputVariableType.Displacement)
+        state = seg.contact_law.evaluate(*position, 0.0, 0.0, 0.0)
+        friction -= state.force[0]
+        forces[seg.disc].append(state.normal_force)
+        tips_x[seg.disc].append(position[0])
+    _make_initial(mbs)
+    for law in laws:
+        law.sliding_velocity_bias = 0.0
+    for pin in system.preload_constraints:
+        mbs.SetObjectParameter(pin, "activeConnector", False)
+    windows = tuple(_weld_window(cfg, float(np.mean(tips_x[d]))) for d in ("front", "rear"))
+    system.drive_law.steady_force = friction
+    system.drive_law.pulse_windows = list(windows)
+    system.drive_law.active = True
+    return SteadyState(friction, float(np.sum(forces["front"])), float(np.sum(forces["rear"])),
+                       float(np.mean(tips_x["front"])), float(np.mean(tips_x["rear"])), windows)
+
+
+FRICTION_RAMP = (0.0, 0.25, 0.5, 0.75, 1.0)  #: friction fractions of the staged preload solve
+
+
+def _solve_preload(system: PigSystem) -> None:
+    """Static solves with the friction ramped up, each starting from the previous equilibrium.
+
+    The sliding friction leans the rods back; applied at once on a large interference, Newton
+    overshoots, so the friction is switched on in stages.
+    """
+    cfg, mbs = system.config, system.mbs
+    settings = static_settings(cfg)
+    for fraction in FRICTION_RAMP:
+        for seg in system.segments:
+            seg.contact_law.mu_static = fraction * cfg.contact.mu_static
+            seg.contact_law.mu_dynamic = fraction * cfg.contact.mu_dynamic
+        try:
+            mbs.SolveStatic(settings)
+        except exu.ExudynError as exc:
+            raise SimulationError(f"preload (steady sliding) solve failed at {fraction:.0%} friction: {exc}") from None
+        _make_initial(mbs)
+
+
+def _precompress_discs(system: PigSystem) -> None:
+    """Start Newton near the preloaded state: move every block and rod radially inward.
+
+    The unloaded disc penetrates the wall by the interference; the share taken by the disc springs
+    (contact and disc in series; uniform compression: k1 + 4 k2 sin^2(theta/2) per segment) is
+    applied as the initial guess, so the static solve starts with the tips just penetrating.
+    """
+    cfg, mbs = system.config, system.mbs
+    d = cfg.disc
+    half_angle = math.pi / d.segments
+    k_disc = d.k_radial + 4.0 * d.k_circumferential * math.sin(half_angle) ** 2
+    k_contact = cfg.contact.stiffness
+    inward = cfg.disc.interference * k_contact / (k_contact + k_disc)
+    q = mbs.systemData.GetODE2Coordinates(configuration=exu.ConfigurationType.Initial)
+    for seg in system.segments:
+        shift = -inward * radial_axis(seg.angle)
+        for body in (seg.block, seg.rod):
+            first = mbs.GetNodeODE2Index(mbs.GetObject(body)["nodeNumber"])
+            q[first:first + 3] += shift
+    mbs.systemData.SetODE2Coordinates(q, configuration=exu.ConfigurationType.Initial)
+    mbs.systemData.SetODE2Coordinates(q, configuration=exu.ConfigurationType.Current)
+
+
+def _make_initial(mbs: exu.MainSystem) -> None:
+    """Copy the current (static) coordinates to the initial configuration of the dynamic solve."""
+    data = mbs.systemData
+    data.SetODE2Coordinates(data.GetODE2Coordinates(), configuration=exu.ConfigurationType.Initial)
+    data.SetAECoordinates(data.GetAECoordinates(), configuration=exu.ConfigurationType.Initial)
+
+
+def _weld_window(cfg: PigConfig, tip_x: float) -> tuple[float, float]:
+    """Times [s] at which a tip sliding at the motion velocity enters and leaves the bead."""
+    half = weld_contact_half_width(cfg)
+    v = cfg.drive.velocity
+    return ((cfg.weld.position - half - tip_x) / v, (cfg.weld.position + half - tip_x) / v)
