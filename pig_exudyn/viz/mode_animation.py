@@ -1,7 +1,7 @@
 """Headless animations of the full model's mode shapes (``pig-exudyn animate-modes``).
 
 For each requested mode of a case the model is linearised exactly as :func:`pig_exudyn.workflows.modes.compute_modes`
-does it (preloaded equilibrium from :func:`pig_exudyn.simulate.run.find_steady_state`, axial and roll
+does it (preloaded equilibrium from :func:`pig_exudyn.simulate.preload.preloaded_system`, axial and roll
 pins deactivated, complete stiffness, undamped eigen-solution), and one cycle of the mode is drawn:
 
 * frame ``k`` (``k = 0 .. K-1``) puts the rebuilt system into ``q = q0 + A sin(2 pi k / K) phi``, where
@@ -49,6 +49,8 @@ from pig_exudyn.config.specs import PigConfig
 from pig_exudyn.errors import ConfigError, SimulationError
 from pig_exudyn.workflows.modes import LINEARISATION, Mode, classified_modes, equilibrium_system, linearise, undamped_eigen
 from pig_exudyn.config.study import Study
+from pig_exudyn.viz.display import display_problem
+from pig_exudyn.viz.exudyn_graphics import add_graphics, configure_visualization
 from pig_exudyn.viz.replay import ReplayCase
 
 log = logging.getLogger("pig_exudyn")
@@ -563,9 +565,7 @@ def view_modes(cfg: PigConfig, name: str, *, amplitude: float = 1e-3, environ: M
     ConfigError
         No usable display.
     """
-    from pig_exudyn.viz import replay as viewer
-
-    problem = viewer.display_problem(environ)
+    problem = display_problem(environ)
     if problem:
         raise ConfigError(f"cannot open the mode viewer: {problem}; "
                           "run it on a desktop session or under xvfb-run, or export files with 'pig-exudyn animate-modes' without --interactive")
@@ -575,9 +575,9 @@ def view_modes(cfg: PigConfig, name: str, *, amplitude: float = 1e-3, environ: M
     vectors = np.column_stack([normalised_shape(shapes, m.order, amplitude) for m in shapes.modes])
     system = shapes.system
     weld = cfg.weld.position
-    viewer.add_graphics(system, (min(-0.25, weld - 0.25), max(0.25, weld + 0.25)))
+    add_graphics(system, (min(-0.25, weld - 0.25), max(0.25, weld + 0.25)))
     sc = system.system_container
-    viewer.configure_visualization(sc, system, track=False)
+    configure_visualization(sc, system, track=False)
     sc.renderer.Start()
     try:
         interactive.AnimateModes(sc, system.mbs, None, systemEigenVectors=vectors, title=f"pig-exudyn modes: {name}")

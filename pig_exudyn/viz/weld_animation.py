@@ -37,8 +37,10 @@ from PIL import Image
 
 from pig_exudyn.errors import ConfigError, PigError
 from pig_exudyn.results.timeseries import TimeSeries
-from pig_exudyn.viz.replay import (ReplayCase, add_graphics, bead_height_at, configure_visualization, display_problem, load_case,
-                     pipe_extent)
+from pig_exudyn.geometry import WeldBead
+from pig_exudyn.viz.display import display_problem
+from pig_exudyn.viz.exudyn_graphics import add_graphics, configure_visualization
+from pig_exudyn.viz.replay import ReplayCase, load_case, pipe_extent
 
 log = logging.getLogger("pig_exudyn")
 
@@ -305,7 +307,7 @@ class MatplotlibRenderer:
         r, w = cfg.pipe.radius, cfg.weld
         lo, hi = pipe_extent(self.case)
         x = np.union1d(np.linspace(lo, hi, 200), np.linspace(w.position - w.length, w.position + w.length, 101))
-        bead = e * bead_height_at(cfg, x)
+        bead = e * WeldBead.from_config(cfg).height_at(x)
         wall = 0.006
         for sign in (1.0, -1.0):
             ax.fill_between(x, sign * (r - bead), sign * (r + wall), color="0.6", lw=0)
@@ -338,8 +340,8 @@ class MatplotlibRenderer:
         r, w = cfg.pipe.radius, cfg.weld
         half = max(2.0 * w.length, 0.02)
         x = np.linspace(w.position - half, w.position + half, 800)
-        ax.fill_between(x, r - bead_height_at(cfg, x), r + 0.004, color="0.6", lw=0)
-        ax.plot(x, r - bead_height_at(cfg, x), color="0.3", lw=0.8)
+        ax.fill_between(x, r - WeldBead.from_config(cfg).height_at(x), r + 0.004, color="0.6", lw=0)
+        ax.plot(x, r - WeldBead.from_config(cfg).height_at(x), color="0.3", lw=0.8)
         self.zoom_rod, = ax.plot([], [], color="goldenrod", lw=3, solid_capstyle="round")
         self.zoom_block, = ax.plot([], [], "s", color="0.35", ms=7)
         self.zoom_tip = Circle((0, 0), cfg.contact.tip_radius, color="tab:red", alpha=0.85, zorder=4)

@@ -249,10 +249,10 @@ def test_interactive_mode_viewer_runs_through_with_exudyn_windows_suppressed():
     study = str(Path(__file__).resolve().parents[2] / "studies" / "paper_velocity.yaml")
     code = textwrap.dedent(f"""
         import exudyn as exu
-        from pig_exudyn.viz import replay as viewer
+        from pig_exudyn.viz import mode_animation
         from pig_exudyn.cli import main
         exu.special.userInterface.SuppressAll(True)
-        viewer.display_problem = lambda environ=None: None  # pretend a display; nothing opens
+        mode_animation.display_problem = lambda environ=None: None  # pretend a display (view_modes asks it); nothing opens
         code = main(["animate-modes", {study!r}, "--case", "velocity-1.5m_s", "--interactive"])
         print("returned", code)
     """)

@@ -156,10 +156,10 @@ def test_view_runs_through_with_exudyn_windows_suppressed(case_dir):
     """The whole viewer path (rebuild, graphics, settings, SolutionViewer) with Exudyn's UI suppressed."""
     code = textwrap.dedent(f"""
         import exudyn as exu
-        from pig_exudyn.viz import replay as viewer
+        from pig_exudyn.viz import replay
         exu.special.userInterface.SuppressAll(True)
-        viewer.display_problem = lambda environ=None: None  # pretend a display; nothing opens
-        viewer.view_case({str(case_dir)!r}, show_contact_forces=True)
+        replay.display_problem = lambda environ=None: None  # pretend a display (view_case asks it); nothing opens
+        replay.view_case({str(case_dir)!r}, show_contact_forces=True)
         print("viewer returned")
     """)
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
@@ -242,7 +242,7 @@ def test_mp4_is_a_valid_video_with_the_expected_frames(case_dir, tmp_path):
 
 
 def _exudyn_can_render() -> bool:
-    from pig_exudyn.viz.replay import display_problem
+    from pig_exudyn.viz.display import display_problem
 
     return display_problem() is None or shutil.which("xvfb-run") is not None
 

@@ -12,7 +12,10 @@ from pig_exudyn.viz.weld_animation import AnimationOptions, GifWriter, frame_tim
 from pig_exudyn.cli.viz import VIEWER_COMMANDS, add_viewer_commands, parse_size, parse_time
 from pig_exudyn.config.specs import load_parameter_set, resolve_config
 from pig_exudyn.errors import ConfigError
-from pig_exudyn.viz.replay import bead_height_at, config_from_record, display_problem, revolved_surface
+from pig_exudyn.geometry import WeldBead
+from pig_exudyn.viz.display import display_problem
+from pig_exudyn.viz.exudyn_graphics import revolved_surface
+from pig_exudyn.viz.replay import config_from_record
 
 
 @pytest.fixture(scope="module")
@@ -107,11 +110,12 @@ def test_gif_writer_keeps_every_frame(tmp_path):
 
 def test_bead_profile_is_the_circular_arc_of_eq_17(paper):
     w = paper.weld
-    assert bead_height_at(paper, w.position) == pytest.approx(w.height, rel=1e-12)
-    assert bead_height_at(paper, w.position + 0.5 * w.length) == pytest.approx(0.0, abs=1e-12)
-    assert bead_height_at(paper, w.position - 0.03) == 0.0
+    bead_height_at = WeldBead.from_config(paper).height_at  # the profile the pipe and the side view draw
+    assert bead_height_at(w.position) == pytest.approx(w.height, rel=1e-12)
+    assert bead_height_at(w.position + 0.5 * w.length) == pytest.approx(0.0, abs=1e-12)
+    assert bead_height_at(w.position - 0.03) == 0.0
     x = np.linspace(w.position - w.length, w.position + w.length, 101)
-    h = bead_height_at(paper, x)
+    h = bead_height_at(x)
     assert h.shape == x.shape and np.all(h >= 0) and np.all(h <= w.height + 1e-15)
     assert np.allclose(h, h[::-1])  # symmetric about the crest
 

@@ -1,0 +1,209 @@
+"""Exudyn graphics of the PIG: drawn shapes of a built system and the render settings of its views.
+
+Visualization only; nothing here changes a result. :func:`add_graphics` gives the bodies of a
+built system (:func:`pig_exudyn.model.builder.build_pig_system`) their shapes and draws the pipe
+with its weld bead (:func:`pipe_graphics`, the near half transparent), optionally with the tips'
+elastic contact forces as arrows; :func:`configure_visualization` sets up the side view used by the
+solution viewer, the mode viewer and the Exudyn frame renderer.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from pig_exudyn.config.specs import PigConfig
+from pig_exudyn.errors import ConfigError
+from pig_exudyn.geometry import WeldBead
+
+# Colours (RGBA) of the drawn PIG
+PIPE_COLOR = [0.7, 0.72, 0.75, 1.0]
+BEAD_COLOR = [0.85, 0.45, 0.1, 1.0]
+BODY_COLOR = [0.2, 0.4, 0.8, 1.0]
+HUB_COLOR = [0.3, 0.5, 0.85, 1.0]
+BLOCK_COLOR = [0.4, 0.4, 0.4, 1.0]
+ROD_COLOR = [0.9, 0.75, 0.1, 1.0]
+TIP_COLOR = [0.8, 0.15, 0.15, 1.0]
+FORCE_COLOR = [0.1, 0.7, 0.2, 1.0]
+
+
+def revolved_surface(xs: np.ndarray, radii: np.ndarray, phi_range: tuple[float, float], n_phi: int = 24) -> tuple[np.ndarray, np.ndarray]:
+    """Triangle mesh of the surface ``rho = radii(x)`` about the x axis over an angle range.
+
+    Angles as in the model (0 = +z, pi/2 = +y). Triangles face the axis (an inner pipe surface).
+
+    Returns
+    -------
+    points : ndarray (n, 3) [m]; triangles : ndarray (m, 3) of point indices
+    """
+    phis = np.linspace(phi_range[0], phi_range[1], n_phi + 1)
+    x = np.repeat(np.asarray(xs, dtype=float), phis.size)
+    rho = np.repeat(np.asarray(radii, dtype=float), phis.size)
+    phi = np.tile(phis, len(xs))
+    points = np.column_stack([x, rho * np.sin(phi), rho * np.cos(phi)])
+    m = phis.size
+    triangles = []
+    for i in range(len(xs) - 1):
+        for j in range(n_phi):
+            a, b, c, d = i * m + j, i * m + j + 1, (i + 1) * m + j, (i + 1) * m + j + 1
+            triangles += [[a, c, b], [b, c, d]]
+    return points, np.array(triangles, dtype=int)
+
+
+def add_graphics(system, pipe_range: tuple[float, float], *, show_contact_forces: bool = False,
+                 force_scale: float = 5e-4) -> None:
+    """Give the bodies of a built system their drawn shapes (visualization only, no effect on results).
+
+    Parameters
+    ----------
+    system : PigSystem
+        A built system (:func:`pig_exudyn.model.builder.build_pig_system`).
+    pipe_range : (float, float)
+        [m] axial extent of the drawn pipe.
+    show_contact_forces : bool
+        Draw the elastic part of each tip's contact force as an arrow (the solution file holds no
+        velocities, so damping and friction are not shown).
+    force_scale : float
+        [m/N] arrow length per newton.
+    """
+    import exudyn.graphics as gr
+
+    cfg, mbs, d = system.config, system.mbs, system.config.disc
+    ground = _ground_object(mbs)
+    mbs.SetObjectParameter(ground, "VgraphicsData", pipe_graphics(cfg, pipe_range))
+    if show_contact_forces:
+        mbs.SetObjectParameter(ground, "VgraphicsDataUserFunction", contact_force_graphics(system, force_scale))
+
+    b = cfg.body
+    centre = -b.com_offset  # geometric centre in the body frame (node at the centre of mass)
+    body_graphics = [gr.Cylinder(pAxis=[centre - 0.5 * b.length, 0.0, 0.0], vAxis=[b.length, 0.0, 0.0],
+                                 radius=0.8 * cfg.hinge_radius, color=BODY_COLOR, nTiles=32)]
+    for x_plane in (d.front_position, d.rear_position):
+        body_graphics.append(gr.Cylinder(pAxis=[centre + x_plane - 0.5 * d.rod_thickness, 0.0, 0.0],
+                                         vAxis=[d.rod_thickness, 0.0, 0.0], radius=cfg.hinge_radius,
+                                         color=HUB_COLOR, nTiles=32))
+    mbs.SetObjectParameter(system.body, "VgraphicsData", body_graphics)
+    side = d.rod_thickness * 1.5
+    half = 0.5 * d.rod_length
+    for seg in system.segments:
+        mbs.SetObjectParameter(seg.block, "VgraphicsData",
+                               [gr.Brick(centerPoint=[0.0, -0.5 * side, 0.0], size=[side, side, side], color=BLOCK_COLOR)])
+        mbs.SetObjectParameter(seg.rod, "VgraphicsData", [
+            gr.Cylinder(pAxis=[0.0, -half, 0.0], vAxis=[0.0, 2.0 * half, 0.0], radius=0.5 * d.rod_thickness,
+                        color=ROD_COLOR, nTiles=12),
+            # the tip sphere drawn as a short cylinder about the tangential axis (local z): Exudyn's
+            # sphere primitives were drawn only in part under Mesa/Xvfb
+            gr.Cylinder(pAxis=[0.0, half, -0.75 * d.rod_thickness], vAxis=[0.0, 0.0, 1.5 * d.rod_thickness],
+                        radius=cfg.contact.tip_radius, color=TIP_COLOR, nTiles=16)])
+
+
+def pipe_graphics(cfg: PigConfig, pipe_range: tuple[float, float]) -> list[dict]:
+    """The pipe's inner wall with the bead: the far half (+y) opaque, the near half (-y) transparent.
+
+    The camera looks from -y, so the PIG is seen through the near half against the far one.
+    """
+    import exudyn.graphics as gr
+
+    w, r = cfg.weld, cfg.pipe.radius
+    bead = WeldBead.from_config(cfg)
+    x0, x1 = pipe_range
+    parts = [(np.array([x0, x1]), PIPE_COLOR)]
+    if w.height > 0.0 and x0 < w.position - 0.5 * w.length and w.position + 0.5 * w.length < x1:
+        xb = np.linspace(w.position - 0.5 * w.length, w.position + 0.5 * w.length, 13)
+        parts = [(np.array([x0, xb[0]]), PIPE_COLOR), (xb, BEAD_COLOR), (np.array([xb[-1], x1]), PIPE_COLOR)]
+    graphics = []
+    for xs, color in parts:
+        radii = r - bead.height_at(xs)
+        for phi_range, alpha in (((0.0, math.pi), 1.0), ((math.pi, 2.0 * math.pi), 0.18)):
+            points, triangles = revolved_surface(xs, radii, phi_range)
+            graphics.append(gr.FromPointsAndTrigs(points.tolist(), triangles.tolist(), color=color[:3] + [alpha]))
+    return graphics
+
+
+def _ground_object(mbs) -> int:
+    """Index of the system's ground body (the builder does not hand it out)."""
+    for i in range(mbs.systemData.NumberOfObjects()):
+        if mbs.GetObject(i)["objectType"] == "Ground":
+            return i
+    raise ConfigError("the rebuilt system has no ground object to draw the pipe on")
+
+
+def contact_force_graphics(system, scale: float):
+    """graphicsDataUserFunction drawing each tip's elastic contact force at the visualization state."""
+    import exudyn as exu
+    import exudyn.graphics as gr
+
+    visual = exu.ConfigurationType.Visualization
+    tip = [0.0, 0.5 * system.config.disc.rod_length, 0.0]
+
+    def draw(mbs, item_number):
+        arrows = []
+        for seg in system.segments:
+            p = mbs.GetObjectOutputBody(seg.rod, exu.OutputVariableType.Position, localPosition=tip, configuration=visual)
+            force = np.asarray(seg.contact_law.evaluate(p[0], p[1], p[2], 0.0, 0.0, 0.0).force)
+            if np.linalg.norm(force) * scale > 1e-4:
+                arrows.append(gr.Arrow(pAxis=list(p), vAxis=list(force * scale), radius=0.0008, color=FORCE_COLOR))
+        return arrows
+
+    return draw
+
+
+def body_marker(system) -> int:
+    """A marker on the PIG body for the camera to track (the builder's centre-of-mass marker)."""
+    mbs = system.mbs
+    for i in range(mbs.systemData.NumberOfMarkers()):
+        marker = mbs.GetMarker(i)
+        if int(marker.get("bodyNumber", -1)) == int(system.body) and marker["markerType"] in ("BodyMass", "BodyRigid", "BodyPosition"):
+            return i
+    raise ConfigError("the rebuilt system has no marker on the PIG body for the camera to follow")
+
+
+def configure_visualization(system_container, system, *, window_size: tuple[int, int] = (1280, 720),
+                            track: bool = True, zoom: float = 0.2, tilt_deg: float = 20.0,
+                            center: tuple[float, float, float] = (0.0, 0.0, 0.0)) -> None:
+    """Exudyn visualization settings for the PIG: bodies only, side view from slightly above.
+
+    Parameters
+    ----------
+    track : bool
+        The camera follows the PIG body axially.
+    zoom : float
+        [m] half the height of the visible scene.
+    tilt_deg : float
+        [deg] the camera looks from -y, this much from above.
+    center : (float, float, float)
+        [m] global point at the centre of the view (without tracking).
+    """
+    from exudyn.rigidBodyUtilities import RotationMatrixX
+
+    vs = system_container.visualizationSettings
+    vs.general.autoFitScene = False
+    vs.view0.scene.drawCoordinateSystem = 0
+    vs.general.showSolverInformation = False
+    vs.general.showSolutionInformation = True
+    vs.openGL.advanced.lightModelTwoSide = True
+    vs.view0.window.showComputationInfo = False
+    vs.view0.window.globalFontSize = 14
+    vs.general.useGradientBackground = True
+    vs.view0.window.renderWindowSize = list(window_size)
+    vs.nodes.show = False
+    vs.markers.show = False
+    vs.connectors.show = False
+    vs.loads.show = False
+    vs.sensors.show = False
+    vs.bodies.show = True
+    vs.openGL.multiSampling = 4
+    vs.openGL.lineWidth = 2
+    vs.view0.scene.facesTransparent = False
+    vs.openGL.advanced.depthSorting = True  # the transparent pipe
+    vs.openGL.advanced.initialZoom = zoom
+    vs.openGL.advanced.initialMaxSceneSize = 1.0
+    # look from -y at the x-z plane (x to the right, z up), tilted down into the pipe
+    rotation = RotationMatrixX(-0.5 * math.pi + math.radians(tilt_deg))
+    vs.openGL.advanced.initialModelRotation = rotation.tolist()
+    view_center = rotation @ np.asarray(center, dtype=float)  # the renderer's centre point is in view axes
+    vs.openGL.advanced.initialCenterPoint = [float(view_center[0]), float(view_center[1]), 0.0]
+    if track:
+        vs.view0.camera.trackMarker = body_marker(system)
+        vs.view0.camera.trackMarkerPosition = [1.0, 0.0, 0.0]   # follow the axial motion only
+        vs.view0.camera.trackMarkerOrientation = [0.0, 0.0, 0.0]
