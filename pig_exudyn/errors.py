@@ -24,9 +24,5 @@ class ConfigError(PigError):
         super().__init__(f"{prefix}{keypart}{message}")
 
 
-class ModelBuildError(PigError):
-    """The Exudyn system could not be built from a (valid) configuration."""
-
-
 class SimulationError(PigError):
     """The Exudyn solver failed or produced non-finite results."""
