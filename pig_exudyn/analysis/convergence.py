@@ -1,0 +1,153 @@
+"""Grid (step-size) convergence of a reported number: Richardson extrapolation and Roache's GCI.
+
+A peak read from a simulation is a function of the time step, f(h) = f_0 + C h^p + ... . From three
+steps h1 < h2 < h3 (any ratios; Celik et al. 2008, J. Fluids Eng. 130, 078001, procedure for
+non-uniform refinement) this module estimates
+
+* the observed order p (fixed-point iteration of ``p = |ln|e32/e21| + q(p)| / ln r21`` with
+  ``q(p) = ln((r21^p - s)/(r32^p - s))``, ``s = sign(e32/e21)``, ``e21 = f2 - f1``),
+* the Richardson extrapolate ``f_ext = (r21^p f1 - f2) / (r21^p - 1)``,
+* Roache's grid convergence index of the finest step, ``GCI21 = Fs |e21/f1| / (r21^p - 1)``, Fs = 1.25
+  (Roache 1998, for three or more grids), and of the next, ``GCI32``;
+* the asymptotic-range check: the fourth step's difference ``f4 - f3`` over the one the finest
+  triple's power law predicts, ``(f3 - f2)(h4^p - h3^p)/(h3^p - h2^p)``; 1 in the asymptotic range
+  (accepted within ``asymptotic_tolerance``). With three steps the usual ``GCI32 / (r^p GCI21)`` is 1
+  by construction, so the check needs a fourth step.
+
+The verdict is "converged to X % at h = ..." for the coarsest step whose estimated error
+``|f(h) - f_ext| / |f_ext|`` is within the tolerance, or "not converged: refine" when the order is not
+observable (oscillating or stalled values), outside a plausible range, or the asymptotic check fails.
+The recommendation is a step that was run, never the extrapolate.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Sequence
+
+SAFETY_FACTOR = 1.25            #: Roache's Fs for studies of three or more steps
+ORDER_RANGE = (0.3, 6.0)        #: observed orders outside this are not trusted (Celik et al. 2008)
+ASYMPTOTIC_TOLERANCE = 0.25     #: |GCI32 / (r21^p GCI21) - 1| accepted as asymptotic range
+RELATIVE_ROUND_OFF = 1e-9       #: differences below this (relative) count as converged to round-off
+
+
+@dataclass(frozen=True)
+class GridConvergence:
+    """Convergence of one number over a step ladder (SI steps, the number in its own unit)."""
+
+    steps: tuple[float, ...]           #: [s] ascending (finest first)
+    values: tuple[float, ...]          #: the number at each step
+    order: float | None                #: observed order p (None: not observable)
+    extrapolated: float | None         #: Richardson extrapolate f_ext
+    gci_fine: float | None             #: GCI of the finest step [-] (relative)
+    gci_coarse: float | None           #: GCI of the second step [-]
+    asymptotic_ratio: float | None     #: measured / predicted fourth-step difference; 1 in the asymptotic range
+    errors: tuple[float | None, ...]   #: estimated relative error of each step vs f_ext [-]
+    tolerance: float                   #: [-] the accepted relative error
+    recommended_step: float | None     #: [s] the coarsest step within tolerance (None: not converged)
+    reason: str                        #: why, in one line
+
+    @property
+    def converged(self) -> bool:
+        return self.recommended_step is not None
+
+    @property
+    def verdict(self) -> str:
+        if self.converged:
+            error = self.errors[self.steps.index(self.recommended_step)] or 0.0
+            return f"converged to {100 * error:.2g} % at h = {self.recommended_step:g} s"
+        return f"not converged: refine ({self.reason})"
+
+
+def grid_convergence(steps: Sequence[float], values: Sequence[float], *, tolerance: float = 0.02,
+                     asymptotic_tolerance: float = ASYMPTOTIC_TOLERANCE) -> GridConvergence:
+    """Richardson extrapolation and GCI of ``values`` over ``steps`` (at least three distinct steps).
+
+    Parameters
+    ----------
+    steps : sequence of float
+        Time steps [s], any order; the three finest are used for the order and the extrapolate.
+    values : sequence of float
+        The number (e.g. a peak in g) read at each step.
+    tolerance : float
+        Accepted relative error [-] of a recommended step against the extrapolate.
+    asymptotic_tolerance : float
+        Accepted deviation of the asymptotic-range ratio from 1 [-].
+    """
+    pairs = sorted(zip(map(float, steps), map(float, values)))
+    if len(pairs) < 3 or len({h for h, _ in pairs}) < 3:
+        raise ValueError("grid convergence needs at least three distinct steps")
+    hs, fs = tuple(h for h, _ in pairs), tuple(f for _, f in pairs)
+    (h1, f1), (h2, f2), (h3, f3) = pairs[:3]
+    scale = max(abs(f1), abs(f2), abs(f3), 1e-300)
+    e21, e32 = f2 - f1, f3 - f2
+    if abs(e21) <= RELATIVE_ROUND_OFF * scale and abs(e32) <= RELATIVE_ROUND_OFF * scale:
+        return _result(hs, fs, None, f1, 0.0, 0.0, 1.0, tolerance, "steps agree to round-off")
+    if abs(e21) <= RELATIVE_ROUND_OFF * scale:
+        return _result(hs, fs, None, None, None, None, None, tolerance, "finest two steps agree but the third differs")
+    order = _observed_order(h2 / h1, h3 / h2, e21, e32)
+    if order is None or not ORDER_RANGE[0] <= order <= ORDER_RANGE[1]:
+        shown = "oscillating" if e32 / e21 < 0 else f"order {order:.2g}" if order else "no order"
+        return _result(hs, fs, order, None, None, None, None, tolerance,
+                       f"{shown}, outside {ORDER_RANGE[0]}-{ORDER_RANGE[1]}")
+    r21p, r32p = (h2 / h1) ** order, (h3 / h2) ** order
+    extrapolated = (r21p * f1 - f2) / (r21p - 1.0)
+    gci_fine = SAFETY_FACTOR * abs(e21 / f1) / (r21p - 1.0) if f1 else math.inf
+    gci_coarse = SAFETY_FACTOR * abs(e32 / f2) / (r32p - 1.0) if f2 else math.inf
+    if len(pairs) < 4:
+        return _result(hs, fs, order, extrapolated, gci_fine, gci_coarse, None, tolerance,
+                       "three steps: order observed, asymptotic range not checked (needs a fourth)")
+    ratio = _asymptotic_ratio(pairs[:4], order)
+    if ratio is None or abs(ratio - 1.0) > asymptotic_tolerance:
+        shown = "n/a" if ratio is None else f"{ratio:.2f}"
+        return _result(hs, fs, order, extrapolated, gci_fine, gci_coarse, ratio, tolerance,
+                       f"not in the asymptotic range (fourth-step ratio {shown})", trusted=False)
+    return _result(hs, fs, order, extrapolated, gci_fine, gci_coarse, ratio, tolerance, "")
+
+
+def _asymptotic_ratio(pairs, order: float) -> float | None:
+    """The fourth step's difference over what the finest triple's power law predicts (1 in the asymptotic range).
+
+    With ``f = f_0 + C h^p`` the differences are ``f4 - f3 = C (h4^p - h3^p)`` and
+    ``f3 - f2 = C (h3^p - h2^p)``; the ratio of the measured to the predicted ``f4 - f3`` is 1. The
+    order comes from the finest three steps and the check from the next one up, so it is not
+    tautological as a three-step form would be.
+    """
+    (_, _), (h2, f2), (h3, f3), (h4, f4) = pairs
+    predicted = (f3 - f2) * (h4**order - h3**order) / (h3**order - h2**order)
+    return (f4 - f3) / predicted if predicted else None
+
+
+def _observed_order(r21: float, r32: float, e21: float, e32: float, iterations: int = 50) -> float | None:
+    """Celik et al. (2008) fixed-point iteration for the observed order p (None if not observable)."""
+    ratio = e32 / e21
+    sign = 1.0 if ratio > 0 else -1.0
+    if sign < 0:
+        return None  # oscillatory convergence: no monotone order
+    order = abs(math.log(abs(ratio))) / math.log(r21)
+    for _ in range(iterations):
+        q = math.log((r21**order - sign) / (r32**order - sign)) if order > 0 else 0.0
+        new = abs(math.log(abs(ratio)) + q) / math.log(r21)
+        if abs(new - order) < 1e-10:
+            return new
+        order = new
+    return order
+
+
+def _result(hs, fs, order, extrapolated, gci_fine, gci_coarse, ratio, tolerance, reason,
+            trusted: bool = True) -> GridConvergence:
+    """Errors against the extrapolate and the recommendation (only from a trusted extrapolate)."""
+    errors: tuple[float | None, ...] = tuple(None for _ in hs)
+    recommended = None
+    if extrapolated is not None:
+        scale = abs(extrapolated) if extrapolated else 1.0
+        errors = tuple(abs(f - extrapolated) / scale for f in fs)
+    if extrapolated is not None and trusted:
+        for h, e in zip(hs, errors):  # the coarsest step with it and every finer step in tolerance
+            if e > tolerance:
+                break
+            recommended = h
+        if recommended is None:
+            reason = f"no step within {100 * tolerance:g} % of the extrapolate"
+    return GridConvergence(tuple(hs), tuple(fs), order, extrapolated, gci_fine, gci_coarse, ratio, errors,
+                           tolerance, recommended, reason or "asymptotic range, order observed")
