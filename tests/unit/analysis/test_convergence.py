@@ -52,8 +52,8 @@ def test_the_previous_circular_verdict_is_not_converged():
     steps = [1e-4, 5e-5, 2.5e-5]
     values = [1.00, 1.021, 1.067]
     result = grid_convergence(steps, values)
-    assert not result.converged
-    assert result.verdict.startswith("not converged: refine")
+    assert not result.converged and result.order is None
+    assert result.verdict.startswith("not converged: refine (diverging")
 
 
 def test_oscillating_values_are_not_converged():
