@@ -41,10 +41,10 @@ from typing import Any, Iterable, Mapping, Sequence
 import numpy as np
 from matplotlib.patches import Circle, Wedge
 
-# Private helpers of animation.py, reused on purpose (one renderer, not two): the tracked points
-# (_tracked_points) and their split into a FrameGeometry (_geometry).
-from pig_exudyn.viz.weld_animation import (AnimationOptions, MatplotlibRenderer, _geometry, _tracked_points, ffmpeg_executable,
-                        open_writer, point_positions, writer_abort)
+from pig_exudyn.viz.encoders import ffmpeg_executable, open_writer, writer_abort
+from pig_exudyn.viz.frames import geometry_from_points, point_positions, tracked_points
+from pig_exudyn.viz.renderers import MatplotlibRenderer
+from pig_exudyn.viz.weld_animation import AnimationOptions
 from pig_exudyn.config.specs import PigConfig
 from pig_exudyn.errors import ConfigError, SimulationError
 from pig_exudyn.workflows.modes import LINEARISATION, Mode, classified_modes, equilibrium_system, linearise, undamped_eigen
@@ -233,7 +233,7 @@ def point_displacements(shapes: ModeShapes, vector: np.ndarray) -> np.ndarray:
     case = shapes.replay(shapes.q0)
     scale = float(np.max(np.abs(vector)))
     if scale == 0.0:
-        return np.zeros((len(_tracked_points(case)[0]), 3))
+        return np.zeros((len(tracked_points(case)[0]), 3))
     eps = 1e-6 / scale
     plus = point_positions(case, shapes.q0 + eps * vector, 0.0)
     minus = point_positions(case, shapes.q0 - eps * vector, 0.0)
@@ -313,7 +313,7 @@ class ModeRenderer(MatplotlibRenderer):
         self.exaggeration_note = (f"every displacement drawn x{e:.3g} (largest true displacement {1e3 * a:.3g} mm); "
                                   "dotted: equilibrium")
         self.side_ax.set_title("side view, section y = 0 (out-of-plane segments grey)", fontsize=9)
-        rest = _geometry(self.case, self.nominal, 0.0)
+        rest = geometry_from_points(self.case, self.nominal, 0.0)
         self.side_ax.plot(rest.body_outline[:, 0], rest.body_outline[:, 2], color="0.55", lw=0.8, ls=":", zorder=1)
         span = 0.5 * self.case.config.body.length + 0.12
         self.side_xlim = (rest.body_x - span, rest.body_x + span)
@@ -357,9 +357,9 @@ class ModeRenderer(MatplotlibRenderer):
         self.subtitle.set_text(f"{self.exaggeration_note};  phase {360.0 * k / self.frames:3.0f} deg")
         true = point_positions(case, case.coordinates_at(t), t)
         drawn = self.nominal + e * (true - self.nominal)
-        self._draw_side(_geometry(case, drawn, t))
+        self._draw_side(geometry_from_points(case, drawn, t))
         self.side_ax.set_xlim(*self.side_xlim)  # fixed camera: rigid translations stay visible
-        self._draw_section(_geometry(case, drawn, t), _geometry(case, true, t), _geometry(case, self.nominal, t))
+        self._draw_section(geometry_from_points(case, drawn, t), geometry_from_points(case, true, t), geometry_from_points(case, self.nominal, t))
         self.canvas.draw()
         return np.asarray(self.canvas.buffer_rgba())[:, :, :3].copy()
 

@@ -19,7 +19,8 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from pig_exudyn.viz.weld_animation import _tracked_points, ffmpeg_executable
+from pig_exudyn.viz.encoders import ffmpeg_executable
+from pig_exudyn.viz.frames import tracked_points
 from pig_exudyn.cli import main
 from pig_exudyn.viz.mode_animation import (INDEX_JSON, INDEX_MD, compute_mode_shapes, mode_coordinates, mode_file_name,
                                        mode_frame_points, parse_mode_list)
@@ -134,7 +135,7 @@ def test_shapes_are_those_of_compute_modes(shapes, config):
 
 def hub_relative(shapes, points: np.ndarray, disc: str) -> np.ndarray:
     """Tip and hinge positions of ``disc`` relative to its hub centre, per frame (frames, 2 n_disc, 3)."""
-    _, n_body = _tracked_points(shapes.replay(shapes.q0))
+    _, n_body = tracked_points(shapes.replay(shapes.q0))
     segments = shapes.system.segments
     n = len(segments)
     own = [i for i, s in enumerate(segments) if s.disc == disc]

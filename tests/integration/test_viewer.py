@@ -13,7 +13,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pig_exudyn.viz.weld_animation import AnimationOptions, animate_case, ffmpeg_executable, frame_geometry, frame_times
+from pig_exudyn.viz.encoders import ffmpeg_executable
+from pig_exudyn.viz.frames import frame_geometry, frame_times
+from pig_exudyn.viz.weld_animation import AnimationOptions, animate_case
 from pig_exudyn.cli import main
 from pig_exudyn.cli.viz import VIEWER_COMMANDS, add_viewer_commands
 from pig_exudyn.errors import ConfigError
@@ -260,11 +262,11 @@ def test_exudyn_renderer_under_xvfb(case_dir, tmp_path):
 
 
 def test_auto_renderer_falls_back_to_matplotlib_without_opengl(case_dir, tmp_path, monkeypatch):
-    from pig_exudyn.viz import weld_animation as animation
+    from pig_exudyn.viz import exudyn_renderer
 
     monkeypatch.delenv("DISPLAY", raising=False)
     monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
-    monkeypatch.setattr(animation.shutil, "which", lambda name: None)  # no xvfb-run
+    monkeypatch.setattr(exudyn_renderer.shutil, "which", lambda name: None)  # no xvfb-run
     options = AnimationOptions(t_start=0.012, t_end=0.013, slowmo=250, renderer="auto", view="zoom",
                                width=320, height=240)
     result = animate_case(case_dir, tmp_path / "auto.gif", options)

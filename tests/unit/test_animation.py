@@ -8,7 +8,9 @@ import math
 import numpy as np
 import pytest
 
-from pig_exudyn.viz.weld_animation import AnimationOptions, GifWriter, frame_times
+from pig_exudyn.viz.encoders import GifWriter
+from pig_exudyn.viz.frames import frame_times
+from pig_exudyn.viz.weld_animation import AnimationOptions
 from pig_exudyn.cli.viz import VIEWER_COMMANDS, add_viewer_commands, parse_size, parse_time
 from pig_exudyn.config.specs import load_parameter_set, resolve_config
 from pig_exudyn.errors import ConfigError

@@ -1,0 +1,157 @@
+"""Where the drawn points of a replayed case are at a time, and which times are drawn.
+
+Pure geometry of frames, shared by the weld-passage and the mode animations: the time window of a
+disc's weld passage and the frame times; the tracked points (body outline, hub plates, blocks/
+hinges, rod tips) of a :class:`pig_exudyn.viz.replay.ReplayCase`, their global positions for any
+coordinates (read through Exudyn's visualization state), their split into a :class:`FrameGeometry`,
+and the exaggeration of radial deviations from the steady sliding state.
+"""
+from __future__ import annotations
+
+import logging
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from pig_exudyn.viz.replay import ReplayCase
+
+log = logging.getLogger("pig_exudyn")
+
+#: the discs, in the order of the drive law's pulse windows
+DISCS = ("front", "rear")
+
+#: extra time around the predicted weld window, as a fraction of its length, and at least [s]
+WINDOW_WIDEN_FRACTION = 0.75
+WINDOW_WIDEN_MIN_S = 0.002
+
+
+# ---------------------------------------------------------------- time window and frame times
+
+
+def weld_window(case: ReplayCase, disc: str = "front") -> tuple[float, float]:
+    """Predicted time window [s] of a disc's weld passage.
+
+    From the case's summary.json entry (``predicted_<disc>_weld_window_s``) when there is one,
+    otherwise from the rebuilt system's preload solve (the same prediction).
+    """
+    key = f"predicted_{disc}_weld_window_s"
+    if case.summary and case.summary.get(key):
+        start, end = case.summary[key]
+    else:
+        start, end = case.system.drive_law.pulse_windows[DISCS.index(disc)]
+    return float(start), float(end)
+
+
+def default_time_window(case: ReplayCase, disc: str = "front") -> tuple[float, float]:
+    """The disc's weld window widened a little, clipped to the stored times [s].
+
+    If the stored run ends before the disc reaches the weld, the whole stored run is returned.
+    """
+    start, end = weld_window(case, disc)
+    widen = max(WINDOW_WIDEN_FRACTION * (end - start), WINDOW_WIDEN_MIN_S)
+    first, last = float(case.times[0]), float(case.times[-1])
+    lo, hi = max(start - widen, first), min(end + widen, last)
+    if hi <= lo:
+        log.info("the %s disc reaches the weld at %.4f s, after the stored run (%.4f s); animating all of it",
+                 disc, start, last)
+        return first, last
+    return lo, hi
+
+
+def frame_times(t_start: float, t_end: float, fps: float, slowmo: float) -> np.ndarray:
+    """Simulated times [s] of the frames: ``fps * slowmo`` per simulated second from ``t_start``.
+
+    The last frame is the last one not after ``t_end``; there are always at least two frames.
+    """
+    step = 1.0 / (fps * slowmo)
+    n = max(2, int(math.floor((t_end - t_start) / step + 1e-9)) + 1)
+    return t_start + step * np.arange(n)
+
+
+# ---------------------------------------------------------------- geometry of one frame
+
+
+@dataclass(frozen=True)
+class FrameGeometry:
+    """Global positions [m] (x, y, z) of the drawn points at one time, true scale."""
+
+    time: float                #: [s]
+    body_outline: np.ndarray   #: (5, 3) closed side-view outline of the body (x-z plane)
+    hubs: np.ndarray           #: (2, 2, 3) front and rear hub plate, bottom and top end
+    hinges: np.ndarray         #: (n_segments, 3) block/hinge points
+    tips: np.ndarray           #: (n_segments, 3) tip sphere centres
+    body_x: float              #: [m] axial position of the geometric centre
+
+
+def tracked_points(case: ReplayCase) -> tuple[list[tuple[int, list[float]]], int]:
+    """(body index, local position [m]) of every drawn point; and the number of body points.
+
+    Order: the body outline (5 points, closed), the front and rear hub plates (bottom, top), the
+    geometric centre of the body; then every segment's block (hinge), then every segment's rod tip.
+    """
+    cfg = case.config
+    b, d = cfg.body, cfg.disc
+    c = -b.com_offset
+    half_l, half_h = 0.5 * b.length, 0.8 * cfg.hinge_radius
+    body_pts = [[c - half_l, 0.0, -half_h], [c + half_l, 0.0, -half_h], [c + half_l, 0.0, half_h],
+                [c - half_l, 0.0, half_h], [c - half_l, 0.0, -half_h]]
+    for x_plane in (d.front_position, d.rear_position):
+        body_pts += [[c + x_plane, 0.0, -cfg.hinge_radius], [c + x_plane, 0.0, cfg.hinge_radius]]
+    body_pts.append([c, 0.0, 0.0])
+    points = [(case.system.body, p) for p in body_pts]
+    tip = [0.0, 0.5 * d.rod_length, 0.0]
+    points += [(seg.block, [0.0, 0.0, 0.0]) for seg in case.system.segments]
+    points += [(seg.rod, tip) for seg in case.system.segments]
+    return points, len(body_pts)
+
+
+def point_positions(case: ReplayCase, q: np.ndarray, t: float) -> np.ndarray:
+    """Global positions (n_points, 3) [m] of the drawn points for coordinates ``q``."""
+    import exudyn as exu
+
+    case.set_state(q, t)
+    mbs = case.system.mbs
+    visual = exu.ConfigurationType.Visualization
+    position = exu.OutputVariableType.Position
+    points, _ = tracked_points(case)
+    return np.array([mbs.GetObjectOutputBody(body, position, localPosition=local, configuration=visual)
+                     for body, local in points])
+
+
+def geometry_from_points(case: ReplayCase, points: np.ndarray, t: float) -> FrameGeometry:
+    """The :class:`FrameGeometry` of ``points`` (n_points, 3) [m], ordered as :func:`tracked_points`."""
+    _, n_body = tracked_points(case)
+    n_seg = len(case.system.segments)
+    body, segs = points[:n_body], points[n_body:]
+    return FrameGeometry(time=t, body_outline=body[:5], hubs=body[5:9].reshape(2, 2, 3), hinges=segs[:n_seg],
+                         tips=segs[n_seg:], body_x=float(body[9, 0]))
+
+
+def exaggerate(case: ReplayCase, points: np.ndarray, nominal: np.ndarray, exaggeration: float) -> np.ndarray:
+    """Points with their radial (y, z) deviations from the steady sliding state scaled up.
+
+    Each point is drawn at ``p_nom + diag(1, E, E) (p - p_nom)``, where ``p_nom`` is the point in
+    the steady sliding state (``nominal``: the first stored row) moved axially with the body.
+    """
+    _, n_body = tracked_points(case)
+    centre = n_body - 1  # the geometric centre of the body
+    shifted = nominal + np.array([points[centre, 0] - nominal[centre, 0], 0.0, 0.0])
+    return shifted + (points - shifted) * np.array([1.0, exaggeration, exaggeration])
+
+
+def frame_geometry(case: ReplayCase, t: float, exaggeration: float = 1.0,
+                   nominal: np.ndarray | None = None) -> FrameGeometry:
+    """Drawn positions at time ``t`` [s], radial deviations exaggerated (``E = 1``: true positions).
+
+    Parameters
+    ----------
+    nominal : ndarray, optional
+        :func:`point_positions` of the first stored row (computed if needed; pass it to save time).
+    """
+    points = point_positions(case, case.coordinates_at(t), t)
+    if exaggeration != 1.0:
+        if nominal is None:
+            nominal = point_positions(case, case.coordinates_at(case.times[0]), case.times[0])
+        points = exaggerate(case, points, nominal, exaggeration)
+    return geometry_from_points(case, points, t)

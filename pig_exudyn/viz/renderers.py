@@ -1,0 +1,207 @@
+"""The matplotlib renderer of a replayed case's frames (always available; Agg, no display needed).
+
+:class:`MatplotlibRenderer` draws a side view of the section through the pipe axis that follows the
+PIG (radial deviations and the bead exaggerated), a true-scale zoom of one disc's top segment at the
+bead, and the body's axial acceleration with a time cursor; the mode animation's renderer
+(:class:`pig_exudyn.viz.mode_animation.ModeRenderer`) extends it. Exudyn's own OpenGL renderer is in
+:mod:`pig_exudyn.viz.exudyn_renderer`.
+"""
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING, Iterator
+
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+from matplotlib.patches import Circle
+
+from pig_exudyn.geometry import WeldBead
+from pig_exudyn.results.timeseries import TimeSeries
+from pig_exudyn.viz.frames import FrameGeometry, exaggerate, geometry_from_points, point_positions
+from pig_exudyn.viz.replay import ReplayCase, pipe_extent
+
+if TYPE_CHECKING:  # the options are only read here; weld_animation imports this module
+    from pig_exudyn.viz.weld_animation import AnimationOptions
+
+
+class MatplotlibRenderer:
+    """Draws frames of a case with matplotlib (Agg), reusing one figure; call :meth:`close` after use."""
+
+    def __init__(self, case: ReplayCase, options: AnimationOptions, series: TimeSeries | None = None,
+                 window: tuple[float, float] | None = None):
+        self.case, self.options = case, options
+        self.series = series
+        self.window = window if window is not None else (float(case.times[0]), float(case.times[-1]))
+        self.t0 = float(case.times[0])
+        self.nominal = point_positions(case, case.coordinates_at(self.t0), self.t0)
+        dpi = 100
+        self.figure = Figure(figsize=(options.width / dpi, options.height / dpi), dpi=dpi)
+        self.canvas = FigureCanvasAgg(self.figure)
+        self.side_ax = self.zoom_ax = self.trace_ax = None
+        self._layout()
+        self._static()
+
+    # -- set-up
+    def _layout(self) -> None:
+        view, fig = self.options.view, self.figure
+        if view == "side":
+            self.side_ax = fig.add_axes([0.08, 0.1, 0.88, 0.78])
+        elif view == "zoom":
+            self.zoom_ax = fig.add_axes([0.1, 0.1, 0.85, 0.78])
+        else:
+            grid = fig.add_gridspec(2, 2, height_ratios=[1.15, 1.0], left=0.08, right=0.97, bottom=0.08, top=0.9,
+                                    hspace=0.35, wspace=0.28)
+            self.side_ax = fig.add_subplot(grid[0, :])
+            self.zoom_ax = fig.add_subplot(grid[1, 0])
+            self.trace_ax = fig.add_subplot(grid[1, 1])
+
+    def _static(self) -> None:
+        case = self.case
+        self.title = self.figure.suptitle("", fontsize=11)
+        n = len(case.system.segments)
+        self.highlight = [i for i, seg in enumerate(case.system.segments)
+                          if abs(math.cos(seg.angle)) > 0.99]  # segments in the section plane (top, bottom)
+        if self.side_ax is not None:
+            self._static_side(n)
+        if self.zoom_ax is not None:
+            self._static_zoom()
+        if self.trace_ax is not None:
+            self._static_trace()
+
+    def _static_side(self, n: int) -> None:
+        ax, cfg, e = self.side_ax, self.case.config, self.options.exaggeration
+        r, w = cfg.pipe.radius, cfg.weld
+        lo, hi = pipe_extent(self.case)
+        x = np.union1d(np.linspace(lo, hi, 200), np.linspace(w.position - w.length, w.position + w.length, 101))
+        bead = e * WeldBead.from_config(cfg).height_at(x)
+        wall = 0.006
+        for sign in (1.0, -1.0):
+            ax.fill_between(x, sign * (r - bead), sign * (r + wall), color="0.6", lw=0)
+            ax.plot(x, sign * (r - bead), color="0.3", lw=0.8)
+        ax.axvline(cfg.weld.position, color="tab:orange", lw=0.8, ls=":")
+        self.body_line, = ax.plot([], [], color="tab:blue", lw=1.6)
+        self.hub_lines = [ax.plot([], [], color="tab:blue", lw=2.5)[0] for _ in range(2)]
+        self.rod_lines = [ax.plot([], [], color="goldenrod" if i in self.highlight else "0.75",
+                                  lw=2.2 if i in self.highlight else 1.0, zorder=3 if i in self.highlight else 2)[0]
+                          for i in range(n)]
+        self.tip_patches = []
+        for i in range(n):
+            patch = Circle((0, 0), cfg.contact.tip_radius, color="tab:red" if i in self.highlight else "0.7",
+                           zorder=4 if i in self.highlight else 2)
+            ax.add_patch(patch)
+            self.tip_patches.append(patch)
+        ax.set_aspect("equal")
+        ax.set_ylim(-(r + 0.012), r + 0.012)
+        ax.set_xlabel("x along the pipe [m]")
+        ax.set_ylabel("z [m]")
+        ax.set_title(f"side view, section y = 0 (out-of-plane segments grey); radial deviations and bead x{e:g}",
+                     fontsize=9)
+
+    def _zoom_segment(self) -> int:
+        segs = self.case.system.segments
+        return next(i for i, s in enumerate(segs) if s.disc == self.options.disc and abs(s.angle) < 1e-9)
+
+    def _static_zoom(self) -> None:
+        ax, cfg = self.zoom_ax, self.case.config
+        r, w = cfg.pipe.radius, cfg.weld
+        half = max(2.0 * w.length, 0.02)
+        x = np.linspace(w.position - half, w.position + half, 800)
+        surface = r - WeldBead.from_config(cfg).height_at(x)
+        ax.fill_between(x, surface, r + 0.004, color="0.6", lw=0)
+        ax.plot(x, surface, color="0.3", lw=0.8)
+        self.zoom_rod, = ax.plot([], [], color="goldenrod", lw=3, solid_capstyle="round")
+        self.zoom_block, = ax.plot([], [], "s", color="0.35", ms=7)
+        self.zoom_tip = Circle((0, 0), cfg.contact.tip_radius, color="tab:red", alpha=0.85, zorder=4)
+        ax.add_patch(self.zoom_tip)
+        self.zoom_force = ax.annotate("", xy=(0, 0), xytext=(0, 0), zorder=5,
+                                      arrowprops=dict(arrowstyle="-|>", color="tab:green", lw=1.8))
+        self.zoom_text = ax.text(0.02, 0.04, "", transform=ax.transAxes, fontsize=8, va="bottom")
+        ax.set_xlim(w.position - half, w.position + half)
+        ax.set_ylim(r - 0.03, r + 0.004)
+        ax.set_aspect("equal")
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("radius [m]")
+        ax.set_title(f"{self.options.disc} disc, top segment at the bead (true scale)", fontsize=9)
+
+    def _static_trace(self) -> None:
+        ax, s = self.trace_ax, self.series
+        if s is None:
+            ax.text(0.5, 0.5, "no timeseries.csv", ha="center", va="center", transform=ax.transAxes)
+            ax.set_axis_off()
+            self.cursor = None
+            return
+        t0, t1 = self.window
+        margin = 0.5 * (t1 - t0)
+        shown = (s.time >= t0 - margin) & (s.time <= t1 + margin)
+        ax.plot(s.time[shown], s["axial_acc_com_m_s2"][shown], color="tab:blue", lw=0.8)
+        ax.axvspan(t0, t1, color="0.92", zorder=0)
+        self.cursor = ax.axvline(t0, color="tab:red", lw=1)
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel("axial acc. CoM [m/s²]")
+        ax.set_title("body axial acceleration (animated span shaded)", fontsize=9)
+        ax.grid(alpha=0.3)
+
+    # -- per frame
+    def render(self, t: float) -> np.ndarray:
+        """RGB image (height, width, 3) of the frame at simulated time ``t`` [s]."""
+        case, opts = self.case, self.options
+        self.title.set_text(f"{case.folder.parent.name}/{case.name}    t = {1e3 * t:8.2f} ms")
+        true = point_positions(case, case.coordinates_at(t), t)
+        if self.side_ax is not None:
+            drawn = exaggerate(case, true, self.nominal, opts.exaggeration) if opts.exaggeration != 1.0 else true
+            self._draw_side(geometry_from_points(case, drawn, t))
+        if self.zoom_ax is not None:
+            self._draw_zoom(geometry_from_points(case, true, t))
+        if self.trace_ax is not None and self.cursor is not None:
+            self.cursor.set_xdata([t, t])
+        self.canvas.draw()
+        return np.asarray(self.canvas.buffer_rgba())[:, :, :3].copy()
+
+    def _draw_side(self, g: FrameGeometry) -> None:
+        ax = self.side_ax
+        self.body_line.set_data(g.body_outline[:, 0], g.body_outline[:, 2])
+        for line, hub in zip(self.hub_lines, g.hubs):
+            line.set_data(hub[:, 0], hub[:, 2])
+        for i, (line, patch) in enumerate(zip(self.rod_lines, self.tip_patches)):
+            line.set_data([g.hinges[i, 0], g.tips[i, 0]], [g.hinges[i, 2], g.tips[i, 2]])
+            patch.center = (g.tips[i, 0], g.tips[i, 2])
+        span = 0.5 * self.case.config.body.length + 0.12
+        ax.set_xlim(g.body_x - span, g.body_x + span)
+
+    def _draw_zoom(self, g: FrameGeometry) -> None:
+        i = self._zoom_segment()
+        seg = self.case.system.segments[i]
+        rho = lambda p: float(math.hypot(p[1], p[2]))  # noqa: E731 - radius of a point
+        hinge, tip = g.hinges[i], g.tips[i]
+        self.zoom_rod.set_data([hinge[0], tip[0]], [rho(hinge), rho(tip)])
+        self.zoom_block.set_data([hinge[0]], [rho(hinge)])
+        self.zoom_tip.center = (tip[0], rho(tip))
+        state = seg.contact_law.evaluate(tip[0], tip[1], tip[2], 0.0, 0.0, 0.0)
+        fx, fy, fz = state.force
+        e_r = np.array([0.0, tip[1], tip[2]]) / max(rho(tip), 1e-12)
+        fr = fy * e_r[1] + fz * e_r[2]
+        scale = 4e-4  # [m/N] drawn arrow length
+        self.zoom_force.xy = (tip[0] + scale * fx, rho(tip) + scale * fr)
+        self.zoom_force.set_position((tip[0], rho(tip)))
+        pushed = (self.case.config.pipe.radius - self.case.config.contact.tip_radius) - rho(tip)
+        self.zoom_text.set_text(f"tip pushed in {1e3 * pushed:5.2f} mm from wall contact\n"
+                                f"elastic contact force {state.normal_force:5.1f} N (green)")
+
+    def close(self) -> None:
+        self.figure.clear()
+
+
+def matplotlib_frames(case: ReplayCase, times: np.ndarray, options: AnimationOptions) -> Iterator[np.ndarray]:
+    """RGB frames of ``case`` at ``times`` [s], drawn by :class:`MatplotlibRenderer`.
+
+    The acceleration trace reads the case's timeseries.csv when there is one.
+    """
+    csv = case.folder / "timeseries.csv"
+    series = TimeSeries.from_csv(csv) if csv.is_file() else None
+    renderer = MatplotlibRenderer(case, options, series, (float(times[0]), float(times[-1])))
+    try:
+        for t in times:
+            yield renderer.render(float(t))
+    finally:
+        renderer.close()
