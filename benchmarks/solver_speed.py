@@ -11,7 +11,8 @@ import argparse
 import time
 
 from pig_exudyn.analysis.metrics import case_metrics
-from pig_exudyn.config.specs import load_parameter_set, resolve_config
+from pig_exudyn.config.parameter_sets import load_parameter_set
+from pig_exudyn.config.specs import resolve_config
 from pig_exudyn.simulate.run import run_case
 
 SETTINGS = [

@@ -1,8 +1,8 @@
 """Validated, SI-only configuration of one PIG simulation case.
 
 A case is described by dotted keys (``disc.k_radial``, ``solver.step`` ...). Their values come from a
-named parameter set (package data, each value with unit and source), then from the study's ``set``,
-then from the case's own overrides. :func:`resolve_config` checks every key against
+named parameter set (:mod:`pig_exudyn.config.parameter_sets`, each value with unit and source), then
+from the study's ``set``, then from the case's own overrides. :func:`resolve_config` checks every key against
 :data:`PARAMETER_SPECS` (unknown keys, units, ranges, cross-field rules) and returns a frozen
 :class:`PigConfig` in SI units.
 """
@@ -15,14 +15,14 @@ import json
 import math
 import numbers
 from dataclasses import dataclass
-from importlib import resources
-from typing import Any, Mapping
-
-import yaml
+from typing import TYPE_CHECKING, Any, Mapping
 
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.geometry import bead_equivalent_radius
 from pig_exudyn.config.units import to_si
+
+if TYPE_CHECKING:  # parameter_sets imports this module
+    from pig_exudyn.config.parameter_sets import ParameterSet
 
 
 @dataclass(frozen=True)
@@ -240,55 +240,6 @@ class PigConfig:
 _SECTIONS = {"body": BodyConfig, "pipe": PipeConfig, "weld": WeldConfig, "disc": DiscConfig,
              "contact": ContactConfig, "drive": DriveConfig, "environment": EnvironmentConfig,
              "solver": SolverConfig, "output": OutputConfig}
-
-
-# ---------------------------------------------------------------- parameter sets
-
-
-def available_parameter_sets() -> list[str]:
-    """Names of the parameter sets shipped as package data."""
-    folder = resources.files("pig_exudyn.config") / "parameters"
-    return sorted(p.name[:-5] for p in folder.iterdir() if p.name.endswith(".yaml"))
-
-
-@dataclass(frozen=True)
-class ParameterSet:
-    """A named parameter set: raw (unit-string) values and their sources, by dotted key."""
-
-    name: str
-    description: str
-    values: dict[str, Any]
-    sources: dict[str, str]
-
-
-def load_parameter_set(name: str) -> ParameterSet:
-    """Load a named parameter set shipped in ``pig_exudyn/parameters``.
-
-    Raises
-    ------
-    ConfigError
-        Unknown name (the message lists the available ones) or a malformed file.
-    """
-    names = available_parameter_sets()
-    if name not in names:
-        raise ConfigError(f"unknown parameter set {name!r}; available: {', '.join(names)}", key="parameters")
-    path = resources.files("pig_exudyn.config") / "parameters" / f"{name}.yaml"
-    data = yaml.safe_load(path.read_text())
-    values, sources = {}, {}
-    if data.get("base"):  # a derived set (e.g. a calibration): its base's values, then its own
-        if data["base"] == name:
-            raise ConfigError(f"parameter set {name!r} names itself as its base", key="parameters")
-        base = load_parameter_set(data["base"])
-        values, sources = dict(base.values), dict(base.sources)
-    for section, entries in data["parameters"].items():
-        for field, entry in entries.items():
-            key = f"{section}.{field}"
-            values[key] = entry["value"]
-            sources[key] = entry["source"]
-    missing = sorted(set(PARAMETER_SPECS) - set(values))
-    if missing:
-        raise ConfigError(f"parameter set {name!r} lacks {', '.join(missing)}", key="parameters")
-    return ParameterSet(name, data.get("description", ""), values, sources)
 
 
 # ---------------------------------------------------------------- resolution

@@ -3,7 +3,8 @@
 ```yaml
 name: paper_velocity
 description: Paper section 5.1 - three motion velocities, centre of mass in the middle
-parameters: paper                 # a named parameter set
+parameters: paper                 # a named parameter set (pig_exudyn.config.parameter_sets search path,
+                                  # the study's own folder included)
 set: {weld.height: 2 mm}          # overrides for every case, dotted keys
 solver: {type: generalized_alpha, spectral_radius: 0.8, step: 5e-5 s, end_time: 1 s}
 sweep: {drive.velocity: [1.5 m/s, 2.5 m/s, 3.5 m/s]}   # cartesian product over dotted keys
@@ -18,17 +19,27 @@ from __future__ import annotations
 
 import itertools
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
 
 import yaml
 
-from pig_exudyn.config.specs import PARAMETER_SPECS, ParameterSet, PigConfig, load_parameter_set, resolve_config
+from pig_exudyn.config.parameter_sets import ParameterSet, load_parameter_set
+from pig_exudyn.config.specs import PARAMETER_SPECS, PigConfig, resolve_config
 from pig_exudyn.errors import ConfigError
 
 STUDY_KEYS = ("name", "description", "parameters", "set", "solver", "sweep", "cases", "compare")
 CASE_KEYS = ("name", "set")
+
+
+@dataclass(frozen=True)
+class ValueOrigin:
+    """Where a case's value of one dotted key comes from."""
+
+    given: Any         #: the raw value as written (a unit string, a number, a choice)
+    layer: str         #: "parameter set paper", "<study>: set", "<study>: solver", "<study>: sweep", "--set", ...
+    source: str = ""   #: the parameter set's source text of the value (empty for overrides)
 
 
 @dataclass(frozen=True)
@@ -38,6 +49,7 @@ class StudyCase:
     name: str
     overrides: dict[str, Any]
     config: PigConfig
+    origins: dict[str, ValueOrigin] = field(default_factory=dict)  #: dotted key -> where its value comes from
 
 
 @dataclass(frozen=True)
@@ -76,16 +88,18 @@ def load_study(path: str | Path, cli_overrides: Mapping[str, Any] | None = None)
     name = _require_str(data, "name", source)
     if not re.fullmatch(r"[A-Za-z0-9_.-]+", name) or name in (".", ".."):  # "..": a folder outside results/
         raise ConfigError(f"{name!r} is not a valid folder name (letters, digits, _ . -)", source=source, key="name")
-    parameter_set = _load_set(data.get("parameters", "paper"), source)
-    common = _mapping(data.get("set", {}), "set", source)
-    solver = _mapping(data.get("solver", {}), "solver", source)
-    common.update({f"solver.{key}": value for key, value in solver.items()})
+    parameter_set = _load_set(data.get("parameters", "paper"), Path(path).parent, source)
+    given = _mapping(data.get("set", {}), "set", source)
+    solver = {f"solver.{key}": value for key, value in _mapping(data.get("solver", {}), "solver", source).items()}
+    common = {**given, **solver}
     cli = dict(cli_overrides or {})
-    case_layers = _case_layers(data, source)
+    case_label = f"{source}: sweep" if "sweep" in data else f"{source}: cases"
+    layers = [(given, f"{source}: set"), (solver, f"{source}: solver")]
     cases = []
-    for case_name, overrides in case_layers:
+    for case_name, overrides in _case_layers(data, source):
         config = resolve_config(parameter_set, common, overrides, cli, sources=(source, source, "--set"))
-        cases.append(StudyCase(case_name, overrides, config))
+        origins = value_origins(parameter_set, *layers, (overrides, case_label), (cli, "--set"))
+        cases.append(StudyCase(case_name, overrides, config, origins))
     compare = data.get("compare") or []
     if not isinstance(compare, list):
         raise ConfigError(f"{compare!r} must be a list of dotted keys", source=source, key="compare")
@@ -122,13 +136,26 @@ def _require_str(data: dict, key: str, source: str) -> str:
     return value
 
 
-def _load_set(name: Any, source: str) -> ParameterSet:
+def _load_set(name: Any, folder: Path, source: str) -> ParameterSet:
     if not isinstance(name, str):
         raise ConfigError(f"{name!r} must name a parameter set", source=source, key="parameters")
     try:
-        return load_parameter_set(name)
+        return load_parameter_set(name, beside=(folder,))
     except ConfigError as exc:
+        if exc.source is not None:  # the set's own file is malformed: its message names it
+            raise
         raise ConfigError(str(exc).split(": ", 1)[-1], source=source, key="parameters") from None
+
+
+def value_origins(parameter_set: ParameterSet,
+                  *layers: tuple[Mapping[str, Any], str]) -> dict[str, ValueOrigin]:
+    """Where each dotted key's value comes from: the parameter set, then each (overrides, label) layer."""
+    origins = {key: ValueOrigin(value, f"parameter set {parameter_set.defined_in.get(key, parameter_set.name)}",
+                                parameter_set.sources.get(key, ""))
+               for key, value in parameter_set.values.items()}
+    for overrides, label in layers:
+        origins.update({key: ValueOrigin(value, label) for key, value in overrides.items()})
+    return origins
 
 
 def _mapping(value: Any, key: str, source: str) -> dict[str, Any]:

@@ -19,7 +19,8 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from pig_exudyn.config.specs import PARAMETER_SPECS, PigConfig, load_parameter_set, resolve_config
+from pig_exudyn.config.parameter_sets import load_parameter_set
+from pig_exudyn.config.specs import PARAMETER_SPECS, PigConfig, resolve_config
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.viz.display import NO_DISPLAY_HINT, display_problem
 from pig_exudyn.viz.exudyn_graphics import add_graphics, configure_visualization

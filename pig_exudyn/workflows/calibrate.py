@@ -50,7 +50,8 @@ from typing import Any, Callable, Mapping
 import numpy as np
 import yaml
 
-from pig_exudyn.config.specs import PARAMETER_SPECS, ParameterSet, PigConfig, convert_value, load_parameter_set, resolve_config
+from pig_exudyn.config.parameter_sets import ParameterSet, load_parameter_set
+from pig_exudyn.config.specs import PARAMETER_SPECS, PigConfig, convert_value, resolve_config
 from pig_exudyn.errors import ConfigError, SimulationError
 from pig_exudyn.results.files import refuse_existing_folder
 from pig_exudyn.workflows.modes import DISC_KINDS, ModeSelector

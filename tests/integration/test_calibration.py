@@ -13,7 +13,8 @@ import yaml
 
 from pig_exudyn.workflows.calibrate import calibrate, evaluate_point, load_calibration
 from pig_exudyn.cli.modes import MODES_COMMANDS, add_modes_commands
-from pig_exudyn.config.specs import PARAMETER_SPECS, ParameterSet, available_parameter_sets, load_parameter_set, resolve_config
+from pig_exudyn.config.parameter_sets import ParameterSet, available_parameter_sets, load_parameter_set
+from pig_exudyn.config.specs import PARAMETER_SPECS, resolve_config
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.workflows.modes import compute_modes
 
@@ -154,7 +155,7 @@ def test_shipped_calibration_file_is_valid():
 def test_shipped_calibrated_set_reproduces_its_recorded_frequencies():
     parameter_set = load_parameter_set("paper_table2")
     cfg = resolve_config(parameter_set)
-    text = (ROOT / "pig_exudyn" / "parameters" / "paper_table2.yaml").read_text()
+    text = (ROOT / "pig_exudyn" / "config" / "parameters" / "paper_table2.yaml").read_text()
     record = yaml.safe_load(text)["calibration"]
     spec = load_calibration(SHIPPED)
     model = evaluate_point(cfg, {}, spec.targets)["model"]

@@ -24,7 +24,8 @@ from exudyn.rigidBodyUtilities import RigidBodyInertia
 
 from pig_exudyn.analysis import theory as th
 from pig_exudyn.cli.modes import MODES_COMMANDS, add_modes_commands
-from pig_exudyn.config.specs import load_parameter_set, resolve_config
+from pig_exudyn.config.parameter_sets import load_parameter_set
+from pig_exudyn.config.specs import resolve_config
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.model.builder import add_hinged_kelvin, add_sliding_kelvin, radial_axis, segment_frame
 from pig_exudyn.workflows.modes import (TABLE2_MATCHING, ModeSelector, classify_mode, compute_modes, equilibrium_system,

@@ -7,8 +7,8 @@ import re
 
 import pytest
 
-from pig_exudyn.config.specs import (DRIVE_MODES, PARAMETER_SPECS, SOLVER_TYPES, PigConfig, available_parameter_sets,
-                               convert_value, load_parameter_set, resolve_config)
+from pig_exudyn.config.parameter_sets import available_parameter_sets, load_parameter_set
+from pig_exudyn.config.specs import DRIVE_MODES, PARAMETER_SPECS, SOLVER_TYPES, PigConfig, convert_value, resolve_config
 from pig_exudyn.errors import ConfigError
 
 RTOL = 1e-12

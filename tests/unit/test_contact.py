@@ -8,7 +8,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from pig_exudyn.config.specs import load_parameter_set, resolve_config
+from pig_exudyn.config.parameter_sets import load_parameter_set
+from pig_exudyn.config.specs import resolve_config
 from pig_exudyn.model.contact import ContactLaw, weld_contact_half_width
 
 CFG = resolve_config(load_parameter_set("paper"))

@@ -1,0 +1,201 @@
+"""Named parameter sets and the folders they are found in.
+
+A parameter set is a YAML file ``<name>.yaml``: a description, optionally ``base: <other set>``
+(its values first, then this file's), and ``parameters``, every value with its unit and source::
+
+    name: my_tool
+    description: the paper's PIG with our tool's discs
+    base: paper
+    parameters:
+      disc: {rod_mass: {value: 4 g, source: "weighed, 2026-11-03"}}
+
+A name is looked up along the search path; the first folder that holds ``<name>.yaml`` wins:
+
+1. the package's own sets, ``pig_exudyn/config/parameters`` (``paper``, ``paper_table2``), which
+   are shipped and never written;
+2. ``./parameters/`` of the current directory (``pig-exudyn calibrate`` writes there by default);
+3. the folders listed in the environment variable ``PIG_EXUDYN_PARAMETERS`` (separated by
+   ``os.pathsep``: ``:`` on Linux and macOS, ``;`` on Windows);
+4. the folder of the file that names the set (a study or calibration file, so ``my_tool.yaml``
+   beside the study works), and for a ``base:`` also the folder of the set that names it.
+
+A ``base:`` is looked up along the same path, so a user's set may derive from a shipped one or
+from one in another folder.
+"""
+from __future__ import annotations
+
+import os
+import re
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Any, Iterable
+
+import yaml
+
+from pig_exudyn.config.specs import PARAMETER_SPECS
+from pig_exudyn.errors import ConfigError
+
+#: Environment variable with further parameter-set folders (``os.pathsep``-separated).
+ENVIRONMENT_VARIABLE = "PIG_EXUDYN_PARAMETERS"
+#: The user folder, relative to the current directory, searched after the package's sets.
+USER_FOLDER = "parameters"
+_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]*")
+
+
+@dataclass(frozen=True)
+class ParameterSet:
+    """A named parameter set: raw (unit-string) values and their sources, by dotted key."""
+
+    name: str
+    description: str
+    values: dict[str, Any]
+    sources: dict[str, str]
+    path: Path | None = None                                  #: the file it was read from
+    defined_in: dict[str, str] = field(default_factory=dict)  #: dotted key -> name of the set that gives it
+    files: dict[str, Path] = field(default_factory=dict)      #: set name -> its file, this set and its bases
+
+
+def package_folder() -> Path:
+    """The package's folder of shipped parameter sets (read only)."""
+    return Path(str(resources.files("pig_exudyn.config") / "parameters"))
+
+
+def user_folder() -> Path:
+    """``./parameters`` of the current directory: where ``calibrate`` writes a new set by default."""
+    return Path.cwd() / USER_FOLDER
+
+
+def search_path(beside: Iterable[str | Path] = ()) -> list[Path]:
+    """The folders searched for a parameter set, in order, without repeats (see the module docstring).
+
+    Parameters
+    ----------
+    beside : iterable of path
+        Folders of the files that name the set (a study, a calibration, a derived set), searched last.
+    """
+    environment = [p for p in os.environ.get(ENVIRONMENT_VARIABLE, "").split(os.pathsep) if p.strip()]
+    folders, seen = [], set()
+    for folder in (package_folder(), user_folder(), *map(Path, environment), *map(Path, beside)):
+        key = os.path.normcase(os.path.abspath(folder))
+        if key not in seen:
+            seen.add(key)
+            folders.append(Path(folder))
+    return folders
+
+
+def find_parameter_set(name: str, beside: Iterable[str | Path] = ()) -> Path | None:
+    """The file of the parameter set ``name``: the first one along :func:`search_path`, or None."""
+    if not isinstance(name, str) or not _NAME.fullmatch(name) or ".." in name:
+        return None  # not a file name: never a path outside the folders
+    for folder in search_path(beside):
+        path = folder / f"{name}.yaml"
+        if path.is_file():
+            return path
+    return None
+
+
+def available_parameter_sets(beside: Iterable[str | Path] = ()) -> list[str]:
+    """Names of the parameter sets found along :func:`search_path`, sorted."""
+    names = set()
+    for folder in search_path(beside):
+        if folder.is_dir():
+            names.update(p.stem for p in folder.glob("*.yaml") if _NAME.fullmatch(p.stem))
+    return sorted(names)
+
+
+def lookup_note(name: str, path: str | Path) -> str | None:
+    """Why the set ``name`` written to ``path`` would not load by name from the current directory, or None.
+
+    Either a set of that name is found first elsewhere on the search path (a shipped set of the same
+    name), or ``path``'s folder is not on the path (then it loads only beside a study naming it, or
+    with the folder in ``PIG_EXUDYN_PARAMETERS``).
+    """
+    path = Path(path)
+    folder = os.path.normcase(os.path.abspath(path.parent))
+    for candidate in search_path():
+        if os.path.normcase(os.path.abspath(candidate)) == folder:
+            return None  # found here first (written or about to be)
+        if (candidate / f"{name}.yaml").is_file():
+            return (f"parameter set {name!r} is found first in {candidate}; `parameters: {name}` loads that one, "
+                    f"not {path} (give the calibration another name to use the new set by name)")
+    return (f"{path.parent} is not on the parameter-set search path; studies load {name!r} from there only "
+            f"beside them or with {ENVIRONMENT_VARIABLE}={path.parent}")
+
+
+def load_parameter_set(name: str, beside: Iterable[str | Path] = ()) -> ParameterSet:
+    """Load the parameter set ``name`` (and its ``base:`` chain) from the search path.
+
+    Parameters
+    ----------
+    name : str
+        The set's name, its file name without ``.yaml``.
+    beside : iterable of path
+        Folders of the files that name the set, searched after the standard folders.
+
+    Raises
+    ------
+    ConfigError
+        Unknown name (one line: the available names and the folders searched), a base chain that
+        loops, or a malformed file (the message names the file and the key).
+    """
+    return _load(name, tuple(Path(b) for b in beside), ())
+
+
+def _load(name: str, beside: tuple[Path, ...], chain: tuple[str, ...]) -> ParameterSet:
+    path = find_parameter_set(name, beside)
+    if path is None:
+        raise ConfigError(_unknown_message(name, beside), key="parameters")
+    data = _read(path)
+    base_name = data.get("base")
+    if base_name:  # a derived set (e.g. a calibration): its base's values, then its own
+        if base_name == name or base_name in chain:
+            loop = " -> ".join((*chain, name, base_name))
+            raise ConfigError(f"the base chain {loop} loops", source=str(path), key="base")
+        base = _load(base_name, (*beside, path.parent), (*chain, name))
+    else:
+        base = ParameterSet(name, "", {}, {})
+    values, sources, defined_in = dict(base.values), dict(base.sources), dict(base.defined_in)
+    for key, entry in _entries(data, path):
+        values[key], sources[key], defined_in[key] = entry["value"], str(entry["source"]), name
+    missing = sorted(set(PARAMETER_SPECS) - set(values))
+    if missing:
+        raise ConfigError(f"parameter set {name!r} lacks {', '.join(missing)}", source=str(path), key="parameters")
+    return ParameterSet(name, str(data.get("description", "")), values, sources, path, defined_in,
+                        {name: path, **base.files})
+
+
+def _unknown_message(name: str, beside: tuple[Path, ...]) -> str:
+    folders = ", ".join(str(f) for f in search_path(beside))
+    return (f"unknown parameter set {name!r}; available: {', '.join(available_parameter_sets(beside)) or 'none'}; "
+            f"searched: {folders} (more folders: {ENVIRONMENT_VARIABLE})")
+
+
+def _read(path: Path) -> dict[str, Any]:
+    try:
+        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ConfigError(f"cannot read the parameter set ({exc})", source=str(path)) from None
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        problem = " ".join(str(getattr(exc, "problem", None) or exc).split())
+        raise ConfigError(f"YAML syntax error{where}: {problem}", source=str(path)) from None
+    if not isinstance(data, dict) or not isinstance(data.get("parameters", {}), dict):
+        raise ConfigError("a parameter set must be a mapping with parameters: {section: {field: {value, source}}}",
+                          source=str(path))
+    if data.get("base") is not None and not isinstance(data["base"], str):
+        raise ConfigError(f"{data['base']!r} must name a parameter set", source=str(path), key="base")
+    return data
+
+
+def _entries(data: dict[str, Any], path: Path) -> Iterable[tuple[str, dict[str, Any]]]:
+    """(dotted key, {value, source}) of every entry of a set file, checked for its shape."""
+    for section, entries in (data.get("parameters") or {}).items():
+        if not isinstance(entries, dict):
+            raise ConfigError("must be a mapping of fields to {value, source}", source=str(path), key=str(section))
+        for name, entry in entries.items():
+            key = f"{section}.{name}"
+            if not isinstance(entry, dict) or "value" not in entry or "source" not in entry:
+                raise ConfigError("needs value and source", source=str(path), key=key)
+            yield key, entry
