@@ -1,0 +1,293 @@
+"""The study summary (``summary.json``) as typed records, with its one reader and its one writer.
+
+``summary.json`` holds the study's name, description, parameter set, provenance (versions, config
+hash, created), the ``compare`` keys, the wall time and one entry per case::
+
+    {"study": ..., "description": ..., "parameter_set": ..., "versions": {...}, "config_hash": ...,
+     "compare": [...], "created": ..., "wall_time_s": ..., "cases": [
+        {"name": ..., "parameters": {...}, "solver": {...}, "status": "ok", "error": null,
+         "wall_time_s": ..., "steps": ..., ...,              # SolverStatistics
+         "peak_axial_acc_com_g": ..., ...,                   # CaseMetrics.peaks
+         "front_disc_weld_time_s": ..., ...},                # the other CaseMetrics fields
+        ...]}
+
+:func:`read_study_summary` and :func:`write_study_summary` keep that format: the same keys in the
+same order; keys this module does not know are kept in ``extra`` and written back, so a round trip
+loses nothing. A failed case has no statistics and no metrics; a case whose worker process died has
+no parameters and no solver settings either. Missing optional keys read as None.
+"""
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Mapping
+
+from pig_exudyn.errors import ConfigError
+from pig_exudyn.results.files import write_json_atomic
+from pig_exudyn.results.layout import SUMMARY_FILE
+from pig_exudyn.results.records import SolverStatistics
+
+DISCS = ("front", "rear")
+PEAK_PREFIX = "peak_"  #: every summary key of a whole-record peak starts so (see analysis.metrics)
+
+
+@dataclass(frozen=True)
+class CaseMetrics:
+    """The scalar results of a solved case (SI; peaks in the unit their key names, e.g. ``_g``)."""
+
+    peaks: dict[str, float | None]                       #: summary key -> whole-record peak
+    front_disc_weld_time_s: float | None = None          #: [s] front disc's bead normal force peaks
+    rear_disc_weld_time_s: float | None = None           #: [s]
+    predicted_front_weld_window_s: tuple[float, float] | None = None  #: [s] from the preload solve
+    predicted_rear_weld_window_s: tuple[float, float] | None = None   #: [s]
+    energy_balance_residual: float | None = None         #: [-] relative to the larger energy flow
+    steady_drive_force_n: float | None = None            #: [N] mean before the front weld window
+    steady_friction_force_n: float | None = None         #: [N] of the preloaded steady state
+    steady_mu_dynamic_normal_force_n: float | None = None  #: [N] mu_dynamic x mean tip normal force
+    min_axial_velocity_m_s: float | None = None          #: [m/s]
+    max_axial_velocity_m_s: float | None = None          #: [m/s]
+    steady_normal_force_front_disc_n: float | None = None  #: [N] of the preloaded steady state
+    steady_normal_force_rear_disc_n: float | None = None   #: [N]
+
+    def weld_time_s(self, disc: str) -> float | None:
+        """[s] when ``disc`` ("front" or "rear") met the weld bead; None if it never did."""
+        return getattr(self, f"{disc}_disc_weld_time_s")
+
+    def predicted_window_s(self, disc: str) -> tuple[float, float] | None:
+        """[s] the weld contact window of ``disc`` predicted from the steady state."""
+        return getattr(self, f"predicted_{disc}_weld_window_s")
+
+    def to_dict(self) -> dict[str, Any]:
+        """The summary keys of these metrics, peaks first (windows as lists)."""
+        data: dict[str, Any] = dict(self.peaks)
+        for f in _METRIC_FIELDS:
+            value = getattr(self, f.name)
+            data[f.name] = list(value) if isinstance(value, tuple) else value
+        return data
+
+    def __getitem__(self, key: str) -> Any:
+        """The value under summary key ``key`` (a peak or a field name)."""
+        if key in self.peaks:
+            return self.peaks[key]
+        if key in _METRIC_NAMES:
+            return self.to_dict()[key]
+        raise KeyError(key)
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any], where: str = "") -> "CaseMetrics":
+        """The metrics among ``data``'s keys (other keys are ignored); raise ConfigError on a wrong type."""
+        peaks = {k: _number(v, f"{where}{k}") for k, v in data.items() if k.startswith(PEAK_PREFIX)}
+        values = {}
+        for name in _METRIC_NAMES:
+            if name.startswith("predicted_"):
+                values[name] = _window(data.get(name), f"{where}{name}")
+            else:
+                values[name] = _number(data.get(name), f"{where}{name}")
+        return cls(peaks, **values)
+
+
+_METRIC_FIELDS = tuple(f for f in dataclasses.fields(CaseMetrics) if f.name != "peaks")
+_METRIC_NAMES = frozenset(f.name for f in _METRIC_FIELDS)
+_STATISTICS_NAMES = tuple(f.name for f in dataclasses.fields(SolverStatistics))
+
+
+@dataclass(frozen=True)
+class CaseSummary:
+    """One case entry of ``summary.json``."""
+
+    name: str
+    status: str = "ok"                        #: "ok" or "failed"
+    error: str | None = None                  #: why a case failed
+    parameters: dict[str, Any] | None = None  #: resolved SI values of the summarised keys
+    solver: dict[str, Any] | None = None      #: solver settings (SolverSettings fields)
+    statistics: SolverStatistics | None = None  #: solver counters (ok cases)
+    metrics: CaseMetrics | None = None          #: peaks, weld times, steady forces (ok cases)
+    extra: dict[str, Any] = field(default_factory=dict)  #: other keys (e.g. a failure's traceback)
+
+    @property
+    def ok(self) -> bool:
+        return self.status == "ok"
+
+    def parameter(self, key: str, default: Any = None) -> Any:
+        """Resolved value of dotted ``key`` among the summarised parameters, else ``default``."""
+        return (self.parameters or {}).get(key, default)
+
+    def peak(self, key: str) -> float | None:
+        """The whole-record peak under summary key ``key``; None if the case has none."""
+        return self.metrics.peaks.get(key) if self.metrics is not None else None
+
+    def value(self, key: str) -> Any:
+        """The value under ``summary.json`` key ``key`` (None if the entry has none), for tables keyed by it."""
+        return self.to_dict().get(key)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The entry as ``summary.json`` holds it."""
+        data: dict[str, Any] = {"name": self.name}
+        if self.parameters is not None:
+            data["parameters"] = dict(self.parameters)
+        if self.solver is not None:
+            data["solver"] = dict(self.solver)
+        data.update(status=self.status, error=self.error)
+        if self.statistics is not None:
+            data.update(dataclasses.asdict(self.statistics))
+        if self.metrics is not None:
+            data.update(self.metrics.to_dict())
+        data.update(self.extra)
+        return data
+
+    @classmethod
+    def from_dict(cls, data: Any, where: str = "cases") -> "CaseSummary":
+        """An entry of ``summary.json``; raise ConfigError where it is not one."""
+        if not isinstance(data, Mapping):
+            raise ConfigError(f"a case entry must be a mapping, not {type(data).__name__}", key=where)
+        name = data.get("name")
+        if not isinstance(name, str) or not name:
+            raise ConfigError("a case entry needs a name", key=where)
+        where = f"{where}.{name}"
+        status = data.get("status", "ok")
+        if not isinstance(status, str):
+            raise ConfigError(f"{status!r} must be a string", key=f"{where}.status")
+        error = data.get("error")
+        if error is not None and not isinstance(error, str):
+            raise ConfigError(f"{error!r} must be a string or null", key=f"{where}.error")
+        known = {"name", "status", "error", "parameters", "solver", *_STATISTICS_NAMES, *_METRIC_NAMES}
+        has_metrics = any(k in _METRIC_NAMES or k.startswith(PEAK_PREFIX) for k in data)
+        return cls(name, status, error, _mapping(data.get("parameters"), f"{where}.parameters"),
+                   _mapping(data.get("solver"), f"{where}.solver"), _statistics(data, where),
+                   CaseMetrics.from_dict(data, f"{where}.") if has_metrics else None,
+                   {k: v for k, v in data.items() if k not in known and not k.startswith(PEAK_PREFIX)})
+
+
+@dataclass(frozen=True)
+class StudySummary:
+    """``summary.json`` of a study's result folder."""
+
+    study: str
+    cases: tuple[CaseSummary, ...]
+    description: str | None = None
+    parameter_set: str | None = None           #: name of the parameter set
+    versions: dict[str, str] = field(default_factory=dict)  #: package -> version (results.provenance)
+    config_hash: str | None = None             #: hash over the resolved configurations of all cases
+    compare: tuple[str, ...] = ()              #: the study's ``compare:`` keys
+    created: str | None = None                 #: ISO 8601, UTC
+    wall_time_s: float | None = None           #: [s] of the whole study
+    extra: dict[str, Any] = field(default_factory=dict)  #: other keys, written back unchanged
+
+    def case(self, name: str) -> CaseSummary | None:
+        """The entry of case ``name``; None if the study has no such case."""
+        return next((c for c in self.cases if c.name == name), None)
+
+    @property
+    def failed(self) -> list[CaseSummary]:
+        return [c for c in self.cases if not c.ok]
+
+    def to_dict(self) -> dict[str, Any]:
+        """The summary as ``summary.json`` holds it."""
+        return {"study": self.study, "description": self.description, "parameter_set": self.parameter_set,
+                "versions": dict(self.versions), "config_hash": self.config_hash, "compare": list(self.compare),
+                "created": self.created, "wall_time_s": self.wall_time_s,
+                "cases": [c.to_dict() for c in self.cases], **self.extra}
+
+    @classmethod
+    def from_dict(cls, data: Any) -> "StudySummary":
+        """A parsed ``summary.json``; raise ConfigError where it is not one."""
+        if not isinstance(data, Mapping):
+            raise ConfigError(f"must hold a mapping, not {type(data).__name__}")
+        study = data.get("study")
+        if not isinstance(study, str):
+            raise ConfigError(f"{study!r} must be the study's name", key="study")
+        cases = data.get("cases", [])
+        if not isinstance(cases, list):
+            raise ConfigError("must be a list of case entries", key="cases")
+        compare = data.get("compare") or []
+        if not isinstance(compare, list) or not all(isinstance(k, str) for k in compare):
+            raise ConfigError(f"{compare!r} must be a list of dotted keys", key="compare")
+        for key in ("description", "parameter_set", "config_hash", "created"):
+            if data.get(key) is not None and not isinstance(data[key], str):
+                raise ConfigError(f"{data[key]!r} must be a string", key=key)
+        known = {f.name for f in dataclasses.fields(cls)} - {"extra"}
+        return cls(study, tuple(CaseSummary.from_dict(c, f"cases[{i}]") for i, c in enumerate(cases)),
+                   data.get("description"), data.get("parameter_set"),
+                   _mapping(data.get("versions"), "versions") or {}, data.get("config_hash"), tuple(compare),
+                   data.get("created"), _number(data.get("wall_time_s"), "wall_time_s"),
+                   {k: v for k, v in data.items() if k not in known})
+
+
+def read_study_summary(folder: Path) -> StudySummary:
+    """Read ``summary.json`` of a result folder.
+
+    Raises
+    ------
+    ConfigError
+        No ``summary.json`` in ``folder``, or a damaged one (not JSON, or keys of the wrong type);
+        the one-line message names the file and the key.
+    """
+    folder = Path(folder)
+    path = folder / SUMMARY_FILE
+    if not path.is_file():
+        raise ConfigError(f"no {SUMMARY_FILE}: not a result folder of pig-exudyn run", source=str(folder))
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, ValueError) as exc:
+        reason = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        raise ConfigError(f"damaged {SUMMARY_FILE}, not readable as JSON ({reason})", source=str(path)) from None
+    try:
+        return StudySummary.from_dict(data)
+    except ConfigError as exc:
+        raise ConfigError(f"damaged {SUMMARY_FILE}: {exc}", source=str(path)) from None
+
+
+def write_study_summary(folder: Path, summary: StudySummary) -> Path:
+    """Write ``summary`` atomically as ``folder/summary.json``; returns the path."""
+    path = Path(folder) / SUMMARY_FILE
+    write_json_atomic(path, summary.to_dict())
+    return path
+
+
+# ---------------------------------------------------------------- checks of single values
+
+
+def _number(value: Any, key: str) -> float | None:
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ConfigError(f"{value!r} must be a number or null", key=key)
+    return value
+
+
+def _window(value: Any, key: str) -> tuple[float, float] | None:
+    if value is None:
+        return None
+    if not isinstance(value, list) or len(value) != 2:
+        raise ConfigError(f"{value!r} must be a [start, end] pair of times", key=key)
+    start, end = (_number(v, key) for v in value)
+    return (start, end)
+
+
+def _mapping(value: Any, key: str) -> dict[str, Any] | None:
+    if value is None:
+        return None
+    if not isinstance(value, Mapping):
+        raise ConfigError(f"{value!r} must be a mapping", key=key)
+    return dict(value)
+
+
+def _statistics(data: Mapping[str, Any], where: str) -> SolverStatistics | None:
+    present = [k for k in _STATISTICS_NAMES if k in data]
+    if not present:
+        return None
+    missing = [k for k in _STATISTICS_NAMES if k not in data]
+    if missing:
+        raise ConfigError(f"solver statistics incomplete, missing {', '.join(missing)}", key=where)
+    values = {k: _number(data[k], f"{where}.{k}") for k in _STATISTICS_NAMES}
+    if any(v is None or (k != "wall_time_s" and not float(v).is_integer()) for k, v in values.items()):
+        raise ConfigError("solver statistics must be numbers (counters whole numbers)", key=where)
+    return SolverStatistics(**values)
+
+
+def finite(value: Any) -> bool:
+    """True for a finite number (not None, not NaN)."""
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
