@@ -672,7 +672,7 @@ def passage_frequencies_hz(p: PassageParameters, model: str, inertial_coupling: 
 class AnalyticMode:
     """One mode of the analytic PIG estimate."""
 
-    kind: str            #: classification label, as in :mod:`pig_exudyn.workflows.modes`
+    kind: str            #: classification label, as in :mod:`pig_exudyn.analysis.modal`
     frequency_hz: float  #: [Hz]
     note: str            #: what it is made of
 

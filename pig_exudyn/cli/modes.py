@@ -33,7 +33,8 @@ def add_modes_commands(subparsers) -> None:
     calibrate.add_argument("--jobs", type=int, default=1, help="worker processes, one model evaluation each")
     calibrate.add_argument("--force", action="store_true", help="replace an existing report folder and parameter set")
     calibrate.add_argument("--parameters-dir", type=Path, default=None,
-                           help="folder for the new parameter set (default: the package's, loadable by name)")
+                           help="folder for the new parameter set (default ./parameters, on the parameter-set "
+                                "search path; never the package's own folder)")
 
 
 def cmd_modes(args: argparse.Namespace) -> int:
@@ -51,16 +52,21 @@ def cmd_modes(args: argparse.Namespace) -> int:
 
 
 def cmd_calibrate(args: argparse.Namespace) -> int:
-    from pig_exudyn.workflows.calibrate import calibrate, check_outputs, load_calibration, parameter_directory, write_calibration
+    from pig_exudyn.config.parameter_sets import lookup_note
+    from pig_exudyn.workflows.calibrate import (calibrate, check_outputs, load_calibration, parameter_file,
+                                                write_calibration)
 
     if args.jobs < 1:
         raise ConfigError(f"{args.jobs} is out of range; must be >= 1", key="--jobs")
     spec = load_calibration(args.calibration)
     out = args.out or Path("results") / f"{spec.name}_calibration"
-    parameter_dir = args.parameters_dir or parameter_directory()
-    check_outputs(out, Path(parameter_dir) / f"{spec.name}.yaml", args.force)  # before the work, not after
+    target = parameter_file(spec.name, args.parameters_dir)
+    check_outputs(out, target, args.force)  # before the work, not after
+    note = lookup_note(spec.name, target)
+    if note:
+        log.warning("note: %s", note)
     result = calibrate(spec, jobs=args.jobs, progress=log.info)
-    path = write_calibration(result, out, parameter_dir, force=args.force)
+    path = write_calibration(result, out, target.parent, force=args.force)
     print(f"{spec.name}: {result.evaluations} evaluations, weighted rms residual {100 * result.weighted_rms():.2f} % "
           f"-> {path}, report {out}")
     return 0

@@ -1,6 +1,6 @@
 """Headless animations of the full model's mode shapes (``pig-exudyn animate-modes``).
 
-For each requested mode of a case the model is linearised exactly as :func:`pig_exudyn.workflows.modes.compute_modes`
+For each requested mode of a case the model is linearised exactly as :func:`pig_exudyn.simulate.linearise.compute_modes`
 does it (preloaded equilibrium from :func:`pig_exudyn.simulate.preload.preloaded_system`, axial and roll
 pins deactivated, complete stiffness, undamped eigen-solution), and one cycle of the mode is drawn:
 
@@ -47,7 +47,8 @@ from pig_exudyn.viz.renderers import MatplotlibRenderer
 from pig_exudyn.viz.weld_animation import AnimationOptions
 from pig_exudyn.config.specs import PigConfig
 from pig_exudyn.errors import ConfigError, SimulationError
-from pig_exudyn.workflows.modes import LINEARISATION, Mode, classified_modes, equilibrium_system, linearise, undamped_eigen
+from pig_exudyn.analysis.modal import Mode
+from pig_exudyn.simulate.linearise import LINEARISATION, classified_modes, equilibrium_system, linearise, undamped_eigen
 from pig_exudyn.config.study import Study
 from pig_exudyn.viz.display import display_problem
 from pig_exudyn.viz.exudyn_graphics import add_graphics, configure_visualization
@@ -183,7 +184,7 @@ class ModeShapes:
     config: PigConfig
     system: Any                #: PigSystem at the preloaded equilibrium (pins off)
     q0: np.ndarray             #: (n,) equilibrium ODE2 coordinates [m, rad]
-    modes: tuple[Mode, ...]    #: as :func:`pig_exudyn.workflows.modes.compute_modes` gives them
+    modes: tuple[Mode, ...]    #: as :func:`pig_exudyn.simulate.linearise.compute_modes` gives them
     vectors: np.ndarray        #: (n, n_modes) mode shapes over the ODE2 coordinates, column i = modes[i]
 
     def shape(self, order: int) -> np.ndarray:
@@ -202,7 +203,7 @@ class ModeShapes:
 
 
 def compute_mode_shapes(cfg: PigConfig, name: str = "case") -> ModeShapes:
-    """The undamped modes of :func:`pig_exudyn.workflows.modes.compute_modes` together with their shape vectors.
+    """The undamped modes of :func:`pig_exudyn.simulate.linearise.compute_modes` together with their shape vectors.
 
     Same steps and order as ``compute_modes`` (equilibrium, linearisation, eigen-solution sorted by
     frequency, classification); the damped modes at steady sliding and Exudyn's comparison

@@ -16,7 +16,7 @@ from pig_exudyn.cli.modes import MODES_COMMANDS, add_modes_commands
 from pig_exudyn.config.parameter_sets import ParameterSet, available_parameter_sets, load_parameter_set
 from pig_exudyn.config.specs import PARAMETER_SPECS, resolve_config
 from pig_exudyn.errors import ConfigError
-from pig_exudyn.workflows.modes import compute_modes
+from pig_exudyn.simulate.linearise import compute_modes
 
 ROOT = Path(__file__).resolve().parents[2]
 SHIPPED = ROOT / "studies" / "calibrate_table2.yaml"

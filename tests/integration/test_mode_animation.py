@@ -25,7 +25,8 @@ from pig_exudyn.cli import main
 from pig_exudyn.viz.mode_animation import (INDEX_JSON, INDEX_MD, compute_mode_shapes, mode_coordinates, mode_file_name,
                                        mode_frame_points, parse_mode_list)
 from pig_exudyn.errors import ConfigError
-from pig_exudyn.workflows.modes import DISC_KINDS, compute_modes
+from pig_exudyn.analysis.modal import DISC_KINDS
+from pig_exudyn.simulate.linearise import compute_modes
 from pig_exudyn.config.study import load_study
 
 STUDY = """\

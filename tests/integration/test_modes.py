@@ -28,8 +28,8 @@ from pig_exudyn.config.parameter_sets import load_parameter_set
 from pig_exudyn.config.specs import resolve_config
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.model.builder import add_hinged_kelvin, add_sliding_kelvin, radial_axis, segment_frame
-from pig_exudyn.workflows.modes import (TABLE2_MATCHING, ModeSelector, classify_mode, compute_modes, equilibrium_system,
-                              linearise, match_table2, nodal_diameter)
+from pig_exudyn.analysis.modal import ModeSelector, classify_mode, load_table2, match_table2, nodal_diameter
+from pig_exudyn.simulate.linearise import compute_modes, equilibrium_system, linearise
 
 CFG = resolve_config(load_parameter_set("paper"))
 D = CFG.disc
@@ -327,7 +327,7 @@ def test_table2_matching_rule(paper_modes):
     assert {rows[4]["model_kind"], rows[5]["model_kind"]} == {"heave", "lateral"}
     assert {rows[6]["model_kind"], rows[7]["model_kind"]} == {"pitch", "yaw"}
     assert rows[8]["model_kind"].startswith("rod flapping")
-    assert [r.fitted for r in TABLE2_MATCHING] == [False, False, False, True, True, True, True, True]
+    assert [r.fitted for r in load_table2().modes] == [False, False, False, True, True, True, True, True]
     assert ModeSelector(("heave", "lateral"), 2).select(paper_modes.modes).order == rows[5]["model_order"]
 
 
