@@ -4,7 +4,8 @@
 :func:`add_viewer_commands` registers the subcommands on the main parser's subparsers;
 :data:`VIEWER_COMMANDS` maps their names to thin handlers ``cmd_x(args) -> int`` that parse the
 options and call :func:`pig_exudyn.viz.replay.view_case` / :func:`pig_exudyn.viz.weld_animation.animate_case` /
-:func:`pig_exudyn.viz.mode_animation.animate_modes`.
+:func:`pig_exudyn.workflows.mode_animation.animate_modes` (or, with ``--interactive``,
+:func:`pig_exudyn.viz.mode_animation.view_modes`).
 Bad input raises :class:`pig_exudyn.errors.ConfigError` (the main CLI prints it as one line and
 exits 2), including "no display" for ``view``.
 """
@@ -131,7 +132,8 @@ def cmd_animate(args: argparse.Namespace) -> int:
 
 
 def cmd_animate_modes(args: argparse.Namespace) -> int:
-    from pig_exudyn.viz.mode_animation import INDEX_MD, ModeAnimationOptions, animate_modes, format_hz, parse_mode_list
+    from pig_exudyn.viz.mode_animation import ModeAnimationOptions, format_hz
+    from pig_exudyn.workflows.mode_animation import INDEX_MD, animate_modes, parse_mode_list
     from pig_exudyn.config.study import load_study, parse_cli_overrides
     from pig_exudyn.config.units import to_si
 
@@ -145,7 +147,8 @@ def cmd_animate_modes(args: argparse.Namespace) -> int:
     options.check()  # before the study's cases are resolved and linearised
     study = load_study(args.study, parse_cli_overrides(args.overrides))
     if args.interactive:
-        from pig_exudyn.viz.mode_animation import select_cases, view_modes
+        from pig_exudyn.viz.mode_animation import view_modes
+        from pig_exudyn.workflows.mode_animation import select_cases
 
         case = select_cases(study, args.case)[0]
         view_modes(case.config, case.name, amplitude=options.amplitude)

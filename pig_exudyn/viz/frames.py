@@ -4,16 +4,20 @@ Pure geometry of frames, shared by the weld-passage and the mode animations: the
 disc's weld passage and the frame times; the tracked points (body outline, hub plates, blocks/
 hinges, rod tips) of a :class:`pig_exudyn.viz.replay.ReplayCase`, their global positions for any
 coordinates (read through Exudyn's visualization state), their split into a :class:`FrameGeometry`,
-and the exaggeration of radial deviations from the steady sliding state.
+and the exaggeration of radial deviations from the steady sliding state; and the coordinates of one
+cycle ``q0 + A sin(2 pi k / K) phi`` of a mode shape, normalised by the drawn points.
 """
 from __future__ import annotations
 
 import logging
 import math
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
+from pig_exudyn.errors import SimulationError
+from pig_exudyn.simulate.mode_shapes import ModeShapes
 from pig_exudyn.viz.replay import ReplayCase
 
 log = logging.getLogger("pig_exudyn")
@@ -155,3 +159,66 @@ def frame_geometry(case: ReplayCase, t: float, exaggeration: float = 1.0,
             nominal = point_positions(case, case.coordinates_at(case.times[0]), case.times[0])
         points = exaggerate(case, points, nominal, exaggeration)
     return geometry_from_points(case, points, t)
+
+
+# ---------------------------------------------------------------- one cycle of a mode shape
+
+
+def mode_replay(shapes: ModeShapes, rows: np.ndarray) -> ReplayCase:
+    """A :class:`ReplayCase` whose 'solution' rows are ``rows`` (k, q) at times 0, 1, 2, ...
+
+    It lets the weld-animation renderer draw the frames of a mode: row 0 is its nominal
+    (undeformed) state, the equilibrium when ``rows`` starts there.
+    """
+    rows = np.atleast_2d(rows)
+    data = np.column_stack([np.arange(rows.shape[0], dtype=float), rows])
+    solution = {"data": data, "columnsExported": [rows.shape[1], 0, 0], "nRows": rows.shape[0]}
+    return ReplayCase(Path(shapes.name), shapes.name, shapes.config, shapes.system, solution, None)
+
+
+def point_displacements(shapes: ModeShapes, vector: np.ndarray) -> np.ndarray:
+    """Linearised displacements (n_points, 3) [m per unit of ``vector``] of the drawn points.
+
+    Central differences of the drawn points' positions (:func:`point_positions`)
+    along ``vector``, with a step that moves no coordinate more than 1e-6.
+    """
+    case = mode_replay(shapes, shapes.q0)
+    scale = float(np.max(np.abs(vector)))
+    if scale == 0.0:
+        return np.zeros((len(tracked_points(case)[0]), 3))
+    eps = 1e-6 / scale
+    plus = point_positions(case, shapes.q0 + eps * vector, 0.0)
+    minus = point_positions(case, shapes.q0 - eps * vector, 0.0)
+    return (plus - minus) / (2.0 * eps)
+
+
+def normalised_shape(shapes: ModeShapes, order: int, amplitude: float) -> np.ndarray:
+    """Mode ``order`` scaled so that its largest point displacement is ``amplitude`` [m].
+
+    Signed so that the dominant component of that largest displacement is positive.
+    """
+    phi = shapes.shape(order)
+    u = point_displacements(shapes, phi)
+    norms = np.linalg.norm(u, axis=1)
+    i = int(np.argmax(norms))
+    if norms[i] == 0.0:
+        raise SimulationError(f"mode {order} of case {shapes.name} moves no drawn point")
+    sign = 1.0 if u[i, int(np.argmax(np.abs(u[i])))] >= 0.0 else -1.0
+    return sign * amplitude / float(norms[i]) * phi
+
+
+def mode_coordinates(shapes: ModeShapes, order: int, amplitude: float, frames: int) -> np.ndarray:
+    """(frames, n) coordinates ``q0 + A sin(2 pi k / K) phi`` of one cycle of mode ``order``."""
+    phi = normalised_shape(shapes, order, amplitude)
+    phase = np.sin(2.0 * math.pi * np.arange(frames) / frames)
+    return shapes.q0[None, :] + phase[:, None] * phi[None, :]
+
+
+def mode_frame_points(shapes: ModeShapes, order: int, amplitude: float, frames: int) -> np.ndarray:
+    """(frames, n_points, 3) true positions [m] of the drawn points over one cycle (no exaggeration).
+
+    The points are those of :func:`tracked_points`, in its order.
+    """
+    rows = mode_coordinates(shapes, order, amplitude, frames)
+    case = mode_replay(shapes, rows)
+    return np.array([point_positions(case, q, float(k)) for k, q in enumerate(rows)])

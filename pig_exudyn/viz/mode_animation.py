@@ -1,8 +1,8 @@
-"""Headless animations of the full model's mode shapes (``pig-exudyn animate-modes``).
+"""Headless animations of the full model's mode shapes, and Exudyn's interactive mode viewer.
 
-For each requested mode of a case the model is linearised exactly as :func:`pig_exudyn.simulate.linearise.compute_modes`
-does it (preloaded equilibrium from :func:`pig_exudyn.simulate.preload.preloaded_system`, axial and roll
-pins deactivated, complete stiffness, undamped eigen-solution), and one cycle of the mode is drawn:
+For a mode of :func:`pig_exudyn.simulate.mode_shapes.compute_mode_shapes` (the linearisation of
+:func:`pig_exudyn.simulate.linearise.compute_modes`: preloaded equilibrium, axial and roll pins
+deactivated, complete stiffness, undamped eigen-solution) one cycle is drawn:
 
 * frame ``k`` (``k = 0 .. K-1``) puts the rebuilt system into ``q = q0 + A sin(2 pi k / K) phi``, where
   ``q0`` are the equilibrium ODE2 coordinates and ``phi`` the mode shape over the ODE2 coordinates,
@@ -14,52 +14,38 @@ pins deactivated, complete stiffness, undamped eigen-solution), and one cycle of
   (The weld-passage animation exaggerates radial deviations only; here rod flapping moves the tips
   axially, so all components are scaled.)
 
-Each frame shows the side view of :class:`pig_exudyn.viz.weld_animation.MatplotlibRenderer` (section
+Each frame shows the side view of :class:`pig_exudyn.viz.renderers.MatplotlibRenderer` (section
 ``y = 0``; out-of-plane segments grey), with a fixed camera so that rigid translations are seen, and
 a cross-section (y-z plane, seen from ahead) of the disc the mode lives on (the front disc for body
 modes and modes of both discs): there nodal-diameter patterns are visible, the tips' axial motion
 drawn as red (forward, +x) and blue (backward) dots whose size grows with the motion.
 
-Files: ``<case>_modeNN.gif|mp4`` in the output folder, and the folder's index ``modes_animation.md``
-(file, frequency, classification, amplitude, exaggeration), kept together with its machine-readable
-twin ``modes_animation.json``; a later run adds to or replaces entries, entries whose files are gone
-are dropped.
+The study-level loop and the output folder's index are in :mod:`pig_exudyn.workflows.mode_animation`.
 """
 from __future__ import annotations
 
-import json
-import logging
 import math
 import os
-import re
 import tempfile
-from dataclasses import asdict, dataclass
-from datetime import datetime, timezone
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Iterable, Mapping, Sequence
+from typing import Mapping
 
 import numpy as np
 from matplotlib.patches import Circle, Wedge
 
-from pig_exudyn.viz.encoders import ffmpeg_executable, open_writer, writer_abort
-from pig_exudyn.viz.frames import geometry_from_points, point_positions, tracked_points
-from pig_exudyn.viz.renderers import MatplotlibRenderer
-from pig_exudyn.viz.weld_animation import AnimationOptions
-from pig_exudyn.config.specs import PigConfig
-from pig_exudyn.errors import ConfigError, SimulationError
 from pig_exudyn.analysis.modal import Mode
-from pig_exudyn.simulate.linearise import LINEARISATION, classified_modes, equilibrium_system, linearise, undamped_eigen
-from pig_exudyn.config.study import Study
+from pig_exudyn.config.specs import PigConfig
+from pig_exudyn.errors import ConfigError
+from pig_exudyn.simulate.mode_shapes import ModeShapes, compute_mode_shapes
 from pig_exudyn.viz.display import display_problem
+from pig_exudyn.viz.encoders import open_writer, writer_abort
 from pig_exudyn.viz.exudyn_graphics import add_graphics, configure_visualization
+from pig_exudyn.viz.frames import geometry_from_points, mode_coordinates, mode_replay, normalised_shape, point_positions
+from pig_exudyn.viz.renderers import MatplotlibRenderer
 from pig_exudyn.viz.replay import ReplayCase
+from pig_exudyn.viz.weld_animation import AnimationOptions
 
-log = logging.getLogger("pig_exudyn")
-
-INDEX_MD = "modes_animation.md"
-INDEX_JSON = "modes_animation.json"
-#: modes animated when neither a list nor a count is given (Table 2 lists eight)
-DEFAULT_FIRST = 8
 #: [m] default amplitude of the largest point displacement
 DEFAULT_AMPLITUDE = 1e-3
 #: [m] the amplitude is drawn this large by default (sets the default exaggeration)
@@ -69,9 +55,7 @@ MAX_AMPLITUDE = 10e-3
 MAX_FRAMES_PER_CYCLE = 240
 
 
-# ---------------------------------------------------------------------------------------------
-# Options and selection
-# ---------------------------------------------------------------------------------------------
+# ---------------------------------------------------------------- options
 
 
 @dataclass(frozen=True)
@@ -108,169 +92,7 @@ class ModeAnimationOptions:
                                 exaggeration=self.drawn_exaggeration, width=self.width, height=self.height)
 
 
-def parse_mode_list(text: str) -> list[int]:
-    """``"1,2,5-7"`` -> ``[1, 2, 5, 6, 7]`` (1-based mode numbers, order kept, duplicates dropped).
-
-    Raises
-    ------
-    ConfigError
-        Not a comma-separated list of numbers and ranges, or a number below 1.
-    """
-    orders: list[int] = []
-    for part in str(text).split(","):
-        part = part.strip()
-        match = re.fullmatch(r"(\d+)(?:\s*-\s*(\d+))?", part)
-        if match is None:
-            raise ConfigError(f"{text!r} is not a list of mode numbers; use e.g. 1,2,5-7", key="--modes")
-        lo = int(match.group(1))
-        hi = int(match.group(2)) if match.group(2) else lo
-        if lo < 1 or hi < lo:
-            raise ConfigError(f"{part!r} is out of range; mode numbers start at 1 (ranges low-high)", key="--modes")
-        orders += [k for k in range(lo, hi + 1) if k not in orders]
-    return orders
-
-
-def select_cases(study: Study, name: str | None) -> list:
-    """The study's cases to animate: the named one, or all of them.
-
-    Raises
-    ------
-    ConfigError
-        No case of that name (the message lists the cases).
-    """
-    if name is None:
-        return list(study.cases)
-    for case in study.cases:
-        if case.name == name:
-            return [case]
-    raise ConfigError(f"{name!r} is not a case of study {study.name}; choose one of "
-                      f"{', '.join(c.name for c in study.cases)}", key="--case")
-
-
-def resolve_orders(orders: Sequence[int] | None, first: int | None, available: int, case: str) -> list[int]:
-    """The 1-based mode numbers to animate, checked against the ``available`` modes of ``case``.
-
-    Raises
-    ------
-    ConfigError
-        Both a list and a count, a count below 1, or a mode number beyond the available ones.
-    """
-    if orders is not None and first is not None:
-        raise ConfigError("give either --modes or --first, not both", key="--modes")
-    if first is not None:
-        if first < 1:
-            raise ConfigError(f"{first} is out of range; must be >= 1", key="--first")
-        if first > available:
-            raise ConfigError(f"{first} is out of range; case {case} has {available} modes", key="--first")
-        return list(range(1, first + 1))
-    if orders is None:
-        return list(range(1, min(DEFAULT_FIRST, available) + 1))
-    beyond = [k for k in orders if not 1 <= k <= available]
-    if beyond:
-        raise ConfigError(f"mode {beyond[0]} is out of range; case {case} has modes 1 .. {available}", key="--modes")
-    return list(orders)
-
-
-# ---------------------------------------------------------------------------------------------
-# Mode shapes
-# ---------------------------------------------------------------------------------------------
-
-
-@dataclass
-class ModeShapes:
-    """The modes of one case with their shapes, and the rebuilt system at its equilibrium."""
-
-    name: str
-    config: PigConfig
-    system: Any                #: PigSystem at the preloaded equilibrium (pins off)
-    q0: np.ndarray             #: (n,) equilibrium ODE2 coordinates [m, rad]
-    modes: tuple[Mode, ...]    #: as :func:`pig_exudyn.simulate.linearise.compute_modes` gives them
-    vectors: np.ndarray        #: (n, n_modes) mode shapes over the ODE2 coordinates, column i = modes[i]
-
-    def shape(self, order: int) -> np.ndarray:
-        """The raw (mass-normalised) shape of the 1-based mode ``order``."""
-        return self.vectors[:, order - 1]
-
-    def replay(self, rows: np.ndarray) -> ReplayCase:
-        """A :class:`ReplayCase` whose 'solution' rows are ``rows`` (k, q) at times 0, 1, 2, ...
-
-        It lets the weld-animation renderer draw the frames: row 0 is its nominal (undeformed) state.
-        """
-        rows = np.atleast_2d(rows)
-        data = np.column_stack([np.arange(rows.shape[0], dtype=float), rows])
-        solution = {"data": data, "columnsExported": [rows.shape[1], 0, 0], "nRows": rows.shape[0]}
-        return ReplayCase(Path(self.name), self.name, self.config, self.system, solution, None)
-
-
-def compute_mode_shapes(cfg: PigConfig, name: str = "case") -> ModeShapes:
-    """The undamped modes of :func:`pig_exudyn.simulate.linearise.compute_modes` together with their shape vectors.
-
-    Same steps and order as ``compute_modes`` (equilibrium, linearisation, eigen-solution sorted by
-    frequency, classification); the damped modes at steady sliding and Exudyn's comparison
-    frequencies are not computed (they do not change the undamped modes).
-
-    Raises
-    ------
-    SimulationError
-        The equilibrium or the eigen-solution failed, or a frequency is not finite.
-    """
-    import exudyn as exu
-
-    system, q0 = equilibrium_system(cfg)
-    try:
-        eigenvalues, vectors, _ = undamped_eigen(linearise(system, q0))
-    except exu.ExudynError as exc:
-        raise SimulationError(f"linearisation failed: {exc}") from None
-    modes, shapes = classified_modes(system, q0, eigenvalues, vectors)
-    return ModeShapes(name, cfg, system, q0, modes, shapes)
-
-
-def point_displacements(shapes: ModeShapes, vector: np.ndarray) -> np.ndarray:
-    """Linearised displacements (n_points, 3) [m per unit of ``vector``] of the drawn points.
-
-    Central differences of the drawn points' positions (:func:`pig_exudyn.viz.weld_animation.point_positions`)
-    along ``vector``, with a step that moves no coordinate more than 1e-6.
-    """
-    case = shapes.replay(shapes.q0)
-    scale = float(np.max(np.abs(vector)))
-    if scale == 0.0:
-        return np.zeros((len(tracked_points(case)[0]), 3))
-    eps = 1e-6 / scale
-    plus = point_positions(case, shapes.q0 + eps * vector, 0.0)
-    minus = point_positions(case, shapes.q0 - eps * vector, 0.0)
-    return (plus - minus) / (2.0 * eps)
-
-
-def normalised_shape(shapes: ModeShapes, order: int, amplitude: float) -> np.ndarray:
-    """Mode ``order`` scaled so that its largest point displacement is ``amplitude`` [m].
-
-    Signed so that the dominant component of that largest displacement is positive.
-    """
-    phi = shapes.shape(order)
-    u = point_displacements(shapes, phi)
-    norms = np.linalg.norm(u, axis=1)
-    i = int(np.argmax(norms))
-    if norms[i] == 0.0:
-        raise SimulationError(f"mode {order} of case {shapes.name} moves no drawn point")
-    sign = 1.0 if u[i, int(np.argmax(np.abs(u[i])))] >= 0.0 else -1.0
-    return sign * amplitude / float(norms[i]) * phi
-
-
-def mode_coordinates(shapes: ModeShapes, order: int, amplitude: float, frames: int) -> np.ndarray:
-    """(frames, n) coordinates ``q0 + A sin(2 pi k / K) phi`` of one cycle of mode ``order``."""
-    phi = normalised_shape(shapes, order, amplitude)
-    phase = np.sin(2.0 * math.pi * np.arange(frames) / frames)
-    return shapes.q0[None, :] + phase[:, None] * phi[None, :]
-
-
-def mode_frame_points(shapes: ModeShapes, order: int, amplitude: float, frames: int) -> np.ndarray:
-    """(frames, n_points, 3) true positions [m] of the drawn points over one cycle (no exaggeration).
-
-    The points are those of :class:`pig_exudyn.viz.weld_animation.FrameGeometry` (see ``_geometry``).
-    """
-    rows = mode_coordinates(shapes, order, amplitude, frames)
-    case = shapes.replay(rows)
-    return np.array([point_positions(case, q, float(k)) for k, q in enumerate(rows)])
+# ---------------------------------------------------------------- titles
 
 
 def section_disc(mode: Mode) -> str:
@@ -279,20 +101,19 @@ def section_disc(mode: Mode) -> str:
 
 
 def format_hz(value: float) -> str:
+    """A frequency [Hz] in four significant digits; tiny or huge ones in three."""
     if value != 0.0 and (abs(value) < 1e-2 or abs(value) >= 1e5):
         return f"{value:.3g}"
     return f"{value:.4g}"
 
 
-# ---------------------------------------------------------------------------------------------
-# Renderer: the weld animation's side view plus a disc cross-section
-# ---------------------------------------------------------------------------------------------
+# ---------------------------------------------------------------- renderer: the side view plus a disc section
 
 
 class ModeRenderer(MatplotlibRenderer):
     """Frames of one mode: the shared side view (fixed camera) and a y-z section of one disc.
 
-    ``case`` is a :meth:`ModeShapes.replay` of the cycle's coordinates (row 0 = the equilibrium).
+    ``case`` is a :func:`mode_replay` of the cycle's coordinates (row 0 = the equilibrium).
     """
 
     def __init__(self, case: ReplayCase, options: AnimationOptions, mode: Mode, n_modes: int, amplitude: float):
@@ -360,7 +181,8 @@ class ModeRenderer(MatplotlibRenderer):
         drawn = self.nominal + e * (true - self.nominal)
         self._draw_side(geometry_from_points(case, drawn, t))
         self.side_ax.set_xlim(*self.side_xlim)  # fixed camera: rigid translations stay visible
-        self._draw_section(geometry_from_points(case, drawn, t), geometry_from_points(case, true, t), geometry_from_points(case, self.nominal, t))
+        self._draw_section(geometry_from_points(case, drawn, t), geometry_from_points(case, true, t),
+                           geometry_from_points(case, self.nominal, t))
         self.canvas.draw()
         return np.asarray(self.canvas.buffer_rgba())[:, :, :3].copy()
 
@@ -388,7 +210,7 @@ def render_mode(shapes: ModeShapes, order: int, path: Path, options: ModeAnimati
     """
     mode = shapes.modes[order - 1]
     rows = mode_coordinates(shapes, order, options.amplitude, options.frames_per_cycle)
-    case = shapes.replay(rows)
+    case = mode_replay(shapes, rows)
     anim = options.animation_options()
     path = Path(path)
     renderer = ModeRenderer(case, anim, mode, len(shapes.modes), options.amplitude)
@@ -413,143 +235,11 @@ def render_mode(shapes: ModeShapes, order: int, path: Path, options: ModeAnimati
     return count
 
 
-# ---------------------------------------------------------------------------------------------
-# The command
-# ---------------------------------------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class ModeAnimation:
-    """One written animation (an entry of the index)."""
-
-    file: str              #: name in the output folder
-    case: str
-    mode: int              #: 1-based order
-    frequency_hz: float    #: [Hz]
-    eigenvalue: float      #: omega^2 [1/s^2]
-    kind: str
-    label: str             #: classification
-    format: str
-    frames: int
-    fps: float
-    amplitude_m: float     #: [m] largest true point displacement
-    exaggeration: float    #: [-] drawn displacements / true ones
-    section_disc: str
-    study: str
-    created: str
-
-
-def mode_file_name(case: str, order: int, fmt: str) -> str:
-    return f"{case}_mode{order:02d}.{fmt}"
-
-
-def animate_modes(study: Study, out_dir: Path, *, case: str | None = None, orders: Sequence[int] | None = None,
-                  first: int | None = None, options: ModeAnimationOptions | None = None,
-                  progress=None) -> list[ModeAnimation]:
-    """Animate the chosen modes of the chosen cases of ``study`` into ``out_dir`` and update its index.
-
-    Parameters
-    ----------
-    case : str, optional
-        One case of the study; default every case.
-    orders, first : optional
-        1-based mode numbers, or the first ``first`` modes; default the first :data:`DEFAULT_FIRST`.
-    options : ModeAnimationOptions, optional
-
-    Every case's modes are computed and every requested number is checked before a file is written.
-
-    Raises
-    ------
-    ConfigError
-        Unknown case, a mode number out of range, bad options, no ffmpeg for MP4, or ``out_dir`` is a file.
-    SimulationError
-        The linearisation of a case failed.
-    """
-    options = options or ModeAnimationOptions()
-    options.check()
-    if orders is not None and first is not None:
-        raise ConfigError("give either --modes or --first, not both", key="--modes")
-    if first is not None and first < 1:
-        raise ConfigError(f"{first} is out of range; must be >= 1", key="--first")
-    if options.fmt == "mp4" and ffmpeg_executable() is None:
-        raise ConfigError("MP4 needs ffmpeg: apt-get install ffmpeg, or pip install imageio-ffmpeg; or use --format gif",
-                          key="--format")
-    out_dir = Path(out_dir)
-    if out_dir.exists() and not out_dir.is_dir():
-        raise ConfigError("exists and is not a folder", key="--out")
-    cases = select_cases(study, case)
-    planned = []
-    for study_case in cases:  # everything is checked before anything is written
-        shapes = compute_mode_shapes(study_case.config, study_case.name)
-        chosen = resolve_orders(orders, first, len(shapes.modes), study_case.name)
-        log.info("modes of case %s: %d, animating %s", study_case.name, len(shapes.modes), ", ".join(map(str, chosen)))
-        planned.append((shapes, chosen))
-    out_dir.mkdir(parents=True, exist_ok=True)
-    written = []
-    created = datetime.now(timezone.utc).isoformat(timespec="seconds")
-    for shapes, chosen in planned:
-        for order in chosen:
-            mode = shapes.modes[order - 1]
-            name = mode_file_name(shapes.name, order, options.fmt)
-            frames = render_mode(shapes, order, out_dir / name, options)
-            entry = ModeAnimation(name, shapes.name, order, mode.frequency_hz, mode.eigenvalue, mode.kind, mode.label,
-                                  options.fmt, frames, options.fps, options.amplitude, options.drawn_exaggeration,
-                                  section_disc(mode), study.name, created)
-            written.append(entry)
-            if progress is not None:
-                progress(entry)
-    update_index(out_dir, written)
-    return written
-
-
-def read_index(out_dir: Path) -> list[dict[str, Any]]:
-    """The entries of ``out_dir``'s ``modes_animation.json`` whose files still exist ([] if none or unreadable)."""
-    path = Path(out_dir) / INDEX_JSON
-    try:
-        entries = json.loads(path.read_text()).get("animations", [])
-    except (OSError, ValueError, AttributeError):
-        if path.exists():
-            log.info("%s is unreadable; starting a new index", path)
-        return []
-    return [e for e in entries if isinstance(e, dict) and isinstance(e.get("file"), str)
-            and (Path(out_dir) / e["file"]).is_file()]
-
-
-def update_index(out_dir: Path, written: Iterable[ModeAnimation]) -> None:
-    """Merge ``written`` into the folder's index (same file name: replaced) and rewrite both index files."""
-    from pig_exudyn.results.files import write_json_atomic, write_text_atomic
-
-    entries = {e["file"]: e for e in read_index(out_dir)}
-    entries.update({w.file: asdict(w) for w in written})
-    ordered = sorted(entries.values(), key=lambda e: (str(e.get("case")), int(e.get("mode", 0)), str(e.get("format"))))
-    write_json_atomic(Path(out_dir) / INDEX_JSON, {"linearisation": LINEARISATION, "animations": ordered})
-    write_text_atomic(Path(out_dir) / INDEX_MD, index_markdown(ordered))
-
-
-def index_markdown(entries: Sequence[dict[str, Any]]) -> str:
-    """``modes_animation.md``: one row per animation file."""
-    lines = ["# Mode-shape animations", "",
-             "Each file shows one cycle of an undamped mode of the full model: frame k of K puts the rebuilt system "
-             "into q = q0 + A sin(2 pi k / K) phi, with q0 the preloaded equilibrium and phi the mode shape over the "
-             "ODE2 coordinates, normalised so that the largest displacement of a drawn point (body, hub, block, rod "
-             "tip) is the amplitude A. Every displacement is drawn E times larger. Left: side view, section y = 0; "
-             "right: y-z section of the mode's disc (front for body modes), tip axial motion as red (forward) and "
-             "blue (backward) dots.", "",
-             f"Linearisation: {LINEARISATION}.", "",
-             "| case | mode | frequency [Hz] | classification | file | A [mm] | drawn x E | frames | section |",
-             "|---|---:|---:|---|---|---:|---:|---:|---|"]
-    for e in entries:
-        lines.append(f"| {e['case']} | {e['mode']} | {e['frequency_hz']:.6g} | {e['label']} | "
-                     f"[{e['file']}]({e['file']}) | {1e3 * e['amplitude_m']:.3g} | {e['exaggeration']:.3g} | "
-                     f"{e['frames']} | {e['section_disc']} disc |")
-    lines.append("")
-    return "\n".join(lines)
-
-
 # ---------------------------------------------------------------- interactive (needs a display)
 
 
-def view_modes(cfg: PigConfig, name: str, *, amplitude: float = 1e-3, environ: Mapping[str, str] | None = None) -> None:
+def view_modes(cfg: PigConfig, name: str, *, amplitude: float = 1e-3,
+               environ: Mapping[str, str] | None = None) -> None:
     """Open Exudyn's interactive ``AnimateModes`` on the modes of one case.
 
     The display is checked first (Exudyn aborts the process when it opens a window headless).
@@ -569,7 +259,8 @@ def view_modes(cfg: PigConfig, name: str, *, amplitude: float = 1e-3, environ: M
     problem = display_problem(environ)
     if problem:
         raise ConfigError(f"cannot open the mode viewer: {problem}; "
-                          "run it on a desktop session or under xvfb-run, or export files with 'pig-exudyn animate-modes' without --interactive")
+                          "run it on a desktop session or under xvfb-run, or export files with "
+                          "'pig-exudyn animate-modes' without --interactive")
     import exudyn.interactive as interactive
 
     shapes = compute_mode_shapes(cfg, name)

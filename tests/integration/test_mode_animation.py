@@ -20,13 +20,13 @@ import pytest
 from PIL import Image
 
 from pig_exudyn.viz.encoders import ffmpeg_executable
-from pig_exudyn.viz.frames import tracked_points
 from pig_exudyn.cli import main
-from pig_exudyn.viz.mode_animation import (INDEX_JSON, INDEX_MD, compute_mode_shapes, mode_coordinates, mode_file_name,
-                                       mode_frame_points, parse_mode_list)
+from pig_exudyn.simulate.mode_shapes import compute_mode_shapes
+from pig_exudyn.viz.frames import mode_coordinates, mode_frame_points, mode_replay, tracked_points
+from pig_exudyn.workflows.mode_animation import INDEX_JSON, INDEX_MD, index_markdown, mode_file_name, parse_mode_list
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.analysis.modal import DISC_KINDS
-from pig_exudyn.simulate.linearise import compute_modes
+from pig_exudyn.simulate.linearise import LINEARISATION, compute_modes
 from pig_exudyn.config.study import load_study
 
 STUDY = """\
@@ -124,6 +124,17 @@ def test_index_lists_the_frequencies_of_compute_modes(animated, config):
     assert [(e["mode"], e["frequency_hz"]) for e in record] == [(k, reference.modes[k - 1].frequency_hz) for k in orders]
 
 
+def test_index_markdown_keeps_its_row_format():
+    entry = {"file": "v15_mode12.mp4", "case": "v15", "mode": 12, "frequency_hz": 123456.789, "label": "rod flapping",
+             "amplitude_m": 2.5e-4, "exaggeration": 40.0, "frames": 8, "section_disc": "rear"}
+    text = index_markdown([entry])
+    assert text.startswith("# Mode-shape animations\n\nEach file shows one cycle of an undamped mode")
+    assert f"\n\nLinearisation: {LINEARISATION}.\n\n" in text
+    assert text.endswith("| case | mode | frequency [Hz] | classification | file | A [mm] | drawn x E | frames "
+                         "| section |\n|---|---:|---:|---|---|---:|---:|---:|---|\n"
+                         "| v15 | 12 | 123457 | rod flapping | [v15_mode12.mp4](v15_mode12.mp4) | 0.25 | 40 | 8 | rear disc |\n")
+
+
 def test_shapes_are_those_of_compute_modes(shapes, config):
     reference = compute_modes(config, "v15", sliding=False, compare_exudyn=False)
     assert [m.label for m in shapes.modes] == [m.label for m in reference.modes]
@@ -136,7 +147,7 @@ def test_shapes_are_those_of_compute_modes(shapes, config):
 
 def hub_relative(shapes, points: np.ndarray, disc: str) -> np.ndarray:
     """Tip and hinge positions of ``disc`` relative to its hub centre, per frame (frames, 2 n_disc, 3)."""
-    _, n_body = tracked_points(shapes.replay(shapes.q0))
+    _, n_body = tracked_points(mode_replay(shapes, shapes.q0))
     segments = shapes.system.segments
     n = len(segments)
     own = [i for i, s in enumerate(segments) if s.disc == disc]
