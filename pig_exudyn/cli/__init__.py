@@ -23,9 +23,11 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--debug", action="store_true", help="show tracebacks")
     sub = parser.add_subparsers(dest="command", required=True)
 
-    validate = sub.add_parser("validate", help="check a study file without running it")
+    validate = sub.add_parser("validate", help="check a study (or calibration) file without running it")
     validate.add_argument("study", type=Path)
     validate.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
+    validate.add_argument("--show", action="store_true",
+                          help="print every resolved SI value per case, with its unit and source")
 
     run = sub.add_parser("run", help="run every case of a study")
     run.add_argument("study", type=Path)
@@ -48,9 +50,40 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def cmd_validate(args: argparse.Namespace) -> int:
+    from pig_exudyn.config.calibration_spec import is_calibration_file
+
+    if is_calibration_file(args.study):
+        return _validate_calibration(args)
     study = load_study(args.study, parse_cli_overrides(args.overrides))
     print(f"{args.study}: valid, {len(study.cases)} case(s): {', '.join(c.name for c in study.cases)}")
+    if args.show:
+        from pig_exudyn.report.text_reports import resolved_values_table
+
+        _print_parameter_files(study.parameter_set)
+        for case in study.cases:
+            print(resolved_values_table(f"case {case.name}", case.config, case.origins))
     return 0
+
+
+def _validate_calibration(args: argparse.Namespace) -> int:
+    from pig_exudyn.workflows.calibrate import load_calibration
+
+    if args.overrides:
+        raise ConfigError("applies to study files; a calibration file fixes its overrides under set:", key="--set")
+    spec = load_calibration(args.study)
+    print(f"{args.study}: valid calibration {spec.name!r}: fits {', '.join(p.key for p in spec.parameters)} "
+          f"to {len(spec.targets)} target(s), from parameter set {spec.parameter_set.name}")
+    if args.show:
+        from pig_exudyn.report.text_reports import resolved_values_table
+
+        _print_parameter_files(spec.parameter_set)
+        print(resolved_values_table("start point", spec.config, spec.origins))
+    return 0
+
+
+def _print_parameter_files(parameter_set) -> None:
+    for name, path in parameter_set.files.items():
+        print(f"parameter set {name}: {path}")
 
 
 def cmd_run(args: argparse.Namespace) -> int:
