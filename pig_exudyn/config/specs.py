@@ -31,6 +31,9 @@ class ParamSpec:
 
     ``kind`` is ``"quantity"`` (float converted to ``unit``), ``"int"``, ``"bool"`` or ``"choice"``.
     ``minimum``/``maximum`` are SI bounds; ``exclusive_minimum`` forbids the bound itself.
+
+    A unit with a power set by another key (``contact.stiffness`` in N/m^e, e = ``contact.exponent``)
+    has ``unit_template`` (``"N/m^{e}"``) and ``unit_power_key``; ``unit`` is then the unit at e = 1.
     """
 
     kind: str
@@ -39,6 +42,14 @@ class ParamSpec:
     maximum: float | None = None
     exclusive_minimum: bool = False
     choices: tuple[str, ...] = ()
+    unit_template: str = ""
+    unit_power_key: str = ""
+
+    def unit_for(self, values: Mapping[str, Any]) -> str:
+        """The SI unit of this key given the resolved SI ``values`` of the key its power depends on."""
+        if not self.unit_power_key or values[self.unit_power_key] == 1:
+            return self.unit
+        return self.unit_template.format(e=repr(float(values[self.unit_power_key])))
 
 
 def _q(unit: str, minimum: float | None = None, maximum: float | None = None, *, positive: bool = False) -> ParamSpec:
@@ -48,6 +59,8 @@ def _q(unit: str, minimum: float | None = None, maximum: float | None = None, *,
 SOLVER_TYPES = ("generalized_alpha", "trapezoidal")
 DRIVE_MODES = ("paper", "velocity", "constant_force")
 LINEAR_SOLVERS = ("sparse", "dense")
+CONTACT_LAWS = ("kelvin", "hunt_crossley", "impact")  #: normal laws of pig_exudyn.model.contact
+FRICTION_LAWS = ("stribeck", "adams")                 #: friction laws of pig_exudyn.model.contact
 
 #: Every dotted key a study may set, with its SI unit and physical range.
 PARAMETER_SPECS: dict[str, ParamSpec] = {
@@ -76,12 +89,20 @@ PARAMETER_SPECS: dict[str, ParamSpec] = {
     "disc.k_circumferential": _q("N/m", 0.0),
     "disc.c_circumferential": _q("N*s/m", 0.0),
     "contact.tip_radius": _q("m", positive=True),
-    "contact.stiffness": _q("N/m", positive=True),
+    "contact.law": ParamSpec("choice", choices=CONTACT_LAWS),
+    "contact.stiffness": ParamSpec("quantity", "N/m", 0.0, exclusive_minimum=True,
+                                   unit_template="N/m^{e}", unit_power_key="contact.exponent"),
+    "contact.exponent": _q("", 1.0, 10.0),
     "contact.damping": _q("N*s/m", 0.0),
+    "contact.damping_depth": _q("m", positive=True),
+    "contact.hc_alpha": _q("s/m", 0.0),
+    "contact.friction": ParamSpec("choice", choices=FRICTION_LAWS),
     "contact.mu_static": _q("", 0.0, 2.0),
     "contact.mu_dynamic": _q("", 0.0, 2.0),
     "contact.stribeck_velocity": _q("m/s", positive=True),
     "contact.regularization_velocity": _q("m/s", positive=True),
+    "contact.stiction_velocity": _q("m/s", positive=True),
+    "contact.friction_transition_velocity": _q("m/s", positive=True),
     "drive.mode": ParamSpec("choice", choices=DRIVE_MODES),
     "drive.velocity": _q("m/s", positive=True),
     "drive.force": _q("N"),
@@ -156,12 +177,19 @@ class DiscConfig:
 @dataclass(frozen=True)
 class ContactConfig:
     tip_radius: float               #: [m]
-    stiffness: float                #: [N/m]
-    damping: float                  #: [N s/m]
+    law: str                        #: normal law: kelvin | hunt_crossley | impact
+    stiffness: float                #: [N/m^e] k of the elastic part k d^e
+    exponent: float                 #: [-] e (1 for kelvin)
+    damping: float                  #: [N s/m] c (kelvin), c_max (impact)
+    damping_depth: float            #: [m] d_max over which impact ramps its damping in
+    hc_alpha: float                 #: [s/m] Hunt-Crossley alpha
+    friction: str                   #: friction law: stribeck | adams
     mu_static: float                #: [-]
     mu_dynamic: float               #: [-]
-    stribeck_velocity: float        #: [m/s]
-    regularization_velocity: float  #: [m/s]
+    stribeck_velocity: float        #: [m/s] (stribeck)
+    regularization_velocity: float  #: [m/s] (stribeck)
+    stiction_velocity: float        #: [m/s] mu reaches mu_static (adams)
+    friction_transition_velocity: float  #: [m/s] mu reaches mu_dynamic (adams)
 
 
 @dataclass(frozen=True)
@@ -259,15 +287,36 @@ def resolve_config(parameter_set: ParameterSet, *overrides: Mapping[str, Any],
             if key not in PARAMETER_SPECS:
                 raise ConfigError(_unknown_key_message(key), source=origin, key=key)
             raw[key] = (value, origin)
-    values = {key: convert_value(key, value, source=origin) for key, (value, origin) in raw.items()}
+    # keys whose unit has a power set by another key are converted once that key is known
+    powered = [key for key in raw if key in PARAMETER_SPECS and PARAMETER_SPECS[key].unit_power_key]
+    values = {key: convert_value(key, value, source=origin) for key, (value, origin) in raw.items() if key not in powered}
+    for key in powered:
+        values[key] = _convert_powered_unit(key, *raw[key], values)
     return _build_config(values, source=None, origins={k: o for k, (_, o) in raw.items()})
 
 
-def convert_value(key: str, value: Any, *, source: str | None = None) -> Any:
-    """Convert one raw value of a dotted key to SI and check its range."""
+def _convert_powered_unit(key: str, value: Any, origin: str | None, values: Mapping[str, Any]) -> float:
+    """Convert a value whose unit is ``N/m^e`` with e another key's resolved value (``contact.stiffness``)."""
+    spec = PARAMETER_SPECS[key]
+    try:
+        return convert_value(key, value, source=origin, unit=spec.unit_for(values))
+    except ConfigError as exc:
+        prefix = (f"{exc.source}: " if exc.source else "") + f"{key}: "
+        message = str(exc).removeprefix(prefix)
+        power = values[spec.unit_power_key]
+        raise ConfigError(f"{message} ({key} is in {spec.unit_template.format(e='e')} with e = {spec.unit_power_key} "
+                          f"= {power:g}: {spec.unit_for(values)})", source=origin, key=key) from None
+
+
+def convert_value(key: str, value: Any, *, source: str | None = None, unit: str | None = None) -> Any:
+    """Convert one raw value of a dotted key to SI and check its range.
+
+    ``unit`` replaces the key's SI unit (a unit with a parameter-dependent power, see :class:`ParamSpec`).
+    """
     spec = PARAMETER_SPECS.get(key)
     if spec is None:
         raise ConfigError(_unknown_key_message(key), source=source, key=key)
+    unit = spec.unit if unit is None else unit
     if spec.kind == "bool":
         if not isinstance(value, bool):
             raise ConfigError(f"{value!r} is not allowed; use true or false", source=source, key=key)
@@ -276,12 +325,12 @@ def convert_value(key: str, value: Any, *, source: str | None = None) -> Any:
         if not isinstance(value, str) or value not in spec.choices:
             raise ConfigError(f"{value!r} is not allowed; choose one of {', '.join(spec.choices)}", source=source, key=key)
         return value
-    number = to_si(value, spec.unit, key=key, source=source)
+    number = to_si(value, unit, key=key, source=source)
     if spec.kind == "int":
         if number != int(number):
             raise ConfigError(f"{value!r} is not a whole number", source=source, key=key)
         number = int(number)
-    _check_range(key, spec, number, value, source)
+    _check_range(key, spec, number, value, source, unit)
     return number
 
 
@@ -302,8 +351,10 @@ def _check_si_value(key: str, value: Any, *, source: str | None) -> Any:
     return value
 
 
-def _check_range(key: str, spec: ParamSpec, number: float, raw: Any, source: str | None) -> None:
-    unit = f" {spec.unit}" if spec.unit else ""
+def _check_range(key: str, spec: ParamSpec, number: float, raw: Any, source: str | None,
+                 si_unit: str | None = None) -> None:
+    si_unit = spec.unit if si_unit is None else si_unit
+    unit = f" {si_unit}" if si_unit else ""
     if spec.minimum is not None:
         if number < spec.minimum or (spec.exclusive_minimum and number == spec.minimum):
             relation = ">" if spec.exclusive_minimum else ">="
@@ -337,6 +388,12 @@ def _check_cross_fields(cfg: PigConfig, origins: Mapping[str, str | None]) -> No
         fail("disc.rod_length", f"{cfg.disc.rod_length:g} m leaves no room for the disc hub; hinge radius would be {cfg.hinge_radius:g} m")
     if cfg.disc.interference >= cfg.disc.rod_length:
         fail("disc.interference", f"{cfg.disc.interference:g} m is out of range; must be smaller than disc.rod_length {cfg.disc.rod_length:g} m")
+    if cfg.contact.law == "kelvin" and cfg.contact.exponent != 1:
+        fail("contact.exponent", f"{cfg.contact.exponent:g} is out of range; the kelvin law is linear and needs 1 "
+             "(hunt_crossley and impact take other exponents)")
+    if cfg.contact.stiction_velocity >= cfg.contact.friction_transition_velocity:
+        fail("contact.stiction_velocity", f"{cfg.contact.stiction_velocity:g} m/s is out of range; must be smaller than "
+             f"contact.friction_transition_velocity {cfg.contact.friction_transition_velocity:g} m/s")
     if cfg.contact.mu_dynamic > cfg.contact.mu_static:
         fail("contact.mu_dynamic", f"{cfg.contact.mu_dynamic:g} is out of range; must not exceed contact.mu_static {cfg.contact.mu_static:g}")
     if cfg.disc.front_position <= cfg.disc.rear_position:

@@ -78,6 +78,8 @@ BAD_FILES = [
     ("unknown drive mode", "name: x\nset: {drive.mode: turbo}\n", ["drive.mode", "'turbo'", "velocity"]),
     ("sweep and cases", "name: x\nsweep: {drive.velocity: [1 m/s]}\ncases: [{name: a}]\n", ["sweep", "cases"]),
     ("bad case value", "name: x\ncases: [{name: a, set: {drive.velocity: 0 m/s}}]\n", ["drive.velocity", "'0 m/s'"]),
+    ("contact stiffness not in N/m^e", "name: x\nset: {contact.law: impact, contact.exponent: 2.2, contact.stiffness: 1e5 N/m}\n",
+     ["contact.stiffness", "'1e5 N/m'", "wrong dimension", "N/m^2.2"]),
     ("yaml syntax", "name: x\nset: {body.mass: 3 kg\n", ["YAML syntax error at line 3"]),
     ("yaml control character", "name: x\nset: {a: \x01}\n", ["YAML syntax error", "#x0001"]),
 ]

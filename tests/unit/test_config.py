@@ -290,3 +290,78 @@ def test_a_derived_parameter_set_takes_its_base_and_overrides_it():
     assert derived.values["disc.k_radial"] == base.values["disc.k_radial"]  # inherited (Table 1)
     assert derived.values["contact.stiffness"] != base.values["contact.stiffness"]  # calibrated
     assert "calibrated" in derived.sources["contact.stiffness"]
+
+
+# ----------------------------------------------------------------- contact-law family
+
+def test_paper_contact_defaults_keep_the_kelvin_law(cfg):
+    c = cfg.contact
+    assert (c.law, c.exponent, c.friction) == ("kelvin", 1.0, "stribeck")
+    assert c.stiffness == 1e5 and c.damping == 30.0  # paper.yaml assumptions, unchanged
+    assert c.damping_depth == pytest.approx(1e-4, rel=RTOL)  # ADAMS View default d_max (unused by kelvin)
+    assert (c.stiction_velocity, c.friction_transition_velocity) == (0.1, 1.0)  # ADAMS View defaults
+
+
+def test_paper_table2_inherits_the_contact_law():
+    c = resolve_config(load_parameter_set("paper_table2")).contact
+    assert (c.law, c.exponent, c.friction) == ("kelvin", 1.0, "stribeck")
+
+
+def test_adams_defaults_is_the_paper_set_with_adams_view_contact(cfg):
+    adams = load_parameter_set("adams_defaults")
+    c = resolve_config(adams).contact
+    # ADAMS View contact defaults (EXUDYN_NOTES): k = 1e5 N/mm^e, e = 2.2, c_max = 10 N s/mm, d_max = 0.1 mm
+    assert (c.law, c.friction) == ("impact", "adams")
+    assert c.stiffness == pytest.approx(1e5 * 1000**2.2, rel=RTOL)  # 3.98e11 N/m^2.2
+    assert c.stiffness == pytest.approx(3.98e11, rel=1e-3)
+    assert c.exponent == 2.2
+    assert c.damping == pytest.approx(1e4, rel=RTOL)
+    assert c.damping_depth == pytest.approx(1e-4, rel=RTOL)
+    assert (c.stiction_velocity, c.friction_transition_velocity) == (0.1, 1.0)
+    assert c.mu_static == cfg.contact.mu_static and c.tip_radius == cfg.contact.tip_radius  # the rest is paper's
+    for key in ("law", "stiffness", "exponent", "damping", "damping_depth", "friction", "stiction_velocity",
+                "friction_transition_velocity"):
+        assert "ADAMS" in adams.sources[f"contact.{key}"]
+
+
+@pytest.mark.parametrize(("stiffness", "exponent", "expected"), [
+    ("1e5 N/mm^2.2", 2.2, 1e5 * 1000**2.2),
+    ("1e5 N/m^2.2", 2.2, 1e5),
+    ("2 N/mm^1.5", 1.5, 2 * 1000**1.5),
+    ("50 N/mm", 1, 5e4),
+])
+def test_contact_stiffness_unit_follows_the_exponent(paper, stiffness, exponent, expected):
+    overrides = {"contact.law": "impact", "contact.exponent": exponent, "contact.stiffness": stiffness}
+    assert resolve_config(paper, overrides).contact.stiffness == pytest.approx(expected, rel=RTOL)
+
+
+@pytest.mark.parametrize(("stiffness", "exponent"), [("1e5 N/m", 2.2), ("1e5 N/mm^2.2", 1), ("1e5 N/m^2", 2.2)])
+def test_contact_stiffness_in_another_power_is_rejected(paper, stiffness, exponent):
+    overrides = {"contact.law": "impact", "contact.exponent": exponent, "contact.stiffness": stiffness}
+    with pytest.raises(ConfigError) as info:
+        resolve_config(paper, overrides, sources=("study.yaml",))
+    assert info.value.key == "contact.stiffness"
+    assert info.value.source == "study.yaml"
+    assert "wrong dimension" in str(info.value) and "contact.exponent" in str(info.value)
+
+
+def test_kelvin_law_needs_exponent_one(paper):
+    with pytest.raises(ConfigError) as info:
+        resolve_config(paper, {"contact.exponent": 2.2, "contact.stiffness": "1e5 N/mm^2.2"}, sources=("study.yaml",))
+    assert info.value.key == "contact.exponent"
+    assert "kelvin" in str(info.value) and "\n" not in str(info.value)
+
+
+@pytest.mark.parametrize(("key", "value"), [("contact.law", "hertz"), ("contact.friction", "coulomb"),
+                                            ("contact.exponent", 0.5), ("contact.damping_depth", "0 mm"),
+                                            ("contact.hc_alpha", "-1 s/m")])
+def test_bad_contact_law_values_are_rejected(paper, key, value):
+    with pytest.raises(ConfigError) as info:
+        resolve_config(paper, {key: value})
+    assert info.value.key == key
+
+
+def test_stiction_velocity_below_the_transition_velocity(paper):
+    with pytest.raises(ConfigError) as info:
+        resolve_config(paper, {"contact.stiction_velocity": "1 m/s"})
+    assert info.value.key == "contact.stiction_velocity"

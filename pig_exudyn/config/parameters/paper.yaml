@@ -37,12 +37,19 @@ parameters:
     c_circumferential: {value: 0.01 N*s/mm, source: "Table 1 (circumferential spring damping c2)"}
   contact:
     tip_radius: {value: 3 mm, source: "assumption: rounded lip edge"}
+    law: {value: kelvin, source: "assumption: linear spring-damper penalty (its damping switches on at full strength at touch-down; hunt_crossley and impact ramp it in)"}
     stiffness: {value: 1.0e5 N/m, source: "assumption: Hertz contact of a 3 mm polyurethane tip (E ~ 40 MPa) on steel, linearised at ~15 N"}
+    exponent: {value: 1, source: "assumption: the linearised stiffness above (the kelvin law needs 1; Hertz would be 1.5, ADAMS View's default 2.2)"}
     damping: {value: 30 N*s/m, source: "assumption: about half critical damping of a 10 g block+rod on the contact stiffness"}
+    damping_depth: {value: 0.1 mm, source: "ADAMS View default d_max (penetration at which the IMPACT damping reaches c_max); used by the impact law only"}
+    hc_alpha: {value: 0.9 s/m, source: "assumption: makes the Hunt-Crossley damping 1.5*alpha*k*d equal the 30 N*s/m above at the preload penetration d = 0.22 mm; by Lankarani-Nikravesh (1.5*alpha = 3(1 - e_r^2)/(4 v_impact), J. Mech. Des. 112 (1990) 369) a restitution e_r = 0.91 at 0.1 m/s; used by the hunt_crossley law only"}
+    friction: {value: stribeck, source: "assumption: regularised Coulomb friction with a Stribeck transition from mu_static to mu_dynamic"}
     mu_static: {value: 0.3, source: "Sec. 4.1 (static friction coefficient)"}
     mu_dynamic: {value: 0.25, source: "Sec. 4.1 (dynamic friction coefficient)"}
     stribeck_velocity: {value: 0.01 m/s, source: "assumption: width of the static-to-dynamic friction transition"}
     regularization_velocity: {value: 1 mm/s, source: "assumption: slip velocity at which regularised Coulomb friction reaches 76 % of its value (tanh)"}
+    stiction_velocity: {value: 0.1 m/s, source: "ADAMS View default stiction transition velocity (mu reaches mu_static); used by the adams friction law only"}
+    friction_transition_velocity: {value: 1 m/s, source: "ADAMS View default friction transition velocity (mu reaches mu_dynamic); used by the adams friction law only"}
   drive:
     mode: {value: paper, source: "Sec. 4.2 / Fig. 5a: force equal to the steady friction plus two triangular pulses at the weld"}
     velocity: {value: 1.5 m/s, source: "Sec. 4.2 (1.5, 2.5, 3.5 m/s studied)"}
