@@ -9,18 +9,187 @@ Geometry (pipe axis = x, wall radius R):
   wall and meets it over the length L. Penetration ``R_w + r_tip - |tip - circle|``.
 
 Each penetrated surface pushes along its true normal (for the bead: from the circle to the tip
-centre, so the bead slope gives the axial pulse) with a penalty force ``k pen + d pen_rate``
-(never pulling), plus regularised Coulomb friction with a Stribeck transition from the static to
-the dynamic coefficient. The same :class:`ContactLaw` serves the Exudyn user function (hot path,
-plain floats) and the energy bookkeeping of the post-processing, so both use one law.
+centre, so the bead slope gives the axial pulse) with a normal force F_n(d, d_dot) of penetration d
+[m] and penetration rate d_dot [m/s] (never pulling), chosen by ``contact.law``:
+
+* ``kelvin``: ``k d + c d_dot`` - a linear penalty; its damping acts at full strength from d = 0, so
+  the force jumps at touch-down by ``c d_dot``;
+* ``hunt_crossley``: ``k d^e (1 + 3/2 alpha d_dot)`` (Hunt and Crossley 1975, J. Appl. Mech. 42:440;
+  Lankarani and Nikravesh 1990, J. Mech. Des. 112:369, give ``3/2 alpha = 3 (1 - e_r^2) / (4 v_impact)``
+  from a restitution coefficient e_r), continuous at touch-down;
+* ``impact``: ADAMS' IMPACT function ``k d^e + STEP(d; 0, 0, d_max, c_max) d_dot``, the damping
+  ramped in by the cubic STEP over the first d_max of penetration, continuous at touch-down.
+
+All three share the elastic part ``k d^e`` and its potential ``k d^(e+1) / (e+1)``; the rest of the
+normal force is dissipative, its power ``(F_n - k d^e) d_dot >= 0``. Friction opposes the tangential
+slip with a coefficient chosen by ``contact.friction``:
+
+* ``stribeck``: ``(mu_d + (mu_s - mu_d) exp(-(v/v_s)^2)) tanh(v/v_reg)`` - regularised Coulomb
+  friction with a Stribeck transition;
+* ``adams``: ADAMS' contact friction, 0 -> mu_s over slip 0 -> v_st and mu_s -> mu_d over
+  v_st -> v_tr (cubic STEP), mu_d above; the law of ``exudyn.physics.RegularizedFriction``.
+
+The law formulas are module-level pure functions of floats or numpy arrays (elementwise), chosen by
+name from :data:`NORMAL_LAWS` and :data:`FRICTION_LAWS`; their parameters are read as attributes
+(``stiffness``, ``exponent``, ... - a :class:`~pig_exudyn.config.specs.ContactConfig` or a
+:class:`ContactLaw` serves). :class:`ContactLaw` applies them to one tip against wall and bead (the
+Exudyn user function: hot path, plain floats; the preload; the reference of any vectorised form), so
+every part of the model uses one law.
 """
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any, Callable
+
+import numpy as np
 
 from pig_exudyn.config.specs import PigConfig
+from pig_exudyn.errors import ConfigError
 from pig_exudyn.geometry import WeldBead
+
+# ---------------------------------------------------------------- float-or-array helpers
+# The laws run on one tip's floats in the Exudyn user function (math is ~10x faster than numpy
+# there) and on arrays of many tips elsewhere: max(x, 0) is written as 0.5 (x + |x|), exact for
+# both, and a law that needs exp or tanh takes them from the module its argument's type asks for.
+
+
+def _positive_part(x):
+    """max(x, 0), elementwise; exact for floats and arrays alike."""
+    return 0.5 * (x + abs(x))
+
+
+def _select(condition, if_true, if_false, _array=np.ndarray):
+    """``if_true`` where ``condition`` holds, else ``if_false`` (elementwise for arrays)."""
+    if isinstance(condition, _array):
+        return np.where(condition, if_true, if_false)
+    return if_true if condition else if_false
+
+
+def step(x, x0: float, h0: float, x1: float, h1: float):
+    """ADAMS' cubic STEP: h0 for x <= x0, h1 for x >= x1, ``h0 + (h1 - h0) z^2 (3 - 2 z)`` between.
+
+    ``z = (x - x0) / (x1 - x0)``; value and slope are continuous at both ends.
+    """
+    z = (x - x0) / (x1 - x0)
+    z = _positive_part(z) - _positive_part(z - 1.0)  # clip to [0, 1]
+    return h0 + (h1 - h0) * (z * z * (3.0 - 2.0 * z))
+
+
+# ---------------------------------------------------------------- normal laws
+# Each takes the penetration d [m] (> 0 where the surfaces touch), its rate d_dot [m/s] and the
+# parameters, and returns F_n [N] >= 0. normal_force() adds the gate d > 0.
+
+
+def elastic_force(d, p: Any):
+    """Elastic part ``k d^e`` [N] of every law of the family (0 for d <= 0)."""
+    return p.stiffness * (0.5 * (d + abs(d))) ** p.exponent  # _positive_part(d) inlined: hot path
+
+
+def elastic_potential(d, p: Any):
+    """Potential ``k d^(e+1) / (e+1)`` [J] of :func:`elastic_force` (0 for d <= 0)."""
+    return elastic_force(d, p) * (0.5 * (d + abs(d))) / (p.exponent + 1.0)
+
+
+def kelvin_force(d, d_dot, p: Any):
+    """Linear penalty ``max(0, k d + c d_dot)`` [N]; ``contact.exponent`` is 1 for this law."""
+    return _positive_part(p.stiffness * d + p.damping * d_dot)
+
+
+def hunt_crossley_force(d, d_dot, p: Any):
+    """Hunt-Crossley ``max(0, k d^e (1 + 3/2 alpha d_dot))`` [N], alpha = ``hc_alpha`` [s/m]."""
+    return _positive_part(elastic_force(d, p) * (1.0 + 1.5 * p.hc_alpha * d_dot))
+
+
+def impact_damping(d, p: Any):
+    """Damping coefficient [N s/m] of the IMPACT law: ``STEP(d; 0, 0, d_max, c_max)``."""
+    return step(d, 0.0, 0.0, p.damping_depth, p.damping)
+
+
+def impact_force(d, d_dot, p: Any):
+    """ADAMS IMPACT ``max(0, k d^e + STEP(d; 0, 0, d_max, c_max) d_dot)`` [N]."""
+    return _positive_part(elastic_force(d, p) + impact_damping(d, p) * d_dot)
+
+
+#: Normal-force laws by ``contact.law`` name: (d [m], d_dot [m/s], params) -> F_n [N].
+NORMAL_LAWS: dict[str, Callable] = {"kelvin": kelvin_force, "hunt_crossley": hunt_crossley_force,
+                                    "impact": impact_force}
+
+
+def normal_law(name: str) -> Callable:
+    """The normal-force function of ``contact.law`` ``name``.
+
+    Raises
+    ------
+    ConfigError
+        Unknown name; the message lists the valid ones.
+    """
+    return _lookup(NORMAL_LAWS, name, "contact.law")
+
+
+def normal_force(law: str, d, d_dot, p: Any):
+    """Normal force F_n [N] of law ``law`` at penetration d [m] and its rate d_dot [m/s]; 0 where d <= 0."""
+    force = normal_law(law)(d, d_dot, p)
+    return _select(d > 0.0, force, 0.0 * force)
+
+
+def normal_dissipation_power(law: str, d, d_dot, p: Any):
+    """Power [W] >= 0 taken out by the non-elastic part of the normal force: ``(F_n - k d^e) d_dot``."""
+    return (normal_force(law, d, d_dot, p) - elastic_force(d, p)) * d_dot
+
+
+# ---------------------------------------------------------------- friction laws
+# Each takes the slip speed v >= 0 [m/s] and returns the effective coefficient mu(v) [-] (0 at
+# v = 0, so the friction force mu F_n stays finite and smooth through rest).
+
+
+def stribeck_coefficient(slip, p: Any):
+    """``(mu_d + (mu_s - mu_d) exp(-(v/v_s)^2)) tanh(v/v_reg)`` [-]."""
+    xp = np if isinstance(slip, np.ndarray) else math
+    ratio = slip / p.stribeck_velocity
+    mu = p.mu_dynamic + (p.mu_static - p.mu_dynamic) * xp.exp(-ratio * ratio)
+    return mu * xp.tanh(slip / p.regularization_velocity)
+
+
+def adams_coefficient(slip, p: Any):
+    """ADAMS contact friction [-]: STEP 0 -> mu_s on [0, v_st], STEP mu_s -> mu_d on [v_st, v_tr], mu_d above.
+
+    Below v_st the curve is ADAMS' STEP from -mu_s at -v_st to mu_s at v_st (0 at rest), as in
+    ``exudyn.physics.RegularizedFriction(v, mu_d, mu_s - mu_d, v_st, v_tr)`` for v >= 0.
+    """
+    v_st, v_tr = p.stiction_velocity, p.friction_transition_velocity
+    mu_s, mu_d = p.mu_static, p.mu_dynamic
+    return _select(slip < v_st, step(slip, -v_st, -mu_s, v_st, mu_s), step(slip, v_st, mu_s, v_tr, mu_d))
+
+
+#: Friction laws by ``contact.friction`` name: (slip speed [m/s], params) -> coefficient [-].
+FRICTION_LAWS: dict[str, Callable] = {"stribeck": stribeck_coefficient, "adams": adams_coefficient}
+
+
+def friction_law(name: str) -> Callable:
+    """The friction-coefficient function of ``contact.friction`` ``name``.
+
+    Raises
+    ------
+    ConfigError
+        Unknown name; the message lists the valid ones.
+    """
+    return _lookup(FRICTION_LAWS, name, "contact.friction")
+
+
+def friction_coefficient(kind: str, slip, p: Any):
+    """Friction coefficient [-] of law ``kind`` at slip speed ``slip`` >= 0 [m/s]."""
+    return friction_law(kind)(slip, p)
+
+
+def _lookup(registry: dict[str, Callable], name: str, key: str) -> Callable:
+    try:
+        return registry[name]
+    except (KeyError, TypeError):
+        raise ConfigError(f"{name!r} is not a known law; choose one of {', '.join(registry)}", key=key) from None
+
+
+# ---------------------------------------------------------------- one tip
 
 
 @dataclass
@@ -30,12 +199,16 @@ class ContactState:
     force: tuple[float, float, float]  #: [N] total contact force on the tip
     normal_force: float                #: [N] sum of the normal force magnitudes (wall + bead)
     weld_normal_force: float           #: [N] normal force of the bead alone
-    potential_energy: float            #: [J] penalty energy 1/2 k pen^2, summed
+    potential_energy: float            #: [J] elastic energy k pen^(e+1)/(e+1), summed
     dissipation_power: float           #: [W] contact damping + friction, >= 0
 
 
 class ContactLaw:
-    """Penalty contact with friction of one tip sphere against wall and bead.
+    """Contact with friction of one tip sphere against wall and bead (laws chosen by the config).
+
+    Its attributes carry the law parameters under the :class:`~pig_exudyn.config.specs.ContactConfig`
+    names, so the law functions read them from the instance; the preload ramps ``mu_static`` and
+    ``mu_dynamic`` in place.
 
     ``sliding_velocity_bias`` [m/s] is added to the tip's axial velocity in the friction law only;
     the steady-state preload solve (all velocities zero) sets it to the motion velocity so that the
@@ -46,12 +219,21 @@ class ContactLaw:
         c = cfg.contact
         self.pipe_radius = cfg.pipe.radius
         self.tip_radius = c.tip_radius
+        self.law = c.law
         self.stiffness = c.stiffness
+        self.exponent = c.exponent
         self.damping = c.damping
+        self.damping_depth = c.damping_depth
+        self.hc_alpha = c.hc_alpha
+        self.friction = c.friction
         self.mu_static = c.mu_static
         self.mu_dynamic = c.mu_dynamic
         self.stribeck_velocity = c.stribeck_velocity
         self.regularization_velocity = c.regularization_velocity
+        self.stiction_velocity = c.stiction_velocity
+        self.friction_transition_velocity = c.friction_transition_velocity
+        self._normal_force = normal_law(c.law)
+        self._friction_coefficient = friction_law(c.friction)
         bead = WeldBead.from_config(cfg)
         self.has_weld = bead.exists
         self.weld_x = bead.position
@@ -67,12 +249,34 @@ class ContactLaw:
         return [-fx, -fy, -fz]  # the connector applies -f on marker 1 (the tip)
 
     def evaluate(self, x: float, y: float, z: float, vx: float, vy: float, vz: float) -> ContactState:
-        """Contact force and energy terms for a tip-sphere centre at (x, y, z) with velocity v."""
+        """Contact force and energy terms for a tip-sphere centre at (x, y, z) [m] with velocity v [m/s]."""
         rho = math.sqrt(y * y + z * z)
         ey, ez = (y / rho, z / rho) if rho > 0.0 else (0.0, 1.0)
         fx = fy = fz = 0.0
         normal_total = weld_normal = energy = power = 0.0
+        for pen, nx, ny, nz, is_weld in self._penetrated_surfaces(x, rho, ey, ez):
+            vn = vx * nx + vy * ny + vz * nz          # = -pen_rate
+            fn = self._normal_force(pen, -vn, self)
+            elastic = elastic_force(pen, self)
+            # friction on the tangential slip
+            sx = vx + self.sliding_velocity_bias - vn * nx
+            sy = vy - vn * ny
+            sz = vz - vn * nz
+            slip = math.sqrt(sx * sx + sy * sy + sz * sz)
+            ft_over_slip = self._friction_coefficient(slip, self) * fn / slip if slip > 0.0 else 0.0
+            fx += fn * nx - ft_over_slip * sx
+            fy += fn * ny - ft_over_slip * sy
+            fz += fn * nz - ft_over_slip * sz
+            normal_total += fn
+            if is_weld:
+                weld_normal += fn
+            energy += elastic * pen / (self.exponent + 1.0)  # = elastic_potential(pen), from the force at hand
+            # non-elastic part of the normal force times penetration rate, plus friction power
+            power += -(fn - elastic) * vn + ft_over_slip * slip * slip
+        return ContactState((fx, fy, fz), normal_total, weld_normal, energy, power)
 
+    def _penetrated_surfaces(self, x: float, rho: float, ey: float, ez: float) -> list[tuple]:
+        """(penetration [m], unit normal into the pipe (nx, ny, nz), is_weld) of each touched surface."""
         surfaces = []
         pen_wall = rho + self.tip_radius - self.pipe_radius
         if pen_wall > 0.0:
@@ -84,32 +288,42 @@ class ContactLaw:
             pen_weld = self.weld_radius + self.tip_radius - dist
             if pen_weld > 0.0 and dist > 0.0:
                 surfaces.append((pen_weld, dx / dist, drho / dist * ey, drho / dist * ez, True))
+        return surfaces
 
-        for pen, nx, ny, nz, is_weld in surfaces:
-            vn = vx * nx + vy * ny + vz * nz          # = -pen_rate
-            fn = self.stiffness * pen - self.damping * vn
-            if fn <= 0.0:
-                fn = 0.0
-            # regularised Coulomb friction with Stribeck transition, on the tangential slip
-            sx = vx + self.sliding_velocity_bias - vn * nx
-            sy = vy - vn * ny
-            sz = vz - vn * nz
-            slip = math.sqrt(sx * sx + sy * sy + sz * sz)
-            ft_over_slip = 0.0
-            if slip > 0.0:
-                ratio = slip / self.stribeck_velocity
-                mu = self.mu_dynamic + (self.mu_static - self.mu_dynamic) * math.exp(-ratio * ratio)
-                ft_over_slip = mu * fn * math.tanh(slip / self.regularization_velocity) / slip
-            fx += fn * nx - ft_over_slip * sx
-            fy += fn * ny - ft_over_slip * sy
-            fz += fn * nz - ft_over_slip * sz
-            normal_total += fn
-            if is_weld:
-                weld_normal += fn
-            energy += 0.5 * self.stiffness * pen * pen
-            # non-conservative part of the normal force times penetration rate, plus friction power
-            power += -(fn - self.stiffness * pen) * vn + ft_over_slip * slip * slip
-        return ContactState((fx, fy, fz), normal_total, weld_normal, energy, power)
+
+def support_compression(interference: float, support_stiffness: float, p: Any) -> float:
+    """Compression s [m] of a support spring that shares an interference in series with the contact.
+
+    Solves ``k_s s = k (i - s)^e`` on [0, i] (the spring force equals the contact's elastic force at
+    penetration ``i - s``): closed form for e = 1, else Newton steps kept inside a bisection bracket.
+
+    Parameters
+    ----------
+    interference : float
+        i [m], the total overlap to be shared.
+    support_stiffness : float
+        k_s [N/m] of the spring in series with the contact.
+    p : ContactConfig or ContactLaw
+        Contact parameters (``stiffness`` [N/m^e], ``exponent`` [-]).
+    """
+    k, e, i, ks = p.stiffness, p.exponent, interference, support_stiffness
+    if i <= 0.0:
+        return 0.0
+    if e == 1.0:
+        return i * k / (k + ks)
+    low, high = 0.0, i
+    s = i * k * i ** (e - 1.0) / (k * i ** (e - 1.0) + ks)  # the contact linearised at d = i
+    for _ in range(200):
+        residual = ks * s - k * (i - s) ** e
+        if residual > 0.0:
+            high = s
+        else:
+            low = s
+        if abs(residual) <= 1e-13 * ks * i or high - low <= 1e-15 * i:
+            break
+        newton = s - residual / (ks + e * k * (i - s) ** (e - 1.0))
+        s = newton if low < newton < high else 0.5 * (low + high)
+    return s
 
 
 def weld_contact_half_width(cfg: PigConfig) -> float:

@@ -7,10 +7,11 @@ formed independently:
 
 * kinetic: Exudyn's KineticEnergy output of every body;
 * potential: gravity ``m g z`` of every body, Exudyn's PotentialEnergy of every spring, and the
-  contact penalty energy ``1/2 k pen^2`` of every tip (contact law);
+  contact law's elastic energy ``k pen^(e+1)/(e+1)`` of every tip;
 * dissipated: the time integral of the dissipative power of the dampers (``c v^2`` of the radial,
-  rotational and circumferential Kelvin elements), of the contact damping and of friction - taken
-  from those forces themselves, never from the balance;
+  rotational and circumferential Kelvin elements), of the contact law's non-elastic normal force
+  (``(F_n - k pen^e) pen_rate``) and of friction - taken from those forces themselves, never from
+  the balance;
 * drive work: the integral of drive force times body axial velocity.
 
 The integrals use the trapezoidal rule on the step-resolution sensor data.

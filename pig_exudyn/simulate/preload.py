@@ -22,7 +22,7 @@ import numpy as np
 from pig_exudyn.config.specs import PigConfig
 from pig_exudyn.errors import SimulationError
 from pig_exudyn.model.builder import PigSystem, build_pig_system, radial_axis
-from pig_exudyn.model.contact import weld_contact_half_width
+from pig_exudyn.model.contact import support_compression, weld_contact_half_width
 from pig_exudyn.results.records import SteadyState
 from pig_exudyn.simulate.solver import static_settings
 
@@ -104,14 +104,14 @@ def _precompress_discs(system: PigSystem) -> None:
 
     The unloaded disc penetrates the wall by the interference; the share taken by the disc springs
     (contact and disc in series; uniform compression: k1 + 4 k2 sin^2(theta/2) per segment) is
-    applied as the initial guess, so the static solve starts with the tips just penetrating.
+    applied as the initial guess, so the static solve starts with the tips just penetrating. The
+    share solves ``k_disc s = k (i - s)^e``, so it holds for a nonlinear contact too.
     """
     cfg, mbs = system.config, system.mbs
     d = cfg.disc
     half_angle = math.pi / d.segments
     k_disc = d.k_radial + 4.0 * d.k_circumferential * math.sin(half_angle) ** 2
-    k_contact = cfg.contact.stiffness
-    inward = cfg.disc.interference * k_contact / (k_contact + k_disc)
+    inward = support_compression(d.interference, k_disc, cfg.contact)
     q = mbs.systemData.GetODE2Coordinates(configuration=exu.ConfigurationType.Initial)
     for seg in system.segments:
         shift = -inward * radial_axis(seg.angle)
