@@ -156,7 +156,8 @@ def cmd_animate_modes(args: argparse.Namespace) -> int:
     out = args.out or Path("results") / f"{study.name}_modes"
 
     def report(entry) -> None:
-        print(f"{entry.case} mode {entry.mode}: {format_hz(entry.frequency_hz)} Hz, {entry.label} -> {out / entry.file}")
+        print(f"{entry.case} mode {entry.mode}: {format_hz(entry.frequency_hz)} Hz, {entry.label} "
+              f"-> {out / entry.file}")
 
     written = animate_modes(study, out, case=args.case, orders=orders, first=args.first, options=options,
                             progress=report)

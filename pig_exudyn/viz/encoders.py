@@ -47,7 +47,8 @@ class GifWriter:
         image = Image.fromarray(np.ascontiguousarray(frame, dtype=np.uint8), "RGB")
         if self.palette is None:
             swatch = np.repeat(np.array(KEY_COLORS, dtype=np.uint8)[None, :, :], 16, axis=0).repeat(16, axis=1)
-            sample = Image.new("RGB", (max(image.width, swatch.shape[1]), image.height + swatch.shape[0]), (255, 255, 255))
+            size = (max(image.width, swatch.shape[1]), image.height + swatch.shape[0])
+            sample = Image.new("RGB", size, (255, 255, 255))
             sample.paste(image, (0, 0))
             sample.paste(Image.fromarray(swatch, "RGB"), (0, image.height))
             self.palette = sample.quantize(colors=255, method=Image.Quantize.MEDIANCUT)

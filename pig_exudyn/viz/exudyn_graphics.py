@@ -27,7 +27,8 @@ TIP_COLOR = [0.8, 0.15, 0.15, 1.0]
 FORCE_COLOR = [0.1, 0.7, 0.2, 1.0]
 
 
-def revolved_surface(xs: np.ndarray, radii: np.ndarray, phi_range: tuple[float, float], n_phi: int = 24) -> tuple[np.ndarray, np.ndarray]:
+def revolved_surface(xs: np.ndarray, radii: np.ndarray, phi_range: tuple[float, float],
+                     n_phi: int = 24) -> tuple[np.ndarray, np.ndarray]:
     """Triangle mesh of the surface ``rho = radii(x)`` about the x axis over an angle range.
 
     Angles as in the model (0 = +z, pi/2 = +y). Triangles face the axis (an inner pipe surface).
@@ -86,8 +87,8 @@ def add_graphics(system, pipe_range: tuple[float, float], *, show_contact_forces
     side = d.rod_thickness * 1.5
     half = 0.5 * d.rod_length
     for seg in system.segments:
-        mbs.SetObjectParameter(seg.block, "VgraphicsData",
-                               [gr.Brick(centerPoint=[0.0, -0.5 * side, 0.0], size=[side, side, side], color=BLOCK_COLOR)])
+        block = gr.Brick(centerPoint=[0.0, -0.5 * side, 0.0], size=[side, side, side], color=BLOCK_COLOR)
+        mbs.SetObjectParameter(seg.block, "VgraphicsData", [block])
         mbs.SetObjectParameter(seg.rod, "VgraphicsData", [
             gr.Cylinder(pAxis=[0.0, -half, 0.0], vAxis=[0.0, 2.0 * half, 0.0], radius=0.5 * d.rod_thickness,
                         color=ROD_COLOR, nTiles=12),
@@ -139,7 +140,8 @@ def contact_force_graphics(system, scale: float):
     def draw(mbs, item_number):
         arrows = []
         for seg in system.segments:
-            p = mbs.GetObjectOutputBody(seg.rod, exu.OutputVariableType.Position, localPosition=tip, configuration=visual)
+            p = mbs.GetObjectOutputBody(seg.rod, exu.OutputVariableType.Position, localPosition=tip,
+                                        configuration=visual)
             force = np.asarray(seg.contact_law.evaluate(p[0], p[1], p[2], 0.0, 0.0, 0.0).force)
             if np.linalg.norm(force) * scale > 1e-4:
                 arrows.append(gr.Arrow(pAxis=list(p), vAxis=list(force * scale), radius=0.0008, color=FORCE_COLOR))
@@ -153,7 +155,8 @@ def body_marker(system) -> int:
     mbs = system.mbs
     for i in range(mbs.systemData.NumberOfMarkers()):
         marker = mbs.GetMarker(i)
-        if int(marker.get("bodyNumber", -1)) == int(system.body) and marker["markerType"] in ("BodyMass", "BodyRigid", "BodyPosition"):
+        on_body = int(marker.get("bodyNumber", -1)) == int(system.body)
+        if on_body and marker["markerType"] in ("BodyMass", "BodyRigid", "BodyPosition"):
             return i
     raise ConfigError("the rebuilt system has no marker on the PIG body for the camera to follow")
 

@@ -63,7 +63,8 @@ def config_from_record(record: Mapping[str, Any], *, source: str = CONFIG_FILE) 
     missing = sorted(set(PARAMETER_SPECS) - set(values))
     unknown = sorted(set(values) - set(PARAMETER_SPECS))
     if missing or unknown:
-        parts = ([f"lacks {', '.join(missing)}"] if missing else []) + ([f"has unknown {', '.join(unknown)}"] if unknown else [])
+        parts = (([f"lacks {', '.join(missing)}"] if missing else [])
+                 + ([f"has unknown {', '.join(unknown)}"] if unknown else []))
         raise ConfigError(f"{'; '.join(parts)} (written by another pig_exudyn version?)", source=source)
     # any complete parameter set serves as the base: every value is replaced and validated again
     base = resolve_config(load_parameter_set("paper"))
@@ -90,7 +91,8 @@ def load_solution(path: Path) -> dict[str, Any]:
     try:
         solution = LoadSolutionFile(str(path), verbose=False)
     except Exception as exc:  # LoadSolutionFile raises ValueError, IndexError, ... on a bad file
-        raise ConfigError(f"not a readable Exudyn solution file ({type(exc).__name__}: {exc})", source=str(path)) from None
+        raise ConfigError(f"not a readable Exudyn solution file ({type(exc).__name__}: {exc})",
+                          source=str(path)) from None
     data = np.atleast_2d(np.asarray(solution["data"], dtype=float))
     if solution["nRows"] < 1 or data.shape[0] < 1:
         raise ConfigError("the solution file holds no rows", source=str(path))
@@ -121,7 +123,8 @@ def check_solution_fits(system, solution: Mapping[str, Any], *, source: str = SO
     first = solution["data"][0, 1:1 + n_ode2]
     deviation = float(np.max(np.abs(first - initial))) if n_ode2 else 0.0
     if not deviation <= tolerance:  # also catches NaN
-        raise ConfigError(f"its first row differs from the rebuilt preloaded state by {deviation:.3g} (> {tolerance:g}); "
+        raise ConfigError(f"its first row differs from the rebuilt preloaded state by {deviation:.3g} "
+                          f"(> {tolerance:g}); "
                           "the file does not belong to this config.json or package version", source=source)
 
 

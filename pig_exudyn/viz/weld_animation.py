@@ -76,14 +76,17 @@ class AnimationOptions:
             if value is not None and not (math.isfinite(value) and value > 0):
                 raise ConfigError(f"{value!r} is out of range; must be > 0", key=key)
         if self.exaggeration < 1:
-            raise ConfigError(f"{self.exaggeration!r} is out of range; must be >= 1 (1 = true scale)", key="--exaggerate")
+            raise ConfigError(f"{self.exaggeration!r} is out of range; must be >= 1 (1 = true scale)",
+                              key="--exaggerate")
         for key, value in (("--width", self.width), ("--height", self.height)):
             if value < 64 or value % 2:
                 raise ConfigError(f"{value!r} is out of range; must be an even number >= 64", key=key)
         if self.renderer == "exudyn" and self.view == "both":
-            raise ConfigError("'exudyn' draws --view side or zoom; --view both is drawn with matplotlib", key="--renderer")
+            raise ConfigError("'exudyn' draws --view side or zoom; --view both is drawn with matplotlib",
+                              key="--renderer")
         if self.t_start is not None and self.t_end is not None and self.t_end <= self.t_start:
-            raise ConfigError(f"{self.t_end!r} s is out of range; must be later than --from {self.t_start!r} s", key="--to")
+            raise ConfigError(f"{self.t_end!r} s is out of range; must be later than --from {self.t_start!r} s",
+                              key="--to")
 
 
 def _choice(key: str, value: str, allowed: Sequence[str]) -> None:
@@ -114,8 +117,8 @@ def resolve_times(case: ReplayCase, options: AnimationOptions) -> tuple[np.ndarr
         slowmo = 1.0 / (options.fps * row_step)
     times = frame_times(t0, t1, options.fps, slowmo)
     if times.size > MAX_FRAMES:
-        raise ConfigError(f"{times.size} frames is too many (at most {MAX_FRAMES}); shorten --from/--to or lower --slowmo",
-                          key="--slowmo")
+        raise ConfigError(f"{times.size} frames is too many (at most {MAX_FRAMES}); "
+                          "shorten --from/--to or lower --slowmo", key="--slowmo")
     return times, slowmo
 
 

@@ -121,7 +121,8 @@ def test_index_lists_the_frequencies_of_compute_modes(animated, config):
         assert label == mode.label
         assert (out / file).is_file()
     record = json.loads((out / INDEX_JSON).read_text())["animations"]
-    assert [(e["mode"], e["frequency_hz"]) for e in record] == [(k, reference.modes[k - 1].frequency_hz) for k in orders]
+    expected = [(k, reference.modes[k - 1].frequency_hz) for k in orders]
+    assert [(e["mode"], e["frequency_hz"]) for e in record] == expected
 
 
 def test_index_markdown_keeps_its_row_format():
@@ -132,7 +133,8 @@ def test_index_markdown_keeps_its_row_format():
     assert f"\n\nLinearisation: {LINEARISATION}.\n\n" in text
     assert text.endswith("| case | mode | frequency [Hz] | classification | file | A [mm] | drawn x E | frames "
                          "| section |\n|---|---:|---:|---|---|---:|---:|---:|---|\n"
-                         "| v15 | 12 | 123457 | rod flapping | [v15_mode12.mp4](v15_mode12.mp4) | 0.25 | 40 | 8 | rear disc |\n")
+                         "| v15 | 12 | 123457 | rod flapping | [v15_mode12.mp4](v15_mode12.mp4) | 0.25 | 40 | 8 "
+                         "| rear disc |\n")
 
 
 def test_shapes_are_those_of_compute_modes(shapes, config):
@@ -265,7 +267,8 @@ def test_interactive_mode_viewer_runs_through_with_exudyn_windows_suppressed():
         from pig_exudyn.viz import mode_animation
         from pig_exudyn.cli import main
         exu.special.userInterface.SuppressAll(True)
-        mode_animation.display_problem = lambda environ=None: None  # pretend a display (view_modes asks it); nothing opens
+        # pretend a display (view_modes asks it); nothing opens
+        mode_animation.display_problem = lambda environ=None: None
         code = main(["animate-modes", {study!r}, "--case", "velocity-1.5m_s", "--interactive"])
         print("returned", code)
     """)

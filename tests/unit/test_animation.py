@@ -74,7 +74,8 @@ def test_parse_time_and_size():
 def test_format_and_out_suffix_must_agree_before_anything_loads(tmp_path):
     parser = argparse.ArgumentParser()
     add_viewer_commands(parser.add_subparsers(dest="command", required=True))
-    args = parser.parse_args(["animate", str(tmp_path / "nowhere"), "--out", str(tmp_path / "a.gif"), "--format", "mp4"])
+    args = parser.parse_args(["animate", str(tmp_path / "nowhere"), "--out", str(tmp_path / "a.gif"),
+                              "--format", "mp4"])
     with pytest.raises(ConfigError, match="does not end in .mp4"):
         VIEWER_COMMANDS["animate"](args)
 
@@ -124,7 +125,8 @@ def test_bead_profile_is_the_circular_arc_of_eq_17(paper):
 
 
 def test_revolved_surface_lies_on_the_profile():
-    points, triangles = revolved_surface(np.array([0.0, 0.5, 1.0]), np.array([0.07, 0.06, 0.07]), (0.0, math.pi), n_phi=8)
+    points, triangles = revolved_surface(np.array([0.0, 0.5, 1.0]), np.array([0.07, 0.06, 0.07]), (0.0, math.pi),
+                                         n_phi=8)
     assert points.shape == (3 * 9, 3) and triangles.shape == (2 * 2 * 8, 3)
     rho = np.hypot(points[:, 1], points[:, 2])
     assert np.allclose(rho.reshape(3, 9), [[0.07], [0.06], [0.07]])
