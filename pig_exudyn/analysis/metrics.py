@@ -1,4 +1,9 @@
-"""Scalar results of a solved case: peaks, weld contact times, steady forces, energy residual.
+"""The metric registry and the scalar results of a solved case.
+
+:data:`PEAK_METRICS` is the one list of the summary's whole-record peaks: each names its time-series
+column (SI), the unit it is quoted in (the paper's: accelerations in g, pitch in deg/s²), a label
+and the conversion from SI. Analysis, report, comparison, claims and calibration all take the peak
+names from here.
 
 Every peak is read from the step-resolution series: the weld spike is narrow, and a coarser
 sample under-reads it.
@@ -6,12 +11,58 @@ sample under-reads it.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
+from typing import Callable
 
 import numpy as np
 
 from pig_exudyn.results.records import CaseResult
+from pig_exudyn.results.summary import CaseMetrics
 
-STANDARD_GRAVITY = 9.80665  #: [m/s^2] for accelerations quoted in g
+STANDARD_GRAVITY = 9.80665    #: [m/s^2] one g, for accelerations quoted in g
+DEG_PER_RAD = 180.0 / math.pi  #: [deg/rad]
+
+
+def si_to_g(value):
+    """[m/s^2] -> [g]."""
+    return value / STANDARD_GRAVITY
+
+
+def rad_to_deg(value):
+    """[rad/...] -> [deg/...]."""
+    return value * DEG_PER_RAD
+
+
+@dataclass(frozen=True)
+class Metric:
+    """A summary peak: its key, the time-series column it is read from, its unit and label."""
+
+    key: str                 #: summary key, e.g. ``peak_axial_acc_com_g``
+    column: str              #: time-series column (SI), see :data:`pig_exudyn.results.timeseries.COLUMNS`
+    unit: str                #: display unit ("g", "deg/s²")
+    plain_unit: str          #: the same in ASCII ("deg/s^2"), for calibration files and their reports
+    label: str               #: e.g. "Axial acceleration, centre of mass"
+    from_si: Callable        #: SI value (or array) -> value in ``unit``
+
+    @property
+    def scale(self) -> float:
+        """SI value * scale = value in :attr:`unit`."""
+        return self.from_si(1.0)
+
+
+PEAK_METRICS: tuple[Metric, ...] = (
+    Metric("peak_axial_acc_com_g", "axial_acc_com_m_s2", "g", "g", "Axial acceleration, centre of mass", si_to_g),
+    Metric("peak_vertical_acc_com_g", "vertical_acc_com_m_s2", "g", "g", "Vertical acceleration, centre of mass",
+           si_to_g),
+    Metric("peak_pitch_acc_com_deg_s2", "pitch_acc_com_rad_s2", "deg/s²", "deg/s^2",
+           "Pitch acceleration, centre of mass", rad_to_deg),
+    Metric("peak_axial_acc_front_g", "axial_acc_front_m_s2", "g", "g", "Axial acceleration, front mark point",
+           si_to_g),
+    Metric("peak_vertical_acc_front_g", "vertical_acc_front_m_s2", "g", "g", "Vertical acceleration, front mark point",
+           si_to_g),
+)
+METRIC_BY_KEY: dict[str, Metric] = {m.key: m for m in PEAK_METRICS}
+PEAK_KEYS: tuple[str, ...] = tuple(METRIC_BY_KEY)
 
 
 def peak_abs(values: np.ndarray) -> float:
@@ -33,28 +84,27 @@ def pre_weld_mask(result: CaseResult, margin_s: float = 0.01) -> np.ndarray:
     return (t > margin_s) & (t < first - margin_s)
 
 
-def case_metrics(result: CaseResult) -> dict[str, float | None]:
-    """The per-case numbers of ``summary.json`` (SI, accelerations in g, pitch in deg/s^2)."""
+def case_metrics(result: CaseResult) -> CaseMetrics:
+    """The per-case numbers of ``summary.json`` (SI, peaks in their metric's unit)."""
     s = result.series
     steady = pre_weld_mask(result)
     mu = result.config.contact.mu_dynamic
     normal_steady = s["normal_force_front_disc_n"][steady] + s["normal_force_rear_disc_n"][steady]
     balance = s["kinetic_energy_j"] + s["potential_energy_j"] + s["dissipated_energy_j"] - s["drive_work_j"]
     flow = max(float(np.max(np.abs(s["drive_work_j"]))), float(np.max(s["dissipated_energy_j"])), 1e-12)
-    return {
-        "peak_axial_acc_com_g": peak_abs(s["axial_acc_com_m_s2"]) / STANDARD_GRAVITY,
-        "peak_vertical_acc_com_g": peak_abs(s["vertical_acc_com_m_s2"]) / STANDARD_GRAVITY,
-        "peak_pitch_acc_com_deg_s2": math.degrees(peak_abs(s["pitch_acc_com_rad_s2"])),
-        "peak_axial_acc_front_g": peak_abs(s["axial_acc_front_m_s2"]) / STANDARD_GRAVITY,
-        "peak_vertical_acc_front_g": peak_abs(s["vertical_acc_front_m_s2"]) / STANDARD_GRAVITY,
-        "front_disc_weld_time_s": weld_contact_time(s.time, s["weld_force_front_disc_n"]),
-        "rear_disc_weld_time_s": weld_contact_time(s.time, s["weld_force_rear_disc_n"]),
-        "predicted_front_weld_window_s": list(result.steady.pulse_windows_s[0]),
-        "predicted_rear_weld_window_s": list(result.steady.pulse_windows_s[1]),
-        "energy_balance_residual": float(np.max(np.abs(balance - balance[0])) / flow),
-        "steady_drive_force_n": float(np.mean(s["drive_force_n"][steady])) if steady.any() else None,
-        "steady_friction_force_n": result.steady.friction_force_n,
-        "steady_mu_dynamic_normal_force_n": float(mu * np.mean(normal_steady)) if steady.any() else None,
-        "min_axial_velocity_m_s": float(np.min(s["axial_velocity_m_s"])),
-        "max_axial_velocity_m_s": float(np.max(s["axial_velocity_m_s"])),
-    }
+    front, rear = (tuple(window) for window in result.steady.pulse_windows_s[:2])
+    return CaseMetrics(
+        peaks={m.key: m.from_si(peak_abs(s[m.column])) for m in PEAK_METRICS},
+        front_disc_weld_time_s=weld_contact_time(s.time, s["weld_force_front_disc_n"]),
+        rear_disc_weld_time_s=weld_contact_time(s.time, s["weld_force_rear_disc_n"]),
+        predicted_front_weld_window_s=front,
+        predicted_rear_weld_window_s=rear,
+        energy_balance_residual=float(np.max(np.abs(balance - balance[0])) / flow),
+        steady_drive_force_n=float(np.mean(s["drive_force_n"][steady])) if steady.any() else None,
+        steady_friction_force_n=result.steady.friction_force_n,
+        steady_mu_dynamic_normal_force_n=float(mu * np.mean(normal_steady)) if steady.any() else None,
+        min_axial_velocity_m_s=float(np.min(s["axial_velocity_m_s"])),
+        max_axial_velocity_m_s=float(np.max(s["axial_velocity_m_s"])),
+        steady_normal_force_front_disc_n=result.steady.normal_force_front_n,
+        steady_normal_force_rear_disc_n=result.steady.normal_force_rear_n,
+    )

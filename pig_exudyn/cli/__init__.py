@@ -98,10 +98,10 @@ def cmd_run(args: argparse.Namespace) -> int:
     out = args.out or Path("results") / study.name
     summary = run_study(study, out, force=args.force, jobs=args.jobs,
                         show_progress=not args.no_progress and sys.stderr.isatty())
-    failed = [c for c in summary["cases"] if c["status"] != "ok"]
+    failed = summary.failed
     for case in failed:
-        print(f"pig-exudyn: case {case['name']} failed: {case['error']}", file=sys.stderr)
-    print(f"{study.name}: {len(summary['cases']) - len(failed)}/{len(summary['cases'])} case(s) ok -> {out}")
+        print(f"pig-exudyn: case {case.name} failed: {case.error}", file=sys.stderr)
+    print(f"{study.name}: {len(summary.cases) - len(failed)}/{len(summary.cases)} case(s) ok -> {out}")
     return 1 if failed else 0
 
 

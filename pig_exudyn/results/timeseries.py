@@ -7,6 +7,8 @@ from pathlib import Path
 
 import numpy as np
 
+from pig_exudyn.results.files import write_text_atomic
+
 
 #: Column name -> unit, in file order (the column names carry their SI unit).
 COLUMNS: dict[str, str] = {
@@ -49,12 +51,16 @@ class TimeSeries:
         """Sampling step [s]."""
         return float(np.median(np.diff(self.time)))
 
-    def to_csv(self, path: Path) -> None:
-        """Write the :data:`COLUMNS` to ``path`` (the caller makes the write atomic)."""
+    def to_csv_text(self) -> str:
+        """The :data:`COLUMNS` as CSV text: a header line, then one row per sample (9 significant digits)."""
         data = np.column_stack([self.columns[name] for name in COLUMNS])
         buffer = io.StringIO()
         np.savetxt(buffer, data, delimiter=",", header=",".join(COLUMNS), comments="", fmt="%.9g")
-        Path(path).write_text(buffer.getvalue())
+        return buffer.getvalue()
+
+    def to_csv(self, path: Path) -> None:
+        """Write the :data:`COLUMNS` to ``path`` atomically (see :meth:`to_csv_text`)."""
+        write_text_atomic(Path(path), self.to_csv_text())
 
     @classmethod
     def from_csv(cls, path: Path) -> "TimeSeries":

@@ -28,13 +28,13 @@ import multiprocessing as mp
 import shutil
 import time
 from dataclasses import dataclass, field
-from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any, Callable
 
 import numpy as np
 import yaml
 
+from pig_exudyn.analysis.metrics import PEAK_METRICS
 from pig_exudyn.analysis.modal import ModeSelector
 from pig_exudyn.config import calibration_spec
 from pig_exudyn.config.calibration_spec import CalibrationSpec, Target
@@ -45,9 +45,8 @@ from pig_exudyn.results.files import refuse_existing_folder
 
 log = logging.getLogger("pig_exudyn")
 
-#: case_metrics keys a peak target may use, with their units
-METRICS = {"peak_axial_acc_com_g": "g", "peak_vertical_acc_com_g": "g", "peak_pitch_acc_com_deg_s2": "deg/s^2",
-           "peak_axial_acc_front_g": "g", "peak_vertical_acc_front_g": "g"}
+#: summary peaks (analysis.metrics.PEAK_METRICS) a peak target may use, with their units
+METRICS = {m.key: m.plain_unit for m in PEAK_METRICS}
 
 
 def load_calibration(path: str | Path) -> CalibrationSpec:
@@ -123,7 +122,7 @@ def evaluate_point(config: PigConfig, values: dict[str, float], targets: tuple[T
                     from pig_exudyn.simulate.run import run_case
 
                     metrics_cache[target.case] = case_metrics(run_case(target.case_config.replace(**values), target.name))
-                model.append(float(metrics_cache[target.case][target.metric]))
+                model.append(float(metrics_cache[target.case].peaks[target.metric]))
         return {"model": model, "frequencies_hz": frequencies, "kinds": kinds}
     except PigError as exc:
         return {"error": str(exc)}
@@ -351,7 +350,8 @@ def write_calibration(result: CalibrationResult, out_dir: Path, parameter_dir: P
     """
     from pig_exudyn.report.text_reports import calibration_markdown
     from pig_exudyn.results.files import write_json_atomic, write_result_folder, write_text_atomic
-    from pig_exudyn.workflows.study import versions
+    from pig_exudyn.results.layout import CALIBRATION_JSON, CALIBRATION_MD, CALIBRATION_SPEC
+    from pig_exudyn.results.provenance import Provenance
 
     out_dir = Path(out_dir)
     target = parameter_file(result.spec.name, parameter_dir)
@@ -359,14 +359,13 @@ def write_calibration(result: CalibrationResult, out_dir: Path, parameter_dir: P
     document = parameter_set_document(result)
     text = ("# Named parameter set written by `pig-exudyn calibrate`; do not edit by hand - rerun the calibration.\n"
             + yaml.safe_dump(document, sort_keys=False, allow_unicode=True, width=120))
-    record = {"name": result.spec.name, "versions": versions(),
-              "created": datetime.now(timezone.utc).isoformat(timespec="seconds"), **calibration_record(result)}
+    record = {"name": result.spec.name, **Provenance.now().record(), **calibration_record(result)}
 
     def write(staging: Path) -> None:
         if result.spec.source:
-            shutil.copyfile(result.spec.source, staging / "calibration.yaml")
-        write_json_atomic(staging / "calibration.json", record)
-        write_text_atomic(staging / "calibration.md", calibration_markdown(result))
+            shutil.copyfile(result.spec.source, staging / CALIBRATION_SPEC)
+        write_json_atomic(staging / CALIBRATION_JSON, record)
+        write_text_atomic(staging / CALIBRATION_MD, calibration_markdown(result))
         write_text_atomic(staging / target.name, text)
 
     write_result_folder(out_dir, write)

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import logging
 import shutil
-from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
 
@@ -34,7 +33,8 @@ def run_modes_study(study: Study, out_dir: Path, *, force: bool = False, sliding
         ``out_dir`` exists and ``force`` is False (nothing is touched then).
     """
     from pig_exudyn.results.files import refuse_existing_folder, write_json_atomic, write_result_folder, write_text_atomic
-    from pig_exudyn.workflows.study import study_hash, versions
+    from pig_exudyn.results.layout import MODES_JSON, MODES_MD, STUDY_FILE
+    from pig_exudyn.results.provenance import Provenance, study_hash
 
     out_dir = Path(out_dir)
     refuse_existing_folder(out_dir, force)
@@ -48,17 +48,16 @@ def run_modes_study(study: Study, out_dir: Path, *, force: bool = False, sliding
         log.info("modes of case %s: %s", case.name, records[-1]["status"])
     summary = {
         "study": study.name, "description": study.description, "parameter_set": study.parameter_set.name,
-        "versions": versions(), "config_hash": study_hash(study),
-        "created": datetime.now(timezone.utc).isoformat(timespec="seconds"),
+        **Provenance.now(study_hash(study)).record(),
         "linearisation": LINEARISATION, "rigid_mode_hz": RIGID_MODE_HZ,
         "table2_hz": list(table2.frequencies_hz), "table2_source": table2.source, "matching_rule": table2.matching_rule,
         "cases": records,
     }
 
     def write(staging: Path) -> None:
-        shutil.copyfile(study.source, staging / "study.yaml")
-        write_json_atomic(staging / "modes.json", summary)
-        write_text_atomic(staging / "modes.md", modes_markdown(study.name, records, linearisation=LINEARISATION,
+        shutil.copyfile(study.source, staging / STUDY_FILE)
+        write_json_atomic(staging / MODES_JSON, summary)
+        write_text_atomic(staging / MODES_MD, modes_markdown(study.name, records, linearisation=LINEARISATION,
                                                              matching_rule=table2.matching_rule,
                                                              table2_hz=table2.frequencies_hz))
 

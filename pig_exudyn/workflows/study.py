@@ -1,12 +1,8 @@
 """Run every case of a study, one process per case, and write the result folder.
 
-Layout of ``results/<study>/``::
-
-    summary.json             study, versions, config hash, one entry per case
-    study.yaml               copy of the study file that produced it
-    <case>/config.json       resolved SI configuration with the source of every value
-    <case>/timeseries.csv    step-resolution time series (columns in SI, see timeseries.COLUMNS)
-    <case>/solution.sol      Exudyn binary solution file, when output.solution_file is true
+The folder's layout is :mod:`pig_exudyn.results.layout`; ``summary.json`` is written as a
+:class:`pig_exudyn.results.summary.StudySummary` with its provenance header
+(:mod:`pig_exudyn.results.provenance`).
 
 The folder is assembled in a hidden temporary sibling and renamed into place at the end, so an
 interrupted run leaves no half-written result; an existing folder is replaced only with
@@ -15,31 +11,24 @@ interrupted run leaves no half-written result; an existing folder is replaced on
 from __future__ import annotations
 
 import concurrent.futures as cf
-import json
 import logging
 import multiprocessing as mp
-import os
-import platform
 import shutil
 import time
 import traceback
-from dataclasses import asdict
-from datetime import datetime, timezone
+from dataclasses import asdict, replace
 from pathlib import Path
 from typing import Any
 
-import exudyn
-import numpy as np
-
-from pig_exudyn import __version__
 from pig_exudyn.analysis.metrics import case_metrics
 from pig_exudyn.config.specs import PigConfig
-from pig_exudyn.results.files import refuse_existing_folder, write_json_atomic, write_result_folder
 from pig_exudyn.config.study import Study
+from pig_exudyn.results.files import refuse_existing_folder, write_json_atomic, write_result_folder
+from pig_exudyn.results.layout import CONFIG_FILE, SOLUTION_FILE, STUDY_FILE, TIMESERIES_FILE
+from pig_exudyn.results.provenance import Provenance, study_hash
+from pig_exudyn.results.summary import CaseSummary, StudySummary, write_study_summary
 
 log = logging.getLogger("pig_exudyn")
-
-SOLUTION_FILE = "solution.sol"  #: Exudyn binary solution file of a case (output.solution_file: true)
 
 #: keys whose resolved values each summary entry lists under "parameters"
 SUMMARY_PARAMETERS = (
@@ -48,18 +37,6 @@ SUMMARY_PARAMETERS = (
     "disc.k_circumferential", "disc.c_circumferential", "contact.mu_static", "contact.mu_dynamic", "drive.mode",
     "drive.velocity", "solver.type", "solver.step", "solver.end_time",
 )
-
-
-def versions() -> dict[str, str]:
-    return {"pig_exudyn": __version__, "exudyn": exudyn.__version__, "python": platform.python_version(),
-            "numpy": np.__version__}
-
-
-def study_hash(study: Study) -> str:
-    """Hash over the resolved configurations of all cases."""
-    import hashlib
-    text = json.dumps({c.name: c.config.flat() for c in study.cases}, sort_keys=True)
-    return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
 def config_record(config: PigConfig, sources: dict[str, str], overrides: dict[str, Any]) -> dict[str, Any]:
@@ -75,7 +52,7 @@ def config_record(config: PigConfig, sources: dict[str, str], overrides: dict[st
 
 
 def run_case_to_folder(name: str, config: PigConfig, sources: dict[str, str], overrides: dict[str, Any],
-                       folder: str, progress_queue=None) -> dict[str, Any]:
+                       folder: str, progress_queue=None) -> CaseSummary:
     """Solve one case and write its files into ``folder``; returns its summary entry.
 
     Runs in a worker process. A failing simulation is recorded in the entry, never raised.
@@ -85,10 +62,9 @@ def run_case_to_folder(name: str, config: PigConfig, sources: dict[str, str], ov
 
     out = Path(folder)
     out.mkdir(parents=True, exist_ok=True)
-    write_json_atomic(out / "config.json", config_record(config, sources, overrides))
+    write_json_atomic(out / CONFIG_FILE, config_record(config, sources, overrides))
     flat = config.flat()
-    entry: dict[str, Any] = {"name": name, "parameters": {k: flat[k] for k in SUMMARY_PARAMETERS},
-                             "solver": asdict(config.solver), "status": "ok", "error": None}
+    entry = CaseSummary(name, parameters={k: flat[k] for k in SUMMARY_PARAMETERS}, solver=asdict(config.solver))
 
     def progress(fraction: float) -> None:
         if progress_queue is not None:
@@ -98,28 +74,20 @@ def run_case_to_folder(name: str, config: PigConfig, sources: dict[str, str], ov
         solution = str(out / SOLUTION_FILE) if config.output.solution_file else None
         result = run_case(config, name=name, progress=progress, solution_path=solution)
     except PigError as exc:
-        entry.update(status="failed", error=str(exc))
-        return entry
+        return replace(entry, status="failed", error=str(exc))
     except Exception as exc:  # an unexpected error must not take the other cases down
-        entry.update(status="failed", error=f"{type(exc).__name__}: {exc}", traceback=traceback.format_exc())
-        return entry
-    csv = out / "timeseries.csv"
-    tmp = out / ".timeseries.csv.tmp"
-    result.series.to_csv(tmp)
-    os.replace(tmp, csv)
-    entry.update(asdict(result.statistics))
-    entry.update(case_metrics(result))
-    entry["steady_normal_force_front_disc_n"] = result.steady.normal_force_front_n
-    entry["steady_normal_force_rear_disc_n"] = result.steady.normal_force_rear_n
+        return replace(entry, status="failed", error=f"{type(exc).__name__}: {exc}",
+                       extra={"traceback": traceback.format_exc()})
+    result.series.to_csv(out / TIMESERIES_FILE)
     progress(1.0)
-    return entry
+    return replace(entry, statistics=result.statistics, metrics=case_metrics(result))
 
 
 # ---------------------------------------------------------------- the study
 
 
 def run_study(study: Study, out_dir: Path, *, force: bool = False, jobs: int = 1,
-              show_progress: bool = True, report: bool = True) -> dict[str, Any]:
+              show_progress: bool = True, report: bool = True) -> StudySummary:
     """Run all cases of ``study`` into ``out_dir``; returns the summary (also written to summary.json).
 
     With ``report`` the study report (report.md, report.html, figures) is written at the end.
@@ -131,24 +99,23 @@ def run_study(study: Study, out_dir: Path, *, force: bool = False, jobs: int = 1
     """
     out_dir = Path(out_dir)
     refuse_existing_folder(out_dir, force)
-    summary: dict[str, Any] = {}
+    written: list[StudySummary] = []
 
     def write(staging: Path) -> None:
-        shutil.copyfile(study.source, staging / "study.yaml")
+        shutil.copyfile(study.source, staging / STUDY_FILE)
         started = time.perf_counter()
         entries = _run_cases(study, staging, jobs, show_progress)
-        summary.update({
-            "study": study.name, "description": study.description, "parameter_set": study.parameter_set.name,
-            "versions": versions(), "config_hash": study_hash(study), "compare": list(study.compare),
-            "created": datetime.now(timezone.utc).isoformat(timespec="seconds"),
-            "wall_time_s": time.perf_counter() - started, "cases": entries,
-        })
-        write_json_atomic(staging / "summary.json", summary)
+        header = Provenance.now(study_hash(study))
+        summary = StudySummary(study.name, tuple(entries), study.description, study.parameter_set.name,
+                               header.versions, header.config_hash, tuple(study.compare), header.created,
+                               time.perf_counter() - started)
+        write_study_summary(staging, summary)
+        written.append(summary)
         if report:
             _write_report(staging)
 
     write_result_folder(out_dir, write)
-    return summary
+    return written[0]
 
 
 def _write_report(folder: Path) -> None:
@@ -161,7 +128,7 @@ def _write_report(folder: Path) -> None:
         log.error("report not written (%s: %s); run `pig-exudyn report` on the result folder", type(exc).__name__, exc)
 
 
-def _run_cases(study: Study, staging: Path, jobs: int, show_progress: bool) -> list[dict[str, Any]]:
+def _run_cases(study: Study, staging: Path, jobs: int, show_progress: bool) -> list[CaseSummary]:
     sources = study.parameter_set.sources
     context = mp.get_context("spawn")  # a clean interpreter per case: no Exudyn state is inherited
     with context.Manager() as manager:
@@ -178,16 +145,16 @@ def _run_cases(study: Study, staging: Path, jobs: int, show_progress: bool) -> l
                 for future in done:
                     name = futures[future]
                     entries[name] = _entry_of(future, name)
-                    bars.finish(name, entries[name]["status"])
+                    bars.finish(name, entries[name].status)
             bars.close()
     return [entries[c.name] for c in study.cases]
 
 
-def _entry_of(future: cf.Future, name: str) -> dict[str, Any]:
+def _entry_of(future: cf.Future, name: str) -> CaseSummary:
     try:
         return future.result()
     except Exception as exc:  # the worker process itself died (BrokenProcessPool, ...)
-        return {"name": name, "status": "failed", "error": f"worker process failed: {type(exc).__name__}: {exc}"}
+        return CaseSummary(name, "failed", f"worker process failed: {type(exc).__name__}: {exc}")
 
 
 class _ProgressBars:
