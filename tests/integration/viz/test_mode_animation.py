@@ -250,8 +250,8 @@ sys.exit(main(["animate-modes", {study!r}, "--case", "velocity-1.5m_s", "--inter
 """
 
 
-def test_interactive_mode_viewer_without_a_display_exits_2_with_one_line():
-    study = str(Path(__file__).resolve().parents[2] / "studies" / "paper_velocity.yaml")
+def test_interactive_mode_viewer_without_a_display_exits_2_with_one_line(studies_dir):
+    study = str(studies_dir / "paper_velocity.yaml")
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
     done = subprocess.run([sys.executable, "-c", _INTERACTIVE_IN_CHILD.format(study=study)], env=env,
                           capture_output=True, text=True, timeout=120)
@@ -260,8 +260,8 @@ def test_interactive_mode_viewer_without_a_display_exits_2_with_one_line():
     assert len(lines) == 1 and "cannot open the mode viewer" in lines[0], lines
 
 
-def test_interactive_mode_viewer_runs_through_with_exudyn_windows_suppressed():
-    study = str(Path(__file__).resolve().parents[2] / "studies" / "paper_velocity.yaml")
+def test_interactive_mode_viewer_runs_through_with_exudyn_windows_suppressed(studies_dir):
+    study = str(studies_dir / "paper_velocity.yaml")
     code = textwrap.dedent(f"""
         import exudyn as exu
         from pig_exudyn.viz import mode_animation
