@@ -1,61 +1,152 @@
-"""Shared pieces of the report: the reported quantities and the dataclasses of a case's analysis.
+"""The analysis of one case of a study: reported quantities, settings, peaks per event, spectra.
 
-:mod:`pig_exudyn.report.study_report`, :mod:`pig_exudyn.analysis.claims` and :mod:`pig_exudyn.analysis.comparison` all use
-these; this module imports none of them, so the dependencies point one way.
+:func:`analyse_case` reads every :data:`QUANTITIES` signal at step resolution and at the paper's
+output rate (sampled without filtering, as a solver's output is): peaks per disc event, amplitude
+spectrum, PSD, energy bands. :mod:`pig_exudyn.analysis.claims`, :mod:`pig_exudyn.analysis.comparison`,
+:mod:`pig_exudyn.analysis.paper_values` and the report use these records; this module imports none
+of them, so the dependencies point one way.
 """
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass
-from typing import Mapping, Sequence
+import dataclasses
+from dataclasses import dataclass, field
+from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from pig_exudyn.analysis.signals import (DEG_PER_RAD, STANDARD_GRAVITY, EnergyBand, PeakEvent, PsdResult, SamplingError, SpectralPeak,
-                      Spectrum, require_uniform, resample_uniform)
+from pig_exudyn.analysis.metrics import METRIC_BY_KEY, Metric
+from pig_exudyn.analysis.signals import (EnergyBand, PeakEvent, PsdResult, SamplingError, SpectralPeak, Spectrum,
+                                         amplitude_spectrum, disc_event_windows, energy_band, energy_share_below,
+                                         fundamental_frequency, peak_event, power_spectral_density, require_uniform,
+                                         resample_uniform, sample_at_rate, spectral_peak)
+from pig_exudyn.errors import ConfigError
+from pig_exudyn.results.summary import DISCS, CaseSummary, finite
 from pig_exudyn.results.timeseries import TimeSeries
-
 
 # ---------------------------------------------------------------- quantities
 
 
 @dataclass(frozen=True)
 class Quantity:
-    """A reported signal: its column, the unit the paper quotes it in, and its PSD unit."""
+    """A reported signal: the summary peak (metric) it belongs to, its title and its PSD unit."""
 
     key: str
-    column: str             #: time series column (SI)
+    metric: Metric          #: column, unit and SI conversion (:data:`pig_exudyn.analysis.metrics.PEAK_METRICS`)
     title: str
-    unit: str               #: unit of time histories, peaks and amplitude spectra
-    scale: float            #: SI value * scale = value in ``unit``
     psd_unit: str           #: unit of the PSD
     psd_scale: float        #: SI value * psd_scale = the signal whose PSD is taken
-    summary_key: str        #: the summary's whole-record peak of this quantity
     note: str = ""
 
+    @property
+    def column(self) -> str:
+        """Time-series column (SI)."""
+        return self.metric.column
 
-_PSD_ACC, _PSD_PITCH = "m²/(Hz·s⁴)", "deg²/(Hz·s⁴)"
+    @property
+    def unit(self) -> str:
+        """Unit of time histories, peaks and amplitude spectra."""
+        return self.metric.unit
+
+    @property
+    def scale(self) -> float:
+        """SI value * scale = value in :attr:`unit`."""
+        return self.metric.scale
+
+    @property
+    def summary_key(self) -> str:
+        """The summary's whole-record peak of this quantity."""
+        return self.metric.key
+
+
+def _quantity(key: str, metric_key: str, title: str, psd: str, note: str = "") -> Quantity:
+    """A quantity whose PSD is taken of the signal in m/s² ("acc") or deg/s² ("pitch")."""
+    metric = METRIC_BY_KEY[metric_key]
+    unit, scale = {"acc": ("m²/(Hz·s⁴)", 1.0), "pitch": ("deg²/(Hz·s⁴)", metric.scale)}[psd]
+    return Quantity(key, metric, title, unit, scale, note)
+
+
 QUANTITIES: tuple[Quantity, ...] = (
-    Quantity("axial_com", "axial_acc_com_m_s2", "Axial acceleration, centre of mass", "g", 1 / STANDARD_GRAVITY,
-             _PSD_ACC, 1.0, "peak_axial_acc_com_g"),
-    Quantity("vertical_com", "vertical_acc_com_m_s2", "Vertical acceleration, centre of mass", "g",
-             1 / STANDARD_GRAVITY, _PSD_ACC, 1.0, "peak_vertical_acc_com_g"),
-    Quantity("pitch_com", "pitch_acc_com_rad_s2", "Pitch acceleration, centre of mass", "deg/s²", DEG_PER_RAD,
-             _PSD_PITCH, DEG_PER_RAD, "peak_pitch_acc_com_deg_s2"),
-    Quantity("axial_front", "axial_acc_front_m_s2", "Axial acceleration, front mark point", "g",
-             1 / STANDARD_GRAVITY, _PSD_ACC, 1.0, "peak_axial_acc_front_g"),
-    Quantity("vertical_front", "vertical_acc_front_m_s2", "Vertical acceleration, front mark point", "g",
-             1 / STANDARD_GRAVITY, _PSD_ACC, 1.0, "peak_vertical_acc_front_g"),
-    Quantity("pitch_front", "pitch_acc_com_rad_s2", "Pitch acceleration, front mark point", "deg/s²", DEG_PER_RAD,
-             _PSD_PITCH, DEG_PER_RAD, "peak_pitch_acc_com_deg_s2",
-             note="a rigid body turns as a whole: equal to the centre-of-mass pitch acceleration (paper Sec. 5.2 (2))"),
+    _quantity("axial_com", "peak_axial_acc_com_g", "Axial acceleration, centre of mass", "acc"),
+    _quantity("vertical_com", "peak_vertical_acc_com_g", "Vertical acceleration, centre of mass", "acc"),
+    _quantity("pitch_com", "peak_pitch_acc_com_deg_s2", "Pitch acceleration, centre of mass", "pitch"),
+    _quantity("axial_front", "peak_axial_acc_front_g", "Axial acceleration, front mark point", "acc"),
+    _quantity("vertical_front", "peak_vertical_acc_front_g", "Vertical acceleration, front mark point", "acc"),
+    _quantity("pitch_front", "peak_pitch_acc_com_deg_s2", "Pitch acceleration, front mark point", "pitch",
+              note="a rigid body turns as a whole: equal to the centre-of-mass pitch acceleration "
+                   "(paper Sec. 5.2 (2))"),
 )
 QUANTITY_BY_KEY = {q.key: q for q in QUANTITIES}
+#: one quantity per summary peak (the first that reads it): the signals compared between cases
+QUANTITY_OF_METRIC: dict[str, Quantity] = {q.summary_key: q for q in reversed(QUANTITIES)}
 
 
 def com_position(offset_m: float, atol: float = 1e-9) -> str:
     """'front', 'middle' or 'rear' for a centre-of-mass offset [m] (positive = ahead of the centre)."""
     return "front" if offset_m > atol else "rear" if offset_m < -atol else "middle"
+
+
+def values_known(records: Sequence[Any], metric: str) -> bool:
+    """True if every record (a :class:`CaseSummary` or anything with ``peak(key)``) has a finite ``metric`` peak."""
+    return all(finite(r.peak(metric)) for r in records)
+
+
+# ---------------------------------------------------------------- settings
+
+
+@dataclass(frozen=True)
+class ClaimThresholds:
+    """What the paper's words mean in numbers (stated in the report; used by :mod:`pig_exudyn.analysis.claims`)."""
+
+    trend_tolerance: float = 0.02   #: [-] "grows"/"falls": every velocity step changes the peak by more than this
+    little_spread: float = 0.10     #: [-] "changes little": (max - min) / mean of the peaks below this
+    strong_spread: float = 0.25     #: [-] "changes strongly": (max - min) / mean above this
+    content_share: float = 0.8      #: [-] "main content within 0-f": at least this share of the energy at <= f
+    amplitude_fmax_hz: float = 200.0  #: [Hz] Conclusion (2), amplitude spectrum
+    psd_fmax_hz: float = 150.0        #: [Hz] Conclusion (2), power spectrum
+
+
+@dataclass(frozen=True)
+class ReportOptions:
+    """Analysis and figure settings of a report (all stated in the report)."""
+
+    paper_output_rate_hz: float = 250.0  #: [Hz] the paper's 250 steps in 1 s (Sec. 4.2)
+    spectrum_window: str = "boxcar"      #: amplitude spectrum window (coherent gain corrected)
+    psd_window: str = "hann"             #: Welch window
+    psd_segment_s: float = 0.25          #: [s] Welch segment length (cut to the record length)
+    psd_overlap: float = 0.5             #: [-] Welch segment overlap
+    energy_share: float = 0.8            #: [-] share of the energy the reported band holds
+    band_method: str = "narrowest"       #: "narrowest" or "central" (see signals.energy_band)
+    fundamental_rel_height: float = 0.1  #: [-] lowest peak reaching this share of the maximum amplitude
+    peak_separation_hz: float = 10.0     #: [Hz] least distance of the paper's "first" and "second" peaks
+    event_margin_s: float = 0.005        #: [s] a disc's event window opens this long before its weld contact
+    plot_fmax_hz: float = 300.0          #: [Hz] frequency axis of the figures
+    dpi: int = 100
+    claims: ClaimThresholds = field(default_factory=ClaimThresholds)
+    compare_keys: tuple[str, ...] | None = None  #: None: the study's ``compare:`` list
+    compare_reference: str | None = None         #: None: the case with the finest solver step
+    compare_tolerance: float = 0.02              #: [-] "within 2 % of the reference on the peaks"
+
+
+def report_options(options: ReportOptions | Mapping[str, Any] | None) -> ReportOptions:
+    """Options from a :class:`ReportOptions`, a mapping of its field names, or None (defaults).
+
+    Raises
+    ------
+    ConfigError
+        An unknown option name (the message lists the valid ones).
+    """
+    if options is None or isinstance(options, ReportOptions):
+        return options or ReportOptions()
+    values = dict(options)
+    names = {f.name for f in dataclasses.fields(ReportOptions)}
+    unknown = sorted(set(values) - names)
+    if unknown:
+        raise ConfigError(f"unknown report option; allowed: {', '.join(sorted(names))}", key=unknown[0])
+    if isinstance(values.get("claims"), Mapping):
+        values["claims"] = ClaimThresholds(**values["claims"])
+    if values.get("compare_keys") is not None:
+        values["compare_keys"] = tuple(values["compare_keys"])
+    return ReportOptions(**values)
 
 
 # ---------------------------------------------------------------- analysis of one case
@@ -84,7 +175,7 @@ class SignalAnalysis:
 class CaseAnalysis:
     """A case's summary entry, its series and the analysis of every quantity at both samplings."""
 
-    entry: dict
+    entry: CaseSummary
     series: TimeSeries
     windows: dict[str, tuple[float, float]]   #: [s] disc event windows
     step: dict[str, SignalAnalysis]           #: quantity key -> at step resolution
@@ -93,7 +184,7 @@ class CaseAnalysis:
 
     @property
     def name(self) -> str:
-        return self.entry["name"]
+        return self.entry.name
 
 
 def uniform_series(series: TimeSeries) -> tuple[TimeSeries, str]:
@@ -107,5 +198,59 @@ def uniform_series(series: TimeSeries) -> tuple[TimeSeries, str]:
         return TimeSeries(columns), f"time series resampled linearly before any FFT/PSD ({exc})"
 
 
-def values_known(records: Sequence[Mapping], metric: str) -> bool:
-    return all(isinstance(r.get(metric), (int, float)) and math.isfinite(r[metric]) for r in records)
+def analyse_signal(time: np.ndarray, si_values: np.ndarray, quantity: Quantity, windows: Mapping[str, tuple],
+                   options: ReportOptions, sampling: str) -> SignalAnalysis:
+    """Peaks per event, amplitude spectrum and PSD of one uniformly sampled signal (SI input)."""
+    rate = 1.0 / require_uniform(time)
+    values = si_values * quantity.scale
+    events = {"record": peak_event(time, values, time[0], time[-1], unit=quantity.unit)}
+    for name, (start, end) in windows.items():
+        event = peak_event(time, values, start, end, event=name, unit=quantity.unit)
+        if event is not None:
+            events[name] = event
+    spectrum = amplitude_spectrum(values, rate, unit=quantity.unit, window=options.spectrum_window)
+    psd = power_spectral_density(si_values * quantity.psd_scale, rate, unit=quantity.psd_unit,
+                                 window=options.psd_window, segment_s=options.psd_segment_s,
+                                 overlap=options.psd_overlap)
+    power = spectrum.amplitude**2
+    th = options.claims
+    shares = {f"amplitude/{th.amplitude_fmax_hz:g}": energy_share_below(spectrum.frequency_hz, power,
+                                                                        th.amplitude_fmax_hz),
+              f"psd/{th.psd_fmax_hz:g}": energy_share_below(psd.frequency_hz, psd.density, th.psd_fmax_hz)}
+    return SignalAnalysis(
+        quantity, sampling, time, values, events, spectrum,
+        fundamental_frequency(spectrum, options.fundamental_rel_height),
+        spectral_peak(spectrum.frequency_hz, spectrum.amplitude),
+        energy_band(spectrum.frequency_hz, power, options.energy_share, options.band_method),
+        psd, spectral_peak(psd.frequency_hz, psd.density),
+        energy_band(psd.frequency_hz, psd.density, options.energy_share, options.band_method), shares)
+
+
+def event_windows(entry: CaseSummary, end_s: float, margin_s: float) -> dict[str, tuple[float, float]]:
+    """Disc event windows from the summary's weld contact times and predicted weld windows [s]."""
+    starts = []
+    for disc in DISCS:
+        metrics = entry.metrics
+        hit = metrics.weld_time_s(disc) if metrics is not None else None
+        window = (metrics.predicted_window_s(disc) if metrics is not None else None) or [hit, hit]
+        starts.append(None if hit is None else min(hit, window[0] if window[0] is not None else hit))
+    return disc_event_windows(end_s, starts[0], starts[1], margin_s)
+
+
+def analyse_case(entry: CaseSummary, series: TimeSeries, options: ReportOptions) -> CaseAnalysis:
+    """Analyse every quantity of one case at step resolution and at the paper's output rate."""
+    series, note = uniform_series(series)
+    time = series.time
+    windows = event_windows(entry, float(time[-1]), options.event_margin_s)
+    step, coarse = {}, {}
+    for q in QUANTITIES:
+        step[q.key] = analyse_signal(time, series[q.column], q, windows, options, "step resolution")
+        t_out, v_out = sample_at_rate(time, series[q.column], options.paper_output_rate_hz)
+        coarse[q.key] = analyse_signal(t_out, v_out, q, windows, options, "paper output rate")
+    return CaseAnalysis(entry, series, windows, step, coarse, (note,) if note else ())
+
+
+def summary_peak(case: CaseAnalysis, quantity_key: str, default: float) -> float:
+    """The summary's whole-record peak of a quantity (not a re-read one); ``default`` if it has none."""
+    value = case.entry.peak(case.step[quantity_key].quantity.summary_key)
+    return default if value is None else value

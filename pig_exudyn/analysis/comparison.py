@@ -13,22 +13,25 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from pig_exudyn.analysis.case_analysis import QUANTITY_BY_KEY, values_known, uniform_series
+from pig_exudyn.analysis.case_analysis import QUANTITY_BY_KEY, QUANTITY_OF_METRIC, uniform_series, values_known
+from pig_exudyn.analysis.metrics import PEAK_KEYS
 from pig_exudyn.analysis.signals import amplitude_spectrum, spectral_peak
+from pig_exudyn.results.summary import CaseSummary
 from pig_exudyn.results.timeseries import TimeSeries
 
-COMPARE_PEAKS = ("peak_axial_acc_com_g", "peak_vertical_acc_com_g", "peak_pitch_acc_com_deg_s2",
-                 "peak_axial_acc_front_g", "peak_vertical_acc_front_g")
-COMPARE_QUANTITIES = ("axial_com", "vertical_com", "pitch_com", "axial_front", "vertical_front")
+#: the summary peaks compared between cases (all of them)
+COMPARE_PEAKS = PEAK_KEYS
+#: the quantities whose time histories and spectra are compared: one per summary peak
+COMPARE_QUANTITIES = tuple(QUANTITY_OF_METRIC[key].key for key in PEAK_KEYS)
 
 
-def case_setting(entry: Mapping[str, Any], key: str, config: Mapping[str, Any] | None = None) -> Any:
+def case_setting(entry: CaseSummary, key: str, config: Mapping[str, Any] | None = None) -> Any:
     """Value of dotted ``key`` for a case: its summary parameters, its solver record, or its config.json."""
-    if key in entry.get("parameters", {}):
-        return entry["parameters"][key]
+    if key in (entry.parameters or {}):
+        return entry.parameters[key]
     section, _, name = key.partition(".")
-    if section == "solver" and name in (entry.get("solver") or {}):
-        return entry["solver"][name]
+    if section == "solver" and name in (entry.solver or {}):
+        return entry.solver[name]
     item = (config or {}).get(key)
     return item.get("value") if isinstance(item, Mapping) else item
 
@@ -55,7 +58,7 @@ class CompareRow:
 
 @dataclass(frozen=True)
 class ConvergenceOrder:
-    """Observed order p of a ladder of steps from the differences of consecutive solutions, |f(h_i) - f(h_i+1)| ~ h_i^p."""
+    """Observed order p of a ladder of steps from consecutive solutions' differences, |f(h_i) - f(h_i+1)| ~ h_i^p."""
 
     group: str
     steps_s: tuple[float, ...]       #: [s] coarse to fine
@@ -77,7 +80,7 @@ class Comparison:
     resolution_hz: float = math.nan  #: [Hz] amplitude-spectrum resolution of the reference (for the shifts)
 
 
-def _step_of(entry: Mapping[str, Any]) -> float:
+def _step_of(entry: CaseSummary) -> float:
     value = case_setting(entry, "solver.step")
     return float(value) if value is not None else math.inf
 
@@ -121,50 +124,51 @@ def observed_order(steps: Sequence[float], differences: Sequence[float]) -> floa
     return float(np.polyfit(h, e, 1)[0])
 
 
-def _ladders(entries: Sequence[Mapping]) -> dict[str, list[Mapping]]:
+def _ladders(entries: Sequence[CaseSummary]) -> dict[str, list[CaseSummary]]:
     """Cases that differ only in solver.step (>= 3 distinct steps), coarse to fine, keyed by the rest."""
-    groups: dict[str, list[Mapping]] = {}
+    groups: dict[str, list[CaseSummary]] = {}
     for entry in entries:
-        rest = {k: v for k, v in entry.get("parameters", {}).items() if k not in ("solver.step", "solver.end_time")}
-        rest.update({f"solver.{k}": v for k, v in (entry.get("solver") or {}).items()
+        rest = {k: v for k, v in (entry.parameters or {}).items() if k not in ("solver.step", "solver.end_time")}
+        rest.update({f"solver.{k}": v for k, v in (entry.solver or {}).items()
                      if k not in ("step", "end_time", "output_step")})
         groups.setdefault(json.dumps(rest, sort_keys=True, default=str), []).append(entry)
     ladders = {}
     for members in groups.values():
         if len({_step_of(m) for m in members}) >= 3:
-            label = ", ".join(f"solver.{k}={v}" for k, v in (members[0].get("solver") or {}).items()
+            label = ", ".join(f"solver.{k}={v}" for k, v in (members[0].solver or {}).items()
                               if k in ("type", "spectral_radius"))
-            label = label or members[0]["name"]
-            ladders[label if label not in ladders else f"{label} ({members[0]['name']})"] = \
+            label = label or members[0].name
+            ladders[label if label not in ladders else f"{label} ({members[0].name})"] = \
                 sorted(members, key=_step_of, reverse=True)
     return ladders
 
 
-def _ladder_orders(label: str, ladder: list[Mapping], series: Mapping[str, TimeSeries] | None) -> list[ConvergenceOrder]:
+def _ladder_orders(label: str, ladder: list[CaseSummary],
+                   series: Mapping[str, TimeSeries] | None) -> list[ConvergenceOrder]:
     steps = tuple(_step_of(m) for m in ladder)
     pairs = list(zip(ladder, ladder[1:]))
     orders = []
     for metric in COMPARE_PEAKS:
         if values_known(ladder, metric):
-            diffs = tuple(abs(a[metric] - b[metric]) for a, b in pairs)
+            diffs = tuple(abs(a.peak(metric) - b.peak(metric)) for a, b in pairs)
             orders.append(ConvergenceOrder(label, steps, metric, diffs, observed_order(steps[:-1], diffs)))
-    if series and all(m["name"] in series for m in ladder):
+    if series and all(m.name in series for m in ladder):
         for key in COMPARE_QUANTITIES:
             column = QUANTITY_BY_KEY[key].column
             # relative RMS of each solution against the next finer one, on the finer one's grid
-            diffs = tuple(_rms_rel(series[b["name"]], series[a["name"]], column) for a, b in pairs)
+            diffs = tuple(_rms_rel(series[b.name], series[a.name], column) for a, b in pairs)
             orders.append(ConvergenceOrder(label, steps, f"RMS {key}", diffs, observed_order(steps[:-1], diffs)))
     return orders
 
 
-def compare_cases(entries: Sequence[Mapping[str, Any]], keys: Sequence[str],
+def compare_cases(entries: Sequence[CaseSummary], keys: Sequence[str],
                   series: Mapping[str, TimeSeries] | None = None, *, reference: str | None = None,
                   tolerance: float = 0.02, configs: Mapping[str, Mapping] | None = None) -> Comparison:
     """Compare each case with the reference case on the settings named by ``keys``.
 
     Parameters
     ----------
-    entries : sequence of mapping
+    entries : sequence of CaseSummary
         Summary case entries.
     keys : sequence of str
         The study's ``compare:`` dotted keys (e.g. ``solver.type``, ``solver.step``).
@@ -182,35 +186,36 @@ def compare_cases(entries: Sequence[Mapping[str, Any]], keys: Sequence[str],
     Comparison
         Rows per case, observed convergence orders of step ladders, the recommended case.
     """
-    ok = [e for e in entries if e.get("status") == "ok"]
+    ok = [e for e in entries if e.ok]
     if reference is None and ok:
-        reference = min(ok, key=_step_of)["name"]
-    ref = next((e for e in ok if e["name"] == reference), None)
+        reference = min(ok, key=_step_of).name
+    ref = next((e for e in ok if e.name == reference), None)
     if ref is None:
         return Comparison(tuple(keys), reference, tolerance, [], [], None)
     series = series or {}
-    ref_freq = {q: _peak_frequency(series[ref["name"]], QUANTITY_BY_KEY[q].column)
-                for q in COMPARE_QUANTITIES} if ref["name"] in series else {}
+    ref_freq = {q: _peak_frequency(series[ref.name], QUANTITY_BY_KEY[q].column)
+                for q in COMPARE_QUANTITIES} if ref.name in series else {}
     rows = [_compare_row(e, ref, keys, series, ref_freq, configs or {}) for e in entries]
     orders = [o for label, ladder in _ladders(ok).items() for o in _ladder_orders(label, ladder, series)]
     within = [r for r in rows if r.status == "ok" and r.max_peak_rel_diff <= tolerance and r.wall_time_s is not None]
     recommended = min(within, key=lambda r: r.wall_time_s).name if within else None
-    resolution = 1.0 / (series[ref["name"]].time[-1] - series[ref["name"]].time[0]) if ref["name"] in series else math.nan
+    resolution = 1.0 / (series[ref.name].time[-1] - series[ref.name].time[0]) if ref.name in series else math.nan
     return Comparison(tuple(keys), reference, tolerance, rows, orders, recommended, resolution)
 
 
-def _compare_row(entry, ref, keys, series, ref_freq, configs) -> CompareRow:
-    name = entry["name"]
+def _compare_row(entry: CaseSummary, ref: CaseSummary, keys, series, ref_freq, configs) -> CompareRow:
+    name = entry.name
     settings = {k: case_setting(entry, k, configs.get(name)) for k in keys}
     peaks, rms, shift = {}, {}, {}
-    if entry.get("status") == "ok":
+    if entry.ok:
         for metric in COMPARE_PEAKS:
-            if values_known([entry, ref], metric) and ref[metric]:
-                peaks[metric] = (entry[metric] - ref[metric]) / abs(ref[metric])
-        if name in series and ref["name"] in series:
+            if values_known([entry, ref], metric) and ref.peak(metric):
+                peaks[metric] = (entry.peak(metric) - ref.peak(metric)) / abs(ref.peak(metric))
+        if name in series and ref.name in series:
             for q in COMPARE_QUANTITIES:
                 column = QUANTITY_BY_KEY[q].column
-                rms[q] = _rms_rel(series[ref["name"]], series[name], column)
+                rms[q] = _rms_rel(series[ref.name], series[name], column)
                 shift[q] = _peak_frequency(series[name], column) - ref_freq[q]
-    return CompareRow(name, settings, entry.get("status", "?"), entry.get("wall_time_s"),
-                      entry.get("newton_iterations"), entry.get("steps"), peaks, rms, shift)
+    stats = entry.statistics
+    return CompareRow(name, settings, entry.status, stats.wall_time_s if stats else None,
+                      stats.newton_iterations if stats else None, stats.steps if stats else None, peaks, rms, shift)

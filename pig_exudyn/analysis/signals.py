@@ -3,7 +3,8 @@
 Pure functions on numpy arrays; results are frozen dataclasses whose fields carry their units.
 Conventions (the paper's, Sec. 5):
 
-* accelerations are quoted in g, pitch accelerations in deg/s^2;
+* accelerations are quoted in g, pitch accelerations in deg/s^2 (the constants and conversions:
+  :mod:`pig_exudyn.analysis.metrics`);
 * the amplitude spectrum is single-sided and scaled so that a sine of amplitude ``A`` shows ``A``;
 * the power spectral density is Welch's one-sided density of the signal in m/s^2 (or deg/s^2),
   so its unit is m^2/(Hz s^4) (or deg^2/(Hz s^4));
@@ -19,13 +20,6 @@ import numpy as np
 from scipy import signal as sps
 
 from pig_exudyn.errors import PigError
-
-#: [m/s^2] one g; the same constant as :data:`pig_exudyn.analysis.metrics.STANDARD_GRAVITY`, repeated here
-#: so that signal analysis does not import the Exudyn-bound simulation modules.
-STANDARD_GRAVITY = 9.80665
-#: [deg/rad]
-DEG_PER_RAD = 180.0 / math.pi
-
 
 class SamplingError(PigError):
     """A signal is not uniformly sampled (or too short) for the requested analysis."""

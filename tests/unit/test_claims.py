@@ -1,26 +1,28 @@
 """The paper's claim checklist on made-up summaries that satisfy and violate each claim."""
 from __future__ import annotations
 
+import dataclasses
+
 import pytest
 
-from pig_exudyn.analysis.claims import FAILS, HOLDS, NOT_APPLICABLE, ClaimThresholds, evaluate_claims, vary_groups
 from pig_exudyn.analysis.case_analysis import com_position
+from pig_exudyn.analysis.claims import (FAILS, HOLDS, NOT_APPLICABLE, ClaimRecord, ClaimThresholds, evaluate_claims,
+                                        vary_groups)
+from pig_exudyn.results.summary import CaseMetrics, CaseSummary
 
 BASE = {"weld.height": 0.002, "solver.step": 5e-5, "solver.end_time": 1.0}
 
 
 def record(name, velocity=1.5, com=0.0, status="ok", axial=10.0, vertical=5.0, pitch=7e4, axial_front=None,
-           vertical_front=None, front_vertical=6.0, rear_vertical=4.0, share=0.9, **params):
-    return {
-        "name": name, "status": status,
-        "parameters": {**BASE, "drive.velocity": velocity, "body.com_offset": com, **params},
-        "peak_axial_acc_com_g": axial, "peak_vertical_acc_com_g": vertical, "peak_pitch_acc_com_deg_s2": pitch,
-        "peak_axial_acc_front_g": axial if axial_front is None else axial_front,
-        "peak_vertical_acc_front_g": vertical if vertical_front is None else vertical_front,
-        "event_peaks": {"vertical_com": {"front disc": front_vertical, "rear disc": rear_vertical}},
-        "spectral_share": {f"{kind}/{q}/{f}": share for kind, f in (("amplitude", "200"), ("psd", "150"))
-                           for q in ("axial_com", "vertical_com", "pitch_com")},
-    }
+           vertical_front=None, front_vertical=6.0, rear_vertical=4.0, share=0.9, **params) -> ClaimRecord:
+    peaks = {"peak_axial_acc_com_g": axial, "peak_vertical_acc_com_g": vertical, "peak_pitch_acc_com_deg_s2": pitch,
+             "peak_axial_acc_front_g": axial if axial_front is None else axial_front,
+             "peak_vertical_acc_front_g": vertical if vertical_front is None else vertical_front}
+    entry = CaseSummary(name, status, parameters={**BASE, "drive.velocity": velocity, "body.com_offset": com, **params},
+                        metrics=CaseMetrics(peaks))
+    return ClaimRecord(entry, {"vertical_com": {"front disc": front_vertical, "rear disc": rear_vertical}},
+                       {f"{kind}/{q}/{f}": share for kind, f in (("amplitude", "200"), ("psd", "150"))
+                        for q in ("axial_com", "vertical_com", "pitch_com")})
 
 
 def by_id(records, thresholds=None):
@@ -65,8 +67,8 @@ def test_velocity_claims_not_applicable_with_one_velocity():
 
 def test_cases_differing_in_another_parameter_are_not_compared():
     records = velocity_study()
-    records[1]["parameters"]["weld.height"] = 0.003
-    records[2]["parameters"]["weld.height"] = 0.004
+    records[1].parameters["weld.height"] = 0.003
+    records[2].parameters["weld.height"] = 0.004
     assert by_id(records)["axial_grows_with_velocity"].status == NOT_APPLICABLE
 
 
@@ -113,7 +115,7 @@ def test_com_claims_not_applicable_on_a_velocity_study():
 
 
 def test_middle_claim_not_applicable_without_a_middle_case():
-    records = [r for r in com_study() if r["name"] != "middle"]
+    records = [r for r in com_study() if r.name != "middle"]
     assert by_id(records)["com_middle_pitch_largest"].status == NOT_APPLICABLE
 
 
@@ -135,7 +137,7 @@ def test_front_disc_vertical_claim():
 
 def test_front_disc_vertical_claim_not_applicable_without_rear_event():
     r = record("a")
-    r["event_peaks"]["vertical_com"].pop("rear disc")
+    r.event_peaks["vertical_com"].pop("rear disc")
     assert by_id([r])["front_disc_vertical_larger"].status == NOT_APPLICABLE
 
 
@@ -143,8 +145,7 @@ def test_front_disc_vertical_claim_not_applicable_without_rear_event():
 def test_spectral_content_claims(cid):
     assert by_id([record("a", share=0.95)])[cid].status == HOLDS
     assert by_id([record("a", share=0.95), record("b", share=0.5)])[cid].status == FAILS
-    bare = record("a")
-    bare.pop("spectral_share")
+    bare = dataclasses.replace(record("a"), spectral_share={})
     assert by_id([bare])[cid].status == NOT_APPLICABLE
 
 
@@ -165,4 +166,12 @@ def test_every_claim_is_reported_with_source_and_threshold():
 def test_helpers():
     assert [com_position(x) for x in (0.04, 0.0, -0.04)] == ["front", "middle", "rear"]
     groups = vary_groups(com_study(), "body.com_offset")
-    assert len(groups) == 1 and [g["name"] for g in groups[0]] == ["rear", "middle", "front"]
+    assert len(groups) == 1 and [g.name for g in groups[0]] == ["rear", "middle", "front"]
+
+
+def test_summary_entries_without_analysis_are_records_too():
+    """Failed cases reach the claims as plain summary entries; the peak trends need no spectra."""
+    plain = [r.entry for r in velocity_study()] + [CaseSummary("broken", "failed", "no convergence")]
+    claims = by_id(plain)
+    assert claims["axial_grows_with_velocity"].status == HOLDS
+    assert claims["amplitude_within_200hz"].status == NOT_APPLICABLE

@@ -9,12 +9,17 @@ import numpy as np
 import pytest
 import yaml
 
-from pig_exudyn.report import study_report as rep
+from pig_exudyn.analysis import paper_values
+from pig_exudyn.analysis.case_analysis import QUANTITIES, QUANTITY_BY_KEY, ReportOptions, analyse_case, report_options
 from pig_exudyn.analysis.claims import NOT_APPLICABLE
 from pig_exudyn.analysis.comparison import COMPARE_PEAKS, compare_cases, observed_order
+from pig_exudyn.analysis.metrics import STANDARD_GRAVITY
 from pig_exudyn.errors import ConfigError
-from pig_exudyn.analysis.case_analysis import QUANTITIES, QUANTITY_BY_KEY
-from pig_exudyn.analysis.signals import STANDARD_GRAVITY
+from pig_exudyn.report import study_report as rep
+from pig_exudyn.report import tables
+from pig_exudyn.results.layout import FIGURE_DIR
+from pig_exudyn.results.records import SolverStatistics
+from pig_exudyn.results.summary import CaseMetrics, CaseSummary
 from pig_exudyn.results.timeseries import COLUMNS, TimeSeries
 
 STEP, END = 5e-4, 0.5          # [s] 2 kHz, short record: fast tests
@@ -107,7 +112,7 @@ def _summary(result_dir: Path) -> dict:
     return json.loads((result_dir / "summary.json").read_text())
 
 
-def _case_tables(written, name) -> dict[str, rep.Table]:
+def _case_tables(written, name) -> dict[str, tables.Table]:
     section = next(c for c in written["context"]["cases"] if c["name"] == name)
     return {t.title: t for t in section["tables"]}
 
@@ -124,7 +129,7 @@ def test_report_files_and_every_figure_exist(result_dir, written):
     assert {p.name for p in written["figures"]} == EXPECTED_FIGURES
     md, html = written["markdown"].read_text(), written["html"].read_text()
     for path in written["figures"]:
-        assert path.is_file() and path.parent == result_dir / rep.FIGURE_DIR
+        assert path.is_file() and path.parent == result_dir / FIGURE_DIR
         assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
         assert 5_000 < path.stat().st_size < 600_000       # moderate sizes: results are committed
         assert f"report_figures/{path.name}" in md and f'src="report_figures/{path.name}"' in html
@@ -145,9 +150,9 @@ def test_overview_table_values_equal_the_summary(result_dir, written):
     md = written["markdown"].read_text()
     for entry, row in zip(_summary(result_dir)["cases"], overview.rows):
         assert row[0] == entry["name"]
-        for (key, _), cell in zip(rep.RUN_KEYS, row[3:]):
+        for (key, _), cell in zip(tables.RUN_KEYS, row[3:]):
             assert cell == entry.get(key), (entry["name"], key)
-            assert rep.format_value(cell) in md
+            assert tables.format_value(cell) in md
 
 
 def test_case_tables_equal_the_summary(result_dir, written):
@@ -155,11 +160,11 @@ def test_case_tables_equal_the_summary(result_dir, written):
     for entry in _summary(result_dir)["cases"]:
         if entry["status"] != "ok":
             continue
-        tables = _case_tables(written, entry["name"])
-        for key, value, _ in tables["Run"].rows:
+        case_tables = _case_tables(written, entry["name"])
+        for key, value, _ in case_tables["Run"].rows:
             assert value == entry[key]
-            assert rep.format_value(value) in md
-        records = [r for r in tables["Peaks"].rows if r[2] == "record"]
+            assert tables.format_value(value) in md
+        records = [r for r in case_tables["Peaks"].rows if r[2] == "record"]
         assert len(records) == len(QUANTITIES)
         for row in records:
             assert row[8] == entry[QUANTITY_BY_KEY[row[0]].summary_key]
@@ -180,7 +185,7 @@ def test_peaks_per_disc_event_and_at_the_paper_rate(written):
 
 
 def test_paper_values_beside_ours(written):
-    values = rep.load_paper_values()
+    values = paper_values.load_paper_values()
     table = _case_tables(written, "v1.5_mid")["Comparison with the paper"]
     middle = [v for v in values if v.velocity == 1.5 and v.com == "middle"]
     assert {r[0] for r in table.rows} == {v.where for v in middle}
@@ -188,8 +193,8 @@ def test_paper_values_beside_ours(written):
     front = {r[0] for r in _case_tables(written, "v1.5_front")["Comparison with the paper"].rows}
     assert front == {v.where for v in values if v.com == "front"}
     (row,) = _case_tables(written, "v2.5_mid")["Comparison with the paper"].rows
-    summary_peak = next(c for c in written["context"]["summary"]["cases"] if c["name"] == "v2.5_mid")
-    assert row[4] == 19.63 and row[5] == summary_peak["peak_axial_acc_com_g"]
+    summary_peak = written["context"]["summary"].case("v2.5_mid").peak("peak_axial_acc_com_g")
+    assert row[4] == 19.63 and row[5] == summary_peak
     assert row[6] == pytest.approx((row[5] - 19.63) / 19.63)
 
 
@@ -214,7 +219,7 @@ def test_compare_section_from_study_yaml(written):
 
 
 def test_paper_values_cite_section_and_figure():
-    values = rep.load_paper_values()
+    values = paper_values.load_paper_values()
     assert len(values) == 26 and len({v.id for v in values}) == 26
     for v in values:
         assert v.where.startswith("Sec. 5.") and "Fig." in v.where and v.text
@@ -225,16 +230,19 @@ def test_paper_values_cite_section_and_figure():
 
 
 def test_paper_values_match_cases_by_velocity_and_com():
-    values = rep.load_paper_values()
-    assert len(rep.paper_values_for({"parameters": {"drive.velocity": 3.5, "body.com_offset": 0.0}}, values)) == 1
-    assert rep.paper_values_for({"parameters": {"drive.velocity": 3.5, "body.com_offset": -0.04}}, values) == []
+    values = paper_values.load_paper_values()
+    case = CaseSummary("v3.5", parameters={"drive.velocity": 3.5, "body.com_offset": 0.0})
+    assert len(paper_values.paper_values_for(case, values)) == 1
+    rear = CaseSummary("v3.5_rear", parameters={"drive.velocity": 3.5, "body.com_offset": -0.04})
+    assert paper_values.paper_values_for(rear, values) == []
+    assert paper_values.paper_values_for(CaseSummary("died", "failed"), values) == []
 
 
 def test_report_options():
-    options = rep.report_options({"psd_segment_s": 0.1, "claims": {"little_spread": 0.05}})
+    options = report_options({"psd_segment_s": 0.1, "claims": {"little_spread": 0.05}})
     assert options.psd_segment_s == 0.1 and options.claims.little_spread == 0.05
     with pytest.raises(ConfigError, match="psd_segment_s"):
-        rep.report_options({"psd_segment": 0.1})
+        report_options({"psd_segment": 0.1})
 
 
 def test_non_uniform_series_is_resampled_with_a_note():
@@ -242,8 +250,8 @@ def test_non_uniform_series_is_resampled_with_a_note():
     keep = np.ones(series.time.size, dtype=bool)
     keep[5::7] = False
     uneven = TimeSeries({k: v[keep] for k, v in series.columns.items()})
-    entry = summary_entry("uneven", series, 1.5, 0.0)
-    case = rep.analyse_case(entry, uneven, rep.ReportOptions())
+    entry = CaseSummary.from_dict(summary_entry("uneven", series, 1.5, 0.0))
+    case = analyse_case(entry, uneven, ReportOptions())
     assert case.notes and "resampled" in case.notes[0]
 
 
@@ -265,16 +273,15 @@ def test_compare_cases_ladder_order_and_recommendation():
     entries, series = [], {}
     for i, h in enumerate(steps):
         name = f"h{i}"
-        entry = {"name": name, "status": "ok", "parameters": {"solver.type": "generalized_alpha", "solver.step": h},
-                 "solver": {"type": "generalized_alpha", "step": h}, "wall_time_s": 1.0 * 2**i,
-                 "newton_iterations": 100 * 2**i, "steps": int(0.2 / h)}
-        for j, key in enumerate(COMPARE_PEAKS):
-            entry[key] = 10.0 + (j + 1) * 1e6 * h**2          # f0 + C h^2: second order
-        entries.append(entry)
+        peaks = {key: 10.0 + (j + 1) * 1e6 * h**2 for j, key in enumerate(COMPARE_PEAKS)}  # f0 + C h^2: 2nd order
+        entries.append(CaseSummary(name, parameters={"solver.type": "generalized_alpha", "solver.step": h},
+                                   solver={"type": "generalized_alpha", "step": h},
+                                   statistics=SolverStatistics(1.0 * 2**i, int(0.2 / h), 100 * 2**i, 0, 0),
+                                   metrics=CaseMetrics(peaks)))
         columns = {c: np.sin(2 * np.pi * 50 * t) * (1 + 1e4 * h**2) for c in COLUMNS}
         columns["time_s"] = t
         series[name] = TimeSeries(columns)
-    entries.append({"name": "bad", "status": "failed", "parameters": {"solver.step": 1e-3}})
+    entries.append(CaseSummary("bad", "failed", parameters={"solver.step": 1e-3}))
     comp = compare_cases(entries, ["solver.type", "solver.step"], series, tolerance=0.02)
     assert comp.reference == "h3"                                   # the finest step
     orders = {o.metric: o.order for o in comp.orders}
@@ -289,7 +296,7 @@ def test_compare_cases_ladder_order_and_recommendation():
     assert rows["h1"].settings == {"solver.type": "generalized_alpha", "solver.step": 2e-4}
     assert rows["h0"].rms_rel_diff["axial_com"] > rows["h1"].rms_rel_diff["axial_com"] > 0
     assert rows["h0"].frequency_shift_hz["axial_com"] == 0.0
-    assert len(rep.comparison_tables(comp)) == 4
+    assert len(tables.comparison_tables(comp)) == 4
 
 
 def test_observed_order():

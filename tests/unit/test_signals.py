@@ -182,5 +182,9 @@ def test_disc_event_windows():
 
 
 def test_units_constants():
-    assert sig.STANDARD_GRAVITY == 9.80665
-    assert sig.DEG_PER_RAD == pytest.approx(57.29577951308232)
+    from pig_exudyn.analysis import metrics
+
+    assert metrics.STANDARD_GRAVITY == 9.80665
+    assert metrics.DEG_PER_RAD == pytest.approx(57.29577951308232)
+    assert metrics.si_to_g(9.80665) == 1.0 and metrics.rad_to_deg(math.pi) == pytest.approx(180.0)
+    assert not hasattr(sig, "STANDARD_GRAVITY")  # one g constant

@@ -1,0 +1,129 @@
+"""The paper's numbers (package data ``reference/paper_values.yaml``) beside a case's analysis.
+
+Each :class:`PaperValue` names the section and figure it comes from; :func:`compare_with_paper`
+sets every value matching a case (by ``drive.velocity`` and ``body.com_offset``) beside ours at
+step resolution and at the paper's output rate.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from importlib import resources
+from typing import Sequence
+
+import yaml
+
+from pig_exudyn.analysis.case_analysis import CaseAnalysis, ReportOptions, SignalAnalysis, com_position, summary_peak
+from pig_exudyn.analysis.signals import SpectralPeak, spectral_peaks
+from pig_exudyn.errors import ConfigError
+from pig_exudyn.results.summary import CaseSummary
+
+PAPER_VALUES = "reference/paper_values.yaml"  #: package data file of the paper's numbers
+
+
+@dataclass(frozen=True)
+class PaperValue:
+    """One number (or band) the paper quotes for one of its cases."""
+
+    id: str
+    velocity: float          #: [m/s]
+    com: str                 #: "front", "middle" or "rear"
+    quantity: str            #: a key of :data:`pig_exudyn.analysis.case_analysis.QUANTITY_BY_KEY`
+    measure: str
+    unit: str
+    where: str               #: section and figure
+    text: str                #: the paper's words
+    value: float | None = None
+    frequency_hz: float | None = None
+    low_hz: float | None = None
+    high_hz: float | None = None
+    event: str = "record"
+    rank: int = 1
+    of: int = 1
+    note: str = ""
+
+
+def load_paper_values() -> list[PaperValue]:
+    """The paper's numbers shipped as package data (``reference/paper_values.yaml``)."""
+    text = resources.files("pig_exudyn").joinpath(PAPER_VALUES).read_text(encoding="utf-8")
+    numeric = ("velocity", "value", "frequency_hz", "low_hz", "high_hz")
+    # PyYAML reads 7.01e4 (no exponent sign) as a string: convert the numbers deliberately
+    return [PaperValue(**{k: float(v) if k in numeric else v for k, v in entry.items()})
+            for entry in yaml.safe_load(text)["values"]]
+
+
+def paper_values_for(entry: CaseSummary, values: Sequence[PaperValue]) -> list[PaperValue]:
+    """The paper values whose case matches ``entry`` (by drive.velocity and body.com_offset)."""
+    velocity, offset = entry.parameter("drive.velocity"), entry.parameter("body.com_offset")
+    if velocity is None or offset is None:
+        return []
+    position = com_position(offset)
+    return [v for v in values if math.isclose(v.velocity, velocity, rel_tol=1e-3) and v.com == position]
+
+
+@dataclass(frozen=True)
+class PaperComparison:
+    """One paper number beside ours at step resolution and at the paper's output rate."""
+
+    value: PaperValue
+    what: str
+    unit: str
+    paper: float
+    step: float
+    paper_rate: float
+
+    @staticmethod
+    def relative(ours: float, paper: float) -> float:
+        return (ours - paper) / abs(paper) if paper and math.isfinite(ours) else math.nan
+
+
+def _spectral_measure(pv: PaperValue, sa: SignalAnalysis, options: ReportOptions) -> tuple[float, float]:
+    """(frequency [Hz], value) of the spectral peak a paper value refers to."""
+    kind = "amplitude" if pv.measure.startswith("amplitude") else "psd"
+    freq, vals = ((sa.spectrum.frequency_hz, sa.spectrum.amplitude) if kind == "amplitude"
+                  else (sa.psd.frequency_hz, sa.psd.density))
+    if pv.measure.endswith("_peaks"):
+        found = spectral_peaks(freq, vals, pv.of, min_separation_hz=options.peak_separation_hz)
+        peak = found[pv.rank - 1] if len(found) >= pv.rank else SpectralPeak(math.nan, math.nan)
+    else:
+        peak = sa.amplitude_peak if kind == "amplitude" else sa.psd_peak
+    return peak.frequency_hz, peak.value
+
+
+def measured_values(pv: PaperValue, sa: SignalAnalysis, options: ReportOptions) -> list[tuple[str, str, float, float]]:
+    """(what, unit, paper value, our value) rows for one paper value and one signal analysis."""
+    m = pv.measure
+    if m in ("peak_abs", "max", "min"):
+        event = sa.events.get(pv.event)
+        ours = math.nan if event is None else {"peak_abs": event.peak_abs, "max": event.max_value,
+                                               "min": event.min_value}[m]
+        label = {"peak_abs": "peak |x|", "max": "maximum", "min": "minimum"}[m]
+        return [(f"{label}, {pv.event}", pv.unit, pv.value, ours)]
+    if m == "fundamental":
+        return [("fundamental frequency", "Hz", pv.frequency_hz, sa.fundamental_hz)]
+    if m in ("amplitude_peak", "psd_peak", "amplitude_peaks", "psd_peaks"):
+        f, v = _spectral_measure(pv, sa, options)
+        kind = "amplitude" if m.startswith("amplitude") else "PSD"
+        rank = f" #{pv.rank} of {pv.of}" if m.endswith("_peaks") else ""
+        return [(f"{kind} peak{rank}: frequency", "Hz", pv.frequency_hz, f),
+                (f"{kind} peak{rank}: value", pv.unit, pv.value, v)]
+    if m in ("amplitude_band", "psd_band"):
+        band = sa.amplitude_band if m == "amplitude_band" else sa.psd_band
+        kind = "amplitude" if m == "amplitude_band" else "PSD"
+        return [(f"{kind} band: low edge", "Hz", pv.low_hz, band.low_hz),
+                (f"{kind} band: high edge", "Hz", pv.high_hz, band.high_hz)]
+    raise ConfigError(f"unknown measure {m!r} in paper value {pv.id}", source=PAPER_VALUES)
+
+
+def compare_with_paper(case: CaseAnalysis, values: Sequence[PaperValue],
+                       options: ReportOptions) -> list[PaperComparison]:
+    """Every paper value matching this case, beside our value at both samplings."""
+    rows = []
+    for pv in paper_values_for(case.entry, values):
+        step = measured_values(pv, case.step[pv.quantity], options)
+        coarse = measured_values(pv, case.paper_rate[pv.quantity], options)
+        for (what, unit, paper, ours), (_, _, _, ours_coarse) in zip(step, coarse):
+            if pv.measure == "peak_abs" and pv.event == "record":  # the summary's number, not a re-read one
+                ours = summary_peak(case, pv.quantity, ours)
+            rows.append(PaperComparison(pv, what, unit, paper, ours, ours_coarse))
+    return rows

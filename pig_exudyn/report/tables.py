@@ -1,0 +1,255 @@
+"""The report's tables and its one number formatter.
+
+A :class:`Table` holds raw values; the templates format every cell with :func:`format_value`
+(4 significant digits, whole numbers without exponent, percentages signed, missing values as a
+dash). The builders take the typed summary (:mod:`pig_exudyn.results.summary`) and the analyses of
+:mod:`pig_exudyn.analysis`.
+"""
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+from dataclasses import dataclass
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+
+from pig_exudyn.analysis.case_analysis import CaseAnalysis, ReportOptions, summary_peak
+from pig_exudyn.analysis.claims import ClaimResult
+from pig_exudyn.analysis.comparison import COMPARE_PEAKS, COMPARE_QUANTITIES, Comparison
+from pig_exudyn.analysis.metrics import PEAK_METRICS
+from pig_exudyn.analysis.paper_values import PaperComparison
+from pig_exudyn.analysis.signals import EnergyBand
+from pig_exudyn.results.layout import SUMMARY_FILE
+from pig_exudyn.results.summary import CaseSummary, StudySummary
+
+# ---------------------------------------------------------------- cells
+
+
+class Percent(float):
+    """A relative value [-] shown as a signed percentage."""
+
+
+@dataclass
+class Table:
+    """A table of raw values; the templates format them (see :func:`format_value`)."""
+
+    title: str
+    columns: list[str]
+    rows: list[list[Any]]
+    note: str = ""
+
+
+def format_value(value: Any, digits: int = 4, *, whole: bool = True) -> str:
+    """Text of a number (or any cell value): the one number format of the reports.
+
+    Parameters
+    ----------
+    value : any
+        None and non-finite numbers become a dash, booleans "yes"/"no", a :class:`Percent` a
+        signed percentage (3 significant digits), integers their digits; other values ``str()``.
+    digits : int
+        Significant digits of a float.
+    whole : bool
+        Show a whole-valued float in [1, 1e7) as an integer (20000 Hz, not 2e+04).
+    """
+    if value is None:
+        return "—"
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    if isinstance(value, Percent):
+        return "—" if not math.isfinite(value) else f"{100 * value:+.3g} %"
+    if isinstance(value, (int, np.integer)):
+        return str(int(value))
+    if isinstance(value, (float, np.floating)):
+        if not math.isfinite(value):
+            return "—"
+        rounded = round(value)
+        if whole and 1.0 <= abs(value) < 1e7 and abs(value - rounded) <= 1e-9 * abs(value):
+            return str(rounded)
+        return "0" if value == 0 else f"{value:.{digits}g}"
+    return str(value)
+
+
+def _range_text(low: float, high: float) -> str:
+    """"low–high" in 4 significant digits (a dash if the range is unknown)."""
+    if not (math.isfinite(low) and math.isfinite(high)):
+        return "—"
+    return f"{format_value(low, whole=False)}–{format_value(high, whole=False)}"
+
+
+def _band_text(band: EnergyBand) -> str:
+    return _range_text(band.low_hz, band.high_hz)
+
+
+def _param(value: Any) -> Any:
+    """A resolved parameter value: floats to 6 significant digits, other values as they are."""
+    return format_value(value, 6, whole=False) if isinstance(value, float) else value
+
+
+def _list_text(values: Sequence[float]) -> str:
+    return ", ".join(format_value(v, 3, whole=False) for v in values)
+
+
+def _unit(key: str) -> str:
+    from pig_exudyn.config.specs import PARAMETER_SPECS  # pint is loaded only here
+
+    spec = PARAMETER_SPECS.get(key)
+    return spec.unit if spec is not None else ""
+
+
+# ---------------------------------------------------------------- header
+
+
+def header_tables(summary: StudySummary, study: Mapping[str, Any], configs: Mapping[str, Mapping]) -> list[Table]:
+    """Study, versions, resolved parameters with sources, solver settings."""
+    s = summary
+    info = Table("Study", ["item", "value"], [
+        ["study", s.study], ["description", s.description], ["parameter set", s.parameter_set],
+        ["config hash", s.config_hash], ["created", s.created], ["wall time [s]", s.wall_time_s],
+        *[[f"version {k}", v] for k, v in s.versions.items()],
+        ["compare keys", ", ".join(s.compare or study.get("compare") or []) or None]])
+    return [info, *parameter_tables(configs), solver_table(s.cases)]
+
+
+def parameter_tables(configs: Mapping[str, Mapping[str, Mapping]]) -> list[Table]:
+    """Common resolved parameters (value, unit, source) and the ones that differ between cases."""
+    names = [n for n, c in configs.items() if c]
+    if not names:
+        return []
+    keys = sorted(set().union(*(configs[n] for n in names)))
+    common, varying = [], []
+    for key in keys:
+        items = [configs[n].get(key, {}) for n in names]
+        if all(json.dumps(i, sort_keys=True) == json.dumps(items[0], sort_keys=True) for i in items):
+            common.append([key, _param(items[0].get("value")), _unit(key), items[0].get("source")])
+        else:
+            varying.extend([key, n, _param(i.get("value")), _unit(key), i.get("source")] for n, i in zip(names, items))
+    tables = [Table("Resolved parameters (common to all cases, SI)", ["key", "value", "unit", "source"], common)]
+    if varying:
+        tables.append(Table("Parameters that differ between cases (SI)", ["key", "case", "value", "unit", "source"],
+                            varying))
+    return tables
+
+
+def solver_table(cases: Sequence[CaseSummary]) -> Table:
+    names = sorted({k for c in cases for k in (c.solver or {})})
+    return Table("Solver settings", ["case", *names], [[c.name, *[(c.solver or {}).get(k) for k in names]]
+                                                        for c in cases])
+
+
+# ---------------------------------------------------------------- cases
+
+#: summary keys of the overview and run tables, with their units
+RUN_KEYS = (("status", ""), ("wall_time_s", "s"), ("steps", ""), ("newton_iterations", ""), ("jacobian_updates", ""),
+            ("rejected_steps", ""), ("energy_balance_residual", "-"), ("front_disc_weld_time_s", "s"),
+            ("rear_disc_weld_time_s", "s"), ("steady_drive_force_n", "N"), ("steady_friction_force_n", "N"),
+            *((m.key, m.unit) for m in PEAK_METRICS))
+
+
+def overview_table(cases: Sequence[CaseSummary]) -> Table:
+    """One row per case: velocity, centre of mass, status, the summary's peaks and run counters."""
+    columns = ["case", "drive.velocity [m/s]", "body.com_offset [m]", *(f"{k} [{u}]" if u else k for k, u in RUN_KEYS)]
+    rows = [[c.name, c.parameter("drive.velocity"), c.parameter("body.com_offset"), *(c.value(k) for k, _ in RUN_KEYS)]
+            for c in cases]
+    return Table(f"Cases (values from {SUMMARY_FILE})", columns, rows)
+
+
+def run_table(entry: CaseSummary) -> Table:
+    return Table("Run", ["item", "value", "unit"], [[k, entry.value(k), u] for k, u in RUN_KEYS])
+
+
+def peak_table(case: CaseAnalysis, rate_hz: float) -> Table:
+    """Max / min and their times per quantity and event, |peak| at step resolution and at the paper's rate."""
+    rows = []
+    for key, sa in case.step.items():
+        coarse = case.paper_rate[key]
+        for name, ev in sa.events.items():
+            peak = summary_peak(case, key, ev.peak_abs) if name == "record" else ev.peak_abs
+            other = coarse.events.get(name)
+            rows.append([key, sa.quantity.unit, name, _range_text(ev.start_s, ev.end_s), ev.max_value, ev.max_time_s,
+                         ev.min_value, ev.min_time_s, peak, other.peak_abs if other else None])
+    note = (f"Step resolution: every solver step ({case.step['axial_com'].spectrum.sample_rate_hz:.6g} Hz). "
+            f"Last column: the same signal read at the paper's output rate ({rate_hz:g} Hz, no filtering), which can "
+            f"miss the ~0.2 ms weld spike. 'record' |peak| is the summary's value. Pitch at the front mark = pitch at "
+            f"the centre of mass (rigid body).")
+    return Table("Peaks", ["quantity", "unit", "event", "window [s]", "max", "t max [s]", "min", "t min [s]", "|peak|",
+                           f"|peak| @ {rate_hz:g} Hz"], rows, note)
+
+
+def spectral_table(case: CaseAnalysis, options: ReportOptions) -> Table:
+    rows = []
+    for key in case.step:
+        for sa in (case.step[key], case.paper_rate[key]):
+            sp, ps = sa.spectrum, sa.psd
+            rows.append([key, sa.sampling, sp.sample_rate_hz, sp.resolution_hz, sa.fundamental_hz,
+                         sa.amplitude_peak.frequency_hz, sa.amplitude_peak.value, sp.unit,
+                         _band_text(sa.amplitude_band), ps.resolution_hz, sa.psd_peak.frequency_hz, sa.psd_peak.value,
+                         ps.unit, _band_text(sa.psd_band)])
+    note = (f"Amplitude spectrum: single-sided FFT of the whole record, mean removed, {options.spectrum_window} "
+            f"window. PSD: scipy.signal.welch, {options.psd_window} window, {options.psd_segment_s:g} s segments, "
+            f"{options.psd_overlap:.0%} overlap. Bands: the {options.band_method} band holding "
+            f"{options.energy_share:.0%} of the energy (squared amplitudes / PSD). Fundamental: lowest spectral peak "
+            f"reaching {options.fundamental_rel_height:.0%} of the maximum amplitude.")
+    return Table("Spectra", ["quantity", "sampling", "fs [Hz]", "Δf amp [Hz]", "fundamental [Hz]", "amp peak f [Hz]",
+                             "amp peak", "amp unit", "amp band [Hz]", "Δf PSD [Hz]", "PSD peak f [Hz]", "PSD peak",
+                             "PSD unit", "PSD band [Hz]"], rows, note)
+
+
+def paper_table(rows: Sequence[PaperComparison], rate_hz: float) -> Table:
+    body = [[r.value.where, r.value.quantity, r.what, r.unit, r.paper, r.step, Percent(r.relative(r.step, r.paper)),
+             r.paper_rate, Percent(r.relative(r.paper_rate, r.paper)), r.value.note] for r in rows]
+    columns = ["where", "quantity", "what", "unit", "paper", "ours (step)", "diff (step)", f"ours @ {rate_hz:g} Hz",
+               f"diff @ {rate_hz:g} Hz", "note"]
+    return Table("Comparison with the paper", columns, body,
+                 "diff = (ours - paper) / |paper|. Case matched by drive.velocity and body.com_offset only.")
+
+
+# ---------------------------------------------------------------- claims, comparison, options
+
+
+def claims_table(claims: Sequence[ClaimResult]) -> Table:
+    return Table("The paper's claims", ["claim", "source", "status", "threshold", "evidence"],
+                 [[c.claim, c.source, c.status, c.threshold, c.evidence] for c in claims])
+
+
+def comparison_tables(comp: Comparison) -> list[Table]:
+    """Peak differences, RMS differences, spectral shifts, convergence orders, recommendation."""
+    keys = list(comp.keys)
+    peaks = Table(f"Compare {', '.join(keys)}: peaks vs reference {comp.reference}",
+                  ["case", *keys, "status", *COMPARE_PEAKS, "wall time [s]", "Newton iterations", "steps"],
+                  [[r.name, *r.settings.values(), r.status,
+                    *(Percent(r.peak_rel_diff.get(m, math.nan)) for m in COMPARE_PEAKS),
+                    r.wall_time_s, r.newton_iterations, r.steps] for r in comp.rows],
+                  "Relative difference of the summary's whole-record peaks, (case - reference) / |reference|.")
+    rms = Table("Compare: time histories vs reference", ["case", *(f"RMS diff {q}" for q in COMPARE_QUANTITIES),
+                                                         *(f"Δf peak {q} [Hz]" for q in COMPARE_QUANTITIES)],
+                [[r.name, *(Percent(r.rms_rel_diff.get(q, math.nan)) for q in COMPARE_QUANTITIES),
+                  *(r.frequency_shift_hz.get(q) for q in COMPARE_QUANTITIES)] for r in comp.rows],
+                "RMS of the difference, interpolated onto the reference's time grid, over the RMS of the reference; "
+                f"Δf: shift of the amplitude-spectrum peak frequency (step resolution; the spectra resolve "
+                f"{comp.resolution_hz:.3g} Hz, so shifts below that are the same bin on a slightly different record).")
+    orders = Table("Compare: observed convergence order", ["ladder", "steps [s]", "metric",
+                                                           "differences of consecutive steps", "order"],
+                   [[o.group, _list_text(o.steps_s), o.metric, _list_text(o.differences), o.order]
+                    for o in comp.orders],
+                   "Least-squares slope of log|f(h_i) - f(h_i+1)| over log(h_i); exact for f = f0 + C h^p with a "
+                   "constant step ratio. RMS metrics: relative RMS difference to the next finer solution.")
+    ranked = sorted((r for r in comp.rows if r.status == "ok"),
+                    key=lambda r: (r.wall_time_s is None, r.wall_time_s or 0))
+    recommend = Table("Compare: recommendation", ["case", *keys, "max |peak diff|", f"within {comp.tolerance:.0%}",
+                                                  "wall time [s]", "Newton iterations", "recommended"],
+                      [[r.name, *r.settings.values(), Percent(r.max_peak_rel_diff),
+                        bool(r.max_peak_rel_diff <= comp.tolerance), r.wall_time_s, r.newton_iterations,
+                        r.name == comp.recommended] for r in ranked],
+                      f"Recommended: the cheapest (wall time) setting within {comp.tolerance:.0%} of the reference on "
+                      f"every peak: {comp.recommended or 'none'}.")
+    return [peaks, rms, *([orders] if comp.orders else []), recommend]
+
+
+def options_table(options: ReportOptions) -> Table:
+    rows = [[f.name, getattr(options, f.name)] for f in dataclasses.fields(options) if f.name != "claims"]
+    rows += [[f"claims.{f.name}", getattr(options.claims, f.name)] for f in dataclasses.fields(options.claims)]
+    return Table("Report options", ["option", "value"], [[k, v if not isinstance(v, tuple) else ", ".join(v)]
+                                                         for k, v in rows])
