@@ -92,6 +92,7 @@ def case_metrics(result: CaseResult) -> CaseMetrics:
     normal_steady = s["normal_force_front_disc_n"][steady] + s["normal_force_rear_disc_n"][steady]
     balance = s["kinetic_energy_j"] + s["potential_energy_j"] + s["dissipated_energy_j"] - s["drive_work_j"]
     flow = max(float(np.max(np.abs(s["drive_work_j"]))), float(np.max(s["dissipated_energy_j"])), 1e-12)
+    energy_recorded = bool(np.all(np.isfinite(balance)))  # output.energy: false leaves the energy columns NaN
     front, rear = (tuple(window) for window in result.steady.pulse_windows_s[:2])
     return CaseMetrics(
         peaks={m.key: m.from_si(peak_abs(s[m.column])) for m in PEAK_METRICS},
@@ -99,7 +100,7 @@ def case_metrics(result: CaseResult) -> CaseMetrics:
         rear_disc_weld_time_s=weld_contact_time(s.time, s["weld_force_rear_disc_n"]),
         predicted_front_weld_window_s=front,
         predicted_rear_weld_window_s=rear,
-        energy_balance_residual=float(np.max(np.abs(balance - balance[0])) / flow),
+        energy_balance_residual=float(np.max(np.abs(balance - balance[0])) / flow) if energy_recorded else None,
         steady_drive_force_n=float(np.mean(s["drive_force_n"][steady])) if steady.any() else None,
         steady_friction_force_n=result.steady.friction_force_n,
         steady_mu_dynamic_normal_force_n=float(mu * np.mean(normal_steady)) if steady.any() else None,

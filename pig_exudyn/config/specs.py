@@ -61,6 +61,7 @@ DRIVE_MODES = ("paper", "velocity", "constant_force")
 LINEAR_SOLVERS = ("sparse", "dense")
 CONTACT_LAWS = ("kelvin", "hunt_crossley", "impact")  #: normal laws of pig_exudyn.model.contact
 FRICTION_LAWS = ("stribeck", "adams")                 #: friction laws of pig_exudyn.model.contact
+CONTACT_EVALUATIONS = ("per_tip", "vectorised")
 
 #: Every dotted key a study may set, with its SI unit and physical range.
 PARAMETER_SPECS: dict[str, ParamSpec] = {
@@ -103,6 +104,7 @@ PARAMETER_SPECS: dict[str, ParamSpec] = {
     "contact.regularization_velocity": _q("m/s", positive=True),
     "contact.stiction_velocity": _q("m/s", positive=True),
     "contact.friction_transition_velocity": _q("m/s", positive=True),
+    "contact.evaluation": ParamSpec("choice", choices=CONTACT_EVALUATIONS),
     "drive.mode": ParamSpec("choice", choices=DRIVE_MODES),
     "drive.velocity": _q("m/s", positive=True),
     "drive.force": _q("N"),
@@ -121,6 +123,7 @@ PARAMETER_SPECS: dict[str, ParamSpec] = {
     "solver.newton_contractivity": _q("", 0.0, 1.0, positive=True),
     "output.solution_file": ParamSpec("bool"),
     "output.solution_write_period": _q("s", 0.0),
+    "output.energy": ParamSpec("bool"),
 }
 
 
@@ -190,6 +193,7 @@ class ContactConfig:
     regularization_velocity: float  #: [m/s] (stribeck)
     stiction_velocity: float        #: [m/s] mu reaches mu_static (adams)
     friction_transition_velocity: float  #: [m/s] mu reaches mu_dynamic (adams)
+    evaluation: str                 #: "per_tip" (a connector per tip) or "vectorised" (all tips in one call)
 
 
 @dataclass(frozen=True)
@@ -224,6 +228,7 @@ class SolverConfig:
 class OutputConfig:
     solution_file: bool            #: write an Exudyn solution file (binary) for the viewer
     solution_write_period: float   #: [s], 0 = every step
+    energy: bool                   #: record the energy sensors and form the energy balance
 
 
 @dataclass(frozen=True)

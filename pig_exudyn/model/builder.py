@@ -12,6 +12,10 @@ Each disc has ``n`` segments (paper Sec. 2, Fig. 2). Segment i at angle phi_i ca
 * a circumferential Kelvin element (k2, c2) between the centres of mass of rod i and rod i+1, closing
   the ring (paper Eqs. 1-4, 8).
 
+The tip contact (``contact.evaluation``) is either a Cartesian spring-damper per tip whose Python
+user function is the contact law (``per_tip``), or one generic item over all rod nodes that
+evaluates the law on every tip in one call (``vectorised``, :mod:`pig_exudyn.model.contact_vectorised`).
+
 :func:`build_pig_system` returns a fresh system and the handles of everything a solver, a sensor
 reader or a viewer needs; it never solves.
 """
@@ -27,6 +31,7 @@ from exudyn.rigidBodyUtilities import RigidBodyInertia
 
 from pig_exudyn.config.specs import PigConfig
 from pig_exudyn.model.contact import ContactLaw
+from pig_exudyn.model.contact_vectorised import TipContactElement, add_vectorised_contact
 from pig_exudyn.model.drive import DriveLaw
 from pig_exudyn.model.sensors import add_sensors
 
@@ -43,7 +48,7 @@ class Segment:
     rod: int
     radial_spring: int
     axial_spring: int
-    contact: int
+    contact: int                #: per-tip contact connector (-1 with the vectorised contact)
     contact_law: ContactLaw
     circumferential_spring: int = -1
     ring_neighbour: int = -1  #: index (in PigSystem.segments) of the segment the ring spring ties this one to
@@ -63,7 +68,10 @@ class PigSystem:
     drive_law: DriveLaw
     preload_constraints: list[int]
     sensors: dict[str, int] = field(default_factory=dict)
-    energy_sensors: dict[str, list[int]] = field(default_factory=dict)
+    tip_sensors: dict[str, list[int]] = field(default_factory=dict)     #: tip position/velocity, per segment
+    energy_sensors: dict[str, list[int]] = field(default_factory=dict)  #: empty with ``output.energy: false``
+    tip_contacts: int = -1                   #: the vectorised contact item (-1 with per-tip connectors)
+    tip_contact_element: TipContactElement | None = None
 
     @property
     def bodies(self) -> list[int]:
@@ -114,17 +122,25 @@ def build_pig_system(cfg: PigConfig) -> PigSystem:
     gravity = [0.0, 0.0, -cfg.environment.gravity]
     body, body_node = _add_body(mbs, cfg, gravity)
     segments = []
+    vectorised = cfg.contact.evaluation == "vectorised"
+    shared_law = ContactLaw(cfg) if vectorised else None  # one law object for the one contact call
     for disc, x_plane in (("front", cfg.disc.front_position), ("rear", cfg.disc.rear_position)):
         offset = len(segments)
-        disc_segments = _add_disc(mbs, cfg, body, disc, x_plane, gravity)
+        disc_segments = _add_disc(mbs, cfg, body, disc, x_plane, gravity, shared_law)
         for i, seg in enumerate(disc_segments):
             seg.ring_neighbour = offset + (i + 1) % len(disc_segments)
         segments += disc_segments
     ground = mbs.CreateGround(referencePosition=[0.0, 0.0, 0.0])
-    for seg in segments:
-        seg.contact = _add_tip_contact(mbs, cfg, ground, seg)
+    tip_contacts, element = -1, None
+    if vectorised:
+        rod_nodes = [mbs.GetObject(seg.rod)["nodeNumber"] for seg in segments]
+        tip_contacts, element = add_vectorised_contact(mbs, shared_law, rod_nodes, tip_local_position(cfg))
+    else:
+        for seg in segments:
+            seg.contact = _add_tip_contact(mbs, cfg, ground, seg)
     drive, drive_law, pins = _add_drive_and_pins(mbs, cfg, body_node)
-    system = PigSystem(cfg, sc, mbs, body, body_node, segments, drive, drive_law, pins)
+    system = PigSystem(cfg, sc, mbs, body, body_node, segments, drive, drive_law, pins,
+                       tip_contacts=tip_contacts, tip_contact_element=element)
     add_sensors(system)
     mbs.Assemble()
     return system
@@ -177,8 +193,11 @@ def _block_inertia(cfg: PigConfig) -> RigidBodyInertia:
 
 
 def _add_disc(mbs: exu.MainSystem, cfg: PigConfig, body: int, disc: str, x_plane: float,
-              gravity: list[float]) -> list[Segment]:
-    """Add one disc whose hinge plane lies at global ``x_plane`` (the geometric centre is at x = 0)."""
+              gravity: list[float], shared_law: ContactLaw | None = None) -> list[Segment]:
+    """Add one disc whose hinge plane lies at global ``x_plane`` (the geometric centre is at x = 0).
+
+    Its segments get ``shared_law`` as their contact law, or a law each if it is None.
+    """
     d = cfg.disc
     n = d.segments
     velocity = [cfg.drive.velocity, 0.0, 0.0]
@@ -197,7 +216,7 @@ def _add_disc(mbs: exu.MainSystem, cfg: PigConfig, body: int, disc: str, x_plane
                                   gravity=gravity, nodeType=exu.NodeType.RotationRxyz)
         radial = add_sliding_kelvin(mbs, body, block, hinge, e_r, d.k_radial, d.c_radial)
         axial = add_hinged_kelvin(mbs, block, rod, hinge, e_t, d.k_axial, d.c_axial)
-        segments.append(Segment(disc, angle, block, rod, radial, axial, -1, ContactLaw(cfg)))
+        segments.append(Segment(disc, angle, block, rod, radial, axial, -1, shared_law or ContactLaw(cfg)))
     for i, seg in enumerate(segments):
         neighbour = segments[(i + 1) % n]
         # the rest length is the chord between the rods' centres in the unloaded disc (paper Eq. 1)

@@ -3,9 +3,12 @@
 Sensors are stored internally (``storeInternal=True``) at the solver's output step, which by default
 is every integration step: the weld spike is too narrow to be read from a coarser output.
 
-Besides the kinematic sensors, every body's kinetic energy and position (for its gravity
-potential, which Exudyn's body PotentialEnergy does not include), every spring's potential energy and every damper's relative velocity is recorded, so the energy balance can be
-formed from the forces themselves (see :mod:`pig_exudyn.simulate.extract`).
+Besides the kinematic sensors and every tip's position and velocity (the contact forces are formed
+from them), every body's kinetic energy and position (for its gravity potential, which Exudyn's body
+PotentialEnergy does not include), every spring's potential energy and every damper's relative
+velocity is recorded, so the energy balance can be formed from the forces themselves (see
+:mod:`pig_exudyn.simulate.extract`). Those ~160 energy sensors are left out with
+``output.energy: false`` (sweeps that need only peaks and forces).
 """
 from __future__ import annotations
 
@@ -45,6 +48,12 @@ def add_sensors(system: "PigSystem") -> None:
     )
     segs = system.segments
     tip = system.tip_local_position
+    system.tip_sensors.update(
+        tip_position=[_body_sensor(mbs, s.rod, OV.Position, tip) for s in segs],
+        tip_velocity=[_body_sensor(mbs, s.rod, OV.Velocity, tip) for s in segs],
+    )
+    if not cfg.output.energy:
+        return
     system.energy_sensors.update(
         kinetic=[_body_sensor(mbs, b, OV.KineticEnergy) for b in system.bodies],
         body_position=[_body_sensor(mbs, b, OV.Position) for b in system.bodies],
@@ -55,8 +64,6 @@ def add_sensors(system: "PigSystem") -> None:
         axial_angular_velocity=[_object_sensor(mbs, s.axial_spring, OV.AngularVelocityLocal) for s in segs],
         # body-point sensors: measured ~15 % cheaper per step than the connectors' own outputs
         rod_velocity=[_body_sensor(mbs, s.rod, OV.Velocity) for s in segs],
-        tip_position=[_body_sensor(mbs, s.rod, OV.Position, tip) for s in segs],
-        tip_velocity=[_body_sensor(mbs, s.rod, OV.Velocity, tip) for s in segs],
     )
 
 

@@ -15,6 +15,9 @@ formed independently:
 * drive work: the integral of drive force times body axial velocity.
 
 The integrals use the trapezoidal rule on the step-resolution sensor data.
+
+With ``output.energy: false`` the energy sensors are not recorded: the four energy columns
+(:data:`ENERGY_COLUMNS`) are then present and all NaN, every other column is as usual.
 """
 from __future__ import annotations
 
@@ -24,8 +27,12 @@ import numpy as np
 from scipy.integrate import cumulative_trapezoid
 
 from pig_exudyn.model.builder import PigSystem
+from pig_exudyn.model.contact_vectorised import evaluate_tips
 from pig_exudyn.model.sensors import read_sensor, read_sensor_values
 from pig_exudyn.results.timeseries import TimeSeries, resample_uniform
+
+#: Columns of the energy balance; all NaN when the case ran with ``output.energy: false``.
+ENERGY_COLUMNS = ("kinetic_energy_j", "potential_energy_j", "dissipated_energy_j", "drive_work_j")
 
 
 @dataclass(frozen=True)
@@ -49,24 +56,21 @@ class EnergySeries:
 
 
 def contact_series(system: PigSystem) -> ContactSeries:
-    """Evaluate every tip's contact law on the stored tip positions and velocities."""
+    """Evaluate every tip's contact law on the stored tip positions and velocities (all samples at once)."""
     mbs = system.mbs
-    positions = read_sensor_values(mbs, system.energy_sensors["tip_position"])
-    velocities = read_sensor_values(mbs, system.energy_sensors["tip_velocity"])
+    positions = read_sensor_values(mbs, system.tip_sensors["tip_position"])
+    velocities = read_sensor_values(mbs, system.tip_sensors["tip_velocity"])
     n_samples = positions.shape[1]
     normal = {"front": np.zeros(n_samples), "rear": np.zeros(n_samples)}
     weld = {"front": np.zeros(n_samples), "rear": np.zeros(n_samples)}
     energy = np.zeros(n_samples)
     power = np.zeros(n_samples)
     for k, seg in enumerate(system.segments):
-        evaluate = seg.contact_law.evaluate
-        for j in range(n_samples):
-            p, v = positions[k, j], velocities[k, j]
-            state = evaluate(p[0], p[1], p[2], v[0], v[1], v[2])
-            normal[seg.disc][j] += state.normal_force
-            weld[seg.disc][j] += state.weld_normal_force
-            energy[j] += state.potential_energy
-            power[j] += state.dissipation_power
+        state = evaluate_tips(seg.contact_law, positions[k], velocities[k])
+        normal[seg.disc] += state.normal_force
+        weld[seg.disc] += state.weld_normal_force
+        energy += state.potential_energy
+        power += state.dissipation_power
     return ContactSeries(normal["front"], normal["rear"], weld["front"], weld["rear"], energy, power)
 
 
@@ -110,7 +114,10 @@ def collect_time_series(system: PigSystem) -> TimeSeries:
     front = read_sensor(mbs, s["front_acceleration"])[:, 1:]
     drive_force = -read_sensor(mbs, s["drive_force"])[:, 1]  # the connector reports the reaction on the body
     contact = contact_series(system)
-    energy = energy_series(system, time, drive_force, velocity[:, 0], contact)
+    if system.config.output.energy:
+        energy = energy_series(system, time, drive_force, velocity[:, 0], contact)
+    else:
+        energy = EnergySeries(*(np.full_like(time, np.nan) for _ in ENERGY_COLUMNS))
     columns = {
         "time_s": time,
         "axial_position_m": position[:, 1],

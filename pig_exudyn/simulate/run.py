@@ -10,7 +10,7 @@ import numpy as np
 from pig_exudyn.config.specs import PigConfig
 from pig_exudyn.errors import SimulationError
 from pig_exudyn.results.records import CaseResult
-from pig_exudyn.simulate.extract import collect_time_series
+from pig_exudyn.simulate.extract import ENERGY_COLUMNS, collect_time_series
 from pig_exudyn.simulate.preload import preloaded_system
 from pig_exudyn.simulate.solver import dynamic_settings, solve_dynamic, solver_statistics
 
@@ -40,7 +40,9 @@ def run_case(cfg: PigConfig, name: str = "case", progress: ProgressCallback | No
         raise SimulationError(f"dynamic solve ({cfg.solver.type}) failed: {exc}") from None
     stats = solver_statistics(system.mbs, time.perf_counter() - start)
     series = collect_time_series(system)
-    bad = [column for column, values in series.columns.items() if not np.all(np.isfinite(values))]
+    unrecorded = () if cfg.output.energy else ENERGY_COLUMNS  # NaN by contract
+    bad = [column for column, values in series.columns.items()
+           if column not in unrecorded and not np.all(np.isfinite(values))]
     if bad:
         raise SimulationError(f"non-finite values in {', '.join(bad)}")
     return CaseResult(name, cfg, steady, stats, series)

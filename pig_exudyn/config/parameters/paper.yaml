@@ -50,6 +50,7 @@ parameters:
     regularization_velocity: {value: 1 mm/s, source: "assumption: slip velocity at which regularised Coulomb friction reaches 76 % of its value (tanh)"}
     stiction_velocity: {value: 0.1 m/s, source: "ADAMS View default stiction transition velocity (mu reaches mu_static); used by the adams friction law only"}
     friction_transition_velocity: {value: 1 m/s, source: "ADAMS View default friction transition velocity (mu reaches mu_dynamic); used by the adams friction law only"}
+    evaluation: {value: per_tip, source: "a Python user function per tip, the reference law; vectorised evaluates every tip in one compiled call (pig_exudyn.model.contact_vectorised): same law to round-off, faster (benchmarks/speed.py)"}
   drive:
     mode: {value: paper, source: "Sec. 4.2 / Fig. 5a: force equal to the steady friction plus two triangular pulses at the weld"}
     velocity: {value: 1.5 m/s, source: "Sec. 4.2 (1.5, 2.5, 3.5 m/s studied)"}
@@ -72,3 +73,4 @@ parameters:
   output:
     solution_file: {value: false, source: "off by default: positions of a 1 s case at the default period are ~8 MB"}
     solution_write_period: {value: 2e-4 s, source: "assumption: 5 kHz replay resolves a disc's ~5 ms weld passage at 3.5 m/s with ~15 frames"}
+    energy: {value: true, source: "record the ~160 energy sensors and form the energy balance; false (sweeps) leaves them out, the four energy columns are then NaN and the summary's energy_balance_residual null"}
