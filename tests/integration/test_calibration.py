@@ -13,7 +13,8 @@ import yaml
 
 from pig_exudyn.workflows.calibrate import calibrate, evaluate_point, load_calibration
 from pig_exudyn.cli.modes import MODES_COMMANDS, add_modes_commands
-from pig_exudyn.config.parameter_sets import ParameterSet, available_parameter_sets, load_parameter_set
+from pig_exudyn.config.parameter_sets import (ENVIRONMENT_VARIABLE, ParameterSet, available_parameter_sets,
+                                              load_parameter_set, package_folder)
 from pig_exudyn.config.specs import PARAMETER_SPECS, resolve_config
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.simulate.linearise import compute_modes
@@ -139,6 +140,56 @@ def test_calibrate_command_one_evaluation_per_process(tmp_path):
         run_cli(["calibrate", path, "--out", out, "--jobs", "1", "--parameters-dir", params])
     with pytest.raises(ConfigError, match="--jobs"):
         run_cli(["calibrate", path, "--out", tmp_path / "other", "--jobs", "0"])
+
+
+# ----------------------------------------------------------------------------- where the new set goes
+
+def made_up_result(spec):
+    """A CalibrationResult with invented numbers: for the output paths, not for the fit."""
+    from pig_exudyn.workflows.calibrate import CalibrationResult
+
+    values = {k: v for p in spec.parameters for k, v in p.expand(p.start).items()}
+    n = len(spec.targets)
+    return CalibrationResult(spec, values, [t.value for t in spec.targets], [t.value for t in spec.targets],
+                             [[0.0] * len(spec.parameters)] * n, 1, 0.1, "made up", 0.0)
+
+
+def package_sets() -> dict[str, bytes]:
+    return {p.name: p.read_bytes() for p in package_folder().iterdir()}
+
+
+def test_calibrate_writes_its_set_to_the_user_folder_not_the_package(tmp_path, monkeypatch):
+    from pig_exudyn.workflows.calibrate import check_outputs, write_calibration
+
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.delenv(ENVIRONMENT_VARIABLE, raising=False)
+    spec = load_calibration(synthetic_file(tmp_path, {"heave": 40.0, "tilt": 65.0, "disc": 400.0}, name="user_set"))
+    before = package_sets()
+    path = write_calibration(made_up_result(spec), tmp_path / "report")
+    assert path == tmp_path / "parameters" / "user_set.yaml" and path.is_file()
+    assert package_sets() == before  # nothing written into the installed package
+    assert (tmp_path / "report" / "user_set.yaml").read_text() == path.read_text()
+    loaded = load_parameter_set("user_set")  # loadable by name from this directory
+    assert loaded.path == path and loaded.defined_in["contact.stiffness"] == "user_set"
+    assert resolve_config(loaded).contact.stiffness == pytest.approx(1e5)
+    with pytest.raises(ConfigError, match="package's own parameter folder"):
+        check_outputs(tmp_path / "other", package_folder() / "user_set.yaml", force=True)
+    with pytest.raises(ConfigError, match="package's own parameter folder"):
+        write_calibration(made_up_result(spec), tmp_path / "other", package_folder(), force=True)
+    assert package_sets() == before and not (tmp_path / "other").exists()
+
+
+def test_calibrate_command_defaults_to_the_user_folder(tmp_path, monkeypatch, caplog):
+    import pig_exudyn.workflows.calibrate as workflow
+
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.delenv(ENVIRONMENT_VARIABLE, raising=False)
+    monkeypatch.setattr(workflow, "calibrate", lambda spec, jobs, progress: made_up_result(spec))  # no fit here
+    before = package_sets()
+    assert run_cli(["calibrate", SHIPPED, "--out", tmp_path / "report"]) == 0
+    assert (tmp_path / "parameters" / "paper_table2.yaml").is_file() and package_sets() == before
+    # the shipped set of the same name is found first by name: the command says so
+    assert any("found first" in r.getMessage() and "paper_table2" in r.getMessage() for r in caplog.records)
 
 
 # ----------------------------------------------------------------------------- the shipped calibration

@@ -14,7 +14,10 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import subprocess
+import sys
 import textwrap
+from pathlib import Path
 
 import exudyn as exu
 import exudyn.itemInterface as eii
@@ -29,6 +32,7 @@ from pig_exudyn.config.specs import resolve_config
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.model.builder import add_hinged_kelvin, add_sliding_kelvin, radial_axis, segment_frame
 from pig_exudyn.analysis.modal import ModeSelector, classify_mode, load_table2, match_table2, nodal_diameter
+from pig_exudyn.report.text_reports import modes_markdown
 from pig_exudyn.simulate.linearise import compute_modes, equilibrium_system, linearise
 
 CFG = resolve_config(load_parameter_set("paper"))
@@ -343,6 +347,37 @@ def test_sliding_friction_damps_the_body_modes(paper_modes):
     assert damped and all(0.0 < m.damping_ratio < 1.0 for m in damped)
     heave = next(m for m in paper_modes.modes if m.kind == "heave").frequency_hz
     assert damped[0].frequency_hz == pytest.approx(heave, rel=0.2)
+
+
+# ============================================================================ the Exudyn-free side
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_modal_analysis_imports_no_exudyn():
+    code = "import sys\nimport pig_exudyn.analysis.modal\nassert 'exudyn' not in sys.modules, 'exudyn loaded'\n"
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr[-2000:]
+
+
+def test_table2_data_and_matching_rule():
+    table2 = load_table2()
+    assert table2.frequencies_hz == (1.84e-13, 5.34e-8, 2.75, 38.55, 40.77, 63.55, 67.25, 470.16)
+    assert [m.order for m in table2.modes] == list(range(1, 9))
+    assert table2.modes[4].selector == ModeSelector(("heave", "lateral"), 2)
+    assert "below 0.5 Hz" in table2.matching_rule and "\n" not in table2.matching_rule
+
+
+@pytest.mark.parametrize("folder", ["paper_velocity_modes", "paper_velocity_table2_modes"])
+def test_modes_md_is_rebuilt_from_modes_json(folder):
+    # the template reproduces the committed report from the committed records, character for character
+    result = ROOT / "results" / folder
+    if not (result / "modes.json").exists():
+        pytest.skip(f"no committed results/{folder}")
+    summary = json.loads((result / "modes.json").read_text())
+    text = modes_markdown(summary["study"], summary["cases"], linearisation=summary["linearisation"],
+                          matching_rule=summary["matching_rule"], table2_hz=summary["table2_hz"])
+    assert text == (result / "modes.md").read_text()
 
 
 # ============================================================================ CLI

@@ -58,6 +58,66 @@ def test_validate_with_set(capsys):
     assert "valid" in out
 
 
+@pytest.mark.parametrize("path", SHIPPED, ids=[p.name for p in SHIPPED])
+def test_validate_accepts_every_shipped_yaml(capsys, path):
+    code, out, err = cli(capsys, ["validate", path])
+    assert (code, err) == (0, [])
+    assert out.startswith(f"{path}: valid")
+
+
+def test_validate_recognises_the_calibration_file(capsys):
+    code, out, err = cli(capsys, ["validate", STUDIES / "calibrate_table2.yaml"])
+    assert (code, err) == (0, [])
+    assert "valid calibration 'paper_table2'" in out
+    assert "contact.stiffness, disc.rod_mass, disc.front_position" in out and "6 target(s)" in out
+
+
+def test_validate_checks_a_calibration_file_as_one(capsys, tmp_path):
+    path = write(tmp_path, """\
+        name: bad_fit
+        parameters: paper
+        fit: {disc.rod_mass: {start: 5 g, min: 1 g, max: 9 g, step: 1 g}}
+        targets: [{name: t, frequency: 40 Hz, modes: [heave]}]
+        """)
+    code, out, err = cli(capsys, ["validate", path])
+    assert_one_line_error(code, err, str(path), "fit.disc.rod_mass", "needs start, min, max")
+    code, out, err = cli(capsys, ["validate", STUDIES / "calibrate_table2.yaml", "--set", "body.mass=3 kg"])
+    assert_one_line_error(code, err, "--set", "calibration file")
+
+
+def test_validate_show_prints_every_si_value_with_unit_and_source(capsys):
+    from pig_exudyn.config.specs import PARAMETER_SPECS
+
+    study = STUDIES / "paper_velocity.yaml"
+    code, out, err = cli(capsys, ["validate", study, "--show", "--set", "solver.end_time=0.1 s"])
+    assert (code, err) == (0, [])
+    lines = out.splitlines()
+    assert any(line.startswith("parameter set paper: ") and line.endswith("paper.yaml") for line in lines)
+    titles = [i for i, line in enumerate(lines) if line.startswith("case ")]
+    assert [lines[i] for i in titles] == ["case velocity-1.5m_s", "case velocity-2.5m_s", "case velocity-3.5m_s"]
+    first = lines[titles[0] + 2:titles[1]]  # after the title and the column header
+    rows = {line.split()[0]: line for line in first}
+    assert list(rows) == list(PARAMETER_SPECS)  # one line per key, in the keys' order
+    assert rows["body.mass"].split()[:4] == ["body.mass", "3.14", "kg", "3.14"]
+    assert "parameter set paper: Table 1" in rows["body.mass"]
+    assert rows["disc.k_radial"].split()[:5] == ["disc.k_radial", "50000", "N/m", "50", "N/mm"]  # a unit string, in SI
+    assert rows["drive.velocity"].split()[:3] == ["drive.velocity", "1.5", "m/s"]
+    assert rows["drive.velocity"].endswith(f"{study}: sweep")
+    assert rows["solver.end_time"].split()[1] == "0.1" and rows["solver.end_time"].endswith("--set")
+    assert rows["weld.height"].endswith(f"{study}: set")
+
+
+def test_validate_show_on_a_calibration_file_prints_its_start_point(capsys):
+    path = STUDIES / "calibrate_table2.yaml"
+    code, out, err = cli(capsys, ["validate", path, "--show"])
+    assert (code, err) == (0, [])
+    rows = {line.split()[0]: line for line in out.splitlines() if line.startswith("  ")}
+    assert rows["contact.stiffness"].split()[:3] == ["contact.stiffness", "100000", "N/m"]
+    assert rows["contact.stiffness"].endswith(f"{path}: fit (start value)")
+    assert rows["disc.rear_position"].split()[1] == "-0.08"  # linked to the fitted front position
+    assert rows["body.com_offset"].endswith(f"{path}: set")
+
+
 # ----------------------------------------------------------------- bad input: one line, exit 2
 
 BAD_FILES = [

@@ -223,3 +223,48 @@ def test_binary_file_is_a_config_error(tmp_path):
     error = config_error(path)
     assert error.source == str(path)
     assert "cannot read" in str(error)
+
+
+# ----------------------------------------------------------------- a user's parameter set, value origins
+
+def test_a_users_parameter_set_beside_the_study(tmp_path, monkeypatch):
+    project, elsewhere = tmp_path / "project", tmp_path / "elsewhere"
+    project.mkdir()
+    elsewhere.mkdir()
+    monkeypatch.chdir(elsewhere)  # neither ./parameters nor the environment variable holds it
+    monkeypatch.delenv("PIG_EXUDYN_PARAMETERS", raising=False)
+    write(project, """
+        name: my_tool
+        description: the paper's PIG with our tool's discs
+        base: paper
+        parameters:
+          disc: {rod_mass: {value: 4 g, source: weighed}, rod_length: {value: 22 mm, source: drawing 17-3}}
+    """, name="my_tool.yaml")
+    path = write(project, """
+        name: tool_study
+        parameters: my_tool
+        set: {weld.height: 1 mm}
+        solver: {step: 1e-4 s}
+        sweep: {drive.velocity: [1.5 m/s, 2.5 m/s]}
+    """)
+    study = load_study(path, {"body.mass": "3.5 kg"})
+    assert study.parameter_set.name == "my_tool" and study.parameter_set.path == project / "my_tool.yaml"
+    case = study.cases[0]
+    assert case.config.disc.rod_mass == pytest.approx(0.004) and case.config.disc.rod_length == pytest.approx(0.022)
+    origins = case.origins
+    assert set(origins) == set(case.config.flat())
+    assert (origins["disc.rod_mass"].given, origins["disc.rod_mass"].layer, origins["disc.rod_mass"].source) == \
+        ("4 g", "parameter set my_tool", "weighed")
+    assert origins["weld.length"].layer == "parameter set paper" and origins["weld.length"].source  # Table 1 text
+    assert (origins["weld.height"].given, origins["weld.height"].layer) == ("1 mm", f"{path}: set")
+    assert origins["solver.step"].layer == f"{path}: solver"
+    assert (origins["drive.velocity"].given, origins["drive.velocity"].layer) == ("1.5 m/s", f"{path}: sweep")
+    assert (origins["body.mass"].given, origins["body.mass"].layer) == ("3.5 kg", "--set")
+
+
+def test_an_unknown_set_named_by_a_study_lists_the_study_folder(tmp_path):
+    path = write(tmp_path, "name: x\nparameters: my_tool\n")
+    error = config_error(path)
+    assert error.source == str(path) and error.key == "parameters"
+    assert "unknown parameter set 'my_tool'" in str(error) and str(tmp_path) in str(error).split("searched: ")[1]
+    assert "\n" not in str(error)
