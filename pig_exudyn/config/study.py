@@ -107,7 +107,8 @@ def load_study(path: str | Path, cli_overrides: Mapping[str, Any] | None = None)
     for key in compare:
         if not isinstance(key, str) or key not in PARAMETER_SPECS:
             raise ConfigError("unknown key in compare", source=source, key=str(key))
-    return Study(name, str(data.get("description", "")), parameter_set, {**common, **cli}, tuple(cases), compare, source)
+    return Study(name, str(data.get("description", "")), parameter_set, {**common, **cli}, tuple(cases), compare,
+                 source)
 
 
 def _read_yaml(path: Path) -> dict:
@@ -200,7 +201,8 @@ def _explicit_cases(cases: Any, source: str) -> list[tuple[str, dict[str, Any]]]
             raise ConfigError("each case needs a name", source=source, key=f"cases[{i}]")
         extra = sorted(set(case) - set(CASE_KEYS))
         if extra:
-            raise ConfigError(f"unknown case key; allowed: {', '.join(CASE_KEYS)}", source=source, key=f"cases[{i}].{extra[0]}")
+            raise ConfigError(f"unknown case key; allowed: {', '.join(CASE_KEYS)}", source=source,
+                              key=f"cases[{i}].{extra[0]}")
         name = str(case["name"])
         if not re.fullmatch(r"[A-Za-z0-9_.=-]+", name) or name in (".", "..") or name in seen:
             raise ConfigError(f"{name!r} must be a unique folder name", source=source, key=f"cases[{i}].name")

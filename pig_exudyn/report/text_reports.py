@@ -136,12 +136,13 @@ def resolved_values_table(title: str, config: Any, origins: Mapping[str, Any]) -
     """
     from pig_exudyn.config.specs import PARAMETER_SPECS
 
+    values = config.flat()
     rows = [("key", "SI value", "unit", "given", "from")]
-    for key, value in config.flat().items():
+    for key, value in values.items():
         origin = origins.get(key)
         given = "" if origin is None else _value_text(origin.given)
         where = "" if origin is None else origin.layer + (f": {origin.source}" if origin.source else "")
-        rows.append((key, _value_text(value), PARAMETER_SPECS[key].unit or "-", given, where))
+        rows.append((key, _value_text(value), PARAMETER_SPECS[key].unit_for(values) or "-", given, where))
     widths = [max(len(row[i]) for row in rows) for i in range(4)]
     lines = [title] + ["  " + "  ".join(cell.ljust(width) for cell, width in zip(row[:4], widths)) + "  " + row[4]
                        for row in rows]

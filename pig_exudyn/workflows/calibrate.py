@@ -37,7 +37,7 @@ import yaml
 from pig_exudyn.analysis.metrics import PEAK_METRICS
 from pig_exudyn.analysis.modal import ModeSelector
 from pig_exudyn.config import calibration_spec
-from pig_exudyn.config.calibration_spec import CalibrationSpec, Target
+from pig_exudyn.config.calibration_spec import CalibrationSpec, FitParameter, Target
 from pig_exudyn.config.parameter_sets import package_folder, user_folder
 from pig_exudyn.config.specs import PigConfig
 from pig_exudyn.errors import ConfigError, SimulationError
@@ -121,7 +121,8 @@ def evaluate_point(config: PigConfig, values: dict[str, float], targets: tuple[T
                     from pig_exudyn.analysis.metrics import case_metrics
                     from pig_exudyn.simulate.run import run_case
 
-                    metrics_cache[target.case] = case_metrics(run_case(target.case_config.replace(**values), target.name))
+                    case = run_case(target.case_config.replace(**values), target.name)
+                    metrics_cache[target.case] = case_metrics(case)
                 model.append(float(metrics_cache[target.case].peaks[target.metric]))
         return {"model": model, "frequencies_hz": frequencies, "kinds": kinds}
     except PigError as exc:
@@ -138,7 +139,8 @@ class Evaluator:
         self.history: list[dict[str, Any]] = []
         self._pool = None
         if jobs >= 1:
-            self._pool = cf.ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("spawn"), max_tasks_per_child=1)
+            self._pool = cf.ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("spawn"),
+                                                max_tasks_per_child=1)
 
     def close(self) -> None:
         if self._pool is not None:
@@ -251,9 +253,9 @@ def calibrate(spec: CalibrationSpec, jobs: int = 1, progress: Callable[[str], No
     finally:
         evaluator.close()
     values = point(z)
-    return CalibrationResult(spec, values, start_model.tolist(), final_model.tolist(), sensitivity.tolist(), evaluator.count,
-                             time.perf_counter() - started, f"{solution.status}: {solution.message}", float(solution.cost),
-                             evaluator.history)
+    return CalibrationResult(spec, values, start_model.tolist(), final_model.tolist(), sensitivity.tolist(),
+                             evaluator.count, time.perf_counter() - started, f"{solution.status}: {solution.message}",
+                             float(solution.cost), evaluator.history)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -295,9 +297,8 @@ def parameter_set_document(result: CalibrationResult) -> dict[str, Any]:
 
 
 def calibration_record(result: CalibrationResult, brief: bool = False) -> dict[str, Any]:
-    """JSON/YAML record of a calibration: parameters, residual per target, sensitivities."""
+    """JSON/YAML record of a calibration: parameters, residual per target, sensitivities (``brief``: no history)."""
     spec = result.spec
-    residual_start, residual_final = result.residuals(result.start_model), result.residuals()
     record: dict[str, Any] = {
         "calibration_file": spec.source,
         "base_parameter_set": spec.parameter_set.name,
@@ -306,24 +307,34 @@ def calibration_record(result: CalibrationResult, brief: bool = False) -> dict[s
         "evaluations": result.evaluations,
         "wall_time_s": round(result.wall_time_s, 2),
         "weighted_rms_relative_residual": result.weighted_rms(),
-        "parameters": [{"key": p.key, "unit": p.unit, "start": p.start, "min": p.minimum, "max": p.maximum,
-                        "fitted": result.values[p.key], "links": {k: f for k, f in p.links} or None,
-                        "at_bound": bool(math.isclose(result.values[p.key], p.minimum, rel_tol=1e-6)
-                                         or math.isclose(result.values[p.key], p.maximum, rel_tol=1e-6))}
-                       for p in spec.parameters],
-        "targets": [{"name": t.name, "kind": t.kind, "target": t.value, "unit": t.unit, "weight": t.weight,
-                     "source": t.source, "note": t.note,
-                     "selector": {"modes": list(t.modes), "rank": t.rank} if t.metric is None else None,
-                     "metric": t.metric, "case": dict(t.case) or None,
-                     "model_start": m0, "model_fitted": m1, "residual_start": r0, "residual_fitted": r1}
-                    for t, m0, m1, r0, r1 in zip(spec.targets, result.start_model, result.final_model, residual_start, residual_final)],
+        "parameters": [_parameter_record(p, result.values[p.key]) for p in spec.parameters],
+        "targets": _target_records(result),
         "sensitivity": {"definition": "d ln(model value) / d ln(parameter) at the fitted point (forward differences)",
                         "parameters": [p.key for p in spec.parameters],
-                        "rows": {t.name: [round(v, 6) for v in row] for t, row in zip(spec.targets, result.sensitivity)}},
+                        "rows": {t.name: [round(v, 6) for v in row]
+                                 for t, row in zip(spec.targets, result.sensitivity)}},
     }
     if not brief:
         record["history"] = result.history
     return record
+
+
+def _parameter_record(p: FitParameter, fitted: float) -> dict[str, Any]:
+    at_bound = math.isclose(fitted, p.minimum, rel_tol=1e-6) or math.isclose(fitted, p.maximum, rel_tol=1e-6)
+    return {"key": p.key, "unit": p.unit, "start": p.start, "min": p.minimum, "max": p.maximum, "fitted": fitted,
+            "links": {k: f for k, f in p.links} or None, "at_bound": bool(at_bound)}
+
+
+def _target_records(result: CalibrationResult) -> list[dict[str, Any]]:
+    spec = result.spec
+    rows = zip(spec.targets, result.start_model, result.final_model, result.residuals(result.start_model),
+               result.residuals())
+    return [{"name": t.name, "kind": t.kind, "target": t.value, "unit": t.unit, "weight": t.weight,
+             "source": t.source, "note": t.note,
+             "selector": {"modes": list(t.modes), "rank": t.rank} if t.metric is None else None,
+             "metric": t.metric, "case": dict(t.case) or None,
+             "model_start": m0, "model_fitted": m1, "residual_start": r0, "residual_fitted": r1}
+            for t, m0, m1, r0, r1 in rows]
 
 
 def write_calibration(result: CalibrationResult, out_dir: Path, parameter_dir: Path | None = None, *,
