@@ -62,6 +62,8 @@ LINEAR_SOLVERS = ("sparse", "dense")
 CONTACT_LAWS = ("kelvin", "hunt_crossley", "impact")  #: normal laws of pig_exudyn.model.contact
 FRICTION_LAWS = ("stribeck", "adams")                 #: friction laws of pig_exudyn.model.contact
 CONTACT_EVALUATIONS = ("per_tip", "vectorised")
+DISC_MODELS = ("segments", "ancf_ring")               #: disc models of pig_exudyn.model (builder, ancf_disc)
+DISC_SIDE_MODELS = ("inherit",) + DISC_MODELS         #: per-disc choice; inherit = take disc.model
 
 #: Every dotted key a study may set, with its SI unit and physical range.
 PARAMETER_SPECS: dict[str, ParamSpec] = {
@@ -89,6 +91,15 @@ PARAMETER_SPECS: dict[str, ParamSpec] = {
     "disc.c_axial": _q("N*m*s/rad", 0.0),
     "disc.k_circumferential": _q("N/m", 0.0),
     "disc.c_circumferential": _q("N*s/m", 0.0),
+    "disc.model": ParamSpec("choice", choices=DISC_MODELS),
+    "disc.front.model": ParamSpec("choice", choices=DISC_SIDE_MODELS),
+    "disc.rear.model": ParamSpec("choice", choices=DISC_SIDE_MODELS),
+    "disc.ancf.elements": ParamSpec("int", minimum=3, maximum=256),
+    "disc.ancf.points_per_element": ParamSpec("int", minimum=1, maximum=64),
+    "disc.ancf.youngs_modulus": _q("Pa", positive=True),
+    "disc.ancf.density": _q("kg/m^3", positive=True),
+    "disc.ancf.width": _q("m", positive=True),
+    "disc.ancf.thickness": _q("m", positive=True),
     "contact.tip_radius": _q("m", positive=True),
     "contact.law": ParamSpec("choice", choices=CONTACT_LAWS),
     "contact.stiffness": ParamSpec("quantity", "N/m", 0.0, exclusive_minimum=True,
@@ -175,6 +186,40 @@ class DiscConfig:
     c_axial: float            #: [N m s/rad] c3
     k_circumferential: float  #: [N/m] k2
     c_circumferential: float  #: [N s/m] c2
+    model: str                #: "segments" (paper Sec. 2) or "ancf_ring" (pig_exudyn.model.ancf_disc), both discs
+    front: "DiscSideConfig"   #: per-disc override of ``model``
+    rear: "DiscSideConfig"
+    ancf: "AncfRingConfig"    #: the ANCF ring (used by discs whose model is ancf_ring)
+
+    def model_of(self, disc: str) -> str:
+        """The model of disc ``"front"`` or ``"rear"``: its own ``model`` unless that is ``inherit``."""
+        own = getattr(self, disc).model
+        return self.model if own == "inherit" else own
+
+
+@dataclass(frozen=True)
+class DiscSideConfig:
+    model: str  #: "inherit" (take disc.model), "segments" or "ancf_ring"
+
+
+@dataclass(frozen=True)
+class AncfRingConfig:
+    """The sealing disc's rim as a closed ring of 3D ANCF cable elements (pig_exudyn.model.ancf_disc)."""
+
+    elements: int              #: cable elements around the ring
+    points_per_element: int    #: contact (and suspension) points per element, its first node included
+    youngs_modulus: float      #: [Pa] E of the rim material
+    density: float             #: [kg/m^3]
+    width: float               #: [m] axial extent of the rim section
+    thickness: float           #: [m] radial extent of the rim section
+
+    def radius(self, pipe_radius: float, interference: float, tip_radius: float) -> float:
+        """Centreline radius [m] of the free ring: its contact spheres reach the bore plus the interference."""
+        return pipe_radius + interference - tip_radius
+
+    def point_spacing(self, ring_radius: float) -> float:
+        """Arc length [m] between neighbouring contact points of a ring of centreline radius ``ring_radius``."""
+        return 2.0 * math.pi * ring_radius / (self.elements * self.points_per_element)
 
 
 @dataclass(frozen=True)
@@ -251,9 +296,8 @@ class PigConfig:
         return self.pipe.radius + self.disc.interference - self.contact.tip_radius - self.disc.rod_length
 
     def flat(self) -> dict[str, Any]:
-        """Dotted key -> SI value."""
-        return {f"{section}.{name}": value
-                for section, fields in dataclasses.asdict(self).items() for name, value in fields.items()}
+        """Dotted key -> SI value (sub-sections such as ``disc.ancf`` give three-part keys)."""
+        return dict(_flatten(dataclasses.asdict(self)))
 
     def config_hash(self) -> str:
         """Short SHA-256 of the resolved values, to trace a result to its configuration."""
@@ -273,6 +317,8 @@ class PigConfig:
 _SECTIONS = {"body": BodyConfig, "pipe": PipeConfig, "weld": WeldConfig, "disc": DiscConfig,
              "contact": ContactConfig, "drive": DriveConfig, "environment": EnvironmentConfig,
              "solver": SolverConfig, "output": OutputConfig}
+#: Sub-sections of a section (keys ``section.sub.field``).
+_SUBSECTIONS = {DiscConfig: {"front": DiscSideConfig, "rear": DiscSideConfig, "ancf": AncfRingConfig}}
 
 
 # ---------------------------------------------------------------- resolution
@@ -368,13 +414,37 @@ def _check_range(key: str, spec: ParamSpec, number: float, raw: Any, source: str
         raise ConfigError(f"{raw!r} is out of range; must be <= {spec.maximum:g}{unit}", source=source, key=key)
 
 
+def _flatten(mapping: Mapping[str, Any], prefix: str = ""):
+    """(dotted key, value) pairs of a nested mapping, in its order."""
+    for name, value in mapping.items():
+        if isinstance(value, Mapping):
+            yield from _flatten(value, f"{prefix}{name}.")
+        else:
+            yield f"{prefix}{name}", value
+
+
+def _section(cls: type, fields: dict[str, Any]) -> Any:
+    """One section's dataclass from its fields; ``sub.field`` names fill a sub-section (``disc.ancf``)."""
+    plain: dict[str, Any] = {}
+    nested: dict[str, dict[str, Any]] = {}
+    for name, value in fields.items():
+        head, dot, rest = name.partition(".")
+        if dot:
+            nested.setdefault(head, {})[rest] = value
+        else:
+            plain[name] = value
+    for head, sub_fields in nested.items():
+        plain[head] = _SUBSECTIONS[cls][head](**sub_fields)
+    return cls(**plain)
+
+
 def _build_config(values: dict[str, Any], *, source: str | None,
                   origins: Mapping[str, str | None] | None = None) -> PigConfig:
     sections: dict[str, dict[str, Any]] = {name: {} for name in _SECTIONS}
     for key, value in values.items():
         section, field = key.split(".", 1)
         sections[section][field] = value
-    config = PigConfig(**{name: cls(**sections[name]) for name, cls in _SECTIONS.items()})
+    config = PigConfig(**{name: _section(cls, sections[name]) for name, cls in _SECTIONS.items()})
     _check_cross_fields(config, origins or {})
     return config
 
@@ -399,6 +469,7 @@ def _check_cross_fields(cfg: PigConfig, origins: Mapping[str, str | None]) -> No
     if cfg.contact.stiction_velocity >= cfg.contact.friction_transition_velocity:
         fail("contact.stiction_velocity", f"{cfg.contact.stiction_velocity:g} m/s is out of range; must be smaller than "
              f"contact.friction_transition_velocity {cfg.contact.friction_transition_velocity:g} m/s")
+    _check_ancf_ring(cfg, fail)
     if cfg.contact.mu_dynamic > cfg.contact.mu_static:
         fail("contact.mu_dynamic", f"{cfg.contact.mu_dynamic:g} is out of range; must not exceed contact.mu_static {cfg.contact.mu_static:g}")
     if cfg.disc.front_position <= cfg.disc.rear_position:
@@ -407,6 +478,20 @@ def _check_cross_fields(cfg: PigConfig, origins: Mapping[str, str | None]) -> No
         fail("solver.step", f"{cfg.solver.step:g} s is out of range; must be smaller than solver.end_time {cfg.solver.end_time:g} s")
     if 0 < cfg.solver.output_step < cfg.solver.step:
         fail("solver.output_step", f"{cfg.solver.output_step:g} s is out of range; must be 0 (every step) or >= solver.step")
+
+
+def _check_ancf_ring(cfg: PigConfig, fail) -> None:
+    """A ring disc's contact points must lie closer than the bead is long, or a bead could sit between two."""
+    if "ancf_ring" not in (cfg.disc.model_of("front"), cfg.disc.model_of("rear")):
+        return
+    ring = cfg.disc.ancf
+    spacing = ring.point_spacing(ring.radius(cfg.pipe.radius, cfg.disc.interference, cfg.contact.tip_radius))
+    if spacing > cfg.weld.length:
+        needed = math.ceil(2.0 * math.pi * ring.radius(cfg.pipe.radius, cfg.disc.interference, cfg.contact.tip_radius)
+                           / cfg.weld.length)
+        fail("disc.ancf.elements", f"{ring.elements} elements x {ring.points_per_element} points "
+             f"(disc.ancf.points_per_element) put the ring's contact points {spacing * 1e3:.3g} mm apart, more than "
+             f"the {cfg.weld.length * 1e3:g} mm bead (weld.length); use elements x points_per_element >= {needed}")
 
 
 def _unknown_key_message(key: str) -> str:

@@ -35,6 +35,15 @@ parameters:
     c_axial: {value: 0.01 N*mm*s/deg, source: "assumption: Table 1 prints 0.01 N*s/deg, which is a torque damping only as N*mm*s/deg"}
     k_circumferential: {value: 50 N/mm, source: "Table 1 (circumferential spring stiffness k2)"}
     c_circumferential: {value: 0.01 N*s/mm, source: "Table 1 (circumferential spring damping c2)"}
+    model: {value: segments, source: "Sec. 2 and 4.1: the paper's disc of eight mass-block/rod segments; ancf_ring models the rim as a flexible ANCF ring (pig_exudyn.model.ancf_disc)"}
+    front.model: {value: inherit, source: "the front disc takes disc.model (segments or ancf_ring mix the two models)"}
+    rear.model: {value: inherit, source: "the rear disc takes disc.model"}
+    ancf.elements: {value: 16, source: "assumption: 16 cubic cable elements put the ring's lowest in-plane and out-of-plane bending frequencies within 0.2 % of the analytic ones (tests/integration/test_ancf_ring.py)"}
+    ancf.points_per_element: {value: 4, source: "assumption: 4 contact points per element (its first node included): 64 points 7.1 mm apart on the rim at 16 elements, closer than the 10 mm bead, which a coarser mesh is refused for"}
+    ancf.youngs_modulus: {value: 40 MPa, source: "assumption: cast polyurethane of a sealing disc, Shore ~85A (E ~ 30-50 MPa), the value this set's contact stiffness assumes"}
+    ancf.density: {value: 1200 kg/m^3, source: "assumption: cast polyurethane elastomer, 1.1-1.25 g/cm^3; the ring then weighs 37 g, about the eight rods' 40 g (the blocks' mass has no counterpart)"}
+    ancf.width: {value: 8.2 mm, source: "assumption: a square rim section, because the 3D cable has one bending stiffness for both planes (a real lip, axially thinner than it is tall, bends differently in the two); side chosen so the ring's hoop stiffness E*A = 2.7 kN equals what k2 gives a uniformly compressed 8-segment disc, E*A = 2 n k2 sin^2(pi/n) R / pi at R = 72.5 mm (pig_exudyn.model.ancf_disc)"}
+    ancf.thickness: {value: 8.2 mm, source: "assumption: radial side of the square rim section (see ancf.width)"}
   contact:
     tip_radius: {value: 3 mm, source: "assumption: rounded lip edge"}
     law: {value: kelvin, source: "assumption: linear spring-damper penalty (its damping switches on at full strength at touch-down; hunt_crossley and impact ramp it in)"}
