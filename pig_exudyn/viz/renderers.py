@@ -17,6 +17,7 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Circle
 
 from pig_exudyn.geometry import WeldBead
+from pig_exudyn.results.layout import TIMESERIES_FILE
 from pig_exudyn.results.timeseries import TimeSeries
 from pig_exudyn.viz.frames import FrameGeometry, exaggerate, geometry_from_points, point_positions
 from pig_exudyn.viz.replay import ReplayCase, pipe_extent
@@ -197,7 +198,7 @@ def matplotlib_frames(case: ReplayCase, times: np.ndarray, options: AnimationOpt
 
     The acceleration trace reads the case's timeseries.csv when there is one.
     """
-    csv = case.folder / "timeseries.csv"
+    csv = case.folder / TIMESERIES_FILE
     series = TimeSeries.from_csv(csv) if csv.is_file() else None
     renderer = MatplotlibRenderer(case, options, series, (float(times[0]), float(times[-1])))
     try:

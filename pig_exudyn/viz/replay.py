@@ -22,14 +22,12 @@ import numpy as np
 from pig_exudyn.config.parameter_sets import load_parameter_set
 from pig_exudyn.config.specs import PARAMETER_SPECS, PigConfig, resolve_config
 from pig_exudyn.errors import ConfigError
+from pig_exudyn.results.layout import CONFIG_FILE, SOLUTION_FILE, SUMMARY_FILE
+from pig_exudyn.results.summary import read_study_summary
 from pig_exudyn.viz.display import NO_DISPLAY_HINT, display_problem
 from pig_exudyn.viz.exudyn_graphics import add_graphics, configure_visualization
 
 log = logging.getLogger("pig_exudyn")
-
-CONFIG_FILE = "config.json"
-SOLUTION_FILE = "solution.sol"   # same name as runner.SOLUTION_FILE (runner imports exudyn at import)
-SUMMARY_FILE = "summary.json"    # in the study folder, one level up
 
 #: largest difference [m or rad] between the file's first row and the rebuilt preloaded state
 INITIAL_STATE_TOLERANCE = 1e-9
@@ -227,15 +225,12 @@ def _case_names(study_folder: Path) -> list[str]:
 
 
 def _summary_entry(case_folder: Path) -> dict[str, Any] | None:
-    path = case_folder.parent / SUMMARY_FILE
+    """The case's entry of the study's summary.json (as written), None if there is none or it is unreadable."""
     try:
-        summary = json.loads(path.read_text())
-    except (OSError, ValueError):
+        entry = read_study_summary(case_folder.parent).case(case_folder.name)
+    except ConfigError:
         return None
-    for entry in summary.get("cases", []):
-        if entry.get("name") == case_folder.name:
-            return entry
-    return None
+    return entry.to_dict() if entry is not None else None
 
 
 # ---------------------------------------------------------------- the viewer

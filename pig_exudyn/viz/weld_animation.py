@@ -32,6 +32,7 @@ from typing import Sequence
 import numpy as np
 
 from pig_exudyn.errors import ConfigError
+from pig_exudyn.results.layout import ANIMATION_STEM
 from pig_exudyn.viz.encoders import open_writer, writer_abort
 from pig_exudyn.viz.exudyn_renderer import exudyn_frames
 from pig_exudyn.viz.frames import DISCS, default_time_window, frame_times
@@ -161,7 +162,7 @@ def animate_case(case_dir: Path, out: Path | None = None, options: AnimationOpti
     if suffix in FORMATS and suffix != options.fmt:
         raise ConfigError(f"{str(out)!r} does not end in .{options.fmt}", key="--out")
     case = load_case(case_dir)
-    out = Path(out) if out is not None else case.folder / f"animation.{options.fmt}"
+    out = Path(out) if out is not None else case.folder / f"{ANIMATION_STEM}.{options.fmt}"
     out.parent.mkdir(parents=True, exist_ok=True)
     times, slowmo = resolve_times(case, options)
     writer = open_writer(out, options)
