@@ -21,6 +21,7 @@ from typing import Any, Iterable, Sequence
 from pig_exudyn.config.study import Study
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.results.files import write_json_atomic, write_text_atomic
+from pig_exudyn.results.layout import MODE_ANIMATION_INDEX_JSON, MODE_ANIMATION_INDEX_MD
 from pig_exudyn.simulate.linearise import LINEARISATION
 from pig_exudyn.simulate.mode_shapes import ModeShapes, compute_mode_shapes
 from pig_exudyn.viz.encoders import ffmpeg_executable
@@ -28,8 +29,8 @@ from pig_exudyn.viz.mode_animation import ModeAnimationOptions, render_mode, sec
 
 log = logging.getLogger("pig_exudyn")
 
-INDEX_MD = "modes_animation.md"
-INDEX_JSON = "modes_animation.json"
+INDEX_MD = MODE_ANIMATION_INDEX_MD      #: the folder's index of mode animations (name from results.layout)
+INDEX_JSON = MODE_ANIMATION_INDEX_JSON  #: its machine-readable twin
 INDEX_TEMPLATE = "modes_animation.md.j2"
 #: modes animated when neither a list nor a count is given (Table 2 lists eight)
 DEFAULT_FIRST = 8
