@@ -29,8 +29,8 @@ from importlib import resources
 from typing import Any, Iterable
 
 import numpy as np
-import yaml
 
+from pig_exudyn.config._yaml import parse_yaml
 from pig_exudyn.analysis.theory import analytic_pig_modes
 from pig_exudyn.config.calibration_spec import DISC_KINDS
 from pig_exudyn.config.specs import PigConfig
@@ -150,7 +150,7 @@ class Table2:
 def load_table2() -> Table2:
     """Table 2 and its matching rule, read from the package data ``reference/table2.yaml``."""
     text = resources.files("pig_exudyn").joinpath("reference/table2.yaml").read_text(encoding="utf-8")
-    data = yaml.safe_load(text)
+    data = parse_yaml(text, "reference/table2.yaml")
     modes = tuple(ReferenceMode(int(entry["order"]), float(entry["frequency_hz"]),
                                 ModeSelector(tuple(entry["modes"]), int(entry.get("rank", 1))),
                                 bool(entry["fitted"]), str(entry["note"]))

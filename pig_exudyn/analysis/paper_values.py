@@ -11,8 +11,8 @@ from dataclasses import dataclass
 from importlib import resources
 from typing import Sequence
 
-import yaml
 
+from pig_exudyn.config._yaml import parse_yaml
 from pig_exudyn.analysis.case_analysis import CaseAnalysis, ReportOptions, SignalAnalysis, com_position, summary_peak
 from pig_exudyn.analysis.signals import SpectralPeak, spectral_peaks
 from pig_exudyn.errors import ConfigError
@@ -47,9 +47,8 @@ def load_paper_values() -> list[PaperValue]:
     """The paper's numbers shipped as package data (``reference/paper_values.yaml``)."""
     text = resources.files("pig_exudyn").joinpath(PAPER_VALUES).read_text(encoding="utf-8")
     numeric = ("velocity", "value", "frequency_hz", "low_hz", "high_hz")
-    # PyYAML reads 7.01e4 (no exponent sign) as a string: convert the numbers deliberately
     return [PaperValue(**{k: float(v) if k in numeric else v for k, v in entry.items()})
-            for entry in yaml.safe_load(text)["values"]]
+            for entry in parse_yaml(text, PAPER_VALUES)["values"]]
 
 
 def paper_values_for(entry: CaseSummary, values: Sequence[PaperValue]) -> list[PaperValue]:

@@ -32,11 +32,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
 
-import yaml
 
 from pig_exudyn.config.parameter_sets import ParameterSet, load_parameter_set
 from pig_exudyn.config.specs import PARAMETER_SPECS, PigConfig, convert_value, resolve_config
 from pig_exudyn.config.study import ValueOrigin, value_origins
+from pig_exudyn.config._yaml import read_yaml_mapping
 from pig_exudyn.errors import ConfigError
 
 CALIBRATION_KEYS = ("name", "description", "parameters", "set", "fit", "targets", "optimizer")
@@ -172,30 +172,6 @@ def load_calibration(path: str | Path, metric_units: Mapping[str, str]) -> Calib
     origins = value_origins(base, (fixed, f"{source}: set"), (fitted, f"{source}: fit (start value)"))
     return CalibrationSpec(name, str(data.get("description", "")), base, fixed, config, parameters, targets,
                            max_evaluations, relative_step, tolerance, source, origins)
-
-
-def read_yaml_mapping(path: Path, what: str, keys: str) -> dict:
-    """The top-level mapping of a YAML file; ``what`` ("calibration file") and ``keys`` name it in errors.
-
-    Raises
-    ------
-    ConfigError
-        Missing or unreadable file, a YAML syntax error (line and column), not a mapping.
-    """
-    if not path.is_file():
-        raise ConfigError(f"{what} not found", source=str(path))
-    try:
-        data = yaml.safe_load(path.read_text())
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ConfigError(f"cannot read the {what} ({exc})", source=str(path)) from None
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-        problem = " ".join(str(getattr(exc, "problem", None) or exc).split())
-        raise ConfigError(f"YAML syntax error{where}: {problem}", source=str(path)) from None
-    if not isinstance(data, dict):
-        raise ConfigError(f"a {what} must be a mapping ({keys})", source=str(path))
-    return data
 
 
 def _base_set(name: Any, folder: Path, source: str) -> ParameterSet:

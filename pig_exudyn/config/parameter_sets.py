@@ -31,9 +31,9 @@ from importlib import resources
 from pathlib import Path
 from typing import Any, Iterable
 
-import yaml
 
 from pig_exudyn.config.specs import PARAMETER_SPECS
+from pig_exudyn.config._yaml import read_yaml_file
 from pig_exudyn.errors import ConfigError
 
 #: Environment variable with further parameter-set folders (``os.pathsep``-separated).
@@ -172,15 +172,7 @@ def _unknown_message(name: str, beside: tuple[Path, ...]) -> str:
 
 
 def _read(path: Path) -> dict[str, Any]:
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ConfigError(f"cannot read the parameter set ({exc})", source=str(path)) from None
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-        problem = " ".join(str(getattr(exc, "problem", None) or exc).split())
-        raise ConfigError(f"YAML syntax error{where}: {problem}", source=str(path)) from None
+    data = read_yaml_file(path, "parameter set")
     if not isinstance(data, dict) or not isinstance(data.get("parameters", {}), dict):
         raise ConfigError("a parameter set must be a mapping with parameters: {section: {field: {value, source}}}",
                           source=str(path))

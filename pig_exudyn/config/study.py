@@ -23,10 +23,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
 
-import yaml
 
 from pig_exudyn.config.parameter_sets import ParameterSet, load_parameter_set
 from pig_exudyn.config.specs import PARAMETER_SPECS, PigConfig, resolve_config
+from pig_exudyn.config._yaml import parse_yaml, read_yaml_mapping
 from pig_exudyn.errors import ConfigError
 
 STUDY_KEYS = ("name", "description", "parameters", "set", "solver", "sweep", "cases", "compare")
@@ -112,22 +112,7 @@ def load_study(path: str | Path, cli_overrides: Mapping[str, Any] | None = None)
 
 
 def _read_yaml(path: Path) -> dict:
-    if not path.is_file():
-        raise ConfigError("study file not found", source=str(path))
-    try:
-        text = path.read_text()
-    except (OSError, UnicodeDecodeError) as exc:  # unreadable, or not UTF-8 text
-        raise ConfigError(f"cannot read the study file ({exc})", source=str(path)) from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-        problem = " ".join(str(getattr(exc, "problem", None) or exc).split())  # one line (ReaderError spans two)
-        raise ConfigError(f"YAML syntax error{where}: {problem}", source=str(path)) from None
-    if not isinstance(data, dict):
-        raise ConfigError("a study file must be a mapping of keys (name, parameters, solver, ...)", source=str(path))
-    return data
+    return read_yaml_mapping(path, "study file", "name, parameters, solver, ...")
 
 
 def _require_str(data: dict, key: str, source: str) -> str:
@@ -225,7 +210,9 @@ def parse_cli_overrides(items: list[str]) -> dict[str, Any]:
         if not sep or not key.strip():
             raise ConfigError(f"{item!r} must look like KEY=VALUE", source="--set")
         try:
-            overrides[key.strip()] = yaml.safe_load(value) if value.strip() else value
-        except yaml.YAMLError:
+            overrides[key.strip()] = parse_yaml(value, f"--set {key.strip()}") if value.strip() else value
+        except ConfigError as exc:
+            if "YAML syntax error" not in str(exc):  # nesting, aliases, size: refused; plain text stays text
+                raise
             overrides[key.strip()] = value
     return overrides

@@ -25,8 +25,8 @@ from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
-import yaml
 
+from pig_exudyn.config._yaml import read_yaml_file
 from pig_exudyn.analysis.case_analysis import QUANTITIES, CaseAnalysis, ReportOptions, analyse_case, report_options
 from pig_exudyn.analysis.claims import claim_record, evaluate_claims
 from pig_exudyn.analysis.comparison import compare_cases
@@ -77,7 +77,7 @@ def load_result(result_dir: Path) -> StudyResult:
     folder = Path(result_dir)
     summary = read_study_summary(folder)
     study_path = folder / STUDY_FILE
-    study = (yaml.safe_load(study_path.read_text()) or {}) if study_path.is_file() else {}
+    study = (read_yaml_file(study_path, "study file") or {}) if study_path.is_file() else {}
     configs = {}
     for case in summary.cases:
         config_path = case_file(folder, case.name, CONFIG_FILE)
