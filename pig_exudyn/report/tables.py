@@ -31,6 +31,32 @@ class Percent(float):
     """A relative value [-] shown as a signed percentage."""
 
 
+@dataclass(frozen=True)
+class Cell:
+    """A table cell with a CSS class (e.g. a tolerance colour) and a tooltip; formatted like its value."""
+
+    value: Any
+    css: str = ""     #: e.g. "tol-ok", "tol-warn", "tol-bad" (report.css)
+    tip: str = ""     #: hover text (HTML title)
+    digits: int = 4   #: significant digits of a float value
+
+
+def cell_class(value: Any) -> str:
+    """CSS class of a cell: a :class:`Cell`'s own, "num" for numbers, else none."""
+    if isinstance(value, Cell):
+        return " ".join(c for c in (value.css, "num" if _is_number(value.value) else "") if c)
+    return "num" if _is_number(value) else ""
+
+
+def cell_tip(value: Any) -> str:
+    """Hover text of a cell ("" if none)."""
+    return value.tip if isinstance(value, Cell) else ""
+
+
+def _is_number(value: Any) -> bool:
+    return isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(value, bool)
+
+
 @dataclass
 class Table:
     """A table of raw values; the templates format them (see :func:`format_value`)."""
@@ -54,6 +80,8 @@ def format_value(value: Any, digits: int = 4, *, whole: bool = True) -> str:
     whole : bool
         Show a whole-valued float in [1, 1e7) as an integer (20000 Hz, not 2e+04).
     """
+    if isinstance(value, Cell):
+        return format_value(value.value, value.digits, whole=whole)
     if value is None:
         return "—"
     if isinstance(value, bool):
