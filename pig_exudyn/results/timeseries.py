@@ -71,17 +71,45 @@ class TimeSeries:
         return cls({name: data[:, i] for i, name in enumerate(header)})
 
 
+def uniform_grid(start: float, end: float, step: float) -> np.ndarray:
+    """The uniform time grid ``start, start + step, ...`` up to ``end`` (within round-off) [s]."""
+    count = int(np.floor((end - start) / step + 1e-9)) + 1
+    return start + step * np.arange(count)
+
+
+def resample_signal(time: np.ndarray, values: np.ndarray, step: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """The one resampler: linear interpolation of ``values`` onto :func:`uniform_grid` of ``time``.
+
+    Parameters
+    ----------
+    time : ndarray
+        Sample times [s], increasing, possibly non-uniform.
+    values : ndarray
+        Samples, same length as ``time`` [any unit].
+    step : float, optional
+        Grid step [s]; default the median step of ``time``.
+
+    Returns
+    -------
+    (ndarray, ndarray)
+        Uniform grid [s] and the interpolated values [same unit].
+    """
+    time = np.asarray(time, dtype=float)
+    step = float(np.median(np.diff(time))) if step is None else float(step)
+    grid = uniform_grid(float(time[0]), float(time[-1]), step)
+    return grid, np.interp(grid, time, values)
+
+
 def resample_uniform(columns: dict[str, np.ndarray], rtol: float = 1e-6) -> dict[str, np.ndarray]:
     """Return the columns on a uniform time grid; unchanged if already uniform.
 
     Exudyn's implicit solvers cut the step when Newton fails, which leaves non-uniform samples;
-    those are linearly interpolated onto the nominal (smallest regular) step.
+    those are linearly interpolated (:func:`resample_signal`) onto the nominal (median) step.
     """
     time = columns["time_s"]
     steps = np.diff(time)
     if steps.size == 0 or np.allclose(steps, steps[0], rtol=rtol, atol=1e-12):
         return columns
     step = float(np.median(steps))
-    grid = np.arange(time[0], time[-1] + 0.5 * step, step)
-    grid = grid[grid <= time[-1] + 1e-12]
+    grid = uniform_grid(float(time[0]), float(time[-1]), step)
     return {name: (grid if name == "time_s" else np.interp(grid, time, values)) for name, values in columns.items()}
