@@ -1,8 +1,12 @@
 """Comparison of solver and parameter settings (a study's ``compare:`` list).
 
-:func:`compare_cases` sets each case against a reference case: relative peak differences, RMS
-differences of the time histories, shifts of the spectral peak, observed convergence orders of
-ladders of solver steps, and the cheapest setting within a tolerance of the reference.
+:func:`compare_cases` sets each case against a reference case (the finest step): relative peak
+differences, RMS differences of the time histories, shifts of the spectral peak. Cases that differ
+only in ``solver.step`` (three or more steps) form a ladder; each peak of a ladder gets a
+grid-convergence verdict (:mod:`pig_exudyn.analysis.convergence`: observed order, Richardson
+extrapolate, Roache's GCI, asymptotic-range check). The recommendation is the coarsest step of a
+ladder at which every peak is within the tolerance of its extrapolate - never the finest run
+merely because it is the finest; without a converged ladder there is no recommendation.
 """
 from __future__ import annotations
 
@@ -13,6 +17,7 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
+from pig_exudyn.analysis.convergence import GridConvergence, grid_convergence
 from pig_exudyn.analysis.case_analysis import QUANTITY_BY_KEY, QUANTITY_OF_METRIC, uniform_series, values_known
 from pig_exudyn.analysis.metrics import PEAK_KEYS
 from pig_exudyn.analysis.signals import amplitude_spectrum, spectral_peak
@@ -68,6 +73,26 @@ class ConvergenceOrder:
 
 
 @dataclass(frozen=True)
+class LadderConvergence:
+    """The grid-convergence verdict of one step ladder: every peak, and the step good for all of them."""
+
+    group: str
+    cases: tuple[str, ...]                    #: case names, finest step first
+    steps_s: tuple[float, ...]                #: [s] finest first
+    peaks: dict[str, GridConvergence]         #: summary peak key -> its convergence
+    recommended_step: float | None            #: [s] coarsest step within tolerance on every peak
+    recommended_case: str | None
+
+    @property
+    def verdict(self) -> str:
+        if self.recommended_step is None:
+            failing = [k for k, c in self.peaks.items() if not c.converged]
+            return f"not converged: refine ({', '.join(failing) or 'no peaks'})"
+        worst = max((c.errors[c.steps.index(self.recommended_step)] or 0.0) for c in self.peaks.values())
+        return f"converged to {100 * worst:.2g} % at h = {self.recommended_step:g} s"
+
+
+@dataclass(frozen=True)
 class Comparison:
     """The ``compare:`` section of a study."""
 
@@ -76,8 +101,9 @@ class Comparison:
     tolerance: float
     rows: list[CompareRow]
     orders: list[ConvergenceOrder]
-    recommended: str | None      #: cheapest case within ``tolerance`` of the reference on all peaks
+    recommended: str | None      #: the case at the recommended step of the cheapest converged ladder
     resolution_hz: float = math.nan  #: [Hz] amplitude-spectrum resolution of the reference (for the shifts)
+    ladders: tuple[LadderConvergence, ...] = ()  #: grid-convergence verdicts of the step ladders
 
 
 def _step_of(entry: CaseSummary) -> float:
@@ -196,11 +222,32 @@ def compare_cases(entries: Sequence[CaseSummary], keys: Sequence[str],
     ref_freq = {q: _peak_frequency(series[ref.name], QUANTITY_BY_KEY[q].column)
                 for q in COMPARE_QUANTITIES} if ref.name in series else {}
     rows = [_compare_row(e, ref, keys, series, ref_freq, configs or {}) for e in entries]
-    orders = [o for label, ladder in _ladders(ok).items() for o in _ladder_orders(label, ladder, series)]
-    within = [r for r in rows if r.status == "ok" and r.max_peak_rel_diff <= tolerance and r.wall_time_s is not None]
-    recommended = min(within, key=lambda r: r.wall_time_s).name if within else None
+    ladders = _ladders(ok)
+    orders = [o for label, ladder in ladders.items() for o in _ladder_orders(label, ladder, series)]
+    verdicts = tuple(ladder_convergence(label, ladder, tolerance) for label, ladder in ladders.items())
+    recommended = _recommended_case(verdicts, {r.name: r for r in rows})
     resolution = 1.0 / (series[ref.name].time[-1] - series[ref.name].time[0]) if ref.name in series else math.nan
-    return Comparison(tuple(keys), reference, tolerance, rows, orders, recommended, resolution)
+    return Comparison(tuple(keys), reference, tolerance, rows, orders, recommended, resolution, verdicts)
+
+
+def ladder_convergence(label: str, ladder: Sequence[CaseSummary], tolerance: float) -> LadderConvergence:
+    """Grid convergence of every known peak of a step ladder, and the step good for all of them."""
+    fine_first = sorted(ladder, key=_step_of)
+    steps = tuple(_step_of(m) for m in fine_first)
+    peaks = {metric: grid_convergence(steps, [m.peak(metric) for m in fine_first], tolerance=tolerance)
+             for metric in COMPARE_PEAKS if values_known(fine_first, metric)}
+    chosen = [c.recommended_step for c in peaks.values()]
+    step = min(chosen) if peaks and all(s is not None for s in chosen) else None
+    case = fine_first[steps.index(step)].name if step is not None else None
+    return LadderConvergence(label, tuple(m.name for m in fine_first), steps, peaks, step, case)
+
+
+def _recommended_case(verdicts: Sequence[LadderConvergence], rows: Mapping[str, CompareRow]) -> str | None:
+    """The recommended case of the converged ladder whose recommended run was cheapest (wall time)."""
+    candidates = [v.recommended_case for v in verdicts if v.recommended_case is not None]
+    if not candidates:
+        return None
+    return min(candidates, key=lambda name: (rows[name].wall_time_s is None, rows[name].wall_time_s or 0.0))
 
 
 def _compare_row(entry: CaseSummary, ref: CaseSummary, keys, series, ref_freq, configs) -> CompareRow:

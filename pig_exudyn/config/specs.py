@@ -62,6 +62,7 @@ LINEAR_SOLVERS = ("sparse", "dense")
 CONTACT_LAWS = ("kelvin", "hunt_crossley", "impact")  #: normal laws of pig_exudyn.model.contact
 FRICTION_LAWS = ("stribeck", "adams")                 #: friction laws of pig_exudyn.model.contact
 CONTACT_EVALUATIONS = ("per_tip", "vectorised")
+STEP_SCHEDULES = ("fixed", "weld_windows")
 DISC_MODELS = ("segments", "ancf_ring")               #: disc models of pig_exudyn.model (builder, ancf_disc)
 DISC_SIDE_MODELS = ("inherit",) + DISC_MODELS         #: per-disc choice; inherit = take disc.model
 
@@ -132,6 +133,9 @@ PARAMETER_SPECS: dict[str, ParamSpec] = {
     "solver.newton_absolute_tolerance": _q("", positive=True),
     "solver.linear_solver": ParamSpec("choice", choices=LINEAR_SOLVERS),
     "solver.newton_contractivity": _q("", 0.0, 1.0, positive=True),
+    "solver.schedule": ParamSpec("choice", choices=STEP_SCHEDULES),
+    "solver.coarse_step": _q("s", positive=True),
+    "solver.window_margin": _q("s", 0.0),
     "output.solution_file": ParamSpec("bool"),
     "output.solution_write_period": _q("s", 0.0),
     "output.energy": ParamSpec("bool"),
@@ -267,6 +271,9 @@ class SolverConfig:
     newton_absolute_tolerance: float
     linear_solver: str
     newton_contractivity: float  #: modified Newton refreshes its Jacobian when an iteration contracts less
+    schedule: str                #: "fixed" (``step`` throughout) or "weld_windows" (``step`` only around the weld)
+    coarse_step: float           #: [s] step outside the weld windows (weld_windows schedule)
+    window_margin: float         #: [s] fine step kept before and after each predicted weld window
 
 
 @dataclass(frozen=True)
@@ -476,6 +483,11 @@ def _check_cross_fields(cfg: PigConfig, origins: Mapping[str, str | None]) -> No
         fail("disc.front_position", "the front disc must lie ahead of the rear disc")
     if cfg.solver.step >= cfg.solver.end_time:
         fail("solver.step", f"{cfg.solver.step:g} s is out of range; must be smaller than solver.end_time {cfg.solver.end_time:g} s")
+    if cfg.solver.schedule == "weld_windows":
+        ratio = cfg.solver.coarse_step / cfg.solver.step
+        if ratio < 1.0 - 1e-9 or abs(ratio - round(ratio)) > 1e-6 * ratio:
+            fail("solver.coarse_step", f"{cfg.solver.coarse_step:g} s is not allowed; must be a whole multiple of "
+                 f"solver.step {cfg.solver.step:g} s (the fine steps then lie on the output grid)")
     if 0 < cfg.solver.output_step < cfg.solver.step:
         fail("solver.output_step", f"{cfg.solver.output_step:g} s is out of range; must be 0 (every step) or >= solver.step")
 

@@ -16,6 +16,13 @@ formed independently:
 
 The integrals use the trapezoidal rule on the step-resolution sensor data.
 
+Output grid: the sensors are written every step (or every ``solver.output_step``); the series is
+returned on a uniform grid. With one step throughout it is the solver's own samples (interpolated
+only where Exudyn halved a step after a Newton failure); with the ``weld_windows`` schedule the
+grid step is the fine ``solver.step`` (or ``solver.output_step``), on which the fine stretches'
+samples lie, and the coarse stretches are interpolated linearly onto it - 20 kHz at the paper's
+5e-5 s, as with the fixed step.
+
 With ``output.energy: false`` the energy sensors are not recorded: the four energy columns
 (:data:`ENERGY_COLUMNS`) are then present and all NaN, every other column is as usual.
 """
@@ -29,7 +36,7 @@ from scipy.integrate import cumulative_trapezoid
 from pig_exudyn.model.builder import PigSystem
 from pig_exudyn.model.contact_vectorised import evaluate_tips
 from pig_exudyn.model.sensors import read_sensor, read_sensor_values
-from pig_exudyn.results.timeseries import TimeSeries, resample_uniform
+from pig_exudyn.results.timeseries import TimeSeries, resample_signal, resample_uniform, uniform_grid
 
 #: Columns of the energy balance; all NaN when the case ran with ``output.energy: false``.
 ENERGY_COLUMNS = ("kinetic_energy_j", "potential_energy_j", "dissipated_energy_j", "drive_work_j")
@@ -137,4 +144,18 @@ def collect_time_series(system: PigSystem) -> TimeSeries:
         "weld_force_front_disc_n": contact.weld_force_front,
         "weld_force_rear_disc_n": contact.weld_force_rear,
     }
+    if system.config.solver.schedule == "weld_windows":
+        columns = resampled_to_step(columns, output_step(system.config))
     return TimeSeries(resample_uniform(columns))
+
+
+def output_step(cfg) -> float:
+    """Sample step of the time series [s]: ``solver.output_step``, or ``solver.step`` if that is 0."""
+    return cfg.solver.output_step if cfg.solver.output_step > 0 else cfg.solver.step
+
+
+def resampled_to_step(columns: dict[str, np.ndarray], step: float) -> dict[str, np.ndarray]:
+    """The columns linearly interpolated onto the uniform grid of ``step`` [s] (:func:`resample_signal`)."""
+    time = columns["time_s"]
+    grid = uniform_grid(float(time[0]), float(time[-1]), step)
+    return {name: (grid if name == "time_s" else resample_signal(time, values, step)[1]) for name, values in columns.items()}

@@ -1,18 +1,29 @@
-"""Run one case: the preloaded system (:mod:`pig_exudyn.simulate.preload`), the dynamic solve, the time series."""
+"""Run one case: the preloaded system (:mod:`pig_exudyn.simulate.preload`), the dynamic solve, the time series.
+
+The dynamic solve follows the step schedule of ``solver.schedule`` (:mod:`pig_exudyn.simulate.schedule`):
+one step throughout, or fine steps over the weld passages and coarse steps elsewhere. With
+``weld_windows`` the windows still ahead are predicted again from the state reached at the end of
+each fine stretch, and a bead contact found outside the fine stretches is logged as a warning.
+"""
 from __future__ import annotations
 
+import logging
 import time
-from typing import Callable
+from typing import Callable, Iterator
 
 import exudyn as exu
 import numpy as np
 
 from pig_exudyn.config.specs import PigConfig
 from pig_exudyn.errors import SimulationError
-from pig_exudyn.results.records import CaseResult
+from pig_exudyn.results.records import CaseResult, SolverStatistics, SteadyState
+from pig_exudyn.results.timeseries import TimeSeries
 from pig_exudyn.simulate.extract import ENERGY_COLUMNS, collect_time_series
 from pig_exudyn.simulate.preload import preloaded_system
-from pig_exudyn.simulate.solver import dynamic_settings, solve_dynamic, solver_statistics
+from pig_exudyn.simulate.schedule import StepSegment, fixed_segments, reprojected_windows, weld_window_segments
+from pig_exudyn.simulate.solver import SteppedSolve, dynamic_settings
+
+log = logging.getLogger("pig_exudyn")
 
 ProgressCallback = Callable[[float], None]  #: called with the fraction of simulated time done
 
@@ -33,19 +44,76 @@ def run_case(cfg: PigConfig, name: str = "case", progress: ProgressCallback | No
     settings = dynamic_settings(cfg, solution_path)
     if progress is not None:
         _attach_progress(system.mbs, cfg.solver.end_time, progress)
-    start = time.perf_counter()
+    solved: list[StepSegment] = []
     try:
-        solve_dynamic(system.mbs, cfg, settings)
+        stats = _solve_scheduled(system, steady, settings, solved)
     except exu.ExudynError as exc:
         raise SimulationError(f"dynamic solve ({cfg.solver.type}) failed: {exc}") from None
-    stats = solver_statistics(system.mbs, time.perf_counter() - start)
     series = collect_time_series(system)
+    if cfg.solver.schedule == "weld_windows":
+        _warn_of_coarse_contact(name, series, solved, cfg.solver.step)
     unrecorded = () if cfg.output.energy else ENERGY_COLUMNS  # NaN by contract
     bad = [column for column, values in series.columns.items()
            if column not in unrecorded and not np.all(np.isfinite(values))]
     if bad:
         raise SimulationError(f"non-finite values in {', '.join(bad)}")
     return CaseResult(name, cfg, steady, stats, series)
+
+
+def _solve_scheduled(system, steady: SteadyState, settings: exu.SimulationSettings,
+                     solved: list[StepSegment]) -> SolverStatistics:
+    """Advance Exudyn's solver through the schedule's segments; ``solved`` receives each segment done."""
+    driver = SteppedSolve(system.mbs, system.config, settings)
+    start = time.perf_counter()
+    for segment in _schedule(system, steady, driver):
+        driver.advance(segment)
+        solved.append(segment)
+    driver.finish()
+    return driver.statistics(time.perf_counter() - start)
+
+
+def _schedule(system, steady: SteadyState, driver: SteppedSolve) -> Iterator[StepSegment]:
+    """The segments of ``solver.schedule``; with weld_windows the windows ahead are re-predicted after each fine stretch."""
+    sol = system.config.solver
+    if sol.schedule == "fixed":
+        yield from fixed_segments(sol.end_time, sol.step)
+        return
+    velocity = system.config.drive.velocity
+    pending = list(steady.pulse_windows_s)
+    plan = weld_window_segments(0.0, sol.end_time, pending, sol.step, sol.coarse_step, sol.window_margin)
+    while plan:
+        segment = plan.pop(0)
+        yield segment
+        if segment.step_s == sol.step and plan:
+            travelled, velocity_now = _axial_motion(system)
+            ahead = reprojected_windows(pending, velocity, driver.time, travelled, velocity_now)
+            # windows whose fine stretch this segment has covered are done; the others are planned anew
+            pending = [w for w, now in zip(pending, ahead) if now[0] - sol.window_margin >= segment.end_s - 1e-12]
+            ahead = [now for now in ahead if now[0] - sol.window_margin >= segment.end_s - 1e-12]
+            plan = weld_window_segments(driver.time, sol.end_time, ahead, sol.step, sol.coarse_step, sol.window_margin)
+
+
+def _axial_motion(system) -> tuple[float, float]:
+    """The body's axial displacement since t = 0 [m] and its axial velocity [m/s], now."""
+    mbs, node = system.mbs, system.body_node
+    displacement = mbs.GetNodeOutput(node, exu.OutputVariableType.Displacement)
+    initial = mbs.GetNodeOutput(node, exu.OutputVariableType.Displacement, configuration=exu.ConfigurationType.Initial)
+    velocity = mbs.GetNodeOutput(node, exu.OutputVariableType.Velocity)
+    return float(displacement[0] - initial[0]), float(velocity[0])
+
+
+def _warn_of_coarse_contact(name: str, series: TimeSeries, solved: list[StepSegment], fine_step: float) -> None:
+    """Log a warning if the bead was touched where the schedule took coarse steps (its peaks would be off)."""
+    touching = (series["weld_force_front_disc_n"] > 0.0) | (series["weld_force_rear_disc_n"] > 0.0)
+    fine = np.zeros_like(touching)
+    for segment in solved:
+        if segment.step_s == fine_step:
+            fine |= (series.time >= segment.start_s) & (series.time <= segment.end_s)
+    outside = touching & ~fine
+    if outside.any():
+        t = series.time[outside]
+        log.warning("case %s: bead contact at %.4g-%.4g s fell outside the fine-step windows; widen "
+                    "solver.window_margin", name, t.min(), t.max())
 
 
 def _attach_progress(mbs: exu.MainSystem, end_time: float, progress: ProgressCallback, every: float = 0.02) -> None:

@@ -6,6 +6,11 @@
 
 Explicit integrators are not offered: the joint model carries 160 algebraic constraints, which
 Exudyn's explicit solvers do not handle.
+
+A schedule of several step sizes (:mod:`pig_exudyn.simulate.schedule`) is solved by
+:class:`SteppedSolve`: Exudyn's implicit solver object initialised once and advanced segment by
+segment (``SolveSteps`` with each segment's end time and step), so the integrator state (the
+generalized-alpha accelerations) and the stored sensor data run on across the segments.
 """
 from __future__ import annotations
 
@@ -13,6 +18,7 @@ import exudyn as exu
 
 from pig_exudyn.config.specs import PigConfig, SolverConfig
 from pig_exudyn.results.records import SolverStatistics
+from pig_exudyn.simulate.schedule import StepSegment
 
 SOLVER_TYPES = {
     "generalized_alpha": exu.DynamicSolverType.GeneralizedAlpha,
@@ -97,3 +103,74 @@ def solver_statistics(mbs: exu.MainSystem, wall_time_s: float) -> SolverStatisti
     it = mbs.sys["dynamicSolver"].it
     return SolverStatistics(wall_time_s=wall_time_s, steps=int(it.currentStepIndex), newton_iterations=int(it.newtonStepsCount),
                             jacobian_updates=int(it.newtonJacobiCount), rejected_steps=int(it.rejectedAutomaticStepSizeSteps))
+
+
+class SteppedSolve:
+    """Exudyn's implicit solver (``solver.type``) advanced one :class:`StepSegment` at a time.
+
+    One ``InitializeSolver`` (initial accelerations, output storage), then one ``SolveSteps`` per
+    segment with that segment's end time and maximum step - Exudyn still halves a step where Newton
+    fails and grows it back to the segment's step - and ``FinalizeSolver`` at the end. Sensor data
+    stored internally are appended across the segments (each time once: the initial values are
+    written by the first segment only).
+
+    Parameters
+    ----------
+    mbs : exudyn.MainSystem
+        Assembled system at its initial state.
+    cfg : PigConfig
+    settings : exudyn.SimulationSettings
+        From :func:`dynamic_settings`; its end time and step are replaced per segment.
+    """
+
+    def __init__(self, mbs: exu.MainSystem, cfg: PigConfig, settings: exu.SimulationSettings):
+        self.mbs, self.settings = mbs, settings
+        self.solver = exu.MainSolverImplicitSecondOrder()
+        ti = settings.timeIntegration
+        ti.solverType = SOLVER_TYPES[cfg.solver.type]
+        if cfg.solver.type == "trapezoidal":  # what SolveDynamic does for TrapezoidalIndex2
+            ti.generalizedAlpha.useNewmark = True
+            ti.generalizedAlpha.useIndex2Constraints = True
+        self._write_initial = settings.solution.file.writeInitialValues
+        self._initialised = False
+        self._steps = 0
+        mbs.sys["dynamicSolver"] = self.solver
+
+    def advance(self, segment: StepSegment) -> None:
+        """Solve from the current time to ``segment.end_s`` with steps of at most ``segment.step_s``.
+
+        Raises
+        ------
+        exudyn.ExudynError
+            Newton failed even at the minimum step (or a user function raised).
+        """
+        it = self.solver.it
+        if not self._initialised:
+            ti = self.settings.timeIntegration
+            ti.startTime, ti.endTime, ti.numberOfSteps = segment.start_s, segment.end_s, segment.steps
+            self.solver.InitializeSolver(self.mbs, self.settings)
+            self._initialised = True
+        else:
+            self.settings.solution.file.writeInitialValues = False  # this time was written as the last segment's end
+        it.startTime, it.endTime, it.maxStepSize = segment.start_s, segment.end_s, segment.step_s
+        if not self.solver.SolveSteps(self.mbs, self.settings):
+            raise exu.ExudynError(f"dynamic solve failed at t = {it.currentTime:.6g} s: "
+                                  "Newton did not converge at the minimum step")
+        self._steps += it.currentStepIndex - 1  # SolveSteps counts from 1 and ends one past its last step
+
+    @property
+    def time(self) -> float:
+        """Simulated time reached [s]."""
+        return float(self.solver.it.currentTime)
+
+    def finish(self) -> None:
+        """Close the solve (files, statistics); the settings get their initial-value flag back."""
+        self.solver.FinalizeSolver(self.mbs, self.settings)
+        self.settings.solution.file.writeInitialValues = self._write_initial
+
+    def statistics(self, wall_time_s: float) -> SolverStatistics:
+        """Counters of all segments (``steps`` counted like a single solve's, i.e. plus the initial step)."""
+        it = self.solver.it
+        return SolverStatistics(wall_time_s=wall_time_s, steps=self._steps + 1, newton_iterations=int(it.newtonStepsCount),
+                                jacobian_updates=int(it.newtonJacobiCount),
+                                rejected_steps=int(it.rejectedAutomaticStepSizeSteps))

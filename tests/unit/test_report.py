@@ -291,8 +291,12 @@ def test_compare_cases_ladder_order_and_recommendation():
     rows = {r.name: r for r in comp.rows}
     assert rows["h3"].max_peak_rel_diff == 0.0 and rows["bad"].status == "failed"
     assert rows["h0"].max_peak_rel_diff == pytest.approx(5e6 * (16e-8 - 0.25e-8) / (10 + 5e6 * 0.25e-8))
-    # h0 is 7.9 % off, h1 1.9 %: the cheapest within 2 % is h1
-    assert comp.recommended == "h1"
+    # against the Richardson extrapolate (exactly 10 here) the largest peak is 8 % off at h0, 2.0 % at h1
+    # (1.9 % against the finest run, which the old circular verdict used), 0.5 % at h2: h2 is recommended
+    (ladder,) = comp.ladders
+    assert ladder.peaks[COMPARE_PEAKS[0]].extrapolated == pytest.approx(10.0, rel=1e-9)
+    assert comp.recommended == "h2" and ladder.recommended_step == 1e-4
+    assert ladder.verdict == "converged to 0.5 % at h = 0.0001 s"
     assert rows["h1"].settings == {"solver.type": "generalized_alpha", "solver.step": 2e-4}
     assert rows["h0"].rms_rel_diff["axial_com"] > rows["h1"].rms_rel_diff["axial_com"] > 0
     assert rows["h0"].frequency_shift_hz["axial_com"] == 0.0
@@ -324,3 +328,17 @@ def test_report_embeds_the_gif_a_case_folder_holds(tmp_path):
     (tmp_path / "caseB").mkdir()
     assert case_animations(tmp_path, "caseA") == ["caseA/weld_passage.gif"]
     assert case_animations(tmp_path, "caseB") == []
+
+
+def test_compare_cases_never_recommends_an_unconverged_ladder():
+    # issue text: 1e-4 / 5e-5 / 2.5e-5 s, the pitch peak still moving 4.5 % at the finest pair
+    steps, pitch = (1e-4, 5e-5, 2.5e-5), (1.00e5, 1.021e5, 1.067e5)
+    entries = [CaseSummary(f"h{i}", parameters={"solver.type": "generalized_alpha", "solver.step": h},
+                           solver={"type": "generalized_alpha", "step": h},
+                           statistics=SolverStatistics(1.0 * 2**i, int(0.2 / h), 100, 0, 0),
+                           metrics=CaseMetrics({key: (p if "pitch" in key else 5.0) for key in COMPARE_PEAKS}))
+               for i, (h, p) in enumerate(zip(steps, pitch))]
+    comp = compare_cases(entries, ["solver.step"], tolerance=0.02)
+    (ladder,) = comp.ladders
+    assert comp.recommended is None and ladder.recommended_step is None
+    assert ladder.verdict.startswith("not converged: refine") and "pitch" in ladder.verdict

@@ -79,6 +79,9 @@ parameters:
     newton_absolute_tolerance: {value: 1e-8, source: "measured together with the relative tolerance"}
     newton_contractivity: {value: 0.2, source: "measured: 0.2 instead of Exudyn's 0.5 halves the Newton iterations at 2.5 m/s (61207 -> 30021, wall 14.3 -> 7.9 s for 0.6 s), peaks within 0.01 %"}
     linear_solver: {value: sparse, source: "measured (benchmarks/solver_speed.py): Eigen sparse LU faster than dense on this model"}
+    schedule: {value: fixed, source: "solver.step throughout; weld_windows (fine step over each disc's weld passage, coarse elsewhere) gives the same peaks within 0.04 % at 1.5-3.5 m/s for a third of the steps (tests/integration/test_step_schedule.py, benchmarks/speed.py); the shipped default is left to the convergence study"}
+    coarse_step: {value: 2e-4 s, source: "measured (weld 0.2 m ahead, 1.5/2.5/3.5 m/s, 5 ms margin): peaks within 0.04 % of the fixed 5e-5 s; 5e-4 s moved the 1.5 m/s axial peak by -3 % (the front passage's ring-down, under-resolved, changes the state the rear disc meets the bead in)"}
+    window_margin: {value: 5 ms, source: "measured with coarse_step 2e-4 s: 2 ms let bead contact fall into coarse steps at 1.5 m/s (a passage slows the PIG and lasts longer than predicted: 10.8 instead of 8.1 ms for the rear disc) and moved peaks by 3 %; 5 ms and 10 ms within 0.04 %"}
   output:
     solution_file: {value: false, source: "off by default: positions of a 1 s case at the default period are ~8 MB"}
     solution_write_period: {value: 2e-4 s, source: "assumption: 5 kHz replay resolves a disc's ~5 ms weld passage at 3.5 m/s with ~15 frames"}

@@ -1,0 +1,95 @@
+"""The weld-window step schedule gives the fixed fine step's peaks; the stepped solver keeps its sensors.
+
+Short runs: the weld 0.2 m ahead, so both discs pass it in 0.25 s at 1.5 m/s and in 0.11 s at
+3.5 m/s. Reference: the same case with the fine step (solver.step, 5e-5 s) throughout.
+"""
+from __future__ import annotations
+
+import logging
+
+import numpy as np
+import pytest
+
+from pig_exudyn.analysis.metrics import PEAK_KEYS, case_metrics
+from pig_exudyn.config.parameter_sets import load_parameter_set
+from pig_exudyn.config.specs import resolve_config
+from pig_exudyn.model.sensors import read_sensor
+from pig_exudyn.simulate.preload import preloaded_system
+from pig_exudyn.simulate.run import run_case
+from pig_exudyn.simulate.schedule import StepSegment
+from pig_exudyn.simulate.solver import SOLVER_TYPES, SteppedSolve, dynamic_settings
+
+END_TIME = {1.5: "0.25 s", 3.5: "0.11 s"}
+
+
+def config(velocity: float, **overrides):
+    short = {"weld.position": "0.2 m", "solver.end_time": END_TIME[velocity], "drive.velocity": f"{velocity} m/s",
+             "contact.evaluation": "vectorised", "output.energy": False}
+    return resolve_config(load_parameter_set("paper"), short, overrides)
+
+
+@pytest.fixture(scope="module", params=[1.5, 3.5], ids=["1.5 m/s", "3.5 m/s"])
+def fixed_and_scheduled(request):
+    fixed = run_case(config(request.param))
+    scheduled = run_case(config(request.param, **{"solver.schedule": "weld_windows"}))
+    return fixed, scheduled
+
+
+def test_schedule_gives_the_fixed_fine_step_peaks_within_one_percent(fixed_and_scheduled):
+    fixed, scheduled = fixed_and_scheduled
+    m0, m1 = case_metrics(fixed), case_metrics(scheduled)
+    assert m0.rear_disc_weld_time_s is not None  # both discs passed the bead
+    for key in PEAK_KEYS:
+        assert m1.peaks[key] == pytest.approx(m0.peaks[key], rel=0.01), key
+    assert m1.rear_disc_weld_time_s == pytest.approx(m0.rear_disc_weld_time_s, abs=2e-4)
+
+
+def test_schedule_takes_far_fewer_steps(fixed_and_scheduled):
+    fixed, scheduled = fixed_and_scheduled
+    assert scheduled.statistics.steps < 0.5 * fixed.statistics.steps
+    assert scheduled.statistics.newton_iterations < 0.7 * fixed.statistics.newton_iterations
+
+
+def test_scheduled_series_is_on_the_fine_uniform_grid(fixed_and_scheduled):
+    fixed, scheduled = fixed_and_scheduled
+    t0, t1 = fixed.series.time, scheduled.series.time
+    assert t1.size == t0.size
+    np.testing.assert_allclose(t1, t0, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(np.diff(t1), scheduled.config.solver.step, rtol=1e-6)
+
+
+def test_bead_contact_lies_in_fine_steps(caplog):
+    with caplog.at_level(logging.WARNING, logger="pig_exudyn"):
+        run_case(config(3.5, **{"solver.schedule": "weld_windows"}))
+    assert not [r for r in caplog.records if "fine-step windows" in r.getMessage()]
+    with caplog.at_level(logging.WARNING, logger="pig_exudyn"):  # a margin too small is reported
+        run_case(config(3.5, **{"solver.schedule": "weld_windows", "solver.window_margin": "0 s",
+                                "solver.coarse_step": "1e-3 s"}))
+    assert [r for r in caplog.records if "fine-step windows" in r.getMessage()]
+
+
+def stepped(cfg, segments):
+    system, _ = preloaded_system(cfg)
+    driver = SteppedSolve(system.mbs, cfg, dynamic_settings(cfg))
+    for segment in segments:
+        driver.advance(segment)
+    driver.finish()
+    return read_sensor(system.mbs, system.sensors["com_acceleration"]), driver.statistics(0.0)
+
+
+def test_one_segment_is_exactly_exudyns_solve_dynamic():
+    cfg = config(3.5, **{"solver.end_time": "0.01 s"})
+    system, _ = preloaded_system(cfg)
+    system.mbs.SolveDynamic(dynamic_settings(cfg), solverType=SOLVER_TYPES[cfg.solver.type])
+    reference = read_sensor(system.mbs, system.sensors["com_acceleration"])
+    data, _ = stepped(cfg, [StepSegment(0.0, 0.01, 5e-5)])
+    np.testing.assert_array_equal(data, reference)
+
+
+def test_sensor_data_run_on_across_segments():
+    cfg = config(3.5, **{"solver.end_time": "0.01 s"})
+    data, stats = stepped(cfg, [StepSegment(0.0, 0.002, 2e-4), StepSegment(0.002, 0.004, 5e-5),
+                                StepSegment(0.004, 0.01, 2e-4)])
+    expected = np.concatenate([np.arange(0, 0.002, 2e-4), np.arange(0.002, 0.004, 5e-5), np.arange(0.004, 0.01 + 1e-9, 2e-4)])
+    np.testing.assert_allclose(data[:, 0], expected, atol=1e-12)  # every step once, no repeated segment starts
+    assert stats.steps == expected.size  # counted like one solve (the initial state included)
