@@ -64,7 +64,9 @@ def run_case_to_folder(name: str, config: PigConfig, sources: dict[str, str], ov
     out.mkdir(parents=True, exist_ok=True)
     write_json_atomic(out / CONFIG_FILE, config_record(config, sources, overrides))
     flat = config.flat()
-    entry = CaseSummary(name, parameters={k: flat[k] for k in SUMMARY_PARAMETERS}, solver=asdict(config.solver))
+    # the standard keys, then every key the study or the command line set (so a varied key is always listed)
+    listed = SUMMARY_PARAMETERS + tuple(k for k in overrides if k in flat and k not in SUMMARY_PARAMETERS)
+    entry = CaseSummary(name, parameters={k: flat[k] for k in listed}, solver=asdict(config.solver))
 
     def progress(fraction: float) -> None:
         if progress_queue is not None:
