@@ -14,13 +14,13 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from pig_exudyn.analysis.metrics import METRIC_BY_KEY, Metric
+from pig_exudyn.analysis.metrics import METRIC_BY_KEY, Metric, disc_windows
 from pig_exudyn.analysis.signals import (EnergyBand, PeakEvent, PsdResult, SamplingError, SpectralPeak, Spectrum,
-                                         amplitude_spectrum, disc_event_windows, energy_band, energy_share_below,
+                                         amplitude_spectrum, energy_band, energy_share_below,
                                          fundamental_frequency, peak_event, power_spectral_density, require_uniform,
                                          resample_uniform, sample_at_rate, spectral_peak)
 from pig_exudyn.errors import ConfigError
-from pig_exudyn.results.summary import DISCS, CaseSummary, finite
+from pig_exudyn.results.summary import CaseSummary, finite
 from pig_exudyn.results.timeseries import TimeSeries
 
 # ---------------------------------------------------------------- quantities
@@ -228,13 +228,7 @@ def analyse_signal(time: np.ndarray, si_values: np.ndarray, quantity: Quantity, 
 
 def event_windows(entry: CaseSummary, end_s: float, margin_s: float) -> dict[str, tuple[float, float]]:
     """Disc event windows from the summary's weld contact times and predicted weld windows [s]."""
-    starts = []
-    for disc in DISCS:
-        metrics = entry.metrics
-        hit = metrics.weld_time_s(disc) if metrics is not None else None
-        window = (metrics.predicted_window_s(disc) if metrics is not None else None) or [hit, hit]
-        starts.append(None if hit is None else min(hit, window[0] if window[0] is not None else hit))
-    return disc_event_windows(end_s, starts[0], starts[1], margin_s)
+    return disc_windows(entry.metrics, end_s, margin_s) if entry.metrics is not None else {}
 
 
 def analyse_case(entry: CaseSummary, series: TimeSeries, options: ReportOptions) -> CaseAnalysis:

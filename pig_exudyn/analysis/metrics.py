@@ -10,14 +10,18 @@ sample under-reads it.
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
 
+from pig_exudyn.analysis.signals import (DEFAULT_FILTER, apply_filter, disc_event_windows, lift_off, low_pass_filter,
+                                         peak_event)
 from pig_exudyn.results.records import CaseResult
-from pig_exudyn.results.summary import CaseMetrics
+from pig_exudyn.results.summary import DISCS, CaseMetrics
+from pig_exudyn.results.timeseries import TimeSeries, tip_columns
 
 STANDARD_GRAVITY = 9.80665    #: [m/s^2] one g, for accelerations quoted in g
 DEG_PER_RAD = 180.0 / math.pi  #: [deg/rad]
@@ -61,8 +65,17 @@ PEAK_METRICS: tuple[Metric, ...] = (
     Metric("peak_vertical_acc_front_g", "vertical_acc_front_m_s2", "g", "g", "Vertical acceleration, front mark point",
            si_to_g),
 )
-METRIC_BY_KEY: dict[str, Metric] = {m.key: m for m in PEAK_METRICS}
-PEAK_KEYS: tuple[str, ...] = tuple(METRIC_BY_KEY)
+#: The body's motion, not its accelerations: what a designer reads beside them (not part of the
+#: solver comparison's peaks, PEAK_KEYS; summaries from before these columns have no such peaks)
+MOTION_METRICS: tuple[Metric, ...] = (
+    Metric("peak_pitch_angle_deg", "pitch_angle_rad", "deg", "deg", "Pitch angle, from the steady attitude",
+           rad_to_deg),
+    Metric("peak_vertical_displacement_mm", "vertical_displacement_m", "mm", "mm",
+           "Vertical displacement, centre of mass", lambda value: value * 1e3),
+)
+METRIC_BY_KEY: dict[str, Metric] = {m.key: m for m in (*PEAK_METRICS, *MOTION_METRICS)}
+PEAK_KEYS: tuple[str, ...] = tuple(m.key for m in PEAK_METRICS)
+EVENT_MARGIN_S = 0.005   #: [s] a disc's event window opens this long before its weld contact (report default too)
 
 
 def peak_abs(values: np.ndarray) -> float:
@@ -84,6 +97,68 @@ def pre_weld_mask(result: CaseResult, margin_s: float = 0.01) -> np.ndarray:
     return (t > margin_s) & (t < first - margin_s)
 
 
+def disc_windows(metrics: CaseMetrics, end_s: float, margin_s: float = EVENT_MARGIN_S) -> dict[str, tuple]:
+    """Disc event windows [s] from a case's weld contact times and predicted weld windows.
+
+    Each disc's window opens ``margin_s`` before the earlier of its contact time and its predicted
+    window (see :func:`pig_exudyn.analysis.signals.disc_event_windows`).
+    """
+    starts = []
+    for disc in DISCS:
+        hit = metrics.weld_time_s(disc)
+        window = metrics.predicted_window_s(disc) or [hit, hit]
+        starts.append(None if hit is None else min(hit, window[0] if window[0] is not None else hit))
+    return disc_event_windows(end_s, starts[0], starts[1], margin_s)
+
+
+def event_peaks(series: TimeSeries, windows: dict[str, tuple], filter_name: str = DEFAULT_FILTER) -> dict:
+    """|peak| and its time per disc event and metric, raw (step resolution) and through ``filter_name``.
+
+    Returns
+    -------
+    dict
+        The ``event_peaks`` record of :class:`~pig_exudyn.results.summary.CaseMetrics`.
+    """
+    time = series.time
+    rate = 1.0 / float(np.median(np.diff(time)))
+    flt = low_pass_filter(filter_name)
+    metrics = [m for m in METRIC_BY_KEY.values() if series.has(m.column)]
+    readings = {"raw": {m.key: m.from_si(series[m.column]) for m in metrics},
+                flt.name: {m.key: m.from_si(apply_filter(series[m.column], rate, flt)) for m in metrics}}
+    record = {}
+    for event, (start, end) in windows.items():
+        entry: dict = {"window_s": [float(start), float(end)]}
+        for reading, values in readings.items():
+            peaks = {}
+            for key, signal in values.items():
+                ev = peak_event(time, np.abs(signal), start, end)
+                if ev is not None:
+                    peaks[key], peaks[f"{key}_time_s"] = ev.max_value, ev.max_time_s
+            entry[reading] = peaks
+        record[event] = entry
+    return record
+
+
+def disc_lift_off(series: TimeSeries, disc: str) -> dict[str, float | int | None]:
+    """First lift-off [s], longest lift-off [s] and number of tips that lifted off, of one disc's tips.
+
+    Empty without tip columns (a ring disc, or a series from before them).
+    """
+    columns = tip_columns(series.columns, disc)
+    if not columns:
+        return {}
+    found = [lift_off(series.time, series[c]) for c in columns]
+    lifted = [f for f in found if f.intervals]
+    return {f"{disc}_disc_lift_off_s": min((f.first_s for f in lifted), default=None),
+            f"{disc}_disc_lift_off_duration_s": max((f.longest_s for f in lifted), default=None),
+            f"{disc}_disc_lift_off_tips": len(lifted)}
+
+
+def motion_peaks(series: TimeSeries) -> dict[str, float]:
+    """Whole-record peaks of :data:`MOTION_METRICS` whose columns the series holds."""
+    return {m.key: m.from_si(peak_abs(series[m.column])) for m in MOTION_METRICS if series.has(m.column)}
+
+
 def case_metrics(result: CaseResult) -> CaseMetrics:
     """The per-case numbers of ``summary.json`` (SI, peaks in their metric's unit)."""
     s = result.series
@@ -94,8 +169,9 @@ def case_metrics(result: CaseResult) -> CaseMetrics:
     flow = max(float(np.max(np.abs(s["drive_work_j"]))), float(np.max(s["dissipated_energy_j"])), 1e-12)
     energy_recorded = bool(np.all(np.isfinite(balance)))  # output.energy: false leaves the energy columns NaN
     front, rear = (tuple(window) for window in result.steady.pulse_windows_s[:2])
-    return CaseMetrics(
-        peaks={m.key: m.from_si(peak_abs(s[m.column])) for m in PEAK_METRICS},
+    lifted = {**disc_lift_off(s, "front"), **disc_lift_off(s, "rear")}
+    metrics = CaseMetrics(
+        peaks={**{m.key: m.from_si(peak_abs(s[m.column])) for m in PEAK_METRICS}, **motion_peaks(s)},
         front_disc_weld_time_s=weld_contact_time(s.time, s["weld_force_front_disc_n"]),
         rear_disc_weld_time_s=weld_contact_time(s.time, s["weld_force_rear_disc_n"]),
         predicted_front_weld_window_s=front,
@@ -108,4 +184,7 @@ def case_metrics(result: CaseResult) -> CaseMetrics:
         max_axial_velocity_m_s=float(np.max(s["axial_velocity_m_s"])),
         steady_normal_force_front_disc_n=result.steady.normal_force_front_n,
         steady_normal_force_rear_disc_n=result.steady.normal_force_rear_n,
+        **lifted,
     )
+    windows = disc_windows(metrics, float(s.time[-1]))
+    return dataclasses.replace(metrics, event_peaks=event_peaks(s, windows) if windows else None)

@@ -132,6 +132,12 @@ class LowPassFilter:
         return "raw" if self.cfc is None else f"CFC {self.cfc}"
 
 
+#: The filter of the quoted peaks unless a report says otherwise: SAE J211-1 names CFC 60 for vehicle
+#: structural accelerations compared as a whole vehicle, and its 100 Hz corner lies closest to what
+#: the paper's 250 Hz output (125 Hz Nyquist) can show.
+DEFAULT_FILTER = "CFC60"
+
+
 def low_pass_filter(name: str) -> LowPassFilter:
     """The filter called ``name`` (case and spaces ignored: "cfc 180" = "CFC180").
 
@@ -538,3 +544,55 @@ def disc_event_windows(end_s: float, front_start_s: float | None, rear_start_s: 
     if rear is not None:
         windows["rear disc"] = (rear, end_s)
     return windows
+
+
+# ---------------------------------------------------------------- contact loss
+
+
+@dataclass(frozen=True)
+class LiftOff:
+    """When a contact force is zero: the intervals [s] of a record in which it carries nothing."""
+
+    intervals: tuple[tuple[float, float], ...]   #: [s] (start, end) of each lift-off
+
+    @property
+    def first_s(self) -> float | None:
+        """[s] start of the first lift-off; None if the contact never opened."""
+        return self.intervals[0][0] if self.intervals else None
+
+    @property
+    def longest_s(self) -> float | None:
+        """[s] duration of the longest lift-off; None if the contact never opened."""
+        return max(end - start for start, end in self.intervals) if self.intervals else None
+
+
+def lift_off(time: np.ndarray, force: np.ndarray, threshold_n: float = 0.0) -> LiftOff:
+    """The intervals in which a normal force is at most ``threshold_n`` (the tip has left the wall).
+
+    Parameters
+    ----------
+    time : ndarray
+        Sample times [s], increasing.
+    force : ndarray
+        Normal force of one contact [N] (zero when the tip touches nothing).
+    threshold_n : float
+        Largest force counted as "no contact" [N].
+
+    Returns
+    -------
+    LiftOff
+        An interval starts at the first sample without force and ends at the next sample with
+        force (or at the end of the record); step resolution.
+    """
+    time, force = np.asarray(time, dtype=float), np.asarray(force, dtype=float)
+    off = force <= threshold_n
+    if not off.any():
+        return LiftOff(())
+    edges = np.diff(off.astype(np.int8))
+    starts = list(np.flatnonzero(edges == 1) + 1)
+    ends = list(np.flatnonzero(edges == -1) + 1)
+    if off[0]:
+        starts.insert(0, 0)
+    if off[-1]:
+        ends.append(time.size - 1)
+    return LiftOff(tuple((float(time[a]), float(time[b])) for a, b in zip(starts, ends)))

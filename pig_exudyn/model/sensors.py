@@ -43,6 +43,7 @@ def add_sensors(system: "PigSystem") -> None:
         com_velocity=_body_sensor(mbs, body, OV.Velocity),
         com_acceleration=_body_sensor(mbs, body, OV.Acceleration),
         angular_acceleration=_body_sensor(mbs, body, OV.AngularAcceleration),
+        com_rotation=_body_sensor(mbs, body, OV.Rotation),  # Tait-Bryan angles: the pitch angle
         front_acceleration=_body_sensor(mbs, body, OV.Acceleration, front_mark),
         drive_force=_object_sensor(mbs, system.drive, OV.Force),
     )

@@ -51,6 +51,21 @@ class CaseMetrics:
     max_axial_velocity_m_s: float | None = None          #: [m/s]
     steady_normal_force_front_disc_n: float | None = None  #: [N] of the preloaded steady state
     steady_normal_force_rear_disc_n: float | None = None   #: [N]
+    # -- written only when known (summaries from before these fields read them as None)
+    front_disc_lift_off_s: float | None = None           #: [s] first time a front-disc tip left the wall
+    front_disc_lift_off_duration_s: float | None = None  #: [s] longest single lift-off of a front-disc tip
+    front_disc_lift_off_tips: int | None = None          #: [-] front-disc tips that left the wall at all
+    rear_disc_lift_off_s: float | None = None            #: [s]
+    rear_disc_lift_off_duration_s: float | None = None   #: [s]
+    rear_disc_lift_off_tips: int | None = None           #: [-]
+    event_peaks: dict[str, Any] | None = None
+    """Per disc event ("front disc", "rear disc"): ``window_s`` [s] and, per reading ("raw" = step
+    resolution, then the named low-pass filter, e.g. "CFC60"), summary peak key -> |peak| in the
+    key's unit and ``<key>_time_s`` -> its time [s]."""
+
+    def lift_off(self, disc: str) -> tuple[float | None, float | None, int | None]:
+        """(first lift-off [s], longest lift-off [s], tips that lifted off) of ``disc``; Nones if unknown."""
+        return tuple(getattr(self, f"{disc}_disc_lift_off{suffix}") for suffix in ("_s", "_duration_s", "_tips"))
 
     def weld_time_s(self, disc: str) -> float | None:
         """[s] when ``disc`` ("front" or "rear") met the weld bead; None if it never did."""
@@ -65,6 +80,8 @@ class CaseMetrics:
         data: dict[str, Any] = dict(self.peaks)
         for f in _METRIC_FIELDS:
             value = getattr(self, f.name)
+            if value is None and f.name in _OPTIONAL_NAMES:
+                continue
             data[f.name] = list(value) if isinstance(value, tuple) else value
         return data
 
@@ -84,6 +101,8 @@ class CaseMetrics:
         for name in _METRIC_NAMES:
             if name.startswith("predicted_"):
                 values[name] = _window(data.get(name), f"{where}{name}")
+            elif name == "event_peaks":
+                values[name] = _mapping(data.get(name), f"{where}{name}")
             else:
                 values[name] = _number(data.get(name), f"{where}{name}")
         return cls(peaks, **values)
@@ -91,6 +110,8 @@ class CaseMetrics:
 
 _METRIC_FIELDS = tuple(f for f in dataclasses.fields(CaseMetrics) if f.name != "peaks")
 _METRIC_NAMES = frozenset(f.name for f in _METRIC_FIELDS)
+#: fields left out of summary.json while None, so that summaries written before them round-trip unchanged
+_OPTIONAL_NAMES = frozenset(n for n in _METRIC_NAMES if "_lift_off" in n or n == "event_peaks")
 _STATISTICS_NAMES = tuple(f.name for f in dataclasses.fields(SolverStatistics))
 
 

@@ -1,4 +1,10 @@
-"""The solved time series of one case: fixed columns, SI units, uniform sampling, CSV round trip."""
+"""The solved time series of one case: fixed columns, SI units, uniform sampling, CSV round trip.
+
+The columns are :data:`COLUMNS` (in file order), then one normal force per rod tip,
+:func:`tip_column` (``tip_normal_force_front_0_n`` ...), for the segment discs. Files written before
+``pitch_angle_rad``, ``vertical_displacement_m`` and the tip columns existed read as they are,
+without them.
+"""
 from __future__ import annotations
 
 import io
@@ -27,7 +33,23 @@ COLUMNS: dict[str, str] = {
     "potential_energy_j": "J",
     "dissipated_energy_j": "J",
     "drive_work_j": "J",
+    "pitch_angle_rad": "rad",            # body pitch about +y (nose down positive) from its attitude at t = 0
+    "vertical_displacement_m": "m",      # centre of mass height (z, up positive) from its height at t = 0
 }
+
+TIP_COLUMN_PREFIX = "tip_normal_force_"  #: per-tip normal force columns: tip_normal_force_<disc>_<index>_n [N]
+
+
+def tip_column(disc: str, index: int) -> str:
+    """Column of the normal force [N] on tip ``index`` (0 = top, counted towards +y) of ``disc`` (front/rear)."""
+    return f"{TIP_COLUMN_PREFIX}{disc}_{index}_n"
+
+
+def tip_columns(names, disc: str) -> list[str]:
+    """The tip columns of ``disc`` among ``names``, in tip order."""
+    prefix = f"{TIP_COLUMN_PREFIX}{disc}_"
+    found = [n for n in names if n.startswith(prefix) and n.endswith("_n") and n[len(prefix):-2].isdigit()]
+    return sorted(found, key=lambda n: int(n[len(prefix):-2]))
 
 #: Extra columns kept in memory for analysis (not written to the CSV).
 EXTRA_COLUMNS = ("weld_force_front_disc_n", "weld_force_rear_disc_n")
@@ -51,15 +73,26 @@ class TimeSeries:
         """Sampling step [s]."""
         return float(np.median(np.diff(self.time)))
 
+    def has(self, name: str) -> bool:
+        """True if the series holds column ``name``."""
+        return name in self.columns
+
+    @property
+    def file_columns(self) -> list[str]:
+        """The columns a CSV holds: :data:`COLUMNS` (those present), then the tip columns."""
+        names = [n for n in COLUMNS if n in self.columns]
+        return names + [n for disc in ("front", "rear") for n in tip_columns(self.columns, disc)]
+
     def to_csv_text(self) -> str:
-        """The :data:`COLUMNS` as CSV text: a header line, then one row per sample (9 significant digits)."""
-        data = np.column_stack([self.columns[name] for name in COLUMNS])
+        """The file columns as CSV text: a header line, then one row per sample (9 significant digits)."""
+        names = self.file_columns
+        data = np.column_stack([self.columns[name] for name in names])
         buffer = io.StringIO()
-        np.savetxt(buffer, data, delimiter=",", header=",".join(COLUMNS), comments="", fmt="%.9g")
+        np.savetxt(buffer, data, delimiter=",", header=",".join(names), comments="", fmt="%.9g")
         return buffer.getvalue()
 
     def to_csv(self, path: Path) -> None:
-        """Write the :data:`COLUMNS` to ``path`` atomically (see :meth:`to_csv_text`)."""
+        """Write the file columns to ``path`` atomically (see :meth:`to_csv_text`)."""
         write_text_atomic(Path(path), self.to_csv_text())
 
     @classmethod

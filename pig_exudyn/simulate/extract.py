@@ -36,7 +36,7 @@ from scipy.integrate import cumulative_trapezoid
 from pig_exudyn.model.builder import PigSystem
 from pig_exudyn.model.contact_vectorised import evaluate_tips
 from pig_exudyn.model.sensors import read_sensor, read_sensor_values
-from pig_exudyn.results.timeseries import TimeSeries, resample_signal, resample_uniform, uniform_grid
+from pig_exudyn.results.timeseries import TimeSeries, resample_signal, resample_uniform, tip_column, uniform_grid
 
 #: Columns of the energy balance; all NaN when the case ran with ``output.energy: false``.
 ENERGY_COLUMNS = ("kinetic_energy_j", "potential_energy_j", "dissipated_energy_j", "drive_work_j")
@@ -144,9 +144,53 @@ def collect_time_series(system: PigSystem) -> TimeSeries:
         "weld_force_front_disc_n": contact.weld_force_front,
         "weld_force_rear_disc_n": contact.weld_force_rear,
     }
+    columns.update(attitude_columns(system, position))
+    columns.update(tip_force_columns(system))
     if system.config.solver.schedule == "weld_windows":
         columns = resampled_to_step(columns, output_step(system.config))
     return TimeSeries(resample_uniform(columns))
+
+
+def attitude_columns(system: PigSystem, position: np.ndarray) -> dict[str, np.ndarray]:
+    """Pitch angle and vertical displacement of the body from its steady sliding state at t = 0.
+
+    Parameters
+    ----------
+    system : PigSystem
+        The solved system (its ``com_rotation`` sensor: Tait-Bryan angles of the body [rad]).
+    position : ndarray
+        The ``com_position`` sensor's data, columns t, x, y, z [s, m].
+
+    Returns
+    -------
+    dict
+        ``pitch_angle_rad`` (about +y, nose down positive) and ``vertical_displacement_m`` (z, up
+        positive), both minus their first sample; empty without the rotation sensor.
+    """
+    columns = {"vertical_displacement_m": position[:, 3] - position[0, 3]}
+    if "com_rotation" in system.sensors:
+        pitch = read_sensor(system.mbs, system.sensors["com_rotation"])[:, 2]
+        columns["pitch_angle_rad"] = pitch - pitch[0]
+    return columns
+
+
+def tip_force_columns(system: PigSystem) -> dict[str, np.ndarray]:
+    """Normal force of every rod tip [N] (wall and bead together), columns ``tip_normal_force_<disc>_<i>_n``.
+
+    Segment ``i`` of a disc sits at the angle ``2 pi i / n`` from the top (+z), turning towards +y.
+    A ring disc (``disc.model: ancf_ring``) has no rod tips and no columns here.
+    """
+    if not system.segments:
+        return {}
+    mbs = system.mbs
+    positions = read_sensor_values(mbs, system.tip_sensors["tip_position"])
+    velocities = read_sensor_values(mbs, system.tip_sensors["tip_velocity"])
+    columns, index = {}, {"front": 0, "rear": 0}
+    for k, seg in enumerate(system.segments):
+        state = evaluate_tips(seg.contact_law, positions[k], velocities[k])
+        columns[tip_column(seg.disc, index[seg.disc])] = state.normal_force
+        index[seg.disc] += 1
+    return columns
 
 
 def output_step(cfg) -> float:
