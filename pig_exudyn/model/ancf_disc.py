@@ -45,18 +45,26 @@ circumference 2 pi R, the ring hangs on the PIG body by distributed spring-dampe
     k_r = n k1 / (2 pi R),  c_r = n c1 / (2 pi R)              radial     [N/m^2, N s/m^2]
     k_a = n k3 / (l^2 2 pi R),  c_a = n c3 / (l^2 2 pi R)      axial
 
-per unit length, so that both rigid displacements see exactly the segment disc's k1 and k3. The
+per unit length, so that both rigid displacements see exactly the segment disc's k1 and k3. Beyond
+the linear stiffness, each point hangs like a massless segment: an anchor on the body (the point's
+free position), a radial slide s on ``k_r``/``c_r`` and a lean alpha on ``n k3 / (2 pi R)`` of a rod
+of length l, so that a point displaced axially by u_a leans by ``alpha = asin(u_a / l)`` and drops
+radially by ``l (1 - cos alpha)``, as a rod tip does (:class:`RingElement`). This keeps the
+segment disc's lip kinematics - under the sliding friction the rods lean back ~0.08 rad and lose
+~20 % of the interference; without it the ring's drag came out 22 % above the segment disc's. The
 tangential direction gets the radial values (assumption: the segment disc's blocks are held
 tangentially by their prismatic joints; the ring gets a finite, in-plane isotropic suspension).
-Being isotropic in the disc plane, the suspension is built from Exudyn's global-frame
-``ObjectConnectorCartesianSpringDamper`` (axial = global x): a potential of the two points, exact
-for the energy balance; when the body pitches by beta its axial stiffness axis stays global,
-an O(beta) (~1e-3) difference. Each of the M contact points (below) carries ``2 pi R / M`` of it,
-anchored on the body at the point's free position (zero-length springs, unloaded when free).
+The displacements are taken in the body's frame, so the suspension is a potential of the body's
+pose and the point (its torque on the body included) and the energy balance is exact. Each of the
+M contact points (below) carries ``2 pi R / M`` of it.
 
 The ring's hoop stiffness replaces k2: the shipped section (paper set) is sized so that
 ``EA / R^2 = n 4 k2 sin^2(pi/n) / (2 pi R)``, i.e. ``EA = 2 n k2 sin^2(pi/n) R / pi`` - a
-uniformly compressed ring then has the segment disc's stiffness, and the same preload and drag.
+uniformly compressed ring then has the segment disc's stiffness and, without friction, its preload
+(paper set: 175.9 against 176.9 N per disc). Sliding, they differ by where the hoop stiffness acts
+- on the rods' centres (k2) or on the rim itself (the ring) - which leaning rods load differently
+(half the lever, half the drop): the steady drag is 76.1 N against 71.9 N (without k2 and hoop
+stiffness the two agree to 0.3 %, with a 10x stiffer k3 to 0.5 %).
 The ring's internal damping replaces c2 with the same ratio: ``d_eps = (c2/k2) EA`` and
 ``d_kappa = (c2/k2) EI`` (Exudyn's axial and bending damping).
 
@@ -72,20 +80,21 @@ act on the nodal coordinates as ``S^T f``. The ring's contact is a line contact:
 the stiffness and damping of the n tips spread over the M points (``contact.stiffness`` and
 ``contact.damping`` times n / M), so a uniformly pressed rim sees the segment disc's total contact
 stiffness. The points must lie closer than the bead is long (``weld.length``); the configuration
-refuses a coarser mesh (:mod:`pig_exudyn.config.specs`). All points of one ring are evaluated in
-ONE call per right-hand side: an ``ObjectGenericODE2`` over the ring's nodes whose
-``forceUserFunction`` evaluates the law on arrays (the compiled law of
-:mod:`pig_exudyn.model.contact_vectorised` for kelvin/stribeck, the law functions on numpy arrays
-otherwise), and whose constant force vector is the ring's consistent gravity load.
+refuses a coarser mesh (:mod:`pig_exudyn.config.specs`). The suspension and the contact of all
+points of one ring are evaluated in ONE compiled call per right-hand side: an ``ObjectGenericODE2``
+over the body's node and the ring's nodes whose ``forceUserFunction`` runs a Numba kernel (the
+suspension kinematics above and the contact-law family of
+:mod:`pig_exudyn.model.contact_vectorised`, whose per-tip kernel it calls for each point), and
+whose constant force vector is the ring's consistent gravity load.
 
 Energy
 ------
-The cable has no energy outputs; :func:`ring_energy_series` forms them from the ring's recorded
+The cable has no energy outputs; :func:`ring_energy_series` forms them from the item's recorded
 coordinates with the element's own formulas: kinetic ``1/2 q_t^T M q_t`` (consistent Hermite mass
 matrix), strain energy ``int 1/2 EA (eps - eps_ref)^2 + 1/2 EI |kappa - kappa_ref|^2`` with
-Exudyn's Gauss rules (5 points axial, 3 bending), gravity, the suspension springs, and the
-dissipation of the internal damping and the suspension dampers. The contact terms come from the
-contact law (:func:`ring_contact_series`).
+Exudyn's Gauss rules (5 points axial, 3 bending), gravity, the suspension's potential, and the
+dissipation of the internal damping and of the suspension's dampers. The contact terms come from
+the contact law (:func:`ring_contact_series`).
 """
 from __future__ import annotations
 
@@ -94,11 +103,12 @@ from dataclasses import dataclass, field
 
 import exudyn as exu
 import exudyn.itemInterface as eii
+import numba
 import numpy as np
 
 from pig_exudyn.config.specs import PigConfig
-from pig_exudyn.model.contact import ContactLaw, elastic_force, friction_law, normal_force
-from pig_exudyn.model.contact_vectorised import TipContacts, evaluate_tips
+from pig_exudyn.model.contact import ContactLaw
+from pig_exudyn.model.contact_vectorised import TipContacts, _tip_contact, evaluate_tips, law_parameters
 
 OV = exu.OutputVariableType
 
@@ -124,12 +134,23 @@ class RingSection:
 
 @dataclass(frozen=True)
 class RingSuspension:
-    """Distributed spring-dampers from the ring to the PIG body, per unit ring length (SI)."""
+    """The segment disc's block-and-rod suspension per unit ring length (SI), massless.
 
-    k_radial: float   #: [N/m^2], also the tangential value
-    c_radial: float   #: [N s/m^2]
-    k_axial: float    #: [N/m^2]
-    c_axial: float    #: [N s/m^2]
+    ``k_radial``/``c_radial`` act on the block's radial slide s, ``k_hinge``/``c_hinge`` on the rod's
+    lean alpha about the tangential axis, ``lever`` is the rod length l (hinge to rim point); the
+    tangential direction takes the radial values on the displacement itself.
+    """
+
+    k_radial: float   #: n k1 / (2 pi R) [N/m^2]
+    c_radial: float   #: n c1 / (2 pi R) [N s/m^2]
+    k_hinge: float    #: n k3 / (2 pi R) [N m/rad per m]; axially k_hinge / l^2 [N/m^2] for small leans
+    c_hinge: float    #: n c3 / (2 pi R) [N m s/rad per m]
+    lever: float      #: l [m]
+
+    @property
+    def k_axial(self) -> float:
+        """Small-lean axial stiffness per length ``n k3 / (l^2 2 pi R)`` [N/m^2]."""
+        return self.k_hinge / self.lever**2
 
 
 def ring_radius(cfg: PigConfig) -> float:
@@ -150,11 +171,9 @@ def ring_section(cfg: PigConfig) -> RingSection:
 def ring_suspension(cfg: PigConfig) -> RingSuspension:
     """Per-length suspension of the ring from Table 1's k1/c1 and k3/c3 (module docstring)."""
     d = cfg.disc
-    circumference = 2.0 * math.pi * ring_radius(cfg)
-    per_tip_axial = 1.0 / d.rod_length**2  # k3 acts at the tip as k3 / l^2
-    n = d.segments
-    return RingSuspension(n * d.k_radial / circumference, n * d.c_radial / circumference,
-                          n * d.k_axial * per_tip_axial / circumference, n * d.c_axial * per_tip_axial / circumference)
+    per_length = d.segments / (2.0 * math.pi * ring_radius(cfg))
+    return RingSuspension(per_length * d.k_radial, per_length * d.c_radial, per_length * d.k_axial,
+                          per_length * d.c_axial, d.rod_length)
 
 
 def ring_contact_law(cfg: PigConfig) -> ContactLaw:
@@ -418,90 +437,227 @@ def kinetic_energy(mesh: RingMesh, section: RingSection, velocities: np.ndarray)
 
 
 def evaluate_points(law: ContactLaw, positions: np.ndarray, velocities: np.ndarray) -> TipContacts:
-    """The contact law on many point spheres at once; returns a ``TipContacts`` of shape ``positions.shape[:-1]``.
+    """The contact law on many point spheres at once (the compiled law family of :mod:`~pig_exudyn.model.contact_vectorised`).
 
-    The compiled law of :mod:`pig_exudyn.model.contact_vectorised` serves the kelvin law with
-    stribeck friction; the other laws run the law functions of :mod:`pig_exudyn.model.contact` on
-    numpy arrays (:func:`evaluate_points_numpy`).
+    Returns a ``TipContacts`` of shape ``positions.shape[:-1]``.
     """
-    if law.law == "kelvin" and law.friction == "stribeck":
-        return evaluate_tips(law, positions, velocities)
-    return evaluate_points_numpy(law, positions, velocities)
+    return evaluate_tips(law, positions, velocities)
 
 
-def evaluate_points_numpy(law: ContactLaw, positions: np.ndarray, velocities: np.ndarray) -> TipContacts:
-    """:meth:`ContactLaw.evaluate` on arrays (any law of the family): wall and bead, friction, energy terms."""
-    p = np.asarray(positions, dtype=float)
-    v = np.asarray(velocities, dtype=float)
-    rho = np.hypot(p[..., 1], p[..., 2])
-    safe = np.where(rho > 0.0, rho, 1.0)
-    radial = np.stack([np.zeros_like(rho), np.where(rho > 0.0, p[..., 1] / safe, 0.0),
-                       np.where(rho > 0.0, p[..., 2] / safe, 1.0)], axis=-1)
-    force = np.zeros_like(p)
-    normal = np.zeros_like(rho)
-    weld = np.zeros_like(rho)
-    energy = np.zeros_like(rho)
-    power = np.zeros_like(rho)
-    bias = np.array([law.sliding_velocity_bias, 0.0, 0.0])
-    coefficient = friction_law(law.friction)
-    for pen, n, is_weld in _point_surfaces(law, p, rho, radial):
-        vn = np.sum(v * n, axis=-1)                      # = -penetration rate
-        fn = np.where(pen > 0.0, normal_force(law.law, pen, -vn, law), 0.0)
-        elastic = elastic_force(pen, law)
-        slip_vector = v + bias - vn[..., None] * n
-        slip = np.linalg.norm(slip_vector, axis=-1)
-        ratio = np.divide(coefficient(slip, law) * fn, slip, out=np.zeros_like(slip), where=slip > 0.0)
-        force += fn[..., None] * n - ratio[..., None] * slip_vector
-        normal += fn
-        if is_weld:
-            weld += fn
-        touching = pen > 0.0
-        energy += np.where(touching, elastic * pen / (law.exponent + 1.0), 0.0)
-        power += np.where(touching, -(fn - elastic) * vn + ratio * slip * slip, 0.0)
-    return TipContacts(force, normal, weld, energy, power)
+# ---------------------------------------------------------------- the body's pose (Exudyn Rxyz nodes)
 
 
-def _point_surfaces(law: ContactLaw, p: np.ndarray, rho: np.ndarray, radial: np.ndarray):
-    """(penetration, unit normal into the pipe, is_weld) of the wall and the bead; penetration <= 0 where apart."""
-    surfaces = [(rho + law.tip_radius - law.pipe_radius, -radial, False)]
-    if law.has_weld:
-        dx = p[..., 0] - law.weld_x
-        drho = rho - law.weld_circle_radius
-        dist = np.hypot(dx, drho)
-        safe = np.where(dist > 0.0, dist, 1.0)
-        n = np.stack([dx / safe, np.zeros_like(dx), np.zeros_like(dx)], axis=-1) + (drho / safe)[..., None] * radial
-        pen = np.where(dist > 0.0, law.weld_radius + law.tip_radius - dist, 0.0)
-        surfaces.append((pen, n, True))
-    return surfaces
+def rxyz_rotation(angles: np.ndarray) -> np.ndarray:
+    """``A = Rx(a) Ry(b) Rz(c)`` of Tait-Bryan angles ``(..., 3)`` [rad] -> ``(..., 3, 3)``."""
+    a, b, c = np.moveaxis(np.asarray(angles, dtype=float), -1, 0)
+    ca, sa, cb, sb, cc, sc = np.cos(a), np.sin(a), np.cos(b), np.sin(b), np.cos(c), np.sin(c)
+    rows = [[cb * cc, -cb * sc, sb],
+            [sa * sb * cc + ca * sc, -sa * sb * sc + ca * cc, -sa * cb],
+            [-ca * sb * cc + sa * sc, ca * sb * sc + sa * cc, ca * cb]]
+    return np.stack([np.stack(row, axis=-1) for row in rows], axis=-2)
 
 
-class RingContactElement:
-    """Wall and bead contact of all points of one ring, as one generalised-force function.
+def rxyz_local_rates(angles: np.ndarray) -> np.ndarray:
+    """``G_local`` of Rxyz angles ``(..., 3)``: body-frame angular velocity ``omega_local = G_local angles_t``."""
+    a, b, c = np.moveaxis(np.asarray(angles, dtype=float), -1, 0)
+    cb, sb, cc, sc = np.cos(b), np.sin(b), np.cos(c), np.sin(c)
+    zero, one = np.zeros_like(b), np.ones_like(b)
+    rows = [[cb * cc, sc, zero], [-cb * sc, cc, zero], [sb, zero, one]]
+    return np.stack([np.stack(row, axis=-1) for row in rows], axis=-2)
+
+
+# ---------------------------------------------------------------- suspension of the points
+
+
+@dataclass(frozen=True)
+class SuspensionState:
+    """The suspension of every point (leading shape ``S`` of the states given to :meth:`RingElement.suspension`)."""
+
+    gradient: np.ndarray           #: (S, M, 3) dU/du + dD/du_t in the body frame [N]
+    local_offset: np.ndarray       #: (S, M, 3) point minus body reference point, body frame [m]
+    potential_energy: np.ndarray   #: (S,) [J]
+    dissipation_power: np.ndarray  #: (S,) [W]
+
+
+@numba.njit(cache=True)
+def _ring_forces(q, q_t, reference, point_element, shape, anchors, radial, tangential, suspension, law, out):
+    """Generalised suspension + contact forces of one ring item into ``out`` (6 + 6N) (see :class:`RingElement`).
+
+    ``reference`` holds the item's reference coordinates (body node, then ring nodes), ``shape`` the
+    Hermite values (M, 4) of each point, ``suspension`` (K_r, C_r, K_h, C_h, l) per point, ``law``
+    the contact kernel's parameters.
+    """
+    n = (reference.shape[0] - 6) // 6
+    k_r, c_r, k_h, c_h, lever = suspension[0], suspension[1], suspension[2], suspension[3], suspension[4]
+    a, b, c = reference[3] + q[3], reference[4] + q[4], reference[5] + q[5]
+    ca, sa, cb, sb, cc, sc = math.cos(a), math.sin(a), math.cos(b), math.sin(b), math.cos(c), math.sin(c)
+    rot = np.empty((3, 3))  # A = Rx(a) Ry(b) Rz(c)
+    rot[0, 0], rot[0, 1], rot[0, 2] = cb * cc, -cb * sc, sb
+    rot[1, 0], rot[1, 1], rot[1, 2] = sa * sb * cc + ca * sc, -sa * sb * sc + ca * cc, -sa * cb
+    rot[2, 0], rot[2, 1], rot[2, 2] = -ca * sb * cc + sa * sc, ca * sb * sc + sa * cc, ca * cb
+    at, bt, ct = q_t[3], q_t[4], q_t[5]
+    w = np.array([cb * cc * at + sc * bt, -cb * sc * at + cc * bt, sb * at + ct])  # omega_local = G_local psi_t
+    body = np.array([reference[0] + q[0], reference[1] + q[1], reference[2] + q[2]])
+    body_t = np.array([q_t[0], q_t[1], q_t[2]])
+    out[:] = 0.0
+    torque = np.zeros(3)
+    work = np.empty((8, 3))
+    p, v, d, dv, u, rate, g, pull = work[0], work[1], work[2], work[3], work[4], work[5], work[6], work[7]
+    state = np.empty(7)
+    for k in range(point_element.shape[0]):
+        e = point_element[k]
+        first, second = e, (e + 1) % n
+        for i in range(3):
+            p[i] = 0.0
+            v[i] = 0.0
+            for slot in range(4):
+                o = 6 + 6 * (first if slot < 2 else second) + 3 * (slot % 2) + i
+                p[i] += shape[k, slot] * (reference[o] + q[o])
+                v[i] += shape[k, slot] * q_t[o]
+            d[i] = p[i] - body[i]
+            dv[i] = v[i] - body_t[i]
+        for i in range(3):  # A^T d, A^T dv - omega x (A^T d)
+            u[i] = rot[0, i] * d[0] + rot[1, i] * d[1] + rot[2, i] * d[2]
+            rate[i] = rot[0, i] * dv[0] + rot[1, i] * dv[1] + rot[2, i] * dv[2]
+        rate[0] -= w[1] * u[2] - w[2] * u[1]
+        rate[1] -= w[2] * u[0] - w[0] * u[2]
+        rate[2] -= w[0] * u[1] - w[1] * u[0]
+        offset0, offset1, offset2 = u[0], u[1], u[2]
+        u_a = u[0] - anchors[k, 0]
+        u_r = (u[1] - anchors[k, 1]) * radial[k, 1] + (u[2] - anchors[k, 2]) * radial[k, 2]
+        u_t = (u[1] - anchors[k, 1]) * tangential[k, 1] + (u[2] - anchors[k, 2]) * tangential[k, 2]
+        v_a = rate[0]
+        v_r = rate[1] * radial[k, 1] + rate[2] * radial[k, 2]
+        v_t = rate[1] * tangential[k, 1] + rate[2] * tangential[k, 2]
+        sin_lean = min(max(u_a / lever, -0.95), 0.95)
+        cos_lean = math.sqrt(1.0 - sin_lean * sin_lean)
+        lean_t = v_a / (lever * cos_lean)
+        radial_force = k_r * (u_r + lever * (1.0 - cos_lean)) + c_r * (v_r + lever * sin_lean * lean_t)
+        g_a = (k_h * math.asin(sin_lean) + c_h * lean_t) / (lever * cos_lean) + radial_force * sin_lean / cos_lean
+        g_t = k_r * u_t + c_r * v_t
+        g[0] = g_a
+        g[1] = radial_force * radial[k, 1] + g_t * tangential[k, 1]
+        g[2] = radial_force * radial[k, 2] + g_t * tangential[k, 2]
+        for i in range(3):
+            pull[i] = rot[i, 0] * g[0] + rot[i, 1] * g[1] + rot[i, 2] * g[2]
+            out[i] += pull[i]
+        torque[0] += offset1 * g[2] - offset2 * g[1]
+        torque[1] += offset2 * g[0] - offset0 * g[2]
+        torque[2] += offset0 * g[1] - offset1 * g[0]
+        _tip_contact(p[0], p[1], p[2], v[0], v[1], v[2], law, state)
+        for slot in range(4):
+            base = 6 + 6 * (first if slot < 2 else second) + 3 * (slot % 2)
+            for i in range(3):
+                out[base + i] += shape[k, slot] * (state[i] - pull[i])
+    out[3] += cb * cc * torque[0] - cb * sc * torque[1] + sb * torque[2]  # G_local^T torque
+    out[4] += sc * torque[0] + cc * torque[1]
+    out[5] += torque[2]
+
+
+class RingElement:
+    """Suspension and contact of all points of one ring, as one generalised-force function.
+
+    Its coordinates are those of the ObjectGenericODE2: the body's Rxyz node (position, Tait-Bryan
+    angles; 6) first, then the ring's N slope nodes (6 each).
+
+    Each point hangs on the body like a massless segment of the segment disc: an anchor ``a`` (the
+    point's free position in the body frame), a radial slide s and a lean alpha of a rod of length l
+    about the tangential axis. For the point's displacement ``u = A^T (p - x_b) - a`` (axial u_a,
+    radial u_r, tangential u_t components) the rod's kinematics give ``alpha = asin(u_a / l)``,
+    ``s = u_r + l (1 - cos alpha)``, and the potential and Rayleigh dissipation per point are
+    ``U = 1/2 (K_r s^2 + K_h alpha^2 + K_r u_t^2)``, ``D = 1/2 (C_r s_t^2 + C_h alpha_t^2 + C_r u_t_t^2)``
+    (K, C: the per-length values times the point spacing). They act on the point as ``-A g`` and on
+    the body as ``+A g`` and the torque ``G_local^T sum(d_local x g)``, with ``g = dU/du + dD/du_t``.
 
     Parameters
     ----------
     mesh : RingMesh
-        The ring (reference coordinates, point weights).
     law : ContactLaw
         The law of one point (:func:`ring_contact_law`); read on every call, so the preload's
         changes to friction and sliding bias apply.
+    suspension : RingSuspension
+    body_reference : numpy.ndarray
+        (6,) reference coordinates of the body node (position [m], angles [rad]; angles zero).
     """
 
-    def __init__(self, mesh: RingMesh, law: ContactLaw):
+    def __init__(self, mesh: RingMesh, law: ContactLaw, suspension: RingSuspension, body_reference: np.ndarray):
         self.mesh = mesh
         self.law = law
-        self._reference = mesh.reference.ravel()
+        self.suspension_law = suspension
+        self.body_reference = np.asarray(body_reference, dtype=float)
+        self.anchors = mesh.reference_points() - self.body_reference[:3]  # the body frame is the global one at rest
+        phi = 2.0 * np.pi * (mesh.point_element + mesh.point_xi) / mesh.elements
+        self.radial = np.column_stack([np.zeros_like(phi), np.sin(phi), np.cos(phi)])
+        self.tangential = np.column_stack([np.zeros_like(phi), np.cos(phi), -np.sin(phi)])
+        ds = mesh.point_spacing
+        self.k_radial, self.c_radial = ds * suspension.k_radial, ds * suspension.c_radial
+        self.k_hinge, self.c_hinge = ds * suspension.k_hinge, ds * suspension.c_hinge
+        self._reference = np.concatenate([self.body_reference, mesh.reference.ravel()])
+        self._shape = np.ascontiguousarray(hermite(mesh.point_xi, mesh.element_length)[0])
+        self._suspension = np.array([self.k_radial, self.c_radial, self.k_hinge, self.c_hinge, suspension.lever])
 
-    def states(self, q: np.ndarray, q_t: np.ndarray):
-        """Contact of every point (``TipContacts`` of shape (M,)) for displacement coordinates q (6N,)."""
+    # -- states from coordinates (one state or many samples: leading dimensions)
+    def split(self, q_total: np.ndarray, q_t: np.ndarray):
+        """Body pose and ring nodes from total coordinates and velocities ``(..., 6 + 6N)``."""
         n = self.mesh.elements
-        positions = self.mesh.points((self._reference + np.asarray(q, dtype=float)).reshape(n, 6))
-        velocities = self.mesh.points(np.asarray(q_t, dtype=float).reshape(n, 6))
-        return evaluate_points(self.law, positions, velocities)
+        body, body_t = q_total[..., :6], q_t[..., :6]
+        rotation = rxyz_rotation(body[..., 3:])
+        omega_local = np.einsum("...ij,...j->...i", rxyz_local_rates(body[..., 3:]), body_t[..., 3:])
+        nodes = q_total[..., 6:].reshape(q_total.shape[:-1] + (n, 6))
+        nodes_t = q_t[..., 6:].reshape(q_t.shape[:-1] + (n, 6))
+        return body[..., :3], body_t[..., :3], rotation, omega_local, nodes, nodes_t
+
+    def suspension(self, positions, velocities, body_position, body_velocity, rotation, omega_local) -> SuspensionState:
+        """The suspension of points at ``positions``/``velocities`` (..., M, 3) for a body pose (module docstring)."""
+        l = self.suspension_law.lever
+        offset = np.einsum("...ji,...pj->...pi", rotation, positions - body_position[..., None, :])  # A^T d
+        rate = np.einsum("...ji,...pj->...pi", rotation, velocities - body_velocity[..., None, :]) \
+            - np.cross(omega_local[..., None, :], offset)
+        u = offset - self.anchors
+        u_a, u_r, u_t = u[..., 0], np.sum(u * self.radial, axis=-1), np.sum(u * self.tangential, axis=-1)
+        v_a, v_r, v_t = rate[..., 0], np.sum(rate * self.radial, axis=-1), np.sum(rate * self.tangential, axis=-1)
+        sin_lean = np.clip(u_a / l, -0.95, 0.95)  # a lean beyond ~70 deg is far outside the model anyway
+        cos_lean = np.sqrt(1.0 - sin_lean**2)
+        lean = np.arcsin(sin_lean)
+        slide = u_r + l * (1.0 - cos_lean)
+        lean_t = v_a / (l * cos_lean)
+        slide_t = v_r + l * sin_lean * lean_t
+        radial_force = self.k_radial * slide + self.c_radial * slide_t
+        hinge_moment = self.k_hinge * lean + self.c_hinge * lean_t
+        g_a = hinge_moment / (l * cos_lean) + radial_force * sin_lean / cos_lean
+        g_t = self.k_radial * u_t + self.c_radial * v_t
+        gradient = g_a[..., None] * np.array([1.0, 0.0, 0.0]) + radial_force[..., None] * self.radial \
+            + g_t[..., None] * self.tangential
+        energy = 0.5 * np.sum(self.k_radial * (slide**2 + u_t**2) + self.k_hinge * lean**2, axis=-1)
+        power = np.sum(self.c_radial * (slide_t**2 + v_t**2) + self.c_hinge * lean_t**2, axis=-1)
+        return SuspensionState(gradient, offset, energy, power)
+
+    def contact(self, q: np.ndarray, q_t: np.ndarray) -> TipContacts:
+        """Contact of every point (``TipContacts`` (M,)) for displacement coordinates q (6 + 6N,)."""
+        _, _, _, _, nodes, nodes_t = self.split(self._reference + np.asarray(q, dtype=float), np.asarray(q_t, dtype=float))
+        return evaluate_points(self.law, self.mesh.points(nodes), self.mesh.points(nodes_t))
 
     def generalised_forces(self, q: np.ndarray, q_t: np.ndarray) -> np.ndarray:
-        """``S^T f`` of all point forces on the nodal coordinates, shape (6N,) [N]."""
-        return self.mesh.generalised(self.states(q, q_t).force)
+        """Generalised suspension + contact forces on (body, ring nodes), shape (6 + 6N,) [N, N m] (compiled)."""
+        out = np.empty(6 + self.mesh.n_coordinates)
+        _ring_forces(np.asarray(q, dtype=float), np.asarray(q_t, dtype=float), self._reference, self.mesh.point_element,
+                     self._shape, self.anchors, self.radial, self.tangential, self._suspension, law_parameters(self.law), out)
+        return out
+
+    def generalised_forces_numpy(self, q: np.ndarray, q_t: np.ndarray) -> np.ndarray:
+        """:meth:`generalised_forces` from the array formulas of :meth:`suspension` (the kernel's reference)."""
+        q_total = self._reference + np.asarray(q, dtype=float)
+        x_b, v_b, rotation, omega_local, nodes, nodes_t = self.split(q_total, np.asarray(q_t, dtype=float))
+        positions, velocities = self.mesh.points(nodes), self.mesh.points(nodes_t)
+        hanging = self.suspension(positions, velocities, x_b, v_b, rotation, omega_local)
+        pull = hanging.gradient @ rotation.T  # A g per point, global
+        touching = evaluate_points(self.law, positions, velocities)
+        out = np.empty(6 + self.mesh.n_coordinates)
+        out[:3] = pull.sum(axis=0)
+        torque = np.cross(hanging.local_offset, hanging.gradient).sum(axis=0)
+        out[3:6] = rxyz_local_rates(q_total[3:6]).T @ torque
+        out[6:] = self.mesh.generalised(touching.force - pull)
+        return out
 
     def exudyn_force(self, mbs, t, itemNumber, q, q_t):
         """forceUserFunction of the ring's ObjectGenericODE2 (right-hand side)."""
@@ -521,18 +677,14 @@ class AncfRing:
     suspension: RingSuspension
     nodes: list[int]
     elements: list[int]
-    connectors: list[int]        #: suspension spring-dampers, one per point
-    anchor_local: np.ndarray     #: (M, 3) their anchors in the body frame [m]
-    point_stiffness: np.ndarray  #: (3,) per point, global x, y, z [N/m]
-    point_damping: np.ndarray    #: (3,) [N s/m]
-    contact: int                 #: the ObjectGenericODE2 over the nodes (contact + gravity)
-    contact_element: RingContactElement
-    gravity_load: np.ndarray     #: (6N,) consistent gravity load [N]
+    item: int                    #: the ObjectGenericODE2 over (body node, ring nodes): suspension, contact, gravity
+    element: RingElement
+    gravity_load: np.ndarray     #: (6N,) consistent gravity load on the ring nodes [N]
     sensors: dict[str, int] = field(default_factory=dict)
 
     @property
     def contact_law(self) -> ContactLaw:
-        return self.contact_element.law
+        return self.element.law
 
 
 def add_ancf_disc(mbs: exu.MainSystem, cfg: PigConfig, body: int, disc: str, x_plane: float,
@@ -542,19 +694,25 @@ def add_ancf_disc(mbs: exu.MainSystem, cfg: PigConfig, body: int, disc: str, x_p
     Returns
     -------
     AncfRing
-        Its nodes, cable elements, suspension connectors and contact item (module docstring).
+        Its nodes, cable elements and the one item of its suspension and contact (module docstring).
     """
     a = cfg.disc.ancf
     mesh = RingMesh.circle(a.elements, a.points_per_element, ring_radius(cfg), x_plane)
     section = ring_section(cfg)
     nodes, elements = add_ring_cables(mbs, mesh, section, disc, [cfg.drive.velocity, 0.0, 0.0], 0.5 * a.thickness)
     suspension = ring_suspension(cfg)
-    connectors, anchors, stiffness, damping = _add_suspension(mbs, body, mesh, elements, suspension)
+    body_node = mbs.GetObject(body)["nodeNumber"]
+    body_reference = np.asarray(mbs.GetNodeParameter(body_node, "referenceCoordinates"), dtype=float)
+    element = RingElement(mesh, ring_contact_law(cfg), suspension, body_reference)
     gravity_load = mesh.consistent_load(section.mass_per_length * np.asarray(gravity, dtype=float))
-    element = RingContactElement(mesh, ring_contact_law(cfg))
-    contact = _add_contact_item(mbs, disc, nodes, element, gravity_load)
-    return AncfRing(disc, mesh, section, suspension, nodes, elements, connectors, anchors, stiffness, damping,
-                    contact, element, gravity_load)
+    size = 6 + mesh.n_coordinates
+    mass = exu.MatrixContainer()
+    mass.Initialize(size, size, useDenseMatrix=False)  # empty: the body and the cables carry the inertia
+    item = mbs.AddObject(eii.ObjectGenericODE2(
+        name=f"{disc}_ring_suspension_contact", nodeNumbers=[body_node] + nodes, massMatrix=mass,
+        forceVector=[0.0] * 6 + list(gravity_load), forceUserFunction=element.exudyn_force,
+        visualization=eii.VObjectGenericODE2(show=False)))
+    return AncfRing(disc, mesh, section, suspension, nodes, elements, item, element, gravity_load)
 
 
 def add_ring_cables(mbs: exu.MainSystem, mesh: RingMesh, section: RingSection, name: str,
@@ -581,66 +739,36 @@ def add_ring_cables(mbs: exu.MainSystem, mesh: RingMesh, section: RingSection, n
     return nodes, elements
 
 
-def _add_suspension(mbs: exu.MainSystem, body: int, mesh: RingMesh, elements: list[int],
-                    suspension: RingSuspension) -> tuple[list[int], np.ndarray, np.ndarray, np.ndarray]:
-    """One zero-length Cartesian spring-damper per point, from the body to the ring (global axes x, y, z)."""
-    body_node = mbs.GetObject(body)["nodeNumber"]
-    body_reference = np.asarray(mbs.GetNodeParameter(body_node, "referenceCoordinates"))[:3]
-    ds = mesh.point_spacing
-    stiffness = ds * np.array([suspension.k_axial, suspension.k_radial, suspension.k_radial])
-    damping = ds * np.array([suspension.c_axial, suspension.c_radial, suspension.c_radial])
-    anchors = mesh.reference_points() - body_reference  # the body's reference frame is the global one
-    connectors = []
-    for k in range(mesh.n_points):
-        m_body = mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=body, localPosition=list(anchors[k])))
-        local = [float(mesh.point_xi[k] * mesh.element_length), 0.0, 0.0]
-        m_ring = mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=elements[mesh.point_element[k]], localPosition=local))
-        connectors.append(mbs.AddObject(eii.ObjectConnectorCartesianSpringDamper(
-            markerNumbers=[m_body, m_ring], stiffness=list(stiffness), damping=list(damping),
-            visualization=eii.VCartesianSpringDamper(show=False))))
-    return connectors, anchors, stiffness, damping
-
-
-def _add_contact_item(mbs: exu.MainSystem, disc: str, nodes: list[int], element: RingContactElement,
-                      gravity_load: np.ndarray) -> int:
-    """The ObjectGenericODE2 over the ring's nodes: contact (user function) and gravity (force vector)."""
-    size = 6 * len(nodes)
-    mass = exu.MatrixContainer()
-    mass.Initialize(size, size, useDenseMatrix=False)  # empty: the cables carry the ring's inertia
-    return mbs.AddObject(eii.ObjectGenericODE2(
-        name=f"{disc}_ring_contact", nodeNumbers=list(nodes), massMatrix=mass, forceVector=list(gravity_load),
-        forceUserFunction=element.exudyn_force, visualization=eii.VObjectGenericODE2(show=False)))
-
-
 # ---------------------------------------------------------------- sensors and states
 
 
-def add_ring_sensors(mbs: exu.MainSystem, ring: AncfRing, body: int, energy: bool) -> None:
-    """Record the ring's nodal coordinates and velocities (and, for the energy, the body's rotation)."""
-    def sensor(number: int, variable) -> int:
-        return mbs.AddSensor(eii.SensorBody(bodyNumber=number, outputVariableType=variable, storeInternal=True,
+def add_ring_sensors(mbs: exu.MainSystem, ring: AncfRing) -> None:
+    """Record the item's coordinates and velocities (body node, ring nodes): forces and energy are formed from them."""
+    def sensor(variable) -> int:
+        return mbs.AddSensor(eii.SensorBody(bodyNumber=ring.item, outputVariableType=variable, storeInternal=True,
                                             writeToFile=False))
 
-    ring.sensors.update(coordinates=sensor(ring.contact, OV.Coordinates), velocities=sensor(ring.contact, OV.Coordinates_t))
-    if energy:
-        ring.sensors.update(body_rotation=sensor(body, OV.RotationMatrix),
-                            body_angular_velocity=sensor(body, OV.AngularVelocity))
+    ring.sensors.update(coordinates=sensor(OV.Coordinates), velocities=sensor(OV.Coordinates_t))
 
 
-def current_coordinates(mbs: exu.MainSystem, ring: AncfRing, configuration=exu.ConfigurationType.Current) -> np.ndarray:
-    """Displacement coordinates (6N,) of the ring's nodes."""
-    return np.concatenate([np.asarray(mbs.GetNodeOutput(n, OV.Coordinates, configuration=configuration))
-                           for n in ring.nodes])
+def item_coordinates(mbs: exu.MainSystem, ring: AncfRing,
+                     configuration=exu.ConfigurationType.Current) -> tuple[np.ndarray, np.ndarray]:
+    """Displacement coordinates and velocities (6 + 6N,) of the ring's item (body node first)."""
+    nodes = [mbs.GetObject(ring.item)["nodeNumbers"][0]] + ring.nodes
+    q = np.concatenate([np.asarray(mbs.GetNodeOutput(n, OV.Coordinates, configuration=configuration)) for n in nodes])
+    q_t = np.concatenate([np.asarray(mbs.GetNodeOutput(n, OV.Coordinates_t, configuration=configuration))
+                          for n in nodes])
+    return q, q_t
 
 
-def ring_states_now(mbs: exu.MainSystem, ring: AncfRing):
+def ring_states_now(mbs: exu.MainSystem, ring: AncfRing) -> tuple[TipContacts, np.ndarray]:
     """Contact of every point at the current configuration at rest (``TipContacts`` (M,)) and the point positions."""
-    q = current_coordinates(mbs, ring)
-    points = ring.mesh.points((ring.mesh.reference.ravel() + q).reshape(-1, 6))
-    return ring.contact_element.states(q, np.zeros_like(q)), points
+    q, _ = item_coordinates(mbs, ring)
+    nodes = (ring.mesh.reference.ravel() + q[6:]).reshape(-1, 6)
+    return ring.element.contact(q, np.zeros_like(q)), ring.mesh.points(nodes)
 
 
-def precompress_ring(mbs: exu.MainSystem, cfg: PigConfig, ring: AncfRing, inward: float) -> None:
+def precompress_ring(mbs: exu.MainSystem, ring: AncfRing, inward: float) -> None:
     """Shrink the ring uniformly by ``inward`` [m] in the initial and current coordinates (preload's start)."""
     data = mbs.systemData
     q = data.GetODE2Coordinates(configuration=exu.ConfigurationType.Initial)
@@ -679,52 +807,33 @@ class RingEnergySeries:
     """Per-sample energy terms of one ring (without its contact)."""
 
     kinetic: np.ndarray            #: [J]
-    potential: np.ndarray          #: [J] strain + suspension springs + gravity (relative to the reference)
+    potential: np.ndarray          #: [J] strain + suspension + gravity (relative to the reference)
     dissipation_power: np.ndarray  #: [W] internal damping + suspension dampers
 
 
-def _stored(mbs: exu.MainSystem, sensor: int) -> np.ndarray:
-    return np.asarray(mbs.GetSensorStoredData(sensor))[:, 1:]
-
-
 def ring_history(mbs: exu.MainSystem, ring: AncfRing) -> tuple[np.ndarray, np.ndarray]:
-    """Total nodal coordinates and nodal velocities of every stored sample, each (S, N, 6)."""
-    n = ring.mesh.elements
-    q = _stored(mbs, ring.sensors["coordinates"]).reshape(-1, n, 6) + ring.mesh.reference
-    q_t = _stored(mbs, ring.sensors["velocities"]).reshape(-1, n, 6)
+    """Total coordinates and velocities of the ring's item on every stored sample, each (S, 6 + 6N)."""
+    q = np.asarray(mbs.GetSensorStoredData(ring.sensors["coordinates"]))[:, 1:] + ring.element._reference
+    q_t = np.asarray(mbs.GetSensorStoredData(ring.sensors["velocities"]))[:, 1:]
     return q, q_t
 
 
 def ring_contact_series(mbs: exu.MainSystem, ring: AncfRing) -> RingContactSeries:
     """The contact law on every point of every stored sample, summed per sample."""
     q, q_t = ring_history(mbs, ring)
-    state = evaluate_points(ring.contact_law, ring.mesh.points(q), ring.mesh.points(q_t))
+    *_, nodes, nodes_t = ring.element.split(q, q_t)
+    state = evaluate_points(ring.contact_law, ring.mesh.points(nodes), ring.mesh.points(nodes_t))
     return RingContactSeries(state.normal_force.sum(axis=-1), state.weld_normal_force.sum(axis=-1),
                              state.potential_energy.sum(axis=-1), state.dissipation_power.sum(axis=-1))
 
 
-def ring_energy_series(mbs: exu.MainSystem, ring: AncfRing, body_position: np.ndarray,
-                       body_velocity: np.ndarray) -> RingEnergySeries:
-    """Kinetic, potential and dissipated-power terms of one ring on the stored samples.
-
-    Parameters
-    ----------
-    body_position, body_velocity : numpy.ndarray
-        (S, 3) position [m] and velocity [m/s] of the body's reference point, on the same samples.
-    """
+def ring_energy_series(mbs: exu.MainSystem, ring: AncfRing) -> RingEnergySeries:
+    """Kinetic, potential and dissipated-power terms of one ring (its cables and suspension) on the stored samples."""
     q, q_t = ring_history(mbs, ring)
-    mesh, section = ring.mesh, ring.section
-    rotation = _stored(mbs, ring.sensors["body_rotation"]).reshape(-1, 3, 3)
-    omega = _stored(mbs, ring.sensors["body_angular_velocity"])
-    arm = np.einsum("sij,pj->spi", rotation, ring.anchor_local)  # (S, M, 3)
-    anchor = body_position[:, None, :] + arm
-    anchor_velocity = body_velocity[:, None, :] + np.cross(omega[:, None, :], arm)
-    stretch = mesh.points(q) - anchor
-    stretch_rate = mesh.points(q_t) - anchor_velocity
-    springs = 0.5 * np.einsum("spd,d->s", stretch**2, ring.point_stiffness)
-    dampers = np.einsum("spd,d->s", stretch_rate**2, ring.point_damping)
-    displacement = (q - mesh.reference).reshape(len(q), -1)
-    gravity = -displacement @ ring.gravity_load
-    potential = strain_energy(mesh, section, q) + springs + gravity
-    power = internal_dissipation_power(mesh, section, q, q_t) + dampers
-    return RingEnergySeries(kinetic_energy(mesh, section, q_t), potential, power)
+    element, mesh, section = ring.element, ring.mesh, ring.section
+    x_b, v_b, rotation, omega_local, nodes, nodes_t = element.split(q, q_t)
+    hanging = element.suspension(mesh.points(nodes), mesh.points(nodes_t), x_b, v_b, rotation, omega_local)
+    gravity = -(nodes - mesh.reference).reshape(len(q), -1) @ ring.gravity_load
+    potential = strain_energy(mesh, section, nodes) + hanging.potential_energy + gravity
+    power = internal_dissipation_power(mesh, section, nodes, nodes_t) + hanging.dissipation_power
+    return RingEnergySeries(kinetic_energy(mesh, section, nodes_t), potential, power)

@@ -30,6 +30,7 @@ import numpy as np
 from exudyn.rigidBodyUtilities import RigidBodyInertia
 
 from pig_exudyn.config.specs import PigConfig
+from pig_exudyn.model.ancf_disc import AncfRing, add_ancf_disc
 from pig_exudyn.model.contact import ContactLaw
 from pig_exudyn.model.contact_vectorised import TipContactElement, add_vectorised_contact
 from pig_exudyn.model.drive import DriveLaw
@@ -72,6 +73,7 @@ class PigSystem:
     energy_sensors: dict[str, list[int]] = field(default_factory=dict)  #: empty with ``output.energy: false``
     tip_contacts: int = -1                   #: the vectorised contact item (-1 with per-tip connectors)
     tip_contact_element: TipContactElement | None = None
+    rings: list[AncfRing] = field(default_factory=list)  #: discs of ``disc.model: ancf_ring`` (model.ancf_disc)
 
     @property
     def bodies(self) -> list[int]:
@@ -124,7 +126,11 @@ def build_pig_system(cfg: PigConfig) -> PigSystem:
     segments = []
     vectorised = cfg.contact.evaluation == "vectorised"
     shared_law = ContactLaw(cfg) if vectorised else None  # one law object for the one contact call
+    rings = []
     for disc, x_plane in (("front", cfg.disc.front_position), ("rear", cfg.disc.rear_position)):
+        if cfg.disc.model_of(disc) == "ancf_ring":
+            rings.append(add_ancf_disc(mbs, cfg, body, disc, x_plane, gravity))
+            continue
         offset = len(segments)
         disc_segments = _add_disc(mbs, cfg, body, disc, x_plane, gravity, shared_law)
         for i, seg in enumerate(disc_segments):
@@ -132,7 +138,7 @@ def build_pig_system(cfg: PigConfig) -> PigSystem:
         segments += disc_segments
     ground = mbs.CreateGround(referencePosition=[0.0, 0.0, 0.0])
     tip_contacts, element = -1, None
-    if vectorised:
+    if vectorised and segments:
         rod_nodes = [mbs.GetObject(seg.rod)["nodeNumber"] for seg in segments]
         tip_contacts, element = add_vectorised_contact(mbs, shared_law, rod_nodes, tip_local_position(cfg))
     else:
@@ -140,7 +146,7 @@ def build_pig_system(cfg: PigConfig) -> PigSystem:
             seg.contact = _add_tip_contact(mbs, cfg, ground, seg)
     drive, drive_law, pins = _add_drive_and_pins(mbs, cfg, body_node)
     system = PigSystem(cfg, sc, mbs, body, body_node, segments, drive, drive_law, pins,
-                       tip_contacts=tip_contacts, tip_contact_element=element)
+                       tip_contacts=tip_contacts, tip_contact_element=element, rings=rings)
     add_sensors(system)
     mbs.Assemble()
     return system

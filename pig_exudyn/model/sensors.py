@@ -18,6 +18,8 @@ import exudyn as exu
 import exudyn.itemInterface as eii
 import numpy as np
 
+from pig_exudyn.model.ancf_disc import add_ring_sensors
+
 if TYPE_CHECKING:
     from pig_exudyn.model.builder import PigSystem
 
@@ -47,6 +49,8 @@ def add_sensors(system: "PigSystem") -> None:
         front_acceleration=_body_sensor(mbs, body, OV.Acceleration, front_mark),
         drive_force=_object_sensor(mbs, system.drive, OV.Force),
     )
+    for ring in system.rings:  # nodal coordinates and velocities: contact forces and energy are formed from them
+        add_ring_sensors(mbs, ring)
     segs = system.segments
     tip = system.tip_local_position
     system.tip_sensors.update(

@@ -33,6 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.integrate import cumulative_trapezoid
 
+from pig_exudyn.model.ancf_disc import ring_contact_series, ring_energy_series
 from pig_exudyn.model.builder import PigSystem
 from pig_exudyn.model.contact_vectorised import evaluate_tips
 from pig_exudyn.model.sensors import read_sensor, read_sensor_values
@@ -63,19 +64,29 @@ class EnergySeries:
 
 
 def contact_series(system: PigSystem) -> ContactSeries:
-    """Evaluate every tip's contact law on the stored tip positions and velocities (all samples at once)."""
+    """Evaluate every tip's contact law on the stored tip positions and velocities (all samples at once).
+
+    A ring disc (``disc.model: ancf_ring``) contributes the law on all its contact points instead.
+    """
     mbs = system.mbs
-    positions = read_sensor_values(mbs, system.tip_sensors["tip_position"])
-    velocities = read_sensor_values(mbs, system.tip_sensors["tip_velocity"])
-    n_samples = positions.shape[1]
+    n_samples = len(read_sensor(mbs, system.sensors["com_position"]))
     normal = {"front": np.zeros(n_samples), "rear": np.zeros(n_samples)}
     weld = {"front": np.zeros(n_samples), "rear": np.zeros(n_samples)}
     energy = np.zeros(n_samples)
     power = np.zeros(n_samples)
+    if system.segments:
+        positions = read_sensor_values(mbs, system.tip_sensors["tip_position"])
+        velocities = read_sensor_values(mbs, system.tip_sensors["tip_velocity"])
     for k, seg in enumerate(system.segments):
         state = evaluate_tips(seg.contact_law, positions[k], velocities[k])
         normal[seg.disc] += state.normal_force
         weld[seg.disc] += state.weld_normal_force
+        energy += state.potential_energy
+        power += state.dissipation_power
+    for ring in system.rings:
+        state = ring_contact_series(mbs, ring)
+        normal[ring.disc] += state.normal_force
+        weld[ring.disc] += state.weld_normal_force
         energy += state.potential_energy
         power += state.dissipation_power
     return ContactSeries(normal["front"], normal["rear"], weld["front"], weld["rear"], energy, power)
@@ -83,15 +94,32 @@ def contact_series(system: PigSystem) -> ContactSeries:
 
 def energy_series(system: PigSystem, time: np.ndarray, drive_force: np.ndarray, axial_velocity: np.ndarray,
                   contact: ContactSeries) -> EnergySeries:
-    """Form the four energy terms of the balance on the sensor samples."""
+    """Form the four energy terms of the balance on the sensor samples (a ring disc's from its own terms)."""
     mbs, cfg, es = system.mbs, system.config, system.energy_sensors
     d = cfg.disc
     kinetic = read_sensor_values(mbs, es["kinetic"])[:, :, 0].sum(axis=0)
     masses = np.array([cfg.body.mass] + [d.block_mass] * len(system.segments) + [d.rod_mass] * len(system.segments))
     heights = read_sensor_values(mbs, es["body_position"])[:, :, 2]
     gravity = cfg.environment.gravity * (masses[:, None] * heights).sum(axis=0)
+    potential = gravity + contact.potential_energy
+    damper_power = np.zeros_like(time)
+    if system.segments:
+        springs, damper_power = _segment_disc_terms(system)
+        potential = potential + springs
+    for ring in system.rings:
+        terms = ring_energy_series(mbs, ring)
+        kinetic = kinetic + terms.kinetic
+        potential = potential + terms.potential
+        damper_power = damper_power + terms.dissipation_power
+    dissipated = cumulative_trapezoid(damper_power + contact.dissipation_power, time, initial=0.0)
+    drive_work = cumulative_trapezoid(drive_force * axial_velocity, time, initial=0.0)
+    return EnergySeries(kinetic, potential, dissipated, drive_work)
+
+
+def _segment_disc_terms(system: PigSystem) -> tuple[np.ndarray, np.ndarray]:
+    """Spring potential [J] and damper power [W] of the segment discs' Kelvin elements, per sample."""
+    mbs, d, es = system.mbs, system.config.disc, system.energy_sensors
     springs = read_sensor_values(mbs, es["spring_potential"])[:, :, 0].sum(axis=0)
-    potential = gravity + springs + contact.potential_energy
 
     v_radial = read_sensor_values(mbs, es["radial_velocity"])[:, :, 0]
     w_axial = read_sensor_values(mbs, es["axial_angular_velocity"])[:, :, 0]
@@ -105,9 +133,7 @@ def energy_series(system: PigSystem, time: np.ndarray, drive_force: np.ndarray, 
     v_circ = np.einsum("kij,kij->ki", disp, vel) / np.linalg.norm(disp, axis=2)
     damper_power = (d.c_radial * v_radial**2).sum(axis=0) + (d.c_axial * w_axial**2).sum(axis=0) \
         + (d.c_circumferential * v_circ**2).sum(axis=0)
-    dissipated = cumulative_trapezoid(damper_power + contact.dissipation_power, time, initial=0.0)
-    drive_work = cumulative_trapezoid(drive_force * axial_velocity, time, initial=0.0)
-    return EnergySeries(kinetic, potential, dissipated, drive_work)
+    return springs, damper_power
 
 
 def collect_time_series(system: PigSystem) -> TimeSeries:

@@ -21,6 +21,7 @@ import numpy as np
 
 from pig_exudyn.config.specs import PigConfig
 from pig_exudyn.errors import SimulationError
+from pig_exudyn.model.ancf_disc import precompress_ring, ring_states_now, ring_support_stiffness
 from pig_exudyn.model.builder import PigSystem, build_pig_system, radial_axis
 from pig_exudyn.model.contact import support_compression, weld_contact_half_width
 from pig_exudyn.results.records import SteadyState
@@ -49,7 +50,7 @@ def preloaded_system(cfg: PigConfig) -> tuple[PigSystem, SteadyState]:
 def find_steady_state(system: PigSystem) -> SteadyState:
     """Static solve of the steady sliding state; leaves it as the system's initial configuration."""
     cfg, mbs = system.config, system.mbs
-    laws = [seg.contact_law for seg in system.segments]
+    laws = _contact_laws(system)
     for law in laws:
         law.sliding_velocity_bias = cfg.drive.velocity
     system.drive_law.active = False
@@ -64,6 +65,11 @@ def find_steady_state(system: PigSystem) -> SteadyState:
         friction -= state.force[0]
         forces[seg.disc].append(state.normal_force)
         tips_x[seg.disc].append(position[0])
+    for ring in system.rings:  # the ring's contact points stand for the tips
+        state, points = ring_states_now(mbs, ring)
+        friction -= float(np.sum(state.force[:, 0]))
+        forces[ring.disc].append(float(np.sum(state.normal_force)))
+        tips_x[ring.disc].extend(points[:, 0])
     _make_initial(mbs)
     for law in laws:
         law.sliding_velocity_bias = 0.0
@@ -80,6 +86,12 @@ def find_steady_state(system: PigSystem) -> SteadyState:
 FRICTION_RAMP = (0.0, 0.25, 0.5, 0.75, 1.0)  #: friction fractions of the staged preload solve
 
 
+def _contact_laws(system: PigSystem) -> list:
+    """Every contact law object of the system once: the tips' and the rings' points'."""
+    laws = [seg.contact_law for seg in system.segments] + [ring.contact_law for ring in system.rings]
+    return list({id(law): law for law in laws}.values())
+
+
 def _solve_preload(system: PigSystem) -> None:
     """Static solves with the friction ramped up, each starting from the previous equilibrium.
 
@@ -89,9 +101,9 @@ def _solve_preload(system: PigSystem) -> None:
     cfg, mbs = system.config, system.mbs
     settings = static_settings(cfg)
     for fraction in FRICTION_RAMP:
-        for seg in system.segments:
-            seg.contact_law.mu_static = fraction * cfg.contact.mu_static
-            seg.contact_law.mu_dynamic = fraction * cfg.contact.mu_dynamic
+        for law in _contact_laws(system):
+            law.mu_static = fraction * cfg.contact.mu_static
+            law.mu_dynamic = fraction * cfg.contact.mu_dynamic
         try:
             mbs.SolveStatic(settings)
         except exu.ExudynError as exc:
@@ -120,6 +132,8 @@ def _precompress_discs(system: PigSystem) -> None:
             q[first:first + 3] += shift
     mbs.systemData.SetODE2Coordinates(q, configuration=exu.ConfigurationType.Initial)
     mbs.systemData.SetODE2Coordinates(q, configuration=exu.ConfigurationType.Current)
+    for ring in system.rings:  # a ring: suspension and hoop stiffness behind each point, in series with its contact
+        precompress_ring(mbs, ring, support_compression(d.interference, ring_support_stiffness(ring), ring.contact_law))
 
 
 def _make_initial(mbs: exu.MainSystem) -> None:

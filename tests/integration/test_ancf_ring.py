@@ -195,3 +195,87 @@ def test_free_vibration_conserves_the_rings_energy_terms():
     fine, _ = energy_balance_residual(4000, damped)
     assert work > 0.5  # the damping took most of the energy
     assert fine < 1e-3 and 3.5 < coarse / fine < 4.5, (coarse, fine)  # measured 2.0e-3, 5.1e-4
+
+
+# ----------------------------------------------------------------- the ring disc in the PIG model
+
+
+@pytest.fixture(scope="module")
+def ring_config(paper_config):
+    return paper_config.replace(**{"disc.model": "ancf_ring"})
+
+
+def test_a_ring_mesh_too_coarse_for_the_bead_is_refused(paper_config):
+    from pig_exudyn.errors import ConfigError
+
+    with pytest.raises(ConfigError, match=r"disc\.ancf\.elements: 8 elements x 4 points .* 14\.2 mm apart") as info:
+        paper_config.replace(**{"disc.model": "ancf_ring", "disc.ancf.elements": 8})
+    assert "\n" not in str(info.value)
+    paper_config.replace(**{"disc.model": "ancf_ring", "disc.ancf.elements": 8, "disc.ancf.points_per_element": 6})
+    paper_config.replace(**{"disc.ancf.elements": 8})  # segment discs do not use the ring's mesh
+
+
+def test_compiled_ring_forces_equal_the_array_formulas_and_derive_from_the_potential(ring_config):
+    from pig_exudyn.simulate.preload import preloaded_system
+    from pig_exudyn.model.ancf_disc import item_coordinates
+
+    system, _ = preloaded_system(ring_config)
+    ring = system.rings[0]
+    q, _ = item_coordinates(system.mbs, ring)
+    rng = np.random.default_rng(7)
+    q = q + 1e-4 * rng.standard_normal(q.shape)
+    q[3:6] = [0.02, -0.03, 0.01]  # a visibly turned body
+    q_t = rng.standard_normal(q.shape)
+    ring.contact_law.sliding_velocity_bias = 0.3
+    compiled = ring.element.generalised_forces(q, q_t)
+    assert np.allclose(compiled, ring.element.generalised_forces_numpy(q, q_t), rtol=0.0, atol=1e-9 * np.abs(compiled).max())
+
+    def suspension_energy(coordinates):
+        x_b, v_b, rotation, omega, nodes, nodes_t = ring.element.split(ring.element._reference + coordinates, 0.0 * q)
+        mesh = ring.mesh
+        return float(ring.element.suspension(mesh.points(nodes), mesh.points(nodes_t), x_b, v_b, rotation, omega)
+                     .potential_energy)
+
+    # the suspension is conservative: its generalised force at rest is minus its energy's gradient
+    ring.contact_law.stiffness, ring.contact_law.damping = 0.0, 0.0
+    forces = ring.element.generalised_forces(q, 0.0 * q)
+    for index in (0, 2, 3, 4, 5, 6, 10, 40):  # body translation and rotation, ring positions and slopes
+        h = 1e-7
+        step = np.zeros_like(q)
+        step[index] = h
+        gradient = (suspension_energy(q + step) - suspension_energy(q - step)) / (2.0 * h)
+        assert forces[index] == pytest.approx(-gradient, rel=1e-5, abs=1e-6 * np.abs(forces).max())
+
+
+@pytest.mark.parametrize("case, tolerance", [
+    ({}, 0.07),                                                       # measured 5.9 %: hoop at the rim vs k2 at the rods
+    ({"disc.k_axial": "200 N*mm/deg"}, 0.01),                         # measured 0.5 %: rods lean 10x less
+    ({"disc.k_circumferential": "1e-3 N/mm", "disc.ancf.youngs_modulus": "0.02 MPa"}, 0.01),  # 0.3 %: no hoop
+])
+def test_ring_disc_in_steady_sliding_gives_the_segment_discs_drag(paper_set, case, tolerance):
+    """Matched interference and stiffness (EA = 2 n k2 sin^2(pi/n) R / pi); the drag is the steady friction."""
+    from pig_exudyn.config.specs import resolve_config
+    from pig_exudyn.simulate.preload import preloaded_system
+
+    segments = resolve_config(paper_set, case)
+    ring = resolve_config(paper_set, {**case, "disc.model": "ancf_ring"})
+    _, steady_segments = preloaded_system(segments)
+    _, steady_ring = preloaded_system(ring)
+    assert steady_ring.friction_force_n == pytest.approx(steady_segments.friction_force_n, rel=tolerance)
+    for disc in ("front", "rear"):
+        normal = getattr(steady_ring, f"normal_force_{disc}_n")
+        assert normal == pytest.approx(getattr(steady_segments, f"normal_force_{disc}_n"), rel=tolerance)
+
+
+def test_ring_disc_case_runs_through_the_front_weld_with_a_closed_energy_balance(ring_config):
+    from pig_exudyn.analysis.metrics import case_metrics
+    from pig_exudyn.simulate.run import run_case
+
+    result = run_case(ring_config.replace(**{"solver.end_time": 0.32}), name="ring")
+    s = result.series.columns
+    balance = s["kinetic_energy_j"] + s["potential_energy_j"] + s["dissipated_energy_j"] - s["drive_work_j"]
+    flow = max(np.max(np.abs(s["drive_work_j"])), np.max(s["dissipated_energy_j"]))
+    assert np.max(np.abs(balance - balance[0])) / flow < 1e-3  # measured 6.3e-5
+    assert s["weld_force_front_disc_n"].max() > 100.0 and s["weld_force_rear_disc_n"].max() == 0.0
+    assert s["normal_force_front_disc_n"][0] == pytest.approx(result.steady.normal_force_front_n, rel=1e-6)
+    assert case_metrics(result).energy_balance_residual < 1e-3
