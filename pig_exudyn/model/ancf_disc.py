@@ -108,7 +108,8 @@ import numpy as np
 
 from pig_exudyn.config.specs import PigConfig
 from pig_exudyn.model.contact import ContactLaw
-from pig_exudyn.model.contact_vectorised import TipContacts, _tip_contact, evaluate_tips, law_parameters
+from pig_exudyn.model.contact_vectorised import (FD_FLOOR, FD_RELATIVE, TipContacts, _tip_contact, evaluate_tips,
+                                                  law_parameters)
 
 OV = exu.OutputVariableType
 
@@ -554,6 +555,38 @@ def _ring_forces(q, q_t, reference, point_element, shape, anchors, radial, tange
     out[5] += torque[2]
 
 
+@numba.njit(cache=True)
+def _ring_jacobian(q, q_t, reference, point_element, shape, anchors, radial, tangential, suspension, law,
+                   factor_q, factor_q_t, rows, cols, values):
+    """``-(factor_q dQ/dq + factor_q_t dQ/dq_t)`` of :func:`_ring_forces` at the entries (rows, cols), by finite differences.
+
+    Every column is differenced (the body couples to every point); ``values`` receives the entries
+    listed in ``rows``/``cols`` (the pattern of :meth:`RingElement.jacobian_pattern`).
+    """
+    size = q.shape[0]
+    f0 = np.empty(size)
+    f1 = np.empty(size)
+    dense = np.zeros((size, size))
+    _ring_forces(q, q_t, reference, point_element, shape, anchors, radial, tangential, suspension, law, f0)
+    for is_rate in range(2):
+        factor = factor_q_t if is_rate else factor_q
+        if factor == 0.0:
+            continue
+        for col in range(size):
+            qq, qq_t = q.copy(), q_t.copy()
+            value = q_t[col] if is_rate else reference[col] + q[col]
+            h = max(FD_RELATIVE * abs(value), FD_FLOOR)
+            if is_rate:
+                qq_t[col] += h
+            else:
+                qq[col] += h
+            _ring_forces(qq, qq_t, reference, point_element, shape, anchors, radial, tangential, suspension, law, f1)
+            for row in range(size):
+                dense[row, col] -= factor * (f1[row] - f0[row]) / h
+    for k in range(rows.shape[0]):
+        values[k] = dense[rows[k], cols[k]]
+
+
 class RingElement:
     """Suspension and contact of all points of one ring, as one generalised-force function.
 
@@ -595,6 +628,7 @@ class RingElement:
         self._reference = np.concatenate([self.body_reference, mesh.reference.ravel()])
         self._shape = np.ascontiguousarray(hermite(mesh.point_xi, mesh.element_length)[0])
         self._suspension = np.array([self.k_radial, self.c_radial, self.k_hinge, self.c_hinge, suspension.lever])
+        self._pattern = None
 
     # -- states from coordinates (one state or many samples: leading dimensions)
     def split(self, q_total: np.ndarray, q_t: np.ndarray):
@@ -659,9 +693,36 @@ class RingElement:
         out[6:] = self.mesh.generalised(touching.force - pull)
         return out
 
+    def jacobian_pattern(self) -> tuple[np.ndarray, np.ndarray]:
+        """(rows, cols) of the item's Jacobian entries: body with everything, each node with its two neighbours."""
+        n = self.mesh.elements
+        body = np.arange(6)
+        ring = 6 + np.arange(6 * n)
+        node = (ring - 6) // 6
+        rows, cols = [np.repeat(body, 6 + 6 * n), np.repeat(ring, 6)], [np.tile(np.arange(6 + 6 * n), 6), np.tile(body, 6 * n)]
+        for shift in (-1, 0, 1):
+            neighbour = 6 + 6 * ((node + shift) % n)
+            rows.append(np.repeat(ring, 6))
+            cols.append((neighbour[:, None] + np.arange(6)[None, :]).ravel())
+        return np.concatenate(rows), np.concatenate(cols)
+
     def exudyn_force(self, mbs, t, itemNumber, q, q_t):
         """forceUserFunction of the ring's ObjectGenericODE2 (right-hand side)."""
         return self.generalised_forces(q, q_t)
+
+    def exudyn_jacobian(self, mbs, t, itemNumber, q, q_t, fODE2, fODE2_t):
+        """jacobianUserFunction: the item's Jacobian of the left-hand side as sparse triplets (compiled differences)."""
+        if self._pattern is None:
+            self._pattern = self.jacobian_pattern()
+        rows, cols = self._pattern
+        values = np.empty(len(rows))
+        _ring_jacobian(np.asarray(q, dtype=float), np.asarray(q_t, dtype=float), self._reference, self.mesh.point_element,
+                       self._shape, self.anchors, self.radial, self.tangential, self._suspension,
+                       law_parameters(self.law), float(fODE2), float(fODE2_t), rows, cols, values)
+        matrix = exu.MatrixContainer()
+        size = 6 + self.mesh.n_coordinates
+        matrix.SetWithSparseMatrix(np.column_stack([rows, cols, values]), size, size, useDenseMatrix=False)
+        return matrix
 
 
 # ---------------------------------------------------------------- the Exudyn ring
@@ -711,7 +772,7 @@ def add_ancf_disc(mbs: exu.MainSystem, cfg: PigConfig, body: int, disc: str, x_p
     item = mbs.AddObject(eii.ObjectGenericODE2(
         name=f"{disc}_ring_suspension_contact", nodeNumbers=[body_node] + nodes, massMatrix=mass,
         forceVector=[0.0] * 6 + list(gravity_load), forceUserFunction=element.exudyn_force,
-        visualization=eii.VObjectGenericODE2(show=False)))
+        jacobianUserFunction=element.exudyn_jacobian, visualization=eii.VObjectGenericODE2(show=False)))
     return AncfRing(disc, mesh, section, suspension, nodes, elements, item, element, gravity_load)
 
 
