@@ -5,8 +5,9 @@ The ring is the disc's rim: a closed ring of ``N = disc.ancf.elements`` Exudyn 3
 reference arc length). Element i joins nodes i and (i + 1) mod N, so the first node is the last
 node and position and slope are continuous round the ring. The free ring is a circle of centreline
 radius ``R = R_pipe + interference - r_tip`` (the segment disc's free tip-sphere centres) in the
-disc plane; each element is an arc of length ``L = 2 pi R / N`` with unit tangents as nodal slopes,
-and ``strainIsRelativeToReference = 1`` makes that curved Hermite arc the stress-free state.
+disc plane; each element is an arc of length ``L = 2 pi R / N`` whose nodal slopes are the tangents,
+sized so that the cubic follows the circle closely (:func:`arc_slope_factor`), and
+``strainIsRelativeToReference = 1`` makes that curved Hermite arc the stress-free state.
 
 Section and material
 --------------------
@@ -61,10 +62,10 @@ M contact points (below) carries ``2 pi R / M`` of it.
 The ring's hoop stiffness replaces k2: the shipped section (paper set) is sized so that
 ``EA / R^2 = n 4 k2 sin^2(pi/n) / (2 pi R)``, i.e. ``EA = 2 n k2 sin^2(pi/n) R / pi`` - a
 uniformly compressed ring then has the segment disc's stiffness and, without friction, its preload
-(paper set: 175.9 against 176.9 N per disc). Sliding, they differ by where the hoop stiffness acts
+(paper set: 176.7 against 176.9 N per disc). Sliding, they differ by where the hoop stiffness acts
 - on the rods' centres (k2) or on the rim itself (the ring) - which leaning rods load differently
-(half the lever, half the drop): the steady drag is 76.1 N against 71.9 N (without k2 and hoop
-stiffness the two agree to 0.3 %, with a 10x stiffer k3 to 0.5 %).
+(half the lever, half the drop): the steady drag is 76.4 N against 71.9 N (without k2 and hoop
+stiffness the two agree to 0.1 %, with a 10x stiffer k3 to 0.1 %).
 The ring's internal damping replaces c2 with the same ratio: ``d_eps = (c2/k2) EA`` and
 ``d_kappa = (c2/k2) EI`` (Exudyn's axial and bending damping).
 
@@ -268,6 +269,19 @@ def hermite_mass_matrix(length: float, mass_per_length: float) -> np.ndarray:
 # ---------------------------------------------------------------- ring mesh
 
 
+def arc_slope_factor(angle: float) -> float:
+    """Nodal slope length [-] of a cubic Hermite arc of ``angle`` [rad] that best follows its circle.
+
+    ``4 tan(angle/4) / angle`` (the cubic Bezier circle's handles, 4/3 tan(angle/4) R, in Hermite form
+    over the arc length R angle): the arc's midpoint then lies on the circle, off it by 1e-6 R at
+    45 deg between, where unit slopes put it 1e-3 R inside - 0.07 mm of a 0.5 mm interference at 8
+    elements. 1 + angle^2/48 + ... -> 1 as the mesh is refined.
+    """
+    return 4.0 * math.tan(0.25 * angle) / angle
+
+
+
+
 @dataclass(frozen=True)
 class RingMesh:
     """Geometry of a closed ring of N cable elements in the plane ``x = x_plane``, and its M points.
@@ -292,7 +306,7 @@ class RingMesh:
         radial = np.column_stack([np.zeros(elements), np.sin(phi), np.cos(phi)])
         tangent = np.column_stack([np.zeros(elements), np.cos(phi), -np.sin(phi)])
         position = radial * radius + np.array([x_plane, 0.0, 0.0])
-        reference = np.hstack([position, tangent])
+        reference = np.hstack([position, arc_slope_factor(2.0 * np.pi / elements) * tangent])
         point_element = np.repeat(np.arange(elements), points_per_element)
         point_xi = np.tile(np.arange(points_per_element) / points_per_element, elements)
         length = 2.0 * np.pi * radius / elements

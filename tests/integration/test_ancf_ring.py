@@ -119,7 +119,7 @@ def test_uniform_pressure_deflection_converges_to_thin_ring_theory():
     for radial in deflections.values():
         assert np.ptp(radial) <= 1e-9 * reference  # uniform round the ring
     errors = relative_errors({n: float(np.mean(d)) for n, d in deflections.items()}, reference)
-    assert errors[0] < 1e-3 and errors[2] < 1e-5, errors  # measured 4.2e-4, 3.1e-5, 2.0e-6
+    assert errors[0] < 1e-3 and errors[2] < 1e-5, errors  # measured 4.8e-4, 3.2e-5, 2.0e-6
     assert errors[0] > errors[1] > errors[2]
 
 
@@ -129,7 +129,7 @@ def test_in_plane_bending_frequencies_converge_to_ring_theory(modes_per_mesh, di
     values = {n: modes_per_mesh[n][("in", diameters)] for n in MESHES}
     errors = relative_errors(values, reference)
     assert errors[0] > errors[1] > errors[2]
-    assert errors[1] < 5e-3 and errors[2] < 5e-4, errors  # n=2 measured 3.7e-2, 1.7e-3, 7e-5
+    assert errors[1] < 5e-3 and errors[2] < 5e-4, errors  # n=2 (3) measured 3.5e-2 (6.7e-2), 1.5e-3 (3.4e-3), 5.6e-5 (1.6e-4)
     # the extensible ring lies just below the classic inextensible formula
     assert reference == pytest.approx(in_plane_frequency_inextensible(diameters, SECTION, RADIUS), rel=5e-3)
 
@@ -140,7 +140,7 @@ def test_out_of_plane_frequencies_follow_the_torsion_free_cable_formula(modes_pe
     values = {n: modes_per_mesh[n][("out", diameters)] for n in MESHES}
     errors = relative_errors(values, reference)
     assert errors[0] >= errors[1] >= errors[2]
-    assert errors[1] < 2e-3 and errors[2] < 2e-4, errors  # n=2 (3) measured 3.8e-3 (1.7e-2), 2.4e-4 (1.2e-3), 1.9e-5 (7.7e-5)
+    assert errors[1] < 2e-3 and errors[2] < 2e-4, errors  # n=2 (3) measured 2.2e-3 (1.4e-2), 1.4e-4 (9.8e-4), 8.7e-6 (6.3e-5)
     if diameters >= 2:  # not the Kirchhoff ring of rigid torsion
         base = math.sqrt(SECTION.bending_stiffness / (SECTION.mass_per_length * RADIUS**4)) / (2.0 * math.pi)
         assert values[32] > 1.15 * base * (diameters**2 - 1)
@@ -248,9 +248,9 @@ def test_compiled_ring_forces_equal_the_array_formulas_and_derive_from_the_poten
 
 
 @pytest.mark.parametrize("case, tolerance", [
-    ({}, 0.07),                                                       # measured 5.9 %: hoop at the rim vs k2 at the rods
-    ({"disc.k_axial": "200 N*mm/deg"}, 0.01),                         # measured 0.5 %: rods lean 10x less
-    ({"disc.k_circumferential": "1e-3 N/mm", "disc.ancf.youngs_modulus": "0.02 MPa"}, 0.01),  # 0.3 %: no hoop
+    ({}, 0.07),                                                       # measured 6.3 %: hoop at the rim vs k2 at the rods
+    ({"disc.k_axial": "200 N*mm/deg"}, 0.005),                        # measured 0.07 %: rods lean 10x less
+    ({"disc.k_circumferential": "1e-3 N/mm", "disc.ancf.youngs_modulus": "0.02 MPa"}, 0.005),  # 0.1 %: no hoop
 ])
 def test_ring_disc_in_steady_sliding_gives_the_segment_discs_drag(paper_set, case, tolerance):
     """Matched interference and stiffness (EA = 2 n k2 sin^2(pi/n) R / pi); the drag is the steady friction."""
