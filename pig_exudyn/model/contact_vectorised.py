@@ -64,7 +64,8 @@ def law_parameters(law: ContactLaw) -> np.ndarray:
         A normal or friction law without a compiled form here (``contact.evaluation: per_tip`` has every law).
     """
     codes = []
-    for name, table, key in ((law.law, NORMAL_CODES, "contact.law"), (law.friction, FRICTION_CODES, "contact.friction")):
+    choices = ((law.law, NORMAL_CODES, "contact.law"), (law.friction, FRICTION_CODES, "contact.friction"))
+    for name, table, key in choices:
         if name not in table:
             raise ConfigError(f"{name!r} has no compiled form for contact.evaluation vectorised; "
                               f"use per_tip or one of {', '.join(table)}", key=key)

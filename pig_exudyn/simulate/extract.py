@@ -228,4 +228,5 @@ def resampled_to_step(columns: dict[str, np.ndarray], step: float) -> dict[str, 
     """The columns linearly interpolated onto the uniform grid of ``step`` [s] (:func:`resample_signal`)."""
     time = columns["time_s"]
     grid = uniform_grid(float(time[0]), float(time[-1]), step)
-    return {name: (grid if name == "time_s" else resample_signal(time, values, step)[1]) for name, values in columns.items()}
+    return {name: (grid if name == "time_s" else resample_signal(time, values, step)[1])
+            for name, values in columns.items()}

@@ -60,7 +60,8 @@ def find_steady_state(system: PigSystem) -> SteadyState:
     tips_x = {"front": [], "rear": []}
     friction = 0.0
     for seg in system.segments:
-        position = mbs.GetObjectOutputBody(seg.rod, exu.OutputVariableType.Position, localPosition=system.tip_local_position)
+        position = mbs.GetObjectOutputBody(seg.rod, exu.OutputVariableType.Position,
+                                           localPosition=system.tip_local_position)
         state = seg.contact_law.evaluate(*position, 0.0, 0.0, 0.0)
         friction -= state.force[0]
         forces[seg.disc].append(state.normal_force)

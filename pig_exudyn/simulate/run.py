@@ -73,7 +73,7 @@ def _solve_scheduled(system, steady: SteadyState, settings: exu.SimulationSettin
 
 
 def _schedule(system, steady: SteadyState, driver: SteppedSolve) -> Iterator[StepSegment]:
-    """The segments of ``solver.schedule``; with weld_windows the windows ahead are re-predicted after each fine stretch."""
+    """The segments of ``solver.schedule``; weld_windows re-predicts the windows ahead after each fine stretch."""
     sol = system.config.solver
     if sol.schedule == "fixed":
         yield from fixed_segments(sol.end_time, sol.step)

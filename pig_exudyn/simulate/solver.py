@@ -93,18 +93,6 @@ def _silent_settings(sol: SolverConfig) -> exu.SimulationSettings:
     return ss
 
 
-def solve_dynamic(mbs: exu.MainSystem, cfg: PigConfig, settings: exu.SimulationSettings) -> None:
-    """Run Exudyn's dynamic solver named by ``cfg.solver.type`` (raises exudyn errors on failure)."""
-    mbs.SolveDynamic(settings, solverType=SOLVER_TYPES[cfg.solver.type])
-
-
-def solver_statistics(mbs: exu.MainSystem, wall_time_s: float) -> SolverStatistics:
-    """Read the step and Newton counters of the last dynamic solve."""
-    it = mbs.sys["dynamicSolver"].it
-    return SolverStatistics(wall_time_s=wall_time_s, steps=int(it.currentStepIndex), newton_iterations=int(it.newtonStepsCount),
-                            jacobian_updates=int(it.newtonJacobiCount), rejected_steps=int(it.rejectedAutomaticStepSizeSteps))
-
-
 class SteppedSolve:
     """Exudyn's implicit solver (``solver.type``) advanced one :class:`StepSegment` at a time.
 
@@ -171,6 +159,6 @@ class SteppedSolve:
     def statistics(self, wall_time_s: float) -> SolverStatistics:
         """Counters of all segments (``steps`` counted like a single solve's, i.e. plus the initial step)."""
         it = self.solver.it
-        return SolverStatistics(wall_time_s=wall_time_s, steps=self._steps + 1, newton_iterations=int(it.newtonStepsCount),
-                                jacobian_updates=int(it.newtonJacobiCount),
+        return SolverStatistics(wall_time_s=wall_time_s, steps=self._steps + 1,
+                                newton_iterations=int(it.newtonStepsCount), jacobian_updates=int(it.newtonJacobiCount),
                                 rejected_steps=int(it.rejectedAutomaticStepSizeSteps))

@@ -90,6 +90,7 @@ def test_sensor_data_run_on_across_segments():
     cfg = config(3.5, **{"solver.end_time": "0.01 s"})
     data, stats = stepped(cfg, [StepSegment(0.0, 0.002, 2e-4), StepSegment(0.002, 0.004, 5e-5),
                                 StepSegment(0.004, 0.01, 2e-4)])
-    expected = np.concatenate([np.arange(0, 0.002, 2e-4), np.arange(0.002, 0.004, 5e-5), np.arange(0.004, 0.01 + 1e-9, 2e-4)])
+    expected = np.concatenate([np.arange(0, 0.002, 2e-4), np.arange(0.002, 0.004, 5e-5),
+                               np.arange(0.004, 0.01 + 1e-9, 2e-4)])
     np.testing.assert_allclose(data[:, 0], expected, atol=1e-12)  # every step once, no repeated segment starts
     assert stats.steps == expected.size  # counted like one solve (the initial state included)

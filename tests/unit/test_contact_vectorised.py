@@ -132,7 +132,8 @@ def test_jacobian_blocks_are_the_derivatives_of_the_generalised_forces():
             minus[j] -= delta
             args = (plus, q_t) if values is q else (q, plus)
             args_minus = (minus, q_t) if values is q else (q, minus)
-            full[:, j] -= factor * (element.generalised_forces(*args) - element.generalised_forces(*args_minus)) / (2 * delta)
+            difference = element.generalised_forces(*args) - element.generalised_forces(*args_minus)
+            full[:, j] -= factor * difference / (2 * delta)
     for i in range(16):
         block = full[6 * i:6 * i + 6, 6 * i:6 * i + 6]
         np.testing.assert_allclose(blocks[i], block, rtol=1e-3, atol=1e-4 * np.abs(block).max() + 1e-9)
