@@ -912,3 +912,26 @@ def ring_energy_series(mbs: exu.MainSystem, ring: AncfRing) -> RingEnergySeries:
     potential = strain_energy(mesh, section, nodes) + hanging.potential_energy + gravity
     power = internal_dissipation_power(mesh, section, nodes, nodes_t) + hanging.dissipation_power
     return RingEnergySeries(kinetic_energy(mesh, section, nodes_t), potential, power)
+
+
+def ring_mode_groups(mbs: exu.MainSystem, ring: AncfRing) -> tuple[float, float, np.ndarray, np.ndarray]:
+    """Kinetic energy of the rim's motion relative to the body at the current state, for mode shapes.
+
+    With a mode shape set as the velocities, returns the energy [J] of the points' in-plane (radial
+    and tangential) and axial velocities relative to the body's rigid motion (``rho A`` times the
+    point spacing per point), and the radial and axial amplitude patterns over the M equally
+    spaced points (their dominant harmonic is the nodal diameter). They stand for the segment
+    disc's radial-slide and rod groups.
+    """
+    q, q_t = item_coordinates(mbs, ring)
+    element = ring.element
+    x_b, v_b, rotation, omega_local, nodes, nodes_t = element.split(element._reference + q, q_t)
+    points, velocities = ring.mesh.points(nodes), ring.mesh.points(nodes_t)
+    rigid = v_b + np.cross(rotation @ omega_local, points - x_b)
+    local = (velocities - rigid) @ rotation  # body-frame components
+    radial = np.sum(local * element.radial, axis=-1)
+    tangential = np.sum(local * element.tangential, axis=-1)
+    axial = local[:, 0]
+    mass = ring.section.mass_per_length * ring.mesh.point_spacing
+    return (0.5 * mass * float(np.sum(radial**2 + tangential**2)), 0.5 * mass * float(np.sum(axial**2)),
+            radial, axial)

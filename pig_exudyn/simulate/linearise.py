@@ -43,6 +43,7 @@ import numpy as np
 from pig_exudyn.analysis.modal import DampedMode, ModalAnalysis, Mode, classify_mode, damped_modes
 from pig_exudyn.config.specs import PigConfig
 from pig_exudyn.errors import SimulationError
+from pig_exudyn.model.ancf_disc import ring_mode_groups
 from pig_exudyn.model.builder import PigSystem
 
 FloatArray = np.ndarray
@@ -227,6 +228,8 @@ def _geometric_stiffness(system, q0: np.ndarray, constraint_jacobian, multiplier
         direction = np.zeros(n)
         direction[j] = 1.0
         geometric[:, j] = column(direction)
+    if not blocks:  # ring discs only (disc.model: ancf_ring): no joints besides the inactive pins
+        return geometric
     for group, partners in ((blocks, rods), (rods, blocks)):
         for k in range(len(group[0])):
             direction = np.zeros(n)
@@ -379,7 +382,12 @@ class ModeShapeReader:
                   "body_z": 0.5 * self.body_mass * v[2] ** 2, "roll": 0.5 * self.body_inertia[0] * w[0] ** 2,
                   "pitch": 0.5 * self.body_inertia[1] * w[1] ** 2, "yaw": 0.5 * self.body_inertia[2] * w[2] ** 2}
         patterns = {}
+        rings = {ring.disc: ring for ring in self.system.rings}
         for disc in ("front", "rear"):
+            if disc in rings:  # a ring disc: its rim's in-plane and axial motion relative to the body
+                radial, axial, patterns[f"{disc}_radial"], patterns[f"{disc}_rod"] = ring_mode_groups(mbs, rings[disc])
+                energy[f"{disc}_radial"], energy[f"{disc}_rod"] = radial, axial
+                continue
             segments = [s for s in self.system.segments if s.disc == disc]
             slide = np.array([_first(mbs.GetObjectOutput(s.radial_spring, ov.VelocityLocal)) for s in segments])
             turn = np.array([_first(mbs.GetObjectOutput(s.axial_spring, ov.AngularVelocityLocal)) for s in segments])

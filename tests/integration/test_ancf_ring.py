@@ -279,3 +279,23 @@ def test_ring_disc_case_runs_through_the_front_weld_with_a_closed_energy_balance
     assert s["weld_force_front_disc_n"].max() > 100.0 and s["weld_force_rear_disc_n"].max() == 0.0
     assert s["normal_force_front_disc_n"][0] == pytest.approx(result.steady.normal_force_front_n, rel=1e-6)
     assert case_metrics(result).energy_balance_residual < 1e-3
+
+
+def test_ring_modes_are_classified_with_their_nodal_diameters(ring_config):
+    """pig-exudyn modes on a ring model: the rims' axial ("rod flapping") modes carry j = 0 ... 4 in order."""
+    from pig_exudyn.model.ancf_disc import ring_radius, ring_section
+    from pig_exudyn.simulate.linearise import compute_modes
+
+    analysis = compute_modes(ring_config, "ring", sliding=False)
+    flapping = {}
+    for mode in analysis.modes:
+        if mode.kind == "rod flapping" and mode.disc == "front":
+            flapping.setdefault(mode.nodal_diameter, mode.frequency_hz)
+    assert set(range(5)) <= set(flapping)
+    assert flapping[2] < flapping[3] < flapping[4]
+    # the rim as a rigid ring on its axial suspension: sqrt(n k3 / l^2 / m_ring) / (2 pi) = 125 Hz
+    d = ring_config.disc
+    ring_mass = ring_section(ring_config).mass_per_length * 2.0 * math.pi * ring_radius(ring_config)
+    rigid = math.sqrt(d.segments * d.k_axial / d.rod_length**2 / ring_mass) / (2.0 * math.pi)
+    assert flapping[0] == pytest.approx(rigid, rel=0.15)  # measured 123.4 Hz
+    assert analysis.modes[0].kind == "rigid axial"
