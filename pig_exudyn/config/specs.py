@@ -135,6 +135,7 @@ PARAMETER_SPECS: dict[str, ParamSpec] = {
     "solver.newton_contractivity": _q("", 0.0, 1.0, positive=True),
     "solver.schedule": ParamSpec("choice", choices=STEP_SCHEDULES),
     "solver.coarse_step": _q("s", positive=True),
+    "solver.outer_step": _q("s", positive=True),
     "solver.window_margin": _q("s", 0.0),
     "output.solution_file": ParamSpec("bool"),
     "output.solution_write_period": _q("s", 0.0),
@@ -272,7 +273,8 @@ class SolverConfig:
     linear_solver: str
     newton_contractivity: float  #: modified Newton refreshes its Jacobian when an iteration contracts less
     schedule: str                #: "fixed" (``step`` throughout) or "weld_windows" (``step`` only around the weld)
-    coarse_step: float           #: [s] step outside the weld windows (weld_windows schedule)
+    coarse_step: float           #: [s] step between the weld windows (weld_windows schedule)
+    outer_step: float            #: [s] step before the first and after the last weld window (weld_windows)
     window_margin: float         #: [s] fine step kept before and after each predicted weld window
 
 
@@ -488,6 +490,9 @@ def _check_cross_fields(cfg: PigConfig, origins: Mapping[str, str | None]) -> No
         if ratio < 1.0 - 1e-9 or abs(ratio - round(ratio)) > 1e-6 * ratio:
             fail("solver.coarse_step", f"{cfg.solver.coarse_step:g} s is not allowed; must be a whole multiple of "
                  f"solver.step {cfg.solver.step:g} s (the fine steps then lie on the output grid)")
+        if cfg.solver.outer_step < cfg.solver.coarse_step:
+            fail("solver.outer_step", f"{cfg.solver.outer_step:g} s is out of range; must be >= solver.coarse_step "
+                 f"{cfg.solver.coarse_step:g} s")
     if 0 < cfg.solver.output_step < cfg.solver.step:
         fail("solver.output_step", f"{cfg.solver.output_step:g} s is out of range; must be 0 (every step) or >= solver.step")
 

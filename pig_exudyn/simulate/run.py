@@ -80,7 +80,8 @@ def _schedule(system, steady: SteadyState, driver: SteppedSolve) -> Iterator[Ste
         return
     velocity = system.config.drive.velocity
     pending = list(steady.pulse_windows_s)
-    plan = weld_window_segments(0.0, sol.end_time, pending, sol.step, sol.coarse_step, sol.window_margin)
+    plan = weld_window_segments(0.0, sol.end_time, pending, sol.step, sol.coarse_step, sol.window_margin,
+                                lead_step=sol.outer_step, tail_step=sol.outer_step)
     while plan:
         segment = plan.pop(0)
         yield segment
@@ -90,7 +91,8 @@ def _schedule(system, steady: SteadyState, driver: SteppedSolve) -> Iterator[Ste
             # windows whose fine stretch this segment has covered are done; the others are planned anew
             pending = [w for w, now in zip(pending, ahead) if now[0] - sol.window_margin >= segment.end_s - 1e-12]
             ahead = [now for now in ahead if now[0] - sol.window_margin >= segment.end_s - 1e-12]
-            plan = weld_window_segments(driver.time, sol.end_time, ahead, sol.step, sol.coarse_step, sol.window_margin)
+            plan = weld_window_segments(driver.time, sol.end_time, ahead, sol.step, sol.coarse_step,
+                                        sol.window_margin, tail_step=sol.outer_step)
 
 
 def _axial_motion(system) -> tuple[float, float]:

@@ -6,10 +6,11 @@
   step where Newton fails and grows it back after good steps).
 * ``weld_windows`` - the fine ``solver.step`` across each disc's predicted weld contact window
   (``SteadyState.pulse_windows_s``, from the preload) widened by ``solver.window_margin`` on both
-  sides - the approach, the passage and its ring-down - and ``solver.coarse_step`` elsewhere
-  (steady sliding before, between and after the passages). Fine stretches are widened outward to
-  whole coarse steps, so every coarse segment holds a whole number of coarse steps; overlapping
-  fine stretches merge.
+  sides - the approach, the passage and its ring-down - ``solver.coarse_step`` between the
+  passages (the state the next disc meets the bead in depends on how the last passage rang down),
+  and ``solver.outer_step`` before the first and after the last passage (steady sliding, and the
+  tail that no later passage depends on). Fine stretches are widened outward to whole coarse
+  steps; overlapping fine stretches merge.
 
 The preload predicts the windows for a PIG sliding on at its initial velocity; a weld passage slows
 it, so the later windows come late (measured at 1.5 m/s: the rear disc 4.5 ms after its prediction).
@@ -45,7 +46,8 @@ def fixed_segments(end_time: float, step: float) -> list[StepSegment]:
 
 
 def weld_window_segments(start_time: float, end_time: float, windows: Iterable[Sequence[float]], fine_step: float,
-                         coarse_step: float, margin: float) -> list[StepSegment]:
+                         coarse_step: float, margin: float, lead_step: float | None = None,
+                         tail_step: float | None = None) -> list[StepSegment]:
     """The ``weld_windows`` schedule: fine steps over the windows plus margins, coarse steps elsewhere.
 
     Parameters
@@ -58,6 +60,9 @@ def weld_window_segments(start_time: float, end_time: float, windows: Iterable[S
         Step sizes [s] inside and outside the widened windows; ``coarse_step >= fine_step``.
     margin : float
         Fine-step time [s] kept before each window's start and after its end.
+    lead_step, tail_step : float, optional
+        Step [s] of the stretch before the first and after the last fine stretch (``coarse_step``
+        if None); with no window at all the whole stretch takes ``tail_step``.
 
     Returns
     -------
@@ -72,11 +77,11 @@ def weld_window_segments(start_time: float, end_time: float, windows: Iterable[S
     time = start_time
     for start, end in fine:
         if start > time:
-            segments.append(StepSegment(time, start, coarse_step))
+            segments.append(StepSegment(time, start, coarse_step if segments else lead_step or coarse_step))
         segments.append(StepSegment(start, end, fine_step))
         time = end
     if time < end_time:
-        segments.append(StepSegment(time, end_time, coarse_step))
+        segments.append(StepSegment(time, end_time, tail_step or coarse_step))
     return segments
 
 

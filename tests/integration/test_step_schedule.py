@@ -94,3 +94,16 @@ def test_sensor_data_run_on_across_segments():
                                np.arange(0.004, 0.01 + 1e-9, 2e-4)])
     np.testing.assert_allclose(data[:, 0], expected, atol=1e-12)  # every step once, no repeated segment starts
     assert stats.steps == expected.size  # counted like one solve (the initial state included)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("velocity", [1.5, 3.5])
+def test_schedule_gives_the_fixed_peaks_on_the_full_paper_case(velocity):
+    """1 s, the paper's weld position: long steady lead-in and ring-down tail at the outer step."""
+    full = {"drive.velocity": f"{velocity} m/s", "contact.evaluation": "vectorised", "output.energy": False}
+    fixed = case_metrics(run_case(resolve_config(load_parameter_set("paper"), full)))
+    scheduled = run_case(resolve_config(load_parameter_set("paper"), full, {"solver.schedule": "weld_windows"}))
+    m = case_metrics(scheduled)
+    for key in PEAK_KEYS:
+        assert m.peaks[key] == pytest.approx(fixed.peaks[key], rel=0.01), key
+    assert scheduled.statistics.steps < 0.15 * round(1.0 / 5e-5)

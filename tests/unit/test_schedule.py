@@ -93,3 +93,13 @@ def test_reprojected_windows_follow_the_lag_of_a_slowed_body():
 
 def test_a_stopped_body_reaches_no_window():
     assert reprojected_windows(WINDOWS, 1.5, 0.3, 0.4, 0.0) == []
+
+
+def test_lead_and_tail_take_their_own_step_and_the_stretch_between_the_coarse_one():
+    segments = weld_window_segments(0.0, 1.0, WINDOWS, FINE, COARSE, MARGIN, lead_step=1e-3, tail_step=2e-3)
+    assert [s.step_s for s in segments] == [1e-3, FINE, COARSE, FINE, 2e-3]
+    assert segments[0].start_s == 0.0 and segments[-1].end_s == 1.0
+    # a re-plan from the end of the first fine stretch has no lead-in: the stretch before the window is between passages
+    later = weld_window_segments(segments[1].end_s, 1.0, WINDOWS[1:], FINE, COARSE, MARGIN, tail_step=2e-3)
+    assert [s.step_s for s in later] == [COARSE, FINE, 2e-3]
+    assert weld_window_segments(0.5, 1.0, (), FINE, COARSE, MARGIN, tail_step=2e-3) == [StepSegment(0.5, 1.0, 2e-3)]
