@@ -15,8 +15,9 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 
 from pig_exudyn.analysis.metrics import METRIC_BY_KEY, Metric, disc_windows
-from pig_exudyn.analysis.signals import (EnergyBand, PeakEvent, PsdResult, SamplingError, SpectralPeak, Spectrum,
-                                         amplitude_spectrum, energy_band, energy_share_below,
+from pig_exudyn.analysis.signals import (DEFAULT_FILTER, EnergyBand, LowPassFilter, PeakEvent, PsdResult,
+                                         SamplingError, SpectralPeak, Spectrum, amplitude_spectrum, apply_filter,
+                                         energy_band, energy_share_below, low_pass_filter,
                                          fundamental_frequency, peak_event, power_spectral_density, require_uniform,
                                          resample_uniform, sample_at_rate, spectral_peak)
 from pig_exudyn.errors import ConfigError
@@ -59,9 +60,10 @@ class Quantity:
 
 
 def _quantity(key: str, metric_key: str, title: str, psd: str, note: str = "") -> Quantity:
-    """A quantity whose PSD is taken of the signal in m/s² ("acc") or deg/s² ("pitch")."""
+    """A quantity whose PSD is taken of the signal in m/s² ("acc"), deg/s² ("pitch"), deg ("angle") or mm ("disp")."""
     metric = METRIC_BY_KEY[metric_key]
-    unit, scale = {"acc": ("m²/(Hz·s⁴)", 1.0), "pitch": ("deg²/(Hz·s⁴)", metric.scale)}[psd]
+    unit, scale = {"acc": ("m²/(Hz·s⁴)", 1.0), "pitch": ("deg²/(Hz·s⁴)", metric.scale),
+                   "angle": ("deg²/Hz", metric.scale), "disp": ("mm²/Hz", metric.scale)}[psd]
     return Quantity(key, metric, title, unit, scale, note)
 
 
@@ -74,6 +76,9 @@ QUANTITIES: tuple[Quantity, ...] = (
     _quantity("pitch_front", "peak_pitch_acc_com_deg_s2", "Pitch acceleration, front mark point", "pitch",
               note="a rigid body turns as a whole: equal to the centre-of-mass pitch acceleration "
                    "(paper Sec. 5.2 (2))"),
+    _quantity("pitch_angle", "peak_pitch_angle_deg", "Pitch angle, from the steady attitude", "angle"),
+    _quantity("vertical_displacement", "peak_vertical_displacement_mm", "Vertical displacement, centre of mass",
+              "disp"),
 )
 QUANTITY_BY_KEY = {q.key: q for q in QUANTITIES}
 #: one quantity per summary peak (the first that reads it): the signals compared between cases
@@ -109,7 +114,13 @@ class ClaimThresholds:
 class ReportOptions:
     """Analysis and figure settings of a report (all stated in the report)."""
 
-    paper_output_rate_hz: float = 250.0  #: [Hz] the paper's 250 steps in 1 s (Sec. 4.2)
+    filter: str = DEFAULT_FILTER         #: low-pass filter of the quoted peaks: CFC60, CFC180, CFC600, CFC1000, none
+    paper_output_rate_hz: float = 250.0  #: [Hz] point-sampled reading (no filter); 250 Hz: the paper's 1 s / 250 steps
+    weld_window_s: float = 0.015         #: [s] half-width of the weld-event zoom panels around each disc's contact
+    paper_tolerance: float = 0.25        #: [-] |ours - paper| / |paper| drawn green below this, amber below twice it
+    baseline: str | None = None          #: case the others are set against (sweep/cases); None: the first ok case
+    interactive: bool = True             #: zoomable time histories in report.html (uPlot, report_assets/)
+    first_screen: bool = True            #: write report_first_screen.png with headless Chromium where it is installed
     spectrum_window: str = "boxcar"      #: amplitude spectrum window (coherent gain corrected)
     psd_window: str = "hann"             #: Welch window
     psd_segment_s: float = 0.25          #: [s] Welch segment length (cut to the record length)
@@ -146,6 +157,11 @@ def report_options(options: ReportOptions | Mapping[str, Any] | None) -> ReportO
         values["claims"] = ClaimThresholds(**values["claims"])
     if values.get("compare_keys") is not None:
         values["compare_keys"] = tuple(values["compare_keys"])
+    if "filter" in values:
+        try:
+            values["filter"] = low_pass_filter(values["filter"]).name
+        except SamplingError as exc:
+            raise ConfigError(str(exc), key="filter") from None
     return ReportOptions(**values)
 
 
@@ -179,8 +195,14 @@ class CaseAnalysis:
     series: TimeSeries
     windows: dict[str, tuple[float, float]]   #: [s] disc event windows
     step: dict[str, SignalAnalysis]           #: quantity key -> at step resolution
-    paper_rate: dict[str, SignalAnalysis]     #: quantity key -> at the paper's output rate
+    paper_rate: dict[str, SignalAnalysis]     #: quantity key -> point-sampled at ReportOptions.paper_output_rate_hz
     notes: tuple[str, ...] = ()
+    filtered: dict[str, SignalAnalysis] = field(default_factory=dict)  #: quantity key -> through :attr:`filter`
+    filter: LowPassFilter = LowPassFilter("none")                        #: the low-pass filter of ``filtered``
+
+    def quantities(self) -> list[Quantity]:
+        """The :data:`QUANTITIES` this case's series holds."""
+        return [QUANTITY_BY_KEY[key] for key in self.step]
 
     @property
     def name(self) -> str:
@@ -231,17 +253,41 @@ def event_windows(entry: CaseSummary, end_s: float, margin_s: float) -> dict[str
     return disc_windows(entry.metrics, end_s, margin_s) if entry.metrics is not None else {}
 
 
+def point_sampled_label(rate_hz: float) -> str:
+    """What the coarse reading is, by its actual rate: "point-sampled at 250 Hz (the paper's output rate)"."""
+    paper = " (the paper's output rate)" if abs(rate_hz - 250.0) < 1e-9 else ""
+    return f"point-sampled at {rate_hz:g} Hz{paper}"
+
+
 def analyse_case(entry: CaseSummary, series: TimeSeries, options: ReportOptions) -> CaseAnalysis:
-    """Analyse every quantity of one case at step resolution and at the paper's output rate."""
+    """Analyse every quantity of one case at step resolution, through the low-pass filter and point-sampled.
+
+    Quantities whose column the series lacks (files written before it existed) are left out.
+    """
     series, note = uniform_series(series)
+    notes = [note] if note else []
     time = series.time
+    rate = 1.0 / require_uniform(time)
+    flt = low_pass_filter(options.filter)
     windows = event_windows(entry, float(time[-1]), options.event_margin_s)
-    step, coarse = {}, {}
+    step, coarse, filtered = {}, {}, {}
+    point = point_sampled_label(options.paper_output_rate_hz)
     for q in QUANTITIES:
+        if not series.has(q.column):
+            continue
         step[q.key] = analyse_signal(time, series[q.column], q, windows, options, "step resolution")
         t_out, v_out = sample_at_rate(time, series[q.column], options.paper_output_rate_hz)
-        coarse[q.key] = analyse_signal(t_out, v_out, q, windows, options, "paper output rate")
-    return CaseAnalysis(entry, series, windows, step, coarse, (note,) if note else ())
+        coarse[q.key] = analyse_signal(t_out, v_out, q, windows, options, point)
+        try:
+            smooth = apply_filter(series[q.column], rate, flt)
+        except SamplingError as exc:
+            notes.append(f"no {flt.short} reading of {q.key}: {exc}")
+            continue
+        filtered[q.key] = analyse_signal(time, smooth, q, windows, options, flt.short)
+    missing = [q.key for q in QUANTITIES if q.key not in step]
+    if missing:
+        notes.append(f"the time series has no column for {', '.join(missing)} (written before it existed)")
+    return CaseAnalysis(entry, series, windows, step, coarse, tuple(notes), filtered, flt)
 
 
 def summary_peak(case: CaseAnalysis, quantity_key: str, default: float) -> float:

@@ -70,6 +70,7 @@ class PaperComparison:
     paper: float
     step: float
     paper_rate: float
+    filtered: float = math.nan   #: ours through the report's low-pass filter (CaseAnalysis.filter)
 
     @staticmethod
     def relative(ours: float, paper: float) -> float:
@@ -121,8 +122,11 @@ def compare_with_paper(case: CaseAnalysis, values: Sequence[PaperValue],
     for pv in paper_values_for(case.entry, values):
         step = measured_values(pv, case.step[pv.quantity], options)
         coarse = measured_values(pv, case.paper_rate[pv.quantity], options)
-        for (what, unit, paper, ours), (_, _, _, ours_coarse) in zip(step, coarse):
+        smooth = case.filtered.get(pv.quantity)
+        filtered = measured_values(pv, smooth, options) if smooth is not None else [(0, 0, 0, math.nan)] * len(step)
+        for (what, unit, paper, ours), (_, _, _, ours_coarse), (_, _, _, ours_filtered) in zip(step, coarse,
+                                                                                              filtered):
             if pv.measure == "peak_abs" and pv.event == "record":  # the summary's number, not a re-read one
                 ours = summary_peak(case, pv.quantity, ours)
-            rows.append(PaperComparison(pv, what, unit, paper, ours, ours_coarse))
+            rows.append(PaperComparison(pv, what, unit, paper, ours, ours_coarse, ours_filtered))
     return rows

@@ -179,3 +179,101 @@ def save_figure(fig: Figure, path: Path, dpi: int = 100) -> Path:
         fig.savefig(path, dpi=dpi)
     fig.clear()
     return path
+
+
+# ---------------------------------------------------------------- weld events
+
+
+@dataclass(frozen=True)
+class EventTrace:
+    """One case's signal around one disc's weld contact, on a time axis measured from that contact."""
+
+    label: str                    #: case name
+    time_ms: np.ndarray           #: [ms] from the disc's weld contact
+    raw: np.ndarray               #: [unit] step resolution
+    filtered: np.ndarray | None = None  #: [unit] through the report's low-pass filter
+
+
+@dataclass(frozen=True)
+class EventPanel:
+    """One panel of a weld-event figure: a quantity at one disc, all cases."""
+
+    title: str
+    ylabel: str
+    traces: tuple[EventTrace, ...]
+
+
+def weld_event_figure(panels: Sequence[Sequence[EventPanel]], title: str, *, window_ms: float,
+                      filter_label: str = "", width_in: float = 11.0, row_in: float = 1.9) -> Figure:
+    """A grid of weld-event panels (rows: quantities, columns: discs), all cases overlaid.
+
+    Raw (step resolution) readings are drawn thin and light, the filtered ones solid in the same
+    colour; the axis runs from ``-window_ms`` to ``+window_ms`` around the contact (0, dotted).
+    """
+    rows = max(1, len(panels))
+    cols = max(1, max((len(r) for r in panels), default=1))
+    with style.context(REPORT_STYLE):
+        fig = Figure(figsize=(width_in, 0.85 + row_in * rows))
+        _margins(fig, top_in=0.72, bottom_in=0.42, hspace=0.62)
+        fig.subplots_adjust(left=0.72 / width_in, right=0.985, wspace=0.3)
+        axes = fig.subplots(rows, cols, squeeze=False, sharex=True)
+        for r, row in enumerate(panels):
+            for c, panel in enumerate(row):
+                _event_panel(axes[r][c], panel, window_ms)
+            for c in range(len(row), cols):
+                axes[r][c].set_visible(False)
+        for ax in axes[-1]:
+            ax.set_xlabel("time from the disc's weld contact [ms]")
+        handles, labels = axes[0][0].get_legend_handles_labels()
+        if handles:
+            fig.legend(handles, labels, loc="upper center", ncol=min(6, len(labels)), fontsize=7, frameon=False,
+                       bbox_to_anchor=(0.5, 1.0 - 0.26 / fig.get_figheight()))
+        note = f"thin: raw (step resolution), solid: {filter_label}" if filter_label else "step resolution"
+        _title(fig, f"{title} — {note}")
+    return fig
+
+
+def _event_panel(ax: Axes, panel: EventPanel, window_ms: float) -> None:
+    """Axes of one weld-event panel (the panel title is "quantity: disc")."""
+    for i, trace in enumerate(panel.traces):
+        color = f"C{i % 10}"
+        if trace.filtered is not None:
+            ax.plot(trace.time_ms, trace.raw, color=color, lw=0.5, alpha=0.35)
+            ax.plot(trace.time_ms, trace.filtered, color=color, lw=1.1, label=trace.label)
+        else:
+            ax.plot(trace.time_ms, trace.raw, color=color, lw=0.8, label=trace.label)
+    ax.axvline(0.0, color="0.4", ls=":", lw=0.7)
+    ax.set_xlim(-window_ms, window_ms)
+    ax.set_title(panel.title, loc="left", fontsize=7.5)
+    ax.set_ylabel(panel.ylabel)
+    ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 4))
+
+
+def tip_force_figure(rows: Sequence[tuple[str, Sequence[tuple[str, np.ndarray, dict[str, np.ndarray]]]]], *,
+                     window_ms: float) -> Figure:
+    """Normal force of every tip around each disc's weld contact: rows = cases, columns = discs.
+
+    ``rows``: (case name, [(disc title, time [ms] from contact, {tip label: force [N]})]).
+    """
+    cols = max(1, max((len(r[1]) for r in rows), default=1))
+    with style.context(REPORT_STYLE):
+        fig = Figure(figsize=(11.0, 0.85 + 1.9 * max(1, len(rows))))
+        _margins(fig, top_in=0.55, bottom_in=0.42, hspace=0.55)
+        axes = fig.subplots(max(1, len(rows)), cols, squeeze=False, sharex=True)
+        for r, (case, discs) in enumerate(rows):
+            for c, (disc, time_ms, forces) in enumerate(discs):
+                ax = axes[r][c]
+                for i, (tip, force) in enumerate(forces.items()):
+                    ax.plot(time_ms, force, color=f"C{i % 10}", lw=0.8, label=tip)
+                ax.axvline(0.0, color="0.4", ls=":", lw=0.7)
+                ax.set_xlim(-window_ms, window_ms)
+                ax.set_title(f"{case}: {disc}", loc="left")
+                ax.set_ylabel("tip normal force [N]")
+        for ax in axes[-1]:
+            ax.set_xlabel("time from the disc's weld contact [ms]")
+        handles, labels = axes[0][0].get_legend_handles_labels()
+        if handles:
+            fig.legend(handles, labels, loc="upper right", ncol=min(8, len(labels)), fontsize=7, frameon=False,
+                       bbox_to_anchor=(0.99, 1.0 - 0.28 / fig.get_figheight()))
+        _title(fig, "Tip normal forces at the weld (0 N: the tip has left the wall)")
+    return fig

@@ -5,8 +5,15 @@
 writes ``report.md``, ``report.html`` and ``report_figures/*.png`` into the result folder
 (file names: :mod:`pig_exudyn.results.layout`).
 
-Every peak is read at step resolution and, beside it, at the paper's output rate (250 Hz by
-default: 1 s with 250 calculation steps, Sec. 4.2), sampled without filtering as a solver's output
+The page answers first: the findings block (peaks raw and through the stated low-pass filter,
+the paper's peaks beside ours coloured by tolerance, the claim verdicts, the ``compare:``
+recommendation, each case against a baseline, and the weld events); then zoomable time
+histories (HTML), the weld-event zoom panels per quantity, the full records and the cases'
+tables; provenance, parameters, solver settings and report options in an appendix.
+
+Every peak is read at step resolution (raw), through an SAE J211 / ISO 6487 channel frequency
+class filter (``filter``, CFC 60 by default) and point-sampled at ``paper_output_rate_hz`` (250 Hz:
+the paper's 1 s with 250 calculation steps, Sec. 4.2) without filtering, as a solver's output
 does; spectra state their sampling rate and resolution. The pieces:
 
 * :mod:`pig_exudyn.analysis.case_analysis` - the report options and the analysis of one case;
@@ -14,31 +21,43 @@ does; spectra state their sampling rate and resolution. The pieces:
 * :mod:`pig_exudyn.analysis.claims` - the paper's claim checklist;
 * :mod:`pig_exudyn.analysis.comparison` - the comparison of settings (``compare:``);
 * :mod:`pig_exudyn.report.tables` - the tables and the number formatter;
-* :mod:`pig_exudyn.report.plots` - the figures.
+* :mod:`pig_exudyn.report.findings` - the findings block's tables;
+* :mod:`pig_exudyn.report.plots` - the figures;
+* :mod:`pig_exudyn.report.interactive` and :mod:`pig_exudyn.report.html` - the zoomable charts
+  (uPlot, copied into ``report_assets/``) and the page layout;
+* :mod:`pig_exudyn.report.browser` - ``report_first_screen.png`` with headless Chromium.
 """
 from __future__ import annotations
 
 import json
 import logging
+import shutil
+import subprocess
 from dataclasses import dataclass
 from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
 
+import numpy as np
+
 from pig_exudyn.config._yaml import read_yaml_file
-from pig_exudyn.analysis.case_analysis import QUANTITIES, CaseAnalysis, ReportOptions, analyse_case, report_options
+from pig_exudyn.analysis.case_analysis import (QUANTITIES, QUANTITY_BY_KEY, CaseAnalysis, ReportOptions, analyse_case,
+                                               point_sampled_label, report_options)
 from pig_exudyn.analysis.claims import claim_record, evaluate_claims
 from pig_exudyn.analysis.comparison import compare_cases
 from pig_exudyn.analysis.paper_values import compare_with_paper, load_paper_values
-from pig_exudyn.report import plots
+from pig_exudyn.report import findings, html, interactive, plots
 from pig_exudyn.report.tables import (claims_table, comparison_tables, format_value, header_tables, options_table,
-                                      overview_table, paper_table, peak_table, run_table, spectral_table)
+                                      overview_table, overview_view, paper_table, peak_table, run_table,
+                                      spectral_table)
 from pig_exudyn.results.files import write_text_atomic
 from pig_exudyn.results.layout import (CONFIG_FILE, FIGURE_DIR, REPORT_HTML, REPORT_MD, STUDY_FILE, TIMESERIES_FILE,
                                        case_file)
 from pig_exudyn.results.summary import DISCS, StudySummary, read_study_summary
-from pig_exudyn.results.timeseries import TimeSeries
+from pig_exudyn.results.timeseries import TimeSeries, tip_columns
+
+FIRST_SCREEN_PNG = "report_first_screen.png"   #: the page's first screen (1280 x 900 px), beside report.html
 
 log = logging.getLogger("pig_exudyn")
 
@@ -88,25 +107,108 @@ def load_result(result_dir: Path) -> StudyResult:
 # ---------------------------------------------------------------- figures
 
 
+#: rows of the findings block's weld-event figure (those the cases hold)
+STORY_QUANTITIES = ("axial_com", "vertical_com", "pitch_angle")
+STORY_FIGURE = "weld_events.png"
+
+
 def _trace(case: CaseAnalysis, key: str, rate_hz: float) -> plots.Trace:
     sa, coarse = case.step[key], case.paper_rate[key]
     metrics = case.entry.metrics
     markers = tuple(t for t in (metrics.weld_time_s(disc) for disc in DISCS) if t is not None) if metrics else ()
     low = plots.Trace(case.name, coarse.time_s, coarse.values, coarse.spectrum, coarse.psd)
     return plots.Trace(case.name, sa.time_s, sa.values, sa.spectrum, sa.psd, markers, low,
-                       f"paper output rate ({rate_hz:g} Hz)")
+                       point_sampled_label(rate_hz))
+
+
+def _contact(case: CaseAnalysis, disc: str) -> float | None:
+    return case.entry.metrics.weld_time_s(disc) if case.entry.metrics is not None else None
+
+
+def _event_trace(case: CaseAnalysis, key: str, contact: float, window_s: float) -> plots.EventTrace:
+    sa, smooth = case.step[key], case.filtered.get(key)
+    keep = np.abs(sa.time_s - contact) <= window_s
+    return plots.EventTrace(case.name, 1e3 * (sa.time_s[keep] - contact), sa.values[keep],
+                            None if smooth is None else smooth.values[keep])
+
+
+def event_panels(cases: Sequence[CaseAnalysis], key: str, window_s: float) -> list[plots.EventPanel]:
+    """One panel per disc: quantity ``key`` of every case around that disc's weld contact."""
+    q = QUANTITY_BY_KEY[key]
+    panels = []
+    for disc in DISCS:
+        traces = tuple(_event_trace(c, key, t, window_s) for c in cases
+                       if key in c.step and (t := _contact(c, disc)) is not None)
+        if traces:
+            panels.append(plots.EventPanel(f"{findings.SHORT_LABELS.get(key, q.title)}: {disc} disc", f"[{q.unit}]",
+                                           traces))
+    return panels
+
+
+def _tip_rows(cases: Sequence[CaseAnalysis], window_s: float) -> list:
+    rows = []
+    for case in cases:
+        discs = []
+        for disc in DISCS:
+            contact, columns = _contact(case, disc), tip_columns(case.series.columns, disc)
+            if contact is None or not columns:
+                continue
+            keep = np.abs(case.series.time - contact) <= window_s
+            forces = {f"tip {c.split('_')[-2]}": case.series[c][keep] for c in columns}
+            discs.append((f"{disc} disc", 1e3 * (case.series.time[keep] - contact), forces))
+        if discs:
+            rows.append((case.name, discs))
+    return rows
+
+
+def write_weld_figures(cases: Sequence[CaseAnalysis], folder: Path, options: ReportOptions) -> list[dict[str, str]]:
+    """The weld-event figures: the findings block's (``weld_events.png``), one per quantity, the tip forces."""
+    window_ms = 1e3 * options.weld_window_s
+    flt = cases[0].filter.label if cases and cases[0].filter.cfc is not None else ""
+    written = []
+    story = [event_panels(cases, key, options.weld_window_s) for key in STORY_QUANTITIES]
+    story = [row for row in story if row]
+    if story:
+        fig = plots.weld_event_figure(story, "Weld events", window_ms=window_ms, filter_label=flt, width_in=6.3,
+                                      row_in=1.45)
+        path = plots.save_figure(fig, folder / STORY_FIGURE, options.dpi)
+        written.append({"path": f"{folder.name}/{path.name}", "key": "story",
+                        "caption": f"Each disc's weld contact (time 0), ±{window_ms:g} ms, all cases overlaid."})
+    for q in QUANTITIES:
+        panels = event_panels(cases, q.key, options.weld_window_s)
+        if not panels:
+            continue
+        fig = plots.weld_event_figure([panels], q.title, window_ms=window_ms, filter_label=flt, row_in=2.3)
+        path = plots.save_figure(fig, folder / f"weld_{q.key}.png", options.dpi)
+        written.append({"path": f"{folder.name}/{path.name}", "key": "weld",
+                        "caption": f"{q.title} around each disc's weld contact (±{window_ms:g} ms, time from "
+                                   "contact), all cases."})
+    tips = _tip_rows(cases, options.weld_window_s)
+    if tips:
+        path = plots.save_figure(plots.tip_force_figure(tips, window_ms=window_ms), folder / "weld_tip_forces.png",
+                                 options.dpi)
+        written.append({"path": f"{folder.name}/{path.name}", "key": "weld",
+                        "caption": "Normal force of every rod tip around each disc's weld contact (tip 0 at the top, "
+                                   "counted towards +y); 0 N: the tip has left the wall."})
+    return written
 
 
 def write_figures(cases: Sequence[CaseAnalysis], folder: Path, options: ReportOptions) -> list[dict[str, str]]:
-    """All figures of the report as PNG in ``folder``; returns [{path, caption}] (paths relative to its parent)."""
+    """All figures of the report as PNG in ``folder``; returns [{path, caption, key}] (paths relative to its parent).
+
+    ``key``: "story" (the findings block's), "weld" (zoom panels) or "record" (full records).
+    """
     folder.mkdir(parents=True, exist_ok=True)
     for old in folder.glob("*.png"):
         old.unlink()
     written = []
     if not cases:
         return written
+    written += write_weld_figures(cases, folder, options)
     rate = options.paper_output_rate_hz
     for q in QUANTITIES:
+        if not all(q.key in c.step for c in cases):
+            continue
         traces = [_trace(c, q.key, rate) for c in cases]
         title = q.title + (f" ({q.note})" if q.note else "")
         ylabel = f"{q.title.split(',')[0].lower()} [{q.unit}]"
@@ -114,13 +216,14 @@ def write_figures(cases: Sequence[CaseAnalysis], folder: Path, options: ReportOp
             path = plots.save_figure(build(traces, title, ylabel, fmax_hz=options.plot_fmax_hz),
                                      folder / f"{kind}_{q.key}.png", options.dpi)
             caption = (f"{q.title}: rows = cases; time history, amplitude spectrum, PSD; blue at step resolution, "
-                       f"red at the paper's output rate ({rate:g} Hz); dotted lines: weld contact times."
+                       f"red {point_sampled_label(rate)}, no filter; dotted lines: weld contact times."
                        if kind == "grid" else f"{q.title}: all cases overlaid (step resolution).")
-            written.append({"path": f"{folder.name}/{path.name}", "caption": caption})
+            written.append({"path": f"{folder.name}/{path.name}", "caption": caption, "key": "record"})
     forces = [plots.ForceTrace(c.name, c.series.time, {k: c.series[col] for k, col in FORCE_COLUMNS.items()})
               for c in cases]
     path = plots.save_figure(plots.forces_figure(forces), folder / "forces.png", options.dpi)
-    written.append({"path": f"{folder.name}/{path.name}", "caption": "Drive force and disc normal forces over time."})
+    written.append({"path": f"{folder.name}/{path.name}", "caption": "Drive force and disc normal forces over time.",
+                    "key": "record"})
     return written
 
 
@@ -128,12 +231,7 @@ def write_figures(cases: Sequence[CaseAnalysis], folder: Path, options: ReportOp
 
 
 def _environment():
-    import jinja2
-
-    env = jinja2.Environment(loader=jinja2.PackageLoader("pig_exudyn.report", "templates"),
-                             autoescape=jinja2.select_autoescape(["html"]), trim_blocks=True, lstrip_blocks=True,
-                             undefined=jinja2.StrictUndefined)
-    env.filters["fmt"] = format_value
+    env = html.environment()
     env.filters["md"] = lambda v: format_value(v).replace("|", "\\|").replace("\n", " ")
     return env
 
@@ -168,12 +266,13 @@ def build_context(result: StudyResult, cases: Sequence[CaseAnalysis], notes: Seq
     """Everything the templates render."""
     values = load_paper_values()
     rate = options.paper_output_rate_hz
-    case_sections = []
+    case_sections, paper_matches = [], []
     for case in cases:
         tables = [run_table(case.entry), peak_table(case, rate), spectral_table(case, options)]
         matches = compare_with_paper(case, values, options)
         if matches:
-            tables.append(paper_table(matches, rate))
+            tables.append(paper_table(matches, rate, case.filter.short))
+            paper_matches += [(case.name, m) for m in matches]
         case_sections.append({"name": case.name, "tables": tables, "notes": list(case.notes),
                               "animations": case_animations(result.folder, case.name)})
     claims = evaluate_claims([claim_record(c) for c in cases] + result.summary.failed, options.claims)
@@ -183,13 +282,29 @@ def build_context(result: StudyResult, cases: Sequence[CaseAnalysis], notes: Seq
         comparison = compare_cases(result.summary.cases, keys, {c.name: c.series for c in cases},
                                    reference=options.compare_reference, tolerance=options.compare_tolerance,
                                    configs=result.configs)
+    varied = findings.varied_keys(result.summary.cases)
+    overview = overview_table(result.summary.cases, varied)
+    flt = cases[0].filter if cases else None
     return {
         "title": f"Study {result.summary.study}", "summary": result.summary,
         "generated": datetime.now(timezone.utc).isoformat(timespec="seconds"),
         "header_tables": [*header_tables(result.summary, result.study, result.configs), options_table(options)],
-        "overview": overview_table(result.summary.cases), "notes": list(notes), "figures": figures,
+        "overview": overview, "overview_view": overview_view(overview, varied), "notes": list(notes),
+        "figures": figures,
         "cases": case_sections, "claims": claims, "claims_table": claims_table(claims),
         "comparison": comparison, "comparison_tables": comparison_tables(comparison) if comparison else [],
+        "filter_label": flt.label if flt else "", "varied": varied,
+        "point_label": point_sampled_label(rate),
+        "findings": {
+            "peaks": findings.key_peak_table(cases) if cases else None,
+            "lift_off": findings.lift_off_table(cases),
+            "paper": findings.paper_peak_table(paper_matches, options, flt.short if flt else ""),
+            "claims": findings.claim_badges(claims),
+            "recommendation": findings.recommendation(comparison),
+            "baseline": None if comparison else findings.baseline_table(cases, options.baseline, varied),
+            "figure": next((f for f in figures if f.get("key") == "story"), None),
+        },
+        "charts": None,
     }
 
 
@@ -219,9 +334,58 @@ def write_report(result_dir: Path, options: ReportOptions | Mapping[str, Any] | 
     cases, notes = analyse_study(result, options)
     figures = write_figures(cases, result.folder / FIGURE_DIR, options)
     context = build_context(result, cases, notes, figures, options)
+    context["charts"] = write_charts(result.folder, cases, options)
+    context["toc"] = table_of_contents(context)
     env = _environment()
     paths = {"markdown": result.folder / REPORT_MD, "html": result.folder / REPORT_HTML}
     write_text_atomic(paths["markdown"], env.get_template("report.md.j2").render(**context))
     write_text_atomic(paths["html"], env.get_template("report.html.j2").render(**context))
+    first_screen = write_first_screen(paths["html"], options)
     log.debug("report written: %s (%d figures)", paths["html"], len(figures))
-    return {**paths, "figures": [result.folder / f["path"] for f in figures], "context": context}
+    return {**paths, "figures": [result.folder / f["path"] for f in figures], "context": context,
+            "first_screen": first_screen}
+
+
+def write_charts(folder: Path, cases: Sequence[CaseAnalysis], options: ReportOptions) -> dict[str, Any] | None:
+    """The zoomable charts' library and data in ``report_assets/``; their file sizes [bytes] for the page."""
+    assets = Path(folder) / html.ASSET_DIR
+    if not options.interactive or not cases:
+        if assets.is_dir():
+            shutil.rmtree(assets)
+        return None
+    library = html.copy_chart_library(folder)
+    data = interactive.chart_data(cases, options.weld_window_s)
+    size = interactive.write_chart_data(assets, data)
+    return {"dir": html.ASSET_DIR, "library": library, "data_file": interactive.DATA_FILE, "data_size": size,
+            "charts": data["charts"], "window_ms": 1e3 * options.weld_window_s}
+
+
+def write_first_screen(page: Path, options: ReportOptions) -> Path | None:
+    """``report_first_screen.png`` beside the page (headless Chromium), if asked for and installed."""
+    if not options.first_screen:
+        return None
+    from pig_exudyn.report.browser import screenshot
+
+    try:
+        png = screenshot(page, Path(page).parent / FIRST_SCREEN_PNG)
+    except (OSError, RuntimeError, subprocess.SubprocessError) as exc:
+        log.warning("no %s: %s", FIRST_SCREEN_PNG, exc)
+        return None
+    if png is None:
+        log.info("no %s: no Chromium found (apt-get install chromium)", FIRST_SCREEN_PNG)
+    return png
+
+
+def table_of_contents(context: Mapping[str, Any]) -> list[tuple[str, str]]:
+    """(anchor, text) of the page's sections, in page order."""
+    toc = [("findings", "Findings")]
+    if context["charts"]:
+        toc.append(("charts", "Time histories (zoomable)"))
+    if any(f.get("key") == "weld" for f in context["figures"]):
+        toc.append(("weld-events", "Weld events"))
+    if context["comparison_tables"]:
+        toc.append(("comparison", "Comparison of settings"))
+    if context["figures"]:
+        toc.append(("records", "Full records"))
+    toc += [("overview", "Cases"), ("claims", "Claims in full"), ("appendix", "Appendix")]
+    return toc

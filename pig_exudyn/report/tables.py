@@ -65,6 +65,43 @@ class Table:
     columns: list[str]
     rows: list[list[Any]]
     note: str = ""
+    keys: int = 1   #: leading columns that name a row; repeated in every part of a split table
+    group: int = 0  #: >0: the value columns come in groups of this many under one header ("case: raw | CFC 60")
+
+    def parts(self, max_columns: int = 10) -> list["Table"]:
+        """The table split into parts of at most ``max_columns`` columns (the key columns in each), so
+        that no HTML table is wider than the page; the note goes with the last part."""
+        if len(self.columns) <= max_columns:
+            return [self]
+        keys, rest = list(range(self.keys)), list(range(self.keys, len(self.columns)))
+        width = max(1, max_columns - self.keys)
+        if self.group > 1:  # never split a group
+            width = max(self.group, width - width % self.group)
+        chunks = [rest[i:i + width] for i in range(0, len(rest), width)]
+        return [Table(self.title if i == 0 else "", [self.columns[j] for j in keys + chunk],
+                      [[row[j] for j in keys + chunk] for row in self.rows],
+                      self.note if i == len(chunks) - 1 else "", self.keys, self.group)
+                for i, chunk in enumerate(chunks)]
+
+    def header_groups(self) -> list[tuple[str, int]]:
+        """(label, span) of the grouped header row: the part of each group's column names before ": "."""
+        if self.group <= 1:
+            return []
+        groups = [("", self.keys)]
+        for start in range(self.keys, len(self.columns), self.group):
+            groups.append((self.columns[start].split(": ")[0], min(self.group, len(self.columns) - start)))
+        return groups
+
+    def column_label(self, index: int) -> str:
+        """A column's header: without its group's label when the header row shows it."""
+        name = self.columns[index]
+        return name.split(": ", 1)[-1] if self.group > 1 and index >= self.keys else name
+
+    def transposed(self, title: str | None = None) -> "Table":
+        """Rows become columns: the first column's cells become the header (one column per row)."""
+        columns = [self.columns[0], *(str(format_value(r[0])) for r in self.rows)]
+        rows = [[name, *(r[j] for r in self.rows)] for j, name in enumerate(self.columns) if j > 0]
+        return Table(self.title if title is None else title, columns, rows, self.note, 1)
 
 
 def format_value(value: Any, digits: int = 4, *, whole: bool = True) -> str:
@@ -96,6 +133,8 @@ def format_value(value: Any, digits: int = 4, *, whole: bool = True) -> str:
         rounded = round(value)
         if whole and 1.0 <= abs(value) < 1e7 and abs(value - rounded) <= 1e-9 * abs(value):
             return str(rounded)
+        if 10.0**digits <= abs(value) < 1e7:  # 82380, not 8.238e+04
+            return f"{float(f'{value:.{digits}g}'):.0f}"
         return "0" if value == 0 else f"{value:.{digits}g}"
     return str(value)
 
@@ -176,12 +215,29 @@ RUN_KEYS = (("status", ""), ("wall_time_s", "s"), ("steps", ""), ("newton_iterat
             *((m.key, m.unit) for m in PEAK_METRICS))
 
 
-def overview_table(cases: Sequence[CaseSummary]) -> Table:
-    """One row per case: velocity, centre of mass, status, the summary's peaks and run counters."""
-    columns = ["case", "drive.velocity [m/s]", "body.com_offset [m]", *(f"{k} [{u}]" if u else k for k, u in RUN_KEYS)]
-    rows = [[c.name, c.parameter("drive.velocity"), c.parameter("body.com_offset"), *(c.value(k) for k, _ in RUN_KEYS)]
-            for c in cases]
+def overview_table(cases: Sequence[CaseSummary], varied: Sequence[str] = ()) -> Table:
+    """One row per case: velocity, centre of mass, status, the summary's peaks and run counters, then the
+    other keys the study varies (``varied``)."""
+    extra = [k for k in varied if k not in ("drive.velocity", "body.com_offset")]
+    columns = ["case", "drive.velocity [m/s]", "body.com_offset [m]", *(f"{k} [{u}]" if u else k for k, u in RUN_KEYS),
+               *(f"{k} [{_unit(k)}]" if _unit(k) else k for k in extra)]
+    rows = [[c.name, c.parameter("drive.velocity"), c.parameter("body.com_offset"), *(c.value(k) for k, _ in RUN_KEYS),
+             *(c.parameter(k) for k in extra)] for c in cases]
     return Table(f"Cases (values from {SUMMARY_FILE})", columns, rows)
+
+
+def overview_view(overview: Table, varied: Sequence[str], max_cases: int = 7) -> list[Table]:
+    """The overview for a page: cases as columns (the varied keys first), at most ``max_cases`` per table."""
+    shown = overview.transposed()
+    first = [r for r in shown.rows if r[0].split(" [")[0] in varied]
+    shown.rows = first + [r for r in shown.rows if r not in first]
+    parts = []
+    for start in range(0, len(overview.rows), max_cases):
+        chunk = Table(overview.title if start == 0 else "", [shown.columns[0], *shown.columns[1 + start:1 + start +
+                                                                                              max_cases]],
+                      [[r[0], *r[1 + start:1 + start + max_cases]] for r in shown.rows])
+        parts.append(chunk)
+    return parts
 
 
 def run_table(entry: CaseSummary) -> Table:
@@ -189,21 +245,25 @@ def run_table(entry: CaseSummary) -> Table:
 
 
 def peak_table(case: CaseAnalysis, rate_hz: float) -> Table:
-    """Max / min and their times per quantity and event, |peak| at step resolution and at the paper's rate."""
+    """Max / min and their times per quantity and event; |peak| raw, point-sampled and through the filter."""
     rows = []
+    flt = case.filter.short
     for key, sa in case.step.items():
-        coarse = case.paper_rate[key]
+        coarse, smooth = case.paper_rate[key], case.filtered.get(key)
         for name, ev in sa.events.items():
             peak = summary_peak(case, key, ev.peak_abs) if name == "record" else ev.peak_abs
             other = coarse.events.get(name)
+            filtered = smooth.events.get(name) if smooth is not None else None
             rows.append([key, sa.quantity.unit, name, _range_text(ev.start_s, ev.end_s), ev.max_value, ev.max_time_s,
-                         ev.min_value, ev.min_time_s, peak, other.peak_abs if other else None])
-    note = (f"Step resolution: every solver step ({case.step['axial_com'].spectrum.sample_rate_hz:.6g} Hz). "
-            f"Last column: the same signal read at the paper's output rate ({rate_hz:g} Hz, no filtering), which can "
-            f"miss the ~0.2 ms weld spike. 'record' |peak| is the summary's value. Pitch at the front mark = pitch at "
+                         ev.min_value, ev.min_time_s, peak, other.peak_abs if other else None,
+                         filtered.peak_abs if filtered else None])
+    note = (f"Step resolution (raw): every solver step ({case.step['axial_com'].spectrum.sample_rate_hz:.6g} Hz). "
+            f"Point-sampled: the same signal read every {1e3 / rate_hz:g} ms without filtering ({rate_hz:g} Hz), "
+            f"which can miss the ~0.2 ms weld spike; {case.filter.label}: the phaseless low-pass filter of crash "
+            f"and impact testing. 'record' |peak| (raw) is the summary's value. Pitch at the front mark = pitch at "
             f"the centre of mass (rigid body).")
-    return Table("Peaks", ["quantity", "unit", "event", "window [s]", "max", "t max [s]", "min", "t min [s]", "|peak|",
-                           f"|peak| @ {rate_hz:g} Hz"], rows, note)
+    return Table("Peaks", ["quantity", "unit", "event", "window [s]", "max", "t max [s]", "min", "t min [s]",
+                           "|peak| raw", f"|peak| point-sampled @ {rate_hz:g} Hz", f"|peak| {flt}"], rows, note, keys=3)
 
 
 def spectral_table(case: CaseAnalysis, options: ReportOptions) -> Table:
@@ -222,16 +282,18 @@ def spectral_table(case: CaseAnalysis, options: ReportOptions) -> Table:
             f"reaching {options.fundamental_rel_height:.0%} of the maximum amplitude.")
     return Table("Spectra", ["quantity", "sampling", "fs [Hz]", "Δf amp [Hz]", "fundamental [Hz]", "amp peak f [Hz]",
                              "amp peak", "amp unit", "amp band [Hz]", "Δf PSD [Hz]", "PSD peak f [Hz]", "PSD peak",
-                             "PSD unit", "PSD band [Hz]"], rows, note)
+                             "PSD unit", "PSD band [Hz]"], rows, note, keys=2)
 
 
-def paper_table(rows: Sequence[PaperComparison], rate_hz: float) -> Table:
+def paper_table(rows: Sequence[PaperComparison], rate_hz: float, filter_short: str = "") -> Table:
     body = [[r.value.where, r.value.quantity, r.what, r.unit, r.paper, r.step, Percent(r.relative(r.step, r.paper)),
-             r.paper_rate, Percent(r.relative(r.paper_rate, r.paper)), r.value.note] for r in rows]
+             r.paper_rate, Percent(r.relative(r.paper_rate, r.paper)), r.filtered,
+             Percent(r.relative(r.filtered, r.paper)), r.value.note] for r in rows]
     columns = ["where", "quantity", "what", "unit", "paper", "ours (step)", "diff (step)", f"ours @ {rate_hz:g} Hz",
-               f"diff @ {rate_hz:g} Hz", "note"]
+               f"diff @ {rate_hz:g} Hz", f"ours {filter_short}".strip(), f"diff {filter_short}".strip(), "note"]
     return Table("Comparison with the paper", columns, body,
-                 "diff = (ours - paper) / |paper|. Case matched by drive.velocity and body.com_offset only.")
+                 f"diff = (ours - paper) / |paper|; @ {rate_hz:g} Hz: point-sampled, no filter. Case matched by "
+                 "drive.velocity and body.com_offset only.", keys=3)
 
 
 # ---------------------------------------------------------------- claims, comparison, options

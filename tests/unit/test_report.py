@@ -48,6 +48,8 @@ def synthetic_series(scale: float) -> TimeSeries:
     columns["drive_force_n"] = 72.0 + pulse(t, FRONT_HIT, 100.0, decay=400) + pulse(t, REAR_HIT, 100.0, decay=400)
     columns["normal_force_front_disc_n"] = 143.0 + pulse(t, FRONT_HIT, 200.0)
     columns["normal_force_rear_disc_n"] = 144.0 + pulse(t, REAR_HIT, 200.0)
+    columns["pitch_angle_rad"] = 1e-3 * scale * (pulse(t, FRONT_HIT, 1.0, decay=20) - pulse(t, REAR_HIT, 0.8, decay=20))
+    columns["vertical_displacement_m"] = 1e-4 * scale * pulse(t, FRONT_HIT, 1.0, freq=30)
     return TimeSeries(columns)
 
 
@@ -66,6 +68,8 @@ def summary_entry(name: str, series: TimeSeries, velocity: float, com: float, st
         "peak_pitch_acc_com_deg_s2": math.degrees(peak("pitch_acc_com_rad_s2")),
         "peak_axial_acc_front_g": peak("axial_acc_front_m_s2") / STANDARD_GRAVITY,
         "peak_vertical_acc_front_g": peak("vertical_acc_front_m_s2") / STANDARD_GRAVITY,
+        "peak_pitch_angle_deg": math.degrees(peak("pitch_angle_rad")),
+        "peak_vertical_displacement_mm": 1e3 * peak("vertical_displacement_m"),
         "front_disc_weld_time_s": FRONT_HIT, "rear_disc_weld_time_s": REAR_HIT,
         "predicted_front_weld_window_s": [FRONT_HIT - 0.004, FRONT_HIT + 0.004],
         "predicted_rear_weld_window_s": [REAR_HIT - 0.004, REAR_HIT + 0.004],
@@ -105,7 +109,7 @@ def result_dir(tmp_path_factory) -> Path:
 
 @pytest.fixture(scope="module")
 def written(result_dir) -> dict:
-    return rep.write_report(result_dir)
+    return rep.write_report(result_dir, {"first_screen": False})  # the browser test takes the screenshot
 
 
 def _summary(result_dir: Path) -> dict:
@@ -120,7 +124,8 @@ def _case_tables(written, name) -> dict[str, tables.Table]:
 # ---------------------------------------------------------------- files
 
 
-EXPECTED_FIGURES = {f"{kind}_{q.key}.png" for kind in ("grid", "overlay") for q in QUANTITIES} | {"forces.png"}
+EXPECTED_FIGURES = ({f"{kind}_{q.key}.png" for kind in ("grid", "overlay", "weld") for q in QUANTITIES}
+                    | {"forces.png", "weld_events.png"})
 
 
 def test_report_files_and_every_figure_exist(result_dir, written):
@@ -259,8 +264,13 @@ def test_cli_report_regenerates(result_dir, written):
     from pig_exudyn.cli import main
 
     (result_dir / "report.md").unlink()
-    assert main(["report", str(result_dir), "--option", "paper_output_rate_hz=500"]) == 0
-    assert "paper_output_rate_hz | 500" in (result_dir / "report.md").read_text()
+    assert main(["report", str(result_dir), "--option", "paper_output_rate_hz=500", "--option", "filter=CFC180",
+                 "--option", "first_screen=false"]) == 0
+    md = (result_dir / "report.md").read_text()
+    assert "paper_output_rate_hz | 500" in md and "point-sampled at 500 Hz" in md
+    assert "filter | CFC180" in md and "CFC 180 (SAE J211 / ISO 6487, -3 dB at 300 Hz)" in md
+    assert "paper's output rate" not in md                  # 500 Hz is not the paper's rate
+    assert main(["report", str(result_dir), "--option", "filter=CFC200"]) == 2
     assert main(["report", str(result_dir.parent / "missing")]) == 2
 
 
@@ -313,7 +323,7 @@ def test_report_of_a_study_whose_cases_all_failed(tmp_path):
     entry = {"name": "only", "status": "failed", "error": "preload solve failed",
              "parameters": {"drive.velocity": 1.5, "body.com_offset": 0.0}, "solver": {"step": STEP}}
     (tmp_path / "summary.json").write_text(json.dumps({"study": "empty", "cases": [entry], "compare": ["solver.step"]}))
-    written = rep.write_report(tmp_path)
+    written = rep.write_report(tmp_path, {"first_screen": False})
     assert written["figures"] == [] and "preload solve failed" in written["markdown"].read_text()
     assert {c.status for c in written["context"]["claims"]} == {NOT_APPLICABLE}
     with pytest.raises(ConfigError, match="summary.json"):
