@@ -176,7 +176,9 @@ def _with_change(value: float | None, base: float | None) -> Any:
     if value is None or base is None or not math.isfinite(value):
         return Cell(value, digits=3)
     change = (value - base) / abs(base) if base else math.nan
-    text = f"{format_value(value, 3)} ({100 * change:+.0f} %)" if math.isfinite(change) else format_value(value, 3)
+    percent = round(100 * change) if math.isfinite(change) else None
+    shown = "" if percent is None else "±0" if percent == 0 else f"{percent:+d}"
+    text = f"{format_value(value, 3)} ({shown} %)" if shown else format_value(value, 3)
     return Cell(text, "num")
 
 

@@ -134,7 +134,8 @@ def _table_html(lines: list[str]) -> str:
 
     head = "".join(f"<th>{_inline(c)}</th>" for c in header)
     rows_html = "\n".join("<tr>" + "".join(td(c, i) for i, c in enumerate(r)) + "</tr>" for r in body)
-    return f'<div class="table-wrap"><table>\n<thead><tr>{head}</tr></thead>\n<tbody>\n{rows_html}\n</tbody></table></div>'
+    return (f'<div class="table-wrap"><table>\n<thead><tr>{head}</tr></thead>\n<tbody>\n{rows_html}\n'
+            '</tbody></table></div>')
 
 
 def markdown_to_html(text: str, first_heading_id: str = "") -> str:

@@ -29,7 +29,7 @@ CHART_QUANTITIES = ("axial_com", "vertical_com", "pitch_com", "pitch_angle",
                     "vertical_displacement")
 FORCE_CHARTS = (("drive_force_n", "Drive force", "N"), ("normal_force_front_disc_n", "Normal force, front disc", "N"),
                 ("normal_force_rear_disc_n", "Normal force, rear disc", "N"))
-POINT_BUDGET = 9_000          #: about this many samples per signal summed over all cases (data size)
+POINT_BUDGET = 6_000          #: about this many samples per signal summed over all cases (data size)
 
 
 def keep_mask(time: np.ndarray, centres: Sequence[float], half_width_s: float) -> np.ndarray:
@@ -95,7 +95,7 @@ def chart_data(cases: Sequence[CaseAnalysis], weld_window_s: float) -> dict[str,
         t, thinned = thinned_indices(time, present, keep, buckets)
         it = iter(thinned)
         data[case.name] = {"t": _rounded(t, 7), "contacts_s": contacts,
-                           **{chart["key"]: (_rounded(next(it)) if s is not None else None)
+                           **{chart["key"]: (_rounded(next(it), 3) if s is not None else None)
                               for chart, s in zip(charts, signals)}}
     return {"charts": charts, "cases": [c.name for c in cases], "window_s": weld_window_s, "data": data}
 
