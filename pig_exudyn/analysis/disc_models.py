@@ -67,7 +67,8 @@ def _spectral_peak(folder: Path, case: str) -> tuple[float | None, float | None]
     series, _ = uniform_series(TimeSeries.from_csv(path))
     rate = 1.0 / float(series.time[1] - series.time[0])
     spectrum = amplitude_spectrum(si_to_g(series["axial_acc_com_m_s2"]), rate, unit="g")
-    peak = spectral_peak(spectrum.frequency_hz, spectrum.amplitude, fmin_hz=SPECTRUM_BAND_HZ[0], fmax_hz=SPECTRUM_BAND_HZ[1])
+    low, high = SPECTRUM_BAND_HZ
+    peak = spectral_peak(spectrum.frequency_hz, spectrum.amplitude, fmin_hz=low, fmax_hz=high)
     return float(peak.frequency_hz), float(peak.value)
 
 
@@ -94,8 +95,8 @@ def ring_mesh_convergence(rows: list[DiscModelRow], ring_radius_m: float, metric
     """Grid convergence of ``metric`` over the ring meshes of each velocity (three meshes or more)."""
     out = {}
     for velocity in sorted({r.velocity_m_s for r in rows}):
-        meshes = sorted((r for r in rows if r.velocity_m_s == velocity and r.elements and r.peaks.get(metric) is not None),
-                        key=lambda r: -r.elements)  # finest first
+        known = [r for r in rows if r.velocity_m_s == velocity and r.elements and r.peaks.get(metric) is not None]
+        meshes = sorted(known, key=lambda r: -r.elements)  # finest first
         if len({r.elements for r in meshes}) >= 3:
             steps = [2.0 * math.pi * ring_radius_m / r.elements for r in meshes]
             out[velocity] = grid_convergence(steps, [r.peaks[metric] for r in meshes], tolerance=tolerance)

@@ -452,7 +452,7 @@ def kinetic_energy(mesh: RingMesh, section: RingSection, velocities: np.ndarray)
 
 
 def evaluate_points(law: ContactLaw, positions: np.ndarray, velocities: np.ndarray) -> TipContacts:
-    """The contact law on many point spheres at once (the compiled law family of :mod:`~pig_exudyn.model.contact_vectorised`).
+    """The contact law on many point spheres at once (the compiled law family of ``contact_vectorised``).
 
     Returns a ``TipContacts`` of shape ``positions.shape[:-1]``.
     """
@@ -572,7 +572,7 @@ def _ring_forces(q, q_t, reference, point_element, shape, anchors, radial, tange
 @numba.njit(cache=True)
 def _ring_jacobian(q, q_t, reference, point_element, shape, anchors, radial, tangential, suspension, law,
                    factor_q, factor_q_t, rows, cols, values):
-    """``-(factor_q dQ/dq + factor_q_t dQ/dq_t)`` of :func:`_ring_forces` at the entries (rows, cols), by finite differences.
+    """``-(factor_q dQ/dq + factor_q_t dQ/dq_t)`` of :func:`_ring_forces` at (rows, cols), by finite differences.
 
     Every column is differenced (the body couples to every point); ``values`` receives the entries
     listed in ``rows``/``cols`` (the pattern of :meth:`RingElement.jacobian_pattern`).
@@ -657,22 +657,22 @@ class RingElement:
 
     def suspension(self, positions, velocities, body_position, body_velocity, rotation, omega_local) -> SuspensionState:
         """The suspension of points at ``positions``/``velocities`` (..., M, 3) for a body pose (module docstring)."""
-        l = self.suspension_law.lever
+        lever = self.suspension_law.lever
         offset = np.einsum("...ji,...pj->...pi", rotation, positions - body_position[..., None, :])  # A^T d
         rate = np.einsum("...ji,...pj->...pi", rotation, velocities - body_velocity[..., None, :]) \
             - np.cross(omega_local[..., None, :], offset)
         u = offset - self.anchors
         u_a, u_r, u_t = u[..., 0], np.sum(u * self.radial, axis=-1), np.sum(u * self.tangential, axis=-1)
         v_a, v_r, v_t = rate[..., 0], np.sum(rate * self.radial, axis=-1), np.sum(rate * self.tangential, axis=-1)
-        sin_lean = np.clip(u_a / l, -0.95, 0.95)  # a lean beyond ~70 deg is far outside the model anyway
+        sin_lean = np.clip(u_a / lever, -0.95, 0.95)  # a lean beyond ~70 deg is far outside the model anyway
         cos_lean = np.sqrt(1.0 - sin_lean**2)
         lean = np.arcsin(sin_lean)
-        slide = u_r + l * (1.0 - cos_lean)
-        lean_t = v_a / (l * cos_lean)
-        slide_t = v_r + l * sin_lean * lean_t
+        slide = u_r + lever * (1.0 - cos_lean)
+        lean_t = v_a / (lever * cos_lean)
+        slide_t = v_r + lever * sin_lean * lean_t
         radial_force = self.k_radial * slide + self.c_radial * slide_t
         hinge_moment = self.k_hinge * lean + self.c_hinge * lean_t
-        g_a = hinge_moment / (l * cos_lean) + radial_force * sin_lean / cos_lean
+        g_a = hinge_moment / (lever * cos_lean) + radial_force * sin_lean / cos_lean
         g_t = self.k_radial * u_t + self.c_radial * v_t
         gradient = g_a[..., None] * np.array([1.0, 0.0, 0.0]) + radial_force[..., None] * self.radial \
             + g_t[..., None] * self.tangential
@@ -682,14 +682,16 @@ class RingElement:
 
     def contact(self, q: np.ndarray, q_t: np.ndarray) -> TipContacts:
         """Contact of every point (``TipContacts`` (M,)) for displacement coordinates q (6 + 6N,)."""
-        _, _, _, _, nodes, nodes_t = self.split(self._reference + np.asarray(q, dtype=float), np.asarray(q_t, dtype=float))
+        q_total = self._reference + np.asarray(q, dtype=float)
+        _, _, _, _, nodes, nodes_t = self.split(q_total, np.asarray(q_t, dtype=float))
         return evaluate_points(self.law, self.mesh.points(nodes), self.mesh.points(nodes_t))
 
     def generalised_forces(self, q: np.ndarray, q_t: np.ndarray) -> np.ndarray:
         """Generalised suspension + contact forces on (body, ring nodes), shape (6 + 6N,) [N, N m] (compiled)."""
         out = np.empty(6 + self.mesh.n_coordinates)
         _ring_forces(np.asarray(q, dtype=float), np.asarray(q_t, dtype=float), self._reference, self.mesh.point_element,
-                     self._shape, self.anchors, self.radial, self.tangential, self._suspension, law_parameters(self.law), out)
+                     self._shape, self.anchors, self.radial, self.tangential, self._suspension,
+                     law_parameters(self.law), out)
         return out
 
     def generalised_forces_numpy(self, q: np.ndarray, q_t: np.ndarray) -> np.ndarray:
@@ -713,7 +715,8 @@ class RingElement:
         body = np.arange(6)
         ring = 6 + np.arange(6 * n)
         node = (ring - 6) // 6
-        rows, cols = [np.repeat(body, 6 + 6 * n), np.repeat(ring, 6)], [np.tile(np.arange(6 + 6 * n), 6), np.tile(body, 6 * n)]
+        rows = [np.repeat(body, 6 + 6 * n), np.repeat(ring, 6)]
+        cols = [np.tile(np.arange(6 + 6 * n), 6), np.tile(body, 6 * n)]
         for shift in (-1, 0, 1):
             neighbour = 6 + 6 * ((node + shift) % n)
             rows.append(np.repeat(ring, 6))
@@ -730,9 +733,9 @@ class RingElement:
             self._pattern = self.jacobian_pattern()
         rows, cols = self._pattern
         values = np.empty(len(rows))
-        _ring_jacobian(np.asarray(q, dtype=float), np.asarray(q_t, dtype=float), self._reference, self.mesh.point_element,
-                       self._shape, self.anchors, self.radial, self.tangential, self._suspension,
-                       law_parameters(self.law), float(fODE2), float(fODE2_t), rows, cols, values)
+        _ring_jacobian(np.asarray(q, dtype=float), np.asarray(q_t, dtype=float), self._reference,
+                       self.mesh.point_element, self._shape, self.anchors, self.radial, self.tangential,
+                       self._suspension, law_parameters(self.law), float(fODE2), float(fODE2_t), rows, cols, values)
         matrix = exu.MatrixContainer()
         size = 6 + self.mesh.n_coordinates
         matrix.SetWithSparseMatrix(np.column_stack([rows, cols, values]), size, size, useDenseMatrix=False)

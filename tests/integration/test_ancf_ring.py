@@ -64,7 +64,8 @@ def pressure_deflection(elements: int) -> np.ndarray:
     size = 6 * elements
     mass = exu.MatrixContainer()
     mass.Initialize(size, size, useDenseMatrix=False)
-    mbs.AddObject(eii.ObjectGenericODE2(nodeNumbers=nodes, massMatrix=mass, forceVector=list(radial_line_load(mesh, PRESSURE)),
+    load = list(radial_line_load(mesh, PRESSURE))
+    mbs.AddObject(eii.ObjectGenericODE2(nodeNumbers=nodes, massMatrix=mass, forceVector=load,
                                         visualization=eii.VObjectGenericODE2(show=False)))
     # six coordinates held, statically determinate and untouched by a uniform expansion: x at three
     # nodes (x translation, two tilts), y at the top node, z at the two side nodes (y, z, roll)
@@ -129,7 +130,8 @@ def test_in_plane_bending_frequencies_converge_to_ring_theory(modes_per_mesh, di
     values = {n: modes_per_mesh[n][("in", diameters)] for n in MESHES}
     errors = relative_errors(values, reference)
     assert errors[0] > errors[1] > errors[2]
-    assert errors[1] < 5e-3 and errors[2] < 5e-4, errors  # n=2 (3) measured 3.5e-2 (6.7e-2), 1.5e-3 (3.4e-3), 5.6e-5 (1.6e-4)
+    # n=2 (3) measured 3.5e-2 (6.7e-2), 1.5e-3 (3.4e-3), 5.6e-5 (1.6e-4)
+    assert errors[1] < 5e-3 and errors[2] < 5e-4, errors
     # the extensible ring lies just below the classic inextensible formula
     assert reference == pytest.approx(in_plane_frequency_inextensible(diameters, SECTION, RADIUS), rel=5e-3)
 
@@ -140,7 +142,8 @@ def test_out_of_plane_frequencies_follow_the_torsion_free_cable_formula(modes_pe
     values = {n: modes_per_mesh[n][("out", diameters)] for n in MESHES}
     errors = relative_errors(values, reference)
     assert errors[0] >= errors[1] >= errors[2]
-    assert errors[1] < 2e-3 and errors[2] < 2e-4, errors  # n=2 (3) measured 2.2e-3 (1.4e-2), 1.4e-4 (9.8e-4), 8.7e-6 (6.3e-5)
+    # n=2 (3) measured 2.2e-3 (1.4e-2), 1.4e-4 (9.8e-4), 8.7e-6 (6.3e-5)
+    assert errors[1] < 2e-3 and errors[2] < 2e-4, errors
     if diameters >= 2:  # not the Kirchhoff ring of rigid torsion
         base = math.sqrt(SECTION.bending_stiffness / (SECTION.mass_per_length * RADIUS**4)) / (2.0 * math.pi)
         assert values[32] > 1.15 * base * (diameters**2 - 1)
@@ -228,7 +231,8 @@ def test_compiled_ring_forces_equal_the_array_formulas_and_derive_from_the_poten
     q_t = rng.standard_normal(q.shape)
     ring.contact_law.sliding_velocity_bias = 0.3
     compiled = ring.element.generalised_forces(q, q_t)
-    assert np.allclose(compiled, ring.element.generalised_forces_numpy(q, q_t), rtol=0.0, atol=1e-9 * np.abs(compiled).max())
+    reference = ring.element.generalised_forces_numpy(q, q_t)
+    assert np.allclose(compiled, reference, rtol=0.0, atol=1e-9 * np.abs(compiled).max())
 
     def suspension_energy(coordinates):
         x_b, v_b, rotation, omega, nodes, nodes_t = ring.element.split(ring.element._reference + coordinates, 0.0 * q)
@@ -248,8 +252,8 @@ def test_compiled_ring_forces_equal_the_array_formulas_and_derive_from_the_poten
 
 
 @pytest.mark.parametrize("case, tolerance", [
-    ({}, 0.07),                                                       # measured 6.3 %: hoop at the rim vs k2 at the rods
-    ({"disc.k_axial": "200 N*mm/deg"}, 0.005),                        # measured 0.07 %: rods lean 10x less
+    ({}, 0.07),  # measured 6.3 %: the hoop stiffness at the rim, k2 at the rods' centres
+    ({"disc.k_axial": "200 N*mm/deg"}, 0.005),  # measured 0.07 %: rods lean 10x less
     ({"disc.k_circumferential": "1e-3 N/mm", "disc.ancf.youngs_modulus": "0.02 MPa"}, 0.005),  # 0.1 %: no hoop
 ])
 def test_ring_disc_in_steady_sliding_gives_the_segment_discs_drag(paper_set, case, tolerance):

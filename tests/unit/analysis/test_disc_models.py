@@ -48,7 +48,8 @@ def test_rows_are_grouped_by_velocity_with_the_segment_disc_first(result_folder)
     assert [(r.velocity_m_s, r.model, r.elements) for r in rows[:5]] == [
         (1.5, "segments", None), (1.5, "ancf_ring", 8), (1.5, "ancf_ring", 16), (1.5, "ancf_ring", 32),
         (1.5, "ancf_ring", 64)]
-    assert rows[0].spectral_peak_hz == pytest.approx(80.0, abs=2.0) and rows[0].spectral_peak_g == pytest.approx(1.0, rel=0.05)
+    assert rows[0].spectral_peak_hz == pytest.approx(80.0, abs=2.0)
+    assert rows[0].spectral_peak_g == pytest.approx(1.0, rel=0.05)
     table = comparison_table(rows)
     assert "| 1.5 | ring 8 | " in table and f"(+{100 * (peak(8) - 3.0) / 3.0:.1f} %)" in table
 
