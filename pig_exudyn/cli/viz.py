@@ -34,7 +34,10 @@ def add_viewer_commands(subparsers) -> None:
                     "the disc's predicted weld passage, widened a little; default slow motion: one frame per "
                     "stored row.")
     animate.add_argument("case", type=Path, metavar="RESULT_DIR/CASE")
-    animate.add_argument("--out", type=Path, default=None, help="output file (default CASE/animation.FORMAT)")
+    animate.add_argument("--out", type=Path, default=None,
+                         help="output file (default CASE/animation.FORMAT; with --frame CASE/still_<T>ms.png)")
+    animate.add_argument("--frame", dest="frame", default=None, metavar="T",
+                         help="write one PNG of the frame at time T (e.g. 0.287 or '287 ms') instead of a video")
     animate.add_argument("--format", dest="fmt", choices=("gif", "mp4"), default=None,
                          help="gif (Pillow) or mp4 (ffmpeg); default from --out's suffix, else gif")
     animate.add_argument("--from", dest="t_start", default=None, metavar="T0", help="first time, e.g. 0.2 or '200 ms'")
@@ -112,9 +115,15 @@ def cmd_view(args: argparse.Namespace) -> int:
 
 
 def cmd_animate(args: argparse.Namespace) -> int:
-    from pig_exudyn.viz.weld_animation import AnimationOptions, animate_case
+    from pig_exudyn.viz.weld_animation import AnimationOptions, animate_case, render_still
 
     width, height = parse_size(args.size)
+    if args.frame is not None:
+        options = AnimationOptions(view=args.view, renderer="matplotlib", disc=args.disc,
+                                   exaggeration=args.exaggerate, width=width, height=height)
+        path = render_still(args.case, parse_time(args.frame, "--frame"), args.out, options)
+        print(f"still: {path} (t = {parse_time(args.frame, '--frame'):.4f} s, matplotlib)")
+        return 0
     fmt = args.fmt
     if fmt is None:
         suffix = args.out.suffix.lower().lstrip(".") if args.out is not None else ""

@@ -26,6 +26,21 @@ if TYPE_CHECKING:  # the options are only read here; weld_animation imports this
     from pig_exudyn.viz.weld_animation import AnimationOptions
 
 
+def key_parameters(config) -> str:
+    """The parameters a design review asks for first, in one line (units as the paper quotes them).
+
+    Parameters
+    ----------
+    config : pig_exudyn.config.specs.PigConfig
+        The case's resolved configuration (SI).
+    """
+    d, w, s = config.disc, config.weld, config.solver
+    k3 = d.k_axial * 1e3 * math.pi / 180.0  # [N m/rad] -> [N mm/deg]
+    return (f"v = {config.drive.velocity:g} m/s  CoM {1e3 * config.body.com_offset:+g} mm  "
+            f"weld {1e3 * w.height:g} x {1e3 * w.length:g} mm  k1 = {d.k_radial / 1e3:g} N/mm  "
+            f"k3 = {k3:.3g} N mm/deg  {s.type.replace('_', '-')}, h = {s.step:g} s")
+
+
 class MatplotlibRenderer:
     """Draws frames of a case with matplotlib (Agg), reusing one figure; call :meth:`close` after use."""
 
@@ -47,11 +62,11 @@ class MatplotlibRenderer:
     def _layout(self) -> None:
         view, fig = self.options.view, self.figure
         if view == "side":
-            self.side_ax = fig.add_axes([0.08, 0.1, 0.88, 0.78])
+            self.side_ax = fig.add_axes([0.08, 0.1, 0.88, 0.74])
         elif view == "zoom":
-            self.zoom_ax = fig.add_axes([0.1, 0.1, 0.85, 0.78])
+            self.zoom_ax = fig.add_axes([0.1, 0.1, 0.85, 0.74])
         else:
-            grid = fig.add_gridspec(2, 2, height_ratios=[1.15, 1.0], left=0.08, right=0.97, bottom=0.08, top=0.9,
+            grid = fig.add_gridspec(2, 2, height_ratios=[1.15, 1.0], left=0.08, right=0.97, bottom=0.08, top=0.86,
                                     hspace=0.35, wspace=0.28)
             self.side_ax = fig.add_subplot(grid[0, :])
             self.zoom_ax = fig.add_subplot(grid[1, 0])
@@ -59,7 +74,7 @@ class MatplotlibRenderer:
 
     def _static(self) -> None:
         case = self.case
-        self.title = self.figure.suptitle("", fontsize=11)
+        self.title = self.figure.suptitle("", fontsize=9, linespacing=1.4)
         n = len(case.system.segments)
         self.highlight = [i for i, seg in enumerate(case.system.segments)
                           if abs(math.cos(seg.angle)) > 0.99]  # segments in the section plane (top, bottom)
@@ -147,7 +162,8 @@ class MatplotlibRenderer:
     def render(self, t: float) -> np.ndarray:
         """RGB image (height, width, 3) of the frame at simulated time ``t`` [s]."""
         case, opts = self.case, self.options
-        self.title.set_text(f"{case.folder.parent.name}/{case.name}    t = {1e3 * t:8.2f} ms")
+        self.title.set_text(f"{case.folder.parent.name}/{case.name}    t = {1e3 * t:8.2f} ms\n"
+                            f"{key_parameters(case.config)}")
         true = point_positions(case, case.coordinates_at(t), t)
         if self.side_ax is not None:
             drawn = exaggerate(case, true, self.nominal, opts.exaggeration) if opts.exaggeration != 1.0 else true

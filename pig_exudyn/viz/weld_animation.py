@@ -30,13 +30,15 @@ from pathlib import Path
 from typing import Sequence
 
 import numpy as np
+from PIL import Image
 
 from pig_exudyn.errors import ConfigError
-from pig_exudyn.results.layout import ANIMATION_STEM
+from pig_exudyn.results.layout import ANIMATION_STEM, TIMESERIES_FILE
+from pig_exudyn.results.timeseries import TimeSeries
 from pig_exudyn.viz.encoders import open_writer, writer_abort
 from pig_exudyn.viz.exudyn_renderer import exudyn_frames
 from pig_exudyn.viz.frames import DISCS, default_time_window, frame_times
-from pig_exudyn.viz.renderers import matplotlib_frames
+from pig_exudyn.viz.renderers import MatplotlibRenderer, matplotlib_frames
 from pig_exudyn.viz.replay import ReplayCase, load_case
 
 FORMATS = ("gif", "mp4")
@@ -121,6 +123,41 @@ def resolve_times(case: ReplayCase, options: AnimationOptions) -> tuple[np.ndarr
         raise ConfigError(f"{times.size} frames is too many (at most {MAX_FRAMES}); "
                           "shorten --from/--to or lower --slowmo", key="--slowmo")
     return times, slowmo
+
+
+# ---------------------------------------------------------------- one still
+
+
+def render_still(case_dir: Path, t: float, out: Path | None = None, options: AnimationOptions | None = None) -> Path:
+    """Write one PNG of a solved case at simulated time ``t`` [s] (matplotlib renderer, ``options.view``).
+
+    The acceleration trace spans the disc's default weld window around ``t``; default ``out``:
+    ``<case_dir>/still_<t in ms>ms.png``.
+
+    Raises
+    ------
+    ConfigError
+        ``t`` outside the stored solution, ``out`` not a .png, bad options, or a case that cannot be replayed.
+    """
+    options = options or AnimationOptions()
+    options.check()
+    if out is not None and Path(out).suffix.lower() != ".png":
+        raise ConfigError(f"{str(out)!r} must end in .png (one frame)", key="--out")
+    case = load_case(case_dir)
+    first, last = float(case.times[0]), float(case.times[-1])
+    if not first - 1e-12 <= t <= last + 1e-12:
+        raise ConfigError(f"{t:g} s is out of range; the solution holds {first:g} s to {last:g} s", key="--frame")
+    out = Path(out) if out is not None else case.folder / f"still_{1e3 * t:.2f}ms.png"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    lo, hi = default_time_window(case, options.disc)
+    csv = case.folder / TIMESERIES_FILE
+    series = TimeSeries.from_csv(csv) if csv.is_file() else None
+    renderer = MatplotlibRenderer(case, options, series, (min(lo, t), max(hi, t)))
+    try:
+        Image.fromarray(renderer.render(float(t)), "RGB").save(out)
+    finally:
+        renderer.close()
+    return out
 
 
 # ---------------------------------------------------------------- the command

@@ -219,6 +219,24 @@ def test_zoomed_tip_is_pushed_in_by_the_bead(replay):
     assert 0.5 * replay.config.weld.height < max(lifts) < 1.5 * replay.config.weld.height
 
 
+def test_frame_writes_one_png_titled_with_the_key_parameters(case_dir, replay, tmp_path, capsys):
+    from PIL import Image
+
+    from pig_exudyn.viz.renderers import key_parameters
+
+    out = tmp_path / "still.png"
+    assert viewer_cli(["animate", case_dir, "--frame", "15 ms", "--out", out, "--size", "640x480"]) == 0
+    assert "still:" in capsys.readouterr().out
+    with Image.open(out) as image:
+        assert image.format == "PNG" and image.size == (640, 480)
+    caption = key_parameters(replay.config)
+    assert caption.startswith("v = 1.5 m/s  CoM +0 mm  weld 2 x 10 mm  k1 = 50 N/mm") and "h = 5e-05 s" in caption
+    assert viewer_cli(["animate", case_dir, "--frame", "0.5", "--out", out]) == 2
+    assert "--frame: 0.5 s is out of range" in capsys.readouterr().err
+    assert viewer_cli(["animate", case_dir, "--frame", "0.01", "--out", tmp_path / "still.gif"]) == 2
+    assert "must end in .png" in capsys.readouterr().err
+
+
 def test_bad_animation_options_exit_2(case_dir, tmp_path, capsys):
     assert viewer_cli(["animate", case_dir, "--from", "0.5", "--renderer", "matplotlib"]) == 2
     assert "--from: 0.5 s is out of range; the solution holds 0 s to 0.026 s" in capsys.readouterr().err
