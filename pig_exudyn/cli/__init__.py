@@ -6,6 +6,7 @@ failed (the other cases still ran), 2 bad input (one line on stderr, no tracebac
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import logging
 import sys
 from pathlib import Path
@@ -13,7 +14,7 @@ from pathlib import Path
 from pig_exudyn.cli.modes import MODES_COMMANDS, add_modes_commands
 from pig_exudyn.cli.viz import VIEWER_COMMANDS, add_viewer_commands
 from pig_exudyn.errors import ConfigError, PigError
-from pig_exudyn.config.study import load_study, parse_cli_overrides
+from pig_exudyn.config.study import Study, load_study, parse_cli_overrides
 
 log = logging.getLogger("pig_exudyn")
 
@@ -36,6 +37,8 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                      help="override a dotted key for every case, e.g. --set solver.end_time='0.1 s'")
     run.add_argument("--jobs", type=int, default=1, help="cases run in parallel (one process each)")
+    run.add_argument("--case", dest="cases", action="append", default=[], metavar="NAME",
+                     help="run only this case of the study (repeat for several)")
     run.add_argument("--no-progress", action="store_true", help="no progress bars")
     run.add_argument("--solution", action="store_true",
                      help="also write an Exudyn solution file per case (same as --set output.solution_file=true)")
@@ -92,7 +95,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     overrides = parse_cli_overrides(args.overrides)
     if args.solution:
         overrides["output.solution_file"] = True
-    study = load_study(args.study, overrides)
+    study = only_cases(load_study(args.study, overrides), args.cases)
     if args.jobs < 1:
         raise ConfigError(f"{args.jobs} is out of range; must be >= 1", key="--jobs")
     out = args.out or Path("results") / study.name
@@ -103,6 +106,24 @@ def cmd_run(args: argparse.Namespace) -> int:
         print(f"pig-exudyn: case {case.name} failed: {case.error}", file=sys.stderr)
     print(f"{study.name}: {len(summary.cases) - len(failed)}/{len(summary.cases)} case(s) ok -> {out}")
     return 1 if failed else 0
+
+
+def only_cases(study: Study, names: list[str]) -> Study:
+    """The study with only the cases named by ``run --case`` (all of them if none is named).
+
+    Raises
+    ------
+    ConfigError
+        A name that is not a case of the study (the message lists the cases).
+    """
+    if not names:
+        return study
+    known = [c.name for c in study.cases]
+    unknown = [n for n in names if n not in known]
+    if unknown:
+        raise ConfigError(f"{unknown[0]!r} is not a case of study {study.name}; choose from {', '.join(known)}",
+                          key="--case")
+    return dataclasses.replace(study, cases=tuple(c for c in study.cases if c.name in names))
 
 
 def cmd_report(args: argparse.Namespace) -> int:
