@@ -10,7 +10,7 @@ import pytest
 from pig_exudyn.workflows import study as runner
 from pig_exudyn.cli import main
 from pig_exudyn.config.study import load_study
-from pig_exudyn.results.timeseries import COLUMNS, TimeSeries
+from pig_exudyn.results.timeseries import COLUMNS, TIP_COLUMN_PREFIX, TimeSeries
 
 # calibrate_*.yaml are calibration files (pig-exudyn calibrate), tested in test_calibration.py
 STUDIES = sorted(p for p in Path(__file__).resolve().parents[2].glob("studies/*.yaml") if not p.name.startswith("calibrate_"))
@@ -27,7 +27,8 @@ def test_every_shipped_study_runs_shortened(study, tmp_path):
     for case in summary["cases"]:
         assert case["status"] == "ok", case.get("error")
         series = TimeSeries.from_csv(out / case["name"] / "timeseries.csv")
-        assert list(series.columns) == list(COLUMNS)
+        assert list(series.columns)[:len(COLUMNS)] == list(COLUMNS)
+        assert all(n.startswith(TIP_COLUMN_PREFIX) for n in list(series.columns)[len(COLUMNS):])
         assert np.all(np.isfinite(np.column_stack(list(series.columns.values()))))
         assert np.allclose(np.diff(series.time), np.diff(series.time)[0])  # uniform sampling
         config = json.loads((out / case["name"] / "config.json").read_text())
