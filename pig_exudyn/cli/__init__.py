@@ -1,13 +1,15 @@
 """Command line: ``pig-exudyn validate|run STUDY.yaml``.
 
 Each subcommand parses its options and calls the public API. Exit codes: 0 success, 1 a simulation
-failed (the other cases still ran), 2 bad input (one line on stderr, no traceback unless --debug).
+failed (the other cases still ran), 2 bad input (one line on stderr, no traceback unless --debug),
+130 interrupted (Ctrl-C; one line, for ``run`` the command that resumes it).
 """
 from __future__ import annotations
 
 import argparse
 import dataclasses
 import logging
+import shlex
 import sys
 from pathlib import Path
 
@@ -33,17 +35,32 @@ def build_parser() -> argparse.ArgumentParser:
     run = sub.add_parser("run", help="run every case of a study")
     run.add_argument("study", type=Path)
     run.add_argument("--out", type=Path, default=None, help="result folder (default results/<name>)")
-    run.add_argument("--force", action="store_true", help="replace an existing result folder")
+    run.add_argument("--force", action="store_true",
+                     help="rerun every case of an existing result folder (files run does not write are kept)")
+    run.add_argument("--resume", action="store_true",
+                     help="continue an existing result folder: run only the cases not finished with the same "
+                          "configuration")
+    run.add_argument("--retry-failed", action="store_true", help="as --resume, and rerun the failed cases too")
     run.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                      help="override a dotted key for every case, e.g. --set solver.end_time='0.1 s'")
-    run.add_argument("--jobs", type=int, default=1, help="cases run in parallel (one process each)")
+    run.add_argument("--jobs", type=int, default=1,
+                     help="cases run in parallel (one process each; with --executor dask: local workers)")
+    run.add_argument("--executor", choices=("local", "dask"), default="local",
+                     help="local process pool (default) or dask.distributed (pip install 'pig_exudyn[dask]')")
+    run.add_argument("--scheduler", default=None, metavar="tcp://HOST:PORT",
+                     help="with --executor dask: join this running scheduler instead of starting a local cluster")
+    run.add_argument("--case-timeout", type=float, default=None, metavar="SECONDS",
+                     help="wall-time limit of one case; a case over it fails, the others run on")
     run.add_argument("--case", dest="cases", action="append", default=[], metavar="NAME",
                      help="run only this case of the study (repeat for several)")
     run.add_argument("--no-progress", action="store_true", help="no progress bars")
+    run.add_argument("--no-report", action="store_true",
+                     help="no report at the end (write it later with pig-exudyn report); the tables are written")
     run.add_argument("--solution", action="store_true",
                      help="also write an Exudyn solution file per case (same as --set output.solution_file=true)")
 
-    report = sub.add_parser("report", help="write report.md/report.html of a result folder (no simulation)")
+    report = sub.add_parser("report", help="write the report of a result folder (no simulation): report.md/.html, "
+                                           "or sweep_report.md/.html for a sweep or design of more than 8 cases")
     report.add_argument("result_dir", type=Path)
     report.add_argument("--option", dest="options", action="append", default=[], metavar="KEY=VALUE",
                         help="report option (pig_exudyn.report.study_report.ReportOptions), e.g. --option psd_segment_s=0.5")
@@ -90,7 +107,7 @@ def _print_parameter_files(parameter_set) -> None:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    from pig_exudyn.workflows.study import run_study  # heavy imports (exudyn) only when running
+    from pig_exudyn.workflows.study import ExecutorOptions, StudyInterrupted, run_study  # exudyn only when running
 
     overrides = parse_cli_overrides(args.overrides)
     if args.solution:
@@ -99,13 +116,37 @@ def cmd_run(args: argparse.Namespace) -> int:
     if args.jobs < 1:
         raise ConfigError(f"{args.jobs} is out of range; must be >= 1", key="--jobs")
     out = args.out or Path("results") / study.name
-    summary = run_study(study, out, force=args.force, jobs=args.jobs,
-                        show_progress=not args.no_progress and sys.stderr.isatty())
+    executor = ExecutorOptions(args.executor, args.jobs, args.scheduler, args.case_timeout)
+    try:
+        summary = run_study(study, out, force=args.force, resume=args.resume, retry_failed=args.retry_failed,
+                            executor=executor, show_progress=not args.no_progress and sys.stderr.isatty(),
+                            report=not args.no_report)
+    except StudyInterrupted as exc:
+        print(f"pig-exudyn: {exc}; resume with: {resume_command(args, out)}", file=sys.stderr)
+        return 130
     failed = summary.failed
     for case in failed:
         print(f"pig-exudyn: case {case.name} failed: {case.error}", file=sys.stderr)
+    for case in summary.cases:
+        for warning in case.extra.get("warnings") or ():
+            print(f"pig-exudyn: warning: case {case.name}: {warning}", file=sys.stderr)
     print(f"{study.name}: {len(summary.cases) - len(failed)}/{len(summary.cases)} case(s) ok -> {out}")
     return 1 if failed else 0
+
+
+def resume_command(args: argparse.Namespace, out: Path) -> str:
+    """The ``run`` command that continues an interrupted run: same study, overrides, executor; --resume."""
+    words = ["pig-exudyn", "run", str(args.study), "--out", str(out), "--resume"]
+    words += [w for item in args.overrides for w in ("--set", item)]
+    options = {"--solution": args.solution, "--no-report": args.no_report}
+    words += [flag for flag, given in options.items() if given]
+    values = {"--jobs": args.jobs if args.jobs != 1 else None,
+              "--executor": args.executor if args.executor != "local" else None,
+              "--scheduler": args.scheduler, "--case-timeout": args.case_timeout}
+    for flag, value in values.items():
+        if value is not None:
+            words += [flag, f"{value:g}" if isinstance(value, float) else str(value)]
+    return shlex.join(words)
 
 
 def only_cases(study: Study, names: list[str]) -> Study:
@@ -127,9 +168,9 @@ def only_cases(study: Study, names: list[str]) -> Study:
 
 
 def cmd_report(args: argparse.Namespace) -> int:
-    from pig_exudyn.report.study_report import write_report  # matplotlib and jinja2 only when reporting
+    from pig_exudyn.report.sweep_report import write_reports  # matplotlib and jinja2 only when reporting
 
-    written = write_report(args.result_dir, parse_cli_overrides(args.options))
+    written = write_reports(args.result_dir, parse_cli_overrides(args.options))
     print(f"report: {written['html']} ({len(written['figures'])} figures)")
     return 0
 
@@ -157,6 +198,11 @@ def main(argv: list[str] | None = None) -> int:
             raise
         print(f"pig-exudyn: simulation error: {exc}", file=sys.stderr)
         return 1
+    except KeyboardInterrupt:
+        if args.debug:
+            raise
+        print("pig-exudyn: interrupted", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":

@@ -9,8 +9,13 @@ set: {weld.height: 2 mm}          # overrides for every case, dotted keys
 solver: {type: generalized_alpha, spectral_radius: 0.8, step: 5e-5 s, end_time: 1 s}
 sweep: {drive.velocity: [1.5 m/s, 2.5 m/s, 3.5 m/s]}   # cartesian product over dotted keys
 # or cases: [{name: v1.5, set: {drive.velocity: 1.5 m/s}}, ...]
+# or design: {method: latin_hypercube, samples: 40, seed: 1, ranges: {weld.height: [1 mm, 4 mm]}}
 compare: [solver.type, solver.step]   # optional: keys whose effect the report compares
 ```
+
+A ``design:`` is a sampled study (Latin hypercube, Sobol', Morris, Saltelli; see
+:mod:`pig_exudyn.config.design`). A study has at most :data:`~pig_exudyn.config.design.MAX_CASES`
+cases, counted before any is built.
 
 :func:`load_study` validates everything (every case's configuration is resolved) before anything
 runs, so a typo fails in a second, not after an hour of simulation.
@@ -18,18 +23,21 @@ runs, so a typo fails in a second, not after an hour of simulation.
 from __future__ import annotations
 
 import itertools
+import math
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
 
 
+from pig_exudyn.config.design import Design, check_case_count, parse_design
 from pig_exudyn.config.parameter_sets import ParameterSet, load_parameter_set
-from pig_exudyn.config.specs import PARAMETER_SPECS, PigConfig, resolve_config
+from pig_exudyn.config.specs import PARAMETER_SPECS, PigConfig, convert_value, resolve_config
 from pig_exudyn.config._yaml import parse_yaml, read_yaml_mapping
 from pig_exudyn.errors import ConfigError
 
-STUDY_KEYS = ("name", "description", "parameters", "set", "solver", "sweep", "cases", "compare")
+STUDY_KEYS = ("name", "description", "parameters", "set", "solver", "sweep", "cases", "design", "compare")
+CASE_FORMS = ("sweep", "cases", "design")  #: the keys that give a study its cases (at most one)
 CASE_KEYS = ("name", "set")
 
 
@@ -63,6 +71,8 @@ class Study:
     cases: tuple[StudyCase, ...]
     compare: tuple[str, ...]
     source: str                   #: the study file
+    kind: str = "base"            #: how the cases are given: "sweep", "cases", "design" or "base" (one case)
+    design: Design | None = None  #: the sampled design of a ``design:`` study
 
 
 def load_study(path: str | Path, cli_overrides: Mapping[str, Any] | None = None) -> Study:
@@ -93,10 +103,18 @@ def load_study(path: str | Path, cli_overrides: Mapping[str, Any] | None = None)
     solver = {f"solver.{key}": value for key, value in _mapping(data.get("solver", {}), "solver", source).items()}
     common = {**given, **solver}
     cli = dict(cli_overrides or {})
-    case_label = f"{source}: sweep" if "sweep" in data else f"{source}: cases"
+    kind = _case_form(data, source)
+    case_label = f"{source}: {kind}"
     layers = [(given, f"{source}: set"), (solver, f"{source}: solver")]
+    design = None
+    if kind == "design":
+        units = _powered_units(data["design"], source, parameter_set, common, cli)
+        design = parse_design(data["design"], source, units)
+        case_layers = design.case_layers()
+    else:
+        case_layers = _case_layers(data, source)
     cases = []
-    for case_name, overrides in _case_layers(data, source):
+    for case_name, overrides in case_layers:
         config = resolve_config(parameter_set, common, overrides, cli, sources=(source, source, "--set"))
         origins = value_origins(parameter_set, *layers, (overrides, case_label), (cli, "--set"))
         cases.append(StudyCase(case_name, overrides, config, origins))
@@ -108,7 +126,31 @@ def load_study(path: str | Path, cli_overrides: Mapping[str, Any] | None = None)
         if not isinstance(key, str) or key not in PARAMETER_SPECS:
             raise ConfigError("unknown key in compare", source=source, key=str(key))
     return Study(name, str(data.get("description", "")), parameter_set, {**common, **cli}, tuple(cases), compare,
-                 source)
+                 source, kind, design)
+
+
+def _case_form(data: dict, source: str) -> str:
+    """Which of sweep, cases and design gives the cases ("base": none, one case)."""
+    given = [k for k in CASE_FORMS if k in data]
+    if len(given) > 1:
+        raise ConfigError(f"give either {given[0]} or {given[1]}, not both", source=source, key=given[0])
+    return given[0] if given else "base"
+
+
+def _powered_units(block: Any, source: str, parameter_set: ParameterSet,
+                   *layers: Mapping[str, Any]) -> dict[str, str]:
+    """SI units of sampled keys whose unit has another key's power (``contact.stiffness`` in N/m^e)."""
+    ranges = block.get("ranges") if isinstance(block, dict) else None
+    units = {}
+    for key in ranges if isinstance(ranges, dict) else ():
+        spec = PARAMETER_SPECS.get(key) if isinstance(key, str) else None
+        if spec is None or not spec.unit_power_key or spec.unit_power_key in ranges:
+            continue
+        power_key = spec.unit_power_key
+        raw = next((layer[power_key] for layer in reversed(layers) if power_key in layer),
+                   parameter_set.values.get(power_key))
+        units[key] = spec.unit_for({power_key: convert_value(power_key, raw, source=source)})
+    return units
 
 
 def _read_yaml(path: Path) -> dict:
@@ -154,8 +196,6 @@ def _mapping(value: Any, key: str, source: str) -> dict[str, Any]:
 
 def _case_layers(data: dict, source: str) -> list[tuple[str, dict[str, Any]]]:
     """(case name, raw overrides) for a ``sweep`` (cartesian product) or a ``cases`` list."""
-    if "sweep" in data and "cases" in data:
-        raise ConfigError("give either sweep or cases, not both", source=source, key="sweep")
     if "cases" in data:
         return _explicit_cases(data["cases"], source)
     sweep = _mapping(data.get("sweep", {}), "sweep", source)
@@ -164,6 +204,7 @@ def _case_layers(data: dict, source: str) -> list[tuple[str, dict[str, Any]]]:
     for key, values in sweep.items():
         if not isinstance(values, list) or not values:
             raise ConfigError(f"{values!r} must be a non-empty list of values", source=source, key=f"sweep.{key}")
+    check_case_count(math.prod(len(v) for v in sweep.values()), source, "sweep")
     keys = list(sweep)
     layers, seen = [], set()
     for combination in itertools.product(*(sweep[k] for k in keys)):
@@ -180,6 +221,7 @@ def _case_layers(data: dict, source: str) -> list[tuple[str, dict[str, Any]]]:
 def _explicit_cases(cases: Any, source: str) -> list[tuple[str, dict[str, Any]]]:
     if not isinstance(cases, list) or not cases:
         raise ConfigError("cases must be a non-empty list of {name, set}", source=source, key="cases")
+    check_case_count(len(cases), source, "cases")
     layers, seen = [], set()
     for i, case in enumerate(cases):
         if not isinstance(case, dict) or "name" not in case:

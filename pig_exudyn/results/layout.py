@@ -5,9 +5,15 @@ A study's result folder (``pig-exudyn run``)::
     summary.json             study, versions, config hash, one entry per case (results.summary)
     study.yaml               copy of the study file that produced it
     report.md, report.html   the study report, with its figures in report_figures/
+    summary.csv, summary.parquet   the tidy table: one row per case, every parameter and metric with its unit
+    sweep_report.md, .html   the sweep report of a larger sweep or design, figures in sweep_figures/
     <case>/config.json       resolved SI configuration with the source of every value
     <case>/timeseries.csv    step-resolution time series (columns in SI, results.timeseries.COLUMNS)
     <case>/solution.sol      Exudyn binary solution file, when output.solution_file is true
+    <case>/case.json         the case's summary entry and configuration hash, written last: a case
+                             folder without it is unfinished (results.study_folder)
+    .pig-exudyn.lock         the PID of the run writing into the folder (while it runs)
+    .partial/                cases being computed (removed by the next run)
 
 A modes folder (``pig-exudyn modes``) holds ``modes.json``, ``modes.md`` and ``study.yaml``, with
 the mode animations (``pig-exudyn animate-modes``) and their index beside them; a calibration
@@ -24,12 +30,26 @@ STUDY_FILE = "study.yaml"            #: copy of the study (or modes study) file
 REPORT_MD = "report.md"              #: the study report, markdown
 REPORT_HTML = "report.html"          #: the study report, HTML
 FIGURE_DIR = "report_figures"        #: folder of the report's PNG figures
+TABLE_CSV = "summary.csv"            #: the tidy table of the study (one row per case), CSV
+TABLE_PARQUET = "summary.parquet"    #: the same table, Parquet
+SWEEP_REPORT_MD = "sweep_report.md"      #: the sweep report, markdown
+SWEEP_REPORT_HTML = "sweep_report.html"  #: the sweep report, HTML
+SWEEP_FIGURE_DIR = "sweep_figures"       #: folder of the sweep report's PNG figures
+LOCK_FILE = ".pig-exudyn.lock"       #: PID of the run writing into the folder
+STAGING_DIR = ".partial"             #: cases being computed, moved into place when finished
 
 # ---------------------------------------------------------------- case folder (one per case)
 CONFIG_FILE = "config.json"          #: resolved configuration, dotted key -> {value, source}
 TIMESERIES_FILE = "timeseries.csv"   #: the case's time series
 SOLUTION_FILE = "solution.sol"       #: Exudyn binary solution file (output.solution_file: true)
 ANIMATION_STEM = "animation"         #: default weld-passage animation: ``animation.<gif|mp4>``
+CASE_FILE = "case.json"              #: the case's summary entry and hash; its presence marks a finished case
+
+#: the files ``pig-exudyn run`` writes into a case folder; any other file there (an animation) is kept
+CASE_RUN_FILES = (CONFIG_FILE, TIMESERIES_FILE, SOLUTION_FILE, CASE_FILE)
+#: the files and folders ``pig-exudyn run`` writes at the top of a study folder
+STUDY_RUN_FILES = (SUMMARY_FILE, STUDY_FILE, REPORT_MD, REPORT_HTML, FIGURE_DIR, TABLE_CSV, TABLE_PARQUET,
+                   SWEEP_REPORT_MD, SWEEP_REPORT_HTML, SWEEP_FIGURE_DIR)
 
 # ---------------------------------------------------------------- modes folder
 MODES_JSON = "modes.json"                      #: modes of every case

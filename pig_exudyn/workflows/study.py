@@ -1,32 +1,39 @@
-"""Run every case of a study, one process per case, and write the result folder.
+"""Run the cases of a study into its result folder, resumably, on one executor.
 
-The folder's layout is :mod:`pig_exudyn.results.layout`; ``summary.json`` is written as a
-:class:`pig_exudyn.results.summary.StudySummary` with its provenance header
-(:mod:`pig_exudyn.results.provenance`).
+The folder is the state of the run (:mod:`pig_exudyn.results.study_folder`): every case is keyed by
+the hash of its resolved configuration and written into its case folder as it finishes, atomically
+(``case.json`` last). So a run killed at any moment keeps every finished case, and
+``run_study(..., resume=True)`` runs only the cases that have no finished folder with the same hash
+(``retry_failed=True`` reruns the failed ones too). ``force=True`` replaces the results of an
+existing study folder; files that ``run`` does not write (an animation) are kept. At the end
+``summary.json`` (:class:`~pig_exudyn.results.summary.StudySummary`), the tidy table
+(:mod:`pig_exudyn.report.study_table`) and the report (:func:`pig_exudyn.report.sweep_report.write_reports`:
+the study report, or the sweep report for a larger sweep or design) are rebuilt from the case folders.
 
-The folder is assembled in a hidden temporary sibling and renamed into place at the end, so an
-interrupted run leaves no half-written result; an existing folder is replaced only with
-``force=True``.
+Cases run on the executor of :mod:`pig_exudyn.workflows.executor`, each in a fresh process: a case
+whose process dies or overruns ``case_timeout`` is a failed case with the reason, the others run on.
 """
 from __future__ import annotations
 
 import concurrent.futures as cf
 import logging
-import multiprocessing as mp
-import shutil
+import queue
 import time
 import traceback
-from dataclasses import asdict, replace
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
-from typing import Any
+from typing import Any, Sequence
 
 from pig_exudyn.analysis.metrics import case_metrics
 from pig_exudyn.config.specs import PigConfig
-from pig_exudyn.config.study import Study
-from pig_exudyn.results.files import refuse_existing_folder, write_json_atomic, write_result_folder
-from pig_exudyn.results.layout import CONFIG_FILE, SOLUTION_FILE, STUDY_FILE, TIMESERIES_FILE
+from pig_exudyn.config.study import Study, StudyCase
+from pig_exudyn.errors import PigError
+from pig_exudyn.results.files import write_json_atomic
+from pig_exudyn.results.layout import CONFIG_FILE, SOLUTION_FILE, TIMESERIES_FILE
 from pig_exudyn.results.provenance import Provenance, study_hash
-from pig_exudyn.results.summary import CaseSummary, StudySummary, write_study_summary
+from pig_exudyn.results.study_folder import CaseRecord, StudyFolder, prepare_study_folder
+from pig_exudyn.results.summary import DISCS, CaseSummary, StudySummary, write_study_summary
+from pig_exudyn.workflows.executor import TaskCancelled, TaskTimeout, WorkerLost, make_executor
 
 log = logging.getLogger("pig_exudyn")
 
@@ -37,6 +44,25 @@ SUMMARY_PARAMETERS = (
     "disc.k_circumferential", "disc.c_circumferential", "contact.mu_static", "contact.mu_dynamic", "drive.mode",
     "drive.velocity", "solver.type", "solver.step", "solver.end_time",
 )
+MAX_CASE_BARS = 10  #: more cases than this get one progress bar for the study, not one per case
+
+
+class StudyInterrupted(PigError):
+    """The run was interrupted (Ctrl-C); the finished cases are kept in the folder for ``--resume``."""
+
+    def __init__(self, folder: Path, finished: int, total: int):
+        self.folder, self.finished, self.total = Path(folder), finished, total
+        super().__init__(f"interrupted: {finished} of {total} case(s) finished and kept in {folder}")
+
+
+@dataclass(frozen=True)
+class ExecutorOptions:
+    """Where and how the cases run (see :func:`pig_exudyn.workflows.executor.make_executor`)."""
+
+    kind: str = "local"                 #: "local" or "dask"
+    jobs: int = 1                       #: processes (local) or workers of a local Dask cluster
+    scheduler: str | None = None        #: address of a Dask scheduler to join
+    case_timeout: float | None = None   #: [s] wall-time limit of one case
 
 
 def config_record(config: PigConfig, sources: dict[str, str], overrides: dict[str, Any]) -> dict[str, Any]:
@@ -48,30 +74,28 @@ def config_record(config: PigConfig, sources: dict[str, str], overrides: dict[st
     return record
 
 
-# ---------------------------------------------------------------- one case (worker process)
+def case_entry(name: str, config: PigConfig) -> CaseSummary:
+    """The summary entry of a case before it ran: its summarised parameters and solver settings."""
+    flat = config.flat()
+    return CaseSummary(name, parameters={k: flat[k] for k in SUMMARY_PARAMETERS}, solver=asdict(config.solver))
+
+
+# ---------------------------------------------------------------- one case (in its own process)
 
 
 def run_case_to_folder(name: str, config: PigConfig, sources: dict[str, str], overrides: dict[str, Any],
-                       folder: str, progress_queue=None) -> CaseSummary:
+                       folder: str, progress=None) -> CaseSummary:
     """Solve one case and write its files into ``folder``; returns its summary entry.
 
-    Runs in a worker process. A failing simulation is recorded in the entry, never raised.
+    Runs in the case's own process. A failing simulation is recorded in the entry, never raised.
+    ``progress`` (optional) is called with the fraction of simulated time done.
     """
-    from pig_exudyn.simulate.run import run_case  # imported in the worker, after the fork/spawn
-    from pig_exudyn.errors import PigError
+    from pig_exudyn.simulate.run import run_case  # imported in the case process only
 
     out = Path(folder)
     out.mkdir(parents=True, exist_ok=True)
     write_json_atomic(out / CONFIG_FILE, config_record(config, sources, overrides))
-    flat = config.flat()
-    # the standard keys, then every key the study or the command line set (so a varied key is always listed)
-    listed = SUMMARY_PARAMETERS + tuple(k for k in overrides if k in flat and k not in SUMMARY_PARAMETERS)
-    entry = CaseSummary(name, parameters={k: flat[k] for k in listed}, solver=asdict(config.solver))
-
-    def progress(fraction: float) -> None:
-        if progress_queue is not None:
-            progress_queue.put((name, fraction))
-
+    entry = case_entry(name, config)
     try:
         solution = str(out / SOLUTION_FILE) if config.output.solution_file else None
         result = run_case(config, name=name, progress=progress, solution_path=solution)
@@ -81,99 +105,234 @@ def run_case_to_folder(name: str, config: PigConfig, sources: dict[str, str], ov
         return replace(entry, status="failed", error=f"{type(exc).__name__}: {exc}",
                        extra={"traceback": traceback.format_exc()})
     result.series.to_csv(out / TIMESERIES_FILE)
-    progress(1.0)
+    if progress is not None:
+        progress(1.0)
     return replace(entry, statistics=result.statistics, metrics=case_metrics(result))
+
+
+def missed_events(entry: CaseSummary, end_time: float) -> list[str]:
+    """Warnings for an ok case that ended before a disc met the weld (the study missed its event)."""
+    if not entry.ok or entry.metrics is None:
+        return []
+    missed = [disc for disc in DISCS if entry.metrics.weld_time_s(disc) is None]
+    if not missed:
+        return []
+    predicted = [entry.metrics.predicted_window_s(disc) for disc in missed]
+    when = ", ".join(f"{w[0]:.3g} s" for w in predicted if w)
+    discs = " and ".join(missed) + (" discs" if len(missed) > 1 else " disc")
+    return [f"the {discs} never met the weld before the run ended at {end_time:g} s"
+            + (f" (predicted at {when})" if when else "") + "; lengthen solver.end_time"]
 
 
 # ---------------------------------------------------------------- the study
 
 
-def run_study(study: Study, out_dir: Path, *, force: bool = False, jobs: int = 1,
-              show_progress: bool = True, report: bool = True) -> StudySummary:
-    """Run all cases of ``study`` into ``out_dir``; returns the summary (also written to summary.json).
+def run_study(study: Study, out_dir: Path, *, force: bool = False, resume: bool = False, retry_failed: bool = False,
+              jobs: int = 1, executor: ExecutorOptions | None = None, show_progress: bool = True,
+              report: bool = True) -> StudySummary:
+    """Run the cases of ``study`` into ``out_dir``; returns the summary (also written to summary.json).
 
-    With ``report`` the study report (report.md, report.html, figures) is written at the end.
+    Parameters
+    ----------
+    study : Study
+    out_dir : Path
+        The result folder: created if missing; an existing study folder needs ``resume`` or ``force``.
+    force : bool
+        Rerun every case of an existing study folder (files ``run`` does not write are kept).
+    resume : bool
+        Keep the finished cases whose configuration hash matches, run the rest.
+    retry_failed : bool
+        As ``resume``, and rerun the failed cases too.
+    jobs : int
+        Cases at a time (when ``executor`` is not given).
+    executor : ExecutorOptions, optional
+        The executor (default: local, ``jobs`` processes).
+    show_progress : bool
+        Progress bars (else one log line per finished case).
+    report : bool
+        Write the report at the end.
 
     Raises
     ------
     ConfigError
-        ``out_dir`` exists and ``force`` is False (nothing is touched then).
+        ``out_dir`` may not be used (see :func:`~pig_exudyn.results.study_folder.prepare_study_folder`),
+        another run holds its lock, or an executor setting is wrong; nothing was run.
+    StudyInterrupted
+        Ctrl-C: the cases that finished are kept, the folder can be resumed.
     """
-    out_dir = Path(out_dir)
-    refuse_existing_folder(out_dir, force)
-    written: list[StudySummary] = []
+    options = executor or ExecutorOptions(jobs=jobs)
+    folder = StudyFolder(prepare_study_folder(out_dir, force=force, resume=resume or retry_failed))
+    started = time.perf_counter()
+    with folder.lock():
+        removed = folder.clean_staging()
+        if removed:
+            log.info("removed %d unfinished case(s) an earlier run left in %s", removed, folder.root)
+        if force:
+            folder.forget_results({c.name for c in study.cases})
+        folder.write_study_file(Path(study.source).read_text(encoding="utf-8"))
+        records = _kept_records(study, folder, retry_failed)
+        todo = [c for c in study.cases if c.name not in records]
+        if records:
+            log.info("%s: %d of %d case(s) already finished, running %d", study.name, len(records), len(study.cases),
+                     len(todo))
+        records.update(_run_cases(study, folder, todo, options, show_progress, len(records)))
+        folder.clean_staging()
+        summary = _study_summary(study, records, time.perf_counter() - started)
+        write_study_summary(folder.root, summary)
+        _write_outputs(folder.root, report)
+    return summary
 
-    def write(staging: Path) -> None:
-        shutil.copyfile(study.source, staging / STUDY_FILE)
-        started = time.perf_counter()
-        entries = _run_cases(study, staging, jobs, show_progress)
-        header = Provenance.now(study_hash(study))
-        summary = StudySummary(study.name, tuple(entries), study.description, study.parameter_set.name,
-                               header.versions, header.config_hash, tuple(study.compare), header.created,
-                               time.perf_counter() - started)
-        write_study_summary(staging, summary)
-        written.append(summary)
-        if report:
-            _write_report(staging)
 
-    write_result_folder(out_dir, write)
-    return written[0]
+def _kept_records(study: Study, folder: StudyFolder, retry_failed: bool) -> dict[str, CaseRecord]:
+    """The finished cases to keep: same name, same configuration hash (and ok, with ``retry_failed``)."""
+    finished = folder.finished()
+    names = {c.name for c in study.cases}
+    others = sorted(set(finished) - names)
+    if others:
+        log.warning("%d case folder(s) in %s are not cases of this study and stay out of its summary: %s",
+                    len(others), folder.root, ", ".join(others[:5]) + (", ..." if len(others) > 5 else ""))
+    kept = {}
+    for case in study.cases:
+        record = finished.get(case.name)
+        if record is None or record.config_hash != case.config.config_hash():
+            continue
+        if retry_failed and not record.entry.ok:
+            continue
+        kept[case.name] = record
+    return kept
 
 
-def _write_report(folder: Path) -> None:
-    """Write the study report; a report failure must not discard the simulation results."""
-    from pig_exudyn.report.study_report import write_report  # matplotlib and jinja2 only when reporting
+def _study_summary(study: Study, records: dict[str, CaseRecord], wall_time_s: float) -> StudySummary:
+    header = Provenance.now(study_hash(study))
+    extra = {"design": study.design.record()} if study.design is not None else {}
+    return StudySummary(study.name, tuple(records[c.name].entry for c in study.cases), study.description,
+                        study.parameter_set.name, header.versions, header.config_hash, tuple(study.compare),
+                        header.created, wall_time_s, extra)
+
+
+def _write_outputs(folder: Path, report: bool) -> None:
+    """The tidy table and the report; their failure must not discard the simulation results."""
+    from pig_exudyn.report.study_table import write_study_table  # pyarrow, matplotlib, jinja2: only here
 
     try:
-        write_report(folder)
+        write_study_table(folder)
+    except Exception as exc:
+        log.error("table not written (%s: %s); run `pig-exudyn report` on the result folder", type(exc).__name__, exc)
+    if not report:
+        return
+    from pig_exudyn.report.sweep_report import write_reports
+
+    try:
+        write_reports(folder)
     except Exception as exc:
         log.error("report not written (%s: %s); run `pig-exudyn report` on the result folder", type(exc).__name__, exc)
 
 
-def _run_cases(study: Study, staging: Path, jobs: int, show_progress: bool) -> list[CaseSummary]:
-    sources = study.parameter_set.sources
-    context = mp.get_context("spawn")  # a clean interpreter per case: no Exudyn state is inherited
-    with context.Manager() as manager:
-        queue = manager.Queue()
-        bars = _ProgressBars([c.name for c in study.cases], enabled=show_progress)
-        with cf.ProcessPoolExecutor(max_workers=max(1, jobs), mp_context=context, max_tasks_per_child=1) as pool:
-            futures = {pool.submit(run_case_to_folder, c.name, c.config, sources, {**study.common, **c.overrides},
-                                   str(staging / c.name), queue): c.name for c in study.cases}
-            entries = {}
+# ---------------------------------------------------------------- the cases
+
+
+def _run_cases(study: Study, folder: StudyFolder, todo: Sequence[StudyCase], options: ExecutorOptions,
+               show_progress: bool, finished_before: int) -> dict[str, CaseRecord]:
+    """Run ``todo`` on the executor; commit each case as it finishes; returns their records."""
+    if not todo:
+        return {}
+    committed: dict[str, CaseRecord] = {}
+    bars = _Progress([c.name for c in todo], enabled=show_progress)
+    updates: queue.Queue = queue.Queue()
+    versions = Provenance.now().versions
+    futures: dict[cf.Future, tuple[StudyCase, Path]] = {}
+    try:
+        with make_executor(options.kind, options.jobs, scheduler=options.scheduler,
+                           timeout=options.case_timeout) as pool:
+            log.debug("executor: %s", pool.describe())
+            for case in todo:
+                staging = folder.staging_path(case.name)
+                on_progress = None
+                if bars.per_case:
+                    on_progress = lambda fraction, name=case.name: updates.put((name, fraction))  # noqa: E731
+                future = pool.submit(run_case_to_folder, case.name, case.config, study.parameter_set.sources,
+                                     {**study.common, **case.overrides}, str(staging), progress=on_progress)
+                futures[future] = (case, staging)
             pending = set(futures)
             while pending:
-                done, pending = cf.wait(pending, timeout=0.5)
-                bars.drain(queue)
+                done, pending = cf.wait(pending, timeout=0.5, return_when=cf.FIRST_COMPLETED)
+                bars.drain(updates)
                 for future in done:
-                    name = futures[future]
-                    entries[name] = _entry_of(future, name)
-                    bars.finish(name, entries[name].status)
-            bars.close()
-    return [entries[c.name] for c in study.cases]
+                    record = _commit(study, folder, *futures[future], future, versions)
+                    committed[record.name] = record
+                    bars.finish(record.name, record.entry.status)
+    except KeyboardInterrupt:
+        _keep_finished(study, folder, futures, committed, versions)
+        folder.clean_staging()
+        raise StudyInterrupted(folder.root, finished_before + len(committed), len(study.cases)) from None
+    finally:
+        bars.close()
+    return committed
 
 
-def _entry_of(future: cf.Future, name: str) -> CaseSummary:
+def _commit(study: Study, folder: StudyFolder, case: StudyCase, staging: Path, future: cf.Future,
+            versions: dict[str, str]) -> CaseRecord:
+    entry = _entry_of(future, case)
+    if entry.ok:
+        warnings = missed_events(entry, case.config.solver.end_time)
+        if warnings:
+            entry = replace(entry, extra={**entry.extra, "warnings": warnings})
+    staging.mkdir(parents=True, exist_ok=True)
+    if not (staging / CONFIG_FILE).is_file():  # the case process died before writing anything
+        write_json_atomic(staging / CONFIG_FILE, config_record(case.config, study.parameter_set.sources,
+                                                               {**study.common, **case.overrides}))
+    record = CaseRecord(entry, case.config.config_hash(), Provenance.now().created, versions)
+    folder.commit(staging, record)
+    return record
+
+
+def _keep_finished(study: Study, folder: StudyFolder, futures: dict, committed: dict, versions: dict) -> None:
+    """After an interruption: commit the cases that finished while the executor stopped."""
+    for future, (case, staging) in futures.items():
+        if case.name in committed or not future.done() or future.cancelled():
+            continue
+        if isinstance(future.exception(), (TaskCancelled, KeyboardInterrupt)):
+            continue
+        committed[case.name] = _commit(study, folder, case, staging, future, versions)
+
+
+def _entry_of(future: cf.Future, case: StudyCase) -> CaseSummary:
+    """The case's entry, or a failed one saying why its process gave none."""
     try:
         return future.result()
-    except Exception as exc:  # the worker process itself died (BrokenProcessPool, ...)
-        return CaseSummary(name, "failed", f"worker process failed: {type(exc).__name__}: {exc}")
+    except (WorkerLost, TaskTimeout) as exc:
+        error = str(exc)
+    except Exception as exc:  # e.g. a Dask worker lost with the case
+        error = f"worker process failed: {type(exc).__name__}: {exc}"
+    return replace(case_entry(case.name, case.config), status="failed", error=error)
 
 
-class _ProgressBars:
-    """One tqdm bar per case (simulated-time percent); log lines when bars are off."""
+class _Progress:
+    """One tqdm bar per case (simulated-time percent) for a few cases, one for the study beyond
+    :data:`MAX_CASE_BARS`; log lines when bars are off."""
 
     def __init__(self, names: list[str], enabled: bool):
-        self.bars = {}
-        if enabled:
-            from tqdm import tqdm
+        self.bars: dict[str, Any] = {}
+        self.study_bar = None
+        self.per_case = enabled and len(names) <= MAX_CASE_BARS
+        if not enabled:
+            return
+        from tqdm import tqdm
+
+        if self.per_case:
             width = max(len(n) for n in names)
             self.bars = {n: tqdm(total=100, desc=n.ljust(width), position=i, unit="%", leave=True,
                                  bar_format="{desc} {bar} {n:3.0f}% [{elapsed}<{remaining}]")
                          for i, n in enumerate(names)}
+        else:
+            self.study_bar = tqdm(total=len(names), desc="cases", unit="case", leave=True)
 
-    def drain(self, queue) -> None:
-        while not queue.empty():
-            name, fraction = queue.get_nowait()
+    def drain(self, updates: queue.Queue) -> None:
+        while True:
+            try:
+                name, fraction = updates.get_nowait()
+            except queue.Empty:
+                return
             bar = self.bars.get(name)
             if bar is not None:
                 bar.update(100 * fraction - bar.n)
@@ -183,8 +342,14 @@ class _ProgressBars:
         if bar is not None:
             bar.update(100 - bar.n)
             bar.set_postfix_str(status)
-        log.info("case %s: %s", name, status)
+        if self.study_bar is not None:
+            self.study_bar.update(1)
+            if status != "ok":
+                self.study_bar.write(f"case {name}: {status}")
+        if not self.bars and self.study_bar is None:
+            log.info("case %s: %s", name, status)
 
     def close(self) -> None:
-        for bar in self.bars.values():
-            bar.close()
+        for bar in [*self.bars.values(), self.study_bar]:
+            if bar is not None:
+                bar.close()

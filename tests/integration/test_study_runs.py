@@ -54,7 +54,7 @@ def test_failing_case_exits_1_and_the_others_still_run(tmp_path):
     assert summary["cases"][1]["error"]
 
 
-def test_interrupted_run_leaves_no_result_folder(tmp_path, monkeypatch):
+def test_interrupted_run_leaves_a_resumable_folder_without_half_cases(tmp_path, monkeypatch):
     study = load_study(STUDIES[0], {"solver.end_time": "0.01 s"})
 
     def interrupted(*args, **kwargs):
@@ -64,17 +64,36 @@ def test_interrupted_run_leaves_no_result_folder(tmp_path, monkeypatch):
     out = tmp_path / "result"
     with pytest.raises(KeyboardInterrupt):
         runner.run_study(study, out, show_progress=False)
-    assert not out.exists()
-    assert list(tmp_path.iterdir()) == []  # the staging folder is gone too
+    assert sorted(p.name for p in out.iterdir()) == ["study.yaml"]  # no summary, no staging, no lock
+    assert [p.name for p in tmp_path.iterdir()] == ["result"]       # nothing beside it either
+    monkeypatch.undo()
+    summary = runner.run_study(study, out, resume=True, show_progress=False, report=False)
+    assert [c.status for c in summary.cases] == ["ok"] * len(study.cases)
 
 
-def test_force_replaces_an_existing_result(tmp_path):
+def test_force_replaces_only_a_result_folder_and_keeps_files_run_does_not_write(tmp_path):
     study = STUDIES[0]
+    first = load_study(study).cases[0].name
+    other = tmp_path / "other"
+    other.mkdir()
+    (other / "old.txt").write_text("old")
+    args = ["run", str(study), "--set", "solver.end_time=0.005 s", "--no-progress", "--no-report", "--jobs", "2"]
+    assert main(args + ["--out", str(other), "--force"]) == 2  # not a result folder: never replaced
+    assert (other / "old.txt").read_text() == "old" and sorted(other.iterdir()) == [other / "old.txt"]
+    afile = tmp_path / "afile.txt"
+    afile.write_text("text")
+    assert main(args + ["--out", str(afile), "--force"]) == 2
+    assert afile.read_text() == "text"
+
     out = tmp_path / "result"
-    out.mkdir()
-    (out / "old.txt").write_text("old")
-    args = ["run", str(study), "--out", str(out), "--set", "solver.end_time=0.005 s", "--no-progress", "--jobs", "2"]
-    assert main(args) == 2
-    assert (out / "old.txt").read_text() == "old"
-    assert main(args + ["--force"]) == 0
-    assert not (out / "old.txt").exists() and (out / "summary.json").exists()
+    assert main(args + ["--out", str(out)]) == 0
+    assert main(args + ["--out", str(out)]) == 2  # exists: needs --resume or --force
+    (out / first / "weld_passage.gif").write_bytes(b"GIF89a made by animate")
+    (out / "stale_case").mkdir()
+    (out / "stale_case" / "config.json").write_text("{}")
+    before = (out / first / "timeseries.csv").stat().st_mtime_ns
+    assert main(args + ["--out", str(out), "--force"]) == 0
+    assert (out / first / "weld_passage.gif").read_bytes() == b"GIF89a made by animate"
+    assert (out / first / "timeseries.csv").stat().st_mtime_ns != before  # rerun
+    assert not (out / "stale_case").exists()  # only files run writes: removed with its folder
+    assert (out / "summary.json").exists() and not (out / ".partial").exists()

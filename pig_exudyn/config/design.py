@@ -1,0 +1,261 @@
+"""Sampled study designs: the ``design:`` block of a study file.
+
+```yaml
+design:
+  method: morris            # latin_hypercube | sobol | morris | saltelli
+  trajectories: 10          # morris: cases = trajectories x (keys + 1)
+  levels: 4                 # morris: grid levels per key (even)
+  # samples: 64             # latin_hypercube, sobol: cases; saltelli: base samples, cases = samples x (keys + 2)
+  seed: 1                   # required: the same seed draws the same cases
+  ranges:                   # dotted keys, bounds with units (converted like any value)
+    weld.height: [1 mm, 4 mm]
+    contact.stiffness: {min: 1e5 N/m, max: 1e7 N/m, scale: log}
+```
+
+Methods: ``latin_hypercube`` and ``sobol`` (scrambled) from :mod:`scipy.stats.qmc` are space-filling
+samples; ``morris`` (SALib) draws one-at-a-time trajectories for elementary-effect screening (mu*,
+sigma); ``saltelli`` (SALib's Sobol' sampling, first and total order) allows Sobol' indices. Points are
+drawn in the unit cube and mapped to each range, linearly or (``scale: log``) logarithmically.
+Cases are named ``<method>-<index>`` (``morris-000``, ...), in the design's order, which the
+sensitivity analysis relies on.
+
+A study holds at most :data:`MAX_CASES` cases, whatever its form (sweep, cases, design).
+"""
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass
+from typing import Any, Mapping
+
+import numpy as np
+
+from pig_exudyn.config.specs import PARAMETER_SPECS, convert_value
+from pig_exudyn.errors import ConfigError
+
+MAX_CASES = 5000   #: most cases a study may have (sweep, cases list or design)
+METHODS = {"latin_hypercube": "lhs", "sobol": "sobol", "morris": "morris", "saltelli": "saltelli"}  #: -> case prefix
+DESIGN_KEYS = ("method", "samples", "trajectories", "levels", "seed", "ranges")
+SCALES = ("linear", "log")
+
+
+def check_case_count(count: int, source: str, key: str) -> None:
+    """Refuse a study of more than :data:`MAX_CASES` cases (before any case is built)."""
+    if count > MAX_CASES:
+        raise ConfigError(f"{count} cases is more than the limit of {MAX_CASES}; split the study into smaller ones",
+                          source=source, key=key)
+
+
+@dataclass(frozen=True)
+class DesignRange:
+    """One sampled key: SI bounds, the SI unit they are in, and the scale points are mapped on."""
+
+    key: str
+    low: float      #: [unit] lower bound, SI
+    high: float     #: [unit] upper bound, SI
+    unit: str       #: the key's SI unit ("" for dimensionless)
+    scale: str = "linear"
+
+    def from_unit(self, u: np.ndarray) -> np.ndarray:
+        """Points of the unit interval -> values of the range."""
+        if self.scale == "log":
+            return np.exp(np.log(self.low) + u * (np.log(self.high) - np.log(self.low)))
+        return self.low + u * (self.high - self.low)
+
+    def to_unit(self, values: np.ndarray) -> np.ndarray:
+        """Values of the range -> points of the unit interval (for the sensitivity analysis)."""
+        values = np.asarray(values, dtype=float)
+        if self.scale == "log":
+            return (np.log(values) - np.log(self.low)) / (np.log(self.high) - np.log(self.low))
+        return (values - self.low) / (self.high - self.low)
+
+    def override(self, value: float) -> Any:
+        """The raw override of one case: the SI value with its unit, as a study file would give it."""
+        return f"{value!r} {self.unit}" if self.unit else float(value)
+
+
+@dataclass(frozen=True)
+class Design:
+    """A validated ``design:`` block."""
+
+    method: str
+    seed: int
+    ranges: tuple[DesignRange, ...]
+    samples: int | None = None        #: latin_hypercube, sobol: cases; saltelli: base samples
+    trajectories: int | None = None   #: morris
+    levels: int = 4                   #: morris
+
+    @property
+    def keys(self) -> tuple[str, ...]:
+        return tuple(r.key for r in self.ranges)
+
+    @property
+    def case_count(self) -> int:
+        k = len(self.ranges)
+        if self.method == "morris":
+            return self.trajectories * (k + 1)
+        if self.method == "saltelli":
+            return self.samples * (k + 2)
+        return self.samples
+
+    def unit_points(self) -> np.ndarray:
+        """The design in the unit cube, shape (cases, keys); the same for the same seed."""
+        k = len(self.ranges)
+        if self.method in ("morris", "saltelli"):
+            problem = {"num_vars": k, "names": list(self.keys), "bounds": [[0.0, 1.0]] * k}
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")  # SALib's advice on sample sizes is not an error
+                if self.method == "morris":
+                    from SALib.sample import morris
+
+                    return morris.sample(problem, N=self.trajectories, num_levels=self.levels, seed=self.seed)
+                from SALib.sample import sobol
+
+                return sobol.sample(problem, self.samples, calc_second_order=False, seed=self.seed)
+        from scipy.stats import qmc
+
+        sampler = (qmc.LatinHypercube(d=k, seed=self.seed) if self.method == "latin_hypercube"
+                   else qmc.Sobol(d=k, scramble=True, seed=self.seed))
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # a Sobol' sample of other than 2^m points is less balanced
+            return sampler.random(self.samples)
+
+    def points(self) -> np.ndarray:
+        """The design in SI values, shape (cases, keys)."""
+        unit = self.unit_points()
+        return np.column_stack([r.from_unit(unit[:, j]) for j, r in enumerate(self.ranges)])
+
+    def case_layers(self) -> list[tuple[str, dict[str, Any]]]:
+        """(case name, raw overrides) of every case, in the design's order."""
+        points = self.points()
+        width = max(3, len(str(len(points) - 1)))
+        prefix = METHODS[self.method]
+        return [(f"{prefix}-{i:0{width}d}", {r.key: r.override(float(v)) for r, v in zip(self.ranges, row)})
+                for i, row in enumerate(points)]
+
+    def record(self) -> dict[str, Any]:
+        """The design as ``summary.json`` keeps it (the sensitivity analysis reads it back)."""
+        return {"method": self.method, "seed": self.seed, "samples": self.samples, "trajectories": self.trajectories,
+                "levels": self.levels, "cases": self.case_count,
+                "ranges": {r.key: {"min": r.low, "max": r.high, "unit": r.unit, "scale": r.scale}
+                           for r in self.ranges}}
+
+
+def design_from_record(record: Mapping[str, Any]) -> Design:
+    """The :class:`Design` of a ``summary.json`` record (see :meth:`Design.record`)."""
+    ranges = tuple(DesignRange(k, float(r["min"]), float(r["max"]), str(r.get("unit", "")),
+                               str(r.get("scale", "linear"))) for k, r in dict(record["ranges"]).items())
+    return Design(str(record["method"]), int(record["seed"]), ranges, record.get("samples"),
+                  record.get("trajectories"), int(record.get("levels") or 4))
+
+
+# ---------------------------------------------------------------- parsing
+
+
+def parse_design(block: Any, source: str, units: Mapping[str, str] | None = None) -> Design:
+    """Validate a ``design:`` block.
+
+    Parameters
+    ----------
+    block : mapping
+        The block as read from the study file.
+    source : str
+        The study file, for messages.
+    units : mapping, optional
+        SI unit of a key whose unit depends on another key's value (``contact.stiffness`` in N/m^e),
+        resolved from the study's other values.
+
+    Raises
+    ------
+    ConfigError
+        Unknown key, unknown method, a missing or bad count, seed or range, a key that cannot be
+        sampled, more than :data:`MAX_CASES` cases; the message names the file and the key.
+    """
+    if not isinstance(block, dict):
+        raise ConfigError(f"{_short(block)} must be a mapping (method, seed, ranges, ...)", source=source, key="design")
+    unknown = sorted(map(str, set(block) - set(DESIGN_KEYS)))
+    if unknown:
+        raise ConfigError(f"unknown design key; allowed: {', '.join(DESIGN_KEYS)}", source=source,
+                          key=f"design.{unknown[0]}")
+    method = block.get("method")
+    if method not in METHODS:
+        raise ConfigError(f"{_short(method)} is not a design method; choose one of {', '.join(METHODS)}",
+                          source=source, key="design.method")
+    seed = _count(block, "seed", source, minimum=0, required=True)
+    ranges = _ranges(block.get("ranges"), source, units or {})
+    counted = "trajectories" if method == "morris" else "samples"
+    other = "samples" if method == "morris" else "trajectories"
+    if other in block:
+        raise ConfigError(f"is not a setting of the {method} design (it takes {counted})", source=source,
+                          key=f"design.{other}")
+    if "levels" in block and method != "morris":
+        raise ConfigError(f"is a setting of the morris design only, not of {method}", source=source,
+                          key="design.levels")
+    count = _count(block, counted, source, minimum=2, required=True)
+    levels = _count(block, "levels", source, minimum=2) or 4
+    if levels % 2:
+        raise ConfigError(f"{levels} must be even (Morris trajectories step half the levels)", source=source,
+                          key="design.levels")
+    design = Design(method, seed, ranges, count if counted == "samples" else None,
+                    count if counted == "trajectories" else None, levels)
+    check_case_count(design.case_count, source, f"design.{counted}")
+    return design
+
+
+def _count(block: Mapping[str, Any], key: str, source: str, *, minimum: int, required: bool = False) -> int | None:
+    value = block.get(key)
+    if value is None and not required:
+        return None
+    if isinstance(value, bool) or not isinstance(value, int) or value < minimum:
+        raise ConfigError(f"{_short(value)} must be a whole number >= {minimum}", source=source, key=f"design.{key}")
+    if value > 10 * MAX_CASES and key != "seed":
+        raise ConfigError(f"{value} is more than the limit of {MAX_CASES} cases", source=source, key=f"design.{key}")
+    return value
+
+
+def _ranges(value: Any, source: str, units: Mapping[str, str]) -> tuple[DesignRange, ...]:
+    if not isinstance(value, dict) or not value:
+        raise ConfigError("must map dotted keys to [min, max] ranges", source=source, key="design.ranges")
+    ranges = []
+    for key, bounds in value.items():
+        where = f"design.ranges.{key}"
+        spec = PARAMETER_SPECS.get(key) if isinstance(key, str) else None
+        if spec is None:
+            raise ConfigError("unknown key", source=source, key=where)
+        if spec.kind != "quantity":
+            raise ConfigError(f"only quantities can be sampled, {key} is a {spec.kind}; sweep it instead",
+                              source=source, key=where)
+        if any(k == spec.unit_power_key for k in value):
+            raise ConfigError(f"its unit depends on {spec.unit_power_key}, which is sampled too; sample one of them",
+                              source=source, key=where)
+        ranges.append(_range(key, bounds, source, where, units.get(key, spec.unit)))
+    return tuple(ranges)
+
+
+def _range(key: str, bounds: Any, source: str, where: str, unit: str) -> DesignRange:
+    scale = "linear"
+    if isinstance(bounds, dict):
+        extra = sorted(map(str, set(bounds) - {"min", "max", "scale"}))
+        if extra or "min" not in bounds or "max" not in bounds:
+            raise ConfigError("give {min: ..., max: ..., scale: linear|log} or [min, max]", source=source, key=where)
+        scale = bounds.get("scale", "linear")
+        if scale not in SCALES:
+            raise ConfigError(f"{_short(scale)} is not a scale; choose one of {', '.join(SCALES)}", source=source,
+                              key=f"{where}.scale")
+        bounds = [bounds["min"], bounds["max"]]
+    if not isinstance(bounds, list) or len(bounds) != 2:
+        raise ConfigError(f"{_short(bounds)} must be [min, max], each with its unit", source=source, key=where)
+    try:
+        low, high = (convert_value(key, b, source=source, unit=unit) for b in bounds)
+    except ConfigError as exc:  # name the key where the bound was given
+        message = str(exc).removeprefix(f"{source}: ").removeprefix(f"{key}: ")
+        raise ConfigError(message, source=source, key=where) from None
+    if not low < high:
+        raise ConfigError(f"{_short(bounds)}: min must be below max", source=source, key=where)
+    if scale == "log" and not low > 0:
+        raise ConfigError(f"{_short(bounds)}: a log scale needs min > 0", source=source, key=where)
+    return DesignRange(key, float(low), float(high), unit, scale)
+
+
+def _short(value: Any, limit: int = 80) -> str:
+    text = repr(value)
+    return text if len(text) <= limit else text[:limit - 3] + "..."

@@ -1,0 +1,352 @@
+"""A study's result folder as the state of its run: finished cases, the cases being computed, the lock.
+
+The folder is the state (file names: :mod:`pig_exudyn.results.layout`):
+
+* a **finished case** is a case folder holding ``case.json`` (:class:`CaseRecord`: the summary
+  entry, the hash of the resolved configuration it was run with, versions, time) and the files the
+  entry promises (``timeseries.csv`` for an ok case). ``case.json`` is written last, so a case folder
+  without it is unfinished and is run again;
+* a case is computed in ``.partial/<case>-<token>/`` and moved into place when it ends: one rename
+  for a new case; for a case folder that exists, its record is removed first, the files ``run``
+  writes (:data:`~pig_exudyn.results.layout.CASE_RUN_FILES`) are replaced one by one and the record
+  comes back last. Files that ``run`` does not write (an animation made by ``pig-exudyn animate``)
+  are never touched;
+* ``.pig-exudyn.lock`` holds the PID of the run writing into the folder (:class:`StudyLock`): a
+  second run into the same folder is refused; the lock of a run that died is taken over with a
+  warning.
+
+So a run killed at any moment leaves whole cases only, and the next run (``--resume``) finds them.
+"""
+from __future__ import annotations
+
+import json
+import logging
+import os
+import shutil
+import socket
+import uuid
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Iterator
+
+from pig_exudyn.errors import ConfigError
+from pig_exudyn.results.files import write_json_atomic, write_text_atomic
+from pig_exudyn.results.layout import (CASE_FILE, CASE_RUN_FILES, LOCK_FILE, STAGING_DIR, STUDY_FILE,
+                                       STUDY_RUN_FILES, SUMMARY_FILE, TIMESERIES_FILE)
+from pig_exudyn.results.summary import CaseSummary
+
+log = logging.getLogger("pig_exudyn")
+
+
+# ---------------------------------------------------------------- a finished case
+
+
+@dataclass(frozen=True)
+class CaseRecord:
+    """``case.json``: a finished case's summary entry and the configuration it was run with."""
+
+    entry: CaseSummary
+    config_hash: str                    #: hash of the resolved configuration (PigConfig.config_hash)
+    created: str | None = None          #: ISO 8601, UTC, when the case finished
+    versions: dict[str, str] = field(default_factory=dict)  #: package -> version of the run
+
+    @property
+    def name(self) -> str:
+        return self.entry.name
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"case": self.entry.name, "config_hash": self.config_hash, "created": self.created,
+                "versions": dict(self.versions), "summary": self.entry.to_dict()}
+
+    @classmethod
+    def from_dict(cls, data: Any, where: str) -> "CaseRecord":
+        """A parsed ``case.json``; raise ConfigError where it is not one."""
+        if not isinstance(data, dict) or not isinstance(data.get("config_hash"), str):
+            raise ConfigError("not a case record (needs config_hash and summary)", source=where)
+        entry = CaseSummary.from_dict(data.get("summary"), "summary")
+        versions = data.get("versions") if isinstance(data.get("versions"), dict) else {}
+        return cls(entry, data["config_hash"], data.get("created"), versions)
+
+
+def read_case_record(case_folder: Path, *, finished: bool = True) -> CaseRecord | None:
+    """The record of a finished case; None where the folder holds no readable one (an unfinished case).
+
+    With ``finished=False`` the record is returned even where the files it promises are missing.
+    """
+    path = Path(case_folder) / CASE_FILE
+    try:
+        record = CaseRecord.from_dict(json.loads(path.read_text(encoding="utf-8")), str(path))
+    except FileNotFoundError:
+        return None
+    except (OSError, ValueError, ConfigError) as exc:
+        log.warning("%s is damaged (%s); the case is run again", path, str(exc).splitlines()[0] if str(exc) else exc)
+        return None
+    if record.name != Path(case_folder).name:
+        log.warning("%s names case %r; the case is run again", path, record.name)
+        return None
+    if finished and record.entry.ok and not (Path(case_folder) / TIMESERIES_FILE).is_file():
+        return None  # e.g. a committed result without its (uncommitted) time series
+    return record
+
+
+# ---------------------------------------------------------------- what an --out path is
+
+
+def folder_kind(path: Path) -> str:
+    """``"missing"``, ``"file"``, ``"empty"``, ``"result"`` (a study folder of ``run``) or ``"other"``."""
+    path = Path(path)
+    if not path.exists():
+        return "missing"
+    if not path.is_dir():
+        return "file"
+    if not any(path.iterdir()):
+        return "empty"
+    if (path / SUMMARY_FILE).is_file() or (path / STUDY_FILE).is_file():
+        return "result"
+    return "other"
+
+
+def prepare_study_folder(out_dir: Path, *, force: bool = False, resume: bool = False) -> Path:
+    """Check that ``run`` may write into ``out_dir`` and create it; nothing is removed here.
+
+    Rules: a missing folder is created; an existing study folder needs ``resume`` (continue it) or
+    ``force`` (replace its results); an empty folder needs one of them too; anything else - a file,
+    a folder that is not a study folder - is refused even with ``force``.
+
+    Raises
+    ------
+    ConfigError
+        The folder may not be used, or cannot be created (the message names ``--out``).
+    """
+    out_dir = Path(out_dir)
+    kind = folder_kind(out_dir)
+    if force and resume:
+        raise ConfigError("give either --resume (keep finished cases) or --force (replace them), not both",
+                          key="--force")
+    if kind == "file":
+        raise ConfigError(f"{out_dir} is a file, not a result folder", key="--out")
+    if kind == "other":
+        raise ConfigError(f"{out_dir} is a folder but not a result folder of pig-exudyn run (no {SUMMARY_FILE} or "
+                          f"{STUDY_FILE}); it is never replaced, choose another --out", key="--out")
+    if kind in ("result", "empty") and not (force or resume):
+        raise ConfigError(f"result folder {out_dir} exists; use --resume to run only its unfinished cases or "
+                          "--force to replace its results", key="--out")
+    try:
+        out_dir.mkdir(parents=True, exist_ok=True)
+        probe = out_dir / f".write-test-{os.getpid()}"
+        probe.write_text("")
+        probe.unlink()
+    except OSError as exc:
+        raise ConfigError(f"cannot write the result folder {out_dir} ({exc.strerror or exc})", key="--out") from None
+    return out_dir
+
+
+# ---------------------------------------------------------------- the lock
+
+
+class StudyLock:
+    """``.pig-exudyn.lock`` in a study folder: held by one run at a time.
+
+    The file holds the PID and host of its run. Where the operating system offers advisory locks
+    (``fcntl``), the lock is also held as one on the open file, which the system releases when the
+    process dies however it dies; elsewhere a lock whose PID is no longer running is stale.
+
+    Raises
+    ------
+    ConfigError
+        (on :meth:`acquire`) another run, still alive, holds the lock.
+    """
+
+    def __init__(self, folder: Path):
+        self.path = Path(folder) / LOCK_FILE
+        self._fd: int | None = None
+
+    def acquire(self) -> "StudyLock":
+        for _ in range(5):  # retried only when another run replaced the file between open and lock
+            fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
+            holder = _read_holder(fd)
+            if not _try_lock(fd) or (_fcntl() is None and holder and _alive(holder)):
+                os.close(fd)
+                raise ConfigError(f"another run ({_describe(holder)}) is writing into {self.path.parent}; wait for it "
+                                  f"or stop it (a lock of a run that died is taken over)", key="--out")
+            if _same_file(fd, self.path):
+                break
+            os.close(fd)
+        else:
+            raise ConfigError(f"cannot take the lock {self.path}", key="--out")
+        if holder and holder.get("pid") != os.getpid():
+            log.warning("taking over the lock of a run that is gone (%s) in %s", _describe(holder), self.path.parent)
+        os.ftruncate(fd, 0)
+        os.write(fd, json.dumps({"pid": os.getpid(), "host": socket.gethostname()}).encode())
+        os.fsync(fd)
+        self._fd = fd
+        return self
+
+    def release(self) -> None:
+        if self._fd is None:
+            return
+        try:
+            self.path.unlink(missing_ok=True)
+        finally:
+            os.close(self._fd)  # closing drops the advisory lock
+            self._fd = None
+
+    def __enter__(self) -> "StudyLock":
+        return self.acquire()
+
+    def __exit__(self, *_) -> None:
+        self.release()
+
+
+def _fcntl():
+    try:
+        import fcntl
+    except ImportError:  # Windows: the PID check alone
+        return None
+    return fcntl
+
+
+def _try_lock(fd: int) -> bool:
+    fcntl = _fcntl()
+    if fcntl is None:
+        return True
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        return True
+    except OSError:
+        return False
+
+
+def _same_file(fd: int, path: Path) -> bool:
+    try:
+        return os.fstat(fd).st_ino == os.stat(path).st_ino
+    except OSError:
+        return False
+
+
+def _read_holder(fd: int) -> dict[str, Any]:
+    try:
+        data = json.loads(os.read(fd, 4096).decode() or "{}")
+    except (OSError, ValueError, UnicodeDecodeError):
+        return {"pid": None}
+    os.lseek(fd, 0, os.SEEK_SET)
+    return data if isinstance(data, dict) else {"pid": None}
+
+
+def _alive(holder: dict[str, Any]) -> bool:
+    """Whether the run named in a lock file still runs (used where there are no advisory locks)."""
+    if holder.get("host") not in (None, socket.gethostname()):
+        return True  # a run on another machine: it cannot be checked from here
+    pid = holder.get("pid")
+    if not isinstance(pid, int):
+        return False
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except (PermissionError, OSError):
+        return True
+    return True
+
+
+def _describe(holder: dict[str, Any]) -> str:
+    return f"PID {holder.get('pid')}" + (f" on {holder['host']}" if holder.get("host") else "")
+
+
+# ---------------------------------------------------------------- the folder
+
+
+class StudyFolder:
+    """The result folder of a study run (see the module docstring)."""
+
+    def __init__(self, root: Path):
+        self.root = Path(root)
+
+    @property
+    def staging_root(self) -> Path:
+        return self.root / STAGING_DIR
+
+    def lock(self) -> StudyLock:
+        return StudyLock(self.root)
+
+    def clean_staging(self) -> int:
+        """Remove the cases a dead run left unfinished (call with the lock held); returns how many."""
+        if not self.staging_root.is_dir():
+            return 0
+        count = sum(1 for _ in self.staging_root.iterdir())
+        shutil.rmtree(self.staging_root, ignore_errors=True)
+        return count
+
+    def staging_path(self, name: str) -> Path:
+        """A new folder path (not yet created) in which case ``name`` is computed."""
+        return self.staging_root / f"{name}-{uuid.uuid4().hex[:8]}"
+
+    def write_study_file(self, text: str) -> None:
+        write_text_atomic(self.root / STUDY_FILE, text)
+
+    def case_folders(self) -> Iterator[Path]:
+        """Every visible sub-folder (a case folder, finished or not)."""
+        for path in sorted(self.root.iterdir()):
+            if path.is_dir() and not path.name.startswith(".") and path.name not in STUDY_RUN_FILES:
+                yield path
+
+    def finished(self) -> dict[str, CaseRecord]:
+        """Case name -> record of every finished case in the folder."""
+        records = {}
+        for path in self.case_folders():
+            record = read_case_record(path)
+            if record is not None:
+                records[record.name] = record
+        return records
+
+    def commit(self, staging: Path, record: CaseRecord) -> Path:
+        """Move a computed case into place with its record (see the module docstring); returns its folder."""
+        staging.mkdir(parents=True, exist_ok=True)
+        write_json_atomic(staging / CASE_FILE, record.to_dict())
+        target = self.root / record.name
+        if not target.exists():
+            os.replace(staging, target)
+            return target
+        (target / CASE_FILE).unlink(missing_ok=True)  # unfinished from here until the record is back
+        for name in CASE_RUN_FILES:
+            if name != CASE_FILE:
+                _move_or_remove(staging / name, target / name)
+        os.replace(staging / CASE_FILE, target / CASE_FILE)
+        shutil.rmtree(staging, ignore_errors=True)
+        return target
+
+    def discard(self, staging: Path) -> None:
+        shutil.rmtree(staging, ignore_errors=True)
+
+    def forget_results(self, keep_cases: set[str]) -> None:
+        """For ``--force``: drop every case record and the study outputs; files ``run`` does not write stay.
+
+        Case folders of ``keep_cases`` lose only their record (their files are replaced as the cases
+        finish); other case folders lose the files ``run`` writes, and go when nothing else is left.
+        """
+        for path in self.case_folders():
+            (path / CASE_FILE).unlink(missing_ok=True)
+            if path.name in keep_cases:
+                continue
+            for name in CASE_RUN_FILES:
+                (path / name).unlink(missing_ok=True)
+            try:
+                path.rmdir()
+            except OSError:
+                log.warning("kept %s: it holds files pig-exudyn run did not write (%s)", path,
+                            ", ".join(sorted(p.name for p in path.iterdir())[:5]))
+        for name in STUDY_RUN_FILES:
+            target = self.root / name
+            if name == STUDY_FILE:
+                continue
+            if target.is_dir():
+                shutil.rmtree(target, ignore_errors=True)
+            else:
+                target.unlink(missing_ok=True)
+
+
+def _move_or_remove(source: Path, target: Path) -> None:
+    if source.exists():
+        os.replace(source, target)
+    else:
+        target.unlink(missing_ok=True)

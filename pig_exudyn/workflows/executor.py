@@ -1,0 +1,437 @@
+"""The one executor of the package: study cases and calibration points as ``concurrent.futures`` futures.
+
+Every task runs in a **fresh child process** (:func:`run_isolated`): a new Python interpreter per
+task, so no Exudyn state is shared between cases, and a task that crashes (abort, segmentation
+fault, SIGKILL by the kernel's out-of-memory killer) or overruns its time limit takes only itself
+down. Its future then raises :class:`WorkerLost` or :class:`TaskTimeout` with the reason; the other
+tasks run on. Where the child processes run is the executor's kind:
+
+``local`` (:class:`LocalExecutor`)
+    up to ``jobs`` children of this process at a time.
+``dask`` (:class:`DaskExecutor`)
+    a ``dask.distributed`` client: a :class:`~distributed.LocalCluster` of ``jobs`` single-thread
+    workers started here, or an existing cluster joined at ``scheduler="tcp://HOST:PORT"``. Each
+    worker thread starts the child process of its task (so a crash never kills a Dask worker).
+    Needs the extra ``pip install pig_exudyn[dask]`` on the client and on every worker.
+``inline`` (:class:`InlineExecutor`)
+    in this process, one task after the other (``jobs=0`` of the calibration; no isolation).
+
+:func:`make_executor` builds one by name; every kind is a context manager whose ``submit(fn, *args,
+progress=None, **kwargs)`` returns a :class:`concurrent.futures.Future`. ``fn`` must be importable
+by name (a module-level function). With ``progress`` (local executor only) ``fn`` is called with a
+``progress`` keyword: a callable the child uses to send a float back, which the parent passes to
+``progress`` (from a reader thread).
+
+The child (:mod:`pig_exudyn.workflows.worker_process`) exits when its parent dies: it watches its
+standard input, which the operating system closes with the parent. Killing the ``run`` process
+therefore leaves no case computing on.
+"""
+from __future__ import annotations
+
+import concurrent.futures as cf
+import logging
+import os
+import pickle
+import signal
+import struct
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from typing import Any, Callable
+
+from pig_exudyn.errors import ConfigError
+
+log = logging.getLogger("pig_exudyn")
+
+EXECUTORS = ("local", "dask")   #: the kinds a study run may choose (inline is for in-process calibration)
+_POLL_S = 0.2                   #: [s] how often a waiting task checks its deadline and cancellation
+_KILL_GRACE_S = 2.0             #: [s] between SIGTERM and SIGKILL of a child that must stop
+_HEADER = struct.Struct("!Q")   #: length prefix of every message frame between parent and child
+
+
+class WorkerLost(RuntimeError):
+    """The process running a task died before it returned (a signal, an abort, ``os._exit``)."""
+
+
+class TaskTimeout(RuntimeError):
+    """A task ran longer than its time limit and was killed."""
+
+
+class TaskCancelled(RuntimeError):
+    """A task was stopped because its executor was shut down with ``cancel=True``."""
+
+
+# ---------------------------------------------------------------- one task in a fresh process
+
+
+def run_isolated(fn: Callable, args: tuple = (), kwargs: dict | None = None, *, timeout: float | None = None,
+                 progress: Callable[[Any], None] | None = None,
+                 cancelled: threading.Event | None = None) -> Any:
+    """Call ``fn(*args, **kwargs)`` in a fresh child interpreter and return its result.
+
+    Parameters
+    ----------
+    fn : callable
+        A module-level function (pickled by reference; the child imports it with this process's
+        ``sys.path``).
+    args, kwargs
+        Its arguments (pickled).
+    timeout : float, optional
+        [s] wall-time limit of the task, child start-up included; the child is killed after it.
+    progress : callable, optional
+        Receives each value the child sends through its ``progress`` keyword argument.
+    cancelled : threading.Event, optional
+        When set, the child is killed and :class:`TaskCancelled` raised.
+
+    Raises
+    ------
+    WorkerLost
+        The child died without a result; the message says how (signal name, exit code) with the
+        last lines it wrote to stderr.
+    TaskTimeout, TaskCancelled
+        The child was killed for the reason named.
+    Exception
+        Whatever ``fn`` raised, re-raised here (a :class:`RuntimeError` with its text if it could
+        not be pickled).
+    """
+    task = pickle.dumps((fn, tuple(args), dict(kwargs or {}), progress is not None), protocol=pickle.HIGHEST_PROTOCOL)
+    payload = pickle.dumps((list(sys.path), task), protocol=pickle.HIGHEST_PROTOCOL)
+    with tempfile.TemporaryFile() as stderr:
+        child = _start_child(stderr)
+        reader = _FrameReader(child.stdout, progress)
+        reader.start()
+        try:
+            _send_payload(child, payload)
+            _wait(child, timeout, cancelled)
+        finally:
+            _stop(child)
+            reader.join()
+        if reader.outcome is None:
+            raise WorkerLost(death_reason(child.returncode, _tail(stderr)))
+    kind, value, text = reader.outcome
+    if kind == "result":
+        return value
+    if isinstance(value, BaseException):
+        raise value
+    raise RuntimeError(text)
+
+
+def _start_child(stderr) -> subprocess.Popen:
+    """The child interpreter; its own session, so a Ctrl-C at the terminal reaches only the parent."""
+    posix = os.name == "posix"
+    return subprocess.Popen([sys.executable, "-m", "pig_exudyn.workflows.worker_process"], stdin=subprocess.PIPE,
+                            stdout=subprocess.PIPE, stderr=stderr, close_fds=True, start_new_session=posix)
+
+
+def _send_payload(child: subprocess.Popen, payload: bytes) -> None:
+    """Write the task; stdin stays open (its end of file tells the child that the parent is gone)."""
+    try:
+        child.stdin.write(_HEADER.pack(len(payload)) + payload)
+        child.stdin.flush()
+    except (BrokenPipeError, OSError):
+        pass  # the child died at start-up; its exit status tells why
+
+
+def _wait(child: subprocess.Popen, timeout: float | None, cancelled: threading.Event | None) -> None:
+    deadline = None if timeout is None else time.monotonic() + timeout
+    while True:
+        try:
+            child.wait(timeout=_POLL_S)
+            return
+        except subprocess.TimeoutExpired:
+            pass
+        if cancelled is not None and cancelled.is_set():
+            _kill(child)
+            raise TaskCancelled("stopped: the run was interrupted")
+        if deadline is not None and time.monotonic() > deadline:
+            _kill(child)
+            raise TaskTimeout(f"killed after the time limit of {timeout:g} s (--case-timeout)")
+
+
+def _kill(child: subprocess.Popen) -> None:
+    """SIGTERM, then SIGKILL after a grace period, to the child's whole process group."""
+    for sig, grace in ((signal.SIGTERM, _KILL_GRACE_S), (getattr(signal, "SIGKILL", signal.SIGTERM), None)):
+        try:
+            if os.name == "posix":
+                os.killpg(child.pid, sig)
+            else:
+                child.kill()
+        except (ProcessLookupError, PermissionError):
+            return
+        try:
+            child.wait(timeout=grace)
+            return
+        except subprocess.TimeoutExpired:
+            continue
+    child.wait()
+
+
+def _stop(child: subprocess.Popen) -> None:
+    """Close the child's stdin (it exits if still running) and reap it."""
+    try:
+        child.stdin.close()
+    except OSError:
+        pass
+    if child.poll() is None:
+        _kill(child)
+
+
+class _FrameReader(threading.Thread):
+    """Reads the child's message frames: progress values, then one result or error."""
+
+    def __init__(self, stream, progress: Callable[[Any], None] | None):
+        super().__init__(daemon=True, name="pig-task-reader")
+        self.stream = stream
+        self.progress = progress
+        self.outcome: tuple[str, Any, str] | None = None
+
+    def run(self) -> None:
+        try:
+            while True:
+                head = self.stream.read(_HEADER.size)
+                if len(head) < _HEADER.size:
+                    return
+                body = self.stream.read(_HEADER.unpack(head)[0])
+                try:
+                    kind, value, text = pickle.loads(body)
+                except Exception as exc:  # e.g. an exception type that cannot be rebuilt here
+                    kind, value, text = "error", None, f"the task's answer could not be read: {exc!r}"
+                if kind == "progress":
+                    if self.progress is not None:
+                        self.progress(value)
+                else:
+                    self.outcome = (kind, value, text)
+        except Exception as exc:  # a torn frame: the child died while writing
+            log.debug("reading from a task process failed: %s", exc)
+        finally:
+            self.stream.close()
+
+
+def death_reason(returncode: int | None, stderr_tail: str = "") -> str:
+    """One line saying how a child process ended without a result.
+
+    Parameters
+    ----------
+    returncode : int
+        ``subprocess`` return code: negative for a signal.
+    stderr_tail : str
+        The last lines the child wrote to stderr (a fatal error's banner), appended.
+    """
+    if returncode is not None and returncode < 0:
+        try:
+            name = signal.Signals(-returncode).name
+        except ValueError:
+            name = f"signal {-returncode}"
+        meaning = {"SIGKILL": "killed (out of memory, or by hand)", "SIGSEGV": "segmentation fault",
+                   "SIGABRT": "aborted", "SIGBUS": "bus error", "SIGFPE": "floating-point exception",
+                   "SIGTERM": "terminated"}.get(name, "killed")
+        text = f"the worker process died: {meaning} ({name})"
+    else:
+        text = f"the worker process exited with code {returncode} without a result"
+    return f"{text}; its last output: {stderr_tail}" if stderr_tail else text
+
+
+def _tail(stream, lines: int = 3, limit: int = 300) -> str:
+    """The last non-empty lines of a child's stderr, joined into one line of at most ``limit`` characters."""
+    stream.seek(0, os.SEEK_END)
+    size = stream.tell()
+    stream.seek(max(0, size - 8192))
+    text = stream.read().decode("utf-8", "replace")
+    kept = [line.strip() for line in text.splitlines() if line.strip()]
+    fatal = next((i for i, line in enumerate(kept) if line.startswith("Fatal Python error")), None)
+    if fatal is not None:  # faulthandler: the error, then the innermost frame (most recent call first)
+        frame = next((line for line in kept[fatal:] if line.startswith("File ")), "")
+        kept = [kept[fatal], frame] if frame else [kept[fatal]]
+    joined = " | ".join(kept[-lines:])
+    return joined if len(joined) <= limit else "..." + joined[-limit:]
+
+
+# ---------------------------------------------------------------- executors
+
+
+class LocalExecutor:
+    """Up to ``jobs`` tasks at a time, each in a fresh child process of this one.
+
+    Parameters
+    ----------
+    jobs : int
+        Child processes at a time (>= 1).
+    timeout : float, optional
+        [s] limit of each task (see :func:`run_isolated`).
+    """
+
+    kind = "local"
+
+    def __init__(self, jobs: int = 1, timeout: float | None = None):
+        self.jobs = max(1, int(jobs))
+        self.timeout = timeout
+        self._cancel = threading.Event()
+        self._threads = cf.ThreadPoolExecutor(max_workers=self.jobs, thread_name_prefix="pig-task")
+
+    def submit(self, fn: Callable, *args: Any, progress: Callable[[Any], None] | None = None,
+               **kwargs: Any) -> cf.Future:
+        """Run ``fn(*args, **kwargs)`` in a child process; returns its future."""
+        return self._threads.submit(run_isolated, fn, args, kwargs, timeout=self.timeout, progress=progress,
+                                    cancelled=self._cancel)
+
+    def shutdown(self, cancel: bool = False) -> None:
+        """Wait for the running tasks; with ``cancel`` drop the queued ones and kill the running ones."""
+        if cancel:
+            self._cancel.set()
+        self._threads.shutdown(wait=True, cancel_futures=cancel)
+
+    def describe(self) -> str:
+        return f"local, {self.jobs} process(es)"
+
+    def __enter__(self) -> "LocalExecutor":
+        return self
+
+    def __exit__(self, exc_type, *_) -> None:
+        self.shutdown(cancel=exc_type is not None)
+
+
+class InlineExecutor:
+    """Every task in this process, at submission (no isolation, no time limit): debugging, ``jobs=0``."""
+
+    kind = "inline"
+    jobs = 1
+
+    def submit(self, fn: Callable, *args: Any, progress: Callable[[Any], None] | None = None,
+               **kwargs: Any) -> cf.Future:
+        future: cf.Future = cf.Future()
+        future.set_running_or_notify_cancel()
+        try:
+            future.set_result(fn(*args, **({"progress": progress, **kwargs} if progress else kwargs)))
+        except Exception as exc:
+            future.set_exception(exc)
+        return future
+
+    def shutdown(self, cancel: bool = False) -> None:
+        pass
+
+    def describe(self) -> str:
+        return "in this process"
+
+    def __enter__(self) -> "InlineExecutor":
+        return self
+
+    def __exit__(self, *_) -> None:
+        pass
+
+
+class DaskExecutor:
+    """Tasks on a ``dask.distributed`` cluster, each in a fresh child process of the worker that takes it.
+
+    Parameters
+    ----------
+    jobs : int
+        Workers of the :class:`~distributed.LocalCluster` started when no ``scheduler`` is given
+        (one thread each).
+    scheduler : str, optional
+        Address of a running scheduler (``tcp://HOST:PORT``) to join instead.
+    timeout : float, optional
+        [s] limit of each task, enforced on the worker.
+
+    A worker process that dies with a task (not the task's child, which is caught as
+    :class:`WorkerLost`) fails that task at once on the local cluster (``allowed-failures: 0``);
+    a joined cluster applies its own setting.
+
+    Raises
+    ------
+    ConfigError
+        Dask is not installed, or the scheduler cannot be reached.
+    """
+
+    kind = "dask"
+
+    def __init__(self, jobs: int = 1, scheduler: str | None = None, timeout: float | None = None):
+        try:
+            import dask
+            import distributed
+        except ImportError:
+            raise ConfigError("needs Dask: pip install 'pig_exudyn[dask]'", key="--executor") from None
+        self.jobs = max(1, int(jobs))
+        self.timeout = timeout
+        self.cluster = None
+        for name in ("distributed", "distributed.worker", "distributed.scheduler", "distributed.nanny"):
+            logging.getLogger(name).setLevel(logging.ERROR)  # worker chatter is not the study's output
+        if scheduler:
+            self.client = _join(distributed, scheduler)
+        else:
+            with dask.config.set({"distributed.scheduler.allowed-failures": 0}), _sigint_ignored():
+                self.cluster = distributed.LocalCluster(n_workers=self.jobs, threads_per_worker=1, processes=True,
+                                                        dashboard_address=None, silence_logs=logging.ERROR)
+            self.client = distributed.Client(self.cluster)
+        self._executor = self.client.get_executor(pure=False)
+
+    def submit(self, fn: Callable, *args: Any, progress: Callable[[Any], None] | None = None,
+               **kwargs: Any) -> cf.Future:
+        """Run ``fn(*args, **kwargs)`` on a worker, in a child process; ``progress`` is not relayed."""
+        return self._executor.submit(run_isolated, fn, args, kwargs, timeout=self.timeout)
+
+    def shutdown(self, cancel: bool = False) -> None:
+        """Cancel what is left (with ``cancel``), close the client and the local cluster."""
+        try:
+            self._executor.shutdown(wait=not cancel)
+        finally:
+            self.client.close()
+            if self.cluster is not None:
+                self.cluster.close()
+
+    def describe(self) -> str:
+        where = "local cluster" if self.cluster is not None else f"cluster at {self.client.scheduler.address}"
+        return f"dask, {where}, {len(self.client.scheduler_info().get('workers', {}))} worker(s)"
+
+    def __enter__(self) -> "DaskExecutor":
+        return self
+
+    def __exit__(self, exc_type, *_) -> None:
+        self.shutdown(cancel=exc_type is not None)
+
+
+def _join(distributed, scheduler: str):
+    try:
+        return distributed.Client(scheduler, timeout="10s")
+    except (OSError, TimeoutError, ValueError) as exc:
+        raise ConfigError(f"cannot reach the Dask scheduler {scheduler!r} ({exc})", key="--scheduler") from None
+
+
+class _sigint_ignored:
+    """Children started inside inherit an ignored SIGINT: a Ctrl-C is the parent's to handle."""
+
+    def __enter__(self):
+        self.previous = None
+        if threading.current_thread() is threading.main_thread():
+            self.previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+        return self
+
+    def __exit__(self, *_):
+        if self.previous is not None:
+            signal.signal(signal.SIGINT, self.previous)
+
+
+def make_executor(kind: str = "local", jobs: int = 1, *, scheduler: str | None = None,
+                  timeout: float | None = None):
+    """The executor named ``kind`` (``local``, ``dask`` or ``inline``).
+
+    Raises
+    ------
+    ConfigError
+        An unknown kind, ``jobs`` < 1, a ``timeout`` that is not positive, a ``scheduler`` without
+        ``kind="dask"``.
+    """
+    if kind not in (*EXECUTORS, "inline"):
+        raise ConfigError(f"{kind!r} is not an executor; choose one of {', '.join(EXECUTORS)}", key="--executor")
+    if jobs < 1:
+        raise ConfigError(f"{jobs} is out of range; must be >= 1", key="--jobs")
+    if timeout is not None and not timeout > 0:
+        raise ConfigError(f"{timeout} is out of range; must be > 0 s", key="--case-timeout")
+    if scheduler and kind != "dask":
+        raise ConfigError("joins a Dask cluster; give it with --executor dask", key="--scheduler")
+    if kind == "dask":
+        return DaskExecutor(jobs, scheduler, timeout)
+    if kind == "inline":
+        return InlineExecutor()
+    return LocalExecutor(jobs, timeout)
