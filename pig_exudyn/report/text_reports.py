@@ -1,5 +1,5 @@
-"""Text outputs: the markdown of the modes and calibration commands (Jinja templates), the
-resolved-values table of ``pig-exudyn validate --show``.
+"""Text outputs: the markdown of the modes and calibration commands (Jinja templates) and their HTML
+pages, the resolved-values table of ``pig-exudyn validate --show``.
 
 ``modes.md`` is rendered from the records written to ``modes.json``, ``calibration.md`` from a
 calibration's result; the templates are ``report/templates/modes.md.j2`` and
@@ -7,9 +7,14 @@ calibration's result; the templates are ``report/templates/modes.md.j2`` and
 """
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any, Mapping, Sequence
 
-__all__ = ["calibration_markdown", "format_frequency", "format_percent", "modes_markdown", "resolved_values_table"]
+__all__ = ["calibration_markdown", "format_frequency", "format_percent", "markdown_twin", "modes_markdown",
+           "resolved_values_table"]
+
+#: the HTML page beside each Markdown report, in the layout of every report (report.html.markdown_page)
+HTML_TWINS = {"modes.md": "modes.html", "calibration.md": "calibration.html"}
 
 
 def format_frequency(value: float | None, digits: int = 4, blank: str = "-") -> str:
@@ -109,6 +114,27 @@ def calibration_markdown(result: Any) -> str:
                                             result.residuals(result.start_model), result.residuals())]
     return _render("calibration.md.j2", spec=spec, result=result, targets=targets,
                    sensitivity=list(zip(spec.targets, result.sensitivity)))
+
+
+# ---------------------------------------------------------------------------------------------
+# HTML pages of the Markdown reports
+# ---------------------------------------------------------------------------------------------
+
+
+def markdown_twin(markdown_path: Path, title: str, provenance: Sequence[tuple[str, str]] = ()) -> Path:
+    """Write the HTML page of a Markdown report beside it (``modes.md`` -> ``modes.html``); returns its path.
+
+    The page has the layout and stylesheet of every report (:func:`pig_exudyn.report.html.markdown_page`).
+    """
+    from pig_exudyn.report.html import markdown_page
+    from pig_exudyn.results.files import write_text_atomic
+
+    markdown_path = Path(markdown_path)
+    target = markdown_path.with_name(HTML_TWINS.get(markdown_path.name, markdown_path.stem + ".html"))
+    page = markdown_page(title, markdown_path.read_text(encoding="utf-8"),
+                         provenance=[("source", markdown_path.name), *provenance])
+    write_text_atomic(target, page)
+    return target
 
 
 # ---------------------------------------------------------------------------------------------

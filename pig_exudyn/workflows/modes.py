@@ -15,7 +15,7 @@ from typing import Any
 from pig_exudyn.analysis.modal import RIGID_MODE_HZ, analysis_record, load_table2
 from pig_exudyn.config.study import Study
 from pig_exudyn.errors import PigError
-from pig_exudyn.report.text_reports import modes_markdown
+from pig_exudyn.report.text_reports import markdown_twin, modes_markdown
 from pig_exudyn.simulate.linearise import LINEARISATION, compute_modes
 
 log = logging.getLogger("pig_exudyn")
@@ -60,6 +60,9 @@ def run_modes_study(study: Study, out_dir: Path, *, force: bool = False, sliding
         write_text_atomic(staging / MODES_MD, modes_markdown(study.name, records, linearisation=LINEARISATION,
                                                              matching_rule=table2.matching_rule,
                                                              table2_hz=table2.frequencies_hz))
+        markdown_twin(staging / MODES_MD, f"Modes of study {study.name}",
+                      [("study", study.name), ("created", summary.get("created", "")),
+                       ("config hash", summary.get("config_hash", ""))])
 
     write_result_folder(out_dir, write)
     return summary
