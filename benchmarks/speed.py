@@ -7,7 +7,8 @@ Prints, measured in one run:
    (i) today's build: fixed 5e-5 s step, a Python contact user function per tip;
    (ii) the vectorised contact (all tips in one compiled call);
    (iii) + ``output.energy: false``;
-   (iv) + the ``weld_windows`` step schedule;
+   (iv) + the ``weld_windows`` step schedule with its coarse step everywhere outside the passages;
+   (v) + its outer step before the first and after the last passage (the parameter set's schedule);
    as ratios to (i), with steps, Newton iterations per step and the largest peak deviation from (i);
 2. the share of each part of a step in Exudyn's own timers for (i) and (iii) at 2.5 m/s;
 3. single levers at 2.5 m/s: the per-step progress hook, ``sys.exudynFast`` (import-time, so both
@@ -43,8 +44,10 @@ VARIANTS = [
     ("(i) today: per-tip Python, fixed 5e-5 s", {}),
     ("(ii) vectorised contact", {"contact.evaluation": "vectorised"}),
     ("(iii) + output.energy false", {"contact.evaluation": "vectorised", "output.energy": False}),
-    ("(iv) + weld_windows schedule", {"contact.evaluation": "vectorised", "output.energy": False,
-                                      "solver.schedule": "weld_windows"}),
+    ("(iv) + weld_windows, coarse step throughout", {"contact.evaluation": "vectorised", "output.energy": False,
+                                                     "solver.schedule": "weld_windows", "solver.outer_step": "2e-4 s"}),
+    ("(v) + outer step 1e-3 s (weld_windows as set)", {"contact.evaluation": "vectorised", "output.energy": False,
+                                                       "solver.schedule": "weld_windows"}),
 ]
 TIMERS = ("ODE2RHS", "reactionForces", "writeSolution", "newtonIncrement", "AERHS", "massMatrix", "totalJacobian",
           "factorization", "postNewton")
@@ -79,7 +82,7 @@ def speed_table(speeds: list[float], repeat: int) -> None:
     print(f"\n1. Seconds per simulated second (fastest of {repeat} runs): wall of the dynamic solve, wall and CPU of "
           "the whole case (build, preload, solve, time series); ratios to (i)")
     heads = "".join(f" {h:>6} {'ratio':>6}" for h in ("solve", "total", "CPU"))
-    print(f"{'v [m/s]':>7}  {'variant':<42}{heads} {'steps':>6} {'Newton/step':>11} {'max peak dev':>12}")
+    print(f"{'v [m/s]':>7}  {'variant':<46}{heads} {'steps':>6} {'Newton/step':>11} {'max peak dev':>12}")
     for v in speeds:
         ref = best[(v, VARIANTS[0][0])]
         for name, _ in VARIANTS:
@@ -87,7 +90,7 @@ def speed_table(speeds: list[float], repeat: int) -> None:
             dev = max(abs(m["peaks"][k] / ref["peaks"][k] - 1.0) for k in ref["peaks"])
             cells = "".join(f" {m[t] / END_TIME[v]:>6.2f} {m[t] / ref[t]:>6.2f}" for t in ("solve", "total", "cpu"))
             counters = f"{m['steps']:>6d} {m['newton'] / m['steps']:>11.2f} {100 * dev:>11.4f}%"
-            print(f"{v:>7.1f}  {name:<42}{cells} {counters}")
+            print(f"{v:>7.1f}  {name:<46}{cells} {counters}")
 
 
 def timer_shares(velocity: float, overrides: dict) -> tuple[dict, float, int]:
@@ -132,14 +135,14 @@ def fresh_process_solve(velocity: float, overrides: dict, fast: bool) -> float:
 
 
 def single_levers(velocity: float, repeat: int) -> None:
-    final = VARIANTS[3][1]
+    final = VARIANTS[-1][1]
     hook, none, fast, plain = [], [], [], []
     for _ in range(repeat):
         none.append(measure(case_config(velocity, final))["solve"])
         hook.append(measure(case_config(velocity, final), progress=lambda fraction: None)["solve"])
         plain.append(fresh_process_solve(velocity, final, fast=False))
         fast.append(fresh_process_solve(velocity, final, fast=True))
-    print(f"\n3. Single levers on (iv), {velocity} m/s (fastest of {repeat}; solve s per simulated s)")
+    print(f"\n3. Single levers on (v), {velocity} m/s (fastest of {repeat}; solve s per simulated s)")
     print(f"per-step progress hook: {min(hook) / END_TIME[velocity]:.2f} with, {min(none) / END_TIME[velocity]:.2f} "
           f"without (ratio {min(hook) / min(none):.3f})")
     print(f"sys.exudynFast: {min(fast) / END_TIME[velocity]:.2f} with, {min(plain) / END_TIME[velocity]:.2f} without "

@@ -344,7 +344,13 @@ def add_vectorised_contact(mbs: exu.MainSystem, law: ContactLaw, rod_nodes: list
     -------
     (int, TipContactElement)
         The item's index and the element (its generalised-force function).
+
+    Raises
+    ------
+    ConfigError
+        The law has no compiled form (see :func:`law_parameters`).
     """
+    law_parameters(law)  # a law without compiled form is refused here, before any solve
     reference = np.array([mbs.GetNodeParameter(n, "referenceCoordinates") for n in rod_nodes])
     element = TipContactElement(law, reference, tip_local)
     size = 6 * len(rod_nodes)

@@ -59,7 +59,7 @@ parameters:
     regularization_velocity: {value: 1 mm/s, source: "assumption: slip velocity at which regularised Coulomb friction reaches 76 % of its value (tanh)"}
     stiction_velocity: {value: 0.1 m/s, source: "ADAMS View default stiction transition velocity (mu reaches mu_static); used by the adams friction law only"}
     friction_transition_velocity: {value: 1 m/s, source: "ADAMS View default friction transition velocity (mu reaches mu_dynamic); used by the adams friction law only"}
-    evaluation: {value: per_tip, source: "a Python user function per tip, the reference law; vectorised evaluates every tip in one compiled call (pig_exudyn.model.contact_vectorised): same law to round-off, faster (benchmarks/speed.py)"}
+    evaluation: {value: vectorised, source: "measured (benchmarks/speed.py, 1.5-3.5 m/s, fixed 5e-5 s): every tip in one compiled call (pig_exudyn.model.contact_vectorised) takes 0.66-0.89 of the CPU time of a Python user function per tip (per_tip, kept as the reference law), same steps and Newton iterations, peaks equal to 1e-8"}
   drive:
     mode: {value: paper, source: "Sec. 4.2 / Fig. 5a: force equal to the steady friction plus two triangular pulses at the weld"}
     velocity: {value: 1.5 m/s, source: "Sec. 4.2 (1.5, 2.5, 3.5 m/s studied)"}
@@ -79,7 +79,7 @@ parameters:
     newton_absolute_tolerance: {value: 1e-8, source: "measured together with the relative tolerance"}
     newton_contractivity: {value: 0.2, source: "measured: 0.2 instead of Exudyn's 0.5 halves the Newton iterations at 2.5 m/s (61207 -> 30021, wall 14.3 -> 7.9 s for 0.6 s), peaks within 0.01 %"}
     linear_solver: {value: sparse, source: "measured (benchmarks/solver_speed.py): Eigen sparse LU faster than dense on this model"}
-    schedule: {value: fixed, source: "solver.step throughout; weld_windows (fine step over each disc's weld passage, coarse elsewhere) gives the same peaks within 0.04 % at 1.5-3.5 m/s for a third of the steps (tests/integration/test_step_schedule.py, benchmarks/speed.py); the shipped default is left to the convergence study"}
+    schedule: {value: fixed, source: "solver.step throughout; weld_windows (fine step over each disc's weld passage, coarse_step between the passages, outer_step before and after) gives the same peaks within 0.05 % (acceleration) and 0.25 % (pitch angle) at 1.5-3.5 m/s for a fifth of the CPU time (tests/integration/test_step_schedule.py, benchmarks/speed.py); the shipped default is left to the convergence study"}
     coarse_step: {value: 2e-4 s, source: "measured (weld 0.2 m ahead, 1.5/2.5/3.5 m/s, 5 ms margin): peaks within 0.04 % of the fixed 5e-5 s; 5e-4 s moved the 1.5 m/s axial peak by -3 % (the front passage's ring-down, under-resolved, changes the state the rear disc meets the bead in)"}
     outer_step: {value: 1e-3 s, source: "measured (1 s paper cases, 1.5 and 3.5 m/s, vectorised contact): acceleration peaks within 0.02 % of the fixed 5e-5 s, pitch-angle peak within 0.25 %, CPU 1.8 instead of 3.5-4.2 s per simulated second with coarse_step throughout; 2e-3 s saved nothing more (more Newton iterations per step). The tail is sampled at 1 kHz (spectra there resolved to 500 Hz)"}
     window_margin: {value: 5 ms, source: "measured with coarse_step 2e-4 s: 2 ms let bead contact fall into coarse steps at 1.5 m/s (a passage slows the PIG and lasts longer than predicted: 10.8 instead of 8.1 ms for the rear disc) and moved peaks by 3 %; 5 ms and 10 ms within 0.04 %"}
