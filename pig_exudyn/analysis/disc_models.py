@@ -29,6 +29,9 @@ from pig_exudyn.results.timeseries import TimeSeries
 #: the peak whose mesh convergence is reported first (the paper's headline number)
 AXIAL_PEAK = "peak_axial_acc_com_g"
 SPECTRUM_BAND_HZ = (1.0, 500.0)  #: [Hz] where the spectral peak of the axial acceleration is looked for
+#: [-] a relative spread of the ring meshes' peaks below this is mesh independence: the differences are
+#: then of the order of the Newton tolerance and the contact switching, and no order is observable
+MESH_INDEPENDENT_SPREAD = 1e-3
 
 
 @dataclass(frozen=True)
@@ -135,16 +138,27 @@ def comparison_table(rows: list[DiscModelRow]) -> str:
 def convergence_table(convergence: dict[float, GridConvergence], rows: list[DiscModelRow],
                       metric: str = AXIAL_PEAK) -> str:
     """Markdown: the ring's peak per mesh, observed order, Richardson extrapolate and GCI per velocity."""
-    lines = ["| v [m/s] | meshes (elements: peak) | observed order | extrapolate | GCI fine | verdict |",
-             "|---|---|---|---|---|---|"]
+    lines = ["| v [m/s] | meshes (elements: peak) | spread | observed order | extrapolate | GCI fine | verdict |",
+             "|---|---|---|---|---|---|---|"]
     for velocity, result in convergence.items():
         meshes = sorted((r for r in rows if r.velocity_m_s == velocity and r.elements), key=lambda r: r.elements)
         values = ", ".join(f"{r.elements}: {_number(r.peaks.get(metric))}" for r in meshes)
         gci = "-" if result.gci_fine is None else f"{100 * result.gci_fine:.2g} %"
-        verdict = "converged" if result.converged else f"not converged ({result.reason})"
-        lines.append(f"| {velocity:g} | {values} | {_number(result.order, 3)} | {_number(result.extrapolated)} | "
-                     f"{gci} | {verdict} |")
+        spread = mesh_spread(result)
+        if spread <= MESH_INDEPENDENT_SPREAD:
+            verdict = f"mesh independent from {meshes[0].elements} elements"
+        else:
+            verdict = "converged" if result.converged else f"not converged ({result.reason})"
+        lines.append(f"| {velocity:g} | {values} | {100 * spread:.2g} % | {_number(result.order, 3)} | "
+                     f"{_number(result.extrapolated)} | {gci} | {verdict} |")
     return "\n".join(lines)
+
+
+def mesh_spread(result: GridConvergence) -> float:
+    """(max - min) / |mean| of a ladder's values [-]."""
+    values = [v for v in result.values if v is not None]
+    mean = sum(values) / len(values)
+    return (max(values) - min(values)) / abs(mean) if mean else math.inf
 
 
 def disc_model_report(folder: str | Path, ring_radius_m: float = 0.0725) -> str:

@@ -62,3 +62,11 @@ def test_mesh_convergence_recovers_the_order_and_the_limit(result_folder):
     assert convergence[1.5].extrapolated == pytest.approx(4.0, rel=1e-6)
     assert "| 1.5 | 8: " in convergence_table(convergence, rows)
     assert disc_model_report(result_folder, RADIUS).count("## ") == 2
+
+
+def test_peaks_equal_within_the_noise_are_called_mesh_independent(result_folder):
+    rows = disc_model_rows(result_folder)
+    flat = [r.__class__(**{**r.__dict__, "peaks": {**r.peaks, "peak_axial_acc_com_g": 5.826 + 1e-4 * (r.elements % 3)}})
+            if r.elements else r for r in rows]
+    convergence = ring_mesh_convergence(flat, RADIUS)
+    assert "mesh independent from 8 elements" in convergence_table(convergence, flat)
