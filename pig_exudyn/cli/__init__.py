@@ -138,6 +138,7 @@ def resume_command(args: argparse.Namespace, out: Path) -> str:
     """The ``run`` command that continues an interrupted run: same study, overrides, executor; --resume."""
     words = ["pig-exudyn", "run", str(args.study), "--out", str(out), "--resume"]
     words += [w for item in args.overrides for w in ("--set", item)]
+    words += [w for name in getattr(args, "cases", []) for w in ("--case", name)]
     options = {"--solution": args.solution, "--no-report": args.no_report}
     words += [flag for flag, given in options.items() if given]
     values = {"--jobs": args.jobs if args.jobs != 1 else None,

@@ -7,8 +7,9 @@ physical bounds) and targets (modal frequencies, peaks of simulated passages).
 Method: ``scipy.optimize.least_squares`` (trust-region reflective, bounds) on the logarithms of
 the fitted parameters, residuals ``w_k (model_k - target_k) / target_k``. The Jacobian is taken by
 forward differences of ``relative_step`` in each log-parameter, the perturbed points evaluated in
-parallel, **one model evaluation per worker process** (spawned fresh, like the study runner), so no
-Exudyn state is shared between evaluations. A frequency evaluation is a static solve and a dense
+parallel on the study runner's executor (:mod:`pig_exudyn.workflows.executor`), **one model
+evaluation per fresh process**, so no Exudyn state is shared between evaluations and a crashed
+evaluation is an error of that point, not a broken pool. A frequency evaluation is a static solve and a dense
 eigen-solution (:func:`pig_exudyn.simulate.linearise.compute_modes`, no time integration); a peak target runs
 the case (:func:`pig_exudyn.simulate.run.run_case`) and costs a full time integration.
 
@@ -21,10 +22,8 @@ on the parameter-set search path, ``./parameters/`` by default
 """
 from __future__ import annotations
 
-import concurrent.futures as cf
 import logging
 import math
-import multiprocessing as mp
 import shutil
 import time
 from dataclasses import dataclass, field
@@ -42,6 +41,7 @@ from pig_exudyn.config.parameter_sets import package_folder, user_folder
 from pig_exudyn.config.specs import PigConfig
 from pig_exudyn.errors import ConfigError, SimulationError
 from pig_exudyn.results.files import refuse_existing_folder
+from pig_exudyn.workflows.executor import make_executor
 
 log = logging.getLogger("pig_exudyn")
 
@@ -130,35 +130,28 @@ def evaluate_point(config: PigConfig, values: dict[str, float], targets: tuple[T
 
 
 class Evaluator:
-    """Evaluates points, in fresh worker processes (``jobs >= 1``) or in this process (``jobs = 0``)."""
+    """Evaluates points on the executor: ``jobs`` fresh processes at a time, or in this process (``jobs = 0``)."""
 
     def __init__(self, spec: CalibrationSpec, jobs: int):
         self.spec = spec
         self.jobs = jobs
         self.count = 0
         self.history: list[dict[str, Any]] = []
-        self._pool = None
-        if jobs >= 1:
-            self._pool = cf.ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("spawn"),
-                                                max_tasks_per_child=1)
+        self._executor = make_executor("local", jobs) if jobs >= 1 else make_executor("inline")
 
     def close(self) -> None:
-        if self._pool is not None:
-            self._pool.shutdown(wait=True, cancel_futures=True)
+        self._executor.shutdown(cancel=True)
 
     def __call__(self, points: list[dict[str, float]]) -> list[np.ndarray]:
         """Model values (one array per point, in target order) of several parameter points."""
         base, targets = self.spec.config, self.spec.targets
-        if self._pool is None:
-            results = [evaluate_point(base, p, targets) for p in points]
-        else:
-            futures = [self._pool.submit(evaluate_point, base, p, targets) for p in points]
-            results = []
-            for future in futures:
-                try:
-                    results.append(future.result())
-                except Exception as exc:  # the worker process died
-                    results.append({"error": f"worker process failed: {type(exc).__name__}: {exc}"})
+        futures = [self._executor.submit(evaluate_point, base, p, targets) for p in points]
+        results = []
+        for future in futures:
+            try:
+                results.append(future.result())
+            except Exception as exc:  # the evaluation's process died, or an unexpected error in it
+                results.append({"error": f"{type(exc).__name__}: {exc}"})
         out = []
         for point, result in zip(points, results):
             self.count += 1
