@@ -46,11 +46,11 @@ parameters:
     ancf.thickness: {value: 8.2 mm, source: "assumption: radial side of the square rim section (see ancf.width)"}
   contact:
     tip_radius: {value: 3 mm, source: "assumption: rounded lip edge"}
-    law: {value: kelvin, source: "assumption: linear spring-damper penalty (its damping switches on at full strength at touch-down; hunt_crossley and impact ramp it in)"}
+    law: {value: impact, source: "measured (studies/step_convergence.yaml): the ADAMS IMPACT form with exponent 1 - the same linear penalty as kelvin, its damping ramped in by a cubic STEP over damping_depth - is continuous at touch-down, so its peaks converge with the step (at 3.5 m/s, fixed steps 1e-4 ... 3.1e-6 s: axial 4.85 / 4.95 / 5.04 / 5.159 / 5.158 / 5.165 g) and generalized-alpha and trapezoidal agree to 0.01 %; the kelvin law's damping jumps at touch-down (c x approach speed) and its 3.5 m/s pitch peak still moved 2.7 % between 1.25e-5 and 6.25e-6 s"}
     stiffness: {value: 1.0e5 N/m, source: "assumption: Hertz contact of a 3 mm polyurethane tip (E ~ 40 MPa) on steel, linearised at ~15 N"}
     exponent: {value: 1, source: "assumption: the linearised stiffness above (the kelvin law needs 1; Hertz would be 1.5, ADAMS View's default 2.2)"}
     damping: {value: 30 N*s/m, source: "assumption: about half critical damping of a 10 g block+rod on the contact stiffness"}
-    damping_depth: {value: 0.1 mm, source: "ADAMS View default d_max (penetration at which the IMPACT damping reaches c_max); used by the impact law only"}
+    damping_depth: {value: 0.1 mm, source: "ADAMS View default d_max (penetration at which the IMPACT damping reaches c_max); the preload penetration (~0.2 mm) is beyond it, so in steady sliding the damping is the full 30 N*s/m as with the kelvin law"}
     hc_alpha: {value: 0.9 s/m, source: "assumption: makes the Hunt-Crossley damping 1.5*alpha*k*d equal the 30 N*s/m above at the preload penetration d = 0.22 mm; by Lankarani-Nikravesh (1.5*alpha = 3(1 - e_r^2)/(4 v_impact), J. Mech. Des. 112 (1990) 369) a restitution e_r = 0.91 at 0.1 m/s; used by the hunt_crossley law only"}
     friction: {value: stribeck, source: "assumption: regularised Coulomb friction with a Stribeck transition from mu_static to mu_dynamic"}
     mu_static: {value: 0.3, source: "Sec. 4.1 (static friction coefficient)"}
@@ -72,14 +72,14 @@ parameters:
   solver:
     type: {value: generalized_alpha, source: "Exudyn implicit generalized-alpha (the paper used ADAMS WSTIFF/SI2, Sec. 4.2)"}
     spectral_radius: {value: 0.8, source: "assumption: mild numerical damping; 1.0 was unstable on this model"}
-    step: {value: 5e-5 s, source: "assumption: resolves the ~1 ms weld contact of a disc tip at 3.5 m/s"}
+    step: {value: 1.25e-5 s, source: "measured (studies/step_convergence.yaml, results/step_convergence): with the impact law every acceleration and pitch peak at 1.5, 2.5 and 3.5 m/s is within 2 % of its Richardson extrapolate at 1.25e-5 s (5e-5 s was 4 % low on the 3.5 m/s axial peak); under the weld_windows schedule this is the step across each weld passage"}
     end_time: {value: 1 s, source: "Sec. 4.2 (simulation time 1 s)"}
     output_step: {value: 0 s, source: "0 = every integration step (the weld spike is ~1 ms wide)"}
     newton_relative_tolerance: {value: 1e-6, source: "measured: peaks within 0.03 % of 1e-8 on the 1.5 m/s case, 8 % less wall time (1e-5 moved a pitch peak by 3.6 % in another case)"}
     newton_absolute_tolerance: {value: 1e-8, source: "measured together with the relative tolerance"}
     newton_contractivity: {value: 0.2, source: "measured: 0.2 instead of Exudyn's 0.5 halves the Newton iterations at 2.5 m/s (61207 -> 30021, wall 14.3 -> 7.9 s for 0.6 s), peaks within 0.01 %"}
     linear_solver: {value: sparse, source: "measured (benchmarks/solver_speed.py): Eigen sparse LU faster than dense on this model"}
-    schedule: {value: fixed, source: "solver.step throughout; weld_windows (fine step over each disc's weld passage, coarse_step between the passages, outer_step before and after) gives the same peaks within 0.05 % (acceleration) and 0.25 % (pitch angle) at 1.5-3.5 m/s for a fifth of the CPU time (tests/integration/test_step_schedule.py, benchmarks/speed.py); the shipped default is left to the convergence study"}
+    schedule: {value: weld_windows, source: "measured (studies/step_convergence.yaml; tests/integration/test_step_schedule.py; benchmarks/speed.py): the fine step over each disc's weld passage (plus window_margin), coarse_step between the passages, outer_step before the first and after the last gives the fixed fine step's peaks within 1 % at 1.5-3.5 m/s for a fraction of its CPU time; fixed = solver.step throughout"}
     coarse_step: {value: 2e-4 s, source: "measured (weld 0.2 m ahead, 1.5/2.5/3.5 m/s, 5 ms margin): peaks within 0.04 % of the fixed 5e-5 s; 5e-4 s moved the 1.5 m/s axial peak by -3 % (the front passage's ring-down, under-resolved, changes the state the rear disc meets the bead in)"}
     outer_step: {value: 1e-3 s, source: "measured (1 s paper cases, 1.5 and 3.5 m/s, vectorised contact): acceleration peaks within 0.02 % of the fixed 5e-5 s, pitch-angle peak within 0.25 %, CPU 1.8 instead of 3.5-4.2 s per simulated second with coarse_step throughout; 2e-3 s saved nothing more (more Newton iterations per step). The tail is sampled at 1 kHz (spectra there resolved to 500 Hz)"}
     window_margin: {value: 5 ms, source: "measured with coarse_step 2e-4 s: 2 ms let bead contact fall into coarse steps at 1.5 m/s (a passage slows the PIG and lasts longer than predicted: 10.8 instead of 8.1 ms for the rear disc) and moved peaks by 3 %; 5 ms and 10 ms within 0.04 %"}
