@@ -8,7 +8,8 @@ hash, created), the ``compare`` keys, the wall time and one entry per case::
         {"name": ..., "parameters": {...}, "solver": {...}, "status": "ok", "error": null,
          "wall_time_s": ..., "steps": ..., ...,              # SolverStatistics
          "peak_axial_acc_com_g": ..., ...,                   # CaseMetrics.peaks
-         "front_disc_weld_time_s": ..., ...},                # the other CaseMetrics fields
+         "front_disc_weld_time_s": ..., ...,                 # the other CaseMetrics fields
+         "front_disc_lift_off_s": ..., "event_peaks": {...}}, # written only when known
         ...]}
 
 :func:`read_study_summary` and :func:`write_study_summary` keep that format: the same keys in the
