@@ -150,23 +150,44 @@ def observed_order(steps: Sequence[float], differences: Sequence[float]) -> floa
     return float(np.polyfit(h, e, 1)[0])
 
 
-def _ladders(entries: Sequence[CaseSummary]) -> dict[str, list[CaseSummary]]:
-    """Cases that differ only in solver.step (>= 3 distinct steps), coarse to fine, keyed by the rest."""
+def _ladders(entries: Sequence[CaseSummary],
+             configs: Mapping[str, Mapping] | None = None) -> dict[str, list[CaseSummary]]:
+    """Cases that differ only in solver.step (>= 3 distinct steps), coarse to fine, keyed by the rest.
+
+    "The rest" is the case's whole resolved configuration where its config.json is given
+    (``configs``), else its summary parameters and solver record.
+    """
     groups: dict[str, list[CaseSummary]] = {}
     for entry in entries:
-        rest = {k: v for k, v in (entry.parameters or {}).items() if k not in ("solver.step", "solver.end_time")}
-        rest.update({f"solver.{k}": v for k, v in (entry.solver or {}).items()
-                     if k not in ("step", "end_time", "output_step")})
+        record = (configs or {}).get(entry.name)
+        if record:
+            rest = {k: (v.get("value") if isinstance(v, Mapping) else v) for k, v in record.items()
+                    if k not in ("solver.step", "solver.end_time")}
+        else:
+            rest = {k: v for k, v in (entry.parameters or {}).items() if k not in ("solver.step", "solver.end_time")}
+            rest.update({f"solver.{k}": v for k, v in (entry.solver or {}).items()
+                         if k not in ("step", "end_time", "output_step")})
         groups.setdefault(json.dumps(rest, sort_keys=True, default=str), []).append(entry)
     ladders = {}
     for members in groups.values():
         if len({_step_of(m) for m in members}) >= 3:
-            label = ", ".join(f"solver.{k}={v}" for k, v in (members[0].solver or {}).items()
-                              if k in ("type", "spectral_radius"))
-            label = label or members[0].name
+            label = _ladder_label(members, groups)
             ladders[label if label not in ladders else f"{label} ({members[0].name})"] = \
                 sorted(members, key=_step_of, reverse=True)
     return ladders
+
+
+def _ladder_label(members: Sequence[CaseSummary], groups: Mapping[str, list[CaseSummary]]) -> str:
+    """What sets a ladder apart: the summary parameters in which its cases differ from other cases."""
+    first = members[0].parameters or {}
+    others = [m.parameters or {} for group in groups.values() for m in group if m not in members]
+    varied = [k for k in first if k not in ("solver.step", "solver.end_time")
+              and any(o.get(k) != first[k] for o in others)]
+    label = ", ".join(f"{k}={first[k]}" for k in varied)
+    if not label:
+        label = ", ".join(f"solver.{k}={v}" for k, v in (members[0].solver or {}).items()
+                          if k in ("type", "spectral_radius"))
+    return label or members[0].name
 
 
 def _ladder_orders(label: str, ladder: list[CaseSummary],
@@ -222,7 +243,7 @@ def compare_cases(entries: Sequence[CaseSummary], keys: Sequence[str],
     ref_freq = {q: _peak_frequency(series[ref.name], QUANTITY_BY_KEY[q].column)
                 for q in COMPARE_QUANTITIES} if ref.name in series else {}
     rows = [_compare_row(e, ref, keys, series, ref_freq, configs or {}) for e in entries]
-    ladders = _ladders(ok)
+    ladders = _ladders(ok, configs)
     orders = [o for label, ladder in ladders.items() for o in _ladder_orders(label, ladder, series)]
     verdicts = tuple(ladder_convergence(label, ladder, tolerance) for label, ladder in ladders.items())
     recommended = _recommended_case(verdicts, {r.name: r for r in rows})

@@ -14,10 +14,16 @@ non-uniform refinement) this module estimates
   (accepted within ``asymptotic_tolerance``). With three steps the usual ``GCI32 / (r^p GCI21)`` is 1
   by construction, so the check needs a fourth step.
 
+When the two finest steps agree within :data:`NOISE_FLOOR`, the number has converged below what a
+step change can show: no order is observable (the differences are scatter), the finest value is the
+reference and each step's error is its difference from it. Contact peaks behave so: once the step
+resolves the contact they stop moving, rather than following a clean power law.
+
 The verdict is "converged to X % at h = ..." for the coarsest step whose estimated error
-``|f(h) - f_ext| / |f_ext|`` is within the tolerance, or "not converged: refine" when the order is not
-observable (oscillating or stalled values), outside a plausible range, or the asymptotic check fails.
-The recommendation is a step that was run, never the extrapolate.
+``|f(h) - f_ext| / |f_ext|`` is within the tolerance (it and every finer step), or "not converged:
+refine" when the finest difference is above the noise floor and the order is not observable
+(oscillating or diverging values), outside a plausible range, or the asymptotic check fails. The
+recommendation is a step that was run, never the extrapolate.
 """
 from __future__ import annotations
 
@@ -28,7 +34,11 @@ from typing import Sequence
 SAFETY_FACTOR = 1.25            #: Roache's Fs for studies of three or more steps
 ORDER_RANGE = (0.3, 6.0)        #: observed orders outside this are not trusted (Celik et al. 2008)
 ASYMPTOTIC_TOLERANCE = 0.25     #: |GCI32 / (r21^p GCI21) - 1| accepted as asymptotic range
-RELATIVE_ROUND_OFF = 1e-9       #: differences below this (relative) count as converged to round-off
+#: [-] relative scatter of a converged peak that no step change removes: Newton's relative tolerance
+#: (1e-6), the interpolation onto the output grid and the timing of the contact events against the
+#: steps; measured at the converged step as the generalized-alpha / trapezoidal spread (<= 0.06 %) and
+#: the scatter of the two finest steps (<= 0.05 %) in results/step_convergence
+NOISE_FLOOR = 1e-3
 
 
 @dataclass(frozen=True)
@@ -60,7 +70,8 @@ class GridConvergence:
 
 
 def grid_convergence(steps: Sequence[float], values: Sequence[float], *, tolerance: float = 0.02,
-                     asymptotic_tolerance: float = ASYMPTOTIC_TOLERANCE) -> GridConvergence:
+                     asymptotic_tolerance: float = ASYMPTOTIC_TOLERANCE,
+                     noise_floor: float = NOISE_FLOOR) -> GridConvergence:
     """Richardson extrapolation and GCI of ``values`` over ``steps`` (at least three distinct steps).
 
     Parameters
@@ -73,6 +84,8 @@ def grid_convergence(steps: Sequence[float], values: Sequence[float], *, toleran
         Accepted relative error [-] of a recommended step against the extrapolate.
     asymptotic_tolerance : float
         Accepted deviation of the asymptotic-range ratio from 1 [-].
+    noise_floor : float
+        Relative difference of the two finest steps below which the number counts as converged [-].
     """
     pairs = sorted(zip(map(float, steps), map(float, values)))
     if len(pairs) < 3 or len({h for h, _ in pairs}) < 3:
@@ -81,10 +94,10 @@ def grid_convergence(steps: Sequence[float], values: Sequence[float], *, toleran
     (h1, f1), (h2, f2), (h3, f3) = pairs[:3]
     scale = max(abs(f1), abs(f2), abs(f3), 1e-300)
     e21, e32 = f2 - f1, f3 - f2
-    if abs(e21) <= RELATIVE_ROUND_OFF * scale and abs(e32) <= RELATIVE_ROUND_OFF * scale:
-        return _result(hs, fs, None, f1, 0.0, 0.0, 1.0, tolerance, "steps agree to round-off")
-    if abs(e21) <= RELATIVE_ROUND_OFF * scale:
-        return _result(hs, fs, None, None, None, None, None, tolerance, "finest two steps agree but the third differs")
+    if abs(e21) <= noise_floor * scale:
+        return _result(hs, fs, None, f1, None, None, None, tolerance,
+                       f"the finest two steps agree within the {100 * noise_floor:g} % noise floor "
+                       "(no order observable; errors against the finest step)")
     if e32 / e21 > 0 and abs(e21) >= abs(e32):
         return _result(hs, fs, None, None, None, None, None, tolerance,
                        f"diverging: the finest difference {abs(e21 / f1):.2%} is not smaller than the next {abs(e32 / f2):.2%}")

@@ -22,7 +22,7 @@ import time
 import traceback
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any, Mapping, Sequence
 
 from pig_exudyn.analysis.metrics import case_metrics
 from pig_exudyn.config.specs import PigConfig
@@ -74,10 +74,15 @@ def config_record(config: PigConfig, sources: dict[str, str], overrides: dict[st
     return record
 
 
-def case_entry(name: str, config: PigConfig) -> CaseSummary:
-    """The summary entry of a case before it ran: its summarised parameters and solver settings."""
+def case_entry(name: str, config: PigConfig, overrides: Mapping[str, Any] | None = None) -> CaseSummary:
+    """The summary entry of a case before it ran: its summarised parameters and solver settings.
+
+    The parameters are :data:`SUMMARY_PARAMETERS` plus every key the study or the command line set
+    (``overrides``), so a varied key - a contact law, a schedule - is always listed.
+    """
     flat = config.flat()
-    return CaseSummary(name, parameters={k: flat[k] for k in SUMMARY_PARAMETERS}, solver=asdict(config.solver))
+    listed = SUMMARY_PARAMETERS + tuple(k for k in (overrides or {}) if k in flat and k not in SUMMARY_PARAMETERS)
+    return CaseSummary(name, parameters={k: flat[k] for k in listed}, solver=asdict(config.solver))
 
 
 # ---------------------------------------------------------------- one case (in its own process)
@@ -95,7 +100,7 @@ def run_case_to_folder(name: str, config: PigConfig, sources: dict[str, str], ov
     out = Path(folder)
     out.mkdir(parents=True, exist_ok=True)
     write_json_atomic(out / CONFIG_FILE, config_record(config, sources, overrides))
-    entry = case_entry(name, config)
+    entry = case_entry(name, config, overrides)
     try:
         solution = str(out / SOLUTION_FILE) if config.output.solution_file else None
         result = run_case(config, name=name, progress=progress, solution_path=solution)
@@ -304,7 +309,7 @@ def _entry_of(future: cf.Future, case: StudyCase) -> CaseSummary:
         error = str(exc)
     except Exception as exc:  # e.g. a Dask worker lost with the case
         error = f"worker process failed: {type(exc).__name__}: {exc}"
-    return replace(case_entry(case.name, case.config), status="failed", error=error)
+    return replace(case_entry(case.name, case.config, case.overrides), status="failed", error=error)
 
 
 class _Progress:

@@ -5,7 +5,7 @@ import math
 
 import pytest
 
-from pig_exudyn.analysis.convergence import SAFETY_FACTOR, grid_convergence
+from pig_exudyn.analysis.convergence import NOISE_FLOOR, SAFETY_FACTOR, grid_convergence
 
 
 def ladder(order: float, f0: float = 10.0, c: float = 400.0, steps=(1e-4, 5e-5, 2.5e-5, 1.25e-5)):
@@ -16,7 +16,7 @@ def ladder(order: float, f0: float = 10.0, c: float = 400.0, steps=(1e-4, 5e-5, 
 def test_exact_power_law_gives_its_order_and_limit(order):
     c = 1e3 if order == 1.0 else 1e7
     steps, values = ladder(order, c=c)
-    result = grid_convergence(steps, values)
+    result = grid_convergence(steps, values, noise_floor=0.0)
     assert result.order == pytest.approx(order, rel=1e-8)
     assert result.extrapolated == pytest.approx(10.0, rel=1e-10)
     assert result.asymptotic_ratio == pytest.approx(1.0, rel=1e-6)
@@ -24,7 +24,7 @@ def test_exact_power_law_gives_its_order_and_limit(order):
 
 def test_gci_is_roache_formula():
     steps, values = ladder(2.0, c=1e7)
-    result = grid_convergence(steps, values)
+    result = grid_convergence(steps, values, noise_floor=0.0)
     f1, f2 = values[-1], values[-2]  # finest two
     expected = SAFETY_FACTOR * abs((f2 - f1) / f1) / (2.0**2 - 1.0)
     assert result.gci_fine == pytest.approx(expected, rel=1e-10)
@@ -82,7 +82,25 @@ def test_outside_the_asymptotic_range_is_not_converged():
     # first two steps follow order 2, the third breaks the pattern
     steps = [1.25e-5, 2.5e-5, 5e-5, 1e-4]
     values = [10.0 + 1e7 * h**2 for h in steps[:3]] + [10.0 + 1e7 * (5e-5) ** 2 * 1.1]  # coarsest step off the law
-    result = grid_convergence(steps, values)
+    result = grid_convergence(steps, values, noise_floor=0.0)
     assert not result.converged
     assert math.isfinite(result.asymptotic_ratio) and abs(result.asymptotic_ratio - 1.0) > 0.25
     assert "asymptotic" in result.reason
+
+
+def test_a_contact_peak_that_stops_moving_is_converged_at_the_noise_floor():
+    # results/step_convergence, impact law, 3.5 m/s, axial CoM peak [g] at 6.25e-6 ... 5e-5 s:
+    # resolved from 1.25e-5 s on (0.02 % apart), 4 % low at 5e-5 s - no clean power law
+    steps = [6.25e-6, 1.25e-5, 2.5e-5, 5e-5]
+    values = [5.1575, 5.1586, 5.0378, 4.9540]
+    result = grid_convergence(steps, values, tolerance=0.02)
+    assert result.order is None and "noise floor" in result.reason
+    assert result.recommended_step == 1.25e-5  # not the finest step: the next one agrees within the floor
+    assert result.verdict == "converged to 0.021 % at h = 1.25e-05 s"
+
+
+def test_the_kelvin_ladder_above_the_floor_is_not_converged():
+    # results/step_convergence, kelvin law, 3.5 m/s, pitch CoM peak [deg/s^2]: 2.7 % between the finest two
+    result = grid_convergence([6.25e-6, 1.25e-5, 2.5e-5, 5e-5], [30719.0, 29912.0, 27484.0, 27224.0])
+    assert NOISE_FLOOR < abs(30719.0 - 29912.0) / 30719.0
+    assert not result.converged
