@@ -142,7 +142,8 @@ def event_peaks(series: TimeSeries, windows: dict[str, tuple], filter_name: str 
 def disc_lift_off(series: TimeSeries, disc: str) -> dict[str, float | int | None]:
     """First lift-off [s], longest lift-off [s] and number of tips that lifted off, of one disc's tips.
 
-    Empty without tip columns (a ring disc, or a series from before them).
+    A ring disc's columns are its sectors (:mod:`pig_exudyn.results.timeseries`), so
+    its numbers count sectors off the wall. Empty without tip columns (a series from before them).
     """
     columns = tip_columns(series.columns, disc)
     if not columns:

@@ -96,6 +96,18 @@ matrix), strain energy ``int 1/2 EA (eps - eps_ref)^2 + 1/2 EI |kappa - kappa_re
 Exudyn's Gauss rules (5 points axial, 3 bending), gravity, the suspension's potential, and the
 dissipation of the internal damping and of the suspension's dampers. The contact terms come from
 the contact law (:func:`ring_contact_series`).
+
+Sectors
+-------
+The time series has one normal force per rod tip of a segment disc; a ring disc gives one per
+sector instead, n = ``disc.segments`` of them, so that the tips' columns and lift-off metrics read
+the same for both models. Sector i is the arc of angular width 2 pi / n centred on the angle of
+tip i, ``2 pi i / n`` from +z towards +y. Point k (at ``2 pi k / M``) stands for the arc of one
+point spacing about it and counts towards each sector with the share of that arc lying in the
+sector (:func:`sector_weights`): with M a multiple of n, as in every shipped mesh, a point on a
+sector boundary counts half to each side and every other point wholly to its own. A sector's
+normal force is the weighted sum over its points, so the sectors sum to the disc's normal force,
+and it is zero - the sector is off the wall - when none of its points touches.
 """
 from __future__ import annotations
 
@@ -758,6 +770,7 @@ class AncfRing:
     item: int                    #: the ObjectGenericODE2 over (body node, ring nodes): suspension, contact, gravity
     element: RingElement
     gravity_load: np.ndarray     #: (6N,) consistent gravity load on the ring nodes [N]
+    sectors: int                 #: n = ``disc.segments``: the sectors of the per-sector outputs (module docstring)
     sensors: dict[str, int] = field(default_factory=dict)
 
     @property
@@ -790,7 +803,7 @@ def add_ancf_disc(mbs: exu.MainSystem, cfg: PigConfig, body: int, disc: str, x_p
         name=f"{disc}_ring_suspension_contact", nodeNumbers=[body_node] + nodes, massMatrix=mass,
         forceVector=[0.0] * 6 + list(gravity_load), forceUserFunction=element.exudyn_force,
         jacobianUserFunction=element.exudyn_jacobian, visualization=eii.VObjectGenericODE2(show=False)))
-    return AncfRing(disc, mesh, section, suspension, nodes, elements, item, element, gravity_load)
+    return AncfRing(disc, mesh, section, suspension, nodes, elements, item, element, gravity_load, cfg.disc.segments)
 
 
 def add_ring_cables(mbs: exu.MainSystem, mesh: RingMesh, section: RingSection, name: str,
@@ -870,14 +883,33 @@ def ring_support_stiffness(ring: AncfRing) -> float:
 # ---------------------------------------------------------------- time series
 
 
+def sector_weights(n_points: int, sectors: int) -> np.ndarray:
+    """Share of each of M equally spaced points in each of n sectors, shape (n, M) [-]; columns sum to 1.
+
+    Point k sits at the angle ``2 pi k / M`` and stands for the arc of one point spacing about it;
+    sector i is the arc of width ``2 pi / n`` centred on ``2 pi i / n`` (tip i of the segment disc).
+    The share is the part of the point's arc inside the sector (module docstring, Sectors).
+    """
+    point = np.arange(n_points, dtype=float)[None, :]  # angles in units of the point spacing
+    width = n_points / sectors
+    centre = width * np.arange(sectors, dtype=float)[:, None]
+    weights = np.zeros((sectors, n_points))
+    for wrap in (-n_points, 0.0, n_points):  # the sectors' arcs round the circle
+        low = np.maximum(point - 0.5, centre - 0.5 * width + wrap)
+        high = np.minimum(point + 0.5, centre + 0.5 * width + wrap)
+        weights += np.clip(high - low, 0.0, None)
+    return weights
+
+
 @dataclass(frozen=True)
 class RingContactSeries:
-    """Per-sample contact of one ring, summed over its points."""
+    """Per-sample contact of one ring, summed over its points (and per sector)."""
 
-    normal_force: np.ndarray       #: [N]
-    weld_normal_force: np.ndarray  #: [N]
-    potential_energy: np.ndarray   #: [J]
-    dissipation_power: np.ndarray  #: [W]
+    normal_force: np.ndarray         #: (S,) [N]
+    weld_normal_force: np.ndarray    #: (S,) [N]
+    potential_energy: np.ndarray     #: (S,) [J]
+    dissipation_power: np.ndarray    #: (S,) [W]
+    sector_normal_force: np.ndarray  #: (S, n) [N] normal force of each sector (:func:`sector_weights`)
 
 
 @dataclass(frozen=True)
@@ -897,12 +929,13 @@ def ring_history(mbs: exu.MainSystem, ring: AncfRing) -> tuple[np.ndarray, np.nd
 
 
 def ring_contact_series(mbs: exu.MainSystem, ring: AncfRing) -> RingContactSeries:
-    """The contact law on every point of every stored sample, summed per sample."""
+    """The contact law on every point of every stored sample, summed per sample and per sector."""
     q, q_t = ring_history(mbs, ring)
     *_, nodes, nodes_t = ring.element.split(q, q_t)
     state = evaluate_points(ring.contact_law, ring.mesh.points(nodes), ring.mesh.points(nodes_t))
+    sectors = state.normal_force @ sector_weights(ring.mesh.n_points, ring.sectors).T
     return RingContactSeries(state.normal_force.sum(axis=-1), state.weld_normal_force.sum(axis=-1),
-                             state.potential_energy.sum(axis=-1), state.dissipation_power.sum(axis=-1))
+                             state.potential_energy.sum(axis=-1), state.dissipation_power.sum(axis=-1), sectors)
 
 
 def ring_energy_series(mbs: exu.MainSystem, ring: AncfRing) -> RingEnergySeries:

@@ -52,7 +52,8 @@ class CaseMetrics:
     max_axial_velocity_m_s: float | None = None          #: [m/s]
     steady_normal_force_front_disc_n: float | None = None  #: [N] of the preloaded steady state
     steady_normal_force_rear_disc_n: float | None = None   #: [N]
-    # -- written only when known (summaries from before these fields read them as None)
+    # -- written only when known (summaries from before these fields read them as None); for a ring disc
+    #    (disc.model: ancf_ring) "tip" reads "sector of the rim" (its tip_normal_force columns are per sector)
     front_disc_lift_off_s: float | None = None           #: [s] first time a front-disc tip left the wall
     front_disc_lift_off_duration_s: float | None = None  #: [s] longest single lift-off of a front-disc tip
     front_disc_lift_off_tips: int | None = None          #: [-] front-disc tips that left the wall at all

@@ -1,7 +1,8 @@
 """The solved time series of one case: fixed columns, SI units, uniform sampling, CSV round trip.
 
 The columns are :data:`COLUMNS` (in file order), then one normal force per rod tip,
-:func:`tip_column` (``tip_normal_force_front_0_n`` ...), for the segment discs. Files written before
+:func:`tip_column` (``tip_normal_force_front_0_n`` ...): of a segment disc its tips, of a ring disc
+(``disc.model: ancf_ring``) the sectors of its rim, as many as the segment disc has tips. Files written before
 ``pitch_angle_rad``, ``vertical_displacement_m`` and the tip columns existed read as they are,
 without them.
 """

@@ -204,19 +204,21 @@ def tip_force_columns(system: PigSystem) -> dict[str, np.ndarray]:
     """Normal force of every rod tip [N] (wall and bead together), columns ``tip_normal_force_<disc>_<i>_n``.
 
     Segment ``i`` of a disc sits at the angle ``2 pi i / n`` from the top (+z), turning towards +y.
-    A ring disc (``disc.model: ancf_ring``) has no rod tips and no columns here.
+    A ring disc (``disc.model: ancf_ring``) gives the same n columns, column ``i`` the normal force of
+    its sector about that angle, summed over the sector's contact points
+    (:func:`pig_exudyn.model.ancf_disc.sector_weights`); its sectors sum to the disc's normal force.
+    Columns come front disc first, each disc's in tip order.
     """
-    if not system.segments:
-        return {}
-    mbs = system.mbs
-    positions = read_sensor_values(mbs, system.tip_sensors["tip_position"])
-    velocities = read_sensor_values(mbs, system.tip_sensors["tip_velocity"])
-    columns, index = {}, {"front": 0, "rear": 0}
-    for k, seg in enumerate(system.segments):
-        state = evaluate_tips(seg.contact_law, positions[k], velocities[k])
-        columns[tip_column(seg.disc, index[seg.disc])] = state.normal_force
-        index[seg.disc] += 1
-    return columns
+    forces = {disc: [] for disc in ("front", "rear")}
+    if system.segments:
+        mbs = system.mbs
+        positions = read_sensor_values(mbs, system.tip_sensors["tip_position"])
+        velocities = read_sensor_values(mbs, system.tip_sensors["tip_velocity"])
+        for k, seg in enumerate(system.segments):
+            forces[seg.disc].append(evaluate_tips(seg.contact_law, positions[k], velocities[k]).normal_force)
+    for ring in system.rings:
+        forces[ring.disc] += list(ring_contact_series(system.mbs, ring).sector_normal_force.T)
+    return {tip_column(disc, i): force for disc, disc_forces in forces.items() for i, force in enumerate(disc_forces)}
 
 
 def output_step(cfg) -> float:

@@ -23,7 +23,8 @@ import pytest
 
 from pig_exudyn.model.ancf_disc import (RingMesh, RingSection, add_ring_cables, hermite, in_plane_frequency,
                                         in_plane_frequency_inextensible, internal_dissipation_power, kinetic_energy,
-                                        out_of_plane_frequency, strain_energy, uniform_pressure_deflection)
+                                        out_of_plane_frequency, sector_weights, strain_energy,
+                                        uniform_pressure_deflection)
 
 E, WIDTH, THICKNESS, RADIUS, DENSITY = 40e6, 0.02, 0.01, 0.07, 1200.0  # Pa, m, m, m, kg/m^3
 SECTION = RingSection(E * WIDTH * THICKNESS, E * WIDTH * THICKNESS**3 / 12.0, DENSITY * WIDTH * THICKNESS, 0.0, 0.0)
@@ -203,6 +204,20 @@ def test_free_vibration_conserves_the_rings_energy_terms():
 # ----------------------------------------------------------------- the ring disc in the PIG model
 
 
+def test_sector_weights_split_the_points_by_their_arcs():
+    """Each point counts with the share of its arc inside each sector: boundary points half to each side."""
+    weights = sector_weights(64, 8)
+    np.testing.assert_array_equal(weights.sum(axis=0), 1.0)
+    np.testing.assert_array_equal(weights.sum(axis=1), 8.0)
+    top = weights[0]
+    assert list(np.flatnonzero(top == 1.0)) == [0, 1, 2, 3, 61, 62, 63] and list(np.flatnonzero(top == 0.5)) == [4, 60]
+    np.testing.assert_array_equal(weights[2], np.roll(top, 16))  # sector i is sector 0 turned by 2 pi i / n
+    uneven = sector_weights(30, 8)  # 3.75 points per sector
+    np.testing.assert_allclose(uneven.sum(axis=0), 1.0, rtol=1e-14)
+    np.testing.assert_allclose(uneven.sum(axis=1), 3.75, rtol=1e-14)
+    np.testing.assert_allclose(uneven[0], uneven[0][(-np.arange(30)) % 30])  # symmetric about the top
+
+
 @pytest.fixture(scope="module")
 def ring_config(paper_config):
     return paper_config.replace(**{"disc.model": "ancf_ring"})
@@ -273,6 +288,7 @@ def test_ring_disc_in_steady_sliding_gives_the_segment_discs_drag(paper_set, cas
 
 def test_ring_disc_case_runs_through_the_front_weld_with_a_closed_energy_balance(ring_config):
     from pig_exudyn.analysis.metrics import case_metrics
+    from pig_exudyn.results.timeseries import tip_column, tip_columns
     from pig_exudyn.simulate.run import run_case
 
     result = run_case(ring_config.replace(**{"solver.end_time": 0.32}), name="ring")
@@ -282,7 +298,21 @@ def test_ring_disc_case_runs_through_the_front_weld_with_a_closed_energy_balance
     assert np.max(np.abs(balance - balance[0])) / flow < 1e-3  # measured 6.3e-5
     assert s["weld_force_front_disc_n"].max() > 100.0 and s["weld_force_rear_disc_n"].max() == 0.0
     assert s["normal_force_front_disc_n"][0] == pytest.approx(result.steady.normal_force_front_n, rel=1e-6)
-    assert case_metrics(result).energy_balance_residual < 1e-3
+    metrics = case_metrics(result)
+    assert metrics.energy_balance_residual < 1e-3
+    # one normal force per sector, as the segment disc has one per tip; the sectors sum to the disc's
+    for disc in ("front", "rear"):
+        columns = tip_columns(s, disc)
+        assert columns == [tip_column(disc, i) for i in range(ring_config.disc.segments)]
+        sectors = np.sum([s[c] for c in columns], axis=0)
+        np.testing.assert_allclose(sectors, s[f"normal_force_{disc}_disc_n"], rtol=1e-12, atol=1e-9)
+        first, longest, lifted = metrics.lift_off(disc)  # the lift-off metrics read the sectors unchanged
+        assert lifted is not None and 0 <= lifted <= ring_config.disc.segments
+    # sector i about the angle of tip i: in steady sliding the body's weight rests on the bottom sector, and
+    # sectors mirrored in the vertical plane (i and n - i) carry the same
+    steady = np.array([s[c][0] for c in tip_columns(s, "front")])
+    assert int(np.argmax(steady)) == 4 and int(np.argmin(steady)) == 0
+    np.testing.assert_allclose(steady[1:], steady[:0:-1], rtol=1e-6)
 
 
 def test_ring_modes_are_classified_with_their_nodal_diameters(ring_config):
