@@ -3,7 +3,9 @@
 Visualization only; nothing here changes a result. :func:`add_graphics` gives the bodies of a
 built system (:func:`pig_exudyn.model.builder.build_pig_system`) their shapes and draws the pipe
 with its weld bead (:func:`pipe_graphics`, the near half transparent), optionally with the tips'
-elastic contact forces as arrows; :func:`configure_visualization` sets up the side view used by the
+elastic contact forces as arrows (a ring disc's: one per sector, summed over its points, at the
+sector's middle point); a ring disc's cables are drawn by Exudyn itself as a tube of the rim's
+thickness, coloured like the rods; :func:`configure_visualization` sets up the side view used by the
 solution viewer, the mode viewer and the Exudyn frame renderer.
 """
 from __future__ import annotations
@@ -15,6 +17,7 @@ import numpy as np
 from pig_exudyn.config.specs import PigConfig
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.geometry import WeldBead
+from pig_exudyn.model.ancf_disc import evaluate_points, sector_weights
 
 # Colours (RGBA) of the drawn PIG
 PIPE_COLOR = [0.7, 0.72, 0.75, 1.0]
@@ -96,6 +99,9 @@ def add_graphics(system, pipe_range: tuple[float, float], *, show_contact_forces
             # sphere primitives were drawn only in part under Mesa/Xvfb
             gr.Cylinder(pAxis=[0.0, half, -0.75 * d.rod_thickness], vAxis=[0.0, 0.0, 1.5 * d.rod_thickness],
                         radius=cfg.contact.tip_radius, color=TIP_COLOR, nTiles=16)])
+    for ring in system.rings:
+        for element in ring.elements:
+            mbs.SetObjectParameter(element, "Vcolor", ROD_COLOR)
 
 
 def pipe_graphics(cfg: PigConfig, pipe_range: tuple[float, float]) -> list[dict]:
@@ -137,17 +143,37 @@ def contact_force_graphics(system, scale: float):
     visual = exu.ConfigurationType.Visualization
     tip = [0.0, 0.5 * system.config.disc.rod_length, 0.0]
 
+    def arrow(position, force):
+        if np.linalg.norm(force) * scale > 1e-4:
+            return [gr.Arrow(pAxis=list(position), vAxis=list(force * scale), radius=0.0008, color=FORCE_COLOR)]
+        return []
+
     def draw(mbs, item_number):
         arrows = []
         for seg in system.segments:
             p = mbs.GetObjectOutputBody(seg.rod, exu.OutputVariableType.Position, localPosition=tip,
                                         configuration=visual)
-            force = np.asarray(seg.contact_law.evaluate(p[0], p[1], p[2], 0.0, 0.0, 0.0).force)
-            if np.linalg.norm(force) * scale > 1e-4:
-                arrows.append(gr.Arrow(pAxis=list(p), vAxis=list(force * scale), radius=0.0008, color=FORCE_COLOR))
+            arrows += arrow(p, np.asarray(seg.contact_law.evaluate(p[0], p[1], p[2], 0.0, 0.0, 0.0).force))
+        for ring in system.rings:
+            points = ring_points_now(mbs, ring)
+            forces = sector_weights(ring.mesh.n_points, ring.sectors) @ evaluate_points(
+                ring.contact_law, points, np.zeros_like(points)).force
+            middle = np.rint(np.arange(ring.sectors) * ring.mesh.n_points / ring.sectors).astype(int)
+            for k, force in zip(middle, forces):
+                arrows += arrow(points[k], force)
         return arrows
 
     return draw
+
+
+def ring_points_now(mbs, ring) -> np.ndarray:
+    """Contact point centres (M, 3) [m] of a ring disc at the visualization state."""
+    import exudyn as exu
+
+    visual = exu.ConfigurationType.Visualization
+    nodes = ring.mesh.reference + np.array([mbs.GetNodeOutput(node, exu.OutputVariableType.Coordinates,
+                                                               configuration=visual) for node in ring.nodes])
+    return ring.mesh.points(nodes)
 
 
 def body_marker(system) -> int:

@@ -2,10 +2,12 @@
 
 Pure geometry of frames, shared by the weld-passage and the mode animations: the time window of a
 disc's weld passage and the frame times; the tracked points (body outline, hub plates, blocks/
-hinges, rod tips) of a :class:`pig_exudyn.viz.replay.ReplayCase`, their global positions for any
-coordinates (read through Exudyn's visualization state), their split into a :class:`FrameGeometry`,
-and the exaggeration of radial deviations from the steady sliding state; and the coordinates of one
-cycle ``q0 + A sin(2 pi k / K) phi`` of a mode shape, normalised by the drawn points.
+hinges, rod tips; for a ring disc its contact points along the rim and their virtual hinges) of a
+:class:`pig_exudyn.viz.replay.ReplayCase`, their global positions for any coordinates (read
+through Exudyn's visualization state, the rim from the ring nodes' coordinates), their split into a
+:class:`FrameGeometry`, and the exaggeration of radial deviations from the steady sliding state;
+and the coordinates of one cycle ``q0 + A sin(2 pi k / K) phi`` of a mode shape, normalised by the
+drawn points. A PIG may carry a disc of either model in either place (``disc.<front|rear>.model``).
 """
 from __future__ import annotations
 
@@ -17,6 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from pig_exudyn.errors import SimulationError
+from pig_exudyn.model.ancf_disc import AncfRing
 from pig_exudyn.simulate.mode_shapes import ModeShapes
 from pig_exudyn.viz.replay import ReplayCase
 
@@ -78,7 +81,11 @@ def frame_times(t_start: float, t_end: float, fps: float, slowmo: float) -> np.n
 
 @dataclass(frozen=True)
 class FrameGeometry:
-    """Global positions [m] (x, y, z) of the drawn points at one time, true scale."""
+    """Global positions [m] (x, y, z) of the drawn points at one time, true scale.
+
+    The segments are those of ``PigSystem.segments`` (both segment discs), the rims those of
+    ``PigSystem.rings`` (the ring discs), in their order.
+    """
 
     time: float                #: [s]
     body_outline: np.ndarray   #: (5, 3) closed side-view outline of the body (x-z plane)
@@ -86,13 +93,17 @@ class FrameGeometry:
     hinges: np.ndarray         #: (n_segments, 3) block/hinge points
     tips: np.ndarray           #: (n_segments, 3) tip sphere centres
     body_x: float              #: [m] axial position of the geometric centre
+    rims: tuple[np.ndarray, ...] = ()        #: per ring disc (M, 3): its contact point centres, point k at 2 pi k / M
+    rim_hinges: tuple[np.ndarray, ...] = ()  #: per ring disc (M, 3): the points' virtual hinges (:func:`rim_hinges`)
 
 
 def tracked_points(case: ReplayCase) -> tuple[list[tuple[int, list[float]]], int]:
-    """(body index, local position [m]) of every drawn point; and the number of body points.
+    """(body index, local position [m]) of every drawn body point; and the number of points of the PIG body.
 
     Order: the body outline (5 points, closed), the front and rear hub plates (bottom, top), the
     geometric centre of the body; then every segment's block (hinge), then every segment's rod tip.
+    The drawn points of the ring discs follow these (:func:`point_positions`); they are not points
+    of rigid bodies.
     """
     cfg = case.config
     b, d = cfg.body, cfg.disc
@@ -110,8 +121,58 @@ def tracked_points(case: ReplayCase) -> tuple[list[tuple[int, list[float]]], int
     return points, len(body_pts)
 
 
+def n_drawn_points(case: ReplayCase) -> int:
+    """Number of rows of :func:`point_positions`: the body points, then two per rim point of every ring disc."""
+    return len(tracked_points(case)[0]) + sum(2 * ring.mesh.n_points for ring in case.system.rings)
+
+
+def rim_section_points(n_points: int) -> list[int]:
+    """Indices of a rim's points in the side view's section plane y = 0: the top one (0) and the bottom one."""
+    return sorted({0, int(round(0.5 * n_points)) % n_points})
+
+
+def rim_points(case: ReplayCase, ring: AncfRing, q: np.ndarray) -> np.ndarray:
+    """Global contact point centres (M, 3) [m] along the rim of ``ring`` for ODE2 coordinates ``q``.
+
+    The ring nodes' positions and slopes (reference plus their coordinates in ``q``) through the
+    cable's Hermite shape functions (:meth:`pig_exudyn.model.ancf_disc.RingMesh.points`): the
+    points its contact law acts on, exactly.
+    """
+    mbs = case.system.mbs
+    first = np.array([mbs.GetNodeODE2Index(node) for node in ring.nodes])
+    nodes = ring.mesh.reference + np.asarray(q, dtype=float)[first[:, None] + np.arange(6)]
+    return ring.mesh.points(nodes)
+
+
+def rim_hinges(ring: AncfRing, points: np.ndarray, body_position: np.ndarray, rotation: np.ndarray) -> np.ndarray:
+    """Virtual rod hinges (M, 3) [m] of the rim points ``points`` (M, 3), for the body's pose.
+
+    Each rim point hangs on the body like a segment's rod tip (:class:`pig_exudyn.model.ancf_disc.RingElement`):
+    a rod of length l leaning by ``alpha = asin(u_a / l)`` for the point's axial displacement u_a
+    from its anchor in the body frame. Its hinge lies l behind the point along the leaning rod,
+    ``p - A (u_a e_x + l cos(alpha) e_r)``, so that hinge to point reads as a segment's rod.
+
+    Parameters
+    ----------
+    body_position : numpy.ndarray
+        (3,) global position of the body node [m].
+    rotation : numpy.ndarray
+        (3, 3) rotation matrix A of the body (body frame to global).
+    """
+    element, lever = ring.element, ring.suspension.lever
+    local = (points - body_position) @ rotation  # A^T (p - x_b)
+    u_axial = local[:, 0] - element.anchors[:, 0]
+    sin_lean = np.clip(u_axial / lever, -0.95, 0.95)  # as the suspension's kernel
+    rod = lever * (sin_lean[:, None] * np.array([1.0, 0.0, 0.0]) + np.sqrt(1.0 - sin_lean**2)[:, None] * element.radial)
+    return points - rod @ rotation.T
+
+
 def point_positions(case: ReplayCase, q: np.ndarray, t: float) -> np.ndarray:
-    """Global positions (n_points, 3) [m] of the drawn points for coordinates ``q``."""
+    """Global positions (n_points, 3) [m] of the drawn points for coordinates ``q``.
+
+    The rows of :func:`tracked_points`, then per ring disc (``PigSystem.rings`` order) its rim's
+    virtual hinges and its contact points (M each).
+    """
     import exudyn as exu
 
     case.set_state(q, t)
@@ -119,17 +180,32 @@ def point_positions(case: ReplayCase, q: np.ndarray, t: float) -> np.ndarray:
     visual = exu.ConfigurationType.Visualization
     position = exu.OutputVariableType.Position
     points, _ = tracked_points(case)
-    return np.array([mbs.GetObjectOutputBody(body, position, localPosition=local, configuration=visual)
-                     for body, local in points])
+    rows = [np.array([mbs.GetObjectOutputBody(body, position, localPosition=local, configuration=visual)
+                      for body, local in points])]
+    if case.system.rings:
+        node = case.system.body_node
+        body_position = np.asarray(mbs.GetNodeOutput(node, position, configuration=visual))
+        rotation = np.asarray(mbs.GetNodeOutput(node, exu.OutputVariableType.RotationMatrix,
+                                                configuration=visual)).reshape(3, 3)
+        for ring in case.system.rings:
+            rim = rim_points(case, ring, q)
+            rows += [rim_hinges(ring, rim, body_position, rotation), rim]
+    return np.concatenate(rows)
 
 
 def geometry_from_points(case: ReplayCase, points: np.ndarray, t: float) -> FrameGeometry:
-    """The :class:`FrameGeometry` of ``points`` (n_points, 3) [m], ordered as :func:`tracked_points`."""
+    """The :class:`FrameGeometry` of ``points`` (n_points, 3) [m], ordered as :func:`point_positions`."""
     _, n_body = tracked_points(case)
     n_seg = len(case.system.segments)
-    body, segs = points[:n_body], points[n_body:]
+    body, segs = points[:n_body], points[n_body:n_body + 2 * n_seg]
+    rims, hinges, start = [], [], n_body + 2 * n_seg
+    for ring in case.system.rings:
+        m = ring.mesh.n_points
+        hinges.append(points[start:start + m])
+        rims.append(points[start + m:start + 2 * m])
+        start += 2 * m
     return FrameGeometry(time=t, body_outline=body[:5], hubs=body[5:9].reshape(2, 2, 3), hinges=segs[:n_seg],
-                         tips=segs[n_seg:], body_x=float(body[9, 0]))
+                         tips=segs[n_seg:], body_x=float(body[9, 0]), rims=tuple(rims), rim_hinges=tuple(hinges))
 
 
 def exaggerate(case: ReplayCase, points: np.ndarray, nominal: np.ndarray, exaggeration: float) -> np.ndarray:
@@ -185,7 +261,7 @@ def point_displacements(shapes: ModeShapes, vector: np.ndarray) -> np.ndarray:
     case = mode_replay(shapes, shapes.q0)
     scale = float(np.max(np.abs(vector)))
     if scale == 0.0:
-        return np.zeros((len(tracked_points(case)[0]), 3))
+        return np.zeros((n_drawn_points(case), 3))
     eps = 1e-6 / scale
     plus = point_positions(case, shapes.q0 + eps * vector, 0.0)
     minus = point_positions(case, shapes.q0 - eps * vector, 0.0)

@@ -18,7 +18,9 @@ Each frame shows the side view of :class:`pig_exudyn.viz.renderers.MatplotlibRen
 ``y = 0``; out-of-plane segments grey), with a fixed camera so that rigid translations are seen, and
 a cross-section (y-z plane, seen from ahead) of the disc the mode lives on (the front disc for body
 modes and modes of both discs): there nodal-diameter patterns are visible, the tips' axial motion
-drawn as red (forward, +x) and blue (backward) dots whose size grows with the motion.
+drawn as red (forward, +x) and blue (backward) dots whose size grows with the motion. A ring disc
+(``disc.model: ancf_ring``) is drawn as its rim through its contact points, the dots on those
+points (see :mod:`pig_exudyn.viz.renderers` for its side view).
 
 The study-level loop and the output folder's index are in :mod:`pig_exudyn.workflows.mode_animation`.
 """
@@ -134,7 +136,8 @@ class ModeRenderer(MatplotlibRenderer):
         self.subtitle = self.figure.text(0.5, 0.895, "", ha="center", fontsize=9)
         self.exaggeration_note = (f"every displacement drawn x{e:.3g} (largest true displacement {1e3 * a:.3g} mm); "
                                   "dotted: equilibrium")
-        self.side_ax.set_title("side view, section y = 0 (out-of-plane segments grey)", fontsize=9)
+        rim = " and rim" if self.case.system.rings else ""
+        self.side_ax.set_title(f"side view, section y = 0 (out-of-plane segments{rim} grey)", fontsize=9)
         rest = geometry_from_points(self.case, self.nominal, 0.0)
         self.side_ax.plot(rest.body_outline[:, 0], rest.body_outline[:, 2], color="0.55", lw=0.8, ls=":", zorder=1)
         span = 0.5 * self.case.config.body.length + 0.12
@@ -147,6 +150,7 @@ class ModeRenderer(MatplotlibRenderer):
         ax.add_patch(Wedge((0.0, 0.0), r + 0.006, 0.0, 360.0, width=0.006, color="0.6", lw=0))
         ax.add_patch(Circle((0.0, 0.0), r, fill=False, color="0.3", lw=0.8))
         self.section_segments = [i for i, s in enumerate(self.case.system.segments) if s.disc == self.disc]
+        self.section_ring = next((r for r, ring in enumerate(self.case.system.rings) if ring.disc == self.disc), None)
         hub = rest.hubs[0 if self.disc == "front" else 1].mean(axis=0)
         ax.add_patch(Circle((hub[1], hub[2]), cfg.hinge_radius, fill=False, color="0.55", lw=0.8, ls=":", zorder=6))
         self.section_hub = Circle((0.0, 0.0), cfg.hinge_radius, color="tab:blue", alpha=0.25, lw=0)
@@ -156,8 +160,11 @@ class ModeRenderer(MatplotlibRenderer):
                              for _ in self.section_segments]
         for patch in self.section_tips:
             ax.add_patch(patch)
-        self.section_axial = ax.scatter(np.zeros(len(self.section_segments)), np.zeros(len(self.section_segments)),
-                                        s=np.zeros(len(self.section_segments)), zorder=5, linewidths=0)
+        # a ring disc: its rim through the contact points, closed
+        self.section_rim = ax.plot([], [], color="0.3", lw=1.4, zorder=4)[0] if self.section_ring is not None else None
+        n_dots = len(self.section_segments) + (0 if self.section_ring is None
+                                               else self.case.system.rings[self.section_ring].mesh.n_points)
+        self.section_axial = ax.scatter(np.zeros(n_dots), np.zeros(n_dots), s=np.zeros(n_dots), zorder=5, linewidths=0)
         lim = r + 0.012
         ax.set_xlim(-lim, lim)
         ax.set_ylim(-lim, lim)
@@ -165,7 +172,8 @@ class ModeRenderer(MatplotlibRenderer):
         ax.set_xlabel("y [m]")
         ax.set_ylabel("z [m]")
         ax.set_title(f"{self.disc} disc, y-z section seen from ahead", fontsize=9)
-        self.figure.text(0.84, 0.015, "tips' axial motion: red +x, blue -x, size ~ |u_x|", ha="center",
+        moving = "tips'" if self.section_ring is None else "rim points'"
+        self.figure.text(0.84, 0.015, f"{moving} axial motion: red +x, blue -x, size ~ |u_x|", ha="center",
                          va="bottom", fontsize=8)
 
     def render(self, t: float) -> np.ndarray:
@@ -198,6 +206,13 @@ class ModeRenderer(MatplotlibRenderer):
             offsets.append((tip[1], tip[2]))
             sizes.append((14.0 * min(abs(ux) / self.amplitude, 1.5)) ** 2)
             colors.append("tab:red" if ux >= 0.0 else "tab:blue")
+        if self.section_ring is not None:
+            rim = drawn.rims[self.section_ring]
+            self.section_rim.set_data(np.append(rim[:, 1], rim[0, 1]), np.append(rim[:, 2], rim[0, 2]))
+            ux = true.rims[self.section_ring][:, 0] - nominal.rims[self.section_ring][:, 0]
+            offsets += list(rim[:, 1:])
+            sizes += list((6.0 * np.minimum(np.abs(ux) / self.amplitude, 1.5)) ** 2)
+            colors += ["tab:red" if u >= 0.0 else "tab:blue" for u in ux]
         self.section_axial.set_offsets(np.array(offsets))
         self.section_axial.set_sizes(np.array(sizes))
         self.section_axial.set_facecolors(colors)

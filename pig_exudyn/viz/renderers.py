@@ -3,8 +3,12 @@
 :class:`MatplotlibRenderer` draws a side view of the section through the pipe axis that follows the
 PIG (radial deviations and the bead exaggerated), a true-scale zoom of one disc's top segment at the
 bead, and the body's axial acceleration with a time cursor; the mode animation's renderer
-(:class:`pig_exudyn.viz.mode_animation.ModeRenderer`) extends it. Exudyn's own OpenGL renderer is in
-:mod:`pig_exudyn.viz.exudyn_renderer`.
+(:class:`pig_exudyn.viz.mode_animation.ModeRenderer`) extends it. A ring disc (``disc.model:
+ancf_ring``) is drawn by its rim: the contact points along it (grey where out of the section
+plane), and where a segment disc has its top and bottom rods, the rim's top and bottom contact
+points on their virtual rods (:func:`pig_exudyn.viz.frames.rim_hinges`); its zoom shows the rim's
+top point and the contact force of the top sector (the ``tip_normal_force_<disc>_0_n`` column).
+Exudyn's own OpenGL renderer is in :mod:`pig_exudyn.viz.exudyn_renderer`.
 """
 from __future__ import annotations
 
@@ -17,9 +21,10 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Circle
 
 from pig_exudyn.geometry import WeldBead
+from pig_exudyn.model.ancf_disc import evaluate_points, sector_weights
 from pig_exudyn.results.layout import TIMESERIES_FILE
 from pig_exudyn.results.timeseries import TimeSeries
-from pig_exudyn.viz.frames import FrameGeometry, exaggerate, geometry_from_points, point_positions
+from pig_exudyn.viz.frames import FrameGeometry, exaggerate, geometry_from_points, point_positions, rim_section_points
 from pig_exudyn.viz.replay import ReplayCase, pipe_extent
 
 if TYPE_CHECKING:  # the options are only read here; weld_animation imports this module
@@ -78,6 +83,8 @@ class MatplotlibRenderer:
         n = len(case.system.segments)
         self.highlight = [i for i, seg in enumerate(case.system.segments)
                           if abs(math.cos(seg.angle)) > 0.99]  # segments in the section plane (top, bottom)
+        self.rim_highlight = [rim_section_points(ring.mesh.n_points) for ring in case.system.rings]
+        self.zoom_ring = next((r for r, ring in enumerate(case.system.rings) if ring.disc == self.options.disc), None)
         if self.side_ax is not None:
             self._static_side(n)
         if self.zoom_ax is not None:
@@ -107,16 +114,46 @@ class MatplotlibRenderer:
                            zorder=4 if i in self.highlight else 2)
             ax.add_patch(patch)
             self.tip_patches.append(patch)
+        self._static_rims(ax)
         ax.set_aspect("equal")
         ax.set_ylim(-(r + 0.012), r + 0.012)
         ax.set_xlabel("x along the pipe [m]")
         ax.set_ylabel("z [m]")
-        ax.set_title(f"side view, section y = 0 (out-of-plane segments grey); radial deviations and bead x{e:g}",
+        parts = " and rim" if self.case.system.rings else ""
+        ax.set_title(f"side view, section y = 0 (out-of-plane segments{parts} grey); radial deviations and bead x{e:g}",
                      fontsize=9)
+
+    def _static_rims(self, ax) -> None:
+        """Artists of the ring discs in the side view: the rim's points, and its top and bottom points on rods."""
+        radius = self.case.config.contact.tip_radius
+        self.rim_lines, self.rim_rods, self.rim_tips = [], [], []
+        for section in self.rim_highlight:
+            self.rim_lines.append(ax.plot([], [], ".", color="0.6", ms=3, zorder=2)[0])
+            self.rim_rods.append([ax.plot([], [], color="goldenrod", lw=2.2, zorder=3)[0] for _ in section])
+            tips = [Circle((0, 0), radius, color="tab:red", zorder=4) for _ in section]
+            for patch in tips:
+                ax.add_patch(patch)
+            self.rim_tips.append(tips)
 
     def _zoom_segment(self) -> int:
         segs = self.case.system.segments
         return next(i for i, s in enumerate(segs) if s.disc == self.options.disc and abs(s.angle) < 1e-9)
+
+    def _zoom_contact(self, g: FrameGeometry) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+        """(hinge, tip, elastic contact force [N] (3,), its normal force [N]) of the zoomed disc's top, true scale.
+
+        A segment disc: its top segment's block and rod tip. A ring disc: its top rim point on its
+        virtual rod, and the force summed over the top sector's points as in the time series.
+        """
+        if self.zoom_ring is None:
+            i = self._zoom_segment()
+            tip = g.tips[i]
+            state = self.case.system.segments[i].contact_law.evaluate(tip[0], tip[1], tip[2], 0.0, 0.0, 0.0)
+            return g.hinges[i], tip, np.asarray(state.force), float(state.normal_force)
+        ring, points = self.case.system.rings[self.zoom_ring], g.rims[self.zoom_ring]
+        state = evaluate_points(ring.contact_law, points, np.zeros_like(points))
+        top = sector_weights(ring.mesh.n_points, ring.sectors)[0]
+        return g.rim_hinges[self.zoom_ring][0], points[0], top @ state.force, float(top @ state.normal_force)
 
     def _static_zoom(self) -> None:
         ax, cfg = self.zoom_ax, self.case.config
@@ -138,7 +175,8 @@ class MatplotlibRenderer:
         ax.set_aspect("equal")
         ax.set_xlabel("x [m]")
         ax.set_ylabel("radius [m]")
-        ax.set_title(f"{self.options.disc} disc, top segment at the bead (true scale)", fontsize=9)
+        top = "top segment" if self.zoom_ring is None else "rim's top point"
+        ax.set_title(f"{self.options.disc} disc, {top} at the bead (true scale)", fontsize=9)
 
     def _static_trace(self) -> None:
         ax, s = self.trace_ax, self.series
@@ -183,27 +221,32 @@ class MatplotlibRenderer:
         for i, (line, patch) in enumerate(zip(self.rod_lines, self.tip_patches)):
             line.set_data([g.hinges[i, 0], g.tips[i, 0]], [g.hinges[i, 2], g.tips[i, 2]])
             patch.center = (g.tips[i, 0], g.tips[i, 2])
+        for line, rods, tips, section, hinges, rim in zip(self.rim_lines, self.rim_rods, self.rim_tips,
+                                                          self.rim_highlight, g.rim_hinges, g.rims):
+            line.set_data(rim[:, 0], rim[:, 2])
+            for rod, patch, k in zip(rods, tips, section):
+                rod.set_data([hinges[k, 0], rim[k, 0]], [hinges[k, 2], rim[k, 2]])
+                patch.center = (rim[k, 0], rim[k, 2])
         span = 0.5 * self.case.config.body.length + 0.12
         ax.set_xlim(g.body_x - span, g.body_x + span)
 
     def _draw_zoom(self, g: FrameGeometry) -> None:
-        i = self._zoom_segment()
-        seg = self.case.system.segments[i]
         rho = lambda p: float(math.hypot(p[1], p[2]))  # noqa: E731 - radius of a point
-        hinge, tip = g.hinges[i], g.tips[i]
+        hinge, tip, force, normal = self._zoom_contact(g)
         self.zoom_rod.set_data([hinge[0], tip[0]], [rho(hinge), rho(tip)])
-        self.zoom_block.set_data([hinge[0]], [rho(hinge)])
+        if self.zoom_ring is None:  # a ring's rim point has no block, only its virtual hinge
+            self.zoom_block.set_data([hinge[0]], [rho(hinge)])
         self.zoom_tip.center = (tip[0], rho(tip))
-        state = seg.contact_law.evaluate(tip[0], tip[1], tip[2], 0.0, 0.0, 0.0)
-        fx, fy, fz = state.force
+        fx, fy, fz = force
         e_r = np.array([0.0, tip[1], tip[2]]) / max(rho(tip), 1e-12)
         fr = fy * e_r[1] + fz * e_r[2]
         scale = 4e-4  # [m/N] drawn arrow length
         self.zoom_force.xy = (tip[0] + scale * fx, rho(tip) + scale * fr)
         self.zoom_force.set_position((tip[0], rho(tip)))
         pushed = (self.case.config.pipe.radius - self.case.config.contact.tip_radius) - rho(tip)
-        self.zoom_text.set_text(f"tip pushed in {1e3 * pushed:5.2f} mm from wall contact\n"
-                                f"elastic contact force {state.normal_force:5.1f} N (green)")
+        what = ("tip", "") if self.zoom_ring is None else ("top point", " of the top sector")
+        self.zoom_text.set_text(f"{what[0]} pushed in {1e3 * pushed:5.2f} mm from wall contact\n"
+                                f"elastic contact force{what[1]} {normal:5.1f} N (green)")
 
     def close(self) -> None:
         self.figure.clear()
