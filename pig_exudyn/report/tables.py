@@ -17,7 +17,7 @@ import numpy as np
 
 from pig_exudyn.analysis.case_analysis import CaseAnalysis, ReportOptions, summary_peak
 from pig_exudyn.analysis.claims import ClaimResult
-from pig_exudyn.analysis.comparison import COMPARE_PEAKS, COMPARE_QUANTITIES, Comparison
+from pig_exudyn.analysis.comparison import LadderConvergence, COMPARE_PEAKS, COMPARE_QUANTITIES, Comparison
 from pig_exudyn.analysis.metrics import PEAK_METRICS
 from pig_exudyn.analysis.paper_values import PaperComparison
 from pig_exudyn.analysis.signals import EnergyBand
@@ -326,16 +326,31 @@ def comparison_tables(comp: Comparison) -> list[Table]:
                     for o in comp.orders],
                    "Least-squares slope of log|f(h_i) - f(h_i+1)| over log(h_i); exact for f = f0 + C h^p with a "
                    "constant step ratio. RMS metrics: relative RMS difference to the next finer solution.")
-    ranked = sorted((r for r in comp.rows if r.status == "ok"),
-                    key=lambda r: (r.wall_time_s is None, r.wall_time_s or 0))
-    recommend = Table("Compare: recommendation", ["case", *keys, "max |peak diff|", f"within {comp.tolerance:.0%}",
-                                                  "wall time [s]", "Newton iterations", "recommended"],
-                      [[r.name, *r.settings.values(), Percent(r.max_peak_rel_diff),
-                        bool(r.max_peak_rel_diff <= comp.tolerance), r.wall_time_s, r.newton_iterations,
-                        r.name == comp.recommended] for r in ranked],
-                      f"Recommended: the cheapest (wall time) setting within {comp.tolerance:.0%} of the reference on "
-                      f"every peak: {comp.recommended or 'none'}.")
-    return [peaks, rms, *([orders] if comp.orders else []), recommend]
+    ladders = [convergence_table(ladder) for ladder in comp.ladders]
+    recommend = Table("Compare: recommendation", ["ladder", "verdict", "recommended case"],
+                      [[ladder.group, ladder.verdict, ladder.recommended_case or "—"] for ladder in comp.ladders],
+                      "Each ladder's steps give every peak a grid-convergence verdict (Richardson extrapolate, "
+                      "Roache's GCI, asymptotic check, or the noise floor when the finest steps agree); the "
+                      f"recommendation is the coarsest step within {comp.tolerance:.0%} of the reference on every "
+                      f"peak, never the reference itself: {comp.recommended or 'none'}.")
+    return [peaks, rms, *([orders] if comp.orders else []), *ladders, recommend]
+
+
+def convergence_table(ladder: LadderConvergence) -> Table:
+    """One ladder: each peak at every step, its order, reference, GCI, error per step and verdict."""
+    steps = ", ".join(f"{h:g}" for h in ladder.steps_s)
+    rows = []
+    for metric, conv in ladder.peaks.items():
+        reference = conv.extrapolated
+        rows.append([metric, _list_text(conv.values), conv.order, reference,
+                     Percent(conv.gci_fine) if conv.gci_fine is not None else None,
+                     ", ".join("—" if e is None else f"{100 * e:.2g} %" for e in conv.errors),
+                     conv.verdict])
+    return Table(f"Grid convergence: {ladder.group} (steps {steps} s)",
+                 ["peak", "value at each step", "order p", "reference", "GCI fine", "error at each step", "verdict"],
+                 rows, f"Steps finest first ({steps} s). Reference: the Richardson extrapolate, or the finest "
+                       "step when the two finest agree within the noise floor (no order observable). "
+                       f"{ladder.verdict}.")
 
 
 def options_table(options: ReportOptions) -> Table:

@@ -304,13 +304,18 @@ def test_compare_cases_ladder_order_and_recommendation():
     # against the Richardson extrapolate (exactly 10 here) the largest peak is 8 % off at h0, 2.0 % at h1
     # (1.9 % against the finest run, which the old circular verdict used), 0.5 % at h2: h2 is recommended
     (ladder,) = comp.ladders
-    assert ladder.peaks[COMPARE_PEAKS[0]].extrapolated == pytest.approx(10.0, rel=1e-9)
+    # the largest peak's finest pair is 0.375 % apart (above the noise floor): Richardson gives the limit 10;
+    # the smallest peak's is 0.075 % apart (below it): its reference is the finest run
+    assert ladder.peaks[COMPARE_PEAKS[-1]].extrapolated == pytest.approx(10.0, rel=1e-9)
+    assert ladder.peaks[COMPARE_PEAKS[0]].extrapolated == pytest.approx(10.0 + 1e6 * 5e-5**2, rel=1e-12)
     assert comp.recommended == "h2" and ladder.recommended_step == 1e-4
     assert ladder.verdict == "converged to 0.5 % at h = 0.0001 s"
     assert rows["h1"].settings == {"solver.type": "generalized_alpha", "solver.step": 2e-4}
     assert rows["h0"].rms_rel_diff["axial_com"] > rows["h1"].rms_rel_diff["axial_com"] > 0
     assert rows["h0"].frequency_shift_hz["axial_com"] == 0.0
-    assert len(tables.comparison_tables(comp)) == 4
+    built = tables.comparison_tables(comp)
+    assert len(built) == 5  # peaks, RMS, orders, the ladder's grid convergence, the recommendation
+    assert built[3].title.startswith("Grid convergence") and len(built[3].rows) == len(COMPARE_PEAKS)
 
 
 def test_observed_order():
