@@ -1,0 +1,13 @@
+# The settings range inside which the shipped step-convergence study showed every reported peak
+# within `tolerance` of its reference (Richardson extrapolate, or the finest step where the finest
+# two agree within the noise floor). Read from results/step_convergence (studies/step_convergence.yaml);
+# tests/unit/analysis/test_coverage.py holds this file to that committed result.
+source: results/step_convergence
+laws: [impact]            # the kelvin law's ladders did not converge (its damping jumps at touch-down)
+exponent: 1
+max_stiffness_si: 1.0e5   # N/m, the paper set's contact stiffness (paper_table2's 3.87e4 is softer)
+min_velocity_m_s: 1.5
+max_velocity_m_s: 3.5
+max_step_s: 1.25e-5       # the fine step (solver.step) at which every ladder was converged
+max_weld_height_m: 0.002
+tolerance: 0.02
