@@ -170,6 +170,17 @@ def _metrics(table: StudyTable) -> list[SweepMetric]:
     return [m for m in SWEEP_METRICS if np.isfinite(_numbers(table.values(m.key))).any()]
 
 
+def _varying(table: StudyTable, metrics: Sequence[SweepMetric], rtol: float = 1e-6) -> list[SweepMetric]:
+    """The metrics whose values differ between the cases by more than ``rtol`` (the others make no figure)."""
+    kept = []
+    for metric in metrics:
+        values = _numbers(table.values(metric.key))
+        values = values[np.isfinite(values)]
+        if values.size > 1 and np.ptp(values) > rtol * max(np.max(np.abs(values)), 1e-300):
+            kept.append(metric)
+    return kept
+
+
 # ---------------------------------------------------------------- figures
 
 
@@ -183,6 +194,11 @@ def _figures(table: StudyTable, axes: Sequence[Axis], metrics: Sequence[SweepMet
     for old in folder.glob("*.png"):
         old.unlink()
     written = []
+    constant = [m for m in metrics if m not in _varying(table, metrics)]
+    metrics = _varying(table, metrics)
+    if not metrics:
+        return written
+    left_out = (" Left out, the same in every case: " + ", ".join(m.label for m in constant) + ".") if constant else ""
     with style.context(REPORT_STYLE):
         for axis in axes:
             fig = _metric_figure(table, axis, [a for a in axes if a is not axis], metrics)
@@ -190,7 +206,8 @@ def _figures(table: StudyTable, axes: Sequence[Axis], metrics: Sequence[SweepMet
             how = ("one line per combination of the other swept keys" if axis.values and len(axes) > 1
                    else "every case" if not axis.values else "one line")
             written.append({"path": f"{folder.name}/{path.name}",
-                            "caption": f"Every metric against {axis.label} ({how}); failed cases are left out."})
+                            "caption": f"Every metric against {axis.label} ({how}); failed cases are left out."
+                                       + left_out})
         if len(axes) == 2 and all(a.values for a in axes):
             path = save_figure(_heatmap_figure(table, axes, metrics), folder / "heatmaps.png", dpi)
             written.append({"path": f"{folder.name}/{path.name}",
@@ -320,20 +337,25 @@ def _metric_label(key: str) -> str:
 def _findings_table(table: StudyTable, axes: Sequence[Axis], metrics: Sequence[SweepMetric],
                     indices: Sequence[Sensitivity]) -> Table:
     by_metric = {s.metric: s for s in indices}
-    columns = ["metric", "unit", "least", "largest", "largest at"] + (["moved most by"] if indices else [])
+    columns = ["metric", "unit", "least", "least at", "largest", "largest at"] + (["moved most by"] if indices else [])
     rows = []
     for metric in metrics:
         values = _numbers(table.values(metric.key))
         if not np.isfinite(values).any():
             continue
-        at = int(np.nanargmax(values))
-        where = ", ".join(f"{a.key} {format_value(a.show(table.rows[at].get(a.key)))} {a.unit}".strip() for a in axes)
-        row = [metric.label, metric.unit, float(np.nanmin(values)), float(np.nanmax(values)),
-               f"{table.rows[at]['case']} ({where})" if where else table.rows[at]["case"]]
+        low, high = int(np.nanargmin(values)), int(np.nanargmax(values))
+        row = [metric.label, metric.unit, float(values[low]), _where(table.rows[low], axes), float(values[high]),
+               _where(table.rows[high], axes)]
         if indices:
             row.append(_most_influential(by_metric.get(metric.key)))
         rows.append(row)
     return Table("Range of every metric over the cases", columns, rows)
+
+
+def _where(row: Mapping[str, Any], axes: Sequence[Axis]) -> str:
+    """A case and its swept values, e.g. ``h2 (weld.height 2 mm, drive.velocity 1 m/s)``."""
+    where = ", ".join(f"{a.key} {format_value(a.show(row.get(a.key)))} {a.unit}".strip() for a in axes)
+    return f"{row['case']} ({where})" if where else str(row["case"])
 
 
 def _most_influential(result: Sensitivity | None) -> str:

@@ -165,7 +165,8 @@ class StudyLock:
         for _ in range(5):  # retried only when another run replaced the file between open and lock
             fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
             holder = _read_holder(fd)
-            if not _try_lock(fd) or (_fcntl() is None and holder and _alive(holder)):
+            locked = _try_lock(fd)
+            if locked is False or (locked is None and holder.get("pid") and _alive(holder)):
                 os.close(fd)
                 raise ConfigError(f"another run ({_describe(holder)}) is writing into {self.path.parent}; wait for it "
                                   f"or stop it (a lock of a run that died is taken over)", key="--out")
@@ -206,15 +207,18 @@ def _fcntl():
     return fcntl
 
 
-def _try_lock(fd: int) -> bool:
+def _try_lock(fd: int) -> bool | None:
+    """True: locked; False: another process holds it; None: no advisory locks here (check the PID)."""
     fcntl = _fcntl()
     if fcntl is None:
-        return True
+        return None
     try:
         fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
         return True
-    except OSError:
+    except BlockingIOError:
         return False
+    except OSError:  # e.g. a network file system without locks
+        return None
 
 
 def _same_file(fd: int, path: Path) -> bool:

@@ -111,7 +111,8 @@ def test_sweep_report_of_a_two_key_grid(tmp_path):
         assert "weld.height" in text and "mm" in text            # the swept keys in the study's units
     findings = written["context"]["findings"]
     row = next(r for r in findings.rows if r[0] == "Axial acceleration, centre of mass")
-    assert row[3] == pytest.approx(peak(2e-3, 4.0)) and "h2_v4" in row[4]  # largest among the ok cases
+    assert row[4] == pytest.approx(peak(2e-3, 4.0)) and "h2_v4" in row[5]  # largest among the ok cases
+    assert row[2] == pytest.approx(peak(1e-3, 0.5)) and "h1_v0.5" in row[3]
     assert "report.css" not in html and "<nav" in html  # the shared page layout, stylesheet inlined
 
 

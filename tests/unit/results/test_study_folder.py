@@ -158,3 +158,23 @@ def test_clean_staging_and_forget_results(tmp_path):
     assert sorted(p.name for p in (tmp_path / "with_gif").iterdir()) == ["anim.gif"]
     assert not (tmp_path / "summary.json").exists()
     assert (tmp_path / "study.yaml").exists() and (tmp_path / "my_notes.txt").exists()
+
+
+def test_without_advisory_locks_the_pid_decides(tmp_path, monkeypatch):
+    import os
+    import socket
+
+    from pig_exudyn.results import study_folder
+
+    monkeypatch.setattr(study_folder, "_fcntl", lambda: None)
+    lock = tmp_path / ".pig-exudyn.lock"
+    alive = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)"])
+    try:
+        lock.write_text(json.dumps({"pid": alive.pid, "host": socket.gethostname()}))
+        with pytest.raises(ConfigError, match=f"PID {alive.pid}"):
+            StudyLock(tmp_path).acquire()
+    finally:
+        alive.kill()
+        alive.wait()
+    with StudyLock(tmp_path):
+        assert json.loads(lock.read_text())["pid"] == os.getpid()
