@@ -155,3 +155,22 @@ def test_ring_mode_animation_moves_the_rim(ring_case, tmp_path):
     assert count == len(frames) == 8
     changed = [int(np.count_nonzero(np.any(f != frames[0], axis=2))) for f in frames[1:]]
     assert max(changed) > 200, changed
+
+
+def test_view_of_a_ring_case_runs_through_with_exudyn_windows_suppressed(result_dir):
+    """The whole viewer path (rebuild, graphics with force arrows, SolutionViewer) on a ring case, nothing opened."""
+    import subprocess
+    import sys
+    import textwrap
+
+    code = textwrap.dedent(f"""
+        import exudyn as exu
+        from pig_exudyn.viz import replay
+        exu.special.userInterface.SuppressAll(True)
+        replay.display_problem = lambda environ=None: None  # pretend a display (view_case asks it)
+        replay.view_case({str(result_dir / "ring")!r}, show_contact_forces=True)
+        print("viewer returned")
+    """)
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert "viewer returned" in done.stdout

@@ -95,7 +95,11 @@ def test_solution_coordinates_match_the_sensors_of_the_same_run(case_dir, replay
 def test_first_row_is_the_preloaded_state_and_the_pig_moves(replay):
     times = replay.times
     assert times[0] == 0.0 and times[-1] == pytest.approx(0.026)
-    assert np.allclose(np.diff(times), 2e-4)  # output.solution_write_period of the paper set
+    # output.solution_write_period (2e-4 s) of the paper set where the steps are finer (the weld_windows
+    # schedule's fine and coarse stretches), one row per step where they are longer (its outer step)
+    gaps = np.diff(times)
+    assert np.median(gaps) == pytest.approx(2e-4)
+    assert np.all(gaps <= replay.config.solver.outer_step + 1e-12)
     travel = replay.solution["data"][-1, 1] - replay.solution["data"][0, 1]
     assert travel == pytest.approx(1.5 * 0.026, rel=0.05)
 
@@ -230,7 +234,8 @@ def test_frame_writes_one_png_titled_with_the_key_parameters(case_dir, replay, t
     with Image.open(out) as image:
         assert image.format == "PNG" and image.size == (640, 480)
     caption = key_parameters(replay.config)
-    assert caption.startswith("v = 1.5 m/s  CoM +0 mm  weld 2 x 10 mm  k1 = 50 N/mm") and "h = 5e-05 s" in caption
+    assert caption.startswith("v = 1.5 m/s  CoM +0 mm  weld 2 x 10 mm  k1 = 50 N/mm")
+    assert caption.endswith(f"generalized-alpha, h = {replay.config.solver.step:g} s")  # the shipped 1.25e-05 s
     assert viewer_cli(["animate", case_dir, "--frame", "0.5", "--out", out]) == 2
     assert "--frame: 0.5 s is out of range" in capsys.readouterr().err
     assert viewer_cli(["animate", case_dir, "--frame", "0.01", "--out", tmp_path / "still.gif"]) == 2
