@@ -5,6 +5,28 @@ code (2 for bad input, 1 for a failed simulation).
 """
 from __future__ import annotations
 
+ECHO_LIMIT = 80       #: [characters] longest echo of a user's value in an error message
+KEY_LIMIT = 120       #: [characters] longest key named in an error message (a key may be user text)
+MESSAGE_LIMIT = 2000  #: [characters] longest error message (file, key and text): one readable line
+
+
+def echo(value: object, limit: int = ECHO_LIMIT) -> str:
+    """``repr(value)``, shortened to at most ``limit`` characters, for an error message.
+
+    A value echoed in full could be a megabyte of text or a list of a million items; the start is
+    what identifies it.
+    """
+    try:
+        text = repr(value)
+    except RecursionError:  # a self-referencing structure
+        text = f"<{type(value).__name__}>"
+    return text if len(text) <= limit else text[: max(limit - 3, 1)] + "..."
+
+
+def clip(text: str, limit: int = ECHO_LIMIT) -> str:
+    """``text`` shortened to at most ``limit`` characters (an ellipsis marks the cut)."""
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
 
 class PigError(Exception):
     """Base class of every error raised by pig_exudyn."""
@@ -13,15 +35,17 @@ class PigError(Exception):
 class ConfigError(PigError):
     """Bad input: a study file, a parameter set or an override that cannot be used.
 
-    The message names the file (where known), the key, the value and what is allowed.
+    The message names the file (where known), the key, the value and what is allowed; echoed values
+    are shortened (:func:`echo`), a key to :data:`KEY_LIMIT` and the whole message to
+    :data:`MESSAGE_LIMIT` characters.
     """
 
     def __init__(self, message: str, *, source: str | None = None, key: str | None = None):
         self.source = source
-        self.key = key
+        self.key = clip(str(key), KEY_LIMIT) if key is not None else None
         prefix = f"{source}: " if source else ""
-        keypart = f"{key}: " if key else ""
-        super().__init__(f"{prefix}{keypart}{message}")
+        keypart = f"{self.key}: " if self.key else ""
+        super().__init__(clip(f"{prefix}{keypart}{message}", MESSAGE_LIMIT))
 
 
 class SimulationError(PigError):

@@ -22,7 +22,7 @@ from typing import Any
 
 import yaml
 
-from pig_exudyn.errors import ConfigError
+from pig_exudyn.errors import ConfigError, clip, echo
 
 MAX_DEPTH = 32            #: nesting levels accepted (a study needs ~4)
 MAX_BYTES = 1_000_000     #: [bytes] largest file or value read
@@ -87,8 +87,7 @@ _StrictLoader.add_constructor("tag:yaml.org,2002:int", _StrictLoader.construct_y
 
 
 def _short(value: Any, limit: int = 60) -> str:
-    text = repr(value)
-    return text if len(text) <= limit else text[: limit - 3] + "..."
+    return echo(value, limit)
 
 
 def parse_yaml(text: str, source: str) -> Any:
@@ -100,7 +99,7 @@ def parse_yaml(text: str, source: str) -> Any:
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-        problem = " ".join(str(getattr(exc, "problem", None) or exc).split())  # one line (ReaderError spans two)
+        problem = clip(" ".join(str(getattr(exc, "problem", None) or exc).split()), 200)  # one line (ReaderError spans two)
         kind = "YAML" if isinstance(exc, _Problem) else "YAML syntax error"
         raise ConfigError(f"{kind}{where}: {problem}", source=source) from None
     except RecursionError:

@@ -34,7 +34,7 @@ from typing import Any, Iterable
 
 from pig_exudyn.config.specs import PARAMETER_SPECS
 from pig_exudyn.config._yaml import read_yaml_file
-from pig_exudyn.errors import ConfigError
+from pig_exudyn.errors import ConfigError, echo
 
 #: Environment variable with further parameter-set folders (``os.pathsep``-separated).
 ENVIRONMENT_VARIABLE = "PIG_EXUDYN_PARAMETERS"
@@ -145,14 +145,14 @@ def load_parameter_set(name: str, beside: Iterable[str | Path] = ()) -> Paramete
 def _load(name: str, beside: tuple[Path, ...], chain: tuple[str, ...]) -> ParameterSet:
     path = find_parameter_set(name, beside)
     if path is None:
-        raise ConfigError(_unknown_message(name, beside), key="parameters")
+        raise ConfigError(_unknown_message(name, beside), key="parameters")  # the file naming it is told by the caller
     data = _read(path)
     base_name = data.get("base")
     if base_name:  # a derived set (e.g. a calibration): its base's values, then its own
         if base_name == name or base_name in chain:
             loop = " -> ".join((*chain, name, base_name))
             raise ConfigError(f"the base chain {loop} loops", source=str(path), key="base")
-        base = _load(base_name, (*beside, path.parent), (*chain, name))
+        base = _load_base(base_name, (*beside, path.parent), (*chain, name), path)
     else:
         base = ParameterSet(name, "", {}, {})
     values, sources, defined_in = dict(base.values), dict(base.sources), dict(base.defined_in)
@@ -165,9 +165,19 @@ def _load(name: str, beside: tuple[Path, ...], chain: tuple[str, ...]) -> Parame
                         {name: path, **base.files})
 
 
+def _load_base(name: str, beside: tuple[Path, ...], chain: tuple[str, ...], named_in: Path) -> ParameterSet:
+    """The base set ``name`` of the set file ``named_in``: an unknown base is that file's error, at ``base``."""
+    try:
+        return _load(name, beside, chain)
+    except ConfigError as exc:
+        if exc.source is not None:  # the base's own file is malformed: its message names it
+            raise
+        raise ConfigError(str(exc).split(": ", 1)[-1], source=str(named_in), key="base") from None
+
+
 def _unknown_message(name: str, beside: tuple[Path, ...]) -> str:
     folders = ", ".join(str(f) for f in search_path(beside))
-    return (f"unknown parameter set {name!r}; available: {', '.join(available_parameter_sets(beside)) or 'none'}; "
+    return (f"unknown parameter set {echo(name)}; available: {', '.join(available_parameter_sets(beside)) or 'none'}; "
             f"searched: {folders} (more folders: {ENVIRONMENT_VARIABLE})")
 
 
@@ -177,7 +187,7 @@ def _read(path: Path) -> dict[str, Any]:
         raise ConfigError("a parameter set must be a mapping with parameters: {section: {field: {value, source}}}",
                           source=str(path))
     if data.get("base") is not None and not isinstance(data["base"], str):
-        raise ConfigError(f"{data['base']!r} must name a parameter set", source=str(path), key="base")
+        raise ConfigError(f"{echo(data['base'])} must name a parameter set", source=str(path), key="base")
     return data
 
 
@@ -190,4 +200,7 @@ def _entries(data: dict[str, Any], path: Path) -> Iterable[tuple[str, dict[str, 
             key = f"{section}.{name}"
             if not isinstance(entry, dict) or "value" not in entry or "source" not in entry:
                 raise ConfigError("needs value and source", source=str(path), key=key)
+            if not isinstance(entry["source"], str) or not entry["source"].strip():
+                raise ConfigError(f"{echo(entry['source'])} must be a text saying where the value comes from",
+                                  source=str(path), key=f"{key}.source")
             yield key, entry

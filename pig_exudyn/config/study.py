@@ -31,10 +31,11 @@ from typing import Any, Mapping
 
 
 from pig_exudyn.config.design import Design, check_case_count, parse_design
+from pig_exudyn.config.names import name_problem
 from pig_exudyn.config.parameter_sets import ParameterSet, load_parameter_set
-from pig_exudyn.config.specs import PARAMETER_SPECS, PigConfig, convert_value, resolve_config
+from pig_exudyn.config.specs import PARAMETER_SPECS, PigConfig, config_warnings, convert_value, resolve_config
 from pig_exudyn.config._yaml import parse_yaml, read_yaml_mapping
-from pig_exudyn.errors import ConfigError
+from pig_exudyn.errors import ConfigError, echo
 
 STUDY_KEYS = ("name", "description", "parameters", "set", "solver", "sweep", "cases", "design", "compare")
 CASE_FORMS = ("sweep", "cases", "design")  #: the keys that give a study its cases (at most one)
@@ -58,6 +59,15 @@ class StudyCase:
     overrides: dict[str, Any]
     config: PigConfig
     origins: dict[str, ValueOrigin] = field(default_factory=dict)  #: dotted key -> where its value comes from
+    warnings: tuple[str, ...] = ()  #: doubtful values allowed deliberately (specs.config_warnings), for the summary
+
+    def value_sources(self) -> dict[str, str]:
+        """Dotted key -> where its value comes from, as config.json states it: the parameter set and its
+        source text, or the layer that set it (``<study>: set``, ``: solver``, ``: sweep``, ``: cases``,
+        ``: design``, ``--set``) with the value as written."""
+        return {key: (f"{origin.layer}: {origin.source}" if origin.layer.startswith("parameter set")
+                      else f"{origin.layer} {origin.given!r}")
+                for key, origin in self.origins.items()}
 
 
 @dataclass(frozen=True)
@@ -96,11 +106,15 @@ def load_study(path: str | Path, cli_overrides: Mapping[str, Any] | None = None)
     if unknown:
         raise ConfigError(f"unknown study key; allowed: {', '.join(STUDY_KEYS)}", source=source, key=unknown[0])
     name = _require_str(data, "name", source)
-    if not re.fullmatch(r"[A-Za-z0-9_.-]+", name) or name in (".", ".."):  # "..": a folder outside results/
-        raise ConfigError(f"{name!r} is not a valid folder name (letters, digits, _ . -)", source=source, key="name")
+    problem = name_problem(name, case=False)  # the name is the result folder: "..", "/" would leave results/
+    if problem:
+        raise ConfigError(f"{echo(name)} is not a valid folder name: it {problem}", source=source, key="name")
     parameter_set = _load_set(data.get("parameters", "paper"), Path(path).parent, source)
     given = _mapping(data.get("set", {}), "set", source)
     solver = {f"solver.{key}": value for key, value in _mapping(data.get("solver", {}), "solver", source).items()}
+    both = sorted(str(k) for k in set(given) & set(solver))
+    if both:  # which of the two would win is a question the file should not leave open
+        raise ConfigError(f"is given both in set: and in solver:; give it once", source=source, key=both[0])
     common = {**given, **solver}
     cli = dict(cli_overrides or {})
     kind = _case_form(data, source)
@@ -115,12 +129,14 @@ def load_study(path: str | Path, cli_overrides: Mapping[str, Any] | None = None)
         case_layers = _case_layers(data, source)
     cases = []
     for case_name, overrides in case_layers:
-        config = resolve_config(parameter_set, common, overrides, cli, sources=(source, source, "--set"))
+        config = resolve_config(parameter_set, given, solver, overrides, cli, sources=(source, source, source, "--set"))
         origins = value_origins(parameter_set, *layers, (overrides, case_label), (cli, "--set"))
-        cases.append(StudyCase(case_name, overrides, config, origins))
-    compare = data.get("compare") or []
+        cases.append(StudyCase(case_name, overrides, config, origins, tuple(config_warnings(config))))
+    compare = data.get("compare", [])
+    if compare is None:
+        compare = []
     if not isinstance(compare, list):
-        raise ConfigError(f"{compare!r} must be a list of dotted keys", source=source, key="compare")
+        raise ConfigError(f"{echo(compare)} must be a list of dotted keys", source=source, key="compare")
     compare = tuple(compare)
     for key in compare:
         if not isinstance(key, str) or key not in PARAMETER_SPECS:
@@ -160,13 +176,13 @@ def _read_yaml(path: Path) -> dict:
 def _require_str(data: dict, key: str, source: str) -> str:
     value = data.get(key)
     if not isinstance(value, str) or not value:
-        raise ConfigError(f"{value!r} must be a non-empty string", source=source, key=key)
+        raise ConfigError(f"{echo(value)} must be a non-empty string", source=source, key=key)
     return value
 
 
 def _load_set(name: Any, folder: Path, source: str) -> ParameterSet:
     if not isinstance(name, str):
-        raise ConfigError(f"{name!r} must name a parameter set", source=source, key="parameters")
+        raise ConfigError(f"{echo(name)} must name a parameter set", source=source, key="parameters")
     try:
         return load_parameter_set(name, beside=(folder,))
     except ConfigError as exc:
@@ -190,7 +206,7 @@ def _mapping(value: Any, key: str, source: str) -> dict[str, Any]:
     if value is None:
         return {}
     if not isinstance(value, dict):
-        raise ConfigError(f"{value!r} must be a mapping of dotted keys to values", source=source, key=key)
+        raise ConfigError(f"{echo(value)} must be a mapping of dotted keys to values", source=source, key=key)
     return dict(value)
 
 
@@ -203,7 +219,7 @@ def _case_layers(data: dict, source: str) -> list[tuple[str, dict[str, Any]]]:
         return [("base", {})]
     for key, values in sweep.items():
         if not isinstance(values, list) or not values:
-            raise ConfigError(f"{values!r} must be a non-empty list of values", source=source, key=f"sweep.{key}")
+            raise ConfigError(f"{echo(values)} must be a non-empty list of values", source=source, key=f"sweep.{key}")
     check_case_count(math.prod(len(v) for v in sweep.values()), source, "sweep")
     keys = list(sweep)
     layers, seen = [], set()
@@ -211,8 +227,12 @@ def _case_layers(data: dict, source: str) -> list[tuple[str, dict[str, Any]]]:
         overrides = dict(zip(keys, combination))
         name = "_".join(_label(k, v) for k, v in overrides.items())
         if name in seen:  # the cases would share one result folder
-            raise ConfigError(f"two swept values give the same case name {name!r}; sweep distinct values",
+            raise ConfigError(f"two swept values give the same case name {echo(name)}; sweep distinct values",
                               source=source, key="sweep")
+        problem = name_problem(name, case=True)
+        if problem:
+            raise ConfigError(f"the swept values give the case name {echo(name)}, and it {problem}; give the cases "
+                              "with cases: [{name, set}] instead", source=source, key="sweep")
         seen.add(name)
         layers.append((name, overrides))
     return layers
@@ -226,13 +246,19 @@ def _explicit_cases(cases: Any, source: str) -> list[tuple[str, dict[str, Any]]]
     for i, case in enumerate(cases):
         if not isinstance(case, dict) or "name" not in case:
             raise ConfigError("each case needs a name", source=source, key=f"cases[{i}]")
-        extra = sorted(set(case) - set(CASE_KEYS))
+        extra = sorted(map(str, set(case) - set(CASE_KEYS)))  # YAML keys may be ints
         if extra:
             raise ConfigError(f"unknown case key; allowed: {', '.join(CASE_KEYS)}", source=source,
                               key=f"cases[{i}].{extra[0]}")
-        name = str(case["name"])
-        if not re.fullmatch(r"[A-Za-z0-9_.=-]+", name) or name in (".", "..") or name in seen:
-            raise ConfigError(f"{name!r} must be a unique folder name", source=source, key=f"cases[{i}].name")
+        name = case["name"]
+        if isinstance(name, (int, float)) and not isinstance(name, bool):
+            name = str(name)  # "name: 1" and "name: 1.5" are meant as text
+        if not isinstance(name, str) or not name:
+            raise ConfigError(f"{echo(name)} must be a non-empty string", source=source, key=f"cases[{i}].name")
+        problem = name_problem(name, case=True)
+        if problem or name in seen:
+            raise ConfigError(f"{echo(name)} must be a unique folder name: it {problem or 'is the name of an earlier case'}",
+                              source=source, key=f"cases[{i}].name")
         seen.add(name)
         layers.append((name, _mapping(case.get("set", {}), f"cases[{i}].set", source)))
     return layers

@@ -1,6 +1,9 @@
 """Conversion of unit strings ("50 N/mm", "20 N*mm/deg", "1e-5 s") to SI floats, with pint.
 
 Conversion happens once, when a study or parameter set is loaded; everything downstream is SI.
+Logarithmic units (dB, dBm, Np, decade, octave, ...) are refused for every key, also inside a
+compound unit ("150 dB*mm"): a level is not a scale factor, and pint would turn "1 dB" on a
+dimensionless key silently into the ratio 1.26.
 """
 from __future__ import annotations
 
@@ -10,13 +13,31 @@ from functools import lru_cache
 
 import pint
 
-from pig_exudyn.errors import ConfigError
+from pig_exudyn.errors import ConfigError, clip, echo
 
 
 @lru_cache(maxsize=1)
 def unit_registry() -> pint.UnitRegistry:
     """The package's one pint registry (created lazily, shared)."""
     return pint.UnitRegistry()
+
+
+@lru_cache(maxsize=1)
+def _logarithmic_units() -> frozenset[str]:
+    """Canonical names of the registry's logarithmic units (decibel, neper, octave, ...)."""
+    return frozenset(name for name, definition in unit_registry()._units.items()
+                     if getattr(definition, "is_logarithmic", False))
+
+
+def logarithmic_part(unit: pint.Unit) -> str | None:
+    """The name of a logarithmic unit in ``unit`` (alone or in a product), or None if there is none."""
+    ureg = unit_registry()
+    for name in unit._units:
+        plain = name.removeprefix("delta_")  # pint names a log unit in a product delta_decibel
+        for _prefix, base, _suffix in ureg.parse_unit_name(plain):
+            if base in _logarithmic_units():
+                return base
+    return None
 
 
 def to_si(value: object, si_unit: str, *, key: str, source: str | None = None) -> float:
@@ -45,16 +66,16 @@ def to_si(value: object, si_unit: str, *, key: str, source: str | None = None) -
         if quantity.dimensionless and not target.dimensionless:
             if _is_zero(quantity):
                 return 0.0  # a bare 0 needs no unit
-            raise ConfigError(f"{value!r} has no unit; give one of dimension {target.dimensionality}, e.g. '{quantity.magnitude} {si_unit}'",
+            raise ConfigError(f"{echo(value)} has no unit; give one of dimension {target.dimensionality}, e.g. '{quantity.magnitude} {si_unit}'",
                               source=source, key=key)
         magnitude = float(quantity.to(target).magnitude)
     except pint.DimensionalityError:
-        raise ConfigError(f"{value!r} has the wrong dimension {quantity.dimensionality}; expected a quantity in {si_unit or 'dimensionless'} "
+        raise ConfigError(f"{echo(value)} has the wrong dimension {quantity.dimensionality}; expected a quantity in {si_unit or 'dimensionless'} "
                           f"({target.dimensionality})", source=source, key=key) from None
     except OverflowError:  # e.g. "1 minute^999": pint's integer scale factor does not fit a float
-        raise ConfigError(f"{value!r} is not a finite number", source=source, key=key) from None
+        raise ConfigError(f"{echo(value)} is not a finite number", source=source, key=key) from None
     if not math.isfinite(magnitude):
-        raise ConfigError(f"{value!r} is not a finite number", source=source, key=key)
+        raise ConfigError(f"{echo(value)} is not a finite number", source=source, key=key)
     return magnitude
 
 
@@ -74,22 +95,29 @@ _QUANTITY = re.compile(rf"\s*({_NUMBER})\s*({_UNIT})?\s*")
 def _parse_quantity(value: object, *, key: str, source: str | None) -> pint.Quantity:
     ureg = unit_registry()
     if isinstance(value, bool) or value is None:
-        raise ConfigError(f"{value!r} is not a number", source=source, key=key)
+        raise ConfigError(f"{echo(value)} is not a number", source=source, key=key)
     if isinstance(value, (int, float)):
         try:
             return ureg.Quantity(float(value))
         except OverflowError:  # an int too large for a float
-            raise ConfigError(f"{value!r} is not a finite number", source=source, key=key) from None
+            raise ConfigError(f"{echo(value)} is not a finite number", source=source, key=key) from None
     match = _QUANTITY.fullmatch(value) if isinstance(value, str) else None
     if match is None:
-        raise ConfigError(f"{value!r} is not a number with a unit", source=source, key=key)
+        raise ConfigError(f"{echo(value)} is not a number with a unit", source=source, key=key)
     try:
         unit = ureg.parse_units(match.group(2)) if match.group(2) else ureg.dimensionless
     except pint.UndefinedUnitError as exc:
-        raise ConfigError(f"{value!r} has an unknown unit ({exc})", source=source, key=key) from None
+        raise ConfigError(f"{echo(value)} has an unknown unit ({clip(str(exc))})", source=source, key=key) from None
     except Exception:  # pint raises several parser errors for text that is not a unit
-        raise ConfigError(f"{value!r} is not a number with a unit", source=source, key=key) from None
-    return ureg.Quantity(float(match.group(1)), unit)
+        raise ConfigError(f"{echo(value)} is not a number with a unit", source=source, key=key) from None
+    logarithmic = logarithmic_part(unit)
+    if logarithmic is not None:
+        raise ConfigError(f"{echo(value)} has a logarithmic unit ({logarithmic}); levels are not accepted, give a "
+                          "linear unit", source=source, key=key)
+    try:
+        return ureg.Quantity(float(match.group(1)), unit)
+    except pint.PintError:  # an offset unit (degC) in a product: no meaning as a scale
+        raise ConfigError(f"{echo(value)} is not a number with a linear unit", source=source, key=key) from None
 
 
 def _is_zero(quantity: pint.Quantity) -> bool:
