@@ -226,7 +226,8 @@ def ring_config(paper_config):
 def test_a_ring_mesh_too_coarse_for_the_bead_is_refused(paper_config):
     from pig_exudyn.errors import ConfigError
 
-    with pytest.raises(ConfigError, match=r"disc\.ancf\.elements: 8 elements x 4 points .* 14\.2 mm apart") as info:
+    refusal = r"disc\.ancf\.elements: 8 is out of range; 8 elements x 4 points .* 14\.2 mm apart"
+    with pytest.raises(ConfigError, match=refusal) as info:
         paper_config.replace(**{"disc.model": "ancf_ring", "disc.ancf.elements": 8})
     assert "\n" not in str(info.value)
     paper_config.replace(**{"disc.model": "ancf_ring", "disc.ancf.elements": 8, "disc.ancf.points_per_element": 6})
