@@ -5,10 +5,11 @@ description: >-
   PIG rolls back from a 4 mm bead at 0.5 m/s and the rear disc never reaches it. end_time 1.5 s: at
   0.5 m/s the rear disc meets the weld at about 1.15 s (preload prediction), later where the bead
   slows the PIG (1.27 s at 4 mm), with its ringing inside the record; faster cases simply run on past
-  the weld. Step 5e-5 s as the paper studies.
+  the weld. Contact law, step and schedule: the parameter set's converged defaults (outside
+  1.5-3.5 m/s and above 2 mm the cases lie outside the convergence study's coverage, and say so).
 parameters: paper
 set: {body.com_offset: 0 mm, drive.mode: velocity}
-solver: {type: generalized_alpha, spectral_radius: 0.8, step: 5e-5 s, end_time: 1.5 s}
+solver: {type: generalized_alpha, spectral_radius: 0.8, end_time: 1.5 s}
 sweep:
   weld.height: [1 mm, 2 mm, 3 mm, 4 mm]
   drive.velocity: [0.5 m/s, 1 m/s, 1.5 m/s, 2 m/s, 2.5 m/s, 3 m/s, 3.5 m/s, 4 m/s]
