@@ -20,7 +20,7 @@ from pig_exudyn.analysis.signals import (DEFAULT_FILTER, EnergyBand, LowPassFilt
                                          energy_band, energy_share_below, low_pass_filter,
                                          fundamental_frequency, peak_event, power_spectral_density, require_uniform,
                                          resample_uniform, sample_at_rate, spectral_peak)
-from pig_exudyn.errors import ConfigError
+from pig_exudyn.errors import ConfigError, echo
 from pig_exudyn.results.summary import CaseSummary, finite
 from pig_exudyn.results.timeseries import TimeSeries
 
@@ -144,7 +144,8 @@ def report_options(options: ReportOptions | Mapping[str, Any] | None) -> ReportO
     Raises
     ------
     ConfigError
-        An unknown option name (the message lists the valid ones).
+        An unknown option name (the message lists the valid ones), or a value of the wrong type or out
+        of its range (the message names the option).
     """
     if options is None or isinstance(options, ReportOptions):
         return options or ReportOptions()
@@ -153,16 +154,112 @@ def report_options(options: ReportOptions | Mapping[str, Any] | None) -> ReportO
     unknown = sorted(set(values) - names)
     if unknown:
         raise ConfigError(f"unknown report option; allowed: {', '.join(sorted(names))}", key=unknown[0])
-    if isinstance(values.get("claims"), Mapping):
-        values["claims"] = ClaimThresholds(**values["claims"])
+    if "claims" in values:
+        values["claims"] = _claim_thresholds(values["claims"])
     if values.get("compare_keys") is not None:
-        values["compare_keys"] = tuple(values["compare_keys"])
+        values["compare_keys"] = _names(values["compare_keys"], "compare_keys")
     if "filter" in values:
         try:
             values["filter"] = low_pass_filter(values["filter"]).name
-        except SamplingError as exc:
-            raise ConfigError(str(exc), key="filter") from None
+        except (SamplingError, TypeError, ValueError) as exc:
+            raise ConfigError(str(exc) if isinstance(exc, SamplingError) else f"{echo(values['filter'])} is not a "
+                              "filter name", key="filter") from None
+    for name, value in values.items():
+        if name in _OPTION_RULES:
+            values[name] = _checked_option(name, value, *_OPTION_RULES[name])
     return ReportOptions(**values)
+
+
+#: option -> (kind, SI unit, lowest, highest, lowest excluded); kinds: quantity, int, bool, choice, text
+_OPTION_RULES: dict[str, tuple] = {
+    "paper_output_rate_hz": ("quantity", "Hz", 0.0, None, True),
+    "weld_window_s": ("quantity", "s", 0.0, None, True),
+    "paper_tolerance": ("quantity", "", 0.0, None, True),
+    "psd_segment_s": ("quantity", "s", 0.0, None, True),
+    "psd_overlap": ("quantity", "", 0.0, 0.95, False),
+    "energy_share": ("quantity", "", 0.0, 1.0, True),
+    "fundamental_rel_height": ("quantity", "", 0.0, 1.0, True),
+    "peak_separation_hz": ("quantity", "Hz", 0.0, None, False),
+    "event_margin_s": ("quantity", "s", 0.0, None, False),
+    "plot_fmax_hz": ("quantity", "Hz", 0.0, None, True),
+    "compare_tolerance": ("quantity", "", 0.0, None, True),
+    "dpi": ("int", "", 20, 1200, False),
+    "interactive": ("bool", "", None, None, False),
+    "first_screen": ("bool", "", None, None, False),
+    "band_method": ("choice", ("narrowest", "central"), None, None, False),
+    "spectrum_window": ("window", "", None, None, False),
+    "psd_window": ("window", "", None, None, False),
+    "baseline": ("text", "", None, None, False),
+    "compare_reference": ("text", "", None, None, False),
+}
+
+
+def _checked_option(name: str, value: Any, kind: str, unit: Any, low: Any, high: Any, open_low: bool) -> Any:
+    """One report option's value checked for its kind and range; a quantity may carry a unit ("20 ms")."""
+    if kind == "bool":
+        if not isinstance(value, bool):
+            raise ConfigError(f"{echo(value)} is not allowed; use true or false", key=name)
+        return value
+    if kind == "text":
+        if value is not None and (not isinstance(value, str) or not value):
+            raise ConfigError(f"{echo(value)} must be a case name", key=name)
+        return value
+    if kind in ("choice", "window"):
+        return _checked_choice(name, value, unit if kind == "choice" else None)
+    number = _option_number(name, value, unit)
+    if kind == "int" and number != int(number):
+        raise ConfigError(f"{echo(value)} is not a whole number", key=name)
+    below = low is not None and (number < low or (open_low and number == low))
+    if below or (high is not None and number > high):
+        bound = (f"> {low:g}" if open_low else f">= {low:g}") if below else f"<= {high:g}"
+        raise ConfigError(f"{echo(value)} is out of range; must be {bound} {unit}".rstrip(), key=name)
+    return int(number) if kind == "int" else number
+
+
+def _option_number(name: str, value: Any, unit: str) -> float:
+    from pig_exudyn.config.units import to_si  # pint only when an option is given
+
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        if not np.isfinite(value):
+            raise ConfigError(f"{echo(value)} is not a finite number", key=name)
+        return float(value)  # a bare number is in the option's own unit (the suffix of its name)
+    return to_si(value, unit, key=name)
+
+
+def _checked_choice(name: str, value: Any, choices: tuple[str, ...] | None) -> str:
+    if choices is not None:
+        if not isinstance(value, str) or value not in choices:
+            raise ConfigError(f"{echo(value)} is not allowed; choose one of {', '.join(choices)}", key=name)
+        return value
+    import scipy.signal as sps
+
+    try:
+        sps.get_window(value, 16)
+    except (TypeError, ValueError):
+        raise ConfigError(f"{echo(value)} is not a window scipy.signal.get_window knows (e.g. hann, boxcar)",
+                          key=name) from None
+    return value
+
+
+def _claim_thresholds(value: Any) -> ClaimThresholds:
+    if isinstance(value, ClaimThresholds):
+        return value
+    if not isinstance(value, Mapping):
+        raise ConfigError(f"{echo(value)} must be a mapping of claim thresholds", key="claims")
+    known = {f.name for f in dataclasses.fields(ClaimThresholds)}
+    unknown = sorted(map(str, set(value) - known))
+    if unknown:
+        raise ConfigError(f"unknown claim threshold; allowed: {', '.join(sorted(known))}", key=f"claims.{unknown[0]}")
+    return ClaimThresholds(**{k: _checked_option(f"claims.{k}", v, "quantity", "Hz" if k.endswith("_hz") else "",
+                                                 0.0, None, True) for k, v in value.items()})
+
+
+def _names(value: Any, name: str) -> tuple[str, ...]:
+    if isinstance(value, str):
+        value = [value]
+    if not isinstance(value, (list, tuple)) or not all(isinstance(v, str) for v in value):
+        raise ConfigError(f"{echo(value)} must be a list of dotted keys", key=name)
+    return tuple(value)
 
 
 # ---------------------------------------------------------------- analysis of one case

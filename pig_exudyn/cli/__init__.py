@@ -2,7 +2,8 @@
 
 Each subcommand parses its options and calls the public API. Exit codes: 0 success, 1 a simulation
 failed (the other cases still ran), 2 bad input (one line on stderr, no traceback unless --debug),
-130 interrupted (Ctrl-C; one line, for ``run`` the command that resumes it).
+130 interrupted (Ctrl-C; one line, for ``run`` the command that resumes it). Usage errors are one
+line too; an unexpected error is one line naming it (exit 1; ``--debug`` shows the traceback).
 """
 from __future__ import annotations
 
@@ -11,19 +12,40 @@ import dataclasses
 import logging
 import shlex
 import sys
+from importlib import metadata
 from pathlib import Path
 
+from pig_exudyn.cli.checks import check_jobs
 from pig_exudyn.cli.modes import MODES_COMMANDS, add_modes_commands
 from pig_exudyn.cli.viz import VIEWER_COMMANDS, add_viewer_commands
-from pig_exudyn.errors import ConfigError, PigError
+from pig_exudyn.errors import ConfigError, PigError, clip
 from pig_exudyn.config.study import Study, load_study, parse_cli_overrides
 
 log = logging.getLogger("pig_exudyn")
 
 
+class OneLineParser(argparse.ArgumentParser):
+    """An argument parser whose usage errors are one line on stderr (exit 2), like every other error."""
+
+    def error(self, message: str):
+        self.exit(2, f"{self.prog}: error: {' '.join(message.split())} (see {self.prog} --help)\n")
+
+
+def version_text() -> str:
+    """``pig-exudyn 0.2.0 (Exudyn 1.13.6)``, read from the installed distributions (Exudyn is not imported)."""
+    from pig_exudyn import __version__
+
+    try:
+        exudyn = metadata.version("exudyn")
+    except metadata.PackageNotFoundError:
+        exudyn = "not installed"
+    return f"pig-exudyn {__version__} (Exudyn {exudyn})"
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="pig-exudyn", description="PIG girth-weld studies with Exudyn")
+    parser = OneLineParser(prog="pig-exudyn", description="PIG girth-weld studies with Exudyn")
     parser.add_argument("--debug", action="store_true", help="show tracebacks")
+    parser.add_argument("--version", action="version", version=version_text())
     sub = parser.add_subparsers(dest="command", required=True)
 
     validate = sub.add_parser("validate", help="check a study (or calibration) file without running it")
@@ -76,6 +98,7 @@ def cmd_validate(args: argparse.Namespace) -> int:
         return _validate_calibration(args)
     study = load_study(args.study, parse_cli_overrides(args.overrides))
     print(f"{args.study}: valid, {len(study.cases)} case(s): {', '.join(c.name for c in study.cases)}")
+    print_config_warnings(study)
     if args.show:
         from pig_exudyn.report.text_reports import resolved_values_table
 
@@ -101,6 +124,17 @@ def _validate_calibration(args: argparse.Namespace) -> int:
     return 0
 
 
+def print_config_warnings(study: Study) -> None:
+    """One stderr line per doubtful value the study allows (:func:`pig_exudyn.config.specs.config_warnings`)."""
+    cases: dict[str, list[str]] = {}
+    for case in study.cases:
+        for warning in case.warnings:
+            cases.setdefault(warning, []).append(case.name)
+    for warning, names in cases.items():
+        which = "every case" if len(names) == len(study.cases) else clip("case(s) " + ", ".join(names), 200)
+        print(f"pig-exudyn: warning: {which}: {warning}", file=sys.stderr)
+
+
 def _print_parameter_files(parameter_set) -> None:
     for name, path in parameter_set.files.items():
         print(f"parameter set {name}: {path}")
@@ -113,8 +147,8 @@ def cmd_run(args: argparse.Namespace) -> int:
     if args.solution:
         overrides["output.solution_file"] = True
     study = only_cases(load_study(args.study, overrides), args.cases)
-    if args.jobs < 1:
-        raise ConfigError(f"{args.jobs} is out of range; must be >= 1", key="--jobs")
+    if args.scheduler is None:  # a remote cluster's size is its own
+        check_jobs(args.jobs)
     out = args.out or Path("results") / study.name
     executor = ExecutorOptions(args.executor, args.jobs, args.scheduler, args.case_timeout)
     try:
@@ -130,7 +164,13 @@ def cmd_run(args: argparse.Namespace) -> int:
     for case in summary.cases:
         for warning in case.extra.get("warnings") or ():
             print(f"pig-exudyn: warning: case {case.name}: {warning}", file=sys.stderr)
-    print(f"{study.name}: {len(summary.cases) - len(failed)}/{len(summary.cases)} case(s) ok -> {out}")
+    flagged = [case for case in summary.cases if case.ok and case.extra.get("flags")]
+    for case in flagged:
+        for flag in case.extra["flags"]:
+            print(f"pig-exudyn: flagged: case {case.name}: {flag}", file=sys.stderr)
+    good = len(summary.cases) - len(failed) - len(flagged)
+    also = f", {len(flagged)} flagged as unphysical (see flags in summary.json)" if flagged else ""
+    print(f"{study.name}: {good}/{len(summary.cases)} case(s) ok{also} -> {out}")
     return 1 if failed else 0
 
 
@@ -171,7 +211,13 @@ def only_cases(study: Study, names: list[str]) -> Study:
 def cmd_report(args: argparse.Namespace) -> int:
     from pig_exudyn.report.sweep_report import write_reports  # matplotlib and jinja2 only when reporting
 
-    written = write_reports(args.result_dir, parse_cli_overrides(args.options))
+    from pig_exudyn.analysis.case_analysis import report_options
+
+    try:
+        options = report_options(parse_cli_overrides(args.options, option="--option"))
+    except ConfigError as exc:  # the option's name is the key; the command line is where it was given
+        raise ConfigError(str(exc), source=None if exc.source else "--option") from None
+    written = write_reports(args.result_dir, options)
     print(f"report: {written['html']} ({len(written['figures'])} figures)")
     return 0
 
@@ -204,6 +250,18 @@ def main(argv: list[str] | None = None) -> int:
             raise
         print("pig-exudyn: interrupted", file=sys.stderr)
         return 130
+    except OSError as exc:  # a path that cannot be read or written: the user's to fix
+        if args.debug:
+            raise
+        where = f": {exc.filename}" if exc.filename else ""
+        print(f"pig-exudyn: error: {clip(exc.strerror or str(exc), 200)}{clip(str(where), 300)}", file=sys.stderr)
+        return 2
+    except Exception as exc:  # a bug: still one line, the traceback with --debug
+        if args.debug:
+            raise
+        text = clip(" ".join(f"{type(exc).__name__}: {exc}".split()), 300)
+        print(f"pig-exudyn: internal error: {text} (rerun with --debug for the traceback)", file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":

@@ -12,7 +12,7 @@ import logging
 import sys
 from pathlib import Path
 
-from pig_exudyn.errors import ConfigError
+from pig_exudyn.cli.checks import check_jobs
 
 log = logging.getLogger("pig_exudyn")
 
@@ -56,8 +56,7 @@ def cmd_calibrate(args: argparse.Namespace) -> int:
     from pig_exudyn.workflows.calibrate import (calibrate, check_outputs, load_calibration, parameter_file,
                                                 write_calibration)
 
-    if args.jobs < 1:
-        raise ConfigError(f"{args.jobs} is out of range; must be >= 1", key="--jobs")
+    check_jobs(args.jobs)
     spec = load_calibration(args.calibration)
     out = args.out or Path("results") / f"{spec.name}_calibration"
     target = parameter_file(spec.name, args.parameters_dir)

@@ -119,18 +119,17 @@ def cmd_animate(args: argparse.Namespace) -> int:
 
     width, height = parse_size(args.size)
     if args.frame is not None:
-        options = AnimationOptions(view=args.view, renderer="matplotlib", disc=args.disc,
+        check_still_options(args)
+        renderer = "matplotlib" if args.renderer == "auto" else args.renderer  # render_still refuses exudyn
+        options = AnimationOptions(view=args.view, renderer=renderer, disc=args.disc,
                                    exaggeration=args.exaggerate, width=width, height=height)
         path = render_still(args.case, parse_time(args.frame, "--frame"), args.out, options)
         print(f"still: {path} (t = {parse_time(args.frame, '--frame'):.4f} s, matplotlib)")
         return 0
     fmt = args.fmt
-    if fmt is None:
+    if fmt is None:  # from --out's suffix; animate_case refuses any suffix but .gif and .mp4
         suffix = args.out.suffix.lower().lstrip(".") if args.out is not None else ""
         fmt = suffix if suffix in ("gif", "mp4") else "gif"
-    elif args.out is not None and args.out.suffix.lower().lstrip(".") in ("gif", "mp4") \
-            and args.out.suffix.lower().lstrip(".") != fmt:
-        raise ConfigError(f"{str(args.out)!r} does not end in .{fmt}", key="--out")
     options = AnimationOptions(t_start=parse_time(args.t_start, "--from"), t_end=parse_time(args.t_end, "--to"),
                                slowmo=args.slowmo, fps=args.fps, fmt=fmt, view=args.view, renderer=args.renderer,
                                disc=args.disc, exaggeration=args.exaggerate, width=width, height=height)
@@ -138,6 +137,14 @@ def cmd_animate(args: argparse.Namespace) -> int:
     print(f"animation: {result.path} ({result.frames} frames, {result.renderer}, t = {result.t_start:.4f}-"
           f"{result.t_end:.4f} s, slow motion x{result.slowmo:.0f} at {result.fps:g} fps)")
     return 0
+
+
+def check_still_options(args: argparse.Namespace) -> None:
+    """``--frame T`` writes one PNG: the options of a video are refused rather than ignored."""
+    for option, value in (("--format", args.fmt), ("--from", args.t_start), ("--to", args.t_end),
+                          ("--slowmo", args.slowmo)):
+        if value is not None:
+            raise ConfigError("applies to a video; --frame T writes one still (a .png)", key=option)
 
 
 def cmd_animate_modes(args: argparse.Namespace) -> int:

@@ -270,15 +270,18 @@ def _label(key: str, value: Any) -> str:
     return re.sub(r"[^A-Za-z0-9_.=-]", "", text)
 
 
-def parse_cli_overrides(items: list[str]) -> dict[str, Any]:
-    """``["drive.velocity=2 m/s", "disc.segments=6"]`` -> dotted mapping (values read as YAML scalars)."""
+def parse_cli_overrides(items: list[str], option: str = "--set") -> dict[str, Any]:
+    """``["drive.velocity=2 m/s", "disc.segments=6"]`` -> dotted mapping (values read as YAML scalars).
+
+    ``option`` names the command-line option the items come from, in error messages.
+    """
     overrides = {}
     for item in items:
         key, sep, value = item.partition("=")
         if not sep or not key.strip():
-            raise ConfigError(f"{item!r} must look like KEY=VALUE", source="--set")
+            raise ConfigError(f"{echo(item)} must look like KEY=VALUE", source=option)
         try:
-            overrides[key.strip()] = parse_yaml(value, f"--set {key.strip()}") if value.strip() else value
+            overrides[key.strip()] = parse_yaml(value, f"{option} {key.strip()}") if value.strip() else value
         except ConfigError as exc:
             if "YAML syntax error" not in str(exc):  # nesting, aliases, size: refused; plain text stays text
                 raise

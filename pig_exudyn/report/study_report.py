@@ -42,6 +42,7 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 
 from pig_exudyn.config._yaml import read_yaml_file
+from pig_exudyn.errors import ConfigError
 from pig_exudyn.analysis.case_analysis import (QUANTITIES, QUANTITY_BY_KEY, CaseAnalysis, ReportOptions, analyse_case,
                                                point_sampled_label, report_options)
 from pig_exudyn.analysis.claims import claim_record, evaluate_claims
@@ -91,17 +92,31 @@ def load_result(result_dir: Path) -> StudyResult:
     Raises
     ------
     ConfigError
-        No ``summary.json`` in ``result_dir``, or a damaged one.
+        No ``summary.json`` in ``result_dir``, or a damaged one, study.yaml or config.json (the message
+        names the file).
     """
     folder = Path(result_dir)
     summary = read_study_summary(folder)
     study_path = folder / STUDY_FILE
     study = (read_yaml_file(study_path, "study file") or {}) if study_path.is_file() else {}
-    configs = {}
-    for case in summary.cases:
-        config_path = case_file(folder, case.name, CONFIG_FILE)
-        configs[case.name] = json.loads(config_path.read_text()) if config_path.is_file() else {}
+    if not isinstance(study, dict):
+        raise ConfigError("damaged study file: not a mapping of study keys", source=str(study_path))
+    configs = {case.name: _read_config(case_file(folder, case.name, CONFIG_FILE)) for case in summary.cases}
     return StudyResult(folder, summary, study, configs)
+
+
+def _read_config(path: Path) -> dict:
+    """A case's config.json (dotted key -> {value, source}); {} if absent."""
+    if not path.is_file():
+        return {}
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, ValueError) as exc:
+        reason = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        raise ConfigError(f"damaged {CONFIG_FILE}, not readable as JSON ({reason})", source=str(path)) from None
+    if not isinstance(data, dict) or not all(isinstance(v, dict) and "value" in v for v in data.values()):
+        raise ConfigError(f"damaged {CONFIG_FILE}: must map dotted keys to {{value, source}}", source=str(path))
+    return data
 
 
 # ---------------------------------------------------------------- figures

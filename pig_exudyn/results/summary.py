@@ -26,7 +26,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
 
-from pig_exudyn.errors import ConfigError
+from pig_exudyn.config.names import name_problem
+from pig_exudyn.errors import ConfigError, echo
 from pig_exudyn.results.files import write_json_atomic
 from pig_exudyn.results.layout import SUMMARY_FILE
 from pig_exudyn.results.records import SolverStatistics
@@ -169,13 +170,16 @@ class CaseSummary:
         name = data.get("name")
         if not isinstance(name, str) or not name:
             raise ConfigError("a case entry needs a name", key=where)
+        problem = name_problem(name, case=True)  # the name is a folder the readers open: never "../x" or "/etc"
+        if problem:
+            raise ConfigError(f"{echo(name)} is not a case folder name: it {problem}", key=f"{where}.name")
         where = f"{where}.{name}"
         status = data.get("status", "ok")
         if not isinstance(status, str):
-            raise ConfigError(f"{status!r} must be a string", key=f"{where}.status")
+            raise ConfigError(f"{echo(status)} must be a string", key=f"{where}.status")
         error = data.get("error")
         if error is not None and not isinstance(error, str):
-            raise ConfigError(f"{error!r} must be a string or null", key=f"{where}.error")
+            raise ConfigError(f"{echo(error)} must be a string or null", key=f"{where}.error")
         known = {"name", "status", "error", "parameters", "solver", *_STATISTICS_NAMES, *_METRIC_NAMES}
         has_metrics = any(k in _METRIC_NAMES or k.startswith(PEAK_PREFIX) for k in data)
         return cls(name, status, error, _mapping(data.get("parameters"), f"{where}.parameters"),
@@ -221,18 +225,23 @@ class StudySummary:
             raise ConfigError(f"must hold a mapping, not {type(data).__name__}")
         study = data.get("study")
         if not isinstance(study, str):
-            raise ConfigError(f"{study!r} must be the study's name", key="study")
+            raise ConfigError(f"{echo(study)} must be the study's name", key="study")
         cases = data.get("cases", [])
         if not isinstance(cases, list):
             raise ConfigError("must be a list of case entries", key="cases")
         compare = data.get("compare") or []
         if not isinstance(compare, list) or not all(isinstance(k, str) for k in compare):
-            raise ConfigError(f"{compare!r} must be a list of dotted keys", key="compare")
+            raise ConfigError(f"{echo(compare)} must be a list of dotted keys", key="compare")
         for key in ("description", "parameter_set", "config_hash", "created"):
             if data.get(key) is not None and not isinstance(data[key], str):
-                raise ConfigError(f"{data[key]!r} must be a string", key=key)
+                raise ConfigError(f"{echo(data[key])} must be a string", key=key)
         known = {f.name for f in dataclasses.fields(cls)} - {"extra"}
-        return cls(study, tuple(CaseSummary.from_dict(c, f"cases[{i}]") for i, c in enumerate(cases)),
+        entries = tuple(CaseSummary.from_dict(c, f"cases[{i}]") for i, c in enumerate(cases))
+        names = [c.name for c in entries]
+        twice = next((n for i, n in enumerate(names) if n in names[:i]), None)
+        if twice is not None:  # two entries would read one case folder
+            raise ConfigError(f"{echo(twice)} names two case entries", key="cases")
+        return cls(study, entries,
                    data.get("description"), data.get("parameter_set"),
                    _mapping(data.get("versions"), "versions") or {}, data.get("config_hash"), tuple(compare),
                    data.get("created"), _number(data.get("wall_time_s"), "wall_time_s"),
@@ -277,7 +286,7 @@ def _number(value: Any, key: str) -> float | None:
     if value is None:
         return None
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ConfigError(f"{value!r} must be a number or null", key=key)
+        raise ConfigError(f"{echo(value)} must be a number or null", key=key)
     return value
 
 
@@ -285,7 +294,7 @@ def _window(value: Any, key: str) -> tuple[float, float] | None:
     if value is None:
         return None
     if not isinstance(value, list) or len(value) != 2:
-        raise ConfigError(f"{value!r} must be a [start, end] pair of times", key=key)
+        raise ConfigError(f"{echo(value)} must be a [start, end] pair of times", key=key)
     start, end = (_number(v, key) for v in value)
     return (start, end)
 
@@ -294,7 +303,7 @@ def _mapping(value: Any, key: str) -> dict[str, Any] | None:
     if value is None:
         return None
     if not isinstance(value, Mapping):
-        raise ConfigError(f"{value!r} must be a mapping", key=key)
+        raise ConfigError(f"{echo(value)} must be a mapping", key=key)
     return dict(value)
 
 

@@ -3,8 +3,9 @@
 :func:`exudyn_frames` starts ``python -m pig_exudyn.viz.exudyn_renderer`` (:func:`render_exudyn_frames`
 on the child side): with a usable display the child uses it, otherwise it runs under ``xvfb-run``
 if installed. Exudyn aborts a process that opens a window without a display, so this never happens
-in the caller's process; when the child cannot run or fails, :func:`exudyn_frames` returns None and
-the caller falls back to matplotlib.
+in the caller's process; when the child cannot run or fails, :func:`exudyn_frames` raises
+:class:`RendererUnavailable` with the reason, and the caller falls back to matplotlib (``auto``) or
+refuses (``exudyn``).
 """
 from __future__ import annotations
 
@@ -27,6 +28,10 @@ if TYPE_CHECKING:  # the options are only read here; weld_animation imports this
     from pig_exudyn.viz.weld_animation import AnimationOptions
 
 log = logging.getLogger("pig_exudyn")
+
+
+class RendererUnavailable(Exception):
+    """Exudyn's renderer cannot draw here; the message says why (no display, timed out, the child failed)."""
 
 
 def exudyn_render_command(case_dir: Path, times_file: Path, frame_dir: Path, options: AnimationOptions,
@@ -80,8 +85,8 @@ def render_exudyn_frames(case_dir: Path, times: np.ndarray, frame_dir: Path, vie
 
 
 def exudyn_frames(case: ReplayCase, times: np.ndarray, options: AnimationOptions,
-                  workdir: Path) -> Iterator[np.ndarray] | None:
-    """Render with Exudyn in a child process; None (and a log line) when it cannot or fails.
+                  workdir: Path) -> Iterator[np.ndarray]:
+    """Render with Exudyn in a child process.
 
     Parameters
     ----------
@@ -92,8 +97,13 @@ def exudyn_frames(case: ReplayCase, times: np.ndarray, options: AnimationOptions
 
     Returns
     -------
-    iterator of ndarray or None
+    iterator of ndarray
         RGB frames (height, width, 3) of the requested size, read lazily from the PNG files.
+
+    Raises
+    ------
+    RendererUnavailable
+        No display and no xvfb-run, the child timed out, or it failed (the reason is the message).
     """
     env = dict(os.environ)
     times_file = workdir / "times.npy"
@@ -102,19 +112,16 @@ def exudyn_frames(case: ReplayCase, times: np.ndarray, options: AnimationOptions
     frame_dir.mkdir()
     command = exudyn_render_command(case.folder, times_file, frame_dir, options, env)
     if command is None:
-        log.info("Exudyn renderer unavailable (no display and no xvfb-run); using matplotlib")
-        return None
+        raise RendererUnavailable("no display and no xvfb-run")
     try:
         done = subprocess.run(command, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
                               timeout=60 + 2.0 * len(times), cwd=workdir)
     except subprocess.TimeoutExpired:
-        log.info("Exudyn renderer timed out; using matplotlib")
-        return None
+        raise RendererUnavailable("the renderer timed out") from None
     files = sorted(frame_dir.glob("frame*.png"))
     if done.returncode != 0 or len(files) != len(times):
         last = (done.stderr or "").strip().splitlines()[-1:] or [f"exit {done.returncode}"]
-        log.info("Exudyn renderer failed (%s, %d of %d frames); using matplotlib", last[0], len(files), len(times))
-        return None
+        raise RendererUnavailable(f"the renderer failed: {last[0][:200]}, {len(files)} of {len(times)} frames")
     return _read_frames(files, (options.width, options.height))
 
 

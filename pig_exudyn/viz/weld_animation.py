@@ -9,8 +9,11 @@ Two renderers draw the frames of a replayed case (:class:`pig_exudyn.viz.replay.
   deviation from the steady sliding state (the solution's first row, moved with the body) and the
   bead height are drawn ``exaggeration`` times larger; the frame says so.
 * ``exudyn``: Exudyn's own OpenGL renderer, in a child process, under a virtual X server
-  (``xvfb-run``) when there is no display. ``auto`` uses it when it can and falls back to
-  matplotlib, with a log line, when it cannot (no Xvfb, no OpenGL, or the child fails).
+  (``xvfb-run``) when there is no display; where it cannot run, ``exudyn`` is refused with the
+  reason. ``auto`` uses it when it can and falls back to matplotlib, with a log line, when it
+  cannot (no Xvfb, no OpenGL, or the child fails).
+
+An animation is a .gif or .mp4 file; a .png holds one frame, written by :func:`render_still`.
 
 Frames are taken at ``fps * slowmo`` per simulated second (coordinates interpolated linearly between
 stored rows) and encoded with Pillow (GIF) or an ffmpeg executable (MP4: from PATH or the
@@ -23,6 +26,7 @@ This module holds the options and :func:`animate_case`; the pieces live beside i
 """
 from __future__ import annotations
 
+import logging
 import math
 import tempfile
 from dataclasses import dataclass
@@ -32,11 +36,11 @@ from typing import Sequence
 import numpy as np
 from PIL import Image
 
-from pig_exudyn.errors import ConfigError
+from pig_exudyn.errors import ConfigError, echo
 from pig_exudyn.results.layout import ANIMATION_STEM, TIMESERIES_FILE
 from pig_exudyn.results.timeseries import TimeSeries
 from pig_exudyn.viz.encoders import open_writer, writer_abort
-from pig_exudyn.viz.exudyn_renderer import exudyn_frames
+from pig_exudyn.viz.exudyn_renderer import RendererUnavailable, exudyn_frames
 from pig_exudyn.viz.frames import DISCS, default_time_window, frame_times
 from pig_exudyn.viz.renderers import MatplotlibRenderer, matplotlib_frames
 from pig_exudyn.viz.replay import ReplayCase, load_case
@@ -47,6 +51,8 @@ RENDERERS = ("auto", "matplotlib", "exudyn")
 
 #: more frames than this is almost certainly a mistake (a 1 s run at one frame per 0.2 ms row)
 MAX_FRAMES = 1500
+
+log = logging.getLogger("pig_exudyn")
 
 
 @dataclass(frozen=True)
@@ -141,8 +147,11 @@ def render_still(case_dir: Path, t: float, out: Path | None = None, options: Ani
     """
     options = options or AnimationOptions()
     options.check()
+    if options.renderer == "exudyn":
+        raise ConfigError("a still (--frame) is drawn with matplotlib; --renderer exudyn draws videos only",
+                          key="--renderer")
     if out is not None and Path(out).suffix.lower() != ".png":
-        raise ConfigError(f"{str(out)!r} must end in .png (one frame)", key="--out")
+        raise ConfigError(f"{echo(str(out))} must end in .png (one frame)", key="--out")
     case = load_case(case_dir)
     first, last = float(case.times[0]), float(case.times[-1])
     if not first - 1e-12 <= t <= last + 1e-12:
@@ -184,20 +193,26 @@ def animate_case(case_dir: Path, out: Path | None = None, options: AnimationOpti
     case_dir : Path
         ``RESULT_DIR/CASE`` with config.json and solution.sol (timeseries.csv optional).
     out : Path, optional
-        Output file; default ``<case_dir>/animation.<fmt>``. A .gif or .mp4 suffix must match
-        ``options.fmt``.
+        Output file; default ``<case_dir>/animation.<fmt>``. It must end in .gif or .mp4, matching
+        ``options.fmt`` (a .png is refused: :func:`render_still` writes one frame).
     options : AnimationOptions, optional
 
     Raises
     ------
     ConfigError
-        Bad options, a case that cannot be replayed, or no encoder for the format.
+        Bad options or ``out``, a case that cannot be replayed, no encoder for the format, or
+        ``renderer="exudyn"`` where Exudyn's renderer cannot run (the message says why).
     """
     options = options or AnimationOptions()
     options.check()
     suffix = Path(out).suffix.lower().lstrip(".") if out is not None else options.fmt
-    if suffix in FORMATS and suffix != options.fmt:
-        raise ConfigError(f"{str(out)!r} does not end in .{options.fmt}", key="--out")
+    if suffix == "png":  # Pillow would write every frame into one animated PNG
+        raise ConfigError(f"{echo(str(out))} is a .png, which holds one frame: add --frame T for a still, or write "
+                          ".gif or .mp4", key="--out")
+    if suffix not in FORMATS:
+        raise ConfigError(f"{echo(str(out))} must end in .gif or .mp4 (or .png with --frame T)", key="--out")
+    if suffix != options.fmt:
+        raise ConfigError(f"{echo(str(out))} does not end in .{options.fmt}", key="--out")
     case = load_case(case_dir)
     out = Path(out) if out is not None else case.folder / f"{ANIMATION_STEM}.{options.fmt}"
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -207,11 +222,14 @@ def animate_case(case_dir: Path, out: Path | None = None, options: AnimationOpti
     with tempfile.TemporaryDirectory(prefix="pig-animate-") as tmp:
         frames = None
         if options.renderer in ("auto", "exudyn") and options.view != "both":
-            frames = exudyn_frames(case, times, options, Path(tmp))
-            if frames is None and options.renderer == "exudyn":
-                writer_abort(writer)
-                raise ConfigError("the Exudyn renderer cannot run here (needs a display or xvfb-run with OpenGL); "
-                                  "use --renderer matplotlib", key="--renderer")
+            try:
+                frames = exudyn_frames(case, times, options, Path(tmp))
+            except RendererUnavailable as exc:
+                if options.renderer == "exudyn":
+                    writer_abort(writer)
+                    raise ConfigError(f"the Exudyn renderer cannot run here ({exc}; it needs a display or xvfb-run "
+                                      "with OpenGL); use --renderer matplotlib", key="--renderer") from None
+                log.info("Exudyn renderer unavailable (%s); using matplotlib", exc)
         if frames is not None:
             renderer_used = "exudyn"
         else:

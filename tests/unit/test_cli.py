@@ -193,8 +193,12 @@ def test_debug_shows_the_exception(tmp_path):
 
 def test_usage_errors_exit_2(capsys):
     assert main(["validate"]) == 2          # argparse: the study argument is missing
+    missing = capsys.readouterr().err.strip().splitlines()
     assert main(["frobnicate"]) == 2        # argparse: unknown subcommand
-    assert "usage" in capsys.readouterr().err
+    unknown = capsys.readouterr().err.strip().splitlines()
+    # one line each, like every other error, pointing at the help that has the usage
+    assert len(missing) == 1 and "required: study" in missing[0] and "pig-exudyn validate --help" in missing[0]
+    assert len(unknown) == 1 and "invalid choice: 'frobnicate'" in unknown[0] and "--help" in unknown[0]
 
 
 # ----------------------------------------------------------------- run into an existing folder
