@@ -360,9 +360,12 @@ class DaskExecutor:
         if scheduler:
             self.client = _join(distributed, scheduler)
         else:
-            with dask.config.set({"distributed.scheduler.allowed-failures": 0}), _sigint_ignored():
-                self.cluster = distributed.LocalCluster(n_workers=self.jobs, threads_per_worker=1, processes=True,
-                                                        dashboard_address=None, silence_logs=logging.ERROR)
+            try:
+                with dask.config.set({"distributed.scheduler.allowed-failures": 0}), _sigint_ignored():
+                    self.cluster = distributed.LocalCluster(n_workers=self.jobs, threads_per_worker=1, processes=True,
+                                                            dashboard_address=None, silence_logs=logging.ERROR)
+            except (RuntimeError, OSError, TimeoutError) as exc:  # e.g. a __main__ the workers cannot import
+                raise ConfigError(f"a local Dask cluster did not start ({exc})", key="--executor") from None
             self.client = distributed.Client(self.cluster)
         self._executor = self.client.get_executor(pure=False)
 
