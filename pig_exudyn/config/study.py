@@ -40,6 +40,8 @@ from pig_exudyn.errors import ConfigError, echo
 STUDY_KEYS = ("name", "description", "parameters", "set", "solver", "sweep", "cases", "design", "compare")
 CASE_FORMS = ("sweep", "cases", "design")  #: the keys that give a study its cases (at most one)
 CASE_KEYS = ("name", "set")
+#: how config.json names the layer of an override (the study file's own path is left out: results move)
+_LAYER_NAMES = {"set": "study set", "solver": "study solver", "--set": "--set"}
 
 
 @dataclass(frozen=True)
@@ -62,12 +64,12 @@ class StudyCase:
     warnings: tuple[str, ...] = ()  #: doubtful values allowed deliberately (specs.config_warnings), for the summary
 
     def value_sources(self) -> dict[str, str]:
-        """Dotted key -> where its value comes from, as config.json states it: the parameter set and its
-        source text, or the layer that set it (``<study>: set``, ``: solver``, ``: sweep``, ``: cases``,
-        ``: design``, ``--set``) with the value as written."""
-        return {key: (f"{origin.layer}: {origin.source}" if origin.layer.startswith("parameter set")
-                      else f"{origin.layer} {origin.given!r}")
-                for key, origin in self.origins.items()}
+        """Dotted key -> where its value comes from, as config.json states it: the parameter set's source
+        text, or the layer that set it with the value as written (``study set: '2 mm'``, ``study solver:``,
+        ``study sweep:``, ``study cases:``, ``study design:``, ``--set:``)."""
+        return {key: origin.source if origin.layer.startswith("parameter set") else
+                f"{_LAYER_NAMES.get(origin.layer.rsplit(': ', 1)[-1], 'study ' + origin.layer.rsplit(': ', 1)[-1])}: "
+                f"{origin.given!r}" for key, origin in self.origins.items()}
 
 
 @dataclass(frozen=True)

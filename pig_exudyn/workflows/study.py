@@ -25,6 +25,7 @@ from pathlib import Path
 from typing import Any, Mapping, Sequence
 
 from pig_exudyn.analysis.metrics import case_metrics
+from pig_exudyn.analysis.plausibility import assess_result
 from pig_exudyn.config.specs import PigConfig
 from pig_exudyn.config.study import Study, StudyCase
 from pig_exudyn.errors import PigError
@@ -255,8 +256,8 @@ def _run_cases(study: Study, folder: StudyFolder, todo: Sequence[StudyCase], opt
                 on_progress = None
                 if bars.per_case:
                     on_progress = lambda fraction, name=case.name: updates.put((name, fraction))  # noqa: E731
-                future = pool.submit(run_case_to_folder, case.name, case.config, study.parameter_set.sources,
-                                     {**study.common, **case.overrides}, str(staging), progress=on_progress)
+                future = pool.submit(run_case_to_folder, case.name, case.config, case.value_sources(), {},
+                                     str(staging), progress=on_progress)
                 futures[future] = (case, staging)
             pending = set(futures)
             while pending:
@@ -282,10 +283,10 @@ def _commit(study: Study, folder: StudyFolder, case: StudyCase, staging: Path, f
         warnings = missed_events(entry, case.config.solver.end_time)
         if warnings:
             entry = replace(entry, extra={**entry.extra, "warnings": warnings})
+    entry = assess_result(entry, case.config, case.warnings)  # flags of an unphysical result, config warnings
     staging.mkdir(parents=True, exist_ok=True)
     if not (staging / CONFIG_FILE).is_file():  # the case process died before writing anything
-        write_json_atomic(staging / CONFIG_FILE, config_record(case.config, study.parameter_set.sources,
-                                                               {**study.common, **case.overrides}))
+        write_json_atomic(staging / CONFIG_FILE, config_record(case.config, case.value_sources(), {}))
     record = CaseRecord(entry, case.config.config_hash(), Provenance.now().created, versions)
     folder.commit(staging, record)
     return record
