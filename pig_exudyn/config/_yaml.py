@@ -69,9 +69,12 @@ class _StrictLoader(yaml.SafeLoader):
 
     def construct_yaml_int(self, node):
         text = self.construct_scalar(node)
-        if text.startswith(("0o", "0x")):
-            return int(text[2:], 8 if text[1] == "o" else 16)
-        return int(text, 10)
+        try:
+            if text.startswith(("0o", "0x")):
+                return int(text[2:], 8 if text[1] == "o" else 16)
+            return int(text, 10)
+        except ValueError:  # Python refuses integers of more than 4300 digits
+            raise _Problem(f"an integer of {len(text)} digits is too long", node.start_mark) from None
 
 
 class _Problem(yaml.YAMLError):

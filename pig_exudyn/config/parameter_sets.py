@@ -32,6 +32,7 @@ from pathlib import Path
 from typing import Any, Iterable
 
 
+from pig_exudyn.config.names import MAX_NAME_LENGTH
 from pig_exudyn.config.specs import PARAMETER_SPECS
 from pig_exudyn.config._yaml import read_yaml_file
 from pig_exudyn.errors import ConfigError, echo
@@ -86,12 +87,15 @@ def search_path(beside: Iterable[str | Path] = ()) -> list[Path]:
 
 def find_parameter_set(name: str, beside: Iterable[str | Path] = ()) -> Path | None:
     """The file of the parameter set ``name``: the first one along :func:`search_path`, or None."""
-    if not isinstance(name, str) or not _NAME.fullmatch(name) or ".." in name:
+    if not isinstance(name, str) or not _NAME.fullmatch(name) or ".." in name or len(name) > MAX_NAME_LENGTH:
         return None  # not a file name: never a path outside the folders
     for folder in search_path(beside):
         path = folder / f"{name}.yaml"
-        if path.is_file():
-            return path
+        try:
+            if path.is_file():
+                return path
+        except OSError:  # a folder of the search path that cannot be read
+            continue
     return None
 
 
