@@ -56,26 +56,58 @@ def to_si(value: object, si_unit: str, *, key: str, source: str | None = None) -
     Raises
     ------
     ConfigError
-        Unknown unit, wrong dimension, missing unit on a dimensional quantity, not a number, NaN
-        or infinite.
+        Unknown or logarithmic unit, wrong dimension, missing unit on a dimensional quantity, not a
+        number, NaN or infinite.
     """
+    cacheable = isinstance(value, (str, int, float)) and not isinstance(value, bool) and len(str(value)) <= 200
+    # a sweep of thousands of cases converts the same few texts again and again: pint's parser is slow
+    result = _cached_conversion(type(value), value, si_unit) if cacheable else _conversion(value, si_unit)
+    if isinstance(result, _Refusal):
+        raise ConfigError(result.message, source=source, key=key)
+    return result
+
+
+class _Refusal:
+    """Why a value cannot be converted (kept in the conversion cache like a result)."""
+
+    def __init__(self, message: str):
+        self.message = message
+
+
+class _Refused(Exception):
+    pass
+
+
+@lru_cache(maxsize=4096)
+def _cached_conversion(kind: type, value: object, si_unit: str) -> float | _Refusal:
+    return _conversion(value, si_unit)  # ``kind`` keeps 1, 1.0 apart in the cache (they hash alike)
+
+
+def _conversion(value: object, si_unit: str) -> float | _Refusal:
+    try:
+        return _convert(value, si_unit)
+    except _Refused as refused:
+        return _Refusal(str(refused))
+
+
+def _convert(value: object, si_unit: str) -> float:
     ureg = unit_registry()
     target = ureg.Unit(si_unit) if si_unit else ureg.dimensionless
-    quantity = _parse_quantity(value, key=key, source=source)
+    quantity = _parse_quantity(value)
     try:
         if quantity.dimensionless and not target.dimensionless:
             if _is_zero(quantity):
                 return 0.0  # a bare 0 needs no unit
-            raise ConfigError(f"{echo(value)} has no unit; give one of dimension {target.dimensionality}, e.g. '{quantity.magnitude} {si_unit}'",
-                              source=source, key=key)
+            raise _Refused(f"{echo(value)} has no unit; give one of dimension {target.dimensionality}, e.g. "
+                           f"'{quantity.magnitude} {si_unit}'")
         magnitude = float(quantity.to(target).magnitude)
     except pint.DimensionalityError:
-        raise ConfigError(f"{echo(value)} has the wrong dimension {quantity.dimensionality}; expected a quantity in {si_unit or 'dimensionless'} "
-                          f"({target.dimensionality})", source=source, key=key) from None
+        raise _Refused(f"{echo(value)} has the wrong dimension {quantity.dimensionality}; expected a quantity in "
+                       f"{si_unit or 'dimensionless'} ({target.dimensionality})") from None
     except OverflowError:  # e.g. "1 minute^999": pint's integer scale factor does not fit a float
-        raise ConfigError(f"{echo(value)} is not a finite number", source=source, key=key) from None
+        raise _Refused(f"{echo(value)} is not a finite number") from None
     if not math.isfinite(magnitude):
-        raise ConfigError(f"{echo(value)} is not a finite number", source=source, key=key)
+        raise _Refused(f"{echo(value)} is not a finite number")
     return magnitude
 
 
@@ -92,32 +124,32 @@ _UNIT = rf"(?:1\s*/\s*)?{_FACTOR}(?:\s*[*/]\s*{_FACTOR}|\s+{_FACTOR})*"
 _QUANTITY = re.compile(rf"\s*({_NUMBER})\s*({_UNIT})?\s*")
 
 
-def _parse_quantity(value: object, *, key: str, source: str | None) -> pint.Quantity:
+def _parse_quantity(value: object) -> pint.Quantity:
     ureg = unit_registry()
     if isinstance(value, bool) or value is None:
-        raise ConfigError(f"{echo(value)} is not a number", source=source, key=key)
+        raise _Refused(f"{echo(value)} is not a number")
     if isinstance(value, (int, float)):
         try:
             return ureg.Quantity(float(value))
         except OverflowError:  # an int too large for a float
-            raise ConfigError(f"{echo(value)} is not a finite number", source=source, key=key) from None
+            raise _Refused(f"{echo(value)} is not a finite number") from None
     match = _QUANTITY.fullmatch(value) if isinstance(value, str) else None
     if match is None:
-        raise ConfigError(f"{echo(value)} is not a number with a unit", source=source, key=key)
+        raise _Refused(f"{echo(value)} is not a number with a unit")
     try:
         unit = ureg.parse_units(match.group(2)) if match.group(2) else ureg.dimensionless
     except pint.UndefinedUnitError as exc:
-        raise ConfigError(f"{echo(value)} has an unknown unit ({clip(str(exc))})", source=source, key=key) from None
+        raise _Refused(f"{echo(value)} has an unknown unit ({clip(str(exc))})") from None
     except Exception:  # pint raises several parser errors for text that is not a unit
-        raise ConfigError(f"{echo(value)} is not a number with a unit", source=source, key=key) from None
+        raise _Refused(f"{echo(value)} is not a number with a unit") from None
     logarithmic = logarithmic_part(unit)
     if logarithmic is not None:
-        raise ConfigError(f"{echo(value)} has a logarithmic unit ({logarithmic}); levels are not accepted, give a "
-                          "linear unit", source=source, key=key)
+        raise _Refused(f"{echo(value)} has a logarithmic unit ({logarithmic}); levels are not accepted, give a "
+                       "linear unit")
     try:
         return ureg.Quantity(float(match.group(1)), unit)
     except pint.PintError:  # an offset unit (degC) in a product: no meaning as a scale
-        raise ConfigError(f"{echo(value)} is not a number with a linear unit", source=source, key=key) from None
+        raise _Refused(f"{echo(value)} is not a number with a linear unit") from None
 
 
 def _is_zero(quantity: pint.Quantity) -> bool:
