@@ -24,6 +24,7 @@ from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
+from pig_exudyn.analysis.coverage import outside_coverage
 from pig_exudyn.analysis.metrics import case_metrics
 from pig_exudyn.analysis.plausibility import assess_result
 from pig_exudyn.config.specs import PigConfig
@@ -178,6 +179,7 @@ def run_study(study: Study, out_dir: Path, *, force: bool = False, resume: bool 
         folder.write_study_file(Path(study.source).read_text(encoding="utf-8"))
         records = _kept_records(study, folder, retry_failed)
         todo = [c for c in study.cases if c.name not in records]
+        _warn_outside_coverage(todo)
         if records:
             log.info("%s: %d of %d case(s) already finished, running %d", study.name, len(records), len(study.cases),
                      len(todo))
@@ -187,6 +189,18 @@ def run_study(study: Study, out_dir: Path, *, force: bool = False, resume: bool 
         write_study_summary(folder.root, summary)
         _write_outputs(folder.root, report)
     return summary
+
+
+def _warn_outside_coverage(cases: Sequence[StudyCase]) -> None:
+    """One terminal line per setting outside the step-convergence study's coverage (also in each case's summary)."""
+    counts: dict[str, list[str]] = {}
+    for case in cases:
+        for warning in outside_coverage(case.config.flat()):
+            counts.setdefault(warning.split(":", 1)[0], []).append(case.name)
+    for key, names in counts.items():
+        shown = ", ".join(names[:3]) + (", ..." if len(names) > 3 else "")
+        log.warning("%d case(s) with %s outside the step-convergence coverage (%s): their peaks may depend on "
+                    "the step; see reference/convergence_coverage.yaml", len(names), key, shown)
 
 
 def _kept_records(study: Study, folder: StudyFolder, retry_failed: bool) -> dict[str, CaseRecord]:
@@ -283,7 +297,8 @@ def _commit(study: Study, folder: StudyFolder, case: StudyCase, staging: Path, f
         warnings = missed_events(entry, case.config.solver.end_time)
         if warnings:
             entry = replace(entry, extra={**entry.extra, "warnings": warnings})
-    entry = assess_result(entry, case.config, case.warnings)  # flags of an unphysical result, config warnings
+    # flags of an unphysical result; config warnings, and settings outside the convergence study's coverage
+    entry = assess_result(entry, case.config, (*case.warnings, *outside_coverage(case.config.flat())))
     staging.mkdir(parents=True, exist_ok=True)
     if not (staging / CONFIG_FILE).is_file():  # the case process died before writing anything
         write_json_atomic(staging / CONFIG_FILE, config_record(case.config, case.value_sources(), {}))

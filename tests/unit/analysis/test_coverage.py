@@ -45,3 +45,15 @@ def test_coverage_file_agrees_with_the_committed_convergence_study():
     assert min(steps) == pytest.approx(coverage.max_step)
     speeds = {configs[lad.cases[0]]["drive.velocity"]["value"] for law in coverage.laws for lad in by_law[law]}
     assert (min(speeds), max(speeds)) == (coverage.min_velocity, coverage.max_velocity)
+
+
+def test_run_outside_the_coverage_warns_in_the_summary(tmp_path, caplog, studies_dir):
+    from pig_exudyn.cli import main
+
+    out = tmp_path / "kelvin"
+    code = main(["run", str(studies_dir / "paper_velocity.yaml"), "--out", str(out), "--no-progress",
+                 "--set", "contact.law=kelvin", "--set", "solver.end_time=0.01 s", "--case", "velocity-1.5m_s"])
+    assert code == 0
+    (case,) = json.loads((out / "summary.json").read_text())["cases"]
+    assert any(w.startswith("contact.law: kelvin was not shown converged") for w in case["warnings"])
+    assert "outside the step-convergence coverage" in caplog.text
