@@ -38,9 +38,10 @@ def test_every_shipped_study_runs_shortened(study, tmp_path):
 
 def test_failing_case_exits_1_and_the_others_still_run(tmp_path):
     study = tmp_path / "mixed.yaml"
-    # a 20 ms step with a penalty of 1e9 N/m cannot converge; the other case is ordinary
+    # a 20 ms step with a penalty of 1e9 N/m cannot converge; the other case is ordinary (fixed steps: a
+    # weld-window schedule needs its coarse step a multiple of the fine one)
     study.write_text(
-        "name: mixed\nparameters: paper\nsolver: {end_time: 0.04 s}\n"
+        "name: mixed\nparameters: paper\nsolver: {end_time: 0.04 s, schedule: fixed}\n"
         "cases:\n  - {name: good, set: {solver.step: 5e-5 s}}\n"
         "  - {name: bad, set: {solver.step: 0.02 s, contact.stiffness: 1e9 N/m, solver.spectral_radius: 1.0}}\n")
     out = tmp_path / "out"
