@@ -82,6 +82,7 @@ class LadderConvergence:
     peaks: dict[str, GridConvergence]         #: summary peak key -> its convergence
     recommended_step: float | None            #: [s] coarsest step within tolerance on every peak
     recommended_case: str | None
+    family: str = ""                          #: the solver and contact settings apart from the step
 
     @property
     def verdict(self) -> str:
@@ -245,13 +246,15 @@ def compare_cases(entries: Sequence[CaseSummary], keys: Sequence[str],
     rows = [_compare_row(e, ref, keys, series, ref_freq, configs or {}) for e in entries]
     ladders = _ladders(ok, configs)
     orders = [o for label, ladder in ladders.items() for o in _ladder_orders(label, ladder, series)]
-    verdicts = tuple(ladder_convergence(label, ladder, tolerance) for label, ladder in ladders.items())
+    verdicts = tuple(ladder_convergence(label, ladder, tolerance, _family(ladder[0], configs))
+                     for label, ladder in ladders.items())
     recommended = _recommended_case(verdicts, {r.name: r for r in rows})
     resolution = 1.0 / (series[ref.name].time[-1] - series[ref.name].time[0]) if ref.name in series else math.nan
     return Comparison(tuple(keys), reference, tolerance, rows, orders, recommended, resolution, verdicts)
 
 
-def ladder_convergence(label: str, ladder: Sequence[CaseSummary], tolerance: float) -> LadderConvergence:
+def ladder_convergence(label: str, ladder: Sequence[CaseSummary], tolerance: float,
+                       family: str = "") -> LadderConvergence:
     """Grid convergence of every known peak of a step ladder, and the step good for all of them."""
     fine_first = sorted(ladder, key=_step_of)
     steps = tuple(_step_of(m) for m in fine_first)
@@ -260,15 +263,41 @@ def ladder_convergence(label: str, ladder: Sequence[CaseSummary], tolerance: flo
     chosen = [c.recommended_step for c in peaks.values()]
     step = min(chosen) if peaks and all(s is not None for s in chosen) else None
     case = fine_first[steps.index(step)].name if step is not None else None
-    return LadderConvergence(label, tuple(m.name for m in fine_first), steps, peaks, step, case)
+    return LadderConvergence(label, tuple(m.name for m in fine_first), steps, peaks, step, case, family)
+
+
+#: settings that make a numerical method (one family of ladders); the rest is the physical case
+_METHOD_SECTIONS = ("solver.", "contact.")
+
+
+def _family(entry: CaseSummary, configs: Mapping[str, Mapping] | None) -> str:
+    """The solver and contact settings of a ladder apart from the step: ladders of one family differ
+    only in the physical case (speed, centre of mass, ...), so one step must serve all of them."""
+    record = (configs or {}).get(entry.name) or {}
+    values = {k: (v.get("value") if isinstance(v, Mapping) else v) for k, v in record.items()}
+    if not values:
+        values = {**(entry.parameters or {}), **{f"solver.{k}": v for k, v in (entry.solver or {}).items()}}
+    method = {k: v for k, v in values.items() if k.startswith(_METHOD_SECTIONS)
+              and k not in ("solver.step", "solver.end_time", "solver.output_step")}
+    return json.dumps(method, sort_keys=True, default=str)
 
 
 def _recommended_case(verdicts: Sequence[LadderConvergence], rows: Mapping[str, CompareRow]) -> str | None:
-    """The recommended case of the converged ladder whose recommended run was cheapest (wall time)."""
-    candidates = [v.recommended_case for v in verdicts if v.recommended_case is not None]
-    if not candidates:
-        return None
-    return min(candidates, key=lambda name: (rows[name].wall_time_s is None, rows[name].wall_time_s or 0.0))
+    """The recommended case: in each family of ladders (same method, different physical cases) the step
+    that every ladder of the family accepts; of the families converged throughout, the one whose
+    recommended runs were cheapest (wall time); named by its first ladder's case at that step."""
+    families: dict[str, list[LadderConvergence]] = {}
+    for verdict in verdicts:
+        families.setdefault(verdict.family, []).append(verdict)
+    candidates = []
+    for members in families.values():
+        if any(m.recommended_step is None for m in members):
+            continue
+        step = min(m.recommended_step for m in members)
+        cases = [m.cases[m.steps_s.index(step)] for m in members]
+        cost = sum(rows[name].wall_time_s or 0.0 for name in cases)
+        candidates.append((cost, cases[0]))
+    return min(candidates)[1] if candidates else None
 
 
 def _compare_row(entry: CaseSummary, ref: CaseSummary, keys, series, ref_freq, configs) -> CompareRow:

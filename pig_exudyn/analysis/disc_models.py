@@ -94,15 +94,17 @@ def disc_model_rows(folder: str | Path) -> list[DiscModelRow]:
 
 
 def ring_mesh_convergence(rows: list[DiscModelRow], ring_radius_m: float, metric: str = AXIAL_PEAK,
-                          tolerance: float = 0.02) -> dict[float, GridConvergence]:
-    """Grid convergence of ``metric`` over the ring meshes of each velocity (three meshes or more)."""
+                          tolerance: float = 0.02, noise_floor: float | None = None) -> dict[float, GridConvergence]:
+    """Grid convergence of ``metric`` over the ring meshes of each velocity (three meshes or more);
+    ``noise_floor`` as in :func:`~pig_exudyn.analysis.convergence.grid_convergence`."""
     out = {}
     for velocity in sorted({r.velocity_m_s for r in rows}):
         known = [r for r in rows if r.velocity_m_s == velocity and r.elements and r.peaks.get(metric) is not None]
         meshes = sorted(known, key=lambda r: -r.elements)  # finest first
         if len({r.elements for r in meshes}) >= 3:
             steps = [2.0 * math.pi * ring_radius_m / r.elements for r in meshes]
-            out[velocity] = grid_convergence(steps, [r.peaks[metric] for r in meshes], tolerance=tolerance)
+            out[velocity] = grid_convergence(steps, [r.peaks[metric] for r in meshes], tolerance=tolerance,
+                                             noise_floor=noise_floor)
     return out
 
 

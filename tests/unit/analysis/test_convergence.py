@@ -5,7 +5,7 @@ import math
 
 import pytest
 
-from pig_exudyn.analysis.convergence import NOISE_FLOOR, SAFETY_FACTOR, grid_convergence
+from pig_exudyn.analysis.convergence import NOISE_FLOOR_FRACTION, SAFETY_FACTOR, grid_convergence
 
 
 def ladder(order: float, f0: float = 10.0, c: float = 400.0, steps=(1e-4, 5e-5, 2.5e-5, 1.25e-5)):
@@ -89,18 +89,18 @@ def test_outside_the_asymptotic_range_is_not_converged():
 
 
 def test_a_contact_peak_that_stops_moving_is_converged_at_the_noise_floor():
-    # results/step_convergence, impact law, 3.5 m/s, axial CoM peak [g] at 6.25e-6 ... 5e-5 s:
-    # resolved from 1.25e-5 s on (0.02 % apart), 4 % low at 5e-5 s - no clean power law
-    steps = [6.25e-6, 1.25e-5, 2.5e-5, 5e-5]
-    values = [5.1575, 5.1586, 5.0378, 4.9540]
+    # results/step_convergence, impact law, 3.5 m/s, axial CoM peak [g] at 3.125e-6 ... 5e-5 s:
+    # within 0.14 % from 1.25e-5 s on (oscillating, no order), 2.5 % low at 2.5e-5 s - no clean power law
+    steps = [3.125e-6, 6.25e-6, 1.25e-5, 2.5e-5, 5e-5]
+    values = [5.1647, 5.1575, 5.1586, 5.0378, 4.9540]
     result = grid_convergence(steps, values, tolerance=0.02)
     assert result.order is None and "noise floor" in result.reason
-    assert result.recommended_step == 1.25e-5  # not the finest step: the next one agrees within the floor
-    assert result.verdict == "converged to 0.021 % at h = 1.25e-05 s"
+    assert result.recommended_step == 1.25e-5  # not the finest step: coarser ones agree within the tolerance
+    assert result.verdict == "converged to 0.12 % at h = 1.25e-05 s"
 
 
 def test_the_kelvin_ladder_above_the_floor_is_not_converged():
     # results/step_convergence, kelvin law, 3.5 m/s, pitch CoM peak [deg/s^2]: 2.7 % between the finest two
-    result = grid_convergence([6.25e-6, 1.25e-5, 2.5e-5, 5e-5], [30719.0, 29912.0, 27484.0, 27224.0])
-    assert NOISE_FLOOR < abs(30719.0 - 29912.0) / 30719.0
+    result = grid_convergence([3.125e-6, 6.25e-6, 1.25e-5, 2.5e-5, 5e-5], [31117.0, 30719.0, 29912.0, 27484.0, 27224.0])
+    assert NOISE_FLOOR_FRACTION * 0.02 < abs(31117.0 - 30719.0) / 31117.0
     assert not result.converged

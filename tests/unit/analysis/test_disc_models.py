@@ -56,7 +56,7 @@ def test_rows_are_grouped_by_velocity_with_the_segment_disc_first(result_folder)
 
 def test_mesh_convergence_recovers_the_order_and_the_limit(result_folder):
     rows = disc_model_rows(result_folder)
-    convergence = ring_mesh_convergence(rows, RADIUS)
+    convergence = ring_mesh_convergence(rows, RADIUS, noise_floor=0.0)  # the clean power law, no noise floor
     assert set(convergence) == {1.5, 3.5}
     assert convergence[1.5].order == pytest.approx(2.0, rel=1e-3)
     assert convergence[1.5].extrapolated == pytest.approx(4.0, rel=1e-6)
