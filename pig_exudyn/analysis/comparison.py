@@ -172,16 +172,25 @@ def _ladders(entries: Sequence[CaseSummary],
     ladders = {}
     for members in groups.values():
         if len({_step_of(m) for m in members}) >= 3:
-            label = _ladder_label(members, groups)
+            label = _ladder_label(members, groups, configs)
             ladders[label if label not in ladders else f"{label} ({members[0].name})"] = \
                 sorted(members, key=_step_of, reverse=True)
     return ladders
 
 
-def _ladder_label(members: Sequence[CaseSummary], groups: Mapping[str, list[CaseSummary]]) -> str:
-    """What sets a ladder apart: the summary parameters in which its cases differ from other cases."""
-    first = members[0].parameters or {}
-    others = [m.parameters or {} for group in groups.values() for m in group if m not in members]
+def _settings(entry: CaseSummary, configs: Mapping[str, Mapping] | None) -> dict[str, Any]:
+    """A case's resolved values: its config.json where given, else its summary parameters."""
+    record = (configs or {}).get(entry.name)
+    if record:
+        return {k: (v.get("value") if isinstance(v, Mapping) else v) for k, v in record.items()}
+    return dict(entry.parameters or {})
+
+
+def _ladder_label(members: Sequence[CaseSummary], groups: Mapping[str, list[CaseSummary]],
+                  configs: Mapping[str, Mapping] | None = None) -> str:
+    """What sets a ladder apart: the settings in which its cases differ from the other cases."""
+    first = _settings(members[0], configs)
+    others = [_settings(m, configs) for group in groups.values() for m in group if m not in members]
     varied = [k for k in first if k not in ("solver.step", "solver.end_time")
               and any(o.get(k) != first[k] for o in others)]
     label = ", ".join(f"{k}={first[k]}" for k in varied)

@@ -91,18 +91,19 @@ def case_entry(name: str, config: PigConfig, overrides: Mapping[str, Any] | None
 
 
 def run_case_to_folder(name: str, config: PigConfig, sources: dict[str, str], overrides: dict[str, Any],
-                       folder: str, progress=None) -> CaseSummary:
+                       folder: str, progress=None, varied: Sequence[str] = ()) -> CaseSummary:
     """Solve one case and write its files into ``folder``; returns its summary entry.
 
     Runs in the case's own process. A failing simulation is recorded in the entry, never raised.
-    ``progress`` (optional) is called with the fraction of simulated time done.
+    ``progress`` (optional) is called with the fraction of simulated time done; ``varied`` names the
+    keys the study or the command line set, listed in the entry's parameters.
     """
     from pig_exudyn.simulate.run import run_case  # imported in the case process only
 
     out = Path(folder)
     out.mkdir(parents=True, exist_ok=True)
     write_json_atomic(out / CONFIG_FILE, config_record(config, sources, overrides))
-    entry = case_entry(name, config, overrides)
+    entry = case_entry(name, config, {**dict.fromkeys(varied), **overrides})
     try:
         solution = str(out / SOLUTION_FILE) if config.output.solution_file else None
         result = run_case(config, name=name, progress=progress, solution_path=solution)
@@ -271,7 +272,7 @@ def _run_cases(study: Study, folder: StudyFolder, todo: Sequence[StudyCase], opt
                 if bars.per_case:
                     on_progress = lambda fraction, name=case.name: updates.put((name, fraction))  # noqa: E731
                 future = pool.submit(run_case_to_folder, case.name, case.config, case.value_sources(), {},
-                                     str(staging), progress=on_progress)
+                                     str(staging), progress=on_progress, varied=_varied_keys(study, case))
                 futures[future] = (case, staging)
             pending = set(futures)
             while pending:
@@ -326,6 +327,11 @@ def _entry_of(future: cf.Future, case: StudyCase) -> CaseSummary:
     except Exception as exc:  # e.g. a Dask worker lost with the case
         error = f"worker process failed: {type(exc).__name__}: {exc}"
     return replace(case_entry(case.name, case.config, case.overrides), status="failed", error=error)
+
+
+def _varied_keys(study: Study, case: StudyCase) -> tuple[str, ...]:
+    """The dotted keys the study (set:, solver:, sweep/cases/design) or --set gave this case."""
+    return tuple(dict.fromkeys([*study.common, *case.overrides]))
 
 
 class _Progress:
