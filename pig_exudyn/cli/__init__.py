@@ -85,7 +85,8 @@ def build_parser() -> argparse.ArgumentParser:
                                            "or sweep_report.md/.html for a sweep or design of more than 8 cases")
     report.add_argument("result_dir", type=Path)
     report.add_argument("--option", dest="options", action="append", default=[], metavar="KEY=VALUE",
-                        help="report option (pig_exudyn.report.study_report.ReportOptions), e.g. --option psd_segment_s=0.5")
+                        help="report option (pig_exudyn.report.study_report.ReportOptions), "
+                             "e.g. --option psd_segment_s=0.5")
     add_viewer_commands(sub)
     add_modes_commands(sub)
     return parser
@@ -112,7 +113,8 @@ def _validate_calibration(args: argparse.Namespace) -> int:
     from pig_exudyn.workflows.calibrate import load_calibration
 
     if args.overrides:
-        raise ConfigError("applies to study files; a calibration file fixes its overrides under set:", key="--set")
+        raise ConfigError("applies to study files; a calibration file fixes its overrides under set:",
+                          source=str(args.study), key="--set")
     spec = load_calibration(args.study)
     print(f"{args.study}: valid calibration {spec.name!r}: fits {', '.join(p.key for p in spec.parameters)} "
           f"to {len(spec.targets)} target(s), from parameter set {spec.parameter_set.name}")
