@@ -104,7 +104,8 @@ def grid_convergence(steps: Sequence[float], values: Sequence[float], *, toleran
                        "(no order observable; errors against the finest step)")
     if e32 / e21 > 0 and abs(e21) >= abs(e32):
         return _result(hs, fs, None, None, None, None, None, tolerance,
-                       f"diverging: the finest difference {abs(e21 / f1):.2%} is not smaller than the next {abs(e32 / f2):.2%}")
+                       f"diverging: the finest difference {abs(e21 / f1):.2%} is not smaller than the next "
+                       f"{abs(e32 / f2):.2%}")
     order = _observed_order(h2 / h1, h3 / h2, e21, e32)
     if order is None or not ORDER_RANGE[0] <= order <= ORDER_RANGE[1]:
         shown = "oscillating" if e32 / e21 < 0 else f"order {order:.2g}" if order else "no order"

@@ -705,7 +705,8 @@ def analytic_pig_modes(cfg: PigConfig) -> list[AnalyticMode]:
     translation, tilt = natural_frequencies_hz(mass, stiffness)
     theta = 2.0 * math.pi / n
     f_rod = math.sqrt(d.k_axial / (d.rod_mass * d.rod_length**2 / 3.0)) / (2.0 * math.pi)
-    f_radial = math.sqrt((d.k_radial + d.k_circumferential * theta**2 + cfg.contact.stiffness) / m_seg) / (2.0 * math.pi)
+    k_radial_total = d.k_radial + d.k_circumferential * theta**2 + cfg.contact.stiffness
+    f_radial = math.sqrt(k_radial_total / m_seg) / (2.0 * math.pi)
     support = "rigid body on 2n radial supports k1 + k_c in series"
     modes = [
         AnalyticMode("rigid axial", 0.0, "free: nothing resists axial motion"),

@@ -28,7 +28,8 @@ MAX_DEPTH = 32            #: nesting levels accepted (a study needs ~4)
 MAX_BYTES = 1_000_000     #: [bytes] largest file or value read
 
 _INT = re.compile(r"^(?:[-+]?[0-9]+|0o[0-7]+|0x[0-9a-fA-F]+)$")
-_FLOAT = re.compile(r"^(?:[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?|[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))$")
+_FLOAT = re.compile(r"^(?:[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?"
+                    r"|[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))$")
 _BOOL = re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$")
 _NULL = re.compile(r"^(?:~|null|Null|NULL|)$")
 
@@ -102,7 +103,8 @@ def parse_yaml(text: str, source: str) -> Any:
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-        problem = clip(" ".join(str(getattr(exc, "problem", None) or exc).split()), 200)  # one line (ReaderError spans two)
+        # one line (ReaderError spans two)
+        problem = clip(" ".join(str(getattr(exc, "problem", None) or exc).split()), 200)
         kind = "YAML" if isinstance(exc, _Problem) else "YAML syntax error"
         raise ConfigError(f"{kind}{where}: {problem}", source=source) from None
     except RecursionError:

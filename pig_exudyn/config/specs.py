@@ -559,7 +559,8 @@ def cross_field_problems(cfg: PigConfig):
                f"{cfg.hinge_radius:g} m, at least 0.2 x the pipe radius is needed")
     if d.interference >= 0.5 * d.rod_length:
         yield (("disc.interference", "disc.rod_length"),
-               f"disc.interference {d.interference:g} m must be smaller than half of disc.rod_length {d.rod_length:g} m "
+               f"disc.interference {d.interference:g} m must be smaller than half of "
+               f"disc.rod_length {d.rod_length:g} m "
                "(a bore that folds the rod by 60 degrees or more, 1 - cos 60 = 1/2, leaves no sealing lip)")
     if w.height + d.interference >= d.rod_length:
         yield (("weld.height", "disc.interference", "disc.rod_length"),
@@ -598,8 +599,8 @@ def _solver_problems(sol: SolverConfig):
         ratio = sol.coarse_step / sol.step
         if ratio < 1.0 - 1e-9 or abs(ratio - round(ratio)) > 1e-6 * ratio:
             yield (("solver.coarse_step", "solver.step", "solver.schedule"),
-                   f"solver.coarse_step must be a whole multiple of solver.step {sol.step:g} s (the fine steps then lie "
-                   "on the output grid)")
+                   f"solver.coarse_step must be a whole multiple of solver.step {sol.step:g} s "
+                   "(the fine steps then lie on the output grid)")
         if sol.outer_step < sol.coarse_step:
             yield (("solver.outer_step", "solver.coarse_step", "solver.schedule"),
                    f"solver.outer_step must be >= solver.coarse_step {sol.coarse_step:g} s")

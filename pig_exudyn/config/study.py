@@ -116,7 +116,7 @@ def load_study(path: str | Path, cli_overrides: Mapping[str, Any] | None = None)
     solver = {f"solver.{key}": value for key, value in _mapping(data.get("solver", {}), "solver", source).items()}
     both = sorted(str(k) for k in set(given) & set(solver))
     if both:  # which of the two would win is a question the file should not leave open
-        raise ConfigError(f"is given both in set: and in solver:; give it once", source=source, key=both[0])
+        raise ConfigError("is given both in set: and in solver:; give it once", source=source, key=both[0])
     common = {**given, **solver}
     cli = dict(cli_overrides or {})
     kind = _case_form(data, source)
@@ -259,7 +259,8 @@ def _explicit_cases(cases: Any, source: str) -> list[tuple[str, dict[str, Any]]]
             raise ConfigError(f"{echo(name)} must be a non-empty string", source=source, key=f"cases[{i}].name")
         problem = name_problem(name, case=True)
         if problem or name in seen:
-            raise ConfigError(f"{echo(name)} must be a unique folder name: it {problem or 'is the name of an earlier case'}",
+            raise ConfigError(f"{echo(name)} must be a unique folder name: "
+                              f"it {problem or 'is the name of an earlier case'}",
                               source=source, key=f"cases[{i}].name")
         seen.add(name)
         layers.append((name, _mapping(case.get("set", {}), f"cases[{i}].set", source)))

@@ -158,7 +158,8 @@ def add_sliding_kelvin(mbs: exu.MainSystem, base: int, slider: int, position, ax
 
     The element is unloaded in the reference configuration. Returns the spring-damper's index.
     """
-    mbs.CreatePrismaticJoint(itemNumbers=[base, slider], position=list(position), axis=list(axis), useGlobalFrame=True, show=False)
+    mbs.CreatePrismaticJoint(itemNumbers=[base, slider], position=list(position), axis=list(axis),
+                             useGlobalFrame=True, show=False)
     return mbs.CreateLinearSpringDamper(itemNumbers=[base, slider], position=list(position), axis=list(axis),
                                         stiffness=stiffness, damping=damping, show=False)
 
@@ -169,14 +170,16 @@ def add_hinged_kelvin(mbs: exu.MainSystem, base: int, rod: int, position, axis, 
 
     Returns the torsional spring-damper's index.
     """
-    mbs.CreateRevoluteJoint(itemNumbers=[base, rod], position=list(position), axis=list(axis), useGlobalFrame=True, show=False)
+    mbs.CreateRevoluteJoint(itemNumbers=[base, rod], position=list(position), axis=list(axis),
+                            useGlobalFrame=True, show=False)
     return mbs.CreateTorsionalSpringDamper(itemNumbers=[base, rod], position=list(position), axis=list(axis),
                                            stiffness=stiffness, damping=damping, show=False)
 
 
 def _add_body(mbs: exu.MainSystem, cfg: PigConfig, gravity: list[float]) -> tuple[int, int]:
     b = cfg.body
-    inertia = RigidBodyInertia(mass=b.mass, inertiaTensor=np.diag([b.inertia_axial, b.inertia_transverse, b.inertia_transverse]))
+    inertia = RigidBodyInertia(mass=b.mass,
+                               inertiaTensor=np.diag([b.inertia_axial, b.inertia_transverse, b.inertia_transverse]))
     created = mbs.CreateRigidBody(name="pig_body", referencePosition=[b.com_offset, 0.0, 0.0], inertia=inertia,
                                   initialVelocity=[cfg.drive.velocity, 0.0, 0.0], gravity=gravity,
                                   nodeType=exu.NodeType.RotationRxyz, returnDict=True)
@@ -185,8 +188,9 @@ def _add_body(mbs: exu.MainSystem, cfg: PigConfig, gravity: list[float]) -> tupl
 
 def _rod_inertia(cfg: PigConfig) -> RigidBodyInertia:
     d = cfg.disc
-    l, t = d.rod_length, d.rod_thickness
-    transverse = d.rod_mass * l * l / 12.0  # slender rod about its centre (paper Eq. 7: M l^2/3 about the hinge)
+    length, t = d.rod_length, d.rod_thickness
+    # slender rod about its centre (paper Eq. 7: M l^2/3 about the hinge)
+    transverse = d.rod_mass * length * length / 12.0
     along = d.rod_mass * t * t / 8.0
     return RigidBodyInertia(mass=d.rod_mass, inertiaTensor=np.diag([transverse, along, transverse]))
 
@@ -226,7 +230,8 @@ def _add_disc(mbs: exu.MainSystem, cfg: PigConfig, body: int, disc: str, x_plane
     for i, seg in enumerate(segments):
         neighbour = segments[(i + 1) % n]
         # the rest length is the chord between the rods' centres in the unloaded disc (paper Eq. 1)
-        seg.circumferential_spring = mbs.CreateSpringDamper(itemNumbers=[seg.rod, neighbour.rod], stiffness=d.k_circumferential,
+        seg.circumferential_spring = mbs.CreateSpringDamper(itemNumbers=[seg.rod, neighbour.rod],
+                                                            stiffness=d.k_circumferential,
                                                             damping=d.c_circumferential, show=False)
     return segments
 

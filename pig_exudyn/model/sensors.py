@@ -27,8 +27,8 @@ OV = exu.OutputVariableType
 
 
 def _body_sensor(mbs, body: int, variable, local_position=(0.0, 0.0, 0.0)) -> int:
-    return mbs.AddSensor(eii.SensorBody(bodyNumber=body, localPosition=list(local_position), outputVariableType=variable,
-                                        storeInternal=True, writeToFile=False))
+    return mbs.AddSensor(eii.SensorBody(bodyNumber=body, localPosition=list(local_position),
+                                        outputVariableType=variable, storeInternal=True, writeToFile=False))
 
 
 def _object_sensor(mbs, obj: int, variable) -> int:

@@ -89,7 +89,8 @@ def plot_amplitude_spectrum(spectrum: Spectrum, ax: Axes | None = None, *, fmax_
     """Single-sided amplitude spectrum up to ``fmax_hz``; returns the axes."""
     ax = _new_axes(ax)
     f, a = _band(spectrum.frequency_hz, spectrum.amplitude, fmax_hz)
-    ax.plot(f, a, color=color, label=label or f"fs {spectrum.sample_rate_hz:.6g} Hz, Δf {spectrum.resolution_hz:.3g} Hz")
+    default_label = f"fs {spectrum.sample_rate_hz:.6g} Hz, Δf {spectrum.resolution_hz:.3g} Hz"
+    ax.plot(f, a, color=color, label=label or default_label)
     ax.set_xlim(0.0, fmax_hz)
     ax.set_ylabel(f"amplitude [{spectrum.unit}]")
     return ax

@@ -32,7 +32,8 @@ def run_modes_study(study: Study, out_dir: Path, *, force: bool = False, sliding
     ConfigError
         ``out_dir`` exists and ``force`` is False (nothing is touched then).
     """
-    from pig_exudyn.results.files import refuse_existing_folder, write_json_atomic, write_result_folder, write_text_atomic
+    from pig_exudyn.results.files import (refuse_existing_folder, write_json_atomic, write_result_folder,
+                                          write_text_atomic)
     from pig_exudyn.results.layout import MODES_JSON, MODES_MD, STUDY_FILE
     from pig_exudyn.results.provenance import Provenance, study_hash
 

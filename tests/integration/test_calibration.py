@@ -1,4 +1,7 @@
-"""Calibration (pig_exudyn.workflows.calibrate): recovering known parameters, the file format, the CLI, the shipped set."""
+"""Calibration (pig_exudyn.workflows.calibrate).
+
+Recovering known parameters, the file format, the CLI, the shipped set.
+"""
 from __future__ import annotations
 
 import argparse
@@ -40,7 +43,8 @@ def synthetic_targets() -> dict[str, float]:
     return {"heave": heave.frequency_hz, "tilt": tilt.frequency_hz, "disc": disc.frequency_hz}
 
 
-def synthetic_file(tmp_path: Path, targets: dict[str, float], name: str = "recovered", max_evaluations: int = 40) -> Path:
+def synthetic_file(tmp_path: Path, targets: dict[str, float], name: str = "recovered",
+                   max_evaluations: int = 40) -> Path:
     return write(tmp_path, f"""\
         name: {name}
         description: synthetic targets made by the model at known parameters
@@ -81,7 +85,8 @@ def test_calibration_file_errors_name_the_key(tmp_path):
         (base.replace("frequency: 40 Hz, modes: [heave]", "metric: peak_axial_acc_com_g, value: 9"), None),  # valid
         (base.replace("frequency: 40 Hz, modes: [heave]", "metric: peak_jerk, value: 9"), "not a peak metric"),
         (base.replace("modes: [heave]", "modes: [heave], weight: 0"), "weight > 0"),
-        (base.replace("{start: 5 g, min: 1 g, max: 9 g}", "{start: 5 g, min: 1 g, max: 9 g, link: {disc.rod_length: 1}}"),
+        (base.replace("{start: 5 g, min: 1 g, max: 9 g}",
+                      "{start: 5 g, min: 1 g, max: 9 g, link: {disc.rod_length: 1}}"),
          "linked key must be a quantity in kg"),
     ]
     for text, message in cases:
@@ -105,7 +110,8 @@ def test_linked_parameter_moves_both_discs(tmp_path):
     assert spec.config.disc.rear_position == pytest.approx(-0.09)
     assert spec.parameters[0].expand(0.095) == {"disc.front_position": 0.095, "disc.rear_position": -0.095}
     model = evaluate_point(spec.config, spec.parameters[0].expand(0.095), spec.targets)["model"][0]
-    assert model > evaluate_point(spec.config, spec.parameters[0].expand(0.085), spec.targets)["model"][0]  # longer arms
+    shorter = evaluate_point(spec.config, spec.parameters[0].expand(0.085), spec.targets)["model"][0]
+    assert model > shorter  # longer arms
 
 
 def run_cli(argv: list[str]) -> int:
@@ -202,7 +208,8 @@ def test_shipped_calibration_file_is_valid():
     assert [t.value for t in spec.targets if t.weight == 0] == [2.75]
 
 
-@pytest.mark.skipif("paper_table2" not in available_parameter_sets(), reason="run pig-exudyn calibrate studies/calibrate_table2.yaml")
+@pytest.mark.skipif("paper_table2" not in available_parameter_sets(),
+                    reason="run pig-exudyn calibrate studies/calibrate_table2.yaml")
 def test_shipped_calibrated_set_reproduces_its_recorded_frequencies():
     parameter_set = load_parameter_set("paper_table2")
     cfg = resolve_config(parameter_set)
@@ -224,7 +231,8 @@ def test_peak_target_runs_the_case(tmp_path):
         parameters: paper
         fit: {contact.stiffness: {start: 1e5 N/m, min: 1e4 N/m, max: 1e6 N/m}}
         targets:
-          - {name: axial, metric: peak_axial_acc_com_g, value: 9.09, case: {solver.end_time: 0.01 s}, source: "Sec. 5.1"}
+          - {name: axial, metric: peak_axial_acc_com_g, value: 9.09, case: {solver.end_time: 0.01 s},
+             source: "Sec. 5.1"}
         """)
     spec = load_calibration(path)
     assert spec.targets[0].case_config.solver.end_time == pytest.approx(0.01)

@@ -25,7 +25,8 @@ def exact(t: np.ndarray) -> np.ndarray:
     return np.exp(-zeta * w * t) * (X0 * np.cos(wd * t) + zeta * w * X0 / wd * np.sin(wd * t))
 
 
-def simulate(step: float, solver=exu.DynamicSolverType.GeneralizedAlpha, rotational: bool = False) -> tuple[np.ndarray, np.ndarray]:
+def simulate(step: float, solver=exu.DynamicSolverType.GeneralizedAlpha,
+             rotational: bool = False) -> tuple[np.ndarray, np.ndarray]:
     sc = exu.SystemContainer()
     mbs = sc.AddSystem()
     ground = mbs.CreateGround()
@@ -58,7 +59,8 @@ def simulate(step: float, solver=exu.DynamicSolverType.GeneralizedAlpha, rotatio
     ss.solution.file.write = False
     ss.show.computationTime = False
     node = created["nodeNumber"]
-    sensor = mbs.AddSensor(exu.itemInterface.SensorNode(nodeNumber=node, outputVariableType=exu.OutputVariableType.Coordinates,
+    sensor = mbs.AddSensor(exu.itemInterface.SensorNode(nodeNumber=node,
+                                                        outputVariableType=exu.OutputVariableType.Coordinates,
                                                         storeInternal=True, writeToFile=False))
     mbs.Assemble()
     if rotational:

@@ -46,7 +46,8 @@ def new_system():
 
 
 def rod_inertia(mass: float, length: float) -> RigidBodyInertia:
-    return RigidBodyInertia(mass=mass, inertiaTensor=np.diag([mass * length**2 / 12, mass * 1e-6, mass * length**2 / 12]))
+    transverse = mass * length**2 / 12
+    return RigidBodyInertia(mass=mass, inertiaTensor=np.diag([transverse, mass * 1e-6, transverse]))
 
 
 def point_inertia(mass: float) -> RigidBodyInertia:
@@ -62,7 +63,8 @@ def exudyn_frequencies(mbs) -> np.ndarray:
 # ============================================================================ one disc: Eqs. 10-16
 
 def build_disc_on_fixed_hub(n: int):
-    """n blocks on radial prismatic joints (k1, c1) of the ground, rods hinged on them (k3, c3), ring springs (k2, c2)."""
+    """n blocks on radial prismatic joints (k1, c1) of the ground, rods hinged on them (k3, c3),
+    ring springs (k2, c2)."""
     sc, mbs = new_system()
     ground = mbs.CreateGround()
     rho = CFG.hinge_radius
@@ -71,10 +73,12 @@ def build_disc_on_fixed_hub(n: int):
         angle = 2 * math.pi * i / n
         e_r, frame = radial_axis(angle), segment_frame(angle)
         hinge = rho * e_r
-        block = mbs.CreateRigidBody(referencePosition=hinge, referenceRotationMatrix=frame, inertia=point_inertia(D.block_mass),
-                                    gravity=[0, 0, 0], nodeType=exu.NodeType.RotationRxyz)
+        block = mbs.CreateRigidBody(referencePosition=hinge, referenceRotationMatrix=frame,
+                                    inertia=point_inertia(D.block_mass), gravity=[0, 0, 0],
+                                    nodeType=exu.NodeType.RotationRxyz)
         rod = mbs.CreateRigidBody(referencePosition=hinge + 0.5 * D.rod_length * e_r, referenceRotationMatrix=frame,
-                                  inertia=rod_inertia(D.rod_mass, D.rod_length), gravity=[0, 0, 0], nodeType=exu.NodeType.RotationRxyz)
+                                  inertia=rod_inertia(D.rod_mass, D.rod_length), gravity=[0, 0, 0],
+                                  nodeType=exu.NodeType.RotationRxyz)
         add_sliding_kelvin(mbs, ground, block, hinge, e_r, D.k_radial, D.c_radial)
         add_hinged_kelvin(mbs, block, rod, hinge, frame[:, 2], D.k_axial, D.c_axial)
         rods.append(rod)
@@ -118,7 +122,8 @@ def passage_parameters() -> th.PassageParameters:
     """The paper's 2-D cut: one disc, a top and a bottom segment, on the configured PIG's masses."""
     total = CFG.body.mass + 2 * (D.block_mass + D.rod_mass)
     return th.PassageParameters(total, D.block_mass + D.rod_mass, D.rod_mass, D.rod_length, D.k_radial, D.c_radial,
-                                D.k_axial, D.c_axial, (D.front_position, D.front_position), th.BeadProfile.from_config(CFG))
+                                D.k_axial, D.c_axial, (D.front_position, D.front_position),
+                                th.BeadProfile.from_config(CFG))
 
 
 def build_passage(model: str, p: th.PassageParameters, x0: float):
@@ -137,7 +142,8 @@ def build_passage(model: str, p: th.PassageParameters, x0: float):
                                inertia=RigidBodyInertia(mass=body_mass, inertiaTensor=np.diag([0.004, 0.01, 0.01])),
                                nodeType=exu.NodeType.RotationRxyz, returnDict=True)
     body_id, body_node = body["bodyNumber"], body["nodeNumber"]
-    mbs.CreatePrismaticJoint(itemNumbers=[ground, body_id], position=[x0, 0, 0], axis=[1, 0, 0], useGlobalFrame=True, show=False)
+    mbs.CreatePrismaticJoint(itemNumbers=[ground, body_id], position=[x0, 0, 0], axis=[1, 0, 0],
+                             useGlobalFrame=True, show=False)
     geometry = th.RodBeadGeometry(p.bead, p.rod_length)
     elements = []
 
@@ -148,8 +154,9 @@ def build_passage(model: str, p: th.PassageParameters, x0: float):
         e_r, frame = radial_axis(angle), segment_frame(angle)
         hinge = np.array([x0 + offset, 0, 0]) + CFG.hinge_radius * e_r
         if model == "radial":
-            block = mbs.CreateRigidBody(referencePosition=hinge, referenceRotationMatrix=frame, inertia=point_inertia(moving),
-                                        initialVelocity=[V0, 0, 0], gravity=[0, 0, 0], nodeType=exu.NodeType.RotationRxyz)
+            block = mbs.CreateRigidBody(referencePosition=hinge, referenceRotationMatrix=frame,
+                                        inertia=point_inertia(moving), initialVelocity=[V0, 0, 0],
+                                        gravity=[0, 0, 0], nodeType=exu.NodeType.RotationRxyz)
 
             def force(mbs_, t, item, u, v, k, d, off, offset=offset):
                 x, vx = body_state(mbs_)
@@ -189,7 +196,8 @@ def build_passage(model: str, p: th.PassageParameters, x0: float):
 
     marker = mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=body_node, coordinate=0))
     mbs.AddLoad(eii.LoadCoordinate(markerNumber=marker, load=0.0, loadUserFunction=axial_load))
-    sensors = [mbs.AddSensor(eii.SensorBody(bodyNumber=body_id, outputVariableType=ov, storeInternal=True, writeToFile=False))
+    sensors = [mbs.AddSensor(eii.SensorBody(bodyNumber=body_id, outputVariableType=ov,
+                                            storeInternal=True, writeToFile=False))
                for ov in (OV.Velocity, OV.Acceleration)]
     mbs.Assemble()
     return sc, mbs, sensors
@@ -319,7 +327,8 @@ def test_classification_rules():
     assert classify_mode({**body, "body_x": 1.0}, 1e-6)[0] == "rigid axial"
     kind, label, disc, nodal = classify_mode({**body, "body_z": 0.6, "pitch": 0.4}, 50.0)
     assert (kind, label) == ("heave", "heave + pitch")
-    patterns = {"front_rod": np.ones(8), "rear_rod": np.zeros(8), "front_radial": np.zeros(8), "rear_radial": np.zeros(8)}
+    patterns = {"front_rod": np.ones(8), "rear_rod": np.zeros(8),
+                "front_radial": np.zeros(8), "rear_radial": np.zeros(8)}
     assert classify_mode({**body, "front_rod": 0.95, "rear_rod": 0.05}, 200.0, patterns)[1:] == \
         ("rod flapping (front disc, j=0)", "front", 0)
     assert nodal_diameter(np.cos(2 * 2 * math.pi * np.arange(8) / 8)) == 2

@@ -13,13 +13,15 @@ from pig_exudyn.config.study import load_study
 from pig_exudyn.results.timeseries import COLUMNS, TIP_COLUMN_PREFIX, TimeSeries
 
 # calibrate_*.yaml are calibration files (pig-exudyn calibrate), tested in test_calibration.py
-STUDIES = sorted(p for p in Path(__file__).resolve().parents[2].glob("studies/*.yaml") if not p.name.startswith("calibrate_"))
+STUDY_DIR = Path(__file__).resolve().parents[2] / "studies"
+STUDIES = sorted(p for p in STUDY_DIR.glob("*.yaml") if not p.name.startswith("calibrate_"))
 
 
 @pytest.mark.parametrize("study", STUDIES, ids=[p.stem for p in STUDIES])
 def test_every_shipped_study_runs_shortened(study, tmp_path):
     out = tmp_path / "result"
-    code = main(["run", str(study), "--out", str(out), "--set", "solver.end_time=0.01 s", "--jobs", "2", "--no-progress"])
+    code = main(["run", str(study), "--out", str(out), "--set", "solver.end_time=0.01 s",
+                 "--jobs", "2", "--no-progress"])
     assert code == 0
     summary = json.loads((out / "summary.json").read_text())
     names = [c.name for c in load_study(study).cases]

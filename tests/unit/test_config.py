@@ -162,8 +162,8 @@ BAD = [
 ]
 
 
-@pytest.mark.parametrize(("layer", "key", "fragment"), BAD, ids=[next(iter(b[0])).__str__() + "=" + repr(next(iter(b[0].values())))
-                                                              for b in BAD])
+@pytest.mark.parametrize(("layer", "key", "fragment"), BAD,
+                         ids=[next(iter(b[0])).__str__() + "=" + repr(next(iter(b[0].values()))) for b in BAD])
 def test_bad_override_raises_config_error_naming_source_and_key(paper, layer, key, fragment):
     with pytest.raises(ConfigError) as info:
         resolve_config(paper, layer, sources=("my_study.yaml",))

@@ -39,9 +39,11 @@ def test_mass_matrix_by_hand_for_two_segments():
 def test_stiffness_and_damping_matrices_by_hand_for_two_segments():
     # Eq. 14-15: k1 + k2 theta^2 = 50e3 (1 + pi^2) = 543 480.2 N/m, k3 = 1.145916 N m/rad
     p = two_segments()
-    np.testing.assert_allclose(th.stiffness_matrix(p), np.diag([543480.22010, 543480.22010, 1.1459156, 1.1459156]), rtol=1e-7)
+    np.testing.assert_allclose(th.stiffness_matrix(p), np.diag([543480.22010, 543480.22010, 1.1459156, 1.1459156]),
+                               rtol=1e-7)
     # Eq. 12-13: c1 + c2 theta^2 = 10 (1 + pi^2) = 108.696 N s/m, c3 = 5.729578e-4 N m s/rad
-    np.testing.assert_allclose(th.damping_matrix(p), np.diag([108.696044, 108.696044, 5.729578e-4, 5.729578e-4]), rtol=1e-7)
+    np.testing.assert_allclose(th.damping_matrix(p), np.diag([108.696044, 108.696044, 5.729578e-4, 5.729578e-4]),
+                               rtol=1e-7)
     mass, damping, stiffness = th.disc_matrices(p)
     assert mass.shape == damping.shape == stiffness.shape == (4, 4)
 
@@ -145,10 +147,11 @@ def test_rod_angle_limits():
 
 
 def test_printed_eq26_for_comparison():
-    rw, l = 7.25e-3, 0.02
-    assert th.paper_rod_angle_eq26(0.0, rw, l) == 0.0
-    assert th.paper_rod_angle_eq26(rw, rw, l) == pytest.approx(math.asin(rw / l), rel=1e-12)
-    assert th.paper_rod_angle_eq26(2 * rw - 1e-12, rw, l) == pytest.approx(2 * math.atan(rw / l), rel=1e-6)  # then jumps to 0
+    rw, rod = 7.25e-3, 0.02
+    assert th.paper_rod_angle_eq26(0.0, rw, rod) == 0.0
+    assert th.paper_rod_angle_eq26(rw, rw, rod) == pytest.approx(math.asin(rw / rod), rel=1e-12)
+    # the last point before it jumps to 0
+    assert th.paper_rod_angle_eq26(2 * rw - 1e-12, rw, rod) == pytest.approx(2 * math.atan(rw / rod), rel=1e-6)
 
 
 # ----------------------------------------------------------------------------- reduced axial models
@@ -185,7 +188,8 @@ def test_rod_model_without_damping_conserves_energy_with_inertial_coupling():
     # T = 1/2 M x'^2 + sum (1/2 J a'^2 - b cos(a) x' a'); U = 1/2 k3 sum (a - beta)^2; beta jumps at the release
     b = 0.5 * p.rod_mass * p.rod_length
     a, ad = r.segment_coordinates, r.segment_rates
-    energy = (0.5 * p.body_mass * r.axial_velocity**2 + np.sum(0.5 * p.rod_inertia * ad**2 - b * np.cos(a) * r.axial_velocity * ad, axis=0)
+    rod_terms = 0.5 * p.rod_inertia * ad**2 - b * np.cos(a) * r.axial_velocity * ad
+    energy = (0.5 * p.body_mass * r.axial_velocity**2 + np.sum(rod_terms, axis=0)
               + 0.5 * p.k_axial * np.sum((a - r.imposed) ** 2, axis=0))
     crest = p.bead.position + GEOMETRY.s_release - max(p.offsets)
     before_release = r.axial_position < crest - 1e-6

@@ -119,8 +119,8 @@ def test_bad_designs_are_one_line_naming_file_and_key(tmp_path, design, key, fra
 
 def test_a_huge_grid_is_refused_at_once(tmp_path):
     values = ", ".join(f"{v} mm" for v in range(1, 101))
-    sweep = "sweep: {" + ", ".join(f"{k}: [{values}]" for k in
-                                   ("weld.height", "weld.length", "weld.position", "body.com_offset", "disc.rod_length"))
+    keys = ("weld.height", "weld.length", "weld.position", "body.com_offset", "disc.rod_length")
+    sweep = "sweep: {" + ", ".join(f"{k}: [{values}]" for k in keys)
     started = time.perf_counter()
     with pytest.raises(ConfigError, match=f"10000000000 cases is more than the limit of {MAX_CASES}"):
         load_study(study_file(tmp_path, sweep + "}\n"))
