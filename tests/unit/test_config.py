@@ -60,7 +60,7 @@ def test_paper_marks_unstated_values_as_assumptions(paper):
     ("weld.length", 10e-3),                 # Table 1: 10 mm
     ("contact.mu_static", 0.3),             # Sec. 4.1
     ("contact.mu_dynamic", 0.25),           # Sec. 4.1
-    ("solver.step", 5e-5),                  # paper.yaml: 5e-5 s
+    ("solver.step", 1.25e-5),               # paper.yaml: 1.25e-5 s (the converged fine step)
     ("solver.end_time", 1.0),               # Sec. 4.2: 1 s
     ("environment.gravity", 9.81),          # standard gravity
 ])
@@ -273,7 +273,7 @@ def test_config_hash_is_short_hex_and_stable(paper, cfg):
     {"body.mass": 3.15},
     {"disc.segments": 6},
     {"solver.type": "trapezoidal"},
-    {"solver.step": math.nextafter(5e-5, 1.0)},  # one ulp above paper.yaml's 5e-5 s
+    {"solver.step": math.nextafter(1.25e-5, 1.0)},  # one ulp above paper.yaml's 1.25e-5 s
 ])
 def test_config_hash_changes_with_any_value(cfg, dotted):
     assert cfg.replace(**dotted).config_hash() != cfg.config_hash()
@@ -294,17 +294,18 @@ def test_a_derived_parameter_set_takes_its_base_and_overrides_it():
 
 # ----------------------------------------------------------------- contact-law family
 
-def test_paper_contact_defaults_keep_the_kelvin_law(cfg):
+def test_paper_contact_defaults_are_the_converged_impact_law(cfg):
+    # paper.yaml: the IMPACT law with exponent 1, chosen by results/step_convergence (kelvin did not converge)
     c = cfg.contact
-    assert (c.law, c.exponent, c.friction) == ("kelvin", 1.0, "stribeck")
+    assert (c.law, c.exponent, c.friction) == ("impact", 1.0, "stribeck")
     assert c.stiffness == 1e5 and c.damping == 30.0  # paper.yaml assumptions, unchanged
-    assert c.damping_depth == pytest.approx(1e-4, rel=RTOL)  # ADAMS View default d_max (unused by kelvin)
+    assert c.damping_depth == pytest.approx(1e-4, rel=RTOL)  # ADAMS View default d_max
     assert (c.stiction_velocity, c.friction_transition_velocity) == (0.1, 1.0)  # ADAMS View defaults
 
 
 def test_paper_table2_inherits_the_contact_law():
     c = resolve_config(load_parameter_set("paper_table2")).contact
-    assert (c.law, c.exponent, c.friction) == ("kelvin", 1.0, "stribeck")
+    assert (c.law, c.exponent, c.friction) == ("impact", 1.0, "stribeck")
 
 
 def test_adams_defaults_is_the_paper_set_with_adams_view_contact(cfg):
@@ -347,7 +348,8 @@ def test_contact_stiffness_in_another_power_is_rejected(paper, stiffness, expone
 
 def test_kelvin_law_needs_exponent_one(paper):
     with pytest.raises(ConfigError) as info:
-        resolve_config(paper, {"contact.exponent": 2.2, "contact.stiffness": "1e5 N/mm^2.2"}, sources=("study.yaml",))
+        resolve_config(paper, {"contact.law": "kelvin", "contact.exponent": 2.2, "contact.stiffness": "1e5 N/mm^2.2"},
+                       sources=("study.yaml",))
     assert info.value.key == "contact.exponent"
     assert "kelvin" in str(info.value) and "\n" not in str(info.value)
 
