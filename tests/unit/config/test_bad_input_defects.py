@@ -151,6 +151,16 @@ def test_4_a_huge_cases_list_is_refused_before_any_case_is_resolved(tmp_path, ca
     one_line(code, err, str(tmp_path / "study.yaml"), "cases", "limit of 5000")
 
 
+def test_4_a_sweep_at_the_limit_validates_in_bounded_time(tmp_path, capsys):
+    velocities = ", ".join(f"{1 + 0.001 * i:.3f} m/s" for i in range(100))
+    heights = ", ".join(f"{1 + 0.01 * i:.2f} mm" for i in range(50))
+    path = study(tmp_path, f"name: p\nsweep: {{drive.velocity: [{velocities}], weld.height: [{heights}]}}\n")
+    started = time.perf_counter()
+    code, out, _ = validate(capsys, path)
+    assert code == 0 and "5000 case(s)" in out
+    assert time.perf_counter() - started < 60.0  # ~4 s here: each distinct value text is converted once
+
+
 # ---------------------------------------------------------------- 7, 8: names that lose a run
 
 
