@@ -33,7 +33,7 @@ from pathlib import Path
 from typing import Any, Mapping
 
 
-from pig_exudyn.config.parameter_sets import ParameterSet, load_parameter_set
+from pig_exudyn.config.parameter_sets import ParameterSet, load_named_set
 from pig_exudyn.config.specs import PARAMETER_SPECS, PigConfig, convert_value, resolve_config
 from pig_exudyn.config.study import ValueOrigin, value_origins
 from pig_exudyn.config._yaml import read_yaml_mapping
@@ -152,7 +152,7 @@ def load_calibration(path: str | Path, metric_units: Mapping[str, str]) -> Calib
     name = data.get("name")
     if not isinstance(name, str) or not name.replace("_", "").replace("-", "").isalnum():
         raise ConfigError(f"{name!r} must be a parameter-set name (letters, digits, _ -)", source=source, key="name")
-    base = _base_set(data.get("parameters", "paper"), Path(path).parent, source)
+    base = load_named_set(data.get("parameters", "paper"), Path(path).parent, source)
     if name == base.name:
         raise ConfigError(f"{name!r} would overwrite the base parameter set; choose a new name", source=source,
                           key="name")
@@ -172,17 +172,6 @@ def load_calibration(path: str | Path, metric_units: Mapping[str, str]) -> Calib
     origins = value_origins(base, (fixed, f"{source}: set"), (fitted, f"{source}: fit (start value)"))
     return CalibrationSpec(name, str(data.get("description", "")), base, fixed, config, parameters, targets,
                            max_evaluations, relative_step, tolerance, source, origins)
-
-
-def _base_set(name: Any, folder: Path, source: str) -> ParameterSet:
-    if not isinstance(name, str):
-        raise ConfigError(f"{name!r} must name a parameter set", source=source, key="parameters")
-    try:
-        return load_parameter_set(name, beside=(folder,))
-    except ConfigError as exc:
-        if exc.source is not None:  # the set's own file is malformed: its message names it
-            raise
-        raise ConfigError(str(exc).split(": ", 1)[-1], source=source, key="parameters") from None
 
 
 def _optimizer(value: Any, source: str) -> tuple[int, float, float]:

@@ -208,3 +208,19 @@ def _entries(data: dict[str, Any], path: Path) -> Iterable[tuple[str, dict[str, 
                 raise ConfigError(f"{echo(entry['source'])} must be a text saying where the value comes from",
                                   source=str(path), key=f"{key}.source")
             yield key, entry
+
+
+def load_named_set(name: Any, folder: Path, source: str) -> ParameterSet:
+    """The parameter set a study or calibration file (``source``, in ``folder``) names under ``parameters:``.
+
+    An unknown name is reported against the naming file's ``parameters`` key; a malformed set file
+    keeps its own message, which names that file.
+    """
+    if not isinstance(name, str):
+        raise ConfigError(f"{echo(name)} must name a parameter set", source=source, key="parameters")
+    try:
+        return load_parameter_set(name, beside=(folder,))
+    except ConfigError as exc:
+        if exc.source is not None:  # the set's own file is malformed: its message names it
+            raise
+        raise ConfigError(str(exc).split(": ", 1)[-1], source=source, key="parameters") from None

@@ -32,7 +32,7 @@ from typing import Any, Mapping
 
 from pig_exudyn.config.design import Design, check_case_count, parse_design
 from pig_exudyn.config.names import name_problem
-from pig_exudyn.config.parameter_sets import ParameterSet, load_parameter_set
+from pig_exudyn.config.parameter_sets import ParameterSet, load_named_set
 from pig_exudyn.config.specs import PARAMETER_SPECS, PigConfig, config_warnings, convert_value, resolve_config
 from pig_exudyn.config._yaml import parse_yaml, read_yaml_mapping
 from pig_exudyn.errors import ConfigError, echo
@@ -111,7 +111,7 @@ def load_study(path: str | Path, cli_overrides: Mapping[str, Any] | None = None)
     problem = name_problem(name, case=False)  # the name is the result folder: "..", "/" would leave results/
     if problem:
         raise ConfigError(f"{echo(name)} is not a valid folder name: it {problem}", source=source, key="name")
-    parameter_set = _load_set(data.get("parameters", "paper"), Path(path).parent, source)
+    parameter_set = load_named_set(data.get("parameters", "paper"), Path(path).parent, source)
     given = _mapping(data.get("set", {}), "set", source)
     solver = {f"solver.{key}": value for key, value in _mapping(data.get("solver", {}), "solver", source).items()}
     both = sorted(str(k) for k in set(given) & set(solver))
@@ -180,17 +180,6 @@ def _require_str(data: dict, key: str, source: str) -> str:
     if not isinstance(value, str) or not value:
         raise ConfigError(f"{echo(value)} must be a non-empty string", source=source, key=key)
     return value
-
-
-def _load_set(name: Any, folder: Path, source: str) -> ParameterSet:
-    if not isinstance(name, str):
-        raise ConfigError(f"{echo(name)} must name a parameter set", source=source, key="parameters")
-    try:
-        return load_parameter_set(name, beside=(folder,))
-    except ConfigError as exc:
-        if exc.source is not None:  # the set's own file is malformed: its message names it
-            raise
-        raise ConfigError(str(exc).split(": ", 1)[-1], source=source, key="parameters") from None
 
 
 def value_origins(parameter_set: ParameterSet,
