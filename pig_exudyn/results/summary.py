@@ -9,13 +9,20 @@ hash, created), the ``compare`` keys, the wall time and one entry per case::
          "wall_time_s": ..., "steps": ..., ...,              # SolverStatistics
          "peak_axial_acc_com_g": ..., ...,                   # CaseMetrics.peaks
          "front_disc_weld_time_s": ..., ...,                 # the other CaseMetrics fields
-         "front_disc_lift_off_s": ..., "event_peaks": {...}}, # written only when known
+         "front_disc_lift_off_s": ..., "event_peaks": {...}, # written only when known
+         "warnings": [...], "flags": [...]},                 # only when there is something to say
         ...]}
+
+``warnings`` are doubtful settings and missed events (the case still counts as ok); ``flags`` mark
+an ok case whose result is unphysical (:mod:`pig_exudyn.analysis.plausibility`: ``"reversed: ..."``,
+``"few_samples: ..."``). Both are kept in a case's ``extra``.
 
 :func:`read_study_summary` and :func:`write_study_summary` keep that format: the same keys in the
 same order; keys this module does not know are kept in ``extra`` and written back, so a round trip
 loses nothing. A failed case has no statistics and no metrics; a case whose worker process died has
-no parameters and no solver settings either. Missing optional keys read as None.
+no parameters and no solver settings either. Missing optional keys read as None. A case's name must
+be a case folder name (:func:`pig_exudyn.config.names.name_problem`): a summary never leads a
+reader outside its folder.
 """
 from __future__ import annotations
 
