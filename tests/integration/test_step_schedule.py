@@ -23,8 +23,10 @@ END_TIME = {1.5: "0.25 s", 3.5: "0.11 s"}
 
 
 def config(velocity: float, **overrides):
+    # the reference is the fixed 5e-5 s step throughout (the shipped set schedules its steps: say so here)
     short = {"weld.position": "0.2 m", "solver.end_time": END_TIME[velocity], "drive.velocity": f"{velocity} m/s",
-             "contact.evaluation": "vectorised", "output.energy": False}
+             "contact.evaluation": "vectorised", "output.energy": False, "solver.schedule": "fixed",
+             "solver.step": "5e-5 s"}
     return resolve_config(load_parameter_set("paper"), short, overrides)
 
 
@@ -101,9 +103,9 @@ def test_sensor_data_run_on_across_segments():
 def test_schedule_gives_the_fixed_peaks_on_the_full_paper_case(velocity):
     """1 s, the paper's weld position: long steady lead-in and ring-down tail at the outer step."""
     full = {"drive.velocity": f"{velocity} m/s", "contact.evaluation": "vectorised", "output.energy": False}
-    fixed = case_metrics(run_case(resolve_config(load_parameter_set("paper"), full)))
+    fixed = case_metrics(run_case(resolve_config(load_parameter_set("paper"), full, {"solver.schedule": "fixed"})))
     scheduled = run_case(resolve_config(load_parameter_set("paper"), full, {"solver.schedule": "weld_windows"}))
     m = case_metrics(scheduled)
     for key in PEAK_KEYS:
         assert m.peaks[key] == pytest.approx(fixed.peaks[key], rel=0.01), key
-    assert scheduled.statistics.steps < 0.15 * round(1.0 / 5e-5)
+    assert scheduled.statistics.steps < 0.15 * round(1.0 / scheduled.config.solver.step)  # the fine step
