@@ -26,13 +26,13 @@ def solve(**overrides):
 
 @pytest.fixture(scope="module")
 def shipped():
-    """The shipped solver setting (generalized-alpha, rho 0.8, step 5e-5 s)."""
+    """The shipped solver setting (generalized-alpha, rho 0.8, fine step 1.25e-5 s, weld-window schedule)."""
     return solve()
 
 
 @pytest.fixture(scope="module")
 def half_step():
-    return solve(**{"solver.step": "2.5e-5 s"})
+    return solve(**{"solver.step": "6.25e-6 s"})  # half the shipped fine step
 
 
 @pytest.fixture(scope="module")
