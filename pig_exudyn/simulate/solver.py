@@ -86,7 +86,7 @@ def _solution_file_settings(ss: exu.SimulationSettings, cfg: PigConfig, path: st
 def _silent_settings(sol: SolverConfig) -> exu.SimulationSettings:
     # Exudyn prints a failed solve's banner ("STATIC SOLVER FAILED ... use showHints=True") to
     # stdout; the failure reaches the user as a SimulationError, so Exudyn's console stays off
-    exu.SetWriteToConsole(False)
+    exu.config.printToConsole = False
     ss = exu.SimulationSettings()
     ss.linearSolver.solverType = LINEAR_SOLVERS[sol.linear_solver]
     ss.show.computationTime = False
