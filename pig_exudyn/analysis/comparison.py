@@ -160,14 +160,7 @@ def _ladders(entries: Sequence[CaseSummary],
     """
     groups: dict[str, list[CaseSummary]] = {}
     for entry in entries:
-        record = (configs or {}).get(entry.name)
-        if record:
-            rest = {k: (v.get("value") if isinstance(v, Mapping) else v) for k, v in record.items()
-                    if k not in ("solver.step", "solver.end_time")}
-        else:
-            rest = {k: v for k, v in (entry.parameters or {}).items() if k not in ("solver.step", "solver.end_time")}
-            rest.update({f"solver.{k}": v for k, v in (entry.solver or {}).items()
-                         if k not in ("step", "end_time", "output_step")})
+        rest = {k: v for k, v in _settings(entry, configs).items() if k not in _STEP_KEYS}
         groups.setdefault(json.dumps(rest, sort_keys=True, default=str), []).append(entry)
     ladders = {}
     for members in groups.values():
@@ -178,12 +171,16 @@ def _ladders(entries: Sequence[CaseSummary],
     return ladders
 
 
+#: the keys a step ladder varies (the step) or that do not make its cases different
+_STEP_KEYS = ("solver.step", "solver.end_time", "solver.output_step")
+
+
 def _settings(entry: CaseSummary, configs: Mapping[str, Mapping] | None) -> dict[str, Any]:
-    """A case's resolved values: its config.json where given, else its summary parameters."""
+    """A case's resolved values: its config.json where given, else its summary parameters and solver record."""
     record = (configs or {}).get(entry.name)
     if record:
         return {k: (v.get("value") if isinstance(v, Mapping) else v) for k, v in record.items()}
-    return dict(entry.parameters or {})
+    return {**(entry.parameters or {}), **{f"solver.{k}": v for k, v in (entry.solver or {}).items()}}
 
 
 def _ladder_label(members: Sequence[CaseSummary], groups: Mapping[str, list[CaseSummary]],
@@ -191,8 +188,7 @@ def _ladder_label(members: Sequence[CaseSummary], groups: Mapping[str, list[Case
     """What sets a ladder apart: the settings in which its cases differ from the other cases."""
     first = _settings(members[0], configs)
     others = [_settings(m, configs) for group in groups.values() for m in group if m not in members]
-    varied = [k for k in first if k not in ("solver.step", "solver.end_time")
-              and any(o.get(k) != first[k] for o in others)]
+    varied = [k for k in first if k not in _STEP_KEYS and any(o.get(k) != first[k] for o in others)]
     label = ", ".join(f"{k}={first[k]}" for k in varied)
     if not label:
         label = ", ".join(f"solver.{k}={v}" for k, v in (members[0].solver or {}).items()
@@ -282,12 +278,8 @@ _METHOD_SECTIONS = ("solver.", "contact.")
 def _family(entry: CaseSummary, configs: Mapping[str, Mapping] | None) -> str:
     """The solver and contact settings of a ladder apart from the step: ladders of one family differ
     only in the physical case (speed, centre of mass, ...), so one step must serve all of them."""
-    record = (configs or {}).get(entry.name) or {}
-    values = {k: (v.get("value") if isinstance(v, Mapping) else v) for k, v in record.items()}
-    if not values:
-        values = {**(entry.parameters or {}), **{f"solver.{k}": v for k, v in (entry.solver or {}).items()}}
-    method = {k: v for k, v in values.items() if k.startswith(_METHOD_SECTIONS)
-              and k not in ("solver.step", "solver.end_time", "solver.output_step")}
+    method = {k: v for k, v in _settings(entry, configs).items()
+              if k.startswith(_METHOD_SECTIONS) and k not in _STEP_KEYS}
     return json.dumps(method, sort_keys=True, default=str)
 
 
