@@ -130,8 +130,10 @@ def test_a_worker_killed_mid_case_fails_that_case_and_the_rest_complete(tmp_path
 
 
 def test_case_timeout_fails_that_case_only(tmp_path):
+    # "hangs" asks for 3 million fixed fine steps: minutes of work on any machine, far beyond the 20 s limit
     out = tmp_path / "out"
-    study = study_file(tmp_path, ["quick", "hangs"], extra={"hangs": ", solver.end_time: 5 s"})
+    hangs = ", solver.end_time: 30 s, solver.schedule: fixed, solver.step: 1e-5 s"
+    study = study_file(tmp_path, ["quick", "hangs"], extra={"hangs": hangs})
     run = start_run(study, out, "--jobs", "2", "--case-timeout", "20")
     _, stderr = run.communicate(timeout=300)
     assert run.returncode == 1, stderr
