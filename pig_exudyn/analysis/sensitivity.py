@@ -67,14 +67,35 @@ def sensitivity(design: Design, values: np.ndarray, metric: str, *, seed: int = 
         Seed of the bootstrap confidence intervals.
     """
     values = np.asarray(values, dtype=float)
-    if values.shape != (design.case_count,):
-        return Sensitivity(design.method, metric, 0, note=f"{values.size} values for {design.case_count} cases")
+    if values.shape != (design.point_count,):
+        return Sensitivity(design.method, metric, 0, note=f"{values.size} values for {design.point_count} points")
     points = design.unit_points()
     if design.method == "morris":
         return _morris(design, points, values, metric, seed)
     if design.method == "saltelli":
         return _sobol(design, values, metric, seed)
     return _rank(design, points, values, metric)
+
+
+def by_condition(design: Design, case_values: np.ndarray) -> np.ndarray:
+    """Case values in the design's order -> shape (points, conditions) (one column without ``at:``)."""
+    values = np.asarray(case_values, dtype=float)
+    return values.reshape(design.point_count, design.condition_count)
+
+
+def study_sensitivities(design: Design, case_values: np.ndarray, metric: str, *, seed: int = 0) -> list[Sensitivity]:
+    """Indices of ``metric`` from the values of every case: one per condition of the design's ``at:``.
+
+    The metric of each is named ``metric`` without conditions, ``metric @ key = value unit`` with them.
+    """
+    values = np.asarray(case_values, dtype=float)
+    if values.shape != (design.case_count,):
+        return [Sensitivity(design.method, metric, 0, note=f"{values.size} values for {design.case_count} cases")]
+    columns = by_condition(design, values)
+    if design.at is None:
+        return [sensitivity(design, columns[:, 0], metric, seed=seed)]
+    return [sensitivity(design, columns[:, j], f"{metric} @ {design.at.label(j)}", seed=seed)
+            for j in range(design.condition_count)]
 
 
 def _problem(design: Design) -> dict[str, Any]:

@@ -17,7 +17,10 @@ samples; ``morris`` (SALib) draws one-at-a-time trajectories for elementary-effe
 sigma); ``saltelli`` (SALib's Sobol' sampling, first and total order) allows Sobol' indices. Points are
 drawn in the unit cube and mapped to each range, linearly or (``scale: log``) logarithmically.
 Cases are named ``<method>-<index>`` (``morris-000``, ...), in the design's order, which the
-sensitivity analysis relies on.
+sensitivity analysis relies on. With ``at:`` each point is run at every listed value of one more key
+(a condition, e.g. the three speeds of the paper): the cases are ``morris-000-a0``, ``morris-000-a1``,
+..., point by point, so a response that compares conditions (the growth of a peak with speed) is
+known at every point of the design.
 
 A study holds at most :data:`MAX_CASES` cases, whatever its form (sweep, cases, design).
 """
@@ -34,7 +37,7 @@ from pig_exudyn.errors import ConfigError
 
 MAX_CASES = 5000   #: most cases a study may have (sweep, cases list or design)
 METHODS = {"latin_hypercube": "lhs", "sobol": "sobol", "morris": "morris", "saltelli": "saltelli"}  #: -> case prefix
-DESIGN_KEYS = ("method", "samples", "trajectories", "levels", "seed", "ranges")
+DESIGN_KEYS = ("method", "samples", "trajectories", "levels", "seed", "ranges", "at")
 SCALES = ("linear", "log")
 
 
@@ -74,6 +77,23 @@ class DesignRange:
 
 
 @dataclass(frozen=True)
+class DesignConditions:
+    """The ``at:`` block: one key and the values every design point is run at."""
+
+    key: str
+    values: tuple[float, ...]   #: [unit] SI
+    unit: str
+    raw: tuple[Any, ...]        #: as the study gave them (the case overrides)
+
+    def label(self, j: int) -> str:
+        """``drive.velocity = 1.5 m/s`` for condition ``j``."""
+        return f"{self.key} = {self.values[j]:g} {self.unit}".rstrip()
+
+    def record(self) -> dict[str, Any]:
+        return {"key": self.key, "values": list(self.values), "unit": self.unit, "raw": list(self.raw)}
+
+
+@dataclass(frozen=True)
 class Design:
     """A validated ``design:`` block."""
 
@@ -83,19 +103,31 @@ class Design:
     samples: int | None = None        #: latin_hypercube, sobol: cases; saltelli: base samples
     trajectories: int | None = None   #: morris
     levels: int = 4                   #: morris
+    at: DesignConditions | None = None  #: every point run at each value of one more key
 
     @property
     def keys(self) -> tuple[str, ...]:
         return tuple(r.key for r in self.ranges)
 
     @property
-    def case_count(self) -> int:
+    def point_count(self) -> int:
+        """Points of the design (the sensitivity analysis' sample)."""
         k = len(self.ranges)
         if self.method == "morris":
             return self.trajectories * (k + 1)
         if self.method == "saltelli":
             return self.samples * (k + 2)
         return self.samples
+
+    @property
+    def condition_count(self) -> int:
+        """Conditions each point is run at (1 without ``at:``)."""
+        return 1 if self.at is None else len(self.at.values)
+
+    @property
+    def case_count(self) -> int:
+        """Cases of the study: points x conditions."""
+        return self.point_count * self.condition_count
 
     def unit_points(self) -> np.ndarray:
         """The design in the unit cube, shape (cases, keys); the same for the same seed."""
@@ -125,27 +157,39 @@ class Design:
         return np.column_stack([r.from_unit(unit[:, j]) for j, r in enumerate(self.ranges)])
 
     def case_layers(self) -> list[tuple[str, dict[str, Any]]]:
-        """(case name, raw overrides) of every case, in the design's order."""
+        """(case name, raw overrides) of every case, in the design's order (point by point, then condition)."""
         points = self.points()
         width = max(3, len(str(len(points) - 1)))
         prefix = METHODS[self.method]
-        return [(f"{prefix}-{i:0{width}d}", {r.key: r.override(float(v)) for r, v in zip(self.ranges, row)})
-                for i, row in enumerate(points)]
+        layers = []
+        for i, row in enumerate(points):
+            name = f"{prefix}-{i:0{width}d}"
+            values = {r.key: r.override(float(v)) for r, v in zip(self.ranges, row)}
+            if self.at is None:
+                layers.append((name, values))
+                continue
+            for j, raw in enumerate(self.at.raw):
+                layers.append((f"{name}-a{j}", {**values, self.at.key: raw}))
+        return layers
 
     def record(self) -> dict[str, Any]:
         """The design as ``summary.json`` keeps it (the sensitivity analysis reads it back)."""
         return {"method": self.method, "seed": self.seed, "samples": self.samples, "trajectories": self.trajectories,
                 "levels": self.levels, "cases": self.case_count,
                 "ranges": {r.key: {"min": r.low, "max": r.high, "unit": r.unit, "scale": r.scale}
-                           for r in self.ranges}}
+                           for r in self.ranges},
+                **({"at": self.at.record()} if self.at is not None else {})}
 
 
 def design_from_record(record: Mapping[str, Any]) -> Design:
     """The :class:`Design` of a ``summary.json`` record (see :meth:`Design.record`)."""
     ranges = tuple(DesignRange(k, float(r["min"]), float(r["max"]), str(r.get("unit", "")),
                                str(r.get("scale", "linear"))) for k, r in dict(record["ranges"]).items())
+    at = record.get("at")
+    conditions = None if not at else DesignConditions(str(at["key"]), tuple(float(v) for v in at["values"]),
+                                                      str(at.get("unit", "")), tuple(at.get("raw", at["values"])))
     return Design(str(record["method"]), int(record["seed"]), ranges, record.get("samples"),
-                  record.get("trajectories"), int(record.get("levels") or 4))
+                  record.get("trajectories"), int(record.get("levels") or 4), conditions)
 
 
 # ---------------------------------------------------------------- parsing
@@ -195,8 +239,9 @@ def parse_design(block: Any, source: str, units: Mapping[str, str] | None = None
     if levels % 2:
         raise ConfigError(f"{levels} must be even (Morris trajectories step half the levels)", source=source,
                           key="design.levels")
+    at = _conditions(block.get("at"), ranges, source, units or {}) if "at" in block else None
     design = Design(method, seed, ranges, count if counted == "samples" else None,
-                    count if counted == "trajectories" else None, levels)
+                    count if counted == "trajectories" else None, levels, at)
     check_case_count(design.case_count, source, f"design.{counted}")
     return design
 
@@ -229,6 +274,32 @@ def _ranges(value: Any, source: str, units: Mapping[str, str]) -> tuple[DesignRa
                               source=source, key=where)
         ranges.append(_range(key, bounds, source, where, units.get(key, spec.unit)))
     return tuple(ranges)
+
+
+def _conditions(value: Any, ranges: tuple[DesignRange, ...], source: str,
+                units: Mapping[str, str]) -> DesignConditions:
+    """The ``at:`` block: exactly one dotted key, not sampled, with a list of at least two distinct values."""
+    if not isinstance(value, dict) or len(value) != 1:
+        raise ConfigError("must map exactly one dotted key to a list of values", source=source, key="design.at")
+    (key, raw), = value.items()
+    where = f"design.at.{key}"
+    spec = PARAMETER_SPECS.get(key) if isinstance(key, str) else None
+    if spec is None or spec.kind != "quantity":
+        raise ConfigError("must be the dotted key of a quantity", source=source, key=where)
+    if key in {r.key for r in ranges}:
+        raise ConfigError("is sampled in design.ranges too; give it in one of the two", source=source, key=where)
+    if not isinstance(raw, list) or len(raw) < 2:
+        raise ConfigError(f"{_short(raw)} must be a list of at least two values, each with its unit", source=source,
+                          key=where)
+    unit = units.get(key, spec.unit)
+    try:
+        values = tuple(float(convert_value(key, v, source=source, unit=unit)) for v in raw)
+    except ConfigError as exc:
+        message = str(exc).removeprefix(f"{source}: ").removeprefix(f"{key}: ")
+        raise ConfigError(message, source=source, key=where) from None
+    if len(set(values)) != len(values):
+        raise ConfigError(f"{_short(raw)} lists a value twice", source=source, key=where)
+    return DesignConditions(key, values, unit, tuple(raw))
 
 
 def _range(key: str, bounds: Any, source: str, where: str, unit: str) -> DesignRange:

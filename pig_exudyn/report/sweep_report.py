@@ -30,7 +30,7 @@ import numpy as np
 
 from pig_exudyn.analysis.case_analysis import ReportOptions, report_options
 from pig_exudyn.analysis.metrics import PEAK_METRICS
-from pig_exudyn.analysis.sensitivity import Sensitivity, sensitivity
+from pig_exudyn.analysis.sensitivity import Sensitivity, study_sensitivities
 from pig_exudyn.config._yaml import read_yaml_file
 from pig_exudyn.config.design import Design, design_from_record
 from pig_exudyn.config.specs import PARAMETER_SPECS
@@ -126,6 +126,9 @@ def sweep_axes(folder: Path, summary: StudySummary, table: StudyTable) -> list[A
     elif kind == "design" and "design" in summary.extra:
         ranges = (study.get("design") or {}).get("ranges") or {}
         raw = {k: _bounds_list(ranges.get(k)) for k in summary.extra["design"]["ranges"]}
+        at = summary.extra["design"].get("at")  # the conditions, last: the axes table pairs ranges and axes in order
+        if at:
+            raw[at["key"]] = list(at.get("raw", at["values"]))
     else:
         return []
     axes = []
@@ -327,8 +330,10 @@ def _morris_figure(indices: Sequence[Sensitivity]):
 
 
 def _metric_label(key: str) -> str:
-    metric = next((m for m in SWEEP_METRICS if m.key == key), None)
-    return f"{metric.label} [{metric.unit}]" if metric else key
+    base, _, condition = key.partition(" @ ")  # a metric at one condition of a design's at:
+    metric = next((m for m in SWEEP_METRICS if m.key == base), None)
+    label = f"{metric.label} [{metric.unit}]" if metric else base
+    return f"{label} @ {condition}" if condition else label
 
 
 # ---------------------------------------------------------------- tables
@@ -336,7 +341,9 @@ def _metric_label(key: str) -> str:
 
 def _findings_table(table: StudyTable, axes: Sequence[Axis], metrics: Sequence[SweepMetric],
                     indices: Sequence[Sensitivity]) -> Table:
-    by_metric = {s.metric: s for s in indices}
+    by_metric = {}
+    for s in indices:  # at a design's conditions, the first condition's ranking stands for the metric
+        by_metric.setdefault(s.metric.partition(" @ ")[0], s)
     columns = ["metric", "unit", "least", "least at", "largest", "largest at"] + (["moved most by"] if indices else [])
     rows = []
     for metric in metrics:
@@ -371,7 +378,9 @@ def _axes_table(axes: Sequence[Axis], design: Design | None) -> Table:
     if design is not None:
         rows = [[r.key, a.unit or "-", a.show(r.low), a.show(r.high), r.scale] for r, a in zip(design.ranges, axes)]
         morris = f", {design.trajectories} trajectories, {design.levels} levels" if design.method == "morris" else ""
-        note = f"{design.method} design, seed {design.seed}, {design.case_count} cases{morris}"
+        at = f", each at {design.at.key} = {', '.join(map(str, design.at.raw))}" if design.at is not None else ""
+        note = (f"{design.method} design, seed {design.seed}, {design.point_count} points{morris}{at}: "
+                f"{design.case_count} cases")
         return Table("Sampled keys", ["key", "unit", "min", "max", "scale"], rows, note)
     rows = [[a.key, a.unit or "-", len(a.values), ", ".join(format_value(a.show(v), 4) for v in a.values)]
             for a in axes]
@@ -438,7 +447,7 @@ def sweep_context(folder: Path, options: ReportOptions) -> dict[str, Any]:
     axes = sweep_axes(folder, summary, table)
     metrics = _metrics(table)
     design = design_from_record(summary.extra["design"]) if isinstance(summary.extra.get("design"), dict) else None
-    indices = ([sensitivity(design, _numbers(table.values(m.key)), m.key) for m in metrics]
+    indices = ([index for m in metrics for index in study_sensitivities(design, _numbers(table.values(m.key)), m.key)]
                if design is not None else [])
     figures = _figures(table, axes, metrics, folder / SWEEP_FIGURE_DIR, options.dpi, design, indices)
     sensitivity_tables = _sensitivity_tables(indices)

@@ -106,6 +106,16 @@ def test_sobol_and_saltelli_case_counts(tmp_path, method, count, cases):
      "weld.length: [5 mm, 10 mm]}}", "design.trajectories", "6000 cases"),
     ("design: {method: sobol, samples: 4, seed: 1, bins: 3, ranges: {weld.height: [1 mm, 2 mm]}}", "design.bins",
      "unknown design key"),
+    ("design: {method: sobol, samples: 4, seed: 1, ranges: {weld.height: [1 mm, 2 mm]}, at: {drive.velocity: 1 m/s}}",
+     "design.at.drive.velocity", "at least two"),
+    ("design: {method: sobol, samples: 4, seed: 1, ranges: {weld.height: [1 mm, 2 mm]}, "
+     "at: {weld.height: [1 mm, 2 mm]}}", "design.at.weld.height", "sampled in design.ranges"),
+    ("design: {method: sobol, samples: 4, seed: 1, ranges: {weld.height: [1 mm, 2 mm]}, "
+     "at: {drive.velocity: [1 m/s, 2 s]}}", "design.at.drive.velocity", "wrong dimension"),
+    ("design: {method: sobol, samples: 4, seed: 1, ranges: {weld.height: [1 mm, 2 mm]}, "
+     "at: {drive.velocity: [1 m/s, 1000 mm/s]}}", "design.at.drive.velocity", "twice"),
+    ("design: {method: sobol, samples: 4, seed: 1, ranges: {weld.height: [1 mm, 2 mm]}, "
+     "at: {drive.velocity: [1 m/s, 2 m/s], weld.length: [5 mm, 9 mm]}}", "design.at", "exactly one"),
     ("sweep: {weld.height: [1 mm]}\ndesign: {method: sobol, samples: 4, seed: 1, ranges: {weld.length: [5 mm, 9 mm]}}",
      "sweep", "not both"),
 ])
@@ -131,3 +141,36 @@ def test_a_long_cases_list_is_refused(tmp_path):
     cases = "cases:\n" + "".join(f"  - {{name: c{i}}}\n" for i in range(MAX_CASES + 1))
     with pytest.raises(ConfigError, match="limit of"):
         load_study(study_file(tmp_path, cases))
+
+
+def test_at_runs_every_point_at_every_condition_in_point_order(tmp_path):
+    """design.at: cases point by point, then condition; the points are the design's own (same seed, same points)."""
+    base = """\
+        design:
+          method: morris
+          trajectories: 3
+          seed: 2
+          ranges:
+            weld.height: [1 mm, 4 mm]
+            contact.stiffness: {min: 3e4 N/m, max: 1e6 N/m, scale: log}
+        """
+    plain = load_study(study_file(tmp_path, base, "plain"))
+    conditioned = load_study(study_file(tmp_path, base + "  at: {drive.velocity: [1.5 m/s, 2.5 m/s, 3.5 m/s]}\n",
+                                        "conditioned"))
+    design = conditioned.design
+    assert design.point_count == len(plain.cases) == 9 and design.case_count == len(conditioned.cases) == 27
+    assert [c.name for c in conditioned.cases][:4] == ["morris-000-a0", "morris-000-a1", "morris-000-a2",
+                                                       "morris-001-a0"]
+    for i, case in enumerate(plain.cases):
+        for j, velocity in enumerate((1.5, 2.5, 3.5)):
+            other = conditioned.cases[3 * i + j].config
+            assert other.drive.velocity == velocity
+            assert other.weld.height == case.config.weld.height
+            assert other.contact.stiffness == case.config.contact.stiffness
+    record = design.record()
+    assert record["cases"] == 27 and record["at"]["values"] == [1.5, 2.5, 3.5]
+    from pig_exudyn.config.design import design_from_record
+
+    again = design_from_record(record)
+    assert again.case_count == 27 and again.at.label(1) == "drive.velocity = 2.5 m/s"
+    np.testing.assert_array_equal(again.unit_points(), design.unit_points())
