@@ -139,6 +139,8 @@ PARAMETER_SPECS: dict[str, ParamSpec] = {
                          reason="pigs travel with the product at up to ~7 m/s; beyond 50 m/s no pipeline flows"),
     "drive.force": _q("N"),
     "drive.pulse_amplitude": _q("N"),
+    "drive.pulse_velocity_exponent": _q("", 0.0, 3.0),
+    "drive.pulse_reference_velocity": _q("m/s", positive=True, high=50.0),
     "drive.gain_velocity": _q("N*s/m", 0.0),
     "drive.gain_position": _q("N/m", 0.0),
     "environment.gravity": _q("m/s^2", 0.0, high=100.0,
@@ -272,7 +274,9 @@ class DriveConfig:
     mode: str
     velocity: float         #: [m/s] motion velocity (initial and, in velocity mode, held)
     force: float            #: [N] extra force over the steady friction (constant_force mode)
-    pulse_amplitude: float  #: [N] triangular pulses at the weld (paper mode)
+    pulse_amplitude: float  #: [N] triangular pulses at the weld (paper mode), at pulse_reference_velocity
+    pulse_velocity_exponent: float   #: [-] pulse amplitude ~ (velocity / pulse_reference_velocity)^exponent
+    pulse_reference_velocity: float  #: [m/s] the velocity at which the pulse is pulse_amplitude
     gain_velocity: float    #: [N s/m]
     gain_position: float    #: [N/m]
 

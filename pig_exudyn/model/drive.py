@@ -2,9 +2,11 @@
 
 Modes (``drive.mode``):
 
-* ``paper`` - paper Sec. 4.2 / Fig. 5a: the steady friction force, plus a triangular pulse of
-  ``drive.pulse_amplitude`` while each disc's tips pass the bead (start to end of the geometric
-  contact window, peak in its middle).
+* ``paper`` - paper Sec. 4.2 / Fig. 5a: the steady friction force, plus a triangular pulse while
+  each disc's tips pass the bead (start to end of the geometric contact window, peak in its
+  middle). Its height is ``drive.pulse_amplitude * (velocity / pulse_reference_velocity) **
+  pulse_velocity_exponent``: Fig. 5a shows one speed only, so whether the pulse grows with speed
+  (0: no; 1: like the momentum; 2: like a dynamic pressure) is an assumption of the parameter set.
 * ``velocity`` - a constant-flow drive holding the motion velocity: steady friction plus a PI
   controller, ``F = F0 + Kv (v_ref - v) + Kx (x_ref(t) - x)``; the position error is the integral
   of the velocity error, so no extra state is needed.
@@ -26,7 +28,8 @@ class DriveLaw:
         self.mode = d.mode
         self.velocity = d.velocity
         self.extra_force = d.force
-        self.pulse_amplitude = d.pulse_amplitude
+        speed_ratio = d.velocity / d.pulse_reference_velocity
+        self.pulse_amplitude = d.pulse_amplitude * speed_ratio ** d.pulse_velocity_exponent  #: [N] at this velocity
         self.gain_velocity = d.gain_velocity
         self.gain_position = d.gain_position
         self.steady_force = 0.0                      #: [N] set after the preload solve
