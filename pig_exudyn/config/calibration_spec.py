@@ -17,8 +17,26 @@ targets:
   - {name: table2_4, frequency: 38.55 Hz, modes: [heave, lateral], rank: 1, source: "Table 2"}
   # a peak of a simulated passage (pig_exudyn.analysis.metrics), in the metric's own unit
   - {name: axial_peak, metric: peak_axial_acc_com_g, value: 9.09, case: {drive.velocity: 1.5 m/s}, weight: 0.5}
+  # a number the paper quotes (an id of pig_exudyn/reference/paper_values.yaml): value, unit and
+  # source come from there; the case must be the paper value's (velocity, centre-of-mass position)
+  - {paper: axial_peak_v1.5, case: {drive.velocity: 1.5 m/s, body.com_offset: 0 mm}, reading: step}
+  # a spectral peak has a value and a frequency: part picks one (default: the value)
+  - {paper: vertical_amplitude_peak_v1.5, part: frequency, case: {drive.velocity: 1.5 m/s}, weight: 0.5}
+  # held out: not fitted, evaluated at the start and at the optimum, reported as generalisation
+  - {paper: pitch_min_front_v1.5, case: {drive.velocity: 1.5 m/s}, reading: paper_rate, held_out: true}
+tolerance: 25 %                # |residual| counted as "within tolerance" in the report (default 25 %)
 optimizer: {max_evaluations: 80, relative_step: 0.01, tolerance: 1e-6}
 ```
+
+Target keys: ``name`` (a paper target's defaults to its id), ``weight`` (default 1; 0 = reported, not
+fitted), ``held_out`` (peak and paper targets above all: weight 0, reported in a section of its own),
+``note``; ``source`` for frequency and metric targets. A paper target's ``reading`` is ``step``
+(step resolution, the default), ``paper_rate`` (point-sampled at the paper's 250 Hz output) or
+``filtered`` (through the report's low-pass filter). A paper value quoted with a negative sign (a
+minimum) is compared by magnitude. Band measures (a low and a high edge) are no targets. With any
+peak or paper target (each costs a full time integration per point) at most
+:data:`MAX_FIT_WITH_RUNS` parameters are fitted; weight-0 and held-out peak/paper targets are
+evaluated at the start point and at the optimum only.
 
 :func:`load_calibration` checks all of it before anything runs; the fit itself is
 :mod:`pig_exudyn.workflows.calibrate`. The mode kinds a frequency target may select are named
@@ -27,10 +45,11 @@ here (:data:`MODE_KINDS`): they are the words of the file format, and the modal 
 """
 from __future__ import annotations
 
+import difflib
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any, Mapping, Protocol
 
 
 from pig_exudyn.config.parameter_sets import ParameterSet, load_named_set
@@ -39,10 +58,24 @@ from pig_exudyn.config.study import ValueOrigin, value_origins
 from pig_exudyn.config._yaml import read_yaml_mapping
 from pig_exudyn.errors import ConfigError
 
-CALIBRATION_KEYS = ("name", "description", "parameters", "set", "fit", "targets", "optimizer")
+CALIBRATION_KEYS = ("name", "description", "parameters", "set", "fit", "targets", "tolerance", "optimizer")
 FIT_KEYS = ("start", "min", "max")
 FIT_OPTIONAL_KEYS = ("link",)
-TARGET_KEYS = ("name", "frequency", "modes", "rank", "metric", "value", "case", "weight", "source", "note")
+TARGET_KEYS = ("name", "frequency", "modes", "rank", "metric", "paper", "part", "reading", "value", "case", "weight",
+               "held_out", "source", "note")
+#: keys a paper target may not give: its value, unit and source are the paper value's
+PAPER_REFUSED_KEYS = ("value", "source", "modes", "rank")
+#: how a paper target reads our signal (fields of pig_exudyn.analysis.paper_values.PaperComparison)
+READINGS = ("step", "paper_rate", "filtered")
+#: the two numbers of a spectral paper value
+PARTS = ("value", "frequency")
+#: case keys a paper value is matched by: fitting them would move the case off the paper's
+PAPER_CASE_KEYS = ("drive.velocity", "body.com_offset")
+#: most fitted parameters with peak or paper targets: every point of the fit costs full time integrations
+MAX_FIT_WITH_RUNS = 4
+#: a fitted value within this distance of a bound in ln(value) (~1 %) is reported "at bound"
+AT_BOUND_LOG = 0.01
+DEFAULT_TARGET_TOLERANCE = 0.25  #: [-] relative residual counted as "within tolerance"
 OPTIMIZER_KEYS = ("max_evaluations", "relative_step", "tolerance")
 #: The kinds of disc-dominated modes (a selector's "disc").
 DISC_KINDS = ("rod flapping", "disc breathing", "disc radial")
@@ -73,10 +106,31 @@ class FitParameter:
         """``value`` (SI) with this key's unit, six significant digits (``6e+04 N/m``): a parameter-set value."""
         return f"{value:.6g} {self.unit}".strip() if self.unit else f"{value:.6g}"
 
+    def at_bound(self, value: float) -> bool:
+        """Whether ``value`` (SI) lies within :data:`AT_BOUND_LOG` of a bound in ln(value) (fitted in log space)."""
+        return min(abs(math.log(value / self.minimum)), abs(math.log(self.maximum / value))) <= AT_BOUND_LOG
+
+
+class QuotedValue(Protocol):
+    """What a paper target reads of a paper value (:class:`pig_exudyn.analysis.paper_values.PaperValue`).
+
+    The values are passed in by the caller: this layer sits below the analysis that loads them.
+    """
+
+    id: str
+    velocity: float              #: [m/s]
+    com: str                     #: "front", "middle" or "rear"
+    measure: str
+    unit: str
+    where: str                   #: section and figure
+    value: float | None
+    frequency_hz: float | None   #: [Hz]
+    note: str
+
 
 @dataclass(frozen=True)
 class Target:
-    """A calibration target: a modal frequency [Hz] or a peak metric (in the metric's unit)."""
+    """A calibration target: a modal frequency [Hz], a peak metric (in the metric's unit) or a paper value."""
 
     name: str
     value: float
@@ -89,11 +143,45 @@ class Target:
     case: tuple[tuple[str, Any], ...] = ()    #: raw overrides of a peak target's case
     case_config: PigConfig | None = None      #: its resolved configuration (before the fitted values)
     unit: str = "Hz"                          #: unit of value
+    paper: str | None = None                  #: paper targets: the paper value's id ...
+    paper_value: QuotedValue | None = None    #: ... the paper value itself
+    part: str = "value"                       #: ... which of its numbers (PARTS)
+    reading: str = "step"                     #: ... and how our signal is read (READINGS)
+    held_out: bool = False                    #: not fitted (weight 0), reported as generalisation
 
     @property
     def kind(self) -> str:
-        """``"frequency"`` or ``"metric"``."""
-        return "frequency" if self.metric is None else "metric"
+        """``"frequency"``, ``"metric"`` or ``"paper"``."""
+        return "paper" if self.paper is not None else "metric" if self.metric is not None else "frequency"
+
+    @property
+    def runs_case(self) -> bool:
+        """Whether the target's model value needs a time integration of its case (peak and paper targets)."""
+        return self.kind != "frequency"
+
+    @property
+    def role(self) -> str:
+        """``"fitted"``, ``"held out"`` or ``"reported"`` (weight 0)."""
+        return "held out" if self.held_out else "fitted" if self.weight > 0 else "reported"
+
+    @property
+    def at_every_point(self) -> bool:
+        """Whether the fit evaluates this target at every point; else only at the start and the optimum.
+
+        Held-out targets, and weight-0 targets that cost a run, are not needed by the fit itself.
+        """
+        return not (self.held_out or (self.runs_case and self.weight == 0))
+
+    @property
+    def by_magnitude(self) -> bool:
+        """A value quoted with a negative sign (a minimum) is compared by magnitude."""
+        return self.value < 0
+
+    def residual(self, model: float) -> float:
+        """Relative residual [-]: ``(model - value) / value``, by magnitude for a negative value."""
+        if self.by_magnitude:
+            return (abs(model) - abs(self.value)) / abs(self.value)
+        return (model - self.value) / self.value
 
 
 @dataclass(frozen=True)
@@ -112,6 +200,11 @@ class CalibrationSpec:
     tolerance: float = 1e-6
     source: str = ""
     origins: dict[str, ValueOrigin] = field(default_factory=dict)  #: dotted key -> where its start value comes from
+    target_tolerance: float = DEFAULT_TARGET_TOLERANCE  #: [-] |relative residual| counted as within tolerance
+
+    def within_tolerance(self, residual: float) -> bool:
+        """Whether a relative residual [-] lies within :attr:`target_tolerance` (a missing one does not)."""
+        return math.isfinite(residual) and abs(residual) <= self.target_tolerance
 
 
 def is_calibration_file(path: str | Path) -> bool:
@@ -126,7 +219,8 @@ def is_calibration_file(path: str | Path) -> bool:
     return any(key in data for key in CALIBRATION_MARKERS)
 
 
-def load_calibration(path: str | Path, metric_units: Mapping[str, str]) -> CalibrationSpec:
+def load_calibration(path: str | Path, metric_units: Mapping[str, str],
+                     paper_values: Mapping[str, QuotedValue] | None = None) -> CalibrationSpec:
     """Read and validate a calibration file.
 
     Parameters
@@ -137,6 +231,10 @@ def load_calibration(path: str | Path, metric_units: Mapping[str, str]) -> Calib
     metric_units : mapping
         The peak metrics a target may name, with the unit each is quoted in (the metric registry of
         :mod:`pig_exudyn.analysis.metrics`, passed in: this layer sits below the analysis).
+    paper_values : mapping, optional
+        The paper values a ``paper:`` target may name, by id
+        (:func:`pig_exudyn.analysis.paper_values.load_paper_values`, passed in for the same reason);
+        None: no paper targets.
 
     Raises
     ------
@@ -161,17 +259,46 @@ def load_calibration(path: str | Path, metric_units: Mapping[str, str]) -> Calib
     start = {k: v for p in parameters for k, v in p.expand(p.start).items()}
     config = resolve_config(base, fixed, sources=(source,)).replace(**start)
     entries = _list(data.get("targets"), "targets", source)
-    targets = tuple(_target(i, entry, base, fixed, source, metric_units) for i, entry in enumerate(entries))
-    if not any(t.weight > 0 for t in targets):
-        raise ConfigError("at least one target needs a weight > 0", source=source, key="targets")
-    names = [t.name for t in targets]
-    if len(set(names)) != len(names):
-        raise ConfigError("target names must be unique", source=source, key="targets")
+    context = _TargetContext(base, fixed, source, metric_units, paper_values or {})
+    targets = tuple(_target(i, entry, context) for i, entry in enumerate(entries))
+    _check_targets(targets, parameters, source)
     max_evaluations, relative_step, tolerance = _optimizer(data.get("optimizer"), source)
     fitted = {key: p.text(value) for p in parameters for key, value in p.expand(p.start).items()}
     origins = value_origins(base, (fixed, f"{source}: set"), (fitted, f"{source}: fit (start value)"))
     return CalibrationSpec(name, str(data.get("description", "")), base, fixed, config, parameters, targets,
-                           max_evaluations, relative_step, tolerance, source, origins)
+                           max_evaluations, relative_step, tolerance, source, origins,
+                           _target_tolerance(data.get("tolerance"), source))
+
+
+def _check_targets(targets: tuple[Target, ...], parameters: tuple[FitParameter, ...], source: str) -> None:
+    """What holds across the targets: one fitted, unique names, few parameters and a fixed case with runs."""
+    if not any(t.weight > 0 for t in targets):
+        raise ConfigError("at least one target needs a weight > 0 (and not held out)", source=source, key="targets")
+    names = [t.name for t in targets]
+    if len(set(names)) != len(names):
+        raise ConfigError("target names must be unique", source=source, key="targets")
+    if any(t.runs_case for t in targets) and len(parameters) > MAX_FIT_WITH_RUNS:
+        raise ConfigError(f"{len(parameters)} parameters with peak or paper targets; fit at most {MAX_FIT_WITH_RUNS} "
+                          "(every point of the fit runs the targets' cases)", source=source, key="fit")
+    paper = next((t for t in targets if t.kind == "paper"), None)
+    for p in parameters:
+        moved = sorted(set(p.expand(p.start)) & set(PAPER_CASE_KEYS))
+        if paper is not None and moved:
+            raise ConfigError(f"fitting {moved[0]} moves the case of paper target {paper.name!r} off the paper's; "
+                              "fix it in the target's case", source=source, key=f"fit.{p.key}")
+
+
+def _target_tolerance(value: Any, source: str) -> float:
+    """The top-level ``tolerance`` (relative, ``25 %`` or 0.25) counted as within tolerance [-]."""
+    if value is None:
+        return DEFAULT_TARGET_TOLERANCE
+    from pig_exudyn.config.units import to_si
+
+    tolerance = to_si(value, "", key="tolerance", source=source)
+    if not 0.0 < tolerance <= 1.0:
+        raise ConfigError(f"{value!r} is out of range; give a relative tolerance in (0, 100 %], e.g. 25 %",
+                          source=source, key="tolerance")
+    return tolerance
 
 
 def _optimizer(value: Any, source: str) -> tuple[int, float, float]:
@@ -254,29 +381,69 @@ def _fit_parameter(key: str, entry: Any, fit: Mapping[str, Any], fixed: Mapping[
     return FitParameter(key, start, low, high, spec.unit, tuple(links))
 
 
-def _target(i: int, entry: Any, base: ParameterSet, fixed: Mapping[str, Any], source: str,
-            metric_units: Mapping[str, str]) -> Target:
-    where = f"targets[{i}]"
+@dataclass(frozen=True)
+class _TargetContext:
+    """What every target of one file is read against."""
+
+    base: ParameterSet
+    fixed: Mapping[str, Any]
+    source: str
+    metric_units: Mapping[str, str]
+    paper_values: Mapping[str, QuotedValue]
+
+
+@dataclass(frozen=True)
+class _Common:
+    """The keys every kind of target shares."""
+
+    name: str
+    weight: float
+    note: str
+    held_out: bool
+
+
+def _target(i: int, entry: Any, context: _TargetContext) -> Target:
+    where, source = f"targets[{i}]", context.source
     entry = _mapping(entry, where, source)
     extra = sorted(set(entry) - set(TARGET_KEYS))
     if extra:
         raise ConfigError(f"unknown target key; allowed: {', '.join(TARGET_KEYS)}", source=source,
                           key=f"{where}.{extra[0]}")
-    name = str(entry.get("name", f"target{i}"))
+    if sum(k in entry for k in ("frequency", "metric", "paper")) != 1:
+        raise ConfigError("give one of frequency (with modes), metric (with value) or paper (an id of the paper's "
+                          "values)", source=source, key=where)
+    if "paper" not in entry:
+        refused = next((k for k in ("part", "reading") if k in entry), None)
+        if refused is not None:
+            raise ConfigError("applies to paper targets only", source=source, key=f"{where}.{refused}")
+    held_out = entry.get("held_out", False)
+    if not isinstance(held_out, bool):
+        raise ConfigError(f"{held_out!r} must be true or false", source=source, key=f"{where}.held_out")
     weight = _number(entry.get("weight", 1.0), f"{where}.weight", source, minimum=0.0)
-    text = str(entry.get("source", ""))
-    note = str(entry.get("note", ""))
-    if ("frequency" in entry) == ("metric" in entry):
-        raise ConfigError("give either frequency (with modes) or metric (with value)", source=source, key=where)
+    default_name = str(entry["paper"]) if "paper" in entry else f"target{i}"
+    common = _Common(str(entry.get("name", default_name)), 0.0 if held_out else weight, str(entry.get("note", "")),
+                     held_out)
     if "frequency" in entry:
-        value = convert_frequency(entry["frequency"], f"{where}.frequency", source)
-        kinds = entry.get("modes", ["elastic"])
-        kinds = [kinds] if isinstance(kinds, str) else kinds
-        if not isinstance(kinds, list) or not kinds or any(k not in MODE_KINDS for k in kinds):
-            raise ConfigError(f"{kinds!r}: modes must list kinds from {', '.join(MODE_KINDS)}", source=source,
-                              key=f"{where}.modes")
-        rank = _number(entry.get("rank", 1), f"{where}.rank", source, minimum=1, integer=True)
-        return Target(name, value, weight, text, note, modes=tuple(kinds), rank=int(rank))
+        return _frequency_target(where, entry, common, source)
+    if "metric" in entry:
+        return _metric_target(where, entry, common, context)
+    return _paper_target(where, entry, common, context)
+
+
+def _frequency_target(where: str, entry: Mapping[str, Any], common: _Common, source: str) -> Target:
+    value = convert_frequency(entry["frequency"], f"{where}.frequency", source)
+    kinds = entry.get("modes", ["elastic"])
+    kinds = [kinds] if isinstance(kinds, str) else kinds
+    if not isinstance(kinds, list) or not kinds or any(k not in MODE_KINDS for k in kinds):
+        raise ConfigError(f"{kinds!r}: modes must list kinds from {', '.join(MODE_KINDS)}", source=source,
+                          key=f"{where}.modes")
+    rank = _number(entry.get("rank", 1), f"{where}.rank", source, minimum=1, integer=True)
+    return Target(common.name, value, common.weight, str(entry.get("source", "")), common.note, modes=tuple(kinds),
+                  rank=int(rank), held_out=common.held_out)
+
+
+def _metric_target(where: str, entry: Mapping[str, Any], common: _Common, context: _TargetContext) -> Target:
+    source, metric_units = context.source, context.metric_units
     metric = entry["metric"]
     if metric not in metric_units:
         raise ConfigError(f"{metric!r} is not a peak metric; choose one of {', '.join(metric_units)}", source=source,
@@ -284,10 +451,83 @@ def _target(i: int, entry: Any, base: ParameterSet, fixed: Mapping[str, Any], so
     value = _number(entry.get("value"), f"{where}.value", source)
     if value <= 0:
         raise ConfigError(f"{value!r} must be positive (relative residuals)", source=source, key=f"{where}.value")
-    case = _mapping(entry.get("case"), f"{where}.case", source)
-    config = resolve_config(base, fixed, case, sources=(source, source))
-    return Target(name, value, weight, text, note, metric=metric, case=tuple(case.items()), case_config=config,
-                  unit=metric_units[metric])
+    case, config = _case(where, entry, context)
+    return Target(common.name, value, common.weight, str(entry.get("source", "")), common.note, metric=metric,
+                  case=tuple(case.items()), case_config=config, unit=metric_units[metric], held_out=common.held_out)
+
+
+def _paper_target(where: str, entry: Mapping[str, Any], common: _Common, context: _TargetContext) -> Target:
+    source = context.source
+    refused = next((k for k in PAPER_REFUSED_KEYS if k in entry), None)
+    if refused is not None:
+        raise ConfigError("a paper target takes value, unit and source from its paper value", source=source,
+                          key=f"{where}.{refused}")
+    pv = _paper_value(entry["paper"], context.paper_values, f"{where}.paper", source)
+    part = _paper_part(entry.get("part"), pv, f"{where}.part", source)
+    reading = entry.get("reading", "step")
+    if reading not in READINGS:
+        raise ConfigError(f"{reading!r} is not a reading; choose one of {', '.join(READINGS)}", source=source,
+                          key=f"{where}.reading")
+    value, unit = (pv.value, pv.unit) if part == "value" else (pv.frequency_hz, "Hz")
+    if not value:
+        raise ConfigError(f"paper value {pv.id} is {value!r}: no relative residual", source=source,
+                          key=f"{where}.paper")
+    case, config = _case(where, entry, context)
+    _check_paper_case(pv, config, f"{where}.case", source)
+    return Target(common.name, float(value), common.weight, pv.where, common.note or pv.note,
+                  case=tuple(case.items()), case_config=config, unit=unit, paper=pv.id, paper_value=pv, part=part,
+                  reading=reading, held_out=common.held_out)
+
+
+def _case(where: str, entry: Mapping[str, Any], context: _TargetContext) -> tuple[dict[str, Any], PigConfig]:
+    """A run target's raw case overrides and its resolved configuration (base, fixed, case)."""
+    case = _mapping(entry.get("case"), f"{where}.case", context.source)
+    return case, resolve_config(context.base, context.fixed, case, sources=(context.source, context.source))
+
+
+def _paper_value(paper_id: Any, values: Mapping[str, QuotedValue], key: str, source: str) -> QuotedValue:
+    """The paper value of ``paper_id``; an unknown id is refused with the nearest ids."""
+    pv = values.get(paper_id) if isinstance(paper_id, str) else None
+    if pv is not None:
+        return pv
+    near = difflib.get_close_matches(str(paper_id), list(values), n=3)
+    hint = f"; did you mean {', '.join(near)}?" if near else ""
+    raise ConfigError(f"{paper_id!r} is not an id of the paper values (pig_exudyn/reference/paper_values.yaml){hint}",
+                      source=source, key=key)
+
+
+def _paper_part(part: Any, pv: QuotedValue, key: str, source: str) -> str:
+    """Which number of ``pv`` a target fits: its value or its frequency (bands have neither)."""
+    if pv.measure.endswith("_band"):
+        raise ConfigError(f"paper value {pv.id} is a band ({pv.measure}: a low and a high edge), not a target",
+                          source=source, key=key.rsplit(".", 1)[0] + ".paper")
+    if part is None:
+        return "value" if pv.value is not None else "frequency"
+    if part not in PARTS:
+        raise ConfigError(f"{part!r} is not a part; choose one of {', '.join(PARTS)}", source=source, key=key)
+    if getattr(pv, "value" if part == "value" else "frequency_hz") is None:
+        raise ConfigError(f"paper value {pv.id} ({pv.measure}) has no {part}", source=source, key=key)
+    return part
+
+
+def _com_position(offset_m: float, atol: float = 1e-9) -> str:
+    """'front', 'middle' or 'rear' for a centre-of-mass offset [m]: the rule of the analysis's com_position,
+    repeated here because this layer sits below the analysis."""
+    return "front" if offset_m > atol else "rear" if offset_m < -atol else "middle"
+
+
+def _check_paper_case(pv: QuotedValue, config: PigConfig, key: str, source: str) -> None:
+    """Refuse a case that is not the paper value's (velocity within 1e-3, centre-of-mass position)."""
+    velocity = config.drive.velocity
+    if not math.isclose(velocity, pv.velocity, rel_tol=1e-3):
+        raise ConfigError(f"{velocity:g} m/s is not the case of paper value {pv.id} ({pv.velocity:g} m/s)",
+                          source=source, key=f"{key}.drive.velocity")
+    position = _com_position(config.body.com_offset)
+    if position != pv.com:
+        rule = {"front": "> 0", "middle": "0", "rear": "< 0"}[pv.com]
+        raise ConfigError(f"{1000 * config.body.com_offset:g} mm puts the centre of mass in the {position}; paper "
+                          f"value {pv.id} is for the {pv.com} (body.com_offset {rule})", source=source,
+                          key=f"{key}.body.com_offset")
 
 
 def convert_frequency(value: Any, key: str, source: str) -> float:

@@ -99,21 +99,26 @@ def _mode_rows(record: Mapping[str, Any], table2_hz: Sequence[float], rows: int)
 
 
 def calibration_markdown(result: Any) -> str:
-    """``calibration.md``: fitted parameters, residual per target, sensitivity table.
+    """``calibration.md``: fitted parameters, residual per target, held-out targets, sensitivity table.
 
     Parameters
     ----------
     result : pig_exudyn.workflows.calibrate.CalibrationResult
-        Read through its ``spec`` (name, source, base set, parameters, targets), ``values``,
-        ``start_model``, ``final_model``, ``sensitivity``, ``evaluations``, ``wall_time_s``,
-        ``status``, ``residuals()`` and ``weighted_rms()``.
+        Read through its ``spec`` (name, source, base set, parameters, targets, target tolerance),
+        ``values``, ``start_model``, ``final_model``, ``sensitivity``, ``evaluations``,
+        ``wall_time_s``, ``status``, ``residuals()`` and ``weighted_rms()``.
     """
     spec = result.spec
-    targets = [{"target": t, "model_start": m0, "model_fitted": m1, "residual_start": r0, "residual_fitted": r1}
-               for t, m0, m1, r0, r1 in zip(spec.targets, result.start_model, result.final_model,
-                                            result.residuals(result.start_model), result.residuals())]
-    return _render("calibration.md.j2", spec=spec, result=result, targets=targets,
-                   sensitivity=list(zip(spec.targets, result.sensitivity)))
+    rows = [{"target": t, "model_start": m0, "model_fitted": m1, "residual_start": r0, "residual_fitted": r1,
+             "within": "yes" if spec.within_tolerance(r1) else "no",
+             "reading": t.reading.replace("_", " ") if t.kind == "paper" else ""}
+            for t, m0, m1, r0, r1 in zip(spec.targets, result.start_model, result.final_model,
+                                         result.residuals(result.start_model), result.residuals())]
+    return _render("calibration.md.j2", spec=spec, result=result, tolerance=f"{100 * spec.target_tolerance:g} %",
+                   targets=[r for r in rows if not r["target"].held_out],
+                   held_out=[r for r in rows if r["target"].held_out],
+                   sensitivity=[(t, row) for t, row in zip(spec.targets, result.sensitivity) if t.at_every_point],
+                   skipped=[t.name for t in spec.targets if not t.at_every_point])
 
 
 # ---------------------------------------------------------------------------------------------

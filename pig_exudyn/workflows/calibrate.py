@@ -2,21 +2,29 @@
 
 A calibration file (:mod:`pig_exudyn.config.calibration_spec`, which validates it) names a base
 parameter set, fixed overrides, a small set of parameters to fit (each with a start value and
-physical bounds) and targets (modal frequencies, peaks of simulated passages).
+physical bounds) and targets (modal frequencies, peaks of simulated passages, numbers the paper
+quotes for its cases).
 
 Method: ``scipy.optimize.least_squares`` (trust-region reflective, bounds) on the logarithms of
-the fitted parameters, residuals ``w_k (model_k - target_k) / target_k``. The Jacobian is taken by
+the fitted parameters, residuals ``w_k (model_k - target_k) / target_k`` (by magnitude for a value
+quoted with a negative sign, a minimum). The Jacobian is taken by
 forward differences of ``relative_step`` in each log-parameter, the perturbed points evaluated in
 parallel on the study runner's executor (:mod:`pig_exudyn.workflows.executor`), **one model
 evaluation per fresh process**, so no Exudyn state is shared between evaluations and a crashed
 evaluation is an error of that point, not a broken pool. A frequency evaluation is a static solve and a dense
 eigen-solution (:func:`pig_exudyn.simulate.linearise.compute_modes`, no time integration); a peak target runs
-the case (:func:`pig_exudyn.simulate.run.run_case`) and costs a full time integration.
+the case (:func:`pig_exudyn.simulate.run.run_case`) and costs a full time integration; a paper target
+analyses that run as a study report does (:func:`pig_exudyn.analysis.case_analysis.analyse_case`,
+:func:`pig_exudyn.analysis.paper_values.compare_with_paper`) and reads its number at step resolution,
+point-sampled at the paper's output rate or filtered. Targets sharing a case share its run. Held-out
+targets and weight-0 peak/paper targets are not needed by the fit: they are evaluated at the start
+point and at the optimum only.
 
 Outputs: the new parameter set - the base set's values and sources, with each fitted value and its
 source ("calibrated to ..., residual ...") and a ``calibration`` block (residual per target,
 sensitivity of each target to each parameter as ``d ln(model) / d ln(parameter)`` at the optimum) -
-and a report folder (``calibration.json``, ``calibration.md``). The set is written to a user folder
+and a report folder (``calibration.json``, ``calibration.md``, ``calibration.html``: residual per
+target with its role, the held-out targets in a section of their own). The set is written to a user folder
 on the parameter-set search path, ``./parameters/`` by default
 (:func:`pig_exudyn.config.parameter_sets.user_folder`), never into the installed package.
 """
@@ -26,7 +34,7 @@ import logging
 import math
 import shutil
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Callable
 
@@ -35,6 +43,7 @@ import yaml
 
 from pig_exudyn.analysis.metrics import PEAK_METRICS
 from pig_exudyn.analysis.modal import ModeSelector
+from pig_exudyn.analysis.paper_values import PaperComparison, load_paper_values
 from pig_exudyn.config import calibration_spec
 from pig_exudyn.config.calibration_spec import CalibrationSpec, FitParameter, Target
 from pig_exudyn.config.parameter_sets import package_folder, user_folder
@@ -50,7 +59,8 @@ METRICS = {m.key: m.plain_unit for m in PEAK_METRICS}
 
 
 def load_calibration(path: str | Path) -> CalibrationSpec:
-    """Read and validate a calibration file, its peak targets checked against :data:`METRICS`.
+    """Read and validate a calibration file, its peak targets checked against :data:`METRICS`, its
+    paper targets against the paper values (:func:`pig_exudyn.analysis.paper_values.load_paper_values`).
 
     See :func:`pig_exudyn.config.calibration_spec.load_calibration`.
 
@@ -59,7 +69,7 @@ def load_calibration(path: str | Path) -> CalibrationSpec:
     ConfigError
         Missing file, YAML error, unknown key, bad value or bound: the message names file and key.
     """
-    return calibration_spec.load_calibration(path, METRICS)
+    return calibration_spec.load_calibration(path, METRICS, {v.id: v for v in load_paper_values()})
 
 
 @dataclass
@@ -78,9 +88,9 @@ class CalibrationResult:
     history: list[dict[str, Any]] = field(default_factory=list)
 
     def residuals(self, model: list[float] | None = None) -> list[float]:
-        """Relative residual (model - target) / target per target [-], unweighted."""
+        """Relative residual (model - target) / target per target [-], unweighted (:meth:`Target.residual`)."""
         model = self.final_model if model is None else model
-        return [(m - t.value) / t.value for m, t in zip(model, self.spec.targets)]
+        return [t.residual(m) for m, t in zip(model, self.spec.targets)]
 
     def weighted_rms(self) -> float:
         """Root mean square of the weighted relative residuals over the fitted targets [-]."""
@@ -96,37 +106,89 @@ class CalibrationResult:
 def evaluate_point(config: PigConfig, values: dict[str, float], targets: tuple[Target, ...]) -> dict[str, Any]:
     """Model value of every target at the fitted ``values`` (SI); runs in a worker process.
 
-    Returns ``{"model": [...], "frequencies_hz": [...], "kinds": [...]}``; a failed evaluation
-    returns ``{"error": message}``.
+    Targets sharing a case share one run of it. Returns ``{"model": [...], "frequencies_hz": [...],
+    "kinds": [...]}``; a failed evaluation returns ``{"error": message}``.
     """
     from pig_exudyn.errors import PigError
 
     try:
-        model: list[float] = []
         frequencies, kinds = [], []
         modal = None
-        if any(t.metric is None for t in targets):
+        if any(t.kind == "frequency" for t in targets):
             from pig_exudyn.simulate.linearise import compute_modes
 
             modal = compute_modes(config.replace(**values), "calibration", sliding=False, compare_exudyn=False)
             frequencies = modal.frequencies_hz[:24]
             kinds = [m.label for m in modal.modes[:24]]
-        metrics_cache: dict[tuple, dict] = {}
+        runs: dict[PigConfig, CaseRun] = {}  # by resolved case: overrides spelled differently share a run
+        model: list[float] = []
         for target in targets:
-            if target.metric is None:
+            if target.kind == "frequency":
                 mode = ModeSelector(target.modes, target.rank).select(modal.modes)
                 model.append(mode.frequency_hz if mode is not None else math.nan)
-            else:
-                if target.case not in metrics_cache:
-                    from pig_exudyn.analysis.metrics import case_metrics
-                    from pig_exudyn.simulate.run import run_case
-
-                    case = run_case(target.case_config.replace(**values), target.name)
-                    metrics_cache[target.case] = case_metrics(case)
-                model.append(float(metrics_cache[target.case].peaks[target.metric]))
+                continue
+            if target.case_config not in runs:
+                runs[target.case_config] = CaseRun.solve(target, values)
+            model.append(runs[target.case_config].model_value(target))
         return {"model": model, "frequencies_hz": frequencies, "kinds": kinds}
     except PigError as exc:
         return {"error": str(exc)}
+
+
+class CaseRun:
+    """One run of a target's case at one point: its summary entry, its series and, once needed, its analysis."""
+
+    def __init__(self, entry: Any, series: Any):
+        self.entry = entry    #: pig_exudyn.results.summary.CaseSummary with statistics and metrics
+        self.series = series  #: pig_exudyn.results.timeseries.TimeSeries
+        self._analysis = None
+
+    @classmethod
+    def solve(cls, target: Target, values: dict[str, float]) -> "CaseRun":
+        """Run ``target``'s case with the fitted ``values`` (SI) and summarise it as a study would."""
+        from pig_exudyn.analysis.metrics import case_metrics
+        from pig_exudyn.simulate.run import run_case
+        from pig_exudyn.workflows.study import case_entry
+
+        config = target.case_config.replace(**values)
+        result = run_case(config, target.name)
+        entry = replace(case_entry(target.name, config), statistics=result.statistics, metrics=case_metrics(result))
+        return cls(entry, result.series)
+
+    def analysis(self) -> Any:
+        """The case's analysis with the report's default options (computed once, for its paper targets)."""
+        from pig_exudyn.analysis.case_analysis import analyse_case, report_options
+
+        if self._analysis is None:
+            self._analysis = analyse_case(self.entry, self.series, report_options(None))
+        return self._analysis
+
+    def model_value(self, target: Target) -> float:
+        """The model's value of a peak or paper target in the target's unit; NaN where the case has none."""
+        if target.kind == "metric":
+            return float(self.entry.metrics.peaks[target.metric])
+        from pig_exudyn.analysis.case_analysis import report_options
+        from pig_exudyn.analysis.paper_values import compare_with_paper
+
+        return select_reading(compare_with_paper(self.analysis(), [target.paper_value], report_options(None)), target)
+
+
+def select_reading(rows: list[PaperComparison], target: Target) -> float:
+    """A paper target's model value among the comparison rows of its paper value.
+
+    A spectral value has a frequency row (``... frequency``, in Hz) and a value row; ``target.part``
+    picks one, ``target.reading`` the field (``step``, ``paper_rate`` or ``filtered``). NaN if no row fits.
+    """
+    wanted = target.part == "frequency"
+    for row in rows:
+        if row.value.id == target.paper and _is_frequency_row(row) == wanted:
+            return float(getattr(row, target.reading))
+    return math.nan
+
+
+def _is_frequency_row(row: PaperComparison) -> bool:
+    """Whether a comparison row is a frequency (a fundamental, a spectral peak's frequency), not a value."""
+    return row.what.endswith("frequency") and row.unit == "Hz"
 
 
 class Evaluator:
@@ -142,9 +204,9 @@ class Evaluator:
     def close(self) -> None:
         self._executor.shutdown(cancel=True)
 
-    def __call__(self, points: list[dict[str, float]]) -> list[np.ndarray]:
-        """Model values (one array per point, in target order) of several parameter points."""
-        base, targets = self.spec.config, self.spec.targets
+    def __call__(self, points: list[dict[str, float]], targets: tuple[Target, ...] | None = None) -> list[np.ndarray]:
+        """Model values (one array per point, in the order of ``targets``, default all) of several points."""
+        base, targets = self.spec.config, self.spec.targets if targets is None else targets
         futures = [self._executor.submit(evaluate_point, base, p, targets) for p in points]
         results = []
         for future in futures:
@@ -162,7 +224,8 @@ class Evaluator:
                 missing = [t.name for t, m in zip(targets, model) if not math.isfinite(m)]
                 raise SimulationError(f"no model value for target(s) {', '.join(missing)} at {point} "
                                       f"(modes: {', '.join(result.get('kinds', [])[:12])})")
-            self.history.append({"values": dict(point), "model": model.tolist()})
+            self.history.append({"values": dict(point), "targets": [t.name for t in targets],
+                                 "model": model.tolist()})
             out.append(model)
         return out
 
@@ -174,6 +237,10 @@ class Evaluator:
 
 def calibrate(spec: CalibrationSpec, jobs: int = 1, progress: Callable[[str], None] | None = None) -> CalibrationResult:
     """Least-squares fit of ``spec.parameters`` to ``spec.targets`` (see the module docstring).
+
+    The targets the fit needs (:attr:`Target.at_every_point`) are evaluated at every point; the
+    others - held out, or weight-0 peak/paper targets - at the start point and at the optimum only,
+    with no sensitivity (NaN).
 
     Parameters
     ----------
@@ -192,11 +259,15 @@ def calibrate(spec: CalibrationSpec, jobs: int = 1, progress: Callable[[str], No
     from scipy.optimize import least_squares
 
     params = spec.parameters
+    every = [i for i, t in enumerate(spec.targets) if t.at_every_point]
+    ends = [i for i, t in enumerate(spec.targets) if not t.at_every_point]
+    fitted = tuple(spec.targets[i] for i in every)
     start = np.array([p.start for p in params])
     lower = np.log(np.array([p.minimum for p in params]) / start)
     upper = np.log(np.array([p.maximum for p in params]) / start)
-    targets = np.array([t.value for t in spec.targets])
-    weights = np.array([t.weight for t in spec.targets])
+    magnitude = np.array([t.by_magnitude for t in fitted])
+    targets = np.array([abs(t.value) if t.by_magnitude else t.value for t in fitted])
+    weights = np.array([t.weight for t in fitted])
     h = spec.relative_step
     cache: dict[tuple, np.ndarray] = {}
     last_jacobian: dict[str, np.ndarray] = {}
@@ -206,16 +277,21 @@ def calibrate(spec: CalibrationSpec, jobs: int = 1, progress: Callable[[str], No
     def point(z: np.ndarray) -> dict[str, float]:
         return {k: float(v) for p, x in zip(params, start * np.exp(z)) for k, v in p.expand(float(x)).items()}
 
+    def compared(model: np.ndarray) -> np.ndarray:
+        return np.where(magnitude, np.abs(model), model)  # a negative paper value is compared by magnitude
+
+    def key(z: np.ndarray) -> tuple:
+        return tuple(np.round(z, 14))
+
     def model_at(zs: list[np.ndarray]) -> list[np.ndarray]:
-        keys = [tuple(np.round(z, 14)) for z in zs]
-        todo = [(k, z) for k, z in zip(keys, zs) if k not in cache]
-        unique = list(dict((k, z) for k, z in todo).items())
-        for (key, _), values in zip(unique, evaluator([point(z) for _, z in unique])):
-            cache[key] = values
+        keys = [key(z) for z in zs]
+        unique = list(dict((k, z) for k, z in zip(keys, zs) if k not in cache).items())
+        for (k, _), values in zip(unique, evaluator([point(z) for _, z in unique], fitted)):
+            cache[k] = values
         return [cache[k] for k in keys]
 
     def residual(z: np.ndarray) -> np.ndarray:
-        return weights * (model_at([z])[0] - targets) / targets
+        return weights * (compared(model_at([z])[0]) - targets) / targets
 
     def jacobian(z: np.ndarray) -> np.ndarray:
         steps = [h if z[j] + h <= upper[j] else -h for j in range(len(params))]
@@ -224,7 +300,7 @@ def calibrate(spec: CalibrationSpec, jobs: int = 1, progress: Callable[[str], No
             zj = z.copy()
             zj[j] += step
             shifted.append(zj)
-        base, *others = model_at([z] + shifted)
+        base, *others = (compared(m) for m in model_at([z] + shifted))
         d_model = np.column_stack([(m - base) / s for m, s in zip(others, steps)])  # d model / d ln p
         last_jacobian["z"], last_jacobian["model"], last_jacobian["d_model"] = z.copy(), base, d_model
         if progress is not None:
@@ -233,16 +309,22 @@ def calibrate(spec: CalibrationSpec, jobs: int = 1, progress: Callable[[str], No
                      + ", ".join(f"{p.key}={v:.4g}" for p, v in zip(params, start * np.exp(z))))
         return (weights / targets)[:, None] * d_model
 
+    z0 = np.zeros(len(params))
     try:
-        start_model = model_at([np.zeros(len(params))])[0]
-        solution = least_squares(residual, np.zeros(len(params)), jac=jacobian, bounds=(lower, upper), method="trf",
+        start_model = evaluator([point(z0)])[0]  # every target once: a missing value shows before the fit
+        cache[key(z0)] = start_model[every]
+        solution = least_squares(residual, z0, jac=jacobian, bounds=(lower, upper), method="trf",
                                  x_scale=1.0, max_nfev=spec.max_evaluations, xtol=spec.tolerance, ftol=spec.tolerance,
                                  gtol=spec.tolerance)
         z = solution.x
-        final_model = model_at([z])[0]
+        final_model = np.empty(len(spec.targets))
+        final_model[every] = model_at([z])[0]
+        if ends:
+            final_model[ends] = evaluator([point(z)], tuple(spec.targets[i] for i in ends))[0]
         if "z" not in last_jacobian or not np.allclose(last_jacobian["z"], z):
             jacobian(z)
-        sensitivity = last_jacobian["d_model"] / last_jacobian["model"][:, None]  # d ln model / d ln p
+        sensitivity = np.full((len(spec.targets), len(params)), np.nan)
+        sensitivity[every] = last_jacobian["d_model"] / last_jacobian["model"][:, None]  # d ln model / d ln p
     finally:
         evaluator.close()
     values = point(z)
@@ -290,22 +372,29 @@ def parameter_set_document(result: CalibrationResult) -> dict[str, Any]:
 
 
 def calibration_record(result: CalibrationResult, brief: bool = False) -> dict[str, Any]:
-    """JSON/YAML record of a calibration: parameters, residual per target, sensitivities (``brief``: no history)."""
+    """JSON/YAML record of a calibration: parameters, residual per target, sensitivities (``brief``: no history).
+
+    ``targets`` holds the fitted and the reported targets, ``held_out`` the held-out ones (same fields).
+    """
     spec = result.spec
+    rows = _target_records(result)
     record: dict[str, Any] = {
         "calibration_file": spec.source,
         "base_parameter_set": spec.parameter_set.name,
-        "method": "scipy.optimize.least_squares (trf) on ln(parameter), residual weight*(model-target)/target",
+        "method": "scipy.optimize.least_squares (trf) on ln(parameter), residual weight*(model-target)/target "
+                  "(by magnitude for a negative target)",
         "status": result.status,
         "evaluations": result.evaluations,
         "wall_time_s": round(result.wall_time_s, 2),
         "weighted_rms_relative_residual": result.weighted_rms(),
+        "tolerance": spec.target_tolerance,
         "parameters": [_parameter_record(p, result.values[p.key]) for p in spec.parameters],
-        "targets": _target_records(result),
+        "targets": [r for r in rows if r["role"] != "held out"],
+        "held_out": [r for r in rows if r["role"] == "held out"],
         "sensitivity": {"definition": "d ln(model value) / d ln(parameter) at the fitted point (forward differences)",
                         "parameters": [p.key for p in spec.parameters],
                         "rows": {t.name: [round(v, 6) for v in row]
-                                 for t, row in zip(spec.targets, result.sensitivity)}},
+                                 for t, row in zip(spec.targets, result.sensitivity) if t.at_every_point}},
     }
     if not brief:
         record["history"] = result.history
@@ -313,21 +402,30 @@ def calibration_record(result: CalibrationResult, brief: bool = False) -> dict[s
 
 
 def _parameter_record(p: FitParameter, fitted: float) -> dict[str, Any]:
-    at_bound = math.isclose(fitted, p.minimum, rel_tol=1e-6) or math.isclose(fitted, p.maximum, rel_tol=1e-6)
     return {"key": p.key, "unit": p.unit, "start": p.start, "min": p.minimum, "max": p.maximum, "fitted": fitted,
-            "links": {k: f for k, f in p.links} or None, "at_bound": bool(at_bound)}
+            "links": {k: f for k, f in p.links} or None, "at_bound": p.at_bound(fitted)}
 
 
 def _target_records(result: CalibrationResult) -> list[dict[str, Any]]:
     spec = result.spec
     rows = zip(spec.targets, result.start_model, result.final_model, result.residuals(result.start_model),
                result.residuals())
-    return [{"name": t.name, "kind": t.kind, "target": t.value, "unit": t.unit, "weight": t.weight,
+    return [{"name": t.name, "kind": t.kind, "role": t.role, "target": t.value, "unit": t.unit, "weight": t.weight,
              "source": t.source, "note": t.note,
-             "selector": {"modes": list(t.modes), "rank": t.rank} if t.metric is None else None,
-             "metric": t.metric, "case": dict(t.case) or None,
-             "model_start": m0, "model_fitted": m1, "residual_start": r0, "residual_fitted": r1}
+             "selector": {"modes": list(t.modes), "rank": t.rank} if t.kind == "frequency" else None,
+             "metric": t.metric, "paper": _paper_record(t), "case": dict(t.case) or None,
+             "model_start": m0, "model_fitted": m1, "residual_start": r0, "residual_fitted": r1,
+             "within_tolerance": spec.within_tolerance(r1)}
             for t, m0, m1, r0, r1 in rows]
+
+
+def _paper_record(target: Target) -> dict[str, Any] | None:
+    """What a paper target read: the paper value's id, measure, part and our reading."""
+    if target.kind != "paper":
+        return None
+    pv = target.paper_value
+    return {"id": target.paper, "quantity": getattr(pv, "quantity", None), "measure": pv.measure,
+            "part": target.part, "reading": target.reading, "by_magnitude": target.by_magnitude}
 
 
 def write_calibration(result: CalibrationResult, out_dir: Path, parameter_dir: Path | None = None, *,

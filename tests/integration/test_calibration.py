@@ -238,3 +238,40 @@ def test_peak_target_runs_the_case(tmp_path):
     assert spec.targets[0].case_config.solver.end_time == pytest.approx(0.01)
     result = evaluate_point(spec.config, {"contact.stiffness": 2e5}, spec.targets)
     assert "error" not in result and 0.0 <= result["model"][0] < 1.0  # steady sliding before the weld [g]
+
+
+def test_paper_targets_read_one_run_per_point_and_report_the_held_out(tmp_path):
+    # a paper target costs a time integration per point: 0.35 s (the front disc meets the weld at ~0.28 s),
+    # one fitted parameter, one Jacobian; in this process (jobs=0)
+    from pig_exudyn.workflows.calibrate import write_calibration
+
+    path = write(tmp_path, """\
+        name: paper_peaks
+        parameters: paper
+        set: {solver.end_time: 0.35 s}
+        fit: {contact.stiffness: {start: 1e5 N/m, min: 1e4 N/m, max: 1e6 N/m}}
+        targets:
+          - {paper: axial_peak_v1.5, case: {drive.velocity: 1.5 m/s, body.com_offset: 0 mm}, reading: step}
+          - {name: axial_metric, metric: peak_axial_acc_com_g, value: 9.09, weight: 0}
+          - {name: axial_paper_rate, paper: axial_peak_v1.5, reading: paper_rate, weight: 0}
+          - {paper: pitch_min_front_v1.5, held_out: true}
+        optimizer: {max_evaluations: 1}
+        """)
+    spec = load_calibration(path)
+    result = calibrate(spec, jobs=0)
+    ran = [entry["targets"] for entry in result.history]
+    assert ran[0] == [t.name for t in spec.targets] and ran[-1] == ["axial_metric", "axial_paper_rate",
+                                                                    "pitch_min_front_v1.5"]
+    assert all(names == ["axial_peak_v1.5"] for names in ran[1:-1]) and len(ran) <= 4
+    for model in (result.start_model, result.final_model):
+        step, metric, paper_rate, pitch = model
+        assert step == pytest.approx(metric, rel=1e-9)  # at step resolution: the summary's own peak
+        assert 0.0 < paper_rate <= step * (1 + 1e-9)    # point-sampled at 250 Hz misses part of the spike
+        assert pitch < 0.0                              # a minimum, compared by magnitude
+    assert result.residuals()[3] == pytest.approx((abs(result.final_model[3]) - 7.01e4) / 7.01e4)
+    out = tmp_path / "report"
+    write_calibration(result, out, tmp_path / "parameters")
+    record = json.loads((out / "calibration.json").read_text())
+    assert [t["role"] for t in record["targets"]] == ["fitted", "reported", "reported"]
+    assert [t["name"] for t in record["held_out"]] == ["pitch_min_front_v1.5"]
+    assert "Held out (generalisation)" in (out / "calibration.md").read_text()
