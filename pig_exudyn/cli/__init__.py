@@ -87,6 +87,11 @@ def build_parser() -> argparse.ArgumentParser:
     report.add_argument("--option", dest="options", action="append", default=[], metavar="KEY=VALUE",
                         help="report option (pig_exudyn.report.study_report.ReportOptions), "
                              "e.g. --option psd_segment_s=0.5")
+    fidelity = sub.add_parser("fidelity", help="the fidelity page: every number and claim of the paper beside each "
+                                               "parameter set, the screening and the fits (from result folders)")
+    fidelity.add_argument("spec", type=Path, help="fidelity file (studies/fidelity.yaml)")
+    fidelity.add_argument("--out", type=Path, default=None, help="page folder (default results/<name>)")
+    fidelity.add_argument("--force", action="store_true", help="replace an existing page folder")
     add_viewer_commands(sub)
     add_modes_commands(sub)
     return parser
@@ -224,7 +229,19 @@ def cmd_report(args: argparse.Namespace) -> int:
     return 0
 
 
-COMMANDS = {"validate": cmd_validate, "run": cmd_run, "report": cmd_report, **VIEWER_COMMANDS, **MODES_COMMANDS}
+def cmd_fidelity(args: argparse.Namespace) -> int:
+    from pig_exudyn.config.fidelity_spec import load_fidelity_spec
+    from pig_exudyn.workflows.fidelity import build_fidelity
+
+    spec = load_fidelity_spec(args.spec)
+    out = args.out or Path("results") / spec.name
+    written = build_fidelity(spec, out, force=args.force, progress=log.info)
+    print(f"fidelity: {written['html']}")
+    return 0
+
+
+COMMANDS = {"validate": cmd_validate, "run": cmd_run, "report": cmd_report, "fidelity": cmd_fidelity, **VIEWER_COMMANDS,
+            **MODES_COMMANDS}
 
 
 def main(argv: list[str] | None = None) -> int:

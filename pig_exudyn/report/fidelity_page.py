@@ -1,0 +1,429 @@
+"""The fidelity page: every number and claim of the paper beside each parameter set, and what decides them.
+
+Reads result folders only (no Exudyn): the velocity and centre-of-mass studies and the modes of
+each parameter set, the screening study (:func:`pig_exudyn.analysis.fidelity.screen`) and the
+calibration folders. Writes ``fidelity.md``, ``fidelity.html``, ``fidelity.json`` (every number of the
+page) and ``fidelity_figures/*.png``.
+"""
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field
+from datetime import datetime, timezone
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+
+from pig_exudyn.analysis.case_analysis import CaseAnalysis, ReportOptions, report_options
+from pig_exudyn.analysis.claims import HOLDS, ClaimResult
+from pig_exudyn.analysis.fidelity import (GROWTH, PaperRow, Screening, claim_verdicts, is_headline, paper_rows,
+                                          ranking, relative_error, screen, within)
+from pig_exudyn.analysis.modal import load_table2
+from pig_exudyn.analysis.paper_values import load_paper_values
+from pig_exudyn.config.design import Design, design_from_record
+from pig_exudyn.config.fidelity_spec import FidelitySpec, SetEvidence
+from pig_exudyn.report.plots import save_figure
+from pig_exudyn.report.study_report import analyse_study, load_result
+from pig_exudyn.report.tables import format_value
+from pig_exudyn.report.text_reports import markdown_twin
+from pig_exudyn.results.files import write_json_atomic, write_text_atomic
+from pig_exudyn.results.summary import read_study_summary
+
+FIGURES = "fidelity_figures"
+HEADLINE_SCREENED = ("axial_peak_v1.5", "axial_peak_v2.5", "axial_peak_v3.5", GROWTH, "vertical_max_front_v1.5",
+                     "pitch_max_rear_v1.5", "axial_fundamental_v1.5")  #: the outputs whose ranking the page shows
+
+
+@dataclass
+class SetReading:
+    """A parameter set's numbers: the paper rows of its studies, its Table 2 match and its claims."""
+
+    name: str
+    rows: dict[str, PaperRow]
+    table2: dict[int, float]                 #: Table 2 order -> model frequency [Hz]
+    claims: list[ClaimResult]
+    notes: list[str] = field(default_factory=list)
+
+
+def screening_design(folder: Path) -> Design | None:
+    """The design of a screening study's summary, or None if it has none."""
+    record = read_study_summary(folder).extra.get("design")
+    return design_from_record(record) if isinstance(record, dict) else None
+
+
+def read_set(evidence: SetEvidence, options: ReportOptions) -> SetReading:
+    """Analyse a set's studies (every ok case) and read its Table 2 match."""
+    studies: list[list[CaseAnalysis]] = []
+    notes: list[str] = []
+    for folder in evidence.studies:
+        analysed, skipped = analyse_study(load_result(folder), options)
+        studies.append(analysed)
+        notes.extend(skipped)
+    cases = [case for study in studies for case in study]
+    rows = {r.key: r for r in paper_rows(cases, load_paper_values(), options)}
+    return SetReading(evidence.name, rows, _table2(evidence.modes), claim_verdicts(studies), notes)
+
+
+def _table2(folder: Path | None) -> dict[int, float]:
+    if folder is None:
+        return {}
+    record = json.loads((folder / "modes.json").read_text(encoding="utf-8"))
+    case = next((c for c in record.get("cases", []) if c.get("status") == "ok"), None)
+    if case is None:
+        return {}
+    return {int(m["table2_order"]): float(m["model_hz"]) for m in case.get("table2_match", [])
+            if m.get("model_hz") is not None}
+
+
+def read_calibration(folder: Path) -> dict[str, Any]:
+    """A calibration folder's ``calibration.json`` (its record as ``pig-exudyn calibrate`` wrote it)."""
+    record = json.loads((folder / "calibration.json").read_text(encoding="utf-8"))
+    record["folder"] = folder.name
+    return record
+
+
+# ---------------------------------------------------------------- the page
+
+
+def write_fidelity_page(spec: FidelitySpec, out_dir: Path, *,
+                        screening_modes: Mapping[int, Mapping[str, float]] | None = None,
+                        options: ReportOptions | None = None) -> dict[str, Path]:
+    """Write the page's files into ``out_dir``; returns them by kind (md, html, json)."""
+    out_dir = Path(out_dir)
+    options = options or report_options(None)
+    values = load_paper_values()
+    sets = [read_set(evidence, options) for evidence in spec.sets]
+    screening = _screening(spec, options, screening_modes or {})
+    calibrations = [read_calibration(folder) for folder in spec.calibrations]
+    figures = _figures(out_dir / FIGURES, sets, screening, spec.tolerance)
+    markdown = _markdown(spec, values, sets, screening, calibrations, figures)
+    md = out_dir / "fidelity.md"
+    write_text_atomic(md, markdown)
+    html = markdown_twin(md, "Fidelity to the paper", provenance=[("fidelity file", Path(spec.source).name)])
+    record = out_dir / "fidelity.json"
+    write_json_atomic(record, _record(spec, sets, screening, calibrations))
+    return {"md": md, "html": html, "json": record}
+
+
+def _screening(spec: FidelitySpec, options: ReportOptions, modes: Mapping[int, Mapping[str, float]]):
+    if spec.screening is None:
+        return None
+    design = screening_design(spec.screening)
+    if design is None:
+        return None
+    result = load_result(spec.screening)
+    cases, _ = analyse_study(result, options)
+    failed = sum(1 for c in result.summary.cases if not c.ok)
+    table2 = {f"table2_mode{m.order}": m.frequency_hz for m in load_table2().modes if m.fitted}
+    return screen(design, cases, load_paper_values(), options, failed_cases=failed, modes=modes, table2=table2)
+
+
+def _cell(value: float, paper: float, tolerance: float) -> str:
+    if value is None or not math.isfinite(value):
+        return "-"
+    mark = " ✓" if within(value, paper, tolerance) else ""
+    return f"{format_value(value, 3)} ({relative_error(value, paper):+.0%}){mark}"
+
+
+def _paper_table(values, sets: Sequence[SetReading], tolerance: float) -> list[str]:
+    keys = list(dict.fromkeys(k for s in sets for k in s.rows))
+    head = ["paper value", "where", "what", "unit", "paper"] + [f"{s.name} (step / 250 Hz)" for s in sets]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for key in keys:
+        row = next(s.rows[key] for s in sets if key in s.rows)
+        cells = [f"`{row.value.id}`", row.value.where, row.what, row.unit, format_value(row.paper, 4)]
+        for s in sets:
+            r = s.rows.get(key)
+            cells.append("-" if r is None else f"{_cell(r.step, r.paper, tolerance)} / "
+                                               f"{_cell(r.paper_rate, r.paper, tolerance)}")
+        lines.append("| " + " | ".join(cells) + " |")
+    table2 = load_table2()
+    for mode in table2.modes:
+        if mode.frequency_hz < 1e-3:
+            continue
+        cells = [f"Table 2 mode {mode.order}", "Table 2", "modal frequency", "Hz", format_value(mode.frequency_hz, 4)]
+        cells += [_cell(s.table2.get(mode.order, math.nan), mode.frequency_hz, tolerance) for s in sets]
+        lines.append("| " + " | ".join(cells) + " |")
+    return lines
+
+
+def _counts(sets: Sequence[SetReading], tolerance: float) -> dict[str, tuple[int, int, int]]:
+    """Per set: (quoted numbers within tolerance at step resolution, at 250 Hz, numbers compared)."""
+    table2 = [m for m in load_table2().modes if m.frequency_hz > 1e-3]
+    counts = {}
+    for s in sets:
+        step = sum(within(r.step, r.paper, tolerance) for r in s.rows.values())
+        rate = sum(within(r.paper_rate, r.paper, tolerance) for r in s.rows.values())
+        modes = sum(within(s.table2.get(m.order, math.nan), m.frequency_hz, tolerance) for m in table2)
+        counts[s.name] = (step + modes, rate + modes, len(s.rows) + len(table2))
+    return counts
+
+
+def _claims_table(sets: Sequence[SetReading]) -> list[str]:
+    ids = list(dict.fromkeys(c.id for s in sets for c in s.claims))
+    head = ["claim", "source"] + [s.name for s in sets] + [f"evidence ({sets[-1].name})"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for cid in ids:
+        found = [next((c for c in s.claims if c.id == cid), None) for s in sets]
+        first = next(c for c in found if c is not None)
+        last = found[-1]
+        lines.append("| " + " | ".join([first.claim, first.source] + [c.status if c else "-" for c in found]
+                                       + [last.evidence if last else "-"]) + " |")
+    return lines
+
+
+def _screening_section(screening: Screening, figures: Mapping[str, str], tolerance: float) -> list[str]:
+    d = screening.design
+    at = f", each at {d.at.key} = {', '.join(map(str, d.at.raw))}" if d.at is not None else ""
+    lines = [f"{d.method} design: {d.trajectories} trajectories over {len(d.keys)} keys, {d.point_count} points{at}; "
+             f"{screening.cases} cases, {screening.failed_cases} failed. Morris mu* is the mean absolute change "
+             "of the response when one key moves over its whole range (in the response's unit), sigma its spread "
+             "(interaction or non-linearity).", ""]
+    lines += ["### Ranking: the three keys that move each response most", "",
+              "| response | unit | paper | screened range | 1st (mu*) | 2nd | 3rd |", "|---|---|---|---|---|---|---|"]
+    for output in screening.outputs:
+        if not output.key.endswith("|step") and not output.key.startswith("table2_"):
+            continue
+        ranked = ranking(output)
+        finite = output.values[np.isfinite(output.values)]
+        spread = f"{format_value(finite.min(), 3)} - {format_value(finite.max(), 3)}" if finite.size else "-"
+        top = [f"`{k}` ({format_value(m, 3)})" for k, m, _ in ranked[:3]] + ["-"] * 3
+        lines.append(f"| {output.label} | {output.unit} | {format_value(output.paper, 4)} | {spread} | "
+                     + " | ".join(top[:3]) + " |")
+    if "morris" in figures:
+        lines += ["", f"![Morris mu* and sigma of the headline responses]({figures['morris']})"]
+    if "growth" in figures:
+        lines += ["", f"![Screening points: axial peak at 1.5 m/s against its growth to 3.5 m/s]({figures['growth']})"]
+    lines += ["", "### Where each claim holds in the screened ranges", "",
+              f"A paper value holds where the point's value is within {tolerance:.0%} of it (step resolution). "
+              "The preference columns give the share of points where it holds in the lower and upper half of the "
+              "key's range, for the three keys whose halves differ most.", "",
+              "| claim | source | holds at | keys that decide it (share lower half -> upper half) |",
+              "|---|---|---|---|"]
+    for region in screening.claims:
+        known = int(region.known.sum())
+        keys = ", ".join(f"`{k}` {lo:.0%} -> {hi:.0%}" for k, lo, hi in region.strongest(3)
+                         if math.isfinite(lo) and math.isfinite(hi))
+        lines.append(f"| {region.claim} | {region.source} | {region.count} of {known} points | {keys or '-'} |")
+    return lines
+
+
+def _calibration_section(calibrations: Sequence[Mapping[str, Any]], tolerance: float) -> list[str]:
+    """Per calibration: its fitted parameters (bounds, at a bound?) and its residuals, fitted and held out."""
+    lines = []
+    for record in calibrations:
+        lines += [f"### {record.get('name', record['folder'])} (`{record['folder']}`)", ""]
+        params = record.get("parameters") or []
+        if params:
+            lines += ["| fitted parameter | value | bounds | start | at a bound |", "|---|---|---|---|---|"]
+            for p in params:
+                unit = p.get("unit", "")
+                lines.append(f"| `{p['key']}` | {format_value(p['fitted'], 4)} {unit} | {format_value(p['min'], 3)} - "
+                             f"{format_value(p['max'], 3)} {unit} | {format_value(p['start'], 3)} | "
+                             f"{'**yes**' if p.get('at_bound') else 'no'} |")
+        rows = [*(record.get("targets") or []), *(record.get("held_out") or [])]
+        if rows:
+            lines += ["", "| target | role | reading | paper | start | fitted | residual | within |",
+                      "|---|---|---|---|---|---|---|---|"]
+            for t in rows:
+                paper = t.get("paper") or {}
+                residual = t.get("residual_fitted")
+                lines.append(f"| {t['name']} | {t.get('role', '-')} | {paper.get('reading', '-')} | "
+                             f"{format_value(t.get('target'), 4)} {t.get('unit', '')} | "
+                             f"{format_value(t.get('model_start'), 4)} | {format_value(t.get('model_fitted'), 4)} | "
+                             f"{f'{100 * residual:+.1f} %' if isinstance(residual, (int, float)) else '-'} | "
+                             f"{'yes' if t.get('within_tolerance') else 'no'} |")
+        lines += ["", f"Weighted rms relative residual {format_value(record.get('weighted_rms_relative_residual'), 3)}"
+                      f"; {record.get('evaluations', '-')} model evaluations; wall time "
+                      f"{format_value(record.get('wall_time_s'), 3)} s; {record.get('status', '')}.", ""]
+    return lines
+
+
+def _unreproduced(sets: Sequence[SetReading], screening: Screening | None, tolerance: float) -> list[str]:
+    """Claims and numbers no set reproduces, with what the screening says of them."""
+    lines = []
+    regions = {r.id: r for r in screening.claims} if screening is not None else {}
+    for cid in dict.fromkeys(c.id for s in sets for c in s.claims):
+        found = [next((c for c in s.claims if c.id == cid), None) for s in sets]
+        if any(c is not None and c.status == HOLDS for c in found):
+            continue
+        first = next(c for c in found if c is not None)
+        if first.status == "not applicable":
+            continue
+        region = regions.get(cid)
+        where = (f"it holds at {region.count} of {int(region.known.sum())} screening points"
+                 + (f" (most often with {region.strongest(1)[0][0]})" if region.count and region.strongest(1) else "")
+                 if region is not None else "the screening does not decide it")
+        lines.append(f"- **{first.claim}** ({first.source}): no set reproduces it; {where}.")
+    for key in dict.fromkeys(k for s in sets for k in s.rows):
+        rows = [s.rows.get(key) for s in sets]
+        if any(r is not None and (within(r.step, r.paper, tolerance) or within(r.paper_rate, r.paper, tolerance))
+               for r in rows):
+            continue
+        row = next(r for r in rows if r is not None)
+        if not is_headline(row):
+            continue
+        region = regions.get(key)
+        evidence = (f"{region.count} of {int(region.known.sum())} screening points reproduce it"
+                    if region is not None else "not screened")
+        best = [f"{s.name} {format_value(r.step, 3)}" for s, r in zip(sets, rows) if r is not None]
+        lines.append(f"- `{row.value.id}` {row.what} ({row.value.where}): paper {format_value(row.paper, 4)} "
+                     f"{row.unit}, here {', '.join(best)}; {evidence}.")
+    return lines or ["- every claim and quoted peak is reproduced by at least one set."]
+
+
+def _markdown(spec: FidelitySpec, values, sets: Sequence[SetReading], screening: Screening | None,
+              calibrations: Sequence[Mapping[str, Any]], figures: Mapping[str, str]) -> str:
+    tol = spec.tolerance
+    counts = _counts(sets, tol)
+    lines = ["# Fidelity to the paper", "", "## Findings", ""]
+    for s in sets:
+        step, rate, total = counts[s.name]
+        held = sum(c.status == HOLDS for c in s.claims)
+        decided = sum(c.status != "not applicable" for c in s.claims)
+        lines.append(f"- **{s.name}**: {step} of {total} quoted numbers within {tol:.0%} at step resolution "
+                     f"({rate} read at the paper's 250 Hz output); {held} of {decided} checkable claims hold.")
+    if screening is not None:
+        for key in ("axial_peak_v1.5|peak |x|, record|step", f"{GROWTH}|step"):
+            output = screening.output(key)
+            if output is not None and ranking(output):
+                top = ", ".join(f"`{k}`" for k, _, _ in ranking(output)[:3])
+                lines.append(f"- {output.label}: decided most by {top} (Morris screening).")
+    lines += ["", f"Generated {datetime.now(timezone.utc).isoformat(timespec='seconds')} by `pig-exudyn fidelity` "
+                  f"from `{Path(spec.source).name}`. {spec.description.strip()}", ""]
+    lines += ["## Every number the paper quotes", "",
+              f"Ours at step resolution / read at the paper's 250 Hz output (relative difference; ✓ within {tol:.0%}).",
+              ""] + _paper_table(values, sets, tol)
+    if "values" in figures:
+        lines += ["", f"![Model over paper for every quoted peak]({figures['values']})"]
+    lines += ["", "## The paper's claims", ""] + _claims_table(sets)
+    if screening is not None:
+        lines += ["", "## What decides them: Morris screening", ""] + _screening_section(screening, figures, tol)
+    if calibrations:
+        lines += ["", "## Fits to the paper's responses", ""] + _calibration_section(calibrations, tol)
+    lines += ["", "## What is not reproduced, and why", ""] + _unreproduced(sets, screening, tol)
+    for s in sets:
+        if s.notes:
+            lines += ["", f"Notes ({s.name}): " + "; ".join(s.notes)]
+    return "\n".join(lines) + "\n"
+
+
+# ---------------------------------------------------------------- figures
+
+
+def _figures(folder: Path, sets: Sequence[SetReading], screening: Screening | None, tolerance: float) -> dict[str, str]:
+    folder.mkdir(parents=True, exist_ok=True)
+    figures = {"values": _values_figure(sets, tolerance)}
+    if screening is not None:
+        figures["morris"] = _morris_figure(screening)
+        figures["growth"] = _growth_figure(screening, tolerance)
+    written = {}
+    for name, fig in figures.items():
+        if fig is not None:
+            path = save_figure(fig, folder / f"{name}.png", dpi=110)
+            written[name] = f"{FIGURES}/{path.name}"
+    return written
+
+
+def _values_figure(sets: Sequence[SetReading], tolerance: float):
+    from matplotlib.figure import Figure
+
+    keys = [k for k in dict.fromkeys(k for s in sets for k in s.rows)
+            if any(s.rows.get(k) is not None and s.rows[k].value.measure in ("peak_abs", "max", "min") for s in sets)]
+    if not keys:
+        return None
+    fig = Figure(figsize=(9, 3.6), layout="constrained")
+    ax = fig.subplots()
+    width = 0.8 / len(sets)
+    for i, s in enumerate(sets):
+        ratios = [abs(s.rows[k].step) / abs(s.rows[k].paper) if k in s.rows else np.nan for k in keys]
+        ax.bar(np.arange(len(keys)) + (i - (len(sets) - 1) / 2) * width, ratios, width, label=s.name)
+    ax.axhspan(1 - tolerance, 1 + tolerance, color="0.85", zorder=0, label=f"within {tolerance:.0%}")
+    ax.axhline(1.0, color="k", lw=0.8)
+    ax.set_yscale("log")
+    ax.set_xticks(np.arange(len(keys)), [k.split("|")[0] for k in keys], rotation=35, ha="right", fontsize=7)
+    ax.set_ylabel("model / paper (step resolution)")
+    ax.legend(fontsize=7, ncols=len(sets) + 1)
+    ax.set_title("Every quoted peak: model over paper", fontsize=9)
+    return fig
+
+
+def _morris_figure(screening: Screening):
+    from matplotlib.figure import Figure
+
+    shown = [o for o in screening.outputs if o.key.endswith("|step") and o.key.split("|")[0] in HEADLINE_SCREENED
+             and o.indices.indices]
+    if not shown:
+        return None
+    columns = min(3, len(shown))
+    rows = math.ceil(len(shown) / columns)
+    fig = Figure(figsize=(3.4 * columns, 2.8 * rows + 0.6), layout="constrained")
+    axs = np.atleast_1d(fig.subplots(rows, columns, squeeze=False)).ravel()
+    for ax in axs[len(shown):]:
+        ax.set_visible(False)
+    keys = list(screening.design.keys)
+    for ax, output in zip(axs, shown):
+        for j, key in enumerate(keys):
+            idx = output.indices.indices[key]
+            ax.plot(idx["mu_star"], idx["sigma"], "o" if j < 10 else "s", ms=4, color=f"C{j % 10}", label=key)
+        ax.set_title(output.label.split(" (")[0], fontsize=7)
+        ax.set_xlabel(f"mu* [{output.unit}]", fontsize=7)
+        ax.set_ylabel("sigma", fontsize=7)
+        ax.tick_params(labelsize=6)
+    fig.legend(*axs[0].get_legend_handles_labels(), loc="outside lower center", ncols=4, fontsize=6)
+    fig.suptitle("Morris screening of the unstated parameters", fontsize=9)
+    return fig
+
+
+def _growth_figure(screening: Screening, tolerance: float):
+    from matplotlib.figure import Figure
+
+    slow = next((o for o in screening.outputs if o.key.startswith("axial_peak_v1.5|") and o.key.endswith("|step")),
+                None)
+    growth = screening.output(f"{GROWTH}|step")
+    if slow is None or growth is None:
+        return None
+    fig = Figure(figsize=(5.2, 3.6), layout="constrained")
+    ax = fig.subplots()
+    keys = list(screening.design.keys)
+    colour = screening.unit_points[:, keys.index("drive.pulse_amplitude")] if "drive.pulse_amplitude" in keys else None
+    points = ax.scatter(slow.values, growth.values, c=colour, cmap="viridis", s=14)
+    if colour is not None:
+        fig.colorbar(points, ax=ax, label="drive.pulse_amplitude (share of its range)")
+    ax.plot([slow.paper], [growth.paper], "r*", ms=14, label="paper")
+    ax.axvspan(slow.paper * (1 - tolerance), slow.paper * (1 + tolerance), color="r", alpha=0.08)
+    ax.axhspan(growth.paper * (1 - tolerance), growth.paper * (1 + tolerance), color="r", alpha=0.08)
+    ax.set_xlabel("axial peak at 1.5 m/s [g]")
+    ax.set_ylabel("axial peak 3.5 m/s / 1.5 m/s")
+    ax.legend(fontsize=7)
+    ax.set_title("Screening points: size and growth of the axial peak", fontsize=9)
+    return fig
+
+
+# ---------------------------------------------------------------- record
+
+
+def _record(spec: FidelitySpec, sets: Sequence[SetReading], screening: Screening | None,
+            calibrations: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
+    def number(v):
+        return float(v) if v is not None and math.isfinite(float(v)) else None
+
+    record: dict[str, Any] = {"name": spec.name, "tolerance": spec.tolerance, "sets": {}}
+    for s in sets:
+        record["sets"][s.name] = {
+            "values": [{"key": r.key, "id": r.value.id, "what": r.what, "unit": r.unit, "paper": r.paper,
+                        "step": number(r.step), "paper_rate": number(r.paper_rate)} for r in s.rows.values()],
+            "table2_hz": {str(k): v for k, v in s.table2.items()},
+            "claims": [{"id": c.id, "status": c.status, "evidence": c.evidence} for c in s.claims]}
+    if screening is not None:
+        record["screening"] = {
+            "points": screening.design.point_count, "cases": screening.cases, "failed_cases": screening.failed_cases,
+            "outputs": [{"key": o.key, "unit": o.unit, "paper": number(o.paper),
+                         "ranking": [{"key": k, "mu_star": number(m), "sigma": number(sg)} for k, m, sg in ranking(o)]}
+                        for o in screening.outputs],
+            "claims": [{"id": r.id, "holds": r.count, "known": int(r.known.sum()),
+                        "preference": {k: list(v) for k, v in r.preference.items()}} for r in screening.claims]}
+    record["calibrations"] = [c.get("folder") for c in calibrations]
+    return record

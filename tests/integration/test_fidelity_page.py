@@ -1,0 +1,62 @@
+"""The fidelity page from committed result folders: every quoted number, merged claims, no silent overwrite."""
+from __future__ import annotations
+
+import json
+import textwrap
+
+import pytest
+
+from pig_exudyn.analysis.paper_values import load_paper_values
+from pig_exudyn.cli import main
+from pig_exudyn.config.fidelity_spec import load_fidelity_spec
+from pig_exudyn.errors import ConfigError
+
+
+@pytest.fixture()
+def spec_file(tmp_path, repo_root):
+    results = repo_root / "results"
+    path = tmp_path / "fidelity.yaml"
+    path.write_text(textwrap.dedent(f"""\
+        name: fidelity_test
+        description: the paper set only
+        tolerance: 25 %
+        sets:
+          paper:
+            studies: [{results / 'paper_velocity'}, {results / 'paper_com_position'}]
+            modes: {results / 'paper_velocity_modes'}
+        """))
+    return path
+
+
+def test_page_lists_every_quoted_number_and_checks_velocity_claims_on_distinct_speeds(spec_file, tmp_path, capsys):
+    out = tmp_path / "page"
+    assert main(["fidelity", str(spec_file), "--out", str(out)]) == 0
+    markdown = (out / "fidelity.md").read_text(encoding="utf-8")
+    for value in load_paper_values():  # every number of Sec. 5.1-5.2 has its row
+        assert f"`{value.id}`" in markdown, value.id
+    record = json.loads((out / "fidelity.json").read_text(encoding="utf-8"))
+    claims = {c["id"]: c for c in record["sets"]["paper"]["claims"]}
+    chain = claims["axial_grows_with_velocity"]["evidence"]
+    assert chain.count("1.5 m/s") == 1 and "2.5 m/s" in chain and "3.5 m/s" in chain  # the shared case once
+    values = {v["key"]: v for v in record["sets"]["paper"]["values"]}
+    axial = values["axial_peak_v1.5|peak |x|, record"]
+    assert axial["paper"] == 9.09 and axial["paper_rate"] <= axial["step"] * (1 + 1e-9)  # a sample is no larger
+    assert (out / "fidelity.html").is_file() and (out / "fidelity_figures" / "values.png").is_file()
+    # a second run does not replace the page silently
+    assert main(["fidelity", str(spec_file), "--out", str(out)]) == 2
+    assert "exists; use --force" in capsys.readouterr().err
+    assert main(["fidelity", str(spec_file), "--out", str(out), "--force"]) == 0
+
+
+@pytest.mark.parametrize("text, key", [
+    ("name: f\nsets: {paper: {studies: [no_such_folder]}}\n", "sets.paper.studies[0]"),
+    ("name: f\nsets: {}\n", "sets"),
+    ("name: f\ntolerance: 250 %\nsets: {paper: {studies: []}}\n", "tolerance"),
+    ("name: f\nscreenin: x\nsets: {paper: {studies: []}}\n", "screenin"),
+])
+def test_bad_fidelity_files_are_one_line_naming_the_key(tmp_path, text, key):
+    path = tmp_path / "bad.yaml"
+    path.write_text(text)
+    with pytest.raises(ConfigError) as info:
+        load_fidelity_spec(path)
+    assert key in str(info.value) and "\n" not in str(info.value)
