@@ -282,6 +282,50 @@ def ranking(output: ScreenedOutput) -> list[tuple[str, float, float]]:
     return sorted(items, key=lambda kv: -kv[1] if math.isfinite(kv[1]) else math.inf)
 
 
+# ---------------------------------------------------------------- the axial peak: drive or weld?
+
+
+@dataclass(frozen=True)
+class AxialShare:
+    """A case's axial peak split into what the drive pushes directly and what the discs transmit.
+
+    The drive acts on the body; its change over the steady force, divided by the body mass, is the
+    drive's own acceleration. The rest of the body's acceleration comes through the disc joints: the
+    bead's contact forces (and the discs' ringing). Read at the instant of the peak.
+    """
+
+    case: str
+    velocity: float          #: [m/s]
+    com: str
+    peak_g: float            #: [g] body axial acceleration, |peak|, step resolution
+    peak_time_s: float       #: [s]
+    drive_g: float           #: [g] the drive's own part at that instant
+    drive_max_g: float       #: [g] the drive's own acceleration, its largest over the record
+
+    @property
+    def through_discs_g(self) -> float:
+        return self.peak_g - self.drive_g
+
+
+def axial_share(case: CaseAnalysis) -> AxialShare | None:
+    """The drive's and the discs' share of a case's axial peak; None if its record lacks the columns."""
+    from pig_exudyn.analysis.metrics import STANDARD_GRAVITY
+
+    series, entry = case.series, case.entry
+    steady = entry.metrics.steady_drive_force_n if entry.metrics is not None else None
+    mass = entry.parameter("body.mass")
+    if steady is None or not mass or "drive_force_n" not in series.columns:
+        return None
+    axial = np.asarray(series["axial_acc_com_m_s2"], dtype=float)
+    drive = (np.asarray(series["drive_force_n"], dtype=float) - steady) / mass
+    drive[np.abs(drive) < 1e-6] = 0.0  # [m/s^2] the steady force is read back to ~1e-9 N: no push is no push
+    at = int(np.nanargmax(np.abs(axial)))
+    sign = math.copysign(1.0, axial[at])
+    return AxialShare(entry.name, float(entry.parameter("drive.velocity") or math.nan), com_of(case),
+                      abs(axial[at]) / STANDARD_GRAVITY, float(series.time[at]), sign * drive[at] / STANDARD_GRAVITY,
+                      float(np.nanmax(np.abs(drive))) / STANDARD_GRAVITY)
+
+
 # ---------------------------------------------------------------- claims on a set's studies
 
 

@@ -18,8 +18,8 @@ import numpy as np
 
 from pig_exudyn.analysis.case_analysis import CaseAnalysis, ReportOptions, report_options
 from pig_exudyn.analysis.claims import HOLDS, ClaimResult
-from pig_exudyn.analysis.fidelity import (GROWTH, PaperRow, Screening, claim_verdicts, is_headline, paper_rows,
-                                          ranking, relative_error, screen, within)
+from pig_exudyn.analysis.fidelity import (GROWTH, AxialShare, PaperRow, Screening, axial_share, claim_verdicts,
+                                          is_headline, paper_rows, ranking, relative_error, screen, within)
 from pig_exudyn.analysis.modal import load_table2
 from pig_exudyn.analysis.paper_values import load_paper_values
 from pig_exudyn.config.design import Design, design_from_record
@@ -45,6 +45,7 @@ class SetReading:
     table2: dict[int, float]                 #: Table 2 order -> model frequency [Hz]
     claims: list[ClaimResult]
     notes: list[str] = field(default_factory=list)
+    shares: list[AxialShare] = field(default_factory=list)  #: the axial peak of each case: drive or discs
 
 
 def screening_design(folder: Path) -> Design | None:
@@ -63,7 +64,9 @@ def read_set(evidence: SetEvidence, options: ReportOptions) -> SetReading:
         notes.extend(skipped)
     cases = [case for study in studies for case in study]
     rows = {r.key: r for r in paper_rows(cases, load_paper_values(), options)}
-    return SetReading(evidence.name, rows, _table2(evidence.modes), claim_verdicts(studies), notes)
+    shares = [share for share in map(axial_share, cases) if share is not None]
+    shares = list({(s.velocity, s.com): s for s in shares}.values())  # the shared 1.5 m/s middle case once
+    return SetReading(evidence.name, rows, _table2(evidence.modes), claim_verdicts(studies), notes, shares)
 
 
 def _table2(folder: Path | None) -> dict[int, float]:
@@ -298,6 +301,18 @@ def _markdown(spec: FidelitySpec, values, sets: Sequence[SetReading], screening:
               ""] + _paper_table(values, sets, tol)
     if "values" in figures:
         lines += ["", f"![Model over paper for every quoted peak]({figures['values']})"]
+    lines += ["", "## The axial peak: the drive's push or the weld's", "",
+              "The drive acts on the body; its force over the steady one, divided by the body mass, is its own part of "
+              "the body's axial acceleration. The rest reaches the body through the disc joints: the bead's contact "
+              "forces and the discs' ringing. Read at the instant of the peak (step resolution).", "",
+              "| set | case | velocity [m/s] | centre of mass | axial peak [g] | at [s] | drive's part [g] | "
+              "through the discs [g] | drive's largest [g] |", "|---|---|---|---|---|---|---|---|---|"]
+    for s in sets:
+        for share in sorted(s.shares, key=lambda x: (x.com != "middle", x.com, x.velocity)):
+            lines.append(f"| {s.name} | {share.case} | {share.velocity:g} | {share.com} | "
+                         f"{format_value(share.peak_g, 3)} | {share.peak_time_s:.4f} | "
+                         f"{format_value(share.drive_g, 3)} | {format_value(share.through_discs_g, 3)} | "
+                         f"{format_value(share.drive_max_g, 3)} |")
     lines += ["", "## The paper's claims", ""] + _claims_table(sets)
     if screening is not None:
         lines += ["", "## What decides them: Morris screening", ""] + _screening_section(screening, figures, tol)
@@ -416,7 +431,10 @@ def _record(spec: FidelitySpec, sets: Sequence[SetReading], screening: Screening
             "values": [{"key": r.key, "id": r.value.id, "what": r.what, "unit": r.unit, "paper": r.paper,
                         "step": number(r.step), "paper_rate": number(r.paper_rate)} for r in s.rows.values()],
             "table2_hz": {str(k): v for k, v in s.table2.items()},
-            "claims": [{"id": c.id, "status": c.status, "evidence": c.evidence} for c in s.claims]}
+            "claims": [{"id": c.id, "status": c.status, "evidence": c.evidence} for c in s.claims],
+            "axial_peak_shares": [{"case": a.case, "velocity": a.velocity, "com": a.com, "peak_g": a.peak_g,
+                                   "time_s": a.peak_time_s, "drive_g": a.drive_g, "drive_max_g": a.drive_max_g}
+                                  for a in s.shares]}
     if screening is not None:
         record["screening"] = {
             "points": screening.design.point_count, "cases": screening.cases, "failed_cases": screening.failed_cases,

@@ -1,0 +1,25 @@
+# The fidelity page: pig-exudyn fidelity studies/fidelity.yaml  ->  results/fidelity/
+# Every number and claim of the paper's Sec. 5.1-5.2 and Table 2 beside each parameter set, what the
+# Morris screening says decides them, and the fits to the paper's responses (the discrete choices
+# compared as separate fits). Paths are relative to this file.
+name: fidelity
+description: >-
+  paper = Table 1 plus stated assumptions; paper_table2 = calibrated to Table 2's modes;
+  paper_fit = calibrated to the Sec. 5.1 peaks at 1.5 and 3.5 m/s and to Table 2 (2.5 m/s and the
+  centre-of-mass cases held out).
+tolerance: 25 %
+screening: ../results/fidelity_screening
+calibrations:
+  - ../results/paper_fit_calibration
+  - ../results/paper_fit_250hz_calibration
+  - ../results/paper_fit_velocity_drive_calibration
+sets:
+  paper:
+    studies: [../results/paper_velocity, ../results/paper_com_position]
+    modes: ../results/paper_velocity_modes
+  paper_table2:
+    studies: [../results/paper_velocity_table2, ../results/paper_com_position_table2]
+    modes: ../results/paper_velocity_table2_modes
+  paper_fit:
+    studies: [../results/paper_velocity_fit, ../results/paper_com_position_fit]
+    modes: ../results/paper_velocity_fit_modes
