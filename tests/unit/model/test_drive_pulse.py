@@ -1,0 +1,31 @@
+"""The paper drive's pulse: its shape in time and its growth with speed (drive.pulse_velocity_exponent)."""
+from __future__ import annotations
+
+import pytest
+
+from pig_exudyn.model.drive import DriveLaw
+
+
+def law(paper_config, velocity: float, exponent: float) -> DriveLaw:
+    config = paper_config.replace(**{"drive.velocity": velocity, "drive.pulse_velocity_exponent": exponent,
+                                     "drive.mode": "paper", "drive.pulse_amplitude": 120.0})
+    drive = DriveLaw(config)
+    drive.steady_force = 70.0
+    drive.pulse_windows = [(0.1, 0.2)]
+    return drive
+
+
+def test_the_pulse_is_a_triangle_over_the_window_on_the_steady_force(paper_config):
+    drive = law(paper_config, 1.5, 0.0)
+    assert drive.force(0.05, 0.0, 1.5) == 70.0
+    assert drive.force(0.15, 0.0, 1.5) == pytest.approx(190.0)   # peak in the middle of the window
+    assert drive.force(0.125, 0.0, 1.5) == pytest.approx(130.0)  # half way up
+    assert drive.force(0.25, 0.0, 1.5) == 70.0
+
+
+@pytest.mark.parametrize("velocity, exponent, factor", [(1.5, 2.0, 1.0), (3.0, 0.0, 1.0), (3.0, 1.0, 2.0),
+                                                        (3.0, 2.0, 4.0), (0.75, 1.0, 0.5)])
+def test_the_pulse_scales_with_speed_over_the_reference_velocity(paper_config, velocity, exponent, factor):
+    assert paper_config.drive.pulse_reference_velocity == 1.5  # the paper set's: Fig. 5a's speed
+    drive = law(paper_config, velocity, exponent)
+    assert drive.force(0.15, 0.0, velocity) - 70.0 == pytest.approx(120.0 * factor)
