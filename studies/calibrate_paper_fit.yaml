@@ -16,6 +16,8 @@
 # middle, step resolution) and Table 2's modes 4-8 (weight 0.5 each: five frequencies hold what three
 # independent numbers say, see studies/calibrate_table2.yaml). Held out (judged, not fitted): the
 # 2.5 m/s axial peak (a speed not fitted) and the Sec. 5.2 peaks with the centre of mass in the front.
+# Start values: where a first pass of this fit (from 220 N, 0.9, 20 mm, 38656 N/m) had settled, at 13.6 %
+# rms; the fit goes on from there.
 # The discrete choices are separate fits: calibrate_paper_fit_velocity_drive.yaml (the constant-flow
 # drive instead of the paper's pulses), calibrate_paper_fit_250hz.yaml (peaks read from 250 Hz samples).
 name: paper_fit
@@ -25,10 +27,10 @@ description: >-
 parameters: paper_table2
 set: {drive.mode: paper, solver.end_time: 1 s, output.energy: false}
 fit:
-  drive.pulse_amplitude: {start: 220 N, min: 50 N, max: 600 N}
-  drive.pulse_velocity_exponent: {start: 0.9, min: 0.05, max: 2.5}
-  disc.rod_length: {start: 20 mm, min: 12 mm, max: 22 mm}
-  contact.stiffness: {start: 38656 N/m, min: 2e4 N/m, max: 1e6 N/m}
+  drive.pulse_amplitude: {start: 290 N, min: 50 N, max: 600 N}
+  drive.pulse_velocity_exponent: {start: 0.7, min: 0.05, max: 2.5}
+  disc.rod_length: {start: 15 mm, min: 12 mm, max: 22 mm}
+  contact.stiffness: {start: 4.7e4 N/m, min: 2e4 N/m, max: 1e6 N/m}
 targets:
   - {paper: axial_peak_v1.5, case: {drive.velocity: 1.5 m/s, body.com_offset: 0 mm}}
   - {paper: axial_peak_v3.5, case: {drive.velocity: 3.5 m/s, body.com_offset: 0 mm}}

@@ -2,6 +2,7 @@
 # one discrete choice changed: every peak target is read from the series point-sampled at 250 Hz, the
 # paper's output rate ("1 s and 250 calculation steps", Sec. 4.2), instead of at step resolution.
 #   pig-exudyn calibrate studies/calibrate_paper_fit_250hz.yaml --jobs 2
+# Start values: paper_fit's.
 name: paper_fit_250hz
 description: >-
   paper_table2 with the paper drive's pulse (amplitude and its growth with speed), the rod length and
@@ -9,10 +10,10 @@ description: >-
 parameters: paper_table2
 set: {drive.mode: paper, solver.end_time: 1 s, output.energy: false}
 fit:
-  drive.pulse_amplitude: {start: 220 N, min: 50 N, max: 600 N}
-  drive.pulse_velocity_exponent: {start: 0.9, min: 0.05, max: 2.5}
-  disc.rod_length: {start: 20 mm, min: 12 mm, max: 22 mm}
-  contact.stiffness: {start: 38656 N/m, min: 2e4 N/m, max: 1e6 N/m}
+  drive.pulse_amplitude: {start: 290 N, min: 50 N, max: 600 N}
+  drive.pulse_velocity_exponent: {start: 0.7, min: 0.05, max: 2.5}
+  disc.rod_length: {start: 15 mm, min: 12 mm, max: 22 mm}
+  contact.stiffness: {start: 4.7e4 N/m, min: 2e4 N/m, max: 1e6 N/m}
 targets:
   - {paper: axial_peak_v1.5, case: {drive.velocity: 1.5 m/s, body.com_offset: 0 mm}, reading: paper_rate}
   - {paper: axial_peak_v3.5, case: {drive.velocity: 3.5 m/s, body.com_offset: 0 mm}, reading: paper_rate}

@@ -55,24 +55,8 @@ def relative_error(model: float, paper: float) -> float:
 # ---------------------------------------------------------------- the paper's numbers beside a set
 
 
-@dataclass(frozen=True)
-class PaperRow:
-    """One quoted number: the paper's value and a model's at both readings."""
-
-    key: str            #: ``<paper value id>|<what>``
-    value: PaperValue
-    what: str
-    unit: str
-    paper: float
-    step: float
-    paper_rate: float
-
-    def reading(self, name: str) -> float:
-        return self.step if name == "step" else self.paper_rate
-
-
-def row_key(comparison: PaperComparison) -> str:
-    return f"{comparison.value.id}|{comparison.what}"
+#: One quoted number beside a model's (its ``key``: ``<paper value id>|<what>``)
+PaperRow = PaperComparison
 
 
 def paper_rows(cases: Sequence[CaseAnalysis], values: Sequence[PaperValue], options: ReportOptions) -> list[PaperRow]:
@@ -80,7 +64,7 @@ def paper_rows(cases: Sequence[CaseAnalysis], values: Sequence[PaperValue], opti
     rows: dict[str, PaperRow] = {}
     for case in cases:
         for c in compare_with_paper(case, values, options):
-            rows.setdefault(row_key(c), PaperRow(row_key(c), c.value, c.what, c.unit, c.paper, c.step, c.paper_rate))
+            rows.setdefault(c.key, c)
     order = {v.id: i for i, v in enumerate(values)}
     return sorted(rows.values(), key=lambda r: order.get(r.value.id, len(order)))
 

@@ -72,6 +72,15 @@ class PaperComparison:
     paper_rate: float
     filtered: float = math.nan   #: ours through the report's low-pass filter (CaseAnalysis.filter)
 
+    @property
+    def key(self) -> str:
+        """``<paper value id>|<what>``: one number of one paper value (a spectral peak has two)."""
+        return f"{self.value.id}|{self.what}"
+
+    def reading(self, name: str) -> float:
+        """Ours at ``step`` resolution, at the ``paper_rate`` or ``filtered``."""
+        return {"step": self.step, "paper_rate": self.paper_rate, "filtered": self.filtered}[name]
+
     @staticmethod
     def relative(ours: float, paper: float) -> float:
         return (ours - paper) / abs(paper) if paper and math.isfinite(ours) else math.nan

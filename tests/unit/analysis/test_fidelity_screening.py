@@ -39,8 +39,7 @@ def fake_rows(cases, values, options):
     rows = []
     for case in cases:
         pv = VALUES[f"axial_peak_v{case.velocity:g}"]
-        rows.append(PaperRow(f"{pv.id}|peak |x|, record", pv, "peak |x|, record", "g", pv.value, case.axial,
-                             0.8 * case.axial))
+        rows.append(PaperRow(pv, "peak |x|, record", "g", pv.value, case.axial, 0.8 * case.axial))
     return rows
 
 
