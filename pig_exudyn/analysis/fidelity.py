@@ -28,6 +28,7 @@ from pig_exudyn.analysis.claims import FAILS, HOLDS, NOT_APPLICABLE, ClaimResult
 from pig_exudyn.analysis.paper_values import PaperComparison, PaperValue, compare_with_paper
 from pig_exudyn.analysis.sensitivity import Sensitivity, sensitivity
 from pig_exudyn.config.design import Design
+from pig_exudyn.results.summary import CaseSummary
 
 DEFAULT_TOLERANCE = 0.25  #: [-] relative: a model value within 25 % of the paper's "reproduces" it
 READINGS = ("step", "paper_rate")  #: step resolution; point-sampled at the paper's 250 Hz output
@@ -138,9 +139,9 @@ def design_point(name: str) -> tuple[int, int] | None:
     return int(match["point"]), int(match["condition"] or 0)
 
 
-def screen(design: Design, cases: Sequence[CaseAnalysis], values: Sequence[PaperValue], options: ReportOptions,
-           *, failed_cases: int = 0, modes: Mapping[int, Mapping[str, float]] | None = None,
-           table2: Mapping[str, float] | None = None, seed: int = 0) -> Screening:
+def screen(design: Design, entries: Sequence[CaseSummary], case_rows: Mapping[str, Sequence[PaperComparison]], *,
+           failed_cases: int = 0, modes: Mapping[int, Mapping[str, float]] | None = None,
+           table2: Mapping[str, float] | None = None, values: Sequence[PaperValue] = (), seed: int = 0) -> Screening:
     """Read a screening study point by point (see the module docstring).
 
     Parameters
@@ -148,26 +149,27 @@ def screen(design: Design, cases: Sequence[CaseAnalysis], values: Sequence[Paper
     design : Design
         The study's design (``summary.json``'s record); its ``at:`` must vary ``drive.velocity``
         for the growth ratio and the trend claims.
-    cases : sequence of CaseAnalysis
-        The ok cases of the study, any order (their names give point and condition).
-    values : sequence of PaperValue
-        The paper's numbers.
-    options : ReportOptions
-        Analysis options (spectral peak separation, output rate).
+    entries : sequence of CaseSummary
+        The study's ok cases, any order (their names give point and condition); the trend claims
+        read their summary peaks.
+    case_rows : mapping
+        Case name -> the paper values matched by that case (:func:`paper_rows` of its analysis).
     failed_cases : int
         Cases of the study that did not run (reported).
     modes : mapping, optional
         Point -> Table 2 target name -> frequency [Hz], where the point's modes were computed.
     table2 : mapping, optional
         Table 2 target name -> the paper's frequency [Hz].
+    values : sequence of PaperValue
+        The paper's numbers (for the growth ratio's paper value).
     """
     n = design.point_count
-    by_point: dict[int, list[CaseAnalysis]] = {}
-    for case in cases:
-        where = design_point(case.entry.name)
+    by_point: dict[int, list[CaseSummary]] = {}
+    for entry in entries:
+        where = design_point(entry.name)
         if where is not None and where[0] < n:
-            by_point.setdefault(where[0], []).append(case)
-    rows = {p: {r.key: r for r in paper_rows(cs, values, options)} for p, cs in by_point.items()}
+            by_point.setdefault(where[0], []).append(entry)
+    rows = {p: {r.key: r for e in es for r in case_rows.get(e.name, ())} for p, es in by_point.items()}
     template = {k: r for p in sorted(rows) for k, r in rows[p].items()}
     outputs = []
     for key, row in template.items():
@@ -220,14 +222,14 @@ def _mode_outputs(design: Design, modes: Mapping[int, Mapping[str, float]], tabl
     return found
 
 
-def _claim_regions(design: Design, by_point: Mapping[int, Sequence[CaseAnalysis]],
+def _claim_regions(design: Design, by_point: Mapping[int, Sequence[CaseSummary]],
                    outputs: Sequence[ScreenedOutput]) -> list[ClaimRegion]:
     n = design.point_count
     unit = design.unit_points()
     regions = []
     verdicts: dict[str, list[ClaimResult | None]] = {cid: [None] * n for cid in POINT_CLAIMS}
-    for p, cases in by_point.items():
-        for result in evaluate_claims([claim_record(c) for c in cases]):
+    for p, point_entries in by_point.items():
+        for result in evaluate_claims(point_entries):  # the trend claims need the summary peaks only
             if result.id in verdicts:
                 verdicts[result.id][p] = result
     for cid, results in verdicts.items():

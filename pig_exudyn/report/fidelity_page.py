@@ -16,12 +16,12 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from pig_exudyn.analysis.case_analysis import CaseAnalysis, ReportOptions, report_options
+from pig_exudyn.analysis.case_analysis import CaseAnalysis, ReportOptions, analyse_case, report_options
 from pig_exudyn.analysis.claims import HOLDS, ClaimResult
 from pig_exudyn.analysis.fidelity import (GROWTH, AxialShare, PaperRow, Screening, axial_share, claim_verdicts,
                                           is_headline, paper_rows, ranking, relative_error, screen, within)
 from pig_exudyn.analysis.modal import load_table2
-from pig_exudyn.analysis.paper_values import load_paper_values
+from pig_exudyn.analysis.paper_values import PaperComparison, load_paper_values
 from pig_exudyn.config.design import Design, design_from_record
 from pig_exudyn.config.fidelity_spec import FidelitySpec, SetEvidence
 from pig_exudyn.report.plots import save_figure
@@ -32,6 +32,7 @@ from pig_exudyn.results.files import write_json_atomic, write_text_atomic
 from pig_exudyn.results.summary import read_study_summary
 
 FIGURES = "fidelity_figures"
+SCREENING_VALUES = "screening_values.json"  #: the paper rows of every screening case, kept beside the page
 HEADLINE_SCREENED = ("axial_peak_v1.5", "axial_peak_v2.5", "axial_peak_v3.5", GROWTH, "vertical_max_front_v1.5",
                      "pitch_max_rear_v1.5", "axial_fundamental_v1.5")  #: the outputs whose ranking the page shows
 
@@ -92,16 +93,25 @@ def read_calibration(folder: Path) -> dict[str, Any]:
 
 def write_fidelity_page(spec: FidelitySpec, out_dir: Path, *,
                         screening_modes: Mapping[int, Mapping[str, float]] | None = None,
+                        screening_values: Mapping[str, Any] | None = None,
                         options: ReportOptions | None = None) -> dict[str, Path]:
-    """Write the page's files into ``out_dir``; returns them by kind (md, html, json)."""
+    """Write the page's files into ``out_dir``; returns them by kind (md, html, json).
+
+    ``screening_values`` is an earlier page's ``screening_values.json`` (the paper rows of every
+    screening case), used for cases whose time series the screening folder no longer holds.
+    """
     out_dir = Path(out_dir)
     options = options or report_options(None)
     values = load_paper_values()
     sets = [read_set(evidence, options) for evidence in spec.sets]
-    screening = _screening(spec, options, screening_modes or {})
+    cached = rows_from_record(screening_values or {})
+    screening, case_rows, screening_notes = _screening(spec, options, screening_modes or {}, cached)
+    if case_rows:
+        write_json_atomic(out_dir / SCREENING_VALUES, rows_record(case_rows))
+
     calibrations = [read_calibration(folder) for folder in spec.calibrations]
     figures = _figures(out_dir / FIGURES, sets, screening, spec.tolerance)
-    markdown = _markdown(spec, values, sets, screening, calibrations, figures)
+    markdown = _markdown(spec, values, sets, screening, calibrations, figures, screening_notes)
     md = out_dir / "fidelity.md"
     write_text_atomic(md, markdown)
     html = markdown_twin(md, "Fidelity to the paper", provenance=[("fidelity file", Path(spec.source).name)])
@@ -110,17 +120,60 @@ def write_fidelity_page(spec: FidelitySpec, out_dir: Path, *,
     return {"md": md, "html": html, "json": record}
 
 
-def _screening(spec: FidelitySpec, options: ReportOptions, modes: Mapping[int, Mapping[str, float]]):
+def _screening(spec: FidelitySpec, options: ReportOptions, modes: Mapping[int, Mapping[str, float]],
+               cached: Mapping[str, Sequence[PaperComparison]]):
+    """The screening read point by point, and the paper rows of each case (to keep beside the page).
+
+    A case's rows come from its time series where the folder holds it, else from ``cached`` (the
+    page's own ``screening_values.json``: the series are not committed, a clean checkout has none).
+    """
     if spec.screening is None:
-        return None
+        return None, {}, []
     design = screening_design(spec.screening)
     if design is None:
-        return None
+        return None, {}, []
     result = load_result(spec.screening)
-    cases, _ = analyse_study(result, options)
-    failed = sum(1 for c in result.summary.cases if not c.ok)
+    values = load_paper_values()
+    ok = [entry for entry in result.summary.cases if entry.ok]
+    case_rows, missing = {}, []
+    for entry in ok:
+        if result.has_series(entry.name):
+            case_rows[entry.name] = paper_rows([analyse_case(entry, result.series(entry.name), options)], values,
+                                               options)
+        elif entry.name in cached:
+            case_rows[entry.name] = list(cached[entry.name])
+        else:
+            missing.append(entry.name)
+    notes = ([f"{len(missing)} screening case(s) without time series or kept values, left out: "
+              + ", ".join(missing[:5]) + (", ..." if len(missing) > 5 else "")] if missing else [])
+    failed = len(result.summary.cases) - len(ok)
     table2 = {f"table2_mode{m.order}": m.frequency_hz for m in load_table2().modes if m.fitted}
-    return screen(design, cases, load_paper_values(), options, failed_cases=failed, modes=modes, table2=table2)
+    screening = screen(design, ok, case_rows, failed_cases=failed, modes=modes, table2=table2, values=values)
+    return screening, case_rows, notes
+
+
+def rows_record(case_rows: Mapping[str, Sequence[PaperComparison]]) -> dict[str, Any]:
+    """``screening_values.json``: every screening case's paper rows, enough to rebuild the page without series."""
+    def number(v):
+        return float(v) if v is not None and math.isfinite(float(v)) else None
+
+    return {"cases": {name: [{"id": r.value.id, "what": r.what, "unit": r.unit, "paper": r.paper,
+                              "step": number(r.step), "paper_rate": number(r.paper_rate),
+                              "filtered": number(r.filtered)} for r in rows]
+                      for name, rows in case_rows.items()}}
+
+
+def rows_from_record(record: Mapping[str, Any]) -> dict[str, list[PaperComparison]]:
+    """The rows of :func:`rows_record` again (paper values looked up by id; unknown ids dropped)."""
+    by_id = {v.id: v for v in load_paper_values()}
+
+    def number(v):
+        return math.nan if v is None else float(v)
+
+    return {name: [PaperComparison(by_id[r["id"]], r["what"], r["unit"], float(r["paper"]), number(r["step"]),
+                                   number(r["paper_rate"]), number(r.get("filtered")))
+                   for r in rows if r.get("id") in by_id]
+            for name, rows in dict(record.get("cases", {})).items()}
 
 
 def _cell(value: float, paper: float, tolerance: float) -> str:
@@ -278,7 +331,8 @@ def _unreproduced(sets: Sequence[SetReading], screening: Screening | None, toler
 
 
 def _markdown(spec: FidelitySpec, values, sets: Sequence[SetReading], screening: Screening | None,
-              calibrations: Sequence[Mapping[str, Any]], figures: Mapping[str, str]) -> str:
+              calibrations: Sequence[Mapping[str, Any]], figures: Mapping[str, str],
+              screening_notes: Sequence[str] = ()) -> str:
     tol = spec.tolerance
     counts = _counts(sets, tol)
     lines = ["# Fidelity to the paper", "", "## Findings", ""]
@@ -316,6 +370,7 @@ def _markdown(spec: FidelitySpec, values, sets: Sequence[SetReading], screening:
     lines += ["", "## The paper's claims", ""] + _claims_table(sets)
     if screening is not None:
         lines += ["", "## What decides them: Morris screening", ""] + _screening_section(screening, figures, tol)
+        lines += [f"\n{note}" for note in screening_notes]
     if calibrations:
         lines += ["", "## Fits to the paper's responses", ""] + _calibration_section(calibrations, tol)
     lines += ["", "## What is not reproduced, and why", ""] + _unreproduced(sets, screening, tol)

@@ -4,7 +4,9 @@ The page itself (:mod:`pig_exudyn.report.fidelity_page`) reads result folders on
 needs that no result folder holds is Table 2's modes at every point of the screening design; they are
 computed here (a static solve and an eigen-solution per point, ~1 s each, no time integration) and kept
 in the page's folder (``screening_modes.json``), keyed by the design record, so a rebuild of the page
-recomputes nothing while the screening is unchanged.
+recomputes nothing while the screening is unchanged. Likewise the page keeps the paper values read
+from every screening case (``screening_values.json``): the time series are not committed, and a
+clean checkout rebuilds the page from those.
 """
 from __future__ import annotations
 
@@ -19,7 +21,7 @@ from pig_exudyn.config.design import Design
 from pig_exudyn.config.fidelity_spec import FidelitySpec
 from pig_exudyn.config.study import load_study
 from pig_exudyn.errors import PigError
-from pig_exudyn.report.fidelity_page import screening_design, write_fidelity_page
+from pig_exudyn.report.fidelity_page import SCREENING_VALUES, screening_design, write_fidelity_page
 from pig_exudyn.results.files import refuse_existing_folder, write_json_atomic, write_result_folder
 from pig_exudyn.results.layout import STUDY_FILE
 
@@ -39,7 +41,8 @@ def build_fidelity(spec: FidelitySpec, out_dir: Path, *, force: bool = False,
     """
     out_dir = Path(out_dir)
     refuse_existing_folder(out_dir, force)
-    cached = _read_cache(out_dir)  # the page being replaced may hold the modes of the same screening
+    cached = _read_cache(out_dir / MODES_CACHE)  # the page being replaced keeps the modes and values of its screening
+    kept_values = _read_cache(out_dir / SCREENING_VALUES)
     modes, design = {}, None
     if spec.screening is not None:
         design = screening_design(spec.screening)
@@ -51,7 +54,7 @@ def build_fidelity(spec: FidelitySpec, out_dir: Path, *, force: bool = False,
         if design is not None:
             write_json_atomic(staging / MODES_CACHE, {"design": _design_key(design),
                                                       "modes": {str(k): v for k, v in modes.items()}})
-        written.update(write_fidelity_page(spec, staging, screening_modes=modes))
+        written.update(write_fidelity_page(spec, staging, screening_modes=modes, screening_values=kept_values))
 
     write_result_folder(out_dir, write)  # an old page is replaced only once the new one is complete
     return {name: out_dir / path.name for name, path in written.items()}
@@ -61,9 +64,9 @@ def _design_key(design: Design) -> str:
     return hashlib.sha256(json.dumps(design.record(), sort_keys=True).encode()).hexdigest()[:16]
 
 
-def _read_cache(out_dir: Path) -> dict:
+def _read_cache(path: Path) -> dict:
     try:
-        return json.loads((out_dir / MODES_CACHE).read_text(encoding="utf-8"))
+        return json.loads(path.read_text(encoding="utf-8"))
     except (OSError, ValueError):
         return {}
 

@@ -31,15 +31,16 @@ def synthetic_cases(d: Design):
     for i, (pulse, rod, _) in enumerate(unit):
         for j, v in enumerate(VELOCITIES):
             axial = (3.0 + 600.0 * pulse / 31.0) * (v / 1.5) ** rod
-            cases.append(SimpleNamespace(entry=SimpleNamespace(name=f"morris-{i:03d}-a{j}"), velocity=v, axial=axial))
+            cases.append(SimpleNamespace(name=f"morris-{i:03d}-a{j}", velocity=v, axial=axial))
     return cases
 
 
-def fake_rows(cases, values, options):
-    rows = []
+def rows_of(cases):
+    """Each case's paper row: its axial peak at step resolution and 0.8 x that read at 250 Hz."""
+    rows = {}
     for case in cases:
         pv = VALUES[f"axial_peak_v{case.velocity:g}"]
-        rows.append(PaperRow(pv, "peak |x|, record", "g", pv.value, case.axial, 0.8 * case.axial))
+        rows[case.name] = [PaperRow(pv, "peak |x|, record", "g", pv.value, case.axial, 0.8 * case.axial)]
     return rows
 
 
@@ -52,11 +53,10 @@ def fake_claims(records):
 
 @pytest.fixture()
 def screened(monkeypatch):
-    monkeypatch.setattr(fidelity, "paper_rows", fake_rows)
-    monkeypatch.setattr(fidelity, "claim_record", lambda case: case)
     monkeypatch.setattr(fidelity, "evaluate_claims", fake_claims)
     d = design()
-    return d, screen(d, synthetic_cases(d), list(VALUES.values()), options=None)
+    cases = synthetic_cases(d)
+    return d, screen(d, cases, rows_of(cases), values=list(VALUES.values()))
 
 
 def test_growth_ratio_per_point_and_reading(screened):
@@ -98,3 +98,15 @@ def test_case_names_and_magnitude_comparison():
     assert within(-6.0e4, -7.01e4) and not within(-4.0e4, -7.01e4)  # magnitudes: Sec. 5.1 (2) prints no sign
     assert relative_error(-6.0e4, -7.01e4) == pytest.approx(6.0 / 7.01 - 1.0)
     assert math.isnan(relative_error(math.nan, 1.0)) and not within(1.0, 0.0)
+
+
+def test_kept_screening_values_round_trip():
+    from pig_exudyn.report.fidelity_page import rows_from_record, rows_record
+
+    pv = VALUES["pitch_min_front_v1.5"]
+    rows = {"morris-000-a0": [PaperRow(pv, "minimum, front disc", "deg/s²", pv.value, -6.5e4, math.nan, -6.0e4)]}
+    again = rows_from_record(rows_record(rows))
+    (row,) = again["morris-000-a0"]
+    assert row.value == pv and row.step == -6.5e4 and math.isnan(row.paper_rate) and row.filtered == -6.0e4
+    assert rows_from_record({"cases": {"x": [{"id": "no_such_value", "what": "", "unit": "", "paper": 1,
+                                               "step": 1, "paper_rate": 1}]}}) == {"x": []}
