@@ -189,12 +189,24 @@ def screen(design: Design, entries: Sequence[CaseSummary], case_rows: Mapping[st
 
 def _growth_outputs(design: Design, outputs: Sequence[ScreenedOutput], values: Sequence[PaperValue],
                     seed: int) -> list[ScreenedOutput]:
-    """Axial peak at the fastest speed over the slowest, per reading, beside the paper's ratio."""
+    """Axial peak at the fastest speed over the slowest, and from each speed to the next, per reading.
+
+    The step ratios say where the paper's growth happens (9.09 -> 19.63 g, then -> 20.06 g): a model
+    can match the overall ratio and still grow at the wrong place.
+    """
     axial = {v.velocity: v for v in values if v.quantity == "axial_com" and v.measure == "peak_abs"
              and v.com == "middle"}
     if len(axial) < 2:
         return []
-    slow, fast = axial[min(axial)], axial[max(axial)]
+    speeds = sorted(axial)
+    pairs = [(axial[speeds[0]], axial[speeds[-1]], GROWTH)]
+    if len(speeds) > 2:
+        pairs += [(axial[a], axial[b], f"axial_growth_{b:g}/{a:g}") for a, b in zip(speeds, speeds[1:])]
+    return [o for slow, fast, name in pairs for o in _ratio_outputs(design, outputs, slow, fast, name, seed)]
+
+
+def _ratio_outputs(design: Design, outputs: Sequence[ScreenedOutput], slow: PaperValue, fast: PaperValue,
+                   name_stem: str, seed: int) -> list[ScreenedOutput]:
     found = []
     for reading in READINGS:
         low = next((o for o in outputs if o.key.startswith(f"{slow.id}|") and o.key.endswith(f"|{reading}")), None)
@@ -203,7 +215,7 @@ def _growth_outputs(design: Design, outputs: Sequence[ScreenedOutput], values: S
             continue
         with np.errstate(divide="ignore", invalid="ignore"):
             ratio = np.abs(high.values) / np.abs(low.values)
-        name = f"{GROWTH}|{reading}"
+        name = f"{name_stem}|{reading}"
         found.append(ScreenedOutput(name, f"axial peak {fast.velocity:g} / {slow.velocity:g} m/s "
                                           f"({READING_LABELS[reading]})", "-", fast.value / slow.value, ratio,
                                     sensitivity(design, ratio, name, seed=seed)))
@@ -240,7 +252,7 @@ def _claim_regions(design: Design, by_point: Mapping[int, Sequence[CaseSummary]]
         holds = np.array([r is not None and r.status == HOLDS for r in results])
         regions.append(ClaimRegion(cid, first.claim, first.source, holds, known, _preference(design, unit, holds)))
     for output in outputs:
-        if not output.key.endswith("|step") or not math.isfinite(output.paper) or output.key.startswith(GROWTH):
+        if not output.key.endswith("|step") or not math.isfinite(output.paper):
             continue
         holds = output.holds()
         regions.append(ClaimRegion(output.key.removesuffix("|step"),
@@ -258,6 +270,14 @@ def _preference(design: Design, unit: np.ndarray, holds: np.ndarray) -> dict[str
         share = [float(holds[m].mean()) if m.any() else math.nan for m in (lower, upper)]
         preference[key] = (share[0], share[1])
     return preference
+
+
+def joint_holds(screening: Screening, keys: Sequence[str], tolerance: float = DEFAULT_TOLERANCE) -> np.ndarray:
+    """Per point: whether every output of ``keys`` reproduces its paper value at once."""
+    found = [screening.output(k) for k in keys]
+    if any(o is None for o in found):
+        return np.zeros(screening.design.point_count, dtype=bool)
+    return np.logical_and.reduce([o.holds(tolerance) for o in found])
 
 
 def ranking(output: ScreenedOutput) -> list[tuple[str, float, float]]:

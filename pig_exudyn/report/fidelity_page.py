@@ -19,7 +19,8 @@ import numpy as np
 from pig_exudyn.analysis.case_analysis import CaseAnalysis, ReportOptions, analyse_case, report_options
 from pig_exudyn.analysis.claims import HOLDS, ClaimResult
 from pig_exudyn.analysis.fidelity import (GROWTH, AxialShare, PaperRow, Screening, axial_share, claim_verdicts,
-                                          is_headline, paper_rows, ranking, relative_error, screen, within)
+                                          is_headline, joint_holds, paper_rows, ranking, relative_error, screen,
+                                          within)
 from pig_exudyn.analysis.modal import load_table2
 from pig_exudyn.analysis.paper_values import PaperComparison, load_paper_values
 from pig_exudyn.config.design import Design, design_from_record
@@ -33,6 +34,18 @@ from pig_exudyn.results.summary import read_study_summary
 
 FIGURES = "fidelity_figures"
 SCREENING_VALUES = "screening_values.json"  #: the paper rows of every screening case, kept beside the page
+#: Groups of screened numbers the page counts as reproduced together (label, output keys)
+JOINT_GROUPS = (
+    ("the Sec. 5.1 axial peaks at 1.5, 2.5 and 3.5 m/s", tuple(f"axial_peak_v{v}|peak |x|, record|step"
+                                                           for v in ("1.5", "2.5", "3.5"))),
+    ("the axial peak's growth 1.5 -> 2.5 m/s and 2.5 -> 3.5 m/s", ("axial_growth_2.5/1.5|step",
+                                                                   "axial_growth_3.5/2.5|step")),
+    ("every Sec. 5.1 peak at 1.5 m/s (axial; vertical front, rear; pitch front, rear)",
+     ("axial_peak_v1.5|peak |x|, record|step", "vertical_max_front_v1.5|maximum, front disc|step",
+      "vertical_max_rear_v1.5|maximum, rear disc|step", "pitch_min_front_v1.5|minimum, front disc|step",
+      "pitch_max_rear_v1.5|maximum, rear disc|step")),
+    ("Table 2's modes 4-8", tuple(f"table2_mode{n}" for n in range(4, 9))),
+)
 HEADLINE_SCREENED = ("axial_peak_v1.5", "axial_peak_v2.5", "axial_peak_v3.5", GROWTH, "vertical_max_front_v1.5",
                      "pitch_max_rear_v1.5", "axial_fundamental_v1.5")  #: the outputs whose ranking the page shows
 
@@ -252,6 +265,12 @@ def _screening_section(screening: Screening, figures: Mapping[str, str], toleran
         lines += ["", f"![Morris mu* and sigma of the headline responses]({figures['morris']})"]
     if "growth" in figures:
         lines += ["", f"![Screening points: axial peak at 1.5 m/s against its growth to 3.5 m/s]({figures['growth']})"]
+    lines += ["", "### Reproduced together", "",
+              f"Points of the screening where every number of a group is within {tolerance:.0%} of the paper's at once "
+              "(step resolution).", "", "| numbers | points |", "|---|---|"]
+    for label, keys in JOINT_GROUPS:
+        holds = joint_holds(screening, keys, tolerance)
+        lines.append(f"| {label} | {int(holds.sum())} of {screening.design.point_count} |")
     lines += ["", "### Where each claim holds in the screened ranges", "",
               f"A paper value holds where the point's value is within {tolerance:.0%} of it (step resolution). "
               "The preference columns give the share of points where it holds in the lower and upper half of the "
@@ -291,14 +310,17 @@ def _calibration_section(calibrations: Sequence[Mapping[str, Any]], tolerance: f
                              f"{format_value(t.get('model_start'), 4)} | {format_value(t.get('model_fitted'), 4)} | "
                              f"{f'{100 * residual:+.1f} %' if isinstance(residual, (int, float)) else '-'} | "
                              f"{'yes' if t.get('within_tolerance') else 'no'} |")
-        lines += ["", f"Weighted rms relative residual {format_value(record.get('weighted_rms_relative_residual'), 3)}"
-                      f"; {record.get('evaluations', '-')} model evaluations; wall time "
-                      f"{format_value(record.get('wall_time_s'), 3)} s; {record.get('status', '')}.", ""]
+        rms = record.get("weighted_rms_relative_residual")
+        rms_text = f"{100 * rms:.1f} %" if isinstance(rms, (int, float)) else "-"
+        lines += ["", f"Weighted rms relative residual of the fitted targets {rms_text}; "
+                      f"{record.get('evaluations', '-')} model evaluations; wall time "
+                      f"{format_value(record.get('wall_time_s'), 3)} s; optimizer status "
+                      f"{record.get('status', '')}", ""]
     return lines
 
 
 def _unreproduced(sets: Sequence[SetReading], screening: Screening | None, tolerance: float) -> list[str]:
-    """Claims and numbers no set reproduces, with what the screening says of them."""
+    """Claims and headline numbers no set reproduces, each with the evidence of why."""
     lines = []
     regions = {r.id: r for r in screening.claims} if screening is not None else {}
     for cid in dict.fromkeys(c.id for s in sets for c in s.claims):
@@ -309,10 +331,18 @@ def _unreproduced(sets: Sequence[SetReading], screening: Screening | None, toler
         if first.status == "not applicable":
             continue
         region = regions.get(cid)
-        where = (f"it holds at {region.count} of {int(region.known.sum())} screening points"
-                 + (f" (most often with {region.strongest(1)[0][0]})" if region.count and region.strongest(1) else "")
-                 if region is not None else "the screening does not decide it")
-        lines.append(f"- **{first.claim}** ({first.source}): no set reproduces it; {where}.")
+        if region is not None:
+            where = f"it holds at {region.count} of {int(region.known.sum())} screening points"
+            if region.count and region.strongest(1):
+                key, low, high = region.strongest(1)[0]
+                where += f" (more often in the {'upper' if high > low else 'lower'} half of `{key}`)"
+        else:
+            where = ("the screening cannot decide it: its cases keep the centre of mass in the middle and "
+                     "differ in velocity only" if "centre" in first.claim or "com" in cid
+                     else "the screening does not decide it")
+        last = found[-1] or first
+        lines.append(f"- **{first.claim}** ({first.source}): no set reproduces it; {where}. "
+                     f"Evidence ({sets[-1].name}, {last.threshold or 'as stated'}): {_clip(last.evidence)}")
     for key in dict.fromkeys(k for s in sets for k in s.rows):
         rows = [s.rows.get(key) for s in sets]
         if any(r is not None and (within(r.step, r.paper, tolerance) or within(r.paper_rate, r.paper, tolerance))
@@ -321,13 +351,32 @@ def _unreproduced(sets: Sequence[SetReading], screening: Screening | None, toler
         row = next(r for r in rows if r is not None)
         if not is_headline(row):
             continue
-        region = regions.get(key)
-        evidence = (f"{region.count} of {int(region.known.sum())} screening points reproduce it"
-                    if region is not None else "not screened")
-        best = [f"{s.name} {format_value(r.step, 3)}" for s, r in zip(sets, rows) if r is not None]
+        here = ", ".join(f"{s.name} {format_value(r.step, 3)}" for s, r in zip(sets, rows) if r is not None)
         lines.append(f"- `{row.value.id}` {row.what} ({row.value.where}): paper {format_value(row.paper, 4)} "
-                     f"{row.unit}, here {', '.join(best)}; {evidence}.")
+                     f"{row.unit}, here {here}; {_screened_evidence(screening, key, row.paper, tolerance)}.")
     return lines or ["- every claim and quoted peak is reproduced by at least one set."]
+
+
+def _screened_evidence(screening: Screening | None, key: str, paper: float, tolerance: float) -> str:
+    """What the screening says of one number: its range there, and how many points reproduce it."""
+    output = screening.output(f"{key}|step") if screening is not None else None
+    if output is None:
+        return "not screened (the screening's cases keep the centre of mass in the middle)"
+    finite = np.abs(output.values[np.isfinite(output.values)])
+    if not finite.size:
+        return "no screening value"
+    inside = finite.min() <= abs(paper) <= finite.max()
+    count = int(output.holds(tolerance).sum())
+    top = ", ".join(f"`{k}`" for k, _, _ in ranking(output)[:2])
+    together = [f"{int(joint_holds(screening, keys, tolerance).sum())} of {screening.design.point_count} points "
+                f"reproduce {label} at once" for label, keys in JOINT_GROUPS if f"{key}|step" in keys]
+    return (f"the screening spans {format_value(finite.min(), 3)}-{format_value(finite.max(), 3)} "
+            f"({'the paper inside' if inside else 'the paper outside'}), {count} of {finite.size} points within "
+            f"{tolerance:.0%}; moved most by {top}" + "".join(f"; {t}" for t in together))
+
+
+def _clip(text: str, limit: int = 240) -> str:
+    return text if len(text) <= limit else text[:limit - 3] + "..."
 
 
 def _markdown(spec: FidelitySpec, values, sets: Sequence[SetReading], screening: Screening | None,
