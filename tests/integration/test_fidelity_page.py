@@ -20,6 +20,7 @@ def spec_file(tmp_path, repo_root):
         name: fidelity_test
         description: the paper set only
         tolerance: 25 %
+        calibrations: [{results / 'paper_fit_calibration'}]
         sets:
           paper:
             studies: [{results / 'paper_velocity'}, {results / 'paper_com_position'}]
@@ -42,6 +43,11 @@ def test_page_lists_every_quoted_number_and_checks_velocity_claims_on_distinct_s
     axial = values["axial_peak_v1.5|peak |x|, record"]
     assert axial["paper"] == 9.09 and axial["paper_rate"] <= axial["step"] * (1 + 1e-9)  # a sample is no larger
     assert (out / "fidelity.html").is_file() and (out / "fidelity_figures" / "values.png").is_file()
+    fit = markdown.split("## Fits to the paper's responses")[1].split("\n## ")[0]
+    assert "| axial_peak_v2.5 | held out |" in fit and "| axial_peak_v1.5 | fitted |" in fit  # judged apart
+    parameters = [line for line in fit.splitlines() if line.startswith("| `")]
+    assert len(parameters) == 4  # at most four fitted parameters, each saying whether it sits at a bound
+    assert all(line.endswith(("| no |", "| **yes** |")) for line in parameters)
     # a second run does not replace the page silently
     assert main(["fidelity", str(spec_file), "--out", str(out)]) == 2
     assert "exists; use --force" in capsys.readouterr().err
