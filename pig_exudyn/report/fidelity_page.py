@@ -397,6 +397,10 @@ def _markdown(spec: FidelitySpec, values, sets: Sequence[SetReading], screening:
             if output is not None and ranking(output):
                 top = ", ".join(f"`{k}`" for k, _, _ in ranking(output)[:3])
                 lines.append(f"- {output.label}: decided most by {top} (Morris screening).")
+        label, keys = JOINT_GROUPS[0]
+        count = int(joint_holds(screening, keys, tol).sum())
+        lines.append(f"- {count} of {screening.design.point_count} screening points reproduce {label} at once "
+                     f"(within {tol:.0%}).")
     lines += ["", f"Generated {datetime.now(timezone.utc).isoformat(timespec='seconds')} by `pig-exudyn fidelity` "
                   f"from `{Path(spec.source).name}`. {spec.description.strip()}", ""]
     lines += ["## Every number the paper quotes", "",
