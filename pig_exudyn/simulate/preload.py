@@ -108,8 +108,27 @@ def _solve_preload(system: PigSystem) -> None:
         try:
             mbs.SolveStatic(settings)
         except exu.ExudynError as exc:
-            raise SimulationError(f"preload (steady sliding) solve failed at {fraction:.0%} friction: {exc}") from None
+            raise SimulationError(f"preload (steady sliding) solve failed at {fraction:.0%} friction: {exc}"
+                                  f"{folding_hint(cfg)}") from None
         _make_initial(mbs)
+
+
+def folding_hint(cfg: PigConfig) -> str:
+    """Why a preload may fail: a rod is a column on its hinge spring and folds back under its tip load.
+
+    Its tip preload F (the interference shared by the disc springs and the contact in series) times its
+    length l against the hinge stiffness k3: beyond F l > k3 there is no upright equilibrium. Returns
+    ``"; ..."`` naming the numbers when F l exceeds 0.8 k3 (gravity adds to the lower tips), else ``""``.
+    """
+    d = cfg.disc
+    k_disc = d.k_radial + 4.0 * d.k_circumferential * math.sin(math.pi / d.segments) ** 2
+    compression = support_compression(d.interference, k_disc, cfg.contact)
+    moment = k_disc * compression * d.rod_length  # [N m] tip preload x rod length
+    if moment <= 0.8 * d.k_axial:
+        return ""
+    return (f"; the rods likely fold back: tip preload {k_disc * compression:.3g} N x rod length "
+            f"{d.rod_length * 1e3:.3g} mm = {moment:.3g} N*m against the hinge stiffness disc.k_axial "
+            f"{d.k_axial:.3g} N*m/rad (lower disc.interference or disc.rod_length, or stiffen disc.k_axial)")
 
 
 def _precompress_discs(system: PigSystem) -> None:
