@@ -1,13 +1,17 @@
 # Calibration of the parameters the paper does not state to its Table 2 (modes of the ADAMS model).
 # Run: pig-exudyn calibrate studies/calibrate_table2.yaml --jobs 2
-# Writes pig_exudyn/parameters/paper_table2.yaml (loadable as `parameters: paper_table2`) and the
-# report folder results/paper_table2_calibration/ (calibration.json, calibration.md).
+# Writes ./parameters/paper_table2.yaml (a user folder on the parameter-set search path; another
+# with --parameters-dir) and the report folder results/paper_table2_calibration/ (calibration.json,
+# calibration.md, a copy of the set). The package ships this calibration's result as its own set
+# pig_exudyn/config/parameters/paper_table2.yaml, which `parameters: paper_table2` loads first; a set
+# recalibrated here loads by that name only under a new `name:` (the command says so when it runs).
 #
-# Matching rule (pig_exudyn.modes.TABLE2_MATCHING): Table 2's 1st and 2nd modes are rigid-body modes
-# (the model's free axial motion and roll); its 4th/5th are the model's heave and lateral modes in
-# frequency order, its 6th/7th its pitch and yaw modes in frequency order, its 8th the model's lowest
-# disc mode. Its 3rd (2.75 Hz) has no counterpart: the model has nothing between its rigid modes and
-# its heave/lateral pair; it is listed with weight 0 (reported, not fitted).
+# Matching rule (pig_exudyn/reference/table2.yaml, read by pig_exudyn.analysis.modal): Table 2's 1st
+# and 2nd modes are rigid-body modes (the model's free axial motion and roll); its 4th/5th are the
+# model's heave and lateral modes in frequency order, its 6th/7th its pitch and yaw modes in frequency
+# order, its 8th the model's lowest disc mode. Its 3rd (2.75 Hz) has no counterpart: the model has
+# nothing between its rigid modes and its heave/lateral pair; it is listed with weight 0 (reported,
+# not fitted).
 #
 # Fitted (unstated in the paper, each with physical bounds): the tip contact stiffness (sets the disc
 # supports: heave, lateral, pitch, yaw), the rod mass (rod flapping, the lowest disc mode) and the
@@ -25,7 +29,7 @@ name: paper_table2
 description: >-
   The paper set with the tip contact stiffness, the rod mass and the (mirrored) disc positions
   calibrated to the modal frequencies of Table 2 (linearised at the preloaded
-  equilibrium, pig_exudyn.modes).
+  equilibrium, pig_exudyn.simulate.linearise).
 parameters: paper
 set: {body.com_offset: 0 mm}
 fit:
