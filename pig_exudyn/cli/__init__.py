@@ -100,8 +100,12 @@ def build_parser() -> argparse.ArgumentParser:
 def cmd_validate(args: argparse.Namespace) -> int:
     from pig_exudyn.config.calibration_spec import is_calibration_file
 
+    from pig_exudyn.config.fidelity_spec import is_fidelity_file
+
     if is_calibration_file(args.study):
         return _validate_calibration(args)
+    if is_fidelity_file(args.study):
+        return _validate_fidelity(args)
     study = load_study(args.study, parse_cli_overrides(args.overrides))
     print(f"{args.study}: valid, {len(study.cases)} case(s): {', '.join(c.name for c in study.cases)}")
     print_config_warnings(study)
@@ -128,6 +132,19 @@ def _validate_calibration(args: argparse.Namespace) -> int:
 
         _print_parameter_files(spec.parameter_set)
         print(resolved_values_table("start point", spec.config, spec.origins))
+    return 0
+
+
+def _validate_fidelity(args: argparse.Namespace) -> int:
+    from pig_exudyn.config.fidelity_spec import load_fidelity_spec
+
+    if args.overrides:
+        raise ConfigError("applies to study files; a fidelity file names result folders only", source=str(args.study),
+                          key="--set")
+    spec = load_fidelity_spec(args.study)
+    screening = f"screening {spec.screening.name}, " if spec.screening else ""
+    print(f"{args.study}: valid fidelity file {spec.name!r}: {screening}{len(spec.calibrations)} calibration(s), "
+          f"set(s) {', '.join(s.name for s in spec.sets)}")
     return 0
 
 

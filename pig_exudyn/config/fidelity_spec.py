@@ -26,6 +26,7 @@ from pig_exudyn.config.units import to_si
 from pig_exudyn.errors import ConfigError
 
 FIDELITY_KEYS = ("name", "description", "tolerance", "screening", "calibrations", "sets")
+FIDELITY_MARKERS = ("sets", "calibrations", "screening")  #: keys that make a YAML file a fidelity file
 SET_KEYS = ("studies", "modes")
 
 
@@ -49,6 +50,18 @@ class FidelitySpec:
     calibrations: tuple[Path, ...]
     sets: tuple[SetEvidence, ...]
     source: str
+
+
+def is_fidelity_file(path: str | Path) -> bool:
+    """Whether ``path`` reads as a fidelity file (a mapping with ``sets``, ``calibrations`` or ``screening``).
+
+    An unreadable file is not one: reading it as a study then reports why.
+    """
+    try:
+        data = read_yaml_mapping(Path(path), "file", "")
+    except ConfigError:
+        return False
+    return any(key in data for key in FIDELITY_MARKERS)
 
 
 def load_fidelity_spec(path: str | Path) -> FidelitySpec:

@@ -9,31 +9,39 @@ import pytest
 
 from pig_exudyn.workflows import study as runner
 from pig_exudyn.cli import main
+from pig_exudyn.config.fidelity_spec import is_fidelity_file
 from pig_exudyn.config.study import load_study
+from pig_exudyn.simulate.extract import ENERGY_COLUMNS
 from pig_exudyn.results.timeseries import COLUMNS, TIP_COLUMN_PREFIX, TimeSeries
 
-# calibrate_*.yaml are calibration files (pig-exudyn calibrate), tested in test_calibration.py
+# calibrate_*.yaml are calibration files (pig-exudyn calibrate), tested in test_calibration.py; a fidelity
+# file names result folders (test_fidelity_page.py)
 STUDY_DIR = Path(__file__).resolve().parents[2] / "studies"
-STUDIES = sorted(p for p in STUDY_DIR.glob("*.yaml") if not p.name.startswith("calibrate_"))
+STUDIES = sorted(p for p in STUDY_DIR.glob("*.yaml") if not p.name.startswith("calibrate_") and not is_fidelity_file(p))
+RUN_ALL_UP_TO = 40  #: cases; a larger study (a screening design) runs its first point's cases, the rest validated
 
 
 @pytest.mark.parametrize("study", STUDIES, ids=[p.stem for p in STUDIES])
 def test_every_shipped_study_runs_shortened(study, tmp_path):
     out = tmp_path / "result"
+    every = [c.name for c in load_study(study).cases]
+    names = every if len(every) <= RUN_ALL_UP_TO else every[:3]
+    only = [] if names is every else [word for name in names for word in ("--case", name)]
     code = main(["run", str(study), "--out", str(out), "--set", "solver.end_time=0.01 s",
-                 "--jobs", "2", "--no-progress"])
+                 "--jobs", "2", "--no-progress", *only])
     assert code == 0
     summary = json.loads((out / "summary.json").read_text())
-    names = [c.name for c in load_study(study).cases]
     assert [c["name"] for c in summary["cases"]] == names
     for case in summary["cases"]:
         assert case["status"] == "ok", case.get("error")
         series = TimeSeries.from_csv(out / case["name"] / "timeseries.csv")
         assert list(series.columns)[:len(COLUMNS)] == list(COLUMNS)
         assert all(n.startswith(TIP_COLUMN_PREFIX) for n in list(series.columns)[len(COLUMNS):])
-        assert np.all(np.isfinite(np.column_stack(list(series.columns.values()))))
-        assert np.allclose(np.diff(series.time), np.diff(series.time)[0])  # uniform sampling
         config = json.loads((out / case["name"] / "config.json").read_text())
+        # output.energy false (a screening) leaves the energy sensors out: their columns are NaN by design
+        shown = [k for k in series.columns if config["output.energy"]["value"] or k not in ENERGY_COLUMNS]
+        assert np.all(np.isfinite(np.column_stack([series[k] for k in shown])))
+        assert np.allclose(np.diff(series.time), np.diff(series.time)[0])  # uniform sampling
         assert all(entry["source"] for entry in config.values())
     assert summary["versions"]["exudyn"].startswith("1.13")
 

@@ -309,8 +309,10 @@ def test_16_doubtful_values_are_allowed_with_a_warning(tmp_path, capsys, setting
 
 
 def test_16_the_shipped_defaults_have_no_warning(paper_set, studies_dir):
+    from pig_exudyn.config.fidelity_spec import is_fidelity_file
+
     for path in studies_dir.glob("*.yaml"):
-        if "calibrat" in path.name:
+        if "calibrat" in path.name or is_fidelity_file(path):  # calibration and fidelity files are no studies
             continue
         for case in load_study(path).cases:
             assert case.warnings == (), (path.name, case.name, case.warnings)
