@@ -14,6 +14,8 @@ from pig_exudyn.config.study import load_study
 from pig_exudyn.simulate.extract import ENERGY_COLUMNS
 from pig_exudyn.results.timeseries import COLUMNS, TIP_COLUMN_PREFIX, TimeSeries
 
+pytestmark = pytest.mark.slow  # every shipped study, interrupted and forced runs: whole CLI runs, minutes
+
 # calibrate_*.yaml are calibration files (pig-exudyn calibrate), tested in test_calibration.py; a fidelity
 # file names result folders (test_fidelity_page.py)
 STUDY_DIR = Path(__file__).resolve().parents[2] / "studies"

@@ -18,6 +18,8 @@ from pathlib import Path
 
 import pytest
 
+pytestmark = pytest.mark.slow  # killed and interrupted CLI runs in subprocesses
+
 psutil = pytest.importorskip("psutil")
 
 

@@ -16,6 +16,8 @@ from pathlib import Path
 
 import pytest
 
+pytestmark = pytest.mark.slow  # CLI runs in subprocesses, one per defect
+
 psutil = pytest.importorskip("psutil")
 
 REPO_ROOT = Path(__file__).resolve().parents[3]

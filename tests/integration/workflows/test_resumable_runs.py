@@ -15,6 +15,8 @@ import pytest
 from pig_exudyn.config.study import load_study
 from pig_exudyn.workflows.study import ExecutorOptions, run_study
 
+pytestmark = pytest.mark.slow  # studies run, killed and resumed in subprocesses
+
 psutil = pytest.importorskip("psutil")
 
 WORKER = "pig_exudyn.workflows.worker_process"
