@@ -202,7 +202,7 @@ def _paper_table(values, sets: Sequence[SetReading], tolerance: float) -> list[s
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for key in keys:
         row = next(s.rows[key] for s in sets if key in s.rows)
-        cells = [f"`{row.value.id}`", row.value.where, row.what, row.unit, format_value(row.paper, 4)]
+        cells = [f"`{row.value.id}`", row.value.where, _md(row.what), row.unit, format_value(row.paper, 4)]
         for s in sets:
             r = s.rows.get(key)
             cells.append("-" if r is None else f"{_cell(r.step, r.paper, tolerance)} / "
@@ -238,8 +238,8 @@ def _claims_table(sets: Sequence[SetReading]) -> list[str]:
         found = [next((c for c in s.claims if c.id == cid), None) for s in sets]
         first = next(c for c in found if c is not None)
         last = found[-1]
-        lines.append("| " + " | ".join([first.claim, first.source] + [c.status if c else "-" for c in found]
-                                       + [last.evidence if last else "-"]) + " |")
+        lines.append("| " + " | ".join([_md(first.claim), _md(first.source)] + [c.status if c else "-" for c in found]
+                                       + [_md(last.evidence) if last else "-"]) + " |")
     return lines
 
 
@@ -259,7 +259,7 @@ def _screening_section(screening: Screening, figures: Mapping[str, str], toleran
         finite = output.values[np.isfinite(output.values)]
         spread = f"{format_value(finite.min(), 3)} - {format_value(finite.max(), 3)}" if finite.size else "-"
         top = [f"`{k}` ({format_value(m, 3)})" for k, m, _ in ranked[:3]] + ["-"] * 3
-        lines.append(f"| {output.label} | {output.unit} | {format_value(output.paper, 4)} | {spread} | "
+        lines.append(f"| {_md(output.label)} | {output.unit} | {format_value(output.paper, 4)} | {spread} | "
                      + " | ".join(top[:3]) + " |")
     if "morris" in figures:
         lines += ["", f"![Morris mu* and sigma of the headline responses]({figures['morris']})"]
@@ -281,7 +281,7 @@ def _screening_section(screening: Screening, figures: Mapping[str, str], toleran
         known = int(region.known.sum())
         keys = ", ".join(f"`{k}` {lo:.0%} -> {hi:.0%}" for k, lo, hi in region.strongest(3)
                          if math.isfinite(lo) and math.isfinite(hi))
-        lines.append(f"| {region.claim} | {region.source} | {region.count} of {known} points | {keys or '-'} |")
+        lines.append(f"| {_md(region.claim)} | {region.source} | {region.count} of {known} points | {keys or '-'} |")
     return lines
 
 
@@ -373,6 +373,11 @@ def _screened_evidence(screening: Screening | None, key: str, paper: float, tole
     return (f"the screening spans {format_value(finite.min(), 3)}-{format_value(finite.max(), 3)} "
             f"({'the paper inside' if inside else 'the paper outside'}), {count} of {finite.size} points within "
             f"{tolerance:.0%}; moved most by {top}" + "".join(f"; {t}" for t in together))
+
+
+def _md(text: str) -> str:
+    """A table cell's text with its pipes escaped ("peak |x|" would split the cell)."""
+    return str(text).replace("|", "\\|")
 
 
 def _clip(text: str, limit: int = 240) -> str:

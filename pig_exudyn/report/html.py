@@ -123,8 +123,16 @@ def _inline(text: str) -> str:
     return text
 
 
+def _outer_pipes(line: str) -> str:
+    """A table line without its leading and trailing (unescaped) pipe."""
+    line = line.strip()
+    line = line[1:] if line.startswith("|") else line
+    return line[:-1] if line.endswith("|") and not line.endswith("\\|") else line
+
+
 def _table_html(lines: list[str]) -> str:
-    rows = [[c.strip() for c in line.strip().strip("|").split("|")] for line in lines]
+    # a cell may hold an escaped pipe ("peak \\|x\\|"): split on the others only
+    rows = [[c.strip().replace("\\|", "|") for c in re.split(r"(?<!\\)\|", _outer_pipes(line))] for line in lines]
     header, body = rows[0], [r for r in rows[1:] if not all(re.fullmatch(r":?-+:?", c or "-") for c in r)]
     aligns = [c.endswith(":") for c in rows[1]] if len(rows) > 1 else []
 

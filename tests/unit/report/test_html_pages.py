@@ -41,3 +41,11 @@ def test_modes_page_in_the_browser(repo_root, tmp_path):
     found = browser.probe_page(markdown_twin(tmp_path / "modes.md", "Modes"))
     assert found["findings_before_appendix"] and found["wide_tables"] == [] and found["page_width"] <= 1280
     assert found["missing_anchors"] == []
+
+
+def test_an_escaped_pipe_stays_inside_its_table_cell():
+    from pig_exudyn.report.html import markdown_to_html
+
+    html = markdown_to_html("| what | value |\n|---|---|\n| peak \\|x\\|, record | 9.09 |\n")
+    assert "<td>peak |x|, record</td><td>9.09</td>" in html.replace("\n", "")
+    assert html.count("<td>") == 2
