@@ -68,19 +68,38 @@ def screening_design(folder: Path) -> Design | None:
     return design_from_record(record) if isinstance(record, dict) else None
 
 
-def read_set(evidence: SetEvidence, options: ReportOptions) -> SetReading:
-    """Analyse a set's studies (every ok case) and read its Table 2 match."""
+def read_set(evidence: SetEvidence, options: ReportOptions, kept: Mapping[str, Any] | None = None) -> SetReading:
+    """Analyse a set's studies (every ok case) and read its Table 2 match.
+
+    Where a study's time series are missing (they are not committed: a clean checkout has none) and
+    ``kept`` holds this set's numbers from the page's last build (its ``fidelity.json`` entry), those
+    are used, and the page says so.
+    """
     studies: list[list[CaseAnalysis]] = []
     notes: list[str] = []
     for folder in evidence.studies:
         analysed, skipped = analyse_study(load_result(folder), options)
         studies.append(analysed)
         notes.extend(skipped)
+    if notes and kept:
+        return _kept_set(evidence, kept)
     cases = [case for study in studies for case in study]
     rows = {r.key: r for r in paper_rows(cases, load_paper_values(), options)}
     shares = [share for share in map(axial_share, cases) if share is not None]
     shares = list({(s.velocity, s.com): s for s in shares}.values())  # the shared 1.5 m/s middle case once
     return SetReading(evidence.name, rows, _table2(evidence.modes), claim_verdicts(studies), notes, shares)
+
+
+def _kept_set(evidence: SetEvidence, kept: Mapping[str, Any]) -> SetReading:
+    """A set's reading from the page's last build (``fidelity.json``), its Table 2 match read anew."""
+    rows = {r.key: r for r in rows_from_record({"cases": {"kept": kept.get("values", [])}})["kept"]}
+    claims = [ClaimResult(c["id"], c.get("claim", c["id"]), c.get("source", ""), c.get("threshold", ""), c["status"],
+                          c.get("evidence", "")) for c in kept.get("claims", [])]
+    shares = [AxialShare(a["case"], a["velocity"], a["com"], a["peak_g"], a["time_s"], a["drive_g"], a["drive_max_g"])
+              for a in kept.get("axial_peak_shares", [])]
+    note = ("numbers kept from this page's last build (fidelity.json): the studies' time series are not in this "
+            "checkout; `pig-exudyn run` them again to read the numbers anew")
+    return SetReading(evidence.name, rows, _table2(evidence.modes), claims, [note], shares)
 
 
 def _table2(folder: Path | None) -> dict[int, float]:
@@ -107,16 +126,19 @@ def read_calibration(folder: Path) -> dict[str, Any]:
 def write_fidelity_page(spec: FidelitySpec, out_dir: Path, *,
                         screening_modes: Mapping[int, Mapping[str, float]] | None = None,
                         screening_values: Mapping[str, Any] | None = None,
+                        kept_page: Mapping[str, Any] | None = None,
                         options: ReportOptions | None = None) -> dict[str, Path]:
     """Write the page's files into ``out_dir``; returns them by kind (md, html, json).
 
     ``screening_values`` is an earlier page's ``screening_values.json`` (the paper rows of every
-    screening case), used for cases whose time series the screening folder no longer holds.
+    screening case), used for cases whose time series the screening folder no longer holds;
+    ``kept_page`` its ``fidelity.json``, whose set entries stand in for studies without time series.
     """
     out_dir = Path(out_dir)
     options = options or report_options(None)
     values = load_paper_values()
-    sets = [read_set(evidence, options) for evidence in spec.sets]
+    kept_sets = (kept_page or {}).get("sets", {})
+    sets = [read_set(evidence, options, kept_sets.get(evidence.name)) for evidence in spec.sets]
     cached = rows_from_record(screening_values or {})
     screening, case_rows, screening_notes = _screening(spec, options, screening_modes or {}, cached)
     if case_rows:
@@ -544,7 +566,8 @@ def _record(spec: FidelitySpec, sets: Sequence[SetReading], screening: Screening
             "values": [{"key": r.key, "id": r.value.id, "what": r.what, "unit": r.unit, "paper": r.paper,
                         "step": number(r.step), "paper_rate": number(r.paper_rate)} for r in s.rows.values()],
             "table2_hz": {str(k): v for k, v in s.table2.items()},
-            "claims": [{"id": c.id, "status": c.status, "evidence": c.evidence} for c in s.claims],
+            "claims": [{"id": c.id, "claim": c.claim, "source": c.source, "threshold": c.threshold,
+                        "status": c.status, "evidence": c.evidence} for c in s.claims],
             "axial_peak_shares": [{"case": a.case, "velocity": a.velocity, "com": a.com, "peak_g": a.peak_g,
                                    "time_s": a.peak_time_s, "drive_g": a.drive_g, "drive_max_g": a.drive_max_g}
                                   for a in s.shares]}

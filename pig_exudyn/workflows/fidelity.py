@@ -43,6 +43,7 @@ def build_fidelity(spec: FidelitySpec, out_dir: Path, *, force: bool = False,
     refuse_existing_folder(out_dir, force)
     cached = _read_cache(out_dir / MODES_CACHE)  # the page being replaced keeps the modes and values of its screening
     kept_values = _read_cache(out_dir / SCREENING_VALUES)
+    kept_page = _read_cache(out_dir / "fidelity.json")
     modes, design = {}, None
     if spec.screening is not None:
         design = screening_design(spec.screening)
@@ -54,7 +55,8 @@ def build_fidelity(spec: FidelitySpec, out_dir: Path, *, force: bool = False,
         if design is not None:
             write_json_atomic(staging / MODES_CACHE, {"design": _design_key(design),
                                                       "modes": {str(k): v for k, v in modes.items()}})
-        written.update(write_fidelity_page(spec, staging, screening_modes=modes, screening_values=kept_values))
+        written.update(write_fidelity_page(spec, staging, screening_modes=modes, screening_values=kept_values,
+                                           kept_page=kept_page))
 
     write_result_folder(out_dir, write)  # an old page is replaced only once the new one is complete
     return {name: out_dir / path.name for name, path in written.items()}

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import json
+import shutil
 import textwrap
 
 import pytest
@@ -12,19 +13,29 @@ from pig_exudyn.config.fidelity_spec import load_fidelity_spec
 from pig_exudyn.errors import ConfigError
 
 
+@pytest.fixture(scope="module")
+def evidence(tmp_path_factory, studies_dir):
+    """The paper set's two studies, run here (0.5 s: both discs pass the weld), and its modes."""
+    root = tmp_path_factory.mktemp("evidence")
+    for study in ("paper_velocity", "paper_com_position"):
+        assert main(["run", str(studies_dir / f"{study}.yaml"), "--out", str(root / study), "--set",
+                     "solver.end_time=0.5 s", "--jobs", "2", "--no-progress", "--no-report"]) == 0
+    assert main(["modes", str(studies_dir / "paper_velocity.yaml"), "--out", str(root / "modes"), "--no-sliding"]) == 0
+    return root
+
+
 @pytest.fixture()
-def spec_file(tmp_path, repo_root):
-    results = repo_root / "results"
+def spec_file(tmp_path, evidence, repo_root):
     path = tmp_path / "fidelity.yaml"
     path.write_text(textwrap.dedent(f"""\
         name: fidelity_test
         description: the paper set only
         tolerance: 25 %
-        calibrations: [{results / 'paper_fit_calibration'}]
+        calibrations: [{repo_root / 'results' / 'paper_fit_calibration'}]
         sets:
           paper:
-            studies: [{results / 'paper_velocity'}, {results / 'paper_com_position'}]
-            modes: {results / 'paper_velocity_modes'}
+            studies: [{evidence / 'paper_velocity'}, {evidence / 'paper_com_position'}]
+            modes: {evidence / 'modes'}
         """))
     return path
 
@@ -52,6 +63,24 @@ def test_page_lists_every_quoted_number_and_checks_velocity_claims_on_distinct_s
     assert main(["fidelity", str(spec_file), "--out", str(out)]) == 2
     assert "exists; use --force" in capsys.readouterr().err
     assert main(["fidelity", str(spec_file), "--out", str(out), "--force"]) == 0
+
+
+def test_without_time_series_the_page_keeps_its_last_numbers(spec_file, evidence, tmp_path):
+    """A clean checkout has no time series: a rebuild takes the set's numbers from the page it replaces."""
+    out = tmp_path / "page"
+    assert main(["fidelity", str(spec_file), "--out", str(out)]) == 0
+    before = json.loads((out / "fidelity.json").read_text(encoding="utf-8"))["sets"]["paper"]
+    bare = tmp_path / "bare"
+    for study in ("paper_velocity", "paper_com_position"):
+        shutil.copytree(evidence / study, bare / study)
+        for series in (bare / study).glob("*/timeseries.csv"):
+            series.unlink()
+    text = spec_file.read_text().replace(str(evidence / "paper_velocity"), str(bare / "paper_velocity"))
+    spec_file.write_text(text.replace(str(evidence / "paper_com_position"), str(bare / "paper_com_position")))
+    assert main(["fidelity", str(spec_file), "--out", str(out), "--force"]) == 0
+    after = json.loads((out / "fidelity.json").read_text(encoding="utf-8"))["sets"]["paper"]
+    assert after["values"] == before["values"] and after["claims"] == before["claims"]
+    assert "numbers kept from this page's last build" in (out / "fidelity.md").read_text(encoding="utf-8")
 
 
 @pytest.mark.parametrize("text, key", [
