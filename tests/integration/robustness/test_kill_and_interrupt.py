@@ -40,6 +40,11 @@ def command(study: Path, out: Path, *args: str) -> list[str]:
             "--no-report", *args]
 
 
+def default_sigint() -> None:
+    """In the child before exec: SIGINT back to its default (Python then raises KeyboardInterrupt on it)."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def wait_for(predicate, timeout: float = 300.0, what: str = "") -> None:
     deadline = time.monotonic() + timeout
     while not predicate():
@@ -90,8 +95,10 @@ def interrupted_run(folder: Path, sig: int) -> tuple[Path, Path, list[str], dict
     """Start a 5-case run, wait for two finished cases, send ``sig``; returns what the checks need."""
     study = write_study(folder, f"victim_{sig}", 5)
     out = folder / f"victim_{sig}"
+    # a shell that started the tests in the background leaves SIGINT ignored, and Python keeps it so: the run
+    # gets the default disposition back, as from a terminal, so that SIGINT means Ctrl-C
     proc = subprocess.Popen(command(study, out, "--jobs", "2"), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True)
+                            text=True, preexec_fn=default_sigint)
     wait_for(lambda: len(finished(out)) >= 2, what="two finished cases")
     started = descendants(proc.pid)  # the case processes (and anything they started) at the signal
     kept = finished(out)

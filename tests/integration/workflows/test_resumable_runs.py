@@ -37,10 +37,16 @@ def study_file(folder: Path, names: list[str], end_time: str = "0.01 s", extra: 
     return path
 
 
+def default_sigint() -> None:
+    """In the child before exec: SIGINT back to its default. A shell that started the tests in the
+    background leaves it ignored, and Python keeps it so; from a terminal it is the default anyway."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def start_run(study: Path, out: Path, *args: str) -> subprocess.Popen:
     return subprocess.Popen([sys.executable, "-m", "pig_exudyn.cli", "run", str(study), "--out", str(out),
                              "--no-progress", "--no-report", *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True)
+                            text=True, preexec_fn=default_sigint)
 
 
 def wait_for(predicate, timeout: float = 240.0, what: str = "") -> None:
