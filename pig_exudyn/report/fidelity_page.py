@@ -187,11 +187,19 @@ def _screening(spec: FidelitySpec, options: ReportOptions, modes: Mapping[int, M
     return screening, case_rows, notes
 
 
+def _json_number(value: Any) -> float | None:
+    """A number for JSON: None where it is unknown (NaN has no JSON form)."""
+    return float(value) if value is not None and math.isfinite(float(value)) else None
+
+
+def _from_json(value: Any) -> float:
+    """The inverse of :func:`_json_number`: NaN where JSON holds None."""
+    return math.nan if value is None else float(value)
+
+
 def rows_record(case_rows: Mapping[str, Sequence[PaperComparison]]) -> dict[str, Any]:
     """``screening_values.json``: every screening case's paper rows, enough to rebuild the page without series."""
-    def number(v):
-        return float(v) if v is not None and math.isfinite(float(v)) else None
-
+    number = _json_number
     return {"cases": {name: [{"id": r.value.id, "what": r.what, "unit": r.unit, "paper": r.paper,
                               "step": number(r.step), "paper_rate": number(r.paper_rate),
                               "filtered": number(r.filtered)} for r in rows]
@@ -201,10 +209,7 @@ def rows_record(case_rows: Mapping[str, Sequence[PaperComparison]]) -> dict[str,
 def rows_from_record(record: Mapping[str, Any]) -> dict[str, list[PaperComparison]]:
     """The rows of :func:`rows_record` again (paper values looked up by id; unknown ids dropped)."""
     by_id = {v.id: v for v in load_paper_values()}
-
-    def number(v):
-        return math.nan if v is None else float(v)
-
+    number = _from_json
     return {name: [PaperComparison(by_id[r["id"]], r["what"], r["unit"], float(r["paper"]), number(r["step"]),
                                    number(r["paper_rate"]), number(r.get("filtered")))
                    for r in rows if r.get("id") in by_id]
@@ -557,9 +562,7 @@ def _growth_figure(screening: Screening, tolerance: float):
 
 def _record(spec: FidelitySpec, sets: Sequence[SetReading], screening: Screening | None,
             calibrations: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
-    def number(v):
-        return float(v) if v is not None and math.isfinite(float(v)) else None
-
+    number = _json_number
     record: dict[str, Any] = {"name": spec.name, "tolerance": spec.tolerance, "sets": {}}
     for s in sets:
         record["sets"][s.name] = {
