@@ -17,8 +17,9 @@ tasks run on. Where the child processes run is the executor's kind:
     in this process, one task after the other (``jobs=0`` of the calibration; no isolation).
 
 :func:`make_executor` builds one by name; every kind is a context manager whose ``submit(fn, *args,
-progress=None, **kwargs)`` returns a :class:`concurrent.futures.Future`. ``fn`` must be importable
-by name (a module-level function). With ``progress`` (local executor only) ``fn`` is called with a
+progress=None, task_name=None, **kwargs)`` returns a :class:`concurrent.futures.Future`. ``fn`` must be
+importable by name (a module-level function). ``task_name`` (a case name) ends the child's command
+line, so ``ps`` or ``top`` shows which case each process computes. With ``progress`` (local executor only) ``fn`` is called with a
 ``progress`` keyword: a callable the child uses to send a float back, which the parent passes to
 ``progress`` (from a reader thread).
 
@@ -68,7 +69,7 @@ class TaskCancelled(RuntimeError):
 
 def run_isolated(fn: Callable, args: tuple = (), kwargs: dict | None = None, *, timeout: float | None = None,
                  progress: Callable[[Any], None] | None = None,
-                 cancelled: threading.Event | None = None) -> Any:
+                 cancelled: threading.Event | None = None, task_name: str | None = None) -> Any:
     """Call ``fn(*args, **kwargs)`` in a fresh child interpreter and return its result.
 
     Parameters
@@ -84,6 +85,8 @@ def run_isolated(fn: Callable, args: tuple = (), kwargs: dict | None = None, *, 
         Receives each value the child sends through its ``progress`` keyword argument.
     cancelled : threading.Event, optional
         When set, the child is killed and :class:`TaskCancelled` raised.
+    task_name : str, optional
+        Appended to the child's command line (only shown there: ``ps`` names the case).
 
     Raises
     ------
@@ -99,7 +102,7 @@ def run_isolated(fn: Callable, args: tuple = (), kwargs: dict | None = None, *, 
     task = pickle.dumps((fn, tuple(args), dict(kwargs or {}), progress is not None), protocol=pickle.HIGHEST_PROTOCOL)
     payload = pickle.dumps((list(sys.path), task), protocol=pickle.HIGHEST_PROTOCOL)
     with tempfile.TemporaryFile() as stderr:
-        child = _start_child(stderr)
+        child = _start_child(stderr, task_name)
         reader = _FrameReader(child.stdout, progress)
         reader.start()
         try:
@@ -118,10 +121,11 @@ def run_isolated(fn: Callable, args: tuple = (), kwargs: dict | None = None, *, 
     raise RuntimeError(text)
 
 
-def _start_child(stderr) -> subprocess.Popen:
+def _start_child(stderr, task_name: str | None = None) -> subprocess.Popen:
     """The child interpreter; its own session, so a Ctrl-C at the terminal reaches only the parent."""
     posix = os.name == "posix"
-    return subprocess.Popen([sys.executable, "-m", "pig_exudyn.workflows.worker_process"], stdin=subprocess.PIPE,
+    command = [sys.executable, "-m", "pig_exudyn.workflows.worker_process", *([str(task_name)] if task_name else [])]
+    return subprocess.Popen(command, stdin=subprocess.PIPE,
                             stdout=subprocess.PIPE, stderr=stderr, close_fds=True, start_new_session=posix)
 
 
@@ -271,10 +275,10 @@ class LocalExecutor:
         self._threads = cf.ThreadPoolExecutor(max_workers=self.jobs, thread_name_prefix="pig-task")
 
     def submit(self, fn: Callable, *args: Any, progress: Callable[[Any], None] | None = None,
-               **kwargs: Any) -> cf.Future:
+               task_name: str | None = None, **kwargs: Any) -> cf.Future:
         """Run ``fn(*args, **kwargs)`` in a child process; returns its future."""
         return self._threads.submit(run_isolated, fn, args, kwargs, timeout=self.timeout, progress=progress,
-                                    cancelled=self._cancel)
+                                    cancelled=self._cancel, task_name=task_name)
 
     def shutdown(self, cancel: bool = False) -> None:
         """Wait for the running tasks; with ``cancel`` drop the queued ones and kill the running ones."""
@@ -299,7 +303,7 @@ class InlineExecutor:
     jobs = 1
 
     def submit(self, fn: Callable, *args: Any, progress: Callable[[Any], None] | None = None,
-               **kwargs: Any) -> cf.Future:
+               task_name: str | None = None, **kwargs: Any) -> cf.Future:
         future: cf.Future = cf.Future()
         future.set_running_or_notify_cancel()
         try:
@@ -370,9 +374,9 @@ class DaskExecutor:
         self._executor = self.client.get_executor(pure=False)
 
     def submit(self, fn: Callable, *args: Any, progress: Callable[[Any], None] | None = None,
-               **kwargs: Any) -> cf.Future:
+               task_name: str | None = None, **kwargs: Any) -> cf.Future:
         """Run ``fn(*args, **kwargs)`` on a worker, in a child process; ``progress`` is not relayed."""
-        return self._executor.submit(run_isolated, fn, args, kwargs, timeout=self.timeout)
+        return self._executor.submit(run_isolated, fn, args, kwargs, timeout=self.timeout, task_name=task_name)
 
     def shutdown(self, cancel: bool = False) -> None:
         """Cancel what is left (with ``cancel``), close the client and the local cluster."""

@@ -272,7 +272,8 @@ def _run_cases(study: Study, folder: StudyFolder, todo: Sequence[StudyCase], opt
                 if bars.per_case:
                     on_progress = lambda fraction, name=case.name: updates.put((name, fraction))  # noqa: E731
                 future = pool.submit(run_case_to_folder, case.name, case.config, case.value_sources(), {},
-                                     str(staging), progress=on_progress, varied=_varied_keys(study, case))
+                                     str(staging), progress=on_progress, task_name=case.name,
+                                     varied=_varied_keys(study, case))
                 futures[future] = (case, staging)
             pending = set(futures)
             while pending:

@@ -59,7 +59,8 @@ def summary(out: Path) -> dict:
     return json.loads((out / "summary.json").read_text())
 
 
-def workers_of(pid: int) -> list:
+def workers_of(pid: int, case: str | None = None) -> list:
+    """The task processes under ``pid``; with ``case``, the one computing that case (its command line ends with it)."""
     try:
         children = psutil.Process(pid).children(recursive=True)
     except psutil.NoSuchProcess:
@@ -67,7 +68,8 @@ def workers_of(pid: int) -> list:
     found = []
     for child in children:
         try:
-            if WORKER in " ".join(child.cmdline()):
+            command = child.cmdline()
+            if WORKER in " ".join(command) and (case is None or command[-1] == case):
                 found.append(child)
         except (psutil.NoSuchProcess, psutil.ZombieProcess, psutil.AccessDenied):
             continue
@@ -200,10 +202,9 @@ def test_6_a_killed_worker_fails_its_case_and_the_other_cases_still_run(tmp_path
                                    "c": "drive.velocity: 2 m/s", "d": "drive.velocity: 2.5 m/s"})
     out = tmp_path / "out"
     proc = start(study, "--out", out, "--jobs", "2")
-    wait_for(lambda: list(out.glob(".partial/victim-*/config.json")) and workers_of(proc.pid),
+    wait_for(lambda: list(out.glob(".partial/victim-*/config.json")) and workers_of(proc.pid, case="victim"),
              what="the victim's process")
-    # a worker's command line does not name its case: the oldest is the victim's, submitted first and longest
-    min(workers_of(proc.pid), key=lambda w: w.create_time()).kill()  # SIGKILL, as the out-of-memory killer
+    workers_of(proc.pid, case="victim")[0].kill()  # SIGKILL, as the out-of-memory killer
     _, stderr = proc.communicate(timeout=600)
     status = {c["name"]: c["status"] for c in summary(out)["cases"]}
     assert proc.returncode == 1, stderr

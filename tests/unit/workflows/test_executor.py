@@ -43,6 +43,11 @@ def sleep(seconds):
     return seconds
 
 
+def own_command_line():
+    with open(f"/proc/{os.getpid()}/cmdline", "rb") as handle:
+        return handle.read().split(b"\0")[:-1]
+
+
 def raise_value_error(text):
     raise ValueError(text)
 
@@ -55,6 +60,14 @@ def chatty(progress=None):
 
 
 # ---------------------------------------------------------------- run_isolated
+
+
+@pytest.mark.skipif(not os.path.exists("/proc/self/cmdline"), reason="reads /proc")
+def test_the_child_command_line_ends_with_the_task_name_so_ps_shows_the_case():
+    assert run_isolated(own_command_line, task_name="front-weld 2.5")[-1] == b"front-weld 2.5"
+    assert run_isolated(own_command_line)[-1].endswith(b"worker_process")
+    with LocalExecutor(jobs=1) as pool:
+        assert pool.submit(own_command_line, task_name="case-b").result()[-1] == b"case-b"
 
 
 def test_a_task_runs_in_a_fresh_process_and_returns_its_value():
