@@ -19,9 +19,9 @@ tasks run on. Where the child processes run is the executor's kind:
 :func:`make_executor` builds one by name; every kind is a context manager whose ``submit(fn, *args,
 progress=None, task_name=None, **kwargs)`` returns a :class:`concurrent.futures.Future`. ``fn`` must be
 importable by name (a module-level function). ``task_name`` (a case name) ends the child's command
-line, so ``ps`` or ``top`` shows which case each process computes. With ``progress`` (local executor only) ``fn`` is called with a
-``progress`` keyword: a callable the child uses to send a float back, which the parent passes to
-``progress`` (from a reader thread).
+line, so ``ps`` or ``top`` shows which case each process computes. With ``progress`` (local executor
+only) ``fn`` is called with a ``progress`` keyword: a callable the child uses to send a float back,
+which the parent passes to ``progress`` (from a reader thread).
 
 The child (:mod:`pig_exudyn.workflows.worker_process`) exits when its parent dies: it watches its
 standard input, which the operating system closes with the parent. Killing the ``run`` process
