@@ -65,6 +65,7 @@ def _q(unit: str, minimum: float | None = None, maximum: float | None = None, *,
 
 SOLVER_TYPES = ("generalized_alpha", "trapezoidal")
 DRIVE_MODES = ("paper", "velocity", "constant_force")
+PULSE_TRIGGERS = ("time", "position")  #: what places the paper drive's pulses: the clock or the body's travel
 LINEAR_SOLVERS = ("sparse", "dense")
 CONTACT_LAWS = ("kelvin", "hunt_crossley", "impact")  #: normal laws of pig_exudyn.model.contact
 FRICTION_LAWS = ("stribeck", "adams")                 #: friction laws of pig_exudyn.model.contact
@@ -140,6 +141,7 @@ PARAMETER_SPECS: dict[str, ParamSpec] = {
     "drive.force": _q("N"),
     "drive.pulse_amplitude": _q("N"),
     "drive.pulse_velocity_exponent": _q("", 0.0, 3.0),
+    "drive.pulse_trigger": ParamSpec("choice", choices=PULSE_TRIGGERS),
     "drive.pulse_reference_velocity": _q("m/s", positive=True, high=50.0),
     "drive.gain_velocity": _q("N*s/m", 0.0),
     "drive.gain_position": _q("N/m", 0.0),
@@ -277,6 +279,7 @@ class DriveConfig:
     pulse_amplitude: float  #: [N] triangular pulses at the weld (paper mode), at pulse_reference_velocity
     pulse_velocity_exponent: float   #: [-] pulse amplitude ~ (velocity / pulse_reference_velocity)^exponent
     pulse_reference_velocity: float  #: [m/s] the velocity at which the pulse is pulse_amplitude
+    pulse_trigger: str               #: "time": the predicted windows' clock; "position": the body's travel
     gain_velocity: float    #: [N s/m]
     gain_position: float    #: [N/m]
 

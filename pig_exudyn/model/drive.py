@@ -7,6 +7,10 @@ Modes (``drive.mode``):
   middle). Its height is ``drive.pulse_amplitude * (velocity / pulse_reference_velocity) **
   pulse_velocity_exponent``: Fig. 5a shows one speed only, so whether the pulse grows with speed
   (0: no; 1: like the momentum; 2: like a dynamic pressure) is an assumption of the parameter set.
+  ``drive.pulse_trigger`` places the pulses: ``time`` over the contact windows the preload predicts
+  for a PIG sliding on at its velocity (Fig. 5a draws the force over time), ``position`` where the
+  body has actually travelled that far - the pulse then meets the bead contact even when a passage
+  has slowed or sped up the PIG.
 * ``velocity`` - a constant-flow drive holding the motion velocity: steady friction plus a PI
   controller, ``F = F0 + Kv (v_ref - v) + Kx (x_ref(t) - x)``; the position error is the integral
   of the velocity error, so no extra state is needed.
@@ -34,6 +38,7 @@ class DriveLaw:
         self.gain_position = d.gain_position
         self.steady_force = 0.0                      #: [N] set after the preload solve
         self.pulse_windows: list[tuple[float, float]] = []  #: [s] (start, end) per disc
+        self.pulse_by_position = d.pulse_trigger == "position"
         self.active = True
 
     def force(self, t: float, displacement: float, velocity: float) -> float:
@@ -45,10 +50,14 @@ class DriveLaw:
                     + self.gain_position * (self.velocity * t - displacement))
         if self.mode == "constant_force":
             return self.steady_force + self.extra_force
-        return self.steady_force + self.pulse(t)
+        return self.steady_force + self.pulse(displacement / self.velocity if self.pulse_by_position else t)
 
     def pulse(self, t: float) -> float:
-        """Triangular pulses of the paper drive [N]."""
+        """Triangular pulses of the paper drive [N] at clock ``t`` [s] (the windows' time base).
+
+        With ``pulse_trigger: position`` the clock is the body's travel over the set velocity: the
+        time a PIG sliding on at that velocity would have needed, which is what the windows predict.
+        """
         for start, end in self.pulse_windows:
             if start < t < end:
                 half = 0.5 * (end - start)

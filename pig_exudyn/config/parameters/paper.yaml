@@ -66,6 +66,7 @@ parameters:
     force: {value: 0 N, source: "assumption: extra force over the steady friction in constant_force mode"}
     pulse_amplitude: {value: 120 N, source: "assumption: Fig. 5a gives no scale; sized so the PIG leaves the weld near its motion velocity at 1.5 m/s (measured 1.33-1.55 m/s)"}
     pulse_velocity_exponent: {value: 0, source: "assumption: Fig. 5a shows the drive force at one speed only; 0 = the same pulse at every speed (1 would scale it like the momentum, 2 like a dynamic pressure)"}
+    pulse_trigger: {value: time, source: "Sec. 4.2 / Fig. 5a: the drive force is given over time; the pulses lie over the contact windows the preload predicts at the set velocity (position: where the body has actually travelled that far)"}
     pulse_reference_velocity: {value: 1.5 m/s, source: "assumption: the speed at which the pulse is pulse_amplitude; Fig. 5a's speed, the paper's lowest (Sec. 4.2)"}
     gain_velocity: {value: 300 N*s/m, source: "assumption: velocity-mode proportional gain (constant-flow drive, ~0.1 s time constant on 3.14 kg)"}
     gain_position: {value: 3000 N/m, source: "assumption: velocity-mode integral gain (on position error), critically damped with gain_velocity"}

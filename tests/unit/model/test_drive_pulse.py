@@ -29,3 +29,13 @@ def test_the_pulse_scales_with_speed_over_the_reference_velocity(paper_config, v
     assert paper_config.drive.pulse_reference_velocity == 1.5  # the paper set's: Fig. 5a's speed
     drive = law(paper_config, velocity, exponent)
     assert drive.force(0.15, 0.0, velocity) - 70.0 == pytest.approx(120.0 * factor)
+
+
+def test_a_position_trigger_follows_the_body_not_the_clock(paper_config):
+    drive = DriveLaw(paper_config.replace(**{"drive.pulse_trigger": "position", "drive.mode": "paper",
+                                             "drive.pulse_amplitude": 120.0, "drive.velocity": 1.5}))
+    drive.steady_force = 70.0
+    drive.pulse_windows = [(0.1, 0.2)]  # predicted at 1.5 m/s: the body between 0.15 m and 0.30 m
+    assert drive.force(0.15, 0.225, 1.5) == pytest.approx(190.0)  # on time and in place
+    assert drive.force(0.15, 0.10, 1.0) == 70.0                  # a slowed PIG: not there yet, no pulse
+    assert drive.force(0.30, 0.225, 1.0) == pytest.approx(190.0)  # the pulse waits for the body
