@@ -1,7 +1,10 @@
 """Comparison of solver and parameter settings (a study's ``compare:`` list).
 
-:func:`compare_cases` sets each case against a reference case (the finest step): relative peak
-differences, RMS differences of the time histories, shifts of the spectral peak. Cases that differ
+:func:`compare_cases` sets each case against a reference case: relative peak differences, RMS
+differences of the time histories, shifts of the spectral peak. The reference is the finest step of
+the case's *group*: the cases that agree on every setting the study varies besides the compared
+ones (and what those determine), so a trigger or a disc model is compared at the same speed, not
+across speeds. Cases that differ
 only in ``solver.step`` (three or more steps) form a ladder; each peak of a ladder gets a
 grid-convergence verdict (:mod:`pig_exudyn.analysis.convergence`: observed order, Richardson
 extrapolate, Roache's GCI, asymptotic-range check). The recommendation is the coarsest step of a
@@ -54,6 +57,7 @@ class CompareRow:
     peak_rel_diff: dict[str, float]      #: summary peak -> (case - ref) / |ref| [-]
     rms_rel_diff: dict[str, float]       #: quantity -> RMS(case - ref) / RMS(ref) on the reference grid [-]
     frequency_shift_hz: dict[str, float]  #: quantity -> amplitude-spectrum peak frequency minus the reference's [Hz]
+    reference: str = ""                  #: the case this one is set against
 
     @property
     def max_peak_rel_diff(self) -> float:
@@ -98,13 +102,14 @@ class Comparison:
     """The ``compare:`` section of a study."""
 
     keys: tuple[str, ...]
-    reference: str | None
+    reference: str | None        #: the one reference case, or None when each group has its own (rows say which)
     tolerance: float
     rows: list[CompareRow]
     orders: list[ConvergenceOrder]
     recommended: str | None      #: the case at the recommended step of the cheapest converged ladder
     resolution_hz: float = math.nan  #: [Hz] amplitude-spectrum resolution of the reference (for the shifts)
     ladders: tuple[LadderConvergence, ...] = ()  #: grid-convergence verdicts of the step ladders
+    group_keys: tuple[str, ...] = ()  #: the varied settings that make the groups (each with its own reference)
 
 
 def _step_of(entry: CaseSummary) -> float:
@@ -228,7 +233,8 @@ def compare_cases(entries: Sequence[CaseSummary], keys: Sequence[str],
     series : mapping, optional
         Case name -> time series; without it RMS differences, spectral shifts and RMS orders are skipped.
     reference : str, optional
-        Name of the reference case; default the ok case with the finest ``solver.step`` (first listed on ties).
+        Name of one reference case for every case; default per group (see the module), the ok case
+        with the finest ``solver.step`` (first listed on ties).
     tolerance : float
         [-] largest relative peak difference of a recommended setting.
     configs : mapping, optional
@@ -240,22 +246,71 @@ def compare_cases(entries: Sequence[CaseSummary], keys: Sequence[str],
         Rows per case, observed convergence orders of step ladders, the recommended case.
     """
     ok = [e for e in entries if e.ok]
-    if reference is None and ok:
-        reference = min(ok, key=_step_of).name
-    ref = next((e for e in ok if e.name == reference), None)
-    if ref is None:
+    configs = configs or {}
+    group_keys = () if reference is not None else tuple(_group_keys(ok, keys, configs))
+    reference_of = {e.name: reference if reference is not None else min(members, key=_step_of).name
+                    for members in _groups(ok, group_keys, configs) for e in members}
+    by_name = {e.name: e for e in ok}
+    if not ok or any(r not in by_name for r in reference_of.values()):
         return Comparison(tuple(keys), reference, tolerance, [], [], None)
     series = series or {}
-    ref_freq = {q: _peak_frequency(series[ref.name], QUANTITY_BY_KEY[q].column)
-                for q in COMPARE_QUANTITIES} if ref.name in series else {}
-    rows = [_compare_row(e, ref, keys, series, ref_freq, configs or {}) for e in entries]
+    ref_freq = {r: {q: _peak_frequency(series[r], QUANTITY_BY_KEY[q].column) for q in COMPARE_QUANTITIES}
+                for r in set(reference_of.values()) if r in series}
+    first = reference_of[ok[0].name]
+    rows = []
+    for entry in entries:  # a failed case (no peaks) is listed against the first group's reference
+        ref = reference_of.get(entry.name, first)
+        rows.append(_compare_row(entry, by_name[ref], keys, series, ref_freq.get(ref, {}), configs))
     ladders = _ladders(ok, configs)
     orders = [o for label, ladder in ladders.items() for o in _ladder_orders(label, ladder, series)]
     verdicts = tuple(ladder_convergence(label, ladder, tolerance, _family(ladder[0], configs))
                      for label, ladder in ladders.items())
     recommended = _recommended_case(verdicts, {r.name: r for r in rows})
-    resolution = 1.0 / (series[ref.name].time[-1] - series[ref.name].time[0]) if ref.name in series else math.nan
-    return Comparison(tuple(keys), reference, tolerance, rows, orders, recommended, resolution, verdicts)
+    resolution = 1.0 / (series[first].time[-1] - series[first].time[0]) if first in series else math.nan
+    distinct = set(reference_of.values())
+    return Comparison(tuple(keys), first if len(distinct) == 1 else None, tolerance, rows, orders, recommended,
+                      resolution, verdicts, group_keys)
+
+
+#: settings that never make cases physically different (how long and how densely they are recorded)
+_RECORD_KEYS = ("solver.end_time", "solver.output_step")
+
+
+def _group_keys(ok: Sequence[CaseSummary], keys: Sequence[str], configs: Mapping[str, Mapping]) -> list[str]:
+    """The varied settings not compared and not determined by the compared ones: what makes a group.
+
+    A setting that moves with the compared keys (a ring's points per element chosen with its element
+    count) belongs to the comparison; one that varies at fixed compared values (the speed of a
+    trigger comparison) sets the groups.
+    """
+    settings = {e.name: _settings(e, configs) for e in ok}
+    compared = {e.name: json.dumps([case_setting(e, k, configs.get(e.name)) for k in keys], default=str)
+                for e in ok}
+    names = sorted(set().union(*settings.values())) if settings else []
+    found = []
+    for key in names:
+        if key in keys or key in _RECORD_KEYS:
+            continue
+        values = {n: json.dumps(s.get(key), sort_keys=True, default=str) for n, s in settings.items()}
+        if len(set(values.values())) < 2:
+            continue
+        per_combination: dict[str, set[str]] = {}
+        for name, combo in compared.items():
+            per_combination.setdefault(combo, set()).add(values[name])
+        if any(len(v) > 1 for v in per_combination.values()):
+            found.append(key)
+    return found
+
+
+def _groups(ok: Sequence[CaseSummary], group_keys: Sequence[str],
+            configs: Mapping[str, Mapping]) -> list[list[CaseSummary]]:
+    """The cases by their values of ``group_keys``, in the order first listed."""
+    groups: dict[str, list[CaseSummary]] = {}
+    for entry in ok:
+        settings = _settings(entry, configs)
+        label = json.dumps([settings.get(k) for k in group_keys], sort_keys=True, default=str)
+        groups.setdefault(label, []).append(entry)
+    return list(groups.values())
 
 
 def ladder_convergence(label: str, ladder: Sequence[CaseSummary], tolerance: float,
@@ -316,4 +371,5 @@ def _compare_row(entry: CaseSummary, ref: CaseSummary, keys, series, ref_freq, c
                 shift[q] = _peak_frequency(series[name], column) - ref_freq[q]
     stats = entry.statistics
     return CompareRow(name, settings, entry.status, stats.wall_time_s if stats else None,
-                      stats.newton_iterations if stats else None, stats.steps if stats else None, peaks, rms, shift)
+                      stats.newton_iterations if stats else None, stats.steps if stats else None, peaks, rms, shift,
+                      ref.name)

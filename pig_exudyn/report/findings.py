@@ -154,8 +154,8 @@ def claim_badges(claims: Sequence[ClaimResult]) -> list[ClaimBadge]:
 
 def recommendation(comp: Comparison | None) -> str | None:
     """One sentence: the recommended setting of a ``compare:`` study and why, or why there is none."""
-    if comp is None:
-        return None
+    if comp is None or not (comp.ladders or "solver.step" in comp.keys):
+        return None  # nothing numerical compared: a physical comparison recommends nothing
     verdicts = "; ".join(f"{ladder.group}: {ladder.verdict}" for ladder in getattr(comp, "ladders", ()))
     if comp.recommended:
         return f"Recommended: {comp.recommended}" + (f" ({verdicts})" if verdicts else "") + "."

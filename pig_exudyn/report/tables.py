@@ -307,15 +307,25 @@ def claims_table(claims: Sequence[ClaimResult]) -> Table:
 def comparison_tables(comp: Comparison) -> list[Table]:
     """Peak differences, RMS differences, spectral shifts, convergence orders, recommendation."""
     keys = list(comp.keys)
-    peaks = Table(f"Compare {', '.join(keys)}: peaks vs reference {comp.reference}",
-                  ["case", *keys, "status", *COMPARE_PEAKS, "wall time [s]", "Newton iterations", "steps"],
-                  [[r.name, *r.settings.values(), r.status,
+    grouped = comp.reference is None
+    against = (f"the reference of each {', '.join(comp.group_keys)}" if grouped else f"reference {comp.reference}")
+    group_note = (f" Each case is set against the finest step (first listed) among the cases of its "
+                  f"{', '.join(comp.group_keys)}: the settings the study varies besides the compared ones."
+                  if grouped else "")
+    ref_column = ["reference"] if grouped else []
+    peaks = Table(f"Compare {', '.join(keys)}: peaks vs {against}",
+                  ["case", *keys, *ref_column, "status", *COMPARE_PEAKS, "wall time [s]", "Newton iterations",
+                   "steps"],
+                  [[r.name, *r.settings.values(), *([r.reference] if grouped else []), r.status,
                     *(Percent(r.peak_rel_diff.get(m, math.nan)) for m in COMPARE_PEAKS),
                     r.wall_time_s, r.newton_iterations, r.steps] for r in comp.rows],
-                  "Relative difference of the summary's whole-record peaks, (case - reference) / |reference|.")
-    rms = Table("Compare: time histories vs reference", ["case", *(f"RMS diff {q}" for q in COMPARE_QUANTITIES),
-                                                         *(f"Δf peak {q} [Hz]" for q in COMPARE_QUANTITIES)],
-                [[r.name, *(Percent(r.rms_rel_diff.get(q, math.nan)) for q in COMPARE_QUANTITIES),
+                  "Relative difference of the summary's whole-record peaks, (case - reference) / |reference|."
+                  + group_note)
+    rms = Table(f"Compare: time histories vs {against}",
+                ["case", *ref_column, *(f"RMS diff {q}" for q in COMPARE_QUANTITIES),
+                 *(f"Δf peak {q} [Hz]" for q in COMPARE_QUANTITIES)],
+                [[r.name, *([r.reference] if grouped else []),
+                  *(Percent(r.rms_rel_diff.get(q, math.nan)) for q in COMPARE_QUANTITIES),
                   *(r.frequency_shift_hz.get(q) for q in COMPARE_QUANTITIES)] for r in comp.rows],
                 "RMS of the difference, interpolated onto the reference's time grid, over the RMS of the reference; "
                 f"Δf: shift of the amplitude-spectrum peak frequency (step resolution; the spectra resolve "
@@ -333,7 +343,8 @@ def comparison_tables(comp: Comparison) -> list[Table]:
                       "Roache's GCI, asymptotic check, or the noise floor when the finest steps agree); the "
                       f"recommendation is the coarsest step within {comp.tolerance:.0%} of the reference on every "
                       f"peak, never the reference itself: {comp.recommended or 'none'}.")
-    return [peaks, rms, *([orders] if comp.orders else []), *ladders, recommend]
+    steps_compared = bool(comp.ladders) or "solver.step" in comp.keys
+    return [peaks, rms, *([orders] if comp.orders else []), *ladders, *([recommend] if steps_compared else [])]
 
 
 def convergence_table(ladder: LadderConvergence) -> Table:

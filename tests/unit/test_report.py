@@ -216,8 +216,44 @@ def test_claims_and_failed_case_are_reported(written):
 def test_compare_section_from_study_yaml(written):
     comparison = written["context"]["comparison"]
     assert comparison is not None and comparison.keys == ("solver.step",)
-    assert comparison.reference == "v1.5_mid"                        # equal steps: the first one listed
-    assert "Compare solver.step: peaks vs reference v1.5_mid" in written["markdown"].read_text()
+    # every case has the same step but its own speed and centre of mass: each is its own group and
+    # reference (a step comparison across speeds would measure the speed, not the step)
+    assert comparison.reference is None and comparison.group_keys == ("body.com_offset", "drive.velocity")
+    assert all(r.reference == r.name for r in comparison.rows if r.status == "ok")
+    assert ("Compare solver.step: peaks vs the reference of each body.com_offset, drive.velocity"
+            in written["markdown"].read_text())
+
+
+def _trigger_case(name: str, velocity: float, trigger: str, axial: float, points: int = 4) -> CaseSummary:
+    parameters = {"drive.velocity": velocity, "drive.pulse_trigger": trigger, "disc.ancf.points_per_element": points,
+                  "solver.step": STEP, "solver.end_time": 1.0 if trigger == "time" else 0.5}
+    return CaseSummary(name, parameters=parameters, solver={"step": STEP},
+                       metrics=CaseMetrics({key: axial for key in COMPARE_PEAKS}))
+
+
+def test_a_physical_comparison_is_made_at_equal_values_of_the_other_varied_settings():
+    # points per element moves with the trigger (determined by it); the end time is recording only;
+    # the speed varies at a fixed trigger: it alone makes the groups
+    entries = [_trigger_case("v1.5-time", 1.5, "time", 9.0, 4),
+               _trigger_case("v1.5-position", 1.5, "position", 4.5, 8),
+               _trigger_case("v3.5-time", 3.5, "time", 20.0, 4),
+               _trigger_case("v3.5-position", 3.5, "position", 10.0, 8)]
+    comp = compare_cases(entries, ["drive.pulse_trigger"])
+    assert comp.group_keys == ("drive.velocity",) and comp.reference is None
+    rows = {r.name: r for r in comp.rows}
+    assert rows["v3.5-position"].reference == "v3.5-time"
+    assert rows["v3.5-position"].peak_rel_diff["peak_axial_acc_com_g"] == pytest.approx(-0.5)  # not +11 % vs 1.5 m/s
+    assert rows["v1.5-position"].peak_rel_diff["peak_axial_acc_com_g"] == pytest.approx(-0.5)
+    assert comp.recommended is None and comp.ladders == ()
+    built = tables.comparison_tables(comp)
+    assert [t.title for t in built] == ["Compare drive.pulse_trigger: peaks vs the reference of each drive.velocity",
+                                        "Compare: time histories vs the reference of each drive.velocity"]
+    assert built[0].columns[:3] == ["case", "drive.pulse_trigger", "reference"]
+    from pig_exudyn.report.findings import recommendation
+    assert recommendation(comp) is None  # no step compared: nothing numerical to recommend
+    named = compare_cases(entries, ["drive.pulse_trigger"], reference="v1.5-time")
+    assert named.reference == "v1.5-time" and named.group_keys == ()
+    assert {r.name: r.reference for r in named.rows}["v3.5-position"] == "v1.5-time"  # the user's choice holds
 
 
 # ---------------------------------------------------------------- paper values, options, CLI
