@@ -13,6 +13,7 @@ calibrations:
   - ../results/paper_fit_calibration
   - ../results/paper_fit_250hz_calibration
   - ../results/paper_fit_velocity_drive_calibration
+  - ../results/paper_fit_position_trigger_calibration
 sets:
   paper:
     studies: [../results/paper_velocity, ../results/paper_com_position]
