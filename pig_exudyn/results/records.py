@@ -43,3 +43,4 @@ class CaseResult:
     steady: SteadyState
     statistics: SolverStatistics
     series: TimeSeries
+    warnings: tuple[str, ...] = ()  #: what the solve found doubtful (e.g. bead contact in coarse steps)

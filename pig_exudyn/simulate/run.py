@@ -50,14 +50,15 @@ def run_case(cfg: PigConfig, name: str = "case", progress: ProgressCallback | No
     except exu.ExudynError as exc:
         raise SimulationError(f"dynamic solve ({cfg.solver.type}) failed: {exc}") from None
     series = collect_time_series(system)
-    if cfg.solver.schedule == "weld_windows":
-        _warn_of_coarse_contact(name, series, solved, cfg.solver.step)
+    coarse = coarse_contact(series, solved, cfg.solver.step) if cfg.solver.schedule == "weld_windows" else None
+    if coarse:
+        log.warning("case %s: %s", name, coarse)
     unrecorded = () if cfg.output.energy else ENERGY_COLUMNS  # NaN by contract
     bad = [column for column, values in series.columns.items()
            if column not in unrecorded and not np.all(np.isfinite(values))]
     if bad:
         raise SimulationError(f"non-finite values in {', '.join(bad)}")
-    return CaseResult(name, cfg, steady, stats, series)
+    return CaseResult(name, cfg, steady, stats, series, (coarse,) if coarse else ())
 
 
 def _solve_scheduled(system, steady: SteadyState, settings: exu.SimulationSettings,
@@ -79,20 +80,28 @@ def _schedule(system, steady: SteadyState, driver: SteppedSolve) -> Iterator[Ste
         yield from fixed_segments(sol.end_time, sol.step)
         return
     velocity = system.config.drive.velocity
-    pending = list(steady.pulse_windows_s)
+    pending = list(steady.pulse_windows_s)  # in the preload's time base: a body sliding on at `velocity`
     plan = weld_window_segments(0.0, sol.end_time, pending, sol.step, sol.coarse_step, sol.window_margin,
                                 lead_step=sol.outer_step, tail_step=sol.outer_step)
+    look_again = False
     while plan:
         segment = plan.pop(0)
         yield segment
-        if segment.step_s == sol.step and plan:
-            travelled, velocity_now = _axial_motion(system)
-            ahead = reprojected_windows(pending, velocity, driver.time, travelled, velocity_now)
-            # windows whose fine stretch this segment has covered are done; the others are planned anew
-            pending = [w for w, now in zip(pending, ahead) if now[0] - sol.window_margin >= segment.end_s - 1e-12]
-            ahead = [now for now in ahead if now[0] - sol.window_margin >= segment.end_s - 1e-12]
-            plan = weld_window_segments(driver.time, sol.end_time, ahead, sol.step, sol.coarse_step,
-                                        sol.window_margin, tail_step=sol.outer_step)
+        if segment.end_s >= sol.end_time - 1e-12 or not (look_again or (plan and segment.step_s == sol.step)):
+            continue
+        travelled, velocity_now = _axial_motion(system)
+        # a window is done once the body has travelled past its end (the tip has left the bead), not when
+        # its predicted time is over: a PIG slowed on a tall bead at low speed stays on it far longer
+        pending = [w for w in pending if velocity * w[1] > travelled]
+        ahead = reprojected_windows(pending, velocity, driver.time, travelled, velocity_now)
+        look_again = bool(pending) and not ahead  # halted or backing: no prediction, so look again soon
+        if look_again:
+            on_bead = any(velocity * w[0] <= travelled for w in pending)
+            plan = [StepSegment(driver.time, min(driver.time + sol.window_margin, sol.end_time),
+                                sol.step if on_bead else sol.coarse_step)]
+            continue
+        plan = weld_window_segments(driver.time, sol.end_time, ahead, sol.step, sol.coarse_step,
+                                    sol.window_margin, tail_step=sol.outer_step)
 
 
 def _axial_motion(system) -> tuple[float, float]:
@@ -104,18 +113,19 @@ def _axial_motion(system) -> tuple[float, float]:
     return float(displacement[0] - initial[0]), float(velocity[0])
 
 
-def _warn_of_coarse_contact(name: str, series: TimeSeries, solved: list[StepSegment], fine_step: float) -> None:
-    """Log a warning if the bead was touched where the schedule took coarse steps (its peaks would be off)."""
+def coarse_contact(series: TimeSeries, solved: list[StepSegment], fine_step: float) -> str | None:
+    """A warning if the bead was touched where the schedule took coarse steps (its peaks would be off)."""
     touching = (series["weld_force_front_disc_n"] > 0.0) | (series["weld_force_rear_disc_n"] > 0.0)
     fine = np.zeros_like(touching)
     for segment in solved:
         if segment.step_s == fine_step:
             fine |= (series.time >= segment.start_s) & (series.time <= segment.end_s)
     outside = touching & ~fine
-    if outside.any():
-        t = series.time[outside]
-        log.warning("case %s: bead contact at %.4g-%.4g s fell outside the fine-step windows; widen "
-                    "solver.window_margin", name, t.min(), t.max())
+    if not outside.any():
+        return None
+    t = series.time[outside]
+    return (f"bead contact at {t.min():.4g}-{t.max():.4g} s fell outside the fine-step windows; its peaks are "
+            "not step-resolved (solver.schedule: fixed, or a wider solver.window_margin)")
 
 
 def _attach_progress(mbs: exu.MainSystem, end_time: float, progress: ProgressCallback, every: float = 0.02) -> None:

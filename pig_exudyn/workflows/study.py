@@ -115,7 +115,8 @@ def run_case_to_folder(name: str, config: PigConfig, sources: dict[str, str], ov
     result.series.to_csv(out / TIMESERIES_FILE)
     if progress is not None:
         progress(1.0)
-    return replace(entry, statistics=result.statistics, metrics=case_metrics(result))
+    extra = {**entry.extra, "warnings": list(result.warnings)} if result.warnings else entry.extra
+    return replace(entry, statistics=result.statistics, metrics=case_metrics(result), extra=extra)
 
 
 def missed_events(entry: CaseSummary, end_time: float) -> list[str]:
@@ -298,7 +299,7 @@ def _commit(study: Study, folder: StudyFolder, case: StudyCase, staging: Path, f
     if entry.ok:
         warnings = missed_events(entry, case.config.solver.end_time)
         if warnings:
-            entry = replace(entry, extra={**entry.extra, "warnings": warnings})
+            entry = replace(entry, extra={**entry.extra, "warnings": [*entry.extra.get("warnings", ()), *warnings]})
     # flags of an unphysical result; config warnings, and settings outside the convergence study's coverage
     entry = assess_result(entry, case.config, (*case.warnings, *outside_coverage(case.config.flat())))
     staging.mkdir(parents=True, exist_ok=True)
