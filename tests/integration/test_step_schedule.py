@@ -62,12 +62,35 @@ def test_scheduled_series_is_on_the_fine_uniform_grid(fixed_and_scheduled):
 
 def test_bead_contact_lies_in_fine_steps(caplog):
     with caplog.at_level(logging.WARNING, logger="pig_exudyn"):
-        run_case(config(3.5, **{"solver.schedule": "weld_windows"}))
-    assert not [r for r in caplog.records if "fine-step windows" in r.getMessage()]
+        resolved = run_case(config(3.5, **{"solver.schedule": "weld_windows"}))
+    assert not [r for r in caplog.records if "fine-step windows" in r.getMessage()] and resolved.warnings == ()
     with caplog.at_level(logging.WARNING, logger="pig_exudyn"):  # a margin too small is reported
-        run_case(config(3.5, **{"solver.schedule": "weld_windows", "solver.window_margin": "0 s",
-                                "solver.coarse_step": "1e-3 s"}))
+        coarse = run_case(config(3.5, **{"solver.schedule": "weld_windows", "solver.window_margin": "0 s",
+                                         "solver.coarse_step": "1e-3 s"}))
     assert [r for r in caplog.records if "fine-step windows" in r.getMessage()]
+    # and travels with the result (a case process's log is not the user's terminal)
+    assert len(coarse.warnings) == 1 and "fell outside the fine-step windows" in coarse.warnings[0]
+
+
+@pytest.mark.slow
+def test_a_pig_slowed_on_a_tall_bead_stays_in_fine_steps_until_it_has_left_it():
+    """0.5 m/s, 4 mm bead, constant-flow drive: the front disc climbs the bead for ~0.1 s, four times the
+    28 ms window predicted at 0.5 m/s; a window that ended on its predicted clock left the climb to coarse
+    steps (measured on the full case: axial peak 49.2 g against 7.46 g at the fixed fine step). At the
+    set's converged fine step, 1.25e-5 s (at 5e-5 s the peaks still move with the step, so two schedules
+    of it differ by their error)."""
+    slow = {"drive.velocity": "0.5 m/s", "weld.height": "4 mm", "drive.mode": "velocity", "solver.end_time": "0.45 s"}
+    fixed = run_case(resolve_config(load_parameter_set("paper"), {**slow, "weld.position": "0.2 m",
+                                                                 "contact.evaluation": "vectorised",
+                                                                 "output.energy": False, "solver.schedule": "fixed",
+                                                                 "solver.step": "1.25e-5 s"}))
+    scheduled = run_case(fixed.config.replace(**{"solver.schedule": "weld_windows"}))
+    m0, m1 = case_metrics(fixed), case_metrics(scheduled)
+    predicted_start, predicted_end = scheduled.steady.pulse_windows_s[0]
+    assert m0.front_disc_weld_time_s > predicted_end + 0.03  # the climb outlasts its predicted window
+    assert scheduled.warnings == ()
+    for key in PEAK_KEYS:
+        assert m1.peaks[key] == pytest.approx(m0.peaks[key], rel=0.01), key
 
 
 def stepped(cfg, segments):
