@@ -2,10 +2,10 @@
 # within `tolerance` of its reference (Richardson extrapolate, or the finest step where the finest
 # two agree within the noise floor). Read from results/step_convergence (studies/step_convergence.yaml);
 # tests/unit/analysis/test_coverage.py holds this file to that committed result.
-# The box is spanned by the paper-drive ladders (1.5-3.5 m/s, 2 mm bead). The two constant-flow ladders
-# over a 4 mm bead at the weld speed sweep's corners do not widen it: at 0.5 m/s every peak is within
-# 0.6 % of its reference at 1.25e-5 s, at 4 m/s the pitch peak is 2.3 % off there (axial within 0.4 %,
-# but not monotone in the step) - one converged corner does not make a box.
+# The weld speed sweep's corners (studies/weld_sweep_step_convergence.yaml: 0.5 and 4 m/s over a 4 mm
+# bead) do not widen it: at 0.5 m/s every peak is within 0.6 % of its reference at 1.25e-5 s, at 4 m/s
+# the pitch peak is 2.3 % off there (axial within 0.4 %, but not monotone in the step) - one converged
+# corner does not make a box.
 source: results/step_convergence
 laws: [impact]            # the kelvin law's ladders did not converge (its damping jumps at touch-down)
 exponent: 1

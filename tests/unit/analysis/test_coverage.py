@@ -11,7 +11,7 @@ from pig_exudyn.analysis.coverage import load_coverage, outside_coverage
 from pig_exudyn.results.summary import read_study_summary
 
 RESULT = Path(__file__).resolve().parents[3] / "results" / "step_convergence"
-COMPARE = ["contact.law", "drive.velocity", "weld.height", "drive.mode", "solver.type", "solver.schedule", "solver.step"]
+COMPARE = ["contact.law", "drive.velocity", "solver.type", "solver.schedule", "solver.step"]
 
 
 def test_paper_defaults_are_inside_the_coverage(paper_config):
@@ -36,11 +36,7 @@ def test_coverage_file_agrees_with_the_committed_convergence_study():
     configs = {c.name: json.loads((RESULT / c.name / "config.json").read_text()) for c in summary.cases}
     comparison = compare_cases(summary.cases, COMPARE, tolerance=coverage.tolerance, configs=configs)
     by_law: dict[str, list] = {}
-    # the box is spanned by the ladders of the paper's drive; the constant-flow ladders at the weld speed
-    # sweep's corners (0.5 and 4 m/s, 4 mm) are evidence beyond it, and one converged corner is no box
-    paper_drive = [lad for lad in comparison.ladders if configs[lad.cases[0]]["drive.mode"]["value"] == "paper"]
-    assert len(paper_drive) < len(comparison.ladders)
-    for ladder in paper_drive:
+    for ladder in comparison.ladders:
         law = configs[ladder.cases[0]]["contact.law"]["value"]
         by_law.setdefault(law, []).append(ladder)
     converged = sorted(law for law, ladders in by_law.items() if all(lad.recommended_step for lad in ladders))
