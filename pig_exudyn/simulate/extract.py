@@ -92,6 +92,12 @@ def contact_series(system: PigSystem) -> ContactSeries:
     return ContactSeries(normal["front"], normal["rear"], weld["front"], weld["rear"], energy, power)
 
 
+def weld_contact_now(system: PigSystem) -> dict[str, bool]:
+    """Whether each disc ("front", "rear") touches the bead at the last stored sample."""
+    contact = contact_series(system)
+    return {"front": bool(contact.weld_force_front[-1] > 0.0), "rear": bool(contact.weld_force_rear[-1] > 0.0)}
+
+
 def energy_series(system: PigSystem, time: np.ndarray, drive_force: np.ndarray, axial_velocity: np.ndarray,
                   contact: ContactSeries) -> EnergySeries:
     """Form the four energy terms of the balance on the sensor samples (a ring disc's from its own terms)."""

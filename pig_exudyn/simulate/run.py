@@ -17,8 +17,9 @@ import numpy as np
 from pig_exudyn.config.specs import PigConfig
 from pig_exudyn.errors import SimulationError
 from pig_exudyn.results.records import CaseResult, SolverStatistics, SteadyState
+from pig_exudyn.results.summary import DISCS
 from pig_exudyn.results.timeseries import TimeSeries
-from pig_exudyn.simulate.extract import ENERGY_COLUMNS, collect_time_series
+from pig_exudyn.simulate.extract import ENERGY_COLUMNS, collect_time_series, weld_contact_now
 from pig_exudyn.simulate.preload import preloaded_system
 from pig_exudyn.simulate.schedule import StepSegment, fixed_segments, reprojected_windows, weld_window_segments
 from pig_exudyn.simulate.solver import SteppedSolve, dynamic_settings
@@ -80,9 +81,11 @@ def _schedule(system, steady: SteadyState, driver: SteppedSolve) -> Iterator[Ste
         yield from fixed_segments(sol.end_time, sol.step)
         return
     velocity = system.config.drive.velocity
-    pending = list(steady.pulse_windows_s)  # in the preload's time base: a body sliding on at `velocity`
-    plan = weld_window_segments(0.0, sol.end_time, pending, sol.step, sol.coarse_step, sol.window_margin,
-                                lead_step=sol.outer_step, tail_step=sol.outer_step)
+    # (disc, window) in the preload's time base: a body sliding on at `velocity`
+    pending = list(zip(DISCS, steady.pulse_windows_s))
+    plan = weld_window_segments(0.0, sol.end_time, steady.pulse_windows_s, sol.step, sol.coarse_step,
+                                sol.window_margin, lead_step=sol.outer_step, tail_step=sol.outer_step)
+    tracks_position = system.config.drive.mode == "velocity"
     look_again = False
     while plan:
         segment = plan.pop(0)
@@ -90,13 +93,21 @@ def _schedule(system, steady: SteadyState, driver: SteppedSolve) -> Iterator[Ste
         if segment.end_s >= sol.end_time - 1e-12 or not (look_again or (plan and segment.step_s == sol.step)):
             continue
         travelled, velocity_now = _axial_motion(system)
-        # a window is done once the body has travelled past its end (the tip has left the bead), not when
-        # its predicted time is over: a PIG slowed on a tall bead at low speed stays on it far longer
-        pending = [w for w in pending if velocity * w[1] > travelled]
-        ahead = reprojected_windows(pending, velocity, driver.time, travelled, velocity_now)
+        touching = weld_contact_now(system)
+        # a window is done once the body has travelled past its end and the disc is off the bead, not when its
+        # predicted time is over: a PIG slowed on a bead at low speed stays on it longer, its rods trailing
+        pending = [(disc, w) for disc, w in pending if velocity * w[1] > travelled or touching[disc]]
+        windows = [w for _, w in pending]
+        ahead = reprojected_windows(windows, velocity, driver.time, travelled, velocity_now)
+        ahead = [(a0, max(a1, driver.time + sol.coarse_step) if touching[disc] else a1)
+                 for (disc, _), (a0, a1) in zip(pending, ahead)]
+        if ahead and tracks_position:
+            # a drive holding x_ref = v t pulls the body back onto the preload's clock (measured, 2 mm bead
+            # at 1.5 m/s: the rear disc touched at its first prediction, 2.4 ms before the re-prediction)
+            ahead = [(min(a[0], w[0]), max(a[1], w[1])) for a, w in zip(ahead, windows)]
         look_again = bool(pending) and not ahead  # halted or backing: no prediction, so look again soon
         if look_again:
-            on_bead = any(velocity * w[0] <= travelled for w in pending)
+            on_bead = any(touching.values()) or any(velocity * w[0] <= travelled for w in windows)
             plan = [StepSegment(driver.time, min(driver.time + sol.window_margin, sol.end_time),
                                 sol.step if on_bead else sol.coarse_step)]
             continue
