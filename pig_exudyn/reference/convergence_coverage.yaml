@@ -3,7 +3,7 @@
 # two agree within the noise floor). Read from results/step_convergence (studies/step_convergence.yaml);
 # tests/unit/analysis/test_coverage.py holds this file to that committed result.
 # The weld speed sweep's corners (studies/weld_sweep_step_convergence.yaml: 0.5 and 4 m/s over a 4 mm
-# bead) do not widen it: at 0.5 m/s every peak is within 0.6 % of its reference at 1.25e-5 s, at 4 m/s
+# bead) do not widen it: at 0.5 m/s every peak is within 0.64 % of its reference at 1.25e-5 s, at 4 m/s
 # the pitch peak is 2.3 % off there (axial within 0.4 %, but not monotone in the step) - one converged
 # corner does not make a box.
 source: results/step_convergence

@@ -53,7 +53,7 @@ calibration:
     target)
   status: '3: `xtol` termination condition is satisfied.'
   evaluations: 31
-  wall_time_s: 251.33
+  wall_time_s: 215.63
   weighted_rms_relative_residual: 0.23128052297734036
   tolerance: 0.25
   parameters:
