@@ -15,7 +15,10 @@
 The preload predicts the windows for a PIG sliding on at its initial velocity; a weld passage slows
 it, so the later windows come late (measured at 1.5 m/s: the rear disc 4.5 ms after its prediction).
 :func:`reprojected_windows` predicts them again from the state reached (distance travelled,
-velocity), which the runner does after each fine stretch.
+velocity), which the runner does after each fine stretch. The runner keeps a window open while the
+body has not travelled past it or its disc still touches the bead (a PIG slowed on a tall bead at low
+speed climbs it for several predicted windows), and with the constant-flow drive, which pulls the body
+back onto the preload's clock, it covers the first prediction as well.
 
 Pure functions of numbers (no Exudyn): :func:`weld_window_segments` turns windows into segments.
 """
