@@ -111,6 +111,11 @@ class Comparison:
     ladders: tuple[LadderConvergence, ...] = ()  #: grid-convergence verdicts of the step ladders
     group_keys: tuple[str, ...] = ()  #: the varied settings that make the groups (each with its own reference)
 
+    @property
+    def steps_compared(self) -> bool:
+        """Whether the study compares solver steps (a step ladder, or ``solver.step`` among the keys)."""
+        return bool(self.ladders) or "solver.step" in self.keys
+
 
 def _step_of(entry: CaseSummary) -> float:
     value = case_setting(entry, "solver.step")

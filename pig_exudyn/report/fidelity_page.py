@@ -199,19 +199,17 @@ def _from_json(value: Any) -> float:
 
 def rows_record(case_rows: Mapping[str, Sequence[PaperComparison]]) -> dict[str, Any]:
     """``screening_values.json``: every screening case's paper rows, enough to rebuild the page without series."""
-    number = _json_number
     return {"cases": {name: [{"id": r.value.id, "what": r.what, "unit": r.unit, "paper": r.paper,
-                              "step": number(r.step), "paper_rate": number(r.paper_rate),
-                              "filtered": number(r.filtered)} for r in rows]
+                              "step": _json_number(r.step), "paper_rate": _json_number(r.paper_rate),
+                              "filtered": _json_number(r.filtered)} for r in rows]
                       for name, rows in case_rows.items()}}
 
 
 def rows_from_record(record: Mapping[str, Any]) -> dict[str, list[PaperComparison]]:
     """The rows of :func:`rows_record` again (paper values looked up by id; unknown ids dropped)."""
     by_id = {v.id: v for v in load_paper_values()}
-    number = _from_json
-    return {name: [PaperComparison(by_id[r["id"]], r["what"], r["unit"], float(r["paper"]), number(r["step"]),
-                                   number(r["paper_rate"]), number(r.get("filtered")))
+    return {name: [PaperComparison(by_id[r["id"]], r["what"], r["unit"], float(r["paper"]), _from_json(r["step"]),
+                                   _from_json(r["paper_rate"]), _from_json(r.get("filtered")))
                    for r in rows if r.get("id") in by_id]
             for name, rows in dict(record.get("cases", {})).items()}
 
@@ -562,12 +560,12 @@ def _growth_figure(screening: Screening, tolerance: float):
 
 def _record(spec: FidelitySpec, sets: Sequence[SetReading], screening: Screening | None,
             calibrations: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
-    number = _json_number
     record: dict[str, Any] = {"name": spec.name, "tolerance": spec.tolerance, "sets": {}}
     for s in sets:
         record["sets"][s.name] = {
             "values": [{"key": r.key, "id": r.value.id, "what": r.what, "unit": r.unit, "paper": r.paper,
-                        "step": number(r.step), "paper_rate": number(r.paper_rate)} for r in s.rows.values()],
+                        "step": _json_number(r.step), "paper_rate": _json_number(r.paper_rate)}
+                       for r in s.rows.values()],
             "table2_hz": {str(k): v for k, v in s.table2.items()},
             "claims": [{"id": c.id, "claim": c.claim, "source": c.source, "threshold": c.threshold,
                         "status": c.status, "evidence": c.evidence} for c in s.claims],
@@ -577,8 +575,9 @@ def _record(spec: FidelitySpec, sets: Sequence[SetReading], screening: Screening
     if screening is not None:
         record["screening"] = {
             "points": screening.design.point_count, "cases": screening.cases, "failed_cases": screening.failed_cases,
-            "outputs": [{"key": o.key, "unit": o.unit, "paper": number(o.paper),
-                         "ranking": [{"key": k, "mu_star": number(m), "sigma": number(sg)} for k, m, sg in ranking(o)]}
+            "outputs": [{"key": o.key, "unit": o.unit, "paper": _json_number(o.paper),
+                         "ranking": [{"key": k, "mu_star": _json_number(m), "sigma": _json_number(sg)}
+                                     for k, m, sg in ranking(o)]}
                         for o in screening.outputs],
             "claims": [{"id": r.id, "holds": r.count, "known": int(r.known.sum()),
                         "preference": {k: list(v) for k, v in r.preference.items()}} for r in screening.claims]}

@@ -154,7 +154,7 @@ def claim_badges(claims: Sequence[ClaimResult]) -> list[ClaimBadge]:
 
 def recommendation(comp: Comparison | None) -> str | None:
     """One sentence: the recommended setting of a ``compare:`` study and why, or why there is none."""
-    if comp is None or not (comp.ladders or "solver.step" in comp.keys):
+    if comp is None or not comp.steps_compared:
         return None  # nothing numerical compared: a physical comparison recommends nothing
     verdicts = "; ".join(f"{ladder.group}: {ladder.verdict}" for ladder in getattr(comp, "ladders", ()))
     if comp.recommended:

@@ -343,8 +343,7 @@ def comparison_tables(comp: Comparison) -> list[Table]:
                       "Roache's GCI, asymptotic check, or the noise floor when the finest steps agree); the "
                       f"recommendation is the coarsest step within {comp.tolerance:.0%} of the reference on every "
                       f"peak, never the reference itself: {comp.recommended or 'none'}.")
-    steps_compared = bool(comp.ladders) or "solver.step" in comp.keys
-    return [peaks, rms, *([orders] if comp.orders else []), *ladders, *([recommend] if steps_compared else [])]
+    return [peaks, rms, *([orders] if comp.orders else []), *ladders, *([recommend] if comp.steps_compared else [])]
 
 
 def convergence_table(ladder: LadderConvergence) -> Table:

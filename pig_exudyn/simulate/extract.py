@@ -93,9 +93,21 @@ def contact_series(system: PigSystem) -> ContactSeries:
 
 
 def weld_contact_now(system: PigSystem) -> dict[str, bool]:
-    """Whether each disc ("front", "rear") touches the bead at the last stored sample."""
-    contact = contact_series(system)
-    return {"front": bool(contact.weld_force_front[-1] > 0.0), "rear": bool(contact.weld_force_rear[-1] > 0.0)}
+    """Whether each disc ("front", "rear") touches the bead in the current state.
+
+    Segment tips are read from their sensors' current values (the solver calls this between step
+    segments: no stored history is read); a ring disc's points from its last stored sample.
+    """
+    mbs = system.mbs
+    touching = {"front": False, "rear": False}
+    now = {kind: [np.asarray(mbs.GetSensorValues(s), dtype=float)[None, :] for s in system.tip_sensors[kind]]
+           for kind in ("tip_position", "tip_velocity")} if system.segments else {}
+    for k, seg in enumerate(system.segments):
+        state = evaluate_tips(seg.contact_law, now["tip_position"][k], now["tip_velocity"][k])
+        touching[seg.disc] |= bool(state.weld_normal_force[-1] > 0.0)
+    for ring in system.rings:
+        touching[ring.disc] |= bool(ring_contact_series(mbs, ring).weld_normal_force[-1] > 0.0)
+    return touching
 
 
 def energy_series(system: PigSystem, time: np.ndarray, drive_force: np.ndarray, axial_velocity: np.ndarray,
