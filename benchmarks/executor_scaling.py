@@ -12,6 +12,7 @@ seconds across runs.
 
     python benchmarks/executor_scaling.py [--cases 8] [--end-time 0.05] [--repeat 2]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -29,8 +30,10 @@ SETTINGS = (("local", 1), ("local", 2), ("dask", 2))
 
 def study_file(folder: Path, cases: int, end_time: float) -> Path:
     """A study of ``cases`` short runs of the paper case (velocities 1 to 3.5 m/s)."""
-    lines = "".join(f"  - {{name: v{i:02d}, set: {{drive.velocity: {1 + 2.5 * i / max(1, cases - 1):.4f} m/s}}}}\n"
-                    for i in range(cases))
+    lines = "".join(
+        f"  - {{name: v{i:02d}, set: {{drive.velocity: {1 + 2.5 * i / max(1, cases - 1):.4f} m/s}}}}\n"
+        for i in range(cases)
+    )
     path = folder / "scaling.yaml"
     path.write_text(f"name: scaling\nparameters: paper\nsolver: {{end_time: {end_time} s}}\ncases:\n{lines}")
     return path
@@ -70,17 +73,23 @@ def main() -> None:
                 elapsed = measure(study, Path(tmp) / f"{kind}{jobs}-{round_}", kind, jobs)
                 times[(kind, jobs)] = min(times[(kind, jobs)], elapsed)
     rate1 = args.cases / times[("local", 1)] * 60
-    print(f"{args.cases} cases of the paper case, {args.end_time:g} s simulated each, one process per case, "
-          f"shortest of {args.repeat} round(s)\n")
+    print(
+        f"{args.cases} cases of the paper case, {args.end_time:g} s simulated each, one process per case, "
+        f"shortest of {args.repeat} round(s)\n"
+    )
     net1 = args.cases / (times[("local", 1)] - fixed[("local", 1)]) * 60
-    print("| executor | workers | wall time [s] | cases/min | vs local x1 | scaling efficiency "
-          "| executor start+stop [s] | efficiency without it |")
+    print(
+        "| executor | workers | wall time [s] | cases/min | vs local x1 | scaling efficiency "
+        "| executor start+stop [s] | efficiency without it |"
+    )
     print("|---|---:|---:|---:|---:|---:|---:|---:|")
     for (kind, jobs), elapsed in times.items():
         rate = args.cases / elapsed * 60
         net = args.cases / (elapsed - fixed[(kind, jobs)]) * 60
-        print(f"| {kind} | {jobs} | {elapsed:.1f} | {rate:.1f} | {rate / rate1:.2f} | {rate / (jobs * rate1):.2f} "
-              f"| {fixed[(kind, jobs)]:.1f} | {net / (jobs * net1):.2f} |")
+        print(
+            f"| {kind} | {jobs} | {elapsed:.1f} | {rate:.1f} | {rate / rate1:.2f} | {rate / (jobs * rate1):.2f} "
+            f"| {fixed[(kind, jobs)]:.1f} | {net / (jobs * net1):.2f} |"
+        )
 
 
 if __name__ == "__main__":

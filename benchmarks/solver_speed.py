@@ -5,6 +5,7 @@ not absolute seconds across runs). Target (foundation issue): 1 s of a paper cas
 
     python benchmarks/solver_speed.py [--end-time 1.0]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -35,11 +36,22 @@ def main() -> None:
         total = time.perf_counter() - start
         st = result.statistics
         peak = case_metrics(result)["peak_axial_acc_com_g"]
-        rows.append((solver_type, linear, st.wall_time_s / args.end_time, total, st.steps,
-                     st.newton_iterations / st.steps, peak))
+        rows.append(
+            (
+                solver_type,
+                linear,
+                st.wall_time_s / args.end_time,
+                total,
+                st.steps,
+                st.newton_iterations / st.steps,
+                peak,
+            )
+        )
     print(f"paper case 1.5 m/s, step {base.solver.step:g} s, {args.end_time:g} s simulated")
-    print(f"{'solver':<18} {'linear':<7} {'wall/sim s':>10} {'total s':>8} {'steps':>6} "
-          f"{'Newton/step':>11} {'peak axial g':>12}")
+    print(
+        f"{'solver':<18} {'linear':<7} {'wall/sim s':>10} {'total s':>8} {'steps':>6} "
+        f"{'Newton/step':>11} {'peak axial g':>12}"
+    )
     for r in rows:
         print(f"{r[0]:<18} {r[1]:<7} {r[2]:>10.2f} {r[3]:>8.2f} {r[4]:>6d} {r[5]:>11.2f} {r[6]:>12.3f}")
     sparse, dense = rows[0][2], rows[2][2]

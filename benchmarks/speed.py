@@ -23,6 +23,7 @@ kept; compare the ratios within one run, not seconds across runs.
 
     python benchmarks/speed.py [--repeat 2] [--speeds 1.5 2.5 3.5]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -44,13 +45,31 @@ VARIANTS = [
     ("(i) today: per-tip Python, fixed 5e-5 s", {}),
     ("(ii) vectorised contact", {"contact.evaluation": "vectorised"}),
     ("(iii) + output.energy false", {"contact.evaluation": "vectorised", "output.energy": False}),
-    ("(iv) + weld_windows, coarse step throughout", {"contact.evaluation": "vectorised", "output.energy": False,
-                                                     "solver.schedule": "weld_windows", "solver.outer_step": "2e-4 s"}),
-    ("(v) + outer step 1e-3 s (weld_windows as set)", {"contact.evaluation": "vectorised", "output.energy": False,
-                                                       "solver.schedule": "weld_windows"}),
+    (
+        "(iv) + weld_windows, coarse step throughout",
+        {
+            "contact.evaluation": "vectorised",
+            "output.energy": False,
+            "solver.schedule": "weld_windows",
+            "solver.outer_step": "2e-4 s",
+        },
+    ),
+    (
+        "(v) + outer step 1e-3 s (weld_windows as set)",
+        {"contact.evaluation": "vectorised", "output.energy": False, "solver.schedule": "weld_windows"},
+    ),
 ]
-TIMERS = ("ODE2RHS", "reactionForces", "writeSolution", "newtonIncrement", "AERHS", "massMatrix", "totalJacobian",
-          "factorization", "postNewton")
+TIMERS = (
+    "ODE2RHS",
+    "reactionForces",
+    "writeSolution",
+    "newtonIncrement",
+    "AERHS",
+    "massMatrix",
+    "totalJacobian",
+    "factorization",
+    "postNewton",
+)
 
 
 def case_config(velocity: float, overrides: dict) -> PigConfig:
@@ -65,8 +84,14 @@ def measure(cfg: PigConfig, progress=None) -> dict:
     result = run_case(cfg, progress=progress)
     total, cpu = time.perf_counter() - start, time.process_time() - cpu
     st = result.statistics
-    return {"solve": st.wall_time_s, "total": total, "cpu": cpu, "steps": st.steps, "newton": st.newton_iterations,
-            "peaks": case_metrics(result).peaks}
+    return {
+        "solve": st.wall_time_s,
+        "total": total,
+        "cpu": cpu,
+        "steps": st.steps,
+        "newton": st.newton_iterations,
+        "peaks": case_metrics(result).peaks,
+    }
 
 
 def speed_table(speeds: list[float], repeat: int) -> None:
@@ -79,8 +104,10 @@ def speed_table(speeds: list[float], repeat: int) -> None:
                 kept = best.setdefault(key, m)
                 for timing in ("solve", "total", "cpu"):  # the fastest of each, independently
                     kept[timing] = min(kept[timing], m[timing])
-    print(f"\n1. Seconds per simulated second (fastest of {repeat} runs): wall of the dynamic solve, wall and CPU of "
-          "the whole case (build, preload, solve, time series); ratios to (i)")
+    print(
+        f"\n1. Seconds per simulated second (fastest of {repeat} runs): wall of the dynamic solve, wall and CPU of "
+        "the whole case (build, preload, solve, time series); ratios to (i)"
+    )
     heads = "".join(f" {h:>6} {'ratio':>6}" for h in ("solve", "total", "CPU"))
     print(f"{'v [m/s]':>7}  {'variant':<46}{heads} {'steps':>6} {'Newton/step':>11} {'max peak dev':>12}")
     for v in speeds:
@@ -120,16 +147,20 @@ def lever_share_table(velocity: float) -> None:
             value = wall - sum(timers.values()) if part == "other" else timers[part]
             cells.append(f"{1e3 * value / steps:>18.4f} ms ({100 * value / wall:>5.1f} %)")
         print(f"{part:<16}" + "".join(cells))
-    print("ODE2RHS holds the contact user functions; reactionForces is C_q^T lambda inside every Newton residual; "
-          "writeSolution is the sensors")
+    print(
+        "ODE2RHS holds the contact user functions; reactionForces is C_q^T lambda inside every Newton residual; "
+        "writeSolution is the sensors"
+    )
 
 
 def fresh_process_solve(velocity: float, overrides: dict, fast: bool) -> float:
     """Solve wall time [s] of one case in a fresh interpreter (``sys.exudynFast`` must precede the import)."""
-    code = (f"import sys, json\nsys.exudynFast = {fast}\n"
-            "sys.path.insert(0, 'benchmarks')\nimport speed\n"
-            f"m = speed.measure(speed.case_config({velocity}, {overrides!r}))\n"
-            "print(json.dumps(m['solve']))")
+    code = (
+        f"import sys, json\nsys.exudynFast = {fast}\n"
+        "sys.path.insert(0, 'benchmarks')\nimport speed\n"
+        f"m = speed.measure(speed.case_config({velocity}, {overrides!r}))\n"
+        "print(json.dumps(m['solve']))"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     return float(out.strip().splitlines()[-1])
 
@@ -143,10 +174,14 @@ def single_levers(velocity: float, repeat: int) -> None:
         plain.append(fresh_process_solve(velocity, final, fast=False))
         fast.append(fresh_process_solve(velocity, final, fast=True))
     print(f"\n3. Single levers on (v), {velocity} m/s (fastest of {repeat}; solve s per simulated s)")
-    print(f"per-step progress hook: {min(hook) / END_TIME[velocity]:.2f} with, {min(none) / END_TIME[velocity]:.2f} "
-          f"without (ratio {min(hook) / min(none):.3f})")
-    print(f"sys.exudynFast: {min(fast) / END_TIME[velocity]:.2f} with, {min(plain) / END_TIME[velocity]:.2f} without "
-          f"(ratio {min(fast) / min(plain):.3f})")
+    print(
+        f"per-step progress hook: {min(hook) / END_TIME[velocity]:.2f} with, {min(none) / END_TIME[velocity]:.2f} "
+        f"without (ratio {min(hook) / min(none):.3f})"
+    )
+    print(
+        f"sys.exudynFast: {min(fast) / END_TIME[velocity]:.2f} with, {min(plain) / END_TIME[velocity]:.2f} without "
+        f"(ratio {min(fast) / min(plain):.3f})"
+    )
 
 
 def main() -> None:

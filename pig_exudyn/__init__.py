@@ -14,6 +14,7 @@ The public API (imported lazily, so ``import pig_exudyn`` stays light and works 
 * :func:`compute_modes` - modes at the preloaded equilibrium (``pig_exudyn.simulate.linearise``);
 * :func:`calibrate` - fit unstated parameters to targets (``pig_exudyn.workflows.calibrate``).
 """
+
 from __future__ import annotations
 
 import importlib

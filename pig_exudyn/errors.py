@@ -3,10 +3,11 @@
 The library raises these and never prints; the CLI turns them into one line on stderr and an exit
 code (2 for bad input, 1 for a failed simulation).
 """
+
 from __future__ import annotations
 
-ECHO_LIMIT = 80       #: [characters] longest echo of a user's value in an error message
-KEY_LIMIT = 120       #: [characters] longest key named in an error message (a key may be user text)
+ECHO_LIMIT = 80  #: [characters] longest echo of a user's value in an error message
+KEY_LIMIT = 120  #: [characters] longest key named in an error message (a key may be user text)
 MESSAGE_LIMIT = 2000  #: [characters] longest error message (file, key and text): one readable line
 
 

@@ -13,6 +13,7 @@ the bead its centre follows the arc of radius ``R_w + r_t`` (the corrected Eq. 1
 Every function takes plain numbers, so the configuration, the contact law, the analytic theory and
 the graphics share one definition without importing each other.
 """
+
 from __future__ import annotations
 
 import math
@@ -25,9 +26,9 @@ import numpy as np
 class WeldBead:
     """A girth-weld bead (SI). ``height = 0`` means no weld."""
 
-    height: float      #: h [m]
-    length: float      #: L [m]
-    position: float    #: crest x_w [m]
+    height: float  #: h [m]
+    length: float  #: L [m]
+    position: float  #: crest x_w [m]
 
     @classmethod
     def from_config(cls, cfg) -> "WeldBead":

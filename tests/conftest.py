@@ -1,4 +1,5 @@
 """Fixtures shared by the unit and integration tests."""
+
 from __future__ import annotations
 
 from pathlib import Path

@@ -6,6 +6,7 @@ spectrum, PSD, energy bands. :mod:`pig_exudyn.analysis.claims`, :mod:`pig_exudyn
 :mod:`pig_exudyn.analysis.paper_values` and the report use these records; this module imports none
 of them, so the dependencies point one way.
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -15,11 +16,28 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 
 from pig_exudyn.analysis.metrics import METRIC_BY_KEY, Metric, disc_windows
-from pig_exudyn.analysis.signals import (DEFAULT_FILTER, EnergyBand, LowPassFilter, PeakEvent, PsdResult,
-                                         SamplingError, SpectralPeak, Spectrum, amplitude_spectrum, apply_filter,
-                                         energy_band, energy_share_below, low_pass_filter,
-                                         fundamental_frequency, peak_event, power_spectral_density, require_uniform,
-                                         resample_uniform, sample_at_rate, spectral_peak)
+from pig_exudyn.analysis.signals import (
+    DEFAULT_FILTER,
+    EnergyBand,
+    LowPassFilter,
+    PeakEvent,
+    PsdResult,
+    SamplingError,
+    SpectralPeak,
+    Spectrum,
+    amplitude_spectrum,
+    apply_filter,
+    energy_band,
+    energy_share_below,
+    low_pass_filter,
+    fundamental_frequency,
+    peak_event,
+    power_spectral_density,
+    require_uniform,
+    resample_uniform,
+    sample_at_rate,
+    spectral_peak,
+)
 from pig_exudyn.errors import ConfigError, echo
 from pig_exudyn.results.summary import CaseSummary, finite
 from pig_exudyn.results.timeseries import TimeSeries
@@ -32,10 +50,10 @@ class Quantity:
     """A reported signal: the summary peak (metric) it belongs to, its title and its PSD unit."""
 
     key: str
-    metric: Metric          #: column, unit and SI conversion (:data:`pig_exudyn.analysis.metrics.PEAK_METRICS`)
+    metric: Metric  #: column, unit and SI conversion (:data:`pig_exudyn.analysis.metrics.PEAK_METRICS`)
     title: str
-    psd_unit: str           #: unit of the PSD
-    psd_scale: float        #: SI value * psd_scale = the signal whose PSD is taken
+    psd_unit: str  #: unit of the PSD
+    psd_scale: float  #: SI value * psd_scale = the signal whose PSD is taken
     note: str = ""
 
     @property
@@ -62,8 +80,12 @@ class Quantity:
 def _quantity(key: str, metric_key: str, title: str, psd: str, note: str = "") -> Quantity:
     """A quantity whose PSD is taken of the signal in m/s² ("acc"), deg/s² ("pitch"), deg ("angle") or mm ("disp")."""
     metric = METRIC_BY_KEY[metric_key]
-    unit, scale = {"acc": ("m²/(Hz·s⁴)", 1.0), "pitch": ("deg²/(Hz·s⁴)", metric.scale),
-                   "angle": ("deg²/Hz", metric.scale), "disp": ("mm²/Hz", metric.scale)}[psd]
+    unit, scale = {
+        "acc": ("m²/(Hz·s⁴)", 1.0),
+        "pitch": ("deg²/(Hz·s⁴)", metric.scale),
+        "angle": ("deg²/Hz", metric.scale),
+        "disp": ("mm²/Hz", metric.scale),
+    }[psd]
     return Quantity(key, metric, title, unit, scale, note)
 
 
@@ -73,12 +95,17 @@ QUANTITIES: tuple[Quantity, ...] = (
     _quantity("pitch_com", "peak_pitch_acc_com_deg_s2", "Pitch acceleration, centre of mass", "pitch"),
     _quantity("axial_front", "peak_axial_acc_front_g", "Axial acceleration, front mark point", "acc"),
     _quantity("vertical_front", "peak_vertical_acc_front_g", "Vertical acceleration, front mark point", "acc"),
-    _quantity("pitch_front", "peak_pitch_acc_com_deg_s2", "Pitch acceleration, front mark point", "pitch",
-              note="a rigid body turns as a whole: equal to the centre-of-mass pitch acceleration "
-                   "(paper Sec. 5.2 (2))"),
+    _quantity(
+        "pitch_front",
+        "peak_pitch_acc_com_deg_s2",
+        "Pitch acceleration, front mark point",
+        "pitch",
+        note="a rigid body turns as a whole: equal to the centre-of-mass pitch acceleration (paper Sec. 5.2 (2))",
+    ),
     _quantity("pitch_angle", "peak_pitch_angle_deg", "Pitch angle, from the steady attitude", "angle"),
-    _quantity("vertical_displacement", "peak_vertical_displacement_mm", "Vertical displacement, centre of mass",
-              "disp"),
+    _quantity(
+        "vertical_displacement", "peak_vertical_displacement_mm", "Vertical displacement, centre of mass", "disp"
+    ),
 )
 QUANTITY_BY_KEY = {q.key: q for q in QUANTITIES}
 #: one quantity per summary peak (the first that reads it): the signals compared between cases
@@ -102,40 +129,40 @@ def values_known(records: Sequence[Any], metric: str) -> bool:
 class ClaimThresholds:
     """What the paper's words mean in numbers (stated in the report; used by :mod:`pig_exudyn.analysis.claims`)."""
 
-    trend_tolerance: float = 0.02   #: [-] "grows"/"falls": every velocity step changes the peak by more than this
-    little_spread: float = 0.10     #: [-] "changes little": (max - min) / mean of the peaks below this
-    strong_spread: float = 0.25     #: [-] "changes strongly": (max - min) / mean above this
-    content_share: float = 0.8      #: [-] "main content within 0-f": at least this share of the energy at <= f
+    trend_tolerance: float = 0.02  #: [-] "grows"/"falls": every velocity step changes the peak by more than this
+    little_spread: float = 0.10  #: [-] "changes little": (max - min) / mean of the peaks below this
+    strong_spread: float = 0.25  #: [-] "changes strongly": (max - min) / mean above this
+    content_share: float = 0.8  #: [-] "main content within 0-f": at least this share of the energy at <= f
     amplitude_fmax_hz: float = 200.0  #: [Hz] Conclusion (2), amplitude spectrum
-    psd_fmax_hz: float = 150.0        #: [Hz] Conclusion (2), power spectrum
+    psd_fmax_hz: float = 150.0  #: [Hz] Conclusion (2), power spectrum
 
 
 @dataclass(frozen=True)
 class ReportOptions:
     """Analysis and figure settings of a report (all stated in the report)."""
 
-    filter: str = DEFAULT_FILTER         #: low-pass filter of the quoted peaks: CFC60, CFC180, CFC600, CFC1000, none
+    filter: str = DEFAULT_FILTER  #: low-pass filter of the quoted peaks: CFC60, CFC180, CFC600, CFC1000, none
     paper_output_rate_hz: float = 250.0  #: [Hz] point-sampled reading (no filter); 250 Hz: the paper's 1 s / 250 steps
-    weld_window_s: float = 0.015         #: [s] half-width of the weld-event zoom panels around each disc's contact
-    paper_tolerance: float = 0.25        #: [-] |ours - paper| / |paper| drawn green below this, amber below twice it
-    baseline: str | None = None          #: case the others are set against (sweep/cases); None: the first ok case
-    interactive: bool = True             #: zoomable time histories in report.html (uPlot, report_assets/)
-    first_screen: bool = True            #: write report_first_screen.png with headless Chromium where it is installed
-    spectrum_window: str = "boxcar"      #: amplitude spectrum window (coherent gain corrected)
-    psd_window: str = "hann"             #: Welch window
-    psd_segment_s: float = 0.25          #: [s] Welch segment length (cut to the record length)
-    psd_overlap: float = 0.5             #: [-] Welch segment overlap
-    energy_share: float = 0.8            #: [-] share of the energy the reported band holds
-    band_method: str = "narrowest"       #: "narrowest" or "central" (see signals.energy_band)
+    weld_window_s: float = 0.015  #: [s] half-width of the weld-event zoom panels around each disc's contact
+    paper_tolerance: float = 0.25  #: [-] |ours - paper| / |paper| drawn green below this, amber below twice it
+    baseline: str | None = None  #: case the others are set against (sweep/cases); None: the first ok case
+    interactive: bool = True  #: zoomable time histories in report.html (uPlot, report_assets/)
+    first_screen: bool = True  #: write report_first_screen.png with headless Chromium where it is installed
+    spectrum_window: str = "boxcar"  #: amplitude spectrum window (coherent gain corrected)
+    psd_window: str = "hann"  #: Welch window
+    psd_segment_s: float = 0.25  #: [s] Welch segment length (cut to the record length)
+    psd_overlap: float = 0.5  #: [-] Welch segment overlap
+    energy_share: float = 0.8  #: [-] share of the energy the reported band holds
+    band_method: str = "narrowest"  #: "narrowest" or "central" (see signals.energy_band)
     fundamental_rel_height: float = 0.1  #: [-] lowest peak reaching this share of the maximum amplitude
-    peak_separation_hz: float = 10.0     #: [Hz] least distance of the paper's "first" and "second" peaks
-    event_margin_s: float = 0.005        #: [s] a disc's event window opens this long before its weld contact
-    plot_fmax_hz: float = 300.0          #: [Hz] frequency axis of the figures
+    peak_separation_hz: float = 10.0  #: [Hz] least distance of the paper's "first" and "second" peaks
+    event_margin_s: float = 0.005  #: [s] a disc's event window opens this long before its weld contact
+    plot_fmax_hz: float = 300.0  #: [Hz] frequency axis of the figures
     dpi: int = 100
     claims: ClaimThresholds = field(default_factory=ClaimThresholds)
     compare_keys: tuple[str, ...] | None = None  #: None: the study's ``compare:`` list
-    compare_reference: str | None = None         #: None: the case with the finest solver step
-    compare_tolerance: float = 0.02              #: [-] "within 2 % of the reference on the peaks"
+    compare_reference: str | None = None  #: None: the case with the finest solver step
+    compare_tolerance: float = 0.02  #: [-] "within 2 % of the reference on the peaks"
 
 
 def report_options(options: ReportOptions | Mapping[str, Any] | None) -> ReportOptions:
@@ -162,8 +189,10 @@ def report_options(options: ReportOptions | Mapping[str, Any] | None) -> ReportO
         try:
             values["filter"] = low_pass_filter(values["filter"]).name
         except (SamplingError, TypeError, ValueError) as exc:
-            raise ConfigError(str(exc) if isinstance(exc, SamplingError) else f"{echo(values['filter'])} is not a "
-                              "filter name", key="filter") from None
+            raise ConfigError(
+                str(exc) if isinstance(exc, SamplingError) else f"{echo(values['filter'])} is not a filter name",
+                key="filter",
+            ) from None
     for name, value in values.items():
         if name in _OPTION_RULES:
             values[name] = _checked_option(name, value, *_OPTION_RULES[name])
@@ -236,8 +265,9 @@ def _checked_choice(name: str, value: Any, choices: tuple[str, ...] | None) -> s
     try:
         sps.get_window(value, 16)
     except (TypeError, ValueError):
-        raise ConfigError(f"{echo(value)} is not a window scipy.signal.get_window knows (e.g. hann, boxcar)",
-                          key=name) from None
+        raise ConfigError(
+            f"{echo(value)} is not a window scipy.signal.get_window knows (e.g. hann, boxcar)", key=name
+        ) from None
     return value
 
 
@@ -250,8 +280,12 @@ def _claim_thresholds(value: Any) -> ClaimThresholds:
     unknown = sorted(map(str, set(value) - known))
     if unknown:
         raise ConfigError(f"unknown claim threshold; allowed: {', '.join(sorted(known))}", key=f"claims.{unknown[0]}")
-    return ClaimThresholds(**{k: _checked_option(f"claims.{k}", v, "quantity", "Hz" if k.endswith("_hz") else "",
-                                                 0.0, None, True) for k, v in value.items()})
+    return ClaimThresholds(
+        **{
+            k: _checked_option(f"claims.{k}", v, "quantity", "Hz" if k.endswith("_hz") else "", 0.0, None, True)
+            for k, v in value.items()
+        }
+    )
 
 
 def _names(value: Any, name: str) -> tuple[str, ...]:
@@ -270,18 +304,18 @@ class SignalAnalysis:
     """Peaks and spectra of one quantity of one case at one sampling."""
 
     quantity: Quantity
-    sampling: str                  #: "step resolution" or "paper output rate"
-    time_s: np.ndarray             #: [s]
-    values: np.ndarray             #: [quantity.unit]
-    events: dict[str, PeakEvent]   #: "record", "front disc", "rear disc"
-    spectrum: Spectrum             #: [quantity.unit]
-    fundamental_hz: float          #: [Hz]
-    amplitude_peak: SpectralPeak   #: [Hz], [quantity.unit]
-    amplitude_band: EnergyBand     #: of the squared amplitude spectrum
-    psd: PsdResult                 #: [quantity.psd_unit]
+    sampling: str  #: "step resolution" or "paper output rate"
+    time_s: np.ndarray  #: [s]
+    values: np.ndarray  #: [quantity.unit]
+    events: dict[str, PeakEvent]  #: "record", "front disc", "rear disc"
+    spectrum: Spectrum  #: [quantity.unit]
+    fundamental_hz: float  #: [Hz]
+    amplitude_peak: SpectralPeak  #: [Hz], [quantity.unit]
+    amplitude_band: EnergyBand  #: of the squared amplitude spectrum
+    psd: PsdResult  #: [quantity.psd_unit]
     psd_peak: SpectralPeak
     psd_band: EnergyBand
-    shares: dict[str, float]       #: "amplitude/200" -> share of energy at <= 200 Hz [-]
+    shares: dict[str, float]  #: "amplitude/200" -> share of energy at <= 200 Hz [-]
 
 
 @dataclass(frozen=True)
@@ -290,12 +324,12 @@ class CaseAnalysis:
 
     entry: CaseSummary
     series: TimeSeries
-    windows: dict[str, tuple[float, float]]   #: [s] disc event windows
-    step: dict[str, SignalAnalysis]           #: quantity key -> at step resolution
-    paper_rate: dict[str, SignalAnalysis]     #: quantity key -> point-sampled at ReportOptions.paper_output_rate_hz
+    windows: dict[str, tuple[float, float]]  #: [s] disc event windows
+    step: dict[str, SignalAnalysis]  #: quantity key -> at step resolution
+    paper_rate: dict[str, SignalAnalysis]  #: quantity key -> point-sampled at ReportOptions.paper_output_rate_hz
     notes: tuple[str, ...] = ()
     filtered: dict[str, SignalAnalysis] = field(default_factory=dict)  #: quantity key -> through :attr:`filter`
-    filter: LowPassFilter = LowPassFilter("none")                        #: the low-pass filter of ``filtered``
+    filter: LowPassFilter = LowPassFilter("none")  #: the low-pass filter of ``filtered``
 
     def quantities(self) -> list[Quantity]:
         """The :data:`QUANTITIES` this case's series holds."""
@@ -317,8 +351,14 @@ def uniform_series(series: TimeSeries) -> tuple[TimeSeries, str]:
         return TimeSeries(columns), f"time series resampled linearly before any FFT/PSD ({exc})"
 
 
-def analyse_signal(time: np.ndarray, si_values: np.ndarray, quantity: Quantity, windows: Mapping[str, tuple],
-                   options: ReportOptions, sampling: str) -> SignalAnalysis:
+def analyse_signal(
+    time: np.ndarray,
+    si_values: np.ndarray,
+    quantity: Quantity,
+    windows: Mapping[str, tuple],
+    options: ReportOptions,
+    sampling: str,
+) -> SignalAnalysis:
     """Peaks per event, amplitude spectrum and PSD of one uniformly sampled signal (SI input)."""
     rate = 1.0 / require_uniform(time)
     values = si_values * quantity.scale
@@ -328,21 +368,35 @@ def analyse_signal(time: np.ndarray, si_values: np.ndarray, quantity: Quantity, 
         if event is not None:
             events[name] = event
     spectrum = amplitude_spectrum(values, rate, unit=quantity.unit, window=options.spectrum_window)
-    psd = power_spectral_density(si_values * quantity.psd_scale, rate, unit=quantity.psd_unit,
-                                 window=options.psd_window, segment_s=options.psd_segment_s,
-                                 overlap=options.psd_overlap)
+    psd = power_spectral_density(
+        si_values * quantity.psd_scale,
+        rate,
+        unit=quantity.psd_unit,
+        window=options.psd_window,
+        segment_s=options.psd_segment_s,
+        overlap=options.psd_overlap,
+    )
     power = spectrum.amplitude**2
     th = options.claims
-    shares = {f"amplitude/{th.amplitude_fmax_hz:g}": energy_share_below(spectrum.frequency_hz, power,
-                                                                        th.amplitude_fmax_hz),
-              f"psd/{th.psd_fmax_hz:g}": energy_share_below(psd.frequency_hz, psd.density, th.psd_fmax_hz)}
+    shares = {
+        f"amplitude/{th.amplitude_fmax_hz:g}": energy_share_below(spectrum.frequency_hz, power, th.amplitude_fmax_hz),
+        f"psd/{th.psd_fmax_hz:g}": energy_share_below(psd.frequency_hz, psd.density, th.psd_fmax_hz),
+    }
     return SignalAnalysis(
-        quantity, sampling, time, values, events, spectrum,
+        quantity,
+        sampling,
+        time,
+        values,
+        events,
+        spectrum,
         fundamental_frequency(spectrum, options.fundamental_rel_height),
         spectral_peak(spectrum.frequency_hz, spectrum.amplitude),
         energy_band(spectrum.frequency_hz, power, options.energy_share, options.band_method),
-        psd, spectral_peak(psd.frequency_hz, psd.density),
-        energy_band(psd.frequency_hz, psd.density, options.energy_share, options.band_method), shares)
+        psd,
+        spectral_peak(psd.frequency_hz, psd.density),
+        energy_band(psd.frequency_hz, psd.density, options.energy_share, options.band_method),
+        shares,
+    )
 
 
 def event_windows(entry: CaseSummary, end_s: float, margin_s: float) -> dict[str, tuple[float, float]]:

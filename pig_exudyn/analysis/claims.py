@@ -5,6 +5,7 @@ or a :class:`ClaimRecord` that :func:`claim_record` builds from a case's analysi
 claim whether it holds, does not hold, or cannot be checked here; :class:`ClaimThresholds` states
 what the paper's words mean in numbers.
 """
+
 from __future__ import annotations
 
 import json
@@ -18,8 +19,17 @@ from pig_exudyn.analysis.case_analysis import QUANTITY_BY_KEY, CaseAnalysis, Cla
 from pig_exudyn.analysis.metrics import METRIC_BY_KEY
 from pig_exudyn.results.summary import CaseSummary
 
-__all__ = ["FAILS", "HOLDS", "NOT_APPLICABLE", "ClaimRecord", "ClaimResult", "ClaimThresholds", "claim_record",
-           "evaluate_claims", "vary_groups"]
+__all__ = [
+    "FAILS",
+    "HOLDS",
+    "NOT_APPLICABLE",
+    "ClaimRecord",
+    "ClaimResult",
+    "ClaimThresholds",
+    "claim_record",
+    "evaluate_claims",
+    "vary_groups",
+]
 
 HOLDS, FAILS, NOT_APPLICABLE = "holds", "does not hold", "not applicable"
 
@@ -30,10 +40,10 @@ class ClaimResult:
 
     id: str
     claim: str
-    source: str       #: section / figure / conclusion
-    threshold: str    #: what the words mean in numbers
-    status: str       #: HOLDS, FAILS or NOT_APPLICABLE
-    evidence: str     #: measured numbers, or why the claim cannot be checked here
+    source: str  #: section / figure / conclusion
+    threshold: str  #: what the words mean in numbers
+    status: str  #: HOLDS, FAILS or NOT_APPLICABLE
+    evidence: str  #: measured numbers, or why the claim cannot be checked here
 
 
 @dataclass(frozen=True)
@@ -62,10 +72,15 @@ class ClaimRecord:
 
 def claim_record(case: CaseAnalysis) -> ClaimRecord:
     """The summary entry plus what the claims need beyond it (event peaks, spectral shares, step resolution)."""
-    event_peaks = {key: {name: ev.peak_abs for name, ev in sa.events.items() if name != "record"}
-                   for key, sa in case.step.items()}
-    spectral_share = {f"{kind}/{key}/{limit}": share for key, sa in case.step.items()
-                      for name, share in sa.shares.items() for kind, limit in [name.split("/")]}
+    event_peaks = {
+        key: {name: ev.peak_abs for name, ev in sa.events.items() if name != "record"} for key, sa in case.step.items()
+    }
+    spectral_share = {
+        f"{kind}/{key}/{limit}": share
+        for key, sa in case.step.items()
+        for name, share in sa.shares.items()
+        for kind, limit in [name.split("/")]
+    }
     return ClaimRecord(case.entry, event_peaks, spectral_share)
 
 
@@ -104,35 +119,49 @@ def _fmt(value: float, unit: str = "") -> str:
 def _trend_claim(records, cid, claim, source, metric: str, rising: bool, th: ClaimThresholds) -> ClaimResult:
     unit = METRIC_BY_KEY[metric].unit
     word = "grows" if rising else "falls"
-    threshold = (f"{word} = each higher velocity {'raises' if rising else 'lowers'} the whole-record peak "
-                 f"({metric}) by more than {th.trend_tolerance:.0%}")
+    threshold = (
+        f"{word} = each higher velocity {'raises' if rising else 'lowers'} the whole-record peak "
+        f"({metric}) by more than {th.trend_tolerance:.0%}"
+    )
     groups = [g for g in vary_groups(records, "drive.velocity") if values_known(g, metric)]
     if not groups:
-        velocities = sorted({r.parameters.get("drive.velocity") for r in _ok(records)
-                             if r.entry.parameters is not None})
-        return ClaimResult(cid, claim, source, threshold, NOT_APPLICABLE,
-                           f"needs >= 2 cases differing only in drive.velocity; velocities here: "
-                           f"{', '.join(_fmt(v, 'm/s') for v in velocities) or 'none'}")
+        velocities = sorted(
+            {r.parameters.get("drive.velocity") for r in _ok(records) if r.entry.parameters is not None}
+        )
+        return ClaimResult(
+            cid,
+            claim,
+            source,
+            threshold,
+            NOT_APPLICABLE,
+            f"needs >= 2 cases differing only in drive.velocity; velocities here: "
+            f"{', '.join(_fmt(v, 'm/s') for v in velocities) or 'none'}",
+        )
     verdicts, lines = [], []
     for group in groups:
         peaks = [g.peak(metric) for g in group]
         changes = [(b - a) / abs(a) if a else math.inf for a, b in zip(peaks, peaks[1:])]
         verdicts.append(all(c > th.trend_tolerance if rising else c < -th.trend_tolerance for c in changes))
-        chain = " → ".join(f"{_fmt(g.parameters['drive.velocity'], 'm/s')}: {_fmt(p, unit)}"
-                           for g, p in zip(group, peaks))
+        chain = " → ".join(
+            f"{_fmt(g.parameters['drive.velocity'], 'm/s')}: {_fmt(p, unit)}" for g, p in zip(group, peaks)
+        )
         lines.append(f"{chain} (changes {', '.join(f'{c:+.1%}' for c in changes)})")
     return ClaimResult(cid, claim, source, threshold, HOLDS if all(verdicts) else FAILS, "; ".join(lines))
 
 
-def _spread_claim(records, cid, claim, source, metrics: Sequence[str], little: bool,
-                  th: ClaimThresholds) -> ClaimResult:
+def _spread_claim(
+    records, cid, claim, source, metrics: Sequence[str], little: bool, th: ClaimThresholds
+) -> ClaimResult:
     limit = th.little_spread if little else th.strong_spread
-    threshold = (f"relative spread (max - min) / mean of the peaks over the centre-of-mass positions "
-                 f"{'below' if little else 'above'} {limit:.0%} for {', '.join(metrics)}")
+    threshold = (
+        f"relative spread (max - min) / mean of the peaks over the centre-of-mass positions "
+        f"{'below' if little else 'above'} {limit:.0%} for {', '.join(metrics)}"
+    )
     groups = [g for g in vary_groups(records, "body.com_offset") if all(values_known(g, m) for m in metrics)]
     if not groups:
-        return ClaimResult(cid, claim, source, threshold, NOT_APPLICABLE,
-                           "needs >= 2 cases differing only in body.com_offset")
+        return ClaimResult(
+            cid, claim, source, threshold, NOT_APPLICABLE, "needs >= 2 cases differing only in body.com_offset"
+        )
     verdicts, lines = [], []
     for group in groups:
         for metric in metrics:
@@ -140,47 +169,74 @@ def _spread_claim(records, cid, claim, source, metrics: Sequence[str], little: b
             peaks = np.array([g.peak(metric) for g in group], dtype=float)
             spread = float((peaks.max() - peaks.min()) / np.mean(np.abs(peaks))) if np.any(peaks) else 0.0
             verdicts.append(spread < limit if little else spread > limit)
-            offsets = ", ".join(f"{com_position(g.parameters['body.com_offset'])} "
-                                f"({1e3 * g.parameters['body.com_offset']:+.0f} mm): {_fmt(p, unit)}"
-                                for g, p in zip(group, peaks))
+            offsets = ", ".join(
+                f"{com_position(g.parameters['body.com_offset'])} "
+                f"({1e3 * g.parameters['body.com_offset']:+.0f} mm): {_fmt(p, unit)}"
+                for g, p in zip(group, peaks)
+            )
             lines.append(f"{metric}: {offsets}; spread {spread:.1%}")
     return ClaimResult(cid, claim, source, threshold, HOLDS if all(verdicts) else FAILS, "; ".join(lines))
 
 
 def _extreme_claim(records, cid, claim, source, metrics: Sequence[str], position: str, largest: bool) -> ClaimResult:
-    threshold = (f"the case with the centre of mass {position} has the {'largest' if largest else 'smallest'} "
-                 f"whole-record peak of {', '.join(metrics)} among cases differing only in body.com_offset")
+    threshold = (
+        f"the case with the centre of mass {position} has the {'largest' if largest else 'smallest'} "
+        f"whole-record peak of {', '.join(metrics)} among cases differing only in body.com_offset"
+    )
     groups = []
     for g in vary_groups(records, "body.com_offset"):
-        if any(com_position(m.parameters["body.com_offset"]) == position for m in g) and \
-                all(values_known(g, m) for m in metrics):
+        if any(com_position(m.parameters["body.com_offset"]) == position for m in g) and all(
+            values_known(g, m) for m in metrics
+        ):
             groups.append(g)
     if not groups:
-        return ClaimResult(cid, claim, source, threshold, NOT_APPLICABLE,
-                           "needs cases differing only in body.com_offset, one of them with the centre of mass "
-                           f"{position}")
+        return ClaimResult(
+            cid,
+            claim,
+            source,
+            threshold,
+            NOT_APPLICABLE,
+            f"needs cases differing only in body.com_offset, one of them with the centre of mass {position}",
+        )
     verdicts, lines = [], []
     for group in groups:
         # the most extreme offset of that side stands for it (e.g. the most negative one for "rear")
-        target = group[-1] if position == "front" else group[0] if position == "rear" else \
-            min(group, key=lambda m: abs(m.parameters["body.com_offset"]))
+        target = (
+            group[-1]
+            if position == "front"
+            else group[0]
+            if position == "rear"
+            else min(group, key=lambda m: abs(m.parameters["body.com_offset"]))
+        )
         for metric in metrics:
             unit = METRIC_BY_KEY[metric].unit
             pick = (max if largest else min)(group, key=lambda m: m.peak(metric))
             verdicts.append(pick is target)
-            lines.append(f"{metric}: " + ", ".join(f"{com_position(m.parameters['body.com_offset'])}: "
-                                                  f"{_fmt(m.peak(metric), unit)}" for m in group))
+            lines.append(
+                f"{metric}: "
+                + ", ".join(
+                    f"{com_position(m.parameters['body.com_offset'])}: {_fmt(m.peak(metric), unit)}" for m in group
+                )
+            )
     return ClaimResult(cid, claim, source, threshold, HOLDS if all(verdicts) else FAILS, "; ".join(lines))
 
 
 def _front_rear_claim(records, cid, claim, source, quantity: str) -> ClaimResult:
     unit = QUANTITY_BY_KEY[quantity].unit
-    threshold = (f"in every case, the peak |x| of {quantity} in the front-disc event window is larger than in the "
-                 f"rear-disc window (windows: from each disc's weld contact to the next disc's)")
+    threshold = (
+        f"in every case, the peak |x| of {quantity} in the front-disc event window is larger than in the "
+        f"rear-disc window (windows: from each disc's weld contact to the next disc's)"
+    )
     cases = [r for r in _ok(records) if {"front disc", "rear disc"} <= set(r.event_peaks.get(quantity, {}))]
     if not cases:
-        return ClaimResult(cid, claim, source, threshold, NOT_APPLICABLE,
-                           "no case in which both discs passed the weld (or no event peaks)")
+        return ClaimResult(
+            cid,
+            claim,
+            source,
+            threshold,
+            NOT_APPLICABLE,
+            "no case in which both discs passed the weld (or no event peaks)",
+        )
     verdicts, lines = [], []
     for r in cases:
         front, rear = r.event_peaks[quantity]["front disc"], r.event_peaks[quantity]["rear disc"]
@@ -189,13 +245,16 @@ def _front_rear_claim(records, cid, claim, source, quantity: str) -> ClaimResult
     return ClaimResult(cid, claim, source, threshold, HOLDS if all(verdicts) else FAILS, "; ".join(lines))
 
 
-def _content_claim(records, cid, claim, source, kind: str, fmax_hz: float, quantities: Sequence[str],
-                   th: ClaimThresholds) -> ClaimResult:
+def _content_claim(
+    records, cid, claim, source, kind: str, fmax_hz: float, quantities: Sequence[str], th: ClaimThresholds
+) -> ClaimResult:
     spectrum = "squared amplitude spectrum" if kind == "amplitude" else "PSD"
-    threshold = (f"at least {th.content_share:.0%} of the {spectrum}"
-                 f" energy at <= {fmax_hz:g} Hz, for {', '.join(quantities)}, at step resolution (at the paper's "
-                 "250 Hz output everything lies below the 125 Hz Nyquist frequency, so the claim holds there "
-                 "trivially)")
+    threshold = (
+        f"at least {th.content_share:.0%} of the {spectrum}"
+        f" energy at <= {fmax_hz:g} Hz, for {', '.join(quantities)}, at step resolution (at the paper's "
+        "250 Hz output everything lies below the 125 Hz Nyquist frequency, so the claim holds there "
+        "trivially)"
+    )
     keys = [f"{kind}/{q}/{fmax_hz:g}" for q in quantities]
     cases = [r for r in _ok(records) if all(k in r.spectral_share for k in keys)]
     if not cases:
@@ -208,8 +267,9 @@ def _content_claim(records, cid, claim, source, kind: str, fmax_hz: float, quant
     return ClaimResult(cid, claim, source, threshold, HOLDS if all(verdicts) else FAILS, "; ".join(lines))
 
 
-def evaluate_claims(records: Sequence[CaseSummary | ClaimRecord],
-                    thresholds: ClaimThresholds | None = None) -> list[ClaimResult]:
+def evaluate_claims(
+    records: Sequence[CaseSummary | ClaimRecord], thresholds: ClaimThresholds | None = None
+) -> list[ClaimResult]:
     """Check the paper's claims on a study's cases.
 
     Parameters
@@ -229,36 +289,112 @@ def evaluate_claims(records: Sequence[CaseSummary | ClaimRecord],
     th = thresholds or ClaimThresholds()
     spectral = ("axial_com", "vertical_com", "pitch_com")
     return [
-        _trend_claim(records, "axial_grows_with_velocity", "The axial acceleration peak grows with the motion velocity",
-                     "Abstract; Sec. 5.1 (1), Fig. 6a, d, g", "peak_axial_acc_com_g", True, th),
-        _trend_claim(records, "pitch_falls_with_velocity", "The pitch acceleration peak falls as the velocity rises",
-                     "Abstract; Sec. 5.1 (2), Fig. 7a, d, g", "peak_pitch_acc_com_deg_s2", False, th),
-        _trend_claim(records, "vertical_falls_with_velocity",
-                     "The vertical acceleration peak falls as the velocity rises",
-                     "Abstract; Sec. 5.1 (3), Fig. 8a, d, g", "peak_vertical_acc_com_g", False, th),
-        _spread_claim(records, "com_axial_little", "The centre-of-mass position changes the axial response little",
-                      "Abstract; Sec. 5.2 (1), Fig. 9; Conclusion (3)", ("peak_axial_acc_front_g",), True, th),
-        _spread_claim(records, "com_pitch_strong", "The centre-of-mass position changes the pitch response strongly",
-                      "Abstract; Sec. 5.2 (2), Fig. 10; Conclusion (3)", ("peak_pitch_acc_com_deg_s2",), False, th),
-        _spread_claim(records, "com_vertical_strong",
-                      "The centre-of-mass position changes the vertical response strongly",
-                      "Abstract; Sec. 5.2 (3), Fig. 11; Conclusion (3)", ("peak_vertical_acc_front_g",), False, th),
-        _extreme_claim(records, "com_middle_pitch_largest",
-                       "With the centre of mass in the middle the pitch vibration is the most obvious",
-                       "Sec. 5.2 (2), Fig. 10; Conclusion (3)", ("peak_pitch_acc_com_deg_s2",), "middle", True),
-        _extreme_claim(records, "com_rear_front_vertical_largest",
-                       "With the centre of mass in the rear the front-end vertical vibration is the most intense",
-                       "Conclusion (3)", ("peak_vertical_acc_front_g",), "rear", True),
-        _extreme_claim(records, "com_front_weakest",
-                       "With the centre of mass in the front the axial, pitch and vertical vibrations are the weakest",
-                       "Conclusion (3)",
-                       ("peak_axial_acc_front_g", "peak_pitch_acc_com_deg_s2", "peak_vertical_acc_front_g"),
-                       "front", False),
-        _front_rear_claim(records, "front_disc_vertical_larger",
-                          "The front disc's vertical acceleration peak is larger than the rear disc's",
-                          "Sec. 5.1 (3), Fig. 8a (6.06 g vs 4.27 g); Conclusion (1)", "vertical_com"),
-        _content_claim(records, "amplitude_within_200hz", "The main amplitude-spectrum content lies within 0–200 Hz",
-                       "Sec. 5.1 (1), Fig. 6b; Conclusion (2)", "amplitude", th.amplitude_fmax_hz, spectral, th),
-        _content_claim(records, "psd_within_150hz", "The main power-spectrum content lies within 0–150 Hz",
-                       "Conclusion (2)", "psd", th.psd_fmax_hz, spectral, th),
+        _trend_claim(
+            records,
+            "axial_grows_with_velocity",
+            "The axial acceleration peak grows with the motion velocity",
+            "Abstract; Sec. 5.1 (1), Fig. 6a, d, g",
+            "peak_axial_acc_com_g",
+            True,
+            th,
+        ),
+        _trend_claim(
+            records,
+            "pitch_falls_with_velocity",
+            "The pitch acceleration peak falls as the velocity rises",
+            "Abstract; Sec. 5.1 (2), Fig. 7a, d, g",
+            "peak_pitch_acc_com_deg_s2",
+            False,
+            th,
+        ),
+        _trend_claim(
+            records,
+            "vertical_falls_with_velocity",
+            "The vertical acceleration peak falls as the velocity rises",
+            "Abstract; Sec. 5.1 (3), Fig. 8a, d, g",
+            "peak_vertical_acc_com_g",
+            False,
+            th,
+        ),
+        _spread_claim(
+            records,
+            "com_axial_little",
+            "The centre-of-mass position changes the axial response little",
+            "Abstract; Sec. 5.2 (1), Fig. 9; Conclusion (3)",
+            ("peak_axial_acc_front_g",),
+            True,
+            th,
+        ),
+        _spread_claim(
+            records,
+            "com_pitch_strong",
+            "The centre-of-mass position changes the pitch response strongly",
+            "Abstract; Sec. 5.2 (2), Fig. 10; Conclusion (3)",
+            ("peak_pitch_acc_com_deg_s2",),
+            False,
+            th,
+        ),
+        _spread_claim(
+            records,
+            "com_vertical_strong",
+            "The centre-of-mass position changes the vertical response strongly",
+            "Abstract; Sec. 5.2 (3), Fig. 11; Conclusion (3)",
+            ("peak_vertical_acc_front_g",),
+            False,
+            th,
+        ),
+        _extreme_claim(
+            records,
+            "com_middle_pitch_largest",
+            "With the centre of mass in the middle the pitch vibration is the most obvious",
+            "Sec. 5.2 (2), Fig. 10; Conclusion (3)",
+            ("peak_pitch_acc_com_deg_s2",),
+            "middle",
+            True,
+        ),
+        _extreme_claim(
+            records,
+            "com_rear_front_vertical_largest",
+            "With the centre of mass in the rear the front-end vertical vibration is the most intense",
+            "Conclusion (3)",
+            ("peak_vertical_acc_front_g",),
+            "rear",
+            True,
+        ),
+        _extreme_claim(
+            records,
+            "com_front_weakest",
+            "With the centre of mass in the front the axial, pitch and vertical vibrations are the weakest",
+            "Conclusion (3)",
+            ("peak_axial_acc_front_g", "peak_pitch_acc_com_deg_s2", "peak_vertical_acc_front_g"),
+            "front",
+            False,
+        ),
+        _front_rear_claim(
+            records,
+            "front_disc_vertical_larger",
+            "The front disc's vertical acceleration peak is larger than the rear disc's",
+            "Sec. 5.1 (3), Fig. 8a (6.06 g vs 4.27 g); Conclusion (1)",
+            "vertical_com",
+        ),
+        _content_claim(
+            records,
+            "amplitude_within_200hz",
+            "The main amplitude-spectrum content lies within 0–200 Hz",
+            "Sec. 5.1 (1), Fig. 6b; Conclusion (2)",
+            "amplitude",
+            th.amplitude_fmax_hz,
+            spectral,
+            th,
+        ),
+        _content_claim(
+            records,
+            "psd_within_150hz",
+            "The main power-spectrum content lies within 0–150 Hz",
+            "Conclusion (2)",
+            "psd",
+            th.psd_fmax_hz,
+            spectral,
+            th,
+        ),
     ]

@@ -11,6 +11,7 @@ extrapolate, Roache's GCI, asymptotic-range check). The recommendation is the co
 ladder at which every peak is within the tolerance of its extrapolate - never the finest run
 merely because it is the finest; without a converged ladder there is no recommendation.
 """
+
 from __future__ import annotations
 
 import json
@@ -49,15 +50,15 @@ class CompareRow:
     """One case against the reference case."""
 
     name: str
-    settings: dict[str, Any]             #: compare key -> value
+    settings: dict[str, Any]  #: compare key -> value
     status: str
-    wall_time_s: float | None            #: [s]
+    wall_time_s: float | None  #: [s]
     newton_iterations: int | None
     steps: int | None
-    peak_rel_diff: dict[str, float]      #: summary peak -> (case - ref) / |ref| [-]
-    rms_rel_diff: dict[str, float]       #: quantity -> RMS(case - ref) / RMS(ref) on the reference grid [-]
+    peak_rel_diff: dict[str, float]  #: summary peak -> (case - ref) / |ref| [-]
+    rms_rel_diff: dict[str, float]  #: quantity -> RMS(case - ref) / RMS(ref) on the reference grid [-]
     frequency_shift_hz: dict[str, float]  #: quantity -> amplitude-spectrum peak frequency minus the reference's [Hz]
-    reference: str = ""                  #: the case this one is set against
+    reference: str = ""  #: the case this one is set against
 
     @property
     def max_peak_rel_diff(self) -> float:
@@ -70,9 +71,9 @@ class ConvergenceOrder:
     """Observed order p of a ladder of steps from consecutive solutions' differences, |f(h_i) - f(h_i+1)| ~ h_i^p."""
 
     group: str
-    steps_s: tuple[float, ...]       #: [s] coarse to fine
+    steps_s: tuple[float, ...]  #: [s] coarse to fine
     metric: str
-    differences: tuple[float, ...]   #: between consecutive steps, coarse to fine
+    differences: tuple[float, ...]  #: between consecutive steps, coarse to fine
     order: float
 
 
@@ -81,12 +82,12 @@ class LadderConvergence:
     """The grid-convergence verdict of one step ladder: every peak, and the step good for all of them."""
 
     group: str
-    cases: tuple[str, ...]                    #: case names, finest step first
-    steps_s: tuple[float, ...]                #: [s] finest first
-    peaks: dict[str, GridConvergence]         #: summary peak key -> its convergence
-    recommended_step: float | None            #: [s] coarsest step within tolerance on every peak
+    cases: tuple[str, ...]  #: case names, finest step first
+    steps_s: tuple[float, ...]  #: [s] finest first
+    peaks: dict[str, GridConvergence]  #: summary peak key -> its convergence
+    recommended_step: float | None  #: [s] coarsest step within tolerance on every peak
     recommended_case: str | None
-    family: str = ""                          #: the solver and contact settings apart from the step
+    family: str = ""  #: the solver and contact settings apart from the step
 
     @property
     def verdict(self) -> str:
@@ -102,11 +103,11 @@ class Comparison:
     """The ``compare:`` section of a study."""
 
     keys: tuple[str, ...]
-    reference: str | None        #: the one reference case, or None when each group has its own (rows say which)
+    reference: str | None  #: the one reference case, or None when each group has its own (rows say which)
     tolerance: float
     rows: list[CompareRow]
     orders: list[ConvergenceOrder]
-    recommended: str | None      #: the case at the recommended step of the cheapest converged ladder
+    recommended: str | None  #: the case at the recommended step of the cheapest converged ladder
     resolution_hz: float = math.nan  #: [Hz] amplitude-spectrum resolution of the reference (for the shifts)
     ladders: tuple[LadderConvergence, ...] = ()  #: grid-convergence verdicts of the step ladders
     group_keys: tuple[str, ...] = ()  #: the varied settings that make the groups (each with its own reference)
@@ -161,8 +162,9 @@ def observed_order(steps: Sequence[float], differences: Sequence[float]) -> floa
     return float(np.polyfit(h, e, 1)[0])
 
 
-def _ladders(entries: Sequence[CaseSummary],
-             configs: Mapping[str, Mapping] | None = None) -> dict[str, list[CaseSummary]]:
+def _ladders(
+    entries: Sequence[CaseSummary], configs: Mapping[str, Mapping] | None = None
+) -> dict[str, list[CaseSummary]]:
     """Cases that differ only in solver.step (>= 3 distinct steps), coarse to fine, keyed by the rest.
 
     "The rest" is the case's whole resolved configuration where its config.json is given
@@ -176,8 +178,9 @@ def _ladders(entries: Sequence[CaseSummary],
     for members in groups.values():
         if len({_step_of(m) for m in members}) >= 3:
             label = _ladder_label(members, groups, configs)
-            ladders[label if label not in ladders else f"{label} ({members[0].name})"] = \
-                sorted(members, key=_step_of, reverse=True)
+            ladders[label if label not in ladders else f"{label} ({members[0].name})"] = sorted(
+                members, key=_step_of, reverse=True
+            )
     return ladders
 
 
@@ -193,21 +196,26 @@ def _settings(entry: CaseSummary, configs: Mapping[str, Mapping] | None) -> dict
     return {**(entry.parameters or {}), **{f"solver.{k}": v for k, v in (entry.solver or {}).items()}}
 
 
-def _ladder_label(members: Sequence[CaseSummary], groups: Mapping[str, list[CaseSummary]],
-                  configs: Mapping[str, Mapping] | None = None) -> str:
+def _ladder_label(
+    members: Sequence[CaseSummary],
+    groups: Mapping[str, list[CaseSummary]],
+    configs: Mapping[str, Mapping] | None = None,
+) -> str:
     """What sets a ladder apart: the settings in which its cases differ from the other cases."""
     first = _settings(members[0], configs)
     others = [_settings(m, configs) for group in groups.values() for m in group if m not in members]
     varied = [k for k in first if k not in _STEP_KEYS and any(o.get(k) != first[k] for o in others)]
     label = ", ".join(f"{k}={first[k]}" for k in varied)
     if not label:
-        label = ", ".join(f"solver.{k}={v}" for k, v in (members[0].solver or {}).items()
-                          if k in ("type", "spectral_radius"))
+        label = ", ".join(
+            f"solver.{k}={v}" for k, v in (members[0].solver or {}).items() if k in ("type", "spectral_radius")
+        )
     return label or members[0].name
 
 
-def _ladder_orders(label: str, ladder: list[CaseSummary],
-                   series: Mapping[str, TimeSeries] | None) -> list[ConvergenceOrder]:
+def _ladder_orders(
+    label: str, ladder: list[CaseSummary], series: Mapping[str, TimeSeries] | None
+) -> list[ConvergenceOrder]:
     steps = tuple(_step_of(m) for m in ladder)
     pairs = list(zip(ladder, ladder[1:]))
     orders = []
@@ -224,9 +232,15 @@ def _ladder_orders(label: str, ladder: list[CaseSummary],
     return orders
 
 
-def compare_cases(entries: Sequence[CaseSummary], keys: Sequence[str],
-                  series: Mapping[str, TimeSeries] | None = None, *, reference: str | None = None,
-                  tolerance: float = 0.02, configs: Mapping[str, Mapping] | None = None) -> Comparison:
+def compare_cases(
+    entries: Sequence[CaseSummary],
+    keys: Sequence[str],
+    series: Mapping[str, TimeSeries] | None = None,
+    *,
+    reference: str | None = None,
+    tolerance: float = 0.02,
+    configs: Mapping[str, Mapping] | None = None,
+) -> Comparison:
     """Compare each case with the reference case on the settings named by ``keys``.
 
     Parameters
@@ -253,14 +267,20 @@ def compare_cases(entries: Sequence[CaseSummary], keys: Sequence[str],
     ok = [e for e in entries if e.ok]
     configs = configs or {}
     group_keys = () if reference is not None else tuple(_group_keys(ok, keys, configs))
-    reference_of = {e.name: reference if reference is not None else min(members, key=_step_of).name
-                    for members in _groups(ok, group_keys, configs) for e in members}
+    reference_of = {
+        e.name: reference if reference is not None else min(members, key=_step_of).name
+        for members in _groups(ok, group_keys, configs)
+        for e in members
+    }
     by_name = {e.name: e for e in ok}
     if not ok or any(r not in by_name for r in reference_of.values()):
         return Comparison(tuple(keys), reference, tolerance, [], [], None)
     series = series or {}
-    ref_freq = {r: {q: _peak_frequency(series[r], QUANTITY_BY_KEY[q].column) for q in COMPARE_QUANTITIES}
-                for r in set(reference_of.values()) if r in series}
+    ref_freq = {
+        r: {q: _peak_frequency(series[r], QUANTITY_BY_KEY[q].column) for q in COMPARE_QUANTITIES}
+        for r in set(reference_of.values())
+        if r in series
+    }
     first = reference_of[ok[0].name]
     rows = []
     for entry in entries:  # a failed case (no peaks) is listed against the first group's reference
@@ -268,13 +288,23 @@ def compare_cases(entries: Sequence[CaseSummary], keys: Sequence[str],
         rows.append(_compare_row(entry, by_name[ref], keys, series, ref_freq.get(ref, {}), configs))
     ladders = _ladders(ok, configs)
     orders = [o for label, ladder in ladders.items() for o in _ladder_orders(label, ladder, series)]
-    verdicts = tuple(ladder_convergence(label, ladder, tolerance, _family(ladder[0], configs))
-                     for label, ladder in ladders.items())
+    verdicts = tuple(
+        ladder_convergence(label, ladder, tolerance, _family(ladder[0], configs)) for label, ladder in ladders.items()
+    )
     recommended = _recommended_case(verdicts, {r.name: r for r in rows})
     resolution = 1.0 / (series[first].time[-1] - series[first].time[0]) if first in series else math.nan
     distinct = set(reference_of.values())
-    return Comparison(tuple(keys), first if len(distinct) == 1 else None, tolerance, rows, orders, recommended,
-                      resolution, verdicts, group_keys)
+    return Comparison(
+        tuple(keys),
+        first if len(distinct) == 1 else None,
+        tolerance,
+        rows,
+        orders,
+        recommended,
+        resolution,
+        verdicts,
+        group_keys,
+    )
 
 
 #: settings that never make cases physically different (how long and how densely they are recorded)
@@ -289,8 +319,7 @@ def _group_keys(ok: Sequence[CaseSummary], keys: Sequence[str], configs: Mapping
     trigger comparison) sets the groups.
     """
     settings = {e.name: _settings(e, configs) for e in ok}
-    compared = {e.name: json.dumps([case_setting(e, k, configs.get(e.name)) for k in keys], default=str)
-                for e in ok}
+    compared = {e.name: json.dumps([case_setting(e, k, configs.get(e.name)) for k in keys], default=str) for e in ok}
     names = sorted(set().union(*settings.values())) if settings else []
     found = []
     for key in names:
@@ -307,8 +336,9 @@ def _group_keys(ok: Sequence[CaseSummary], keys: Sequence[str], configs: Mapping
     return found
 
 
-def _groups(ok: Sequence[CaseSummary], group_keys: Sequence[str],
-            configs: Mapping[str, Mapping]) -> list[list[CaseSummary]]:
+def _groups(
+    ok: Sequence[CaseSummary], group_keys: Sequence[str], configs: Mapping[str, Mapping]
+) -> list[list[CaseSummary]]:
     """The cases by their values of ``group_keys``, in the order first listed."""
     groups: dict[str, list[CaseSummary]] = {}
     for entry in ok:
@@ -318,13 +348,17 @@ def _groups(ok: Sequence[CaseSummary], group_keys: Sequence[str],
     return list(groups.values())
 
 
-def ladder_convergence(label: str, ladder: Sequence[CaseSummary], tolerance: float,
-                       family: str = "") -> LadderConvergence:
+def ladder_convergence(
+    label: str, ladder: Sequence[CaseSummary], tolerance: float, family: str = ""
+) -> LadderConvergence:
     """Grid convergence of every known peak of a step ladder, and the step good for all of them."""
     fine_first = sorted(ladder, key=_step_of)
     steps = tuple(_step_of(m) for m in fine_first)
-    peaks = {metric: grid_convergence(steps, [m.peak(metric) for m in fine_first], tolerance=tolerance)
-             for metric in COMPARE_PEAKS if values_known(fine_first, metric)}
+    peaks = {
+        metric: grid_convergence(steps, [m.peak(metric) for m in fine_first], tolerance=tolerance)
+        for metric in COMPARE_PEAKS
+        if values_known(fine_first, metric)
+    }
     chosen = [c.recommended_step for c in peaks.values()]
     step = min(chosen) if peaks and all(s is not None for s in chosen) else None
     case = fine_first[steps.index(step)].name if step is not None else None
@@ -338,8 +372,9 @@ _METHOD_SECTIONS = ("solver.", "contact.")
 def _family(entry: CaseSummary, configs: Mapping[str, Mapping] | None) -> str:
     """The solver and contact settings of a ladder apart from the step: ladders of one family differ
     only in the physical case (speed, centre of mass, ...), so one step must serve all of them."""
-    method = {k: v for k, v in _settings(entry, configs).items()
-              if k.startswith(_METHOD_SECTIONS) and k not in _STEP_KEYS}
+    method = {
+        k: v for k, v in _settings(entry, configs).items() if k.startswith(_METHOD_SECTIONS) and k not in _STEP_KEYS
+    }
     return json.dumps(method, sort_keys=True, default=str)
 
 
@@ -375,6 +410,15 @@ def _compare_row(entry: CaseSummary, ref: CaseSummary, keys, series, ref_freq, c
                 rms[q] = _rms_rel(series[ref.name], series[name], column)
                 shift[q] = _peak_frequency(series[name], column) - ref_freq[q]
     stats = entry.statistics
-    return CompareRow(name, settings, entry.status, stats.wall_time_s if stats else None,
-                      stats.newton_iterations if stats else None, stats.steps if stats else None, peaks, rms, shift,
-                      ref.name)
+    return CompareRow(
+        name,
+        settings,
+        entry.status,
+        stats.wall_time_s if stats else None,
+        stats.newton_iterations if stats else None,
+        stats.steps if stats else None,
+        peaks,
+        rms,
+        shift,
+        ref.name,
+    )

@@ -26,15 +26,16 @@ refine" when the finest difference is above the noise floor and the order is not
 (oscillating or diverging values), outside a plausible range, or the asymptotic check fails. The
 recommendation is a step that was run, never the extrapolate.
 """
+
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
 from typing import Sequence
 
-SAFETY_FACTOR = 1.25            #: Roache's Fs for studies of three or more steps
-ORDER_RANGE = (0.3, 6.0)        #: observed orders outside this are not trusted (Celik et al. 2008)
-ASYMPTOTIC_TOLERANCE = 0.25     #: |GCI32 / (r21^p GCI21) - 1| accepted as asymptotic range
+SAFETY_FACTOR = 1.25  #: Roache's Fs for studies of three or more steps
+ORDER_RANGE = (0.3, 6.0)  #: observed orders outside this are not trusted (Celik et al. 2008)
+ASYMPTOTIC_TOLERANCE = 0.25  #: |GCI32 / (r21^p GCI21) - 1| accepted as asymptotic range
 #: [-] the noise floor as a fraction of the accepted error: differences between the finest steps below
 #: a tenth of the tolerance are below what the verdict has to resolve. Measured scatter of converged
 #: contact peaks (results/step_convergence, impact law): the finest two steps 0.14 % apart at most
@@ -46,17 +47,17 @@ NOISE_FLOOR_FRACTION = 0.1
 class GridConvergence:
     """Convergence of one number over a step ladder (SI steps, the number in its own unit)."""
 
-    steps: tuple[float, ...]           #: [s] ascending (finest first)
-    values: tuple[float, ...]          #: the number at each step
-    order: float | None                #: observed order p (None: not observable)
-    extrapolated: float | None         #: Richardson extrapolate f_ext
-    gci_fine: float | None             #: GCI of the finest step [-] (relative)
-    gci_coarse: float | None           #: GCI of the second step [-]
-    asymptotic_ratio: float | None     #: measured / predicted fourth-step difference; 1 in the asymptotic range
-    errors: tuple[float | None, ...]   #: estimated relative error of each step vs f_ext [-]
-    tolerance: float                   #: [-] the accepted relative error
-    recommended_step: float | None     #: [s] the coarsest step within tolerance (None: not converged)
-    reason: str                        #: why, in one line
+    steps: tuple[float, ...]  #: [s] ascending (finest first)
+    values: tuple[float, ...]  #: the number at each step
+    order: float | None  #: observed order p (None: not observable)
+    extrapolated: float | None  #: Richardson extrapolate f_ext
+    gci_fine: float | None  #: GCI of the finest step [-] (relative)
+    gci_coarse: float | None  #: GCI of the second step [-]
+    asymptotic_ratio: float | None  #: measured / predicted fourth-step difference; 1 in the asymptotic range
+    errors: tuple[float | None, ...]  #: estimated relative error of each step vs f_ext [-]
+    tolerance: float  #: [-] the accepted relative error
+    recommended_step: float | None  #: [s] the coarsest step within tolerance (None: not converged)
+    reason: str  #: why, in one line
 
     @property
     def converged(self) -> bool:
@@ -70,9 +71,14 @@ class GridConvergence:
         return f"not converged: refine ({self.reason})"
 
 
-def grid_convergence(steps: Sequence[float], values: Sequence[float], *, tolerance: float = 0.02,
-                     asymptotic_tolerance: float = ASYMPTOTIC_TOLERANCE,
-                     noise_floor: float | None = None) -> GridConvergence:
+def grid_convergence(
+    steps: Sequence[float],
+    values: Sequence[float],
+    *,
+    tolerance: float = 0.02,
+    asymptotic_tolerance: float = ASYMPTOTIC_TOLERANCE,
+    noise_floor: float | None = None,
+) -> GridConvergence:
     """Richardson extrapolation and GCI of ``values`` over ``steps`` (at least three distinct steps).
 
     Parameters
@@ -99,30 +105,67 @@ def grid_convergence(steps: Sequence[float], values: Sequence[float], *, toleran
     scale = max(abs(f1), abs(f2), abs(f3), 1e-300)
     e21, e32 = f2 - f1, f3 - f2
     if abs(e21) <= noise_floor * scale:
-        return _result(hs, fs, None, f1, None, None, None, tolerance,
-                       f"the finest two steps agree within the {100 * noise_floor:g} % noise floor "
-                       "(no order observable; errors against the finest step)")
+        return _result(
+            hs,
+            fs,
+            None,
+            f1,
+            None,
+            None,
+            None,
+            tolerance,
+            f"the finest two steps agree within the {100 * noise_floor:g} % noise floor "
+            "(no order observable; errors against the finest step)",
+        )
     if e32 / e21 > 0 and abs(e21) >= abs(e32):
-        return _result(hs, fs, None, None, None, None, None, tolerance,
-                       f"diverging: the finest difference {abs(e21 / f1):.2%} is not smaller than the next "
-                       f"{abs(e32 / f2):.2%}")
+        return _result(
+            hs,
+            fs,
+            None,
+            None,
+            None,
+            None,
+            None,
+            tolerance,
+            f"diverging: the finest difference {abs(e21 / f1):.2%} is not smaller than the next {abs(e32 / f2):.2%}",
+        )
     order = _observed_order(h2 / h1, h3 / h2, e21, e32)
     if order is None or not ORDER_RANGE[0] <= order <= ORDER_RANGE[1]:
         shown = "oscillating" if e32 / e21 < 0 else f"order {order:.2g}" if order else "no order"
-        return _result(hs, fs, order, None, None, None, None, tolerance,
-                       f"{shown}, outside {ORDER_RANGE[0]}-{ORDER_RANGE[1]}")
+        return _result(
+            hs, fs, order, None, None, None, None, tolerance, f"{shown}, outside {ORDER_RANGE[0]}-{ORDER_RANGE[1]}"
+        )
     r21p, r32p = (h2 / h1) ** order, (h3 / h2) ** order
     extrapolated = (r21p * f1 - f2) / (r21p - 1.0)
     gci_fine = SAFETY_FACTOR * abs(e21 / f1) / (r21p - 1.0) if f1 else math.inf
     gci_coarse = SAFETY_FACTOR * abs(e32 / f2) / (r32p - 1.0) if f2 else math.inf
     if len(pairs) < 4:
-        return _result(hs, fs, order, extrapolated, gci_fine, gci_coarse, None, tolerance,
-                       "three steps: order observed, asymptotic range not checked (needs a fourth)")
+        return _result(
+            hs,
+            fs,
+            order,
+            extrapolated,
+            gci_fine,
+            gci_coarse,
+            None,
+            tolerance,
+            "three steps: order observed, asymptotic range not checked (needs a fourth)",
+        )
     ratio = _asymptotic_ratio(pairs[:4], order)
     if ratio is None or abs(ratio - 1.0) > asymptotic_tolerance:
         shown = "n/a" if ratio is None else f"{ratio:.2f}"
-        return _result(hs, fs, order, extrapolated, gci_fine, gci_coarse, ratio, tolerance,
-                       f"not in the asymptotic range (fourth-step ratio {shown})", trusted=False)
+        return _result(
+            hs,
+            fs,
+            order,
+            extrapolated,
+            gci_fine,
+            gci_coarse,
+            ratio,
+            tolerance,
+            f"not in the asymptotic range (fourth-step ratio {shown})",
+            trusted=False,
+        )
     return _result(hs, fs, order, extrapolated, gci_fine, gci_coarse, ratio, tolerance, "")
 
 
@@ -155,8 +198,9 @@ def _observed_order(r21: float, r32: float, e21: float, e32: float, iterations: 
     return order
 
 
-def _result(hs, fs, order, extrapolated, gci_fine, gci_coarse, ratio, tolerance, reason,
-            trusted: bool = True) -> GridConvergence:
+def _result(
+    hs, fs, order, extrapolated, gci_fine, gci_coarse, ratio, tolerance, reason, trusted: bool = True
+) -> GridConvergence:
     """Errors against the extrapolate and the recommendation (only from a trusted extrapolate)."""
     errors: tuple[float | None, ...] = tuple(None for _ in hs)
     recommended = None
@@ -170,5 +214,16 @@ def _result(hs, fs, order, extrapolated, gci_fine, gci_coarse, ratio, tolerance,
             recommended = h
         if recommended is None:
             reason = f"no step within {100 * tolerance:g} % of the extrapolate"
-    return GridConvergence(tuple(hs), tuple(fs), order, extrapolated, gci_fine, gci_coarse, ratio, errors,
-                           tolerance, recommended, reason or "asymptotic range, order observed")
+    return GridConvergence(
+        tuple(hs),
+        tuple(fs),
+        order,
+        extrapolated,
+        gci_fine,
+        gci_coarse,
+        ratio,
+        errors,
+        tolerance,
+        recommended,
+        reason or "asymptotic range, order observed",
+    )

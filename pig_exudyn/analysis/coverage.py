@@ -6,6 +6,7 @@ largest contact stiffness, the speeds, the largest fine step, the weld height) t
 file to the committed result. A case outside it still runs, but its summary and the terminal say
 so: its peaks may depend on the step.
 """
+
 from __future__ import annotations
 
 import functools
@@ -22,15 +23,15 @@ COVERAGE_FILE = "reference/convergence_coverage.yaml"
 class Coverage:
     """The settings range of the step-convergence study (SI)."""
 
-    laws: tuple[str, ...]            #: contact laws whose ladders converged
-    exponent: float                  #: [-] the contact exponent studied
-    max_stiffness: float             #: [N/m^e] largest contact stiffness studied
-    min_velocity: float              #: [m/s]
-    max_velocity: float              #: [m/s]
-    max_step: float                  #: [s] largest fine step within tolerance at every speed
-    max_weld_height: float           #: [m]
-    tolerance: float                 #: [-] the peaks' accepted error against their extrapolate
-    source: str                      #: the study result it was read from
+    laws: tuple[str, ...]  #: contact laws whose ladders converged
+    exponent: float  #: [-] the contact exponent studied
+    max_stiffness: float  #: [N/m^e] largest contact stiffness studied
+    min_velocity: float  #: [m/s]
+    max_velocity: float  #: [m/s]
+    max_step: float  #: [s] largest fine step within tolerance at every speed
+    max_weld_height: float  #: [m]
+    tolerance: float  #: [-] the peaks' accepted error against their extrapolate
+    source: str  #: the study result it was read from
 
 
 @functools.lru_cache(maxsize=1)
@@ -38,9 +39,17 @@ def load_coverage() -> Coverage:
     """The shipped coverage (package data)."""
     text = resources.files("pig_exudyn").joinpath(COVERAGE_FILE).read_text(encoding="utf-8")
     data = parse_yaml(text, COVERAGE_FILE)
-    return Coverage(tuple(data["laws"]), float(data["exponent"]), float(data["max_stiffness_si"]),
-                    float(data["min_velocity_m_s"]), float(data["max_velocity_m_s"]), float(data["max_step_s"]),
-                    float(data["max_weld_height_m"]), float(data["tolerance"]), str(data["source"]))
+    return Coverage(
+        tuple(data["laws"]),
+        float(data["exponent"]),
+        float(data["max_stiffness_si"]),
+        float(data["min_velocity_m_s"]),
+        float(data["max_velocity_m_s"]),
+        float(data["max_step_s"]),
+        float(data["max_weld_height_m"]),
+        float(data["tolerance"]),
+        str(data["source"]),
+    )
 
 
 def outside_coverage(flat: Mapping[str, Any], coverage: Coverage | None = None) -> list[str]:
@@ -49,8 +58,9 @@ def outside_coverage(flat: Mapping[str, Any], coverage: Coverage | None = None) 
     warnings = []
 
     def warn(key: str, text: str) -> None:
-        warnings.append(f"{key}: {text}; peaks were shown step-converged only inside {c.source} "
-                        f"(to {100 * c.tolerance:g} %)")
+        warnings.append(
+            f"{key}: {text}; peaks were shown step-converged only inside {c.source} (to {100 * c.tolerance:g} %)"
+        )
 
     if flat["contact.law"] not in c.laws:
         warn("contact.law", f"{flat['contact.law']} was not shown converged (converged: {', '.join(c.laws)})")
@@ -63,6 +73,7 @@ def outside_coverage(flat: Mapping[str, Any], coverage: Coverage | None = None) 
     if flat["solver.step"] > c.max_step * (1 + 1e-9):
         warn("solver.step", f"{flat['solver.step']:g} s is coarser than the converged {c.max_step:g} s")
     if flat["weld.height"] > c.max_weld_height * (1 + 1e-9):
-        warn("weld.height", f"{1e3 * flat['weld.height']:g} mm is higher than the studied "
-                            f"{1e3 * c.max_weld_height:g} mm")
+        warn(
+            "weld.height", f"{1e3 * flat['weld.height']:g} mm is higher than the studied {1e3 * c.max_weld_height:g} mm"
+        )
     return warnings

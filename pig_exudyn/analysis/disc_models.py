@@ -9,6 +9,7 @@ GCI; with four meshes the asymptotic-range check).
 
 ``python -m pig_exudyn.analysis.disc_models RESULT_FOLDER`` prints the tables as markdown.
 """
+
 from __future__ import annotations
 
 import json
@@ -40,13 +41,13 @@ class DiscModelRow:
 
     case: str
     velocity_m_s: float
-    model: str                         #: "segments" or "ancf_ring"
-    elements: int | None               #: ring elements (None for the segment disc)
-    peaks: dict[str, float | None]     #: summary peak key -> value (in the metric's unit)
-    spectral_peak_hz: float | None     #: [Hz] amplitude-spectrum peak of the axial CoM acceleration
-    spectral_peak_g: float | None      #: [g] its amplitude
-    drag_n: float | None               #: [N] steady friction of the preload
-    wall_time_s: float | None          #: [s] of the dynamic solve
+    model: str  #: "segments" or "ancf_ring"
+    elements: int | None  #: ring elements (None for the segment disc)
+    peaks: dict[str, float | None]  #: summary peak key -> value (in the metric's unit)
+    spectral_peak_hz: float | None  #: [Hz] amplitude-spectrum peak of the axial CoM acceleration
+    spectral_peak_g: float | None  #: [g] its amplitude
+    drag_n: float | None  #: [N] steady friction of the preload
+    wall_time_s: float | None  #: [s] of the dynamic solve
 
 
 def _setting(folder: Path, entry: CaseSummary, key: str, default=None):
@@ -86,15 +87,29 @@ def disc_model_rows(folder: str | Path) -> list[DiscModelRow]:
         elements = int(_setting(folder, entry, "disc.ancf.elements")) if model == "ancf_ring" else None
         frequency, amplitude = _spectral_peak(folder, entry.name)
         metrics, stats = entry.metrics, entry.statistics
-        rows.append(DiscModelRow(entry.name, float(_setting(folder, entry, "drive.velocity")), model, elements,
-                                 {m.key: entry.peak(m.key) for m in PEAK_METRICS}, frequency, amplitude,
-                                 metrics.steady_friction_force_n if metrics else None,
-                                 stats.wall_time_s if stats else None))
+        rows.append(
+            DiscModelRow(
+                entry.name,
+                float(_setting(folder, entry, "drive.velocity")),
+                model,
+                elements,
+                {m.key: entry.peak(m.key) for m in PEAK_METRICS},
+                frequency,
+                amplitude,
+                metrics.steady_friction_force_n if metrics else None,
+                stats.wall_time_s if stats else None,
+            )
+        )
     return sorted(rows, key=lambda r: (r.velocity_m_s, r.model != "segments", r.elements or 0))
 
 
-def ring_mesh_convergence(rows: list[DiscModelRow], ring_radius_m: float, metric: str = AXIAL_PEAK,
-                          tolerance: float = 0.02, noise_floor: float | None = None) -> dict[float, GridConvergence]:
+def ring_mesh_convergence(
+    rows: list[DiscModelRow],
+    ring_radius_m: float,
+    metric: str = AXIAL_PEAK,
+    tolerance: float = 0.02,
+    noise_floor: float | None = None,
+) -> dict[float, GridConvergence]:
     """Grid convergence of ``metric`` over the ring meshes of each velocity (three meshes or more);
     ``noise_floor`` as in :func:`~pig_exudyn.analysis.convergence.grid_convergence`."""
     out = {}
@@ -103,8 +118,9 @@ def ring_mesh_convergence(rows: list[DiscModelRow], ring_radius_m: float, metric
         meshes = sorted(known, key=lambda r: -r.elements)  # finest first
         if len({r.elements for r in meshes}) >= 3:
             steps = [2.0 * math.pi * ring_radius_m / r.elements for r in meshes]
-            out[velocity] = grid_convergence(steps, [r.peaks[metric] for r in meshes], tolerance=tolerance,
-                                             noise_floor=noise_floor)
+            out[velocity] = grid_convergence(
+                steps, [r.peaks[metric] for r in meshes], tolerance=tolerance, noise_floor=noise_floor
+            )
     return out
 
 
@@ -121,8 +137,14 @@ def _percent(value: float | None, reference: float | None) -> str:
 def comparison_table(rows: list[DiscModelRow]) -> str:
     """Markdown: every case's peaks (and their difference from the segment disc), spectral peak, drag, wall time."""
     shown = [m for m in PEAK_METRICS if any(r.peaks.get(m.key) is not None for r in rows)]
-    head = ["v [m/s]", "disc", *[f"{m.label} [{m.unit}]" for m in shown], "axial spectrum peak [Hz, g]",
-            "drag [N]", "wall [s]"]
+    head = [
+        "v [m/s]",
+        "disc",
+        *[f"{m.label} [{m.unit}]" for m in shown],
+        "axial spectrum peak [Hz, g]",
+        "drag [N]",
+        "wall [s]",
+    ]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for row in rows:
         reference = next((r for r in rows if r.velocity_m_s == row.velocity_m_s and r.model == "segments"), None)
@@ -131,17 +153,23 @@ def comparison_table(rows: list[DiscModelRow]) -> str:
             value = row.peaks.get(m.key)
             delta = "" if reference is None or reference is row else f" ({_percent(value, reference.peaks.get(m.key))})"
             cells.append(_number(value) + delta)
-        cells += [f"{_number(row.spectral_peak_hz)} Hz, {_number(row.spectral_peak_g, 3)}", _number(row.drag_n),
-                  _number(row.wall_time_s, 3)]
+        cells += [
+            f"{_number(row.spectral_peak_hz)} Hz, {_number(row.spectral_peak_g, 3)}",
+            _number(row.drag_n),
+            _number(row.wall_time_s, 3),
+        ]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
 
-def convergence_table(convergence: dict[float, GridConvergence], rows: list[DiscModelRow],
-                      metric: str = AXIAL_PEAK) -> str:
+def convergence_table(
+    convergence: dict[float, GridConvergence], rows: list[DiscModelRow], metric: str = AXIAL_PEAK
+) -> str:
     """Markdown: the ring's peak per mesh, observed order, Richardson extrapolate and GCI per velocity."""
-    lines = ["| v [m/s] | meshes (elements: peak) | spread | observed order | extrapolate | GCI fine | verdict |",
-             "|---|---|---|---|---|---|---|"]
+    lines = [
+        "| v [m/s] | meshes (elements: peak) | spread | observed order | extrapolate | GCI fine | verdict |",
+        "|---|---|---|---|---|---|---|",
+    ]
     for velocity, result in convergence.items():
         meshes = sorted((r for r in rows if r.velocity_m_s == velocity and r.elements), key=lambda r: r.elements)
         values = ", ".join(f"{r.elements}: {_number(r.peaks.get(metric))}" for r in meshes)
@@ -151,8 +179,10 @@ def convergence_table(convergence: dict[float, GridConvergence], rows: list[Disc
             verdict = f"mesh independent from {meshes[0].elements} elements"
         else:
             verdict = "converged" if result.converged else f"not converged ({result.reason})"
-        lines.append(f"| {velocity:g} | {values} | {100 * spread:.2g} % | {_number(result.order, 3)} | "
-                     f"{_number(result.extrapolated)} | {gci} | {verdict} |")
+        lines.append(
+            f"| {velocity:g} | {values} | {100 * spread:.2g} % | {_number(result.order, 3)} | "
+            f"{_number(result.extrapolated)} | {gci} | {verdict} |"
+        )
     return "\n".join(lines)
 
 
@@ -167,9 +197,11 @@ def disc_model_report(folder: str | Path, ring_radius_m: float = 0.0725) -> str:
     """Both tables of a result folder as markdown (``ring_radius_m``: the ring's centreline radius [m])."""
     rows = disc_model_rows(folder)
     convergence = ring_mesh_convergence(rows, ring_radius_m)
-    return (f"## Segment disc against ANCF ring ({Path(folder).name})\n\n{comparison_table(rows)}\n\n"
-            f"## Ring mesh convergence of the axial peak (h = 2 pi R / elements)\n\n"
-            f"{convergence_table(convergence, rows)}\n")
+    return (
+        f"## Segment disc against ANCF ring ({Path(folder).name})\n\n{comparison_table(rows)}\n\n"
+        f"## Ring mesh convergence of the axial peak (h = 2 pi R / elements)\n\n"
+        f"{convergence_table(convergence, rows)}\n"
+    )
 
 
 if __name__ == "__main__":  # pragma: no cover - a convenience for the study's description

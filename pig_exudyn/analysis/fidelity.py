@@ -14,6 +14,7 @@ Three readings of the same question, all from result folders (no Exudyn):
 A paper value "holds" for a model value within :data:`DEFAULT_TOLERANCE` (relative, on magnitudes:
 the paper prints some minima without their sign).
 """
+
 from __future__ import annotations
 
 import math
@@ -82,11 +83,11 @@ def is_headline(row: PaperRow) -> bool:
 class ScreenedOutput:
     """One response over the design's points, with its Morris indices."""
 
-    key: str                 #: ``<paper value id>|<what>|<reading>``, :data:`GROWTH`|<reading> or ``table2_modeN``
+    key: str  #: ``<paper value id>|<what>|<reading>``, :data:`GROWTH`|<reading> or ``table2_modeN``
     label: str
     unit: str
-    paper: float             #: the paper's value (NaN where the paper gives none)
-    values: np.ndarray       #: shape (points,), NaN where a case failed or the output is unknown
+    paper: float  #: the paper's value (NaN where the paper gives none)
+    values: np.ndarray  #: shape (points,), NaN where a case failed or the output is unknown
     indices: Sensitivity
 
     def holds(self, tolerance: float = DEFAULT_TOLERANCE) -> np.ndarray:
@@ -101,8 +102,8 @@ class ClaimRegion:
     id: str
     claim: str
     source: str
-    holds: np.ndarray                    #: bool per point
-    known: np.ndarray                    #: bool per point: the claim could be decided there
+    holds: np.ndarray  #: bool per point
+    known: np.ndarray  #: bool per point: the claim could be decided there
     preference: dict[str, tuple[float, float]] = field(default_factory=dict)
     """key -> (share of the holding points in the lower half of the key's range, in the upper half)"""
 
@@ -121,7 +122,7 @@ class Screening:
     """A screening study read point by point."""
 
     design: Design
-    unit_points: np.ndarray              #: (points, keys) in the unit cube
+    unit_points: np.ndarray  #: (points, keys) in the unit cube
     outputs: list[ScreenedOutput]
     claims: list[ClaimRegion]
     failed_cases: int
@@ -139,9 +140,17 @@ def design_point(name: str) -> tuple[int, int] | None:
     return int(match["point"]), int(match["condition"] or 0)
 
 
-def screen(design: Design, entries: Sequence[CaseSummary], case_rows: Mapping[str, Sequence[PaperComparison]], *,
-           failed_cases: int = 0, modes: Mapping[int, Mapping[str, float]] | None = None,
-           table2: Mapping[str, float] | None = None, values: Sequence[PaperValue] = (), seed: int = 0) -> Screening:
+def screen(
+    design: Design,
+    entries: Sequence[CaseSummary],
+    case_rows: Mapping[str, Sequence[PaperComparison]],
+    *,
+    failed_cases: int = 0,
+    modes: Mapping[int, Mapping[str, float]] | None = None,
+    table2: Mapping[str, float] | None = None,
+    values: Sequence[PaperValue] = (),
+    seed: int = 0,
+) -> Screening:
     """Read a screening study point by point (see the module docstring).
 
     Parameters
@@ -176,26 +185,38 @@ def screen(design: Design, entries: Sequence[CaseSummary], case_rows: Mapping[st
         if not is_headline(row):
             continue
         for reading in READINGS:
-            series = np.array([rows.get(p, {}).get(key).reading(reading) if key in rows.get(p, {}) else math.nan
-                               for p in range(n)], dtype=float)
+            series = np.array(
+                [rows.get(p, {}).get(key).reading(reading) if key in rows.get(p, {}) else math.nan for p in range(n)],
+                dtype=float,
+            )
             name = f"{key}|{reading}"
-            outputs.append(ScreenedOutput(name, f"{row.value.id}: {row.what} ({READING_LABELS[reading]})", row.unit,
-                                          row.paper, series, sensitivity(design, series, name, seed=seed)))
+            outputs.append(
+                ScreenedOutput(
+                    name,
+                    f"{row.value.id}: {row.what} ({READING_LABELS[reading]})",
+                    row.unit,
+                    row.paper,
+                    series,
+                    sensitivity(design, series, name, seed=seed),
+                )
+            )
     outputs.extend(_growth_outputs(design, outputs, values, seed))
     outputs.extend(_mode_outputs(design, modes or {}, table2 or {}, seed))
     claims = _claim_regions(design, by_point, outputs)
     return Screening(design, design.unit_points(), outputs, claims, failed_cases, design.case_count)
 
 
-def _growth_outputs(design: Design, outputs: Sequence[ScreenedOutput], values: Sequence[PaperValue],
-                    seed: int) -> list[ScreenedOutput]:
+def _growth_outputs(
+    design: Design, outputs: Sequence[ScreenedOutput], values: Sequence[PaperValue], seed: int
+) -> list[ScreenedOutput]:
     """Axial peak at the fastest speed over the slowest, and from each speed to the next, per reading.
 
     The step ratios say where the paper's growth happens (9.09 -> 19.63 g, then -> 20.06 g): a model
     can match the overall ratio and still grow at the wrong place.
     """
-    axial = {v.velocity: v for v in values if v.quantity == "axial_com" and v.measure == "peak_abs"
-             and v.com == "middle"}
+    axial = {
+        v.velocity: v for v in values if v.quantity == "axial_com" and v.measure == "peak_abs" and v.com == "middle"
+    }
     if len(axial) < 2:
         return []
     speeds = sorted(axial)
@@ -205,8 +226,9 @@ def _growth_outputs(design: Design, outputs: Sequence[ScreenedOutput], values: S
     return [o for slow, fast, name in pairs for o in _ratio_outputs(design, outputs, slow, fast, name, seed)]
 
 
-def _ratio_outputs(design: Design, outputs: Sequence[ScreenedOutput], slow: PaperValue, fast: PaperValue,
-                   name_stem: str, seed: int) -> list[ScreenedOutput]:
+def _ratio_outputs(
+    design: Design, outputs: Sequence[ScreenedOutput], slow: PaperValue, fast: PaperValue, name_stem: str, seed: int
+) -> list[ScreenedOutput]:
     found = []
     for reading in READINGS:
         low = next((o for o in outputs if o.key.startswith(f"{slow.id}|") and o.key.endswith(f"|{reading}")), None)
@@ -216,26 +238,43 @@ def _ratio_outputs(design: Design, outputs: Sequence[ScreenedOutput], slow: Pape
         with np.errstate(divide="ignore", invalid="ignore"):
             ratio = np.abs(high.values) / np.abs(low.values)
         name = f"{name_stem}|{reading}"
-        found.append(ScreenedOutput(name, f"axial peak {fast.velocity:g} / {slow.velocity:g} m/s "
-                                          f"({READING_LABELS[reading]})", "-", fast.value / slow.value, ratio,
-                                    sensitivity(design, ratio, name, seed=seed)))
+        found.append(
+            ScreenedOutput(
+                name,
+                f"axial peak {fast.velocity:g} / {slow.velocity:g} m/s ({READING_LABELS[reading]})",
+                "-",
+                fast.value / slow.value,
+                ratio,
+                sensitivity(design, ratio, name, seed=seed),
+            )
+        )
     return found
 
 
-def _mode_outputs(design: Design, modes: Mapping[int, Mapping[str, float]], table2: Mapping[str, float],
-                  seed: int) -> list[ScreenedOutput]:
+def _mode_outputs(
+    design: Design, modes: Mapping[int, Mapping[str, float]], table2: Mapping[str, float], seed: int
+) -> list[ScreenedOutput]:
     found = []
     for target, paper in table2.items():
         series = np.array([modes.get(p, {}).get(target, math.nan) for p in range(design.point_count)], dtype=float)
         if not np.isfinite(series).any():
             continue
-        found.append(ScreenedOutput(target, f"Table 2 {target.replace('table2_', '')}", "Hz", paper, series,
-                                    sensitivity(design, series, target, seed=seed)))
+        found.append(
+            ScreenedOutput(
+                target,
+                f"Table 2 {target.replace('table2_', '')}",
+                "Hz",
+                paper,
+                series,
+                sensitivity(design, series, target, seed=seed),
+            )
+        )
     return found
 
 
-def _claim_regions(design: Design, by_point: Mapping[int, Sequence[CaseSummary]],
-                   outputs: Sequence[ScreenedOutput]) -> list[ClaimRegion]:
+def _claim_regions(
+    design: Design, by_point: Mapping[int, Sequence[CaseSummary]], outputs: Sequence[ScreenedOutput]
+) -> list[ClaimRegion]:
     n = design.point_count
     unit = design.unit_points()
     regions = []
@@ -255,10 +294,17 @@ def _claim_regions(design: Design, by_point: Mapping[int, Sequence[CaseSummary]]
         if not output.key.endswith("|step") or not math.isfinite(output.paper):
             continue
         holds = output.holds()
-        regions.append(ClaimRegion(output.key.removesuffix("|step"),
-                                   f"{output.label.split(' (')[0]} within {DEFAULT_TOLERANCE:.0%} of the paper's "
-                                   f"{output.paper:.4g} {output.unit}", "paper value", holds,
-                                   np.isfinite(output.values), _preference(design, unit, holds)))
+        regions.append(
+            ClaimRegion(
+                output.key.removesuffix("|step"),
+                f"{output.label.split(' (')[0]} within {DEFAULT_TOLERANCE:.0%} of the paper's "
+                f"{output.paper:.4g} {output.unit}",
+                "paper value",
+                holds,
+                np.isfinite(output.values),
+                _preference(design, unit, holds),
+            )
+        )
     return regions
 
 
@@ -301,12 +347,12 @@ class AxialShare:
     """
 
     case: str
-    velocity: float          #: [m/s]
+    velocity: float  #: [m/s]
     com: str
-    peak_g: float            #: [g] body axial acceleration, |peak|, step resolution
-    peak_time_s: float       #: [s]
-    drive_g: float           #: [g] the drive's own part at that instant
-    drive_max_g: float       #: [g] the drive's own acceleration, its largest over the record
+    peak_g: float  #: [g] body axial acceleration, |peak|, step resolution
+    peak_time_s: float  #: [s]
+    drive_g: float  #: [g] the drive's own part at that instant
+    drive_max_g: float  #: [g] the drive's own acceleration, its largest over the record
 
     @property
     def through_discs_g(self) -> float:
@@ -327,9 +373,15 @@ def axial_share(case: CaseAnalysis) -> AxialShare | None:
     drive[np.abs(drive) < 1e-6] = 0.0  # [m/s^2] the steady force is read back to ~1e-9 N: no push is no push
     at = int(np.nanargmax(np.abs(axial)))
     sign = math.copysign(1.0, axial[at])
-    return AxialShare(entry.name, float(entry.parameter("drive.velocity") or math.nan), com_of(case),
-                      abs(axial[at]) / STANDARD_GRAVITY, float(series.time[at]), sign * drive[at] / STANDARD_GRAVITY,
-                      float(np.nanmax(np.abs(drive))) / STANDARD_GRAVITY)
+    return AxialShare(
+        entry.name,
+        float(entry.parameter("drive.velocity") or math.nan),
+        com_of(case),
+        abs(axial[at]) / STANDARD_GRAVITY,
+        float(series.time[at]),
+        sign * drive[at] / STANDARD_GRAVITY,
+        float(np.nanmax(np.abs(drive))) / STANDARD_GRAVITY,
+    )
 
 
 # ---------------------------------------------------------------- claims on a set's studies

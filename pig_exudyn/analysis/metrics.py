@@ -8,6 +8,7 @@ names from here.
 Every peak is read from the step-resolution series: the weld spike is narrow, and a coarser
 sample under-reads it.
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -17,13 +18,19 @@ from typing import Callable
 
 import numpy as np
 
-from pig_exudyn.analysis.signals import (DEFAULT_FILTER, apply_filter, disc_event_windows, lift_off, low_pass_filter,
-                                         peak_event)
+from pig_exudyn.analysis.signals import (
+    DEFAULT_FILTER,
+    apply_filter,
+    disc_event_windows,
+    lift_off,
+    low_pass_filter,
+    peak_event,
+)
 from pig_exudyn.results.records import CaseResult
 from pig_exudyn.results.summary import DISCS, CaseMetrics
 from pig_exudyn.results.timeseries import TimeSeries, tip_columns
 
-STANDARD_GRAVITY = 9.80665    #: [m/s^2] one g, for accelerations quoted in g
+STANDARD_GRAVITY = 9.80665  #: [m/s^2] one g, for accelerations quoted in g
 DEG_PER_RAD = 180.0 / math.pi  #: [deg/rad]
 
 
@@ -41,12 +48,12 @@ def rad_to_deg(value):
 class Metric:
     """A summary peak: its key, the time-series column it is read from, its unit and label."""
 
-    key: str                 #: summary key, e.g. ``peak_axial_acc_com_g``
-    column: str              #: time-series column (SI), see :data:`pig_exudyn.results.timeseries.COLUMNS`
-    unit: str                #: display unit ("g", "deg/s²")
-    plain_unit: str          #: the same in ASCII ("deg/s^2"), for calibration files and their reports
-    label: str               #: e.g. "Axial acceleration, centre of mass"
-    from_si: Callable        #: SI value (or array) -> value in ``unit``
+    key: str  #: summary key, e.g. ``peak_axial_acc_com_g``
+    column: str  #: time-series column (SI), see :data:`pig_exudyn.results.timeseries.COLUMNS`
+    unit: str  #: display unit ("g", "deg/s²")
+    plain_unit: str  #: the same in ASCII ("deg/s^2"), for calibration files and their reports
+    label: str  #: e.g. "Axial acceleration, centre of mass"
+    from_si: Callable  #: SI value (or array) -> value in ``unit``
 
     @property
     def scale(self) -> float:
@@ -56,26 +63,45 @@ class Metric:
 
 PEAK_METRICS: tuple[Metric, ...] = (
     Metric("peak_axial_acc_com_g", "axial_acc_com_m_s2", "g", "g", "Axial acceleration, centre of mass", si_to_g),
-    Metric("peak_vertical_acc_com_g", "vertical_acc_com_m_s2", "g", "g", "Vertical acceleration, centre of mass",
-           si_to_g),
-    Metric("peak_pitch_acc_com_deg_s2", "pitch_acc_com_rad_s2", "deg/s²", "deg/s^2",
-           "Pitch acceleration, centre of mass", rad_to_deg),
-    Metric("peak_axial_acc_front_g", "axial_acc_front_m_s2", "g", "g", "Axial acceleration, front mark point",
-           si_to_g),
-    Metric("peak_vertical_acc_front_g", "vertical_acc_front_m_s2", "g", "g", "Vertical acceleration, front mark point",
-           si_to_g),
+    Metric(
+        "peak_vertical_acc_com_g", "vertical_acc_com_m_s2", "g", "g", "Vertical acceleration, centre of mass", si_to_g
+    ),
+    Metric(
+        "peak_pitch_acc_com_deg_s2",
+        "pitch_acc_com_rad_s2",
+        "deg/s²",
+        "deg/s^2",
+        "Pitch acceleration, centre of mass",
+        rad_to_deg,
+    ),
+    Metric("peak_axial_acc_front_g", "axial_acc_front_m_s2", "g", "g", "Axial acceleration, front mark point", si_to_g),
+    Metric(
+        "peak_vertical_acc_front_g",
+        "vertical_acc_front_m_s2",
+        "g",
+        "g",
+        "Vertical acceleration, front mark point",
+        si_to_g,
+    ),
 )
 #: The body's motion, not its accelerations: what a designer reads beside them (not part of the
 #: solver comparison's peaks, PEAK_KEYS; summaries from before these columns have no such peaks)
 MOTION_METRICS: tuple[Metric, ...] = (
-    Metric("peak_pitch_angle_deg", "pitch_angle_rad", "deg", "deg", "Pitch angle, from the steady attitude",
-           rad_to_deg),
-    Metric("peak_vertical_displacement_mm", "vertical_displacement_m", "mm", "mm",
-           "Vertical displacement, centre of mass", lambda value: value * 1e3),
+    Metric(
+        "peak_pitch_angle_deg", "pitch_angle_rad", "deg", "deg", "Pitch angle, from the steady attitude", rad_to_deg
+    ),
+    Metric(
+        "peak_vertical_displacement_mm",
+        "vertical_displacement_m",
+        "mm",
+        "mm",
+        "Vertical displacement, centre of mass",
+        lambda value: value * 1e3,
+    ),
 )
 METRIC_BY_KEY: dict[str, Metric] = {m.key: m for m in (*PEAK_METRICS, *MOTION_METRICS)}
 PEAK_KEYS: tuple[str, ...] = tuple(m.key for m in PEAK_METRICS)
-EVENT_MARGIN_S = 0.005   #: [s] a disc's event window opens this long before its weld contact (report default too)
+EVENT_MARGIN_S = 0.005  #: [s] a disc's event window opens this long before its weld contact (report default too)
 
 
 def peak_abs(values: np.ndarray) -> float:
@@ -123,8 +149,10 @@ def event_peaks(series: TimeSeries, windows: dict[str, tuple], filter_name: str 
     rate = 1.0 / float(np.median(np.diff(time)))
     flt = low_pass_filter(filter_name)
     metrics = [m for m in METRIC_BY_KEY.values() if series.has(m.column)]
-    readings = {"raw": {m.key: m.from_si(series[m.column]) for m in metrics},
-                flt.name: {m.key: m.from_si(apply_filter(series[m.column], rate, flt)) for m in metrics}}
+    readings = {
+        "raw": {m.key: m.from_si(series[m.column]) for m in metrics},
+        flt.name: {m.key: m.from_si(apply_filter(series[m.column], rate, flt)) for m in metrics},
+    }
     record = {}
     for event, (start, end) in windows.items():
         entry: dict = {"window_s": [float(start), float(end)]}
@@ -150,9 +178,11 @@ def disc_lift_off(series: TimeSeries, disc: str) -> dict[str, float | int | None
         return {}
     found = [lift_off(series.time, series[c]) for c in columns]
     lifted = [f for f in found if f.intervals]
-    return {f"{disc}_disc_lift_off_s": min((f.first_s for f in lifted), default=None),
-            f"{disc}_disc_lift_off_duration_s": max((f.longest_s for f in lifted), default=None),
-            f"{disc}_disc_lift_off_tips": len(lifted)}
+    return {
+        f"{disc}_disc_lift_off_s": min((f.first_s for f in lifted), default=None),
+        f"{disc}_disc_lift_off_duration_s": max((f.longest_s for f in lifted), default=None),
+        f"{disc}_disc_lift_off_tips": len(lifted),
+    }
 
 
 def motion_peaks(series: TimeSeries) -> dict[str, float]:

@@ -20,6 +20,7 @@ Table 2
 The paper's Table 2 (the first eight modes of the ADAMS model) and the rule pairing each entry with
 a model mode are data, ``pig_exudyn/reference/table2.yaml``, read by :func:`load_table2`.
 """
+
 from __future__ import annotations
 
 import functools
@@ -35,15 +36,36 @@ from pig_exudyn.analysis.theory import analytic_pig_modes
 from pig_exudyn.config.calibration_spec import DISC_KINDS
 from pig_exudyn.config.specs import PigConfig
 
-__all__ = ["BODY_GROUPS", "DISC_GROUPS", "DISC_KINDS", "RIGID_MODE_HZ", "DampedMode", "ModalAnalysis", "Mode",
-           "ModeSelector", "ReferenceMode", "Table2", "analysis_record", "classify_mode", "damped_modes",
-           "load_table2", "match_table2", "nodal_diameter"]
+__all__ = [
+    "BODY_GROUPS",
+    "DISC_GROUPS",
+    "DISC_KINDS",
+    "RIGID_MODE_HZ",
+    "DampedMode",
+    "ModalAnalysis",
+    "Mode",
+    "ModeSelector",
+    "ReferenceMode",
+    "Table2",
+    "analysis_record",
+    "classify_mode",
+    "damped_modes",
+    "load_table2",
+    "match_table2",
+    "nodal_diameter",
+]
 
 #: Modes below this frequency are free rigid-body motions [Hz] (Table 2: 1.84e-13, 5.34e-8 Hz).
 RIGID_MODE_HZ = 0.5
 #: Kinetic-energy group of the body -> the motion it names.
-BODY_GROUPS = {"body_x": "axial", "body_y": "lateral", "body_z": "heave",
-               "roll": "roll", "pitch": "pitch", "yaw": "yaw"}
+BODY_GROUPS = {
+    "body_x": "axial",
+    "body_y": "lateral",
+    "body_z": "heave",
+    "roll": "roll",
+    "pitch": "pitch",
+    "yaw": "yaw",
+}
 DISC_GROUPS = ("front_radial", "front_rod", "rear_radial", "rear_rod")  #: segment energy groups
 
 
@@ -51,14 +73,14 @@ DISC_GROUPS = ("front_radial", "front_rod", "rear_radial", "rear_rod")  #: segme
 class Mode:
     """One undamped mode of the linearised model."""
 
-    order: int                   #: 1-based, by frequency
-    frequency_hz: float          #: [Hz] sqrt(|omega^2|) / 2 pi
-    eigenvalue: float            #: omega^2 [1/s^2], signed
-    kind: str                    #: e.g. "rigid axial", "heave", "pitch", "rod flapping", "disc breathing"
-    label: str                   #: kind with its disc, nodal diameter or second group
-    disc: str | None             #: "front", "rear", "both" for disc modes
-    nodal_diameter: int | None   #: dominant circumferential harmonic of a disc mode
-    energy: dict[str, float]     #: kinetic-energy fraction per group [-]
+    order: int  #: 1-based, by frequency
+    frequency_hz: float  #: [Hz] sqrt(|omega^2|) / 2 pi
+    eigenvalue: float  #: omega^2 [1/s^2], signed
+    kind: str  #: e.g. "rigid axial", "heave", "pitch", "rod flapping", "disc breathing"
+    label: str  #: kind with its disc, nodal diameter or second group
+    disc: str | None  #: "front", "rear", "both" for disc modes
+    nodal_diameter: int | None  #: dominant circumferential harmonic of a disc mode
+    energy: dict[str, float]  #: kinetic-energy fraction per group [-]
 
     @property
     def stable(self) -> bool:
@@ -70,7 +92,7 @@ class Mode:
 class DampedMode:
     """A damped mode at steady sliding (complex eigenvalue lambda)."""
 
-    frequency_hz: float   #: [Hz] |Im lambda| / 2 pi
+    frequency_hz: float  #: [Hz] |Im lambda| / 2 pi
     damping_ratio: float  #: [-] -Re lambda / |lambda|
 
 
@@ -80,8 +102,8 @@ class ModalAnalysis:
 
     name: str
     config: PigConfig
-    coordinates: int          #: ODE2 coordinates of the model
-    constraints: int          #: algebraic equations
+    coordinates: int  #: ODE2 coordinates of the model
+    constraints: int  #: algebraic equations
     modes: tuple[Mode, ...]
     sliding: tuple[DampedMode, ...] = field(default_factory=tuple)
     exudyn_frequencies_hz: tuple[float, ...] = field(default_factory=tuple)  #: ComputeODE2Eigenvalues, for comparison
@@ -125,10 +147,10 @@ class ModeSelector:
 class ReferenceMode:
     """A reference frequency (Table 2) with its matching rule."""
 
-    order: int                 #: Table 2 order
-    frequency_hz: float        #: [Hz]
+    order: int  #: Table 2 order
+    frequency_hz: float  #: [Hz]
     selector: ModeSelector
-    fitted: bool               #: used as a calibration target by default
+    fitted: bool  #: used as a calibration target by default
     note: str
 
 
@@ -151,10 +173,16 @@ def load_table2() -> Table2:
     """Table 2 and its matching rule, read from the package data ``reference/table2.yaml``."""
     text = resources.files("pig_exudyn").joinpath("reference/table2.yaml").read_text(encoding="utf-8")
     data = parse_yaml(text, "reference/table2.yaml")
-    modes = tuple(ReferenceMode(int(entry["order"]), float(entry["frequency_hz"]),
-                                ModeSelector(tuple(entry["modes"]), int(entry.get("rank", 1))),
-                                bool(entry["fitted"]), str(entry["note"]))
-                  for entry in data["modes"])
+    modes = tuple(
+        ReferenceMode(
+            int(entry["order"]),
+            float(entry["frequency_hz"]),
+            ModeSelector(tuple(entry["modes"]), int(entry.get("rank", 1))),
+            bool(entry["fitted"]),
+            str(entry["note"]),
+        )
+        for entry in data["modes"]
+    )
     rule = " ".join(data["matching_rule"].split()).replace("{rigid_mode_hz}", f"{RIGID_MODE_HZ}")
     return Table2(str(data["source"]), rule, modes)
 
@@ -170,8 +198,9 @@ def nodal_diameter(amplitudes: np.ndarray) -> int:
     return int(np.argmax(spectrum))
 
 
-def classify_mode(energy: dict[str, float], frequency_hz: float,
-                  patterns: dict[str, np.ndarray] | None = None) -> tuple[str, str, str | None, int | None]:
+def classify_mode(
+    energy: dict[str, float], frequency_hz: float, patterns: dict[str, np.ndarray] | None = None
+) -> tuple[str, str, str | None, int | None]:
     """(kind, label, disc, nodal diameter) of a mode from its energy fractions (see module docstring).
 
     Parameters
@@ -241,16 +270,23 @@ def match_table2(analysis: ModalAnalysis, references: Iterable[ReferenceMode] | 
         Default: :func:`load_table2`'s modes.
     """
     rows = []
-    for ref in (load_table2().modes if references is None else references):
+    for ref in load_table2().modes if references is None else references:
         mode = ref.selector.select(analysis.modes)
         difference = None
         if mode is not None and ref.frequency_hz > 1e-3:  # a rigid-body reference has no meaningful ratio
             difference = (mode.frequency_hz - ref.frequency_hz) / ref.frequency_hz
-        rows.append({"table2_order": ref.order, "table2_hz": ref.frequency_hz, "fitted": ref.fitted, "note": ref.note,
-                     "model_order": mode.order if mode else None,
-                     "model_hz": mode.frequency_hz if mode else None,
-                     "model_kind": mode.label if mode else None,
-                     "relative_difference": difference})
+        rows.append(
+            {
+                "table2_order": ref.order,
+                "table2_hz": ref.frequency_hz,
+                "fitted": ref.fitted,
+                "note": ref.note,
+                "model_order": mode.order if mode else None,
+                "model_hz": mode.frequency_hz if mode else None,
+                "model_kind": mode.label if mode else None,
+                "relative_difference": difference,
+            }
+        )
     return rows
 
 
@@ -261,8 +297,12 @@ RECORDED_SECTIONS = ("body", "disc", "contact", "drive", "environment")
 def analysis_record(analysis: ModalAnalysis, shown: int = 40) -> dict[str, Any]:
     """The JSON entry of one case (``modes.json``); ``shown`` limits the modes listed in full."""
     return {
-        "name": analysis.name, "status": "ok", "error": None,
-        "coordinates": analysis.coordinates, "constraints": analysis.constraints, "dof": len(analysis.modes),
+        "name": analysis.name,
+        "status": "ok",
+        "error": None,
+        "coordinates": analysis.coordinates,
+        "constraints": analysis.constraints,
+        "dof": len(analysis.modes),
         "frequencies_hz": analysis.frequencies_hz,
         "kinds": [m.label for m in analysis.modes],
         "exudyn_frequencies_hz": list(analysis.exudyn_frequencies_hz),

@@ -4,6 +4,7 @@ Each :class:`PaperValue` names the section and figure it comes from; :func:`comp
 sets every value matching a case (by ``drive.velocity`` and ``body.com_offset``) beside ours at
 step resolution and at the paper's output rate.
 """
+
 from __future__ import annotations
 
 import math
@@ -26,13 +27,13 @@ class PaperValue:
     """One number (or band) the paper quotes for one of its cases."""
 
     id: str
-    velocity: float          #: [m/s]
-    com: str                 #: "front", "middle" or "rear"
-    quantity: str            #: a key of :data:`pig_exudyn.analysis.case_analysis.QUANTITY_BY_KEY`
+    velocity: float  #: [m/s]
+    com: str  #: "front", "middle" or "rear"
+    quantity: str  #: a key of :data:`pig_exudyn.analysis.case_analysis.QUANTITY_BY_KEY`
     measure: str
     unit: str
-    where: str               #: section and figure
-    text: str                #: the paper's words
+    where: str  #: section and figure
+    text: str  #: the paper's words
     value: float | None = None
     frequency_hz: float | None = None
     low_hz: float | None = None
@@ -47,8 +48,10 @@ def load_paper_values() -> list[PaperValue]:
     """The paper's numbers shipped as package data (``reference/paper_values.yaml``)."""
     text = resources.files("pig_exudyn").joinpath(PAPER_VALUES).read_text(encoding="utf-8")
     numeric = ("velocity", "value", "frequency_hz", "low_hz", "high_hz")
-    return [PaperValue(**{k: float(v) if k in numeric else v for k, v in entry.items()})
-            for entry in parse_yaml(text, PAPER_VALUES)["values"]]
+    return [
+        PaperValue(**{k: float(v) if k in numeric else v for k, v in entry.items()})
+        for entry in parse_yaml(text, PAPER_VALUES)["values"]
+    ]
 
 
 def paper_values_for(entry: CaseSummary, values: Sequence[PaperValue]) -> list[PaperValue]:
@@ -70,7 +73,7 @@ class PaperComparison:
     paper: float
     step: float
     paper_rate: float
-    filtered: float = math.nan   #: ours through the report's low-pass filter (CaseAnalysis.filter)
+    filtered: float = math.nan  #: ours through the report's low-pass filter (CaseAnalysis.filter)
 
     @property
     def key(self) -> str:
@@ -89,8 +92,11 @@ class PaperComparison:
 def _spectral_measure(pv: PaperValue, sa: SignalAnalysis, options: ReportOptions) -> tuple[float, float]:
     """(frequency [Hz], value) of the spectral peak a paper value refers to."""
     kind = "amplitude" if pv.measure.startswith("amplitude") else "psd"
-    freq, vals = ((sa.spectrum.frequency_hz, sa.spectrum.amplitude) if kind == "amplitude"
-                  else (sa.psd.frequency_hz, sa.psd.density))
+    freq, vals = (
+        (sa.spectrum.frequency_hz, sa.spectrum.amplitude)
+        if kind == "amplitude"
+        else (sa.psd.frequency_hz, sa.psd.density)
+    )
     if pv.measure.endswith("_peaks"):
         found = spectral_peaks(freq, vals, pv.of, min_separation_hz=options.peak_separation_hz)
         peak = found[pv.rank - 1] if len(found) >= pv.rank else SpectralPeak(math.nan, math.nan)
@@ -104,8 +110,11 @@ def measured_values(pv: PaperValue, sa: SignalAnalysis, options: ReportOptions) 
     m = pv.measure
     if m in ("peak_abs", "max", "min"):
         event = sa.events.get(pv.event)
-        ours = math.nan if event is None else {"peak_abs": event.peak_abs, "max": event.max_value,
-                                               "min": event.min_value}[m]
+        ours = (
+            math.nan
+            if event is None
+            else {"peak_abs": event.peak_abs, "max": event.max_value, "min": event.min_value}[m]
+        )
         label = {"peak_abs": "peak |x|", "max": "maximum", "min": "minimum"}[m]
         return [(f"{label}, {pv.event}", pv.unit, pv.value, ours)]
     if m == "fundamental":
@@ -114,18 +123,23 @@ def measured_values(pv: PaperValue, sa: SignalAnalysis, options: ReportOptions) 
         f, v = _spectral_measure(pv, sa, options)
         kind = "amplitude" if m.startswith("amplitude") else "PSD"
         rank = f" #{pv.rank} of {pv.of}" if m.endswith("_peaks") else ""
-        return [(f"{kind} peak{rank}: frequency", "Hz", pv.frequency_hz, f),
-                (f"{kind} peak{rank}: value", pv.unit, pv.value, v)]
+        return [
+            (f"{kind} peak{rank}: frequency", "Hz", pv.frequency_hz, f),
+            (f"{kind} peak{rank}: value", pv.unit, pv.value, v),
+        ]
     if m in ("amplitude_band", "psd_band"):
         band = sa.amplitude_band if m == "amplitude_band" else sa.psd_band
         kind = "amplitude" if m == "amplitude_band" else "PSD"
-        return [(f"{kind} band: low edge", "Hz", pv.low_hz, band.low_hz),
-                (f"{kind} band: high edge", "Hz", pv.high_hz, band.high_hz)]
+        return [
+            (f"{kind} band: low edge", "Hz", pv.low_hz, band.low_hz),
+            (f"{kind} band: high edge", "Hz", pv.high_hz, band.high_hz),
+        ]
     raise ConfigError(f"unknown measure {m!r} in paper value {pv.id}", source=PAPER_VALUES)
 
 
-def compare_with_paper(case: CaseAnalysis, values: Sequence[PaperValue],
-                       options: ReportOptions) -> list[PaperComparison]:
+def compare_with_paper(
+    case: CaseAnalysis, values: Sequence[PaperValue], options: ReportOptions
+) -> list[PaperComparison]:
     """Every paper value matching this case, beside our value at both samplings."""
     rows = []
     for pv in paper_values_for(case.entry, values):
@@ -133,8 +147,7 @@ def compare_with_paper(case: CaseAnalysis, values: Sequence[PaperValue],
         coarse = measured_values(pv, case.paper_rate[pv.quantity], options)
         smooth = case.filtered.get(pv.quantity)
         filtered = measured_values(pv, smooth, options) if smooth is not None else [(0, 0, 0, math.nan)] * len(step)
-        for (what, unit, paper, ours), (_, _, _, ours_coarse), (_, _, _, ours_filtered) in zip(step, coarse,
-                                                                                              filtered):
+        for (what, unit, paper, ours), (_, _, _, ours_coarse), (_, _, _, ours_filtered) in zip(step, coarse, filtered):
             if pv.measure == "peak_abs" and pv.event == "record":  # the summary's number, not a re-read one
                 ours = summary_peak(case, pv.quantity, ours)
             rows.append(PaperComparison(pv, what, unit, paper, ours, ours_coarse, ours_filtered))

@@ -7,6 +7,7 @@ spectra to mean anything. :func:`result_flags` names such results, each flag a c
 ``flags`` (and the configuration's warnings under ``warnings``), so the summary, the report and the
 terminal say so instead of a plain "ok". Pure: numbers in, strings out.
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -16,8 +17,8 @@ from typing import Sequence
 from pig_exudyn.config.specs import PigConfig
 from pig_exudyn.results.summary import CaseSummary
 
-MIN_SAMPLES = 100            #: fewest stored rows whose peaks and spectra are quoted without a flag
-REVERSAL_SPEED = 1e-3        #: [m/s] an axial velocity below minus this is the PIG running backwards
+MIN_SAMPLES = 100  #: fewest stored rows whose peaks and spectra are quoted without a flag
+REVERSAL_SPEED = 1e-3  #: [m/s] an axial velocity below minus this is the PIG running backwards
 FLAGS = ("reversed", "few_samples", "not_finite")  #: the codes a flag starts with
 
 
@@ -56,14 +57,17 @@ def result_flags(entry: CaseSummary, config: PigConfig, rows: int | None = None)
     flags = []
     lowest = entry.metrics.min_axial_velocity_m_s
     if lowest is not None and lowest < -REVERSAL_SPEED:
-        flags.append(f"reversed: the PIG ran backwards (lowest axial velocity {lowest:.3g} m/s); it did not pass the "
-                     "weld as a pig does, its peaks are not those of a passage")
+        flags.append(
+            f"reversed: the PIG ran backwards (lowest axial velocity {lowest:.3g} m/s); it did not pass the "
+            "weld as a pig does, its peaks are not those of a passage"
+        )
     rows = stored_rows(entry, config) if rows is None else rows
     if rows is not None and rows < MIN_SAMPLES:
-        flags.append(f"few_samples: the time series holds {rows} rows, fewer than {MIN_SAMPLES}; its peaks and spectra "
-                     "mean little (lower solver.output_step)")
-    bad = [key for key, value in entry.metrics.peaks.items()
-           if value is not None and not math.isfinite(float(value))]
+        flags.append(
+            f"few_samples: the time series holds {rows} rows, fewer than {MIN_SAMPLES}; its peaks and spectra "
+            "mean little (lower solver.output_step)"
+        )
+    bad = [key for key, value in entry.metrics.peaks.items() if value is not None and not math.isfinite(float(value))]
     if bad:
         flags.append(f"not_finite: {', '.join(bad)} not finite")
     return flags

@@ -14,6 +14,7 @@ Which index a design allows:
 The design's points are drawn again from its record (same seed, same points): SALib finds a Morris
 step by comparing points exactly, which values read back from files would spoil.
 """
+
 from __future__ import annotations
 
 import warnings
@@ -24,12 +25,19 @@ import numpy as np
 
 from pig_exudyn.config.design import Design
 
-METHOD_OF_DESIGN = {"morris": "Morris elementary effects", "saltelli": "Sobol' indices",
-                    "latin_hypercube": "Spearman rank correlation", "sobol": "Spearman rank correlation"}
+METHOD_OF_DESIGN = {
+    "morris": "Morris elementary effects",
+    "saltelli": "Sobol' indices",
+    "latin_hypercube": "Spearman rank correlation",
+    "sobol": "Spearman rank correlation",
+}
 #: the index columns of each method, in order
-INDEX_NAMES = {"morris": ("mu_star", "mu_star_conf", "sigma", "mu"),
-               "saltelli": ("S1", "S1_conf", "ST", "ST_conf"),
-               "latin_hypercube": ("rho", "p_value"), "sobol": ("rho", "p_value")}
+INDEX_NAMES = {
+    "morris": ("mu_star", "mu_star_conf", "sigma", "mu"),
+    "saltelli": ("S1", "S1_conf", "ST", "ST_conf"),
+    "latin_hypercube": ("rho", "p_value"),
+    "sobol": ("rho", "p_value"),
+}
 MIN_USED = 3  #: fewest usable cases for any index
 
 
@@ -94,8 +102,10 @@ def study_sensitivities(design: Design, case_values: np.ndarray, metric: str, *,
     columns = by_condition(design, values)
     if design.at is None:
         return [sensitivity(design, columns[:, 0], metric, seed=seed)]
-    return [sensitivity(design, columns[:, j], f"{metric} @ {design.at.label(j)}", seed=seed)
-            for j in range(design.condition_count)]
+    return [
+        sensitivity(design, columns[:, j], f"{metric} @ {design.at.label(j)}", seed=seed)
+        for j in range(design.condition_count)
+    ]
 
 
 def _problem(design: Design) -> dict[str, Any]:
@@ -151,5 +161,7 @@ def _rank(design: Design, points: np.ndarray, values: np.ndarray, metric: str) -
 
 
 def _by_key(design: Design, result: Any, names: tuple[str, ...]) -> dict[str, dict[str, float]]:
-    return {key: {name: float(np.asarray(result[name], dtype=float)[j]) for name in names}
-            for j, key in enumerate(design.keys)}
+    return {
+        key: {name: float(np.asarray(result[name], dtype=float)[j]) for name in names}
+        for j, key in enumerate(design.keys)
+    }

@@ -11,6 +11,7 @@ Conventions (the paper's, Sec. 5):
 * an FFT or PSD is only ever taken of uniformly sampled data (:func:`require_uniform` refuses the
   rest; :func:`resample_uniform` makes it uniform on request).
 """
+
 from __future__ import annotations
 
 import math
@@ -21,6 +22,7 @@ from scipy import signal as sps
 
 from pig_exudyn.errors import PigError
 from pig_exudyn.results.timeseries import resample_signal
+
 
 class SamplingError(PigError):
     """A signal is not uniformly sampled (or too short) for the requested analysis."""
@@ -58,8 +60,10 @@ def require_uniform(time: np.ndarray, rtol: float = 1e-6) -> float:
         raise SamplingError("sample times must increase strictly")
     worst = float(np.max(np.abs(steps - step))) / step
     if worst > rtol:
-        raise SamplingError(f"non-uniform sampling: a step deviates {worst:.3g} (relative) from the median "
-                            f"{step:.6g} s (allowed {rtol:.1e}); resample first (resample_uniform)")
+        raise SamplingError(
+            f"non-uniform sampling: a step deviates {worst:.3g} (relative) from the median "
+            f"{step:.6g} s (allowed {rtol:.1e}); resample first (resample_uniform)"
+        )
     return step
 
 
@@ -177,9 +181,11 @@ def cfc_coefficients(cfc: float, sample_rate_hz: float) -> tuple[np.ndarray, np.
     """
     design_hz = CFC_DESIGN_FACTOR * cfc
     if not 0.0 < design_hz < 0.5 * sample_rate_hz:
-        raise SamplingError(f"CFC {cfc:g} needs a sampling rate above {2 * design_hz:.0f} Hz "
-                            f"(2 x 2.0775 x CFC), not {sample_rate_hz:.6g} Hz")
-    wa = math.tan(math.pi * design_hz / sample_rate_hz)   # = tan(wd T / 2)
+        raise SamplingError(
+            f"CFC {cfc:g} needs a sampling rate above {2 * design_hz:.0f} Hz "
+            f"(2 x 2.0775 x CFC), not {sample_rate_hz:.6g} Hz"
+        )
+    wa = math.tan(math.pi * design_hz / sample_rate_hz)  # = tan(wd T / 2)
     d = 1.0 + math.sqrt(2.0) * wa + wa**2
     a0 = wa**2 / d
     b1 = -2.0 * (wa**2 - 1.0) / d
@@ -242,17 +248,17 @@ class SpectralPeak:
     """One peak of a spectrum."""
 
     frequency_hz: float  #: [Hz]
-    value: float         #: [unit of the spectrum]
+    value: float  #: [unit of the spectrum]
 
 
 @dataclass(frozen=True)
 class EnergyBand:
     """The frequency band that holds a share of a spectrum's energy."""
 
-    low_hz: float   #: [Hz]
+    low_hz: float  #: [Hz]
     high_hz: float  #: [Hz]
-    share: float    #: [-] requested share of the energy (the band holds at least this)
-    method: str     #: "narrowest" (shortest band) or "central" (equal tails)
+    share: float  #: [-] requested share of the energy (the band holds at least this)
+    method: str  #: "narrowest" (shortest band) or "central" (equal tails)
 
 
 @dataclass(frozen=True)
@@ -260,12 +266,12 @@ class Spectrum:
     """Single-sided amplitude spectrum of a uniformly sampled signal."""
 
     frequency_hz: np.ndarray  #: [Hz] 0 ... Nyquist
-    amplitude: np.ndarray     #: [unit] a sine of amplitude A shows A
-    unit: str                 #: unit of ``amplitude`` (the signal's unit)
-    sample_rate_hz: float     #: [Hz]
-    resolution_hz: float      #: [Hz] bin spacing, sample_rate / samples
-    samples: int              #: signal length [-]
-    window: str               #: scipy window name
+    amplitude: np.ndarray  #: [unit] a sine of amplitude A shows A
+    unit: str  #: unit of ``amplitude`` (the signal's unit)
+    sample_rate_hz: float  #: [Hz]
+    resolution_hz: float  #: [Hz] bin spacing, sample_rate / samples
+    samples: int  #: signal length [-]
+    window: str  #: scipy window name
 
     @property
     def nyquist_hz(self) -> float:
@@ -278,27 +284,27 @@ class PsdResult:
     """One-sided power spectral density (Welch)."""
 
     frequency_hz: np.ndarray  #: [Hz]
-    density: np.ndarray       #: [unit^2/Hz]
-    unit: str                 #: unit of ``density``, e.g. "m^2/(Hz s^4)"
-    sample_rate_hz: float     #: [Hz]
-    resolution_hz: float      #: [Hz] sample_rate / segment_samples
-    samples: int              #: signal length [-]
-    window: str               #: scipy window name
-    segment_samples: int      #: Welch segment length [-]
-    overlap_samples: int      #: Welch segment overlap [-]
+    density: np.ndarray  #: [unit^2/Hz]
+    unit: str  #: unit of ``density``, e.g. "m^2/(Hz s^4)"
+    sample_rate_hz: float  #: [Hz]
+    resolution_hz: float  #: [Hz] sample_rate / segment_samples
+    samples: int  #: signal length [-]
+    window: str  #: scipy window name
+    segment_samples: int  #: Welch segment length [-]
+    overlap_samples: int  #: Welch segment overlap [-]
 
 
 @dataclass(frozen=True)
 class PeakEvent:
     """Extreme values of a signal inside one time window (a disc's weld passage or the whole record)."""
 
-    event: str          #: "record", "front disc" or "rear disc"
-    start_s: float      #: [s] window start
-    end_s: float        #: [s] window end
-    max_value: float    #: [unit]
-    max_time_s: float   #: [s]
-    min_value: float    #: [unit]
-    min_time_s: float   #: [s]
+    event: str  #: "record", "front disc" or "rear disc"
+    start_s: float  #: [s] window start
+    end_s: float  #: [s] window end
+    max_value: float  #: [unit]
+    max_time_s: float  #: [s]
+    min_value: float  #: [unit]
+    min_time_s: float  #: [s]
     unit: str
 
     @property
@@ -315,8 +321,9 @@ class PeakEvent:
 # ---------------------------------------------------------------- spectra
 
 
-def amplitude_spectrum(values: np.ndarray, sample_rate_hz: float, *, unit: str = "", window: str = "boxcar",
-                       detrend: bool = True) -> Spectrum:
+def amplitude_spectrum(
+    values: np.ndarray, sample_rate_hz: float, *, unit: str = "", window: str = "boxcar", detrend: bool = True
+) -> Spectrum:
     """Single-sided amplitude spectrum, scaled so that a sine of amplitude ``A`` shows ``A``.
 
     Parameters
@@ -351,8 +358,15 @@ def amplitude_spectrum(values: np.ndarray, sample_rate_hz: float, *, unit: str =
     return Spectrum(frequency, amplitude, unit, float(sample_rate_hz), float(sample_rate_hz) / n, n, window)
 
 
-def power_spectral_density(values: np.ndarray, sample_rate_hz: float, *, unit: str = "", window: str = "hann",
-                           segment_s: float = 0.25, overlap: float = 0.5) -> PsdResult:
+def power_spectral_density(
+    values: np.ndarray,
+    sample_rate_hz: float,
+    *,
+    unit: str = "",
+    window: str = "hann",
+    segment_s: float = 0.25,
+    overlap: float = 0.5,
+) -> PsdResult:
     """One-sided PSD by Welch's method (``scipy.signal.welch``, mean removed per segment).
 
     Parameters
@@ -380,14 +394,32 @@ def power_spectral_density(values: np.ndarray, sample_rate_hz: float, *, unit: s
         raise SamplingError(f"overlap {overlap} must be in [0, 1)")
     nperseg = int(min(values.size, max(2, round(segment_s * sample_rate_hz))))
     noverlap = int(min(nperseg - 1, round(overlap * nperseg)))
-    frequency, density = sps.welch(values, fs=sample_rate_hz, window=window, nperseg=nperseg, noverlap=noverlap,
-                                   detrend="constant", scaling="density", return_onesided=True)
-    return PsdResult(frequency, density, unit, float(sample_rate_hz), float(sample_rate_hz) / nperseg,
-                     values.size, window, nperseg, noverlap)
+    frequency, density = sps.welch(
+        values,
+        fs=sample_rate_hz,
+        window=window,
+        nperseg=nperseg,
+        noverlap=noverlap,
+        detrend="constant",
+        scaling="density",
+        return_onesided=True,
+    )
+    return PsdResult(
+        frequency,
+        density,
+        unit,
+        float(sample_rate_hz),
+        float(sample_rate_hz) / nperseg,
+        values.size,
+        window,
+        nperseg,
+        noverlap,
+    )
 
 
-def spectral_peak(frequency_hz: np.ndarray, values: np.ndarray, *, fmin_hz: float = 0.0,
-                  fmax_hz: float = math.inf) -> SpectralPeak:
+def spectral_peak(
+    frequency_hz: np.ndarray, values: np.ndarray, *, fmin_hz: float = 0.0, fmax_hz: float = math.inf
+) -> SpectralPeak:
     """Largest value of a spectrum in ``[fmin_hz, fmax_hz]`` and its frequency [Hz]."""
     mask = (frequency_hz >= fmin_hz) & (frequency_hz <= fmax_hz)
     if not mask.any():
@@ -396,8 +428,9 @@ def spectral_peak(frequency_hz: np.ndarray, values: np.ndarray, *, fmin_hz: floa
     return SpectralPeak(float(frequency_hz[i]), float(values[i]))
 
 
-def spectral_peaks(frequency_hz: np.ndarray, values: np.ndarray, count: int, *,
-                   min_separation_hz: float = 10.0) -> list[SpectralPeak]:
+def spectral_peaks(
+    frequency_hz: np.ndarray, values: np.ndarray, count: int, *, min_separation_hz: float = 10.0
+) -> list[SpectralPeak]:
     """The ``count`` highest local maxima at least ``min_separation_hz`` apart, in order of frequency.
 
     Parameters
@@ -440,8 +473,9 @@ def fundamental_frequency(spectrum: Spectrum, rel_height: float = 0.1) -> float:
     return float(spectrum.frequency_hz[index[0]]) if index.size else math.nan
 
 
-def energy_band(frequency_hz: np.ndarray, power: np.ndarray, share: float = 0.8,
-                method: str = "narrowest") -> EnergyBand:
+def energy_band(
+    frequency_hz: np.ndarray, power: np.ndarray, share: float = 0.8, method: str = "narrowest"
+) -> EnergyBand:
     """The frequency band that holds ``share`` of the energy of a spectrum.
 
     Parameters
@@ -478,7 +512,7 @@ def energy_band(frequency_hz: np.ndarray, power: np.ndarray, share: float = 0.8,
         valid = ends < cumulative.size
         widths = np.where(valid, ends - np.arange(cumulative.size), np.iinfo(np.int64).max)
         ties = np.flatnonzero(widths == widths.min())  # on a smooth peak many starts give the same width:
-        held = cumulative[ends[ties]] - before[ties]      # take the one that holds the most energy
+        held = cumulative[ends[ties]] - before[ties]  # take the one that holds the most energy
         low = int(ties[np.argmax(held)])
         high = int(ends[low])
     else:
@@ -497,8 +531,9 @@ def energy_share_below(frequency_hz: np.ndarray, power: np.ndarray, fmax_hz: flo
 # ---------------------------------------------------------------- peaks
 
 
-def peak_event(time: np.ndarray, values: np.ndarray, start_s: float, end_s: float, *, event: str = "record",
-               unit: str = "") -> PeakEvent | None:
+def peak_event(
+    time: np.ndarray, values: np.ndarray, start_s: float, end_s: float, *, event: str = "record", unit: str = ""
+) -> PeakEvent | None:
     """Maximum and minimum of ``values`` for ``start_s <= time <= end_s`` and their times.
 
     Returns
@@ -514,8 +549,9 @@ def peak_event(time: np.ndarray, values: np.ndarray, start_s: float, end_s: floa
     return PeakEvent(event, float(start_s), float(end_s), float(v[i]), float(t[i]), float(v[j]), float(t[j]), unit)
 
 
-def disc_event_windows(end_s: float, front_start_s: float | None, rear_start_s: float | None,
-                       margin_s: float = 0.005) -> dict[str, tuple[float, float]]:
+def disc_event_windows(
+    end_s: float, front_start_s: float | None, rear_start_s: float | None, margin_s: float = 0.005
+) -> dict[str, tuple[float, float]]:
     """Time windows that attribute the response to the disc that caused it.
 
     The front-disc window runs from ``margin_s`` before the front disc reaches the weld to
@@ -553,7 +589,7 @@ def disc_event_windows(end_s: float, front_start_s: float | None, rear_start_s: 
 class LiftOff:
     """When a contact force is zero: the intervals [s] of a record in which it carries nothing."""
 
-    intervals: tuple[tuple[float, float], ...]   #: [s] (start, end) of each lift-off
+    intervals: tuple[tuple[float, float], ...]  #: [s] (start, end) of each lift-off
 
     @property
     def first_s(self) -> float | None:

@@ -61,6 +61,7 @@ Corrections to the paper's equations (each is applied below; the reason is given
   Eq. 27. For the paper's masses it shifts the rod frequency by ~0.1 %.
 * Eq. 30 is consistent with Eqs. 28-29 (``d(-beta')/dx' = -dbeta/dx``) and is used as is.
 """
+
 from __future__ import annotations
 
 import math
@@ -89,15 +90,15 @@ class DiscTheory:
     """
 
     block_mass: tuple[float, ...]  #: m_i [kg]
-    rod_mass: tuple[float, ...]    #: M_i [kg]
-    rod_length: float              #: l [m], hinge to tip
-    theta: float                   #: [rad] angle between neighbouring rods
-    k_radial: float                #: k1 [N/m]
-    c_radial: float                #: c1 [N s/m]
-    k_circumferential: float       #: k2 [N/m]
-    c_circumferential: float       #: c2 [N s/m]
-    k_axial: float                 #: k3 [N m/rad]
-    c_axial: float                 #: c3 [N m s/rad]
+    rod_mass: tuple[float, ...]  #: M_i [kg]
+    rod_length: float  #: l [m], hinge to tip
+    theta: float  #: [rad] angle between neighbouring rods
+    k_radial: float  #: k1 [N/m]
+    c_radial: float  #: c1 [N s/m]
+    k_circumferential: float  #: k2 [N/m]
+    c_circumferential: float  #: c2 [N s/m]
+    k_axial: float  #: k3 [N m/rad]
+    c_axial: float  #: c3 [N m s/rad]
 
     def __post_init__(self):
         if len(self.block_mass) != len(self.rod_mass) or not self.block_mass:
@@ -109,19 +110,50 @@ class DiscTheory:
         return len(self.block_mass)
 
     @classmethod
-    def uniform(cls, n: int, block_mass: float, rod_mass: float, rod_length: float, k_radial: float,
-                c_radial: float, k_circumferential: float, c_circumferential: float, k_axial: float,
-                c_axial: float, theta: float | None = None) -> "DiscTheory":
+    def uniform(
+        cls,
+        n: int,
+        block_mass: float,
+        rod_mass: float,
+        rod_length: float,
+        k_radial: float,
+        c_radial: float,
+        k_circumferential: float,
+        c_circumferential: float,
+        k_axial: float,
+        c_axial: float,
+        theta: float | None = None,
+    ) -> "DiscTheory":
         """n equal segments; ``theta`` defaults to ``2 pi / n`` [rad]."""
-        return cls((block_mass,) * n, (rod_mass,) * n, rod_length, 2.0 * math.pi / n if theta is None else theta,
-                   k_radial, c_radial, k_circumferential, c_circumferential, k_axial, c_axial)
+        return cls(
+            (block_mass,) * n,
+            (rod_mass,) * n,
+            rod_length,
+            2.0 * math.pi / n if theta is None else theta,
+            k_radial,
+            c_radial,
+            k_circumferential,
+            c_circumferential,
+            k_axial,
+            c_axial,
+        )
 
     @classmethod
     def from_config(cls, cfg: PigConfig) -> "DiscTheory":
         """The disc of a resolved configuration (all segments equal)."""
         d = cfg.disc
-        return cls.uniform(d.segments, d.block_mass, d.rod_mass, d.rod_length, d.k_radial, d.c_radial,
-                           d.k_circumferential, d.c_circumferential, d.k_axial, d.c_axial)
+        return cls.uniform(
+            d.segments,
+            d.block_mass,
+            d.rod_mass,
+            d.rod_length,
+            d.k_radial,
+            d.c_radial,
+            d.k_circumferential,
+            d.c_circumferential,
+            d.k_axial,
+            d.c_axial,
+        )
 
 
 def _ring_matrix(p: DiscTheory, ring: str) -> FloatArray:
@@ -208,9 +240,9 @@ class BeadProfile:
     the bead crest is at ``position``. ``tip_radius = 0`` gives the bead surface itself.
     """
 
-    height: float          #: h [m]
-    length: float          #: L [m]
-    position: float        #: crest x_w [m]
+    height: float  #: h [m]
+    length: float  #: L [m]
+    position: float  #: crest x_w [m]
     tip_radius: float = 0.0  #: r_t [m]
 
     @property
@@ -400,15 +432,15 @@ class PassageParameters:
     on the rear.
     """
 
-    body_mass: float                 #: M [kg], everything that moves axially (body and all segments)
-    segment_mass: float              #: M_i + m_i [kg]
-    rod_mass: float                  #: M_i [kg]
-    rod_length: float                #: l [m]
-    k_radial: float                  #: k1 [N/m]
-    c_radial: float                  #: c1 [N s/m]
-    k_axial: float                   #: k3 [N m/rad]
-    c_axial: float                   #: c3 [N m s/rad]
-    offsets: tuple[float, ...]       #: [m]
+    body_mass: float  #: M [kg], everything that moves axially (body and all segments)
+    segment_mass: float  #: M_i + m_i [kg]
+    rod_mass: float  #: M_i [kg]
+    rod_length: float  #: l [m]
+    k_radial: float  #: k1 [N/m]
+    c_radial: float  #: c1 [N s/m]
+    k_axial: float  #: k3 [N m/rad]
+    c_axial: float  #: c3 [N m s/rad]
+    offsets: tuple[float, ...]  #: [m]
     bead: BeadProfile
 
     @property
@@ -417,8 +449,9 @@ class PassageParameters:
         return self.rod_mass * self.rod_length**2 / 3.0
 
     @classmethod
-    def from_config(cls, cfg: PigConfig, segments_per_disc: int | None = None,
-                    with_tip: bool = True) -> "PassageParameters":
+    def from_config(
+        cls, cfg: PigConfig, segments_per_disc: int | None = None, with_tip: bool = True
+    ) -> "PassageParameters":
         """The reduced model of a configured PIG.
 
         ``segments_per_disc`` segments of each disc meet the ring bead together (default: all of
@@ -428,8 +461,18 @@ class PassageParameters:
         n = d.segments if segments_per_disc is None else segments_per_disc
         total = cfg.body.mass + 2 * d.segments * (d.block_mass + d.rod_mass)
         offsets = (d.front_position,) * n + (d.rear_position,) * n
-        return cls(total, d.block_mass + d.rod_mass, d.rod_mass, d.rod_length, d.k_radial, d.c_radial,
-                   d.k_axial, d.c_axial, offsets, BeadProfile.from_config(cfg, with_tip))
+        return cls(
+            total,
+            d.block_mass + d.rod_mass,
+            d.rod_mass,
+            d.rod_length,
+            d.k_radial,
+            d.c_radial,
+            d.k_axial,
+            d.c_axial,
+            offsets,
+            BeadProfile.from_config(cfg, with_tip),
+        )
 
 
 @dataclass(frozen=True)
@@ -440,15 +483,15 @@ class PassageResponse:
     sampled twice, just before and just after the switch.
     """
 
-    model: str                       #: "radial" (Eqs. 17-25) or "rod" (Eqs. 26-34)
-    time: FloatArray                 #: [s]
-    axial_position: FloatArray       #: x [m]
-    axial_velocity: FloatArray       #: [m/s]
-    axial_acceleration: FloatArray   #: [m/s^2]
+    model: str  #: "radial" (Eqs. 17-25) or "rod" (Eqs. 26-34)
+    time: FloatArray  #: [s]
+    axial_position: FloatArray  #: x [m]
+    axial_velocity: FloatArray  #: [m/s]
+    axial_acceleration: FloatArray  #: [m/s^2]
     segment_coordinates: FloatArray  #: (n_segments, n_t): r_i [m] or alpha_i [rad]
-    segment_rates: FloatArray        #: (n_segments, n_t): [m/s] or [rad/s]
-    imposed: FloatArray              #: (n_segments, n_t): Delta(x) [m] or beta(x) [rad] at each segment
-    method: str                      #: scipy integrator
+    segment_rates: FloatArray  #: (n_segments, n_t): [m/s] or [rad/s]
+    imposed: FloatArray  #: (n_segments, n_t): Delta(x) [m] or beta(x) [rad] at each segment
+    method: str  #: scipy integrator
     rhs_evaluations: int
 
 
@@ -461,8 +504,10 @@ class _Contacts:
     def __init__(self, offsets: Sequence[float], entry: float, leave: float):
         self.on = np.zeros(len(offsets), dtype=bool)
         # (body position, segment, on) for every entry and exit, in the order the body meets them
-        self.switches = sorted([(entry - a, i, True) for i, a in enumerate(offsets)]
-                               + [(leave - a, i, False) for i, a in enumerate(offsets)])
+        self.switches = sorted(
+            [(entry - a, i, True) for i, a in enumerate(offsets)]
+            + [(leave - a, i, False) for i, a in enumerate(offsets)]
+        )
 
     def start(self, x0: float) -> None:
         for x, i, on in self.switches:
@@ -476,7 +521,7 @@ def _radial_rhs(p: PassageParameters, force: ForceFunction | None, contacts: _Co
     offsets = np.asarray(p.offsets)
 
     def rhs(t, y):
-        x, r, v, rd = y[0], y[1:n + 1], y[n + 1], y[n + 2:]
+        x, r, v, rd = y[0], y[1 : n + 1], y[n + 1], y[n + 2 :]
         depth, slope = np.zeros(n), np.zeros(n)
         for i in np.nonzero(contacts.on)[0]:
             depth[i], slope[i] = p.bead.depth_and_slope_on(x + offsets[i])
@@ -484,8 +529,8 @@ def _radial_rhs(p: PassageParameters, force: ForceFunction | None, contacts: _Co
         ed = slope * v + rd
         f = p.k_radial * e + p.c_radial * ed  # Kelvin force of each segment [N]
         drive = force(t) if force is not None else 0.0
-        acc = (drive - float(np.dot(f, slope))) / p.body_mass      # Eq. 21 (corrected)
-        racc = -f / p.segment_mass                                   # Eqs. 22-25 (corrected)
+        acc = (drive - float(np.dot(f, slope))) / p.body_mass  # Eq. 21 (corrected)
+        racc = -f / p.segment_mass  # Eqs. 22-25 (corrected)
         return np.concatenate([[v], rd, [acc], racc])
 
     def imposed(x):
@@ -494,15 +539,20 @@ def _radial_rhs(p: PassageParameters, force: ForceFunction | None, contacts: _Co
     return rhs, imposed
 
 
-def _rod_rhs(p: PassageParameters, force: ForceFunction | None, inertial_coupling: bool, contacts: _Contacts,
-             geometry: RodBeadGeometry):
+def _rod_rhs(
+    p: PassageParameters,
+    force: ForceFunction | None,
+    inertial_coupling: bool,
+    contacts: _Contacts,
+    geometry: RodBeadGeometry,
+):
     n = len(p.offsets)
     offsets = np.asarray(p.offsets)
     b = 0.5 * p.rod_mass * p.rod_length if inertial_coupling else 0.0
     j = p.rod_inertia
 
     def rhs(t, y):
-        x, alpha, v, ad = y[0], y[1:n + 1], y[n + 1], y[n + 2:]
+        x, alpha, v, ad = y[0], y[1 : n + 1], y[n + 1], y[n + 2 :]
         beta, dbeta = np.zeros(n), np.zeros(n)
         for i in np.nonzero(contacts.on)[0]:
             beta[i], dbeta[i] = geometry.angle_and_slope_on(x + offsets[i] - p.bead.position)
@@ -515,7 +565,7 @@ def _rod_rhs(p: PassageParameters, force: ForceFunction | None, inertial_couplin
         mass[0, 1:] = mass[1:, 0] = -b * cos_a
         mass[1:, 1:] = j * np.eye(n)
         rhs_x = drive + float(np.dot(tau, dbeta)) - b * float(np.dot(np.sin(alpha), ad * ad))  # Eq. 30
-        rhs_a = -tau                                                                          # Eqs. 31-34
+        rhs_a = -tau  # Eqs. 31-34
         acc = np.linalg.solve(mass, np.concatenate([[rhs_x], rhs_a]))
         return np.concatenate([[v], ad, acc])
 
@@ -525,9 +575,21 @@ def _rod_rhs(p: PassageParameters, force: ForceFunction | None, inertial_couplin
     return rhs, imposed
 
 
-def _simulate(model: str, rhs, imposed, contacts: _Contacts, p: PassageParameters, velocity: float, end_time: float,
-              x0: float, method: str, rtol: float, atol: float | None, max_step: float | None,
-              t_eval: FloatArray | None) -> PassageResponse:
+def _simulate(
+    model: str,
+    rhs,
+    imposed,
+    contacts: _Contacts,
+    p: PassageParameters,
+    velocity: float,
+    end_time: float,
+    x0: float,
+    method: str,
+    rtol: float,
+    atol: float | None,
+    max_step: float | None,
+    t_eval: FloatArray | None,
+) -> PassageResponse:
     """Integrate piecewise: each piece ends where a segment meets or leaves the bead (an event on x),
     where the contact set is switched; inside a piece the law is smooth, so the integrator never
     steps across a kink or a jump of the force."""
@@ -550,14 +612,24 @@ def _simulate(model: str, rhs, imposed, contacts: _Contacts, p: PassageParameter
 
             def reach(_t, state, target=target):
                 return state[0] - target
+
             reach.terminal, reach.direction = True, 1.0
             events = [reach]
         piece_eval = None
         if t_eval is not None:  # a sample at a crossing belongs to the piece that ends there
             after = (t_eval > t) if times else (t_eval >= t)
             piece_eval = t_eval[after & (t_eval <= end_time)]
-        solution = solve_ivp(rhs, (t, end_time), y, method=method, rtol=rtol, atol=atol, max_step=max_step,
-                             t_eval=piece_eval, events=events)
+        solution = solve_ivp(
+            rhs,
+            (t, end_time),
+            y,
+            method=method,
+            rtol=rtol,
+            atol=atol,
+            max_step=max_step,
+            t_eval=piece_eval,
+            events=events,
+        )
         if solution.status < 0:
             raise RuntimeError(f"{method} failed on the {model} passage model at t = {t:.6g} s: {solution.message}")
         nfev += int(solution.nfev)
@@ -576,14 +648,33 @@ def _simulate(model: str, rhs, imposed, contacts: _Contacts, p: PassageParameter
     time_all = np.concatenate(times)
     y_all = np.concatenate(states, axis=1)
     acc_all = np.concatenate(accelerations)
-    return PassageResponse(model, time_all, y_all[0], y_all[n + 1], acc_all, y_all[1:n + 1], y_all[n + 2:],
-                           np.stack([imposed(x) for x in y_all[0]], axis=1), method, nfev)
+    return PassageResponse(
+        model,
+        time_all,
+        y_all[0],
+        y_all[n + 1],
+        acc_all,
+        y_all[1 : n + 1],
+        y_all[n + 2 :],
+        np.stack([imposed(x) for x in y_all[0]], axis=1),
+        method,
+        nfev,
+    )
 
 
-def simulate_radial_passage(p: PassageParameters, velocity: float, end_time: float, *, x0: float = 0.0,
-                            force: ForceFunction | None = None, method: str = "Radau", rtol: float = 1e-8,
-                            atol: float | None = None, max_step: float | None = None,
-                            t_eval: FloatArray | None = None) -> PassageResponse:
+def simulate_radial_passage(
+    p: PassageParameters,
+    velocity: float,
+    end_time: float,
+    *,
+    x0: float = 0.0,
+    force: ForceFunction | None = None,
+    method: str = "Radau",
+    rtol: float = 1e-8,
+    atol: float | None = None,
+    max_step: float | None = None,
+    t_eval: FloatArray | None = None,
+) -> PassageResponse:
     """The PIG passing the bead with rigid rods, only the radial Kelvin elements working (Eqs. 17-25, corrected).
 
     Parameters
@@ -620,10 +711,20 @@ def simulate_radial_passage(p: PassageParameters, velocity: float, end_time: flo
     return _simulate("radial", rhs, imposed, contacts, p, velocity, end_time, x0, method, rtol, atol, max_step, t_eval)
 
 
-def simulate_rod_passage(p: PassageParameters, velocity: float, end_time: float, *, x0: float = 0.0,
-                         force: ForceFunction | None = None, method: str = "Radau", rtol: float = 1e-8,
-                         atol: float | None = None, max_step: float | None = None,
-                         t_eval: FloatArray | None = None, inertial_coupling: bool = True) -> PassageResponse:
+def simulate_rod_passage(
+    p: PassageParameters,
+    velocity: float,
+    end_time: float,
+    *,
+    x0: float = 0.0,
+    force: ForceFunction | None = None,
+    method: str = "Radau",
+    rtol: float = 1e-8,
+    atol: float | None = None,
+    max_step: float | None = None,
+    t_eval: FloatArray | None = None,
+    inertial_coupling: bool = True,
+) -> PassageResponse:
     """The PIG passing the bead with rigid radial springs, only the rods turning (Eqs. 26-34, corrected).
 
     Same arguments as :func:`simulate_radial_passage`; ``inertial_coupling`` keeps the body-rod
@@ -636,8 +737,9 @@ def simulate_rod_passage(p: PassageParameters, velocity: float, end_time: float,
     return _simulate("rod", rhs, imposed, contacts, p, velocity, end_time, x0, method, rtol, atol, max_step, t_eval)
 
 
-def passage_matrices(p: PassageParameters, model: str, inertial_coupling: bool = True
-                     ) -> tuple[FloatArray, FloatArray, FloatArray]:
+def passage_matrices(
+    p: PassageParameters, model: str, inertial_coupling: bool = True
+) -> tuple[FloatArray, FloatArray, FloatArray]:
     """M, C, K of a reduced model linearised off the bead (tips on the wall), for ``[x, r_i | alpha_i]``."""
     n = len(p.offsets)
     mass, damping, stiffness = np.zeros((n + 1, n + 1)), np.zeros((n + 1, n + 1)), np.zeros((n + 1, n + 1))
@@ -672,9 +774,9 @@ def passage_frequencies_hz(p: PassageParameters, model: str, inertial_coupling: 
 class AnalyticMode:
     """One mode of the analytic PIG estimate."""
 
-    kind: str            #: classification label, as in :mod:`pig_exudyn.analysis.modal`
+    kind: str  #: classification label, as in :mod:`pig_exudyn.analysis.modal`
     frequency_hz: float  #: [Hz]
-    note: str            #: what it is made of
+    note: str  #: what it is made of
 
 
 def analytic_pig_modes(cfg: PigConfig) -> list[AnalyticMode]:

@@ -5,6 +5,7 @@ failed (the other cases still ran), 2 bad input (one line on stderr, no tracebac
 130 interrupted (Ctrl-C; one line, for ``run`` the command that resumes it). Usage errors are one
 line too; an unexpected error is one line naming it (exit 1; ``--debug`` shows the traceback).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -51,44 +52,96 @@ def build_parser() -> argparse.ArgumentParser:
     validate = sub.add_parser("validate", help="check a study (or calibration) file without running it")
     validate.add_argument("study", type=Path)
     validate.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
-    validate.add_argument("--show", action="store_true",
-                          help="print every resolved SI value per case, with its unit and source")
+    validate.add_argument(
+        "--show", action="store_true", help="print every resolved SI value per case, with its unit and source"
+    )
 
     run = sub.add_parser("run", help="run every case of a study")
     run.add_argument("study", type=Path)
     run.add_argument("--out", type=Path, default=None, help="result folder (default results/<name>)")
-    run.add_argument("--force", action="store_true",
-                     help="rerun every case of an existing result folder (files run does not write are kept)")
-    run.add_argument("--resume", action="store_true",
-                     help="continue an existing result folder: run only the cases not finished with the same "
-                          "configuration")
+    run.add_argument(
+        "--force",
+        action="store_true",
+        help="rerun every case of an existing result folder (files run does not write are kept)",
+    )
+    run.add_argument(
+        "--resume",
+        action="store_true",
+        help="continue an existing result folder: run only the cases not finished with the same configuration",
+    )
     run.add_argument("--retry-failed", action="store_true", help="as --resume, and rerun the failed cases too")
-    run.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
-                     help="override a dotted key for every case, e.g. --set solver.end_time='0.1 s'")
-    run.add_argument("--jobs", type=int, default=1,
-                     help="cases run in parallel (one process each; with --executor dask: local workers)")
-    run.add_argument("--executor", choices=("local", "dask"), default="local",
-                     help="local process pool (default) or dask.distributed (pip install 'pig_exudyn[dask]')")
-    run.add_argument("--scheduler", default=None, metavar="tcp://HOST:PORT",
-                     help="with --executor dask: join this running scheduler instead of starting a local cluster")
-    run.add_argument("--case-timeout", type=float, default=None, metavar="SECONDS",
-                     help="wall-time limit of one case; a case over it fails, the others run on")
-    run.add_argument("--case", dest="cases", action="append", default=[], metavar="NAME",
-                     help="run only this case of the study (repeat for several)")
+    run.add_argument(
+        "--set",
+        dest="overrides",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="override a dotted key for every case, e.g. --set solver.end_time='0.1 s'",
+    )
+    run.add_argument(
+        "--jobs",
+        type=int,
+        default=1,
+        help="cases run in parallel (one process each; with --executor dask: local workers)",
+    )
+    run.add_argument(
+        "--executor",
+        choices=("local", "dask"),
+        default="local",
+        help="local process pool (default) or dask.distributed (pip install 'pig_exudyn[dask]')",
+    )
+    run.add_argument(
+        "--scheduler",
+        default=None,
+        metavar="tcp://HOST:PORT",
+        help="with --executor dask: join this running scheduler instead of starting a local cluster",
+    )
+    run.add_argument(
+        "--case-timeout",
+        type=float,
+        default=None,
+        metavar="SECONDS",
+        help="wall-time limit of one case; a case over it fails, the others run on",
+    )
+    run.add_argument(
+        "--case",
+        dest="cases",
+        action="append",
+        default=[],
+        metavar="NAME",
+        help="run only this case of the study (repeat for several)",
+    )
     run.add_argument("--no-progress", action="store_true", help="no progress bars")
-    run.add_argument("--no-report", action="store_true",
-                     help="no report at the end (write it later with pig-exudyn report); the tables are written")
-    run.add_argument("--solution", action="store_true",
-                     help="also write an Exudyn solution file per case (same as --set output.solution_file=true)")
+    run.add_argument(
+        "--no-report",
+        action="store_true",
+        help="no report at the end (write it later with pig-exudyn report); the tables are written",
+    )
+    run.add_argument(
+        "--solution",
+        action="store_true",
+        help="also write an Exudyn solution file per case (same as --set output.solution_file=true)",
+    )
 
-    report = sub.add_parser("report", help="write the report of a result folder (no simulation): report.md/.html, "
-                                           "or sweep_report.md/.html for a sweep or design of more than 8 cases")
+    report = sub.add_parser(
+        "report",
+        help="write the report of a result folder (no simulation): report.md/.html, "
+        "or sweep_report.md/.html for a sweep or design of more than 8 cases",
+    )
     report.add_argument("result_dir", type=Path)
-    report.add_argument("--option", dest="options", action="append", default=[], metavar="KEY=VALUE",
-                        help="report option (pig_exudyn.report.study_report.ReportOptions), "
-                             "e.g. --option psd_segment_s=0.5")
-    fidelity = sub.add_parser("fidelity", help="the fidelity page: every number and claim of the paper beside each "
-                                               "parameter set, the screening and the fits (from result folders)")
+    report.add_argument(
+        "--option",
+        dest="options",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="report option (pig_exudyn.report.study_report.ReportOptions), e.g. --option psd_segment_s=0.5",
+    )
+    fidelity = sub.add_parser(
+        "fidelity",
+        help="the fidelity page: every number and claim of the paper beside each "
+        "parameter set, the screening and the fits (from result folders)",
+    )
     fidelity.add_argument("spec", type=Path, help="fidelity file (studies/fidelity.yaml)")
     fidelity.add_argument("--out", type=Path, default=None, help="page folder (default results/<name>)")
     fidelity.add_argument("--force", action="store_true", help="replace an existing page folder")
@@ -122,11 +175,16 @@ def _validate_calibration(args: argparse.Namespace) -> int:
     from pig_exudyn.workflows.calibrate import load_calibration
 
     if args.overrides:
-        raise ConfigError("applies to study files; a calibration file fixes its overrides under set:",
-                          source=str(args.study), key="--set")
+        raise ConfigError(
+            "applies to study files; a calibration file fixes its overrides under set:",
+            source=str(args.study),
+            key="--set",
+        )
     spec = load_calibration(args.study)
-    print(f"{args.study}: valid calibration {spec.name!r}: fits {', '.join(p.key for p in spec.parameters)} "
-          f"to {len(spec.targets)} target(s), from parameter set {spec.parameter_set.name}")
+    print(
+        f"{args.study}: valid calibration {spec.name!r}: fits {', '.join(p.key for p in spec.parameters)} "
+        f"to {len(spec.targets)} target(s), from parameter set {spec.parameter_set.name}"
+    )
     if args.show:
         from pig_exudyn.report.text_reports import resolved_values_table
 
@@ -139,12 +197,15 @@ def _validate_fidelity(args: argparse.Namespace) -> int:
     from pig_exudyn.config.fidelity_spec import load_fidelity_spec
 
     if args.overrides:
-        raise ConfigError("applies to study files; a fidelity file names result folders only", source=str(args.study),
-                          key="--set")
+        raise ConfigError(
+            "applies to study files; a fidelity file names result folders only", source=str(args.study), key="--set"
+        )
     spec = load_fidelity_spec(args.study)
     screening = f"screening {spec.screening.name}, " if spec.screening else ""
-    print(f"{args.study}: valid fidelity file {spec.name!r}: {screening}{len(spec.calibrations)} calibration(s), "
-          f"set(s) {', '.join(s.name for s in spec.sets)}")
+    print(
+        f"{args.study}: valid fidelity file {spec.name!r}: {screening}{len(spec.calibrations)} calibration(s), "
+        f"set(s) {', '.join(s.name for s in spec.sets)}"
+    )
     return 0
 
 
@@ -176,9 +237,16 @@ def cmd_run(args: argparse.Namespace) -> int:
     out = args.out or Path("results") / study.name
     executor = ExecutorOptions(args.executor, args.jobs, args.scheduler, args.case_timeout)
     try:
-        summary = run_study(study, out, force=args.force, resume=args.resume, retry_failed=args.retry_failed,
-                            executor=executor, show_progress=not args.no_progress and sys.stderr.isatty(),
-                            report=not args.no_report)
+        summary = run_study(
+            study,
+            out,
+            force=args.force,
+            resume=args.resume,
+            retry_failed=args.retry_failed,
+            executor=executor,
+            show_progress=not args.no_progress and sys.stderr.isatty(),
+            report=not args.no_report,
+        )
     except StudyInterrupted as exc:
         print(f"pig-exudyn: {exc}; resume with: {resume_command(args, out)}", file=sys.stderr)
         return 130
@@ -205,9 +273,12 @@ def resume_command(args: argparse.Namespace, out: Path) -> str:
     words += [w for name in getattr(args, "cases", []) for w in ("--case", name)]
     options = {"--solution": args.solution, "--no-report": args.no_report}
     words += [flag for flag, given in options.items() if given]
-    values = {"--jobs": args.jobs if args.jobs != 1 else None,
-              "--executor": args.executor if args.executor != "local" else None,
-              "--scheduler": args.scheduler, "--case-timeout": args.case_timeout}
+    values = {
+        "--jobs": args.jobs if args.jobs != 1 else None,
+        "--executor": args.executor if args.executor != "local" else None,
+        "--scheduler": args.scheduler,
+        "--case-timeout": args.case_timeout,
+    }
     for flag, value in values.items():
         if value is not None:
             words += [flag, f"{value:g}" if isinstance(value, float) else str(value)]
@@ -227,8 +298,9 @@ def only_cases(study: Study, names: list[str]) -> Study:
     known = [c.name for c in study.cases]
     unknown = [n for n in names if n not in known]
     if unknown:
-        raise ConfigError(f"{unknown[0]!r} is not a case of study {study.name}; choose from {', '.join(known)}",
-                          key="--case")
+        raise ConfigError(
+            f"{unknown[0]!r} is not a case of study {study.name}; choose from {', '.join(known)}", key="--case"
+        )
     return dataclasses.replace(study, cases=tuple(c for c in study.cases if c.name in names))
 
 
@@ -257,8 +329,14 @@ def cmd_fidelity(args: argparse.Namespace) -> int:
     return 0
 
 
-COMMANDS = {"validate": cmd_validate, "run": cmd_run, "report": cmd_report, "fidelity": cmd_fidelity, **VIEWER_COMMANDS,
-            **MODES_COMMANDS}
+COMMANDS = {
+    "validate": cmd_validate,
+    "run": cmd_run,
+    "report": cmd_report,
+    "fidelity": cmd_fidelity,
+    **VIEWER_COMMANDS,
+    **MODES_COMMANDS,
+}
 
 
 def main(argv: list[str] | None = None) -> int:

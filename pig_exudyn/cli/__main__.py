@@ -1,4 +1,5 @@
 """``python -m pig_exudyn.cli``: the same as the ``pig-exudyn`` command."""
+
 import sys
 
 from pig_exudyn.cli import main

@@ -1,4 +1,5 @@
 """Checks of command-line option values shared by the subcommands (pure; no Exudyn)."""
+
 from __future__ import annotations
 
 import os
@@ -22,6 +23,9 @@ def check_jobs(jobs: int, key: str = "--jobs") -> int:
     if jobs < 1:
         raise ConfigError(f"{jobs} is out of range; must be >= 1", key=key)
     if jobs > max_jobs():
-        raise ConfigError(f"{jobs} is out of range; must be <= {max_jobs()} ({JOBS_PER_CPU} per CPU of this machine, "
-                          f"{os.cpu_count() or 1})", key=key)
+        raise ConfigError(
+            f"{jobs} is out of range; must be <= {max_jobs()} ({JOBS_PER_CPU} per CPU of this machine, "
+            f"{os.cpu_count() or 1})",
+            key=key,
+        )
     return jobs

@@ -5,6 +5,7 @@ main parser's subparsers by :func:`add_modes_commands`; :data:`MODES_COMMANDS` m
 names to their handlers. Bad input raises :class:`pig_exudyn.errors.ConfigError` (exit 2 in the
 main CLI); a failed case or model evaluation gives exit 1.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -23,8 +24,14 @@ def add_modes_commands(subparsers) -> None:
     modes.add_argument("study", type=Path)
     modes.add_argument("--out", type=Path, default=None, help="result folder (default results/<name>_modes)")
     modes.add_argument("--force", action="store_true", help="replace an existing result folder")
-    modes.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
-                       help="override a dotted key for every case")
+    modes.add_argument(
+        "--set",
+        dest="overrides",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="override a dotted key for every case",
+    )
     modes.add_argument("--no-sliding", action="store_true", help="skip the damped modes at steady sliding")
 
     calibrate = subparsers.add_parser("calibrate", help="fit unstated parameters to the paper's numbers")
@@ -32,9 +39,13 @@ def add_modes_commands(subparsers) -> None:
     calibrate.add_argument("--out", type=Path, default=None, help="report folder (default results/<name>_calibration)")
     calibrate.add_argument("--jobs", type=int, default=1, help="worker processes, one model evaluation each")
     calibrate.add_argument("--force", action="store_true", help="replace an existing report folder and parameter set")
-    calibrate.add_argument("--parameters-dir", type=Path, default=None,
-                           help="folder for the new parameter set (default ./parameters, on the parameter-set "
-                                "search path; never the package's own folder)")
+    calibrate.add_argument(
+        "--parameters-dir",
+        type=Path,
+        default=None,
+        help="folder for the new parameter set (default ./parameters, on the parameter-set "
+        "search path; never the package's own folder)",
+    )
 
 
 def cmd_modes(args: argparse.Namespace) -> int:
@@ -53,8 +64,13 @@ def cmd_modes(args: argparse.Namespace) -> int:
 
 def cmd_calibrate(args: argparse.Namespace) -> int:
     from pig_exudyn.config.parameter_sets import lookup_note
-    from pig_exudyn.workflows.calibrate import (calibrate, check_outputs, load_calibration, parameter_file,
-                                                write_calibration)
+    from pig_exudyn.workflows.calibrate import (
+        calibrate,
+        check_outputs,
+        load_calibration,
+        parameter_file,
+        write_calibration,
+    )
 
     check_jobs(args.jobs)
     spec = load_calibration(args.calibration)
@@ -66,8 +82,10 @@ def cmd_calibrate(args: argparse.Namespace) -> int:
         log.warning("note: %s", note)
     result = calibrate(spec, jobs=args.jobs, progress=log.info)
     path = write_calibration(result, out, target.parent, force=args.force)
-    print(f"{spec.name}: {result.evaluations} evaluations, weighted rms residual {100 * result.weighted_rms():.2f} % "
-          f"-> {path}, report {out}")
+    print(
+        f"{spec.name}: {result.evaluations} evaluations, weighted rms residual {100 * result.weighted_rms():.2f} % "
+        f"-> {path}, report {out}"
+    )
     return 0
 
 

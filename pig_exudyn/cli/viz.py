@@ -9,6 +9,7 @@ options and call :func:`pig_exudyn.viz.replay.view_case` / :func:`pig_exudyn.viz
 Bad input raises :class:`pig_exudyn.errors.ConfigError` (the main CLI prints it as one line and
 exits 2), including "no display" for ``view``.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -20,41 +21,82 @@ from pig_exudyn.errors import ConfigError
 
 def add_viewer_commands(subparsers) -> None:
     """Add the ``view`` and ``animate`` subcommands to ``subparsers`` (from ``add_subparsers``)."""
-    view = subparsers.add_parser("view", help="replay a solved case in Exudyn's SolutionViewer (needs a display)",
-                                 description="Rebuild the system of RESULT_DIR/CASE from its config.json, load its "
-                                             "solution.sol (run with --solution) and open Exudyn's SolutionViewer.")
+    view = subparsers.add_parser(
+        "view",
+        help="replay a solved case in Exudyn's SolutionViewer (needs a display)",
+        description="Rebuild the system of RESULT_DIR/CASE from its config.json, load its "
+        "solution.sol (run with --solution) and open Exudyn's SolutionViewer.",
+    )
     view.add_argument("case", type=Path, metavar="RESULT_DIR/CASE")
     view.add_argument("--contact-forces", action="store_true", help="draw the tips' elastic contact forces")
     view.add_argument("--every", type=int, default=1, metavar="N", help="show every N-th stored row (default 1)")
     view.add_argument("--no-track", action="store_true", help="fixed camera instead of following the PIG")
 
     animate = subparsers.add_parser(
-        "animate", help="render the weld passage of a solved case headless to GIF or MP4",
+        "animate",
+        help="render the weld passage of a solved case headless to GIF or MP4",
         description="Render frames of RESULT_DIR/CASE (needs solution.sol) and encode them. Default time window: "
-                    "the disc's predicted weld passage, widened a little; default slow motion: one frame per "
-                    "stored row.")
+        "the disc's predicted weld passage, widened a little; default slow motion: one frame per "
+        "stored row.",
+    )
     animate.add_argument("case", type=Path, metavar="RESULT_DIR/CASE")
-    animate.add_argument("--out", type=Path, default=None,
-                         help="output file (default CASE/animation.FORMAT; with --frame CASE/still_<T>ms.png)")
-    animate.add_argument("--frame", dest="frame", default=None, metavar="T",
-                         help="write one PNG of the frame at time T (e.g. 0.287 or '287 ms') instead of a video")
-    animate.add_argument("--format", dest="fmt", choices=("gif", "mp4"), default=None,
-                         help="gif (Pillow) or mp4 (ffmpeg); default from --out's suffix, else gif")
+    animate.add_argument(
+        "--out",
+        type=Path,
+        default=None,
+        help="output file (default CASE/animation.FORMAT; with --frame CASE/still_<T>ms.png)",
+    )
+    animate.add_argument(
+        "--frame",
+        dest="frame",
+        default=None,
+        metavar="T",
+        help="write one PNG of the frame at time T (e.g. 0.287 or '287 ms') instead of a video",
+    )
+    animate.add_argument(
+        "--format",
+        dest="fmt",
+        choices=("gif", "mp4"),
+        default=None,
+        help="gif (Pillow) or mp4 (ffmpeg); default from --out's suffix, else gif",
+    )
     animate.add_argument("--from", dest="t_start", default=None, metavar="T0", help="first time, e.g. 0.2 or '200 ms'")
     animate.add_argument("--to", dest="t_end", default=None, metavar="T1", help="last time, e.g. 0.25 or '250 ms'")
-    animate.add_argument("--slowmo", type=float, default=None, metavar="K",
-                         help="video seconds per simulated second (default: one frame per stored row)")
+    animate.add_argument(
+        "--slowmo",
+        type=float,
+        default=None,
+        metavar="K",
+        help="video seconds per simulated second (default: one frame per stored row)",
+    )
     animate.add_argument("--fps", type=float, default=25.0, help="frames per second of the video (default 25)")
-    animate.add_argument("--view", choices=("both", "side", "zoom"), default="both",
-                         help="both: side view, zoomed disc and acceleration trace (matplotlib); "
-                              "side: the PIG; zoom: one disc at the bead (default both)")
-    animate.add_argument("--disc", choices=("front", "rear"), default="front",
-                         help="disc of the default time window and the zoomed view (default front)")
-    animate.add_argument("--renderer", choices=("auto", "matplotlib", "exudyn"), default="auto",
-                         help="exudyn: Exudyn's OpenGL renderer (under xvfb-run without a display), side or zoom "
-                              "view only; auto: exudyn where possible, else matplotlib (default auto)")
-    animate.add_argument("--exaggerate", type=float, default=10.0, metavar="E",
-                         help="matplotlib side view: radial deviations and bead drawn E times larger (default 10)")
+    animate.add_argument(
+        "--view",
+        choices=("both", "side", "zoom"),
+        default="both",
+        help="both: side view, zoomed disc and acceleration trace (matplotlib); "
+        "side: the PIG; zoom: one disc at the bead (default both)",
+    )
+    animate.add_argument(
+        "--disc",
+        choices=("front", "rear"),
+        default="front",
+        help="disc of the default time window and the zoomed view (default front)",
+    )
+    animate.add_argument(
+        "--renderer",
+        choices=("auto", "matplotlib", "exudyn"),
+        default="auto",
+        help="exudyn: Exudyn's OpenGL renderer (under xvfb-run without a display), side or zoom "
+        "view only; auto: exudyn where possible, else matplotlib (default auto)",
+    )
+    animate.add_argument(
+        "--exaggerate",
+        type=float,
+        default=10.0,
+        metavar="E",
+        help="matplotlib side view: radial deviations and bead drawn E times larger (default 10)",
+    )
     animate.add_argument("--size", default="960x720", metavar="WxH", help="frame size in pixels (default 960x720)")
     add_animate_modes_command(subparsers)
 
@@ -62,30 +104,60 @@ def add_viewer_commands(subparsers) -> None:
 def add_animate_modes_command(subparsers) -> None:
     """Add ``animate-modes`` (mode-shape animations of a study's cases) to ``subparsers``."""
     modes = subparsers.add_parser(
-        "animate-modes", help="render the full model's mode shapes headless, one GIF/MP4 per mode",
+        "animate-modes",
+        help="render the full model's mode shapes headless, one GIF/MP4 per mode",
         description="Linearise every case (or --case) at its preloaded equilibrium like 'pig-exudyn modes', then "
-                    "render one cycle q0 + A sin(2 pi k/K) phi of each chosen mode (side view and a section of the "
-                    "mode's disc) into OUT/<case>_modeNN.gif|mp4, and list the files in OUT/modes_animation.md.")
+        "render one cycle q0 + A sin(2 pi k/K) phi of each chosen mode (side view and a section of the "
+        "mode's disc) into OUT/<case>_modeNN.gif|mp4, and list the files in OUT/modes_animation.md.",
+    )
     modes.add_argument("study", type=Path, metavar="STUDY.yaml")
     modes.add_argument("--case", default=None, metavar="NAME", help="one case of the study (default: every case)")
-    modes.add_argument("--modes", default=None, metavar="LIST",
-                       help="1-based mode numbers, e.g. 1,2,5-7 (see 'pig-exudyn modes' for the numbering)")
-    modes.add_argument("--first", type=int, default=None, metavar="N",
-                       help="the first N modes (default: the first 8; not with --modes)")
+    modes.add_argument(
+        "--modes",
+        default=None,
+        metavar="LIST",
+        help="1-based mode numbers, e.g. 1,2,5-7 (see 'pig-exudyn modes' for the numbering)",
+    )
+    modes.add_argument(
+        "--first",
+        type=int,
+        default=None,
+        metavar="N",
+        help="the first N modes (default: the first 8; not with --modes)",
+    )
     modes.add_argument("--out", type=Path, default=None, help="output folder (default results/<study>_modes)")
-    modes.add_argument("--format", dest="fmt", choices=("gif", "mp4"), default="gif",
-                       help="gif (Pillow) or mp4 (ffmpeg) (default gif)")
-    modes.add_argument("--amplitude", default="1 mm", metavar="A",
-                       help="largest true displacement of a drawn point, with a unit (default '1 mm')")
+    modes.add_argument(
+        "--format", dest="fmt", choices=("gif", "mp4"), default="gif", help="gif (Pillow) or mp4 (ffmpeg) (default gif)"
+    )
+    modes.add_argument(
+        "--amplitude",
+        default="1 mm",
+        metavar="A",
+        help="largest true displacement of a drawn point, with a unit (default '1 mm')",
+    )
     modes.add_argument("--frames-per-cycle", type=int, default=24, metavar="K", help="frames of one cycle (default 24)")
-    modes.add_argument("--exaggerate", type=float, default=None, metavar="E",
-                       help="every displacement drawn E times larger (default: A drawn as 10 mm, x10 for 1 mm)")
+    modes.add_argument(
+        "--exaggerate",
+        type=float,
+        default=None,
+        metavar="E",
+        help="every displacement drawn E times larger (default: A drawn as 10 mm, x10 for 1 mm)",
+    )
     modes.add_argument("--fps", type=float, default=12.0, help="frames per second of the video (default 12)")
-    modes.add_argument("--interactive", action="store_true",
-                       help="open Exudyn's AnimateModes dialog on one case instead of writing files (needs a display)")
+    modes.add_argument(
+        "--interactive",
+        action="store_true",
+        help="open Exudyn's AnimateModes dialog on one case instead of writing files (needs a display)",
+    )
     modes.add_argument("--size", default="1000x440", metavar="WxH", help="frame size in pixels (default 1000x440)")
-    modes.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
-                       help="override a dotted key for every case")
+    modes.add_argument(
+        "--set",
+        dest="overrides",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="override a dotted key for every case",
+    )
 
 
 def parse_time(text: str | None, key: str) -> float | None:
@@ -96,6 +168,7 @@ def parse_time(text: str | None, key: str) -> float | None:
         return float(text)
     except ValueError:
         from pig_exudyn.config.units import to_si
+
         return to_si(text, "s", key=key)
 
 
@@ -121,8 +194,9 @@ def cmd_animate(args: argparse.Namespace) -> int:
     if args.frame is not None:
         check_still_options(args)
         renderer = "matplotlib" if args.renderer == "auto" else args.renderer  # render_still refuses exudyn
-        options = AnimationOptions(view=args.view, renderer=renderer, disc=args.disc,
-                                   exaggeration=args.exaggerate, width=width, height=height)
+        options = AnimationOptions(
+            view=args.view, renderer=renderer, disc=args.disc, exaggeration=args.exaggerate, width=width, height=height
+        )
         path = render_still(args.case, parse_time(args.frame, "--frame"), args.out, options)
         print(f"still: {path} (t = {parse_time(args.frame, '--frame'):.4f} s, matplotlib)")
         return 0
@@ -130,19 +204,35 @@ def cmd_animate(args: argparse.Namespace) -> int:
     if fmt is None:  # from --out's suffix; animate_case refuses any suffix but .gif and .mp4
         suffix = args.out.suffix.lower().lstrip(".") if args.out is not None else ""
         fmt = suffix if suffix in ("gif", "mp4") else "gif"
-    options = AnimationOptions(t_start=parse_time(args.t_start, "--from"), t_end=parse_time(args.t_end, "--to"),
-                               slowmo=args.slowmo, fps=args.fps, fmt=fmt, view=args.view, renderer=args.renderer,
-                               disc=args.disc, exaggeration=args.exaggerate, width=width, height=height)
+    options = AnimationOptions(
+        t_start=parse_time(args.t_start, "--from"),
+        t_end=parse_time(args.t_end, "--to"),
+        slowmo=args.slowmo,
+        fps=args.fps,
+        fmt=fmt,
+        view=args.view,
+        renderer=args.renderer,
+        disc=args.disc,
+        exaggeration=args.exaggerate,
+        width=width,
+        height=height,
+    )
     result = animate_case(args.case, args.out, options)
-    print(f"animation: {result.path} ({result.frames} frames, {result.renderer}, t = {result.t_start:.4f}-"
-          f"{result.t_end:.4f} s, slow motion x{result.slowmo:.0f} at {result.fps:g} fps)")
+    print(
+        f"animation: {result.path} ({result.frames} frames, {result.renderer}, t = {result.t_start:.4f}-"
+        f"{result.t_end:.4f} s, slow motion x{result.slowmo:.0f} at {result.fps:g} fps)"
+    )
     return 0
 
 
 def check_still_options(args: argparse.Namespace) -> None:
     """``--frame T`` writes one PNG: the options of a video are refused rather than ignored."""
-    for option, value in (("--format", args.fmt), ("--from", args.t_start), ("--to", args.t_end),
-                          ("--slowmo", args.slowmo)):
+    for option, value in (
+        ("--format", args.fmt),
+        ("--from", args.t_start),
+        ("--to", args.t_end),
+        ("--slowmo", args.slowmo),
+    ):
         if value is not None:
             raise ConfigError("applies to a video; --frame T writes one still (a .png)", key=option)
 
@@ -157,9 +247,15 @@ def cmd_animate_modes(args: argparse.Namespace) -> int:
     orders = parse_mode_list(args.modes) if args.modes is not None else None
     if orders is not None and args.first is not None:
         raise ConfigError("give either --modes or --first, not both", key="--modes")
-    options = ModeAnimationOptions(amplitude=to_si(args.amplitude, "m", key="--amplitude"),
-                                   frames_per_cycle=args.frames_per_cycle, fmt=args.fmt, fps=args.fps,
-                                   exaggeration=args.exaggerate, width=width, height=height)
+    options = ModeAnimationOptions(
+        amplitude=to_si(args.amplitude, "m", key="--amplitude"),
+        frames_per_cycle=args.frames_per_cycle,
+        fmt=args.fmt,
+        fps=args.fps,
+        exaggeration=args.exaggerate,
+        width=width,
+        height=height,
+    )
     options.check()  # before the study's cases are resolved and linearised
     study = load_study(args.study, parse_cli_overrides(args.overrides))
     if args.interactive:
@@ -172,11 +268,13 @@ def cmd_animate_modes(args: argparse.Namespace) -> int:
     out = args.out or Path("results") / f"{study.name}_modes"
 
     def report(entry) -> None:
-        print(f"{entry.case} mode {entry.mode}: {format_hz(entry.frequency_hz)} Hz, {entry.label} "
-              f"-> {out / entry.file}")
+        print(
+            f"{entry.case} mode {entry.mode}: {format_hz(entry.frequency_hz)} Hz, {entry.label} -> {out / entry.file}"
+        )
 
-    written = animate_modes(study, out, case=args.case, orders=orders, first=args.first, options=options,
-                            progress=report)
+    written = animate_modes(
+        study, out, case=args.case, orders=orders, first=args.first, options=options, progress=report
+    )
     print(f"{study.name}: {len(written)} mode animation(s), index {out / INDEX_MD}")
     return 0
 

@@ -14,6 +14,7 @@ pass through here, so they share these rules:
 
 Every problem is a :class:`~pig_exudyn.errors.ConfigError` naming the file, the line and what is wrong.
 """
+
 from __future__ import annotations
 
 import re
@@ -24,12 +25,14 @@ import yaml
 
 from pig_exudyn.errors import ConfigError, clip, echo
 
-MAX_DEPTH = 32            #: nesting levels accepted (a study needs ~4)
-MAX_BYTES = 1_000_000     #: [bytes] largest file or value read
+MAX_DEPTH = 32  #: nesting levels accepted (a study needs ~4)
+MAX_BYTES = 1_000_000  #: [bytes] largest file or value read
 
 _INT = re.compile(r"^(?:[-+]?[0-9]+|0o[0-7]+|0x[0-9a-fA-F]+)$")
-_FLOAT = re.compile(r"^(?:[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?"
-                    r"|[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))$")
+_FLOAT = re.compile(
+    r"^(?:[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?"
+    r"|[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))$"
+)
 _BOOL = re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$")
 _NULL = re.compile(r"^(?:~|null|Null|NULL|)$")
 
@@ -84,8 +87,12 @@ class _Problem(yaml.YAMLError):
         self.problem, self.problem_mark = problem, mark
 
 
-for _tag, _pattern, _first in (("bool", _BOOL, "tTfF"), ("int", _INT, "-+0123456789"),
-                               ("float", _FLOAT, "-+0123456789."), ("null", _NULL, ["~", "n", "N", ""])):
+for _tag, _pattern, _first in (
+    ("bool", _BOOL, "tTfF"),
+    ("int", _INT, "-+0123456789"),
+    ("float", _FLOAT, "-+0123456789."),
+    ("null", _NULL, ["~", "n", "N", ""]),
+):
     _StrictLoader.add_implicit_resolver(f"tag:yaml.org,2002:{_tag}", _pattern, list(_first))
 _StrictLoader.add_constructor("tag:yaml.org,2002:int", _StrictLoader.construct_yaml_int)
 

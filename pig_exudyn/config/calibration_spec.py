@@ -43,6 +43,7 @@ evaluated at the start point and at the optimum only.
 here (:data:`MODE_KINDS`): they are the words of the file format, and the modal classification
 (:mod:`pig_exudyn.analysis.modal`) names its modes with them.
 """
+
 from __future__ import annotations
 
 import difflib
@@ -61,8 +62,22 @@ from pig_exudyn.errors import ConfigError
 CALIBRATION_KEYS = ("name", "description", "parameters", "set", "fit", "targets", "tolerance", "optimizer")
 FIT_KEYS = ("start", "min", "max")
 FIT_OPTIONAL_KEYS = ("link",)
-TARGET_KEYS = ("name", "frequency", "modes", "rank", "metric", "paper", "part", "reading", "value", "case", "weight",
-               "held_out", "source", "note")
+TARGET_KEYS = (
+    "name",
+    "frequency",
+    "modes",
+    "rank",
+    "metric",
+    "paper",
+    "part",
+    "reading",
+    "value",
+    "case",
+    "weight",
+    "held_out",
+    "source",
+    "note",
+)
 #: keys a paper target may not give: its value, unit and source are the paper value's
 PAPER_REFUSED_KEYS = ("value", "source", "modes", "rank")
 #: how a paper target reads our signal (fields of pig_exudyn.analysis.paper_values.PaperComparison)
@@ -81,8 +96,20 @@ OPTIMIZER_KEYS = ("max_evaluations", "relative_step", "tolerance")
 DISC_KINDS = ("rod flapping", "disc breathing", "disc radial")
 #: Kinds a frequency target may select: "elastic", "rigid" and "disc" group the classification's
 #: kinds (pig_exudyn.analysis.modal.ModeSelector), the others are its kinds themselves.
-MODE_KINDS = ("elastic", "rigid", "disc", "rigid axial", "rigid roll", "axial", "lateral", "heave", "roll", "pitch",
-              "yaw", *DISC_KINDS)
+MODE_KINDS = (
+    "elastic",
+    "rigid",
+    "disc",
+    "rigid axial",
+    "rigid roll",
+    "axial",
+    "lateral",
+    "heave",
+    "roll",
+    "pitch",
+    "yaw",
+    *DISC_KINDS,
+)
 #: Keys that make a YAML file a calibration file rather than a study.
 CALIBRATION_MARKERS = ("fit", "targets")
 
@@ -118,13 +145,13 @@ class QuotedValue(Protocol):
     """
 
     id: str
-    velocity: float              #: [m/s]
-    com: str                     #: "front", "middle" or "rear"
+    velocity: float  #: [m/s]
+    com: str  #: "front", "middle" or "rear"
     measure: str
     unit: str
-    where: str                   #: section and figure
+    where: str  #: section and figure
     value: float | None
-    frequency_hz: float | None   #: [Hz]
+    frequency_hz: float | None  #: [Hz]
     note: str
 
 
@@ -137,17 +164,17 @@ class Target:
     weight: float
     source: str
     note: str = ""
-    modes: tuple[str, ...] = ()               #: frequency targets: the kinds selected (MODE_KINDS) ...
-    rank: int = 1                             #: ... and the rank among them (1 = lowest)
-    metric: str | None = None                 #: peak targets
-    case: tuple[tuple[str, Any], ...] = ()    #: raw overrides of a peak target's case
-    case_config: PigConfig | None = None      #: its resolved configuration (before the fitted values)
-    unit: str = "Hz"                          #: unit of value
-    paper: str | None = None                  #: paper targets: the paper value's id ...
-    paper_value: QuotedValue | None = None    #: ... the paper value itself
-    part: str = "value"                       #: ... which of its numbers (PARTS)
-    reading: str = "step"                     #: ... and how our signal is read (READINGS)
-    held_out: bool = False                    #: not fitted (weight 0), reported as generalisation
+    modes: tuple[str, ...] = ()  #: frequency targets: the kinds selected (MODE_KINDS) ...
+    rank: int = 1  #: ... and the rank among them (1 = lowest)
+    metric: str | None = None  #: peak targets
+    case: tuple[tuple[str, Any], ...] = ()  #: raw overrides of a peak target's case
+    case_config: PigConfig | None = None  #: its resolved configuration (before the fitted values)
+    unit: str = "Hz"  #: unit of value
+    paper: str | None = None  #: paper targets: the paper value's id ...
+    paper_value: QuotedValue | None = None  #: ... the paper value itself
+    part: str = "value"  #: ... which of its numbers (PARTS)
+    reading: str = "step"  #: ... and how our signal is read (READINGS)
+    held_out: bool = False  #: not fitted (weight 0), reported as generalisation
 
     @property
     def kind(self) -> str:
@@ -191,8 +218,8 @@ class CalibrationSpec:
     name: str
     description: str
     parameter_set: ParameterSet
-    fixed: dict[str, Any]             #: raw fixed overrides
-    config: PigConfig                 #: base configuration with the fixed overrides and the start values
+    fixed: dict[str, Any]  #: raw fixed overrides
+    config: PigConfig  #: base configuration with the fixed overrides and the start values
     parameters: tuple[FitParameter, ...]
     targets: tuple[Target, ...]
     max_evaluations: int = 80
@@ -219,8 +246,9 @@ def is_calibration_file(path: str | Path) -> bool:
     return any(key in data for key in CALIBRATION_MARKERS)
 
 
-def load_calibration(path: str | Path, metric_units: Mapping[str, str],
-                     paper_values: Mapping[str, QuotedValue] | None = None) -> CalibrationSpec:
+def load_calibration(
+    path: str | Path, metric_units: Mapping[str, str], paper_values: Mapping[str, QuotedValue] | None = None
+) -> CalibrationSpec:
     """Read and validate a calibration file.
 
     Parameters
@@ -245,15 +273,17 @@ def load_calibration(path: str | Path, metric_units: Mapping[str, str],
     data = read_yaml_mapping(Path(path), "calibration file", "name, parameters, fit, targets, ...")
     unknown = sorted(map(str, set(data) - set(CALIBRATION_KEYS)))
     if unknown:
-        raise ConfigError(f"unknown calibration key; allowed: {', '.join(CALIBRATION_KEYS)}", source=source,
-                          key=unknown[0])
+        raise ConfigError(
+            f"unknown calibration key; allowed: {', '.join(CALIBRATION_KEYS)}", source=source, key=unknown[0]
+        )
     name = data.get("name")
     if not isinstance(name, str) or not name.replace("_", "").replace("-", "").isalnum():
         raise ConfigError(f"{name!r} must be a parameter-set name (letters, digits, _ -)", source=source, key="name")
     base = load_named_set(data.get("parameters", "paper"), Path(path).parent, source)
     if name == base.name:
-        raise ConfigError(f"{name!r} would overwrite the base parameter set; choose a new name", source=source,
-                          key="name")
+        raise ConfigError(
+            f"{name!r} would overwrite the base parameter set; choose a new name", source=source, key="name"
+        )
     fixed = _mapping(data.get("set"), "set", source)
     parameters = _fit_parameters(data.get("fit"), fixed, source)
     start = {k: v for p in parameters for k, v in p.expand(p.start).items()}
@@ -265,9 +295,21 @@ def load_calibration(path: str | Path, metric_units: Mapping[str, str],
     max_evaluations, relative_step, tolerance = _optimizer(data.get("optimizer"), source)
     fitted = {key: p.text(value) for p in parameters for key, value in p.expand(p.start).items()}
     origins = value_origins(base, (fixed, f"{source}: set"), (fitted, f"{source}: fit (start value)"))
-    return CalibrationSpec(name, str(data.get("description", "")), base, fixed, config, parameters, targets,
-                           max_evaluations, relative_step, tolerance, source, origins,
-                           _target_tolerance(data.get("tolerance"), source))
+    return CalibrationSpec(
+        name,
+        str(data.get("description", "")),
+        base,
+        fixed,
+        config,
+        parameters,
+        targets,
+        max_evaluations,
+        relative_step,
+        tolerance,
+        source,
+        origins,
+        _target_tolerance(data.get("tolerance"), source),
+    )
 
 
 def _check_targets(targets: tuple[Target, ...], parameters: tuple[FitParameter, ...], source: str) -> None:
@@ -278,14 +320,22 @@ def _check_targets(targets: tuple[Target, ...], parameters: tuple[FitParameter, 
     if len(set(names)) != len(names):
         raise ConfigError("target names must be unique", source=source, key="targets")
     if any(t.runs_case for t in targets) and len(parameters) > MAX_FIT_WITH_RUNS:
-        raise ConfigError(f"{len(parameters)} parameters with peak or paper targets; fit at most {MAX_FIT_WITH_RUNS} "
-                          "(every point of the fit runs the targets' cases)", source=source, key="fit")
+        raise ConfigError(
+            f"{len(parameters)} parameters with peak or paper targets; fit at most {MAX_FIT_WITH_RUNS} "
+            "(every point of the fit runs the targets' cases)",
+            source=source,
+            key="fit",
+        )
     paper = next((t for t in targets if t.kind == "paper"), None)
     for p in parameters:
         moved = sorted(set(p.expand(p.start)) & set(PAPER_CASE_KEYS))
         if paper is not None and moved:
-            raise ConfigError(f"fitting {moved[0]} moves the case of paper target {paper.name!r} off the paper's; "
-                              "fix it in the target's case", source=source, key=f"fit.{p.key}")
+            raise ConfigError(
+                f"fitting {moved[0]} moves the case of paper target {paper.name!r} off the paper's; "
+                "fix it in the target's case",
+                source=source,
+                key=f"fit.{p.key}",
+            )
 
 
 def _target_tolerance(value: Any, source: str) -> float:
@@ -296,8 +346,11 @@ def _target_tolerance(value: Any, source: str) -> float:
 
     tolerance = to_si(value, "", key="tolerance", source=source)
     if not 0.0 < tolerance <= 1.0:
-        raise ConfigError(f"{value!r} is out of range; give a relative tolerance in (0, 100 %], e.g. 25 %",
-                          source=source, key="tolerance")
+        raise ConfigError(
+            f"{value!r} is out of range; give a relative tolerance in (0, 100 %], e.g. 25 %",
+            source=source,
+            key="tolerance",
+        )
     return tolerance
 
 
@@ -306,12 +359,15 @@ def _optimizer(value: Any, source: str) -> tuple[int, float, float]:
     optimizer = _mapping(value, "optimizer", source)
     extra = sorted(set(optimizer) - set(OPTIMIZER_KEYS))
     if extra:
-        raise ConfigError(f"unknown optimizer key; allowed: {', '.join(OPTIMIZER_KEYS)}", source=source,
-                          key=f"optimizer.{extra[0]}")
-    max_evaluations = _number(optimizer.get("max_evaluations", 80), "optimizer.max_evaluations", source, minimum=1,
-                              integer=True)
-    relative_step = _number(optimizer.get("relative_step", 0.01), "optimizer.relative_step", source, minimum=1e-6,
-                            maximum=0.5)
+        raise ConfigError(
+            f"unknown optimizer key; allowed: {', '.join(OPTIMIZER_KEYS)}", source=source, key=f"optimizer.{extra[0]}"
+        )
+    max_evaluations = _number(
+        optimizer.get("max_evaluations", 80), "optimizer.max_evaluations", source, minimum=1, integer=True
+    )
+    relative_step = _number(
+        optimizer.get("relative_step", 0.01), "optimizer.relative_step", source, minimum=1e-6, maximum=0.5
+    )
     tolerance = _number(optimizer.get("tolerance", 1e-6), "optimizer.tolerance", source, minimum=1e-15, maximum=0.1)
     return int(max_evaluations), relative_step, tolerance
 
@@ -330,8 +386,15 @@ def _list(value: Any, key: str, source: str) -> list:
     return value
 
 
-def _number(value: Any, key: str, source: str, *, minimum: float | None = None, maximum: float | None = None,
-            integer: bool = False) -> float:
+def _number(
+    value: Any,
+    key: str,
+    source: str,
+    *,
+    minimum: float | None = None,
+    maximum: float | None = None,
+    integer: bool = False,
+) -> float:
     try:
         number = float(value) if not isinstance(value, bool) else math.nan
     except (TypeError, ValueError):
@@ -350,8 +413,7 @@ def _fit_parameters(fit: Any, fixed: Mapping[str, Any], source: str) -> tuple[Fi
     return tuple(_fit_parameter(key, entry, fit, fixed, source) for key, entry in fit.items())
 
 
-def _fit_parameter(key: str, entry: Any, fit: Mapping[str, Any], fixed: Mapping[str, Any],
-                   source: str) -> FitParameter:
+def _fit_parameter(key: str, entry: Any, fit: Mapping[str, Any], fixed: Mapping[str, Any], source: str) -> FitParameter:
     where = f"fit.{key}"
     spec = PARAMETER_SPECS.get(key)
     if spec is None or spec.kind != "quantity":
@@ -365,16 +427,18 @@ def _fit_parameter(key: str, entry: Any, fit: Mapping[str, Any], fixed: Mapping[
         raise ConfigError(f"needs {', '.join(FIT_KEYS)} (and optionally link)", source=source, key=where)
     start, low, high = (convert_value(key, entry[k], source=source) for k in FIT_KEYS)
     if not 0.0 < low < high:
-        raise ConfigError(f"bounds must satisfy 0 < min < max (fitted in log space), got {low:g}, {high:g}",
-                          source=source, key=where)
+        raise ConfigError(
+            f"bounds must satisfy 0 < min < max (fitted in log space), got {low:g}, {high:g}", source=source, key=where
+        )
     if not low <= start <= high:
         raise ConfigError(f"start {start:g} lies outside [{low:g}, {high:g}]", source=source, key=where)
     links = []
     for other, factor in _mapping(entry.get("link"), f"{where}.link", source).items():
         other_spec = PARAMETER_SPECS.get(other)
         if other_spec is None or other_spec.kind != "quantity" or other_spec.unit != spec.unit:
-            raise ConfigError(f"a linked key must be a quantity in {spec.unit}", source=source,
-                              key=f"{where}.link.{other}")
+            raise ConfigError(
+                f"a linked key must be a quantity in {spec.unit}", source=source, key=f"{where}.link.{other}"
+            )
         if other in fit or other in fixed:
             raise ConfigError("is linked and also fitted or fixed", source=source, key=f"{where}.link.{other}")
         links.append((other, _number(factor, f"{where}.link.{other}", source)))
@@ -407,11 +471,15 @@ def _target(i: int, entry: Any, context: _TargetContext) -> Target:
     entry = _mapping(entry, where, source)
     extra = sorted(set(entry) - set(TARGET_KEYS))
     if extra:
-        raise ConfigError(f"unknown target key; allowed: {', '.join(TARGET_KEYS)}", source=source,
-                          key=f"{where}.{extra[0]}")
+        raise ConfigError(
+            f"unknown target key; allowed: {', '.join(TARGET_KEYS)}", source=source, key=f"{where}.{extra[0]}"
+        )
     if sum(k in entry for k in ("frequency", "metric", "paper")) != 1:
-        raise ConfigError("give one of frequency (with modes), metric (with value) or paper (an id of the paper's "
-                          "values)", source=source, key=where)
+        raise ConfigError(
+            "give one of frequency (with modes), metric (with value) or paper (an id of the paper's values)",
+            source=source,
+            key=where,
+        )
     if "paper" not in entry:
         refused = next((k for k in ("part", "reading") if k in entry), None)
         if refused is not None:
@@ -421,8 +489,9 @@ def _target(i: int, entry: Any, context: _TargetContext) -> Target:
         raise ConfigError(f"{held_out!r} must be true or false", source=source, key=f"{where}.held_out")
     weight = _number(entry.get("weight", 1.0), f"{where}.weight", source, minimum=0.0)
     default_name = str(entry["paper"]) if "paper" in entry else f"target{i}"
-    common = _Common(str(entry.get("name", default_name)), 0.0 if held_out else weight, str(entry.get("note", "")),
-                     held_out)
+    common = _Common(
+        str(entry.get("name", default_name)), 0.0 if held_out else weight, str(entry.get("note", "")), held_out
+    )
     if "frequency" in entry:
         return _frequency_target(where, entry, common, source)
     if "metric" in entry:
@@ -435,48 +504,85 @@ def _frequency_target(where: str, entry: Mapping[str, Any], common: _Common, sou
     kinds = entry.get("modes", ["elastic"])
     kinds = [kinds] if isinstance(kinds, str) else kinds
     if not isinstance(kinds, list) or not kinds or any(k not in MODE_KINDS for k in kinds):
-        raise ConfigError(f"{kinds!r}: modes must list kinds from {', '.join(MODE_KINDS)}", source=source,
-                          key=f"{where}.modes")
+        raise ConfigError(
+            f"{kinds!r}: modes must list kinds from {', '.join(MODE_KINDS)}", source=source, key=f"{where}.modes"
+        )
     rank = _number(entry.get("rank", 1), f"{where}.rank", source, minimum=1, integer=True)
-    return Target(common.name, value, common.weight, str(entry.get("source", "")), common.note, modes=tuple(kinds),
-                  rank=int(rank), held_out=common.held_out)
+    return Target(
+        common.name,
+        value,
+        common.weight,
+        str(entry.get("source", "")),
+        common.note,
+        modes=tuple(kinds),
+        rank=int(rank),
+        held_out=common.held_out,
+    )
 
 
 def _metric_target(where: str, entry: Mapping[str, Any], common: _Common, context: _TargetContext) -> Target:
     source, metric_units = context.source, context.metric_units
     metric = entry["metric"]
     if metric not in metric_units:
-        raise ConfigError(f"{metric!r} is not a peak metric; choose one of {', '.join(metric_units)}", source=source,
-                          key=f"{where}.metric")
+        raise ConfigError(
+            f"{metric!r} is not a peak metric; choose one of {', '.join(metric_units)}",
+            source=source,
+            key=f"{where}.metric",
+        )
     value = _number(entry.get("value"), f"{where}.value", source)
     if value <= 0:
         raise ConfigError(f"{value!r} must be positive (relative residuals)", source=source, key=f"{where}.value")
     case, config = _case(where, entry, context)
-    return Target(common.name, value, common.weight, str(entry.get("source", "")), common.note, metric=metric,
-                  case=tuple(case.items()), case_config=config, unit=metric_units[metric], held_out=common.held_out)
+    return Target(
+        common.name,
+        value,
+        common.weight,
+        str(entry.get("source", "")),
+        common.note,
+        metric=metric,
+        case=tuple(case.items()),
+        case_config=config,
+        unit=metric_units[metric],
+        held_out=common.held_out,
+    )
 
 
 def _paper_target(where: str, entry: Mapping[str, Any], common: _Common, context: _TargetContext) -> Target:
     source = context.source
     refused = next((k for k in PAPER_REFUSED_KEYS if k in entry), None)
     if refused is not None:
-        raise ConfigError("a paper target takes value, unit and source from its paper value", source=source,
-                          key=f"{where}.{refused}")
+        raise ConfigError(
+            "a paper target takes value, unit and source from its paper value", source=source, key=f"{where}.{refused}"
+        )
     pv = _paper_value(entry["paper"], context.paper_values, f"{where}.paper", source)
     part = _paper_part(entry.get("part"), pv, f"{where}.part", source)
     reading = entry.get("reading", "step")
     if reading not in READINGS:
-        raise ConfigError(f"{reading!r} is not a reading; choose one of {', '.join(READINGS)}", source=source,
-                          key=f"{where}.reading")
+        raise ConfigError(
+            f"{reading!r} is not a reading; choose one of {', '.join(READINGS)}", source=source, key=f"{where}.reading"
+        )
     value, unit = (pv.value, pv.unit) if part == "value" else (pv.frequency_hz, "Hz")
     if not value:
-        raise ConfigError(f"paper value {pv.id} is {value!r}: no relative residual", source=source,
-                          key=f"{where}.paper")
+        raise ConfigError(
+            f"paper value {pv.id} is {value!r}: no relative residual", source=source, key=f"{where}.paper"
+        )
     case, config = _case(where, entry, context)
     _check_paper_case(pv, config, f"{where}.case", source)
-    return Target(common.name, float(value), common.weight, pv.where, common.note or pv.note,
-                  case=tuple(case.items()), case_config=config, unit=unit, paper=pv.id, paper_value=pv, part=part,
-                  reading=reading, held_out=common.held_out)
+    return Target(
+        common.name,
+        float(value),
+        common.weight,
+        pv.where,
+        common.note or pv.note,
+        case=tuple(case.items()),
+        case_config=config,
+        unit=unit,
+        paper=pv.id,
+        paper_value=pv,
+        part=part,
+        reading=reading,
+        held_out=common.held_out,
+    )
 
 
 def _case(where: str, entry: Mapping[str, Any], context: _TargetContext) -> tuple[dict[str, Any], PigConfig]:
@@ -492,15 +598,21 @@ def _paper_value(paper_id: Any, values: Mapping[str, QuotedValue], key: str, sou
         return pv
     near = difflib.get_close_matches(str(paper_id), list(values), n=3)
     hint = f"; did you mean {', '.join(near)}?" if near else ""
-    raise ConfigError(f"{paper_id!r} is not an id of the paper values (pig_exudyn/reference/paper_values.yaml){hint}",
-                      source=source, key=key)
+    raise ConfigError(
+        f"{paper_id!r} is not an id of the paper values (pig_exudyn/reference/paper_values.yaml){hint}",
+        source=source,
+        key=key,
+    )
 
 
 def _paper_part(part: Any, pv: QuotedValue, key: str, source: str) -> str:
     """Which number of ``pv`` a target fits: its value or its frequency (bands have neither)."""
     if pv.measure.endswith("_band"):
-        raise ConfigError(f"paper value {pv.id} is a band ({pv.measure}: a low and a high edge), not a target",
-                          source=source, key=key.rsplit(".", 1)[0] + ".paper")
+        raise ConfigError(
+            f"paper value {pv.id} is a band ({pv.measure}: a low and a high edge), not a target",
+            source=source,
+            key=key.rsplit(".", 1)[0] + ".paper",
+        )
     if part is None:
         return "value" if pv.value is not None else "frequency"
     if part not in PARTS:
@@ -520,14 +632,20 @@ def _check_paper_case(pv: QuotedValue, config: PigConfig, key: str, source: str)
     """Refuse a case that is not the paper value's (velocity within 1e-3, centre-of-mass position)."""
     velocity = config.drive.velocity
     if not math.isclose(velocity, pv.velocity, rel_tol=1e-3):
-        raise ConfigError(f"{velocity:g} m/s is not the case of paper value {pv.id} ({pv.velocity:g} m/s)",
-                          source=source, key=f"{key}.drive.velocity")
+        raise ConfigError(
+            f"{velocity:g} m/s is not the case of paper value {pv.id} ({pv.velocity:g} m/s)",
+            source=source,
+            key=f"{key}.drive.velocity",
+        )
     position = _com_position(config.body.com_offset)
     if position != pv.com:
         rule = {"front": "> 0", "middle": "0", "rear": "< 0"}[pv.com]
-        raise ConfigError(f"{1000 * config.body.com_offset:g} mm puts the centre of mass in the {position}; paper "
-                          f"value {pv.id} is for the {pv.com} (body.com_offset {rule})", source=source,
-                          key=f"{key}.body.com_offset")
+        raise ConfigError(
+            f"{1000 * config.body.com_offset:g} mm puts the centre of mass in the {position}; paper "
+            f"value {pv.id} is for the {pv.com} (body.com_offset {rule})",
+            source=source,
+            key=f"{key}.body.com_offset",
+        )
 
 
 def convert_frequency(value: Any, key: str, source: str) -> float:

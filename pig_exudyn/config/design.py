@@ -24,6 +24,7 @@ known at every point of the design.
 
 A study holds at most :data:`MAX_CASES` cases, whatever its form (sweep, cases, design).
 """
+
 from __future__ import annotations
 
 import warnings
@@ -35,7 +36,7 @@ import numpy as np
 from pig_exudyn.config.specs import PARAMETER_SPECS, convert_value
 from pig_exudyn.errors import ConfigError
 
-MAX_CASES = 5000   #: most cases a study may have (sweep, cases list or design)
+MAX_CASES = 5000  #: most cases a study may have (sweep, cases list or design)
 METHODS = {"latin_hypercube": "lhs", "sobol": "sobol", "morris": "morris", "saltelli": "saltelli"}  #: -> case prefix
 DESIGN_KEYS = ("method", "samples", "trajectories", "levels", "seed", "ranges", "at")
 SCALES = ("linear", "log")
@@ -44,8 +45,11 @@ SCALES = ("linear", "log")
 def check_case_count(count: int, source: str, key: str) -> None:
     """Refuse a study of more than :data:`MAX_CASES` cases (before any case is built)."""
     if count > MAX_CASES:
-        raise ConfigError(f"{count} cases is more than the limit of {MAX_CASES}; split the study into smaller ones",
-                          source=source, key=key)
+        raise ConfigError(
+            f"{count} cases is more than the limit of {MAX_CASES}; split the study into smaller ones",
+            source=source,
+            key=key,
+        )
 
 
 @dataclass(frozen=True)
@@ -53,9 +57,9 @@ class DesignRange:
     """One sampled key: SI bounds, the SI unit they are in, and the scale points are mapped on."""
 
     key: str
-    low: float      #: [unit] lower bound, SI
-    high: float     #: [unit] upper bound, SI
-    unit: str       #: the key's SI unit ("" for dimensionless)
+    low: float  #: [unit] lower bound, SI
+    high: float  #: [unit] upper bound, SI
+    unit: str  #: the key's SI unit ("" for dimensionless)
     scale: str = "linear"
 
     def from_unit(self, u: np.ndarray) -> np.ndarray:
@@ -81,9 +85,9 @@ class DesignConditions:
     """The ``at:`` block: one key and the values every design point is run at."""
 
     key: str
-    values: tuple[float, ...]   #: [unit] SI
+    values: tuple[float, ...]  #: [unit] SI
     unit: str
-    raw: tuple[Any, ...]        #: as the study gave them (the case overrides)
+    raw: tuple[Any, ...]  #: as the study gave them (the case overrides)
 
     def label(self, j: int) -> str:
         """``drive.velocity = 1.5 m/s`` for condition ``j``."""
@@ -100,9 +104,9 @@ class Design:
     method: str
     seed: int
     ranges: tuple[DesignRange, ...]
-    samples: int | None = None        #: latin_hypercube, sobol: cases; saltelli: base samples
-    trajectories: int | None = None   #: morris
-    levels: int = 4                   #: morris
+    samples: int | None = None  #: latin_hypercube, sobol: cases; saltelli: base samples
+    trajectories: int | None = None  #: morris
+    levels: int = 4  #: morris
     at: DesignConditions | None = None  #: every point run at each value of one more key
 
     @property
@@ -145,8 +149,11 @@ class Design:
                 return sobol.sample(problem, self.samples, calc_second_order=False, seed=self.seed)
         from scipy.stats import qmc
 
-        sampler = (qmc.LatinHypercube(d=k, seed=self.seed) if self.method == "latin_hypercube"
-                   else qmc.Sobol(d=k, scramble=True, seed=self.seed))
+        sampler = (
+            qmc.LatinHypercube(d=k, seed=self.seed)
+            if self.method == "latin_hypercube"
+            else qmc.Sobol(d=k, scramble=True, seed=self.seed)
+        )
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")  # a Sobol' sample of other than 2^m points is less balanced
             return sampler.random(self.samples)
@@ -174,22 +181,44 @@ class Design:
 
     def record(self) -> dict[str, Any]:
         """The design as ``summary.json`` keeps it (the sensitivity analysis reads it back)."""
-        return {"method": self.method, "seed": self.seed, "samples": self.samples, "trajectories": self.trajectories,
-                "levels": self.levels, "cases": self.case_count,
-                "ranges": {r.key: {"min": r.low, "max": r.high, "unit": r.unit, "scale": r.scale}
-                           for r in self.ranges},
-                **({"at": self.at.record()} if self.at is not None else {})}
+        return {
+            "method": self.method,
+            "seed": self.seed,
+            "samples": self.samples,
+            "trajectories": self.trajectories,
+            "levels": self.levels,
+            "cases": self.case_count,
+            "ranges": {r.key: {"min": r.low, "max": r.high, "unit": r.unit, "scale": r.scale} for r in self.ranges},
+            **({"at": self.at.record()} if self.at is not None else {}),
+        }
 
 
 def design_from_record(record: Mapping[str, Any]) -> Design:
     """The :class:`Design` of a ``summary.json`` record (see :meth:`Design.record`)."""
-    ranges = tuple(DesignRange(k, float(r["min"]), float(r["max"]), str(r.get("unit", "")),
-                               str(r.get("scale", "linear"))) for k, r in dict(record["ranges"]).items())
+    ranges = tuple(
+        DesignRange(k, float(r["min"]), float(r["max"]), str(r.get("unit", "")), str(r.get("scale", "linear")))
+        for k, r in dict(record["ranges"]).items()
+    )
     at = record.get("at")
-    conditions = None if not at else DesignConditions(str(at["key"]), tuple(float(v) for v in at["values"]),
-                                                      str(at.get("unit", "")), tuple(at.get("raw", at["values"])))
-    return Design(str(record["method"]), int(record["seed"]), ranges, record.get("samples"),
-                  record.get("trajectories"), int(record.get("levels") or 4), conditions)
+    conditions = (
+        None
+        if not at
+        else DesignConditions(
+            str(at["key"]),
+            tuple(float(v) for v in at["values"]),
+            str(at.get("unit", "")),
+            tuple(at.get("raw", at["values"])),
+        )
+    )
+    return Design(
+        str(record["method"]),
+        int(record["seed"]),
+        ranges,
+        record.get("samples"),
+        record.get("trajectories"),
+        int(record.get("levels") or 4),
+        conditions,
+    )
 
 
 # ---------------------------------------------------------------- parsing
@@ -218,30 +247,44 @@ def parse_design(block: Any, source: str, units: Mapping[str, str] | None = None
         raise ConfigError(f"{_short(block)} must be a mapping (method, seed, ranges, ...)", source=source, key="design")
     unknown = sorted(map(str, set(block) - set(DESIGN_KEYS)))
     if unknown:
-        raise ConfigError(f"unknown design key; allowed: {', '.join(DESIGN_KEYS)}", source=source,
-                          key=f"design.{unknown[0]}")
+        raise ConfigError(
+            f"unknown design key; allowed: {', '.join(DESIGN_KEYS)}", source=source, key=f"design.{unknown[0]}"
+        )
     method = block.get("method")
     if method not in METHODS:
-        raise ConfigError(f"{_short(method)} is not a design method; choose one of {', '.join(METHODS)}",
-                          source=source, key="design.method")
+        raise ConfigError(
+            f"{_short(method)} is not a design method; choose one of {', '.join(METHODS)}",
+            source=source,
+            key="design.method",
+        )
     seed = _count(block, "seed", source, minimum=0, required=True)
     ranges = _ranges(block.get("ranges"), source, units or {})
     counted = "trajectories" if method == "morris" else "samples"
     other = "samples" if method == "morris" else "trajectories"
     if other in block:
-        raise ConfigError(f"is not a setting of the {method} design (it takes {counted})", source=source,
-                          key=f"design.{other}")
+        raise ConfigError(
+            f"is not a setting of the {method} design (it takes {counted})", source=source, key=f"design.{other}"
+        )
     if "levels" in block and method != "morris":
-        raise ConfigError(f"is a setting of the morris design only, not of {method}", source=source,
-                          key="design.levels")
+        raise ConfigError(
+            f"is a setting of the morris design only, not of {method}", source=source, key="design.levels"
+        )
     count = _count(block, counted, source, minimum=2, required=True)
     levels = _count(block, "levels", source, minimum=2) or 4
     if levels % 2:
-        raise ConfigError(f"{levels} must be even (Morris trajectories step half the levels)", source=source,
-                          key="design.levels")
+        raise ConfigError(
+            f"{levels} must be even (Morris trajectories step half the levels)", source=source, key="design.levels"
+        )
     at = _conditions(block.get("at"), ranges, source, units or {}) if "at" in block else None
-    design = Design(method, seed, ranges, count if counted == "samples" else None,
-                    count if counted == "trajectories" else None, levels, at)
+    design = Design(
+        method,
+        seed,
+        ranges,
+        count if counted == "samples" else None,
+        count if counted == "trajectories" else None,
+        levels,
+        at,
+    )
     check_case_count(design.case_count, source, f"design.{counted}")
     return design
 
@@ -267,21 +310,24 @@ def _ranges(value: Any, source: str, units: Mapping[str, str]) -> tuple[DesignRa
         if spec is None:
             raise ConfigError("unknown key", source=source, key=where)
         if spec.kind != "quantity":
-            raise ConfigError(f"only quantities can be sampled, {key} is a {spec.kind}; sweep it instead",
-                              source=source, key=where)
+            raise ConfigError(
+                f"only quantities can be sampled, {key} is a {spec.kind}; sweep it instead", source=source, key=where
+            )
         if any(k == spec.unit_power_key for k in value):
-            raise ConfigError(f"its unit depends on {spec.unit_power_key}, which is sampled too; sample one of them",
-                              source=source, key=where)
+            raise ConfigError(
+                f"its unit depends on {spec.unit_power_key}, which is sampled too; sample one of them",
+                source=source,
+                key=where,
+            )
         ranges.append(_range(key, bounds, source, where, units.get(key, spec.unit)))
     return tuple(ranges)
 
 
-def _conditions(value: Any, ranges: tuple[DesignRange, ...], source: str,
-                units: Mapping[str, str]) -> DesignConditions:
+def _conditions(value: Any, ranges: tuple[DesignRange, ...], source: str, units: Mapping[str, str]) -> DesignConditions:
     """The ``at:`` block: exactly one dotted key, not sampled, with a list of at least two distinct values."""
     if not isinstance(value, dict) or len(value) != 1:
         raise ConfigError("must map exactly one dotted key to a list of values", source=source, key="design.at")
-    (key, raw), = value.items()
+    ((key, raw),) = value.items()
     where = f"design.at.{key}"
     spec = PARAMETER_SPECS.get(key) if isinstance(key, str) else None
     if spec is None or spec.kind != "quantity":
@@ -289,8 +335,9 @@ def _conditions(value: Any, ranges: tuple[DesignRange, ...], source: str,
     if key in {r.key for r in ranges}:
         raise ConfigError("is sampled in design.ranges too; give it in one of the two", source=source, key=where)
     if not isinstance(raw, list) or len(raw) < 2:
-        raise ConfigError(f"{_short(raw)} must be a list of at least two values, each with its unit", source=source,
-                          key=where)
+        raise ConfigError(
+            f"{_short(raw)} must be a list of at least two values, each with its unit", source=source, key=where
+        )
     unit = units.get(key, spec.unit)
     try:
         values = tuple(float(convert_value(key, v, source=source, unit=unit)) for v in raw)
@@ -310,8 +357,11 @@ def _range(key: str, bounds: Any, source: str, where: str, unit: str) -> DesignR
             raise ConfigError("give {min: ..., max: ..., scale: linear|log} or [min, max]", source=source, key=where)
         scale = bounds.get("scale", "linear")
         if scale not in SCALES:
-            raise ConfigError(f"{_short(scale)} is not a scale; choose one of {', '.join(SCALES)}", source=source,
-                              key=f"{where}.scale")
+            raise ConfigError(
+                f"{_short(scale)} is not a scale; choose one of {', '.join(SCALES)}",
+                source=source,
+                key=f"{where}.scale",
+            )
         bounds = [bounds["min"], bounds["max"]]
     if not isinstance(bounds, list) or len(bounds) != 2:
         raise ConfigError(f"{_short(bounds)} must be [min, max], each with its unit", source=source, key=where)
@@ -329,4 +379,4 @@ def _range(key: str, bounds: Any, source: str, where: str, unit: str) -> DesignR
 
 def _short(value: Any, limit: int = 80) -> str:
     text = repr(value)
-    return text if len(text) <= limit else text[:limit - 3] + "..."
+    return text if len(text) <= limit else text[: limit - 3] + "..."

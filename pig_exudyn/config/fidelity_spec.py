@@ -15,6 +15,7 @@ sets:                                # parameter set -> its result folders
 
 Paths are relative to the file's own folder. Read by :mod:`pig_exudyn.workflows.fidelity`.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -45,7 +46,7 @@ class FidelitySpec:
 
     name: str
     description: str
-    tolerance: float                 #: [-] relative
+    tolerance: float  #: [-] relative
     screening: Path | None
     calibrations: tuple[Path, ...]
     sets: tuple[SetEvidence, ...]
@@ -87,8 +88,10 @@ def load_fidelity_spec(path: str | Path) -> FidelitySpec:
         raise ConfigError(f"{data.get('tolerance')!r} must lie between 0 and 100 %", source=source, key="tolerance")
     base = path.parent
     screening = _folder(base, data["screening"], source, "screening") if data.get("screening") else None
-    calibrations = tuple(_folder(base, p, source, f"calibrations[{i}]")
-                         for i, p in enumerate(_list(data.get("calibrations", []), source, "calibrations")))
+    calibrations = tuple(
+        _folder(base, p, source, f"calibrations[{i}]")
+        for i, p in enumerate(_list(data.get("calibrations", []), source, "calibrations"))
+    )
     sets = data.get("sets")
     if not isinstance(sets, dict) or not sets:
         raise ConfigError("must map parameter-set names to their result folders", source=source, key="sets")
@@ -103,8 +106,10 @@ def _set(base: Path, name: str, value: Any, source: str) -> SetEvidence:
     extra = sorted(map(str, set(value) - set(SET_KEYS)))
     if extra:
         raise ConfigError(f"unknown key; allowed: {', '.join(SET_KEYS)}", source=source, key=f"{where}.{extra[0]}")
-    studies = tuple(_folder(base, p, source, f"{where}.studies[{i}]")
-                    for i, p in enumerate(_list(value["studies"], source, f"{where}.studies")))
+    studies = tuple(
+        _folder(base, p, source, f"{where}.studies[{i}]")
+        for i, p in enumerate(_list(value["studies"], source, f"{where}.studies"))
+    )
     modes = _folder(base, value["modes"], source, f"{where}.modes") if value.get("modes") else None
     return SetEvidence(name, studies, modes)
 
@@ -120,6 +125,5 @@ def _folder(base: Path, value: Any, source: str, key: str) -> Path:
         raise ConfigError(f"{value!r} must be a folder path", source=source, key=key)
     folder = (base / value).resolve()
     if not folder.is_dir():
-        raise ConfigError(f"{value} is not a folder (paths are relative to the fidelity file)", source=source,
-                          key=key)
+        raise ConfigError(f"{value} is not a folder (paths are relative to the fidelity file)", source=source, key=key)
     return folder

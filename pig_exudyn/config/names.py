@@ -17,6 +17,7 @@ it (``results/<study>/<case>``). A name is refused when it
 
 The config layer cannot import the results layer, so the reserved names are listed here.
 """
+
 from __future__ import annotations
 
 import re
@@ -25,10 +26,29 @@ MAX_NAME_LENGTH = 100  #: [characters] longest study or case name
 
 #: what ``run``, ``report``, ``modes`` and ``calibrate`` write at the top of a study folder
 RESERVED_CASE_NAMES = (
-    "summary.json", "study.yaml", "report.md", "report.html", "report_figures", "report_assets",
-    "report_first_screen.png", "summary.csv", "summary.parquet", "sweep_report.md", "sweep_report.html",
-    "sweep_figures", "modes.json", "modes.md", "modes.html", "modes_animation.md", "modes_animation.json",
-    "calibration.yaml", "calibration.json", "calibration.md", "calibration.html", ".pig-exudyn.lock", ".partial",
+    "summary.json",
+    "study.yaml",
+    "report.md",
+    "report.html",
+    "report_figures",
+    "report_assets",
+    "report_first_screen.png",
+    "summary.csv",
+    "summary.parquet",
+    "sweep_report.md",
+    "sweep_report.html",
+    "sweep_figures",
+    "modes.json",
+    "modes.md",
+    "modes.html",
+    "modes_animation.md",
+    "modes_animation.json",
+    "calibration.yaml",
+    "calibration.json",
+    "calibration.md",
+    "calibration.html",
+    ".pig-exudyn.lock",
+    ".partial",
 )
 _WINDOWS_DEVICES = re.compile(r"(?i:con|prn|aux|nul|com[0-9]|lpt[0-9])(?:\..*)?")
 _CASE_CHARACTERS = re.compile(r"[A-Za-z0-9_.=-]+")

@@ -22,6 +22,7 @@ A name is looked up along the search path; the first folder that holds ``<name>.
 A ``base:`` is looked up along the same path, so a user's set may derive from a shipped one or
 from one in another folder.
 """
+
 from __future__ import annotations
 
 import os
@@ -52,9 +53,9 @@ class ParameterSet:
     description: str
     values: dict[str, Any]
     sources: dict[str, str]
-    path: Path | None = None                                  #: the file it was read from
+    path: Path | None = None  #: the file it was read from
     defined_in: dict[str, str] = field(default_factory=dict)  #: dotted key -> name of the set that gives it
-    files: dict[str, Path] = field(default_factory=dict)      #: set name -> its file, this set and its bases
+    files: dict[str, Path] = field(default_factory=dict)  #: set name -> its file, this set and its bases
 
 
 def package_folder() -> Path:
@@ -121,10 +122,14 @@ def lookup_note(name: str, path: str | Path) -> str | None:
         if os.path.normcase(os.path.abspath(candidate)) == folder:
             return None  # found here first (written or about to be)
         if (candidate / f"{name}.yaml").is_file():
-            return (f"parameter set {name!r} is found first in {candidate}; `parameters: {name}` loads that one, "
-                    f"not {path} (give the calibration another name to use the new set by name)")
-    return (f"{path.parent} is not on the parameter-set search path; studies load {name!r} from there only "
-            f"beside them or with {ENVIRONMENT_VARIABLE}={path.parent}")
+            return (
+                f"parameter set {name!r} is found first in {candidate}; `parameters: {name}` loads that one, "
+                f"not {path} (give the calibration another name to use the new set by name)"
+            )
+    return (
+        f"{path.parent} is not on the parameter-set search path; studies load {name!r} from there only "
+        f"beside them or with {ENVIRONMENT_VARIABLE}={path.parent}"
+    )
 
 
 def load_parameter_set(name: str, beside: Iterable[str | Path] = ()) -> ParameterSet:
@@ -165,8 +170,9 @@ def _load(name: str, beside: tuple[Path, ...], chain: tuple[str, ...]) -> Parame
     missing = sorted(set(PARAMETER_SPECS) - set(values))
     if missing:
         raise ConfigError(f"parameter set {name!r} lacks {', '.join(missing)}", source=str(path), key="parameters")
-    return ParameterSet(name, str(data.get("description", "")), values, sources, path, defined_in,
-                        {name: path, **base.files})
+    return ParameterSet(
+        name, str(data.get("description", "")), values, sources, path, defined_in, {name: path, **base.files}
+    )
 
 
 def _load_base(name: str, beside: tuple[Path, ...], chain: tuple[str, ...], named_in: Path) -> ParameterSet:
@@ -181,15 +187,18 @@ def _load_base(name: str, beside: tuple[Path, ...], chain: tuple[str, ...], name
 
 def _unknown_message(name: str, beside: tuple[Path, ...]) -> str:
     folders = ", ".join(str(f) for f in search_path(beside))
-    return (f"unknown parameter set {echo(name)}; available: {', '.join(available_parameter_sets(beside)) or 'none'}; "
-            f"searched: {folders} (more folders: {ENVIRONMENT_VARIABLE})")
+    return (
+        f"unknown parameter set {echo(name)}; available: {', '.join(available_parameter_sets(beside)) or 'none'}; "
+        f"searched: {folders} (more folders: {ENVIRONMENT_VARIABLE})"
+    )
 
 
 def _read(path: Path) -> dict[str, Any]:
     data = read_yaml_file(path, "parameter set")
     if not isinstance(data, dict) or not isinstance(data.get("parameters", {}), dict):
-        raise ConfigError("a parameter set must be a mapping with parameters: {section: {field: {value, source}}}",
-                          source=str(path))
+        raise ConfigError(
+            "a parameter set must be a mapping with parameters: {section: {field: {value, source}}}", source=str(path)
+        )
     if data.get("base") is not None and not isinstance(data["base"], str):
         raise ConfigError(f"{echo(data['base'])} must name a parameter set", source=str(path), key="base")
     return data
@@ -205,8 +214,11 @@ def _entries(data: dict[str, Any], path: Path) -> Iterable[tuple[str, dict[str, 
             if not isinstance(entry, dict) or "value" not in entry or "source" not in entry:
                 raise ConfigError("needs value and source", source=str(path), key=key)
             if not isinstance(entry["source"], str) or not entry["source"].strip():
-                raise ConfigError(f"{echo(entry['source'])} must be a text saying where the value comes from",
-                                  source=str(path), key=f"{key}.source")
+                raise ConfigError(
+                    f"{echo(entry['source'])} must be a text saying where the value comes from",
+                    source=str(path),
+                    key=f"{key}.source",
+                )
             yield key, entry
 
 

@@ -20,6 +20,7 @@ cases, counted before any is built.
 :func:`load_study` validates everything (every case's configuration is resolved) before anything
 runs, so a typo fails in a second, not after an hour of simulation.
 """
+
 from __future__ import annotations
 
 import itertools
@@ -48,9 +49,9 @@ _LAYER_NAMES = {"set": "study set", "solver": "study solver", "--set": "--set"}
 class ValueOrigin:
     """Where a case's value of one dotted key comes from."""
 
-    given: Any         #: the raw value as written (a unit string, a number, a choice)
-    layer: str         #: "parameter set paper", "<study>: set", "<study>: solver", "<study>: sweep", "--set", ...
-    source: str = ""   #: the parameter set's source text of the value (empty for overrides)
+    given: Any  #: the raw value as written (a unit string, a number, a choice)
+    layer: str  #: "parameter set paper", "<study>: set", "<study>: solver", "<study>: sweep", "--set", ...
+    source: str = ""  #: the parameter set's source text of the value (empty for overrides)
 
 
 @dataclass(frozen=True)
@@ -67,9 +68,13 @@ class StudyCase:
         """Dotted key -> where its value comes from, as config.json states it: the parameter set's source
         text, or the layer that set it with the value as written (``study set: '2 mm'``, ``study solver:``,
         ``study sweep:``, ``study cases:``, ``study design:``, ``--set:``)."""
-        return {key: origin.source if origin.layer.startswith("parameter set") else
-                f"{_LAYER_NAMES.get(origin.layer.rsplit(': ', 1)[-1], 'study ' + origin.layer.rsplit(': ', 1)[-1])}: "
-                f"{origin.given!r}" for key, origin in self.origins.items()}
+        return {
+            key: origin.source
+            if origin.layer.startswith("parameter set")
+            else f"{_LAYER_NAMES.get(origin.layer.rsplit(': ', 1)[-1], 'study ' + origin.layer.rsplit(': ', 1)[-1])}: "
+            f"{origin.given!r}"
+            for key, origin in self.origins.items()
+        }
 
 
 @dataclass(frozen=True)
@@ -79,11 +84,11 @@ class Study:
     name: str
     description: str
     parameter_set: ParameterSet
-    common: dict[str, Any]        #: raw overrides applied to every case (set, solver, CLI --set)
+    common: dict[str, Any]  #: raw overrides applied to every case (set, solver, CLI --set)
     cases: tuple[StudyCase, ...]
     compare: tuple[str, ...]
-    source: str                   #: the study file
-    kind: str = "base"            #: how the cases are given: "sweep", "cases", "design" or "base" (one case)
+    source: str  #: the study file
+    kind: str = "base"  #: how the cases are given: "sweep", "cases", "design" or "base" (one case)
     design: Design | None = None  #: the sampled design of a ``design:`` study
 
 
@@ -143,8 +148,17 @@ def load_study(path: str | Path, cli_overrides: Mapping[str, Any] | None = None)
     for key in compare:
         if not isinstance(key, str) or key not in PARAMETER_SPECS:
             raise ConfigError("unknown key in compare", source=source, key=str(key))
-    return Study(name, str(data.get("description", "")), parameter_set, {**common, **cli}, tuple(cases), compare,
-                 source, kind, design)
+    return Study(
+        name,
+        str(data.get("description", "")),
+        parameter_set,
+        {**common, **cli},
+        tuple(cases),
+        compare,
+        source,
+        kind,
+        design,
+    )
 
 
 def _case_form(data: dict, source: str) -> str:
@@ -155,8 +169,7 @@ def _case_form(data: dict, source: str) -> str:
     return given[0] if given else "base"
 
 
-def _powered_units(block: Any, source: str, parameter_set: ParameterSet,
-                   *layers: Mapping[str, Any]) -> dict[str, str]:
+def _powered_units(block: Any, source: str, parameter_set: ParameterSet, *layers: Mapping[str, Any]) -> dict[str, str]:
     """SI units of sampled keys whose unit has another key's power (``contact.stiffness`` in N/m^e)."""
     ranges = block.get("ranges") if isinstance(block, dict) else None
     units = {}
@@ -165,8 +178,9 @@ def _powered_units(block: Any, source: str, parameter_set: ParameterSet,
         if spec is None or not spec.unit_power_key or spec.unit_power_key in ranges:
             continue
         power_key = spec.unit_power_key
-        raw = next((layer[power_key] for layer in reversed(layers) if power_key in layer),
-                   parameter_set.values.get(power_key))
+        raw = next(
+            (layer[power_key] for layer in reversed(layers) if power_key in layer), parameter_set.values.get(power_key)
+        )
         units[key] = spec.unit_for({power_key: convert_value(power_key, raw, source=source)})
     return units
 
@@ -182,12 +196,16 @@ def _require_str(data: dict, key: str, source: str) -> str:
     return value
 
 
-def value_origins(parameter_set: ParameterSet,
-                  *layers: tuple[Mapping[str, Any], str]) -> dict[str, ValueOrigin]:
+def value_origins(parameter_set: ParameterSet, *layers: tuple[Mapping[str, Any], str]) -> dict[str, ValueOrigin]:
     """Where each dotted key's value comes from: the parameter set, then each (overrides, label) layer."""
-    origins = {key: ValueOrigin(value, f"parameter set {parameter_set.defined_in.get(key, parameter_set.name)}",
-                                parameter_set.sources.get(key, ""))
-               for key, value in parameter_set.values.items()}
+    origins = {
+        key: ValueOrigin(
+            value,
+            f"parameter set {parameter_set.defined_in.get(key, parameter_set.name)}",
+            parameter_set.sources.get(key, ""),
+        )
+        for key, value in parameter_set.values.items()
+    }
     for overrides, label in layers:
         origins.update({key: ValueOrigin(value, label) for key, value in overrides.items()})
     return origins
@@ -218,12 +236,19 @@ def _case_layers(data: dict, source: str) -> list[tuple[str, dict[str, Any]]]:
         overrides = dict(zip(keys, combination))
         name = "_".join(_label(k, v) for k, v in overrides.items())
         if name in seen:  # the cases would share one result folder
-            raise ConfigError(f"two swept values give the same case name {echo(name)}; sweep distinct values",
-                              source=source, key="sweep")
+            raise ConfigError(
+                f"two swept values give the same case name {echo(name)}; sweep distinct values",
+                source=source,
+                key="sweep",
+            )
         problem = name_problem(name, case=True)
         if problem:
-            raise ConfigError(f"the swept values give the case name {echo(name)}, and it {problem}; give the cases "
-                              "with cases: [{name, set}] instead", source=source, key="sweep")
+            raise ConfigError(
+                f"the swept values give the case name {echo(name)}, and it {problem}; give the cases "
+                "with cases: [{name, set}] instead",
+                source=source,
+                key="sweep",
+            )
         seen.add(name)
         layers.append((name, overrides))
     return layers
@@ -239,8 +264,9 @@ def _explicit_cases(cases: Any, source: str) -> list[tuple[str, dict[str, Any]]]
             raise ConfigError("each case needs a name", source=source, key=f"cases[{i}]")
         extra = sorted(map(str, set(case) - set(CASE_KEYS)))  # YAML keys may be ints
         if extra:
-            raise ConfigError(f"unknown case key; allowed: {', '.join(CASE_KEYS)}", source=source,
-                              key=f"cases[{i}].{extra[0]}")
+            raise ConfigError(
+                f"unknown case key; allowed: {', '.join(CASE_KEYS)}", source=source, key=f"cases[{i}].{extra[0]}"
+            )
         name = case["name"]
         if isinstance(name, (int, float)) and not isinstance(name, bool):
             name = str(name)  # "name: 1" and "name: 1.5" are meant as text
@@ -248,9 +274,11 @@ def _explicit_cases(cases: Any, source: str) -> list[tuple[str, dict[str, Any]]]
             raise ConfigError(f"{echo(name)} must be a non-empty string", source=source, key=f"cases[{i}].name")
         problem = name_problem(name, case=True)
         if problem or name in seen:
-            raise ConfigError(f"{echo(name)} must be a unique folder name: "
-                              f"it {problem or 'is the name of an earlier case'}",
-                              source=source, key=f"cases[{i}].name")
+            raise ConfigError(
+                f"{echo(name)} must be a unique folder name: it {problem or 'is the name of an earlier case'}",
+                source=source,
+                key=f"cases[{i}].name",
+            )
         seen.add(name)
         layers.append((name, _mapping(case.get("set", {}), f"cases[{i}].set", source)))
     return layers

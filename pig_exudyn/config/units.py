@@ -5,6 +5,7 @@ Logarithmic units (dB, dBm, Np, decade, octave, ...) are refused for every key, 
 compound unit ("150 dB*mm"): a level is not a scale factor, and pint would turn "1 dB" on a
 dimensionless key silently into the ratio 1.26.
 """
+
 from __future__ import annotations
 
 import math
@@ -25,8 +26,9 @@ def unit_registry() -> pint.UnitRegistry:
 @lru_cache(maxsize=1)
 def _logarithmic_units() -> frozenset[str]:
     """Canonical names of the registry's logarithmic units (decibel, neper, octave, ...)."""
-    return frozenset(name for name, definition in unit_registry()._units.items()
-                     if getattr(definition, "is_logarithmic", False))
+    return frozenset(
+        name for name, definition in unit_registry()._units.items() if getattr(definition, "is_logarithmic", False)
+    )
 
 
 def logarithmic_part(unit: pint.Unit) -> str | None:
@@ -98,12 +100,16 @@ def _convert(value: object, si_unit: str) -> float:
         if quantity.dimensionless and not target.dimensionless:
             if _is_zero(quantity):
                 return 0.0  # a bare 0 needs no unit
-            raise _Refused(f"{echo(value)} has no unit; give one of dimension {target.dimensionality}, e.g. "
-                           f"'{quantity.magnitude} {si_unit}'")
+            raise _Refused(
+                f"{echo(value)} has no unit; give one of dimension {target.dimensionality}, e.g. "
+                f"'{quantity.magnitude} {si_unit}'"
+            )
         magnitude = float(quantity.to(target).magnitude)
     except pint.DimensionalityError:
-        raise _Refused(f"{echo(value)} has the wrong dimension {quantity.dimensionality}; expected a quantity in "
-                       f"{si_unit or 'dimensionless'} ({target.dimensionality})") from None
+        raise _Refused(
+            f"{echo(value)} has the wrong dimension {quantity.dimensionality}; expected a quantity in "
+            f"{si_unit or 'dimensionless'} ({target.dimensionality})"
+        ) from None
     except OverflowError:  # e.g. "1 minute^999": pint's integer scale factor does not fit a float
         raise _Refused(f"{echo(value)} is not a finite number") from None
     if not math.isfinite(magnitude):
@@ -144,8 +150,9 @@ def _parse_quantity(value: object) -> pint.Quantity:
         raise _Refused(f"{echo(value)} is not a number with a unit") from None
     logarithmic = logarithmic_part(unit)
     if logarithmic is not None:
-        raise _Refused(f"{echo(value)} has a logarithmic unit ({logarithmic}); levels are not accepted, give a "
-                       "linear unit")
+        raise _Refused(
+            f"{echo(value)} has a logarithmic unit ({logarithmic}); levels are not accepted, give a linear unit"
+        )
     try:
         return ureg.Quantity(float(match.group(1)), unit)
     except pint.PintError:  # an offset unit (degC) in a product: no meaning as a scale

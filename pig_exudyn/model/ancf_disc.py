@@ -109,6 +109,7 @@ sector boundary counts half to each side and every other point wholly to its own
 normal force is the weighted sum over its points, so the sectors sum to the disc's normal force,
 and it is zero - the sector is off the wall - when none of its points touches.
 """
+
 from __future__ import annotations
 
 import math
@@ -121,8 +122,14 @@ import numpy as np
 
 from pig_exudyn.config.specs import PigConfig
 from pig_exudyn.model.contact import ContactLaw
-from pig_exudyn.model.contact_vectorised import (FD_FLOOR, FD_RELATIVE, TipContacts, _tip_contact, evaluate_tips,
-                                                  law_parameters)
+from pig_exudyn.model.contact_vectorised import (
+    FD_FLOOR,
+    FD_RELATIVE,
+    TipContacts,
+    _tip_contact,
+    evaluate_tips,
+    law_parameters,
+)
 
 OV = exu.OutputVariableType
 
@@ -139,11 +146,11 @@ BENDING_GAUSS = np.polynomial.legendre.leggauss(3)
 class RingSection:
     """Cross-section and material of the ring (SI)."""
 
-    axial_stiffness: float     #: EA [N]
-    bending_stiffness: float   #: EI [N m^2], the cable's one bending stiffness
-    mass_per_length: float     #: rho A [kg/m]
-    axial_damping: float       #: d_eps [N s] (Exudyn's axialDamping)
-    bending_damping: float     #: d_kappa [N m^2 s] (Exudyn's bendingDamping)
+    axial_stiffness: float  #: EA [N]
+    bending_stiffness: float  #: EI [N m^2], the cable's one bending stiffness
+    mass_per_length: float  #: rho A [kg/m]
+    axial_damping: float  #: d_eps [N s] (Exudyn's axialDamping)
+    bending_damping: float  #: d_kappa [N m^2 s] (Exudyn's bendingDamping)
 
 
 @dataclass(frozen=True)
@@ -155,11 +162,11 @@ class RingSuspension:
     tangential direction takes the radial values on the displacement itself.
     """
 
-    k_radial: float   #: n k1 / (2 pi R) [N/m^2]
-    c_radial: float   #: n c1 / (2 pi R) [N s/m^2]
-    k_hinge: float    #: n k3 / (2 pi R) [N m/rad per m]; axially k_hinge / l^2 [N/m^2] for small leans
-    c_hinge: float    #: n c3 / (2 pi R) [N m s/rad per m]
-    lever: float      #: l [m]
+    k_radial: float  #: n k1 / (2 pi R) [N/m^2]
+    c_radial: float  #: n c1 / (2 pi R) [N s/m^2]
+    k_hinge: float  #: n k3 / (2 pi R) [N m/rad per m]; axially k_hinge / l^2 [N/m^2] for small leans
+    c_hinge: float  #: n c3 / (2 pi R) [N m s/rad per m]
+    lever: float  #: l [m]
 
     @property
     def k_axial(self) -> float:
@@ -186,8 +193,9 @@ def ring_suspension(cfg: PigConfig) -> RingSuspension:
     """Per-length suspension of the ring from Table 1's k1/c1 and k3/c3 (module docstring)."""
     d = cfg.disc
     per_length = d.segments / (2.0 * math.pi * ring_radius(cfg))
-    return RingSuspension(per_length * d.k_radial, per_length * d.c_radial, per_length * d.k_axial,
-                          per_length * d.c_axial, d.rod_length)
+    return RingSuspension(
+        per_length * d.k_radial, per_length * d.c_radial, per_length * d.k_axial, per_length * d.c_axial, d.rod_length
+    )
 
 
 def ring_contact_law(cfg: PigConfig) -> ContactLaw:
@@ -211,8 +219,9 @@ def in_plane_frequency(n: int, section: RingSection, radius: float) -> float:
     ``sqrt(EI/(rho A R^4)) n (n^2 - 1) / sqrt(n^2 + 1) / (2 pi)``.
     """
     ea, ei, mass = section.axial_stiffness, section.bending_stiffness, section.mass_per_length
-    stiffness = ea / radius**2 * np.array([[n * n, n], [n, 1.0]]) \
-        + ei * n * n / radius**4 * np.array([[1.0, n], [n, n * n]])
+    stiffness = ea / radius**2 * np.array([[n * n, n], [n, 1.0]]) + ei * n * n / radius**4 * np.array(
+        [[1.0, n], [n, n * n]]
+    )
     return float(math.sqrt(np.linalg.eigvalsh(stiffness / mass)[0]) / (2.0 * math.pi))
 
 
@@ -260,22 +269,52 @@ def hermite(xi: np.ndarray, length: float) -> tuple[np.ndarray, np.ndarray, np.n
         For the coordinates (r_0, r'_0, r_1, r'_1), as in Exudyn's ``ObjectANCFCable`` [-, 1/m, 1/m^2].
     """
     x = np.asarray(xi, dtype=float)
-    s = np.stack([1.0 - 3.0 * x**2 + 2.0 * x**3, length * (x - 2.0 * x**2 + x**3),
-                  3.0 * x**2 - 2.0 * x**3, length * (x**3 - x**2)], axis=-1)
-    s_x = np.stack([(-6.0 * x + 6.0 * x**2) / length, 1.0 - 4.0 * x + 3.0 * x**2,
-                    (6.0 * x - 6.0 * x**2) / length, -2.0 * x + 3.0 * x**2], axis=-1)
-    s_xx = np.stack([(12.0 * x - 6.0) / length**2, (6.0 * x - 4.0) / length,
-                     (6.0 - 12.0 * x) / length**2, (6.0 * x - 2.0) / length], axis=-1)
+    s = np.stack(
+        [
+            1.0 - 3.0 * x**2 + 2.0 * x**3,
+            length * (x - 2.0 * x**2 + x**3),
+            3.0 * x**2 - 2.0 * x**3,
+            length * (x**3 - x**2),
+        ],
+        axis=-1,
+    )
+    s_x = np.stack(
+        [
+            (-6.0 * x + 6.0 * x**2) / length,
+            1.0 - 4.0 * x + 3.0 * x**2,
+            (6.0 * x - 6.0 * x**2) / length,
+            -2.0 * x + 3.0 * x**2,
+        ],
+        axis=-1,
+    )
+    s_xx = np.stack(
+        [
+            (12.0 * x - 6.0) / length**2,
+            (6.0 * x - 4.0) / length,
+            (6.0 - 12.0 * x) / length**2,
+            (6.0 * x - 2.0) / length,
+        ],
+        axis=-1,
+    )
     return s, s_x, s_xx
 
 
 def hermite_mass_matrix(length: float, mass_per_length: float) -> np.ndarray:
     """Consistent 4 x 4 mass matrix ``rho A int S^T S dx`` [kg, kg m, kg m^2] of one element (per direction)."""
     L = length
-    return mass_per_length * L / 420.0 * np.array([[156.0, 22.0 * L, 54.0, -13.0 * L],
-                                                   [22.0 * L, 4.0 * L * L, 13.0 * L, -3.0 * L * L],
-                                                   [54.0, 13.0 * L, 156.0, -22.0 * L],
-                                                   [-13.0 * L, -3.0 * L * L, -22.0 * L, 4.0 * L * L]])
+    return (
+        mass_per_length
+        * L
+        / 420.0
+        * np.array(
+            [
+                [156.0, 22.0 * L, 54.0, -13.0 * L],
+                [22.0 * L, 4.0 * L * L, 13.0 * L, -3.0 * L * L],
+                [54.0, 13.0 * L, 156.0, -22.0 * L],
+                [-13.0 * L, -3.0 * L * L, -22.0 * L, 4.0 * L * L],
+            ]
+        )
+    )
 
 
 # ---------------------------------------------------------------- ring mesh
@@ -292,8 +331,6 @@ def arc_slope_factor(angle: float) -> float:
     return 4.0 * math.tan(0.25 * angle) / angle
 
 
-
-
 @dataclass(frozen=True)
 class RingMesh:
     """Geometry of a closed ring of N cable elements in the plane ``x = x_plane``, and its M points.
@@ -304,12 +341,12 @@ class RingMesh:
     """
 
     elements: int
-    radius: float                 #: R [m]
-    x_plane: float                #: [m]
-    reference: np.ndarray         #: (N, 6) free nodal coordinates [m, -]
-    point_element: np.ndarray     #: (M,) element of each point
-    point_xi: np.ndarray          #: (M,) local coordinate x / L of each point
-    weights: np.ndarray           #: (M, 2N) Hermite weights (positions, then slopes)
+    radius: float  #: R [m]
+    x_plane: float  #: [m]
+    reference: np.ndarray  #: (N, 6) free nodal coordinates [m, -]
+    point_element: np.ndarray  #: (M,) element of each point
+    point_xi: np.ndarray  #: (M,) local coordinate x / L of each point
+    weights: np.ndarray  #: (M, 2N) Hermite weights (positions, then slopes)
 
     @classmethod
     def circle(cls, elements: int, points_per_element: int, radius: float, x_plane: float) -> "RingMesh":
@@ -326,8 +363,12 @@ class RingMesh:
         weights = np.zeros((len(point_xi), 2 * elements))
         rows = np.arange(len(point_xi))
         first, second = point_element, (point_element + 1) % elements
-        for column, s in ((first, shape[:, 0]), (elements + first, shape[:, 1]),
-                          (second, shape[:, 2]), (elements + second, shape[:, 3])):
+        for column, s in (
+            (first, shape[:, 0]),
+            (elements + first, shape[:, 1]),
+            (second, shape[:, 2]),
+            (elements + second, shape[:, 3]),
+        ):
             np.add.at(weights, (rows, column), s)
         return cls(elements, radius, x_plane, reference, point_element, point_xi, weights)
 
@@ -361,7 +402,7 @@ class RingMesh:
     def generalised(self, point_forces: np.ndarray) -> np.ndarray:
         """Nodal generalised forces ``S^T f`` (6N,) of point forces (M, 3) [N]."""
         stacked = self.weights.T @ point_forces  # (2N, 3)
-        return np.hstack([stacked[:self.elements], stacked[self.elements:]]).ravel()
+        return np.hstack([stacked[: self.elements], stacked[self.elements :]]).ravel()
 
     def element_coordinates(self, coordinates: np.ndarray) -> np.ndarray:
         """``(..., N, 6)`` nodal -> ``(..., N, 4, 3)`` per element (r_0, r'_0, r_1, r'_1)."""
@@ -430,8 +471,9 @@ def strain_energy(mesh: RingMesh, section: RingSection, coordinates: np.ndarray)
     return axial + bending
 
 
-def internal_dissipation_power(mesh: RingMesh, section: RingSection, coordinates: np.ndarray,
-                               velocities: np.ndarray) -> np.ndarray:
+def internal_dissipation_power(
+    mesh: RingMesh, section: RingSection, coordinates: np.ndarray, velocities: np.ndarray
+) -> np.ndarray:
     """Power [W] >= 0 of the cable's axial and bending damping, ``int d_eps eps_t^2 + d_kappa |kappa_t|^2 dx``.
 
     ``coordinates`` (total) and ``velocities`` have shape ``(..., N, 6)``; the rates are Exudyn's:
@@ -478,9 +520,11 @@ def rxyz_rotation(angles: np.ndarray) -> np.ndarray:
     """``A = Rx(a) Ry(b) Rz(c)`` of Tait-Bryan angles ``(..., 3)`` [rad] -> ``(..., 3, 3)``."""
     a, b, c = np.moveaxis(np.asarray(angles, dtype=float), -1, 0)
     ca, sa, cb, sb, cc, sc = np.cos(a), np.sin(a), np.cos(b), np.sin(b), np.cos(c), np.sin(c)
-    rows = [[cb * cc, -cb * sc, sb],
-            [sa * sb * cc + ca * sc, -sa * sb * sc + ca * cc, -sa * cb],
-            [-ca * sb * cc + sa * sc, ca * sb * sc + sa * cc, ca * cb]]
+    rows = [
+        [cb * cc, -cb * sc, sb],
+        [sa * sb * cc + ca * sc, -sa * sb * sc + ca * cc, -sa * cb],
+        [-ca * sb * cc + sa * sc, ca * sb * sc + sa * cc, ca * cb],
+    ]
     return np.stack([np.stack(row, axis=-1) for row in rows], axis=-2)
 
 
@@ -500,9 +544,9 @@ def rxyz_local_rates(angles: np.ndarray) -> np.ndarray:
 class SuspensionState:
     """The suspension of every point (leading shape ``S`` of the states given to :meth:`RingElement.suspension`)."""
 
-    gradient: np.ndarray           #: (S, M, 3) dU/du + dD/du_t in the body frame [N]
-    local_offset: np.ndarray       #: (S, M, 3) point minus body reference point, body frame [m]
-    potential_energy: np.ndarray   #: (S,) [J]
+    gradient: np.ndarray  #: (S, M, 3) dU/du + dD/du_t in the body frame [N]
+    local_offset: np.ndarray  #: (S, M, 3) point minus body reference point, body frame [m]
+    potential_energy: np.ndarray  #: (S,) [J]
     dissipation_power: np.ndarray  #: (S,) [W]
 
 
@@ -582,8 +626,23 @@ def _ring_forces(q, q_t, reference, point_element, shape, anchors, radial, tange
 
 
 @numba.njit(cache=True)
-def _ring_jacobian(q, q_t, reference, point_element, shape, anchors, radial, tangential, suspension, law,
-                   factor_q, factor_q_t, rows, cols, values):
+def _ring_jacobian(
+    q,
+    q_t,
+    reference,
+    point_element,
+    shape,
+    anchors,
+    radial,
+    tangential,
+    suspension,
+    law,
+    factor_q,
+    factor_q_t,
+    rows,
+    cols,
+    values,
+):
     """``-(factor_q dQ/dq + factor_q_t dQ/dq_t)`` of :func:`_ring_forces` at (rows, cols), by finite differences.
 
     Every column is differenced (the body couples to every point); ``values`` receives the entries
@@ -671,8 +730,9 @@ class RingElement:
         """The suspension of points at ``positions``/``velocities`` (..., M, 3) for a body pose (module docstring)."""
         lever = self.suspension_law.lever
         offset = np.einsum("...ji,...pj->...pi", rotation, positions - body_position[..., None, :])  # A^T d
-        rate = np.einsum("...ji,...pj->...pi", rotation, velocities - body_velocity[..., None, :]) \
-            - np.cross(omega_local[..., None, :], offset)
+        rate = np.einsum("...ji,...pj->...pi", rotation, velocities - body_velocity[..., None, :]) - np.cross(
+            omega_local[..., None, :], offset
+        )
         u = offset - self.anchors
         u_a, u_r, u_t = u[..., 0], np.sum(u * self.radial, axis=-1), np.sum(u * self.tangential, axis=-1)
         v_a, v_r, v_t = rate[..., 0], np.sum(rate * self.radial, axis=-1), np.sum(rate * self.tangential, axis=-1)
@@ -686,8 +746,11 @@ class RingElement:
         hinge_moment = self.k_hinge * lean + self.c_hinge * lean_t
         g_a = hinge_moment / (lever * cos_lean) + radial_force * sin_lean / cos_lean
         g_t = self.k_radial * u_t + self.c_radial * v_t
-        gradient = g_a[..., None] * np.array([1.0, 0.0, 0.0]) + radial_force[..., None] * self.radial \
+        gradient = (
+            g_a[..., None] * np.array([1.0, 0.0, 0.0])
+            + radial_force[..., None] * self.radial
             + g_t[..., None] * self.tangential
+        )
         energy = 0.5 * np.sum(self.k_radial * (slide**2 + u_t**2) + self.k_hinge * lean**2, axis=-1)
         power = np.sum(self.c_radial * (slide_t**2 + v_t**2) + self.c_hinge * lean_t**2, axis=-1)
         return SuspensionState(gradient, offset, energy, power)
@@ -701,9 +764,19 @@ class RingElement:
     def generalised_forces(self, q: np.ndarray, q_t: np.ndarray) -> np.ndarray:
         """Generalised suspension + contact forces on (body, ring nodes), shape (6 + 6N,) [N, N m] (compiled)."""
         out = np.empty(6 + self.mesh.n_coordinates)
-        _ring_forces(np.asarray(q, dtype=float), np.asarray(q_t, dtype=float), self._reference, self.mesh.point_element,
-                     self._shape, self.anchors, self.radial, self.tangential, self._suspension,
-                     law_parameters(self.law), out)
+        _ring_forces(
+            np.asarray(q, dtype=float),
+            np.asarray(q_t, dtype=float),
+            self._reference,
+            self.mesh.point_element,
+            self._shape,
+            self.anchors,
+            self.radial,
+            self.tangential,
+            self._suspension,
+            law_parameters(self.law),
+            out,
+        )
         return out
 
     def generalised_forces_numpy(self, q: np.ndarray, q_t: np.ndarray) -> np.ndarray:
@@ -745,9 +818,23 @@ class RingElement:
             self._pattern = self.jacobian_pattern()
         rows, cols = self._pattern
         values = np.empty(len(rows))
-        _ring_jacobian(np.asarray(q, dtype=float), np.asarray(q_t, dtype=float), self._reference,
-                       self.mesh.point_element, self._shape, self.anchors, self.radial, self.tangential,
-                       self._suspension, law_parameters(self.law), float(fODE2), float(fODE2_t), rows, cols, values)
+        _ring_jacobian(
+            np.asarray(q, dtype=float),
+            np.asarray(q_t, dtype=float),
+            self._reference,
+            self.mesh.point_element,
+            self._shape,
+            self.anchors,
+            self.radial,
+            self.tangential,
+            self._suspension,
+            law_parameters(self.law),
+            float(fODE2),
+            float(fODE2_t),
+            rows,
+            cols,
+            values,
+        )
         matrix = exu.MatrixContainer()
         size = 6 + self.mesh.n_coordinates
         matrix.SetWithSparseMatrix(np.column_stack([rows, cols, values]), size, size, useDenseMatrix=False)
@@ -761,16 +848,16 @@ class RingElement:
 class AncfRing:
     """Exudyn indices and model data of one ring disc."""
 
-    disc: str                    #: "front" or "rear"
+    disc: str  #: "front" or "rear"
     mesh: RingMesh
     section: RingSection
     suspension: RingSuspension
     nodes: list[int]
     elements: list[int]
-    item: int                    #: the ObjectGenericODE2 over (body node, ring nodes): suspension, contact, gravity
+    item: int  #: the ObjectGenericODE2 over (body node, ring nodes): suspension, contact, gravity
     element: RingElement
-    gravity_load: np.ndarray     #: (6N,) consistent gravity load on the ring nodes [N]
-    sectors: int                 #: n = ``disc.segments``: the sectors of the per-sector outputs (module docstring)
+    gravity_load: np.ndarray  #: (6N,) consistent gravity load on the ring nodes [N]
+    sectors: int  #: n = ``disc.segments``: the sectors of the per-sector outputs (module docstring)
     sensors: dict[str, int] = field(default_factory=dict)
 
     @property
@@ -778,8 +865,9 @@ class AncfRing:
         return self.element.law
 
 
-def add_ancf_disc(mbs: exu.MainSystem, cfg: PigConfig, body: int, disc: str, x_plane: float,
-                  gravity: list[float]) -> AncfRing:
+def add_ancf_disc(
+    mbs: exu.MainSystem, cfg: PigConfig, body: int, disc: str, x_plane: float, gravity: list[float]
+) -> AncfRing:
     """Add the ring disc ``disc`` in the plane ``x = x_plane`` [m], hung on ``body``.
 
     Returns
@@ -799,15 +887,28 @@ def add_ancf_disc(mbs: exu.MainSystem, cfg: PigConfig, body: int, disc: str, x_p
     size = 6 + mesh.n_coordinates
     mass = exu.MatrixContainer()
     mass.Initialize(size, size, useDenseMatrix=False)  # empty: the body and the cables carry the inertia
-    item = mbs.AddObject(eii.ObjectGenericODE2(
-        name=f"{disc}_ring_suspension_contact", nodeNumbers=[body_node] + nodes, massMatrix=mass,
-        forceVector=[0.0] * 6 + list(gravity_load), forceUserFunction=element.exudyn_force,
-        jacobianUserFunction=element.exudyn_jacobian, visualization=eii.VObjectGenericODE2(show=False)))
+    item = mbs.AddObject(
+        eii.ObjectGenericODE2(
+            name=f"{disc}_ring_suspension_contact",
+            nodeNumbers=[body_node] + nodes,
+            massMatrix=mass,
+            forceVector=[0.0] * 6 + list(gravity_load),
+            forceUserFunction=element.exudyn_force,
+            jacobianUserFunction=element.exudyn_jacobian,
+            visualization=eii.VObjectGenericODE2(show=False),
+        )
+    )
     return AncfRing(disc, mesh, section, suspension, nodes, elements, item, element, gravity_load, cfg.disc.segments)
 
 
-def add_ring_cables(mbs: exu.MainSystem, mesh: RingMesh, section: RingSection, name: str,
-                    velocity=(0.0, 0.0, 0.0), draw_radius: float = 0.0) -> tuple[list[int], list[int]]:
+def add_ring_cables(
+    mbs: exu.MainSystem,
+    mesh: RingMesh,
+    section: RingSection,
+    name: str,
+    velocity=(0.0, 0.0, 0.0),
+    draw_radius: float = 0.0,
+) -> tuple[list[int], list[int]]:
     """The closed ring of cables alone: N slope nodes and N elements, element i on nodes i and (i+1) mod N.
 
     Parameters
@@ -818,15 +919,34 @@ def add_ring_cables(mbs: exu.MainSystem, mesh: RingMesh, section: RingSection, n
         Radius [m] of the drawn cable (0: centreline only).
     """
     initial = list(velocity) + [0.0, 0.0, 0.0]
-    nodes = [mbs.AddNode(eii.NodePointSlope1(name=f"{name}_ring_node{i}", referenceCoordinates=list(mesh.reference[i]),
-                                             initialVelocities=initial, visualization=eii.VNodePointSlope1(show=False)))
-             for i in range(mesh.elements)]
-    elements = [mbs.AddObject(eii.ObjectANCFCable(
-        name=f"{name}_ring{i}", nodeNumbers=[nodes[i], nodes[(i + 1) % mesh.elements]], length=mesh.element_length,
-        massPerLength=section.mass_per_length, bendingStiffness=section.bending_stiffness,
-        axialStiffness=section.axial_stiffness, bendingDamping=section.bending_damping,
-        axialDamping=section.axial_damping, strainIsRelativeToReference=1.0,
-        visualization=eii.VObjectANCFCable(radius=draw_radius))) for i in range(mesh.elements)]
+    nodes = [
+        mbs.AddNode(
+            eii.NodePointSlope1(
+                name=f"{name}_ring_node{i}",
+                referenceCoordinates=list(mesh.reference[i]),
+                initialVelocities=initial,
+                visualization=eii.VNodePointSlope1(show=False),
+            )
+        )
+        for i in range(mesh.elements)
+    ]
+    elements = [
+        mbs.AddObject(
+            eii.ObjectANCFCable(
+                name=f"{name}_ring{i}",
+                nodeNumbers=[nodes[i], nodes[(i + 1) % mesh.elements]],
+                length=mesh.element_length,
+                massPerLength=section.mass_per_length,
+                bendingStiffness=section.bending_stiffness,
+                axialStiffness=section.axial_stiffness,
+                bendingDamping=section.bending_damping,
+                axialDamping=section.axial_damping,
+                strainIsRelativeToReference=1.0,
+                visualization=eii.VObjectANCFCable(radius=draw_radius),
+            )
+        )
+        for i in range(mesh.elements)
+    ]
     return nodes, elements
 
 
@@ -835,20 +955,24 @@ def add_ring_cables(mbs: exu.MainSystem, mesh: RingMesh, section: RingSection, n
 
 def add_ring_sensors(mbs: exu.MainSystem, ring: AncfRing) -> None:
     """Record the item's coordinates and velocities (body node, ring nodes): forces and energy are formed from them."""
+
     def sensor(variable) -> int:
-        return mbs.AddSensor(eii.SensorBody(bodyNumber=ring.item, outputVariableType=variable, storeInternal=True,
-                                            writeToFile=False))
+        return mbs.AddSensor(
+            eii.SensorBody(bodyNumber=ring.item, outputVariableType=variable, storeInternal=True, writeToFile=False)
+        )
 
     ring.sensors.update(coordinates=sensor(OV.Coordinates), velocities=sensor(OV.Coordinates_t))
 
 
-def item_coordinates(mbs: exu.MainSystem, ring: AncfRing,
-                     configuration=exu.ConfigurationType.Current) -> tuple[np.ndarray, np.ndarray]:
+def item_coordinates(
+    mbs: exu.MainSystem, ring: AncfRing, configuration=exu.ConfigurationType.Current
+) -> tuple[np.ndarray, np.ndarray]:
     """Displacement coordinates and velocities (6 + 6N,) of the ring's item (body node first)."""
     nodes = [mbs.GetObject(ring.item)["nodeNumbers"][0]] + ring.nodes
     q = np.concatenate([np.asarray(mbs.GetNodeOutput(n, OV.Coordinates, configuration=configuration)) for n in nodes])
-    q_t = np.concatenate([np.asarray(mbs.GetNodeOutput(n, OV.Coordinates_t, configuration=configuration))
-                          for n in nodes])
+    q_t = np.concatenate(
+        [np.asarray(mbs.GetNodeOutput(n, OV.Coordinates_t, configuration=configuration)) for n in nodes]
+    )
     return q, q_t
 
 
@@ -868,8 +992,8 @@ def precompress_ring(mbs: exu.MainSystem, ring: AncfRing, inward: float) -> None
         first = mbs.GetNodeODE2Index(node)
         reference = ring.mesh.reference[i]
         radial = (reference[:3] - np.array([ring.mesh.x_plane, 0.0, 0.0])) / ring.mesh.radius
-        q[first:first + 3] += -inward * radial
-        q[first + 3:first + 6] += -scale * reference[3:]  # the slope of a circle of radius R - inward
+        q[first : first + 3] += -inward * radial
+        q[first + 3 : first + 6] += -scale * reference[3:]  # the slope of a circle of radius R - inward
     data.SetODE2Coordinates(q, configuration=exu.ConfigurationType.Initial)
     data.SetODE2Coordinates(q, configuration=exu.ConfigurationType.Current)
 
@@ -905,10 +1029,10 @@ def sector_weights(n_points: int, sectors: int) -> np.ndarray:
 class RingContactSeries:
     """Per-sample contact of one ring, summed over its points (and per sector)."""
 
-    normal_force: np.ndarray         #: (S,) [N]
-    weld_normal_force: np.ndarray    #: (S,) [N]
-    potential_energy: np.ndarray     #: (S,) [J]
-    dissipation_power: np.ndarray    #: (S,) [W]
+    normal_force: np.ndarray  #: (S,) [N]
+    weld_normal_force: np.ndarray  #: (S,) [N]
+    potential_energy: np.ndarray  #: (S,) [J]
+    dissipation_power: np.ndarray  #: (S,) [W]
     sector_normal_force: np.ndarray  #: (S, n) [N] normal force of each sector (:func:`sector_weights`)
 
 
@@ -916,8 +1040,8 @@ class RingContactSeries:
 class RingEnergySeries:
     """Per-sample energy terms of one ring (without its contact)."""
 
-    kinetic: np.ndarray            #: [J]
-    potential: np.ndarray          #: [J] strain + suspension + gravity (relative to the reference)
+    kinetic: np.ndarray  #: [J]
+    potential: np.ndarray  #: [J] strain + suspension + gravity (relative to the reference)
     dissipation_power: np.ndarray  #: [W] internal damping + suspension dampers
 
 
@@ -934,8 +1058,13 @@ def ring_contact_series(mbs: exu.MainSystem, ring: AncfRing) -> RingContactSerie
     *_, nodes, nodes_t = ring.element.split(q, q_t)
     state = evaluate_points(ring.contact_law, ring.mesh.points(nodes), ring.mesh.points(nodes_t))
     sectors = state.normal_force @ sector_weights(ring.mesh.n_points, ring.sectors).T
-    return RingContactSeries(state.normal_force.sum(axis=-1), state.weld_normal_force.sum(axis=-1),
-                             state.potential_energy.sum(axis=-1), state.dissipation_power.sum(axis=-1), sectors)
+    return RingContactSeries(
+        state.normal_force.sum(axis=-1),
+        state.weld_normal_force.sum(axis=-1),
+        state.potential_energy.sum(axis=-1),
+        state.dissipation_power.sum(axis=-1),
+        sectors,
+    )
 
 
 def ring_energy_series(mbs: exu.MainSystem, ring: AncfRing) -> RingEnergySeries:
@@ -969,5 +1098,4 @@ def ring_mode_groups(mbs: exu.MainSystem, ring: AncfRing) -> tuple[float, float,
     tangential = np.sum(local * element.tangential, axis=-1)
     axial = local[:, 0]
     mass = ring.section.mass_per_length * ring.mesh.point_spacing
-    return (0.5 * mass * float(np.sum(radial**2 + tangential**2)), 0.5 * mass * float(np.sum(axial**2)),
-            radial, axial)
+    return (0.5 * mass * float(np.sum(radial**2 + tangential**2)), 0.5 * mass * float(np.sum(axial**2)), radial, axial)

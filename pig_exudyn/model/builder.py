@@ -19,6 +19,7 @@ evaluates the law on every tip in one call (``vectorised``, :mod:`pig_exudyn.mod
 :func:`build_pig_system` returns a fresh system and the handles of everything a solver, a sensor
 reader or a viewer needs; it never solves.
 """
+
 from __future__ import annotations
 
 import math
@@ -43,13 +44,13 @@ AXIS_X = np.array([1.0, 0.0, 0.0])
 class Segment:
     """Exudyn indices of one mass-block/rod segment."""
 
-    disc: str            #: "front" or "rear"
-    angle: float         #: [rad] from +z towards +y
+    disc: str  #: "front" or "rear"
+    angle: float  #: [rad] from +z towards +y
     block: int
     rod: int
     radial_spring: int
     axial_spring: int
-    contact: int                #: per-tip contact connector (-1 with the vectorised contact)
+    contact: int  #: per-tip contact connector (-1 with the vectorised contact)
     contact_law: ContactLaw
     circumferential_spring: int = -1
     ring_neighbour: int = -1  #: index (in PigSystem.segments) of the segment the ring spring ties this one to
@@ -69,9 +70,9 @@ class PigSystem:
     drive_law: DriveLaw
     preload_constraints: list[int]
     sensors: dict[str, int] = field(default_factory=dict)
-    tip_sensors: dict[str, list[int]] = field(default_factory=dict)     #: tip position/velocity, per segment
+    tip_sensors: dict[str, list[int]] = field(default_factory=dict)  #: tip position/velocity, per segment
     energy_sensors: dict[str, list[int]] = field(default_factory=dict)  #: empty with ``output.energy: false``
-    tip_contacts: int = -1                   #: the vectorised contact item (-1 with per-tip connectors)
+    tip_contacts: int = -1  #: the vectorised contact item (-1 with per-tip connectors)
     tip_contact_element: TipContactElement | None = None
     rings: list[AncfRing] = field(default_factory=list)  #: discs of ``disc.model: ancf_ring`` (model.ancf_disc)
 
@@ -145,44 +146,79 @@ def build_pig_system(cfg: PigConfig) -> PigSystem:
         for seg in segments:
             seg.contact = _add_tip_contact(mbs, cfg, ground, seg)
     drive, drive_law, pins = _add_drive_and_pins(mbs, cfg, body_node)
-    system = PigSystem(cfg, sc, mbs, body, body_node, segments, drive, drive_law, pins,
-                       tip_contacts=tip_contacts, tip_contact_element=element, rings=rings)
+    system = PigSystem(
+        cfg,
+        sc,
+        mbs,
+        body,
+        body_node,
+        segments,
+        drive,
+        drive_law,
+        pins,
+        tip_contacts=tip_contacts,
+        tip_contact_element=element,
+        rings=rings,
+    )
     add_sensors(system)
     mbs.Assemble()
     return system
 
 
-def add_sliding_kelvin(mbs: exu.MainSystem, base: int, slider: int, position, axis, stiffness: float,
-                       damping: float) -> int:
+def add_sliding_kelvin(
+    mbs: exu.MainSystem, base: int, slider: int, position, axis, stiffness: float, damping: float
+) -> int:
     """Prismatic joint along ``axis`` plus a linear Kelvin element (k [N/m], c [N s/m]) in parallel.
 
     The element is unloaded in the reference configuration. Returns the spring-damper's index.
     """
-    mbs.CreatePrismaticJoint(itemNumbers=[base, slider], position=list(position), axis=list(axis),
-                             useGlobalFrame=True, show=False)
-    return mbs.CreateLinearSpringDamper(itemNumbers=[base, slider], position=list(position), axis=list(axis),
-                                        stiffness=stiffness, damping=damping, show=False)
+    mbs.CreatePrismaticJoint(
+        itemNumbers=[base, slider], position=list(position), axis=list(axis), useGlobalFrame=True, show=False
+    )
+    return mbs.CreateLinearSpringDamper(
+        itemNumbers=[base, slider],
+        position=list(position),
+        axis=list(axis),
+        stiffness=stiffness,
+        damping=damping,
+        show=False,
+    )
 
 
-def add_hinged_kelvin(mbs: exu.MainSystem, base: int, rod: int, position, axis, stiffness: float,
-                      damping: float) -> int:
+def add_hinged_kelvin(
+    mbs: exu.MainSystem, base: int, rod: int, position, axis, stiffness: float, damping: float
+) -> int:
     """Revolute joint about ``axis`` plus a rotational Kelvin element (k [N m/rad], c [N m s/rad]).
 
     Returns the torsional spring-damper's index.
     """
-    mbs.CreateRevoluteJoint(itemNumbers=[base, rod], position=list(position), axis=list(axis),
-                            useGlobalFrame=True, show=False)
-    return mbs.CreateTorsionalSpringDamper(itemNumbers=[base, rod], position=list(position), axis=list(axis),
-                                           stiffness=stiffness, damping=damping, show=False)
+    mbs.CreateRevoluteJoint(
+        itemNumbers=[base, rod], position=list(position), axis=list(axis), useGlobalFrame=True, show=False
+    )
+    return mbs.CreateTorsionalSpringDamper(
+        itemNumbers=[base, rod],
+        position=list(position),
+        axis=list(axis),
+        stiffness=stiffness,
+        damping=damping,
+        show=False,
+    )
 
 
 def _add_body(mbs: exu.MainSystem, cfg: PigConfig, gravity: list[float]) -> tuple[int, int]:
     b = cfg.body
-    inertia = RigidBodyInertia(mass=b.mass,
-                               inertiaTensor=np.diag([b.inertia_axial, b.inertia_transverse, b.inertia_transverse]))
-    created = mbs.CreateRigidBody(name="pig_body", referencePosition=[b.com_offset, 0.0, 0.0], inertia=inertia,
-                                  initialVelocity=[cfg.drive.velocity, 0.0, 0.0], gravity=gravity,
-                                  nodeType=exu.NodeType.RotationRxyz, returnDict=True)
+    inertia = RigidBodyInertia(
+        mass=b.mass, inertiaTensor=np.diag([b.inertia_axial, b.inertia_transverse, b.inertia_transverse])
+    )
+    created = mbs.CreateRigidBody(
+        name="pig_body",
+        referencePosition=[b.com_offset, 0.0, 0.0],
+        inertia=inertia,
+        initialVelocity=[cfg.drive.velocity, 0.0, 0.0],
+        gravity=gravity,
+        nodeType=exu.NodeType.RotationRxyz,
+        returnDict=True,
+    )
     return created["bodyNumber"], created["nodeNumber"]
 
 
@@ -202,8 +238,15 @@ def _block_inertia(cfg: PigConfig) -> RigidBodyInertia:
     return RigidBodyInertia(mass=d.block_mass, inertiaTensor=np.diag([j, j, j]))
 
 
-def _add_disc(mbs: exu.MainSystem, cfg: PigConfig, body: int, disc: str, x_plane: float,
-              gravity: list[float], shared_law: ContactLaw | None = None) -> list[Segment]:
+def _add_disc(
+    mbs: exu.MainSystem,
+    cfg: PigConfig,
+    body: int,
+    disc: str,
+    x_plane: float,
+    gravity: list[float],
+    shared_law: ContactLaw | None = None,
+) -> list[Segment]:
     """Add one disc whose hinge plane lies at global ``x_plane`` (the geometric centre is at x = 0).
 
     Its segments get ``shared_law`` as their contact law, or a law each if it is None.
@@ -218,21 +261,33 @@ def _add_disc(mbs: exu.MainSystem, cfg: PigConfig, body: int, disc: str, x_plane
         frame = segment_frame(angle)
         e_t = frame[:, 2]
         hinge = np.array([x_plane, 0.0, 0.0]) + cfg.hinge_radius * e_r
-        block = mbs.CreateRigidBody(name=f"{disc}_block{i}", referencePosition=hinge, referenceRotationMatrix=frame,
-                                    inertia=_block_inertia(cfg), initialVelocity=velocity, gravity=gravity,
-                                    nodeType=exu.NodeType.RotationRxyz)
-        rod = mbs.CreateRigidBody(name=f"{disc}_rod{i}", referencePosition=hinge + 0.5 * d.rod_length * e_r,
-                                  referenceRotationMatrix=frame, inertia=_rod_inertia(cfg), initialVelocity=velocity,
-                                  gravity=gravity, nodeType=exu.NodeType.RotationRxyz)
+        block = mbs.CreateRigidBody(
+            name=f"{disc}_block{i}",
+            referencePosition=hinge,
+            referenceRotationMatrix=frame,
+            inertia=_block_inertia(cfg),
+            initialVelocity=velocity,
+            gravity=gravity,
+            nodeType=exu.NodeType.RotationRxyz,
+        )
+        rod = mbs.CreateRigidBody(
+            name=f"{disc}_rod{i}",
+            referencePosition=hinge + 0.5 * d.rod_length * e_r,
+            referenceRotationMatrix=frame,
+            inertia=_rod_inertia(cfg),
+            initialVelocity=velocity,
+            gravity=gravity,
+            nodeType=exu.NodeType.RotationRxyz,
+        )
         radial = add_sliding_kelvin(mbs, body, block, hinge, e_r, d.k_radial, d.c_radial)
         axial = add_hinged_kelvin(mbs, block, rod, hinge, e_t, d.k_axial, d.c_axial)
         segments.append(Segment(disc, angle, block, rod, radial, axial, -1, shared_law or ContactLaw(cfg)))
     for i, seg in enumerate(segments):
         neighbour = segments[(i + 1) % n]
         # the rest length is the chord between the rods' centres in the unloaded disc (paper Eq. 1)
-        seg.circumferential_spring = mbs.CreateSpringDamper(itemNumbers=[seg.rod, neighbour.rod],
-                                                            stiffness=d.k_circumferential,
-                                                            damping=d.c_circumferential, show=False)
+        seg.circumferential_spring = mbs.CreateSpringDamper(
+            itemNumbers=[seg.rod, neighbour.rod], stiffness=d.k_circumferential, damping=d.c_circumferential, show=False
+        )
     return segments
 
 
@@ -240,10 +295,16 @@ def _add_tip_contact(mbs: exu.MainSystem, cfg: PigConfig, ground: int, seg: Segm
     """Cartesian spring-damper from the ground origin to the rod tip; its user function is the contact law."""
     m_ground = mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=ground, localPosition=[0.0, 0.0, 0.0]))
     m_tip = mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=seg.rod, localPosition=tip_local_position(cfg)))
-    return mbs.AddObject(eii.ObjectConnectorCartesianSpringDamper(
-        name=f"{seg.disc}_contact{round(seg.angle * 180 / math.pi)}", markerNumbers=[m_ground, m_tip],
-        stiffness=[0.0, 0.0, 0.0], damping=[0.0, 0.0, 0.0],
-        springForceUserFunction=seg.contact_law.exudyn_force, visualization=eii.VCartesianSpringDamper(show=False)))
+    return mbs.AddObject(
+        eii.ObjectConnectorCartesianSpringDamper(
+            name=f"{seg.disc}_contact{round(seg.angle * 180 / math.pi)}",
+            markerNumbers=[m_ground, m_tip],
+            stiffness=[0.0, 0.0, 0.0],
+            damping=[0.0, 0.0, 0.0],
+            springForceUserFunction=seg.contact_law.exudyn_force,
+            visualization=eii.VCartesianSpringDamper(show=False),
+        )
+    )
 
 
 def _add_drive_and_pins(mbs: exu.MainSystem, cfg: PigConfig, body_node: int) -> tuple[int, DriveLaw, list[int]]:
@@ -257,10 +318,24 @@ def _add_drive_and_pins(mbs: exu.MainSystem, cfg: PigConfig, body_node: int) -> 
     m_axial = mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=body_node, coordinate=0))
     m_roll = mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=body_node, coordinate=3))
     law = DriveLaw(cfg)
-    drive = mbs.AddObject(eii.ObjectConnectorCoordinateSpringDamper(
-        name="drive", markerNumbers=[m_ground, m_axial], stiffness=0.0, damping=0.0,
-        springForceUserFunction=law.exudyn_force, visualization=eii.VCoordinateSpringDamper(show=False)))
-    pins = [mbs.AddObject(eii.CoordinateConstraint(name=f"preload_pin_{what}", markerNumbers=[m_ground, marker],
-                                                   visualization=eii.VCoordinateConstraint(show=False)))
-            for what, marker in (("axial", m_axial), ("roll", m_roll))]
+    drive = mbs.AddObject(
+        eii.ObjectConnectorCoordinateSpringDamper(
+            name="drive",
+            markerNumbers=[m_ground, m_axial],
+            stiffness=0.0,
+            damping=0.0,
+            springForceUserFunction=law.exudyn_force,
+            visualization=eii.VCoordinateSpringDamper(show=False),
+        )
+    )
+    pins = [
+        mbs.AddObject(
+            eii.CoordinateConstraint(
+                name=f"preload_pin_{what}",
+                markerNumbers=[m_ground, marker],
+                visualization=eii.VCoordinateConstraint(show=False),
+            )
+        )
+        for what, marker in (("axial", m_axial), ("roll", m_roll))
+    ]
     return drive, law, pins

@@ -36,6 +36,7 @@ name from :data:`NORMAL_LAWS` and :data:`FRICTION_LAWS`; their parameters are re
 Exudyn user function: hot path, plain floats; the preload; the reference of any vectorised form), so
 every part of the model uses one law.
 """
+
 from __future__ import annotations
 
 import math
@@ -112,8 +113,11 @@ def impact_force(d, d_dot, p: Any):
 
 
 #: Normal-force laws by ``contact.law`` name: (d [m], d_dot [m/s], params) -> F_n [N].
-NORMAL_LAWS: dict[str, Callable] = {"kelvin": kelvin_force, "hunt_crossley": hunt_crossley_force,
-                                    "impact": impact_force}
+NORMAL_LAWS: dict[str, Callable] = {
+    "kelvin": kelvin_force,
+    "hunt_crossley": hunt_crossley_force,
+    "impact": impact_force,
+}
 
 
 def normal_law(name: str) -> Callable:
@@ -197,10 +201,10 @@ class ContactState:
     """One tip's contact evaluation (SI): force on the tip and its energy terms."""
 
     force: tuple[float, float, float]  #: [N] total contact force on the tip
-    normal_force: float                #: [N] sum of the normal force magnitudes (wall + bead)
-    weld_normal_force: float           #: [N] normal force of the bead alone
-    potential_energy: float            #: [J] elastic energy k pen^(e+1)/(e+1), summed
-    dissipation_power: float           #: [W] contact damping + friction, >= 0
+    normal_force: float  #: [N] sum of the normal force magnitudes (wall + bead)
+    weld_normal_force: float  #: [N] normal force of the bead alone
+    potential_energy: float  #: [J] elastic energy k pen^(e+1)/(e+1), summed
+    dissipation_power: float  #: [W] contact damping + friction, >= 0
 
 
 class ContactLaw:
@@ -244,8 +248,9 @@ class ContactLaw:
     # The Exudyn user function; marker 0 is the ground origin, so 'displacement' is the tip position.
     def exudyn_force(self, mbs, t, itemNumber, displacement, velocity, stiffness, damping, offset):
         """springForceUserFunction of ObjectConnectorCartesianSpringDamper (returns -force on tip)."""
-        fx, fy, fz = self.evaluate(displacement[0], displacement[1], displacement[2],
-                                   velocity[0], velocity[1], velocity[2]).force
+        fx, fy, fz = self.evaluate(
+            displacement[0], displacement[1], displacement[2], velocity[0], velocity[1], velocity[2]
+        ).force
         return [-fx, -fy, -fz]  # the connector applies -f on marker 1 (the tip)
 
     def evaluate(self, x: float, y: float, z: float, vx: float, vy: float, vz: float) -> ContactState:
@@ -255,7 +260,7 @@ class ContactLaw:
         fx = fy = fz = 0.0
         normal_total = weld_normal = energy = power = 0.0
         for pen, nx, ny, nz, is_weld in self._penetrated_surfaces(x, rho, ey, ez):
-            vn = vx * nx + vy * ny + vz * nz          # = -pen_rate
+            vn = vx * nx + vy * ny + vz * nz  # = -pen_rate
             fn = self._normal_force(pen, -vn, self)
             elastic = elastic_force(pen, self)
             # friction on the tangential slip

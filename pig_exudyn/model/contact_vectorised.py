@@ -26,6 +26,7 @@ coordinate k of every rod at once, and returns them as sparse triplets.
 :func:`evaluate_tips` is the same compiled law on arrays of tip states (the post-processing's
 contact forces and energy terms, for either evaluation).
 """
+
 from __future__ import annotations
 
 import math
@@ -67,17 +68,40 @@ def law_parameters(law: ContactLaw) -> np.ndarray:
     choices = ((law.law, NORMAL_CODES, "contact.law"), (law.friction, FRICTION_CODES, "contact.friction"))
     for name, table, key in choices:
         if name not in table:
-            raise ConfigError(f"{name!r} has no compiled form for contact.evaluation vectorised; "
-                              f"use per_tip or one of {', '.join(table)}", key=key)
+            raise ConfigError(
+                f"{name!r} has no compiled form for contact.evaluation vectorised; "
+                f"use per_tip or one of {', '.join(table)}",
+                key=key,
+            )
         codes.append(float(table[name]))
-    return np.array([law.pipe_radius, law.tip_radius, 1.0 if law.has_weld else 0.0, law.weld_x, law.weld_radius,
-                     law.weld_circle_radius,
-                     codes[0], law.stiffness, law.exponent, law.damping, law.damping_depth, law.hc_alpha,
-                     codes[1], law.mu_static, law.mu_dynamic, law.stribeck_velocity, law.regularization_velocity,
-                     law.stiction_velocity, law.friction_transition_velocity, law.sliding_velocity_bias])
+    return np.array(
+        [
+            law.pipe_radius,
+            law.tip_radius,
+            1.0 if law.has_weld else 0.0,
+            law.weld_x,
+            law.weld_radius,
+            law.weld_circle_radius,
+            codes[0],
+            law.stiffness,
+            law.exponent,
+            law.damping,
+            law.damping_depth,
+            law.hc_alpha,
+            codes[1],
+            law.mu_static,
+            law.mu_dynamic,
+            law.stribeck_velocity,
+            law.regularization_velocity,
+            law.stiction_velocity,
+            law.friction_transition_velocity,
+            law.sliding_velocity_bias,
+        ]
+    )
 
 
 # The law formulas of pig_exudyn.model.contact, for one tip's floats (same operations, same order).
+
 
 @numba.njit(cache=True)
 def _positive_part(x):
@@ -167,8 +191,16 @@ def _tip_contact(px, py, pz, vx, vy, vz, prm, out):
 def _tip_series(positions, velocities, prm, out):
     """The contact of ``m`` tip states (rows of positions/velocities, (m, 3)) into ``out`` (m, 7)."""
     for j in range(positions.shape[0]):
-        _tip_contact(positions[j, 0], positions[j, 1], positions[j, 2],
-                     velocities[j, 0], velocities[j, 1], velocities[j, 2], prm, out[j])
+        _tip_contact(
+            positions[j, 0],
+            positions[j, 1],
+            positions[j, 2],
+            velocities[j, 0],
+            velocities[j, 1],
+            velocities[j, 2],
+            prm,
+            out[j],
+        )
 
 
 @numba.njit(cache=True)
@@ -242,10 +274,10 @@ def _rod_jacobian(q, q_t, reference, tip, prm, factor_q, factor_q_t, blocks):
 class TipContacts:
     """Contact of many tips (SI); leading shape ``S`` of the tip states given to :func:`evaluate_tips`."""
 
-    force: np.ndarray              #: [N] shape S + (3,), total contact force on each tip
-    normal_force: np.ndarray       #: [N] shape S, sum of the normal force magnitudes (wall + bead)
+    force: np.ndarray  #: [N] shape S + (3,), total contact force on each tip
+    normal_force: np.ndarray  #: [N] shape S, sum of the normal force magnitudes (wall + bead)
     weld_normal_force: np.ndarray  #: [N] shape S, normal force of the bead alone
-    potential_energy: np.ndarray   #: [J] shape S, penalty energy, summed over the surfaces
+    potential_energy: np.ndarray  #: [J] shape S, penalty energy, summed over the surfaces
     dissipation_power: np.ndarray  #: [W] shape S, contact damping + friction, >= 0
 
 
@@ -298,15 +330,29 @@ class TipContactElement:
     def generalised_forces(self, q: np.ndarray, q_t: np.ndarray) -> np.ndarray:
         """Generalised contact forces on the rod coordinates (displacements ``q``), shape (6 n,) [N, N m]."""
         out = np.empty(6 * self.n_nodes)
-        _rod_forces(np.asarray(q, dtype=float), np.asarray(q_t, dtype=float), self.reference, self.tip_local,
-                    law_parameters(self.law), out)
+        _rod_forces(
+            np.asarray(q, dtype=float),
+            np.asarray(q_t, dtype=float),
+            self.reference,
+            self.tip_local,
+            law_parameters(self.law),
+            out,
+        )
         return out
 
     def jacobian_blocks(self, q: np.ndarray, q_t: np.ndarray, factor_q: float, factor_q_t: float) -> np.ndarray:
         """``-(factor_q dQ/dq + factor_q_t dQ/dq_t)`` as (n, 6, 6) blocks (finite differences)."""
         blocks = np.empty((self.n_nodes, 6, 6))
-        _rod_jacobian(np.asarray(q, dtype=float), np.asarray(q_t, dtype=float), self.reference, self.tip_local,
-                      law_parameters(self.law), float(factor_q), float(factor_q_t), blocks)
+        _rod_jacobian(
+            np.asarray(q, dtype=float),
+            np.asarray(q_t, dtype=float),
+            self.reference,
+            self.tip_local,
+            law_parameters(self.law),
+            float(factor_q),
+            float(factor_q_t),
+            blocks,
+        )
         return blocks
 
     # Exudyn user functions of the ObjectGenericODE2
@@ -319,13 +365,15 @@ class TipContactElement:
         blocks = self.jacobian_blocks(q, q_t, fODE2, fODE2_t)
         matrix = exu.MatrixContainer()
         size = 6 * self.n_nodes
-        matrix.SetWithSparseMatrix(np.column_stack([self._rows, self._cols, blocks.ravel()]), size, size,
-                                   useDenseMatrix=False)
+        matrix.SetWithSparseMatrix(
+            np.column_stack([self._rows, self._cols, blocks.ravel()]), size, size, useDenseMatrix=False
+        )
         return matrix
 
 
-def add_vectorised_contact(mbs: exu.MainSystem, law: ContactLaw, rod_nodes: list[int], tip_local,
-                           jacobian_function: bool = True) -> tuple[int, TipContactElement]:
+def add_vectorised_contact(
+    mbs: exu.MainSystem, law: ContactLaw, rod_nodes: list[int], tip_local, jacobian_function: bool = True
+) -> tuple[int, TipContactElement]:
     """Add one ObjectGenericODE2 carrying the contact of every rod tip.
 
     Parameters
@@ -356,9 +404,13 @@ def add_vectorised_contact(mbs: exu.MainSystem, law: ContactLaw, rod_nodes: list
     size = 6 * len(rod_nodes)
     mass = exu.MatrixContainer()
     mass.Initialize(size, size, useDenseMatrix=False)  # empty: the rods' inertia is in their rigid bodies
-    item = eii.ObjectGenericODE2(name="tip_contacts", nodeNumbers=list(rod_nodes), massMatrix=mass,
-                                 forceUserFunction=element.exudyn_force,
-                                 visualization=eii.VObjectGenericODE2(show=False))
+    item = eii.ObjectGenericODE2(
+        name="tip_contacts",
+        nodeNumbers=list(rod_nodes),
+        massMatrix=mass,
+        forceUserFunction=element.exudyn_force,
+        visualization=eii.VObjectGenericODE2(show=False),
+    )
     if jacobian_function:
         item.jacobianUserFunction = element.exudyn_jacobian
     return mbs.AddObject(item), element

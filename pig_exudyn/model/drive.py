@@ -19,6 +19,7 @@ Modes (``drive.mode``):
 The steady friction ``F0`` and the pulse windows are found by the preload solve (see
 :mod:`pig_exudyn.simulate.run`) and set here before the dynamic solve.
 """
+
 from __future__ import annotations
 
 from pig_exudyn.config.specs import PigConfig
@@ -33,10 +34,10 @@ class DriveLaw:
         self.velocity = d.velocity
         self.extra_force = d.force
         speed_ratio = d.velocity / d.pulse_reference_velocity
-        self.pulse_amplitude = d.pulse_amplitude * speed_ratio ** d.pulse_velocity_exponent  #: [N] at this velocity
+        self.pulse_amplitude = d.pulse_amplitude * speed_ratio**d.pulse_velocity_exponent  #: [N] at this velocity
         self.gain_velocity = d.gain_velocity
         self.gain_position = d.gain_position
-        self.steady_force = 0.0                      #: [N] set after the preload solve
+        self.steady_force = 0.0  #: [N] set after the preload solve
         self.pulse_windows: list[tuple[float, float]] = []  #: [s] (start, end) per disc
         self.pulse_by_position = d.pulse_trigger == "position"
         self.active = True
@@ -46,8 +47,11 @@ class DriveLaw:
         if not self.active:
             return 0.0
         if self.mode == "velocity":
-            return (self.steady_force + self.gain_velocity * (self.velocity - velocity)
-                    + self.gain_position * (self.velocity * t - displacement))
+            return (
+                self.steady_force
+                + self.gain_velocity * (self.velocity - velocity)
+                + self.gain_position * (self.velocity * t - displacement)
+            )
         if self.mode == "constant_force":
             return self.steady_force + self.extra_force
         return self.steady_force + self.pulse(displacement / self.velocity if self.pulse_by_position else t)

@@ -10,6 +10,7 @@ velocity is recorded, so the energy balance can be formed from the forces themse
 :mod:`pig_exudyn.simulate.extract`). Those ~160 energy sensors are left out with
 ``output.energy: false`` (sweeps that need only peaks and forces).
 """
+
 from __future__ import annotations
 
 from typing import TYPE_CHECKING
@@ -27,13 +28,21 @@ OV = exu.OutputVariableType
 
 
 def _body_sensor(mbs, body: int, variable, local_position=(0.0, 0.0, 0.0)) -> int:
-    return mbs.AddSensor(eii.SensorBody(bodyNumber=body, localPosition=list(local_position),
-                                        outputVariableType=variable, storeInternal=True, writeToFile=False))
+    return mbs.AddSensor(
+        eii.SensorBody(
+            bodyNumber=body,
+            localPosition=list(local_position),
+            outputVariableType=variable,
+            storeInternal=True,
+            writeToFile=False,
+        )
+    )
 
 
 def _object_sensor(mbs, obj: int, variable) -> int:
-    return mbs.AddSensor(eii.SensorObject(objectNumber=obj, outputVariableType=variable, storeInternal=True,
-                                          writeToFile=False))
+    return mbs.AddSensor(
+        eii.SensorObject(objectNumber=obj, outputVariableType=variable, storeInternal=True, writeToFile=False)
+    )
 
 
 def add_sensors(system: "PigSystem") -> None:

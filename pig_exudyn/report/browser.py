@@ -5,6 +5,7 @@ The browser is found as ``$PIG_EXUDYN_CHROMIUM``, else ``chromium``, ``chromium-
 in a temporary folder and without any network service of its own (no sync, no component updates,
 no background networking), so a report page is rendered exactly as a user opening the file sees it.
 """
+
 from __future__ import annotations
 
 import logging
@@ -16,11 +17,21 @@ from pathlib import Path
 
 log = logging.getLogger("pig_exudyn")
 
-SCREEN = (1280, 900)     #: [px] width and height of "the first screen"
+SCREEN = (1280, 900)  #: [px] width and height of "the first screen"
 BROWSERS = ("chromium", "chromium-browser", "google-chrome")
-FLAGS = ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-         "--disable-background-networking", "--disable-component-update", "--disable-sync", "--hide-scrollbars",
-         "--mute-audio", "--disable-extensions")
+FLAGS = (
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--hide-scrollbars",
+    "--mute-audio",
+    "--disable-extensions",
+)
 
 
 def find_chromium() -> str | None:
@@ -51,8 +62,14 @@ def screenshot(page: Path, png: Path, size: tuple[int, int] = SCREEN, timeout_s:
     png.parent.mkdir(parents=True, exist_ok=True)
     png.unlink(missing_ok=True)
     with tempfile.TemporaryDirectory(prefix="pig-chromium-") as profile:
-        command = [browser, *chromium_flags(Path(profile)), f"--window-size={size[0]},{size[1]}",
-                   "--virtual-time-budget=4000", f"--screenshot={png}", Path(page).resolve().as_uri()]
+        command = [
+            browser,
+            *chromium_flags(Path(profile)),
+            f"--window-size={size[0]},{size[1]}",
+            "--virtual-time-budget=4000",
+            f"--screenshot={png}",
+            Path(page).resolve().as_uri(),
+        ]
         done = subprocess.run(command, capture_output=True, text=True, timeout=timeout_s, check=False)
     if not png.is_file():
         lines = (done.stderr or "").strip().splitlines()
@@ -115,8 +132,14 @@ def probe_page(page: Path, size: tuple[int, int] = SCREEN, timeout_s: float = 90
     probe.write_text(text.replace("</body>", PROBE_SCRIPT + "</body>"), encoding="utf-8")
     try:
         with tempfile.TemporaryDirectory(prefix="pig-chromium-") as profile:
-            command = [browser, *chromium_flags(Path(profile)), f"--window-size={size[0]},{size[1]}",
-                       "--virtual-time-budget=10000", "--dump-dom", probe.as_uri()]
+            command = [
+                browser,
+                *chromium_flags(Path(profile)),
+                f"--window-size={size[0]},{size[1]}",
+                "--virtual-time-budget=10000",
+                "--dump-dom",
+                probe.as_uri(),
+            ]
             done = subprocess.run(command, capture_output=True, text=True, timeout=timeout_s, check=False)
     finally:
         probe.unlink(missing_ok=True)

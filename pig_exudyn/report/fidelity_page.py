@@ -5,6 +5,7 @@ each parameter set, the screening study (:func:`pig_exudyn.analysis.fidelity.scr
 calibration folders. Writes ``fidelity.md``, ``fidelity.html``, ``fidelity.json`` (every number of the
 page) and ``fidelity_figures/*.png``.
 """
+
 from __future__ import annotations
 
 import json
@@ -18,9 +19,21 @@ import numpy as np
 
 from pig_exudyn.analysis.case_analysis import CaseAnalysis, ReportOptions, analyse_case, report_options
 from pig_exudyn.analysis.claims import HOLDS, ClaimResult
-from pig_exudyn.analysis.fidelity import (GROWTH, AxialShare, PaperRow, Screening, axial_share, claim_verdicts,
-                                          is_headline, joint_holds, paper_rows, ranking, relative_error, screen,
-                                          within)
+from pig_exudyn.analysis.fidelity import (
+    GROWTH,
+    AxialShare,
+    PaperRow,
+    Screening,
+    axial_share,
+    claim_verdicts,
+    is_headline,
+    joint_holds,
+    paper_rows,
+    ranking,
+    relative_error,
+    screen,
+    within,
+)
 from pig_exudyn.analysis.modal import load_table2
 from pig_exudyn.analysis.paper_values import PaperComparison, load_paper_values
 from pig_exudyn.config.design import Design, design_from_record
@@ -36,18 +49,35 @@ FIGURES = "fidelity_figures"
 SCREENING_VALUES = "screening_values.json"  #: the paper rows of every screening case, kept beside the page
 #: Groups of screened numbers the page counts as reproduced together (label, output keys)
 JOINT_GROUPS = (
-    ("the Sec. 5.1 axial peaks at 1.5, 2.5 and 3.5 m/s", tuple(f"axial_peak_v{v}|peak |x|, record|step"
-                                                           for v in ("1.5", "2.5", "3.5"))),
-    ("the axial peak's growth 1.5 -> 2.5 m/s and 2.5 -> 3.5 m/s", ("axial_growth_2.5/1.5|step",
-                                                                   "axial_growth_3.5/2.5|step")),
-    ("every Sec. 5.1 peak at 1.5 m/s (axial; vertical front, rear; pitch front, rear)",
-     ("axial_peak_v1.5|peak |x|, record|step", "vertical_max_front_v1.5|maximum, front disc|step",
-      "vertical_max_rear_v1.5|maximum, rear disc|step", "pitch_min_front_v1.5|minimum, front disc|step",
-      "pitch_max_rear_v1.5|maximum, rear disc|step")),
+    (
+        "the Sec. 5.1 axial peaks at 1.5, 2.5 and 3.5 m/s",
+        tuple(f"axial_peak_v{v}|peak |x|, record|step" for v in ("1.5", "2.5", "3.5")),
+    ),
+    (
+        "the axial peak's growth 1.5 -> 2.5 m/s and 2.5 -> 3.5 m/s",
+        ("axial_growth_2.5/1.5|step", "axial_growth_3.5/2.5|step"),
+    ),
+    (
+        "every Sec. 5.1 peak at 1.5 m/s (axial; vertical front, rear; pitch front, rear)",
+        (
+            "axial_peak_v1.5|peak |x|, record|step",
+            "vertical_max_front_v1.5|maximum, front disc|step",
+            "vertical_max_rear_v1.5|maximum, rear disc|step",
+            "pitch_min_front_v1.5|minimum, front disc|step",
+            "pitch_max_rear_v1.5|maximum, rear disc|step",
+        ),
+    ),
     ("Table 2's modes 4-8", tuple(f"table2_mode{n}" for n in range(4, 9))),
 )
-HEADLINE_SCREENED = ("axial_peak_v1.5", "axial_peak_v2.5", "axial_peak_v3.5", GROWTH, "vertical_max_front_v1.5",
-                     "pitch_max_rear_v1.5", "axial_fundamental_v1.5")  #: the outputs whose ranking the page shows
+HEADLINE_SCREENED = (
+    "axial_peak_v1.5",
+    "axial_peak_v2.5",
+    "axial_peak_v3.5",
+    GROWTH,
+    "vertical_max_front_v1.5",
+    "pitch_max_rear_v1.5",
+    "axial_fundamental_v1.5",
+)  #: the outputs whose ranking the page shows
 
 
 @dataclass
@@ -56,7 +86,7 @@ class SetReading:
 
     name: str
     rows: dict[str, PaperRow]
-    table2: dict[int, float]                 #: Table 2 order -> model frequency [Hz]
+    table2: dict[int, float]  #: Table 2 order -> model frequency [Hz]
     claims: list[ClaimResult]
     notes: list[str] = field(default_factory=list)
     shares: list[AxialShare] = field(default_factory=list)  #: the axial peak of each case: drive or discs
@@ -93,12 +123,25 @@ def read_set(evidence: SetEvidence, options: ReportOptions, kept: Mapping[str, A
 def _kept_set(evidence: SetEvidence, kept: Mapping[str, Any]) -> SetReading:
     """A set's reading from the page's last build (``fidelity.json``), its Table 2 match read anew."""
     rows = {r.key: r for r in rows_from_record({"cases": {"kept": kept.get("values", [])}})["kept"]}
-    claims = [ClaimResult(c["id"], c.get("claim", c["id"]), c.get("source", ""), c.get("threshold", ""), c["status"],
-                          c.get("evidence", "")) for c in kept.get("claims", [])]
-    shares = [AxialShare(a["case"], a["velocity"], a["com"], a["peak_g"], a["time_s"], a["drive_g"], a["drive_max_g"])
-              for a in kept.get("axial_peak_shares", [])]
-    note = ("numbers kept from this page's last build (fidelity.json): the studies' time series are not in this "
-            "checkout; `pig-exudyn run` them again to read the numbers anew")
+    claims = [
+        ClaimResult(
+            c["id"],
+            c.get("claim", c["id"]),
+            c.get("source", ""),
+            c.get("threshold", ""),
+            c["status"],
+            c.get("evidence", ""),
+        )
+        for c in kept.get("claims", [])
+    ]
+    shares = [
+        AxialShare(a["case"], a["velocity"], a["com"], a["peak_g"], a["time_s"], a["drive_g"], a["drive_max_g"])
+        for a in kept.get("axial_peak_shares", [])
+    ]
+    note = (
+        "numbers kept from this page's last build (fidelity.json): the studies' time series are not in this "
+        "checkout; `pig-exudyn run` them again to read the numbers anew"
+    )
     return SetReading(evidence.name, rows, _table2(evidence.modes), claims, [note], shares)
 
 
@@ -109,8 +152,11 @@ def _table2(folder: Path | None) -> dict[int, float]:
     case = next((c for c in record.get("cases", []) if c.get("status") == "ok"), None)
     if case is None:
         return {}
-    return {int(m["table2_order"]): float(m["model_hz"]) for m in case.get("table2_match", [])
-            if m.get("model_hz") is not None}
+    return {
+        int(m["table2_order"]): float(m["model_hz"])
+        for m in case.get("table2_match", [])
+        if m.get("model_hz") is not None
+    }
 
 
 def read_calibration(folder: Path) -> dict[str, Any]:
@@ -123,11 +169,15 @@ def read_calibration(folder: Path) -> dict[str, Any]:
 # ---------------------------------------------------------------- the page
 
 
-def write_fidelity_page(spec: FidelitySpec, out_dir: Path, *,
-                        screening_modes: Mapping[int, Mapping[str, float]] | None = None,
-                        screening_values: Mapping[str, Any] | None = None,
-                        kept_page: Mapping[str, Any] | None = None,
-                        options: ReportOptions | None = None) -> dict[str, Path]:
+def write_fidelity_page(
+    spec: FidelitySpec,
+    out_dir: Path,
+    *,
+    screening_modes: Mapping[int, Mapping[str, float]] | None = None,
+    screening_values: Mapping[str, Any] | None = None,
+    kept_page: Mapping[str, Any] | None = None,
+    options: ReportOptions | None = None,
+) -> dict[str, Path]:
     """Write the page's files into ``out_dir``; returns them by kind (md, html, json).
 
     ``screening_values`` is an earlier page's ``screening_values.json`` (the paper rows of every
@@ -155,8 +205,12 @@ def write_fidelity_page(spec: FidelitySpec, out_dir: Path, *,
     return {"md": md, "html": html, "json": record}
 
 
-def _screening(spec: FidelitySpec, options: ReportOptions, modes: Mapping[int, Mapping[str, float]],
-               cached: Mapping[str, Sequence[PaperComparison]]):
+def _screening(
+    spec: FidelitySpec,
+    options: ReportOptions,
+    modes: Mapping[int, Mapping[str, float]],
+    cached: Mapping[str, Sequence[PaperComparison]],
+):
     """The screening read point by point, and the paper rows of each case (to keep beside the page).
 
     A case's rows come from its time series where the folder holds it, else from ``cached`` (the
@@ -173,14 +227,22 @@ def _screening(spec: FidelitySpec, options: ReportOptions, modes: Mapping[int, M
     case_rows, missing = {}, []
     for entry in ok:
         if result.has_series(entry.name):
-            case_rows[entry.name] = paper_rows([analyse_case(entry, result.series(entry.name), options)], values,
-                                               options)
+            case_rows[entry.name] = paper_rows(
+                [analyse_case(entry, result.series(entry.name), options)], values, options
+            )
         elif entry.name in cached:
             case_rows[entry.name] = list(cached[entry.name])
         else:
             missing.append(entry.name)
-    notes = ([f"{len(missing)} screening case(s) without time series or kept values, left out: "
-              + ", ".join(missing[:5]) + (", ..." if len(missing) > 5 else "")] if missing else [])
+    notes = (
+        [
+            f"{len(missing)} screening case(s) without time series or kept values, left out: "
+            + ", ".join(missing[:5])
+            + (", ..." if len(missing) > 5 else "")
+        ]
+        if missing
+        else []
+    )
     failed = len(result.summary.cases) - len(ok)
     table2 = {f"table2_mode{m.order}": m.frequency_hz for m in load_table2().modes if m.fitted}
     screening = screen(design, ok, case_rows, failed_cases=failed, modes=modes, table2=table2, values=values)
@@ -199,19 +261,44 @@ def _from_json(value: Any) -> float:
 
 def rows_record(case_rows: Mapping[str, Sequence[PaperComparison]]) -> dict[str, Any]:
     """``screening_values.json``: every screening case's paper rows, enough to rebuild the page without series."""
-    return {"cases": {name: [{"id": r.value.id, "what": r.what, "unit": r.unit, "paper": r.paper,
-                              "step": _json_number(r.step), "paper_rate": _json_number(r.paper_rate),
-                              "filtered": _json_number(r.filtered)} for r in rows]
-                      for name, rows in case_rows.items()}}
+    return {
+        "cases": {
+            name: [
+                {
+                    "id": r.value.id,
+                    "what": r.what,
+                    "unit": r.unit,
+                    "paper": r.paper,
+                    "step": _json_number(r.step),
+                    "paper_rate": _json_number(r.paper_rate),
+                    "filtered": _json_number(r.filtered),
+                }
+                for r in rows
+            ]
+            for name, rows in case_rows.items()
+        }
+    }
 
 
 def rows_from_record(record: Mapping[str, Any]) -> dict[str, list[PaperComparison]]:
     """The rows of :func:`rows_record` again (paper values looked up by id; unknown ids dropped)."""
     by_id = {v.id: v for v in load_paper_values()}
-    return {name: [PaperComparison(by_id[r["id"]], r["what"], r["unit"], float(r["paper"]), _from_json(r["step"]),
-                                   _from_json(r["paper_rate"]), _from_json(r.get("filtered")))
-                   for r in rows if r.get("id") in by_id]
-            for name, rows in dict(record.get("cases", {})).items()}
+    return {
+        name: [
+            PaperComparison(
+                by_id[r["id"]],
+                r["what"],
+                r["unit"],
+                float(r["paper"]),
+                _from_json(r["step"]),
+                _from_json(r["paper_rate"]),
+                _from_json(r.get("filtered")),
+            )
+            for r in rows
+            if r.get("id") in by_id
+        ]
+        for name, rows in dict(record.get("cases", {})).items()
+    }
 
 
 def _cell(value: float, paper: float, tolerance: float) -> str:
@@ -230,8 +317,9 @@ def _paper_table(values, sets: Sequence[SetReading], tolerance: float) -> list[s
         cells = [f"`{row.value.id}`", row.value.where, _md(row.what), row.unit, format_value(row.paper, 4)]
         for s in sets:
             r = s.rows.get(key)
-            cells.append("-" if r is None else f"{_cell(r.step, r.paper, tolerance)} / "
-                                               f"{_cell(r.paper_rate, r.paper, tolerance)}")
+            cells.append(
+                "-" if r is None else f"{_cell(r.step, r.paper, tolerance)} / {_cell(r.paper_rate, r.paper, tolerance)}"
+            )
         lines.append("| " + " | ".join(cells) + " |")
     table2 = load_table2()
     for mode in table2.modes:
@@ -263,20 +351,34 @@ def _claims_table(sets: Sequence[SetReading]) -> list[str]:
         found = [next((c for c in s.claims if c.id == cid), None) for s in sets]
         first = next(c for c in found if c is not None)
         last = found[-1]
-        lines.append("| " + " | ".join([_md(first.claim), _md(first.source)] + [c.status if c else "-" for c in found]
-                                       + [_md(last.evidence) if last else "-"]) + " |")
+        lines.append(
+            "| "
+            + " | ".join(
+                [_md(first.claim), _md(first.source)]
+                + [c.status if c else "-" for c in found]
+                + [_md(last.evidence) if last else "-"]
+            )
+            + " |"
+        )
     return lines
 
 
 def _screening_section(screening: Screening, figures: Mapping[str, str], tolerance: float) -> list[str]:
     d = screening.design
     at = f", each at {d.at.key} = {', '.join(map(str, d.at.raw))}" if d.at is not None else ""
-    lines = [f"{d.method} design: {d.trajectories} trajectories over {len(d.keys)} keys, {d.point_count} points{at}; "
-             f"{screening.cases} cases, {screening.failed_cases} failed. Morris mu* is the mean absolute change "
-             "of the response when one key moves over its whole range (in the response's unit), sigma its spread "
-             "(interaction or non-linearity).", ""]
-    lines += ["### Ranking: the three keys that move each response most", "",
-              "| response | unit | paper | screened range | 1st (mu*) | 2nd | 3rd |", "|---|---|---|---|---|---|---|"]
+    lines = [
+        f"{d.method} design: {d.trajectories} trajectories over {len(d.keys)} keys, {d.point_count} points{at}; "
+        f"{screening.cases} cases, {screening.failed_cases} failed. Morris mu* is the mean absolute change "
+        "of the response when one key moves over its whole range (in the response's unit), sigma its spread "
+        "(interaction or non-linearity).",
+        "",
+    ]
+    lines += [
+        "### Ranking: the three keys that move each response most",
+        "",
+        "| response | unit | paper | screened range | 1st (mu*) | 2nd | 3rd |",
+        "|---|---|---|---|---|---|---|",
+    ]
     for output in screening.outputs:
         if not output.key.endswith("|step") and not output.key.startswith("table2_"):
             continue
@@ -284,28 +386,46 @@ def _screening_section(screening: Screening, figures: Mapping[str, str], toleran
         finite = output.values[np.isfinite(output.values)]
         spread = f"{format_value(finite.min(), 3)} - {format_value(finite.max(), 3)}" if finite.size else "-"
         top = [f"`{k}` ({format_value(m, 3)})" for k, m, _ in ranked[:3]] + ["-"] * 3
-        lines.append(f"| {_md(output.label)} | {output.unit} | {format_value(output.paper, 4)} | {spread} | "
-                     + " | ".join(top[:3]) + " |")
+        lines.append(
+            f"| {_md(output.label)} | {output.unit} | {format_value(output.paper, 4)} | {spread} | "
+            + " | ".join(top[:3])
+            + " |"
+        )
     if "morris" in figures:
         lines += ["", f"![Morris mu* and sigma of the headline responses]({figures['morris']})"]
     if "growth" in figures:
         lines += ["", f"![Screening points: axial peak at 1.5 m/s against its growth to 3.5 m/s]({figures['growth']})"]
-    lines += ["", "### Reproduced together", "",
-              f"Points of the screening where every number of a group is within {tolerance:.0%} of the paper's at once "
-              "(step resolution).", "", "| numbers | points |", "|---|---|"]
+    lines += [
+        "",
+        "### Reproduced together",
+        "",
+        f"Points of the screening where every number of a group is within {tolerance:.0%} of the paper's at once "
+        "(step resolution).",
+        "",
+        "| numbers | points |",
+        "|---|---|",
+    ]
     for label, keys in JOINT_GROUPS:
         holds = joint_holds(screening, keys, tolerance)
         lines.append(f"| {label} | {int(holds.sum())} of {screening.design.point_count} |")
-    lines += ["", "### Where each claim holds in the screened ranges", "",
-              f"A paper value holds where the point's value is within {tolerance:.0%} of it (step resolution). "
-              "The preference columns give the share of points where it holds in the lower and upper half of the "
-              "key's range, for the three keys whose halves differ most.", "",
-              "| claim | source | holds at | keys that decide it (share lower half -> upper half) |",
-              "|---|---|---|---|"]
+    lines += [
+        "",
+        "### Where each claim holds in the screened ranges",
+        "",
+        f"A paper value holds where the point's value is within {tolerance:.0%} of it (step resolution). "
+        "The preference columns give the share of points where it holds in the lower and upper half of the "
+        "key's range, for the three keys whose halves differ most.",
+        "",
+        "| claim | source | holds at | keys that decide it (share lower half -> upper half) |",
+        "|---|---|---|---|",
+    ]
     for region in screening.claims:
         known = int(region.known.sum())
-        keys = ", ".join(f"`{k}` {lo:.0%} -> {hi:.0%}" for k, lo, hi in region.strongest(3)
-                         if math.isfinite(lo) and math.isfinite(hi))
+        keys = ", ".join(
+            f"`{k}` {lo:.0%} -> {hi:.0%}"
+            for k, lo, hi in region.strongest(3)
+            if math.isfinite(lo) and math.isfinite(hi)
+        )
         lines.append(f"| {_md(region.claim)} | {region.source} | {region.count} of {known} points | {keys or '-'} |")
     return lines
 
@@ -320,27 +440,38 @@ def _calibration_section(calibrations: Sequence[Mapping[str, Any]], tolerance: f
             lines += ["| fitted parameter | value | bounds | start | at a bound |", "|---|---|---|---|---|"]
             for p in params:
                 unit = p.get("unit", "")
-                lines.append(f"| `{p['key']}` | {format_value(p['fitted'], 4)} {unit} | {format_value(p['min'], 3)} - "
-                             f"{format_value(p['max'], 3)} {unit} | {format_value(p['start'], 3)} | "
-                             f"{'**yes**' if p.get('at_bound') else 'no'} |")
+                lines.append(
+                    f"| `{p['key']}` | {format_value(p['fitted'], 4)} {unit} | {format_value(p['min'], 3)} - "
+                    f"{format_value(p['max'], 3)} {unit} | {format_value(p['start'], 3)} | "
+                    f"{'**yes**' if p.get('at_bound') else 'no'} |"
+                )
         rows = [*(record.get("targets") or []), *(record.get("held_out") or [])]
         if rows:
-            lines += ["", "| target | role | reading | paper | start | fitted | residual | within |",
-                      "|---|---|---|---|---|---|---|---|"]
+            lines += [
+                "",
+                "| target | role | reading | paper | start | fitted | residual | within |",
+                "|---|---|---|---|---|---|---|---|",
+            ]
             for t in rows:
                 paper = t.get("paper") or {}
                 residual = t.get("residual_fitted")
-                lines.append(f"| {t['name']} | {t.get('role', '-')} | {paper.get('reading', '-')} | "
-                             f"{format_value(t.get('target'), 4)} {t.get('unit', '')} | "
-                             f"{format_value(t.get('model_start'), 4)} | {format_value(t.get('model_fitted'), 4)} | "
-                             f"{f'{100 * residual:+.1f} %' if isinstance(residual, (int, float)) else '-'} | "
-                             f"{'yes' if t.get('within_tolerance') else 'no'} |")
+                lines.append(
+                    f"| {t['name']} | {t.get('role', '-')} | {paper.get('reading', '-')} | "
+                    f"{format_value(t.get('target'), 4)} {t.get('unit', '')} | "
+                    f"{format_value(t.get('model_start'), 4)} | {format_value(t.get('model_fitted'), 4)} | "
+                    f"{f'{100 * residual:+.1f} %' if isinstance(residual, (int, float)) else '-'} | "
+                    f"{'yes' if t.get('within_tolerance') else 'no'} |"
+                )
         rms = record.get("weighted_rms_relative_residual")
         rms_text = f"{100 * rms:.1f} %" if isinstance(rms, (int, float)) else "-"
-        lines += ["", f"Weighted rms relative residual of the fitted targets {rms_text}; "
-                      f"{record.get('evaluations', '-')} model evaluations; wall time "
-                      f"{format_value(record.get('wall_time_s'), 3)} s; optimizer status "
-                      f"{record.get('status', '')}", ""]
+        lines += [
+            "",
+            f"Weighted rms relative residual of the fitted targets {rms_text}; "
+            f"{record.get('evaluations', '-')} model evaluations; wall time "
+            f"{format_value(record.get('wall_time_s'), 3)} s; optimizer status "
+            f"{record.get('status', '')}",
+            "",
+        ]
     return lines
 
 
@@ -362,23 +493,32 @@ def _unreproduced(sets: Sequence[SetReading], screening: Screening | None, toler
                 key, low, high = region.strongest(1)[0]
                 where += f" (more often in the {'upper' if high > low else 'lower'} half of `{key}`)"
         else:
-            where = ("the screening cannot decide it: its cases keep the centre of mass in the middle and "
-                     "differ in velocity only" if "centre" in first.claim or "com" in cid
-                     else "the screening does not decide it")
+            where = (
+                "the screening cannot decide it: its cases keep the centre of mass in the middle and "
+                "differ in velocity only"
+                if "centre" in first.claim or "com" in cid
+                else "the screening does not decide it"
+            )
         last = found[-1] or first
-        lines.append(f"- **{first.claim}** ({first.source}): no set reproduces it; {where}. "
-                     f"Evidence ({sets[-1].name}, {last.threshold or 'as stated'}): {_clip(last.evidence)}")
+        lines.append(
+            f"- **{first.claim}** ({first.source}): no set reproduces it; {where}. "
+            f"Evidence ({sets[-1].name}, {last.threshold or 'as stated'}): {_clip(last.evidence)}"
+        )
     for key in dict.fromkeys(k for s in sets for k in s.rows):
         rows = [s.rows.get(key) for s in sets]
-        if any(r is not None and (within(r.step, r.paper, tolerance) or within(r.paper_rate, r.paper, tolerance))
-               for r in rows):
+        if any(
+            r is not None and (within(r.step, r.paper, tolerance) or within(r.paper_rate, r.paper, tolerance))
+            for r in rows
+        ):
             continue
         row = next(r for r in rows if r is not None)
         if not is_headline(row):
             continue
         here = ", ".join(f"{s.name} {format_value(r.step, 3)}" for s, r in zip(sets, rows) if r is not None)
-        lines.append(f"- `{row.value.id}` {row.what} ({row.value.where}): paper {format_value(row.paper, 4)} "
-                     f"{row.unit}, here {here}; {_screened_evidence(screening, key, row.paper, tolerance)}.")
+        lines.append(
+            f"- `{row.value.id}` {row.what} ({row.value.where}): paper {format_value(row.paper, 4)} "
+            f"{row.unit}, here {here}; {_screened_evidence(screening, key, row.paper, tolerance)}."
+        )
     return lines or ["- every claim and quoted peak is reproduced by at least one set."]
 
 
@@ -393,11 +533,17 @@ def _screened_evidence(screening: Screening | None, key: str, paper: float, tole
     inside = finite.min() <= abs(paper) <= finite.max()
     count = int(output.holds(tolerance).sum())
     top = ", ".join(f"`{k}`" for k, _, _ in ranking(output)[:2])
-    together = [f"{int(joint_holds(screening, keys, tolerance).sum())} of {screening.design.point_count} points "
-                f"reproduce {label} at once" for label, keys in JOINT_GROUPS if f"{key}|step" in keys]
-    return (f"the screening spans {format_value(finite.min(), 3)}-{format_value(finite.max(), 3)} "
-            f"({'the paper inside' if inside else 'the paper outside'}), {count} of {finite.size} points within "
-            f"{tolerance:.0%}; moved most by {top}" + "".join(f"; {t}" for t in together))
+    together = [
+        f"{int(joint_holds(screening, keys, tolerance).sum())} of {screening.design.point_count} points "
+        f"reproduce {label} at once"
+        for label, keys in JOINT_GROUPS
+        if f"{key}|step" in keys
+    ]
+    return (
+        f"the screening spans {format_value(finite.min(), 3)}-{format_value(finite.max(), 3)} "
+        f"({'the paper inside' if inside else 'the paper outside'}), {count} of {finite.size} points within "
+        f"{tolerance:.0%}; moved most by {top}" + "".join(f"; {t}" for t in together)
+    )
 
 
 def _md(text: str) -> str:
@@ -406,12 +552,18 @@ def _md(text: str) -> str:
 
 
 def _clip(text: str, limit: int = 240) -> str:
-    return text if len(text) <= limit else text[:limit - 3] + "..."
+    return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
-def _markdown(spec: FidelitySpec, values, sets: Sequence[SetReading], screening: Screening | None,
-              calibrations: Sequence[Mapping[str, Any]], figures: Mapping[str, str],
-              screening_notes: Sequence[str] = ()) -> str:
+def _markdown(
+    spec: FidelitySpec,
+    values,
+    sets: Sequence[SetReading],
+    screening: Screening | None,
+    calibrations: Sequence[Mapping[str, Any]],
+    figures: Mapping[str, str],
+    screening_notes: Sequence[str] = (),
+) -> str:
     tol = spec.tolerance
     counts = _counts(sets, tol)
     lines = ["# Fidelity to the paper", "", "## Findings", ""]
@@ -419,8 +571,10 @@ def _markdown(spec: FidelitySpec, values, sets: Sequence[SetReading], screening:
         step, rate, total = counts[s.name]
         held = sum(c.status == HOLDS for c in s.claims)
         decided = sum(c.status != "not applicable" for c in s.claims)
-        lines.append(f"- **{s.name}**: {step} of {total} quoted numbers within {tol:.0%} at step resolution "
-                     f"({rate} read at the paper's 250 Hz output); {held} of {decided} checkable claims hold.")
+        lines.append(
+            f"- **{s.name}**: {step} of {total} quoted numbers within {tol:.0%} at step resolution "
+            f"({rate} read at the paper's 250 Hz output); {held} of {decided} checkable claims hold."
+        )
     if screening is not None:
         for key in ("axial_peak_v1.5|peak |x|, record|step", f"{GROWTH}|step"):
             output = screening.output(key)
@@ -429,27 +583,44 @@ def _markdown(spec: FidelitySpec, values, sets: Sequence[SetReading], screening:
                 lines.append(f"- {output.label}: decided most by {top} (Morris screening).")
         label, keys = JOINT_GROUPS[0]
         count = int(joint_holds(screening, keys, tol).sum())
-        lines.append(f"- {count} of {screening.design.point_count} screening points reproduce {label} at once "
-                     f"(within {tol:.0%}).")
-    lines += ["", f"Generated {datetime.now(timezone.utc).isoformat(timespec='seconds')} by `pig-exudyn fidelity` "
-                  f"from `{Path(spec.source).name}`. {spec.description.strip()}", ""]
-    lines += ["## Every number the paper quotes", "",
-              f"Ours at step resolution / read at the paper's 250 Hz output (relative difference; ✓ within {tol:.0%}).",
-              ""] + _paper_table(values, sets, tol)
+        lines.append(
+            f"- {count} of {screening.design.point_count} screening points reproduce {label} at once "
+            f"(within {tol:.0%})."
+        )
+    lines += [
+        "",
+        f"Generated {datetime.now(timezone.utc).isoformat(timespec='seconds')} by `pig-exudyn fidelity` "
+        f"from `{Path(spec.source).name}`. {spec.description.strip()}",
+        "",
+    ]
+    lines += [
+        "## Every number the paper quotes",
+        "",
+        f"Ours at step resolution / read at the paper's 250 Hz output (relative difference; ✓ within {tol:.0%}).",
+        "",
+    ] + _paper_table(values, sets, tol)
     if "values" in figures:
         lines += ["", f"![Model over paper for every quoted peak]({figures['values']})"]
-    lines += ["", "## The axial peak: the drive's push or the weld's", "",
-              "The drive acts on the body; its force over the steady one, divided by the body mass, is its own part of "
-              "the body's axial acceleration. The rest reaches the body through the disc joints: the bead's contact "
-              "forces and the discs' ringing. Read at the instant of the peak (step resolution).", "",
-              "| set | case | velocity [m/s] | centre of mass | axial peak [g] | at [s] | drive's part [g] | "
-              "through the discs [g] | drive's largest [g] |", "|---|---|---|---|---|---|---|---|---|"]
+    lines += [
+        "",
+        "## The axial peak: the drive's push or the weld's",
+        "",
+        "The drive acts on the body; its force over the steady one, divided by the body mass, is its own part of "
+        "the body's axial acceleration. The rest reaches the body through the disc joints: the bead's contact "
+        "forces and the discs' ringing. Read at the instant of the peak (step resolution).",
+        "",
+        "| set | case | velocity [m/s] | centre of mass | axial peak [g] | at [s] | drive's part [g] | "
+        "through the discs [g] | drive's largest [g] |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
     for s in sets:
         for share in sorted(s.shares, key=lambda x: (x.com != "middle", x.com, x.velocity)):
-            lines.append(f"| {s.name} | {share.case} | {share.velocity:g} | {share.com} | "
-                         f"{format_value(share.peak_g, 3)} | {share.peak_time_s:.4f} | "
-                         f"{format_value(share.drive_g, 3)} | {format_value(share.through_discs_g, 3)} | "
-                         f"{format_value(share.drive_max_g, 3)} |")
+            lines.append(
+                f"| {s.name} | {share.case} | {share.velocity:g} | {share.com} | "
+                f"{format_value(share.peak_g, 3)} | {share.peak_time_s:.4f} | "
+                f"{format_value(share.drive_g, 3)} | {format_value(share.through_discs_g, 3)} | "
+                f"{format_value(share.drive_max_g, 3)} |"
+            )
     lines += ["", "## The paper's claims", ""] + _claims_table(sets)
     if screening is not None:
         lines += ["", "## What decides them: Morris screening", ""] + _screening_section(screening, figures, tol)
@@ -483,8 +654,11 @@ def _figures(folder: Path, sets: Sequence[SetReading], screening: Screening | No
 def _values_figure(sets: Sequence[SetReading], tolerance: float):
     from matplotlib.figure import Figure
 
-    keys = [k for k in dict.fromkeys(k for s in sets for k in s.rows)
-            if any(s.rows.get(k) is not None and s.rows[k].value.measure in ("peak_abs", "max", "min") for s in sets)]
+    keys = [
+        k
+        for k in dict.fromkeys(k for s in sets for k in s.rows)
+        if any(s.rows.get(k) is not None and s.rows[k].value.measure in ("peak_abs", "max", "min") for s in sets)
+    ]
     if not keys:
         return None
     fig = Figure(figsize=(9, 3.6), layout="constrained")
@@ -506,15 +680,18 @@ def _values_figure(sets: Sequence[SetReading], tolerance: float):
 def _morris_figure(screening: Screening):
     from matplotlib.figure import Figure
 
-    shown = [o for o in screening.outputs if o.key.endswith("|step") and o.key.split("|")[0] in HEADLINE_SCREENED
-             and o.indices.indices]
+    shown = [
+        o
+        for o in screening.outputs
+        if o.key.endswith("|step") and o.key.split("|")[0] in HEADLINE_SCREENED and o.indices.indices
+    ]
     if not shown:
         return None
     columns = min(3, len(shown))
     rows = math.ceil(len(shown) / columns)
     fig = Figure(figsize=(3.4 * columns, 2.8 * rows + 0.6), layout="constrained")
     axs = np.atleast_1d(fig.subplots(rows, columns, squeeze=False)).ravel()
-    for ax in axs[len(shown):]:
+    for ax in axs[len(shown) :]:
         ax.set_visible(False)
     keys = list(screening.design.keys)
     for ax, output in zip(axs, shown):
@@ -533,8 +710,9 @@ def _morris_figure(screening: Screening):
 def _growth_figure(screening: Screening, tolerance: float):
     from matplotlib.figure import Figure
 
-    slow = next((o for o in screening.outputs if o.key.startswith("axial_peak_v1.5|") and o.key.endswith("|step")),
-                None)
+    slow = next(
+        (o for o in screening.outputs if o.key.startswith("axial_peak_v1.5|") and o.key.endswith("|step")), None
+    )
     growth = screening.output(f"{GROWTH}|step")
     if slow is None or growth is None:
         return None
@@ -558,28 +736,77 @@ def _growth_figure(screening: Screening, tolerance: float):
 # ---------------------------------------------------------------- record
 
 
-def _record(spec: FidelitySpec, sets: Sequence[SetReading], screening: Screening | None,
-            calibrations: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
+def _record(
+    spec: FidelitySpec,
+    sets: Sequence[SetReading],
+    screening: Screening | None,
+    calibrations: Sequence[Mapping[str, Any]],
+) -> dict[str, Any]:
     record: dict[str, Any] = {"name": spec.name, "tolerance": spec.tolerance, "sets": {}}
     for s in sets:
         record["sets"][s.name] = {
-            "values": [{"key": r.key, "id": r.value.id, "what": r.what, "unit": r.unit, "paper": r.paper,
-                        "step": _json_number(r.step), "paper_rate": _json_number(r.paper_rate)}
-                       for r in s.rows.values()],
+            "values": [
+                {
+                    "key": r.key,
+                    "id": r.value.id,
+                    "what": r.what,
+                    "unit": r.unit,
+                    "paper": r.paper,
+                    "step": _json_number(r.step),
+                    "paper_rate": _json_number(r.paper_rate),
+                }
+                for r in s.rows.values()
+            ],
             "table2_hz": {str(k): v for k, v in s.table2.items()},
-            "claims": [{"id": c.id, "claim": c.claim, "source": c.source, "threshold": c.threshold,
-                        "status": c.status, "evidence": c.evidence} for c in s.claims],
-            "axial_peak_shares": [{"case": a.case, "velocity": a.velocity, "com": a.com, "peak_g": a.peak_g,
-                                   "time_s": a.peak_time_s, "drive_g": a.drive_g, "drive_max_g": a.drive_max_g}
-                                  for a in s.shares]}
+            "claims": [
+                {
+                    "id": c.id,
+                    "claim": c.claim,
+                    "source": c.source,
+                    "threshold": c.threshold,
+                    "status": c.status,
+                    "evidence": c.evidence,
+                }
+                for c in s.claims
+            ],
+            "axial_peak_shares": [
+                {
+                    "case": a.case,
+                    "velocity": a.velocity,
+                    "com": a.com,
+                    "peak_g": a.peak_g,
+                    "time_s": a.peak_time_s,
+                    "drive_g": a.drive_g,
+                    "drive_max_g": a.drive_max_g,
+                }
+                for a in s.shares
+            ],
+        }
     if screening is not None:
         record["screening"] = {
-            "points": screening.design.point_count, "cases": screening.cases, "failed_cases": screening.failed_cases,
-            "outputs": [{"key": o.key, "unit": o.unit, "paper": _json_number(o.paper),
-                         "ranking": [{"key": k, "mu_star": _json_number(m), "sigma": _json_number(sg)}
-                                     for k, m, sg in ranking(o)]}
-                        for o in screening.outputs],
-            "claims": [{"id": r.id, "holds": r.count, "known": int(r.known.sum()),
-                        "preference": {k: list(v) for k, v in r.preference.items()}} for r in screening.claims]}
+            "points": screening.design.point_count,
+            "cases": screening.cases,
+            "failed_cases": screening.failed_cases,
+            "outputs": [
+                {
+                    "key": o.key,
+                    "unit": o.unit,
+                    "paper": _json_number(o.paper),
+                    "ranking": [
+                        {"key": k, "mu_star": _json_number(m), "sigma": _json_number(sg)} for k, m, sg in ranking(o)
+                    ],
+                }
+                for o in screening.outputs
+            ],
+            "claims": [
+                {
+                    "id": r.id,
+                    "holds": r.count,
+                    "known": int(r.known.sum()),
+                    "preference": {k: list(v) for k, v in r.preference.items()},
+                }
+                for r in screening.claims
+            ],
+        }
     record["calibrations"] = [c.get("folder") for c in calibrations]
     return record

@@ -6,6 +6,7 @@ with a one-line reason, the ``compare:`` recommendation, and each case's change 
 case. Everything is a :class:`~pig_exudyn.report.tables.Table` of raw values (or
 :class:`~pig_exudyn.report.tables.Cell` where a cell carries a colour), formatted by the templates.
 """
+
 from __future__ import annotations
 
 import json
@@ -21,15 +22,28 @@ from pig_exudyn.report.tables import Cell, Table, format_value
 from pig_exudyn.results.summary import DISCS, CaseSummary
 
 #: the quantities of the findings block, in the order an engineer reads them
-FINDINGS_QUANTITIES = ("axial_com", "vertical_com", "pitch_com", "axial_front", "vertical_front", "pitch_angle",
-                       "vertical_displacement")
+FINDINGS_QUANTITIES = (
+    "axial_com",
+    "vertical_com",
+    "pitch_com",
+    "axial_front",
+    "vertical_front",
+    "pitch_angle",
+    "vertical_displacement",
+)
 #: short row labels of the findings tables
-SHORT_LABELS = {"axial_com": "axial acc., CoM", "vertical_com": "vertical acc., CoM", "pitch_com": "pitch acc.",
-                "axial_front": "axial acc., front mark", "vertical_front": "vertical acc., front mark",
-                "pitch_front": "pitch acc., front mark", "pitch_angle": "pitch angle",
-                "vertical_displacement": "vertical displacement, CoM"}
-PEAK_MEASURES = ("peak_abs", "max", "min")   #: paper values that are peaks (the spectral ones stay per case)
-REASON_CHARS = 170                           #: a claim's one-line reason is cut to this length
+SHORT_LABELS = {
+    "axial_com": "axial acc., CoM",
+    "vertical_com": "vertical acc., CoM",
+    "pitch_com": "pitch acc.",
+    "axial_front": "axial acc., front mark",
+    "vertical_front": "vertical acc., front mark",
+    "pitch_front": "pitch acc., front mark",
+    "pitch_angle": "pitch angle",
+    "vertical_displacement": "vertical displacement, CoM",
+}
+PEAK_MEASURES = ("peak_abs", "max", "min")  #: paper values that are peaks (the spectral ones stay per case)
+REASON_CHARS = 170  #: a claim's one-line reason is cut to this length
 
 
 def _record_peak(case: CaseAnalysis, key: str, reading: str) -> float | None:
@@ -45,7 +59,7 @@ def _record_peak(case: CaseAnalysis, key: str, reading: str) -> float | None:
 
 
 def short_label(key: str) -> str:
-    """"vertical acc., CoM [g]": the findings' row label of a quantity, with its unit."""
+    """ "vertical acc., CoM [g]": the findings' row label of a quantity, with its unit."""
     q = QUANTITY_BY_KEY[key]
     return f"{SHORT_LABELS.get(key, q.title)} [{q.unit}]"
 
@@ -54,19 +68,24 @@ def key_peak_table(cases: Sequence[CaseAnalysis], max_cases: int = 4) -> Table:
     """|peak| raw and through the filter: rows = quantities, two columns per case; with more than
     ``max_cases`` cases rows = cases, two columns per quantity (the first five quantities)."""
     flt = cases[0].filter.short if cases else "filtered"
-    note = (f"raw: step resolution; {cases[0].filter.label if cases else ''}: the phaseless low-pass filter of "
-            "impact testing. CoM: centre of mass. Pitch angle and vertical displacement: largest change from the "
-            "steady sliding state.")
+    note = (
+        f"raw: step resolution; {cases[0].filter.label if cases else ''}: the phaseless low-pass filter of "
+        "impact testing. CoM: centre of mass. Pitch angle and vertical displacement: largest change from the "
+        "steady sliding state."
+    )
     keys = [k for k in FINDINGS_QUANTITIES if any(k in c.step for c in cases)]
     if len(cases) > max_cases:
         keys = [k for k in keys if k not in ("axial_front", "vertical_front")]
         columns = ["case"] + [f"{short_label(k)}: {label}" for k in keys for label in ("raw", flt)]
-        rows = [[c.name, *(Cell(_record_peak(c, k, r), digits=3) for k in keys for r in ("raw", "filtered"))]
-                for c in cases]
+        rows = [
+            [c.name, *(Cell(_record_peak(c, k, r), digits=3) for k in keys for r in ("raw", "filtered"))] for c in cases
+        ]
         return Table("Peaks, whole record", columns, rows, note, group=2)
     columns = ["|peak|, whole record"] + [f"{c.name}: {label}" for c in cases for label in ("raw", flt)]
-    rows = [[short_label(k), *(Cell(_record_peak(c, k, r), digits=3) for c in cases for r in ("raw", "filtered"))]
-            for k in keys]
+    rows = [
+        [short_label(k), *(Cell(_record_peak(c, k, r), digits=3) for c in cases for r in ("raw", "filtered"))]
+        for k in keys
+    ]
     return Table("Peaks", columns, rows, note, group=2)
 
 
@@ -78,16 +97,27 @@ def lift_off_table(cases: Sequence[CaseAnalysis]) -> Table | None:
         values = [metrics.lift_off(d) if metrics is not None else (None, None, None) for d in DISCS]
         if all(v == (None, None, None) for v in values):
             continue
-        rows.append([c.name, *(x for first, longest, tips in values
-                               for x in (Cell(first, digits=4), Cell(None if longest is None else 1e3 * longest,
-                                                                       digits=3), tips))])
+        rows.append(
+            [
+                c.name,
+                *(
+                    x
+                    for first, longest, tips in values
+                    for x in (Cell(first, digits=4), Cell(None if longest is None else 1e3 * longest, digits=3), tips)
+                ),
+            ]
+        )
     if not rows:
         return None
     columns = ["case", *(f"{d} disc: {what}" for d in DISCS for what in ("first [s]", "longest [ms]", "tips"))]
-    return Table("Tips off the wall", columns, rows,
-                 "A tip is off the wall while its normal force (wall and bead) is zero: when the first tip of a disc "
-                 "left it, the longest single lift-off of any tip, and how many of the disc's tips lifted off.",
-                 group=3)
+    return Table(
+        "Tips off the wall",
+        columns,
+        rows,
+        "A tip is off the wall while its normal force (wall and bead) is zero: when the first tip of a disc "
+        "left it, the longest single lift-off of any tip, and how many of the disc's tips lifted off.",
+        group=3,
+    )
 
 
 def tolerance_class(ours: float | None, paper: float, tolerance: float) -> str:
@@ -104,8 +134,9 @@ def _against(ours: float, paper: float, tolerance: float) -> Cell:
     return Cell(ours, tolerance_class(ours, paper, tolerance), tip, digits=3)
 
 
-def paper_peak_table(matches: Sequence[tuple[str, PaperComparison]], options: ReportOptions,
-                     filter_short: str) -> Table | None:
+def paper_peak_table(
+    matches: Sequence[tuple[str, PaperComparison]], options: ReportOptions, filter_short: str
+) -> Table | None:
     """The paper's peak values (not its spectra) beside ours: raw, filtered, point-sampled; coloured by tolerance."""
     rows = []
     for case, m in matches:
@@ -113,19 +144,29 @@ def paper_peak_table(matches: Sequence[tuple[str, PaperComparison]], options: Re
             continue
         label = SHORT_LABELS.get(m.value.quantity, m.value.quantity)
         what = f"{label}: {m.what.replace('peak |x|, ', '|peak|, ')} [{m.unit}] ({m.value.where})"
-        rows.append([case, what, Cell(m.paper, tip=m.value.text, digits=3),
-                     _against(m.step, m.paper, options.paper_tolerance),
-                     _against(m.filtered, m.paper, options.paper_tolerance),
-                     _against(m.paper_rate, m.paper, options.paper_tolerance)])
+        rows.append(
+            [
+                case,
+                what,
+                Cell(m.paper, tip=m.value.text, digits=3),
+                _against(m.step, m.paper, options.paper_tolerance),
+                _against(m.filtered, m.paper, options.paper_tolerance),
+                _against(m.paper_rate, m.paper, options.paper_tolerance),
+            ]
+        )
     if not rows:
         return None
     tol = options.paper_tolerance
     rate = options.paper_output_rate_hz
-    return Table("Against the paper", ["case", "what [unit] (where)", "paper", "ours raw", f"ours {filter_short}",
-                                       f"ours @ {rate:g} Hz"], rows,
-                 f"Green: within ±{tol:.0%} of the paper's value, amber: within ±{2 * tol:.0%}, red: beyond (hover "
-                 f"for the difference and the paper's words). @ {rate:g} Hz: {point_sampled_label(rate)}, no filter. "
-                 "The paper's values are ADAMS outputs at 250 Hz.", keys=2)
+    return Table(
+        "Against the paper",
+        ["case", "what [unit] (where)", "paper", "ours raw", f"ours {filter_short}", f"ours @ {rate:g} Hz"],
+        rows,
+        f"Green: within ±{tol:.0%} of the paper's value, amber: within ±{2 * tol:.0%}, red: beyond (hover "
+        f"for the difference and the paper's words). @ {rate:g} Hz: {point_sampled_label(rate)}, no filter. "
+        "The paper's values are ADAMS outputs at 250 Hz.",
+        keys=2,
+    )
 
 
 @dataclass(frozen=True)
@@ -135,8 +176,8 @@ class ClaimBadge:
     status: str
     claim: str
     source: str
-    reason: str        #: one line
-    evidence: str      #: all of it
+    reason: str  #: one line
+    evidence: str  #: all of it
 
 
 def one_line(text: str, limit: int = REASON_CHARS) -> str:
@@ -144,7 +185,7 @@ def one_line(text: str, limit: int = REASON_CHARS) -> str:
     first = text.split("; ")[0]
     more = first != text
     if len(first) > limit:
-        first, more = first[:limit - 1].rstrip(), True
+        first, more = first[: limit - 1].rstrip(), True
     return first + (" …" if more else "")
 
 
@@ -196,9 +237,17 @@ def baseline_table(cases: Sequence[CaseAnalysis], baseline: str | None, keys: Se
         q = QUANTITY_BY_KEY[key]
         for reading, label in (("raw", "raw"), ("filtered", flt)):
             ref = _record_peak(base, key, reading)
-            rows.append([f"{SHORT_LABELS.get(key, q.title)} |peak| {label} [{q.unit}]",
-                         Cell(ref, digits=3), *(_with_change(_record_peak(c, key, reading), ref) for c in order[1:])])
-    return Table(f"Change against the baseline case {base.name}",
-                 ["", f"{base.name} (baseline)", *(c.name for c in order[1:])], rows,
-                 "Whole-record |peak| of each case, and in brackets its change against the baseline, "
-                 "(case - baseline) / |baseline|. The first rows are the keys the study varies.")
+            rows.append(
+                [
+                    f"{SHORT_LABELS.get(key, q.title)} |peak| {label} [{q.unit}]",
+                    Cell(ref, digits=3),
+                    *(_with_change(_record_peak(c, key, reading), ref) for c in order[1:]),
+                ]
+            )
+    return Table(
+        f"Change against the baseline case {base.name}",
+        ["", f"{base.name} (baseline)", *(c.name for c in order[1:])],
+        rows,
+        "Whole-record |peak| of each case, and in brackets its change against the baseline, "
+        "(case - baseline) / |baseline|. The first rows are the keys the study varies.",
+    )

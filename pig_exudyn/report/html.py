@@ -19,6 +19,7 @@ Interactive charts use uPlot (MIT, vendored as package data under ``report/stati
 51 kB): :func:`copy_chart_library` copies it once into a result folder's ``report_assets/``, so the
 pages work offline (no CDN).
 """
+
 from __future__ import annotations
 
 import html as html_lib
@@ -30,7 +31,7 @@ from typing import Any, Sequence
 
 from pig_exudyn.report.tables import cell_class, cell_tip, format_value
 
-ASSET_DIR = "report_assets"                  #: folder of a result folder holding the chart library and data
+ASSET_DIR = "report_assets"  #: folder of a result folder holding the chart library and data
 CHART_LIBRARY = ("uPlot.iife.min.js", "uPlot.min.css", "LICENSE")  #: files of report/static/uplot
 
 
@@ -38,9 +39,13 @@ def environment():
     """The Jinja environment of the HTML pages (package templates, autoescape, the report's filters)."""
     import jinja2
 
-    env = jinja2.Environment(loader=jinja2.PackageLoader("pig_exudyn.report", "templates"),
-                             autoescape=jinja2.select_autoescape(["html", "html.j2"]), trim_blocks=True,
-                             lstrip_blocks=True, undefined=jinja2.StrictUndefined)
+    env = jinja2.Environment(
+        loader=jinja2.PackageLoader("pig_exudyn.report", "templates"),
+        autoescape=jinja2.select_autoescape(["html", "html.j2"]),
+        trim_blocks=True,
+        lstrip_blocks=True,
+        undefined=jinja2.StrictUndefined,
+    )
     env.filters["fmt"] = format_value
     env.filters["cell_class"] = cell_class
     env.filters["cell_tip"] = cell_tip
@@ -70,8 +75,7 @@ def copy_chart_library(result_folder: Path) -> dict[str, int]:
 # ---------------------------------------------------------------- Markdown pages
 
 
-def markdown_page(title: str, markdown: str, *, provenance: Sequence[tuple[str, str]] = (),
-                  lead: str = "") -> str:
+def markdown_page(title: str, markdown: str, *, provenance: Sequence[tuple[str, str]] = (), lead: str = "") -> str:
     """An HTML page in the report layout from one of the project's Markdown reports.
 
     The text up to the second ``## `` heading is the findings block; the rest follows as
@@ -103,13 +107,22 @@ def markdown_page(title: str, markdown: str, *, provenance: Sequence[tuple[str, 
         sections.append({"anchor": anchor, "html": markdown_to_html(chunk, first_heading_id=anchor)})
         toc.append((anchor, heading.replace("`", "")))
     toc.append(("appendix", "Appendix"))
-    return render_html("markdown_page.html.j2", title=title, lead=lead, toc=toc,
-                       findings_html=markdown_to_html(findings), sections=sections, provenance=list(provenance))
+    return render_html(
+        "markdown_page.html.j2",
+        title=title,
+        lead=lead,
+        toc=toc,
+        findings_html=markdown_to_html(findings),
+        sections=sections,
+        provenance=list(provenance),
+    )
 
 
-_INLINE = [(re.compile(r"`([^`]+)`"), r"<code>\1</code>"),
-           (re.compile(r"\*\*([^*]+)\*\*"), r"<strong>\1</strong>"),
-           (re.compile(r"(?<![\w/])_([^_]+)_(?![\w/])"), r"<em>\1</em>")]
+_INLINE = [
+    (re.compile(r"`([^`]+)`"), r"<code>\1</code>"),
+    (re.compile(r"\*\*([^*]+)\*\*"), r"<strong>\1</strong>"),
+    (re.compile(r"(?<![\w/])_([^_]+)_(?![\w/])"), r"<em>\1</em>"),
+]
 _IMAGE = re.compile(r"!\[([^\]]*)\]\(([^)\s]+)\)")
 _LINK = re.compile(r"\[([^\]]+)\]\(([^)\s]+)\)")
 
@@ -142,8 +155,9 @@ def _table_html(lines: list[str]) -> str:
 
     head = "".join(f"<th>{_inline(c)}</th>" for c in header)
     rows_html = "\n".join("<tr>" + "".join(td(c, i) for i, c in enumerate(r)) + "</tr>" for r in body)
-    return (f'<div class="table-wrap"><table>\n<thead><tr>{head}</tr></thead>\n<tbody>\n{rows_html}\n'
-            '</tbody></table></div>')
+    return (
+        f'<div class="table-wrap"><table>\n<thead><tr>{head}</tr></thead>\n<tbody>\n{rows_html}\n</tbody></table></div>'
+    )
 
 
 def markdown_to_html(text: str, first_heading_id: str = "") -> str:

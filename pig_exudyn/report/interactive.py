@@ -11,6 +11,7 @@ cases, so the data are thinned where nothing happens and kept whole where the we
 The data are written once per result folder as ``report_assets/timeseries.js`` (a script that sets
 ``window.PIG_TIMESERIES``, which works from ``file://`` where a JSON fetch does not).
 """
+
 from __future__ import annotations
 
 import json
@@ -23,13 +24,15 @@ import numpy as np
 from pig_exudyn.analysis.case_analysis import QUANTITY_BY_KEY, CaseAnalysis
 from pig_exudyn.results.summary import DISCS
 
-DATA_FILE = "timeseries.js"   #: in report_assets/
+DATA_FILE = "timeseries.js"  #: in report_assets/
 #: the quantities charted, in page order (those a case's series holds)
-CHART_QUANTITIES = ("axial_com", "vertical_com", "pitch_com", "pitch_angle",
-                    "vertical_displacement")
-FORCE_CHARTS = (("drive_force_n", "Drive force", "N"), ("normal_force_front_disc_n", "Normal force, front disc", "N"),
-                ("normal_force_rear_disc_n", "Normal force, rear disc", "N"))
-POINT_BUDGET = 6_000          #: about this many samples per signal summed over all cases (data size)
+CHART_QUANTITIES = ("axial_com", "vertical_com", "pitch_com", "pitch_angle", "vertical_displacement")
+FORCE_CHARTS = (
+    ("drive_force_n", "Drive force", "N"),
+    ("normal_force_front_disc_n", "Normal force, front disc", "N"),
+    ("normal_force_rear_disc_n", "Normal force, rear disc", "N"),
+)
+POINT_BUDGET = 6_000  #: about this many samples per signal summed over all cases (data size)
 
 
 def keep_mask(time: np.ndarray, centres: Sequence[float], half_width_s: float) -> np.ndarray:
@@ -40,8 +43,9 @@ def keep_mask(time: np.ndarray, centres: Sequence[float], half_width_s: float) -
     return keep
 
 
-def thinned_indices(time: np.ndarray, values: Sequence[np.ndarray], keep: np.ndarray,
-                    buckets: int) -> tuple[np.ndarray, list[np.ndarray]]:
+def thinned_indices(
+    time: np.ndarray, values: Sequence[np.ndarray], keep: np.ndarray, buckets: int
+) -> tuple[np.ndarray, list[np.ndarray]]:
     """Time and values thinned to min/max per bucket outside ``keep``, whole inside it.
 
     Returns
@@ -78,15 +82,24 @@ def _rounded(values: np.ndarray, digits: int = 4) -> list[float | None]:
 
 def chart_data(cases: Sequence[CaseAnalysis], weld_window_s: float) -> dict[str, Any]:
     """The charts' data: per case its thinned time axis [s] and each charted signal in its display unit."""
-    charts = [{"key": k, "title": QUANTITY_BY_KEY[k].title, "unit": QUANTITY_BY_KEY[k].unit}
-              for k in CHART_QUANTITIES if any(k in c.step for c in cases)]
-    charts += [{"key": col, "title": title, "unit": unit} for col, title, unit in FORCE_CHARTS
-               if any(c.series.has(col) for c in cases)]
+    charts = [
+        {"key": k, "title": QUANTITY_BY_KEY[k].title, "unit": QUANTITY_BY_KEY[k].unit}
+        for k in CHART_QUANTITIES
+        if any(k in c.step for c in cases)
+    ]
+    charts += [
+        {"key": col, "title": title, "unit": unit}
+        for col, title, unit in FORCE_CHARTS
+        if any(c.series.has(col) for c in cases)
+    ]
     data = {}
     for case in cases:
         time = case.series.time
-        contacts = [t for t in (case.entry.metrics.weld_time_s(d) if case.entry.metrics else None for d in DISCS)
-                    if t is not None]
+        contacts = [
+            t
+            for t in (case.entry.metrics.weld_time_s(d) if case.entry.metrics else None for d in DISCS)
+            if t is not None
+        ]
         keep = keep_mask(time, contacts, weld_window_s)
         budget = POINT_BUDGET / max(1, len(cases))
         buckets = int(max(200, (budget - keep.sum()) / 2))
@@ -94,9 +107,11 @@ def chart_data(cases: Sequence[CaseAnalysis], weld_window_s: float) -> dict[str,
         present = [s for s in signals if s is not None]
         t, thinned = thinned_indices(time, present, keep, buckets)
         it = iter(thinned)
-        data[case.name] = {"t": _rounded(t, 7), "contacts_s": contacts,
-                           **{chart["key"]: (_rounded(next(it), 3) if s is not None else None)
-                              for chart, s in zip(charts, signals)}}
+        data[case.name] = {
+            "t": _rounded(t, 7),
+            "contacts_s": contacts,
+            **{chart["key"]: (_rounded(next(it), 3) if s is not None else None) for chart, s in zip(charts, signals)},
+        }
     return {"charts": charts, "cases": [c.name for c in cases], "window_s": weld_window_s, "data": data}
 
 

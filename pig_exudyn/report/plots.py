@@ -5,6 +5,7 @@ Figures are built on ``matplotlib.figure.Figure`` (Agg rendering, no pyplot stat
 take ``ax=None`` and return the axes; figure functions return the figure, which
 :func:`save_figure` writes and clears.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -20,8 +21,15 @@ from pig_exudyn.analysis.signals import PsdResult, Spectrum
 
 #: Local style of every report figure (applied with ``matplotlib.style.context``).
 REPORT_STYLE = {
-    "font.size": 8, "axes.titlesize": 8, "axes.labelsize": 8, "legend.fontsize": 7,
-    "xtick.labelsize": 7, "ytick.labelsize": 7, "axes.grid": True, "grid.alpha": 0.3, "lines.linewidth": 0.8,
+    "font.size": 8,
+    "axes.titlesize": 8,
+    "axes.labelsize": 8,
+    "legend.fontsize": 7,
+    "xtick.labelsize": 7,
+    "ytick.labelsize": 7,
+    "axes.grid": True,
+    "grid.alpha": 0.3,
+    "lines.linewidth": 0.8,
 }
 STEP_COLOR, COARSE_COLOR = "C0", "C3"
 
@@ -30,13 +38,13 @@ STEP_COLOR, COARSE_COLOR = "C0", "C3"
 class Trace:
     """One signal of one case, ready to plot (values already in the unit shown)."""
 
-    label: str                 #: case name
-    time_s: np.ndarray         #: [s]
-    values: np.ndarray         #: [unit]
-    spectrum: Spectrum         #: amplitude spectrum [unit]
-    psd: PsdResult             #: PSD [psd unit]
-    markers_s: tuple[float, ...] = ()   #: [s] weld contact times, drawn as dotted lines
-    coarse: "Trace | None" = None       #: the same signal read at the paper's output rate
+    label: str  #: case name
+    time_s: np.ndarray  #: [s]
+    values: np.ndarray  #: [unit]
+    spectrum: Spectrum  #: amplitude spectrum [unit]
+    psd: PsdResult  #: PSD [psd unit]
+    markers_s: tuple[float, ...] = ()  #: [s] weld contact times, drawn as dotted lines
+    coarse: "Trace | None" = None  #: the same signal read at the paper's output rate
     coarse_label: str = ""
 
 
@@ -52,8 +60,9 @@ class ForceTrace:
 def _margins(fig: Figure, top_in: float = 0.7, bottom_in: float = 0.45, hspace: float = 0.45) -> None:
     """Fixed margins in inches (cheaper than constrained layout, same look for every row count)."""
     height = fig.get_figheight()
-    fig.subplots_adjust(left=0.065, right=0.99, wspace=0.27, hspace=hspace,
-                        top=1.0 - top_in / height, bottom=bottom_in / height)
+    fig.subplots_adjust(
+        left=0.065, right=0.99, wspace=0.27, hspace=hspace, top=1.0 - top_in / height, bottom=bottom_in / height
+    )
 
 
 def _title(fig: Figure, text: str) -> None:
@@ -69,23 +78,49 @@ def _band(frequency: np.ndarray, values: np.ndarray, fmax_hz: float) -> tuple[np
     return frequency[keep], values[keep]
 
 
-def plot_time_history(trace: Trace, ax: Axes | None = None, *, ylabel: str = "", color: str = STEP_COLOR,
-                      label: str | None = None, show_coarse: bool = True, show_markers: bool = True) -> Axes:
+def plot_time_history(
+    trace: Trace,
+    ax: Axes | None = None,
+    *,
+    ylabel: str = "",
+    color: str = STEP_COLOR,
+    label: str | None = None,
+    show_coarse: bool = True,
+    show_markers: bool = True,
+) -> Axes:
     """Time history of ``trace`` (and, thin, its paper-rate samples); returns the axes."""
     ax = _new_axes(ax)
-    ax.plot(trace.time_s, trace.values, color=color, lw=0.6,
-            label=label or f"step resolution ({trace.spectrum.sample_rate_hz:.6g} Hz)")
+    ax.plot(
+        trace.time_s,
+        trace.values,
+        color=color,
+        lw=0.6,
+        label=label or f"step resolution ({trace.spectrum.sample_rate_hz:.6g} Hz)",
+    )
     if show_coarse and trace.coarse is not None:
-        ax.plot(trace.coarse.time_s, trace.coarse.values, color=COARSE_COLOR, lw=0.7, marker=".", ms=2,
-                label=trace.coarse_label or "paper output rate")
+        ax.plot(
+            trace.coarse.time_s,
+            trace.coarse.values,
+            color=COARSE_COLOR,
+            lw=0.7,
+            marker=".",
+            ms=2,
+            label=trace.coarse_label or "paper output rate",
+        )
     for t in trace.markers_s if show_markers else ():
         ax.axvline(t, color="0.4", ls=":", lw=0.7)
     ax.set_ylabel(ylabel)
     return ax
 
 
-def plot_amplitude_spectrum(spectrum: Spectrum, ax: Axes | None = None, *, fmax_hz: float = 300.0,
-                            color: str = STEP_COLOR, label: str | None = None) -> Axes:
+def plot_amplitude_spectrum(
+    spectrum: Spectrum,
+    ax: Axes | None = None,
+    *,
+    fmax_hz: float = 300.0,
+    color: str = STEP_COLOR,
+    label: str | None = None,
+) -> Axes:
     """Single-sided amplitude spectrum up to ``fmax_hz``; returns the axes."""
     ax = _new_axes(ax)
     f, a = _band(spectrum.frequency_hz, spectrum.amplitude, fmax_hz)
@@ -96,8 +131,9 @@ def plot_amplitude_spectrum(spectrum: Spectrum, ax: Axes | None = None, *, fmax_
     return ax
 
 
-def plot_psd(psd: PsdResult, ax: Axes | None = None, *, fmax_hz: float = 300.0, color: str = STEP_COLOR,
-             label: str | None = None) -> Axes:
+def plot_psd(
+    psd: PsdResult, ax: Axes | None = None, *, fmax_hz: float = 300.0, color: str = STEP_COLOR, label: str | None = None
+) -> Axes:
     """Welch PSD up to ``fmax_hz``; returns the axes."""
     ax = _new_axes(ax)
     f, p = _band(psd.frequency_hz, psd.density, fmax_hz)
@@ -141,12 +177,16 @@ def quantity_overlay_figure(traces: Sequence[Trace], title: str, ylabel: str, *,
         axes = fig.subplots(1, 3)
         for i, trace in enumerate(traces):
             color = f"C{i % 10}"
-            plot_time_history(trace, axes[0], ylabel=ylabel, color=color, label=trace.label, show_coarse=False,
-                              show_markers=False)
+            plot_time_history(
+                trace, axes[0], ylabel=ylabel, color=color, label=trace.label, show_coarse=False, show_markers=False
+            )
             plot_amplitude_spectrum(trace.spectrum, axes[1], fmax_hz=fmax_hz, color=color, label=trace.label)
             plot_psd(trace.psd, axes[2], fmax_hz=fmax_hz, color=color, label=trace.label)
-        for ax, xlabel, what in zip(axes, ("time [s]", "frequency [Hz]", "frequency [Hz]"),
-                                    ("time history", "amplitude spectrum", "power spectral density")):
+        for ax, xlabel, what in zip(
+            axes,
+            ("time [s]", "frequency [Hz]", "frequency [Hz]"),
+            ("time history", "amplitude spectrum", "power spectral density"),
+        ):
             ax.set_xlabel(xlabel)
             ax.set_title(what, loc="left")
             ax.legend(loc="upper right")
@@ -189,9 +229,9 @@ def save_figure(fig: Figure, path: Path, dpi: int = 100) -> Path:
 class EventTrace:
     """One case's signal around one disc's weld contact, on a time axis measured from that contact."""
 
-    label: str                    #: case name
-    time_ms: np.ndarray           #: [ms] from the disc's weld contact
-    raw: np.ndarray               #: [unit] step resolution
+    label: str  #: case name
+    time_ms: np.ndarray  #: [ms] from the disc's weld contact
+    raw: np.ndarray  #: [unit] step resolution
     filtered: np.ndarray | None = None  #: [unit] through the report's low-pass filter
 
 
@@ -204,8 +244,15 @@ class EventPanel:
     traces: tuple[EventTrace, ...]
 
 
-def weld_event_figure(panels: Sequence[Sequence[EventPanel]], title: str, *, window_ms: float,
-                      filter_label: str = "", width_in: float = 11.0, row_in: float = 1.9) -> Figure:
+def weld_event_figure(
+    panels: Sequence[Sequence[EventPanel]],
+    title: str,
+    *,
+    window_ms: float,
+    filter_label: str = "",
+    width_in: float = 11.0,
+    row_in: float = 1.9,
+) -> Figure:
     """A grid of weld-event panels (rows: quantities, columns: discs), all cases overlaid.
 
     Raw (step resolution) readings are drawn thin and light, the filtered ones solid in the same
@@ -227,8 +274,15 @@ def weld_event_figure(panels: Sequence[Sequence[EventPanel]], title: str, *, win
             ax.set_xlabel("time from the disc's weld contact [ms]")
         handles, labels = axes[0][0].get_legend_handles_labels()
         if handles:
-            fig.legend(handles, labels, loc="upper center", ncol=min(6, len(labels)), fontsize=7, frameon=False,
-                       bbox_to_anchor=(0.5, 1.0 - 0.26 / fig.get_figheight()))
+            fig.legend(
+                handles,
+                labels,
+                loc="upper center",
+                ncol=min(6, len(labels)),
+                fontsize=7,
+                frameon=False,
+                bbox_to_anchor=(0.5, 1.0 - 0.26 / fig.get_figheight()),
+            )
         note = f"thin: raw (step resolution), solid: {filter_label}" if filter_label else "step resolution"
         _title(fig, f"{title} — {note}")
     return fig
@@ -250,8 +304,9 @@ def _event_panel(ax: Axes, panel: EventPanel, window_ms: float) -> None:
     ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 4))
 
 
-def tip_force_figure(rows: Sequence[tuple[str, Sequence[tuple[str, np.ndarray, dict[str, np.ndarray]]]]], *,
-                     window_ms: float) -> Figure:
+def tip_force_figure(
+    rows: Sequence[tuple[str, Sequence[tuple[str, np.ndarray, dict[str, np.ndarray]]]]], *, window_ms: float
+) -> Figure:
     """Normal force of every tip around each disc's weld contact: rows = cases, columns = discs.
 
     ``rows``: (case name, [(disc title, time [ms] from contact, {tip label: force [N]})]).
@@ -274,7 +329,14 @@ def tip_force_figure(rows: Sequence[tuple[str, Sequence[tuple[str, np.ndarray, d
             ax.set_xlabel("time from the disc's weld contact [ms]")
         handles, labels = axes[0][0].get_legend_handles_labels()
         if handles:
-            fig.legend(handles, labels, loc="upper right", ncol=min(8, len(labels)), fontsize=7, frameon=False,
-                       bbox_to_anchor=(0.99, 1.0 - 0.28 / fig.get_figheight()))
+            fig.legend(
+                handles,
+                labels,
+                loc="upper right",
+                ncol=min(8, len(labels)),
+                fontsize=7,
+                frameon=False,
+                bbox_to_anchor=(0.99, 1.0 - 0.28 / fig.get_figheight()),
+            )
         _title(fig, "Tip normal forces at the weld (0 N: the tip has left the wall)")
     return fig

@@ -27,6 +27,7 @@ does; spectra state their sampling rate and resolution. The pieces:
   (uPlot, copied into ``report_assets/``) and the page layout;
 * :mod:`pig_exudyn.report.browser` - ``report_first_screen.png`` with headless Chromium.
 """
+
 from __future__ import annotations
 
 import json
@@ -43,27 +44,54 @@ import numpy as np
 
 from pig_exudyn.config._yaml import read_yaml_file
 from pig_exudyn.errors import ConfigError
-from pig_exudyn.analysis.case_analysis import (QUANTITIES, QUANTITY_BY_KEY, CaseAnalysis, ReportOptions, analyse_case,
-                                               point_sampled_label, report_options)
+from pig_exudyn.analysis.case_analysis import (
+    QUANTITIES,
+    QUANTITY_BY_KEY,
+    CaseAnalysis,
+    ReportOptions,
+    analyse_case,
+    point_sampled_label,
+    report_options,
+)
 from pig_exudyn.analysis.claims import claim_record, evaluate_claims
 from pig_exudyn.analysis.comparison import compare_cases
 from pig_exudyn.analysis.paper_values import compare_with_paper, load_paper_values
 from pig_exudyn.report import findings, html, interactive, plots
-from pig_exudyn.report.tables import (claims_table, comparison_tables, format_value, header_tables, options_table,
-                                      overview_table, overview_view, paper_table, peak_table, run_table,
-                                      spectral_table)
+from pig_exudyn.report.tables import (
+    claims_table,
+    comparison_tables,
+    format_value,
+    header_tables,
+    options_table,
+    overview_table,
+    overview_view,
+    paper_table,
+    peak_table,
+    run_table,
+    spectral_table,
+)
 from pig_exudyn.results.files import write_text_atomic
-from pig_exudyn.results.layout import (CONFIG_FILE, FIGURE_DIR, REPORT_HTML, REPORT_MD, STUDY_FILE, TIMESERIES_FILE,
-                                       case_file)
+from pig_exudyn.results.layout import (
+    CONFIG_FILE,
+    FIGURE_DIR,
+    REPORT_HTML,
+    REPORT_MD,
+    STUDY_FILE,
+    TIMESERIES_FILE,
+    case_file,
+)
 from pig_exudyn.results.summary import DISCS, StudySummary, read_study_summary
 from pig_exudyn.results.timeseries import TimeSeries, tip_columns
 
-FIRST_SCREEN_PNG = "report_first_screen.png"   #: the page's first screen (1280 x 900 px), beside report.html
+FIRST_SCREEN_PNG = "report_first_screen.png"  #: the page's first screen (1280 x 900 px), beside report.html
 
 log = logging.getLogger("pig_exudyn")
 
-FORCE_COLUMNS = {"drive force": "drive_force_n", "normal force, front disc": "normal_force_front_disc_n",
-                 "normal force, rear disc": "normal_force_rear_disc_n"}
+FORCE_COLUMNS = {
+    "drive force": "drive_force_n",
+    "normal force, front disc": "normal_force_front_disc_n",
+    "normal force, rear disc": "normal_force_rear_disc_n",
+}
 
 
 # ---------------------------------------------------------------- loading
@@ -75,8 +103,8 @@ class StudyResult:
 
     folder: Path
     summary: StudySummary
-    study: dict                      #: the copied study YAML ({} if absent)
-    configs: dict[str, dict]         #: case name -> config.json (dotted key -> {value, source})
+    study: dict  #: the copied study YAML ({} if absent)
+    configs: dict[str, dict]  #: case name -> config.json (dotted key -> {value, source})
 
     def series(self, name: str) -> TimeSeries:
         """The time series of case ``name`` (SI)."""
@@ -132,8 +160,7 @@ def _trace(case: CaseAnalysis, key: str, rate_hz: float) -> plots.Trace:
     metrics = case.entry.metrics
     markers = tuple(t for t in (metrics.weld_time_s(disc) for disc in DISCS) if t is not None) if metrics else ()
     low = plots.Trace(case.name, coarse.time_s, coarse.values, coarse.spectrum, coarse.psd)
-    return plots.Trace(case.name, sa.time_s, sa.values, sa.spectrum, sa.psd, markers, low,
-                       point_sampled_label(rate_hz))
+    return plots.Trace(case.name, sa.time_s, sa.values, sa.spectrum, sa.psd, markers, low, point_sampled_label(rate_hz))
 
 
 def _contact(case: CaseAnalysis, disc: str) -> float | None:
@@ -143,8 +170,9 @@ def _contact(case: CaseAnalysis, disc: str) -> float | None:
 def _event_trace(case: CaseAnalysis, key: str, contact: float, window_s: float) -> plots.EventTrace:
     sa, smooth = case.step[key], case.filtered.get(key)
     keep = np.abs(sa.time_s - contact) <= window_s
-    return plots.EventTrace(case.name, 1e3 * (sa.time_s[keep] - contact), sa.values[keep],
-                            None if smooth is None else smooth.values[keep])
+    return plots.EventTrace(
+        case.name, 1e3 * (sa.time_s[keep] - contact), sa.values[keep], None if smooth is None else smooth.values[keep]
+    )
 
 
 def event_panels(cases: Sequence[CaseAnalysis], key: str, window_s: float) -> list[plots.EventPanel]:
@@ -152,11 +180,13 @@ def event_panels(cases: Sequence[CaseAnalysis], key: str, window_s: float) -> li
     q = QUANTITY_BY_KEY[key]
     panels = []
     for disc in DISCS:
-        traces = tuple(_event_trace(c, key, t, window_s) for c in cases
-                       if key in c.step and (t := _contact(c, disc)) is not None)
+        traces = tuple(
+            _event_trace(c, key, t, window_s) for c in cases if key in c.step and (t := _contact(c, disc)) is not None
+        )
         if traces:
-            panels.append(plots.EventPanel(f"{findings.SHORT_LABELS.get(key, q.title)}: {disc} disc", f"[{q.unit}]",
-                                           traces))
+            panels.append(
+                plots.EventPanel(f"{findings.SHORT_LABELS.get(key, q.title)}: {disc} disc", f"[{q.unit}]", traces)
+            )
     return panels
 
 
@@ -184,27 +214,44 @@ def write_weld_figures(cases: Sequence[CaseAnalysis], folder: Path, options: Rep
     story = [event_panels(cases, key, options.weld_window_s) for key in STORY_QUANTITIES]
     story = [row for row in story if row]
     if story:
-        fig = plots.weld_event_figure(story, "Weld events", window_ms=window_ms, filter_label=flt, width_in=6.3,
-                                      row_in=1.45)
+        fig = plots.weld_event_figure(
+            story, "Weld events", window_ms=window_ms, filter_label=flt, width_in=6.3, row_in=1.45
+        )
         path = plots.save_figure(fig, folder / STORY_FIGURE, options.dpi)
-        written.append({"path": f"{folder.name}/{path.name}", "key": "story",
-                        "caption": f"Each disc's weld contact (time 0), ±{window_ms:g} ms, all cases overlaid."})
+        written.append(
+            {
+                "path": f"{folder.name}/{path.name}",
+                "key": "story",
+                "caption": f"Each disc's weld contact (time 0), ±{window_ms:g} ms, all cases overlaid.",
+            }
+        )
     for q in QUANTITIES:
         panels = event_panels(cases, q.key, options.weld_window_s)
         if not panels:
             continue
         fig = plots.weld_event_figure([panels], q.title, window_ms=window_ms, filter_label=flt, row_in=2.3)
         path = plots.save_figure(fig, folder / f"weld_{q.key}.png", options.dpi)
-        written.append({"path": f"{folder.name}/{path.name}", "key": "weld",
-                        "caption": f"{q.title} around each disc's weld contact (±{window_ms:g} ms, time from "
-                                   "contact), all cases."})
+        written.append(
+            {
+                "path": f"{folder.name}/{path.name}",
+                "key": "weld",
+                "caption": f"{q.title} around each disc's weld contact (±{window_ms:g} ms, time from "
+                "contact), all cases.",
+            }
+        )
     tips = _tip_rows(cases, options.weld_window_s)
     if tips:
-        path = plots.save_figure(plots.tip_force_figure(tips, window_ms=window_ms), folder / "weld_tip_forces.png",
-                                 options.dpi)
-        written.append({"path": f"{folder.name}/{path.name}", "key": "weld",
-                        "caption": "Normal force of every rod tip around each disc's weld contact (tip 0 at the top, "
-                                   "counted towards +y); 0 N: the tip has left the wall."})
+        path = plots.save_figure(
+            plots.tip_force_figure(tips, window_ms=window_ms), folder / "weld_tip_forces.png", options.dpi
+        )
+        written.append(
+            {
+                "path": f"{folder.name}/{path.name}",
+                "key": "weld",
+                "caption": "Normal force of every rod tip around each disc's weld contact (tip 0 at the top, "
+                "counted towards +y); 0 N: the tip has left the wall.",
+            }
+        )
     return written
 
 
@@ -228,17 +275,27 @@ def write_figures(cases: Sequence[CaseAnalysis], folder: Path, options: ReportOp
         title = q.title + (f" ({q.note})" if q.note else "")
         ylabel = f"{q.title.split(',')[0].lower()} [{q.unit}]"
         for kind, build in (("grid", plots.quantity_grid_figure), ("overlay", plots.quantity_overlay_figure)):
-            path = plots.save_figure(build(traces, title, ylabel, fmax_hz=options.plot_fmax_hz),
-                                     folder / f"{kind}_{q.key}.png", options.dpi)
-            caption = (f"{q.title}: rows = cases; time history, amplitude spectrum, PSD; blue at step resolution, "
-                       f"red {point_sampled_label(rate)}, no filter; dotted lines: weld contact times."
-                       if kind == "grid" else f"{q.title}: all cases overlaid (step resolution).")
+            path = plots.save_figure(
+                build(traces, title, ylabel, fmax_hz=options.plot_fmax_hz), folder / f"{kind}_{q.key}.png", options.dpi
+            )
+            caption = (
+                f"{q.title}: rows = cases; time history, amplitude spectrum, PSD; blue at step resolution, "
+                f"red {point_sampled_label(rate)}, no filter; dotted lines: weld contact times."
+                if kind == "grid"
+                else f"{q.title}: all cases overlaid (step resolution)."
+            )
             written.append({"path": f"{folder.name}/{path.name}", "caption": caption, "key": "record"})
-    forces = [plots.ForceTrace(c.name, c.series.time, {k: c.series[col] for k, col in FORCE_COLUMNS.items()})
-              for c in cases]
+    forces = [
+        plots.ForceTrace(c.name, c.series.time, {k: c.series[col] for k, col in FORCE_COLUMNS.items()}) for c in cases
+    ]
     path = plots.save_figure(plots.forces_figure(forces), folder / "forces.png", options.dpi)
-    written.append({"path": f"{folder.name}/{path.name}", "caption": "Drive force and disc normal forces over time.",
-                    "key": "record"})
+    written.append(
+        {
+            "path": f"{folder.name}/{path.name}",
+            "caption": "Drive force and disc normal forces over time.",
+            "key": "record",
+        }
+    )
     return written
 
 
@@ -276,8 +333,13 @@ def case_animations(folder: Path, case: str) -> list[str]:
     return sorted(f"{case}/{p.name}" for p in (Path(folder) / case).glob("*.gif"))
 
 
-def build_context(result: StudyResult, cases: Sequence[CaseAnalysis], notes: Sequence[str],
-                  figures: list[dict[str, str]], options: ReportOptions) -> dict[str, Any]:
+def build_context(
+    result: StudyResult,
+    cases: Sequence[CaseAnalysis],
+    notes: Sequence[str],
+    figures: list[dict[str, str]],
+    options: ReportOptions,
+) -> dict[str, Any]:
     """Everything the templates render."""
     values = load_paper_values()
     rate = options.paper_output_rate_hz
@@ -288,27 +350,45 @@ def build_context(result: StudyResult, cases: Sequence[CaseAnalysis], notes: Seq
         if matches:
             tables.append(paper_table(matches, rate, case.filter.short))
             paper_matches += [(case.name, m) for m in matches]
-        case_sections.append({"name": case.name, "tables": tables, "notes": list(case.notes),
-                              "animations": case_animations(result.folder, case.name)})
+        case_sections.append(
+            {
+                "name": case.name,
+                "tables": tables,
+                "notes": list(case.notes),
+                "animations": case_animations(result.folder, case.name),
+            }
+        )
     claims = evaluate_claims([claim_record(c) for c in cases] + result.summary.failed, options.claims)
     keys = compare_keys(result, options)
     comparison = None
     if keys:
-        comparison = compare_cases(result.summary.cases, keys, {c.name: c.series for c in cases},
-                                   reference=options.compare_reference, tolerance=options.compare_tolerance,
-                                   configs=result.configs)
+        comparison = compare_cases(
+            result.summary.cases,
+            keys,
+            {c.name: c.series for c in cases},
+            reference=options.compare_reference,
+            tolerance=options.compare_tolerance,
+            configs=result.configs,
+        )
     varied = findings.varied_keys(result.summary.cases)
     overview = overview_table(result.summary.cases, varied)
     flt = cases[0].filter if cases else None
     return {
-        "title": f"Study {result.summary.study}", "summary": result.summary,
+        "title": f"Study {result.summary.study}",
+        "summary": result.summary,
         "generated": datetime.now(timezone.utc).isoformat(timespec="seconds"),
         "header_tables": [*header_tables(result.summary, result.study, result.configs), options_table(options)],
-        "overview": overview, "overview_view": overview_view(overview, varied), "notes": list(notes),
+        "overview": overview,
+        "overview_view": overview_view(overview, varied),
+        "notes": list(notes),
         "figures": figures,
-        "cases": case_sections, "claims": claims, "claims_table": claims_table(claims),
-        "comparison": comparison, "comparison_tables": comparison_tables(comparison) if comparison else [],
-        "filter_label": flt.label if flt else "", "varied": varied,
+        "cases": case_sections,
+        "claims": claims,
+        "claims_table": claims_table(claims),
+        "comparison": comparison,
+        "comparison_tables": comparison_tables(comparison) if comparison else [],
+        "filter_label": flt.label if flt else "",
+        "varied": varied,
         "point_label": point_sampled_label(rate),
         "findings": {
             "peaks": findings.key_peak_table(cases) if cases else None,
@@ -357,8 +437,12 @@ def write_report(result_dir: Path, options: ReportOptions | Mapping[str, Any] | 
     write_text_atomic(paths["html"], env.get_template("report.html.j2").render(**context))
     first_screen = write_first_screen(paths["html"], options)
     log.debug("report written: %s (%d figures)", paths["html"], len(figures))
-    return {**paths, "figures": [result.folder / f["path"] for f in figures], "context": context,
-            "first_screen": first_screen}
+    return {
+        **paths,
+        "figures": [result.folder / f["path"] for f in figures],
+        "context": context,
+        "first_screen": first_screen,
+    }
 
 
 def write_charts(folder: Path, cases: Sequence[CaseAnalysis], options: ReportOptions) -> dict[str, Any] | None:
@@ -371,8 +455,14 @@ def write_charts(folder: Path, cases: Sequence[CaseAnalysis], options: ReportOpt
     library = html.copy_chart_library(folder)
     data = interactive.chart_data(cases, options.weld_window_s)
     size = interactive.write_chart_data(assets, data)
-    return {"dir": html.ASSET_DIR, "library": library, "data_file": interactive.DATA_FILE, "data_size": size,
-            "charts": data["charts"], "window_ms": 1e3 * options.weld_window_s}
+    return {
+        "dir": html.ASSET_DIR,
+        "library": library,
+        "data_file": interactive.DATA_FILE,
+        "data_size": size,
+        "charts": data["charts"],
+        "window_ms": 1e3 * options.weld_window_s,
+    }
 
 
 def write_first_screen(page: Path, options: ReportOptions) -> Path | None:

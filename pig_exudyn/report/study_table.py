@@ -15,6 +15,7 @@ Written next to ``summary.json`` as ``summary.csv`` and ``summary.parquet`` (fil
 A failed case has its parameters and empty metrics. Missing values are empty cells in the CSV and
 nulls in Parquet.
 """
+
 from __future__ import annotations
 
 import csv
@@ -36,8 +37,18 @@ from pig_exudyn.results.study_folder import read_case_record
 from pig_exudyn.results.summary import CaseMetrics, CaseSummary, StudySummary, read_study_summary
 
 #: unit of a metric or counter named ``..._<suffix>`` (longest suffix first)
-_SUFFIX_UNITS = (("_deg_s2", "deg/s^2"), ("_m_s2", "m/s^2"), ("_m_s", "m/s"), ("_hz", "Hz"), ("_deg", "deg"),
-                 ("_mm", "mm"), ("_g", "g"), ("_n", "N"), ("_m", "m"), ("_s", "s"))
+_SUFFIX_UNITS = (
+    ("_deg_s2", "deg/s^2"),
+    ("_m_s2", "m/s^2"),
+    ("_m_s", "m/s"),
+    ("_hz", "Hz"),
+    ("_deg", "deg"),
+    ("_mm", "mm"),
+    ("_g", "g"),
+    ("_n", "N"),
+    ("_m", "m"),
+    ("_s", "s"),
+)
 
 
 @dataclass(frozen=True)
@@ -94,14 +105,26 @@ def study_table(folder: Path, summary: StudySummary | None = None) -> StudyTable
     summary = summary or read_study_summary(folder)
     configs = {c.name: _config_values(folder, c.name) for c in summary.cases}
     hashes = {c.name: _hash(folder, c.name) for c in summary.cases}
-    columns = [Column("case", None, "case"), Column("status", None, "case"), Column("error", None, "case"),
-               Column("warnings", None, "case"), Column("config_hash", None, "case"),
-               *_parameter_columns(configs.values()), *_metric_columns(summary.cases), *_statistic_columns()]
+    columns = [
+        Column("case", None, "case"),
+        Column("status", None, "case"),
+        Column("error", None, "case"),
+        Column("warnings", None, "case"),
+        Column("config_hash", None, "case"),
+        *_parameter_columns(configs.values()),
+        *_metric_columns(summary.cases),
+        *_statistic_columns(),
+    ]
     rows = []
     for entry in summary.cases:
         warnings = entry.extra.get("warnings") or []
-        row: dict[str, Any] = {"case": entry.name, "status": entry.status, "error": entry.error,
-                               "warnings": " | ".join(map(str, warnings)) or None, "config_hash": hashes[entry.name]}
+        row: dict[str, Any] = {
+            "case": entry.name,
+            "status": entry.status,
+            "error": entry.error,
+            "warnings": " | ".join(map(str, warnings)) or None,
+            "config_hash": hashes[entry.name],
+        }
         row.update(configs[entry.name])
         row.update(_metric_values(entry))
         if entry.statistics is not None:
@@ -169,8 +192,9 @@ def _metric_columns(cases: Sequence[CaseSummary]) -> list[Column]:
 
 
 def _statistic_columns() -> list[Column]:
-    return [Column(f.name, unit_of(f.name) if f.name.endswith("_s") else "-", "statistic")
-            for f in fields(SolverStatistics)]
+    return [
+        Column(f.name, unit_of(f.name) if f.name.endswith("_s") else "-", "statistic") for f in fields(SolverStatistics)
+    ]
 
 
 # ---------------------------------------------------------------- values

@@ -17,6 +17,7 @@ in). It holds:
 * the failed cases with their errors, and the cases with warnings (e.g. a run that missed the weld);
 * for ``design:`` studies the sensitivity indices (:mod:`pig_exudyn.analysis.sensitivity`).
 """
+
 from __future__ import annotations
 
 import logging
@@ -44,10 +45,10 @@ from pig_exudyn.results.summary import StudySummary, read_study_summary
 
 log = logging.getLogger("pig_exudyn")
 
-HANDFUL = 8          #: a sweep or design of more cases than this gets the sweep report
-MAX_LINES = 10       #: more line groups than this: a scatter with the mean instead
+HANDFUL = 8  #: a sweep or design of more cases than this gets the sweep report
+MAX_LINES = 10  #: more line groups than this: a scatter with the mean instead
 MAX_TABLE_ROWS = 200  #: longer case lists are left to summary.csv
-MAX_ANNOTATED = 12   #: heat maps of at most this many cells per side show their values
+MAX_ANNOTATED = 12  #: heat maps of at most this many cells per side show their values
 
 
 @dataclass(frozen=True)
@@ -72,8 +73,8 @@ class Axis:
     """A swept or sampled key, shown in the unit the study gave it in (``value = si / scale``)."""
 
     key: str
-    unit: str      #: display unit ("" dimensionless)
-    scale: float   #: SI value of one display unit
+    unit: str  #: display unit ("" dimensionless)
+    scale: float  #: SI value of one display unit
     values: tuple[Any, ...]  #: the swept values (SI), or () for a sampled key
 
     @property
@@ -164,8 +165,10 @@ def _order(value: Any) -> tuple:
 
 
 def _numbers(values: Sequence[Any]) -> np.ndarray:
-    return np.array([v if isinstance(v, (int, float)) and not isinstance(v, bool) and v is not None else np.nan
-                     for v in values], dtype=float)
+    return np.array(
+        [v if isinstance(v, (int, float)) and not isinstance(v, bool) and v is not None else np.nan for v in values],
+        dtype=float,
+    )
 
 
 def _metrics(table: StudyTable) -> list[SweepMetric]:
@@ -187,8 +190,15 @@ def _varying(table: StudyTable, metrics: Sequence[SweepMetric], rtol: float = 1e
 # ---------------------------------------------------------------- figures
 
 
-def _figures(table: StudyTable, axes: Sequence[Axis], metrics: Sequence[SweepMetric], folder: Path,
-             dpi: int, design: Design | None, indices: Sequence[Sensitivity]) -> list[dict[str, str]]:
+def _figures(
+    table: StudyTable,
+    axes: Sequence[Axis],
+    metrics: Sequence[SweepMetric],
+    folder: Path,
+    dpi: int,
+    design: Design | None,
+    indices: Sequence[Sensitivity],
+) -> list[dict[str, str]]:
     from matplotlib import style
 
     from pig_exudyn.report.plots import REPORT_STYLE, save_figure
@@ -206,20 +216,36 @@ def _figures(table: StudyTable, axes: Sequence[Axis], metrics: Sequence[SweepMet
         for axis in axes:
             fig = _metric_figure(table, axis, [a for a in axes if a is not axis], metrics)
             path = save_figure(fig, folder / f"metrics_vs_{_file_stem(axis.key)}.png", dpi)
-            how = ("one line per combination of the other swept keys" if axis.values and len(axes) > 1
-                   else "every case" if not axis.values else "one line")
-            written.append({"path": f"{folder.name}/{path.name}",
-                            "caption": f"Every metric against {axis.label} ({how}); failed cases are left out."
-                                       + left_out})
+            how = (
+                "one line per combination of the other swept keys"
+                if axis.values and len(axes) > 1
+                else "every case"
+                if not axis.values
+                else "one line"
+            )
+            written.append(
+                {
+                    "path": f"{folder.name}/{path.name}",
+                    "caption": f"Every metric against {axis.label} ({how}); failed cases are left out." + left_out,
+                }
+            )
         if len(axes) == 2 and all(a.values for a in axes):
             path = save_figure(_heatmap_figure(table, axes, metrics), folder / "heatmaps.png", dpi)
-            written.append({"path": f"{folder.name}/{path.name}",
-                            "caption": f"Heat maps over {axes[0].label} x {axes[1].label}; grey: failed case."})
+            written.append(
+                {
+                    "path": f"{folder.name}/{path.name}",
+                    "caption": f"Heat maps over {axes[0].label} x {axes[1].label}; grey: failed case.",
+                }
+            )
         if design is not None and design.method == "morris" and any(s.indices for s in indices):
             path = save_figure(_morris_figure(indices), folder / "morris.png", dpi)
-            written.append({"path": f"{folder.name}/{path.name}",
-                            "caption": "Morris screening: mu* (mean absolute effect over the whole range) against "
-                                       "sigma (interaction or non-linearity), per metric."})
+            written.append(
+                {
+                    "path": f"{folder.name}/{path.name}",
+                    "caption": "Morris screening: mu* (mean absolute effect over the whole range) against "
+                    "sigma (interaction or non-linearity), per metric.",
+                }
+            )
     return written
 
 
@@ -268,8 +294,10 @@ def _groups(table: StudyTable, others: Sequence[Axis]) -> dict[str, np.ndarray]:
         return {"": np.arange(len(table.rows))}
     groups: dict[str, list[int]] = {}
     for i, row in enumerate(table.rows):
-        label = ", ".join(f"{a.key.split('.')[-1]} {format_value(a.show(row.get(a.key)))}"
-                          + (f" {a.unit}" if a.unit else "") for a in others)
+        label = ", ".join(
+            f"{a.key.split('.')[-1]} {format_value(a.show(row.get(a.key)))}" + (f" {a.unit}" if a.unit else "")
+            for a in others
+        )
         groups.setdefault(label, []).append(i)
     return {k: np.array(v) for k, v in groups.items()}
 
@@ -311,8 +339,15 @@ def _annotate(ax, grid: np.ndarray) -> None:
     middle = (finite.min() + finite.max()) / 2 if finite.size else 0.0
     for (j, i), value in np.ndenumerate(grid):
         if np.isfinite(value):
-            ax.text(i, j, format_value(float(value), 3), ha="center", va="center", fontsize=5,
-                    color="black" if value > middle else "white")
+            ax.text(
+                i,
+                j,
+                format_value(float(value), 3),
+                ha="center",
+                va="center",
+                fontsize=5,
+                color="black" if value > middle else "white",
+            )
 
 
 def _morris_figure(indices: Sequence[Sensitivity]):
@@ -339,8 +374,9 @@ def _metric_label(key: str) -> str:
 # ---------------------------------------------------------------- tables
 
 
-def _findings_table(table: StudyTable, axes: Sequence[Axis], metrics: Sequence[SweepMetric],
-                    indices: Sequence[Sensitivity]) -> Table:
+def _findings_table(
+    table: StudyTable, axes: Sequence[Axis], metrics: Sequence[SweepMetric], indices: Sequence[Sensitivity]
+) -> Table:
     by_metric = {}
     for s in indices:  # at a design's conditions, the first condition's ranking stands for the metric
         by_metric.setdefault(s.metric.partition(" @ ")[0], s)
@@ -351,8 +387,14 @@ def _findings_table(table: StudyTable, axes: Sequence[Axis], metrics: Sequence[S
         if not np.isfinite(values).any():
             continue
         low, high = int(np.nanargmin(values)), int(np.nanargmax(values))
-        row = [metric.label, metric.unit, float(values[low]), _where(table.rows[low], axes), float(values[high]),
-               _where(table.rows[high], axes)]
+        row = [
+            metric.label,
+            metric.unit,
+            float(values[low]),
+            _where(table.rows[low], axes),
+            float(values[high]),
+            _where(table.rows[high], axes),
+        ]
         if indices:
             row.append(_most_influential(by_metric.get(metric.key)))
         rows.append(row)
@@ -369,8 +411,9 @@ def _most_influential(result: Sensitivity | None) -> str:
     if result is None or not result.indices:
         return "-"
     name = {"morris": "mu_star", "saltelli": "ST"}.get(result.design_method, "rho")
-    key, values = max(result.indices.items(), key=lambda item: abs(item[1][name]) if math.isfinite(item[1][name])
-                      else -1.0)
+    key, values = max(
+        result.indices.items(), key=lambda item: abs(item[1][name]) if math.isfinite(item[1][name]) else -1.0
+    )
     return f"{key} ({name} {format_value(values[name], 3)})"
 
 
@@ -379,27 +422,36 @@ def _axes_table(axes: Sequence[Axis], design: Design | None) -> Table:
         rows = [[r.key, a.unit or "-", a.show(r.low), a.show(r.high), r.scale] for r, a in zip(design.ranges, axes)]
         morris = f", {design.trajectories} trajectories, {design.levels} levels" if design.method == "morris" else ""
         at = f", each at {design.at.key} = {', '.join(map(str, design.at.raw))}" if design.at is not None else ""
-        note = (f"{design.method} design, seed {design.seed}, {design.point_count} points{morris}{at}: "
-                f"{design.case_count} cases")
+        note = (
+            f"{design.method} design, seed {design.seed}, {design.point_count} points{morris}{at}: "
+            f"{design.case_count} cases"
+        )
         return Table("Sampled keys", ["key", "unit", "min", "max", "scale"], rows, note)
-    rows = [[a.key, a.unit or "-", len(a.values), ", ".join(format_value(a.show(v), 4) for v in a.values)]
-            for a in axes]
+    rows = [
+        [a.key, a.unit or "-", len(a.values), ", ".join(format_value(a.show(v), 4) for v in a.values)] for a in axes
+    ]
     return Table("Swept keys (cartesian product)", ["key", "unit", "values", "swept values"], rows)
 
 
 def _cases_table(table: StudyTable, axes: Sequence[Axis], metrics: Sequence[SweepMetric]) -> Table:
     columns = ["case", "status"] + [a.label for a in axes] + [f"{m.key} [{m.unit}]" for m in metrics]
-    rows = [[row["case"], row["status"]] + [a.show(row.get(a.key)) for a in axes] + [row.get(m.key) for m in metrics]
-            for row in table.rows[:MAX_TABLE_ROWS]]
-    note = (f"first {MAX_TABLE_ROWS} of {len(table.rows)} cases; all of them in summary.csv / summary.parquet"
-            if len(table.rows) > MAX_TABLE_ROWS else "the same rows, with every parameter, in summary.csv / .parquet")
+    rows = [
+        [row["case"], row["status"]] + [a.show(row.get(a.key)) for a in axes] + [row.get(m.key) for m in metrics]
+        for row in table.rows[:MAX_TABLE_ROWS]
+    ]
+    note = (
+        f"first {MAX_TABLE_ROWS} of {len(table.rows)} cases; all of them in summary.csv / summary.parquet"
+        if len(table.rows) > MAX_TABLE_ROWS
+        else "the same rows, with every parameter, in summary.csv / .parquet"
+    )
     return Table("Every case", columns, rows, note)
 
 
 def _failed_table(table: StudyTable, axes: Sequence[Axis]) -> Table:
     failed = [row for row in table.rows if row["status"] != "ok"]
-    rows = [[row["case"]] + [a.show(row.get(a.key)) for a in axes] + [row.get("error")]
-            for row in failed[:MAX_TABLE_ROWS]]
+    rows = [
+        [row["case"]] + [a.show(row.get(a.key)) for a in axes] + [row.get("error")] for row in failed[:MAX_TABLE_ROWS]
+    ]
     return Table(f"Failed cases ({len(failed)})", ["case"] + [a.label for a in axes] + ["error"], rows)
 
 
@@ -428,11 +480,16 @@ def _sensitivity_tables(indices: Sequence[Sensitivity]) -> list[Table]:
 
 def _header_table(summary: StudySummary, table: StudyTable) -> Table:
     failed = sum(1 for row in table.rows if row["status"] != "ok")
-    rows = [["study", summary.study], ["description", summary.description or ""],
-            ["parameter set", summary.parameter_set or ""], ["cases", f"{len(table.rows)} ({failed} failed)"],
-            ["config hash", summary.config_hash or ""], ["created", summary.created or ""],
-            ["wall time of the last run [s]", summary.wall_time_s],
-            ["versions", ", ".join(f"{k} {v}" for k, v in summary.versions.items())]]
+    rows = [
+        ["study", summary.study],
+        ["description", summary.description or ""],
+        ["parameter set", summary.parameter_set or ""],
+        ["cases", f"{len(table.rows)} ({failed} failed)"],
+        ["config hash", summary.config_hash or ""],
+        ["created", summary.created or ""],
+        ["wall time of the last run [s]", summary.wall_time_s],
+        ["versions", ", ".join(f"{k} {v}" for k, v in summary.versions.items())],
+    ]
     return Table("Study", ["", ""], rows)
 
 
@@ -447,21 +504,35 @@ def sweep_context(folder: Path, options: ReportOptions) -> dict[str, Any]:
     axes = sweep_axes(folder, summary, table)
     metrics = _metrics(table)
     design = design_from_record(summary.extra["design"]) if isinstance(summary.extra.get("design"), dict) else None
-    indices = ([index for m in metrics for index in study_sensitivities(design, _numbers(table.values(m.key)), m.key)]
-               if design is not None else [])
+    indices = (
+        [index for m in metrics for index in study_sensitivities(design, _numbers(table.values(m.key)), m.key)]
+        if design is not None
+        else []
+    )
     figures = _figures(table, axes, metrics, folder / SWEEP_FIGURE_DIR, options.dpi, design, indices)
     sensitivity_tables = _sensitivity_tables(indices)
     return {
-        "title": f"Sweep {summary.study}", "summary": summary,
+        "title": f"Sweep {summary.study}",
+        "summary": summary,
         "generated": datetime.now(timezone.utc).isoformat(timespec="seconds"),
-        "findings": _findings_table(table, axes, metrics, indices), "axes_table": _axes_table(axes, design),
-        "figures": figures, "failed": _failed_table(table, axes), "warnings": _warnings_table(table),
-        "cases_table": _cases_table(table, axes, metrics), "header": _header_table(summary, table),
+        "findings": _findings_table(table, axes, metrics, indices),
+        "axes_table": _axes_table(axes, design),
+        "figures": figures,
+        "failed": _failed_table(table, axes),
+        "warnings": _warnings_table(table),
+        "cases_table": _cases_table(table, axes, metrics),
+        "header": _header_table(summary, table),
         "sensitivity_tables": sensitivity_tables,
         "sensitivity_method": indices[0].method if indices else "",
-        "toc": [("findings", "Findings"), ("keys", "Swept keys"), ("figures", "Figures"), ("failed", "Failed cases"),
-                *([("sensitivity", "Sensitivity")] if sensitivity_tables else []), ("cases", "Every case"),
-                ("appendix", "Appendix")],
+        "toc": [
+            ("findings", "Findings"),
+            ("keys", "Swept keys"),
+            ("figures", "Figures"),
+            ("failed", "Failed cases"),
+            *([("sensitivity", "Sensitivity")] if sensitivity_tables else []),
+            ("cases", "Every case"),
+            ("appendix", "Appendix"),
+        ],
     }
 
 
@@ -496,4 +567,3 @@ def write_sweep_report(folder: Path, options: ReportOptions | Mapping[str, Any] 
     write_text_atomic(paths["markdown"], env.get_template("sweep_report.md.j2").render(**context))
     write_text_atomic(paths["html"], render_html("sweep_report.html.j2", **context))
     return {**paths, "figures": [folder / f["path"] for f in context["figures"]], "context": context}
-

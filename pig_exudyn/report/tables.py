@@ -5,6 +5,7 @@ A :class:`Table` holds raw values; the templates format every cell with :func:`f
 dash). The builders take the typed summary (:mod:`pig_exudyn.results.summary`) and the analyses of
 :mod:`pig_exudyn.analysis`.
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -36,9 +37,9 @@ class Cell:
     """A table cell with a CSS class (e.g. a tolerance colour) and a tooltip; formatted like its value."""
 
     value: Any
-    css: str = ""     #: e.g. "tol-ok", "tol-warn", "tol-bad" (report.css)
-    tip: str = ""     #: hover text (HTML title)
-    digits: int = 4   #: significant digits of a float value
+    css: str = ""  #: e.g. "tol-ok", "tol-warn", "tol-bad" (report.css)
+    tip: str = ""  #: hover text (HTML title)
+    digits: int = 4  #: significant digits of a float value
 
 
 def cell_class(value: Any) -> str:
@@ -65,7 +66,7 @@ class Table:
     columns: list[str]
     rows: list[list[Any]]
     note: str = ""
-    keys: int = 1   #: leading columns that name a row; repeated in every part of a split table
+    keys: int = 1  #: leading columns that name a row; repeated in every part of a split table
     group: int = 0  #: >0: the value columns come in groups of this many under one header ("case: raw | CFC 60")
 
     def parts(self, max_columns: int = 10) -> list["Table"]:
@@ -77,11 +78,18 @@ class Table:
         width = max(1, max_columns - self.keys)
         if self.group > 1:  # never split a group
             width = max(self.group, width - width % self.group)
-        chunks = [rest[i:i + width] for i in range(0, len(rest), width)]
-        return [Table(self.title if i == 0 else "", [self.columns[j] for j in keys + chunk],
-                      [[row[j] for j in keys + chunk] for row in self.rows],
-                      self.note if i == len(chunks) - 1 else "", self.keys, self.group)
-                for i, chunk in enumerate(chunks)]
+        chunks = [rest[i : i + width] for i in range(0, len(rest), width)]
+        return [
+            Table(
+                self.title if i == 0 else "",
+                [self.columns[j] for j in keys + chunk],
+                [[row[j] for j in keys + chunk] for row in self.rows],
+                self.note if i == len(chunks) - 1 else "",
+                self.keys,
+                self.group,
+            )
+            for i, chunk in enumerate(chunks)
+        ]
 
     def header_groups(self) -> list[tuple[str, int]]:
         """(label, span) of the grouped header row: the part of each group's column names before ": "."""
@@ -140,7 +148,7 @@ def format_value(value: Any, digits: int = 4, *, whole: bool = True) -> str:
 
 
 def _range_text(low: float, high: float) -> str:
-    """"low–high" in 4 significant digits (a dash if the range is unknown)."""
+    """ "low–high" in 4 significant digits (a dash if the range is unknown)."""
     if not (math.isfinite(low) and math.isfinite(high)):
         return "—"
     return f"{format_value(low, whole=False)}–{format_value(high, whole=False)}"
@@ -172,11 +180,20 @@ def _unit(key: str) -> str:
 def header_tables(summary: StudySummary, study: Mapping[str, Any], configs: Mapping[str, Mapping]) -> list[Table]:
     """Study, versions, resolved parameters with sources, solver settings."""
     s = summary
-    info = Table("Study", ["item", "value"], [
-        ["study", s.study], ["description", s.description], ["parameter set", s.parameter_set],
-        ["config hash", s.config_hash], ["created", s.created], ["wall time [s]", s.wall_time_s],
-        *[[f"version {k}", v] for k, v in s.versions.items()],
-        ["compare keys", ", ".join(s.compare or study.get("compare") or []) or None]])
+    info = Table(
+        "Study",
+        ["item", "value"],
+        [
+            ["study", s.study],
+            ["description", s.description],
+            ["parameter set", s.parameter_set],
+            ["config hash", s.config_hash],
+            ["created", s.created],
+            ["wall time [s]", s.wall_time_s],
+            *[[f"version {k}", v] for k, v in s.versions.items()],
+            ["compare keys", ", ".join(s.compare or study.get("compare") or []) or None],
+        ],
+    )
     return [info, *parameter_tables(configs), solver_table(s.cases)]
 
 
@@ -195,34 +212,59 @@ def parameter_tables(configs: Mapping[str, Mapping[str, Mapping]]) -> list[Table
             varying.extend([key, n, _param(i.get("value")), _unit(key), i.get("source")] for n, i in zip(names, items))
     tables = [Table("Resolved parameters (common to all cases, SI)", ["key", "value", "unit", "source"], common)]
     if varying:
-        tables.append(Table("Parameters that differ between cases (SI)", ["key", "case", "value", "unit", "source"],
-                            varying))
+        tables.append(
+            Table("Parameters that differ between cases (SI)", ["key", "case", "value", "unit", "source"], varying)
+        )
     return tables
 
 
 def solver_table(cases: Sequence[CaseSummary]) -> Table:
     names = sorted({k for c in cases for k in (c.solver or {})})
-    return Table("Solver settings", ["case", *names], [[c.name, *[(c.solver or {}).get(k) for k in names]]
-                                                        for c in cases])
+    return Table(
+        "Solver settings", ["case", *names], [[c.name, *[(c.solver or {}).get(k) for k in names]] for c in cases]
+    )
 
 
 # ---------------------------------------------------------------- cases
 
 #: summary keys of the overview and run tables, with their units
-RUN_KEYS = (("status", ""), ("wall_time_s", "s"), ("steps", ""), ("newton_iterations", ""), ("jacobian_updates", ""),
-            ("rejected_steps", ""), ("energy_balance_residual", "-"), ("front_disc_weld_time_s", "s"),
-            ("rear_disc_weld_time_s", "s"), ("steady_drive_force_n", "N"), ("steady_friction_force_n", "N"),
-            *((m.key, m.unit) for m in PEAK_METRICS))
+RUN_KEYS = (
+    ("status", ""),
+    ("wall_time_s", "s"),
+    ("steps", ""),
+    ("newton_iterations", ""),
+    ("jacobian_updates", ""),
+    ("rejected_steps", ""),
+    ("energy_balance_residual", "-"),
+    ("front_disc_weld_time_s", "s"),
+    ("rear_disc_weld_time_s", "s"),
+    ("steady_drive_force_n", "N"),
+    ("steady_friction_force_n", "N"),
+    *((m.key, m.unit) for m in PEAK_METRICS),
+)
 
 
 def overview_table(cases: Sequence[CaseSummary], varied: Sequence[str] = ()) -> Table:
     """One row per case: velocity, centre of mass, status, the summary's peaks and run counters, then the
     other keys the study varies (``varied``)."""
     extra = [k for k in varied if k not in ("drive.velocity", "body.com_offset")]
-    columns = ["case", "drive.velocity [m/s]", "body.com_offset [m]", *(f"{k} [{u}]" if u else k for k, u in RUN_KEYS),
-               *(f"{k} [{_unit(k)}]" if _unit(k) else k for k in extra)]
-    rows = [[c.name, c.parameter("drive.velocity"), c.parameter("body.com_offset"), *(c.value(k) for k, _ in RUN_KEYS),
-             *(c.parameter(k) for k in extra)] for c in cases]
+    columns = [
+        "case",
+        "drive.velocity [m/s]",
+        "body.com_offset [m]",
+        *(f"{k} [{u}]" if u else k for k, u in RUN_KEYS),
+        *(f"{k} [{_unit(k)}]" if _unit(k) else k for k in extra),
+    ]
+    rows = [
+        [
+            c.name,
+            c.parameter("drive.velocity"),
+            c.parameter("body.com_offset"),
+            *(c.value(k) for k, _ in RUN_KEYS),
+            *(c.parameter(k) for k in extra),
+        ]
+        for c in cases
+    ]
     return Table(f"Cases (values from {SUMMARY_FILE})", columns, rows)
 
 
@@ -233,9 +275,11 @@ def overview_view(overview: Table, varied: Sequence[str], max_cases: int = 7) ->
     shown.rows = first + [r for r in shown.rows if r not in first]
     parts = []
     for start in range(0, len(overview.rows), max_cases):
-        chunk = Table(overview.title if start == 0 else "", [shown.columns[0], *shown.columns[1 + start:1 + start +
-                                                                                              max_cases]],
-                      [[r[0], *r[1 + start:1 + start + max_cases]] for r in shown.rows])
+        chunk = Table(
+            overview.title if start == 0 else "",
+            [shown.columns[0], *shown.columns[1 + start : 1 + start + max_cases]],
+            [[r[0], *r[1 + start : 1 + start + max_cases]] for r in shown.rows],
+        )
         parts.append(chunk)
     return parts
 
@@ -254,16 +298,47 @@ def peak_table(case: CaseAnalysis, rate_hz: float) -> Table:
             peak = summary_peak(case, key, ev.peak_abs) if name == "record" else ev.peak_abs
             other = coarse.events.get(name)
             filtered = smooth.events.get(name) if smooth is not None else None
-            rows.append([key, sa.quantity.unit, name, _range_text(ev.start_s, ev.end_s), ev.max_value, ev.max_time_s,
-                         ev.min_value, ev.min_time_s, peak, other.peak_abs if other else None,
-                         filtered.peak_abs if filtered else None])
-    note = (f"Step resolution (raw): every solver step ({case.step['axial_com'].spectrum.sample_rate_hz:.6g} Hz). "
-            f"Point-sampled: the same signal read every {1e3 / rate_hz:g} ms without filtering ({rate_hz:g} Hz), "
-            f"which can miss the ~0.2 ms weld spike; {case.filter.label}: the phaseless low-pass filter of crash "
-            f"and impact testing. 'record' |peak| (raw) is the summary's value. Pitch at the front mark = pitch at "
-            f"the centre of mass (rigid body).")
-    return Table("Peaks", ["quantity", "unit", "event", "window [s]", "max", "t max [s]", "min", "t min [s]",
-                           "|peak| raw", f"|peak| point-sampled @ {rate_hz:g} Hz", f"|peak| {flt}"], rows, note, keys=3)
+            rows.append(
+                [
+                    key,
+                    sa.quantity.unit,
+                    name,
+                    _range_text(ev.start_s, ev.end_s),
+                    ev.max_value,
+                    ev.max_time_s,
+                    ev.min_value,
+                    ev.min_time_s,
+                    peak,
+                    other.peak_abs if other else None,
+                    filtered.peak_abs if filtered else None,
+                ]
+            )
+    note = (
+        f"Step resolution (raw): every solver step ({case.step['axial_com'].spectrum.sample_rate_hz:.6g} Hz). "
+        f"Point-sampled: the same signal read every {1e3 / rate_hz:g} ms without filtering ({rate_hz:g} Hz), "
+        f"which can miss the ~0.2 ms weld spike; {case.filter.label}: the phaseless low-pass filter of crash "
+        f"and impact testing. 'record' |peak| (raw) is the summary's value. Pitch at the front mark = pitch at "
+        f"the centre of mass (rigid body)."
+    )
+    return Table(
+        "Peaks",
+        [
+            "quantity",
+            "unit",
+            "event",
+            "window [s]",
+            "max",
+            "t max [s]",
+            "min",
+            "t min [s]",
+            "|peak| raw",
+            f"|peak| point-sampled @ {rate_hz:g} Hz",
+            f"|peak| {flt}",
+        ],
+        rows,
+        note,
+        keys=3,
+    )
 
 
 def spectral_table(case: CaseAnalysis, options: ReportOptions) -> Table:
@@ -271,78 +346,176 @@ def spectral_table(case: CaseAnalysis, options: ReportOptions) -> Table:
     for key in case.step:
         for sa in (case.step[key], case.paper_rate[key]):
             sp, ps = sa.spectrum, sa.psd
-            rows.append([key, sa.sampling, sp.sample_rate_hz, sp.resolution_hz, sa.fundamental_hz,
-                         sa.amplitude_peak.frequency_hz, sa.amplitude_peak.value, sp.unit,
-                         _band_text(sa.amplitude_band), ps.resolution_hz, sa.psd_peak.frequency_hz, sa.psd_peak.value,
-                         ps.unit, _band_text(sa.psd_band)])
-    note = (f"Amplitude spectrum: single-sided FFT of the whole record, mean removed, {options.spectrum_window} "
-            f"window. PSD: scipy.signal.welch, {options.psd_window} window, {options.psd_segment_s:g} s segments, "
-            f"{options.psd_overlap:.0%} overlap. Bands: the {options.band_method} band holding "
-            f"{options.energy_share:.0%} of the energy (squared amplitudes / PSD). Fundamental: lowest spectral peak "
-            f"reaching {options.fundamental_rel_height:.0%} of the maximum amplitude.")
-    return Table("Spectra", ["quantity", "sampling", "fs [Hz]", "Δf amp [Hz]", "fundamental [Hz]", "amp peak f [Hz]",
-                             "amp peak", "amp unit", "amp band [Hz]", "Δf PSD [Hz]", "PSD peak f [Hz]", "PSD peak",
-                             "PSD unit", "PSD band [Hz]"], rows, note, keys=2)
+            rows.append(
+                [
+                    key,
+                    sa.sampling,
+                    sp.sample_rate_hz,
+                    sp.resolution_hz,
+                    sa.fundamental_hz,
+                    sa.amplitude_peak.frequency_hz,
+                    sa.amplitude_peak.value,
+                    sp.unit,
+                    _band_text(sa.amplitude_band),
+                    ps.resolution_hz,
+                    sa.psd_peak.frequency_hz,
+                    sa.psd_peak.value,
+                    ps.unit,
+                    _band_text(sa.psd_band),
+                ]
+            )
+    note = (
+        f"Amplitude spectrum: single-sided FFT of the whole record, mean removed, {options.spectrum_window} "
+        f"window. PSD: scipy.signal.welch, {options.psd_window} window, {options.psd_segment_s:g} s segments, "
+        f"{options.psd_overlap:.0%} overlap. Bands: the {options.band_method} band holding "
+        f"{options.energy_share:.0%} of the energy (squared amplitudes / PSD). Fundamental: lowest spectral peak "
+        f"reaching {options.fundamental_rel_height:.0%} of the maximum amplitude."
+    )
+    return Table(
+        "Spectra",
+        [
+            "quantity",
+            "sampling",
+            "fs [Hz]",
+            "Δf amp [Hz]",
+            "fundamental [Hz]",
+            "amp peak f [Hz]",
+            "amp peak",
+            "amp unit",
+            "amp band [Hz]",
+            "Δf PSD [Hz]",
+            "PSD peak f [Hz]",
+            "PSD peak",
+            "PSD unit",
+            "PSD band [Hz]",
+        ],
+        rows,
+        note,
+        keys=2,
+    )
 
 
 def paper_table(rows: Sequence[PaperComparison], rate_hz: float, filter_short: str = "") -> Table:
-    body = [[r.value.where, r.value.quantity, r.what, r.unit, r.paper, r.step, Percent(r.relative(r.step, r.paper)),
-             r.paper_rate, Percent(r.relative(r.paper_rate, r.paper)), r.filtered,
-             Percent(r.relative(r.filtered, r.paper)), r.value.note] for r in rows]
-    columns = ["where", "quantity", "what", "unit", "paper", "ours (step)", "diff (step)", f"ours @ {rate_hz:g} Hz",
-               f"diff @ {rate_hz:g} Hz", f"ours {filter_short}".strip(), f"diff {filter_short}".strip(), "note"]
-    return Table("Comparison with the paper", columns, body,
-                 f"diff = (ours - paper) / |paper|; @ {rate_hz:g} Hz: point-sampled, no filter. Case matched by "
-                 "drive.velocity and body.com_offset only.", keys=3)
+    body = [
+        [
+            r.value.where,
+            r.value.quantity,
+            r.what,
+            r.unit,
+            r.paper,
+            r.step,
+            Percent(r.relative(r.step, r.paper)),
+            r.paper_rate,
+            Percent(r.relative(r.paper_rate, r.paper)),
+            r.filtered,
+            Percent(r.relative(r.filtered, r.paper)),
+            r.value.note,
+        ]
+        for r in rows
+    ]
+    columns = [
+        "where",
+        "quantity",
+        "what",
+        "unit",
+        "paper",
+        "ours (step)",
+        "diff (step)",
+        f"ours @ {rate_hz:g} Hz",
+        f"diff @ {rate_hz:g} Hz",
+        f"ours {filter_short}".strip(),
+        f"diff {filter_short}".strip(),
+        "note",
+    ]
+    return Table(
+        "Comparison with the paper",
+        columns,
+        body,
+        f"diff = (ours - paper) / |paper|; @ {rate_hz:g} Hz: point-sampled, no filter. Case matched by "
+        "drive.velocity and body.com_offset only.",
+        keys=3,
+    )
 
 
 # ---------------------------------------------------------------- claims, comparison, options
 
 
 def claims_table(claims: Sequence[ClaimResult]) -> Table:
-    return Table("The paper's claims", ["claim", "source", "status", "threshold", "evidence"],
-                 [[c.claim, c.source, c.status, c.threshold, c.evidence] for c in claims])
+    return Table(
+        "The paper's claims",
+        ["claim", "source", "status", "threshold", "evidence"],
+        [[c.claim, c.source, c.status, c.threshold, c.evidence] for c in claims],
+    )
 
 
 def comparison_tables(comp: Comparison) -> list[Table]:
     """Peak differences, RMS differences, spectral shifts, convergence orders, recommendation."""
     keys = list(comp.keys)
     grouped = comp.reference is None
-    against = (f"the reference of each {', '.join(comp.group_keys)}" if grouped else f"reference {comp.reference}")
-    group_note = (f" Each case is set against the finest step (first listed) among the cases of its "
-                  f"{', '.join(comp.group_keys)}: the settings the study varies besides the compared ones."
-                  if grouped else "")
+    against = f"the reference of each {', '.join(comp.group_keys)}" if grouped else f"reference {comp.reference}"
+    group_note = (
+        f" Each case is set against the finest step (first listed) among the cases of its "
+        f"{', '.join(comp.group_keys)}: the settings the study varies besides the compared ones."
+        if grouped
+        else ""
+    )
     ref_column = ["reference"] if grouped else []
-    peaks = Table(f"Compare {', '.join(keys)}: peaks vs {against}",
-                  ["case", *keys, *ref_column, "status", *COMPARE_PEAKS, "wall time [s]", "Newton iterations",
-                   "steps"],
-                  [[r.name, *r.settings.values(), *([r.reference] if grouped else []), r.status,
-                    *(Percent(r.peak_rel_diff.get(m, math.nan)) for m in COMPARE_PEAKS),
-                    r.wall_time_s, r.newton_iterations, r.steps] for r in comp.rows],
-                  "Relative difference of the summary's whole-record peaks, (case - reference) / |reference|."
-                  + group_note)
-    rms = Table(f"Compare: time histories vs {against}",
-                ["case", *ref_column, *(f"RMS diff {q}" for q in COMPARE_QUANTITIES),
-                 *(f"Δf peak {q} [Hz]" for q in COMPARE_QUANTITIES)],
-                [[r.name, *([r.reference] if grouped else []),
-                  *(Percent(r.rms_rel_diff.get(q, math.nan)) for q in COMPARE_QUANTITIES),
-                  *(r.frequency_shift_hz.get(q) for q in COMPARE_QUANTITIES)] for r in comp.rows],
-                "RMS of the difference, interpolated onto the reference's time grid, over the RMS of the reference; "
-                f"Δf: shift of the amplitude-spectrum peak frequency (step resolution; the spectra resolve "
-                f"{comp.resolution_hz:.3g} Hz, so shifts below that are the same bin on a slightly different record).")
-    orders = Table("Compare: observed convergence order", ["ladder", "steps [s]", "metric",
-                                                           "differences of consecutive steps", "order"],
-                   [[o.group, _list_text(o.steps_s), o.metric, _list_text(o.differences), o.order]
-                    for o in comp.orders],
-                   "Least-squares slope of log|f(h_i) - f(h_i+1)| over log(h_i); exact for f = f0 + C h^p with a "
-                   "constant step ratio. RMS metrics: relative RMS difference to the next finer solution.")
+    peaks = Table(
+        f"Compare {', '.join(keys)}: peaks vs {against}",
+        ["case", *keys, *ref_column, "status", *COMPARE_PEAKS, "wall time [s]", "Newton iterations", "steps"],
+        [
+            [
+                r.name,
+                *r.settings.values(),
+                *([r.reference] if grouped else []),
+                r.status,
+                *(Percent(r.peak_rel_diff.get(m, math.nan)) for m in COMPARE_PEAKS),
+                r.wall_time_s,
+                r.newton_iterations,
+                r.steps,
+            ]
+            for r in comp.rows
+        ],
+        "Relative difference of the summary's whole-record peaks, (case - reference) / |reference|." + group_note,
+    )
+    rms = Table(
+        f"Compare: time histories vs {against}",
+        [
+            "case",
+            *ref_column,
+            *(f"RMS diff {q}" for q in COMPARE_QUANTITIES),
+            *(f"Δf peak {q} [Hz]" for q in COMPARE_QUANTITIES),
+        ],
+        [
+            [
+                r.name,
+                *([r.reference] if grouped else []),
+                *(Percent(r.rms_rel_diff.get(q, math.nan)) for q in COMPARE_QUANTITIES),
+                *(r.frequency_shift_hz.get(q) for q in COMPARE_QUANTITIES),
+            ]
+            for r in comp.rows
+        ],
+        "RMS of the difference, interpolated onto the reference's time grid, over the RMS of the reference; "
+        f"Δf: shift of the amplitude-spectrum peak frequency (step resolution; the spectra resolve "
+        f"{comp.resolution_hz:.3g} Hz, so shifts below that are the same bin on a slightly different record).",
+    )
+    orders = Table(
+        "Compare: observed convergence order",
+        ["ladder", "steps [s]", "metric", "differences of consecutive steps", "order"],
+        [[o.group, _list_text(o.steps_s), o.metric, _list_text(o.differences), o.order] for o in comp.orders],
+        "Least-squares slope of log|f(h_i) - f(h_i+1)| over log(h_i); exact for f = f0 + C h^p with a "
+        "constant step ratio. RMS metrics: relative RMS difference to the next finer solution.",
+    )
     ladders = [convergence_table(ladder) for ladder in comp.ladders]
-    recommend = Table("Compare: recommendation", ["ladder", "verdict", "recommended case"],
-                      [[ladder.group, ladder.verdict, ladder.recommended_case or "—"] for ladder in comp.ladders],
-                      "Each ladder's steps give every peak a grid-convergence verdict (Richardson extrapolate, "
-                      "Roache's GCI, asymptotic check, or the noise floor when the finest steps agree); the "
-                      f"recommendation is the coarsest step within {comp.tolerance:.0%} of the reference on every "
-                      f"peak, never the reference itself: {comp.recommended or 'none'}.")
+    recommend = Table(
+        "Compare: recommendation",
+        ["ladder", "verdict", "recommended case"],
+        [[ladder.group, ladder.verdict, ladder.recommended_case or "—"] for ladder in comp.ladders],
+        "Each ladder's steps give every peak a grid-convergence verdict (Richardson extrapolate, "
+        "Roache's GCI, asymptotic check, or the noise floor when the finest steps agree); the "
+        f"recommendation is the coarsest step within {comp.tolerance:.0%} of the reference on every "
+        f"peak, never the reference itself: {comp.recommended or 'none'}.",
+    )
     return [peaks, rms, *([orders] if comp.orders else []), *ladders, *([recommend] if comp.steps_compared else [])]
 
 
@@ -352,19 +525,30 @@ def convergence_table(ladder: LadderConvergence) -> Table:
     rows = []
     for metric, conv in ladder.peaks.items():
         reference = conv.extrapolated
-        rows.append([metric, _list_text(conv.values), conv.order, reference,
-                     Percent(conv.gci_fine) if conv.gci_fine is not None else None,
-                     ", ".join("—" if e is None else f"{100 * e:.2g} %" for e in conv.errors),
-                     conv.verdict])
-    return Table(f"Grid convergence: {ladder.group} (steps {steps} s)",
-                 ["peak", "value at each step", "order p", "reference", "GCI fine", "error at each step", "verdict"],
-                 rows, f"Steps finest first ({steps} s). Reference: the Richardson extrapolate, or the finest "
-                       "step when the two finest agree within the noise floor (no order observable). "
-                       f"{ladder.verdict}.")
+        rows.append(
+            [
+                metric,
+                _list_text(conv.values),
+                conv.order,
+                reference,
+                Percent(conv.gci_fine) if conv.gci_fine is not None else None,
+                ", ".join("—" if e is None else f"{100 * e:.2g} %" for e in conv.errors),
+                conv.verdict,
+            ]
+        )
+    return Table(
+        f"Grid convergence: {ladder.group} (steps {steps} s)",
+        ["peak", "value at each step", "order p", "reference", "GCI fine", "error at each step", "verdict"],
+        rows,
+        f"Steps finest first ({steps} s). Reference: the Richardson extrapolate, or the finest "
+        "step when the two finest agree within the noise floor (no order observable). "
+        f"{ladder.verdict}.",
+    )
 
 
 def options_table(options: ReportOptions) -> Table:
     rows = [[f.name, getattr(options, f.name)] for f in dataclasses.fields(options) if f.name != "claims"]
     rows += [[f"claims.{f.name}", getattr(options.claims, f.name)] for f in dataclasses.fields(options.claims)]
-    return Table("Report options", ["option", "value"], [[k, v if not isinstance(v, tuple) else ", ".join(v)]
-                                                         for k, v in rows])
+    return Table(
+        "Report options", ["option", "value"], [[k, v if not isinstance(v, tuple) else ", ".join(v)] for k, v in rows]
+    )

@@ -5,13 +5,20 @@ pages, the resolved-values table of ``pig-exudyn validate --show``.
 calibration's result; the templates are ``report/templates/modes.md.j2`` and
 ``calibration.md.j2``. No Exudyn: a report can be rebuilt wherever its numbers are.
 """
+
 from __future__ import annotations
 
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
-__all__ = ["calibration_markdown", "format_frequency", "format_percent", "markdown_twin", "modes_markdown",
-           "resolved_values_table"]
+__all__ = [
+    "calibration_markdown",
+    "format_frequency",
+    "format_percent",
+    "markdown_twin",
+    "modes_markdown",
+    "resolved_values_table",
+]
 
 #: the HTML page beside each Markdown report, in the layout of every report (report.html.markdown_page)
 HTML_TWINS = {"modes.md": "modes.html", "calibration.md": "calibration.html"}
@@ -37,9 +44,14 @@ def format_percent(fraction: float | None) -> str:
 def _environment():
     import jinja2
 
-    env = jinja2.Environment(loader=jinja2.PackageLoader("pig_exudyn.report", "templates"), autoescape=False,
-                             trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True,
-                             undefined=jinja2.StrictUndefined)
+    env = jinja2.Environment(
+        loader=jinja2.PackageLoader("pig_exudyn.report", "templates"),
+        autoescape=False,
+        trim_blocks=True,
+        lstrip_blocks=True,
+        keep_trailing_newline=True,
+        undefined=jinja2.StrictUndefined,
+    )
     env.filters["hz"] = format_frequency
     env.filters["percent"] = format_percent
     return env
@@ -54,8 +66,15 @@ def _render(template: str, **context: Any) -> str:
 # ---------------------------------------------------------------------------------------------
 
 
-def modes_markdown(study: str, records: Sequence[Mapping[str, Any]], *, linearisation: str, matching_rule: str,
-                   table2_hz: Sequence[float], rows: int = 12) -> str:
+def modes_markdown(
+    study: str,
+    records: Sequence[Mapping[str, Any]],
+    *,
+    linearisation: str,
+    matching_rule: str,
+    table2_hz: Sequence[float],
+    rows: int = 12,
+) -> str:
     """``modes.md``: per case, the model's first modes beside the analytic model's and Table 2.
 
     Parameters
@@ -72,10 +91,11 @@ def modes_markdown(study: str, records: Sequence[Mapping[str, Any]], *, linearis
     rows : int
         At least this many modes per case (and at least all of Table 2's).
     """
-    cases = [dict(record, rows=_mode_rows(record, table2_hz, rows)) if record["status"] == "ok" else record
-             for record in records]
-    return _render("modes.md.j2", study=study, linearisation=linearisation, matching_rule=matching_rule,
-                   cases=cases)
+    cases = [
+        dict(record, rows=_mode_rows(record, table2_hz, rows)) if record["status"] == "ok" else record
+        for record in records
+    ]
+    return _render("modes.md.j2", study=study, linearisation=linearisation, matching_rule=matching_rule, cases=cases)
 
 
 def _mode_rows(record: Mapping[str, Any], table2_hz: Sequence[float], rows: int) -> list[dict[str, Any]]:
@@ -85,11 +105,16 @@ def _mode_rows(record: Mapping[str, Any], table2_hz: Sequence[float], rows: int)
     for i in range(max(rows, len(table2_hz))):
         mode = modes[i] if i < len(modes) else None
         theory = analytic[i] if i < len(analytic) else None
-        out.append({"order": i + 1,
-                    "model_hz": mode["frequency_hz"] if mode else None, "model_label": mode["label"] if mode else "",
-                    "analytic_hz": theory["frequency_hz"] if theory else None,
-                    "analytic_kind": theory["kind"] if theory else "",
-                    "table2_hz": table2_hz[i] if i < len(table2_hz) else None})
+        out.append(
+            {
+                "order": i + 1,
+                "model_hz": mode["frequency_hz"] if mode else None,
+                "model_label": mode["label"] if mode else "",
+                "analytic_hz": theory["frequency_hz"] if theory else None,
+                "analytic_kind": theory["kind"] if theory else "",
+                "table2_hz": table2_hz[i] if i < len(table2_hz) else None,
+            }
+        )
     return out
 
 
@@ -109,16 +134,34 @@ def calibration_markdown(result: Any) -> str:
         ``wall_time_s``, ``status``, ``residuals()`` and ``weighted_rms()``.
     """
     spec = result.spec
-    rows = [{"target": t, "model_start": m0, "model_fitted": m1, "residual_start": r0, "residual_fitted": r1,
-             "within": "yes" if spec.within_tolerance(r1) else "no",
-             "reading": t.reading.replace("_", " ") if t.kind == "paper" else ""}
-            for t, m0, m1, r0, r1 in zip(spec.targets, result.start_model, result.final_model,
-                                         result.residuals(result.start_model), result.residuals())]
-    return _render("calibration.md.j2", spec=spec, result=result, tolerance=f"{100 * spec.target_tolerance:g} %",
-                   targets=[r for r in rows if not r["target"].held_out],
-                   held_out=[r for r in rows if r["target"].held_out],
-                   sensitivity=[(t, row) for t, row in zip(spec.targets, result.sensitivity) if t.at_every_point],
-                   skipped=[t.name for t in spec.targets if not t.at_every_point])
+    rows = [
+        {
+            "target": t,
+            "model_start": m0,
+            "model_fitted": m1,
+            "residual_start": r0,
+            "residual_fitted": r1,
+            "within": "yes" if spec.within_tolerance(r1) else "no",
+            "reading": t.reading.replace("_", " ") if t.kind == "paper" else "",
+        }
+        for t, m0, m1, r0, r1 in zip(
+            spec.targets,
+            result.start_model,
+            result.final_model,
+            result.residuals(result.start_model),
+            result.residuals(),
+        )
+    ]
+    return _render(
+        "calibration.md.j2",
+        spec=spec,
+        result=result,
+        tolerance=f"{100 * spec.target_tolerance:g} %",
+        targets=[r for r in rows if not r["target"].held_out],
+        held_out=[r for r in rows if r["target"].held_out],
+        sensitivity=[(t, row) for t, row in zip(spec.targets, result.sensitivity) if t.at_every_point],
+        skipped=[t.name for t in spec.targets if not t.at_every_point],
+    )
 
 
 # ---------------------------------------------------------------------------------------------
@@ -136,8 +179,9 @@ def markdown_twin(markdown_path: Path, title: str, provenance: Sequence[tuple[st
 
     markdown_path = Path(markdown_path)
     target = markdown_path.with_name(HTML_TWINS.get(markdown_path.name, markdown_path.stem + ".html"))
-    page = markdown_page(title, markdown_path.read_text(encoding="utf-8"),
-                         provenance=[("source", markdown_path.name), *provenance])
+    page = markdown_page(
+        title, markdown_path.read_text(encoding="utf-8"), provenance=[("source", markdown_path.name), *provenance]
+    )
     write_text_atomic(target, page)
     return target
 
@@ -175,8 +219,9 @@ def resolved_values_table(title: str, config: Any, origins: Mapping[str, Any]) -
         where = "" if origin is None else origin.layer + (f": {origin.source}" if origin.source else "")
         rows.append((key, _value_text(value), PARAMETER_SPECS[key].unit_for(values) or "-", given, where))
     widths = [max(len(row[i]) for row in rows) for i in range(4)]
-    lines = [title] + ["  " + "  ".join(cell.ljust(width) for cell, width in zip(row[:4], widths)) + "  " + row[4]
-                       for row in rows]
+    lines = [title] + [
+        "  " + "  ".join(cell.ljust(width) for cell, width in zip(row[:4], widths)) + "  " + row[4] for row in rows
+    ]
     return "\n".join(line.rstrip() for line in lines)
 
 

@@ -26,6 +26,7 @@ samples lie, and the coarse stretches are interpolated linearly onto it - 20 kHz
 With ``output.energy: false`` the energy sensors are not recorded: the four energy columns
 (:data:`ENERGY_COLUMNS`) are then present and all NaN, every other column is as usual.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -47,20 +48,20 @@ ENERGY_COLUMNS = ("kinetic_energy_j", "potential_energy_j", "dissipated_energy_j
 class ContactSeries:
     """Per-sample contact quantities summed over the tips of each disc."""
 
-    normal_force_front: np.ndarray   #: [N]
-    normal_force_rear: np.ndarray    #: [N]
-    weld_force_front: np.ndarray     #: [N] bead normal force only
-    weld_force_rear: np.ndarray      #: [N]
-    potential_energy: np.ndarray     #: [J] all tips
-    dissipation_power: np.ndarray    #: [W] all tips
+    normal_force_front: np.ndarray  #: [N]
+    normal_force_rear: np.ndarray  #: [N]
+    weld_force_front: np.ndarray  #: [N] bead normal force only
+    weld_force_rear: np.ndarray  #: [N]
+    potential_energy: np.ndarray  #: [J] all tips
+    dissipation_power: np.ndarray  #: [W] all tips
 
 
 @dataclass(frozen=True)
 class EnergySeries:
-    kinetic: np.ndarray      #: [J]
-    potential: np.ndarray    #: [J]
-    dissipated: np.ndarray   #: [J] since t = 0
-    drive_work: np.ndarray   #: [J] since t = 0
+    kinetic: np.ndarray  #: [J]
+    potential: np.ndarray  #: [J]
+    dissipated: np.ndarray  #: [J] since t = 0
+    drive_work: np.ndarray  #: [J] since t = 0
 
 
 def contact_series(system: PigSystem) -> ContactSeries:
@@ -100,8 +101,14 @@ def weld_contact_now(system: PigSystem) -> dict[str, bool]:
     """
     mbs = system.mbs
     touching = {"front": False, "rear": False}
-    now = {kind: [np.asarray(mbs.GetSensorValues(s), dtype=float)[None, :] for s in system.tip_sensors[kind]]
-           for kind in ("tip_position", "tip_velocity")} if system.segments else {}
+    now = (
+        {
+            kind: [np.asarray(mbs.GetSensorValues(s), dtype=float)[None, :] for s in system.tip_sensors[kind]]
+            for kind in ("tip_position", "tip_velocity")
+        }
+        if system.segments
+        else {}
+    )
     for k, seg in enumerate(system.segments):
         state = evaluate_tips(seg.contact_law, now["tip_position"][k], now["tip_velocity"][k])
         touching[seg.disc] |= bool(state.weld_normal_force[-1] > 0.0)
@@ -110,8 +117,9 @@ def weld_contact_now(system: PigSystem) -> dict[str, bool]:
     return touching
 
 
-def energy_series(system: PigSystem, time: np.ndarray, drive_force: np.ndarray, axial_velocity: np.ndarray,
-                  contact: ContactSeries) -> EnergySeries:
+def energy_series(
+    system: PigSystem, time: np.ndarray, drive_force: np.ndarray, axial_velocity: np.ndarray, contact: ContactSeries
+) -> EnergySeries:
     """Form the four energy terms of the balance on the sensor samples (a ring disc's from its own terms)."""
     mbs, cfg, es = system.mbs, system.config, system.energy_sensors
     d = cfg.disc
@@ -143,14 +151,17 @@ def _segment_disc_terms(system: PigSystem) -> tuple[np.ndarray, np.ndarray]:
     w_axial = read_sensor_values(mbs, es["axial_angular_velocity"])[:, :, 0]
     # ring springs join the rods' centres: their stretch rate is the relative velocity along the chord
     n = len(system.segments)
-    rod_position = read_sensor_values(mbs, es["body_position"])[1 + n:]
+    rod_position = read_sensor_values(mbs, es["body_position"])[1 + n :]
     rod_velocity = read_sensor_values(mbs, es["rod_velocity"])
     neighbour = [seg.ring_neighbour for seg in system.segments]
     disp = rod_position[neighbour] - rod_position
     vel = rod_velocity[neighbour] - rod_velocity
     v_circ = np.einsum("kij,kij->ki", disp, vel) / np.linalg.norm(disp, axis=2)
-    damper_power = (d.c_radial * v_radial**2).sum(axis=0) + (d.c_axial * w_axial**2).sum(axis=0) \
+    damper_power = (
+        (d.c_radial * v_radial**2).sum(axis=0)
+        + (d.c_axial * w_axial**2).sum(axis=0)
         + (d.c_circumferential * v_circ**2).sum(axis=0)
+    )
     return springs, damper_power
 
 
@@ -248,5 +259,6 @@ def resampled_to_step(columns: dict[str, np.ndarray], step: float) -> dict[str, 
     """The columns linearly interpolated onto the uniform grid of ``step`` [s] (:func:`resample_signal`)."""
     time = columns["time_s"]
     grid = uniform_grid(float(time[0]), float(time[-1]), step)
-    return {name: (grid if name == "time_s" else resample_signal(time, values, step)[1])
-            for name, values in columns.items()}
+    return {
+        name: (grid if name == "time_s" else resample_signal(time, values, step)[1]) for name, values in columns.items()
+    }

@@ -33,6 +33,7 @@ The modes found are named by :mod:`pig_exudyn.analysis.modal` (classification, T
 the kinetic-energy groups it classifies by are read here, through Exudyn's outputs
 (:class:`ModeShapeReader`).
 """
+
 from __future__ import annotations
 
 import math
@@ -100,12 +101,12 @@ class Linearisation:
     (without it the free roll shows up at ~3 Hz). The sign is fixed by that check (a test).
     """
 
-    mass: FloatArray               #: (n, n) [kg, kg m, kg m^2]
-    stiffness: FloatArray          #: (n, n) complete
-    stiffness_exudyn: FloatArray   #: (n, n) Exudyn's -df/dq
-    damping: FloatArray            #: (n, n) Exudyn's -df/dq'
+    mass: FloatArray  #: (n, n) [kg, kg m, kg m^2]
+    stiffness: FloatArray  #: (n, n) complete
+    stiffness_exudyn: FloatArray  #: (n, n) Exudyn's -df/dq
+    damping: FloatArray  #: (n, n) Exudyn's -df/dq'
     constraint_jacobian: FloatArray  #: (n, n_AE) C_q^T
-    null_space: FloatArray         #: (n, n_dof) orthonormal basis of the admissible motions
+    null_space: FloatArray  #: (n, n_dof) orthonormal basis of the admissible motions
 
 
 def _silent_static_settings():
@@ -121,8 +122,9 @@ def _silent_static_settings():
     return ss
 
 
-def linearise(system, q0: np.ndarray, velocities: np.ndarray | None = None, step: float = 1e-7,
-              colored: bool = True) -> Linearisation:
+def linearise(
+    system, q0: np.ndarray, velocities: np.ndarray | None = None, step: float = 1e-7, colored: bool = True
+) -> Linearisation:
     """Exudyn's mass, stiffness and damping matrices and constraint Jacobian at ``q0``.
 
     Parameters
@@ -159,8 +161,9 @@ def linearise(system, q0: np.ndarray, velocities: np.ndarray | None = None, step
         def constraint_jacobian(q: np.ndarray) -> np.ndarray:
             mbs.systemData.SetODE2Coordinates(list(q), configuration=exu.ConfigurationType.Current)
             before = np.array(solver.GetSystemJacobian())
-            solver.ComputeJacobianAE(mbs, scalarFactor_ODE2=1.0, scalarFactor_ODE2_t=0.0, scalarFactor_ODE1=0.0,
-                                     velocityLevel=False)  # adds C_q^T into the ODE2 x AE block
+            solver.ComputeJacobianAE(
+                mbs, scalarFactor_ODE2=1.0, scalarFactor_ODE2_t=0.0, scalarFactor_ODE1=0.0, velocityLevel=False
+            )  # adds C_q^T into the ODE2 x AE block
             return (np.array(solver.GetSystemJacobian()) - before)[:n, n:]
 
         cq = constraint_jacobian(q0)
@@ -190,8 +193,9 @@ def null_space_basis(constraint_jacobian: np.ndarray, tolerance: float = 1e-12) 
     return q[:, rank:]
 
 
-def _geometric_stiffness(system, q0: np.ndarray, constraint_jacobian, multipliers: np.ndarray, step: float,
-                         colored: bool) -> np.ndarray:
+def _geometric_stiffness(
+    system, q0: np.ndarray, constraint_jacobian, multipliers: np.ndarray, step: float, colored: bool
+) -> np.ndarray:
     """``d(C_q^T lambda)/dq`` at fixed multipliers by central differences of Exudyn's analytic C_q.
 
     The PIG's constraints join the body to each block (prismatic) and each block to its rod
@@ -278,15 +282,20 @@ def exudyn_frequencies(mbs) -> list[float]:
     import exudyn as exu
 
     try:
-        values, _ = mbs.ComputeODE2Eigenvalues(simulationSettings=_silent_static_settings(), useAbsoluteValues=True,
-                                               convert2Frequencies=True, computeComplexEigenvalues=False)
+        values, _ = mbs.ComputeODE2Eigenvalues(
+            simulationSettings=_silent_static_settings(),
+            useAbsoluteValues=True,
+            convert2Frequencies=True,
+            computeComplexEigenvalues=False,
+        )
     except exu.ExudynError as exc:
         raise SimulationError(f"eigenvalue computation failed: {exc}") from None
     return [float(v) for v in values]
 
 
-def compute_modes(cfg: PigConfig, name: str = "case", *, sliding: bool = True,
-                  compare_exudyn: bool = True) -> ModalAnalysis:
+def compute_modes(
+    cfg: PigConfig, name: str = "case", *, sliding: bool = True, compare_exudyn: bool = True
+) -> ModalAnalysis:
     """Linearise the full model at its preloaded equilibrium and classify its modes.
 
     Parameters
@@ -323,12 +332,21 @@ def compute_modes(cfg: PigConfig, name: str = "case", *, sliding: bool = True,
     except exu.ExudynError as exc:
         raise SimulationError(f"linearisation failed: {exc}") from None
     modes, _ = classified_modes(system, q0, eigenvalues, vectors)
-    return ModalAnalysis(name, cfg, int(mbs.systemData.ODE2Size()), int(mbs.systemData.AEsize()), tuple(modes),
-                         damped, tuple(exudyn_hz), asymmetry)
+    return ModalAnalysis(
+        name,
+        cfg,
+        int(mbs.systemData.ODE2Size()),
+        int(mbs.systemData.AEsize()),
+        tuple(modes),
+        damped,
+        tuple(exudyn_hz),
+        asymmetry,
+    )
 
 
-def classified_modes(system: PigSystem, q0: np.ndarray, eigenvalues: np.ndarray,
-                     vectors: np.ndarray) -> tuple[tuple[Mode, ...], np.ndarray]:
+def classified_modes(
+    system: PigSystem, q0: np.ndarray, eigenvalues: np.ndarray, vectors: np.ndarray
+) -> tuple[tuple[Mode, ...], np.ndarray]:
     """Modes sorted by frequency and classified, with their shape vectors as columns in that order.
 
     Raises
@@ -378,9 +396,14 @@ class ModeShapeReader:
         node = self.system.body_node
         v = np.asarray(mbs.GetNodeOutput(node, ov.Velocity))
         w = np.asarray(mbs.GetNodeOutput(node, ov.AngularVelocity))
-        energy = {"body_x": 0.5 * self.body_mass * v[0] ** 2, "body_y": 0.5 * self.body_mass * v[1] ** 2,
-                  "body_z": 0.5 * self.body_mass * v[2] ** 2, "roll": 0.5 * self.body_inertia[0] * w[0] ** 2,
-                  "pitch": 0.5 * self.body_inertia[1] * w[1] ** 2, "yaw": 0.5 * self.body_inertia[2] * w[2] ** 2}
+        energy = {
+            "body_x": 0.5 * self.body_mass * v[0] ** 2,
+            "body_y": 0.5 * self.body_mass * v[1] ** 2,
+            "body_z": 0.5 * self.body_mass * v[2] ** 2,
+            "roll": 0.5 * self.body_inertia[0] * w[0] ** 2,
+            "pitch": 0.5 * self.body_inertia[1] * w[1] ** 2,
+            "yaw": 0.5 * self.body_inertia[2] * w[2] ** 2,
+        }
         patterns = {}
         rings = {ring.disc: ring for ring in self.system.rings}
         for disc in ("front", "rear"):

@@ -7,6 +7,7 @@ classification), and keeps what that one drops: the rebuilt system at its equili
 shapes over the ODE2 coordinates. The damped modes at steady sliding and Exudyn's comparison
 frequencies are not computed (they do not change the undamped modes).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -26,10 +27,10 @@ class ModeShapes:
 
     name: str
     config: PigConfig
-    system: Any                #: PigSystem at the preloaded equilibrium (pins off)
-    q0: np.ndarray             #: (n,) equilibrium ODE2 coordinates [m, rad]
-    modes: tuple[Mode, ...]    #: as :func:`pig_exudyn.simulate.linearise.compute_modes` gives them
-    vectors: np.ndarray        #: (n, n_modes) mode shapes over the ODE2 coordinates, column i = modes[i]
+    system: Any  #: PigSystem at the preloaded equilibrium (pins off)
+    q0: np.ndarray  #: (n,) equilibrium ODE2 coordinates [m, rad]
+    modes: tuple[Mode, ...]  #: as :func:`pig_exudyn.simulate.linearise.compute_modes` gives them
+    vectors: np.ndarray  #: (n, n_modes) mode shapes over the ODE2 coordinates, column i = modes[i]
 
     def shape(self, order: int) -> np.ndarray:
         """The raw (mass-normalised) shape of the 1-based mode ``order``."""

@@ -12,6 +12,7 @@ steady friction force is read from the contact forces; the drive's base force is
 :func:`preloaded_system` is the one way to get a system ready for a dynamic solve, a linearisation or
 a replay: it builds, preloads, and returns the system with its :class:`SteadyState`.
 """
+
 from __future__ import annotations
 
 import math
@@ -60,8 +61,9 @@ def find_steady_state(system: PigSystem) -> SteadyState:
     tips_x = {"front": [], "rear": []}
     friction = 0.0
     for seg in system.segments:
-        position = mbs.GetObjectOutputBody(seg.rod, exu.OutputVariableType.Position,
-                                           localPosition=system.tip_local_position)
+        position = mbs.GetObjectOutputBody(
+            seg.rod, exu.OutputVariableType.Position, localPosition=system.tip_local_position
+        )
         state = seg.contact_law.evaluate(*position, 0.0, 0.0, 0.0)
         friction -= state.force[0]
         forces[seg.disc].append(state.normal_force)
@@ -80,8 +82,14 @@ def find_steady_state(system: PigSystem) -> SteadyState:
     system.drive_law.steady_force = friction
     system.drive_law.pulse_windows = list(windows)
     system.drive_law.active = True
-    return SteadyState(friction, float(np.sum(forces["front"])), float(np.sum(forces["rear"])),
-                       float(np.mean(tips_x["front"])), float(np.mean(tips_x["rear"])), windows)
+    return SteadyState(
+        friction,
+        float(np.sum(forces["front"])),
+        float(np.sum(forces["rear"])),
+        float(np.mean(tips_x["front"])),
+        float(np.mean(tips_x["rear"])),
+        windows,
+    )
 
 
 FRICTION_RAMP = (0.0, 0.25, 0.5, 0.75, 1.0)  #: friction fractions of the staged preload solve
@@ -108,8 +116,9 @@ def _solve_preload(system: PigSystem) -> None:
         try:
             mbs.SolveStatic(settings)
         except exu.ExudynError as exc:
-            raise SimulationError(f"preload (steady sliding) solve failed at {fraction:.0%} friction: {exc}"
-                                  f"{folding_hint(cfg)}") from None
+            raise SimulationError(
+                f"preload (steady sliding) solve failed at {fraction:.0%} friction: {exc}{folding_hint(cfg)}"
+            ) from None
         _make_initial(mbs)
 
 
@@ -126,9 +135,11 @@ def folding_hint(cfg: PigConfig) -> str:
     moment = k_disc * compression * d.rod_length  # [N m] tip preload x rod length
     if moment <= 0.8 * d.k_axial:
         return ""
-    return (f"; the rods likely fold back: tip preload {k_disc * compression:.3g} N x rod length "
-            f"{d.rod_length * 1e3:.3g} mm = {moment:.3g} N*m against the hinge stiffness disc.k_axial "
-            f"{d.k_axial:.3g} N*m/rad (lower disc.interference or disc.rod_length, or stiffen disc.k_axial)")
+    return (
+        f"; the rods likely fold back: tip preload {k_disc * compression:.3g} N x rod length "
+        f"{d.rod_length * 1e3:.3g} mm = {moment:.3g} N*m against the hinge stiffness disc.k_axial "
+        f"{d.k_axial:.3g} N*m/rad (lower disc.interference or disc.rod_length, or stiffen disc.k_axial)"
+    )
 
 
 def _precompress_discs(system: PigSystem) -> None:
@@ -149,7 +160,7 @@ def _precompress_discs(system: PigSystem) -> None:
         shift = -inward * radial_axis(seg.angle)
         for body in (seg.block, seg.rod):
             first = mbs.GetNodeODE2Index(mbs.GetObject(body)["nodeNumber"])
-            q[first:first + 3] += shift
+            q[first : first + 3] += shift
     mbs.systemData.SetODE2Coordinates(q, configuration=exu.ConfigurationType.Initial)
     mbs.systemData.SetODE2Coordinates(q, configuration=exu.ConfigurationType.Current)
     for ring in system.rings:  # a ring: suspension and hoop stiffness behind each point, in series with its contact

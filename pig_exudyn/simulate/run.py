@@ -5,6 +5,7 @@ one step throughout, or fine steps over the weld passages and coarse steps elsew
 ``weld_windows`` the windows still ahead are predicted again from the state reached at the end of
 each fine stretch, and a bead contact found outside the fine stretches is logged as a warning.
 """
+
 from __future__ import annotations
 
 import logging
@@ -29,8 +30,9 @@ log = logging.getLogger("pig_exudyn")
 ProgressCallback = Callable[[float], None]  #: called with the fraction of simulated time done
 
 
-def run_case(cfg: PigConfig, name: str = "case", progress: ProgressCallback | None = None,
-             solution_path: str | None = None) -> CaseResult:
+def run_case(
+    cfg: PigConfig, name: str = "case", progress: ProgressCallback | None = None, solution_path: str | None = None
+) -> CaseResult:
     """Build, preload and solve one case; return its time series and statistics.
 
     With ``solution_path`` an Exudyn solution file is written there (see ``output.*`` keys);
@@ -55,15 +57,19 @@ def run_case(cfg: PigConfig, name: str = "case", progress: ProgressCallback | No
     if coarse:
         log.warning("case %s: %s", name, coarse)
     unrecorded = () if cfg.output.energy else ENERGY_COLUMNS  # NaN by contract
-    bad = [column for column, values in series.columns.items()
-           if column not in unrecorded and not np.all(np.isfinite(values))]
+    bad = [
+        column
+        for column, values in series.columns.items()
+        if column not in unrecorded and not np.all(np.isfinite(values))
+    ]
     if bad:
         raise SimulationError(f"non-finite values in {', '.join(bad)}")
     return CaseResult(name, cfg, steady, stats, series, (coarse,) if coarse else ())
 
 
-def _solve_scheduled(system, steady: SteadyState, settings: exu.SimulationSettings,
-                     solved: list[StepSegment]) -> SolverStatistics:
+def _solve_scheduled(
+    system, steady: SteadyState, settings: exu.SimulationSettings, solved: list[StepSegment]
+) -> SolverStatistics:
     """Advance Exudyn's solver through the schedule's segments; ``solved`` receives each segment done."""
     driver = SteppedSolve(system.mbs, system.config, settings)
     start = time.perf_counter()
@@ -83,8 +89,16 @@ def _schedule(system, steady: SteadyState, driver: SteppedSolve) -> Iterator[Ste
     velocity = system.config.drive.velocity
     # (disc, window) in the preload's time base: a body sliding on at `velocity`
     pending = list(zip(DISCS, steady.pulse_windows_s))
-    plan = weld_window_segments(0.0, sol.end_time, steady.pulse_windows_s, sol.step, sol.coarse_step,
-                                sol.window_margin, lead_step=sol.outer_step, tail_step=sol.outer_step)
+    plan = weld_window_segments(
+        0.0,
+        sol.end_time,
+        steady.pulse_windows_s,
+        sol.step,
+        sol.coarse_step,
+        sol.window_margin,
+        lead_step=sol.outer_step,
+        tail_step=sol.outer_step,
+    )
     tracks_position = system.config.drive.mode == "velocity"
     look_again = False
     while plan:
@@ -99,8 +113,10 @@ def _schedule(system, steady: SteadyState, driver: SteppedSolve) -> Iterator[Ste
         pending = [(disc, w) for disc, w in pending if velocity * w[1] > travelled or touching[disc]]
         windows = [w for _, w in pending]
         ahead = reprojected_windows(windows, velocity, driver.time, travelled, velocity_now)
-        ahead = [(a0, max(a1, driver.time + sol.coarse_step) if touching[disc] else a1)
-                 for (disc, _), (a0, a1) in zip(pending, ahead)]
+        ahead = [
+            (a0, max(a1, driver.time + sol.coarse_step) if touching[disc] else a1)
+            for (disc, _), (a0, a1) in zip(pending, ahead)
+        ]
         if ahead and tracks_position:
             # a drive holding x_ref = v t pulls the body back onto the preload's clock (measured, 2 mm bead
             # at 1.5 m/s: the rear disc touched at its first prediction, 2.4 ms before the re-prediction)
@@ -108,11 +124,17 @@ def _schedule(system, steady: SteadyState, driver: SteppedSolve) -> Iterator[Ste
         look_again = bool(pending) and not ahead  # halted or backing: no prediction, so look again soon
         if look_again:
             on_bead = any(touching.values()) or any(velocity * w[0] <= travelled for w in windows)
-            plan = [StepSegment(driver.time, min(driver.time + sol.window_margin, sol.end_time),
-                                sol.step if on_bead else sol.coarse_step)]
+            plan = [
+                StepSegment(
+                    driver.time,
+                    min(driver.time + sol.window_margin, sol.end_time),
+                    sol.step if on_bead else sol.coarse_step,
+                )
+            ]
             continue
-        plan = weld_window_segments(driver.time, sol.end_time, ahead, sol.step, sol.coarse_step,
-                                    sol.window_margin, tail_step=sol.outer_step)
+        plan = weld_window_segments(
+            driver.time, sol.end_time, ahead, sol.step, sol.coarse_step, sol.window_margin, tail_step=sol.outer_step
+        )
 
 
 def _axial_motion(system) -> tuple[float, float]:
@@ -135,8 +157,10 @@ def coarse_contact(series: TimeSeries, solved: list[StepSegment], fine_step: flo
     if not outside.any():
         return None
     t = series.time[outside]
-    return (f"bead contact at {t.min():.4g}-{t.max():.4g} s fell outside the fine-step windows; its peaks are "
-            "not step-resolved (solver.schedule: fixed, or a wider solver.window_margin)")
+    return (
+        f"bead contact at {t.min():.4g}-{t.max():.4g} s fell outside the fine-step windows; its peaks are "
+        "not step-resolved (solver.schedule: fixed, or a wider solver.window_margin)"
+    )
 
 
 def _attach_progress(mbs: exu.MainSystem, end_time: float, progress: ProgressCallback, every: float = 0.02) -> None:

@@ -22,6 +22,7 @@ back onto the preload's clock, it covers the first prediction as well.
 
 Pure functions of numbers (no Exudyn): :func:`weld_window_segments` turns windows into segments.
 """
+
 from __future__ import annotations
 
 import math
@@ -34,8 +35,8 @@ class StepSegment:
     """A stretch of simulated time solved with one (maximum) step size."""
 
     start_s: float  #: [s]
-    end_s: float    #: [s]
-    step_s: float   #: [s] step size Exudyn starts each step with (it may halve it on Newton failure)
+    end_s: float  #: [s]
+    step_s: float  #: [s] step size Exudyn starts each step with (it may halve it on Newton failure)
 
     @property
     def steps(self) -> int:
@@ -48,9 +49,16 @@ def fixed_segments(end_time: float, step: float) -> list[StepSegment]:
     return [StepSegment(0.0, end_time, step)]
 
 
-def weld_window_segments(start_time: float, end_time: float, windows: Iterable[Sequence[float]], fine_step: float,
-                         coarse_step: float, margin: float, lead_step: float | None = None,
-                         tail_step: float | None = None) -> list[StepSegment]:
+def weld_window_segments(
+    start_time: float,
+    end_time: float,
+    windows: Iterable[Sequence[float]],
+    fine_step: float,
+    coarse_step: float,
+    margin: float,
+    lead_step: float | None = None,
+    tail_step: float | None = None,
+) -> list[StepSegment]:
     """The ``weld_windows`` schedule: fine steps over the windows plus margins, coarse steps elsewhere.
 
     Parameters
@@ -74,8 +82,11 @@ def weld_window_segments(start_time: float, end_time: float, windows: Iterable[S
     """
     if not 0.0 < fine_step <= coarse_step:
         raise ValueError(f"need 0 < fine step {fine_step:g} s <= coarse step {coarse_step:g} s")
-    fine = _merged(_snapped(start - margin, end + margin, coarse_step, start_time, end_time) for start, end in windows
-                   if end + margin > start_time and start - margin < end_time)
+    fine = _merged(
+        _snapped(start - margin, end + margin, coarse_step, start_time, end_time)
+        for start, end in windows
+        if end + margin > start_time and start - margin < end_time
+    )
     segments: list[StepSegment] = []
     time = start_time
     for start, end in fine:
@@ -88,8 +99,9 @@ def weld_window_segments(start_time: float, end_time: float, windows: Iterable[S
     return segments
 
 
-def reprojected_windows(windows: Iterable[Sequence[float]], velocity: float, time: float, travelled: float,
-                        velocity_now: float) -> list[tuple[float, float]]:
+def reprojected_windows(
+    windows: Iterable[Sequence[float]], velocity: float, time: float, travelled: float, velocity_now: float
+) -> list[tuple[float, float]]:
     """Windows predicted for constant ``velocity`` from t = 0, predicted again from the state at ``time``.
 
     Parameters
@@ -110,8 +122,10 @@ def reprojected_windows(windows: Iterable[Sequence[float]], velocity: float, tim
     """
     if velocity_now <= 0.0:
         return []
-    return [(time + (velocity * start - travelled) / velocity_now, time + (velocity * end - travelled) / velocity_now)
-            for start, end in windows]
+    return [
+        (time + (velocity * start - travelled) / velocity_now, time + (velocity * end - travelled) / velocity_now)
+        for start, end in windows
+    ]
 
 
 def _snapped(start: float, end: float, grid: float, start_time: float, end_time: float) -> tuple[float, float]:

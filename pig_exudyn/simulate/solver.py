@@ -12,6 +12,7 @@ A schedule of several step sizes (:mod:`pig_exudyn.simulate.schedule`) is solved
 segment (``SolveSteps`` with each segment's end time and step), so the integrator state (the
 generalized-alpha accelerations) and the stored sensor data run on across the segments.
 """
+
 from __future__ import annotations
 
 import exudyn as exu
@@ -145,8 +146,9 @@ class SteppedSolve:
             self.settings.solution.file.writeInitialValues = False  # this time was written as the last segment's end
         it.startTime, it.endTime, it.maxStepSize = segment.start_s, segment.end_s, segment.step_s
         if not self.solver.SolveSteps(self.mbs, self.settings):
-            raise exu.ExudynError(f"dynamic solve failed at t = {it.currentTime:.6g} s: "
-                                  "Newton did not converge at the minimum step")
+            raise exu.ExudynError(
+                f"dynamic solve failed at t = {it.currentTime:.6g} s: Newton did not converge at the minimum step"
+            )
         self._steps += it.currentStepIndex - 1  # SolveSteps counts from 1 and ends one past its last step
 
     @property
@@ -162,6 +164,10 @@ class SteppedSolve:
     def statistics(self, wall_time_s: float) -> SolverStatistics:
         """Counters of all segments (``steps`` counted like a single solve's, i.e. plus the initial step)."""
         it = self.solver.it
-        return SolverStatistics(wall_time_s=wall_time_s, steps=self._steps + 1,
-                                newton_iterations=int(it.newtonStepsCount), jacobian_updates=int(it.newtonJacobiCount),
-                                rejected_steps=int(it.rejectedAutomaticStepSizeSteps))
+        return SolverStatistics(
+            wall_time_s=wall_time_s,
+            steps=self._steps + 1,
+            newton_iterations=int(it.newtonStepsCount),
+            jacobian_updates=int(it.newtonJacobiCount),
+            rejected_steps=int(it.rejectedAutomaticStepSizeSteps),
+        )

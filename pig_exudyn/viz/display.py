@@ -5,6 +5,7 @@ a usable display, so every interactive tool (:func:`pig_exudyn.viz.replay.view_c
 :func:`pig_exudyn.viz.mode_animation.view_modes`) and the Exudyn frame renderer ask
 :func:`display_problem` first; it probes the X server in a child process.
 """
+
 from __future__ import annotations
 
 import os
@@ -12,8 +13,10 @@ import subprocess
 import sys
 from typing import Mapping
 
-NO_DISPLAY_HINT = ("run it on a desktop session, with X forwarding (ssh -X), or under a virtual display "
-                   "(xvfb-run -a pig-exudyn view ...), or export a video with 'pig-exudyn animate'")
+NO_DISPLAY_HINT = (
+    "run it on a desktop session, with X forwarding (ssh -X), or under a virtual display "
+    "(xvfb-run -a pig-exudyn view ...), or export a video with 'pig-exudyn animate'"
+)
 
 # Run in a child process: opening a display can hang or fail, and must never touch this process.
 X_PROBE_SCRIPT = r"""
@@ -37,8 +40,11 @@ sys.exit(0 if has_glx else 5)
 """
 
 #: exit code of :data:`X_PROBE_SCRIPT` -> reason (formatted with the display name)
-X_PROBE_REASONS = {3: "libX11 is not installed", 4: "cannot connect to the X display {display!r}",
-                   5: "the X display {display!r} has no OpenGL (GLX)"}
+X_PROBE_REASONS = {
+    3: "libX11 is not installed",
+    4: "cannot connect to the X display {display!r}",
+    5: "the X display {display!r} has no OpenGL (GLX)",
+}
 
 
 def display_problem(environ: Mapping[str, str] | None = None, timeout: float = 10.0) -> str | None:
@@ -68,8 +74,13 @@ def display_problem(environ: Mapping[str, str] | None = None, timeout: float = 1
             return "WAYLAND_DISPLAY is set but DISPLAY is not; Exudyn's renderer needs X (XWayland)"
         return "no display (DISPLAY is not set)"
     try:
-        probe = subprocess.run([sys.executable, "-c", X_PROBE_SCRIPT], env=env, timeout=timeout,
-                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        probe = subprocess.run(
+            [sys.executable, "-c", X_PROBE_SCRIPT],
+            env=env,
+            timeout=timeout,
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+        )
     except subprocess.TimeoutExpired:
         return f"the X display {display!r} did not answer within {timeout:g} s"
     if probe.returncode == 0:

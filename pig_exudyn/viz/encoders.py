@@ -3,6 +3,7 @@
 A writer takes RGB frames (height, width, 3) of ``uint8`` one at a time (:meth:`add`) and writes its
 file on :meth:`close`; :func:`writer_abort` stops one without leaving a file.
 """
+
 from __future__ import annotations
 
 import shutil
@@ -27,8 +28,19 @@ class FrameWriter(Protocol):
 
 
 #: colours the matplotlib frames use (RGB): always in the GIF palette, even if absent from frame 1
-KEY_COLORS = ((31, 119, 180), (255, 127, 14), (44, 160, 44), (214, 39, 40), (218, 165, 32), (153, 153, 153),
-              (77, 77, 77), (191, 191, 191), (235, 235, 235), (0, 0, 0), (255, 255, 255))
+KEY_COLORS = (
+    (31, 119, 180),
+    (255, 127, 14),
+    (44, 160, 44),
+    (214, 39, 40),
+    (218, 165, 32),
+    (153, 153, 153),
+    (77, 77, 77),
+    (191, 191, 191),
+    (235, 235, 235),
+    (0, 0, 0),
+    (255, 255, 255),
+)
 
 
 class GifWriter:
@@ -79,14 +91,42 @@ class Mp4Writer:
     def __init__(self, path: Path, fps: float, size: tuple[int, int]):
         exe = ffmpeg_executable()
         if exe is None:
-            raise ConfigError("MP4 needs ffmpeg: apt-get install ffmpeg, or pip install imageio-ffmpeg; "
-                              "or use --format gif", key="--format")
+            raise ConfigError(
+                "MP4 needs ffmpeg: apt-get install ffmpeg, or pip install imageio-ffmpeg; or use --format gif",
+                key="--format",
+            )
         self.path = Path(path)
         w, h = size
         self.process = subprocess.Popen(
-            [exe, "-y", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", f"{w}x{h}", "-r", f"{fps:g}",
-             "-i", "-", "-an", "-c:v", "libx264", "-pix_fmt", "yuv420p", "-crf", "20", "-movflags", "+faststart",
-             str(self.path)], stdin=subprocess.PIPE, stderr=subprocess.PIPE)
+            [
+                exe,
+                "-y",
+                "-loglevel",
+                "error",
+                "-f",
+                "rawvideo",
+                "-pix_fmt",
+                "rgb24",
+                "-s",
+                f"{w}x{h}",
+                "-r",
+                f"{fps:g}",
+                "-i",
+                "-",
+                "-an",
+                "-c:v",
+                "libx264",
+                "-pix_fmt",
+                "yuv420p",
+                "-crf",
+                "20",
+                "-movflags",
+                "+faststart",
+                str(self.path),
+            ],
+            stdin=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+        )
         self.count = 0
 
     def add(self, frame: np.ndarray) -> None:

@@ -8,6 +8,7 @@ sector's middle point); a ring disc's cables are drawn by Exudyn itself as a tub
 thickness, coloured like the rods; :func:`configure_visualization` sets up the side view used by the
 solution viewer, the mode viewer and the Exudyn frame renderer.
 """
+
 from __future__ import annotations
 
 import math
@@ -30,8 +31,9 @@ TIP_COLOR = [0.8, 0.15, 0.15, 1.0]
 FORCE_COLOR = [0.1, 0.7, 0.2, 1.0]
 
 
-def revolved_surface(xs: np.ndarray, radii: np.ndarray, phi_range: tuple[float, float],
-                     n_phi: int = 24) -> tuple[np.ndarray, np.ndarray]:
+def revolved_surface(
+    xs: np.ndarray, radii: np.ndarray, phi_range: tuple[float, float], n_phi: int = 24
+) -> tuple[np.ndarray, np.ndarray]:
     """Triangle mesh of the surface ``rho = radii(x)`` about the x axis over an angle range.
 
     Angles as in the model (0 = +z, pi/2 = +y). Triangles face the axis (an inner pipe surface).
@@ -54,8 +56,9 @@ def revolved_surface(xs: np.ndarray, radii: np.ndarray, phi_range: tuple[float, 
     return points, np.array(triangles, dtype=int)
 
 
-def add_graphics(system, pipe_range: tuple[float, float], *, show_contact_forces: bool = False,
-                 force_scale: float = 5e-4) -> None:
+def add_graphics(
+    system, pipe_range: tuple[float, float], *, show_contact_forces: bool = False, force_scale: float = 5e-4
+) -> None:
     """Give the bodies of a built system their drawn shapes (visualization only, no effect on results).
 
     Parameters
@@ -80,25 +83,53 @@ def add_graphics(system, pipe_range: tuple[float, float], *, show_contact_forces
 
     b = cfg.body
     centre = -b.com_offset  # geometric centre in the body frame (node at the centre of mass)
-    body_graphics = [gr.Cylinder(pAxis=[centre - 0.5 * b.length, 0.0, 0.0], vAxis=[b.length, 0.0, 0.0],
-                                 radius=0.8 * cfg.hinge_radius, color=BODY_COLOR, nTiles=32)]
+    body_graphics = [
+        gr.Cylinder(
+            pAxis=[centre - 0.5 * b.length, 0.0, 0.0],
+            vAxis=[b.length, 0.0, 0.0],
+            radius=0.8 * cfg.hinge_radius,
+            color=BODY_COLOR,
+            nTiles=32,
+        )
+    ]
     for x_plane in (d.front_position, d.rear_position):
-        body_graphics.append(gr.Cylinder(pAxis=[centre + x_plane - 0.5 * d.rod_thickness, 0.0, 0.0],
-                                         vAxis=[d.rod_thickness, 0.0, 0.0], radius=cfg.hinge_radius,
-                                         color=HUB_COLOR, nTiles=32))
+        body_graphics.append(
+            gr.Cylinder(
+                pAxis=[centre + x_plane - 0.5 * d.rod_thickness, 0.0, 0.0],
+                vAxis=[d.rod_thickness, 0.0, 0.0],
+                radius=cfg.hinge_radius,
+                color=HUB_COLOR,
+                nTiles=32,
+            )
+        )
     mbs.SetObjectParameter(system.body, "VgraphicsData", body_graphics)
     side = d.rod_thickness * 1.5
     half = 0.5 * d.rod_length
     for seg in system.segments:
         block = gr.Brick(centerPoint=[0.0, -0.5 * side, 0.0], size=[side, side, side], color=BLOCK_COLOR)
         mbs.SetObjectParameter(seg.block, "VgraphicsData", [block])
-        mbs.SetObjectParameter(seg.rod, "VgraphicsData", [
-            gr.Cylinder(pAxis=[0.0, -half, 0.0], vAxis=[0.0, 2.0 * half, 0.0], radius=0.5 * d.rod_thickness,
-                        color=ROD_COLOR, nTiles=12),
-            # the tip sphere drawn as a short cylinder about the tangential axis (local z): Exudyn's
-            # sphere primitives were drawn only in part under Mesa/Xvfb
-            gr.Cylinder(pAxis=[0.0, half, -0.75 * d.rod_thickness], vAxis=[0.0, 0.0, 1.5 * d.rod_thickness],
-                        radius=cfg.contact.tip_radius, color=TIP_COLOR, nTiles=16)])
+        mbs.SetObjectParameter(
+            seg.rod,
+            "VgraphicsData",
+            [
+                gr.Cylinder(
+                    pAxis=[0.0, -half, 0.0],
+                    vAxis=[0.0, 2.0 * half, 0.0],
+                    radius=0.5 * d.rod_thickness,
+                    color=ROD_COLOR,
+                    nTiles=12,
+                ),
+                # the tip sphere drawn as a short cylinder about the tangential axis (local z): Exudyn's
+                # sphere primitives were drawn only in part under Mesa/Xvfb
+                gr.Cylinder(
+                    pAxis=[0.0, half, -0.75 * d.rod_thickness],
+                    vAxis=[0.0, 0.0, 1.5 * d.rod_thickness],
+                    radius=cfg.contact.tip_radius,
+                    color=TIP_COLOR,
+                    nTiles=16,
+                ),
+            ],
+        )
     for ring in system.rings:
         for element in ring.elements:
             mbs.SetObjectParameter(element, "Vcolor", ROD_COLOR)
@@ -151,13 +182,16 @@ def contact_force_graphics(system, scale: float):
     def draw(mbs, item_number):
         arrows = []
         for seg in system.segments:
-            p = mbs.GetObjectOutputBody(seg.rod, exu.OutputVariableType.Position, localPosition=tip,
-                                        configuration=visual)
+            p = mbs.GetObjectOutputBody(
+                seg.rod, exu.OutputVariableType.Position, localPosition=tip, configuration=visual
+            )
             arrows += arrow(p, np.asarray(seg.contact_law.evaluate(p[0], p[1], p[2], 0.0, 0.0, 0.0).force))
         for ring in system.rings:
             points = ring_points_now(mbs, ring)
-            forces = sector_weights(ring.mesh.n_points, ring.sectors) @ evaluate_points(
-                ring.contact_law, points, np.zeros_like(points)).force
+            forces = (
+                sector_weights(ring.mesh.n_points, ring.sectors)
+                @ evaluate_points(ring.contact_law, points, np.zeros_like(points)).force
+            )
             middle = np.rint(np.arange(ring.sectors) * ring.mesh.n_points / ring.sectors).astype(int)
             for k, force in zip(middle, forces):
                 arrows += arrow(points[k], force)
@@ -171,8 +205,9 @@ def ring_points_now(mbs, ring) -> np.ndarray:
     import exudyn as exu
 
     visual = exu.ConfigurationType.Visualization
-    nodes = ring.mesh.reference + np.array([mbs.GetNodeOutput(node, exu.OutputVariableType.Coordinates,
-                                                               configuration=visual) for node in ring.nodes])
+    nodes = ring.mesh.reference + np.array(
+        [mbs.GetNodeOutput(node, exu.OutputVariableType.Coordinates, configuration=visual) for node in ring.nodes]
+    )
     return ring.mesh.points(nodes)
 
 
@@ -187,9 +222,16 @@ def body_marker(system) -> int:
     raise ConfigError("the rebuilt system has no marker on the PIG body for the camera to follow")
 
 
-def configure_visualization(system_container, system, *, window_size: tuple[int, int] = (1280, 720),
-                            track: bool = True, zoom: float = 0.2, tilt_deg: float = 20.0,
-                            center: tuple[float, float, float] = (0.0, 0.0, 0.0)) -> None:
+def configure_visualization(
+    system_container,
+    system,
+    *,
+    window_size: tuple[int, int] = (1280, 720),
+    track: bool = True,
+    zoom: float = 0.2,
+    tilt_deg: float = 20.0,
+    center: tuple[float, float, float] = (0.0, 0.0, 0.0),
+) -> None:
     """Exudyn visualization settings for the PIG: bodies only, side view from slightly above.
 
     Parameters
@@ -234,5 +276,5 @@ def configure_visualization(system_container, system, *, window_size: tuple[int,
     vs.openGL.advanced.initialCenterPoint = [float(view_center[0]), float(view_center[1]), 0.0]
     if track:
         vs.view0.camera.trackMarker = body_marker(system)
-        vs.view0.camera.trackMarkerPosition = [1.0, 0.0, 0.0]   # follow the axial motion only
+        vs.view0.camera.trackMarkerPosition = [1.0, 0.0, 0.0]  # follow the axial motion only
         vs.view0.camera.trackMarkerOrientation = [0.0, 0.0, 0.0]

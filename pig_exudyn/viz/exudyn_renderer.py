@@ -7,6 +7,7 @@ in the caller's process; when the child cannot run or fails, :func:`exudyn_frame
 :class:`RendererUnavailable` with the reason, and the caller falls back to matplotlib (``auto``) or
 refuses (``exudyn``).
 """
+
 from __future__ import annotations
 
 import logging
@@ -34,14 +35,25 @@ class RendererUnavailable(Exception):
     """Exudyn's renderer cannot draw here; the message says why (no display, timed out, the child failed)."""
 
 
-def exudyn_render_command(case_dir: Path, times_file: Path, frame_dir: Path, options: AnimationOptions,
-                          environ: dict[str, str]) -> list[str] | None:
+def exudyn_render_command(
+    case_dir: Path, times_file: Path, frame_dir: Path, options: AnimationOptions, environ: dict[str, str]
+) -> list[str] | None:
     """Command that renders the frames with Exudyn in a child process, or None if it cannot run here.
 
     With a usable display the child uses it; otherwise it runs under ``xvfb-run`` if installed.
     """
-    child = [sys.executable, "-m", "pig_exudyn.viz.exudyn_renderer", str(case_dir), str(times_file), str(frame_dir),
-             options.view, options.disc, str(options.width), str(options.height)]
+    child = [
+        sys.executable,
+        "-m",
+        "pig_exudyn.viz.exudyn_renderer",
+        str(case_dir),
+        str(times_file),
+        str(frame_dir),
+        options.view,
+        options.disc,
+        str(options.width),
+        str(options.height),
+    ]
     if display_problem(environ) is None:
         return child
     xvfb = shutil.which("xvfb-run")
@@ -51,8 +63,9 @@ def exudyn_render_command(case_dir: Path, times_file: Path, frame_dir: Path, opt
     return [xvfb, "-a", "-s", screen] + child
 
 
-def render_exudyn_frames(case_dir: Path, times: np.ndarray, frame_dir: Path, view: str, disc: str,
-                         size: tuple[int, int]) -> None:
+def render_exudyn_frames(
+    case_dir: Path, times: np.ndarray, frame_dir: Path, view: str, disc: str, size: tuple[int, int]
+) -> None:
     """Child-process side: open Exudyn's renderer and save one PNG per time in ``frame_dir``.
 
     Must run with a working display (the caller checks): Exudyn aborts the process otherwise.
@@ -63,8 +76,15 @@ def render_exudyn_frames(case_dir: Path, times: np.ndarray, frame_dir: Path, vie
     sc = case.system.system_container
     zoom = view == "zoom"
     center = (cfg.weld.position, 0.0, cfg.pipe.radius - 0.015) if zoom else (0.0, 0.0, 0.0)
-    configure_visualization(sc, case.system, window_size=size, track=not zoom, zoom=0.025 if zoom else 0.17,
-                            tilt_deg=0.0 if zoom else 20.0, center=center)
+    configure_visualization(
+        sc,
+        case.system,
+        window_size=size,
+        track=not zoom,
+        zoom=0.025 if zoom else 0.17,
+        tilt_deg=0.0 if zoom else 20.0,
+        center=center,
+    )
     vs = sc.visualizationSettings
     vs.exportImages.saveImageFileName = str(Path(frame_dir) / "frame")
     vs.exportImages.saveImageFormat = "PNG"
@@ -84,8 +104,9 @@ def render_exudyn_frames(case_dir: Path, times: np.ndarray, frame_dir: Path, vie
         sc.renderer.Stop()
 
 
-def exudyn_frames(case: ReplayCase, times: np.ndarray, options: AnimationOptions,
-                  workdir: Path) -> Iterator[np.ndarray]:
+def exudyn_frames(
+    case: ReplayCase, times: np.ndarray, options: AnimationOptions, workdir: Path
+) -> Iterator[np.ndarray]:
     """Render with Exudyn in a child process.
 
     Parameters
@@ -114,8 +135,15 @@ def exudyn_frames(case: ReplayCase, times: np.ndarray, options: AnimationOptions
     if command is None:
         raise RendererUnavailable("no display and no xvfb-run")
     try:
-        done = subprocess.run(command, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
-                              timeout=60 + 2.0 * len(times), cwd=workdir)
+        done = subprocess.run(
+            command,
+            env=env,
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.PIPE,
+            text=True,
+            timeout=60 + 2.0 * len(times),
+            cwd=workdir,
+        )
     except subprocess.TimeoutExpired:
         raise RendererUnavailable("the renderer timed out") from None
     files = sorted(frame_dir.glob("frame*.png"))

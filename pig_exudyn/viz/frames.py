@@ -9,6 +9,7 @@ through Exudyn's visualization state, the rim from the ring nodes' coordinates),
 and the coordinates of one cycle ``q0 + A sin(2 pi k / K) phi`` of a mode shape, normalised by the
 drawn points. A PIG may carry a disc of either model in either place (``disc.<front|rear>.model``).
 """
+
 from __future__ import annotations
 
 import logging
@@ -60,8 +61,12 @@ def default_time_window(case: ReplayCase, disc: str = "front") -> tuple[float, f
     first, last = float(case.times[0]), float(case.times[-1])
     lo, hi = max(start - widen, first), min(end + widen, last)
     if hi <= lo:
-        log.info("the %s disc reaches the weld at %.4f s, after the stored run (%.4f s); animating all of it",
-                 disc, start, last)
+        log.info(
+            "the %s disc reaches the weld at %.4f s, after the stored run (%.4f s); animating all of it",
+            disc,
+            start,
+            last,
+        )
         return first, last
     return lo, hi
 
@@ -87,13 +92,13 @@ class FrameGeometry:
     ``PigSystem.rings`` (the ring discs), in their order.
     """
 
-    time: float                #: [s]
-    body_outline: np.ndarray   #: (5, 3) closed side-view outline of the body (x-z plane)
-    hubs: np.ndarray           #: (2, 2, 3) front and rear hub plate, bottom and top end
-    hinges: np.ndarray         #: (n_segments, 3) block/hinge points
-    tips: np.ndarray           #: (n_segments, 3) tip sphere centres
-    body_x: float              #: [m] axial position of the geometric centre
-    rims: tuple[np.ndarray, ...] = ()        #: per ring disc (M, 3): its contact point centres, point k at 2 pi k / M
+    time: float  #: [s]
+    body_outline: np.ndarray  #: (5, 3) closed side-view outline of the body (x-z plane)
+    hubs: np.ndarray  #: (2, 2, 3) front and rear hub plate, bottom and top end
+    hinges: np.ndarray  #: (n_segments, 3) block/hinge points
+    tips: np.ndarray  #: (n_segments, 3) tip sphere centres
+    body_x: float  #: [m] axial position of the geometric centre
+    rims: tuple[np.ndarray, ...] = ()  #: per ring disc (M, 3): its contact point centres, point k at 2 pi k / M
     rim_hinges: tuple[np.ndarray, ...] = ()  #: per ring disc (M, 3): the points' virtual hinges (:func:`rim_hinges`)
 
 
@@ -109,8 +114,13 @@ def tracked_points(case: ReplayCase) -> tuple[list[tuple[int, list[float]]], int
     b, d = cfg.body, cfg.disc
     c = -b.com_offset
     half_l, half_h = 0.5 * b.length, 0.8 * cfg.hinge_radius
-    body_pts = [[c - half_l, 0.0, -half_h], [c + half_l, 0.0, -half_h], [c + half_l, 0.0, half_h],
-                [c - half_l, 0.0, half_h], [c - half_l, 0.0, -half_h]]
+    body_pts = [
+        [c - half_l, 0.0, -half_h],
+        [c + half_l, 0.0, -half_h],
+        [c + half_l, 0.0, half_h],
+        [c - half_l, 0.0, half_h],
+        [c - half_l, 0.0, -half_h],
+    ]
     for x_plane in (d.front_position, d.rear_position):
         body_pts += [[c + x_plane, 0.0, -cfg.hinge_radius], [c + x_plane, 0.0, cfg.hinge_radius]]
     body_pts.append([c, 0.0, 0.0])
@@ -180,13 +190,20 @@ def point_positions(case: ReplayCase, q: np.ndarray, t: float) -> np.ndarray:
     visual = exu.ConfigurationType.Visualization
     position = exu.OutputVariableType.Position
     points, _ = tracked_points(case)
-    rows = [np.array([mbs.GetObjectOutputBody(body, position, localPosition=local, configuration=visual)
-                      for body, local in points])]
+    rows = [
+        np.array(
+            [
+                mbs.GetObjectOutputBody(body, position, localPosition=local, configuration=visual)
+                for body, local in points
+            ]
+        )
+    ]
     if case.system.rings:
         node = case.system.body_node
         body_position = np.asarray(mbs.GetNodeOutput(node, position, configuration=visual))
-        rotation = np.asarray(mbs.GetNodeOutput(node, exu.OutputVariableType.RotationMatrix,
-                                                configuration=visual)).reshape(3, 3)
+        rotation = np.asarray(
+            mbs.GetNodeOutput(node, exu.OutputVariableType.RotationMatrix, configuration=visual)
+        ).reshape(3, 3)
         for ring in case.system.rings:
             rim = rim_points(case, ring, q)
             rows += [rim_hinges(ring, rim, body_position, rotation), rim]
@@ -197,15 +214,23 @@ def geometry_from_points(case: ReplayCase, points: np.ndarray, t: float) -> Fram
     """The :class:`FrameGeometry` of ``points`` (n_points, 3) [m], ordered as :func:`point_positions`."""
     _, n_body = tracked_points(case)
     n_seg = len(case.system.segments)
-    body, segs = points[:n_body], points[n_body:n_body + 2 * n_seg]
+    body, segs = points[:n_body], points[n_body : n_body + 2 * n_seg]
     rims, hinges, start = [], [], n_body + 2 * n_seg
     for ring in case.system.rings:
         m = ring.mesh.n_points
-        hinges.append(points[start:start + m])
-        rims.append(points[start + m:start + 2 * m])
+        hinges.append(points[start : start + m])
+        rims.append(points[start + m : start + 2 * m])
         start += 2 * m
-    return FrameGeometry(time=t, body_outline=body[:5], hubs=body[5:9].reshape(2, 2, 3), hinges=segs[:n_seg],
-                         tips=segs[n_seg:], body_x=float(body[9, 0]), rims=tuple(rims), rim_hinges=tuple(hinges))
+    return FrameGeometry(
+        time=t,
+        body_outline=body[:5],
+        hubs=body[5:9].reshape(2, 2, 3),
+        hinges=segs[:n_seg],
+        tips=segs[n_seg:],
+        body_x=float(body[9, 0]),
+        rims=tuple(rims),
+        rim_hinges=tuple(hinges),
+    )
 
 
 def exaggerate(case: ReplayCase, points: np.ndarray, nominal: np.ndarray, exaggeration: float) -> np.ndarray:
@@ -220,8 +245,9 @@ def exaggerate(case: ReplayCase, points: np.ndarray, nominal: np.ndarray, exagge
     return shifted + (points - shifted) * np.array([1.0, exaggeration, exaggeration])
 
 
-def frame_geometry(case: ReplayCase, t: float, exaggeration: float = 1.0,
-                   nominal: np.ndarray | None = None) -> FrameGeometry:
+def frame_geometry(
+    case: ReplayCase, t: float, exaggeration: float = 1.0, nominal: np.ndarray | None = None
+) -> FrameGeometry:
     """Drawn positions at time ``t`` [s], radial deviations exaggerated (``E = 1``: true positions).
 
     Parameters

@@ -24,6 +24,7 @@ points (see :mod:`pig_exudyn.viz.renderers` for its side view).
 
 The study-level loop and the output folder's index are in :mod:`pig_exudyn.workflows.mode_animation`.
 """
+
 from __future__ import annotations
 
 import math
@@ -64,13 +65,13 @@ MAX_FRAMES_PER_CYCLE = 240
 class ModeAnimationOptions:
     """How the mode animations are drawn (SI units)."""
 
-    amplitude: float = DEFAULT_AMPLITUDE   #: [m] largest true point displacement
-    frames_per_cycle: int = 24             #: K
-    fmt: str = "gif"                       #: "gif" (Pillow) or "mp4" (ffmpeg)
-    fps: float = 12.0                      #: [1/s] video frame rate
-    exaggeration: float | None = None      #: [-] displacements drawn E times larger; None: A drawn as 10 mm
-    width: int = 1000                      #: [px] even
-    height: int = 440                      #: [px] even
+    amplitude: float = DEFAULT_AMPLITUDE  #: [m] largest true point displacement
+    frames_per_cycle: int = 24  #: K
+    fmt: str = "gif"  #: "gif" (Pillow) or "mp4" (ffmpeg)
+    fps: float = 12.0  #: [1/s] video frame rate
+    exaggeration: float | None = None  #: [-] displacements drawn E times larger; None: A drawn as 10 mm
+    width: int = 1000  #: [px] even
+    height: int = 440  #: [px] even
 
     @property
     def drawn_exaggeration(self) -> float:
@@ -81,17 +82,28 @@ class ModeAnimationOptions:
     def check(self) -> None:
         """Raise ConfigError for an option out of range (names the CLI option)."""
         if not (math.isfinite(self.amplitude) and 0.0 < self.amplitude <= MAX_AMPLITUDE):
-            raise ConfigError(f"{self.amplitude:g} m is out of range; must be > 0 and <= {1e3 * MAX_AMPLITUDE:g} mm",
-                              key="--amplitude")
+            raise ConfigError(
+                f"{self.amplitude:g} m is out of range; must be > 0 and <= {1e3 * MAX_AMPLITUDE:g} mm",
+                key="--amplitude",
+            )
         if not 4 <= self.frames_per_cycle <= MAX_FRAMES_PER_CYCLE:
-            raise ConfigError(f"{self.frames_per_cycle} is out of range; must be 4 .. {MAX_FRAMES_PER_CYCLE}",
-                              key="--frames-per-cycle")
+            raise ConfigError(
+                f"{self.frames_per_cycle} is out of range; must be 4 .. {MAX_FRAMES_PER_CYCLE}",
+                key="--frames-per-cycle",
+            )
         self.animation_options().check()  # format, fps, exaggeration >= 1, size
 
     def animation_options(self) -> AnimationOptions:
         """The weld-animation options the shared renderer and writers read."""
-        return AnimationOptions(fps=self.fps, fmt=self.fmt, view="side", renderer="matplotlib",
-                                exaggeration=self.drawn_exaggeration, width=self.width, height=self.height)
+        return AnimationOptions(
+            fps=self.fps,
+            fmt=self.fmt,
+            view="side",
+            renderer="matplotlib",
+            exaggeration=self.drawn_exaggeration,
+            width=self.width,
+            height=self.height,
+        )
 
 
 # ---------------------------------------------------------------- titles
@@ -134,8 +146,9 @@ class ModeRenderer(MatplotlibRenderer):
         self.title.set_y(0.975)
         e, a = self.options.exaggeration, self.amplitude
         self.subtitle = self.figure.text(0.5, 0.895, "", ha="center", fontsize=9)
-        self.exaggeration_note = (f"every displacement drawn x{e:.3g} (largest true displacement {1e3 * a:.3g} mm); "
-                                  "dotted: equilibrium")
+        self.exaggeration_note = (
+            f"every displacement drawn x{e:.3g} (largest true displacement {1e3 * a:.3g} mm); dotted: equilibrium"
+        )
         rim = " and rim" if self.case.system.rings else ""
         self.side_ax.set_title(f"side view, section y = 0 (out-of-plane segments{rim} grey)", fontsize=9)
         rest = geometry_from_points(self.case, self.nominal, 0.0)
@@ -156,14 +169,16 @@ class ModeRenderer(MatplotlibRenderer):
         self.section_hub = Circle((0.0, 0.0), cfg.hinge_radius, color="tab:blue", alpha=0.25, lw=0)
         ax.add_patch(self.section_hub)
         self.section_rods = [ax.plot([], [], color="goldenrod", lw=1.8, zorder=3)[0] for _ in self.section_segments]
-        self.section_tips = [Circle((0.0, 0.0), cfg.contact.tip_radius, color="0.3", zorder=4)
-                             for _ in self.section_segments]
+        self.section_tips = [
+            Circle((0.0, 0.0), cfg.contact.tip_radius, color="0.3", zorder=4) for _ in self.section_segments
+        ]
         for patch in self.section_tips:
             ax.add_patch(patch)
         # a ring disc: its rim through the contact points, closed
         self.section_rim = ax.plot([], [], color="0.3", lw=1.4, zorder=4)[0] if self.section_ring is not None else None
-        n_dots = len(self.section_segments) + (0 if self.section_ring is None
-                                               else self.case.system.rings[self.section_ring].mesh.n_points)
+        n_dots = len(self.section_segments) + (
+            0 if self.section_ring is None else self.case.system.rings[self.section_ring].mesh.n_points
+        )
         self.section_axial = ax.scatter(np.zeros(n_dots), np.zeros(n_dots), s=np.zeros(n_dots), zorder=5, linewidths=0)
         lim = r + 0.012
         ax.set_xlim(-lim, lim)
@@ -173,8 +188,9 @@ class ModeRenderer(MatplotlibRenderer):
         ax.set_ylabel("z [m]")
         ax.set_title(f"{self.disc} disc, y-z section seen from ahead", fontsize=9)
         moving = "tips'" if self.section_ring is None else "rim points'"
-        self.figure.text(0.84, 0.015, f"{moving} axial motion: red +x, blue -x, size ~ |u_x|", ha="center",
-                         va="bottom", fontsize=8)
+        self.figure.text(
+            0.84, 0.015, f"{moving} axial motion: red +x, blue -x, size ~ |u_x|", ha="center", va="bottom", fontsize=8
+        )
 
     def render(self, t: float) -> np.ndarray:
         """RGB image (height, width, 3) of frame ``k = t`` of the cycle."""
@@ -182,15 +198,19 @@ class ModeRenderer(MatplotlibRenderer):
         k = int(round(t))
         m = self.mode
         unstable = "" if m.stable else ", UNSTABLE (omega^2 < 0)"
-        self.title.set_text(f"{case.name}: mode {m.order} of {self.n_modes}, {format_hz(m.frequency_hz)} Hz, "
-                            f"{m.label}{unstable}")
+        self.title.set_text(
+            f"{case.name}: mode {m.order} of {self.n_modes}, {format_hz(m.frequency_hz)} Hz, {m.label}{unstable}"
+        )
         self.subtitle.set_text(f"{self.exaggeration_note};  phase {360.0 * k / self.frames:3.0f} deg")
         true = point_positions(case, case.coordinates_at(t), t)
         drawn = self.nominal + e * (true - self.nominal)
         self._draw_side(geometry_from_points(case, drawn, t))
         self.side_ax.set_xlim(*self.side_xlim)  # fixed camera: rigid translations stay visible
-        self._draw_section(geometry_from_points(case, drawn, t), geometry_from_points(case, true, t),
-                           geometry_from_points(case, self.nominal, t))
+        self._draw_section(
+            geometry_from_points(case, drawn, t),
+            geometry_from_points(case, true, t),
+            geometry_from_points(case, self.nominal, t),
+        )
         self.canvas.draw()
         return np.asarray(self.canvas.buffer_rgba())[:, :, :3].copy()
 
@@ -253,8 +273,7 @@ def render_mode(shapes: ModeShapes, order: int, path: Path, options: ModeAnimati
 # ---------------------------------------------------------------- interactive (needs a display)
 
 
-def view_modes(cfg: PigConfig, name: str, *, amplitude: float = 1e-3,
-               environ: Mapping[str, str] | None = None) -> None:
+def view_modes(cfg: PigConfig, name: str, *, amplitude: float = 1e-3, environ: Mapping[str, str] | None = None) -> None:
     """Open Exudyn's interactive ``AnimateModes`` on the modes of one case.
 
     The display is checked first (Exudyn aborts the process when it opens a window headless).
@@ -273,9 +292,11 @@ def view_modes(cfg: PigConfig, name: str, *, amplitude: float = 1e-3,
     """
     problem = display_problem(environ)
     if problem:
-        raise ConfigError(f"cannot open the mode viewer: {problem}; "
-                          "run it on a desktop session or under xvfb-run, or export files with "
-                          "'pig-exudyn animate-modes' without --interactive")
+        raise ConfigError(
+            f"cannot open the mode viewer: {problem}; "
+            "run it on a desktop session or under xvfb-run, or export files with "
+            "'pig-exudyn animate-modes' without --interactive"
+        )
     import exudyn.interactive as interactive
 
     shapes = compute_mode_shapes(cfg, name)

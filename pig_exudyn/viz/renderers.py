@@ -10,6 +10,7 @@ points on their virtual rods (:func:`pig_exudyn.viz.frames.rim_hinges`); its zoo
 top point and the contact force of the top sector (the ``tip_normal_force_<disc>_0_n`` column).
 Exudyn's own OpenGL renderer is in :mod:`pig_exudyn.viz.exudyn_renderer`.
 """
+
 from __future__ import annotations
 
 import math
@@ -41,16 +42,23 @@ def key_parameters(config) -> str:
     """
     d, w, s = config.disc, config.weld, config.solver
     k3 = d.k_axial * 1e3 * math.pi / 180.0  # [N m/rad] -> [N mm/deg]
-    return (f"v = {config.drive.velocity:g} m/s  CoM {1e3 * config.body.com_offset:+g} mm  "
-            f"weld {1e3 * w.height:g} x {1e3 * w.length:g} mm  k1 = {d.k_radial / 1e3:g} N/mm  "
-            f"k3 = {k3:.3g} N mm/deg  {s.type.replace('_', '-')}, h = {s.step:g} s")
+    return (
+        f"v = {config.drive.velocity:g} m/s  CoM {1e3 * config.body.com_offset:+g} mm  "
+        f"weld {1e3 * w.height:g} x {1e3 * w.length:g} mm  k1 = {d.k_radial / 1e3:g} N/mm  "
+        f"k3 = {k3:.3g} N mm/deg  {s.type.replace('_', '-')}, h = {s.step:g} s"
+    )
 
 
 class MatplotlibRenderer:
     """Draws frames of a case with matplotlib (Agg), reusing one figure; call :meth:`close` after use."""
 
-    def __init__(self, case: ReplayCase, options: AnimationOptions, series: TimeSeries | None = None,
-                 window: tuple[float, float] | None = None):
+    def __init__(
+        self,
+        case: ReplayCase,
+        options: AnimationOptions,
+        series: TimeSeries | None = None,
+        window: tuple[float, float] | None = None,
+    ):
         self.case, self.options = case, options
         self.series = series
         self.window = window if window is not None else (float(case.times[0]), float(case.times[-1]))
@@ -71,8 +79,9 @@ class MatplotlibRenderer:
         elif view == "zoom":
             self.zoom_ax = fig.add_axes([0.1, 0.1, 0.85, 0.74])
         else:
-            grid = fig.add_gridspec(2, 2, height_ratios=[1.15, 1.0], left=0.08, right=0.97, bottom=0.08, top=0.86,
-                                    hspace=0.35, wspace=0.28)
+            grid = fig.add_gridspec(
+                2, 2, height_ratios=[1.15, 1.0], left=0.08, right=0.97, bottom=0.08, top=0.86, hspace=0.35, wspace=0.28
+            )
             self.side_ax = fig.add_subplot(grid[0, :])
             self.zoom_ax = fig.add_subplot(grid[1, 0])
             self.trace_ax = fig.add_subplot(grid[1, 1])
@@ -81,8 +90,9 @@ class MatplotlibRenderer:
         case = self.case
         self.title = self.figure.suptitle("", fontsize=9, linespacing=1.4)
         n = len(case.system.segments)
-        self.highlight = [i for i, seg in enumerate(case.system.segments)
-                          if abs(math.cos(seg.angle)) > 0.99]  # segments in the section plane (top, bottom)
+        self.highlight = [
+            i for i, seg in enumerate(case.system.segments) if abs(math.cos(seg.angle)) > 0.99
+        ]  # segments in the section plane (top, bottom)
         self.rim_highlight = [rim_section_points(ring.mesh.n_points) for ring in case.system.rings]
         self.zoom_ring = next((r for r, ring in enumerate(case.system.rings) if ring.disc == self.options.disc), None)
         if self.side_ax is not None:
@@ -103,15 +113,26 @@ class MatplotlibRenderer:
             ax.fill_between(x, sign * (r - bead), sign * (r + wall), color="0.6", lw=0)
             ax.plot(x, sign * (r - bead), color="0.3", lw=0.8)
         ax.axvline(cfg.weld.position, color="tab:orange", lw=0.8, ls=":")
-        self.body_line, = ax.plot([], [], color="tab:blue", lw=1.6)
+        (self.body_line,) = ax.plot([], [], color="tab:blue", lw=1.6)
         self.hub_lines = [ax.plot([], [], color="tab:blue", lw=2.5)[0] for _ in range(2)]
-        self.rod_lines = [ax.plot([], [], color="goldenrod" if i in self.highlight else "0.75",
-                                  lw=2.2 if i in self.highlight else 1.0, zorder=3 if i in self.highlight else 2)[0]
-                          for i in range(n)]
+        self.rod_lines = [
+            ax.plot(
+                [],
+                [],
+                color="goldenrod" if i in self.highlight else "0.75",
+                lw=2.2 if i in self.highlight else 1.0,
+                zorder=3 if i in self.highlight else 2,
+            )[0]
+            for i in range(n)
+        ]
         self.tip_patches = []
         for i in range(n):
-            patch = Circle((0, 0), cfg.contact.tip_radius, color="tab:red" if i in self.highlight else "0.7",
-                           zorder=4 if i in self.highlight else 2)
+            patch = Circle(
+                (0, 0),
+                cfg.contact.tip_radius,
+                color="tab:red" if i in self.highlight else "0.7",
+                zorder=4 if i in self.highlight else 2,
+            )
             ax.add_patch(patch)
             self.tip_patches.append(patch)
         self._static_rims(ax)
@@ -120,8 +141,10 @@ class MatplotlibRenderer:
         ax.set_xlabel("x along the pipe [m]")
         ax.set_ylabel("z [m]")
         parts = " and rim" if self.case.system.rings else ""
-        ax.set_title(f"side view, section y = 0 (out-of-plane segments{parts} grey); radial deviations and bead x{e:g}",
-                     fontsize=9)
+        ax.set_title(
+            f"side view, section y = 0 (out-of-plane segments{parts} grey); radial deviations and bead x{e:g}",
+            fontsize=9,
+        )
 
     def _static_rims(self, ax) -> None:
         """Artists of the ring discs in the side view: the rim's points, and its top and bottom points on rods."""
@@ -163,12 +186,13 @@ class MatplotlibRenderer:
         surface = r - WeldBead.from_config(cfg).height_at(x)
         ax.fill_between(x, surface, r + 0.004, color="0.6", lw=0)
         ax.plot(x, surface, color="0.3", lw=0.8)
-        self.zoom_rod, = ax.plot([], [], color="goldenrod", lw=3, solid_capstyle="round")
-        self.zoom_block, = ax.plot([], [], "s", color="0.35", ms=7)
+        (self.zoom_rod,) = ax.plot([], [], color="goldenrod", lw=3, solid_capstyle="round")
+        (self.zoom_block,) = ax.plot([], [], "s", color="0.35", ms=7)
         self.zoom_tip = Circle((0, 0), cfg.contact.tip_radius, color="tab:red", alpha=0.85, zorder=4)
         ax.add_patch(self.zoom_tip)
-        self.zoom_force = ax.annotate("", xy=(0, 0), xytext=(0, 0), zorder=5,
-                                      arrowprops=dict(arrowstyle="-|>", color="tab:green", lw=1.8))
+        self.zoom_force = ax.annotate(
+            "", xy=(0, 0), xytext=(0, 0), zorder=5, arrowprops=dict(arrowstyle="-|>", color="tab:green", lw=1.8)
+        )
         self.zoom_text = ax.text(0.02, 0.04, "", transform=ax.transAxes, fontsize=8, va="bottom")
         ax.set_xlim(w.position - half, w.position + half)
         ax.set_ylim(r - 0.03, r + 0.004)
@@ -200,8 +224,9 @@ class MatplotlibRenderer:
     def render(self, t: float) -> np.ndarray:
         """RGB image (height, width, 3) of the frame at simulated time ``t`` [s]."""
         case, opts = self.case, self.options
-        self.title.set_text(f"{case.folder.parent.name}/{case.name}    t = {1e3 * t:8.2f} ms\n"
-                            f"{key_parameters(case.config)}")
+        self.title.set_text(
+            f"{case.folder.parent.name}/{case.name}    t = {1e3 * t:8.2f} ms\n{key_parameters(case.config)}"
+        )
         true = point_positions(case, case.coordinates_at(t), t)
         if self.side_ax is not None:
             drawn = exaggerate(case, true, self.nominal, opts.exaggeration) if opts.exaggeration != 1.0 else true
@@ -221,8 +246,9 @@ class MatplotlibRenderer:
         for i, (line, patch) in enumerate(zip(self.rod_lines, self.tip_patches)):
             line.set_data([g.hinges[i, 0], g.tips[i, 0]], [g.hinges[i, 2], g.tips[i, 2]])
             patch.center = (g.tips[i, 0], g.tips[i, 2])
-        for line, rods, tips, section, hinges, rim in zip(self.rim_lines, self.rim_rods, self.rim_tips,
-                                                          self.rim_highlight, g.rim_hinges, g.rims):
+        for line, rods, tips, section, hinges, rim in zip(
+            self.rim_lines, self.rim_rods, self.rim_tips, self.rim_highlight, g.rim_hinges, g.rims
+        ):
             line.set_data(rim[:, 0], rim[:, 2])
             for rod, patch, k in zip(rods, tips, section):
                 rod.set_data([hinges[k, 0], rim[k, 0]], [hinges[k, 2], rim[k, 2]])
@@ -245,8 +271,10 @@ class MatplotlibRenderer:
         self.zoom_force.set_position((tip[0], rho(tip)))
         pushed = (self.case.config.pipe.radius - self.case.config.contact.tip_radius) - rho(tip)
         what = ("tip", "") if self.zoom_ring is None else ("top point", " of the top sector")
-        self.zoom_text.set_text(f"{what[0]} pushed in {1e3 * pushed:5.2f} mm from wall contact\n"
-                                f"elastic contact force{what[1]} {normal:5.1f} N (green)")
+        self.zoom_text.set_text(
+            f"{what[0]} pushed in {1e3 * pushed:5.2f} mm from wall contact\n"
+            f"elastic contact force{what[1]} {normal:5.1f} N (green)"
+        )
 
     def close(self) -> None:
         self.figure.clear()

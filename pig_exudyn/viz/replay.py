@@ -9,6 +9,7 @@ from another package version, or an edited config.json). :func:`view_case` opens
 but only after :func:`pig_exudyn.viz.display.display_problem` has found a usable X display: Exudyn
 aborts the whole process when it is asked to open a window without one.
 """
+
 from __future__ import annotations
 
 import json
@@ -61,8 +62,9 @@ def config_from_record(record: Mapping[str, Any], *, source: str = CONFIG_FILE) 
     missing = sorted(set(PARAMETER_SPECS) - set(values))
     unknown = sorted(set(values) - set(PARAMETER_SPECS))
     if missing or unknown:
-        parts = (([f"lacks {', '.join(missing)}"] if missing else [])
-                 + ([f"has unknown {', '.join(unknown)}"] if unknown else []))
+        parts = ([f"lacks {', '.join(missing)}"] if missing else []) + (
+            [f"has unknown {', '.join(unknown)}"] if unknown else []
+        )
         raise ConfigError(f"{'; '.join(parts)} (written by another pig_exudyn version?)", source=source)
     # any complete parameter set serves as the base: every value is replaced and validated again
     base = resolve_config(load_parameter_set("paper"))
@@ -84,13 +86,15 @@ def load_solution(path: Path) -> dict[str, Any]:
 
     path = Path(path)
     if not path.is_file():
-        raise ConfigError("no solution file; run the study with --solution (or output.solution_file: true)",
-                          source=str(path))
+        raise ConfigError(
+            "no solution file; run the study with --solution (or output.solution_file: true)", source=str(path)
+        )
     try:
         solution = LoadSolutionFile(str(path), verbose=False)
     except Exception as exc:  # LoadSolutionFile raises ValueError, IndexError, ... on a bad file
-        raise ConfigError(f"not a readable Exudyn solution file ({type(exc).__name__}: {exc})",
-                          source=str(path)) from None
+        raise ConfigError(
+            f"not a readable Exudyn solution file ({type(exc).__name__}: {exc})", source=str(path)
+        ) from None
     data = np.atleast_2d(np.asarray(solution["data"], dtype=float))
     if solution["nRows"] < 1 or data.shape[0] < 1:
         raise ConfigError("the solution file holds no rows", source=str(path))
@@ -98,8 +102,9 @@ def load_solution(path: Path) -> dict[str, Any]:
     return solution
 
 
-def check_solution_fits(system, solution: Mapping[str, Any], *, source: str = SOLUTION_FILE,
-                        tolerance: float = INITIAL_STATE_TOLERANCE) -> None:
+def check_solution_fits(
+    system, solution: Mapping[str, Any], *, source: str = SOLUTION_FILE, tolerance: float = INITIAL_STATE_TOLERANCE
+) -> None:
     """Refuse a solution that was not written by the rebuilt ``system``.
 
     The file must hold exactly the system's position (ODE2) coordinates, and its first row must be
@@ -115,15 +120,21 @@ def check_solution_fits(system, solution: Mapping[str, Any], *, source: str = SO
     n_ode2 = system.mbs.systemData.ODE2Size()
     columns = [int(c) for c in solution["columnsExported"]]
     if columns[0] != n_ode2 or solution["data"].shape[1] < 1 + n_ode2:
-        raise ConfigError(f"holds {columns[0]} position coordinates but the rebuilt system has {n_ode2}; "
-                          "the file was written by another model or package version", source=source)
+        raise ConfigError(
+            f"holds {columns[0]} position coordinates but the rebuilt system has {n_ode2}; "
+            "the file was written by another model or package version",
+            source=source,
+        )
     initial = np.asarray(system.mbs.systemData.GetODE2Coordinates(configuration=exu.ConfigurationType.Initial))
-    first = solution["data"][0, 1:1 + n_ode2]
+    first = solution["data"][0, 1 : 1 + n_ode2]
     deviation = float(np.max(np.abs(first - initial))) if n_ode2 else 0.0
     if not deviation <= tolerance:  # also catches NaN
-        raise ConfigError(f"its first row differs from the rebuilt preloaded state by {deviation:.3g} "
-                          f"(> {tolerance:g}); "
-                          "the file does not belong to this config.json or package version", source=source)
+        raise ConfigError(
+            f"its first row differs from the rebuilt preloaded state by {deviation:.3g} "
+            f"(> {tolerance:g}); "
+            "the file does not belong to this config.json or package version",
+            source=source,
+        )
 
 
 @dataclass
@@ -132,9 +143,9 @@ class ReplayCase:
 
     folder: Path
     name: str
-    config: Any                 #: PigConfig of the case
-    system: Any                 #: PigSystem rebuilt and preloaded like the solved one
-    solution: dict[str, Any]    #: LoadSolutionFile output (``data`` rows: time, coordinates)
+    config: Any  #: PigConfig of the case
+    system: Any  #: PigSystem rebuilt and preloaded like the solved one
+    solution: dict[str, Any]  #: LoadSolutionFile output (``data`` rows: time, coordinates)
     summary: dict[str, Any] | None  #: the case's entry of the study's summary.json, if found
 
     @property
@@ -153,7 +164,7 @@ class ReplayCase:
         two rows, so linear interpolation of them is exact to drawing accuracy.
         """
         data, times = self.solution["data"], self.times
-        q = data[:, 1:1 + self.n_coordinates]
+        q = data[:, 1 : 1 + self.n_coordinates]
         if t <= times[0]:
             return q[0].copy()
         if t >= times[-1]:
@@ -215,8 +226,9 @@ def check_case_folder(case_dir: Path) -> Path:
             hint = f"; this is a study folder, give one of its cases: {', '.join(_case_names(folder))}"
         raise ConfigError(f"no {CONFIG_FILE} here: not a case folder of a result{hint}", source=str(folder))
     if not (folder / SOLUTION_FILE).is_file():
-        raise ConfigError(f"no {SOLUTION_FILE}; run the study with --solution (or output.solution_file: true)",
-                          source=str(folder))
+        raise ConfigError(
+            f"no {SOLUTION_FILE}; run the study with --solution (or output.solution_file: true)", source=str(folder)
+        )
     return folder
 
 
@@ -245,8 +257,14 @@ def pipe_extent(case: ReplayCase, margin: float = 0.25) -> tuple[float, float]:
     return lo, hi
 
 
-def view_case(case_dir: Path, *, show_contact_forces: bool = False, row_increment: int = 1,
-              track: bool = True, environ: Mapping[str, str] | None = None) -> None:
+def view_case(
+    case_dir: Path,
+    *,
+    show_contact_forces: bool = False,
+    row_increment: int = 1,
+    track: bool = True,
+    environ: Mapping[str, str] | None = None,
+) -> None:
     """Open Exudyn's SolutionViewer on a solved case.
 
     Parameters
@@ -279,7 +297,11 @@ def view_case(case_dir: Path, *, show_contact_forces: bool = False, row_incremen
 
     sc.renderer.Start()
     try:
-        interactive.SolutionViewer(case.system.mbs, case.solution, rowIncrement=row_increment,
-                                   title=f"pig-exudyn: {case.folder.parent.name}/{case.name}")
+        interactive.SolutionViewer(
+            case.system.mbs,
+            case.solution,
+            rowIncrement=row_increment,
+            title=f"pig-exudyn: {case.folder.parent.name}/{case.name}",
+        )
     finally:
         sc.renderer.Stop()

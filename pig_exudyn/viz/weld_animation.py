@@ -24,6 +24,7 @@ This module holds the options and :func:`animate_case`; the pieces live beside i
 (matplotlib), :mod:`~pig_exudyn.viz.exudyn_renderer` (Exudyn in a child process) and
 :mod:`~pig_exudyn.viz.encoders` (GIF, MP4).
 """
+
 from __future__ import annotations
 
 import logging
@@ -63,17 +64,17 @@ class AnimationOptions:
     one frame per stored solution row.
     """
 
-    t_start: float | None = None   #: [s] first simulated time
-    t_end: float | None = None     #: [s] last simulated time
-    slowmo: float | None = None    #: [-] video seconds per simulated second
-    fps: float = 25.0              #: [1/s] video frame rate
-    fmt: str = "gif"               #: "gif" or "mp4"
-    view: str = "both"             #: "both", "side" or "zoom"
-    renderer: str = "auto"         #: "auto", "matplotlib" or "exudyn"
-    disc: str = "front"            #: disc of the default time window and of the zoomed view
-    exaggeration: float = 10.0     #: [-] radial deviations drawn this many times larger (side view)
-    width: int = 960               #: [px] (even, for MP4)
-    height: int = 720              #: [px]
+    t_start: float | None = None  #: [s] first simulated time
+    t_end: float | None = None  #: [s] last simulated time
+    slowmo: float | None = None  #: [-] video seconds per simulated second
+    fps: float = 25.0  #: [1/s] video frame rate
+    fmt: str = "gif"  #: "gif" or "mp4"
+    view: str = "both"  #: "both", "side" or "zoom"
+    renderer: str = "auto"  #: "auto", "matplotlib" or "exudyn"
+    disc: str = "front"  #: disc of the default time window and of the zoomed view
+    exaggeration: float = 10.0  #: [-] radial deviations drawn this many times larger (side view)
+    width: int = 960  #: [px] (even, for MP4)
+    height: int = 720  #: [px]
 
     def check(self) -> None:
         """Raise ConfigError for an option out of range (names the CLI option)."""
@@ -85,17 +86,20 @@ class AnimationOptions:
             if value is not None and not (math.isfinite(value) and value > 0):
                 raise ConfigError(f"{value!r} is out of range; must be > 0", key=key)
         if self.exaggeration < 1:
-            raise ConfigError(f"{self.exaggeration!r} is out of range; must be >= 1 (1 = true scale)",
-                              key="--exaggerate")
+            raise ConfigError(
+                f"{self.exaggeration!r} is out of range; must be >= 1 (1 = true scale)", key="--exaggerate"
+            )
         for key, value in (("--width", self.width), ("--height", self.height)):
             if value < 64 or value % 2:
                 raise ConfigError(f"{value!r} is out of range; must be an even number >= 64", key=key)
         if self.renderer == "exudyn" and self.view == "both":
-            raise ConfigError("'exudyn' draws --view side or zoom; --view both is drawn with matplotlib",
-                              key="--renderer")
+            raise ConfigError(
+                "'exudyn' draws --view side or zoom; --view both is drawn with matplotlib", key="--renderer"
+            )
         if self.t_start is not None and self.t_end is not None and self.t_end <= self.t_start:
-            raise ConfigError(f"{self.t_end!r} s is out of range; must be later than --from {self.t_start!r} s",
-                              key="--to")
+            raise ConfigError(
+                f"{self.t_end!r} s is out of range; must be later than --from {self.t_start!r} s", key="--to"
+            )
 
 
 def _choice(key: str, value: str, allowed: Sequence[str]) -> None:
@@ -126,8 +130,10 @@ def resolve_times(case: ReplayCase, options: AnimationOptions) -> tuple[np.ndarr
         slowmo = 1.0 / (options.fps * row_step)
     times = frame_times(t0, t1, options.fps, slowmo)
     if times.size > MAX_FRAMES:
-        raise ConfigError(f"{times.size} frames is too many (at most {MAX_FRAMES}); "
-                          "shorten --from/--to or lower --slowmo", key="--slowmo")
+        raise ConfigError(
+            f"{times.size} frames is too many (at most {MAX_FRAMES}); shorten --from/--to or lower --slowmo",
+            key="--slowmo",
+        )
     return times, slowmo
 
 
@@ -148,8 +154,9 @@ def render_still(case_dir: Path, t: float, out: Path | None = None, options: Ani
     options = options or AnimationOptions()
     options.check()
     if options.renderer == "exudyn":
-        raise ConfigError("a still (--frame) is drawn with matplotlib; --renderer exudyn draws videos only",
-                          key="--renderer")
+        raise ConfigError(
+            "a still (--frame) is drawn with matplotlib; --renderer exudyn draws videos only", key="--renderer"
+        )
     if out is not None and Path(out).suffix.lower() != ".png":
         raise ConfigError(f"{echo(str(out))} must end in .png (one frame)", key="--out")
     case = load_case(case_dir)
@@ -178,11 +185,11 @@ class AnimationResult:
 
     path: Path
     frames: int
-    renderer: str            #: "matplotlib" or "exudyn"
-    t_start: float           #: [s]
-    t_end: float             #: [s] time of the last frame
-    slowmo: float            #: [-]
-    fps: float               #: [1/s]
+    renderer: str  #: "matplotlib" or "exudyn"
+    t_start: float  #: [s]
+    t_end: float  #: [s] time of the last frame
+    slowmo: float  #: [-]
+    fps: float  #: [1/s]
 
 
 def animate_case(case_dir: Path, out: Path | None = None, options: AnimationOptions | None = None) -> AnimationResult:
@@ -207,8 +214,10 @@ def animate_case(case_dir: Path, out: Path | None = None, options: AnimationOpti
     options.check()
     suffix = Path(out).suffix.lower().lstrip(".") if out is not None else options.fmt
     if suffix == "png":  # Pillow would write every frame into one animated PNG
-        raise ConfigError(f"{echo(str(out))} is a .png, which holds one frame: add --frame T for a still, or write "
-                          ".gif or .mp4", key="--out")
+        raise ConfigError(
+            f"{echo(str(out))} is a .png, which holds one frame: add --frame T for a still, or write .gif or .mp4",
+            key="--out",
+        )
     if suffix not in FORMATS:
         raise ConfigError(f"{echo(str(out))} must end in .gif or .mp4 (or .png with --frame T)", key="--out")
     if suffix != options.fmt:
@@ -227,8 +236,11 @@ def animate_case(case_dir: Path, out: Path | None = None, options: AnimationOpti
             except RendererUnavailable as exc:
                 if options.renderer == "exudyn":
                     writer_abort(writer)
-                    raise ConfigError(f"the Exudyn renderer cannot run here ({exc}; it needs a display or xvfb-run "
-                                      "with OpenGL); use --renderer matplotlib", key="--renderer") from None
+                    raise ConfigError(
+                        f"the Exudyn renderer cannot run here ({exc}; it needs a display or xvfb-run "
+                        "with OpenGL); use --renderer matplotlib",
+                        key="--renderer",
+                    ) from None
                 log.info("Exudyn renderer unavailable (%s); using matplotlib", exc)
         if frames is not None:
             renderer_used = "exudyn"

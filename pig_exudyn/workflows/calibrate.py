@@ -28,6 +28,7 @@ target with its role, the held-out targets in a section of their own). The set i
 on the parameter-set search path, ``./parameters/`` by default
 (:func:`pig_exudyn.config.parameter_sets.user_folder`), never into the installed package.
 """
+
 from __future__ import annotations
 
 import logging
@@ -77,10 +78,10 @@ class CalibrationResult:
     """What a calibration found (SI values; target values in their own units)."""
 
     spec: CalibrationSpec
-    values: dict[str, float]                  #: fitted SI value per key
-    start_model: list[float]                  #: model value per target at the start
-    final_model: list[float]                  #: model value per target at the optimum
-    sensitivity: list[list[float]]            #: [target][parameter] d ln(model) / d ln(parameter)
+    values: dict[str, float]  #: fitted SI value per key
+    start_model: list[float]  #: model value per target at the start
+    final_model: list[float]  #: model value per target at the optimum
+    sensitivity: list[list[float]]  #: [target][parameter] d ln(model) / d ln(parameter)
     evaluations: int
     wall_time_s: float
     status: str
@@ -139,7 +140,7 @@ class CaseRun:
     """One run of a target's case at one point: its summary entry, its series and, once needed, its analysis."""
 
     def __init__(self, entry: Any, series: Any):
-        self.entry = entry    #: pig_exudyn.results.summary.CaseSummary with statistics and metrics
+        self.entry = entry  #: pig_exudyn.results.summary.CaseSummary with statistics and metrics
         self.series = series  #: pig_exudyn.results.timeseries.TimeSeries
         self._analysis = None
 
@@ -222,10 +223,11 @@ class Evaluator:
             model = np.asarray(result["model"], dtype=float)
             if not np.all(np.isfinite(model)):
                 missing = [t.name for t, m in zip(targets, model) if not math.isfinite(m)]
-                raise SimulationError(f"no model value for target(s) {', '.join(missing)} at {point} "
-                                      f"(modes: {', '.join(result.get('kinds', [])[:12])})")
-            self.history.append({"values": dict(point), "targets": [t.name for t in targets],
-                                 "model": model.tolist()})
+                raise SimulationError(
+                    f"no model value for target(s) {', '.join(missing)} at {point} "
+                    f"(modes: {', '.join(result.get('kinds', [])[:12])})"
+                )
+            self.history.append({"values": dict(point), "targets": [t.name for t in targets], "model": model.tolist()})
             out.append(model)
         return out
 
@@ -305,17 +307,28 @@ def calibrate(spec: CalibrationSpec, jobs: int = 1, progress: Callable[[str], No
         last_jacobian["z"], last_jacobian["model"], last_jacobian["d_model"] = z.copy(), base, d_model
         if progress is not None:
             rms = float(np.sqrt(np.mean(((base - targets) / targets)[weights > 0] ** 2)))
-            progress(f"evaluations {evaluator.count}: rms relative residual {100 * rms:.2f} %, "
-                     + ", ".join(f"{p.key}={v:.4g}" for p, v in zip(params, start * np.exp(z))))
+            progress(
+                f"evaluations {evaluator.count}: rms relative residual {100 * rms:.2f} %, "
+                + ", ".join(f"{p.key}={v:.4g}" for p, v in zip(params, start * np.exp(z)))
+            )
         return (weights / targets)[:, None] * d_model
 
     z0 = np.zeros(len(params))
     try:
         start_model = evaluator([point(z0)])[0]  # every target once: a missing value shows before the fit
         cache[key(z0)] = start_model[every]
-        solution = least_squares(residual, z0, jac=jacobian, bounds=(lower, upper), method="trf",
-                                 x_scale=1.0, max_nfev=spec.max_evaluations, xtol=spec.tolerance, ftol=spec.tolerance,
-                                 gtol=spec.tolerance)
+        solution = least_squares(
+            residual,
+            z0,
+            jac=jacobian,
+            bounds=(lower, upper),
+            method="trf",
+            x_scale=1.0,
+            max_nfev=spec.max_evaluations,
+            xtol=spec.tolerance,
+            ftol=spec.tolerance,
+            gtol=spec.tolerance,
+        )
         z = solution.x
         final_model = np.empty(len(spec.targets))
         final_model[every] = model_at([z])[0]
@@ -328,9 +341,18 @@ def calibrate(spec: CalibrationSpec, jobs: int = 1, progress: Callable[[str], No
     finally:
         evaluator.close()
     values = point(z)
-    return CalibrationResult(spec, values, start_model.tolist(), final_model.tolist(), sensitivity.tolist(),
-                             evaluator.count, time.perf_counter() - started, f"{solution.status}: {solution.message}",
-                             float(solution.cost), evaluator.history)
+    return CalibrationResult(
+        spec,
+        values,
+        start_model.tolist(),
+        final_model.tolist(),
+        sensitivity.tolist(),
+        evaluator.count,
+        time.perf_counter() - started,
+        f"{solution.status}: {solution.message}",
+        float(solution.cost),
+        evaluator.history,
+    )
 
 
 # ---------------------------------------------------------------------------------------------
@@ -344,9 +366,11 @@ def fitted_source(result: CalibrationResult, key: str) -> str:
     fitted = [t for t in spec.targets if t.weight > 0]
     parameter = next(p for p in spec.parameters if p.key == key)
     names = ", ".join(f"{t.name} {t.value:g} {t.unit}" for t in fitted)
-    return (f"calibrated ({spec.source or spec.name}) to {names}; weighted rms relative residual "
-            f"{100 * result.weighted_rms():.2f} %; bounds [{parameter.text(parameter.minimum)}, "
-            f"{parameter.text(parameter.maximum)}], start {parameter.text(parameter.start)}")
+    return (
+        f"calibrated ({spec.source or spec.name}) to {names}; weighted rms relative residual "
+        f"{100 * result.weighted_rms():.2f} %; bounds [{parameter.text(parameter.minimum)}, "
+        f"{parameter.text(parameter.maximum)}], start {parameter.text(parameter.start)}"
+    )
 
 
 def parameter_set_document(result: CalibrationResult) -> dict[str, Any]:
@@ -366,9 +390,15 @@ def parameter_set_document(result: CalibrationResult) -> dict[str, Any]:
         for other, factor in parameter.links:
             put(other, parameter.text(result.values[other]), f"linked to the calibrated {parameter.key} (x {factor:g})")
     description = (spec.description.strip() or f"{spec.parameter_set.name} calibrated") + (
-        f" Base set: {spec.parameter_set.name}; fitted: {', '.join(p.key for p in spec.parameters)}.")
-    return {"name": spec.name, "description": description, "base": spec.parameter_set.name, "parameters": sections,
-            "calibration": calibration_record(result, brief=True)}
+        f" Base set: {spec.parameter_set.name}; fitted: {', '.join(p.key for p in spec.parameters)}."
+    )
+    return {
+        "name": spec.name,
+        "description": description,
+        "base": spec.parameter_set.name,
+        "parameters": sections,
+        "calibration": calibration_record(result, brief=True),
+    }
 
 
 def calibration_record(result: CalibrationResult, brief: bool = False) -> dict[str, Any]:
@@ -382,7 +412,7 @@ def calibration_record(result: CalibrationResult, brief: bool = False) -> dict[s
         "calibration_file": spec.source,
         "base_parameter_set": spec.parameter_set.name,
         "method": "scipy.optimize.least_squares (trf) on ln(parameter), residual weight*(model-target)/target "
-                  "(by magnitude for a negative target)",
+        "(by magnitude for a negative target)",
         "status": result.status,
         "evaluations": result.evaluations,
         "wall_time_s": round(result.wall_time_s, 2),
@@ -391,10 +421,15 @@ def calibration_record(result: CalibrationResult, brief: bool = False) -> dict[s
         "parameters": [_parameter_record(p, result.values[p.key]) for p in spec.parameters],
         "targets": [r for r in rows if r["role"] != "held out"],
         "held_out": [r for r in rows if r["role"] == "held out"],
-        "sensitivity": {"definition": "d ln(model value) / d ln(parameter) at the fitted point (forward differences)",
-                        "parameters": [p.key for p in spec.parameters],
-                        "rows": {t.name: [round(v, 6) for v in row]
-                                 for t, row in zip(spec.targets, result.sensitivity) if t.at_every_point}},
+        "sensitivity": {
+            "definition": "d ln(model value) / d ln(parameter) at the fitted point (forward differences)",
+            "parameters": [p.key for p in spec.parameters],
+            "rows": {
+                t.name: [round(v, 6) for v in row]
+                for t, row in zip(spec.targets, result.sensitivity)
+                if t.at_every_point
+            },
+        },
     }
     if not brief:
         record["history"] = result.history
@@ -402,21 +437,45 @@ def calibration_record(result: CalibrationResult, brief: bool = False) -> dict[s
 
 
 def _parameter_record(p: FitParameter, fitted: float) -> dict[str, Any]:
-    return {"key": p.key, "unit": p.unit, "start": p.start, "min": p.minimum, "max": p.maximum, "fitted": fitted,
-            "links": {k: f for k, f in p.links} or None, "at_bound": p.at_bound(fitted)}
+    return {
+        "key": p.key,
+        "unit": p.unit,
+        "start": p.start,
+        "min": p.minimum,
+        "max": p.maximum,
+        "fitted": fitted,
+        "links": {k: f for k, f in p.links} or None,
+        "at_bound": p.at_bound(fitted),
+    }
 
 
 def _target_records(result: CalibrationResult) -> list[dict[str, Any]]:
     spec = result.spec
-    rows = zip(spec.targets, result.start_model, result.final_model, result.residuals(result.start_model),
-               result.residuals())
-    return [{"name": t.name, "kind": t.kind, "role": t.role, "target": t.value, "unit": t.unit, "weight": t.weight,
-             "source": t.source, "note": t.note,
-             "selector": {"modes": list(t.modes), "rank": t.rank} if t.kind == "frequency" else None,
-             "metric": t.metric, "paper": _paper_record(t), "case": dict(t.case) or None,
-             "model_start": m0, "model_fitted": m1, "residual_start": r0, "residual_fitted": r1,
-             "within_tolerance": spec.within_tolerance(r1)}
-            for t, m0, m1, r0, r1 in rows]
+    rows = zip(
+        spec.targets, result.start_model, result.final_model, result.residuals(result.start_model), result.residuals()
+    )
+    return [
+        {
+            "name": t.name,
+            "kind": t.kind,
+            "role": t.role,
+            "target": t.value,
+            "unit": t.unit,
+            "weight": t.weight,
+            "source": t.source,
+            "note": t.note,
+            "selector": {"modes": list(t.modes), "rank": t.rank} if t.kind == "frequency" else None,
+            "metric": t.metric,
+            "paper": _paper_record(t),
+            "case": dict(t.case) or None,
+            "model_start": m0,
+            "model_fitted": m1,
+            "residual_start": r0,
+            "residual_fitted": r1,
+            "within_tolerance": spec.within_tolerance(r1),
+        }
+        for t, m0, m1, r0, r1 in rows
+    ]
 
 
 def _paper_record(target: Target) -> dict[str, Any] | None:
@@ -424,12 +483,19 @@ def _paper_record(target: Target) -> dict[str, Any] | None:
     if target.kind != "paper":
         return None
     pv = target.paper_value
-    return {"id": target.paper, "quantity": getattr(pv, "quantity", None), "measure": pv.measure,
-            "part": target.part, "reading": target.reading, "by_magnitude": target.by_magnitude}
+    return {
+        "id": target.paper,
+        "quantity": getattr(pv, "quantity", None),
+        "measure": pv.measure,
+        "part": target.part,
+        "reading": target.reading,
+        "by_magnitude": target.by_magnitude,
+    }
 
 
-def write_calibration(result: CalibrationResult, out_dir: Path, parameter_dir: Path | None = None, *,
-                      force: bool = False) -> Path:
+def write_calibration(
+    result: CalibrationResult, out_dir: Path, parameter_dir: Path | None = None, *, force: bool = False
+) -> Path:
     """Write the report folder and the new parameter set; returns the parameter set's path.
 
     Parameters
@@ -459,8 +525,10 @@ def write_calibration(result: CalibrationResult, out_dir: Path, parameter_dir: P
     target = parameter_file(result.spec.name, parameter_dir)
     check_outputs(out_dir, target, force)
     document = parameter_set_document(result)
-    text = ("# Named parameter set written by `pig-exudyn calibrate`; do not edit by hand - rerun the calibration.\n"
-            + yaml.safe_dump(document, sort_keys=False, allow_unicode=True, width=120))
+    text = (
+        "# Named parameter set written by `pig-exudyn calibrate`; do not edit by hand - rerun the calibration.\n"
+        + yaml.safe_dump(document, sort_keys=False, allow_unicode=True, width=120)
+    )
     record = {"name": result.spec.name, **Provenance.now().record(), **calibration_record(result)}
 
     def write(staging: Path) -> None:
@@ -468,8 +536,9 @@ def write_calibration(result: CalibrationResult, out_dir: Path, parameter_dir: P
             shutil.copyfile(result.spec.source, staging / CALIBRATION_SPEC)
         write_json_atomic(staging / CALIBRATION_JSON, record)
         write_text_atomic(staging / CALIBRATION_MD, calibration_markdown(result))
-        markdown_twin(staging / CALIBRATION_MD, f"Calibration {result.spec.name}",
-                      [("created", record.get("created", ""))])
+        markdown_twin(
+            staging / CALIBRATION_MD, f"Calibration {result.spec.name}", [("created", record.get("created", ""))]
+        )
         write_text_atomic(staging / target.name, text)
 
     write_result_folder(out_dir, write)
@@ -486,7 +555,10 @@ def check_outputs(out_dir: Path, parameter_file: Path, force: bool) -> None:
     """Refuse existing outputs unless ``force``, and the package's own folder (checked before any work)."""
     refuse_existing_folder(out_dir, force)
     if Path(parameter_file).resolve().parent == package_folder().resolve():
-        raise ConfigError(f"{Path(parameter_file).parent} is the package's own parameter folder; write calibrated "
-                          "sets to a user folder (default ./parameters)", key="--parameters-dir")
+        raise ConfigError(
+            f"{Path(parameter_file).parent} is the package's own parameter folder; write calibrated "
+            "sets to a user folder (default ./parameters)",
+            key="--parameters-dir",
+        )
     if Path(parameter_file).exists() and not force:
         raise ConfigError(f"parameter set {parameter_file} exists; use --force to replace it", key="name")

@@ -27,6 +27,7 @@ The child (:mod:`pig_exudyn.workflows.worker_process`) exits when its parent die
 standard input, which the operating system closes with the parent. Killing the ``run`` process
 therefore leaves no case computing on.
 """
+
 from __future__ import annotations
 
 import concurrent.futures as cf
@@ -46,10 +47,10 @@ from pig_exudyn.errors import ConfigError
 
 log = logging.getLogger("pig_exudyn")
 
-EXECUTORS = ("local", "dask")   #: the kinds a study run may choose (inline is for in-process calibration)
-_POLL_S = 0.2                   #: [s] how often a waiting task checks its deadline and cancellation
-_KILL_GRACE_S = 2.0             #: [s] between SIGTERM and SIGKILL of a child that must stop
-_HEADER = struct.Struct("!Q")   #: length prefix of every message frame between parent and child
+EXECUTORS = ("local", "dask")  #: the kinds a study run may choose (inline is for in-process calibration)
+_POLL_S = 0.2  #: [s] how often a waiting task checks its deadline and cancellation
+_KILL_GRACE_S = 2.0  #: [s] between SIGTERM and SIGKILL of a child that must stop
+_HEADER = struct.Struct("!Q")  #: length prefix of every message frame between parent and child
 
 
 class WorkerLost(RuntimeError):
@@ -67,9 +68,16 @@ class TaskCancelled(RuntimeError):
 # ---------------------------------------------------------------- one task in a fresh process
 
 
-def run_isolated(fn: Callable, args: tuple = (), kwargs: dict | None = None, *, timeout: float | None = None,
-                 progress: Callable[[Any], None] | None = None,
-                 cancelled: threading.Event | None = None, task_name: str | None = None) -> Any:
+def run_isolated(
+    fn: Callable,
+    args: tuple = (),
+    kwargs: dict | None = None,
+    *,
+    timeout: float | None = None,
+    progress: Callable[[Any], None] | None = None,
+    cancelled: threading.Event | None = None,
+    task_name: str | None = None,
+) -> Any:
     """Call ``fn(*args, **kwargs)`` in a fresh child interpreter and return its result.
 
     Parameters
@@ -125,8 +133,9 @@ def _start_child(stderr, task_name: str | None = None) -> subprocess.Popen:
     """The child interpreter; its own session, so a Ctrl-C at the terminal reaches only the parent."""
     posix = os.name == "posix"
     command = [sys.executable, "-m", "pig_exudyn.workflows.worker_process", *([str(task_name)] if task_name else [])]
-    return subprocess.Popen(command, stdin=subprocess.PIPE,
-                            stdout=subprocess.PIPE, stderr=stderr, close_fds=True, start_new_session=posix)
+    return subprocess.Popen(
+        command, stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=stderr, close_fds=True, start_new_session=posix
+    )
 
 
 def _send_payload(child: subprocess.Popen, payload: bytes) -> None:
@@ -228,9 +237,14 @@ def death_reason(returncode: int | None, stderr_tail: str = "") -> str:
             name = signal.Signals(-returncode).name
         except ValueError:
             name = f"signal {-returncode}"
-        meaning = {"SIGKILL": "killed (out of memory, or by hand)", "SIGSEGV": "segmentation fault",
-                   "SIGABRT": "aborted", "SIGBUS": "bus error", "SIGFPE": "floating-point exception",
-                   "SIGTERM": "terminated"}.get(name, "killed")
+        meaning = {
+            "SIGKILL": "killed (out of memory, or by hand)",
+            "SIGSEGV": "segmentation fault",
+            "SIGABRT": "aborted",
+            "SIGBUS": "bus error",
+            "SIGFPE": "floating-point exception",
+            "SIGTERM": "terminated",
+        }.get(name, "killed")
         text = f"the worker process died: {meaning} ({name})"
     else:
         text = f"the worker process exited with code {returncode} without a result"
@@ -274,11 +288,25 @@ class LocalExecutor:
         self._cancel = threading.Event()
         self._threads = cf.ThreadPoolExecutor(max_workers=self.jobs, thread_name_prefix="pig-task")
 
-    def submit(self, fn: Callable, *args: Any, progress: Callable[[Any], None] | None = None,
-               task_name: str | None = None, **kwargs: Any) -> cf.Future:
+    def submit(
+        self,
+        fn: Callable,
+        *args: Any,
+        progress: Callable[[Any], None] | None = None,
+        task_name: str | None = None,
+        **kwargs: Any,
+    ) -> cf.Future:
         """Run ``fn(*args, **kwargs)`` in a child process; returns its future."""
-        return self._threads.submit(run_isolated, fn, args, kwargs, timeout=self.timeout, progress=progress,
-                                    cancelled=self._cancel, task_name=task_name)
+        return self._threads.submit(
+            run_isolated,
+            fn,
+            args,
+            kwargs,
+            timeout=self.timeout,
+            progress=progress,
+            cancelled=self._cancel,
+            task_name=task_name,
+        )
 
     def shutdown(self, cancel: bool = False) -> None:
         """Wait for the running tasks; with ``cancel`` drop the queued ones and kill the running ones."""
@@ -302,8 +330,14 @@ class InlineExecutor:
     kind = "inline"
     jobs = 1
 
-    def submit(self, fn: Callable, *args: Any, progress: Callable[[Any], None] | None = None,
-               task_name: str | None = None, **kwargs: Any) -> cf.Future:
+    def submit(
+        self,
+        fn: Callable,
+        *args: Any,
+        progress: Callable[[Any], None] | None = None,
+        task_name: str | None = None,
+        **kwargs: Any,
+    ) -> cf.Future:
         future: cf.Future = cf.Future()
         future.set_running_or_notify_cancel()
         try:
@@ -366,15 +400,26 @@ class DaskExecutor:
         else:
             try:
                 with dask.config.set({"distributed.scheduler.allowed-failures": 0}), _sigint_ignored():
-                    self.cluster = distributed.LocalCluster(n_workers=self.jobs, threads_per_worker=1, processes=True,
-                                                            dashboard_address=None, silence_logs=logging.ERROR)
+                    self.cluster = distributed.LocalCluster(
+                        n_workers=self.jobs,
+                        threads_per_worker=1,
+                        processes=True,
+                        dashboard_address=None,
+                        silence_logs=logging.ERROR,
+                    )
             except (RuntimeError, OSError, TimeoutError) as exc:  # e.g. a __main__ the workers cannot import
                 raise ConfigError(f"a local Dask cluster did not start ({exc})", key="--executor") from None
             self.client = distributed.Client(self.cluster)
         self._executor = self.client.get_executor(pure=False)
 
-    def submit(self, fn: Callable, *args: Any, progress: Callable[[Any], None] | None = None,
-               task_name: str | None = None, **kwargs: Any) -> cf.Future:
+    def submit(
+        self,
+        fn: Callable,
+        *args: Any,
+        progress: Callable[[Any], None] | None = None,
+        task_name: str | None = None,
+        **kwargs: Any,
+    ) -> cf.Future:
         """Run ``fn(*args, **kwargs)`` on a worker, in a child process; ``progress`` is not relayed."""
         return self._executor.submit(run_isolated, fn, args, kwargs, timeout=self.timeout, task_name=task_name)
 
@@ -419,8 +464,7 @@ class _sigint_ignored:
             signal.signal(signal.SIGINT, self.previous)
 
 
-def make_executor(kind: str = "local", jobs: int = 1, *, scheduler: str | None = None,
-                  timeout: float | None = None):
+def make_executor(kind: str = "local", jobs: int = 1, *, scheduler: str | None = None, timeout: float | None = None):
     """The executor named ``kind`` (``local``, ``dask`` or ``inline``).
 
     Raises

@@ -8,6 +8,7 @@ recomputes nothing while the screening is unchanged. Likewise the page keeps the
 from every screening case (``screening_values.json``): the time series are not committed, and a
 clean checkout rebuilds the page from those.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -29,8 +30,9 @@ log = logging.getLogger("pig_exudyn")
 MODES_CACHE = "screening_modes.json"
 
 
-def build_fidelity(spec: FidelitySpec, out_dir: Path, *, force: bool = False,
-                   progress: Callable[[str], None] | None = None) -> dict[str, Path]:
+def build_fidelity(
+    spec: FidelitySpec, out_dir: Path, *, force: bool = False, progress: Callable[[str], None] | None = None
+) -> dict[str, Path]:
     """Write the fidelity page into ``out_dir`` (see :mod:`pig_exudyn.report.fidelity_page`).
 
     Raises
@@ -53,10 +55,12 @@ def build_fidelity(spec: FidelitySpec, out_dir: Path, *, force: bool = False,
 
     def write(staging: Path) -> None:
         if design is not None:
-            write_json_atomic(staging / MODES_CACHE, {"design": _design_key(design),
-                                                      "modes": {str(k): v for k, v in modes.items()}})
-        written.update(write_fidelity_page(spec, staging, screening_modes=modes, screening_values=kept_values,
-                                           kept_page=kept_page))
+            write_json_atomic(
+                staging / MODES_CACHE, {"design": _design_key(design), "modes": {str(k): v for k, v in modes.items()}}
+            )
+        written.update(
+            write_fidelity_page(spec, staging, screening_modes=modes, screening_values=kept_values, kept_page=kept_page)
+        )
 
     write_result_folder(out_dir, write)  # an old page is replaced only once the new one is complete
     return {name: out_dir / path.name for name, path in written.items()}
@@ -89,8 +93,11 @@ def _screening_modes(folder: Path, design: Design, cached: dict, progress) -> di
         except PigError as exc:
             log.warning("point %d: no modes (%s)", point, exc)
             continue
-        modes[point] = {f"table2_mode{row['table2_order']}": row["model_hz"] for row in match_table2(analysis)
-                        if row["fitted"] and row["model_hz"] is not None}
+        modes[point] = {
+            f"table2_mode{row['table2_order']}": row["model_hz"]
+            for row in match_table2(analysis)
+            if row["fitted"] and row["model_hz"] is not None
+        }
         if progress is not None and (point + 1) % 10 == 0:
             progress(f"modes of {point + 1} of {design.point_count} screening points")
     return modes

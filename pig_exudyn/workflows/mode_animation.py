@@ -8,6 +8,7 @@ exaggeration; from the template ``report/templates/modes_animation.md.j2``) is k
 its machine-readable twin ``modes_animation.json``: a later run adds to or replaces entries, and
 entries whose files are gone are dropped.
 """
+
 from __future__ import annotations
 
 import json
@@ -29,7 +30,7 @@ from pig_exudyn.viz.mode_animation import ModeAnimationOptions, render_mode, sec
 
 log = logging.getLogger("pig_exudyn")
 
-INDEX_MD = MODE_ANIMATION_INDEX_MD      #: the folder's index of mode animations (name from results.layout)
+INDEX_MD = MODE_ANIMATION_INDEX_MD  #: the folder's index of mode animations (name from results.layout)
 INDEX_JSON = MODE_ANIMATION_INDEX_JSON  #: its machine-readable twin
 INDEX_TEMPLATE = "modes_animation.md.j2"
 #: modes animated when neither a list nor a count is given (Table 2 lists eight)
@@ -74,8 +75,10 @@ def select_cases(study: Study, name: str | None) -> list:
     for case in study.cases:
         if case.name == name:
             return [case]
-    raise ConfigError(f"{name!r} is not a case of study {study.name}; choose one of "
-                      f"{', '.join(c.name for c in study.cases)}", key="--case")
+    raise ConfigError(
+        f"{name!r} is not a case of study {study.name}; choose one of {', '.join(c.name for c in study.cases)}",
+        key="--case",
+    )
 
 
 def resolve_orders(orders: Sequence[int] | None, first: int | None, available: int, case: str) -> list[int]:
@@ -109,18 +112,18 @@ def resolve_orders(orders: Sequence[int] | None, first: int | None, available: i
 class ModeAnimation:
     """One written animation (an entry of the index)."""
 
-    file: str              #: name in the output folder
+    file: str  #: name in the output folder
     case: str
-    mode: int              #: 1-based order
-    frequency_hz: float    #: [Hz]
-    eigenvalue: float      #: omega^2 [1/s^2]
+    mode: int  #: 1-based order
+    frequency_hz: float  #: [Hz]
+    eigenvalue: float  #: omega^2 [1/s^2]
     kind: str
-    label: str             #: classification
+    label: str  #: classification
     format: str
     frames: int
     fps: float
-    amplitude_m: float     #: [m] largest true point displacement
-    exaggeration: float    #: [-] drawn displacements / true ones
+    amplitude_m: float  #: [m] largest true point displacement
+    exaggeration: float  #: [-] drawn displacements / true ones
     section_disc: str
     study: str
     created: str
@@ -131,9 +134,16 @@ def mode_file_name(case: str, order: int, fmt: str) -> str:
     return f"{case}_mode{order:02d}.{fmt}"
 
 
-def animate_modes(study: Study, out_dir: Path, *, case: str | None = None, orders: Sequence[int] | None = None,
-                  first: int | None = None, options: ModeAnimationOptions | None = None,
-                  progress=None) -> list[ModeAnimation]:
+def animate_modes(
+    study: Study,
+    out_dir: Path,
+    *,
+    case: str | None = None,
+    orders: Sequence[int] | None = None,
+    first: int | None = None,
+    options: ModeAnimationOptions | None = None,
+    progress=None,
+) -> list[ModeAnimation]:
     """Animate the chosen modes of the chosen cases of ``study`` into ``out_dir`` and update its index.
 
     Parameters
@@ -160,8 +170,10 @@ def animate_modes(study: Study, out_dir: Path, *, case: str | None = None, order
     if first is not None and first < 1:
         raise ConfigError(f"{first} is out of range; must be >= 1", key="--first")
     if options.fmt == "mp4" and ffmpeg_executable() is None:
-        raise ConfigError("MP4 needs ffmpeg: apt-get install ffmpeg, or pip install imageio-ffmpeg; "
-                          "or use --format gif", key="--format")
+        raise ConfigError(
+            "MP4 needs ffmpeg: apt-get install ffmpeg, or pip install imageio-ffmpeg; or use --format gif",
+            key="--format",
+        )
     out_dir = Path(out_dir)
     if out_dir.exists() and not out_dir.is_dir():
         raise ConfigError("exists and is not a folder", key="--out")
@@ -174,9 +186,23 @@ def animate_modes(study: Study, out_dir: Path, *, case: str | None = None, order
             mode = shapes.modes[order - 1]
             name = mode_file_name(shapes.name, order, options.fmt)
             frames = render_mode(shapes, order, out_dir / name, options)
-            entry = ModeAnimation(name, shapes.name, order, mode.frequency_hz, mode.eigenvalue, mode.kind, mode.label,
-                                  options.fmt, frames, options.fps, options.amplitude, options.drawn_exaggeration,
-                                  section_disc(mode), study.name, created)
+            entry = ModeAnimation(
+                name,
+                shapes.name,
+                order,
+                mode.frequency_hz,
+                mode.eigenvalue,
+                mode.kind,
+                mode.label,
+                options.fmt,
+                frames,
+                options.fps,
+                options.amplitude,
+                options.drawn_exaggeration,
+                section_disc(mode),
+                study.name,
+                created,
+            )
             written.append(entry)
             if progress is not None:
                 progress(entry)
@@ -184,8 +210,9 @@ def animate_modes(study: Study, out_dir: Path, *, case: str | None = None, order
     return written
 
 
-def plan_animations(study: Study, case: str | None, orders: Sequence[int] | None,
-                    first: int | None) -> list[tuple[ModeShapes, list[int]]]:
+def plan_animations(
+    study: Study, case: str | None, orders: Sequence[int] | None, first: int | None
+) -> list[tuple[ModeShapes, list[int]]]:
     """The mode shapes of every chosen case and the mode numbers to animate of each (all checked).
 
     Raises
@@ -213,8 +240,11 @@ def read_index(out_dir: Path) -> list[dict[str, Any]]:
         if path.exists():
             log.info("%s is unreadable; starting a new index", path)
         return []
-    return [e for e in entries if isinstance(e, dict) and isinstance(e.get("file"), str)
-            and (Path(out_dir) / e["file"]).is_file()]
+    return [
+        e
+        for e in entries
+        if isinstance(e, dict) and isinstance(e.get("file"), str) and (Path(out_dir) / e["file"]).is_file()
+    ]
 
 
 def update_index(out_dir: Path, written: Iterable[ModeAnimation]) -> None:
@@ -230,7 +260,12 @@ def index_markdown(entries: Sequence[dict[str, Any]]) -> str:
     """``modes_animation.md``: one row per animation file (entries as in ``modes_animation.json``)."""
     import jinja2
 
-    env = jinja2.Environment(loader=jinja2.PackageLoader("pig_exudyn.report", "templates"), autoescape=False,
-                             trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True,
-                             undefined=jinja2.StrictUndefined)
+    env = jinja2.Environment(
+        loader=jinja2.PackageLoader("pig_exudyn.report", "templates"),
+        autoescape=False,
+        trim_blocks=True,
+        lstrip_blocks=True,
+        keep_trailing_newline=True,
+        undefined=jinja2.StrictUndefined,
+    )
     return env.get_template(INDEX_TEMPLATE).render(linearisation=LINEARISATION, entries=entries)

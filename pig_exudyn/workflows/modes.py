@@ -5,6 +5,7 @@ and Table 2 matching :mod:`pig_exudyn.analysis.modal`, the markdown
 :func:`pig_exudyn.report.text_reports.modes_markdown`; this module runs them case by case and
 writes ``modes.json``, ``modes.md`` and a copy of the study.
 """
+
 from __future__ import annotations
 
 import logging
@@ -32,8 +33,12 @@ def run_modes_study(study: Study, out_dir: Path, *, force: bool = False, sliding
     ConfigError
         ``out_dir`` exists and ``force`` is False (nothing is touched then).
     """
-    from pig_exudyn.results.files import (refuse_existing_folder, write_json_atomic, write_result_folder,
-                                          write_text_atomic)
+    from pig_exudyn.results.files import (
+        refuse_existing_folder,
+        write_json_atomic,
+        write_result_folder,
+        write_text_atomic,
+    )
     from pig_exudyn.results.layout import MODES_JSON, MODES_MD, STUDY_FILE
     from pig_exudyn.results.provenance import Provenance, study_hash
 
@@ -48,22 +53,40 @@ def run_modes_study(study: Study, out_dir: Path, *, force: bool = False, sliding
             records.append({"name": case.name, "status": "failed", "error": str(exc)})
         log.info("modes of case %s: %s", case.name, records[-1]["status"])
     summary = {
-        "study": study.name, "description": study.description, "parameter_set": study.parameter_set.name,
+        "study": study.name,
+        "description": study.description,
+        "parameter_set": study.parameter_set.name,
         **Provenance.now(study_hash(study)).record(),
-        "linearisation": LINEARISATION, "rigid_mode_hz": RIGID_MODE_HZ,
-        "table2_hz": list(table2.frequencies_hz), "table2_source": table2.source, "matching_rule": table2.matching_rule,
+        "linearisation": LINEARISATION,
+        "rigid_mode_hz": RIGID_MODE_HZ,
+        "table2_hz": list(table2.frequencies_hz),
+        "table2_source": table2.source,
+        "matching_rule": table2.matching_rule,
         "cases": records,
     }
 
     def write(staging: Path) -> None:
         shutil.copyfile(study.source, staging / STUDY_FILE)
         write_json_atomic(staging / MODES_JSON, summary)
-        write_text_atomic(staging / MODES_MD, modes_markdown(study.name, records, linearisation=LINEARISATION,
-                                                             matching_rule=table2.matching_rule,
-                                                             table2_hz=table2.frequencies_hz))
-        markdown_twin(staging / MODES_MD, f"Modes of study {study.name}",
-                      [("study", study.name), ("created", summary.get("created", "")),
-                       ("config hash", summary.get("config_hash", ""))])
+        write_text_atomic(
+            staging / MODES_MD,
+            modes_markdown(
+                study.name,
+                records,
+                linearisation=LINEARISATION,
+                matching_rule=table2.matching_rule,
+                table2_hz=table2.frequencies_hz,
+            ),
+        )
+        markdown_twin(
+            staging / MODES_MD,
+            f"Modes of study {study.name}",
+            [
+                ("study", study.name),
+                ("created", summary.get("created", "")),
+                ("config hash", summary.get("config_hash", "")),
+            ],
+        )
 
     write_result_folder(out_dir, write)
     return summary

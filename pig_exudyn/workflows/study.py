@@ -13,6 +13,7 @@ the study report, or the sweep report for a larger sweep or design) are rebuilt 
 Cases run on the executor of :mod:`pig_exudyn.workflows.executor`, each in a fresh process: a case
 whose process dies or overruns ``case_timeout`` is a failed case with the reason, the others run on.
 """
+
 from __future__ import annotations
 
 import concurrent.futures as cf
@@ -41,10 +42,27 @@ log = logging.getLogger("pig_exudyn")
 
 #: keys whose resolved values each summary entry lists under "parameters"
 SUMMARY_PARAMETERS = (
-    "body.mass", "body.com_offset", "pipe.inner_diameter", "weld.height", "weld.length", "weld.position",
-    "disc.segments", "disc.interference", "disc.k_radial", "disc.c_radial", "disc.k_axial", "disc.c_axial",
-    "disc.k_circumferential", "disc.c_circumferential", "contact.mu_static", "contact.mu_dynamic", "drive.mode",
-    "drive.velocity", "solver.type", "solver.step", "solver.end_time",
+    "body.mass",
+    "body.com_offset",
+    "pipe.inner_diameter",
+    "weld.height",
+    "weld.length",
+    "weld.position",
+    "disc.segments",
+    "disc.interference",
+    "disc.k_radial",
+    "disc.c_radial",
+    "disc.k_axial",
+    "disc.c_axial",
+    "disc.k_circumferential",
+    "disc.c_circumferential",
+    "contact.mu_static",
+    "contact.mu_dynamic",
+    "drive.mode",
+    "drive.velocity",
+    "solver.type",
+    "solver.step",
+    "solver.end_time",
 )
 MAX_CASE_BARS = 10  #: more cases than this get one progress bar for the study, not one per case
 
@@ -61,10 +79,10 @@ class StudyInterrupted(PigError):
 class ExecutorOptions:
     """Where and how the cases run (see :func:`pig_exudyn.workflows.executor.make_executor`)."""
 
-    kind: str = "local"                 #: "local" or "dask"
-    jobs: int = 1                       #: processes (local) or workers of a local Dask cluster
-    scheduler: str | None = None        #: address of a Dask scheduler to join
-    case_timeout: float | None = None   #: [s] wall-time limit of one case
+    kind: str = "local"  #: "local" or "dask"
+    jobs: int = 1  #: processes (local) or workers of a local Dask cluster
+    scheduler: str | None = None  #: address of a Dask scheduler to join
+    case_timeout: float | None = None  #: [s] wall-time limit of one case
 
 
 def config_record(config: PigConfig, sources: dict[str, str], overrides: dict[str, Any]) -> dict[str, Any]:
@@ -90,8 +108,15 @@ def case_entry(name: str, config: PigConfig, overrides: Mapping[str, Any] | None
 # ---------------------------------------------------------------- one case (in its own process)
 
 
-def run_case_to_folder(name: str, config: PigConfig, sources: dict[str, str], overrides: dict[str, Any],
-                       folder: str, progress=None, varied: Sequence[str] = ()) -> CaseSummary:
+def run_case_to_folder(
+    name: str,
+    config: PigConfig,
+    sources: dict[str, str],
+    overrides: dict[str, Any],
+    folder: str,
+    progress=None,
+    varied: Sequence[str] = (),
+) -> CaseSummary:
     """Solve one case and write its files into ``folder``; returns its summary entry.
 
     Runs in the case's own process. A failing simulation is recorded in the entry, never raised.
@@ -110,8 +135,9 @@ def run_case_to_folder(name: str, config: PigConfig, sources: dict[str, str], ov
     except PigError as exc:
         return replace(entry, status="failed", error=str(exc))
     except Exception as exc:  # an unexpected error must not take the other cases down
-        return replace(entry, status="failed", error=f"{type(exc).__name__}: {exc}",
-                       extra={"traceback": traceback.format_exc()})
+        return replace(
+            entry, status="failed", error=f"{type(exc).__name__}: {exc}", extra={"traceback": traceback.format_exc()}
+        )
     result.series.to_csv(out / TIMESERIES_FILE)
     if progress is not None:
         progress(1.0)
@@ -129,16 +155,28 @@ def missed_events(entry: CaseSummary, end_time: float) -> list[str]:
     predicted = [entry.metrics.predicted_window_s(disc) for disc in missed]
     when = ", ".join(f"{w[0]:.3g} s" for w in predicted if w)
     discs = " and ".join(missed) + (" discs" if len(missed) > 1 else " disc")
-    return [f"the {discs} never met the weld before the run ended at {end_time:g} s"
-            + (f" (predicted at {when})" if when else "") + "; lengthen solver.end_time"]
+    return [
+        f"the {discs} never met the weld before the run ended at {end_time:g} s"
+        + (f" (predicted at {when})" if when else "")
+        + "; lengthen solver.end_time"
+    ]
 
 
 # ---------------------------------------------------------------- the study
 
 
-def run_study(study: Study, out_dir: Path, *, force: bool = False, resume: bool = False, retry_failed: bool = False,
-              jobs: int = 1, executor: ExecutorOptions | None = None, show_progress: bool = True,
-              report: bool = True) -> StudySummary:
+def run_study(
+    study: Study,
+    out_dir: Path,
+    *,
+    force: bool = False,
+    resume: bool = False,
+    retry_failed: bool = False,
+    jobs: int = 1,
+    executor: ExecutorOptions | None = None,
+    show_progress: bool = True,
+    report: bool = True,
+) -> StudySummary:
     """Run the cases of ``study`` into ``out_dir``; returns the summary (also written to summary.json).
 
     Parameters
@@ -183,8 +221,13 @@ def run_study(study: Study, out_dir: Path, *, force: bool = False, resume: bool 
         todo = [c for c in study.cases if c.name not in records]
         _warn_outside_coverage(todo)
         if records:
-            log.info("%s: %d of %d case(s) already finished, running %d", study.name, len(records), len(study.cases),
-                     len(todo))
+            log.info(
+                "%s: %d of %d case(s) already finished, running %d",
+                study.name,
+                len(records),
+                len(study.cases),
+                len(todo),
+            )
         records.update(_run_cases(study, folder, todo, options, show_progress, len(records)))
         folder.clean_staging()
         summary = _study_summary(study, records, time.perf_counter() - started)
@@ -201,8 +244,13 @@ def _warn_outside_coverage(cases: Sequence[StudyCase]) -> None:
             counts.setdefault(warning.split(":", 1)[0], []).append(case.name)
     for key, names in counts.items():
         shown = ", ".join(names[:3]) + (", ..." if len(names) > 3 else "")
-        log.warning("%d case(s) with %s outside the step-convergence coverage (%s): their peaks may depend on "
-                    "the step; see reference/convergence_coverage.yaml", len(names), key, shown)
+        log.warning(
+            "%d case(s) with %s outside the step-convergence coverage (%s): their peaks may depend on "
+            "the step; see reference/convergence_coverage.yaml",
+            len(names),
+            key,
+            shown,
+        )
 
 
 def _kept_records(study: Study, folder: StudyFolder, retry_failed: bool) -> dict[str, CaseRecord]:
@@ -211,8 +259,12 @@ def _kept_records(study: Study, folder: StudyFolder, retry_failed: bool) -> dict
     names = {c.name for c in study.cases}
     others = sorted(set(finished) - names)
     if others:
-        log.warning("%d case folder(s) in %s are not cases of this study and stay out of its summary: %s",
-                    len(others), folder.root, ", ".join(others[:5]) + (", ..." if len(others) > 5 else ""))
+        log.warning(
+            "%d case folder(s) in %s are not cases of this study and stay out of its summary: %s",
+            len(others),
+            folder.root,
+            ", ".join(others[:5]) + (", ..." if len(others) > 5 else ""),
+        )
     kept = {}
     for case in study.cases:
         record = finished.get(case.name)
@@ -227,9 +279,18 @@ def _kept_records(study: Study, folder: StudyFolder, retry_failed: bool) -> dict
 def _study_summary(study: Study, records: dict[str, CaseRecord], wall_time_s: float) -> StudySummary:
     header = Provenance.now(study_hash(study))
     extra = {"design": study.design.record()} if study.design is not None else {}
-    return StudySummary(study.name, tuple(records[c.name].entry for c in study.cases), study.description,
-                        study.parameter_set.name, header.versions, header.config_hash, tuple(study.compare),
-                        header.created, wall_time_s, extra)
+    return StudySummary(
+        study.name,
+        tuple(records[c.name].entry for c in study.cases),
+        study.description,
+        study.parameter_set.name,
+        header.versions,
+        header.config_hash,
+        tuple(study.compare),
+        header.created,
+        wall_time_s,
+        extra,
+    )
 
 
 def _write_outputs(folder: Path, report: bool) -> None:
@@ -253,8 +314,14 @@ def _write_outputs(folder: Path, report: bool) -> None:
 # ---------------------------------------------------------------- the cases
 
 
-def _run_cases(study: Study, folder: StudyFolder, todo: Sequence[StudyCase], options: ExecutorOptions,
-               show_progress: bool, finished_before: int) -> dict[str, CaseRecord]:
+def _run_cases(
+    study: Study,
+    folder: StudyFolder,
+    todo: Sequence[StudyCase],
+    options: ExecutorOptions,
+    show_progress: bool,
+    finished_before: int,
+) -> dict[str, CaseRecord]:
     """Run ``todo`` on the executor; commit each case as it finishes; returns their records."""
     if not todo:
         return {}
@@ -264,17 +331,26 @@ def _run_cases(study: Study, folder: StudyFolder, todo: Sequence[StudyCase], opt
     versions = Provenance.now().versions
     futures: dict[cf.Future, tuple[StudyCase, Path]] = {}
     try:
-        with make_executor(options.kind, options.jobs, scheduler=options.scheduler,
-                           timeout=options.case_timeout) as pool:
+        with make_executor(
+            options.kind, options.jobs, scheduler=options.scheduler, timeout=options.case_timeout
+        ) as pool:
             log.debug("executor: %s", pool.describe())
             for case in todo:
                 staging = folder.staging_path(case.name)
                 on_progress = None
                 if bars.per_case:
                     on_progress = lambda fraction, name=case.name: updates.put((name, fraction))  # noqa: E731
-                future = pool.submit(run_case_to_folder, case.name, case.config, case.value_sources(), {},
-                                     str(staging), progress=on_progress, task_name=case.name,
-                                     varied=_varied_keys(study, case))
+                future = pool.submit(
+                    run_case_to_folder,
+                    case.name,
+                    case.config,
+                    case.value_sources(),
+                    {},
+                    str(staging),
+                    progress=on_progress,
+                    task_name=case.name,
+                    varied=_varied_keys(study, case),
+                )
                 futures[future] = (case, staging)
             pending = set(futures)
             while pending:
@@ -293,8 +369,9 @@ def _run_cases(study: Study, folder: StudyFolder, todo: Sequence[StudyCase], opt
     return committed
 
 
-def _commit(study: Study, folder: StudyFolder, case: StudyCase, staging: Path, future: cf.Future,
-            versions: dict[str, str]) -> CaseRecord:
+def _commit(
+    study: Study, folder: StudyFolder, case: StudyCase, staging: Path, future: cf.Future, versions: dict[str, str]
+) -> CaseRecord:
     entry = _entry_of(future, case)
     if entry.ok:
         warnings = missed_events(entry, case.config.solver.end_time)
@@ -350,9 +427,17 @@ class _Progress:
 
         if self.per_case:
             width = max(len(n) for n in names)
-            self.bars = {n: tqdm(total=100, desc=n.ljust(width), position=i, unit="%", leave=True,
-                                 bar_format="{desc} {bar} {n:3.0f}% [{elapsed}<{remaining}]")
-                         for i, n in enumerate(names)}
+            self.bars = {
+                n: tqdm(
+                    total=100,
+                    desc=n.ljust(width),
+                    position=i,
+                    unit="%",
+                    leave=True,
+                    bar_format="{desc} {bar} {n:3.0f}% [{elapsed}<{remaining}]",
+                )
+                for i, n in enumerate(names)
+            }
         else:
             self.study_bar = tqdm(total=len(names), desc="cases", unit="case", leave=True)
 

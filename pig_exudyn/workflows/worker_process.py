@@ -10,6 +10,7 @@ Anything else the task prints - Python or C code, Exudyn's solver banners - goes
 the parent keeps for the reason of a crash; ``faulthandler`` writes a fatal error's stack there.
 When stdin reaches its end (the parent died or gave up on the task) the child exits at once.
 """
+
 from __future__ import annotations
 
 import faulthandler

@@ -1,4 +1,5 @@
 """The package's curated API and its single version source."""
+
 from __future__ import annotations
 
 import importlib.metadata
@@ -25,6 +26,10 @@ def test_unknown_api_name_is_an_attribute_error():
 
 
 def test_importing_the_package_loads_no_exudyn():
-    done = subprocess.run([sys.executable, "-c", "import sys, pig_exudyn; assert 'exudyn' not in sys.modules"],
-                          capture_output=True, text=True, timeout=120)
+    done = subprocess.run(
+        [sys.executable, "-c", "import sys, pig_exudyn; assert 'exudyn' not in sys.modules"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert done.returncode == 0, done.stderr

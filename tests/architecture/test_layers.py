@@ -4,6 +4,7 @@
 on a machine that has result folders and no solver; ``model`` and ``simulate`` never import the
 report, pictures, workflows or CLI layers.
 """
+
 from __future__ import annotations
 
 import json
@@ -36,16 +37,26 @@ EXUDYN_FREE_LAYERS = ("config", "results", "analysis", "report")
 
 
 def _run_without_exudyn(code: str, cwd=REPO_ROOT) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-c", BLOCK_EXUDYN + textwrap.dedent(code)], cwd=cwd,
-                          capture_output=True, text=True, timeout=300)
+    return subprocess.run(
+        [sys.executable, "-c", BLOCK_EXUDYN + textwrap.dedent(code)],
+        cwd=cwd,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
 
 
 def test_import_contracts_hold():
     linter = shutil.which("lint-imports")
     if linter is None:
         pytest.fail("import-linter is a test dependency (pip install -e '.[test]')")
-    done = subprocess.run([linter, "--config", str(REPO_ROOT / "pyproject.toml")], cwd=REPO_ROOT,
-                          capture_output=True, text=True, timeout=300)
+    done = subprocess.run(
+        [linter, "--config", str(REPO_ROOT / "pyproject.toml")],
+        cwd=REPO_ROOT,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-2000:]
     assert "BROKEN" not in done.stdout
 
@@ -73,8 +84,17 @@ def short_result(tmp_path_factory):
     from pig_exudyn.cli import main
 
     out = tmp_path_factory.mktemp("layers") / "paper_velocity"
-    code = main(["run", str(REPO_ROOT / "studies" / "paper_velocity.yaml"), "--out", str(out),
-                 "--set", "solver.end_time=0.01 s", "--no-progress"])
+    code = main(
+        [
+            "run",
+            str(REPO_ROOT / "studies" / "paper_velocity.yaml"),
+            "--out",
+            str(out),
+            "--set",
+            "solver.end_time=0.01 s",
+            "--no-progress",
+        ]
+    )
     assert code == 0
     return out
 
@@ -83,12 +103,24 @@ def test_report_rebuilds_without_exudyn(short_result):
     for name in ("report.md", "report.html"):
         (short_result / name).unlink(missing_ok=True)
     env = {**os.environ, "MPLBACKEND": "Agg"}
-    done = subprocess.run([sys.executable, "-c", BLOCK_EXUDYN + textwrap.dedent(f"""
+    done = subprocess.run(
+        [
+            sys.executable,
+            "-c",
+            BLOCK_EXUDYN
+            + textwrap.dedent(f"""
         from pig_exudyn.cli import main
         code = main(["report", {str(short_result)!r}])
         assert "exudyn" not in sys.modules
         sys.exit(code)
-    """)], cwd=REPO_ROOT, capture_output=True, text=True, timeout=600, env=env)
+    """),
+        ],
+        cwd=REPO_ROOT,
+        capture_output=True,
+        text=True,
+        timeout=600,
+        env=env,
+    )
     assert done.returncode == 0, done.stderr[-3000:]
     assert (short_result / "report.md").stat().st_size > 0
     assert (short_result / "report.html").stat().st_size > 0

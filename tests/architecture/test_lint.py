@@ -1,4 +1,5 @@
 """The repository passes ``ruff check`` (rules and line length from pyproject.toml)."""
+
 from __future__ import annotations
 
 import importlib.util
@@ -23,6 +24,7 @@ def _ruff_command() -> list[str]:
 
 
 def test_ruff_check_passes():
-    done = subprocess.run([*_ruff_command(), "check", "--no-cache", "."], cwd=ROOT,
-                          capture_output=True, text=True, timeout=300)
+    done = subprocess.run(
+        [*_ruff_command(), "check", "--no-cache", "."], cwd=ROOT, capture_output=True, text=True, timeout=300
+    )
     assert done.returncode == 0, f"ruff check found problems:\n{done.stdout}{done.stderr}"

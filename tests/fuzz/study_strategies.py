@@ -14,6 +14,7 @@ and the classes of hostility it holds (for the closing count). The classes:
 * ``text``    - the YAML text itself mutated (cut, characters inserted, tabs, bytes that are not UTF-8);
 * ``cli``     - ``--set`` items: malformed, unknown keys, the same confusions as above.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -41,39 +42,132 @@ class FuzzInput:
 
 
 NUMBERS = st.one_of(
-    st.sampled_from(["1", "0", "-1", "2.5", ".5", "1e5", "1e-5", "3.", "1e300", "-1e300", "1e-300", "nan", "inf",
-                     "-inf", "1e999", "0x10", "010", "+3"]),
+    st.sampled_from(
+        [
+            "1",
+            "0",
+            "-1",
+            "2.5",
+            ".5",
+            "1e5",
+            "1e-5",
+            "3.",
+            "1e300",
+            "-1e300",
+            "1e-300",
+            "nan",
+            "inf",
+            "-inf",
+            "1e999",
+            "0x10",
+            "010",
+            "+3",
+        ]
+    ),
     st.floats(allow_nan=True, allow_infinity=True).map(repr),
-    st.integers(min_value=-10**30, max_value=10**30).map(str),
+    st.integers(min_value=-(10**30), max_value=10**30).map(str),
 )
 PREFIXES = ("", "m", "k", "u", "M", "G", "n", "c", "µ")
-WRONG_UNITS = ("kg", "m", "s", "N", "Pa", "Hz", "rad", "deg", "degC", "K", "A", "mol", "cd", "W", "J", "m^2", "1/s",
-               "kg*m^2", "N*s", "N/m", "N*m/rad", "m/s", "m/s^2", "%", "°", "percent", "ppm", "count", "bit")
+WRONG_UNITS = (
+    "kg",
+    "m",
+    "s",
+    "N",
+    "Pa",
+    "Hz",
+    "rad",
+    "deg",
+    "degC",
+    "K",
+    "A",
+    "mol",
+    "cd",
+    "W",
+    "J",
+    "m^2",
+    "1/s",
+    "kg*m^2",
+    "N*s",
+    "N/m",
+    "N*m/rad",
+    "m/s",
+    "m/s^2",
+    "%",
+    "°",
+    "percent",
+    "ppm",
+    "count",
+    "bit",
+)
 LOG_UNITS = ("dB", "dBm", "dBW", "dBu", "Np", "neper", "decibel", "decade", "octave", "oct", "mdB", "kNp")
-GARBAGE_UNITS = ("klg", "meter meter", "m^", "^2", "m**999", "m^999", "(m", "m)", "m/", "*m", "1/1/m", "m^(1/2)",
-                 "m^-1.5", "m s", "2 3 m", "m^2^2", "9^9^9", "e", "inf", "nan m", "1,5 m", "m;", "\u202em", "м",
-                 "N/mm^2.2", "N/m^1.5", "(N/m)^2", "((m))", "m/s/s/s/s", "1/m", "m*" * 30 + "m")
+GARBAGE_UNITS = (
+    "klg",
+    "meter meter",
+    "m^",
+    "^2",
+    "m**999",
+    "m^999",
+    "(m",
+    "m)",
+    "m/",
+    "*m",
+    "1/1/m",
+    "m^(1/2)",
+    "m^-1.5",
+    "m s",
+    "2 3 m",
+    "m^2^2",
+    "9^9^9",
+    "e",
+    "inf",
+    "nan m",
+    "1,5 m",
+    "m;",
+    "\u202em",
+    "м",
+    "N/mm^2.2",
+    "N/m^1.5",
+    "(N/m)^2",
+    "((m))",
+    "m/s/s/s/s",
+    "1/m",
+    "m*" * 30 + "m",
+)
 
 
 def unit_strings(key: str) -> st.SearchStrategy[tuple[str, str]]:
     """(value text, class) for a quantity key: its own unit (prefixed), wrong dimensions, log units, garbage."""
     unit = PARAMETER_SPECS[key].unit
-    own = st.sampled_from(PREFIXES).map(lambda p: (p + unit) if unit and unit[0].isalpha() and "*" not in unit[:2]
-                                        else unit)
-    log = st.one_of(st.sampled_from(LOG_UNITS), st.sampled_from(LOG_UNITS).map(lambda u: f"{u}*{unit or 'm'}"),
-                    st.sampled_from(LOG_UNITS).map(lambda u: f"{unit or 'm'}/{u}"))
-    units = st.one_of(own.map(lambda u: (u, "range")), st.sampled_from(WRONG_UNITS).map(lambda u: (u, "unit")),
-                      log.map(lambda u: (u, "unit")), st.sampled_from(GARBAGE_UNITS).map(lambda u: (u, "unit")),
-                      st.text(max_size=12).map(lambda u: (u, "unit")), st.just(("", "unit")))
+    own = st.sampled_from(PREFIXES).map(
+        lambda p: (p + unit) if unit and unit[0].isalpha() and "*" not in unit[:2] else unit
+    )
+    log = st.one_of(
+        st.sampled_from(LOG_UNITS),
+        st.sampled_from(LOG_UNITS).map(lambda u: f"{u}*{unit or 'm'}"),
+        st.sampled_from(LOG_UNITS).map(lambda u: f"{unit or 'm'}/{u}"),
+    )
+    units = st.one_of(
+        own.map(lambda u: (u, "range")),
+        st.sampled_from(WRONG_UNITS).map(lambda u: (u, "unit")),
+        log.map(lambda u: (u, "unit")),
+        st.sampled_from(GARBAGE_UNITS).map(lambda u: (u, "unit")),
+        st.text(max_size=12).map(lambda u: (u, "unit")),
+        st.just(("", "unit")),
+    )
     return st.tuples(NUMBERS, units, st.sampled_from([" ", "", "  ", "\t"])).map(
-        lambda t: (f"{t[0]}{t[2]}{t[1][0]}".strip(), t[1][1]))
+        lambda t: (f"{t[0]}{t[2]}{t[1][0]}".strip(), t[1][1])
+    )
 
 
 CONFUSED = st.one_of(
-    st.none(), st.booleans(), st.integers(min_value=-10**40, max_value=10**40),
-    st.floats(allow_nan=True, allow_infinity=True), st.text(max_size=20),
+    st.none(),
+    st.booleans(),
+    st.integers(min_value=-(10**40), max_value=10**40),
+    st.floats(allow_nan=True, allow_infinity=True),
+    st.text(max_size=20),
     st.sampled_from(["yes", "no", "on", "off", "y", "true", "~", "null", "1:00", "2026-01-01", "0o17", ".inf"]),
-    st.lists(st.integers(), max_size=3), st.dictionaries(st.text(max_size=5), st.integers(), max_size=2),
+    st.lists(st.integers(), max_size=3),
+    st.dictionaries(st.text(max_size=5), st.integers(), max_size=2),
 )
 
 
@@ -104,9 +198,13 @@ def key_value(draw, key: str | None = None) -> tuple[str, object, str]:
     return key, nested(draw(CONFUSED), depth), "nesting"
 
 
-BAD_KEYS = st.one_of(st.sampled_from(KEYS).map(lambda k: k[:-1]), st.sampled_from(KEYS).map(lambda k: k.upper()),
-                     st.sampled_from(KEYS).map(lambda k: k.split(".")[-1]), st.text(max_size=15).filter(
-                         lambda k: ": " not in k), st.integers(-5, 5))
+BAD_KEYS = st.one_of(
+    st.sampled_from(KEYS).map(lambda k: k[:-1]),
+    st.sampled_from(KEYS).map(lambda k: k.upper()),
+    st.sampled_from(KEYS).map(lambda k: k.split(".")[-1]),
+    st.text(max_size=15).filter(lambda k: ": " not in k),
+    st.integers(-5, 5),
+)
 
 
 # ---------------------------------------------------------------- study structure
@@ -114,9 +212,27 @@ BAD_KEYS = st.one_of(st.sampled_from(KEYS).map(lambda k: k[:-1]), st.sampled_fro
 
 NAMES = st.one_of(
     st.from_regex(r"[A-Za-z][A-Za-z0-9_.=-]{0,20}", fullmatch=True),
-    st.sampled_from([*RESERVED_CASE_NAMES, ".hidden", "-x", "..", ".", "a/b", "../etc", "/etc", "a b", "CON",
-                     "nul.txt", "", "Summary.JSON"]),
-    st.integers(1, 200).map(lambda n: "n" * n), st.text(max_size=30), st.none(), st.integers(),
+    st.sampled_from(
+        [
+            *RESERVED_CASE_NAMES,
+            ".hidden",
+            "-x",
+            "..",
+            ".",
+            "a/b",
+            "../etc",
+            "/etc",
+            "a b",
+            "CON",
+            "nul.txt",
+            "",
+            "Summary.JSON",
+        ]
+    ),
+    st.integers(1, 200).map(lambda n: "n" * n),
+    st.text(max_size=30),
+    st.none(),
+    st.integers(),
     st.lists(st.text(max_size=3), max_size=2),
 )
 
@@ -175,12 +291,20 @@ def cases_block(draw) -> tuple[object, set[str]]:
 def design_block(draw) -> tuple[object, set[str]]:
     key = draw(st.sampled_from([k for k in KEYS if PARAMETER_SPECS[k].kind == "quantity"]))
     unit = PARAMETER_SPECS[key].unit
-    block = {"method": draw(st.sampled_from(["latin_hypercube", "sobol", "morris", "saltelli", "grid", 3])),
-             "samples": draw(st.one_of(st.integers(-2, 40), st.just(10**6), CONFUSED)),
-             "seed": draw(st.one_of(st.integers(0, 5), CONFUSED)),
-             "ranges": {key: draw(st.one_of(st.just([f"1 {unit}".strip(), f"2 {unit}".strip()]),
-                                            st.lists(st.builds(lambda kv: kv[1], key_value(key)), max_size=3),
-                                            CONFUSED))}}
+    block = {
+        "method": draw(st.sampled_from(["latin_hypercube", "sobol", "morris", "saltelli", "grid", 3])),
+        "samples": draw(st.one_of(st.integers(-2, 40), st.just(10**6), CONFUSED)),
+        "seed": draw(st.one_of(st.integers(0, 5), CONFUSED)),
+        "ranges": {
+            key: draw(
+                st.one_of(
+                    st.just([f"1 {unit}".strip(), f"2 {unit}".strip()]),
+                    st.lists(st.builds(lambda kv: kv[1], key_value(key)), max_size=3),
+                    CONFUSED,
+                )
+            )
+        },
+    }
     return block, {"structure", "size"}
 
 
@@ -194,8 +318,12 @@ def study_mapping(draw) -> tuple[dict, set[str]]:
     if draw(st.integers(0, 19)):
         data["name"] = name
     if draw(st.integers(0, 3)) == 0:
-        data["parameters"] = draw(st.one_of(st.sampled_from(["paper", "paper_table2", "adams_defaults", "nowhere",
-                                                             "../paper", "PAPER", ""]), CONFUSED))
+        data["parameters"] = draw(
+            st.one_of(
+                st.sampled_from(["paper", "paper_table2", "adams_defaults", "nowhere", "../paper", "PAPER", ""]),
+                CONFUSED,
+            )
+        )
         classes.add("structure")
     if draw(st.booleans()):
         data["set"], more = draw(overrides())
@@ -218,8 +346,9 @@ def study_mapping(draw) -> tuple[dict, set[str]]:
         data["compare"] = draw(st.one_of(st.lists(st.one_of(st.sampled_from(KEYS), BAD_KEYS), max_size=3), CONFUSED))
         classes.add("structure")
     if draw(st.integers(0, 5)) == 0:
-        data["description"] = draw(st.one_of(st.text(max_size=50), st.integers(1, 20000).map(lambda n: "d" * n),
-                                             CONFUSED))
+        data["description"] = draw(
+            st.one_of(st.text(max_size=50), st.integers(1, 20000).map(lambda n: "d" * n), CONFUSED)
+        )
         classes.add("size")
     if draw(st.integers(0, 9)) == 0:
         extra = draw(st.one_of(st.text(max_size=8), st.sampled_from(["sweeps", "case", "fit", "targets"])))
@@ -256,9 +385,14 @@ def mutated_text(draw, text: str) -> tuple[bytes, set[str]]:
         return text[:cut].encode(), {"text"}
     if kind == 1:
         position = draw(st.integers(0, len(text)))
-        insert = draw(st.one_of(st.text(min_size=1, max_size=4), st.sampled_from(["\t", ":", "{", "[", "&", "*",
-                                                                                  "!!python/object:os.system", "%",
-                                                                                  "---\n", "\x00", "'", '"'])))
+        insert = draw(
+            st.one_of(
+                st.text(min_size=1, max_size=4),
+                st.sampled_from(
+                    ["\t", ":", "{", "[", "&", "*", "!!python/object:os.system", "%", "---\n", "\x00", "'", '"']
+                ),
+            )
+        )
         return (text[:position] + insert + text[position:]).encode("utf-8", "surrogatepass"), {"text"}
     if kind == 2:
         lines = text.splitlines()
@@ -285,8 +419,9 @@ def cli_items(draw) -> tuple[tuple[str, ...], set[str]]:
     for _ in range(draw(st.integers(0, 3))):
         kind = draw(st.integers(0, 7))
         if kind == 0:
-            items.append(draw(st.one_of(st.text(max_size=10), st.sampled_from(["=", "=1", "drive.velocity",
-                                                                               " =2", "a==b"]))))
+            items.append(
+                draw(st.one_of(st.text(max_size=10), st.sampled_from(["=", "=1", "drive.velocity", " =2", "a==b"])))
+            )
         elif kind == 1:
             items.append(f"{draw(BAD_KEYS)}={draw(st.text(max_size=10))}")
         elif kind == 2:
@@ -326,17 +461,26 @@ def focused_study(draw, focus: str) -> tuple[str, tuple[str, ...], set[str]]:
         elif where == 2:
             data["sweep"] = {key: [value, draw(unit_strings(key))[0]]}
         else:
-            sets = (f"{key}={value}" if isinstance(value, str) else
-                    f"{key}={yaml.safe_dump(value, default_flow_style=True).strip().removesuffix('...').strip()}",)
+            sets = (
+                f"{key}={value}"
+                if isinstance(value, str)
+                else f"{key}={yaml.safe_dump(value, default_flow_style=True).strip().removesuffix('...').strip()}",
+            )
             classes.add("cli")
     elif focus == "nesting":
         key, value, _ = draw(key_value())
         data["set"] = {key: nested(value, draw(st.integers(1, 45)))}
     elif focus == "size":
-        data.update(draw(st.one_of(
-            sweep_block().map(lambda b: {"sweep": b[0]}), cases_block().map(lambda b: {"cases": b[0]}),
-            st.integers(1000, 300_000).map(lambda n: {"description": "d" * n}),
-            st.integers(10, 5000).map(lambda n: {"compare": ["solver.step"] * n}))))
+        data.update(
+            draw(
+                st.one_of(
+                    sweep_block().map(lambda b: {"sweep": b[0]}),
+                    cases_block().map(lambda b: {"cases": b[0]}),
+                    st.integers(1000, 300_000).map(lambda n: {"description": "d" * n}),
+                    st.integers(10, 5000).map(lambda n: {"compare": ["solver.step"] * n}),
+                )
+            )
+        )
     elif focus == "name":
         if draw(st.booleans()):
             data["name"] = draw(NAMES)
@@ -349,9 +493,20 @@ def focused_study(draw, focus: str) -> tuple[str, tuple[str, ...], set[str]]:
         sets, _ = draw(cli_items())
     text = dump(data)
     if focus == "alias":
-        text += "\n" + (alias_bomb(draw(st.integers(2, 9))) if draw(st.booleans()) else
-                        draw(st.sampled_from(["anchor: &a [1, 2]\nalias: *a\n", "set: &s {weld.height: 2 mm}\n",
-                                              "x: *undefined\n", "y: !!python/name:os.system ''\n"])))
+        text += "\n" + (
+            alias_bomb(draw(st.integers(2, 9)))
+            if draw(st.booleans())
+            else draw(
+                st.sampled_from(
+                    [
+                        "anchor: &a [1, 2]\nalias: *a\n",
+                        "set: &s {weld.height: 2 mm}\n",
+                        "x: *undefined\n",
+                        "y: !!python/name:os.system ''\n",
+                    ]
+                )
+            )
+        )
     elif focus == "text":
         encoded, more = draw(mutated_text(text))
         return encoded, sets, classes | more

@@ -14,6 +14,7 @@ The default run tries :data:`DEFAULT_EXAMPLES` inputs in-process and a few as re
 is reproducible) and keep failing examples in ``.hypothesis/fuzz`` (replayed first next time). The count of inputs
 tried and the classes they covered are printed at the end of the module (``pytest -s``).
 """
+
 from __future__ import annotations
 
 import collections
@@ -35,8 +36,8 @@ REPO_ROOT = Path(__file__).resolve().parents[2]
 DEFAULT_EXAMPLES = 300
 SLOW_EXAMPLES = 2500
 SUBPROCESS_EXAMPLES = 6
-SEED = 20261216           #: fixed seed: the same inputs on every run (CI reproducible), failures kept in .hypothesis/
-PER_INPUT_S = 20.0        #: [s] longest a single validate may take (a 5000-case sweep takes ~4 s)
+SEED = 20261216  #: fixed seed: the same inputs on every run (CI reproducible), failures kept in .hypothesis/
+PER_INPUT_S = 20.0  #: [s] longest a single validate may take (a 5000-case sweep takes ~4 s)
 #: messages about a file as a whole (or a --set item that is not KEY=VALUE), which have no key to name
 KEYLESS = ("YAML ", "a study file must be a mapping", "study file larger than", "larger than ", "cannot read the ")
 
@@ -44,10 +45,13 @@ TRIED: collections.Counter = collections.Counter()
 
 
 def fuzz_settings(examples: int) -> settings:
-    return settings(max_examples=examples, deadline=None, print_blob=True,
-                    database=DirectoryBasedExampleDatabase(str(REPO_ROOT / ".hypothesis" / "fuzz")),
-                    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large,
-                                           HealthCheck.function_scoped_fixture])
+    return settings(
+        max_examples=examples,
+        deadline=None,
+        print_blob=True,
+        database=DirectoryBasedExampleDatabase(str(REPO_ROOT / ".hypothesis" / "fuzz")),
+        suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large, HealthCheck.function_scoped_fixture],
+    )
 
 
 class Overrun(Exception):
@@ -77,7 +81,7 @@ def check_outcome(code: int, out: str, err: str, path: Path) -> None:
     else:  # a parameter set named by the study: its own file
         assert re.match(r"\S+\.yaml: ", rest), line
         source = rest.split(": ", 1)[0]
-    after = rest[len(source):]
+    after = rest[len(source) :]
     if source == "--set" and after.startswith(" "):  # "--set KEY: YAML ..." names the key itself
         after = after.split(":", 1)[1]
     after = after.removeprefix(":").lstrip()
@@ -148,17 +152,29 @@ def test_validate_survives_hostile_inputs_as_a_process(tmp_path_factory):
     """A few inputs through a real ``pig-exudyn validate`` process: its exit code and streams as a shell sees them."""
     folder = tmp_path_factory.mktemp("fuzz_process")
 
-    @settings(max_examples=SUBPROCESS_EXAMPLES, deadline=None, derandomize=True, database=None,
-              suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+    @settings(
+        max_examples=SUBPROCESS_EXAMPLES,
+        deadline=None,
+        derandomize=True,
+        database=None,
+        suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
+    )
     @given(case=fuzz_inputs())
     def one(case: FuzzInput):
         count(case)
         path = folder / "fuzz_study.yaml"
         path.write_bytes(case.text)
-        argv = [sys.executable, "-m", "pig_exudyn.cli", "validate", str(path),
-                *(f"--set={item}".replace("\x00", "") for item in case.sets)]  # argv holds no NUL
-        done = subprocess.run(argv, capture_output=True, text=True, errors="replace", timeout=PER_INPUT_S + 30,
-                              cwd=folder)
+        argv = [
+            sys.executable,
+            "-m",
+            "pig_exudyn.cli",
+            "validate",
+            str(path),
+            *(f"--set={item}".replace("\x00", "") for item in case.sets),
+        ]  # argv holds no NUL
+        done = subprocess.run(
+            argv, capture_output=True, text=True, errors="replace", timeout=PER_INPUT_S + 30, cwd=folder
+        )
         check_outcome(done.returncode, done.stdout, done.stderr, path)
 
     one()

@@ -12,6 +12,7 @@ Free ring (E 40 MPa, 20 x 10 mm section, R 70 mm, rho 1200 kg/m^3) of 8, 16 and 
 each with the error falling as the mesh is refined. The free vibration conserves kinetic + strain
 energy as :mod:`~pig_exudyn.model.ancf_disc` forms them (the cable has no energy outputs).
 """
+
 from __future__ import annotations
 
 import math
@@ -21,10 +22,20 @@ import exudyn.itemInterface as eii
 import numpy as np
 import pytest
 
-from pig_exudyn.model.ancf_disc import (RingMesh, RingSection, add_ring_cables, hermite, in_plane_frequency,
-                                        in_plane_frequency_inextensible, internal_dissipation_power, kinetic_energy,
-                                        out_of_plane_frequency, sector_weights, strain_energy,
-                                        uniform_pressure_deflection)
+from pig_exudyn.model.ancf_disc import (
+    RingMesh,
+    RingSection,
+    add_ring_cables,
+    hermite,
+    in_plane_frequency,
+    in_plane_frequency_inextensible,
+    internal_dissipation_power,
+    kinetic_energy,
+    out_of_plane_frequency,
+    sector_weights,
+    strain_energy,
+    uniform_pressure_deflection,
+)
 
 E, WIDTH, THICKNESS, RADIUS, DENSITY = 40e6, 0.02, 0.01, 0.07, 1200.0  # Pa, m, m, m, kg/m^3
 SECTION = RingSection(E * WIDTH * THICKNESS, E * WIDTH * THICKNESS**3 / 12.0, DENSITY * WIDTH * THICKNESS, 0.0, 0.0)
@@ -66,8 +77,11 @@ def pressure_deflection(elements: int) -> np.ndarray:
     mass = exu.MatrixContainer()
     mass.Initialize(size, size, useDenseMatrix=False)
     load = list(radial_line_load(mesh, PRESSURE))
-    mbs.AddObject(eii.ObjectGenericODE2(nodeNumbers=nodes, massMatrix=mass, forceVector=load,
-                                        visualization=eii.VObjectGenericODE2(show=False)))
+    mbs.AddObject(
+        eii.ObjectGenericODE2(
+            nodeNumbers=nodes, massMatrix=mass, forceVector=load, visualization=eii.VObjectGenericODE2(show=False)
+        )
+    )
     # six coordinates held, statically determinate and untouched by a uniform expansion: x at three
     # nodes (x translation, two tilts), y at the top node, z at the two side nodes (y, z, roll)
     ground = mbs.AddNode(eii.NodePointGround())
@@ -90,8 +104,9 @@ def ring_modes(elements: int) -> dict[tuple[str, int], float]:
     """Lowest frequency [Hz] of each (plane, nodal diameters) of the free ring, rigid-body modes left out."""
     _, mbs, _, _ = free_ring(elements)
     mbs.Assemble()
-    frequencies, vectors = mbs.ComputeODE2Eigenvalues(exu.SimulationSettings(), useSparseSolver=False,
-                                                      numberOfEigenvalues=0, convert2Frequencies=True)
+    frequencies, vectors = mbs.ComputeODE2Eigenvalues(
+        exu.SimulationSettings(), useSparseSolver=False, numberOfEigenvalues=0, convert2Frequencies=True
+    )
     phi = 2.0 * np.pi * np.arange(elements) / elements
     modes: dict[tuple[str, int], float] = {}
     for k, frequency in enumerate(frequencies):
@@ -152,6 +167,7 @@ def test_out_of_plane_frequencies_follow_the_torsion_free_cable_formula(modes_pe
 
 def smooth_velocity(phi: float, amplitude: float = 0.05) -> np.ndarray:
     """Nodal velocity (position rate, slope rate) of the field ``v = a cos(2 phi) (e_x + 2 e_r)`` [m/s, 1/s]."""
+
     def field(angle):
         return amplitude * math.cos(2 * angle) * np.array([1.0, 2.0 * math.sin(angle), 2.0 * math.cos(angle)])
 
@@ -165,10 +181,14 @@ def energy_balance_residual(steps: int, section: RingSection) -> tuple[float, fl
     for i, node in enumerate(nodes):  # axial and radial velocity with 2 nodal diameters, slopes consistent
         mbs.SetNodeParameter(node, "initialVelocities", list(smooth_velocity(2.0 * np.pi * i / 16)))
     ov = exu.OutputVariableType
-    coordinates = [mbs.AddSensor(eii.SensorNode(nodeNumber=n, outputVariableType=ov.Coordinates, storeInternal=True))
-                   for n in nodes]
-    velocities = [mbs.AddSensor(eii.SensorNode(nodeNumber=n, outputVariableType=ov.Coordinates_t, storeInternal=True))
-                  for n in nodes]
+    coordinates = [
+        mbs.AddSensor(eii.SensorNode(nodeNumber=n, outputVariableType=ov.Coordinates, storeInternal=True))
+        for n in nodes
+    ]
+    velocities = [
+        mbs.AddSensor(eii.SensorNode(nodeNumber=n, outputVariableType=ov.Coordinates_t, storeInternal=True))
+        for n in nodes
+    ]
     mbs.Assemble()
     settings = exu.SimulationSettings()
     settings.timeIntegration.endTime = 0.05
@@ -193,8 +213,13 @@ def test_free_vibration_conserves_the_rings_energy_terms():
     undamped, work = energy_balance_residual(2000, SECTION)
     assert work == 0.0 and undamped < 1e-6  # measured 2e-8
     ratio = 2e-4  # s, stiffness-proportional damping (the c2/k2 of Table 1)
-    damped = RingSection(SECTION.axial_stiffness, SECTION.bending_stiffness, SECTION.mass_per_length,
-                         ratio * SECTION.axial_stiffness, ratio * SECTION.bending_stiffness)
+    damped = RingSection(
+        SECTION.axial_stiffness,
+        SECTION.bending_stiffness,
+        SECTION.mass_per_length,
+        ratio * SECTION.axial_stiffness,
+        ratio * SECTION.bending_stiffness,
+    )
     coarse, work = energy_balance_residual(2000, damped)
     fine, _ = energy_balance_residual(4000, damped)
     assert work > 0.5  # the damping took most of the energy
@@ -253,8 +278,11 @@ def test_compiled_ring_forces_equal_the_array_formulas_and_derive_from_the_poten
     def suspension_energy(coordinates):
         x_b, v_b, rotation, omega, nodes, nodes_t = ring.element.split(ring.element._reference + coordinates, 0.0 * q)
         mesh = ring.mesh
-        return float(ring.element.suspension(mesh.points(nodes), mesh.points(nodes_t), x_b, v_b, rotation, omega)
-                     .potential_energy)
+        return float(
+            ring.element.suspension(
+                mesh.points(nodes), mesh.points(nodes_t), x_b, v_b, rotation, omega
+            ).potential_energy
+        )
 
     # the suspension is conservative: its generalised force at rest is minus its energy's gradient
     ring.contact_law.stiffness, ring.contact_law.damping = 0.0, 0.0
@@ -267,11 +295,14 @@ def test_compiled_ring_forces_equal_the_array_formulas_and_derive_from_the_poten
         assert forces[index] == pytest.approx(-gradient, rel=1e-5, abs=1e-6 * np.abs(forces).max())
 
 
-@pytest.mark.parametrize("case, tolerance", [
-    ({}, 0.07),  # measured 6.3 %: the hoop stiffness at the rim, k2 at the rods' centres
-    ({"disc.k_axial": "200 N*mm/deg"}, 0.005),  # measured 0.07 %: rods lean 10x less
-    ({"disc.k_circumferential": "1e-3 N/mm", "disc.ancf.youngs_modulus": "0.02 MPa"}, 0.005),  # 0.1 %: no hoop
-])
+@pytest.mark.parametrize(
+    "case, tolerance",
+    [
+        ({}, 0.07),  # measured 6.3 %: the hoop stiffness at the rim, k2 at the rods' centres
+        ({"disc.k_axial": "200 N*mm/deg"}, 0.005),  # measured 0.07 %: rods lean 10x less
+        ({"disc.k_circumferential": "1e-3 N/mm", "disc.ancf.youngs_modulus": "0.02 MPa"}, 0.005),  # 0.1 %: no hoop
+    ],
+)
 def test_ring_disc_in_steady_sliding_gives_the_segment_discs_drag(paper_set, case, tolerance):
     """Matched interference and stiffness (EA = 2 n k2 sin^2(pi/n) R / pi); the drag is the steady friction."""
     from pig_exudyn.config.specs import resolve_config

@@ -2,6 +2,7 @@
 
 Recovering known parameters, the file format, the CLI, the shipped set.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -16,8 +17,13 @@ import yaml
 
 from pig_exudyn.workflows.calibrate import calibrate, evaluate_point, load_calibration
 from pig_exudyn.cli.modes import MODES_COMMANDS, add_modes_commands
-from pig_exudyn.config.parameter_sets import (ENVIRONMENT_VARIABLE, ParameterSet, available_parameter_sets,
-                                              load_parameter_set, package_folder)
+from pig_exudyn.config.parameter_sets import (
+    ENVIRONMENT_VARIABLE,
+    ParameterSet,
+    available_parameter_sets,
+    load_parameter_set,
+    package_folder,
+)
 from pig_exudyn.config.specs import PARAMETER_SPECS, resolve_config
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.simulate.linearise import compute_modes
@@ -43,9 +49,12 @@ def synthetic_targets() -> dict[str, float]:
     return {"heave": heave.frequency_hz, "tilt": tilt.frequency_hz, "disc": disc.frequency_hz}
 
 
-def synthetic_file(tmp_path: Path, targets: dict[str, float], name: str = "recovered",
-                   max_evaluations: int = 40) -> Path:
-    return write(tmp_path, f"""\
+def synthetic_file(
+    tmp_path: Path, targets: dict[str, float], name: str = "recovered", max_evaluations: int = 40
+) -> Path:
+    return write(
+        tmp_path,
+        f"""\
         name: {name}
         description: synthetic targets made by the model at known parameters
         parameters: paper
@@ -53,11 +62,12 @@ def synthetic_file(tmp_path: Path, targets: dict[str, float], name: str = "recov
           contact.stiffness: {{start: 1e5 N/m, min: 1e4 N/m, max: 1e6 N/m}}
           disc.rod_mass: {{start: 5 g, min: 0.5 g, max: 20 g}}
         targets:
-          - {{name: heave, frequency: {targets['heave']!r} Hz, modes: [heave, lateral], rank: 1, source: model}}
-          - {{name: tilt, frequency: {targets['tilt']!r} Hz, modes: [pitch, yaw], rank: 1, source: model}}
-          - {{name: disc, frequency: {targets['disc']!r} Hz, modes: [disc], rank: 1, source: model}}
+          - {{name: heave, frequency: {targets["heave"]!r} Hz, modes: [heave, lateral], rank: 1, source: model}}
+          - {{name: tilt, frequency: {targets["tilt"]!r} Hz, modes: [pitch, yaw], rank: 1, source: model}}
+          - {{name: disc, frequency: {targets["disc"]!r} Hz, modes: [disc], rank: 1, source: model}}
         optimizer: {{max_evaluations: {max_evaluations}, relative_step: 0.01, tolerance: 1e-8}}
-        """)
+        """,
+    )
 
 
 def test_calibration_recovers_known_parameters_from_the_models_own_frequencies(tmp_path):
@@ -73,8 +83,10 @@ def test_calibration_recovers_known_parameters_from_the_models_own_frequencies(t
 
 
 def test_calibration_file_errors_name_the_key(tmp_path):
-    base = "name: x1\nparameters: paper\nfit: {disc.rod_mass: {start: 5 g, min: 1 g, max: 9 g}}\n" \
-           "targets: [{name: t, frequency: 40 Hz, modes: [heave]}]\n"
+    base = (
+        "name: x1\nparameters: paper\nfit: {disc.rod_mass: {start: 5 g, min: 1 g, max: 9 g}}\n"
+        "targets: [{name: t, frequency: 40 Hz, modes: [heave]}]\n"
+    )
     cases = [
         (base + "fits: 1\n", "unknown calibration key"),
         (base.replace("min: 1 g", "min: 6 g"), "outside"),
@@ -85,9 +97,12 @@ def test_calibration_file_errors_name_the_key(tmp_path):
         (base.replace("frequency: 40 Hz, modes: [heave]", "metric: peak_axial_acc_com_g, value: 9"), None),  # valid
         (base.replace("frequency: 40 Hz, modes: [heave]", "metric: peak_jerk, value: 9"), "not a peak metric"),
         (base.replace("modes: [heave]", "modes: [heave], weight: 0"), "weight > 0"),
-        (base.replace("{start: 5 g, min: 1 g, max: 9 g}",
-                      "{start: 5 g, min: 1 g, max: 9 g, link: {disc.rod_length: 1}}"),
-         "linked key must be a quantity in kg"),
+        (
+            base.replace(
+                "{start: 5 g, min: 1 g, max: 9 g}", "{start: 5 g, min: 1 g, max: 9 g, link: {disc.rod_length: 1}}"
+            ),
+            "linked key must be a quantity in kg",
+        ),
     ]
     for text, message in cases:
         path = write(tmp_path, text)
@@ -100,12 +115,15 @@ def test_calibration_file_errors_name_the_key(tmp_path):
 
 
 def test_linked_parameter_moves_both_discs(tmp_path):
-    path = write(tmp_path, """\
+    path = write(
+        tmp_path,
+        """\
         name: linked
         parameters: paper
         fit: {disc.front_position: {start: 90 mm, min: 60 mm, max: 99 mm, link: {disc.rear_position: -1}}}
         targets: [{name: tilt, frequency: 70 Hz, modes: [pitch]}]
-        """)
+        """,
+    )
     spec = load_calibration(path)
     assert spec.config.disc.rear_position == pytest.approx(-0.09)
     assert spec.parameters[0].expand(0.095) == {"disc.front_position": 0.095, "disc.rear_position": -0.095}
@@ -150,14 +168,24 @@ def test_calibrate_command_one_evaluation_per_process(tmp_path):
 
 # ----------------------------------------------------------------------------- where the new set goes
 
+
 def made_up_result(spec):
     """A CalibrationResult with invented numbers: for the output paths, not for the fit."""
     from pig_exudyn.workflows.calibrate import CalibrationResult
 
     values = {k: v for p in spec.parameters for k, v in p.expand(p.start).items()}
     n = len(spec.targets)
-    return CalibrationResult(spec, values, [t.value for t in spec.targets], [t.value for t in spec.targets],
-                             [[0.0] * len(spec.parameters)] * n, 1, 0.1, "made up", 0.0)
+    return CalibrationResult(
+        spec,
+        values,
+        [t.value for t in spec.targets],
+        [t.value for t in spec.targets],
+        [[0.0] * len(spec.parameters)] * n,
+        1,
+        0.1,
+        "made up",
+        0.0,
+    )
 
 
 def package_sets() -> dict[str, bytes]:
@@ -200,6 +228,7 @@ def test_calibrate_command_defaults_to_the_user_folder(tmp_path, monkeypatch, ca
 
 # ----------------------------------------------------------------------------- the shipped calibration
 
+
 def test_shipped_calibration_file_is_valid():
     spec = load_calibration(SHIPPED)
     assert spec.name == "paper_table2" and spec.parameter_set.name == "paper"
@@ -208,8 +237,9 @@ def test_shipped_calibration_file_is_valid():
     assert [t.value for t in spec.targets if t.weight == 0] == [2.75]
 
 
-@pytest.mark.skipif("paper_table2" not in available_parameter_sets(),
-                    reason="run pig-exudyn calibrate studies/calibrate_table2.yaml")
+@pytest.mark.skipif(
+    "paper_table2" not in available_parameter_sets(), reason="run pig-exudyn calibrate studies/calibrate_table2.yaml"
+)
 def test_shipped_calibrated_set_reproduces_its_recorded_frequencies():
     parameter_set = load_parameter_set("paper_table2")
     cfg = resolve_config(parameter_set)
@@ -226,14 +256,17 @@ def test_shipped_calibrated_set_reproduces_its_recorded_frequencies():
 
 def test_peak_target_runs_the_case(tmp_path):
     # a metric target costs a time integration; here a 10 ms run (the weld is not reached: a small peak)
-    path = write(tmp_path, """\
+    path = write(
+        tmp_path,
+        """\
         name: peaks
         parameters: paper
         fit: {contact.stiffness: {start: 1e5 N/m, min: 1e4 N/m, max: 1e6 N/m}}
         targets:
           - {name: axial, metric: peak_axial_acc_com_g, value: 9.09, case: {solver.end_time: 0.01 s},
              source: "Sec. 5.1"}
-        """)
+        """,
+    )
     spec = load_calibration(path)
     assert spec.targets[0].case_config.solver.end_time == pytest.approx(0.01)
     result = evaluate_point(spec.config, {"contact.stiffness": 2e5}, spec.targets)
@@ -245,7 +278,9 @@ def test_paper_targets_read_one_run_per_point_and_report_the_held_out(tmp_path):
     # one fitted parameter, one Jacobian; in this process (jobs=0)
     from pig_exudyn.workflows.calibrate import write_calibration
 
-    path = write(tmp_path, """\
+    path = write(
+        tmp_path,
+        """\
         name: paper_peaks
         parameters: paper
         set: {solver.end_time: 0.35 s}
@@ -256,18 +291,22 @@ def test_paper_targets_read_one_run_per_point_and_report_the_held_out(tmp_path):
           - {name: axial_paper_rate, paper: axial_peak_v1.5, reading: paper_rate, weight: 0}
           - {paper: pitch_min_front_v1.5, held_out: true}
         optimizer: {max_evaluations: 1}
-        """)
+        """,
+    )
     spec = load_calibration(path)
     result = calibrate(spec, jobs=0)
     ran = [entry["targets"] for entry in result.history]
-    assert ran[0] == [t.name for t in spec.targets] and ran[-1] == ["axial_metric", "axial_paper_rate",
-                                                                    "pitch_min_front_v1.5"]
+    assert ran[0] == [t.name for t in spec.targets] and ran[-1] == [
+        "axial_metric",
+        "axial_paper_rate",
+        "pitch_min_front_v1.5",
+    ]
     assert all(names == ["axial_peak_v1.5"] for names in ran[1:-1]) and len(ran) <= 4
     for model in (result.start_model, result.final_model):
         step, metric, paper_rate, pitch = model
         assert step == pytest.approx(metric, rel=1e-9)  # at step resolution: the summary's own peak
-        assert 0.0 < paper_rate <= step * (1 + 1e-9)    # point-sampled at 250 Hz misses part of the spike
-        assert pitch < 0.0                              # a minimum, compared by magnitude
+        assert 0.0 < paper_rate <= step * (1 + 1e-9)  # point-sampled at 250 Hz misses part of the spike
+        assert pitch < 0.0  # a minimum, compared by magnitude
     assert result.residuals()[3] == pytest.approx((abs(result.final_model[3]) - 7.01e4) / 7.01e4)
     out = tmp_path / "report"
     write_calibration(result, out, tmp_path / "parameters")

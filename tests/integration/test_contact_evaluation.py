@@ -3,6 +3,7 @@
 Short runs: the weld is placed 0.2 m ahead so that at 2.5 m/s both discs pass it within 0.13 s
 (front disc ~0.05 s, rear ~0.11 s).
 """
+
 from __future__ import annotations
 
 import math

@@ -2,6 +2,7 @@
 
 0.35 s at 1.5 m/s takes the front disc over the bead (predicted window ~0.28 s, paper.yaml weld.position).
 """
+
 from __future__ import annotations
 
 import pytest
@@ -31,8 +32,10 @@ def test_energy_balance_closes_for_each_law(law):
 
 def test_steady_state_depends_on_the_elastic_part_only():
     # at rest every law is k d^e: the three laws share the paper set's preload to solver tolerance
-    steady = [preloaded_system(resolve_config(load_parameter_set("paper"), SHORT, {"contact.law": law}))[1]
-              for law in CONTACT_LAWS]
+    steady = [
+        preloaded_system(resolve_config(load_parameter_set("paper"), SHORT, {"contact.law": law}))[1]
+        for law in CONTACT_LAWS
+    ]
     for other in steady[1:]:
         assert other.friction_force_n == pytest.approx(steady[0].friction_force_n, rel=1e-6)
         assert other.normal_force_front_n == pytest.approx(steady[0].normal_force_front_n, rel=1e-6)

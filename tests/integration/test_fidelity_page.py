@@ -1,4 +1,5 @@
 """The fidelity page from committed result folders: every quoted number, merged claims, no silent overwrite."""
+
 from __future__ import annotations
 
 import json
@@ -18,8 +19,23 @@ def evidence(tmp_path_factory, studies_dir):
     """The paper set's two studies, run here (0.5 s: both discs pass the weld), and its modes."""
     root = tmp_path_factory.mktemp("evidence")
     for study in ("paper_velocity", "paper_com_position"):
-        assert main(["run", str(studies_dir / f"{study}.yaml"), "--out", str(root / study), "--set",
-                     "solver.end_time=0.5 s", "--jobs", "2", "--no-progress", "--no-report"]) == 0
+        assert (
+            main(
+                [
+                    "run",
+                    str(studies_dir / f"{study}.yaml"),
+                    "--out",
+                    str(root / study),
+                    "--set",
+                    "solver.end_time=0.5 s",
+                    "--jobs",
+                    "2",
+                    "--no-progress",
+                    "--no-report",
+                ]
+            )
+            == 0
+        )
     assert main(["modes", str(studies_dir / "paper_velocity.yaml"), "--out", str(root / "modes"), "--no-sliding"]) == 0
     return root
 
@@ -27,16 +43,18 @@ def evidence(tmp_path_factory, studies_dir):
 @pytest.fixture()
 def spec_file(tmp_path, evidence, repo_root):
     path = tmp_path / "fidelity.yaml"
-    path.write_text(textwrap.dedent(f"""\
+    path.write_text(
+        textwrap.dedent(f"""\
         name: fidelity_test
         description: the paper set only
         tolerance: 25 %
-        calibrations: [{repo_root / 'results' / 'paper_fit_calibration'}]
+        calibrations: [{repo_root / "results" / "paper_fit_calibration"}]
         sets:
           paper:
-            studies: [{evidence / 'paper_velocity'}, {evidence / 'paper_com_position'}]
-            modes: {evidence / 'modes'}
-        """))
+            studies: [{evidence / "paper_velocity"}, {evidence / "paper_com_position"}]
+            modes: {evidence / "modes"}
+        """)
+    )
     return path
 
 
@@ -83,12 +101,15 @@ def test_without_time_series_the_page_keeps_its_last_numbers(spec_file, evidence
     assert "numbers kept from this page's last build" in (out / "fidelity.md").read_text(encoding="utf-8")
 
 
-@pytest.mark.parametrize("text, key", [
-    ("name: f\nsets: {paper: {studies: [no_such_folder]}}\n", "sets.paper.studies[0]"),
-    ("name: f\nsets: {}\n", "sets"),
-    ("name: f\ntolerance: 250 %\nsets: {paper: {studies: []}}\n", "tolerance"),
-    ("name: f\nscreenin: x\nsets: {paper: {studies: []}}\n", "screenin"),
-])
+@pytest.mark.parametrize(
+    "text, key",
+    [
+        ("name: f\nsets: {paper: {studies: [no_such_folder]}}\n", "sets.paper.studies[0]"),
+        ("name: f\nsets: {}\n", "sets"),
+        ("name: f\ntolerance: 250 %\nsets: {paper: {studies: []}}\n", "tolerance"),
+        ("name: f\nscreenin: x\nsets: {paper: {studies: []}}\n", "screenin"),
+    ],
+)
 def test_bad_fidelity_files_are_one_line_naming_the_key(tmp_path, text, key):
     path = tmp_path / "bad.yaml"
     path.write_text(text)

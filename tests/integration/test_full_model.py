@@ -3,6 +3,7 @@
 The runs are shortened by placing the weld 0.2 m ahead (front disc at ~0.09 s, rear at ~0.2 s at
 1.5 m/s) so that both discs pass it in a 0.25 s run.
 """
+
 from __future__ import annotations
 
 

@@ -4,6 +4,7 @@ Reference: m x'' + c x' + k x = 0, x(0) = x0, x'(0) = 0 has the closed form
 x(t) = exp(-zeta w t) (x0 cos(wd t) + zeta w x0 / wd sin(wd t)), wd = w sqrt(1 - zeta^2).
 Generalized-alpha is second-order accurate, so halving the step must cut the error about fourfold.
 """
+
 from __future__ import annotations
 
 import math
@@ -25,8 +26,9 @@ def exact(t: np.ndarray) -> np.ndarray:
     return np.exp(-zeta * w * t) * (X0 * np.cos(wd * t) + zeta * w * X0 / wd * np.sin(wd * t))
 
 
-def simulate(step: float, solver=exu.DynamicSolverType.GeneralizedAlpha,
-             rotational: bool = False) -> tuple[np.ndarray, np.ndarray]:
+def simulate(
+    step: float, solver=exu.DynamicSolverType.GeneralizedAlpha, rotational: bool = False
+) -> tuple[np.ndarray, np.ndarray]:
     sc = exu.SystemContainer()
     mbs = sc.AddSystem()
     ground = mbs.CreateGround()
@@ -35,8 +37,13 @@ def simulate(step: float, solver=exu.DynamicSolverType.GeneralizedAlpha,
     if rotational:
         # a rotor about z with moment of inertia J: same equation with K [N m/rad], C [N m s/rad]
         j_zz = inertia.Inertia()[2, 2]
-        created = mbs.CreateRigidBody(inertia=inertia, referencePosition=[0, 0, 0], initialAngularVelocity=[0, 0, 0],
-                                      nodeType=exu.NodeType.RotationRxyz, returnDict=True)
+        created = mbs.CreateRigidBody(
+            inertia=inertia,
+            referencePosition=[0, 0, 0],
+            initialAngularVelocity=[0, 0, 0],
+            nodeType=exu.NodeType.RotationRxyz,
+            returnDict=True,
+        )
         add_hinged_kelvin(mbs, ground, created["bodyNumber"], [0, 0, 0], [0, 0, 1], K * j_zz, C * j_zz)
         coordinate = 5
         mbs.Assemble()
@@ -44,8 +51,13 @@ def simulate(step: float, solver=exu.DynamicSolverType.GeneralizedAlpha,
         q0[coordinate] = X0
         mbs.systemData.SetODE2Coordinates(q0, configuration=exu.ConfigurationType.Initial)
     else:
-        created = mbs.CreateRigidBody(inertia=inertia, referencePosition=[0, 0, 0], initialDisplacement=[X0, 0, 0],
-                                      nodeType=exu.NodeType.RotationRxyz, returnDict=True)
+        created = mbs.CreateRigidBody(
+            inertia=inertia,
+            referencePosition=[0, 0, 0],
+            initialDisplacement=[X0, 0, 0],
+            nodeType=exu.NodeType.RotationRxyz,
+            returnDict=True,
+        )
         add_sliding_kelvin(mbs, ground, created["bodyNumber"], [0, 0, 0], [1, 0, 0], K, C)
         coordinate = 0
         mbs.Assemble()
@@ -59,9 +71,14 @@ def simulate(step: float, solver=exu.DynamicSolverType.GeneralizedAlpha,
     ss.solution.file.write = False
     ss.show.computationTime = False
     node = created["nodeNumber"]
-    sensor = mbs.AddSensor(exu.itemInterface.SensorNode(nodeNumber=node,
-                                                        outputVariableType=exu.OutputVariableType.Coordinates,
-                                                        storeInternal=True, writeToFile=False))
+    sensor = mbs.AddSensor(
+        exu.itemInterface.SensorNode(
+            nodeNumber=node,
+            outputVariableType=exu.OutputVariableType.Coordinates,
+            storeInternal=True,
+            writeToFile=False,
+        )
+    )
     mbs.Assemble()
     if rotational:
         mbs.systemData.SetODE2Coordinates(q0, configuration=exu.ConfigurationType.Initial)

@@ -9,6 +9,7 @@ package's own helpers) and compares them with :mod:`pig_exudyn.analysis.theory`:
 
 Part 2 checks the full model's linearisation and classification on cases with known modes.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -62,6 +63,7 @@ def exudyn_frequencies(mbs) -> np.ndarray:
 
 # ============================================================================ one disc: Eqs. 10-16
 
+
 def build_disc_on_fixed_hub(n: int):
     """n blocks on radial prismatic joints (k1, c1) of the ground, rods hinged on them (k3, c3),
     ring springs (k2, c2)."""
@@ -73,18 +75,30 @@ def build_disc_on_fixed_hub(n: int):
         angle = 2 * math.pi * i / n
         e_r, frame = radial_axis(angle), segment_frame(angle)
         hinge = rho * e_r
-        block = mbs.CreateRigidBody(referencePosition=hinge, referenceRotationMatrix=frame,
-                                    inertia=point_inertia(D.block_mass), gravity=[0, 0, 0],
-                                    nodeType=exu.NodeType.RotationRxyz)
-        rod = mbs.CreateRigidBody(referencePosition=hinge + 0.5 * D.rod_length * e_r, referenceRotationMatrix=frame,
-                                  inertia=rod_inertia(D.rod_mass, D.rod_length), gravity=[0, 0, 0],
-                                  nodeType=exu.NodeType.RotationRxyz)
+        block = mbs.CreateRigidBody(
+            referencePosition=hinge,
+            referenceRotationMatrix=frame,
+            inertia=point_inertia(D.block_mass),
+            gravity=[0, 0, 0],
+            nodeType=exu.NodeType.RotationRxyz,
+        )
+        rod = mbs.CreateRigidBody(
+            referencePosition=hinge + 0.5 * D.rod_length * e_r,
+            referenceRotationMatrix=frame,
+            inertia=rod_inertia(D.rod_mass, D.rod_length),
+            gravity=[0, 0, 0],
+            nodeType=exu.NodeType.RotationRxyz,
+        )
         add_sliding_kelvin(mbs, ground, block, hinge, e_r, D.k_radial, D.c_radial)
         add_hinged_kelvin(mbs, block, rod, hinge, frame[:, 2], D.k_axial, D.c_axial)
         rods.append(rod)
     for i in range(n):
-        mbs.CreateSpringDamper(itemNumbers=[rods[i], rods[(i + 1) % n]], stiffness=D.k_circumferential,
-                               damping=D.c_circumferential, show=False)
+        mbs.CreateSpringDamper(
+            itemNumbers=[rods[i], rods[(i + 1) % n]],
+            stiffness=D.k_circumferential,
+            damping=D.c_circumferential,
+            show=False,
+        )
     mbs.Assemble()
     return sc, mbs
 
@@ -121,9 +135,18 @@ V0, END = 1.5, 0.02  # m/s, s: 1 mm before the bead to well past it
 def passage_parameters() -> th.PassageParameters:
     """The paper's 2-D cut: one disc, a top and a bottom segment, on the configured PIG's masses."""
     total = CFG.body.mass + 2 * (D.block_mass + D.rod_mass)
-    return th.PassageParameters(total, D.block_mass + D.rod_mass, D.rod_mass, D.rod_length, D.k_radial, D.c_radial,
-                                D.k_axial, D.c_axial, (D.front_position, D.front_position),
-                                th.BeadProfile.from_config(CFG))
+    return th.PassageParameters(
+        total,
+        D.block_mass + D.rod_mass,
+        D.rod_mass,
+        D.rod_length,
+        D.k_radial,
+        D.c_radial,
+        D.k_axial,
+        D.c_axial,
+        (D.front_position, D.front_position),
+        th.BeadProfile.from_config(CFG),
+    )
 
 
 def build_passage(model: str, p: th.PassageParameters, x0: float):
@@ -138,12 +161,18 @@ def build_passage(model: str, p: th.PassageParameters, x0: float):
     ground = mbs.CreateGround()
     moving = p.segment_mass if model == "radial" else p.rod_mass
     body_mass = p.body_mass - len(p.offsets) * moving
-    body = mbs.CreateRigidBody(referencePosition=[x0, 0, 0], initialVelocity=[V0, 0, 0], gravity=[0, 0, 0],
-                               inertia=RigidBodyInertia(mass=body_mass, inertiaTensor=np.diag([0.004, 0.01, 0.01])),
-                               nodeType=exu.NodeType.RotationRxyz, returnDict=True)
+    body = mbs.CreateRigidBody(
+        referencePosition=[x0, 0, 0],
+        initialVelocity=[V0, 0, 0],
+        gravity=[0, 0, 0],
+        inertia=RigidBodyInertia(mass=body_mass, inertiaTensor=np.diag([0.004, 0.01, 0.01])),
+        nodeType=exu.NodeType.RotationRxyz,
+        returnDict=True,
+    )
     body_id, body_node = body["bodyNumber"], body["nodeNumber"]
-    mbs.CreatePrismaticJoint(itemNumbers=[ground, body_id], position=[x0, 0, 0], axis=[1, 0, 0],
-                             useGlobalFrame=True, show=False)
+    mbs.CreatePrismaticJoint(
+        itemNumbers=[ground, body_id], position=[x0, 0, 0], axis=[1, 0, 0], useGlobalFrame=True, show=False
+    )
     geometry = th.RodBeadGeometry(p.bead, p.rod_length)
     elements = []
 
@@ -154,9 +183,14 @@ def build_passage(model: str, p: th.PassageParameters, x0: float):
         e_r, frame = radial_axis(angle), segment_frame(angle)
         hinge = np.array([x0 + offset, 0, 0]) + CFG.hinge_radius * e_r
         if model == "radial":
-            block = mbs.CreateRigidBody(referencePosition=hinge, referenceRotationMatrix=frame,
-                                        inertia=point_inertia(moving), initialVelocity=[V0, 0, 0],
-                                        gravity=[0, 0, 0], nodeType=exu.NodeType.RotationRxyz)
+            block = mbs.CreateRigidBody(
+                referencePosition=hinge,
+                referenceRotationMatrix=frame,
+                inertia=point_inertia(moving),
+                initialVelocity=[V0, 0, 0],
+                gravity=[0, 0, 0],
+                nodeType=exu.NodeType.RotationRxyz,
+            )
 
             def force(mbs_, t, item, u, v, k, d, off, offset=offset):
                 x, vx = body_state(mbs_)
@@ -165,9 +199,14 @@ def build_passage(model: str, p: th.PassageParameters, x0: float):
             element = add_sliding_kelvin(mbs, body_id, block, hinge, e_r, p.k_radial, p.c_radial)
             mbs.SetObjectParameter(element, "springForceUserFunction", force)
         else:
-            rod = mbs.CreateRigidBody(referencePosition=hinge + 0.5 * p.rod_length * e_r, referenceRotationMatrix=frame,
-                                      inertia=rod_inertia(moving, p.rod_length), initialVelocity=[V0, 0, 0],
-                                      gravity=[0, 0, 0], nodeType=exu.NodeType.RotationRxyz)
+            rod = mbs.CreateRigidBody(
+                referencePosition=hinge + 0.5 * p.rod_length * e_r,
+                referenceRotationMatrix=frame,
+                inertia=rod_inertia(moving, p.rod_length),
+                initialVelocity=[V0, 0, 0],
+                gravity=[0, 0, 0],
+                nodeType=exu.NodeType.RotationRxyz,
+            )
 
             def torque(mbs_, t, item, angle_, rate, k, d, off, offset=offset):
                 x, vx = body_state(mbs_)
@@ -196,9 +235,10 @@ def build_passage(model: str, p: th.PassageParameters, x0: float):
 
     marker = mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=body_node, coordinate=0))
     mbs.AddLoad(eii.LoadCoordinate(markerNumber=marker, load=0.0, loadUserFunction=axial_load))
-    sensors = [mbs.AddSensor(eii.SensorBody(bodyNumber=body_id, outputVariableType=ov,
-                                            storeInternal=True, writeToFile=False))
-               for ov in (OV.Velocity, OV.Acceleration)]
+    sensors = [
+        mbs.AddSensor(eii.SensorBody(bodyNumber=body_id, outputVariableType=ov, storeInternal=True, writeToFile=False))
+        for ov in (OV.Velocity, OV.Acceleration)
+    ]
     mbs.Assemble()
     return sc, mbs, sensors
 
@@ -264,6 +304,7 @@ def test_reduced_passage_time_response_in_exudyn(model):
 
 # ============================================================================ full model
 
+
 @pytest.fixture(scope="module")
 def paper_modes():
     return compute_modes(CFG, "paper")
@@ -303,8 +344,15 @@ def test_colored_geometric_stiffness_equals_one_column_at_a_time():
 
 def test_known_disc_modes_on_the_full_model():
     # a heavy body on nearly unloaded tips, no gravity: the discs are those of Eqs. 10-16 on a fixed hub
-    cfg = CFG.replace(**{"body.mass": 1e4, "body.inertia_axial": 1e4, "body.inertia_transverse": 1e4,
-                         "contact.stiffness": 1.0, "environment.gravity": 0.0})
+    cfg = CFG.replace(
+        **{
+            "body.mass": 1e4,
+            "body.inertia_axial": 1e4,
+            "body.inertia_transverse": 1e4,
+            "contact.stiffness": 1.0,
+            "environment.gravity": 0.0,
+        }
+    )
     a = compute_modes(cfg, "known", sliding=False)
     assert all(m.frequency_hz < 0.5 and m.kind.startswith("rigid") for m in a.modes[:6])
     rods = [m for m in a.modes if m.kind == "rod flapping"]
@@ -322,15 +370,32 @@ def test_known_disc_modes_on_the_full_model():
 
 
 def test_classification_rules():
-    body = {"body_x": 0.0, "body_y": 0.0, "body_z": 0.0, "roll": 0.0, "pitch": 0.0, "yaw": 0.0,
-            "front_radial": 0.0, "front_rod": 0.0, "rear_radial": 0.0, "rear_rod": 0.0}
+    body = {
+        "body_x": 0.0,
+        "body_y": 0.0,
+        "body_z": 0.0,
+        "roll": 0.0,
+        "pitch": 0.0,
+        "yaw": 0.0,
+        "front_radial": 0.0,
+        "front_rod": 0.0,
+        "rear_radial": 0.0,
+        "rear_rod": 0.0,
+    }
     assert classify_mode({**body, "body_x": 1.0}, 1e-6)[0] == "rigid axial"
     kind, label, disc, nodal = classify_mode({**body, "body_z": 0.6, "pitch": 0.4}, 50.0)
     assert (kind, label) == ("heave", "heave + pitch")
-    patterns = {"front_rod": np.ones(8), "rear_rod": np.zeros(8),
-                "front_radial": np.zeros(8), "rear_radial": np.zeros(8)}
-    assert classify_mode({**body, "front_rod": 0.95, "rear_rod": 0.05}, 200.0, patterns)[1:] == \
-        ("rod flapping (front disc, j=0)", "front", 0)
+    patterns = {
+        "front_rod": np.ones(8),
+        "rear_rod": np.zeros(8),
+        "front_radial": np.zeros(8),
+        "rear_radial": np.zeros(8),
+    }
+    assert classify_mode({**body, "front_rod": 0.95, "rear_rod": 0.05}, 200.0, patterns)[1:] == (
+        "rod flapping (front disc, j=0)",
+        "front",
+        0,
+    )
     assert nodal_diameter(np.cos(2 * 2 * math.pi * np.arange(8) / 8)) == 2
 
 
@@ -384,12 +449,18 @@ def test_modes_md_is_rebuilt_from_modes_json(folder):
     if not (result / "modes.json").exists():
         pytest.skip(f"no committed results/{folder}")
     summary = json.loads((result / "modes.json").read_text())
-    text = modes_markdown(summary["study"], summary["cases"], linearisation=summary["linearisation"],
-                          matching_rule=summary["matching_rule"], table2_hz=summary["table2_hz"])
+    text = modes_markdown(
+        summary["study"],
+        summary["cases"],
+        linearisation=summary["linearisation"],
+        matching_rule=summary["matching_rule"],
+        table2_hz=summary["table2_hz"],
+    )
     assert text == (result / "modes.md").read_text()
 
 
 # ============================================================================ CLI
+
 
 def run_cli(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(prog="pig-exudyn")
@@ -400,13 +471,15 @@ def run_cli(argv: list[str]) -> int:
 
 def test_modes_command_writes_json_and_report(tmp_path, capsys):
     study = tmp_path / "one.yaml"
-    study.write_text(textwrap.dedent("""\
+    study.write_text(
+        textwrap.dedent("""\
         name: one
         parameters: paper
         cases:
           - {name: middle, set: {body.com_offset: 0 mm}}
           - {name: front, set: {body.com_offset: 40 mm}}
-        """))
+        """)
+    )
     out = tmp_path / "modes"
     assert run_cli(["modes", study, "--out", out, "--no-sliding"]) == 0
     data = json.loads((out / "modes.json").read_text())

@@ -1,4 +1,5 @@
 """The full 1 s paper case at 1.5 m/s (paper Sec. 5.1), as shipped in studies/paper_velocity.yaml."""
+
 from __future__ import annotations
 
 import pytest

@@ -1,4 +1,5 @@
 """A disc whose rods fold under their preload: the failed preload says why (measured in the screening)."""
+
 from __future__ import annotations
 
 import pytest

@@ -3,6 +3,7 @@
 Short runs: the weld 0.2 m ahead, so both discs pass it in 0.25 s at 1.5 m/s and in 0.11 s at
 3.5 m/s. Reference: the same case with the fine step (solver.step, 5e-5 s) throughout.
 """
+
 from __future__ import annotations
 
 import logging
@@ -24,9 +25,15 @@ END_TIME = {1.5: "0.25 s", 3.5: "0.11 s"}
 
 def config(velocity: float, **overrides):
     # the reference is the fixed 5e-5 s step throughout (the shipped set schedules its steps: say so here)
-    short = {"weld.position": "0.2 m", "solver.end_time": END_TIME[velocity], "drive.velocity": f"{velocity} m/s",
-             "contact.evaluation": "vectorised", "output.energy": False, "solver.schedule": "fixed",
-             "solver.step": "5e-5 s"}
+    short = {
+        "weld.position": "0.2 m",
+        "solver.end_time": END_TIME[velocity],
+        "drive.velocity": f"{velocity} m/s",
+        "contact.evaluation": "vectorised",
+        "output.energy": False,
+        "solver.schedule": "fixed",
+        "solver.step": "5e-5 s",
+    }
     return resolve_config(load_parameter_set("paper"), short, overrides)
 
 
@@ -65,8 +72,12 @@ def test_bead_contact_lies_in_fine_steps(caplog):
         resolved = run_case(config(3.5, **{"solver.schedule": "weld_windows"}))
     assert not [r for r in caplog.records if "fine-step windows" in r.getMessage()] and resolved.warnings == ()
     with caplog.at_level(logging.WARNING, logger="pig_exudyn"):  # a margin too small is reported
-        coarse = run_case(config(3.5, **{"solver.schedule": "weld_windows", "solver.window_margin": "0 s",
-                                         "solver.coarse_step": "1e-3 s"}))
+        coarse = run_case(
+            config(
+                3.5,
+                **{"solver.schedule": "weld_windows", "solver.window_margin": "0 s", "solver.coarse_step": "1e-3 s"},
+            )
+        )
     assert [r for r in caplog.records if "fine-step windows" in r.getMessage()]
     # and travels with the result (a case process's log is not the user's terminal)
     assert len(coarse.warnings) == 1 and "fell outside the fine-step windows" in coarse.warnings[0]
@@ -80,10 +91,19 @@ def test_a_pig_slowed_on_a_tall_bead_stays_in_fine_steps_until_it_has_left_it():
     set's converged fine step, 1.25e-5 s (at 5e-5 s the peaks still move with the step, so two schedules
     of it differ by their error)."""
     slow = {"drive.velocity": "0.5 m/s", "weld.height": "4 mm", "drive.mode": "velocity", "solver.end_time": "0.45 s"}
-    fixed = run_case(resolve_config(load_parameter_set("paper"), {**slow, "weld.position": "0.2 m",
-                                                                 "contact.evaluation": "vectorised",
-                                                                 "output.energy": False, "solver.schedule": "fixed",
-                                                                 "solver.step": "1.25e-5 s"}))
+    fixed = run_case(
+        resolve_config(
+            load_parameter_set("paper"),
+            {
+                **slow,
+                "weld.position": "0.2 m",
+                "contact.evaluation": "vectorised",
+                "output.energy": False,
+                "solver.schedule": "fixed",
+                "solver.step": "1.25e-5 s",
+            },
+        )
+    )
     scheduled = run_case(fixed.config.replace(**{"solver.schedule": "weld_windows"}))
     m0, m1 = case_metrics(fixed), case_metrics(scheduled)
     predicted_start, predicted_end = scheduled.steady.pulse_windows_s[0]
@@ -113,10 +133,12 @@ def test_one_segment_is_exactly_exudyns_solve_dynamic():
 
 def test_sensor_data_run_on_across_segments():
     cfg = config(3.5, **{"solver.end_time": "0.01 s"})
-    data, stats = stepped(cfg, [StepSegment(0.0, 0.002, 2e-4), StepSegment(0.002, 0.004, 5e-5),
-                                StepSegment(0.004, 0.01, 2e-4)])
-    expected = np.concatenate([np.arange(0, 0.002, 2e-4), np.arange(0.002, 0.004, 5e-5),
-                               np.arange(0.004, 0.01 + 1e-9, 2e-4)])
+    data, stats = stepped(
+        cfg, [StepSegment(0.0, 0.002, 2e-4), StepSegment(0.002, 0.004, 5e-5), StepSegment(0.004, 0.01, 2e-4)]
+    )
+    expected = np.concatenate(
+        [np.arange(0, 0.002, 2e-4), np.arange(0.002, 0.004, 5e-5), np.arange(0.004, 0.01 + 1e-9, 2e-4)]
+    )
     np.testing.assert_allclose(data[:, 0], expected, atol=1e-12)  # every step once, no repeated segment starts
     assert stats.steps == expected.size  # counted like one solve (the initial state included)
 
@@ -139,12 +161,18 @@ def test_a_constant_flow_drive_meets_the_rear_bead_on_the_preload_clock_and_it_i
     """drive.mode velocity holds x_ref = v t: after the front passage slowed the PIG, the controller pulls it
     back onto the preload's clock, so the rear disc touches where the preload predicted - 2.4 ms before a
     re-prediction from the slowed state (measured: 2 mm bead, 1.5 m/s). The fine steps cover both."""
-    flow = {"drive.velocity": "1.5 m/s", "drive.mode": "velocity", "weld.position": "0.2 m", "solver.end_time": "0.3 s",
-            "contact.evaluation": "vectorised", "output.energy": False, "solver.schedule": "fixed"}
+    flow = {
+        "drive.velocity": "1.5 m/s",
+        "drive.mode": "velocity",
+        "weld.position": "0.2 m",
+        "solver.end_time": "0.3 s",
+        "contact.evaluation": "vectorised",
+        "output.energy": False,
+        "solver.schedule": "fixed",
+    }
     fixed = run_case(resolve_config(load_parameter_set("paper"), flow))
     scheduled = run_case(fixed.config.replace(**{"solver.schedule": "weld_windows"}))
     m0, m1 = case_metrics(fixed), case_metrics(scheduled)
     assert m0.rear_disc_weld_time_s is not None and scheduled.warnings == ()
     for key in PEAK_KEYS:
         assert m1.peaks[key] == pytest.approx(m0.peaks[key], rel=0.01), key
-

@@ -1,4 +1,5 @@
 """Running studies through the CLI: every shipped study (shortened), outputs, failures, atomicity."""
+
 from __future__ import annotations
 
 import json
@@ -29,16 +30,17 @@ def test_every_shipped_study_runs_shortened(study, tmp_path):
     every = [c.name for c in load_study(study).cases]
     names = every if len(every) <= RUN_ALL_UP_TO else every[:3]
     only = [] if names is every else [word for name in names for word in ("--case", name)]
-    code = main(["run", str(study), "--out", str(out), "--set", "solver.end_time=0.01 s",
-                 "--jobs", "2", "--no-progress", *only])
+    code = main(
+        ["run", str(study), "--out", str(out), "--set", "solver.end_time=0.01 s", "--jobs", "2", "--no-progress", *only]
+    )
     assert code == 0
     summary = json.loads((out / "summary.json").read_text())
     assert [c["name"] for c in summary["cases"]] == names
     for case in summary["cases"]:
         assert case["status"] == "ok", case.get("error")
         series = TimeSeries.from_csv(out / case["name"] / "timeseries.csv")
-        assert list(series.columns)[:len(COLUMNS)] == list(COLUMNS)
-        assert all(n.startswith(TIP_COLUMN_PREFIX) for n in list(series.columns)[len(COLUMNS):])
+        assert list(series.columns)[: len(COLUMNS)] == list(COLUMNS)
+        assert all(n.startswith(TIP_COLUMN_PREFIX) for n in list(series.columns)[len(COLUMNS) :])
         config = json.loads((out / case["name"] / "config.json").read_text())
         # output.energy false (a screening) leaves the energy sensors out: their columns are NaN by design
         shown = [k for k in series.columns if config["output.energy"]["value"] or k not in ENERGY_COLUMNS]
@@ -55,7 +57,8 @@ def test_failing_case_exits_1_and_the_others_still_run(tmp_path):
     study.write_text(
         "name: mixed\nparameters: paper\nsolver: {end_time: 0.04 s, schedule: fixed}\n"
         "cases:\n  - {name: good, set: {solver.step: 5e-5 s}}\n"
-        "  - {name: bad, set: {solver.step: 0.02 s, contact.stiffness: 1e9 N/m, solver.spectral_radius: 1.0}}\n")
+        "  - {name: bad, set: {solver.step: 0.02 s, contact.stiffness: 1e9 N/m, solver.spectral_radius: 1.0}}\n"
+    )
     out = tmp_path / "out"
     code = main(["run", str(study), "--out", str(out), "--jobs", "2", "--no-progress"])
     summary = json.loads((out / "summary.json").read_text())
@@ -78,7 +81,7 @@ def test_interrupted_run_leaves_a_resumable_folder_without_half_cases(tmp_path, 
     with pytest.raises(KeyboardInterrupt):
         runner.run_study(study, out, show_progress=False)
     assert sorted(p.name for p in out.iterdir()) == ["study.yaml"]  # no summary, no staging, no lock
-    assert [p.name for p in tmp_path.iterdir()] == ["result"]       # nothing beside it either
+    assert [p.name for p in tmp_path.iterdir()] == ["result"]  # nothing beside it either
     monkeypatch.undo()
     summary = runner.run_study(study, out, resume=True, show_progress=False, report=False)
     assert [c.status for c in summary.cases] == ["ok"] * len(study.cases)

@@ -1,4 +1,5 @@
 """The paper's claim checklist on made-up summaries that satisfy and violate each claim."""
+
 from __future__ import annotations
 
 import dataclasses
@@ -6,23 +7,57 @@ import dataclasses
 import pytest
 
 from pig_exudyn.analysis.case_analysis import com_position
-from pig_exudyn.analysis.claims import (FAILS, HOLDS, NOT_APPLICABLE, ClaimRecord, ClaimThresholds, evaluate_claims,
-                                        vary_groups)
+from pig_exudyn.analysis.claims import (
+    FAILS,
+    HOLDS,
+    NOT_APPLICABLE,
+    ClaimRecord,
+    ClaimThresholds,
+    evaluate_claims,
+    vary_groups,
+)
 from pig_exudyn.results.summary import CaseMetrics, CaseSummary
 
 BASE = {"weld.height": 0.002, "solver.step": 5e-5, "solver.end_time": 1.0}
 
 
-def record(name, velocity=1.5, com=0.0, status="ok", axial=10.0, vertical=5.0, pitch=7e4, axial_front=None,
-           vertical_front=None, front_vertical=6.0, rear_vertical=4.0, share=0.9, **params) -> ClaimRecord:
-    peaks = {"peak_axial_acc_com_g": axial, "peak_vertical_acc_com_g": vertical, "peak_pitch_acc_com_deg_s2": pitch,
-             "peak_axial_acc_front_g": axial if axial_front is None else axial_front,
-             "peak_vertical_acc_front_g": vertical if vertical_front is None else vertical_front}
-    entry = CaseSummary(name, status, parameters={**BASE, "drive.velocity": velocity, "body.com_offset": com, **params},
-                        metrics=CaseMetrics(peaks))
-    return ClaimRecord(entry, {"vertical_com": {"front disc": front_vertical, "rear disc": rear_vertical}},
-                       {f"{kind}/{q}/{f}": share for kind, f in (("amplitude", "200"), ("psd", "150"))
-                        for q in ("axial_com", "vertical_com", "pitch_com")})
+def record(
+    name,
+    velocity=1.5,
+    com=0.0,
+    status="ok",
+    axial=10.0,
+    vertical=5.0,
+    pitch=7e4,
+    axial_front=None,
+    vertical_front=None,
+    front_vertical=6.0,
+    rear_vertical=4.0,
+    share=0.9,
+    **params,
+) -> ClaimRecord:
+    peaks = {
+        "peak_axial_acc_com_g": axial,
+        "peak_vertical_acc_com_g": vertical,
+        "peak_pitch_acc_com_deg_s2": pitch,
+        "peak_axial_acc_front_g": axial if axial_front is None else axial_front,
+        "peak_vertical_acc_front_g": vertical if vertical_front is None else vertical_front,
+    }
+    entry = CaseSummary(
+        name,
+        status,
+        parameters={**BASE, "drive.velocity": velocity, "body.com_offset": com, **params},
+        metrics=CaseMetrics(peaks),
+    )
+    return ClaimRecord(
+        entry,
+        {"vertical_com": {"front disc": front_vertical, "rear disc": rear_vertical}},
+        {
+            f"{kind}/{q}/{f}": share
+            for kind, f in (("amplitude", "200"), ("psd", "150"))
+            for q in ("axial_com", "vertical_com", "pitch_com")
+        },
+    )
 
 
 def by_id(records, thresholds=None):
@@ -30,13 +65,17 @@ def by_id(records, thresholds=None):
 
 
 def velocity_study(axial=(9.09, 19.63, 20.06), pitch=(7.7e4, 5e4, 3e4), vertical=(6.0, 4.0, 3.0)):
-    return [record(f"v{v}", velocity=v, axial=a, pitch=p, vertical=z)
-            for v, a, p, z in zip((1.5, 2.5, 3.5), axial, pitch, vertical)]
+    return [
+        record(f"v{v}", velocity=v, axial=a, pitch=p, vertical=z)
+        for v, a, p, z in zip((1.5, 2.5, 3.5), axial, pitch, vertical)
+    ]
 
 
 def com_study(axial=(10.0, 10.2, 10.4), pitch=(2.5e4, 7e4, 4e4), vertical_front=(6.9, 8.0, 12.0)):
-    return [record(name, com=c, axial=a, pitch=p, vertical_front=z)
-            for name, c, a, p, z in zip(("front", "middle", "rear"), (0.04, 0.0, -0.04), axial, pitch, vertical_front)]
+    return [
+        record(name, com=c, axial=a, pitch=p, vertical_front=z)
+        for name, c, a, p, z in zip(("front", "middle", "rear"), (0.04, 0.0, -0.04), axial, pitch, vertical_front)
+    ]
 
 
 # ---------------------------------------------------------------- velocity trends
@@ -49,12 +88,15 @@ def test_velocity_claims_hold_on_the_papers_trend():
     assert "1.5 m/s: 9.09 g" in claims["axial_grows_with_velocity"].evidence
 
 
-@pytest.mark.parametrize("cid, kwargs", [
-    ("axial_grows_with_velocity", {"axial": (9.0, 19.0, 18.0)}),            # falls at the last step
-    ("axial_grows_with_velocity", {"axial": (9.0, 9.1, 20.0)}),             # +1 % is not "grows" (2 % tolerance)
-    ("pitch_falls_with_velocity", {"pitch": (5e4, 6e4, 3e4)}),
-    ("vertical_falls_with_velocity", {"vertical": (3.0, 4.0, 5.0)}),
-])
+@pytest.mark.parametrize(
+    "cid, kwargs",
+    [
+        ("axial_grows_with_velocity", {"axial": (9.0, 19.0, 18.0)}),  # falls at the last step
+        ("axial_grows_with_velocity", {"axial": (9.0, 9.1, 20.0)}),  # +1 % is not "grows" (2 % tolerance)
+        ("pitch_falls_with_velocity", {"pitch": (5e4, 6e4, 3e4)}),
+        ("vertical_falls_with_velocity", {"vertical": (3.0, 4.0, 5.0)}),
+    ],
+)
 def test_velocity_claims_fail_when_violated(cid, kwargs):
     assert by_id(velocity_study(**kwargs))[cid].status == FAILS
 
@@ -83,19 +125,27 @@ def test_trend_tolerance_is_a_threshold():
 
 def test_com_claims_hold_on_the_papers_pattern():
     claims = by_id(com_study())
-    for cid in ("com_axial_little", "com_pitch_strong", "com_vertical_strong", "com_middle_pitch_largest",
-                "com_rear_front_vertical_largest"):
+    for cid in (
+        "com_axial_little",
+        "com_pitch_strong",
+        "com_vertical_strong",
+        "com_middle_pitch_largest",
+        "com_rear_front_vertical_largest",
+    ):
         assert claims[cid].status == HOLDS, claims[cid]
     assert "spread" in claims["com_axial_little"].evidence
 
 
-@pytest.mark.parametrize("cid, kwargs", [
-    ("com_axial_little", {"axial": (8.0, 10.0, 12.0)}),                      # 40 % spread
-    ("com_pitch_strong", {"pitch": (7e4, 7.1e4, 7.2e4)}),                    # 3 % spread
-    ("com_vertical_strong", {"vertical_front": (8.0, 8.1, 8.2)}),
-    ("com_middle_pitch_largest", {"pitch": (8e4, 7e4, 4e4)}),
-    ("com_rear_front_vertical_largest", {"vertical_front": (12.0, 8.0, 6.9)}),
-])
+@pytest.mark.parametrize(
+    "cid, kwargs",
+    [
+        ("com_axial_little", {"axial": (8.0, 10.0, 12.0)}),  # 40 % spread
+        ("com_pitch_strong", {"pitch": (7e4, 7.1e4, 7.2e4)}),  # 3 % spread
+        ("com_vertical_strong", {"vertical_front": (8.0, 8.1, 8.2)}),
+        ("com_middle_pitch_largest", {"pitch": (8e4, 7e4, 4e4)}),
+        ("com_rear_front_vertical_largest", {"vertical_front": (12.0, 8.0, 6.9)}),
+    ],
+)
 def test_com_claims_fail_when_violated(cid, kwargs):
     assert by_id(com_study(**kwargs))[cid].status == FAILS
 
@@ -109,8 +159,14 @@ def test_com_front_weakest_needs_all_three_quantities():
 
 def test_com_claims_not_applicable_on_a_velocity_study():
     claims = by_id(velocity_study())
-    for cid in ("com_axial_little", "com_pitch_strong", "com_vertical_strong", "com_middle_pitch_largest",
-                "com_rear_front_vertical_largest", "com_front_weakest"):
+    for cid in (
+        "com_axial_little",
+        "com_pitch_strong",
+        "com_vertical_strong",
+        "com_middle_pitch_largest",
+        "com_rear_front_vertical_largest",
+        "com_front_weakest",
+    ):
         assert claims[cid].status == NOT_APPLICABLE and claims[cid].evidence
 
 
@@ -120,7 +176,7 @@ def test_middle_claim_not_applicable_without_a_middle_case():
 
 
 def test_spread_thresholds_are_options():
-    records = com_study(axial=(10.0, 10.5, 11.0))   # 9.5 % spread
+    records = com_study(axial=(10.0, 10.5, 11.0))  # 9.5 % spread
     assert by_id(records)["com_axial_little"].status == HOLDS
     assert by_id(records, ClaimThresholds(little_spread=0.05))["com_axial_little"].status == FAILS
 

@@ -1,4 +1,5 @@
 """The command line in-process (`pig_exudyn.cli.main`): exit codes and one-line errors (no simulation)."""
+
 from __future__ import annotations
 
 import os
@@ -39,6 +40,7 @@ def assert_one_line_error(code: int, err: list[str], *fragments: str) -> str:
 
 # ----------------------------------------------------------------- validate
 
+
 def test_shipped_studies_are_the_ones_expected():
     assert {p.name for p in SHIPPED} >= {"paper_velocity.yaml", "paper_com_position.yaml"}
 
@@ -52,8 +54,10 @@ def test_validate_shipped_study(capsys, study):
 
 
 def test_validate_with_set(capsys):
-    code, out, err = cli(capsys, ["validate", STUDIES / "paper_velocity.yaml", "--set", "solver.end_time=0.1 s",
-                                  "--set", "disc.segments=6"])
+    code, out, err = cli(
+        capsys,
+        ["validate", STUDIES / "paper_velocity.yaml", "--set", "solver.end_time=0.1 s", "--set", "disc.segments=6"],
+    )
     assert (code, err) == (0, [])
     assert "valid" in out
 
@@ -73,12 +77,15 @@ def test_validate_recognises_the_calibration_file(capsys):
 
 
 def test_validate_checks_a_calibration_file_as_one(capsys, tmp_path):
-    path = write(tmp_path, """\
+    path = write(
+        tmp_path,
+        """\
         name: bad_fit
         parameters: paper
         fit: {disc.rod_mass: {start: 5 g, min: 1 g, max: 9 g, step: 1 g}}
         targets: [{name: t, frequency: 40 Hz, modes: [heave]}]
-        """)
+        """,
+    )
     code, out, err = cli(capsys, ["validate", path])
     assert_one_line_error(code, err, str(path), "fit.disc.rod_mass", "needs start, min, max")
     code, out, err = cli(capsys, ["validate", STUDIES / "calibrate_table2.yaml", "--set", "body.mass=3 kg"])
@@ -95,7 +102,7 @@ def test_validate_show_prints_every_si_value_with_unit_and_source(capsys):
     assert any(line.startswith("parameter set paper: ") and line.endswith("paper.yaml") for line in lines)
     titles = [i for i, line in enumerate(lines) if line.startswith("case ")]
     assert [lines[i] for i in titles] == ["case velocity-1.5m_s", "case velocity-2.5m_s", "case velocity-3.5m_s"]
-    first = lines[titles[0] + 2:titles[1]]  # after the title and the column header
+    first = lines[titles[0] + 2 : titles[1]]  # after the title and the column header
     rows = {line.split()[0]: line for line in first}
     assert list(rows) == list(PARAMETER_SPECS)  # one line per key, in the keys' order
     assert rows["body.mass"].split()[:4] == ["body.mass", "3.14", "kg", "3.14"]
@@ -138,9 +145,11 @@ BAD_FILES = [
     ("unknown drive mode", "name: x\nset: {drive.mode: turbo}\n", ["drive.mode", "'turbo'", "velocity"]),
     ("sweep and cases", "name: x\nsweep: {drive.velocity: [1 m/s]}\ncases: [{name: a}]\n", ["sweep", "cases"]),
     ("bad case value", "name: x\ncases: [{name: a, set: {drive.velocity: 0 m/s}}]\n", ["drive.velocity", "'0 m/s'"]),
-    ("contact stiffness not in N/m^e",
-     "name: x\nset: {contact.law: impact, contact.exponent: 2.2, contact.stiffness: 1e5 N/m}\n",
-     ["contact.stiffness", "'1e5 N/m'", "wrong dimension", "N/m^2.2"]),
+    (
+        "contact stiffness not in N/m^e",
+        "name: x\nset: {contact.law: impact, contact.exponent: 2.2, contact.stiffness: 1e5 N/m}\n",
+        ["contact.stiffness", "'1e5 N/m'", "wrong dimension", "N/m^2.2"],
+    ),
     ("yaml syntax", "name: x\nset: {body.mass: 3 kg\n", ["YAML syntax error at line 3"]),
     ("yaml control character", "name: x\nset: {a: \x01}\n", ["YAML syntax error", "#x0001"]),
 ]
@@ -170,12 +179,15 @@ def test_binary_file_one_line(capsys, tmp_path):
     assert_one_line_error(code, err, str(path), "cannot read")
 
 
-@pytest.mark.parametrize(("item", "fragments"), [
-    ("body.mass=-2 kg", ["--set", "body.mass", "'-2 kg'", "out of range"]),
-    ("bdy.mass=2 kg", ["--set", "bdy.mass", "body.mass"]),
-    ("solver.type=rk4", ["--set", "solver.type", "'rk4'"]),
-    ("body.mass", ["--set", "'body.mass'", "KEY=VALUE"]),
-])
+@pytest.mark.parametrize(
+    ("item", "fragments"),
+    [
+        ("body.mass=-2 kg", ["--set", "body.mass", "'-2 kg'", "out of range"]),
+        ("bdy.mass=2 kg", ["--set", "bdy.mass", "body.mass"]),
+        ("solver.type=rk4", ["--set", "solver.type", "'rk4'"]),
+        ("body.mass", ["--set", "'body.mass'", "KEY=VALUE"]),
+    ],
+)
 def test_bad_set_one_line(capsys, item, fragments):
     code, _, err = cli(capsys, ["validate", STUDIES / "paper_velocity.yaml", "--set", item])
     assert_one_line_error(code, err, *fragments)
@@ -193,9 +205,9 @@ def test_debug_shows_the_exception(tmp_path):
 
 
 def test_usage_errors_exit_2(capsys):
-    assert main(["validate"]) == 2          # argparse: the study argument is missing
+    assert main(["validate"]) == 2  # argparse: the study argument is missing
     missing = capsys.readouterr().err.strip().splitlines()
-    assert main(["frobnicate"]) == 2        # argparse: unknown subcommand
+    assert main(["frobnicate"]) == 2  # argparse: unknown subcommand
     unknown = capsys.readouterr().err.strip().splitlines()
     # one line each, like every other error, pointing at the help that has the usage
     assert len(missing) == 1 and "required: study" in missing[0] and "pig-exudyn validate --help" in missing[0]
@@ -203,6 +215,7 @@ def test_usage_errors_exit_2(capsys):
 
 
 # ----------------------------------------------------------------- run into an existing folder
+
 
 def test_run_leaves_an_existing_result_folder_untouched(capsys, tmp_path):
     folder = tmp_path / "results" / "paper_velocity"

@@ -1,4 +1,5 @@
 """Parameter sets, override layering and validation of `pig_exudyn.config.specs` (no simulation)."""
+
 from __future__ import annotations
 
 import dataclasses
@@ -26,6 +27,7 @@ def cfg(paper) -> PigConfig:
 
 # ----------------------------------------------------------------- the shipped parameter set
 
+
 def test_paper_is_available():
     assert "paper" in available_parameter_sets()
 
@@ -45,25 +47,28 @@ def test_paper_marks_unstated_values_as_assumptions(paper):
         assert "Table 1" in paper.sources[key]
 
 
-@pytest.mark.parametrize(("key", "expected"), [
-    ("disc.k_radial", 5e4),                 # Table 1: k1 = 50 N/mm
-    ("disc.c_radial", 10.0),                # Table 1: c1 = 0.01 N s/mm
-    ("disc.k_circumferential", 5e4),        # Table 1: k2 = 50 N/mm
-    ("disc.c_circumferential", 10.0),       # Table 1: c2 = 0.01 N s/mm
-    ("disc.k_axial", 20e-3 * 180 / math.pi),  # Table 1: k3 = 20 N mm/deg
-    ("body.mass", 3.14),                    # Table 1: 3.14 kg
-    ("body.length", 0.2),                   # Table 1: 200 mm
-    ("body.inertia_axial", 3.61414e-3),     # Table 1: 3614.14 kg mm^2
-    ("body.inertia_transverse", 9.49621e-3),  # Table 1: 9496.21 kg mm^2
-    ("pipe.inner_diameter", 0.15),          # Table 1: 150 mm
-    ("weld.height", 2e-3),                  # Table 1: 2 mm
-    ("weld.length", 10e-3),                 # Table 1: 10 mm
-    ("contact.mu_static", 0.3),             # Sec. 4.1
-    ("contact.mu_dynamic", 0.25),           # Sec. 4.1
-    ("solver.step", 1.25e-5),               # paper.yaml: 1.25e-5 s (the converged fine step)
-    ("solver.end_time", 1.0),               # Sec. 4.2: 1 s
-    ("environment.gravity", 9.81),          # standard gravity
-])
+@pytest.mark.parametrize(
+    ("key", "expected"),
+    [
+        ("disc.k_radial", 5e4),  # Table 1: k1 = 50 N/mm
+        ("disc.c_radial", 10.0),  # Table 1: c1 = 0.01 N s/mm
+        ("disc.k_circumferential", 5e4),  # Table 1: k2 = 50 N/mm
+        ("disc.c_circumferential", 10.0),  # Table 1: c2 = 0.01 N s/mm
+        ("disc.k_axial", 20e-3 * 180 / math.pi),  # Table 1: k3 = 20 N mm/deg
+        ("body.mass", 3.14),  # Table 1: 3.14 kg
+        ("body.length", 0.2),  # Table 1: 200 mm
+        ("body.inertia_axial", 3.61414e-3),  # Table 1: 3614.14 kg mm^2
+        ("body.inertia_transverse", 9.49621e-3),  # Table 1: 9496.21 kg mm^2
+        ("pipe.inner_diameter", 0.15),  # Table 1: 150 mm
+        ("weld.height", 2e-3),  # Table 1: 2 mm
+        ("weld.length", 10e-3),  # Table 1: 10 mm
+        ("contact.mu_static", 0.3),  # Sec. 4.1
+        ("contact.mu_dynamic", 0.25),  # Sec. 4.1
+        ("solver.step", 1.25e-5),  # paper.yaml: 1.25e-5 s (the converged fine step)
+        ("solver.end_time", 1.0),  # Sec. 4.2: 1 s
+        ("environment.gravity", 9.81),  # standard gravity
+    ],
+)
 def test_paper_values_in_si(cfg, key, expected):
     assert cfg.flat()[key] == pytest.approx(expected, rel=RTOL, abs=0.0)
 
@@ -98,6 +103,7 @@ def test_hinge_radius_from_geometry(cfg):
 
 
 # ----------------------------------------------------------------- layering
+
 
 def test_later_layer_wins(paper):
     cfg = resolve_config(paper, {"body.mass": "4 kg"}, {"body.mass": "5000 g"})
@@ -150,7 +156,7 @@ BAD = [
     ({"solver.spectral_radius": 1.5}, "solver.spectral_radius", "out of range; must be <= 1"),
     ({"weld.height": "75 mm"}, "weld.height", "lower than the pipe radius"),  # = radius 75 mm
     ({"weld.height": "80 mm"}, "weld.height", "lower than the pipe radius"),
-    ({"weld.height": "6 mm"}, "weld.height", "height < length/2"),           # 6 mm > 10 mm / 2
+    ({"weld.height": "6 mm"}, "weld.height", "height < length/2"),  # 6 mm > 10 mm / 2
     ({"weld.height": "-1 mm"}, "weld.height", "out of range; must be >= 0"),
     ({"contact.mu_dynamic": 0.4}, "contact.mu_dynamic", "must not exceed contact.mu_static"),
     ({"disc.front_position": "-100 mm"}, "disc.front_position", "ahead of the rear disc"),
@@ -162,8 +168,11 @@ BAD = [
 ]
 
 
-@pytest.mark.parametrize(("layer", "key", "fragment"), BAD,
-                         ids=[next(iter(b[0])).__str__() + "=" + repr(next(iter(b[0].values()))) for b in BAD])
+@pytest.mark.parametrize(
+    ("layer", "key", "fragment"),
+    BAD,
+    ids=[next(iter(b[0])).__str__() + "=" + repr(next(iter(b[0].values()))) for b in BAD],
+)
 def test_bad_override_raises_config_error_naming_source_and_key(paper, layer, key, fragment):
     with pytest.raises(ConfigError) as info:
         resolve_config(paper, layer, sources=("my_study.yaml",))
@@ -174,12 +183,15 @@ def test_bad_override_raises_config_error_naming_source_and_key(paper, layer, ke
     assert "\n" not in message
 
 
-@pytest.mark.parametrize(("layer", "value_text"), [
-    ({"body.mass": "3 klg"}, "'3 klg'"),
-    ({"disc.segments": 0}, "0"),
-    ({"solver.type": "rk4"}, "'rk4'"),
-    ({"weld.height": "80 mm"}, "0.08 m"),  # cross-field rules report the SI value
-])
+@pytest.mark.parametrize(
+    ("layer", "value_text"),
+    [
+        ({"body.mass": "3 klg"}, "'3 klg'"),
+        ({"disc.segments": 0}, "0"),
+        ({"solver.type": "rk4"}, "'rk4'"),
+        ({"weld.height": "80 mm"}, "0.08 m"),  # cross-field rules report the SI value
+    ],
+)
 def test_bad_override_message_names_the_value(paper, layer, value_text):
     with pytest.raises(ConfigError) as info:
         resolve_config(paper, layer)
@@ -214,6 +226,7 @@ def test_unknown_key_far_from_any_lists_sections(paper):
 
 # ----------------------------------------------------------------- PigConfig methods
 
+
 def test_replace_returns_a_new_validated_copy(cfg):
     heavier = cfg.replace(**{"body.mass": 4.0, "solver.type": "trapezoidal"})
     assert heavier.body.mass == 4.0 and heavier.solver.type == "trapezoidal"
@@ -229,16 +242,19 @@ def test_replace_int_key_stays_int(cfg):
     assert six.disc.segments == 6 and isinstance(six.disc.segments, int)
 
 
-@pytest.mark.parametrize(("dotted", "fragment"), [
-    ({"bdy.mass": 4.0}, "did you mean body.mass"),
-    ({"body.mass": -1.0}, "out of range"),
-    ({"body.mass": float("nan")}, "not a finite"),
-    ({"body.mass": "3 kg"}, "not a finite SI number"),   # replace() takes SI numbers, not unit strings
-    ({"disc.segments": 0}, "out of range"),
-    ({"disc.segments": 8.5}, "not a whole number"),
-    ({"solver.type": "rk4"}, "is not allowed"),
-    ({"weld.height": 0.08}, "lower than the pipe radius"),  # cross-field rule, 80 mm > 75 mm
-])
+@pytest.mark.parametrize(
+    ("dotted", "fragment"),
+    [
+        ({"bdy.mass": 4.0}, "did you mean body.mass"),
+        ({"body.mass": -1.0}, "out of range"),
+        ({"body.mass": float("nan")}, "not a finite"),
+        ({"body.mass": "3 kg"}, "not a finite SI number"),  # replace() takes SI numbers, not unit strings
+        ({"disc.segments": 0}, "out of range"),
+        ({"disc.segments": 8.5}, "not a whole number"),
+        ({"solver.type": "rk4"}, "is not allowed"),
+        ({"weld.height": 0.08}, "lower than the pipe radius"),  # cross-field rule, 80 mm > 75 mm
+    ],
+)
 def test_replace_validates_again(cfg, dotted, fragment):
     with pytest.raises(ConfigError) as info:
         cfg.replace(**dotted)
@@ -265,16 +281,19 @@ def test_flat_has_every_key_in_si(cfg, paper):
 def test_config_hash_is_short_hex_and_stable(paper, cfg):
     digest = cfg.config_hash()
     assert re.fullmatch(r"[0-9a-f]{16}", digest)
-    assert resolve_config(paper).config_hash() == digest               # same inputs, same hash
+    assert resolve_config(paper).config_hash() == digest  # same inputs, same hash
     assert cfg.replace(**{"body.mass": cfg.body.mass}).config_hash() == digest  # same value, same hash
 
 
-@pytest.mark.parametrize("dotted", [
-    {"body.mass": 3.15},
-    {"disc.segments": 6},
-    {"solver.type": "trapezoidal"},
-    {"solver.step": math.nextafter(1.25e-5, 1.0)},  # one ulp above paper.yaml's 1.25e-5 s
-])
+@pytest.mark.parametrize(
+    "dotted",
+    [
+        {"body.mass": 3.15},
+        {"disc.segments": 6},
+        {"solver.type": "trapezoidal"},
+        {"solver.step": math.nextafter(1.25e-5, 1.0)},  # one ulp above paper.yaml's 1.25e-5 s
+    ],
+)
 def test_config_hash_changes_with_any_value(cfg, dotted):
     assert cfg.replace(**dotted).config_hash() != cfg.config_hash()
 
@@ -293,6 +312,7 @@ def test_a_derived_parameter_set_takes_its_base_and_overrides_it():
 
 
 # ----------------------------------------------------------------- contact-law family
+
 
 def test_paper_contact_defaults_are_the_converged_impact_law(cfg):
     # paper.yaml: the IMPACT law with exponent 1, chosen by results/step_convergence (kelvin did not converge)
@@ -320,17 +340,28 @@ def test_adams_defaults_is_the_paper_set_with_adams_view_contact(cfg):
     assert c.damping_depth == pytest.approx(1e-4, rel=RTOL)
     assert (c.stiction_velocity, c.friction_transition_velocity) == (0.1, 1.0)
     assert c.mu_static == cfg.contact.mu_static and c.tip_radius == cfg.contact.tip_radius  # the rest is paper's
-    for key in ("law", "stiffness", "exponent", "damping", "damping_depth", "friction", "stiction_velocity",
-                "friction_transition_velocity"):
+    for key in (
+        "law",
+        "stiffness",
+        "exponent",
+        "damping",
+        "damping_depth",
+        "friction",
+        "stiction_velocity",
+        "friction_transition_velocity",
+    ):
         assert "ADAMS" in adams.sources[f"contact.{key}"]
 
 
-@pytest.mark.parametrize(("stiffness", "exponent", "expected"), [
-    ("1e5 N/mm^2.2", 2.2, 1e5 * 1000**2.2),
-    ("1e5 N/m^2.2", 2.2, 1e5),
-    ("2 N/mm^1.5", 1.5, 2 * 1000**1.5),
-    ("50 N/mm", 1, 5e4),
-])
+@pytest.mark.parametrize(
+    ("stiffness", "exponent", "expected"),
+    [
+        ("1e5 N/mm^2.2", 2.2, 1e5 * 1000**2.2),
+        ("1e5 N/m^2.2", 2.2, 1e5),
+        ("2 N/mm^1.5", 1.5, 2 * 1000**1.5),
+        ("50 N/mm", 1, 5e4),
+    ],
+)
 def test_contact_stiffness_unit_follows_the_exponent(paper, stiffness, exponent, expected):
     overrides = {"contact.law": "impact", "contact.exponent": exponent, "contact.stiffness": stiffness}
     assert resolve_config(paper, overrides).contact.stiffness == pytest.approx(expected, rel=RTOL)
@@ -348,15 +379,25 @@ def test_contact_stiffness_in_another_power_is_rejected(paper, stiffness, expone
 
 def test_kelvin_law_needs_exponent_one(paper):
     with pytest.raises(ConfigError) as info:
-        resolve_config(paper, {"contact.law": "kelvin", "contact.exponent": 2.2, "contact.stiffness": "1e5 N/mm^2.2"},
-                       sources=("study.yaml",))
+        resolve_config(
+            paper,
+            {"contact.law": "kelvin", "contact.exponent": 2.2, "contact.stiffness": "1e5 N/mm^2.2"},
+            sources=("study.yaml",),
+        )
     assert info.value.key == "contact.exponent"
     assert "kelvin" in str(info.value) and "\n" not in str(info.value)
 
 
-@pytest.mark.parametrize(("key", "value"), [("contact.law", "hertz"), ("contact.friction", "coulomb"),
-                                            ("contact.exponent", 0.5), ("contact.damping_depth", "0 mm"),
-                                            ("contact.hc_alpha", "-1 s/m")])
+@pytest.mark.parametrize(
+    ("key", "value"),
+    [
+        ("contact.law", "hertz"),
+        ("contact.friction", "coulomb"),
+        ("contact.exponent", 0.5),
+        ("contact.damping_depth", "0 mm"),
+        ("contact.hc_alpha", "-1 s/m"),
+    ],
+)
 def test_bad_contact_law_values_are_rejected(paper, key, value):
     with pytest.raises(ConfigError) as info:
         resolve_config(paper, {key: value})

@@ -1,4 +1,5 @@
 """The tip contact law: sphere-line geometry of the weld bead (paper Eq. 17), wall penalty, friction."""
+
 from __future__ import annotations
 
 import math
@@ -14,7 +15,7 @@ from pig_exudyn.model.contact import ContactLaw, weld_contact_half_width
 
 CFG = resolve_config(load_parameter_set("paper"))
 LAW = ContactLaw(CFG)
-R = CFG.pipe.radius          # 75 mm (Table 1: 150 mm bore)
+R = CFG.pipe.radius  # 75 mm (Table 1: 150 mm bore)
 RT = CFG.contact.tip_radius  # 3 mm
 XW = CFG.weld.position
 
@@ -81,8 +82,12 @@ def test_friction_near_rest_reaches_the_static_coefficient():
 
 
 @settings(max_examples=300, deadline=None)
-@given(x=st.floats(-0.012, 0.012), drho=st.floats(-4e-3, 1e-3), angle=st.floats(0, 2 * math.pi),
-       v=st.tuples(*[st.floats(-3.0, 3.0)] * 3))
+@given(
+    x=st.floats(-0.012, 0.012),
+    drho=st.floats(-4e-3, 1e-3),
+    angle=st.floats(0, 2 * math.pi),
+    v=st.tuples(*[st.floats(-3.0, 3.0)] * 3),
+)
 def test_contact_never_pulls_and_never_creates_energy(x, drho, angle, v):
     rho = R - RT + drho
     y, z = rho * math.sin(angle), rho * math.cos(angle)

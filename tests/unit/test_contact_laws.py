@@ -1,4 +1,5 @@
 """The contact-law family of `pig_exudyn.model.contact`: normal laws, friction laws, energy terms, preload share."""
+
 from __future__ import annotations
 
 import math
@@ -9,9 +10,19 @@ import pytest
 from pig_exudyn.config.parameter_sets import load_parameter_set
 from pig_exudyn.config.specs import CONTACT_LAWS, FRICTION_LAWS as FRICTION_NAMES, resolve_config
 from pig_exudyn.errors import ConfigError
-from pig_exudyn.model.contact import (FRICTION_LAWS, NORMAL_LAWS, ContactLaw, elastic_force, elastic_potential,
-                                      friction_coefficient, impact_damping, normal_dissipation_power, normal_force,
-                                      step, support_compression)
+from pig_exudyn.model.contact import (
+    FRICTION_LAWS,
+    NORMAL_LAWS,
+    ContactLaw,
+    elastic_force,
+    elastic_potential,
+    friction_coefficient,
+    impact_damping,
+    normal_dissipation_power,
+    normal_force,
+    step,
+    support_compression,
+)
 
 PAPER = resolve_config(load_parameter_set("paper"))
 ADAMS = resolve_config(load_parameter_set("adams_defaults"))
@@ -33,10 +44,13 @@ def test_registries_hold_the_laws_the_config_offers():
     assert tuple(FRICTION_LAWS) == FRICTION_NAMES
 
 
-@pytest.mark.parametrize(("call", "key", "names"), [
-    (lambda: normal_force("penalty", 1e-4, 0.0, PAPER.contact), "contact.law", CONTACT_LAWS),
-    (lambda: friction_coefficient("coulomb", 1.0, PAPER.contact), "contact.friction", FRICTION_NAMES),
-])
+@pytest.mark.parametrize(
+    ("call", "key", "names"),
+    [
+        (lambda: normal_force("penalty", 1e-4, 0.0, PAPER.contact), "contact.law", CONTACT_LAWS),
+        (lambda: friction_coefficient("coulomb", 1.0, PAPER.contact), "contact.friction", FRICTION_NAMES),
+    ],
+)
 def test_unknown_law_is_rejected_with_the_valid_names(call, key, names):
     with pytest.raises(ConfigError) as info:
         call()
@@ -45,6 +59,7 @@ def test_unknown_law_is_rejected_with_the_valid_names(call, key, names):
 
 
 # ----------------------------------------------------------------- touch-down
+
 
 @pytest.mark.parametrize("name", SMOOTH)
 def test_smooth_laws_are_continuous_at_touch_down(name):
@@ -93,8 +108,9 @@ def test_array_and_float_evaluations_agree(name):
     p = CASES[name]
     d, rate = np.meshgrid(D_GRID, RATE_GRID)
     force = normal_force(p.law, d, rate, p)
-    floats = np.array([[normal_force(p.law, float(a), float(b), p) for a, b in zip(row_d, row_r)]
-                       for row_d, row_r in zip(d, rate)])
+    floats = np.array(
+        [[normal_force(p.law, float(a), float(b), p) for a, b in zip(row_d, row_r)] for row_d, row_r in zip(d, rate)]
+    )
     # one formula; numpy's pow and exp may differ from libm's in the last bit
     np.testing.assert_allclose(force, floats, rtol=1e-14, atol=0.0)
     slip = np.linspace(0.0, 3.0, 301)
@@ -141,6 +157,7 @@ def test_impact_damping_is_the_adams_step():
 
 # ----------------------------------------------------------------- friction
 
+
 def test_adams_friction_is_exudyn_regularized_friction():
     physics = pytest.importorskip("exudyn.physics")
     p = ADAMS.contact
@@ -156,8 +173,9 @@ def test_adams_friction_is_exudyn_regularized_friction():
 def test_stribeck_friction_is_the_regularised_stribeck_curve():
     p = PAPER.contact
     for v in (1e-4, 1e-3, 0.01, 0.1, 1.5):
-        expected = (p.mu_dynamic + (p.mu_static - p.mu_dynamic) * math.exp(-(v / p.stribeck_velocity) ** 2)) \
-            * math.tanh(v / p.regularization_velocity)
+        expected = (
+            p.mu_dynamic + (p.mu_static - p.mu_dynamic) * math.exp(-((v / p.stribeck_velocity) ** 2))
+        ) * math.tanh(v / p.regularization_velocity)
         assert friction_coefficient("stribeck", v, p) == pytest.approx(expected, rel=1e-14)
 
 
@@ -171,6 +189,7 @@ def test_friction_vanishes_at_rest_and_is_never_negative(kind):
 
 
 # ----------------------------------------------------------------- one tip: energy terms from the force
+
 
 def tip_law(name: str) -> ContactLaw:
     return ContactLaw(PAPER.replace(**{f"contact.{k}": v for k, v in vars(CASES[name]).items()}))
@@ -190,8 +209,9 @@ def test_tip_force_is_minus_the_gradient_of_the_potential(name, dx, drho):
     for i in range(3):
         h = np.zeros(3)
         h[i] = 1e-9
-        gradient[i] = (law.evaluate(*(point + h), 0, 0, 0).potential_energy
-                       - law.evaluate(*(point - h), 0, 0, 0).potential_energy) / 2e-9
+        gradient[i] = (
+            law.evaluate(*(point + h), 0, 0, 0).potential_energy - law.evaluate(*(point - h), 0, 0, 0).potential_energy
+        ) / 2e-9
     assert np.allclose(-gradient, force, rtol=1e-5, atol=1e-6 * np.linalg.norm(force))
 
 
@@ -205,12 +225,14 @@ def test_tip_dissipation_is_normal_plus_friction_power(name):
     fn = normal_force(p.law, d, rate, p)
     assert state.normal_force == pytest.approx(fn, rel=1e-12)
     friction_power = friction_coefficient(p.friction, axial, p) * fn * axial
-    assert state.dissipation_power == pytest.approx(normal_dissipation_power(p.law, d, rate, p) + friction_power,
-                                                    rel=1e-9)
+    assert state.dissipation_power == pytest.approx(
+        normal_dissipation_power(p.law, d, rate, p) + friction_power, rel=1e-9
+    )
     assert state.potential_energy == pytest.approx(elastic_potential(d, p), rel=1e-12)
 
 
 # ----------------------------------------------------------------- preload share
+
 
 @pytest.mark.parametrize("name", CASES)
 def test_support_compression_balances_the_contact(name):

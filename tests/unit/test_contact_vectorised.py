@@ -3,6 +3,7 @@
 Reference: :meth:`pig_exudyn.model.contact.ContactLaw.evaluate` (the per-tip user function's law) and
 Exudyn's own rigid-body kinematics (``RotXYZ2RotationMatrix``, ``RotXYZ2GLocal``). No solve.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -21,8 +22,9 @@ ADAMS = resolve_config(load_parameter_set("adams_defaults"))
 LAWS = {
     "kelvin/stribeck": PAPER,
     "kelvin/adams": PAPER.replace(**{"contact.friction": "adams"}),
-    "hunt_crossley/stribeck": PAPER.replace(**{"contact.law": "hunt_crossley", "contact.exponent": 1.5,
-                                               "contact.stiffness": 3e6, "contact.hc_alpha": 0.4}),
+    "hunt_crossley/stribeck": PAPER.replace(
+        **{"contact.law": "hunt_crossley", "contact.exponent": 1.5, "contact.stiffness": 3e6, "contact.hc_alpha": 0.4}
+    ),
     "impact/adams": ADAMS,
     "impact/stribeck": ADAMS.replace(**{"contact.friction": "stribeck"}),
 }
@@ -55,8 +57,9 @@ def test_compiled_law_equals_the_per_tip_law_on_random_states(name):
     positions, velocities = random_tip_states(law, 4000, seed=len(name))
     expected = reference(law, positions, velocities)
     got = evaluate_tips(law, positions, velocities)
-    columns = np.column_stack([got.force, got.normal_force, got.weld_normal_force, got.potential_energy,
-                               got.dissipation_power])
+    columns = np.column_stack(
+        [got.force, got.normal_force, got.weld_normal_force, got.potential_energy, got.dissipation_power]
+    )
     assert (expected[:, 3] > 0).mean() > 0.3 and (expected[:, 4] > 0).mean() > 0.2  # wall and bead both touched
     scale = np.max(np.abs(expected), axis=0)  # round-off relative to each quantity's size
     np.testing.assert_allclose(columns, expected, rtol=1e-12, atol=1e-13 * scale.max())
@@ -135,9 +138,9 @@ def test_jacobian_blocks_are_the_derivatives_of_the_generalised_forces():
             difference = element.generalised_forces(*args) - element.generalised_forces(*args_minus)
             full[:, j] -= factor * difference / (2 * delta)
     for i in range(16):
-        block = full[6 * i:6 * i + 6, 6 * i:6 * i + 6]
+        block = full[6 * i : 6 * i + 6, 6 * i : 6 * i + 6]
         np.testing.assert_allclose(blocks[i], block, rtol=1e-3, atol=1e-4 * np.abs(block).max() + 1e-9)
-        full[6 * i:6 * i + 6, 6 * i:6 * i + 6] = 0.0
+        full[6 * i : 6 * i + 6, 6 * i : 6 * i + 6] = 0.0
     assert np.all(full == 0.0)  # the rods do not interact: block diagonal
 
 

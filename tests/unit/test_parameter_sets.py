@@ -1,5 +1,6 @@
 """The parameter-set search path (`pig_exudyn.config.parameter_sets`): package, ./parameters, the
 environment variable, the folder of the naming file; base chains across folders (no simulation)."""
+
 from __future__ import annotations
 
 import os
@@ -8,8 +9,15 @@ from pathlib import Path
 import pytest
 import yaml
 
-from pig_exudyn.config.parameter_sets import (ENVIRONMENT_VARIABLE, available_parameter_sets, load_parameter_set,
-                                              lookup_note, package_folder, search_path, user_folder)
+from pig_exudyn.config.parameter_sets import (
+    ENVIRONMENT_VARIABLE,
+    available_parameter_sets,
+    load_parameter_set,
+    lookup_note,
+    package_folder,
+    search_path,
+    user_folder,
+)
 from pig_exudyn.config.specs import resolve_config
 from pig_exudyn.errors import ConfigError
 
@@ -80,8 +88,12 @@ def test_base_chain_resolves_across_folders(workdir, monkeypatch):
     leaf = load_parameter_set("leaf", beside=[workdir / "project"])
     assert list(leaf.files) == ["leaf", "top", "middle", "paper"]
     assert leaf.files["paper"] == package_folder() / "paper.yaml"
-    assert {key: leaf.defined_in[key] for key in ("disc.rod_mass", "disc.k_radial", "body.mass", "weld.length")} == \
-        {"disc.rod_mass": "leaf", "disc.k_radial": "top", "body.mass": "middle", "weld.length": "paper"}
+    assert {key: leaf.defined_in[key] for key in ("disc.rod_mass", "disc.k_radial", "body.mass", "weld.length")} == {
+        "disc.rod_mass": "leaf",
+        "disc.k_radial": "top",
+        "body.mass": "middle",
+        "weld.length": "paper",
+    }
     cfg = resolve_config(leaf)
     assert (cfg.disc.rod_mass, cfg.disc.k_radial, cfg.body.mass) == pytest.approx((0.008, 6e4, 4.0))
 
@@ -127,12 +139,15 @@ def test_a_name_is_never_a_path(workdir, name):
         load_parameter_set(name)
 
 
-@pytest.mark.parametrize(("text", "key"), [
-    ("parameters: {disc: {rod_mass: 4 g}}\n", "disc.rod_mass"),                # no {value, source}
-    ("parameters: {disc: {rod_mass: {value: 4 g}}}\n", "disc.rod_mass"),       # no source
-    ("parameters: {disc: 4}\n", "disc"),
-    ("base: 3\nparameters: {}\n", "base"),
-])
+@pytest.mark.parametrize(
+    ("text", "key"),
+    [
+        ("parameters: {disc: {rod_mass: 4 g}}\n", "disc.rod_mass"),  # no {value, source}
+        ("parameters: {disc: {rod_mass: {value: 4 g}}}\n", "disc.rod_mass"),  # no source
+        ("parameters: {disc: 4}\n", "disc"),
+        ("base: 3\nparameters: {}\n", "base"),
+    ],
+)
 def test_a_malformed_set_file_names_the_file_and_key(workdir, text, key):
     path = workdir / "parameters" / "broken.yaml"
     path.parent.mkdir()

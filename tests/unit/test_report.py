@@ -1,4 +1,5 @@
 """The report of a small synthetic result folder (same layout as pig-exudyn run writes; no Exudyn)."""
+
 from __future__ import annotations
 
 import json
@@ -22,7 +23,7 @@ from pig_exudyn.results.records import SolverStatistics
 from pig_exudyn.results.summary import CaseMetrics, CaseSummary
 from pig_exudyn.results.timeseries import COLUMNS, TimeSeries
 
-STEP, END = 5e-4, 0.5          # [s] 2 kHz, short record: fast tests
+STEP, END = 5e-4, 0.5  # [s] 2 kHz, short record: fast tests
 FRONT_HIT, REAR_HIT = 0.25, 0.36  # [s]
 CASES = {"v1.5_mid": (1.5, 0.0), "v1.5_front": (1.5, 0.04), "v2.5_mid": (2.5, 0.0)}
 
@@ -56,13 +57,30 @@ def synthetic_series(scale: float) -> TimeSeries:
 def summary_entry(name: str, series: TimeSeries, velocity: float, com: float, step: float = STEP) -> dict:
     peak = lambda column: float(np.max(np.abs(series[column])))  # noqa: E731
     return {
-        "name": name, "status": "ok", "error": None,
-        "parameters": {"body.mass": 3.14, "body.com_offset": com, "weld.height": 0.002, "drive.velocity": velocity,
-                       "solver.type": "generalized_alpha", "solver.step": step, "solver.end_time": END},
-        "solver": {"type": "generalized_alpha", "spectral_radius": 0.8, "step": step, "end_time": END,
-                   "output_step": 0.0},
-        "wall_time_s": 1.25 + velocity, "steps": 1000, "newton_iterations": 2500 + int(10 * velocity),
-        "jacobian_updates": 12, "rejected_steps": 0,
+        "name": name,
+        "status": "ok",
+        "error": None,
+        "parameters": {
+            "body.mass": 3.14,
+            "body.com_offset": com,
+            "weld.height": 0.002,
+            "drive.velocity": velocity,
+            "solver.type": "generalized_alpha",
+            "solver.step": step,
+            "solver.end_time": END,
+        },
+        "solver": {
+            "type": "generalized_alpha",
+            "spectral_radius": 0.8,
+            "step": step,
+            "end_time": END,
+            "output_step": 0.0,
+        },
+        "wall_time_s": 1.25 + velocity,
+        "steps": 1000,
+        "newton_iterations": 2500 + int(10 * velocity),
+        "jacobian_updates": 12,
+        "rejected_steps": 0,
         "peak_axial_acc_com_g": peak("axial_acc_com_m_s2") / STANDARD_GRAVITY,
         "peak_vertical_acc_com_g": peak("vertical_acc_com_m_s2") / STANDARD_GRAVITY,
         "peak_pitch_acc_com_deg_s2": math.degrees(peak("pitch_acc_com_rad_s2")),
@@ -70,18 +88,23 @@ def summary_entry(name: str, series: TimeSeries, velocity: float, com: float, st
         "peak_vertical_acc_front_g": peak("vertical_acc_front_m_s2") / STANDARD_GRAVITY,
         "peak_pitch_angle_deg": math.degrees(peak("pitch_angle_rad")),
         "peak_vertical_displacement_mm": 1e3 * peak("vertical_displacement_m"),
-        "front_disc_weld_time_s": FRONT_HIT, "rear_disc_weld_time_s": REAR_HIT,
+        "front_disc_weld_time_s": FRONT_HIT,
+        "rear_disc_weld_time_s": REAR_HIT,
         "predicted_front_weld_window_s": [FRONT_HIT - 0.004, FRONT_HIT + 0.004],
         "predicted_rear_weld_window_s": [REAR_HIT - 0.004, REAR_HIT + 0.004],
-        "energy_balance_residual": 1.7e-4, "steady_drive_force_n": 71.91, "steady_friction_force_n": 71.9,
+        "energy_balance_residual": 1.7e-4,
+        "steady_drive_force_n": 71.91,
+        "steady_friction_force_n": 71.9,
     }
 
 
 def config_record(velocity: float, com: float) -> dict:
-    return {"drive.velocity": {"value": velocity, "source": f"study/CLI override '{velocity} m/s'"},
-            "body.com_offset": {"value": com, "source": "study/CLI override"},
-            "body.mass": {"value": 3.14, "source": "Table 1 (model mass)"},
-            "solver.step": {"value": STEP, "source": "study"}}
+    return {
+        "drive.velocity": {"value": velocity, "source": f"study/CLI override '{velocity} m/s'"},
+        "body.com_offset": {"value": com, "source": "study/CLI override"},
+        "body.mass": {"value": 3.14, "source": "Table 1 (model mass)"},
+        "solver.step": {"value": STEP, "source": "study"},
+    }
 
 
 @pytest.fixture(scope="module")
@@ -97,11 +120,25 @@ def result_dir(tmp_path_factory) -> Path:
         entries.append(summary_entry(name, series, velocity, com))
     (folder / "broken").mkdir()
     (folder / "broken" / "config.json").write_text(json.dumps(config_record(3.5, 0.0)))
-    entries.append({"name": "broken", "status": "failed", "error": "dynamic solve failed: Newton",
-                    "parameters": {"drive.velocity": 3.5, "body.com_offset": 0.0}, "solver": {"step": STEP}})
-    summary = {"study": "synthetic", "description": "synthetic test study", "parameter_set": "paper",
-               "versions": {"pig_exudyn": "0.1.0", "exudyn": "1.13.6"}, "config_hash": "0123456789abcdef",
-               "created": "2026-01-01T00:00:00+00:00", "wall_time_s": 9.5, "cases": entries}
+    entries.append(
+        {
+            "name": "broken",
+            "status": "failed",
+            "error": "dynamic solve failed: Newton",
+            "parameters": {"drive.velocity": 3.5, "body.com_offset": 0.0},
+            "solver": {"step": STEP},
+        }
+    )
+    summary = {
+        "study": "synthetic",
+        "description": "synthetic test study",
+        "parameter_set": "paper",
+        "versions": {"pig_exudyn": "0.1.0", "exudyn": "1.13.6"},
+        "config_hash": "0123456789abcdef",
+        "created": "2026-01-01T00:00:00+00:00",
+        "wall_time_s": 9.5,
+        "cases": entries,
+    }
     (folder / "summary.json").write_text(json.dumps(summary))
     (folder / "study.yaml").write_text(yaml.safe_dump({"name": "synthetic", "compare": ["solver.step"]}))
     return folder
@@ -124,8 +161,10 @@ def _case_tables(written, name) -> dict[str, tables.Table]:
 # ---------------------------------------------------------------- files
 
 
-EXPECTED_FIGURES = ({f"{kind}_{q.key}.png" for kind in ("grid", "overlay", "weld") for q in QUANTITIES}
-                    | {"forces.png", "weld_events.png"})
+EXPECTED_FIGURES = {f"{kind}_{q.key}.png" for kind in ("grid", "overlay", "weld") for q in QUANTITIES} | {
+    "forces.png",
+    "weld_events.png",
+}
 
 
 def test_report_files_and_every_figure_exist(result_dir, written):
@@ -136,14 +175,22 @@ def test_report_files_and_every_figure_exist(result_dir, written):
     for path in written["figures"]:
         assert path.is_file() and path.parent == result_dir / FIGURE_DIR
         assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-        assert 5_000 < path.stat().st_size < 600_000       # moderate sizes: results are committed
+        assert 5_000 < path.stat().st_size < 600_000  # moderate sizes: results are committed
         assert f"report_figures/{path.name}" in md and f'src="report_figures/{path.name}"' in html
 
 
 def test_header_lists_study_versions_hash_and_sources(written):
     md = written["markdown"].read_text()
-    for text in ("synthetic test study", "0123456789abcdef", "1.13.6", "2026-01-01T00:00:00+00:00",
-                 "Table 1 (model mass)", "generalized_alpha", "psd_segment_s", "paper_output_rate_hz"):
+    for text in (
+        "synthetic test study",
+        "0123456789abcdef",
+        "1.13.6",
+        "2026-01-01T00:00:00+00:00",
+        "Table 1 (model mass)",
+        "generalized_alpha",
+        "psd_segment_s",
+        "paper_output_rate_hz",
+    ):
         assert text in md
 
 
@@ -178,15 +225,15 @@ def test_case_tables_equal_the_summary(result_dir, written):
 def test_peaks_per_disc_event_and_at_the_paper_rate(written):
     rows = {(r[0], r[2]): r for r in _case_tables(written, "v1.5_mid")["Peaks"].rows}
     front, rear = rows[("pitch_com", "front disc")], rows[("pitch_com", "rear disc")]
-    assert front[7] == pytest.approx(FRONT_HIT, abs=2 * STEP)        # minimum at the front pulse
-    assert rear[5] == pytest.approx(REAR_HIT, abs=2 * STEP)          # maximum at the rear pulse
-    pitch = np.degrees(synthetic_series(1.0)["pitch_acc_com_rad_s2"])     # v1.5_mid is the first case
+    assert front[7] == pytest.approx(FRONT_HIT, abs=2 * STEP)  # minimum at the front pulse
+    assert rear[5] == pytest.approx(REAR_HIT, abs=2 * STEP)  # maximum at the rear pulse
+    pitch = np.degrees(synthetic_series(1.0)["pitch_acc_com_rad_s2"])  # v1.5_mid is the first case
     assert front[6] == pytest.approx(pitch.min(), rel=1e-8)
     assert rear[4] == pytest.approx(pitch.max(), rel=1e-8)
     for row in rows.values():
-        assert row[9] <= row[8] * (1 + 1e-9)                          # sampling at 250 Hz never reads more
+        assert row[9] <= row[8] * (1 + 1e-9)  # sampling at 250 Hz never reads more
     spectra = _case_tables(written, "v1.5_mid")["Spectra"].rows
-    assert {round(r[2], 6) for r in spectra} == {1 / STEP, 250.0}     # every spectrum states its rate
+    assert {round(r[2], 6) for r in spectra} == {1 / STEP, 250.0}  # every spectrum states its rate
 
 
 def test_paper_values_beside_ours(written):
@@ -206,7 +253,7 @@ def test_paper_values_beside_ours(written):
 def test_claims_and_failed_case_are_reported(written):
     md = written["markdown"].read_text()
     statuses = {c.id: c.status for c in written["context"]["claims"]}
-    assert statuses["com_axial_little"] != NOT_APPLICABLE        # v1.5_mid vs v1.5_front
+    assert statuses["com_axial_little"] != NOT_APPLICABLE  # v1.5_mid vs v1.5_front
     assert statuses["pitch_falls_with_velocity"] != NOT_APPLICABLE
     assert "broken" in md and "dynamic solve failed: Newton" in md
     for claim in written["context"]["claims"]:
@@ -220,24 +267,34 @@ def test_compare_section_from_study_yaml(written):
     # reference (a step comparison across speeds would measure the speed, not the step)
     assert comparison.reference is None and comparison.group_keys == ("body.com_offset", "drive.velocity")
     assert all(r.reference == r.name for r in comparison.rows if r.status == "ok")
-    assert ("Compare solver.step: peaks vs the reference of each body.com_offset, drive.velocity"
-            in written["markdown"].read_text())
+    assert (
+        "Compare solver.step: peaks vs the reference of each body.com_offset, drive.velocity"
+        in written["markdown"].read_text()
+    )
 
 
 def _trigger_case(name: str, velocity: float, trigger: str, axial: float, points: int = 4) -> CaseSummary:
-    parameters = {"drive.velocity": velocity, "drive.pulse_trigger": trigger, "disc.ancf.points_per_element": points,
-                  "solver.step": STEP, "solver.end_time": 1.0 if trigger == "time" else 0.5}
-    return CaseSummary(name, parameters=parameters, solver={"step": STEP},
-                       metrics=CaseMetrics({key: axial for key in COMPARE_PEAKS}))
+    parameters = {
+        "drive.velocity": velocity,
+        "drive.pulse_trigger": trigger,
+        "disc.ancf.points_per_element": points,
+        "solver.step": STEP,
+        "solver.end_time": 1.0 if trigger == "time" else 0.5,
+    }
+    return CaseSummary(
+        name, parameters=parameters, solver={"step": STEP}, metrics=CaseMetrics({key: axial for key in COMPARE_PEAKS})
+    )
 
 
 def test_a_physical_comparison_is_made_at_equal_values_of_the_other_varied_settings():
     # points per element moves with the trigger (determined by it); the end time is recording only;
     # the speed varies at a fixed trigger: it alone makes the groups
-    entries = [_trigger_case("v1.5-time", 1.5, "time", 9.0, 4),
-               _trigger_case("v1.5-position", 1.5, "position", 4.5, 8),
-               _trigger_case("v3.5-time", 3.5, "time", 20.0, 4),
-               _trigger_case("v3.5-position", 3.5, "position", 10.0, 8)]
+    entries = [
+        _trigger_case("v1.5-time", 1.5, "time", 9.0, 4),
+        _trigger_case("v1.5-position", 1.5, "position", 4.5, 8),
+        _trigger_case("v3.5-time", 3.5, "time", 20.0, 4),
+        _trigger_case("v3.5-position", 3.5, "position", 10.0, 8),
+    ]
     comp = compare_cases(entries, ["drive.pulse_trigger"])
     assert comp.group_keys == ("drive.velocity",) and comp.reference is None
     rows = {r.name: r for r in comp.rows}
@@ -246,10 +303,13 @@ def test_a_physical_comparison_is_made_at_equal_values_of_the_other_varied_setti
     assert rows["v1.5-position"].peak_rel_diff["peak_axial_acc_com_g"] == pytest.approx(-0.5)
     assert comp.recommended is None and comp.ladders == ()
     built = tables.comparison_tables(comp)
-    assert [t.title for t in built] == ["Compare drive.pulse_trigger: peaks vs the reference of each drive.velocity",
-                                        "Compare: time histories vs the reference of each drive.velocity"]
+    assert [t.title for t in built] == [
+        "Compare drive.pulse_trigger: peaks vs the reference of each drive.velocity",
+        "Compare: time histories vs the reference of each drive.velocity",
+    ]
     assert built[0].columns[:3] == ["case", "drive.pulse_trigger", "reference"]
     from pig_exudyn.report.findings import recommendation
+
     assert recommendation(comp) is None  # no step compared: nothing numerical to recommend
     named = compare_cases(entries, ["drive.pulse_trigger"], reference="v1.5-time")
     assert named.reference == "v1.5-time" and named.group_keys == ()
@@ -300,12 +360,25 @@ def test_cli_report_regenerates(result_dir, written):
     from pig_exudyn.cli import main
 
     (result_dir / "report.md").unlink()
-    assert main(["report", str(result_dir), "--option", "paper_output_rate_hz=500", "--option", "filter=CFC180",
-                 "--option", "first_screen=false"]) == 0
+    assert (
+        main(
+            [
+                "report",
+                str(result_dir),
+                "--option",
+                "paper_output_rate_hz=500",
+                "--option",
+                "filter=CFC180",
+                "--option",
+                "first_screen=false",
+            ]
+        )
+        == 0
+    )
     md = (result_dir / "report.md").read_text()
     assert "paper_output_rate_hz | 500" in md and "point-sampled at 500 Hz" in md
     assert "filter | CFC180" in md and "CFC 180 (SAE J211 / ISO 6487, -3 dB at 300 Hz)" in md
-    assert "paper's output rate" not in md                  # 500 Hz is not the paper's rate
+    assert "paper's output rate" not in md  # 500 Hz is not the paper's rate
     assert main(["report", str(result_dir), "--option", "filter=CFC200"]) == 2
     assert main(["report", str(result_dir.parent / "missing")]) == 2
 
@@ -320,16 +393,21 @@ def test_compare_cases_ladder_order_and_recommendation():
     for i, h in enumerate(steps):
         name = f"h{i}"
         peaks = {key: 10.0 + (j + 1) * 1e6 * h**2 for j, key in enumerate(COMPARE_PEAKS)}  # f0 + C h^2: 2nd order
-        entries.append(CaseSummary(name, parameters={"solver.type": "generalized_alpha", "solver.step": h},
-                                   solver={"type": "generalized_alpha", "step": h},
-                                   statistics=SolverStatistics(1.0 * 2**i, int(0.2 / h), 100 * 2**i, 0, 0),
-                                   metrics=CaseMetrics(peaks)))
+        entries.append(
+            CaseSummary(
+                name,
+                parameters={"solver.type": "generalized_alpha", "solver.step": h},
+                solver={"type": "generalized_alpha", "step": h},
+                statistics=SolverStatistics(1.0 * 2**i, int(0.2 / h), 100 * 2**i, 0, 0),
+                metrics=CaseMetrics(peaks),
+            )
+        )
         columns = {c: np.sin(2 * np.pi * 50 * t) * (1 + 1e4 * h**2) for c in COLUMNS}
         columns["time_s"] = t
         series[name] = TimeSeries(columns)
     entries.append(CaseSummary("bad", "failed", parameters={"solver.step": 1e-3}))
     comp = compare_cases(entries, ["solver.type", "solver.step"], series, tolerance=0.02)
-    assert comp.reference == "h3"                                   # the finest step
+    assert comp.reference == "h3"  # the finest step
     orders = {o.metric: o.order for o in comp.orders}
     for key in COMPARE_PEAKS:
         assert orders[key] == pytest.approx(2.0, abs=1e-9)
@@ -361,8 +439,13 @@ def test_observed_order():
 
 
 def test_report_of_a_study_whose_cases_all_failed(tmp_path):
-    entry = {"name": "only", "status": "failed", "error": "preload solve failed",
-             "parameters": {"drive.velocity": 1.5, "body.com_offset": 0.0}, "solver": {"step": STEP}}
+    entry = {
+        "name": "only",
+        "status": "failed",
+        "error": "preload solve failed",
+        "parameters": {"drive.velocity": 1.5, "body.com_offset": 0.0},
+        "solver": {"step": STEP},
+    }
     (tmp_path / "summary.json").write_text(json.dumps({"study": "empty", "cases": [entry], "compare": ["solver.step"]}))
     written = rep.write_report(tmp_path, {"first_screen": False})
     assert written["figures"] == [] and "preload solve failed" in written["markdown"].read_text()
@@ -384,11 +467,16 @@ def test_report_embeds_the_gif_a_case_folder_holds(tmp_path):
 def test_compare_cases_never_recommends_an_unconverged_ladder():
     # issue text: 1e-4 / 5e-5 / 2.5e-5 s, the pitch peak still moving 4.5 % at the finest pair
     steps, pitch = (1e-4, 5e-5, 2.5e-5), (1.00e5, 1.021e5, 1.067e5)
-    entries = [CaseSummary(f"h{i}", parameters={"solver.type": "generalized_alpha", "solver.step": h},
-                           solver={"type": "generalized_alpha", "step": h},
-                           statistics=SolverStatistics(1.0 * 2**i, int(0.2 / h), 100, 0, 0),
-                           metrics=CaseMetrics({key: (p if "pitch" in key else 5.0) for key in COMPARE_PEAKS}))
-               for i, (h, p) in enumerate(zip(steps, pitch))]
+    entries = [
+        CaseSummary(
+            f"h{i}",
+            parameters={"solver.type": "generalized_alpha", "solver.step": h},
+            solver={"type": "generalized_alpha", "step": h},
+            statistics=SolverStatistics(1.0 * 2**i, int(0.2 / h), 100, 0, 0),
+            metrics=CaseMetrics({key: (p if "pitch" in key else 5.0) for key in COMPARE_PEAKS}),
+        )
+        for i, (h, p) in enumerate(zip(steps, pitch))
+    ]
     comp = compare_cases(entries, ["solver.step"], tolerance=0.02)
     (ladder,) = comp.ladders
     assert comp.recommended is None and ladder.recommended_step is None

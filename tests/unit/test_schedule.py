@@ -1,4 +1,5 @@
 """The weld-window step schedule (pure): fine segments over the windows plus margins, coarse elsewhere."""
+
 from __future__ import annotations
 
 import math

@@ -1,4 +1,5 @@
 """Signal analysis on synthetic signals with analytic answers (pig_exudyn.analysis.signals)."""
+
 from __future__ import annotations
 
 import math
@@ -38,7 +39,7 @@ def test_resample_uniform_makes_a_uniform_grid():
 
 
 def test_sample_at_rate_reads_samples_without_filtering():
-    time = np.arange(1001) / 20000.0              # 20 kHz, 50 ms
+    time = np.arange(1001) / 20000.0  # 20 kHz, 50 ms
     values = np.arange(1001, dtype=float)
     t_out, v_out = sig.sample_at_rate(time, values, 250.0)
     np.testing.assert_allclose(t_out, np.arange(13) / 250.0, atol=1e-12)
@@ -48,7 +49,7 @@ def test_sample_at_rate_reads_samples_without_filtering():
 def test_sample_at_rate_misses_a_spike_between_outputs():
     time = np.arange(2001) / 20000.0
     values = np.zeros_like(time)
-    values[1010:1014] = 10.0                      # 0.2 ms spike at 50.5 ms, between two 4 ms outputs
+    values[1010:1014] = 10.0  # 0.2 ms spike at 50.5 ms, between two 4 ms outputs
     _, v_out = sig.sample_at_rate(time, values, 250.0)
     assert np.max(v_out) == 0.0
 
@@ -62,7 +63,7 @@ def test_amplitude_of_a_pure_sine_is_its_amplitude(window):
     peak = sig.spectral_peak(spectrum.frequency_hz, spectrum.amplitude)
     assert peak.frequency_hz == pytest.approx(50.0, abs=1e-12)
     assert peak.value == pytest.approx(2.5, rel=1e-9)
-    assert spectrum.amplitude[0] == pytest.approx(0.0, abs=1e-9)       # mean removed
+    assert spectrum.amplitude[0] == pytest.approx(0.0, abs=1e-9)  # mean removed
     assert spectrum.resolution_hz == pytest.approx(1.0) and spectrum.sample_rate_hz == FS
     assert spectrum.nyquist_hz == 500.0 and spectrum.unit == "g"
 
@@ -71,7 +72,7 @@ def test_fundamental_of_a_sine_and_of_a_pulse_train():
     spectrum = sig.amplitude_spectrum(sine(12.0, 1.0), FS)
     assert sig.fundamental_frequency(spectrum) == pytest.approx(12.0, abs=1e-12)
     pulses = np.zeros(2000)
-    pulses[::100] = 1.0                                # 10 Hz pulse train at 1 kHz, 2 s
+    pulses[::100] = 1.0  # 10 Hz pulse train at 1 kHz, 2 s
     spectrum = sig.amplitude_spectrum(pulses, FS)
     assert sig.fundamental_frequency(spectrum) == pytest.approx(10.0, abs=spectrum.resolution_hz)
 
@@ -119,10 +120,10 @@ def test_psd_segment_is_cut_to_the_record_and_overlap_checked():
 
 
 def test_energy_band_of_a_flat_block():
-    f = np.arange(0.0, 50.0)                     # 1 Hz bins
+    f = np.arange(0.0, 50.0)  # 1 Hz bins
     power = np.where((f >= 10) & (f <= 19), 1.0, 0.0)
     central = sig.energy_band(f, power, share=0.8, method="central")
-    assert (central.low_hz, central.high_hz) == (11.0, 18.0)   # 10 % cut off each end
+    assert (central.low_hz, central.high_hz) == (11.0, 18.0)  # 10 % cut off each end
     full = sig.energy_band(f, power, share=1.0)
     assert (full.low_hz, full.high_hz) == (10.0, 19.0)
 
@@ -130,13 +131,13 @@ def test_energy_band_of_a_flat_block():
 def test_energy_band_of_a_gaussian_line():
     f = np.arange(0.0, 200.0, 0.01)
     power = np.exp(-0.5 * ((f - 60.0) / 5.0) ** 2)
-    band = sig.energy_band(f, power, share=0.6827, method="narrowest")   # one sigma either side
+    band = sig.energy_band(f, power, share=0.6827, method="narrowest")  # one sigma either side
     assert band.low_hz == pytest.approx(55.0, abs=0.02) and band.high_hz == pytest.approx(65.0, abs=0.02)
 
 
 def test_narrowest_band_differs_from_central_on_a_skewed_spectrum():
     f = np.arange(0.0, 100.0)
-    power = np.where(f < 10, 10.0, 0.0) + np.where(f >= 10, 0.1, 0.0)   # 100 below 10 Hz, 9 above
+    power = np.where(f < 10, 10.0, 0.0) + np.where(f >= 10, 0.1, 0.0)  # 100 below 10 Hz, 9 above
     narrow = sig.energy_band(f, power, share=0.9, method="narrowest")
     central = sig.energy_band(f, power, share=0.9, method="central")
     assert (narrow.low_hz, narrow.high_hz) == (0.0, 9.0)
@@ -175,8 +176,10 @@ def test_peak_event_finds_extremes_and_times():
 
 def test_disc_event_windows():
     windows = sig.disc_event_windows(1.0, 0.30, 0.40, margin_s=0.01)
-    assert windows == {"front disc": (pytest.approx(0.29), pytest.approx(0.39)),
-                       "rear disc": (pytest.approx(0.39), 1.0)}
+    assert windows == {
+        "front disc": (pytest.approx(0.29), pytest.approx(0.39)),
+        "rear disc": (pytest.approx(0.39), 1.0),
+    }
     assert sig.disc_event_windows(1.0, 0.30, None) == {"front disc": (pytest.approx(0.295), 1.0)}
     assert sig.disc_event_windows(1.0, None, None) == {}
 

@@ -1,4 +1,5 @@
 """Study files (`pig_exudyn.config.study`): sweeps, explicit cases, --set overrides and bad input (no simulation)."""
+
 from __future__ import annotations
 
 import itertools
@@ -28,13 +29,17 @@ def config_error(path, cli=None) -> ConfigError:
 
 # ----------------------------------------------------------------- sweeps and cases
 
+
 def test_sweep_is_the_cartesian_product(tmp_path):
     velocities = ["1.5 m/s", "2.5 m/s", "3.5 m/s"]
     heights = ["1 mm", "2 mm"]
-    path = write(tmp_path, f"""
+    path = write(
+        tmp_path,
+        f"""
         name: grid
         sweep: {{drive.velocity: [{", ".join(velocities)}], weld.height: [{", ".join(heights)}]}}
-    """)
+    """,
+    )
     study = load_study(path)
     assert len(study.cases) == len(velocities) * len(heights)
     assert len({case.name for case in study.cases}) == len(study.cases)
@@ -46,10 +51,13 @@ def test_sweep_is_the_cartesian_product(tmp_path):
 
 
 def test_sweep_case_names_are_folder_safe_labels(tmp_path):
-    path = write(tmp_path, """
+    path = write(
+        tmp_path,
+        """
         name: v
         sweep: {drive.velocity: [1.5 m/s, 2.5 m/s]}
-    """)
+    """,
+    )
     assert [c.name for c in load_study(path).cases] == ["velocity-1.5m_s", "velocity-2.5m_s"]
 
 
@@ -61,7 +69,9 @@ def test_no_sweep_no_cases_is_one_base_case(tmp_path):
 
 
 def test_explicit_cases_and_layer_order(tmp_path):
-    path = write(tmp_path, """
+    path = write(
+        tmp_path,
+        """
         name: explicit
         description: three cases
         parameters: paper
@@ -72,15 +82,16 @@ def test_explicit_cases_and_layer_order(tmp_path):
           - {name: heavy, set: {body.mass: 5 kg}}
           - {name: fast, set: {drive.velocity: 3 m/s}}
         compare: [body.mass]
-    """)
+    """,
+    )
     study = load_study(path, {"drive.velocity": "3.5 m/s"})
     by_name = {c.name: c.config for c in study.cases}
     assert list(by_name) == ["plain", "heavy", "fast"]
-    assert by_name["plain"].body.mass == pytest.approx(4.0, rel=RTOL, abs=0.0)   # study set
-    assert by_name["heavy"].body.mass == pytest.approx(5.0, rel=RTOL, abs=0.0)   # case beats set
+    assert by_name["plain"].body.mass == pytest.approx(4.0, rel=RTOL, abs=0.0)  # study set
+    assert by_name["heavy"].body.mass == pytest.approx(5.0, rel=RTOL, abs=0.0)  # case beats set
     for config in by_name.values():
-        assert config.drive.velocity == pytest.approx(3.5, rel=RTOL, abs=0.0)    # --set beats case
-        assert config.solver.type == "trapezoidal"                              # solver -> solver.*
+        assert config.drive.velocity == pytest.approx(3.5, rel=RTOL, abs=0.0)  # --set beats case
+        assert config.solver.type == "trapezoidal"  # solver -> solver.*
         assert config.solver.step == pytest.approx(1e-4, rel=RTOL, abs=0.0)
     assert study.description == "three cases"
     assert study.compare == ("body.mass",)
@@ -105,11 +116,26 @@ def test_shipped_com_position_study():
 
 # ----------------------------------------------------------------- --set
 
+
 def test_parse_cli_overrides_reads_yaml_scalars():
-    overrides = parse_cli_overrides(["drive.velocity=2 m/s", "disc.segments=6", " solver.type = trapezoidal",
-                                     "solver.step=1e-5 s", "contact.mu_static=0.2", "weld.position=a=b"])
-    assert overrides == {"drive.velocity": "2 m/s", "disc.segments": 6, "solver.type": "trapezoidal",
-                         "solver.step": "1e-5 s", "contact.mu_static": 0.2, "weld.position": "a=b"}
+    overrides = parse_cli_overrides(
+        [
+            "drive.velocity=2 m/s",
+            "disc.segments=6",
+            " solver.type = trapezoidal",
+            "solver.step=1e-5 s",
+            "contact.mu_static=0.2",
+            "weld.position=a=b",
+        ]
+    )
+    assert overrides == {
+        "drive.velocity": "2 m/s",
+        "disc.segments": 6,
+        "solver.type": "trapezoidal",
+        "solver.step": "1e-5 s",
+        "contact.mu_static": 0.2,
+        "weld.position": "a=b",
+    }
 
 
 def test_parse_cli_overrides_later_wins():
@@ -125,10 +151,13 @@ def test_parse_cli_overrides_rejects_malformed(item):
 
 
 def test_cli_overrides_reach_every_case_and_are_validated(tmp_path):
-    path = write(tmp_path, """
+    path = write(
+        tmp_path,
+        """
         name: v
         sweep: {drive.velocity: [1.5 m/s, 2.5 m/s]}
-    """)
+    """,
+    )
     study = load_study(path, parse_cli_overrides(["solver.end_time=0.1 s"]))
     assert all(c.config.solver.end_time == pytest.approx(0.1, rel=RTOL, abs=0.0) for c in study.cases)
     error = config_error(path, parse_cli_overrides(["solver.end_time=-1 s"]))
@@ -143,8 +172,12 @@ BAD = [
     # (id, study text, key the error names, fragment)
     ("unknown top-level key", "name: x\nsweeps: {drive.velocity: [1 m/s]}\n", "sweeps", "unknown study key"),
     ("int top-level keys", "name: x\n1: 2\nfoo: 3\n", "1", "unknown study key"),
-    ("sweep and cases", "name: x\nsweep: {drive.velocity: [1 m/s]}\ncases: [{name: a}]\n", "sweep",
-     "either sweep or cases"),
+    (
+        "sweep and cases",
+        "name: x\nsweep: {drive.velocity: [1 m/s]}\ncases: [{name: a}]\n",
+        "sweep",
+        "either sweep or cases",
+    ),
     ("unknown key in set", "name: x\nset: {bdy.mass: 3 kg}\n", "bdy.mass", "did you mean body.mass"),
     ("unknown key in solver", "name: x\nsolver: {typ: trapezoidal}\n", "solver.typ", "did you mean solver.type"),
     ("int key in set", "name: x\nset: {1: 2}\n", "1", "unknown key"),
@@ -163,8 +196,12 @@ BAD = [
     ("unknown case key", "name: x\ncases: [{name: a, sett: {}}]\n", "cases[0].sett", "unknown case key"),
     ("duplicate case names", "name: x\ncases: [{name: a}, {name: a}]\n", "cases[1].name", "unique folder name"),
     ("case name is ..", "name: x\ncases: [{name: ..}]\n", "cases[0].name", "unique folder name"),
-    ("bad value in a case", "name: x\ncases: [{name: a, set: {body.mass: -1 kg}}]\n", "body.mass",
-     "'-1 kg' is out of range"),
+    (
+        "bad value in a case",
+        "name: x\ncases: [{name: a, set: {body.mass: -1 kg}}]\n",
+        "body.mass",
+        "'-1 kg' is out of range",
+    ),
     ("bad unit", "name: x\nset: {disc.k_radial: 50 N/mmm}\n", "disc.k_radial", "unknown unit"),
     ("wrong dimension", "name: x\nset: {disc.k_radial: 50 N*s/mm}\n", "disc.k_radial", "wrong dimension"),
     ("nan", "name: x\nset: {contact.mu_static: .nan}\n", "contact.mu_static", "not a finite number"),
@@ -199,12 +236,15 @@ def test_directory_is_not_a_study(tmp_path):
     assert "not found" in str(error)
 
 
-@pytest.mark.parametrize(("text", "fragment"), [
-    ("name: x\nset: {body.mass: 3 kg\n", "YAML syntax error at line 3"),   # unclosed flow mapping
-    ("name: x\n  bad: indent\n", "YAML syntax error at line 2, column 6"),
-    ("name: \"abc\n", "YAML syntax error"),                                  # unclosed quote
-    ("name: x\nset: {a: \x01}\n", "YAML syntax error"),                      # control character
-])
+@pytest.mark.parametrize(
+    ("text", "fragment"),
+    [
+        ("name: x\nset: {body.mass: 3 kg\n", "YAML syntax error at line 3"),  # unclosed flow mapping
+        ("name: x\n  bad: indent\n", "YAML syntax error at line 2, column 6"),
+        ('name: "abc\n', "YAML syntax error"),  # unclosed quote
+        ("name: x\nset: {a: \x01}\n", "YAML syntax error"),  # control character
+    ],
+)
 def test_yaml_syntax_error_names_file_and_line(tmp_path, text, fragment):
     path = write(tmp_path, text)
     error = config_error(path)
@@ -229,34 +269,45 @@ def test_binary_file_is_a_config_error(tmp_path):
 
 # ----------------------------------------------------------------- a user's parameter set, value origins
 
+
 def test_a_users_parameter_set_beside_the_study(tmp_path, monkeypatch):
     project, elsewhere = tmp_path / "project", tmp_path / "elsewhere"
     project.mkdir()
     elsewhere.mkdir()
     monkeypatch.chdir(elsewhere)  # neither ./parameters nor the environment variable holds it
     monkeypatch.delenv("PIG_EXUDYN_PARAMETERS", raising=False)
-    write(project, """
+    write(
+        project,
+        """
         name: my_tool
         description: the paper's PIG with our tool's discs
         base: paper
         parameters:
           disc: {rod_mass: {value: 4 g, source: weighed}, rod_length: {value: 22 mm, source: drawing 17-3}}
-    """, name="my_tool.yaml")
-    path = write(project, """
+    """,
+        name="my_tool.yaml",
+    )
+    path = write(
+        project,
+        """
         name: tool_study
         parameters: my_tool
         set: {weld.height: 1 mm}
         solver: {step: 1e-4 s}
         sweep: {drive.velocity: [1.5 m/s, 2.5 m/s]}
-    """)
+    """,
+    )
     study = load_study(path, {"body.mass": "3.5 kg"})
     assert study.parameter_set.name == "my_tool" and study.parameter_set.path == project / "my_tool.yaml"
     case = study.cases[0]
     assert case.config.disc.rod_mass == pytest.approx(0.004) and case.config.disc.rod_length == pytest.approx(0.022)
     origins = case.origins
     assert set(origins) == set(case.config.flat())
-    assert (origins["disc.rod_mass"].given, origins["disc.rod_mass"].layer, origins["disc.rod_mass"].source) == \
-        ("4 g", "parameter set my_tool", "weighed")
+    assert (origins["disc.rod_mass"].given, origins["disc.rod_mass"].layer, origins["disc.rod_mass"].source) == (
+        "4 g",
+        "parameter set my_tool",
+        "weighed",
+    )
     assert origins["weld.length"].layer == "parameter set paper" and origins["weld.length"].source  # Table 1 text
     assert (origins["weld.height"].given, origins["weld.height"].layer) == ("1 mm", f"{path}: set")
     assert origins["solver.step"].layer == f"{path}: solver"

@@ -1,4 +1,5 @@
 """The typed study summary (summary.json): one reader, one writer, the format kept; the provenance header."""
+
 from __future__ import annotations
 
 import json
@@ -13,30 +14,54 @@ from pig_exudyn.errors import ConfigError
 from pig_exudyn.results.layout import SUMMARY_FILE
 from pig_exudyn.results.provenance import Provenance, config_hash, package_versions
 from pig_exudyn.results.records import SolverStatistics
-from pig_exudyn.results.summary import (CaseMetrics, CaseSummary, StudySummary, read_study_summary,
-                                        write_study_summary)
+from pig_exudyn.results.summary import CaseMetrics, CaseSummary, StudySummary, read_study_summary, write_study_summary
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 COMMITTED = sorted(REPO_ROOT.glob(f"results/*/{SUMMARY_FILE}"))
 
 
 def ok_case(name: str = "v1.5") -> CaseSummary:
-    metrics = CaseMetrics({"peak_axial_acc_com_g": 9.09, "peak_pitch_acc_com_deg_s2": 7.7e4},
-                          front_disc_weld_time_s=0.25, rear_disc_weld_time_s=None,
-                          predicted_front_weld_window_s=(0.246, 0.254), energy_balance_residual=1.7e-4,
-                          steady_drive_force_n=None, steady_normal_force_front_disc_n=143.0)
-    return CaseSummary(name, parameters={"drive.velocity": 1.5, "body.com_offset": 0.0},
-                       solver={"type": "generalized_alpha", "step": 5e-5},
-                       statistics=SolverStatistics(12.5, 20000, 41000, 30, 2), metrics=metrics)
+    metrics = CaseMetrics(
+        {"peak_axial_acc_com_g": 9.09, "peak_pitch_acc_com_deg_s2": 7.7e4},
+        front_disc_weld_time_s=0.25,
+        rear_disc_weld_time_s=None,
+        predicted_front_weld_window_s=(0.246, 0.254),
+        energy_balance_residual=1.7e-4,
+        steady_drive_force_n=None,
+        steady_normal_force_front_disc_n=143.0,
+    )
+    return CaseSummary(
+        name,
+        parameters={"drive.velocity": 1.5, "body.com_offset": 0.0},
+        solver={"type": "generalized_alpha", "step": 5e-5},
+        statistics=SolverStatistics(12.5, 20000, 41000, 30, 2),
+        metrics=metrics,
+    )
 
 
 def study_summary() -> StudySummary:
-    failed = CaseSummary("stiff", "failed", "dynamic solve failed: Newton", parameters={"drive.velocity": 3.5},
-                         solver={"step": 0.02}, extra={"traceback": "Traceback ...\n"})
+    failed = CaseSummary(
+        "stiff",
+        "failed",
+        "dynamic solve failed: Newton",
+        parameters={"drive.velocity": 3.5},
+        solver={"step": 0.02},
+        extra={"traceback": "Traceback ...\n"},
+    )
     died = CaseSummary("died", "failed", "worker process failed: BrokenProcessPool: gone")
     header = Provenance({"pig_exudyn": "0.2.0", "exudyn": "1.13.6"}, "0123456789abcdef", "2026-01-01T00:00:00+00:00")
-    return StudySummary("round_trip", (ok_case(), failed, died), "a study", "paper", header.versions,
-                        header.config_hash, ("solver.step",), header.created, 33.3, extra={"note": "kept"})
+    return StudySummary(
+        "round_trip",
+        (ok_case(), failed, died),
+        "a study",
+        "paper",
+        header.versions,
+        header.config_hash,
+        ("solver.step",),
+        header.created,
+        33.3,
+        extra={"note": "kept"},
+    )
 
 
 def test_write_then_read_gives_the_same_summary(tmp_path):
@@ -49,11 +74,31 @@ def test_write_then_read_gives_the_same_summary(tmp_path):
 def test_the_file_keeps_the_summary_format(tmp_path):
     write_study_summary(tmp_path, study_summary())
     data = json.loads((tmp_path / SUMMARY_FILE).read_text())
-    assert list(data) == ["study", "description", "parameter_set", "versions", "config_hash", "compare", "created",
-                          "wall_time_s", "cases", "note"]
+    assert list(data) == [
+        "study",
+        "description",
+        "parameter_set",
+        "versions",
+        "config_hash",
+        "compare",
+        "created",
+        "wall_time_s",
+        "cases",
+        "note",
+    ]
     ok, failed, died = data["cases"]
-    assert list(ok)[:10] == ["name", "parameters", "solver", "status", "error", "wall_time_s", "steps",
-                             "newton_iterations", "jacobian_updates", "rejected_steps"]
+    assert list(ok)[:10] == [
+        "name",
+        "parameters",
+        "solver",
+        "status",
+        "error",
+        "wall_time_s",
+        "steps",
+        "newton_iterations",
+        "jacobian_updates",
+        "rejected_steps",
+    ]
     assert ok["peak_axial_acc_com_g"] == 9.09 and ok["predicted_front_weld_window_s"] == [0.246, 0.254]
     assert ok["steady_drive_force_n"] is None and ok["error"] is None
     assert list(failed) == ["name", "parameters", "solver", "status", "error", "traceback"]
@@ -77,17 +122,20 @@ def test_typed_access():
     assert [c.name for c in study_summary().failed] == ["stiff", "died"]
 
 
-@pytest.mark.parametrize("text, words", [
-    ('{"study": "x", "cases": [', "not readable as JSON"),
-    ("[1, 2]", "must hold a mapping"),
-    ('{"cases": []}', "study"),
-    ('{"study": "x", "cases": {"a": 1}}', "cases"),
-    ('{"study": "x", "cases": [{"status": "ok"}]}', "needs a name"),
-    ('{"study": "x", "cases": [{"name": "a", "peak_axial_acc_com_g": "high"}]}', "cases[0].a.peak_axial_acc_com_g"),
-    ('{"study": "x", "cases": [{"name": "a", "predicted_front_weld_window_s": [1]}]}', "[start, end]"),
-    ('{"study": "x", "cases": [{"name": "a", "steps": 10}]}', "missing wall_time_s"),
-    ('{"study": "x", "cases": [{"name": "a", "parameters": [1]}]}', "must be a mapping"),
-])
+@pytest.mark.parametrize(
+    "text, words",
+    [
+        ('{"study": "x", "cases": [', "not readable as JSON"),
+        ("[1, 2]", "must hold a mapping"),
+        ('{"cases": []}', "study"),
+        ('{"study": "x", "cases": {"a": 1}}', "cases"),
+        ('{"study": "x", "cases": [{"status": "ok"}]}', "needs a name"),
+        ('{"study": "x", "cases": [{"name": "a", "peak_axial_acc_com_g": "high"}]}', "cases[0].a.peak_axial_acc_com_g"),
+        ('{"study": "x", "cases": [{"name": "a", "predicted_front_weld_window_s": [1]}]}', "[start, end]"),
+        ('{"study": "x", "cases": [{"name": "a", "steps": 10}]}', "missing wall_time_s"),
+        ('{"study": "x", "cases": [{"name": "a", "parameters": [1]}]}', "must be a mapping"),
+    ],
+)
 def test_a_damaged_summary_is_one_clear_config_error(tmp_path, text, words):
     (tmp_path / SUMMARY_FILE).write_text(text)
     with pytest.raises(ConfigError) as info:

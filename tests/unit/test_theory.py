@@ -2,6 +2,7 @@
 
 No Exudyn here; the Exudyn counterparts of these systems are in tests/integration/test_modes.py.
 """
+
 from __future__ import annotations
 
 import math
@@ -22,13 +23,24 @@ K3, C3 = 20e-3 * 180 / math.pi, 0.01e-3 * 180 / math.pi
 
 def two_segments(**overrides):
     """The paper's worked case n = 2 with unequal masses, so that indexing errors show."""
-    values = dict(block_mass=(0.004, 0.006), rod_mass=(0.005, 0.007), rod_length=0.02, theta=math.pi,
-                  k_radial=K1, c_radial=C1, k_circumferential=K2, c_circumferential=C2, k_axial=K3, c_axial=C3)
+    values = dict(
+        block_mass=(0.004, 0.006),
+        rod_mass=(0.005, 0.007),
+        rod_length=0.02,
+        theta=math.pi,
+        k_radial=K1,
+        c_radial=C1,
+        k_circumferential=K2,
+        c_circumferential=C2,
+        k_axial=K3,
+        c_axial=C3,
+    )
     values.update(overrides)
     return th.DiscTheory(**values)
 
 
 # ----------------------------------------------------------------------------- Eqs. 10-16, n = 2
+
 
 def test_mass_matrix_by_hand_for_two_segments():
     # Eq. 10: M_i + m_i; Eq. 11: M_i l^2 / 3 (l = 20 mm)
@@ -39,11 +51,13 @@ def test_mass_matrix_by_hand_for_two_segments():
 def test_stiffness_and_damping_matrices_by_hand_for_two_segments():
     # Eq. 14-15: k1 + k2 theta^2 = 50e3 (1 + pi^2) = 543 480.2 N/m, k3 = 1.145916 N m/rad
     p = two_segments()
-    np.testing.assert_allclose(th.stiffness_matrix(p), np.diag([543480.22010, 543480.22010, 1.1459156, 1.1459156]),
-                               rtol=1e-7)
+    np.testing.assert_allclose(
+        th.stiffness_matrix(p), np.diag([543480.22010, 543480.22010, 1.1459156, 1.1459156]), rtol=1e-7
+    )
     # Eq. 12-13: c1 + c2 theta^2 = 10 (1 + pi^2) = 108.696 N s/m, c3 = 5.729578e-4 N m s/rad
-    np.testing.assert_allclose(th.damping_matrix(p), np.diag([108.696044, 108.696044, 5.729578e-4, 5.729578e-4]),
-                               rtol=1e-7)
+    np.testing.assert_allclose(
+        th.damping_matrix(p), np.diag([108.696044, 108.696044, 5.729578e-4, 5.729578e-4]), rtol=1e-7
+    )
     mass, damping, stiffness = th.disc_matrices(p)
     assert mass.shape == damping.shape == stiffness.shape == (4, 4)
 
@@ -94,11 +108,12 @@ def test_chord_ring_needs_three_segments():
 
 # ----------------------------------------------------------------------------- bead (Eq. 17 corrected)
 
+
 def test_bead_profile_has_the_weld_height_and_length():
     bead = th.BeadProfile(0.002, 0.010, 0.5)
     assert bead.equivalent_radius == pytest.approx(7.25e-3, rel=1e-12)
-    assert bead.depth(0.5) == pytest.approx(0.002, rel=1e-12)      # crest: h, not R_w
-    assert bead.half_width == pytest.approx(0.005, rel=1e-12)      # meets the wall at +-L/2
+    assert bead.depth(0.5) == pytest.approx(0.002, rel=1e-12)  # crest: h, not R_w
+    assert bead.half_width == pytest.approx(0.005, rel=1e-12)  # meets the wall at +-L/2
     assert bead.depth(0.5 + 0.005) == 0.0 and bead.depth(0.5 - 0.0051) == 0.0
     # finite entry slope (L/2)/(R_w - h) = 5/5.25, where the printed Eq. 17 has an infinite one
     assert bead.slope(0.5 - 0.005 + 1e-12) == pytest.approx(5 / 5.25, rel=1e-6)
@@ -156,6 +171,7 @@ def test_printed_eq26_for_comparison():
 
 # ----------------------------------------------------------------------------- reduced axial models
 
+
 def short_passage(segments_per_disc: int = 1, **replace) -> th.PassageParameters:
     """One disc of the configured PIG about to meet the bead (its rear disc far behind)."""
     p = th.PassageParameters.from_config(CFG, segments_per_disc=segments_per_disc)
@@ -170,8 +186,11 @@ def start_before_bead(p: th.PassageParameters, gap: float = 1e-3) -> float:
 def radial_energy(p: th.PassageParameters, r: th.PassageResponse) -> np.ndarray:
     """T + U of Eqs. 18-19 [J]."""
     e = r.imposed + r.segment_coordinates
-    return (0.5 * p.body_mass * r.axial_velocity**2 + 0.5 * p.segment_mass * np.sum(r.segment_rates**2, axis=0)
-            + 0.5 * p.k_radial * np.sum(e**2, axis=0))
+    return (
+        0.5 * p.body_mass * r.axial_velocity**2
+        + 0.5 * p.segment_mass * np.sum(r.segment_rates**2, axis=0)
+        + 0.5 * p.k_radial * np.sum(e**2, axis=0)
+    )
 
 
 def test_radial_model_without_damping_conserves_energy():
@@ -189,8 +208,11 @@ def test_rod_model_without_damping_conserves_energy_with_inertial_coupling():
     b = 0.5 * p.rod_mass * p.rod_length
     a, ad = r.segment_coordinates, r.segment_rates
     rod_terms = 0.5 * p.rod_inertia * ad**2 - b * np.cos(a) * r.axial_velocity * ad
-    energy = (0.5 * p.body_mass * r.axial_velocity**2 + np.sum(rod_terms, axis=0)
-              + 0.5 * p.k_axial * np.sum((a - r.imposed) ** 2, axis=0))
+    energy = (
+        0.5 * p.body_mass * r.axial_velocity**2
+        + np.sum(rod_terms, axis=0)
+        + 0.5 * p.k_axial * np.sum((a - r.imposed) ** 2, axis=0)
+    )
     crest = p.bead.position + GEOMETRY.s_release - max(p.offsets)
     before_release = r.axial_position < crest - 1e-6
     assert np.max(np.abs(energy[before_release] - energy[0])) / energy[0] < 1e-6
@@ -245,6 +267,7 @@ def test_passage_frequencies():
 
 
 # ----------------------------------------------------------------------------- analytic PIG estimate
+
 
 def test_analytic_pig_modes():
     modes = {m.kind: m.frequency_hz for m in th.analytic_pig_modes(CFG)}

@@ -1,4 +1,5 @@
 """Unit strings -> SI floats (`pig_exudyn.config.units.to_si`): known conversions, every bad-input class, properties."""
+
 from __future__ import annotations
 
 import math
@@ -27,28 +28,28 @@ def si(value, unit, **kwargs):
 
 KNOWN = [
     # (value, target unit, expected SI value): source of the expected value
-    ("20 N*mm/deg", "N*m/rad", 20e-3 * 180 / math.pi),     # Table 1 k3: 20e-3 N m per (pi/180) rad = 1.1459155902616465
-    ("0.01 N*s/mm", "N*s/m", 10.0),                        # Table 1 c1: 0.01 N s per 1e-3 m
-    ("3614.14 kg*mm^2", "kg*m^2", 3.61414e-3),             # Table 1 inertia: 1 mm^2 = 1e-6 m^2
-    ("50 N/mm", "N/m", 5e4),                               # Table 1 k1: 50 N per 1e-3 m
+    ("20 N*mm/deg", "N*m/rad", 20e-3 * 180 / math.pi),  # Table 1 k3: 20e-3 N m per (pi/180) rad = 1.1459155902616465
+    ("0.01 N*s/mm", "N*s/m", 10.0),  # Table 1 c1: 0.01 N s per 1e-3 m
+    ("3614.14 kg*mm^2", "kg*m^2", 3.61414e-3),  # Table 1 inertia: 1 mm^2 = 1e-6 m^2
+    ("50 N/mm", "N/m", 5e4),  # Table 1 k1: 50 N per 1e-3 m
     ("0.01 N*mm*s/deg", "N*m*s/rad", 0.01e-3 * 180 / math.pi),  # paper.yaml c3: 1e-5 N m s per (pi/180) rad
-    ("150 mm", "m", 0.15),                                 # Table 1 pipe diameter
-    ("5 g", "kg", 5e-3),                                   # 1 g = 1e-3 kg
-    ("1 mm/s", "m/s", 1e-3),                               # 1 mm = 1e-3 m
-    ("9.81 m/s^2", "m/s^2", 9.81),                         # already SI
-    ("1.0e5 N/m", "N/m", 1e5),                             # already SI, exponent notation
-    ("-80 mm", "m", -0.08),                                # signed value (paper.yaml rear disc)
-    ("+40 mm", "m", 0.04),                                 # explicit plus sign
-    ("2 µm", "m", 2e-6),                                   # micro sign: 1 um = 1e-6 m
-    ("50N/mm", "N/m", 5e4),                                # no space between number and unit
-    ("1 N/(m/s)", "N*s/m", 1.0),                           # N/(m/s) = N s/m
-    ("1 m s^-1", "m/s", 1.0),                              # space as product, negative exponent
-    ("5 %", "", 0.05),                                     # 1 % = 0.01
-    ("0.3", "", 0.3),                                      # dimensionless string (friction coefficient)
-    (0.3, "", 0.3),                                        # dimensionless float, as PyYAML delivers 0.3
-    (8, "", 8.0),                                          # int, as PyYAML delivers 8
-    ("0", "m", 0.0),                                       # a bare zero needs no unit
-    (0, "N*s/m", 0.0),                                     # bare int zero for a damping
+    ("150 mm", "m", 0.15),  # Table 1 pipe diameter
+    ("5 g", "kg", 5e-3),  # 1 g = 1e-3 kg
+    ("1 mm/s", "m/s", 1e-3),  # 1 mm = 1e-3 m
+    ("9.81 m/s^2", "m/s^2", 9.81),  # already SI
+    ("1.0e5 N/m", "N/m", 1e5),  # already SI, exponent notation
+    ("-80 mm", "m", -0.08),  # signed value (paper.yaml rear disc)
+    ("+40 mm", "m", 0.04),  # explicit plus sign
+    ("2 µm", "m", 2e-6),  # micro sign: 1 um = 1e-6 m
+    ("50N/mm", "N/m", 5e4),  # no space between number and unit
+    ("1 N/(m/s)", "N*s/m", 1.0),  # N/(m/s) = N s/m
+    ("1 m s^-1", "m/s", 1.0),  # space as product, negative exponent
+    ("5 %", "", 0.05),  # 1 % = 0.01
+    ("0.3", "", 0.3),  # dimensionless string (friction coefficient)
+    (0.3, "", 0.3),  # dimensionless float, as PyYAML delivers 0.3
+    (8, "", 8.0),  # int, as PyYAML delivers 8
+    ("0", "m", 0.0),  # a bare zero needs no unit
+    (0, "N*s/m", 0.0),  # bare int zero for a damping
 ]
 
 
@@ -64,12 +65,15 @@ def test_k_axial_literal_value():
     assert si("20 N*mm/deg", "N*m/rad") == pytest.approx(1.1459155902616465, rel=RTOL, abs=0.0)
 
 
-@pytest.mark.parametrize(("text", "unit", "expected"), [
-    ("step: 1e-5 s", "s", 1e-5),     # paper.yaml style time step
-    ("step: 5e-5 s", "s", 5e-5),     # paper.yaml solver.step
-    ("x: 5e4", "", 5e4),             # YAML 1.1 reads 5e4 (no dot) as a string, not a float
-    ("x: 1e-8", "", 1e-8),           # exponent without a dot, like the Newton tolerances in paper.yaml
-])
+@pytest.mark.parametrize(
+    ("text", "unit", "expected"),
+    [
+        ("step: 1e-5 s", "s", 1e-5),  # paper.yaml style time step
+        ("step: 5e-5 s", "s", 5e-5),  # paper.yaml solver.step
+        ("x: 5e4", "", 5e4),  # YAML 1.1 reads 5e4 (no dot) as a string, not a float
+        ("x: 1e-8", "", 1e-8),  # exponent without a dot, like the Newton tolerances in paper.yaml
+    ],
+)
 def test_values_as_pyyaml_delivers_them(text, unit, expected):
     value = next(iter(yaml.safe_load(text).values()))
     assert isinstance(value, str)  # the premise: PyYAML leaves these as strings
@@ -88,16 +92,16 @@ BAD = [
     (3.0, "m", "no unit"),
     (3, "kg", "no unit"),
     ("heavy", "kg", "not a number"),
-    ("m", "m", "not a number"),            # a unit without a number is not 1 m
+    ("m", "m", "not a number"),  # a unit without a number is not 1 m
     ("", "m", "not a number"),
     ("   ", "m", "not a number"),
     (None, "m", "not a number"),
     ([1, 2], "m", "not a number"),
     ({"a": 1}, "m", "not a number"),
-    ("1,5 m", "m", "not a number"),        # a decimal comma is never read as 15 m
-    ("2 3 m", "m", "not a number"),        # no implicit product of numbers
-    ("1 m + 1 m", "m", "not a number"),    # no arithmetic
-    ("1 m # note", "m", "not a number"),   # no comments
+    ("1,5 m", "m", "not a number"),  # a decimal comma is never read as 15 m
+    ("2 3 m", "m", "not a number"),  # no implicit product of numbers
+    ("1 m + 1 m", "m", "not a number"),  # no arithmetic
+    ("1 m # note", "m", "not a number"),  # no comments
     ("[1] m", "m", "not a number"),
     ("10**1000 m", "m", "not a number"),
     ("nan", "", "not a finite number"),
@@ -107,9 +111,9 @@ BAD = [
     ("inf", "", "not a finite number"),
     (float("inf"), "", "not a finite number"),
     ("-inf m", "m", "not a finite number"),
-    ("1e400 m", "m", "not a finite number"),    # overflows a float while parsing
-    ("1e308 km", "m", "not a finite number"),   # overflows a float when converted to m
-    (10**400, "", "not a finite number"),       # an int too large for a float
+    ("1e400 m", "m", "not a finite number"),  # overflows a float while parsing
+    ("1e308 km", "m", "not a finite number"),  # overflows a float when converted to m
+    (10**400, "", "not a finite number"),  # an int too large for a float
     ("1 minute^999", "s", "not a finite number"),  # pint's integer scale 60**999 overflows a float
     (True, "", "not a number"),
     (False, "m", "not a number"),
@@ -140,7 +144,7 @@ UNIT_FACTORS = [
     ("m", "m", 1.0),
     ("mm", "m", 1e-3),
     ("km", "m", 1e3),
-    ("inch", "m", 0.0254),                  # international inch, exact
+    ("inch", "m", 0.0254),  # international inch, exact
     ("g", "kg", 1e-3),
     ("ms", "s", 1e-3),
     ("N/mm", "N/m", 1e3),
@@ -151,12 +155,13 @@ UNIT_FACTORS = [
     ("deg", "rad", math.pi / 180),
     ("N*mm/deg", "N*m/rad", 1e-3 * 180 / math.pi),
     ("%", "", 1e-2),
-    ("", "", 1.0),                          # bare number, dimensionless key
+    ("", "", 1.0),  # bare number, dimensionless key
 ]
 
 # |x| in [1e-290, 1e290] or 0: x * factor stays a normal, finite float for every factor above
-FINITE = st.floats(min_value=-1e290, max_value=1e290, allow_nan=False, allow_infinity=False,
-                   allow_subnormal=False).filter(lambda x: x == 0.0 or abs(x) >= 1e-290)
+FINITE = st.floats(
+    min_value=-1e290, max_value=1e290, allow_nan=False, allow_infinity=False, allow_subnormal=False
+).filter(lambda x: x == 0.0 or abs(x) >= 1e-290)
 
 
 @PROPERTY
@@ -221,8 +226,14 @@ def test_decimal_comma_is_rejected_not_misread(whole, fraction):
 
 
 @PROPERTY
-@given(value=st.one_of(st.none(), st.booleans(), st.lists(st.floats(), max_size=3),
-                       st.dictionaries(st.text(max_size=3), st.integers(), max_size=2)))
+@given(
+    value=st.one_of(
+        st.none(),
+        st.booleans(),
+        st.lists(st.floats(), max_size=3),
+        st.dictionaries(st.text(max_size=3), st.integers(), max_size=2),
+    )
+)
 def test_non_scalar_values_raise_config_error(value):
     with pytest.raises(ConfigError) as info:
         si(value, "m")

@@ -6,6 +6,7 @@ few finished cases when the signal arrives. Afterwards every process the run sta
 finished cases and the neighbour are byte- and mtime-identical, and the next ``--resume`` removes
 (and says it removed) whatever unfinished work the signal left, then completes the study.
 """
+
 from __future__ import annotations
 
 import json
@@ -26,18 +27,31 @@ psutil = pytest.importorskip("psutil")
 def write_study(folder: Path, name: str, count: int) -> Path:
     cases = "".join(f"  - {{name: c{i}, set: {{drive.velocity: {1 + 0.25 * i} m/s}}}}\n" for i in range(count))
     path = folder / f"{name}.yaml"
-    path.write_text(textwrap.dedent(f"""\
+    path.write_text(
+        textwrap.dedent(f"""\
         name: {name}
         parameters: paper
         solver: {{end_time: 0.01 s}}
         cases:
-        """) + cases)
+        """)
+        + cases
+    )
     return path
 
 
 def command(study: Path, out: Path, *args: str) -> list[str]:
-    return [sys.executable, "-m", "pig_exudyn.cli", "run", str(study), "--out", str(out), "--no-progress",
-            "--no-report", *args]
+    return [
+        sys.executable,
+        "-m",
+        "pig_exudyn.cli",
+        "run",
+        str(study),
+        "--out",
+        str(out),
+        "--no-progress",
+        "--no-report",
+        *args,
+    ]
 
 
 def default_sigint() -> None:
@@ -59,8 +73,11 @@ def finished(out: Path) -> list[str]:
 
 def snapshot(folder: Path) -> dict[str, tuple[int, bytes]]:
     """Every file below ``folder`` (hidden ones aside): its mtime and bytes."""
-    return {str(p.relative_to(folder)): (p.stat().st_mtime_ns, p.read_bytes()) for p in sorted(folder.rglob("*"))
-            if p.is_file() and not any(part.startswith(".") for part in p.relative_to(folder).parts)}
+    return {
+        str(p.relative_to(folder)): (p.stat().st_mtime_ns, p.read_bytes())
+        for p in sorted(folder.rglob("*"))
+        if p.is_file() and not any(part.startswith(".") for part in p.relative_to(folder).parts)
+    }
 
 
 def descendants(pid: int) -> list:
@@ -85,8 +102,9 @@ def neighbour(tmp_path_factory):
     """A finished result folder of another study, next to the runs below: no signal may touch it."""
     folder = tmp_path_factory.mktemp("scene")
     out = folder / "neighbour"
-    done = subprocess.run(command(write_study(folder, "neighbour", 1), out), capture_output=True, text=True,
-                          timeout=600)
+    done = subprocess.run(
+        command(write_study(folder, "neighbour", 1), out), capture_output=True, text=True, timeout=600
+    )
     assert done.returncode == 0, done.stderr
     return folder, out, snapshot(out)
 
@@ -97,8 +115,13 @@ def interrupted_run(folder: Path, sig: int) -> tuple[Path, Path, list[str], dict
     out = folder / f"victim_{sig}"
     # a shell that started the tests in the background leaves SIGINT ignored, and Python keeps it so: the run
     # gets the default disposition back, as from a terminal, so that SIGINT means Ctrl-C
-    proc = subprocess.Popen(command(study, out, "--jobs", "2"), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True, preexec_fn=default_sigint)
+    proc = subprocess.Popen(
+        command(study, out, "--jobs", "2"),
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        preexec_fn=default_sigint,
+    )
     wait_for(lambda: len(finished(out)) >= 2, what="two finished cases")
     started = descendants(proc.pid)  # the case processes (and anything they started) at the signal
     kept = finished(out)

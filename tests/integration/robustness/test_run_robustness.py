@@ -4,6 +4,7 @@ Defects 5, 6, 10, 19, 21, 22 and 24 of the issue (the runner's), and 16 and 20 e
 config.json sources, Exudyn's console). Every test runs the real command in a child process on
 cases of 10 ms (the weld is never reached), so a case costs a few seconds.
 """
+
 from __future__ import annotations
 
 import json
@@ -28,23 +29,35 @@ def write_study(folder: Path, cases: dict[str, str], end_time: str = "0.01 s", n
     """A study of explicit cases, each with its own ``set`` (YAML flow text)."""
     lines = "".join(f"  - {{name: {n}, set: {{{s}}}}}\n" for n, s in cases.items())
     path = folder / f"{name}.yaml"
-    path.write_text(textwrap.dedent(f"""\
+    path.write_text(
+        textwrap.dedent(f"""\
         name: {name}
         parameters: paper
         solver: {{end_time: {end_time}}}
         cases:
-        """) + lines)
+        """)
+        + lines
+    )
     return path
 
 
 def run(*args, cwd: Path | None = None, timeout: float = 600) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "pig_exudyn.cli", "run", *map(str, args), "--no-progress"],
-                          capture_output=True, text=True, timeout=timeout, cwd=cwd)
+    return subprocess.run(
+        [sys.executable, "-m", "pig_exudyn.cli", "run", *map(str, args), "--no-progress"],
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        cwd=cwd,
+    )
 
 
 def start(*args) -> subprocess.Popen:
-    return subprocess.Popen([sys.executable, "-m", "pig_exudyn.cli", "run", *map(str, args), "--no-progress",
-                             "--no-report"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    return subprocess.Popen(
+        [sys.executable, "-m", "pig_exudyn.cli", "run", *map(str, args), "--no-progress", "--no-report"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
 
 
 def wait_for(predicate, timeout: float = 240.0, what: str = "") -> None:
@@ -83,8 +96,9 @@ def workers_of(pid: int, case: str | None = None) -> list:
 def first_run(tmp_path_factory):
     """A study with an ok case and one whose preload fails, run once (report off: it is not the point here)."""
     folder = tmp_path_factory.mktemp("robust")
-    study = write_study(folder, {"fine": "weld.height: 2 mm",
-                                 "broken": "contact.stiffness: 1e13 N/m, disc.interference: 9 mm"})
+    study = write_study(
+        folder, {"fine": "weld.height: 2 mm", "broken": "contact.stiffness: 1e13 N/m, disc.interference: 9 mm"}
+    )
     out = folder / "out"
     done = run(study, "--out", out, "--no-report", "--set", "body.mass=3.14 kg")
     return study, out, done
@@ -94,8 +108,9 @@ def test_16_20_a_failing_solve_prints_no_exudyn_banner_and_one_line_per_case(fir
     _, out, done = first_run
     assert done.returncode == 1, done.stderr
     assert "SOLVER FAILED" not in done.stdout + done.stderr and "showHints" not in done.stdout + done.stderr
-    assert done.stdout.strip().splitlines() == [f"robust: 0/2 case(s) ok, 1 flagged as unphysical (see flags in "
-                                                f"summary.json) -> {out}"]
+    assert done.stdout.strip().splitlines() == [
+        f"robust: 0/2 case(s) ok, 1 flagged as unphysical (see flags in summary.json) -> {out}"
+    ]
     assert any(line.startswith("pig-exudyn: case broken failed: preload") for line in done.stderr.splitlines())
     assert "Traceback" not in done.stderr
 
@@ -151,7 +166,8 @@ def test_19_force_never_replaces_a_folder_that_is_not_a_result(tmp_path):
     done = run(study, "--out", target, "--force")
     assert done.returncode == 2 and "is a file" in done.stderr
     assert target.read_text() == "text" and sorted(p.name for p in tmp_path.iterdir()) == sorted(
-        ["robust.yaml", "thesis", "afile.txt"])
+        ["robust.yaml", "thesis", "afile.txt"]
+    )
 
 
 def test_24_the_readme_never_runs_into_the_checkout_results_with_force():
@@ -182,8 +198,9 @@ def test_24_a_run_without_out_does_not_touch_a_committed_result_folder(tmp_path)
 
 
 def test_5_a_second_run_to_the_same_out_never_replaces_the_first(tmp_path):
-    study = write_study(tmp_path, {"a": "drive.velocity: 1 m/s", "b": "drive.velocity: 1.5 m/s",
-                                   "c": "drive.velocity: 2 m/s"})
+    study = write_study(
+        tmp_path, {"a": "drive.velocity: 1 m/s", "b": "drive.velocity: 1.5 m/s", "c": "drive.velocity: 2 m/s"}
+    )
     out = tmp_path / "out"
     first = start(study, "--out", out, "--jobs", "1")
     wait_for(lambda: (out / ".pig-exudyn.lock").exists(), what="the first run's lock")
@@ -198,12 +215,21 @@ def test_5_a_second_run_to_the_same_out_never_replaces_the_first(tmp_path):
 
 
 def test_6_a_killed_worker_fails_its_case_and_the_other_cases_still_run(tmp_path):
-    study = write_study(tmp_path, {"victim": "solver.end_time: 0.3 s", "b": "drive.velocity: 1.5 m/s",
-                                   "c": "drive.velocity: 2 m/s", "d": "drive.velocity: 2.5 m/s"})
+    study = write_study(
+        tmp_path,
+        {
+            "victim": "solver.end_time: 0.3 s",
+            "b": "drive.velocity: 1.5 m/s",
+            "c": "drive.velocity: 2 m/s",
+            "d": "drive.velocity: 2.5 m/s",
+        },
+    )
     out = tmp_path / "out"
     proc = start(study, "--out", out, "--jobs", "2")
-    wait_for(lambda: list(out.glob(".partial/victim-*/config.json")) and workers_of(proc.pid, case="victim"),
-             what="the victim's process")
+    wait_for(
+        lambda: list(out.glob(".partial/victim-*/config.json")) and workers_of(proc.pid, case="victim"),
+        what="the victim's process",
+    )
     workers_of(proc.pid, case="victim")[0].kill()  # SIGKILL, as the out-of-memory killer
     _, stderr = proc.communicate(timeout=600)
     status = {c["name"]: c["status"] for c in summary(out)["cases"]}

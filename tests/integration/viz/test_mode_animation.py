@@ -3,6 +3,7 @@
 One short study in a temporary folder (the paper parameter set, two cases); only its 1.5 m/s case
 is linearised and animated, with few small frames.
 """
+
 from __future__ import annotations
 
 import json
@@ -68,8 +69,19 @@ def disc_order(shapes) -> int:
 def animated(study_file, disc_order, tmp_path_factory) -> tuple[Path, list[int]]:
     out = tmp_path_factory.mktemp("animated") / "modes"
     orders = [1, disc_order]
-    code = main(["animate-modes", str(study_file), "--case", "v15", "--modes", ",".join(map(str, orders)),
-                 "--out", str(out), *SMALL])
+    code = main(
+        [
+            "animate-modes",
+            str(study_file),
+            "--case",
+            "v15",
+            "--modes",
+            ",".join(map(str, orders)),
+            "--out",
+            str(out),
+            *SMALL,
+        ]
+    )
     assert code == 0
     return out, orders
 
@@ -126,15 +138,26 @@ def test_index_lists_the_frequencies_of_compute_modes(animated, config):
 
 
 def test_index_markdown_keeps_its_row_format():
-    entry = {"file": "v15_mode12.mp4", "case": "v15", "mode": 12, "frequency_hz": 123456.789, "label": "rod flapping",
-             "amplitude_m": 2.5e-4, "exaggeration": 40.0, "frames": 8, "section_disc": "rear"}
+    entry = {
+        "file": "v15_mode12.mp4",
+        "case": "v15",
+        "mode": 12,
+        "frequency_hz": 123456.789,
+        "label": "rod flapping",
+        "amplitude_m": 2.5e-4,
+        "exaggeration": 40.0,
+        "frames": 8,
+        "section_disc": "rear",
+    }
     text = index_markdown([entry])
     assert text.startswith("# Mode-shape animations\n\nEach file shows one cycle of an undamped mode")
     assert f"\n\nLinearisation: {LINEARISATION}.\n\n" in text
-    assert text.endswith("| case | mode | frequency [Hz] | classification | file | A [mm] | drawn x E | frames "
-                         "| section |\n|---|---:|---:|---|---|---:|---:|---:|---|\n"
-                         "| v15 | 12 | 123457 | rod flapping | [v15_mode12.mp4](v15_mode12.mp4) | 0.25 | 40 | 8 "
-                         "| rear disc |\n")
+    assert text.endswith(
+        "| case | mode | frequency [Hz] | classification | file | A [mm] | drawn x E | frames "
+        "| section |\n|---|---:|---:|---|---|---:|---:|---:|---|\n"
+        "| v15 | 12 | 123457 | rod flapping | [v15_mode12.mp4](v15_mode12.mp4) | 0.25 | 40 | 8 "
+        "| rear disc |\n"
+    )
 
 
 def test_shapes_are_those_of_compute_modes(shapes, config):
@@ -165,10 +188,10 @@ def test_rigid_mode_only_translates_and_a_disc_mode_deforms(shapes, disc_order):
     points = mode_frame_points(shapes, axial, amplitude, FRAMES)
     moved = points - points[0]
     assert np.max(np.linalg.norm(moved, axis=2)) == pytest.approx(amplitude, rel=1e-3)  # the stated amplitude
-    assert np.max(np.abs(moved[..., 1:])) < 1e-3 * amplitude                           # axial only
+    assert np.max(np.abs(moved[..., 1:])) < 1e-3 * amplitude  # axial only
     for disc in ("front", "rear"):
         shape = hub_relative(shapes, points, disc)
-        assert np.max(np.linalg.norm(shape - shape[0], axis=2)) < 1e-3 * amplitude     # the discs keep their shape
+        assert np.max(np.linalg.norm(shape - shape[0], axis=2)) < 1e-3 * amplitude  # the discs keep their shape
 
     disc = shapes.modes[disc_order - 1].disc
     points = mode_frame_points(shapes, disc_order, amplitude, FRAMES)
@@ -189,16 +212,43 @@ def test_mp4_and_an_index_that_collects_runs(study_file, tmp_path):
     if ffmpeg_executable() is None:
         pytest.skip("no ffmpeg")
     out = tmp_path / "modes"
-    common = ["animate-modes", str(study_file), "--case", "v15", "--modes", "3", "--out", str(out),
-              "--frames-per-cycle", "4", "--size", "320x140"]
+    common = [
+        "animate-modes",
+        str(study_file),
+        "--case",
+        "v15",
+        "--modes",
+        "3",
+        "--out",
+        str(out),
+        "--frames-per-cycle",
+        "4",
+        "--size",
+        "320x140",
+    ]
     assert main(common) == 0
     assert main(common + ["--format", "mp4"]) == 0
     mp4 = out / mode_file_name("v15", 3, "mp4")
     assert mp4.read_bytes()[4:8] == b"ftyp"
     ffprobe = shutil.which("ffprobe")
     if ffprobe:
-        probe = subprocess.run([ffprobe, "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
-                                "stream=nb_read_frames", "-of", "csv=p=0", str(mp4)], capture_output=True, text=True)
+        probe = subprocess.run(
+            [
+                ffprobe,
+                "-v",
+                "error",
+                "-count_frames",
+                "-select_streams",
+                "v:0",
+                "-show_entries",
+                "stream=nb_read_frames",
+                "-of",
+                "csv=p=0",
+                str(mp4),
+            ],
+            capture_output=True,
+            text=True,
+        )
         assert probe.stdout.strip() == "4"
     files = [e["file"] for e in json.loads((out / INDEX_JSON).read_text())["animations"]]
     assert files == [mode_file_name("v15", 3, "gif"), mode_file_name("v15", 3, "mp4")]
@@ -215,16 +265,19 @@ def test_parse_mode_list():
             parse_mode_list(bad)
 
 
-@pytest.mark.parametrize("extra, message", [
-    (["--case", "nope"], "'nope' is not a case"),
-    (["--case", "v15", "--modes", "2,99"], "mode 99 is out of range"),
-    (["--case", "v15", "--first", "500"], "500 is out of range"),
-    (["--case", "v15", "--modes", "1-x"], "not a list of mode numbers"),
-    (["--case", "v15", "--modes", "1", "--first", "2"], "either --modes or --first"),
-    (["--case", "v15", "--amplitude", "1"], "has no unit"),
-    (["--case", "v15", "--amplitude", "5 cm"], "out of range"),
-    (["--case", "v15", "--frames-per-cycle", "2"], "out of range"),
-])
+@pytest.mark.parametrize(
+    "extra, message",
+    [
+        (["--case", "nope"], "'nope' is not a case"),
+        (["--case", "v15", "--modes", "2,99"], "mode 99 is out of range"),
+        (["--case", "v15", "--first", "500"], "500 is out of range"),
+        (["--case", "v15", "--modes", "1-x"], "not a list of mode numbers"),
+        (["--case", "v15", "--modes", "1", "--first", "2"], "either --modes or --first"),
+        (["--case", "v15", "--amplitude", "1"], "has no unit"),
+        (["--case", "v15", "--amplitude", "5 cm"], "out of range"),
+        (["--case", "v15", "--frames-per-cycle", "2"], "out of range"),
+    ],
+)
 def test_bad_input_exits_2_with_one_line(study_file, tmp_path, capsys, extra, message):
     out = tmp_path / "modes"
     assert main(["animate-modes", str(study_file), "--out", str(out), *extra]) == 2
@@ -234,8 +287,22 @@ def test_bad_input_exits_2_with_one_line(study_file, tmp_path, capsys, extra, me
 
 
 def test_the_installed_command_reports_an_unknown_case_in_one_line(study_file, tmp_path):
-    done = subprocess.run([sys.executable, "-m", "pig_exudyn.cli", "animate-modes", str(study_file), "--case", "v99",
-                           "--out", str(tmp_path / "x")], capture_output=True, text=True, timeout=120)
+    done = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "pig_exudyn.cli",
+            "animate-modes",
+            str(study_file),
+            "--case",
+            "v99",
+            "--out",
+            str(tmp_path / "x"),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert done.returncode == 2
     assert len(done.stderr.strip().splitlines()) == 1, done.stderr
     assert "v15, v25" in done.stderr
@@ -253,8 +320,13 @@ sys.exit(main(["animate-modes", {study!r}, "--case", "velocity-1.5m_s", "--inter
 def test_interactive_mode_viewer_without_a_display_exits_2_with_one_line(studies_dir):
     study = str(studies_dir / "paper_velocity.yaml")
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
-    done = subprocess.run([sys.executable, "-c", _INTERACTIVE_IN_CHILD.format(study=study)], env=env,
-                          capture_output=True, text=True, timeout=120)
+    done = subprocess.run(
+        [sys.executable, "-c", _INTERACTIVE_IN_CHILD.format(study=study)],
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert done.returncode == 2, done.stderr  # not an abort (SIGABRT) from a window opened headless
     lines = done.stderr.strip().splitlines()
     assert len(lines) == 1 and "cannot open the mode viewer" in lines[0], lines

@@ -4,6 +4,7 @@ in the Exudyn graphics and in the mode animation; its per-sector tip columns. No
 One short study (front disc through a weld at 0.1 m, 22 ms) run with ``--set disc.model=ancf_ring``:
 case ``ring`` has two ring discs, case ``mixed`` a segment front disc and a ring rear disc.
 """
+
 from __future__ import annotations
 
 import math
@@ -37,8 +38,22 @@ def result_dir(tmp_path_factory) -> Path:
     study = root / "ring_viewer_test.yaml"
     study.write_text(STUDY)
     out = root / "result"
-    assert main(["run", str(study), "--out", str(out), "--solution", "--no-progress", "--no-report",
-                 "--set", "disc.model=ancf_ring"]) == 0
+    assert (
+        main(
+            [
+                "run",
+                str(study),
+                "--out",
+                str(out),
+                "--solution",
+                "--no-progress",
+                "--no-report",
+                "--set",
+                "disc.model=ancf_ring",
+            ]
+        )
+        == 0
+    )
     return out
 
 
@@ -90,15 +105,36 @@ def test_rim_is_drawn_at_the_contact_points(ring_case):
         np.testing.assert_allclose(np.linalg.norm(rim - hinges, axis=1), cfg.disc.rod_length, rtol=1e-9)
     # the front rim's top point is pushed in by about the bead height at the weld
     window = ring_case.summary["predicted_front_weld_window_s"]
-    top = [np.hypot(*start.rims[0][0, 1:]) - np.hypot(*frame_geometry(ring_case, t).rims[0][0, 1:])
-           for t in np.linspace(window[0], window[1], 12)]
+    top = [
+        np.hypot(*start.rims[0][0, 1:]) - np.hypot(*frame_geometry(ring_case, t).rims[0][0, 1:])
+        for t in np.linspace(window[0], window[1], 12)
+    ]
     assert 0.5 * cfg.weld.height < max(top) < 1.5 * cfg.weld.height
 
 
 def test_gif_of_a_ring_case_has_the_expected_frames(result_dir, tmp_path, capsys):
     out = tmp_path / "ring.gif"
-    assert main(["animate", str(result_dir / "ring"), "--out", str(out), "--from", "12 ms", "--to", "0.02",
-                 "--slowmo", "100", "--renderer", "matplotlib", "--size", "640x480"]) == 0
+    assert (
+        main(
+            [
+                "animate",
+                str(result_dir / "ring"),
+                "--out",
+                str(out),
+                "--from",
+                "12 ms",
+                "--to",
+                "0.02",
+                "--slowmo",
+                "100",
+                "--renderer",
+                "matplotlib",
+                "--size",
+                "640x480",
+            ]
+        )
+        == 0
+    )
     assert "animation:" in capsys.readouterr().out
     frames = gif_frames(out)
     assert len(frames) == frame_times(0.012, 0.02, 25.0, 100.0).size == 21
@@ -108,8 +144,9 @@ def test_gif_of_a_ring_case_has_the_expected_frames(result_dir, tmp_path, capsys
 
 def test_a_pig_with_a_disc_of_each_model_animates(result_dir, tmp_path):
     for disc in ("front", "rear"):  # the zoom on the segment disc, then on the ring
-        options = AnimationOptions(t_start=0.014, t_end=0.018, slowmo=100, renderer="matplotlib", disc=disc,
-                                   width=480, height=360)
+        options = AnimationOptions(
+            t_start=0.014, t_end=0.018, slowmo=100, renderer="matplotlib", disc=disc, width=480, height=360
+        )
         result = animate_case(result_dir / "mixed", tmp_path / f"mixed_{disc}.gif", options)
         frames = gif_frames(result.path)
         assert len(frames) == result.frames == 11
@@ -118,8 +155,7 @@ def test_a_pig_with_a_disc_of_each_model_animates(result_dir, tmp_path):
 
 def test_still_of_a_ring_case(result_dir, tmp_path, capsys):
     out = tmp_path / "still.png"
-    assert main(["animate", str(result_dir / "ring"), "--frame", "16 ms", "--out", str(out),
-                 "--size", "640x480"]) == 0
+    assert main(["animate", str(result_dir / "ring"), "--frame", "16 ms", "--out", str(out), "--size", "640x480"]) == 0
     assert "still:" in capsys.readouterr().out
     with Image.open(out) as image:
         assert image.format == "PNG" and image.size == (640, 480)

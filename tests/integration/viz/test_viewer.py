@@ -1,5 +1,6 @@
 """Replay of a solved case: solution-file round trip, refusal of a foreign file, viewer without a
 display, headless animations (GIF, MP4, Exudyn renderer under Xvfb). No test needs a display."""
+
 from __future__ import annotations
 
 import argparse
@@ -139,10 +140,14 @@ VIEW_IN_CHILD = textwrap.dedent("""
 """)
 
 
-@pytest.mark.parametrize("env_change, message", [
-    ({"DISPLAY": None, "WAYLAND_DISPLAY": None}, "no display (DISPLAY is not set)"),
-    ({"DISPLAY": ":97", "WAYLAND_DISPLAY": None}, "cannot connect to the X display ':97'"),
-], ids=["unset", "unreachable"])
+@pytest.mark.parametrize(
+    "env_change, message",
+    [
+        ({"DISPLAY": None, "WAYLAND_DISPLAY": None}, "no display (DISPLAY is not set)"),
+        ({"DISPLAY": ":97", "WAYLAND_DISPLAY": None}, "cannot connect to the X display ':97'"),
+    ],
+    ids=["unset", "unreachable"],
+)
 def test_view_without_a_display_exits_2_with_one_line(case_dir, env_change, message):
     import os
 
@@ -189,8 +194,24 @@ def gif_frames(path: Path) -> list[np.ndarray]:
 
 def test_gif_of_the_weld_passage_has_the_expected_frames(case_dir, tmp_path, capsys):
     out = tmp_path / "weld.gif"
-    code = viewer_cli(["animate", case_dir, "--out", out, "--from", "12 ms", "--to", "0.02", "--slowmo", "100",
-                       "--renderer", "matplotlib", "--size", "640x480"])
+    code = viewer_cli(
+        [
+            "animate",
+            case_dir,
+            "--out",
+            out,
+            "--from",
+            "12 ms",
+            "--to",
+            "0.02",
+            "--slowmo",
+            "100",
+            "--renderer",
+            "matplotlib",
+            "--size",
+            "640x480",
+        ]
+    )
     assert code == 0
     assert "animation:" in capsys.readouterr().out
     expected = frame_times(0.012, 0.02, 25.0, 100.0)
@@ -204,8 +225,9 @@ def test_gif_of_the_weld_passage_has_the_expected_frames(case_dir, tmp_path, cap
 
 
 def test_default_window_is_the_front_disc_weld_passage(replay, case_dir, tmp_path):
-    result = animate_case(case_dir, tmp_path / "default.gif",
-                          AnimationOptions(renderer="matplotlib", view="zoom", width=320, height=240))
+    result = animate_case(
+        case_dir, tmp_path / "default.gif", AnimationOptions(renderer="matplotlib", view="zoom", width=320, height=240)
+    )
     window = replay.summary["predicted_front_weld_window_s"]
     assert result.t_start < window[0] and result.t_end > window[1] - 2e-4
     assert result.t_end - result.t_start < 3.0 * (window[1] - window[0])
@@ -218,8 +240,10 @@ def test_zoomed_tip_is_pushed_in_by_the_bead(replay):
     seg = next(i for i, s in enumerate(replay.system.segments) if s.disc == "front" and s.angle == 0.0)
     before = frame_geometry(replay, 0.004).tips[seg]
     window = replay.summary["predicted_front_weld_window_s"]
-    lifts = [np.hypot(*before[1:]) - np.hypot(*frame_geometry(replay, t).tips[seg][1:])
-             for t in np.linspace(window[0], window[1], 12)]
+    lifts = [
+        np.hypot(*before[1:]) - np.hypot(*frame_geometry(replay, t).tips[seg][1:])
+        for t in np.linspace(window[0], window[1], 12)
+    ]
     assert 0.5 * replay.config.weld.height < max(lifts) < 1.5 * replay.config.weld.height
 
 
@@ -252,16 +276,32 @@ def test_bad_animation_options_exit_2(case_dir, tmp_path, capsys):
 @pytest.mark.skipif(ffmpeg_executable() is None, reason="no ffmpeg (apt-get install ffmpeg)")
 def test_mp4_is_a_valid_video_with_the_expected_frames(case_dir, tmp_path):
     out = tmp_path / "weld.mp4"
-    options = AnimationOptions(t_start=0.014, t_end=0.018, slowmo=100, fmt="mp4", renderer="matplotlib", view="side",
-                               width=480, height=360)
+    options = AnimationOptions(
+        t_start=0.014, t_end=0.018, slowmo=100, fmt="mp4", renderer="matplotlib", view="side", width=480, height=360
+    )
     result = animate_case(case_dir, out, options)
     assert result.frames == frame_times(0.014, 0.018, 25.0, 100.0).size == 11
     assert out.read_bytes()[4:8] == b"ftyp"
     ffprobe = shutil.which("ffprobe")
     if ffprobe:
-        probe = subprocess.run([ffprobe, "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
-                                "stream=nb_read_frames,width,height", "-of", "json", str(out)],
-                               capture_output=True, text=True, check=True)
+        probe = subprocess.run(
+            [
+                ffprobe,
+                "-v",
+                "error",
+                "-count_frames",
+                "-select_streams",
+                "v:0",
+                "-show_entries",
+                "stream=nb_read_frames,width,height",
+                "-of",
+                "json",
+                str(out),
+            ],
+            capture_output=True,
+            text=True,
+            check=True,
+        )
         stream = json.loads(probe.stdout)["streams"][0]
         assert (int(stream["nb_read_frames"]), stream["width"], stream["height"]) == (11, 480, 360)
 
@@ -274,8 +314,9 @@ def _exudyn_can_render() -> bool:
 
 @pytest.mark.skipif(not _exudyn_can_render(), reason="neither a display nor xvfb-run (apt-get install xvfb)")
 def test_exudyn_renderer_under_xvfb(case_dir, tmp_path):
-    options = AnimationOptions(t_start=0.012, t_end=0.016, slowmo=100, renderer="exudyn", view="side",
-                               width=480, height=360)
+    options = AnimationOptions(
+        t_start=0.012, t_end=0.016, slowmo=100, renderer="exudyn", view="side", width=480, height=360
+    )
     result = animate_case(case_dir, tmp_path / "exudyn.gif", options)
     assert result.renderer == "exudyn"
     frames = gif_frames(result.path)
@@ -290,8 +331,9 @@ def test_auto_renderer_falls_back_to_matplotlib_without_opengl(case_dir, tmp_pat
     monkeypatch.delenv("DISPLAY", raising=False)
     monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
     monkeypatch.setattr(exudyn_renderer.shutil, "which", lambda name: None)  # no xvfb-run
-    options = AnimationOptions(t_start=0.012, t_end=0.013, slowmo=250, renderer="auto", view="zoom",
-                               width=320, height=240)
+    options = AnimationOptions(
+        t_start=0.012, t_end=0.013, slowmo=250, renderer="auto", view="zoom", width=320, height=240
+    )
     result = animate_case(case_dir, tmp_path / "auto.gif", options)
     assert result.renderer == "matplotlib" and result.frames == 7
     with pytest.raises(ConfigError, match="--renderer: the Exudyn renderer cannot run here"):

@@ -1,4 +1,5 @@
 """Studies that survive: a killed worker, a killed or interrupted run, a hung case, two runs at once; local = Dask."""
+
 from __future__ import annotations
 
 import json
@@ -25,15 +26,20 @@ WORKER = "pig_exudyn.workflows.worker_process"
 def study_file(folder: Path, names: list[str], end_time: str = "0.01 s", extra: dict[str, str] | None = None) -> Path:
     """A study of explicit cases at a few velocities (short runs: the weld is never reached)."""
     extra = extra or {}
-    cases = "".join(f"  - {{name: {n}, set: {{drive.velocity: {1 + 0.25 * i} m/s{extra.get(n, '')}}}}}\n"
-                    for i, n in enumerate(names))
+    cases = "".join(
+        f"  - {{name: {n}, set: {{drive.velocity: {1 + 0.25 * i} m/s{extra.get(n, '')}}}}}\n"
+        for i, n in enumerate(names)
+    )
     path = folder / "short.yaml"
-    path.write_text(textwrap.dedent(f"""\
+    path.write_text(
+        textwrap.dedent(f"""\
         name: short
         parameters: paper
         solver: {{end_time: {end_time}}}
         cases:
-        """) + cases)
+        """)
+        + cases
+    )
     return path
 
 
@@ -44,9 +50,24 @@ def default_sigint() -> None:
 
 
 def start_run(study: Path, out: Path, *args: str) -> subprocess.Popen:
-    return subprocess.Popen([sys.executable, "-m", "pig_exudyn.cli", "run", str(study), "--out", str(out),
-                             "--no-progress", "--no-report", *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True, preexec_fn=default_sigint)
+    return subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "pig_exudyn.cli",
+            "run",
+            str(study),
+            "--out",
+            str(out),
+            "--no-progress",
+            "--no-report",
+            *args,
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        preexec_fn=default_sigint,
+    )
 
 
 def wait_for(predicate, timeout: float = 240.0, what: str = "") -> None:
@@ -62,8 +83,11 @@ def finished(out: Path) -> list[str]:
 
 
 def snapshot(out: Path, cases: list[str]) -> dict[str, tuple[int, bytes]]:
-    return {str(p.relative_to(out)): (p.stat().st_mtime_ns, p.read_bytes())
-            for case in cases for p in sorted((out / case).iterdir())}
+    return {
+        str(p.relative_to(out)): (p.stat().st_mtime_ns, p.read_bytes())
+        for case in cases
+        for p in sorted((out / case).iterdir())
+    }
 
 
 def worker_processes(pid: int) -> list:
@@ -97,8 +121,9 @@ def gone(processes: list) -> bool:
 def test_local_and_dask_local_cluster_give_identical_summaries(studies_dir, tmp_path):
     pytest.importorskip("distributed")
     study = load_study(studies_dir / "paper_velocity.yaml", {"solver.end_time": "0.01 s"})
-    local = run_study(study, tmp_path / "local", executor=ExecutorOptions("local", 2), show_progress=False,
-                      report=False)
+    local = run_study(
+        study, tmp_path / "local", executor=ExecutorOptions("local", 2), show_progress=False, report=False
+    )
     dask = run_study(study, tmp_path / "dask", executor=ExecutorOptions("dask", 2), show_progress=False, report=False)
 
     def comparable(summary):
@@ -161,8 +186,12 @@ def test_sigkill_of_the_run_then_resume_redoes_no_finished_case(tmp_path, capsys
     started = time.monotonic()
     run = start_run(study, out, "--jobs", "1")
     wait_for(lambda: (out / ".pig-exudyn.lock").exists(), what="the lock")
-    second = subprocess.run([sys.executable, "-m", "pig_exudyn.cli", "run", str(study), "--out", str(out),
-                             "--resume", "--no-progress"], capture_output=True, text=True, timeout=120)
+    second = subprocess.run(
+        [sys.executable, "-m", "pig_exudyn.cli", "run", str(study), "--out", str(out), "--resume", "--no-progress"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert second.returncode == 2 and f"another run (PID {run.pid}" in second.stderr
     assert len(second.stderr.strip().splitlines()) == 1
     wait_for(lambda: len(finished(out)) >= 2, what="two finished cases")
@@ -177,8 +206,23 @@ def test_sigkill_of_the_run_then_resume_redoes_no_finished_case(tmp_path, capsys
     assert set(finished(out)) >= set(kept)
 
     started = time.monotonic()
-    resumed = subprocess.run([sys.executable, "-m", "pig_exudyn.cli", "run", str(study), "--out", str(out), "--resume",
-                              "--no-progress", "--no-report"], capture_output=True, text=True, timeout=300)
+    resumed = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "pig_exudyn.cli",
+            "run",
+            str(study),
+            "--out",
+            str(out),
+            "--resume",
+            "--no-progress",
+            "--no-report",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     resume_time = time.monotonic() - started
     assert resumed.returncode == 0, resumed.stderr
     assert "taking over the lock of a run that is gone" in resumed.stderr
@@ -189,8 +233,10 @@ def test_sigkill_of_the_run_then_resume_redoes_no_finished_case(tmp_path, capsys
     assert [c["name"] for c in summary["cases"]] == names and {c["status"] for c in summary["cases"]} == {"ok"}
     assert not (out / ".partial").exists() and not (out / ".pig-exudyn.lock").exists()
     with capsys.disabled():
-        print(f"\n[resume timings] killed after {killed_after:.1f} s with {len(kept)} of 5 cases finished; "
-              f"--resume ran {5 - done_before} case(s) in {resume_time:.1f} s")
+        print(
+            f"\n[resume timings] killed after {killed_after:.1f} s with {len(kept)} of 5 cases finished; "
+            f"--resume ran {5 - done_before} case(s) in {resume_time:.1f} s"
+        )
 
 
 def test_ctrl_c_stops_cleanly_with_one_line_and_the_folder_resumes(tmp_path):
@@ -215,8 +261,13 @@ def test_ctrl_c_stops_cleanly_with_one_line_and_the_folder_resumes(tmp_path):
     command = lines[0].split("resume with: ", 1)[1]
     assert command.startswith("pig-exudyn run ")
     argv = __import__("shlex").split(command)[2:]
-    resumed = subprocess.run([sys.executable, "-m", "pig_exudyn.cli", "run", *argv], capture_output=True, text=True,
-                             timeout=300, env={**os.environ})
+    resumed = subprocess.run(
+        [sys.executable, "-m", "pig_exudyn.cli", "run", *argv],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        env={**os.environ},
+    )
     assert resumed.returncode == 0, resumed.stderr
     assert snapshot(out, kept) == before
     assert {c["status"] for c in json.loads((out / "summary.json").read_text())["cases"]} == {"ok"}

@@ -1,4 +1,5 @@
 """The SAE J211-1 / ISO 6487 channel frequency class filter (pig_exudyn.analysis.signals) against its definition."""
+
 from __future__ import annotations
 
 import math
@@ -28,8 +29,13 @@ def j211_pass(x: np.ndarray, coefficients) -> np.ndarray:
     a0, a1, a2, b1, b2 = coefficients
     y = np.zeros_like(x)
     for i in range(x.size):
-        y[i] = (a0 * x[i] + (a1 * x[i - 1] if i >= 1 else 0.0) + (a2 * x[i - 2] if i >= 2 else 0.0)
-                + (b1 * y[i - 1] if i >= 1 else 0.0) + (b2 * y[i - 2] if i >= 2 else 0.0))
+        y[i] = (
+            a0 * x[i]
+            + (a1 * x[i - 1] if i >= 1 else 0.0)
+            + (a2 * x[i - 2] if i >= 2 else 0.0)
+            + (b1 * y[i - 1] if i >= 1 else 0.0)
+            + (b2 * y[i - 2] if i >= 2 else 0.0)
+        )
     return y
 
 
@@ -39,7 +45,7 @@ def test_coefficients_are_j211s_and_a_butterworth(cfc):
     a0, a1, a2, b1, b2 = j211_coefficients(cfc, FS)
     np.testing.assert_allclose(b, [a0, a1, a2], rtol=1e-12)
     np.testing.assert_allclose(a, [1.0, -b1, -b2], rtol=1e-12)
-    bb, ab = sps.butter(2, 2.0775 * cfc, fs=FS)   # scipy pre-warps the bilinear transform the same way
+    bb, ab = sps.butter(2, 2.0775 * cfc, fs=FS)  # scipy pre-warps the bilinear transform the same way
     np.testing.assert_allclose(b, bb, rtol=1e-10)
     np.testing.assert_allclose(a, ab, rtol=1e-10)
 
@@ -74,7 +80,7 @@ def test_minus_3_db_at_the_standards_corner_frequency(cfc):
     assert db(sig.CFC_CLASSES[cfc], fs) == pytest.approx(-3.0, abs=0.15)
     assert db(5.0 / 3.0 * cfc, fs) == pytest.approx(-3.01, abs=0.02)
     assert -1.0 <= db(cfc, fs) <= 0.5
-    assert -4.0 <= db(sig.CFC_CLASSES[cfc], FS) <= -2.5   # at the project's 20 kHz still within J211's corridor
+    assert -4.0 <= db(sig.CFC_CLASSES[cfc], FS) <= -2.5  # at the project's 20 kHz still within J211's corridor
     assert -1.0 <= db(cfc, FS) <= 0.5
 
 
@@ -82,9 +88,9 @@ def test_phaseless_and_dc_preserving():
     t = np.arange(4000) / FS
     pulse = np.exp(-0.5 * ((t - 0.1) / 2e-3) ** 2)
     y = sig.cfc_filter(pulse + 3.0, FS, 60)
-    assert t[np.argmax(y)] == pytest.approx(0.1, abs=1.0 / FS)     # no delay
+    assert t[np.argmax(y)] == pytest.approx(0.1, abs=1.0 / FS)  # no delay
     assert y[:200].mean() == pytest.approx(3.0, abs=1e-3)
-    assert y.max() < pulse.max() + 3.0                              # the narrow pulse is read lower
+    assert y.max() < pulse.max() + 3.0  # the narrow pulse is read lower
 
 
 def test_filter_names_and_refusals():
@@ -94,4 +100,4 @@ def test_filter_names_and_refusals():
     with pytest.raises(sig.SamplingError, match="CFC60, CFC180"):
         sig.low_pass_filter("CFC200")
     with pytest.raises(sig.SamplingError, match="sampling rate"):
-        sig.cfc_filter(np.zeros(100), 250.0, 180)                   # 2.0775 x 180 Hz is above 125 Hz
+        sig.cfc_filter(np.zeros(100), 250.0, 180)  # 2.0775 x 180 Hz is above 125 Hz

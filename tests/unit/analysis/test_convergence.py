@@ -1,4 +1,5 @@
 """Richardson extrapolation, observed order and GCI (analysis/convergence.py) on manufactured ladders."""
+
 from __future__ import annotations
 
 import math

@@ -1,4 +1,5 @@
 """The convergence coverage (reference/convergence_coverage.yaml) and the warning of a case outside it."""
+
 from __future__ import annotations
 
 import json
@@ -18,11 +19,17 @@ def test_paper_defaults_are_inside_the_coverage(paper_config):
     assert outside_coverage(paper_config.flat()) == []
 
 
-@pytest.mark.parametrize("key, value, named", [
-    ("contact.law", "kelvin", "contact.law"), ("drive.velocity", 4.0, "drive.velocity"),
-    ("drive.velocity", 0.5, "drive.velocity"), ("solver.step", 5e-5, "solver.step"),
-    ("weld.height", 0.003, "weld.height"), ("contact.stiffness", 1e6, "contact.stiffness"),
-])
+@pytest.mark.parametrize(
+    "key, value, named",
+    [
+        ("contact.law", "kelvin", "contact.law"),
+        ("drive.velocity", 4.0, "drive.velocity"),
+        ("drive.velocity", 0.5, "drive.velocity"),
+        ("solver.step", 5e-5, "solver.step"),
+        ("weld.height", 0.003, "weld.height"),
+        ("contact.stiffness", 1e6, "contact.stiffness"),
+    ],
+)
 def test_a_setting_outside_the_coverage_is_named(paper_config, key, value, named):
     flat = {**paper_config.flat(), key: value}
     (warning,) = outside_coverage(flat)
@@ -53,8 +60,21 @@ def test_run_outside_the_coverage_warns_in_the_summary(tmp_path, caplog, studies
     from pig_exudyn.cli import main
 
     out = tmp_path / "kelvin"
-    code = main(["run", str(studies_dir / "paper_velocity.yaml"), "--out", str(out), "--no-progress",
-                 "--set", "contact.law=kelvin", "--set", "solver.end_time=0.01 s", "--case", "velocity-1.5m_s"])
+    code = main(
+        [
+            "run",
+            str(studies_dir / "paper_velocity.yaml"),
+            "--out",
+            str(out),
+            "--no-progress",
+            "--set",
+            "contact.law=kelvin",
+            "--set",
+            "solver.end_time=0.01 s",
+            "--case",
+            "velocity-1.5m_s",
+        ]
+    )
     assert code == 0
     (case,) = json.loads((out / "summary.json").read_text())["cases"]
     assert any(w.startswith("contact.law: kelvin was not shown converged") for w in case["warnings"])

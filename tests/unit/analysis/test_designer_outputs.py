@@ -1,4 +1,5 @@
 """What a designer reads beside the accelerations: lift-off of the tips, per-disc event peaks, motion peaks."""
+
 from __future__ import annotations
 
 import json
@@ -17,24 +18,25 @@ STEP = 1e-4  # [s]
 def test_lift_off_intervals_at_step_resolution():
     t = np.arange(0.0, 0.1, STEP)
     force = np.full_like(t, 5.0)
-    force[(t >= 0.02) & (t < 0.025)] = 0.0   # 5 ms off the wall
+    force[(t >= 0.02) & (t < 0.025)] = 0.0  # 5 ms off the wall
     force[(t >= 0.06) & (t < 0.0612)] = 0.0  # 1.2 ms
     found = lift_off(t, force)
     assert len(found.intervals) == 2
     assert found.first_s == pytest.approx(0.02, abs=1e-12)
     assert found.longest_s == pytest.approx(0.005, abs=1.01 * STEP)
     assert lift_off(t, np.ones_like(t)).intervals == () and lift_off(t, np.ones_like(t)).first_s is None
-    assert lift_off(t, np.zeros_like(t)).longest_s == pytest.approx(t[-1])   # never touching: off throughout
+    assert lift_off(t, np.zeros_like(t)).longest_s == pytest.approx(t[-1])  # never touching: off throughout
 
 
 def series_with_tips() -> TimeSeries:
     t = np.arange(0.0, 0.5, STEP)
     columns = {name: np.zeros_like(t) for name in COLUMNS}
     columns["time_s"] = t
-    columns["vertical_acc_com_m_s2"] = 30.0 * np.exp(-0.5 * ((t - 0.2) / 1e-3) ** 2) \
-        + 10.0 * np.exp(-0.5 * ((t - 0.35) / 1e-3) ** 2)
+    columns["vertical_acc_com_m_s2"] = 30.0 * np.exp(-0.5 * ((t - 0.2) / 1e-3) ** 2) + 10.0 * np.exp(
+        -0.5 * ((t - 0.35) / 1e-3) ** 2
+    )
     columns["pitch_angle_rad"] = np.radians(0.1) * np.sin(2 * np.pi * 5 * t)
-    columns["vertical_displacement_m"] = -2e-4 * np.exp(-((t - 0.2) / 0.01) ** 2)
+    columns["vertical_displacement_m"] = -2e-4 * np.exp(-(((t - 0.2) / 0.01) ** 2))
     for disc in ("front", "rear"):
         for i in range(4):
             force = np.full_like(t, 9.0)
@@ -49,7 +51,7 @@ def test_tip_columns_round_trip_through_the_csv(tmp_path):
     series = series_with_tips()
     series.to_csv(tmp_path / "ts.csv")
     back = TimeSeries.from_csv(tmp_path / "ts.csv")
-    assert list(back.columns)[:len(COLUMNS)] == list(COLUMNS)
+    assert list(back.columns)[: len(COLUMNS)] == list(COLUMNS)
     assert tip_columns(back.columns, "front") == [tip_column("front", i) for i in range(4)]
     np.testing.assert_allclose(back[tip_column("rear", 0)], series[tip_column("rear", 0)])
 
@@ -82,9 +84,13 @@ def test_event_peaks_raw_and_filtered_per_disc():
 def test_new_summary_fields_round_trip_and_stay_out_while_unknown(tmp_path):
     series = series_with_tips()
     windows = {"front disc": (0.195, 0.345), "rear disc": (0.345, 0.5)}
-    full = CaseMetrics({"peak_axial_acc_com_g": 1.0, **metrics.motion_peaks(series)},
-                       front_disc_weld_time_s=0.2, **metrics.disc_lift_off(series, "front"),
-                       **metrics.disc_lift_off(series, "rear"), event_peaks=metrics.event_peaks(series, windows))
+    full = CaseMetrics(
+        {"peak_axial_acc_com_g": 1.0, **metrics.motion_peaks(series)},
+        front_disc_weld_time_s=0.2,
+        **metrics.disc_lift_off(series, "front"),
+        **metrics.disc_lift_off(series, "rear"),
+        event_peaks=metrics.event_peaks(series, windows),
+    )
     summary = StudySummary("s", (CaseSummary("a", metrics=full), CaseSummary("b", metrics=CaseMetrics({}))))
     write_study_summary(tmp_path, summary)
     assert read_study_summary(tmp_path) == summary

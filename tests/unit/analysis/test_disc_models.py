@@ -1,4 +1,5 @@
 """The disc-model comparison tables (pig_exudyn.analysis.disc_models) on a synthetic result folder (no Exudyn)."""
+
 from __future__ import annotations
 
 import json
@@ -7,8 +8,13 @@ import math
 import numpy as np
 import pytest
 
-from pig_exudyn.analysis.disc_models import (comparison_table, convergence_table, disc_model_report, disc_model_rows,
-                                             ring_mesh_convergence)
+from pig_exudyn.analysis.disc_models import (
+    comparison_table,
+    convergence_table,
+    disc_model_report,
+    disc_model_rows,
+    ring_mesh_convergence,
+)
 from pig_exudyn.results.timeseries import TimeSeries
 
 RADIUS = 0.0725  # m
@@ -22,23 +28,41 @@ def peak(elements: int | None) -> float:
 def write_case(folder, name, velocity, elements):
     config = {"drive.velocity": {"value": velocity, "source": "test"}}
     if elements is not None:
-        config.update({"disc.model": {"value": "ancf_ring", "source": "test"},
-                       "disc.ancf.elements": {"value": elements, "source": "test"}})
+        config.update(
+            {
+                "disc.model": {"value": "ancf_ring", "source": "test"},
+                "disc.ancf.elements": {"value": elements, "source": "test"},
+            }
+        )
     (folder / name).mkdir()
     (folder / name / "config.json").write_text(json.dumps(config))
     time = np.arange(0.0, 0.5, 1e-4)
     frequency = 80.0 if elements is None else 75.0
     TimeSeries({"time_s": time, "axial_acc_com_m_s2": 9.80665 * np.sin(2 * np.pi * frequency * time)}).to_csv(
-        folder / name / "timeseries.csv")
-    return {"name": name, "status": "ok", "error": None, "parameters": {"drive.velocity": velocity},
-            "wall_time_s": 10.0, "steps": 100, "newton_iterations": 100, "jacobian_updates": 1, "rejected_steps": 0,
-            "peak_axial_acc_com_g": peak(elements), "steady_friction_force_n": 72.0 if elements is None else 76.0}
+        folder / name / "timeseries.csv"
+    )
+    return {
+        "name": name,
+        "status": "ok",
+        "error": None,
+        "parameters": {"drive.velocity": velocity},
+        "wall_time_s": 10.0,
+        "steps": 100,
+        "newton_iterations": 100,
+        "jacobian_updates": 1,
+        "rejected_steps": 0,
+        "peak_axial_acc_com_g": peak(elements),
+        "steady_friction_force_n": 72.0 if elements is None else 76.0,
+    }
 
 
 @pytest.fixture
 def result_folder(tmp_path):
-    cases = [write_case(tmp_path, f"v{v}_{'segments' if n is None else f'ring{n}'}", v, n)
-             for v in (1.5, 3.5) for n in (None, 8, 16, 32, 64)]
+    cases = [
+        write_case(tmp_path, f"v{v}_{'segments' if n is None else f'ring{n}'}", v, n)
+        for v in (1.5, 3.5)
+        for n in (None, 8, 16, 32, 64)
+    ]
     (tmp_path / "summary.json").write_text(json.dumps({"study": "disc_model_comparison", "cases": cases}))
     return tmp_path
 
@@ -46,8 +70,12 @@ def result_folder(tmp_path):
 def test_rows_are_grouped_by_velocity_with_the_segment_disc_first(result_folder):
     rows = disc_model_rows(result_folder)
     assert [(r.velocity_m_s, r.model, r.elements) for r in rows[:5]] == [
-        (1.5, "segments", None), (1.5, "ancf_ring", 8), (1.5, "ancf_ring", 16), (1.5, "ancf_ring", 32),
-        (1.5, "ancf_ring", 64)]
+        (1.5, "segments", None),
+        (1.5, "ancf_ring", 8),
+        (1.5, "ancf_ring", 16),
+        (1.5, "ancf_ring", 32),
+        (1.5, "ancf_ring", 64),
+    ]
     assert rows[0].spectral_peak_hz == pytest.approx(80.0, abs=2.0)
     assert rows[0].spectral_peak_g == pytest.approx(1.0, rel=0.05)
     table = comparison_table(rows)
@@ -66,7 +94,11 @@ def test_mesh_convergence_recovers_the_order_and_the_limit(result_folder):
 
 def test_peaks_equal_within_the_noise_are_called_mesh_independent(result_folder):
     rows = disc_model_rows(result_folder)
-    flat = [r.__class__(**{**r.__dict__, "peaks": {**r.peaks, "peak_axial_acc_com_g": 5.826 + 1e-4 * (r.elements % 3)}})
-            if r.elements else r for r in rows]
+    flat = [
+        r.__class__(**{**r.__dict__, "peaks": {**r.peaks, "peak_axial_acc_com_g": 5.826 + 1e-4 * (r.elements % 3)}})
+        if r.elements
+        else r
+        for r in rows
+    ]
     convergence = ring_mesh_convergence(flat, RADIUS)
     assert "mesh independent from 8 elements" in convergence_table(convergence, flat)

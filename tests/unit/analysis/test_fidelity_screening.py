@@ -1,4 +1,5 @@
 """The screening read point by point: growth ratio, Morris ranking, claim regions (synthetic responses)."""
+
 from __future__ import annotations
 
 import math
@@ -18,10 +19,18 @@ VELOCITIES = (1.5, 2.5, 3.5)
 
 
 def design() -> Design:
-    ranges = (DesignRange("drive.pulse_amplitude", 0.0, 600.0, "N"), DesignRange("disc.rod_length", 0.012, 0.022, "m"),
-              DesignRange("contact.stiffness", 3e4, 1e6, "N/m", "log"))
-    return Design("morris", 5, ranges, trajectories=6,
-                  at=DesignConditions("drive.velocity", VELOCITIES, "m/s", tuple(f"{v} m/s" for v in VELOCITIES)))
+    ranges = (
+        DesignRange("drive.pulse_amplitude", 0.0, 600.0, "N"),
+        DesignRange("disc.rod_length", 0.012, 0.022, "m"),
+        DesignRange("contact.stiffness", 3e4, 1e6, "N/m", "log"),
+    )
+    return Design(
+        "morris",
+        5,
+        ranges,
+        trajectories=6,
+        at=DesignConditions("drive.velocity", VELOCITIES, "m/s", tuple(f"{v} m/s" for v in VELOCITIES)),
+    )
 
 
 def synthetic_cases(d: Design):
@@ -47,8 +56,10 @@ def rows_of(cases):
 def fake_claims(records):
     axial = [r.axial for r in records]
     rising = all(b > 1.05 * a for a, b in zip(axial, axial[1:]))
-    return [ClaimResult("axial_grows_with_velocity", "axial grows", "Sec. 5.1", "", HOLDS if rising else FAILS, ""),
-            ClaimResult("com_axial_little", "com", "Sec. 5.2", "", NOT_APPLICABLE, "")]
+    return [
+        ClaimResult("axial_grows_with_velocity", "axial grows", "Sec. 5.1", "", HOLDS if rising else FAILS, ""),
+        ClaimResult("com_axial_little", "com", "Sec. 5.2", "", NOT_APPLICABLE, ""),
+    ]
 
 
 @pytest.fixture()
@@ -108,5 +119,6 @@ def test_kept_screening_values_round_trip():
     again = rows_from_record(rows_record(rows))
     (row,) = again["morris-000-a0"]
     assert row.value == pv and row.step == -6.5e4 and math.isnan(row.paper_rate) and row.filtered == -6.0e4
-    assert rows_from_record({"cases": {"x": [{"id": "no_such_value", "what": "", "unit": "", "paper": 1,
-                                               "step": 1, "paper_rate": 1}]}}) == {"x": []}
+    assert rows_from_record(
+        {"cases": {"x": [{"id": "no_such_value", "what": "", "unit": "", "paper": 1, "step": 1, "paper_rate": 1}]}}
+    ) == {"x": []}

@@ -3,6 +3,7 @@
 The numbers in the test names are those of the input-robustness issue. No simulation runs here:
 ``report`` reads a small synthetic result folder, ``animate`` is refused before any case is read.
 """
+
 from __future__ import annotations
 
 import json
@@ -65,17 +66,22 @@ def synthetic_folder(folder: Path, cases: list, **files: str) -> Path:
     return folder
 
 
-@pytest.mark.parametrize("text, fragment", [
-    ("{", "not readable as JSON"), ("[]", "must hold a mapping"), ("", "not readable as JSON"),
-    ('{"study": "x", "cases": [{"status": "ok"}]}', "needs a name"),
-    ('{"study": "x", "cases": [{"name": 3}]}', "needs a name"),
-    ('{"study": "x", "cases": {"a": 1}}', "list of case entries"),
-    ('{"study": "x", "cases": [{"name": "a"}, {"name": "a"}]}', "names two case entries"),
-    ('{"study": "x", "cases": [{"name": "a", "steps": "many"}]}', "solver statistics"),
-    ('{"study": "x", "cases": [{"name": "a", "peak_axial_acc_com_g": "big"}]}', "must be a number"),
-    ('{"study": 7, "cases": []}', "must be the study's name"),
-    ('"\\ud800"', "must hold a mapping"),
-])
+@pytest.mark.parametrize(
+    "text, fragment",
+    [
+        ("{", "not readable as JSON"),
+        ("[]", "must hold a mapping"),
+        ("", "not readable as JSON"),
+        ('{"study": "x", "cases": [{"status": "ok"}]}', "needs a name"),
+        ('{"study": "x", "cases": [{"name": 3}]}', "needs a name"),
+        ('{"study": "x", "cases": {"a": 1}}', "list of case entries"),
+        ('{"study": "x", "cases": [{"name": "a"}, {"name": "a"}]}', "names two case entries"),
+        ('{"study": "x", "cases": [{"name": "a", "steps": "many"}]}', "solver statistics"),
+        ('{"study": "x", "cases": [{"name": "a", "peak_axial_acc_com_g": "big"}]}', "must be a number"),
+        ('{"study": 7, "cases": []}', "must be the study's name"),
+        ('"\\ud800"', "must hold a mapping"),
+    ],
+)
 def test_17_report_on_a_damaged_summary_is_one_line(capsys, tmp_path, text, fragment):
     tmp_path.joinpath("summary.json").write_text(text)
     code, _, err = run_cli(capsys, "report", tmp_path)
@@ -99,36 +105,42 @@ def test_17_a_case_name_in_a_summary_never_makes_report_read_outside_the_folder(
     assert "etc/config.json" not in line
 
 
-@pytest.mark.parametrize("files, fragment", [
-    ({"a__config.json": "{"}, "a/config.json: damaged config.json, not readable"),
-    ({"a__config.json": "[1, 2]"}, "a/config.json: damaged config.json: must map dotted keys"),
-    ({"study.yaml": "["}, "study.yaml: YAML syntax error"),
-    ({"study.yaml": "- 1\n"}, "study.yaml: damaged study file"),
-])
+@pytest.mark.parametrize(
+    "files, fragment",
+    [
+        ({"a__config.json": "{"}, "a/config.json: damaged config.json, not readable"),
+        ({"a__config.json": "[1, 2]"}, "a/config.json: damaged config.json: must map dotted keys"),
+        ({"study.yaml": "["}, "study.yaml: YAML syntax error"),
+        ({"study.yaml": "- 1\n"}, "study.yaml: damaged study file"),
+    ],
+)
 def test_17_report_on_damaged_case_files_is_one_line(capsys, tmp_path, files, fragment):
     folder = synthetic_folder(tmp_path / "r", [{"name": "a", "status": "ok"}], **files)
     one_line(*run_cli(capsys, "report", folder)[::2], fragment)
 
 
-@pytest.mark.parametrize("option, fragment", [
-    ("weld_window_s=-1", "weld_window_s: -1 is out of range"),
-    ("weld_window_s=abc", "not a number"),
-    ("dpi=0", "dpi: 0 is out of range"),
-    ("dpi=1.5", "not a whole number"),
-    ("paper_tolerance=[1, 2]", "paper_tolerance"),
-    ("interactive=maybe", "use true or false"),
-    ("psd_segment_s=.inf", "not a finite number"),
-    ("psd_overlap=1", "must be <= 0.95"),
-    ("psd_window=nope", "not a window"),
-    ("band_method=widest", "choose one of narrowest, central"),
-    ("filter=CFC9", "unknown filter"),
-    ("claims=3", "claim thresholds"),
-    ("claims={x: 1}", "claims.x: unknown claim threshold"),
-    ("compare_keys=3", "list of dotted keys"),
-    ("baseline=3", "must be a case name"),
-    ("nonsense=1", "unknown report option"),
-    ("=3", "must look like KEY=VALUE"),
-])
+@pytest.mark.parametrize(
+    "option, fragment",
+    [
+        ("weld_window_s=-1", "weld_window_s: -1 is out of range"),
+        ("weld_window_s=abc", "not a number"),
+        ("dpi=0", "dpi: 0 is out of range"),
+        ("dpi=1.5", "not a whole number"),
+        ("paper_tolerance=[1, 2]", "paper_tolerance"),
+        ("interactive=maybe", "use true or false"),
+        ("psd_segment_s=.inf", "not a finite number"),
+        ("psd_overlap=1", "must be <= 0.95"),
+        ("psd_window=nope", "not a window"),
+        ("band_method=widest", "choose one of narrowest, central"),
+        ("filter=CFC9", "unknown filter"),
+        ("claims=3", "claim thresholds"),
+        ("claims={x: 1}", "claims.x: unknown claim threshold"),
+        ("compare_keys=3", "list of dotted keys"),
+        ("baseline=3", "must be a case name"),
+        ("nonsense=1", "unknown report option"),
+        ("=3", "must look like KEY=VALUE"),
+    ],
+)
 def test_17_bad_report_options_are_exit_2_naming_the_option(capsys, tmp_path, option, fragment):
     folder = synthetic_folder(tmp_path / "r", [{"name": "a", "status": "failed", "error": "x"}])
     line = one_line(*run_cli(capsys, "report", folder, "--option", option)[::2], "--option", fragment)
@@ -145,15 +157,18 @@ def test_17_report_options_with_units_are_accepted():
 # ---------------------------------------------------------------- 20: the command line itself
 
 
-@pytest.mark.parametrize("argv, fragment", [
-    (["validate"], "required: study"),
-    (["frobnicate"], "invalid choice"),
-    (["validate", "x.yaml", "--bogus"], "unrecognized arguments: --bogus"),
-    (["run", "x.yaml", "--jobs", "two"], "invalid int value: 'two'"),
-    (["run", "x.yaml", "--case-timeout", "soon"], "invalid float value"),
-    (["animate", "x", "--view", "top"], "invalid choice: 'top'"),
-    ([], "required: command"),
-])
+@pytest.mark.parametrize(
+    "argv, fragment",
+    [
+        (["validate"], "required: study"),
+        (["frobnicate"], "invalid choice"),
+        (["validate", "x.yaml", "--bogus"], "unrecognized arguments: --bogus"),
+        (["run", "x.yaml", "--jobs", "two"], "invalid int value: 'two'"),
+        (["run", "x.yaml", "--case-timeout", "soon"], "invalid float value"),
+        (["animate", "x", "--view", "top"], "invalid choice: 'top'"),
+        ([], "required: command"),
+    ],
+)
 def test_20_usage_errors_are_one_line(capsys, argv, fragment):
     code, out, err = run_cli(capsys, *argv)
     one_line(code, err, fragment, "--help")
@@ -193,17 +208,20 @@ def test_20_an_unexpected_error_is_one_line_and_debug_shows_it(capsys, monkeypat
 # ---------------------------------------------------------------- 23: animate
 
 
-@pytest.mark.parametrize("args, key, fragment", [
-    (["--out", "still.png"], "--out", "holds one frame: add --frame T"),
-    (["--out", "clip.avi"], "--out", "must end in .gif or .mp4"),
-    (["--out", "clip"], "--out", "must end in .gif or .mp4"),
-    (["--out", "clip.mp4", "--format", "gif"], "--out", "does not end in .gif"),
-    (["--frame", "0.1", "--renderer", "exudyn"], "--renderer", "drawn with matplotlib"),
-    (["--frame", "0.1", "--format", "gif"], "--format", "applies to a video"),
-    (["--frame", "0.1", "--from", "0.05"], "--from", "applies to a video"),
-    (["--frame", "0.1", "--slowmo", "10"], "--slowmo", "applies to a video"),
-    (["--frame", "0.1", "--out", "still.gif"], "--out", "must end in .png"),
-])
+@pytest.mark.parametrize(
+    "args, key, fragment",
+    [
+        (["--out", "still.png"], "--out", "holds one frame: add --frame T"),
+        (["--out", "clip.avi"], "--out", "must end in .gif or .mp4"),
+        (["--out", "clip"], "--out", "must end in .gif or .mp4"),
+        (["--out", "clip.mp4", "--format", "gif"], "--out", "does not end in .gif"),
+        (["--frame", "0.1", "--renderer", "exudyn"], "--renderer", "drawn with matplotlib"),
+        (["--frame", "0.1", "--format", "gif"], "--format", "applies to a video"),
+        (["--frame", "0.1", "--from", "0.05"], "--from", "applies to a video"),
+        (["--frame", "0.1", "--slowmo", "10"], "--slowmo", "applies to a video"),
+        (["--frame", "0.1", "--out", "still.gif"], "--out", "must end in .png"),
+    ],
+)
 def test_23_animate_refuses_what_it_cannot_write_before_reading_the_case(capsys, tmp_path, args, key, fragment):
     code, _, err = run_cli(capsys, "animate", tmp_path / "no_case", *args)
     one_line(code, err, key, fragment)
@@ -247,8 +265,9 @@ def test_23_renderer_exudyn_that_cannot_run_says_why_and_never_announces_matplot
 
 def test_23_renderer_auto_falls_back_to_matplotlib_with_the_reason(no_case, tmp_path, caplog):
     with caplog.at_level(logging.INFO, logger="pig_exudyn"):
-        result = no_case.animate_case(tmp_path, tmp_path / "a.gif", no_case.AnimationOptions(renderer="auto",
-                                                                                             view="side"))
+        result = no_case.animate_case(
+            tmp_path, tmp_path / "a.gif", no_case.AnimationOptions(renderer="auto", view="side")
+        )
     assert result.renderer == "matplotlib" and result.frames == 2
     assert "Exudyn renderer unavailable (no display and no xvfb-run); using matplotlib" in caplog.text
 
@@ -280,8 +299,10 @@ def test_16_too_few_samples_are_flagged(config):
     assert stored_rows(entry(steps=20), config) == 21
     flags = result_flags(entry(steps=20), config)
     assert len(flags) == 1 and flags[0].startswith("few_samples: ") and f"fewer than {MIN_SAMPLES}" in flags[0]
-    coarse = resolve_config(load_parameter_set("paper"), {"solver.end_time": "1 s", "solver.output_step": "0.05 s",
-                                                          "solver.schedule": "fixed"})
+    coarse = resolve_config(
+        load_parameter_set("paper"),
+        {"solver.end_time": "1 s", "solver.output_step": "0.05 s", "solver.schedule": "fixed"},
+    )
     assert stored_rows(entry(), coarse) == 21  # one row per output step, not per solver step
     assert result_flags(entry(), coarse)[0].startswith("few_samples")
 
@@ -305,8 +326,13 @@ def test_16_run_prints_flagged_cases_apart_from_ok_ones(capsys, monkeypatch, tmp
     from pig_exudyn.results.summary import StudySummary
 
     flagged = CaseSummary("velocity-1.5m_s", extra={"flags": ["reversed: the PIG ran backwards"]})
-    monkeypatch.setattr(workflow, "run_study", lambda study, out, **kw: StudySummary(
-        study.name, (flagged, CaseSummary("velocity-2.5m_s"), CaseSummary("velocity-3.5m_s"))))
+    monkeypatch.setattr(
+        workflow,
+        "run_study",
+        lambda study, out, **kw: StudySummary(
+            study.name, (flagged, CaseSummary("velocity-2.5m_s"), CaseSummary("velocity-3.5m_s"))
+        ),
+    )
     code, out, err = run_cli(capsys, "run", STUDY, "--out", tmp_path / "o")
     assert code == 0
     assert "2/3 case(s) ok, 1 flagged as unphysical" in out

@@ -3,6 +3,7 @@
 One test (or one parametrized group) per defect of the input-robustness issue; the numbers in the
 test names are the issue's. Every study here is validated in-process (no simulation).
 """
+
 from __future__ import annotations
 
 import time
@@ -58,8 +59,11 @@ QUANTITY_KEYS = sorted(k for k, s in PARAMETER_SPECS.items() if s.kind == "quant
 @pytest.mark.parametrize("key", QUANTITY_KEYS)
 def test_1_a_log_unit_inside_a_compound_unit_is_refused_for_every_key(paper_set, key):
     unit = _si_unit(key)
-    for value in (f"150 dB*{unit}" if unit else "1 dB", f"1 {unit}/dB" if unit else "1 1/Np",
-                  f"2 Np*{unit}" if unit else "2 decade"):
+    for value in (
+        f"150 dB*{unit}" if unit else "1 dB",
+        f"1 {unit}/dB" if unit else "1 1/Np",
+        f"2 Np*{unit}" if unit else "2 decade",
+    ):
         with pytest.raises(ConfigError) as info:
             resolve_config(paper_set, {key: value}, sources=("s.yaml",))
         assert info.value.key == key and "logarithmic unit" in str(info.value), (value, str(info.value))
@@ -107,16 +111,20 @@ def test_3_an_alias_bomb_even_in_the_description_returns_at_once_in_one_short_li
 LONG = 100_000
 
 
-@pytest.mark.parametrize("text, key", [
-    (f"name: p\nset: {{drive.velocity: '{'x' * LONG}'}}\n", "drive.velocity"),                  # a long text
-    ("name: p\nset: {drive.mode: [" + ", ".join(["1"] * 20_000) + "]}\n", "drive.mode"),        # a long list
-    (f"name: p\nset: {{disc.segments: {'9' * 5000}}}\n", None),                                # a huge number
-    (f"name: p\nset: {{{'b' * LONG}: 1}}\n", None),                                             # a long key
-    (f"name: {'a' * LONG}\n", "name"),                                                          # a long name
-    (f"name: p\nparameters: {'q' * LONG}\n", "parameters"),                                     # a long set name
-    (f"name: p\ncases: [{{name: {'c' * LONG}}}]\n", "cases[0].name"),
-    (f"name: p\ncompare: ['{'k' * LONG}']\n", None),
-], ids=["text", "list", "number", "key", "name", "set-name", "case-name", "compare"])
+@pytest.mark.parametrize(
+    "text, key",
+    [
+        (f"name: p\nset: {{drive.velocity: '{'x' * LONG}'}}\n", "drive.velocity"),  # a long text
+        ("name: p\nset: {drive.mode: [" + ", ".join(["1"] * 20_000) + "]}\n", "drive.mode"),  # a long list
+        (f"name: p\nset: {{disc.segments: {'9' * 5000}}}\n", None),  # a huge number
+        (f"name: p\nset: {{{'b' * LONG}: 1}}\n", None),  # a long key
+        (f"name: {'a' * LONG}\n", "name"),  # a long name
+        (f"name: p\nparameters: {'q' * LONG}\n", "parameters"),  # a long set name
+        (f"name: p\ncases: [{{name: {'c' * LONG}}}]\n", "cases[0].name"),
+        (f"name: p\ncompare: ['{'k' * LONG}']\n", None),
+    ],
+    ids=["text", "list", "number", "key", "name", "set-name", "case-name", "compare"],
+)
 def test_3_echoed_values_are_shortened(tmp_path, capsys, text, key):
     code, _, err = validate(capsys, study(tmp_path, text))
     line = one_line(code, err, str(tmp_path / "study.yaml"), key)
@@ -124,9 +132,11 @@ def test_3_echoed_values_are_shortened(tmp_path, capsys, text, key):
 
 
 def test_15_duplicate_keys_are_refused_at_every_level(tmp_path, capsys):
-    for text, dup in [("name: a\nname: b\n", "'name'"), ("name: a\nset: {weld.height: 1 mm, weld.height: 2 mm}\n",
-                                                         "'weld.height'"),
-                      ("name: a\ncases: [{name: x, name: y}]\n", "'name'")]:
+    for text, dup in [
+        ("name: a\nname: b\n", "'name'"),
+        ("name: a\nset: {weld.height: 1 mm, weld.height: 2 mm}\n", "'weld.height'"),
+        ("name: a\ncases: [{name: x, name: y}]\n", "'name'"),
+    ]:
         code, _, err = validate(capsys, study(tmp_path, text))
         one_line(code, err, str(tmp_path / "study.yaml"), None, f"duplicate key {dup}")
 
@@ -164,8 +174,23 @@ def test_4_a_sweep_at_the_limit_validates_in_bounded_time(tmp_path, capsys):
 # ---------------------------------------------------------------- 7, 8: names that lose a run
 
 
-@pytest.mark.parametrize("name", [*RESERVED_CASE_NAMES, "Summary.JSON", "REPORT.md", ".hidden", "..", ".", "-v",
-                                  "con", "NUL.txt", "a/b", "../x", "a b"])
+@pytest.mark.parametrize(
+    "name",
+    [
+        *RESERVED_CASE_NAMES,
+        "Summary.JSON",
+        "REPORT.md",
+        ".hidden",
+        "..",
+        ".",
+        "-v",
+        "con",
+        "NUL.txt",
+        "a/b",
+        "../x",
+        "a b",
+    ],
+)
 def test_7_reserved_and_unsafe_case_names_are_refused(tmp_path, capsys, name):
     code, _, err = validate(capsys, study(tmp_path, f"name: p\ncases: [{{name: '{name}'}}]\n"))
     one_line(code, err, str(tmp_path / "study.yaml"), "cases[0].name")
@@ -209,8 +234,14 @@ def test_8_a_sweep_whose_case_names_grow_too_long_is_refused(tmp_path, capsys):
 def test_13_a_cross_field_error_blames_the_key_the_user_changed_in_its_file(tmp_path, capsys):
     path = study(tmp_path, "name: p\nset: {contact.mu_static: 0.1}\n")
     code, _, err = validate(capsys, path)
-    one_line(code, err, str(path), "contact.mu_static", "must not exceed contact.mu_static",
-             "contact.mu_dynamic from paper.yaml")
+    one_line(
+        code,
+        err,
+        str(path),
+        "contact.mu_static",
+        "must not exceed contact.mu_static",
+        "contact.mu_dynamic from paper.yaml",
+    )
     code, _, err = validate(capsys, study(tmp_path, "name: p\n", "p.yaml"), "--set", "solver.end_time=1e-5 s")
     one_line(code, err, "--set", "solver.end_time", "must be smaller than solver.end_time")
 
@@ -226,8 +257,9 @@ def test_13_the_latest_layer_is_blamed_between_set_cases_and_set_option(tmp_path
 
 
 def test_13_a_derived_parameter_set_is_blamed_in_its_own_file(tmp_path, capsys):
-    (tmp_path / "mine.yaml").write_text("name: mine\nbase: paper\nparameters:\n"
-                                        "  contact: {mu_static: {value: 0.1, source: measured}}\n")
+    (tmp_path / "mine.yaml").write_text(
+        "name: mine\nbase: paper\nparameters:\n  contact: {mu_static: {value: 0.1, source: measured}}\n"
+    )
     code, _, err = validate(capsys, study(tmp_path, "name: p\nparameters: mine\n", "p.yaml"))
     one_line(code, err, str(tmp_path / "mine.yaml"), "contact.mu_static", "must not exceed")
 
@@ -245,14 +277,25 @@ def test_14_the_same_key_in_set_and_solver_is_refused_as_ambiguous(tmp_path, cap
         one_line(code, err, str(path), "solver.step", "both in set: and in solver:")
 
 
-@pytest.mark.parametrize("text, args, source, key", [
-    ("name: p\nset: {drive.velocity: fast}\ncases: [{name: a, set: {drive.velocity: 1 m/s}}]\n", (), None,
-     "drive.velocity"),
-    ("name: p\nset: {solver.end_time: banana}\n", ("--set", "solver.end_time=0.1 s"), None, "solver.end_time"),
-    ("name: p\nsolver: {step: -1 s}\n", ("--set", "solver.step=1e-5 s"), None, "solver.step"),
-    ("name: p\nset: {body.mass: 3 kg}\n", ("--set", "body.mass=heavy", "--set", "body.mass=3 kg"), "--set",
-     "body.mass"),
-])
+@pytest.mark.parametrize(
+    "text, args, source, key",
+    [
+        (
+            "name: p\nset: {drive.velocity: fast}\ncases: [{name: a, set: {drive.velocity: 1 m/s}}]\n",
+            (),
+            None,
+            "drive.velocity",
+        ),
+        ("name: p\nset: {solver.end_time: banana}\n", ("--set", "solver.end_time=0.1 s"), None, "solver.end_time"),
+        ("name: p\nsolver: {step: -1 s}\n", ("--set", "solver.step=1e-5 s"), None, "solver.step"),
+        (
+            "name: p\nset: {body.mass: 3 kg}\n",
+            ("--set", "body.mass=heavy", "--set", "body.mass=3 kg"),
+            "--set",
+            "body.mass",
+        ),
+    ],
+)
 def test_14_a_value_shadowed_by_a_later_layer_is_still_checked(tmp_path, capsys, text, args, source, key):
     path = study(tmp_path, text)
     code, _, err = validate(capsys, path, *args)
@@ -263,8 +306,9 @@ def test_14_a_value_shadowed_by_a_later_layer_is_still_checked(tmp_path, capsys,
 
 
 def test_14_a_broken_parameter_set_value_is_checked_even_when_a_study_replaces_it(tmp_path, capsys):
-    (tmp_path / "mine.yaml").write_text("name: mine\nbase: paper\nparameters:\n"
-                                        "  body: {mass: {value: 3 klg, source: a typo}}\n")
+    (tmp_path / "mine.yaml").write_text(
+        "name: mine\nbase: paper\nparameters:\n  body: {mass: {value: 3 klg, source: a typo}}\n"
+    )
     code, _, err = validate(capsys, study(tmp_path, "name: p\nparameters: mine\nset: {body.mass: 3 kg}\n", "p.yaml"))
     one_line(code, err, str(tmp_path / "mine.yaml"), "body.mass", "unknown unit")
 
@@ -272,20 +316,23 @@ def test_14_a_broken_parameter_set_value_is_checked_even_when_a_study_replaces_i
 # ---------------------------------------------------------------- 16: physically meaningless values
 
 
-@pytest.mark.parametrize("setting, key, fragment", [
-    ("solver.end_time: 1e9 s", "solver.end_time", "physical range"),
-    ("solver.step: 1e-15 s", "solver.step", "physical range"),
-    ("solver.output_step: 5 s", "solver.output_step", "at least 10 output rows"),
-    ("{weld.height: 30 mm, weld.length: 100 mm}", "weld.height", "cannot be climbed"),
-    ("{weld.height: 19.8 mm, weld.length: 100 mm}", "weld.height", "cannot be climbed"),
-    ("body.com_offset: 10 m", "body.com_offset", "lies within it"),
-    ("disc.interference: 19 mm", "disc.interference", "half of disc.rod_length"),
-    ("body.mass: 1e-30 kg", "body.mass", "physical range"),
-    ("disc.rod_mass: 1e-12 kg", "disc.rod_mass", "physical range"),
-    ("environment.gravity: 1e6 m/s^2", "environment.gravity", "physical range"),
-    ("drive.velocity: 1000 m/s", "drive.velocity", "physical range"),
-    ("{solver.end_time: 100 s, solver.step: 1e-7 s}", "solver.end_time", "steps, more than"),
-])
+@pytest.mark.parametrize(
+    "setting, key, fragment",
+    [
+        ("solver.end_time: 1e9 s", "solver.end_time", "physical range"),
+        ("solver.step: 1e-15 s", "solver.step", "physical range"),
+        ("solver.output_step: 5 s", "solver.output_step", "at least 10 output rows"),
+        ("{weld.height: 30 mm, weld.length: 100 mm}", "weld.height", "cannot be climbed"),
+        ("{weld.height: 19.8 mm, weld.length: 100 mm}", "weld.height", "cannot be climbed"),
+        ("body.com_offset: 10 m", "body.com_offset", "lies within it"),
+        ("disc.interference: 19 mm", "disc.interference", "half of disc.rod_length"),
+        ("body.mass: 1e-30 kg", "body.mass", "physical range"),
+        ("disc.rod_mass: 1e-12 kg", "disc.rod_mass", "physical range"),
+        ("environment.gravity: 1e6 m/s^2", "environment.gravity", "physical range"),
+        ("drive.velocity: 1000 m/s", "drive.velocity", "physical range"),
+        ("{solver.end_time: 100 s, solver.step: 1e-7 s}", "solver.end_time", "steps, more than"),
+    ],
+)
 def test_16_physically_meaningless_values_are_refused_with_their_reason(tmp_path, capsys, setting, key, fragment):
     body = setting[1:-1] if setting.startswith("{") else setting
     path = study(tmp_path, f"name: p\nset: {{{body}}}\n")
@@ -294,11 +341,14 @@ def test_16_physically_meaningless_values_are_refused_with_their_reason(tmp_path
     assert "(" in line  # the reason is stated
 
 
-@pytest.mark.parametrize("setting, fragment", [
-    ("environment.gravity: 20 m/s^2", "not Earth's"),
-    ("solver.step: 1e-3 s", "fewer than 10 steps"),
-    ("{weld.height: 9.8 mm, weld.length: 30 mm}", "more than 60 degrees"),
-])
+@pytest.mark.parametrize(
+    "setting, fragment",
+    [
+        ("environment.gravity: 20 m/s^2", "not Earth's"),
+        ("solver.step: 1e-3 s", "fewer than 10 steps"),
+        ("{weld.height: 9.8 mm, weld.length: 30 mm}", "more than 60 degrees"),
+    ],
+)
 def test_16_doubtful_values_are_allowed_with_a_warning(tmp_path, capsys, setting, fragment):
     body = setting[1:-1] if setting.startswith("{") else setting
     path = study(tmp_path, f"name: p\nset: {{{body}, solver.schedule: fixed}}\n")
@@ -321,27 +371,45 @@ def test_16_the_shipped_defaults_have_no_warning(paper_set, studies_dir):
 # ---------------------------------------------------------------- 18: malformed parameter sets
 
 
-@pytest.mark.parametrize("files, source, key, fragment", [
-    ({"a": "name: a\nbase: b\nparameters: {}\n", "b": "name: b\nbase: a\nparameters: {}\n"}, "b.yaml", "base",
-     "a -> b -> a loops"),
-    ({"a": "name: a\nbase: a\nparameters: {}\n"}, "a.yaml", "base", "loops"),
-    ({"a": "name: a\nbase: nowhere\nparameters: {}\n"}, "a.yaml", "base", "unknown parameter set 'nowhere'"),
-    ({"a": "name: a\nbase: [paper]\nparameters: {}\n"}, "a.yaml", "base", "must name a parameter set"),
-    ({"a": "name: a\nbase: paper\nparameters: {body: {mass: {value: 3 kg}}}\n"}, "a.yaml", "body.mass",
-     "needs value and source"),
-    ({"a": "name: a\nbase: paper\nparameters: {body: {mass: 3 kg}}\n"}, "a.yaml", "body.mass", "needs value"),
-    ({"a": "name: a\nbase: paper\nparameters: {body: {mass: {value: 3 kg, source: [x]}}}\n"}, "a.yaml",
-     "body.mass.source", "must be a text"),
-    ({"a": "name: a\nbase: paper\nparameters: {body: [1, 2]}\n"}, "a.yaml", "body", "must be a mapping"),
-    ({"a": ""}, "a.yaml", None, "must be a mapping with parameters"),
-    ({"a": "[1, 2]\n"}, "a.yaml", None, "must be a mapping with parameters"),
-    ({"a": "name: a\nparameters: [1]\n"}, "a.yaml", None, "must be a mapping with parameters"),
-    ({"a": "name: a\nparameters: {}\n"}, "a.yaml", "parameters", "lacks"),
-    ({"a": "name: a\nbase: paper\nparameters: {bdy: {mass: {value: 3 kg, source: x}}}\n"}, "a.yaml", "bdy.mass",
-     "did you mean body.mass"),
-])
-def test_18_malformed_parameter_sets_are_one_line_naming_the_set_file(tmp_path, capsys, files, source, key,
-                                                                       fragment):
+@pytest.mark.parametrize(
+    "files, source, key, fragment",
+    [
+        (
+            {"a": "name: a\nbase: b\nparameters: {}\n", "b": "name: b\nbase: a\nparameters: {}\n"},
+            "b.yaml",
+            "base",
+            "a -> b -> a loops",
+        ),
+        ({"a": "name: a\nbase: a\nparameters: {}\n"}, "a.yaml", "base", "loops"),
+        ({"a": "name: a\nbase: nowhere\nparameters: {}\n"}, "a.yaml", "base", "unknown parameter set 'nowhere'"),
+        ({"a": "name: a\nbase: [paper]\nparameters: {}\n"}, "a.yaml", "base", "must name a parameter set"),
+        (
+            {"a": "name: a\nbase: paper\nparameters: {body: {mass: {value: 3 kg}}}\n"},
+            "a.yaml",
+            "body.mass",
+            "needs value and source",
+        ),
+        ({"a": "name: a\nbase: paper\nparameters: {body: {mass: 3 kg}}\n"}, "a.yaml", "body.mass", "needs value"),
+        (
+            {"a": "name: a\nbase: paper\nparameters: {body: {mass: {value: 3 kg, source: [x]}}}\n"},
+            "a.yaml",
+            "body.mass.source",
+            "must be a text",
+        ),
+        ({"a": "name: a\nbase: paper\nparameters: {body: [1, 2]}\n"}, "a.yaml", "body", "must be a mapping"),
+        ({"a": ""}, "a.yaml", None, "must be a mapping with parameters"),
+        ({"a": "[1, 2]\n"}, "a.yaml", None, "must be a mapping with parameters"),
+        ({"a": "name: a\nparameters: [1]\n"}, "a.yaml", None, "must be a mapping with parameters"),
+        ({"a": "name: a\nparameters: {}\n"}, "a.yaml", "parameters", "lacks"),
+        (
+            {"a": "name: a\nbase: paper\nparameters: {bdy: {mass: {value: 3 kg, source: x}}}\n"},
+            "a.yaml",
+            "bdy.mass",
+            "did you mean body.mass",
+        ),
+    ],
+)
+def test_18_malformed_parameter_sets_are_one_line_naming_the_set_file(tmp_path, capsys, files, source, key, fragment):
     for name, text in files.items():
         (tmp_path / f"{name}.yaml").write_text(text)
     code, _, err = validate(capsys, study(tmp_path, "name: p\nparameters: a\n", "p.yaml"))
@@ -351,17 +419,20 @@ def test_18_malformed_parameter_sets_are_one_line_naming_the_set_file(tmp_path, 
 # ---------------------------------------------------------------- 20: quirks
 
 
-@pytest.mark.parametrize("text, key, fragment", [
-    ("name: p\ncompare: 0\n", "compare", "must be a list of dotted keys"),
-    ("name: p\ncompare: false\n", "compare", "must be a list of dotted keys"),
-    ("name: p\ncompare: ''\n", "compare", "must be a list of dotted keys"),
-    ("name: null\n", "name", "must be a non-empty string"),
-    ("name: p\ncases: [{name: null}]\n", "cases[0].name", "must be a non-empty string"),
-    ("name: p\ncases: [{name: ''}]\n", "cases[0].name", "must be a non-empty string"),
-    ("name: p\nset: {drive.mode: no}\n", "drive.mode", "'no' is not allowed; choose one of"),
-    ("name: p\nset: {output.energy: yes}\n", "output.energy", "'yes' is not allowed; use true or false"),
-    ("name: p\nset: {solver.end_time: 1:00}\n", "solver.end_time", "'1:00' is not a number"),
-])
+@pytest.mark.parametrize(
+    "text, key, fragment",
+    [
+        ("name: p\ncompare: 0\n", "compare", "must be a list of dotted keys"),
+        ("name: p\ncompare: false\n", "compare", "must be a list of dotted keys"),
+        ("name: p\ncompare: ''\n", "compare", "must be a list of dotted keys"),
+        ("name: null\n", "name", "must be a non-empty string"),
+        ("name: p\ncases: [{name: null}]\n", "cases[0].name", "must be a non-empty string"),
+        ("name: p\ncases: [{name: ''}]\n", "cases[0].name", "must be a non-empty string"),
+        ("name: p\nset: {drive.mode: no}\n", "drive.mode", "'no' is not allowed; choose one of"),
+        ("name: p\nset: {output.energy: yes}\n", "output.energy", "'yes' is not allowed; use true or false"),
+        ("name: p\nset: {solver.end_time: 1:00}\n", "solver.end_time", "'1:00' is not a number"),
+    ],
+)
 def test_20_quirks_are_clear_messages(tmp_path, capsys, text, key, fragment):
     path = study(tmp_path, text)
     code, _, err = validate(capsys, path)
@@ -375,12 +446,16 @@ def test_20_yaml_1_2_integers_are_decimal(tmp_path):
 
 def test_20_set_values_are_yaml_1_2_too():
     assert parse_cli_overrides(["disc.segments=010", "drive.mode=no", "solver.end_time=1:00"]) == {
-        "disc.segments": 10, "drive.mode": "no", "solver.end_time": "1:00"}
+        "disc.segments": 10,
+        "drive.mode": "no",
+        "solver.end_time": "1:00",
+    }
 
 
 def test_20_config_sources_name_the_layer_that_set_each_value(tmp_path):
-    path = study(tmp_path, "name: p\nset: {weld.height: 2 mm}\nsolver: {end_time: 0.5 s}\n"
-                           "sweep: {drive.velocity: [1.5 m/s]}\n")
+    path = study(
+        tmp_path, "name: p\nset: {weld.height: 2 mm}\nsolver: {end_time: 0.5 s}\nsweep: {drive.velocity: [1.5 m/s]}\n"
+    )
     case = load_study(path, parse_cli_overrides(["body.mass=3 kg"])).cases[0]
     sources = case.value_sources()
     assert sources["weld.height"] == "study set: '2 mm'"

@@ -1,4 +1,5 @@
 """design: studies (Latin hypercube, Sobol', Morris, Saltelli) and the bound on the number of cases."""
+
 from __future__ import annotations
 
 import textwrap
@@ -50,7 +51,10 @@ def test_latin_hypercube_fills_every_stratum_within_the_ranges_in_si(tmp_path):
 
 
 def test_morris_trajectories_move_one_key_at_a_time(tmp_path):
-    study = load_study(study_file(tmp_path, """\
+    study = load_study(
+        study_file(
+            tmp_path,
+            """\
         design:
           method: morris
           trajectories: 4
@@ -60,10 +64,13 @@ def test_morris_trajectories_move_one_key_at_a_time(tmp_path):
             weld.height: [1 mm, 4 mm]
             contact.mu_dynamic: [0.1, 0.3]
             contact.stiffness: {min: 1e5 N/m, max: 1e7 N/m, scale: log}
-        """))
+        """,
+        )
+    )
     assert len(study.cases) == 4 * (3 + 1)
-    points = np.array([[c.config.weld.height, c.config.contact.mu_dynamic, c.config.contact.stiffness]
-                       for c in study.cases])
+    points = np.array(
+        [[c.config.weld.height, c.config.contact.mu_dynamic, c.config.contact.stiffness] for c in study.cases]
+    )
     for trajectory in points.reshape(4, 4, 3):
         changed = np.count_nonzero(~np.isclose(np.diff(trajectory, axis=0), 0.0, atol=1e-15), axis=1)
         assert list(changed) == [1, 1, 1]
@@ -75,50 +82,113 @@ def test_morris_trajectories_move_one_key_at_a_time(tmp_path):
 
 @pytest.mark.parametrize("method, count, cases", [("sobol", "samples: 8", 8), ("saltelli", "samples: 4", 4 * (2 + 2))])
 def test_sobol_and_saltelli_case_counts(tmp_path, method, count, cases):
-    design = f"design: {{method: {method}, {count}, seed: 3, ranges: {{weld.height: [1 mm, 4 mm], " \
-             "drive.velocity: [1 m/s, 2 m/s]}}\n"
+    design = (
+        f"design: {{method: {method}, {count}, seed: 3, ranges: {{weld.height: [1 mm, 4 mm], "
+        "drive.velocity: [1 m/s, 2 m/s]}}\n"
+    )
     study = load_study(study_file(tmp_path, design))
     assert len(study.cases) == cases
     assert study.design.record()["cases"] == cases
 
 
-@pytest.mark.parametrize("design, key, fragment", [
-    ("design: {method: fancy, samples: 4, seed: 1, ranges: {weld.height: [1 mm, 2 mm]}}", "design.method",
-     "latin_hypercube"),
-    ("design: {method: sobol, samples: 4, ranges: {weld.height: [1 mm, 2 mm]}}", "design.seed", "whole number"),
-    ("design: {method: sobol, samples: 4, seed: 1, ranges: {weld.height: [2 mm, 1 mm]}}", "design.ranges.weld.height",
-     "below max"),
-    ("design: {method: sobol, samples: 4, seed: 1, ranges: {weld.height: [1 s, 2 s]}}", "design.ranges.weld.height",
-     "wrong dimension"),
-    ("design: {method: sobol, samples: 4, seed: 1, ranges: {drive.mode: [a, b]}}", "design.ranges.drive.mode",
-     "only quantities"),
-    ("design: {method: sobol, samples: 4, seed: 1, ranges: {weld.hight: [1 mm, 2 mm]}}", "design.ranges.weld.hight",
-     "unknown key"),
-    ("design: {method: morris, samples: 4, seed: 1, ranges: {weld.height: [1 mm, 2 mm]}}", "design.samples",
-     "trajectories"),
-    ("design: {method: morris, trajectories: 4, levels: 3, seed: 1, ranges: {weld.height: [1 mm, 2 mm]}}",
-     "design.levels", "even"),
-    ("design: {method: sobol, samples: 4, seed: 1, ranges: {weld.height: {min: 0 mm, max: 2 mm, scale: log}}}",
-     "design.ranges.weld.height", "min > 0"),
-    ("design: {method: sobol, samples: 6000, seed: 1, ranges: {weld.height: [1 mm, 2 mm]}}", "design.samples",
-     f"limit of {MAX_CASES}"),
-    ("design: {method: morris, trajectories: 2000, seed: 1, ranges: {weld.height: [1 mm, 2 mm], "
-     "weld.length: [5 mm, 10 mm]}}", "design.trajectories", "6000 cases"),
-    ("design: {method: sobol, samples: 4, seed: 1, bins: 3, ranges: {weld.height: [1 mm, 2 mm]}}", "design.bins",
-     "unknown design key"),
-    ("design: {method: sobol, samples: 4, seed: 1, ranges: {weld.height: [1 mm, 2 mm]}, at: {drive.velocity: 1 m/s}}",
-     "design.at.drive.velocity", "at least two"),
-    ("design: {method: sobol, samples: 4, seed: 1, ranges: {weld.height: [1 mm, 2 mm]}, "
-     "at: {weld.height: [1 mm, 2 mm]}}", "design.at.weld.height", "sampled in design.ranges"),
-    ("design: {method: sobol, samples: 4, seed: 1, ranges: {weld.height: [1 mm, 2 mm]}, "
-     "at: {drive.velocity: [1 m/s, 2 s]}}", "design.at.drive.velocity", "wrong dimension"),
-    ("design: {method: sobol, samples: 4, seed: 1, ranges: {weld.height: [1 mm, 2 mm]}, "
-     "at: {drive.velocity: [1 m/s, 1000 mm/s]}}", "design.at.drive.velocity", "twice"),
-    ("design: {method: sobol, samples: 4, seed: 1, ranges: {weld.height: [1 mm, 2 mm]}, "
-     "at: {drive.velocity: [1 m/s, 2 m/s], weld.length: [5 mm, 9 mm]}}", "design.at", "exactly one"),
-    ("sweep: {weld.height: [1 mm]}\ndesign: {method: sobol, samples: 4, seed: 1, ranges: {weld.length: [5 mm, 9 mm]}}",
-     "sweep", "not both"),
-])
+@pytest.mark.parametrize(
+    "design, key, fragment",
+    [
+        (
+            "design: {method: fancy, samples: 4, seed: 1, ranges: {weld.height: [1 mm, 2 mm]}}",
+            "design.method",
+            "latin_hypercube",
+        ),
+        ("design: {method: sobol, samples: 4, ranges: {weld.height: [1 mm, 2 mm]}}", "design.seed", "whole number"),
+        (
+            "design: {method: sobol, samples: 4, seed: 1, ranges: {weld.height: [2 mm, 1 mm]}}",
+            "design.ranges.weld.height",
+            "below max",
+        ),
+        (
+            "design: {method: sobol, samples: 4, seed: 1, ranges: {weld.height: [1 s, 2 s]}}",
+            "design.ranges.weld.height",
+            "wrong dimension",
+        ),
+        (
+            "design: {method: sobol, samples: 4, seed: 1, ranges: {drive.mode: [a, b]}}",
+            "design.ranges.drive.mode",
+            "only quantities",
+        ),
+        (
+            "design: {method: sobol, samples: 4, seed: 1, ranges: {weld.hight: [1 mm, 2 mm]}}",
+            "design.ranges.weld.hight",
+            "unknown key",
+        ),
+        (
+            "design: {method: morris, samples: 4, seed: 1, ranges: {weld.height: [1 mm, 2 mm]}}",
+            "design.samples",
+            "trajectories",
+        ),
+        (
+            "design: {method: morris, trajectories: 4, levels: 3, seed: 1, ranges: {weld.height: [1 mm, 2 mm]}}",
+            "design.levels",
+            "even",
+        ),
+        (
+            "design: {method: sobol, samples: 4, seed: 1, ranges: {weld.height: {min: 0 mm, max: 2 mm, scale: log}}}",
+            "design.ranges.weld.height",
+            "min > 0",
+        ),
+        (
+            "design: {method: sobol, samples: 6000, seed: 1, ranges: {weld.height: [1 mm, 2 mm]}}",
+            "design.samples",
+            f"limit of {MAX_CASES}",
+        ),
+        (
+            "design: {method: morris, trajectories: 2000, seed: 1, ranges: {weld.height: [1 mm, 2 mm], "
+            "weld.length: [5 mm, 10 mm]}}",
+            "design.trajectories",
+            "6000 cases",
+        ),
+        (
+            "design: {method: sobol, samples: 4, seed: 1, bins: 3, ranges: {weld.height: [1 mm, 2 mm]}}",
+            "design.bins",
+            "unknown design key",
+        ),
+        (
+            "design: {method: sobol, samples: 4, seed: 1, ranges: {weld.height: [1 mm, 2 mm]},"
+            " at: {drive.velocity: 1 m/s}}",
+            "design.at.drive.velocity",
+            "at least two",
+        ),
+        (
+            "design: {method: sobol, samples: 4, seed: 1, ranges: {weld.height: [1 mm, 2 mm]}, "
+            "at: {weld.height: [1 mm, 2 mm]}}",
+            "design.at.weld.height",
+            "sampled in design.ranges",
+        ),
+        (
+            "design: {method: sobol, samples: 4, seed: 1, ranges: {weld.height: [1 mm, 2 mm]}, "
+            "at: {drive.velocity: [1 m/s, 2 s]}}",
+            "design.at.drive.velocity",
+            "wrong dimension",
+        ),
+        (
+            "design: {method: sobol, samples: 4, seed: 1, ranges: {weld.height: [1 mm, 2 mm]}, "
+            "at: {drive.velocity: [1 m/s, 1000 mm/s]}}",
+            "design.at.drive.velocity",
+            "twice",
+        ),
+        (
+            "design: {method: sobol, samples: 4, seed: 1, ranges: {weld.height: [1 mm, 2 mm]}, "
+            "at: {drive.velocity: [1 m/s, 2 m/s], weld.length: [5 mm, 9 mm]}}",
+            "design.at",
+            "exactly one",
+        ),
+        (
+            "sweep: {weld.height: [1 mm]}\n"
+            "design: {method: sobol, samples: 4, seed: 1, ranges: {weld.length: [5 mm, 9 mm]}}",
+            "sweep",
+            "not both",
+        ),
+    ],
+)
 def test_bad_designs_are_one_line_naming_file_and_key(tmp_path, design, key, fragment):
     path = study_file(tmp_path, design + "\n")
     with pytest.raises(ConfigError) as info:
@@ -155,12 +225,17 @@ def test_at_runs_every_point_at_every_condition_in_point_order(tmp_path):
             contact.stiffness: {min: 3e4 N/m, max: 1e6 N/m, scale: log}
         """
     plain = load_study(study_file(tmp_path, base, "plain"))
-    conditioned = load_study(study_file(tmp_path, base + "  at: {drive.velocity: [1.5 m/s, 2.5 m/s, 3.5 m/s]}\n",
-                                        "conditioned"))
+    conditioned = load_study(
+        study_file(tmp_path, base + "  at: {drive.velocity: [1.5 m/s, 2.5 m/s, 3.5 m/s]}\n", "conditioned")
+    )
     design = conditioned.design
     assert design.point_count == len(plain.cases) == 9 and design.case_count == len(conditioned.cases) == 27
-    assert [c.name for c in conditioned.cases][:4] == ["morris-000-a0", "morris-000-a1", "morris-000-a2",
-                                                       "morris-001-a0"]
+    assert [c.name for c in conditioned.cases][:4] == [
+        "morris-000-a0",
+        "morris-000-a1",
+        "morris-000-a2",
+        "morris-001-a0",
+    ]
     for i, case in enumerate(plain.cases):
         for j, velocity in enumerate((1.5, 2.5, 3.5)):
             other = conditioned.cases[3 * i + j].config

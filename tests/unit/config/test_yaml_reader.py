@@ -1,4 +1,5 @@
 """The one YAML reader (config/_yaml.py): YAML 1.2 scalars, refused duplicates, aliases, depth and size."""
+
 from __future__ import annotations
 
 import time
@@ -11,11 +12,28 @@ from pig_exudyn.config.study import parse_cli_overrides
 from pig_exudyn.errors import ConfigError
 
 
-@pytest.mark.parametrize("text, value", [
-    ("1e5", 1e5), ("7.01e4", 7.01e4), ("010", 10), ("0o10", 8), ("0x1F", 31), ("-3", -3), ("3.", 3.0),
-    ("true", True), ("false", False), ("no", "no"), ("on", "on"), ("y", "y"), ("1:00", "1:00"),
-    ("2026-01-01", "2026-01-01"), ("~", None), ("1.5 m/s", "1.5 m/s"), (".inf", float("inf")),
-])
+@pytest.mark.parametrize(
+    "text, value",
+    [
+        ("1e5", 1e5),
+        ("7.01e4", 7.01e4),
+        ("010", 10),
+        ("0o10", 8),
+        ("0x1F", 31),
+        ("-3", -3),
+        ("3.", 3.0),
+        ("true", True),
+        ("false", False),
+        ("no", "no"),
+        ("on", "on"),
+        ("y", "y"),
+        ("1:00", "1:00"),
+        ("2026-01-01", "2026-01-01"),
+        ("~", None),
+        ("1.5 m/s", "1.5 m/s"),
+        (".inf", float("inf")),
+    ],
+)
 def test_yaml_1_2_core_scalars(text, value):
     assert parse_yaml(f"a: {text}", "t.yaml") == {"a": value}
 

@@ -1,4 +1,5 @@
 """One template family: the modes and calibration pages in the study report's layout and stylesheet."""
+
 from __future__ import annotations
 
 import shutil
@@ -13,8 +14,10 @@ PAGES = ("results/paper_velocity_modes/modes.md", "results/paper_table2_calibrat
 
 
 def test_markdown_subset_to_html():
-    text = ("# Title\n\nA `key` and **bold** _word_.\n\n| a | b [Hz] |\n|---|---:|\n| x | 1.5 |\n\n"
-            "- one\n  more\n- two\n\n![alt](fig.png)\n")
+    text = (
+        "# Title\n\nA `key` and **bold** _word_.\n\n| a | b [Hz] |\n|---|---:|\n| x | 1.5 |\n\n"
+        "- one\n  more\n- two\n\n![alt](fig.png)\n"
+    )
     page = markdown_to_html(text)
     assert "<h2>Title</h2>" in page and "<code>key</code>" in page and "<strong>bold</strong>" in page
     assert "<em>word</em>" in page and '<td class="num">1.5</td>' in page and "<th>b [Hz]</th>" in page
@@ -23,8 +26,7 @@ def test_markdown_subset_to_html():
 
 
 def test_every_page_shares_the_base_template_and_stylesheet(repo_root, tmp_path):
-    study_css = render_html("markdown_page.html.j2", title="t", lead="", findings_html="", sections=[],
-                            provenance=[])
+    study_css = render_html("markdown_page.html.j2", title="t", lead="", findings_html="", sections=[], provenance=[])
     marker = "/* The one stylesheet of every pig_exudyn HTML page"
     assert marker in study_css
     for page in PAGES:

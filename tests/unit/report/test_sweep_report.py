@@ -1,4 +1,5 @@
 """The tidy table and the sweep report of synthetic result folders (the layout pig-exudyn run writes; no Exudyn)."""
+
 from __future__ import annotations
 
 import csv
@@ -17,19 +18,23 @@ from pig_exudyn.report.sweep_report import HANDFUL, report_kind, write_reports, 
 from pig_exudyn.results.study_folder import CaseRecord
 from pig_exudyn.results.summary import CaseMetrics, CaseSummary, StudySummary, write_study_summary
 
-HEIGHTS = (1e-3, 2e-3, 3e-3)           # [m]
-SPEEDS = (0.5, 1.0, 2.0, 4.0)          # [m/s]
+HEIGHTS = (1e-3, 2e-3, 3e-3)  # [m]
+SPEEDS = (0.5, 1.0, 2.0, 4.0)  # [m/s]
 
 
 def peak(height: float, speed: float) -> float:
     """A made-up metric that grows with both keys [g]."""
-    return 1e3 * height * speed ** 1.5
+    return 1e3 * height * speed**1.5
 
 
 def metrics(value: float) -> CaseMetrics:
-    return CaseMetrics({"peak_axial_acc_com_g": value, "peak_vertical_acc_com_g": 0.5 * value},
-                       front_disc_weld_time_s=0.3, rear_disc_weld_time_s=0.4,
-                       predicted_front_weld_window_s=(0.29, 0.31), min_axial_velocity_m_s=0.9 * value)
+    return CaseMetrics(
+        {"peak_axial_acc_com_g": value, "peak_vertical_acc_com_g": 0.5 * value},
+        front_disc_weld_time_s=0.3,
+        rear_disc_weld_time_s=0.4,
+        predicted_front_weld_window_s=(0.29, 0.31),
+        min_axial_velocity_m_s=0.9 * value,
+    )
 
 
 def write_case(folder: Path, entry: CaseSummary, values: dict[str, float]) -> None:
@@ -43,9 +48,11 @@ def write_case(folder: Path, entry: CaseSummary, values: dict[str, float]) -> No
 def grid_folder(tmp_path: Path) -> Path:
     folder = tmp_path / "grid"
     folder.mkdir()
-    (folder / "study.yaml").write_text("name: grid\nparameters: paper\n"
-                                       "sweep: {weld.height: [1 mm, 2 mm, 3 mm], drive.velocity: [0.5 m/s, 1 m/s, "
-                                       "2 m/s, 4 m/s]}\n")
+    (folder / "study.yaml").write_text(
+        "name: grid\nparameters: paper\n"
+        "sweep: {weld.height: [1 mm, 2 mm, 3 mm], drive.velocity: [0.5 m/s, 1 m/s, "
+        "2 m/s, 4 m/s]}\n"
+    )
     entries = []
     for h in HEIGHTS:
         for v in SPEEDS:
@@ -53,10 +60,22 @@ def grid_folder(tmp_path: Path) -> Path:
             if (h, v) == (3e-3, 4.0):
                 entry = CaseSummary(name, "failed", "dynamic solve failed: no convergence")
             else:
-                entry = CaseSummary(name, metrics=metrics(peak(h, v)),
-                                    extra={"warnings": ["the rear disc never met the weld"]} if v == 0.5 else {})
-            write_case(folder, entry, {"weld.height": h, "drive.velocity": v, "solver.type": "generalized_alpha",
-                                       "disc.segments": 12, "output.energy": True})
+                entry = CaseSummary(
+                    name,
+                    metrics=metrics(peak(h, v)),
+                    extra={"warnings": ["the rear disc never met the weld"]} if v == 0.5 else {},
+                )
+            write_case(
+                folder,
+                entry,
+                {
+                    "weld.height": h,
+                    "drive.velocity": v,
+                    "solver.type": "generalized_alpha",
+                    "disc.segments": 12,
+                    "output.energy": True,
+                },
+            )
             entries.append(entry)
     write_study_summary(folder, StudySummary("grid", tuple(entries), "a grid", "paper"))
     return folder
@@ -68,11 +87,25 @@ def test_the_tidy_table_has_one_row_per_case_and_units_in_the_header(tmp_path):
     rows = list(csv.reader(paths["csv"].open()))
     header = rows[0]
     assert len(rows) == 1 + len(HEIGHTS) * len(SPEEDS)
-    for column in ("case", "status", "error", "config_hash", "weld.height [m]", "drive.velocity [m/s]",
-                   "disc.segments [-]", "solver.type", "output.energy", "peak_axial_acc_com_g [g]",
-                   "front_disc_weld_time_s [s]", "predicted_front_weld_window_start_s [s]",
-                   "min_axial_velocity_m_s [m/s]", "steady_drive_force_n [N]", "energy_balance_residual [-]",
-                   "wall_time_s [s]", "steps [-]"):
+    for column in (
+        "case",
+        "status",
+        "error",
+        "config_hash",
+        "weld.height [m]",
+        "drive.velocity [m/s]",
+        "disc.segments [-]",
+        "solver.type",
+        "output.energy",
+        "peak_axial_acc_com_g [g]",
+        "front_disc_weld_time_s [s]",
+        "predicted_front_weld_window_start_s [s]",
+        "min_axial_velocity_m_s [m/s]",
+        "steady_drive_force_n [N]",
+        "energy_balance_residual [-]",
+        "wall_time_s [s]",
+        "steps [-]",
+    ):
         assert column in header, column
     first = dict(zip(header, rows[1]))
     assert float(first["weld.height [m]"]) == 1e-3 and first["config_hash"] == "hash-h1_v0.5"
@@ -106,9 +139,9 @@ def test_sweep_report_of_a_two_key_grid(tmp_path):
     markdown = written["markdown"].read_text()
     html = written["html"].read_text()
     for text in (markdown, html):
-        assert "h3_v4" in text and "no convergence" in text      # the failed case with its error
-        assert "the rear disc never met the weld" in text       # the warnings
-        assert "weld.height" in text and "mm" in text            # the swept keys in the study's units
+        assert "h3_v4" in text and "no convergence" in text  # the failed case with its error
+        assert "the rear disc never met the weld" in text  # the warnings
+        assert "weld.height" in text and "mm" in text  # the swept keys in the study's units
     findings = written["context"]["findings"]
     row = next(r for r in findings.rows if r[0] == "Axial acceleration, centre of mass")
     assert row[4] == pytest.approx(peak(2e-3, 4.0)) and "h2_v4" in row[5]  # largest among the ok cases
@@ -117,14 +150,23 @@ def test_sweep_report_of_a_two_key_grid(tmp_path):
 
 
 def morris_folder(tmp_path: Path) -> tuple[Path, object]:
-    block = {"method": "morris", "trajectories": 6, "levels": 4, "seed": 5,
-             "ranges": {"weld.height": ["1 mm", "4 mm"], "drive.velocity": ["0.5 m/s", "4 m/s"],
-                        "contact.mu_dynamic": [0.1, 0.3]}}
+    block = {
+        "method": "morris",
+        "trajectories": 6,
+        "levels": 4,
+        "seed": 5,
+        "ranges": {
+            "weld.height": ["1 mm", "4 mm"],
+            "drive.velocity": ["0.5 m/s", "4 m/s"],
+            "contact.mu_dynamic": [0.1, 0.3],
+        },
+    }
     design = parse_design(block, "designed.yaml")
     folder = tmp_path / "designed"
     folder.mkdir()
-    (folder / "study.yaml").write_text("name: designed\nparameters: paper\ndesign:\n" + textwrap.indent(
-        json.dumps(block), "  ") + "\n")
+    (folder / "study.yaml").write_text(
+        "name: designed\nparameters: paper\ndesign:\n" + textwrap.indent(json.dumps(block), "  ") + "\n"
+    )
     entries = []
     for (name, overrides), point in zip(design.case_layers(), design.points()):
         h, v, mu = point
@@ -151,8 +193,11 @@ def test_sweep_report_of_a_design_shows_the_sensitivity(tmp_path):
     folder, design = morris_folder(tmp_path)
     written = write_sweep_report(folder)
     assert sorted(p.name for p in written["figures"]) == [
-        "metrics_vs_contact_mu_dynamic.png", "metrics_vs_drive_velocity.png", "metrics_vs_weld_height.png",
-        "morris.png"]
+        "metrics_vs_contact_mu_dynamic.png",
+        "metrics_vs_drive_velocity.png",
+        "metrics_vs_weld_height.png",
+        "morris.png",
+    ]
     html = written["html"].read_text()
     assert "Morris elementary effects" in html and "mu_star" in html and "sigma" in html
     findings = written["context"]["findings"]
@@ -160,8 +205,12 @@ def test_sweep_report_of_a_design_shows_the_sensitivity(tmp_path):
 
 
 def test_saltelli_design_gives_sobol_indices():
-    block = {"method": "saltelli", "samples": 64, "seed": 2,
-             "ranges": {"weld.height": ["1 mm", "4 mm"], "contact.mu_dynamic": [0.1, 0.3]}}
+    block = {
+        "method": "saltelli",
+        "samples": 64,
+        "seed": 2,
+        "ranges": {"weld.height": ["1 mm", "4 mm"], "contact.mu_dynamic": [0.1, 0.3]},
+    }
     design = parse_design(block, "s.yaml")
     points = design.points()
     result = sensitivity(design, 1e3 * points[:, 0] + 0.01 * points[:, 1], "m")

@@ -1,5 +1,6 @@
 """Pieces of the replay tools that need no solved case: frame times, options, encoders, geometry,
 config records, display detection and CLI option parsing."""
+
 from __future__ import annotations
 
 import argparse
@@ -45,12 +46,23 @@ def test_frame_times_never_pass_the_end_and_keep_two_frames():
 # ----------------------------------------------------------------- options
 
 
-@pytest.mark.parametrize("change, key", [
-    ({"fmt": "avi"}, "--format"), ({"view": "top"}, "--view"), ({"renderer": "povray"}, "--renderer"),
-    ({"disc": "middle"}, "--disc"), ({"fps": 0.0}, "--fps"), ({"slowmo": -2.0}, "--slowmo"),
-    ({"exaggeration": 0.5}, "--exaggerate"), ({"width": 641}, "--width"), ({"height": 32}, "--height"),
-    ({"t_start": 0.2, "t_end": 0.1}, "--to"), ({"fps": math.nan}, "--fps"), ({"renderer": "exudyn"}, "--renderer"),
-])
+@pytest.mark.parametrize(
+    "change, key",
+    [
+        ({"fmt": "avi"}, "--format"),
+        ({"view": "top"}, "--view"),
+        ({"renderer": "povray"}, "--renderer"),
+        ({"disc": "middle"}, "--disc"),
+        ({"fps": 0.0}, "--fps"),
+        ({"slowmo": -2.0}, "--slowmo"),
+        ({"exaggeration": 0.5}, "--exaggerate"),
+        ({"width": 641}, "--width"),
+        ({"height": 32}, "--height"),
+        ({"t_start": 0.2, "t_end": 0.1}, "--to"),
+        ({"fps": math.nan}, "--fps"),
+        ({"renderer": "exudyn"}, "--renderer"),
+    ],
+)
 def test_bad_options_name_the_cli_option(change, key):
     with pytest.raises(ConfigError, match=f"^{key}: "):
         AnimationOptions(**change).check()
@@ -74,8 +86,9 @@ def test_parse_time_and_size():
 def test_format_and_out_suffix_must_agree_before_anything_loads(tmp_path):
     parser = argparse.ArgumentParser()
     add_viewer_commands(parser.add_subparsers(dest="command", required=True))
-    args = parser.parse_args(["animate", str(tmp_path / "nowhere"), "--out", str(tmp_path / "a.gif"),
-                              "--format", "mp4"])
+    args = parser.parse_args(
+        ["animate", str(tmp_path / "nowhere"), "--out", str(tmp_path / "a.gif"), "--format", "mp4"]
+    )
     with pytest.raises(ConfigError, match="does not end in .mp4"):
         VIEWER_COMMANDS["animate"](args)
 
@@ -98,7 +111,7 @@ def test_gif_writer_keeps_every_frame(tmp_path):
     writer = GifWriter(path, fps=20.0)
     for i in range(7):
         frame = np.full((40, 60, 3), 255, dtype=np.uint8)
-        frame[10:20, 5 * i:5 * i + 8] = (200, 30, 30)  # a square moving right
+        frame[10:20, 5 * i : 5 * i + 8] = (200, 30, 30)  # a square moving right
         writer.add(frame)
     writer.close()
     with Image.open(path) as image:
@@ -125,8 +138,9 @@ def test_bead_profile_is_the_circular_arc_of_eq_17(paper):
 
 
 def test_revolved_surface_lies_on_the_profile():
-    points, triangles = revolved_surface(np.array([0.0, 0.5, 1.0]), np.array([0.07, 0.06, 0.07]), (0.0, math.pi),
-                                         n_phi=8)
+    points, triangles = revolved_surface(
+        np.array([0.0, 0.5, 1.0]), np.array([0.07, 0.06, 0.07]), (0.0, math.pi), n_phi=8
+    )
     assert points.shape == (3 * 9, 3) and triangles.shape == (2 * 2 * 8, 3)
     rho = np.hypot(points[:, 1], points[:, 2])
     assert np.allclose(rho.reshape(3, 9), [[0.07], [0.06], [0.07]])

@@ -3,6 +3,7 @@
 No model runs here: the file format, the reading of a comparison row and, with a stand-in for the
 model evaluation, which targets the fit evaluates at which point.
 """
+
 from __future__ import annotations
 
 import json
@@ -41,20 +42,29 @@ def refused(tmp_path: Path, targets: str, extra: str = "", fit: str = FIT) -> Co
 
 
 def test_paper_target_takes_value_unit_and_source_from_the_paper_values(tmp_path):
-    spec = load_calibration(calibration_file(tmp_path, f"""\
+    spec = load_calibration(
+        calibration_file(
+            tmp_path,
+            f"""\
         - {{paper: axial_peak_v1.5, case: {PAPER_CASE}, reading: step, weight: 1}}
         - {{paper: axial_amplitude_peak_v1.5, case: {PAPER_CASE}, weight: 0}}
         - {{name: axial_peak_hz, paper: axial_amplitude_peak_v1.5, part: frequency, reading: paper_rate}}
         - {{paper: axial_fundamental_v1.5, reading: filtered}}
         - {{paper: pitch_min_front_v1.5, held_out: true, weight: 2}}
-        """))
+        """,
+        )
+    )
     axial, amplitude, frequency, fundamental, pitch = spec.targets
     assert (axial.name, axial.kind, axial.value, axial.unit) == ("axial_peak_v1.5", "paper", 9.09, "g")
     assert axial.source == "Sec. 5.1 (1), Fig. 6a" and axial.reading == "step" and axial.part == "value"
     assert axial.case_config.drive.velocity == pytest.approx(1.5) and axial.runs_case
     assert (amplitude.part, amplitude.value, amplitude.unit) == ("value", 0.25, "g")  # default: the value
-    assert (frequency.name, frequency.part, frequency.value, frequency.unit) == ("axial_peak_hz", "frequency", 75.6,
-                                                                                "Hz")
+    assert (frequency.name, frequency.part, frequency.value, frequency.unit) == (
+        "axial_peak_hz",
+        "frequency",
+        75.6,
+        "Hz",
+    )
     assert frequency.reading == "paper_rate" and fundamental.reading == "filtered"
     assert (fundamental.part, fundamental.value, fundamental.unit) == ("frequency", 9.4, "Hz")  # only a frequency
     assert pitch.value == -7.01e4 and pitch.by_magnitude
@@ -71,26 +81,38 @@ def test_tolerance_is_a_relative_number(tmp_path):
     assert refused(tmp_path, target, "tolerance: 25\n").key == "tolerance"
 
 
-@pytest.mark.parametrize("target, key, fragment", [
-    ("{paper: axial_peak_v1.5, case: {drive.velocity: 2.5 m/s}}", "targets[0].case.drive.velocity",
-     "not the case of paper value axial_peak_v1.5 (1.5 m/s)"),
-    ("{paper: axial_peak_v1.5, case: {body.com_offset: 10 mm}}", "targets[0].case.body.com_offset",
-     "is for the middle"),
-    ("{paper: pitch_front_first_pulse_com_front, case: {body.com_offset: -10 mm}}", "targets[0].case.body.com_offset",
-     "is for the front (body.com_offset > 0)"),
-    ("{paper: axial_peak_v1.6}", "targets[0].paper", "did you mean axial_peak_v1.5"),
-    ("{paper: no_such_value}", "targets[0].paper", "not an id of the paper values"),
-    ("{paper: pitch_psd_band_v1.5}", "targets[0].paper", "is a band"),
-    ("{paper: axial_fundamental_v1.5, part: value}", "targets[0].part", "has no value"),
-    ("{paper: axial_amplitude_peak_v1.5, part: phase}", "targets[0].part", "not a part"),
-    ("{paper: axial_peak_v1.5, reading: fine}", "targets[0].reading", "not a reading"),
-    ("{paper: axial_peak_v1.5, value: 9}", "targets[0].value", "from its paper value"),
-    ("{paper: axial_peak_v1.5, source: me}", "targets[0].source", "from its paper value"),
-    ("{metric: peak_axial_acc_com_g, value: 9, reading: step}", "targets[0].reading", "paper targets only"),
-    ("{paper: axial_peak_v1.5, metric: peak_axial_acc_com_g}", "targets[0]", "give one of"),
-    ("{paper: axial_peak_v1.5, held_out: yes please}", "targets[0].held_out", "true or false"),
-    ("{paper: axial_peak_v1.5, held_out: true}", "targets", "weight > 0"),
-])
+@pytest.mark.parametrize(
+    "target, key, fragment",
+    [
+        (
+            "{paper: axial_peak_v1.5, case: {drive.velocity: 2.5 m/s}}",
+            "targets[0].case.drive.velocity",
+            "not the case of paper value axial_peak_v1.5 (1.5 m/s)",
+        ),
+        (
+            "{paper: axial_peak_v1.5, case: {body.com_offset: 10 mm}}",
+            "targets[0].case.body.com_offset",
+            "is for the middle",
+        ),
+        (
+            "{paper: pitch_front_first_pulse_com_front, case: {body.com_offset: -10 mm}}",
+            "targets[0].case.body.com_offset",
+            "is for the front (body.com_offset > 0)",
+        ),
+        ("{paper: axial_peak_v1.6}", "targets[0].paper", "did you mean axial_peak_v1.5"),
+        ("{paper: no_such_value}", "targets[0].paper", "not an id of the paper values"),
+        ("{paper: pitch_psd_band_v1.5}", "targets[0].paper", "is a band"),
+        ("{paper: axial_fundamental_v1.5, part: value}", "targets[0].part", "has no value"),
+        ("{paper: axial_amplitude_peak_v1.5, part: phase}", "targets[0].part", "not a part"),
+        ("{paper: axial_peak_v1.5, reading: fine}", "targets[0].reading", "not a reading"),
+        ("{paper: axial_peak_v1.5, value: 9}", "targets[0].value", "from its paper value"),
+        ("{paper: axial_peak_v1.5, source: me}", "targets[0].source", "from its paper value"),
+        ("{metric: peak_axial_acc_com_g, value: 9, reading: step}", "targets[0].reading", "paper targets only"),
+        ("{paper: axial_peak_v1.5, metric: peak_axial_acc_com_g}", "targets[0]", "give one of"),
+        ("{paper: axial_peak_v1.5, held_out: yes please}", "targets[0].held_out", "true or false"),
+        ("{paper: axial_peak_v1.5, held_out: true}", "targets", "weight > 0"),
+    ],
+)
 def test_bad_paper_targets_are_refused_naming_the_key(tmp_path, target, key, fragment):
     error = refused(tmp_path, f"- {target}\n")
     assert error.key == key and fragment in str(error)
@@ -99,18 +121,28 @@ def test_bad_paper_targets_are_refused_naming_the_key(tmp_path, target, key, fra
 def test_at_most_four_parameters_with_run_targets(tmp_path):
     keys = ("contact.stiffness", "disc.rod_mass", "disc.rod_length", "body.mass", "disc.k_radial")
     fit = "fit:\n" + "".join(f"  {k}: {{start: 1, min: 0.1, max: 10}}\n" for k in keys)
-    fit = (fit.replace("contact.stiffness: {start: 1, min: 0.1, max: 10}",
-                       "contact.stiffness: {start: 1e5 N/m, min: 1e4 N/m, max: 1e6 N/m}")
-           .replace("disc.rod_mass: {start: 1, min: 0.1, max: 10}", "disc.rod_mass: {start: 5 g, min: 1 g, max: 9 g}")
-           .replace("disc.rod_length: {start: 1, min: 0.1, max: 10}",
-                    "disc.rod_length: {start: 20 mm, min: 5 mm, max: 40 mm}")
-           .replace("body.mass: {start: 1, min: 0.1, max: 10}", "body.mass: {start: 3 kg, min: 1 kg, max: 9 kg}")
-           .replace("disc.k_radial: {start: 1, min: 0.1, max: 10}",
-                    "disc.k_radial: {start: 1e4 N/m, min: 1e3 N/m, max: 1e6 N/m}"))
+    fit = (
+        fit.replace(
+            "contact.stiffness: {start: 1, min: 0.1, max: 10}",
+            "contact.stiffness: {start: 1e5 N/m, min: 1e4 N/m, max: 1e6 N/m}",
+        )
+        .replace("disc.rod_mass: {start: 1, min: 0.1, max: 10}", "disc.rod_mass: {start: 5 g, min: 1 g, max: 9 g}")
+        .replace(
+            "disc.rod_length: {start: 1, min: 0.1, max: 10}", "disc.rod_length: {start: 20 mm, min: 5 mm, max: 40 mm}"
+        )
+        .replace("body.mass: {start: 1, min: 0.1, max: 10}", "body.mass: {start: 3 kg, min: 1 kg, max: 9 kg}")
+        .replace(
+            "disc.k_radial: {start: 1, min: 0.1, max: 10}",
+            "disc.k_radial: {start: 1e4 N/m, min: 1e3 N/m, max: 1e6 N/m}",
+        )
+    )
     frequency = "- {frequency: 40 Hz, modes: [heave]}\n"
     assert len(load_calibration(calibration_file(tmp_path, frequency, fit=fit)).parameters) == 5  # modal only: fine
-    for target in ("- {paper: axial_peak_v1.5}\n", "- {metric: peak_axial_acc_com_g, value: 9}\n",
-                   frequency + "- {paper: axial_peak_v1.5, held_out: true}\n"):
+    for target in (
+        "- {paper: axial_peak_v1.5}\n",
+        "- {metric: peak_axial_acc_com_g, value: 9}\n",
+        frequency + "- {paper: axial_peak_v1.5, held_out: true}\n",
+    ):
         error = refused(tmp_path, target, fit=fit)
         assert error.key == "fit" and "at most 4" in str(error)
 
@@ -154,12 +186,17 @@ def comparison_rows(paper_id: str) -> list[PaperComparison]:
 
 @pytest.mark.parametrize("reading, factor", [("step", 1), ("paper_rate", 2), ("filtered", 3)])
 def test_reading_selection_picks_the_right_field(tmp_path, reading, factor):
-    spec = load_calibration(calibration_file(tmp_path, f"""\
+    spec = load_calibration(
+        calibration_file(
+            tmp_path,
+            f"""\
         - {{paper: axial_amplitude_peak_v1.5, reading: {reading}}}
         - {{name: hz, paper: axial_amplitude_peak_v1.5, part: frequency, reading: {reading}}}
         - {{paper: axial_peak_v1.5, reading: {reading}}}
         - {{paper: axial_fundamental_v1.5, reading: {reading}}}
-        """))
+        """,
+        )
+    )
     value, frequency, peak, fundamental = spec.targets
     spectral = comparison_rows("axial_amplitude_peak_v1.5")
     assert select_reading(spectral, value) == pytest.approx(factor * 0.2)
@@ -186,14 +223,19 @@ def stand_in_model(calls: list[list[str]]):
 def test_held_out_and_weight0_run_targets_are_evaluated_at_start_and_optimum_only(tmp_path, monkeypatch):
     calls: list[list[str]] = []
     monkeypatch.setattr(workflow, "evaluate_point", stand_in_model(calls))
-    spec = load_calibration(calibration_file(tmp_path, """\
+    spec = load_calibration(
+        calibration_file(
+            tmp_path,
+            """\
         - {name: heave, frequency: 40 Hz, modes: [heave]}
         - {name: disc, frequency: 400 Hz, modes: [disc], weight: 0}
         - {paper: axial_peak_v1.5}
         - {paper: pitch_min_front_v1.5, held_out: true}
         - {name: reported, metric: peak_axial_acc_com_g, value: 9.09, weight: 0}
         - {name: vertical, paper: vertical_max_front_v1.5, held_out: true}
-        """))
+        """,
+        )
+    )
     result = calibrate(spec, jobs=0)
     assert result.values["contact.stiffness"] == pytest.approx(K_TRUE, rel=1e-4)
     assert result.evaluations == len(calls) > 4
@@ -204,8 +246,9 @@ def test_held_out_and_weight0_run_targets_are_evaluated_at_start_and_optimum_onl
     assert all(call[:3] == ["heave", "disc", "axial_peak_v1.5"] for call in calls[:-1])
     assert result.start_model[3] == pytest.approx(-7.01e4 * math.sqrt(1e5 / K_TRUE))
     assert result.final_model[3] == pytest.approx(-7.01e4, rel=1e-4)
-    assert all(math.isnan(v) for v in result.sensitivity[3]) and result.sensitivity[2][0] == pytest.approx(0.5,
-                                                                                                            rel=1e-2)
+    assert all(math.isnan(v) for v in result.sensitivity[3]) and result.sensitivity[2][0] == pytest.approx(
+        0.5, rel=1e-2
+    )
 
 
 def test_a_negative_fitted_paper_value_is_fitted_by_magnitude(tmp_path, monkeypatch):
@@ -223,8 +266,9 @@ def test_a_negative_fitted_paper_value_is_fitted_by_magnitude(tmp_path, monkeypa
 def made_up_result(spec, start: list[float], final: list[float], values: dict | None = None) -> CalibrationResult:
     values = values or {k: v for p in spec.parameters for k, v in p.expand(p.start).items()}
     n = len(spec.targets)
-    sensitivity = [[0.5] * len(spec.parameters) if t.at_every_point else [math.nan] * len(spec.parameters)
-                   for t in spec.targets]
+    sensitivity = [
+        [0.5] * len(spec.parameters) if t.at_every_point else [math.nan] * len(spec.parameters) for t in spec.targets
+    ]
     assert len(start) == len(final) == n
     return CalibrationResult(spec, values, start, final, sensitivity, 3, 0.1, "made up", 0.0)
 
@@ -232,14 +276,21 @@ def made_up_result(spec, start: list[float], final: list[float], values: dict | 
 def test_report_has_residuals_held_out_section_and_bound_flags(tmp_path):
     from pig_exudyn.report.text_reports import calibration_markdown
 
-    spec = load_calibration(calibration_file(tmp_path, """\
+    spec = load_calibration(
+        calibration_file(
+            tmp_path,
+            """\
         - {name: heave, frequency: 40 Hz, modes: [heave]}
         - {paper: axial_peak_v1.5}
         - {name: reported, paper: axial_peak_v1.5, reading: paper_rate, weight: 0}
         - {paper: pitch_min_front_v1.5, held_out: true}
-        """, "tolerance: 10 %\n"))
-    result = made_up_result(spec, [44.0, 12.0, 8.0, -5.0e4], [40.0, 9.5, 8.0, -7.5e4],
-                            {"contact.stiffness": 1.005e4})  # 0.5 % above its lower bound
+        """,
+            "tolerance: 10 %\n",
+        )
+    )
+    result = made_up_result(
+        spec, [44.0, 12.0, 8.0, -5.0e4], [40.0, 9.5, 8.0, -7.5e4], {"contact.stiffness": 1.005e4}
+    )  # 0.5 % above its lower bound
     text = calibration_markdown(result)
     assert "## Residuals" in text and "## Held out (generalisation)" in text and "within 10 %" in text
     residuals, held_out = text.split("## Residuals")[1].split("## Held out (generalisation)")
@@ -264,10 +315,15 @@ def test_report_has_residuals_held_out_section_and_bound_flags(tmp_path):
 def test_written_report_carries_the_held_out_section(tmp_path):
     from pig_exudyn.workflows.calibrate import write_calibration
 
-    spec = load_calibration(calibration_file(tmp_path, """\
+    spec = load_calibration(
+        calibration_file(
+            tmp_path,
+            """\
         - {paper: axial_peak_v1.5}
         - {paper: pitch_min_front_v1.5, held_out: true}
-        """))
+        """,
+        )
+    )
     out = tmp_path / "report"
     write_calibration(made_up_result(spec, [9.0, -7.0e4], [9.1, -7.0e4]), out, tmp_path / "parameters")
     record = json.loads((out / "calibration.json").read_text())

@@ -1,4 +1,5 @@
 """The executor: tasks in fresh child processes; a crash, a hang or an interruption fails one task only."""
+
 from __future__ import annotations
 
 import concurrent.futures as cf
@@ -10,8 +11,16 @@ import time
 import pytest
 
 from pig_exudyn.errors import ConfigError
-from pig_exudyn.workflows.executor import (InlineExecutor, LocalExecutor, TaskCancelled, TaskTimeout, WorkerLost,
-                                           death_reason, make_executor, run_isolated)
+from pig_exudyn.workflows.executor import (
+    InlineExecutor,
+    LocalExecutor,
+    TaskCancelled,
+    TaskTimeout,
+    WorkerLost,
+    death_reason,
+    make_executor,
+    run_isolated,
+)
 
 
 # ---------------------------------------------------------------- tasks (module level: the child imports them)
@@ -86,12 +95,15 @@ def test_progress_values_reach_the_parent_and_prints_do_not_corrupt_the_result()
     assert seen == [0.0, 0.25, 0.5, 0.75, 1.0]
 
 
-@pytest.mark.parametrize("task, args, fragment", [
-    (die_by, ("SIGKILL",), "killed (out of memory, or by hand) (SIGKILL)"),
-    (die_by, ("SIGSEGV",), "segmentation fault (SIGSEGV)"),
-    (abort, (), "aborted (SIGABRT)"),
-    (exit_quietly, (3,), "exited with code 3"),
-])
+@pytest.mark.parametrize(
+    "task, args, fragment",
+    [
+        (die_by, ("SIGKILL",), "killed (out of memory, or by hand) (SIGKILL)"),
+        (die_by, ("SIGSEGV",), "segmentation fault (SIGSEGV)"),
+        (abort, (), "aborted (SIGABRT)"),
+        (exit_quietly, (3,), "exited with code 3"),
+    ],
+)
 def test_a_dying_worker_is_a_worker_lost_with_its_reason(task, args, fragment):
     with pytest.raises(WorkerLost, match="the worker process") as info:
         run_isolated(task, args)
@@ -129,8 +141,12 @@ def test_death_reason_is_one_line():
 
 def test_local_executor_one_crash_fails_one_task_the_others_complete():
     with LocalExecutor(jobs=2) as executor:
-        futures = [executor.submit(square, 2), executor.submit(die_by, "SIGKILL"), executor.submit(square, 3),
-                   executor.submit(square, 4)]
+        futures = [
+            executor.submit(square, 2),
+            executor.submit(die_by, "SIGKILL"),
+            executor.submit(square, 3),
+            executor.submit(square, 4),
+        ]
         cf.wait(futures)
     assert [futures[i].result() for i in (0, 2, 3)] == [4, 9, 16]
     assert isinstance(futures[1].exception(), WorkerLost)
@@ -160,10 +176,15 @@ def test_inline_executor_runs_in_this_process():
     assert future.result() == os.getpid()
 
 
-@pytest.mark.parametrize("kwargs, key", [
-    ({"kind": "threads"}, "--executor"), ({"jobs": 0}, "--jobs"), ({"timeout": 0}, "--case-timeout"),
-    ({"scheduler": "tcp://127.0.0.1:8786"}, "--scheduler"),
-])
+@pytest.mark.parametrize(
+    "kwargs, key",
+    [
+        ({"kind": "threads"}, "--executor"),
+        ({"jobs": 0}, "--jobs"),
+        ({"timeout": 0}, "--case-timeout"),
+        ({"scheduler": "tcp://127.0.0.1:8786"}, "--scheduler"),
+    ],
+)
 def test_make_executor_refuses_bad_settings(kwargs, key):
     with pytest.raises(ConfigError) as info:
         make_executor(**kwargs)

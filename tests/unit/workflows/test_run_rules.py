@@ -1,4 +1,5 @@
 """What `run` refuses before any case runs: folders it may not use, contradictory options; Ctrl-C in one line."""
+
 from __future__ import annotations
 
 import argparse
@@ -46,12 +47,15 @@ def test_out_below_a_file_is_one_line(capsys, tmp_path):
     one_line(code, err, "cannot write the result folder")
 
 
-@pytest.mark.parametrize("args, key, fragment", [
-    (["--resume", "--force"], "--force", "not both"),
-    (["--scheduler", "tcp://127.0.0.1:1"], "--scheduler", "--executor dask"),
-    (["--case-timeout", "0"], "--case-timeout", "must be > 0"),
-    (["--executor", "threads"], "--executor", "invalid choice"),
-])
+@pytest.mark.parametrize(
+    "args, key, fragment",
+    [
+        (["--resume", "--force"], "--force", "not both"),
+        (["--scheduler", "tcp://127.0.0.1:1"], "--scheduler", "--executor dask"),
+        (["--case-timeout", "0"], "--case-timeout", "must be > 0"),
+        (["--executor", "threads"], "--executor", "invalid choice"),
+    ],
+)
 def test_contradictory_or_bad_options(capsys, tmp_path, args, key, fragment):
     code = main(["run", str(STUDY), "--no-progress", "--out", str(tmp_path / "out"), *args])
     err = capsys.readouterr().err
@@ -69,9 +73,18 @@ def test_ctrl_c_anywhere_is_one_line_and_exit_130(capsys, monkeypatch):
 
 
 def test_the_resume_command_repeats_what_decides_the_cases():
-    args = argparse.Namespace(study=Path("studies/my study.yaml"), overrides=["solver.end_time=0.1 s"],
-                              cases=["a"], solution=True, no_report=False, jobs=2, executor="dask",
-                              scheduler=None, case_timeout=30.0)
+    args = argparse.Namespace(
+        study=Path("studies/my study.yaml"),
+        overrides=["solver.end_time=0.1 s"],
+        cases=["a"],
+        solution=True,
+        no_report=False,
+        jobs=2,
+        executor="dask",
+        scheduler=None,
+        case_timeout=30.0,
+    )
     assert resume_command(args, Path("out dir")) == (
         "pig-exudyn run 'studies/my study.yaml' --out 'out dir' --resume --set 'solver.end_time=0.1 s' --case a "
-        "--solution --jobs 2 --executor dask --case-timeout 30")
+        "--solution --jobs 2 --executor dask --case-timeout 30"
+    )
