@@ -31,7 +31,7 @@ class WeldBead:
     position: float  #: crest x_w [m]
 
     @classmethod
-    def from_config(cls, cfg) -> "WeldBead":
+    def from_config(cls, cfg) -> WeldBead:
         """The bead of a resolved configuration (anything with ``weld.height/length/position``)."""
         w = cfg.weld
         return cls(w.height, w.length, w.position)

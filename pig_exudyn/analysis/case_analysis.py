@@ -10,8 +10,9 @@ of them, so the dependencies point one way.
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -29,8 +30,8 @@ from pig_exudyn.analysis.signals import (
     apply_filter,
     energy_band,
     energy_share_below,
-    low_pass_filter,
     fundamental_frequency,
+    low_pass_filter,
     peak_event,
     power_spectral_density,
     require_uniform,

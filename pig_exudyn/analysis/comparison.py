@@ -16,13 +16,14 @@ from __future__ import annotations
 
 import json
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
-from pig_exudyn.analysis.convergence import GridConvergence, grid_convergence
 from pig_exudyn.analysis.case_analysis import QUANTITY_BY_KEY, QUANTITY_OF_METRIC, uniform_series, values_known
+from pig_exudyn.analysis.convergence import GridConvergence, grid_convergence
 from pig_exudyn.analysis.metrics import PEAK_KEYS
 from pig_exudyn.analysis.signals import amplitude_spectrum, spectral_peak
 from pig_exudyn.results.summary import CaseSummary

@@ -30,8 +30,8 @@ recommendation is a step that was run, never the extrapolate.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Sequence
 
 SAFETY_FACTOR = 1.25  #: Roache's Fs for studies of three or more steps
 ORDER_RANGE = (0.3, 6.0)  #: observed orders outside this are not trusted (Celik et al. 2008)

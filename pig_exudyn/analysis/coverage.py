@@ -10,9 +10,10 @@ so: its peaks may depend on the step.
 from __future__ import annotations
 
 import functools
+from collections.abc import Mapping
 from dataclasses import dataclass
 from importlib import resources
-from typing import Any, Mapping
+from typing import Any
 
 from pig_exudyn.config._yaml import parse_yaml
 

@@ -25,14 +25,15 @@ from __future__ import annotations
 
 import functools
 import math
+from collections.abc import Iterable
 from dataclasses import asdict, dataclass, field
 from importlib import resources
-from typing import Any, Iterable
+from typing import Any
 
 import numpy as np
 
-from pig_exudyn.config._yaml import parse_yaml
 from pig_exudyn.analysis.theory import analytic_pig_modes
+from pig_exudyn.config._yaml import parse_yaml
 from pig_exudyn.config.calibration_spec import DISC_KINDS
 from pig_exudyn.config.specs import PigConfig
 

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Sequence
+from collections.abc import Sequence
 
 from pig_exudyn.config.specs import PigConfig
 from pig_exudyn.results.summary import CaseSummary

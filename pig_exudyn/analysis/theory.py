@@ -65,8 +65,8 @@ Corrections to the paper's equations (each is applied below; the reason is given
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Callable, Sequence
 
 import numpy as np
 import scipy.linalg as sla
@@ -123,7 +123,7 @@ class DiscTheory:
         k_axial: float,
         c_axial: float,
         theta: float | None = None,
-    ) -> "DiscTheory":
+    ) -> DiscTheory:
         """n equal segments; ``theta`` defaults to ``2 pi / n`` [rad]."""
         return cls(
             (block_mass,) * n,
@@ -139,7 +139,7 @@ class DiscTheory:
         )
 
     @classmethod
-    def from_config(cls, cfg: PigConfig) -> "DiscTheory":
+    def from_config(cls, cfg: PigConfig) -> DiscTheory:
         """The disc of a resolved configuration (all segments equal)."""
         d = cfg.disc
         return cls.uniform(
@@ -264,7 +264,7 @@ class BeadProfile:
         return WeldBead(self.height, self.length, self.position).contact_half_width(self.tip_radius)
 
     @classmethod
-    def from_config(cls, cfg: PigConfig, with_tip: bool = True) -> "BeadProfile":
+    def from_config(cls, cfg: PigConfig, with_tip: bool = True) -> BeadProfile:
         """The configured bead; ``with_tip`` offsets it by the contact tip radius."""
         w = cfg.weld
         return cls(w.height, w.length, w.position, cfg.contact.tip_radius if with_tip else 0.0)
@@ -451,7 +451,7 @@ class PassageParameters:
     @classmethod
     def from_config(
         cls, cfg: PigConfig, segments_per_disc: int | None = None, with_tip: bool = True
-    ) -> "PassageParameters":
+    ) -> PassageParameters:
         """The reduced model of a configured PIG.
 
         ``segments_per_disc`` segments of each disc meet the ring bead together (default: all of

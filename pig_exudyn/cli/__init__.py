@@ -19,8 +19,8 @@ from pathlib import Path
 from pig_exudyn.cli.checks import check_jobs
 from pig_exudyn.cli.modes import MODES_COMMANDS, add_modes_commands
 from pig_exudyn.cli.viz import VIEWER_COMMANDS, add_viewer_commands
-from pig_exudyn.errors import ConfigError, PigError, clip
 from pig_exudyn.config.study import Study, load_study, parse_cli_overrides
+from pig_exudyn.errors import ConfigError, PigError, clip
 
 log = logging.getLogger("pig_exudyn")
 
@@ -152,7 +152,6 @@ def build_parser() -> argparse.ArgumentParser:
 
 def cmd_validate(args: argparse.Namespace) -> int:
     from pig_exudyn.config.calibration_spec import is_calibration_file
-
     from pig_exudyn.config.fidelity_spec import is_fidelity_file
 
     if is_calibration_file(args.study):
@@ -305,9 +304,8 @@ def only_cases(study: Study, names: list[str]) -> Study:
 
 
 def cmd_report(args: argparse.Namespace) -> int:
-    from pig_exudyn.report.sweep_report import write_reports  # matplotlib and jinja2 only when reporting
-
     from pig_exudyn.analysis.case_analysis import report_options
+    from pig_exudyn.report.sweep_report import write_reports  # matplotlib and jinja2 only when reporting
 
     try:
         options = report_options(parse_cli_overrides(args.options, option="--option"))

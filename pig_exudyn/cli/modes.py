@@ -49,8 +49,8 @@ def add_modes_commands(subparsers) -> None:
 
 
 def cmd_modes(args: argparse.Namespace) -> int:
-    from pig_exudyn.workflows.modes import run_modes_study
     from pig_exudyn.config.study import load_study, parse_cli_overrides
+    from pig_exudyn.workflows.modes import run_modes_study
 
     study = load_study(args.study, parse_cli_overrides(args.overrides))
     out = args.out or Path("results") / f"{study.name}_modes"

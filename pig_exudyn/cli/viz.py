@@ -238,10 +238,10 @@ def check_still_options(args: argparse.Namespace) -> None:
 
 
 def cmd_animate_modes(args: argparse.Namespace) -> int:
-    from pig_exudyn.viz.mode_animation import ModeAnimationOptions, format_hz
-    from pig_exudyn.workflows.mode_animation import INDEX_MD, animate_modes, parse_mode_list
     from pig_exudyn.config.study import load_study, parse_cli_overrides
     from pig_exudyn.config.units import to_si
+    from pig_exudyn.viz.mode_animation import ModeAnimationOptions, format_hz
+    from pig_exudyn.workflows.mode_animation import INDEX_MD, animate_modes, parse_mode_list
 
     width, height = parse_size(args.size)
     orders = parse_mode_list(args.modes) if args.modes is not None else None

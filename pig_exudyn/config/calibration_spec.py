@@ -48,15 +48,15 @@ from __future__ import annotations
 
 import difflib
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Mapping, Protocol
+from typing import Any, Protocol
 
-
+from pig_exudyn.config._yaml import read_yaml_mapping
 from pig_exudyn.config.parameter_sets import ParameterSet, load_named_set
 from pig_exudyn.config.specs import PARAMETER_SPECS, PigConfig, convert_value, resolve_config
 from pig_exudyn.config.study import ValueOrigin, value_origins
-from pig_exudyn.config._yaml import read_yaml_mapping
 from pig_exudyn.errors import ConfigError
 
 CALIBRATION_KEYS = ("name", "description", "parameters", "set", "fit", "targets", "tolerance", "optimizer")

@@ -28,8 +28,9 @@ A study holds at most :data:`MAX_CASES` cases, whatever its form (sweep, cases, 
 from __future__ import annotations
 
 import warnings
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 

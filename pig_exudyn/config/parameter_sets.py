@@ -27,15 +27,15 @@ from __future__ import annotations
 
 import os
 import re
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
-from typing import Any, Iterable
+from typing import Any
 
-
+from pig_exudyn.config._yaml import read_yaml_file
 from pig_exudyn.config.names import MAX_NAME_LENGTH
 from pig_exudyn.config.specs import PARAMETER_SPECS
-from pig_exudyn.config._yaml import read_yaml_file
 from pig_exudyn.errors import ConfigError, echo
 
 #: Environment variable with further parameter-set folders (``os.pathsep``-separated).

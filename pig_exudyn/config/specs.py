@@ -15,12 +15,13 @@ import hashlib
 import json
 import math
 import numbers
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Mapping
+from typing import TYPE_CHECKING, Any
 
+from pig_exudyn.config.units import to_si
 from pig_exudyn.errors import ConfigError, echo
 from pig_exudyn.geometry import bead_equivalent_radius
-from pig_exudyn.config.units import to_si
 
 if TYPE_CHECKING:  # parameter_sets imports this module
     from pig_exudyn.config.parameter_sets import ParameterSet
@@ -256,9 +257,9 @@ class DiscConfig:
     k_circumferential: float  #: [N/m] k2
     c_circumferential: float  #: [N s/m] c2
     model: str  #: "segments" (paper Sec. 2) or "ancf_ring" (pig_exudyn.model.ancf_disc), both discs
-    front: "DiscSideConfig"  #: per-disc override of ``model``
-    rear: "DiscSideConfig"
-    ancf: "AncfRingConfig"  #: the ANCF ring (used by discs whose model is ancf_ring)
+    front: DiscSideConfig  #: per-disc override of ``model``
+    rear: DiscSideConfig
+    ancf: AncfRingConfig  #: the ANCF ring (used by discs whose model is ancf_ring)
 
     def model_of(self, disc: str) -> str:
         """The model of disc ``"front"`` or ``"rear"``: its own ``model`` unless that is ``inherit``."""
@@ -380,7 +381,7 @@ class PigConfig:
         text = json.dumps(self.flat(), sort_keys=True)
         return hashlib.sha256(text.encode()).hexdigest()[:16]
 
-    def replace(self, **dotted: Any) -> "PigConfig":
+    def replace(self, **dotted: Any) -> PigConfig:
         """A copy with some SI values replaced (dotted keys), validated again."""
         values = self.flat()
         for key, value in dotted.items():

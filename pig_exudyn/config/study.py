@@ -26,16 +26,16 @@ from __future__ import annotations
 import itertools
 import math
 import re
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
-
+from pig_exudyn.config._yaml import parse_yaml, read_yaml_mapping
 from pig_exudyn.config.design import Design, check_case_count, parse_design
 from pig_exudyn.config.names import name_problem
 from pig_exudyn.config.parameter_sets import ParameterSet, load_named_set
 from pig_exudyn.config.specs import PARAMETER_SPECS, PigConfig, config_warnings, convert_value, resolve_config
-from pig_exudyn.config._yaml import parse_yaml, read_yaml_mapping
 from pig_exudyn.errors import ConfigError, echo
 
 STUDY_KEYS = ("name", "description", "parameters", "set", "solver", "sweep", "cases", "design", "compare")

@@ -349,7 +349,7 @@ class RingMesh:
     weights: np.ndarray  #: (M, 2N) Hermite weights (positions, then slopes)
 
     @classmethod
-    def circle(cls, elements: int, points_per_element: int, radius: float, x_plane: float) -> "RingMesh":
+    def circle(cls, elements: int, points_per_element: int, radius: float, x_plane: float) -> RingMesh:
         """The free ring: nodes on the circle, unit tangents as slopes, ``points_per_element`` points per element."""
         phi = 2.0 * np.pi * np.arange(elements) / elements
         radial = np.column_stack([np.zeros(elements), np.sin(phi), np.cos(phi)])

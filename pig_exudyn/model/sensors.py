@@ -45,7 +45,7 @@ def _object_sensor(mbs, obj: int, variable) -> int:
     )
 
 
-def add_sensors(system: "PigSystem") -> None:
+def add_sensors(system: PigSystem) -> None:
     """Attach all sensors to ``system`` and record their indices in its handles."""
     mbs, cfg, body = system.mbs, system.config, system.body
     front_mark = [cfg.body.front_mark - cfg.body.com_offset, 0.0, 0.0]

@@ -11,8 +11,9 @@ from __future__ import annotations
 
 import json
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any, Sequence
+from typing import Any
 
 from pig_exudyn.analysis.case_analysis import QUANTITY_BY_KEY, CaseAnalysis, ReportOptions, point_sampled_label
 from pig_exudyn.analysis.claims import ClaimResult

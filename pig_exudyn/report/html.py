@@ -25,9 +25,10 @@ from __future__ import annotations
 import html as html_lib
 import re
 import shutil
+from collections.abc import Sequence
 from importlib import resources
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any
 
 from pig_exudyn.report.tables import cell_class, cell_tip, format_value
 

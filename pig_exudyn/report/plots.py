@@ -8,9 +8,9 @@ take ``ax=None`` and return the axes; figure functions return the figure, which
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Sequence
 
 import numpy as np
 from matplotlib import style
@@ -44,7 +44,7 @@ class Trace:
     spectrum: Spectrum  #: amplitude spectrum [unit]
     psd: PsdResult  #: PSD [psd unit]
     markers_s: tuple[float, ...] = ()  #: [s] weld contact times, drawn as dotted lines
-    coarse: "Trace | None" = None  #: the same signal read at the paper's output rate
+    coarse: Trace | None = None  #: the same signal read at the paper's output rate
     coarse_label: str = ""
 
 

@@ -34,16 +34,14 @@ import json
 import logging
 import shutil
 import subprocess
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from datetime import datetime, timezone
 from pathlib import Path
-from typing import Any, Mapping, Sequence
-
+from typing import Any
 
 import numpy as np
 
-from pig_exudyn.config._yaml import read_yaml_file
-from pig_exudyn.errors import ConfigError
 from pig_exudyn.analysis.case_analysis import (
     QUANTITIES,
     QUANTITY_BY_KEY,
@@ -56,6 +54,8 @@ from pig_exudyn.analysis.case_analysis import (
 from pig_exudyn.analysis.claims import claim_record, evaluate_claims
 from pig_exudyn.analysis.comparison import compare_cases
 from pig_exudyn.analysis.paper_values import compare_with_paper, load_paper_values
+from pig_exudyn.config._yaml import read_yaml_file
+from pig_exudyn.errors import ConfigError
 from pig_exudyn.report import findings, html, interactive, plots
 from pig_exudyn.report.tables import (
     claims_table,

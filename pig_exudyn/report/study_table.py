@@ -24,9 +24,10 @@ import json
 import math
 import os
 import tempfile
+from collections.abc import Sequence
 from dataclasses import dataclass, fields
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any
 
 from pig_exudyn.analysis.metrics import METRIC_BY_KEY
 from pig_exudyn.config.specs import PARAMETER_SPECS

@@ -11,14 +11,15 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
 from pig_exudyn.analysis.case_analysis import CaseAnalysis, ReportOptions, summary_peak
 from pig_exudyn.analysis.claims import ClaimResult
-from pig_exudyn.analysis.comparison import LadderConvergence, COMPARE_PEAKS, COMPARE_QUANTITIES, Comparison
+from pig_exudyn.analysis.comparison import COMPARE_PEAKS, COMPARE_QUANTITIES, Comparison, LadderConvergence
 from pig_exudyn.analysis.metrics import PEAK_METRICS
 from pig_exudyn.analysis.paper_values import PaperComparison
 from pig_exudyn.analysis.signals import EnergyBand
@@ -69,7 +70,7 @@ class Table:
     keys: int = 1  #: leading columns that name a row; repeated in every part of a split table
     group: int = 0  #: >0: the value columns come in groups of this many under one header ("case: raw | CFC 60")
 
-    def parts(self, max_columns: int = 10) -> list["Table"]:
+    def parts(self, max_columns: int = 10) -> list[Table]:
         """The table split into parts of at most ``max_columns`` columns (the key columns in each), so
         that no HTML table is wider than the page; the note goes with the last part."""
         if len(self.columns) <= max_columns:
@@ -105,7 +106,7 @@ class Table:
         name = self.columns[index]
         return name.split(": ", 1)[-1] if self.group > 1 and index >= self.keys else name
 
-    def transposed(self, title: str | None = None) -> "Table":
+    def transposed(self, title: str | None = None) -> Table:
         """Rows become columns: the first column's cells become the header (one column per row)."""
         columns = [self.columns[0], *(str(format_value(r[0])) for r in self.rows)]
         rows = [[name, *(r[j] for r in self.rows)] for j, name in enumerate(self.columns) if j > 0]

@@ -8,8 +8,9 @@ calibration's result; the templates are ``report/templates/modes.md.j2`` and
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 __all__ = [
     "calibration_markdown",

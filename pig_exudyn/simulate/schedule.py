@@ -26,8 +26,8 @@ Pure functions of numbers (no Exudyn): :func:`weld_window_segments` turns window
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
-from typing import Iterable, Sequence
 
 
 @dataclass(frozen=True)

@@ -11,7 +11,7 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
-from typing import Mapping
+from collections.abc import Mapping
 
 NO_DISPLAY_HINT = (
     "run it on a desktop session, with X forwarding (ssh -X), or under a virtual display "

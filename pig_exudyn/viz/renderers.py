@@ -14,7 +14,8 @@ Exudyn's own OpenGL renderer is in :mod:`pig_exudyn.viz.exudyn_renderer`.
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING, Iterator
+from collections.abc import Iterator
+from typing import TYPE_CHECKING
 
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg

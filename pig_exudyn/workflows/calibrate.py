@@ -35,9 +35,10 @@ import logging
 import math
 import shutil
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 import yaml
@@ -145,7 +146,7 @@ class CaseRun:
         self._analysis = None
 
     @classmethod
-    def solve(cls, target: Target, values: dict[str, float]) -> "CaseRun":
+    def solve(cls, target: Target, values: dict[str, float]) -> CaseRun:
         """Run ``target``'s case with the fitted ``values`` (SI) and summarise it as a study would."""
         from pig_exudyn.analysis.metrics import case_metrics
         from pig_exudyn.simulate.run import run_case

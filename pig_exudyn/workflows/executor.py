@@ -41,7 +41,8 @@ import sys
 import tempfile
 import threading
 import time
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 from pig_exudyn.errors import ConfigError
 
@@ -317,7 +318,7 @@ class LocalExecutor:
     def describe(self) -> str:
         return f"local, {self.jobs} process(es)"
 
-    def __enter__(self) -> "LocalExecutor":
+    def __enter__(self) -> LocalExecutor:
         return self
 
     def __exit__(self, exc_type, *_) -> None:
@@ -352,7 +353,7 @@ class InlineExecutor:
     def describe(self) -> str:
         return "in this process"
 
-    def __enter__(self) -> "InlineExecutor":
+    def __enter__(self) -> InlineExecutor:
         return self
 
     def __exit__(self, *_) -> None:
@@ -436,7 +437,7 @@ class DaskExecutor:
         where = "local cluster" if self.cluster is not None else f"cluster at {self.client.scheduler.address}"
         return f"dask, {where}, {len(self.client.scheduler_info().get('workers', {}))} worker(s)"
 
-    def __enter__(self) -> "DaskExecutor":
+    def __enter__(self) -> DaskExecutor:
         return self
 
     def __exit__(self, exc_type, *_) -> None:

@@ -14,8 +14,8 @@ from __future__ import annotations
 import hashlib
 import json
 import logging
+from collections.abc import Callable
 from pathlib import Path
-from typing import Callable
 
 from pig_exudyn.analysis.modal import match_table2
 from pig_exudyn.config.design import Design

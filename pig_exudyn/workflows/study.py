@@ -21,9 +21,10 @@ import logging
 import queue
 import time
 import traceback
+from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 from pig_exudyn.analysis.coverage import outside_coverage
 from pig_exudyn.analysis.metrics import case_metrics

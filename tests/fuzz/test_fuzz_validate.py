@@ -28,9 +28,9 @@ from pathlib import Path
 import pytest
 from hypothesis import HealthCheck, given, seed, settings
 from hypothesis.database import DirectoryBasedExampleDatabase
+from study_strategies import CLASSES, FuzzInput, fuzz_inputs
 
 from pig_exudyn.cli import main
-from study_strategies import CLASSES, FuzzInput, fuzz_inputs
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 DEFAULT_EXAMPLES = 300

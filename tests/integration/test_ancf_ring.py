@@ -260,8 +260,8 @@ def test_a_ring_mesh_too_coarse_for_the_bead_is_refused(paper_config):
 
 
 def test_compiled_ring_forces_equal_the_array_formulas_and_derive_from_the_potential(ring_config):
-    from pig_exudyn.simulate.preload import preloaded_system
     from pig_exudyn.model.ancf_disc import item_coordinates
+    from pig_exudyn.simulate.preload import preloaded_system
 
     system, _ = preloaded_system(ring_config)
     ring = system.rings[0]

@@ -15,7 +15,6 @@ import numpy as np
 import pytest
 import yaml
 
-from pig_exudyn.workflows.calibrate import calibrate, evaluate_point, load_calibration
 from pig_exudyn.cli.modes import MODES_COMMANDS, add_modes_commands
 from pig_exudyn.config.parameter_sets import (
     ENVIRONMENT_VARIABLE,
@@ -27,6 +26,7 @@ from pig_exudyn.config.parameter_sets import (
 from pig_exudyn.config.specs import PARAMETER_SPECS, resolve_config
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.simulate.linearise import compute_modes
+from pig_exudyn.workflows.calibrate import calibrate, evaluate_point, load_calibration
 
 ROOT = Path(__file__).resolve().parents[2]
 SHIPPED = ROOT / "studies" / "calibrate_table2.yaml"

@@ -6,7 +6,6 @@ The runs are shortened by placing the weld 0.2 m ahead (front disc at ~0.09 s, r
 
 from __future__ import annotations
 
-
 import numpy as np
 import pytest
 

@@ -8,12 +8,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pig_exudyn.workflows import study as runner
 from pig_exudyn.cli import main
 from pig_exudyn.config.fidelity_spec import is_fidelity_file
 from pig_exudyn.config.study import load_study
-from pig_exudyn.simulate.extract import ENERGY_COLUMNS
 from pig_exudyn.results.timeseries import COLUMNS, TIP_COLUMN_PREFIX, TimeSeries
+from pig_exudyn.simulate.extract import ENERGY_COLUMNS
+from pig_exudyn.workflows import study as runner
 
 pytestmark = pytest.mark.slow  # every shipped study, interrupted and forced runs: whole CLI runs, minutes
 

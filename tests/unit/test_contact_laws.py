@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from pig_exudyn.config.parameter_sets import load_parameter_set
-from pig_exudyn.config.specs import CONTACT_LAWS, FRICTION_LAWS as FRICTION_NAMES, resolve_config
+from pig_exudyn.config.specs import CONTACT_LAWS, resolve_config
+from pig_exudyn.config.specs import FRICTION_LAWS as FRICTION_NAMES
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.model.contact import (
     FRICTION_LAWS,

@@ -8,8 +8,8 @@ from pathlib import Path
 
 import pytest
 
-from pig_exudyn.errors import ConfigError
 from pig_exudyn.config.study import load_study, parse_cli_overrides
+from pig_exudyn.errors import ConfigError
 
 RTOL = 1e-12
 STUDIES = Path(__file__).resolve().parents[2] / "studies"

@@ -10,8 +10,8 @@ import yaml
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from pig_exudyn.errors import ConfigError
 from pig_exudyn.config.units import to_si
+from pig_exudyn.errors import ConfigError
 
 KEY = "test.key"
 RTOL = 1e-12

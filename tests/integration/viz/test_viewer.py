@@ -14,14 +14,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pig_exudyn.viz.encoders import ffmpeg_executable
-from pig_exudyn.viz.frames import frame_geometry, frame_times
-from pig_exudyn.viz.weld_animation import AnimationOptions, animate_case
 from pig_exudyn.cli import main
 from pig_exudyn.cli.viz import VIEWER_COMMANDS, add_viewer_commands
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.results.timeseries import TimeSeries
+from pig_exudyn.viz.encoders import ffmpeg_executable
+from pig_exudyn.viz.frames import frame_geometry, frame_times
 from pig_exudyn.viz.replay import load_case
+from pig_exudyn.viz.weld_animation import AnimationOptions, animate_case
 
 STUDY = """\
 name: viewer_test

@@ -74,7 +74,7 @@ def report(tmp_path_factory):
                 }
             )
         )
-        peak = lambda col: float(np.max(np.abs(series[col])))  # noqa: E731
+        peak = lambda col, series=series: float(np.max(np.abs(series[col])))  # noqa: E731
         cases.append(
             {
                 "name": name,

@@ -168,7 +168,7 @@ def morris_folder(tmp_path: Path) -> tuple[Path, object]:
         "name: designed\nparameters: paper\ndesign:\n" + textwrap.indent(json.dumps(block), "  ") + "\n"
     )
     entries = []
-    for (name, overrides), point in zip(design.case_layers(), design.points()):
+    for (name, _overrides), point in zip(design.case_layers(), design.points()):
         h, v, mu = point
         entry = CaseSummary(name, metrics=metrics(peak(h, v) + 0.0 * mu))
         write_case(folder, entry, {"weld.height": h, "drive.velocity": v, "contact.mu_dynamic": mu})

@@ -9,17 +9,17 @@ import math
 import numpy as np
 import pytest
 
-from pig_exudyn.viz.encoders import GifWriter
-from pig_exudyn.viz.frames import frame_times
-from pig_exudyn.viz.weld_animation import AnimationOptions
 from pig_exudyn.cli.viz import VIEWER_COMMANDS, add_viewer_commands, parse_size, parse_time
 from pig_exudyn.config.parameter_sets import load_parameter_set
 from pig_exudyn.config.specs import resolve_config
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.geometry import WeldBead
 from pig_exudyn.viz.display import display_problem
+from pig_exudyn.viz.encoders import GifWriter
 from pig_exudyn.viz.exudyn_graphics import revolved_surface
+from pig_exudyn.viz.frames import frame_times
 from pig_exudyn.viz.replay import config_from_record
+from pig_exudyn.viz.weld_animation import AnimationOptions
 
 
 @pytest.fixture(scope="module")

@@ -22,7 +22,6 @@ from pig_exudyn.workflows.executor import (
     run_isolated,
 )
 
-
 # ---------------------------------------------------------------- tasks (module level: the child imports them)
 
 
