@@ -12,7 +12,7 @@ from pig_exudyn.config.study import load_study, parse_cli_overrides
 from pig_exudyn.errors import ConfigError
 
 RTOL = 1e-12
-STUDIES = Path(__file__).resolve().parents[2] / "studies"
+STUDIES = Path(__file__).resolve().parents[3] / "studies"
 
 
 def write(tmp_path: Path, text: str, name: str = "study.yaml") -> Path:

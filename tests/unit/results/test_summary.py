@@ -16,7 +16,7 @@ from pig_exudyn.results.provenance import Provenance, config_hash, package_versi
 from pig_exudyn.results.records import SolverStatistics
 from pig_exudyn.results.summary import CaseMetrics, CaseSummary, StudySummary, read_study_summary, write_study_summary
 
-REPO_ROOT = Path(__file__).resolve().parents[2]
+REPO_ROOT = Path(__file__).resolve().parents[3]
 COMMITTED = sorted(REPO_ROOT.glob(f"results/*/{SUMMARY_FILE}"))
 
 

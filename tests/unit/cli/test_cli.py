@@ -11,7 +11,7 @@ import pytest
 from pig_exudyn.cli import main
 from pig_exudyn.errors import ConfigError
 
-STUDIES = Path(__file__).resolve().parents[2] / "studies"
+STUDIES = Path(__file__).resolve().parents[3] / "studies"
 SHIPPED = sorted(STUDIES.glob("*.yaml"))
 
 
