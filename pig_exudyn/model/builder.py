@@ -31,7 +31,7 @@ import numpy as np
 from exudyn.rigidBodyUtilities import RigidBodyInertia
 
 from pig_exudyn.config.specs import PigConfig
-from pig_exudyn.model.ancf_disc import AncfRing, add_ancf_disc
+from pig_exudyn.model.ancf import AncfRing, add_ancf_disc
 from pig_exudyn.model.contact import ContactLaw
 from pig_exudyn.model.contact_vectorised import TipContactElement, add_vectorised_contact
 from pig_exudyn.model.drive import DriveLaw
@@ -74,7 +74,7 @@ class PigSystem:
     energy_sensors: dict[str, list[int]] = field(default_factory=dict)  #: empty with ``output.energy: false``
     tip_contacts: int = -1  #: the vectorised contact item (-1 with per-tip connectors)
     tip_contact_element: TipContactElement | None = None
-    rings: list[AncfRing] = field(default_factory=list)  #: discs of ``disc.model: ancf_ring`` (model.ancf_disc)
+    rings: list[AncfRing] = field(default_factory=list)  #: discs of ``disc.model: ancf_ring`` (model.ancf)
 
     @property
     def bodies(self) -> list[int]:

@@ -19,7 +19,7 @@ import exudyn as exu
 import exudyn.itemInterface as eii
 import numpy as np
 
-from pig_exudyn.model.ancf_disc import add_ring_sensors
+from pig_exudyn.model.ancf import add_ring_sensors
 
 if TYPE_CHECKING:
     from pig_exudyn.model.builder import PigSystem

@@ -34,11 +34,11 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.integrate import cumulative_trapezoid
 
-from pig_exudyn.model.ancf_disc import ring_contact_series, ring_energy_series
 from pig_exudyn.model.builder import PigSystem
 from pig_exudyn.model.contact_vectorised import evaluate_tips
 from pig_exudyn.model.sensors import read_sensor, read_sensor_values
 from pig_exudyn.results.timeseries import TimeSeries, resample_signal, resample_uniform, tip_column, uniform_grid
+from pig_exudyn.simulate.extract_ring import ring_contact_series, ring_energy_series
 
 #: Columns of the energy balance; all NaN when the case ran with ``output.energy: false``.
 ENERGY_COLUMNS = ("kinetic_energy_j", "potential_energy_j", "dissipated_energy_j", "drive_work_j")
@@ -235,7 +235,7 @@ def tip_force_columns(system: PigSystem) -> dict[str, np.ndarray]:
     Segment ``i`` of a disc sits at the angle ``2 pi i / n`` from the top (+z), turning towards +y.
     A ring disc (``disc.model: ancf_ring``) gives the same n columns, column ``i`` the normal force of
     its sector about that angle, summed over the sector's contact points
-    (:func:`pig_exudyn.model.ancf_disc.sector_weights`); its sectors sum to the disc's normal force.
+    (:func:`pig_exudyn.model.ancf.sector_weights`); its sectors sum to the disc's normal force.
     Columns come front disc first, each disc's in tip order.
     """
     forces = {disc: [] for disc in ("front", "rear")}

@@ -22,7 +22,7 @@ import numpy as np
 
 from pig_exudyn.config.specs import PigConfig
 from pig_exudyn.errors import SimulationError
-from pig_exudyn.model.ancf_disc import precompress_ring, ring_states_now, ring_support_stiffness
+from pig_exudyn.model.ancf import precompress_ring, ring_states_now, ring_support_stiffness
 from pig_exudyn.model.builder import PigSystem, build_pig_system, radial_axis
 from pig_exudyn.model.contact import support_compression, weld_contact_half_width
 from pig_exudyn.results.records import SteadyState

@@ -18,7 +18,7 @@ import numpy as np
 from pig_exudyn.config.specs import PigConfig
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.geometry import WeldBead
-from pig_exudyn.model.ancf_disc import evaluate_points, sector_weights
+from pig_exudyn.model.ancf import evaluate_points, sector_weights
 
 # Colours (RGBA) of the drawn PIG
 PIPE_COLOR = [0.7, 0.72, 0.75, 1.0]

@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from pig_exudyn.errors import SimulationError
-from pig_exudyn.model.ancf_disc import AncfRing
+from pig_exudyn.model.ancf import AncfRing
 from pig_exudyn.simulate.mode_shapes import ModeShapes
 from pig_exudyn.viz.replay import ReplayCase
 
@@ -145,7 +145,7 @@ def rim_points(case: ReplayCase, ring: AncfRing, q: np.ndarray) -> np.ndarray:
     """Global contact point centres (M, 3) [m] along the rim of ``ring`` for ODE2 coordinates ``q``.
 
     The ring nodes' positions and slopes (reference plus their coordinates in ``q``) through the
-    cable's Hermite shape functions (:meth:`pig_exudyn.model.ancf_disc.RingMesh.points`): the
+    cable's Hermite shape functions (:meth:`pig_exudyn.model.ancf.RingMesh.points`): the
     points its contact law acts on, exactly.
     """
     mbs = case.system.mbs
@@ -157,7 +157,7 @@ def rim_points(case: ReplayCase, ring: AncfRing, q: np.ndarray) -> np.ndarray:
 def rim_hinges(ring: AncfRing, points: np.ndarray, body_position: np.ndarray, rotation: np.ndarray) -> np.ndarray:
     """Virtual rod hinges (M, 3) [m] of the rim points ``points`` (M, 3), for the body's pose.
 
-    Each rim point hangs on the body like a segment's rod tip (:class:`pig_exudyn.model.ancf_disc.RingElement`):
+    Each rim point hangs on the body like a segment's rod tip (:class:`pig_exudyn.model.ancf.RingElement`):
     a rod of length l leaning by ``alpha = asin(u_a / l)`` for the point's axial displacement u_a
     from its anchor in the body frame. Its hinge lies l behind the point along the leaning rod,
     ``p - A (u_a e_x + l cos(alpha) e_r)``, so that hinge to point reads as a segment's rod.

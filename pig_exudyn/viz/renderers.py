@@ -23,7 +23,7 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Circle
 
 from pig_exudyn.geometry import WeldBead
-from pig_exudyn.model.ancf_disc import evaluate_points, sector_weights
+from pig_exudyn.model.ancf import evaluate_points, sector_weights
 from pig_exudyn.results.layout import TIMESERIES_FILE
 from pig_exudyn.results.timeseries import TimeSeries
 from pig_exudyn.viz.frames import FrameGeometry, exaggerate, geometry_from_points, point_positions, rim_section_points

@@ -1,4 +1,4 @@
-"""The ANCF ring of ``disc.model: ancf_ring`` (pig_exudyn.model.ancf_disc) against closed-form ring solutions.
+"""The ANCF ring of ``disc.model: ancf_ring`` (pig_exudyn.model.ancf) against closed-form ring solutions.
 
 Free ring (E 40 MPa, 20 x 10 mm section, R 70 mm, rho 1200 kg/m^3) of 8, 16 and 32 3D cable elements:
 
@@ -10,7 +10,7 @@ Free ring (E 40 MPa, 20 x 10 mm section, R 70 mm, rho 1200 kg/m^3) of 8, 16 and 
   and NOT the Kirchhoff ring's ``EI (n^2-1)^2 / (rho A R^4)`` (torsion-rigid limit);
 
 each with the error falling as the mesh is refined. The free vibration conserves kinetic + strain
-energy as :mod:`~pig_exudyn.model.ancf_disc` forms them (the cable has no energy outputs).
+energy as :mod:`~pig_exudyn.model.ancf` forms them (the cable has no energy outputs).
 """
 
 from __future__ import annotations
@@ -22,19 +22,21 @@ import exudyn.itemInterface as eii
 import numpy as np
 import pytest
 
-from pig_exudyn.model.ancf_disc import (
+from pig_exudyn.analysis.theory import (
+    in_plane_frequency,
+    in_plane_frequency_inextensible,
+    out_of_plane_frequency,
+    uniform_pressure_deflection,
+)
+from pig_exudyn.model.ancf import (
     RingMesh,
     RingSection,
     add_ring_cables,
     hermite,
-    in_plane_frequency,
-    in_plane_frequency_inextensible,
     internal_dissipation_power,
     kinetic_energy,
-    out_of_plane_frequency,
     sector_weights,
     strain_energy,
-    uniform_pressure_deflection,
 )
 
 E, WIDTH, THICKNESS, RADIUS, DENSITY = 40e6, 0.02, 0.01, 0.07, 1200.0  # Pa, m, m, m, kg/m^3
@@ -260,7 +262,7 @@ def test_a_ring_mesh_too_coarse_for_the_bead_is_refused(paper_config):
 
 
 def test_compiled_ring_forces_equal_the_array_formulas_and_derive_from_the_potential(ring_config):
-    from pig_exudyn.model.ancf_disc import item_coordinates
+    from pig_exudyn.model.ancf import item_coordinates
     from pig_exudyn.simulate.preload import preloaded_system
 
     system, _ = preloaded_system(ring_config)
@@ -349,7 +351,7 @@ def test_ring_disc_case_runs_through_the_front_weld_with_a_closed_energy_balance
 
 def test_ring_modes_are_classified_with_their_nodal_diameters(ring_config):
     """pig-exudyn modes on a ring model: the rims' axial ("rod flapping") modes carry j = 0 ... 4 in order."""
-    from pig_exudyn.model.ancf_disc import ring_radius, ring_section
+    from pig_exudyn.model.ancf import ring_radius, ring_section
     from pig_exudyn.simulate.linearise import compute_modes
 
     analysis = compute_modes(ring_config, "ring", sliding=False)

@@ -15,7 +15,7 @@ import pytest
 from PIL import Image
 
 from pig_exudyn.cli import main
-from pig_exudyn.model.ancf_disc import ring_radius
+from pig_exudyn.model.ancf import ring_radius
 from pig_exudyn.results.timeseries import TimeSeries, tip_columns
 from pig_exudyn.viz.frames import frame_geometry, frame_times, geometry_from_points, mode_frame_points, mode_replay
 from pig_exudyn.viz.replay import load_case
