@@ -23,7 +23,9 @@ reader or a viewer needs; it never solves.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from collections.abc import Iterator, Mapping
+from contextlib import ExitStack, contextmanager
+from dataclasses import dataclass
 
 import exudyn as exu
 import exudyn.itemInterface as eii
@@ -32,7 +34,7 @@ from exudyn.rigidBodyUtilities import RigidBodyInertia
 
 from pig_exudyn.config.specs import PigConfig
 from pig_exudyn.model.ancf import AncfRing, add_ancf_disc
-from pig_exudyn.model.contact import ContactLaw
+from pig_exudyn.model.contact import ContactLaw, ContactPhase, TipConnectorLaw
 from pig_exudyn.model.contact_vectorised import TipContactElement, add_vectorised_contact
 from pig_exudyn.model.drive import DriveLaw
 from pig_exudyn.model.sensors import add_sensors
@@ -40,7 +42,7 @@ from pig_exudyn.model.sensors import add_sensors
 AXIS_X = np.array([1.0, 0.0, 0.0])
 
 
-@dataclass
+@dataclass(frozen=True)
 class Segment:
     """Exudyn indices of one mass-block/rod segment."""
 
@@ -50,31 +52,37 @@ class Segment:
     rod: int
     radial_spring: int
     axial_spring: int
-    contact: int  #: per-tip contact connector (-1 with the vectorised contact)
-    contact_law: ContactLaw
-    circumferential_spring: int = -1
-    ring_neighbour: int = -1  #: index (in PigSystem.segments) of the segment the ring spring ties this one to
+    circumferential_spring: int  #: the ring spring from this rod to its neighbour's
+    ring_neighbour: int  #: index (in PigSystem.segments) of the segment the ring spring ties this one to
+    contact_law: ContactLaw  #: the dynamic law of the tip
+    contact: int | None  #: per-tip contact connector (None with the vectorised contact)
 
 
-@dataclass
+@dataclass(frozen=True)
 class PigSystem:
-    """A built (assembled, not solved) PIG system and its handles."""
+    """A built (assembled, not solved) PIG system and its handles, complete when the builder returns.
+
+    The drive law is installed once with the steady state (:meth:`DriveLaw.install`) before a
+    dynamic solve; the contact laws are never changed: a preload phase is evaluated inside
+    :meth:`contact_phase`.
+    """
 
     config: PigConfig
     system_container: exu.SystemContainer
     mbs: exu.MainSystem
     body: int
     body_node: int
-    segments: list[Segment]
+    segments: tuple[Segment, ...]
     drive: int
     drive_law: DriveLaw
-    preload_constraints: list[int]
-    sensors: dict[str, int] = field(default_factory=dict)
-    tip_sensors: dict[str, list[int]] = field(default_factory=dict)  #: tip position/velocity, per segment
-    energy_sensors: dict[str, list[int]] = field(default_factory=dict)  #: empty with ``output.energy: false``
-    tip_contacts: int = -1  #: the vectorised contact item (-1 with per-tip connectors)
-    tip_contact_element: TipContactElement | None = None
-    rings: list[AncfRing] = field(default_factory=list)  #: discs of ``disc.model: ancf_ring`` (model.ancf)
+    preload_constraints: tuple[int, ...]
+    sensors: Mapping[str, int]
+    tip_sensors: Mapping[str, tuple[int, ...]]  #: tip position/velocity, per segment
+    energy_sensors: Mapping[str, tuple[int, ...]]  #: empty with ``output.energy: false``
+    tip_contacts: int | None  #: the vectorised contact item (None with per-tip connectors)
+    tip_contact_element: TipContactElement | None
+    rings: tuple[AncfRing, ...]  #: discs of ``disc.model: ancf_ring`` (model.ancf)
+    tip_connector_laws: tuple[TipConnectorLaw, ...] = ()  #: the per-tip connectors' user functions
 
     @property
     def bodies(self) -> list[int]:
@@ -84,6 +92,20 @@ class PigSystem:
     def tip_local_position(self) -> list[float]:
         """Tip-sphere centre in each rod's frame [m]."""
         return tip_local_position(self.config)
+
+    @contextmanager
+    def contact_phase(self, phase: ContactPhase) -> Iterator[None]:
+        """Every contact user function of the system evaluates its law in ``phase`` inside the ``with`` block.
+
+        Each law's phase is a new law (:meth:`ContactLaw.in_phase`); the system's laws stay as built.
+        """
+        users = [(c, c.law) for c in self.tip_connector_laws] + [(r.element, r.contact_law) for r in self.rings]
+        if self.tip_contact_element is not None:
+            users.append((self.tip_contact_element, self.tip_contact_element.law))
+        with ExitStack() as stack:
+            for user, law in users:
+                stack.enter_context(user.phase(law.in_phase(phase)))
+            yield
 
 
 def tip_local_position(cfg: PigConfig) -> list[float]:
@@ -107,6 +129,21 @@ def segment_frame(angle: float) -> np.ndarray:
     return np.column_stack([AXIS_X, e_r, e_t])
 
 
+@dataclass(frozen=True)
+class _SegmentParts:
+    """A segment's items before its contact exists (the builder's working record)."""
+
+    disc: str
+    angle: float
+    block: int
+    rod: int
+    radial_spring: int
+    axial_spring: int
+    circumferential_spring: int
+    ring_neighbour: int
+    contact_law: ContactLaw
+
+
 def build_pig_system(cfg: PigConfig) -> PigSystem:
     """Build and assemble the Exudyn system of one case.
 
@@ -118,34 +155,32 @@ def build_pig_system(cfg: PigConfig) -> PigSystem:
     Returns
     -------
     PigSystem
-        Fresh system container, main system and handles (bodies, connectors, sensors, laws).
+        Fresh system container, main system and handles (bodies, connectors, sensors, laws); the drive
+        law is not installed yet (it gives no force until :meth:`DriveLaw.install`).
     """
     sc = exu.SystemContainer()
     mbs = sc.AddSystem()
     gravity = [0.0, 0.0, -cfg.environment.gravity]
     body, body_node = _add_body(mbs, cfg, gravity)
-    segments = []
     vectorised = cfg.contact.evaluation == "vectorised"
     shared_law = ContactLaw(cfg) if vectorised else None  # one law object for the one contact call
-    rings = []
+    parts, rings = [], []
     for disc, x_plane in (("front", cfg.disc.front_position), ("rear", cfg.disc.rear_position)):
         if cfg.disc.model_of(disc) == "ancf_ring":
             rings.append(add_ancf_disc(mbs, cfg, body, disc, x_plane, gravity))
-            continue
-        offset = len(segments)
-        disc_segments = _add_disc(mbs, cfg, body, disc, x_plane, gravity, shared_law)
-        for i, seg in enumerate(disc_segments):
-            seg.ring_neighbour = offset + (i + 1) % len(disc_segments)
-        segments += disc_segments
+        else:
+            parts += _add_disc(mbs, cfg, body, disc, x_plane, gravity, len(parts), shared_law)
     ground = mbs.CreateGround(referencePosition=[0.0, 0.0, 0.0])
-    tip_contacts, element = -1, None
-    if vectorised and segments:
-        rod_nodes = [mbs.GetObject(seg.rod)["nodeNumber"] for seg in segments]
+    tip_contacts, element, connector_laws, contacts = None, None, (), [None] * len(parts)
+    if vectorised and parts:
+        rod_nodes = [mbs.GetObject(part.rod)["nodeNumber"] for part in parts]
         tip_contacts, element = add_vectorised_contact(mbs, shared_law, rod_nodes, tip_local_position(cfg))
-    else:
-        for seg in segments:
-            seg.contact = _add_tip_contact(mbs, cfg, ground, seg)
+    elif parts:
+        connector_laws = tuple(TipConnectorLaw(part.contact_law) for part in parts)
+        contacts = [_add_tip_contact(mbs, cfg, ground, p, c) for p, c in zip(parts, connector_laws, strict=True)]
+    segments = tuple(Segment(**vars(p), contact=c) for p, c in zip(parts, contacts, strict=True))
     drive, drive_law, pins = _add_drive_and_pins(mbs, cfg, body_node)
+    sensors = add_sensors(mbs, cfg, body, drive, segments, rings, tip_local_position(cfg))
     system = PigSystem(
         cfg,
         sc,
@@ -155,12 +190,15 @@ def build_pig_system(cfg: PigConfig) -> PigSystem:
         segments,
         drive,
         drive_law,
-        pins,
-        tip_contacts=tip_contacts,
-        tip_contact_element=element,
-        rings=rings,
+        tuple(pins),
+        sensors.sensors,
+        sensors.tip_sensors,
+        sensors.energy_sensors,
+        tip_contacts,
+        element,
+        sensors.rings,
+        connector_laws,
     )
-    add_sensors(system)
     mbs.Assemble()
     return system
 
@@ -245,16 +283,18 @@ def _add_disc(
     disc: str,
     x_plane: float,
     gravity: list[float],
+    offset: int,
     shared_law: ContactLaw | None = None,
-) -> list[Segment]:
+) -> list[_SegmentParts]:
     """Add one disc whose hinge plane lies at global ``x_plane`` (the geometric centre is at x = 0).
 
-    Its segments get ``shared_law`` as their contact law, or a law each if it is None.
+    Its segments get ``shared_law`` as their contact law, or a law each if it is None; ``offset`` is
+    the index of its first segment in the system's segments (its ring neighbours' indices follow).
     """
     d = cfg.disc
     n = d.segments
     velocity = [cfg.drive.velocity, 0.0, 0.0]
-    segments = []
+    items = []
     for i in range(n):
         angle = 2.0 * math.pi * i / n
         e_r = radial_axis(angle)
@@ -281,17 +321,20 @@ def _add_disc(
         )
         radial = add_sliding_kelvin(mbs, body, block, hinge, e_r, d.k_radial, d.c_radial)
         axial = add_hinged_kelvin(mbs, block, rod, hinge, e_t, d.k_axial, d.c_axial)
-        segments.append(Segment(disc, angle, block, rod, radial, axial, -1, shared_law or ContactLaw(cfg)))
-    for i, seg in enumerate(segments):
-        neighbour = segments[(i + 1) % n]
+        items.append((angle, block, rod, radial, axial))
+    parts = []
+    for i, (angle, block, rod, radial, axial) in enumerate(items):
+        neighbour_rod = items[(i + 1) % n][2]
         # the rest length is the chord between the rods' centres in the unloaded disc (paper Eq. 1)
-        seg.circumferential_spring = mbs.CreateSpringDamper(
-            itemNumbers=[seg.rod, neighbour.rod], stiffness=d.k_circumferential, damping=d.c_circumferential, show=False
+        ring_spring = mbs.CreateSpringDamper(
+            itemNumbers=[rod, neighbour_rod], stiffness=d.k_circumferential, damping=d.c_circumferential, show=False
         )
-    return segments
+        law = shared_law or ContactLaw(cfg)
+        parts.append(_SegmentParts(disc, angle, block, rod, radial, axial, ring_spring, offset + (i + 1) % n, law))
+    return parts
 
 
-def _add_tip_contact(mbs: exu.MainSystem, cfg: PigConfig, ground: int, seg: Segment) -> int:
+def _add_tip_contact(mbs: exu.MainSystem, cfg: PigConfig, ground: int, seg: _SegmentParts, law: TipConnectorLaw) -> int:
     """Cartesian spring-damper from the ground origin to the rod tip; its user function is the contact law."""
     m_ground = mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=ground, localPosition=[0.0, 0.0, 0.0]))
     m_tip = mbs.AddMarker(eii.MarkerBodyPosition(bodyNumber=seg.rod, localPosition=tip_local_position(cfg)))
@@ -301,7 +344,7 @@ def _add_tip_contact(mbs: exu.MainSystem, cfg: PigConfig, ground: int, seg: Segm
             markerNumbers=[m_ground, m_tip],
             stiffness=[0.0, 0.0, 0.0],
             damping=[0.0, 0.0, 0.0],
-            springForceUserFunction=seg.contact_law.exudyn_force,
+            springForceUserFunction=law.exudyn_force,
             visualization=eii.VCartesianSpringDamper(show=False),
         )
     )

@@ -40,7 +40,8 @@ every part of the model uses one law.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Any
 
@@ -208,31 +209,54 @@ class ContactState:
     dissipation_power: float  #: [W] contact damping + friction, >= 0
 
 
+@dataclass(frozen=True)
+class ContactPhase:
+    """The inputs of the contact law that the preload changes: which friction, at which steady slip.
+
+    The dynamic solve uses :data:`DYNAMIC_PHASE`; the steady-state preload (all velocities zero) asks
+    for the friction of steady sliding with ``sliding_velocity_bias`` = the motion velocity, ramped
+    in over a few static solves with ``friction_scale`` < 1.
+    """
+
+    friction_scale: float = 1.0  #: [-] factor on ``mu_static`` and ``mu_dynamic``
+    sliding_velocity_bias: float = 0.0  #: [m/s] added to the tip's axial velocity in the friction law only
+
+
+DYNAMIC_PHASE = ContactPhase()  #: the law as configured: full friction, no slip bias
+
+
 class ContactLaw:
     """Contact with friction of one tip sphere against wall and bead (laws chosen by the config).
 
     Its attributes carry the law parameters under the :class:`~pig_exudyn.config.specs.ContactConfig`
-    names, so the law functions read them from the instance; the preload ramps ``mu_static`` and
-    ``mu_dynamic`` in place.
+    names, so the law functions read them from the instance. A law is not changed after it is made:
+    a preload phase is another law, :meth:`in_phase`.
 
-    ``sliding_velocity_bias`` [m/s] is added to the tip's axial velocity in the friction law only;
-    the steady-state preload solve (all velocities zero) sets it to the motion velocity so that the
-    friction is that of steady sliding. It is zero during the dynamic solve.
+    Parameters
+    ----------
+    cfg : PigConfig
+    weight : float
+        Factor [-] on ``contact.stiffness`` and ``contact.damping`` (a ring point stands for a share of
+        the tips: n_segments / M).
+    phase : ContactPhase
+        Friction scale and sliding-velocity bias [m/s] (:data:`DYNAMIC_PHASE`: as configured).
     """
 
-    def __init__(self, cfg: PigConfig):
+    def __init__(self, cfg: PigConfig, weight: float = 1.0, phase: ContactPhase = DYNAMIC_PHASE):
         c = cfg.contact
+        self._made_from = (cfg, weight)
+        self.phase = phase
         self.pipe_radius = cfg.pipe.radius
         self.tip_radius = c.tip_radius
         self.law = c.law
-        self.stiffness = c.stiffness
+        self.stiffness = c.stiffness * weight
         self.exponent = c.exponent
-        self.damping = c.damping
+        self.damping = c.damping * weight
         self.damping_depth = c.damping_depth
         self.hc_alpha = c.hc_alpha
         self.friction = c.friction
-        self.mu_static = c.mu_static
-        self.mu_dynamic = c.mu_dynamic
+        self.mu_static = phase.friction_scale * c.mu_static
+        self.mu_dynamic = phase.friction_scale * c.mu_dynamic
         self.stribeck_velocity = c.stribeck_velocity
         self.regularization_velocity = c.regularization_velocity
         self.stiction_velocity = c.stiction_velocity
@@ -244,7 +268,12 @@ class ContactLaw:
         self.weld_x = bead.position
         self.weld_radius = bead.equivalent_radius if self.has_weld else 0.0
         self.weld_circle_radius = bead.centre_circle_radius(self.pipe_radius) if self.has_weld else 0.0
-        self.sliding_velocity_bias = 0.0
+        self.sliding_velocity_bias = phase.sliding_velocity_bias
+
+    def in_phase(self, phase: ContactPhase) -> ContactLaw:
+        """The same law (configuration and weight) in ``phase``: a new law, this one unchanged."""
+        cfg, weight = self._made_from
+        return ContactLaw(cfg, weight, phase)
 
     # The Exudyn user function; marker 0 is the ground origin, so 'displacement' is the tip position.
     def exudyn_force(self, mbs, t, itemNumber, displacement, velocity, stiffness, damping, offset):
@@ -295,6 +324,31 @@ class ContactLaw:
             if pen_weld > 0.0 and dist > 0.0:
                 surfaces.append((pen_weld, dx / dist, drho / dist * ey, drho / dist * ez, True))
         return surfaces
+
+
+class TipConnectorLaw:
+    """The law a per-tip connector's user function evaluates: its dynamic law, or a preload phase's.
+
+    The preload asks for its phase explicitly (:meth:`phase`, a ``with`` block); outside it the
+    connector evaluates :attr:`law`, which nothing changes.
+    """
+
+    def __init__(self, law: ContactLaw):
+        self.law = law
+        self._evaluated = law
+
+    @contextmanager
+    def phase(self, law: ContactLaw) -> Iterator[None]:
+        """Evaluate ``law`` instead of :attr:`law` inside the ``with`` block."""
+        self._evaluated = law
+        try:
+            yield
+        finally:
+            self._evaluated = self.law
+
+    def exudyn_force(self, mbs, t, itemNumber, displacement, velocity, stiffness, damping, offset):
+        """springForceUserFunction of ObjectConnectorCartesianSpringDamper (see :meth:`ContactLaw.exudyn_force`)."""
+        return self._evaluated.exudyn_force(mbs, t, itemNumber, displacement, velocity, stiffness, damping, offset)
 
 
 def support_compression(interference: float, support_stiffness: float, p: Any) -> float:

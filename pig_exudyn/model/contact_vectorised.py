@@ -30,6 +30,8 @@ contact forces and energy terms, for either evaluation).
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 
 import exudyn as exu
@@ -57,7 +59,7 @@ _N_RESULTS = 7  #: fx, fy, fz, normal force, bead normal force, potential energy
 
 
 def law_parameters(law: ContactLaw) -> np.ndarray:
-    """The parameters of ``law`` as the kernels' vector, read now (the preload changes some in place).
+    """The parameters of ``law`` as the kernels' vector (a law is not changed once made: build it once per law).
 
     Raises
     ------
@@ -310,7 +312,8 @@ class TipContactElement:
     Parameters
     ----------
     law : ContactLaw
-        The one contact law of every tip (its parameters are read on each call).
+        The one contact law of every tip in the dynamic solve; its kernel parameters are built here,
+        once. A preload phase evaluates its own law inside :meth:`phase`.
     reference : numpy.ndarray
         Reference coordinates of the rod nodes, shape (n, 6): position [m] and Tait-Bryan angles [rad].
     tip_local : sequence of float
@@ -319,6 +322,8 @@ class TipContactElement:
 
     def __init__(self, law: ContactLaw, reference: np.ndarray, tip_local):
         self.law = law
+        self.parameters = law_parameters(law)  #: the kernels' vector of ``law``
+        self._evaluated = self.parameters  # what the user functions evaluate: ``law``'s, or a phase's
         self.reference = np.ascontiguousarray(reference, dtype=float).reshape(-1, 6)
         self.tip_local = np.ascontiguousarray(tip_local, dtype=float)
         self.n_nodes = self.reference.shape[0]
@@ -326,6 +331,15 @@ class TipContactElement:
         local = np.arange(6)
         self._rows = np.broadcast_to(block + local[None, :, None], (self.n_nodes, 6, 6)).ravel()
         self._cols = np.broadcast_to(block + local[None, None, :], (self.n_nodes, 6, 6)).ravel()
+
+    @contextmanager
+    def phase(self, law: ContactLaw) -> Iterator[None]:
+        """Evaluate ``law`` (a preload phase's) instead of :attr:`law` inside the ``with`` block."""
+        self._evaluated = law_parameters(law)
+        try:
+            yield
+        finally:
+            self._evaluated = self.parameters
 
     def generalised_forces(self, q: np.ndarray, q_t: np.ndarray) -> np.ndarray:
         """Generalised contact forces on the rod coordinates (displacements ``q``), shape (6 n,) [N, N m]."""
@@ -335,7 +349,7 @@ class TipContactElement:
             np.asarray(q_t, dtype=float),
             self.reference,
             self.tip_local,
-            law_parameters(self.law),
+            self._evaluated,
             out,
         )
         return out
@@ -348,7 +362,7 @@ class TipContactElement:
             np.asarray(q_t, dtype=float),
             self.reference,
             self.tip_local,
-            law_parameters(self.law),
+            self._evaluated,
             float(factor_q),
             float(factor_q_t),
             blocks,
@@ -398,9 +412,8 @@ def add_vectorised_contact(
     ConfigError
         The law has no compiled form (see :func:`law_parameters`).
     """
-    law_parameters(law)  # a law without compiled form is refused here, before any solve
     reference = np.array([mbs.GetNodeParameter(n, "referenceCoordinates") for n in rod_nodes])
-    element = TipContactElement(law, reference, tip_local)
+    element = TipContactElement(law, reference, tip_local)  # refuses a law without compiled form, before any solve
     size = 6 * len(rod_nodes)
     mass = exu.MatrixContainer()
     mass.Initialize(size, size, useDenseMatrix=False)  # empty: the rods' inertia is in their rigid bodies

@@ -17,16 +17,24 @@ Modes (``drive.mode``):
 * ``constant_force`` - the steady friction plus ``drive.force``.
 
 The steady friction ``F0`` and the pulse windows are found by the preload solve (see
-:mod:`pig_exudyn.simulate.run`) and set here before the dynamic solve.
+:mod:`pig_exudyn.simulate.preload`), which returns them as values; :meth:`DriveLaw.install` takes
+them once, before the dynamic solve. Until then the drive gives no force (the preload is a static
+solve with the body pinned).
 """
 
 from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
 
 from pig_exudyn.config.specs import PigConfig
 
 
 class DriveLaw:
-    """Axial drive force F(t, x, v) [N] on the body, per the configured mode."""
+    """Axial drive force F(t, x, v) [N] on the body, per the configured mode.
+
+    Made from the configuration; the steady state is installed once (:meth:`install`), and nothing
+    else changes it.
+    """
 
     def __init__(self, cfg: PigConfig):
         d = cfg.drive
@@ -37,24 +45,59 @@ class DriveLaw:
         self.pulse_amplitude = d.pulse_amplitude * speed_ratio**d.pulse_velocity_exponent  #: [N] at this velocity
         self.gain_velocity = d.gain_velocity
         self.gain_position = d.gain_position
-        self.steady_force = 0.0  #: [N] set after the preload solve
-        self.pulse_windows: list[tuple[float, float]] = []  #: [s] (start, end) per disc
         self.pulse_by_position = d.pulse_trigger == "position"
-        self.active = True
+        self._steady_force: float | None = None
+        self._pulse_windows: tuple[tuple[float, float], ...] = ()
+
+    def install(self, steady_force: float, pulse_windows: Iterable[Sequence[float]]) -> None:
+        """Take the steady state found by the preload; once, before the dynamic solve.
+
+        Parameters
+        ----------
+        steady_force : float
+            F0 [N], the steady sliding friction of all tips.
+        pulse_windows : iterable of (start, end)
+            Predicted weld contact windows [s], front then rear disc.
+
+        Raises
+        ------
+        RuntimeError
+            The law has a steady state already.
+        """
+        if self._steady_force is not None:
+            raise RuntimeError("the drive's steady state is installed once, before the dynamic solve")
+        self._steady_force = float(steady_force)
+        self._pulse_windows = tuple((float(start), float(end)) for start, end in pulse_windows)
+
+    @property
+    def installed(self) -> bool:
+        """Whether the steady state is installed (before, the drive gives no force)."""
+        return self._steady_force is not None
+
+    @property
+    def steady_force(self) -> float:
+        """F0 [N] (0 before :meth:`install`)."""
+        return self._steady_force or 0.0
+
+    @property
+    def pulse_windows(self) -> tuple[tuple[float, float], ...]:
+        """[s] (start, end) per disc (none before :meth:`install`)."""
+        return self._pulse_windows
 
     def force(self, t: float, displacement: float, velocity: float) -> float:
-        """Drive force [N] at time t for body axial displacement [m] and velocity [m/s]."""
-        if not self.active:
+        """Drive force [N] at time t for body axial displacement [m] and velocity [m/s]; 0 before :meth:`install`."""
+        steady = self._steady_force
+        if steady is None:
             return 0.0
         if self.mode == "velocity":
             return (
-                self.steady_force
+                steady
                 + self.gain_velocity * (self.velocity - velocity)
                 + self.gain_position * (self.velocity * t - displacement)
             )
         if self.mode == "constant_force":
-            return self.steady_force + self.extra_force
-        return self.steady_force + self.pulse(displacement / self.velocity if self.pulse_by_position else t)
+            return steady + self.extra_force
+        return steady + self.pulse(displacement / self.velocity if self.pulse_by_position else t)
 
     def pulse(self, t: float) -> float:
         """Triangular pulses of the paper drive [N] at clock ``t`` [s] (the windows' time base).
@@ -62,7 +105,7 @@ class DriveLaw:
         With ``pulse_trigger: position`` the clock is the body's travel over the set velocity: the
         time a PIG sliding on at that velocity would have needed, which is what the windows predict.
         """
-        for start, end in self.pulse_windows:
+        for start, end in self._pulse_windows:
             if start < t < end:
                 half = 0.5 * (end - start)
                 return self.pulse_amplitude * (1.0 - abs(t - start - half) / half)

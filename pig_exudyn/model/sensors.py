@@ -13,16 +13,20 @@ velocity is recorded, so the energy balance can be formed from the forces themse
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from types import MappingProxyType
 from typing import TYPE_CHECKING
 
 import exudyn as exu
 import exudyn.itemInterface as eii
 import numpy as np
 
-from pig_exudyn.model.ancf import add_ring_sensors
+from pig_exudyn.config.specs import PigConfig
+from pig_exudyn.model.ancf import AncfRing, add_ring_sensors
 
 if TYPE_CHECKING:
-    from pig_exudyn.model.builder import PigSystem
+    from pig_exudyn.model.builder import Segment
 
 OV = exu.OutputVariableType
 
@@ -45,39 +49,62 @@ def _object_sensor(mbs, obj: int, variable) -> int:
     )
 
 
-def add_sensors(system: PigSystem) -> None:
-    """Attach all sensors to ``system`` and record their indices in its handles."""
-    mbs, cfg, body = system.mbs, system.config, system.body
+@dataclass(frozen=True)
+class SystemSensors:
+    """Indices of the sensors of a built system (read-only mappings)."""
+
+    sensors: Mapping[str, int]  #: body sensors and the drive force
+    tip_sensors: Mapping[str, tuple[int, ...]]  #: tip position/velocity, per segment
+    energy_sensors: Mapping[str, tuple[int, ...]]  #: empty with ``output.energy: false``
+    rings: tuple[AncfRing, ...]  #: the ring discs, each with its sensors
+
+
+def add_sensors(
+    mbs: exu.MainSystem,
+    cfg: PigConfig,
+    body: int,
+    drive: int,
+    segments: Sequence[Segment],
+    rings: Sequence[AncfRing],
+    tip: Sequence[float],
+) -> SystemSensors:
+    """Attach all sensors of a system: the body's, the drive's, the rings', the tips' (at ``tip`` [m] in the rod
+    frame) and, with ``output.energy``, the energy terms'; return their indices."""
     front_mark = [cfg.body.front_mark - cfg.body.com_offset, 0.0, 0.0]
-    system.sensors.update(
+    sensors = dict(
         com_position=_body_sensor(mbs, body, OV.Position),
         com_velocity=_body_sensor(mbs, body, OV.Velocity),
         com_acceleration=_body_sensor(mbs, body, OV.Acceleration),
         angular_acceleration=_body_sensor(mbs, body, OV.AngularAcceleration),
         com_rotation=_body_sensor(mbs, body, OV.Rotation),  # Tait-Bryan angles: the pitch angle
         front_acceleration=_body_sensor(mbs, body, OV.Acceleration, front_mark),
-        drive_force=_object_sensor(mbs, system.drive, OV.Force),
+        drive_force=_object_sensor(mbs, drive, OV.Force),
     )
-    for ring in system.rings:  # nodal coordinates and velocities: contact forces and energy are formed from them
-        add_ring_sensors(mbs, ring)
-    segs = system.segments
-    tip = system.tip_local_position
-    system.tip_sensors.update(
-        tip_position=[_body_sensor(mbs, s.rod, OV.Position, tip) for s in segs],
-        tip_velocity=[_body_sensor(mbs, s.rod, OV.Velocity, tip) for s in segs],
+    # nodal coordinates and velocities: a ring's contact forces and energy are formed from them
+    rings = tuple(add_ring_sensors(mbs, ring) for ring in rings)
+    tips = dict(
+        tip_position=tuple(_body_sensor(mbs, s.rod, OV.Position, tip) for s in segments),
+        tip_velocity=tuple(_body_sensor(mbs, s.rod, OV.Velocity, tip) for s in segments),
     )
-    if not cfg.output.energy:
-        return
-    system.energy_sensors.update(
-        kinetic=[_body_sensor(mbs, b, OV.KineticEnergy) for b in system.bodies],
-        body_position=[_body_sensor(mbs, b, OV.Position) for b in system.bodies],
-        spring_potential=[_object_sensor(mbs, s.radial_spring, OV.PotentialEnergy) for s in segs]
-        + [_object_sensor(mbs, s.axial_spring, OV.PotentialEnergy) for s in segs]
-        + [_object_sensor(mbs, s.circumferential_spring, OV.PotentialEnergy) for s in segs],
-        radial_velocity=[_object_sensor(mbs, s.radial_spring, OV.VelocityLocal) for s in segs],
-        axial_angular_velocity=[_object_sensor(mbs, s.axial_spring, OV.AngularVelocityLocal) for s in segs],
+    energy = _energy_sensors(mbs, body, segments) if cfg.output.energy else {}
+    return SystemSensors(MappingProxyType(sensors), MappingProxyType(tips), MappingProxyType(energy), rings)
+
+
+def _energy_sensors(mbs: exu.MainSystem, body: int, segs: Sequence[Segment]) -> dict[str, tuple[int, ...]]:
+    """The sensors of the energy balance of the body and the segment discs."""
+    bodies = [body] + [s.block for s in segs] + [s.rod for s in segs]
+    return dict(
+        kinetic=tuple(_body_sensor(mbs, b, OV.KineticEnergy) for b in bodies),
+        body_position=tuple(_body_sensor(mbs, b, OV.Position) for b in bodies),
+        spring_potential=tuple(
+            [_object_sensor(mbs, s.radial_spring, OV.PotentialEnergy) for s in segs]
+            + [_object_sensor(mbs, s.axial_spring, OV.PotentialEnergy) for s in segs]
+            + [_object_sensor(mbs, s.circumferential_spring, OV.PotentialEnergy) for s in segs]
+        ),
+        radial_velocity=tuple(_object_sensor(mbs, s.radial_spring, OV.VelocityLocal) for s in segs),
+        axial_angular_velocity=tuple(_object_sensor(mbs, s.axial_spring, OV.AngularVelocityLocal) for s in segs),
         # body-point sensors: measured ~15 % cheaper per step than the connectors' own outputs
-        rod_velocity=[_body_sensor(mbs, s.rod, OV.Velocity) for s in segs],
+        rod_velocity=tuple(_body_sensor(mbs, s.rod, OV.Velocity) for s in segs),
     )
 
 
@@ -86,6 +113,6 @@ def read_sensor(mbs, sensor: int) -> np.ndarray:
     return np.asarray(mbs.GetSensorStoredData(sensor))
 
 
-def read_sensor_values(mbs, sensors: list[int]) -> np.ndarray:
+def read_sensor_values(mbs, sensors: Sequence[int]) -> np.ndarray:
     """Values (without time) of several sensors stacked: shape (n_sensors, n_samples, n_components)."""
     return np.stack([read_sensor(mbs, s)[:, 1:] for s in sensors])

@@ -3,14 +3,17 @@
 The PIG starts already sliding at the motion velocity in its preloaded steady state, so no start-up
 transient is left when the front disc reaches the weld. That state is found by a static solve in
 which the body's axial position and roll angle are pinned and the friction law sees the steady slip
-velocity (``ContactLaw.sliding_velocity_bias``): the tips then carry their interference preload,
-the rods lean back under the sliding friction, the body sags under gravity. Newton starts from a
-disc pre-compressed by its expected share of the interference, and the friction is ramped up over
-a few static solves (a large interference with full friction at once makes Newton overshoot). The
-steady friction force is read from the contact forces; the drive's base force is set to it.
+velocity (a :class:`~pig_exudyn.model.contact.ContactPhase` with ``sliding_velocity_bias``): the
+tips then carry their interference preload, the rods lean back under the sliding friction, the body
+sags under gravity. Newton starts from a disc pre-compressed by its expected share of the
+interference, and the friction is ramped up over a few static solves (a large interference with full
+friction at once makes Newton overshoot): each stage is a phase of its own, evaluated inside
+``PigSystem.contact_phase``; the system's contact laws stay those of the dynamic solve. The steady
+friction force is read from the contact forces of the last phase.
 
-:func:`preloaded_system` is the one way to get a system ready for a dynamic solve, a linearisation or
-a replay: it builds, preloads, and returns the system with its :class:`SteadyState`.
+:func:`find_steady_state` returns the steady state as values; :func:`preloaded_system`, the one way
+to get a system ready for a dynamic solve, a linearisation or a replay, builds, preloads, and installs
+it in the drive law once.
 """
 
 from __future__ import annotations
@@ -24,7 +27,7 @@ from pig_exudyn.config.specs import PigConfig
 from pig_exudyn.errors import SimulationError
 from pig_exudyn.model.ancf import precompress_ring, ring_states_now, ring_support_stiffness
 from pig_exudyn.model.builder import PigSystem, build_pig_system, radial_axis
-from pig_exudyn.model.contact import support_compression, weld_contact_half_width
+from pig_exudyn.model.contact import ContactPhase, support_compression, weld_contact_half_width
 from pig_exudyn.results.records import SteadyState
 from pig_exudyn.simulate.solver import static_settings
 
@@ -35,9 +38,9 @@ def preloaded_system(cfg: PigConfig) -> tuple[PigSystem, SteadyState]:
     Returns
     -------
     (PigSystem, SteadyState)
-        The system, its initial configuration the steady state, the preload pins off, the contact
-        laws back at their dynamic settings and the drive set to the steady friction and the
-        predicted weld windows; and the steady state's numbers.
+        The system, its initial configuration the steady state, the preload pins off and the drive
+        law installed with the steady friction and the predicted weld windows; and the steady
+        state's numbers.
 
     Raises
     ------
@@ -45,18 +48,35 @@ def preloaded_system(cfg: PigConfig) -> tuple[PigSystem, SteadyState]:
         The static preload solve failed.
     """
     system = build_pig_system(cfg)
-    return system, find_steady_state(system)
+    steady = find_steady_state(system)
+    system.drive_law.install(steady.friction_force_n, steady.pulse_windows_s)
+    return system, steady
+
+
+def sliding_phase(cfg: PigConfig, friction_scale: float = 1.0) -> ContactPhase:
+    """The preload's contact phase: steady sliding at the motion velocity, friction scaled by ``friction_scale``."""
+    return ContactPhase(friction_scale, cfg.drive.velocity)
 
 
 def find_steady_state(system: PigSystem) -> SteadyState:
-    """Static solve of the steady sliding state; leaves it as the system's initial configuration."""
+    """Static solve of the steady sliding state; leaves it as the system's initial configuration, the pins off.
+
+    The drive law is not touched (it gives no force until installed); the contact laws are evaluated
+    in the preload's phases (:func:`sliding_phase`), not changed.
+    """
     cfg, mbs = system.config, system.mbs
-    laws = _contact_laws(system)
-    for law in laws:
-        law.sliding_velocity_bias = cfg.drive.velocity
-    system.drive_law.active = False
     _precompress_discs(system)
     _solve_preload(system)
+    steady = _steady_state(system, sliding_phase(cfg))
+    _make_initial(mbs)
+    for pin in system.preload_constraints:
+        mbs.SetObjectParameter(pin, "activeConnector", False)
+    return steady
+
+
+def _steady_state(system: PigSystem, phase: ContactPhase) -> SteadyState:
+    """Friction, normal forces and tip positions at the current (static) configuration, the laws in ``phase``."""
+    mbs = system.mbs
     forces = {"front": [], "rear": []}
     tips_x = {"front": [], "rear": []}
     friction = 0.0
@@ -64,24 +84,16 @@ def find_steady_state(system: PigSystem) -> SteadyState:
         position = mbs.GetObjectOutputBody(
             seg.rod, exu.OutputVariableType.Position, localPosition=system.tip_local_position
         )
-        state = seg.contact_law.evaluate(*position, 0.0, 0.0, 0.0)
+        state = seg.contact_law.in_phase(phase).evaluate(*position, 0.0, 0.0, 0.0)
         friction -= state.force[0]
         forces[seg.disc].append(state.normal_force)
         tips_x[seg.disc].append(position[0])
     for ring in system.rings:  # the ring's contact points stand for the tips
-        state, points = ring_states_now(mbs, ring)
+        state, points = ring_states_now(mbs, ring, ring.contact_law.in_phase(phase))
         friction -= float(np.sum(state.force[:, 0]))
         forces[ring.disc].append(float(np.sum(state.normal_force)))
         tips_x[ring.disc].extend(points[:, 0])
-    _make_initial(mbs)
-    for law in laws:
-        law.sliding_velocity_bias = 0.0
-    for pin in system.preload_constraints:
-        mbs.SetObjectParameter(pin, "activeConnector", False)
-    windows = tuple(_weld_window(cfg, float(np.mean(tips_x[d]))) for d in ("front", "rear"))
-    system.drive_law.steady_force = friction
-    system.drive_law.pulse_windows = list(windows)
-    system.drive_law.active = True
+    windows = tuple(_weld_window(system.config, float(np.mean(tips_x[d]))) for d in ("front", "rear"))
     return SteadyState(
         friction,
         float(np.sum(forces["front"])),
@@ -95,26 +107,18 @@ def find_steady_state(system: PigSystem) -> SteadyState:
 FRICTION_RAMP = (0.0, 0.25, 0.5, 0.75, 1.0)  #: friction fractions of the staged preload solve
 
 
-def _contact_laws(system: PigSystem) -> list:
-    """Every contact law object of the system once: the tips' and the rings' points'."""
-    laws = [seg.contact_law for seg in system.segments] + [ring.contact_law for ring in system.rings]
-    return list({id(law): law for law in laws}.values())
-
-
 def _solve_preload(system: PigSystem) -> None:
     """Static solves with the friction ramped up, each starting from the previous equilibrium.
 
     The sliding friction leans the rods back; applied at once on a large interference, Newton
-    overshoots, so the friction is switched on in stages.
+    overshoots, so the friction is switched on in stages, each a contact phase of its own.
     """
     cfg, mbs = system.config, system.mbs
     settings = static_settings(cfg)
     for fraction in FRICTION_RAMP:
-        for law in _contact_laws(system):
-            law.mu_static = fraction * cfg.contact.mu_static
-            law.mu_dynamic = fraction * cfg.contact.mu_dynamic
         try:
-            mbs.SolveStatic(settings)
+            with system.contact_phase(sliding_phase(cfg, fraction)):
+                mbs.SolveStatic(settings)
         except exu.ExudynError as exc:
             raise SimulationError(
                 f"preload (steady sliding) solve failed at {fraction:.0%} friction: {exc}{folding_hint(cfg)}"

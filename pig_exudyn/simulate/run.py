@@ -1,16 +1,17 @@
 """Run one case: the preloaded system (:mod:`pig_exudyn.simulate.preload`), the dynamic solve, the time series.
 
-The dynamic solve follows the step schedule of ``solver.schedule`` (:mod:`pig_exudyn.simulate.schedule`):
-one step throughout, or fine steps over the weld passages and coarse steps elsewhere. With
-``weld_windows`` the windows still ahead are predicted again from the state reached at the end of
-each fine stretch, and a bead contact found outside the fine stretches is logged as a warning.
+The dynamic solve follows the step planner of ``solver.schedule`` (:mod:`pig_exudyn.simulate.schedule`):
+one step throughout, or fine steps over the weld passages and coarse steps elsewhere. The runner
+solves the planner's segments and, where the planner asks, observes the body (time, distance
+travelled, velocity, bead contact) for it; a bead contact found outside the fine stretches is logged
+as a warning.
 """
 
 from __future__ import annotations
 
 import logging
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 
 import exudyn as exu
 import numpy as np
@@ -22,7 +23,14 @@ from pig_exudyn.results.summary import DISCS
 from pig_exudyn.results.timeseries import TimeSeries
 from pig_exudyn.simulate.extract import ENERGY_COLUMNS, collect_time_series, weld_contact_now
 from pig_exudyn.simulate.preload import preloaded_system
-from pig_exudyn.simulate.schedule import StepSegment, fixed_segments, reprojected_windows, weld_window_segments
+from pig_exudyn.simulate.schedule import (
+    Observation,
+    ScheduleSettings,
+    StepSegment,
+    first_plan,
+    next_plan,
+    wants_observation,
+)
 from pig_exudyn.simulate.solver import SteppedSolve, dynamic_settings
 
 log = logging.getLogger("pig_exudyn")
@@ -70,71 +78,31 @@ def run_case(
 def _solve_scheduled(
     system, steady: SteadyState, settings: exu.SimulationSettings, solved: list[StepSegment]
 ) -> SolverStatistics:
-    """Advance Exudyn's solver through the schedule's segments; ``solved`` receives each segment done."""
+    """Advance Exudyn's solver through the planner's segments; ``solved`` receives each segment done.
+
+    The runner only solves and observes (:func:`observe`); which segments come next is the planner's
+    (:mod:`pig_exudyn.simulate.schedule`).
+    """
     driver = SteppedSolve(system.mbs, system.config, settings)
+    plan_settings = ScheduleSettings.from_config(system.config)
+    plan = first_plan(plan_settings, tuple(zip(DISCS, steady.pulse_windows_s)))
+    queue = list(plan.segments)
     start = time.perf_counter()
-    for segment in _schedule(system, steady, driver):
+    while queue:
+        segment = queue.pop(0)
         driver.advance(segment)
         solved.append(segment)
+        if wants_observation(plan_settings, plan, segment, len(queue)):
+            plan = next_plan(plan_settings, plan, observe(system, driver.time))
+            queue = list(plan.segments)
     driver.finish()
     return driver.statistics(time.perf_counter() - start)
 
 
-def _schedule(system, steady: SteadyState, driver: SteppedSolve) -> Iterator[StepSegment]:
-    """The segments of ``solver.schedule``; weld_windows re-predicts the windows ahead after each fine stretch."""
-    sol = system.config.solver
-    if sol.schedule == "fixed":
-        yield from fixed_segments(sol.end_time, sol.step)
-        return
-    velocity = system.config.drive.velocity
-    # (disc, window) in the preload's time base: a body sliding on at `velocity`
-    pending = list(zip(DISCS, steady.pulse_windows_s))
-    plan = weld_window_segments(
-        0.0,
-        sol.end_time,
-        steady.pulse_windows_s,
-        sol.step,
-        sol.coarse_step,
-        sol.window_margin,
-        lead_step=sol.outer_step,
-        tail_step=sol.outer_step,
-    )
-    tracks_position = system.config.drive.mode == "velocity"
-    look_again = False
-    while plan:
-        segment = plan.pop(0)
-        yield segment
-        if segment.end_s >= sol.end_time - 1e-12 or not (look_again or (plan and segment.step_s == sol.step)):
-            continue
-        travelled, velocity_now = _axial_motion(system)
-        touching = weld_contact_now(system)
-        # a window is done once the body has travelled past its end and the disc is off the bead, not when its
-        # predicted time is over: a PIG slowed on a bead at low speed stays on it longer, its rods trailing
-        pending = [(disc, w) for disc, w in pending if velocity * w[1] > travelled or touching[disc]]
-        windows = [w for _, w in pending]
-        ahead = reprojected_windows(windows, velocity, driver.time, travelled, velocity_now)
-        ahead = [
-            (a0, max(a1, driver.time + sol.coarse_step) if touching[disc] else a1)
-            for (disc, _), (a0, a1) in zip(pending, ahead)
-        ]
-        if ahead and tracks_position:
-            # a drive holding x_ref = v t pulls the body back onto the preload's clock (measured, 2 mm bead
-            # at 1.5 m/s: the rear disc touched at its first prediction, 2.4 ms before the re-prediction)
-            ahead = [(min(a[0], w[0]), max(a[1], w[1])) for a, w in zip(ahead, windows)]
-        look_again = bool(pending) and not ahead  # halted or backing: no prediction, so look again soon
-        if look_again:
-            on_bead = any(touching.values()) or any(velocity * w[0] <= travelled for w in windows)
-            plan = [
-                StepSegment(
-                    driver.time,
-                    min(driver.time + sol.window_margin, sol.end_time),
-                    sol.step if on_bead else sol.coarse_step,
-                )
-            ]
-            continue
-        plan = weld_window_segments(
-            driver.time, sol.end_time, ahead, sol.step, sol.coarse_step, sol.window_margin, tail_step=sol.outer_step
-        )
+def observe(system, now: float) -> Observation:
+    """What the planner needs of the body at time ``now`` [s]: distance travelled, velocity, bead contact per disc."""
+    travelled, velocity = _axial_motion(system)
+    return Observation(now, travelled, velocity, weld_contact_now(system))
 
 
 def _axial_motion(system) -> tuple[float, float]:

@@ -15,19 +15,25 @@
 The preload predicts the windows for a PIG sliding on at its initial velocity; a weld passage slows
 it, so the later windows come late (measured at 1.5 m/s: the rear disc 4.5 ms after its prediction).
 :func:`reprojected_windows` predicts them again from the state reached (distance travelled,
-velocity), which the runner does after each fine stretch. The runner keeps a window open while the
-body has not travelled past it or its disc still touches the bead (a PIG slowed on a tall bead at low
-speed climbs it for several predicted windows), and with the constant-flow drive, which pulls the body
-back onto the preload's clock, it covers the first prediction as well.
+velocity). The planner keeps a window open while the body has not travelled past it or its disc still
+touches the bead (a PIG slowed on a tall bead at low speed climbs it for several predicted windows),
+and with the constant-flow drive, which pulls the body back onto the preload's clock, it covers the
+first prediction as well.
 
-Pure functions of numbers (no Exudyn): :func:`weld_window_segments` turns windows into segments.
+The whole policy is the planner here, pure functions of numbers (no Exudyn): :func:`first_plan`
+gives the segments from the preload's windows, :func:`wants_observation` says after which segment
+the runner is to look at the body, and :func:`next_plan` turns that :class:`Observation` (time,
+distance travelled, velocity, which discs touch the bead) into the segments from then on. The runner
+only solves the segments and observes. :func:`weld_window_segments` turns windows into segments.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
+
+from pig_exudyn.config.specs import PigConfig
 
 
 @dataclass(frozen=True)
@@ -126,6 +132,110 @@ def reprojected_windows(
         (time + (velocity * start - travelled) / velocity_now, time + (velocity * end - travelled) / velocity_now)
         for start, end in windows
     ]
+
+
+@dataclass(frozen=True)
+class ScheduleSettings:
+    """The numbers of ``solver.*`` and ``drive.*`` the planner works with (SI)."""
+
+    schedule: str  #: "fixed" or "weld_windows"
+    end_time: float  #: [s]
+    fine_step: float  #: [s] ``solver.step``
+    coarse_step: float  #: [s] between the passages
+    outer_step: float  #: [s] before the first and after the last passage
+    margin: float  #: [s] fine-step time kept before and after each window
+    velocity: float  #: [m/s] the motion velocity the preload's windows are predicted for
+    tracks_position: bool  #: the drive holds x_ref = v t (``drive.mode: velocity``)
+
+    @classmethod
+    def from_config(cls, cfg: PigConfig) -> ScheduleSettings:
+        sol = cfg.solver
+        return cls(
+            sol.schedule,
+            sol.end_time,
+            sol.step,
+            sol.coarse_step,
+            sol.outer_step,
+            sol.window_margin,
+            cfg.drive.velocity,
+            cfg.drive.mode == "velocity",
+        )
+
+
+@dataclass(frozen=True)
+class Observation:
+    """What the runner sees of the body at the end of a segment."""
+
+    time: float  #: [s] now
+    travelled: float  #: [m] axial distance the body has moved since t = 0
+    velocity: float  #: [m/s] its axial velocity now
+    touching: Mapping[str, bool]  #: per disc: whether it touches the bead now
+
+
+@dataclass(frozen=True)
+class Plan:
+    """The segments to solve from now on, and what the planner keeps between observations."""
+
+    segments: tuple[StepSegment, ...]
+    pending: tuple[tuple[str, tuple[float, float]], ...] = ()  #: (disc, window) not passed, preload time base
+    look_again: bool = False  #: halted or backing: no prediction, so observe after the next segment
+
+
+def first_plan(settings: ScheduleSettings, windows: Sequence[tuple[str, tuple[float, float]]]) -> Plan:
+    """The plan before the dynamic solve, from the preload's ``(disc, window [s])`` predictions."""
+    s = settings
+    if s.schedule == "fixed":
+        return Plan(tuple(fixed_segments(s.end_time, s.fine_step)))
+    segments = weld_window_segments(
+        0.0,
+        s.end_time,
+        [w for _, w in windows],
+        s.fine_step,
+        s.coarse_step,
+        s.margin,
+        lead_step=s.outer_step,
+        tail_step=s.outer_step,
+    )
+    return Plan(tuple(segments), tuple(windows))
+
+
+def wants_observation(settings: ScheduleSettings, plan: Plan, done: StepSegment, remaining: int) -> bool:
+    """Whether the runner is to observe the body after solving ``done``, with ``remaining`` segments left.
+
+    After each fine stretch that is followed by more of the run (the windows ahead are predicted again),
+    and after every segment while the body is halted or backing; never with the ``fixed`` schedule.
+    """
+    if settings.schedule == "fixed" or done.end_s >= settings.end_time - 1e-12:
+        return False
+    return plan.look_again or (remaining > 0 and done.step_s == settings.fine_step)
+
+
+def next_plan(settings: ScheduleSettings, plan: Plan, seen: Observation) -> Plan:
+    """The segments from ``seen.time`` on, given what the body does now (the weld-window policy).
+
+    A window is done once the body has travelled past its end and the disc is off the bead, not when
+    its predicted time is over: a PIG slowed on a bead at low speed stays on it longer, its rods trailing.
+    """
+    s, v = settings, settings.velocity
+    pending = tuple((d, w) for d, w in plan.pending if v * w[1] > seen.travelled or seen.touching[d])
+    windows = [w for _, w in pending]
+    ahead = reprojected_windows(windows, v, seen.time, seen.travelled, seen.velocity)
+    ahead = [
+        (a0, max(a1, seen.time + s.coarse_step) if seen.touching[disc] else a1)
+        for (disc, _), (a0, a1) in zip(pending, ahead)
+    ]
+    if ahead and s.tracks_position:
+        # a drive holding x_ref = v t pulls the body back onto the preload's clock (measured, 2 mm bead
+        # at 1.5 m/s: the rear disc touched at its first prediction, 2.4 ms before the re-prediction)
+        ahead = [(min(a[0], w[0]), max(a[1], w[1])) for a, w in zip(ahead, windows)]
+    if pending and not ahead:  # halted or backing: no prediction, so look again soon
+        on_bead = any(seen.touching.values()) or any(v * w[0] <= seen.travelled for w in windows)
+        step = s.fine_step if on_bead else s.coarse_step
+        return Plan((StepSegment(seen.time, min(seen.time + s.margin, s.end_time), step),), pending, True)
+    segments = weld_window_segments(
+        seen.time, s.end_time, ahead, s.fine_step, s.coarse_step, s.margin, tail_step=s.outer_step
+    )
+    return Plan(tuple(segments), pending)
 
 
 def _snapped(start: float, end: float, grid: float, start_time: float, end_time: float) -> tuple[float, float]:

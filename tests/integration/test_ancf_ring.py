@@ -263,6 +263,7 @@ def test_a_ring_mesh_too_coarse_for_the_bead_is_refused(paper_config):
 
 def test_compiled_ring_forces_equal_the_array_formulas_and_derive_from_the_potential(ring_config):
     from pig_exudyn.model.ancf import item_coordinates
+    from pig_exudyn.model.contact import ContactLaw, ContactPhase
     from pig_exudyn.simulate.preload import preloaded_system
 
     system, _ = preloaded_system(ring_config)
@@ -272,9 +273,10 @@ def test_compiled_ring_forces_equal_the_array_formulas_and_derive_from_the_poten
     q = q + 1e-4 * rng.standard_normal(q.shape)
     q[3:6] = [0.02, -0.03, 0.01]  # a visibly turned body
     q_t = rng.standard_normal(q.shape)
-    ring.contact_law.sliding_velocity_bias = 0.3
-    compiled = ring.element.generalised_forces(q, q_t)
-    reference = ring.element.generalised_forces_numpy(q, q_t)
+    sliding = ring.contact_law.in_phase(ContactPhase(1.0, 0.3))
+    with ring.element.phase(sliding):
+        compiled = ring.element.generalised_forces(q, q_t)
+    reference = ring.element.generalised_forces_numpy(q, q_t, sliding)
     assert np.allclose(compiled, reference, rtol=0.0, atol=1e-9 * np.abs(compiled).max())
 
     def suspension_energy(coordinates):
@@ -287,8 +289,8 @@ def test_compiled_ring_forces_equal_the_array_formulas_and_derive_from_the_poten
         )
 
     # the suspension is conservative: its generalised force at rest is minus its energy's gradient
-    ring.contact_law.stiffness, ring.contact_law.damping = 0.0, 0.0
-    forces = ring.element.generalised_forces(q, 0.0 * q)
+    with ring.element.phase(ContactLaw(ring_config, weight=0.0)):  # no contact stiffness nor damping
+        forces = ring.element.generalised_forces(q, 0.0 * q)
     for index in (0, 2, 3, 4, 5, 6, 10, 40):  # body translation and rotation, ring positions and slopes
         h = 1e-7
         step = np.zeros_like(q)

@@ -3,7 +3,9 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from collections.abc import Mapping
+from dataclasses import dataclass, field, replace
+from types import MappingProxyType
 
 import exudyn as exu
 import exudyn.itemInterface as eii
@@ -21,21 +23,21 @@ OV = exu.OutputVariableType
 # ---------------------------------------------------------------- the Exudyn ring
 
 
-@dataclass
+@dataclass(frozen=True)
 class AncfRing:
-    """Exudyn indices and model data of one ring disc."""
+    """Exudyn indices and model data of one ring disc (complete once :func:`add_ring_sensors` has returned it)."""
 
     disc: str  #: "front" or "rear"
     mesh: RingMesh
     section: RingSection
     suspension: RingSuspension
-    nodes: list[int]
-    elements: list[int]
+    nodes: tuple[int, ...]
+    elements: tuple[int, ...]
     item: int  #: the ObjectGenericODE2 over (body node, ring nodes): suspension, contact, gravity
     element: RingElement
     gravity_load: np.ndarray  #: (6N,) consistent gravity load on the ring nodes [N]
     sectors: int  #: n = ``disc.segments``: the sectors of the per-sector outputs (module docstring)
-    sensors: dict[str, int] = field(default_factory=dict)
+    sensors: Mapping[str, int] = field(default_factory=dict)  #: item coordinates and velocities
 
     @property
     def contact_law(self) -> ContactLaw:
@@ -75,7 +77,9 @@ def add_ancf_disc(
             visualization=eii.VObjectGenericODE2(show=False),
         )
     )
-    return AncfRing(disc, mesh, section, suspension, nodes, elements, item, element, gravity_load, cfg.disc.segments)
+    return AncfRing(
+        disc, mesh, section, suspension, tuple(nodes), tuple(elements), item, element, gravity_load, cfg.disc.segments
+    )
 
 
 def add_ring_cables(
@@ -130,22 +134,27 @@ def add_ring_cables(
 # ---------------------------------------------------------------- sensors and states
 
 
-def add_ring_sensors(mbs: exu.MainSystem, ring: AncfRing) -> None:
-    """Record the item's coordinates and velocities (body node, ring nodes): forces and energy are formed from them."""
+def add_ring_sensors(mbs: exu.MainSystem, ring: AncfRing) -> AncfRing:
+    """Record the item's coordinates and velocities (body node, ring nodes): forces and energy are formed from them.
+
+    Returns the ring with its sensors (a new record; ``ring`` is left as it was).
+    """
 
     def sensor(variable) -> int:
         return mbs.AddSensor(
             eii.SensorBody(bodyNumber=ring.item, outputVariableType=variable, storeInternal=True, writeToFile=False)
         )
 
-    ring.sensors.update(coordinates=sensor(OV.Coordinates), velocities=sensor(OV.Coordinates_t))
+    return replace(
+        ring, sensors=MappingProxyType({"coordinates": sensor(OV.Coordinates), "velocities": sensor(OV.Coordinates_t)})
+    )
 
 
 def item_coordinates(
     mbs: exu.MainSystem, ring: AncfRing, configuration=exu.ConfigurationType.Current
 ) -> tuple[np.ndarray, np.ndarray]:
     """Displacement coordinates and velocities (6 + 6N,) of the ring's item (body node first)."""
-    nodes = [mbs.GetObject(ring.item)["nodeNumbers"][0]] + ring.nodes
+    nodes = [mbs.GetObject(ring.item)["nodeNumbers"][0], *ring.nodes]
     q = np.concatenate([np.asarray(mbs.GetNodeOutput(n, OV.Coordinates, configuration=configuration)) for n in nodes])
     q_t = np.concatenate(
         [np.asarray(mbs.GetNodeOutput(n, OV.Coordinates_t, configuration=configuration)) for n in nodes]
@@ -153,11 +162,16 @@ def item_coordinates(
     return q, q_t
 
 
-def ring_states_now(mbs: exu.MainSystem, ring: AncfRing) -> tuple[TipContacts, np.ndarray]:
-    """Contact of every point at the current configuration at rest (``TipContacts`` (M,)) and the point positions."""
+def ring_states_now(
+    mbs: exu.MainSystem, ring: AncfRing, law: ContactLaw | None = None
+) -> tuple[TipContacts, np.ndarray]:
+    """Contact of every point at the current configuration at rest (``TipContacts`` (M,)) and the point positions.
+
+    ``law`` is the contact law to evaluate (the ring's dynamic law if None; the preload passes its phase's).
+    """
     q, _ = item_coordinates(mbs, ring)
     nodes = (ring.mesh.reference.ravel() + q[6:]).reshape(-1, 6)
-    return ring.element.contact(q, np.zeros_like(q)), ring.mesh.points(nodes)
+    return ring.element.contact(q, np.zeros_like(q), law), ring.mesh.points(nodes)
 
 
 def precompress_ring(mbs: exu.MainSystem, ring: AncfRing, inward: float) -> None:

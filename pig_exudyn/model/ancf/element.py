@@ -4,6 +4,8 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 
 import exudyn as exu
@@ -25,11 +27,8 @@ from pig_exudyn.model.contact_vectorised import (
 
 def ring_contact_law(cfg: PigConfig) -> ContactLaw:
     """The contact law of one ring point: the tip law with stiffness and damping times n_segments / M."""
-    law = ContactLaw(cfg)
     weight = cfg.disc.segments / (cfg.disc.ancf.elements * cfg.disc.ancf.points_per_element)
-    law.stiffness *= weight
-    law.damping *= weight
-    return law
+    return ContactLaw(cfg, weight)
 
 
 # ---------------------------------------------------------------- contact of many points
@@ -221,8 +220,8 @@ class RingElement:
     ----------
     mesh : RingMesh
     law : ContactLaw
-        The law of one point (:func:`ring_contact_law`); read on every call, so the preload's
-        changes to friction and sliding bias apply.
+        The law of one point in the dynamic solve (:func:`ring_contact_law`); its kernel parameters
+        are built here, once. A preload phase evaluates its own law inside :meth:`phase`.
     suspension : RingSuspension
     body_reference : numpy.ndarray
         (6,) reference coordinates of the body node (position [m], angles [rad]; angles zero).
@@ -231,6 +230,8 @@ class RingElement:
     def __init__(self, mesh: RingMesh, law: ContactLaw, suspension: RingSuspension, body_reference: np.ndarray):
         self.mesh = mesh
         self.law = law
+        self.parameters = law_parameters(law)  #: the contact kernel's vector of ``law``
+        self._evaluated = self.parameters  # what the user functions evaluate: ``law``'s, or a phase's
         self.suspension_law = suspension
         self.body_reference = np.asarray(body_reference, dtype=float)
         self.anchors = mesh.reference_points() - self.body_reference[:3]  # the body frame is the global one at rest
@@ -285,11 +286,23 @@ class RingElement:
         power = np.sum(self.c_radial * (slide_t**2 + v_t**2) + self.c_hinge * lean_t**2, axis=-1)
         return SuspensionState(gradient, offset, energy, power)
 
-    def contact(self, q: np.ndarray, q_t: np.ndarray) -> TipContacts:
-        """Contact of every point (``TipContacts`` (M,)) for displacement coordinates q (6 + 6N,)."""
+    @contextmanager
+    def phase(self, law: ContactLaw) -> Iterator[None]:
+        """Evaluate ``law`` (a preload phase's) instead of :attr:`law` inside the ``with`` block."""
+        self._evaluated = law_parameters(law)
+        try:
+            yield
+        finally:
+            self._evaluated = self.parameters
+
+    def contact(self, q: np.ndarray, q_t: np.ndarray, law: ContactLaw | None = None) -> TipContacts:
+        """Contact of every point (``TipContacts`` (M,)) for displacement coordinates q (6 + 6N,).
+
+        ``law`` is the law to evaluate (:attr:`law` if None).
+        """
         q_total = self._reference + np.asarray(q, dtype=float)
         _, _, _, _, nodes, nodes_t = self.split(q_total, np.asarray(q_t, dtype=float))
-        return evaluate_points(self.law, self.mesh.points(nodes), self.mesh.points(nodes_t))
+        return evaluate_points(law or self.law, self.mesh.points(nodes), self.mesh.points(nodes_t))
 
     def generalised_forces(self, q: np.ndarray, q_t: np.ndarray) -> np.ndarray:
         """Generalised suspension + contact forces on (body, ring nodes), shape (6 + 6N,) [N, N m] (compiled)."""
@@ -304,19 +317,22 @@ class RingElement:
             self.radial,
             self.tangential,
             self._suspension,
-            law_parameters(self.law),
+            self._evaluated,
             out,
         )
         return out
 
-    def generalised_forces_numpy(self, q: np.ndarray, q_t: np.ndarray) -> np.ndarray:
-        """:meth:`generalised_forces` from the array formulas of :meth:`suspension` (the kernel's reference)."""
+    def generalised_forces_numpy(self, q: np.ndarray, q_t: np.ndarray, law: ContactLaw | None = None) -> np.ndarray:
+        """:meth:`generalised_forces` from the array formulas of :meth:`suspension` (the kernel's reference).
+
+        ``law`` is the contact law to evaluate (:attr:`law` if None; a phase's law to compare inside :meth:`phase`).
+        """
         q_total = self._reference + np.asarray(q, dtype=float)
         x_b, v_b, rotation, omega_local, nodes, nodes_t = self.split(q_total, np.asarray(q_t, dtype=float))
         positions, velocities = self.mesh.points(nodes), self.mesh.points(nodes_t)
         hanging = self.suspension(positions, velocities, x_b, v_b, rotation, omega_local)
         pull = hanging.gradient @ rotation.T  # A g per point, global
-        touching = evaluate_points(self.law, positions, velocities)
+        touching = evaluate_points(law or self.law, positions, velocities)
         out = np.empty(6 + self.mesh.n_coordinates)
         out[:3] = pull.sum(axis=0)
         torque = np.cross(hanging.local_offset, hanging.gradient).sum(axis=0)
@@ -358,7 +374,7 @@ class RingElement:
             self.radial,
             self.tangential,
             self._suspension,
-            law_parameters(self.law),
+            self._evaluated,
             float(fODE2),
             float(fODE2_t),
             rows,

@@ -13,8 +13,9 @@ from exudyn.rigidBodyUtilities import RotationMatrix2RotXYZ, RotXYZ2GLocal, RotX
 from pig_exudyn.config.parameter_sets import load_parameter_set
 from pig_exudyn.config.specs import resolve_config
 from pig_exudyn.errors import ConfigError
+from pig_exudyn.model import contact_vectorised
 from pig_exudyn.model.builder import radial_axis, segment_frame
-from pig_exudyn.model.contact import ContactLaw
+from pig_exudyn.model.contact import ContactLaw, ContactPhase
 from pig_exudyn.model.contact_vectorised import TipContactElement, evaluate_tips, law_parameters
 
 PAPER = resolve_config(load_parameter_set("paper"))
@@ -66,9 +67,10 @@ def test_compiled_law_equals_the_per_tip_law_on_random_states(name):
 
 
 def test_compiled_law_follows_the_preload_friction_ramp_and_sliding_bias():
-    law = ContactLaw(PAPER)
-    positions, velocities = random_tip_states(law, 500, seed=7)
-    law.mu_static, law.mu_dynamic, law.sliding_velocity_bias = 0.15, 0.1, 1.5
+    dynamic = ContactLaw(PAPER)
+    positions, velocities = random_tip_states(dynamic, 500, seed=7)
+    law = dynamic.in_phase(ContactPhase(0.5, 1.5))
+    assert (law.mu_static, law.mu_dynamic) == (0.5 * PAPER.contact.mu_static, 0.5 * PAPER.contact.mu_dynamic)
     got = evaluate_tips(law, positions, np.zeros_like(velocities))
     expected = reference(law, positions, np.zeros_like(velocities))
     np.testing.assert_allclose(got.force, expected[:, :3], rtol=1e-12, atol=1e-12)
@@ -149,3 +151,33 @@ def test_a_law_without_compiled_form_is_refused_naming_the_key():
     law.law = "hertz"
     with pytest.raises(ConfigError, match="contact.law"):
         law_parameters(law)
+
+
+def test_a_preload_phase_is_a_new_law_and_the_dynamic_law_is_left_as_configured():
+    dynamic = ContactLaw(PAPER)
+    phase = dynamic.in_phase(ContactPhase(0.25, 2.0))
+    assert phase is not dynamic and phase.sliding_velocity_bias == 2.0
+    assert phase.mu_dynamic == 0.25 * PAPER.contact.mu_dynamic
+    assert (dynamic.mu_static, dynamic.mu_dynamic) == (PAPER.contact.mu_static, PAPER.contact.mu_dynamic)
+    assert dynamic.sliding_velocity_bias == 0.0
+    assert law_parameters(dynamic)[-1] == 0.0 and law_parameters(phase)[-1] == 2.0  # the bias is the last entry
+
+
+def test_the_element_builds_its_kernel_parameters_once_and_evaluates_a_phase_only_inside_its_block(monkeypatch):
+    law = ContactLaw(PAPER)
+    positions, _ = random_tip_states(law, 4, seed=5)
+    reference = np.hstack([positions - np.array([0.0, 0.0, 0.01]), np.zeros((4, 3))])
+    element = TipContactElement(law, reference, [0.0, 0.0, 0.01])
+    calls = []
+    counted = contact_vectorised.law_parameters
+    monkeypatch.setattr(contact_vectorised, "law_parameters", lambda p: calls.append(p) or counted(p))
+    q, q_t = np.zeros(24), np.full(24, 0.01)
+    dynamic = element.generalised_forces(q, q_t)
+    element.jacobian_blocks(q, q_t, 1.0, 0.5)
+    element.generalised_forces(q, q_t)
+    assert calls == []  # no parameter vector built per force or Jacobian call
+    sliding = law.in_phase(ContactPhase(1.0, 1.5))
+    with element.phase(sliding):
+        preload = element.generalised_forces(q, q_t)
+    assert len(calls) == 1 and not np.allclose(preload, dynamic)  # the bias changes the friction
+    np.testing.assert_array_equal(element.generalised_forces(q, q_t), dynamic)  # back to the dynamic law

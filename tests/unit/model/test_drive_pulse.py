@@ -17,8 +17,7 @@ def law(paper_config, velocity: float, exponent: float) -> DriveLaw:
         }
     )
     drive = DriveLaw(config)
-    drive.steady_force = 70.0
-    drive.pulse_windows = [(0.1, 0.2)]
+    drive.install(70.0, [(0.1, 0.2)])
     return drive
 
 
@@ -50,8 +49,18 @@ def test_a_position_trigger_follows_the_body_not_the_clock(paper_config):
             }
         )
     )
-    drive.steady_force = 70.0
-    drive.pulse_windows = [(0.1, 0.2)]  # predicted at 1.5 m/s: the body between 0.15 m and 0.30 m
+    drive.install(70.0, [(0.1, 0.2)])  # predicted at 1.5 m/s: the body between 0.15 m and 0.30 m
     assert drive.force(0.15, 0.225, 1.5) == pytest.approx(190.0)  # on time and in place
     assert drive.force(0.15, 0.10, 1.0) == 70.0  # a slowed PIG: not there yet, no pulse
     assert drive.force(0.30, 0.225, 1.0) == pytest.approx(190.0)  # the pulse waits for the body
+
+
+def test_the_drive_gives_no_force_until_its_steady_state_is_installed_once(paper_config):
+    drive = DriveLaw(paper_config.replace(**{"drive.mode": "constant_force", "drive.force": 5.0}))
+    assert not drive.installed and drive.force(0.1, 0.0, 1.5) == 0.0  # the preload: a static solve, no drive
+    drive.install(70.0, [(0.1, 0.2)])
+    assert drive.installed and drive.force(0.1, 0.0, 1.5) == 75.0
+    assert drive.pulse_windows == ((0.1, 0.2),)
+    with pytest.raises(RuntimeError, match="once"):
+        drive.install(80.0, [])
+    assert drive.force(0.1, 0.0, 1.5) == 75.0  # the refused second install changed nothing
