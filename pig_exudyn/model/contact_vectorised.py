@@ -30,6 +30,7 @@ contact forces and energy terms, for either evaluation).
 from __future__ import annotations
 
 import math
+import weakref
 from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
@@ -100,6 +101,18 @@ def law_parameters(law: ContactLaw) -> np.ndarray:
             law.sliding_velocity_bias,
         ]
     )
+
+
+#: the kernels' vector of each law object, built on its first use (a law is not changed once made)
+_KERNEL_PARAMETERS: weakref.WeakKeyDictionary[ContactLaw, np.ndarray] = weakref.WeakKeyDictionary()
+
+
+def kernel_parameters(law: ContactLaw) -> np.ndarray:
+    """:func:`law_parameters` of ``law``, built once per law object and kept while the law lives."""
+    parameters = _KERNEL_PARAMETERS.get(law)
+    if parameters is None:
+        parameters = _KERNEL_PARAMETERS[law] = law_parameters(law)
+    return parameters
 
 
 # The law formulas of pig_exudyn.model.contact, for one tip's floats (same operations, same order).
@@ -301,7 +314,7 @@ def evaluate_tips(law: ContactLaw, positions: np.ndarray, velocities: np.ndarray
     v = np.ascontiguousarray(velocities, dtype=float)
     shape = p.shape[:-1]
     out = np.empty((int(np.prod(shape)), _N_RESULTS))
-    _tip_series(p.reshape(-1, 3), v.reshape(-1, 3), law_parameters(law), out)
+    _tip_series(p.reshape(-1, 3), v.reshape(-1, 3), kernel_parameters(law), out)
     out = out.reshape(shape + (_N_RESULTS,))
     return TipContacts(out[..., :3], out[..., 3], out[..., 4], out[..., 5], out[..., 6])
 
@@ -322,7 +335,7 @@ class TipContactElement:
 
     def __init__(self, law: ContactLaw, reference: np.ndarray, tip_local):
         self.law = law
-        self.parameters = law_parameters(law)  #: the kernels' vector of ``law``
+        self.parameters = kernel_parameters(law)  #: the kernels' vector of ``law``
         self._evaluated = self.parameters  # what the user functions evaluate: ``law``'s, or a phase's
         self.reference = np.ascontiguousarray(reference, dtype=float).reshape(-1, 6)
         self.tip_local = np.ascontiguousarray(tip_local, dtype=float)
@@ -335,7 +348,7 @@ class TipContactElement:
     @contextmanager
     def phase(self, law: ContactLaw) -> Iterator[None]:
         """Evaluate ``law`` (a preload phase's) instead of :attr:`law` inside the ``with`` block."""
-        self._evaluated = law_parameters(law)
+        self._evaluated = kernel_parameters(law)
         try:
             yield
         finally:

@@ -21,7 +21,7 @@ from pig_exudyn.model.contact_vectorised import (
     TipContacts,
     _tip_contact,
     evaluate_tips,
-    law_parameters,
+    kernel_parameters,
 )
 
 
@@ -230,7 +230,7 @@ class RingElement:
     def __init__(self, mesh: RingMesh, law: ContactLaw, suspension: RingSuspension, body_reference: np.ndarray):
         self.mesh = mesh
         self.law = law
-        self.parameters = law_parameters(law)  #: the contact kernel's vector of ``law``
+        self.parameters = kernel_parameters(law)  #: the contact kernel's vector of ``law``
         self._evaluated = self.parameters  # what the user functions evaluate: ``law``'s, or a phase's
         self.suspension_law = suspension
         self.body_reference = np.asarray(body_reference, dtype=float)
@@ -289,7 +289,7 @@ class RingElement:
     @contextmanager
     def phase(self, law: ContactLaw) -> Iterator[None]:
         """Evaluate ``law`` (a preload phase's) instead of :attr:`law` inside the ``with`` block."""
-        self._evaluated = law_parameters(law)
+        self._evaluated = kernel_parameters(law)
         try:
             yield
         finally:
