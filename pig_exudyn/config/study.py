@@ -95,12 +95,23 @@ class Study:
 def load_study(path: str | Path, cli_overrides: Mapping[str, Any] | None = None) -> Study:
     """Read and validate a study file.
 
+    The study's parameter set is found by name along the parameter-set search path; every case's
+    values are converted to SI and checked against the dotted keys' units, ranges and cross-field
+    rules before anything is built.
+
     Parameters
     ----------
     path : str or Path
         The study YAML.
     cli_overrides : mapping, optional
-        Dotted key -> raw value from ``--set``; applied to every case, after the study's own.
+        Dotted key -> raw value from ``--set``, with its unit in the value (e.g.
+        ``{"solver.end_time": "0.5 s"}``); applied to every case, after the study's own.
+
+    Returns
+    -------
+    Study
+        The validated study: its name, parameter set and ``cases``, each a ``StudyCase`` with a
+        ``name`` and a resolved SI ``config`` (:class:`~pig_exudyn.config.specs.PigConfig`).
 
     Raises
     ------

@@ -312,6 +312,8 @@ def compute_modes(
     Returns
     -------
     ModalAnalysis
+        The classified undamped modes (``modes``, ``frequencies_hz`` [Hz] ascending), the damped
+        modes at steady sliding when ``sliding`` and Exudyn's frequencies when ``compare_exudyn``.
 
     Raises
     ------

@@ -38,6 +38,23 @@ def run_case(
     With ``solution_path`` an Exudyn solution file is written there (see ``output.*`` keys);
     :func:`pig_exudyn.model.builder.build_pig_system` on the same configuration rebuilds the system it fits.
 
+    Parameters
+    ----------
+    cfg : PigConfig
+        Resolved SI configuration, e.g. ``load_study(...).cases[0].config``.
+    name : str
+        Case name, carried into the result and into log messages.
+    progress : callable, optional
+        Called with the fraction of the simulated time done [-], from 0 to 1.
+    solution_path : str, optional
+        Where to write the Exudyn solution file; none is written when not given.
+
+    Returns
+    -------
+    CaseResult
+        The configuration, the preloaded steady state, the solver statistics and the time series
+        (``series``, SI columns of :data:`pig_exudyn.results.timeseries.COLUMNS`).
+
     Raises
     ------
     SimulationError

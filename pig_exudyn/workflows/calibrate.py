@@ -239,7 +239,7 @@ class Evaluator:
 
 
 def calibrate(spec: CalibrationSpec, jobs: int = 1, progress: Callable[[str], None] | None = None) -> CalibrationResult:
-    """Least-squares fit of ``spec.parameters`` to ``spec.targets`` (see the module docstring).
+    """Fit ``spec.parameters`` to ``spec.targets`` by least squares (see the module docstring).
 
     The targets the fit needs (:attr:`Target.at_every_point`) are evaluated at every point; the
     others - held out, or weight-0 peak/paper targets - at the start point and at the optimum only,
@@ -253,6 +253,13 @@ def calibrate(spec: CalibrationSpec, jobs: int = 1, progress: Callable[[str], No
         Worker processes (one model evaluation each); 0 evaluates in this process.
     progress : callable, optional
         Called with a one-line status after every Jacobian.
+
+    Returns
+    -------
+    CalibrationResult
+        The fitted SI value per key (``values``), the model's value per target at the start and at
+        the optimum, the sensitivities d ln(model) / d ln(parameter) [-] and the optimizer's status;
+        ``residuals()`` gives the relative residual per target [-].
 
     Raises
     ------

@@ -183,6 +183,7 @@ def run_study(
     Parameters
     ----------
     study : Study
+        The validated study (:func:`pig_exudyn.load_study`).
     out_dir : Path
         The result folder: created if missing; an existing study folder needs ``resume`` or ``force``.
     force : bool
@@ -199,6 +200,12 @@ def run_study(
         Progress bars (else one log line per finished case).
     report : bool
         Write the report at the end.
+
+    Returns
+    -------
+    StudySummary
+        What ``summary.json`` holds: the study, its parameter set and one ``CaseSummary`` per case
+        (status, error, peaks, weld contact times, solver statistics).
 
     Raises
     ------
