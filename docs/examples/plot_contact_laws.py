@@ -47,7 +47,7 @@ for name, result in results.items():
     contact = weld_contact_time(t, result.series["weld_force_front_disc_n"])
     near = (t > contact - 0.003) & (t < contact + 0.012)
     ax.plot((t[near] - contact) * 1e3, result.series["normal_force_front_disc_n"][near], label=name)
-ax.set_xlabel("time from the bead contact [ms]")
+ax.set_xlabel("time from the front disc's weld contact (peak bead force) [ms]")
 ax.set_ylabel("normal force, front disc [N]")
 ax.legend()
 fig.tight_layout()

@@ -46,7 +46,7 @@ for case, result in zip(study.cases, results):
     contact = weld_contact_time(t, result.series["weld_force_front_disc_n"])
     near = (t > contact - 0.003) & (t < contact + 0.012)
     ax.plot((t[near] - contact) * 1e3, result.series["vertical_acc_front_m_s2"][near] / 9.80665, label=case.name)
-ax.set_xlabel("time from the bead contact [ms]")
+ax.set_xlabel("time from the front disc's weld contact (peak bead force) [ms]")
 ax.set_ylabel("vertical acceleration, front mark [g]")
 ax.legend()
 fig.tight_layout()
