@@ -17,7 +17,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 import pig_exudyn as pig  # noqa: E402
-from pig_exudyn.analysis.metrics import PEAK_METRICS, weld_contact_time  # noqa: E402
+from pig_exudyn.analysis.metrics import PEAK_METRICS, si_to_g, weld_contact_time  # noqa: E402
 
 STUDY = """
 name: two_steps
@@ -39,14 +39,16 @@ for metric in PEAK_METRICS:
     print(f"{metric.label + ' [' + metric.unit + ']':42s} {coarse:10.3f} {fine:10.3f} {(coarse / fine - 1):10.1%}")
 
 # %%
-# The vertical acceleration of the front mark point at the front disc's bead contact.
+# The axial acceleration at the centre of mass around the front disc's weld contact time (the
+# instant its bead force peaks): the coarser step smooths the narrow spikes, which is where the
+# axial peak differs most.
 fig, ax = plt.subplots(figsize=(7, 3.5))
 for case, result in zip(study.cases, results):
     t = result.series.time
     contact = weld_contact_time(t, result.series["weld_force_front_disc_n"])
-    near = (t > contact - 0.003) & (t < contact + 0.012)
-    ax.plot((t[near] - contact) * 1e3, result.series["vertical_acc_front_m_s2"][near] / 9.80665, label=case.name)
+    near = (t > contact - 0.010) & (t < contact + 0.006)
+    ax.plot((t[near] - contact) * 1e3, si_to_g(result.series["axial_acc_com_m_s2"][near]), lw=0.9, label=case.name)
 ax.set_xlabel("time from the front disc's weld contact (peak bead force) [ms]")
-ax.set_ylabel("vertical acceleration, front mark [g]")
+ax.set_ylabel("axial acceleration, centre of mass [g]")
 ax.legend()
 fig.tight_layout()

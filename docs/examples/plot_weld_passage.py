@@ -53,7 +53,8 @@ print(f"peak |axial|: {si_to_g(peak_abs(axial)):.2f} g raw, {si_to_g(peak_abs(fi
 
 # %%
 # The ±15 ms around the front disc's weld contact time. The drive's triangular pulse spans the
-# predicted contact window; the spikes are the tips touching and leaving the bead.
+# predicted contact window (from about -8 ms); the spikes lie at its start and just after the peak
+# bead force.
 window = (time > contact - 0.015) & (time < contact + 0.015)
 fig, ax = plt.subplots(figsize=(7, 3.5))
 ax.plot((time[window] - contact) * 1e3, si_to_g(axial[window]), lw=0.8, label="step resolution")
