@@ -153,3 +153,32 @@ def _parameter_table(name: str) -> str:
 
 
 _write_if_changed(DOCS / "generated" / "paper_parameters.rst", _parameter_table("paper"))
+
+
+def _cli_page() -> str:
+    """Every subcommand's ``--help``, from the CLI's own parser (so the page cannot drift from it)."""
+    import argparse
+    import os as _os
+
+    from pig_exudyn.cli import build_parser
+
+    columns = _os.environ.get("COLUMNS")
+    _os.environ["COLUMNS"] = "100"  # argparse wraps the help to the terminal width: the same page everywhere
+    parser = build_parser()
+    lines = ["Command line", "============", ""]
+    lines += ["``pig-exudyn`` is a thin layer over the Python API; each subcommand's help, as the CLI prints it.", ""]
+    lines += ["pig-exudyn", "----------", "", ".. code-block:: text", ""]
+    lines += [f"   {line}" for line in parser.format_help().splitlines()] + [""]
+    subparsers = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+    for name, sub in subparsers.choices.items():
+        title = f"pig-exudyn {name}"
+        lines += [title, "-" * len(title), "", ".. code-block:: text", ""]
+        lines += [f"   {line}" for line in sub.format_help().splitlines()] + [""]
+    if columns is None:
+        del _os.environ["COLUMNS"]
+    else:
+        _os.environ["COLUMNS"] = columns
+    return "\n".join(lines)
+
+
+_write_if_changed(DOCS / "generated" / "cli.rst", _cli_page())

@@ -66,3 +66,9 @@ def test_citation_carries_the_package_version_and_the_paper():
     assert citation["license"] == "MIT"
     (paper,) = citation["references"]
     assert paper["title"].startswith("Dynamic characteristics of the pipeline inspection gauge")
+
+
+def test_getting_started_page_shows_the_readme_commands():
+    page = (ROOT / "docs" / "getting_started.rst").read_text()
+    for command in _readme_commands():
+        assert command in page, command
