@@ -111,7 +111,7 @@ def load_study(path: str | Path, cli_overrides: Mapping[str, Any] | None = None)
     -------
     Study
         The validated study: its name, parameter set and ``cases``, each a ``StudyCase`` with a
-        ``name`` and a resolved SI ``config`` (:class:`~pig_exudyn.config.specs.PigConfig`).
+        ``name`` and a resolved SI ``config`` (a ``PigConfig``).
 
     Raises
     ------
