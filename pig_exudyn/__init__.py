@@ -11,7 +11,7 @@ The public API (imported lazily, so ``import pig_exudyn`` stays light and works 
 * :func:`run_case` - build, preload and solve one configuration (``pig_exudyn.simulate.run``);
 * :func:`run_study` - every case of a study into a result folder (``pig_exudyn.workflows.study``);
 * :func:`write_report` - the study report of a result folder (``pig_exudyn.report.study_report``);
-* :func:`compute_modes` - modes at the preloaded equilibrium (``pig_exudyn.simulate.linearise``);
+* :func:`compute_modes` - modes at the preloaded equilibrium (``pig_exudyn.workflows.modes``);
 * :func:`calibrate` - fit unstated parameters to targets (``pig_exudyn.workflows.calibrate``).
 """
 
@@ -26,7 +26,7 @@ _API = {
     "run_case": "pig_exudyn.simulate.run",
     "run_study": "pig_exudyn.workflows.study",
     "write_report": "pig_exudyn.report.study_report",
-    "compute_modes": "pig_exudyn.simulate.linearise",
+    "compute_modes": "pig_exudyn.workflows.modes",
     "calibrate": "pig_exudyn.workflows.calibrate",
 }
 

@@ -18,6 +18,7 @@ import numpy as np
 
 from pig_exudyn.analysis.case_analysis import QUANTITY_BY_KEY, CaseAnalysis, ClaimThresholds, com_position, values_known
 from pig_exudyn.analysis.metrics import METRIC_BY_KEY
+from pig_exudyn.results.formatting import format_evidence
 from pig_exudyn.results.summary import CaseSummary
 
 __all__ = [
@@ -109,14 +110,6 @@ def vary_groups(records: Sequence[CaseSummary | ClaimRecord], key: str) -> list[
     return found
 
 
-def _fmt(value: float, unit: str = "") -> str:
-    """Evidence text of a number: 4 significant digits and its unit, "n/a" if unknown.
-
-    Kept here rather than taken from the report's formatter: analysis does not import the report.
-    """
-    return "n/a" if value is None or not math.isfinite(value) else f"{value:.4g}{' ' + unit if unit else ''}"
-
-
 def _trend_claim(records, cid, claim, source, metric: str, rising: bool, th: ClaimThresholds) -> ClaimResult:
     unit = METRIC_BY_KEY[metric].unit
     word = "grows" if rising else "falls"
@@ -136,7 +129,7 @@ def _trend_claim(records, cid, claim, source, metric: str, rising: bool, th: Cla
             threshold,
             NOT_APPLICABLE,
             f"needs >= 2 cases differing only in drive.velocity; velocities here: "
-            f"{', '.join(_fmt(v, 'm/s') for v in velocities) or 'none'}",
+            f"{', '.join(format_evidence(v, 'm/s') for v in velocities) or 'none'}",
         )
     verdicts, lines = [], []
     for group in groups:
@@ -144,7 +137,8 @@ def _trend_claim(records, cid, claim, source, metric: str, rising: bool, th: Cla
         changes = [(b - a) / abs(a) if a else math.inf for a, b in zip(peaks, peaks[1:])]
         verdicts.append(all(c > th.trend_tolerance if rising else c < -th.trend_tolerance for c in changes))
         chain = " → ".join(
-            f"{_fmt(g.parameters['drive.velocity'], 'm/s')}: {_fmt(p, unit)}" for g, p in zip(group, peaks)
+            f"{format_evidence(g.parameters['drive.velocity'], 'm/s')}: {format_evidence(p, unit)}"
+            for g, p in zip(group, peaks)
         )
         lines.append(f"{chain} (changes {', '.join(f'{c:+.1%}' for c in changes)})")
     return ClaimResult(cid, claim, source, threshold, HOLDS if all(verdicts) else FAILS, "; ".join(lines))
@@ -172,7 +166,7 @@ def _spread_claim(
             verdicts.append(spread < limit if little else spread > limit)
             offsets = ", ".join(
                 f"{com_position(g.parameters['body.com_offset'])} "
-                f"({1e3 * g.parameters['body.com_offset']:+.0f} mm): {_fmt(p, unit)}"
+                f"({1e3 * g.parameters['body.com_offset']:+.0f} mm): {format_evidence(p, unit)}"
                 for g, p in zip(group, peaks)
             )
             lines.append(f"{metric}: {offsets}; spread {spread:.1%}")
@@ -216,7 +210,8 @@ def _extreme_claim(records, cid, claim, source, metrics: Sequence[str], position
             lines.append(
                 f"{metric}: "
                 + ", ".join(
-                    f"{com_position(m.parameters['body.com_offset'])}: {_fmt(m.peak(metric), unit)}" for m in group
+                    f"{com_position(m.parameters['body.com_offset'])}: {format_evidence(m.peak(metric), unit)}"
+                    for m in group
                 )
             )
     return ClaimResult(cid, claim, source, threshold, HOLDS if all(verdicts) else FAILS, "; ".join(lines))
@@ -242,7 +237,7 @@ def _front_rear_claim(records, cid, claim, source, quantity: str) -> ClaimResult
     for r in cases:
         front, rear = r.event_peaks[quantity]["front disc"], r.event_peaks[quantity]["rear disc"]
         verdicts.append(front > rear)
-        lines.append(f"{r.name}: front {_fmt(front, unit)}, rear {_fmt(rear, unit)}")
+        lines.append(f"{r.name}: front {format_evidence(front, unit)}, rear {format_evidence(rear, unit)}")
     return ClaimResult(cid, claim, source, threshold, HOLDS if all(verdicts) else FAILS, "; ".join(lines))
 
 

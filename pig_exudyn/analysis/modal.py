@@ -1,6 +1,8 @@
-"""Modes of the linearised PIG: typed records, classification, Table 2 matching (numpy only, no Exudyn).
+"""Modes of the linearised PIG: classification, Table 2 matching (numpy only, no Exudyn).
 
-The eigen-solution itself is :mod:`pig_exudyn.simulate.linearise`; this module names what it found.
+The eigen-solution itself is :mod:`pig_exudyn.simulate.linearise`, which returns raw eigen data
+(:class:`pig_exudyn.results.modal.EigenSolution`); this module names what it found
+(:func:`modal_analysis`). The records of both live in :mod:`pig_exudyn.results.modal`.
 
 Classification
 --------------
@@ -26,7 +28,7 @@ from __future__ import annotations
 import functools
 import math
 from collections.abc import Iterable
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass
 from importlib import resources
 from typing import Any
 
@@ -35,7 +37,15 @@ import numpy as np
 from pig_exudyn.analysis.theory import analytic_pig_modes
 from pig_exudyn.config._yaml import parse_yaml
 from pig_exudyn.config.calibration_spec import DISC_KINDS
-from pig_exudyn.config.specs import PigConfig
+from pig_exudyn.results.modal import (
+    DampedMode,
+    EigenSolution,
+    ModalAnalysis,
+    Mode,
+    ModeShapes,
+    RawMode,
+    RawModeShapes,
+)
 
 __all__ = [
     "BODY_GROUPS",
@@ -50,9 +60,12 @@ __all__ = [
     "Table2",
     "analysis_record",
     "classify_mode",
+    "classify_modes",
     "damped_modes",
     "load_table2",
     "match_table2",
+    "modal_analysis",
+    "mode_shapes",
     "nodal_diameter",
 ]
 
@@ -68,52 +81,6 @@ BODY_GROUPS = {
     "yaw": "yaw",
 }
 DISC_GROUPS = ("front_radial", "front_rod", "rear_radial", "rear_rod")  #: segment energy groups
-
-
-@dataclass(frozen=True)
-class Mode:
-    """One undamped mode of the linearised model."""
-
-    order: int  #: 1-based, by frequency
-    frequency_hz: float  #: [Hz] sqrt(|omega^2|) / 2 pi
-    eigenvalue: float  #: omega^2 [1/s^2], signed
-    kind: str  #: e.g. "rigid axial", "heave", "pitch", "rod flapping", "disc breathing"
-    label: str  #: kind with its disc, nodal diameter or second group
-    disc: str | None  #: "front", "rear", "both" for disc modes
-    nodal_diameter: int | None  #: dominant circumferential harmonic of a disc mode
-    energy: dict[str, float]  #: kinetic-energy fraction per group [-]
-
-    @property
-    def stable(self) -> bool:
-        """True unless omega^2 < 0 (a linearly unstable equilibrium in this mode)."""
-        return self.eigenvalue >= 0.0
-
-
-@dataclass(frozen=True)
-class DampedMode:
-    """A damped mode at steady sliding (complex eigenvalue lambda)."""
-
-    frequency_hz: float  #: [Hz] |Im lambda| / 2 pi
-    damping_ratio: float  #: [-] -Re lambda / |lambda|
-
-
-@dataclass(frozen=True)
-class ModalAnalysis:
-    """Modes of one case."""
-
-    name: str
-    config: PigConfig
-    coordinates: int  #: ODE2 coordinates of the model
-    constraints: int  #: algebraic equations
-    modes: tuple[Mode, ...]
-    sliding: tuple[DampedMode, ...] = field(default_factory=tuple)
-    exudyn_frequencies_hz: tuple[float, ...] = field(default_factory=tuple)  #: ComputeODE2Eigenvalues, for comparison
-    stiffness_asymmetry: float = 0.0  #: ||K - K^T|| / ||K|| of the projected complete stiffness [-]
-
-    @property
-    def frequencies_hz(self) -> list[float]:
-        """Undamped frequencies [Hz], ascending."""
-        return [m.frequency_hz for m in self.modes]
 
 
 @dataclass(frozen=True)
@@ -254,6 +221,35 @@ def damped_modes(eigenvalues: np.ndarray) -> tuple[DampedMode, ...]:
     oscillatory = values[values.imag / (2.0 * math.pi) > 1e-3]
     oscillatory = oscillatory[np.argsort(oscillatory.imag)]
     return tuple(DampedMode(float(v.imag / (2.0 * math.pi)), float(-v.real / abs(v))) for v in oscillatory)
+
+
+def classify_modes(raw: Iterable[RawMode]) -> tuple[Mode, ...]:
+    """Name each raw mode (:func:`classify_mode`), numbered 1, 2, ... in the order given (by frequency)."""
+    modes = []
+    for order, mode in enumerate(raw, start=1):
+        kind, label, disc, nodal = classify_mode(mode.energy, mode.frequency_hz, mode.patterns)
+        modes.append(Mode(order, mode.frequency_hz, mode.eigenvalue, kind, label, disc, nodal, mode.energy))
+    return tuple(modes)
+
+
+def modal_analysis(solution: EigenSolution) -> ModalAnalysis:
+    """The named modes of one case from its raw eigen data (undamped and, if computed, at sliding)."""
+    sliding = () if solution.sliding_eigenvalues is None else damped_modes(solution.sliding_eigenvalues)
+    return ModalAnalysis(
+        solution.name,
+        solution.config,
+        solution.coordinates,
+        solution.constraints,
+        classify_modes(solution.modes),
+        sliding,
+        solution.exudyn_frequencies_hz,
+        solution.stiffness_asymmetry,
+    )
+
+
+def mode_shapes(raw: RawModeShapes) -> ModeShapes:
+    """The raw mode shapes of one case with their modes named (shapes and system unchanged)."""
+    return ModeShapes(raw.name, raw.config, raw.system, raw.q0, classify_modes(raw.modes), raw.vectors)
 
 
 # ---------------------------------------------------------------------------------------------

@@ -162,7 +162,7 @@ def cmd_validate(args: argparse.Namespace) -> int:
     print(f"{args.study}: valid, {len(study.cases)} case(s): {', '.join(c.name for c in study.cases)}")
     print_config_warnings(study)
     if args.show:
-        from pig_exudyn.report.text_reports import resolved_values_table
+        from pig_exudyn.workflows.report import resolved_values_table
 
         _print_parameter_files(study.parameter_set)
         for case in study.cases:
@@ -185,7 +185,7 @@ def _validate_calibration(args: argparse.Namespace) -> int:
         f"to {len(spec.targets)} target(s), from parameter set {spec.parameter_set.name}"
     )
     if args.show:
-        from pig_exudyn.report.text_reports import resolved_values_table
+        from pig_exudyn.workflows.report import resolved_values_table
 
         _print_parameter_files(spec.parameter_set)
         print(resolved_values_table("start point", spec.config, spec.origins))
@@ -304,8 +304,7 @@ def only_cases(study: Study, names: list[str]) -> Study:
 
 
 def cmd_report(args: argparse.Namespace) -> int:
-    from pig_exudyn.analysis.case_analysis import report_options
-    from pig_exudyn.report.sweep_report import write_reports  # matplotlib and jinja2 only when reporting
+    from pig_exudyn.workflows.report import report_options, write_reports  # no Exudyn: a report runs anywhere
 
     try:
         options = report_options(parse_cli_overrides(args.options, option="--option"))

@@ -3,9 +3,9 @@
 
 :func:`add_viewer_commands` registers the subcommands on the main parser's subparsers;
 :data:`VIEWER_COMMANDS` maps their names to thin handlers ``cmd_x(args) -> int`` that parse the
-options and call :func:`pig_exudyn.viz.replay.view_case` / :func:`pig_exudyn.viz.weld_animation.animate_case` /
+options and call :func:`pig_exudyn.workflows.viz.view_case` / :func:`pig_exudyn.workflows.viz.animate_case` /
 :func:`pig_exudyn.workflows.mode_animation.animate_modes` (or, with ``--interactive``,
-:func:`pig_exudyn.viz.mode_animation.view_modes`).
+:func:`pig_exudyn.workflows.viz.view_modes`): the command line calls ``workflows`` only.
 Bad input raises :class:`pig_exudyn.errors.ConfigError` (the main CLI prints it as one line and
 exits 2), including "no display" for ``view``.
 """
@@ -181,14 +181,14 @@ def parse_size(text: str) -> tuple[int, int]:
 
 
 def cmd_view(args: argparse.Namespace) -> int:
-    from pig_exudyn.viz.replay import view_case
+    from pig_exudyn.workflows.viz import view_case
 
     view_case(args.case, show_contact_forces=args.contact_forces, row_increment=args.every, track=not args.no_track)
     return 0
 
 
 def cmd_animate(args: argparse.Namespace) -> int:
-    from pig_exudyn.viz.weld_animation import AnimationOptions, animate_case, render_still
+    from pig_exudyn.workflows.viz import AnimationOptions, animate_case, render_still
 
     width, height = parse_size(args.size)
     if args.frame is not None:
@@ -240,8 +240,8 @@ def check_still_options(args: argparse.Namespace) -> None:
 def cmd_animate_modes(args: argparse.Namespace) -> int:
     from pig_exudyn.config.study import load_study, parse_cli_overrides
     from pig_exudyn.config.units import to_si
-    from pig_exudyn.viz.mode_animation import ModeAnimationOptions, format_hz
     from pig_exudyn.workflows.mode_animation import INDEX_MD, animate_modes, parse_mode_list
+    from pig_exudyn.workflows.viz import ModeAnimationOptions, format_frequency
 
     width, height = parse_size(args.size)
     orders = parse_mode_list(args.modes) if args.modes is not None else None
@@ -259,8 +259,8 @@ def cmd_animate_modes(args: argparse.Namespace) -> int:
     options.check()  # before the study's cases are resolved and linearised
     study = load_study(args.study, parse_cli_overrides(args.overrides))
     if args.interactive:
-        from pig_exudyn.viz.mode_animation import view_modes
         from pig_exudyn.workflows.mode_animation import select_cases
+        from pig_exudyn.workflows.viz import view_modes
 
         case = select_cases(study, args.case)[0]
         view_modes(case.config, case.name, amplitude=options.amplitude)
@@ -268,9 +268,8 @@ def cmd_animate_modes(args: argparse.Namespace) -> int:
     out = args.out or Path("results") / f"{study.name}_modes"
 
     def report(entry) -> None:
-        print(
-            f"{entry.case} mode {entry.mode}: {format_hz(entry.frequency_hz)} Hz, {entry.label} -> {out / entry.file}"
-        )
+        hz = format_frequency(entry.frequency_hz)
+        print(f"{entry.case} mode {entry.mode}: {hz} Hz, {entry.label} -> {out / entry.file}")
 
     written = animate_modes(
         study, out, case=args.case, orders=orders, first=args.first, options=options, progress=report

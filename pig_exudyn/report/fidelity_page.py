@@ -41,9 +41,9 @@ from pig_exudyn.config.design import Design, design_from_record
 from pig_exudyn.config.fidelity_spec import FidelitySpec, SetEvidence
 from pig_exudyn.report.plots import save_figure
 from pig_exudyn.report.study_report import analyse_study, load_result
-from pig_exudyn.report.tables import format_value
 from pig_exudyn.report.text_reports import markdown_twin
 from pig_exudyn.results.files import write_json_atomic, write_text_atomic
+from pig_exudyn.results.formatting import format_value
 from pig_exudyn.results.summary import read_study_summary
 
 FIGURES = "fidelity_figures"

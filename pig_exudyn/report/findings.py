@@ -4,7 +4,7 @@ Per case the peaks a test engineer quotes (raw at step resolution and through th
 filter), the paper's peak values beside ours coloured by the stated tolerance, the claim verdicts
 with a one-line reason, the ``compare:`` recommendation, and each case's change against a baseline
 case. Everything is a :class:`~pig_exudyn.report.tables.Table` of raw values (or
-:class:`~pig_exudyn.report.tables.Cell` where a cell carries a colour), formatted by the templates.
+:class:`~pig_exudyn.results.formatting.Cell` where a cell carries a colour), formatted by the templates.
 """
 
 from __future__ import annotations
@@ -19,7 +19,8 @@ from pig_exudyn.analysis.case_analysis import QUANTITY_BY_KEY, CaseAnalysis, Rep
 from pig_exudyn.analysis.claims import ClaimResult
 from pig_exudyn.analysis.comparison import Comparison
 from pig_exudyn.analysis.paper_values import PaperComparison
-from pig_exudyn.report.tables import Cell, Table, format_value
+from pig_exudyn.report.tables import Table
+from pig_exudyn.results.formatting import Cell, format_value
 from pig_exudyn.results.summary import DISCS, CaseSummary
 
 #: the quantities of the findings block, in the order an engineer reads them

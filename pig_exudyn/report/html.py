@@ -30,34 +30,16 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from pig_exudyn.report.tables import cell_class, cell_tip, format_value
+from pig_exudyn.report.templating import render
 
 ASSET_DIR = "report_assets"  #: folder of a result folder holding the chart library and data
 CHART_LIBRARY = ("uPlot.iife.min.js", "uPlot.min.css", "LICENSE")  #: files of report/static/uplot
 
 
-def environment():
-    """The Jinja environment of the HTML pages (package templates, autoescape, the report's filters)."""
-    import jinja2
-
-    env = jinja2.Environment(
-        loader=jinja2.PackageLoader("pig_exudyn.report", "templates"),
-        autoescape=jinja2.select_autoescape(["html", "html.j2"]),
-        trim_blocks=True,
-        lstrip_blocks=True,
-        undefined=jinja2.StrictUndefined,
-    )
-    env.filters["fmt"] = format_value
-    env.filters["cell_class"] = cell_class
-    env.filters["cell_tip"] = cell_tip
-    env.filters["kb"] = lambda size: f"{size / 1024:.0f} kB"
-    return env
-
-
 def render_html(template: str, **context: Any) -> str:
     """Render package template ``template`` (which extends ``base.html.j2``) with ``context``."""
     context.setdefault("toc", [])
-    return environment().get_template(template).render(**context)
+    return render(template, **context)
 
 
 def copy_chart_library(result_folder: Path) -> dict[str, int]:

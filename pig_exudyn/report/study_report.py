@@ -60,7 +60,6 @@ from pig_exudyn.report import findings, html, interactive, plots
 from pig_exudyn.report.tables import (
     claims_table,
     comparison_tables,
-    format_value,
     header_tables,
     options_table,
     overview_table,
@@ -70,6 +69,7 @@ from pig_exudyn.report.tables import (
     run_table,
     spectral_table,
 )
+from pig_exudyn.report.templating import environment
 from pig_exudyn.results.files import write_text_atomic
 from pig_exudyn.results.layout import (
     CONFIG_FILE,
@@ -302,12 +302,6 @@ def write_figures(cases: Sequence[CaseAnalysis], folder: Path, options: ReportOp
 # ---------------------------------------------------------------- the report
 
 
-def _environment():
-    env = html.environment()
-    env.filters["md"] = lambda v: format_value(v).replace("|", "\\|").replace("\n", " ")
-    return env
-
-
 def analyse_study(result: StudyResult, options: ReportOptions) -> tuple[list[CaseAnalysis], list[str]]:
     """Analyse every ok case that has a time series; notes for the ones skipped."""
     cases, notes = [], []
@@ -431,7 +425,7 @@ def write_report(result_dir: Path, options: ReportOptions | Mapping[str, Any] | 
     context = build_context(result, cases, notes, figures, options)
     context["charts"] = write_charts(result.folder, cases, options)
     context["toc"] = table_of_contents(context)
-    env = _environment()
+    env = environment()
     paths = {"markdown": result.folder / REPORT_MD, "html": result.folder / REPORT_HTML}
     write_text_atomic(paths["markdown"], env.get_template("report.md.j2").render(**context))
     write_text_atomic(paths["html"], env.get_template("report.html.j2").render(**context))

@@ -39,8 +39,9 @@ from pig_exudyn.config.specs import PARAMETER_SPECS
 from pig_exudyn.config.units import to_si
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.report.study_table import StudyTable, study_table
-from pig_exudyn.report.tables import Table, format_value
+from pig_exudyn.report.tables import Table
 from pig_exudyn.results.files import write_text_atomic
+from pig_exudyn.results.formatting import format_value
 from pig_exudyn.results.layout import STUDY_FILE, SWEEP_FIGURE_DIR, SWEEP_REPORT_HTML, SWEEP_REPORT_MD
 from pig_exudyn.results.summary import StudySummary, read_study_summary
 
@@ -557,7 +558,8 @@ def write_sweep_report(folder: Path, options: ReportOptions | Mapping[str, Any] 
     ConfigError
         Not a result folder, or an unknown option.
     """
-    from pig_exudyn.report.html import environment, render_html
+    from pig_exudyn.report.html import render_html
+    from pig_exudyn.report.templating import environment
 
     options = report_options(options)
     folder = Path(folder)

@@ -1,6 +1,7 @@
-"""The report's tables and its one number formatter.
+"""The report's tables.
 
-A :class:`Table` holds raw values; the templates format every cell with :func:`format_value`
+A :class:`Table` holds raw values; the templates format every cell with
+:func:`pig_exudyn.results.formatting.format_value`
 (4 significant digits, whole numbers without exponent, percentages signed, missing values as a
 dash). The builders take the typed summary (:mod:`pig_exudyn.results.summary`) and the analyses of
 :mod:`pig_exudyn.analysis`.
@@ -23,24 +24,11 @@ from pig_exudyn.analysis.comparison import COMPARE_PEAKS, COMPARE_QUANTITIES, Co
 from pig_exudyn.analysis.metrics import PEAK_METRICS
 from pig_exudyn.analysis.paper_values import PaperComparison
 from pig_exudyn.analysis.signals import EnergyBand
+from pig_exudyn.results.formatting import Cell, Percent, format_value
 from pig_exudyn.results.layout import SUMMARY_FILE
 from pig_exudyn.results.summary import CaseSummary, StudySummary
 
 # ---------------------------------------------------------------- cells
-
-
-class Percent(float):
-    """A relative value [-] shown as a signed percentage."""
-
-
-@dataclass(frozen=True)
-class Cell:
-    """A table cell with a CSS class (e.g. a tolerance colour) and a tooltip; formatted like its value."""
-
-    value: Any
-    css: str = ""  #: e.g. "tol-ok", "tol-warn", "tol-bad" (report.css)
-    tip: str = ""  #: hover text (HTML title)
-    digits: int = 4  #: significant digits of a float value
 
 
 def cell_class(value: Any) -> str:
@@ -111,41 +99,6 @@ class Table:
         columns = [self.columns[0], *(str(format_value(r[0])) for r in self.rows)]
         rows = [[name, *(r[j] for r in self.rows)] for j, name in enumerate(self.columns) if j > 0]
         return Table(self.title if title is None else title, columns, rows, self.note, 1)
-
-
-def format_value(value: Any, digits: int = 4, *, whole: bool = True) -> str:
-    """Text of a number (or any cell value): the one number format of the reports.
-
-    Parameters
-    ----------
-    value : any
-        None and non-finite numbers become a dash, booleans "yes"/"no", a :class:`Percent` a
-        signed percentage (3 significant digits), integers their digits; other values ``str()``.
-    digits : int
-        Significant digits of a float.
-    whole : bool
-        Show a whole-valued float in [1, 1e7) as an integer (20000 Hz, not 2e+04).
-    """
-    if isinstance(value, Cell):
-        return format_value(value.value, value.digits, whole=whole)
-    if value is None:
-        return "—"
-    if isinstance(value, bool):
-        return "yes" if value else "no"
-    if isinstance(value, Percent):
-        return "—" if not math.isfinite(value) else f"{100 * value:+.3g} %"
-    if isinstance(value, (int, np.integer)):
-        return str(int(value))
-    if isinstance(value, (float, np.floating)):
-        if not math.isfinite(value):
-            return "—"
-        rounded = round(value)
-        if whole and 1.0 <= abs(value) < 1e7 and abs(value - rounded) <= 1e-9 * abs(value):
-            return str(rounded)
-        if 10.0**digits <= abs(value) < 1e7:  # 82380, not 8.238e+04
-            return f"{float(f'{value:.{digits}g}'):.0f}"
-        return "0" if value == 0 else f"{value:.{digits}g}"
-    return str(value)
 
 
 def _range_text(low: float, high: float) -> str:

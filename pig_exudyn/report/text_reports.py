@@ -12,10 +12,10 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
+from pig_exudyn.report.templating import render
+
 __all__ = [
     "calibration_markdown",
-    "format_frequency",
-    "format_percent",
     "markdown_twin",
     "modes_markdown",
     "resolved_values_table",
@@ -25,41 +25,8 @@ __all__ = [
 HTML_TWINS = {"modes.md": "modes.html", "calibration.md": "calibration.html"}
 
 
-def format_frequency(value: float | None, digits: int = 4, blank: str = "-") -> str:
-    """A frequency [Hz] (or any number) in ``digits`` significant digits; tiny or huge ones as ``.3g``.
-
-    ``blank`` stands for a missing value.
-    """
-    if value is None:
-        return blank
-    if value != 0.0 and (abs(value) < 1e-2 or abs(value) >= 1e5):
-        return f"{value:.3g}"
-    return f"{value:.{digits}g}"
-
-
-def format_percent(fraction: float | None) -> str:
-    """A relative difference as a signed percentage with one decimal (``+1.2 %``), ``-`` if missing."""
-    return "-" if fraction is None else f"{100 * fraction:+.1f} %"
-
-
-def _environment():
-    import jinja2
-
-    env = jinja2.Environment(
-        loader=jinja2.PackageLoader("pig_exudyn.report", "templates"),
-        autoescape=False,
-        trim_blocks=True,
-        lstrip_blocks=True,
-        keep_trailing_newline=True,
-        undefined=jinja2.StrictUndefined,
-    )
-    env.filters["hz"] = format_frequency
-    env.filters["percent"] = format_percent
-    return env
-
-
 def _render(template: str, **context: Any) -> str:
-    return _environment().get_template(template).render(**context)
+    return render(template, keep_trailing_newline=True, **context)
 
 
 # ---------------------------------------------------------------------------------------------

@@ -29,8 +29,9 @@ What the frequencies mean
    derivative is a non-symmetric (circulatory) stiffness; complex eigenvalues of the first-order
    system with Exudyn's damping Jacobian, projected like the undamped one.
 
-The modes found are named by :mod:`pig_exudyn.analysis.modal` (classification, Table 2 matching);
-the kinetic-energy groups it classifies by are read here, through Exudyn's outputs
+This module returns raw eigen data (:class:`pig_exudyn.results.modal.EigenSolution`); the modes
+are named by :mod:`pig_exudyn.analysis.modal` (classification, Table 2 matching). The
+kinetic-energy groups it classifies by are read here, through Exudyn's outputs
 (:class:`ModeShapeReader`).
 """
 
@@ -41,11 +42,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pig_exudyn.analysis.modal import DampedMode, ModalAnalysis, Mode, classify_mode, damped_modes
 from pig_exudyn.config.specs import PigConfig
 from pig_exudyn.errors import SimulationError
 from pig_exudyn.model.ancf_disc import ring_mode_groups
 from pig_exudyn.model.builder import PigSystem
+from pig_exudyn.results.modal import EigenSolution, RawMode
 
 FloatArray = np.ndarray
 
@@ -265,16 +266,15 @@ def undamped_eigen(lin: Linearisation) -> tuple[np.ndarray, np.ndarray, float]:
     return values, basis @ vectors, asymmetry
 
 
-def damped_eigen(lin: Linearisation) -> tuple[DampedMode, ...]:
-    """Damped modes of the projected first-order system ``[q, q']`` (complex eigenvalues, dense)."""
+def damped_eigen(lin: Linearisation) -> np.ndarray:
+    """Complex eigenvalues [1/s] of the projected first-order system ``[q, q']`` (dense, unsorted)."""
     basis = lin.null_space
     k = basis.T @ lin.stiffness @ basis
     d = basis.T @ lin.damping @ basis
     m = basis.T @ lin.mass @ basis
     n = m.shape[0]
     minv = np.linalg.inv(m)
-    values = np.linalg.eigvals(np.block([[np.zeros((n, n)), np.eye(n)], [-minv @ k, -minv @ d]]))
-    return damped_modes(values)
+    return np.linalg.eigvals(np.block([[np.zeros((n, n)), np.eye(n)], [-minv @ k, -minv @ d]]))
 
 
 def exudyn_frequencies(mbs) -> list[float]:
@@ -293,10 +293,10 @@ def exudyn_frequencies(mbs) -> list[float]:
     return [float(v) for v in values]
 
 
-def compute_modes(
+def eigen_solution(
     cfg: PigConfig, name: str = "case", *, sliding: bool = True, compare_exudyn: bool = True
-) -> ModalAnalysis:
-    """Linearise the full model at its preloaded equilibrium and classify its modes.
+) -> EigenSolution:
+    """Linearise the full model at its preloaded equilibrium and solve its eigenproblems (raw data).
 
     Parameters
     ----------
@@ -305,13 +305,14 @@ def compute_modes(
     name : str
         Case name, carried into the result.
     sliding : bool
-        Also compute the damped modes at steady sliding (see the module docstring).
+        Also compute the complex eigenvalues at steady sliding (see the module docstring).
     compare_exudyn : bool
         Also run Exudyn's ``ComputeODE2Eigenvalues`` (no constraint geometric stiffness) for comparison.
 
     Returns
     -------
-    ModalAnalysis
+    EigenSolution
+        Named by :func:`pig_exudyn.analysis.modal.modal_analysis`.
 
     Raises
     ------
@@ -326,28 +327,26 @@ def compute_modes(
         lin = linearise(system, q0)
         eigenvalues, vectors, asymmetry = undamped_eigen(lin)
         exudyn_hz = exudyn_frequencies(mbs) if compare_exudyn else []
-        damped: tuple[DampedMode, ...] = ()
-        if sliding:
-            damped = damped_eigen(linearise(system, q0, _sliding_velocities(system, q0)))
+        damped = damped_eigen(linearise(system, q0, _sliding_velocities(system, q0))) if sliding else None
     except exu.ExudynError as exc:
         raise SimulationError(f"linearisation failed: {exc}") from None
-    modes, _ = classified_modes(system, q0, eigenvalues, vectors)
-    return ModalAnalysis(
+    modes, _ = raw_modes(system, q0, eigenvalues, vectors)
+    return EigenSolution(
         name,
         cfg,
         int(mbs.systemData.ODE2Size()),
         int(mbs.systemData.AEsize()),
-        tuple(modes),
+        modes,
         damped,
         tuple(exudyn_hz),
         asymmetry,
     )
 
 
-def classified_modes(
+def raw_modes(
     system: PigSystem, q0: np.ndarray, eigenvalues: np.ndarray, vectors: np.ndarray
-) -> tuple[tuple[Mode, ...], np.ndarray]:
-    """Modes sorted by frequency and classified, with their shape vectors as columns in that order.
+) -> tuple[tuple[RawMode, ...], np.ndarray]:
+    """Modes sorted by frequency with their energy groups, and their shape vectors as columns in that order.
 
     Raises
     ------
@@ -360,10 +359,9 @@ def classified_modes(
     order = np.argsort(frequencies)
     reader = ModeShapeReader(system, q0)
     modes = []
-    for rank, k in enumerate(order, start=1):
+    for k in order:
         energy, pattern = reader.energy_groups(vectors[:, k])
-        kind, label, disc, nodal = classify_mode(energy, float(frequencies[k]), pattern)
-        modes.append(Mode(rank, float(frequencies[k]), float(eigenvalues[k]), kind, label, disc, nodal, energy))
+        modes.append(RawMode(float(frequencies[k]), float(eigenvalues[k]), energy, pattern))
     return tuple(modes), vectors[:, order]
 
 

@@ -21,7 +21,7 @@ import numpy as np
 
 from pig_exudyn.errors import SimulationError
 from pig_exudyn.model.ancf_disc import AncfRing
-from pig_exudyn.simulate.mode_shapes import ModeShapes
+from pig_exudyn.results.modal import ModeShapes
 from pig_exudyn.viz.replay import ReplayCase
 
 log = logging.getLogger("pig_exudyn")

@@ -1,7 +1,7 @@
 """Headless animations of the full model's mode shapes, and Exudyn's interactive mode viewer.
 
-For a mode of :func:`pig_exudyn.simulate.mode_shapes.compute_mode_shapes` (the linearisation of
-:func:`pig_exudyn.simulate.linearise.compute_modes`: preloaded equilibrium, axial and roll pins
+For a mode of :func:`pig_exudyn.workflows.modes.compute_mode_shapes` (the linearisation of
+:func:`pig_exudyn.workflows.modes.compute_modes`: preloaded equilibrium, axial and roll pins
 deactivated, complete stiffness, undamped eigen-solution) one cycle is drawn:
 
 * frame ``k`` (``k = 0 .. K-1``) puts the rebuilt system into ``q = q0 + A sin(2 pi k / K) phi``, where
@@ -37,10 +37,9 @@ from pathlib import Path
 import numpy as np
 from matplotlib.patches import Circle, Wedge
 
-from pig_exudyn.analysis.modal import Mode
-from pig_exudyn.config.specs import PigConfig
 from pig_exudyn.errors import ConfigError
-from pig_exudyn.simulate.mode_shapes import ModeShapes, compute_mode_shapes
+from pig_exudyn.results.formatting import format_frequency
+from pig_exudyn.results.modal import Mode, ModeShapes
 from pig_exudyn.viz.display import display_problem
 from pig_exudyn.viz.encoders import open_writer, writer_abort
 from pig_exudyn.viz.exudyn_graphics import add_graphics, configure_visualization
@@ -112,13 +111,6 @@ class ModeAnimationOptions:
 def section_disc(mode: Mode) -> str:
     """The disc drawn in the cross-section: the mode's own, else the front one."""
     return mode.disc if mode.disc in ("front", "rear") else "front"
-
-
-def format_hz(value: float) -> str:
-    """A frequency [Hz] in four significant digits; tiny or huge ones in three."""
-    if value != 0.0 and (abs(value) < 1e-2 or abs(value) >= 1e5):
-        return f"{value:.3g}"
-    return f"{value:.4g}"
 
 
 # ---------------------------------------------------------------- renderer: the side view plus a disc section
@@ -199,7 +191,7 @@ class ModeRenderer(MatplotlibRenderer):
         m = self.mode
         unstable = "" if m.stable else ", UNSTABLE (omega^2 < 0)"
         self.title.set_text(
-            f"{case.name}: mode {m.order} of {self.n_modes}, {format_hz(m.frequency_hz)} Hz, {m.label}{unstable}"
+            f"{case.name}: mode {m.order} of {self.n_modes}, {format_frequency(m.frequency_hz)} Hz, {m.label}{unstable}"
         )
         self.subtitle.set_text(f"{self.exaggeration_note};  phase {360.0 * k / self.frames:3.0f} deg")
         true = point_positions(case, case.coordinates_at(t), t)
@@ -273,17 +265,10 @@ def render_mode(shapes: ModeShapes, order: int, path: Path, options: ModeAnimati
 # ---------------------------------------------------------------- interactive (needs a display)
 
 
-def view_modes(cfg: PigConfig, name: str, *, amplitude: float = 1e-3, environ: Mapping[str, str] | None = None) -> None:
-    """Open Exudyn's interactive ``AnimateModes`` on the modes of one case.
+def check_mode_viewer(environ: Mapping[str, str] | None = None) -> None:
+    """Refuse to open the interactive mode viewer without a usable display.
 
-    The display is checked first (Exudyn aborts the process when it opens a window headless).
-
-    Parameters
-    ----------
-    cfg : PigConfig
-        The case.
-    amplitude : float
-        [m] largest displacement of a drawn point at scale 1 in the dialog.
+    Checked before the modes are computed: Exudyn aborts the process when it opens a window headless.
 
     Raises
     ------
@@ -297,17 +282,32 @@ def view_modes(cfg: PigConfig, name: str, *, amplitude: float = 1e-3, environ: M
             "run it on a desktop session or under xvfb-run, or export files with "
             "'pig-exudyn animate-modes' without --interactive"
         )
+
+
+def view_modes(shapes: ModeShapes, *, amplitude: float = 1e-3) -> None:
+    """Open Exudyn's interactive ``AnimateModes`` on the modes of one case.
+
+    Call :func:`check_mode_viewer` first (the display is not checked here).
+
+    Parameters
+    ----------
+    shapes : ModeShapes
+        The case's modes with their shapes (:func:`pig_exudyn.workflows.modes.compute_mode_shapes`).
+    amplitude : float
+        [m] largest displacement of a drawn point at scale 1 in the dialog.
+    """
     import exudyn.interactive as interactive
 
-    shapes = compute_mode_shapes(cfg, name)
     vectors = np.column_stack([normalised_shape(shapes, m.order, amplitude) for m in shapes.modes])
     system = shapes.system
-    weld = cfg.weld.position
+    weld = shapes.config.weld.position
     add_graphics(system, (min(-0.25, weld - 0.25), max(0.25, weld + 0.25)))
     sc = system.system_container
     configure_visualization(sc, system, track=False)
     sc.renderer.Start()
     try:
-        interactive.AnimateModes(sc, system.mbs, None, systemEigenVectors=vectors, title=f"pig-exudyn modes: {name}")
+        interactive.AnimateModes(
+            sc, system.mbs, None, systemEigenVectors=vectors, title=f"pig-exudyn modes: {shapes.name}"
+        )
     finally:
         sc.renderer.Stop()

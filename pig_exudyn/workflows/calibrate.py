@@ -12,7 +12,7 @@ forward differences of ``relative_step`` in each log-parameter, the perturbed po
 parallel on the study runner's executor (:mod:`pig_exudyn.workflows.executor`), **one model
 evaluation per fresh process**, so no Exudyn state is shared between evaluations and a crashed
 evaluation is an error of that point, not a broken pool. A frequency evaluation is a static solve and a dense
-eigen-solution (:func:`pig_exudyn.simulate.linearise.compute_modes`, no time integration); a peak target runs
+eigen-solution (:func:`pig_exudyn.workflows.modes.compute_modes`, no time integration); a peak target runs
 the case (:func:`pig_exudyn.simulate.run.run_case`) and costs a full time integration; a paper target
 analyses that run as a study report does (:func:`pig_exudyn.analysis.case_analysis.analyse_case`,
 :func:`pig_exudyn.analysis.paper_values.compare_with_paper`) and reads its number at step resolution,
@@ -117,7 +117,7 @@ def evaluate_point(config: PigConfig, values: dict[str, float], targets: tuple[T
         frequencies, kinds = [], []
         modal = None
         if any(t.kind == "frequency" for t in targets):
-            from pig_exudyn.simulate.linearise import compute_modes
+            from pig_exudyn.workflows.modes import compute_modes
 
             modal = compute_modes(config.replace(**values), "calibration", sliding=False, compare_exudyn=False)
             frequencies = modal.frequencies_hz[:24]

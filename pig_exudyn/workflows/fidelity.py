@@ -81,7 +81,7 @@ def _screening_modes(folder: Path, design: Design, cached: dict, progress) -> di
     """Table 2's modes at the first condition of every design point: point -> ``table2_modeN`` -> Hz."""
     if cached.get("design") == _design_key(design):
         return {int(k): v for k, v in cached.get("modes", {}).items()}
-    from pig_exudyn.simulate.linearise import compute_modes  # Exudyn: only when the modes are not cached
+    from pig_exudyn.workflows.modes import compute_modes  # Exudyn: only when the modes are not cached
 
     study = load_study(folder / STUDY_FILE)
     step = design.condition_count

@@ -1,6 +1,6 @@
 """Mode-shape animations of a study's cases (``pig-exudyn animate-modes``): the loop and the folder's index.
 
-For each chosen case the modes are computed (:func:`pig_exudyn.simulate.mode_shapes.compute_mode_shapes`),
+For each chosen case the modes are computed (:func:`pig_exudyn.workflows.modes.compute_mode_shapes`),
 every requested mode number is checked, and only then is one cycle of each mode rendered
 (:func:`pig_exudyn.viz.mode_animation.render_mode`) into ``<case>_modeNN.gif|mp4`` of the output
 folder. The folder's index ``modes_animation.md`` (file, frequency, classification, amplitude,
@@ -22,12 +22,14 @@ from typing import Any
 
 from pig_exudyn.config.study import Study
 from pig_exudyn.errors import ConfigError
+from pig_exudyn.report.templating import render
 from pig_exudyn.results.files import write_json_atomic, write_text_atomic
 from pig_exudyn.results.layout import MODE_ANIMATION_INDEX_JSON, MODE_ANIMATION_INDEX_MD
+from pig_exudyn.results.modal import ModeShapes
 from pig_exudyn.simulate.linearise import LINEARISATION
-from pig_exudyn.simulate.mode_shapes import ModeShapes, compute_mode_shapes
 from pig_exudyn.viz.encoders import ffmpeg_executable
 from pig_exudyn.viz.mode_animation import ModeAnimationOptions, render_mode, section_disc
+from pig_exudyn.workflows.modes import compute_mode_shapes
 
 log = logging.getLogger("pig_exudyn")
 
@@ -259,14 +261,4 @@ def update_index(out_dir: Path, written: Iterable[ModeAnimation]) -> None:
 
 def index_markdown(entries: Sequence[dict[str, Any]]) -> str:
     """``modes_animation.md``: one row per animation file (entries as in ``modes_animation.json``)."""
-    import jinja2
-
-    env = jinja2.Environment(
-        loader=jinja2.PackageLoader("pig_exudyn.report", "templates"),
-        autoescape=False,
-        trim_blocks=True,
-        lstrip_blocks=True,
-        keep_trailing_newline=True,
-        undefined=jinja2.StrictUndefined,
-    )
-    return env.get_template(INDEX_TEMPLATE).render(linearisation=LINEARISATION, entries=entries)
+    return render(INDEX_TEMPLATE, keep_trailing_newline=True, linearisation=LINEARISATION, entries=entries)

@@ -13,13 +13,51 @@ import shutil
 from pathlib import Path
 from typing import Any
 
-from pig_exudyn.analysis.modal import RIGID_MODE_HZ, analysis_record, load_table2
+from pig_exudyn.analysis.modal import RIGID_MODE_HZ, analysis_record, load_table2, modal_analysis, mode_shapes
+from pig_exudyn.config.specs import PigConfig
 from pig_exudyn.config.study import Study
 from pig_exudyn.errors import PigError
 from pig_exudyn.report.text_reports import markdown_twin, modes_markdown
-from pig_exudyn.simulate.linearise import LINEARISATION, compute_modes
+from pig_exudyn.results.modal import ModalAnalysis, ModeShapes
+from pig_exudyn.simulate.linearise import LINEARISATION, eigen_solution
+from pig_exudyn.simulate.mode_shapes import raw_mode_shapes
 
 log = logging.getLogger("pig_exudyn")
+
+
+def compute_modes(
+    cfg: PigConfig, name: str = "case", *, sliding: bool = True, compare_exudyn: bool = True
+) -> ModalAnalysis:
+    """Linearise the full model at its preloaded equilibrium and classify its modes.
+
+    Parameters
+    ----------
+    cfg : PigConfig
+        Resolved SI configuration (the solver and output keys are not used).
+    name : str
+        Case name, carried into the result.
+    sliding : bool
+        Also compute the damped modes at steady sliding.
+    compare_exudyn : bool
+        Also run Exudyn's ``ComputeODE2Eigenvalues`` (no constraint geometric stiffness) for comparison.
+
+    Raises
+    ------
+    SimulationError
+        The equilibrium or the eigenvalue computation failed, or a frequency is not finite.
+    """
+    return modal_analysis(eigen_solution(cfg, name, sliding=sliding, compare_exudyn=compare_exudyn))
+
+
+def compute_mode_shapes(cfg: PigConfig, name: str = "case") -> ModeShapes:
+    """The undamped modes of :func:`compute_modes` together with their shape vectors.
+
+    Raises
+    ------
+    SimulationError
+        The equilibrium or the eigen-solution failed, or a frequency is not finite.
+    """
+    return mode_shapes(raw_mode_shapes(cfg, name))
 
 
 def run_modes_study(study: Study, out_dir: Path, *, force: bool = False, sliding: bool = True) -> dict[str, Any]:

@@ -350,7 +350,7 @@ def test_ring_disc_case_runs_through_the_front_weld_with_a_closed_energy_balance
 def test_ring_modes_are_classified_with_their_nodal_diameters(ring_config):
     """pig-exudyn modes on a ring model: the rims' axial ("rod flapping") modes carry j = 0 ... 4 in order."""
     from pig_exudyn.model.ancf_disc import ring_radius, ring_section
-    from pig_exudyn.simulate.linearise import compute_modes
+    from pig_exudyn.workflows.modes import compute_modes
 
     analysis = compute_modes(ring_config, "ring", sliding=False)
     flapping = {}

@@ -25,8 +25,8 @@ from pig_exudyn.config.parameter_sets import (
 )
 from pig_exudyn.config.specs import PARAMETER_SPECS, resolve_config
 from pig_exudyn.errors import ConfigError
-from pig_exudyn.simulate.linearise import compute_modes
 from pig_exudyn.workflows.calibrate import calibrate, evaluate_point, load_calibration
+from pig_exudyn.workflows.modes import compute_modes
 
 ROOT = Path(__file__).resolve().parents[2]
 SHIPPED = ROOT / "studies" / "calibrate_table2.yaml"

@@ -34,7 +34,8 @@ from pig_exudyn.config.specs import resolve_config
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.model.builder import add_hinged_kelvin, add_sliding_kelvin, radial_axis, segment_frame
 from pig_exudyn.report.text_reports import modes_markdown
-from pig_exudyn.simulate.linearise import compute_modes, equilibrium_system, linearise
+from pig_exudyn.simulate.linearise import equilibrium_system, linearise
+from pig_exudyn.workflows.modes import compute_modes
 
 CFG = resolve_config(load_parameter_set("paper"))
 D = CFG.disc

@@ -24,11 +24,11 @@ from pig_exudyn.analysis.modal import DISC_KINDS
 from pig_exudyn.cli import main
 from pig_exudyn.config.study import load_study
 from pig_exudyn.errors import ConfigError
-from pig_exudyn.simulate.linearise import LINEARISATION, compute_modes
-from pig_exudyn.simulate.mode_shapes import compute_mode_shapes
+from pig_exudyn.simulate.linearise import LINEARISATION
 from pig_exudyn.viz.encoders import ffmpeg_executable
 from pig_exudyn.viz.frames import mode_coordinates, mode_frame_points, mode_replay, tracked_points
 from pig_exudyn.workflows.mode_animation import INDEX_JSON, INDEX_MD, index_markdown, mode_file_name, parse_mode_list
+from pig_exudyn.workflows.modes import compute_mode_shapes, compute_modes
 
 STUDY = """\
 name: mode_animation_test

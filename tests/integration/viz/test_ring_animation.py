@@ -174,8 +174,8 @@ def test_exudyn_graphics_draw_one_force_arrow_per_sector(ring_case):
 
 
 def test_ring_mode_animation_moves_the_rim(ring_case, tmp_path):
-    from pig_exudyn.simulate.mode_shapes import compute_mode_shapes
     from pig_exudyn.viz.mode_animation import ModeAnimationOptions, render_mode
+    from pig_exudyn.workflows.modes import compute_mode_shapes
 
     shapes = compute_mode_shapes(ring_case.config, "ring")
     mode = next(m for m in shapes.modes if m.kind == "rod flapping" and m.disc == "front" and m.nodal_diameter == 2)

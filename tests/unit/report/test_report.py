@@ -18,6 +18,7 @@ from pig_exudyn.analysis.metrics import STANDARD_GRAVITY
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.report import study_report as rep
 from pig_exudyn.report import tables
+from pig_exudyn.results import formatting
 from pig_exudyn.results.layout import FIGURE_DIR
 from pig_exudyn.results.records import SolverStatistics
 from pig_exudyn.results.summary import CaseMetrics, CaseSummary
@@ -204,7 +205,7 @@ def test_overview_table_values_equal_the_summary(result_dir, written):
         assert row[0] == entry["name"]
         for (key, _), cell in zip(tables.RUN_KEYS, row[3:]):
             assert cell == entry.get(key), (entry["name"], key)
-            assert tables.format_value(cell) in md
+            assert formatting.format_value(cell) in md
 
 
 def test_case_tables_equal_the_summary(result_dir, written):
@@ -215,7 +216,7 @@ def test_case_tables_equal_the_summary(result_dir, written):
         case_tables = _case_tables(written, entry["name"])
         for key, value, _ in case_tables["Run"].rows:
             assert value == entry[key]
-            assert tables.format_value(value) in md
+            assert formatting.format_value(value) in md
         records = [r for r in case_tables["Peaks"].rows if r[2] == "record"]
         assert len(records) == len(QUANTITIES)
         for row in records:

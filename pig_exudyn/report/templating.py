@@ -1,0 +1,57 @@
+"""The one Jinja environment of the package: every text output (Markdown, HTML) is rendered here.
+
+Templates are package data (``report/templates``); HTML templates are autoescaped by extension,
+Markdown ones are not. Every filter a template uses is registered here, so a template renders the
+same whichever module asks for it. jinja2 is imported only when a page is rendered.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from pig_exudyn.results.formatting import format_frequency, format_percent, format_value
+
+__all__ = ["environment", "render"]
+
+
+def _markdown_cell(value: Any) -> str:
+    """A table cell of a Markdown table: formatted, with pipes escaped and on one line."""
+    return format_value(value).replace("|", "\\|").replace("\n", " ")
+
+
+def environment(*, keep_trailing_newline: bool = False):
+    """The Jinja environment of the package templates, with every filter they use.
+
+    Parameters
+    ----------
+    keep_trailing_newline : bool
+        Keep a template's final newline: the stand-alone Markdown files (``modes.md``,
+        ``calibration.md``, ``modes_animation.md``) end with one, the HTML pages do not.
+    """
+    import jinja2
+
+    from pig_exudyn.report.tables import cell_class, cell_tip
+
+    env = jinja2.Environment(
+        loader=jinja2.PackageLoader("pig_exudyn.report", "templates"),
+        autoescape=jinja2.select_autoescape(["html", "html.j2"]),
+        trim_blocks=True,
+        lstrip_blocks=True,
+        keep_trailing_newline=keep_trailing_newline,
+        undefined=jinja2.StrictUndefined,
+    )
+    env.filters.update(
+        fmt=format_value,
+        md=_markdown_cell,
+        cell_class=cell_class,
+        cell_tip=cell_tip,
+        kb=lambda size: f"{size / 1024:.0f} kB",
+        hz=format_frequency,
+        percent=format_percent,
+    )
+    return env
+
+
+def render(template: str, *, keep_trailing_newline: bool = False, **context: Any) -> str:
+    """Render package template ``template`` with ``context`` (see :func:`environment`)."""
+    return environment(keep_trailing_newline=keep_trailing_newline).get_template(template).render(**context)

@@ -1,0 +1,52 @@
+"""The reports the command line asks for: a result folder's report and the resolved-values table.
+
+Public entries of ``pig-exudyn report`` and ``pig-exudyn validate --show``; the writing is
+:mod:`pig_exudyn.report`, the options :mod:`pig_exudyn.analysis.case_analysis`. No Exudyn: a report
+is rebuilt wherever the result folder is.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+__all__ = ["report_options", "resolved_values_table", "write_reports"]
+
+
+def report_options(options: Mapping[str, Any] | None):
+    """The report options from a mapping of their names (:func:`pig_exudyn.analysis.case_analysis.report_options`).
+
+    Raises
+    ------
+    ConfigError
+        An unknown option name, or a value of the wrong type or out of its range.
+    """
+    from pig_exudyn.analysis.case_analysis import report_options as parse
+
+    return parse(options)
+
+
+def write_reports(result_dir: Path, options=None) -> dict[str, Any]:
+    """Write the report the result folder calls for (study or sweep); returns the files written.
+
+    Parameters
+    ----------
+    result_dir : Path
+        A study's result folder.
+    options : ReportOptions or mapping, optional
+        Report options (:func:`report_options`).
+    """
+    from pig_exudyn.report.sweep_report import write_reports as write  # matplotlib and jinja2 only when reporting
+
+    return write(result_dir, options)
+
+
+def resolved_values_table(title: str, config: Any, origins: Mapping[str, Any]) -> str:
+    """Every resolved SI value of one configuration, one line per key, with what was written and where.
+
+    See :func:`pig_exudyn.report.text_reports.resolved_values_table`.
+    """
+    from pig_exudyn.report.text_reports import resolved_values_table as table
+
+    return table(title, config, origins)
