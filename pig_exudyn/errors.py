@@ -1,10 +1,18 @@
 """Exception types of pig_exudyn.
 
-The library raises these and never prints; the CLI turns them into one line on stderr and an exit
-code (2 for bad input, 1 for a failed simulation).
+The library raises these and never prints; the CLI turns them into one line on stderr and the
+error's :attr:`PigError.exit_code` (:data:`EXIT_FAILURE` 1 for a failed simulation or task,
+:data:`EXIT_BAD_INPUT` 2 for bad input, :data:`EXIT_INTERRUPTED` 130 for an interrupted run). Every
+error the package raises on purpose is a :class:`PigError`.
 """
 
 from __future__ import annotations
+
+from typing import ClassVar
+
+EXIT_FAILURE = 1  #: a simulation or a task failed
+EXIT_BAD_INPUT = 2  #: bad input: a file, a key, a value or an option the user can fix
+EXIT_INTERRUPTED = 130  #: interrupted (Ctrl-C; 128 + SIGINT, as a shell reports it)
 
 ECHO_LIMIT = 80  #: [characters] longest echo of a user's value in an error message
 KEY_LIMIT = 120  #: [characters] longest key named in an error message (a key may be user text)
@@ -30,7 +38,9 @@ def clip(text: str, limit: int = ECHO_LIMIT) -> str:
 
 
 class PigError(Exception):
-    """Base class of every error raised by pig_exudyn."""
+    """Base class of every error raised by pig_exudyn; ``exit_code`` is what the CLI exits with."""
+
+    exit_code: ClassVar[int] = EXIT_FAILURE
 
 
 class ConfigError(PigError):
@@ -40,6 +50,8 @@ class ConfigError(PigError):
     are shortened (:func:`echo`), a key to :data:`KEY_LIMIT` and the whole message to
     :data:`MESSAGE_LIMIT` characters.
     """
+
+    exit_code: ClassVar[int] = EXIT_BAD_INPUT
 
     def __init__(self, message: str, *, source: str | None = None, key: str | None = None):
         self.source = source
@@ -51,3 +63,26 @@ class ConfigError(PigError):
 
 class SimulationError(PigError):
     """The Exudyn solver failed or produced non-finite results."""
+
+    exit_code: ClassVar[int] = EXIT_FAILURE
+
+
+class AnalysisError(PigError, ValueError):
+    """The numbers given cannot answer the question asked of them (e.g. fewer steps than a method needs).
+
+    Bad input (exit 2); also a ``ValueError``, which it was before it had a class of its own.
+    """
+
+    exit_code: ClassVar[int] = EXIT_BAD_INPUT
+
+
+class ExecutionError(PigError):
+    """A task run in a process of its own did not return its result (see :mod:`pig_exudyn.workflows.executor`)."""
+
+    exit_code: ClassVar[int] = EXIT_FAILURE
+
+
+class Interrupted(PigError):
+    """The work was interrupted (Ctrl-C or a shutdown) before it finished."""
+
+    exit_code: ClassVar[int] = EXIT_INTERRUPTED

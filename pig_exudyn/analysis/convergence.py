@@ -33,6 +33,8 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from pig_exudyn.errors import AnalysisError
+
 SAFETY_FACTOR = 1.25  #: Roache's Fs for studies of three or more steps
 ORDER_RANGE = (0.3, 6.0)  #: observed orders outside this are not trusted (Celik et al. 2008)
 ASYMPTOTIC_TOLERANCE = 0.25  #: |GCI32 / (r21^p GCI21) - 1| accepted as asymptotic range
@@ -94,12 +96,17 @@ def grid_convergence(
     noise_floor : float, optional
         Relative difference of the two finest steps below which the number counts as converged [-];
         default :data:`NOISE_FLOOR_FRACTION` x ``tolerance``.
+
+    Raises
+    ------
+    AnalysisError
+        Fewer than three distinct steps.
     """
     if noise_floor is None:
         noise_floor = NOISE_FLOOR_FRACTION * tolerance
     pairs = sorted(zip(map(float, steps), map(float, values)))
     if len(pairs) < 3 or len({h for h, _ in pairs}) < 3:
-        raise ValueError("grid convergence needs at least three distinct steps")
+        raise AnalysisError("grid convergence needs at least three distinct steps")
     hs, fs = tuple(h for h, _ in pairs), tuple(f for _, f in pairs)
     (h1, f1), (h2, f2), (h3, f3) = pairs[:3]
     scale = max(abs(f1), abs(f2), abs(f3), 1e-300)

@@ -20,7 +20,7 @@ from pig_exudyn.cli.checks import check_jobs
 from pig_exudyn.cli.modes import MODES_COMMANDS, add_modes_commands
 from pig_exudyn.cli.viz import VIEWER_COMMANDS, add_viewer_commands
 from pig_exudyn.config.study import Study, load_study, parse_cli_overrides
-from pig_exudyn.errors import ConfigError, PigError, clip
+from pig_exudyn.errors import EXIT_BAD_INPUT, EXIT_INTERRUPTED, ConfigError, PigError, clip
 
 log = logging.getLogger("pig_exudyn")
 
@@ -248,7 +248,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         )
     except StudyInterrupted as exc:
         print(f"pig-exudyn: {exc}; resume with: {resume_command(args, out)}", file=sys.stderr)
-        return 130
+        return exc.exit_code
     failed = summary.failed
     for case in failed:
         print(f"pig-exudyn: case {case.name} failed: {case.error}", file=sys.stderr)
@@ -336,6 +336,15 @@ COMMANDS = {
 }
 
 
+def error_line(exc: PigError) -> str:
+    """The one stderr line of a project error: bad input as ``error:``, an interruption as itself."""
+    if exc.exit_code == EXIT_BAD_INPUT:
+        return f"pig-exudyn: error: {' '.join(str(exc).splitlines())}"  # always one line
+    if exc.exit_code == EXIT_INTERRUPTED:
+        return f"pig-exudyn: {exc}"
+    return f"pig-exudyn: simulation error: {exc}"
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point; returns the exit code instead of exiting (testable in-process)."""
     parser = build_parser()
@@ -346,21 +355,16 @@ def main(argv: list[str] | None = None) -> int:
     logging.basicConfig(level=logging.INFO, format="%(message)s", stream=sys.stderr)
     try:
         return COMMANDS[args.command](args)
-    except ConfigError as exc:
+    except PigError as exc:  # the error's class says the exit code (pig_exudyn.errors)
         if args.debug:
             raise
-        print(f"pig-exudyn: error: {' '.join(str(exc).splitlines())}", file=sys.stderr)  # always one line
-        return 2
-    except PigError as exc:
-        if args.debug:
-            raise
-        print(f"pig-exudyn: simulation error: {exc}", file=sys.stderr)
-        return 1
+        print(error_line(exc), file=sys.stderr)
+        return exc.exit_code
     except KeyboardInterrupt:
         if args.debug:
             raise
         print("pig-exudyn: interrupted", file=sys.stderr)
-        return 130
+        return EXIT_INTERRUPTED
     except OSError as exc:  # a path that cannot be read or written: the user's to fix
         if args.debug:
             raise

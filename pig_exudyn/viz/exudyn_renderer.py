@@ -22,6 +22,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from PIL import Image
 
+from pig_exudyn.errors import PigError
 from pig_exudyn.viz.display import display_problem
 from pig_exudyn.viz.exudyn_graphics import add_graphics, configure_visualization
 from pig_exudyn.viz.replay import ReplayCase, load_case, pipe_extent
@@ -32,7 +33,7 @@ if TYPE_CHECKING:  # the options are only read here; weld_animation imports this
 log = logging.getLogger("pig_exudyn")
 
 
-class RendererUnavailable(Exception):
+class RendererUnavailable(PigError):
     """Exudyn's renderer cannot draw here; the message says why (no display, timed out, the child failed)."""
 
 

@@ -42,9 +42,9 @@ import tempfile
 import threading
 import time
 from collections.abc import Callable
-from typing import Any
+from typing import Any, ClassVar
 
-from pig_exudyn.errors import ConfigError
+from pig_exudyn.errors import EXIT_INTERRUPTED, ConfigError, ExecutionError, Interrupted
 
 log = logging.getLogger("pig_exudyn")
 
@@ -54,16 +54,22 @@ _KILL_GRACE_S = 2.0  #: [s] between SIGTERM and SIGKILL of a child that must sto
 _HEADER = struct.Struct("!Q")  #: length prefix of every message frame between parent and child
 
 
-class WorkerLost(RuntimeError):
+class WorkerLost(ExecutionError):
     """The process running a task died before it returned (a signal, an abort, ``os._exit``)."""
 
 
-class TaskTimeout(RuntimeError):
+class TaskTimeout(ExecutionError):
     """A task ran longer than its time limit and was killed."""
 
 
-class TaskCancelled(RuntimeError):
-    """A task was stopped because its executor was shut down with ``cancel=True``."""
+class TaskCancelled(ExecutionError, Interrupted):
+    """A task was stopped because its executor was shut down with ``cancel=True`` (an interruption: exit 130)."""
+
+    exit_code: ClassVar[int] = EXIT_INTERRUPTED
+
+
+class TaskFailed(ExecutionError):
+    """A task raised an exception that could not be sent back from its process; the message is its traceback."""
 
 
 # ---------------------------------------------------------------- one task in a fresh process
@@ -127,7 +133,7 @@ def run_isolated(
         return value
     if isinstance(value, BaseException):
         raise value
-    raise RuntimeError(text)
+    raise TaskFailed(text)
 
 
 def _start_child(stderr, task_name: str | None = None) -> subprocess.Popen:

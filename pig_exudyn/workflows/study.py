@@ -31,7 +31,7 @@ from pig_exudyn.analysis.metrics import case_metrics
 from pig_exudyn.analysis.plausibility import assess_result
 from pig_exudyn.config.specs import PigConfig
 from pig_exudyn.config.study import Study, StudyCase
-from pig_exudyn.errors import PigError
+from pig_exudyn.errors import Interrupted, PigError
 from pig_exudyn.results.files import write_json_atomic
 from pig_exudyn.results.layout import CONFIG_FILE, SOLUTION_FILE, TIMESERIES_FILE
 from pig_exudyn.results.provenance import Provenance, study_hash
@@ -68,7 +68,7 @@ SUMMARY_PARAMETERS = (
 MAX_CASE_BARS = 10  #: more cases than this get one progress bar for the study, not one per case
 
 
-class StudyInterrupted(PigError):
+class StudyInterrupted(Interrupted):
     """The run was interrupted (Ctrl-C); the finished cases are kept in the folder for ``--resume``."""
 
     def __init__(self, folder: Path, finished: int, total: int):

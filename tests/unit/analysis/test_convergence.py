@@ -7,6 +7,7 @@ import math
 import pytest
 
 from pig_exudyn.analysis.convergence import NOISE_FLOOR_FRACTION, SAFETY_FACTOR, grid_convergence
+from pig_exudyn.errors import AnalysisError
 
 
 def ladder(order: float, f0: float = 10.0, c: float = 400.0, steps=(1e-4, 5e-5, 2.5e-5, 1.25e-5)):
@@ -75,7 +76,7 @@ def test_round_off_agreement_is_converged_at_the_coarsest_step():
 
 
 def test_two_steps_are_refused():
-    with pytest.raises(ValueError, match="three distinct steps"):
+    with pytest.raises(AnalysisError, match="three distinct steps"):
         grid_convergence([1e-4, 5e-5], [1.0, 1.1])
 
 
