@@ -193,21 +193,35 @@ def _is_frequency_row(row: PaperComparison) -> bool:
     return row.what.endswith("frequency") and row.unit == "Hz"
 
 
-class Evaluator:
-    """Evaluates points on the executor: ``jobs`` fresh processes at a time, or in this process (``jobs = 0``)."""
+#: The evaluator a :class:`Calibration` takes: model values of several points (SI values per key),
+#: one array per point in the order of the targets given (default: every target of the spec).
+#: It raises :class:`pig_exudyn.errors.SimulationError` when a point has no model value.
+PointEvaluator = Callable[[list[dict[str, float]], tuple[Target, ...] | None], list[np.ndarray]]
+
+
+class CaseEvaluator:
+    """The default evaluator: runs the real cases of each point on the executor.
+
+    ``jobs`` fresh processes at a time (one model evaluation each), or in this process (``jobs = 0``).
+    """
 
     def __init__(self, spec: CalibrationSpec, jobs: int):
         self.spec = spec
         self.jobs = jobs
-        self.count = 0
-        self.history: list[dict[str, Any]] = []
         self._executor = make_executor("local", jobs) if jobs >= 1 else make_executor("inline")
 
     def close(self) -> None:
+        """Stop the executor's processes."""
         self._executor.shutdown(cancel=True)
 
     def __call__(self, points: list[dict[str, float]], targets: tuple[Target, ...] | None = None) -> list[np.ndarray]:
-        """Model values (one array per point, in the order of ``targets``, default all) of several points."""
+        """Model values (one array per point, in the order of ``targets``, default all) of several points.
+
+        Raises
+        ------
+        SimulationError
+            An evaluation failed, or a target has no model value (e.g. no mode of its kinds).
+        """
         base, targets = self.spec.config, self.spec.targets if targets is None else targets
         futures = [self._executor.submit(evaluate_point, base, p, targets) for p in points]
         results = []
@@ -216,21 +230,21 @@ class Evaluator:
                 results.append(future.result())
             except Exception as exc:  # the evaluation's process died, or an unexpected error in it
                 results.append({"error": f"{type(exc).__name__}: {exc}"})
-        out = []
-        for point, result in zip(points, results):
-            self.count += 1
-            if "error" in result:
-                raise SimulationError(f"model evaluation at {point} failed: {result['error']}")
-            model = np.asarray(result["model"], dtype=float)
-            if not np.all(np.isfinite(model)):
-                missing = [t.name for t, m in zip(targets, model) if not math.isfinite(m)]
-                raise SimulationError(
-                    f"no model value for target(s) {', '.join(missing)} at {point} "
-                    f"(modes: {', '.join(result.get('kinds', [])[:12])})"
-                )
-            self.history.append({"values": dict(point), "targets": [t.name for t in targets], "model": model.tolist()})
-            out.append(model)
-        return out
+        return [_model_values(point, result, targets) for point, result in zip(points, results)]
+
+
+def _model_values(point: dict[str, float], result: dict[str, Any], targets: tuple[Target, ...]) -> np.ndarray:
+    """The model values of one :func:`evaluate_point` result; a failed or incomplete one raises."""
+    if "error" in result:
+        raise SimulationError(f"model evaluation at {point} failed: {result['error']}")
+    model = np.asarray(result["model"], dtype=float)
+    if not np.all(np.isfinite(model)):
+        missing = [t.name for t, m in zip(targets, model) if not math.isfinite(m)]
+        raise SimulationError(
+            f"no model value for target(s) {', '.join(missing)} at {point} "
+            f"(modes: {', '.join(result.get('kinds', [])[:12])})"
+        )
+    return model
 
 
 # ---------------------------------------------------------------------------------------------
@@ -238,12 +252,169 @@ class Evaluator:
 # ---------------------------------------------------------------------------------------------
 
 
+class Calibration:
+    """Least-squares fit of ``spec.parameters`` to ``spec.targets`` with a given evaluator.
+
+    The fit works on ``z = ln(p / p_start)`` (bounds from the parameters' physical bounds), with
+    residuals ``w (model - target) / target`` and a forward-difference Jacobian whose points are
+    evaluated together (in parallel, with :class:`CaseEvaluator`). Every point is evaluated once:
+    its model values are cached by ``z`` rounded to 14 decimals.
+
+    Parameters
+    ----------
+    spec : CalibrationSpec
+        The validated calibration.
+    evaluate : PointEvaluator
+        Model values of several points (:class:`CaseEvaluator` runs the real cases).
+    progress : callable, optional
+        Called with a one-line status after every Jacobian.
+    """
+
+    def __init__(self, spec: CalibrationSpec, evaluate: PointEvaluator, progress: Callable[[str], None] | None = None):
+        self.spec, self.evaluate, self.progress = spec, evaluate, progress
+        self.params = spec.parameters
+        self.every = [i for i, t in enumerate(spec.targets) if t.at_every_point]
+        self.ends = [i for i, t in enumerate(spec.targets) if not t.at_every_point]
+        self.fitted = tuple(spec.targets[i] for i in self.every)
+        self.start = np.array([p.start for p in self.params])
+        self.lower = np.log(np.array([p.minimum for p in self.params]) / self.start)
+        self.upper = np.log(np.array([p.maximum for p in self.params]) / self.start)
+        self.magnitude = np.array([t.by_magnitude for t in self.fitted])
+        self.targets = np.array([abs(t.value) if t.by_magnitude else t.value for t in self.fitted])
+        self.weights = np.array([t.weight for t in self.fitted])
+        self.count = 0  #: points evaluated
+        self.history: list[dict[str, Any]] = []  #: every point evaluated, with its targets and model values
+        self._cache: dict[tuple, np.ndarray] = {}
+        self._last_jacobian: dict[str, np.ndarray] = {}
+
+    # ------------------------------------------------------------ points and their model values
+
+    def point(self, z: np.ndarray) -> dict[str, float]:
+        """The SI value of every fitted (and linked) key at ``z`` = ln(p / p_start)."""
+        return {k: float(v) for p, x in zip(self.params, self.start * np.exp(z)) for k, v in p.expand(float(x)).items()}
+
+    def compared(self, model: np.ndarray) -> np.ndarray:
+        """Model values as the targets compare them: a negative target by magnitude."""
+        return np.where(self.magnitude, np.abs(model), model)
+
+    def evaluated(self, points: list[dict[str, float]], targets: tuple[Target, ...] | None = None) -> list[np.ndarray]:
+        """The evaluator's model values of ``points``, counted and kept in the history."""
+        targets = self.spec.targets if targets is None else targets
+        values = self.evaluate(points, targets)
+        for point, model in zip(points, values):
+            self.count += 1
+            self.history.append({"values": dict(point), "targets": [t.name for t in targets], "model": model.tolist()})
+        return values
+
+    @staticmethod
+    def _key(z: np.ndarray) -> tuple:
+        return tuple(np.round(z, 14))
+
+    def model_at(self, zs: list[np.ndarray]) -> list[np.ndarray]:
+        """Model values of the fitted targets at each ``z``; only points not seen before are evaluated."""
+        keys = [self._key(z) for z in zs]
+        unique = list(dict((k, z) for k, z in zip(keys, zs) if k not in self._cache).items())
+        for (k, _), values in zip(unique, self.evaluated([self.point(z) for _, z in unique], self.fitted)):
+            self._cache[k] = values
+        return [self._cache[k] for k in keys]
+
+    # ------------------------------------------------------------ what least_squares calls
+
+    def residual(self, z: np.ndarray) -> np.ndarray:
+        """Weighted relative residuals of the fitted targets at ``z`` [-]."""
+        return self.weights * (self.compared(self.model_at([z])[0]) - self.targets) / self.targets
+
+    def jacobian(self, z: np.ndarray) -> np.ndarray:
+        """d residual / d z by forward differences of ``spec.relative_step`` (backward at an upper bound)."""
+        h = self.spec.relative_step
+        steps = [h if z[j] + h <= self.upper[j] else -h for j in range(len(self.params))]
+        shifted = []
+        for j, step in enumerate(steps):
+            zj = z.copy()
+            zj[j] += step
+            shifted.append(zj)
+        base, *others = (self.compared(m) for m in self.model_at([z] + shifted))
+        d_model = np.column_stack([(m - base) / s for m, s in zip(others, steps)])  # d model / d ln p
+        self._last_jacobian.update(z=z.copy(), model=base, d_model=d_model)
+        self._report(z, base)
+        return (self.weights / self.targets)[:, None] * d_model
+
+    def _report(self, z: np.ndarray, model: np.ndarray) -> None:
+        if self.progress is None:
+            return
+        rms = float(np.sqrt(np.mean(((model - self.targets) / self.targets)[self.weights > 0] ** 2)))
+        self.progress(
+            f"evaluations {self.count}: rms relative residual {100 * rms:.2f} %, "
+            + ", ".join(f"{p.key}={v:.4g}" for p, v in zip(self.params, self.start * np.exp(z)))
+        )
+
+    # ------------------------------------------------------------ the fit
+
+    def run(self) -> CalibrationResult:
+        """Fit, then evaluate every target at the optimum; the sensitivities from the last Jacobian.
+
+        Raises
+        ------
+        SimulationError
+            A model evaluation failed or a target has no model value.
+        """
+        from scipy.optimize import least_squares
+
+        started = time.perf_counter()
+        z0 = np.zeros(len(self.params))
+        start_model = self.evaluated([self.point(z0)])[0]  # every target once: a missing value shows before the fit
+        self._cache[self._key(z0)] = start_model[self.every]
+        spec = self.spec
+        solution = least_squares(
+            self.residual,
+            z0,
+            jac=self.jacobian,
+            bounds=(self.lower, self.upper),
+            method="trf",
+            x_scale=1.0,
+            max_nfev=spec.max_evaluations,
+            xtol=spec.tolerance,
+            ftol=spec.tolerance,
+            gtol=spec.tolerance,
+        )
+        z = solution.x
+        final_model = self._final_model(z)
+        return CalibrationResult(
+            spec,
+            self.point(z),
+            start_model.tolist(),
+            final_model.tolist(),
+            self._sensitivity(z).tolist(),
+            self.count,
+            time.perf_counter() - started,
+            f"{solution.status}: {solution.message}",
+            float(solution.cost),
+            self.history,
+        )
+
+    def _final_model(self, z: np.ndarray) -> np.ndarray:
+        """Every target's model value at the optimum (the ones the fit did not need evaluated now)."""
+        final_model = np.empty(len(self.spec.targets))
+        final_model[self.every] = self.model_at([z])[0]
+        if self.ends:
+            final_model[self.ends] = self.evaluated([self.point(z)], tuple(self.spec.targets[i] for i in self.ends))[0]
+        return final_model
+
+    def _sensitivity(self, z: np.ndarray) -> np.ndarray:
+        """d ln(model) / d ln(parameter) per target at ``z`` (NaN for the targets the fit did not need)."""
+        if "z" not in self._last_jacobian or not np.allclose(self._last_jacobian["z"], z):
+            self.jacobian(z)
+        sensitivity = np.full((len(self.spec.targets), len(self.params)), np.nan)
+        sensitivity[self.every] = self._last_jacobian["d_model"] / self._last_jacobian["model"][:, None]
+        return sensitivity
+
+
 def calibrate(spec: CalibrationSpec, jobs: int = 1, progress: Callable[[str], None] | None = None) -> CalibrationResult:
-    """Least-squares fit of ``spec.parameters`` to ``spec.targets`` (see the module docstring).
+    """Least-squares fit of ``spec.parameters`` to ``spec.targets`` on the real cases (see the module docstring).
 
     The targets the fit needs (:attr:`Target.at_every_point`) are evaluated at every point; the
     others - held out, or weight-0 peak/paper targets - at the start point and at the optimum only,
-    with no sensitivity (NaN).
+    with no sensitivity (NaN). The fit itself is :class:`Calibration` with a :class:`CaseEvaluator`.
 
     Parameters
     ----------
@@ -259,101 +430,11 @@ def calibrate(spec: CalibrationSpec, jobs: int = 1, progress: Callable[[str], No
     SimulationError
         A model evaluation failed or a target has no matching mode.
     """
-    from scipy.optimize import least_squares
-
-    params = spec.parameters
-    every = [i for i, t in enumerate(spec.targets) if t.at_every_point]
-    ends = [i for i, t in enumerate(spec.targets) if not t.at_every_point]
-    fitted = tuple(spec.targets[i] for i in every)
-    start = np.array([p.start for p in params])
-    lower = np.log(np.array([p.minimum for p in params]) / start)
-    upper = np.log(np.array([p.maximum for p in params]) / start)
-    magnitude = np.array([t.by_magnitude for t in fitted])
-    targets = np.array([abs(t.value) if t.by_magnitude else t.value for t in fitted])
-    weights = np.array([t.weight for t in fitted])
-    h = spec.relative_step
-    cache: dict[tuple, np.ndarray] = {}
-    last_jacobian: dict[str, np.ndarray] = {}
-    evaluator = Evaluator(spec, jobs)
-    started = time.perf_counter()
-
-    def point(z: np.ndarray) -> dict[str, float]:
-        return {k: float(v) for p, x in zip(params, start * np.exp(z)) for k, v in p.expand(float(x)).items()}
-
-    def compared(model: np.ndarray) -> np.ndarray:
-        return np.where(magnitude, np.abs(model), model)  # a negative paper value is compared by magnitude
-
-    def key(z: np.ndarray) -> tuple:
-        return tuple(np.round(z, 14))
-
-    def model_at(zs: list[np.ndarray]) -> list[np.ndarray]:
-        keys = [key(z) for z in zs]
-        unique = list(dict((k, z) for k, z in zip(keys, zs) if k not in cache).items())
-        for (k, _), values in zip(unique, evaluator([point(z) for _, z in unique], fitted)):
-            cache[k] = values
-        return [cache[k] for k in keys]
-
-    def residual(z: np.ndarray) -> np.ndarray:
-        return weights * (compared(model_at([z])[0]) - targets) / targets
-
-    def jacobian(z: np.ndarray) -> np.ndarray:
-        steps = [h if z[j] + h <= upper[j] else -h for j in range(len(params))]
-        shifted = []
-        for j, step in enumerate(steps):
-            zj = z.copy()
-            zj[j] += step
-            shifted.append(zj)
-        base, *others = (compared(m) for m in model_at([z] + shifted))
-        d_model = np.column_stack([(m - base) / s for m, s in zip(others, steps)])  # d model / d ln p
-        last_jacobian["z"], last_jacobian["model"], last_jacobian["d_model"] = z.copy(), base, d_model
-        if progress is not None:
-            rms = float(np.sqrt(np.mean(((base - targets) / targets)[weights > 0] ** 2)))
-            progress(
-                f"evaluations {evaluator.count}: rms relative residual {100 * rms:.2f} %, "
-                + ", ".join(f"{p.key}={v:.4g}" for p, v in zip(params, start * np.exp(z)))
-            )
-        return (weights / targets)[:, None] * d_model
-
-    z0 = np.zeros(len(params))
+    evaluator = CaseEvaluator(spec, jobs)
     try:
-        start_model = evaluator([point(z0)])[0]  # every target once: a missing value shows before the fit
-        cache[key(z0)] = start_model[every]
-        solution = least_squares(
-            residual,
-            z0,
-            jac=jacobian,
-            bounds=(lower, upper),
-            method="trf",
-            x_scale=1.0,
-            max_nfev=spec.max_evaluations,
-            xtol=spec.tolerance,
-            ftol=spec.tolerance,
-            gtol=spec.tolerance,
-        )
-        z = solution.x
-        final_model = np.empty(len(spec.targets))
-        final_model[every] = model_at([z])[0]
-        if ends:
-            final_model[ends] = evaluator([point(z)], tuple(spec.targets[i] for i in ends))[0]
-        if "z" not in last_jacobian or not np.allclose(last_jacobian["z"], z):
-            jacobian(z)
-        sensitivity = np.full((len(spec.targets), len(params)), np.nan)
-        sensitivity[every] = last_jacobian["d_model"] / last_jacobian["model"][:, None]  # d ln model / d ln p
+        return Calibration(spec, evaluator, progress).run()
     finally:
         evaluator.close()
-    values = point(z)
-    return CalibrationResult(
-        spec,
-        values,
-        start_model.tolist(),
-        final_model.tolist(),
-        sensitivity.tolist(),
-        evaluator.count,
-        time.perf_counter() - started,
-        f"{solution.status}: {solution.message}",
-        float(solution.cost),
-        evaluator.history,
-    )
 
 
 # ---------------------------------------------------------------------------------------------
