@@ -35,13 +35,12 @@ from pig_exudyn.analysis.signals import (
     peak_event,
     power_spectral_density,
     require_uniform,
-    resample_uniform,
     sample_at_rate,
     spectral_peak,
 )
 from pig_exudyn.errors import ConfigError, echo
 from pig_exudyn.results.summary import CaseSummary, finite
-from pig_exudyn.results.timeseries import TimeSeries
+from pig_exudyn.results.timeseries import TimeSeries, resample_signal
 
 # ---------------------------------------------------------------- quantities
 
@@ -348,7 +347,7 @@ def uniform_series(series: TimeSeries) -> tuple[TimeSeries, str]:
         return series, ""
     except SamplingError as exc:
         time = series.time
-        columns = {name: resample_uniform(time, values)[1] for name, values in series.columns.items()}
+        columns = {name: resample_signal(time, values)[1] for name, values in series.columns.items()}
         return TimeSeries(columns), f"time series resampled linearly before any FFT/PSD ({exc})"
 
 

@@ -9,7 +9,8 @@ Conventions (the paper's, Sec. 5):
 * the power spectral density is Welch's one-sided density of the signal in m/s^2 (or deg/s^2),
   so its unit is m^2/(Hz s^4) (or deg^2/(Hz s^4));
 * an FFT or PSD is only ever taken of uniformly sampled data (:func:`require_uniform` refuses the
-  rest; :func:`resample_uniform` makes it uniform on request).
+  rest; :func:`pig_exudyn.results.timeseries.resample_signal`, the package's one resampler, makes it
+  uniform on request).
 """
 
 from __future__ import annotations
@@ -67,12 +68,6 @@ def require_uniform(time: np.ndarray, rtol: float = 1e-6) -> float:
     return step
 
 
-def resample_uniform(time: np.ndarray, values: np.ndarray, step: float | None = None) -> tuple[np.ndarray, np.ndarray]:
-    """Linearly interpolate ``values`` onto a uniform grid (the package's one resampler,
-    :func:`pig_exudyn.results.timeseries.resample_signal`); ``step`` [s] defaults to the median step."""
-    return resample_signal(time, values, step)
-
-
 def sample_at_rate(time: np.ndarray, values: np.ndarray, rate_hz: float) -> tuple[np.ndarray, np.ndarray]:
     """Read a signal at a coarser output rate, without filtering, as a solver's output does.
 
@@ -95,7 +90,7 @@ def sample_at_rate(time: np.ndarray, values: np.ndarray, rate_hz: float) -> tupl
     """
     if rate_hz <= 0.0:
         raise SamplingError(f"output rate {rate_hz} Hz must be positive")
-    return resample_uniform(time, values, step=1.0 / rate_hz)
+    return resample_signal(time, values, step=1.0 / rate_hz)
 
 
 # ---------------------------------------------------------------- channel frequency class filters

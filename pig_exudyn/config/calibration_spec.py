@@ -56,7 +56,7 @@ from typing import Any, Protocol
 from pig_exudyn.config._yaml import read_yaml_mapping
 from pig_exudyn.config.parameter_sets import ParameterSet, load_named_set
 from pig_exudyn.config.specs import PARAMETER_SPECS, PigConfig, convert_value, resolve_config
-from pig_exudyn.config.study import ValueOrigin, value_origins
+from pig_exudyn.config.study import ValueOrigin, mapping_value, value_origins
 from pig_exudyn.errors import ConfigError
 
 CALIBRATION_KEYS = ("name", "description", "parameters", "set", "fit", "targets", "tolerance", "optimizer")
@@ -284,7 +284,7 @@ def load_calibration(
         raise ConfigError(
             f"{name!r} would overwrite the base parameter set; choose a new name", source=source, key="name"
         )
-    fixed = _mapping(data.get("set"), "set", source)
+    fixed = mapping_value(data.get("set"), "set", source)
     parameters = _fit_parameters(data.get("fit"), fixed, source)
     start = {k: v for p in parameters for k, v in p.expand(p.start).items()}
     config = resolve_config(base, fixed, sources=(source,)).replace(**start)
@@ -356,7 +356,7 @@ def _target_tolerance(value: Any, source: str) -> float:
 
 def _optimizer(value: Any, source: str) -> tuple[int, float, float]:
     """(max_evaluations, relative_step, tolerance) of the ``optimizer`` block, defaults filled in."""
-    optimizer = _mapping(value, "optimizer", source)
+    optimizer = mapping_value(value, "optimizer", source)
     extra = sorted(set(optimizer) - set(OPTIMIZER_KEYS))
     if extra:
         raise ConfigError(
@@ -370,14 +370,6 @@ def _optimizer(value: Any, source: str) -> tuple[int, float, float]:
     )
     tolerance = _number(optimizer.get("tolerance", 1e-6), "optimizer.tolerance", source, minimum=1e-15, maximum=0.1)
     return int(max_evaluations), relative_step, tolerance
-
-
-def _mapping(value: Any, key: str, source: str) -> dict[str, Any]:
-    if value is None:
-        return {}
-    if not isinstance(value, dict):
-        raise ConfigError(f"{value!r} must be a mapping", source=source, key=key)
-    return dict(value)
 
 
 def _list(value: Any, key: str, source: str) -> list:
@@ -407,7 +399,7 @@ def _number(
 
 
 def _fit_parameters(fit: Any, fixed: Mapping[str, Any], source: str) -> tuple[FitParameter, ...]:
-    fit = _mapping(fit, "fit", source)
+    fit = mapping_value(fit, "fit", source)
     if not fit:
         raise ConfigError("name at least one parameter to fit", source=source, key="fit")
     return tuple(_fit_parameter(key, entry, fit, fixed, source) for key, entry in fit.items())
@@ -420,7 +412,7 @@ def _fit_parameter(key: str, entry: Any, fit: Mapping[str, Any], fixed: Mapping[
         raise ConfigError("not a fittable quantity key (dotted key of a physical quantity)", source=source, key=where)
     if key in fixed:
         raise ConfigError("is both fixed (set) and fitted", source=source, key=where)
-    entry = _mapping(entry, where, source)
+    entry = mapping_value(entry, where, source)
     missing = [k for k in FIT_KEYS if k not in entry]
     extra = sorted(set(entry) - set(FIT_KEYS) - set(FIT_OPTIONAL_KEYS))
     if missing or extra:
@@ -433,7 +425,7 @@ def _fit_parameter(key: str, entry: Any, fit: Mapping[str, Any], fixed: Mapping[
     if not low <= start <= high:
         raise ConfigError(f"start {start:g} lies outside [{low:g}, {high:g}]", source=source, key=where)
     links = []
-    for other, factor in _mapping(entry.get("link"), f"{where}.link", source).items():
+    for other, factor in mapping_value(entry.get("link"), f"{where}.link", source).items():
         other_spec = PARAMETER_SPECS.get(other)
         if other_spec is None or other_spec.kind != "quantity" or other_spec.unit != spec.unit:
             raise ConfigError(
@@ -468,7 +460,7 @@ class _Common:
 
 def _target(i: int, entry: Any, context: _TargetContext) -> Target:
     where, source = f"targets[{i}]", context.source
-    entry = _mapping(entry, where, source)
+    entry = mapping_value(entry, where, source)
     extra = sorted(set(entry) - set(TARGET_KEYS))
     if extra:
         raise ConfigError(
@@ -587,7 +579,7 @@ def _paper_target(where: str, entry: Mapping[str, Any], common: _Common, context
 
 def _case(where: str, entry: Mapping[str, Any], context: _TargetContext) -> tuple[dict[str, Any], PigConfig]:
     """A run target's raw case overrides and its resolved configuration (base, fixed, case)."""
-    case = _mapping(entry.get("case"), f"{where}.case", context.source)
+    case = mapping_value(entry.get("case"), f"{where}.case", context.source)
     return case, resolve_config(context.base, context.fixed, case, sources=(context.source, context.source))
 
 

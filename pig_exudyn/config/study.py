@@ -38,6 +38,9 @@ from pig_exudyn.config.parameter_sets import ParameterSet, load_named_set
 from pig_exudyn.config.specs import PARAMETER_SPECS, PigConfig, config_warnings, convert_value, resolve_config
 from pig_exudyn.errors import ConfigError, echo
 
+#: what the set:, solver:, sweep: and cases[i].set: blocks of a study hold
+DOTTED_MAPPING = "a mapping of dotted keys to values"
+
 STUDY_KEYS = ("name", "description", "parameters", "set", "solver", "sweep", "cases", "design", "compare")
 CASE_FORMS = ("sweep", "cases", "design")  #: the keys that give a study its cases (at most one)
 CASE_KEYS = ("name", "set")
@@ -117,8 +120,11 @@ def load_study(path: str | Path, cli_overrides: Mapping[str, Any] | None = None)
     if problem:
         raise ConfigError(f"{echo(name)} is not a valid folder name: it {problem}", source=source, key="name")
     parameter_set = load_named_set(data.get("parameters", "paper"), Path(path).parent, source)
-    given = _mapping(data.get("set", {}), "set", source)
-    solver = {f"solver.{key}": value for key, value in _mapping(data.get("solver", {}), "solver", source).items()}
+    given = mapping_value(data.get("set", {}), "set", source, what=DOTTED_MAPPING)
+    solver = {
+        f"solver.{key}": value
+        for key, value in mapping_value(data.get("solver", {}), "solver", source, what=DOTTED_MAPPING).items()
+    }
     both = sorted(str(k) for k in set(given) & set(solver))
     if both:  # which of the two would win is a question the file should not leave open
         raise ConfigError("is given both in set: and in solver:; give it once", source=source, key=both[0])
@@ -211,11 +217,33 @@ def value_origins(parameter_set: ParameterSet, *layers: tuple[Mapping[str, Any],
     return origins
 
 
-def _mapping(value: Any, key: str, source: str) -> dict[str, Any]:
+def mapping_value(
+    value: Any, key: str, source: str | None = None, *, what: str = "a mapping", none_is_empty: bool = True
+) -> dict[str, Any] | None:
+    """A mapping read from a file (a YAML block, a JSON object), copied; the one check of its kind.
+
+    Parameters
+    ----------
+    value : any
+        The value read.
+    key : str
+        Its key in the file, named in the error.
+    source : str, optional
+        The file, named in the error.
+    what : str
+        What the value must be, in the error ("a mapping of dotted keys to values").
+    none_is_empty : bool
+        A missing value (None) is an empty dict; ``False``: it stays None.
+
+    Raises
+    ------
+    ConfigError
+        ``value`` is neither None nor a mapping.
+    """
     if value is None:
-        return {}
-    if not isinstance(value, dict):
-        raise ConfigError(f"{echo(value)} must be a mapping of dotted keys to values", source=source, key=key)
+        return {} if none_is_empty else None
+    if not isinstance(value, Mapping):
+        raise ConfigError(f"{echo(value)} must be {what}", source=source, key=key)
     return dict(value)
 
 
@@ -223,7 +251,7 @@ def _case_layers(data: dict, source: str) -> list[tuple[str, dict[str, Any]]]:
     """(case name, raw overrides) for a ``sweep`` (cartesian product) or a ``cases`` list."""
     if "cases" in data:
         return _explicit_cases(data["cases"], source)
-    sweep = _mapping(data.get("sweep", {}), "sweep", source)
+    sweep = mapping_value(data.get("sweep", {}), "sweep", source, what=DOTTED_MAPPING)
     if not sweep:
         return [("base", {})]
     for key, values in sweep.items():
@@ -280,7 +308,7 @@ def _explicit_cases(cases: Any, source: str) -> list[tuple[str, dict[str, Any]]]
                 key=f"cases[{i}].name",
             )
         seen.add(name)
-        layers.append((name, _mapping(case.get("set", {}), f"cases[{i}].set", source)))
+        layers.append((name, mapping_value(case.get("set", {}), f"cases[{i}].set", source, what=DOTTED_MAPPING)))
     return layers
 
 

@@ -34,6 +34,7 @@ from pathlib import Path
 from typing import Any, Mapping
 
 from pig_exudyn.config.names import name_problem
+from pig_exudyn.config.study import mapping_value
 from pig_exudyn.errors import ConfigError, echo
 from pig_exudyn.results.files import write_json_atomic
 from pig_exudyn.results.layout import SUMMARY_FILE
@@ -112,7 +113,7 @@ class CaseMetrics:
             if name.startswith("predicted_"):
                 values[name] = _window(data.get(name), f"{where}{name}")
             elif name == "event_peaks":
-                values[name] = _mapping(data.get(name), f"{where}{name}")
+                values[name] = mapping_value(data.get(name), f"{where}{name}", none_is_empty=False)
             else:
                 values[name] = _number(data.get(name), f"{where}{name}")
         return cls(peaks, **values)
@@ -189,8 +190,9 @@ class CaseSummary:
             raise ConfigError(f"{echo(error)} must be a string or null", key=f"{where}.error")
         known = {"name", "status", "error", "parameters", "solver", *_STATISTICS_NAMES, *_METRIC_NAMES}
         has_metrics = any(k in _METRIC_NAMES or k.startswith(PEAK_PREFIX) for k in data)
-        return cls(name, status, error, _mapping(data.get("parameters"), f"{where}.parameters"),
-                   _mapping(data.get("solver"), f"{where}.solver"), _statistics(data, where),
+        parameters = mapping_value(data.get("parameters"), f"{where}.parameters", none_is_empty=False)
+        solver = mapping_value(data.get("solver"), f"{where}.solver", none_is_empty=False)
+        return cls(name, status, error, parameters, solver, _statistics(data, where),
                    CaseMetrics.from_dict(data, f"{where}.") if has_metrics else None,
                    {k: v for k, v in data.items() if k not in known and not k.startswith(PEAK_PREFIX)})
 
@@ -250,7 +252,7 @@ class StudySummary:
             raise ConfigError(f"{echo(twice)} names two case entries", key="cases")
         return cls(study, entries,
                    data.get("description"), data.get("parameter_set"),
-                   _mapping(data.get("versions"), "versions") or {}, data.get("config_hash"), tuple(compare),
+                   mapping_value(data.get("versions"), "versions") or {}, data.get("config_hash"), tuple(compare),
                    data.get("created"), _number(data.get("wall_time_s"), "wall_time_s"),
                    {k: v for k, v in data.items() if k not in known})
 
@@ -304,14 +306,6 @@ def _window(value: Any, key: str) -> tuple[float, float] | None:
         raise ConfigError(f"{echo(value)} must be a [start, end] pair of times", key=key)
     start, end = (_number(v, key) for v in value)
     return (start, end)
-
-
-def _mapping(value: Any, key: str) -> dict[str, Any] | None:
-    if value is None:
-        return None
-    if not isinstance(value, Mapping):
-        raise ConfigError(f"{echo(value)} must be a mapping", key=key)
-    return dict(value)
 
 
 def _statistics(data: Mapping[str, Any], where: str) -> SolverStatistics | None:

@@ -14,10 +14,10 @@ import signal
 import subprocess
 import sys
 import textwrap
-import time
 from pathlib import Path
 
 import pytest
+from helpers import wait_for
 
 pytestmark = pytest.mark.slow  # killed and interrupted CLI runs in subprocesses
 
@@ -57,14 +57,6 @@ def command(study: Path, out: Path, *args: str) -> list[str]:
 def default_sigint() -> None:
     """In the child before exec: SIGINT back to its default (Python then raises KeyboardInterrupt on it)."""
     signal.signal(signal.SIGINT, signal.SIG_DFL)
-
-
-def wait_for(predicate, timeout: float = 300.0, what: str = "") -> None:
-    deadline = time.monotonic() + timeout
-    while not predicate():
-        if time.monotonic() > deadline:
-            raise AssertionError(f"timed out waiting for {what}")
-        time.sleep(0.05)
 
 
 def finished(out: Path) -> list[str]:

@@ -12,6 +12,7 @@ import time
 from pathlib import Path
 
 import pytest
+from helpers import wait_for
 
 from pig_exudyn.config.study import load_study
 from pig_exudyn.workflows.study import ExecutorOptions, run_study
@@ -68,14 +69,6 @@ def start_run(study: Path, out: Path, *args: str) -> subprocess.Popen:
         text=True,
         preexec_fn=default_sigint,
     )
-
-
-def wait_for(predicate, timeout: float = 240.0, what: str = "") -> None:
-    deadline = time.monotonic() + timeout
-    while not predicate():
-        if time.monotonic() > deadline:
-            raise AssertionError(f"timed out waiting for {what}")
-        time.sleep(0.1)
 
 
 def finished(out: Path) -> list[str]:

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from pig_exudyn.analysis import signals as sig
+from pig_exudyn.results.timeseries import resample_signal
 
 FS = 1000.0  # [Hz]
 
@@ -30,9 +31,9 @@ def test_require_uniform_refuses_non_uniform_or_short(time):
         sig.require_uniform(time)
 
 
-def test_resample_uniform_makes_a_uniform_grid():
+def test_resample_signal_makes_a_uniform_grid():
     time = np.array([0.0, 0.1, 0.15, 0.3, 0.4])
-    grid, values = sig.resample_uniform(time, 2.0 * time)
+    grid, values = resample_signal(time, 2.0 * time)
     sig.require_uniform(grid)
     assert grid[0] == 0.0 and grid[-1] <= 0.4 + 1e-12
     np.testing.assert_allclose(values, 2.0 * grid, rtol=0, atol=1e-12)
