@@ -233,7 +233,20 @@ def classify_modes(raw: Iterable[RawMode]) -> tuple[Mode, ...]:
 
 
 def modal_analysis(solution: EigenSolution) -> ModalAnalysis:
-    """The named modes of one case from its raw eigen data (undamped and, if computed, at sliding)."""
+    """The named modes of one case from its raw eigen data (undamped and, if computed, at sliding).
+
+    Parameters
+    ----------
+    solution : EigenSolution
+        What :func:`pig_exudyn.simulate.linearise.eigen_solution` found: undamped modes by
+        frequency [Hz] with their energy groups, complex eigenvalues at sliding [1/s] or None.
+
+    Returns
+    -------
+    ModalAnalysis
+        Every undamped mode with its kind, label, disc and nodal diameter (:func:`classify_mode`);
+        the oscillatory damped modes at sliding (:func:`damped_modes`), empty if not computed.
+    """
     sliding = () if solution.sliding_eigenvalues is None else damped_modes(solution.sliding_eigenvalues)
     return ModalAnalysis(
         solution.name,

@@ -41,6 +41,12 @@ def compute_modes(
     compare_exudyn : bool
         Also run Exudyn's ``ComputeODE2Eigenvalues`` (no constraint geometric stiffness) for comparison.
 
+    Returns
+    -------
+    ModalAnalysis
+        The undamped modes [Hz] by frequency, named (:func:`pig_exudyn.analysis.modal.modal_analysis`),
+        and the damped ones at sliding if asked for.
+
     Raises
     ------
     SimulationError
@@ -51,6 +57,19 @@ def compute_modes(
 
 def compute_mode_shapes(cfg: PigConfig, name: str = "case") -> ModeShapes:
     """The undamped modes of :func:`compute_modes` together with their shape vectors.
+
+    Parameters
+    ----------
+    cfg : PigConfig
+        The case.
+    name : str
+        Case name, carried along for titles and file names.
+
+    Returns
+    -------
+    ModeShapes
+        The named modes, their mass-normalised shapes over the ODE2 coordinates and the system at
+        its equilibrium.
 
     Raises
     ------
