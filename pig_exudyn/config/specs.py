@@ -89,7 +89,7 @@ CONTACT_LAWS = ("kelvin", "hunt_crossley", "impact")  #: normal laws of pig_exud
 FRICTION_LAWS = ("stribeck", "adams")  #: friction laws of pig_exudyn.model.contact
 CONTACT_EVALUATIONS = ("per_tip", "vectorised")
 STEP_SCHEDULES = ("fixed", "weld_windows")
-DISC_MODELS = ("segments", "ancf_ring")  #: disc models of pig_exudyn.model (builder, ancf_disc)
+DISC_MODELS = ("segments", "ancf_ring")  #: disc models of pig_exudyn.model (builder, ancf)
 DISC_SIDE_MODELS = ("inherit",) + DISC_MODELS  #: per-disc choice; inherit = take disc.model
 
 MIN_STEP = 1e-8  #: [s] smallest time step accepted
@@ -256,7 +256,7 @@ class DiscConfig:
     c_axial: float  #: [N m s/rad] c3
     k_circumferential: float  #: [N/m] k2
     c_circumferential: float  #: [N s/m] c2
-    model: str  #: "segments" (paper Sec. 2) or "ancf_ring" (pig_exudyn.model.ancf_disc), both discs
+    model: str  #: "segments" (paper Sec. 2) or "ancf_ring" (pig_exudyn.model.ancf), both discs
     front: DiscSideConfig  #: per-disc override of ``model``
     rear: DiscSideConfig
     ancf: AncfRingConfig  #: the ANCF ring (used by discs whose model is ancf_ring)
@@ -274,7 +274,7 @@ class DiscSideConfig:
 
 @dataclass(frozen=True)
 class AncfRingConfig:
-    """The sealing disc's rim as a closed ring of 3D ANCF cable elements (pig_exudyn.model.ancf_disc)."""
+    """The sealing disc's rim as a closed ring of 3D ANCF cable elements (pig_exudyn.model.ancf)."""
 
     elements: int  #: cable elements around the ring
     points_per_element: int  #: contact (and suspension) points per element, its first node included
