@@ -410,7 +410,7 @@ class Calibration:
 
 
 def calibrate(spec: CalibrationSpec, jobs: int = 1, progress: Callable[[str], None] | None = None) -> CalibrationResult:
-    """Least-squares fit of ``spec.parameters`` to ``spec.targets`` on the real cases (see the module docstring).
+    """Fit ``spec.parameters`` to ``spec.targets`` by least squares on the real cases (see the module docstring).
 
     The targets the fit needs (:attr:`Target.at_every_point`) are evaluated at every point; the
     others - held out, or weight-0 peak/paper targets - at the start point and at the optimum only,
