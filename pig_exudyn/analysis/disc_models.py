@@ -23,9 +23,9 @@ from pig_exudyn.analysis.comparison import case_setting
 from pig_exudyn.analysis.convergence import GridConvergence, grid_convergence
 from pig_exudyn.analysis.metrics import PEAK_METRICS, si_to_g
 from pig_exudyn.analysis.signals import amplitude_spectrum, spectral_peak
-from pig_exudyn.results.layout import CONFIG_FILE, TIMESERIES_FILE, case_file
+from pig_exudyn.results.layout import CONFIG_FILE, case_file
 from pig_exudyn.results.summary import CaseSummary, read_study_summary
-from pig_exudyn.results.timeseries import TimeSeries
+from pig_exudyn.results.timeseries import read_case_series
 
 #: the peak whose mesh convergence is reported first (the paper's headline number)
 AXIAL_PEAK = "peak_axial_acc_com_g"
@@ -65,10 +65,10 @@ def _model_of(folder: Path, entry: CaseSummary) -> str:
 
 
 def _spectral_peak(folder: Path, case: str) -> tuple[float | None, float | None]:
-    path = case_file(folder, case, TIMESERIES_FILE)
-    if not path.is_file():
+    stored = read_case_series(Path(folder) / case)
+    if stored is None:
         return None, None
-    series, _ = uniform_series(TimeSeries.from_csv(path))
+    series, _ = uniform_series(stored)
     rate = 1.0 / float(series.time[1] - series.time[0])
     spectrum = amplitude_spectrum(si_to_g(series["axial_acc_com_m_s2"]), rate, unit="g")
     low, high = SPECTRUM_BAND_HZ

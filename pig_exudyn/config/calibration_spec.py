@@ -55,7 +55,9 @@ from typing import Any, Protocol
 
 from pig_exudyn.config._yaml import read_yaml_mapping
 from pig_exudyn.config.parameter_sets import ParameterSet, load_named_set
-from pig_exudyn.config.specs import PARAMETER_SPECS, PigConfig, convert_value, resolve_config
+from pig_exudyn.config.records import PigConfig
+from pig_exudyn.config.resolve import convert_value, resolve_config
+from pig_exudyn.config.specs import PARAMETER_SPECS
 from pig_exudyn.config.study import ValueOrigin, value_origins
 from pig_exudyn.errors import ConfigError
 

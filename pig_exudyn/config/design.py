@@ -34,7 +34,8 @@ from typing import Any
 
 import numpy as np
 
-from pig_exudyn.config.specs import PARAMETER_SPECS, convert_value
+from pig_exudyn.config.resolve import convert_value
+from pig_exudyn.config.specs import PARAMETER_SPECS
 from pig_exudyn.errors import ConfigError
 
 MAX_CASES = 5000  #: most cases a study may have (sweep, cases list or design)

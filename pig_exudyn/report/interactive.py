@@ -1,15 +1,21 @@
 """Data of the zoomable time histories of report.html (drawn by uPlot, see :mod:`pig_exudyn.report.html`).
 
 A 1 s record at 20 kHz is 20 000 samples per signal; a report holds several signals of several
-cases, so the data are thinned where nothing happens and kept whole where the weld events are:
+cases, so the data are thinned to a budget: every charted signal holds at most
+:data:`POINT_BUDGET` points summed over all cases of the report (a case at least
+:data:`MIN_CASE_POINTS`), so ``report_assets/timeseries.js`` stays below ~0.6 MB however many
+cases a study has (9 signals x 6 000 points x ~10 characters). Each case's share is spent so:
 
-* within ``weld_window_s`` of each disc's weld contact every sample is kept (step resolution);
-* elsewhere the record is cut into buckets and each bucket keeps its minimum and maximum, in the
-  order they occur, at the bucket's first and third quarter - a spike is never lost, its time is
-  off by less than half a bucket.
+* within ``weld_window_s`` of each disc's weld contact every sample is kept (step resolution)
+  when the windows fit in :data:`WINDOW_SHARE` of the case's points; when they do not (a study of
+  many cases), the windows are cut into buckets too, finer than the rest of the record;
+* the rest of the record is cut into buckets;
+* a bucket keeps its minimum and maximum, in the order they occur, at the first and third quarter
+  of its span - a peak is never lost, its time is off by less than half a bucket.
 
 The data are written once per result folder as ``report_assets/timeseries.js`` (a script that sets
-``window.PIG_TIMESERIES``, which works from ``file://`` where a JSON fetch does not).
+``window.PIG_TIMESERIES``, which works from ``file://`` where a JSON fetch does not); a report
+rebuilt where the time series are absent reads them back (:func:`read_chart_data`).
 """
 
 from __future__ import annotations
@@ -33,7 +39,10 @@ FORCE_CHARTS = (
     ("normal_force_front_disc_n", "Normal force, front disc", "N"),
     ("normal_force_rear_disc_n", "Normal force, rear disc", "N"),
 )
-POINT_BUDGET = 6_000  #: about this many samples per signal summed over all cases (data size)
+POINT_BUDGET = 6_000  #: most points per charted signal, summed over all cases of a report
+MIN_CASE_POINTS = 16  #: fewest points per case and signal (a study of more than 375 cases exceeds the budget)
+WINDOW_SHARE = 0.75  #: most of a case's points its weld windows take when they are thinned too
+DATA_PREFIX = "window.PIG_TIMESERIES = "  #: what timeseries.js sets
 
 
 def keep_mask(time: np.ndarray, centres: Sequence[float], half_width_s: float) -> np.ndarray:
@@ -44,37 +53,70 @@ def keep_mask(time: np.ndarray, centres: Sequence[float], half_width_s: float) -
     return keep
 
 
+def case_points(cases: int) -> int:
+    """The points each of ``cases`` cases may hold per signal: the budget shared, at least the minimum."""
+    return max(MIN_CASE_POINTS, POINT_BUDGET // max(1, cases))
+
+
+def bucket_labels(time: np.ndarray, keep: np.ndarray, points: int) -> np.ndarray:
+    """A group number per sample: a bucket of the record, or of the windows ``keep`` (see the module).
+
+    Numbers rise with time; a run of equal numbers is one group, of which at most two points are
+    kept, and the groups are at most ``points / 2``.
+    """
+    runs = int(np.count_nonzero(np.diff(keep.astype(np.int8)) == 1)) + int(keep[:1].sum())  # windows
+    inside = int(keep.sum())
+    whole = inside <= WINDOW_SHARE * points
+    window_groups = inside if whole else max(1, int(WINDOW_SHARE * points / 2) - max(0, runs - 1))
+    spent = inside if whole else 2 * (window_groups + max(0, runs - 1))
+    outside_groups = max(1, (points - spent) // 2 - runs)  # a window splits at most one bucket in two
+    labels = np.empty(time.size, dtype=np.int64)
+    span = max(float(time[-1] - time[0]), 1e-300)
+    labels[~keep] = np.minimum((outside_groups * (time[~keep] - time[0]) / span).astype(np.int64), outside_groups - 1)
+    # the windows' buckets run over the windows' own samples, so a thinned window keeps its resolution share
+    order = np.arange(inside)
+    labels[keep] = order if whole else (order * window_groups) // max(1, inside)
+    region = keep.astype(np.int64)
+    change = np.r_[True, (np.diff(labels) != 0) | (np.diff(region) != 0)]
+    return np.cumsum(change) - 1
+
+
 def thinned_indices(
-    time: np.ndarray, values: Sequence[np.ndarray], keep: np.ndarray, buckets: int
+    time: np.ndarray, values: Sequence[np.ndarray], keep: np.ndarray, points: int
 ) -> tuple[np.ndarray, list[np.ndarray]]:
-    """Time and values thinned to min/max per bucket outside ``keep``, whole inside it.
+    """Time and values thinned to ``points`` per signal at most, min/max per group (:func:`bucket_labels`).
 
     Returns
     -------
     (ndarray, list of ndarray)
-        The new time axis [s] and each signal on it; a bucket's two points sit at its first and
-        third quarter, the earlier extreme first.
+        The new time axis [s] and each signal on it; a group of more than two samples gives two
+        points at the first and third quarter of its span, the earlier extreme first.
     """
-    edges = np.linspace(time[0], time[-1], buckets + 1)
-    which = np.clip(np.searchsorted(edges, time, side="right") - 1, 0, buckets - 1)
-    out_t, out_v = [time[keep]], [[v[keep]] for v in values]
-    free = ~keep
-    for b in np.unique(which[free]):
-        idx = np.flatnonzero(free & (which == b))
-        if idx.size <= 2:
-            out_t.append(time[idx])
-            for lists, v in zip(out_v, values):
-                lists.append(v[idx])
+    groups = bucket_labels(time, keep, points)
+    starts = np.flatnonzero(np.r_[True, np.diff(groups) != 0])
+    ends = np.r_[starts[1:], time.size]
+    stack = np.vstack([np.asarray(v, dtype=float) for v in values]) if values else np.empty((0, time.size))
+    out_t: list[np.ndarray] = []
+    out_v: list[np.ndarray] = []
+    for start, end in zip(starts, ends):
+        if end - start <= 2:
+            out_t.append(time[start:end])
+            out_v.append(stack[:, start:end])
             continue
-        start, width = edges[b], edges[b + 1] - edges[b]
-        out_t.append(np.array([start + 0.25 * width, start + 0.75 * width]))
-        for lists, v in zip(out_v, values):
-            seg = v[idx]
-            lo, hi = int(np.argmin(seg)), int(np.argmax(seg))
-            lists.append(np.array([seg[min(lo, hi)], seg[max(lo, hi)]]))
+        t0, t1 = time[start], time[end - 1]
+        out_t.append(np.array([t0 + 0.25 * (t1 - t0), t0 + 0.75 * (t1 - t0)]))
+        out_v.append(_extremes(stack[:, start:end]))
     t = np.concatenate(out_t)
-    order = np.argsort(t, kind="stable")
-    return t[order], [np.concatenate(lists)[order] for lists in out_v]
+    merged = np.concatenate(out_v, axis=1)
+    return t, [merged[i] for i in range(merged.shape[0])]
+
+
+def _extremes(segment: np.ndarray) -> np.ndarray:
+    """Per row of ``segment`` its minimum and maximum, the earlier first (NaN samples ignored)."""
+    lo = np.argmin(np.where(np.isnan(segment), np.inf, segment), axis=1)
+    hi = np.argmax(np.where(np.isnan(segment), -np.inf, segment), axis=1)
+    rows = np.arange(segment.shape[0])
+    return np.column_stack([segment[rows, np.minimum(lo, hi)], segment[rows, np.maximum(lo, hi)]])
 
 
 def _rounded(values: np.ndarray, digits: int = 4) -> list[float | None]:
@@ -102,18 +144,22 @@ def chart_data(cases: Sequence[CaseAnalysis], weld_window_s: float) -> dict[str,
             if t is not None
         ]
         keep = keep_mask(time, contacts, weld_window_s)
-        budget = POINT_BUDGET / max(1, len(cases))
-        buckets = int(max(200, (budget - keep.sum()) / 2))
         signals = [_display(case, chart["key"]) for chart in charts]
         present = [s for s in signals if s is not None]
-        t, thinned = thinned_indices(time, present, keep, buckets)
+        t, thinned = thinned_indices(time, present, keep, case_points(len(cases)))
         it = iter(thinned)
         data[case.name] = {
             "t": _rounded(t, 7),
             "contacts_s": contacts,
             **{chart["key"]: (_rounded(next(it), 3) if s is not None else None) for chart, s in zip(charts, signals)},
         }
-    return {"charts": charts, "cases": [c.name for c in cases], "window_s": weld_window_s, "data": data}
+    return {
+        "charts": charts,
+        "cases": [c.name for c in cases],
+        "window_s": weld_window_s,
+        "point_budget": POINT_BUDGET,
+        "data": data,
+    }
 
 
 def _display(case: CaseAnalysis, key: str) -> np.ndarray | None:
@@ -128,5 +174,16 @@ def write_chart_data(asset_dir: Path, data: dict[str, Any]) -> int:
     """Write ``data`` as ``asset_dir/timeseries.js``; returns its size [bytes]."""
     asset_dir.mkdir(parents=True, exist_ok=True)
     path = Path(asset_dir) / DATA_FILE
-    path.write_text("window.PIG_TIMESERIES = " + json.dumps(data, separators=(",", ":")) + ";\n", encoding="utf-8")
+    path.write_text(DATA_PREFIX + json.dumps(data, separators=(",", ":")) + ";\n", encoding="utf-8")
     return path.stat().st_size
+
+
+def read_chart_data(asset_dir: Path) -> dict[str, Any] | None:
+    """The data a report wrote into ``asset_dir/timeseries.js``; None where there is none or it is damaged."""
+    path = Path(asset_dir) / DATA_FILE
+    try:
+        text = path.read_text(encoding="utf-8").strip()
+        data = json.loads(text.removeprefix(DATA_PREFIX).removesuffix(";"))
+    except (OSError, UnicodeDecodeError, ValueError):
+        return None
+    return data if isinstance(data, dict) and isinstance(data.get("charts"), list) else None

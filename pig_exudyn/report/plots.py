@@ -8,6 +8,8 @@ take ``ax=None`` and return the axes; figure functions return the figure, which
 
 from __future__ import annotations
 
+import io
+import json
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -16,8 +18,10 @@ import numpy as np
 from matplotlib import style
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
+from PIL import Image
 
 from pig_exudyn.analysis.signals import PsdResult, Spectrum
+from pig_exudyn.results.files import write_text_atomic
 
 #: Local style of every report figure (applied with ``matplotlib.style.context``).
 REPORT_STYLE = {
@@ -32,6 +36,7 @@ REPORT_STYLE = {
     "lines.linewidth": 0.8,
 }
 STEP_COLOR, COARSE_COLOR = "C0", "C3"
+PNG_COLOURS = 256  #: palette size of a written figure (:func:`compact_png`)
 
 
 @dataclass(frozen=True)
@@ -213,13 +218,60 @@ def forces_figure(traces: Sequence[ForceTrace]) -> Figure:
 
 
 def save_figure(fig: Figure, path: Path, dpi: int = 100) -> Path:
-    """Write ``fig`` as PNG and release its artists; returns ``path``."""
+    """Write ``fig`` as a palette PNG (see :func:`compact_png`) and release its artists; returns ``path``."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
+    buffer = io.BytesIO()
     with style.context(REPORT_STYLE):
-        fig.savefig(path, dpi=dpi)
+        fig.savefig(buffer, format="png", dpi=dpi)
     fig.clear()
+    compact_png(Image.open(buffer)).save(path, format="PNG", optimize=True)
     return path
+
+
+def compact_png(image: Image.Image) -> Image.Image:
+    """The figure on white in :data:`PNG_COLOURS` colours, without dithering.
+
+    A line plot holds a dozen line colours, their anti-aliased edges, grey text and grid: 256 colours
+    keep them all visually unchanged, and a palette PNG is a quarter of the RGBA one (measured on
+    results/step_convergence: a 36-row grid 2.30 -> 0.63 MB, an overlay 175 -> 43 kB). Dithering would
+    add noise that compresses badly and blurs thin lines.
+    """
+    rgba = image.convert("RGBA")
+    flat = Image.alpha_composite(Image.new("RGBA", rgba.size, "white"), rgba).convert("RGB")
+    return flat.quantize(colors=PNG_COLOURS, method=Image.Quantize.FASTOCTREE, dither=Image.Dither.NONE)
+
+
+# ---------------------------------------------------------------- the figure index
+
+FIGURE_INDEX = "figures.json"  #: in the figure folder: [{path, caption, key}] of the figures the report shows
+
+
+def write_figure_index(folder: Path, figures: Sequence[dict[str, str]]) -> Path:
+    """Write the figures' list (paths relative to the folder's parent, captions, keys) beside them.
+
+    A report rebuilt where the time series are absent (a committed result folder) shows the figures
+    of the run that wrote them, with their captions, from this index (:func:`read_figure_index`).
+    """
+    path = Path(folder) / FIGURE_INDEX
+    write_text_atomic(path, json.dumps([dict(f) for f in figures], indent=1) + "\n")
+    return path
+
+
+def read_figure_index(folder: Path) -> list[dict[str, str]] | None:
+    """The figures listed by :func:`write_figure_index` whose PNG is still there; None without an index."""
+    path = Path(folder) / FIGURE_INDEX
+    try:
+        figures = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return None
+    if not isinstance(figures, list):
+        return None
+    return [
+        f
+        for f in figures
+        if isinstance(f, dict) and isinstance(f.get("path"), str) and (Path(folder).parent / f["path"]).is_file()
+    ]
 
 
 # ---------------------------------------------------------------- weld events

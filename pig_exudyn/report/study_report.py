@@ -1,8 +1,9 @@
 """The report of a study: load a result folder, analyse, compare with the paper, plot, render.
 
 ``write_report(result_dir)`` reads ``summary.json``, ``study.yaml`` and every case's
-``config.json`` and ``timeseries.csv`` (nothing is re-simulated and Exudyn is not imported) and
-writes ``report.md``, ``report.html`` and ``report_figures/*.png`` into the result folder
+``config.json`` and time series (``timeseries.parquet``, or an older folder's ``timeseries.csv``;
+nothing is re-simulated and Exudyn is not imported) and writes ``report.md``, ``report.html`` and
+``report_figures/*.png`` into the result folder
 (file names: :mod:`pig_exudyn.results.layout`).
 
 The page answers first: the findings block (peaks raw and through the stated low-pass filter,
@@ -77,11 +78,10 @@ from pig_exudyn.results.layout import (
     REPORT_HTML,
     REPORT_MD,
     STUDY_FILE,
-    TIMESERIES_FILE,
     case_file,
 )
 from pig_exudyn.results.summary import DISCS, StudySummary, read_study_summary
-from pig_exudyn.results.timeseries import TimeSeries, tip_columns
+from pig_exudyn.results.timeseries import TimeSeries, case_series_file, tip_columns
 
 FIRST_SCREEN_PNG = "report_first_screen.png"  #: the page's first screen (1280 x 900 px), beside report.html
 
@@ -108,10 +108,10 @@ class StudyResult:
 
     def series(self, name: str) -> TimeSeries:
         """The time series of case ``name`` (SI)."""
-        return TimeSeries.from_csv(case_file(self.folder, name, TIMESERIES_FILE))
+        return TimeSeries.read(case_series_file(self.folder / name))
 
     def has_series(self, name: str) -> bool:
-        return case_file(self.folder, name, TIMESERIES_FILE).is_file()
+        return case_series_file(self.folder / name) is not None
 
 
 def load_result(result_dir: Path) -> StudyResult:
@@ -315,7 +315,7 @@ def analyse_study(result: StudyResult, options: ReportOptions) -> tuple[list[Cas
         if not entry.ok:
             notes.append(f"case {entry.name}: {entry.status}: {entry.error}")
         elif not result.has_series(entry.name):
-            notes.append(f"case {entry.name}: no {TIMESERIES_FILE}, left out of figures and spectra")
+            notes.append(f"case {entry.name}: no time series, left out of figures and spectra")
         else:
             cases.append(analyse_case(entry, result.series(entry.name), options))
     return cases, notes

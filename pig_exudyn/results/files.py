@@ -29,6 +29,24 @@ def write_text_atomic(path: Path, text: str) -> None:
         raise
 
 
+def write_file_atomic(path: Path, write: Callable[[Path], None]) -> None:
+    """Call ``write(tmp)`` on a temporary path beside ``path``, then rename it into place (mode 0644).
+
+    For writers that take a file name (Parquet); text goes through :func:`write_text_atomic`.
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
+    os.close(fd)
+    try:
+        write(Path(tmp))
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
 def write_json_atomic(path: Path, data: Any) -> None:
     """Write ``data`` as indented JSON atomically (numpy scalars become plain numbers)."""
     write_text_atomic(path, json.dumps(data, indent=2, default=_json_default) + "\n")

@@ -8,7 +8,9 @@ A study's result folder (``pig-exudyn run``)::
     summary.csv, summary.parquet   the tidy table: one row per case, every parameter and metric with its unit
     sweep_report.md, .html   the sweep report of a larger sweep or design, figures in sweep_figures/
     <case>/config.json       resolved SI configuration with the source of every value
-    <case>/timeseries.csv    step-resolution time series (columns in SI, results.timeseries.COLUMNS)
+    <case>/timeseries.parquet  step-resolution time series (columns in SI, results.timeseries.COLUMNS),
+                             by output.timeseries: parquet (default), csv (timeseries.csv, the format
+                             of older folders, still read) or none
     <case>/solution.sol      Exudyn binary solution file, when output.solution_file is true
     <case>/case.json         the case's summary entry and configuration hash, written last: a case
                              folder without it is unfinished (results.study_folder)
@@ -40,13 +42,14 @@ STAGING_DIR = ".partial"             #: cases being computed, moved into place w
 
 # ---------------------------------------------------------------- case folder (one per case)
 CONFIG_FILE = "config.json"          #: resolved configuration, dotted key -> {value, source}
-TIMESERIES_FILE = "timeseries.csv"   #: the case's time series
+TIMESERIES_FILE = "timeseries.parquet"  #: the case's time series (results.timeseries)
+TIMESERIES_CSV = "timeseries.csv"    #: the same as CSV (output.timeseries: csv; older result folders)
 SOLUTION_FILE = "solution.sol"       #: Exudyn binary solution file (output.solution_file: true)
 ANIMATION_STEM = "animation"         #: default weld-passage animation: ``animation.<gif|mp4>``
 CASE_FILE = "case.json"              #: the case's summary entry and hash; its presence marks a finished case
 
 #: the files ``pig-exudyn run`` writes into a case folder; any other file there (an animation) is kept
-CASE_RUN_FILES = (CONFIG_FILE, TIMESERIES_FILE, SOLUTION_FILE, CASE_FILE)
+CASE_RUN_FILES = (CONFIG_FILE, TIMESERIES_FILE, TIMESERIES_CSV, SOLUTION_FILE, CASE_FILE)
 #: the files and folders ``pig-exudyn run`` writes at the top of a study folder
 STUDY_RUN_FILES = (SUMMARY_FILE, STUDY_FILE, REPORT_MD, REPORT_HTML, FIGURE_DIR, TABLE_CSV, TABLE_PARQUET,
                    SWEEP_REPORT_MD, SWEEP_REPORT_HTML, SWEEP_FIGURE_DIR)

@@ -4,8 +4,9 @@ The folder is the state (file names: :mod:`pig_exudyn.results.layout`):
 
 * a **finished case** is a case folder holding ``case.json`` (:class:`CaseRecord`: the summary
   entry, the hash of the resolved configuration it was run with, versions, time) and the files the
-  entry promises (``timeseries.csv`` for an ok case). ``case.json`` is written last, so a case folder
-  without it is unfinished and is run again;
+  entry promises (for an ok case its time series, ``timeseries.parquet`` or an older folder's
+  ``timeseries.csv``, unless the record says the case was run with ``output.timeseries: none``).
+  ``case.json`` is written last, so a case folder without it is unfinished and is run again;
 * a case is computed in ``.partial/<case>-<token>/`` and moved into place when it ends: one rename
   for a new case; for a case folder that exists, its record is removed first, the files ``run``
   writes (:data:`~pig_exudyn.results.layout.CASE_RUN_FILES`) are replaced one by one and the record
@@ -32,8 +33,9 @@ from typing import Any, Iterator
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.results.files import write_json_atomic, write_text_atomic
 from pig_exudyn.results.layout import (CASE_FILE, CASE_RUN_FILES, LOCK_FILE, STAGING_DIR, STUDY_FILE,
-                                       STUDY_RUN_FILES, SUMMARY_FILE, TIMESERIES_FILE)
+                                       STUDY_RUN_FILES, SUMMARY_FILE)
 from pig_exudyn.results.summary import CaseSummary
+from pig_exudyn.results.timeseries import SERIES_FORMATS, case_series_file
 
 log = logging.getLogger("pig_exudyn")
 
@@ -49,14 +51,19 @@ class CaseRecord:
     config_hash: str                    #: hash of the resolved configuration (PigConfig.config_hash)
     created: str | None = None          #: ISO 8601, UTC, when the case finished
     versions: dict[str, str] = field(default_factory=dict)  #: package -> version of the run
+    #: the series format written (``output.timeseries``: parquet, csv, none); None in older records
+    timeseries: str | None = None
 
     @property
     def name(self) -> str:
         return self.entry.name
 
     def to_dict(self) -> dict[str, Any]:
-        return {"case": self.entry.name, "config_hash": self.config_hash, "created": self.created,
+        data = {"case": self.entry.name, "config_hash": self.config_hash, "created": self.created,
                 "versions": dict(self.versions), "summary": self.entry.to_dict()}
+        if self.timeseries is not None:  # older readers never see the key they do not know
+            data["timeseries"] = self.timeseries
+        return data
 
     @classmethod
     def from_dict(cls, data: Any, where: str) -> "CaseRecord":
@@ -65,7 +72,14 @@ class CaseRecord:
             raise ConfigError("not a case record (needs config_hash and summary)", source=where)
         entry = CaseSummary.from_dict(data.get("summary"), "summary")
         versions = data.get("versions") if isinstance(data.get("versions"), dict) else {}
-        return cls(entry, data["config_hash"], data.get("created"), versions)
+        series = data.get("timeseries") if data.get("timeseries") in SERIES_FORMATS else None
+        return cls(entry, data["config_hash"], data.get("created"), versions, series)
+
+    def has_its_files(self, case_folder: Path) -> bool:
+        """Whether ``case_folder`` holds the files the record promises: the time series of an ok case."""
+        if not self.entry.ok or self.timeseries == "none":
+            return True
+        return case_series_file(case_folder) is not None
 
 
 def read_case_record(case_folder: Path, *, finished: bool = True) -> CaseRecord | None:
@@ -84,7 +98,7 @@ def read_case_record(case_folder: Path, *, finished: bool = True) -> CaseRecord 
     if record.name != Path(case_folder).name:
         log.warning("%s names case %r; the case is run again", path, record.name)
         return None
-    if finished and record.entry.ok and not (Path(case_folder) / TIMESERIES_FILE).is_file():
+    if finished and not record.has_its_files(case_folder):
         return None  # e.g. a committed result without its (uncommitted) time series
     return record
 

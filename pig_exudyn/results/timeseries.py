@@ -1,10 +1,23 @@
-"""The solved time series of one case: fixed columns, SI units, uniform sampling, CSV round trip.
+"""The solved time series of one case: fixed columns, SI units, uniform sampling, Parquet or CSV round trip.
 
 The columns are :data:`COLUMNS` (in file order), then one normal force per rod tip,
 :func:`tip_column` (``tip_normal_force_front_0_n`` ...): of a segment disc its tips, of a ring disc
 (``disc.model: ancf_ring``) the sectors of its rim, as many as the segment disc has tips. Files written before
 ``pitch_angle_rad``, ``vertical_displacement_m`` and the tip columns existed read as they are,
 without them.
+
+A case folder holds its series as ``timeseries.parquet`` (``output.timeseries: parquet``, the
+default), ``timeseries.csv`` (``csv``, the format of result folders written before Parquet) or
+none (``none``); :func:`case_series_file` finds either, the Parquet file first. In Parquet the
+columns of :data:`FLOAT64_COLUMNS` stay float64 and the others are stored as float32, whose relative
+rounding (2^-24 = 6e-8) is far below the step-convergence error of the peaks (about 1 %, see
+``solver.step`` in the paper set): ``time_s`` stays float64 because a float32 time at 1 s resolves
+only 6e-8 s, 0.5 % of the 1.25e-5 s step, which would make a uniform grid look non-uniform
+(:func:`resample_uniform`); ``axial_position_m`` because the body travels ~1 m in steps of
+~1e-5 m, so float32 would keep only 2-3 digits of a step's travel; the energies because the
+energy balance is the small difference of the large terms. Each field carries its unit in the
+Parquet field metadata (``unit``). Summary peaks are computed from the float64 series in memory,
+before anything is written.
 """
 from __future__ import annotations
 
@@ -14,7 +27,9 @@ from pathlib import Path
 
 import numpy as np
 
-from pig_exudyn.results.files import write_text_atomic
+from pig_exudyn.config.specs import TIMESERIES_FORMATS
+from pig_exudyn.results.files import write_file_atomic, write_text_atomic
+from pig_exudyn.results.layout import TIMESERIES_CSV, TIMESERIES_FILE
 
 
 #: Column name -> unit, in file order (the column names carry their SI unit).
@@ -52,8 +67,33 @@ def tip_columns(names, disc: str) -> list[str]:
     found = [n for n in names if n.startswith(prefix) and n.endswith("_n") and n[len(prefix):-2].isdigit()]
     return sorted(found, key=lambda n: int(n[len(prefix):-2]))
 
+
 #: Extra columns kept in memory for analysis (not written to the CSV).
 EXTRA_COLUMNS = ("weld_force_front_disc_n", "weld_force_rear_disc_n")
+
+#: Values of ``output.timeseries``: the file a case's series is written to, or none.
+SERIES_FORMATS = TIMESERIES_FORMATS
+#: Columns kept float64 in Parquet (see the module docstring); every other column is float32.
+FLOAT64_COLUMNS = (
+    "time_s",
+    "axial_position_m",
+    "kinetic_energy_j",
+    "potential_energy_j",
+    "dissipated_energy_j",
+    "drive_work_j",
+)
+PARQUET_FORMAT = "pig_exudyn.timeseries/1"  #: schema metadata ``format`` of a series file
+#: how the Parquet file is encoded: byte-stream split (each float's bytes grouped by significance, so
+#: the slowly varying high bytes compress) under zstd; measured on a 1 s paper case (80 001 rows,
+#: 33 columns): 4.3 MB, against 10.2 MB with the default dictionary encoding and 30 MB of CSV
+PARQUET_OPTIONS = {"compression": "zstd", "use_dictionary": False, "use_byte_stream_split": True}
+
+
+def column_unit(name: str) -> str:
+    """The SI unit of a file column (``N`` for the tip forces, ``""`` for an unknown one)."""
+    if name in COLUMNS:
+        return COLUMNS[name]
+    return "N" if name.startswith(TIP_COLUMN_PREFIX) else ""
 
 
 @dataclass(frozen=True)
@@ -97,12 +137,70 @@ class TimeSeries:
         write_text_atomic(Path(path), self.to_csv_text())
 
     @classmethod
-    def from_csv(cls, path: Path) -> "TimeSeries":
+    def from_csv(cls, path: Path) -> TimeSeries:
         """Read a file written by :meth:`to_csv`."""
         data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
         with Path(path).open() as handle:
             header = handle.readline().strip().split(",")
         return cls({name: data[:, i] for i, name in enumerate(header)})
+
+    def to_arrow(self):
+        """The file columns as a ``pyarrow.Table``: float32 outside :data:`FLOAT64_COLUMNS`, units as metadata."""
+        import pyarrow as pa
+
+        fields, arrays = [], []
+        for name in self.file_columns:
+            dtype = np.float64 if name in FLOAT64_COLUMNS else np.float32
+            arrays.append(pa.array(np.asarray(self.columns[name], dtype=dtype)))
+            fields.append(pa.field(name, arrays[-1].type, metadata={"unit": column_unit(name)}))
+        return pa.Table.from_arrays(arrays, schema=pa.schema(fields, metadata={"format": PARQUET_FORMAT}))
+
+    def to_parquet(self, path: Path) -> None:
+        """Write the file columns to ``path`` atomically (Parquet, :data:`PARQUET_OPTIONS`; see :meth:`to_arrow`)."""
+        import pyarrow.parquet as pq
+
+        table = self.to_arrow()
+        write_file_atomic(Path(path), lambda tmp: pq.write_table(table, tmp, **PARQUET_OPTIONS))
+
+    @classmethod
+    def from_parquet(cls, path: Path) -> TimeSeries:
+        """Read a file written by :meth:`to_parquet`; every column comes back as float64."""
+        import pyarrow.parquet as pq
+
+        table = pq.read_table(path)
+        return cls({name: table.column(name).to_numpy().astype(np.float64) for name in table.column_names})
+
+    @classmethod
+    def read(cls, path: Path) -> TimeSeries:
+        """Read a series file, Parquet or CSV by its suffix."""
+        path = Path(path)
+        return cls.from_parquet(path) if path.suffix == ".parquet" else cls.from_csv(path)
+
+
+def case_series_file(case_folder: Path) -> Path | None:
+    """The series file of a case folder: ``timeseries.parquet``, else an older folder's ``timeseries.csv``."""
+    for name in (TIMESERIES_FILE, TIMESERIES_CSV):
+        path = Path(case_folder) / name
+        if path.is_file():
+            return path
+    return None
+
+
+def read_case_series(case_folder: Path) -> TimeSeries | None:
+    """The time series of a case folder (see :func:`case_series_file`); None if it holds none."""
+    path = case_series_file(case_folder)
+    return None if path is None else TimeSeries.read(path)
+
+
+def write_case_series(series: TimeSeries, case_folder: Path, fmt: str) -> Path | None:
+    """Write ``series`` into ``case_folder`` as ``fmt`` (:data:`SERIES_FORMATS`); returns the file, None for none."""
+    if fmt not in SERIES_FORMATS:
+        raise ValueError(f"unknown time-series format {fmt!r}; one of {', '.join(SERIES_FORMATS)}")
+    if fmt == "none":
+        return None
+    path = Path(case_folder) / (TIMESERIES_FILE if fmt == "parquet" else TIMESERIES_CSV)
+    (series.to_parquet if fmt == "parquet" else series.to_csv)(path)
+    return path
 
 
 def uniform_grid(start: float, end: float, step: float) -> np.ndarray:

@@ -24,8 +24,7 @@ from matplotlib.patches import Circle
 
 from pig_exudyn.geometry import WeldBead
 from pig_exudyn.model.ancf_disc import evaluate_points, sector_weights
-from pig_exudyn.results.layout import TIMESERIES_FILE
-from pig_exudyn.results.timeseries import TimeSeries
+from pig_exudyn.results.timeseries import TimeSeries, read_case_series
 from pig_exudyn.viz.frames import FrameGeometry, exaggerate, geometry_from_points, point_positions, rim_section_points
 from pig_exudyn.viz.replay import ReplayCase, pipe_extent
 
@@ -206,7 +205,7 @@ class MatplotlibRenderer:
     def _static_trace(self) -> None:
         ax, s = self.trace_ax, self.series
         if s is None:
-            ax.text(0.5, 0.5, "no timeseries.csv", ha="center", va="center", transform=ax.transAxes)
+            ax.text(0.5, 0.5, "no time series", ha="center", va="center", transform=ax.transAxes)
             ax.set_axis_off()
             self.cursor = None
             return
@@ -284,10 +283,9 @@ class MatplotlibRenderer:
 def matplotlib_frames(case: ReplayCase, times: np.ndarray, options: AnimationOptions) -> Iterator[np.ndarray]:
     """RGB frames of ``case`` at ``times`` [s], drawn by :class:`MatplotlibRenderer`.
 
-    The acceleration trace reads the case's timeseries.csv when there is one.
+    The acceleration trace reads the case's time series when there is one.
     """
-    csv = case.folder / TIMESERIES_FILE
-    series = TimeSeries.from_csv(csv) if csv.is_file() else None
+    series = read_case_series(case.folder)
     renderer = MatplotlibRenderer(case, options, series, (float(times[0]), float(times[-1])))
     try:
         for t in times:

@@ -38,8 +38,8 @@ import numpy as np
 from PIL import Image
 
 from pig_exudyn.errors import ConfigError, echo
-from pig_exudyn.results.layout import ANIMATION_STEM, TIMESERIES_FILE
-from pig_exudyn.results.timeseries import TimeSeries
+from pig_exudyn.results.layout import ANIMATION_STEM
+from pig_exudyn.results.timeseries import read_case_series
 from pig_exudyn.viz.encoders import open_writer, writer_abort
 from pig_exudyn.viz.exudyn_renderer import RendererUnavailable, exudyn_frames
 from pig_exudyn.viz.frames import DISCS, default_time_window, frame_times
@@ -166,8 +166,7 @@ def render_still(case_dir: Path, t: float, out: Path | None = None, options: Ani
     out = Path(out) if out is not None else case.folder / f"still_{1e3 * t:.2f}ms.png"
     out.parent.mkdir(parents=True, exist_ok=True)
     lo, hi = default_time_window(case, options.disc)
-    csv = case.folder / TIMESERIES_FILE
-    series = TimeSeries.from_csv(csv) if csv.is_file() else None
+    series = read_case_series(case.folder)
     renderer = MatplotlibRenderer(case, options, series, (min(lo, t), max(hi, t)))
     try:
         Image.fromarray(renderer.render(float(t)), "RGB").save(out)
@@ -198,7 +197,7 @@ def animate_case(case_dir: Path, out: Path | None = None, options: AnimationOpti
     Parameters
     ----------
     case_dir : Path
-        ``RESULT_DIR/CASE`` with config.json and solution.sol (timeseries.csv optional).
+        ``RESULT_DIR/CASE`` with config.json and solution.sol (its time series optional).
     out : Path, optional
         Output file; default ``<case_dir>/animation.<fmt>``. It must end in .gif or .mp4, matching
         ``options.fmt`` (a .png is refused: :func:`render_still` writes one frame).

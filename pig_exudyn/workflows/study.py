@@ -33,10 +33,11 @@ from pig_exudyn.config.specs import PigConfig
 from pig_exudyn.config.study import Study, StudyCase
 from pig_exudyn.errors import PigError
 from pig_exudyn.results.files import write_json_atomic
-from pig_exudyn.results.layout import CONFIG_FILE, SOLUTION_FILE, TIMESERIES_FILE
+from pig_exudyn.results.layout import CONFIG_FILE, SOLUTION_FILE
 from pig_exudyn.results.provenance import Provenance, study_hash
 from pig_exudyn.results.study_folder import CaseRecord, StudyFolder, prepare_study_folder
 from pig_exudyn.results.summary import DISCS, CaseSummary, StudySummary, write_study_summary
+from pig_exudyn.results.timeseries import write_case_series
 from pig_exudyn.workflows.executor import TaskCancelled, TaskTimeout, WorkerLost, make_executor
 
 log = logging.getLogger("pig_exudyn")
@@ -139,7 +140,7 @@ def run_case_to_folder(
         return replace(
             entry, status="failed", error=f"{type(exc).__name__}: {exc}", extra={"traceback": traceback.format_exc()}
         )
-    result.series.to_csv(out / TIMESERIES_FILE)
+    write_case_series(result.series, out, config.output.timeseries)
     if progress is not None:
         progress(1.0)
     extra = {**entry.extra, "warnings": list(result.warnings)} if result.warnings else entry.extra
@@ -383,7 +384,9 @@ def _commit(
     staging.mkdir(parents=True, exist_ok=True)
     if not (staging / CONFIG_FILE).is_file():  # the case process died before writing anything
         write_json_atomic(staging / CONFIG_FILE, config_record(case.config, case.value_sources(), {}))
-    record = CaseRecord(entry, case.config.config_hash(), Provenance.now().created, versions)
+    record = CaseRecord(
+        entry, case.config.config_hash(), Provenance.now().created, versions, case.config.output.timeseries
+    )
     folder.commit(staging, record)
     return record
 

@@ -90,3 +90,4 @@ parameters:
     solution_file: {value: false, source: "off by default: positions of a 1 s case at the default period are ~8 MB"}
     solution_write_period: {value: 2e-4 s, source: "assumption: 5 kHz replay resolves a disc's ~5 ms weld passage at 3.5 m/s with ~15 frames"}
     energy: {value: true, source: "record the ~160 energy sensors and form the energy balance; false (sweeps) leaves them out, the four energy columns are then NaN and the summary's energy_balance_residual null"}
+    timeseries: {value: parquet, source: "measured (studies/paper_velocity.yaml, three 1 s cases): timeseries.parquet (zstd; float32 where 6e-8 relative rounding is far below the ~1 % step-convergence error, float64 for time, axial position and energies) is ~1.6 MB per case against ~30 MB of timeseries.csv; csv writes the older format, none no series (the summary's peaks are computed before writing either way; the report then leaves out the figures that need a series)"}

@@ -202,7 +202,14 @@ def test_7_the_reserved_names_are_every_name_the_package_writes_at_the_top_of_a_
     from pig_exudyn.results import layout
 
     top = {getattr(layout, n) for n in dir(layout) if n.isupper() and isinstance(getattr(layout, n), str)}
-    top -= {layout.CONFIG_FILE, layout.TIMESERIES_FILE, layout.SOLUTION_FILE, layout.CASE_FILE, layout.ANIMATION_STEM}
+    top -= {
+        layout.CONFIG_FILE,
+        layout.TIMESERIES_FILE,
+        layout.TIMESERIES_CSV,
+        layout.SOLUTION_FILE,
+        layout.CASE_FILE,
+        layout.ANIMATION_STEM,
+    }
     top |= {ASSET_DIR, FIRST_SCREEN_PNG}
     assert top <= set(RESERVED_CASE_NAMES), top - set(RESERVED_CASE_NAMES)
 

@@ -1,0 +1,155 @@
+"""The rules between the keys of a resolved configuration, and the warnings on doubtful values.
+
+:func:`cross_field_problems` yields each broken rule with the keys it relates and what it requires
+(:func:`pig_exudyn.config.resolve.resolve_config` raises the first, blaming the key set last);
+:func:`config_warnings` lists values that are allowed deliberately but are doubtful.
+"""
+
+from __future__ import annotations
+
+import math
+
+from pig_exudyn.config.records import PigConfig, SolverConfig
+from pig_exudyn.config.specs import MAX_STEPS, MIN_OUTPUT_ROWS
+
+
+def cross_field_problems(cfg: PigConfig):
+    """The broken rules between keys, as (keys the rule relates, what it requires); each with its reason."""
+    w, d, c, sol = cfg.weld, cfg.disc, cfg.contact, cfg.solver
+    radius = cfg.pipe.radius
+    if w.height >= radius:
+        yield ("weld.height", "pipe.inner_diameter"), f"the bead must be lower than the pipe radius {radius:g} m"
+    if w.height >= 0.5 * w.length:
+        yield ("weld.height", "weld.length"), f"a circular bead needs height < length/2 = {0.5 * w.length:g} m"
+    if cfg.hinge_radius <= 0.2 * radius:
+        yield (
+            ("disc.rod_length", "disc.interference", "contact.tip_radius", "pipe.inner_diameter"),
+            f"disc.rod_length {d.rod_length:g} m leaves no room for the disc hub; hinge radius would be "
+            f"{cfg.hinge_radius:g} m, at least 0.2 x the pipe radius is needed",
+        )
+    if d.interference >= 0.5 * d.rod_length:
+        yield (
+            ("disc.interference", "disc.rod_length"),
+            f"disc.interference {d.interference:g} m must be smaller than half of "
+            f"disc.rod_length {d.rod_length:g} m "
+            "(a bore that folds the rod by 60 degrees or more, 1 - cos 60 = 1/2, leaves no sealing lip)",
+        )
+    if w.height + d.interference >= d.rod_length:
+        yield (
+            ("weld.height", "disc.interference", "disc.rod_length"),
+            f"weld.height {w.height:g} m + disc.interference {d.interference:g} m must be smaller than "
+            f"disc.rod_length {d.rod_length:g} m (a tip moves inwards by at most the rod's length, the rod folded "
+            "flat: a higher bead cannot be climbed)",
+        )
+    if abs(cfg.body.com_offset) > 0.5 * cfg.body.length:
+        yield (
+            ("body.com_offset", "body.length"),
+            f"|body.com_offset| must be at most half of body.length {cfg.body.length:g} m (the centre of mass of a "
+            "rigid body lies within it)",
+        )
+    if c.law == "kelvin" and c.exponent != 1:
+        yield (
+            ("contact.exponent", "contact.law"),
+            "the kelvin law is linear and needs 1 (hunt_crossley and impact take other exponents)",
+        )
+    if c.stiction_velocity >= c.friction_transition_velocity:
+        yield (
+            ("contact.stiction_velocity", "contact.friction_transition_velocity"),
+            f"contact.stiction_velocity {c.stiction_velocity:g} m/s must be smaller than "
+            f"contact.friction_transition_velocity {c.friction_transition_velocity:g} m/s",
+        )
+    yield from _ancf_ring_problems(cfg)
+    if c.mu_dynamic > c.mu_static:
+        yield (
+            ("contact.mu_dynamic", "contact.mu_static"),
+            f"contact.mu_dynamic {c.mu_dynamic:g} must not exceed contact.mu_static {c.mu_static:g}",
+        )
+    if d.front_position <= d.rear_position:
+        yield ("disc.front_position", "disc.rear_position"), "the front disc must lie ahead of the rear disc"
+    yield from _solver_problems(sol)
+
+
+def _solver_problems(sol: SolverConfig):
+    if sol.step >= sol.end_time:
+        yield (
+            ("solver.step", "solver.end_time"),
+            f"solver.step {sol.step:g} s must be smaller than solver.end_time {sol.end_time:g} s",
+        )
+    if sol.end_time / sol.step > MAX_STEPS:
+        yield (
+            ("solver.end_time", "solver.step"),
+            f"solver.end_time {sol.end_time:g} s / solver.step {sol.step:g} s is {sol.end_time / sol.step:.3g} "
+            f"steps, more than {MAX_STEPS:.0e} (beyond a day of CPU time)",
+        )
+    if sol.schedule == "weld_windows":
+        ratio = sol.coarse_step / sol.step
+        if ratio < 1.0 - 1e-9 or abs(ratio - round(ratio)) > 1e-6 * ratio:
+            yield (
+                ("solver.coarse_step", "solver.step", "solver.schedule"),
+                f"solver.coarse_step must be a whole multiple of solver.step {sol.step:g} s "
+                "(the fine steps then lie on the output grid)",
+            )
+        if sol.outer_step < sol.coarse_step:
+            yield (
+                ("solver.outer_step", "solver.coarse_step", "solver.schedule"),
+                f"solver.outer_step must be >= solver.coarse_step {sol.coarse_step:g} s",
+            )
+    if 0 < sol.output_step < sol.step:
+        yield ("solver.output_step", "solver.step"), "must be 0 (every step) or >= solver.step"
+    if sol.output_step > sol.end_time / MIN_OUTPUT_ROWS:
+        yield (
+            ("solver.output_step", "solver.end_time"),
+            f"solver.output_step must be at most solver.end_time / {MIN_OUTPUT_ROWS} = "
+            f"{sol.end_time / MIN_OUTPUT_ROWS:g} s (peaks, spectra and weld events need at least {MIN_OUTPUT_ROWS} "
+            "output rows)",
+        )
+
+
+def _ancf_ring_problems(cfg: PigConfig):
+    """A ring disc's contact points must lie closer than the bead is long, or a bead could sit between two."""
+    if "ancf_ring" not in (cfg.disc.model_of("front"), cfg.disc.model_of("rear")):
+        return
+    ring = cfg.disc.ancf
+    ring_radius = ring.radius(cfg.pipe.radius, cfg.disc.interference, cfg.contact.tip_radius)
+    spacing = ring.point_spacing(ring_radius)
+    if spacing > cfg.weld.length:
+        needed = math.ceil(2.0 * math.pi * ring_radius / cfg.weld.length)
+        yield (
+            ("disc.ancf.elements", "disc.ancf.points_per_element", "weld.length"),
+            f"{ring.elements} elements x {ring.points_per_element} points (disc.ancf.points_per_element) put the "
+            f"ring's contact points {spacing * 1e3:.3g} mm apart, more than the {cfg.weld.length * 1e3:g} mm bead "
+            f"(weld.length); use elements x points_per_element >= {needed}",
+        )
+
+
+#: A bead crossed in fewer steps than this is under-resolved (its peaks read low)
+MIN_STEPS_PER_PASSAGE = 10
+
+
+def config_warnings(cfg: PigConfig) -> list[str]:
+    """Values that are allowed deliberately but are doubtful; each warning says why (carried into the summary).
+
+    * the fine step crosses the bead (weld.length / drive.velocity) in fewer than
+      :data:`MIN_STEPS_PER_PASSAGE` steps, or the output rows do: the weld spike is under-read;
+    * the bead plus the interference fold the rod by more than 60 degrees (more than half its
+      length): a sealing lip bent that far is outside what the segment model was set up for;
+    * gravity is neither Earth's (9.7-9.9 m/s^2) nor switched off (0).
+    """
+    warnings = []
+    passage = cfg.weld.length / cfg.drive.velocity
+    for key, step in (("solver.step", cfg.solver.step), ("solver.output_step", cfg.solver.output_step)):
+        if step > passage / MIN_STEPS_PER_PASSAGE:
+            warnings.append(
+                f"{key} {step:g} s resolves the bead passage (weld.length / drive.velocity = "
+                f"{passage:.3g} s) with fewer than {MIN_STEPS_PER_PASSAGE} steps; its peaks read low"
+            )
+    climb = cfg.weld.height + cfg.disc.interference
+    if climb > 0.5 * cfg.disc.rod_length:
+        warnings.append(
+            f"weld.height + disc.interference = {climb:g} m folds the rods by more than 60 degrees "
+            f"(over half of disc.rod_length {cfg.disc.rod_length:g} m)"
+        )
+    gravity = cfg.environment.gravity
+    if gravity != 0.0 and not 9.7 <= gravity <= 9.9:
+        warnings.append(f"environment.gravity {gravity:g} m/s^2 is not Earth's (9.81 m/s^2) nor off (0)")
+    return warnings

@@ -1,0 +1,254 @@
+"""The resolved, SI configuration of one case as frozen records: :class:`PigConfig` and its sections.
+
+Each section (``body``, ``disc`` ...) is one dataclass whose fields are the second part of the
+dotted keys of :data:`~pig_exudyn.config.specs.PARAMETER_SPECS`, in SI units. A ``PigConfig`` is
+made by :func:`pig_exudyn.config.resolve.resolve_config` (or :meth:`PigConfig.replace`), which
+checks every value and the rules between them first.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from pig_exudyn.config.specs import unknown_key_message
+from pig_exudyn.errors import ConfigError
+from pig_exudyn.geometry import bead_equivalent_radius
+
+#: keys left out of :meth:`PigConfig.config_hash`: the series' file format changes no result, so a
+#: case run with either format keeps its hash (and an older folder's finished cases stay finished)
+UNHASHED_KEYS = ("output.timeseries",)
+
+
+@dataclass(frozen=True)
+class BodyConfig:
+    mass: float  #: [kg]
+    length: float  #: [m]
+    inertia_axial: float  #: [kg m^2] about the pipe axis x
+    inertia_transverse: float  #: [kg m^2] about y (pitch) and z (yaw)
+    com_offset: float  #: [m] centre of mass ahead of the geometric centre
+    front_mark: float  #: [m] front mark point ahead of the geometric centre
+
+
+@dataclass(frozen=True)
+class PipeConfig:
+    inner_diameter: float  #: [m]
+
+    @property
+    def radius(self) -> float:
+        """Inner radius [m]."""
+        return 0.5 * self.inner_diameter
+
+
+@dataclass(frozen=True)
+class WeldConfig:
+    height: float  #: [m] bead height h above the wall
+    length: float  #: [m] bead length L along the pipe
+    position: float  #: [m] axial position of the bead crest
+
+    @property
+    def equivalent_radius(self) -> float:
+        """Radius R_w = (L^2/4 + h^2)/(2h) of the circular arc through the bead (paper Eq. 17) [m]."""
+        return bead_equivalent_radius(self.height, self.length)
+
+
+@dataclass(frozen=True)
+class DiscConfig:
+    segments: int
+    front_position: float  #: [m] hinge plane ahead of the geometric centre
+    rear_position: float  #: [m]
+    interference: float  #: [m] free tip radius minus pipe radius
+    rod_length: float  #: [m] hinge to tip-sphere centre
+    block_mass: float  #: [kg]
+    rod_mass: float  #: [kg]
+    rod_thickness: float  #: [m]
+    k_radial: float  #: [N/m] k1
+    c_radial: float  #: [N s/m] c1
+    k_axial: float  #: [N m/rad] k3
+    c_axial: float  #: [N m s/rad] c3
+    k_circumferential: float  #: [N/m] k2
+    c_circumferential: float  #: [N s/m] c2
+    model: str  #: "segments" (paper Sec. 2) or "ancf_ring" (pig_exudyn.model.ancf_disc), both discs
+    front: DiscSideConfig  #: per-disc override of ``model``
+    rear: DiscSideConfig
+    ancf: AncfRingConfig  #: the ANCF ring (used by discs whose model is ancf_ring)
+
+    def model_of(self, disc: str) -> str:
+        """The model of disc ``"front"`` or ``"rear"``: its own ``model`` unless that is ``inherit``."""
+        own = getattr(self, disc).model
+        return self.model if own == "inherit" else own
+
+
+@dataclass(frozen=True)
+class DiscSideConfig:
+    model: str  #: "inherit" (take disc.model), "segments" or "ancf_ring"
+
+
+@dataclass(frozen=True)
+class AncfRingConfig:
+    """The sealing disc's rim as a closed ring of 3D ANCF cable elements (pig_exudyn.model.ancf_disc)."""
+
+    elements: int  #: cable elements around the ring
+    points_per_element: int  #: contact (and suspension) points per element, its first node included
+    youngs_modulus: float  #: [Pa] E of the rim material
+    density: float  #: [kg/m^3]
+    width: float  #: [m] axial extent of the rim section
+    thickness: float  #: [m] radial extent of the rim section
+
+    def radius(self, pipe_radius: float, interference: float, tip_radius: float) -> float:
+        """Centreline radius [m] of the free ring: its contact spheres reach the bore plus the interference."""
+        return pipe_radius + interference - tip_radius
+
+    def point_spacing(self, ring_radius: float) -> float:
+        """Arc length [m] between neighbouring contact points of a ring of centreline radius ``ring_radius``."""
+        return 2.0 * math.pi * ring_radius / (self.elements * self.points_per_element)
+
+
+@dataclass(frozen=True)
+class ContactConfig:
+    tip_radius: float  #: [m]
+    law: str  #: normal law: kelvin | hunt_crossley | impact
+    stiffness: float  #: [N/m^e] k of the elastic part k d^e
+    exponent: float  #: [-] e (1 for kelvin)
+    damping: float  #: [N s/m] c (kelvin), c_max (impact)
+    damping_depth: float  #: [m] d_max over which impact ramps its damping in
+    hc_alpha: float  #: [s/m] Hunt-Crossley alpha
+    friction: str  #: friction law: stribeck | adams
+    mu_static: float  #: [-]
+    mu_dynamic: float  #: [-]
+    stribeck_velocity: float  #: [m/s] (stribeck)
+    regularization_velocity: float  #: [m/s] (stribeck)
+    stiction_velocity: float  #: [m/s] mu reaches mu_static (adams)
+    friction_transition_velocity: float  #: [m/s] mu reaches mu_dynamic (adams)
+    evaluation: str  #: "per_tip" (a connector per tip) or "vectorised" (all tips in one call)
+
+
+@dataclass(frozen=True)
+class DriveConfig:
+    mode: str
+    velocity: float  #: [m/s] motion velocity (initial and, in velocity mode, held)
+    force: float  #: [N] extra force over the steady friction (constant_force mode)
+    pulse_amplitude: float  #: [N] triangular pulses at the weld (paper mode), at pulse_reference_velocity
+    pulse_velocity_exponent: float  #: [-] pulse amplitude ~ (velocity / pulse_reference_velocity)^exponent
+    pulse_reference_velocity: float  #: [m/s] the velocity at which the pulse is pulse_amplitude
+    pulse_trigger: str  #: "time": the predicted windows' clock; "position": the body's travel
+    gain_velocity: float  #: [N s/m]
+    gain_position: float  #: [N/m]
+
+
+@dataclass(frozen=True)
+class EnvironmentConfig:
+    gravity: float  #: [m/s^2] acting in -z
+
+
+@dataclass(frozen=True)
+class SolverConfig:
+    type: str
+    spectral_radius: float
+    step: float  #: [s]
+    end_time: float  #: [s]
+    output_step: float  #: [s], 0 = every step
+    newton_relative_tolerance: float
+    newton_absolute_tolerance: float
+    linear_solver: str
+    newton_contractivity: float  #: modified Newton refreshes its Jacobian when an iteration contracts less
+    schedule: str  #: "fixed" (``step`` throughout) or "weld_windows" (``step`` only around the weld)
+    coarse_step: float  #: [s] step between the weld windows (weld_windows schedule)
+    outer_step: float  #: [s] step before the first and after the last weld window (weld_windows)
+    window_margin: float  #: [s] fine step kept before and after each predicted weld window
+
+
+@dataclass(frozen=True)
+class OutputConfig:
+    solution_file: bool  #: write an Exudyn solution file (binary) for the viewer
+    solution_write_period: float  #: [s], 0 = every step
+    energy: bool  #: record the energy sensors and form the energy balance
+    timeseries: str  #: the case's series file: "parquet", "csv" or "none" (results.timeseries)
+
+
+@dataclass(frozen=True)
+class PigConfig:
+    """The resolved, SI configuration of one case."""
+
+    body: BodyConfig
+    pipe: PipeConfig
+    weld: WeldConfig
+    disc: DiscConfig
+    contact: ContactConfig
+    drive: DriveConfig
+    environment: EnvironmentConfig
+    solver: SolverConfig
+    output: OutputConfig
+
+    @property
+    def hinge_radius(self) -> float:
+        """Radius of the block/rod hinges in the unloaded disc [m] (tip sphere touches R + interference)."""
+        return self.pipe.radius + self.disc.interference - self.contact.tip_radius - self.disc.rod_length
+
+    def flat(self) -> dict[str, Any]:
+        """Dotted key -> SI value (sub-sections such as ``disc.ancf`` give three-part keys)."""
+        return dict(flatten(dataclasses.asdict(self)))
+
+    def config_hash(self) -> str:
+        """Short SHA-256 of the resolved values, to trace a result to its configuration.
+
+        The keys of :data:`UNHASHED_KEYS` are left out: they choose how a result is stored, not what it is.
+        """
+        values = {k: v for k, v in self.flat().items() if k not in UNHASHED_KEYS}
+        text = json.dumps(values, sort_keys=True)
+        return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+    def replace(self, **dotted: Any) -> PigConfig:
+        """A copy with some SI values replaced (dotted keys), validated again."""
+        from pig_exudyn.config.resolve import build_config, check_si_value  # resolve imports this module
+
+        values = self.flat()
+        for key, value in dotted.items():
+            if key not in values:
+                raise ConfigError(unknown_key_message(key), key=key)
+            values[key] = check_si_value(key, value, source="replace()")
+        return build_config(values, ranks=dict.fromkeys(dotted, 1))  # a broken rule blames a replaced key
+
+
+SECTIONS = {
+    "body": BodyConfig,
+    "pipe": PipeConfig,
+    "weld": WeldConfig,
+    "disc": DiscConfig,
+    "contact": ContactConfig,
+    "drive": DriveConfig,
+    "environment": EnvironmentConfig,
+    "solver": SolverConfig,
+    "output": OutputConfig,
+}
+#: Sub-sections of a section (keys ``section.sub.field``).
+SUBSECTIONS = {DiscConfig: {"front": DiscSideConfig, "rear": DiscSideConfig, "ancf": AncfRingConfig}}
+
+
+def flatten(mapping: Mapping[str, Any], prefix: str = ""):
+    """(dotted key, value) pairs of a nested mapping, in its order."""
+    for name, value in mapping.items():
+        if isinstance(value, Mapping):
+            yield from flatten(value, f"{prefix}{name}.")
+        else:
+            yield f"{prefix}{name}", value
+
+
+def build_section(cls: type, fields: dict[str, Any]) -> Any:
+    """One section's dataclass from its fields; ``sub.field`` names fill a sub-section (``disc.ancf``)."""
+    plain: dict[str, Any] = {}
+    nested: dict[str, dict[str, Any]] = {}
+    for name, value in fields.items():
+        head, dot, rest = name.partition(".")
+        if dot:
+            nested.setdefault(head, {})[rest] = value
+        else:
+            plain[name] = value
+    for head, sub_fields in nested.items():
+        plain[head] = SUBSECTIONS[cls][head](**sub_fields)
+    return cls(**plain)
