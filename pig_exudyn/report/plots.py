@@ -264,7 +264,7 @@ def read_figure_index(folder: Path) -> list[dict[str, str]] | None:
     try:
         figures = json.loads(path.read_text(encoding="utf-8"))
     except (OSError, ValueError):
-        return None
+        figures = _unindexed_figures(Path(folder))
     if not isinstance(figures, list):
         return None
     return [
@@ -272,6 +272,18 @@ def read_figure_index(folder: Path) -> list[dict[str, str]] | None:
         for f in figures
         if isinstance(f, dict) and isinstance(f.get("path"), str) and (Path(folder).parent / f["path"]).is_file()
     ]
+
+
+def _unindexed_figures(folder: Path) -> list[dict[str, str]] | None:
+    """The PNGs of a folder written before the index existed, keyed by their names; None if there are none."""
+    pngs = sorted(folder.glob("*.png"))
+    if not pngs:
+        return None
+
+    def key(name: str) -> str:
+        return "story" if name == "weld_events.png" else "weld" if name.startswith("weld_") else "record"
+
+    return [{"path": f"{folder.name}/{p.name}", "caption": p.stem.replace("_", " "), "key": key(p.name)} for p in pngs]
 
 
 # ---------------------------------------------------------------- weld events

@@ -296,7 +296,37 @@ def write_figures(cases: Sequence[CaseAnalysis], folder: Path, options: ReportOp
             "key": "record",
         }
     )
+    plots.write_figure_index(folder, written)
     return written
+
+
+#: the note of a report rebuilt where the ok cases' time series are absent (e.g. a committed result folder)
+KEPT_NOTE = (
+    "no case's time series is in this folder (a committed result holds none; rerun with pig-exudyn run to "
+    "write them): figures and zoomable charts are those of the run that wrote the folder, peak tables are left out"
+)
+
+
+def kept_outputs(result: StudyResult, cases: Sequence[CaseAnalysis], options: ReportOptions) -> tuple | None:
+    """(figures, charts) that an earlier report left, when ok cases exist but none has its series; else None."""
+    if cases or not any(entry.ok for entry in result.summary.cases):
+        return None
+    figures = plots.read_figure_index(result.folder / FIGURE_DIR)
+    assets = result.folder / html.ASSET_DIR
+    data = interactive.read_chart_data(assets) if options.interactive else None
+    if not figures and data is None:
+        return None
+    charts = None
+    if data is not None:
+        charts = {
+            "dir": html.ASSET_DIR,
+            "library": html.copy_chart_library(result.folder),
+            "data_file": interactive.DATA_FILE,
+            "data_size": (assets / interactive.DATA_FILE).stat().st_size,
+            "charts": data["charts"],
+            "window_ms": 1e3 * float(data.get("window_s", options.weld_window_s)),
+        }
+    return figures or [], charts
 
 
 # ---------------------------------------------------------------- the report
@@ -427,9 +457,12 @@ def write_report(result_dir: Path, options: ReportOptions | Mapping[str, Any] | 
     options = report_options(options)
     result = load_result(result_dir)
     cases, notes = analyse_study(result, options)
-    figures = write_figures(cases, result.folder / FIGURE_DIR, options)
+    kept = kept_outputs(result, cases, options)
+    if kept is not None:
+        notes = [KEPT_NOTE, *notes]
+    figures = write_figures(cases, result.folder / FIGURE_DIR, options) if kept is None else kept[0]
     context = build_context(result, cases, notes, figures, options)
-    context["charts"] = write_charts(result.folder, cases, options)
+    context["charts"] = write_charts(result.folder, cases, options) if kept is None else kept[1]
     context["toc"] = table_of_contents(context)
     env = _environment()
     paths = {"markdown": result.folder / REPORT_MD, "html": result.folder / REPORT_HTML}

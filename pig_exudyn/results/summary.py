@@ -19,7 +19,11 @@ an ok case whose result is unphysical (:mod:`pig_exudyn.analysis.plausibility`: 
 
 :func:`read_study_summary` and :func:`write_study_summary` keep that format: the same keys in the
 same order; keys this module does not know are kept in ``extra`` and written back, so a round trip
-loses nothing. A failed case has no statistics and no metrics; a case whose worker process died has
+loses nothing. The file holds the study's keys one per line and each case entry compact on one
+line (so a diff shows which cases changed). Where the file would exceed :data:`SUMMARY_MAX_BYTES`
+(a sweep of a few hundred cases), the entries leave out their ``event_peaks`` (half of an entry),
+which stay in each case's ``case.json``; the top-level key ``event_peaks_in: case.json`` says so,
+and :func:`read_study_summary` fills them back in. A failed case has no statistics and no metrics; a case whose worker process died has
 no parameters and no solver settings either. Missing optional keys read as None. A case's name must
 be a case folder name (:func:`pig_exudyn.config.names.name_problem`): a summary never leads a
 reader outside its folder.
@@ -35,8 +39,8 @@ from typing import Any, Mapping
 
 from pig_exudyn.config.names import name_problem
 from pig_exudyn.errors import ConfigError, echo
-from pig_exudyn.results.files import write_json_atomic
-from pig_exudyn.results.layout import SUMMARY_FILE
+from pig_exudyn.results.files import _json_default, write_text_atomic
+from pig_exudyn.results.layout import CASE_FILE, SUMMARY_FILE
 from pig_exudyn.results.records import SolverStatistics
 
 DISCS = ("front", "rear")
@@ -273,16 +277,59 @@ def read_study_summary(folder: Path) -> StudySummary:
     except (OSError, UnicodeDecodeError, ValueError) as exc:
         reason = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         raise ConfigError(f"damaged {SUMMARY_FILE}, not readable as JSON ({reason})", source=str(path)) from None
+    if isinstance(data, dict) and data.get(EVENT_PEAKS_IN) == CASE_FILE and isinstance(data.get("cases"), list):
+        data["cases"] = [_with_event_peaks(folder, entry) for entry in data["cases"]]
     try:
         return StudySummary.from_dict(data)
     except ConfigError as exc:
         raise ConfigError(f"damaged {SUMMARY_FILE}: {exc}", source=str(path)) from None
 
 
+SUMMARY_MAX_BYTES = 1_000_000  #: largest summary.json holding the case entries' event_peaks
+EVENT_PEAKS_IN = "event_peaks_in"  #: top-level key: where the entries' event_peaks are, when not in the file
+
+
+def _with_event_peaks(folder: Path, entry: Any) -> Any:
+    """A summary entry with the ``event_peaks`` of its case's ``case.json`` (as written there), if any."""
+    if not isinstance(entry, dict) or "event_peaks" in entry or name_problem(entry.get("name"), case=True):
+        return entry
+    try:
+        record = json.loads((folder / entry["name"] / CASE_FILE).read_text(encoding="utf-8"))
+        peaks = record["summary"]["event_peaks"]
+    except (OSError, UnicodeDecodeError, ValueError, KeyError, TypeError):
+        return entry  # a case without its record reads without event peaks, as one that had none
+    return {**entry, "event_peaks": peaks}
+
+
+def summary_text(data: Mapping[str, Any]) -> str:
+    """``summary.json`` text: the study's keys one per line, each case entry compact on one line."""
+
+    def compact(value: Any) -> str:
+        return json.dumps(value, separators=(",", ":"), default=_json_default)
+
+    lines = []
+    for key, value in data.items():
+        if key == "cases" and value:
+            body = ",\n".join(f"    {compact(case)}" for case in value)
+            lines.append(f'  "cases": [\n{body}\n  ]')
+        else:
+            lines.append(f"  {json.dumps(key)}: {compact(value)}")
+    return "{\n" + ",\n".join(lines) + "\n}\n"
+
+
 def write_study_summary(folder: Path, summary: StudySummary) -> Path:
-    """Write ``summary`` atomically as ``folder/summary.json``; returns the path."""
+    """Write ``summary`` atomically as ``folder/summary.json`` (:func:`summary_text`); returns the path.
+
+    Above :data:`SUMMARY_MAX_BYTES` the entries' ``event_peaks`` are left to each case's ``case.json``.
+    """
     path = Path(folder) / SUMMARY_FILE
-    write_json_atomic(path, summary.to_dict())
+    data = summary.to_dict()
+    data.pop(EVENT_PEAKS_IN, None)  # decided afresh from this summary's size
+    text = summary_text(data)
+    if len(text.encode("utf-8")) > SUMMARY_MAX_BYTES:
+        cases = [{k: v for k, v in case.items() if k != "event_peaks"} for case in data["cases"]]
+        text = summary_text({**data, "cases": cases, EVENT_PEAKS_IN: CASE_FILE})
+    write_text_atomic(path, text)
     return path
 
 
