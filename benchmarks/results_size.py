@@ -1,0 +1,74 @@
+"""The committed size of results/: per result folder and the largest files, against the budget.
+
+The budget (tests/architecture/test_results_budget.py): at most 25 MB in all and no file over
+1 MB among the files git tracks under results/. Run from the repository root::
+
+    python benchmarks/results_size.py [--top 15]
+"""
+
+from __future__ import annotations
+
+import argparse
+import subprocess
+import sys
+from collections import defaultdict
+from pathlib import Path
+
+TOTAL_BUDGET = 25_000_000  #: [bytes] all committed files under results/
+FILE_BUDGET = 1_000_000  #: [bytes] the largest one committed file may be
+
+
+def committed_sizes(root: Path) -> dict[str, int]:
+    """Path -> size [bytes] of every file git tracks under ``root/results`` (as in the work tree)."""
+    listed = subprocess.run(
+        ["git", "-C", str(root), "ls-files", "-z", "results"], check=True, capture_output=True, text=True
+    ).stdout
+    sizes = {}
+    for name in filter(None, listed.split("\0")):
+        path = root / name
+        sizes[name] = path.stat().st_size if path.is_file() else 0  # a file deleted but not yet committed
+    return sizes
+
+
+def by_folder(sizes: dict[str, int]) -> dict[str, tuple[int, int]]:
+    """``results/<folder>`` -> (bytes, files)."""
+    folders: dict[str, list[int]] = defaultdict(lambda: [0, 0])
+    for name, size in sizes.items():
+        parts = name.split("/")
+        key = "/".join(parts[:2]) if len(parts) > 2 else name
+        folders[key][0] += size
+        folders[key][1] += 1
+    return {k: (v[0], v[1]) for k, v in folders.items()}
+
+
+def report(sizes: dict[str, int], top: int) -> list[str]:
+    """The table a reader reads: folders by size, the largest files, the verdict."""
+    total = sum(sizes.values())
+    lines = [f"{'folder':<48} {'MB':>8} {'files':>6}"]
+    for folder, (size, count) in sorted(by_folder(sizes).items(), key=lambda kv: -kv[1][0]):
+        lines.append(f"{folder:<48} {size / 1e6:8.2f} {count:6d}")
+    lines += ["", f"largest {top} files:"]
+    for name, size in sorted(sizes.items(), key=lambda kv: -kv[1])[:top]:
+        mark = "  over 1 MB" if size > FILE_BUDGET else ""
+        lines.append(f"  {size / 1e6:8.2f} MB  {name}{mark}")
+    over = sum(size > FILE_BUDGET for size in sizes.values())
+    lines += [
+        "",
+        f"total {total / 1e6:.1f} MB in {len(sizes)} files (budget {TOTAL_BUDGET / 1e6:g} MB, "
+        f"no file over {FILE_BUDGET / 1e6:g} MB): {'within' if total <= TOTAL_BUDGET and not over else 'OVER'}"
+        + (f"; {over} file(s) over 1 MB" if over else ""),
+    ]
+    return lines
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--top", type=int, default=15, help="how many of the largest files to list")
+    args = parser.parse_args(argv)
+    root = Path(__file__).resolve().parent.parent
+    print("\n".join(report(committed_sizes(root), args.top)))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
