@@ -46,14 +46,14 @@ here (:data:`MODE_KINDS`): they are the words of the file format, and the modal 
 
 from __future__ import annotations
 
-import difflib
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Protocol
+from typing import Any
 
 from pig_exudyn.config._yaml import read_yaml_mapping
+from pig_exudyn.config.calibration_paper import QuotedValue, check_paper_case, paper_part, paper_value
 from pig_exudyn.config.parameter_sets import ParameterSet, load_named_set
 from pig_exudyn.config.records import PigConfig
 from pig_exudyn.config.resolve import convert_value, resolve_config
@@ -84,8 +84,6 @@ TARGET_KEYS = (
 PAPER_REFUSED_KEYS = ("value", "source", "modes", "rank")
 #: how a paper target reads our signal (fields of pig_exudyn.analysis.paper_values.PaperComparison)
 READINGS = ("step", "paper_rate", "filtered")
-#: the two numbers of a spectral paper value
-PARTS = ("value", "frequency")
 #: case keys a paper value is matched by: fitting them would move the case off the paper's
 PAPER_CASE_KEYS = ("drive.velocity", "body.com_offset")
 #: most fitted parameters with peak or paper targets: every point of the fit costs full time integrations
@@ -138,23 +136,6 @@ class FitParameter:
     def at_bound(self, value: float) -> bool:
         """Whether ``value`` (SI) lies within :data:`AT_BOUND_LOG` of a bound in ln(value) (fitted in log space)."""
         return min(abs(math.log(value / self.minimum)), abs(math.log(self.maximum / value))) <= AT_BOUND_LOG
-
-
-class QuotedValue(Protocol):
-    """What a paper target reads of a paper value (:class:`pig_exudyn.analysis.paper_values.PaperValue`).
-
-    The values are passed in by the caller: this layer sits below the analysis that loads them.
-    """
-
-    id: str
-    velocity: float  #: [m/s]
-    com: str  #: "front", "middle" or "rear"
-    measure: str
-    unit: str
-    where: str  #: section and figure
-    value: float | None
-    frequency_hz: float | None  #: [Hz]
-    note: str
 
 
 @dataclass(frozen=True)
@@ -556,8 +537,8 @@ def _paper_target(where: str, entry: Mapping[str, Any], common: _Common, context
         raise ConfigError(
             "a paper target takes value, unit and source from its paper value", source=source, key=f"{where}.{refused}"
         )
-    pv = _paper_value(entry["paper"], context.paper_values, f"{where}.paper", source)
-    part = _paper_part(entry.get("part"), pv, f"{where}.part", source)
+    pv = paper_value(entry["paper"], context.paper_values, f"{where}.paper", source)
+    part = paper_part(entry.get("part"), pv, f"{where}.part", source)
     reading = entry.get("reading", "step")
     if reading not in READINGS:
         raise ConfigError(
@@ -569,7 +550,7 @@ def _paper_target(where: str, entry: Mapping[str, Any], common: _Common, context
             f"paper value {pv.id} is {value!r}: no relative residual", source=source, key=f"{where}.paper"
         )
     case, config = _case(where, entry, context)
-    _check_paper_case(pv, config, f"{where}.case", source)
+    check_paper_case(pv, config, f"{where}.case", source)
     return Target(
         common.name,
         float(value),
@@ -591,63 +572,6 @@ def _case(where: str, entry: Mapping[str, Any], context: _TargetContext) -> tupl
     """A run target's raw case overrides and its resolved configuration (base, fixed, case)."""
     case = _mapping(entry.get("case"), f"{where}.case", context.source)
     return case, resolve_config(context.base, context.fixed, case, sources=(context.source, context.source))
-
-
-def _paper_value(paper_id: Any, values: Mapping[str, QuotedValue], key: str, source: str) -> QuotedValue:
-    """The paper value of ``paper_id``; an unknown id is refused with the nearest ids."""
-    pv = values.get(paper_id) if isinstance(paper_id, str) else None
-    if pv is not None:
-        return pv
-    near = difflib.get_close_matches(str(paper_id), list(values), n=3)
-    hint = f"; did you mean {', '.join(near)}?" if near else ""
-    raise ConfigError(
-        f"{paper_id!r} is not an id of the paper values (pig_exudyn/reference/paper_values.yaml){hint}",
-        source=source,
-        key=key,
-    )
-
-
-def _paper_part(part: Any, pv: QuotedValue, key: str, source: str) -> str:
-    """Which number of ``pv`` a target fits: its value or its frequency (bands have neither)."""
-    if pv.measure.endswith("_band"):
-        raise ConfigError(
-            f"paper value {pv.id} is a band ({pv.measure}: a low and a high edge), not a target",
-            source=source,
-            key=key.rsplit(".", 1)[0] + ".paper",
-        )
-    if part is None:
-        return "value" if pv.value is not None else "frequency"
-    if part not in PARTS:
-        raise ConfigError(f"{part!r} is not a part; choose one of {', '.join(PARTS)}", source=source, key=key)
-    if getattr(pv, "value" if part == "value" else "frequency_hz") is None:
-        raise ConfigError(f"paper value {pv.id} ({pv.measure}) has no {part}", source=source, key=key)
-    return part
-
-
-def _com_position(offset_m: float, atol: float = 1e-9) -> str:
-    """'front', 'middle' or 'rear' for a centre-of-mass offset [m]: the rule of the analysis's com_position,
-    repeated here because this layer sits below the analysis."""
-    return "front" if offset_m > atol else "rear" if offset_m < -atol else "middle"
-
-
-def _check_paper_case(pv: QuotedValue, config: PigConfig, key: str, source: str) -> None:
-    """Refuse a case that is not the paper value's (velocity within 1e-3, centre-of-mass position)."""
-    velocity = config.drive.velocity
-    if not math.isclose(velocity, pv.velocity, rel_tol=1e-3):
-        raise ConfigError(
-            f"{velocity:g} m/s is not the case of paper value {pv.id} ({pv.velocity:g} m/s)",
-            source=source,
-            key=f"{key}.drive.velocity",
-        )
-    position = _com_position(config.body.com_offset)
-    if position != pv.com:
-        rule = {"front": "> 0", "middle": "0", "rear": "< 0"}[pv.com]
-        raise ConfigError(
-            f"{1000 * config.body.com_offset:g} mm puts the centre of mass in the {position}; paper "
-            f"value {pv.id} is for the {pv.com} (body.com_offset {rule})",
-            source=source,
-            key=f"{key}.body.com_offset",
-        )
 
 
 def convert_frequency(value: Any, key: str, source: str) -> float:
