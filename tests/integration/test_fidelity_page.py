@@ -91,7 +91,7 @@ def test_without_time_series_the_page_keeps_its_last_numbers(spec_file, evidence
     bare = tmp_path / "bare"
     for study in ("paper_velocity", "paper_com_position"):
         shutil.copytree(evidence / study, bare / study)
-        for series in (bare / study).glob("*/timeseries.csv"):
+        for series in (bare / study).glob("*/timeseries.*"):
             series.unlink()
     text = spec_file.read_text().replace(str(evidence / "paper_velocity"), str(bare / "paper_velocity"))
     spec_file.write_text(text.replace(str(evidence / "paper_com_position"), str(bare / "paper_com_position")))

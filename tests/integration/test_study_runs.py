@@ -38,7 +38,7 @@ def test_every_shipped_study_runs_shortened(study, tmp_path):
     assert [c["name"] for c in summary["cases"]] == names
     for case in summary["cases"]:
         assert case["status"] == "ok", case.get("error")
-        series = TimeSeries.from_csv(out / case["name"] / "timeseries.csv")
+        series = TimeSeries.read(out / case["name"] / "timeseries.parquet")
         assert list(series.columns)[: len(COLUMNS)] == list(COLUMNS)
         assert all(n.startswith(TIP_COLUMN_PREFIX) for n in list(series.columns)[len(COLUMNS) :])
         config = json.loads((out / case["name"] / "config.json").read_text())
@@ -107,9 +107,9 @@ def test_force_replaces_only_a_result_folder_and_keeps_files_run_does_not_write(
     (out / first / "weld_passage.gif").write_bytes(b"GIF89a made by animate")
     (out / "stale_case").mkdir()
     (out / "stale_case" / "config.json").write_text("{}")
-    before = (out / first / "timeseries.csv").stat().st_mtime_ns
+    before = (out / first / "timeseries.parquet").stat().st_mtime_ns
     assert main(args + ["--out", str(out), "--force"]) == 0
     assert (out / first / "weld_passage.gif").read_bytes() == b"GIF89a made by animate"
-    assert (out / first / "timeseries.csv").stat().st_mtime_ns != before  # rerun
+    assert (out / first / "timeseries.parquet").stat().st_mtime_ns != before  # rerun
     assert not (out / "stale_case").exists()  # only files run writes: removed with its folder
     assert (out / "summary.json").exists() and not (out / ".partial").exists()

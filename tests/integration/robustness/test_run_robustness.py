@@ -145,7 +145,7 @@ def test_10_21_force_from_inside_the_result_folder_keeps_the_result_and_what_run
     assert (out / "fine" / "weld_passage.gif").read_bytes() == b"GIF89a committed animation"
     assert (out / "notes.md").read_text() == "my notes"
     assert {c["name"] for c in summary(out)["cases"]} == {"fine", "broken"}
-    assert (out / "fine" / "timeseries.csv").is_file() and (out / "report.md").is_file()
+    assert (out / "fine" / "timeseries.parquet").is_file() and (out / "report.md").is_file()
     assert not list(out.glob(".*old*")) and not (out / ".partial").exists()
 
 

@@ -80,7 +80,7 @@ def test_both_cases_carry_the_models_asked_for(result_dir, ring_case):
 
 def test_sector_columns_sum_to_the_discs_normal_force(result_dir):
     for case, discs in (("ring", ("front", "rear")), ("mixed", ("rear",))):
-        series = TimeSeries.from_csv(result_dir / case / "timeseries.csv")
+        series = TimeSeries.read(result_dir / case / "timeseries.parquet")
         for disc in discs:
             columns = tip_columns(series.columns, disc)
             assert len(columns) == 8  # disc.segments sectors, as the segment disc has tips

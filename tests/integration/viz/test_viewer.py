@@ -76,7 +76,7 @@ def copy_case(case_dir: Path, tmp_path: Path, **config_changes) -> Path:
 
 
 def test_solution_coordinates_match_the_sensors_of_the_same_run(case_dir, replay):
-    series = TimeSeries.from_csv(case_dir / "timeseries.csv")
+    series = TimeSeries.read(case_dir / "timeseries.parquet")
     cfg = replay.config
     data = replay.solution["data"]
     assert data.shape[1] == 1 + replay.system.mbs.systemData.ODE2Size()
