@@ -74,6 +74,13 @@ def screenshot(page: Path, png: Path, size: tuple[int, int] = SCREEN, timeout_s:
     if not png.is_file():
         lines = (done.stderr or "").strip().splitlines()
         raise RuntimeError(f"Chromium wrote no screenshot ({lines[-1] if lines else f'exit {done.returncode}'})")
+    from PIL import Image
+
+    from pig_exudyn.report.plots import compact_png  # a palette PNG: 0.32 -> 0.09 MB, text unchanged to the eye
+
+    with Image.open(png) as shot:
+        compact = compact_png(shot)
+    compact.save(png, format="PNG", optimize=True)
     return png
 
 
