@@ -312,10 +312,12 @@ def kept_outputs(result: StudyResult, cases: Sequence[CaseAnalysis], options: Re
     if cases or not any(entry.ok for entry in result.summary.cases):
         return None
     figures = plots.read_figure_index(result.folder / FIGURE_DIR)
+    if not figures:  # --force removes the figures; chart data left beside no figures may be an older run's
+        return None
     assets = result.folder / html.ASSET_DIR
     data = interactive.read_chart_data(assets) if options.interactive else None
-    if not figures and data is None:
-        return None
+    if data is not None and not set(data.get("cases", [])) <= {entry.name for entry in result.summary.cases}:
+        data = None  # charts of cases this summary does not hold
     charts = None
     if data is not None:
         charts = {
@@ -326,7 +328,7 @@ def kept_outputs(result: StudyResult, cases: Sequence[CaseAnalysis], options: Re
             "charts": data["charts"],
             "window_ms": 1e3 * float(data.get("window_s", options.weld_window_s)),
         }
-    return figures or [], charts
+    return figures, charts
 
 
 # ---------------------------------------------------------------- the report
