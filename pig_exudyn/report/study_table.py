@@ -22,8 +22,6 @@ import csv
 import io
 import json
 import math
-import os
-import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass, fields
 from pathlib import Path
@@ -31,7 +29,7 @@ from typing import Any
 
 from pig_exudyn.analysis.metrics import METRIC_BY_KEY
 from pig_exudyn.config.specs import PARAMETER_SPECS
-from pig_exudyn.results.files import write_text_atomic
+from pig_exudyn.results.files import write_file_atomic, write_text_atomic
 from pig_exudyn.results.layout import CONFIG_FILE, TABLE_CSV, TABLE_PARQUET, case_file
 from pig_exudyn.results.records import SolverStatistics
 from pig_exudyn.results.study_folder import read_case_record
@@ -251,12 +249,5 @@ def _arrow_cell(value: Any) -> Any:
 def _write_parquet_atomic(table: StudyTable, path: Path) -> None:
     import pyarrow.parquet as pq
 
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
-    os.close(fd)
-    try:
-        pq.write_table(table.to_arrow(), tmp)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    arrow = table.to_arrow()
+    write_file_atomic(path, lambda tmp: pq.write_table(arrow, tmp))
