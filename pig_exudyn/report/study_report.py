@@ -1,8 +1,9 @@
 """The report of a study: load a result folder, analyse, compare with the paper, plot, render.
 
 ``write_report(result_dir)`` reads ``summary.json``, ``study.yaml`` and every case's
-``config.json`` and ``timeseries.csv`` (nothing is re-simulated and Exudyn is not imported) and
-writes ``report.md``, ``report.html`` and ``report_figures/*.png`` into the result folder
+``config.json`` and time series (``timeseries.parquet``, or an older folder's ``timeseries.csv``;
+nothing is re-simulated and Exudyn is not imported) and writes ``report.md``, ``report.html`` and
+``report_figures/*.png`` into the result folder
 (file names: :mod:`pig_exudyn.results.layout`).
 
 The page answers first: the findings block (peaks raw and through the stated low-pass filter,
@@ -77,11 +78,10 @@ from pig_exudyn.results.layout import (
     REPORT_HTML,
     REPORT_MD,
     STUDY_FILE,
-    TIMESERIES_FILE,
     case_file,
 )
 from pig_exudyn.results.summary import DISCS, StudySummary, read_study_summary
-from pig_exudyn.results.timeseries import TimeSeries, tip_columns
+from pig_exudyn.results.timeseries import TimeSeries, case_series_file, tip_columns
 
 FIRST_SCREEN_PNG = "report_first_screen.png"  #: the page's first screen (1280 x 900 px), beside report.html
 
@@ -108,10 +108,10 @@ class StudyResult:
 
     def series(self, name: str) -> TimeSeries:
         """The time series of case ``name`` (SI)."""
-        return TimeSeries.from_csv(case_file(self.folder, name, TIMESERIES_FILE))
+        return TimeSeries.read(case_series_file(self.folder / name))
 
     def has_series(self, name: str) -> bool:
-        return case_file(self.folder, name, TIMESERIES_FILE).is_file()
+        return case_series_file(self.folder / name) is not None
 
 
 def load_result(result_dir: Path) -> StudyResult:
@@ -296,7 +296,39 @@ def write_figures(cases: Sequence[CaseAnalysis], folder: Path, options: ReportOp
             "key": "record",
         }
     )
+    plots.write_figure_index(folder, written)
     return written
+
+
+#: the note of a report rebuilt where the ok cases' time series are absent (e.g. a committed result folder)
+KEPT_NOTE = (
+    "no case's time series is in this folder (a committed result holds none; rerun with pig-exudyn run to "
+    "write them): figures and zoomable charts are those of the run that wrote the folder, peak tables are left out"
+)
+
+
+def kept_outputs(result: StudyResult, cases: Sequence[CaseAnalysis], options: ReportOptions) -> tuple | None:
+    """(figures, charts) that an earlier report left, when ok cases exist but none has its series; else None."""
+    if cases or not any(entry.ok for entry in result.summary.cases):
+        return None
+    figures = plots.read_figure_index(result.folder / FIGURE_DIR)
+    if not figures:  # --force removes the figures; chart data left beside no figures may be an older run's
+        return None
+    assets = result.folder / html.ASSET_DIR
+    data = interactive.read_chart_data(assets) if options.interactive else None
+    if data is not None and not set(data.get("cases", [])) <= {entry.name for entry in result.summary.cases}:
+        data = None  # charts of cases this summary does not hold
+    charts = None
+    if data is not None:
+        charts = {
+            "dir": html.ASSET_DIR,
+            "library": html.copy_chart_library(result.folder),
+            "data_file": interactive.DATA_FILE,
+            "data_size": (assets / interactive.DATA_FILE).stat().st_size,
+            "charts": data["charts"],
+            "window_ms": 1e3 * float(data.get("window_s", options.weld_window_s)),
+        }
+    return figures, charts
 
 
 # ---------------------------------------------------------------- the report
@@ -309,7 +341,7 @@ def analyse_study(result: StudyResult, options: ReportOptions) -> tuple[list[Cas
         if not entry.ok:
             notes.append(f"case {entry.name}: {entry.status}: {entry.error}")
         elif not result.has_series(entry.name):
-            notes.append(f"case {entry.name}: no {TIMESERIES_FILE}, left out of figures and spectra")
+            notes.append(f"case {entry.name}: no time series, left out of figures and spectra")
         else:
             cases.append(analyse_case(entry, result.series(entry.name), options))
     return cases, notes
@@ -421,9 +453,12 @@ def write_report(result_dir: Path, options: ReportOptions | Mapping[str, Any] | 
     options = report_options(options)
     result = load_result(result_dir)
     cases, notes = analyse_study(result, options)
-    figures = write_figures(cases, result.folder / FIGURE_DIR, options)
+    kept = kept_outputs(result, cases, options)
+    if kept is not None:
+        notes = [KEPT_NOTE, *notes]
+    figures = write_figures(cases, result.folder / FIGURE_DIR, options) if kept is None else kept[0]
     context = build_context(result, cases, notes, figures, options)
-    context["charts"] = write_charts(result.folder, cases, options)
+    context["charts"] = write_charts(result.folder, cases, options) if kept is None else kept[1]
     context["toc"] = table_of_contents(context)
     env = environment()
     paths = {"markdown": result.folder / REPORT_MD, "html": result.folder / REPORT_HTML}
