@@ -33,7 +33,8 @@ import time
 
 from pig_exudyn.analysis.metrics import case_metrics
 from pig_exudyn.config.parameter_sets import load_parameter_set
-from pig_exudyn.config.specs import PigConfig, resolve_config
+from pig_exudyn.config.records import PigConfig
+from pig_exudyn.config.resolve import resolve_config
 from pig_exudyn.simulate.preload import preloaded_system
 from pig_exudyn.simulate.run import run_case
 from pig_exudyn.simulate.schedule import fixed_segments

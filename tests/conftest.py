@@ -32,7 +32,7 @@ def paper_set():
 
 @pytest.fixture(scope="session")
 def paper_config(paper_set):
-    """The ``paper`` set resolved to SI (a :class:`~pig_exudyn.config.specs.PigConfig`)."""
-    from pig_exudyn.config.specs import resolve_config
+    """The ``paper`` set resolved to SI (a :class:`~pig_exudyn.config.records.PigConfig`)."""
+    from pig_exudyn.config.resolve import resolve_config
 
     return resolve_config(paper_set)

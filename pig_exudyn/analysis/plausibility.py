@@ -14,7 +14,7 @@ import dataclasses
 import math
 from collections.abc import Sequence
 
-from pig_exudyn.config.specs import PigConfig
+from pig_exudyn.config.records import PigConfig
 from pig_exudyn.results.summary import CaseSummary
 
 MIN_SAMPLES = 100  #: fewest stored rows whose peaks and spectra are quoted without a flag

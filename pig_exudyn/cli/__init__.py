@@ -209,7 +209,7 @@ def _validate_fidelity(args: argparse.Namespace) -> int:
 
 
 def print_config_warnings(study: Study) -> None:
-    """One stderr line per doubtful value the study allows (:func:`pig_exudyn.config.specs.config_warnings`)."""
+    """One stderr line per doubtful value the study allows (:func:`pig_exudyn.config.checks.config_warnings`)."""
     cases: dict[str, list[str]] = {}
     for case in study.cases:
         for warning in case.warnings:

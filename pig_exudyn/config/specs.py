@@ -11,16 +11,11 @@ modules along its seams:
 * :mod:`pig_exudyn.config.resolve` - raw values with units to a validated ``PigConfig``
   (:func:`~pig_exudyn.config.resolve.resolve_config`, :func:`~pig_exudyn.config.resolve.convert_value`);
 * :mod:`pig_exudyn.config.checks` - the rules between keys and the warnings on doubtful values.
-
-The names that moved out of this module (``PigConfig``, ``resolve_config``, ``config_warnings`` ...)
-are still importable from it (:data:`MOVED`), so ``from pig_exudyn.config.specs import PigConfig``
-keeps working; they are looked up on first use, which keeps the modules free of import cycles.
 """
 
 from __future__ import annotations
 
 import difflib
-import importlib
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -220,32 +215,32 @@ def unknown_key_message(key: str) -> str:
     return f"unknown key{hint}"
 
 
-#: name -> module (under pig_exudyn.config) of the names that lived here before the split
-MOVED = {
-    **dict.fromkeys(
-        (
-            "BodyConfig",
-            "PipeConfig",
-            "WeldConfig",
-            "DiscConfig",
-            "DiscSideConfig",
-            "AncfRingConfig",
-            "ContactConfig",
-            "DriveConfig",
-            "EnvironmentConfig",
-            "SolverConfig",
-            "OutputConfig",
-            "PigConfig",
-        ),
-        "records",
-    ),
-    **dict.fromkeys(("resolve_config", "convert_value"), "resolve"),
-    **dict.fromkeys(("cross_field_problems", "config_warnings", "MIN_STEPS_PER_PASSAGE"), "checks"),
-}
+def registry(names: tuple[str, ...], implementations: dict, key: str) -> dict:
+    """``implementations`` checked to implement exactly the choices ``names`` of ``key``.
 
+    The names of a choice live once, here in the specs; a layer that maps them to code (the
+    contact laws, Exudyn's solver types) builds its table through this check, so a name added or
+    dropped on one side fails at import instead of at a user's run.
 
-def __getattr__(name: str) -> Any:
-    """The names of :data:`MOVED`, from their new module (PEP 562)."""
-    if name in MOVED:
-        return getattr(importlib.import_module(f"pig_exudyn.config.{MOVED[name]}"), name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    Parameters
+    ----------
+    names : tuple of str
+        The allowed values of ``key`` (e.g. :data:`SOLVER_TYPES`).
+    implementations : dict
+        Name -> implementation.
+    key : str
+        The dotted key the names belong to (for the message).
+
+    Returns
+    -------
+    dict
+        ``implementations`` in the order of ``names``.
+
+    Raises
+    ------
+    ValueError
+        The two sets of names differ.
+    """
+    if set(names) != set(implementations):
+        raise ValueError(f"{key}: implemented {sorted(implementations)} but specified {sorted(names)}")
+    return {name: implementations[name] for name in names}

@@ -32,10 +32,13 @@ from pathlib import Path
 from typing import Any
 
 from pig_exudyn.config._yaml import parse_yaml, read_yaml_mapping
+from pig_exudyn.config.checks import config_warnings
 from pig_exudyn.config.design import Design, check_case_count, parse_design
 from pig_exudyn.config.names import name_problem
 from pig_exudyn.config.parameter_sets import ParameterSet, load_named_set
-from pig_exudyn.config.specs import PARAMETER_SPECS, PigConfig, config_warnings, convert_value, resolve_config
+from pig_exudyn.config.records import PigConfig
+from pig_exudyn.config.resolve import convert_value, resolve_config
+from pig_exudyn.config.specs import PARAMETER_SPECS
 from pig_exudyn.errors import ConfigError, echo
 
 #: what the set:, solver:, sweep: and cases[i].set: blocks of a study hold
@@ -65,7 +68,7 @@ class StudyCase:
     overrides: dict[str, Any]
     config: PigConfig
     origins: dict[str, ValueOrigin] = field(default_factory=dict)  #: dotted key -> where its value comes from
-    warnings: tuple[str, ...] = ()  #: doubtful values allowed deliberately (specs.config_warnings), for the summary
+    warnings: tuple[str, ...] = ()  #: doubtful values allowed deliberately (checks.config_warnings), for the summary
 
     def value_sources(self) -> dict[str, str]:
         """Dotted key -> where its value comes from, as config.json states it: the parameter set's source

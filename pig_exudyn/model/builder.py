@@ -32,7 +32,7 @@ import exudyn.itemInterface as eii
 import numpy as np
 from exudyn.rigidBodyUtilities import RigidBodyInertia
 
-from pig_exudyn.config.specs import PigConfig
+from pig_exudyn.config.records import PigConfig
 from pig_exudyn.model.ancf import AncfRing, add_ancf_disc
 from pig_exudyn.model.contact import ContactLaw, ContactPhase, TipConnectorLaw
 from pig_exudyn.model.contact_vectorised import TipContactElement, add_vectorised_contact

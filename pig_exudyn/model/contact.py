@@ -30,8 +30,8 @@ slip with a coefficient chosen by ``contact.friction``:
   v_st -> v_tr (cubic STEP), mu_d above; the law of ``exudyn.physics.RegularizedFriction``.
 
 The law formulas are module-level pure functions of floats or numpy arrays (elementwise), chosen by
-name from :data:`NORMAL_LAWS` and :data:`FRICTION_LAWS`; their parameters are read as attributes
-(``stiffness``, ``exponent``, ... - a :class:`~pig_exudyn.config.specs.ContactConfig` or a
+name from :data:`NORMAL_FORCES` and :data:`FRICTION_COEFFICIENTS`; their parameters are read as attributes
+(``stiffness``, ``exponent``, ... - a :class:`~pig_exudyn.config.records.ContactConfig` or a
 :class:`ContactLaw` serves). :class:`ContactLaw` applies them to one tip against wall and bead (the
 Exudyn user function: hot path, plain floats; the preload; the reference of any vectorised form), so
 every part of the model uses one law.
@@ -47,7 +47,8 @@ from typing import Any
 
 import numpy as np
 
-from pig_exudyn.config.specs import PigConfig
+from pig_exudyn.config.records import PigConfig
+from pig_exudyn.config.specs import CONTACT_LAWS, FRICTION_LAWS, registry
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.geometry import WeldBead
 
@@ -115,11 +116,9 @@ def impact_force(d, d_dot, p: Any):
 
 
 #: Normal-force laws by ``contact.law`` name: (d [m], d_dot [m/s], params) -> F_n [N].
-NORMAL_LAWS: dict[str, Callable] = {
-    "kelvin": kelvin_force,
-    "hunt_crossley": hunt_crossley_force,
-    "impact": impact_force,
-}
+NORMAL_FORCES: dict[str, Callable] = registry(
+    CONTACT_LAWS, {"kelvin": kelvin_force, "hunt_crossley": hunt_crossley_force, "impact": impact_force}, "contact.law"
+)
 
 
 def normal_law(name: str) -> Callable:
@@ -130,7 +129,7 @@ def normal_law(name: str) -> Callable:
     ConfigError
         Unknown name; the message lists the valid ones.
     """
-    return _lookup(NORMAL_LAWS, name, "contact.law")
+    return _lookup(NORMAL_FORCES, name, "contact.law")
 
 
 def normal_force(law: str, d, d_dot, p: Any):
@@ -169,7 +168,9 @@ def adams_coefficient(slip, p: Any):
 
 
 #: Friction laws by ``contact.friction`` name: (slip speed [m/s], params) -> coefficient [-].
-FRICTION_LAWS: dict[str, Callable] = {"stribeck": stribeck_coefficient, "adams": adams_coefficient}
+FRICTION_COEFFICIENTS: dict[str, Callable] = registry(
+    FRICTION_LAWS, {"stribeck": stribeck_coefficient, "adams": adams_coefficient}, "contact.friction"
+)
 
 
 def friction_law(name: str) -> Callable:
@@ -180,7 +181,7 @@ def friction_law(name: str) -> Callable:
     ConfigError
         Unknown name; the message lists the valid ones.
     """
-    return _lookup(FRICTION_LAWS, name, "contact.friction")
+    return _lookup(FRICTION_COEFFICIENTS, name, "contact.friction")
 
 
 def friction_coefficient(kind: str, slip, p: Any):
@@ -228,7 +229,7 @@ DYNAMIC_PHASE = ContactPhase()  #: the law as configured: full friction, no slip
 class ContactLaw:
     """Contact with friction of one tip sphere against wall and bead (laws chosen by the config).
 
-    Its attributes carry the law parameters under the :class:`~pig_exudyn.config.specs.ContactConfig`
+    Its attributes carry the law parameters under the :class:`~pig_exudyn.config.records.ContactConfig`
     names, so the law functions read them from the instance. A law is not changed after it is made:
     a preload phase is another law, :meth:`in_phase`.
 

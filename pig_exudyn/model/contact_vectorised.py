@@ -48,7 +48,7 @@ from pig_exudyn.model.contact import ContactLaw
 FD_RELATIVE = 1e-7
 FD_FLOOR = 1e-9
 
-#: Compiled forms of the laws of :data:`pig_exudyn.model.contact.NORMAL_LAWS` and ``FRICTION_LAWS``.
+#: Compiled forms of the laws of :data:`pig_exudyn.model.contact.NORMAL_FORCES` and ``FRICTION_COEFFICIENTS``.
 NORMAL_CODES = {"kelvin": 0, "hunt_crossley": 1, "impact": 2}
 FRICTION_CODES = {"stribeck": 0, "adams": 1}
 

@@ -22,7 +22,7 @@ import exudyn as exu
 import exudyn.itemInterface as eii
 import numpy as np
 
-from pig_exudyn.config.specs import PigConfig
+from pig_exudyn.config.records import PigConfig
 from pig_exudyn.model.ancf import AncfRing, add_ring_sensors
 
 if TYPE_CHECKING:

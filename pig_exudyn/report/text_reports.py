@@ -166,7 +166,7 @@ def resolved_values_table(title: str, config: Any, origins: Mapping[str, Any]) -
     ----------
     title : str
         First line, e.g. ``case velocity-1.5m_s``.
-    config : pig_exudyn.config.specs.PigConfig
+    config : pig_exudyn.config.records.PigConfig
         The resolved configuration.
     origins : mapping
         Dotted key -> :class:`pig_exudyn.config.study.ValueOrigin` (given value, layer, source text).

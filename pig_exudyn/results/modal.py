@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from pig_exudyn.config.specs import PigConfig
+from pig_exudyn.config.records import PigConfig
 
 __all__ = ["DampedMode", "EigenSolution", "ModalAnalysis", "Mode", "ModeShapes", "RawMode", "RawModeShapes"]
 

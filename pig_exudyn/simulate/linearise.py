@@ -42,7 +42,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pig_exudyn.config.specs import PigConfig
+from pig_exudyn.config.records import PigConfig
 from pig_exudyn.errors import SimulationError
 from pig_exudyn.model.ancf import ring_mode_groups
 from pig_exudyn.model.builder import PigSystem

@@ -11,7 +11,7 @@ frequencies are not computed (they do not change the undamped modes). The modes 
 
 from __future__ import annotations
 
-from pig_exudyn.config.specs import PigConfig
+from pig_exudyn.config.records import PigConfig
 from pig_exudyn.errors import SimulationError
 from pig_exudyn.results.modal import RawModeShapes
 from pig_exudyn.simulate.linearise import equilibrium_system, linearise, raw_modes, undamped_eigen

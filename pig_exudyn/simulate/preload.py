@@ -23,7 +23,7 @@ import math
 import exudyn as exu
 import numpy as np
 
-from pig_exudyn.config.specs import PigConfig
+from pig_exudyn.config.records import PigConfig
 from pig_exudyn.errors import SimulationError
 from pig_exudyn.model.ancf import precompress_ring, ring_states_now, ring_support_stiffness
 from pig_exudyn.model.builder import PigSystem, build_pig_system, radial_axis

@@ -16,7 +16,7 @@ from collections.abc import Callable
 import exudyn as exu
 import numpy as np
 
-from pig_exudyn.config.specs import PigConfig
+from pig_exudyn.config.records import PigConfig
 from pig_exudyn.errors import SimulationError
 from pig_exudyn.results.records import CaseResult, SolverStatistics, SteadyState
 from pig_exudyn.results.summary import DISCS

@@ -17,14 +17,20 @@ from __future__ import annotations
 
 import exudyn as exu
 
-from pig_exudyn.config.specs import PigConfig, SolverConfig
+from pig_exudyn.config.records import PigConfig, SolverConfig
+from pig_exudyn.config.specs import SOLVER_TYPES, registry
 from pig_exudyn.results.records import SolverStatistics
 from pig_exudyn.simulate.schedule import StepSegment
 
-SOLVER_TYPES = {
-    "generalized_alpha": exu.DynamicSolverType.GeneralizedAlpha,
-    "trapezoidal": exu.DynamicSolverType.TrapezoidalIndex2,
-}
+#: Exudyn's dynamic solver of each ``solver.type`` name
+DYNAMIC_SOLVERS = registry(
+    SOLVER_TYPES,
+    {
+        "generalized_alpha": exu.DynamicSolverType.GeneralizedAlpha,
+        "trapezoidal": exu.DynamicSolverType.TrapezoidalIndex2,
+    },
+    "solver.type",
+)
 
 LINEAR_SOLVERS = {
     "sparse": exu.LinearSolverType.EigenSparse,
@@ -119,7 +125,7 @@ class SteppedSolve:
         self.mbs, self.settings = mbs, settings
         self.solver = exu.MainSolverImplicitSecondOrder()
         ti = settings.timeIntegration
-        ti.solverType = SOLVER_TYPES[cfg.solver.type]
+        ti.solverType = DYNAMIC_SOLVERS[cfg.solver.type]
         if cfg.solver.type == "trapezoidal":  # what SolveDynamic does for TrapezoidalIndex2
             ti.generalizedAlpha.useNewmark = True
             ti.generalizedAlpha.useIndex2Constraints = True

@@ -15,7 +15,7 @@ import math
 
 import numpy as np
 
-from pig_exudyn.config.specs import PigConfig
+from pig_exudyn.config.records import PigConfig
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.geometry import WeldBead
 from pig_exudyn.model.ancf import evaluate_points, sector_weights

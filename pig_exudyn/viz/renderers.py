@@ -37,7 +37,7 @@ def key_parameters(config) -> str:
 
     Parameters
     ----------
-    config : pig_exudyn.config.specs.PigConfig
+    config : pig_exudyn.config.records.PigConfig
         The case's resolved configuration (SI).
     """
     d, w, s = config.disc, config.weld, config.solver

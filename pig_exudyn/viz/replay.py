@@ -22,7 +22,9 @@ from typing import Any
 import numpy as np
 
 from pig_exudyn.config.parameter_sets import load_parameter_set
-from pig_exudyn.config.specs import PARAMETER_SPECS, PigConfig, resolve_config
+from pig_exudyn.config.records import PigConfig
+from pig_exudyn.config.resolve import resolve_config
+from pig_exudyn.config.specs import PARAMETER_SPECS
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.results.layout import CONFIG_FILE, SOLUTION_FILE, SUMMARY_FILE
 from pig_exudyn.results.summary import read_study_summary

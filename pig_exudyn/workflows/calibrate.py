@@ -49,7 +49,7 @@ from pig_exudyn.analysis.paper_values import PaperComparison, load_paper_values
 from pig_exudyn.config import calibration_spec
 from pig_exudyn.config.calibration_spec import CalibrationSpec, FitParameter, Target
 from pig_exudyn.config.parameter_sets import package_folder, user_folder
-from pig_exudyn.config.specs import PigConfig
+from pig_exudyn.config.records import PigConfig
 from pig_exudyn.errors import ConfigError, SimulationError
 from pig_exudyn.results.files import refuse_existing_folder
 from pig_exudyn.workflows.executor import make_executor

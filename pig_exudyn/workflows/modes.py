@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from pig_exudyn.analysis.modal import RIGID_MODE_HZ, analysis_record, load_table2, modal_analysis, mode_shapes
-from pig_exudyn.config.specs import PigConfig
+from pig_exudyn.config.records import PigConfig
 from pig_exudyn.config.study import Study
 from pig_exudyn.errors import PigError
 from pig_exudyn.report.text_reports import markdown_twin, modes_markdown

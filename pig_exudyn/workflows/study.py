@@ -29,7 +29,7 @@ from typing import Any
 from pig_exudyn.analysis.coverage import outside_coverage
 from pig_exudyn.analysis.metrics import case_metrics
 from pig_exudyn.analysis.plausibility import assess_result
-from pig_exudyn.config.specs import PigConfig
+from pig_exudyn.config.records import PigConfig
 from pig_exudyn.config.study import Study, StudyCase
 from pig_exudyn.errors import Interrupted, PigError
 from pig_exudyn.results.files import write_json_atomic

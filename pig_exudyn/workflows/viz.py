@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 from pathlib import Path
 
-from pig_exudyn.config.specs import PigConfig
+from pig_exudyn.config.records import PigConfig
 from pig_exudyn.results.formatting import format_frequency
 from pig_exudyn.viz.mode_animation import ModeAnimationOptions, check_mode_viewer
 from pig_exudyn.viz.weld_animation import AnimationOptions, AnimationResult

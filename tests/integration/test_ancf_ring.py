@@ -309,7 +309,7 @@ def test_compiled_ring_forces_equal_the_array_formulas_and_derive_from_the_poten
 )
 def test_ring_disc_in_steady_sliding_gives_the_segment_discs_drag(paper_set, case, tolerance):
     """Matched interference and stiffness (EA = 2 n k2 sin^2(pi/n) R / pi); the drag is the steady friction."""
-    from pig_exudyn.config.specs import resolve_config
+    from pig_exudyn.config.resolve import resolve_config
     from pig_exudyn.simulate.preload import preloaded_system
 
     segments = resolve_config(paper_set, case)

@@ -23,7 +23,8 @@ from pig_exudyn.config.parameter_sets import (
     load_parameter_set,
     package_folder,
 )
-from pig_exudyn.config.specs import PARAMETER_SPECS, resolve_config
+from pig_exudyn.config.resolve import resolve_config
+from pig_exudyn.config.specs import PARAMETER_SPECS
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.workflows.calibrate import calibrate, evaluate_point, load_calibration
 from pig_exudyn.workflows.modes import compute_modes

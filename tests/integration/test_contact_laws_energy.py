@@ -9,7 +9,8 @@ import pytest
 
 from pig_exudyn.analysis.metrics import case_metrics
 from pig_exudyn.config.parameter_sets import load_parameter_set
-from pig_exudyn.config.specs import CONTACT_LAWS, resolve_config
+from pig_exudyn.config.resolve import resolve_config
+from pig_exudyn.config.specs import CONTACT_LAWS
 from pig_exudyn.simulate.preload import preloaded_system
 from pig_exudyn.simulate.run import run_case
 

@@ -11,7 +11,7 @@ import pytest
 
 from pig_exudyn.analysis.metrics import case_metrics
 from pig_exudyn.config.parameter_sets import load_parameter_set
-from pig_exudyn.config.specs import resolve_config
+from pig_exudyn.config.resolve import resolve_config
 from pig_exudyn.model.contact import weld_contact_half_width
 from pig_exudyn.simulate.run import run_case
 

@@ -30,7 +30,7 @@ from pig_exudyn.analysis import theory as th
 from pig_exudyn.analysis.modal import ModeSelector, classify_mode, load_table2, match_table2, nodal_diameter
 from pig_exudyn.cli.modes import MODES_COMMANDS, add_modes_commands
 from pig_exudyn.config.parameter_sets import load_parameter_set
-from pig_exudyn.config.specs import resolve_config
+from pig_exudyn.config.resolve import resolve_config
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.model.builder import add_hinged_kelvin, add_sliding_kelvin, radial_axis, segment_frame
 from pig_exudyn.report.text_reports import modes_markdown

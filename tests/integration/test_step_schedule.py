@@ -13,12 +13,12 @@ import pytest
 
 from pig_exudyn.analysis.metrics import PEAK_KEYS, case_metrics
 from pig_exudyn.config.parameter_sets import load_parameter_set
-from pig_exudyn.config.specs import resolve_config
+from pig_exudyn.config.resolve import resolve_config
 from pig_exudyn.model.sensors import read_sensor
 from pig_exudyn.simulate.preload import preloaded_system
 from pig_exudyn.simulate.run import run_case
 from pig_exudyn.simulate.schedule import StepSegment
-from pig_exudyn.simulate.solver import SOLVER_TYPES, SteppedSolve, dynamic_settings
+from pig_exudyn.simulate.solver import DYNAMIC_SOLVERS, SteppedSolve, dynamic_settings
 
 END_TIME = {1.5: "0.25 s", 3.5: "0.11 s"}
 
@@ -125,7 +125,7 @@ def stepped(cfg, segments):
 def test_one_segment_is_exactly_exudyns_solve_dynamic():
     cfg = config(3.5, **{"solver.end_time": "0.01 s"})
     system, _ = preloaded_system(cfg)
-    system.mbs.SolveDynamic(dynamic_settings(cfg), solverType=SOLVER_TYPES[cfg.solver.type])
+    system.mbs.SolveDynamic(dynamic_settings(cfg), solverType=DYNAMIC_SOLVERS[cfg.solver.type])
     reference = read_sensor(system.mbs, system.sensors["com_acceleration"])
     data, _ = stepped(cfg, [StepSegment(0.0, 0.01, 5e-5)])
     np.testing.assert_array_equal(data, reference)

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pig_exudyn.config.specs import PigConfig
+from pig_exudyn.config.records import PigConfig
 from pig_exudyn.geometry import WeldBead, bead_equivalent_radius
 
 

@@ -12,7 +12,7 @@ from scipy.integrate import solve_ivp
 
 from pig_exudyn.analysis.theory.bead import BeadProfile, RodBeadGeometry
 from pig_exudyn.analysis.theory.disc import natural_frequencies_hz
-from pig_exudyn.config.specs import PigConfig
+from pig_exudyn.config.records import PigConfig
 
 FloatArray = np.ndarray
 

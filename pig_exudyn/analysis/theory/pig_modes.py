@@ -9,7 +9,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from pig_exudyn.analysis.theory.disc import natural_frequencies_hz
-from pig_exudyn.config.specs import PigConfig
+from pig_exudyn.config.records import PigConfig
 
 
 @dataclass(frozen=True)

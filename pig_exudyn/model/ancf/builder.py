@@ -11,7 +11,7 @@ import exudyn as exu
 import exudyn.itemInterface as eii
 import numpy as np
 
-from pig_exudyn.config.specs import PigConfig
+from pig_exudyn.config.records import PigConfig
 from pig_exudyn.model.ancf.element import RingElement, ring_contact_law
 from pig_exudyn.model.ancf.mesh import RingMesh, RingSection, RingSuspension, ring_radius, ring_section, ring_suspension
 from pig_exudyn.model.contact import ContactLaw

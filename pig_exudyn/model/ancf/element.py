@@ -12,7 +12,7 @@ import exudyn as exu
 import numba
 import numpy as np
 
-from pig_exudyn.config.specs import PigConfig
+from pig_exudyn.config.records import PigConfig
 from pig_exudyn.model.ancf.mesh import RingMesh, RingSuspension, hermite
 from pig_exudyn.model.contact import ContactLaw
 from pig_exudyn.model.contact_vectorised import (

@@ -9,7 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pig_exudyn.config.specs import PigConfig
+from pig_exudyn.config.records import PigConfig
 
 #: Gauss-Legendre rules of Exudyn's cable (``useReducedOrderIntegration = 0``): order 9 (5 points)
 #: for the axial strain, order 5 (3 points) for the curvature.

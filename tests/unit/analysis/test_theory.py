@@ -12,7 +12,7 @@ import pytest
 
 from pig_exudyn.analysis import theory as th
 from pig_exudyn.config.parameter_sets import load_parameter_set
-from pig_exudyn.config.specs import resolve_config
+from pig_exudyn.config.resolve import resolve_config
 from pig_exudyn.model.contact import weld_contact_half_width
 
 CFG = resolve_config(load_parameter_set("paper"))

@@ -18,7 +18,7 @@ from pig_exudyn.analysis.plausibility import FLAGS, MIN_SAMPLES, assess_result, 
 from pig_exudyn.cli import main
 from pig_exudyn.cli.checks import max_jobs
 from pig_exudyn.config.parameter_sets import load_parameter_set
-from pig_exudyn.config.specs import resolve_config
+from pig_exudyn.config.resolve import resolve_config
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.results.records import SolverStatistics
 from pig_exudyn.results.summary import CaseMetrics, CaseSummary

@@ -14,7 +14,8 @@ import pytest
 from pig_exudyn.cli import main
 from pig_exudyn.config.names import MAX_NAME_LENGTH, RESERVED_CASE_NAMES
 from pig_exudyn.config.parameter_sets import load_parameter_set
-from pig_exudyn.config.specs import PARAMETER_SPECS, resolve_config
+from pig_exudyn.config.resolve import resolve_config
+from pig_exudyn.config.specs import PARAMETER_SPECS
 from pig_exudyn.config.study import load_study, parse_cli_overrides
 from pig_exudyn.config.units import to_si
 from pig_exudyn.errors import MESSAGE_LIMIT, ConfigError

@@ -9,7 +9,9 @@ import re
 import pytest
 
 from pig_exudyn.config.parameter_sets import available_parameter_sets, load_parameter_set
-from pig_exudyn.config.specs import DRIVE_MODES, PARAMETER_SPECS, SOLVER_TYPES, PigConfig, convert_value, resolve_config
+from pig_exudyn.config.records import PigConfig
+from pig_exudyn.config.resolve import convert_value, resolve_config
+from pig_exudyn.config.specs import DRIVE_MODES, PARAMETER_SPECS, SOLVER_TYPES
 from pig_exudyn.errors import ConfigError
 
 RTOL = 1e-12

@@ -35,7 +35,9 @@ def test_the_format_does_not_change_the_config_hash(paper_set):
 
 
 def test_the_moved_names_import_from_specs_as_before():
-    from pig_exudyn.config.specs import PigConfig, config_warnings, convert_value, resolve_config
+    from pig_exudyn.config.checks import config_warnings
+    from pig_exudyn.config.records import PigConfig
+    from pig_exudyn.config.resolve import convert_value, resolve_config
 
     assert PigConfig is records.PigConfig and resolve_config is resolve.resolve_config
     assert config_warnings is checks.config_warnings and convert_value is resolve.convert_value

@@ -18,7 +18,7 @@ from pig_exudyn.config.parameter_sets import (
     search_path,
     user_folder,
 )
-from pig_exudyn.config.specs import resolve_config
+from pig_exudyn.config.resolve import resolve_config
 from pig_exudyn.errors import ConfigError
 
 

@@ -8,12 +8,13 @@ import numpy as np
 import pytest
 
 from pig_exudyn.config.parameter_sets import load_parameter_set
-from pig_exudyn.config.specs import CONTACT_LAWS, resolve_config
+from pig_exudyn.config.resolve import resolve_config
+from pig_exudyn.config.specs import CONTACT_LAWS
 from pig_exudyn.config.specs import FRICTION_LAWS as FRICTION_NAMES
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.model.contact import (
-    FRICTION_LAWS,
-    NORMAL_LAWS,
+    FRICTION_COEFFICIENTS,
+    NORMAL_FORCES,
     ContactLaw,
     elastic_force,
     elastic_potential,
@@ -41,8 +42,8 @@ SMOOTH = [name for name in CASES if not name.startswith("kelvin")]
 
 
 def test_registries_hold_the_laws_the_config_offers():
-    assert tuple(NORMAL_LAWS) == CONTACT_LAWS
-    assert tuple(FRICTION_LAWS) == FRICTION_NAMES
+    assert tuple(NORMAL_FORCES) == CONTACT_LAWS
+    assert tuple(FRICTION_COEFFICIENTS) == FRICTION_NAMES
 
 
 @pytest.mark.parametrize(
@@ -115,7 +116,7 @@ def test_array_and_float_evaluations_agree(name):
     # one formula; numpy's pow and exp may differ from libm's in the last bit
     np.testing.assert_allclose(force, floats, rtol=1e-14, atol=0.0)
     slip = np.linspace(0.0, 3.0, 301)
-    for kind in FRICTION_LAWS:
+    for kind in FRICTION_COEFFICIENTS:
         mu = friction_coefficient(kind, slip, p)
         np.testing.assert_allclose(mu, [friction_coefficient(kind, float(v), p) for v in slip], rtol=1e-14, atol=0.0)
 
@@ -180,7 +181,7 @@ def test_stribeck_friction_is_the_regularised_stribeck_curve():
         assert friction_coefficient("stribeck", v, p) == pytest.approx(expected, rel=1e-14)
 
 
-@pytest.mark.parametrize("kind", FRICTION_LAWS)
+@pytest.mark.parametrize("kind", FRICTION_COEFFICIENTS)
 def test_friction_vanishes_at_rest_and_is_never_negative(kind):
     p = ADAMS.contact
     slip = np.linspace(0.0, 5.0, 5001)

@@ -11,7 +11,7 @@ import pytest
 from exudyn.rigidBodyUtilities import RotationMatrix2RotXYZ, RotXYZ2GLocal, RotXYZ2RotationMatrix
 
 from pig_exudyn.config.parameter_sets import load_parameter_set
-from pig_exudyn.config.specs import resolve_config
+from pig_exudyn.config.resolve import resolve_config
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.model import contact_vectorised
 from pig_exudyn.model.builder import radial_axis, segment_frame

@@ -11,7 +11,7 @@ import pytest
 
 from pig_exudyn.cli.viz import VIEWER_COMMANDS, add_viewer_commands, parse_size, parse_time
 from pig_exudyn.config.parameter_sets import load_parameter_set
-from pig_exudyn.config.specs import resolve_config
+from pig_exudyn.config.resolve import resolve_config
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.geometry import WeldBead
 from pig_exudyn.viz.display import display_problem
