@@ -243,5 +243,8 @@ def resample_uniform(columns: dict[str, np.ndarray], rtol: float = 1e-6) -> dict
     if steps.size == 0 or np.allclose(steps, steps[0], rtol=rtol, atol=1e-12):
         return columns
     step = float(np.median(steps))
-    grid = uniform_grid(float(time[0]), float(time[-1]), step)
-    return {name: (grid if name == "time_s" else np.interp(grid, time, values)) for name, values in columns.items()}
+    resampled = {}
+    for name, values in columns.items():
+        grid, resampled[name] = resample_signal(time, values, step)
+    resampled["time_s"] = grid  # the grid itself, not the time column interpolated onto it
+    return resampled
