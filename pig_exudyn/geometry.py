@@ -1,4 +1,4 @@
-"""The girth-weld bead: the one place its geometry is written (SI units).
+"""The girth-weld bead: the one place its geometry is written (SI units); and the sectors of a disc.
 
 The bead is a ring of height h and axial length L on the pipe wall, crest at ``x = position``. Its
 cross-section is the circular arc through the bead's two ends and its crest, of radius
@@ -9,6 +9,9 @@ whose centre circle lies ``R_w - h`` outside the wall. A tip sphere of radius r_
 touches the bead at an axial distance ``sqrt((R_w + r_t)^2 - (R_w - h + r_t)^2)`` from the crest; over
 the bead its centre follows the arc of radius ``R_w + r_t`` (the corrected Eq. 17 of
 :mod:`pig_exudyn.analysis.theory`).
+
+A ring disc's M contact points report to the n sectors of a segment disc's tips by the shares of
+:func:`sector_weights` (the model's time series, the drawings).
 
 Every function takes plain numbers, so the configuration, the contact law, the analytic theory and
 the graphics share one definition without importing each other.
@@ -74,3 +77,33 @@ def bead_equivalent_radius(height: float, length: float) -> float:
     if height <= 0.0:
         return math.inf
     return (0.25 * length**2 + height**2) / (2.0 * height)
+
+
+def sector_weights(n_points: int, sectors: int) -> np.ndarray:
+    """Share of each of M equally spaced points in each of n sectors, shape (n, M) [-]; columns sum to 1.
+
+    Point k sits at the angle ``2 pi k / M`` and stands for the arc of one point spacing about it;
+    sector i is the arc of width ``2 pi / n`` centred on ``2 pi i / n`` (tip i of the segment disc).
+    The share is the part of the point's arc inside the sector (:mod:`pig_exudyn.model.ancf`, Sectors).
+
+    Parameters
+    ----------
+    n_points : int
+        M, the points equally spaced round the circle [-].
+    sectors : int
+        n, the sectors (the segment disc's tips) [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        (n, M) shares [-]; a sector's value of a per-point quantity is its row times that quantity.
+    """
+    point = np.arange(n_points, dtype=float)[None, :]  # angles in units of the point spacing
+    width = n_points / sectors
+    centre = width * np.arange(sectors, dtype=float)[:, None]
+    weights = np.zeros((sectors, n_points))
+    for wrap in (-n_points, 0.0, n_points):  # the sectors' arcs round the circle
+        low = np.maximum(point - 0.5, centre - 0.5 * width + wrap)
+        high = np.minimum(point + 0.5, centre + 0.5 * width + wrap)
+        weights += np.clip(high - low, 0.0, None)
+    return weights

@@ -12,13 +12,14 @@ solution viewer, the mode viewer and the Exudyn frame renderer.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 
 from pig_exudyn.config.records import PigConfig
 from pig_exudyn.errors import ConfigError
-from pig_exudyn.geometry import WeldBead
-from pig_exudyn.model.ancf import evaluate_points, sector_weights
+from pig_exudyn.geometry import WeldBead, sector_weights
 
 # Colours (RGBA) of the drawn PIG
 PIPE_COLOR = [0.7, 0.72, 0.75, 1.0]
@@ -57,7 +58,12 @@ def revolved_surface(
 
 
 def add_graphics(
-    system, pipe_range: tuple[float, float], *, show_contact_forces: bool = False, force_scale: float = 5e-4
+    system,
+    pipe_range: tuple[float, float],
+    *,
+    show_contact_forces: bool = False,
+    force_scale: float = 5e-4,
+    ring_contact: Callable[[Any, np.ndarray], tuple[np.ndarray, np.ndarray]] | None = None,
 ) -> None:
     """Give the bodies of a built system their drawn shapes (visualization only, no effect on results).
 
@@ -72,6 +78,15 @@ def add_graphics(
         velocities, so damping and friction are not shown).
     force_scale : float
         [m/N] arrow length per newton.
+    ring_contact : callable, optional
+        ``(ring, point centres (M, 3) [m]) -> (forces (M, 3) [N], normal forces (M,) [N])``: the
+        ring discs' contact law at rest (:attr:`pig_exudyn.viz.replay.ReplayCase.ring_contact_at_rest`);
+        needed for the contact forces of a system with ring discs.
+
+    Raises
+    ------
+    ConfigError
+        Contact forces asked of a system with ring discs but no ``ring_contact`` given.
     """
     import exudyn.graphics as gr
 
@@ -79,7 +94,10 @@ def add_graphics(
     ground = _ground_object(mbs)
     mbs.SetObjectParameter(ground, "VgraphicsData", pipe_graphics(cfg, pipe_range))
     if show_contact_forces:
-        mbs.SetObjectParameter(ground, "VgraphicsDataUserFunction", contact_force_graphics(system, force_scale))
+        if system.rings and ring_contact is None:
+            raise ConfigError("the contact forces of ring discs need their contact law (ring_contact)")
+        draw = contact_force_graphics(system, force_scale, ring_contact)
+        mbs.SetObjectParameter(ground, "VgraphicsDataUserFunction", draw)
 
     b = cfg.body
     centre = -b.com_offset  # geometric centre in the body frame (node at the centre of mass)
@@ -103,6 +121,17 @@ def add_graphics(
             )
         )
     mbs.SetObjectParameter(system.body, "VgraphicsData", body_graphics)
+    _segment_graphics(system)
+    for ring in system.rings:
+        for element in ring.elements:
+            mbs.SetObjectParameter(element, "Vcolor", ROD_COLOR)
+
+
+def _segment_graphics(system) -> None:
+    """Every segment's block (a cube) and rod (a cylinder) with its tip."""
+    import exudyn.graphics as gr
+
+    cfg, mbs, d = system.config, system.mbs, system.config.disc
     side = d.rod_thickness * 1.5
     half = 0.5 * d.rod_length
     for seg in system.segments:
@@ -130,9 +159,6 @@ def add_graphics(
                 ),
             ],
         )
-    for ring in system.rings:
-        for element in ring.elements:
-            mbs.SetObjectParameter(element, "Vcolor", ROD_COLOR)
 
 
 def pipe_graphics(cfg: PigConfig, pipe_range: tuple[float, float]) -> list[dict]:
@@ -166,8 +192,12 @@ def _ground_object(mbs) -> int:
     raise ConfigError("the rebuilt system has no ground object to draw the pipe on")
 
 
-def contact_force_graphics(system, scale: float):
-    """graphicsDataUserFunction drawing each tip's elastic contact force at the visualization state."""
+def contact_force_graphics(system, scale: float, ring_contact=None):
+    """graphicsDataUserFunction drawing each tip's elastic contact force at the visualization state.
+
+    A ring disc's sectors get one arrow each, at their middle point: the sector's share of its
+    points' forces from ``ring_contact`` (see :func:`add_graphics`).
+    """
     import exudyn as exu
     import exudyn.graphics as gr
 
@@ -188,10 +218,7 @@ def contact_force_graphics(system, scale: float):
             arrows += arrow(p, np.asarray(seg.contact_law.evaluate(p[0], p[1], p[2], 0.0, 0.0, 0.0).force))
         for ring in system.rings:
             points = ring_points_now(mbs, ring)
-            forces = (
-                sector_weights(ring.mesh.n_points, ring.sectors)
-                @ evaluate_points(ring.contact_law, points, np.zeros_like(points)).force
-            )
+            forces = sector_weights(ring.mesh.n_points, ring.sectors) @ ring_contact(ring, points)[0]
             middle = np.rint(np.arange(ring.sectors) * ring.mesh.n_points / ring.sectors).astype(int)
             for k, force in zip(middle, forces):
                 arrows += arrow(points[k], force)

@@ -1,11 +1,11 @@
 """Exudyn's own OpenGL renderer for the frames of a replayed case, run in a child process.
 
-:func:`exudyn_frames` starts ``python -m pig_exudyn.viz.exudyn_renderer`` (:func:`render_exudyn_frames`
-on the child side): with a usable display the child uses it, otherwise it runs under ``xvfb-run``
-if installed. Exudyn aborts a process that opens a window without a display, so this never happens
-in the caller's process; when the child cannot run or fails, :func:`exudyn_frames` raises
-:class:`RendererUnavailable` with the reason, and the caller falls back to matplotlib (``auto``) or
-refuses (``exudyn``).
+:func:`exudyn_frames` starts ``python -m pig_exudyn.viz.exudyn_renderer`` (:func:`render_exudyn_frames` on
+the child side, which rebuilds the case's system with the builder it is named): with a usable display the
+child uses it, otherwise it runs under ``xvfb-run`` if installed. Exudyn aborts a process that opens a
+window without a display, so this never happens in the caller's process; when the child cannot run or fails,
+:func:`exudyn_frames` raises :class:`RendererUnavailable` with the reason, and the caller falls back to
+matplotlib (``auto``) or refuses (``exudyn``).
 """
 
 from __future__ import annotations
@@ -22,10 +22,17 @@ from typing import TYPE_CHECKING
 import numpy as np
 from PIL import Image
 
-from pig_exudyn.errors import PigError
+from pig_exudyn.errors import ConfigError, PigError
 from pig_exudyn.viz.display import display_problem
 from pig_exudyn.viz.exudyn_graphics import add_graphics, configure_visualization
-from pig_exudyn.viz.replay import ReplayCase, load_case, pipe_extent
+from pig_exudyn.viz.replay import (
+    ReplayCase,
+    SystemBuilder,
+    builder_reference,
+    load_case,
+    pipe_extent,
+    resolve_builder,
+)
 
 if TYPE_CHECKING:  # the options are only read here; weld_animation imports this module
     from pig_exudyn.viz.weld_animation import AnimationOptions
@@ -38,16 +45,23 @@ class RendererUnavailable(PigError):
 
 
 def exudyn_render_command(
-    case_dir: Path, times_file: Path, frame_dir: Path, options: AnimationOptions, environ: dict[str, str]
+    case_dir: Path,
+    times_file: Path,
+    frame_dir: Path,
+    options: AnimationOptions,
+    environ: dict[str, str],
+    build: SystemBuilder,
 ) -> list[str] | None:
     """Command that renders the frames with Exudyn in a child process, or None if it cannot run here.
 
-    With a usable display the child uses it; otherwise it runs under ``xvfb-run`` if installed.
+    With a usable display the child uses it; otherwise it runs under ``xvfb-run`` if installed. The
+    child rebuilds the case's system with ``build``, named by :func:`pig_exudyn.viz.replay.builder_reference`.
     """
     child = [
         sys.executable,
         "-m",
         "pig_exudyn.viz.exudyn_renderer",
+        builder_reference(build),
         str(case_dir),
         str(times_file),
         str(frame_dir),
@@ -66,15 +80,23 @@ def exudyn_render_command(
 
 
 def render_exudyn_frames(
-    case_dir: Path, times: np.ndarray, frame_dir: Path, view: str, disc: str, size: tuple[int, int]
+    case_dir: Path,
+    times: np.ndarray,
+    frame_dir: Path,
+    view: str,
+    disc: str,
+    size: tuple[int, int],
+    *,
+    build: SystemBuilder,
 ) -> None:
     """Child-process side: open Exudyn's renderer and save one PNG per time in ``frame_dir``.
 
     Must run with a working display (the caller checks): Exudyn aborts the process otherwise.
+    ``build`` rebuilds the case's system (:func:`pig_exudyn.viz.replay.load_case`).
     """
-    case = load_case(case_dir)
+    case = load_case(case_dir, build=build)
     cfg = case.config
-    add_graphics(case.system, pipe_extent(case), show_contact_forces=True)
+    add_graphics(case.system, pipe_extent(case), show_contact_forces=True, ring_contact=case.ring_contact_at_rest)
     sc = case.system.system_container
     zoom = view == "zoom"
     center = (cfg.weld.position, 0.0, cfg.pipe.radius - 0.015) if zoom else (0.0, 0.0, 0.0)
@@ -107,12 +129,14 @@ def render_exudyn_frames(
 
 
 def exudyn_frames(
-    case: ReplayCase, times: np.ndarray, options: AnimationOptions, workdir: Path
+    case: ReplayCase, times: np.ndarray, options: AnimationOptions, workdir: Path, *, build: SystemBuilder
 ) -> Iterator[np.ndarray]:
     """Render with Exudyn in a child process.
 
     Parameters
     ----------
+    build : SystemBuilder
+        A module-level function rebuilding the case's system; the child finds it by its name.
     times : ndarray
         [s] simulated times of the frames.
     workdir : Path
@@ -133,7 +157,10 @@ def exudyn_frames(
     np.save(times_file, times)
     frame_dir = workdir / "frames"
     frame_dir.mkdir()
-    command = exudyn_render_command(case.folder, times_file, frame_dir, options, env)
+    try:
+        command = exudyn_render_command(case.folder, times_file, frame_dir, options, env, build)
+    except ConfigError as exc:  # a builder no other process can find
+        raise RendererUnavailable(str(exc)) from None
     if command is None:
         raise RendererUnavailable("no display and no xvfb-run")
     try:
@@ -167,9 +194,20 @@ def _read_frames(files: list[Path], size: tuple[int, int]) -> Iterator[np.ndarra
 
 
 def _child_main(argv: list[str]) -> int:
-    """``python -m pig_exudyn.viz.exudyn_renderer CASE TIMES.npy FRAME_DIR VIEW DISC WIDTH HEIGHT`` (Exudyn frames)."""
-    case_dir, times_file, frame_dir, view, disc, width, height = argv
-    render_exudyn_frames(Path(case_dir), np.load(times_file), Path(frame_dir), view, disc, (int(width), int(height)))
+    """``python -m pig_exudyn.viz.exudyn_renderer BUILDER CASE TIMES.npy FRAME_DIR VIEW DISC WIDTH HEIGHT``.
+
+    ``BUILDER`` is the ``module:name`` of the system builder (:func:`pig_exudyn.viz.replay.builder_reference`).
+    """
+    builder, case_dir, times_file, frame_dir, view, disc, width, height = argv
+    render_exudyn_frames(
+        Path(case_dir),
+        np.load(times_file),
+        Path(frame_dir),
+        view,
+        disc,
+        (int(width), int(height)),
+        build=resolve_builder(builder),
+    )
     return 0
 
 

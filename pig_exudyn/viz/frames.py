@@ -20,7 +20,6 @@ from pathlib import Path
 import numpy as np
 
 from pig_exudyn.errors import SimulationError
-from pig_exudyn.model.ancf import AncfRing
 from pig_exudyn.results.modal import ModeShapes
 from pig_exudyn.viz.replay import ReplayCase
 
@@ -141,12 +140,13 @@ def rim_section_points(n_points: int) -> list[int]:
     return sorted({0, int(round(0.5 * n_points)) % n_points})
 
 
-def rim_points(case: ReplayCase, ring: AncfRing, q: np.ndarray) -> np.ndarray:
+def rim_points(case: ReplayCase, ring, q: np.ndarray) -> np.ndarray:
     """Global contact point centres (M, 3) [m] along the rim of ``ring`` for ODE2 coordinates ``q``.
 
     The ring nodes' positions and slopes (reference plus their coordinates in ``q``) through the
     cable's Hermite shape functions (:meth:`pig_exudyn.model.ancf.RingMesh.points`): the
-    points its contact law acts on, exactly.
+    points its contact law acts on, exactly. ``ring`` is one of ``case.system.rings`` (an
+    ``AncfRing`` handle of the built system).
     """
     mbs = case.system.mbs
     first = np.array([mbs.GetNodeODE2Index(node) for node in ring.nodes])
@@ -154,7 +154,7 @@ def rim_points(case: ReplayCase, ring: AncfRing, q: np.ndarray) -> np.ndarray:
     return ring.mesh.points(nodes)
 
 
-def rim_hinges(ring: AncfRing, points: np.ndarray, body_position: np.ndarray, rotation: np.ndarray) -> np.ndarray:
+def rim_hinges(ring, points: np.ndarray, body_position: np.ndarray, rotation: np.ndarray) -> np.ndarray:
     """Virtual rod hinges (M, 3) [m] of the rim points ``points`` (M, 3), for the body's pose.
 
     Each rim point hangs on the body like a segment's rod tip (:class:`pig_exudyn.model.ancf.RingElement`):
@@ -164,6 +164,10 @@ def rim_hinges(ring: AncfRing, points: np.ndarray, body_position: np.ndarray, ro
 
     Parameters
     ----------
+    ring : AncfRing
+        One of ``PigSystem.rings`` (its element's anchors and radial directions, its suspension's lever).
+    points : numpy.ndarray
+        (M, 3) [m] the ring's contact point centres.
     body_position : numpy.ndarray
         (3,) global position of the body node [m].
     rotation : numpy.ndarray

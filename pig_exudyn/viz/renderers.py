@@ -22,8 +22,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.patches import Circle
 
-from pig_exudyn.geometry import WeldBead
-from pig_exudyn.model.ancf import evaluate_points, sector_weights
+from pig_exudyn.geometry import WeldBead, sector_weights
 from pig_exudyn.results.timeseries import TimeSeries, read_case_series
 from pig_exudyn.viz.frames import FrameGeometry, exaggerate, geometry_from_points, point_positions, rim_section_points
 from pig_exudyn.viz.replay import ReplayCase, pipe_extent
@@ -174,9 +173,9 @@ class MatplotlibRenderer:
             state = self.case.system.segments[i].contact_law.evaluate(tip[0], tip[1], tip[2], 0.0, 0.0, 0.0)
             return g.hinges[i], tip, np.asarray(state.force), float(state.normal_force)
         ring, points = self.case.system.rings[self.zoom_ring], g.rims[self.zoom_ring]
-        state = evaluate_points(ring.contact_law, points, np.zeros_like(points))
+        force, normal_force = self.case.ring_contact_at_rest(ring, points)
         top = sector_weights(ring.mesh.n_points, ring.sectors)[0]
-        return g.rim_hinges[self.zoom_ring][0], points[0], top @ state.force, float(top @ state.normal_force)
+        return g.rim_hinges[self.zoom_ring][0], points[0], top @ force, float(top @ normal_force)
 
     def _static_zoom(self) -> None:
         ax, cfg = self.zoom_ax, self.case.config

@@ -1,20 +1,22 @@
 """Replay a solved case: rebuild its system from ``config.json``, load ``solution.sol``, view it.
 
 A result folder of a case (see :mod:`pig_exudyn.workflows.study`) holds the resolved SI configuration and,
-with ``--solution``, an Exudyn binary solution file of the position coordinates. :func:`load_case`
-rebuilds the identical system (the same builder, then the same steady-state preload solve) and
-refuses a file that does not fit it: another coordinate count, or other initial coordinates (a file
-from another package version, or an edited config.json). :func:`view_case` opens Exudyn's
-``SolutionViewer`` on it with the PIG drawn (:func:`pig_exudyn.viz.exudyn_graphics.add_graphics`),
-but only after :func:`pig_exudyn.viz.display.display_problem` has found a usable X display: Exudyn
-aborts the whole process when it is asked to open a window without one.
+with ``--solution``, an Exudyn binary solution file of the position coordinates. :func:`load_case` has the
+caller's :data:`SystemBuilder` rebuild the identical system (the same builder, then the same steady-state
+preload solve: :func:`pig_exudyn.workflows.viz.replay_system`; this package draws, it neither builds nor
+solves) and refuses a file that does not fit it: another coordinate count, or other initial coordinates (a
+file from another package version, or an edited config.json). :func:`view_case` opens Exudyn's
+``SolutionViewer`` on it with the PIG drawn (:func:`pig_exudyn.viz.exudyn_graphics.add_graphics`), but only
+after :func:`pig_exudyn.viz.display.display_problem` has found a usable X display: Exudyn aborts the whole
+process when it is asked to open a window without one.
 """
 
 from __future__ import annotations
 
+import importlib
 import json
 import logging
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -35,6 +37,46 @@ log = logging.getLogger("pig_exudyn")
 
 #: largest difference [m or rad] between the file's first row and the rebuilt preloaded state
 INITIAL_STATE_TOLERANCE = 1e-9
+
+#: The contact of a ring disc's points at rest: ``(ring handle, point centres (M, 3) [m])`` ->
+#: ``(elastic contact forces (M, 3) [N], normal forces (M,) [N])``, as the ring's contact law gives them.
+RingContact = Callable[[Any, np.ndarray], tuple[np.ndarray, np.ndarray]]
+
+
+@dataclass(frozen=True)
+class DrawnSystem:
+    """A system rebuilt for drawing, with what drawing it needs of the model that built it."""
+
+    system: Any  #: PigSystem, preloaded like the solved one
+    ring_contact: RingContact | None = None  #: the ring discs' contact law (needed when ``system.rings``)
+
+
+#: Rebuilds the preloaded system of a configuration for drawing. A module-level function: the
+#: Exudyn renderer's child process finds it again by its qualified name (:func:`builder_reference`).
+SystemBuilder = Callable[[PigConfig], DrawnSystem]
+
+
+def builder_reference(build: SystemBuilder) -> str:
+    """``module:qualified.name`` of a module-level builder, for a child process (:func:`resolve_builder`).
+
+    Raises
+    ------
+    ConfigError
+        ``build`` is a lambda or a local function, which no other process can find.
+    """
+    module, name = getattr(build, "__module__", None), getattr(build, "__qualname__", "")
+    if not module or not name or "<" in name:
+        raise ConfigError(f"the system builder {build!r} is not a module-level function")
+    return f"{module}:{name}"
+
+
+def resolve_builder(reference: str) -> SystemBuilder:
+    """The builder named by :func:`builder_reference` (``module:qualified.name``)."""
+    module, _, name = reference.partition(":")
+    target: Any = importlib.import_module(module)
+    for part in name.split("."):
+        target = getattr(target, part)
+    return target
 
 
 # ---------------------------------------------------------------- configuration and solution
@@ -111,7 +153,7 @@ def check_solution_fits(
     """Refuse a solution that was not written by the rebuilt ``system``.
 
     The file must hold exactly the system's position (ODE2) coordinates, and its first row must be
-    the system's preloaded initial state (a system from :func:`pig_exudyn.simulate.preload.preloaded_system`).
+    the system's preloaded initial state (a system from :func:`pig_exudyn.workflows.viz.replay_system`).
 
     Raises
     ------
@@ -150,6 +192,7 @@ class ReplayCase:
     system: Any  #: PigSystem rebuilt and preloaded like the solved one
     solution: dict[str, Any]  #: LoadSolutionFile output (``data`` rows: time, coordinates)
     summary: dict[str, Any] | None  #: the case's entry of the study's summary.json, if found
+    ring_contact: RingContact | None = None  #: the ring discs' contact law (:class:`DrawnSystem`)
 
     @property
     def times(self) -> np.ndarray:
@@ -185,22 +228,42 @@ class ReplayCase:
         data.SetODE2Coordinates(list(q), configuration=exu.ConfigurationType.Visualization)
         data.SetTime(float(t), configurationType=exu.ConfigurationType.Visualization)
 
+    def ring_contact_at_rest(self, ring, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Elastic contact forces (M, 3) [N] and normal forces (M,) [N] of a ring disc's points at rest.
 
-def load_case(case_dir: Path) -> ReplayCase:
+        Parameters
+        ----------
+        ring : AncfRing
+            One of ``system.rings``.
+        points : numpy.ndarray
+            (M, 3) [m] the ring's contact point centres.
+
+        Raises
+        ------
+        ConfigError
+            The case was assembled without its rings' contact law.
+        """
+        if self.ring_contact is None:
+            raise ConfigError(f"case {self.name} was rebuilt without its ring discs' contact law")
+        return self.ring_contact(ring, points)
+
+
+def load_case(case_dir: Path, *, build: SystemBuilder) -> ReplayCase:
     """Rebuild the system of a solved case and load its solution file.
 
     Parameters
     ----------
     case_dir : Path
         ``RESULT_DIR/CASE`` holding ``config.json`` and ``solution.sol``.
+    build : SystemBuilder
+        Rebuilds the preloaded system the solution starts from
+        (:func:`pig_exudyn.workflows.viz.replay_system`).
 
     Raises
     ------
     ConfigError
         Missing or unreadable files, or a solution that does not fit the rebuilt system.
     """
-    from pig_exudyn.simulate.preload import preloaded_system
-
     folder = check_case_folder(case_dir)
     config_path = folder / CONFIG_FILE
     try:
@@ -209,9 +272,9 @@ def load_case(case_dir: Path) -> ReplayCase:
         raise ConfigError(f"cannot read it: {exc}", source=str(config_path)) from None
     cfg = config_from_record(record, source=str(config_path))
     solution = load_solution(folder / SOLUTION_FILE)
-    system, _ = preloaded_system(cfg)  # the solution starts from this preloaded state
-    check_solution_fits(system, solution, source=str(folder / SOLUTION_FILE))
-    return ReplayCase(folder, folder.name, cfg, system, solution, _summary_entry(folder))
+    drawn = build(cfg)  # the solution starts from this preloaded state
+    check_solution_fits(drawn.system, solution, source=str(folder / SOLUTION_FILE))
+    return ReplayCase(folder, folder.name, cfg, drawn.system, solution, _summary_entry(folder), drawn.ring_contact)
 
 
 def check_case_folder(case_dir: Path) -> Path:
@@ -263,6 +326,7 @@ def pipe_extent(case: ReplayCase, margin: float = 0.25) -> tuple[float, float]:
 def view_case(
     case_dir: Path,
     *,
+    build: SystemBuilder,
     show_contact_forces: bool = False,
     row_increment: int = 1,
     track: bool = True,
@@ -274,6 +338,8 @@ def view_case(
     ----------
     case_dir : Path
         ``RESULT_DIR/CASE`` with config.json and solution.sol.
+    build : SystemBuilder
+        Rebuilds the case's preloaded system (:func:`load_case`).
     show_contact_forces : bool
         Draw the tips' elastic contact forces.
     row_increment : int
@@ -292,8 +358,10 @@ def view_case(
         raise ConfigError(f"cannot open the viewer: {problem}; {NO_DISPLAY_HINT}")
     if row_increment < 1:
         raise ConfigError(f"{row_increment} is out of range; must be >= 1", key="--every")
-    case = load_case(case_dir)
-    add_graphics(case.system, pipe_extent(case), show_contact_forces=show_contact_forces)
+    case = load_case(case_dir, build=build)
+    add_graphics(
+        case.system, pipe_extent(case), show_contact_forces=show_contact_forces, ring_contact=case.ring_contact_at_rest
+    )
     sc = case.system.system_container
     configure_visualization(sc, case.system, track=track)
     import exudyn.interactive as interactive

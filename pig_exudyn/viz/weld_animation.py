@@ -44,7 +44,7 @@ from pig_exudyn.viz.encoders import open_writer, writer_abort
 from pig_exudyn.viz.exudyn_renderer import RendererUnavailable, exudyn_frames
 from pig_exudyn.viz.frames import DISCS, default_time_window, frame_times
 from pig_exudyn.viz.renderers import MatplotlibRenderer, matplotlib_frames
-from pig_exudyn.viz.replay import ReplayCase, load_case
+from pig_exudyn.viz.replay import ReplayCase, SystemBuilder, load_case
 
 FORMATS = ("gif", "mp4")
 VIEWS = ("both", "side", "zoom")
@@ -140,11 +140,14 @@ def resolve_times(case: ReplayCase, options: AnimationOptions) -> tuple[np.ndarr
 # ---------------------------------------------------------------- one still
 
 
-def render_still(case_dir: Path, t: float, out: Path | None = None, options: AnimationOptions | None = None) -> Path:
+def render_still(
+    case_dir: Path, t: float, out: Path | None = None, options: AnimationOptions | None = None, *, build: SystemBuilder
+) -> Path:
     """Write one PNG of a solved case at simulated time ``t`` [s] (matplotlib renderer, ``options.view``).
 
     The acceleration trace spans the disc's default weld window around ``t``; default ``out``:
-    ``<case_dir>/still_<t in ms>ms.png``.
+    ``<case_dir>/still_<t in ms>ms.png``. ``build`` rebuilds the case's system
+    (:func:`pig_exudyn.viz.replay.load_case`).
 
     Raises
     ------
@@ -159,7 +162,7 @@ def render_still(case_dir: Path, t: float, out: Path | None = None, options: Ani
         )
     if out is not None and Path(out).suffix.lower() != ".png":
         raise ConfigError(f"{echo(str(out))} must end in .png (one frame)", key="--out")
-    case = load_case(case_dir)
+    case = load_case(case_dir, build=build)
     first, last = float(case.times[0]), float(case.times[-1])
     if not first - 1e-12 <= t <= last + 1e-12:
         raise ConfigError(f"{t:g} s is out of range; the solution holds {first:g} s to {last:g} s", key="--frame")
@@ -191,7 +194,9 @@ class AnimationResult:
     fps: float  #: [1/s]
 
 
-def animate_case(case_dir: Path, out: Path | None = None, options: AnimationOptions | None = None) -> AnimationResult:
+def animate_case(
+    case_dir: Path, out: Path | None = None, options: AnimationOptions | None = None, *, build: SystemBuilder
+) -> AnimationResult:
     """Render a solved case's weld passage headless and encode it.
 
     Parameters
@@ -202,6 +207,9 @@ def animate_case(case_dir: Path, out: Path | None = None, options: AnimationOpti
         Output file; default ``<case_dir>/animation.<fmt>``. It must end in .gif or .mp4, matching
         ``options.fmt`` (a .png is refused: :func:`render_still` writes one frame).
     options : AnimationOptions, optional
+    build : SystemBuilder
+        Rebuilds the case's preloaded system (:func:`pig_exudyn.workflows.viz.replay_system`); a
+        module-level function, which Exudyn's renderer rebuilds in its child process by name.
 
     Raises
     ------
@@ -221,7 +229,7 @@ def animate_case(case_dir: Path, out: Path | None = None, options: AnimationOpti
         raise ConfigError(f"{echo(str(out))} must end in .gif or .mp4 (or .png with --frame T)", key="--out")
     if suffix != options.fmt:
         raise ConfigError(f"{echo(str(out))} does not end in .{options.fmt}", key="--out")
-    case = load_case(case_dir)
+    case = load_case(case_dir, build=build)
     out = Path(out) if out is not None else case.folder / f"{ANIMATION_STEM}.{options.fmt}"
     out.parent.mkdir(parents=True, exist_ok=True)
     times, slowmo = resolve_times(case, options)
@@ -231,7 +239,7 @@ def animate_case(case_dir: Path, out: Path | None = None, options: AnimationOpti
         frames = None
         if options.renderer in ("auto", "exudyn") and options.view != "both":
             try:
-                frames = exudyn_frames(case, times, options, Path(tmp))
+                frames = exudyn_frames(case, times, options, Path(tmp), build=build)
             except RendererUnavailable as exc:
                 if options.renderer == "exudyn":
                     writer_abort(writer)

@@ -2,7 +2,9 @@
 
 These are the public entries of ``pig-exudyn view``, ``animate`` and ``animate-modes --interactive``;
 the drawing is :mod:`pig_exudyn.viz`, the modes :mod:`pig_exudyn.workflows.modes`. The command line
-calls this module, never :mod:`pig_exudyn.viz` itself.
+calls this module, never :mod:`pig_exudyn.viz` itself. The drawing neither builds nor solves: the
+system a replay starts from is built and preloaded here (:func:`replay_system`) and handed to it,
+with the ring discs' contact law it draws the forces of (:func:`ring_contact_at_rest`).
 """
 
 from __future__ import annotations
@@ -10,9 +12,12 @@ from __future__ import annotations
 from collections.abc import Mapping
 from pathlib import Path
 
+import numpy as np
+
 from pig_exudyn.config.records import PigConfig
 from pig_exudyn.results.formatting import format_frequency
 from pig_exudyn.viz.mode_animation import ModeAnimationOptions, check_mode_viewer
+from pig_exudyn.viz.replay import DrawnSystem, ReplayCase
 from pig_exudyn.viz.weld_animation import AnimationOptions, AnimationResult
 
 __all__ = [
@@ -20,10 +25,75 @@ __all__ = [
     "ModeAnimationOptions",
     "animate_case",
     "format_frequency",
+    "load_case",
     "render_still",
+    "replay_system",
+    "ring_contact_at_rest",
     "view_case",
     "view_modes",
 ]
+
+
+def ring_contact_at_rest(ring, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """A ring disc's contact law on its points at rest (the drawn elastic contact forces).
+
+    Parameters
+    ----------
+    ring : pig_exudyn.model.ancf.AncfRing
+        One of the built system's ring discs.
+    points : numpy.ndarray
+        (M, 3) [m] its contact point centres.
+
+    Returns
+    -------
+    (numpy.ndarray, numpy.ndarray)
+        Elastic contact forces (M, 3) [N] and normal forces (M,) [N] (zero velocities: no damping,
+        no friction).
+    """
+    from pig_exudyn.model.ancf import evaluate_points
+
+    state = evaluate_points(ring.contact_law, points, np.zeros_like(points))
+    return state.force, state.normal_force
+
+
+def replay_system(cfg: PigConfig) -> DrawnSystem:
+    """The preloaded system a case's stored solution starts from, for drawing.
+
+    The same builder and steady-state preload solve as the run (:func:`pig_exudyn.simulate.preload.preloaded_system`),
+    with the ring discs' contact law (:func:`ring_contact_at_rest`).
+
+    Parameters
+    ----------
+    cfg : PigConfig
+        The case's configuration (SI), as its ``config.json`` holds it.
+
+    Raises
+    ------
+    SimulationError
+        The preload solve failed.
+    """
+    from pig_exudyn.simulate.preload import preloaded_system
+
+    system, _ = preloaded_system(cfg)
+    return DrawnSystem(system, ring_contact_at_rest)
+
+
+def load_case(case_dir: Path) -> ReplayCase:
+    """A solved case rebuilt (:func:`replay_system`) with its solution loaded (:func:`pig_exudyn.viz.replay.load_case`).
+
+    Parameters
+    ----------
+    case_dir : Path
+        ``RESULT_DIR/CASE`` holding ``config.json`` and ``solution.sol``.
+
+    Raises
+    ------
+    ConfigError
+        Missing or unreadable files, or a solution that does not fit the rebuilt system.
+    """
+    from pig_exudyn.viz.replay import load_case as load
+
+    return load(case_dir, build=replay_system)
 
 
 def view_case(case_dir: Path, *, show_contact_forces: bool = False, row_increment: int = 1, track: bool = True) -> None:
@@ -47,7 +117,13 @@ def view_case(case_dir: Path, *, show_contact_forces: bool = False, row_incremen
     """
     from pig_exudyn.viz.replay import view_case as replay
 
-    replay(case_dir, show_contact_forces=show_contact_forces, row_increment=row_increment, track=track)
+    replay(
+        case_dir,
+        build=replay_system,
+        show_contact_forces=show_contact_forces,
+        row_increment=row_increment,
+        track=track,
+    )
 
 
 def animate_case(case_dir: Path, out: Path | None, options: AnimationOptions) -> AnimationResult:
@@ -60,7 +136,7 @@ def animate_case(case_dir: Path, out: Path | None, options: AnimationOptions) ->
     """
     from pig_exudyn.viz.weld_animation import animate_case as animate
 
-    return animate(case_dir, out, options)
+    return animate(case_dir, out, options, build=replay_system)
 
 
 def render_still(case_dir: Path, t: float, out: Path | None, options: AnimationOptions) -> Path:
@@ -73,7 +149,7 @@ def render_still(case_dir: Path, t: float, out: Path | None, options: AnimationO
     """
     from pig_exudyn.viz.weld_animation import render_still as still
 
-    return still(case_dir, t, out, options)
+    return still(case_dir, t, out, options, build=replay_system)
 
 
 def view_modes(cfg: PigConfig, name: str, *, amplitude: float = 1e-3, environ: Mapping[str, str] | None = None) -> None:

@@ -106,14 +106,14 @@ sector instead, n = ``disc.segments`` of them, so that the tips' columns and lif
 the same for both models. Sector i is the arc of angular width 2 pi / n centred on the angle of
 tip i, ``2 pi i / n`` from +z towards +y. Point k (at ``2 pi k / M``) stands for the arc of one
 point spacing about it and counts towards each sector with the share of that arc lying in the
-sector (:func:`sector_weights`): with M a multiple of n, as in every shipped mesh, a point on a
+sector (:func:`pig_exudyn.geometry.sector_weights`): with M a multiple of n, as in every shipped mesh, a point on a
 sector boundary counts half to each side and every other point wholly to its own. A sector's
 normal force is the weighted sum over its points, so the sectors sum to the disc's normal force,
 and it is zero - the sector is off the wall - when none of its points touches.
 
 Modules
 -------
-:mod:`~pig_exudyn.model.ancf.mesh` (section, suspension, Hermite mesh, strain measures, sectors),
+:mod:`~pig_exudyn.model.ancf.mesh` (section, suspension, Hermite mesh, strain measures),
 :mod:`~pig_exudyn.model.ancf.element` (the compiled suspension-and-contact item),
 :mod:`~pig_exudyn.model.ancf.builder` (the Exudyn ring, its sensors and states). The closed forms
 are in :mod:`pig_exudyn.analysis.theory.ring`, the time series in :mod:`pig_exudyn.simulate.extract_ring`.
@@ -121,6 +121,7 @@ are in :mod:`pig_exudyn.analysis.theory.ring`, the time series in :mod:`pig_exud
 
 from __future__ import annotations
 
+from pig_exudyn.geometry import sector_weights
 from pig_exudyn.model.ancf.builder import (
     AncfRing,
     add_ancf_disc,
@@ -154,7 +155,6 @@ from pig_exudyn.model.ancf.mesh import (
     ring_radius,
     ring_section,
     ring_suspension,
-    sector_weights,
     strain_energy,
 )
 

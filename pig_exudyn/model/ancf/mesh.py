@@ -1,6 +1,6 @@
 """Geometry, section and strain measures of the ANCF ring (:mod:`pig_exudyn.model.ancf`): parameters from the
 configuration, the cable's Hermite shape functions, the closed ring mesh and its M points, the cable's energy
-formulas, and the sectors of the per-tip outputs."""
+formulas. The sectors of the per-tip outputs are :func:`pig_exudyn.geometry.sector_weights`."""
 
 from __future__ import annotations
 
@@ -326,24 +326,3 @@ def kinetic_energy(mesh: RingMesh, section: RingSection, velocities: np.ndarray)
     mass = hermite_mass_matrix(mesh.element_length, section.mass_per_length)
     rates = mesh.element_coordinates(velocities)  # (..., N, 4, 3)
     return 0.5 * np.einsum("...nkd,kl,...nld->...", rates, mass, rates)
-
-
-# ---------------------------------------------------------------- sectors
-
-
-def sector_weights(n_points: int, sectors: int) -> np.ndarray:
-    """Share of each of M equally spaced points in each of n sectors, shape (n, M) [-]; columns sum to 1.
-
-    Point k sits at the angle ``2 pi k / M`` and stands for the arc of one point spacing about it;
-    sector i is the arc of width ``2 pi / n`` centred on ``2 pi i / n`` (tip i of the segment disc).
-    The share is the part of the point's arc inside the sector (module docstring, Sectors).
-    """
-    point = np.arange(n_points, dtype=float)[None, :]  # angles in units of the point spacing
-    width = n_points / sectors
-    centre = width * np.arange(sectors, dtype=float)[:, None]
-    weights = np.zeros((sectors, n_points))
-    for wrap in (-n_points, 0.0, n_points):  # the sectors' arcs round the circle
-        low = np.maximum(point - 0.5, centre - 0.5 * width + wrap)
-        high = np.minimum(point + 0.5, centre + 0.5 * width + wrap)
-        weights += np.clip(high - low, 0.0, None)
-    return weights

@@ -18,8 +18,7 @@ from pig_exudyn.cli import main
 from pig_exudyn.model.ancf import ring_radius
 from pig_exudyn.results.timeseries import TimeSeries, tip_columns
 from pig_exudyn.viz.frames import frame_geometry, frame_times, geometry_from_points, mode_frame_points, mode_replay
-from pig_exudyn.viz.replay import load_case
-from pig_exudyn.viz.weld_animation import AnimationOptions, animate_case
+from pig_exudyn.workflows.viz import AnimationOptions, animate_case, load_case
 
 STUDY = """\
 name: ring_viewer_test
@@ -167,9 +166,10 @@ def test_still_of_a_ring_case(result_dir, tmp_path, capsys):
 def test_exudyn_graphics_draw_one_force_arrow_per_sector(ring_case):
     from pig_exudyn.viz.exudyn_graphics import add_graphics, contact_force_graphics
 
-    add_graphics(ring_case.system, (-0.2, 0.3), show_contact_forces=True)
+    add_graphics(ring_case.system, (-0.2, 0.3), show_contact_forces=True, ring_contact=ring_case.ring_contact_at_rest)
     ring_case.set_state(ring_case.coordinates_at(0.004), 0.004)
-    arrows = contact_force_graphics(ring_case.system, 5e-4)(ring_case.system.mbs, 0)
+    draw = contact_force_graphics(ring_case.system, 5e-4, ring_case.ring_contact_at_rest)
+    arrows = draw(ring_case.system.mbs, 0)
     assert len(arrows) == 2 * 8  # every sector of both rims presses on the wall
 
 
@@ -202,9 +202,10 @@ def test_view_of_a_ring_case_runs_through_with_exudyn_windows_suppressed(result_
     code = textwrap.dedent(f"""
         import exudyn as exu
         from pig_exudyn.viz import replay
+        from pig_exudyn.workflows.viz import replay_system
         exu.special.userInterface.SuppressAll(True)
         replay.display_problem = lambda environ=None: None  # pretend a display (view_case asks it)
-        replay.view_case({str(result_dir / "ring")!r}, show_contact_forces=True)
+        replay.view_case({str(result_dir / "ring")!r}, build=replay_system, show_contact_forces=True)
         print("viewer returned")
     """)
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)

@@ -20,8 +20,7 @@ from pig_exudyn.errors import ConfigError
 from pig_exudyn.results.timeseries import TimeSeries
 from pig_exudyn.viz.encoders import ffmpeg_executable
 from pig_exudyn.viz.frames import frame_geometry, frame_times
-from pig_exudyn.viz.replay import load_case
-from pig_exudyn.viz.weld_animation import AnimationOptions, animate_case
+from pig_exudyn.workflows.viz import AnimationOptions, animate_case, load_case
 
 STUDY = """\
 name: viewer_test
@@ -168,9 +167,10 @@ def test_view_runs_through_with_exudyn_windows_suppressed(case_dir):
     code = textwrap.dedent(f"""
         import exudyn as exu
         from pig_exudyn.viz import replay
+        from pig_exudyn.workflows.viz import replay_system
         exu.special.userInterface.SuppressAll(True)
         replay.display_problem = lambda environ=None: None  # pretend a display (view_case asks it); nothing opens
-        replay.view_case({str(case_dir)!r}, show_contact_forces=True)
+        replay.view_case({str(case_dir)!r}, build=replay_system, show_contact_forces=True)
         print("viewer returned")
     """)
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)

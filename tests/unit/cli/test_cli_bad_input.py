@@ -238,18 +238,22 @@ class _Writer:
         pass
 
 
+def _no_build(cfg):
+    raise AssertionError("the replaced load_case builds nothing")
+
+
 @pytest.fixture
 def no_case(monkeypatch):
     """animate_case with the case, frame times and encoder replaced: only the renderer choice runs."""
     from pig_exudyn.viz import weld_animation as wa
 
-    monkeypatch.setattr(wa, "load_case", lambda case_dir: type("Case", (), {"folder": Path(case_dir)})())
+    monkeypatch.setattr(wa, "load_case", lambda case_dir, build: type("Case", (), {"folder": Path(case_dir)})())
     monkeypatch.setattr(wa, "resolve_times", lambda case, options: (np.array([0.0, 0.1]), 1.0))
     monkeypatch.setattr(wa, "open_writer", lambda out, options: _Writer())
     monkeypatch.setattr(wa, "writer_abort", lambda writer: None)
     monkeypatch.setattr(wa, "matplotlib_frames", lambda case, times, options: iter([np.zeros((2, 2, 3))] * 2))
 
-    def unavailable(*args):
+    def unavailable(*args, **kwargs):
         raise wa.RendererUnavailable("no display and no xvfb-run")
 
     monkeypatch.setattr(wa, "exudyn_frames", unavailable)
@@ -258,7 +262,9 @@ def no_case(monkeypatch):
 
 def test_23_renderer_exudyn_that_cannot_run_says_why_and_never_announces_matplotlib(no_case, tmp_path, caplog):
     with caplog.at_level(logging.INFO, logger="pig_exudyn"), pytest.raises(ConfigError) as info:
-        no_case.animate_case(tmp_path, tmp_path / "a.gif", no_case.AnimationOptions(renderer="exudyn", view="side"))
+        no_case.animate_case(
+            tmp_path, tmp_path / "a.gif", no_case.AnimationOptions(renderer="exudyn", view="side"), build=_no_build
+        )
     assert str(info.value).startswith("--renderer: the Exudyn renderer cannot run here (no display and no xvfb-run")
     assert "matplotlib" not in caplog.text
 
@@ -266,7 +272,7 @@ def test_23_renderer_exudyn_that_cannot_run_says_why_and_never_announces_matplot
 def test_23_renderer_auto_falls_back_to_matplotlib_with_the_reason(no_case, tmp_path, caplog):
     with caplog.at_level(logging.INFO, logger="pig_exudyn"):
         result = no_case.animate_case(
-            tmp_path, tmp_path / "a.gif", no_case.AnimationOptions(renderer="auto", view="side")
+            tmp_path, tmp_path / "a.gif", no_case.AnimationOptions(renderer="auto", view="side"), build=_no_build
         )
     assert result.renderer == "matplotlib" and result.frames == 2
     assert "Exudyn renderer unavailable (no display and no xvfb-run); using matplotlib" in caplog.text
