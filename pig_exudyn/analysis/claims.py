@@ -283,7 +283,16 @@ def evaluate_claims(
         One per claim: holds, does not hold, or not applicable (with the reason).
     """
     th = thresholds or ClaimThresholds()
-    spectral = ("axial_com", "vertical_com", "pitch_com")
+    return (
+        _velocity_claims(records, th)
+        + _com_spread_claims(records, th)
+        + _com_extreme_claims(records)
+        + _disc_and_spectrum_claims(records, th)
+    )
+
+
+def _velocity_claims(records, th: ClaimThresholds) -> list[ClaimResult]:
+    """The peaks' trends with the motion velocity (Sec. 5.1)."""
     return [
         _trend_claim(
             records,
@@ -312,6 +321,12 @@ def evaluate_claims(
             False,
             th,
         ),
+    ]
+
+
+def _com_spread_claims(records, th: ClaimThresholds) -> list[ClaimResult]:
+    """How much the centre-of-mass position changes each response (Sec. 5.2)."""
+    return [
         _spread_claim(
             records,
             "com_axial_little",
@@ -339,6 +354,12 @@ def evaluate_claims(
             False,
             th,
         ),
+    ]
+
+
+def _com_extreme_claims(records) -> list[ClaimResult]:
+    """Which centre-of-mass position gives the largest or weakest response (Sec. 5.2; Conclusion (3))."""
+    return [
         _extreme_claim(
             records,
             "com_middle_pitch_largest",
@@ -366,6 +387,13 @@ def evaluate_claims(
             "front",
             False,
         ),
+    ]
+
+
+def _disc_and_spectrum_claims(records, th: ClaimThresholds) -> list[ClaimResult]:
+    """The front disc against the rear one, and where the spectra's content lies (Sec. 5.1; Conclusion (1), (2))."""
+    spectral = ("axial_com", "vertical_com", "pitch_com")
+    return [
         _front_rear_claim(
             records,
             "front_disc_vertical_larger",

@@ -109,6 +109,22 @@ def grid_convergence(
         raise AnalysisError("grid convergence needs at least three distinct steps")
     hs, fs = tuple(h for h, _ in pairs), tuple(f for _, f in pairs)
     (h1, f1), (h2, f2), (h3, f3) = pairs[:3]
+    e21, e32 = f2 - f1, f3 - f2
+    unobservable = _no_order_observable(hs, fs, pairs, noise_floor, tolerance)
+    if unobservable is not None:
+        return unobservable
+    order = _observed_order(h2 / h1, h3 / h2, e21, e32)
+    if order is None or not ORDER_RANGE[0] <= order <= ORDER_RANGE[1]:
+        shown = "oscillating" if e32 / e21 < 0 else f"order {order:.2g}" if order else "no order"
+        return _result(
+            hs, fs, order, None, None, None, None, tolerance, f"{shown}, outside {ORDER_RANGE[0]}-{ORDER_RANGE[1]}"
+        )
+    return _extrapolated(hs, fs, pairs, order, tolerance, asymptotic_tolerance)
+
+
+def _no_order_observable(hs, fs, pairs, noise_floor: float, tolerance: float) -> GridConvergence | None:
+    """The result when the finest steps agree within the noise floor or diverge; None otherwise."""
+    (h1, f1), (h2, f2), (h3, f3) = pairs[:3]
     scale = max(abs(f1), abs(f2), abs(f3), 1e-300)
     e21, e32 = f2 - f1, f3 - f2
     if abs(e21) <= noise_floor * scale:
@@ -136,12 +152,13 @@ def grid_convergence(
             tolerance,
             f"diverging: the finest difference {abs(e21 / f1):.2%} is not smaller than the next {abs(e32 / f2):.2%}",
         )
-    order = _observed_order(h2 / h1, h3 / h2, e21, e32)
-    if order is None or not ORDER_RANGE[0] <= order <= ORDER_RANGE[1]:
-        shown = "oscillating" if e32 / e21 < 0 else f"order {order:.2g}" if order else "no order"
-        return _result(
-            hs, fs, order, None, None, None, None, tolerance, f"{shown}, outside {ORDER_RANGE[0]}-{ORDER_RANGE[1]}"
-        )
+    return None
+
+
+def _extrapolated(hs, fs, pairs, order: float, tolerance: float, asymptotic_tolerance: float) -> GridConvergence:
+    """Richardson extrapolate and GCIs for an observed ``order``; the asymptotic range checked with a fourth step."""
+    (h1, f1), (h2, f2), (h3, f3) = pairs[:3]
+    e21, e32 = f2 - f1, f3 - f2
     r21p, r32p = (h2 / h1) ** order, (h3 / h2) ** order
     extrapolated = (r21p * f1 - f2) / (r21p - 1.0)
     gci_fine = SAFETY_FACTOR * abs(e21 / f1) / (r21p - 1.0) if f1 else math.inf

@@ -48,7 +48,15 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--debug", action="store_true", help="show tracebacks")
     parser.add_argument("--version", action="version", version=version_text())
     sub = parser.add_subparsers(dest="command", required=True)
+    _add_validate_command(sub)
+    _add_run_command(sub)
+    _add_report_commands(sub)
+    add_viewer_commands(sub)
+    add_modes_commands(sub)
+    return parser
 
+
+def _add_validate_command(sub) -> None:
     validate = sub.add_parser("validate", help="check a study (or calibration) file without running it")
     validate.add_argument("study", type=Path)
     validate.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
@@ -56,6 +64,8 @@ def build_parser() -> argparse.ArgumentParser:
         "--show", action="store_true", help="print every resolved SI value per case, with its unit and source"
     )
 
+
+def _add_run_command(sub) -> None:
     run = sub.add_parser("run", help="run every case of a study")
     run.add_argument("study", type=Path)
     run.add_argument("--out", type=Path, default=None, help="result folder (default results/<name>)")
@@ -123,6 +133,9 @@ def build_parser() -> argparse.ArgumentParser:
         help="also write an Exudyn solution file per case (same as --set output.solution_file=true)",
     )
 
+
+def _add_report_commands(sub) -> None:
+    """``report`` (the report of one result folder) and ``fidelity`` (the page over several)."""
     report = sub.add_parser(
         "report",
         help="write the report of a result folder (no simulation): report.md/.html, "
@@ -145,9 +158,6 @@ def build_parser() -> argparse.ArgumentParser:
     fidelity.add_argument("spec", type=Path, help="fidelity file (studies/fidelity.yaml)")
     fidelity.add_argument("--out", type=Path, default=None, help="page folder (default results/<name>)")
     fidelity.add_argument("--force", action="store_true", help="replace an existing page folder")
-    add_viewer_commands(sub)
-    add_modes_commands(sub)
-    return parser
 
 
 def cmd_validate(args: argparse.Namespace) -> int:

@@ -200,15 +200,7 @@ def _simulate(
     contacts.start(x0)
     times, states, accelerations, nfev, t = [], [], [], 0, 0.0
     while t < end_time:
-        events = None
-        if contacts.switches:
-            target = contacts.switches[0][0]
-
-            def reach(_t, state, target=target):
-                return state[0] - target
-
-            reach.terminal, reach.direction = True, 1.0
-            events = [reach]
+        events = _next_switch_event(contacts)
         piece_eval = None
         if t_eval is not None:  # a sample at a crossing belongs to the piece that ends there
             after = (t_eval > t) if times else (t_eval >= t)
@@ -238,6 +230,24 @@ def _simulate(
                 contacts.on[i] = on
         else:
             t = end_time
+    return _response(model, method, nfev, n, imposed, times, states, accelerations)
+
+
+def _next_switch_event(contacts: _Contacts) -> list | None:
+    """A terminal event on x reaching the next switch of the contact set (None when none is left)."""
+    if not contacts.switches:
+        return None
+    target = contacts.switches[0][0]
+
+    def reach(_t, state, target=target):
+        return state[0] - target
+
+    reach.terminal, reach.direction = True, 1.0
+    return [reach]
+
+
+def _response(model: str, method: str, nfev: int, n: int, imposed, times, states, accelerations) -> PassageResponse:
+    """The pieces of a piecewise integration joined into one :class:`PassageResponse`."""
     # without t_eval the crossing time appears twice: the end of one piece, the start of the next
     time_all = np.concatenate(times)
     y_all = np.concatenate(states, axis=1)
