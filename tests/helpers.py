@@ -4,7 +4,8 @@ because its conftest.py sits in a folder without ``__init__.py``)."""
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
+from typing import Any
 
 #: [s] how often wait_for asks its predicate
 POLL_S = 0.05
@@ -17,3 +18,17 @@ def wait_for(predicate: Callable[[], object], timeout: float = 300.0, what: str 
         if time.monotonic() > deadline:
             raise AssertionError(f"timed out waiting for {what}")
         time.sleep(POLL_S)
+
+
+def solve(short: Mapping[str, object], parameter_set: str = "paper", **overrides: object) -> tuple[Any, Any]:
+    """Run one case of ``parameter_set`` with the module's ``short`` settings and ``overrides`` (dotted keys).
+
+    Returns the case's result and its metrics (:func:`pig_exudyn.analysis.metrics.case_metrics`).
+    """
+    from pig_exudyn.analysis.metrics import case_metrics
+    from pig_exudyn.config.parameter_sets import load_parameter_set
+    from pig_exudyn.config.resolve import resolve_config
+    from pig_exudyn.simulate.run import run_case
+
+    result = run_case(resolve_config(load_parameter_set(parameter_set), short, overrides))
+    return result, case_metrics(result)

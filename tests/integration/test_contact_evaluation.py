@@ -10,30 +10,22 @@ import math
 
 import numpy as np
 import pytest
+from helpers import solve
 
-from pig_exudyn.analysis.metrics import PEAK_KEYS, case_metrics
-from pig_exudyn.config.parameter_sets import load_parameter_set
-from pig_exudyn.config.resolve import resolve_config
+from pig_exudyn.analysis.metrics import PEAK_KEYS
 from pig_exudyn.simulate.extract import ENERGY_COLUMNS
-from pig_exudyn.simulate.run import run_case
 
 SHORT = {"weld.position": "0.2 m", "solver.end_time": "0.13 s", "drive.velocity": "2.5 m/s"}
 
 
-def solve(**overrides):
-    cfg = resolve_config(load_parameter_set("paper"), SHORT, overrides)
-    result = run_case(cfg)
-    return result, case_metrics(result)
-
-
 @pytest.fixture(scope="module")
 def per_tip():
-    return solve(**{"contact.evaluation": "per_tip"})
+    return solve(SHORT, **{"contact.evaluation": "per_tip"})
 
 
 @pytest.fixture(scope="module")
 def vectorised():
-    return solve(**{"contact.evaluation": "vectorised"})
+    return solve(SHORT, **{"contact.evaluation": "vectorised"})
 
 
 def test_both_discs_pass_the_weld_in_the_short_run(per_tip):
@@ -65,7 +57,7 @@ def test_vectorised_contact_closes_the_energy_balance(vectorised):
 
 
 def test_energy_off_reports_the_same_peaks_and_no_energy(vectorised):
-    result, m = solve(**{"contact.evaluation": "vectorised", "output.energy": False})
+    result, m = solve(SHORT, **{"contact.evaluation": "vectorised", "output.energy": False})
     for key in PEAK_KEYS:
         assert m.peaks[key] == pytest.approx(vectorised[1].peaks[key], rel=1e-12), key
     assert m.energy_balance_residual is None

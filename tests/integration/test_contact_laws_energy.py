@@ -6,27 +6,20 @@
 from __future__ import annotations
 
 import pytest
+from helpers import solve
 
-from pig_exudyn.analysis.metrics import case_metrics
 from pig_exudyn.config.parameter_sets import load_parameter_set
 from pig_exudyn.config.resolve import resolve_config
 from pig_exudyn.config.specs import CONTACT_LAWS
 from pig_exudyn.simulate.preload import preloaded_system
-from pig_exudyn.simulate.run import run_case
 
 SHORT = {"solver.end_time": "0.35 s", "drive.velocity": "1.5 m/s"}
 RESIDUAL = 1e-3  # [-] energy-balance residual relative to the larger energy flow (issue 9)
 
 
-def solve(parameter_set: str, **overrides):
-    cfg = resolve_config(load_parameter_set(parameter_set), SHORT, overrides)
-    result = run_case(cfg)
-    return result, case_metrics(result)
-
-
 @pytest.mark.parametrize("law", CONTACT_LAWS)
 def test_energy_balance_closes_for_each_law(law):
-    result, metrics = solve("paper", **{"contact.law": law})
+    result, metrics = solve(SHORT, "paper", **{"contact.law": law})
     assert metrics.front_disc_weld_time_s is not None  # the front disc crossed the bead
     assert metrics.energy_balance_residual < RESIDUAL
 
@@ -52,6 +45,6 @@ def test_adams_defaults_preload_solves():
 @pytest.mark.slow
 def test_energy_balance_closes_at_adams_defaults():
     # the stiff IMPACT law needs a finer step for the balance (5e-5 s gives 1.5e-3; measured 5.0e-4 at 1e-5 s)
-    _, metrics = solve("adams_defaults", **{"solver.step": "1e-5 s"})
+    _, metrics = solve(SHORT, "adams_defaults", **{"solver.step": "1e-5 s"})
     assert metrics.front_disc_weld_time_s is not None
     assert metrics.energy_balance_residual < RESIDUAL

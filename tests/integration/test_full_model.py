@@ -8,36 +8,27 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from helpers import solve
 
-from pig_exudyn.analysis.metrics import case_metrics
-from pig_exudyn.config.parameter_sets import load_parameter_set
-from pig_exudyn.config.resolve import resolve_config
 from pig_exudyn.model.contact import weld_contact_half_width
-from pig_exudyn.simulate.run import run_case
 
 SHORT = {"weld.position": "0.2 m", "solver.end_time": "0.25 s", "drive.velocity": "1.5 m/s"}
-
-
-def solve(**overrides):
-    cfg = resolve_config(load_parameter_set("paper"), SHORT, overrides)
-    result = run_case(cfg)
-    return result, case_metrics(result)
 
 
 @pytest.fixture(scope="module")
 def shipped():
     """The shipped solver setting (generalized-alpha, rho 0.8, fine step 1.25e-5 s, weld-window schedule)."""
-    return solve()
+    return solve(SHORT)
 
 
 @pytest.fixture(scope="module")
 def half_step():
-    return solve(**{"solver.step": "6.25e-6 s"})  # half the shipped fine step
+    return solve(SHORT, **{"solver.step": "6.25e-6 s"})  # half the shipped fine step
 
 
 @pytest.fixture(scope="module")
 def trapezoidal():
-    return solve(**{"solver.type": "trapezoidal"})
+    return solve(SHORT, **{"solver.type": "trapezoidal"})
 
 
 def test_steady_drive_force_equals_dynamic_friction_of_the_normal_forces(shipped):
@@ -73,7 +64,7 @@ def test_weld_pulses_occur_where_the_geometry_puts_them(shipped):
 
 
 def test_constant_velocity_drive_spaces_the_pulses_by_disc_spacing_over_velocity():
-    result, m = solve(**{"drive.mode": "velocity"})
+    result, m = solve(SHORT, **{"drive.mode": "velocity"})
     cfg = result.config
     spacing = cfg.disc.front_position - cfg.disc.rear_position
     assert m["rear_disc_weld_time_s"] - m["front_disc_weld_time_s"] == pytest.approx(spacing / 1.5, rel=0.02)
@@ -120,7 +111,7 @@ def test_no_nan_is_written(shipped, trapezoidal, half_step):
 def test_symmetric_pig_without_gravity_does_not_pitch():
     # no gravity and a centred mass: the disc ring is symmetric about the axis, so the weld ring
     # excites no pitch and no vertical motion (up to round-off)
-    result, m = solve(**{"environment.gravity": "0 m/s^2", "solver.end_time": "0.12 s"})
+    result, m = solve(SHORT, **{"environment.gravity": "0 m/s^2", "solver.end_time": "0.12 s"})
     assert m["peak_axial_acc_com_g"] > 1.0
     assert m["peak_vertical_acc_com_g"] < 1e-3 * m["peak_axial_acc_com_g"]
     assert m["peak_pitch_acc_com_deg_s2"] < 1e-2

@@ -447,8 +447,8 @@ def test_table2_data_and_matching_rule():
 def test_modes_md_is_rebuilt_from_modes_json(folder):
     # the template reproduces the committed report from the committed records, character for character
     result = ROOT / "results" / folder
-    if not (result / "modes.json").exists():
-        pytest.skip(f"no committed results/{folder}")
+    # the committed report is the subject: both files must be committed beside each other
+    assert (result / "modes.json").is_file() and (result / "modes.md").is_file(), f"results/{folder} is not committed"
     summary = json.loads((result / "modes.json").read_text())
     text = modes_markdown(
         summary["study"],

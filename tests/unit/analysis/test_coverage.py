@@ -36,8 +36,9 @@ def test_a_setting_outside_the_coverage_is_named(paper_config, key, value, named
     assert warning.startswith(f"{named}:") and "results/step_convergence" in warning
 
 
-@pytest.mark.skipif(not (RESULT / "summary.json").is_file(), reason="results/step_convergence not generated")
 def test_coverage_file_agrees_with_the_committed_convergence_study():
+    # the coverage box is written from this study: the committed study is the subject, so it must be there
+    assert (RESULT / "summary.json").is_file(), f"{RESULT} is not committed; the coverage box cannot be checked"
     coverage = load_coverage()
     summary = read_study_summary(RESULT)
     configs = {c.name: json.loads((RESULT / c.name / "config.json").read_text()) for c in summary.cases}
