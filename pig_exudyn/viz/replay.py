@@ -59,6 +59,16 @@ SystemBuilder = Callable[[PigConfig], DrawnSystem]
 def builder_reference(build: SystemBuilder) -> str:
     """``module:qualified.name`` of a module-level builder, for a child process (:func:`resolve_builder`).
 
+    Parameters
+    ----------
+    build : SystemBuilder
+        A function defined at the top level of a module.
+
+    Returns
+    -------
+    str
+        Its module and qualified name, joined by ``:``.
+
     Raises
     ------
     ConfigError
@@ -71,7 +81,18 @@ def builder_reference(build: SystemBuilder) -> str:
 
 
 def resolve_builder(reference: str) -> SystemBuilder:
-    """The builder named by :func:`builder_reference` (``module:qualified.name``)."""
+    """The builder named by :func:`builder_reference`.
+
+    Parameters
+    ----------
+    reference : str
+        ``module:qualified.name``.
+
+    Returns
+    -------
+    SystemBuilder
+        The function of that name, its module imported.
+    """
     module, _, name = reference.partition(":")
     target: Any = importlib.import_module(module)
     for part in name.split("."):
@@ -238,6 +259,11 @@ class ReplayCase:
         points : numpy.ndarray
             (M, 3) [m] the ring's contact point centres.
 
+        Returns
+        -------
+        (numpy.ndarray, numpy.ndarray)
+            Forces (M, 3) [N] and normal forces (M,) [N] of the case's :data:`RingContact`.
+
         Raises
         ------
         ConfigError
@@ -258,6 +284,11 @@ def load_case(case_dir: Path, *, build: SystemBuilder) -> ReplayCase:
     build : SystemBuilder
         Rebuilds the preloaded system the solution starts from
         (:func:`pig_exudyn.workflows.viz.replay_system`).
+
+    Returns
+    -------
+    ReplayCase
+        The rebuilt case with its solution.
 
     Raises
     ------

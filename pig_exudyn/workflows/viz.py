@@ -67,6 +67,11 @@ def replay_system(cfg: PigConfig) -> DrawnSystem:
     cfg : PigConfig
         The case's configuration (SI), as its ``config.json`` holds it.
 
+    Returns
+    -------
+    DrawnSystem
+        The preloaded system and :func:`ring_contact_at_rest`.
+
     Raises
     ------
     SimulationError
@@ -85,6 +90,11 @@ def load_case(case_dir: Path) -> ReplayCase:
     ----------
     case_dir : Path
         ``RESULT_DIR/CASE`` holding ``config.json`` and ``solution.sol``.
+
+    Returns
+    -------
+    ReplayCase
+        The case, ready to be drawn at any stored time [s].
 
     Raises
     ------
