@@ -145,31 +145,57 @@ def test_15_duplicate_keys_are_refused_at_every_level(tmp_path, capsys):
 # ---------------------------------------------------------------- 4: sweep size
 
 
-def test_4_a_huge_sweep_is_refused_before_it_is_expanded(tmp_path, capsys):
+def _count_resolutions(monkeypatch) -> list[object]:
+    """Record every case the study loader resolves (a list that stays empty if none is)."""
+    import pig_exudyn.config.study as study_module
+
+    calls: list[object] = []
+
+    def counting(*args, **kwargs):
+        calls.append(args)
+        return resolve_config(*args, **kwargs)
+
+    monkeypatch.setattr(study_module, "resolve_config", counting)
+    return calls
+
+
+def test_4_a_huge_sweep_is_refused_before_it_is_expanded(tmp_path, capsys, monkeypatch):
     keys = ["drive.velocity", "weld.height", "contact.mu_static", "disc.k_radial", "body.mass"]
     text = "name: p\nsweep:\n" + "".join(f"  {k}: [{', '.join(['1'] * 100)}]\n" for k in keys)
-    started = time.perf_counter()
+    resolved = _count_resolutions(monkeypatch)
     code, _, err = validate(capsys, study(tmp_path, text))
-    assert time.perf_counter() - started < 5.0
+    assert resolved == []  # refused from the sweep's shape: no case was resolved
     one_line(code, err, str(tmp_path / "study.yaml"), "sweep", "10000000000 cases", "limit of 5000")
 
 
-def test_4_a_huge_cases_list_is_refused_before_any_case_is_resolved(tmp_path, capsys):
+def test_4_a_huge_cases_list_is_refused_before_any_case_is_resolved(tmp_path, capsys, monkeypatch):
     cases = ", ".join(f"{{name: c{i}}}" for i in range(5001))
-    started = time.perf_counter()
+    resolved = _count_resolutions(monkeypatch)
     code, _, err = validate(capsys, study(tmp_path, f"name: p\ncases: [{cases}]\n"))
-    assert time.perf_counter() - started < 10.0
+    assert resolved == []  # refused from the list's length: no case was resolved
     one_line(code, err, str(tmp_path / "study.yaml"), "cases", "limit of 5000")
 
 
-def test_4_a_sweep_at_the_limit_validates_in_bounded_time(tmp_path, capsys):
+def test_4_a_sweep_at_the_limit_validates_in_bounded_time(tmp_path, capsys, monkeypatch):
     velocities = ", ".join(f"{1 + 0.001 * i:.3f} m/s" for i in range(100))
     heights = ", ".join(f"{1 + 0.01 * i:.2f} mm" for i in range(50))
     path = study(tmp_path, f"name: p\nsweep: {{drive.velocity: [{velocities}], weld.height: [{heights}]}}\n")
-    started = time.perf_counter()
+    import pig_exudyn.config.units as units_module
+
+    conversions: list[object] = []
+    convert = units_module._conversion
+
+    def counting(value, si_unit):
+        conversions.append(value)
+        return convert(value, si_unit)
+
+    units_module._cached_conversion.cache_clear()
+    monkeypatch.setattr(units_module, "_conversion", counting)
     code, out, _ = validate(capsys, path)
     assert code == 0 and "5000 case(s)" in out
-    assert time.perf_counter() - started < 60.0  # ~4 s here: each distinct value text is converted once
+    # bounded work: each distinct value text is converted once, not once per case (5000 cases)
+    swept = [v for v in conversions if isinstance(v, str) and (v.endswith(" m/s") or v.endswith(" mm"))]
+    assert len(set(swept)) >= 150 and len(swept) == len(set(swept))
 
 
 # ---------------------------------------------------------------- 7, 8: names that lose a run
