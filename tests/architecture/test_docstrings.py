@@ -1,18 +1,28 @@
-"""The curated API's docstrings: numpy style, Parameters and Returns, a unit on every physical parameter.
+"""The public API's docstrings: numpy style, Parameters and Returns, a unit on every physical parameter.
 
-The names checked are ``pig_exudyn.__all__`` without ``__version__``, the one list the
-documentation's API page (``docs/conf.py``) reads too. The check is numpydoc's own validator
-(:func:`numpydoc.validate.validate`): it parses the docstring with the parser Sphinx renders it with
-and compares it with the real signature, so a parameter added to a function but not to its
-docstring fails here. (ruff's pydocstyle rules under ``convention = "numpy"`` check the layout only:
-that convention switches D417, "every argument documented", off.)
+Two lists are checked. The curated names are ``pig_exudyn.__all__`` without ``__version__``, the one
+list the documentation's API page (``docs/conf.py``) reads too. Each layer's public names are found
+mechanically (:func:`layer_public_names`): every function or class defined in a layer
+(``pig_exudyn.<layer>``) and imported by name from another layer, with the public methods of each such
+class; a name one layer uses from another is that layer's interface, so the list follows the code.
+
+The check is numpydoc's own validator (:func:`numpydoc.validate.validate`): it parses the docstring with
+the parser Sphinx renders it with and compares it with the real signature, so a parameter added to a
+function but not to its docstring fails here. (ruff's pydocstyle rules under ``convention = "numpy"``
+check the layout only: that convention switches D417, "every argument documented", off.) A few pure
+functions carry an ``Examples`` section; :func:`test_docstring_examples_run` runs them as doctests.
 """
 
 from __future__ import annotations
 
+import ast
+import dataclasses
+import doctest
+import importlib
 import inspect
 import re
 import typing
+from pathlib import Path
 
 import pytest
 
@@ -20,16 +30,134 @@ import pig_exudyn
 
 numpydoc_validate = pytest.importorskip("numpydoc.validate", reason="numpydoc is a docs dependency (.[docs])")
 
+PACKAGE = Path(pig_exudyn.__file__).resolve().parent
+
+#: the layers: sub-packages and the two single-module layers
+LAYERS = (
+    "config",
+    "geometry",
+    "errors",
+    "results",
+    "analysis",
+    "report",
+    "viz",
+    "model",
+    "simulate",
+    "workflows",
+    "cli",
+)
+
+#: names defined in modules being restructured now, left out of the check until they settle (then this
+#: list is emptied): analysis/claims.py, results/timeseries.py, viz/, workflows/viz.py. An excluded class
+#: takes its methods with it.
+EXCLUDED = (
+    "pig_exudyn.analysis.claims.ClaimResult",
+    "pig_exudyn.analysis.claims.claim_record",
+    "pig_exudyn.analysis.claims.evaluate_claims",
+    "pig_exudyn.results.timeseries.TimeSeries",
+    "pig_exudyn.results.timeseries.case_series_file",
+    "pig_exudyn.results.timeseries.read_case_series",
+    "pig_exudyn.results.timeseries.resample_signal",
+    "pig_exudyn.results.timeseries.resample_uniform",
+    "pig_exudyn.results.timeseries.tip_column",
+    "pig_exudyn.results.timeseries.tip_columns",
+    "pig_exudyn.results.timeseries.uniform_grid",
+    "pig_exudyn.results.timeseries.write_case_series",
+    "pig_exudyn.viz.encoders.ffmpeg_executable",
+    "pig_exudyn.viz.mode_animation.ModeAnimationOptions",
+    "pig_exudyn.viz.mode_animation.check_mode_viewer",
+    "pig_exudyn.viz.mode_animation.render_mode",
+    "pig_exudyn.viz.mode_animation.section_disc",
+    "pig_exudyn.viz.mode_animation.view_modes",
+    "pig_exudyn.viz.replay.view_case",
+    "pig_exudyn.viz.weld_animation.AnimationOptions",
+    "pig_exudyn.viz.weld_animation.AnimationResult",
+    "pig_exudyn.viz.weld_animation.animate_case",
+    "pig_exudyn.viz.weld_animation.render_still",
+    "pig_exudyn.workflows.viz.animate_case",
+    "pig_exudyn.workflows.viz.render_still",
+    "pig_exudyn.workflows.viz.view_modes",
+)
+
+#: modules whose docstring examples run as doctests (pure functions, no Exudyn solve)
+DOCTEST_MODULES = (
+    "pig_exudyn.config.units",
+    "pig_exudyn.geometry",
+    "pig_exudyn.analysis.signals",
+    "pig_exudyn.analysis.metrics",
+    "pig_exudyn.results.formatting",
+)
+
 
 def public_api() -> list[str]:
     """The curated names: ``pig_exudyn.__all__`` without the version (docs/conf.py renders the same list)."""
     return [n for n in pig_exudyn.__all__ if n != "__version__"]
 
 
-#: numpydoc checks that every curated function must pass: a docstring (GL08), a one-line summary
+def _layer(module: str) -> str | None:
+    parts = module.split(".")
+    return parts[1] if len(parts) > 1 and parts[0] == "pig_exudyn" and parts[1] in LAYERS else None
+
+
+def cross_layer_imports() -> set[tuple[str, str]]:
+    """Every ``from pig_exudyn.<layer>... import name`` in the package whose importer sits in another layer.
+
+    Returns
+    -------
+    set of tuple of str
+        ``(module, name)`` pairs as the import statements spell them.
+    """
+    found = set()
+    for path in PACKAGE.rglob("*.py"):
+        parts = path.relative_to(PACKAGE.parent).with_suffix("").parts
+        importer = _layer(".".join(parts[:-1] if parts[-1] == "__init__" else parts))
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+                layer = _layer(node.module)
+                if layer is not None and layer != importer:
+                    found.update((node.module, alias.name) for alias in node.names)
+    return found
+
+
+def _is_record(cls: type) -> bool:
+    """A dataclass, or a class without its own ``__init__``: the class docstring is enough."""
+    return dataclasses.is_dataclass(cls) or "__init__" not in vars(cls)
+
+
+def layer_public_names() -> dict[str, object]:
+    """Each layer's public names: functions and classes one layer imports by name from another.
+
+    A name re-exported by a module of another layer counts once, under the module that defines it;
+    a class brings its public methods and properties. Names in :data:`EXCLUDED` are left out.
+
+    Returns
+    -------
+    dict of str to object
+        Qualified name (``module.qualname``) to the function, class, method or property, sorted.
+    """
+    names: dict[str, object] = {}
+    for module, name in cross_layer_imports():
+        obj = getattr(importlib.import_module(module), name)
+        if not (inspect.isfunction(obj) or inspect.isclass(obj)) or _layer(obj.__module__) is None:
+            continue  # a constant, a module, or a name from outside the package
+        qualified = f"{obj.__module__}.{obj.__qualname__}"
+        if qualified in EXCLUDED:
+            continue
+        names[qualified] = obj
+        if inspect.isclass(obj):
+            for attribute, member in vars(obj).items():
+                member = member.__func__ if isinstance(member, (staticmethod, classmethod)) else member
+                if not attribute.startswith("_") and (inspect.isfunction(member) or isinstance(member, property)):
+                    names[f"{qualified}.{attribute}"] = member
+    return dict(sorted(names.items()))
+
+
+#: numpydoc checks that every checked function must pass: a docstring (GL08), a one-line summary
 #: (SS01-SS03, SS05), every parameter documented (PR01), none unknown (PR02), each with a type and a
 #: description (PR04, PR07), a Returns section (RT01) with a description (RT03), sections in order (GL07)
 REQUIRED = ("GL07", "GL08", "SS01", "SS02", "SS03", "SS05", "PR01", "PR02", "PR04", "PR07", "RT01", "RT03")
+#: a record (dataclass) or a property: its docstring and summary line are enough
+REQUIRED_RECORD = ("GL07", "GL08", "SS01", "SS02", "SS03", "SS05")
 
 #: a parameter annotated with one of these is a physical number: its description needs ``[unit]``
 PHYSICAL_TYPES = ("float", "ndarray", "np.ndarray")
@@ -42,6 +170,13 @@ def _function(name: str):
 
 def _qualified(name: str) -> str:
     return f"{_function(name).__module__}.{name}"
+
+
+def _annotations(func) -> dict[str, str]:
+    try:
+        return {k: str(v) for k, v in typing.get_type_hints(func).items()}
+    except Exception:  # a name imported for type checking only: the annotation as written
+        return {k: str(v) for k, v in getattr(func, "__annotations__", {}).items()}
 
 
 def physical_parameters_without_unit(func) -> list[str]:
@@ -59,15 +194,22 @@ def physical_parameters_without_unit(func) -> list[str]:
     """
     from numpydoc.docscrape import FunctionDoc
 
-    hints = typing.get_type_hints(func) if not isinstance(func, type) else {}
+    hints = _annotations(func) if not isinstance(func, type) else {}
     described = {p.name.split(":")[0].strip(): " ".join(p.desc) for p in FunctionDoc(func)["Parameters"]}
     missing = []
     for name in inspect.signature(func).parameters:
-        annotation = str(hints.get(name, ""))
+        annotation = hints.get(name, "")
         if any(re.search(rf"\b{re.escape(kind)}\b", annotation) for kind in PHYSICAL_TYPES):
-            if not UNIT.search(described.get(name, "")):
+            if not UNIT.search(described.get(name.lstrip("*"), "")):
                 missing.append(name)
     return missing
+
+
+def _problems(qualified: str, obj) -> list[str]:
+    record = isinstance(obj, property) or (inspect.isclass(obj) and _is_record(obj))
+    required = REQUIRED_RECORD if record else REQUIRED
+    result = numpydoc_validate.validate(qualified)
+    return [f"{code}: {message}" for code, message in result["errors"] if code in required]
 
 
 def test_the_checked_names_are_the_curated_api():
@@ -76,14 +218,44 @@ def test_the_checked_names_are_the_curated_api():
 
 @pytest.mark.parametrize("name", public_api())
 def test_curated_docstring_is_numpy_style(name):
-    result = numpydoc_validate.validate(_qualified(name))
-    problems = [f"{code}: {message}" for code, message in result["errors"] if code in REQUIRED]
+    problems = _problems(_qualified(name), _function(name))
     assert not problems, f"pig_exudyn.{name}: " + "; ".join(problems)
 
 
 @pytest.mark.parametrize("name", public_api())
 def test_curated_physical_parameters_carry_a_unit(name):
     assert physical_parameters_without_unit(_function(name)) == []
+
+
+LAYER_NAMES = layer_public_names()
+
+
+def test_the_layer_list_is_found_and_the_exclusions_are_current():
+    # 200+ names today; an exclusion that no longer names a cross-layer import is stale: drop it
+    assert len(LAYER_NAMES) > 200
+    imported = {
+        f"{obj.__module__}.{obj.__qualname__}"
+        for module, name in cross_layer_imports()
+        if inspect.isfunction(obj := getattr(importlib.import_module(module), name)) or inspect.isclass(obj)
+    }
+    assert set(EXCLUDED) <= imported
+
+
+@pytest.mark.parametrize("qualified", list(LAYER_NAMES))
+def test_layer_docstring_is_numpy_style(qualified):
+    problems = _problems(qualified, LAYER_NAMES[qualified])
+    assert not problems, f"{qualified}: " + "; ".join(problems)
+
+
+@pytest.mark.parametrize("qualified", [q for q, obj in LAYER_NAMES.items() if inspect.isfunction(obj)])
+def test_layer_physical_parameters_carry_a_unit(qualified):
+    assert physical_parameters_without_unit(LAYER_NAMES[qualified]) == []
+
+
+@pytest.mark.parametrize("module", DOCTEST_MODULES)
+def test_docstring_examples_run(module):
+    result = doctest.testmod(importlib.import_module(module), optionflags=doctest.NORMALIZE_WHITESPACE)
+    assert result.attempted > 0 and result.failed == 0
 
 
 def _good(end_time: float, name: str = "x") -> float:
