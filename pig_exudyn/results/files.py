@@ -15,7 +15,15 @@ import numpy as np
 
 
 def write_text_atomic(path: Path, text: str) -> None:
-    """Write ``text`` (UTF-8) to ``path`` atomically, with mode 0644."""
+    """Write ``text`` (UTF-8) to ``path`` atomically, with mode 0644.
+
+    Parameters
+    ----------
+    path : Path
+        The file to write; its parent folder is created if missing.
+    text : str
+        The whole content.
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
@@ -33,6 +41,14 @@ def write_file_atomic(path: Path, write: Callable[[Path], None]) -> None:
     """Call ``write(tmp)`` on a temporary path beside ``path``, then rename it into place (mode 0644).
 
     For writers that take a file name (Parquet); text goes through :func:`write_text_atomic`.
+
+    Parameters
+    ----------
+    path : Path
+        The file to write; its parent folder is created if missing.
+    write : callable
+        Called with the temporary path; writes the whole file there. If it raises, the temporary
+        file is removed and ``path`` is untouched.
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -48,7 +64,15 @@ def write_file_atomic(path: Path, write: Callable[[Path], None]) -> None:
 
 
 def write_json_atomic(path: Path, data: Any) -> None:
-    """Write ``data`` as indented JSON atomically (numpy scalars become plain numbers)."""
+    """Write ``data`` as indented JSON atomically (numpy scalars become plain numbers).
+
+    Parameters
+    ----------
+    path : Path
+        The JSON file to write.
+    data : any
+        A JSON-serialisable value (numpy scalars and arrays allowed).
+    """
     write_text_atomic(path, json.dumps(data, indent=2, default=_json_default) + "\n")
 
 
@@ -59,7 +83,20 @@ def _json_default(value: Any) -> Any:
 
 
 def refuse_existing_folder(out_dir: Path, force: bool) -> None:
-    """Raise ConfigError if ``out_dir`` exists and ``force`` is False (checked before any work)."""
+    """Raise ConfigError if ``out_dir`` exists and ``force`` is False (checked before any work).
+
+    Parameters
+    ----------
+    out_dir : Path
+        The result folder a command would write.
+    force : bool
+        Whether an existing folder may be replaced.
+
+    Raises
+    ------
+    ConfigError
+        ``out_dir`` exists and ``force`` is False (the message names ``--out``).
+    """
     from pig_exudyn.errors import ConfigError
 
     if Path(out_dir).exists() and not force:
@@ -71,6 +108,13 @@ def write_result_folder(out_dir: Path, write: Callable[[Path], None]) -> None:
 
     An old ``out_dir`` is replaced only at that last moment; if ``write`` fails or is interrupted,
     the staging folder is removed and ``out_dir`` is untouched.
+
+    Parameters
+    ----------
+    out_dir : Path
+        The result folder to create or replace.
+    write : callable
+        Called with the staging folder; writes the folder's whole content there.
     """
     out_dir = Path(out_dir)
     out_dir.parent.mkdir(parents=True, exist_ok=True)

@@ -33,9 +33,30 @@ class Cell:
 
 
 def format_frequency(value: float | None, digits: int = 4, blank: str = "-") -> str:
-    """A frequency [Hz] (or any number) in ``digits`` significant digits; tiny or huge ones as ``.3g``.
+    """Format a frequency [Hz] (or any number) in ``digits`` significant digits; tiny or huge ones as ``.3g``.
 
-    ``blank`` stands for a missing value.
+    Parameters
+    ----------
+    value : float or None
+        The frequency [Hz] (or any number [any]); None is missing.
+    digits : int
+        Significant digits for values in [1e-2, 1e5).
+    blank : str
+        Text standing for a missing value.
+
+    Returns
+    -------
+    str
+        The formatted number, or ``blank``.
+
+    Examples
+    --------
+    >>> format_frequency(123.456)
+    '123.5'
+    >>> format_frequency(0.001234)
+    '0.00123'
+    >>> format_frequency(None)
+    '-'
     """
     if value is None:
         return blank
@@ -45,12 +66,50 @@ def format_frequency(value: float | None, digits: int = 4, blank: str = "-") -> 
 
 
 def format_percent(fraction: float | None) -> str:
-    """A relative difference [-] as a signed percentage with one decimal (``+1.2 %``), ``-`` if missing."""
+    """Format a relative difference [-] as a signed percentage with one decimal (``+1.2 %``), ``-`` if missing.
+
+    Parameters
+    ----------
+    fraction : float or None
+        The relative difference [-] (0.012 is 1.2 %); None is missing.
+
+    Returns
+    -------
+    str
+        For example ``"+1.2 %"``, or ``"-"``.
+
+    Examples
+    --------
+    >>> format_percent(0.012)
+    '+1.2 %'
+    >>> format_percent(-0.5)
+    '-50.0 %'
+    """
     return "-" if fraction is None else f"{100 * fraction:+.1f} %"
 
 
 def format_evidence(value: float | None, unit: str = "") -> str:
-    """A number in an evidence line: 4 significant digits and its unit, "n/a" if unknown."""
+    """Format a number of an evidence line: 4 significant digits and its unit, "n/a" if unknown.
+
+    Parameters
+    ----------
+    value : float or None
+        The number, in the unit ``unit`` names [any]; None or a non-finite value is unknown.
+    unit : str
+        Unit text appended after a space; empty for none.
+
+    Returns
+    -------
+    str
+        For example ``"12.35 Hz"``, or ``"n/a"``.
+
+    Examples
+    --------
+    >>> format_evidence(12.3456, "Hz")
+    '12.35 Hz'
+    >>> format_evidence(None, "Hz")
+    'n/a'
+    """
     return "n/a" if value is None or not math.isfinite(value) else f"{value:.4g}{' ' + unit if unit else ''}"
 
 
@@ -66,6 +125,18 @@ def format_value(value: Any, digits: int = 4, *, whole: bool = True) -> str:
         Significant digits of a float.
     whole : bool
         Show a whole-valued float in [1, 1e7) as an integer (20000 Hz, not 2e+04).
+
+    Returns
+    -------
+    str
+        The cell text.
+
+    Examples
+    --------
+    >>> format_value(True)
+    'yes'
+    >>> format_value(Percent(0.0123))
+    '+1.23 %'
     """
     if isinstance(value, Cell):
         return format_value(value.value, value.digits, whole=whole)

@@ -67,5 +67,20 @@ CALIBRATION_MD = "calibration.md"       #: its markdown report
 
 
 def case_file(study_folder: Path, case: str, name: str) -> Path:
-    """Path of file ``name`` (e.g. :data:`TIMESERIES_FILE`) in the folder of case ``case``."""
+    """Path of file ``name`` (e.g. :data:`TIMESERIES_FILE`) in the folder of case ``case``.
+
+    Parameters
+    ----------
+    study_folder : Path
+        The study's result folder.
+    case : str
+        The case name (its folder's name).
+    name : str
+        The file name inside the case folder.
+
+    Returns
+    -------
+    Path
+        ``study_folder / case / name`` (not checked for existence).
+    """
     return Path(study_folder) / case / name

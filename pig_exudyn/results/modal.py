@@ -113,5 +113,16 @@ class ModeShapes:
     vectors: np.ndarray  #: (n, n_modes) mode shapes over the ODE2 coordinates, column i = modes[i]
 
     def shape(self, order: int) -> np.ndarray:
-        """The raw (mass-normalised) shape of the 1-based mode ``order``."""
+        """Return the raw (mass-normalised) shape of the 1-based mode ``order``.
+
+        Parameters
+        ----------
+        order : int
+            Mode number, 1 for the lowest.
+
+        Returns
+        -------
+        numpy.ndarray
+            The column ``order - 1`` of :attr:`vectors`, one entry per system coordinate.
+        """
         return self.vectors[:, order - 1]

@@ -44,7 +44,18 @@ def config_hash(configs: Mapping[str, Mapping[str, Any]]) -> str:
 
 
 def study_hash(study: "Study") -> str:
-    """:func:`config_hash` over the resolved configurations of all cases of ``study``."""
+    """Return :func:`config_hash` over the resolved configurations of all cases of ``study``.
+
+    Parameters
+    ----------
+    study : Study
+        A loaded study.
+
+    Returns
+    -------
+    str
+        The hash of the case name to flat configuration mapping.
+    """
     return config_hash({c.name: c.config.flat() for c in study.cases})
 
 
@@ -63,11 +74,28 @@ class Provenance:
 
     @classmethod
     def now(cls, config_hash: str | None = None) -> "Provenance":
-        """The provenance of a result written now."""
+        """Return the provenance of a result written now.
+
+        Parameters
+        ----------
+        config_hash : str or None
+            The hash of the configuration the result belongs to, if there is one.
+
+        Returns
+        -------
+        Provenance
+            The installed package versions, ``config_hash`` and the current time.
+        """
         return cls(package_versions(), config_hash, created_now())
 
     def record(self) -> dict[str, Any]:
-        """``versions``, ``config_hash`` (when known) and ``created``, in that order, for a JSON file."""
+        """Return ``versions``, ``config_hash`` (when known) and ``created``, in that order, for a JSON file.
+
+        Returns
+        -------
+        dict of str to any
+            The keys in that order (``config_hash`` left out when None).
+        """
         head: dict[str, Any] = {"versions": dict(self.versions)}
         if self.config_hash is not None:
             head["config_hash"] = self.config_hash

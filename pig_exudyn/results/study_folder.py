@@ -56,9 +56,17 @@ class CaseRecord:
 
     @property
     def name(self) -> str:
+        """The case name (of its summary entry)."""
         return self.entry.name
 
     def to_dict(self) -> dict[str, Any]:
+        """Return the record as ``case.json`` holds it.
+
+        Returns
+        -------
+        dict of str to any
+            ``case``, ``config_hash``, ``created``, ``versions``, ``summary`` and, when known, ``timeseries``.
+        """
         data = {"case": self.entry.name, "config_hash": self.config_hash, "created": self.created,
                 "versions": dict(self.versions), "summary": self.entry.to_dict()}
         if self.timeseries is not None:  # older readers never see the key they do not know
@@ -67,7 +75,25 @@ class CaseRecord:
 
     @classmethod
     def from_dict(cls, data: Any, where: str) -> "CaseRecord":
-        """A parsed ``case.json``; raise ConfigError where it is not one."""
+        """Read a parsed ``case.json``; raise ConfigError where it is not one.
+
+        Parameters
+        ----------
+        data : any
+            The parsed JSON.
+        where : str
+            The file the data came from, named in an error.
+
+        Returns
+        -------
+        CaseRecord
+            The record (a missing or unknown ``timeseries`` format becomes None).
+
+        Raises
+        ------
+        ConfigError
+            ``data`` is not a mapping with a ``config_hash`` string, or its summary entry is invalid.
+        """
         if not isinstance(data, dict) or not isinstance(data.get("config_hash"), str):
             raise ConfigError("not a case record (needs config_hash and summary)", source=where)
         entry = CaseSummary.from_dict(data.get("summary"), "summary")
@@ -76,16 +102,40 @@ class CaseRecord:
         return cls(entry, data["config_hash"], data.get("created"), versions, series)
 
     def has_its_files(self, case_folder: Path) -> bool:
-        """Whether ``case_folder`` holds the files the record promises: the time series of an ok case."""
+        """Tell whether ``case_folder`` holds the files the record promises: the time series of an ok case.
+
+        Parameters
+        ----------
+        case_folder : Path
+            The folder of the case.
+
+        Returns
+        -------
+        bool
+            True if nothing is promised (a failed case, or ``timeseries: none``) or the time series exists.
+        """
         if not self.entry.ok or self.timeseries == "none":
             return True
         return case_series_file(case_folder) is not None
 
 
 def read_case_record(case_folder: Path, *, finished: bool = True) -> CaseRecord | None:
-    """The record of a finished case; None where the folder holds no readable one (an unfinished case).
+    """Return the record of a finished case; None where the folder holds no readable one (an unfinished case).
 
     With ``finished=False`` the record is returned even where the files it promises are missing.
+
+    Parameters
+    ----------
+    case_folder : Path
+        The folder of the case.
+    finished : bool
+        Require the files the record promises (see :meth:`CaseRecord.has_its_files`).
+
+    Returns
+    -------
+    CaseRecord or None
+        The record; None if missing, damaged (logged), of another case, or (with ``finished``)
+        without its files.
     """
     path = Path(case_folder) / CASE_FILE
     try:
@@ -126,6 +176,20 @@ def prepare_study_folder(out_dir: Path, *, force: bool = False, resume: bool = F
     Rules: a missing folder is created; an existing study folder needs ``resume`` (continue it) or
     ``force`` (replace its results); an empty folder needs one of them too; anything else - a file,
     a folder that is not a study folder - is refused even with ``force``.
+
+    Parameters
+    ----------
+    out_dir : Path
+        The result folder.
+    force : bool
+        Replace the results of an existing study folder.
+    resume : bool
+        Continue an existing study folder (keep its finished cases).
+
+    Returns
+    -------
+    Path
+        ``out_dir``, created and writable.
 
     Raises
     ------
@@ -275,20 +339,40 @@ def _describe(holder: dict[str, Any]) -> str:
 
 
 class StudyFolder:
-    """The result folder of a study run (see the module docstring)."""
+    """The result folder of a study run (see the module docstring).
+
+    Parameters
+    ----------
+    root : Path
+        The result folder.
+    """
 
     def __init__(self, root: Path):
         self.root = Path(root)
 
     @property
     def staging_root(self) -> Path:
+        """The hidden folder in which unfinished cases are computed."""
         return self.root / STAGING_DIR
 
     def lock(self) -> StudyLock:
+        """Return the lock of this folder (one run at a time).
+
+        Returns
+        -------
+        StudyLock
+            The lock on ``root``, not yet acquired.
+        """
         return StudyLock(self.root)
 
     def clean_staging(self) -> int:
-        """Remove the cases a dead run left unfinished (call with the lock held); returns how many."""
+        """Remove the cases a dead run left unfinished (call with the lock held).
+
+        Returns
+        -------
+        int
+            How many unfinished cases were removed.
+        """
         if not self.staging_root.is_dir():
             return 0
         count = sum(1 for _ in self.staging_root.iterdir())
@@ -296,10 +380,28 @@ class StudyFolder:
         return count
 
     def staging_path(self, name: str) -> Path:
-        """A new folder path (not yet created) in which case ``name`` is computed."""
+        """Return a new folder path (not yet created) in which case ``name`` is computed.
+
+        Parameters
+        ----------
+        name : str
+            The case name.
+
+        Returns
+        -------
+        Path
+            A unique path under :attr:`staging_root`.
+        """
         return self.staging_root / f"{name}-{uuid.uuid4().hex[:8]}"
 
     def write_study_file(self, text: str) -> None:
+        """Write the study file (the study YAML as run) atomically into the folder.
+
+        Parameters
+        ----------
+        text : str
+            The file's content.
+        """
         write_text_atomic(self.root / STUDY_FILE, text)
 
     def case_folders(self) -> Iterator[Path]:
@@ -309,7 +411,13 @@ class StudyFolder:
                 yield path
 
     def finished(self) -> dict[str, CaseRecord]:
-        """Case name -> record of every finished case in the folder."""
+        """Return case name -> record of every finished case in the folder.
+
+        Returns
+        -------
+        dict of str to CaseRecord
+            The finished cases (see :func:`read_case_record`), by name.
+        """
         records = {}
         for path in self.case_folders():
             record = read_case_record(path)
@@ -318,7 +426,20 @@ class StudyFolder:
         return records
 
     def commit(self, staging: Path, record: CaseRecord) -> Path:
-        """Move a computed case into place with its record (see the module docstring); returns its folder."""
+        """Move a computed case into place with its record (see the module docstring).
+
+        Parameters
+        ----------
+        staging : Path
+            The staging folder the case was computed in.
+        record : CaseRecord
+            The case's record, written last as ``case.json``.
+
+        Returns
+        -------
+        Path
+            The case's folder in the result folder.
+        """
         staging.mkdir(parents=True, exist_ok=True)
         write_json_atomic(staging / CASE_FILE, record.to_dict())
         target = self.root / record.name
@@ -334,6 +455,13 @@ class StudyFolder:
         return target
 
     def discard(self, staging: Path) -> None:
+        """Remove a staging folder (a case that is not committed).
+
+        Parameters
+        ----------
+        staging : Path
+            The staging folder to remove.
+        """
         shutil.rmtree(staging, ignore_errors=True)
 
     def forget_results(self, keep_cases: set[str]) -> None:
@@ -341,6 +469,11 @@ class StudyFolder:
 
         Case folders of ``keep_cases`` lose only their record (their files are replaced as the cases
         finish); other case folders lose the files ``run`` writes, and go when nothing else is left.
+
+        Parameters
+        ----------
+        keep_cases : set of str
+            The cases of the new run.
         """
         for path in self.case_folders():
             (path / CASE_FILE).unlink(missing_ok=True)

@@ -79,19 +79,58 @@ class CaseMetrics:
     key's unit and ``<key>_time_s`` -> its time [s]."""
 
     def lift_off(self, disc: str) -> tuple[float | None, float | None, int | None]:
-        """(first lift-off [s], longest lift-off [s], tips that lifted off) of ``disc``; Nones if unknown."""
+        """Return (first lift-off [s], longest lift-off [s], tips that lifted off) of ``disc``; Nones if unknown.
+
+        Parameters
+        ----------
+        disc : str
+            ``"front"`` or ``"rear"``.
+
+        Returns
+        -------
+        tuple of (float or None, float or None, int or None)
+            Time of the first lift-off [s], duration of the longest [s], number of tips.
+        """
         return tuple(getattr(self, f"{disc}_disc_lift_off{suffix}") for suffix in ("_s", "_duration_s", "_tips"))
 
     def weld_time_s(self, disc: str) -> float | None:
-        """[s] when ``disc`` ("front" or "rear") met the weld bead; None if it never did."""
+        """Return [s] when ``disc`` ("front" or "rear") met the weld bead; None if it never did.
+
+        Parameters
+        ----------
+        disc : str
+            ``"front"`` or ``"rear"``.
+
+        Returns
+        -------
+        float or None
+            The time [s].
+        """
         return getattr(self, f"{disc}_disc_weld_time_s")
 
     def predicted_window_s(self, disc: str) -> tuple[float, float] | None:
-        """[s] the weld contact window of ``disc`` predicted from the steady state."""
+        """Return [s] the weld contact window of ``disc`` predicted from the steady state.
+
+        Parameters
+        ----------
+        disc : str
+            ``"front"`` or ``"rear"``.
+
+        Returns
+        -------
+        tuple of float or None
+            (start, end) [s]; None if not predicted.
+        """
         return getattr(self, f"predicted_{disc}_weld_window_s")
 
     def to_dict(self) -> dict[str, Any]:
-        """The summary keys of these metrics, peaks first (windows as lists)."""
+        """Return the summary keys of these metrics, peaks first (windows as lists).
+
+        Returns
+        -------
+        dict of str to any
+            The keys as ``summary.json`` holds them (optional metrics that are None left out).
+        """
         data: dict[str, Any] = dict(self.peaks)
         for f in _METRIC_FIELDS:
             value = getattr(self, f.name)
@@ -110,7 +149,25 @@ class CaseMetrics:
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any], where: str = "") -> "CaseMetrics":
-        """The metrics among ``data``'s keys (other keys are ignored); raise ConfigError on a wrong type."""
+        """Collect the metrics among ``data``'s keys (other keys are ignored); raise ConfigError on a wrong type.
+
+        Parameters
+        ----------
+        data : mapping
+            A case entry of ``summary.json``.
+        where : str
+            Prefix of the keys named in an error.
+
+        Returns
+        -------
+        CaseMetrics
+            The metrics (missing ones None).
+
+        Raises
+        ------
+        ConfigError
+            A metric of the wrong type.
+        """
         peaks = {k: _number(v, f"{where}{k}") for k, v in data.items() if k.startswith(PEAK_PREFIX)}
         values = {}
         for name in _METRIC_NAMES:
@@ -145,22 +202,64 @@ class CaseSummary:
 
     @property
     def ok(self) -> bool:
+        """Whether the case finished (status ``"ok"``)."""
         return self.status == "ok"
 
     def parameter(self, key: str, default: Any = None) -> Any:
-        """Resolved value of dotted ``key`` among the summarised parameters, else ``default``."""
+        """Return the resolved value of dotted ``key`` among the summarised parameters, else ``default``.
+
+        Parameters
+        ----------
+        key : str
+            Dotted parameter key (e.g. ``"pig.velocity"``).
+        default : any
+            Returned when the parameter is not summarised.
+
+        Returns
+        -------
+        any
+            The value, in SI units.
+        """
         return (self.parameters or {}).get(key, default)
 
     def peak(self, key: str) -> float | None:
-        """The whole-record peak under summary key ``key``; None if the case has none."""
+        """Return the whole-record peak under summary key ``key``; None if the case has none.
+
+        Parameters
+        ----------
+        key : str
+            A peak key of ``summary.json`` (``peak_...``).
+
+        Returns
+        -------
+        float or None
+            The peak, in the unit its key names.
+        """
         return self.metrics.peaks.get(key) if self.metrics is not None else None
 
     def value(self, key: str) -> Any:
-        """The value under ``summary.json`` key ``key`` (None if the entry has none), for tables keyed by it."""
+        """Return the value under ``summary.json`` key ``key`` (None if the entry has none), for tables keyed by it.
+
+        Parameters
+        ----------
+        key : str
+            A key of the entry.
+
+        Returns
+        -------
+        any
+            The value, or None.
+        """
         return self.to_dict().get(key)
 
     def to_dict(self) -> dict[str, Any]:
-        """The entry as ``summary.json`` holds it."""
+        """Return the entry as ``summary.json`` holds it.
+
+        Returns
+        -------
+        dict of str to any
+            The entry's keys.
+        """
         data: dict[str, Any] = {"name": self.name}
         if self.parameters is not None:
             data["parameters"] = dict(self.parameters)
@@ -176,7 +275,25 @@ class CaseSummary:
 
     @classmethod
     def from_dict(cls, data: Any, where: str = "cases") -> "CaseSummary":
-        """An entry of ``summary.json``; raise ConfigError where it is not one."""
+        """Read an entry of ``summary.json``; raise ConfigError where it is not one.
+
+        Parameters
+        ----------
+        data : any
+            The parsed entry.
+        where : str
+            Its key path, named in an error.
+
+        Returns
+        -------
+        CaseSummary
+            The entry (unknown keys kept in ``extra``).
+
+        Raises
+        ------
+        ConfigError
+            Not a mapping, no valid case name, or a key of the wrong type.
+        """
         if not isinstance(data, Mapping):
             raise ConfigError(f"a case entry must be a mapping, not {type(data).__name__}", key=where)
         name = data.get("name")
@@ -217,15 +334,33 @@ class StudySummary:
     extra: dict[str, Any] = field(default_factory=dict)  #: other keys, written back unchanged
 
     def case(self, name: str) -> CaseSummary | None:
-        """The entry of case ``name``; None if the study has no such case."""
+        """Return the entry of case ``name``; None if the study has no such case.
+
+        Parameters
+        ----------
+        name : str
+            The case name.
+
+        Returns
+        -------
+        CaseSummary or None
+            The entry.
+        """
         return next((c for c in self.cases if c.name == name), None)
 
     @property
     def failed(self) -> list[CaseSummary]:
+        """The entries of the cases that did not finish."""
         return [c for c in self.cases if not c.ok]
 
     def to_dict(self) -> dict[str, Any]:
-        """The summary as ``summary.json`` holds it."""
+        """Return the summary as ``summary.json`` holds it.
+
+        Returns
+        -------
+        dict of str to any
+            The study keys, then ``cases``.
+        """
         return {"study": self.study, "description": self.description, "parameter_set": self.parameter_set,
                 "versions": dict(self.versions), "config_hash": self.config_hash, "compare": list(self.compare),
                 "created": self.created, "wall_time_s": self.wall_time_s,
@@ -233,7 +368,23 @@ class StudySummary:
 
     @classmethod
     def from_dict(cls, data: Any) -> "StudySummary":
-        """A parsed ``summary.json``; raise ConfigError where it is not one."""
+        """Read a parsed ``summary.json``; raise ConfigError where it is not one.
+
+        Parameters
+        ----------
+        data : any
+            The parsed JSON.
+
+        Returns
+        -------
+        StudySummary
+            The summary (unknown keys kept in ``extra``).
+
+        Raises
+        ------
+        ConfigError
+            Not a mapping, a key of the wrong type, or two entries with one name.
+        """
         if not isinstance(data, Mapping):
             raise ConfigError(f"must hold a mapping, not {type(data).__name__}")
         study = data.get("study")
@@ -263,6 +414,16 @@ class StudySummary:
 
 def read_study_summary(folder: Path) -> StudySummary:
     """Read ``summary.json`` of a result folder.
+
+    Parameters
+    ----------
+    folder : Path
+        The result folder.
+
+    Returns
+    -------
+    StudySummary
+        The summary (event peaks kept in ``case.json`` files read back into the entries).
 
     Raises
     ------
@@ -320,9 +481,21 @@ def summary_text(data: Mapping[str, Any]) -> str:
 
 
 def write_study_summary(folder: Path, summary: StudySummary) -> Path:
-    """Write ``summary`` atomically as ``folder/summary.json`` (:func:`summary_text`); returns the path.
+    """Write ``summary`` atomically as ``folder/summary.json`` (:func:`summary_text`).
 
     Above :data:`SUMMARY_MAX_BYTES` the entries' ``event_peaks`` are left to each case's ``case.json``.
+
+    Parameters
+    ----------
+    folder : Path
+        The result folder.
+    summary : StudySummary
+        The summary to write.
+
+    Returns
+    -------
+    Path
+        The written file.
     """
     path = Path(folder) / SUMMARY_FILE
     data = summary.to_dict()
@@ -369,5 +542,16 @@ def _statistics(data: Mapping[str, Any], where: str) -> SolverStatistics | None:
 
 
 def finite(value: Any) -> bool:
-    """True for a finite number (not None, not NaN)."""
+    """Tell whether ``value`` is a finite number (not None, not NaN, not a bool).
+
+    Parameters
+    ----------
+    value : any
+        Any value.
+
+    Returns
+    -------
+    bool
+        True for a finite int or float.
+    """
     return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
