@@ -102,7 +102,25 @@ def _short(value: Any, limit: int = 60) -> str:
 
 
 def parse_yaml(text: str, source: str) -> Any:
-    """Parse YAML ``text`` (from ``source``, named in errors) by the rules of this module."""
+    """Parse YAML ``text`` (from ``source``, named in errors) by the rules of this module.
+
+    Parameters
+    ----------
+    text : str
+        The YAML document.
+    source : str
+        Where the text comes from (a file, an option), named in an error.
+
+    Returns
+    -------
+    any
+        The parsed value (mappings, lists, scalars).
+
+    Raises
+    ------
+    ConfigError
+        Text too large, a syntax error, a construct this module refuses, or nesting too deep.
+    """
     if len(text.encode("utf-8", "replace")) > MAX_BYTES:
         raise ConfigError(f"larger than {MAX_BYTES // 1000} kB", source=source)
     try:
@@ -119,7 +137,25 @@ def parse_yaml(text: str, source: str) -> Any:
 
 
 def read_yaml_file(path: Path, what: str) -> Any:
-    """Read and parse the YAML file ``path``; ``what`` ("study file", ...) names it in errors."""
+    """Read and parse the YAML file ``path``; ``what`` ("study file", ...) names it in errors.
+
+    Parameters
+    ----------
+    path : Path
+        The file.
+    what : str
+        What the file is, in an error.
+
+    Returns
+    -------
+    any
+        The parsed value (see :func:`parse_yaml`).
+
+    Raises
+    ------
+    ConfigError
+        Missing, too large, unreadable or not UTF-8, or not valid YAML.
+    """
     path = Path(path)
     if not path.is_file():
         raise ConfigError(f"{what} not found", source=str(path))

@@ -126,15 +126,48 @@ class FitParameter:
     links: tuple[tuple[str, float], ...] = ()  #: other keys set to factor x this value (e.g. a mirrored disc)
 
     def expand(self, value: float) -> dict[str, float]:
-        """This key and its linked keys for a fitted ``value`` (SI)."""
+        """Return this key and its linked keys for a fitted ``value`` (SI).
+
+        Parameters
+        ----------
+        value : float
+            The fitted value [SI unit of the key].
+
+        Returns
+        -------
+        dict of str to float
+            Dotted key -> SI value: the key itself and each linked key times its factor.
+        """
         return {self.key: value, **{key: factor * value for key, factor in self.links}}
 
     def text(self, value: float) -> str:
-        """``value`` (SI) with this key's unit, six significant digits (``6e+04 N/m``): a parameter-set value."""
+        """Format ``value`` (SI) with this key's unit, six significant digits (``6e+04 N/m``): a parameter-set value.
+
+        Parameters
+        ----------
+        value : float
+            The value [SI unit of the key].
+
+        Returns
+        -------
+        str
+            The value as a parameter-set file writes it.
+        """
         return f"{value:.6g} {self.unit}".strip() if self.unit else f"{value:.6g}"
 
     def at_bound(self, value: float) -> bool:
-        """Whether ``value`` (SI) lies within :data:`AT_BOUND_LOG` of a bound in ln(value) (fitted in log space)."""
+        """Tell whether ``value`` (SI) lies within :data:`AT_BOUND_LOG` of a bound in ln(value) (fitted in log space).
+
+        Parameters
+        ----------
+        value : float
+            A fitted value [SI unit of the key].
+
+        Returns
+        -------
+        bool
+            True if the fit ended at (or next to) ``minimum`` or ``maximum``.
+        """
         return min(abs(math.log(value / self.minimum)), abs(math.log(self.maximum / value))) <= AT_BOUND_LOG
 
 
@@ -188,7 +221,18 @@ class Target:
         return self.value < 0
 
     def residual(self, model: float) -> float:
-        """Relative residual [-]: ``(model - value) / value``, by magnitude for a negative value."""
+        """Return the relative residual [-]: ``(model - value) / value``, by magnitude for a negative value.
+
+        Parameters
+        ----------
+        model : float
+            The model's value of the target quantity [unit of the target, SI].
+
+        Returns
+        -------
+        float
+            The relative residual [-].
+        """
         if self.by_magnitude:
             return (abs(model) - abs(self.value)) / abs(self.value)
         return (model - self.value) / self.value
@@ -213,14 +257,35 @@ class CalibrationSpec:
     target_tolerance: float = DEFAULT_TARGET_TOLERANCE  #: [-] |relative residual| counted as within tolerance
 
     def within_tolerance(self, residual: float) -> bool:
-        """Whether a relative residual [-] lies within :attr:`target_tolerance` (a missing one does not)."""
+        """Tell whether a relative residual [-] lies within :attr:`target_tolerance` (a missing one does not).
+
+        Parameters
+        ----------
+        residual : float
+            Relative residual [-] of a target (NaN if missing).
+
+        Returns
+        -------
+        bool
+            True if finite and ``abs(residual) <= target_tolerance``.
+        """
         return math.isfinite(residual) and abs(residual) <= self.target_tolerance
 
 
 def is_calibration_file(path: str | Path) -> bool:
-    """Whether ``path`` reads as a calibration file (a mapping with ``fit`` or ``targets``) rather than a study.
+    """Tell whether ``path`` reads as a calibration file (a mapping with ``fit`` or ``targets``) rather than a study.
 
     An unreadable file is not a calibration file: reading it as a study then reports why.
+
+    Parameters
+    ----------
+    path : str or Path
+        A YAML file.
+
+    Returns
+    -------
+    bool
+        True if the file's top-level mapping has a calibration key.
     """
     try:
         data = read_yaml_mapping(Path(path), "file", "")

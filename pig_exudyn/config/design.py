@@ -113,6 +113,7 @@ class Design:
 
     @property
     def keys(self) -> tuple[str, ...]:
+        """The dotted keys the design varies, in order."""
         return tuple(r.key for r in self.ranges)
 
     @property
@@ -136,7 +137,13 @@ class Design:
         return self.point_count * self.condition_count
 
     def unit_points(self) -> np.ndarray:
-        """The design in the unit cube, shape (cases, keys); the same for the same seed."""
+        """Return the design in the unit cube, shape (cases, keys); the same for the same seed.
+
+        Returns
+        -------
+        numpy.ndarray
+            Coordinates in [0, 1] [-], one row per design point.
+        """
         k = len(self.ranges)
         if self.method in ("morris", "saltelli"):
             problem = {"num_vars": k, "names": list(self.keys), "bounds": [[0.0, 1.0]] * k}
@@ -161,12 +168,24 @@ class Design:
             return sampler.random(self.samples)
 
     def points(self) -> np.ndarray:
-        """The design in SI values, shape (cases, keys)."""
+        """Return the design in SI values, shape (cases, keys).
+
+        Returns
+        -------
+        numpy.ndarray
+            One row per design point [SI unit of each key].
+        """
         unit = self.unit_points()
         return np.column_stack([r.from_unit(unit[:, j]) for j, r in enumerate(self.ranges)])
 
     def case_layers(self) -> list[tuple[str, dict[str, Any]]]:
-        """(case name, raw overrides) of every case, in the design's order (point by point, then condition)."""
+        """Return (case name, raw overrides) of every case, in the design's order (point by point, then condition).
+
+        Returns
+        -------
+        list of tuple of (str, dict)
+            Case name and its dotted key -> raw value overrides.
+        """
         points = self.points()
         width = max(3, len(str(len(points) - 1)))
         prefix = METHODS[self.method]
@@ -182,7 +201,13 @@ class Design:
         return layers
 
     def record(self) -> dict[str, Any]:
-        """The design as ``summary.json`` keeps it (the sensitivity analysis reads it back)."""
+        """Return the design as ``summary.json`` keeps it (the sensitivity analysis reads it back).
+
+        Returns
+        -------
+        dict of str to any
+            Method, seed, sizes, case count, ranges and (if any) the conditions.
+        """
         return {
             "method": self.method,
             "seed": self.seed,
@@ -196,7 +221,18 @@ class Design:
 
 
 def design_from_record(record: Mapping[str, Any]) -> Design:
-    """The :class:`Design` of a ``summary.json`` record (see :meth:`Design.record`)."""
+    """Rebuild the :class:`Design` of a ``summary.json`` record (see :meth:`Design.record`).
+
+    Parameters
+    ----------
+    record : mapping
+        The record as :meth:`Design.record` wrote it.
+
+    Returns
+    -------
+    Design
+        The design (the same points for the same record).
+    """
     ranges = tuple(
         DesignRange(k, float(r["min"]), float(r["max"]), str(r.get("unit", "")), str(r.get("scale", "linear")))
         for k, r in dict(record["ranges"]).items()

@@ -54,9 +54,19 @@ class FidelitySpec:
 
 
 def is_fidelity_file(path: str | Path) -> bool:
-    """Whether ``path`` reads as a fidelity file (a mapping with ``sets``, ``calibrations`` or ``screening``).
+    """Tell whether ``path`` reads as a fidelity file (a mapping with ``sets``, ``calibrations`` or ``screening``).
 
     An unreadable file is not one: reading it as a study then reports why.
+
+    Parameters
+    ----------
+    path : str or Path
+        A YAML file.
+
+    Returns
+    -------
+    bool
+        True if the file's top-level mapping has a fidelity key.
     """
     try:
         data = read_yaml_mapping(Path(path), "file", "")
@@ -67,6 +77,16 @@ def is_fidelity_file(path: str | Path) -> bool:
 
 def load_fidelity_spec(path: str | Path) -> FidelitySpec:
     """Read and validate a fidelity file.
+
+    Parameters
+    ----------
+    path : str or Path
+        The fidelity file; folders in it are relative to its folder.
+
+    Returns
+    -------
+    FidelitySpec
+        The validated specification.
 
     Raises
     ------

@@ -56,7 +56,7 @@ _STUDY_CHARACTERS = re.compile(r"[A-Za-z0-9_.-]+")
 
 
 def name_problem(name: object, *, case: bool) -> str | None:
-    """Why ``name`` cannot be a study (``case=False``) or case (``case=True``) folder name; None if it can.
+    """Say why ``name`` cannot be a study (``case=False``) or case (``case=True``) folder name; None if it can.
 
     The reason reads after "it": "is 120 characters long, ...".
 
@@ -66,6 +66,11 @@ def name_problem(name: object, *, case: bool) -> str | None:
         The name as given (a YAML value may be any type).
     case : bool
         Check the reserved names of a study folder's top level too.
+
+    Returns
+    -------
+    str or None
+        The reason, or None for a valid name.
     """
     if not isinstance(name, str) or not name:
         return "is not a non-empty string"

@@ -59,12 +59,24 @@ class ParameterSet:
 
 
 def package_folder() -> Path:
-    """The package's folder of shipped parameter sets (read only)."""
+    """Return the package's folder of shipped parameter sets (read only).
+
+    Returns
+    -------
+    Path
+        ``pig_exudyn/config/parameters``.
+    """
     return Path(str(resources.files("pig_exudyn.config") / "parameters"))
 
 
 def user_folder() -> Path:
-    """``./parameters`` of the current directory: where ``calibrate`` writes a new set by default."""
+    """Return ``./parameters`` of the current directory: where ``calibrate`` writes a new set by default.
+
+    Returns
+    -------
+    Path
+        The folder (not created here).
+    """
     return Path.cwd() / USER_FOLDER
 
 
@@ -110,11 +122,23 @@ def available_parameter_sets(beside: Iterable[str | Path] = ()) -> list[str]:
 
 
 def lookup_note(name: str, path: str | Path) -> str | None:
-    """Why the set ``name`` written to ``path`` would not load by name from the current directory, or None.
+    """Say why the set ``name`` written to ``path`` would not load by name from the current directory, or None.
 
     Either a set of that name is found first elsewhere on the search path (a shipped set of the same
     name), or ``path``'s folder is not on the path (then it loads only beside a study naming it, or
     with the folder in ``PIG_EXUDYN_PARAMETERS``).
+
+    Parameters
+    ----------
+    name : str
+        The set's name.
+    path : str or Path
+        The file the set is (or is about to be) written to.
+
+    Returns
+    -------
+    str or None
+        The note, or None if ``parameters: name`` finds that file.
     """
     path = Path(path)
     folder = os.path.normcase(os.path.abspath(path.parent))
@@ -141,6 +165,11 @@ def load_parameter_set(name: str, beside: Iterable[str | Path] = ()) -> Paramete
         The set's name, its file name without ``.yaml``.
     beside : iterable of path
         Folders of the files that name the set, searched after the standard folders.
+
+    Returns
+    -------
+    ParameterSet
+        The set, its base chain merged in (raw unit-string values and their sources).
 
     Raises
     ------

@@ -148,6 +148,7 @@ class EnvironmentConfig:
 
 @dataclass(frozen=True)
 class SolverConfig:
+    """Time integration settings: the solver, its step schedule and the Newton tolerances (SI)."""
     type: str
     spectral_radius: float
     step: float  #: [s]
@@ -191,20 +192,47 @@ class PigConfig:
         return self.pipe.radius + self.disc.interference - self.contact.tip_radius - self.disc.rod_length
 
     def flat(self) -> dict[str, Any]:
-        """Dotted key -> SI value (sub-sections such as ``disc.ancf`` give three-part keys)."""
+        """Return dotted key -> SI value (sub-sections such as ``disc.ancf`` give three-part keys).
+
+        Returns
+        -------
+        dict of str to any
+            Every value of the configuration, in SI units.
+        """
         return dict(flatten(dataclasses.asdict(self)))
 
     def config_hash(self) -> str:
         """Short SHA-256 of the resolved values, to trace a result to its configuration.
 
         The keys of :data:`UNHASHED_KEYS` are left out: they choose how a result is stored, not what it is.
+
+        Returns
+        -------
+        str
+            16 hexadecimal digits.
         """
         values = {k: v for k, v in self.flat().items() if k not in UNHASHED_KEYS}
         text = json.dumps(values, sort_keys=True)
         return hashlib.sha256(text.encode()).hexdigest()[:16]
 
     def replace(self, **dotted: Any) -> PigConfig:
-        """A copy with some SI values replaced (dotted keys), validated again."""
+        """Return a copy with some SI values replaced (dotted keys), validated again.
+
+        Parameters
+        ----------
+        **dotted : any
+            Dotted key -> new value, in SI units (``replace(**{"drive.velocity": 2.0})``).
+
+        Returns
+        -------
+        PigConfig
+            The new, validated configuration.
+
+        Raises
+        ------
+        ConfigError
+            An unknown key, a value out of its range, or a broken rule between keys.
+        """
         from pig_exudyn.config.resolve import build_config, check_si_value  # resolve imports this module
 
         values = self.flat()

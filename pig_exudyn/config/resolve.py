@@ -33,6 +33,26 @@ def resolve_config(
     checked, also one that a later layer replaces (a typo must not hide behind an override). A
     rule between keys (:func:`cross_field_problems`) blames the key set in the latest layer, in
     the file of that layer: the value the user changed, where it was changed.
+
+    Parameters
+    ----------
+    parameter_set : ParameterSet
+        The base values.
+    *overrides : mapping
+        Override layers, dotted key -> raw value (a unit string such as ``"2 mm"`` or a number),
+        each applied over the previous ones.
+    sources : tuple of str or None
+        The file of each override layer (None where there is none).
+
+    Returns
+    -------
+    PigConfig
+        The validated configuration in SI units.
+
+    Raises
+    ------
+    ConfigError
+        An unknown key, a value that does not convert, or a broken rule (naming file and key).
     """
     layers = [
         *_parameter_set_layers(parameter_set),

@@ -71,9 +71,17 @@ class StudyCase:
     warnings: tuple[str, ...] = ()  #: doubtful values allowed deliberately (checks.config_warnings), for the summary
 
     def value_sources(self) -> dict[str, str]:
-        """Dotted key -> where its value comes from, as config.json states it: the parameter set's source
-        text, or the layer that set it with the value as written (``study set: '2 mm'``, ``study solver:``,
-        ``study sweep:``, ``study cases:``, ``study design:``, ``--set:``)."""
+        """Return dotted key -> where its value comes from, as config.json states it.
+
+        The parameter set's source text, or the layer that set it with the value as written
+        (``study set: '2 mm'``, ``study solver:``, ``study sweep:``, ``study cases:``, ``study design:``,
+        ``--set:``).
+
+        Returns
+        -------
+        dict of str to str
+            One entry per dotted key the case resolves.
+        """
         return {
             key: origin.source
             if origin.layer.startswith("parameter set")
@@ -234,7 +242,7 @@ def value_origins(parameter_set: ParameterSet, *layers: tuple[Mapping[str, Any],
 def mapping_value(
     value: Any, key: str, source: str | None = None, *, what: str = "a mapping", none_is_empty: bool = True
 ) -> dict[str, Any] | None:
-    """A mapping read from a file (a YAML block, a JSON object), copied; the one check of its kind.
+    """Copy a mapping read from a file (a YAML block, a JSON object); the one check of its kind.
 
     Parameters
     ----------
@@ -248,6 +256,11 @@ def mapping_value(
         What the value must be, in the error ("a mapping of dotted keys to values").
     none_is_empty : bool
         A missing value (None) is an empty dict; ``False``: it stays None.
+
+    Returns
+    -------
+    dict of str to any or None
+        A copy of ``value``; for None an empty dict, or None with ``none_is_empty=False``.
 
     Raises
     ------
@@ -333,9 +346,29 @@ def _label(key: str, value: Any) -> str:
 
 
 def parse_cli_overrides(items: list[str], option: str = "--set") -> dict[str, Any]:
-    """``["drive.velocity=2 m/s", "disc.segments=6"]`` -> dotted mapping (values read as YAML scalars).
+    """Turn ``["drive.velocity=2 m/s", "disc.segments=6"]`` into a dotted mapping (values read as YAML scalars).
 
-    ``option`` names the command-line option the items come from, in error messages.
+    Parameters
+    ----------
+    items : list of str
+        ``KEY=VALUE`` items; a value that is not valid YAML stays text.
+    option : str
+        The command-line option the items come from, named in error messages.
+
+    Returns
+    -------
+    dict of str to any
+        Dotted key -> raw value (unit strings are converted later, by the configuration).
+
+    Raises
+    ------
+    ConfigError
+        An item without ``=`` or key, or a value YAML refuses (nesting, aliases, size).
+
+    Examples
+    --------
+    >>> parse_cli_overrides(["drive.velocity=2 m/s", "disc.segments=6"])
+    {'drive.velocity': '2 m/s', 'disc.segments': 6}
     """
     overrides = {}
     for item in items:

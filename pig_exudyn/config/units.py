@@ -55,11 +55,25 @@ def to_si(value: object, si_unit: str, *, key: str, source: str | None = None) -
     key, source : str
         Dotted key and file, used in the error message only.
 
+    Returns
+    -------
+    float
+        The value in ``si_unit`` [si_unit].
+
     Raises
     ------
     ConfigError
         Unknown or logarithmic unit, wrong dimension, missing unit on a dimensional quantity, not a
         number, NaN or infinite.
+
+    Examples
+    --------
+    >>> to_si("50 N/mm", "N/m", key="contact.stiffness")
+    50000.0
+    >>> to_si("2 mm", "m", key="weld.height")
+    0.002
+    >>> to_si("25 %", "", key="tolerance")
+    0.25
     """
     cacheable = isinstance(value, (str, int, float)) and not isinstance(value, bool) and len(str(value)) <= 200
     # a sweep of thousands of cases converts the same few texts again and again: pint's parser is slow

@@ -82,6 +82,7 @@ EXCLUDED = (
 #: modules whose docstring examples run as doctests (pure functions, no Exudyn solve)
 DOCTEST_MODULES = (
     "pig_exudyn.config.units",
+    "pig_exudyn.config.study",
     "pig_exudyn.geometry",
     "pig_exudyn.analysis.signals",
     "pig_exudyn.analysis.metrics",
