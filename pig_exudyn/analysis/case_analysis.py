@@ -166,7 +166,17 @@ class ReportOptions:
 
 
 def report_options(options: ReportOptions | Mapping[str, Any] | None) -> ReportOptions:
-    """Options from a :class:`ReportOptions`, a mapping of its field names, or None (defaults).
+    """Build options from a :class:`ReportOptions`, a mapping of its field names, or None (defaults).
+
+    Parameters
+    ----------
+    options : ReportOptions, mapping or None
+        The options, field name -> value (e.g. from a study's ``report:`` block), or None.
+
+    Returns
+    -------
+    ReportOptions
+        The validated options.
 
     Raises
     ------
@@ -332,11 +342,18 @@ class CaseAnalysis:
     filter: LowPassFilter = LowPassFilter("none")  #: the low-pass filter of ``filtered``
 
     def quantities(self) -> list[Quantity]:
-        """The :data:`QUANTITIES` this case's series holds."""
+        """Return the :data:`QUANTITIES` this case's series holds.
+
+        Returns
+        -------
+        list of Quantity
+            In the order of the step-resolution readings.
+        """
         return [QUANTITY_BY_KEY[key] for key in self.step]
 
     @property
     def name(self) -> str:
+        """The case name (of its summary entry)."""
         return self.entry.name
 
 
@@ -405,7 +422,18 @@ def event_windows(entry: CaseSummary, end_s: float, margin_s: float) -> dict[str
 
 
 def point_sampled_label(rate_hz: float) -> str:
-    """What the coarse reading is, by its actual rate: "point-sampled at 250 Hz (the paper's output rate)"."""
+    """Say what the coarse reading is, by its actual rate: "point-sampled at 250 Hz (the paper's output rate)".
+
+    Parameters
+    ----------
+    rate_hz : float
+        The output rate of the coarse reading [Hz].
+
+    Returns
+    -------
+    str
+        The label of that reading in the report.
+    """
     paper = " (the paper's output rate)" if abs(rate_hz - 250.0) < 1e-9 else ""
     return f"point-sampled at {rate_hz:g} Hz{paper}"
 
@@ -414,6 +442,20 @@ def analyse_case(entry: CaseSummary, series: TimeSeries, options: ReportOptions)
     """Analyse every quantity of one case at step resolution, through the low-pass filter and point-sampled.
 
     Quantities whose column the series lacks (files written before it existed) are left out.
+
+    Parameters
+    ----------
+    entry : CaseSummary
+        The case's entry of ``summary.json`` (its weld windows and peaks).
+    series : TimeSeries
+        The case's time series; resampled to a uniform grid first if it is not uniform.
+    options : ReportOptions
+        Filter, event margin, output rate and the other report options.
+
+    Returns
+    -------
+    CaseAnalysis
+        The three readings of every quantity, with notes on what could not be read.
     """
     series, note = uniform_series(series)
     notes = [note] if note else []
@@ -442,6 +484,21 @@ def analyse_case(entry: CaseSummary, series: TimeSeries, options: ReportOptions)
 
 
 def summary_peak(case: CaseAnalysis, quantity_key: str, default: float) -> float:
-    """The summary's whole-record peak of a quantity (not a re-read one); ``default`` if it has none."""
+    """Return the summary's whole-record peak of a quantity (not a re-read one); ``default`` if it has none.
+
+    Parameters
+    ----------
+    case : CaseAnalysis
+        The analysed case.
+    quantity_key : str
+        A key of :data:`QUANTITY_BY_KEY`.
+    default : float
+        Returned when the summary has no such peak [unit of the quantity].
+
+    Returns
+    -------
+    float
+        The peak, in the quantity's unit.
+    """
     value = case.entry.peak(case.step[quantity_key].quantity.summary_key)
     return default if value is None else value

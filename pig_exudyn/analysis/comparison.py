@@ -92,6 +92,7 @@ class LadderConvergence:
 
     @property
     def verdict(self) -> str:
+        """One line: the recommended step and its worst peak error, or the peaks that have not converged."""
         if self.recommended_step is None:
             failing = [k for k, c in self.peaks.items() if not c.converged]
             return f"not converged: refine ({', '.join(failing) or 'no peaks'})"

@@ -54,7 +54,21 @@ def load_coverage() -> Coverage:
 
 
 def outside_coverage(flat: Mapping[str, Any], coverage: Coverage | None = None) -> list[str]:
-    """One warning per setting of a resolved case (dotted key -> SI value) outside the studied range."""
+    """Warn once per setting of a resolved case (dotted key -> SI value) outside the studied range.
+
+    Parameters
+    ----------
+    flat : mapping
+        The case's configuration, dotted key -> SI value (:meth:`PigConfig.flat`).
+    coverage : Coverage, optional
+        The ranges shown step-converged; default: :func:`load_coverage`.
+
+    Returns
+    -------
+    list of str
+        One warning per setting outside the ranges (contact law and exponent, stiffness, velocity,
+        step, weld height); empty inside them.
+    """
     c = coverage or load_coverage()
     warnings = []
 

@@ -41,14 +41,42 @@ CASE_NAME = re.compile(r"^(?P<method>[a-z]+)-(?P<point>\d+)(?:-a(?P<condition>\d
 
 
 def within(model: float, paper: float, tolerance: float = DEFAULT_TOLERANCE) -> bool:
-    """Whether ``model`` reproduces ``paper``: magnitudes within ``tolerance`` (relative)."""
+    """Tell whether ``model`` reproduces ``paper``: magnitudes within ``tolerance`` (relative).
+
+    Parameters
+    ----------
+    model : float
+        The model's value [any unit].
+    paper : float
+        The paper's value [same unit]; zero or unknown never reproduces.
+    tolerance : float
+        Largest relative difference of magnitudes [-].
+
+    Returns
+    -------
+    bool
+        True if ``abs(abs(model) - abs(paper)) <= tolerance * abs(paper)``.
+    """
     if not (math.isfinite(model) and math.isfinite(paper)) or paper == 0:
         return False
     return abs(abs(model) - abs(paper)) <= tolerance * abs(paper)
 
 
 def relative_error(model: float, paper: float) -> float:
-    """(|model| - |paper|) / |paper| [-]; NaN where either is unknown."""
+    """Return (|model| - |paper|) / |paper| [-]; NaN where either is unknown.
+
+    Parameters
+    ----------
+    model : float
+        The model's value [any unit].
+    paper : float
+        The paper's value [same unit]; zero gives NaN.
+
+    Returns
+    -------
+    float
+        The relative difference of magnitudes [-].
+    """
     if not (math.isfinite(model) and math.isfinite(paper)) or paper == 0:
         return math.nan
     return (abs(model) - abs(paper)) / abs(paper)
@@ -62,7 +90,22 @@ PaperRow = PaperComparison
 
 
 def paper_rows(cases: Sequence[CaseAnalysis], values: Sequence[PaperValue], options: ReportOptions) -> list[PaperRow]:
-    """Every paper value matched by one of ``cases`` (by velocity and centre of mass), first match kept."""
+    """Collect every paper value matched by one of ``cases`` (by velocity and centre of mass), first match kept.
+
+    Parameters
+    ----------
+    cases : sequence of CaseAnalysis
+        The analysed cases.
+    values : sequence of PaperValue
+        The paper's numbers.
+    options : ReportOptions
+        The report options (event margins, filter).
+
+    Returns
+    -------
+    list of PaperRow
+        In the order of ``values``.
+    """
     rows: dict[str, PaperRow] = {}
     for case in cases:
         for c in compare_with_paper(case, values, options):
@@ -72,7 +115,20 @@ def paper_rows(cases: Sequence[CaseAnalysis], values: Sequence[PaperValue], opti
 
 
 def is_headline(row: PaperRow) -> bool:
-    """Peaks and spectral peak frequencies: the numbers a designer reads first (not amplitudes of spectra)."""
+    """Tell whether a row is a headline: peaks and spectral peak frequencies, the numbers a designer reads first.
+
+    Amplitudes of spectra and band frequencies are not headlines.
+
+    Parameters
+    ----------
+    row : PaperRow
+        A compared paper value.
+
+    Returns
+    -------
+    bool
+        True for a peak, a maximum, a minimum or a peak frequency [Hz].
+    """
     return row.value.measure in ("peak_abs", "max", "min") or row.unit == "Hz" and "band" not in row.value.measure
 
 
@@ -129,6 +185,18 @@ class Screening:
     cases: int
 
     def output(self, key: str) -> ScreenedOutput | None:
+        """Return the screened output of key ``key``; None if the screening has none.
+
+        Parameters
+        ----------
+        key : str
+            An output key (a paper value's key or a derived output).
+
+        Returns
+        -------
+        ScreenedOutput or None
+            The output.
+        """
         return next((o for o in self.outputs if o.key == key), None)
 
 
@@ -171,6 +239,13 @@ def screen(
         Table 2 target name -> the paper's frequency [Hz].
     values : sequence of PaperValue
         The paper's numbers (for the growth ratio's paper value).
+    seed : int
+        Seed of the sensitivity analysis' resampling.
+
+    Returns
+    -------
+    Screening
+        Every output per design point, with its sensitivity indices.
     """
     n = design.point_count
     by_point: dict[int, list[CaseSummary]] = {}
@@ -319,7 +394,22 @@ def _preference(design: Design, unit: np.ndarray, holds: np.ndarray) -> dict[str
 
 
 def joint_holds(screening: Screening, keys: Sequence[str], tolerance: float = DEFAULT_TOLERANCE) -> np.ndarray:
-    """Per point: whether every output of ``keys`` reproduces its paper value at once."""
+    """Per point: whether every output of ``keys`` reproduces its paper value at once.
+
+    Parameters
+    ----------
+    screening : Screening
+        The screening read point by point.
+    keys : sequence of str
+        Output keys.
+    tolerance : float
+        Largest relative difference of magnitudes counted as reproduced [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        One bool per design point; all False if an output is missing.
+    """
     found = [screening.output(k) for k in keys]
     if any(o is None for o in found):
         return np.zeros(screening.design.point_count, dtype=bool)
@@ -327,7 +417,18 @@ def joint_holds(screening: Screening, keys: Sequence[str], tolerance: float = DE
 
 
 def ranking(output: ScreenedOutput) -> list[tuple[str, float, float]]:
-    """The design's keys by Morris mu* of ``output``, largest first: (key, mu*, sigma)."""
+    """Rank the design's keys by Morris mu* of ``output``, largest first: (key, mu*, sigma).
+
+    Parameters
+    ----------
+    output : ScreenedOutput
+        A screened output with its sensitivity indices.
+
+    Returns
+    -------
+    list of tuple of (str, float, float)
+        Key, mu* and sigma [unit of the output]; NaN indices last; empty without indices.
+    """
     if not output.indices.indices:
         return []
     items = [(k, v.get("mu_star", math.nan), v.get("sigma", math.nan)) for k, v in output.indices.indices.items()]
@@ -356,11 +457,23 @@ class AxialShare:
 
     @property
     def through_discs_g(self) -> float:
+        """[g] the part of the axial peak not pushed by the drive: what the discs pass on."""
         return self.peak_g - self.drive_g
 
 
 def axial_share(case: CaseAnalysis) -> AxialShare | None:
-    """The drive's and the discs' share of a case's axial peak; None if its record lacks the columns."""
+    """Split a case's axial peak into the drive's and the discs' share; None if its record lacks the columns.
+
+    Parameters
+    ----------
+    case : CaseAnalysis
+        The analysed case (its series needs ``drive_force_n``, its summary the steady drive force).
+
+    Returns
+    -------
+    AxialShare or None
+        Peak, time of the peak and the drive's part of it, in g.
+    """
     from pig_exudyn.analysis.metrics import STANDARD_GRAVITY
 
     series, entry = case.series, case.entry
@@ -388,11 +501,21 @@ def axial_share(case: CaseAnalysis) -> AxialShare | None:
 
 
 def claim_verdicts(studies: Sequence[Sequence[CaseAnalysis]]) -> list[ClaimResult]:
-    """The paper's claims on a parameter set's studies, each study checked on its own, then merged.
+    """Check the paper's claims on a parameter set's studies, each study on its own, then merge them.
 
     A velocity study and a centre-of-mass study share their 1.5 m/s middle case; checked together, that
     case would stand twice in a velocity chain. Per claim, the studies where it can be checked decide:
     it holds where it holds in every one of them.
+
+    Parameters
+    ----------
+    studies : sequence of sequence of CaseAnalysis
+        The analysed cases of each study; empty studies are skipped.
+
+    Returns
+    -------
+    list of ClaimResult
+        One result per claim, with the evidence of every study that decided it.
     """
     per_study = [evaluate_claims([claim_record(c) for c in cases]) for cases in studies if cases]
     merged = []

@@ -105,12 +105,50 @@ EVENT_MARGIN_S = 0.005  #: [s] a disc's event window opens this long before its 
 
 
 def peak_abs(values: np.ndarray) -> float:
-    """Largest magnitude of a signal."""
+    """Return the largest magnitude of a signal; NaN for an empty one.
+
+    Parameters
+    ----------
+    values : numpy.ndarray
+        Samples [any unit].
+
+    Returns
+    -------
+    float
+        ``max(abs(values))`` [same unit].
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> peak_abs(np.array([0.5, -2.0, 1.0]))
+    2.0
+    """
     return float(np.max(np.abs(values))) if values.size else math.nan
 
 
 def weld_contact_time(time: np.ndarray, weld_force: np.ndarray) -> float | None:
-    """Time [s] at which a disc's bead normal force peaks; None if the disc never touched the bead."""
+    """Return the time [s] at which a disc's bead normal force peaks; None if the disc never touched the bead.
+
+    Parameters
+    ----------
+    time : numpy.ndarray
+        Sample times [s].
+    weld_force : numpy.ndarray
+        The disc's normal force on the weld bead [N].
+
+    Returns
+    -------
+    float or None
+        The time of the largest force [s].
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> weld_contact_time(np.array([0.0, 0.5, 1.0]), np.array([0.0, 3.0, 1.0]))
+    0.5
+    >>> weld_contact_time(np.array([0.0, 0.5]), np.zeros(2)) is None
+    True
+    """
     if weld_force.size == 0 or np.max(weld_force) <= 0.0:
         return None
     return float(time[int(np.argmax(weld_force))])
@@ -191,7 +229,19 @@ def motion_peaks(series: TimeSeries) -> dict[str, float]:
 
 
 def case_metrics(result: CaseResult) -> CaseMetrics:
-    """The per-case numbers of ``summary.json`` (SI, peaks in their metric's unit)."""
+    """Compute the per-case numbers of ``summary.json`` (SI, peaks in their metric's unit).
+
+    Parameters
+    ----------
+    result : CaseResult
+        A solved case: its time series, steady state and configuration.
+
+    Returns
+    -------
+    CaseMetrics
+        Peaks, weld contact times, predicted windows, energy balance, steady forces, lift-offs and
+        event peaks.
+    """
     s = result.series
     steady = pre_weld_mask(result)
     mu = result.config.contact.mu_dynamic

@@ -93,7 +93,18 @@ class ModeSelector:
     rank: int = 1
 
     def matches(self, mode: Mode) -> bool:
-        """Whether ``mode`` is of one of the selected kinds."""
+        """Tell whether ``mode`` is of one of the selected kinds.
+
+        Parameters
+        ----------
+        mode : Mode
+            A classified mode.
+
+        Returns
+        -------
+        bool
+            True if a kind matches (``elastic`` and ``rigid`` by :data:`RIGID_MODE_HZ`, ``disc`` by the disc kinds).
+        """
         for kind in self.kinds:
             if kind == "elastic" and mode.frequency_hz >= RIGID_MODE_HZ:
                 return True
@@ -106,7 +117,18 @@ class ModeSelector:
         return False
 
     def select(self, modes: Iterable[Mode]) -> Mode | None:
-        """The ``rank``-th matching mode of ``modes`` (in their order), or None if there are fewer."""
+        """Return the ``rank``-th matching mode of ``modes`` (in their order), or None if there are fewer.
+
+        Parameters
+        ----------
+        modes : iterable of Mode
+            Modes in ascending frequency.
+
+        Returns
+        -------
+        Mode or None
+            The selected mode.
+        """
         chosen = [m for m in modes if self.matches(m)]
         return chosen[self.rank - 1] if len(chosen) >= self.rank else None
 
@@ -261,7 +283,18 @@ def modal_analysis(solution: EigenSolution) -> ModalAnalysis:
 
 
 def mode_shapes(raw: RawModeShapes) -> ModeShapes:
-    """The raw mode shapes of one case with their modes named (shapes and system unchanged)."""
+    """Name the modes of one case's raw mode shapes (shapes and system unchanged).
+
+    Parameters
+    ----------
+    raw : RawModeShapes
+        The solver's mode shapes.
+
+    Returns
+    -------
+    ModeShapes
+        The same shapes with classified modes.
+    """
     return ModeShapes(raw.name, raw.config, raw.system, raw.q0, classify_modes(raw.modes), raw.vectors)
 
 
@@ -276,8 +309,15 @@ def match_table2(analysis: ModalAnalysis, references: Iterable[ReferenceMode] | 
     Parameters
     ----------
     analysis : ModalAnalysis
+        The case's modal analysis.
     references : iterable of ReferenceMode, optional
         Default: :func:`load_table2`'s modes.
+
+    Returns
+    -------
+    list of dict
+        Per reference: its order and frequency [Hz], the matched model mode (order, frequency [Hz],
+        kind; None if none matches) and the relative difference [-].
     """
     rows = []
     for ref in load_table2().modes if references is None else references:
@@ -305,7 +345,20 @@ RECORDED_SECTIONS = ("body", "disc", "contact", "drive", "environment")
 
 
 def analysis_record(analysis: ModalAnalysis, shown: int = 40) -> dict[str, Any]:
-    """The JSON entry of one case (``modes.json``); ``shown`` limits the modes listed in full."""
+    """Return the JSON entry of one case (``modes.json``); ``shown`` limits the modes listed in full.
+
+    Parameters
+    ----------
+    analysis : ModalAnalysis
+        The case's modal analysis.
+    shown : int
+        Number of modes (and damped sliding modes) listed with all their fields.
+
+    Returns
+    -------
+    dict of str to any
+        Frequencies [Hz], kinds, the analytic modes, the Table 2 match and the recorded parameters.
+    """
     return {
         "name": analysis.name,
         "status": "ok",

@@ -44,7 +44,13 @@ class PaperValue:
 
 
 def load_paper_values() -> list[PaperValue]:
-    """The paper's numbers shipped as package data (``reference/paper_values.yaml``)."""
+    """Load the paper's numbers shipped as package data (``reference/paper_values.yaml``).
+
+    Returns
+    -------
+    list of PaperValue
+        In file order.
+    """
     text = resources.files("pig_exudyn").joinpath(PAPER_VALUES).read_text(encoding="utf-8")
     numeric = ("velocity", "value", "frequency_hz", "low_hz", "high_hz")
     return [
@@ -80,11 +86,36 @@ class PaperComparison:
         return f"{self.value.id}|{self.what}"
 
     def reading(self, name: str) -> float:
-        """Ours at ``step`` resolution, at the ``paper_rate`` or ``filtered``."""
+        """Return ours at ``step`` resolution, at the ``paper_rate`` or ``filtered``.
+
+        Parameters
+        ----------
+        name : str
+            ``"step"``, ``"paper_rate"`` or ``"filtered"``.
+
+        Returns
+        -------
+        float
+            Our value in that reading [unit of the row].
+        """
         return {"step": self.step, "paper_rate": self.paper_rate, "filtered": self.filtered}[name]
 
     @staticmethod
     def relative(ours: float, paper: float) -> float:
+        """Return the relative difference (ours - paper) / abs(paper) [-]; NaN if unknown.
+
+        Parameters
+        ----------
+        ours : float
+            Our value [unit of the row].
+        paper : float
+            The paper's value [unit of the row].
+
+        Returns
+        -------
+        float
+            The relative difference [-].
+        """
         return (ours - paper) / abs(paper) if paper and math.isfinite(ours) else math.nan
 
 
@@ -139,7 +170,22 @@ def measured_values(pv: PaperValue, sa: SignalAnalysis, options: ReportOptions) 
 def compare_with_paper(
     case: CaseAnalysis, values: Sequence[PaperValue], options: ReportOptions
 ) -> list[PaperComparison]:
-    """Every paper value matching this case, beside our value at both samplings."""
+    """Set every paper value matching this case beside our value at both samplings.
+
+    Parameters
+    ----------
+    case : CaseAnalysis
+        The analysed case.
+    values : sequence of PaperValue
+        The paper's numbers.
+    options : ReportOptions
+        The report options.
+
+    Returns
+    -------
+    list of PaperComparison
+        One row per matching paper value and measured item.
+    """
     rows = []
     for pv in paper_values_for(case.entry, values):
         step = measured_values(pv, case.step[pv.quantity], options)

@@ -74,9 +74,23 @@ def result_flags(entry: CaseSummary, config: PigConfig, rows: int | None = None)
 
 
 def assess_result(entry: CaseSummary, config: PigConfig, config_warnings: Sequence[str] = ()) -> CaseSummary:
-    """``entry`` with its :func:`result_flags` under ``flags`` and ``config_warnings`` added to ``warnings``.
+    """Return ``entry`` with its :func:`result_flags` under ``flags`` and ``config_warnings`` added to ``warnings``.
 
     The keys are written only when there is something to say, so summaries stay as before otherwise.
+
+    Parameters
+    ----------
+    entry : CaseSummary
+        The case's summary entry.
+    config : PigConfig
+        The case's configuration.
+    config_warnings : sequence of str
+        Warnings on the configuration (e.g. outside the converged coverage).
+
+    Returns
+    -------
+    CaseSummary
+        ``entry`` itself when nothing is added, else a copy.
     """
     extra = dict(entry.extra)
     warnings = [*config_warnings, *(w for w in extra.get("warnings") or () if w not in config_warnings)]

@@ -53,10 +53,12 @@ class Sensitivity:
 
     @property
     def method(self) -> str:
+        """The analysis method of the design's sampling method."""
         return METHOD_OF_DESIGN[self.design_method]
 
     @property
     def names(self) -> tuple[str, ...]:
+        """The names of the indices of that method."""
         return INDEX_NAMES[self.design_method]
 
 
@@ -92,9 +94,25 @@ def by_condition(design: Design, case_values: np.ndarray) -> np.ndarray:
 
 
 def study_sensitivities(design: Design, case_values: np.ndarray, metric: str, *, seed: int = 0) -> list[Sensitivity]:
-    """Indices of ``metric`` from the values of every case: one per condition of the design's ``at:``.
+    """Compute the indices of ``metric`` from the values of every case: one per condition of the design's ``at:``.
 
     The metric of each is named ``metric`` without conditions, ``metric @ key = value unit`` with them.
+
+    Parameters
+    ----------
+    design : Design
+        The study's design.
+    case_values : numpy.ndarray
+        The metric of every case, in the design's case order [unit of the metric].
+    metric : str
+        The metric's name.
+    seed : int
+        Seed of the analysis' resampling.
+
+    Returns
+    -------
+    list of Sensitivity
+        One per condition; a single one with a note if the values do not match the cases.
     """
     values = np.asarray(case_values, dtype=float)
     if values.shape != (design.case_count,):

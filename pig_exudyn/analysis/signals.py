@@ -51,6 +51,12 @@ def require_uniform(time: np.ndarray, rtol: float = 1e-6) -> float:
     ------
     SamplingError
         Fewer than two samples, a non-increasing time, or a step off the median by more than ``rtol``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> require_uniform(np.array([0.0, 0.5, 1.0, 1.5]))
+    0.5
     """
     time = np.asarray(time, dtype=float)
     if time.size < 2:
@@ -517,7 +523,28 @@ def energy_band(
 
 
 def energy_share_below(frequency_hz: np.ndarray, power: np.ndarray, fmax_hz: float) -> float:
-    """Share of a spectrum's energy at frequencies up to ``fmax_hz`` [-] (NaN without energy)."""
+    """Return the share of a spectrum's energy at frequencies up to ``fmax_hz`` [-] (NaN without energy).
+
+    Parameters
+    ----------
+    frequency_hz : ndarray
+        Frequencies of the spectrum's bins [Hz].
+    power : ndarray
+        Power of each bin [any unit]; negative values count as zero.
+    fmax_hz : float
+        Upper frequency [Hz], included.
+
+    Returns
+    -------
+    float
+        The share in [0, 1] [-].
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> energy_share_below(np.array([0.0, 10.0, 20.0, 30.0]), np.ones(4), 15.0)
+    0.5
+    """
     power = np.clip(np.asarray(power, dtype=float), 0.0, None)
     total = float(np.sum(power))
     return float(np.sum(power[frequency_hz <= fmax_hz])) / total if total > 0.0 else math.nan
@@ -598,7 +625,7 @@ class LiftOff:
 
 
 def lift_off(time: np.ndarray, force: np.ndarray, threshold_n: float = 0.0) -> LiftOff:
-    """The intervals in which a normal force is at most ``threshold_n`` (the tip has left the wall).
+    """Find the intervals in which a normal force is at most ``threshold_n`` (the tip has left the wall).
 
     Parameters
     ----------
@@ -614,6 +641,12 @@ def lift_off(time: np.ndarray, force: np.ndarray, threshold_n: float = 0.0) -> L
     LiftOff
         An interval starts at the first sample without force and ends at the next sample with
         force (or at the end of the record); step resolution.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> lift_off(np.arange(6.0), np.array([1.0, 0.0, 0.0, 2.0, 2.0, 0.0])).intervals
+    ((1.0, 3.0), (5.0, 5.0))
     """
     time, force = np.asarray(time, dtype=float), np.asarray(force, dtype=float)
     off = force <= threshold_n
