@@ -20,10 +20,22 @@ MESSAGE_LIMIT = 2000  #: [characters] longest error message (file, key and text)
 
 
 def echo(value: object, limit: int = ECHO_LIMIT) -> str:
-    """``repr(value)``, shortened to at most ``limit`` characters, for an error message.
+    """Return ``repr(value)``, shortened to at most ``limit`` characters, for an error message.
 
     A value echoed in full could be a megabyte of text or a list of a million items; the start is
     what identifies it.
+
+    Parameters
+    ----------
+    value : object
+        Any value (a self-referencing structure echoes as its type).
+    limit : int
+        Largest length of the result.
+
+    Returns
+    -------
+    str
+        The representation, its start followed by ``...`` when cut.
     """
     try:
         text = repr(value)
@@ -33,7 +45,25 @@ def echo(value: object, limit: int = ECHO_LIMIT) -> str:
 
 
 def clip(text: str, limit: int = ECHO_LIMIT) -> str:
-    """``text`` shortened to at most ``limit`` characters (an ellipsis marks the cut)."""
+    """Shorten ``text`` to at most ``limit`` characters (an ellipsis marks the cut).
+
+    Parameters
+    ----------
+    text : str
+        Any text.
+    limit : int
+        Largest length of the result.
+
+    Returns
+    -------
+    str
+        ``text`` itself, or its start followed by ``...``.
+
+    Examples
+    --------
+    >>> clip("abcdefghij", 6)
+    'abc...'
+    """
     return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
@@ -49,6 +79,15 @@ class ConfigError(PigError):
     The message names the file (where known), the key, the value and what is allowed; echoed values
     are shortened (:func:`echo`), a key to :data:`KEY_LIMIT` and the whole message to
     :data:`MESSAGE_LIMIT` characters.
+
+    Parameters
+    ----------
+    message : str
+        What is wrong and what is allowed.
+    source : str, optional
+        The file (or option) the input came from; the message starts with it.
+    key : str, optional
+        The dotted key at fault; it follows the source.
     """
 
     exit_code: ClassVar[int] = EXIT_BAD_INPUT

@@ -32,12 +32,24 @@ class WeldBead:
 
     @classmethod
     def from_config(cls, cfg) -> WeldBead:
-        """The bead of a resolved configuration (anything with ``weld.height/length/position``)."""
+        """Return the bead of a resolved configuration (anything with ``weld.height/length/position``).
+
+        Parameters
+        ----------
+        cfg : PigConfig
+            A resolved configuration (SI values).
+
+        Returns
+        -------
+        WeldBead
+            Its weld bead.
+        """
         w = cfg.weld
         return cls(w.height, w.length, w.position)
 
     @property
     def exists(self) -> bool:
+        """Whether there is a bead (``height > 0``)."""
         return self.height > 0.0
 
     @property
@@ -46,18 +58,63 @@ class WeldBead:
         return bead_equivalent_radius(self.height, self.length)
 
     def centre_circle_radius(self, pipe_radius: float) -> float:
-        """Radius [m] of the circle (around the pipe axis) on which the arc's centre lies."""
+        """Return the radius [m] of the circle (around the pipe axis) on which the arc's centre lies.
+
+        Parameters
+        ----------
+        pipe_radius : float
+            Inner radius of the pipe wall [m].
+
+        Returns
+        -------
+        float
+            ``pipe_radius + equivalent_radius - height`` [m].
+        """
         return pipe_radius + self.equivalent_radius - self.height
 
     def contact_half_width(self, tip_radius: float) -> float:
-        """Axial distance [m] from the crest at which a tip sphere sliding on the wall first touches the bead."""
+        """Return the axial distance [m] from the crest at which a tip sphere on the wall first touches the bead.
+
+        Parameters
+        ----------
+        tip_radius : float
+            Radius of the tip sphere [m].
+
+        Returns
+        -------
+        float
+            The half width [m]; 0 without a bead.
+
+        Examples
+        --------
+        >>> bead = WeldBead(height=0.002, length=0.01, position=0.0)
+        >>> round(1e3 * bead.contact_half_width(0.005), 3)
+        6.708
+        """
         if not self.exists:
             return 0.0
         rw = self.equivalent_radius
         return math.sqrt((rw + tip_radius) ** 2 - (rw - self.height + tip_radius) ** 2)
 
     def height_at(self, x: float | np.ndarray) -> float | np.ndarray:
-        """Height [m] of the bead surface above the wall at axial position ``x`` [m]."""
+        """Return the height [m] of the bead surface above the wall at axial position ``x`` [m].
+
+        Parameters
+        ----------
+        x : float or numpy.ndarray
+            Axial position(s) [m].
+
+        Returns
+        -------
+        float or numpy.ndarray
+            Height [m] at each position, 0 outside the bead; a float for a scalar ``x``.
+
+        Examples
+        --------
+        >>> bead = WeldBead(height=0.002, length=0.01, position=0.0)
+        >>> bead.height_at(0.0), bead.height_at(0.01)
+        (0.002, 0.0)
+        """
         scalar = np.ndim(x) == 0
         if not self.exists:
             return 0.0 if scalar else np.zeros_like(np.asarray(x, dtype=float))
@@ -70,7 +127,27 @@ class WeldBead:
 
 
 def bead_equivalent_radius(height: float, length: float) -> float:
-    """R_w = (L^2/4 + h^2) / (2 h) [m] (paper Eq. 17); inf for ``height <= 0`` (no bead)."""
+    """Return R_w = (L^2/4 + h^2) / (2 h) [m] (paper Eq. 17); inf for ``height <= 0`` (no bead).
+
+    Parameters
+    ----------
+    height : float
+        Bead height h [m].
+    length : float
+        Bead length L along the pipe axis [m].
+
+    Returns
+    -------
+    float
+        Radius R_w of the circular arc through the bead's crest and its two feet [m].
+
+    Examples
+    --------
+    >>> round(bead_equivalent_radius(0.002, 0.01), 6)
+    0.00725
+    >>> bead_equivalent_radius(0.0, 0.01)
+    inf
+    """
     if height <= 0.0:
         return math.inf
     return (0.25 * length**2 + height**2) / (2.0 * height)

@@ -149,6 +149,7 @@ class EnvironmentConfig:
 @dataclass(frozen=True)
 class SolverConfig:
     """Time integration settings: the solver, its step schedule and the Newton tolerances (SI)."""
+
     type: str
     spectral_radius: float
     step: float  #: [s]

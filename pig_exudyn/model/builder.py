@@ -86,6 +86,7 @@ class PigSystem:
 
     @property
     def bodies(self) -> list[int]:
+        """The Exudyn body indices: the main body, then each segment's block and rod."""
         return [self.body] + [s.block for s in self.segments] + [s.rod for s in self.segments]
 
     @property
@@ -98,6 +99,16 @@ class PigSystem:
         """Every contact user function of the system evaluates its law in ``phase`` inside the ``with`` block.
 
         Each law's phase is a new law (:meth:`ContactLaw.in_phase`); the system's laws stay as built.
+
+        Parameters
+        ----------
+        phase : ContactPhase
+            The phase (e.g. the preload's) the laws take inside the block.
+
+        Yields
+        ------
+        None
+            Inside the block the laws are in ``phase``.
         """
         users = [(c, c.law) for c in self.tip_connector_laws] + [(r.element, r.contact_law) for r in self.rings]
         if self.tip_contact_element is not None:
@@ -114,7 +125,18 @@ def tip_local_position(cfg: PigConfig) -> list[float]:
 
 
 def radial_axis(angle: float) -> np.ndarray:
-    """Unit radial direction of a segment at ``angle`` (0 = top, +z)."""
+    """Return the unit radial direction of a segment at ``angle`` (0 = top, +z).
+
+    Parameters
+    ----------
+    angle : float
+        Angle of the segment about the pipe axis [rad].
+
+    Returns
+    -------
+    numpy.ndarray
+        ``(0, sin(angle), cos(angle))`` [-].
+    """
     return np.array([0.0, math.sin(angle), math.cos(angle)])
 
 

@@ -353,7 +353,7 @@ class TipConnectorLaw:
 
 
 def support_compression(interference: float, support_stiffness: float, p: Any) -> float:
-    """Compression s [m] of a support spring that shares an interference in series with the contact.
+    """Return the compression s [m] of a support spring that shares an interference in series with the contact.
 
     Solves ``k_s s = k (i - s)^e`` on [0, i] (the spring force equals the contact's elastic force at
     penetration ``i - s``): closed form for e = 1, else Newton steps kept inside a bisection bracket.
@@ -366,6 +366,11 @@ def support_compression(interference: float, support_stiffness: float, p: Any) -
         k_s [N/m] of the spring in series with the contact.
     p : ContactConfig or ContactLaw
         Contact parameters (``stiffness`` [N/m^e], ``exponent`` [-]).
+
+    Returns
+    -------
+    float
+        s [m] in [0, i]; 0 for no interference.
     """
     k, e, i, ks = p.stiffness, p.exponent, interference, support_stiffness
     if i <= 0.0:
@@ -388,5 +393,16 @@ def support_compression(interference: float, support_stiffness: float, p: Any) -
 
 
 def weld_contact_half_width(cfg: PigConfig) -> float:
-    """Axial distance from the bead crest at which a tip sliding on the wall first touches the bead [m]."""
+    """Return the axial distance from the bead crest at which a tip sliding on the wall first touches the bead [m].
+
+    Parameters
+    ----------
+    cfg : PigConfig
+        A resolved configuration (weld bead and tip radius).
+
+    Returns
+    -------
+    float
+        The half width [m]; 0 without a bead.
+    """
     return WeldBead.from_config(cfg).contact_half_width(cfg.contact.tip_radius)

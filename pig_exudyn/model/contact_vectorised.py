@@ -297,7 +297,7 @@ class TipContacts:
 
 
 def evaluate_tips(law: ContactLaw, positions: np.ndarray, velocities: np.ndarray) -> TipContacts:
-    """The contact law of ``law`` on many tip-sphere centres at once (the compiled law).
+    """Evaluate the contact law of ``law`` on many tip-sphere centres at once (the compiled law).
 
     Parameters
     ----------
@@ -309,6 +309,7 @@ def evaluate_tips(law: ContactLaw, positions: np.ndarray, velocities: np.ndarray
     Returns
     -------
     TipContacts
+        Forces [N], energies [J] and dissipation [W] of every tip, leading shape ``S``.
     """
     p = np.ascontiguousarray(positions, dtype=float)
     v = np.ascontiguousarray(velocities, dtype=float)

@@ -109,10 +109,36 @@ def _energy_sensors(mbs: exu.MainSystem, body: int, segs: Sequence[Segment]) -> 
 
 
 def read_sensor(mbs, sensor: int) -> np.ndarray:
-    """Stored data of one sensor: column 0 is time [s], the rest the value's components (SI)."""
+    """Return the stored data of one sensor: column 0 is time [s], the rest the value's components (SI).
+
+    Parameters
+    ----------
+    mbs : exudyn.MainSystem
+        The solved system.
+    sensor : int
+        The sensor's index.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape (n_samples, 1 + n_components).
+    """
     return np.asarray(mbs.GetSensorStoredData(sensor))
 
 
 def read_sensor_values(mbs, sensors: Sequence[int]) -> np.ndarray:
-    """Values (without time) of several sensors stacked: shape (n_sensors, n_samples, n_components)."""
+    """Return the values (without time) of several sensors stacked: shape (n_sensors, n_samples, n_components).
+
+    Parameters
+    ----------
+    mbs : exudyn.MainSystem
+        The solved system.
+    sensors : sequence of int
+        The sensors' indices (all with the same number of samples and components).
+
+    Returns
+    -------
+    numpy.ndarray
+        The values (SI).
+    """
     return np.stack([read_sensor(mbs, s)[:, 1:] for s in sensors])

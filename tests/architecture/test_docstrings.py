@@ -84,6 +84,7 @@ DOCTEST_MODULES = (
     "pig_exudyn.config.units",
     "pig_exudyn.config.study",
     "pig_exudyn.geometry",
+    "pig_exudyn.errors",
     "pig_exudyn.analysis.signals",
     "pig_exudyn.analysis.metrics",
     "pig_exudyn.results.formatting",
@@ -196,7 +197,9 @@ def physical_parameters_without_unit(func) -> list[str]:
     from numpydoc.docscrape import FunctionDoc
 
     hints = _annotations(func) if not isinstance(func, type) else {}
-    described = {p.name.split(":")[0].strip(): " ".join(p.desc) for p in FunctionDoc(func)["Parameters"]}
+    described = {  # "positions, velocities : ndarray" documents two parameters
+        name.strip(): " ".join(p.desc) for p in FunctionDoc(func)["Parameters"] for name in p.name.split(",")
+    }
     missing = []
     for name in inspect.signature(func).parameters:
         annotation = hints.get(name, "")

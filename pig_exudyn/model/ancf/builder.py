@@ -41,6 +41,7 @@ class AncfRing:
 
     @property
     def contact_law(self) -> ContactLaw:
+        """The ring's dynamic contact law (the element's)."""
         return self.element.law
 
 
@@ -165,9 +166,23 @@ def item_coordinates(
 def ring_states_now(
     mbs: exu.MainSystem, ring: AncfRing, law: ContactLaw | None = None
 ) -> tuple[TipContacts, np.ndarray]:
-    """Contact of every point at the current configuration at rest (``TipContacts`` (M,)) and the point positions.
+    """Return the contact of every point at the current configuration at rest, and the point positions.
 
     ``law`` is the contact law to evaluate (the ring's dynamic law if None; the preload passes its phase's).
+
+    Parameters
+    ----------
+    mbs : exudyn.MainSystem
+        The system at its current configuration.
+    ring : AncfRing
+        The ring disc.
+    law : ContactLaw, optional
+        The contact law to evaluate.
+
+    Returns
+    -------
+    tuple of (TipContacts, numpy.ndarray)
+        The contacts of the M points (zero velocity) and their positions (M, 3) [m].
     """
     q, _ = item_coordinates(mbs, ring)
     nodes = (ring.mesh.reference.ravel() + q[6:]).reshape(-1, 6)
@@ -175,7 +190,17 @@ def ring_states_now(
 
 
 def precompress_ring(mbs: exu.MainSystem, ring: AncfRing, inward: float) -> None:
-    """Shrink the ring uniformly by ``inward`` [m] in the initial and current coordinates (preload's start)."""
+    """Shrink the ring uniformly by ``inward`` [m] in the initial and current coordinates (preload's start).
+
+    Parameters
+    ----------
+    mbs : exudyn.MainSystem
+        The assembled system holding the ring.
+    ring : AncfRing
+        The ring disc.
+    inward : float
+        Radial shrink [m] of every node (the slopes scaled to the smaller circle).
+    """
     data = mbs.systemData
     q = data.GetODE2Coordinates(configuration=exu.ConfigurationType.Initial)
     scale = inward / ring.mesh.radius
@@ -190,19 +215,42 @@ def precompress_ring(mbs: exu.MainSystem, ring: AncfRing, inward: float) -> None
 
 
 def ring_support_stiffness(ring: AncfRing) -> float:
-    """Radial stiffness [N/m] behind one point of a uniformly compressed ring: suspension + hoop, per point."""
+    """Return the radial stiffness [N/m] behind one point of a uniformly compressed ring: suspension + hoop, per point.
+
+    Parameters
+    ----------
+    ring : AncfRing
+        The ring disc.
+
+    Returns
+    -------
+    float
+        ``(k_radial + EA / R^2)`` times the point spacing [N/m].
+    """
     per_length = ring.suspension.k_radial + ring.section.axial_stiffness / ring.mesh.radius**2
     return per_length * ring.mesh.point_spacing
 
 
 def ring_mode_groups(mbs: exu.MainSystem, ring: AncfRing) -> tuple[float, float, np.ndarray, np.ndarray]:
-    """Kinetic energy of the rim's motion relative to the body at the current state, for mode shapes.
+    """Return the kinetic energy of the rim's motion relative to the body at the current state, for mode shapes.
 
     With a mode shape set as the velocities, returns the energy [J] of the points' in-plane (radial
     and tangential) and axial velocities relative to the body's rigid motion (``rho A`` times the
     point spacing per point), and the radial and axial amplitude patterns over the M equally
     spaced points (their dominant harmonic is the nodal diameter). They stand for the segment
     disc's radial-slide and rod groups.
+
+    Parameters
+    ----------
+    mbs : exudyn.MainSystem
+        The system, its current velocities set to a mode shape.
+    ring : AncfRing
+        The ring disc.
+
+    Returns
+    -------
+    tuple of (float, float, numpy.ndarray, numpy.ndarray)
+        In-plane energy [J], axial energy [J], radial and axial velocity patterns (M,) [m/s].
     """
     q, q_t = item_coordinates(mbs, ring)
     element = ring.element

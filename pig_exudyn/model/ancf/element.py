@@ -35,9 +35,21 @@ def ring_contact_law(cfg: PigConfig) -> ContactLaw:
 
 
 def evaluate_points(law: ContactLaw, positions: np.ndarray, velocities: np.ndarray) -> TipContacts:
-    """The contact law on many point spheres at once (the compiled law family of ``contact_vectorised``).
+    """Evaluate the contact law on many point spheres at once (the compiled law family of ``contact_vectorised``).
 
-    Returns a ``TipContacts`` of shape ``positions.shape[:-1]``.
+    Parameters
+    ----------
+    law : ContactLaw
+        The contact law.
+    positions : numpy.ndarray
+        Sphere centres [m], shape ``S + (3,)``.
+    velocities : numpy.ndarray
+        Their velocities [m/s], shape ``S + (3,)``.
+
+    Returns
+    -------
+    TipContacts
+        The contacts, of shape ``positions.shape[:-1]``.
     """
     return evaluate_tips(law, positions, velocities)
 

@@ -272,17 +272,21 @@ def _curvature(r_x: np.ndarray, r_xx: np.ndarray) -> np.ndarray:
 
 
 def strain_energy(mesh: RingMesh, section: RingSection, coordinates: np.ndarray) -> np.ndarray:
-    """Strain energy [J] of the ring, ``int 1/2 EA (eps - eps_ref)^2 + 1/2 EI |kappa - kappa_ref|^2 dx``.
+    """Return the strain energy [J] of the ring, ``int 1/2 EA (eps - eps_ref)^2 + 1/2 EI |kappa - kappa_ref|^2 dx``.
 
     Parameters
     ----------
+    mesh : RingMesh
+        The ring's mesh (reference coordinates).
+    section : RingSection
+        Its cross-section (axial and bending stiffness).
     coordinates : numpy.ndarray
-        Total (reference + displacement) nodal coordinates, shape ``(..., N, 6)``.
+        Total (reference + displacement) nodal coordinates [m, -], shape ``(..., N, 6)``.
 
     Returns
     -------
     numpy.ndarray of shape ``(...)``
-        With Exudyn's quadrature, so that its elastic forces are exactly this energy's gradient.
+        The energy [J], with Exudyn's quadrature, so that its elastic forces are exactly this energy's gradient.
     """
     elements = mesh.element_coordinates(coordinates)
     reference = mesh.element_coordinates(mesh.reference)
@@ -300,10 +304,26 @@ def strain_energy(mesh: RingMesh, section: RingSection, coordinates: np.ndarray)
 def internal_dissipation_power(
     mesh: RingMesh, section: RingSection, coordinates: np.ndarray, velocities: np.ndarray
 ) -> np.ndarray:
-    """Power [W] >= 0 of the cable's axial and bending damping, ``int d_eps eps_t^2 + d_kappa |kappa_t|^2 dx``.
+    """Return the power [W] >= 0 of the axial and bending damping, ``int d_eps eps_t^2 + d_kappa |kappa_t|^2 dx``.
 
     ``coordinates`` (total) and ``velocities`` have shape ``(..., N, 6)``; the rates are Exudyn's:
     ``eps_t = r'.r'_t / |r'|`` and ``kappa_t = (f_t g - f g_t) / g^2`` with ``f = r' x r''``, ``g = |r'|^2``.
+
+    Parameters
+    ----------
+    mesh : RingMesh
+        The ring's mesh.
+    section : RingSection
+        Its cross-section (damping coefficients).
+    coordinates : numpy.ndarray
+        Total nodal coordinates [m, -] (positions and slopes), shape ``(..., N, 6)``.
+    velocities : numpy.ndarray
+        Nodal velocities [m/s, 1/s], shape ``(..., N, 6)``.
+
+    Returns
+    -------
+    numpy.ndarray
+        The power [W], shape ``(...)``.
     """
     elements = mesh.element_coordinates(coordinates)
     rates = mesh.element_coordinates(velocities)
@@ -322,7 +342,22 @@ def internal_dissipation_power(
 
 
 def kinetic_energy(mesh: RingMesh, section: RingSection, velocities: np.ndarray) -> np.ndarray:
-    """Kinetic energy [J] ``1/2 q_t^T M q_t`` of the ring from nodal velocities ``(..., N, 6)``."""
+    """Return the kinetic energy [J] ``1/2 q_t^T M q_t`` of the ring from nodal velocities ``(..., N, 6)``.
+
+    Parameters
+    ----------
+    mesh : RingMesh
+        The ring's mesh.
+    section : RingSection
+        Its cross-section (mass per length).
+    velocities : numpy.ndarray
+        Nodal velocities [m/s, 1/s], shape ``(..., N, 6)``.
+
+    Returns
+    -------
+    numpy.ndarray
+        The energy [J], shape ``(...)``.
+    """
     mass = hermite_mass_matrix(mesh.element_length, section.mass_per_length)
     rates = mesh.element_coordinates(velocities)  # (..., N, 4, 3)
     return 0.5 * np.einsum("...nkd,kl,...nld->...", rates, mass, rates)
@@ -332,11 +367,23 @@ def kinetic_energy(mesh: RingMesh, section: RingSection, velocities: np.ndarray)
 
 
 def sector_weights(n_points: int, sectors: int) -> np.ndarray:
-    """Share of each of M equally spaced points in each of n sectors, shape (n, M) [-]; columns sum to 1.
+    """Return the share of each of M equally spaced points in each of n sectors, shape (n, M) [-]; columns sum to 1.
 
     Point k sits at the angle ``2 pi k / M`` and stands for the arc of one point spacing about it;
     sector i is the arc of width ``2 pi / n`` centred on ``2 pi i / n`` (tip i of the segment disc).
     The share is the part of the point's arc inside the sector (module docstring, Sectors).
+
+    Parameters
+    ----------
+    n_points : int
+        M, the points round the ring.
+    sectors : int
+        n, the sectors (tips of the segment disc).
+
+    Returns
+    -------
+    numpy.ndarray
+        The shares (n, M) [-].
     """
     point = np.arange(n_points, dtype=float)[None, :]  # angles in units of the point spacing
     width = n_points / sectors
