@@ -94,7 +94,18 @@ class SetReading:
 
 
 def screening_design(folder: Path) -> Design | None:
-    """The design of a screening study's summary, or None if it has none."""
+    """Return the design of a screening study's summary, or None if it has none.
+
+    Parameters
+    ----------
+    folder : Path
+        The screening study's result folder.
+
+    Returns
+    -------
+    Design or None
+        The design of its ``summary.json`` record.
+    """
     record = read_study_summary(folder).extra.get("design")
     return design_from_record(record) if isinstance(record, dict) else None
 
@@ -184,6 +195,26 @@ def write_fidelity_page(
     ``screening_values`` is an earlier page's ``screening_values.json`` (the paper rows of every
     screening case), used for cases whose time series the screening folder no longer holds;
     ``kept_page`` its ``fidelity.json``, whose set entries stand in for studies without time series.
+
+    Parameters
+    ----------
+    spec : FidelitySpec
+        The fidelity file: the parameter sets' result folders, calibrations, screening study.
+    out_dir : Path
+        The page's folder.
+    screening_modes : mapping, optional
+        Screening point -> Table 2 target name -> frequency [Hz].
+    screening_values : mapping, optional
+        An earlier page's ``screening_values.json``.
+    kept_page : mapping, optional
+        An earlier page's ``fidelity.json``.
+    options : ReportOptions, optional
+        The report options; default the defaults.
+
+    Returns
+    -------
+    dict of str to Path
+        The files written, by kind.
     """
     out_dir = Path(out_dir)
     options = options or report_options(None)

@@ -133,7 +133,20 @@ def study_table(folder: Path, summary: StudySummary | None = None) -> StudyTable
 
 
 def write_study_table(folder: Path, summary: StudySummary | None = None) -> dict[str, Path]:
-    """Write ``summary.csv`` and ``summary.parquet`` into ``folder``; returns their paths."""
+    """Write ``summary.csv`` and ``summary.parquet`` into ``folder``.
+
+    Parameters
+    ----------
+    folder : Path
+        A study's result folder.
+    summary : StudySummary, optional
+        Its summary; read from the folder if not given.
+
+    Returns
+    -------
+    dict of str to Path
+        ``{"csv": ..., "parquet": ...}``.
+    """
     folder = Path(folder)
     table = study_table(folder, summary)
     paths = {"csv": folder / TABLE_CSV, "parquet": folder / TABLE_PARQUET}

@@ -110,7 +110,20 @@ def report_kind(folder: Path, summary: StudySummary | None = None) -> str:
 
 
 def write_reports(folder: Path, options: ReportOptions | Mapping[str, Any] | None = None) -> dict[str, Any]:
-    """Write the report the folder calls for (:func:`report_kind`); returns what that writer returns, with ``kind``."""
+    """Write the report the folder calls for (:func:`report_kind`), study or sweep.
+
+    Parameters
+    ----------
+    folder : Path
+        A study's result folder.
+    options : ReportOptions or mapping, optional
+        Report options (:func:`pig_exudyn.analysis.case_analysis.report_options`).
+
+    Returns
+    -------
+    dict of str to any
+        What that report's writer returns, with ``kind`` (``"study"`` or ``"sweep"``).
+    """
     if report_kind(folder) == "sweep":
         return {"kind": "sweep", **write_sweep_report(folder, options)}
     from pig_exudyn.report.study_report import write_report

@@ -53,5 +53,20 @@ def environment(*, keep_trailing_newline: bool = False):
 
 
 def render(template: str, *, keep_trailing_newline: bool = False, **context: Any) -> str:
-    """Render package template ``template`` with ``context`` (see :func:`environment`)."""
+    """Render package template ``template`` with ``context`` (see :func:`environment`).
+
+    Parameters
+    ----------
+    template : str
+        The template's file name among the package templates.
+    keep_trailing_newline : bool
+        Keep the template's final newline.
+    **context : any
+        The template's variables.
+
+    Returns
+    -------
+    str
+        The rendered text.
+    """
     return environment(keep_trailing_newline=keep_trailing_newline).get_template(template).render(**context)

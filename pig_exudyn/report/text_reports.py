@@ -43,7 +43,7 @@ def modes_markdown(
     table2_hz: Sequence[float],
     rows: int = 12,
 ) -> str:
-    """``modes.md``: per case, the model's first modes beside the analytic model's and Table 2.
+    """Write ``modes.md``'s text: per case, the model's first modes beside the analytic model's and Table 2.
 
     Parameters
     ----------
@@ -58,6 +58,11 @@ def modes_markdown(
         Table 2's frequencies [Hz], listed beside the model's modes.
     rows : int
         At least this many modes per case (and at least all of Table 2's).
+
+    Returns
+    -------
+    str
+        The Markdown text.
     """
     cases = [
         dict(record, rows=_mode_rows(record, table2_hz, rows)) if record["status"] == "ok" else record
@@ -92,7 +97,7 @@ def _mode_rows(record: Mapping[str, Any], table2_hz: Sequence[float], rows: int)
 
 
 def calibration_markdown(result: Any) -> str:
-    """``calibration.md``: fitted parameters, residual per target, held-out targets, sensitivity table.
+    """Write ``calibration.md``'s text: fitted parameters, residual per target, held-out targets, sensitivity table.
 
     Parameters
     ----------
@@ -100,6 +105,11 @@ def calibration_markdown(result: Any) -> str:
         Read through its ``spec`` (name, source, base set, parameters, targets, target tolerance),
         ``values``, ``start_model``, ``final_model``, ``sensitivity``, ``evaluations``,
         ``wall_time_s``, ``status``, ``residuals()`` and ``weighted_rms()``.
+
+    Returns
+    -------
+    str
+        The Markdown text.
     """
     spec = result.spec
     rows = [
@@ -138,9 +148,23 @@ def calibration_markdown(result: Any) -> str:
 
 
 def markdown_twin(markdown_path: Path, title: str, provenance: Sequence[tuple[str, str]] = ()) -> Path:
-    """Write the HTML page of a Markdown report beside it (``modes.md`` -> ``modes.html``); returns its path.
+    """Write the HTML page of a Markdown report beside it (``modes.md`` -> ``modes.html``).
 
     The page has the layout and stylesheet of every report (:func:`pig_exudyn.report.html.markdown_page`).
+
+    Parameters
+    ----------
+    markdown_path : Path
+        The Markdown report.
+    title : str
+        The page title.
+    provenance : sequence of tuple of str
+        (label, value) lines shown in the page's provenance, after its source file.
+
+    Returns
+    -------
+    Path
+        The HTML page written.
     """
     from pig_exudyn.report.html import markdown_page
     from pig_exudyn.results.files import write_text_atomic

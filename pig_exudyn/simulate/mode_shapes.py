@@ -18,7 +18,7 @@ from pig_exudyn.simulate.linearise import equilibrium_system, linearise, raw_mod
 
 
 def raw_mode_shapes(cfg: PigConfig, name: str = "case") -> RawModeShapes:
-    """The undamped modes of ``eigen_solution`` together with their shape vectors.
+    """Compute the undamped modes of ``eigen_solution`` together with their shape vectors.
 
     Parameters
     ----------
@@ -26,6 +26,11 @@ def raw_mode_shapes(cfg: PigConfig, name: str = "case") -> RawModeShapes:
         The case.
     name : str
         Case name, carried along for titles and file names.
+
+    Returns
+    -------
+    RawModeShapes
+        The modes, the mass-normalised shape vectors, the equilibrium coordinates and the system.
 
     Raises
     ------

@@ -35,6 +35,11 @@ from pig_exudyn.simulate.solver import static_settings
 def preloaded_system(cfg: PigConfig) -> tuple[PigSystem, SteadyState]:
     """Build the system of ``cfg`` and bring it to its preloaded steady sliding state.
 
+    Parameters
+    ----------
+    cfg : PigConfig
+        The resolved configuration.
+
     Returns
     -------
     (PigSystem, SteadyState)

@@ -61,10 +61,21 @@ METRICS = {m.key: m.plain_unit for m in PEAK_METRICS}
 
 
 def load_calibration(path: str | Path) -> CalibrationSpec:
-    """Read and validate a calibration file, its peak targets checked against :data:`METRICS`, its
-    paper targets against the paper values (:func:`pig_exudyn.analysis.paper_values.load_paper_values`).
+    """Read and validate a calibration file, its peak targets checked against :data:`METRICS`.
 
-    See :func:`pig_exudyn.config.calibration_spec.load_calibration`.
+    Its paper targets are checked against the paper values
+    (:func:`pig_exudyn.analysis.paper_values.load_paper_values`). See
+    :func:`pig_exudyn.config.calibration_spec.load_calibration`.
+
+    Parameters
+    ----------
+    path : str or Path
+        The calibration file.
+
+    Returns
+    -------
+    CalibrationSpec
+        The validated calibration.
 
     Raises
     ------
@@ -585,11 +596,12 @@ def _paper_record(target: Target) -> dict[str, Any] | None:
 def write_calibration(
     result: CalibrationResult, out_dir: Path, parameter_dir: Path | None = None, *, force: bool = False
 ) -> Path:
-    """Write the report folder and the new parameter set; returns the parameter set's path.
+    """Write the report folder and the new parameter set.
 
     Parameters
     ----------
     result : CalibrationResult
+        The finished calibration.
     out_dir : Path
         The report folder (``calibration.yaml``, ``calibration.json``, ``calibration.md`` and a copy
         of the set).
@@ -598,6 +610,11 @@ def write_calibration(
         parameter-set search path). Never the package's own folder.
     force : bool
         Replace an existing report folder and parameter set.
+
+    Returns
+    -------
+    Path
+        The parameter set's path.
 
     Raises
     ------
@@ -636,12 +653,41 @@ def write_calibration(
 
 
 def parameter_file(name: str, parameter_dir: Path | None = None) -> Path:
-    """Where the calibrated set ``name`` is written: ``<parameter_dir>/<name>.yaml``, default ``./parameters``."""
+    """Return where the calibrated set ``name`` is written: ``<parameter_dir>/<name>.yaml``, default ``./parameters``.
+
+    Parameters
+    ----------
+    name : str
+        The calibration's (and the new set's) name.
+    parameter_dir : Path, optional
+        Folder of the new set; default :func:`pig_exudyn.config.parameter_sets.user_folder`.
+
+    Returns
+    -------
+    Path
+        The set's file.
+    """
     return Path(parameter_dir if parameter_dir is not None else user_folder()) / f"{name}.yaml"
 
 
 def check_outputs(out_dir: Path, parameter_file: Path, force: bool) -> None:
-    """Refuse existing outputs unless ``force``, and the package's own folder (checked before any work)."""
+    """Refuse existing outputs unless ``force``, and the package's own folder (checked before any work).
+
+    Parameters
+    ----------
+    out_dir : Path
+        The calibration's report folder.
+    parameter_file : Path
+        The file the calibrated set is to be written to.
+    force : bool
+        Replace an existing report folder and parameter set.
+
+    Raises
+    ------
+    ConfigError
+        ``out_dir`` or ``parameter_file`` exists and ``force`` is False, or ``parameter_file`` lies in
+        the package's own parameter folder.
+    """
     refuse_existing_folder(out_dir, force)
     if Path(parameter_file).resolve().parent == package_folder().resolve():
         raise ConfigError(

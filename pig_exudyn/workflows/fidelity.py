@@ -35,6 +35,22 @@ def build_fidelity(
 ) -> dict[str, Path]:
     """Write the fidelity page into ``out_dir`` (see :mod:`pig_exudyn.report.fidelity_page`).
 
+    Parameters
+    ----------
+    spec : FidelitySpec
+        The fidelity file.
+    out_dir : Path
+        The page's folder; an earlier page there lends its cached screening modes and values.
+    force : bool
+        Replace what ``out_dir`` holds.
+    progress : callable, optional
+        Called with a line of progress text while the screening's modes are computed.
+
+    Returns
+    -------
+    dict of str to Path
+        The files written, by kind.
+
     Raises
     ------
     ConfigError

@@ -44,7 +44,17 @@ DEFAULT_FIRST = 8
 
 
 def parse_mode_list(text: str) -> list[int]:
-    """``"1,2,5-7"`` -> ``[1, 2, 5, 6, 7]`` (1-based mode numbers, order kept, duplicates dropped).
+    """Turn ``"1,2,5-7"`` into ``[1, 2, 5, 6, 7]`` (1-based mode numbers, order kept, duplicates dropped).
+
+    Parameters
+    ----------
+    text : str
+        Comma-separated numbers and ``low-high`` ranges.
+
+    Returns
+    -------
+    list of int
+        The mode numbers.
 
     Raises
     ------
@@ -66,7 +76,19 @@ def parse_mode_list(text: str) -> list[int]:
 
 
 def select_cases(study: Study, name: str | None) -> list:
-    """The study's cases to animate: the named one, or all of them.
+    """Return the study's cases to animate: the named one, or all of them.
+
+    Parameters
+    ----------
+    study : Study
+        The loaded study.
+    name : str or None
+        A case name, or None for every case.
+
+    Returns
+    -------
+    list of StudyCase
+        The cases.
 
     Raises
     ------
@@ -149,15 +171,29 @@ def animate_modes(
 ) -> list[ModeAnimation]:
     """Animate the chosen modes of the chosen cases of ``study`` into ``out_dir`` and update its index.
 
+    Every case's modes are computed and every requested number is checked before a file is written.
+
     Parameters
     ----------
+    study : Study
+        The loaded study.
+    out_dir : Path
+        The animations' folder (with its index).
     case : str, optional
         One case of the study; default every case.
-    orders, first : optional
-        1-based mode numbers, or the first ``first`` modes; default the first :data:`DEFAULT_FIRST`.
+    orders : sequence of int, optional
+        1-based mode numbers.
+    first : int, optional
+        Or the first ``first`` modes; default the first :data:`DEFAULT_FIRST`.
     options : ModeAnimationOptions, optional
+        Format, frames, rate, amplitude; default the defaults.
+    progress : callable, optional
+        Called with each animation's entry once it is written.
 
-    Every case's modes are computed and every requested number is checked before a file is written.
+    Returns
+    -------
+    list of ModeAnimation
+        The entries of the animations written.
 
     Raises
     ------

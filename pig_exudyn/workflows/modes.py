@@ -80,10 +80,26 @@ def compute_mode_shapes(cfg: PigConfig, name: str = "case") -> ModeShapes:
 
 
 def run_modes_study(study: Study, out_dir: Path, *, force: bool = False, sliding: bool = True) -> dict[str, Any]:
-    """Modes of every case of ``study`` into ``out_dir`` (``modes.json``, ``modes.md``, ``study.yaml``).
+    """Compute the modes of every case of ``study`` into ``out_dir`` (``modes.json``, ``modes.md``, ``study.yaml``).
 
     The folder is assembled in a hidden sibling and moved into place at the end; an existing folder
     is replaced only with ``force``. A case whose analysis fails is recorded, the others still run.
+
+    Parameters
+    ----------
+    study : Study
+        The loaded study.
+    out_dir : Path
+        The result folder.
+    force : bool
+        Replace an existing folder.
+    sliding : bool
+        Also compute the damped modes at steady sliding.
+
+    Returns
+    -------
+    dict of str to any
+        The content of ``modes.json``: study, provenance, linearisation, Table 2 and one record per case.
 
     Raises
     ------

@@ -15,7 +15,19 @@ __all__ = ["report_options", "resolved_values_table", "write_reports"]
 
 
 def report_options(options: Mapping[str, Any] | None):
-    """The report options from a mapping of their names (:func:`pig_exudyn.analysis.case_analysis.report_options`).
+    """Build the report options from a mapping of their names.
+
+    See :func:`pig_exudyn.analysis.case_analysis.report_options`.
+
+    Parameters
+    ----------
+    options : mapping or None
+        Option name -> value; None for the defaults.
+
+    Returns
+    -------
+    ReportOptions
+        The validated options.
 
     Raises
     ------
@@ -28,7 +40,7 @@ def report_options(options: Mapping[str, Any] | None):
 
 
 def write_reports(result_dir: Path, options=None) -> dict[str, Any]:
-    """Write the report the result folder calls for (study or sweep); returns the files written.
+    """Write the report the result folder calls for (study or sweep).
 
     Parameters
     ----------
@@ -36,6 +48,11 @@ def write_reports(result_dir: Path, options=None) -> dict[str, Any]:
         A study's result folder.
     options : ReportOptions or mapping, optional
         Report options (:func:`report_options`).
+
+    Returns
+    -------
+    dict of str to any
+        The files written, with ``kind`` (``"study"`` or ``"sweep"``).
     """
     from pig_exudyn.report.sweep_report import write_reports as write  # matplotlib and jinja2 only when reporting
 
@@ -43,9 +60,23 @@ def write_reports(result_dir: Path, options=None) -> dict[str, Any]:
 
 
 def resolved_values_table(title: str, config: Any, origins: Mapping[str, Any]) -> str:
-    """Every resolved SI value of one configuration, one line per key, with what was written and where.
+    """Tabulate every resolved SI value of one configuration, one line per key, with what was written and where.
 
     See :func:`pig_exudyn.report.text_reports.resolved_values_table`.
+
+    Parameters
+    ----------
+    title : str
+        The table's heading.
+    config : PigConfig
+        The resolved configuration.
+    origins : mapping
+        Dotted key -> where its value was set (the value as written and its layer).
+
+    Returns
+    -------
+    str
+        The table as text.
     """
     from pig_exudyn.report.text_reports import resolved_values_table as table
 

@@ -70,7 +70,17 @@ MAX_CASE_BARS = 10  #: more cases than this get one progress bar for the study, 
 
 
 class StudyInterrupted(Interrupted):
-    """The run was interrupted (Ctrl-C); the finished cases are kept in the folder for ``--resume``."""
+    """The run was interrupted (Ctrl-C); the finished cases are kept in the folder for ``--resume``.
+
+    Parameters
+    ----------
+    folder : Path
+        The result folder.
+    finished : int
+        Cases finished and kept.
+    total : int
+        Cases of the study.
+    """
 
     def __init__(self, folder: Path, finished: int, total: int):
         self.folder, self.finished, self.total = Path(folder), finished, total

@@ -121,6 +121,14 @@ def cross_layer_imports() -> set[tuple[str, str]]:
     return found
 
 
+def _imported(module: str, name: str) -> object:
+    """What ``from module import name`` binds (a sub-module too)."""
+    try:
+        return getattr(importlib.import_module(module), name)
+    except AttributeError:
+        return importlib.import_module(f"{module}.{name}")
+
+
 def _is_record(cls: type) -> bool:
     """A dataclass, or a class without its own ``__init__``: the class docstring is enough."""
     return dataclasses.is_dataclass(cls) or "__init__" not in vars(cls)
@@ -139,7 +147,7 @@ def layer_public_names() -> dict[str, object]:
     """
     names: dict[str, object] = {}
     for module, name in cross_layer_imports():
-        obj = getattr(importlib.import_module(module), name)
+        obj = _imported(module, name)
         if not (inspect.isfunction(obj) or inspect.isclass(obj)) or _layer(obj.__module__) is None:
             continue  # a constant, a module, or a name from outside the package
         qualified = f"{obj.__module__}.{obj.__qualname__}"
@@ -240,7 +248,7 @@ def test_the_layer_list_is_found_and_the_exclusions_are_current():
     imported = {
         f"{obj.__module__}.{obj.__qualname__}"
         for module, name in cross_layer_imports()
-        if inspect.isfunction(obj := getattr(importlib.import_module(module), name)) or inspect.isclass(obj)
+        if inspect.isfunction(obj := _imported(module, name)) or inspect.isclass(obj)
     }
     assert set(EXCLUDED) <= imported
 
