@@ -61,12 +61,11 @@ sphinx_gallery_conf = {
     "write_computation_times": True,
 }
 
-#: stable modules documented member by member (the rest of a layer may move between modules)
-STABLE_MODULES = (
-    "pig_exudyn.workflows.study",
+#: modules shown by their summary line only while they are being restructured (the lead empties this
+#: list once their docstrings are rewritten); every other module of every layer has its full page
+SUMMARY_ONLY_MODULES = (
+    "pig_exudyn.analysis.convergence",
     "pig_exudyn.results.timeseries",
-    "pig_exudyn.analysis.signals",
-    "pig_exudyn.analysis.metrics",
 )
 
 
@@ -89,32 +88,45 @@ def _curated_page() -> str:
     return "\n".join(lines)
 
 
-def _layers_page() -> str:
-    lines = ["Layers and their modules", "========================", ""]
-    lines += [
-        "Generated from the installed package at build time: every sub-package and each of its modules",
-        "with the first line of its docstring.",
-        "",
-    ]
-    for package in sorted(m.name for m in pkgutil.iter_modules(pig_exudyn.__path__) if m.ispkg):
-        full = f"pig_exudyn.{package}"
-        lines += [full, "-" * len(full), "", f".. automodule:: {full}", "   :no-members:", ""]
+def _layer_modules() -> list[tuple[str, list[str]]]:
+    """Every layer (a sub-package, or a single module such as ``geometry``) with its modules."""
+    layers = []
+    for info in sorted(pkgutil.iter_modules(pig_exudyn.__path__), key=lambda m: m.name):
+        full = f"pig_exudyn.{info.name}"
+        if not info.ispkg:
+            layers.append((full, [full]))
+            continue
         module = __import__(full, fromlist=["__path__"])
         children = sorted(
-            m.name[len(full) + 1 :]
+            m.name
             for m in pkgutil.walk_packages(module.__path__, full + ".")
             if not m.name.endswith("__main__")  # importing it would run the CLI
         )
-        if children:
-            lines += [".. autosummary::", "", *(f"   {name}" for name in children), ""]
-    return "\n".join(lines)
+        layers.append((full, children))
+    return layers
 
 
-def _stable_page() -> str:
-    lines = ["Stable modules", "==============", ""]
-    lines += ["Modules whose names the package keeps: documented member by member.", ""]
-    for name in STABLE_MODULES:
-        lines += [name, "-" * len(name), "", f".. automodule:: {name}", "   :members:", ""]
+def _layers_page() -> str:
+    lines = ["Layers and their modules", "========================", ""]
+    lines += [
+        "Generated from the installed package at build time: every layer and each of its modules, each",
+        "module on its own page with its functions and classes (numpydoc).",
+        "",
+    ]
+    for layer, children in _layer_modules():
+        # autosummary names are relative to the current module: the layer's package, else pig_exudyn
+        lines += [layer, "-" * len(layer), "", ".. currentmodule:: pig_exudyn", ""]
+        prefix = "pig_exudyn."
+        if children != [layer]:
+            lines += [f".. automodule:: {layer}", "   :no-members:", ""]
+            prefix = layer + "."
+        full = [name[len(prefix) :] for name in children if name not in SUMMARY_ONLY_MODULES]
+        brief = [name[len(prefix) :] for name in children if name in SUMMARY_ONLY_MODULES]
+        if full:
+            lines += [".. autosummary::", "   :toctree: .", "", *(f"   {name}" for name in full), ""]
+        if brief:
+            lines += ["Being restructured (summary line only):", ""]
+            lines += [".. autosummary::", "", *(f"   {name}" for name in brief), ""]
     return "\n".join(lines)
 
 
@@ -126,7 +138,6 @@ def _write_if_changed(path: Path, text: str) -> None:
 
 _write_if_changed(DOCS / "api" / "generated" / "curated.rst", _curated_page())
 _write_if_changed(DOCS / "api" / "generated" / "layers.rst", _layers_page())
-_write_if_changed(DOCS / "api" / "generated" / "stable.rst", _stable_page())
 
 
 def _parameter_table(name: str) -> str:

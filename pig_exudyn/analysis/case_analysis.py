@@ -144,7 +144,7 @@ class ReportOptions:
     filter: str = DEFAULT_FILTER  #: low-pass filter of the quoted peaks: CFC60, CFC180, CFC600, CFC1000, none
     paper_output_rate_hz: float = 250.0  #: [Hz] point-sampled reading (no filter); 250 Hz: the paper's 1 s / 250 steps
     weld_window_s: float = 0.015  #: [s] half-width of the weld-event zoom panels around each disc's contact
-    paper_tolerance: float = 0.25  #: [-] |ours - paper| / |paper| drawn green below this, amber below twice it
+    paper_tolerance: float = 0.25  #: [-] abs(ours - paper) / abs(paper) drawn green below this, amber below twice it
     baseline: str | None = None  #: case the others are set against (sweep/cases); None: the first ok case
     interactive: bool = True  #: zoomable time histories in report.html (uPlot, report_assets/)
     first_screen: bool = True  #: write report_first_screen.png with headless Chromium where it is installed

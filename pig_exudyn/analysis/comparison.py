@@ -69,7 +69,7 @@ class CompareRow:
 
 @dataclass(frozen=True)
 class ConvergenceOrder:
-    """Observed order p of a ladder of steps from consecutive solutions' differences, |f(h_i) - f(h_i+1)| ~ h_i^p."""
+    """Observed order p of a ladder of steps from consecutive solutions' differences, abs(f(h_i) - f(h_i+1)) ~ h_i^p."""
 
     group: str
     steps_s: tuple[float, ...]  #: [s] coarse to fine
@@ -148,7 +148,7 @@ def observed_order(steps: Sequence[float], differences: Sequence[float]) -> floa
     steps : sequence of float
         Steps h_i [s], coarse to fine, one per difference (the coarser step of each pair).
     differences : sequence of float
-        |f(h_i) - f(h_i+1)| of a result f between consecutive steps. For f = f0 + C h^p and a
+        abs(f(h_i) - f(h_i+1)) of a result f between consecutive steps. For f = f0 + C h^p and a
         constant step ratio these are C (1 - r^-p) h_i^p, so the slope of log(difference) over
         log(step) is p exactly.
 

@@ -187,7 +187,7 @@ def convergence_table(
 
 
 def mesh_spread(result: GridConvergence) -> float:
-    """(max - min) / |mean| of a ladder's values [-]."""
+    """(max - min) / abs(mean) of a ladder's values [-]."""
     values = [v for v in result.values if v is not None]
     mean = sum(values) / len(values)
     return (max(values) - min(values)) / abs(mean) if mean else math.inf

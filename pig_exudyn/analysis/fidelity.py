@@ -63,7 +63,7 @@ def within(model: float, paper: float, tolerance: float = DEFAULT_TOLERANCE) -> 
 
 
 def relative_error(model: float, paper: float) -> float:
-    """Return (|model| - |paper|) / |paper| [-]; NaN where either is unknown.
+    """Return (abs(model) - abs(paper)) / abs(paper) [-]; NaN where either is unknown.
 
     Parameters
     ----------

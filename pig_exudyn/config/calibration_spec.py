@@ -3,30 +3,30 @@
 A calibration file names a base parameter set, fixed overrides, a small set of parameters to fit
 (each with a start value and physical bounds) and targets:
 
-```yaml
-name: paper_table2             # the parameter set written (./parameters/paper_table2.yaml by default)
-description: ...
-parameters: paper              # base parameter set (pig_exudyn.config.parameter_sets search path)
-set: {body.com_offset: 0 mm}   # fixed overrides, dotted keys with units
-fit:
-  disc.rod_mass: {start: 5 g, min: 0.5 g, max: 20 g}
-  contact.stiffness: {start: 1e5 N/m, min: 1e4 N/m, max: 1e7 N/m}
-  disc.front_position: {start: 80 mm, min: 60 mm, max: 99 mm, link: {disc.rear_position: -1}}  # mirrored
-targets:
-  # a modal frequency: the rank-th lowest mode of the listed kinds (pig_exudyn.analysis.modal.ModeSelector)
-  - {name: table2_4, frequency: 38.55 Hz, modes: [heave, lateral], rank: 1, source: "Table 2"}
-  # a peak of a simulated passage (pig_exudyn.analysis.metrics), in the metric's own unit
-  - {name: axial_peak, metric: peak_axial_acc_com_g, value: 9.09, case: {drive.velocity: 1.5 m/s}, weight: 0.5}
-  # a number the paper quotes (an id of pig_exudyn/reference/paper_values.yaml): value, unit and
-  # source come from there; the case must be the paper value's (velocity, centre-of-mass position)
-  - {paper: axial_peak_v1.5, case: {drive.velocity: 1.5 m/s, body.com_offset: 0 mm}, reading: step}
-  # a spectral peak has a value and a frequency: part picks one (default: the value)
-  - {paper: vertical_amplitude_peak_v1.5, part: frequency, case: {drive.velocity: 1.5 m/s}, weight: 0.5}
-  # held out: not fitted, evaluated at the start and at the optimum, reported as generalisation
-  - {paper: pitch_min_front_v1.5, case: {drive.velocity: 1.5 m/s}, reading: paper_rate, held_out: true}
-tolerance: 25 %                # |residual| counted as "within tolerance" in the report (default 25 %)
-optimizer: {max_evaluations: 80, relative_step: 0.01, tolerance: 1e-6}
-```
+.. code-block:: yaml
+
+    name: paper_table2             # the parameter set written (./parameters/paper_table2.yaml by default)
+    description: ...
+    parameters: paper              # base parameter set (pig_exudyn.config.parameter_sets search path)
+    set: {body.com_offset: 0 mm}   # fixed overrides, dotted keys with units
+    fit:
+      disc.rod_mass: {start: 5 g, min: 0.5 g, max: 20 g}
+      contact.stiffness: {start: 1e5 N/m, min: 1e4 N/m, max: 1e7 N/m}
+      disc.front_position: {start: 80 mm, min: 60 mm, max: 99 mm, link: {disc.rear_position: -1}}  # mirrored
+    targets:
+      # a modal frequency: the rank-th lowest mode of the listed kinds (pig_exudyn.analysis.modal.ModeSelector)
+      - {name: table2_4, frequency: 38.55 Hz, modes: [heave, lateral], rank: 1, source: "Table 2"}
+      # a peak of a simulated passage (pig_exudyn.analysis.metrics), in the metric's own unit
+      - {name: axial_peak, metric: peak_axial_acc_com_g, value: 9.09, case: {drive.velocity: 1.5 m/s}, weight: 0.5}
+      # a number the paper quotes (an id of pig_exudyn/reference/paper_values.yaml): value, unit and
+      # source come from there; the case must be the paper value's (velocity, centre-of-mass position)
+      - {paper: axial_peak_v1.5, case: {drive.velocity: 1.5 m/s, body.com_offset: 0 mm}, reading: step}
+      # a spectral peak has a value and a frequency: part picks one (default: the value)
+      - {paper: vertical_amplitude_peak_v1.5, part: frequency, case: {drive.velocity: 1.5 m/s}, weight: 0.5}
+      # held out: not fitted, evaluated at the start and at the optimum, reported as generalisation
+      - {paper: pitch_min_front_v1.5, case: {drive.velocity: 1.5 m/s}, reading: paper_rate, held_out: true}
+    tolerance: 25 %                # |residual| counted as "within tolerance" in the report (default 25 %)
+    optimizer: {max_evaluations: 80, relative_step: 0.01, tolerance: 1e-6}
 
 Target keys: ``name`` (a paper target's defaults to its id), ``weight`` (default 1; 0 = reported, not
 fitted), ``held_out`` (peak and paper targets above all: weight 0, reported in a section of its own),
@@ -254,7 +254,7 @@ class CalibrationSpec:
     tolerance: float = 1e-6
     source: str = ""
     origins: dict[str, ValueOrigin] = field(default_factory=dict)  #: dotted key -> where its start value comes from
-    target_tolerance: float = DEFAULT_TARGET_TOLERANCE  #: [-] |relative residual| counted as within tolerance
+    target_tolerance: float = DEFAULT_TARGET_TOLERANCE  #: [-] largest relative residual magnitude within tolerance
 
     def within_tolerance(self, residual: float) -> bool:
         """Tell whether a relative residual [-] lies within :attr:`target_tolerance` (a missing one does not).

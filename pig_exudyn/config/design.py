@@ -1,16 +1,16 @@
 """Sampled study designs: the ``design:`` block of a study file.
 
-```yaml
-design:
-  method: morris            # latin_hypercube | sobol | morris | saltelli
-  trajectories: 10          # morris: cases = trajectories x (keys + 1)
-  levels: 4                 # morris: grid levels per key (even)
-  # samples: 64             # latin_hypercube, sobol: cases; saltelli: base samples, cases = samples x (keys + 2)
-  seed: 1                   # required: the same seed draws the same cases
-  ranges:                   # dotted keys, bounds with units (converted like any value)
-    weld.height: [1 mm, 4 mm]
-    contact.stiffness: {min: 1e5 N/m, max: 1e7 N/m, scale: log}
-```
+.. code-block:: yaml
+
+    design:
+      method: morris            # latin_hypercube | sobol | morris | saltelli
+      trajectories: 10          # morris: cases = trajectories x (keys + 1)
+      levels: 4                 # morris: grid levels per key (even)
+      # samples: 64             # latin_hypercube, sobol: cases; saltelli: base samples, cases = samples x (keys + 2)
+      seed: 1                   # required: the same seed draws the same cases
+      ranges:                   # dotted keys, bounds with units (converted like any value)
+        weld.height: [1 mm, 4 mm]
+        contact.stiffness: {min: 1e5 N/m, max: 1e7 N/m, scale: log}
 
 Methods: ``latin_hypercube`` and ``sobol`` (scrambled) from :mod:`scipy.stats.qmc` are space-filling
 samples; ``morris`` (SALib) draws one-at-a-time trajectories for elementary-effect screening (mu*,

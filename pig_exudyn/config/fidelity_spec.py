@@ -1,17 +1,17 @@
 """The fidelity page's file: which result folders hold the evidence (validated, no Exudyn).
 
-```yaml
-name: fidelity
-description: ...
-tolerance: 25 %                      # a model value within this of the paper's reproduces it
-screening: ../results/fidelity_screening   # a design study with at: {drive.velocity: [...]}
-calibrations:                        # calibration report folders: one per discrete choice compared
-  - ../results/paper_fit_calibration
-sets:                                # parameter set -> its result folders
-  paper:
-    studies: [../results/paper_velocity, ../results/paper_com_position]
-    modes: ../results/paper_velocity_modes
-```
+.. code-block:: yaml
+
+    name: fidelity
+    description: ...
+    tolerance: 25 %                      # a model value within this of the paper's reproduces it
+    screening: ../results/fidelity_screening   # a design study with at: {drive.velocity: [...]}
+    calibrations:                        # calibration report folders: one per discrete choice compared
+      - ../results/paper_fit_calibration
+    sets:                                # parameter set -> its result folders
+      paper:
+        studies: [../results/paper_velocity, ../results/paper_com_position]
+        modes: ../results/paper_velocity_modes
 
 Paths are relative to the file's own folder. Read by :mod:`pig_exudyn.workflows.fidelity`.
 """

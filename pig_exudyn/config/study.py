@@ -1,17 +1,17 @@
 """Study files: a YAML that names a parameter set, overrides, a solver and a set of cases.
 
-```yaml
-name: paper_velocity
-description: Paper section 5.1 - three motion velocities, centre of mass in the middle
-parameters: paper                 # a named parameter set (pig_exudyn.config.parameter_sets search path,
-                                  # the study's own folder included)
-set: {weld.height: 2 mm}          # overrides for every case, dotted keys
-solver: {type: generalized_alpha, spectral_radius: 0.8, step: 5e-5 s, end_time: 1 s}
-sweep: {drive.velocity: [1.5 m/s, 2.5 m/s, 3.5 m/s]}   # cartesian product over dotted keys
-# or cases: [{name: v1.5, set: {drive.velocity: 1.5 m/s}}, ...]
-# or design: {method: latin_hypercube, samples: 40, seed: 1, ranges: {weld.height: [1 mm, 4 mm]}}
-compare: [solver.type, solver.step]   # optional: keys whose effect the report compares
-```
+.. code-block:: yaml
+
+    name: paper_velocity
+    description: Paper section 5.1 - three motion velocities, centre of mass in the middle
+    parameters: paper                 # a named parameter set (pig_exudyn.config.parameter_sets search path,
+                                      # the study's own folder included)
+    set: {weld.height: 2 mm}          # overrides for every case, dotted keys
+    solver: {type: generalized_alpha, spectral_radius: 0.8, step: 5e-5 s, end_time: 1 s}
+    sweep: {drive.velocity: [1.5 m/s, 2.5 m/s, 3.5 m/s]}   # cartesian product over dotted keys
+    # or cases: [{name: v1.5, set: {drive.velocity: 1.5 m/s}}, ...]
+    # or design: {method: latin_hypercube, samples: 40, seed: 1, ranges: {weld.height: [1 mm, 4 mm]}}
+    compare: [solver.type, solver.step]   # optional: keys whose effect the report compares
 
 A ``design:`` is a sampled study (Latin hypercube, Sobol', Morris, Saltelli; see
 :mod:`pig_exudyn.config.design`). A study has at most :data:`~pig_exudyn.config.design.MAX_CASES`

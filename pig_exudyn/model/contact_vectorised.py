@@ -44,7 +44,7 @@ from pig_exudyn.errors import ConfigError
 from pig_exudyn.model.contact import ContactLaw
 
 #: Relative finite-difference increment of the Jacobian [-] and its floor [m, rad, m/s or rad/s]
-#: (Exudyn's own numerical differentiation uses 1e-7 relative to max(|q|, 1e-2)).
+#: (Exudyn's own numerical differentiation uses 1e-7 relative to max(abs(q), 1e-2)).
 FD_RELATIVE = 1e-7
 FD_FLOOR = 1e-9
 

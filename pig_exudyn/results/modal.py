@@ -23,7 +23,7 @@ __all__ = ["DampedMode", "EigenSolution", "ModalAnalysis", "Mode", "ModeShapes",
 class RawMode:
     """One undamped mode as the eigen-solution gives it, before it is named."""
 
-    frequency_hz: float  #: [Hz] sqrt(|omega^2|) / 2 pi
+    frequency_hz: float  #: [Hz] sqrt(abs(omega^2)) / 2 pi
     eigenvalue: float  #: omega^2 [1/s^2], signed
     energy: dict[str, float]  #: kinetic-energy fraction per group [-]
     patterns: dict[str, np.ndarray]  #: segment amplitudes per disc group (for the nodal diameter)
@@ -48,7 +48,7 @@ class Mode:
     """One undamped mode of the linearised model."""
 
     order: int  #: 1-based, by frequency
-    frequency_hz: float  #: [Hz] sqrt(|omega^2|) / 2 pi
+    frequency_hz: float  #: [Hz] sqrt(abs(omega^2)) / 2 pi
     eigenvalue: float  #: omega^2 [1/s^2], signed
     kind: str  #: e.g. "rigid axial", "heave", "pitch", "rod flapping", "disc breathing"
     label: str  #: kind with its disc, nodal diameter or second group
@@ -66,8 +66,8 @@ class Mode:
 class DampedMode:
     """A damped mode at steady sliding (complex eigenvalue lambda)."""
 
-    frequency_hz: float  #: [Hz] |Im lambda| / 2 pi
-    damping_ratio: float  #: [-] -Re lambda / |lambda|
+    frequency_hz: float  #: [Hz] abs(Im lambda) / 2 pi
+    damping_ratio: float  #: [-] -Re lambda / abs(lambda)
 
 
 @dataclass(frozen=True)

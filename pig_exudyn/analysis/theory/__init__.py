@@ -18,8 +18,8 @@ Modules: :mod:`~pig_exudyn.analysis.theory.disc` (Eqs. 10-16), :mod:`~pig_exudyn
 (Eqs. 17 and 26), :mod:`~pig_exudyn.analysis.theory.passage` (Eqs. 17-34),
 :mod:`~pig_exudyn.analysis.theory.pig_modes`, :mod:`~pig_exudyn.analysis.theory.ring`.
 
-Corrections to the paper's equations (each is applied below; the reason is given)
--------------------------------------------------------------------------------
+**Corrections to the paper's equations** (each is applied below; the reason is given):
+
 * Eq. 8 and Eq. 9 are garbled in print (``1/2 k3 alpha_n^2`` repeated nine times, a trailing
   ``1/2 c3 ...``). Read, consistently with Eqs. 12-15, as
   ``U = sum_i [1/2 k1 r_i^2 + 1/2 k2 (r_i theta)^2 + 1/2 k3 alpha_i^2]`` and
