@@ -56,7 +56,7 @@ class CompareRow:
     wall_time_s: float | None  #: [s]
     newton_iterations: int | None
     steps: int | None
-    peak_rel_diff: dict[str, float]  #: summary peak -> (case - ref) / |ref| [-]
+    peak_rel_diff: dict[str, float]  #: summary peak -> (case - ref) / abs(ref) [-]
     rms_rel_diff: dict[str, float]  #: quantity -> RMS(case - ref) / RMS(ref) on the reference grid [-]
     frequency_shift_hz: dict[str, float]  #: quantity -> amplitude-spectrum peak frequency minus the reference's [Hz]
     reference: str = ""  #: the case this one is set against
