@@ -186,7 +186,7 @@ def animate_modes(
     first : int, optional
         Or the first ``first`` modes; default the first :data:`DEFAULT_FIRST`.
     options : ModeAnimationOptions, optional
-        Format, frames, rate, amplitude; default the defaults.
+        Amplitude, frames per cycle, format, frame rate, exaggeration and size; default the defaults.
     progress : callable, optional
         Called with each animation's entry once it is written.
 
