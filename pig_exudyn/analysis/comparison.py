@@ -56,7 +56,7 @@ class CompareRow:
     wall_time_s: float | None  #: [s]
     newton_iterations: int | None
     steps: int | None
-    peak_rel_diff: dict[str, float]  #: summary peak -> (case - ref) / |ref| [-]
+    peak_rel_diff: dict[str, float]  #: summary peak -> (case - ref) / abs(ref) [-]
     rms_rel_diff: dict[str, float]  #: quantity -> RMS(case - ref) / RMS(ref) on the reference grid [-]
     frequency_shift_hz: dict[str, float]  #: quantity -> amplitude-spectrum peak frequency minus the reference's [Hz]
     reference: str = ""  #: the case this one is set against
@@ -69,7 +69,7 @@ class CompareRow:
 
 @dataclass(frozen=True)
 class ConvergenceOrder:
-    """Observed order p of a ladder of steps from consecutive solutions' differences, |f(h_i) - f(h_i+1)| ~ h_i^p."""
+    """Observed order p of a ladder of steps from consecutive solutions' differences, abs(f(h_i) - f(h_i+1)) ~ h_i^p."""
 
     group: str
     steps_s: tuple[float, ...]  #: [s] coarse to fine
@@ -92,6 +92,7 @@ class LadderConvergence:
 
     @property
     def verdict(self) -> str:
+        """One line: the recommended step and its worst peak error, or the peaks that have not converged."""
         if self.recommended_step is None:
             failing = [k for k, c in self.peaks.items() if not c.converged]
             return f"not converged: refine ({', '.join(failing) or 'no peaks'})"
@@ -147,7 +148,7 @@ def observed_order(steps: Sequence[float], differences: Sequence[float]) -> floa
     steps : sequence of float
         Steps h_i [s], coarse to fine, one per difference (the coarser step of each pair).
     differences : sequence of float
-        |f(h_i) - f(h_i+1)| of a result f between consecutive steps. For f = f0 + C h^p and a
+        abs(f(h_i) - f(h_i+1)) of a result f between consecutive steps. For f = f0 + C h^p and a
         constant step ratio these are C (1 - r^-p) h_i^p, so the slope of log(difference) over
         log(step) is p exactly.
 

@@ -3,30 +3,30 @@
 A calibration file names a base parameter set, fixed overrides, a small set of parameters to fit
 (each with a start value and physical bounds) and targets:
 
-```yaml
-name: paper_table2             # the parameter set written (./parameters/paper_table2.yaml by default)
-description: ...
-parameters: paper              # base parameter set (pig_exudyn.config.parameter_sets search path)
-set: {body.com_offset: 0 mm}   # fixed overrides, dotted keys with units
-fit:
-  disc.rod_mass: {start: 5 g, min: 0.5 g, max: 20 g}
-  contact.stiffness: {start: 1e5 N/m, min: 1e4 N/m, max: 1e7 N/m}
-  disc.front_position: {start: 80 mm, min: 60 mm, max: 99 mm, link: {disc.rear_position: -1}}  # mirrored
-targets:
-  # a modal frequency: the rank-th lowest mode of the listed kinds (pig_exudyn.analysis.modal.ModeSelector)
-  - {name: table2_4, frequency: 38.55 Hz, modes: [heave, lateral], rank: 1, source: "Table 2"}
-  # a peak of a simulated passage (pig_exudyn.analysis.metrics), in the metric's own unit
-  - {name: axial_peak, metric: peak_axial_acc_com_g, value: 9.09, case: {drive.velocity: 1.5 m/s}, weight: 0.5}
-  # a number the paper quotes (an id of pig_exudyn/reference/paper_values.yaml): value, unit and
-  # source come from there; the case must be the paper value's (velocity, centre-of-mass position)
-  - {paper: axial_peak_v1.5, case: {drive.velocity: 1.5 m/s, body.com_offset: 0 mm}, reading: step}
-  # a spectral peak has a value and a frequency: part picks one (default: the value)
-  - {paper: vertical_amplitude_peak_v1.5, part: frequency, case: {drive.velocity: 1.5 m/s}, weight: 0.5}
-  # held out: not fitted, evaluated at the start and at the optimum, reported as generalisation
-  - {paper: pitch_min_front_v1.5, case: {drive.velocity: 1.5 m/s}, reading: paper_rate, held_out: true}
-tolerance: 25 %                # |residual| counted as "within tolerance" in the report (default 25 %)
-optimizer: {max_evaluations: 80, relative_step: 0.01, tolerance: 1e-6}
-```
+.. code-block:: yaml
+
+    name: paper_table2             # the parameter set written (./parameters/paper_table2.yaml by default)
+    description: ...
+    parameters: paper              # base parameter set (pig_exudyn.config.parameter_sets search path)
+    set: {body.com_offset: 0 mm}   # fixed overrides, dotted keys with units
+    fit:
+      disc.rod_mass: {start: 5 g, min: 0.5 g, max: 20 g}
+      contact.stiffness: {start: 1e5 N/m, min: 1e4 N/m, max: 1e7 N/m}
+      disc.front_position: {start: 80 mm, min: 60 mm, max: 99 mm, link: {disc.rear_position: -1}}  # mirrored
+    targets:
+      # a modal frequency: the rank-th lowest mode of the listed kinds (pig_exudyn.analysis.modal.ModeSelector)
+      - {name: table2_4, frequency: 38.55 Hz, modes: [heave, lateral], rank: 1, source: "Table 2"}
+      # a peak of a simulated passage (pig_exudyn.analysis.metrics), in the metric's own unit
+      - {name: axial_peak, metric: peak_axial_acc_com_g, value: 9.09, case: {drive.velocity: 1.5 m/s}, weight: 0.5}
+      # a number the paper quotes (an id of pig_exudyn/reference/paper_values.yaml): value, unit and
+      # source come from there; the case must be the paper value's (velocity, centre-of-mass position)
+      - {paper: axial_peak_v1.5, case: {drive.velocity: 1.5 m/s, body.com_offset: 0 mm}, reading: step}
+      # a spectral peak has a value and a frequency: part picks one (default: the value)
+      - {paper: vertical_amplitude_peak_v1.5, part: frequency, case: {drive.velocity: 1.5 m/s}, weight: 0.5}
+      # held out: not fitted, evaluated at the start and at the optimum, reported as generalisation
+      - {paper: pitch_min_front_v1.5, case: {drive.velocity: 1.5 m/s}, reading: paper_rate, held_out: true}
+    tolerance: 25 %                # |residual| counted as "within tolerance" in the report (default 25 %)
+    optimizer: {max_evaluations: 80, relative_step: 0.01, tolerance: 1e-6}
 
 Target keys: ``name`` (a paper target's defaults to its id), ``weight`` (default 1; 0 = reported, not
 fitted), ``held_out`` (peak and paper targets above all: weight 0, reported in a section of its own),
@@ -126,15 +126,48 @@ class FitParameter:
     links: tuple[tuple[str, float], ...] = ()  #: other keys set to factor x this value (e.g. a mirrored disc)
 
     def expand(self, value: float) -> dict[str, float]:
-        """This key and its linked keys for a fitted ``value`` (SI)."""
+        """Return this key and its linked keys for a fitted ``value`` (SI).
+
+        Parameters
+        ----------
+        value : float
+            The fitted value [SI unit of the key].
+
+        Returns
+        -------
+        dict of str to float
+            Dotted key -> SI value: the key itself and each linked key times its factor.
+        """
         return {self.key: value, **{key: factor * value for key, factor in self.links}}
 
     def text(self, value: float) -> str:
-        """``value`` (SI) with this key's unit, six significant digits (``6e+04 N/m``): a parameter-set value."""
+        """Format ``value`` (SI) with this key's unit, six significant digits (``6e+04 N/m``): a parameter-set value.
+
+        Parameters
+        ----------
+        value : float
+            The value [SI unit of the key].
+
+        Returns
+        -------
+        str
+            The value as a parameter-set file writes it.
+        """
         return f"{value:.6g} {self.unit}".strip() if self.unit else f"{value:.6g}"
 
     def at_bound(self, value: float) -> bool:
-        """Whether ``value`` (SI) lies within :data:`AT_BOUND_LOG` of a bound in ln(value) (fitted in log space)."""
+        """Tell whether ``value`` (SI) lies within :data:`AT_BOUND_LOG` of a bound in ln(value) (fitted in log space).
+
+        Parameters
+        ----------
+        value : float
+            A fitted value [SI unit of the key].
+
+        Returns
+        -------
+        bool
+            True if the fit ended at (or next to) ``minimum`` or ``maximum``.
+        """
         return min(abs(math.log(value / self.minimum)), abs(math.log(self.maximum / value))) <= AT_BOUND_LOG
 
 
@@ -188,7 +221,18 @@ class Target:
         return self.value < 0
 
     def residual(self, model: float) -> float:
-        """Relative residual [-]: ``(model - value) / value``, by magnitude for a negative value."""
+        """Return the relative residual [-]: ``(model - value) / value``, by magnitude for a negative value.
+
+        Parameters
+        ----------
+        model : float
+            The model's value of the target quantity [unit of the target, SI].
+
+        Returns
+        -------
+        float
+            The relative residual [-].
+        """
         if self.by_magnitude:
             return (abs(model) - abs(self.value)) / abs(self.value)
         return (model - self.value) / self.value
@@ -210,17 +254,38 @@ class CalibrationSpec:
     tolerance: float = 1e-6
     source: str = ""
     origins: dict[str, ValueOrigin] = field(default_factory=dict)  #: dotted key -> where its start value comes from
-    target_tolerance: float = DEFAULT_TARGET_TOLERANCE  #: [-] |relative residual| counted as within tolerance
+    target_tolerance: float = DEFAULT_TARGET_TOLERANCE  #: [-] largest relative residual magnitude within tolerance
 
     def within_tolerance(self, residual: float) -> bool:
-        """Whether a relative residual [-] lies within :attr:`target_tolerance` (a missing one does not)."""
+        """Tell whether a relative residual [-] lies within :attr:`target_tolerance` (a missing one does not).
+
+        Parameters
+        ----------
+        residual : float
+            Relative residual [-] of a target (NaN if missing).
+
+        Returns
+        -------
+        bool
+            True if finite and ``abs(residual) <= target_tolerance``.
+        """
         return math.isfinite(residual) and abs(residual) <= self.target_tolerance
 
 
 def is_calibration_file(path: str | Path) -> bool:
-    """Whether ``path`` reads as a calibration file (a mapping with ``fit`` or ``targets``) rather than a study.
+    """Tell whether ``path`` reads as a calibration file (a mapping with ``fit`` or ``targets``) rather than a study.
 
     An unreadable file is not a calibration file: reading it as a study then reports why.
+
+    Parameters
+    ----------
+    path : str or Path
+        A YAML file.
+
+    Returns
+    -------
+    bool
+        True if the file's top-level mapping has a calibration key.
     """
     try:
         data = read_yaml_mapping(Path(path), "file", "")

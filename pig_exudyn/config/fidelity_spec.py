@@ -1,17 +1,17 @@
 """The fidelity page's file: which result folders hold the evidence (validated, no Exudyn).
 
-```yaml
-name: fidelity
-description: ...
-tolerance: 25 %                      # a model value within this of the paper's reproduces it
-screening: ../results/fidelity_screening   # a design study with at: {drive.velocity: [...]}
-calibrations:                        # calibration report folders: one per discrete choice compared
-  - ../results/paper_fit_calibration
-sets:                                # parameter set -> its result folders
-  paper:
-    studies: [../results/paper_velocity, ../results/paper_com_position]
-    modes: ../results/paper_velocity_modes
-```
+.. code-block:: yaml
+
+    name: fidelity
+    description: ...
+    tolerance: 25 %                      # a model value within this of the paper's reproduces it
+    screening: ../results/fidelity_screening   # a design study with at: {drive.velocity: [...]}
+    calibrations:                        # calibration report folders: one per discrete choice compared
+      - ../results/paper_fit_calibration
+    sets:                                # parameter set -> its result folders
+      paper:
+        studies: [../results/paper_velocity, ../results/paper_com_position]
+        modes: ../results/paper_velocity_modes
 
 Paths are relative to the file's own folder. Read by :mod:`pig_exudyn.workflows.fidelity`.
 """
@@ -54,9 +54,19 @@ class FidelitySpec:
 
 
 def is_fidelity_file(path: str | Path) -> bool:
-    """Whether ``path`` reads as a fidelity file (a mapping with ``sets``, ``calibrations`` or ``screening``).
+    """Tell whether ``path`` reads as a fidelity file (a mapping with ``sets``, ``calibrations`` or ``screening``).
 
     An unreadable file is not one: reading it as a study then reports why.
+
+    Parameters
+    ----------
+    path : str or Path
+        A YAML file.
+
+    Returns
+    -------
+    bool
+        True if the file's top-level mapping has a fidelity key.
     """
     try:
         data = read_yaml_mapping(Path(path), "file", "")
@@ -67,6 +77,16 @@ def is_fidelity_file(path: str | Path) -> bool:
 
 def load_fidelity_spec(path: str | Path) -> FidelitySpec:
     """Read and validate a fidelity file.
+
+    Parameters
+    ----------
+    path : str or Path
+        The fidelity file; folders in it are relative to its folder.
+
+    Returns
+    -------
+    FidelitySpec
+        The validated specification.
 
     Raises
     ------

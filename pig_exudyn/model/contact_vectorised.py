@@ -44,7 +44,7 @@ from pig_exudyn.errors import ConfigError
 from pig_exudyn.model.contact import ContactLaw
 
 #: Relative finite-difference increment of the Jacobian [-] and its floor [m, rad, m/s or rad/s]
-#: (Exudyn's own numerical differentiation uses 1e-7 relative to max(|q|, 1e-2)).
+#: (Exudyn's own numerical differentiation uses 1e-7 relative to max(abs(q), 1e-2)).
 FD_RELATIVE = 1e-7
 FD_FLOOR = 1e-9
 
@@ -297,7 +297,7 @@ class TipContacts:
 
 
 def evaluate_tips(law: ContactLaw, positions: np.ndarray, velocities: np.ndarray) -> TipContacts:
-    """The contact law of ``law`` on many tip-sphere centres at once (the compiled law).
+    """Evaluate the contact law of ``law`` on many tip-sphere centres at once (the compiled law).
 
     Parameters
     ----------
@@ -309,6 +309,7 @@ def evaluate_tips(law: ContactLaw, positions: np.ndarray, velocities: np.ndarray
     Returns
     -------
     TipContacts
+        Forces [N], energies [J] and dissipation [W] of every tip, leading shape ``S``.
     """
     p = np.ascontiguousarray(positions, dtype=float)
     v = np.ascontiguousarray(velocities, dtype=float)
