@@ -158,7 +158,8 @@ class ReportOptions:
     peak_separation_hz: float = 10.0  #: [Hz] least distance of the paper's "first" and "second" peaks
     event_margin_s: float = 0.005  #: [s] a disc's event window opens this long before its weld contact
     plot_fmax_hz: float = 300.0  #: [Hz] frequency axis of the figures
-    dpi: int = 100
+    dpi: int = 80  #: [1/in] of the report's PNG figures: 11 in wide -> 880 px, a screen width
+    grid_max_cases: int = 12  #: per-case grids (a row per case) for studies of at most this many cases
     claims: ClaimThresholds = field(default_factory=ClaimThresholds)
     compare_keys: tuple[str, ...] | None = None  #: None: the study's ``compare:`` list
     compare_reference: str | None = None  #: None: the case with the finest solver step
@@ -223,6 +224,7 @@ _OPTION_RULES: dict[str, tuple] = {
     "plot_fmax_hz": ("quantity", "Hz", 0.0, None, True),
     "compare_tolerance": ("quantity", "", 0.0, None, True),
     "dpi": ("int", "", 20, 1200, False),
+    "grid_max_cases": ("int", "", 0, 5000, False),
     "interactive": ("bool", "", None, None, False),
     "first_screen": ("bool", "", None, None, False),
     "band_method": ("choice", ("narrowest", "central"), None, None, False),

@@ -3,8 +3,8 @@
 A 1 s record at 20 kHz is 20 000 samples per signal; a report holds several signals of several
 cases, so the data are thinned to a budget: every charted signal holds at most
 :data:`POINT_BUDGET` points summed over all cases of the report (a case at least
-:data:`MIN_CASE_POINTS`), so ``report_assets/timeseries.js`` stays below ~0.6 MB however many
-cases a study has (9 signals x 6 000 points x ~10 characters). Each case's share is spent so:
+:data:`MIN_CASE_POINTS`), so ``report_assets/timeseries.js`` stays small however many
+cases a study has (9 signals x 2 500 points x ~10 characters: ~0.25 MB). Each case's share is spent so:
 
 * within ``weld_window_s`` of each disc's weld contact every sample is kept (step resolution)
   when the windows fit in :data:`WINDOW_SHARE` of the case's points; when they do not (a study of
@@ -39,8 +39,8 @@ FORCE_CHARTS = (
     ("normal_force_front_disc_n", "Normal force, front disc", "N"),
     ("normal_force_rear_disc_n", "Normal force, rear disc", "N"),
 )
-POINT_BUDGET = 6_000  #: most points per charted signal, summed over all cases of a report
-MIN_CASE_POINTS = 16  #: fewest points per case and signal (a study of more than 375 cases exceeds the budget)
+POINT_BUDGET = 2_500  #: most points per charted signal, summed over all cases of a report (~2 per pixel column)
+MIN_CASE_POINTS = 24  #: fewest points per case and signal (a study of more than 104 cases exceeds the budget)
 WINDOW_SHARE = 0.75  #: most of a case's points its weld windows take when they are thinned too
 DATA_PREFIX = "window.PIG_TIMESERIES = "  #: what timeseries.js sets
 

@@ -37,6 +37,8 @@ REPORT_STYLE = {
 }
 STEP_COLOR, COARSE_COLOR = "C0", "C3"
 PNG_COLOURS = 256  #: palette size of a written figure (:func:`compact_png`)
+MAX_FIGURE_PIXELS = 3.0e6  #: [px] largest figure area written (880 x 3400 px at 80 dpi)
+MIN_DPI = 40  #: [1/in] the resolution a very tall figure is never drawn below
 
 
 @dataclass(frozen=True)
@@ -217,11 +219,30 @@ def forces_figure(traces: Sequence[ForceTrace]) -> Figure:
     return fig
 
 
-def save_figure(fig: Figure, path: Path, dpi: int = 100) -> Path:
-    """Write ``fig`` as a palette PNG (see :func:`compact_png`) and release its artists; returns ``path``."""
+def save_figure(fig: Figure, path: Path, dpi: int = 80) -> Path:
+    """Write ``fig`` as a palette PNG (see :func:`compact_png`) and release its artists.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure; it is cleared afterwards.
+    path : pathlib.Path
+        The PNG file to write.
+    dpi : int
+        Resolution [1/in]; lowered (to :data:`MIN_DPI` at least) where the figure would exceed
+        :data:`MAX_FIGURE_PIXELS`.
+
+    Returns
+    -------
+    pathlib.Path
+        ``path``.
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     buffer = io.BytesIO()
+    width, height = fig.get_size_inches()
+    # a tall many-row figure is drawn at a lower resolution rather than at tens of megapixels
+    dpi = max(MIN_DPI, min(dpi, int((MAX_FIGURE_PIXELS / (width * height)) ** 0.5)))
     with style.context(REPORT_STYLE):
         fig.savefig(buffer, format="png", dpi=dpi)
     fig.clear()

@@ -274,7 +274,8 @@ def write_figures(cases: Sequence[CaseAnalysis], folder: Path, options: ReportOp
         traces = [_trace(c, q.key, rate) for c in cases]
         title = q.title + (f" ({q.note})" if q.note else "")
         ylabel = f"{q.title.split(',')[0].lower()} [{q.unit}]"
-        for kind, build in (("grid", plots.quantity_grid_figure), ("overlay", plots.quantity_overlay_figure)):
+        kinds = (("grid", plots.quantity_grid_figure), ("overlay", plots.quantity_overlay_figure))
+        for kind, build in kinds[0 if len(cases) <= options.grid_max_cases else 1 :]:
             path = plots.save_figure(
                 build(traces, title, ylabel, fmax_hz=options.plot_fmax_hz), folder / f"{kind}_{q.key}.png", options.dpi
             )
@@ -457,6 +458,12 @@ def write_report(result_dir: Path, options: ReportOptions | Mapping[str, Any] | 
     if kept is not None:
         notes = [KEPT_NOTE, *notes]
     figures = write_figures(cases, result.folder / FIGURE_DIR, options) if kept is None else kept[0]
+    if kept is None and len(cases) > options.grid_max_cases:
+        notes.append(
+            f"{len(cases)} cases: the per-case grids (time history, spectrum, PSD; a row per case) are drawn for "
+            f"at most {options.grid_max_cases} cases (report option grid_max_cases); the overlays and tables show "
+            "every case"
+        )
     context = build_context(result, cases, notes, figures, options)
     context["charts"] = write_charts(result.folder, cases, options) if kept is None else kept[1]
     context["toc"] = table_of_contents(context)

@@ -45,7 +45,7 @@ def test_each_signal_stays_within_the_budget_and_keeps_every_extreme(cases):
 
 def test_windows_that_fit_are_kept_at_step_resolution():
     t, values = record()
-    keep = keep_mask(t, CONTACTS, 0.005)  # 2 x 801 samples of 6 000 points
+    keep = keep_mask(t, CONTACTS, 0.005)  # 2 x 801 samples of 2 500 points
     out_t, out_v = thinned_indices(t, values, keep, case_points(1))
     inside = np.isin(t[keep], out_t)
     assert inside.all()

@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from PIL import Image
 
 from pig_exudyn.analysis.sensitivity import sensitivity
 from pig_exudyn.config.design import parse_design
@@ -135,7 +136,9 @@ def test_sweep_report_of_a_two_key_grid(tmp_path):
     assert written["kind"] == "sweep"
     names = sorted(p.name for p in written["figures"])
     assert names == ["heatmaps.png", "metrics_vs_drive_velocity.png", "metrics_vs_weld_height.png"]
-    assert all(p.stat().st_size > 10_000 for p in written["figures"])
+    for path in written["figures"]:  # drawn figures: a screen's width, lines and text in many colours
+        with Image.open(path) as image:
+            assert image.width >= 600 and len(image.convert("RGB").getcolors(maxcolors=1 << 16) or ()) > 16
     markdown = written["markdown"].read_text()
     html = written["html"].read_text()
     for text in (markdown, html):
