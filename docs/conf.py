@@ -61,13 +61,6 @@ sphinx_gallery_conf = {
     "write_computation_times": True,
 }
 
-#: modules shown by their summary line only while they are being restructured (the lead empties this
-#: list once their docstrings are rewritten); every other module of every layer has its full page
-SUMMARY_ONLY_MODULES = (
-    "pig_exudyn.analysis.convergence",
-    "pig_exudyn.results.timeseries",
-)
-
 
 def _curated_page() -> str:
     names = [n for n in pig_exudyn.__all__ if n != "__version__"]
@@ -120,13 +113,8 @@ def _layers_page() -> str:
         if children != [layer]:
             lines += [f".. automodule:: {layer}", "   :no-members:", ""]
             prefix = layer + "."
-        full = [name[len(prefix) :] for name in children if name not in SUMMARY_ONLY_MODULES]
-        brief = [name[len(prefix) :] for name in children if name in SUMMARY_ONLY_MODULES]
-        if full:
-            lines += [".. autosummary::", "   :toctree: .", "", *(f"   {name}" for name in full), ""]
-        if brief:
-            lines += ["Being restructured (summary line only):", ""]
-            lines += [".. autosummary::", "", *(f"   {name}" for name in brief), ""]
+        names = [name[len(prefix) :] for name in children]
+        lines += [".. autosummary::", "   :toctree: .", "", *(f"   {name}" for name in names), ""]
     return "\n".join(lines)
 
 

@@ -58,22 +58,50 @@ class ClaimRecord:
 
     @property
     def name(self) -> str:
+        """The case name (of its summary entry)."""
         return self.entry.name
 
     @property
     def ok(self) -> bool:
+        """Whether the case solved (its summary entry's status is ``"ok"``)."""
         return self.entry.ok
 
     @property
     def parameters(self) -> dict[str, Any]:
+        """The case's parameters (of its summary entry); empty if it records none."""
         return self.entry.parameters or {}
 
     def peak(self, key: str) -> float | None:
+        """A summary peak of the case (see :meth:`CaseSummary.peak <pig_exudyn.results.summary.CaseSummary.peak>`).
+
+        Parameters
+        ----------
+        key : str
+            A peak key of ``summary.json``, e.g. ``"peak_axial_acc_com_g"``.
+
+        Returns
+        -------
+        float or None
+            The whole-record peak in the unit its key names, or None if the case has none.
+        """
         return self.entry.peak(key)
 
 
 def claim_record(case: CaseAnalysis) -> ClaimRecord:
-    """The summary entry plus what the claims need beyond it (event peaks, spectral shares, step resolution)."""
+    """The summary entry plus what the claims need beyond it (event peaks, spectral shares, step resolution).
+
+    Parameters
+    ----------
+    case : CaseAnalysis
+        A case's analysis; its step-resolution readings (``case.step``) are used.
+
+    Returns
+    -------
+    ClaimRecord
+        The case's summary entry; per quantity the absolute peak of each disc event (the whole-record
+        event left out); and each spectral share keyed ``"<kind>/<quantity>/<limit>"``
+        (e.g. ``"amplitude/axial_com/200"``) [-].
+    """
     event_peaks = {
         key: {name: ev.peak_abs for name, ev in sa.events.items() if name != "record"} for key, sa in case.step.items()
     }

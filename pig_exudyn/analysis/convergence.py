@@ -37,7 +37,8 @@ from pig_exudyn.errors import AnalysisError
 
 SAFETY_FACTOR = 1.25  #: Roache's Fs for studies of three or more steps
 ORDER_RANGE = (0.3, 6.0)  #: observed orders outside this are not trusted (Celik et al. 2008)
-ASYMPTOTIC_TOLERANCE = 0.25  #: |GCI32 / (r21^p GCI21) - 1| accepted as asymptotic range
+#: [-] accepted ``abs(ratio - 1)`` of the asymptotic ratio (measured over predicted fourth-step difference)
+ASYMPTOTIC_TOLERANCE = 0.25
 #: [-] the noise floor as a fraction of the accepted error: differences between the finest steps below
 #: a tenth of the tolerance are below what the verdict has to resolve. Measured scatter of converged
 #: contact peaks (results/step_convergence, impact law): the finest two steps 0.14 % apart at most
@@ -63,10 +64,12 @@ class GridConvergence:
 
     @property
     def converged(self) -> bool:
+        """True if a step within the tolerance is recommended (:attr:`recommended_step` is not None)."""
         return self.recommended_step is not None
 
     @property
     def verdict(self) -> str:
+        """The verdict in one line: ``converged to X % at h = H s``, or ``not converged: refine (reason)``."""
         if self.converged:
             error = self.errors[self.steps.index(self.recommended_step)] or 0.0
             return f"converged to {100 * error:.2g} % at h = {self.recommended_step:g} s"
@@ -96,6 +99,12 @@ def grid_convergence(
     noise_floor : float, optional
         Relative difference of the two finest steps below which the number counts as converged [-];
         default :data:`NOISE_FLOOR_FRACTION` x ``tolerance``.
+
+    Returns
+    -------
+    GridConvergence
+        The observed order, extrapolate, GCIs, per-step errors and the recommended step (None when
+        not converged), with the reason.
 
     Raises
     ------

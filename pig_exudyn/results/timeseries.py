@@ -57,12 +57,39 @@ TIP_COLUMN_PREFIX = "tip_normal_force_"  #: per-tip normal force columns: tip_no
 
 
 def tip_column(disc: str, index: int) -> str:
-    """Column of the normal force [N] on tip ``index`` (0 = top, counted towards +y) of ``disc`` (front/rear)."""
+    """Column of the normal force [N] on tip ``index`` (0 = top, counted towards +y) of ``disc`` (front/rear).
+
+    Parameters
+    ----------
+    disc : str
+        The disc, ``"front"`` or ``"rear"`` (not checked).
+    index : int
+        The tip (or rim sector) index, 0 at the top, counted towards +y.
+
+    Returns
+    -------
+    str
+        The column name, ``tip_normal_force_<disc>_<index>_n``.
+    """
     return f"{TIP_COLUMN_PREFIX}{disc}_{index}_n"
 
 
 def tip_columns(names, disc: str) -> list[str]:
-    """The tip columns of ``disc`` among ``names``, in tip order."""
+    """The tip columns of ``disc`` among ``names``, in tip order.
+
+    Parameters
+    ----------
+    names : iterable of str
+        Column names (a mapping's keys count too), e.g. :attr:`TimeSeries.columns`.
+    disc : str
+        The disc, ``"front"`` or ``"rear"``.
+
+    Returns
+    -------
+    list of str
+        The names of the form ``tip_normal_force_<disc>_<index>_n``, sorted by their integer index
+        (so ``_10`` follows ``_9``); empty if there are none.
+    """
     prefix = f"{TIP_COLUMN_PREFIX}{disc}_"
     found = [n for n in names if n.startswith(prefix) and n.endswith("_n") and n[len(prefix):-2].isdigit()]
     return sorted(found, key=lambda n: int(n[len(prefix):-2]))
@@ -104,6 +131,7 @@ class TimeSeries:
 
     @property
     def time(self) -> np.ndarray:
+        """The sample times, the ``time_s`` column [s]."""
         return self.columns["time_s"]
 
     def __getitem__(self, name: str) -> np.ndarray:
@@ -115,7 +143,18 @@ class TimeSeries:
         return float(np.median(np.diff(self.time)))
 
     def has(self, name: str) -> bool:
-        """True if the series holds column ``name``."""
+        """Whether the series holds column ``name``.
+
+        Parameters
+        ----------
+        name : str
+            A column name.
+
+        Returns
+        -------
+        bool
+            True if ``name`` is one of the columns.
+        """
         return name in self.columns
 
     @property
@@ -125,7 +164,14 @@ class TimeSeries:
         return names + [n for disc in ("front", "rear") for n in tip_columns(self.columns, disc)]
 
     def to_csv_text(self) -> str:
-        """The file columns as CSV text: a header line, then one row per sample (9 significant digits)."""
+        """The file columns as CSV text: a header line, then one row per sample (9 significant digits).
+
+        Returns
+        -------
+        str
+            The header (the :attr:`file_columns` joined by commas, no comment mark), then one line of
+            comma-separated values per sample, each with ``%.9g``.
+        """
         names = self.file_columns
         data = np.column_stack([self.columns[name] for name in names])
         buffer = io.StringIO()
@@ -133,19 +179,43 @@ class TimeSeries:
         return buffer.getvalue()
 
     def to_csv(self, path: Path) -> None:
-        """Write the file columns to ``path`` atomically (see :meth:`to_csv_text`)."""
+        """Write the file columns to ``path`` atomically (see :meth:`to_csv_text`).
+
+        Parameters
+        ----------
+        path : Path
+            The CSV file; replaced if it exists.
+        """
         write_text_atomic(Path(path), self.to_csv_text())
 
     @classmethod
     def from_csv(cls, path: Path) -> TimeSeries:
-        """Read a file written by :meth:`to_csv`."""
+        """Read a file written by :meth:`to_csv`.
+
+        Parameters
+        ----------
+        path : Path
+            A CSV file: a header line of column names, then comma-separated numbers.
+
+        Returns
+        -------
+        TimeSeries
+            One float64 column per header name, in file order.
+        """
         data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
         with Path(path).open() as handle:
             header = handle.readline().strip().split(",")
         return cls({name: data[:, i] for i, name in enumerate(header)})
 
     def to_arrow(self):
-        """The file columns as a ``pyarrow.Table``: float32 outside :data:`FLOAT64_COLUMNS`, units as metadata."""
+        """The file columns as a ``pyarrow.Table``: float32 outside :data:`FLOAT64_COLUMNS`, units as metadata.
+
+        Returns
+        -------
+        pyarrow.Table
+            The :attr:`file_columns` in order, each field with its unit (:func:`column_unit`) as ``unit``
+            metadata; the schema metadata ``format`` is :data:`PARQUET_FORMAT`.
+        """
         import pyarrow as pa
 
         fields, arrays = [], []
@@ -156,7 +226,13 @@ class TimeSeries:
         return pa.Table.from_arrays(arrays, schema=pa.schema(fields, metadata={"format": PARQUET_FORMAT}))
 
     def to_parquet(self, path: Path) -> None:
-        """Write the file columns to ``path`` atomically (Parquet, :data:`PARQUET_OPTIONS`; see :meth:`to_arrow`)."""
+        """Write the file columns to ``path`` atomically (Parquet, :data:`PARQUET_OPTIONS`; see :meth:`to_arrow`).
+
+        Parameters
+        ----------
+        path : Path
+            The Parquet file; replaced if it exists.
+        """
         import pyarrow.parquet as pq
 
         table = self.to_arrow()
@@ -164,7 +240,18 @@ class TimeSeries:
 
     @classmethod
     def from_parquet(cls, path: Path) -> TimeSeries:
-        """Read a file written by :meth:`to_parquet`; every column comes back as float64."""
+        """Read a file written by :meth:`to_parquet`; every column comes back as float64.
+
+        Parameters
+        ----------
+        path : Path
+            A Parquet file.
+
+        Returns
+        -------
+        TimeSeries
+            One float64 column per field, in file order (the float32 columns widened, not restored).
+        """
         import pyarrow.parquet as pq
 
         table = pq.read_table(path)
@@ -172,13 +259,35 @@ class TimeSeries:
 
     @classmethod
     def read(cls, path: Path) -> TimeSeries:
-        """Read a series file, Parquet or CSV by its suffix."""
+        """Read a series file, Parquet or CSV by its suffix.
+
+        Parameters
+        ----------
+        path : Path
+            A ``.parquet`` file (:meth:`from_parquet`); any other suffix is read as CSV (:meth:`from_csv`).
+
+        Returns
+        -------
+        TimeSeries
+            The columns of the file.
+        """
         path = Path(path)
         return cls.from_parquet(path) if path.suffix == ".parquet" else cls.from_csv(path)
 
 
 def case_series_file(case_folder: Path) -> Path | None:
-    """The series file of a case folder: ``timeseries.parquet``, else an older folder's ``timeseries.csv``."""
+    """The series file of a case folder: ``timeseries.parquet``, else an older folder's ``timeseries.csv``.
+
+    Parameters
+    ----------
+    case_folder : Path
+        A case's result folder.
+
+    Returns
+    -------
+    Path or None
+        The first of the two files that exists, or None if the folder holds neither.
+    """
     for name in (TIMESERIES_FILE, TIMESERIES_CSV):
         path = Path(case_folder) / name
         if path.is_file():
@@ -187,13 +296,44 @@ def case_series_file(case_folder: Path) -> Path | None:
 
 
 def read_case_series(case_folder: Path) -> TimeSeries | None:
-    """The time series of a case folder (see :func:`case_series_file`); None if it holds none."""
+    """The time series of a case folder (see :func:`case_series_file`); None if it holds none.
+
+    Parameters
+    ----------
+    case_folder : Path
+        A case's result folder.
+
+    Returns
+    -------
+    TimeSeries or None
+        The series read from its file (:meth:`TimeSeries.read`), or None if the folder holds no series file.
+    """
     path = case_series_file(case_folder)
     return None if path is None else TimeSeries.read(path)
 
 
 def write_case_series(series: TimeSeries, case_folder: Path, fmt: str) -> Path | None:
-    """Write ``series`` into ``case_folder`` as ``fmt`` (:data:`SERIES_FORMATS`); returns the file, None for none."""
+    """Write ``series`` into ``case_folder`` as ``fmt`` (:data:`SERIES_FORMATS`); returns the file, None for none.
+
+    Parameters
+    ----------
+    series : TimeSeries
+        The series to write (its :attr:`TimeSeries.file_columns`).
+    case_folder : Path
+        The case's result folder (must exist).
+    fmt : str
+        ``"parquet"`` (``timeseries.parquet``), ``"csv"`` (``timeseries.csv``) or ``"none"`` (nothing written).
+
+    Returns
+    -------
+    Path or None
+        The file written, or None for ``"none"``.
+
+    Raises
+    ------
+    ValueError
+        ``fmt`` is not one of :data:`SERIES_FORMATS`.
+    """
     if fmt not in SERIES_FORMATS:
         raise ValueError(f"unknown time-series format {fmt!r}; one of {', '.join(SERIES_FORMATS)}")
     if fmt == "none":
@@ -204,7 +344,27 @@ def write_case_series(series: TimeSeries, case_folder: Path, fmt: str) -> Path |
 
 
 def uniform_grid(start: float, end: float, step: float) -> np.ndarray:
-    """The uniform time grid ``start, start + step, ...`` up to ``end`` (within round-off) [s]."""
+    """The uniform time grid ``start, start + step, ...`` up to ``end`` (within round-off) [s].
+
+    Parameters
+    ----------
+    start : float
+        First grid time [s].
+    end : float
+        Last time [s]; included if it lies on the grid within a relative ``1e-9`` of a step.
+    step : float
+        Grid step [s], positive.
+
+    Returns
+    -------
+    ndarray
+        ``start + step * k`` for ``k = 0, 1, ...`` up to the last point not beyond ``end`` [s].
+
+    Examples
+    --------
+    >>> uniform_grid(0.0, 0.3, 0.1).round(12).tolist()
+    [0.0, 0.1, 0.2, 0.3]
+    """
     count = int(np.floor((end - start) / step + 1e-9)) + 1
     return start + step * np.arange(count)
 
@@ -237,6 +397,20 @@ def resample_uniform(columns: dict[str, np.ndarray], rtol: float = 1e-6) -> dict
 
     Exudyn's implicit solvers cut the step when Newton fails, which leaves non-uniform samples;
     those are linearly interpolated (:func:`resample_signal`) onto the nominal (median) step.
+
+    Parameters
+    ----------
+    columns : dict of str to ndarray
+        Columns of equal length, ``time_s`` among them [s for ``time_s``, each column in its own unit].
+    rtol : float
+        Relative tolerance [-] within which every step must match the first one for the samples to
+        count as uniform (absolute tolerance ``1e-12`` s).
+
+    Returns
+    -------
+    dict of str to ndarray
+        ``columns`` itself if already uniform (or a single sample); otherwise a new dict with every
+        column interpolated onto the uniform grid of the median step, ``time_s`` being the grid [s].
     """
     time = columns["time_s"]
     steps = np.diff(time)

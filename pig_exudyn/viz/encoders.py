@@ -74,7 +74,14 @@ class GifWriter:
 
 
 def ffmpeg_executable() -> str | None:
-    """An ffmpeg executable: from PATH, else the one shipped by the ``imageio-ffmpeg`` package."""
+    """An ffmpeg executable: from PATH, else the one shipped by the ``imageio-ffmpeg`` package.
+
+    Returns
+    -------
+    str or None
+        The path of ``ffmpeg`` on PATH, else ``imageio_ffmpeg.get_ffmpeg_exe()`` if that package is
+        installed, else None.
+    """
     found = shutil.which("ffmpeg")
     if found:
         return found

@@ -74,6 +74,10 @@ class ModeAnimationOptions:
 
     @property
     def drawn_exaggeration(self) -> float:
+        """The factor [-] displacements are drawn larger by: ``exaggeration``, else ``amplitude`` drawn as 10 mm.
+
+        The default is :data:`DEFAULT_DRAWN_AMPLITUDE` over ``amplitude``, at least 1.
+        """
         if self.exaggeration is not None:
             return float(self.exaggeration)
         return max(1.0, DEFAULT_DRAWN_AMPLITUDE / self.amplitude)
@@ -93,7 +97,14 @@ class ModeAnimationOptions:
         self.animation_options().check()  # format, fps, exaggeration >= 1, size
 
     def animation_options(self) -> AnimationOptions:
-        """The weld-animation options the shared renderer and writers read."""
+        """The weld-animation options the shared renderer and writers read.
+
+        Returns
+        -------
+        AnimationOptions
+            These frame rate, format and size, the side view, the matplotlib renderer and
+            :attr:`drawn_exaggeration` as the exaggeration.
+        """
         return AnimationOptions(
             fps=self.fps,
             fmt=self.fmt,
@@ -109,7 +120,18 @@ class ModeAnimationOptions:
 
 
 def section_disc(mode: Mode) -> str:
-    """The disc drawn in the cross-section: the mode's own, else the front one."""
+    """The disc drawn in the cross-section: the mode's own, else the front one.
+
+    Parameters
+    ----------
+    mode : Mode
+        A mode of the full model.
+
+    Returns
+    -------
+    str
+        ``mode.disc`` if it is ``"front"`` or ``"rear"``; ``"front"`` for a body mode or a mode of both discs.
+    """
     return mode.disc if mode.disc in ("front", "rear") else "front"
 
 
@@ -233,7 +255,27 @@ class ModeRenderer(MatplotlibRenderer):
 def render_mode(shapes: ModeShapes, order: int, path: Path, options: ModeAnimationOptions) -> int:
     """Render one cycle of mode ``order`` into ``path`` (written under a temporary name, then renamed).
 
-    Returns the number of frames written.
+    Parameters
+    ----------
+    shapes : ModeShapes
+        The case's modes with their shapes (:func:`pig_exudyn.workflows.modes.compute_mode_shapes`).
+    order : int
+        The mode's order, 1-based (``shapes.modes[order - 1]``).
+    path : Path
+        The GIF or MP4 file; its folder must exist. On any error the partial file is removed and
+        ``path`` is left as it was.
+    options : ModeAnimationOptions
+        Amplitude, frames per cycle, format, frame rate, exaggeration and size.
+
+    Returns
+    -------
+    int
+        The number of frames written (``options.frames_per_cycle``).
+
+    Raises
+    ------
+    ConfigError
+        MP4 without an ffmpeg executable.
     """
     mode = shapes.modes[order - 1]
     rows = mode_coordinates(shapes, order, options.amplitude, options.frames_per_cycle)
@@ -269,6 +311,11 @@ def check_mode_viewer(environ: Mapping[str, str] | None = None) -> None:
     """Refuse to open the interactive mode viewer without a usable display.
 
     Checked before the modes are computed: Exudyn aborts the process when it opens a window headless.
+
+    Parameters
+    ----------
+    environ : mapping, optional
+        Environment to check (default ``os.environ``), see :func:`pig_exudyn.viz.display.display_problem`.
 
     Raises
     ------

@@ -222,6 +222,7 @@ class ReplayCase:
 
     @property
     def n_coordinates(self) -> int:
+        """The number of position (ODE2) coordinates per stored row (the file's ``columnsExported[0]``)."""
         return int(self.solution["columnsExported"][0])
 
     def coordinates_at(self, t: float) -> np.ndarray:
@@ -229,6 +230,17 @@ class ReplayCase:
 
         Rows are ~0.2 ms apart; the rotation parameters change by far less than a degree between
         two rows, so linear interpolation of them is exact to drawing accuracy.
+
+        Parameters
+        ----------
+        t : float
+            Simulated time [s]; before the first or after the last stored row, that row is returned.
+
+        Returns
+        -------
+        ndarray
+            The :attr:`n_coordinates` ODE2 coordinates at ``t`` [m for positions, rad for rotation
+            parameters], a new array.
         """
         data, times = self.solution["data"], self.times
         q = data[:, 1 : 1 + self.n_coordinates]
@@ -242,7 +254,16 @@ class ReplayCase:
         return (1.0 - w) * q[i] + w * q[i + 1]
 
     def set_state(self, q: np.ndarray, t: float) -> None:
-        """Put coordinates ``q`` into the system's visualization state (read by the drawing code)."""
+        """Put coordinates ``q`` into the system's visualization state (read by the drawing code).
+
+        Parameters
+        ----------
+        q : ndarray
+            The ODE2 coordinates, as :meth:`coordinates_at` returns them [m for positions, rad for
+            rotation parameters].
+        t : float
+            Simulated time [s] set with them.
+        """
         import exudyn as exu
 
         data = self.system.mbs.systemData
@@ -377,6 +398,9 @@ def view_case(
         Show every n-th stored row.
     track : bool
         Camera follows the PIG.
+    environ : mapping, optional
+        Environment whose display is checked (default ``os.environ``), see
+        :func:`pig_exudyn.viz.display.display_problem`.
 
     Raises
     ------

@@ -149,6 +149,27 @@ def render_still(
     ``<case_dir>/still_<t in ms>ms.png``. ``build`` rebuilds the case's system
     (:func:`pig_exudyn.viz.replay.load_case`).
 
+    Parameters
+    ----------
+    case_dir : Path
+        ``RESULT_DIR/CASE`` with config.json and solution.sol (its time series optional, for the
+        acceleration trace).
+    t : float
+        Simulated time of the frame [s], within the stored solution.
+    out : Path, optional
+        The PNG file (must end in .png); default ``<case_dir>/still_<t in ms>ms.png`` (two decimals).
+        Its folder is created if missing.
+    options : AnimationOptions, optional
+        View, disc, exaggeration and size (default :class:`AnimationOptions`); ``renderer="exudyn"``
+        is refused.
+    build : SystemBuilder
+        Rebuilds the case's preloaded system (:func:`pig_exudyn.workflows.viz.replay_system`).
+
+    Returns
+    -------
+    Path
+        The PNG written.
+
     Raises
     ------
     ConfigError
@@ -185,8 +206,8 @@ def render_still(
 class AnimationResult:
     """What :func:`animate_case` wrote."""
 
-    path: Path
-    frames: int
+    path: Path  #: the animation file
+    frames: int  #: frames encoded
     renderer: str  #: "matplotlib" or "exudyn"
     t_start: float  #: [s]
     t_end: float  #: [s] time of the last frame
@@ -207,9 +228,17 @@ def animate_case(
         Output file; default ``<case_dir>/animation.<fmt>``. It must end in .gif or .mp4, matching
         ``options.fmt`` (a .png is refused: :func:`render_still` writes one frame).
     options : AnimationOptions, optional
+        Time window, slow motion, frame rate, format, view, renderer, disc, exaggeration and size
+        (default :class:`AnimationOptions`).
     build : SystemBuilder
         Rebuilds the case's preloaded system (:func:`pig_exudyn.workflows.viz.replay_system`); a
         module-level function, which Exudyn's renderer rebuilds in its child process by name.
+
+    Returns
+    -------
+    AnimationResult
+        The file, the number of frames, the renderer used (``auto`` falls back to matplotlib when
+        Exudyn's cannot run), the first and last frame time [s], the slow-motion factor and frame rate.
 
     Raises
     ------

@@ -139,6 +139,23 @@ def view_case(case_dir: Path, *, show_contact_forces: bool = False, row_incremen
 def animate_case(case_dir: Path, out: Path | None, options: AnimationOptions) -> AnimationResult:
     """Render a solved case's weld passage headless and encode it (:func:`pig_exudyn.viz.weld_animation.animate_case`).
 
+    The case's system is rebuilt with :func:`replay_system`.
+
+    Parameters
+    ----------
+    case_dir : Path
+        ``RESULT_DIR/CASE`` holding ``config.json`` and ``solution.sol`` (its time series optional).
+    out : Path or None
+        The .gif or .mp4 file, matching ``options.fmt``; None: ``<case_dir>/animation.<fmt>``.
+    options : AnimationOptions
+        Time window, slow motion, frame rate, format, view, renderer, disc, exaggeration and size.
+
+    Returns
+    -------
+    AnimationResult
+        The file, the number of frames, the renderer used, the first and last frame time [s], the
+        slow-motion factor and frame rate.
+
     Raises
     ------
     ConfigError
@@ -151,6 +168,24 @@ def animate_case(case_dir: Path, out: Path | None, options: AnimationOptions) ->
 
 def render_still(case_dir: Path, t: float, out: Path | None, options: AnimationOptions) -> Path:
     """One PNG of a solved case at simulated time ``t`` [s] (:func:`pig_exudyn.viz.weld_animation.render_still`).
+
+    The case's system is rebuilt with :func:`replay_system`.
+
+    Parameters
+    ----------
+    case_dir : Path
+        ``RESULT_DIR/CASE`` holding ``config.json`` and ``solution.sol`` (its time series optional).
+    t : float
+        Simulated time of the frame [s], within the stored solution.
+    out : Path or None
+        The .png file; None: ``<case_dir>/still_<t in ms>ms.png``.
+    options : AnimationOptions
+        View, disc, exaggeration and size (matplotlib renderer; ``renderer="exudyn"`` is refused).
+
+    Returns
+    -------
+    Path
+        The PNG written.
 
     Raises
     ------
@@ -176,6 +211,9 @@ def view_modes(cfg: PigConfig, name: str, *, amplitude: float = 1e-3, environ: M
         Case name, in the window's title.
     amplitude : float
         [m] largest displacement of a drawn point at scale 1 in the dialog.
+    environ : mapping, optional
+        Environment whose display is checked (default ``os.environ``), see
+        :func:`pig_exudyn.viz.mode_animation.check_mode_viewer`.
 
     Raises
     ------

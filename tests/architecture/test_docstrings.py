@@ -47,38 +47,6 @@ LAYERS = (
     "cli",
 )
 
-#: names defined in modules being restructured now, left out of the check until they settle (then this
-#: list is emptied): analysis/claims.py, results/timeseries.py, viz/, workflows/viz.py. An excluded class
-#: takes its methods with it.
-EXCLUDED = (
-    "pig_exudyn.analysis.claims.ClaimResult",
-    "pig_exudyn.analysis.claims.claim_record",
-    "pig_exudyn.analysis.claims.evaluate_claims",
-    "pig_exudyn.results.timeseries.TimeSeries",
-    "pig_exudyn.results.timeseries.case_series_file",
-    "pig_exudyn.results.timeseries.read_case_series",
-    "pig_exudyn.results.timeseries.resample_signal",
-    "pig_exudyn.results.timeseries.resample_uniform",
-    "pig_exudyn.results.timeseries.tip_column",
-    "pig_exudyn.results.timeseries.tip_columns",
-    "pig_exudyn.results.timeseries.uniform_grid",
-    "pig_exudyn.results.timeseries.write_case_series",
-    "pig_exudyn.viz.encoders.ffmpeg_executable",
-    "pig_exudyn.viz.mode_animation.ModeAnimationOptions",
-    "pig_exudyn.viz.mode_animation.check_mode_viewer",
-    "pig_exudyn.viz.mode_animation.render_mode",
-    "pig_exudyn.viz.mode_animation.section_disc",
-    "pig_exudyn.viz.mode_animation.view_modes",
-    "pig_exudyn.viz.replay.view_case",
-    "pig_exudyn.viz.weld_animation.AnimationOptions",
-    "pig_exudyn.viz.weld_animation.AnimationResult",
-    "pig_exudyn.viz.weld_animation.animate_case",
-    "pig_exudyn.viz.weld_animation.render_still",
-    "pig_exudyn.workflows.viz.animate_case",
-    "pig_exudyn.workflows.viz.render_still",
-    "pig_exudyn.workflows.viz.view_modes",
-)
-
 #: modules whose docstring examples run as doctests (pure functions, no Exudyn solve)
 DOCTEST_MODULES = (
     "pig_exudyn.config.units",
@@ -88,6 +56,7 @@ DOCTEST_MODULES = (
     "pig_exudyn.analysis.signals",
     "pig_exudyn.analysis.metrics",
     "pig_exudyn.results.formatting",
+    "pig_exudyn.results.timeseries",
 )
 
 
@@ -138,7 +107,7 @@ def layer_public_names() -> dict[str, object]:
     """Each layer's public names: functions and classes one layer imports by name from another.
 
     A name re-exported by a module of another layer counts once, under the module that defines it;
-    a class brings its public methods and properties. Names in :data:`EXCLUDED` are left out.
+    a class brings its public methods and properties.
 
     Returns
     -------
@@ -151,8 +120,6 @@ def layer_public_names() -> dict[str, object]:
         if not (inspect.isfunction(obj) or inspect.isclass(obj)) or _layer(obj.__module__) is None:
             continue  # a constant, a module, or a name from outside the package
         qualified = f"{obj.__module__}.{obj.__qualname__}"
-        if qualified in EXCLUDED:
-            continue
         names[qualified] = obj
         if inspect.isclass(obj):
             for attribute, member in vars(obj).items():
@@ -242,15 +209,9 @@ def test_curated_physical_parameters_carry_a_unit(name):
 LAYER_NAMES = layer_public_names()
 
 
-def test_the_layer_list_is_found_and_the_exclusions_are_current():
-    # 200+ names today; an exclusion that no longer names a cross-layer import is stale: drop it
+def test_the_layer_list_is_found():
+    # 200+ names today
     assert len(LAYER_NAMES) > 200
-    imported = {
-        f"{obj.__module__}.{obj.__qualname__}"
-        for module, name in cross_layer_imports()
-        if inspect.isfunction(obj := _imported(module, name)) or inspect.isclass(obj)
-    }
-    assert set(EXCLUDED) <= imported
 
 
 @pytest.mark.parametrize("qualified", list(LAYER_NAMES))
