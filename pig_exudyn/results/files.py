@@ -2,14 +2,16 @@
 
 An interrupted write leaves the old file (or none), never a half-written one.
 """
+
 from __future__ import annotations
 
 import json
 import os
 import shutil
 import tempfile
+from collections.abc import Callable
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 

@@ -3,15 +3,17 @@
 The versions are read from the installed distributions' metadata (:mod:`importlib.metadata`), never
 by importing the packages: writing or reading a result header must not load Exudyn.
 """
+
 from __future__ import annotations
 
 import hashlib
 import json
 import platform
+from collections.abc import Mapping
 from dataclasses import dataclass
 from datetime import datetime, timezone
 from importlib import metadata
-from typing import TYPE_CHECKING, Any, Mapping
+from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
     from pig_exudyn.config.study import Study
@@ -33,8 +35,12 @@ def package_versions() -> dict[str, str]:
     """
     from pig_exudyn import __version__
 
-    return {"pig_exudyn": __version__, "exudyn": package_version("exudyn"), "python": platform.python_version(),
-            "numpy": package_version("numpy")}
+    return {
+        "pig_exudyn": __version__,
+        "exudyn": package_version("exudyn"),
+        "python": platform.python_version(),
+        "numpy": package_version("numpy"),
+    }
 
 
 def config_hash(configs: Mapping[str, Mapping[str, Any]]) -> str:
@@ -43,7 +49,7 @@ def config_hash(configs: Mapping[str, Mapping[str, Any]]) -> str:
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
-def study_hash(study: "Study") -> str:
+def study_hash(study: Study) -> str:
     """Return :func:`config_hash` over the resolved configurations of all cases of ``study``.
 
     Parameters
@@ -73,7 +79,7 @@ class Provenance:
     created: str
 
     @classmethod
-    def now(cls, config_hash: str | None = None) -> "Provenance":
+    def now(cls, config_hash: str | None = None) -> Provenance:
         """Return the provenance of a result written now.
 
         Parameters

@@ -18,6 +18,7 @@ The folder is the state (file names: :mod:`pig_exudyn.results.layout`):
 
 So a run killed at any moment leaves whole cases only, and the next run (``--resume``) finds them.
 """
+
 from __future__ import annotations
 
 import json
@@ -26,14 +27,22 @@ import os
 import shutil
 import socket
 import uuid
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Iterator
+from typing import Any
 
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.results.files import write_json_atomic, write_text_atomic
-from pig_exudyn.results.layout import (CASE_FILE, CASE_RUN_FILES, LOCK_FILE, STAGING_DIR, STUDY_FILE,
-                                       STUDY_RUN_FILES, SUMMARY_FILE)
+from pig_exudyn.results.layout import (
+    CASE_FILE,
+    CASE_RUN_FILES,
+    LOCK_FILE,
+    STAGING_DIR,
+    STUDY_FILE,
+    STUDY_RUN_FILES,
+    SUMMARY_FILE,
+)
 from pig_exudyn.results.summary import CaseSummary
 from pig_exudyn.results.timeseries import SERIES_FORMATS, case_series_file
 
@@ -48,8 +57,8 @@ class CaseRecord:
     """``case.json``: a finished case's summary entry and the configuration it was run with."""
 
     entry: CaseSummary
-    config_hash: str                    #: hash of the resolved configuration (PigConfig.config_hash)
-    created: str | None = None          #: ISO 8601, UTC, when the case finished
+    config_hash: str  #: hash of the resolved configuration (PigConfig.config_hash)
+    created: str | None = None  #: ISO 8601, UTC, when the case finished
     versions: dict[str, str] = field(default_factory=dict)  #: package -> version of the run
     #: the series format written (``output.timeseries``: parquet, csv, none); None in older records
     timeseries: str | None = None
@@ -67,14 +76,19 @@ class CaseRecord:
         dict of str to any
             ``case``, ``config_hash``, ``created``, ``versions``, ``summary`` and, when known, ``timeseries``.
         """
-        data = {"case": self.entry.name, "config_hash": self.config_hash, "created": self.created,
-                "versions": dict(self.versions), "summary": self.entry.to_dict()}
+        data = {
+            "case": self.entry.name,
+            "config_hash": self.config_hash,
+            "created": self.created,
+            "versions": dict(self.versions),
+            "summary": self.entry.to_dict(),
+        }
         if self.timeseries is not None:  # older readers never see the key they do not know
             data["timeseries"] = self.timeseries
         return data
 
     @classmethod
-    def from_dict(cls, data: Any, where: str) -> "CaseRecord":
+    def from_dict(cls, data: Any, where: str) -> CaseRecord:
         """Read a parsed ``case.json``; raise ConfigError where it is not one.
 
         Parameters
@@ -199,16 +213,23 @@ def prepare_study_folder(out_dir: Path, *, force: bool = False, resume: bool = F
     out_dir = Path(out_dir)
     kind = folder_kind(out_dir)
     if force and resume:
-        raise ConfigError("give either --resume (keep finished cases) or --force (replace them), not both",
-                          key="--force")
+        raise ConfigError(
+            "give either --resume (keep finished cases) or --force (replace them), not both", key="--force"
+        )
     if kind == "file":
         raise ConfigError(f"{out_dir} is a file, not a result folder", key="--out")
     if kind == "other":
-        raise ConfigError(f"{out_dir} is a folder but not a result folder of pig-exudyn run (no {SUMMARY_FILE} or "
-                          f"{STUDY_FILE}); it is never replaced, choose another --out", key="--out")
+        raise ConfigError(
+            f"{out_dir} is a folder but not a result folder of pig-exudyn run (no {SUMMARY_FILE} or "
+            f"{STUDY_FILE}); it is never replaced, choose another --out",
+            key="--out",
+        )
     if kind in ("result", "empty") and not (force or resume):
-        raise ConfigError(f"result folder {out_dir} exists; use --resume to run only its unfinished cases or "
-                          "--force to replace its results", key="--out")
+        raise ConfigError(
+            f"result folder {out_dir} exists; use --resume to run only its unfinished cases or "
+            "--force to replace its results",
+            key="--out",
+        )
     try:
         out_dir.mkdir(parents=True, exist_ok=True)
         probe = out_dir / f".write-test-{os.getpid()}"
@@ -239,15 +260,18 @@ class StudyLock:
         self.path = Path(folder) / LOCK_FILE
         self._fd: int | None = None
 
-    def acquire(self) -> "StudyLock":
+    def acquire(self) -> StudyLock:
         for _ in range(5):  # retried only when another run replaced the file between open and lock
             fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
             holder = _read_holder(fd)
             locked = _try_lock(fd)
             if locked is False or (locked is None and holder.get("pid") and _alive(holder)):
                 os.close(fd)
-                raise ConfigError(f"another run ({_describe(holder)}) is writing into {self.path.parent}; wait for it "
-                                  f"or stop it (a lock of a run that died is taken over)", key="--out")
+                raise ConfigError(
+                    f"another run ({_describe(holder)}) is writing into {self.path.parent}; wait for it "
+                    f"or stop it (a lock of a run that died is taken over)",
+                    key="--out",
+                )
             if _same_file(fd, self.path):
                 break
             os.close(fd)
@@ -270,7 +294,7 @@ class StudyLock:
             os.close(self._fd)  # closing drops the advisory lock
             self._fd = None
 
-    def __enter__(self) -> "StudyLock":
+    def __enter__(self) -> StudyLock:
         return self.acquire()
 
     def __exit__(self, *_) -> None:
@@ -484,8 +508,11 @@ class StudyFolder:
             try:
                 path.rmdir()
             except OSError:
-                log.warning("kept %s: it holds files pig-exudyn run did not write (%s)", path,
-                            ", ".join(sorted(p.name for p in path.iterdir())[:5]))
+                log.warning(
+                    "kept %s: it holds files pig-exudyn run did not write (%s)",
+                    path,
+                    ", ".join(sorted(p.name for p in path.iterdir())[:5]),
+                )
         for name in STUDY_RUN_FILES:
             target = self.root / name
             if name == STUDY_FILE:

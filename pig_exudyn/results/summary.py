@@ -23,19 +23,21 @@ loses nothing. The file holds the study's keys one per line and each case entry 
 line (so a diff shows which cases changed). Where the file would exceed :data:`SUMMARY_MAX_BYTES`
 (a sweep of a few hundred cases), the entries leave out their ``event_peaks`` (half of an entry),
 which stay in each case's ``case.json``; the top-level key ``event_peaks_in: case.json`` says so,
-and :func:`read_study_summary` fills them back in. A failed case has no statistics and no metrics; a case whose worker process died has
-no parameters and no solver settings either. Missing optional keys read as None. A case's name must
-be a case folder name (:func:`pig_exudyn.config.names.name_problem`): a summary never leads a
-reader outside its folder.
+and :func:`read_study_summary` fills them back in. A failed case has no statistics and no metrics;
+a case whose worker process died has no parameters and no solver settings either. Missing optional
+keys read as None. A case's name must be a case folder name
+(:func:`pig_exudyn.config.names.name_problem`): a summary never leads a reader outside its folder.
 """
+
 from __future__ import annotations
 
 import dataclasses
 import json
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
 from pig_exudyn.config.names import name_problem
 from pig_exudyn.config.study import mapping_value
@@ -52,27 +54,27 @@ PEAK_PREFIX = "peak_"  #: every summary key of a whole-record peak starts so (se
 class CaseMetrics:
     """The scalar results of a solved case (SI; peaks in the unit their key names, e.g. ``_g``)."""
 
-    peaks: dict[str, float | None]                       #: summary key -> whole-record peak
-    front_disc_weld_time_s: float | None = None          #: [s] front disc's bead normal force peaks
-    rear_disc_weld_time_s: float | None = None           #: [s]
+    peaks: dict[str, float | None]  #: summary key -> whole-record peak
+    front_disc_weld_time_s: float | None = None  #: [s] front disc's bead normal force peaks
+    rear_disc_weld_time_s: float | None = None  #: [s]
     predicted_front_weld_window_s: tuple[float, float] | None = None  #: [s] from the preload solve
-    predicted_rear_weld_window_s: tuple[float, float] | None = None   #: [s]
-    energy_balance_residual: float | None = None         #: [-] relative to the larger energy flow
-    steady_drive_force_n: float | None = None            #: [N] mean before the front weld window
-    steady_friction_force_n: float | None = None         #: [N] of the preloaded steady state
+    predicted_rear_weld_window_s: tuple[float, float] | None = None  #: [s]
+    energy_balance_residual: float | None = None  #: [-] relative to the larger energy flow
+    steady_drive_force_n: float | None = None  #: [N] mean before the front weld window
+    steady_friction_force_n: float | None = None  #: [N] of the preloaded steady state
     steady_mu_dynamic_normal_force_n: float | None = None  #: [N] mu_dynamic x mean tip normal force
-    min_axial_velocity_m_s: float | None = None          #: [m/s]
-    max_axial_velocity_m_s: float | None = None          #: [m/s]
+    min_axial_velocity_m_s: float | None = None  #: [m/s]
+    max_axial_velocity_m_s: float | None = None  #: [m/s]
     steady_normal_force_front_disc_n: float | None = None  #: [N] of the preloaded steady state
-    steady_normal_force_rear_disc_n: float | None = None   #: [N]
+    steady_normal_force_rear_disc_n: float | None = None  #: [N]
     # -- written only when known (summaries from before these fields read them as None); for a ring disc
     #    (disc.model: ancf_ring) "tip" reads "sector of the rim" (its tip_normal_force columns are per sector)
-    front_disc_lift_off_s: float | None = None           #: [s] first time a front-disc tip left the wall
+    front_disc_lift_off_s: float | None = None  #: [s] first time a front-disc tip left the wall
     front_disc_lift_off_duration_s: float | None = None  #: [s] longest single lift-off of a front-disc tip
-    front_disc_lift_off_tips: int | None = None          #: [-] front-disc tips that left the wall at all
-    rear_disc_lift_off_s: float | None = None            #: [s]
-    rear_disc_lift_off_duration_s: float | None = None   #: [s]
-    rear_disc_lift_off_tips: int | None = None           #: [-]
+    front_disc_lift_off_tips: int | None = None  #: [-] front-disc tips that left the wall at all
+    rear_disc_lift_off_s: float | None = None  #: [s]
+    rear_disc_lift_off_duration_s: float | None = None  #: [s]
+    rear_disc_lift_off_tips: int | None = None  #: [-]
     event_peaks: dict[str, Any] | None = None
     """Per disc event ("front disc", "rear disc"): ``window_s`` [s] and, per reading ("raw" = step
     resolution, then the named low-pass filter, e.g. "CFC60"), summary peak key -> |peak| in the
@@ -148,7 +150,7 @@ class CaseMetrics:
         raise KeyError(key)
 
     @classmethod
-    def from_dict(cls, data: Mapping[str, Any], where: str = "") -> "CaseMetrics":
+    def from_dict(cls, data: Mapping[str, Any], where: str = "") -> CaseMetrics:
         """Collect the metrics among ``data``'s keys (other keys are ignored); raise ConfigError on a wrong type.
 
         Parameters
@@ -192,12 +194,12 @@ class CaseSummary:
     """One case entry of ``summary.json``."""
 
     name: str
-    status: str = "ok"                        #: "ok" or "failed"
-    error: str | None = None                  #: why a case failed
+    status: str = "ok"  #: "ok" or "failed"
+    error: str | None = None  #: why a case failed
     parameters: dict[str, Any] | None = None  #: resolved SI values of the summarised keys
-    solver: dict[str, Any] | None = None      #: solver settings (SolverSettings fields)
+    solver: dict[str, Any] | None = None  #: solver settings (SolverSettings fields)
     statistics: SolverStatistics | None = None  #: solver counters (ok cases)
-    metrics: CaseMetrics | None = None          #: peaks, weld times, steady forces (ok cases)
+    metrics: CaseMetrics | None = None  #: peaks, weld times, steady forces (ok cases)
     extra: dict[str, Any] = field(default_factory=dict)  #: other keys (e.g. a failure's traceback)
 
     @property
@@ -274,7 +276,7 @@ class CaseSummary:
         return data
 
     @classmethod
-    def from_dict(cls, data: Any, where: str = "cases") -> "CaseSummary":
+    def from_dict(cls, data: Any, where: str = "cases") -> CaseSummary:
         """Read an entry of ``summary.json``; raise ConfigError where it is not one.
 
         Parameters
@@ -313,9 +315,16 @@ class CaseSummary:
         has_metrics = any(k in _METRIC_NAMES or k.startswith(PEAK_PREFIX) for k in data)
         parameters = mapping_value(data.get("parameters"), f"{where}.parameters", none_is_empty=False)
         solver = mapping_value(data.get("solver"), f"{where}.solver", none_is_empty=False)
-        return cls(name, status, error, parameters, solver, _statistics(data, where),
-                   CaseMetrics.from_dict(data, f"{where}.") if has_metrics else None,
-                   {k: v for k, v in data.items() if k not in known and not k.startswith(PEAK_PREFIX)})
+        return cls(
+            name,
+            status,
+            error,
+            parameters,
+            solver,
+            _statistics(data, where),
+            CaseMetrics.from_dict(data, f"{where}.") if has_metrics else None,
+            {k: v for k, v in data.items() if k not in known and not k.startswith(PEAK_PREFIX)},
+        )
 
 
 @dataclass(frozen=True)
@@ -325,12 +334,12 @@ class StudySummary:
     study: str
     cases: tuple[CaseSummary, ...]
     description: str | None = None
-    parameter_set: str | None = None           #: name of the parameter set
+    parameter_set: str | None = None  #: name of the parameter set
     versions: dict[str, str] = field(default_factory=dict)  #: package -> version (results.provenance)
-    config_hash: str | None = None             #: hash over the resolved configurations of all cases
-    compare: tuple[str, ...] = ()              #: the study's ``compare:`` keys
-    created: str | None = None                 #: ISO 8601, UTC
-    wall_time_s: float | None = None           #: [s] of the whole study
+    config_hash: str | None = None  #: hash over the resolved configurations of all cases
+    compare: tuple[str, ...] = ()  #: the study's ``compare:`` keys
+    created: str | None = None  #: ISO 8601, UTC
+    wall_time_s: float | None = None  #: [s] of the whole study
     extra: dict[str, Any] = field(default_factory=dict)  #: other keys, written back unchanged
 
     def case(self, name: str) -> CaseSummary | None:
@@ -361,13 +370,21 @@ class StudySummary:
         dict of str to any
             The study keys, then ``cases``.
         """
-        return {"study": self.study, "description": self.description, "parameter_set": self.parameter_set,
-                "versions": dict(self.versions), "config_hash": self.config_hash, "compare": list(self.compare),
-                "created": self.created, "wall_time_s": self.wall_time_s,
-                "cases": [c.to_dict() for c in self.cases], **self.extra}
+        return {
+            "study": self.study,
+            "description": self.description,
+            "parameter_set": self.parameter_set,
+            "versions": dict(self.versions),
+            "config_hash": self.config_hash,
+            "compare": list(self.compare),
+            "created": self.created,
+            "wall_time_s": self.wall_time_s,
+            "cases": [c.to_dict() for c in self.cases],
+            **self.extra,
+        }
 
     @classmethod
-    def from_dict(cls, data: Any) -> "StudySummary":
+    def from_dict(cls, data: Any) -> StudySummary:
         """Read a parsed ``summary.json``; raise ConfigError where it is not one.
 
         Parameters
@@ -405,11 +422,18 @@ class StudySummary:
         twice = next((n for i, n in enumerate(names) if n in names[:i]), None)
         if twice is not None:  # two entries would read one case folder
             raise ConfigError(f"{echo(twice)} names two case entries", key="cases")
-        return cls(study, entries,
-                   data.get("description"), data.get("parameter_set"),
-                   mapping_value(data.get("versions"), "versions") or {}, data.get("config_hash"), tuple(compare),
-                   data.get("created"), _number(data.get("wall_time_s"), "wall_time_s"),
-                   {k: v for k, v in data.items() if k not in known})
+        return cls(
+            study,
+            entries,
+            data.get("description"),
+            data.get("parameter_set"),
+            mapping_value(data.get("versions"), "versions") or {},
+            data.get("config_hash"),
+            tuple(compare),
+            data.get("created"),
+            _number(data.get("wall_time_s"), "wall_time_s"),
+            {k: v for k, v in data.items() if k not in known},
+        )
 
 
 def read_study_summary(folder: Path) -> StudySummary:

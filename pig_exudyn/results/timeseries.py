@@ -19,6 +19,7 @@ energy balance is the small difference of the large terms. Each field carries it
 Parquet field metadata (``unit``). Summary peaks are computed from the float64 series in memory,
 before anything is written.
 """
+
 from __future__ import annotations
 
 import io
@@ -30,7 +31,6 @@ import numpy as np
 from pig_exudyn.config.specs import TIMESERIES_FORMATS
 from pig_exudyn.results.files import write_file_atomic, write_text_atomic
 from pig_exudyn.results.layout import TIMESERIES_CSV, TIMESERIES_FILE
-
 
 #: Column name -> unit, in file order (the column names carry their SI unit).
 COLUMNS: dict[str, str] = {
@@ -49,8 +49,8 @@ COLUMNS: dict[str, str] = {
     "potential_energy_j": "J",
     "dissipated_energy_j": "J",
     "drive_work_j": "J",
-    "pitch_angle_rad": "rad",            # body pitch about +y (nose down positive) from its attitude at t = 0
-    "vertical_displacement_m": "m",      # centre of mass height (z, up positive) from its height at t = 0
+    "pitch_angle_rad": "rad",  # body pitch about +y (nose down positive) from its attitude at t = 0
+    "vertical_displacement_m": "m",  # centre of mass height (z, up positive) from its height at t = 0
 }
 
 TIP_COLUMN_PREFIX = "tip_normal_force_"  #: per-tip normal force columns: tip_normal_force_<disc>_<index>_n [N]
@@ -91,8 +91,8 @@ def tip_columns(names, disc: str) -> list[str]:
         (so ``_10`` follows ``_9``); empty if there are none.
     """
     prefix = f"{TIP_COLUMN_PREFIX}{disc}_"
-    found = [n for n in names if n.startswith(prefix) and n.endswith("_n") and n[len(prefix):-2].isdigit()]
-    return sorted(found, key=lambda n: int(n[len(prefix):-2]))
+    found = [n for n in names if n.startswith(prefix) and n.endswith("_n") and n[len(prefix) : -2].isdigit()]
+    return sorted(found, key=lambda n: int(n[len(prefix) : -2]))
 
 
 #: Extra columns kept in memory for analysis (not written to the CSV).

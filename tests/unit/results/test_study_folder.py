@@ -1,4 +1,5 @@
 """The result folder as the state of a run: which --out may be used, the lock, whole cases only."""
+
 from __future__ import annotations
 
 import json
@@ -9,8 +10,14 @@ import sys
 import pytest
 
 from pig_exudyn.errors import ConfigError
-from pig_exudyn.results.study_folder import (CaseRecord, StudyFolder, StudyLock, folder_kind, prepare_study_folder,
-                                             read_case_record)
+from pig_exudyn.results.study_folder import (
+    CaseRecord,
+    StudyFolder,
+    StudyLock,
+    folder_kind,
+    prepare_study_folder,
+    read_case_record,
+)
 from pig_exudyn.results.summary import CaseSummary
 
 
@@ -37,17 +44,25 @@ def test_folder_kinds(tmp_path):
     (tmp_path / "result").mkdir()
     (tmp_path / "result" / "study.yaml").write_text("name: x")
     assert [folder_kind(tmp_path / n) for n in ("missing", "file", "empty", "other", "result")] == [
-        "missing", "file", "empty", "other", "result"]
+        "missing",
+        "file",
+        "empty",
+        "other",
+        "result",
+    ]
 
 
-@pytest.mark.parametrize("name, force, resume, fragment", [
-    ("file", True, False, "is a file"),
-    ("other", True, False, "not a result folder"),
-    ("other", False, True, "not a result folder"),
-    ("result", False, False, "use --resume"),
-    ("empty", False, False, "use --resume"),
-    ("result", True, True, "not both"),
-])
+@pytest.mark.parametrize(
+    "name, force, resume, fragment",
+    [
+        ("file", True, False, "is a file"),
+        ("other", True, False, "not a result folder"),
+        ("other", False, True, "not a result folder"),
+        ("result", False, False, "use --resume"),
+        ("empty", False, False, "use --resume"),
+        ("result", True, True, "not both"),
+    ],
+)
 def test_prepare_refuses(tmp_path, name, force, resume, fragment):
     test_folder_kinds(tmp_path)
     before = sorted(p.relative_to(tmp_path) for p in tmp_path.rglob("*"))
@@ -118,8 +133,10 @@ def test_a_new_case_is_moved_into_place_with_its_record(tmp_path):
 
 def test_replacing_a_case_keeps_files_run_does_not_write(tmp_path):
     folder = StudyFolder(tmp_path)
-    folder.commit(staged(folder, "a", {"config.json": "old", "timeseries.csv": "old", "solution.sol": "old"}),
-                  record("a", config_hash="old"))
+    folder.commit(
+        staged(folder, "a", {"config.json": "old", "timeseries.csv": "old", "solution.sol": "old"}),
+        record("a", config_hash="old"),
+    )
     (tmp_path / "a" / "weld_passage.gif").write_bytes(b"GIF89a")
     folder.commit(staged(folder, "a", {"config.json": "new", "timeseries.csv": "new"}), record("a", config_hash="new"))
     case = tmp_path / "a"
