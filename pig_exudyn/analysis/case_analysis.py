@@ -159,7 +159,7 @@ class ReportOptions:
     event_margin_s: float = 0.005  #: [s] a disc's event window opens this long before its weld contact
     plot_fmax_hz: float = 300.0  #: [Hz] frequency axis of the figures
     dpi: int = 80  #: [1/in] of the report's PNG figures: 11 in wide -> 880 px, a screen width
-    grid_max_cases: int = 12  #: per-case grids (a row per case) for studies of at most this many cases
+    grid_max_cases: int = 6  #: per-case grids (a row per case) for studies of at most this many cases
     claims: ClaimThresholds = field(default_factory=ClaimThresholds)
     compare_keys: tuple[str, ...] | None = None  #: None: the study's ``compare:`` list
     compare_reference: str | None = None  #: None: the case with the finest solver step
