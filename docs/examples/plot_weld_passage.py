@@ -19,8 +19,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 import pig_exudyn as pig  # noqa: E402
+from pig_exudyn.analysis.filters import apply_filter, low_pass_filter  # noqa: E402
 from pig_exudyn.analysis.metrics import peak_abs, si_to_g, weld_contact_time  # noqa: E402
-from pig_exudyn.analysis.signals import apply_filter, low_pass_filter  # noqa: E402
 
 # %%
 # A study file names a parameter set and overrides, in any unit pint understands. Without a

@@ -16,26 +16,27 @@ from typing import Any
 
 import numpy as np
 
-from pig_exudyn.analysis.metrics import METRIC_BY_KEY, Metric, disc_windows
-from pig_exudyn.analysis.signals import (
+from pig_exudyn.analysis.events import PeakEvent, peak_event
+from pig_exudyn.analysis.filters import (
     DEFAULT_FILTER,
-    EnergyBand,
     LowPassFilter,
-    PeakEvent,
-    PsdResult,
     SamplingError,
+    apply_filter,
+    low_pass_filter,
+    require_uniform,
+    sample_at_rate,
+)
+from pig_exudyn.analysis.metrics import METRIC_BY_KEY, Metric, disc_windows
+from pig_exudyn.analysis.spectra import (
+    EnergyBand,
+    PsdResult,
     SpectralPeak,
     Spectrum,
     amplitude_spectrum,
-    apply_filter,
     energy_band,
     energy_share_below,
     fundamental_frequency,
-    low_pass_filter,
-    peak_event,
     power_spectral_density,
-    require_uniform,
-    sample_at_rate,
     spectral_peak,
 )
 from pig_exudyn.errors import ConfigError, echo
@@ -153,7 +154,7 @@ class ReportOptions:
     psd_segment_s: float = 0.25  #: [s] Welch segment length (cut to the record length)
     psd_overlap: float = 0.5  #: [-] Welch segment overlap
     energy_share: float = 0.8  #: [-] share of the energy the reported band holds
-    band_method: str = "narrowest"  #: "narrowest" or "central" (see signals.energy_band)
+    band_method: str = "narrowest"  #: "narrowest" or "central" (see spectra.energy_band)
     fundamental_rel_height: float = 0.1  #: [-] lowest peak reaching this share of the maximum amplitude
     peak_separation_hz: float = 10.0  #: [Hz] least distance of the paper's "first" and "second" peaks
     event_margin_s: float = 0.005  #: [s] a disc's event window opens this long before its weld contact

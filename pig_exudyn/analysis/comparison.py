@@ -25,7 +25,7 @@ import numpy as np
 from pig_exudyn.analysis.case_analysis import QUANTITY_BY_KEY, QUANTITY_OF_METRIC, uniform_series, values_known
 from pig_exudyn.analysis.convergence import GridConvergence, grid_convergence
 from pig_exudyn.analysis.metrics import PEAK_KEYS
-from pig_exudyn.analysis.signals import amplitude_spectrum, spectral_peak
+from pig_exudyn.analysis.spectra import amplitude_spectrum, spectral_peak
 from pig_exudyn.results.summary import CaseSummary
 from pig_exudyn.results.timeseries import TimeSeries
 

@@ -22,7 +22,7 @@ from pig_exudyn.analysis.case_analysis import uniform_series
 from pig_exudyn.analysis.comparison import case_setting
 from pig_exudyn.analysis.convergence import GridConvergence, grid_convergence
 from pig_exudyn.analysis.metrics import PEAK_METRICS, si_to_g
-from pig_exudyn.analysis.signals import amplitude_spectrum, spectral_peak
+from pig_exudyn.analysis.spectra import amplitude_spectrum, spectral_peak
 from pig_exudyn.results.layout import CONFIG_FILE, case_file
 from pig_exudyn.results.summary import CaseSummary, read_study_summary
 from pig_exudyn.results.timeseries import read_case_series

@@ -18,14 +18,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pig_exudyn.analysis.signals import (
-    DEFAULT_FILTER,
-    apply_filter,
-    disc_event_windows,
-    lift_off,
-    low_pass_filter,
-    peak_event,
-)
+from pig_exudyn.analysis.events import disc_event_windows, lift_off, peak_event
+from pig_exudyn.analysis.filters import DEFAULT_FILTER, apply_filter, low_pass_filter
 from pig_exudyn.results.records import CaseResult
 from pig_exudyn.results.summary import DISCS, CaseMetrics
 from pig_exudyn.results.timeseries import TimeSeries, tip_columns
@@ -165,7 +159,7 @@ def disc_windows(metrics: CaseMetrics, end_s: float, margin_s: float = EVENT_MAR
     """Disc event windows [s] from a case's weld contact times and predicted weld windows.
 
     Each disc's window opens ``margin_s`` before the earlier of its contact time and its predicted
-    window (see :func:`pig_exudyn.analysis.signals.disc_event_windows`).
+    window (see :func:`pig_exudyn.analysis.events.disc_event_windows`).
     """
     starts = []
     for disc in DISCS:

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from importlib import resources
 
 from pig_exudyn.analysis.case_analysis import CaseAnalysis, ReportOptions, SignalAnalysis, com_position, summary_peak
-from pig_exudyn.analysis.signals import SpectralPeak, spectral_peaks
+from pig_exudyn.analysis.spectra import SpectralPeak, spectral_peaks
 from pig_exudyn.config._yaml import parse_yaml
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.results.summary import CaseSummary

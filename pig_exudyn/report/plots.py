@@ -20,7 +20,7 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from PIL import Image
 
-from pig_exudyn.analysis.signals import PsdResult, Spectrum
+from pig_exudyn.analysis.spectra import PsdResult, Spectrum
 from pig_exudyn.results.files import write_text_atomic
 
 #: Local style of every report figure (applied with ``matplotlib.style.context``).

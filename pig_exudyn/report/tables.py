@@ -23,7 +23,7 @@ from pig_exudyn.analysis.claims import ClaimResult
 from pig_exudyn.analysis.comparison import COMPARE_PEAKS, COMPARE_QUANTITIES, Comparison, LadderConvergence
 from pig_exudyn.analysis.metrics import PEAK_METRICS
 from pig_exudyn.analysis.paper_values import PaperComparison
-from pig_exudyn.analysis.signals import EnergyBand
+from pig_exudyn.analysis.spectra import EnergyBand
 from pig_exudyn.results.formatting import Cell, Percent, format_value
 from pig_exudyn.results.layout import SUMMARY_FILE
 from pig_exudyn.results.summary import CaseSummary, StudySummary

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from pig_exudyn.analysis import metrics
-from pig_exudyn.analysis.signals import lift_off
+from pig_exudyn.analysis.events import lift_off
 from pig_exudyn.results.summary import CaseMetrics, CaseSummary, StudySummary, read_study_summary, write_study_summary
 from pig_exudyn.results.timeseries import COLUMNS, TimeSeries, tip_column, tip_columns
 

@@ -1,4 +1,4 @@
-"""Signal analysis on synthetic signals with analytic answers (pig_exudyn.analysis.signals)."""
+"""Signal analysis on synthetic signals with analytic answers (pig_exudyn.analysis.filters, spectra, events)."""
 
 from __future__ import annotations
 
@@ -7,7 +7,18 @@ import math
 import numpy as np
 import pytest
 
-from pig_exudyn.analysis import signals as sig
+from pig_exudyn.analysis import events, filters, spectra
+from pig_exudyn.analysis.events import disc_event_windows, peak_event
+from pig_exudyn.analysis.filters import SamplingError, require_uniform, sample_at_rate
+from pig_exudyn.analysis.spectra import (
+    amplitude_spectrum,
+    energy_band,
+    energy_share_below,
+    fundamental_frequency,
+    power_spectral_density,
+    spectral_peak,
+    spectral_peaks,
+)
 from pig_exudyn.results.timeseries import resample_signal
 
 FS = 1000.0  # [Hz]
@@ -22,19 +33,19 @@ def sine(freq: float, amp: float, n: int = 1000, fs: float = FS, offset: float =
 
 
 def test_require_uniform_returns_step():
-    assert sig.require_uniform(np.arange(11) * 0.01) == pytest.approx(0.01, rel=1e-12)
+    assert require_uniform(np.arange(11) * 0.01) == pytest.approx(0.01, rel=1e-12)
 
 
 @pytest.mark.parametrize("time", [np.array([0.0, 0.1, 0.25, 0.3]), np.array([0.0]), np.array([0.0, 0.1, 0.1])])
 def test_require_uniform_refuses_non_uniform_or_short(time):
-    with pytest.raises(sig.SamplingError):
-        sig.require_uniform(time)
+    with pytest.raises(SamplingError):
+        require_uniform(time)
 
 
 def test_resample_signal_makes_a_uniform_grid():
     time = np.array([0.0, 0.1, 0.15, 0.3, 0.4])
     grid, values = resample_signal(time, 2.0 * time)
-    sig.require_uniform(grid)
+    require_uniform(grid)
     assert grid[0] == 0.0 and grid[-1] <= 0.4 + 1e-12
     np.testing.assert_allclose(values, 2.0 * grid, rtol=0, atol=1e-12)
 
@@ -42,7 +53,7 @@ def test_resample_signal_makes_a_uniform_grid():
 def test_sample_at_rate_reads_samples_without_filtering():
     time = np.arange(1001) / 20000.0  # 20 kHz, 50 ms
     values = np.arange(1001, dtype=float)
-    t_out, v_out = sig.sample_at_rate(time, values, 250.0)
+    t_out, v_out = sample_at_rate(time, values, 250.0)
     np.testing.assert_allclose(t_out, np.arange(13) / 250.0, atol=1e-12)
     np.testing.assert_allclose(v_out, values[::80], atol=1e-6)  # every 80th sample, exactly
 
@@ -51,7 +62,7 @@ def test_sample_at_rate_misses_a_spike_between_outputs():
     time = np.arange(2001) / 20000.0
     values = np.zeros_like(time)
     values[1010:1014] = 10.0  # 0.2 ms spike at 50.5 ms, between two 4 ms outputs
-    _, v_out = sig.sample_at_rate(time, values, 250.0)
+    _, v_out = sample_at_rate(time, values, 250.0)
     assert np.max(v_out) == 0.0
 
 
@@ -60,8 +71,8 @@ def test_sample_at_rate_misses_a_spike_between_outputs():
 
 @pytest.mark.parametrize("window", ["boxcar", "hann"])
 def test_amplitude_of_a_pure_sine_is_its_amplitude(window):
-    spectrum = sig.amplitude_spectrum(sine(50.0, 2.5, offset=3.0), FS, unit="g", window=window)
-    peak = sig.spectral_peak(spectrum.frequency_hz, spectrum.amplitude)
+    spectrum = amplitude_spectrum(sine(50.0, 2.5, offset=3.0), FS, unit="g", window=window)
+    peak = spectral_peak(spectrum.frequency_hz, spectrum.amplitude)
     assert peak.frequency_hz == pytest.approx(50.0, abs=1e-12)
     assert peak.value == pytest.approx(2.5, rel=1e-9)
     assert spectrum.amplitude[0] == pytest.approx(0.0, abs=1e-9)  # mean removed
@@ -70,22 +81,22 @@ def test_amplitude_of_a_pure_sine_is_its_amplitude(window):
 
 
 def test_fundamental_of_a_sine_and_of_a_pulse_train():
-    spectrum = sig.amplitude_spectrum(sine(12.0, 1.0), FS)
-    assert sig.fundamental_frequency(spectrum) == pytest.approx(12.0, abs=1e-12)
+    spectrum = amplitude_spectrum(sine(12.0, 1.0), FS)
+    assert fundamental_frequency(spectrum) == pytest.approx(12.0, abs=1e-12)
     pulses = np.zeros(2000)
     pulses[::100] = 1.0  # 10 Hz pulse train at 1 kHz, 2 s
-    spectrum = sig.amplitude_spectrum(pulses, FS)
-    assert sig.fundamental_frequency(spectrum) == pytest.approx(10.0, abs=spectrum.resolution_hz)
+    spectrum = amplitude_spectrum(pulses, FS)
+    assert fundamental_frequency(spectrum) == pytest.approx(10.0, abs=spectrum.resolution_hz)
 
 
 def test_two_tone_peaks_in_order_of_frequency():
     x = sine(40.0, 1.0, n=4000) + sine(95.0, 0.5, n=4000)
-    spectrum = sig.amplitude_spectrum(x, FS)
-    peaks = sig.spectral_peaks(spectrum.frequency_hz, spectrum.amplitude, 2)
+    spectrum = amplitude_spectrum(x, FS)
+    peaks = spectral_peaks(spectrum.frequency_hz, spectrum.amplitude, 2)
     assert [p.frequency_hz for p in peaks] == pytest.approx([40.0, 95.0], abs=1e-9)
     assert [p.value for p in peaks] == pytest.approx([1.0, 0.5], rel=1e-9)
-    psd = sig.power_spectral_density(x, FS, segment_s=1.0)
-    psd_peaks = sig.spectral_peaks(psd.frequency_hz, psd.density, 2)
+    psd = power_spectral_density(x, FS, segment_s=1.0)
+    psd_peaks = spectral_peaks(psd.frequency_hz, psd.density, 2)
     assert [p.frequency_hz for p in psd_peaks] == pytest.approx([40.0, 95.0], abs=psd.resolution_hz)
     assert psd_peaks[0].value == pytest.approx(4.0 * psd_peaks[1].value, rel=0.05)  # power ~ amplitude^2
 
@@ -96,7 +107,7 @@ def test_two_tone_peaks_in_order_of_frequency():
 def test_white_noise_psd_level():
     sigma, n = 2.0, 2**16
     x = np.random.default_rng(1).normal(0.0, sigma, n)
-    psd = sig.power_spectral_density(x, FS, unit="m²/(Hz·s⁴)", segment_s=0.256)
+    psd = power_spectral_density(x, FS, unit="m²/(Hz·s⁴)", segment_s=0.256)
     inner = psd.density[1:-1]
     assert np.mean(inner) == pytest.approx(2 * sigma**2 / FS, rel=0.03)  # one-sided: 2 sigma^2 / fs
     assert psd.segment_samples == 256 and psd.overlap_samples == 128
@@ -104,17 +115,17 @@ def test_white_noise_psd_level():
 
 
 def test_psd_integrates_to_the_variance_of_a_sine():
-    psd = sig.power_spectral_density(sine(50.0, 3.0, n=8000), FS)
+    psd = power_spectral_density(sine(50.0, 3.0, n=8000), FS)
     df = psd.frequency_hz[1] - psd.frequency_hz[0]
     assert np.sum(psd.density) * df == pytest.approx(3.0**2 / 2, rel=0.02)
-    assert sig.spectral_peak(psd.frequency_hz, psd.density).frequency_hz == pytest.approx(50.0, abs=psd.resolution_hz)
+    assert spectral_peak(psd.frequency_hz, psd.density).frequency_hz == pytest.approx(50.0, abs=psd.resolution_hz)
 
 
 def test_psd_segment_is_cut_to_the_record_and_overlap_checked():
-    psd = sig.power_spectral_density(np.random.default_rng(0).normal(size=100), 250.0, segment_s=1.0)
+    psd = power_spectral_density(np.random.default_rng(0).normal(size=100), 250.0, segment_s=1.0)
     assert psd.segment_samples == 100 and psd.samples == 100
-    with pytest.raises(sig.SamplingError):
-        sig.power_spectral_density(np.ones(100), 250.0, overlap=1.0)
+    with pytest.raises(SamplingError):
+        power_spectral_density(np.ones(100), 250.0, overlap=1.0)
 
 
 # ---------------------------------------------------------------- energy bands
@@ -123,41 +134,41 @@ def test_psd_segment_is_cut_to_the_record_and_overlap_checked():
 def test_energy_band_of_a_flat_block():
     f = np.arange(0.0, 50.0)  # 1 Hz bins
     power = np.where((f >= 10) & (f <= 19), 1.0, 0.0)
-    central = sig.energy_band(f, power, share=0.8, method="central")
+    central = energy_band(f, power, share=0.8, method="central")
     assert (central.low_hz, central.high_hz) == (11.0, 18.0)  # 10 % cut off each end
-    full = sig.energy_band(f, power, share=1.0)
+    full = energy_band(f, power, share=1.0)
     assert (full.low_hz, full.high_hz) == (10.0, 19.0)
 
 
 def test_energy_band_of_a_gaussian_line():
     f = np.arange(0.0, 200.0, 0.01)
     power = np.exp(-0.5 * ((f - 60.0) / 5.0) ** 2)
-    band = sig.energy_band(f, power, share=0.6827, method="narrowest")  # one sigma either side
+    band = energy_band(f, power, share=0.6827, method="narrowest")  # one sigma either side
     assert band.low_hz == pytest.approx(55.0, abs=0.02) and band.high_hz == pytest.approx(65.0, abs=0.02)
 
 
 def test_narrowest_band_differs_from_central_on_a_skewed_spectrum():
     f = np.arange(0.0, 100.0)
     power = np.where(f < 10, 10.0, 0.0) + np.where(f >= 10, 0.1, 0.0)  # 100 below 10 Hz, 9 above
-    narrow = sig.energy_band(f, power, share=0.9, method="narrowest")
-    central = sig.energy_band(f, power, share=0.9, method="central")
+    narrow = energy_band(f, power, share=0.9, method="narrowest")
+    central = energy_band(f, power, share=0.9, method="central")
     assert (narrow.low_hz, narrow.high_hz) == (0.0, 9.0)
     assert central.high_hz > narrow.high_hz
 
 
 def test_energy_band_rejects_bad_input_and_empty_spectra():
     f = np.arange(10.0)
-    with pytest.raises(sig.SamplingError):
-        sig.energy_band(f, np.ones(10), share=0.0)
-    with pytest.raises(sig.SamplingError):
-        sig.energy_band(f, np.ones(10), method="widest")
-    assert math.isnan(sig.energy_band(f, np.zeros(10)).low_hz)
+    with pytest.raises(SamplingError):
+        energy_band(f, np.ones(10), share=0.0)
+    with pytest.raises(SamplingError):
+        energy_band(f, np.ones(10), method="widest")
+    assert math.isnan(energy_band(f, np.zeros(10)).low_hz)
 
 
 def test_energy_share_below():
     f = np.arange(0.0, 10.0)
-    assert sig.energy_share_below(f, np.ones(10), 4.0) == pytest.approx(0.5)
-    assert math.isnan(sig.energy_share_below(f, np.zeros(10), 4.0))
+    assert energy_share_below(f, np.ones(10), 4.0) == pytest.approx(0.5)
+    assert math.isnan(energy_share_below(f, np.zeros(10), 4.0))
 
 
 # ---------------------------------------------------------------- peaks and disc events
@@ -166,23 +177,23 @@ def test_energy_share_below():
 def test_peak_event_finds_extremes_and_times():
     time = np.linspace(0.0, 1.0, 1001)
     values = np.sin(2 * np.pi * time)
-    event = sig.peak_event(time, values, 0.0, 1.0, event="record", unit="g")
+    event = peak_event(time, values, 0.0, 1.0, event="record", unit="g")
     assert event.max_value == pytest.approx(1.0) and event.max_time_s == pytest.approx(0.25)
     assert event.min_value == pytest.approx(-1.0) and event.min_time_s == pytest.approx(0.75)
     assert event.peak_abs == pytest.approx(1.0)
-    late = sig.peak_event(time, values, 0.5, 1.0)
+    late = peak_event(time, values, 0.5, 1.0)
     assert late.max_value == pytest.approx(0.0, abs=1e-9) and late.peak_abs_time_s == pytest.approx(0.75)
-    assert sig.peak_event(time, values, 2.0, 3.0) is None
+    assert peak_event(time, values, 2.0, 3.0) is None
 
 
 def test_disc_event_windows():
-    windows = sig.disc_event_windows(1.0, 0.30, 0.40, margin_s=0.01)
+    windows = disc_event_windows(1.0, 0.30, 0.40, margin_s=0.01)
     assert windows == {
         "front disc": (pytest.approx(0.29), pytest.approx(0.39)),
         "rear disc": (pytest.approx(0.39), 1.0),
     }
-    assert sig.disc_event_windows(1.0, 0.30, None) == {"front disc": (pytest.approx(0.295), 1.0)}
-    assert sig.disc_event_windows(1.0, None, None) == {}
+    assert disc_event_windows(1.0, 0.30, None) == {"front disc": (pytest.approx(0.295), 1.0)}
+    assert disc_event_windows(1.0, None, None) == {}
 
 
 def test_units_constants():
@@ -191,4 +202,4 @@ def test_units_constants():
     assert metrics.STANDARD_GRAVITY == 9.80665
     assert metrics.DEG_PER_RAD == pytest.approx(57.29577951308232)
     assert metrics.si_to_g(9.80665) == 1.0 and metrics.rad_to_deg(math.pi) == pytest.approx(180.0)
-    assert not hasattr(sig, "STANDARD_GRAVITY")  # one g constant
+    assert not any(hasattr(m, "STANDARD_GRAVITY") for m in (filters, spectra, events))  # one g constant

@@ -170,7 +170,7 @@ def test_negative_paper_values_are_compared_by_magnitude(tmp_path):
 def comparison_rows(paper_id: str) -> list[PaperComparison]:
     """Rows as compare_with_paper writes them, distinct per reading (step 1x, paper rate 2x, filtered 3x)."""
     from pig_exudyn.analysis.paper_values import measured_values
-    from pig_exudyn.analysis.signals import SpectralPeak
+    from pig_exudyn.analysis.spectra import SpectralPeak
 
     pv = next(v for v in load_paper_values() if v.id == paper_id)
 
