@@ -22,7 +22,8 @@ from pig_exudyn.config.design import Design
 from pig_exudyn.config.fidelity_spec import FidelitySpec
 from pig_exudyn.config.study import load_study
 from pig_exudyn.errors import PigError
-from pig_exudyn.report.fidelity_page import SCREENING_VALUES, screening_design, write_fidelity_page
+from pig_exudyn.report.fidelity_page import SCREENING_VALUES, write_fidelity_page
+from pig_exudyn.report.fidelity_readings import screening_design
 from pig_exudyn.results.files import refuse_existing_folder, write_json_atomic, write_result_folder
 from pig_exudyn.results.layout import STUDY_FILE
 

@@ -112,7 +112,7 @@ def test_case_names_and_magnitude_comparison():
 
 
 def test_kept_screening_values_round_trip():
-    from pig_exudyn.report.fidelity_page import rows_from_record, rows_record
+    from pig_exudyn.report.fidelity_readings import rows_from_record, rows_record
 
     pv = VALUES["pitch_min_front_v1.5"]
     rows = {"morris-000-a0": [PaperRow(pv, "minimum, front disc", "deg/s²", pv.value, -6.5e4, math.nan, -6.0e4)]}

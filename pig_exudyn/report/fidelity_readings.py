@@ -1,0 +1,342 @@
+"""What the fidelity page reads and records: each parameter set's numbers, the screening, the calibrations.
+
+Reads result folders only (no Exudyn). A set whose studies have no time series (they are not
+committed) is read from the page's last ``fidelity.json``; a screening case without them from the
+page's ``screening_values.json`` (:func:`rows_record`, :func:`rows_from_record`).
+:func:`fidelity_record` is the page's own ``fidelity.json``.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from pig_exudyn.analysis.case_analysis import CaseAnalysis, ReportOptions, analyse_case
+from pig_exudyn.analysis.claims import ClaimResult
+from pig_exudyn.analysis.fidelity import (
+    AxialShare,
+    PaperRow,
+    Screening,
+    axial_share,
+    claim_verdicts,
+    paper_rows,
+    ranking,
+    screen,
+)
+from pig_exudyn.analysis.modal import load_table2
+from pig_exudyn.analysis.paper_values import PaperComparison, load_paper_values
+from pig_exudyn.config.design import Design, design_from_record
+from pig_exudyn.config.fidelity_spec import FidelitySpec, SetEvidence
+from pig_exudyn.report.study_report import analyse_study, load_result
+from pig_exudyn.results.summary import read_study_summary
+
+
+@dataclass
+class SetReading:
+    """A parameter set's numbers: the paper rows of its studies, its Table 2 match and its claims."""
+
+    name: str
+    rows: dict[str, PaperRow]
+    table2: dict[int, float]  #: Table 2 order -> model frequency [Hz]
+    claims: list[ClaimResult]
+    notes: list[str] = field(default_factory=list)
+    shares: list[AxialShare] = field(default_factory=list)  #: the axial peak of each case: drive or discs
+
+
+def screening_design(folder: Path) -> Design | None:
+    """Return the design of a screening study's summary, or None if it has none.
+
+    Parameters
+    ----------
+    folder : Path
+        The screening study's result folder.
+
+    Returns
+    -------
+    Design or None
+        The design of its ``summary.json`` record.
+    """
+    record = read_study_summary(folder).extra.get("design")
+    return design_from_record(record) if isinstance(record, dict) else None
+
+
+def read_set(evidence: SetEvidence, options: ReportOptions, kept: Mapping[str, Any] | None = None) -> SetReading:
+    """Analyse a set's studies (every ok case) and read its Table 2 match.
+
+    Where a study's time series are missing (they are not committed: a clean checkout has none) and
+    ``kept`` holds this set's numbers from the page's last build (its ``fidelity.json`` entry), those
+    are used, and the page says so.
+    """
+    studies: list[list[CaseAnalysis]] = []
+    notes: list[str] = []
+    for folder in evidence.studies:
+        analysed, skipped = analyse_study(load_result(folder), options)
+        studies.append(analysed)
+        notes.extend(skipped)
+    if notes and kept:
+        return _kept_set(evidence, kept)
+    cases = [case for study in studies for case in study]
+    rows = {r.key: r for r in paper_rows(cases, load_paper_values(), options)}
+    shares = [share for share in map(axial_share, cases) if share is not None]
+    shares = list({(s.velocity, s.com): s for s in shares}.values())  # the shared 1.5 m/s middle case once
+    return SetReading(evidence.name, rows, _table2(evidence.modes), claim_verdicts(studies), notes, shares)
+
+
+def _kept_set(evidence: SetEvidence, kept: Mapping[str, Any]) -> SetReading:
+    """A set's reading from the page's last build (``fidelity.json``), its Table 2 match read anew."""
+    rows = {r.key: r for r in rows_from_record({"cases": {"kept": kept.get("values", [])}})["kept"]}
+    claims = [
+        ClaimResult(
+            c["id"],
+            c.get("claim", c["id"]),
+            c.get("source", ""),
+            c.get("threshold", ""),
+            c["status"],
+            c.get("evidence", ""),
+        )
+        for c in kept.get("claims", [])
+    ]
+    shares = [
+        AxialShare(a["case"], a["velocity"], a["com"], a["peak_g"], a["time_s"], a["drive_g"], a["drive_max_g"])
+        for a in kept.get("axial_peak_shares", [])
+    ]
+    note = (
+        "numbers kept from this page's last build (fidelity.json): the studies' time series are not in this "
+        "checkout; `pig-exudyn run` them again to read the numbers anew"
+    )
+    return SetReading(evidence.name, rows, _table2(evidence.modes), claims, [note], shares)
+
+
+def _table2(folder: Path | None) -> dict[int, float]:
+    if folder is None:
+        return {}
+    record = json.loads((folder / "modes.json").read_text(encoding="utf-8"))
+    case = next((c for c in record.get("cases", []) if c.get("status") == "ok"), None)
+    if case is None:
+        return {}
+    return {
+        int(m["table2_order"]): float(m["model_hz"])
+        for m in case.get("table2_match", [])
+        if m.get("model_hz") is not None
+    }
+
+
+def read_calibration(folder: Path) -> dict[str, Any]:
+    """A calibration folder's ``calibration.json`` (its record as ``pig-exudyn calibrate`` wrote it)."""
+    record = json.loads((folder / "calibration.json").read_text(encoding="utf-8"))
+    record["folder"] = folder.name
+    return record
+
+
+def read_screening(
+    spec: FidelitySpec,
+    options: ReportOptions,
+    modes: Mapping[int, Mapping[str, float]],
+    cached: Mapping[str, Sequence[PaperComparison]],
+):
+    """The screening read point by point, and the paper rows of each case (to keep beside the page).
+
+    A case's rows come from its time series where the folder holds it, else from ``cached`` (the
+    page's own ``screening_values.json``: the series are not committed, a clean checkout has none).
+
+    Parameters
+    ----------
+    spec : FidelitySpec
+        The fidelity file (its screening study's folder).
+    options : ReportOptions
+        The report options the cases are analysed with.
+    modes : mapping
+        Screening point -> Table 2 target name -> frequency [Hz].
+    cached : mapping
+        Case name -> its paper rows kept from an earlier build.
+
+    Returns
+    -------
+    tuple
+        The screening (None without a screening study or design), each case's paper rows by name,
+        and notes on the cases left out.
+    """
+    if spec.screening is None:
+        return None, {}, []
+    design = screening_design(spec.screening)
+    if design is None:
+        return None, {}, []
+    result = load_result(spec.screening)
+    values = load_paper_values()
+    ok = [entry for entry in result.summary.cases if entry.ok]
+    case_rows, missing = {}, []
+    for entry in ok:
+        if result.has_series(entry.name):
+            case_rows[entry.name] = paper_rows(
+                [analyse_case(entry, result.series(entry.name), options)], values, options
+            )
+        elif entry.name in cached:
+            case_rows[entry.name] = list(cached[entry.name])
+        else:
+            missing.append(entry.name)
+    notes = (
+        [
+            f"{len(missing)} screening case(s) without time series or kept values, left out: "
+            + ", ".join(missing[:5])
+            + (", ..." if len(missing) > 5 else "")
+        ]
+        if missing
+        else []
+    )
+    failed = len(result.summary.cases) - len(ok)
+    table2 = {f"table2_mode{m.order}": m.frequency_hz for m in load_table2().modes if m.fitted}
+    screening = screen(design, ok, case_rows, failed_cases=failed, modes=modes, table2=table2, values=values)
+    return screening, case_rows, notes
+
+
+def _json_number(value: Any) -> float | None:
+    """A number for JSON: None where it is unknown (NaN has no JSON form)."""
+    return float(value) if value is not None and math.isfinite(float(value)) else None
+
+
+def _from_json(value: Any) -> float:
+    """The inverse of :func:`_json_number`: NaN where JSON holds None."""
+    return math.nan if value is None else float(value)
+
+
+def rows_record(case_rows: Mapping[str, Sequence[PaperComparison]]) -> dict[str, Any]:
+    """``screening_values.json``: every screening case's paper rows, enough to rebuild the page without series."""
+    return {
+        "cases": {
+            name: [
+                {
+                    "id": r.value.id,
+                    "what": r.what,
+                    "unit": r.unit,
+                    "paper": r.paper,
+                    "step": _json_number(r.step),
+                    "paper_rate": _json_number(r.paper_rate),
+                    "filtered": _json_number(r.filtered),
+                }
+                for r in rows
+            ]
+            for name, rows in case_rows.items()
+        }
+    }
+
+
+def rows_from_record(record: Mapping[str, Any]) -> dict[str, list[PaperComparison]]:
+    """The rows of :func:`rows_record` again (paper values looked up by id; unknown ids dropped)."""
+    by_id = {v.id: v for v in load_paper_values()}
+    return {
+        name: [
+            PaperComparison(
+                by_id[r["id"]],
+                r["what"],
+                r["unit"],
+                float(r["paper"]),
+                _from_json(r["step"]),
+                _from_json(r["paper_rate"]),
+                _from_json(r.get("filtered")),
+            )
+            for r in rows
+            if r.get("id") in by_id
+        ]
+        for name, rows in dict(record.get("cases", {})).items()
+    }
+
+
+# ---------------------------------------------------------------- record
+
+
+def fidelity_record(
+    spec: FidelitySpec,
+    sets: Sequence[SetReading],
+    screening: Screening | None,
+    calibrations: Sequence[Mapping[str, Any]],
+) -> dict[str, Any]:
+    """``fidelity.json``: every number of the page (each set's values, claims and axial shares, the screening).
+
+    Parameters
+    ----------
+    spec : FidelitySpec
+        The fidelity file (its name and tolerance).
+    sets : sequence of SetReading
+        Each parameter set's numbers.
+    screening : Screening or None
+        The screening study read point by point; None without one.
+    calibrations : sequence of mapping
+        Each calibration folder's record.
+
+    Returns
+    -------
+    dict
+        The record, JSON-ready (NaN as None).
+    """
+    record: dict[str, Any] = {"name": spec.name, "tolerance": spec.tolerance, "sets": {}}
+    for s in sets:
+        record["sets"][s.name] = {
+            "values": [
+                {
+                    "key": r.key,
+                    "id": r.value.id,
+                    "what": r.what,
+                    "unit": r.unit,
+                    "paper": r.paper,
+                    "step": _json_number(r.step),
+                    "paper_rate": _json_number(r.paper_rate),
+                }
+                for r in s.rows.values()
+            ],
+            "table2_hz": {str(k): v for k, v in s.table2.items()},
+            "claims": [
+                {
+                    "id": c.id,
+                    "claim": c.claim,
+                    "source": c.source,
+                    "threshold": c.threshold,
+                    "status": c.status,
+                    "evidence": c.evidence,
+                }
+                for c in s.claims
+            ],
+            "axial_peak_shares": [
+                {
+                    "case": a.case,
+                    "velocity": a.velocity,
+                    "com": a.com,
+                    "peak_g": a.peak_g,
+                    "time_s": a.peak_time_s,
+                    "drive_g": a.drive_g,
+                    "drive_max_g": a.drive_max_g,
+                }
+                for a in s.shares
+            ],
+        }
+    if screening is not None:
+        record["screening"] = {
+            "points": screening.design.point_count,
+            "cases": screening.cases,
+            "failed_cases": screening.failed_cases,
+            "outputs": [
+                {
+                    "key": o.key,
+                    "unit": o.unit,
+                    "paper": _json_number(o.paper),
+                    "ranking": [
+                        {"key": k, "mu_star": _json_number(m), "sigma": _json_number(sg)} for k, m, sg in ranking(o)
+                    ],
+                }
+                for o in screening.outputs
+            ],
+            "claims": [
+                {
+                    "id": r.id,
+                    "holds": r.count,
+                    "known": int(r.known.sum()),
+                    "preference": {k: list(v) for k, v in r.preference.items()},
+                }
+                for r in screening.claims
+            ],
+        }
+    record["calibrations"] = [c.get("folder") for c in calibrations]
+    return record
