@@ -64,13 +64,8 @@ def cmd_modes(args: argparse.Namespace) -> int:
 
 def cmd_calibrate(args: argparse.Namespace) -> int:
     from pig_exudyn.config.parameter_sets import lookup_note
-    from pig_exudyn.workflows.calibrate import (
-        calibrate,
-        check_outputs,
-        load_calibration,
-        parameter_file,
-        write_calibration,
-    )
+    from pig_exudyn.workflows.calibrate import calibrate, load_calibration
+    from pig_exudyn.workflows.calibration_output import check_outputs, parameter_file, write_calibration
 
     check_jobs(args.jobs)
     spec = load_calibration(args.calibration)

@@ -194,7 +194,7 @@ def package_sets() -> dict[str, bytes]:
 
 
 def test_calibrate_writes_its_set_to_the_user_folder_not_the_package(tmp_path, monkeypatch):
-    from pig_exudyn.workflows.calibrate import check_outputs, write_calibration
+    from pig_exudyn.workflows.calibration_output import check_outputs, write_calibration
 
     monkeypatch.chdir(tmp_path)
     monkeypatch.delenv(ENVIRONMENT_VARIABLE, raising=False)
@@ -277,7 +277,7 @@ def test_peak_target_runs_the_case(tmp_path):
 def test_paper_targets_read_one_run_per_point_and_report_the_held_out(tmp_path):
     # a paper target costs a time integration per point: 0.35 s (the front disc meets the weld at ~0.28 s),
     # one fitted parameter, one Jacobian; in this process (jobs=0)
-    from pig_exudyn.workflows.calibrate import write_calibration
+    from pig_exudyn.workflows.calibration_output import write_calibration
 
     path = write(
         tmp_path,

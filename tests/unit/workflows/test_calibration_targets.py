@@ -300,7 +300,7 @@ def test_report_has_residuals_held_out_section_and_bound_flags(tmp_path):
     assert "| pitch_min_front_v1.5 | -7.01e+04 deg/s² |" in held_out and "+7.0 % | yes | held out |" in held_out
     assert "**at bound**" in text.split("## Residuals")[0]
 
-    from pig_exudyn.workflows.calibrate import calibration_record
+    from pig_exudyn.workflows.calibration_output import calibration_record
 
     record = calibration_record(result)
     assert [t["name"] for t in record["targets"]] == ["heave", "axial_peak_v1.5", "reported"]
@@ -313,7 +313,7 @@ def test_report_has_residuals_held_out_section_and_bound_flags(tmp_path):
 
 
 def test_written_report_carries_the_held_out_section(tmp_path):
-    from pig_exudyn.workflows.calibrate import write_calibration
+    from pig_exudyn.workflows.calibration_output import write_calibration
 
     spec = load_calibration(
         calibration_file(
