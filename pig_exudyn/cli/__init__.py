@@ -161,7 +161,7 @@ def _add_report_commands(sub) -> None:
 
 
 def cmd_validate(args: argparse.Namespace) -> int:
-    from pig_exudyn.config.calibration_spec import is_calibration_file
+    from pig_exudyn.config.calibration_parsing import is_calibration_file
     from pig_exudyn.config.fidelity_spec import is_fidelity_file
 
     if is_calibration_file(args.study):

@@ -5,7 +5,7 @@ A paper target names a value of ``pig_exudyn/reference/paper_values.yaml`` by id
 is no target), and is run in the paper value's case (:func:`check_paper_case`: the velocity and the
 centre-of-mass position). The values themselves are loaded by the analysis layer and passed in
 (:class:`QuotedValue`); the rest of the calibration file is read by
-:mod:`pig_exudyn.config.calibration_spec`.
+:mod:`pig_exudyn.config.calibration_parsing`.
 """
 
 from __future__ import annotations

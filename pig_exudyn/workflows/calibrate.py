@@ -1,9 +1,9 @@
 """Calibration of unstated parameters to the paper's numbers, and a new named parameter set.
 
-A calibration file (:mod:`pig_exudyn.config.calibration_spec`, which validates it) names a base
-parameter set, fixed overrides, a small set of parameters to fit (each with a start value and
-physical bounds) and targets (modal frequencies, peaks of simulated passages, numbers the paper
-quotes for its cases).
+A calibration file (:mod:`pig_exudyn.config.calibration_spec`, validated by
+:mod:`pig_exudyn.config.calibration_parsing`) names a base parameter set, fixed overrides, a small set
+of parameters to fit (each with a start value and physical bounds) and targets (modal frequencies,
+peaks of simulated passages, numbers the paper quotes for its cases).
 
 Method: ``scipy.optimize.least_squares`` (trust-region reflective, bounds) on the logarithms of
 the fitted parameters, residuals ``w_k (model_k - target_k) / target_k`` (by magnitude for a value
@@ -46,7 +46,7 @@ import numpy as np
 from pig_exudyn.analysis.metrics import PEAK_METRICS
 from pig_exudyn.analysis.modal import ModeSelector
 from pig_exudyn.analysis.paper_values import PaperComparison, load_paper_values
-from pig_exudyn.config import calibration_spec
+from pig_exudyn.config import calibration_parsing
 from pig_exudyn.config.calibration_spec import CalibrationSpec, Target
 from pig_exudyn.config.records import PigConfig
 from pig_exudyn.errors import SimulationError
@@ -63,7 +63,7 @@ def load_calibration(path: str | Path) -> CalibrationSpec:
 
     Its paper targets are checked against the paper values
     (:func:`pig_exudyn.analysis.paper_values.load_paper_values`). See
-    :func:`pig_exudyn.config.calibration_spec.load_calibration`.
+    :func:`pig_exudyn.config.calibration_parsing.load_calibration`.
 
     Parameters
     ----------
@@ -80,7 +80,7 @@ def load_calibration(path: str | Path) -> CalibrationSpec:
     ConfigError
         Missing file, YAML error, unknown key, bad value or bound: the message names file and key.
     """
-    return calibration_spec.load_calibration(path, METRICS, {v.id: v for v in load_paper_values()})
+    return calibration_parsing.load_calibration(path, METRICS, {v.id: v for v in load_paper_values()})
 
 
 @dataclass

@@ -1,4 +1,4 @@
-"""Calibration targets taken from the paper's quoted numbers (pig_exudyn.config.calibration_spec, workflows.calibrate).
+"""Calibration targets taken from the paper's quoted numbers (config.calibration_parsing, workflows.calibrate).
 
 No model runs here: the file format, the reading of a comparison row and, with a stand-in for the
 model evaluation, which targets the fit evaluates at which point.
