@@ -256,21 +256,10 @@ def fidelity_record(
 ) -> dict[str, Any]:
     """``fidelity.json``: every number of the page (each set's values, claims and axial shares, the screening).
 
-    Parameters
-    ----------
-    spec : FidelitySpec
-        The fidelity file (its name and tolerance).
-    sets : sequence of SetReading
-        Each parameter set's numbers.
-    screening : Screening or None
-        The screening study read point by point; None without one.
-    calibrations : sequence of mapping
-        Each calibration folder's record.
-
     Returns
     -------
     dict
-        The record, JSON-ready (NaN as None).
+        The record, JSON-ready (NaN as None); ``calibrations`` names the calibration folders.
     """
     record: dict[str, Any] = {"name": spec.name, "tolerance": spec.tolerance, "sets": {}}
     for s in sets:

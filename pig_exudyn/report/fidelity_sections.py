@@ -318,22 +318,9 @@ def fidelity_markdown(
 ) -> str:
     """The page's Markdown: findings, the paper's values and claims per set, screening, calibrations.
 
-    Parameters
-    ----------
-    spec : FidelitySpec
-        The fidelity file (its name and tolerance).
-    values : sequence of PaperValue
-        The paper's quoted numbers.
-    sets : sequence of SetReading
-        Each parameter set's numbers.
-    screening : Screening or None
-        The screening study read point by point; None without one.
-    calibrations : sequence of mapping
-        Each calibration folder's record (:func:`pig_exudyn.report.fidelity_readings.read_calibration`).
-    figures : mapping of str to str
-        Figure name to its path relative to the page.
-    screening_notes : sequence of str
-        What the screening left out.
+    ``values`` are the paper's quoted numbers, ``calibrations`` each calibration folder's record
+    (:func:`pig_exudyn.report.fidelity_readings.read_calibration`), ``figures`` each figure's path
+    relative to the page, ``screening_notes`` what the screening left out.
 
     Returns
     -------
