@@ -1,4 +1,4 @@
-"""Calibration targets taken from the paper's quoted numbers (pig_exudyn.config.calibration_spec, workflows.calibrate).
+"""Calibration targets taken from the paper's quoted numbers (config.calibration_parsing, workflows.calibrate).
 
 No model runs here: the file format, the reading of a comparison row and, with a stand-in for the
 model evaluation, which targets the fit evaluates at which point.
@@ -170,7 +170,7 @@ def test_negative_paper_values_are_compared_by_magnitude(tmp_path):
 def comparison_rows(paper_id: str) -> list[PaperComparison]:
     """Rows as compare_with_paper writes them, distinct per reading (step 1x, paper rate 2x, filtered 3x)."""
     from pig_exudyn.analysis.paper_values import measured_values
-    from pig_exudyn.analysis.signals import SpectralPeak
+    from pig_exudyn.analysis.spectra import SpectralPeak
 
     pv = next(v for v in load_paper_values() if v.id == paper_id)
 
@@ -300,7 +300,7 @@ def test_report_has_residuals_held_out_section_and_bound_flags(tmp_path):
     assert "| pitch_min_front_v1.5 | -7.01e+04 deg/s² |" in held_out and "+7.0 % | yes | held out |" in held_out
     assert "**at bound**" in text.split("## Residuals")[0]
 
-    from pig_exudyn.workflows.calibrate import calibration_record
+    from pig_exudyn.workflows.calibration_output import calibration_record
 
     record = calibration_record(result)
     assert [t["name"] for t in record["targets"]] == ["heave", "axial_peak_v1.5", "reported"]
@@ -313,7 +313,7 @@ def test_report_has_residuals_held_out_section_and_bound_flags(tmp_path):
 
 
 def test_written_report_carries_the_held_out_section(tmp_path):
-    from pig_exudyn.workflows.calibrate import write_calibration
+    from pig_exudyn.workflows.calibration_output import write_calibration
 
     spec = load_calibration(
         calibration_file(
