@@ -106,25 +106,14 @@ def run_modes_study(study: Study, out_dir: Path, *, force: bool = False, sliding
     ConfigError
         ``out_dir`` exists and ``force`` is False (nothing is touched then).
     """
-    from pig_exudyn.results.files import (
-        refuse_existing_folder,
-        write_json_atomic,
-        write_result_folder,
-        write_text_atomic,
-    )
+    from pig_exudyn.results.files import refuse_existing_folder, write_json_atomic, write_result_folder
     from pig_exudyn.results.layout import MODES_JSON, MODES_MD, STUDY_FILE
     from pig_exudyn.results.provenance import Provenance, study_hash
 
     out_dir = Path(out_dir)
     refuse_existing_folder(out_dir, force)
     table2 = load_table2()
-    records = []
-    for case in study.cases:
-        try:
-            records.append(analysis_record(compute_modes(case.config, case.name, sliding=sliding)))
-        except PigError as exc:
-            records.append({"name": case.name, "status": "failed", "error": str(exc)})
-        log.info("modes of case %s: %s", case.name, records[-1]["status"])
+    records = [_case_modes(case, sliding) for case in study.cases]
     summary = {
         "study": study.name,
         "description": study.description,
@@ -141,25 +130,42 @@ def run_modes_study(study: Study, out_dir: Path, *, force: bool = False, sliding
     def write(staging: Path) -> None:
         shutil.copyfile(study.source, staging / STUDY_FILE)
         write_json_atomic(staging / MODES_JSON, summary)
-        write_text_atomic(
-            staging / MODES_MD,
-            modes_markdown(
-                study.name,
-                records,
-                linearisation=LINEARISATION,
-                matching_rule=table2.matching_rule,
-                table2_hz=table2.frequencies_hz,
-            ),
-        )
-        markdown_twin(
-            staging / MODES_MD,
-            f"Modes of study {study.name}",
-            [
-                ("study", study.name),
-                ("created", summary.get("created", "")),
-                ("config hash", summary.get("config_hash", "")),
-            ],
-        )
+        _write_modes_markdown(staging / MODES_MD, study.name, records, table2, summary)
 
     write_result_folder(out_dir, write)
     return summary
+
+
+def _case_modes(case, sliding: bool) -> dict[str, Any]:
+    """The modes record of one case, or its failure (the other cases still run)."""
+    try:
+        record = analysis_record(compute_modes(case.config, case.name, sliding=sliding))
+    except PigError as exc:
+        record = {"name": case.name, "status": "failed", "error": str(exc)}
+    log.info("modes of case %s: %s", case.name, record["status"])
+    return record
+
+
+def _write_modes_markdown(path: Path, study_name: str, records: list, table2, summary: dict[str, Any]) -> None:
+    """``modes.md`` of the study and its HTML twin."""
+    from pig_exudyn.results.files import write_text_atomic
+
+    write_text_atomic(
+        path,
+        modes_markdown(
+            study_name,
+            records,
+            linearisation=LINEARISATION,
+            matching_rule=table2.matching_rule,
+            table2_hz=table2.frequencies_hz,
+        ),
+    )
+    markdown_twin(
+        path,
+        f"Modes of study {study_name}",
+        [
+            ("study", study_name),
+            ("created", summary.get("created", "")),
+            ("config hash", summary.get("config_hash", "")),
+        ],
+    )
