@@ -1,7 +1,7 @@
 name: disc_model_comparison
 description: >-
   The paper's 8-segment sealing disc against its rim as a flexible ANCF ring (disc.model:
-  ancf_ring, pig_exudyn.model.ancf_disc) of 8, 16, 32 and 64 cable elements, at 1.5 and 3.5 m/s
+  ancf_ring, pig_exudyn.model.ancf) of 8, 16, 32 and 64 cable elements, at 1.5 and 3.5 m/s
   (centre of mass in the middle, paper drive). The ring hangs on the body by the segment disc's
   k1/c1 and k3/c3 per unit length and replaces k2 by its own hoop stiffness (E A sized to match).
   Every ring mesh keeps the same 64 contact points, 7.1 mm apart (8, 4, 2, 1 per element), so
