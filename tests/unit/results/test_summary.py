@@ -14,10 +14,20 @@ from pig_exudyn.errors import ConfigError
 from pig_exudyn.results.layout import SUMMARY_FILE
 from pig_exudyn.results.provenance import Provenance, config_hash, package_versions
 from pig_exudyn.results.records import SolverStatistics
-from pig_exudyn.results.summary import CaseMetrics, CaseSummary, StudySummary, read_study_summary, write_study_summary
+from pig_exudyn.results.summary import (
+    EVENT_PEAKS_IN,
+    CaseMetrics,
+    CaseSummary,
+    StudySummary,
+    read_study_summary,
+    write_study_summary,
+)
 
 REPO_ROOT = Path(__file__).resolve().parents[3]
 COMMITTED = sorted(REPO_ROOT.glob(f"results/*/{SUMMARY_FILE}"))
+#: the committed summaries that hold their cases' event peaks inline (a summary too large for that
+#: names the case.json files, which a checkout of the committed results does not hold)
+INLINE = [p for p in COMMITTED if EVENT_PEAKS_IN not in json.loads(p.read_text())]
 
 
 def ok_case(name: str = "v1.5") -> CaseSummary:
@@ -105,11 +115,15 @@ def test_the_file_keeps_the_summary_format(tmp_path):
     assert list(died) == ["name", "status", "error"]
 
 
-@pytest.mark.parametrize("path", COMMITTED, ids=[p.parent.name for p in COMMITTED])
-def test_committed_summaries_round_trip_byte_for_byte(path):
+@pytest.mark.parametrize("path", INLINE, ids=[p.parent.name for p in INLINE])
+def test_committed_summaries_round_trip_byte_for_byte(path, tmp_path):
     summary = read_study_summary(path.parent)
-    assert json.dumps(summary.to_dict(), indent=2) + "\n" == path.read_text()
+    assert write_study_summary(tmp_path, summary).read_text() == path.read_text()
     assert all(c.ok and c.statistics and c.metrics for c in summary.cases)
+
+
+def test_most_committed_summaries_hold_their_event_peaks_inline():
+    assert len(INLINE) >= len(COMMITTED) - 1 and len(INLINE) >= 10
 
 
 def test_typed_access():
