@@ -174,3 +174,27 @@ def read_yaml_mapping(path: Path, what: str, keys: str) -> dict:
     if not isinstance(data, dict):
         raise ConfigError(f"a {what} must be a mapping of keys ({keys})", source=str(path))
     return data
+
+
+def has_top_level_key(path: str | Path, keys: tuple[str, ...]) -> bool:
+    """Tell whether the YAML file ``path`` holds a mapping with one of ``keys`` at its top level.
+
+    An unreadable file holds none (reading it as what it then is reports why).
+
+    Parameters
+    ----------
+    path : str or Path
+        A YAML file.
+    keys : tuple of str
+        The keys that mark the kind of file.
+
+    Returns
+    -------
+    bool
+        True if one of ``keys`` is a top-level key of the file's mapping.
+    """
+    try:
+        data = read_yaml_mapping(Path(path), "file", "")
+    except ConfigError:
+        return False
+    return any(key in data for key in keys)

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from pig_exudyn.config._yaml import read_yaml_mapping
+from pig_exudyn.config._yaml import has_top_level_key, read_yaml_mapping
 from pig_exudyn.config.calibration_paper import QuotedValue, check_paper_case, paper_part, paper_value
 from pig_exudyn.config.calibration_spec import (
     CALIBRATION_KEYS,
@@ -56,11 +56,7 @@ def is_calibration_file(path: str | Path) -> bool:
     bool
         True if the file's top-level mapping has a calibration key.
     """
-    try:
-        data = read_yaml_mapping(Path(path), "file", "")
-    except ConfigError:
-        return False
-    return any(key in data for key in CALIBRATION_MARKERS)
+    return has_top_level_key(path, CALIBRATION_MARKERS)
 
 
 def load_calibration(

@@ -22,7 +22,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from pig_exudyn.config._yaml import read_yaml_mapping
+from pig_exudyn.config._yaml import has_top_level_key, read_yaml_mapping
 from pig_exudyn.config.units import to_si
 from pig_exudyn.errors import ConfigError
 
@@ -68,11 +68,7 @@ def is_fidelity_file(path: str | Path) -> bool:
     bool
         True if the file's top-level mapping has a fidelity key.
     """
-    try:
-        data = read_yaml_mapping(Path(path), "file", "")
-    except ConfigError:
-        return False
-    return any(key in data for key in FIDELITY_MARKERS)
+    return has_top_level_key(path, FIDELITY_MARKERS)
 
 
 def load_fidelity_spec(path: str | Path) -> FidelitySpec:
