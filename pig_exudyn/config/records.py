@@ -214,6 +214,7 @@ class SolverConfig:
     window_margin: float  #: [s] fine step kept before and after each predicted weld window
     stretch_step: float  #: [s] step of a steady outer stretch (weld_windows; 0 = outer_step throughout)
     stretch_tolerance: float  #: [-] normal forces and velocity within this share count as steady
+    ringdown_level: float  #: [-] tail waits in coarse steps until each disc's ringing is below this share
 
 
 @dataclass(frozen=True)

@@ -240,6 +240,9 @@ PARAMETER_SPECS: dict[str, ParamSpec] = {
     "solver.window_margin": _q("s", 0.0),
     "solver.stretch_step": _q("s", 0.0, high=0.1, reason="0 = off; beyond 0.1 s a stretch is a handful of steps"),
     "solver.stretch_tolerance": _q("", positive=True, high=0.1, reason="the relative change that counts as steady"),
+    "solver.ringdown_level": _q(
+        "", 0.0, high=1.0, reason="0 = off; a share of the steady normal force changed within one outer step"
+    ),
     "output.solution_file": ParamSpec("bool"),
     "output.solution_write_period": _q("s", 0.0),
     "output.energy": ParamSpec("bool"),

@@ -10,7 +10,9 @@
   passages (the state the next disc meets the bead in depends on how the last passage rang down),
   and ``solver.outer_step`` before the first and after the last passage (steady sliding, and the
   tail that no later passage depends on). Fine stretches are widened outward to whole coarse
-  steps; overlapping fine stretches merge.
+  steps; overlapping fine stretches merge. The tail starts in ``coarse_step`` and takes
+  ``outer_step`` only once the last passage has rung down (:func:`is_rung_down`): a disc still
+  ringing when the steps grow would lose its ringing energy to the integrator's numerical damping.
 
 The preload predicts the windows for a PIG sliding on at its initial velocity; a weld passage slows
 it, so the later windows come late (measured at 1.5 m/s: the rear disc 4.5 ms after its prediction).
@@ -150,6 +152,7 @@ class ScheduleSettings:
     stretch_step: float = 0.0  #: [s] step of an outer stretch found steady; 0 = outer_step throughout
     stretch_tolerance: float = 1e-3  #: [-] relative change of normal forces and velocity that counts as steady
     steady_normal_forces: Mapping[str, float] = field(default_factory=dict)  #: [N] per disc, the preload's
+    ringdown_level: float = 0.0  #: [-] the tail's ringing level (:func:`is_rung_down`); 0 = outer_step at once
 
     @classmethod
     def from_config(cls, cfg: PigConfig, steady_normal_forces: Mapping[str, float] | None = None) -> ScheduleSettings:
@@ -167,6 +170,7 @@ class ScheduleSettings:
             sol.stretch_step,
             sol.stretch_tolerance,
             dict(steady_normal_forces or {}),
+            sol.ringdown_level,
         )
 
     @property
@@ -269,6 +273,8 @@ def next_plan(settings: ScheduleSettings, previous: Plan, seen: Observation) -> 
         tail_step=s.outer_step,
     )
     plan = Plan(tuple(segments), pending, windows=previous.windows)
+    if not before_any and len(pending) < previous.windows and not is_rung_down(s, seen):
+        return _ringing_down(s, plan)
     if plan.segments and plan.segments[0].step_s == s.outer_step and is_steady(s, seen, previous.last_velocity):
         stretched = replace(plan.segments[0], step_s=s.stretch_step)
         return replace(plan, segments=(stretched, *plan.segments[1:]))
@@ -297,6 +303,42 @@ def is_steady(settings: ScheduleSettings, seen: Observation, last_velocity: floa
         if abs(force - steady) > tol * abs(steady) or rate * span > tol * abs(steady):
             return False
     return abs(seen.velocity - last_velocity) <= tol * max(abs(last_velocity), 1e-9)
+
+
+def is_rung_down(settings: ScheduleSettings, seen: Observation) -> bool:
+    """Whether the passages behind have rung down enough for the tail's ``outer_step``.
+
+    Rung down: no disc on the bead, and for every disc ``sum |dF_n/dt| * outer_step <= level * F_n``
+    with F_n its preloaded normal force - its tips' normal forces change by less than
+    ``solver.ringdown_level`` of the steady force within one outer step, so that step resolves what
+    is left of the ringing. Always rung down with a level of 0, and for a disc without rates (the
+    ANCF ring reports none).
+    """
+    s = settings
+    if s.ringdown_level <= 0.0 or not s.steady_normal_forces:
+        return True
+    if any(seen.touching.values()):
+        return False
+    return all(
+        seen.normal_force_rates.get(disc, 0.0) * s.outer_step <= s.ringdown_level * abs(steady)
+        for disc, steady in s.steady_normal_forces.items()
+    )
+
+
+#: coarse steps solved in the tail before each look whether the passages have rung down
+RINGDOWN_STEPS = 10
+
+
+def _ringing_down(settings: ScheduleSettings, plan: Plan) -> Plan:
+    """``plan`` with its first outer-step segment begun by :data:`RINGDOWN_STEPS` coarse steps, observed after."""
+    s = settings
+    if not plan.segments or plan.segments[0].step_s != s.outer_step:
+        return plan
+    first = plan.segments[0]
+    cut = min(first.start_s + RINGDOWN_STEPS * s.coarse_step, first.end_s)
+    head = (StepSegment(first.start_s, cut, s.coarse_step),)
+    rest = (StepSegment(cut, first.end_s, s.outer_step),) if cut < first.end_s - 1e-12 else ()
+    return replace(plan, segments=head + rest + plan.segments[1:], look_again=bool(rest))
 
 
 def _settling(settings: ScheduleSettings, plan: Plan, velocity: float | None) -> Plan:

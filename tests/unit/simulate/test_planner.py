@@ -157,3 +157,38 @@ def test_a_flow_driven_body_keeps_its_outer_steps():
     """The medium's pressures may still move while the body looks steady: no stretch under the flow drive."""
     s = stretching(flow_driven=True)
     assert first_plan(s, WINDOWS) == first_plan(settings(), WINDOWS)
+
+
+# ------------------------------------------------------------------ the tail's ring-down (solver.ringdown_level)
+
+
+def ringing_down(level=1e-2) -> ScheduleSettings:
+    return ScheduleSettings("weld_windows", 1.0, FINE, COARSE, OUTER, MARGIN, V, False, False, 0.0, 1e-3, STEADY_N, level)
+
+
+def test_the_tail_waits_in_coarse_steps_while_a_disc_still_rings():
+    from pig_exudyn.simulate.schedule import RINGDOWN_STEPS
+
+    s = ringing_down()
+    # the rear passage is over, but its tips' normal forces change by 40 % of the steady force per outer step
+    ringing = steady_at(0.40, rates={"front": 0.0, "rear": 0.4 * 144.5 / OUTER})
+    plan = next_plan(s, first_plan(s, WINDOWS), ringing)
+    assert plan.segments[0] == StepSegment(0.40, 0.40 + RINGDOWN_STEPS * COARSE, COARSE)
+    assert plan.segments[1:] == (StepSegment(0.40 + RINGDOWN_STEPS * COARSE, 1.0, OUTER),)
+    assert wants_observation(s, plan, plan.segments[0], 1)  # looked at again after the coarse steps
+    # rung down below the level (0.5 % per outer step): the rest of the tail in outer steps
+    calm = steady_at(plan.segments[0].end_s, rates={"front": 0.0, "rear": 0.005 * 144.5 / OUTER})
+    after = next_plan(s, plan, calm)
+    assert after.segments == (StepSegment(calm.time, 1.0, OUTER),) and not after.look_again
+
+
+def test_a_level_of_zero_takes_the_outer_step_at_once_and_the_lead_is_never_held():
+    ringing = steady_at(0.40, rates={"front": 0.0, "rear": 1e6})
+    plan = next_plan(ringing_down(0.0), first_plan(ringing_down(0.0), WINDOWS), ringing)
+    assert plan.segments == (StepSegment(0.40, 1.0, OUTER),)
+    # before any passage (a settling check of the lead stretch), ringing does not hold the lead in coarse steps
+    s = ScheduleSettings(
+        "weld_windows", 1.0, FINE, COARSE, OUTER, MARGIN, V, False, False, STRETCH, 1e-3, STEADY_N, 1e-2
+    )
+    lead = next_plan(s, first_plan(s, WINDOWS), steady_at(0.01, rates={"front": 1e6, "rear": 1e6}))
+    assert lead.segments[0].step_s == OUTER
