@@ -28,6 +28,7 @@ UNHASHED_KEYS = ("output.timeseries",)
 NEUTRAL_DEFAULTS = (
     ("model.coordinates", "redundant", ()),
     ("solver.stretch_step", 0.0, ("solver.stretch_tolerance",)),
+    ("solver.ringdown_level", 0.0, ()),
 )
 #: keys that act only on a flow-driven case (``drive.mode: flow``); another drive's hash leaves them out,
 #: so the cases run before the flow drive existed keep their hash

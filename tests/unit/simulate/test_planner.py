@@ -163,7 +163,9 @@ def test_a_flow_driven_body_keeps_its_outer_steps():
 
 
 def ringing_down(level=1e-2) -> ScheduleSettings:
-    return ScheduleSettings("weld_windows", 1.0, FINE, COARSE, OUTER, MARGIN, V, False, False, 0.0, 1e-3, STEADY_N, level)
+    return ScheduleSettings(
+        "weld_windows", 1.0, FINE, COARSE, OUTER, MARGIN, V, False, False, 0.0, 1e-3, STEADY_N, level
+    )
 
 
 def test_the_tail_waits_in_coarse_steps_while_a_disc_still_rings():
