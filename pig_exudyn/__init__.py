@@ -9,7 +9,7 @@ The public API (imported lazily, so ``import pig_exudyn`` stays light and works 
 
 * :func:`load_study` - a study YAML to validated cases (``pig_exudyn.config.study``);
 * :func:`run_case` - build, preload and solve one configuration (``pig_exudyn.simulate.run``);
-* :func:`peak_readings` - a solved case's peaks as the report gives them, per reading (``pig_exudyn.analysis.readings``);
+* :func:`peak_readings` - a solved case's peaks as its report gives them (``pig_exudyn.analysis.readings``);
 * :func:`run_study` - every case of a study into a result folder (``pig_exudyn.workflows.study``);
 * :func:`write_report` - the study report of a result folder (``pig_exudyn.report.study_report``);
 * :func:`compute_modes` - modes at the preloaded equilibrium (``pig_exudyn.workflows.modes``);

@@ -8,7 +8,6 @@ weld 0.2 m ahead, both discs past it by 0.25 s, then 0.1 s of tail.
 
 from __future__ import annotations
 
-import numpy as np
 import pytest
 
 from pig_exudyn.config.parameter_sets import load_parameter_set
