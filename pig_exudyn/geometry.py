@@ -99,6 +99,36 @@ class WeldBead:
         rw = self.equivalent_radius
         return math.sqrt((rw + tip_radius) ** 2 - (rw - self.height + tip_radius) ** 2)
 
+    def contact_window(self, tip_x: float, tip_radius: float, velocity: float) -> tuple[float, float]:
+        """Return the times [s] at which a tip sliding at ``velocity`` from ``tip_x`` enters and leaves the bead.
+
+        The one prediction of when a disc meets the weld: the preload's windows, the step schedule and the
+        check that a run lasts long enough all take it from here. A tip that starts past the bead gets
+        negative times.
+
+        Parameters
+        ----------
+        tip_x : float
+            Axial position of the tip at t = 0 [m].
+        tip_radius : float
+            Radius of the tip sphere [m].
+        velocity : float
+            Axial velocity of the tip, held [m/s], positive.
+
+        Returns
+        -------
+        (float, float)
+            (enter, leave) [s]; both the crest's time without a bead.
+
+        Examples
+        --------
+        >>> bead = WeldBead(height=0.002, length=0.01, position=0.5)
+        >>> [round(t, 4) for t in bead.contact_window(0.08, 0.005, 1.5)]
+        [0.2755, 0.2845]
+        """
+        half = self.contact_half_width(tip_radius)
+        return ((self.position - half - tip_x) / velocity, (self.position + half - tip_x) / velocity)
+
     def height_at(self, x: float | np.ndarray) -> float | np.ndarray:
         """Return the height [m] of the bead surface above the wall at axial position ``x`` [m].
 

@@ -5,7 +5,8 @@ weld and ran backwards (a bead it cannot climb), or the run stored too few rows 
 spectra to mean anything. :func:`result_flags` names such results, each flag a code and a reason
 (``"reversed: ..."``); :func:`assess_result` puts them into the case's summary entry under
 ``flags`` (and the configuration's warnings under ``warnings``), so the summary, the report and the
-terminal say so instead of a plain "ok". Pure: numbers in, strings out.
+terminal say so instead of a plain "ok"; :func:`missed_weld` records a run that ended before a disc
+passed the weld (``missed_weld``), which the reports leave out. Pure: numbers in, strings out.
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ import math
 from collections.abc import Sequence
 
 from pig_exudyn.config.records import PigConfig
+from pig_exudyn.config.weld_reach import weld_reach
 from pig_exudyn.results.summary import CaseSummary
 
 MIN_SAMPLES = 100  #: fewest stored rows whose peaks and spectra are quoted without a flag
@@ -99,4 +101,42 @@ def assess_result(entry: CaseSummary, config: PigConfig, config_warnings: Sequen
     flags = result_flags(entry, config)
     if flags:
         extra["flags"] = flags
+    return dataclasses.replace(entry, extra=extra) if extra != entry.extra else entry
+
+
+def missed_weld(entry: CaseSummary, config: PigConfig) -> CaseSummary:
+    """Return ``entry`` with what its run missed of the weld: ``missed_weld`` and a warning (ok cases only).
+
+    A run too short for a disc (:func:`pig_exudyn.config.weld_reach.weld_reach`) was warned about
+    before it ran (the case's config warnings); it is recorded under ``missed_weld``
+    (:meth:`~pig_exudyn.config.weld_reach.WeldReach.record`) so that reports leave it out. A disc
+    that should have passed by the end at ``drive.velocity`` but never touched the bead is a
+    result, not a short run (the PIG slowed, stopped or rolled back): a warning only.
+
+    Parameters
+    ----------
+    entry : CaseSummary
+        The case's summary entry (its metrics give the observed weld times; without metrics none is judged).
+    config : PigConfig
+        The case's configuration.
+
+    Returns
+    -------
+    CaseSummary
+        ``entry`` itself when nothing is added, else a copy.
+    """
+    if not entry.ok:
+        return entry
+    reach = weld_reach(config)
+    extra = {**entry.extra, "missed_weld": reach.record()} if reach.kind else dict(entry.extra)
+    met = entry.metrics.weld_time_s if entry.metrics is not None else lambda disc: 0.0  # no metrics: not seen
+    missed = [d for d in reach.discs if d.state == "passes" and met(d.disc) is None]
+    if missed:
+        discs = " and ".join(d.disc for d in missed) + (" discs" if len(missed) > 1 else " disc")
+        when = " and ".join(f"{d.enter_s:.3g} s" for d in missed)
+        extra["warnings"] = [
+            *extra.get("warnings", ()),
+            f"the {discs} never met the weld, though at drive.velocity {reach.velocity:g} m/s it would have at "
+            f"{when}, before the run ended at {reach.end_time_s:g} s: the PIG slowed or stopped before the bead",
+        ]
     return dataclasses.replace(entry, extra=extra) if extra != entry.extra else entry

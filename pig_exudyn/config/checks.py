@@ -11,6 +11,7 @@ import math
 
 from pig_exudyn.config.records import PigConfig, SolverConfig
 from pig_exudyn.config.specs import MAX_STEPS, MIN_OUTPUT_ROWS
+from pig_exudyn.config.weld_reach import weld_reach
 
 
 def cross_field_problems(cfg: PigConfig):
@@ -169,7 +170,9 @@ def config_warnings(cfg: PigConfig) -> list[str]:
       :data:`MIN_STEPS_PER_PASSAGE` steps, or the output rows do: the weld spike is under-read;
     * the bead plus the interference fold the rod by more than 60 degrees (more than half its
       length): a sealing lip bent that far is outside what the segment model was set up for;
-    * gravity is neither Earth's (9.7-9.9 m/s^2) nor switched off (0).
+    * gravity is neither Earth's (9.7-9.9 m/s^2) nor switched off (0);
+    * the run ends before a disc has passed the bead (:func:`pig_exudyn.config.weld_reach.weld_reach`),
+      with the end time it would need.
     """
     warnings = []
     passage = cfg.weld.length / cfg.drive.velocity
@@ -188,4 +191,7 @@ def config_warnings(cfg: PigConfig) -> list[str]:
     gravity = cfg.environment.gravity
     if gravity != 0.0 and not 9.7 <= gravity <= 9.9:
         warnings.append(f"environment.gravity {gravity:g} m/s^2 is not Earth's (9.81 m/s^2) nor off (0)")
+    missed = weld_reach(cfg).message()
+    if missed:
+        warnings.append(missed)
     return warnings

@@ -25,9 +25,10 @@ import numpy as np
 
 from pig_exudyn.config.records import PigConfig
 from pig_exudyn.errors import SimulationError
+from pig_exudyn.geometry import WeldBead
 from pig_exudyn.model.ancf import precompress_ring, ring_states_now, ring_support_stiffness
 from pig_exudyn.model.builder import PigSystem, build_pig_system, radial_axis
-from pig_exudyn.model.contact import ContactPhase, support_compression, weld_contact_half_width
+from pig_exudyn.model.contact import ContactPhase, support_compression
 from pig_exudyn.results.records import SteadyState
 from pig_exudyn.simulate.solver import static_settings
 
@@ -203,6 +204,4 @@ def tip_positions_now(system: PigSystem) -> list[np.ndarray]:
 
 def _weld_window(cfg: PigConfig, tip_x: float) -> tuple[float, float]:
     """Times [s] at which a tip sliding at the motion velocity enters and leaves the bead."""
-    half = weld_contact_half_width(cfg)
-    v = cfg.drive.velocity
-    return ((cfg.weld.position - half - tip_x) / v, (cfg.weld.position + half - tip_x) / v)
+    return WeldBead.from_config(cfg).contact_window(tip_x, cfg.contact.tip_radius, cfg.drive.velocity)

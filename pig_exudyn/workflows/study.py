@@ -28,7 +28,7 @@ from typing import Any
 
 from pig_exudyn.analysis.coverage import outside_coverage
 from pig_exudyn.analysis.metrics import case_metrics, with_speed_metrics
-from pig_exudyn.analysis.plausibility import assess_result
+from pig_exudyn.analysis.plausibility import assess_result, missed_weld
 from pig_exudyn.config.records import PigConfig
 from pig_exudyn.config.study import Study, StudyCase
 from pig_exudyn.errors import Interrupted, PigError, StorageError, Terminated, is_out_of_space
@@ -37,7 +37,7 @@ from pig_exudyn.results.layout import CONFIG_FILE, SOLUTION_FILE
 from pig_exudyn.results.out_folder import Owner
 from pig_exudyn.results.provenance import Provenance, study_hash
 from pig_exudyn.results.study_folder import CaseRecord, StudyFolder, prepare_study_folder
-from pig_exudyn.results.summary import DISCS, CaseSummary, StudySummary, write_study_summary
+from pig_exudyn.results.summary import CaseSummary, StudySummary, write_study_summary
 from pig_exudyn.results.timeseries import write_case_series
 from pig_exudyn.workflows.executor import TaskCancelled, TaskTimeout, WorkerLost, make_executor
 
@@ -185,23 +185,6 @@ def run_case_to_folder(
     entry = replace(entry, statistics=result.statistics, metrics=case_metrics(result), extra=extra)
     # the speed is the flow drive's answer; the prescribed drives set it by assumption
     return with_speed_metrics(entry, result) if config.drive.mode == "flow" else entry
-
-
-def missed_events(entry: CaseSummary, end_time: float) -> list[str]:
-    """Warnings for an ok case that ended before a disc met the weld (the study missed its event)."""
-    if not entry.ok or entry.metrics is None:
-        return []
-    missed = [disc for disc in DISCS if entry.metrics.weld_time_s(disc) is None]
-    if not missed:
-        return []
-    predicted = [entry.metrics.predicted_window_s(disc) for disc in missed]
-    when = ", ".join(f"{w[0]:.3g} s" for w in predicted if w)
-    discs = " and ".join(missed) + (" discs" if len(missed) > 1 else " disc")
-    return [
-        f"the {discs} never met the weld before the run ended at {end_time:g} s"
-        + (f" (predicted at {when})" if when else "")
-        + "; lengthen solver.end_time"
-    ]
 
 
 # ---------------------------------------------------------------- the study
@@ -455,10 +438,7 @@ def _commit(
     study: Study, folder: StudyFolder, case: StudyCase, staging: Path, future: cf.Future, versions: dict[str, str]
 ) -> CaseRecord:
     entry = _entry_of(future, case)
-    if entry.ok:
-        warnings = missed_events(entry, case.config.solver.end_time)
-        if warnings:
-            entry = replace(entry, extra={**entry.extra, "warnings": [*entry.extra.get("warnings", ()), *warnings]})
+    entry = missed_weld(entry, case.config)
     # flags of an unphysical result; config warnings, and settings outside the convergence study's coverage
     entry = assess_result(entry, case.config, (*case.warnings, *outside_coverage(case.config.flat())))
     staging.mkdir(parents=True, exist_ok=True)

@@ -112,9 +112,10 @@ def test_16_22_the_summary_carries_flags_and_the_missed_weld(first_run):
     fine = next(c for c in summary(out)["cases"] if c["name"] == "fine")
     assert fine["status"] == "ok"
     assert fine["flags"][0].startswith("few_samples: ")
-    assert any("never met the weld" in w for w in fine["warnings"])
+    assert any(w.startswith("no disc reaches the weld") for w in fine["warnings"])
+    assert fine["missed_weld"]["kind"] == "none" and fine["missed_weld"]["discs"] == ["front", "rear"]
     assert "pig-exudyn: flagged: case fine: few_samples" in done.stderr
-    assert "pig-exudyn: warning: case fine: the front and rear discs never met the weld" in done.stderr
+    assert "pig-exudyn: warning: case fine: no disc reaches the weld before solver.end_time 0.01 s" in done.stderr
 
 
 def test_20_config_json_names_the_layer_of_every_value(first_run):

@@ -130,7 +130,7 @@ def test_local_and_dask_local_cluster_give_identical_summaries(studies_dir, tmp_
     assert comparable(local) == comparable(dask)
     assert [c.status for c in dask.cases] == ["ok"] * 3
     # 0.01 s ends long before the weld: each case says so in its summary entry
-    assert all(any("never met the weld" in w for w in c.extra["warnings"]) for c in local.cases)
+    assert all(any("no disc reaches the weld" in w for w in c.extra["warnings"]) for c in local.cases)
 
 
 # ---------------------------------------------------------------- a killed worker, a hung case
