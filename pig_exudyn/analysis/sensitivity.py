@@ -11,6 +11,13 @@ Which index a design allows:
 * ``latin_hypercube``, ``sobol`` - Spearman rank correlation of each key with the metric (a
   space-filling sample carries no variance decomposition; the rank correlation is a screening).
 
+A metric that does not vary over the usable cases (:func:`is_constant`: a spread within
+:data:`CONSTANT_RTOL` of its largest magnitude, plus :data:`CONSTANT_ATOL`) gets no index at all
+(``constant``): the rank correlation of round-off - a steady drive force equal to 1e-10 N in every
+case gave rho = -0.888, p = 0.0001 - says nothing. Cases the caller leaves out (``left_out``: a run
+that ended before the discs passed the weld, :mod:`pig_exudyn.config.weld_reach`) count as failed
+ones and are counted apart.
+
 The design's points are drawn again from its record (same seed, same points): SALib finds a Morris
 step by comparing points exactly, which values read back from files would spoil.
 """
@@ -18,7 +25,7 @@ step by comparing points exactly, which values read back from files would spoil.
 from __future__ import annotations
 
 import warnings
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -39,6 +46,12 @@ INDEX_NAMES = {
     "sobol": ("rho", "p_value"),
 }
 MIN_USED = 3  #: fewest usable cases for any index
+#: [-] a metric whose spread (max - min) over the usable cases is at most this share of its largest
+#: magnitude (plus CONSTANT_ATOL) is constant: far above the round-off between values that are equal
+#: in every case (the steady drive force of issue 20: 1e-10 N on ~70 N, 1.4e-12), far below any
+#: effect a study looks for
+CONSTANT_RTOL = 1e-9
+CONSTANT_ATOL = 1e-15  #: [unit of the metric] a metric that is zero in every case is constant too
 
 
 @dataclass(frozen=True)
@@ -50,6 +63,8 @@ class Sensitivity:
     used_cases: int
     indices: dict[str, dict[str, float]] = field(default_factory=dict)
     note: str = ""
+    constant: bool = False  #: the metric does not vary over the usable cases (:func:`is_constant`): no index
+    left_out: int = 0  #: cases left out by the caller (missed the weld), not counted in ``used_cases``
 
     @property
     def method(self) -> str:
@@ -62,7 +77,33 @@ class Sensitivity:
         return INDEX_NAMES[self.design_method]
 
 
-def sensitivity(design: Design, values: np.ndarray, metric: str, *, seed: int = 0) -> Sensitivity:
+def is_constant(values: np.ndarray, rtol: float = CONSTANT_RTOL, atol: float = CONSTANT_ATOL) -> bool:
+    """Whether the finite ``values`` do not vary: max - min <= rtol * max(abs(values)) + atol.
+
+    Parameters
+    ----------
+    values : numpy.ndarray
+        A metric over cases [its unit]; NaN entries are ignored.
+    rtol : float
+        Relative spread below which the metric is constant [-].
+    atol : float
+        Absolute spread added to it [unit of the metric].
+
+    Returns
+    -------
+    bool
+        True for fewer than two finite values too (nothing to correlate).
+    """
+    finite = np.asarray(values, dtype=float)
+    finite = finite[np.isfinite(finite)]
+    if finite.size < 2:
+        return True
+    return bool(np.ptp(finite) <= rtol * float(np.max(np.abs(finite))) + atol)
+
+
+def sensitivity(
+    design: Design, values: np.ndarray, metric: str, *, seed: int = 0, left_out: np.ndarray | None = None
+) -> Sensitivity:
     """Indices of ``metric`` over the design's keys.
 
     Parameters
@@ -75,11 +116,25 @@ def sensitivity(design: Design, values: np.ndarray, metric: str, *, seed: int = 
         Its name (for the record).
     seed : int
         Seed of the bootstrap confidence intervals.
+    left_out : array of bool, shape (cases,), optional
+        Cases to leave out (a run that missed the weld): dropped like failed ones, counted in ``left_out``.
     """
     values = np.asarray(values, dtype=float)
     if values.shape != (design.point_count,):
         return Sensitivity(design.method, metric, 0, note=f"{values.size} values for {design.point_count} points")
+    skip = np.zeros(values.shape, bool) if left_out is None else np.asarray(left_out, dtype=bool)
+    values = np.where(skip, np.nan, values)
+    result = _indices(design, values, metric, seed)
+    return replace(result, left_out=int(skip.sum())) if skip.any() else result
+
+
+def _indices(design: Design, values: np.ndarray, metric: str, seed: int) -> Sensitivity:
     points = design.unit_points()
+    finite = values[np.isfinite(values)]
+    if finite.size >= MIN_USED and is_constant(finite):
+        spread = f"spread {np.ptp(finite):.3g} within {CONSTANT_RTOL:g} of {np.max(np.abs(finite)):.4g}"
+        note = f"constant ({spread}): no index"
+        return Sensitivity(design.method, metric, int(finite.size), note=note, constant=True)
     if design.method == "morris":
         return _morris(design, points, values, metric, seed)
     if design.method == "saltelli":
@@ -93,10 +148,13 @@ def by_condition(design: Design, case_values: np.ndarray) -> np.ndarray:
     return values.reshape(design.point_count, design.condition_count)
 
 
-def study_sensitivities(design: Design, case_values: np.ndarray, metric: str, *, seed: int = 0) -> list[Sensitivity]:
+def study_sensitivities(
+    design: Design, case_values: np.ndarray, metric: str, *, seed: int = 0, left_out: np.ndarray | None = None
+) -> list[Sensitivity]:
     """Compute the indices of ``metric`` from the values of every case: one per condition of the design's ``at:``.
 
     The metric of each is named ``metric`` without conditions, ``metric @ key = value unit`` with them.
+    Cases in ``left_out`` (True: a run that missed the weld) are dropped like failed ones and counted.
 
     Parameters
     ----------
@@ -108,6 +166,8 @@ def study_sensitivities(design: Design, case_values: np.ndarray, metric: str, *,
         The metric's name.
     seed : int
         Seed of the analysis' resampling.
+    left_out : numpy.ndarray of bool, optional
+        Per case, in the same order, whether to leave it out.
 
     Returns
     -------
@@ -118,10 +178,11 @@ def study_sensitivities(design: Design, case_values: np.ndarray, metric: str, *,
     if values.shape != (design.case_count,):
         return [Sensitivity(design.method, metric, 0, note=f"{values.size} values for {design.case_count} cases")]
     columns = by_condition(design, values)
+    skip = by_condition(design, np.zeros(values.shape) if left_out is None else np.asarray(left_out, dtype=float))
     if design.at is None:
-        return [sensitivity(design, columns[:, 0], metric, seed=seed)]
+        return [sensitivity(design, columns[:, 0], metric, seed=seed, left_out=skip[:, 0] > 0)]
     return [
-        sensitivity(design, columns[:, j], f"{metric} @ {design.at.label(j)}", seed=seed)
+        sensitivity(design, columns[:, j], f"{metric} @ {design.at.label(j)}", seed=seed, left_out=skip[:, j] > 0)
         for j in range(design.condition_count)
     ]
 
@@ -167,8 +228,8 @@ def _rank(design: Design, points: np.ndarray, values: np.ndarray, metric: str) -
 
     keep = np.isfinite(values)
     used = int(keep.sum())
-    if used < MIN_USED or np.ptp(values[keep]) == 0:
-        return Sensitivity(design.method, metric, used, note="too few cases, or the metric does not vary")
+    if used < MIN_USED:
+        return Sensitivity(design.method, metric, used, note=f"{used} usable cases, fewer than {MIN_USED}")
     indices = {}
     for j, key in enumerate(design.keys):
         with warnings.catch_warnings():

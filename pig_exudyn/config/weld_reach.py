@@ -124,7 +124,7 @@ class WeldReach:
             if any(d.state == "short" for d in later):
                 head += f" ({at} {times})"
         need = self.needed_end_time_s
-        return f"{head}; lengthen solver.end_time to at least {_ceil(need)} s (the last disc leaves the bead then)"
+        return f"{head}; lengthen solver.end_time to at least {round_up(need)} s (the last disc leaves the bead then)"
 
     def record(self) -> dict[str, Any]:
         """The ``missed_weld`` entry of a case's summary (JSON types); {} when both discs pass."""
@@ -173,7 +173,25 @@ def _past_text(discs: list[DiscReach], weld_position: float) -> str:
     )
 
 
-def _ceil(seconds: float, digits: int = 3) -> str:
-    """``seconds`` rounded up to ``digits`` significant digits, as text (a least end time must not round down)."""
+def round_up(seconds: float, digits: int = 3) -> str:
+    """Return ``seconds`` rounded up to ``digits`` significant digits, as text (a least end time must not round down).
+
+    Parameters
+    ----------
+    seconds : float
+        A positive time [s].
+    digits : int
+        Significant digits [-].
+
+    Returns
+    -------
+    str
+        E.g. ``"0.581"`` for 0.58086.
+
+    Examples
+    --------
+    >>> round_up(0.58086), round_up(0.57949), round_up(2.0)
+    ('0.581', '0.58', '2')
+    """
     quantum = 10.0 ** (math.floor(math.log10(seconds)) - digits + 1)
     return f"{math.ceil(seconds / quantum - 1e-9) * quantum:.{digits}g}"

@@ -4,7 +4,9 @@ Written next to ``summary.json`` as ``summary.csv`` and ``summary.parquet`` (fil
 :mod:`pig_exudyn.results.layout`), from the folder alone: ``summary.json``, each case's
 ``config.json`` and ``case.json``. Columns, in order:
 
-* ``case``, ``status``, ``error``, ``warnings`` (joined by " | "), ``config_hash``;
+* ``case``, ``status``, ``error``, ``warnings`` (joined by " | "), ``missed_weld`` (how a run that ended
+  before its discs passed the weld missed it, :mod:`pig_exudyn.config.weld_reach`; empty otherwise),
+  ``config_hash``;
 * every dotted key of the resolved configuration in SI, e.g. ``weld.height [m]``, ``disc.segments [-]``,
   ``solver.type`` (text and switches carry no unit);
 * every metric of the summary: the peaks in the unit of the metric registry
@@ -34,6 +36,7 @@ from typing import Any
 from pig_exudyn.analysis.metrics import METRIC_BY_KEY
 from pig_exudyn.analysis.speed import SPEED_METRICS, event_prefix
 from pig_exudyn.config.specs import PARAMETER_SPECS
+from pig_exudyn.config.weld_reach import MISS_KINDS, round_up
 from pig_exudyn.results.files import write_file_atomic, write_text_atomic
 from pig_exudyn.results.layout import CONFIG_FILE, TABLE_CSV, TABLE_PARQUET, case_file
 from pig_exudyn.results.records import SolverStatistics
@@ -114,6 +117,7 @@ def study_table(folder: Path, summary: StudySummary | None = None) -> StudyTable
         Column("status", None, "case"),
         Column("error", None, "case"),
         Column("warnings", None, "case"),
+        Column("missed_weld", None, "case"),
         Column("config_hash", None, "case"),
         *_parameter_columns(configs.values()),
         *_metric_columns(summary.cases),
@@ -128,6 +132,7 @@ def study_table(folder: Path, summary: StudySummary | None = None) -> StudyTable
             "status": entry.status,
             "error": entry.error,
             "warnings": " | ".join(map(str, warnings)) or None,
+            "missed_weld": missed_weld_text(entry.extra.get("missed_weld")) if entry.ok else None,
             "config_hash": hashes[entry.name],
         }
         row.update(configs[entry.name])
@@ -137,6 +142,27 @@ def study_table(folder: Path, summary: StudySummary | None = None) -> StudyTable
             row.update({f.name: getattr(entry.statistics, f.name) for f in fields(SolverStatistics)})
         rows.append(row)
     return StudyTable(tuple(columns), tuple(rows))
+
+
+def missed_weld_text(record: Any) -> str | None:
+    """The ``missed_weld`` cell of a case: how its run missed the weld and the end time it needs; None if it did not.
+
+    Parameters
+    ----------
+    record : dict or None
+        The ``missed_weld`` entry of the case (:meth:`pig_exudyn.config.weld_reach.WeldReach.record`).
+
+    Returns
+    -------
+    str or None
+        E.g. ``"no disc reaches the weld by solver.end_time 0.4 s; needs at least 0.581 s"``.
+    """
+    if not isinstance(record, dict) or not record.get("kind"):
+        return None
+    text = MISS_KINDS.get(record["kind"], str(record["kind"]))
+    end, need = record.get("end_time_s"), record.get("needed_end_time_s")
+    text += f" by solver.end_time {end:g} s" if isinstance(end, (int, float)) else ""
+    return text + (f"; needs at least {round_up(need)} s" if isinstance(need, (int, float)) else "")
 
 
 def write_study_table(folder: Path, summary: StudySummary | None = None) -> dict[str, Path]:

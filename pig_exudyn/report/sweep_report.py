@@ -14,8 +14,10 @@ in). It holds:
 * one figure per swept key: every metric against that key, one line per combination of the other
   swept keys (a scatter for a sampled design);
 * heat maps of every metric for a two-key grid;
-* the failed cases with their errors, and the cases with warnings (e.g. a run that missed the weld);
-* for ``design:`` studies the sensitivity indices (:mod:`pig_exudyn.analysis.sensitivity`).
+* the failed cases with their errors, the cases with warnings, and those whose run ended before the
+  discs passed the weld, left out of the rest and counted (:mod:`pig_exudyn.report.sweep_missed`);
+* for ``design:`` studies the sensitivity indices (:mod:`pig_exudyn.analysis.sensitivity`); a metric
+  that does not vary reads "constant", with no index.
 """
 
 from __future__ import annotations
@@ -39,6 +41,7 @@ from pig_exudyn.config.specs import PARAMETER_SPECS
 from pig_exudyn.config.units import to_si
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.report.study_table import StudyTable, study_table
+from pig_exudyn.report.sweep_missed import left_out_note, missed_count, missed_mask, missed_table, usable_values
 from pig_exudyn.report.sweep_speed import SPEED_SWEEP_METRICS, metric_numbers, panel_heatmap_figures
 from pig_exudyn.report.tables import Table
 from pig_exudyn.results.files import write_result_folder, write_text_atomic
@@ -398,7 +401,7 @@ def _findings_table(
     columns = ["metric", "unit", "least", "least at", "largest", "largest at"] + (["moved most by"] if indices else [])
     rows = []
     for metric in metrics:
-        values = metric_numbers(table.values(metric.key))
+        values = usable_values(table, metric.key)  # failed cases and runs that missed the weld: NaN
         if not np.isfinite(values).any():
             continue
         low, high = int(np.nanargmin(values)), int(np.nanargmax(values))
@@ -413,7 +416,7 @@ def _findings_table(
         if indices:
             row.append(_most_influential(by_metric.get(metric.key)))
         rows.append(row)
-    return Table("Range of every metric over the cases", columns, rows)
+    return Table("Range of every metric over the cases", columns, rows, left_out_note(table))
 
 
 def _where(row: Mapping[str, Any], axes: Sequence[Axis]) -> str:
@@ -424,7 +427,7 @@ def _where(row: Mapping[str, Any], axes: Sequence[Axis]) -> str:
 
 def _most_influential(result: Sensitivity | None) -> str:
     if result is None or not result.indices:
-        return "-"
+        return "constant (no index)" if result is not None and result.constant else "-"
     name = {"morris": "mu_star", "saltelli": "ST"}.get(result.design_method, "rho")
     key, values = max(
         result.indices.items(), key=lambda item: abs(item[1][name]) if math.isfinite(item[1][name]) else -1.0
@@ -475,21 +478,22 @@ def _warnings_table(table: StudyTable) -> Table:
     return Table(f"Cases with warnings ({len(rows)})", ["case", "warnings"], rows[:MAX_TABLE_ROWS])
 
 
-def _sensitivity_tables(indices: Sequence[Sensitivity]) -> list[Table]:
-    usable = [s for s in indices if s.indices]
-    if not usable:
+def _sensitivity_tables(indices: Sequence[Sensitivity], left_out: str = "") -> list[Table]:
+    ranked = [s for s in indices if s.indices]
+    if not ranked:
         return []
-    first = usable[0]
-    keys = list(first.indices)
+    usable = [s for s in indices if s.indices or s.constant]  # a constant metric: "constant", never an index
+    first = ranked[0]
     tables = []
     for name in first.names:
-        rows = [[key] + [s.indices[key][name] for s in usable] for key in keys]
+        rows = [[key] + [s.indices[key][name] if s.indices else "constant" for s in usable] for key in first.indices]
         tables.append(Table(f"{first.method}: {name}", ["key"] + [_metric_label(s.metric) for s in usable], rows))
     skipped = [f"{_metric_label(s.metric)}: {s.note}" for s in indices if not s.indices]
     if skipped:
         tables[-1].note = "not computed - " + "; ".join(skipped)
-    used = sorted({s.used_cases for s in usable})
-    tables[0].note = tables[0].note or f"from {used[0]}{f'-{used[-1]}' if len(used) > 1 else ''} usable cases"
+    used = sorted({s.used_cases for s in ranked})
+    usable_note = f"from {used[0]}{f'-{used[-1]}' if len(used) > 1 else ''} usable cases"
+    tables[0].note = tables[0].note or (f"{left_out}; {usable_note}" if left_out else usable_note)
     return tables
 
 
@@ -499,7 +503,7 @@ def _header_table(summary: StudySummary, table: StudyTable) -> Table:
         ["study", summary.study],
         ["description", summary.description or ""],
         ["parameter set", summary.parameter_set or ""],
-        ["cases", f"{len(table.rows)} ({failed} failed)"],
+        ["cases", f"{len(table.rows)} ({failed} failed{missed_count(table)})"],
         ["config hash", summary.config_hash or ""],
         ["created", summary.created or ""],
         ["wall time of the last run [s]", summary.wall_time_s],
@@ -519,11 +523,12 @@ def sweep_context(folder: Path, options: ReportOptions) -> dict[str, Any]:
     axes = sweep_axes(folder, summary, table)
     metrics = _metrics(table)
     design = design_from_record(summary.extra["design"]) if isinstance(summary.extra.get("design"), dict) else None
-    indices = (
-        [index for m in metrics for index in study_sensitivities(design, metric_numbers(table.values(m.key)), m.key)]
-        if design is not None
-        else []
-    )
+    left_out = missed_mask(table)  # runs that ended before the discs passed the weld
+    indices = [
+        index
+        for m in (metrics if design is not None else ())
+        for index in study_sensitivities(design, metric_numbers(table.values(m.key)), m.key, left_out=left_out)
+    ]
     figures: list[dict[str, str]] = []
     write_result_folder(  # drawn beside, renamed over the old figures when all are there (a full disk keeps them)
         folder / SWEEP_FIGURE_DIR,
@@ -531,7 +536,7 @@ def sweep_context(folder: Path, options: ReportOptions) -> dict[str, Any]:
             _figures(table, axes, metrics, staging, dpi=options.dpi, design=design, indices=indices)
         ),
     )
-    sensitivity_tables = _sensitivity_tables(indices)
+    sensitivity_tables = _sensitivity_tables(indices, left_out_note(table))
     return {
         "title": f"Sweep {summary.study}",
         "summary": summary,
@@ -541,6 +546,8 @@ def sweep_context(folder: Path, options: ReportOptions) -> dict[str, Any]:
         "figures": figures,
         "failed": _failed_table(table, axes),
         "warnings": _warnings_table(table),
+        "missed": missed_table(table, axes, MAX_TABLE_ROWS),
+        "missed_note": left_out_note(table),
         "cases_table": _cases_table(table, axes, metrics),
         "header": _header_table(summary, table),
         "sensitivity_tables": sensitivity_tables,
@@ -550,6 +557,7 @@ def sweep_context(folder: Path, options: ReportOptions) -> dict[str, Any]:
             ("keys", "Swept keys"),
             ("figures", "Figures"),
             ("failed", "Failed cases"),
+            *([("missed", "Cases that missed the weld")] if left_out.any() else []),
             *([("sensitivity", "Sensitivity")] if sensitivity_tables else []),
             ("cases", "Every case"),
             ("appendix", "Appendix"),

@@ -18,10 +18,16 @@ import pytest
 
 from pig_exudyn.cli import main
 from pig_exudyn.config.checks import config_warnings
-from pig_exudyn.config.weld_reach import weld_reach
 from pig_exudyn.results.summary import CaseMetrics, CaseSummary
 
 HALF = math.sqrt(37.0) * 1e-3  # [m] contact half width of the paper bead for a 3 mm tip (hand value above)
+
+
+def weld_reach(config):
+    """The prediction for ``config`` (imported here: the tests of the CLI and the run stand without it)."""
+    from pig_exudyn.config.weld_reach import weld_reach as predict
+
+    return predict(config)
 
 
 def with_(config, velocity=None, end_time=None, weld_position=None, weld_height=None):
