@@ -117,7 +117,7 @@ def sensitivity(
     seed : int
         Seed of the bootstrap confidence intervals.
     left_out : array of bool, shape (cases,), optional
-        Cases to leave out (a run that missed the weld): dropped like failed ones, counted in ``left_out``.
+        Cases to leave out (a run that missed the weld) [-]: dropped like failed ones, counted in ``left_out``.
     """
     values = np.asarray(values, dtype=float)
     if values.shape != (design.point_count,):
@@ -167,7 +167,7 @@ def study_sensitivities(
     seed : int
         Seed of the analysis' resampling.
     left_out : numpy.ndarray of bool, optional
-        Per case, in the same order, whether to leave it out.
+        Per case, in the same order, whether to leave it out [-].
 
     Returns
     -------
