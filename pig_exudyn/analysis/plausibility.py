@@ -110,8 +110,11 @@ def missed_weld(entry: CaseSummary, config: PigConfig) -> CaseSummary:
     A run too short for a disc (:func:`pig_exudyn.config.weld_reach.weld_reach`) was warned about
     before it ran (the case's config warnings); it is recorded under ``missed_weld``
     (:meth:`~pig_exudyn.config.weld_reach.WeldReach.record`) so that reports leave it out. A disc
-    that should have passed by the end at ``drive.velocity`` but never touched the bead is a
-    result, not a short run (the PIG slowed, stopped or rolled back): a warning only.
+    that should have passed by the end at ``drive.velocity`` but never touched the bead is judged by
+    the body's lowest axial velocity: a PIG that kept moving forward was slower than
+    ``drive.velocity`` (a flow drive) and the run too short for it - recorded too, without an end
+    time (the speed it would keep is not known); one that stopped or ran back did so before the bead,
+    a result - a warning only.
 
     Parameters
     ----------
@@ -129,14 +132,39 @@ def missed_weld(entry: CaseSummary, config: PigConfig) -> CaseSummary:
         return entry
     reach = weld_reach(config)
     extra = {**entry.extra, "missed_weld": reach.record()} if reach.kind else dict(entry.extra)
-    met = entry.metrics.weld_time_s if entry.metrics is not None else lambda disc: 0.0  # no metrics: not seen
-    missed = [d for d in reach.discs if d.state == "passes" and met(d.disc) is None]
-    if missed:
-        discs = " and ".join(d.disc for d in missed) + (" discs" if len(missed) > 1 else " disc")
-        when = " and ".join(f"{d.enter_s:.3g} s" for d in missed)
-        extra["warnings"] = [
-            *extra.get("warnings", ()),
-            f"the {discs} never met the weld, though at drive.velocity {reach.velocity:g} m/s it would have at "
-            f"{when}, before the run ended at {reach.end_time_s:g} s: the PIG slowed or stopped before the bead",
-        ]
+    metrics = entry.metrics
+    unseen = [
+        d for d in reach.discs if d.state == "passes" and metrics is not None and metrics.weld_time_s(d.disc) is None
+    ]
+    if unseen:
+        lowest = metrics.min_axial_velocity_m_s
+        moving = lowest is not None and lowest > REVERSAL_SPEED
+        warning = _unseen_warning(unseen, reach, lowest, moving)
+        extra["warnings"] = [*extra.get("warnings", ()), warning]
+        if moving and not reach.kind:
+            met = [d.disc for d in reach.discs if metrics.weld_time_s(d.disc) is not None]
+            kind = "rear" if met else "none"  # the front disc comes first
+            extra["missed_weld"] = {
+                "kind": kind,
+                "discs": [d.disc for d in unseen],
+                "end_time_s": reach.end_time_s,
+                "needed_end_time_s": None,
+                "message": warning,
+            }
     return dataclasses.replace(entry, extra=extra) if extra != entry.extra else entry
+
+
+def _unseen_warning(unseen: Sequence, reach, lowest: float | None, moving: bool) -> str:
+    """The warning of discs predicted to pass at ``drive.velocity`` that never touched the bead."""
+    discs = " and ".join(d.disc for d in unseen) + (" discs" if len(unseen) > 1 else " disc")
+    when = " and ".join(f"{d.enter_s:.3g} s" for d in unseen)
+    head = (
+        f"the {discs} never met the weld, though at drive.velocity {reach.velocity:g} m/s it would have at "
+        f"{when}, before the run ended at {reach.end_time_s:g} s"
+    )
+    if moving:
+        return (
+            f"{head}: the PIG kept moving (lowest axial velocity {lowest:.3g} m/s) but slower than drive.velocity; "
+            "lengthen solver.end_time"
+        )
+    return f"{head}: the PIG slowed or stopped before the bead"
