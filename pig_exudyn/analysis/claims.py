@@ -4,19 +4,35 @@
 or a :class:`ClaimRecord` that :func:`claim_record` builds from a case's analysis) and says per
 claim whether it holds, does not hold, or cannot be checked here; :class:`ClaimThresholds` states
 what the paper's words mean in numbers.
+
+A claim is judged at each reading a record carries (:data:`READINGS`): raw at step resolution (the
+summary's peaks), through the report's low-pass filter (CFC 60 unless the report says otherwise) and
+point-sampled at the paper's output rate (250 Hz). The filter changes a weld peak 2-4 times, so a
+verdict can flip between readings; :attr:`ClaimResult.readings` holds one verdict per reading and
+:attr:`ClaimResult.disagreement` says where they differ. Which reading to quote for what:
+``docs/user_guide/reports.rst`` ("Which number to quote").
 """
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass, field
-from typing import Any
 
 import numpy as np
 
-from pig_exudyn.analysis.case_analysis import QUANTITY_BY_KEY, CaseAnalysis, ClaimThresholds, com_position, values_known
+from pig_exudyn.analysis.case_analysis import QUANTITY_BY_KEY, ClaimThresholds, com_position, values_known
+from pig_exudyn.analysis.claim_records import (
+    FAILS,
+    HOLDS,
+    NOT_APPLICABLE,
+    READINGS,
+    ClaimRecord,
+    ClaimResult,
+    ReadingVerdict,
+    claim_record,
+)
 from pig_exudyn.analysis.metrics import METRIC_BY_KEY
 from pig_exudyn.results.formatting import format_evidence
 from pig_exudyn.results.summary import CaseSummary
@@ -25,93 +41,15 @@ __all__ = [
     "FAILS",
     "HOLDS",
     "NOT_APPLICABLE",
+    "READINGS",
     "ClaimRecord",
     "ClaimResult",
+    "ReadingVerdict",
     "ClaimThresholds",
     "claim_record",
     "evaluate_claims",
     "vary_groups",
 ]
-
-HOLDS, FAILS, NOT_APPLICABLE = "holds", "does not hold", "not applicable"
-
-
-@dataclass(frozen=True)
-class ClaimResult:
-    """One claim of the paper, checked against a study."""
-
-    id: str
-    claim: str
-    source: str  #: section / figure / conclusion
-    threshold: str  #: what the words mean in numbers
-    status: str  #: HOLDS, FAILS or NOT_APPLICABLE
-    evidence: str  #: measured numbers, or why the claim cannot be checked here
-
-
-@dataclass(frozen=True)
-class ClaimRecord:
-    """A case's summary entry and what the claims need beyond it, from its analysis at step resolution."""
-
-    entry: CaseSummary
-    event_peaks: dict[str, dict[str, float]] = field(default_factory=dict)  #: quantity -> disc event -> |peak|
-    spectral_share: dict[str, float] = field(default_factory=dict)  #: "amplitude/axial_com/200" -> share [-]
-
-    @property
-    def name(self) -> str:
-        """The case name (of its summary entry)."""
-        return self.entry.name
-
-    @property
-    def ok(self) -> bool:
-        """Whether the case solved (its summary entry's status is ``"ok"``)."""
-        return self.entry.ok
-
-    @property
-    def parameters(self) -> dict[str, Any]:
-        """The case's parameters (of its summary entry); empty if it records none."""
-        return self.entry.parameters or {}
-
-    def peak(self, key: str) -> float | None:
-        """A summary peak of the case (see :meth:`CaseSummary.peak <pig_exudyn.results.summary.CaseSummary.peak>`).
-
-        Parameters
-        ----------
-        key : str
-            A peak key of ``summary.json``, e.g. ``"peak_axial_acc_com_g"``.
-
-        Returns
-        -------
-        float or None
-            The whole-record peak in the unit its key names, or None if the case has none.
-        """
-        return self.entry.peak(key)
-
-
-def claim_record(case: CaseAnalysis) -> ClaimRecord:
-    """The summary entry plus what the claims need beyond it (event peaks, spectral shares, step resolution).
-
-    Parameters
-    ----------
-    case : CaseAnalysis
-        A case's analysis; its step-resolution readings (``case.step``) are used.
-
-    Returns
-    -------
-    ClaimRecord
-        The case's summary entry; per quantity the absolute peak of each disc event (the whole-record
-        event left out); and each spectral share keyed ``"<kind>/<quantity>/<limit>"``
-        (e.g. ``"amplitude/axial_com/200"``) [-].
-    """
-    event_peaks = {
-        key: {name: ev.peak_abs for name, ev in sa.events.items() if name != "record"} for key, sa in case.step.items()
-    }
-    spectral_share = {
-        f"{kind}/{key}/{limit}": share
-        for key, sa in case.step.items()
-        for name, share in sa.shares.items()
-        for kind, limit in [name.split("/")]
-    }
-    return ClaimRecord(case.entry, event_peaks, spectral_share)
 
 
 def _as_record(record: CaseSummary | ClaimRecord) -> ClaimRecord:
@@ -275,8 +213,8 @@ def _content_claim(
     spectrum = "squared amplitude spectrum" if kind == "amplitude" else "PSD"
     threshold = (
         f"at least {th.content_share:.0%} of the {spectrum}"
-        f" energy at <= {fmax_hz:g} Hz, for {', '.join(quantities)}, at step resolution (at the paper's "
-        "250 Hz output everything lies below the 125 Hz Nyquist frequency, so the claim holds there "
+        f" energy at <= {fmax_hz:g} Hz, for {', '.join(quantities)}, of the reading's own spectrum (at the "
+        "paper's 250 Hz output everything lies below the 125 Hz Nyquist frequency, so the claim holds there "
         "trivially)"
     )
     keys = [f"{kind}/{q}/{fmax_hz:g}" for q in quantities]
@@ -294,7 +232,7 @@ def _content_claim(
 def evaluate_claims(
     records: Sequence[CaseSummary | ClaimRecord], thresholds: ClaimThresholds | None = None
 ) -> list[ClaimResult]:
-    """Check the paper's claims on a study's cases.
+    """Check the paper's claims on a study's cases, at each reading the records carry.
 
     Parameters
     ----------
@@ -308,15 +246,44 @@ def evaluate_claims(
     Returns
     -------
     list of ClaimResult
-        One per claim: holds, does not hold, or not applicable (with the reason).
+        One per claim: holds, does not hold, or not applicable (with the reason) at the raw reading
+        (``status``, ``evidence``) and at each reading the records carry (``readings``: raw, then the
+        filtered and the point-sampled ones where :func:`claim_record` built them).
     """
     th = thresholds or ClaimThresholds()
+    raw = _claims_at(records, th)
+    labels = _reading_labels(records)
+    judged = {reading: _claims_at([_as_record(r).at(reading) for r in records], th) for reading in labels}
+    return [
+        dataclasses.replace(
+            claim,
+            readings=(
+                ReadingVerdict("raw", "raw", claim.status, claim.evidence),
+                *(ReadingVerdict(k, labels[k], judged[k][i].status, judged[k][i].evidence) for k in labels),
+            ),
+        )
+        for i, claim in enumerate(raw)
+    ]
+
+
+def _claims_at(records: Sequence[CaseSummary | ClaimRecord], th: ClaimThresholds) -> list[ClaimResult]:
+    """Every claim judged on the records as given (one reading)."""
     return (
         _velocity_claims(records, th)
         + _com_spread_claims(records, th)
         + _com_extreme_claims(records)
         + _disc_and_spectrum_claims(records, th)
     )
+
+
+def _reading_labels(records: Sequence[CaseSummary | ClaimRecord]) -> dict[str, str]:
+    """The readings beyond raw that some ok record carries, in :data:`READINGS` order -> their labels."""
+    labels: dict[str, str] = {}
+    for reading in READINGS[1:]:
+        for record in _ok(records):
+            if reading in record.readings:
+                labels.setdefault(reading, record.readings[reading].label)
+    return labels
 
 
 def _velocity_claims(records, th: ClaimThresholds) -> list[ClaimResult]:
