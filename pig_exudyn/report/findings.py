@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from pig_exudyn.analysis.case_analysis import QUANTITY_BY_KEY, CaseAnalysis, ReportOptions, point_sampled_label
-from pig_exudyn.analysis.claims import ClaimResult
+from pig_exudyn.analysis.claims import ClaimResult, ReadingVerdict
 from pig_exudyn.analysis.comparison import Comparison
 from pig_exudyn.analysis.paper_values import PaperComparison
 from pig_exudyn.report.tables import Table
@@ -173,13 +173,15 @@ def paper_peak_table(
 
 @dataclass(frozen=True)
 class ClaimBadge:
-    """A claim verdict as the findings block shows it."""
+    """A claim verdict as the findings block shows it: a badge per reading, a line where they disagree."""
 
-    status: str
+    status: str  #: at the raw reading
     claim: str
     source: str
     reason: str  #: one line
     evidence: str  #: all of it
+    readings: tuple[ReadingVerdict, ...] = ()  #: the verdict at each reading, raw first
+    disagreement: str = ""  #: one line where the readings' verdicts differ, else ""
 
 
 def one_line(text: str, limit: int = REASON_CHARS) -> str:
@@ -192,7 +194,20 @@ def one_line(text: str, limit: int = REASON_CHARS) -> str:
 
 
 def claim_badges(claims: Sequence[ClaimResult]) -> list[ClaimBadge]:
-    return [ClaimBadge(c.status, c.claim, c.source, one_line(c.evidence), c.evidence) for c in claims]
+    """The findings block's claim lines: per claim its badges (one per reading) and reason, and where the
+    readings disagree, the line that says so."""
+    return [
+        ClaimBadge(
+            c.status,
+            c.claim,
+            c.source,
+            one_line(c.evidence),
+            c.evidence,
+            c.readings,
+            one_line(c.disagreement, 2 * REASON_CHARS) if c.disagreement else "",
+        )
+        for c in claims
+    ]
 
 
 def recommendation(comp: Comparison | None) -> str | None:

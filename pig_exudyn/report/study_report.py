@@ -54,10 +54,12 @@ from pig_exudyn.analysis.case_analysis import (
 )
 from pig_exudyn.analysis.claims import claim_record, evaluate_claims
 from pig_exudyn.analysis.comparison import compare_cases
+from pig_exudyn.analysis.filters import low_pass_filter
 from pig_exudyn.analysis.paper_values import compare_with_paper, load_paper_values
 from pig_exudyn.config._yaml import read_yaml_file
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.report import findings, flow_section, html, interactive, plots
+from pig_exudyn.report.readings import reading_guide
 from pig_exudyn.report.tables import (
     claims_table,
     comparison_tables,
@@ -424,6 +426,7 @@ def build_context(
         "filter_label": flt.label if flt else "",
         "varied": varied,
         "point_label": point_sampled_label(rate),
+        "readings": reading_guide(low_pass_filter(options.filter), rate),  # "Which number to quote"
         "findings": {
             "peaks": findings.key_peak_table(cases) if cases else None,
             "lift_off": findings.lift_off_table(cases),
@@ -532,7 +535,7 @@ def write_first_screen(page: Path, options: ReportOptions) -> Path | None:
 
 def table_of_contents(context: Mapping[str, Any]) -> list[tuple[str, str]]:
     """(anchor, text) of the page's sections, in page order."""
-    toc = [("findings", "Findings")]
+    toc = [("findings", "Findings"), ("readings", "Which number to quote")]
     if context["charts"]:
         toc.append(("charts", "Time histories (zoomable)"))
     if any(f.get("key") == "weld" for f in context["figures"]):
