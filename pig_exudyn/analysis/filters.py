@@ -130,9 +130,7 @@ class LowPassFilter:
         return "raw" if self.cfc is None else f"CFC {self.cfc}"
 
 
-#: The filter of the quoted peaks unless a report says otherwise: SAE J211-1 names CFC 60 for vehicle
-#: structural accelerations compared as a whole vehicle, and its 100 Hz corner lies closest to what
-#: the paper's 250 Hz output (125 Hz Nyquist) can show.
+#: The filter of the quoted peaks unless a report says otherwise; why: docs/user_guide/reports.rst, "Which number to quote"
 DEFAULT_FILTER = "CFC60"
 
 
