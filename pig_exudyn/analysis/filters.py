@@ -130,7 +130,7 @@ class LowPassFilter:
         return "raw" if self.cfc is None else f"CFC {self.cfc}"
 
 
-#: The filter of the quoted peaks unless a report says otherwise; why: docs/user_guide/reports.rst, "Which number to quote"
+#: The quoted peaks' filter unless a report says otherwise (why: docs/user_guide/reports.rst, "Which number to quote")
 DEFAULT_FILTER = "CFC60"
 
 

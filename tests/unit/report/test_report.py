@@ -259,6 +259,14 @@ def test_claims_and_failed_case_are_reported(written):
     assert "broken" in md and "dynamic solve failed: Newton" in md
     for claim in written["context"]["claims"]:
         assert claim.claim in md
+        assert [r.label for r in claim.readings] == ["raw", "CFC 60", "250 Hz"]  # judged at each reading
+
+
+def test_which_number_to_quote_is_rendered_once(written):
+    md, page = written["markdown"].read_text(), written["html"].read_text()
+    assert md.count("## Which number to quote") == 1 and page.count('<section id="readings">') == 1
+    assert "| CFC 60 | through CFC 60 (SAE J211 / ISO 6487, -3 dB at 100 Hz)" in md
+    assert page.count('class="badge reading') == 3 * len(written["context"]["claims"]) * 2  # findings + in full
 
 
 def test_compare_section_from_study_yaml(written):
