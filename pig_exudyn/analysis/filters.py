@@ -137,6 +137,16 @@ DEFAULT_FILTER = "CFC60"
 def low_pass_filter(name: str) -> LowPassFilter:
     """The filter called ``name`` (case and spaces ignored: "cfc 180" = "CFC180").
 
+    Parameters
+    ----------
+    name : str
+        ``CFC60``, ``CFC180``, ``CFC600``, ``CFC1000`` or ``none``.
+
+    Returns
+    -------
+    LowPassFilter
+        The filter, by its canonical name.
+
     Raises
     ------
     SamplingError
