@@ -395,10 +395,23 @@ def paper_table(rows: Sequence[PaperComparison], rate_hz: float, filter_short: s
 
 
 def claims_table(claims: Sequence[ClaimResult]) -> Table:
+    """The claims with their verdict at each reading ("status" is the raw one) and where the readings disagree."""
+    labels = list(dict.fromkeys(r.label for c in claims for r in c.readings[1:]))
     return Table(
         "The paper's claims",
-        ["claim", "source", "status", "threshold", "evidence"],
-        [[c.claim, c.source, c.status, c.threshold, c.evidence] for c in claims],
+        ["claim", "source", "status", *(f"status {label}" for label in labels), "threshold", "evidence", "readings"],
+        [
+            [
+                c.claim,
+                c.source,
+                c.status,
+                *(next((r.status for r in c.readings if r.label == label), "-") for label in labels),
+                c.threshold,
+                c.evidence,
+                c.disagreement or ("agree" if len(c.readings) > 1 else "-"),
+            ]
+            for c in claims
+        ],
     )
 
 

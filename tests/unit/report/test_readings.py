@@ -12,7 +12,7 @@ import pytest
 
 from pig_exudyn.analysis.claims import FAILS, HOLDS, ClaimResult, ReadingVerdict
 from pig_exudyn.analysis.filters import CFC_CLASSES, low_pass_filter
-from pig_exudyn.report import findings
+from pig_exudyn.report import findings, tables
 from pig_exudyn.report.readings import CLASS_PURPOSE, reading_guide
 from pig_exudyn.report.study_report import table_of_contents
 from pig_exudyn.report.templating import environment, render
@@ -98,3 +98,10 @@ def test_the_default_filters_reason_lives_in_the_docs(repo_root):
     source = (repo_root / "pig_exudyn" / "analysis" / "filters.py").read_text(encoding="utf-8")
     comment = source[: source.index('DEFAULT_FILTER = "CFC60"')].rsplit("\n\n", 1)[-1]
     assert comment.count("\n") == 1 and "Which number to quote" in comment
+
+
+def test_the_claims_table_has_a_status_column_per_reading():
+    table = tables.claims_table([RISING])
+    assert table.columns[2:5] == ["status", "status CFC 60", "status 250 Hz"]
+    assert table.rows[0][2:5] == [HOLDS, FAILS, FAILS]
+    assert table.rows[0][-1].startswith("holds raw, does not hold at CFC 60")
