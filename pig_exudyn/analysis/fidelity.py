@@ -475,25 +475,24 @@ def axial_share(case: CaseAnalysis) -> AxialShare | None:
         Peak, time of the peak and the drive's part of it, in g.
     """
     from pig_exudyn.analysis.metrics import STANDARD_GRAVITY
+    from pig_exudyn.analysis.trust import NO_PUSH, drive_g_at_peak
 
     series, entry = case.series, case.entry
     steady = entry.metrics.steady_drive_force_n if entry.metrics is not None else None
     mass = entry.parameter("body.mass")
     if steady is None or not mass or "drive_force_n" not in series.columns:
         return None
-    axial = np.asarray(series["axial_acc_com_m_s2"], dtype=float)
-    drive = (np.asarray(series["drive_force_n"], dtype=float) - steady) / mass
-    drive[np.abs(drive) < 1e-6] = 0.0  # [m/s^2] the steady force is read back to ~1e-9 N: no push is no push
-    at = int(np.nanargmax(np.abs(axial)))
-    sign = math.copysign(1.0, axial[at])
+    at, peak_g, drive_g = drive_g_at_peak(series, steady, mass)  # the split the trust line quotes too
+    drive = np.abs(np.asarray(series["drive_force_n"], dtype=float) - steady) / mass
+    drive[drive < NO_PUSH] = 0.0
     return AxialShare(
         entry.name,
         float(entry.parameter("drive.velocity") or math.nan),
         com_of(case),
-        abs(axial[at]) / STANDARD_GRAVITY,
+        peak_g,
         float(series.time[at]),
-        sign * drive[at] / STANDARD_GRAVITY,
-        float(np.nanmax(np.abs(drive))) / STANDARD_GRAVITY,
+        drive_g,
+        float(np.nanmax(drive)) / STANDARD_GRAVITY,
     )
 
 

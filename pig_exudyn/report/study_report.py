@@ -71,6 +71,7 @@ from pig_exudyn.report.tables import (
     spectral_table,
 )
 from pig_exudyn.report.templating import environment
+from pig_exudyn.report.trust_line import trust_table
 from pig_exudyn.results.files import remove_entry, write_result_folder, write_text_atomic
 from pig_exudyn.results.layout import (
     CONFIG_FILE,
@@ -425,6 +426,7 @@ def build_context(
         "varied": varied,
         "point_label": point_sampled_label(rate),
         "findings": {
+            "trust": trust_table(result.summary.cases, result.configs, cases),
             "peaks": findings.key_peak_table(cases) if cases else None,
             "lift_off": findings.lift_off_table(cases),
             "paper": findings.paper_peak_table(paper_matches, options, flt.short if flt else ""),

@@ -10,7 +10,8 @@ hash, created), the ``compare`` keys, the wall time and one entry per case::
          "peak_axial_acc_com_g": ..., ...,                   # CaseMetrics.peaks
          "front_disc_weld_time_s": ..., ...,                 # the other CaseMetrics fields
          "front_disc_lift_off_s": ..., "event_peaks": {...}, # written only when known
-         "warnings": [...], "flags": [...]},                 # only when there is something to say
+         "warnings": [...], "flags": [...],                  # only when there is something to say
+         "trust": {...}},                                    # results.trust.CaseTrust
         ...]}
 
 ``warnings`` are doubtful settings and missed events (the case still counts as ok); ``flags`` mark
@@ -45,6 +46,7 @@ from pig_exudyn.errors import ConfigError, echo
 from pig_exudyn.results.files import _json_default, write_text_atomic
 from pig_exudyn.results.layout import CASE_FILE, SUMMARY_FILE
 from pig_exudyn.results.records import SolverStatistics
+from pig_exudyn.results.trust import TRUST_KEY, CaseTrust
 
 DISCS = ("front", "rear")
 PEAK_PREFIX = "peak_"  #: every summary key of a whole-record peak starts so (see analysis.metrics)
@@ -206,6 +208,11 @@ class CaseSummary:
     def ok(self) -> bool:
         """Whether the case finished (status ``"ok"``)."""
         return self.status == "ok"
+
+    @property
+    def trust(self) -> CaseTrust:
+        """The case's trust line (its ``trust`` key; fields None or empty where the entry has none)."""
+        return CaseTrust.from_dict(self.extra.get(TRUST_KEY))
 
     def parameter(self, key: str, default: Any = None) -> Any:
         """Return the resolved value of dotted ``key`` among the summarised parameters, else ``default``.

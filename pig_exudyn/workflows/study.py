@@ -29,6 +29,7 @@ from typing import Any
 from pig_exudyn.analysis.coverage import outside_coverage
 from pig_exudyn.analysis.metrics import case_metrics, with_speed_metrics
 from pig_exudyn.analysis.plausibility import assess_result
+from pig_exudyn.analysis.trust import case_trust, measured_trust
 from pig_exudyn.config.records import PigConfig
 from pig_exudyn.config.study import Study, StudyCase
 from pig_exudyn.errors import Interrupted, PigError, StorageError, Terminated, is_out_of_space
@@ -39,6 +40,7 @@ from pig_exudyn.results.provenance import Provenance, study_hash
 from pig_exudyn.results.study_folder import CaseRecord, StudyFolder, prepare_study_folder
 from pig_exudyn.results.summary import DISCS, CaseSummary, StudySummary, write_study_summary
 from pig_exudyn.results.timeseries import write_case_series
+from pig_exudyn.results.trust import TRUST_KEY
 from pig_exudyn.workflows.executor import TaskCancelled, TaskTimeout, WorkerLost, make_executor
 
 log = logging.getLogger("pig_exudyn")
@@ -183,6 +185,8 @@ def run_case_to_folder(
         progress(1.0)
     extra = {**entry.extra, "warnings": list(result.warnings)} if result.warnings else entry.extra
     entry = replace(entry, statistics=result.statistics, metrics=case_metrics(result), extra=extra)
+    # the trust line's numbers that need the series (energies over the passage, the drive's share)
+    entry = replace(entry, extra={**entry.extra, TRUST_KEY: measured_trust(result.series, entry)})
     # the speed is the flow drive's answer; the prescribed drives set it by assumption
     return with_speed_metrics(entry, result) if config.drive.mode == "flow" else entry
 
@@ -300,7 +304,6 @@ def _run_in_folder(
     folder.write_study_file(Path(study.source).read_text(encoding="utf-8"))
     records = _kept_records(study, folder, retry_failed)
     todo = [c for c in study.cases if c.name not in records]
-    _warn_outside_coverage(todo)
     if records:
         log.info(
             "%s: %d of %d case(s) already finished, running %d", study.name, len(records), len(study.cases), len(todo)
@@ -311,23 +314,6 @@ def _run_in_folder(
     write_study_summary(folder.root, summary)
     _write_outputs(folder.root, report)
     return summary
-
-
-def _warn_outside_coverage(cases: Sequence[StudyCase]) -> None:
-    """One terminal line per setting outside the step-convergence study's coverage (also in each case's summary)."""
-    counts: dict[str, list[str]] = {}
-    for case in cases:
-        for warning in outside_coverage(case.config.flat()):
-            counts.setdefault(warning.split(":", 1)[0], []).append(case.name)
-    for key, names in counts.items():
-        shown = ", ".join(names[:3]) + (", ..." if len(names) > 3 else "")
-        log.warning(
-            "%d case(s) with %s outside the step-convergence coverage (%s): their peaks may depend on "
-            "the step; see reference/convergence_coverage.yaml",
-            len(names),
-            key,
-            shown,
-        )
 
 
 def _kept_records(study: Study, folder: StudyFolder, retry_failed: bool) -> dict[str, CaseRecord]:
@@ -460,7 +446,11 @@ def _commit(
         if warnings:
             entry = replace(entry, extra={**entry.extra, "warnings": [*entry.extra.get("warnings", ()), *warnings]})
     # flags of an unphysical result; config warnings, and settings outside the convergence study's coverage
-    entry = assess_result(entry, case.config, (*case.warnings, *outside_coverage(case.config.flat())))
+    # (each said once: in the summary, which the command line prints at the end, and in the trust line)
+    flat = case.config.flat()
+    entry = assess_result(entry, case.config, (*case.warnings, *outside_coverage(flat)))
+    trust = case_trust(entry, flat, entry.extra.get("warnings") or ())
+    entry = replace(entry, extra={**entry.extra, TRUST_KEY: trust.to_dict()})
     staging.mkdir(parents=True, exist_ok=True)
     if not (staging / CONFIG_FILE).is_file():  # the case process died before writing anything
         write_json_atomic(staging / CONFIG_FILE, config_record(case.config, case.value_sources(), {}))
