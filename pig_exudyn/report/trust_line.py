@@ -17,19 +17,16 @@ from pig_exudyn.analysis.trust import case_trust, measured_trust
 from pig_exudyn.report.tables import Table
 from pig_exudyn.results.formatting import format_value
 from pig_exudyn.results.summary import CaseSummary
-from pig_exudyn.results.trust import TRUST_KEY, CaseTrust
+from pig_exudyn.results.trust import CaseTrust
 
 TITLE = "How far to trust each case"
 NOTE = (
-    "Converged: every setting inside the box the convergence studies covered "
-    "(pig_exudyn/reference/convergence_coverage.yaml: drive mode and speed, bead height, contact law and "
-    "stiffness, the disc's springs and dampers, the fine step), else each setting outside with the nearest "
-    "covered value and how far it lies. Energy: the largest drift of the energy balance (kinetic + potential "
-    "+ dissipated - drive work) over the weld passage (5 ms before the front disc's contact to 50 ms after "
-    "the rear disc's), against the weld event's energy, the kinetic-energy dip over the same window. Drive's "
-    "share: the drive's own push (its force over the steady one, over the body mass) at the instant of the "
-    "axial peak, over that peak (the drive acts along the axis: it has no direct part in a vertical or pitch "
-    "peak)."
+    "Converged: inside the box the convergence studies covered (drive mode and speed, bead height, contact law "
+    "and stiffness, the disc's springs and dampers, the fine step), else the nearest covered value of each "
+    "setting outside and how far it lies. Energy: the energy balance's largest drift over the weld passage "
+    "(5 ms before the front disc's contact to 50 ms after the rear disc's) against the weld event's energy, the "
+    "kinetic-energy dip over it. Drive's share: the drive's own push at the instant of the raw axial peak, over "
+    "that peak (it acts along the axis: no direct part in a vertical or pitch peak)."
 )
 
 
@@ -43,9 +40,8 @@ def report_trust(
     entry: CaseSummary, config: Mapping[str, Mapping[str, Any]] | None, case: CaseAnalysis | None
 ) -> CaseTrust:
     """The trust record of a case: its stored one, completed from its configuration and series where missing."""
-    stored = entry.extra.get(TRUST_KEY) or {}
     measured = None
-    if case is not None and entry.ok and stored.get("passage_window_s") is None:
+    if case is not None and entry.ok and entry.trust.passage_window_s is None:  # a folder from before the record
         measured = measured_trust(case.series, entry)
     return case_trust(entry, flat_config(config), entry.extra.get("warnings") or (), measured)
 
@@ -83,7 +79,7 @@ def drive_text(trust: CaseTrust) -> str:
     """ "paper: 89 % of the axial peak" (the centre of mass's); the mode alone without the series."""
     mode = trust.drive_mode or "—"
     share = trust.drive_share_of_peak.get("peak_axial_acc_com_g")
-    return mode if share is None else f"{mode}: {100 * share + 0.0:.3g} % of the axial peak"
+    return mode if share is None else f"{mode}: {100 * share + 0.0:.3g} % of the raw axial peak"
 
 
 def trust_table(

@@ -96,4 +96,4 @@ def test_the_report_quotes_the_energy_against_the_weld_event_and_the_drive_share
     first = _first_screen(Path(write_report(out, {"first_screen": False})["markdown"]).read_text())
     row = next(line for line in first.splitlines() if line.startswith("| c1 |"))
     assert "3.6 mJ of a 0.81 J kinetic-energy dip (0.44 %)" in row
-    assert "paper: 75 % of the axial peak" in row
+    assert "paper: 75 % of the raw axial peak" in row
