@@ -12,7 +12,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import signal as sps
 
 from pig_exudyn.errors import PigError
 from pig_exudyn.results.timeseries import resample_signal
@@ -223,6 +222,10 @@ def cfc_filter(values: np.ndarray, sample_rate_hz: float, cfc: float) -> np.ndar
     pad = int(min(values.size - 1, max(9, round(10 * sample_rate_hz / (CFC_DESIGN_FACTOR * cfc)))))
     if values.size < 4:
         return values.copy()
+    from scipy import (
+        signal as sps,
+    )  # imported on use: scipy.signal takes seconds to import, and a case process never filters
+
     return sps.filtfilt(b, a, values, padtype="odd", padlen=pad)
 
 

@@ -18,7 +18,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import signal as sps
 
 from pig_exudyn.analysis.filters import SamplingError
 
@@ -104,6 +103,8 @@ def amplitude_spectrum(
         raise SamplingError(f"{n} sample(s): a spectrum needs at least two")
     if detrend:
         values = values - np.mean(values)
+    from scipy import signal as sps  # imported on use: scipy.signal takes seconds to import
+
     weights = sps.get_window(window, n, fftbins=True)
     amplitude = np.abs(np.fft.rfft(values * weights)) / np.sum(weights)
     amplitude[1:] *= 2.0
@@ -149,6 +150,8 @@ def power_spectral_density(
         raise SamplingError(f"overlap {overlap} must be in [0, 1)")
     nperseg = int(min(values.size, max(2, round(segment_s * sample_rate_hz))))
     noverlap = int(min(nperseg - 1, round(overlap * nperseg)))
+    from scipy import signal as sps  # imported on use (see amplitude_spectrum)
+
     frequency, density = sps.welch(
         values,
         fs=sample_rate_hz,
@@ -206,6 +209,8 @@ def spectral_peaks(
     """
     step = float(frequency_hz[1] - frequency_hz[0]) if frequency_hz.size > 1 else 1.0
     distance = max(1, int(round(min_separation_hz / step)))
+    from scipy import signal as sps  # imported on use (see amplitude_spectrum)
+
     index, _ = sps.find_peaks(values, distance=distance)
     best = sorted(index, key=lambda i: values[i], reverse=True)[:count]
     return [SpectralPeak(float(frequency_hz[i]), float(values[i])) for i in sorted(best)]
@@ -224,6 +229,8 @@ def fundamental_frequency(spectrum: Spectrum, rel_height: float = 0.1) -> float:
     top = float(np.max(amplitude[1:]))
     if top <= 0.0:
         return math.nan
+    from scipy import signal as sps  # imported on use (see amplitude_spectrum)
+
     index, _ = sps.find_peaks(np.concatenate([amplitude, [0.0]]), height=rel_height * top)
     return float(spectrum.frequency_hz[index[0]]) if index.size else math.nan
 

@@ -11,15 +11,19 @@ from __future__ import annotations
 import math
 import re
 from functools import lru_cache
-
-import pint
+from typing import TYPE_CHECKING
 
 from pig_exudyn.errors import ConfigError, clip, echo
+
+if TYPE_CHECKING:  # pint is imported on first use: a case process gets SI values and never parses a unit
+    import pint
 
 
 @lru_cache(maxsize=1)
 def unit_registry() -> pint.UnitRegistry:
     """The package's one pint registry (created lazily, shared)."""
+    import pint
+
     return pint.UnitRegistry()
 
 
@@ -107,6 +111,8 @@ def _conversion(value: object, si_unit: str) -> float | _Refusal:
 
 
 def _convert(value: object, si_unit: str) -> float:
+    import pint
+
     ureg = unit_registry()
     target = ureg.Unit(si_unit) if si_unit else ureg.dimensionless
     quantity = _parse_quantity(value)
@@ -145,6 +151,8 @@ _QUANTITY = re.compile(rf"\s*({_NUMBER})\s*({_UNIT})?\s*")
 
 
 def _parse_quantity(value: object) -> pint.Quantity:
+    import pint
+
     ureg = unit_registry()
     if isinstance(value, bool) or value is None:
         raise _Refused(f"{echo(value)} is not a number")

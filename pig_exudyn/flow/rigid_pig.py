@@ -18,7 +18,6 @@ from __future__ import annotations
 from collections.abc import Callable
 
 import numpy as np
-from scipy.optimize import brentq
 
 from pig_exudyn.flow.column import PigFlowLine
 
@@ -75,6 +74,8 @@ class RigidPigLine:
         RuntimeError
             No sign change of the step's residual within :data:`MAX_WIDENINGS` widenings.
         """
+        from scipy.optimize import brentq  # imported on use: scipy.optimize is slow to import
+
         v = self.velocity
         width = max(abs(self._residual(v, dt)) * dt / self.mass, 1e-9 * max(abs(v), 1.0))
         for _ in range(MAX_WIDENINGS):

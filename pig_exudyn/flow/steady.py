@@ -10,7 +10,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from pig_exudyn.flow import column_kernel as ck
 from pig_exudyn.flow.bypass import orifice_mass_flow
@@ -67,6 +66,8 @@ def _steady_profile(eos: EquationOfState, geo: np.ndarray, flux: float, p_face: 
 
     x_eval = np.append(np.asarray(x_cells, float), x_end)
     order = np.argsort(np.abs(x_eval - x_face))  # solve_ivp wants the points in the direction of integration
+    from scipy.integrate import solve_ivp  # imported on use: scipy.integrate is slow to import
+
     solution = solve_ivp(slope, (x_face, x_end), [p_face], t_eval=x_eval[order], rtol=1e-10, atol=1e-8 * p_face)
     if not solution.success or solution.y.shape[1] != x_eval.size:
         raise ValueError(

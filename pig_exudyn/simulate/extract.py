@@ -33,7 +33,6 @@ from dataclasses import dataclass
 
 import exudyn as exu
 import numpy as np
-from scipy.integrate import cumulative_trapezoid
 
 from pig_exudyn.model.builder import PigSystem
 from pig_exudyn.model.contact_vectorised import evaluate_tips
@@ -225,8 +224,8 @@ def energy_series(
         q_t = read_sensor(mbs, system.sensors["velocities"])[:, 1:]
         terms = tree_energy_terms(cfg, system.tree.geometry, q, q_t)
         potential = terms.gravity + terms.springs + contact.potential_energy
-        dissipated = cumulative_trapezoid(terms.damper_power + contact.dissipation_power, time, initial=0.0)
-        drive_work = cumulative_trapezoid(drive_force * axial_velocity, time, initial=0.0)
+        dissipated = _cumulative_trapezoid(terms.damper_power + contact.dissipation_power, time)
+        drive_work = _cumulative_trapezoid(drive_force * axial_velocity, time)
         return EnergySeries(terms.kinetic, potential, dissipated, drive_work)
     d = cfg.disc
     kinetic = read_sensor_values(mbs, es["kinetic"])[:, :, 0].sum(axis=0)
@@ -243,8 +242,8 @@ def energy_series(
         kinetic = kinetic + terms.kinetic
         potential = potential + terms.potential
         damper_power = damper_power + terms.dissipation_power
-    dissipated = cumulative_trapezoid(damper_power + contact.dissipation_power, time, initial=0.0)
-    drive_work = cumulative_trapezoid(drive_force * axial_velocity, time, initial=0.0)
+    dissipated = _cumulative_trapezoid(damper_power + contact.dissipation_power, time)
+    drive_work = _cumulative_trapezoid(drive_force * axial_velocity, time)
     return EnergySeries(kinetic, potential, dissipated, drive_work)
 
 
@@ -366,3 +365,10 @@ def resampled_to_step(columns: dict[str, np.ndarray], step: float) -> dict[str, 
     return {
         name: (grid if name == "time_s" else resample_signal(time, values, step)[1]) for name, values in columns.items()
     }
+
+
+def _cumulative_trapezoid(values: np.ndarray, time: np.ndarray) -> np.ndarray:
+    """Running trapezoidal integral of ``values`` over ``time`` from 0 (scipy's ``cumulative_trapezoid``
+    with ``initial=0``, without importing scipy.integrate in every case process)."""
+    steps = 0.5 * (values[1:] + values[:-1]) * np.diff(time)
+    return np.concatenate(([0.0], np.cumsum(steps)))
