@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import argparse
 import contextlib
-import dataclasses
 import logging
 import shlex
 import signal
@@ -24,6 +23,7 @@ from pig_exudyn.cli.checks import check_jobs
 from pig_exudyn.cli.modes import MODES_COMMANDS, add_modes_commands
 from pig_exudyn.cli.viz import VIEWER_COMMANDS, add_viewer_commands
 from pig_exudyn.config.study import Study, load_study, parse_cli_overrides
+from pig_exudyn.config.study_cases import parse_cli_sweep
 from pig_exudyn.errors import (
     EXIT_BAD_INPUT,
     EXIT_INTERRUPTED,
@@ -71,7 +71,18 @@ def build_parser() -> argparse.ArgumentParser:
 def _add_validate_command(sub) -> None:
     validate = sub.add_parser("validate", help="check a study (or calibration) file without running it")
     validate.add_argument("study", type=Path)
-    validate.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
+    validate.add_argument(
+        "--set",
+        dest="overrides",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="override a dotted key for every case (not one the study varies: see --sweep)",
+    )
+    _add_sweep_option(validate)
+    validate.add_argument(
+        "--case", dest="cases", action="append", default=[], metavar="NAME", help="check only this case's settings"
+    )
     validate.add_argument(
         "--show", action="store_true", help="print every resolved SI value per case, with its unit and source"
     )
@@ -98,8 +109,10 @@ def _add_run_command(sub) -> None:
         action="append",
         default=[],
         metavar="KEY=VALUE",
-        help="override a dotted key for every case, e.g. --set solver.end_time='0.1 s'",
+        help="override a dotted key for every case, e.g. --set solver.end_time='0.1 s' (not one the study "
+        "varies: see --sweep)",
     )
+    _add_sweep_option(run)
     run.add_argument(
         "--jobs",
         type=int,
@@ -146,6 +159,18 @@ def _add_run_command(sub) -> None:
     )
 
 
+def _add_sweep_option(command) -> None:
+    command.add_argument(
+        "--sweep",
+        dest="sweeps",
+        action="append",
+        default=[],
+        metavar="KEY=V1,V2",
+        help="vary a dotted key (or parameters) over these values, e.g. --sweep drive.velocity='2 m/s,3 m/s': "
+        "replaces the study's values of that key, or adds it to the product (pig_exudyn.config.study_cases)",
+    )
+
+
 def _add_report_commands(sub) -> None:
     """``report`` (the report of one result folder) and ``fidelity`` (the page over several)."""
     report = sub.add_parser(
@@ -180,13 +205,15 @@ def cmd_validate(args: argparse.Namespace) -> int:
         return _validate_calibration(args)
     if is_fidelity_file(args.study):
         return _validate_fidelity(args)
-    study = load_study(args.study, parse_cli_overrides(args.overrides))
+    study = load_study(args.study, parse_cli_overrides(args.overrides), parse_cli_sweep(args.sweeps), cases=args.cases)
     print(f"{args.study}: valid, {len(study.cases)} case(s): {', '.join(c.name for c in study.cases)}")
     print_config_warnings(study)
     if args.show:
         from pig_exudyn.workflows.report import resolved_values_table
 
-        _print_parameter_files(study.parameter_set)
+        sets = {s.name: s for s in (c.parameter_set or study.parameter_set for c in study.cases)}
+        for parameter_set in sets.values():  # a study comparing parameter sets lists each
+            _print_parameter_files(parameter_set)
         for case in study.cases:
             print(resolved_values_table(f"case {case.name}", case.config, case.origins))
     return 0
@@ -195,11 +222,11 @@ def cmd_validate(args: argparse.Namespace) -> int:
 def _validate_calibration(args: argparse.Namespace) -> int:
     from pig_exudyn.workflows.calibrate import load_calibration
 
-    if args.overrides:
+    if args.overrides or args.sweeps or args.cases:
         raise ConfigError(
             "applies to study files; a calibration file fixes its overrides under set:",
             source=str(args.study),
-            key="--set",
+            key="--set" if args.overrides else "--sweep" if args.sweeps else "--case",
         )
     spec = load_calibration(args.study)
     print(
@@ -217,9 +244,11 @@ def _validate_calibration(args: argparse.Namespace) -> int:
 def _validate_fidelity(args: argparse.Namespace) -> int:
     from pig_exudyn.config.fidelity_spec import load_fidelity_spec
 
-    if args.overrides:
+    if args.overrides or args.sweeps or args.cases:
         raise ConfigError(
-            "applies to study files; a fidelity file names result folders only", source=str(args.study), key="--set"
+            "applies to study files; a fidelity file names result folders only",
+            source=str(args.study),
+            key="--set" if args.overrides else "--sweep" if args.sweeps else "--case",
         )
     spec = load_fidelity_spec(args.study)
     screening = f"screening {spec.screening.name}, " if spec.screening else ""
@@ -252,7 +281,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     overrides = parse_cli_overrides(args.overrides)
     if args.solution:
         overrides["output.solution_file"] = True
-    study = only_cases(load_study(args.study, overrides), args.cases)
+    study = load_study(args.study, overrides, parse_cli_sweep(args.sweeps), cases=args.cases)
     if args.scheduler is None:  # a remote cluster's size is its own
         check_jobs(args.jobs)
     out = args.out or Path("results") / study.name
@@ -294,6 +323,7 @@ def resume_command(args: argparse.Namespace, out: Path) -> str:
     """The ``run`` command that continues an interrupted run: same study, overrides, executor; --resume."""
     words = ["pig-exudyn", "run", str(args.study), "--out", str(out), "--resume"]
     words += [w for item in args.overrides for w in ("--set", item)]
+    words += [w for item in getattr(args, "sweeps", []) for w in ("--sweep", item)]
     words += [w for name in getattr(args, "cases", []) for w in ("--case", name)]
     options = {"--solution": args.solution, "--no-report": args.no_report}
     words += [flag for flag, given in options.items() if given]
@@ -307,25 +337,6 @@ def resume_command(args: argparse.Namespace, out: Path) -> str:
         if value is not None:
             words += [flag, f"{value:g}" if isinstance(value, float) else str(value)]
     return shlex.join(words)
-
-
-def only_cases(study: Study, names: list[str]) -> Study:
-    """The study with only the cases named by ``run --case`` (all of them if none is named).
-
-    Raises
-    ------
-    ConfigError
-        A name that is not a case of the study (the message lists the cases).
-    """
-    if not names:
-        return study
-    known = [c.name for c in study.cases]
-    unknown = [n for n in names if n not in known]
-    if unknown:
-        raise ConfigError(
-            f"{unknown[0]!r} is not a case of study {study.name}; choose from {', '.join(known)}", key="--case"
-        )
-    return dataclasses.replace(study, cases=tuple(c for c in study.cases if c.name in names))
 
 
 def cmd_report(args: argparse.Namespace) -> int:

@@ -9,12 +9,14 @@
     set: {weld.height: 2 mm}          # overrides for every case, dotted keys
     solver: {type: generalized_alpha, spectral_radius: 0.8, step: 5e-5 s, end_time: 1 s}
     sweep: {drive.velocity: [1.5 m/s, 2.5 m/s, 3.5 m/s]}   # cartesian product over dotted keys
-    # or cases: [{name: v1.5, set: {drive.velocity: 1.5 m/s}}, ...]
+    # or cases: [{name: v1.5, set: {drive.velocity: 1.5 m/s}}, {name: soft, parameters: my_soft}, ...]
     # or design: {method: latin_hypercube, samples: 40, seed: 1, ranges: {weld.height: [1 mm, 4 mm]}}
     compare: [solver.type, solver.step]   # optional: keys whose effect the report compares
 
 A ``design:`` is a sampled study (Latin hypercube, Sobol', Morris, Saltelli; see
-:mod:`pig_exudyn.config.design`). A study has at most :data:`~pig_exudyn.config.design.MAX_CASES`
+:mod:`pig_exudyn.config.design`); a sweep, a cases list (each case with its own ``parameters:`` if
+it likes) and ``--sweep`` are made by :mod:`pig_exudyn.config.study_cases`, which also refuses a
+``--set`` of a key the study varies. A study has at most :data:`~pig_exudyn.config.design.MAX_CASES`
 cases, counted before any is built.
 
 :func:`load_study` validates everything (every case's configuration is resolved) before anything
@@ -23,33 +25,41 @@ runs, so a typo fails in a second, not after an hour of simulation.
 
 from __future__ import annotations
 
-import itertools
-import math
-import re
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import yaml
+
 from pig_exudyn.config._yaml import parse_yaml, read_yaml_mapping
 from pig_exudyn.config.checks import config_warnings
-from pig_exudyn.config.design import Design, check_case_count, parse_design
+from pig_exudyn.config.design import Design, parse_design
 from pig_exudyn.config.media import MEDIUM_PREFIX, find_medium, medium_sources
 from pig_exudyn.config.names import name_problem
 from pig_exudyn.config.parameter_sets import ParameterSet, load_named_set
 from pig_exudyn.config.records import PigConfig
 from pig_exudyn.config.resolve import convert_value, resolve_config
 from pig_exudyn.config.specs import PARAMETER_SPECS
+from pig_exudyn.config.study_cases import (
+    DOTTED_MAPPING,
+    PARAMETERS,
+    SWEEP_OPTION,
+    CaseLayer,
+    case_layers,
+    check_cli_overrides,
+    mapping_value,
+    merged_sweep,
+    study_sweep,
+)
 from pig_exudyn.errors import ConfigError, echo
 
-#: what the set:, solver:, sweep: and cases[i].set: blocks of a study hold
-DOTTED_MAPPING = "a mapping of dotted keys to values"
+__all__ = ["DOTTED_MAPPING", "Study", "StudyCase", "ValueOrigin", "load_study", "mapping_value", "parse_cli_overrides"]
 
 STUDY_KEYS = ("name", "description", "parameters", "set", "solver", "sweep", "cases", "design", "compare")
 CASE_FORMS = ("sweep", "cases", "design")  #: the keys that give a study its cases (at most one)
-CASE_KEYS = ("name", "set")
 #: how config.json names the layer of an override (the study file's own path is left out: results move)
-_LAYER_NAMES = {"set": "study set", "solver": "study solver", "--set": "--set"}
+_LAYER_NAMES = {"set": "study set", "solver": "study solver", "--set": "--set", SWEEP_OPTION: SWEEP_OPTION}
 
 
 @dataclass(frozen=True)
@@ -70,13 +80,14 @@ class StudyCase:
     config: PigConfig
     origins: dict[str, ValueOrigin] = field(default_factory=dict)  #: dotted key -> where its value comes from
     warnings: tuple[str, ...] = ()  #: doubtful values allowed deliberately (checks.config_warnings), for the summary
+    parameter_set: ParameterSet | None = None  #: the set the case resolves from (its own or the study's)
 
     def value_sources(self) -> dict[str, str]:
         """Return dotted key -> where its value comes from, as config.json states it.
 
         The parameter set's source text, or the layer that set it with the value as written
         (``study set: '2 mm'``, ``study solver:``, ``study sweep:``, ``study cases:``, ``study design:``,
-        ``--set:``).
+        ``--sweep:``, ``--set:``).
 
         Returns
         -------
@@ -98,21 +109,48 @@ class Study:
 
     name: str
     description: str
-    parameter_set: ParameterSet
+    parameter_set: ParameterSet  #: the study's parameter set (a case may name its own: StudyCase.parameter_set)
     common: dict[str, Any]  #: raw overrides applied to every case (set, solver, CLI --set)
     cases: tuple[StudyCase, ...]
     compare: tuple[str, ...]
     source: str  #: the study file
     kind: str = "base"  #: how the cases are given: "sweep", "cases", "design" or "base" (one case)
     design: Design | None = None  #: the sampled design of a ``design:`` study
+    sweep_given: dict[str, list[Any]] = field(default_factory=dict)  #: ``--sweep`` keys and their raw values
+    recorded: str = ""  #: the study file as the run records it with ``--sweep`` applied ("": the file itself)
+
+    @property
+    def parameter_set_names(self) -> tuple[str, ...]:
+        """The names of the parameter sets the cases resolve from, in order of first use."""
+        names = [c.parameter_set.name if c.parameter_set else self.parameter_set.name for c in self.cases]
+        return tuple(dict.fromkeys(names)) or (self.parameter_set.name,)
+
+    def recorded_text(self) -> str:
+        """Return the study file as a result folder keeps it (``study.yaml``).
+
+        The file's own text; with ``--sweep``, the study that ran: the file's keys with its
+        ``sweep:`` (or ``cases:``) as ``--sweep`` made it, below a comment naming the option.
+
+        Returns
+        -------
+        str
+            YAML text.
+        """
+        return self.recorded or Path(self.source).read_text(encoding="utf-8")
 
 
-def load_study(path: str | Path, cli_overrides: Mapping[str, Any] | None = None) -> Study:
+def load_study(
+    path: str | Path,
+    cli_overrides: Mapping[str, Any] | None = None,
+    cli_sweep: Mapping[str, Sequence[Any]] | None = None,
+    *,
+    cases: Sequence[str] = (),
+) -> Study:
     """Read and validate a study file.
 
-    The study's parameter set is found by name along the parameter-set search path; every case's
-    values are converted to SI and checked against the dotted keys' units, ranges and cross-field
-    rules before anything is built.
+    The study's parameter set (and any case's own) is found by name along the parameter-set search
+    path; every case's values are converted to SI and checked against the dotted keys' units,
+    ranges and cross-field rules before anything is built.
 
     Parameters
     ----------
@@ -120,7 +158,14 @@ def load_study(path: str | Path, cli_overrides: Mapping[str, Any] | None = None)
         The study YAML.
     cli_overrides : mapping, optional
         Dotted key -> raw value from ``--set``, with its unit in the value (e.g.
-        ``{"solver.end_time": "0.5 s"}``); applied to every case, after the study's own.
+        ``{"solver.end_time": "0.5 s"}``); applied to every case, after the study's own. A key the
+        study varies is refused (:func:`pig_exudyn.config.study_cases.check_cli_overrides`).
+    cli_sweep : mapping, optional
+        Dotted key (or ``parameters``) -> raw values from ``--sweep``
+        (:func:`pig_exudyn.config.study_cases.parse_cli_sweep`), e.g. ``{"drive.velocity": ["2 m/s",
+        "3 m/s"]}``: how it combines with the study's cases is in :mod:`pig_exudyn.config.study_cases`.
+    cases : sequence of str, optional
+        Keep only these cases (``run --case``); every case is still validated.
 
     Returns
     -------
@@ -131,17 +176,12 @@ def load_study(path: str | Path, cli_overrides: Mapping[str, Any] | None = None)
     Raises
     ------
     ConfigError
-        Missing file, YAML syntax error, unknown key, bad value: the message names file and key.
+        Missing file, YAML syntax error, unknown key, bad value, a ``--set`` of a varied key, an
+        unknown case name: the message names file (or option) and key.
     """
     source = str(path)
     data = _read_yaml(Path(path))
-    unknown = sorted(map(str, set(data) - set(STUDY_KEYS)))  # YAML keys may be ints
-    if unknown:
-        raise ConfigError(f"unknown study key; allowed: {', '.join(STUDY_KEYS)}", source=source, key=unknown[0])
-    name = _require_str(data, "name", source)
-    problem = name_problem(name, case=False)  # the name is the result folder: "..", "/" would leave results/
-    if problem:
-        raise ConfigError(f"{echo(name)} is not a valid folder name: it {problem}", source=source, key="name")
+    name = _check_top_level(data, source)
     parameter_set = load_named_set(data.get("parameters", "paper"), Path(path).parent, source)
     given = mapping_value(data.get("set", {}), "set", source, what=DOTTED_MAPPING)
     solver = {
@@ -151,43 +191,152 @@ def load_study(path: str | Path, cli_overrides: Mapping[str, Any] | None = None)
     both = sorted(str(k) for k in set(given) & set(solver))
     if both:  # which of the two would win is a question the file should not leave open
         raise ConfigError("is given both in set: and in solver:; give it once", source=source, key=both[0])
-    common = {**given, **solver}
-    cli = dict(cli_overrides or {})
+    cli, sweep_given = dict(cli_overrides or {}), {k: list(v) for k, v in (cli_sweep or {}).items()}
     kind = _case_form(data, source)
-    case_label = f"{source}: {kind}"
-    layers = [(given, f"{source}: set"), (solver, f"{source}: solver")]
     design = None
     if kind == "design":
-        units = _powered_units(data["design"], source, parameter_set, common, cli)
+        if sweep_given:
+            raise ConfigError(
+                "a design: study samples its cases; list conditions under design.at: in the study file",
+                source=SWEEP_OPTION,
+                key=next(iter(sweep_given)),
+            )
+        units = _powered_units(data["design"], source, parameter_set, {**given, **solver}, cli)
         design = parse_design(data["design"], source, units)
-        case_layers = design.case_layers()
+        layers = [CaseLayer(n, o) for n, o in design.case_layers()]
     else:
-        case_layers = _case_layers(data, source)
-    cases = []
-    for case_name, overrides in case_layers:
-        config = resolve_config(parameter_set, given, solver, overrides, cli, sources=(source, source, source, "--set"))
-        origins = case_origins(config, parameter_set, source, *layers, (overrides, case_label), (cli, "--set"))
-        cases.append(StudyCase(case_name, overrides, config, origins, tuple(config_warnings(config))))
+        layers = case_layers(data, source, sweep_given)
+        kind = "sweep" if kind == "base" and sweep_given else kind
+    chosen = _chosen_layers(layers, cases, name)
+    check_cli_overrides(cli, kind, chosen)
+    resolved = _CaseResolver(parameter_set, source, kind, given, solver, cli)
+    built = [resolved.case(layer) for layer in layers]
+    return Study(
+        name,
+        str(data.get("description", "")),
+        parameter_set,
+        {**given, **solver, **cli},
+        tuple(c for c in built if any(c.name == layer.name for layer in chosen)),
+        _compare(data, source),
+        source,
+        kind,
+        design,
+        sweep_given,
+        _recorded_text(data, source, layers, sweep_given) if sweep_given else "",
+    )
+
+
+def _check_top_level(data: dict, source: str) -> str:
+    """The study's name, after refusing unknown top-level keys and a name that is no folder."""
+    unknown = sorted(map(str, set(data) - set(STUDY_KEYS)))  # YAML keys may be ints
+    if unknown:
+        raise ConfigError(f"unknown study key; allowed: {', '.join(STUDY_KEYS)}", source=source, key=unknown[0])
+    name = _require_str(data, "name", source)
+    problem = name_problem(name, case=False)  # the name is the result folder: "..", "/" would leave results/
+    if problem:
+        raise ConfigError(f"{echo(name)} is not a valid folder name: it {problem}", source=source, key="name")
+    return name
+
+
+def _compare(data: dict, source: str) -> tuple[str, ...]:
     compare = data.get("compare", [])
     if compare is None:
         compare = []
     if not isinstance(compare, list):
         raise ConfigError(f"{echo(compare)} must be a list of dotted keys", source=source, key="compare")
-    compare = tuple(compare)
     for key in compare:
         if not isinstance(key, str) or key not in PARAMETER_SPECS:
             raise ConfigError("unknown key in compare", source=source, key=str(key))
-    return Study(
-        name,
-        str(data.get("description", "")),
-        parameter_set,
-        {**common, **cli},
-        tuple(cases),
-        compare,
-        source,
-        kind,
-        design,
-    )
+    return tuple(compare)
+
+
+def _chosen_layers(layers: list[CaseLayer], names: Sequence[str], study: str) -> list[CaseLayer]:
+    """The cases ``--case`` names (all if none); an unknown name is refused, listing the study's cases."""
+    if not names:
+        return layers
+    known = [layer.name for layer in layers]
+    unknown = [n for n in names if n not in known]
+    if unknown:
+        raise ConfigError(
+            f"{unknown[0]!r} is not a case of study {study}; choose from {', '.join(known)}", key="--case"
+        )
+    return [layer for layer in layers if layer.name in names]
+
+
+class _CaseResolver:
+    """Resolves the cases of one study: its layers over each case's parameter set (each set loaded once)."""
+
+    def __init__(self, parameter_set: ParameterSet, source: str, kind: str, given: dict, solver: dict, cli: dict):
+        self.parameter_set, self.source, self.kind = parameter_set, source, kind
+        self.given, self.solver, self.cli = given, solver, cli
+        self.sets: dict[str, ParameterSet] = {}
+
+    def case(self, layer: CaseLayer) -> StudyCase:
+        """The case of ``layer``, resolved and validated, with the origin of each value."""
+        source = self.source
+        pset = self._set_of(layer)
+        config = resolve_config(
+            pset,
+            self.given,
+            self.solver,
+            layer.overrides,
+            layer.given,
+            self.cli,
+            sources=(source, source, source, SWEEP_OPTION, "--set"),
+        )
+        origins = case_origins(
+            config,
+            pset,
+            source,
+            (self.given, f"{source}: set"),
+            (self.solver, f"{source}: solver"),
+            (layer.overrides, f"{source}: {self.kind}"),
+            (layer.given, SWEEP_OPTION),
+            (self.cli, "--set"),
+        )
+        replaced = [  # --set over a value the case gives itself: allowed where no variation is lost, but said
+            f"--set {key}={self.cli[key]!r} replaces the case's own {layer.overrides[key]!r}"
+            for key in self.cli
+            if key in layer.overrides
+        ]
+        warnings = (*config_warnings(config), *replaced)
+        return StudyCase(layer.name, {**layer.overrides, **layer.given}, config, origins, warnings, pset)
+
+    def _set_of(self, layer: CaseLayer) -> ParameterSet:
+        """The case's own parameter set (an error names the case and where it was named), or the study's."""
+        if layer.parameters is None:
+            return self.parameter_set
+        name = layer.parameters
+        if not isinstance(name, str) or name not in self.sets:
+            folder = Path(self.source).parent
+            where = layer.parameters_source or self.source
+            try:
+                self.sets[str(name)] = load_named_set(name, folder, where)
+            except ConfigError as exc:
+                if exc.source != where or exc.key != PARAMETERS:  # the set's own file is malformed: its message
+                    raise
+                text = str(exc).removeprefix(f"{where}: {PARAMETERS}: ")
+                raise ConfigError(f"case {layer.name}: {text}", source=where, key=layer.parameters_key) from None
+        return self.sets[str(name)]
+
+
+def _recorded_text(data: dict, source: str, layers: list[CaseLayer], sweep_given: dict[str, list[Any]]) -> str:
+    """The study that ran with ``--sweep``: the file's keys with the sweep (or the cases) ``--sweep`` made."""
+    record = dict(data)
+    if "cases" in data:
+        record["cases"] = [
+            {
+                "name": layer.name,
+                **({PARAMETERS: layer.parameters} if layer.parameters is not None else {}),
+                "set": {**layer.overrides, **layer.given},
+            }
+            for layer in layers
+        ]
+    else:
+        record["sweep"] = merged_sweep(study_sweep(data, source), sweep_given)
+    options = " ".join(f"--sweep {k}={','.join(map(str, v))}" for k, v in sweep_given.items())
+    header = f"# {Path(source).name} with {options}\n"
+    return header + yaml.safe_dump(record, sort_keys=False, allow_unicode=True, width=120)
 
 
 def _case_form(data: dict, source: str) -> str:
@@ -263,112 +412,6 @@ def value_origins(parameter_set: ParameterSet, *layers: tuple[Mapping[str, Any],
     for overrides, label in layers:
         origins.update({key: ValueOrigin(value, label) for key, value in overrides.items()})
     return origins
-
-
-def mapping_value(
-    value: Any, key: str, source: str | None = None, *, what: str = "a mapping", none_is_empty: bool = True
-) -> dict[str, Any] | None:
-    """Copy a mapping read from a file (a YAML block, a JSON object); the one check of its kind.
-
-    Parameters
-    ----------
-    value : any
-        The value read.
-    key : str
-        Its key in the file, named in the error.
-    source : str, optional
-        The file, named in the error.
-    what : str
-        What the value must be, in the error ("a mapping of dotted keys to values").
-    none_is_empty : bool
-        A missing value (None) is an empty dict; ``False``: it stays None.
-
-    Returns
-    -------
-    dict of str to any or None
-        A copy of ``value``; for None an empty dict, or None with ``none_is_empty=False``.
-
-    Raises
-    ------
-    ConfigError
-        ``value`` is neither None nor a mapping.
-    """
-    if value is None:
-        return {} if none_is_empty else None
-    if not isinstance(value, Mapping):
-        raise ConfigError(f"{echo(value)} must be {what}", source=source, key=key)
-    return dict(value)
-
-
-def _case_layers(data: dict, source: str) -> list[tuple[str, dict[str, Any]]]:
-    """(case name, raw overrides) for a ``sweep`` (cartesian product) or a ``cases`` list."""
-    if "cases" in data:
-        return _explicit_cases(data["cases"], source)
-    sweep = mapping_value(data.get("sweep", {}), "sweep", source, what=DOTTED_MAPPING)
-    if not sweep:
-        return [("base", {})]
-    for key, values in sweep.items():
-        if not isinstance(values, list) or not values:
-            raise ConfigError(f"{echo(values)} must be a non-empty list of values", source=source, key=f"sweep.{key}")
-    check_case_count(math.prod(len(v) for v in sweep.values()), source, "sweep")
-    keys = list(sweep)
-    layers, seen = [], set()
-    for combination in itertools.product(*(sweep[k] for k in keys)):
-        overrides = dict(zip(keys, combination))
-        name = "_".join(_label(k, v) for k, v in overrides.items())
-        if name in seen:  # the cases would share one result folder
-            raise ConfigError(
-                f"two swept values give the same case name {echo(name)}; sweep distinct values",
-                source=source,
-                key="sweep",
-            )
-        problem = name_problem(name, case=True)
-        if problem:
-            raise ConfigError(
-                f"the swept values give the case name {echo(name)}, and it {problem}; give the cases "
-                "with cases: [{name, set}] instead",
-                source=source,
-                key="sweep",
-            )
-        seen.add(name)
-        layers.append((name, overrides))
-    return layers
-
-
-def _explicit_cases(cases: Any, source: str) -> list[tuple[str, dict[str, Any]]]:
-    if not isinstance(cases, list) or not cases:
-        raise ConfigError("cases must be a non-empty list of {name, set}", source=source, key="cases")
-    check_case_count(len(cases), source, "cases")
-    layers, seen = [], set()
-    for i, case in enumerate(cases):
-        if not isinstance(case, dict) or "name" not in case:
-            raise ConfigError("each case needs a name", source=source, key=f"cases[{i}]")
-        extra = sorted(map(str, set(case) - set(CASE_KEYS)))  # YAML keys may be ints
-        if extra:
-            raise ConfigError(
-                f"unknown case key; allowed: {', '.join(CASE_KEYS)}", source=source, key=f"cases[{i}].{extra[0]}"
-            )
-        name = case["name"]
-        if isinstance(name, (int, float)) and not isinstance(name, bool):
-            name = str(name)  # "name: 1" and "name: 1.5" are meant as text
-        if not isinstance(name, str) or not name:
-            raise ConfigError(f"{echo(name)} must be a non-empty string", source=source, key=f"cases[{i}].name")
-        problem = name_problem(name, case=True)
-        if problem or name in seen:
-            raise ConfigError(
-                f"{echo(name)} must be a unique folder name: it {problem or 'is the name of an earlier case'}",
-                source=source,
-                key=f"cases[{i}].name",
-            )
-        seen.add(name)
-        layers.append((name, mapping_value(case.get("set", {}), f"cases[{i}].set", source, what=DOTTED_MAPPING)))
-    return layers
-
-
-def _label(key: str, value: Any) -> str:
-    """Folder-safe case label from a swept key and value, e.g. ``velocity-1.5m_s``."""
-    text = f"{str(key).split('.')[-1]}-{value}".replace(" ", "").replace("/", "_").replace("*", "")
-    return re.sub(r"[^A-Za-z0-9_.=-]", "", text)
 
 
 def parse_cli_overrides(items: list[str], option: str = "--set") -> dict[str, Any]:

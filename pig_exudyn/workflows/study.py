@@ -297,7 +297,7 @@ def _run_in_folder(
         log.info("removed %d unfinished case(s) an earlier run left in %s", removed, folder.root)
     if force:
         folder.forget_results({c.name for c in study.cases})
-    folder.write_study_file(Path(study.source).read_text(encoding="utf-8"))
+    folder.write_study_file(study.recorded_text())  # with --sweep: the sweep that ran, not the file's
     records = _kept_records(study, folder, retry_failed)
     todo = [c for c in study.cases if c.name not in records]
     _warn_outside_coverage(todo)
@@ -360,7 +360,7 @@ def _study_summary(study: Study, records: dict[str, CaseRecord], wall_time_s: fl
         study.name,
         tuple(records[c.name].entry for c in study.cases),
         study.description,
-        study.parameter_set.name,
+        ", ".join(study.parameter_set_names),  # a study comparing sets (per-case parameters:) names each
         header.versions,
         header.config_hash,
         tuple(study.compare),
