@@ -276,12 +276,12 @@ def _print_parameter_files(parameter_set) -> None:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    from pig_exudyn.workflows.study import ExecutorOptions, StudyInterrupted, run_study  # exudyn only when running
-
     overrides = parse_cli_overrides(args.overrides)
     if args.solution:
         overrides["output.solution_file"] = True
     study = load_study(args.study, overrides, parse_cli_sweep(args.sweeps), cases=args.cases)
+    # Exudyn and the executors only once the study is valid: bad input is refused in a fraction of a second
+    from pig_exudyn.workflows.study import ExecutorOptions, StudyInterrupted, run_study
     if args.scheduler is None:  # a remote cluster's size is its own
         check_jobs(args.jobs)
     out = args.out or Path("results") / study.name

@@ -75,7 +75,7 @@ def test_explicit_cases_and_layer_order(tmp_path):
         name: explicit
         description: three cases
         parameters: paper
-        set: {body.mass: 4 kg, drive.velocity: 2 m/s}
+        set: {body.mass: 4 kg, drive.velocity: 2 m/s, weld.height: 2 mm}
         solver: {type: trapezoidal, step: 1e-4 s}
         cases:
           - {name: plain}
@@ -84,19 +84,20 @@ def test_explicit_cases_and_layer_order(tmp_path):
         compare: [body.mass]
     """,
     )
-    study = load_study(path, {"drive.velocity": "3.5 m/s"})
+    study = load_study(path, {"weld.height": "3 mm"})
     by_name = {c.name: c.config for c in study.cases}
     assert list(by_name) == ["plain", "heavy", "fast"]
     assert by_name["plain"].body.mass == pytest.approx(4.0, rel=RTOL, abs=0.0)  # study set
     assert by_name["heavy"].body.mass == pytest.approx(5.0, rel=RTOL, abs=0.0)  # case beats set
+    assert by_name["fast"].drive.velocity == pytest.approx(3.0, rel=RTOL, abs=0.0)  # case beats set
     for config in by_name.values():
-        assert config.drive.velocity == pytest.approx(3.5, rel=RTOL, abs=0.0)  # --set beats case
+        assert config.weld.height == pytest.approx(3e-3, rel=RTOL, abs=0.0)  # --set beats set
         assert config.solver.type == "trapezoidal"  # solver -> solver.*
         assert config.solver.step == pytest.approx(1e-4, rel=RTOL, abs=0.0)
     assert study.description == "three cases"
     assert study.compare == ("body.mass",)
     assert study.common["solver.type"] == "trapezoidal"
-    assert study.common["drive.velocity"] == "3.5 m/s"
+    assert study.common["weld.height"] == "3 mm"
     assert study.source == str(path)
 
 

@@ -177,7 +177,7 @@ def test_the_same_study_resumes_and_a_subset_of_its_cases_too(tmp_path, fake_sol
     study = load_study(tmp_path / "beta.yaml")
     run_study(study, out, executor=INLINE, show_progress=False, report=False, resume=True)
     assert fake_solve.calls == ["b1", "b2"]  # both finished: nothing rerun
-    one = load_study(tmp_path / "beta.yaml", {"drive.velocity": "3 m/s"})
+    one = load_study(tmp_path / "beta.yaml", {"body.mass": "3.5 kg"})
     one = dataclasses.replace(one, cases=one.cases[:1])
     run_study(one, out, executor=INLINE, show_progress=False, report=False, force=True)
     assert fake_solve.calls == ["b1", "b2", "b1"]
