@@ -9,11 +9,16 @@ the dotted key and unit the shipped study files use it for.
 
 from __future__ import annotations
 
+import functools
 import math
 import re
 from collections.abc import Callable, Mapping
+from pathlib import Path
 from typing import Any
 
+import numpy as np
+
+from pig_exudyn.config.design import Design
 from pig_exudyn.config.specs import PARAMETER_SPECS
 from pig_exudyn.config.study import Study, StudyCase
 from pig_exudyn.config.units import to_si
@@ -123,7 +128,8 @@ def sweep_name_claims(case: StudyCase, keys: list[str]) -> list[tuple[str, bool]
     for i, key in enumerate(keys):
         text = match[f"v{i}"]
         if key == "parameters":
-            claims.append((f"parameter set {text}", case.parameter_set is not None and case.parameter_set.name == text))
+            own = getattr(case, "parameter_set", None)
+            claims.append((f"parameter set {text}", own is not None and own.name == text))
             continue
         value = _label_value(key, text)
         true = math.isclose(flat[key], value, rel_tol=1e-9) if isinstance(value, float) else flat[key] == value
@@ -138,7 +144,7 @@ def design_name_claims(study: Study, case: StudyCase) -> list[tuple[str, bool]]:
     if match is None:
         return [("<method>-<point>[-a<condition>]", False)]
     flat = case.config.flat()
-    row = design.points()[int(match["point"])]
+    row = _points(design)[int(match["point"])]
     claims = [
         (f"{r.key} of point {match['point']}", math.isclose(flat[r.key], float(v), rel_tol=1e-9))
         for r, v in zip(design.ranges, row)
@@ -149,13 +155,19 @@ def design_name_claims(study: Study, case: StudyCase) -> list[tuple[str, bool]]:
     return claims
 
 
+@functools.lru_cache(maxsize=8)
+def _points(design: Design) -> np.ndarray:
+    """A design's points, drawn once per design (not once per case)."""
+    return design.points()
+
+
 def name_lies(study: Study) -> dict[str, list[str]]:
     """Case name -> the claims of its name its configuration contradicts (or that no part of it is read).
 
     A design's names are read against its points, a sweep's labels against the sweep's keys (those
     of ``--sweep`` too), a hand-given name by its tokens.
     """
-    keys = _sweep_keys(study) if study.kind == "sweep" else list(study.sweep_given)
+    keys = _sweep_keys(study) if study.kind == "sweep" else list(getattr(study, "sweep_given", {}))
     lies = {}
     for case in study.cases:
         if study.kind == "design":
@@ -176,4 +188,6 @@ def _sweep_keys(study: Study) -> list[str]:
     """The keys of the sweep that ran, in order: the study.yaml a run records (``--sweep`` applied)."""
     import yaml
 
-    return list(yaml.safe_load(study.recorded_text())["sweep"])
+    recorded = getattr(study, "recorded_text", None)
+    text = recorded() if recorded is not None else Path(study.source).read_text(encoding="utf-8")
+    return list(yaml.safe_load(text)["sweep"])
