@@ -7,6 +7,7 @@ pig_exudyn/config/parameters/paper.yaml (disc.k_radial 50 N/mm, Table 1 of the p
 from __future__ import annotations
 
 import argparse
+import re
 import textwrap
 from pathlib import Path
 
@@ -18,6 +19,7 @@ from pig_exudyn.config.study_cases import parse_cli_sweep
 from pig_exudyn.errors import ConfigError
 
 STUDIES = Path(__file__).resolve().parents[3] / "studies"
+DOCS = Path(__file__).resolve().parents[3] / "docs"
 VELOCITY = STUDIES / "paper_velocity.yaml"  # sweep: {drive.velocity: [1.5 m/s, 2.5 m/s, 3.5 m/s]}
 RTOL = 1e-12
 
@@ -289,3 +291,24 @@ def test_validate_show_lists_every_parameter_set_of_the_study(capsys, soft_folde
     assert code == 0, err
     assert f"parameter set my_soft: {soft_folder / 'my_soft.yaml'}" in out
     assert "parameter set paper: " in out
+
+
+def rst_yaml_blocks(page: Path, section: str) -> list[str]:
+    """The ``.. code-block:: yaml`` blocks of one section of a documentation page, dedented."""
+    text = page.read_text(encoding="utf-8")
+    body = text.split(f"\n{section}\n", 1)[1]
+    body = re.split(r"\n[^\n]+\n-{3,}\n", body, maxsplit=1)[0]  # up to the next section
+    blocks = re.findall(r"\.\. code-block:: yaml\n\n((?:   .*\n|\n)+)", body)
+    return [textwrap.dedent(block) for block in blocks]
+
+
+def test_the_documented_comparison_of_parameter_sets_validates(tmp_path):
+    study_text, set_text = rst_yaml_blocks(DOCS / "user_guide" / "studies.rst", "Comparing parameter sets")
+    write(tmp_path, set_text, "my_soft.yaml")
+    study = load_study(write(tmp_path, study_text, "soft_discs.yaml"))
+    stock, soft = study.cases
+    assert (stock.name, soft.name) == ("stock", "soft")
+    # paper.yaml (Table 1): k1 = 50 N/mm, k3 = 20 N*mm/deg; the page's my_soft halves both
+    assert soft.config.disc.k_radial == pytest.approx(stock.config.disc.k_radial / 2, rel=RTOL)
+    assert soft.config.disc.k_axial == pytest.approx(stock.config.disc.k_axial / 2, rel=RTOL)
+    assert soft.config.drive.velocity == pytest.approx(2.0, rel=RTOL)
