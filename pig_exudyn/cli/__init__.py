@@ -282,6 +282,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     study = load_study(args.study, overrides, parse_cli_sweep(args.sweeps), cases=args.cases)
     # Exudyn and the executors only once the study is valid: bad input is refused in a fraction of a second
     from pig_exudyn.workflows.study import ExecutorOptions, StudyInterrupted, run_study
+
     if args.scheduler is None:  # a remote cluster's size is its own
         check_jobs(args.jobs)
     out = args.out or Path("results") / study.name

@@ -275,15 +275,24 @@ class _CaseResolver:
         """The case of ``layer``, resolved and validated, with the origin of each value."""
         source = self.source
         pset = self._set_of(layer)
-        config = resolve_config(
-            pset,
-            self.given,
-            self.solver,
-            layer.overrides,
-            layer.given,
-            self.cli,
-            sources=(source, source, source, SWEEP_OPTION, "--set"),
-        )
+        try:
+            config = resolve_config(
+                pset,
+                self.given,
+                self.solver,
+                layer.overrides,
+                layer.given,
+                self.cli,
+                sources=(source, source, source, SWEEP_OPTION, "--set"),
+            )
+        except ConfigError as exc:
+            if layer.parameters is None:
+                raise
+            # a case of its own set: which of the study's sets the value failed in is part of the answer
+            text = str(exc).removeprefix(f"{exc.source}: " if exc.source else "")
+            text = text.removeprefix(f"{exc.key}: " if exc.key else "")
+            message = f"case {layer.name} (parameter set {pset.name}): {text}"
+            raise ConfigError(message, source=exc.source, key=exc.key) from None
         origins = case_origins(
             config,
             pset,

@@ -52,6 +52,7 @@ LAYERS = (
 DOCTEST_MODULES = (
     "pig_exudyn.config.units",
     "pig_exudyn.config.study",
+    "pig_exudyn.config.study_cases",
     "pig_exudyn.geometry",
     "pig_exudyn.errors",
     "pig_exudyn.analysis.filters",

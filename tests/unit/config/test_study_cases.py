@@ -283,6 +283,7 @@ def test_a_bad_value_in_a_cases_own_set_names_that_sets_file(soft_folder):
     with pytest.raises(ConfigError) as info:
         load_study(path)
     assert info.value.source == str(soft_folder / "my_soft.yaml") and info.value.key == "disc.k_radial"
+    assert "case soft (parameter set my_soft): '-25 N/mm' is out of range" in str(info.value)
 
 
 def test_validate_show_lists_every_parameter_set_of_the_study(capsys, soft_folder):
