@@ -81,7 +81,12 @@ def _add_validate_command(sub) -> None:
     )
     _add_sweep_option(validate)
     validate.add_argument(
-        "--case", dest="cases", action="append", default=[], metavar="NAME", help="check only this case's settings"
+        "--case",
+        dest="cases",
+        action="append",
+        default=[],
+        metavar="NAME",
+        help="list and --show only this case (repeat for several; every case is still checked)",
     )
     validate.add_argument(
         "--show", action="store_true", help="print every resolved SI value per case, with its unit and source"
