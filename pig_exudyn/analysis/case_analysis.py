@@ -441,7 +441,7 @@ def analyse_signal(
 
 
 def event_windows(entry: CaseSummary, end_s: float, margin_s: float) -> dict[str, tuple[float, float]]:
-    """Disc event windows from the summary's weld contact times and predicted weld windows [s]."""
+    """Disc event windows from the summary's bead peak-force times and predicted weld windows [s]."""
     return disc_windows(entry.metrics, end_s, margin_s) if entry.metrics is not None else {}
 
 

@@ -145,3 +145,45 @@ def lift_off(time: np.ndarray, force: np.ndarray, threshold_n: float = 0.0) -> L
     if off[-1]:
         ends.append(time.size - 1)
     return LiftOff(tuple((float(time[a]), float(time[b])) for a, b in zip(starts, ends)))
+
+
+# ---------------------------------------------------------------- a disc at the bead
+
+
+@dataclass(frozen=True)
+class BeadContact:
+    """One disc's contact with the weld bead: when it began, peaked and ended."""
+
+    first_touch_s: float  #: [s] first sample with a bead normal force
+    peak_force_time_s: float  #: [s] sample of the largest bead normal force
+    peak_force_n: float  #: [N] that force
+    last_touch_s: float  #: [s] last sample with a bead normal force
+
+
+def bead_contact(time: np.ndarray, weld_force: np.ndarray) -> BeadContact | None:
+    """First touch, peak and last touch of a disc's normal force on the weld bead.
+
+    Parameters
+    ----------
+    time : ndarray
+        Sample times [s], increasing.
+    weld_force : ndarray
+        The disc's normal force on the bead [N] (zero while no tip touches it).
+
+    Returns
+    -------
+    BeadContact or None
+        Step resolution; None if the force is never positive (the disc never touched the bead).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> bead_contact(np.arange(6.0), np.array([0.0, 1.0, 3.0, 0.0, 2.0, 0.0]))
+    BeadContact(first_touch_s=1.0, peak_force_time_s=2.0, peak_force_n=3.0, last_touch_s=4.0)
+    """
+    time, force = np.asarray(time, dtype=float), np.asarray(weld_force, dtype=float)
+    touching = np.flatnonzero(force > 0.0)
+    if touching.size == 0:
+        return None
+    peak = int(np.argmax(force))
+    return BeadContact(float(time[touching[0]]), float(time[peak]), float(force[peak]), float(time[touching[-1]]))

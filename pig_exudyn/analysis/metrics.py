@@ -18,12 +18,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pig_exudyn.analysis.events import disc_event_windows, lift_off, peak_event
+from pig_exudyn.analysis.events import bead_contact, disc_event_windows, lift_off, peak_event
 from pig_exudyn.analysis.filters import DEFAULT_FILTER, apply_filter, low_pass_filter
 from pig_exudyn.analysis.speed import SPEED_METRICS, SpeedMetric, speed_metrics
 from pig_exudyn.results.records import CaseResult
 from pig_exudyn.results.summary import DISCS, CaseMetrics, CaseSummary
-from pig_exudyn.results.timeseries import TimeSeries, tip_columns
+from pig_exudyn.results.timeseries import TimeSeries, tip_angle_deg, tip_columns
 
 STANDARD_GRAVITY = 9.80665  #: [m/s^2] one g, for accelerations quoted in g
 DEG_PER_RAD = 180.0 / math.pi  #: [deg/rad]
@@ -121,8 +121,11 @@ def peak_abs(values: np.ndarray) -> float:
     return float(np.max(np.abs(values))) if values.size else math.nan
 
 
-def weld_contact_time(time: np.ndarray, weld_force: np.ndarray) -> float | None:
+def bead_peak_force_time(time: np.ndarray, weld_force: np.ndarray) -> float | None:
     """Return the time [s] at which a disc's bead normal force peaks; None if the disc never touched the bead.
+
+    The peak comes some milliseconds after the first touch (:func:`pig_exudyn.analysis.events.bead_contact`
+    gives both); it was called the "weld contact time" (:func:`weld_contact_time`, kept as its old name).
 
     Parameters
     ----------
@@ -139,14 +142,44 @@ def weld_contact_time(time: np.ndarray, weld_force: np.ndarray) -> float | None:
     Examples
     --------
     >>> import numpy as np
-    >>> weld_contact_time(np.array([0.0, 0.5, 1.0]), np.array([0.0, 3.0, 1.0]))
+    >>> bead_peak_force_time(np.array([0.0, 0.5, 1.0]), np.array([0.0, 3.0, 1.0]))
     0.5
-    >>> weld_contact_time(np.array([0.0, 0.5]), np.zeros(2)) is None
+    >>> bead_peak_force_time(np.array([0.0, 0.5]), np.zeros(2)) is None
     True
     """
     if weld_force.size == 0 or np.max(weld_force) <= 0.0:
         return None
     return float(time[int(np.argmax(weld_force))])
+
+
+weld_contact_time = bead_peak_force_time  #: the old name of :func:`bead_peak_force_time`
+
+
+def disc_bead_contact(series: TimeSeries, disc: str) -> dict[str, float]:
+    """First touch [s], last touch [s] and peak normal force [N] of one disc on the weld bead.
+
+    Parameters
+    ----------
+    series : TimeSeries
+        The solved case's series in memory (with its ``weld_force_<disc>_disc_n`` column).
+    disc : str
+        ``"front"`` or ``"rear"``.
+
+    Returns
+    -------
+    dict
+        ``<disc>_disc_bead_first_touch_s``, ``..._last_touch_s`` and ``..._peak_force_n``; empty if the
+        disc never touched the bead or the series has no such column.
+    """
+    column = f"weld_force_{disc}_disc_n"
+    contact = bead_contact(series.time, series[column]) if series.has(column) else None
+    if contact is None:
+        return {}
+    return {
+        f"{disc}_disc_bead_first_touch_s": contact.first_touch_s,
+        f"{disc}_disc_bead_last_touch_s": contact.last_touch_s,
+        f"{disc}_disc_bead_peak_force_n": contact.peak_force_n,
+    }
 
 
 def pre_weld_mask(result: CaseResult, margin_s: float = 0.01) -> np.ndarray:
@@ -157,9 +190,9 @@ def pre_weld_mask(result: CaseResult, margin_s: float = 0.01) -> np.ndarray:
 
 
 def disc_windows(metrics: CaseMetrics, end_s: float, margin_s: float = EVENT_MARGIN_S) -> dict[str, tuple]:
-    """Disc event windows [s] from a case's weld contact times and predicted weld windows.
+    """Disc event windows [s] from a case's bead peak-force times and predicted weld windows.
 
-    Each disc's window opens ``margin_s`` before the earlier of its contact time and its predicted
+    Each disc's window opens ``margin_s`` before the earlier of its peak-force time and its predicted
     window (see :func:`pig_exudyn.analysis.events.disc_event_windows`).
     """
     starts = []
@@ -200,21 +233,36 @@ def event_peaks(series: TimeSeries, windows: dict[str, tuple], filter_name: str 
     return record
 
 
-def disc_lift_off(series: TimeSeries, disc: str) -> dict[str, float | int | None]:
-    """First lift-off [s], longest lift-off [s] and number of tips that lifted off, of one disc's tips.
+def disc_lift_off(series: TimeSeries, disc: str) -> dict[str, float | int | tuple | None]:
+    """First lift-off [s], longest lift-off [s], number of tips that lifted off, and which, of one disc's tips.
 
-    A ring disc's columns are its sectors (:mod:`pig_exudyn.results.timeseries`), so
-    its numbers count sectors off the wall. Empty without tip columns (a series from before them).
+    ``<disc>_disc_lift_off_by_tip`` lists every tip that left the wall with its angle
+    (:func:`pig_exudyn.results.timeseries.tip_angle_deg`), first lift-off, longest and total time off
+    (:mod:`pig_exudyn.results.summary_values`). A ring disc's columns are its sectors
+    (:mod:`pig_exudyn.results.timeseries`), so its numbers count sectors off the wall. Empty without
+    tip columns (a series from before them).
     """
     columns = tip_columns(series.columns, disc)
     if not columns:
         return {}
     found = [lift_off(series.time, series[c]) for c in columns]
     lifted = [f for f in found if f.intervals]
+    by_tip = tuple(
+        {
+            "tip": i,
+            "angle_deg": tip_angle_deg(i, len(columns)),
+            "first_s": f.first_s,
+            "longest_s": f.longest_s,
+            "total_s": float(sum(end - start for start, end in f.intervals)),
+        }
+        for i, f in enumerate(found)
+        if f.intervals
+    )
     return {
         f"{disc}_disc_lift_off_s": min((f.first_s for f in lifted), default=None),
         f"{disc}_disc_lift_off_duration_s": max((f.longest_s for f in lifted), default=None),
         f"{disc}_disc_lift_off_tips": len(lifted),
+        f"{disc}_disc_lift_off_by_tip": by_tip,
     }
 
 
@@ -234,8 +282,8 @@ def case_metrics(result: CaseResult) -> CaseMetrics:
     Returns
     -------
     CaseMetrics
-        Peaks, weld contact times, predicted windows, energy balance, steady forces, lift-offs and
-        event peaks.
+        Peaks, each disc's bead contact (first touch, peak force and its time, last touch), predicted
+        windows, energy balance, steady forces, lift-offs (per tip too) and event peaks.
     """
     s = result.series
     steady = pre_weld_mask(result)
@@ -246,10 +294,11 @@ def case_metrics(result: CaseResult) -> CaseMetrics:
     energy_recorded = bool(np.all(np.isfinite(balance)))  # output.energy: false leaves the energy columns NaN
     front, rear = (tuple(window) for window in result.steady.pulse_windows_s[:2])
     lifted = {**disc_lift_off(s, "front"), **disc_lift_off(s, "rear")}
+    bead = {**disc_bead_contact(s, "front"), **disc_bead_contact(s, "rear")}
     metrics = CaseMetrics(
         peaks={**{m.key: m.from_si(peak_abs(s[m.column])) for m in PEAK_METRICS}, **motion_peaks(s)},
-        front_disc_weld_time_s=weld_contact_time(s.time, s["weld_force_front_disc_n"]),
-        rear_disc_weld_time_s=weld_contact_time(s.time, s["weld_force_rear_disc_n"]),
+        front_disc_bead_peak_force_time_s=bead_peak_force_time(s.time, s["weld_force_front_disc_n"]),
+        rear_disc_bead_peak_force_time_s=bead_peak_force_time(s.time, s["weld_force_rear_disc_n"]),
         predicted_front_weld_window_s=front,
         predicted_rear_weld_window_s=rear,
         energy_balance_residual=float(np.max(np.abs(balance - balance[0])) / flow) if energy_recorded else None,
@@ -261,6 +310,7 @@ def case_metrics(result: CaseResult) -> CaseMetrics:
         steady_normal_force_front_disc_n=result.steady.normal_force_front_n,
         steady_normal_force_rear_disc_n=result.steady.normal_force_rear_n,
         **lifted,
+        **bead,
     )
     windows = disc_windows(metrics, float(s.time[-1]))
     return dataclasses.replace(metrics, event_peaks=event_peaks(s, windows) if windows else None)

@@ -13,10 +13,14 @@ exits 2), including "no display" for ``view``.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import re
 from pathlib import Path
 
 from pig_exudyn.errors import ConfigError
+
+#: the events ``animate --at`` centres a still or a clip on (those of :data:`pig_exudyn.viz.frames.EVENTS`)
+AT_EVENTS = ("front-touch", "rear-touch", "front-peak", "rear-peak")
 
 
 def add_viewer_commands(subparsers) -> None:
@@ -49,9 +53,20 @@ def add_viewer_commands(subparsers) -> None:
     animate.add_argument(
         "--frame",
         dest="frame",
+        nargs="?",
+        const="",
         default=None,
         metavar="T",
-        help="write one PNG of the frame at time T (e.g. 0.287 or '287 ms') instead of a video",
+        help="write one PNG of the frame at time T (e.g. 0.287 or '287 ms') or at an event (as --at) instead "
+        "of a video; with --at and no T: at that event",
+    )
+    animate.add_argument(
+        "--at",
+        choices=AT_EVENTS,
+        default=None,
+        help="centre the clip (or, with --frame, the still) on a disc's first touch of the bead (front-touch, "
+        "rear-touch) or its peak bead force (front-peak, rear-peak), as the run found them; also the "
+        "zoomed disc unless --disc is given",
     )
     animate.add_argument(
         "--format",
@@ -80,8 +95,8 @@ def add_viewer_commands(subparsers) -> None:
     animate.add_argument(
         "--disc",
         choices=("front", "rear"),
-        default="front",
-        help="disc of the default time window and the zoomed view (default front)",
+        default=None,
+        help="disc of the default time window and the zoomed view (default: the --at event's, else front)",
     )
     animate.add_argument(
         "--renderer",
@@ -187,18 +202,47 @@ def cmd_view(args: argparse.Namespace) -> int:
     return 0
 
 
+def still_event(args: argparse.Namespace) -> str | None:
+    """The event a still (``--frame``) is taken at: ``--frame EVENT``, or ``--at EVENT`` with a bare ``--frame``.
+
+    Raises
+    ------
+    ConfigError
+        A bare ``--frame`` without ``--at``, or ``--frame T`` beside ``--at``.
+    """
+    if args.frame in AT_EVENTS:
+        if args.at is not None and args.at != args.frame:
+            raise ConfigError(f"{args.at} differs from --frame {args.frame}; give the event once", key="--at")
+        return args.frame
+    if args.frame == "":
+        if args.at is None:
+            raise ConfigError(f"give a time T (e.g. '287 ms') or an event ({', '.join(AT_EVENTS)})", key="--frame")
+        return args.at
+    if args.at is not None:
+        raise ConfigError("a still at --frame T is not centred on an event; give --frame T or --at EVENT", key="--at")
+    return None
+
+
+def event_disc(args: argparse.Namespace, event: str | None) -> str:
+    """``--disc``, else the disc of the event (``front-peak`` -> front), else the front disc."""
+    return args.disc or (event.split("-")[0] if event else "front")
+
+
 def cmd_animate(args: argparse.Namespace) -> int:
-    from pig_exudyn.workflows.viz import AnimationOptions, animate_case, render_still
+    from pig_exudyn.workflows.viz import AnimationOptions, animate_case, case_event_time, render_still
 
     width, height = parse_size(args.size)
     if args.frame is not None:
         check_still_options(args)
+        event = still_event(args)
+        t = case_event_time(args.case, event) if event else parse_time(args.frame, "--frame")
         renderer = "matplotlib" if args.renderer == "auto" else args.renderer  # render_still refuses exudyn
+        disc = event_disc(args, event)
         options = AnimationOptions(
-            view=args.view, renderer=renderer, disc=args.disc, exaggeration=args.exaggerate, width=width, height=height
+            view=args.view, renderer=renderer, disc=disc, exaggeration=args.exaggerate, width=width, height=height
         )
-        path = render_still(args.case, parse_time(args.frame, "--frame"), args.out, options)
-        print(f"still: {path} (t = {parse_time(args.frame, '--frame'):.4f} s, matplotlib)")
+        path = render_still(args.case, t, args.out, dataclasses.replace(options, at=event))
+        print(f"still: {path} (t = {t:.4f} s{f', {event}' if event else ''}, matplotlib)")
         return 0
     fmt = args.fmt
     if fmt is None:  # from --out's suffix; animate_case refuses any suffix but .gif and .mp4
@@ -212,15 +256,17 @@ def cmd_animate(args: argparse.Namespace) -> int:
         fmt=fmt,
         view=args.view,
         renderer=args.renderer,
-        disc=args.disc,
+        disc=event_disc(args, args.at),
         exaggeration=args.exaggerate,
         width=width,
         height=height,
+        at=args.at,
     )
     result = animate_case(args.case, args.out, options)
+    centred = f", centred on {args.at} at {case_event_time(args.case, args.at):.4f} s" if args.at else ""
     print(
         f"animation: {result.path} ({result.frames} frames, {result.renderer}, t = {result.t_start:.4f}-"
-        f"{result.t_end:.4f} s, slow motion x{result.slowmo:.0f} at {result.fps:g} fps)"
+        f"{result.t_end:.4f} s{centred}, slow motion x{result.slowmo:.0f} at {result.fps:g} fps)"
     )
     return 0
 

@@ -19,7 +19,7 @@ from pig_exudyn.analysis.case_analysis import QUANTITY_BY_KEY, CaseAnalysis, Rep
 from pig_exudyn.analysis.claims import ClaimResult
 from pig_exudyn.analysis.comparison import Comparison
 from pig_exudyn.analysis.paper_values import PaperComparison
-from pig_exudyn.report.tables import Table
+from pig_exudyn.report.tables import Table, tips_off_text
 from pig_exudyn.results.formatting import Cell, format_value
 from pig_exudyn.results.summary import DISCS, CaseSummary
 
@@ -92,33 +92,31 @@ def key_peak_table(cases: Sequence[CaseAnalysis], max_cases: int = 4) -> Table:
 
 
 def lift_off_table(cases: Sequence[CaseAnalysis]) -> Table | None:
-    """Per case and disc: when a tip first left the wall, its longest lift-off, how many tips lifted off."""
+    """Per case and disc: when a tip first left the wall, its longest lift-off, how many and which tips lifted off."""
     rows = []
     for c in cases:
         metrics = c.entry.metrics
         values = [metrics.lift_off(d) if metrics is not None else (None, None, None) for d in DISCS]
         if all(v == (None, None, None) for v in values):
             continue
-        rows.append(
-            [
-                c.name,
-                *(
-                    x
-                    for first, longest, tips in values
-                    for x in (Cell(first, digits=4), Cell(None if longest is None else 1e3 * longest, digits=3), tips)
-                ),
-            ]
-        )
+        cells = [c.name]
+        for disc, (first, longest, tips) in zip(DISCS, values):
+            named = tips_off_text(getattr(metrics, f"{disc}_disc_lift_off_by_tip"))
+            cells += [Cell(first, digits=4), Cell(None if longest is None else 1e3 * longest, digits=3), tips, named]
+        rows.append(cells)
     if not rows:
         return None
-    columns = ["case", *(f"{d} disc: {what}" for d in DISCS for what in ("first [s]", "longest [ms]", "tips"))]
+    what = ("first [s]", "longest [ms]", "tips", "which: tip (angle)")
+    columns = ["case", *(f"{d} disc: {w}" for d in DISCS for w in what)]
     return Table(
         "Tips off the wall",
         columns,
         rows,
         "A tip is off the wall while its normal force (wall and bead) is zero: when the first tip of a disc "
-        "left it, the longest single lift-off of any tip, and how many of the disc's tips lifted off.",
-        group=3,
+        "left it, the longest single lift-off of any tip, how many of the disc's tips lifted off and which. "
+        "Tip i of a disc of n sits at 360° i/n from the top, counted counter-clockwise as seen from behind the "
+        "PIG looking along its motion (docs: The model, Tip numbering).",
+        group=4,
     )
 
 

@@ -194,7 +194,7 @@ def record_figure(groups: Mapping[str, Sequence[CaseAnalysis]]) -> Figure:
             bottom.set_ylabel("speed [m/s]")
             bottom.set_xlabel("time [s]")
             top.legend(fontsize=6, frameon=False)
-        fig.suptitle("The medium's push over the whole run (dotted: weld contacts)", fontsize=9)
+        fig.suptitle("The medium's push over the whole run (dotted: peak bead forces)", fontsize=9)
     return fig
 
 
@@ -235,7 +235,7 @@ def write_flow_figures(cases: Sequence[CaseAnalysis], folder: Path, options: Rep
                 "key": FLOW_KEY,
                 "caption": f"{medium}: change from t = 0 of the rear-face (upstream) and front-face (downstream) "
                 f"pressure [kPa] and of the pressure force on the PIG, F - F0 [N, forward positive], "
-                f"±{window_ms:g} ms around each disc's weld contact (time 0), step resolution, cases overlaid.",
+                f"±{window_ms:g} ms around each disc's peak bead force (time 0), step resolution, cases overlaid.",
             }
         )
     path = plots.save_figure(record_figure(groups), folder / "flow_record.png", options.dpi)
@@ -245,7 +245,7 @@ def write_flow_figures(cases: Sequence[CaseAnalysis], folder: Path, options: Rep
             "key": FLOW_KEY,
             "caption": "Pressure difference across the PIG, upstream (rear face) minus downstream (front face) "
             "[kPa], and its axial speed [m/s] over the whole run, a column per medium; dotted: the discs' "
-            "weld contacts.",
+            "peak bead forces.",
         }
     )
     return written

@@ -6,7 +6,7 @@ cases, so the data are thinned to a budget: every charted signal holds at most
 :data:`MIN_CASE_POINTS`), so ``report_assets/timeseries.js`` stays small however many
 cases a study has (9 signals x 2 500 points x ~10 characters: ~0.25 MB). Each case's share is spent so:
 
-* within ``weld_window_s`` of each disc's weld contact every sample is kept (step resolution)
+* within ``weld_window_s`` of each disc's peak bead force every sample is kept (step resolution)
   when the windows fit in :data:`WINDOW_SHARE` of the case's points; when they do not (a study of
   many cases), the windows are cut into buckets too, finer than the rest of the record;
 * the rest of the record is cut into buckets;

@@ -50,7 +50,7 @@ class Trace:
     values: np.ndarray  #: [unit]
     spectrum: Spectrum  #: amplitude spectrum [unit]
     psd: PsdResult  #: PSD [psd unit]
-    markers_s: tuple[float, ...] = ()  #: [s] weld contact times, drawn as dotted lines
+    markers_s: tuple[float, ...] = ()  #: [s] peak bead force times, drawn as dotted lines
     coarse: Trace | None = None  #: the same signal read at the paper's output rate
     coarse_label: str = ""
 
@@ -312,10 +312,10 @@ def _unindexed_figures(folder: Path) -> list[dict[str, str]] | None:
 
 @dataclass(frozen=True)
 class EventTrace:
-    """One case's signal around one disc's weld contact, on a time axis measured from that contact."""
+    """One case's signal around one disc's peak bead force, on a time axis measured from that peak."""
 
     label: str  #: case name
-    time_ms: np.ndarray  #: [ms] from the disc's weld contact
+    time_ms: np.ndarray  #: [ms] from the disc's peak bead force
     raw: np.ndarray  #: [unit] step resolution
     filtered: np.ndarray | None = None  #: [unit] through the report's low-pass filter
 
@@ -356,7 +356,7 @@ def weld_event_figure(
             for c in range(len(row), cols):
                 axes[r][c].set_visible(False)
         for ax in axes[-1]:
-            ax.set_xlabel("time from the disc's weld contact [ms]")
+            ax.set_xlabel("time from the disc's peak bead force [ms]")
         handles, labels = axes[0][0].get_legend_handles_labels()
         if handles:
             fig.legend(
@@ -392,9 +392,9 @@ def _event_panel(ax: Axes, panel: EventPanel, window_ms: float) -> None:
 def tip_force_figure(
     rows: Sequence[tuple[str, Sequence[tuple[str, np.ndarray, dict[str, np.ndarray]]]]], *, window_ms: float
 ) -> Figure:
-    """Normal force of every tip around each disc's weld contact: rows = cases, columns = discs.
+    """Normal force of every tip around each disc's peak bead force: rows = cases, columns = discs.
 
-    ``rows``: (case name, [(disc title, time [ms] from contact, {tip label: force [N]})]).
+    ``rows``: (case name, [(disc title, time [ms] from the peak, {tip label: force [N]})]).
     """
     cols = max(1, max((len(r[1]) for r in rows), default=1))
     with style.context(REPORT_STYLE):
@@ -411,7 +411,7 @@ def tip_force_figure(
                 ax.set_title(f"{case}: {disc}", loc="left")
                 ax.set_ylabel("tip normal force [N]")
         for ax in axes[-1]:
-            ax.set_xlabel("time from the disc's weld contact [ms]")
+            ax.set_xlabel("time from the disc's peak bead force [ms]")
         handles, labels = axes[0][0].get_legend_handles_labels()
         if handles:
             fig.legend(

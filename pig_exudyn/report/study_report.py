@@ -176,7 +176,7 @@ def _event_trace(case: CaseAnalysis, key: str, contact: float, window_s: float) 
 
 
 def event_panels(cases: Sequence[CaseAnalysis], key: str, window_s: float) -> list[plots.EventPanel]:
-    """One panel per disc: quantity ``key`` of every case around that disc's weld contact."""
+    """One panel per disc: quantity ``key`` of every case around that disc's peak bead force."""
     q = QUANTITY_BY_KEY[key]
     panels = []
     for disc in DISCS:
@@ -222,7 +222,7 @@ def write_weld_figures(cases: Sequence[CaseAnalysis], folder: Path, options: Rep
             {
                 "path": f"{folder.name}/{path.name}",
                 "key": "story",
-                "caption": f"Each disc's weld contact (time 0), ±{window_ms:g} ms, all cases overlaid.",
+                "caption": f"Each disc's peak bead force (time 0), ±{window_ms:g} ms, all cases overlaid.",
             }
         )
     for q in QUANTITIES:
@@ -235,8 +235,8 @@ def write_weld_figures(cases: Sequence[CaseAnalysis], folder: Path, options: Rep
             {
                 "path": f"{folder.name}/{path.name}",
                 "key": "weld",
-                "caption": f"{q.title} around each disc's weld contact (±{window_ms:g} ms, time from "
-                "contact), all cases.",
+                "caption": f"{q.title} around each disc's peak bead force (±{window_ms:g} ms, time from "
+                "the peak), all cases.",
             }
         )
     tips = _tip_rows(cases, options.weld_window_s)
@@ -248,8 +248,9 @@ def write_weld_figures(cases: Sequence[CaseAnalysis], folder: Path, options: Rep
             {
                 "path": f"{folder.name}/{path.name}",
                 "key": "weld",
-                "caption": "Normal force of every rod tip around each disc's weld contact (tip 0 at the top, "
-                "counted towards +y); 0 N: the tip has left the wall.",
+                "caption": "Normal force of every rod tip around each disc's peak bead force (tip i at "
+                "360° i/n from the top, counter-clockwise seen from behind: docs, The model, Tip numbering); "
+                "0 N: the tip has left the wall.",
             }
         )
     return written
@@ -287,7 +288,7 @@ def draw_figures(cases: Sequence[CaseAnalysis], folder: Path, options: ReportOpt
             )
             caption = (
                 f"{q.title}: rows = cases; time history, amplitude spectrum, PSD; blue at step resolution, "
-                f"red {point_sampled_label(rate)}, no filter; dotted lines: weld contact times."
+                f"red {point_sampled_label(rate)}, no filter; dotted lines: peak bead force times."
                 if kind == "grid"
                 else f"{q.title}: all cases overlaid (step resolution)."
             )

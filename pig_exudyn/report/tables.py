@@ -190,8 +190,8 @@ RUN_KEYS = (
     ("jacobian_updates", ""),
     ("rejected_steps", ""),
     ("energy_balance_residual", "-"),
-    ("front_disc_weld_time_s", "s"),
-    ("rear_disc_weld_time_s", "s"),
+    ("front_disc_bead_peak_force_time_s", "s"),
+    ("rear_disc_bead_peak_force_time_s", "s"),
     ("steady_drive_force_n", "N"),
     ("steady_friction_force_n", "N"),
     *((m.key, m.unit) for m in PEAK_METRICS),
@@ -238,8 +238,51 @@ def overview_view(overview: Table, varied: Sequence[str], max_cases: int = 7) ->
     return parts
 
 
+#: a case's contact with the bead and the wall, per disc, after :data:`RUN_KEYS` in its run table
+CONTACT_KEYS = tuple(
+    (f"{disc}_disc_{key}", unit)
+    for disc in ("front", "rear")
+    for key, unit in (
+        ("bead_first_touch_s", "s"),
+        ("bead_peak_force_time_s", "s"),
+        ("bead_peak_force_n", "N"),
+        ("bead_last_touch_s", "s"),
+        ("lift_off_by_tip", "tip (angle)"),
+    )
+)
+
+
+def tips_off_text(records: Sequence[Mapping[str, Any]] | None) -> str | None:
+    """ "3 (135°), 4 (180°)": the tips that left the wall, each with its angle; None if unknown, "none" if none.
+
+    Parameters
+    ----------
+    records : sequence of mapping or None
+        A disc's per-tip lift-off records (:mod:`pig_exudyn.results.summary_values`).
+
+    Returns
+    -------
+    str or None
+        Tip numbers with their angles [deg] (0 at the top, counter-clockwise seen from behind).
+    """
+    if records is None:
+        return None
+    return ", ".join(f"{r['tip']} ({r['angle_deg']:.4g}°)" for r in records) or "none"
+
+
 def run_table(entry: CaseSummary) -> Table:
-    return Table("Run", ["item", "value", "unit"], [[k, entry.value(k), u] for k, u in RUN_KEYS])
+    """The case's run: status, counters, energy residual, forces, peaks; then its bead and wall contact per disc."""
+    rows = [[k, entry.value(k), u] for k, u in RUN_KEYS if k not in dict(CONTACT_KEYS)]
+    for key, unit in CONTACT_KEYS:
+        value = entry.value(key)
+        rows.append([key, tips_off_text(value) if key.endswith("_by_tip") else value, unit])
+    return Table(
+        "Run",
+        ["item", "value", "unit"],
+        rows,
+        "Bead: first and last sample with a bead normal force, and its peak. Tips off the wall, numbered "
+        "0 at the top, counter-clockwise seen from behind (angle 360° i/n; docs: The model, Tip numbering).",
+    )
 
 
 def peak_table(case: CaseAnalysis, rate_hz: float) -> Table:

@@ -8,7 +8,7 @@ hash, created), the ``compare`` keys, the wall time and one entry per case::
         {"name": ..., "parameters": {...}, "solver": {...}, "status": "ok", "error": null,
          "wall_time_s": ..., "steps": ..., ...,              # SolverStatistics
          "peak_axial_acc_com_g": ..., ...,                   # CaseMetrics.peaks
-         "front_disc_weld_time_s": ..., ...,                 # the other CaseMetrics fields
+         "front_disc_bead_peak_force_time_s": ..., ...,      # the other CaseMetrics fields
          "front_disc_lift_off_s": ..., "event_peaks": {...}, # written only when known
          "warnings": [...], "flags": [...]},                 # only when there is something to say
         ...]}
@@ -33,7 +33,6 @@ from __future__ import annotations
 
 import dataclasses
 import json
-import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -45,6 +44,7 @@ from pig_exudyn.errors import ConfigError, echo
 from pig_exudyn.results.files import _json_default, write_text_atomic
 from pig_exudyn.results.layout import CASE_FILE, SUMMARY_FILE
 from pig_exudyn.results.records import SolverStatistics
+from pig_exudyn.results.summary_values import _number, _window, finite, tip_records  # noqa: F401 (finite: read from here)
 
 DISCS = ("front", "rear")
 PEAK_PREFIX = "peak_"  #: every summary key of a whole-record peak starts so (see analysis.metrics)
@@ -55,8 +55,8 @@ class CaseMetrics:
     """The scalar results of a solved case (SI; peaks in the unit their key names, e.g. ``_g``)."""
 
     peaks: dict[str, float | None]  #: summary key -> whole-record peak
-    front_disc_weld_time_s: float | None = None  #: [s] front disc's bead normal force peaks
-    rear_disc_weld_time_s: float | None = None  #: [s]
+    front_disc_bead_peak_force_time_s: float | None = None  #: [s] front disc's bead normal force peaks
+    rear_disc_bead_peak_force_time_s: float | None = None  #: [s] (both were ``<disc>_disc_weld_time_s``)
     predicted_front_weld_window_s: tuple[float, float] | None = None  #: [s] from the preload solve
     predicted_rear_weld_window_s: tuple[float, float] | None = None  #: [s]
     energy_balance_residual: float | None = None  #: [-] relative to the larger energy flow
@@ -75,6 +75,14 @@ class CaseMetrics:
     rear_disc_lift_off_s: float | None = None  #: [s]
     rear_disc_lift_off_duration_s: float | None = None  #: [s]
     rear_disc_lift_off_tips: int | None = None  #: [-]
+    front_disc_lift_off_by_tip: tuple[dict[str, Any], ...] | None = None  #: per tip off the wall, with its angle
+    rear_disc_lift_off_by_tip: tuple[dict[str, Any], ...] | None = None  #: (:mod:`~pig_exudyn.results.summary_values`)
+    front_disc_bead_first_touch_s: float | None = None  #: [s] first sample with a bead normal force
+    front_disc_bead_last_touch_s: float | None = None  #: [s] last sample with a bead normal force
+    front_disc_bead_peak_force_n: float | None = None  #: [N] largest bead normal force
+    rear_disc_bead_first_touch_s: float | None = None  #: [s]
+    rear_disc_bead_last_touch_s: float | None = None  #: [s]
+    rear_disc_bead_peak_force_n: float | None = None  #: [N]
     event_peaks: dict[str, Any] | None = None
     """Per disc event ("front disc", "rear disc"): ``window_s`` [s] and, per reading ("raw" = step
     resolution, then the named low-pass filter, e.g. "CFC60"), summary peak key -> |peak| in the
@@ -96,7 +104,7 @@ class CaseMetrics:
         return tuple(getattr(self, f"{disc}_disc_lift_off{suffix}") for suffix in ("_s", "_duration_s", "_tips"))
 
     def weld_time_s(self, disc: str) -> float | None:
-        """Return [s] when ``disc`` ("front" or "rear") met the weld bead; None if it never did.
+        """Return [s] when the bead normal force of ``disc`` ("front" or "rear") peaked; None if it never touched.
 
         Parameters
         ----------
@@ -108,7 +116,7 @@ class CaseMetrics:
         float or None
             The time [s].
         """
-        return getattr(self, f"{disc}_disc_weld_time_s")
+        return getattr(self, f"{disc}_disc_bead_peak_force_time_s")
 
     def predicted_window_s(self, disc: str) -> tuple[float, float] | None:
         """Return [s] the weld contact window of ``disc`` predicted from the steady state.
@@ -142,7 +150,8 @@ class CaseMetrics:
         return data
 
     def __getitem__(self, key: str) -> Any:
-        """The value under summary key ``key`` (a peak or a field name)."""
+        """The value under summary key ``key`` (a peak or a field name, or a name it had before)."""
+        key = LEGACY_METRIC_KEYS.get(key, key)
         if key in self.peaks:
             return self.peaks[key]
         if key in _METRIC_NAMES:
@@ -171,10 +180,13 @@ class CaseMetrics:
             A metric of the wrong type.
         """
         peaks = {k: _number(v, f"{where}{k}") for k, v in data.items() if k.startswith(PEAK_PREFIX)}
+        data = {**{new: data[old] for old, new in LEGACY_METRIC_KEYS.items() if old in data}, **data}
         values = {}
         for name in _METRIC_NAMES:
             if name.startswith("predicted_"):
                 values[name] = _window(data.get(name), f"{where}{name}")
+            elif name.endswith("_by_tip"):
+                values[name] = tip_records(data.get(name), f"{where}{name}")
             elif name == "event_peaks":
                 values[name] = mapping_value(data.get(name), f"{where}{name}", none_is_empty=False)
             else:
@@ -185,7 +197,13 @@ class CaseMetrics:
 _METRIC_FIELDS = tuple(f for f in dataclasses.fields(CaseMetrics) if f.name != "peaks")
 _METRIC_NAMES = frozenset(f.name for f in _METRIC_FIELDS)
 #: fields left out of summary.json while None, so that summaries written before them round-trip unchanged
-_OPTIONAL_NAMES = frozenset(n for n in _METRIC_NAMES if "_lift_off" in n or n == "event_peaks")
+_OPTIONAL_NAMES = frozenset(
+    n for n in _METRIC_NAMES if "_lift_off" in n or "_bead_" in n and "_time_" not in n or n == "event_peaks"
+)
+#: keys of summaries written before the rename -> their names now (read, never written)
+LEGACY_METRIC_KEYS = {f"{d}_disc_weld_time_s": f"{d}_disc_bead_peak_force_time_s" for d in DISCS}
+for _old, _new in LEGACY_METRIC_KEYS.items():  # and the old attribute names, for scripts written before it
+    setattr(CaseMetrics, _old, property(lambda self, name=_new: getattr(self, name), doc=f"Old name of {_new}."))
 _STATISTICS_NAMES = tuple(f.name for f in dataclasses.fields(SolverStatistics))
 
 
@@ -312,7 +330,8 @@ class CaseSummary:
         if error is not None and not isinstance(error, str):
             raise ConfigError(f"{echo(error)} must be a string or null", key=f"{where}.error")
         known = {"name", "status", "error", "parameters", "solver", *_STATISTICS_NAMES, *_METRIC_NAMES}
-        has_metrics = any(k in _METRIC_NAMES or k.startswith(PEAK_PREFIX) for k in data)
+        known |= set(LEGACY_METRIC_KEYS)
+        has_metrics = any(k in _METRIC_NAMES or k in LEGACY_METRIC_KEYS or k.startswith(PEAK_PREFIX) for k in data)
         parameters = mapping_value(data.get("parameters"), f"{where}.parameters", none_is_empty=False)
         solver = mapping_value(data.get("solver"), f"{where}.solver", none_is_empty=False)
         return cls(
@@ -535,23 +554,6 @@ def write_study_summary(folder: Path, summary: StudySummary) -> Path:
 # ---------------------------------------------------------------- checks of single values
 
 
-def _number(value: Any, key: str) -> float | None:
-    if value is None:
-        return None
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ConfigError(f"{echo(value)} must be a number or null", key=key)
-    return value
-
-
-def _window(value: Any, key: str) -> tuple[float, float] | None:
-    if value is None:
-        return None
-    if not isinstance(value, list) or len(value) != 2:
-        raise ConfigError(f"{echo(value)} must be a [start, end] pair of times", key=key)
-    start, end = (_number(v, key) for v in value)
-    return (start, end)
-
-
 def _statistics(data: Mapping[str, Any], where: str) -> SolverStatistics | None:
     present = [k for k in _STATISTICS_NAMES if k in data]
     if not present:
@@ -563,19 +565,3 @@ def _statistics(data: Mapping[str, Any], where: str) -> SolverStatistics | None:
     if any(v is None or (k != "wall_time_s" and not float(v).is_integer()) for k, v in values.items()):
         raise ConfigError("solver statistics must be numbers (counters whole numbers)", key=where)
     return SolverStatistics(**values)
-
-
-def finite(value: Any) -> bool:
-    """Tell whether ``value`` is a finite number (not None, not NaN, not a bool).
-
-    Parameters
-    ----------
-    value : any
-        Any value.
-
-    Returns
-    -------
-    bool
-        True for a finite int or float.
-    """
-    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)

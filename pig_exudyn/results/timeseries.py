@@ -91,6 +91,34 @@ def tip_column(disc: str, index: int) -> str:
     return f"{TIP_COLUMN_PREFIX}{disc}_{index}_n"
 
 
+def tip_angle_deg(index: int, count: int) -> float:
+    """Angular position [deg] of tip ``index`` of a disc of ``count`` tips (the one tip numbering).
+
+    Tip ``i`` of ``n`` sits at ``theta_i = 360 deg * i / n`` from the top (+z), turning towards +y:
+    counter-clockwise as seen from behind the PIG looking along its motion (+x), so with eight tips
+    tip 2 is at 90 deg (the +y side), tip 4 at the bottom. It is the segment angle of the model
+    builder (``Segment.angle``) and, for a ring disc, the middle of rim sector ``i``.
+
+    Parameters
+    ----------
+    index : int
+        The tip (or rim sector) index, 0 to ``count - 1``.
+    count : int
+        The disc's number of tips (``disc.segments``).
+
+    Returns
+    -------
+    float
+        The angle [deg], 0 to below 360.
+
+    Examples
+    --------
+    >>> tip_angle_deg(2, 8)
+    90.0
+    """
+    return 360.0 * index / count
+
+
 def tip_columns(names, disc: str) -> list[str]:
     """The tip columns of ``disc`` among ``names``, in tip order.
 

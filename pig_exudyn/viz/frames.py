@@ -14,12 +14,14 @@ from __future__ import annotations
 
 import logging
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
-from pig_exudyn.errors import SimulationError
+from pig_exudyn.errors import ConfigError, SimulationError
 from pig_exudyn.results.modal import ModeShapes
 from pig_exudyn.viz.replay import ReplayCase
 
@@ -50,15 +52,22 @@ def weld_window(case: ReplayCase, disc: str = "front") -> tuple[float, float]:
     return float(start), float(end)
 
 
+def _widened(case: ReplayCase, disc: str) -> tuple[float, float]:
+    """The disc's predicted weld window [s], widened by :data:`WINDOW_WIDEN_FRACTION` (not clipped)."""
+    start, end = weld_window(case, disc)
+    widen = max(WINDOW_WIDEN_FRACTION * (end - start), WINDOW_WIDEN_MIN_S)
+    return start - widen, end + widen
+
+
 def default_time_window(case: ReplayCase, disc: str = "front") -> tuple[float, float]:
     """The disc's weld window widened a little, clipped to the stored times [s].
 
     If the stored run ends before the disc reaches the weld, the whole stored run is returned.
     """
-    start, end = weld_window(case, disc)
-    widen = max(WINDOW_WIDEN_FRACTION * (end - start), WINDOW_WIDEN_MIN_S)
+    start, _ = weld_window(case, disc)
     first, last = float(case.times[0]), float(case.times[-1])
-    lo, hi = max(start - widen, first), min(end + widen, last)
+    lo, hi = _widened(case, disc)
+    lo, hi = max(lo, first), min(hi, last)
     if hi <= lo:
         log.info(
             "the %s disc reaches the weld at %.4f s, after the stored run (%.4f s); animating all of it",
@@ -68,6 +77,68 @@ def default_time_window(case: ReplayCase, disc: str = "front") -> tuple[float, f
         )
         return first, last
     return lo, hi
+
+
+#: the events a still or a clip can be centred on (``animate --at``): name -> (disc, summary key of its time)
+EVENTS: dict[str, tuple[str, str]] = {
+    "front-touch": ("front", "front_disc_bead_first_touch_s"),
+    "rear-touch": ("rear", "rear_disc_bead_first_touch_s"),
+    "front-peak": ("front", "front_disc_bead_peak_force_time_s"),
+    "rear-peak": ("rear", "rear_disc_bead_peak_force_time_s"),
+}
+
+
+def event_time(summary: Mapping[str, Any] | None, event: str) -> float:
+    """Time [s] of ``event`` (a key of :data:`EVENTS`) in a case's summary entry.
+
+    A disc's first touch of the bead and its peak bead force, as the run found them at step
+    resolution in the case's own series (``<disc>_disc_bead_first_touch_s``,
+    ``<disc>_disc_bead_peak_force_time_s`` of ``summary.json``).
+
+    Parameters
+    ----------
+    summary : mapping or None
+        The case's entry of ``summary.json`` (:attr:`pig_exudyn.viz.replay.ReplayCase.summary`).
+    event : str
+        ``front-touch``, ``rear-touch``, ``front-peak`` or ``rear-peak``.
+
+    Returns
+    -------
+    float
+        The time [s].
+
+    Raises
+    ------
+    ConfigError
+        (key ``--at``) an unknown event, no summary entry, a disc that never touched the bead, or a
+        summary written before first-touch times.
+    """
+    if event not in EVENTS:
+        raise ConfigError(f"{event!r} is not an event; choose one of {', '.join(EVENTS)}", key="--at")
+    disc, key = EVENTS[event]
+    if not summary:
+        raise ConfigError("the case has no entry in its study's summary.json to find the event in", key="--at")
+    value = summary.get(key)
+    if value is not None:
+        return float(value)
+    if summary.get(f"{disc}_disc_bead_peak_force_time_s") is None:
+        raise ConfigError(f"the {disc} disc never touched the bead in this run", key="--at")
+    raise ConfigError(
+        f"the case's summary.json has no {key} (written before it): rerun the case, or give --from/--to or --frame T",
+        key="--at",
+    )
+
+
+def event_window(case: ReplayCase, event: str) -> tuple[float, float]:
+    """A time window [s] centred on ``event`` (:func:`event_time`), clipped to the stored times.
+
+    As long as the event's disc's default window (:func:`default_time_window`, before clipping).
+    """
+    t = event_time(case.summary, event)
+    lo, hi = _widened(case, EVENTS[event][0])
+    half = 0.5 * (hi - lo)
+    first, last = float(case.times[0]), float(case.times[-1])
+    return max(t - half, first), min(t + half, last)
 
 
 def frame_times(t_start: float, t_end: float, fps: float, slowmo: float) -> np.ndarray:

@@ -9,6 +9,11 @@ plane), and where a segment disc has its top and bottom rods, the rim's top and 
 points on their virtual rods (:func:`pig_exudyn.viz.frames.rim_hinges`); its zoom shows the rim's
 top point and the contact force of the top sector (the ``tip_normal_force_<disc>_0_n`` column).
 Exudyn's own OpenGL renderer is in :mod:`pig_exudyn.viz.exudyn_renderer`.
+
+Text fits the frame at any size: font sizes scale with the frame (:func:`text_scale`), titles are
+broken into lines that fit their width as measured by the renderer (:func:`fit_lines`), and the
+axes are placed once, by matplotlib's constrained layout on the first frame, then kept (so that
+nothing moves between frames).
 """
 
 from __future__ import annotations
@@ -20,7 +25,10 @@ from typing import TYPE_CHECKING
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from matplotlib.font_manager import FontProperties
+from matplotlib.layout_engine import ConstrainedLayoutEngine
 from matplotlib.patches import Circle
+from matplotlib.ticker import MaxNLocator
 
 from pig_exudyn.geometry import WeldBead, sector_weights
 from pig_exudyn.results.timeseries import TimeSeries, read_case_series
@@ -29,6 +37,69 @@ from pig_exudyn.viz.replay import ReplayCase, pipe_extent
 
 if TYPE_CHECKING:  # the options are only read here; weld_animation imports this module
     from pig_exudyn.viz.weld_animation import AnimationOptions
+
+
+REFERENCE_PX = (960, 720)  #: [px] the frame size the base font sizes below are chosen for
+TITLE_PT, LABEL_PT, TICK_PT, NOTE_PT = 9.0, 9.0, 8.0, 8.0  #: [pt] base font sizes: titles, labels, ticks, notes
+TIME_PLACEHOLDER = "\x00"  #: stands for the frame's time in the title template
+
+
+def text_scale(width: int, height: int) -> float:
+    """Factor [-] on the base font sizes for a frame of ``width`` x ``height`` pixels.
+
+    The square root of the smaller of the ratios to :data:`REFERENCE_PX` (text shrinks more slowly
+    than the frame, and stays legible), clipped to 0.6-1.6: 0.82 at 640 x 480, 1 at 960 x 720.
+
+    Parameters
+    ----------
+    width, height : int
+        Frame size [px].
+
+    Returns
+    -------
+    float
+        The factor [-].
+
+    Examples
+    --------
+    >>> round(text_scale(640, 480), 3)
+    0.816
+    """
+    ratio = min(width / REFERENCE_PX[0], height / REFERENCE_PX[1])
+    return float(min(max(math.sqrt(ratio), 0.6), 1.6))
+
+
+def fit_lines(parts, width_px: float, measure, sep: str = "  ") -> str:
+    """Join ``parts`` with ``sep`` into lines no wider than ``width_px`` (a part too wide alone gets its own line).
+
+    Parameters
+    ----------
+    parts : sequence of str
+        The pieces of the text, in order, each kept whole.
+    width_px : float
+        Widest line [px].
+    measure : callable
+        Width of a line of text [px].
+    sep : str
+        Between two parts on one line.
+
+    Returns
+    -------
+    str
+        The lines, joined by newlines.
+
+    Examples
+    --------
+    >>> fit_lines(["aa", "bb", "cc"], 5.0, len, sep=" ").splitlines()
+    ['aa bb', 'cc']
+    """
+    lines: list[str] = []
+    for part in parts:
+        if lines and measure(lines[-1] + sep + part) <= width_px:
+            lines[-1] += sep + part
+        else:
+            lines.append(part)
+    return "\n".join(lines)
 
 
 def key_parameters(config) -> str:
@@ -66,28 +137,57 @@ class MatplotlibRenderer:
         dpi = 100
         self.figure = Figure(figsize=(options.width / dpi, options.height / dpi), dpi=dpi)
         self.canvas = FigureCanvasAgg(self.figure)
+        self.scale = text_scale(options.width, options.height)
         self.side_ax = self.zoom_ax = self.trace_ax = None
         self._layout()
         self._static()
 
+    # -- text that fits
+    def pt(self, base: float) -> float:
+        """[pt] a base font size scaled to the frame (:func:`text_scale`)."""
+        return base * self.scale
+
+    def fitted(self, parts, width_fraction: float, base_pt: float = TITLE_PT, sep: str = " ") -> str:
+        """``parts`` broken into lines that fit ``width_fraction`` of the frame's width at ``base_pt`` (scaled)."""
+        renderer = self.canvas.get_renderer()
+        font = FontProperties(size=self.pt(base_pt))
+        measure = lambda text: renderer.get_text_width_height_descent(text, font, ismath=False)[0]  # noqa: E731
+        return fit_lines(parts, width_fraction * self.options.width, measure, sep)
+
+    def label(self, ax, xlabel: str, ylabel: str, title_parts, width_fraction: float) -> None:
+        """Axis labels, a title fitted to ``width_fraction`` of the frame, scaled tick labels, few enough ticks."""
+        ax.set_xlabel(xlabel, fontsize=self.pt(LABEL_PT))
+        ax.set_ylabel(ylabel, fontsize=self.pt(LABEL_PT))
+        ax.set_title(self.fitted(title_parts, width_fraction), fontsize=self.pt(TITLE_PT))
+        ax.tick_params(labelsize=self.pt(TICK_PT))
+        ticks = max(3, int(width_fraction * self.options.width / 75))  # a tick label every 75 px at most
+        ax.xaxis.set_major_locator(MaxNLocator(nbins=ticks))
+
     # -- set-up
     def _layout(self) -> None:
         view, fig = self.options.view, self.figure
+        fig.set_layout_engine("constrained", w_pad=4 / 72, h_pad=4 / 72)  # run on the first frame, then kept
         if view == "side":
-            self.side_ax = fig.add_axes([0.08, 0.1, 0.88, 0.74])
+            self.side_ax = fig.add_subplot(fig.add_gridspec(1, 1)[0, 0])
         elif view == "zoom":
-            self.zoom_ax = fig.add_axes([0.1, 0.1, 0.85, 0.74])
+            self.zoom_ax = fig.add_subplot(fig.add_gridspec(1, 1)[0, 0])
         else:
-            grid = fig.add_gridspec(
-                2, 2, height_ratios=[1.15, 1.0], left=0.08, right=0.97, bottom=0.08, top=0.86, hspace=0.35, wspace=0.28
-            )
+            grid = fig.add_gridspec(2, 2, height_ratios=[1.15, 1.0])
             self.side_ax = fig.add_subplot(grid[0, :])
             self.zoom_ax = fig.add_subplot(grid[1, 0])
             self.trace_ax = fig.add_subplot(grid[1, 1])
 
+    def _width(self, ax) -> float:
+        """Fraction of the frame's width an axes' title may take (before the layout places it)."""
+        return 0.9 if self.options.view != "both" or ax is self.side_ax else 0.43
+
     def _static(self) -> None:
         case = self.case
-        self.title = self.figure.suptitle("", fontsize=9, linespacing=1.4)
+        self.title = self.figure.suptitle("", fontsize=self.pt(TITLE_PT), linespacing=1.3)
+        sample = "t = 8888.88 ms"  # as wide as any frame's time
+        head = self.fitted([f"{case.folder.parent.name}/{case.name}", sample], 0.94, sep="    ")
+        tail = self.fitted(key_parameters(case.config).split("  "), 0.94, sep="  ")
+        self.title_template = head.replace(sample, TIME_PLACEHOLDER) + "\n" + tail
         n = len(case.system.segments)
         self.highlight = [
             i for i, seg in enumerate(case.system.segments) if abs(math.cos(seg.angle)) > 0.99
@@ -137,13 +237,13 @@ class MatplotlibRenderer:
         self._static_rims(ax)
         ax.set_aspect("equal")
         ax.set_ylim(-(r + 0.012), r + 0.012)
-        ax.set_xlabel("x along the pipe [m]")
-        ax.set_ylabel("z [m]")
         parts = " and rim" if self.case.system.rings else ""
-        ax.set_title(
-            f"side view, section y = 0 (out-of-plane segments{parts} grey); radial deviations and bead x{e:g}",
-            fontsize=9,
+        title = (
+            "side view, section y = 0",
+            f"(out-of-plane segments{parts} grey);",
+            f"radial deviations and bead x{e:g}",
         )
+        self.label(ax, "x along the pipe [m]", "z [m]", title, self._width(ax))
 
     def _static_rims(self, ax) -> None:
         """Artists of the ring discs in the side view: the rim's points, and its top and bottom points on rods."""
@@ -192,19 +292,29 @@ class MatplotlibRenderer:
         self.zoom_force = ax.annotate(
             "", xy=(0, 0), xytext=(0, 0), zorder=5, arrowprops=dict(arrowstyle="-|>", color="tab:green", lw=1.8)
         )
-        self.zoom_text = ax.text(0.02, 0.04, "", transform=ax.transAxes, fontsize=8, va="bottom")
+        self.zoom_text = ax.text(
+            0.02,
+            0.04,
+            "",
+            transform=ax.transAxes,
+            fontsize=self.pt(NOTE_PT),
+            va="bottom",
+            zorder=6,
+            bbox={"facecolor": "white", "alpha": 0.75, "linewidth": 0, "pad": 1.5},
+        )
         ax.set_xlim(w.position - half, w.position + half)
         ax.set_ylim(r - 0.03, r + 0.004)
         ax.set_aspect("equal")
-        ax.set_xlabel("x [m]")
-        ax.set_ylabel("radius [m]")
         top = "top segment" if self.zoom_ring is None else "rim's top point"
-        ax.set_title(f"{self.options.disc} disc, {top} at the bead (true scale)", fontsize=9)
+        title = (f"{self.options.disc} disc,", f"{top} at the bead", "(true scale)")
+        self.label(ax, "x [m]", "radius [m]", title, self._width(ax))
 
     def _static_trace(self) -> None:
         ax, s = self.trace_ax, self.series
         if s is None:
-            ax.text(0.5, 0.5, "no time series", ha="center", va="center", transform=ax.transAxes)
+            ax.text(
+                0.5, 0.5, "no time series", ha="center", va="center", transform=ax.transAxes, fontsize=self.pt(NOTE_PT)
+            )
             ax.set_axis_off()
             self.cursor = None
             return
@@ -214,18 +324,15 @@ class MatplotlibRenderer:
         ax.plot(s.time[shown], s["axial_acc_com_m_s2"][shown], color="tab:blue", lw=0.8)
         ax.axvspan(t0, t1, color="0.92", zorder=0)
         self.cursor = ax.axvline(t0, color="tab:red", lw=1)
-        ax.set_xlabel("t [s]")
-        ax.set_ylabel("axial acc. CoM [m/s²]")
-        ax.set_title("body axial acceleration (animated span shaded)", fontsize=9)
+        title = ("body axial acceleration", "(animated span shaded)")
+        self.label(ax, "t [s]", "axial acc. CoM [m/s²]", title, self._width(ax))
         ax.grid(alpha=0.3)
 
     # -- per frame
     def render(self, t: float) -> np.ndarray:
         """RGB image (height, width, 3) of the frame at simulated time ``t`` [s]."""
         case, opts = self.case, self.options
-        self.title.set_text(
-            f"{case.folder.parent.name}/{case.name}    t = {1e3 * t:8.2f} ms\n{key_parameters(case.config)}"
-        )
+        self.title.set_text(self.title_template.replace(TIME_PLACEHOLDER, f"t = {1e3 * t:8.2f} ms"))
         true = point_positions(case, case.coordinates_at(t), t)
         if self.side_ax is not None:
             drawn = exaggerate(case, true, self.nominal, opts.exaggeration) if opts.exaggeration != 1.0 else true
@@ -235,6 +342,8 @@ class MatplotlibRenderer:
         if self.trace_ax is not None and self.cursor is not None:
             self.cursor.set_xdata([t, t])
         self.canvas.draw()
+        if isinstance(self.figure.get_layout_engine(), ConstrainedLayoutEngine):  # placed once: kept for every frame
+            self.figure.set_layout_engine("none")
         return np.asarray(self.canvas.buffer_rgba())[:, :, :3].copy()
 
     def _draw_side(self, g: FrameGeometry) -> None:
@@ -269,10 +378,10 @@ class MatplotlibRenderer:
         self.zoom_force.xy = (tip[0] + scale * fx, rho(tip) + scale * fr)
         self.zoom_force.set_position((tip[0], rho(tip)))
         pushed = (self.case.config.pipe.radius - self.case.config.contact.tip_radius) - rho(tip)
-        what = ("tip", "") if self.zoom_ring is None else ("top point", " of the top sector")
-        self.zoom_text.set_text(
-            f"{what[0]} pushed in {1e3 * pushed:5.2f} mm from wall contact\n"
-            f"elastic contact force{what[1]} {normal:5.1f} N (green)"
+        what = ("tip", "") if self.zoom_ring is None else ("top point", ",\ntop sector")
+        self.zoom_text.set_text(  # short lines: the zoom is narrow in a small frame
+            f"{what[0]} pushed in {1e3 * pushed:.2f} mm\nfrom wall contact\n"
+            f"elastic contact force{what[1]}\n{normal:.1f} N (green)"
         )
 
     def close(self) -> None:

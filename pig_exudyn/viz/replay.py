@@ -339,7 +339,7 @@ def load_case(case_dir: Path, *, build: SystemBuilder) -> ReplayCase:
     check_solution_fits(drawn.solved_system or drawn.system, solution, source=str(folder / SOLUTION_FILE))
     if drawn.view is not None:
         solution = _viewed_solution(solution, drawn.view)
-    return ReplayCase(folder, folder.name, cfg, drawn.system, solution, _summary_entry(folder), drawn.ring_contact)
+    return ReplayCase(folder, folder.name, cfg, drawn.system, solution, summary_entry(folder), drawn.ring_contact)
 
 
 def _viewed_solution(solution: dict[str, Any], view: Callable[[np.ndarray], np.ndarray]) -> dict[str, Any]:
@@ -378,8 +378,20 @@ def _case_names(study_folder: Path) -> list[str]:
     return sorted(p.parent.name for p in study_folder.glob(f"*/{CONFIG_FILE}"))
 
 
-def _summary_entry(case_folder: Path) -> dict[str, Any] | None:
-    """The case's entry of the study's summary.json (as written), None if there is none or it is unreadable."""
+def summary_entry(case_folder: Path) -> dict[str, Any] | None:
+    """The case's entry of the study's summary.json (as written), None if there is none or it is unreadable.
+
+    Parameters
+    ----------
+    case_folder : Path
+        ``RESULT_DIR/CASE``; the summary is read from ``RESULT_DIR``.
+
+    Returns
+    -------
+    dict or None
+        The entry's keys (:meth:`pig_exudyn.results.summary.CaseSummary.to_dict`: keys of older
+        summaries under their present names).
+    """
     try:
         entry = read_study_summary(case_folder.parent).case(case_folder.name)
     except ConfigError:

@@ -42,7 +42,7 @@ from pig_exudyn.results.layout import ANIMATION_STEM
 from pig_exudyn.results.timeseries import read_case_series
 from pig_exudyn.viz.encoders import open_writer, writer_abort
 from pig_exudyn.viz.exudyn_renderer import RendererUnavailable, exudyn_frames
-from pig_exudyn.viz.frames import DISCS, default_time_window, frame_times
+from pig_exudyn.viz.frames import DISCS, EVENTS, default_time_window, event_window, frame_times
 from pig_exudyn.viz.renderers import MatplotlibRenderer, matplotlib_frames
 from pig_exudyn.viz.replay import ReplayCase, SystemBuilder, load_case
 
@@ -60,8 +60,8 @@ log = logging.getLogger("pig_exudyn")
 class AnimationOptions:
     """What to render and how (SI units).
 
-    ``t_start``/``t_end`` None: the chosen disc's predicted weld window, widened. ``slowmo`` None:
-    one frame per stored solution row.
+    ``t_start``/``t_end`` None: the chosen disc's predicted weld window, widened, or with ``at`` a
+    window as long centred on that event. ``slowmo`` None: one frame per stored solution row.
     """
 
     t_start: float | None = None  #: [s] first simulated time
@@ -75,6 +75,7 @@ class AnimationOptions:
     exaggeration: float = 10.0  #: [-] radial deviations drawn this many times larger (side view)
     width: int = 960  #: [px] (even, for MP4)
     height: int = 720  #: [px]
+    at: str | None = None  #: event the window is centred on (:data:`pig_exudyn.viz.frames.EVENTS`)
 
     def check(self) -> None:
         """Raise ConfigError for an option out of range (names the CLI option)."""
@@ -82,6 +83,10 @@ class AnimationOptions:
         _choice("--view", self.view, VIEWS)
         _choice("--renderer", self.renderer, RENDERERS)
         _choice("--disc", self.disc, DISCS)
+        if self.at is not None:
+            _choice("--at", self.at, tuple(EVENTS))
+            if self.t_start is not None or self.t_end is not None:
+                raise ConfigError("centres the window on an event; give --at or --from/--to, not both", key="--at")
         for key, value in (("--fps", self.fps), ("--slowmo", self.slowmo), ("--exaggerate", self.exaggeration)):
             if value is not None and not (math.isfinite(value) and value > 0):
                 raise ConfigError(f"{value!r} is out of range; must be > 0", key=key)
@@ -116,7 +121,7 @@ def resolve_times(case: ReplayCase, options: AnimationOptions) -> tuple[np.ndarr
         A requested time outside the stored run, or too many frames.
     """
     first, last = float(case.times[0]), float(case.times[-1])
-    lo, hi = default_time_window(case, options.disc)
+    lo, hi = event_window(case, options.at) if options.at else default_time_window(case, options.disc)
     t0 = lo if options.t_start is None else options.t_start
     t1 = hi if options.t_end is None else options.t_end
     for key, value in (("--from", t0), ("--to", t1)):
@@ -145,7 +150,8 @@ def render_still(
 ) -> Path:
     """Write one PNG of a solved case at simulated time ``t`` [s] (matplotlib renderer, ``options.view``).
 
-    The acceleration trace spans the disc's default weld window around ``t``; default ``out``:
+    The acceleration trace spans the disc's default weld window (or the window about ``options.at``)
+    around ``t``; default ``out``:
     ``<case_dir>/still_<t in ms>ms.png``. ``build`` rebuilds the case's system
     (:func:`pig_exudyn.viz.replay.load_case`).
 
@@ -189,7 +195,7 @@ def render_still(
         raise ConfigError(f"{t:g} s is out of range; the solution holds {first:g} s to {last:g} s", key="--frame")
     out = Path(out) if out is not None else case.folder / f"still_{1e3 * t:.2f}ms.png"
     out.parent.mkdir(parents=True, exist_ok=True)
-    lo, hi = default_time_window(case, options.disc)
+    lo, hi = event_window(case, options.at) if options.at else default_time_window(case, options.disc)
     series = read_case_series(case.folder)
     renderer = MatplotlibRenderer(case, options, series, (min(lo, t), max(hi, t)))
     try:

@@ -246,7 +246,7 @@ def run_study(
     -------
     StudySummary
         What ``summary.json`` holds: the study, its parameter set and one ``CaseSummary`` per case
-        (status, error, peaks, weld contact times, solver statistics).
+        (status, error, peaks, bead contact times, solver statistics).
 
     Raises
     ------

@@ -24,6 +24,7 @@ __all__ = [
     "AnimationOptions",
     "ModeAnimationOptions",
     "animate_case",
+    "case_event_time",
     "format_frequency",
     "load_case",
     "render_still",
@@ -193,6 +194,35 @@ def animate_case(case_dir: Path, out: Path | None, options: AnimationOptions) ->
     return animate(case_dir, out, options, build=replay_system)
 
 
+def case_event_time(case_dir: Path, event: str) -> float:
+    """Time [s] of ``event`` of a solved case, from its entry in the study's ``summary.json``.
+
+    Nothing is rebuilt (:func:`pig_exudyn.viz.frames.event_time`).
+
+    Parameters
+    ----------
+    case_dir : Path
+        ``RESULT_DIR/CASE``.
+    event : str
+        ``front-touch``, ``rear-touch`` (a disc's first touch of the bead), ``front-peak`` or
+        ``rear-peak`` (its peak bead force).
+
+    Returns
+    -------
+    float
+        The time [s].
+
+    Raises
+    ------
+    ConfigError
+        An unknown event, no summary entry, or a disc that never touched the bead.
+    """
+    from pig_exudyn.viz.frames import event_time
+    from pig_exudyn.viz.replay import summary_entry
+
+    return event_time(summary_entry(Path(case_dir)), event)
+
+
 def render_still(case_dir: Path, t: float, out: Path | None, options: AnimationOptions) -> Path:
     """One PNG of a solved case at simulated time ``t`` [s] (:func:`pig_exudyn.viz.weld_animation.render_still`).
 
@@ -207,7 +237,8 @@ def render_still(case_dir: Path, t: float, out: Path | None, options: AnimationO
     out : Path or None
         The .png file; None: ``<case_dir>/still_<t in ms>ms.png``.
     options : AnimationOptions
-        View, disc, exaggeration and size (matplotlib renderer; ``renderer="exudyn"`` is refused).
+        View, disc, exaggeration, size and the event the trace is centred on (matplotlib renderer;
+        ``renderer="exudyn"`` is refused).
 
     Returns
     -------
