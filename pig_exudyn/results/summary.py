@@ -198,7 +198,7 @@ _METRIC_FIELDS = tuple(f for f in dataclasses.fields(CaseMetrics) if f.name != "
 _METRIC_NAMES = frozenset(f.name for f in _METRIC_FIELDS)
 #: fields left out of summary.json while None, so that summaries written before them round-trip unchanged
 _OPTIONAL_NAMES = frozenset(
-    n for n in _METRIC_NAMES if "_lift_off" in n or "_bead_" in n and "_time_" not in n or n == "event_peaks"
+    n for n in _METRIC_NAMES if "_lift_off" in n or ("_bead_" in n and "_time_" not in n) or n == "event_peaks"
 )
 #: keys of summaries written before the rename -> their names now (read, never written)
 LEGACY_METRIC_KEYS = {f"{d}_disc_weld_time_s": f"{d}_disc_bead_peak_force_time_s" for d in DISCS}

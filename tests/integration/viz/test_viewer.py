@@ -373,3 +373,78 @@ def test_auto_renderer_falls_back_to_matplotlib_without_opengl(case_dir, tmp_pat
     assert result.renderer == "matplotlib" and result.frames == 7
     with pytest.raises(ConfigError, match="--renderer: the Exudyn renderer cannot run here"):
         animate_case(case_dir, tmp_path / "exudyn.gif", AnimationOptions(renderer="exudyn", view="zoom"))
+
+
+# ----------------------------------------------------------------- text that fits, events to centre on
+
+
+def drawn_tick_labels(axis) -> list:
+    """The tick labels an axis draws: those of the ticks inside its view (the others are not drawn)."""
+    lo, hi = sorted(axis.get_view_interval())
+    pad = 1e-9 * (hi - lo)
+    ticks = axis.get_major_ticks()
+    return [t.label1 for t in ticks if lo - pad <= t.get_loc() <= hi + pad and t.label1.get_visible()]
+
+
+def frame_texts(figure) -> dict:
+    """Window extents [px] of every text of a frame: the title, and per axes its title, axis labels,
+    drawn tick labels and notes."""
+    renderer = figure.canvas.get_renderer()
+    named = [("title", figure._suptitle)]
+    for k, ax in enumerate(figure.axes):
+        named += [(f"axes {k} title", ax.title), (f"axes {k} x label", ax.xaxis.label)]
+        named += [(f"axes {k} y label", ax.yaxis.label)]
+        named += [(f"axes {k} x tick {i}", t) for i, t in enumerate(drawn_tick_labels(ax.xaxis))]
+        named += [(f"axes {k} y tick {i}", t) for i, t in enumerate(drawn_tick_labels(ax.yaxis))]
+        named += [(f"axes {k} note {i}", t) for i, t in enumerate(ax.texts)]
+    return {name: text.get_window_extent(renderer) for name, text in named if text.get_text()}
+
+
+@pytest.mark.parametrize("view", ["both", "side"])
+def test_title_and_labels_fit_a_640x480_frame(replay, case_dir, view):
+    """At the docs' --size 640x480 no text leaves the frame and no two texts overlap (matplotlib Agg's
+    window extents); the title keeps the case, the time and every key parameter."""
+    import itertools
+
+    from pig_exudyn.results.timeseries import read_case_series
+    from pig_exudyn.viz.renderers import MatplotlibRenderer, key_parameters
+
+    options = AnimationOptions(renderer="matplotlib", view=view, width=640, height=480)
+    renderer = MatplotlibRenderer(replay, options, read_case_series(case_dir), (0.012, 0.02))
+    try:
+        image = renderer.render(0.0188)
+        figure, boxes = renderer.figure, frame_texts(renderer.figure)
+        assert image.shape == (480, 640, 3) and len(boxes) > 12
+        outside = [n for n, b in boxes.items() if b.x0 < 0 or b.y0 < 0 or b.x1 > 640 or b.y1 > 480]
+        assert not outside, outside
+        overlapping = [(a, b) for (a, p), (b, q) in itertools.combinations(boxes.items(), 2) if p.overlaps(q)]
+        assert not overlapping, overlapping
+        for ax in figure.axes:  # a note (the zoom's force) stays inside its own axes
+            box = ax.get_window_extent(figure.canvas.get_renderer())
+            for text in ax.texts:
+                note = text.get_window_extent(figure.canvas.get_renderer())
+                assert box.x0 <= note.x0 and note.x1 <= box.x1 and box.y0 <= note.y0 and note.y1 <= box.y1
+        title = figure._suptitle.get_text()
+        assert "v15" in title and "18.80 ms" in title
+        assert all(part in title for part in key_parameters(replay.config).split("  "))
+    finally:
+        renderer.close()
+
+
+def test_still_and_clip_centred_on_the_front_disc_at_the_bead(case_dir, replay, tmp_path, capsys):
+    entry = replay.summary
+    touch, peak = entry["front_disc_bead_first_touch_s"], entry["front_disc_bead_peak_force_time_s"]
+    assert 0.0 < touch < peak < entry["front_disc_bead_last_touch_s"] < 0.026  # the front disc crossed in the run
+    out = tmp_path / "peak.png"
+    assert viewer_cli(["animate", case_dir, "--at", "front-peak", "--frame", "--out", out, "--size", "320x240"]) == 0
+    assert f"(t = {peak:.4f} s, front-peak, matplotlib)" in capsys.readouterr().out and out.is_file()
+    gif = tmp_path / "touch.gif"
+    argv = ["animate", case_dir, "--at", "front-touch", "--out", gif, "--view", "zoom", "--size", "320x240"]
+    assert viewer_cli([*argv, "--renderer", "matplotlib", "--slowmo", "50"]) == 0
+    printed = capsys.readouterr().out
+    assert f"centred on front-touch at {touch:.4f} s" in printed
+    start, end = (float(t) for t in printed.split("t = ")[1].split(" s")[0].split("-"))
+    frame_step = 1.0 / (25.0 * 50.0)  # [s] of simulated time between frames at 25 fps, slow motion x50
+    assert abs(0.5 * (start + end) - touch) <= 0.5 * frame_step + 1e-4  # the last frame: not after the window's end
+    assert viewer_cli(["animate", case_dir, "--at", "rear-touch", "--frame", "--out", out]) == 2
+    assert "--at: the rear disc never touched the bead in this run" in capsys.readouterr().err

@@ -86,7 +86,7 @@ def test_new_summary_fields_round_trip_and_stay_out_while_unknown(tmp_path):
     windows = {"front disc": (0.195, 0.345), "rear disc": (0.345, 0.5)}
     full = CaseMetrics(
         {"peak_axial_acc_com_g": 1.0, **metrics.motion_peaks(series)},
-        front_disc_weld_time_s=0.2,
+        front_disc_bead_peak_force_time_s=0.2,
         **metrics.disc_lift_off(series, "front"),
         **metrics.disc_lift_off(series, "rear"),
         event_peaks=metrics.event_peaks(series, windows),

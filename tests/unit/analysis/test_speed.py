@@ -186,7 +186,7 @@ def test_below_intervals_and_settle_time_on_hand_made_samples():
 def test_the_case_registration_uses_drive_velocity_and_the_summary_event_windows():
     series = series_of(*DIP, contacts=(None, None))  # bead forces unknown: the windows come from the metrics
     result = CaseResult("a", SimpleNamespace(drive=SimpleNamespace(velocity=V_STEADY)), None, None, series)
-    metrics = CaseMetrics({}, front_disc_weld_time_s=0.102, rear_disc_weld_time_s=0.202)
+    metrics = CaseMetrics({}, front_disc_bead_peak_force_time_s=0.102, rear_disc_bead_peak_force_time_s=0.202)
     found = case_speed_metrics(result, metrics)
     assert found["front_disc_recovery_distance_m"] == pytest.approx(FRONT_RECOVERY_M, rel=1e-9)
     assert found["rear_disc_min_speed_m_s"] == pytest.approx(1.5, rel=1e-12)
@@ -203,7 +203,7 @@ def test_the_case_registration_uses_drive_velocity_and_the_summary_event_windows
 def test_speed_keys_round_trip_through_the_summary_and_old_entries_stay_as_they_were(tmp_path):
     series = series_of(*STALL)
     result = CaseResult("a", SimpleNamespace(drive=SimpleNamespace(velocity=1.5)), None, None, series)
-    metrics = CaseMetrics({"peak_axial_acc_com_g": 1.0}, front_disc_weld_time_s=0.101)
+    metrics = CaseMetrics({"peak_axial_acc_com_g": 1.0}, front_disc_bead_peak_force_time_s=0.101)
     entry = with_speed_metrics(CaseSummary("a", metrics=metrics, extra={"warnings": ["w"]}), result)
     old = CaseSummary("b", metrics=CaseMetrics({"peak_axial_acc_com_g": 2.0}))
     assert with_speed_metrics(CaseSummary("c"), result) == CaseSummary("c")  # a failed case: nothing to add

@@ -40,7 +40,7 @@ def flow_case(name: str, medium: str, height_n: float, flow: bool = True, mode: 
     entry = CaseSummary(
         name,
         parameters={"flow.medium": medium, "drive.velocity": 1.5, **({"drive.mode": mode} if mode else {})},
-        metrics=CaseMetrics({}, front_disc_weld_time_s=0.2, rear_disc_weld_time_s=0.3),
+        metrics=CaseMetrics({}, front_disc_bead_peak_force_time_s=0.2, rear_disc_bead_peak_force_time_s=0.3),
     )
     windows = {"front disc": (0.19, 0.29), "rear disc": (0.29, float(TIME[-1]))}
     speed = {

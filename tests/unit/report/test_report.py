@@ -89,8 +89,8 @@ def summary_entry(name: str, series: TimeSeries, velocity: float, com: float, st
         "peak_vertical_acc_front_g": peak("vertical_acc_front_m_s2") / STANDARD_GRAVITY,
         "peak_pitch_angle_deg": math.degrees(peak("pitch_angle_rad")),
         "peak_vertical_displacement_mm": 1e3 * peak("vertical_displacement_m"),
-        "front_disc_weld_time_s": FRONT_HIT,
-        "rear_disc_weld_time_s": REAR_HIT,
+        "front_disc_bead_peak_force_time_s": FRONT_HIT,
+        "rear_disc_bead_peak_force_time_s": REAR_HIT,
         "predicted_front_weld_window_s": [FRONT_HIT - 0.004, FRONT_HIT + 0.004],
         "predicted_rear_weld_window_s": [REAR_HIT - 0.004, REAR_HIT + 0.004],
         "energy_balance_residual": 1.7e-4,
@@ -214,8 +214,9 @@ def test_case_tables_equal_the_summary(result_dir, written):
         if entry["status"] != "ok":
             continue
         case_tables = _case_tables(written, entry["name"])
-        for key, value, _ in case_tables["Run"].rows:
-            assert value == entry[key]
+        for key, value, _ in case_tables["Run"].rows:  # a key the entry lacks (a disc's touch times) reads as a dash
+            expected = entry.get(key)
+            assert value == (tables.tips_off_text(expected) if key.endswith("_by_tip") else expected)
             assert formatting.format_value(value) in md
         records = [r for r in case_tables["Peaks"].rows if r[2] == "record"]
         assert len(records) == len(QUANTITIES)

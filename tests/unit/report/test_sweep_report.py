@@ -31,8 +31,8 @@ def peak(height: float, speed: float) -> float:
 def metrics(value: float) -> CaseMetrics:
     return CaseMetrics(
         {"peak_axial_acc_com_g": value, "peak_vertical_acc_com_g": 0.5 * value},
-        front_disc_weld_time_s=0.3,
-        rear_disc_weld_time_s=0.4,
+        front_disc_bead_peak_force_time_s=0.3,
+        rear_disc_bead_peak_force_time_s=0.4,
         predicted_front_weld_window_s=(0.29, 0.31),
         min_axial_velocity_m_s=0.9 * value,
     )
@@ -99,7 +99,7 @@ def test_the_tidy_table_has_one_row_per_case_and_units_in_the_header(tmp_path):
         "solver.type",
         "output.energy",
         "peak_axial_acc_com_g [g]",
-        "front_disc_weld_time_s [s]",
+        "front_disc_bead_peak_force_time_s [s]",
         "predicted_front_weld_window_start_s [s]",
         "min_axial_velocity_m_s [m/s]",
         "steady_drive_force_n [N]",

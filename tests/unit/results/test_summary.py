@@ -16,6 +16,7 @@ from pig_exudyn.results.provenance import Provenance, config_hash, package_versi
 from pig_exudyn.results.records import SolverStatistics
 from pig_exudyn.results.summary import (
     EVENT_PEAKS_IN,
+    LEGACY_METRIC_KEYS,
     CaseMetrics,
     CaseSummary,
     StudySummary,
@@ -33,8 +34,8 @@ INLINE = [p for p in COMMITTED if EVENT_PEAKS_IN not in json.loads(p.read_text()
 def ok_case(name: str = "v1.5") -> CaseSummary:
     metrics = CaseMetrics(
         {"peak_axial_acc_com_g": 9.09, "peak_pitch_acc_com_deg_s2": 7.7e4},
-        front_disc_weld_time_s=0.25,
-        rear_disc_weld_time_s=None,
+        front_disc_bead_peak_force_time_s=0.25,
+        rear_disc_bead_peak_force_time_s=None,
         predicted_front_weld_window_s=(0.246, 0.254),
         energy_balance_residual=1.7e-4,
         steady_drive_force_n=None,
@@ -118,7 +119,10 @@ def test_the_file_keeps_the_summary_format(tmp_path):
 @pytest.mark.parametrize("path", INLINE, ids=[p.parent.name for p in INLINE])
 def test_committed_summaries_round_trip_byte_for_byte(path, tmp_path):
     summary = read_study_summary(path.parent)
-    assert write_study_summary(tmp_path, summary).read_text() == path.read_text()
+    expected = path.read_text()
+    for old, new in LEGACY_METRIC_KEYS.items():  # a summary written before the rename comes back under the new names
+        expected = expected.replace(f'"{old}":', f'"{new}":')
+    assert write_study_summary(tmp_path, summary).read_text() == expected
     assert all(c.ok and c.statistics and c.metrics for c in summary.cases)
 
 
