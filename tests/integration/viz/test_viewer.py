@@ -440,11 +440,11 @@ def test_still_and_clip_centred_on_the_front_disc_at_the_bead(case_dir, replay, 
     assert f"(t = {peak:.4f} s, front-peak, matplotlib)" in capsys.readouterr().out and out.is_file()
     gif = tmp_path / "touch.gif"
     argv = ["animate", case_dir, "--at", "front-touch", "--out", gif, "--view", "zoom", "--size", "320x240"]
-    assert viewer_cli([*argv, "--renderer", "matplotlib", "--slowmo", "50"]) == 0
+    assert viewer_cli([*argv, "--renderer", "matplotlib", "--slowmo", "10"]) == 0  # a frame every 4 ms: 6 frames
     printed = capsys.readouterr().out
     assert f"centred on front-touch at {touch:.4f} s" in printed
     start, end = (float(t) for t in printed.split("t = ")[1].split(" s")[0].split("-"))
-    frame_step = 1.0 / (25.0 * 50.0)  # [s] of simulated time between frames at 25 fps, slow motion x50
+    frame_step = 1.0 / (25.0 * 10.0)  # [s] of simulated time between frames at 25 fps, slow motion x10
     assert abs(0.5 * (start + end) - touch) <= 0.5 * frame_step + 1e-4  # the last frame: not after the window's end
     assert viewer_cli(["animate", case_dir, "--at", "rear-touch", "--frame", "--out", out]) == 2
     assert "--at: the rear disc never touched the bead in this run" in capsys.readouterr().err
