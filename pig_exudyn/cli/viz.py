@@ -50,24 +50,7 @@ def add_viewer_commands(subparsers) -> None:
         default=None,
         help="output file (default CASE/animation.FORMAT; with --frame CASE/still_<T>ms.png)",
     )
-    animate.add_argument(
-        "--frame",
-        dest="frame",
-        nargs="?",
-        const="",
-        default=None,
-        metavar="T",
-        help="write one PNG of the frame at time T (e.g. 0.287 or '287 ms') or at an event (as --at) instead "
-        "of a video; with --at and no T: at that event",
-    )
-    animate.add_argument(
-        "--at",
-        choices=AT_EVENTS,
-        default=None,
-        help="centre the clip (or, with --frame, the still) on a disc's first touch of the bead (front-touch, "
-        "rear-touch) or its peak bead force (front-peak, rear-peak), as the run found them; also the "
-        "zoomed disc unless --disc is given",
-    )
+    add_still_options(animate)
     animate.add_argument(
         "--format",
         dest="fmt",
@@ -114,6 +97,28 @@ def add_viewer_commands(subparsers) -> None:
     )
     animate.add_argument("--size", default="960x720", metavar="WxH", help="frame size in pixels (default 960x720)")
     add_animate_modes_command(subparsers)
+
+
+def add_still_options(animate) -> None:
+    """Add ``--frame`` (one still) and ``--at`` (the event a still or clip is centred on) to the ``animate`` parser."""
+    animate.add_argument(
+        "--frame",
+        dest="frame",
+        nargs="?",
+        const="",
+        default=None,
+        metavar="T",
+        help="write one PNG of the frame at time T (e.g. 0.287 or '287 ms') or at an event (as --at) instead "
+        "of a video; with --at and no T: at that event",
+    )
+    animate.add_argument(
+        "--at",
+        choices=AT_EVENTS,
+        default=None,
+        help="centre the clip (or, with --frame, the still) on a disc's first touch of the bead (front-touch, "
+        "rear-touch) or its peak bead force (front-peak, rear-peak), as the run found them; also the "
+        "zoomed disc unless --disc is given",
+    )
 
 
 def add_animate_modes_command(subparsers) -> None:

@@ -103,6 +103,16 @@ class CaseMetrics:
         """
         return tuple(getattr(self, f"{disc}_disc_lift_off{suffix}") for suffix in ("_s", "_duration_s", "_tips"))
 
+    @property
+    def front_disc_weld_time_s(self) -> float | None:
+        """Old name of ``front_disc_bead_peak_force_time_s`` [s], for scripts written before the rename."""
+        return self.front_disc_bead_peak_force_time_s
+
+    @property
+    def rear_disc_weld_time_s(self) -> float | None:
+        """Old name of ``rear_disc_bead_peak_force_time_s`` [s], for scripts written before the rename."""
+        return self.rear_disc_bead_peak_force_time_s
+
     def weld_time_s(self, disc: str) -> float | None:
         """Return [s] when the bead normal force of ``disc`` ("front" or "rear") peaked; None if it never touched.
 
@@ -202,8 +212,6 @@ _OPTIONAL_NAMES = frozenset(
 )
 #: keys of summaries written before the rename -> their names now (read, never written)
 LEGACY_METRIC_KEYS = {f"{d}_disc_weld_time_s": f"{d}_disc_bead_peak_force_time_s" for d in DISCS}
-for _old, _new in LEGACY_METRIC_KEYS.items():  # and the old attribute names, for scripts written before it
-    setattr(CaseMetrics, _old, property(lambda self, name=_new: getattr(self, name), doc=f"Old name of {_new}."))
 _STATISTICS_NAMES = tuple(f.name for f in dataclasses.fields(SolverStatistics))
 
 
