@@ -50,8 +50,8 @@ def _series() -> TimeSeries:
 def _entry(**parameters) -> CaseSummary:
     metrics = CaseMetrics(
         {},
-        front_disc_weld_time_s=FRONT,
-        rear_disc_weld_time_s=REAR,
+        front_disc_bead_peak_force_time_s=FRONT,
+        rear_disc_bead_peak_force_time_s=REAR,
         predicted_front_weld_window_s=(FRONT - 0.004, FRONT + 0.004),
         predicted_rear_weld_window_s=(REAR - 0.004, REAR + 0.006),
         steady_drive_force_n=STEADY,
