@@ -125,6 +125,11 @@ def _add_run_command(sub) -> None:
         metavar="SECONDS",
         help="wall-time limit of one case; a case over it fails, the others run on",
     )
+    for flag, default, what in (  # bounded waits of --executor dask (pig_exudyn.workflows.dask_executor)
+        ("--connect-timeout", 10, "limit of joining the --scheduler, its handshake included"),
+        ("--worker-timeout", 60, "with cases left and no Dask worker for this long, the run stops (exit 2)"),
+    ):
+        run.add_argument(flag, type=float, default=None, metavar="SECONDS", help=f"{what} (default {default} s)")
     run.add_argument(
         "--case",
         dest="cases",
@@ -247,7 +252,12 @@ def _print_parameter_files(parameter_set) -> None:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    from pig_exudyn.workflows.study import ExecutorOptions, StudyInterrupted, run_study  # exudyn only when running
+    from pig_exudyn.workflows.study import (  # exudyn only when running
+        ExecutorOptions,
+        StudyClusterLost,
+        StudyInterrupted,
+        run_study,
+    )
 
     overrides = parse_cli_overrides(args.overrides)
     if args.solution:
@@ -256,7 +266,9 @@ def cmd_run(args: argparse.Namespace) -> int:
     if args.scheduler is None:  # a remote cluster's size is its own
         check_jobs(args.jobs)
     out = args.out or Path("results") / study.name
-    executor = ExecutorOptions(args.executor, args.jobs, args.scheduler, args.case_timeout)
+    executor = ExecutorOptions(
+        args.executor, args.jobs, args.scheduler, args.case_timeout, args.connect_timeout, args.worker_timeout
+    )
     try:
         summary = run_study(
             study,
@@ -271,7 +283,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     except StudyInterrupted as exc:
         print(f"pig-exudyn: {exc}; resume with: {resume_command(args, out)}", file=sys.stderr)
         return exc.exit_code
-    except StorageError as exc:  # a full disk: the finished cases are kept, --resume continues
+    except (StorageError, StudyClusterLost) as exc:  # a full disk, a lost cluster: finished cases kept
         print(f"pig-exudyn: error: {exc}: {resume_command(args, out)}", file=sys.stderr)
         return exc.exit_code
     failed = summary.failed
@@ -302,6 +314,8 @@ def resume_command(args: argparse.Namespace, out: Path) -> str:
         "--executor": args.executor if args.executor != "local" else None,
         "--scheduler": args.scheduler,
         "--case-timeout": args.case_timeout,
+        "--connect-timeout": getattr(args, "connect_timeout", None),
+        "--worker-timeout": getattr(args, "worker_timeout", None),
     }
     for flag, value in values.items():
         if value is not None:

@@ -8,10 +8,12 @@ tasks run on. Where the child processes run is the executor's kind:
 
 ``local`` (:class:`LocalExecutor`)
     up to ``jobs`` children of this process at a time.
-``dask`` (:class:`DaskExecutor`)
+``dask`` (:class:`~pig_exudyn.workflows.dask_executor.DaskExecutor`)
     a ``dask.distributed`` client: a :class:`~distributed.LocalCluster` of ``jobs`` single-thread
     workers started here, or an existing cluster joined at ``scheduler="tcp://HOST:PORT"``. Each
-    worker thread starts the child process of its task (so a crash never kills a Dask worker).
+    worker thread starts the child process of its task (so a crash never kills a Dask worker), and
+    takes one task at a time (a dying worker fails only its own task); the waits for the
+    scheduler and for workers are bounded (:mod:`pig_exudyn.workflows.dask_executor`).
     Needs the extra ``pip install pig_exudyn[dask]`` on the client and on every worker.
 ``inline`` (:class:`InlineExecutor`)
     in this process, one task after the other (``jobs=0`` of the calibration; no isolation).
@@ -44,7 +46,7 @@ import time
 from collections.abc import Callable
 from typing import Any, ClassVar
 
-from pig_exudyn.errors import EXIT_INTERRUPTED, ConfigError, ExecutionError, Interrupted
+from pig_exudyn.errors import EXIT_BAD_INPUT, EXIT_INTERRUPTED, ConfigError, ExecutionError, Interrupted
 
 log = logging.getLogger("pig_exudyn")
 
@@ -66,6 +68,16 @@ class TaskCancelled(ExecutionError, Interrupted):
     """A task was stopped because its executor was shut down with ``cancel=True`` (an interruption: exit 130)."""
 
     exit_code: ClassVar[int] = EXIT_INTERRUPTED
+
+
+class DaskUnavailable(ExecutionError):
+    """The Dask cluster cannot run the tasks left: no worker for ``worker_timeout`` s, or the scheduler is gone.
+
+    Not a failure of a case (exit 2, like a scheduler that cannot be reached): the cases left did not
+    run, and a ``--resume`` on a working cluster runs them.
+    """
+
+    exit_code: ClassVar[int] = EXIT_BAD_INPUT
 
 
 class TaskFailed(ExecutionError):
@@ -366,119 +378,25 @@ class InlineExecutor:
         pass
 
 
-class DaskExecutor:
-    """Tasks on a ``dask.distributed`` cluster, each in a fresh child process of the worker that takes it.
-
-    Parameters
-    ----------
-    jobs : int
-        Workers of the :class:`~distributed.LocalCluster` started when no ``scheduler`` is given
-        (one thread each).
-    scheduler : str, optional
-        Address of a running scheduler (``tcp://HOST:PORT``) to join instead.
-    timeout : float, optional
-        [s] limit of each task, enforced on the worker.
-
-    A worker process that dies with a task (not the task's child, which is caught as
-    :class:`WorkerLost`) fails that task at once on the local cluster (``allowed-failures: 0``);
-    a joined cluster applies its own setting.
-
-    Raises
-    ------
-    ConfigError
-        Dask is not installed, or the scheduler cannot be reached.
-    """
-
-    kind = "dask"
-
-    def __init__(self, jobs: int = 1, scheduler: str | None = None, timeout: float | None = None):
-        try:
-            import dask
-            import distributed
-        except ImportError:
-            raise ConfigError("needs Dask: pip install 'pig_exudyn[dask]'", key="--executor") from None
-        self.jobs = max(1, int(jobs))
-        self.timeout = timeout
-        self.cluster = None
-        for name in ("distributed", "distributed.worker", "distributed.scheduler", "distributed.nanny"):
-            logging.getLogger(name).setLevel(logging.ERROR)  # worker chatter is not the study's output
-        if scheduler:
-            self.client = _join(distributed, scheduler)
-        else:
-            try:
-                with dask.config.set({"distributed.scheduler.allowed-failures": 0}), _sigint_ignored():
-                    self.cluster = distributed.LocalCluster(
-                        n_workers=self.jobs,
-                        threads_per_worker=1,
-                        processes=True,
-                        dashboard_address=None,
-                        silence_logs=logging.ERROR,
-                    )
-            except (RuntimeError, OSError, TimeoutError) as exc:  # e.g. a __main__ the workers cannot import
-                raise ConfigError(f"a local Dask cluster did not start ({exc})", key="--executor") from None
-            self.client = distributed.Client(self.cluster)
-        self._executor = self.client.get_executor(pure=False)
-
-    def submit(
-        self,
-        fn: Callable,
-        *args: Any,
-        progress: Callable[[Any], None] | None = None,
-        task_name: str | None = None,
-        **kwargs: Any,
-    ) -> cf.Future:
-        """Run ``fn(*args, **kwargs)`` on a worker, in a child process; ``progress`` is not relayed."""
-        return self._executor.submit(run_isolated, fn, args, kwargs, timeout=self.timeout, task_name=task_name)
-
-    def shutdown(self, cancel: bool = False) -> None:
-        """Cancel what is left (with ``cancel``), close the client and the local cluster."""
-        try:
-            self._executor.shutdown(wait=not cancel)
-        finally:
-            self.client.close()
-            if self.cluster is not None:
-                self.cluster.close()
-
-    def describe(self) -> str:
-        where = "local cluster" if self.cluster is not None else f"cluster at {self.client.scheduler.address}"
-        return f"dask, {where}, {len(self.client.scheduler_info().get('workers', {}))} worker(s)"
-
-    def __enter__(self) -> DaskExecutor:
-        return self
-
-    def __exit__(self, exc_type, *_) -> None:
-        self.shutdown(cancel=exc_type is not None)
-
-
-def _join(distributed, scheduler: str):
-    try:
-        return distributed.Client(scheduler, timeout="10s")
-    except (OSError, TimeoutError, ValueError) as exc:
-        raise ConfigError(f"cannot reach the Dask scheduler {scheduler!r} ({exc})", key="--scheduler") from None
-
-
-class _sigint_ignored:
-    """Children started inside inherit an ignored SIGINT: a Ctrl-C is the parent's to handle."""
-
-    def __enter__(self):
-        self.previous = None
-        if threading.current_thread() is threading.main_thread():
-            self.previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
-        return self
-
-    def __exit__(self, *_):
-        if self.previous is not None:
-            signal.signal(signal.SIGINT, self.previous)
-
-
-def make_executor(kind: str = "local", jobs: int = 1, *, scheduler: str | None = None, timeout: float | None = None):
+def make_executor(
+    kind: str = "local",
+    jobs: int = 1,
+    *,
+    scheduler: str | None = None,
+    timeout: float | None = None,
+    connect_timeout: float | None = None,
+    worker_timeout: float | None = None,
+):
     """The executor named ``kind`` (``local``, ``dask`` or ``inline``).
+
+    ``connect_timeout`` and ``worker_timeout`` [s] bound the waits of the ``dask`` kind (see
+    :mod:`pig_exudyn.workflows.dask_executor`; ``None`` takes its defaults, 10 s and 60 s).
 
     Raises
     ------
     ConfigError
         An unknown kind, ``jobs`` < 1, a ``timeout`` that is not positive, a ``scheduler`` without
-        ``kind="dask"``.
+        ``kind="dask"``, a connect or worker timeout outside its range or without ``kind="dask"``.
     """
     if kind not in (*EXECUTORS, "inline"):
         raise ConfigError(f"{kind!r} is not an executor; choose one of {', '.join(EXECUTORS)}", key="--executor")
@@ -488,8 +406,49 @@ def make_executor(kind: str = "local", jobs: int = 1, *, scheduler: str | None =
         raise ConfigError(f"{timeout} is out of range; must be > 0 s", key="--case-timeout")
     if scheduler and kind != "dask":
         raise ConfigError("joins a Dask cluster; give it with --executor dask", key="--scheduler")
+    waits = check_dask_waits(connect_timeout, worker_timeout)
+    if waits and kind != "dask":
+        raise ConfigError(
+            "bounds a wait of Dask; give it with --executor dask", key="--" + next(iter(waits)).replace("_", "-")
+        )
     if kind == "dask":
-        return DaskExecutor(jobs, scheduler, timeout)
+        from pig_exudyn.workflows.dask_executor import DaskExecutor  # distributed only when asked for
+
+        return DaskExecutor(jobs, scheduler, timeout, **waits)
     if kind == "inline":
         return InlineExecutor()
     return LocalExecutor(jobs, timeout)
+
+
+DASK_WAIT_RANGES = {"connect_timeout": (0.1, 3600.0), "worker_timeout": (0.1, 86400.0)}  #: [s] allowed waits
+
+
+def check_dask_waits(connect_timeout: float | None = None, worker_timeout: float | None = None) -> dict[str, float]:
+    """The Dask waits that were given, each checked against :data:`DASK_WAIT_RANGES`.
+
+    Parameters
+    ----------
+    connect_timeout, worker_timeout : float, optional
+        [s] the waits (``None``: the executor's default).
+
+    Returns
+    -------
+    dict
+        The given ones by name.
+
+    Raises
+    ------
+    ConfigError
+        A wait that is not a number within its range (named as its command-line option).
+    """
+    given = {"connect_timeout": connect_timeout, "worker_timeout": worker_timeout}
+    waits = {}
+    for name, value in given.items():
+        if value is None:
+            continue
+        low, high = DASK_WAIT_RANGES[name]
+        if not low <= value <= high:  # also refuses nan
+            option = "--" + name.replace("_", "-")
+            raise ConfigError(f"{value:g} is out of range; must be between {low:g} and {high:g} s", key=option)
+        waits[name] = float(value)
+    return waits

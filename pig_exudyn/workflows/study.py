@@ -39,7 +39,7 @@ from pig_exudyn.results.provenance import Provenance, study_hash
 from pig_exudyn.results.study_folder import CaseRecord, StudyFolder, prepare_study_folder
 from pig_exudyn.results.summary import DISCS, CaseSummary, StudySummary, write_study_summary
 from pig_exudyn.results.timeseries import write_case_series
-from pig_exudyn.workflows.executor import TaskCancelled, TaskTimeout, WorkerLost, make_executor
+from pig_exudyn.workflows.executor import DaskUnavailable, TaskCancelled, TaskTimeout, WorkerLost, make_executor
 
 log = logging.getLogger("pig_exudyn")
 
@@ -92,6 +92,24 @@ class StudyOutOfSpace(StorageError):
         )
 
 
+class StudyClusterLost(DaskUnavailable):
+    """The Dask cluster stopped running cases (no worker, no scheduler); the finished ones are kept for ``--resume``.
+
+    Parameters
+    ----------
+    folder : Path
+        The result folder.
+    finished, total : int
+        Cases finished and kept; cases of the study.
+    reason : str
+        What the executor said (:class:`~pig_exudyn.workflows.executor.DaskUnavailable`).
+    """
+
+    def __init__(self, folder: Path, finished: int, total: int, reason: str):
+        self.folder, self.finished, self.total = Path(folder), finished, total
+        super().__init__(f"{reason}; {finished} of {total} case(s) done and kept in {folder}; continue with --resume")
+
+
 class StudyInterrupted(Interrupted):
     """The run was interrupted (Ctrl-C or SIGTERM); the finished cases are kept in the folder for ``--resume``.
 
@@ -123,6 +141,8 @@ class ExecutorOptions:
     jobs: int = 1  #: processes (local) or workers of a local Dask cluster
     scheduler: str | None = None  #: address of a Dask scheduler to join
     case_timeout: float | None = None  #: [s] wall-time limit of one case
+    connect_timeout: float | None = None  #: [s] Dask: limit of joining the scheduler (None: 10 s)
+    worker_timeout: float | None = None  #: [s] Dask: longest wait with no worker (None: 60 s)
 
 
 def config_record(config: PigConfig, sources: dict[str, str], overrides: dict[str, Any]) -> dict[str, Any]:
@@ -271,6 +291,9 @@ def run_study(
                 raise
             folder.clean_staging()  # unfinished cases only: every finished one stays as it was
             raise StudyOutOfSpace(folder.root, len(_done_cases(study, folder)), len(study.cases)) from None
+        except DaskUnavailable as exc:
+            folder.clean_staging()
+            raise StudyClusterLost(folder.root, len(_done_cases(study, folder)), len(study.cases), str(exc)) from None
 
 
 def _done_cases(study: Study, folder: StudyFolder) -> list[str]:
@@ -409,7 +432,12 @@ def _run_cases(
     futures: dict[cf.Future, tuple[StudyCase, Path]] = {}
     try:
         with make_executor(
-            options.kind, options.jobs, scheduler=options.scheduler, timeout=options.case_timeout
+            options.kind,
+            options.jobs,
+            scheduler=options.scheduler,
+            timeout=options.case_timeout,
+            connect_timeout=options.connect_timeout,
+            worker_timeout=options.worker_timeout,
         ) as pool:
             log.debug("executor: %s", pool.describe())
             for case in todo:
@@ -446,6 +474,9 @@ def _run_cases(
         if is_out_of_space(exc):  # the cases that finished whole are kept; run_study says how to go on
             _keep_finished(study, folder, futures, committed, versions)
         raise
+    except DaskUnavailable:  # the cluster, not a case, failed: the cases left stay to run (--resume)
+        _keep_finished(study, folder, futures, committed, versions)
+        raise
     finally:
         bars.close()
     return committed
@@ -476,7 +507,7 @@ def _keep_finished(study: Study, folder: StudyFolder, futures: dict, committed: 
     for future, (case, staging) in futures.items():
         if case.name in committed or not future.done() or future.cancelled():
             continue
-        if isinstance(future.exception(), (TaskCancelled, KeyboardInterrupt)):
+        if isinstance(future.exception(), (TaskCancelled, KeyboardInterrupt, DaskUnavailable)):
             continue
         try:
             committed[case.name] = _commit(study, folder, case, staging, future, versions)
@@ -495,6 +526,8 @@ def _entry_of(future: cf.Future, case: StudyCase) -> CaseSummary:
         if is_out_of_space(exc):  # not the case's failure: the run stops, an old result stays
             raise
         error = f"worker process failed: {type(exc).__name__}: {exc}"
+    except DaskUnavailable:  # not the case's failure either
+        raise
     except Exception as exc:  # e.g. a Dask worker lost with the case
         error = f"worker process failed: {type(exc).__name__}: {exc}"
     return replace(case_entry(case.name, case.config, case.overrides), status="failed", error=error)

@@ -54,6 +54,9 @@ def test_out_below_a_file_is_one_line(capsys, tmp_path):
         (["--scheduler", "tcp://127.0.0.1:1"], "--scheduler", "--executor dask"),
         (["--case-timeout", "0"], "--case-timeout", "must be > 0"),
         (["--executor", "threads"], "--executor", "invalid choice"),
+        (["--connect-timeout", "5"], "--connect-timeout", "--executor dask"),
+        (["--executor", "dask", "--worker-timeout", "0"], "--worker-timeout", "out of range"),
+        (["--executor", "dask", "--connect-timeout", "nan"], "--connect-timeout", "out of range"),
     ],
 )
 def test_contradictory_or_bad_options(capsys, tmp_path, args, key, fragment):
@@ -83,8 +86,10 @@ def test_the_resume_command_repeats_what_decides_the_cases():
         executor="dask",
         scheduler=None,
         case_timeout=30.0,
+        connect_timeout=None,
+        worker_timeout=120.0,
     )
     assert resume_command(args, Path("out dir")) == (
         "pig-exudyn run 'studies/my study.yaml' --out 'out dir' --resume --set 'solver.end_time=0.1 s' --case a "
-        "--solution --jobs 2 --executor dask --case-timeout 30"
+        "--solution --jobs 2 --executor dask --case-timeout 30 --worker-timeout 120"
     )
