@@ -42,7 +42,6 @@ from pig_exudyn.workflows.executor import DaskUnavailable, TaskCancelled, Worker
 CONNECT_TIMEOUT_S = 10.0  #: [s] default limit of the scheduler's handshake (--connect-timeout)
 WORKER_TIMEOUT_S = 60.0  #: [s] default longest time without a worker while tasks are left (--worker-timeout)
 _POLL_S = 0.25  #: [s] how often the dispatcher counts the cluster's threads
-_QUIET_LOGGERS = ("distributed", "distributed.worker", "distributed.scheduler", "distributed.nanny", "distributed.core")
 
 
 @dataclass(eq=False)
@@ -105,8 +104,7 @@ class DaskExecutor:
         self.timeout = timeout
         self.connect_timeout, self.worker_timeout = float(connect_timeout), float(worker_timeout)
         self.cluster = None
-        for name in _QUIET_LOGGERS:  # worker chatter is not the study's output; a lost task is reported here
-            logging.getLogger(name).setLevel(logging.CRITICAL)
+        _quiet_dask_logs()
         if scheduler:
             self.client = _join(distributed, scheduler, self.connect_timeout)
         else:
@@ -144,6 +142,8 @@ class DaskExecutor:
         while not self._closing.is_set():
             self._wake.wait(_POLL_S)
             self._wake.clear()
+            if self.client.status == "closed":  # the connection to the scheduler is lost for good
+                self._fail_unfinished(DaskUnavailable(f"the connection to the Dask scheduler {self.address} was lost"))
             threads = self._threads()
             with self._lock:
                 busy = bool(self._queue or self._running)
@@ -259,6 +259,14 @@ class DaskExecutor:
 
     def __exit__(self, exc_type, *_) -> None:
         self.shutdown(cancel=exc_type is not None)
+
+
+def _quiet_dask_logs() -> None:
+    """Dask's own log lines (worker chatter, a lost worker's or scheduler's traceback) are not the study's output:
+    this executor reports each lost task in one line."""
+    names = [name for name in logging.root.manager.loggerDict if name.split(".")[0] == "distributed"]
+    for name in {"distributed", *names}:
+        logging.getLogger(name).setLevel(logging.CRITICAL)
 
 
 def _resolve(future: cf.Future, *, result: Any = None, error: BaseException | None = None) -> None:

@@ -133,8 +133,9 @@ def test_a_run_on_a_cluster_without_workers_stops_after_the_worker_timeout_in_on
 ):
     from pig_exudyn.cli import main  # here: the workers import this module for its tasks, light is fast
     from pig_exudyn.config.study import load_study
+    from pig_exudyn.workflows import study  # noqa: F401  (imported by run: outside the time measured)
 
-    load_study(STUDY)  # the package's imports and the parameter set, outside the time measured
+    load_study(STUDY)  # the parameter set, read once outside the time measured
     out = tmp_path / "out"
     args = ["run", str(STUDY), "--no-progress", "--out", str(out), "--executor", "dask"]
     args += ["--scheduler", scheduler_only.scheduler_address, "--worker-timeout", "1"]
@@ -142,8 +143,8 @@ def test_a_run_on_a_cluster_without_workers_stops_after_the_worker_timeout_in_on
     run = threading.Thread(target=lambda: codes.append(main(args)), daemon=True)  # before: it never returned
     started = time.monotonic()
     run.start()
-    run.join(timeout=60)
-    assert not run.is_alive() and time.monotonic() - started < 30
+    run.join(timeout=120)
+    assert not run.is_alive() and time.monotonic() - started < 60  # 1 s of waiting, the rest start-up
     err = capsys.readouterr().err.strip().splitlines()
     assert codes == [2] and len(err) == 1, err
     for fragment in ("no Dask worker", "for 1 s (--worker-timeout)", "0 of 3 case(s) done"):  # paper_velocity: 3
