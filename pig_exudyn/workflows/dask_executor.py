@@ -144,16 +144,17 @@ class DaskExecutor:
             self._wake.clear()
             if self.client.status == "closed":  # the connection to the scheduler is lost for good
                 self._fail_unfinished(DaskUnavailable(f"the connection to the Dask scheduler {self.address} was lost"))
+            polled = time.monotonic()
             threads = self._threads()
             with self._lock:
                 busy = bool(self._queue or self._running)
-            now = time.monotonic()
             if threads or not busy:
                 without_workers_since = None
                 self._dispatch(threads)
-            elif without_workers_since is None:
-                without_workers_since = now
-            elif now - without_workers_since >= self.worker_timeout:
+                continue
+            if without_workers_since is None:
+                without_workers_since = polled  # a scheduler that did not answer counts from the question
+            if time.monotonic() - without_workers_since >= self.worker_timeout:
                 self._fail_unfinished(
                     DaskUnavailable(
                         f"no Dask worker at {self.address} (or no answer from its scheduler) for "
@@ -163,11 +164,12 @@ class DaskExecutor:
                 without_workers_since = None
 
     def _threads(self) -> int:
-        """Worker threads on the cluster now; 0 when the scheduler does not answer in ``connect_timeout``."""
+        """Worker threads on the cluster now; 0 when the scheduler does not answer in time."""
         if self.client.status != "running":
             return 0
+        limit = min(self.connect_timeout, self.worker_timeout)  # a silent scheduler is found within worker_timeout
         try:
-            return sum(self.client.sync(self.client.scheduler.ncores, callback_timeout=self.connect_timeout).values())
+            return sum(self.client.sync(self.client.scheduler.ncores, callback_timeout=limit).values())
         except Exception:  # a scheduler gone or reconnecting: counted as no worker, bounded by worker_timeout
             return 0
 
@@ -331,7 +333,10 @@ def handshake(scheduler: str, timeout: float) -> None:
         No answer within ``timeout``, a refused or unreachable address, or an answer that is not
         Dask's (named ``--scheduler``; one line).
     """
-    from distributed.comm import connect
+    try:
+        from distributed.comm import connect
+    except ImportError:
+        raise ConfigError("needs Dask: pip install 'pig_exudyn[dask]'", key="--executor") from None
 
     async def exchange() -> None:
         comm = await asyncio.wait_for(connect(scheduler, timeout=timeout), timeout)

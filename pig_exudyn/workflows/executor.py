@@ -44,6 +44,7 @@ import tempfile
 import threading
 import time
 from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Any, ClassVar
 
 from pig_exudyn.errors import EXIT_BAD_INPUT, EXIT_INTERRUPTED, ConfigError, ExecutionError, Interrupted
@@ -395,8 +396,49 @@ def make_executor(
     Raises
     ------
     ConfigError
+        A setting :func:`check_executor` refuses; a Dask scheduler that cannot be joined.
+    """
+    waits = check_executor(
+        kind, jobs, scheduler=scheduler, timeout=timeout, connect_timeout=connect_timeout, worker_timeout=worker_timeout
+    )
+    if kind == "dask":
+        from pig_exudyn.workflows.dask_executor import DaskExecutor  # distributed only when asked for
+
+        return DaskExecutor(jobs, scheduler, timeout, **waits)
+    if kind == "inline":
+        return InlineExecutor()
+    return LocalExecutor(jobs, timeout)
+
+
+def check_executor(
+    kind: str = "local",
+    jobs: int = 1,
+    *,
+    scheduler: str | None = None,
+    timeout: float | None = None,
+    connect_timeout: float | None = None,
+    worker_timeout: float | None = None,
+    reach: bool = False,
+) -> dict[str, float]:
+    """Check the settings of :func:`make_executor` (same arguments) without starting anything.
+
+    Parameters
+    ----------
+    reach : bool
+        Also shake hands with ``scheduler`` (within ``connect_timeout``): a run checks this before it
+        writes anything into its result folder.
+
+    Returns
+    -------
+    dict
+        The Dask waits given (:func:`check_dask_waits`).
+
+    Raises
+    ------
+    ConfigError
         An unknown kind, ``jobs`` < 1, a ``timeout`` that is not positive, a ``scheduler`` without
-        ``kind="dask"``, a connect or worker timeout outside its range or without ``kind="dask"``.
+        ``kind="dask"``, a connect or worker timeout outside its range or without ``kind="dask"``;
+        with ``reach``, a scheduler that does not answer as one.
     """
     if kind not in (*EXECUTORS, "inline"):
         raise ConfigError(f"{kind!r} is not an executor; choose one of {', '.join(EXECUTORS)}", key="--executor")
@@ -411,13 +453,32 @@ def make_executor(
         raise ConfigError(
             "bounds a wait of Dask; give it with --executor dask", key="--" + next(iter(waits)).replace("_", "-")
         )
-    if kind == "dask":
-        from pig_exudyn.workflows.dask_executor import DaskExecutor  # distributed only when asked for
+    if reach and scheduler:
+        from pig_exudyn.workflows.dask_executor import CONNECT_TIMEOUT_S, handshake
 
-        return DaskExecutor(jobs, scheduler, timeout, **waits)
-    if kind == "inline":
-        return InlineExecutor()
-    return LocalExecutor(jobs, timeout)
+        handshake(scheduler, waits.get("connect_timeout", CONNECT_TIMEOUT_S))
+    return waits
+
+
+@dataclass(frozen=True)
+class ExecutorOptions:
+    """Where and how the cases of a study run: the arguments of :func:`make_executor`, as one value."""
+
+    kind: str = "local"  #: "local" or "dask"
+    jobs: int = 1  #: processes (local) or workers of a local Dask cluster
+    scheduler: str | None = None  #: address of a Dask scheduler to join
+    case_timeout: float | None = None  #: [s] wall-time limit of one case
+    connect_timeout: float | None = None  #: [s] Dask: limit of joining the scheduler (None: 10 s)
+    worker_timeout: float | None = None  #: [s] Dask: longest wait with no worker (None: 60 s)
+
+    def arguments(self) -> dict[str, Any]:
+        """The keyword arguments of :func:`make_executor` and :func:`check_executor` after ``kind`` and ``jobs``."""
+        waits = {"connect_timeout": self.connect_timeout, "worker_timeout": self.worker_timeout}
+        return {"scheduler": self.scheduler, "timeout": self.case_timeout, **waits}
+
+    def check(self, reach: bool = False) -> None:
+        """Refuse wrong settings (see :func:`check_executor`); with ``reach``, a scheduler that does not answer."""
+        check_executor(self.kind, self.jobs, **self.arguments(), reach=reach)
 
 
 DASK_WAIT_RANGES = {"connect_timeout": (0.1, 3600.0), "worker_timeout": (0.1, 86400.0)}  #: [s] allowed waits

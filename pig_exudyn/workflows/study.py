@@ -22,7 +22,7 @@ import queue
 import time
 import traceback
 from collections.abc import Mapping, Sequence
-from dataclasses import asdict, dataclass, replace
+from dataclasses import asdict, replace
 from pathlib import Path
 from typing import Any
 
@@ -39,7 +39,14 @@ from pig_exudyn.results.provenance import Provenance, study_hash
 from pig_exudyn.results.study_folder import CaseRecord, StudyFolder, prepare_study_folder
 from pig_exudyn.results.summary import DISCS, CaseSummary, StudySummary, write_study_summary
 from pig_exudyn.results.timeseries import write_case_series
-from pig_exudyn.workflows.executor import DaskUnavailable, TaskCancelled, TaskTimeout, WorkerLost, make_executor
+from pig_exudyn.workflows.executor import (
+    DaskUnavailable,
+    ExecutorOptions,
+    TaskCancelled,
+    TaskTimeout,
+    WorkerLost,
+    make_executor,
+)
 
 log = logging.getLogger("pig_exudyn")
 
@@ -131,18 +138,6 @@ class StudyInterrupted(Interrupted):
             self.exit_code = Terminated.exit_code
         how = Terminated.reason if terminated else "interrupted"
         super().__init__(f"{how}: {finished} of {total} case(s) finished and kept in {folder}")
-
-
-@dataclass(frozen=True)
-class ExecutorOptions:
-    """Where and how the cases run (see :func:`pig_exudyn.workflows.executor.make_executor`)."""
-
-    kind: str = "local"  #: "local" or "dask"
-    jobs: int = 1  #: processes (local) or workers of a local Dask cluster
-    scheduler: str | None = None  #: address of a Dask scheduler to join
-    case_timeout: float | None = None  #: [s] wall-time limit of one case
-    connect_timeout: float | None = None  #: [s] Dask: limit of joining the scheduler (None: 10 s)
-    worker_timeout: float | None = None  #: [s] Dask: longest wait with no worker (None: 60 s)
 
 
 def config_record(config: PigConfig, sources: dict[str, str], overrides: dict[str, Any]) -> dict[str, Any]:
@@ -281,6 +276,7 @@ def run_study(
         Ctrl-C: the cases that finished are kept, the folder can be resumed.
     """
     options = executor or ExecutorOptions(jobs=jobs)
+    options.check(reach=True)  # before the folder is touched: a wrong setting or silent scheduler leaves nothing
     owner = Owner(study.name, tuple(c.name for c in study.cases))  # a folder of another study is refused
     folder = StudyFolder(prepare_study_folder(out_dir, force=force, resume=resume or retry_failed, owner=owner))
     with folder.lock():
@@ -431,14 +427,7 @@ def _run_cases(
     versions = Provenance.now().versions
     futures: dict[cf.Future, tuple[StudyCase, Path]] = {}
     try:
-        with make_executor(
-            options.kind,
-            options.jobs,
-            scheduler=options.scheduler,
-            timeout=options.case_timeout,
-            connect_timeout=options.connect_timeout,
-            worker_timeout=options.worker_timeout,
-        ) as pool:
+        with make_executor(options.kind, options.jobs, **options.arguments()) as pool:
             log.debug("executor: %s", pool.describe())
             for case in todo:
                 staging = folder.staging_path(case.name)

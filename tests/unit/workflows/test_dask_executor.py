@@ -94,6 +94,19 @@ def test_a_server_that_answers_in_another_protocol_is_not_a_dask_scheduler(serve
     assert "did not answer as a Dask scheduler" in message or "no answer" in message  # 3 bytes: a short frame
 
 
+@pytest.mark.parametrize("server", [HTTP_REPLY], indirect=True)
+def test_a_run_joining_a_server_that_is_no_scheduler_leaves_no_folder_behind(server, tmp_path, capsys):
+    from pig_exudyn.cli import main
+
+    out = tmp_path / "out"
+    code = main(
+        ["run", str(STUDY), "--no-progress", "--out", str(out), "--executor", "dask", "--scheduler", server.address]
+    )
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and len(err) == 1 and err[0].startswith("pig-exudyn: error: --scheduler: "), err
+    assert not out.exists()  # before: study.yaml was left, so the same command again was refused
+
+
 @pytest.mark.parametrize(
     "waits, option",
     [
