@@ -472,12 +472,24 @@ class ExecutorOptions:
     worker_timeout: float | None = None  #: [s] Dask: longest wait with no worker (None: 60 s)
 
     def arguments(self) -> dict[str, Any]:
-        """The keyword arguments of :func:`make_executor` and :func:`check_executor` after ``kind`` and ``jobs``."""
+        """The keyword arguments of :func:`make_executor` and :func:`check_executor` after ``kind`` and ``jobs``.
+
+        Returns
+        -------
+        dict
+            ``scheduler``, ``timeout`` [s] (the case timeout), ``connect_timeout`` and ``worker_timeout`` [s].
+        """
         waits = {"connect_timeout": self.connect_timeout, "worker_timeout": self.worker_timeout}
         return {"scheduler": self.scheduler, "timeout": self.case_timeout, **waits}
 
     def check(self, reach: bool = False) -> None:
-        """Refuse wrong settings (see :func:`check_executor`); with ``reach``, a scheduler that does not answer."""
+        """Refuse wrong settings (see :func:`check_executor`).
+
+        Parameters
+        ----------
+        reach : bool
+            Also refuse a scheduler that does not answer as one (a handshake within ``connect_timeout``).
+        """
         check_executor(self.kind, self.jobs, **self.arguments(), reach=reach)
 
 
