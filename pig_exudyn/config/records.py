@@ -28,6 +28,7 @@ UNHASHED_KEYS = ("output.timeseries",)
 NEUTRAL_DEFAULTS = (
     ("model.coordinates", "redundant", ()),
     ("solver.stretch_step", 0.0, ("solver.stretch_tolerance",)),
+    ("solver.ringdown_level", 0.0, ()),
 )
 #: keys that act only on a flow-driven case (``drive.mode: flow``); another drive's hash leaves them out,
 #: so the cases run before the flow drive existed keep their hash
@@ -214,6 +215,7 @@ class SolverConfig:
     window_margin: float  #: [s] fine step kept before and after each predicted weld window
     stretch_step: float  #: [s] step of a steady outer stretch (weld_windows; 0 = outer_step throughout)
     stretch_tolerance: float  #: [-] normal forces and velocity within this share count as steady
+    ringdown_level: float  #: [-] tail waits in coarse steps until each disc's ringing is below this share
 
 
 @dataclass(frozen=True)

@@ -54,10 +54,12 @@ from pig_exudyn.analysis.case_analysis import (
 )
 from pig_exudyn.analysis.claims import claim_record, evaluate_claims
 from pig_exudyn.analysis.comparison import compare_cases
+from pig_exudyn.analysis.filters import low_pass_filter
 from pig_exudyn.analysis.paper_values import compare_with_paper, load_paper_values
 from pig_exudyn.config._yaml import read_yaml_file
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.report import findings, flow_section, html, interactive, plots
+from pig_exudyn.report.readings import reading_guide
 from pig_exudyn.report.tables import (
     claims_table,
     comparison_tables,
@@ -71,6 +73,7 @@ from pig_exudyn.report.tables import (
     spectral_table,
 )
 from pig_exudyn.report.templating import environment
+from pig_exudyn.report.trust_line import trust_table
 from pig_exudyn.results.files import remove_entry, write_result_folder, write_text_atomic
 from pig_exudyn.results.layout import (
     CONFIG_FILE,
@@ -424,7 +427,9 @@ def build_context(
         "filter_label": flt.label if flt else "",
         "varied": varied,
         "point_label": point_sampled_label(rate),
+        "readings": reading_guide(low_pass_filter(options.filter), rate),  # "Which number to quote"
         "findings": {
+            "trust": trust_table(result.summary.cases, result.configs, cases),
             "peaks": findings.key_peak_table(cases) if cases else None,
             "lift_off": findings.lift_off_table(cases),
             "paper": findings.paper_peak_table(paper_matches, options, flt.short if flt else ""),
@@ -532,7 +537,7 @@ def write_first_screen(page: Path, options: ReportOptions) -> Path | None:
 
 def table_of_contents(context: Mapping[str, Any]) -> list[tuple[str, str]]:
     """(anchor, text) of the page's sections, in page order."""
-    toc = [("findings", "Findings")]
+    toc = [("findings", "Findings"), ("readings", "Which number to quote")]
     if context["charts"]:
         toc.append(("charts", "Time histories (zoomable)"))
     if any(f.get("key") == "weld" for f in context["figures"]):

@@ -28,7 +28,8 @@ from typing import Any
 
 from pig_exudyn.analysis.coverage import outside_coverage
 from pig_exudyn.analysis.metrics import case_metrics, with_speed_metrics
-from pig_exudyn.analysis.plausibility import assess_result
+from pig_exudyn.analysis.plausibility import assess_result, missed_weld
+from pig_exudyn.analysis.trust import case_trust, measured_trust
 from pig_exudyn.config.records import PigConfig
 from pig_exudyn.config.study import Study, StudyCase
 from pig_exudyn.errors import Interrupted, PigError, StorageError, Terminated, is_out_of_space
@@ -37,8 +38,9 @@ from pig_exudyn.results.layout import CONFIG_FILE, SOLUTION_FILE
 from pig_exudyn.results.out_folder import Owner
 from pig_exudyn.results.provenance import Provenance, study_hash
 from pig_exudyn.results.study_folder import CaseRecord, StudyFolder, prepare_study_folder
-from pig_exudyn.results.summary import DISCS, CaseSummary, StudySummary, write_study_summary
+from pig_exudyn.results.summary import CaseSummary, StudySummary, write_study_summary
 from pig_exudyn.results.timeseries import write_case_series
+from pig_exudyn.results.trust import TRUST_KEY
 from pig_exudyn.workflows.executor import (
     DaskUnavailable,
     ExecutorOptions,
@@ -198,25 +200,10 @@ def run_case_to_folder(
         progress(1.0)
     extra = {**entry.extra, "warnings": list(result.warnings)} if result.warnings else entry.extra
     entry = replace(entry, statistics=result.statistics, metrics=case_metrics(result), extra=extra)
+    # the trust line's numbers that need the series (energies over the passage, the drive's share)
+    entry = replace(entry, extra={**entry.extra, TRUST_KEY: measured_trust(result.series, entry)})
     # the speed is the flow drive's answer; the prescribed drives set it by assumption
     return with_speed_metrics(entry, result) if config.drive.mode == "flow" else entry
-
-
-def missed_events(entry: CaseSummary, end_time: float) -> list[str]:
-    """Warnings for an ok case that ended before a disc met the weld (the study missed its event)."""
-    if not entry.ok or entry.metrics is None:
-        return []
-    missed = [disc for disc in DISCS if entry.metrics.weld_time_s(disc) is None]
-    if not missed:
-        return []
-    predicted = [entry.metrics.predicted_window_s(disc) for disc in missed]
-    when = ", ".join(f"{w[0]:.3g} s" for w in predicted if w)
-    discs = " and ".join(missed) + (" discs" if len(missed) > 1 else " disc")
-    return [
-        f"the {discs} never met the weld before the run ended at {end_time:g} s"
-        + (f" (predicted at {when})" if when else "")
-        + "; lengthen solver.end_time"
-    ]
 
 
 # ---------------------------------------------------------------- the study
@@ -316,10 +303,9 @@ def _run_in_folder(
         log.info("removed %d unfinished case(s) an earlier run left in %s", removed, folder.root)
     if force:
         folder.forget_results({c.name for c in study.cases})
-    folder.write_study_file(Path(study.source).read_text(encoding="utf-8"))
+    folder.write_study_file(study.recorded_text())  # with --sweep: the sweep that ran, not the file's
     records = _kept_records(study, folder, retry_failed)
     todo = [c for c in study.cases if c.name not in records]
-    _warn_outside_coverage(todo)
     if records:
         log.info(
             "%s: %d of %d case(s) already finished, running %d", study.name, len(records), len(study.cases), len(todo)
@@ -330,23 +316,6 @@ def _run_in_folder(
     write_study_summary(folder.root, summary)
     _write_outputs(folder.root, report)
     return summary
-
-
-def _warn_outside_coverage(cases: Sequence[StudyCase]) -> None:
-    """One terminal line per setting outside the step-convergence study's coverage (also in each case's summary)."""
-    counts: dict[str, list[str]] = {}
-    for case in cases:
-        for warning in outside_coverage(case.config.flat()):
-            counts.setdefault(warning.split(":", 1)[0], []).append(case.name)
-    for key, names in counts.items():
-        shown = ", ".join(names[:3]) + (", ..." if len(names) > 3 else "")
-        log.warning(
-            "%d case(s) with %s outside the step-convergence coverage (%s): their peaks may depend on "
-            "the step; see reference/convergence_coverage.yaml",
-            len(names),
-            key,
-            shown,
-        )
 
 
 def _kept_records(study: Study, folder: StudyFolder, retry_failed: bool) -> dict[str, CaseRecord]:
@@ -379,7 +348,7 @@ def _study_summary(study: Study, records: dict[str, CaseRecord], wall_time_s: fl
         study.name,
         tuple(records[c.name].entry for c in study.cases),
         study.description,
-        study.parameter_set.name,
+        ", ".join(study.parameter_set_names),  # a study comparing sets (per-case parameters:) names each
         header.versions,
         header.config_hash,
         tuple(study.compare),
@@ -475,12 +444,13 @@ def _commit(
     study: Study, folder: StudyFolder, case: StudyCase, staging: Path, future: cf.Future, versions: dict[str, str]
 ) -> CaseRecord:
     entry = _entry_of(future, case)
-    if entry.ok:
-        warnings = missed_events(entry, case.config.solver.end_time)
-        if warnings:
-            entry = replace(entry, extra={**entry.extra, "warnings": [*entry.extra.get("warnings", ()), *warnings]})
+    entry = missed_weld(entry, case.config)
     # flags of an unphysical result; config warnings, and settings outside the convergence study's coverage
-    entry = assess_result(entry, case.config, (*case.warnings, *outside_coverage(case.config.flat())))
+    # (each said once: in the summary, which the command line prints at the end, and in the trust line)
+    flat = case.config.flat()
+    entry = assess_result(entry, case.config, (*case.warnings, *outside_coverage(flat)))
+    trust = case_trust(entry, flat, entry.extra.get("warnings") or ())
+    entry = replace(entry, extra={**entry.extra, TRUST_KEY: trust.to_dict()})
     staging.mkdir(parents=True, exist_ok=True)
     if not (staging / CONFIG_FILE).is_file():  # the case process died before writing anything
         write_json_atomic(staging / CONFIG_FILE, config_record(case.config, case.value_sources(), {}))
