@@ -22,7 +22,7 @@ import queue
 import time
 import traceback
 from collections.abc import Mapping, Sequence
-from dataclasses import asdict, dataclass, replace
+from dataclasses import asdict, replace
 from pathlib import Path
 from typing import Any
 
@@ -41,7 +41,14 @@ from pig_exudyn.results.study_folder import CaseRecord, StudyFolder, prepare_stu
 from pig_exudyn.results.summary import CaseSummary, StudySummary, write_study_summary
 from pig_exudyn.results.timeseries import write_case_series
 from pig_exudyn.results.trust import TRUST_KEY
-from pig_exudyn.workflows.executor import TaskCancelled, TaskTimeout, WorkerLost, make_executor
+from pig_exudyn.workflows.executor import (
+    DaskUnavailable,
+    ExecutorOptions,
+    TaskCancelled,
+    TaskTimeout,
+    WorkerLost,
+    make_executor,
+)
 
 log = logging.getLogger("pig_exudyn")
 
@@ -94,6 +101,24 @@ class StudyOutOfSpace(StorageError):
         )
 
 
+class StudyClusterLost(DaskUnavailable):
+    """The Dask cluster stopped running cases (no worker, no scheduler); the finished ones are kept for ``--resume``.
+
+    Parameters
+    ----------
+    folder : Path
+        The result folder.
+    finished, total : int
+        Cases finished and kept; cases of the study.
+    reason : str
+        What the executor said (:class:`~pig_exudyn.workflows.executor.DaskUnavailable`).
+    """
+
+    def __init__(self, folder: Path, finished: int, total: int, reason: str):
+        self.folder, self.finished, self.total = Path(folder), finished, total
+        super().__init__(f"{reason}; {finished} of {total} case(s) done and kept in {folder}; continue with --resume")
+
+
 class StudyInterrupted(Interrupted):
     """The run was interrupted (Ctrl-C or SIGTERM); the finished cases are kept in the folder for ``--resume``.
 
@@ -115,16 +140,6 @@ class StudyInterrupted(Interrupted):
             self.exit_code = Terminated.exit_code
         how = Terminated.reason if terminated else "interrupted"
         super().__init__(f"{how}: {finished} of {total} case(s) finished and kept in {folder}")
-
-
-@dataclass(frozen=True)
-class ExecutorOptions:
-    """Where and how the cases run (see :func:`pig_exudyn.workflows.executor.make_executor`)."""
-
-    kind: str = "local"  #: "local" or "dask"
-    jobs: int = 1  #: processes (local) or workers of a local Dask cluster
-    scheduler: str | None = None  #: address of a Dask scheduler to join
-    case_timeout: float | None = None  #: [s] wall-time limit of one case
 
 
 def config_record(config: PigConfig, sources: dict[str, str], overrides: dict[str, Any]) -> dict[str, Any]:
@@ -248,6 +263,7 @@ def run_study(
         Ctrl-C: the cases that finished are kept, the folder can be resumed.
     """
     options = executor or ExecutorOptions(jobs=jobs)
+    options.check(reach=True)  # before the folder is touched: a wrong setting or silent scheduler leaves nothing
     owner = Owner(study.name, tuple(c.name for c in study.cases))  # a folder of another study is refused
     folder = StudyFolder(prepare_study_folder(out_dir, force=force, resume=resume or retry_failed, owner=owner))
     with folder.lock():
@@ -258,6 +274,9 @@ def run_study(
                 raise
             folder.clean_staging()  # unfinished cases only: every finished one stays as it was
             raise StudyOutOfSpace(folder.root, len(_done_cases(study, folder)), len(study.cases)) from None
+        except DaskUnavailable as exc:
+            folder.clean_staging()
+            raise StudyClusterLost(folder.root, len(_done_cases(study, folder)), len(study.cases), str(exc)) from None
 
 
 def _done_cases(study: Study, folder: StudyFolder) -> list[str]:
@@ -377,9 +396,7 @@ def _run_cases(
     versions = Provenance.now().versions
     futures: dict[cf.Future, tuple[StudyCase, Path]] = {}
     try:
-        with make_executor(
-            options.kind, options.jobs, scheduler=options.scheduler, timeout=options.case_timeout
-        ) as pool:
+        with make_executor(options.kind, options.jobs, **options.arguments()) as pool:
             log.debug("executor: %s", pool.describe())
             for case in todo:
                 staging = folder.staging_path(case.name)
@@ -415,6 +432,9 @@ def _run_cases(
         if is_out_of_space(exc):  # the cases that finished whole are kept; run_study says how to go on
             _keep_finished(study, folder, futures, committed, versions)
         raise
+    except DaskUnavailable:  # the cluster, not a case, failed: the cases left stay to run (--resume)
+        _keep_finished(study, folder, futures, committed, versions)
+        raise
     finally:
         bars.close()
     return committed
@@ -446,7 +466,7 @@ def _keep_finished(study: Study, folder: StudyFolder, futures: dict, committed: 
     for future, (case, staging) in futures.items():
         if case.name in committed or not future.done() or future.cancelled():
             continue
-        if isinstance(future.exception(), (TaskCancelled, KeyboardInterrupt)):
+        if isinstance(future.exception(), (TaskCancelled, KeyboardInterrupt, DaskUnavailable)):
             continue
         try:
             committed[case.name] = _commit(study, folder, case, staging, future, versions)
@@ -465,6 +485,8 @@ def _entry_of(future: cf.Future, case: StudyCase) -> CaseSummary:
         if is_out_of_space(exc):  # not the case's failure: the run stops, an old result stays
             raise
         error = f"worker process failed: {type(exc).__name__}: {exc}"
+    except DaskUnavailable:  # not the case's failure either
+        raise
     except Exception as exc:  # e.g. a Dask worker lost with the case
         error = f"worker process failed: {type(exc).__name__}: {exc}"
     return replace(case_entry(case.name, case.config, case.overrides), status="failed", error=error)
