@@ -97,7 +97,7 @@ def test_2_deep_nesting_is_one_line_in_a_file_and_in_set(tmp_path, capsys, depth
     one_line(code, err, "--set drive.velocity", None, "nested deeper than")
 
 
-@pytest.mark.parametrize("levels", [5, 9])
+@pytest.mark.parametrize("levels", [7, 9])  # 9**6 and 9**8 values expanded, past MAX_NODES
 def test_3_an_alias_bomb_even_in_the_description_returns_at_once_in_one_short_line(tmp_path, capsys, levels):
     lines = ["  - &a0 [lol, lol, lol, lol, lol, lol, lol, lol, lol]"]
     lines += [f"  - &a{i} [{', '.join([f'*a{i - 1}'] * 9)}]" for i in range(1, levels)]
@@ -105,7 +105,7 @@ def test_3_an_alias_bomb_even_in_the_description_returns_at_once_in_one_short_li
     started = time.perf_counter()
     code, _, err = validate(capsys, path)
     assert time.perf_counter() - started < 5.0
-    line = one_line(code, err, str(path), None, "anchors and aliases")
+    line = one_line(code, err, str(path), None, "values (aliases expanded)")
     assert len(line) < 300
 
 
