@@ -181,7 +181,7 @@ def cmd_validate(args: argparse.Namespace) -> int:
     if is_fidelity_file(args.study):
         return _validate_fidelity(args)
     study = load_study(args.study, parse_cli_overrides(args.overrides))
-    print(f"{args.study}: valid, {len(study.cases)} case(s): {', '.join(c.name for c in study.cases)}")
+    print(f"{args.study}: valid, {len(study.cases)} case(s): {listed_names([c.name for c in study.cases])}")
     print_config_warnings(study)
     if args.show:
         from pig_exudyn.workflows.report import resolved_values_table
@@ -230,8 +230,26 @@ def _validate_fidelity(args: argparse.Namespace) -> int:
     return 0
 
 
+#: most case names ``validate`` lists on its line; the rest are counted
+LISTED_CASES = 20
+
+
+def listed_names(names: list[str], limit: int = LISTED_CASES) -> str:
+    """The first ``limit`` of ``names`` and how many more (a 5,000-case study on one line is unreadable)."""
+    rest = len(names) - limit
+    return ", ".join(names[:limit]) + (
+        f" ... and {rest} more (pig-exudyn validate --show lists them)" if rest > 0 else ""
+    )
+
+
 def print_config_warnings(study: Study) -> None:
-    """One stderr line per doubtful value the study allows (:func:`pig_exudyn.config.checks.config_warnings`)."""
+    """One stderr line per doubtful value the study allows (:func:`pig_exudyn.config.checks.config_warnings`).
+
+    And one per parameter-set file of the study's set (or a base) that a folder earlier on the search
+    path hides (:meth:`~pig_exudyn.config.parameter_sets.ParameterSet.shadow_notes`).
+    """
+    for note in study.parameter_set.shadow_notes():
+        print(f"pig-exudyn: warning: {note}", file=sys.stderr)
     cases: dict[str, list[str]] = {}
     for case in study.cases:
         for warning in case.warnings:

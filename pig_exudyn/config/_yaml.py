@@ -44,8 +44,9 @@ MAX_DEPTH = 32  #: nesting levels accepted (a study needs ~4), aliases expanded
 #: cases); libyaml reads it in about a second
 MAX_BYTES = 8_000_000
 #: values (scalars, lists, mappings) of one document, aliases expanded: a 5,000-case study (the
-#: case limit) of 20 values each is 100,000; composing 1,000,000 takes a few seconds
-MAX_NODES = 1_000_000
+#: case limit) of a dozen values each is 60,000; composing the limit takes ~2 s (measured: a flat list
+#: of 1,000,000 values took 16 s of CPU on a loaded 2-core machine)
+MAX_NODES = 250_000
 
 _INT = re.compile(r"^(?:[-+]?[0-9]+|0o[0-7]+|0x[0-9a-fA-F]+)$")
 _FLOAT = re.compile(

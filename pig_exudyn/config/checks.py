@@ -67,9 +67,69 @@ def cross_field_problems(cfg: PigConfig):
         )
     if d.front_position <= d.rear_position:
         yield ("disc.front_position", "disc.rear_position"), "the front disc must lie ahead of the rear disc"
+    yield from _geometry_problems(cfg)
+    yield from _inertia_problems(cfg)
     yield from _solver_problems(sol)
     if cfg.drive.mode == "flow":
         yield from _flow_problems(cfg)
+
+
+def _geometry_problems(cfg: PigConfig):
+    """The discs sit on the body, and the bead lies ahead of the front disc when the run starts."""
+    half = 0.5 * cfg.body.length
+    for disc in ("front", "rear"):
+        position = getattr(cfg.disc, f"{disc}_position")
+        if abs(position) > half:
+            yield (
+                (f"disc.{disc}_position", "body.length"),
+                f"disc.{disc}_position {position:g} m puts the {disc} disc off the body: it must lie within "
+                f"half of body.length {cfg.body.length:g} m of the body's centre (the discs are mounted on the body)",
+            )
+    w = cfg.weld
+    if w.height > 0.0 and w.position - 0.5 * w.length <= cfg.disc.front_position:
+        yield (
+            ("weld.position", "weld.length", "disc.front_position"),
+            f"the bead's near foot weld.position - weld.length/2 = {w.position - 0.5 * w.length:g} m must lie ahead "
+            f"of the front disc at disc.front_position {cfg.disc.front_position:g} m (the run starts with the PIG "
+            "behind the weld and moving towards it; a bead already passed is never met)",
+        )
+
+
+#: [m] the penetration at which a contact law's force is checked against its physical range
+_PROBE_DEPTH = 1e-3
+_PROBE_FORCE = (1e-3, 1e7)  #: [N] a tip's contact force at 1 mm: from a foam lip to a steel-on-steel one
+
+
+def _inertia_problems(cfg: PigConfig):
+    """A rigid body's moments of inertia within what its mass inside the bore allows; a contact force in range."""
+    b, radius = cfg.body, cfg.pipe.radius
+    if b.inertia_axial > b.mass * radius**2:
+        yield (
+            ("body.inertia_axial", "body.mass", "pipe.inner_diameter"),
+            f"body.inertia_axial {b.inertia_axial:g} kg*m^2 must be at most body.mass x (pipe radius)^2 = "
+            f"{b.mass * radius**2:.4g} kg*m^2 (the body's mass lies within the bore)",
+        )
+    if b.inertia_axial > 2.0 * b.inertia_transverse:
+        yield (
+            ("body.inertia_axial", "body.inertia_transverse"),
+            f"body.inertia_axial {b.inertia_axial:g} kg*m^2 must be at most twice body.inertia_transverse "
+            f"{b.inertia_transverse:g} kg*m^2 (the triangle inequality of a rigid body's principal moments)",
+        )
+    bound = b.mass * (radius**2 + (0.5 * b.length) ** 2)
+    if b.inertia_transverse > bound:
+        yield (
+            ("body.inertia_transverse", "body.mass", "body.length", "pipe.inner_diameter"),
+            f"body.inertia_transverse {b.inertia_transverse:g} kg*m^2 must be at most body.mass x ((pipe radius)^2 "
+            f"+ (body.length/2)^2) = {bound:.4g} kg*m^2 (the body's mass lies within the bore and its length)",
+        )
+    c = cfg.contact
+    force = c.stiffness * _PROBE_DEPTH**c.exponent
+    if not _PROBE_FORCE[0] <= force <= _PROBE_FORCE[1]:
+        yield (
+            ("contact.stiffness", "contact.exponent"),
+            f"contact.stiffness x (1 mm)^contact.exponent = {force:.3g} N must lie within {_PROBE_FORCE[0]:g}-"
+            f"{_PROBE_FORCE[1]:g} N (a tip's force at 1 mm penetration, from a foam lip to steel on steel)",
+        )
 
 
 def _flow_problems(cfg: PigConfig):

@@ -37,7 +37,7 @@ from typing import Any
 from pig_exudyn.config._yaml import read_yaml_file
 from pig_exudyn.config.names import MAX_NAME_LENGTH
 from pig_exudyn.config.specs import PARAMETER_SPECS
-from pig_exudyn.errors import ConfigError, echo
+from pig_exudyn.errors import ConfigError, clip, echo
 
 #: Environment variable with further parameter-set folders (``os.pathsep``-separated).
 ENVIRONMENT_VARIABLE = "PIG_EXUDYN_PARAMETERS"
@@ -49,6 +49,9 @@ _NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]*")
 _SET_MARK = re.compile(r"^(parameters:[ \t]*(#.*)?$|parameters:[ \t]*\{|base:)", re.MULTILINE)
 _SNIFF_CHARS = 65_536  #: [characters] of a file read to tell a parameter set (a set opens with its keys)
 LISTED_SETS = 8  #: most names an unknown-set message lists, the closest by name first
+#: longest ``base:`` chain (a set, its base, its base's base ...): a calibration of a calibration of
+#: ``paper`` is three; a longer chain is a generated loop
+MAX_BASE_CHAIN = 16
 
 
 @dataclass(frozen=True)
@@ -62,6 +65,20 @@ class ParameterSet:
     path: Path | None = None  #: the file it was read from
     defined_in: dict[str, str] = field(default_factory=dict)  #: dotted key -> name of the set that gives it
     files: dict[str, Path] = field(default_factory=dict)  #: set name -> its file, this set and its bases
+    #: files of the same name as this set or a base found later on the search path, so not read
+    shadowed: tuple[Path, ...] = ()
+
+    def shadow_notes(self) -> list[str]:
+        """One note per file :attr:`shadowed`: which file of that name was read instead, and why."""
+        notes = []
+        for ignored in self.shadowed:
+            used = self.files.get(ignored.stem)
+            notes.append(
+                f"parameter set {ignored.stem!r} is read from {used}, not from {ignored}: the first folder of the "
+                f"search path holding it wins (the package's sets, ./{USER_FOLDER}, {ENVIRONMENT_VARIABLE}, then the "
+                "folder of the study); rename one of the two to use the other"
+            )
+        return notes
 
 
 def package_folder() -> Path:
@@ -106,16 +123,22 @@ def search_path(beside: Iterable[str | Path] = ()) -> list[Path]:
 
 def find_parameter_set(name: str, beside: Iterable[str | Path] = ()) -> Path | None:
     """The file of the parameter set ``name``: the first one along :func:`search_path`, or None."""
+    return next(iter(_set_files(name, beside)), None)
+
+
+def _set_files(name: str, beside: Iterable[str | Path] = ()) -> list[Path]:
+    """Every file of the parameter set ``name`` along :func:`search_path`, in its order (the first is read)."""
     if not isinstance(name, str) or not _NAME.fullmatch(name) or ".." in name or len(name) > MAX_NAME_LENGTH:
-        return None  # not a file name: never a path outside the folders
+        return []  # not a file name: never a path outside the folders
+    found = []
     for folder in search_path(beside):
         path = folder / f"{name}.yaml"
         try:
             if path.is_file():
-                return path
+                found.append(path)
         except OSError:  # a folder of the search path that cannot be read
             continue
-    return None
+    return found
 
 
 def available_parameter_sets(beside: Iterable[str | Path] = ()) -> list[str]:
@@ -205,7 +228,7 @@ def load_parameter_set(name: str, beside: Iterable[str | Path] = ()) -> Paramete
 
 
 def _load(name: str, beside: tuple[Path, ...], chain: tuple[str, ...]) -> ParameterSet:
-    path = find_parameter_set(name, beside)
+    path, *shadowed = _set_files(name, beside) or [None]
     if path is None:
         raise ConfigError(_unknown_message(name, beside), key="parameters")  # the file naming it is told by the caller
     data = _read(path)
@@ -214,6 +237,13 @@ def _load(name: str, beside: tuple[Path, ...], chain: tuple[str, ...]) -> Parame
         if base_name == name or base_name in chain:
             loop = " -> ".join((*chain, name, base_name))
             raise ConfigError(f"the base chain {loop} loops", source=str(path), key="base")
+        if len(chain) + 1 >= MAX_BASE_CHAIN:
+            raise ConfigError(
+                f"chain longer than {MAX_BASE_CHAIN} sets ({chain[0]} -> {chain[1]} -> ... -> {name} -> "
+                f"{clip(base_name, 60)}); derive from fewer sets",
+                source=str(path),
+                key="base",
+            )
         base = _load_base(base_name, (*beside, path.parent), (*chain, name), path)
     else:
         base = ParameterSet(name, "", {}, {})
@@ -224,8 +254,23 @@ def _load(name: str, beside: tuple[Path, ...], chain: tuple[str, ...]) -> Parame
     if missing:
         raise ConfigError(f"parameter set {name!r} lacks {', '.join(missing)}", source=str(path), key="parameters")
     return ParameterSet(
-        name, str(data.get("description", "")), values, sources, path, defined_in, {name: path, **base.files}
+        name,
+        str(data.get("description", "")),
+        values,
+        sources,
+        path,
+        defined_in,
+        {name: path, **base.files},
+        (*_distinct(shadowed, path), *base.shadowed),
     )
+
+
+def _distinct(paths: list[Path], read: Path) -> tuple[Path, ...]:
+    """``paths`` that are other files than ``read`` (a folder on the search path twice, by another spelling)."""
+    try:
+        return tuple(p for p in paths if not p.samefile(read))
+    except OSError:
+        return tuple(paths)
 
 
 def _load_base(name: str, beside: tuple[Path, ...], chain: tuple[str, ...], named_in: Path) -> ParameterSet:

@@ -110,6 +110,18 @@ _STEP_REASON = (
     "steps; the model's fastest motion (a 5 g tip on its contact stiffness) lasts ~1 ms"
 )
 _PART_MASS = "a disc segment's block or rod from a milligram to 100 kg; outside that is a unit slip"
+#: a body's moments of inertia: a 1 g laboratory model 1 cm across (~1e-8 kg*m^2) to a 100 t pig in
+#: a 5 m bore (~3e5 kg*m^2); kg*mm^2 read as kg*m^2 lands a million times too high
+_INERTIA = "a pig's body from a 1 g laboratory model (~1e-8 kg*m^2) to a 100 t pig of a 5 m bore (~3e5 kg*m^2)"
+#: a disc spring: a foam disc (~10 N/m over a lip) to a steel-backed one (~1e8 N/m); the paper's k1 is 5e4 N/m
+_SPRING = "disc springs from a soft foam lip (~10 N/m) to a steel-backed disc (~1e8 N/m); the paper's are 5e4 N/m"
+#: a damper: at most critical damping 2 sqrt(k m) of the stiffest spring (1e9 N/m) on 100 kg, 6e5 N*s/m
+_DAMPER = "at most about the critical damping 2 sqrt(k m) of a 1e9 N/m spring on a 100 kg part (6e5 N*s/m)"
+_HINGE = (
+    "a lip's hinge spring from a thin foam lip (~1e-4 N*m/rad) to a steel one (~1e5 N*m/rad); the paper's k3 is "
+    "1.1 N*m/rad (20 N*mm/deg)"
+)
+_HINGE_DAMPER = "at most about the critical damping of the stiffest hinge spring on a 100 kg rod"
 
 #: Every dotted key a study may set, with its SI unit and physical range.
 PARAMETER_SPECS: dict[str, ParamSpec] = {
@@ -120,9 +132,15 @@ PARAMETER_SPECS: dict[str, ParamSpec] = {
         high=1e5,
         reason="a pig weighs from grams (a laboratory model) to tonnes; outside that is a unit slip",
     ),
-    "body.length": _q("m", positive=True, high=50.0, reason="pigs are 0.1 m to a few metres long"),
-    "body.inertia_axial": _q("kg*m^2", positive=True),
-    "body.inertia_transverse": _q("kg*m^2", positive=True),
+    "body.length": _q(
+        "m",
+        positive=True,
+        low=1e-2,
+        high=50.0,
+        reason="pigs are 0.1 m (1 cm for a laboratory model) to a few metres long",
+    ),
+    "body.inertia_axial": _q("kg*m^2", positive=True, low=1e-9, high=1e6, reason=_INERTIA),
+    "body.inertia_transverse": _q("kg*m^2", positive=True, low=1e-9, high=1e6, reason=_INERTIA),
     "body.com_offset": _q("m"),
     "body.front_mark": _q("m"),
     "pipe.inner_diameter": _q(
@@ -148,19 +166,27 @@ PARAMETER_SPECS: dict[str, ParamSpec] = {
     "disc.block_mass": _q("kg", positive=True, low=1e-6, high=100.0, reason=_PART_MASS),
     "disc.rod_mass": _q("kg", positive=True, low=1e-6, high=100.0, reason=_PART_MASS),
     "disc.rod_thickness": _q("m", positive=True),
-    "disc.k_radial": _q("N/m", positive=True),
-    "disc.c_radial": _q("N*s/m", 0.0),
-    "disc.k_axial": _q("N*m/rad", positive=True),
-    "disc.c_axial": _q("N*m*s/rad", 0.0),
-    "disc.k_circumferential": _q("N/m", 0.0),
-    "disc.c_circumferential": _q("N*s/m", 0.0),
+    "disc.k_radial": _q("N/m", positive=True, low=1.0, high=1e9, reason=_SPRING),
+    "disc.c_radial": _q("N*s/m", 0.0, high=1e6, reason=_DAMPER),
+    "disc.k_axial": _q("N*m/rad", positive=True, low=1e-4, high=1e5, reason=_HINGE),
+    "disc.c_axial": _q("N*m*s/rad", 0.0, high=1e3, reason=_HINGE_DAMPER),
+    "disc.k_circumferential": _q("N/m", 0.0, high=1e9, reason=_SPRING),
+    "disc.c_circumferential": _q("N*s/m", 0.0, high=1e6, reason=_DAMPER),
     "disc.model": ParamSpec("choice", choices=DISC_MODELS),
     "disc.front.model": ParamSpec("choice", choices=DISC_SIDE_MODELS),
     "disc.rear.model": ParamSpec("choice", choices=DISC_SIDE_MODELS),
     "disc.ancf.elements": ParamSpec("int", minimum=3, maximum=256),
     "disc.ancf.points_per_element": ParamSpec("int", minimum=1, maximum=64),
-    "disc.ancf.youngs_modulus": _q("Pa", positive=True),
-    "disc.ancf.density": _q("kg/m^3", positive=True),
+    "disc.ancf.youngs_modulus": _q(
+        "Pa", positive=True, low=1e5, high=1e12, reason="disc materials from soft foam (~0.1 MPa) to steel (210 GPa)"
+    ),
+    "disc.ancf.density": _q(
+        "kg/m^3",
+        positive=True,
+        low=10.0,
+        high=2e4,
+        reason="disc materials from foam (~30 kg/m^3) to steel (7850 kg/m^3)",
+    ),
     "disc.ancf.width": _q("m", positive=True),
     "disc.ancf.thickness": _q("m", positive=True),
     "contact.tip_radius": _q("m", positive=True),
@@ -169,7 +195,7 @@ PARAMETER_SPECS: dict[str, ParamSpec] = {
         "quantity", "N/m", 0.0, exclusive_minimum=True, unit_template="N/m^{e}", unit_power_key="contact.exponent"
     ),
     "contact.exponent": _q("", 1.0, 10.0),
-    "contact.damping": _q("N*s/m", 0.0),
+    "contact.damping": _q("N*s/m", 0.0, high=1e6, reason=_DAMPER),
     "contact.damping_depth": _q("m", positive=True),
     "contact.hc_alpha": _q("s/m", 0.0),
     "contact.friction": ParamSpec("choice", choices=FRICTION_LAWS),

@@ -47,7 +47,7 @@ def test_alias_bomb_is_refused_at_once():
     levels = ["a0: &a0 [x, x, x, x, x, x, x, x, x]"]
     levels += [f"a{i}: &a{i} [{', '.join([f'*a{i - 1}'] * 9)}]" for i in range(1, 9)]
     started = time.perf_counter()
-    with pytest.raises(ConfigError, match=r"more than 1,000,000 values \(aliases expanded\)"):
+    with pytest.raises(ConfigError, match=r"more than 250,000 values \(aliases expanded\)"):
         parse_yaml("description:\n  " + "\n  ".join(levels) + "\n", "bomb.yaml")
     assert time.perf_counter() - started < 1.0
 
