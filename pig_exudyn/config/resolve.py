@@ -171,6 +171,17 @@ def _convert_powered_unit(key: str, value: Any, origin: str | None, values: Mapp
         ) from None
 
 
+#: the booleans of YAML 1.1 that the YAML 1.2 reader (pig_exudyn.config._yaml) keeps as text
+_YAML11_BOOLEANS = frozenset("yes no on off y n".split())
+
+
+def _yaml11_hint(value: Any) -> str:
+    """Why ``yes``/``on``/... is no boolean here, for the message (a file and ``--set`` read it alike)."""
+    if isinstance(value, str) and value.strip().lower() in _YAML11_BOOLEANS:
+        return " (YAML 1.2, which files and --set values are read by: yes, no, on, off are text)"
+    return ""
+
+
 def convert_value(key: str, value: Any, *, source: str | None = None, unit: str | None = None) -> Any:
     """Convert one raw value of a dotted key to SI and check its range.
 
@@ -182,7 +193,9 @@ def convert_value(key: str, value: Any, *, source: str | None = None, unit: str 
     unit = spec.unit if unit is None else unit
     if spec.kind == "bool":
         if not isinstance(value, bool):
-            raise ConfigError(f"{echo(value)} is not allowed; use true or false", source=source, key=key)
+            raise ConfigError(
+                f"{echo(value)} is not allowed; use true or false{_yaml11_hint(value)}", source=source, key=key
+            )
         return value
     if spec.kind == "name":
         if not isinstance(value, str) or not NAME_PATTERN.fullmatch(value):
