@@ -20,6 +20,9 @@ EXIT_TERMINATED = 143  #: terminated (SIGTERM from ``timeout`` or a batch schedu
 ECHO_LIMIT = 80  #: [characters] longest echo of a user's value in an error message
 KEY_LIMIT = 120  #: [characters] longest key named in an error message (a key may be user text)
 MESSAGE_LIMIT = 2000  #: [characters] longest error message (file, key and text): one readable line
+#: [characters] longest stored error (a failed case's, from summary.json) echoed on a terminal line;
+#: the file keeps it whole
+STORED_ERROR_LIMIT = 300
 
 
 def echo(value: object, limit: int = ECHO_LIMIT) -> str:
@@ -68,6 +71,32 @@ def clip(text: str, limit: int = ECHO_LIMIT) -> str:
     'abc...'
     """
     return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def stored_error(text: object, limit: int = STORED_ERROR_LIMIT) -> str:
+    """A stored error message as one terminal line: whitespace runs made one space, at most ``limit`` characters.
+
+    Parameters
+    ----------
+    text : object
+        The error as stored (any text, possibly many lines).
+    limit : int
+        Largest length of the result.
+
+    Returns
+    -------
+    str
+        The one line; a cut one ends in ``... (in full in summary.json)``.
+
+    Examples
+    --------
+    >>> stored_error("Newton failed   at t = 0.2 s")
+    'Newton failed at t = 0.2 s'
+    """
+    line = " ".join(str(text).split())
+    if len(line) <= limit:
+        return line
+    return clip(line, limit) + " (in full in summary.json)"
 
 
 class PigError(Exception):

@@ -32,6 +32,7 @@ from pig_exudyn.errors import (
     StorageError,
     Terminated,
     clip,
+    stored_error,
 )
 
 log = logging.getLogger("pig_exudyn")
@@ -294,7 +295,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         return exc.exit_code
     failed = summary.failed
     for case in failed:
-        print(f"pig-exudyn: case {case.name} failed: {case.error}", file=sys.stderr)
+        print(f"pig-exudyn: case {case.name} failed: {stored_error(case.error)}", file=sys.stderr)
     for case in summary.cases:
         for warning in case.extra.get("warnings") or ():
             print(f"pig-exudyn: warning: case {case.name}: {warning}", file=sys.stderr)

@@ -116,6 +116,7 @@ def claim_out_folder(
         The folder may not be used (the message names ``--out`` and what to do).
     """
     out_dir = Path(out_dir)
+    _refuse_package(out_dir)
     kind = folder_kind(out_dir)
     if force and resume:
         raise ConfigError(
@@ -136,6 +137,19 @@ def claim_out_folder(
     if owner is not None and kind == command:
         _refuse_other_owner(out_dir, kind, owner)
     return kind
+
+
+def _refuse_package(out_dir: Path) -> None:
+    """Refuse an ``--out`` inside the installed package: results there are lost on reinstall, or break it."""
+    package = Path(__file__).resolve().parents[1]
+    try:
+        inside = out_dir.resolve().is_relative_to(package)
+    except (OSError, RuntimeError):  # a link loop: the other checks name it
+        return
+    if inside:
+        raise ConfigError(
+            f"{out_dir} lies inside the installed package {package}; write results elsewhere", key="--out"
+        )
 
 
 def _refuse_foreign(out_dir: Path, kind: str, command: str) -> None:

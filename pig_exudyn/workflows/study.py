@@ -17,7 +17,9 @@ whose process dies or overruns ``case_timeout`` is a failed case with the reason
 from __future__ import annotations
 
 import concurrent.futures as cf
+import contextlib
 import logging
+import os
 import queue
 import time
 import traceback
@@ -31,9 +33,9 @@ from pig_exudyn.analysis.metrics import case_metrics, with_speed_metrics
 from pig_exudyn.analysis.plausibility import assess_result
 from pig_exudyn.config.records import PigConfig
 from pig_exudyn.config.study import Study, StudyCase
-from pig_exudyn.errors import Interrupted, PigError, StorageError, Terminated, is_out_of_space
+from pig_exudyn.errors import ConfigError, Interrupted, PigError, StorageError, Terminated, is_out_of_space
 from pig_exudyn.results.files import write_json_atomic
-from pig_exudyn.results.layout import CONFIG_FILE, SOLUTION_FILE
+from pig_exudyn.results.layout import CONFIG_FILE, SOLUTION_FILE, STUDY_FILE
 from pig_exudyn.results.out_folder import Owner
 from pig_exudyn.results.provenance import Provenance, study_hash
 from pig_exudyn.results.study_folder import CaseRecord, StudyFolder, prepare_study_folder
@@ -262,15 +264,70 @@ def run_study(
     """
     options = executor or ExecutorOptions(jobs=jobs)
     owner = Owner(study.name, tuple(c.name for c in study.cases))  # a folder of another study is refused
+    created = not Path(out_dir).exists() and not Path(out_dir).is_symlink()
     folder = StudyFolder(prepare_study_folder(out_dir, force=force, resume=resume or retry_failed, owner=owner))
-    with folder.lock():
-        try:
-            return _run_in_folder(study, folder, force, retry_failed, options, show_progress, report)
-        except OSError as exc:
-            if not is_out_of_space(exc):
+    nothing_ran = False
+    try:
+        with folder.lock():
+            try:
+                return _run_in_folder(study, folder, force, retry_failed, options, show_progress, report)
+            except OSError as exc:
+                if not is_out_of_space(exc):
+                    raise
+                folder.clean_staging()  # unfinished cases only: every finished one stays as it was
+                raise StudyOutOfSpace(folder.root, len(_done_cases(study, folder)), len(study.cases)) from None
+            except ConfigError:  # nothing ran: a bad executor setting, an unwritable case folder
+                nothing_ran = created
                 raise
-            folder.clean_staging()  # unfinished cases only: every finished one stays as it was
-            raise StudyOutOfSpace(folder.root, len(_done_cases(study, folder)), len(study.cases)) from None
+    finally:
+        if nothing_ran:  # after the lock is released (and its file gone)
+            _remove_unused(folder)
+
+
+def _remove_unused(folder: StudyFolder) -> None:
+    """Remove a result folder this run created but ran nothing in, so the same command may simply be repeated.
+
+    Only what the run itself wrote goes (the study file, the empty staging folder); a folder holding
+    anything else is left as it is. As the local executor does, so does Dask: a run that could not
+    start leaves no folder that a plain rerun would be refused for.
+    """
+    root, staging = folder.root, folder.staging_root
+    with contextlib.suppress(OSError):
+        if {p.name for p in root.iterdir()} - {STUDY_FILE, staging.name}:
+            return  # a case folder, a summary, a file of the user's: kept, and the study file with them
+        if staging.is_symlink() or (staging.is_dir() and any(staging.iterdir())):
+            return
+        (root / STUDY_FILE).unlink(missing_ok=True)
+        if staging.is_dir():
+            staging.rmdir()
+        root.rmdir()
+
+
+def check_case_folders(folder: StudyFolder, cases: Sequence[StudyCase]) -> None:
+    """Refuse, before any case is solved, a case folder the run could not write its result into.
+
+    A case is computed in the staging folder and then moved into ``<out>/<case>``; a folder of that
+    name that is no folder, or cannot be written, would otherwise fail the case after its simulation.
+
+    Raises
+    ------
+    ConfigError
+        The case folder, named, with what to do.
+    """
+    for case in cases:
+        target = folder.root / case.name
+        if target.is_symlink() or not target.exists():
+            continue  # created by the commit (a link is replaced, never written through)
+        probe = target / f".write-test-{os.getpid()}"
+        try:
+            probe.write_text("")
+            probe.unlink()
+        except OSError as exc:
+            raise ConfigError(
+                f"cannot write the case folder {target} ({exc.strerror or exc}); make it writable or remove it, "
+                "then run again",
+                key="--out",
+            ) from None
 
 
 def _done_cases(study: Study, folder: StudyFolder) -> list[str]:
@@ -300,6 +357,7 @@ def _run_in_folder(
     folder.write_study_file(Path(study.source).read_text(encoding="utf-8"))
     records = _kept_records(study, folder, retry_failed)
     todo = [c for c in study.cases if c.name not in records]
+    check_case_folders(folder, todo)
     _warn_outside_coverage(todo)
     if records:
         log.info(

@@ -2,22 +2,29 @@
 
 14: nonsense geometry and physics is exit 2 in one line naming the key; 15: valid YAML (anchors,
 aliases, merge keys, a large file) is read, within stated bounds; 16: the smaller defects (a long
-``base:`` chain, a hidden parameter set, a 5,000-case listing).
+``base:`` chain, a hidden parameter set, a 5,000-case listing, ``--out`` inside the package, a long
+stored error, an unwritable case folder, a run that could not start). No case is solved.
 """
 
 from __future__ import annotations
 
 import time
 from pathlib import Path
+from types import SimpleNamespace
 
 import pytest
 
+import pig_exudyn
+import pig_exudyn.workflows.study as study_workflow
 from pig_exudyn.cli import LISTED_CASES, main
 from pig_exudyn.config._yaml import MAX_BYTES, MAX_DEPTH, MAX_NODES, parse_yaml
 from pig_exudyn.config.parameter_sets import MAX_BASE_CHAIN, load_parameter_set
 from pig_exudyn.config.resolve import resolve_config
 from pig_exudyn.config.study import load_study
-from pig_exudyn.errors import MESSAGE_LIMIT, ConfigError
+from pig_exudyn.errors import MESSAGE_LIMIT, STORED_ERROR_LIMIT, ConfigError, stored_error
+from pig_exudyn.results.out_folder import claim_out_folder
+from pig_exudyn.results.study_folder import StudyFolder
+from pig_exudyn.workflows.study import check_case_folders
 
 
 def validate(capsys, path: Path, *args: str) -> tuple[int, str, list[str]]:
@@ -249,3 +256,63 @@ def test_16_validate_of_many_cases_lists_a_stated_number(tmp_path, capsys):
     line = out.splitlines()[0]
     assert f"{count} case(s)" in line and "and 7 more" in line
     assert f"c{LISTED_CASES - 1} ..." in line and f"c{LISTED_CASES}," not in line
+
+
+def test_16_out_inside_the_installed_package_is_refused_for_every_command(tmp_path):
+    package = Path(pig_exudyn.__file__).parent
+    for command in ("run", "modes", "calibrate", "fidelity"):
+        with pytest.raises(ConfigError, match="inside the installed package") as info:
+            claim_out_folder(package / "config" / "results_here", command, force=True)
+        assert info.value.key == "--out"
+    claim_out_folder(tmp_path / "elsewhere", "run")  # outside: a missing folder is the command's to create
+
+
+def test_16_run_with_out_inside_the_package_is_one_line_and_writes_nothing(tmp_path, capsys):
+    target = Path(pig_exudyn.__file__).parent / "results_of_a_run"
+    code = main(["run", str(study(tmp_path, "name: p\n")), "--out", str(target), "--no-progress"])
+    err = capsys.readouterr().err.strip().splitlines()
+    refused(code, err, "--out", None, "inside the installed package")
+    assert not target.exists()
+
+
+def test_16_a_stored_error_is_echoed_shortened_on_one_line():
+    text = "Newton did not converge\n" + "at step 12: residual 1e3 " * 200  # ~5,000 characters, two lines
+    line = stored_error(text)
+    assert "\n" not in line and len(line) <= STORED_ERROR_LIMIT + len(" (in full in summary.json)")
+    assert line.startswith("Newton did not converge at step 12") and line.endswith("(in full in summary.json)")
+    assert stored_error("short") == "short"
+
+
+def test_16_a_case_folder_that_cannot_take_the_result_is_refused_before_solving(tmp_path):
+    folder = StudyFolder(tmp_path)
+    (tmp_path / "blocked").write_text("not a folder")  # what the case's result would be moved into
+    (tmp_path / "fine").mkdir()
+    check_case_folders(folder, [SimpleNamespace(name="fine"), SimpleNamespace(name="new")])
+    with pytest.raises(ConfigError, match="cannot write the case folder .*blocked") as info:
+        check_case_folders(folder, [SimpleNamespace(name="fine"), SimpleNamespace(name="blocked")])
+    assert info.value.key == "--out"
+
+
+def _failing_executor(monkeypatch):
+    def refuse(*_args, **_kwargs):
+        raise ConfigError("cannot reach the Dask scheduler 'tcp://nowhere:1'", key="--scheduler")
+
+    monkeypatch.setattr(study_workflow, "_run_cases", refuse)
+
+
+def test_16_a_run_that_could_not_start_leaves_no_folder_so_a_plain_rerun_is_not_refused(tmp_path, monkeypatch):
+    _failing_executor(monkeypatch)
+    out, spec = tmp_path / "res", load_study(study(tmp_path, "name: p\n"))
+    for _ in range(2):  # the rerun meets the same error, not "result folder exists"
+        with pytest.raises(ConfigError, match="Dask scheduler"):
+            study_workflow.run_study(spec, out, report=False)
+        assert not out.exists()
+
+
+def test_16_a_folder_that_held_results_is_kept_when_a_rerun_cannot_start(tmp_path, monkeypatch):
+    _failing_executor(monkeypatch)
+    out, spec = tmp_path / "res", load_study(study(tmp_path, "name: p\n"))
+    out.mkdir()
+    with pytest.raises(ConfigError, match="Dask scheduler"):
+        study_workflow.run_study(spec, out, force=True, report=False)
+    assert out.is_dir()  # it existed before this run: not this run's to remove
