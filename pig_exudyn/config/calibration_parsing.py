@@ -100,7 +100,7 @@ def load_calibration(
     fixed = mapping_value(data.get("set"), "set", source)
     parameters = _fit_parameters(data.get("fit"), fixed, source)
     start = {k: v for p in parameters for k, v in p.expand(p.start).items()}
-    config = resolve_config(base, fixed, sources=(source,)).replace(**start)
+    config = _fit_box_config(resolve_config(base, fixed, sources=(source,)), parameters, start, source)
     entries = _list(data.get("targets"), "targets", source)
     context = _TargetContext(base, fixed, source, metric_units, paper_values or {})
     targets = tuple(_target(i, entry, context) for i, entry in enumerate(entries))
@@ -123,6 +123,33 @@ def load_calibration(
         origins,
         _target_tolerance(data.get("tolerance"), source),
     )
+
+
+def _fit_box_config(config: PigConfig, parameters: tuple[FitParameter, ...], start: dict, source: str) -> PigConfig:
+    """The configuration at the fit's start; the start and each bound of each parameter checked against the rules.
+
+    A start or a bound that breaks a rule between keys (the discs off the body, an interference
+    the rod cannot take) would fail the fit when the optimiser gets there: refused here, naming the
+    calibration file and the fitted key.
+    """
+    checks = [("start", None, start)]
+    checks += [
+        (f"{label} {v:g}", p, {**start, **p.expand(v)})
+        for p in parameters
+        for label, v in (("min", p.minimum), ("max", p.maximum))
+    ]
+    for label, p, values in checks:
+        try:
+            config.replace(**values)
+        except ConfigError as exc:
+            if p is None:  # the start: blame the fitted key the rule named, if it is one
+                p = next((q for q in parameters if exc.key in q.expand(q.start)), None)
+            raise ConfigError(
+                f"the fit's {label} breaks a rule: {str(exc).removeprefix('replace(): ')}",
+                source=source,
+                key=f"fit.{p.key}" if p is not None else "fit",
+            ) from None
+    return config.replace(**start)
 
 
 def _check_targets(targets: tuple[Target, ...], parameters: tuple[FitParameter, ...], source: str) -> None:

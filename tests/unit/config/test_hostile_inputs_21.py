@@ -316,3 +316,30 @@ def test_16_a_folder_that_held_results_is_kept_when_a_rerun_cannot_start(tmp_pat
     with pytest.raises(ConfigError, match="Dask scheduler"):
         study_workflow.run_study(spec, out, force=True, report=False)
     assert out.is_dir()  # it existed before this run: not this run's to remove
+
+
+CALIBRATION = Path(__file__).parents[3] / "studies" / "calibrate_table2.yaml"
+FRONT_FIT = "disc.front_position: {start: 80 mm, min: 60 mm, max: 99 mm"
+
+
+@pytest.mark.parametrize(
+    "old, new, key, fragment",
+    [
+        # a fitted start that breaks a rule between keys (was: "disc.interference: ..." with no file)
+        (
+            "disc.rod_mass: {",
+            "disc.interference: {start: 12 mm, min: 0.1 mm, max: 15 mm}\n  disc.rod_mass: {",
+            "fit.disc.interference",
+            "the fit's start breaks a rule",
+        ),
+        # a bound the optimiser could reach that puts the disc off the body
+        (FRONT_FIT, FRONT_FIT.replace("99 mm", "150 mm"), "fit.disc.front_position", "the fit's max 0.15 breaks"),
+    ],
+    ids=["start", "bound"],
+)
+def test_16_a_fit_that_breaks_a_rule_names_the_calibration_file(tmp_path, capsys, old, new, key, fragment):
+    text = CALIBRATION.read_text(encoding="utf-8")
+    assert old in text
+    path = study(tmp_path, text.replace(old, new, 1), "calibration.yaml")
+    code, _, err = validate(capsys, path)
+    refused(code, err, str(path), key, fragment)
