@@ -7,7 +7,10 @@ and the classes of hostility it holds (for the closing count). The classes:
 * ``unit``    - unit strings: valid ones, wrong dimensions, logarithmic units, garbage, odd powers;
 * ``range``   - numbers at and beyond the physical ranges (0, negative, 1e300, NaN, inf);
 * ``nesting`` - values nested in lists and mappings, up to far beyond the reader's depth limit;
-* ``alias``   - YAML anchors and aliases, up to an exponential alias bomb;
+* ``alias``   - YAML anchors, aliases and merge keys, recursive and redefined anchors, alias bombs of
+  any width and depth;
+* ``geometry`` - discs off the body, the bead behind the front disc, inertias a body in the bore
+  cannot have (the rules between keys);
 * ``size``    - long texts, long lists, sweeps whose case count passes the limit;
 * ``name``    - study and case names: reserved, hidden, too long, with separators, not text;
 * ``structure`` - unknown keys, wrong shapes of set/solver/sweep/cases/compare, duplicate keys;
@@ -26,7 +29,35 @@ from pig_exudyn.config.names import RESERVED_CASE_NAMES
 from pig_exudyn.config.specs import PARAMETER_SPECS
 
 KEYS = sorted(PARAMETER_SPECS)
-CLASSES = ("type", "unit", "range", "nesting", "alias", "size", "name", "structure", "text", "cli")
+CLASSES = ("type", "unit", "range", "nesting", "alias", "geometry", "size", "name", "structure", "text", "cli")
+#: the keys of the geometry and inertia rules (pig_exudyn.config.checks), with a unit to give them in
+GEOMETRY_KEYS = {
+    "disc.front_position": "m",
+    "disc.rear_position": "m",
+    "weld.position": "m",
+    "weld.length": "m",
+    "body.length": "m",
+    "body.mass": "kg",
+    "body.inertia_axial": "kg*m^2",
+    "body.inertia_transverse": "kg*m^2",
+    "pipe.inner_diameter": "m",
+    "contact.stiffness": "N/m",
+}
+#: YAML that shares settings, valid or not: merge keys, aliases of sets, recursive and redefined anchors
+ALIAS_SNIPPETS = [
+    "anchor: &a [1, 2]\nalias: *a\n",
+    "set: &s {weld.height: 2 mm}\n",
+    "x: *undefined\n",
+    "y: !!python/name:os.system ''\n",
+    "shared: &s {weld.height: 1.5 mm}\ncases:\n"
+    "  - {name: a, set: {<<: *s, drive.velocity: 2 m/s}}\n  - {name: b, set: *s}\n",
+    "cases:\n  - {name: a, set: &s {drive.velocity: 2 m/s}}\n  - {name: b, set: {<<: [*s, {weld.height: 1 mm}]}}\n",
+    "r: &r [1, *r]\n",
+    "m: &m {<<: *m}\n",
+    "d1: &d {b: 1}\nd2: &d {b: 2}\n",
+    "s: &s 1\nt: {<<: *s}\n",
+    "s: &s {a: 1}\nt: {<<: *s, a: 2, a: 3}\n",
+]
 
 
 @dataclass(frozen=True)
@@ -370,9 +401,9 @@ def dump(data: object) -> str:
     return yaml.dump(data, Dumper=_DUMPER, default_flow_style=None, allow_unicode=True, sort_keys=False, width=120)
 
 
-def alias_bomb(levels: int) -> str:
-    lines = ["description:", "  - &a0 [lol, lol, lol, lol, lol, lol, lol, lol, lol]"]
-    lines += [f"  - &a{i} [{', '.join([f'*a{i - 1}'] * 9)}]" for i in range(1, levels)]
+def alias_bomb(levels: int, width: int = 9) -> str:
+    lines = ["description:", f"  - &a0 [{', '.join(['lol'] * width)}]"]
+    lines += [f"  - &a{i} [{', '.join([f'*a{i - 1}'] * width)}]" for i in range(1, levels)]
     return "\n".join(lines) + "\n"
 
 
@@ -491,21 +522,16 @@ def focused_study(draw, focus: str) -> tuple[str, tuple[str, ...], set[str]]:
         data, classes = mapping, classes | more
     elif focus == "cli":
         sets, _ = draw(cli_items())
+    elif focus == "geometry":
+        keys = draw(st.lists(st.sampled_from(sorted(GEOMETRY_KEYS)), min_size=1, max_size=3, unique=True))
+        magnitude = st.floats(-12, 4).map(lambda e: 10.0**e) | st.floats(-20.0, 20.0, allow_nan=False)
+        data["set"] = {key: f"{draw(magnitude):.6g} {GEOMETRY_KEYS[key]}" for key in keys}
     text = dump(data)
     if focus == "alias":
         text += "\n" + (
-            alias_bomb(draw(st.integers(2, 9)))
+            alias_bomb(draw(st.integers(2, 12)), draw(st.sampled_from([2, 9, 60])))
             if draw(st.booleans())
-            else draw(
-                st.sampled_from(
-                    [
-                        "anchor: &a [1, 2]\nalias: *a\n",
-                        "set: &s {weld.height: 2 mm}\n",
-                        "x: *undefined\n",
-                        "y: !!python/name:os.system ''\n",
-                    ]
-                )
-            )
+            else draw(st.sampled_from(ALIAS_SNIPPETS))
         )
     elif focus == "text":
         encoded, more = draw(mutated_text(text))

@@ -27,8 +27,9 @@ from pathlib import Path
 
 import pytest
 from hypothesis import HealthCheck, given, seed, settings
+from hypothesis import strategies as st
 from hypothesis.database import DirectoryBasedExampleDatabase
-from study_strategies import CLASSES, FuzzInput, fuzz_inputs
+from study_strategies import CLASSES, FuzzInput, focused_study, fuzz_inputs
 
 from pig_exudyn.cli import main
 
@@ -147,6 +148,26 @@ def test_validate_survives_hostile_inputs(tmp_path_factory, capsys):
 def test_validate_survives_many_hostile_inputs(tmp_path_factory, capsys):
     tried = _run_examples(SLOW_EXAMPLES, tmp_path_factory, capsys)
     assert tried >= 2000
+
+
+FOCUSED_EXAMPLES = 40  #: inputs of the classes of issue 21 (aliases and merge keys, geometry), ~10 s
+
+
+def test_validate_survives_aliases_and_geometry(tmp_path_factory, capsys):
+    """The classes issue 21 added, in the default run: shared settings (valid or not) and the rules between keys."""
+    folder = tmp_path_factory.mktemp("fuzz_focused")
+
+    @seed(SEED)
+    @fuzz_settings(FOCUSED_EXAMPLES)
+    @given(case=st.sampled_from(["alias", "geometry"]).flatmap(focused_study))
+    def one(case):
+        text, sets, classes = case
+        fuzz = FuzzInput(text, sets, frozenset(classes))
+        count(fuzz)
+        code, out, err = validate_in_process(fuzz, folder, capsys)
+        check_outcome(code, out, err, folder / "fuzz_study.yaml")
+
+    one()
 
 
 def test_validate_survives_hostile_inputs_as_a_process(tmp_path_factory):
