@@ -17,9 +17,7 @@ whose process dies or overruns ``case_timeout`` is a failed case with the reason
 from __future__ import annotations
 
 import concurrent.futures as cf
-import contextlib
 import logging
-import os
 import queue
 import time
 import traceback
@@ -35,13 +33,14 @@ from pig_exudyn.config.records import PigConfig
 from pig_exudyn.config.study import Study, StudyCase
 from pig_exudyn.errors import ConfigError, Interrupted, PigError, StorageError, Terminated, is_out_of_space
 from pig_exudyn.results.files import write_json_atomic
-from pig_exudyn.results.layout import CONFIG_FILE, SOLUTION_FILE, STUDY_FILE
+from pig_exudyn.results.layout import CONFIG_FILE, SOLUTION_FILE
 from pig_exudyn.results.out_folder import Owner
 from pig_exudyn.results.provenance import Provenance, study_hash
 from pig_exudyn.results.study_folder import CaseRecord, StudyFolder, prepare_study_folder
 from pig_exudyn.results.summary import DISCS, CaseSummary, StudySummary, write_study_summary
 from pig_exudyn.results.timeseries import write_case_series
 from pig_exudyn.workflows.executor import TaskCancelled, TaskTimeout, WorkerLost, make_executor
+from pig_exudyn.workflows.run_guards import check_case_folders, remove_unused
 
 log = logging.getLogger("pig_exudyn")
 
@@ -281,53 +280,7 @@ def run_study(
                 raise
     finally:
         if nothing_ran:  # after the lock is released (and its file gone)
-            _remove_unused(folder)
-
-
-def _remove_unused(folder: StudyFolder) -> None:
-    """Remove a result folder this run created but ran nothing in, so the same command may simply be repeated.
-
-    Only what the run itself wrote goes (the study file, the empty staging folder); a folder holding
-    anything else is left as it is. As the local executor does, so does Dask: a run that could not
-    start leaves no folder that a plain rerun would be refused for.
-    """
-    root, staging = folder.root, folder.staging_root
-    with contextlib.suppress(OSError):
-        if {p.name for p in root.iterdir()} - {STUDY_FILE, staging.name}:
-            return  # a case folder, a summary, a file of the user's: kept, and the study file with them
-        if staging.is_symlink() or (staging.is_dir() and any(staging.iterdir())):
-            return
-        (root / STUDY_FILE).unlink(missing_ok=True)
-        if staging.is_dir():
-            staging.rmdir()
-        root.rmdir()
-
-
-def check_case_folders(folder: StudyFolder, cases: Sequence[StudyCase]) -> None:
-    """Refuse, before any case is solved, a case folder the run could not write its result into.
-
-    A case is computed in the staging folder and then moved into ``<out>/<case>``; a folder of that
-    name that is no folder, or cannot be written, would otherwise fail the case after its simulation.
-
-    Raises
-    ------
-    ConfigError
-        The case folder, named, with what to do.
-    """
-    for case in cases:
-        target = folder.root / case.name
-        if target.is_symlink() or not target.exists():
-            continue  # created by the commit (a link is replaced, never written through)
-        probe = target / f".write-test-{os.getpid()}"
-        try:
-            probe.write_text("")
-            probe.unlink()
-        except OSError as exc:
-            raise ConfigError(
-                f"cannot write the case folder {target} ({exc.strerror or exc}); make it writable or remove it, "
-                "then run again",
-                key="--out",
-            ) from None
+            remove_unused(folder)
 
 
 def _done_cases(study: Study, folder: StudyFolder) -> list[str]:

@@ -24,7 +24,7 @@ from pig_exudyn.config.study import load_study
 from pig_exudyn.errors import MESSAGE_LIMIT, STORED_ERROR_LIMIT, ConfigError, stored_error
 from pig_exudyn.results.out_folder import claim_out_folder
 from pig_exudyn.results.study_folder import StudyFolder
-from pig_exudyn.workflows.study import check_case_folders
+from pig_exudyn.workflows.run_guards import check_case_folders
 
 
 def validate(capsys, path: Path, *args: str) -> tuple[int, str, list[str]]:
