@@ -12,7 +12,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import signal as sps
 
 from pig_exudyn.errors import PigError
 from pig_exudyn.results.timeseries import resample_signal
@@ -130,14 +129,22 @@ class LowPassFilter:
         return "raw" if self.cfc is None else f"CFC {self.cfc}"
 
 
-#: The filter of the quoted peaks unless a report says otherwise: SAE J211-1 names CFC 60 for vehicle
-#: structural accelerations compared as a whole vehicle, and its 100 Hz corner lies closest to what
-#: the paper's 250 Hz output (125 Hz Nyquist) can show.
+#: The quoted peaks' filter unless a report says otherwise (why: docs/user_guide/reports.rst, "Which number to quote")
 DEFAULT_FILTER = "CFC60"
 
 
 def low_pass_filter(name: str) -> LowPassFilter:
     """The filter called ``name`` (case and spaces ignored: "cfc 180" = "CFC180").
+
+    Parameters
+    ----------
+    name : str
+        ``CFC60``, ``CFC180``, ``CFC600``, ``CFC1000`` or ``none``.
+
+    Returns
+    -------
+    LowPassFilter
+        The filter, by its canonical name.
 
     Raises
     ------
@@ -215,6 +222,10 @@ def cfc_filter(values: np.ndarray, sample_rate_hz: float, cfc: float) -> np.ndar
     pad = int(min(values.size - 1, max(9, round(10 * sample_rate_hz / (CFC_DESIGN_FACTOR * cfc)))))
     if values.size < 4:
         return values.copy()
+    from scipy import (
+        signal as sps,
+    )  # imported on use: scipy.signal takes seconds to import, and a case process never filters
+
     return sps.filtfilt(b, a, values, padtype="odd", padlen=pad)
 
 

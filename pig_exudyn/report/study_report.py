@@ -54,10 +54,12 @@ from pig_exudyn.analysis.case_analysis import (
 )
 from pig_exudyn.analysis.claims import claim_record, evaluate_claims
 from pig_exudyn.analysis.comparison import compare_cases
+from pig_exudyn.analysis.filters import low_pass_filter
 from pig_exudyn.analysis.paper_values import compare_with_paper, load_paper_values
 from pig_exudyn.config._yaml import read_yaml_file
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.report import findings, flow_section, html, interactive, plots
+from pig_exudyn.report.readings import reading_guide
 from pig_exudyn.report.tables import (
     claims_table,
     comparison_tables,
@@ -71,6 +73,7 @@ from pig_exudyn.report.tables import (
     spectral_table,
 )
 from pig_exudyn.report.templating import environment
+from pig_exudyn.report.trust_line import trust_table
 from pig_exudyn.results.files import remove_entry, write_result_folder, write_text_atomic
 from pig_exudyn.results.layout import (
     CONFIG_FILE,
@@ -176,7 +179,7 @@ def _event_trace(case: CaseAnalysis, key: str, contact: float, window_s: float) 
 
 
 def event_panels(cases: Sequence[CaseAnalysis], key: str, window_s: float) -> list[plots.EventPanel]:
-    """One panel per disc: quantity ``key`` of every case around that disc's weld contact."""
+    """One panel per disc: quantity ``key`` of every case around that disc's peak bead force."""
     q = QUANTITY_BY_KEY[key]
     panels = []
     for disc in DISCS:
@@ -222,7 +225,7 @@ def write_weld_figures(cases: Sequence[CaseAnalysis], folder: Path, options: Rep
             {
                 "path": f"{folder.name}/{path.name}",
                 "key": "story",
-                "caption": f"Each disc's weld contact (time 0), ±{window_ms:g} ms, all cases overlaid.",
+                "caption": f"Each disc's peak bead force (time 0), ±{window_ms:g} ms, all cases overlaid.",
             }
         )
     for q in QUANTITIES:
@@ -235,8 +238,8 @@ def write_weld_figures(cases: Sequence[CaseAnalysis], folder: Path, options: Rep
             {
                 "path": f"{folder.name}/{path.name}",
                 "key": "weld",
-                "caption": f"{q.title} around each disc's weld contact (±{window_ms:g} ms, time from "
-                "contact), all cases.",
+                "caption": f"{q.title} around each disc's peak bead force (±{window_ms:g} ms, time from "
+                "the peak), all cases.",
             }
         )
     tips = _tip_rows(cases, options.weld_window_s)
@@ -248,8 +251,9 @@ def write_weld_figures(cases: Sequence[CaseAnalysis], folder: Path, options: Rep
             {
                 "path": f"{folder.name}/{path.name}",
                 "key": "weld",
-                "caption": "Normal force of every rod tip around each disc's weld contact (tip 0 at the top, "
-                "counted towards +y); 0 N: the tip has left the wall.",
+                "caption": "Normal force of every rod tip around each disc's peak bead force (tip i at "
+                "360° i/n from the top, counter-clockwise seen from behind: docs, The model, Tip numbering); "
+                "0 N: the tip has left the wall.",
             }
         )
     return written
@@ -287,7 +291,7 @@ def draw_figures(cases: Sequence[CaseAnalysis], folder: Path, options: ReportOpt
             )
             caption = (
                 f"{q.title}: rows = cases; time history, amplitude spectrum, PSD; blue at step resolution, "
-                f"red {point_sampled_label(rate)}, no filter; dotted lines: weld contact times."
+                f"red {point_sampled_label(rate)}, no filter; dotted lines: peak bead force times."
                 if kind == "grid"
                 else f"{q.title}: all cases overlaid (step resolution)."
             )
@@ -424,7 +428,9 @@ def build_context(
         "filter_label": flt.label if flt else "",
         "varied": varied,
         "point_label": point_sampled_label(rate),
+        "readings": reading_guide(low_pass_filter(options.filter), rate),  # "Which number to quote"
         "findings": {
+            "trust": trust_table(result.summary.cases, result.configs, cases),
             "peaks": findings.key_peak_table(cases) if cases else None,
             "lift_off": findings.lift_off_table(cases),
             "paper": findings.paper_peak_table(paper_matches, options, flt.short if flt else ""),
@@ -532,7 +538,7 @@ def write_first_screen(page: Path, options: ReportOptions) -> Path | None:
 
 def table_of_contents(context: Mapping[str, Any]) -> list[tuple[str, str]]:
     """(anchor, text) of the page's sections, in page order."""
-    toc = [("findings", "Findings")]
+    toc = [("findings", "Findings"), ("readings", "Which number to quote")]
     if context["charts"]:
         toc.append(("charts", "Time histories (zoomable)"))
     if any(f.get("key") == "weld" for f in context["figures"]):
