@@ -45,8 +45,8 @@ from pig_exudyn.errors import ConfigError, echo
 from pig_exudyn.results.files import _json_default, write_text_atomic
 from pig_exudyn.results.layout import CASE_FILE, SUMMARY_FILE
 from pig_exudyn.results.records import SolverStatistics
-from pig_exudyn.results.trust import TRUST_KEY, CaseTrust
 from pig_exudyn.results.summary_values import _number, _window, finite, tip_records  # noqa: F401 (finite: read from here)
+from pig_exudyn.results.trust import TRUST_KEY, CaseTrust
 
 DISCS = ("front", "rear")
 PEAK_PREFIX = "peak_"  #: every summary key of a whole-record peak starts so (see analysis.metrics)

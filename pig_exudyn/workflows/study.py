@@ -32,7 +32,7 @@ from pig_exudyn.analysis.plausibility import assess_result, missed_weld
 from pig_exudyn.analysis.trust import case_trust, measured_trust
 from pig_exudyn.config.records import PigConfig
 from pig_exudyn.config.study import Study, StudyCase
-from pig_exudyn.errors import Interrupted, PigError, StorageError, Terminated, is_out_of_space
+from pig_exudyn.errors import ConfigError, Interrupted, PigError, StorageError, Terminated, is_out_of_space
 from pig_exudyn.results.files import write_json_atomic
 from pig_exudyn.results.layout import CONFIG_FILE, SOLUTION_FILE
 from pig_exudyn.results.out_folder import Owner
@@ -49,6 +49,7 @@ from pig_exudyn.workflows.executor import (
     WorkerLost,
     make_executor,
 )
+from pig_exudyn.workflows.run_guards import check_case_folders, remove_unused
 
 log = logging.getLogger("pig_exudyn")
 
@@ -265,18 +266,29 @@ def run_study(
     options = executor or ExecutorOptions(jobs=jobs)
     options.check(reach=True)  # before the folder is touched: a wrong setting or silent scheduler leaves nothing
     owner = Owner(study.name, tuple(c.name for c in study.cases))  # a folder of another study is refused
+    created = not Path(out_dir).exists() and not Path(out_dir).is_symlink()
     folder = StudyFolder(prepare_study_folder(out_dir, force=force, resume=resume or retry_failed, owner=owner))
-    with folder.lock():
-        try:
-            return _run_in_folder(study, folder, force, retry_failed, options, show_progress, report)
-        except OSError as exc:
-            if not is_out_of_space(exc):
+    nothing_ran = False
+    try:
+        with folder.lock():
+            try:
+                return _run_in_folder(study, folder, force, retry_failed, options, show_progress, report)
+            except OSError as exc:
+                if not is_out_of_space(exc):
+                    raise
+                folder.clean_staging()  # unfinished cases only: every finished one stays as it was
+                raise StudyOutOfSpace(folder.root, len(_done_cases(study, folder)), len(study.cases)) from None
+            except ConfigError:  # nothing ran: a bad executor setting, an unwritable case folder
+                nothing_ran = created
                 raise
-            folder.clean_staging()  # unfinished cases only: every finished one stays as it was
-            raise StudyOutOfSpace(folder.root, len(_done_cases(study, folder)), len(study.cases)) from None
-        except DaskUnavailable as exc:
-            folder.clean_staging()
-            raise StudyClusterLost(folder.root, len(_done_cases(study, folder)), len(study.cases), str(exc)) from None
+            except DaskUnavailable as exc:
+                folder.clean_staging()
+                raise StudyClusterLost(
+                    folder.root, len(_done_cases(study, folder)), len(study.cases), str(exc)
+                ) from None
+    finally:
+        if nothing_ran:  # after the lock is released (and its file gone)
+            remove_unused(folder)
 
 
 def _done_cases(study: Study, folder: StudyFolder) -> list[str]:
@@ -306,6 +318,7 @@ def _run_in_folder(
     folder.write_study_file(study.recorded_text())  # with --sweep: the sweep that ran, not the file's
     records = _kept_records(study, folder, retry_failed)
     todo = [c for c in study.cases if c.name not in records]
+    check_case_folders(folder, todo)
     if records:
         log.info(
             "%s: %d of %d case(s) already finished, running %d", study.name, len(records), len(study.cases), len(todo)
