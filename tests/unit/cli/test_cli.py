@@ -56,7 +56,7 @@ def test_validate_shipped_study(capsys, study):
 def test_validate_with_set(capsys):
     code, out, err = cli(
         capsys,
-        ["validate", STUDIES / "paper_velocity.yaml", "--set", "solver.end_time=0.1 s", "--set", "disc.segments=6"],
+        ["validate", STUDIES / "paper_velocity.yaml", "--set", "solver.end_time=0.5 s", "--set", "disc.segments=6"],
     )
     assert (code, err) == (0, [])
     assert "valid" in out
@@ -96,7 +96,7 @@ def test_validate_show_prints_every_si_value_with_unit_and_source(capsys):
     from pig_exudyn.config.specs import PARAMETER_SPECS
 
     study = STUDIES / "paper_velocity.yaml"
-    code, out, err = cli(capsys, ["validate", study, "--show", "--set", "solver.end_time=0.1 s"])
+    code, out, err = cli(capsys, ["validate", study, "--show", "--set", "solver.end_time=0.5 s"])
     assert (code, err) == (0, [])
     lines = out.splitlines()
     assert any(line.startswith("parameter set paper: ") and line.endswith("paper.yaml") for line in lines)
@@ -110,7 +110,7 @@ def test_validate_show_prints_every_si_value_with_unit_and_source(capsys):
     assert rows["disc.k_radial"].split()[:5] == ["disc.k_radial", "50000", "N/m", "50", "N/mm"]  # a unit string, in SI
     assert rows["drive.velocity"].split()[:3] == ["drive.velocity", "1.5", "m/s"]
     assert rows["drive.velocity"].endswith(f"{study}: sweep")
-    assert rows["solver.end_time"].split()[1] == "0.1" and rows["solver.end_time"].endswith("--set")
+    assert rows["solver.end_time"].split()[1] == "0.5" and rows["solver.end_time"].endswith("--set")
     assert rows["weld.height"].endswith(f"{study}: set")
 
 
