@@ -23,6 +23,10 @@ from pig_exudyn.geometry import bead_equivalent_radius
 #: keys left out of :meth:`PigConfig.config_hash`: the series' file format changes no result, so a
 #: case run with either format keeps its hash (and an older folder's finished cases stay finished)
 UNHASHED_KEYS = ("output.timeseries",)
+#: output keys that choose a file written beside the result (Exudyn's solution file), not the result: hashed at
+#: these values (the paper set's), so a case run with ``--solution`` and one without share one hash, the hash a
+#: case run without it had before this rule (:meth:`PigConfig.matches_hash` also takes the hashes of before)
+SOLUTION_OUTPUT_KEYS = {"output.solution_file": False, "output.solution_write_period": 2e-4}
 #: keys added later with their earlier behaviour as default: (key, that default, keys acting only through it);
 #: a case at the default hashes as before the key existed
 NEUTRAL_DEFAULTS = (
@@ -32,6 +36,11 @@ NEUTRAL_DEFAULTS = (
 #: keys that act only on a flow-driven case (``drive.mode: flow``); another drive's hash leaves them out,
 #: so the cases run before the flow drive existed keep their hash
 FLOW_ONLY_PREFIXES = ("flow.", "medium.", "pipe.roughness", "pipe.wall_thickness", "pipe.youngs_modulus")
+
+
+def _short_hash(values: Mapping[str, Any]) -> str:
+    """16 hexadecimal digits of the SHA-256 of ``values`` as sorted JSON."""
+    return hashlib.sha256(json.dumps(values, sort_keys=True).encode()).hexdigest()[:16]
 
 
 @dataclass(frozen=True)
@@ -266,16 +275,38 @@ class PigConfig:
     def config_hash(self) -> str:
         """Short SHA-256 of the resolved values, to trace a result to its configuration.
 
-        The keys of :data:`UNHASHED_KEYS` are left out: they choose how a result is stored, not what it is;
-        so are the flow drive's keys (:data:`FLOW_ONLY_PREFIXES`) in a case another drive moves.
+        The keys of :data:`UNHASHED_KEYS` are left out and those of :data:`SOLUTION_OUTPUT_KEYS` fixed:
+        they choose how a result is stored, not what it is; so are the flow drive's keys
+        (:data:`FLOW_ONLY_PREFIXES`) left out in a case another drive moves.
 
         Returns
         -------
         str
             16 hexadecimal digits.
         """
-        text = json.dumps(self.hashed_values(), sort_keys=True)
-        return hashlib.sha256(text.encode()).hexdigest()[:16]
+        return _short_hash({**self.hashed_values(), **SOLUTION_OUTPUT_KEYS})
+
+    def matches_hash(self, recorded: str) -> bool:
+        """Tell whether a case recorded with hash ``recorded`` was run with this configuration.
+
+        Besides :meth:`config_hash`, the hashes of before :data:`SOLUTION_OUTPUT_KEYS` were fixed count
+        (the solution file on or off, at this write period), so a case of an older folder run with
+        ``--solution`` is the same case resumed without it.
+
+        Parameters
+        ----------
+        recorded : str
+            The ``config_hash`` of a case record.
+
+        Returns
+        -------
+        bool
+            True if ``recorded`` is this configuration's hash, now or before.
+        """
+        if recorded == self.config_hash():
+            return True
+        values = self.hashed_values()
+        return any(recorded == _short_hash({**values, "output.solution_file": on}) for on in (False, True))
 
     def hashed_values(self) -> dict[str, Any]:
         """The values a result depends on: :meth:`flat` without the unhashed and (other drives) the flow keys.

@@ -3,10 +3,13 @@
 The folder is the state (file names: :mod:`pig_exudyn.results.layout`):
 
 * a **finished case** is a case folder holding ``case.json`` (:class:`CaseRecord`: the summary
-  entry, the hash of the resolved configuration it was run with, versions, time) and the files the
-  entry promises (for an ok case its time series, ``timeseries.parquet`` or an older folder's
-  ``timeseries.csv``, unless the record says the case was run with ``output.timeseries: none``).
-  ``case.json`` is written last, so a case folder without it is unfinished and is run again;
+  entry, the hash of the resolved configuration it was run with, versions, time, and the size and
+  SHA-256 of every file the case wrote, :mod:`~pig_exudyn.results.integrity`) and those files as
+  they were written. ``case.json`` is written last, so a case folder without it is unfinished and is
+  run again; so is a case whose file is missing or differs from its record (damaged), and the run
+  says so. A record written before digests existed promises the time series of an ok case
+  (``timeseries.parquet`` or an older folder's ``timeseries.csv``, unless it was run with
+  ``output.timeseries: none``), which must be readable;
 * a case is computed in ``.partial/<case>-<token>/`` and moved into place when it ends: one rename
   for a new case; for a case folder that exists, its record is removed first, the files ``run``
   writes (:data:`~pig_exudyn.results.layout.CASE_RUN_FILES`) are replaced one by one and the record
@@ -21,6 +24,7 @@ So a run killed at any moment leaves whole cases only, and the next run (``--res
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import logging
 import os
@@ -34,6 +38,7 @@ from typing import Any
 
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.results.files import remove_entry, write_json_atomic, write_text_atomic
+from pig_exudyn.results.integrity import FILES_KEY, digest_files, files_problem, parse_files
 from pig_exudyn.results.layout import (
     CASE_FILE,
     CASE_RUN_FILES,
@@ -44,7 +49,7 @@ from pig_exudyn.results.layout import (
 )
 from pig_exudyn.results.out_folder import Owner, claim_out_folder
 from pig_exudyn.results.summary import CaseSummary
-from pig_exudyn.results.timeseries import SERIES_FORMATS, case_series_file
+from pig_exudyn.results.timeseries import SERIES_FORMATS, TimeSeries, case_series_file
 
 log = logging.getLogger("pig_exudyn")
 
@@ -62,6 +67,8 @@ class CaseRecord:
     versions: dict[str, str] = field(default_factory=dict)  #: package -> version of the run
     #: the series format written (``output.timeseries``: parquet, csv, none); None in older records
     timeseries: str | None = None
+    #: file name -> {"size": bytes, "sha256": hex} of each file the case wrote; empty in older records
+    files: dict[str, dict[str, Any]] = field(default_factory=dict)
 
     @property
     def name(self) -> str:
@@ -74,7 +81,8 @@ class CaseRecord:
         Returns
         -------
         dict of str to any
-            ``case``, ``config_hash``, ``created``, ``versions``, ``summary`` and, when known, ``timeseries``.
+            ``case``, ``config_hash``, ``created``, ``versions``, ``summary`` and, when known,
+            ``timeseries`` and ``files``.
         """
         data = {
             "case": self.entry.name,
@@ -85,6 +93,8 @@ class CaseRecord:
         }
         if self.timeseries is not None:  # older readers never see the key they do not know
             data["timeseries"] = self.timeseries
+        if self.files:
+            data[FILES_KEY] = {name: dict(digest) for name, digest in self.files.items()}
         return data
 
     @classmethod
@@ -101,22 +111,76 @@ class CaseRecord:
         Returns
         -------
         CaseRecord
-            The record (a missing or unknown ``timeseries`` format becomes None).
+            The record (a missing or unknown ``timeseries`` format becomes None, missing ``files`` empty).
 
         Raises
         ------
         ConfigError
-            ``data`` is not a mapping with a ``config_hash`` string, or its summary entry is invalid.
+            ``data`` is not a mapping with a ``config_hash`` string, or its summary entry or its
+            ``files`` is invalid.
         """
         if not isinstance(data, dict) or not isinstance(data.get("config_hash"), str):
             raise ConfigError("not a case record (needs config_hash and summary)", source=where)
-        entry = CaseSummary.from_dict(data.get("summary"), "summary")
+        try:
+            entry = CaseSummary.from_dict(data.get("summary"), "summary")
+        except ConfigError as exc:
+            raise ConfigError(str(exc), source=where) from None
         versions = data.get("versions") if isinstance(data.get("versions"), dict) else {}
         series = data.get("timeseries") if data.get("timeseries") in SERIES_FORMATS else None
-        return cls(entry, data["config_hash"], data.get("created"), versions, series)
+        created = data.get("created") if isinstance(data.get("created"), str) else None
+        files = parse_files(data.get(FILES_KEY), where)
+        return cls(entry, data["config_hash"], created, versions, series, files)
+
+    def with_files(self, case_folder: Path) -> CaseRecord:
+        """The record with the digests of the files ``run`` wrote into ``case_folder`` (those present).
+
+        Parameters
+        ----------
+        case_folder : Path
+            The folder holding the case's files (its staging folder before it is committed).
+
+        Returns
+        -------
+        CaseRecord
+            A copy whose ``files`` are :func:`~pig_exudyn.results.integrity.digest_files` of
+            :data:`~pig_exudyn.results.layout.CASE_RUN_FILES` (``case.json`` itself left out).
+        """
+        names = [name for name in CASE_RUN_FILES if name != CASE_FILE]
+        return dataclasses.replace(self, files=digest_files(case_folder, names))
+
+    def damage(self, case_folder: Path) -> str | None:
+        """What is wrong with the files of ``case_folder`` against this record; None if it is intact.
+
+        Every file of :attr:`files` must be there as written, and an ok case (unless it ran with
+        ``timeseries: none``) must hold its time series; one the record has no digest of (an older
+        record) must be readable as a series.
+
+        Parameters
+        ----------
+        case_folder : Path
+            The folder of the case.
+
+        Returns
+        -------
+        str or None
+            The problem (naming the file), or None.
+        """
+        problem = files_problem(case_folder, self.files)
+        if problem or not self.entry.ok or self.timeseries == "none":
+            return problem
+        path = case_series_file(case_folder)
+        if path is None:
+            return "no time series (timeseries.parquet or timeseries.csv)"
+        if path.name in self.files:
+            return None  # as the case wrote it
+        try:
+            TimeSeries.read(path)
+        except ConfigError as exc:
+            return f"{path.name}: {str(exc).split(': ', 1)[-1]}"
+        return None
 
     def has_its_files(self, case_folder: Path) -> bool:
-        """Tell whether ``case_folder`` holds the files the record promises: the time series of an ok case.
+        """Tell whether ``case_folder`` holds the files the record promises, intact (see :meth:`damage`).
 
         Parameters
         ----------
@@ -126,45 +190,55 @@ class CaseRecord:
         Returns
         -------
         bool
-            True if nothing is promised (a failed case, or ``timeseries: none``) or the time series exists.
+            True if :meth:`damage` finds nothing wrong.
         """
-        if not self.entry.ok or self.timeseries == "none":
-            return True
-        return case_series_file(case_folder) is not None
+        return self.damage(case_folder) is None
 
 
-def read_case_record(case_folder: Path, *, finished: bool = True) -> CaseRecord | None:
+def read_case_record(case_folder: Path, *, finished: bool = True, quiet: bool = False) -> CaseRecord | None:
     """Return the record of a finished case; None where the folder holds no readable one (an unfinished case).
 
-    With ``finished=False`` the record is returned even where the files it promises are missing.
+    With ``finished`` (the default) a case whose files do not match its record (:meth:`CaseRecord.damage`)
+    is no finished case: a warning names the file, and a resume runs the case again. With
+    ``finished=False`` the record is returned whatever its files.
 
     Parameters
     ----------
     case_folder : Path
         The folder of the case.
     finished : bool
-        Require the files the record promises (see :meth:`CaseRecord.has_its_files`).
+        Require the files the record promises, intact.
+    quiet : bool
+        Log nothing (a caller that asks again after the run has said what is damaged).
 
     Returns
     -------
     CaseRecord or None
         The record; None if missing, damaged (logged), of another case, or (with ``finished``)
-        without its files.
+        with missing or damaged files (logged).
     """
     path = Path(case_folder) / CASE_FILE
     try:
         record = CaseRecord.from_dict(json.loads(path.read_text(encoding="utf-8")), str(path))
     except FileNotFoundError:
         return None
-    except (OSError, ValueError, ConfigError) as exc:
-        log.warning("%s is damaged (%s); the case is run again", path, str(exc).splitlines()[0] if str(exc) else exc)
+    except (OSError, ValueError, ConfigError) as exc:  # UnicodeDecodeError and JSONDecodeError are ValueErrors
+        reason = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        if not quiet:  # a ConfigError's message starts with the file already
+            where = "" if isinstance(exc, ConfigError) else f"{path}: "
+            log.warning("case %s is damaged: %s%s; it is run again", path.parent.name, where, reason)
         return None
     if record.name != Path(case_folder).name:
-        log.warning("%s names case %r; the case is run again", path, record.name)
+        if not quiet:
+            log.warning("%s names case %r; the case is run again", path, record.name)
         return None
-    if finished and not record.has_its_files(case_folder):
-        return None  # e.g. a committed result without its (uncommitted) time series
-    return record
+    problem = record.damage(case_folder) if finished else None
+    if problem is None:
+        return record
+    if not quiet and (record.files or case_series_file(case_folder) is not None):
+        log.warning("case %s is damaged: %s; it is run again", record.name, problem)
+    # else a committed result without its (uncommitted) time series: simply not finished here
+    return None
 
 
 # ---------------------------------------------------------------- what an --out path is
@@ -413,8 +487,13 @@ class StudyFolder:
             if path.is_dir() and not path.name.startswith(".") and path.name not in STUDY_RUN_FILES:
                 yield path
 
-    def finished(self) -> dict[str, CaseRecord]:
+    def finished(self, *, quiet: bool = False) -> dict[str, CaseRecord]:
         """Return case name -> record of every finished case in the folder.
+
+        Parameters
+        ----------
+        quiet : bool
+            Leave the damaged cases unnamed (they are named where the run decides what to run).
 
         Returns
         -------
@@ -423,7 +502,7 @@ class StudyFolder:
         """
         records = {}
         for path in self.case_folders():
-            record = read_case_record(path)
+            record = read_case_record(path, quiet=quiet)
             if record is not None:
                 records[record.name] = record
         return records
@@ -444,7 +523,7 @@ class StudyFolder:
             The case's folder in the result folder.
         """
         staging.mkdir(parents=True, exist_ok=True)
-        write_json_atomic(staging / CASE_FILE, record.to_dict())
+        write_json_atomic(staging / CASE_FILE, record.with_files(staging).to_dict())  # what it wrote, as written
         target = self.root / record.name
         if target.is_symlink():  # never written through: the link is replaced, what it points to is not touched
             log.warning("replaced the link %s (to %s) by the case's folder", target, os.readlink(target))

@@ -23,13 +23,16 @@ before anything is written.
 from __future__ import annotations
 
 import io
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from pig_exudyn.config.specs import TIMESERIES_FORMATS
+from pig_exudyn.errors import ConfigError, clip, echo
 from pig_exudyn.results.files import write_file_atomic, write_text_atomic
+from pig_exudyn.results.integrity import check_recorded_file
 from pig_exudyn.results.layout import TIMESERIES_CSV, TIMESERIES_FILE
 
 #: Column name -> unit, in file order (the column names carry their SI unit).
@@ -218,11 +221,29 @@ class TimeSeries:
         -------
         TimeSeries
             One float64 column per header name, in file order.
+
+        Raises
+        ------
+        ConfigError
+            The file cannot be read as such a CSV (not UTF-8, a row of another length, a value that
+            is not a number) or holds no series (see :func:`check_columns`); the message names it.
         """
-        data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-        with Path(path).open() as handle:
-            header = handle.readline().strip().split(",")
-        return cls({name: data[:, i] for i, name in enumerate(header)})
+        path = Path(path)
+        try:
+            with path.open(encoding="utf-8") as handle:
+                header = handle.readline().strip().split(",")
+                with warnings.catch_warnings():  # no rows: refused below, not a warning
+                    warnings.simplefilter("ignore", UserWarning)
+                    data = np.loadtxt(handle, delimiter=",", ndmin=2, dtype=np.float64)
+        except (OSError, ValueError) as exc:  # UnicodeDecodeError is a ValueError
+            raise _damaged(path, "CSV", exc) from None
+        if data.size and data.shape[1] != len(header):
+            raise ConfigError(
+                f"damaged time series: {data.shape[1]} values a row under a header of {len(header)} names",
+                source=str(path),
+            )
+        data = data.reshape(-1, len(header))  # no rows: an empty column per name
+        return cls(check_columns({name: data[:, i] for i, name in enumerate(header)}, header, str(path)))
 
     def to_arrow(self):
         """The file columns as a ``pyarrow.Table``: float32 outside :data:`FLOAT64_COLUMNS`, units as metadata.
@@ -268,11 +289,24 @@ class TimeSeries:
         -------
         TimeSeries
             One float64 column per field, in file order (the float32 columns widened, not restored).
+
+        Raises
+        ------
+        ConfigError
+            The file is not readable Parquet (truncated, empty, overwritten), a column is not numeric,
+            or it holds no series (see :func:`check_columns`); the message names it.
         """
+        import pyarrow as pa
         import pyarrow.parquet as pq
 
-        table = pq.read_table(path)
-        return cls({name: table.column(name).to_numpy().astype(np.float64) for name in table.column_names})
+        path = Path(path)
+        try:
+            table = pq.read_table(path)
+            names = list(table.column_names)
+            columns = {name: table.column(name).to_numpy().astype(np.float64) for name in names}
+        except (OSError, ValueError, TypeError, pa.ArrowException) as exc:  # ArrowInvalid is a ValueError too
+            raise _damaged(path, "Parquet", exc) from None
+        return cls(check_columns(columns, names, str(path)))
 
     @classmethod
     def read(cls, path: Path) -> TimeSeries:
@@ -287,9 +321,65 @@ class TimeSeries:
         -------
         TimeSeries
             The columns of the file.
+
+        Raises
+        ------
+        ConfigError
+            The file is damaged: it differs from the one its case recorded
+            (:func:`~pig_exudyn.results.integrity.check_recorded_file`), or it cannot be read as a series.
         """
         path = Path(path)
+        check_recorded_file(path)  # a file its case.json records with another size or digest is refused
         return cls.from_parquet(path) if path.suffix == ".parquet" else cls.from_csv(path)
+
+
+def check_columns(columns: dict[str, np.ndarray], names: list[str], source: str) -> dict[str, np.ndarray]:
+    """Refuse columns read from a file that are no series: return them if they are one.
+
+    A series has each name once, ``time_s`` among them, at least two samples and finite, increasing
+    times. The other columns may hold NaN (the energy columns of ``output.energy: false`` do).
+
+    Parameters
+    ----------
+    columns : dict of str to ndarray
+        The columns as read, float64.
+    names : list of str
+        The column names in file order (a name twice is refused).
+    source : str
+        The file, named in an error.
+
+    Returns
+    -------
+    dict of str to ndarray
+        ``columns``.
+
+    Raises
+    ------
+    ConfigError
+        One of the rules is broken; the message names the file and the rule.
+    """
+    twice = next((n for i, n in enumerate(names) if n in names[:i]), None)
+    if twice is not None:
+        problem = f"column {echo(twice)} appears twice"
+    elif "time_s" not in columns:
+        problem = "no time_s column"
+    elif columns["time_s"].size < 2:
+        problem = f"{columns['time_s'].size} sample(s), a series needs at least 2"
+    elif not np.all(np.isfinite(columns["time_s"])):
+        problem = "time_s holds a value that is not a finite number"
+    elif not np.all(np.diff(columns["time_s"]) > 0):
+        problem = "time_s does not increase from sample to sample"
+    else:
+        return columns
+    raise ConfigError(f"damaged time series: {problem}", source=source)
+
+
+def _damaged(path: Path, kind: str, exc: BaseException) -> ConfigError:
+    """The one-line error of a series file that its reader could not read."""
+    if isinstance(exc, FileNotFoundError):
+        return ConfigError("no such time-series file", source=str(path))
+    reason = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+    return ConfigError(f"damaged time series, not readable as {kind} ({clip(reason, 160)})", source=str(path))
 
 
 def case_series_file(case_folder: Path) -> Path | None:

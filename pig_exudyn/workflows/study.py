@@ -3,8 +3,9 @@
 The folder is the state of the run (:mod:`pig_exudyn.results.study_folder`): every case is keyed by
 the hash of its resolved configuration and written into its case folder as it finishes, atomically
 (``case.json`` last). So a run killed at any moment keeps every finished case, and
-``run_study(..., resume=True)`` runs only the cases that have no finished folder with the same hash
-(``retry_failed=True`` reruns the failed ones too). ``force=True`` replaces the results of an
+``run_study(..., resume=True)`` runs only the cases that have no intact finished folder with the same
+hash (``retry_failed=True`` reruns the failed ones too), saying why it runs a finished case again
+(:mod:`pig_exudyn.workflows.resume`: a damaged file, a changed configuration, a missing solution file). ``force=True`` replaces the results of an
 existing study folder; files that ``run`` does not write (an animation) are kept. At the end
 ``summary.json`` (:class:`~pig_exudyn.results.summary.StudySummary`), the tidy table
 (:mod:`pig_exudyn.report.study_table`) and the report (:func:`pig_exudyn.report.sweep_report.write_reports`:
@@ -40,6 +41,7 @@ from pig_exudyn.results.study_folder import CaseRecord, StudyFolder, prepare_stu
 from pig_exudyn.results.summary import DISCS, CaseSummary, StudySummary, write_study_summary
 from pig_exudyn.results.timeseries import write_case_series
 from pig_exudyn.workflows.executor import TaskCancelled, TaskTimeout, WorkerLost, make_executor
+from pig_exudyn.workflows.resume import kept_records
 
 log = logging.getLogger("pig_exudyn")
 
@@ -275,10 +277,7 @@ def run_study(
 
 def _done_cases(study: Study, folder: StudyFolder) -> list[str]:
     """The cases of ``study`` finished in ``folder`` with their present configuration (a resume skips them)."""
-    finished = folder.finished()
-    return [
-        c.name for c in study.cases if c.name in finished and finished[c.name].config_hash == c.config.config_hash()
-    ]
+    return list(kept_records(study, folder, say=False))
 
 
 def _run_in_folder(
@@ -298,7 +297,7 @@ def _run_in_folder(
     if force:
         folder.forget_results({c.name for c in study.cases})
     folder.write_study_file(Path(study.source).read_text(encoding="utf-8"))
-    records = _kept_records(study, folder, retry_failed)
+    records = kept_records(study, folder, retry_failed)
     todo = [c for c in study.cases if c.name not in records]
     _warn_outside_coverage(todo)
     if records:
@@ -328,29 +327,6 @@ def _warn_outside_coverage(cases: Sequence[StudyCase]) -> None:
             key,
             shown,
         )
-
-
-def _kept_records(study: Study, folder: StudyFolder, retry_failed: bool) -> dict[str, CaseRecord]:
-    """The finished cases to keep: same name, same configuration hash (and ok, with ``retry_failed``)."""
-    finished = folder.finished()
-    names = {c.name for c in study.cases}
-    others = sorted(set(finished) - names)
-    if others:
-        log.warning(
-            "%d case folder(s) in %s are not cases of this study and stay out of its summary: %s",
-            len(others),
-            folder.root,
-            ", ".join(others[:5]) + (", ..." if len(others) > 5 else ""),
-        )
-    kept = {}
-    for case in study.cases:
-        record = finished.get(case.name)
-        if record is None or record.config_hash != case.config.config_hash():
-            continue
-        if retry_failed and not record.entry.ok:
-            continue
-        kept[case.name] = record
-    return kept
 
 
 def _study_summary(study: Study, records: dict[str, CaseRecord], wall_time_s: float) -> StudySummary:
