@@ -32,7 +32,6 @@ does; spectra state their sampling rate and resolution. The pieces:
 
 from __future__ import annotations
 
-import json
 import logging
 import subprocess
 from collections.abc import Mapping, Sequence
@@ -72,6 +71,7 @@ from pig_exudyn.report.tables import (
 )
 from pig_exudyn.report.templating import environment
 from pig_exudyn.results.files import remove_entry, write_result_folder, write_text_atomic
+from pig_exudyn.results.integrity import read_checked_json
 from pig_exudyn.results.layout import (
     CONFIG_FILE,
     FIGURE_DIR,
@@ -137,11 +137,7 @@ def _read_config(path: Path) -> dict:
     """A case's config.json (dotted key -> {value, source}); {} if absent."""
     if not path.is_file():
         return {}
-    try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, ValueError) as exc:
-        reason = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
-        raise ConfigError(f"damaged {CONFIG_FILE}, not readable as JSON ({reason})", source=str(path)) from None
+    data = read_checked_json(path)  # refused, naming it, if damaged
     if not isinstance(data, dict) or not all(isinstance(v, dict) and "value" in v for v in data.values()):
         raise ConfigError(f"damaged {CONFIG_FILE}: must map dotted keys to {{value, source}}", source=str(path))
     return data

@@ -27,7 +27,7 @@ from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
-from pig_exudyn.errors import ConfigError, echo
+from pig_exudyn.errors import ConfigError, clip, echo
 from pig_exudyn.results.layout import CASE_FILE
 
 FILES_KEY = "files"  #: key of ``case.json`` holding the file digests
@@ -94,18 +94,19 @@ def files_problem(folder: Path, files: Mapping[str, Mapping[str, Any]]) -> str |
     for name, recorded in files.items():
         problem = _file_problem(Path(folder) / name, recorded)
         if problem:
-            return problem
+            return f"{name} {problem}"
     return None
 
 
 def _file_problem(path: Path, recorded: Mapping[str, Any]) -> str | None:
+    """How ``path`` differs from its recorded digest (worded to follow the file's name); None if it does not."""
     if not path.is_file():
-        return f"{path.name} is missing ({recorded['size']} bytes when the case finished)"
+        return f"is missing ({recorded['size']} bytes when the case finished)"
     size = path.stat().st_size
     if size != recorded["size"]:
-        return f"{path.name} has {size} bytes, {recorded['size']} when the case finished (truncated or replaced)"
+        return f"has {size} bytes, {recorded['size']} when the case finished (truncated or replaced)"
     if file_digest(path)["sha256"] != recorded["sha256"]:
-        return f"{path.name} is not the file the case wrote (its SHA-256 differs from the one in {CASE_FILE})"
+        return f"is not the file the case wrote (its SHA-256 differs from the one in {CASE_FILE})"
     return None
 
 
@@ -189,4 +190,38 @@ def check_recorded_file(path: Path) -> None:
     recorded = recorded_files(path.parent).get(path.name)
     problem = _file_problem(path, recorded) if recorded else None
     if problem:
-        raise ConfigError(f"damaged: {problem}; run the case again (pig-exudyn run ... --resume)", source=str(path))
+        raise ConfigError(
+            f"damaged: the file {problem}; run the case again (pig-exudyn run ... --resume)", source=str(path)
+        )
+
+
+def read_checked_json(path: Path) -> Any:
+    """Parse a JSON file of a case folder (``config.json``), refused if damaged; one line naming the file.
+
+    Parameters
+    ----------
+    path : Path
+        The JSON file.
+
+    Returns
+    -------
+    any
+        The parsed value.
+
+    Raises
+    ------
+    ConfigError
+        The file differs from the one its case recorded (:func:`check_recorded_file`), is missing,
+        or is not UTF-8 JSON.
+    """
+    path = Path(path)
+    check_recorded_file(path)
+    try:
+        return json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise ConfigError("no such file", source=str(path)) from None
+    except (OSError, ValueError) as exc:  # UnicodeDecodeError and JSONDecodeError are ValueErrors
+        reason = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        raise ConfigError(
+            f"damaged {path.name}, not readable as JSON ({clip(reason, 160)})", source=str(path)
+        ) from None

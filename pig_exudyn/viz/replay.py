@@ -14,7 +14,6 @@ process when it is asked to open a window without one.
 from __future__ import annotations
 
 import importlib
-import json
 import logging
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
@@ -28,6 +27,7 @@ from pig_exudyn.config.records import FLOW_ONLY_PREFIXES, NEUTRAL_DEFAULTS, PigC
 from pig_exudyn.config.resolve import resolve_config
 from pig_exudyn.config.specs import PARAMETER_SPECS
 from pig_exudyn.errors import ConfigError
+from pig_exudyn.results.integrity import check_recorded_file, read_checked_json
 from pig_exudyn.results.layout import CONFIG_FILE, SOLUTION_FILE, SUMMARY_FILE
 from pig_exudyn.results.summary import read_study_summary
 from pig_exudyn.viz.display import NO_DISPLAY_HINT, display_problem
@@ -166,6 +166,7 @@ def load_solution(path: Path) -> dict[str, Any]:
         raise ConfigError(
             "no solution file; run the study with --solution (or output.solution_file: true)", source=str(path)
         )
+    check_recorded_file(path)  # a file of another size or digest than the case wrote is refused, named
     try:
         solution = LoadSolutionFile(str(path), verbose=False)
     except Exception as exc:  # LoadSolutionFile raises ValueError, IndexError, ... on a bad file
@@ -329,10 +330,9 @@ def load_case(case_dir: Path, *, build: SystemBuilder) -> ReplayCase:
     """
     folder = check_case_folder(case_dir)
     config_path = folder / CONFIG_FILE
-    try:
-        record = json.loads(config_path.read_text())
-    except (OSError, ValueError) as exc:
-        raise ConfigError(f"cannot read it: {exc}", source=str(config_path)) from None
+    record = read_checked_json(config_path)  # refused, naming it, if damaged
+    if not isinstance(record, Mapping):
+        raise ConfigError(f"damaged {CONFIG_FILE}: must map dotted keys to {{value, source}}", source=str(config_path))
     cfg = config_from_record(record, source=str(config_path))
     solution = load_solution(folder / SOLUTION_FILE)
     drawn = build(cfg)  # the solution starts from this preloaded state

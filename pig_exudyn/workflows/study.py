@@ -5,8 +5,9 @@ the hash of its resolved configuration and written into its case folder as it fi
 (``case.json`` last). So a run killed at any moment keeps every finished case, and
 ``run_study(..., resume=True)`` runs only the cases that have no intact finished folder with the same
 hash (``retry_failed=True`` reruns the failed ones too), saying why it runs a finished case again
-(:mod:`pig_exudyn.workflows.resume`: a damaged file, a changed configuration, a missing solution file). ``force=True`` replaces the results of an
-existing study folder; files that ``run`` does not write (an animation) are kept. At the end
+(:mod:`pig_exudyn.workflows.resume`: a damaged file, a changed configuration, a missing solution file).
+``force=True`` replaces the results of an existing study folder; files that ``run`` does not write
+(an animation) are kept. At the end
 ``summary.json`` (:class:`~pig_exudyn.results.summary.StudySummary`), the tidy table
 (:mod:`pig_exudyn.report.study_table`) and the report (:func:`pig_exudyn.report.sweep_report.write_reports`:
 the study report, or the sweep report for a larger sweep or design) are rebuilt from the case folders.
