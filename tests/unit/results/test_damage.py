@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from pig_exudyn.cli import main
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.results.files import write_json_atomic
 from pig_exudyn.results.integrity import file_digest, read_checked_json
@@ -35,12 +36,16 @@ def synthetic_series(rows: int = ROWS) -> TimeSeries:
     return TimeSeries({name: time if name == "time_s" else np.sin(time * (i + 1)) for i, name in enumerate(COLUMNS)})
 
 
-def make_result(root: Path, fmt: str = "parquet", *, digests: bool = True) -> Path:
-    """A study folder with one finished ok case; ``digests=False`` writes the record as before digests existed."""
+def make_result(root: Path, fmt: str = "parquet", *, digests: bool = True, config=None) -> Path:
+    """A study folder with one finished ok case; ``digests=False`` writes the record as before digests existed.
+
+    ``config`` (a PigConfig) is written whole as the case's config.json, as ``run`` writes it; else one value.
+    """
     folder = StudyFolder(root)
     staging = folder.staging_path(CASE)
     staging.mkdir(parents=True)
-    write_json_atomic(staging / "config.json", {"drive.velocity": {"value": 1.5, "source": "test"}})
+    values = config.flat() if config is not None else {"drive.velocity": 1.5}
+    write_json_atomic(staging / "config.json", {k: {"value": v, "source": "test"} for k, v in values.items()})
     write_case_series(synthetic_series(), staging, fmt)
     (staging / "solution.sol").write_bytes(b"#Exudyn solution file\n" + bytes(200))
     record = CaseRecord(CaseSummary(CASE), "abc", "now", {}, fmt)
@@ -225,3 +230,28 @@ def test_a_record_without_digests_is_trusted_as_far_as_its_series_reads(tmp_path
     assert list(StudyFolder(root).finished()) == [CASE]
     (root / CASE / "timeseries.parquet").unlink()
     assert StudyFolder(root).finished() == {}  # an ok case promises its series
+
+
+# ---------------------------------------------------------------- the commands
+
+
+def error_lines(capsys) -> list[str]:
+    return [line for line in capsys.readouterr().err.splitlines() if line.strip()]
+
+
+@pytest.mark.parametrize("kind", ["parquet truncated to half", "parquet one byte flipped", "csv truncated mid-row"])
+def test_report_on_a_damaged_series_is_exit_2_naming_the_file(tmp_path, kind, capsys):
+    root = damaged_result(tmp_path, kind)
+    assert main(["report", str(root)]) == 2
+    err = error_lines(capsys)
+    assert len(err) == 1 and str(root / CASE / SERIES_DAMAGE[kind][2]) in err[0] and "internal" not in err[0]
+
+
+@pytest.mark.parametrize("kind", ["config.json truncated", "config.json other value", "solution.sol truncated"])
+def test_animate_on_a_damaged_file_is_exit_2_naming_it(tmp_path, kind, capsys, paper_config):
+    name, damage = OTHER_DAMAGE[kind]
+    root = make_result(tmp_path / "res", config=paper_config)
+    damage(root / CASE / name)
+    assert main(["animate", str(root / CASE), "--frame", "0.001", "--renderer", "matplotlib"]) == 2
+    err = error_lines(capsys)
+    assert len(err) == 1 and str(root / CASE / name) in err[0] and "damaged" in err[0]
