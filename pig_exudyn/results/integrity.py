@@ -9,10 +9,14 @@ checked against that entry:
   says so (:func:`files_problem`);
 * ``report`` and ``animate`` refuse such a file, one line naming it (:func:`check_recorded_file`).
 
-Folders written before records held digests (among them the committed ``results/``) have no
-``files``: their files are trusted as far as they parse - the readers of the time series,
-``case.json``, ``summary.json`` and ``config.json`` refuse a file they cannot read, naming it, and a
-resume reads an older case's series before it keeps the case.
+The record holds a digest of itself too (``record_sha256``, :func:`sealed`), so a changed byte of
+``case.json`` that leaves valid JSON is found as well.
+
+Folders written before records held digests (among them the committed ``results/``) have neither:
+their files are trusted as far as they parse. The readers of the time series, ``case.json``,
+``summary.json`` and ``config.json`` refuse a file they cannot read, naming it, and a resume reads
+an older case's series before it keeps the case. ``summary.json`` holds no digest: ``run`` writes it
+again from the case records at the end of every run.
 
 SHA-256 reads a file once at several hundred MB/s, small beside the seconds to minutes a case takes
 to compute; the size is compared first, so a truncated file is found without reading it.
@@ -31,6 +35,7 @@ from pig_exudyn.errors import ConfigError, clip, echo
 from pig_exudyn.results.layout import CASE_FILE
 
 FILES_KEY = "files"  #: key of ``case.json`` holding the file digests
+SEAL_KEY = "record_sha256"  #: key of ``case.json`` holding the digest of the record itself (:func:`sealed`)
 _CHUNK = 1 << 20  #: [bytes] read at a time while hashing
 _HEX64 = re.compile(r"[0-9a-f]{64}")
 
@@ -225,3 +230,56 @@ def read_checked_json(path: Path) -> Any:
         raise ConfigError(
             f"damaged {path.name}, not readable as JSON ({clip(reason, 160)})", source=str(path)
         ) from None
+
+
+def sealed(data: dict[str, Any]) -> dict[str, Any]:
+    """``data`` (a record for ``case.json``) with :data:`SEAL_KEY`: the SHA-256 of the rest of it.
+
+    So the record proves itself as it proves the files: a changed byte that leaves valid JSON (a
+    digit of a peak, of a size) no longer passes for the record the case wrote.
+
+    Parameters
+    ----------
+    data : dict
+        The record, JSON-serialisable (numpy scalars allowed).
+
+    Returns
+    -------
+    dict
+        A copy with ``record_sha256`` added (replaced if present).
+    """
+    rest = {k: v for k, v in data.items() if k != SEAL_KEY}
+    return {**rest, SEAL_KEY: _seal_of(rest)}
+
+
+def check_seal(data: Any, where: str) -> None:
+    """Refuse a parsed record whose :data:`SEAL_KEY` does not match it; a record without one (older) passes.
+
+    Parameters
+    ----------
+    data : any
+        The parsed ``case.json``.
+    where : str
+        The file, named in an error.
+
+    Raises
+    ------
+    ConfigError
+        The record was changed after it was written.
+    """
+    if not isinstance(data, dict) or SEAL_KEY not in data:
+        return
+    if data[SEAL_KEY] != _seal_of({k: v for k, v in data.items() if k != SEAL_KEY}):
+        raise ConfigError(f"changed since the case wrote it (its {SEAL_KEY} does not match)", source=where)
+
+
+def _seal_of(data: dict[str, Any]) -> str:
+    """SHA-256 of ``data`` as canonical JSON (sorted keys, no spaces), after one JSON round trip."""
+    plain = json.loads(json.dumps(data, default=_plain))  # as a reader will parse it back: tuples lists, keys str
+    return hashlib.sha256(json.dumps(plain, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
+
+
+def _plain(value: Any) -> Any:
+    if hasattr(value, "item"):  # a numpy scalar
+        return value.item()
+    raise TypeError(f"not JSON serialisable: {type(value).__name__}")

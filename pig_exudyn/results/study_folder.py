@@ -38,7 +38,7 @@ from typing import Any
 
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.results.files import remove_entry, write_json_atomic, write_text_atomic
-from pig_exudyn.results.integrity import FILES_KEY, digest_files, files_problem, parse_files
+from pig_exudyn.results.integrity import FILES_KEY, check_seal, digest_files, files_problem, parse_files, sealed
 from pig_exudyn.results.layout import (
     CASE_FILE,
     CASE_RUN_FILES,
@@ -82,7 +82,7 @@ class CaseRecord:
         -------
         dict of str to any
             ``case``, ``config_hash``, ``created``, ``versions``, ``summary`` and, when known,
-            ``timeseries`` and ``files``.
+            ``timeseries`` and ``files`` (then sealed, :func:`~pig_exudyn.results.integrity.sealed`).
         """
         data = {
             "case": self.entry.name,
@@ -93,8 +93,9 @@ class CaseRecord:
         }
         if self.timeseries is not None:  # older readers never see the key they do not know
             data["timeseries"] = self.timeseries
-        if self.files:
+        if self.files:  # a record of the files is sealed too (older records have neither)
             data[FILES_KEY] = {name: dict(digest) for name, digest in self.files.items()}
+            data = sealed(data)
         return data
 
     @classmethod
@@ -121,6 +122,7 @@ class CaseRecord:
         """
         if not isinstance(data, dict) or not isinstance(data.get("config_hash"), str):
             raise ConfigError("not a case record (needs config_hash and summary)", source=where)
+        check_seal(data, where)
         try:
             entry = CaseSummary.from_dict(data.get("summary"), "summary")
         except ConfigError as exc:

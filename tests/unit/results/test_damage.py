@@ -175,6 +175,10 @@ OTHER_DAMAGE = {
         "case.json",
         lambda p: _case_json(p.parent.parent, lambda r: {**r, "summary": {"name": CASE, "peak_x_m": "big"}}),
     ),
+    "case.json a digit changed": (
+        "case.json",
+        lambda p: _rewrite(p, lambda b: b.replace(b'"size": 1', b'"size": 2', 1)),
+    ),
     "config.json truncated": ("config.json", lambda p: _rewrite(p, lambda b: b[:10])),
     "config.json other value": ("config.json", lambda p: _rewrite(p, lambda b: b.replace(b"1.5", b"2.5"))),
     "config.json missing": ("config.json", lambda p: p.unlink()),
