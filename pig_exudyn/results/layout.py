@@ -12,8 +12,9 @@ A study's result folder (``pig-exudyn run``)::
                              by output.timeseries: parquet (default), csv (timeseries.csv, the format
                              of older folders, still read) or none
     <case>/solution.sol      Exudyn binary solution file, when output.solution_file is true
-    <case>/case.json         the case's summary entry and configuration hash, written last: a case
-                             folder without it is unfinished (results.study_folder)
+    <case>/case.json         the case's summary entry, configuration hash and the size and SHA-256 of
+                             each file above (results.integrity), written last: a case folder
+                             without it, or whose files differ from it, is unfinished (results.study_folder)
     .pig-exudyn.lock         the PID of the run writing into the folder (while it runs)
     .partial/                cases being computed (removed by the next run)
 
@@ -47,7 +48,7 @@ TIMESERIES_FILE = "timeseries.parquet"  #: the case's time series (results.times
 TIMESERIES_CSV = "timeseries.csv"  #: the same as CSV (output.timeseries: csv; older result folders)
 SOLUTION_FILE = "solution.sol"  #: Exudyn binary solution file (output.solution_file: true)
 ANIMATION_STEM = "animation"  #: default weld-passage animation: ``animation.<gif|mp4>``
-CASE_FILE = "case.json"  #: the case's summary entry and hash; its presence marks a finished case
+CASE_FILE = "case.json"  #: the case's summary entry, hash and file digests; it marks a finished case
 
 #: the files ``pig-exudyn run`` writes into a case folder; any other file there (an animation) is kept
 CASE_RUN_FILES = (CONFIG_FILE, TIMESERIES_FILE, TIMESERIES_CSV, SOLUTION_FILE, CASE_FILE)
