@@ -5,7 +5,8 @@ a damaged case is named, with its file, by :func:`~pig_exudyn.results.study_fold
 was run with the case's configuration (:meth:`~pig_exudyn.config.records.PigConfig.matches_hash`;
 the output options that choose only the files beside a result are no part of it) and holds what
 this run asks for: a solution file with ``--solution``, a time series unless ``output.timeseries:
-none``. With ``retry_failed`` a failed case runs again too.
+none``. With ``retry_failed`` a failed case runs again too. ``output.energy`` stays part of a case's
+identity: without it the energy columns are NaN and the energy balance is not formed, another result.
 """
 
 from __future__ import annotations
