@@ -195,9 +195,7 @@ def check_recorded_file(path: Path) -> None:
     recorded = recorded_files(path.parent).get(path.name)
     problem = _file_problem(path, recorded) if recorded else None
     if problem:
-        raise ConfigError(
-            f"damaged: the file {problem}; run the case again (pig-exudyn run ... --resume)", source=str(path)
-        )
+        raise ConfigError(f"damaged: it {problem}; run the case again (pig-exudyn run ... --resume)", source=str(path))
 
 
 def read_checked_json(path: Path) -> Any:
