@@ -3,9 +3,11 @@
 The folder is the state of the run (:mod:`pig_exudyn.results.study_folder`): every case is keyed by
 the hash of its resolved configuration and written into its case folder as it finishes, atomically
 (``case.json`` last). So a run killed at any moment keeps every finished case, and
-``run_study(..., resume=True)`` runs only the cases that have no finished folder with the same hash
-(``retry_failed=True`` reruns the failed ones too). ``force=True`` replaces the results of an
-existing study folder; files that ``run`` does not write (an animation) are kept. At the end
+``run_study(..., resume=True)`` runs only the cases that have no intact finished folder with the same
+hash (``retry_failed=True`` reruns the failed ones too), saying why it runs a finished case again
+(:mod:`pig_exudyn.workflows.resume`: a damaged file, a changed configuration, a missing solution file).
+``force=True`` replaces the results of an existing study folder; files that ``run`` does not write
+(an animation) are kept. At the end
 ``summary.json`` (:class:`~pig_exudyn.results.summary.StudySummary`), the tidy table
 (:mod:`pig_exudyn.report.study_table`) and the report (:func:`pig_exudyn.report.sweep_report.write_reports`:
 the study report, or the sweep report for a larger sweep or design) are rebuilt from the case folders.
@@ -49,6 +51,7 @@ from pig_exudyn.workflows.executor import (
     WorkerLost,
     make_executor,
 )
+from pig_exudyn.workflows.resume import kept_records
 from pig_exudyn.workflows.run_guards import check_case_folders, remove_unused
 
 log = logging.getLogger("pig_exudyn")
@@ -293,10 +296,7 @@ def run_study(
 
 def _done_cases(study: Study, folder: StudyFolder) -> list[str]:
     """The cases of ``study`` finished in ``folder`` with their present configuration (a resume skips them)."""
-    finished = folder.finished()
-    return [
-        c.name for c in study.cases if c.name in finished and finished[c.name].config_hash == c.config.config_hash()
-    ]
+    return list(kept_records(study, folder, say=False))
 
 
 def _run_in_folder(
@@ -316,7 +316,7 @@ def _run_in_folder(
     if force:
         folder.forget_results({c.name for c in study.cases})
     folder.write_study_file(study.recorded_text())  # with --sweep: the sweep that ran, not the file's
-    records = _kept_records(study, folder, retry_failed)
+    records = kept_records(study, folder, retry_failed)
     todo = [c for c in study.cases if c.name not in records]
     check_case_folders(folder, todo)
     if records:
@@ -329,29 +329,6 @@ def _run_in_folder(
     write_study_summary(folder.root, summary)
     _write_outputs(folder.root, report)
     return summary
-
-
-def _kept_records(study: Study, folder: StudyFolder, retry_failed: bool) -> dict[str, CaseRecord]:
-    """The finished cases to keep: same name, same configuration hash (and ok, with ``retry_failed``)."""
-    finished = folder.finished()
-    names = {c.name for c in study.cases}
-    others = sorted(set(finished) - names)
-    if others:
-        log.warning(
-            "%d case folder(s) in %s are not cases of this study and stay out of its summary: %s",
-            len(others),
-            folder.root,
-            ", ".join(others[:5]) + (", ..." if len(others) > 5 else ""),
-        )
-    kept = {}
-    for case in study.cases:
-        record = finished.get(case.name)
-        if record is None or record.config_hash != case.config.config_hash():
-            continue
-        if retry_failed and not record.entry.ok:
-            continue
-        kept[case.name] = record
-    return kept
 
 
 def _study_summary(study: Study, records: dict[str, CaseRecord], wall_time_s: float) -> StudySummary:
