@@ -111,7 +111,9 @@ def test_run_records_the_miss_in_the_case_entry(paper_config):
     assert "missed_weld" not in stopped.extra
     (warning,) = stopped.extra["warnings"]
     assert "never met the weld" in warning and "slowed or stopped" in warning and "lengthen" not in warning
-    kept_going = CaseSummary("slow", metrics=CaseMetrics({}, front_disc_bead_peak_force_time_s=0.45, min_axial_velocity_m_s=0.6))
+    kept_going = CaseSummary(
+        "slow", metrics=CaseMetrics({}, front_disc_bead_peak_force_time_s=0.45, min_axial_velocity_m_s=0.6)
+    )
     slow = missed_weld(kept_going, long)  # never stopped, yet the rear never met the weld: too slow for the run
     assert slow.extra["missed_weld"]["kind"] == "rear" and slow.extra["missed_weld"]["discs"] == ["rear"]
     assert slow.extra["missed_weld"]["needed_end_time_s"] is None and "kept moving" in slow.extra["warnings"][0]
