@@ -133,6 +133,10 @@ def _inertia_problems(cfg: PigConfig):
         )
 
 
+#: the most finite-volume cells the two flow columns may have together (flow.cell_length sizes the arrays)
+MAX_FLOW_CELLS = 1_000_000
+
+
 def _flow_problems(cfg: PigConfig):
     """The flow drive's rules: a bypass that fits the bore, cells finer than the PIG and its columns."""
     f = cfg.flow
@@ -146,6 +150,13 @@ def _flow_problems(cfg: PigConfig):
             ("flow.cell_length", "body.length"),
             f"the flow grid must be finer than the PIG's length {cfg.body.length:g} m (a coarser cell cannot "
             "tell the medium behind the PIG from the medium ahead of it)",
+        )
+    cells = (f.upstream_length + f.downstream_length) / f.cell_length
+    if cells > MAX_FLOW_CELLS:
+        yield (
+            ("flow.cell_length", "flow.upstream_length"),
+            f"gives {cells:.3g} cells over the two columns, more than {MAX_FLOW_CELLS:,}: every step updates "
+            "every cell (a grid that fine needs hours per simulated second and GBs of state); coarsen it",
         )
     for key, length in (("flow.upstream_length", f.upstream_length), ("flow.downstream_length", f.downstream_length)):
         if length < 2.0 * f.cell_length:

@@ -126,3 +126,12 @@ def test_flow_keys_leave_the_hash_of_another_drive_and_change_that_of_the_flow_d
         assert digest("paper", **changed) == digest("paper"), changed
         assert digest("flow", **changed) != digest("flow"), changed
     assert digest("flow") != digest("paper")
+
+
+@pytest.mark.parametrize("cell", ["1 um", "1e-9 m"])
+def test_a_grid_of_more_cells_than_the_kernel_is_sized_for(tmp_path, capsys, cell):
+    """flow.cell_length sizes the columns' arrays: 1 um over the paper set's columns is ~1e8 cells (refused
+    before any array is made; issue: every setting that sizes an array has a stated range)."""
+    path = study(tmp_path, f"drive.mode: flow, flow.cell_length: {cell}")
+    code, err = validate(capsys, path)
+    one_line(code, err, path, "flow.cell_length", "cells over the two columns", "1,000,000")
