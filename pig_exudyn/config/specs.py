@@ -178,7 +178,7 @@ PARAMETER_SPECS: dict[str, ParamSpec] = {
     "disc.ancf.elements": ParamSpec("int", minimum=3, maximum=256),
     "disc.ancf.points_per_element": ParamSpec("int", minimum=1, maximum=64),
     "disc.ancf.youngs_modulus": _q(
-        "Pa", positive=True, low=1e5, high=1e12, reason="disc materials from soft foam (~0.1 MPa) to steel (210 GPa)"
+        "Pa", positive=True, low=1e4, high=1e12, reason="disc materials from soft foam (~10 kPa) to steel (210 GPa)"
     ),
     "disc.ancf.density": _q(
         "kg/m^3",

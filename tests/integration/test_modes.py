@@ -359,8 +359,8 @@ def test_known_disc_modes_on_the_full_model():
     cfg = CFG.replace(
         **{
             "body.mass": 1e4,
-            "body.inertia_axial": 1e4,
-            "body.inertia_transverse": 1e4,
+            "body.inertia_axial": 25.0,  # [kg m^2] below a solid cylinder's m R^2 / 2 (28 kg m^2 at 1e4 kg, R = 75 mm)
+            "body.inertia_transverse": 50.0,
             "contact.stiffness": 1.0,
             "environment.gravity": 0.0,
         }

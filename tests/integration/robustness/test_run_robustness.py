@@ -86,10 +86,13 @@ def workers_of(pid: int, case: str | None = None) -> list:
 
 @pytest.fixture(scope="module")
 def first_run(tmp_path_factory):
-    """A study with an ok case and one whose preload fails, run once (report off: it is not the point here)."""
+    """A study with an ok case and one whose preload fails, run once (report off: it is not the point here).
+
+    The broken case is valid input (a stiff lip, 1e9 N/m, pressed 9 mm into the wall) whose rods fold back
+    in the preload: 714 N at the tips against the hinges' stiffness."""
     folder = tmp_path_factory.mktemp("robust")
     study = write_study(
-        folder, {"fine": "weld.height: 2 mm", "broken": "contact.stiffness: 1e13 N/m, disc.interference: 9 mm"}
+        folder, {"fine": "weld.height: 2 mm", "broken": "contact.stiffness: 1e9 N/m, disc.interference: 9 mm"}
     )
     out = folder / "out"
     done = run(study, "--out", out, "--no-report", "--set", "body.mass=3.14 kg")

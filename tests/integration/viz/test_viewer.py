@@ -68,6 +68,9 @@ def copy_case(case_dir: Path, tmp_path: Path, **config_changes) -> Path:
     for key, value in config_changes.items():
         record[key]["value"] = value
     (copy / "config.json").write_text(json.dumps(record))
+    # a folder without its record's file digests (as written before them): its config.json is read as it
+    # is, so the solution file's own checks are what refuses it (with the record, the digest would)
+    (copy / "case.json").unlink(missing_ok=True)
     return copy
 
 
