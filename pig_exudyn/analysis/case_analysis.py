@@ -10,6 +10,7 @@ of them, so the dependencies point one way.
 from __future__ import annotations
 
 import dataclasses
+import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -273,9 +274,13 @@ def _option_number(name: str, value: Any, unit: str) -> float:
     from pig_exudyn.config.units import to_si  # pint only when an option is given
 
     if isinstance(value, (int, float)) and not isinstance(value, bool):
-        if not np.isfinite(value):
+        try:
+            number = float(value)  # a bare number is in the option's own unit (the suffix of its name)
+        except OverflowError:  # an integer beyond a float (np.isfinite raised TypeError on it)
+            number = math.inf
+        if not math.isfinite(number):
             raise ConfigError(f"{echo(value)} is not a finite number", key=name)
-        return float(value)  # a bare number is in the option's own unit (the suffix of its name)
+        return number
     return to_si(value, unit, key=name)
 
 
