@@ -140,6 +140,7 @@ def run_cli(argv: list[str]) -> int:
     return MODES_COMMANDS[args.command](args)
 
 
+@pytest.mark.slow  # a calibration through the command line: in CI, not in a plain pytest
 def test_calibrate_command_one_evaluation_per_process(tmp_path):
     targets = synthetic_targets()
     path = synthetic_file(tmp_path, targets, name="cli_set", max_evaluations=2)

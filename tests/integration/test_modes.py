@@ -281,6 +281,7 @@ def test_reduced_passage_model_frequencies_in_exudyn(model):
         assert abs(exudyn_hz[-1] / printed[-1] - 1) > 10 * abs(exudyn_hz[-1] / coupled[-1] - 1)
 
 
+@pytest.mark.slow  # a time response per model in Exudyn: in CI, not in a plain pytest
 @pytest.mark.parametrize("model", ["radial", "rod"])
 def test_reduced_passage_time_response_in_exudyn(model):
     p = passage_parameters()
@@ -322,6 +323,7 @@ def test_full_model_has_38_dof_and_the_rigid_axial_mode(paper_modes):
     assert all(m.kind in ("rod flapping", "disc breathing", "disc radial") for m in a.modes[6:])
 
 
+@pytest.mark.slow  # two full modal analyses: in CI, not in a plain pytest
 def test_minimal_coordinates_give_the_same_modes(paper_modes):
     """Same physics, other coordinates: the tree's 38 modes - no constraints, so no geometric stiffness to
     complete - equal the redundant model's completed ones within 0.5 % (issue target), their kinds alike."""

@@ -176,6 +176,7 @@ def test_4_a_huge_cases_list_is_refused_before_any_case_is_resolved(tmp_path, ca
     one_line(code, err, str(tmp_path / "study.yaml"), "cases", "limit of 5000")
 
 
+@pytest.mark.slow  # 5000 cases resolved: in CI, not in a plain pytest
 def test_4_a_sweep_at_the_limit_validates_in_bounded_time(tmp_path, capsys, monkeypatch):
     velocities = ", ".join(f"{1 + 0.001 * i:.3f} m/s" for i in range(100))
     heights = ", ".join(f"{1 + 0.01 * i:.2f} mm" for i in range(50))

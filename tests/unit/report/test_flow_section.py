@@ -160,6 +160,7 @@ def test_the_speed_metrics_are_columns_of_the_tidy_table(tmp_path):
     assert last["stalled"] == "False" and float(last["speed_excursion_ratio [-]"]) == pytest.approx(1.105)
 
 
+@pytest.mark.slow  # a whole sweep report with its figures: in CI, not in a plain pytest
 def test_a_three_key_flow_sweep_has_speed_heat_maps_per_third_key(tmp_path):
     folder = flow_sweep_folder(tmp_path)
     out = write_sweep_report(folder, {"dpi": 40})

@@ -51,6 +51,7 @@ def folder(tmp_path):
     return tmp_path
 
 
+@pytest.mark.slow  # a full report built twice: in CI, not in a plain pytest
 def test_a_report_without_series_keeps_the_figures_and_charts_of_the_run(folder):
     first = rep.write_report(folder, OPTIONS)
     figures = sorted(p.name for p in (folder / FIGURE_DIR).glob("*.png"))
@@ -68,6 +69,7 @@ def test_a_report_without_series_keeps_the_figures_and_charts_of_the_run(folder)
     assert 'src="report_assets/uPlot.iife.min.js"' in page or "uPlot" in page
 
 
+@pytest.mark.slow  # a full report built twice: in CI, not in a plain pytest
 def test_a_study_whose_cases_all_failed_writes_no_stale_figures(folder):
     rep.write_report(folder, OPTIONS)
     data = json.loads((folder / "summary.json").read_text())
