@@ -198,6 +198,12 @@ def _settings(entry: CaseSummary, configs: Mapping[str, Mapping] | None) -> dict
     return {**(entry.parameters or {}), **{f"solver.{k}": v for k, v in (entry.solver or {}).items()}}
 
 
+def _differs(a: Any, b: Any) -> bool:
+    """Whether two settings differ; two NaN (a medium property a paper-driven case leaves unset) do not."""
+    both_nan = isinstance(a, float) and isinstance(b, float) and math.isnan(a) and math.isnan(b)
+    return not both_nan and a != b
+
+
 def _ladder_label(
     members: Sequence[CaseSummary],
     groups: Mapping[str, list[CaseSummary]],
@@ -206,7 +212,7 @@ def _ladder_label(
     """What sets a ladder apart: the settings in which its cases differ from the other cases."""
     first = _settings(members[0], configs)
     others = [_settings(m, configs) for group in groups.values() for m in group if m not in members]
-    varied = [k for k in first if k not in _STEP_KEYS and any(o.get(k) != first[k] for o in others)]
+    varied = [k for k in first if k not in _STEP_KEYS and any(_differs(o.get(k), first[k]) for o in others)]
     label = ", ".join(f"{k}={first[k]}" for k in varied)
     if not label:
         label = ", ".join(

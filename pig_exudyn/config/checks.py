@@ -211,6 +211,12 @@ def _minimal_coordinate_problems(cfg: PigConfig):
             ("model.coordinates", "disc.model"),
             "an ANCF ring disc has nodes, not joints, and no tree form: use model.coordinates redundant with it",
         )
+    if cfg.contact.evaluation == "per_tip":
+        yield (
+            ("model.coordinates", "contact.evaluation"),
+            "contact.evaluation per_tip (a Python connector per tip, the reference law) exists in the redundant form "
+            "only; the tree evaluates every tip in its compiled kernel: use model.coordinates redundant with it",
+        )
 
 
 def _ancf_ring_problems(cfg: PigConfig):

@@ -11,6 +11,9 @@
 # drive, 0.5 and 4 m/s over a 4 mm bead): at 0.5 m/s every peak is within 0.64 % of its reference at
 # 1.25e-5 s, at 4 m/s the pitch peak is 2.3 % off there (axial within 0.4 %, but not monotone in the
 # step) - one converged corner does not make a box, so the velocity drive stays outside.
+# Not a bound: model.coordinates. The convergence studies ran the shipped minimal coordinates; the
+# redundant form gives the same peaks to 0.006 % at every condition of results/coordinate_comparison
+# (the paper's three speeds, a 3 mm bead at 2 m/s, the flow drive), well inside the tolerance.
 tolerance: 0.02
 studies:
   step_convergence:
@@ -18,7 +21,7 @@ studies:
     parameters: paper
     varied: "contact.law (kelvin, impact), drive.velocity (1.5, 2.5, 3.5 m/s), solver.step (5e-5 to 3.125e-6 s), solver.type and solver.schedule at 1.25e-5 s"
     held: "drive.mode paper, weld.height 2 mm, contact.exponent 1, contact.stiffness 1e5 N/m, the paper set's disc springs and dampers"
-    found: "impact: every ladder converged (0.77 % at 1.5 m/s, 1.1 % at 2.5 m/s, 0.12 % at 3.5 m/s); kelvin: not at 2.5 and 3.5 m/s (its damping jumps at touch-down)"
+    found: "impact: every ladder converged (0.78 % at 1.5 m/s, 1.1 % at 2.5 m/s, 0.13 % at 3.5 m/s; rerun in minimal coordinates, the shipped default); kelvin: not at 2.5 and 3.5 m/s (its damping jumps at touch-down)"
   paper_fit_step_convergence:
     result: results/paper_fit_step_convergence
     parameters: paper_fit

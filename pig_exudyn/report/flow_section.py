@@ -198,7 +198,9 @@ def record_figure(groups: Mapping[str, Sequence[CaseAnalysis]]) -> Figure:
     return fig
 
 
-def write_flow_figures(cases: Sequence[CaseAnalysis], folder: Path, options: ReportOptions) -> list[dict[str, str]]:
+def write_flow_figures(
+    cases: Sequence[CaseAnalysis], folder: Path, options: ReportOptions, save=plots.save_figure
+) -> list[dict[str, str]]:
     """The section's figures as PNG in ``folder``: per medium the weld passages, then the whole run.
 
     Parameters
@@ -209,6 +211,9 @@ def write_flow_figures(cases: Sequence[CaseAnalysis], folder: Path, options: Rep
         The report's figure folder.
     options : ReportOptions
         Weld window, resolution.
+    save : callable, optional
+        ``save(fig, path, dpi)`` writes a figure (:func:`~pig_exudyn.report.plots.save_figure`, or a
+        :class:`~pig_exudyn.report.plots.FigureWriter`'s ``save``).
 
     Returns
     -------
@@ -228,7 +233,7 @@ def write_flow_figures(cases: Sequence[CaseAnalysis], folder: Path, options: Rep
         if not rows:
             continue
         fig = plots.weld_event_figure(rows, f"The medium's push at the welds, {medium}", window_ms=window_ms)
-        path = plots.save_figure(fig, folder / f"flow_welds_{n}.png", options.dpi)
+        path = save(fig, folder / f"flow_welds_{n}.png", options.dpi)
         written.append(
             {
                 "path": f"{folder.name}/{path.name}",
@@ -238,7 +243,7 @@ def write_flow_figures(cases: Sequence[CaseAnalysis], folder: Path, options: Rep
                 f"±{window_ms:g} ms around each disc's peak bead force (time 0), step resolution, cases overlaid.",
             }
         )
-    path = plots.save_figure(record_figure(groups), folder / "flow_record.png", options.dpi)
+    path = save(record_figure(groups), folder / "flow_record.png", options.dpi)
     written.append(
         {
             "path": f"{folder.name}/{path.name}",

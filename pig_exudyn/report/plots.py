@@ -8,8 +8,13 @@ take ``ax=None`` and return the axes; figure functions return the figure, which
 
 from __future__ import annotations
 
+import concurrent.futures as cf
 import io
 import json
+import multiprocessing
+import os
+import pickle
+import threading
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -261,6 +266,81 @@ def compact_png(image: Image.Image) -> Image.Image:
     rgba = image.convert("RGBA")
     flat = Image.alpha_composite(Image.new("RGBA", rgba.size, "white"), rgba).convert("RGB")
     return flat.quantize(colors=PNG_COLOURS, method=Image.Quantize.FASTOCTREE, dither=Image.Dither.NONE)
+
+
+#: most processes that draw one report's figures at once (:class:`FigureWriter`)
+MAX_FIGURE_WORKERS = 4
+
+
+def _render(pickled: bytes, path: str, dpi: int) -> str:
+    """Draw a pickled figure to ``path`` in a worker process (:class:`FigureWriter`)."""
+    return str(save_figure(pickle.loads(pickled), Path(path), dpi))
+
+
+class FigureWriter:
+    """Writes a report's figures as :func:`save_figure` does, drawing them in parallel worker processes.
+
+    Drawing (ticks, text layout, rasterising) is most of a report's time (measured on
+    results/paper_velocity: 85 % of 27 figures' cost is ``savefig``), and the figures are independent:
+    each is built here, pickled, and drawn by one of ``workers`` fresh processes; the bytes are those
+    :func:`save_figure` writes. A figure that cannot be pickled is drawn here. Use as a context manager:
+    every file is on disk when the block ends, and a worker's error is raised there.
+
+    Parameters
+    ----------
+    workers : int, optional
+        Processes; default the cores this process may use, at most :data:`MAX_FIGURE_WORKERS`. 1 draws
+        every figure here, at once.
+    """
+
+    def __init__(self, workers: int | None = None):
+        self.workers = max(1, workers if workers is not None else min(MAX_FIGURE_WORKERS, usable_cores()))
+        self._pool: cf.ProcessPoolExecutor | None = None
+        self._pending: list[cf.Future] = []
+
+    def __enter__(self) -> FigureWriter:
+        return self
+
+    def __exit__(self, exc_type, *_) -> None:
+        try:
+            if exc_type is None:
+                for future in self._pending:
+                    future.result()
+        finally:
+            if self._pool is not None:
+                self._pool.shutdown(wait=True, cancel_futures=exc_type is not None)
+
+    def save(self, fig: Figure, path: Path, dpi: int = 80) -> Path:
+        """Write ``fig`` to ``path`` (now, or by the block's end); returns ``path``. See :func:`save_figure`."""
+        path = Path(path)
+        if self.workers == 1:
+            return save_figure(fig, path, dpi)
+        try:
+            pickled = pickle.dumps(fig, protocol=pickle.HIGHEST_PROTOCOL)
+        except (pickle.PicklingError, TypeError, AttributeError):
+            return save_figure(fig, path, dpi)  # a figure holding a closure: drawn here
+        fig.clear()
+        path.parent.mkdir(parents=True, exist_ok=True)
+        if self._pool is None:
+            self._pool = cf.ProcessPoolExecutor(self.workers, mp_context=_worker_context())
+        self._pending.append(self._pool.submit(_render, pickled, str(path), dpi))
+        return path
+
+
+def _worker_context() -> multiprocessing.context.BaseContext:
+    """Fork where this process runs one thread (the workers start at once, matplotlib already imported);
+    else spawn: a fork beside other threads may copy a lock one of them holds."""
+    if threading.active_count() == 1 and "fork" in multiprocessing.get_all_start_methods():
+        return multiprocessing.get_context("fork")
+    return multiprocessing.get_context("spawn")
+
+
+def usable_cores() -> int:
+    """The cores this process may run on (its affinity where the platform tells it)."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        return os.cpu_count() or 1
 
 
 # ---------------------------------------------------------------- the figure index

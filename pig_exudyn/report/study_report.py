@@ -205,8 +205,14 @@ def _tip_rows(cases: Sequence[CaseAnalysis], window_s: float) -> list:
     return rows
 
 
-def write_weld_figures(cases: Sequence[CaseAnalysis], folder: Path, options: ReportOptions) -> list[dict[str, str]]:
-    """The weld-event figures: the findings block's (``weld_events.png``), one per quantity, the tip forces."""
+def write_weld_figures(
+    cases: Sequence[CaseAnalysis], folder: Path, options: ReportOptions, save=plots.save_figure
+) -> list[dict[str, str]]:
+    """The weld-event figures: the findings block's (``weld_events.png``), one per quantity, the tip forces.
+
+    ``save(fig, path, dpi)`` writes each figure (:func:`~pig_exudyn.report.plots.save_figure`, or a
+    :class:`~pig_exudyn.report.plots.FigureWriter`'s ``save``).
+    """
     window_ms = 1e3 * options.weld_window_s
     flt = cases[0].filter.label if cases and cases[0].filter.cfc is not None else ""
     written = []
@@ -216,7 +222,7 @@ def write_weld_figures(cases: Sequence[CaseAnalysis], folder: Path, options: Rep
         fig = plots.weld_event_figure(
             story, "Weld events", window_ms=window_ms, filter_label=flt, width_in=6.3, row_in=1.45
         )
-        path = plots.save_figure(fig, folder / STORY_FIGURE, options.dpi)
+        path = save(fig, folder / STORY_FIGURE, options.dpi)
         written.append(
             {
                 "path": f"{folder.name}/{path.name}",
@@ -229,7 +235,7 @@ def write_weld_figures(cases: Sequence[CaseAnalysis], folder: Path, options: Rep
         if not panels:
             continue
         fig = plots.weld_event_figure([panels], q.title, window_ms=window_ms, filter_label=flt, row_in=2.3)
-        path = plots.save_figure(fig, folder / f"weld_{q.key}.png", options.dpi)
+        path = save(fig, folder / f"weld_{q.key}.png", options.dpi)
         written.append(
             {
                 "path": f"{folder.name}/{path.name}",
@@ -240,9 +246,7 @@ def write_weld_figures(cases: Sequence[CaseAnalysis], folder: Path, options: Rep
         )
     tips = _tip_rows(cases, options.weld_window_s)
     if tips:
-        path = plots.save_figure(
-            plots.tip_force_figure(tips, window_ms=window_ms), folder / "weld_tip_forces.png", options.dpi
-        )
+        path = save(plots.tip_force_figure(tips, window_ms=window_ms), folder / "weld_tip_forces.png", options.dpi)
         written.append(
             {
                 "path": f"{folder.name}/{path.name}",
@@ -268,11 +272,18 @@ def write_figures(cases: Sequence[CaseAnalysis], folder: Path, options: ReportOp
 
 
 def draw_figures(cases: Sequence[CaseAnalysis], folder: Path, options: ReportOptions) -> list[dict[str, str]]:
-    """Draw the figures of :func:`write_figures` into the empty folder ``folder``."""
-    written = []
+    """Draw the figures of :func:`write_figures` into the empty folder ``folder`` (in parallel processes)."""
     if not cases:
-        return written
-    written += write_weld_figures(cases, folder, options)
+        return []
+    with plots.FigureWriter() as writer:
+        written = _draw_figures(cases, folder, options, writer.save)
+    plots.write_figure_index(folder, written)
+    return written
+
+
+def _draw_figures(cases: Sequence[CaseAnalysis], folder: Path, options: ReportOptions, save) -> list[dict[str, str]]:
+    """Build every figure of :func:`draw_figures` and hand it to ``save(fig, path, dpi)``."""
+    written = write_weld_figures(cases, folder, options, save)
     rate = options.paper_output_rate_hz
     for q in QUANTITIES:
         if not all(q.key in c.step for c in cases):
@@ -282,7 +293,7 @@ def draw_figures(cases: Sequence[CaseAnalysis], folder: Path, options: ReportOpt
         ylabel = f"{q.title.split(',')[0].lower()} [{q.unit}]"
         kinds = (("grid", plots.quantity_grid_figure), ("overlay", plots.quantity_overlay_figure))
         for kind, build in kinds[0 if len(cases) <= options.grid_max_cases else 1 :]:
-            path = plots.save_figure(
+            path = save(
                 build(traces, title, ylabel, fmax_hz=options.plot_fmax_hz), folder / f"{kind}_{q.key}.png", options.dpi
             )
             caption = (
@@ -295,7 +306,7 @@ def draw_figures(cases: Sequence[CaseAnalysis], folder: Path, options: ReportOpt
     forces = [
         plots.ForceTrace(c.name, c.series.time, {k: c.series[col] for k, col in FORCE_COLUMNS.items()}) for c in cases
     ]
-    path = plots.save_figure(plots.forces_figure(forces), folder / "forces.png", options.dpi)
+    path = save(plots.forces_figure(forces), folder / "forces.png", options.dpi)
     written.append(
         {
             "path": f"{folder.name}/{path.name}",
@@ -303,8 +314,7 @@ def draw_figures(cases: Sequence[CaseAnalysis], folder: Path, options: ReportOpt
             "key": "record",
         }
     )
-    written += flow_section.write_flow_figures(cases, folder, options)  # flow-driven cases only
-    plots.write_figure_index(folder, written)
+    written += flow_section.write_flow_figures(cases, folder, options, save)  # flow-driven cases only
     return written
 
 

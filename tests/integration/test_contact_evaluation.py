@@ -15,7 +15,13 @@ from helpers import solve
 from pig_exudyn.analysis.metrics import PEAK_KEYS
 from pig_exudyn.simulate.extract import ENERGY_COLUMNS
 
-SHORT = {"weld.position": "0.2 m", "solver.end_time": "0.13 s", "drive.velocity": "2.5 m/s"}
+# per_tip is the redundant form's reference law (the tree has the compiled kernel only)
+SHORT = {
+    "weld.position": "0.2 m",
+    "solver.end_time": "0.13 s",
+    "drive.velocity": "2.5 m/s",
+    "model.coordinates": "redundant",
+}
 
 
 @pytest.fixture(scope="module")

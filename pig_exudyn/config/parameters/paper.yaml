@@ -87,7 +87,7 @@ parameters:
     inlet_ramp_time: {value: 0 s, source: "assumption: the inlet held at its steady value (no ramp)"}
     inlet_ramp_factor: {value: 1, source: "assumption: the inlet held at its steady value"}
   model:
-    coordinates: {value: redundant, source: "every rigid body with its six coordinates, tied by joints (the mechanism of the paper's Sec. 2 as ADAMS builds it); minimal: the paper's 38 coordinates in one kinematic tree (pig_exudyn.model.tree)"}
+    coordinates: {value: minimal, source: "the paper's 38 coordinates (Sec. 2) in one kinematic tree (pig_exudyn.model.tree); measured (results/coordinate_comparison): the same peaks as the redundant form (every rigid body with its six coordinates, tied by joints) to the digits reported at the three paper speeds, a 3 mm bead and the flow drive, at a third of its wall time; an ANCF ring disc needs redundant"}
   environment:
     gravity: {value: 9.81 m/s^2, source: "standard gravity, acting in -z"}
   solver:

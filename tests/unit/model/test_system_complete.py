@@ -13,9 +13,15 @@ from pig_exudyn.model.contact_vectorised import law_parameters
 from pig_exudyn.simulate.preload import preloaded_system
 
 
-def test_the_builder_returns_frozen_handles_without_placeholders(paper_config):
-    system = build_pig_system(paper_config)
-    n = paper_config.disc.segments
+@pytest.fixture
+def redundant_config(paper_config):
+    """The paper set in the bodies-and-joints form (model.builder), whose handles these tests read."""
+    return paper_config.replace(**{"model.coordinates": "redundant"})
+
+
+def test_the_builder_returns_frozen_handles_without_placeholders(redundant_config):
+    system = build_pig_system(redundant_config)
+    n = redundant_config.disc.segments
     assert isinstance(system.segments, tuple) and len(system.segments) == 2 * n
     for i, seg in enumerate(system.segments):
         assert seg.contact is None  # the paper set evaluates every tip in one item
@@ -32,8 +38,8 @@ def test_the_builder_returns_frozen_handles_without_placeholders(paper_config):
     assert not system.drive_law.installed
 
 
-def test_per_tip_connectors_are_indexed_when_built(paper_config):
-    system = build_pig_system(paper_config.replace(**{"contact.evaluation": "per_tip"}))
+def test_per_tip_connectors_are_indexed_when_built(redundant_config):
+    system = build_pig_system(redundant_config.replace(**{"contact.evaluation": "per_tip"}))
     contacts = [seg.contact for seg in system.segments]
     assert None not in contacts and len({int(c) for c in contacts}) == len(contacts)
     assert system.tip_contacts is None and system.tip_contact_element is None
@@ -42,7 +48,8 @@ def test_per_tip_connectors_are_indexed_when_built(paper_config):
 
 @pytest.mark.parametrize("evaluation", ["vectorised", "per_tip"])
 def test_the_preload_installs_the_drive_once_and_leaves_the_contact_laws_as_built(paper_config, evaluation):
-    cfg = paper_config.replace(**{"contact.evaluation": evaluation})
+    coordinates = "redundant" if evaluation == "per_tip" else "minimal"  # per_tip: the redundant form's law
+    cfg = paper_config.replace(**{"contact.evaluation": evaluation, "model.coordinates": coordinates})
     system, steady = preloaded_system(cfg)
     drive = system.drive_law
     assert drive.installed and drive.steady_force == steady.friction_force_n > 0.0
@@ -61,8 +68,8 @@ def test_the_preload_installs_the_drive_once_and_leaves_the_contact_laws_as_buil
         assert connector._evaluated is connector.law
 
 
-def test_a_contact_phase_is_undone_when_its_solve_fails(paper_config):
-    system = build_pig_system(paper_config)
+def test_a_contact_phase_is_undone_when_its_solve_fails(redundant_config):
+    system = build_pig_system(redundant_config)
     element = system.tip_contact_element
     with pytest.raises(ZeroDivisionError), system.contact_phase(ContactPhase(0.5, 1.5)):
         assert element._evaluated[-1] == 1.5  # the preload's slip bias, inside the block only

@@ -110,13 +110,22 @@ def test_an_ancf_ring_disc_is_refused_in_minimal_coordinates(paper_config):
         paper_config.replace(**{"model.coordinates": "minimal", "disc.model": "ancf_ring"})
 
 
-def test_the_redundant_default_keeps_the_hash_of_earlier_results(paper_config):
-    """A key added with its old behaviour as default must not change the hash of a committed result."""
-    values = paper_config.hashed_values()
-    assert "model.coordinates" not in values
-    minimal_values = paper_config.replace(**{"model.coordinates": "minimal"}).hashed_values()
-    assert minimal_values["model.coordinates"] == "minimal"
-    assert paper_config.config_hash() != paper_config.replace(**{"model.coordinates": "minimal"}).config_hash()
+def test_the_per_tip_reference_law_is_refused_in_minimal_coordinates_and_not_ignored(paper_config):
+    # the tree evaluates every tip in its kernel: per_tip would have been silently ignored
+    with pytest.raises(ConfigError, match="per_tip .* redundant form only"):
+        paper_config.replace(**{"model.coordinates": "minimal", "contact.evaluation": "per_tip"})
+    redundant = paper_config.replace(**{"model.coordinates": "redundant", "contact.evaluation": "per_tip"})
+    assert redundant.contact.evaluation == "per_tip"
+
+
+def test_the_redundant_form_keeps_the_hash_it_had_and_the_minimal_default_has_its_own(paper_config):
+    """A key added with its old behaviour (redundant) as neutral value: a redundant case keeps the hash of the
+    results run before the key existed; the minimal default (paper.yaml) is hashed."""
+    assert paper_config.model.coordinates == "minimal"  # the shipped default
+    assert paper_config.hashed_values()["model.coordinates"] == "minimal"
+    redundant = paper_config.replace(**{"model.coordinates": "redundant"})
+    assert "model.coordinates" not in redundant.hashed_values()
+    assert paper_config.config_hash() != redundant.config_hash()
 
 
 def test_the_body_motion_formed_from_the_node_samples_equals_exudyns_link_sensors(minimal):

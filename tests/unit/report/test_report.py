@@ -491,3 +491,20 @@ def test_compare_cases_never_recommends_an_unconverged_ladder():
     (ladder,) = comp.ladders
     assert comp.recommended is None and ladder.recommended_step is None
     assert ladder.verdict.startswith("not converged: refine") and "pitch" in ladder.verdict
+
+
+def test_a_ladder_label_names_only_the_settings_that_differ_and_not_an_unset_medium():
+    # results/step_convergence (paper drive): medium.density was NaN in every case and NaN != NaN put
+    # "medium.density=nan" into every ladder's label
+    entries = [
+        CaseSummary(
+            f"{law}_h{h}",
+            parameters={"contact.law": law, "medium.density": math.nan, "solver.step": h},
+            solver={"step": h},
+            metrics=CaseMetrics({key: 5.0 for key in COMPARE_PEAKS}),
+        )
+        for law in ("kelvin", "impact")
+        for h in (5e-5, 2.5e-5, 1.25e-5)
+    ]
+    labels = [lad.group for lad in compare_cases(entries, ["contact.law", "solver.step"], tolerance=0.02).ladders]
+    assert sorted(labels) == ["contact.law=impact", "contact.law=kelvin"]

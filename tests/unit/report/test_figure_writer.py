@@ -1,0 +1,46 @@
+"""Report figures drawn in parallel processes (report.plots.FigureWriter): the same bytes as drawn here."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from matplotlib.figure import Figure
+from matplotlib.ticker import FuncFormatter
+
+from pig_exudyn.report import plots
+
+
+def _figure(k: int) -> Figure:
+    fig = Figure(figsize=(4, 2.5))
+    ax = fig.add_subplot()
+    t = np.linspace(0.0, 1.0, 2000)
+    ax.plot(t, np.sin(2 * np.pi * (k + 1) * t), label=f"case {k}")
+    ax.set_xlabel("time [s]")
+    ax.legend()
+    return fig
+
+
+def test_figures_drawn_by_worker_processes_equal_those_drawn_here(tmp_path):
+    for k in range(3):
+        plots.save_figure(_figure(k), tmp_path / "here" / f"f{k}.png", 80)
+    with plots.FigureWriter(workers=2) as writer:
+        paths = [writer.save(_figure(k), tmp_path / "workers" / f"f{k}.png", 80) for k in range(3)]
+    assert [p.name for p in paths] == ["f0.png", "f1.png", "f2.png"]
+    for k in range(3):
+        assert (tmp_path / "workers" / f"f{k}.png").read_bytes() == (tmp_path / "here" / f"f{k}.png").read_bytes()
+
+
+def test_a_figure_that_cannot_be_pickled_is_drawn_here(tmp_path):
+    fig = _figure(0)
+    fig.axes[0].xaxis.set_major_formatter(FuncFormatter(lambda x, _: f"{x:.1f} s"))  # a closure: not picklable
+    with plots.FigureWriter(workers=2) as writer:
+        path = writer.save(fig, tmp_path / "closure.png", 80)
+        assert path.is_file()  # written at once, before the block ends
+
+
+def test_a_worker_error_is_raised_at_the_end_of_the_block(tmp_path):
+    blocked = tmp_path / "a file"
+    blocked.write_text("")
+    with pytest.raises(OSError):
+        with plots.FigureWriter(workers=2) as writer:
+            writer.save(_figure(0), blocked / "f.png", 80)  # its folder is a file
