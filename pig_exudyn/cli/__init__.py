@@ -21,6 +21,7 @@ from pathlib import Path
 
 from pig_exudyn.cli.checks import check_jobs
 from pig_exudyn.cli.modes import MODES_COMMANDS, add_modes_commands
+from pig_exudyn.cli.options import add_set_option, add_sweep_option
 from pig_exudyn.cli.viz import VIEWER_COMMANDS, add_viewer_commands
 from pig_exudyn.config.study import Study, load_study, parse_cli_overrides
 from pig_exudyn.config.study_cases import parse_cli_sweep
@@ -72,15 +73,8 @@ def build_parser() -> argparse.ArgumentParser:
 def _add_validate_command(sub) -> None:
     validate = sub.add_parser("validate", help="check a study (or calibration) file without running it")
     validate.add_argument("study", type=Path)
-    validate.add_argument(
-        "--set",
-        dest="overrides",
-        action="append",
-        default=[],
-        metavar="KEY=VALUE",
-        help="override a dotted key for every case (not one the study varies: see --sweep)",
-    )
-    _add_sweep_option(validate)
+    add_set_option(validate)
+    add_sweep_option(validate)
     validate.add_argument(
         "--case",
         dest="cases",
@@ -109,16 +103,12 @@ def _add_run_command(sub) -> None:
         help="continue an existing result folder: run only the cases not finished with the same configuration",
     )
     run.add_argument("--retry-failed", action="store_true", help="as --resume, and rerun the failed cases too")
-    run.add_argument(
-        "--set",
-        dest="overrides",
-        action="append",
-        default=[],
-        metavar="KEY=VALUE",
-        help="override a dotted key for every case, e.g. --set solver.end_time='0.1 s' (not one the study "
+    add_set_option(
+        run,
+        "override a dotted key for every case, e.g. --set solver.end_time='0.1 s' (not one the study "
         "varies: see --sweep)",
     )
-    _add_sweep_option(run)
+    add_sweep_option(run)
     run.add_argument(
         "--jobs",
         type=int,
@@ -167,18 +157,6 @@ def _add_run_command(sub) -> None:
         "--solution",
         action="store_true",
         help="also write an Exudyn solution file per case (same as --set output.solution_file=true)",
-    )
-
-
-def _add_sweep_option(command) -> None:
-    command.add_argument(
-        "--sweep",
-        dest="sweeps",
-        action="append",
-        default=[],
-        metavar="KEY=V1,V2",
-        help="vary a dotted key (or parameters) over these values, e.g. --sweep drive.velocity='2 m/s,3 m/s': "
-        "replaces the study's values of that key, or adds it to the product (pig_exudyn.config.study_cases)",
     )
 
 

@@ -14,6 +14,7 @@ import sys
 from pathlib import Path
 
 from pig_exudyn.cli.checks import check_jobs
+from pig_exudyn.cli.options import add_set_option, add_sweep_option
 
 log = logging.getLogger("pig_exudyn")
 
@@ -24,14 +25,8 @@ def add_modes_commands(subparsers) -> None:
     modes.add_argument("study", type=Path)
     modes.add_argument("--out", type=Path, default=None, help="result folder (default results/<name>_modes)")
     modes.add_argument("--force", action="store_true", help="replace an existing result folder")
-    modes.add_argument(
-        "--set",
-        dest="overrides",
-        action="append",
-        default=[],
-        metavar="KEY=VALUE",
-        help="override a dotted key for every case",
-    )
+    add_set_option(modes)
+    add_sweep_option(modes)
     modes.add_argument("--no-sliding", action="store_true", help="skip the damped modes at steady sliding")
 
     calibrate = subparsers.add_parser("calibrate", help="fit unstated parameters to the paper's numbers")
@@ -50,9 +45,10 @@ def add_modes_commands(subparsers) -> None:
 
 def cmd_modes(args: argparse.Namespace) -> int:
     from pig_exudyn.config.study import load_study, parse_cli_overrides
+    from pig_exudyn.config.study_cases import parse_cli_sweep
     from pig_exudyn.workflows.modes import run_modes_study
 
-    study = load_study(args.study, parse_cli_overrides(args.overrides))
+    study = load_study(args.study, parse_cli_overrides(args.overrides), parse_cli_sweep(args.sweeps))
     out = args.out or Path("results") / f"{study.name}_modes"
     summary = run_modes_study(study, out, force=args.force, sliding=not args.no_sliding)
     failed = [c for c in summary["cases"] if c["status"] != "ok"]

@@ -17,6 +17,7 @@ import dataclasses
 import re
 from pathlib import Path
 
+from pig_exudyn.cli.options import add_set_option, add_sweep_option
 from pig_exudyn.errors import ConfigError
 
 #: the events ``animate --at`` centres a still or a clip on (those of :data:`pig_exudyn.viz.frames.EVENTS`)
@@ -170,14 +171,8 @@ def add_animate_modes_command(subparsers) -> None:
         help="open Exudyn's AnimateModes dialog on one case instead of writing files (needs a display)",
     )
     modes.add_argument("--size", default="1000x440", metavar="WxH", help="frame size in pixels (default 1000x440)")
-    modes.add_argument(
-        "--set",
-        dest="overrides",
-        action="append",
-        default=[],
-        metavar="KEY=VALUE",
-        help="override a dotted key for every case",
-    )
+    add_set_option(modes)
+    add_sweep_option(modes)
 
 
 def parse_time(text: str | None, key: str) -> float | None:
@@ -290,6 +285,7 @@ def check_still_options(args: argparse.Namespace) -> None:
 
 def cmd_animate_modes(args: argparse.Namespace) -> int:
     from pig_exudyn.config.study import load_study, parse_cli_overrides
+    from pig_exudyn.config.study_cases import parse_cli_sweep
     from pig_exudyn.config.units import to_si
     from pig_exudyn.workflows.mode_animation import INDEX_MD, animate_modes, parse_mode_list
     from pig_exudyn.workflows.viz import ModeAnimationOptions, format_frequency
@@ -308,7 +304,7 @@ def cmd_animate_modes(args: argparse.Namespace) -> int:
         height=height,
     )
     options.check()  # before the study's cases are resolved and linearised
-    study = load_study(args.study, parse_cli_overrides(args.overrides))
+    study = load_study(args.study, parse_cli_overrides(args.overrides), parse_cli_sweep(args.sweeps))
     if args.interactive:
         from pig_exudyn.workflows.mode_animation import select_cases
         from pig_exudyn.workflows.viz import view_modes

@@ -9,7 +9,6 @@ writes ``modes.json``, ``modes.md`` and a copy of the study.
 from __future__ import annotations
 
 import logging
-import shutil
 from pathlib import Path
 from typing import Any
 
@@ -133,7 +132,7 @@ def run_modes_study(study: Study, out_dir: Path, *, force: bool = False, sliding
     }
 
     def write(staging: Path) -> None:
-        shutil.copyfile(study.source, staging / STUDY_FILE)
+        (staging / STUDY_FILE).write_text(study.recorded_text(), encoding="utf-8")  # with --sweep: as it ran
         write_json_atomic(staging / MODES_JSON, summary)
         _write_modes_markdown(staging / MODES_MD, study.name, records, table2, summary)
 
