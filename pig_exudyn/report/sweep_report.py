@@ -10,7 +10,8 @@ The sweep report reads the folder only: the tidy table (:mod:`pig_exudyn.report.
 ``summary.json`` and the copied ``study.yaml`` (for the swept keys and the units they were given
 in). It holds:
 
-* findings: per metric its range over the cases, where it peaks and (designs) the key that moves it most;
+* findings: how far to trust the cases (:mod:`pig_exudyn.report.sweep_trust`; each case's verdict in the
+  case table), per metric its range over the cases, where it peaks and (designs) the key that moves it most;
 * one figure per swept key: every metric against that key, one line per combination of the other
   swept keys (a scatter for a sampled design);
 * heat maps of every metric for a two-key grid;
@@ -22,7 +23,6 @@ in). It holds:
 
 from __future__ import annotations
 
-import logging
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -43,13 +43,12 @@ from pig_exudyn.errors import ConfigError
 from pig_exudyn.report.study_table import StudyTable, study_table
 from pig_exudyn.report.sweep_missed import left_out_note, missed_count, missed_mask, missed_table, usable_values
 from pig_exudyn.report.sweep_speed import SPEED_SWEEP_METRICS, metric_numbers, panel_heatmap_figures
+from pig_exudyn.report.sweep_trust import trust_summary, with_verdicts
 from pig_exudyn.report.tables import Table
 from pig_exudyn.results.files import write_result_folder, write_text_atomic
 from pig_exudyn.results.formatting import format_value
 from pig_exudyn.results.layout import STUDY_FILE, SWEEP_FIGURE_DIR, SWEEP_REPORT_HTML, SWEEP_REPORT_MD
 from pig_exudyn.results.summary import StudySummary, read_study_summary
-
-log = logging.getLogger("pig_exudyn")
 
 HANDFUL = 8  #: a sweep or design of more cases than this gets the sweep report
 MAX_LINES = 10  #: more line groups than this: a scatter with the mean instead
@@ -548,7 +547,8 @@ def sweep_context(folder: Path, options: ReportOptions) -> dict[str, Any]:
         "warnings": _warnings_table(table),
         "missed": missed_table(table, axes, MAX_TABLE_ROWS),
         "missed_note": left_out_note(table),
-        "cases_table": _cases_table(table, axes, metrics),
+        "trust": trust_summary(summary.cases, {row["case"]: row for row in table.rows}),
+        "cases_table": with_verdicts(_cases_table(table, axes, metrics), summary.cases),
         "header": _header_table(summary, table),
         "sensitivity_tables": sensitivity_tables,
         "sensitivity_method": indices[0].method if indices else "",
