@@ -405,7 +405,7 @@ def build_context(
             configs=result.configs,
         )
     varied = findings.varied_keys(result.summary.cases)
-    overview = overview_table(result.summary.cases, varied)
+    overview = overview_table(result.summary.cases, varied, result.summary.case_parameter_sets)
     flt = cases[0].filter if cases else None
     return {
         "title": f"Study {result.summary.study}",

@@ -198,12 +198,19 @@ RUN_KEYS = (
 )
 
 
-def overview_table(cases: Sequence[CaseSummary], varied: Sequence[str] = ()) -> Table:
-    """One row per case: velocity, centre of mass, status, the summary's peaks and run counters, then the
-    other keys the study varies (``varied``)."""
+SET_COLUMN = "parameter set"  #: the overview's column of each case's set, when the cases' sets differ
+
+
+def overview_table(
+    cases: Sequence[CaseSummary], varied: Sequence[str] = (), sets: Mapping[str, str | None] | None = None
+) -> Table:
+    """One row per case: its parameter set where the cases' sets differ (``sets``: case name -> set), velocity,
+    centre of mass, status, the summary's peaks and run counters, then the other keys the study varies (``varied``)."""
     extra = [k for k in varied if k not in ("drive.velocity", "body.com_offset")]
+    named = sets if sets and len({sets.get(c.name) for c in cases}) > 1 else None
     columns = [
         "case",
+        *([SET_COLUMN] if named else []),
         "drive.velocity [m/s]",
         "body.com_offset [m]",
         *(f"{k} [{u}]" if u else k for k, u in RUN_KEYS),
@@ -212,6 +219,7 @@ def overview_table(cases: Sequence[CaseSummary], varied: Sequence[str] = ()) -> 
     rows = [
         [
             c.name,
+            *([named.get(c.name)] if named else []),
             c.parameter("drive.velocity"),
             c.parameter("body.com_offset"),
             *(c.value(k) for k, _ in RUN_KEYS),
@@ -225,7 +233,7 @@ def overview_table(cases: Sequence[CaseSummary], varied: Sequence[str] = ()) -> 
 def overview_view(overview: Table, varied: Sequence[str], max_cases: int = 7) -> list[Table]:
     """The overview for a page: cases as columns (the varied keys first), at most ``max_cases`` per table."""
     shown = overview.transposed()
-    first = [r for r in shown.rows if r[0].split(" [")[0] in varied]
+    first = [r for r in shown.rows if r[0] == SET_COLUMN or r[0].split(" [")[0] in varied]
     shown.rows = first + [r for r in shown.rows if r not in first]
     parts = []
     for start in range(0, len(overview.rows), max_cases):

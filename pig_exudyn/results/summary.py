@@ -10,13 +10,15 @@ hash, created), the ``compare`` keys, the wall time and one entry per case::
          "peak_axial_acc_com_g": ..., ...,                   # CaseMetrics.peaks
          "front_disc_bead_peak_force_time_s": ..., ...,      # the other CaseMetrics fields
          "front_disc_lift_off_s": ..., "event_peaks": {...}, # written only when known
+         "parameter_set": ...,                               # the set the case resolved from
          "warnings": [...], "flags": [...],                  # only when there is something to say
          "trust": {...}},                                    # results.trust.CaseTrust
         ...]}
 
 ``warnings`` are doubtful settings and missed events (the case still counts as ok); ``flags`` mark
 an ok case whose result is unphysical (:mod:`pig_exudyn.analysis.plausibility`: ``"reversed: ..."``,
-``"few_samples: ..."``). Both are kept in a case's ``extra``.
+``"few_samples: ..."``). Both are kept in a case's ``extra``, as is ``parameter_set`` (an entry from before it
+names none: :attr:`StudySummary.case_parameter_sets` reads the study's set then, if the study used one).
 
 :func:`read_study_summary` and :func:`write_study_summary` keep that format: the same keys in the
 same order; keys this module does not know are kept in ``extra`` and written back, so a round trip
@@ -50,6 +52,7 @@ from pig_exudyn.results.trust import TRUST_KEY, CaseTrust
 
 DISCS = ("front", "rear")
 PEAK_PREFIX = "peak_"  #: every summary key of a whole-record peak starts so (see analysis.metrics)
+PARAMETER_SET_KEY = "parameter_set"  #: the key of a case entry naming the parameter set the case resolved from
 
 
 @dataclass(frozen=True)
@@ -236,6 +239,12 @@ class CaseSummary:
         return self.status == "ok"
 
     @property
+    def parameter_set(self) -> str | None:
+        """The parameter set the case resolved from (its ``parameter_set`` key); None in an entry from before it."""
+        name = self.extra.get(PARAMETER_SET_KEY)
+        return name if isinstance(name, str) else None
+
+    @property
     def trust(self) -> CaseTrust:
         """The case's trust line (its ``trust`` key; fields None or empty where the entry has none)."""
         return CaseTrust.from_dict(self.extra.get(TRUST_KEY))
@@ -390,6 +399,12 @@ class StudySummary:
             The entry.
         """
         return next((c for c in self.cases if c.name == name), None)
+
+    @property
+    def case_parameter_sets(self) -> dict[str, str | None]:
+        """Case name -> its parameter set: its entry's, else the study's if the study used one set, else None."""
+        single = self.parameter_set if self.parameter_set and ", " not in self.parameter_set else None  # one set
+        return {c.name: c.parameter_set or single for c in self.cases}
 
     @property
     def failed(self) -> list[CaseSummary]:

@@ -40,7 +40,7 @@ from pig_exudyn.results.layout import CONFIG_FILE, SOLUTION_FILE
 from pig_exudyn.results.out_folder import Owner
 from pig_exudyn.results.provenance import Provenance, study_hash
 from pig_exudyn.results.study_folder import CaseRecord, StudyFolder, prepare_study_folder
-from pig_exudyn.results.summary import CaseSummary, StudySummary, write_study_summary
+from pig_exudyn.results.summary import PARAMETER_SET_KEY, CaseSummary, StudySummary, write_study_summary
 from pig_exudyn.results.timeseries import write_case_series
 from pig_exudyn.results.trust import TRUST_KEY
 from pig_exudyn.workflows.executor import (
@@ -334,9 +334,10 @@ def _run_in_folder(
 def _study_summary(study: Study, records: dict[str, CaseRecord], wall_time_s: float) -> StudySummary:
     header = Provenance.now(study_hash(study))
     extra = {"design": study.design.record()} if study.design is not None else {}
+    sets = study.parameter_set_names
     return StudySummary(
         study.name,
-        tuple(records[c.name].entry for c in study.cases),
+        tuple(_with_parameter_set(records[c.name].entry, sets) for c in study.cases),
         study.description,
         ", ".join(study.parameter_set_names),  # a study comparing sets (per-case parameters:) names each
         header.versions,
@@ -346,6 +347,13 @@ def _study_summary(study: Study, records: dict[str, CaseRecord], wall_time_s: fl
         wall_time_s,
         extra,
     )
+
+
+def _with_parameter_set(entry: CaseSummary, sets: Sequence[str]) -> CaseSummary:
+    """The entry naming its parameter set; one kept from before the name was recorded gets the study's only set."""
+    if PARAMETER_SET_KEY in entry.extra or len(sets) != 1:  # of several sets, which one it was is not known
+        return entry
+    return replace(entry, extra={PARAMETER_SET_KEY: sets[0], **entry.extra})
 
 
 def _write_outputs(folder: Path, report: bool) -> None:
@@ -434,6 +442,8 @@ def _commit(
     study: Study, folder: StudyFolder, case: StudyCase, staging: Path, future: cf.Future, versions: dict[str, str]
 ) -> CaseRecord:
     entry = _entry_of(future, case)
+    pset = case.parameter_set or study.parameter_set  # the case's own set, else the study's
+    entry = replace(entry, extra={PARAMETER_SET_KEY: pset.name, **entry.extra})
     entry = missed_weld(entry, case.config)
     # flags of an unphysical result; config warnings, and settings outside the convergence study's coverage
     # (each said once: in the summary, which the command line prints at the end, and in the trust line)
