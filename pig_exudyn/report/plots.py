@@ -289,12 +289,14 @@ class FigureWriter:
     Parameters
     ----------
     workers : int, optional
-        Processes; default the cores this process may use, at most :data:`MAX_FIGURE_WORKERS`. 1 draws
-        every figure here, at once.
+        Processes; default the cores this process may use, at most :data:`MAX_FIGURE_WORKERS`, where
+        this process runs one thread (a fork is safe), else 1. 1 draws every figure here, at once.
     """
 
     def __init__(self, workers: int | None = None):
-        self.workers = max(1, workers if workers is not None else min(MAX_FIGURE_WORKERS, usable_cores()))
+        if workers is None:  # a spawned worker imports matplotlib anew (~1-2 s): parallel only where fork is safe
+            workers = min(MAX_FIGURE_WORKERS, usable_cores()) if _fork_is_safe() else 1
+        self.workers = max(1, workers)
         self._pool: cf.ProcessPoolExecutor | None = None
         self._pending: list[cf.Future] = []
 
@@ -327,12 +329,15 @@ class FigureWriter:
         return path
 
 
+def _fork_is_safe() -> bool:
+    """Whether this process runs one thread on a platform that forks: a fork beside other threads may
+    copy a lock one of them holds."""
+    return threading.active_count() == 1 and "fork" in multiprocessing.get_all_start_methods()
+
+
 def _worker_context() -> multiprocessing.context.BaseContext:
-    """Fork where this process runs one thread (the workers start at once, matplotlib already imported);
-    else spawn: a fork beside other threads may copy a lock one of them holds."""
-    if threading.active_count() == 1 and "fork" in multiprocessing.get_all_start_methods():
-        return multiprocessing.get_context("fork")
-    return multiprocessing.get_context("spawn")
+    """Fork where it is safe (the workers start at once, matplotlib already imported), else spawn."""
+    return multiprocessing.get_context("fork" if _fork_is_safe() else "spawn")
 
 
 def usable_cores() -> int:

@@ -44,3 +44,12 @@ def test_a_worker_error_is_raised_at_the_end_of_the_block(tmp_path):
     with pytest.raises(OSError):
         with plots.FigureWriter(workers=2) as writer:
             writer.save(_figure(0), blocked / "f.png", 80)  # its folder is a file
+
+
+def test_the_default_draws_here_beside_other_threads(monkeypatch):
+    # a spawned worker would import matplotlib anew; a fork beside threads is unsafe: draw here
+    monkeypatch.setattr(plots.threading, "active_count", lambda: 3)
+    assert plots.FigureWriter().workers == 1
+    monkeypatch.setattr(plots.threading, "active_count", lambda: 1)
+    monkeypatch.setattr(plots, "usable_cores", lambda: 2)
+    assert plots.FigureWriter().workers == 2
