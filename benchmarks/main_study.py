@@ -6,7 +6,8 @@ Runs, each in a fresh process and a fresh result folder, measured in one run:
 2. the README's main study as the README gives it (``pig-exudyn run studies/paper_velocity.yaml
    --jobs 2``, 3 cases of 1 s, the report included);
 3. the same with ``--no-report`` (start-up, validation, the cases in their worker processes, the
-   tables), and ``pig-exudyn report`` on that folder (analysis, figures, HTML, the first-screen picture);
+   tables), and ``pig-exudyn report`` on that folder (analysis, figures, HTML, the first-screen picture),
+   with its figures drawn in parallel processes (the default) and one by one;
 4. per case, the dynamic solve (``wall_time_s`` of ``summary.json``) against the case's share of 3.
 
 Prints one Markdown table with each phase's seconds and its share of 2; the target (issue: the main
@@ -29,6 +30,11 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 STUDY = ROOT / "studies" / "paper_velocity.yaml"
 TARGET_S = 15.0  #: [s] the README's main study from the command to the prompt (issue 19)
+#: ``pig-exudyn report`` with one figure process (report.plots.FigureWriter draws in this one)
+SERIAL_REPORT = (
+    "import sys; import pig_exudyn.report.plots as p; p.MAX_FIGURE_WORKERS = 1; "
+    "from pig_exudyn.cli import main; sys.exit(main(['report', sys.argv[1]]))"
+)
 
 
 def _timed(command: list[str]) -> float:
@@ -58,6 +64,7 @@ def measure(repeat: int, jobs: int) -> tuple[dict[str, float], list[float]]:
         "main study (report included)": lambda: _timed([*run, "--out", str(tmp / "full")]),
         "cases and tables (--no-report)": lambda: _timed([*run, "--no-report", "--out", str(tmp / "cases")]),
         "report": lambda: _timed([*cli, "report", str(tmp / "cases")]),
+        "report, figures drawn one by one": lambda: _timed([sys.executable, "-c", SERIAL_REPORT, str(tmp / "cases")]),
     }
     best = _fastest(commands, repeat)
     summary = json.loads((tmp / "cases" / "summary.json").read_text())

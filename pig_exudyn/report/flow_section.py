@@ -199,7 +199,7 @@ def record_figure(groups: Mapping[str, Sequence[CaseAnalysis]]) -> Figure:
 
 
 def write_flow_figures(
-    cases: Sequence[CaseAnalysis], folder: Path, options: ReportOptions, save=plots.save_figure
+    cases: Sequence[CaseAnalysis], folder: Path, options: ReportOptions, writer: plots.FigureWriter | None = None
 ) -> list[dict[str, str]]:
     """The section's figures as PNG in ``folder``: per medium the weld passages, then the whole run.
 
@@ -211,9 +211,8 @@ def write_flow_figures(
         The report's figure folder.
     options : ReportOptions
         Weld window, resolution.
-    save : callable, optional
-        ``save(fig, path, dpi)`` writes a figure (:func:`~pig_exudyn.report.plots.save_figure`, or a
-        :class:`~pig_exudyn.report.plots.FigureWriter`'s ``save``).
+    writer : FigureWriter, optional
+        Draws the figures (:class:`~pig_exudyn.report.plots.FigureWriter`; default: here, one by one).
 
     Returns
     -------
@@ -224,6 +223,7 @@ def write_flow_figures(
     flow = flow_cases(cases)
     if not flow:
         return []
+    writer = writer or plots.FigureWriter(workers=1)
     groups = medium_groups(flow)
     window_s = WINDOW_FACTOR * options.weld_window_s
     window_ms = 1e3 * window_s
@@ -232,8 +232,14 @@ def write_flow_figures(
         rows = _event_panels(members, window_s)
         if not rows:
             continue
-        fig = plots.weld_event_figure(rows, f"The medium's push at the welds, {medium}", window_ms=window_ms)
-        path = save(fig, folder / f"flow_welds_{n}.png", options.dpi)
+        path = writer.draw(
+            folder / f"flow_welds_{n}.png",
+            options.dpi,
+            plots.weld_event_figure,
+            rows,
+            f"The medium's push at the welds, {medium}",
+            window_ms=window_ms,
+        )
         written.append(
             {
                 "path": f"{folder.name}/{path.name}",
@@ -243,7 +249,7 @@ def write_flow_figures(
                 f"±{window_ms:g} ms around each disc's peak bead force (time 0), step resolution, cases overlaid.",
             }
         )
-    path = save(record_figure(groups), folder / "flow_record.png", options.dpi)
+    path = writer.draw(folder / "flow_record.png", options.dpi, record_figure, groups)
     written.append(
         {
             "path": f"{folder.name}/{path.name}",

@@ -277,6 +277,11 @@ def _render(pickled: bytes, path: str, dpi: int) -> str:
     return str(save_figure(pickle.loads(pickled), Path(path), dpi))
 
 
+def _build_and_render(path: str, dpi: int, build, args: tuple, kwargs: dict) -> str:
+    """Build a figure with ``build(*args, **kwargs)`` and draw it to ``path``, in a worker process."""
+    return str(save_figure(build(*args, **kwargs), Path(path), dpi))
+
+
 class FigureWriter:
     """Writes a report's figures as :func:`save_figure` does, drawing them in parallel worker processes.
 
@@ -312,6 +317,24 @@ class FigureWriter:
             if self._pool is not None:
                 self._pool.shutdown(wait=True, cancel_futures=exc_type is not None)
 
+    def draw(self, path: Path, dpi: int, build, *args, **kwargs) -> Path:
+        """Build ``build(*args, **kwargs)`` (a module-level figure function) and write it to ``path``.
+
+        In parallel mode the worker builds it too: creating axes and ticks is a third of a figure's
+        cost. Returns ``path``; the file is on disk by the block's end.
+        """
+        path = Path(path)
+        if self.workers == 1:
+            return save_figure(build(*args, **kwargs), path, dpi)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        self._pending.append(self._workers().submit(_build_and_render, str(path), dpi, build, args, kwargs))
+        return path
+
+    def _workers(self) -> cf.ProcessPoolExecutor:
+        if self._pool is None:
+            self._pool = cf.ProcessPoolExecutor(self.workers, mp_context=_worker_context())
+        return self._pool
+
     def save(self, fig: Figure, path: Path, dpi: int = 80) -> Path:
         """Write ``fig`` to ``path`` (now, or by the block's end); returns ``path``. See :func:`save_figure`."""
         path = Path(path)
@@ -323,9 +346,7 @@ class FigureWriter:
             return save_figure(fig, path, dpi)  # a figure holding a closure: drawn here
         fig.clear()
         path.parent.mkdir(parents=True, exist_ok=True)
-        if self._pool is None:
-            self._pool = cf.ProcessPoolExecutor(self.workers, mp_context=_worker_context())
-        self._pending.append(self._pool.submit(_render, pickled, str(path), dpi))
+        self._pending.append(self._workers().submit(_render, pickled, str(path), dpi))
         return path
 
 

@@ -206,23 +206,30 @@ def _tip_rows(cases: Sequence[CaseAnalysis], window_s: float) -> list:
 
 
 def write_weld_figures(
-    cases: Sequence[CaseAnalysis], folder: Path, options: ReportOptions, save=plots.save_figure
+    cases: Sequence[CaseAnalysis], folder: Path, options: ReportOptions, writer: plots.FigureWriter | None = None
 ) -> list[dict[str, str]]:
     """The weld-event figures: the findings block's (``weld_events.png``), one per quantity, the tip forces.
 
-    ``save(fig, path, dpi)`` writes each figure (:func:`~pig_exudyn.report.plots.save_figure`, or a
-    :class:`~pig_exudyn.report.plots.FigureWriter`'s ``save``).
+    ``writer`` draws them (:class:`~pig_exudyn.report.plots.FigureWriter`; default: here, one by one).
     """
+    writer = writer or plots.FigureWriter(workers=1)
     window_ms = 1e3 * options.weld_window_s
     flt = cases[0].filter.label if cases and cases[0].filter.cfc is not None else ""
     written = []
     story = [event_panels(cases, key, options.weld_window_s) for key in STORY_QUANTITIES]
     story = [row for row in story if row]
     if story:
-        fig = plots.weld_event_figure(
-            story, "Weld events", window_ms=window_ms, filter_label=flt, width_in=6.3, row_in=1.45
+        path = writer.draw(
+            folder / STORY_FIGURE,
+            options.dpi,
+            plots.weld_event_figure,
+            story,
+            "Weld events",
+            window_ms=window_ms,
+            filter_label=flt,
+            width_in=6.3,
+            row_in=1.45,
         )
-        path = save(fig, folder / STORY_FIGURE, options.dpi)
         written.append(
             {
                 "path": f"{folder.name}/{path.name}",
@@ -234,8 +241,16 @@ def write_weld_figures(
         panels = event_panels(cases, q.key, options.weld_window_s)
         if not panels:
             continue
-        fig = plots.weld_event_figure([panels], q.title, window_ms=window_ms, filter_label=flt, row_in=2.3)
-        path = save(fig, folder / f"weld_{q.key}.png", options.dpi)
+        path = writer.draw(
+            folder / f"weld_{q.key}.png",
+            options.dpi,
+            plots.weld_event_figure,
+            [panels],
+            q.title,
+            window_ms=window_ms,
+            filter_label=flt,
+            row_in=2.3,
+        )
         written.append(
             {
                 "path": f"{folder.name}/{path.name}",
@@ -246,7 +261,9 @@ def write_weld_figures(
         )
     tips = _tip_rows(cases, options.weld_window_s)
     if tips:
-        path = save(plots.tip_force_figure(tips, window_ms=window_ms), folder / "weld_tip_forces.png", options.dpi)
+        path = writer.draw(
+            folder / "weld_tip_forces.png", options.dpi, plots.tip_force_figure, tips, window_ms=window_ms
+        )
         written.append(
             {
                 "path": f"{folder.name}/{path.name}",
@@ -276,14 +293,16 @@ def draw_figures(cases: Sequence[CaseAnalysis], folder: Path, options: ReportOpt
     if not cases:
         return []
     with plots.FigureWriter() as writer:
-        written = _draw_figures(cases, folder, options, writer.save)
+        written = _draw_figures(cases, folder, options, writer)
     plots.write_figure_index(folder, written)
     return written
 
 
-def _draw_figures(cases: Sequence[CaseAnalysis], folder: Path, options: ReportOptions, save) -> list[dict[str, str]]:
-    """Build every figure of :func:`draw_figures` and hand it to ``save(fig, path, dpi)``."""
-    written = write_weld_figures(cases, folder, options, save)
+def _draw_figures(
+    cases: Sequence[CaseAnalysis], folder: Path, options: ReportOptions, writer: plots.FigureWriter
+) -> list[dict[str, str]]:
+    """Hand every figure of :func:`draw_figures` to ``writer`` with the data it is built from."""
+    written = write_weld_figures(cases, folder, options, writer)
     rate = options.paper_output_rate_hz
     for q in QUANTITIES:
         if not all(q.key in c.step for c in cases):
@@ -293,8 +312,8 @@ def _draw_figures(cases: Sequence[CaseAnalysis], folder: Path, options: ReportOp
         ylabel = f"{q.title.split(',')[0].lower()} [{q.unit}]"
         kinds = (("grid", plots.quantity_grid_figure), ("overlay", plots.quantity_overlay_figure))
         for kind, build in kinds[0 if len(cases) <= options.grid_max_cases else 1 :]:
-            path = save(
-                build(traces, title, ylabel, fmax_hz=options.plot_fmax_hz), folder / f"{kind}_{q.key}.png", options.dpi
+            path = writer.draw(
+                folder / f"{kind}_{q.key}.png", options.dpi, build, traces, title, ylabel, fmax_hz=options.plot_fmax_hz
             )
             caption = (
                 f"{q.title}: rows = cases; time history, amplitude spectrum, PSD; blue at step resolution, "
@@ -306,7 +325,7 @@ def _draw_figures(cases: Sequence[CaseAnalysis], folder: Path, options: ReportOp
     forces = [
         plots.ForceTrace(c.name, c.series.time, {k: c.series[col] for k, col in FORCE_COLUMNS.items()}) for c in cases
     ]
-    path = save(plots.forces_figure(forces), folder / "forces.png", options.dpi)
+    path = writer.draw(folder / "forces.png", options.dpi, plots.forces_figure, forces)
     written.append(
         {
             "path": f"{folder.name}/{path.name}",
@@ -314,7 +333,7 @@ def _draw_figures(cases: Sequence[CaseAnalysis], folder: Path, options: ReportOp
             "key": "record",
         }
     )
-    written += flow_section.write_flow_figures(cases, folder, options, save)  # flow-driven cases only
+    written += flow_section.write_flow_figures(cases, folder, options, writer)  # flow-driven cases only
     return written
 
 

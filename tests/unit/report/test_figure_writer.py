@@ -26,8 +26,13 @@ def test_figures_drawn_by_worker_processes_equal_those_drawn_here(tmp_path):
     with plots.FigureWriter(workers=2) as writer:
         paths = [writer.save(_figure(k), tmp_path / "workers" / f"f{k}.png", 80) for k in range(3)]
     assert [p.name for p in paths] == ["f0.png", "f1.png", "f2.png"]
+    with plots.FigureWriter(workers=2) as writer:  # built in the worker too
+        built = [writer.draw(tmp_path / "built" / f"f{k}.png", 80, _figure, k) for k in range(3)]
+    assert [p.name for p in built] == ["f0.png", "f1.png", "f2.png"]
     for k in range(3):
-        assert (tmp_path / "workers" / f"f{k}.png").read_bytes() == (tmp_path / "here" / f"f{k}.png").read_bytes()
+        here = (tmp_path / "here" / f"f{k}.png").read_bytes()
+        assert (tmp_path / "workers" / f"f{k}.png").read_bytes() == here
+        assert (tmp_path / "built" / f"f{k}.png").read_bytes() == here
 
 
 def test_a_figure_that_cannot_be_pickled_is_drawn_here(tmp_path):
