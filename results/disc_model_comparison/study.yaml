@@ -8,11 +8,12 @@ description: >-
   refining the mesh refines the beam alone. 0.5 s covers both weld passages at both velocities
   (front and rear disc at ~0.28 and ~0.39 s at 1.5 m/s, ~0.12 and ~0.16 s at 3.5 m/s). Both
   disc models evaluate their contact in one compiled call (contact.evaluation: vectorised), so
-  the wall times compare the models, not Python against compiled code.
+  the wall times compare the models, not Python against compiled code. Both run in redundant
+  coordinates (model.coordinates), the one form the ring has, so the wall times compare like with like.
   Tables of peaks, wall time and the ring's mesh convergence of the axial peak:
   python -m pig_exudyn.analysis.disc_models results/disc_model_comparison
 parameters: paper
-set: {weld.height: 2 mm, body.com_offset: 0 mm, drive.mode: paper, contact.evaluation: vectorised}
+set: {weld.height: 2 mm, body.com_offset: 0 mm, drive.mode: paper, contact.evaluation: vectorised, model.coordinates: redundant}
 solver: {end_time: 0.5 s}
 compare: [disc.model, disc.ancf.elements]
 cases:
