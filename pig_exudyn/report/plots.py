@@ -277,8 +277,9 @@ def _render(pickled: bytes, path: str, dpi: int) -> str:
     return str(save_figure(pickle.loads(pickled), Path(path), dpi))
 
 
-def _build_and_render(path: str, dpi: int, build, args: tuple, kwargs: dict) -> str:
-    """Build a figure with ``build(*args, **kwargs)`` and draw it to ``path``, in a worker process."""
+def _build_and_render(path: str, dpi: int, pickled: bytes) -> str:
+    """Build a figure from the pickled ``(build, args, kwargs)`` and draw it to ``path``, in a worker process."""
+    build, args, kwargs = pickle.loads(pickled)
     return str(save_figure(build(*args, **kwargs), Path(path), dpi))
 
 
@@ -326,8 +327,12 @@ class FigureWriter:
         path = Path(path)
         if self.workers == 1:
             return save_figure(build(*args, **kwargs), path, dpi)
+        try:
+            pickled = pickle.dumps((build, args, kwargs), protocol=pickle.HIGHEST_PROTOCOL)
+        except (pickle.PicklingError, TypeError, AttributeError):
+            return save_figure(build(*args, **kwargs), path, dpi)  # data holding a closure: built here
         path.parent.mkdir(parents=True, exist_ok=True)
-        self._pending.append(self._workers().submit(_build_and_render, str(path), dpi, build, args, kwargs))
+        self._pending.append(self._workers().submit(_build_and_render, str(path), dpi, pickled))
         return path
 
     def _workers(self) -> cf.ProcessPoolExecutor:

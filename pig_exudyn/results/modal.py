@@ -111,6 +111,10 @@ class ModeShapes:
     q0: np.ndarray  #: (n,) equilibrium ODE2 coordinates [m, rad]
     modes: tuple[Mode, ...]  #: as :func:`pig_exudyn.workflows.modes.compute_modes` gives them
     vectors: np.ndarray  #: (n, n_modes) mode shapes over the ODE2 coordinates, column i = modes[i]
+    #: the system drawn for it where ``system`` has other coordinates (a kinematic tree is drawn as bodies)
+    drawn: Any = None
+    #: coordinate rows (m, n) of ``system`` as ``drawn``'s (m, n_drawn); with ``drawn``
+    view: Any = None
 
     def shape(self, order: int) -> np.ndarray:
         """Return the raw (mass-normalised) shape of the 1-based mode ``order``.

@@ -347,10 +347,17 @@ def mode_replay(shapes: ModeShapes, rows: np.ndarray) -> ReplayCase:
     It lets the weld-animation renderer draw the frames of a mode: row 0 is its nominal
     (undeformed) state, the equilibrium when ``rows`` starts there.
     """
-    rows = np.atleast_2d(rows)
+    rows = drawn_rows(shapes, rows)
     data = np.column_stack([np.arange(rows.shape[0], dtype=float), rows])
     solution = {"data": data, "columnsExported": [rows.shape[1], 0, 0], "nRows": rows.shape[0]}
-    return ReplayCase(Path(shapes.name), shapes.name, shapes.config, shapes.system, solution, None)
+    system = shapes.drawn if shapes.drawn is not None else shapes.system
+    return ReplayCase(Path(shapes.name), shapes.name, shapes.config, system, solution, None)
+
+
+def drawn_rows(shapes: ModeShapes, rows: np.ndarray) -> np.ndarray:
+    """Coordinate rows (k, n) of the modes' system as the drawn system's (its ``view``, if it has one)."""
+    rows = np.atleast_2d(rows)
+    return shapes.view(rows) if shapes.view is not None else rows
 
 
 def point_displacements(shapes: ModeShapes, vector: np.ndarray) -> np.ndarray:
@@ -364,8 +371,8 @@ def point_displacements(shapes: ModeShapes, vector: np.ndarray) -> np.ndarray:
     if scale == 0.0:
         return np.zeros((n_drawn_points(case), 3))
     eps = 1e-6 / scale
-    plus = point_positions(case, shapes.q0 + eps * vector, 0.0)
-    minus = point_positions(case, shapes.q0 - eps * vector, 0.0)
+    plus = point_positions(case, drawn_rows(shapes, shapes.q0 + eps * vector)[0], 0.0)
+    minus = point_positions(case, drawn_rows(shapes, shapes.q0 - eps * vector)[0], 0.0)
     return (plus - minus) / (2.0 * eps)
 
 
@@ -396,6 +403,5 @@ def mode_frame_points(shapes: ModeShapes, order: int, amplitude: float, frames: 
 
     The points are those of :func:`tracked_points`, in its order.
     """
-    rows = mode_coordinates(shapes, order, amplitude, frames)
-    case = mode_replay(shapes, rows)
-    return np.array([point_positions(case, q, float(k)) for k, q in enumerate(rows)])
+    case = mode_replay(shapes, mode_coordinates(shapes, order, amplitude, frames))
+    return np.array([point_positions(case, case.coordinates_at(float(k)), float(k)) for k in range(frames)])

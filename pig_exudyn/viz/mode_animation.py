@@ -43,7 +43,14 @@ from pig_exudyn.results.modal import Mode, ModeShapes
 from pig_exudyn.viz.display import display_problem
 from pig_exudyn.viz.encoders import open_writer, writer_abort
 from pig_exudyn.viz.exudyn_graphics import add_graphics, configure_visualization
-from pig_exudyn.viz.frames import geometry_from_points, mode_coordinates, mode_replay, normalised_shape, point_positions
+from pig_exudyn.viz.frames import (
+    drawn_rows,
+    geometry_from_points,
+    mode_coordinates,
+    mode_replay,
+    normalised_shape,
+    point_positions,
+)
 from pig_exudyn.viz.renderers import MatplotlibRenderer
 from pig_exudyn.viz.replay import ReplayCase
 from pig_exudyn.viz.weld_animation import AnimationOptions
@@ -331,6 +338,22 @@ def check_mode_viewer(environ: Mapping[str, str] | None = None) -> None:
         )
 
 
+def _drawn_vectors(shapes: ModeShapes, vectors: np.ndarray) -> np.ndarray:
+    """Mode vectors (n, k) of a tree as directions of its drawn bodies' coordinates (n_drawn, k).
+
+    The bodies are put at the tree's equilibrium (Exudyn's mode dialog moves them from their present
+    coordinates), and each vector is the central difference of the drawn coordinates along it.
+    """
+    import exudyn as exu
+
+    q0 = drawn_rows(shapes, shapes.q0)[0]
+    shapes.drawn.mbs.systemData.SetODE2Coordinates(q0.tolist(), exu.ConfigurationType.Current)
+    eps = 1e-6 / max(float(np.max(np.abs(vectors))), 1e-300)
+    plus = drawn_rows(shapes, shapes.q0[None, :] + eps * vectors.T)
+    minus = drawn_rows(shapes, shapes.q0[None, :] - eps * vectors.T)
+    return ((plus - minus) / (2.0 * eps)).T
+
+
 def view_modes(shapes: ModeShapes, *, amplitude: float = 1e-3) -> None:
     """Open Exudyn's interactive ``AnimateModes`` on the modes of one case.
 
@@ -347,6 +370,8 @@ def view_modes(shapes: ModeShapes, *, amplitude: float = 1e-3) -> None:
 
     vectors = np.column_stack([normalised_shape(shapes, m.order, amplitude) for m in shapes.modes])
     system = shapes.system
+    if shapes.drawn is not None:  # a kinematic tree: its modes shown on the bodies that draw it
+        system, vectors = shapes.drawn, _drawn_vectors(shapes, vectors)
     weld = shapes.config.weld.position
     add_graphics(system, (min(-0.25, weld - 0.25), max(0.25, weld + 0.25)))
     sc = system.system_container

@@ -11,6 +11,7 @@ entries whose files are gone are dropped.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import logging
 import re
@@ -263,11 +264,25 @@ def plan_animations(
     """
     planned = []
     for study_case in select_cases(study, case):
-        shapes = compute_mode_shapes(study_case.config, study_case.name)
+        shapes = drawable(compute_mode_shapes(study_case.config, study_case.name))
         chosen = resolve_orders(orders, first, len(shapes.modes), study_case.name)
         log.info("modes of case %s: %d, animating %s", study_case.name, len(shapes.modes), ", ".join(map(str, chosen)))
         planned.append((shapes, chosen))
     return planned
+
+
+def drawable(shapes: ModeShapes) -> ModeShapes:
+    """``shapes`` with the bodies to draw where its system is a kinematic tree (links, not bodies).
+
+    The tree's coordinates are drawn as the redundant model's bodies in the poses the tree gives them,
+    as a solved minimal case is replayed (:func:`pig_exudyn.workflows.viz.replay_system`).
+    """
+    if getattr(shapes.system, "tree", None) is None:
+        return shapes
+    from pig_exudyn.workflows.viz import tree_as_bodies
+
+    bodies, view = tree_as_bodies(shapes.config, shapes.system)
+    return dataclasses.replace(shapes, drawn=bodies, view=view)
 
 
 def read_index(out_dir: Path) -> list[dict[str, Any]]:

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -83,13 +84,22 @@ def replay_system(cfg: PigConfig) -> DrawnSystem:
     system, _ = preloaded_system(cfg)
     if system.tree is None:
         return DrawnSystem(system, ring_contact_at_rest)
-    # a tree has links, not bodies: it is drawn as the redundant model's bodies in the poses it gives them
+    bodies, view = tree_as_bodies(cfg, system)
+    return DrawnSystem(bodies, ring_contact_at_rest, system, view)
+
+
+def tree_as_bodies(cfg: PigConfig, tree_system) -> tuple[Any, Any]:
+    """The redundant model's bodies for a kinematic-tree system, and the map of its coordinate rows.
+
+    A tree has links, not bodies: it is drawn as the redundant model's bodies in the poses it gives
+    them. Returns ``(bodies, view)``, ``view`` mapping tree rows (m, 6 + 2 n) to the bodies' (m, n_bodies).
+    """
     from functools import partial
 
     from pig_exudyn.model.builder import build_pig_system
 
     bodies = build_pig_system(cfg.replace(**{"model.coordinates": "redundant"}))
-    return DrawnSystem(bodies, ring_contact_at_rest, system, partial(_bodies_coordinates, system, bodies))
+    return bodies, partial(_bodies_coordinates, tree_system, bodies)
 
 
 def _bodies_coordinates(tree_system, bodies, q: np.ndarray) -> np.ndarray:
@@ -284,4 +294,6 @@ def view_modes(cfg: PigConfig, name: str, *, amplitude: float = 1e-3, environ: M
     from pig_exudyn.workflows.modes import compute_mode_shapes
 
     check_mode_viewer(environ)
-    show(compute_mode_shapes(cfg, name), amplitude=amplitude)
+    from pig_exudyn.workflows.mode_animation import drawable
+
+    show(drawable(compute_mode_shapes(cfg, name)), amplitude=amplitude)

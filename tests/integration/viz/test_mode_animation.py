@@ -27,7 +27,14 @@ from pig_exudyn.errors import ConfigError
 from pig_exudyn.simulate.linearise import LINEARISATION
 from pig_exudyn.viz.encoders import ffmpeg_executable
 from pig_exudyn.viz.frames import mode_coordinates, mode_frame_points, mode_replay, tracked_points
-from pig_exudyn.workflows.mode_animation import INDEX_JSON, INDEX_MD, index_markdown, mode_file_name, parse_mode_list
+from pig_exudyn.workflows.mode_animation import (
+    INDEX_JSON,
+    INDEX_MD,
+    drawable,
+    index_markdown,
+    mode_file_name,
+    parse_mode_list,
+)
 from pig_exudyn.workflows.modes import compute_mode_shapes, compute_modes
 
 STUDY = """\
@@ -56,7 +63,8 @@ def config(study_file):
 
 @pytest.fixture(scope="module")
 def shapes(config):
-    return compute_mode_shapes(config, "v15")
+    # the shipped minimal coordinates: a tree, drawn as the redundant model's bodies
+    return drawable(compute_mode_shapes(config, "v15"))
 
 
 @pytest.fixture(scope="module")
@@ -173,7 +181,7 @@ def test_shapes_are_those_of_compute_modes(shapes, config):
 def hub_relative(shapes, points: np.ndarray, disc: str) -> np.ndarray:
     """Tip and hinge positions of ``disc`` relative to its hub centre, per frame (frames, 2 n_disc, 3)."""
     _, n_body = tracked_points(mode_replay(shapes, shapes.q0))
-    segments = shapes.system.segments
+    segments = (shapes.drawn or shapes.system).segments
     n = len(segments)
     own = [i for i, s in enumerate(segments) if s.disc == disc]
     hub_rows = [5, 6] if disc == "front" else [7, 8]  # FrameGeometry.hubs: front bottom/top, rear bottom/top

@@ -43,6 +43,19 @@ def test_a_figure_that_cannot_be_pickled_is_drawn_here(tmp_path):
         assert path.is_file()  # written at once, before the block ends
 
 
+def _figure_with(formatter) -> Figure:
+    fig = _figure(0)
+    fig.axes[0].xaxis.set_major_formatter(FuncFormatter(formatter))
+    return fig
+
+
+def test_data_that_cannot_be_pickled_is_built_here(tmp_path):
+    # results/paper_velocity_flow: a flow trace carried a lambda, and the worker pool raised PicklingError
+    with plots.FigureWriter(workers=2) as writer:
+        path = writer.draw(tmp_path / "closure.png", 80, _figure_with, lambda x, _: f"{x:.1f} s")
+        assert path.is_file()  # built and written at once
+
+
 def test_a_worker_error_is_raised_at_the_end_of_the_block(tmp_path):
     blocked = tmp_path / "a file"
     blocked.write_text("")
