@@ -41,7 +41,7 @@ REPORT_STYLE = {
     "lines.linewidth": 0.8,
 }
 STEP_COLOR, COARSE_COLOR = "C0", "C3"
-PNG_COLOURS = 256  #: palette size of a written figure (:func:`compact_png`)
+PNG_COLOURS = 64  #: palette size of a written figure (:func:`compact_png`)
 MAX_FIGURE_PIXELS = 3.0e6  #: [px] largest figure area written (880 x 3400 px at 80 dpi)
 MIN_DPI = 40  #: [1/in] the resolution a very tall figure is never drawn below
 
@@ -258,10 +258,12 @@ def save_figure(fig: Figure, path: Path, dpi: int = 80) -> Path:
 def compact_png(image: Image.Image) -> Image.Image:
     """The figure on white in :data:`PNG_COLOURS` colours, without dithering.
 
-    A line plot holds a dozen line colours, their anti-aliased edges, grey text and grid: 256 colours
-    keep them all visually unchanged, and a palette PNG is a quarter of the RGBA one (measured on
-    results/step_convergence: a 36-row grid 2.30 -> 0.63 MB, an overlay 175 -> 43 kB). Dithering would
-    add noise that compresses badly and blurs thin lines.
+    A line plot holds a dozen line colours, their anti-aliased edges, grey text and grid: a palette PNG
+    is a quarter of the RGBA one (measured on results/step_convergence: a 36-row grid 2.30 -> 0.63 MB,
+    an overlay 175 -> 43 kB at 256 colours). 64 colours still keep every line colour and the text's
+    edges (measured on the figures of paper_velocity, solver_comparison and flow_convergence: no pixel
+    off the 256-colour one by more than 80 of 255 in a channel) and take 12 % fewer bytes; 32 lose
+    whole legend colours. Dithering would add noise that compresses badly and blurs thin lines.
     """
     rgba = image.convert("RGBA")
     flat = Image.alpha_composite(Image.new("RGBA", rgba.size, "white"), rgba).convert("RGB")
