@@ -45,7 +45,7 @@ def synthetic_series(scale: float) -> TimeSeries:
     columns["axial_acc_com_m_s2"] = pulse(t, FRONT_HIT, 40 * scale) + pulse(t, REAR_HIT, 30 * scale, freq=75)
     columns["vertical_acc_com_m_s2"] = pulse(t, FRONT_HIT, 30 * scale, freq=45) + pulse(t, REAR_HIT, 20 * scale)
     columns["pitch_acc_com_rad_s2"] = -pulse(t, FRONT_HIT, 800 * scale, freq=95) + pulse(t, REAR_HIT, 900 * scale)
-    columns["axial_acc_front_m_s2"] = columns["axial_acc_com_m_s2"] * 1.01
+    columns["axial_acc_front_m_s2"] = columns["axial_acc_com_m_s2"] * 1.03  # 3 % off: a curve of its own
     columns["vertical_acc_front_m_s2"] = columns["vertical_acc_com_m_s2"] + 0.1 * columns["pitch_acc_com_rad_s2"]
     columns["drive_force_n"] = 72.0 + pulse(t, FRONT_HIT, 100.0, decay=400) + pulse(t, REAR_HIT, 100.0, decay=400)
     columns["normal_force_front_disc_n"] = 143.0 + pulse(t, FRONT_HIT, 200.0)
@@ -162,10 +162,10 @@ def _case_tables(written, name) -> dict[str, tables.Table]:
 # ---------------------------------------------------------------- files
 
 
-EXPECTED_FIGURES = {f"{kind}_{q.key}.png" for kind in ("grid", "overlay", "weld") for q in QUANTITIES} | {
-    "forces.png",
-    "weld_events.png",
-}
+#: every quantity's figures but the front mark's pitch acceleration, which is the centre of mass's (rigid body)
+EXPECTED_FIGURES = {
+    f"{kind}_{q.key}.png" for kind in ("grid", "overlay", "weld") for q in QUANTITIES if q.key != "pitch_front"
+} | {"forces.png", "weld_events.png"}
 
 
 def test_report_files_and_every_figure_exist(result_dir, written):
@@ -178,6 +178,16 @@ def test_report_files_and_every_figure_exist(result_dir, written):
         assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
         assert 5_000 < path.stat().st_size < 600_000  # moderate sizes: results are committed
         assert f"report_figures/{path.name}" in md and f'src="report_figures/{path.name}"' in html
+
+
+def test_a_curve_already_drawn_is_not_drawn_again_and_its_caption_says_so(written):
+    captions = {f["path"].split("/")[-1]: f["caption"] for f in written["context"]["figures"]}
+    for kind in ("grid", "overlay", "weld"):
+        assert f"{kind}_pitch_front.png" not in captions
+        assert "pitch acceleration, front mark point (identical)" in captions[f"{kind}_pitch_com.png"]
+        assert "front mark point" not in captions[f"{kind}_axial_com.png"]  # 3 % off: drawn itself
+    peaks = _case_tables(written, "v1.5_mid")["Peaks"].rows
+    assert {r[0] for r in peaks} >= {"pitch_front", "axial_front"}  # its numbers stay in the tables
 
 
 def test_header_lists_study_versions_hash_and_sources(written):
