@@ -23,6 +23,7 @@ from pig_exudyn.report.fidelity_readings import (
     read_screening,
     read_set,
     rows_from_record,
+    rows_json,
     rows_record,
 )
 from pig_exudyn.report.fidelity_sections import fidelity_markdown
@@ -75,7 +76,7 @@ def write_fidelity_page(
     cached = rows_from_record(screening_values or {})
     screening, case_rows, screening_notes = read_screening(spec, options, screening_modes or {}, cached)
     if case_rows:
-        write_json_atomic(out_dir / SCREENING_VALUES, rows_record(case_rows))
+        write_text_atomic(out_dir / SCREENING_VALUES, rows_json(rows_record(case_rows)))
 
     calibrations = [read_calibration(folder) for folder in spec.calibrations]
     figures = draw_fidelity_figures(out_dir / FIGURES, sets, screening, spec.tolerance)

@@ -203,32 +203,57 @@ def _from_json(value: Any) -> float:
     return math.nan if value is None else float(value)
 
 
+#: the fields of a row of ``screening_values.json``, in the order each row lists them
+ROW_FIELDS = ("id", "what", "unit", "paper", "step", "paper_rate", "filtered")
+
+
 def rows_record(case_rows: Mapping[str, Sequence[PaperComparison]]) -> dict[str, Any]:
-    """``screening_values.json``: every screening case's paper rows, enough to rebuild the page without series."""
+    """``screening_values.json``: every screening case's paper rows, enough to rebuild the page without series.
+
+    Each row is a list in the order of ``"columns"`` (:data:`ROW_FIELDS`), numbers at full precision;
+    :func:`rows_json` writes it a row a line.
+    """
     return {
+        "columns": list(ROW_FIELDS),
         "cases": {
             name: [
-                {
-                    "id": r.value.id,
-                    "what": r.what,
-                    "unit": r.unit,
-                    "paper": r.paper,
-                    "step": _json_number(r.step),
-                    "paper_rate": _json_number(r.paper_rate),
-                    "filtered": _json_number(r.filtered),
-                }
+                [
+                    r.value.id,
+                    r.what,
+                    r.unit,
+                    r.paper,
+                    _json_number(r.step),
+                    _json_number(r.paper_rate),
+                    _json_number(r.filtered),
+                ]
                 for r in rows
             ]
             for name, rows in case_rows.items()
-        }
+        },
     }
 
 
+def rows_json(record: Mapping[str, Any]) -> str:
+    """The text of :func:`rows_record`: a row a line (234 cases x 24 rows: 0.54 MB indented, ~0.25 MB so)."""
+    cases = list(dict(record.get("cases", {})).items())
+    lines = ["{", f' "columns": {json.dumps(list(record.get("columns", ROW_FIELDS)))},', ' "cases": {']
+    for i, (name, rows) in enumerate(cases):
+        body = ",\n".join("  " + json.dumps(row, separators=(",", ":"), ensure_ascii=False) for row in rows)
+        lines.append(f" {json.dumps(name)}: [\n{body}\n ]" + ("," if i < len(cases) - 1 else ""))
+    return "\n".join([*lines, " }", "}"]) + "\n"
+
+
 def rows_from_record(record: Mapping[str, Any]) -> dict[str, list[PaperComparison]]:
-    """The rows of :func:`rows_record` again (paper values looked up by id; unknown ids dropped)."""
+    """The rows of :func:`rows_record` again (paper values looked up by id; unknown ids dropped).
+
+    An older record, whose rows are mappings of the field names, reads the same.
+    """
     by_id = {v.id: v for v in load_paper_values()}
-    return {
-        name: [
+    columns = list(record.get("columns", ROW_FIELDS))
+    out: dict[str, list[PaperComparison]] = {}
+    for name, rows in dict(record.get("cases", {})).items():
+        fields = [r if isinstance(r, Mapping) else dict(zip(columns, r)) for r in rows]
+        out[name] = [
             PaperComparison(
                 by_id[r["id"]],
                 r["what"],
@@ -238,11 +263,10 @@ def rows_from_record(record: Mapping[str, Any]) -> dict[str, list[PaperCompariso
                 _from_json(r["paper_rate"]),
                 _from_json(r.get("filtered")),
             )
-            for r in rows
+            for r in fields
             if r.get("id") in by_id
         ]
-        for name, rows in dict(record.get("cases", {})).items()
-    }
+    return out
 
 
 # ---------------------------------------------------------------- record

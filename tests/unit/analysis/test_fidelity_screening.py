@@ -112,13 +112,20 @@ def test_case_names_and_magnitude_comparison():
 
 
 def test_kept_screening_values_round_trip():
-    from pig_exudyn.report.fidelity_readings import rows_from_record, rows_record
+    import json
+
+    from pig_exudyn.report.fidelity_readings import rows_from_record, rows_json, rows_record
 
     pv = VALUES["pitch_min_front_v1.5"]
-    rows = {"morris-000-a0": [PaperRow(pv, "minimum, front disc", "deg/s²", pv.value, -6.5e4, math.nan, -6.0e4)]}
-    again = rows_from_record(rows_record(rows))
+    step = -65432.10987654321  # every digit kept
+    rows = {"morris-000-a0": [PaperRow(pv, "minimum, front disc", "deg/s²", pv.value, step, math.nan, -6.0e4)]}
+    text = rows_json(rows_record(rows))
+    assert len(text.splitlines()) == 8  # a row a line, not a field a line
+    again = rows_from_record(json.loads(text))
     (row,) = again["morris-000-a0"]
-    assert row.value == pv and row.step == -6.5e4 and math.isnan(row.paper_rate) and row.filtered == -6.0e4
+    assert row.value == pv and row.step == step and math.isnan(row.paper_rate) and row.filtered == -6.0e4
+    older = {"cases": {"m": [{"id": pv.id, "what": "w", "unit": "u", "paper": 1, "step": 2, "paper_rate": 3}]}}
+    assert rows_from_record(older)["m"][0].step == 2.0  # a file written a field a line reads the same
     assert rows_from_record(
         {"cases": {"x": [{"id": "no_such_value", "what": "", "unit": "", "paper": 1, "step": 1, "paper_rate": 1}]}}
     ) == {"x": []}
