@@ -4,7 +4,7 @@ A 1 s record at 20 kHz is 20 000 samples per signal; a report holds several sign
 cases, so the data are thinned to a budget: every charted signal holds at most
 :data:`POINT_BUDGET` points summed over all cases of the report (a case at least
 :data:`MIN_CASE_POINTS`), so ``report_assets/timeseries.js`` stays small however many
-cases a study has (9 signals x 2 500 points x ~10 characters: ~0.25 MB). Each case's share is spent so:
+cases a study has (9 signals x 1 500 points x ~3 characters packed: ~40 kB). Each case's share is spent so:
 
 * within ``weld_window_s`` of each disc's peak bead force every sample is kept (step resolution)
   when the windows fit in :data:`WINDOW_SHARE` of the case's points; when they do not (a study of
@@ -13,16 +13,23 @@ cases a study has (9 signals x 2 500 points x ~10 characters: ~0.25 MB). Each ca
 * a bucket keeps its minimum and maximum, in the order they occur, at the first and third quarter
   of its span - a peak is never lost, its time is off by less than half a bucket.
 
+The kept points are written packed (:func:`pack`): each array as integer steps of a power of ten,
+every one the change from the one before. A signal's step is at most a thousandth of its peak
+(the peak keeps :data:`SIGNAL_DIGITS` significant digits; a 230 px chart draws a thousandth of its
+height as a fraction of a pixel), the time's a tenth of the shortest interval between kept points.
+Packed, a report's data take ~40 % of the 3-significant-digit text they replace (measured on
+results/paper_velocity: 163 -> 64 kB, results/solver_comparison: 160 -> 73 kB), with the same points.
+
 The data are written once per result folder as ``report_assets/timeseries.js`` (a script that sets
-``window.PIG_TIMESERIES``, which works from ``file://`` where a JSON fetch does not); a report
-rebuilt where the time series are absent reads them back (:func:`read_chart_data`).
+``window.PIG_TIMESERIES`` and unpacks it in place, which works from ``file://`` where a JSON fetch
+does not); a report rebuilt where the time series are absent reads them back (:func:`read_chart_data`).
 """
 
 from __future__ import annotations
 
 import json
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -39,10 +46,21 @@ FORCE_CHARTS = (
     ("normal_force_front_disc_n", "Normal force, front disc", "N"),
     ("normal_force_rear_disc_n", "Normal force, rear disc", "N"),
 )
-POINT_BUDGET = 2_500  #: most points per charted signal, summed over all cases of a report (~2 per pixel column)
+#: most points per charted signal, summed over all cases of a report: ~1.2 per pixel column of a 1208 px chart, so a
+#: bucket's minimum and maximum span under 2 px of the whole record (2 500 before: 30 % more bytes, nothing to see)
+POINT_BUDGET = 1_500
 MIN_CASE_POINTS = 24  #: fewest points per case and signal (a study of more than 104 cases exceeds the budget)
 WINDOW_SHARE = 0.75  #: most of a case's points its weld windows take when they are thinned too
 DATA_PREFIX = "window.PIG_TIMESERIES = "  #: what timeseries.js sets
+SIGNAL_DIGITS = 4  #: significant digits a charted signal's peak keeps (:func:`signal_exponent`)
+#: the second line of timeseries.js: every packed array (:func:`pack`) of ``window.PIG_TIMESERIES`` unpacked in place
+UNPACK_SCRIPT = (
+    "(function (D) { if (!D || !D.packed) { return; } function unpack(p) { var out = [], n = 0, "
+    "s = Math.pow(10, Math.abs(p.e)); for (var i = 0; i < p.d.length; i++) { if (p.d[i] === null) "
+    "{ out.push(null); continue; } n += p.d[i]; out.push(p.e < 0 ? n / s : n * s); } return out; } "
+    "Object.keys(D.data).forEach(function (c) { var d = D.data[c]; Object.keys(d).forEach(function (k) "
+    "{ if (d[k] && d[k].d) { d[k] = unpack(d[k]); } }); }); })(window.PIG_TIMESERIES);"
+)
 
 
 def keep_mask(time: np.ndarray, centres: Sequence[float], half_width_s: float) -> np.ndarray:
@@ -119,8 +137,49 @@ def _extremes(segment: np.ndarray) -> np.ndarray:
     return np.column_stack([segment[rows, np.minimum(lo, hi)], segment[rows, np.maximum(lo, hi)]])
 
 
-def _rounded(values: np.ndarray, digits: int = 4) -> list[float | None]:
-    return [float(f"{v:.{digits}g}") if math.isfinite(v) else None for v in values]
+def pack(values: np.ndarray, exponent: int) -> dict[str, Any]:
+    """``values`` as ``{"e": exponent, "d": [...]}``: integer steps of 10**exponent, each the change from the last.
+
+    A non-finite value is a None, which changes nothing (the next integer counts from the one before).
+    :func:`unpack` (and the script :data:`UNPACK_SCRIPT`) gives the values back to within half a step.
+    """
+    changes: list[int | None] = []
+    last = 0
+    for value in np.asarray(values, dtype=float):
+        if not math.isfinite(value):
+            changes.append(None)
+            continue
+        step = int(round(value / 10.0**exponent)) if exponent >= 0 else int(round(value * 10.0**-exponent))
+        changes.append(step - last)
+        last = step
+    return {"e": int(exponent), "d": changes}
+
+
+def unpack(packed: Mapping[str, Any]) -> np.ndarray:
+    """The values of :func:`pack` (NaN where it holds None), as the page's script unpacks them."""
+    exponent, total, out = int(packed["e"]), 0, []
+    for change in packed["d"]:
+        if change is None:
+            out.append(math.nan)
+            continue
+        total += int(change)
+        out.append(total / 10.0**-exponent if exponent < 0 else total * 10.0**exponent)
+    return np.asarray(out, dtype=float)
+
+
+def signal_exponent(values: np.ndarray, digits: int = SIGNAL_DIGITS) -> int:
+    """The power of ten that keeps ``digits`` significant digits of the signal's peak (0 for a zero signal)."""
+    finite = np.abs(np.asarray(values, dtype=float))
+    finite = finite[np.isfinite(finite)]
+    peak = float(finite.max()) if finite.size else 0.0
+    return math.floor(math.log10(peak)) - digits + 1 if peak > 0.0 else 0
+
+
+def time_exponent(time: np.ndarray) -> int:
+    """The power of ten a tenth of the shortest positive interval between the kept times rounds down to."""
+    steps = np.diff(np.asarray(time, dtype=float))
+    steps = steps[steps > 0.0]
+    return math.floor(math.log10(float(steps.min()))) - 1 if steps.size else -9
 
 
 def chart_data(cases: Sequence[CaseAnalysis], weld_window_s: float) -> dict[str, Any]:
@@ -147,17 +206,20 @@ def chart_data(cases: Sequence[CaseAnalysis], weld_window_s: float) -> dict[str,
         signals = [_display(case, chart["key"]) for chart in charts]
         present = [s for s in signals if s is not None]
         t, thinned = thinned_indices(time, present, keep, case_points(len(cases)))
-        it = iter(thinned)
+        packed = [pack(v, signal_exponent(v)) for v in thinned]
+        it = iter(packed)
         data[case.name] = {
-            "t": _rounded(t, 7),
+            "t": pack(t, time_exponent(t)),
             "contacts_s": contacts,
-            **{chart["key"]: (_rounded(next(it), 3) if s is not None else None) for chart, s in zip(charts, signals)},
+            **{chart["key"]: (next(it) if s is not None else None) for chart, s in zip(charts, signals)},
         }
     return {
         "charts": charts,
         "cases": [c.name for c in cases],
         "window_s": weld_window_s,
         "point_budget": POINT_BUDGET,
+        "case_points": case_points(len(cases)),
+        "packed": True,
         "data": data,
     }
 
@@ -171,18 +233,25 @@ def _display(case: CaseAnalysis, key: str) -> np.ndarray | None:
 
 
 def write_chart_data(asset_dir: Path, data: dict[str, Any]) -> int:
-    """Write ``data`` as ``asset_dir/timeseries.js``; returns its size [bytes]."""
+    """Write ``data`` as ``asset_dir/timeseries.js`` (its first line; the unpacking script the second).
+
+    Returns
+    -------
+    int
+        The file's size [bytes].
+    """
     asset_dir.mkdir(parents=True, exist_ok=True)
     path = Path(asset_dir) / DATA_FILE
-    path.write_text(DATA_PREFIX + json.dumps(data, separators=(",", ":")) + ";\n", encoding="utf-8")
+    text = DATA_PREFIX + json.dumps(data, separators=(",", ":")) + ";\n" + UNPACK_SCRIPT + "\n"
+    path.write_text(text, encoding="utf-8")
     return path.stat().st_size
 
 
 def read_chart_data(asset_dir: Path) -> dict[str, Any] | None:
-    """The data a report wrote into ``asset_dir/timeseries.js``; None where there is none or it is damaged."""
+    """The data a report wrote into ``asset_dir/timeseries.js`` (as written: packed); None if absent or damaged."""
     path = Path(asset_dir) / DATA_FILE
     try:
-        text = path.read_text(encoding="utf-8").strip()
+        text = path.read_text(encoding="utf-8").strip().split("\n", 1)[0]  # an older file: the data alone
         data = json.loads(text.removeprefix(DATA_PREFIX).removesuffix(";"))
     except (OSError, UnicodeDecodeError, ValueError):
         return None
