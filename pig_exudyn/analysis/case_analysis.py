@@ -163,6 +163,9 @@ class ReportOptions:
     plot_fmax_hz: float = 300.0  #: [Hz] frequency axis of the figures
     dpi: int = 80  #: [1/in] of the report's PNG figures: 11 in wide -> 880 px, a screen width
     grid_max_cases: int = 6  #: per-case grids (a row per case) for studies of at most this many cases
+    #: each case's tables unfolded in report.html and repeated in report.md for studies of at most this many
+    #: cases; a larger study folds them in report.html (a <details> a case) and report.md links there
+    case_tables_max_cases: int = 6
     claims: ClaimThresholds = field(default_factory=ClaimThresholds)
     compare_keys: tuple[str, ...] | None = None  #: None: the study's ``compare:`` list
     compare_reference: str | None = None  #: None: the case with the finest solver step
@@ -235,6 +238,7 @@ _OPTION_RULES: dict[str, tuple] = {
     "compare_tolerance": ("quantity", "", 0.0, MAX_RELATIVE, True),
     "dpi": ("int", "", 20, 1200, False),
     "grid_max_cases": ("int", "", 0, 5000, False),
+    "case_tables_max_cases": ("int", "", 0, 5000, False),
     "interactive": ("bool", "", None, None, False),
     "first_screen": ("bool", "", None, None, False),
     "band_method": ("choice", ("narrowest", "central"), None, None, False),

@@ -24,6 +24,7 @@ does; spectra state their sampling rate and resolution. The pieces:
 * :mod:`pig_exudyn.report.tables` - the tables and the number formatter;
 * :mod:`pig_exudyn.report.findings` - the findings block's tables;
 * :mod:`pig_exudyn.report.plots` - the figures;
+* :mod:`pig_exudyn.report.repeats` - the quantities whose curves an earlier figure already shows (drawn once);
 * :mod:`pig_exudyn.report.flow_section` - the medium's push, for studies with flow-driven cases only;
 * :mod:`pig_exudyn.report.interactive` and :mod:`pig_exudyn.report.html` - the zoomable charts
   (uPlot, copied into ``report_assets/``) and the page layout;
@@ -57,8 +58,9 @@ from pig_exudyn.analysis.filters import low_pass_filter
 from pig_exudyn.analysis.paper_values import compare_with_paper, load_paper_values
 from pig_exudyn.config._yaml import read_yaml_file
 from pig_exudyn.errors import ConfigError
-from pig_exudyn.report import findings, flow_section, html, interactive, plots
+from pig_exudyn.report import compact_tables, findings, flow_section, html, interactive, plots
 from pig_exudyn.report.readings import reading_guide
+from pig_exudyn.report.repeats import Repeat, repeat_note, repeated_quantities
 from pig_exudyn.report.tables import (
     claims_table,
     comparison_tables,
@@ -206,13 +208,19 @@ def _tip_rows(cases: Sequence[CaseAnalysis], window_s: float) -> list:
 
 
 def write_weld_figures(
-    cases: Sequence[CaseAnalysis], folder: Path, options: ReportOptions, writer: plots.FigureWriter | None = None
+    cases: Sequence[CaseAnalysis],
+    folder: Path,
+    options: ReportOptions,
+    writer: plots.FigureWriter | None = None,
+    repeats: Mapping[str, Repeat] | None = None,
 ) -> list[dict[str, str]]:
     """The weld-event figures: the findings block's (``weld_events.png``), one per quantity, the tip forces.
 
-    ``writer`` draws them (:class:`~pig_exudyn.report.plots.FigureWriter`; default: here, one by one).
+    ``writer`` draws them (:class:`~pig_exudyn.report.plots.FigureWriter`; default: here, one by one). A
+    quantity in ``repeats`` (:func:`~pig_exudyn.report.repeats.repeated_quantities`) is not drawn again.
     """
     writer = writer or plots.FigureWriter(workers=1)
+    repeats = repeats or {}
     window_ms = 1e3 * options.weld_window_s
     flt = cases[0].filter.label if cases and cases[0].filter.cfc is not None else ""
     written = []
@@ -238,7 +246,7 @@ def write_weld_figures(
             }
         )
     for q in QUANTITIES:
-        panels = event_panels(cases, q.key, options.weld_window_s)
+        panels = event_panels(cases, q.key, options.weld_window_s) if q.key not in repeats else []
         if not panels:
             continue
         path = writer.draw(
@@ -256,7 +264,7 @@ def write_weld_figures(
                 "path": f"{folder.name}/{path.name}",
                 "key": "weld",
                 "caption": f"{q.title} around each disc's peak bead force (±{window_ms:g} ms, time from "
-                "the peak), all cases.",
+                "the peak), all cases." + repeat_note(q.key, repeats),
             }
         )
     tips = _tip_rows(cases, options.weld_window_s)
@@ -302,10 +310,11 @@ def _draw_figures(
     cases: Sequence[CaseAnalysis], folder: Path, options: ReportOptions, writer: plots.FigureWriter
 ) -> list[dict[str, str]]:
     """Hand every figure of :func:`draw_figures` to ``writer`` with the data it is built from."""
-    written = write_weld_figures(cases, folder, options, writer)
+    repeats = repeated_quantities(cases)  # the front mark's pitch (and axial) acceleration: the centre of mass's
+    written = write_weld_figures(cases, folder, options, writer, repeats)
     rate = options.paper_output_rate_hz
     for q in QUANTITIES:
-        if not all(q.key in c.step for c in cases):
+        if q.key in repeats or not all(q.key in c.step for c in cases):
             continue
         traces = [_trace(c, q.key, rate) for c in cases]
         title = q.title + (f" ({q.note})" if q.note else "")
@@ -320,7 +329,7 @@ def _draw_figures(
                 f"red {point_sampled_label(rate)}, no filter; dotted lines: peak bead force times."
                 if kind == "grid"
                 else f"{q.title}: all cases overlaid (step resolution)."
-            )
+            ) + repeat_note(q.key, repeats)
             written.append({"path": f"{folder.name}/{path.name}", "caption": caption, "key": "record"})
     forces = [
         plots.ForceTrace(c.name, c.series.time, {k: c.series[col] for k, col in FORCE_COLUMNS.items()}) for c in cases
@@ -364,6 +373,7 @@ def kept_outputs(result: StudyResult, cases: Sequence[CaseAnalysis], options: Re
             "data_size": (assets / interactive.DATA_FILE).stat().st_size,
             "charts": data["charts"],
             "window_ms": 1e3 * float(data.get("window_s", options.weld_window_s)),
+            "case_points": data.get("case_points"),
         }
     return figures, charts
 
@@ -466,6 +476,7 @@ def build_context(
         },
         "charts": None,
         "flow": flow_section.flow_context(cases, figures, options),  # None without flow-driven cases
+        "case_tables": compact_tables.case_tables_layout(case_sections, options),
     }
 
 
@@ -542,6 +553,7 @@ def write_charts(folder: Path, cases: Sequence[CaseAnalysis], options: ReportOpt
         "data_size": sizes[0],
         "charts": data["charts"],
         "window_ms": 1e3 * options.weld_window_s,
+        "case_points": data["case_points"],
     }
 
 

@@ -414,10 +414,12 @@ def paper_table(rows: Sequence[PaperComparison], rate_hz: float, filter_short: s
             Percent(r.relative(r.paper_rate, r.paper)),
             r.filtered,
             Percent(r.relative(r.filtered, r.paper)),
-            r.value.note,
         ]
         for r in rows
     ]
+    # the few rows with a note have it under the table: a column of it would be empty in most rows and,
+    # split off as the table's second part, repeat every row's keys (a third of the table's bytes)
+    notes = "".join(f" {r.value.where}, {r.value.quantity}, {r.what}: {r.value.note}." for r in rows if r.value.note)
     columns = [
         "where",
         "quantity",
@@ -430,14 +432,13 @@ def paper_table(rows: Sequence[PaperComparison], rate_hz: float, filter_short: s
         f"diff @ {rate_hz:g} Hz",
         f"ours {filter_short}".strip(),
         f"diff {filter_short}".strip(),
-        "note",
     ]
     return Table(
         "Comparison with the paper",
         columns,
         body,
         f"diff = (ours - paper) / |paper|; @ {rate_hz:g} Hz: point-sampled, no filter. Case matched by "
-        "drive.velocity and body.com_offset only.",
+        "drive.velocity and body.com_offset only." + notes,
         keys=3,
     )
 

@@ -74,6 +74,7 @@ def environment(*, keep_trailing_newline: bool = False):
     """
     import jinja2
 
+    from pig_exudyn.report.compact_tables import compact_cell_class, text_columns
     from pig_exudyn.report.tables import cell_class, cell_tip
 
     env = jinja2.Environment(
@@ -88,6 +89,8 @@ def environment(*, keep_trailing_newline: bool = False):
         fmt=format_value,
         md=_markdown_cell,
         cell_class=cell_class,
+        compact_class=compact_cell_class,
+        text_columns=text_columns,
         cell_tip=cell_tip,
         kb=lambda size: f"{size / 1024:.0f} kB",
         hz=format_frequency,
