@@ -1,7 +1,9 @@
 """A study of many cases writes each case's tables once, compactly: folded in report.html, linked from report.md.
 
 The committed results/flow_convergence (36 cases) had a 1.0 MB report.html, 0.72 MB of it the cases'
-tables, and a report.md repeating all of them (0.31 MB): benchmarks/results_size.py.
+tables, and a report.md repeating all of them (0.31 MB): benchmarks/results_size.py. Eight cases
+stand in for many here (more than case_tables_max_cases, 6), with a coarse short record and no
+figures drawn: the test is about the pages, and stays fast.
 """
 
 from __future__ import annotations
@@ -24,10 +26,10 @@ from pig_exudyn.results.timeseries import COLUMNS, TimeSeries
 STEP, END, HITS = 2e-3, 0.5, (0.25, 0.36)  # [s] a coarse short record: the tables, not the physics
 #: the columns of a case driven at a set speed (no flow: its pulse fits are not what is tested here)
 SERIES_COLUMNS = [c for c in COLUMNS if not c.startswith(("pressure_", "flow_", "bypass_"))]
-CASES = 36  # as results/flow_convergence
-#: [bytes] report.html of the 36 cases below: 1 140 kB with each case's tables unfolded, a class on every number
-#: cell and every end tag written (as before the compact tables); 674 kB compact
-PAGE_BUDGET = 760_000
+CASES = 8  # more than case_tables_max_cases (6): folded
+#: [bytes] report.html of the 8 cases below: 274 kB with each case's tables unfolded, a class on every number
+#: cell and every end tag written (as before the compact tables; report.md 116 kB), 172 kB compact (report.md 26 kB)
+PAGE_BUDGET = 210_000
 
 
 def _series(scale: float) -> TimeSeries:
@@ -53,7 +55,7 @@ def _entry(name: str, data: TimeSeries) -> dict:
 
 @pytest.fixture(scope="module")
 def many(tmp_path_factory):
-    """The report of a 36-case study (figures not drawn)."""
+    """The report of an 8-case study (figures not drawn)."""
     folder = tmp_path_factory.mktemp("many") / "study"
     folder.mkdir()
     entries = []
@@ -98,7 +100,7 @@ def cells(page: str) -> list[list[str]]:
     return parser.tables
 
 
-def test_a_36_case_page_stays_small_and_folds_each_case(many):
+def test_a_many_case_page_stays_small_and_folds_each_case(many):
     page = many["html"].read_text(encoding="utf-8")
     assert len(page.encode()) < PAGE_BUDGET
     assert page.count('<details class="case" id="case-') == CASES
