@@ -33,7 +33,8 @@ class Repeat:
 
 
 def largest_share(cases: Sequence[CaseAnalysis], drawn: str, other: str) -> float | None:
-    """max over cases of max |other - drawn| / max |drawn| (step resolution); None where a case lacks one."""
+    """The largest difference of ``other`` from ``drawn`` over every case and sample, as a share of ``drawn``'s peak
+    magnitude (step resolution); None where a case lacks either."""
     shares = []
     for case in cases:
         if drawn not in case.step or other not in case.step:
