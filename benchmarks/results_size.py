@@ -1,6 +1,6 @@
 """The committed size of results/: per result folder and the largest files, against the budget.
 
-The budget (tests/architecture/test_results_budget.py): at most 28.5 MB in all and no file over
+The budget (tests/architecture/test_results_budget.py): at most 30.5 MB in all and no file over
 1.1 MB among the files git tracks under results/. Run from the repository root::
 
     python benchmarks/results_size.py [--top 15]
@@ -15,13 +15,11 @@ from collections import defaultdict
 from pathlib import Path
 
 #: [bytes] all committed files under results/: 35.5 MB before the compact reports (png 13.4, json 6.6, html 5.7,
-#: js 3.4, md 2.7, csv 2.0, gif 1.6 MB). The reports rebuilt with them, measured in copies of five folders
-#: (flow_convergence 3.40 -> 2.61 MB, solver_comparison 1.64 -> 1.18, paper_velocity 1.77 -> 1.40,
-#: weld_speed_sweep 0.87 -> 0.86, fidelity_screening 2.10 -> 2.09) and projected by file type onto the rest:
-#: png 10.3, json 6.3 (fidelity/screening_values.json 0.54 -> 0.25 once `pig-exudyn fidelity` rewrites it),
-#: html 4.0, js 1.5, md 1.6, csv 2.0, gif 1.6: ~27.4 MB. What a run writes (config.json 3.3 MB, summary.json
-#: 1.9, summary.csv 2.0, the GIFs 1.6) is 8.8 MB of it
-TOTAL_BUDGET = 28_500_000
+#: js 3.4, md 2.7, csv 2.0, gif 1.6 MB); 30.2 MB measured with them after every study was rerun with minimal
+#: coordinates (png 10.2, json 7.7, html 4.5, csv 2.4, md 1.9, gif 1.7, js 1.6). The rerun's own records grew:
+#: each case's config.json now holds every key with its source (220 files, 3.3 -> 4.1 MB) and summary.csv its
+#: trust columns. What a run writes (config.json, summary.json, summary.csv, the GIFs) is ~10 MB of it
+TOTAL_BUDGET = 30_500_000
 #: [bytes] the largest one committed file may be: 1 MB, plus room for a 36-case report.html written before its case
 #: tables were folded (step_convergence 1.08 MB; flow_convergence 1.00 -> 0.70 MB rebuilt), until the folders are
 #: rebuilt: then fidelity_screening/summary.csv (0.95 MB) is the largest

@@ -1,4 +1,4 @@
-"""Committed results/ stay within their budget: at most 28.5 MB in all, no file over 1.1 MB.
+"""Committed results/ stay within their budget: at most 30.5 MB in all, no file over 1.1 MB.
 
 What a reader browses (report.md/html with figures, the first-screen PNG, the GIFs the README
 shows) is committed; the full time series are not (.gitignore). ``python benchmarks/results_size.py``
