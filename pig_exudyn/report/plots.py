@@ -274,11 +274,6 @@ def compact_png(image: Image.Image) -> Image.Image:
 MAX_FIGURE_WORKERS = 4
 
 
-def _render(pickled: bytes, path: str, dpi: int) -> str:
-    """Draw a pickled figure to ``path`` in a worker process (:class:`FigureWriter`)."""
-    return str(save_figure(pickle.loads(pickled), Path(path), dpi))
-
-
 def _build_and_render(path: str, dpi: int, pickled: bytes) -> str:
     """Build a figure from the pickled ``(build, args, kwargs)`` and draw it to ``path``, in a worker process."""
     build, args, kwargs = pickle.loads(pickled)
@@ -288,11 +283,12 @@ def _build_and_render(path: str, dpi: int, pickled: bytes) -> str:
 class FigureWriter:
     """Writes a report's figures as :func:`save_figure` does, drawing them in parallel worker processes.
 
-    Drawing (ticks, text layout, rasterising) is most of a report's time (measured on
-    results/paper_velocity: 85 % of 27 figures' cost is ``savefig``), and the figures are independent:
-    each is built here, pickled, and drawn by one of ``workers`` fresh processes; the bytes are those
-    :func:`save_figure` writes. A figure that cannot be pickled is drawn here. Use as a context manager:
-    every file is on disk when the block ends, and a worker's error is raised there.
+    Building and drawing the figures (axes, ticks, text layout, rasterising) is most of a report's
+    time (measured on results/paper_velocity: 80 % of it for 27 figures), and the figures are
+    independent: :meth:`draw` sends a figure function and its data to one of ``workers`` processes,
+    which builds and writes it; the bytes are those :func:`save_figure` writes. Data that cannot be
+    pickled is drawn here. Use as a context manager: every file is on disk when the block ends, and a
+    worker's error is raised there.
 
     Parameters
     ----------
@@ -341,20 +337,6 @@ class FigureWriter:
         if self._pool is None:
             self._pool = cf.ProcessPoolExecutor(self.workers, mp_context=_worker_context())
         return self._pool
-
-    def save(self, fig: Figure, path: Path, dpi: int = 80) -> Path:
-        """Write ``fig`` to ``path`` (now, or by the block's end); returns ``path``. See :func:`save_figure`."""
-        path = Path(path)
-        if self.workers == 1:
-            return save_figure(fig, path, dpi)
-        try:
-            pickled = pickle.dumps(fig, protocol=pickle.HIGHEST_PROTOCOL)
-        except (pickle.PicklingError, TypeError, AttributeError):
-            return save_figure(fig, path, dpi)  # a figure holding a closure: drawn here
-        fig.clear()
-        path.parent.mkdir(parents=True, exist_ok=True)
-        self._pending.append(self._workers().submit(_render, pickled, str(path), dpi))
-        return path
 
 
 def _fork_is_safe() -> bool:

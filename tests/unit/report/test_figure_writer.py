@@ -23,24 +23,11 @@ def _figure(k: int) -> Figure:
 def test_figures_drawn_by_worker_processes_equal_those_drawn_here(tmp_path):
     for k in range(3):
         plots.save_figure(_figure(k), tmp_path / "here" / f"f{k}.png", 80)
-    with plots.FigureWriter(workers=2) as writer:
-        paths = [writer.save(_figure(k), tmp_path / "workers" / f"f{k}.png", 80) for k in range(3)]
-    assert [p.name for p in paths] == ["f0.png", "f1.png", "f2.png"]
-    with plots.FigureWriter(workers=2) as writer:  # built in the worker too
+    with plots.FigureWriter(workers=2) as writer:  # built and drawn in the workers
         built = [writer.draw(tmp_path / "built" / f"f{k}.png", 80, _figure, k) for k in range(3)]
     assert [p.name for p in built] == ["f0.png", "f1.png", "f2.png"]
     for k in range(3):
-        here = (tmp_path / "here" / f"f{k}.png").read_bytes()
-        assert (tmp_path / "workers" / f"f{k}.png").read_bytes() == here
-        assert (tmp_path / "built" / f"f{k}.png").read_bytes() == here
-
-
-def test_a_figure_that_cannot_be_pickled_is_drawn_here(tmp_path):
-    fig = _figure(0)
-    fig.axes[0].xaxis.set_major_formatter(FuncFormatter(lambda x, _: f"{x:.1f} s"))  # a closure: not picklable
-    with plots.FigureWriter(workers=2) as writer:
-        path = writer.save(fig, tmp_path / "closure.png", 80)
-        assert path.is_file()  # written at once, before the block ends
+        assert (tmp_path / "built" / f"f{k}.png").read_bytes() == (tmp_path / "here" / f"f{k}.png").read_bytes()
 
 
 def _figure_with(formatter) -> Figure:
@@ -61,7 +48,7 @@ def test_a_worker_error_is_raised_at_the_end_of_the_block(tmp_path):
     blocked.write_text("")
     with pytest.raises(OSError):
         with plots.FigureWriter(workers=2) as writer:
-            writer.save(_figure(0), blocked / "f.png", 80)  # its folder is a file
+            writer.draw(blocked / "f.png", 80, _figure, 0)  # its folder is a file
 
 
 def test_the_default_draws_here_beside_other_threads(monkeypatch):
