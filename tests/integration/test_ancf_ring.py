@@ -247,7 +247,9 @@ def test_sector_weights_split_the_points_by_their_arcs():
 
 @pytest.fixture(scope="module")
 def ring_config(paper_config):
-    return paper_config.replace(**{"disc.model": "ancf_ring"})
+    return paper_config.replace(
+        **{"model.coordinates": "redundant", "disc.model": "ancf_ring"}
+    )  # the ring has no tree form
 
 
 def test_a_ring_mesh_too_coarse_for_the_bead_is_refused(paper_config):
@@ -255,9 +257,16 @@ def test_a_ring_mesh_too_coarse_for_the_bead_is_refused(paper_config):
 
     refusal = r"disc\.ancf\.elements: 8 is out of range; 8 elements x 4 points .* 14\.2 mm apart"
     with pytest.raises(ConfigError, match=refusal) as info:
-        paper_config.replace(**{"disc.model": "ancf_ring", "disc.ancf.elements": 8})
+        paper_config.replace(**{"model.coordinates": "redundant", "disc.model": "ancf_ring", "disc.ancf.elements": 8})
     assert "\n" not in str(info.value)
-    paper_config.replace(**{"disc.model": "ancf_ring", "disc.ancf.elements": 8, "disc.ancf.points_per_element": 6})
+    paper_config.replace(
+        **{
+            "model.coordinates": "redundant",
+            "disc.model": "ancf_ring",
+            "disc.ancf.elements": 8,
+            "disc.ancf.points_per_element": 6,
+        }
+    )
     paper_config.replace(**{"disc.ancf.elements": 8})  # segment discs do not use the ring's mesh
 
 
@@ -313,7 +322,7 @@ def test_ring_disc_in_steady_sliding_gives_the_segment_discs_drag(paper_set, cas
     from pig_exudyn.simulate.preload import preloaded_system
 
     segments = resolve_config(paper_set, case)
-    ring = resolve_config(paper_set, {**case, "disc.model": "ancf_ring"})
+    ring = resolve_config(paper_set, {**case, "model.coordinates": "redundant", "disc.model": "ancf_ring"})
     _, steady_segments = preloaded_system(segments)
     _, steady_ring = preloaded_system(ring)
     assert steady_ring.friction_force_n == pytest.approx(steady_segments.friction_force_n, rel=tolerance)

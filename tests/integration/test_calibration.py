@@ -246,7 +246,8 @@ def test_shipped_calibration_file_is_valid():
 )
 def test_shipped_calibrated_set_reproduces_its_recorded_frequencies():
     parameter_set = load_parameter_set("paper_table2")
-    cfg = resolve_config(parameter_set)
+    # the calibration (2026-12-16) ran in the redundant form; the tree gives Table 2's modes within 0.34 %
+    cfg = resolve_config(parameter_set, {"model.coordinates": "redundant"})
     text = (ROOT / "pig_exudyn" / "config" / "parameters" / "paper_table2.yaml").read_text()
     record = yaml.safe_load(text)["calibration"]
     spec = load_calibration(SHIPPED)

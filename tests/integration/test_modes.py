@@ -38,6 +38,8 @@ from pig_exudyn.simulate.linearise import equilibrium_system, linearise
 from pig_exudyn.workflows.modes import compute_modes
 
 CFG = resolve_config(load_parameter_set("paper"))
+#: the bodies-and-joints form, whose loaded joints have the geometric stiffness these tests check
+REDUNDANT = CFG.replace(**{"model.coordinates": "redundant"})
 D = CFG.disc
 OV = exu.OutputVariableType
 
@@ -338,7 +340,8 @@ def test_minimal_coordinates_give_the_same_modes(paper_modes):
 def test_constraint_geometric_stiffness_frees_the_roll():
     # without gravity the preloaded PIG must have two free rigid-body modes (Table 2: 1.8e-13, 5.3e-8 Hz);
     # Exudyn's own ComputeODE2Eigenvalues leaves the loaded joints' geometric stiffness out and shows roll at ~3 Hz
-    a = compute_modes(CFG.replace(**{"environment.gravity": 0.0}), "no gravity", sliding=False)
+    # the redundant form's joints carry the loads (the tree has none: tests/unit/model/test_tree.py)
+    a = compute_modes(REDUNDANT.replace(**{"environment.gravity": 0.0}), "no gravity", sliding=False)
     assert [m.kind for m in a.modes[:2]] == ["rigid axial", "rigid roll"]
     assert a.modes[1].frequency_hz < 1e-2
     assert 1.0 < sorted(a.exudyn_frequencies_hz)[1] < 10.0
@@ -348,7 +351,7 @@ def test_constraint_geometric_stiffness_frees_the_roll():
 
 
 def test_colored_geometric_stiffness_equals_one_column_at_a_time():
-    system, q0 = equilibrium_system(CFG.replace(**{"body.com_offset": 0.02}))
+    system, q0 = equilibrium_system(REDUNDANT.replace(**{"body.com_offset": 0.02}))
     fast, full = linearise(system, q0), linearise(system, q0, colored=False)
     geometric = full.stiffness_exudyn - full.stiffness
     difference = (fast.stiffness_exudyn - fast.stiffness) - geometric

@@ -123,7 +123,8 @@ def stepped(cfg, segments):
 
 
 def test_one_segment_is_exactly_exudyns_solve_dynamic():
-    cfg = config(3.5, **{"solver.end_time": "0.01 s"})
+    # the redundant form records the body's acceleration in an Exudyn sensor (the tree forms it from its node)
+    cfg = config(3.5, **{"solver.end_time": "0.01 s", "model.coordinates": "redundant"})
     system, _ = preloaded_system(cfg)
     system.mbs.SolveDynamic(dynamic_settings(cfg), solverType=DYNAMIC_SOLVERS[cfg.solver.type])
     reference = read_sensor(system.mbs, system.sensors["com_acceleration"])
@@ -132,7 +133,7 @@ def test_one_segment_is_exactly_exudyns_solve_dynamic():
 
 
 def test_sensor_data_run_on_across_segments():
-    cfg = config(3.5, **{"solver.end_time": "0.01 s"})
+    cfg = config(3.5, **{"solver.end_time": "0.01 s", "model.coordinates": "redundant"})
     data, stats = stepped(
         cfg, [StepSegment(0.0, 0.002, 2e-4), StepSegment(0.002, 0.004, 5e-5), StepSegment(0.004, 0.01, 2e-4)]
     )

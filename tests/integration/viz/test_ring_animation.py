@@ -23,7 +23,7 @@ from pig_exudyn.workflows.viz import AnimationOptions, animate_case, load_case
 STUDY = """\
 name: ring_viewer_test
 parameters: paper
-set: {weld.position: 0.1 m, drive.velocity: 1.5 m/s}
+set: {weld.position: 0.1 m, drive.velocity: 1.5 m/s, model.coordinates: redundant}
 solver: {end_time: 0.022 s}
 cases:
   - {name: ring}

@@ -144,7 +144,7 @@ def test_first_row_is_the_preloaded_state_and_the_pig_moves(replay):
 
 def test_a_file_with_another_coordinate_count_is_refused(case_dir, tmp_path):
     other = copy_case(case_dir, tmp_path, **{"disc.segments": 6})
-    with pytest.raises(ConfigError, match="holds 198 position coordinates but the rebuilt system has 150"):
+    with pytest.raises(ConfigError, match="holds 38 position coordinates but the rebuilt system has 30"):
         load_case(other)
 
 
