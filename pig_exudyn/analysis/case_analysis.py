@@ -28,6 +28,7 @@ from pig_exudyn.analysis.filters import (
     sample_at_rate,
 )
 from pig_exudyn.analysis.metrics import METRIC_BY_KEY, Metric, disc_windows
+from pig_exudyn.analysis.sampling_phase import PhaseBand, phase_band
 from pig_exudyn.analysis.spectra import (
     EnergyBand,
     PsdResult,
@@ -373,6 +374,34 @@ class CaseAnalysis:
     filter: LowPassFilter = LowPassFilter("none")  #: the low-pass filter of ``filtered``
     #: speed (and flow-drive pressure) metrics, whole case and per passage (:func:`case_speed`)
     speed: dict[str, Any] = field(default_factory=dict)
+    paper_rate_hz: float = 250.0  #: [Hz] the rate of :attr:`paper_rate` (ReportOptions.paper_output_rate_hz)
+
+    def phase_band(self, quantity_key: str, event: str = "record", measure: str = "peak_abs") -> PhaseBand:
+        """The point-sampled reading of one quantity over every phase of the output clock.
+
+        Parameters
+        ----------
+        quantity_key : str
+            A key of :attr:`step`, e.g. ``"axial_com"``.
+        event : str
+            ``"record"`` or a disc event of :attr:`windows` (``"front disc"``, ``"rear disc"``).
+        measure : str
+            ``"peak_abs"``, ``"max"`` or ``"min"`` over the event's window.
+
+        Returns
+        -------
+        PhaseBand
+            Magnitudes in the quantity's report unit (g, deg/s², ...) at :attr:`paper_rate_hz`; NaN if
+            the event has no window in this case.
+        """
+        quantity = QUANTITY_BY_KEY[quantity_key]
+        values = self.series[quantity.column] * quantity.scale
+        if event == "record":
+            return phase_band(self.series.time, values, self.paper_rate_hz, measure=measure)
+        if event not in self.windows:
+            return PhaseBand(math.nan, math.nan, math.nan, math.nan, 0, self.paper_rate_hz)
+        start, end = self.windows[event]
+        return phase_band(self.series.time, values, self.paper_rate_hz, start, end, measure)
 
     def quantities(self) -> list[Quantity]:
         """Return the :data:`QUANTITIES` this case's series holds.
@@ -514,7 +543,16 @@ def analyse_case(entry: CaseSummary, series: TimeSeries, options: ReportOptions)
     if missing:
         notes.append(f"the time series has no column for {', '.join(missing)} (written before it existed)")
     return CaseAnalysis(
-        entry, series, windows, step, coarse, tuple(notes), filtered, flt, case_speed(entry, series, windows)
+        entry,
+        series,
+        windows,
+        step,
+        coarse,
+        tuple(notes),
+        filtered,
+        flt,
+        case_speed(entry, series, windows),
+        options.paper_output_rate_hz,
     )
 
 

@@ -82,6 +82,212 @@ def relative_error(model: float, paper: float) -> float:
     return (abs(model) - abs(paper)) / abs(paper)
 
 
+# ---------------------------------------------------------------- how a row is judged
+
+IN_BAND, NEAR_BAND, OUTSIDE = "inside", "near", "outside"  #: a paper magnitude against our 250 Hz phase band
+
+
+def frequency_holds(model: float, paper: float, resolution_hz: float) -> bool:
+    """Tell whether a frequency reproduces the paper's: within one spectral bin.
+
+    A spectrum of a 1 s record (the paper's, Sec. 4.2) resolves 1 Hz; two peaks one bin apart cannot
+    be told apart, and a relative tolerance would pass a 9.4 Hz fundamental read as 7 Hz (25 %).
+
+    Parameters
+    ----------
+    model, paper : float
+        The two frequencies [Hz].
+    resolution_hz : float
+        The coarser of the two spectra's bin spacings [Hz] (:attr:`PaperComparison.resolution_hz`).
+
+    Returns
+    -------
+    bool
+        True if ``abs(model - paper) <= resolution_hz``; False where any is unknown.
+    """
+    if not (math.isfinite(model) and math.isfinite(paper) and math.isfinite(resolution_hz)):
+        return False
+    return abs(model - paper) <= resolution_hz * (1.0 + 1e-9)
+
+
+def band_verdict(row: PaperComparison, tolerance: float = DEFAULT_TOLERANCE) -> str:
+    """Place the paper's magnitude against our 250 Hz reading over every sampling phase.
+
+    Parameters
+    ----------
+    row : PaperComparison
+        A peak row (its :attr:`~PaperComparison.band` set).
+    tolerance : float
+        Relative widening of the band's edges [-] for :data:`NEAR_BAND`.
+
+    Returns
+    -------
+    str
+        :data:`IN_BAND` (some phase of the output clock reads the paper's number), :data:`NEAR_BAND`
+        (within ``tolerance`` of an edge), :data:`OUTSIDE`; ``""`` for a row without a band.
+    """
+    if row.band is None or not math.isfinite(row.band.high):
+        return ""
+    if row.band.contains(row.paper):
+        return IN_BAND
+    return NEAR_BAND if row.band.contains(row.paper, tolerance) else OUTSIDE
+
+
+def row_holds(row: PaperComparison, reading: str, tolerance: float = DEFAULT_TOLERANCE) -> bool:
+    """Tell whether one reading of a row reproduces the paper: a frequency within its bin, a magnitude within
+    ``tolerance``, the phase band (``reading="band"``) holding the paper's number within ``tolerance``.
+
+    Parameters
+    ----------
+    row : PaperComparison
+        One compared number.
+    reading : str
+        ``"step"``, ``"paper_rate"``, ``"filtered"`` or ``"band"`` (magnitudes only).
+    tolerance : float
+        Relative tolerance on magnitudes [-].
+
+    Returns
+    -------
+    bool
+        The verdict.
+    """
+    if reading == "band":
+        return band_verdict(row, tolerance) in (IN_BAND, NEAR_BAND)
+    value = row.reading(reading)
+    if row.is_frequency:
+        return frequency_holds(value, row.paper, row.resolution_hz)
+    return within(value, row.paper, tolerance)
+
+
+@dataclass(frozen=True)
+class Score:
+    """A set's quoted numbers counted by kind: magnitudes, spectral frequencies, Table 2's modes apart."""
+
+    magnitudes: int  #: peaks, maxima, minima and spectral amplitudes compared
+    magnitudes_step: int  #: of those, within the tolerance at step resolution
+    magnitudes_rate: int  #: within the tolerance at the phase-0 250 Hz reading
+    peaks: int  #: the magnitudes with a phase band (peaks, maxima, minima)
+    peaks_in_band: int  #: the paper's number inside our band over the sampling phases
+    peaks_near_band: int  #: inside the band widened by the tolerance (the in-band ones included)
+    frequencies: int  #: spectral frequencies compared (peaks, band edges, fundamentals)
+    frequencies_step: int  #: within one spectral bin at step resolution
+    frequencies_rate: int  #: within one bin at 250 Hz
+    modes: int  #: Table 2 modes compared (rigid-body modes left out)
+    modes_within: int  #: within the tolerance
+
+
+def score(
+    rows: Sequence[PaperComparison], modes: Sequence[tuple[float, float]], tolerance: float = DEFAULT_TOLERANCE
+) -> Score:
+    """Count a set's reproduced numbers by kind and reading.
+
+    Parameters
+    ----------
+    rows : sequence of PaperComparison
+        The set's compared numbers.
+    modes : sequence of (float, float)
+        Table 2's frequency and ours [Hz] per mode (ours NaN where the set has no match).
+    tolerance : float
+        Relative tolerance on magnitudes and modal frequencies [-].
+
+    Returns
+    -------
+    Score
+        The counts.
+    """
+    mags = [r for r in rows if not r.is_frequency]
+    freqs = [r for r in rows if r.is_frequency]
+    peaks = [r for r in mags if r.band is not None]
+    verdicts = [band_verdict(r, tolerance) for r in peaks]
+    return Score(
+        len(mags),
+        sum(row_holds(r, "step", tolerance) for r in mags),
+        sum(row_holds(r, "paper_rate", tolerance) for r in mags),
+        len(peaks),
+        verdicts.count(IN_BAND),
+        verdicts.count(IN_BAND) + verdicts.count(NEAR_BAND),
+        len(freqs),
+        sum(row_holds(r, "step", tolerance) for r in freqs),
+        sum(row_holds(r, "paper_rate", tolerance) for r in freqs),
+        len(modes),
+        sum(within(ours, paper, tolerance) for paper, ours in modes),
+    )
+
+
+EXPLAINS, PARTLY, DOES_NOT = "explains", "partly", "does not"  #: a mechanism's verdict
+AXIAL_PEAK_KEYS = {v: f"axial_peak_v{v:g}|peak |x|, record" for v in (1.5, 2.5, 3.5)}  #: Sec. 5.1's axial peaks
+PAPER_PLATEAU = 20.06 / 19.63  #: [-] the paper's axial peak 3.5 over 2.5 m/s (Sec. 5.1 (1)): +2.2 %
+
+
+@dataclass(frozen=True)
+class Mechanism:
+    """A hypothesis for what makes the paper's numbers what they are, tested on one set, with a verdict."""
+
+    name: str
+    set: str  #: the parameter set it was tested on
+    hypothesis: str
+    verdict: str  #: :data:`EXPLAINS`, :data:`PARTLY` or :data:`DOES_NOT`
+    evidence: str
+    study: str  #: where the numbers come from
+
+
+def phase_mechanism(set_name: str, rows: Mapping[str, PaperComparison], study: str, tolerance: float) -> Mechanism:
+    """Test whether the paper's 250 Hz output phase explains its peaks where our step reading misses them.
+
+    A peak the step reading misses by more than ``tolerance`` but whose 250 Hz phase band holds the
+    paper's number (within ``tolerance`` of an edge) is explained by where the output clock fell; the
+    verdict is :data:`EXPLAINS` if every missed peak is, :data:`PARTLY` if some are, :data:`DOES_NOT`
+    if none (or none is missed: nothing to explain). Sampling only lowers a peak (the band's top is the raw
+    peak), so the phase can explain a paper number below our raw peak, never one above it. The evidence
+    names the Sec. 5.1 axial bands and whether the paper's
+    +2 % from 2.5 to 3.5 m/s is smaller than what the phase alone moves a reading.
+
+    Parameters
+    ----------
+    set_name : str
+        The set's name.
+    rows : mapping
+        The set's compared numbers by key.
+    study : str
+        The studies the rows come from (for the record).
+    tolerance : float
+        Relative tolerance on magnitudes [-].
+
+    Returns
+    -------
+    Mechanism
+        The verdict and its evidence.
+    """
+    peaks = [r for r in rows.values() if r.band is not None and math.isfinite(r.band.high)]
+    missed = [r for r in peaks if not row_holds(r, "step", tolerance)]
+    explained = [r for r in missed if row_holds(r, "band", tolerance)]
+    verdict = DOES_NOT if not explained else EXPLAINS if len(explained) == len(missed) else PARTLY
+    axial = [(v, rows[k]) for v, k in AXIAL_PEAK_KEYS.items() if k in rows and rows[k].band is not None]
+    bands = "; ".join(
+        f"{v:g} m/s: paper {r.paper:.3g} g, ours {r.band.text()} g ({band_verdict(r, tolerance)})" for v, r in axial
+    )
+    spreads = [r.band.spread for v, r in axial if v >= 2.5]
+    plateau = (
+        f"the phase alone moves the axial reading by x{min(spreads):.2f}-{max(spreads):.2f} at 2.5-3.5 m/s, more "
+        f"than the paper's x{PAPER_PLATEAU:.3f} from 2.5 to 3.5 m/s: that plateau is inside the reading's scatter"
+        if spreads and min(spreads) > PAPER_PLATEAU
+        else "the phase moves the axial reading less than the paper's +2 % plateau"
+        if spreads
+        else "no axial band at 2.5-3.5 m/s"
+    )
+    above = sum(abs(r.paper) > abs(r.step) for r in missed)
+    evidence = (
+        f"{len(missed)} of {len(peaks)} peaks missed by more than {tolerance:.0%} at step resolution, "
+        f"{len(explained)} of them held by the 250 Hz band over the sampling phase; {above} of the missed paper "
+        f"numbers lie above our raw peak, which no sampling phase reaches; axial: {bands}; {plateau}"
+    )
+    hypothesis = (
+        "the paper reads its peaks at 250 Hz (Sec. 4.2), one phase of an output clock that nothing fixes; a weld "
+        "spike of 2.9-6.7 ms is hit or missed by that phase, so the paper's peaks are one draw from our band"
+    )
+    return Mechanism("250 Hz output phase", set_name, hypothesis, verdict, evidence, study)
+
+
 # ---------------------------------------------------------------- the paper's numbers beside a set
 
 

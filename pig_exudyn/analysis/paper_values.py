@@ -13,12 +13,16 @@ from dataclasses import dataclass
 from importlib import resources
 
 from pig_exudyn.analysis.case_analysis import CaseAnalysis, ReportOptions, SignalAnalysis, com_position, summary_peak
+from pig_exudyn.analysis.sampling_phase import PhaseBand
 from pig_exudyn.analysis.spectra import SpectralPeak, spectral_peaks
 from pig_exudyn.config._yaml import parse_yaml
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.results.summary import CaseSummary
 
 PAPER_VALUES = "reference/paper_values.yaml"  #: package data file of the paper's numbers
+#: [s] the paper's record: 1 s simulated (Sec. 4.2), so no spectrum of it resolves finer than 1 Hz
+PAPER_RECORD_S = 1.0
+PEAK_MEASURES = ("peak_abs", "max", "min")  #: the measures of a magnitude read in an event's window
 
 
 @dataclass(frozen=True)
@@ -79,6 +83,15 @@ class PaperComparison:
     step: float
     paper_rate: float
     filtered: float = math.nan  #: ours through the report's low-pass filter (CaseAnalysis.filter)
+    #: a peak's 250 Hz reading over every phase of the output clock (None for a spectral number)
+    band: PhaseBand | None = None
+    #: [Hz] a frequency's spectral resolution: the coarser of ours and the paper's 1 s record (NaN otherwise)
+    resolution_hz: float = math.nan
+
+    @property
+    def is_frequency(self) -> bool:
+        """True for a frequency [Hz] (a spectral peak's, a band edge, a fundamental), judged at its resolution."""
+        return self.unit == "Hz"
 
     @property
     def key(self) -> str:
@@ -138,7 +151,7 @@ def _spectral_measure(pv: PaperValue, sa: SignalAnalysis, options: ReportOptions
 def measured_values(pv: PaperValue, sa: SignalAnalysis, options: ReportOptions) -> list[tuple[str, str, float, float]]:
     """(what, unit, paper value, our value) rows for one paper value and one signal analysis."""
     m = pv.measure
-    if m in ("peak_abs", "max", "min"):
+    if m in PEAK_MEASURES:
         event = sa.events.get(pv.event)
         ours = (
             math.nan
@@ -188,6 +201,8 @@ def compare_with_paper(
     """
     rows = []
     for pv in paper_values_for(case.entry, values):
+        band = case.phase_band(pv.quantity, pv.event, pv.measure) if pv.measure in PEAK_MEASURES else None
+        resolution = max(spectral_resolution(pv, case.step[pv.quantity]), 1.0 / PAPER_RECORD_S)
         step = measured_values(pv, case.step[pv.quantity], options)
         coarse = measured_values(pv, case.paper_rate[pv.quantity], options)
         smooth = case.filtered.get(pv.quantity)
@@ -195,5 +210,36 @@ def compare_with_paper(
         for (what, unit, paper, ours), (_, _, _, ours_coarse), (_, _, _, ours_filtered) in zip(step, coarse, filtered):
             if pv.measure == "peak_abs" and pv.event == "record":  # the summary's number, not a re-read one
                 ours = summary_peak(case, pv.quantity, ours)
-            rows.append(PaperComparison(pv, what, unit, paper, ours, ours_coarse, ours_filtered))
+            frequency = unit == "Hz"
+            rows.append(
+                PaperComparison(
+                    pv,
+                    what,
+                    unit,
+                    paper,
+                    ours,
+                    ours_coarse,
+                    ours_filtered,
+                    None if frequency else band,
+                    resolution if frequency else math.nan,
+                )
+            )
     return rows
+
+
+def spectral_resolution(pv: PaperValue, sa: SignalAnalysis) -> float:
+    """Our spectral resolution [Hz] for a paper value: the PSD's for a PSD number, else the amplitude spectrum's.
+
+    Parameters
+    ----------
+    pv : PaperValue
+        The paper's number.
+    sa : SignalAnalysis
+        Our reading of its quantity.
+
+    Returns
+    -------
+    float
+        The frequency step of the spectrum that number is read from [Hz].
+    """
+    return float(sa.psd.resolution_hz if pv.measure.startswith("psd") else sa.spectrum.resolution_hz)

@@ -73,7 +73,7 @@ def write_fidelity_page(
     values = load_paper_values()
     kept_sets = (kept_page or {}).get("sets", {})
     sets = [read_set(evidence, options, kept_sets.get(evidence.name)) for evidence in spec.sets]
-    cached = rows_from_record(screening_values or {})
+    cached = rows_from_record(screening_values or {}, options.paper_output_rate_hz)
     screening, case_rows, screening_notes = read_screening(spec, options, screening_modes or {}, cached)
     if case_rows:
         write_text_atomic(out_dir / SCREENING_VALUES, rows_json(rows_record(case_rows)))

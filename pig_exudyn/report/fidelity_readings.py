@@ -8,6 +8,7 @@ page's ``screening_values.json`` (:func:`rows_record`, :func:`rows_from_record`)
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 from collections.abc import Mapping, Sequence
@@ -19,16 +20,21 @@ from pig_exudyn.analysis.case_analysis import CaseAnalysis, ReportOptions, analy
 from pig_exudyn.analysis.claims import ClaimResult
 from pig_exudyn.analysis.fidelity import (
     AxialShare,
+    Mechanism,
     PaperRow,
+    Score,
     Screening,
     axial_share,
     claim_verdicts,
     paper_rows,
+    phase_mechanism,
     ranking,
+    score,
     screen,
 )
 from pig_exudyn.analysis.modal import load_table2
-from pig_exudyn.analysis.paper_values import PaperComparison, load_paper_values
+from pig_exudyn.analysis.paper_values import PaperComparison, PaperValue, load_paper_values
+from pig_exudyn.analysis.sampling_phase import PhaseBand
 from pig_exudyn.config.design import Design, design_from_record
 from pig_exudyn.config.fidelity_spec import FidelitySpec, SetEvidence
 from pig_exudyn.report.study_report import analyse_study, load_result
@@ -45,6 +51,23 @@ class SetReading:
     claims: list[ClaimResult]
     notes: list[str] = field(default_factory=list)
     shares: list[AxialShare] = field(default_factory=list)  #: the axial peak of each case: drive or discs
+
+
+def set_scores(sets: Sequence[SetReading], tolerance: float) -> dict[str, Score]:
+    """Per set: its quoted numbers counted by kind (magnitudes, frequencies, Table 2's modes) and reading."""
+    table2 = [m for m in load_table2().modes if m.frequency_hz > 1e-3]
+    return {
+        s.name: score(
+            list(s.rows.values()), [(m.frequency_hz, s.table2.get(m.order, math.nan)) for m in table2], tolerance
+        )
+        for s in sets
+    }
+
+
+def set_mechanisms(spec: FidelitySpec, sets: Sequence[SetReading]) -> list[Mechanism]:
+    """The mechanisms tested on each set (today the 250 Hz output phase, :func:`phase_mechanism`)."""
+    studies = {e.name: ", ".join(Path(f).name for f in e.studies) for e in spec.sets}
+    return [phase_mechanism(s.name, s.rows, studies.get(s.name, ""), spec.tolerance) for s in sets]
 
 
 def screening_design(folder: Path) -> Design | None:
@@ -204,7 +227,64 @@ def _from_json(value: Any) -> float:
 
 
 #: the fields of a row of ``screening_values.json``, in the order each row lists them
-ROW_FIELDS = ("id", "what", "unit", "paper", "step", "paper_rate", "filtered")
+ROW_FIELDS = (
+    "id",
+    "what",
+    "unit",
+    "paper",
+    "step",
+    "paper_rate",
+    "filtered",
+    "band_low",
+    "band_median",
+    "band_high",
+    "band_phases",
+    "resolution_hz",
+)
+
+
+def _row_values(r: PaperComparison) -> list[Any]:
+    """A row's numbers in the order of :data:`ROW_FIELDS` (JSON-ready: NaN as None)."""
+    band = r.band
+    return [
+        r.value.id,
+        r.what,
+        r.unit,
+        r.paper,
+        _json_number(r.step),
+        _json_number(r.paper_rate),
+        _json_number(r.filtered),
+        _json_number(band.low) if band else None,
+        _json_number(band.median) if band else None,
+        _json_number(band.high) if band else None,
+        band.phases if band else None,
+        _json_number(r.resolution_hz),
+    ]
+
+
+def _row_from(fields: Mapping[str, Any], value: PaperValue, rate_hz: float) -> PaperComparison:
+    """The inverse of :func:`_row_values` (a mapping of the field names); a record without bands reads without."""
+    band = None
+    if fields.get("band_high") is not None:
+        band = PhaseBand(
+            _from_json(fields.get("band_low")),
+            _from_json(fields.get("band_median")),
+            _from_json(fields["band_high"]),
+            _from_json(fields.get("paper_rate")),
+            int(fields.get("band_phases") or 0),
+            rate_hz,
+        )
+    return PaperComparison(
+        value,
+        fields["what"],
+        fields["unit"],
+        float(fields["paper"]),
+        _from_json(fields["step"]),
+        _from_json(fields["paper_rate"]),
+        _from_json(fields.get("filtered")),
+        band,
+        _from_json(fields.get("resolution_hz")),
+    )
 
 
 def rows_record(case_rows: Mapping[str, Sequence[PaperComparison]]) -> dict[str, Any]:
@@ -215,21 +295,7 @@ def rows_record(case_rows: Mapping[str, Sequence[PaperComparison]]) -> dict[str,
     """
     return {
         "columns": list(ROW_FIELDS),
-        "cases": {
-            name: [
-                [
-                    r.value.id,
-                    r.what,
-                    r.unit,
-                    r.paper,
-                    _json_number(r.step),
-                    _json_number(r.paper_rate),
-                    _json_number(r.filtered),
-                ]
-                for r in rows
-            ]
-            for name, rows in case_rows.items()
-        },
+        "cases": {name: [_row_values(r) for r in rows] for name, rows in case_rows.items()},
     }
 
 
@@ -243,29 +309,18 @@ def rows_json(record: Mapping[str, Any]) -> str:
     return "\n".join([*lines, " }", "}"]) + "\n"
 
 
-def rows_from_record(record: Mapping[str, Any]) -> dict[str, list[PaperComparison]]:
+def rows_from_record(record: Mapping[str, Any], rate_hz: float = 250.0) -> dict[str, list[PaperComparison]]:
     """The rows of :func:`rows_record` again (paper values looked up by id; unknown ids dropped).
 
-    An older record, whose rows are mappings of the field names, reads the same.
+    An older record, whose rows are mappings of the field names, reads the same; one written before
+    the phase bands reads without them. ``rate_hz`` [Hz] is the output rate of the bands.
     """
     by_id = {v.id: v for v in load_paper_values()}
     columns = list(record.get("columns", ROW_FIELDS))
     out: dict[str, list[PaperComparison]] = {}
     for name, rows in dict(record.get("cases", {})).items():
         fields = [r if isinstance(r, Mapping) else dict(zip(columns, r)) for r in rows]
-        out[name] = [
-            PaperComparison(
-                by_id[r["id"]],
-                r["what"],
-                r["unit"],
-                float(r["paper"]),
-                _from_json(r["step"]),
-                _from_json(r["paper_rate"]),
-                _from_json(r.get("filtered")),
-            )
-            for r in fields
-            if r.get("id") in by_id
-        ]
+        out[name] = [_row_from(r, by_id[r["id"]], rate_hz) for r in fields if r.get("id") in by_id]
     return out
 
 
@@ -286,20 +341,11 @@ def fidelity_record(
         The record, JSON-ready (NaN as None); ``calibrations`` names the calibration folders.
     """
     record: dict[str, Any] = {"name": spec.name, "tolerance": spec.tolerance, "sets": {}}
+    scores = set_scores(sets, spec.tolerance)
     for s in sets:
         record["sets"][s.name] = {
-            "values": [
-                {
-                    "key": r.key,
-                    "id": r.value.id,
-                    "what": r.what,
-                    "unit": r.unit,
-                    "paper": r.paper,
-                    "step": _json_number(r.step),
-                    "paper_rate": _json_number(r.paper_rate),
-                }
-                for r in s.rows.values()
-            ],
+            "values": [{"key": r.key, **dict(zip(ROW_FIELDS, _row_values(r)))} for r in s.rows.values()],
+            "scores": dataclasses.asdict(scores[s.name]),
             "table2_hz": {str(k): v for k, v in s.table2.items()},
             "claims": [
                 {
@@ -351,5 +397,6 @@ def fidelity_record(
                 for r in screening.claims
             ],
         }
+    record["mechanisms"] = [dataclasses.asdict(m) for m in set_mechanisms(spec, sets)]
     record["calibrations"] = [c.get("folder") for c in calibrations]
     return record

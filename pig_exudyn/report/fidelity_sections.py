@@ -17,16 +17,24 @@ import numpy as np
 from pig_exudyn.analysis.claims import HOLDS
 from pig_exudyn.analysis.fidelity import (
     GROWTH,
+    IN_BAND,
+    NEAR_BAND,
+    OUTSIDE,
+    PaperRow,
+    Score,
     Screening,
+    band_verdict,
+    frequency_holds,
     is_headline,
     joint_holds,
     ranking,
     relative_error,
+    row_holds,
     within,
 )
 from pig_exudyn.analysis.modal import load_table2
 from pig_exudyn.config.fidelity_spec import FidelitySpec
-from pig_exudyn.report.fidelity_readings import SetReading
+from pig_exudyn.report.fidelity_readings import SetReading, set_mechanisms, set_scores
 from pig_exudyn.results.formatting import format_value
 
 #: Groups of screened numbers the page counts as reproduced together (label, output keys)
@@ -60,6 +68,27 @@ def _cell(value: float, paper: float, tolerance: float) -> str:
     return f"{format_value(value, 3)} ({relative_error(value, paper):+.0%}){mark}"
 
 
+def _frequency_cell(value: float, row: PaperRow) -> str:
+    if value is None or not math.isfinite(value):
+        return "-"
+    mark = " ✓" if frequency_holds(value, row.paper, row.resolution_hz) else ""
+    return f"{format_value(value, 3)} ({value - row.paper:+.2g} Hz){mark}"
+
+
+BAND_MARKS = {IN_BAND: " ✓ in", NEAR_BAND: " ~ near", OUTSIDE: ""}  #: the page's mark of a band verdict
+
+
+def _row_cell(r: PaperRow, tolerance: float) -> str:
+    """Step reading / 250 Hz reading: a peak's band over the sampling phase, a frequency against its bin."""
+    if r.is_frequency:
+        return f"{_frequency_cell(r.step, r)} / {_frequency_cell(r.paper_rate, r)}"
+    if r.band is not None and math.isfinite(r.band.high):
+        rate = f"{r.band.text()}{BAND_MARKS[band_verdict(r, tolerance)]}"
+    else:
+        rate = _cell(r.paper_rate, r.paper, tolerance)
+    return f"{_cell(r.step, r.paper, tolerance)} / {rate}"
+
+
 def _paper_table(values, sets: Sequence[SetReading], tolerance: float) -> list[str]:
     keys = list(dict.fromkeys(k for s in sets for k in s.rows))
     head = ["paper value", "where", "what", "unit", "paper"] + [f"{s.name} (step / 250 Hz)" for s in sets]
@@ -69,9 +98,7 @@ def _paper_table(values, sets: Sequence[SetReading], tolerance: float) -> list[s
         cells = [f"`{row.value.id}`", row.value.where, _md(row.what), row.unit, format_value(row.paper, 4)]
         for s in sets:
             r = s.rows.get(key)
-            cells.append(
-                "-" if r is None else f"{_cell(r.step, r.paper, tolerance)} / {_cell(r.paper_rate, r.paper, tolerance)}"
-            )
+            cells.append("-" if r is None else _row_cell(r, tolerance))
         lines.append("| " + " | ".join(cells) + " |")
     table2 = load_table2()
     for mode in table2.modes:
@@ -83,16 +110,28 @@ def _paper_table(values, sets: Sequence[SetReading], tolerance: float) -> list[s
     return lines
 
 
-def _counts(sets: Sequence[SetReading], tolerance: float) -> dict[str, tuple[int, int, int]]:
-    """Per set: (quoted numbers within tolerance at step resolution, at 250 Hz, numbers compared)."""
-    table2 = [m for m in load_table2().modes if m.frequency_hz > 1e-3]
-    counts = {}
-    for s in sets:
-        step = sum(within(r.step, r.paper, tolerance) for r in s.rows.values())
-        rate = sum(within(r.paper_rate, r.paper, tolerance) for r in s.rows.values())
-        modes = sum(within(s.table2.get(m.order, math.nan), m.frequency_hz, tolerance) for m in table2)
-        counts[s.name] = (step + modes, rate + modes, len(s.rows) + len(table2))
-    return counts
+def score_line(name: str, sc: Score, tolerance: float) -> str:
+    """One set's counts as the page's findings give them."""
+    return (
+        f"**{name}**: magnitudes {sc.magnitudes_step} of {sc.magnitudes} within {tolerance:.0%} at step "
+        f"resolution ({sc.magnitudes_rate} at the 250 Hz output's phase 0); of its {sc.peaks} peaks, "
+        f"{sc.peaks_in_band} inside our 250 Hz reading over the sampling phase and {sc.peaks_near_band} within "
+        f"{tolerance:.0%} of it; frequencies {sc.frequencies_step} of {sc.frequencies} within one spectral bin "
+        f"(1 Hz) at step resolution ({sc.frequencies_rate} at 250 Hz); Table 2 modes {sc.modes_within} of "
+        f"{sc.modes} within {tolerance:.0%}"
+    )
+
+
+def _mechanisms_section(spec: FidelitySpec, sets: Sequence[SetReading]) -> list[str]:
+    """Each tested hypothesis of what makes the paper's numbers, per set: verdict and evidence."""
+    mechanisms = set_mechanisms(spec, sets)
+    lines = []
+    for name in dict.fromkeys(m.name for m in mechanisms):
+        first = next(m for m in mechanisms if m.name == name)
+        lines += [f"**{name}**: {first.hypothesis}.", "", "| set | verdict | evidence | studies |", "|---|---|---|---|"]
+        lines += [f"| {m.set} | {m.verdict} | {_md(m.evidence)} | {m.study} |" for m in mechanisms if m.name == name]
+        lines.append("")
+    return lines
 
 
 def _claims_table(sets: Sequence[SetReading]) -> list[str]:
@@ -259,7 +298,7 @@ def _unreproduced(sets: Sequence[SetReading], screening: Screening | None, toler
     for key in dict.fromkeys(k for s in sets for k in s.rows):
         rows = [s.rows.get(key) for s in sets]
         if any(
-            r is not None and (within(r.step, r.paper, tolerance) or within(r.paper_rate, r.paper, tolerance))
+            r is not None and any(row_holds(r, reading, tolerance) for reading in ("step", "paper_rate", "band"))
             for r in rows
         ):
             continue
@@ -328,16 +367,12 @@ def fidelity_markdown(
         The page's Markdown.
     """
     tol = spec.tolerance
-    counts = _counts(sets, tol)
+    scores = set_scores(sets, tol)
     lines = ["# Fidelity to the paper", "", "## Findings", ""]
     for s in sets:
-        step, rate, total = counts[s.name]
         held = sum(c.status == HOLDS for c in s.claims)
         decided = sum(c.status != "not applicable" for c in s.claims)
-        lines.append(
-            f"- **{s.name}**: {step} of {total} quoted numbers within {tol:.0%} at step resolution "
-            f"({rate} read at the paper's 250 Hz output); {held} of {decided} checkable claims hold."
-        )
+        lines.append(f"- {score_line(s.name, scores[s.name], tol)}; {held} of {decided} checkable claims hold.")
     if screening is not None:
         for key in ("axial_peak_v1.5|peak |x|, record|step", f"{GROWTH}|step"):
             output = screening.output(key)
@@ -359,7 +394,12 @@ def fidelity_markdown(
     lines += [
         "## Every number the paper quotes",
         "",
-        f"Ours at step resolution / read at the paper's 250 Hz output (relative difference; ✓ within {tol:.0%}).",
+        f"Ours at step resolution / read at the paper's 250 Hz output. A magnitude: relative difference, ✓ within "
+        f"{tol:.0%}; a peak at 250 Hz: our reading over every phase of the output clock, lowest-highest (median), "
+        f"✓ in: some phase reads the paper's number, ~ near: within {tol:.0%} of the band (the paper's own reading "
+        "uncertainty: one phase of a clock that nothing fixes). A frequency: difference in Hz, ✓ within one bin "
+        "of the coarser spectrum (the paper's 1 s record: 1 Hz). Table 2's modes: ✓ within "
+        f"{tol:.0%}.",
         "",
     ] + _paper_table(values, sets, tol)
     if "values" in figures:
@@ -384,6 +424,7 @@ def fidelity_markdown(
                 f"{format_value(share.drive_g, 3)} | {format_value(share.through_discs_g, 3)} | "
                 f"{format_value(share.drive_max_g, 3)} |"
             )
+    lines += ["", "## Mechanisms", ""] + _mechanisms_section(spec, sets)
     lines += ["", "## The paper's claims", ""] + _claims_table(sets)
     if screening is not None:
         lines += ["", "## What decides them: Morris screening", ""] + _screening_section(screening, figures, tol)

@@ -18,6 +18,7 @@ from typing import Any
 from pig_exudyn.analysis.case_analysis import QUANTITY_BY_KEY, CaseAnalysis, ReportOptions, point_sampled_label
 from pig_exudyn.analysis.claims import ClaimResult, ReadingVerdict
 from pig_exudyn.analysis.comparison import Comparison
+from pig_exudyn.analysis.fidelity import IN_BAND, NEAR_BAND, OUTSIDE, band_verdict
 from pig_exudyn.analysis.paper_values import PaperComparison
 from pig_exudyn.report.tables import Table, tips_off_text
 from pig_exudyn.results.formatting import Cell, format_value
@@ -134,6 +135,17 @@ def _against(ours: float, paper: float, tolerance: float) -> Cell:
     return Cell(ours, tolerance_class(ours, paper, tolerance), tip, digits=3)
 
 
+BAND_CSS = {IN_BAND: "tol-ok", NEAR_BAND: "tol-warn", OUTSIDE: "tol-bad"}  #: a band verdict's colour
+
+
+def _band_cell(m: PaperComparison, tolerance: float) -> Cell:
+    """Our reading over every phase of the output clock, coloured by where the paper's number falls."""
+    verdict = band_verdict(m, tolerance)
+    text = m.band.text() if m.band is not None else "-"
+    tip = f"the paper's {format_value(m.paper, 3)} is {verdict} this band" if verdict else ""
+    return Cell(text, BAND_CSS.get(verdict, ""), tip)
+
+
 def paper_peak_table(
     matches: Sequence[tuple[str, PaperComparison]], options: ReportOptions, filter_short: str
 ) -> Table | None:
@@ -152,6 +164,7 @@ def paper_peak_table(
                 _against(m.step, m.paper, options.paper_tolerance),
                 _against(m.filtered, m.paper, options.paper_tolerance),
                 _against(m.paper_rate, m.paper, options.paper_tolerance),
+                _band_cell(m, options.paper_tolerance),
             ]
         )
     if not rows:
@@ -160,11 +173,21 @@ def paper_peak_table(
     rate = options.paper_output_rate_hz
     return Table(
         "Against the paper",
-        ["case", "what [unit] (where)", "paper", "ours raw", f"ours {filter_short}", f"ours @ {rate:g} Hz"],
+        [
+            "case",
+            "what [unit] (where)",
+            "paper",
+            "ours raw",
+            f"ours {filter_short}",
+            f"ours @ {rate:g} Hz",
+            f"@ {rate:g} Hz over phases",
+        ],
         rows,
         f"Green: within ±{tol:.0%} of the paper's value, amber: within ±{2 * tol:.0%}, red: beyond (hover "
         f"for the difference and the paper's words). @ {rate:g} Hz: {point_sampled_label(rate)}, no filter. "
-        "The paper's values are ADAMS outputs at 250 Hz.",
+        f"Over phases: that reading at every phase of the output clock, lowest-highest (median); green where the "
+        f"paper's number lies inside, amber within {tol:.0%} of an edge. The paper's values are ADAMS outputs at "
+        "250 Hz, at one phase nothing fixes.",
         keys=2,
     )
 

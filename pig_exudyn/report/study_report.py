@@ -421,7 +421,7 @@ def build_context(
         tables = [run_table(case.entry), peak_table(case, rate), spectral_table(case, options)]
         matches = compare_with_paper(case, values, options)
         if matches:
-            tables.append(paper_table(matches, rate, case.filter.short))
+            tables.append(paper_table(matches, rate, case.filter.short, options.paper_tolerance))
             paper_matches += [(case.name, m) for m in matches]
         case_sections.append(
             {

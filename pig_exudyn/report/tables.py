@@ -21,6 +21,7 @@ import numpy as np
 from pig_exudyn.analysis.case_analysis import CaseAnalysis, ReportOptions, summary_peak
 from pig_exudyn.analysis.claims import ClaimResult
 from pig_exudyn.analysis.comparison import COMPARE_PEAKS, COMPARE_QUANTITIES, Comparison, LadderConvergence
+from pig_exudyn.analysis.fidelity import DEFAULT_TOLERANCE, band_verdict
 from pig_exudyn.analysis.metrics import PEAK_METRICS
 from pig_exudyn.analysis.paper_values import PaperComparison
 from pig_exudyn.analysis.spectra import EnergyBand
@@ -303,6 +304,7 @@ def peak_table(case: CaseAnalysis, rate_hz: float) -> Table:
             peak = summary_peak(case, key, ev.peak_abs) if name == "record" else ev.peak_abs
             other = coarse.events.get(name)
             filtered = smooth.events.get(name) if smooth is not None else None
+            band = case.phase_band(key, name)
             rows.append(
                 [
                     key,
@@ -315,13 +317,16 @@ def peak_table(case: CaseAnalysis, rate_hz: float) -> Table:
                     ev.min_time_s,
                     peak,
                     other.peak_abs if other else None,
+                    band.text(),
                     filtered.peak_abs if filtered else None,
                 ]
             )
     note = (
         f"Step resolution (raw): every solver step ({case.step['axial_com'].spectrum.sample_rate_hz:.6g} Hz). "
         f"Point-sampled: the same signal read every {1e3 / rate_hz:g} ms without filtering ({rate_hz:g} Hz), "
-        f"which can miss the ~0.2 ms weld spike; {case.filter.label}: the phaseless low-pass filter of crash "
+        f"which can miss the ~0.2 ms weld spike; over phases: that reading at every phase of the output clock, "
+        f"lowest-highest (median): where the clock falls is an accident, so the band is what a {rate_hz:g} Hz "
+        f"output can read; {case.filter.label}: the phaseless low-pass filter of crash "
         f"and impact testing. 'record' |peak| (raw) is the summary's value. Pitch at the front mark = pitch at "
         f"the centre of mass (rigid body)."
     )
@@ -338,6 +343,7 @@ def peak_table(case: CaseAnalysis, rate_hz: float) -> Table:
             "t min [s]",
             "|peak| raw",
             f"|peak| point-sampled @ {rate_hz:g} Hz",
+            f"|peak| @ {rate_hz:g} Hz over phases",
             f"|peak| {flt}",
         ],
         rows,
@@ -400,7 +406,18 @@ def spectral_table(case: CaseAnalysis, options: ReportOptions) -> Table:
     )
 
 
-def paper_table(rows: Sequence[PaperComparison], rate_hz: float, filter_short: str = "") -> Table:
+def _paper_rate_text(r: PaperComparison, tolerance: float) -> str:
+    """The 250 Hz reading of a paper row: phase 0 and its difference; for a peak, the band and the paper in it."""
+    diff = r.relative(r.paper_rate, r.paper)
+    text = format_value(r.paper_rate, 3) + (f" ({diff:+.0%})" if math.isfinite(diff) else "")
+    if r.band is not None and math.isfinite(r.band.high):
+        text += f"; {r.band.text()}: {band_verdict(r, tolerance)}"
+    return text
+
+
+def paper_table(
+    rows: Sequence[PaperComparison], rate_hz: float, filter_short: str = "", tolerance: float = DEFAULT_TOLERANCE
+) -> Table:
     body = [
         [
             r.value.where,
@@ -410,8 +427,7 @@ def paper_table(rows: Sequence[PaperComparison], rate_hz: float, filter_short: s
             r.paper,
             r.step,
             Percent(r.relative(r.step, r.paper)),
-            r.paper_rate,
-            Percent(r.relative(r.paper_rate, r.paper)),
+            _paper_rate_text(r, tolerance),
             r.filtered,
             Percent(r.relative(r.filtered, r.paper)),
         ]
@@ -428,8 +444,7 @@ def paper_table(rows: Sequence[PaperComparison], rate_hz: float, filter_short: s
         "paper",
         "ours (step)",
         "diff (step)",
-        f"ours @ {rate_hz:g} Hz",
-        f"diff @ {rate_hz:g} Hz",
+        f"ours @ {rate_hz:g} Hz (diff; over phases: the paper)",
         f"ours {filter_short}".strip(),
         f"diff {filter_short}".strip(),
     ]
@@ -437,8 +452,10 @@ def paper_table(rows: Sequence[PaperComparison], rate_hz: float, filter_short: s
         "Comparison with the paper",
         columns,
         body,
-        f"diff = (ours - paper) / |paper|; @ {rate_hz:g} Hz: point-sampled, no filter. Case matched by "
-        "drive.velocity and body.com_offset only." + notes,
+        f"diff = (ours - paper) / |paper|; @ {rate_hz:g} Hz: point-sampled, no filter; over phases (peaks): that "
+        f"reading at every phase of the output clock, lowest-highest (median), and the paper's number inside the "
+        f"band, near it (within {tolerance:.0%} of an edge) or outside. Case matched by drive.velocity and "
+        "body.com_offset only." + notes,
         keys=3,
     )
 

@@ -108,25 +108,38 @@ def _steady_state(system: PigSystem, phase: ContactPhase) -> SteadyState:
 
 
 FRICTION_RAMP = (0.0, 0.25, 0.5, 0.75, 1.0)  #: friction fractions of the staged preload solve
+#: the smallest friction stage a failed stage is halved down to before the preload gives up [-]
+MIN_FRICTION_STAGE = 1.0 / 64.0
 
 
 def _solve_preload(system: PigSystem) -> None:
     """Static solves with the friction ramped up, each starting from the previous equilibrium.
 
     The sliding friction leans the rods back; applied at once on a large interference, Newton
-    overshoots, so the friction is switched on in stages, each a contact phase of its own.
+    overshoots, so the friction is switched on in stages (:data:`FRICTION_RAMP`), each a contact
+    phase of its own. A stage whose Newton fails (near the rods' fold-back Newton can cycle: seen with
+    stiff contacts and long rods) is retried from the last equilibrium at half the friction step,
+    down to :data:`MIN_FRICTION_STAGE`. The equilibrium does not depend on the path: the stages only
+    give Newton a start near it, and a case that converges on the shipped ramp takes exactly it.
     """
     cfg, mbs = system.config, system.mbs
     settings = static_settings(cfg)
-    for fraction in FRICTION_RAMP:
+    stages, reached = list(FRICTION_RAMP), None
+    while stages:
+        fraction = stages[0]
         try:
             with system.contact_phase(sliding_phase(cfg, fraction)):
                 mbs.SolveStatic(settings)
         except exu.ExudynError as exc:
-            raise SimulationError(
-                f"preload (steady sliding) solve failed at {fraction:.0%} friction: {exc}{folding_hint(cfg)}"
-            ) from None
+            half = None if reached is None else reached + 0.5 * (fraction - reached)
+            if half is None or half - reached < MIN_FRICTION_STAGE:
+                raise SimulationError(
+                    f"preload (steady sliding) solve failed at {fraction:.0%} friction: {exc}{folding_hint(cfg)}"
+                ) from None
+            stages.insert(0, half)  # SolveStatic starts again from the initial state: the last equilibrium
+            continue
         _make_initial(mbs)
+        reached = stages.pop(0)
 
 
 def folding_hint(cfg: PigConfig) -> str:

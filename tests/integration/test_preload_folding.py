@@ -23,3 +23,30 @@ def test_folding_rods_fail_the_preload_with_the_reason(paper_config):
         preloaded_system(config)
     message = str(info.value)
     assert "preload (steady sliding) solve failed" in message and "fold back" in message and "\n" not in message
+
+
+#: morris-008-a0 of the screening (seed 14): stiff tips, heavy long rods near fold-back (F l ~ 0.9 k3). The
+#: tree's Newton cycled at 25 % friction on the shipped ramp; the redundant form's converged.
+NEAR_FOLDING = {
+    "contact.stiffness": 310723.25,
+    "contact.damping": 300.0,
+    "contact.damping_depth": 5.848e-5,
+    "contact.tip_radius": 0.0026667,
+    "disc.rod_length": 0.022,
+    "disc.block_mass": 0.001,
+    "disc.rod_mass": 0.02,
+    "disc.interference": 0.0006,
+    "disc.front_position": 0.06,
+    "disc.rear_position": -0.099,
+}
+
+
+@pytest.mark.slow
+def test_a_stage_that_cycles_is_halved_and_both_forms_reach_the_same_equilibrium(paper_config):
+    minimal = paper_config.replace(**NEAR_FOLDING, **{"model.coordinates": "minimal"})
+    redundant = paper_config.replace(**NEAR_FOLDING, **{"model.coordinates": "redundant"})
+    _, tree = preloaded_system(minimal)
+    _, joints = preloaded_system(redundant)
+    # the same mechanism in other coordinates: the steady friction agrees to the static tolerance (1e-8)
+    assert tree.friction_force_n == pytest.approx(joints.friction_force_n, rel=1e-7)
+    assert tree.normal_force_front_n == pytest.approx(joints.normal_force_front_n, rel=1e-6)

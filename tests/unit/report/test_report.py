@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 from pathlib import Path
 
 import numpy as np
@@ -244,6 +245,10 @@ def test_peaks_per_disc_event_and_at_the_paper_rate(written):
     assert rear[4] == pytest.approx(pitch.max(), rel=1e-8)
     for row in rows.values():
         assert row[9] <= row[8] * (1 + 1e-9)  # sampling at 250 Hz never reads more
+        low, high, median = map(float, re.fullmatch(r"(\S+)-(\S+) \(median (\S+)\)", row[10]).groups())
+        # phase 0 is one of the phases; no phase reads more than the record, 3 significant digits shown
+        assert low <= row[9] * (1 + 5e-3) and row[9] <= high * (1 + 5e-3) and high <= row[8] * (1 + 5e-3)
+        assert low <= median <= high
     spectra = _case_tables(written, "v1.5_mid")["Spectra"].rows
     assert {round(r[2], 6) for r in spectra} == {1 / STEP, 250.0}  # every spectrum states its rate
 
