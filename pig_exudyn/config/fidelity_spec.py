@@ -8,6 +8,8 @@
     screening: ../results/fidelity_screening   # a design study with at: {drive.velocity: [...]}
     calibrations:                        # calibration report folders: one per discrete choice compared
       - ../results/paper_fit_calibration
+    mechanisms:                          # mechanism kind -> the study that tests it
+      adams_impact: ../results/adams_impact_convergence
     sets:                                # parameter set -> its result folders
       paper:
         studies: [../results/paper_velocity, ../results/paper_com_position]
@@ -26,7 +28,9 @@ from pig_exudyn.config._yaml import has_top_level_key, read_yaml_mapping
 from pig_exudyn.config.units import to_si
 from pig_exudyn.errors import ConfigError
 
-FIDELITY_KEYS = ("name", "description", "tolerance", "screening", "calibrations", "sets")
+FIDELITY_KEYS = ("name", "description", "tolerance", "screening", "calibrations", "sets", "mechanisms")
+#: the mechanisms a fidelity file can name, each read from one study folder (pig_exudyn.analysis.mechanisms)
+MECHANISM_KINDS = ("adams_impact",)
 FIDELITY_MARKERS = ("sets", "calibrations", "screening")  #: keys that make a YAML file a fidelity file
 SET_KEYS = ("studies", "modes")
 
@@ -51,6 +55,8 @@ class FidelitySpec:
     calibrations: tuple[Path, ...]
     sets: tuple[SetEvidence, ...]
     source: str
+    #: mechanism kind (one of :data:`MECHANISM_KINDS`) and the study folder that tests it
+    mechanisms: tuple[tuple[str, Path], ...] = ()
 
 
 def is_fidelity_file(path: str | Path) -> bool:
@@ -112,7 +118,21 @@ def load_fidelity_spec(path: str | Path) -> FidelitySpec:
     if not isinstance(sets, dict) or not sets:
         raise ConfigError("must map parameter-set names to their result folders", source=source, key="sets")
     evidence = tuple(_set(base, str(k), v, source) for k, v in sets.items())
-    return FidelitySpec(name, str(data.get("description", "")), tolerance, screening, calibrations, evidence, source)
+    mechanisms = _mechanisms(base, data.get("mechanisms") or {}, source)
+    return FidelitySpec(
+        name, str(data.get("description", "")), tolerance, screening, calibrations, evidence, source, mechanisms
+    )
+
+
+def _mechanisms(base: Path, value: Any, source: str) -> tuple[tuple[str, Path], ...]:
+    if not isinstance(value, dict):
+        raise ConfigError("must map mechanism kinds to their study folders", source=source, key="mechanisms")
+    for kind in value:
+        if kind not in MECHANISM_KINDS:
+            raise ConfigError(
+                f"unknown mechanism; known: {', '.join(MECHANISM_KINDS)}", source=source, key=f"mechanisms.{kind}"
+            )
+    return tuple((str(k), _folder(base, v, source, f"mechanisms.{k}")) for k, v in value.items())
 
 
 def _set(base: Path, name: str, value: Any, source: str) -> SetEvidence:

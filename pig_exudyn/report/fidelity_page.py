@@ -20,6 +20,7 @@ from pig_exudyn.report.fidelity_figures import FIGURES, draw_fidelity_figures
 from pig_exudyn.report.fidelity_readings import (
     fidelity_record,
     read_calibration,
+    read_mechanisms,
     read_screening,
     read_set,
     rows_from_record,
@@ -80,10 +81,11 @@ def write_fidelity_page(
 
     calibrations = [read_calibration(folder) for folder in spec.calibrations]
     figures = draw_fidelity_figures(out_dir / FIGURES, sets, screening, spec.tolerance)
-    markdown = fidelity_markdown(spec, values, sets, screening, calibrations, figures, screening_notes)
+    mechanisms = read_mechanisms(spec, sets, options, (kept_page or {}).get("mechanisms", []))
+    markdown = fidelity_markdown(spec, values, sets, screening, calibrations, figures, screening_notes, mechanisms)
     md = out_dir / "fidelity.md"
     write_text_atomic(md, markdown)
     html = markdown_twin(md, "Fidelity to the paper", provenance=[("fidelity file", Path(spec.source).name)])
     record = out_dir / "fidelity.json"
-    write_json_atomic(record, fidelity_record(spec, sets, screening, calibrations))
+    write_json_atomic(record, fidelity_record(spec, sets, screening, calibrations, mechanisms))
     return {"md": md, "html": html, "json": record}

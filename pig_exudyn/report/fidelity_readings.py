@@ -20,18 +20,17 @@ from pig_exudyn.analysis.case_analysis import CaseAnalysis, ReportOptions, analy
 from pig_exudyn.analysis.claims import ClaimResult
 from pig_exudyn.analysis.fidelity import (
     AxialShare,
-    Mechanism,
     PaperRow,
     Score,
     Screening,
     axial_share,
     claim_verdicts,
     paper_rows,
-    phase_mechanism,
     ranking,
     score,
     screen,
 )
+from pig_exudyn.analysis.mechanisms import Mechanism, impact_mechanism, phase_mechanism
 from pig_exudyn.analysis.modal import load_table2
 from pig_exudyn.analysis.paper_values import PaperComparison, PaperValue, load_paper_values
 from pig_exudyn.analysis.sampling_phase import PhaseBand
@@ -64,10 +63,41 @@ def set_scores(sets: Sequence[SetReading], tolerance: float) -> dict[str, Score]
     }
 
 
-def set_mechanisms(spec: FidelitySpec, sets: Sequence[SetReading]) -> list[Mechanism]:
-    """The mechanisms tested on each set (today the 250 Hz output phase, :func:`phase_mechanism`)."""
+def read_mechanisms(
+    spec: FidelitySpec, sets: Sequence[SetReading], options: ReportOptions, kept: Sequence[Mapping[str, Any]] = ()
+) -> list[Mechanism]:
+    """Every mechanism of the page: the output phase on each set, then each study of ``spec.mechanisms``.
+
+    A mechanism study whose time series are missing (a clean checkout has none) is read from the
+    page's last ``fidelity.json`` (``kept``: its ``mechanisms`` list), and its evidence says so.
+    """
     studies = {e.name: ", ".join(Path(f).name for f in e.studies) for e in spec.sets}
-    return [phase_mechanism(s.name, s.rows, studies.get(s.name, ""), spec.tolerance) for s in sets]
+    found = [phase_mechanism(s.name, s.rows, studies.get(s.name, ""), spec.tolerance) for s in sets]
+    kept_by_study = {m.get("study"): m for m in kept}
+    for kind, folder in spec.mechanisms:
+        result = load_result(folder)
+        cases, skipped = analyse_study(result, options)
+        if skipped and folder.name in kept_by_study:
+            entry = dict(kept_by_study[folder.name])
+            entry["table"] = tuple(entry.get("table") or ())
+            found.append(Mechanism(**entry))
+            continue
+        set_name = next((c.parameter_set for c in result.summary.cases if c.parameter_set), "")
+        found.append(MECHANISM_READERS[kind](cases, folder.name, _exponent(result), spec.tolerance, set_name))
+    return found
+
+
+#: a mechanism kind of the fidelity file -> the function that reads its study
+MECHANISM_READERS = {"adams_impact": impact_mechanism}
+
+
+def _exponent(result) -> float:
+    """The contact force exponent of a study's cases (their ``config.json``) [-]; NaN if none says."""
+    for config in result.configs.values():
+        value = (config.get("contact.exponent") or {}).get("value")
+        if value is not None:
+            return float(value)
+    return math.nan
 
 
 def screening_design(folder: Path) -> Design | None:
@@ -221,6 +251,17 @@ def _json_number(value: Any) -> float | None:
     return float(value) if value is not None and math.isfinite(float(value)) else None
 
 
+def _json_ready(value: Any) -> Any:
+    """A record with every NaN as None, through lists, tuples and mappings (JSON has no NaN)."""
+    if isinstance(value, float):
+        return _json_number(value)
+    if isinstance(value, Mapping):
+        return {k: _json_ready(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_json_ready(v) for v in value]
+    return value
+
+
 def _from_json(value: Any) -> float:
     """The inverse of :func:`_json_number`: NaN where JSON holds None."""
     return math.nan if value is None else float(value)
@@ -332,6 +373,7 @@ def fidelity_record(
     sets: Sequence[SetReading],
     screening: Screening | None,
     calibrations: Sequence[Mapping[str, Any]],
+    mechanisms: Sequence[Mechanism] = (),
 ) -> dict[str, Any]:
     """``fidelity.json``: every number of the page (each set's values, claims and axial shares, the screening).
 
@@ -397,6 +439,6 @@ def fidelity_record(
                 for r in screening.claims
             ],
         }
-    record["mechanisms"] = [dataclasses.asdict(m) for m in set_mechanisms(spec, sets)]
+    record["mechanisms"] = [_json_ready(dataclasses.asdict(m)) for m in mechanisms]
     record["calibrations"] = [c.get("folder") for c in calibrations]
     return record

@@ -32,9 +32,10 @@ from pig_exudyn.analysis.fidelity import (
     row_holds,
     within,
 )
+from pig_exudyn.analysis.mechanisms import Mechanism
 from pig_exudyn.analysis.modal import load_table2
 from pig_exudyn.config.fidelity_spec import FidelitySpec
-from pig_exudyn.report.fidelity_readings import SetReading, set_mechanisms, set_scores
+from pig_exudyn.report.fidelity_readings import SetReading, set_scores
 from pig_exudyn.results.formatting import format_value
 
 #: Groups of screened numbers the page counts as reproduced together (label, output keys)
@@ -122,16 +123,31 @@ def score_line(name: str, sc: Score, tolerance: float) -> str:
     )
 
 
-def _mechanisms_section(spec: FidelitySpec, sets: Sequence[SetReading]) -> list[str]:
+def _mechanisms_section(mechanisms: Sequence[Mechanism]) -> list[str]:
     """Each tested hypothesis of what makes the paper's numbers, per set: verdict and evidence."""
-    mechanisms = set_mechanisms(spec, sets)
     lines = []
     for name in dict.fromkeys(m.name for m in mechanisms):
         first = next(m for m in mechanisms if m.name == name)
         lines += [f"**{name}**: {first.hypothesis}.", "", "| set | verdict | evidence | studies |", "|---|---|---|---|"]
         lines += [f"| {m.set} | {m.verdict} | {_md(m.evidence)} | {m.study} |" for m in mechanisms if m.name == name]
         lines.append("")
+        for m in (m for m in mechanisms if m.name == name and m.table):
+            lines += _mechanism_table(m.table) + [""]
     return lines
+
+
+def _mechanism_table(rows: Sequence[Mapping[str, Any]]) -> list[str]:
+    """A mechanism's numbers, a row per condition (lists joined by " / ")."""
+    head = list(rows[0])
+
+    def cell(value: Any) -> str:
+        if isinstance(value, (list, tuple)):
+            return " / ".join(cell(v) for v in value) or "-"
+        return _md(format_value(value, 4) if isinstance(value, float) else str(value))
+
+    return ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)] + [
+        "| " + " | ".join(cell(row.get(k)) for k in head) + " |" for row in rows
+    ]
 
 
 def _claims_table(sets: Sequence[SetReading]) -> list[str]:
@@ -354,6 +370,7 @@ def fidelity_markdown(
     calibrations: Sequence[Mapping[str, Any]],
     figures: Mapping[str, str],
     screening_notes: Sequence[str] = (),
+    mechanisms: Sequence[Mechanism] = (),
 ) -> str:
     """The page's Markdown: findings, the paper's values and claims per set, screening, calibrations.
 
@@ -424,7 +441,7 @@ def fidelity_markdown(
                 f"{format_value(share.drive_g, 3)} | {format_value(share.through_discs_g, 3)} | "
                 f"{format_value(share.drive_max_g, 3)} |"
             )
-    lines += ["", "## Mechanisms", ""] + _mechanisms_section(spec, sets)
+    lines += ["", "## Mechanisms", ""] + _mechanisms_section(mechanisms)
     lines += ["", "## The paper's claims", ""] + _claims_table(sets)
     if screening is not None:
         lines += ["", "## What decides them: Morris screening", ""] + _screening_section(screening, figures, tol)

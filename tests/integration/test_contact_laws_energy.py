@@ -35,11 +35,17 @@ def test_steady_state_depends_on_the_elastic_part_only():
         assert other.normal_force_front_n == pytest.approx(steady[0].normal_force_front_n, rel=1e-6)
 
 
-def test_adams_defaults_preload_solves():
-    # k = 3.98e11 N/m^2.2: the tips take ~6 % of the interference; a linear-share initial guess fails here
-    _, steady = preloaded_system(resolve_config(load_parameter_set("adams_defaults"), SHORT))
+def test_adams_defaults_preload_solves_in_both_coordinate_forms():
+    # k = 3.98e11 N/m^2.2: the tips take ~6 % of the interference; a linear-share initial guess fails here.
+    # The tree's Newton cycled at 25 % friction on the shipped ramp until a failed stage was halved.
+    adams = resolve_config(load_parameter_set("adams_defaults"), SHORT)
+    assert adams.model.coordinates == "minimal"  # the shipped default, inherited from paper
+    _, steady = preloaded_system(adams)
     assert steady.friction_force_n > 0.0
     assert steady.normal_force_front_n > 0.0 and steady.normal_force_rear_n > 0.0
+    _, joints = preloaded_system(adams.replace(**{"model.coordinates": "redundant"}))
+    assert steady.friction_force_n == pytest.approx(joints.friction_force_n, rel=1e-7)
+    assert steady.normal_force_front_n == pytest.approx(joints.normal_force_front_n, rel=1e-6)
 
 
 @pytest.mark.slow

@@ -49,6 +49,7 @@ def spec_file(tmp_path, evidence, repo_root):
         description: the paper set only
         tolerance: 25 %
         calibrations: [{repo_root / "results" / "paper_fit_calibration"}]
+        mechanisms: {{adams_impact: {evidence / "paper_velocity"}}}
         sets:
           paper:
             studies: [{evidence / "paper_velocity"}, {evidence / "paper_com_position"}]
@@ -72,6 +73,13 @@ def test_page_lists_every_quoted_number_and_checks_velocity_claims_on_distinct_s
     axial = values["axial_peak_v1.5|peak |x|, record"]
     assert axial["paper"] == 9.09 and axial["paper_rate"] <= axial["step"] * (1 + 1e-9)  # a sample is no larger
     assert (out / "fidelity.html").is_file() and (out / "fidelity_figures" / "values.png").is_file()
+    # the 250 Hz reading over the sampling phase: phase 0 is in the band, the band's top is the raw peak
+    assert axial["band_low"] <= axial["paper_rate"] <= axial["band_high"] == pytest.approx(axial["step"], rel=1e-6)
+    mechanisms = {(m["name"], m["set"]): m for m in record["mechanisms"]}
+    assert mechanisms[("250 Hz output phase", "paper")]["verdict"] in ("explains", "partly", "does not")
+    impact = mechanisms[("stiff lip-on-bead impact (ADAMS contact)", "paper")]  # a one-step study: no ladder
+    assert impact["verdict"] == "does not" and "not converged" in impact["evidence"] and len(impact["table"]) == 3
+    assert "## Mechanisms" in markdown and "| velocity_m_s |" in markdown
     fit = markdown.split("## Fits to the paper's responses")[1].split("\n## ")[0]
     assert "| axial_peak_v2.5 | held out |" in fit and "| axial_peak_v1.5 | fitted |" in fit  # judged apart
     parameters = [line for line in fit.splitlines() if line.startswith("| `")]
@@ -98,6 +106,8 @@ def test_without_time_series_the_page_keeps_its_last_numbers(spec_file, evidence
     assert main(["fidelity", str(spec_file), "--out", str(out), "--force"]) == 0
     after = json.loads((out / "fidelity.json").read_text(encoding="utf-8"))["sets"]["paper"]
     assert after["values"] == before["values"] and after["claims"] == before["claims"]
+    kept = json.loads((out / "fidelity.json").read_text(encoding="utf-8"))["mechanisms"]
+    assert [m for m in kept if m["study"] == "paper_velocity"]  # the mechanism study's numbers kept too
     assert "numbers kept from this page's last build" in (out / "fidelity.md").read_text(encoding="utf-8")
 
 
@@ -108,6 +118,8 @@ def test_without_time_series_the_page_keeps_its_last_numbers(spec_file, evidence
         ("name: f\nsets: {}\n", "sets"),
         ("name: f\ntolerance: 250 %\nsets: {paper: {studies: []}}\n", "tolerance"),
         ("name: f\nscreenin: x\nsets: {paper: {studies: []}}\n", "screenin"),
+        ("name: f\nmechanisms: {no_such: .}\nsets: {paper: {studies: []}}\n", "mechanisms.no_such"),
+        ("name: f\nmechanisms: [x]\nsets: {paper: {studies: []}}\n", "mechanisms"),
     ],
 )
 def test_bad_fidelity_files_are_one_line_naming_the_key(tmp_path, text, key):

@@ -16,5 +16,3 @@ parameters:
     friction: {value: adams, source: "ADAMS contact friction: 0 -> mu_static up to the stiction transition velocity, mu_static -> mu_dynamic up to the friction transition velocity"}
     stiction_velocity: {value: 0.1 m/s, source: "ADAMS View contact default stiction transition velocity"}
     friction_transition_velocity: {value: 1 m/s, source: "ADAMS View contact default friction transition velocity"}
-  model:
-    coordinates: {value: redundant, source: "the kinematic tree's steady-sliding preload does not converge with this contact (SolveStatic fails at 25 % friction, seen on the minimal default); the bodies-and-joints form solves it"}

@@ -8,18 +8,15 @@ import math
 import pytest
 
 from pig_exudyn.analysis.fidelity import (
-    DOES_NOT,
-    EXPLAINS,
     IN_BAND,
     NEAR_BAND,
     OUTSIDE,
-    PARTLY,
     band_verdict,
     frequency_holds,
-    phase_mechanism,
     row_holds,
     score,
 )
+from pig_exudyn.analysis.mechanisms import DOES_NOT, EXPLAINS, PARTLY, phase_mechanism
 from pig_exudyn.analysis.paper_values import PaperComparison, load_paper_values
 from pig_exudyn.analysis.sampling_phase import PhaseBand
 

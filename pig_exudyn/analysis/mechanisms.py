@@ -1,0 +1,268 @@
+"""Mechanisms: hypotheses for what makes the paper's numbers what they are, each tested on a study, with a verdict.
+
+The fidelity review's standard: not a fit of an input to the paper's outputs, but a mechanism, its
+study, its numbers at each reading and a verdict (:data:`EXPLAINS`, :data:`PARTLY`, :data:`DOES_NOT`)
+with the evidence. Each function here reads analysed cases (no Exudyn) and returns a :class:`Mechanism`:
+
+* :func:`phase_mechanism` - the paper's 250 Hz output phase (the reading, not the physics);
+* :func:`impact_mechanism` - a stiff lip-on-bead impact as ADAMS computes it (``adams_defaults``),
+  converged in the step, read raw, filtered and at 250 Hz over the sampling phase.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+
+from pig_exudyn.analysis.case_analysis import CaseAnalysis
+from pig_exudyn.analysis.fidelity import band_verdict, row_holds, within
+from pig_exudyn.analysis.paper_values import PaperComparison
+
+EXPLAINS, PARTLY, DOES_NOT = "explains", "partly", "does not"  #: a mechanism's verdict
+AXIAL_PEAK_KEYS = {v: f"axial_peak_v{v:g}|peak |x|, record" for v in (1.5, 2.5, 3.5)}  #: Sec. 5.1's axial peaks
+PAPER_PLATEAU = 20.06 / 19.63  #: [-] the paper's axial peak 3.5 over 2.5 m/s (Sec. 5.1 (1)): +2.2 %
+
+
+@dataclass(frozen=True)
+class Mechanism:
+    """A hypothesis for what makes the paper's numbers what they are, tested on one set, with a verdict."""
+
+    name: str
+    set: str  #: the parameter set it was tested on
+    hypothesis: str
+    verdict: str  #: :data:`EXPLAINS`, :data:`PARTLY` or :data:`DOES_NOT`
+    evidence: str
+    study: str  #: where the numbers come from
+    #: the numbers behind the verdict, one mapping per row (velocity, readings, ...), JSON-ready
+    table: tuple[dict, ...] = field(default_factory=tuple)
+
+
+def phase_mechanism(set_name: str, rows: Mapping[str, PaperComparison], study: str, tolerance: float) -> Mechanism:
+    """Test whether the paper's 250 Hz output phase explains its peaks where our step reading misses them.
+
+    A peak the step reading misses by more than ``tolerance`` but whose 250 Hz phase band holds the
+    paper's number (within ``tolerance`` of an edge) is explained by where the output clock fell; the
+    verdict is :data:`EXPLAINS` if every missed peak is, :data:`PARTLY` if some are, :data:`DOES_NOT`
+    if none (or none is missed: nothing to explain). Sampling only lowers a peak (the band's top is the raw
+    peak), so the phase can explain a paper number below our raw peak, never one above it. The evidence
+    names the Sec. 5.1 axial bands and whether the paper's
+    +2 % from 2.5 to 3.5 m/s is smaller than what the phase alone moves a reading.
+
+    Parameters
+    ----------
+    set_name : str
+        The set's name.
+    rows : mapping
+        The set's compared numbers by key.
+    study : str
+        The studies the rows come from (for the record).
+    tolerance : float
+        Relative tolerance on magnitudes [-].
+
+    Returns
+    -------
+    Mechanism
+        The verdict and its evidence.
+    """
+    peaks = [r for r in rows.values() if r.band is not None and math.isfinite(r.band.high)]
+    missed = [r for r in peaks if not row_holds(r, "step", tolerance)]
+    explained = [r for r in missed if row_holds(r, "band", tolerance)]
+    verdict = DOES_NOT if not explained else EXPLAINS if len(explained) == len(missed) else PARTLY
+    axial = [(v, rows[k]) for v, k in AXIAL_PEAK_KEYS.items() if k in rows and rows[k].band is not None]
+    bands = "; ".join(
+        f"{v:g} m/s: paper {r.paper:.3g} g, ours {r.band.text()} g ({band_verdict(r, tolerance)})" for v, r in axial
+    )
+    spreads = [r.band.spread for v, r in axial if v >= 2.5]
+    plateau = (
+        f"the phase alone moves the axial reading by x{min(spreads):.2f}-{max(spreads):.2f} at 2.5-3.5 m/s, more "
+        f"than the paper's x{PAPER_PLATEAU:.3f} from 2.5 to 3.5 m/s: that plateau is inside the reading's scatter"
+        if spreads and min(spreads) > PAPER_PLATEAU
+        else "the phase moves the axial reading less than the paper's +2 % plateau"
+        if spreads
+        else "no axial band at 2.5-3.5 m/s"
+    )
+    above = sum(abs(r.paper) > abs(r.step) for r in missed)
+    evidence = (
+        f"{len(missed)} of {len(peaks)} peaks missed by more than {tolerance:.0%} at step resolution, "
+        f"{len(explained)} of them held by the 250 Hz band over the sampling phase; {above} of the missed paper "
+        f"numbers lie above our raw peak, which no sampling phase reaches; axial: {bands}; {plateau}"
+    )
+    hypothesis = (
+        "the paper reads its peaks at 250 Hz (Sec. 4.2), one phase of an output clock that nothing fixes; a weld "
+        "spike of 2.9-6.7 ms is hit or missed by that phase, so the paper's peaks are one draw from our band"
+    )
+    return Mechanism("250 Hz output phase", set_name, hypothesis, verdict, evidence, study)
+
+
+#: [g] the paper's axial peaks of the centre of mass, Sec. 5.1 (1): "9.09 g, 19.63 g and 20.06 g"
+PAPER_AXIAL_G = {1.5: 9.09, 2.5: 19.63, 3.5: 20.06}
+STEP_AGREEMENT = 0.02  #: [-] a ladder's peak is converged where its two finest steps agree within this
+AXIAL_PEAK = "peak_axial_acc_com_g"  #: the summary's raw axial peak of the centre of mass [g]
+
+
+def hertz_growth_exponent(exponent: float) -> float:
+    """The velocity exponent of an impact peak under a contact force k d^e: 2e / (e + 1) [-].
+
+    The impact of a mass m at speed v on k d^e stops it at d_max with m v^2 / 2 = k d_max^(e+1) / (e + 1),
+    so the peak force k d_max^e grows as v^(2e/(e+1)) (Hertz: e = 3/2 gives 6/5; ADAMS' default e = 2.2
+    gives 1.375).
+
+    Parameters
+    ----------
+    exponent : float
+        The contact force exponent e [-].
+
+    Returns
+    -------
+    float
+        2e / (e + 1) [-].
+    """
+    return 2.0 * exponent / (exponent + 1.0)
+
+
+@dataclass(frozen=True)
+class LadderPeak:
+    """The axial peak of one speed over a step ladder: its two finest steps and the finest's readings."""
+
+    velocity: float  #: [m/s]
+    steps: tuple[float, ...]  #: [s] the ladder's steps, coarsest first
+    raw: tuple[float, ...]  #: [g] the raw peak at each step
+    filtered: float  #: [g] the finest step's peak through the report's filter
+    band_low: float  #: [g] the finest step's 250 Hz reading over the sampling phase
+    band_median: float  #: [g]
+    band_high: float  #: [g]
+
+    @property
+    def agreement(self) -> float:
+        """|finest - next| / finest of the raw peak [-]; NaN below two steps."""
+        if len(self.raw) < 2 or not self.raw[-1]:
+            return math.nan
+        return abs(self.raw[-1] - self.raw[-2]) / abs(self.raw[-1])
+
+    @property
+    def converged(self) -> bool:
+        """True where the two finest steps agree within :data:`STEP_AGREEMENT`."""
+        return math.isfinite(self.agreement) and self.agreement <= STEP_AGREEMENT
+
+
+def ladder_peaks(cases: Sequence[CaseAnalysis]) -> list[LadderPeak]:
+    """Group a ladder study's cases by ``drive.velocity``, order each by ``solver.step``: the axial peak per speed.
+
+    Parameters
+    ----------
+    cases : sequence of CaseAnalysis
+        The analysed ok cases of a study whose cases differ in drive.velocity and solver.step.
+
+    Returns
+    -------
+    list of LadderPeak
+        One per speed, slowest first.
+    """
+    by_speed: dict[float, list[CaseAnalysis]] = {}
+    for case in cases:
+        by_speed.setdefault(round(float(case.entry.parameter("drive.velocity", math.nan)), 6), []).append(case)
+    peaks = []
+    for velocity in sorted(v for v in by_speed if math.isfinite(v)):
+        ladder = sorted(by_speed[velocity], key=lambda c: -float(c.entry.parameter("solver.step", math.nan)))
+        finest = ladder[-1]
+        filtered = finest.filtered.get("axial_com")
+        band = finest.phase_band("axial_com")
+        peaks.append(
+            LadderPeak(
+                velocity,
+                tuple(float(c.entry.parameter("solver.step", math.nan)) for c in ladder),
+                tuple(float(c.entry.peak(AXIAL_PEAK) or math.nan) for c in ladder),
+                filtered.events["record"].peak_abs if filtered is not None else math.nan,
+                band.low,
+                band.median,
+                band.high,
+            )
+        )
+    return peaks
+
+
+def _reading_holds(peak: LadderPeak, paper: float, tolerance: float) -> list[str]:
+    """The readings of the finest step that reproduce the paper's number."""
+    held = [
+        name for name, value in (("raw", peak.raw[-1]), ("filtered", peak.filtered)) if within(value, paper, tolerance)
+    ]
+    if math.isfinite(peak.band_high) and peak.band_low * (1 - tolerance) <= paper <= peak.band_high * (1 + tolerance):
+        held.append("250 Hz band")
+    return held
+
+
+def impact_mechanism(
+    cases: Sequence[CaseAnalysis], study: str, exponent: float, tolerance: float, set_name: str = "adams_defaults"
+) -> Mechanism:
+    """Test whether a stiff lip-on-bead impact (ADAMS' contact) gives the paper's axial peaks and their growth.
+
+    Parameters
+    ----------
+    cases : sequence of CaseAnalysis
+        The analysed cases of the step ladder (:func:`ladder_peaks`).
+    study : str
+        The study's name.
+    exponent : float
+        The contact force exponent of its set [-] (ADAMS' default 2.2), for the Hertz growth.
+    tolerance : float
+        Relative tolerance on the peaks [-].
+    set_name : str
+        The parameter set the study ran (for the record).
+
+    Returns
+    -------
+    Mechanism
+        :data:`EXPLAINS` where every paper speed is converged and reproduced at some reading,
+        :data:`PARTLY` where some are, :data:`DOES_NOT` where none is; unconverged speeds never count.
+    """
+    peaks = [p for p in ladder_peaks(cases) if p.velocity in PAPER_AXIAL_G]
+    table, reproduced = [], 0
+    for p in peaks:
+        paper = PAPER_AXIAL_G[p.velocity]
+        held = _reading_holds(p, paper, tolerance) if p.converged else []
+        reproduced += bool(held)
+        table.append(
+            {
+                "velocity_m_s": p.velocity,
+                "paper_g": paper,
+                "steps_s": list(p.steps),
+                "raw_g": list(p.raw),
+                "finest_two_agree": p.agreement,
+                "converged": p.converged,
+                "filtered_g": p.filtered,
+                "band_g": [p.band_low, p.band_median, p.band_high],
+                "reproduced_by": held,
+            }
+        )
+    verdict = DOES_NOT if not reproduced else EXPLAINS if reproduced == len(PAPER_AXIAL_G) == len(peaks) else PARTLY
+    growth = _growth_text(peaks, exponent)
+    rows = "; ".join(_ladder_text(p) for p in peaks)
+    hypothesis = (
+        "the paper's axial peaks are a stiff lip-on-bead impact under ADAMS View's default contact (IMPACT, "
+        f"e = {exponent:g}); such a peak grows as v^{hertz_growth_exponent(exponent):.3f}"
+    )
+    evidence = (
+        f"{reproduced} of {len(PAPER_AXIAL_G)} speeds converged and reproduced within {tolerance:.0%}; {rows}; {growth}"
+    )
+    name = "stiff lip-on-bead impact (ADAMS contact)"
+    return Mechanism(name, set_name, hypothesis, verdict, evidence, study, tuple(table))
+
+
+def _ladder_text(p: LadderPeak) -> str:
+    state = "converged" if p.converged else "not converged"
+    return (
+        f"{p.velocity:g} m/s: raw {p.raw[-1]:.3g} g at {p.steps[-1]:.3g} s ({state}, finest two "
+        f"{100 * p.agreement:.1f} % apart), filtered {p.filtered:.3g} g, 250 Hz {p.band_low:.3g}-{p.band_high:.3g} g "
+        f"against the paper's {PAPER_AXIAL_G[p.velocity]:g} g"
+    )
+
+
+def _growth_text(peaks: Sequence[LadderPeak], exponent: float) -> str:
+    by_speed = {p.velocity: p.raw[-1] for p in peaks}
+    if 1.5 not in by_speed or 2.5 not in by_speed:
+        return "growth not measured (no 1.5 and 2.5 m/s ladders)"
+    ours = by_speed[2.5] / by_speed[1.5]
+    hertz = (2.5 / 1.5) ** hertz_growth_exponent(exponent)
+    paper = PAPER_AXIAL_G[2.5] / PAPER_AXIAL_G[1.5]
+    return f"growth 1.5 -> 2.5 m/s: ours x{ours:.2f}, a Hertz-type impact x{hertz:.2f}, the paper x{paper:.2f}"

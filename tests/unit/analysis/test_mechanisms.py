@@ -1,0 +1,66 @@
+"""The impact mechanism read from a step ladder (analysis.mechanisms), on stand-in cases with known peaks."""
+
+from __future__ import annotations
+
+import math
+from types import SimpleNamespace
+
+import pytest
+
+from pig_exudyn.analysis.mechanisms import (
+    DOES_NOT,
+    EXPLAINS,
+    PARTLY,
+    hertz_growth_exponent,
+    impact_mechanism,
+    ladder_peaks,
+)
+from pig_exudyn.analysis.sampling_phase import PhaseBand
+
+
+def case(velocity: float, step: float, raw: float, filtered: float, band: tuple[float, float, float]):
+    """A stand-in analysed case: what the ladder reads of it (parameters, summary peak, filtered, band)."""
+    params = {"drive.velocity": velocity, "solver.step": step}
+    entry = SimpleNamespace(parameter=lambda k, d=None: params.get(k, d), peak=lambda k: raw)
+    flt = SimpleNamespace(events={"record": SimpleNamespace(peak_abs=filtered)})
+    return SimpleNamespace(
+        entry=entry,
+        filtered={"axial_com": flt},
+        phase_band=lambda key: PhaseBand(band[0], band[1], band[2], band[0], 320, 250.0),
+    )
+
+
+def ladder(velocity, raws, filtered, band):
+    steps = [1e-5 / 2**i for i in range(len(raws))]
+    return [case(velocity, h, r, filtered, band) for h, r in zip(steps, raws)]
+
+
+@pytest.mark.parametrize(("e", "expected"), [(1.0, 1.0), (1.5, 1.2), (2.2, 1.375)])
+def test_the_hertz_growth_exponent(e, expected):
+    # 1/2 m v^2 = k d^(e+1)/(e+1) and F = k d^e: F ~ v^(2e/(e+1)); a linear spring's peak grows as v
+    assert hertz_growth_exponent(e) == pytest.approx(expected)
+
+
+def test_ladders_are_grouped_by_speed_and_ordered_coarse_to_fine():
+    cases = ladder(2.5, [31.6, 48.2, 50.0], 5.0, (2.0, 9.0, 50.0))[::-1] + ladder(1.5, [53.7, 62.9], 4.0, (1, 2, 3))
+    peaks = ladder_peaks(cases)
+    assert [p.velocity for p in peaks] == [1.5, 2.5]
+    assert peaks[1].raw == (31.6, 48.2, 50.0) and peaks[1].steps[0] > peaks[1].steps[-1]
+    assert peaks[1].agreement == pytest.approx(1.8 / 50.0) and not peaks[1].converged
+    assert peaks[0].agreement == pytest.approx(9.2 / 62.9)
+
+
+def test_only_converged_speeds_count_and_any_reading_may_reproduce():
+    held = ladder(1.5, [60.0, 65.7, 65.9], 9.0, (2.0, 8.0, 65.9))  # converged; CFC reads 9.0 ~ paper 9.09
+    unconverged = ladder(2.5, [30.9, 42.2], 19.6, (5.0, 10.0, 42.2))  # 27 % apart: never counts
+    missed = ladder(3.5, [70.0, 70.5], 60.0, (40.0, 50.0, 70.5))  # converged, every reading far above 20.06
+    m = impact_mechanism(held + unconverged + missed, "ladder", 2.2, 0.25)
+    assert m.verdict == PARTLY and m.evidence.startswith("1 of 3 speeds")
+    rows = {r["velocity_m_s"]: r for r in m.table}
+    assert rows[1.5]["reproduced_by"] == ["filtered", "250 Hz band"] and rows[2.5]["converged"] is False
+    assert rows[2.5]["reproduced_by"] == [] and "not converged" in m.evidence
+    assert "a Hertz-type impact x2.02" in m.evidence  # (2.5/1.5)^1.375
+    allv = held + ladder(2.5, [19.4, 19.5], 19.6, (5, 9, 19.5)) + ladder(3.5, [20.0, 20.1], 20.0, (5, 9, 20.1))
+    assert impact_mechanism(allv, "ladder", 2.2, 0.25).verdict == EXPLAINS
+    assert impact_mechanism(missed, "ladder", 2.2, 0.25).verdict == DOES_NOT
+    assert math.isnan(ladder_peaks(ladder(1.5, [5.0], 1.0, (1, 2, 3)))[0].agreement)  # one step: no agreement
