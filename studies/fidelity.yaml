@@ -10,6 +10,9 @@ description: >-
   5 MPa, drive.mode flow) instead of an assumed force, nothing fitted.
 tolerance: 25 %
 screening: ../results/fidelity_screening
+# each mechanism of the fidelity review tested by a study of its own (pig_exudyn.analysis.mechanisms)
+mechanisms:
+  adams_impact: ../results/adams_impact_convergence
 calibrations:
   - ../results/paper_fit_calibration
   - ../results/paper_fit_250hz_calibration

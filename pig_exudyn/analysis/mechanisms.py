@@ -132,6 +132,7 @@ class LadderPeak:
     band_low: float  #: [g] the finest step's 250 Hz reading over the sampling phase
     band_median: float  #: [g]
     band_high: float  #: [g]
+    paper_phase_share: float = math.nan  #: [-] share of the 250 Hz phases that read the paper's peak
 
     @property
     def agreement(self) -> float:
@@ -146,13 +147,15 @@ class LadderPeak:
         return math.isfinite(self.agreement) and self.agreement <= STEP_AGREEMENT
 
 
-def ladder_peaks(cases: Sequence[CaseAnalysis]) -> list[LadderPeak]:
+def ladder_peaks(cases: Sequence[CaseAnalysis], tolerance: float = 0.25) -> list[LadderPeak]:
     """Group a ladder study's cases by ``drive.velocity``, order each by ``solver.step``: the axial peak per speed.
 
     Parameters
     ----------
     cases : sequence of CaseAnalysis
         The analysed ok cases of a study whose cases differ in drive.velocity and solver.step.
+    tolerance : float
+        Relative tolerance [-] of "reading the paper's peak" (:attr:`LadderPeak.paper_phase_share`).
 
     Returns
     -------
@@ -168,6 +171,7 @@ def ladder_peaks(cases: Sequence[CaseAnalysis]) -> list[LadderPeak]:
         finest = ladder[-1]
         filtered = finest.filtered.get("axial_com")
         band = finest.phase_band("axial_com")
+        paper = PAPER_AXIAL_G.get(velocity, math.nan)
         peaks.append(
             LadderPeak(
                 velocity,
@@ -177,6 +181,7 @@ def ladder_peaks(cases: Sequence[CaseAnalysis]) -> list[LadderPeak]:
                 band.low,
                 band.median,
                 band.high,
+                band.share_within(paper, tolerance),
             )
         )
     return peaks
@@ -216,7 +221,7 @@ def impact_mechanism(
         :data:`EXPLAINS` where every paper speed is converged and reproduced at some reading,
         :data:`PARTLY` where some are, :data:`DOES_NOT` where none is; unconverged speeds never count.
     """
-    peaks = [p for p in ladder_peaks(cases) if p.velocity in PAPER_AXIAL_G]
+    peaks = [p for p in ladder_peaks(cases, tolerance) if p.velocity in PAPER_AXIAL_G]
     table, reproduced = [], 0
     for p in peaks:
         paper = PAPER_AXIAL_G[p.velocity]
@@ -232,6 +237,7 @@ def impact_mechanism(
                 "converged": p.converged,
                 "filtered_g": p.filtered,
                 "band_g": [p.band_low, p.band_median, p.band_high],
+                "phases_reading_paper": p.paper_phase_share,
                 "reproduced_by": held,
             }
         )
@@ -254,8 +260,13 @@ def _ladder_text(p: LadderPeak) -> str:
     return (
         f"{p.velocity:g} m/s: raw {p.raw[-1]:.3g} g at {p.steps[-1]:.3g} s ({state}, finest two "
         f"{100 * p.agreement:.1f} % apart), filtered {p.filtered:.3g} g, 250 Hz {p.band_low:.3g}-{p.band_high:.3g} g "
-        f"against the paper's {PAPER_AXIAL_G[p.velocity]:g} g"
+        f"(median {p.band_median:.3g} g; {_share(p.paper_phase_share)} of the phases read the paper's "
+        f"{PAPER_AXIAL_G[p.velocity]:g} g within the tolerance)"
     )
+
+
+def _share(share: float) -> str:
+    return "-" if not math.isfinite(share) else f"{100 * share:.0f} %"
 
 
 def _growth_text(peaks: Sequence[LadderPeak], exponent: float) -> str:

@@ -16,7 +16,7 @@ reading over the phases is the record's own peak where the output period is a wh
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -43,6 +43,31 @@ class PhaseBand:
     phase0: float  #: [unit of the signal] the reading at phase 0 (the report's point-sampled column)
     phases: int  #: [-] phases read
     rate_hz: float  #: [Hz] the output rate
+    #: [unit of the signal] the reading at each phase (empty where the band was read back from a record)
+    readings: tuple[float, ...] = field(default=(), repr=False, compare=False)
+
+    def share_within(self, value: float, tolerance: float) -> float:
+        """The share of the phases whose reading lies within ``tolerance`` (relative) of ``abs(value)`` [-].
+
+        How likely one clock - the paper's - is to read ``value``: a band can reach a number at a few
+        phases only. NaN where the per-phase readings are not kept or ``value`` is unknown.
+
+        Parameters
+        ----------
+        value : float
+            The number to read, e.g. the paper's [unit of the signal].
+        tolerance : float
+            Relative tolerance [-].
+
+        Returns
+        -------
+        float
+            Between 0 and 1.
+        """
+        if not self.readings or not math.isfinite(value) or value == 0:
+            return math.nan
+        readings = np.asarray(self.readings)
+        return float(np.mean(np.abs(readings - abs(value)) <= tolerance * abs(value)))
 
     def contains(self, value: float, tolerance: float = 0.0) -> bool:
         """Tell whether ``abs(value)`` lies in the band, each edge widened by ``tolerance`` (relative).
@@ -154,5 +179,11 @@ def phase_band(
             per_phase = np.abs(np.nanmax(read, axis=1) if measure == "max" else np.nanmin(read, axis=1))
     phase0 = float(per_phase[0]) if has[0] else math.nan
     return PhaseBand(
-        float(per_phase.min()), float(np.median(per_phase)), float(per_phase.max()), phase0, int(has.sum()), rate_hz
+        float(per_phase.min()),
+        float(np.median(per_phase)),
+        float(per_phase.max()),
+        phase0,
+        int(has.sum()),
+        rate_hz,
+        tuple(float(v) for v in per_phase),
     )

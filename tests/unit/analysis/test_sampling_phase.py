@@ -84,3 +84,13 @@ def test_contains_compares_magnitudes_and_widens_by_the_tolerance():
     assert band.contains(-7.0) and band.contains(11.0) and not band.contains(12.0)
     assert band.contains(12.0, tolerance=0.25) and band.contains(3.5, tolerance=0.25)
     assert not band.contains(math.nan) and band.text() == "4.6-11 (median 7.1)"
+
+
+def test_the_share_of_phases_that_read_a_spikes_top():
+    band = phase_band(TIME, spike(0.5003, 1e-4, 10.0), 250.0)
+    # a Gaussian of sigma 0.1 ms is above 7.5 (within 25 % of 10) for |t| <= sigma sqrt(2 ln(4/3)):
+    # 0.152 ms of the 4 ms period
+    expected = 2 * 1e-4 * math.sqrt(2 * math.log(4 / 3)) / 4e-3
+    assert band.share_within(10.0, 0.25) == pytest.approx(expected, abs=2 / 320)
+    assert band.share_within(0.0, 0.25) != band.share_within(0.0, 0.25)  # NaN: no number to read
+    assert math.isnan(PhaseBand(1, 2, 3, 1, 320, 250.0).share_within(2.0, 0.1))  # readings not kept
