@@ -13,6 +13,7 @@ screening: ../results/fidelity_screening
 # each mechanism of the fidelity review tested by a study of its own (pig_exudyn.analysis.mechanisms)
 mechanisms:
   adams_impact: ../results/adams_impact_convergence
+  lip_jump: ../results/lip_bead_jump
 calibrations:
   - ../results/paper_fit_calibration
   - ../results/paper_fit_250hz_calibration

@@ -6,7 +6,9 @@ with the evidence. Each function here reads analysed cases (no Exudyn) and retur
 
 * :func:`phase_mechanism` - the paper's 250 Hz output phase (the reading, not the physics);
 * :func:`impact_mechanism` - a stiff lip-on-bead impact as ADAMS computes it (``adams_defaults``),
-  converged in the step, read raw, filtered and at 250 Hz over the sampling phase.
+  converged in the step, read raw, filtered and at 250 Hz over the sampling phase;
+* :func:`jump_mechanism` - the lip jumping the bead above a speed (speed x rod mass), from the bead's
+  front- and back-face impulses (:mod:`pig_exudyn.analysis.bead_faces`).
 """
 
 from __future__ import annotations
@@ -15,6 +17,9 @@ import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
+import numpy as np
+
+from pig_exudyn.analysis.bead_faces import face_impulses
 from pig_exudyn.analysis.case_analysis import CaseAnalysis
 from pig_exudyn.analysis.fidelity import band_verdict, row_holds, within
 from pig_exudyn.analysis.paper_values import PaperComparison
@@ -277,3 +282,142 @@ def _growth_text(peaks: Sequence[LadderPeak], exponent: float) -> str:
     hertz = (2.5 / 1.5) ** hertz_growth_exponent(exponent)
     paper = PAPER_AXIAL_G[2.5] / PAPER_AXIAL_G[1.5]
     return f"growth 1.5 -> 2.5 m/s: ours x{ours:.2f}, a Hertz-type impact x{hertz:.2f}, the paper x{paper:.2f}"
+
+
+JUMP_SHARE = 0.5  #: [-] a lip "jumps" the bead where its back face returns less than this of the front face's impulse
+
+
+@dataclass(frozen=True)
+class JumpPoint:
+    """One speed and rod mass: how much of the front face's impulse the back face returns, and the peak."""
+
+    velocity: float  #: [m/s]
+    rod_mass: float  #: [kg]
+    step: float  #: [s] the fine step
+    back_share: float  #: [-] mean over the discs of back face / |front face|
+    raw_g: float  #: [g] the axial peak of the centre of mass, raw
+    filtered_g: float  #: [g] through the report's filter
+
+
+def jump_points(cases: Sequence[CaseAnalysis]) -> list[JumpPoint]:
+    """The bead-face split of every case that holds it (:func:`pig_exudyn.analysis.bead_faces.face_impulses`).
+
+    Parameters
+    ----------
+    cases : sequence of CaseAnalysis
+        Analysed cases differing in drive.velocity, disc.rod_mass (and solver.step).
+
+    Returns
+    -------
+    list of JumpPoint
+        Ordered by rod mass, speed and step (coarsest first).
+    """
+    points = []
+    for case in cases:
+        faces = face_impulses(case.series)
+        shares = [f.back_share for f in faces.values() if math.isfinite(f.back_share)]
+        if not shares:
+            continue
+        filtered = case.filtered.get("axial_com")
+        points.append(
+            JumpPoint(
+                float(case.entry.parameter("drive.velocity", math.nan)),
+                float(case.entry.parameter("disc.rod_mass", math.nan)),
+                float(case.entry.parameter("solver.step", math.nan)),
+                float(np.mean(shares)),
+                float(case.entry.peak(AXIAL_PEAK) or math.nan),
+                filtered.events["record"].peak_abs if filtered is not None else math.nan,
+            )
+        )
+    return sorted(points, key=lambda p: (p.rod_mass, p.velocity, -p.step))
+
+
+def _onset(points: Sequence[JumpPoint]) -> float:
+    """The slowest speed whose back face returns less than :data:`JUMP_SHARE` [m/s]; NaN if none."""
+    return next((p.velocity for p in points if p.back_share < JUMP_SHARE), math.nan)
+
+
+def jump_mechanism(cases: Sequence[CaseAnalysis], study: str, set_name: str = "paper") -> Mechanism:
+    """Test whether the lip jumping the bead above a speed makes the axial peak stop growing (2.5 -> 3.5 m/s).
+
+    Per rod mass, the jump's onset is the slowest speed at which the back face returns less than
+    :data:`JUMP_SHARE` of the front face's impulse. :data:`EXPLAINS` where some rod mass has its
+    onset above 2.5 and at most 3.5 m/s and its raw peak grows from 2.5 to 3.5 m/s by less than half
+    its growth from 1.5 to 2.5 m/s (growth, then saturation, as the paper's x2.16 then x1.02);
+    :data:`PARTLY` where some rod mass has an onset inside the swept speeds but not so; :data:`DOES_NOT`
+    where every rod mass jumps from the slowest speed on or none jumps.
+
+    Parameters
+    ----------
+    cases : sequence of CaseAnalysis
+        The analysed cases of a speed x rod-mass study whose series hold the bead axial forces.
+    study : str
+        The study's name.
+    set_name : str
+        The parameter set it ran.
+
+    Returns
+    -------
+    Mechanism
+        The verdict, its evidence and a row per case (:class:`JumpPoint`).
+    """
+    points = jump_points(cases)
+    finest = {}
+    for p in points:  # the finest step of each speed and rod mass is its reading; coarser ones check it
+        finest[(p.rod_mass, p.velocity)] = p
+    masses = sorted({m for m, _ in finest})
+    verdicts, parts = [], []
+    for mass in masses:
+        line = [finest[k] for k in sorted(finest) if k[0] == mass]
+        onset, slowest = _onset(line), line[0].velocity
+        raw = {p.velocity: p.raw_g for p in line}
+        grows = raw.get(2.5, math.nan) / raw.get(1.5, math.nan) - 1.0
+        then = raw.get(3.5, math.nan) / raw.get(2.5, math.nan) - 1.0
+        saturates = math.isfinite(grows) and math.isfinite(then) and grows > 0 and then < 0.5 * grows
+        if math.isfinite(onset) and 2.5 < onset <= 3.5 and saturates:
+            verdicts.append(EXPLAINS)
+        elif math.isfinite(onset) and onset > slowest:
+            verdicts.append(PARTLY)
+        else:
+            verdicts.append(DOES_NOT)
+        shares = ", ".join(f"{p.back_share:.2f}" for p in line)
+        where = f"from {onset:g} m/s" if math.isfinite(onset) else "at no speed swept"
+        parts.append(
+            f"rod {1e3 * mass:g} g: back face returns {shares} of the front face's impulse at "
+            f"{', '.join(f'{p.velocity:g}' for p in line)} m/s (jumps {where}); raw axial peak "
+            f"{', '.join(f'{p.raw_g:.3g}' for p in line)} g (1.5 -> 2.5 m/s {100 * grows:+.0f} %, 2.5 -> 3.5 m/s "
+            f"{100 * then:+.0f} %)"
+        )
+    verdict = EXPLAINS if EXPLAINS in verdicts else PARTLY if PARTLY in verdicts else DOES_NOT
+    hypothesis = (
+        "above a speed a rod tip cannot follow the bead's back face, the forward push of that face is lost and "
+        f"the axial peak stops growing (a jump: the back face returns less than {JUMP_SHARE:g} of the front "
+        "face's impulse)"
+    )
+    table = tuple(
+        {
+            "rod_mass_g": 1e3 * p.rod_mass,
+            "velocity_m_s": p.velocity,
+            "step_s": p.step,
+            "back_share": p.back_share,
+            "raw_g": p.raw_g,
+            "filtered_g": p.filtered_g,
+        }
+        for p in points
+    )
+    evidence = "; ".join(parts) + _step_check(points)
+    return Mechanism("the lip jumps the bead", set_name, hypothesis, verdict, evidence, study, table)
+
+
+def _step_check(points: Sequence[JumpPoint]) -> str:
+    """The coarser step against the finest where a speed and rod mass ran at two steps."""
+    by_key: dict[tuple[float, float], list[JumpPoint]] = {}
+    for p in points:
+        by_key.setdefault((p.rod_mass, p.velocity), []).append(p)
+    checks = [
+        f"rod {1e3 * m:g} g at {v:g} m/s: back share {ps[-2].back_share:.3f} -> {ps[-1].back_share:.3f}, raw peak "
+        f"{ps[-2].raw_g:.4g} -> {ps[-1].raw_g:.4g} g at half the step"
+        for (m, v), ps in sorted(by_key.items())
+        if len(ps) >= 2
+    ]
+    return ("; step check: " + "; ".join(checks)) if checks else ""

@@ -10,6 +10,7 @@
       - ../results/paper_fit_calibration
     mechanisms:                          # mechanism kind -> the study that tests it
       adams_impact: ../results/adams_impact_convergence
+      lip_jump: ../results/lip_bead_jump
     sets:                                # parameter set -> its result folders
       paper:
         studies: [../results/paper_velocity, ../results/paper_com_position]
@@ -30,7 +31,7 @@ from pig_exudyn.errors import ConfigError
 
 FIDELITY_KEYS = ("name", "description", "tolerance", "screening", "calibrations", "sets", "mechanisms")
 #: the mechanisms a fidelity file can name, each read from one study folder (pig_exudyn.analysis.mechanisms)
-MECHANISM_KINDS = ("adams_impact",)
+MECHANISM_KINDS = ("adams_impact", "lip_jump")
 FIDELITY_MARKERS = ("sets", "calibrations", "screening")  #: keys that make a YAML file a fidelity file
 SET_KEYS = ("studies", "modes")
 

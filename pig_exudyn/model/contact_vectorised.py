@@ -56,7 +56,9 @@ FRICTION_CODES = {"stribeck": 0, "adams": 1}
 _PIPE_RADIUS, _TIP_RADIUS, _HAS_WELD, _WELD_X, _WELD_RADIUS, _WELD_CIRCLE = range(6)
 _NORMAL_LAW, _STIFFNESS, _EXPONENT, _DAMPING, _DAMPING_DEPTH, _HC_ALPHA = range(6, 12)
 _FRICTION_LAW, _MU_STATIC, _MU_DYNAMIC, _STRIBECK, _REGULARIZATION, _STICTION, _TRANSITION, _BIAS = range(12, 20)
-_N_RESULTS = 7  #: fx, fy, fz, normal force, bead normal force, potential energy, dissipation power
+#: fx, fy, fz, normal force, bead normal force, potential energy, dissipation power, and the bead normal
+#: force's axial component (+x: the bead's back face pushing the tip forward, -x: its front face holding it)
+_N_RESULTS = 8
 
 
 def law_parameters(law: ContactLaw) -> np.ndarray:
@@ -158,7 +160,7 @@ def _friction_coefficient(slip, prm):
 
 @njit()
 def _tip_contact(px, py, pz, vx, vy, vz, prm, out):
-    """Contact of one tip sphere at p with velocity v: fills ``out`` (see ``_N_RESULTS``)."""
+    """Contact of one tip sphere at p with velocity v: fills ``out`` (``_N_RESULTS`` slots, see there)."""
     rho = math.sqrt(py * py + pz * pz)
     if rho > 0.0:
         ey, ez = py / rho, pz / rho
@@ -198,6 +200,7 @@ def _tip_contact(px, py, pz, vx, vy, vz, prm, out):
         out[3] += fn
         if surface == 1:
             out[4] += fn
+            out[7] += fn * nx
         out[5] += elastic * pen / (prm[_EXPONENT] + 1.0)  # the elastic potential k d^(e+1) / (e+1)
         out[6] += -(fn - elastic) * vn + ft_over_slip * slip * slip
 
@@ -299,6 +302,8 @@ class TipContacts:
     weld_normal_force: np.ndarray  #: [N] shape S, normal force of the bead alone
     potential_energy: np.ndarray  #: [J] shape S, penalty energy, summed over the surfaces
     dissipation_power: np.ndarray  #: [W] shape S, contact damping + friction, >= 0
+    #: [N] shape S, the bead normal force's axial component (+x forward: the back face; -x: the front face)
+    weld_axial_force: np.ndarray | None = None
 
 
 def evaluate_tips(law: ContactLaw, positions: np.ndarray, velocities: np.ndarray) -> TipContacts:
@@ -322,7 +327,7 @@ def evaluate_tips(law: ContactLaw, positions: np.ndarray, velocities: np.ndarray
     out = np.empty((int(np.prod(shape)), _N_RESULTS))
     _tip_series(p.reshape(-1, 3), v.reshape(-1, 3), kernel_parameters(law), out)
     out = out.reshape(shape + (_N_RESULTS,))
-    return TipContacts(out[..., :3], out[..., 3], out[..., 4], out[..., 5], out[..., 6])
+    return TipContacts(out[..., :3], out[..., 3], out[..., 4], out[..., 5], out[..., 6], out[..., 7])
 
 
 class TipContactElement:

@@ -30,7 +30,7 @@ from pig_exudyn.analysis.fidelity import (
     score,
     screen,
 )
-from pig_exudyn.analysis.mechanisms import Mechanism, impact_mechanism, phase_mechanism
+from pig_exudyn.analysis.mechanisms import Mechanism, impact_mechanism, jump_mechanism, phase_mechanism
 from pig_exudyn.analysis.modal import load_table2
 from pig_exudyn.analysis.paper_values import PaperComparison, PaperValue, load_paper_values
 from pig_exudyn.analysis.sampling_phase import PhaseBand
@@ -83,12 +83,20 @@ def read_mechanisms(
             found.append(Mechanism(**entry))
             continue
         set_name = next((c.parameter_set for c in result.summary.cases if c.parameter_set), "")
-        found.append(MECHANISM_READERS[kind](cases, folder.name, _exponent(result), spec.tolerance, set_name))
+        found.append(MECHANISM_READERS[kind](cases, result, folder.name, spec.tolerance, set_name))
     return found
 
 
 #: a mechanism kind of the fidelity file -> the function that reads its study
-MECHANISM_READERS = {"adams_impact": impact_mechanism}
+def _adams_impact(cases, result, study: str, tolerance: float, set_name: str) -> Mechanism:
+    return impact_mechanism(cases, study, _exponent(result), tolerance, set_name)
+
+
+def _lip_jump(cases, result, study: str, tolerance: float, set_name: str) -> Mechanism:
+    return jump_mechanism(cases, study, set_name)
+
+
+MECHANISM_READERS = {"adams_impact": _adams_impact, "lip_jump": _lip_jump}
 
 
 def _exponent(result) -> float:

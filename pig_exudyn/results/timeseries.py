@@ -53,6 +53,10 @@ COLUMNS: dict[str, str] = {
     "bypass_mass_flow_kg_s": "kg/s",  # medium passing the PIG through its bypass, rear to front
     "normal_force_front_disc_n": "N",
     "normal_force_rear_disc_n": "N",
+    # the bead normal force's axial component per disc (+x: its back face pushes the PIG forward, -x: its
+    # front face holds it back); absent from series written before it (the bead-face split needs it)
+    "weld_axial_force_front_disc_n": "N",
+    "weld_axial_force_rear_disc_n": "N",
     "kinetic_energy_j": "J",
     "potential_energy_j": "J",
     "dissipated_energy_j": "J",

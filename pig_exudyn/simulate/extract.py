@@ -63,6 +63,10 @@ class ContactSeries:
     weld_force_rear: np.ndarray  #: [N]
     potential_energy: np.ndarray  #: [J] all tips
     dissipation_power: np.ndarray  #: [W] all tips
+    #: [N] the bead normal force's axial component per disc (+x: its back face pushing the PIG forward);
+    #: NaN for a ring disc
+    weld_axial_force_front: np.ndarray | None = None
+    weld_axial_force_rear: np.ndarray | None = None
 
 
 @dataclass(frozen=True)
@@ -82,6 +86,7 @@ def contact_series(system: PigSystem, samples: MotionSamples) -> ContactSeries:
     n_samples = len(samples.time)
     normal = {"front": np.zeros(n_samples), "rear": np.zeros(n_samples)}
     weld = {"front": np.zeros(n_samples), "rear": np.zeros(n_samples)}
+    weld_axial = {"front": np.zeros(n_samples), "rear": np.zeros(n_samples)}
     energy = np.zeros(n_samples)
     power = np.zeros(n_samples)
     positions, velocities = samples.tip_positions, samples.tip_velocities
@@ -89,15 +94,26 @@ def contact_series(system: PigSystem, samples: MotionSamples) -> ContactSeries:
         state = evaluate_tips(seg.contact_law, positions[k], velocities[k])
         normal[seg.disc] += state.normal_force
         weld[seg.disc] += state.weld_normal_force
+        weld_axial[seg.disc] += state.weld_axial_force
         energy += state.potential_energy
         power += state.dissipation_power
     for ring in system.rings:
         state = ring_contact_series(mbs, ring)
         normal[ring.disc] += state.normal_force
         weld[ring.disc] += state.weld_normal_force
+        weld_axial[ring.disc] = np.full(n_samples, np.nan)  # not split on the ring's contact points
         energy += state.potential_energy
         power += state.dissipation_power
-    return ContactSeries(normal["front"], normal["rear"], weld["front"], weld["rear"], energy, power)
+    return ContactSeries(
+        normal["front"],
+        normal["rear"],
+        weld["front"],
+        weld["rear"],
+        energy,
+        power,
+        weld_axial["front"],
+        weld_axial["rear"],
+    )
 
 
 @dataclass(frozen=True)
@@ -292,6 +308,8 @@ def collect_time_series(system: PigSystem) -> TimeSeries:
         "drive_force_n": drive_force,
         "normal_force_front_disc_n": contact.normal_force_front,
         "normal_force_rear_disc_n": contact.normal_force_rear,
+        "weld_axial_force_front_disc_n": contact.weld_axial_force_front,
+        "weld_axial_force_rear_disc_n": contact.weld_axial_force_rear,
         "kinetic_energy_j": energy.kinetic,
         "potential_energy_j": energy.potential,
         "dissipated_energy_j": energy.dissipated,

@@ -16,6 +16,7 @@ from pig_exudyn.flow.jit import njit
 from pig_exudyn.model.ancf.mesh import RingMesh, RingSuspension, hermite
 from pig_exudyn.model.contact import ContactLaw
 from pig_exudyn.model.contact_vectorised import (
+    _N_RESULTS,
     FD_FLOOR,
     FD_RELATIVE,
     TipContacts,
@@ -115,7 +116,7 @@ def _ring_forces(q, q_t, reference, point_element, shape, anchors, radial, tange
     torque = np.zeros(3)
     work = np.empty((8, 3))
     p, v, d, dv, u, rate, g, pull = work[0], work[1], work[2], work[3], work[4], work[5], work[6], work[7]
-    state = np.empty(7)
+    state = np.empty(_N_RESULTS)
     for k in range(point_element.shape[0]):
         e = point_element[k]
         first, second = e, (e + 1) % n

@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 from types import SimpleNamespace
 
+import numpy as np
 import pytest
 
 from pig_exudyn.analysis.mechanisms import (
@@ -64,3 +65,39 @@ def test_only_converged_speeds_count_and_any_reading_may_reproduce():
     assert impact_mechanism(allv, "ladder", 2.2, 0.25).verdict == EXPLAINS
     assert impact_mechanism(missed, "ladder", 2.2, 0.25).verdict == DOES_NOT
     assert math.isnan(ladder_peaks(ladder(1.5, [5.0], 1.0, (1, 2, 3)))[0].agreement)  # one step: no agreement
+
+
+def jump_case(velocity: float, rod_mass: float, back_share: float, raw: float, step: float = 1.25e-5):
+    """A stand-in case whose series gives its discs a front-face impulse of -1 N s and back_share of it back."""
+    from pig_exudyn.analysis.bead_faces import face_column
+    from pig_exudyn.results.timeseries import TimeSeries
+
+    time = np.linspace(0.0, 1.0, 1001)
+    force = np.where(time < 0.5, -2.0, 2.0 * back_share)
+    columns = {"time_s": time, face_column("front"): force, face_column("rear"): force}
+    params = {"drive.velocity": velocity, "disc.rod_mass": rod_mass, "solver.step": step}
+    entry = SimpleNamespace(parameter=lambda k, d=None: params.get(k, d), peak=lambda k: raw)
+    flt = SimpleNamespace(events={"record": SimpleNamespace(peak_abs=raw / 2)})
+    return SimpleNamespace(entry=entry, series=TimeSeries(columns), filtered={"axial_com": flt})
+
+
+def test_the_jump_explains_a_saturation_only_where_its_onset_lies_between_2_5_and_3_5_m_s():
+    from pig_exudyn.analysis.mechanisms import jump_mechanism
+
+    # 5 g: follows up to 2.5 m/s, jumps at 3.5; the peak grows 9 -> 19.6 then stops at 20: the paper's shape
+    saturating = [jump_case(1.5, 0.005, 0.9, 9.0), jump_case(2.5, 0.005, 0.8, 19.6), jump_case(3.5, 0.005, 0.1, 20.0)]
+    m = jump_mechanism(saturating, "s")
+    assert m.verdict == EXPLAINS and "jumps from 3.5 m/s" in m.evidence
+    # the stand-in's step in force falls between two samples: the trapezoid rule shares one interval
+    assert [r["back_share"] for r in m.table] == pytest.approx([0.9, 0.8, 0.1], abs=0.003)
+    # it jumps from the slowest speed on: nothing changes with speed, so it cannot make the saturation
+    always = [jump_case(v, 0.005, 0.05, p) for v, p in ((1.5, 3.8), (2.5, 4.3), (3.5, 5.2))]
+    assert jump_mechanism(always, "s").verdict == DOES_NOT
+    # it jumps inside the swept speeds but the peak keeps growing
+    late = [
+        jump_case(v, 0.02, s, p) for v, s, p in ((1.5, 0.9, 4.0), (2.5, 0.9, 6.0), (3.5, 0.9, 8.0), (5.0, 0.2, 10.0))
+    ]
+    assert jump_mechanism(late, "s").verdict == PARTLY
+    # a speed run at two steps is checked, the finest one read
+    checked = saturating + [jump_case(3.5, 0.005, 0.1, 20.2, step=6.25e-6)]
+    assert "step check: rod 5 g at 3.5 m/s" in jump_mechanism(checked, "s").evidence

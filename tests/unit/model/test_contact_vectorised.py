@@ -181,3 +181,20 @@ def test_the_element_builds_its_kernel_parameters_once_and_evaluates_a_phase_onl
         preload = element.generalised_forces(q, q_t)
     assert len(calls) == 1 and not np.allclose(preload, dynamic)  # the bias changes the friction
     np.testing.assert_array_equal(element.generalised_forces(q, q_t), dynamic)  # back to the dynamic law
+
+
+@pytest.mark.parametrize("name", list(LAWS))
+def test_the_bead_axial_force_is_the_bead_normal_force_along_the_arc_normal(name):
+    law = ContactLaw(LAWS[name])
+    positions, velocities = random_tip_states(law, 3000, seed=11 + len(name))
+    got = evaluate_tips(law, positions, velocities)
+    rho = np.hypot(positions[:, 1], positions[:, 2])
+    dx, drho = positions[:, 0] - law.weld_x, rho - law.weld_circle_radius
+    # the arc's normal from its centre circle to the tip: its axial part dx / dist (Eq. 17's circle)
+    expected = got.weld_normal_force * dx / np.hypot(dx, drho)
+    np.testing.assert_allclose(got.weld_axial_force, expected, rtol=1e-12, atol=1e-12)
+    on_bead = got.weld_normal_force > 0
+    front, back = on_bead & (dx < 0), on_bead & (dx > 0)
+    assert front.any() and back.any()
+    assert (got.weld_axial_force[front] < 0).all() and (got.weld_axial_force[back] > 0).all()  # front face holds
+    assert (got.weld_axial_force[~on_bead] == 0).all()
