@@ -43,11 +43,20 @@ class Mechanism:
     table: tuple[dict, ...] = field(default_factory=tuple)
 
 
+def _phases_read(row: PaperComparison, tolerance: float) -> bool:
+    """Whether the 250 Hz clock reads a row's paper number: at :data:`PHASE_SHARE_MIN` of its phases at least
+    (the band holding it within ``tolerance`` where the per-phase readings are not kept, as in a record)."""
+    share = row.band.share_within(row.paper, tolerance) if row.band is not None else math.nan
+    if math.isfinite(share):
+        return share >= PHASE_SHARE_MIN
+    return row_holds(row, "band", tolerance)
+
+
 def phase_mechanism(set_name: str, rows: Mapping[str, PaperComparison], study: str, tolerance: float) -> Mechanism:
     """Test whether the paper's 250 Hz output phase explains its peaks where our step reading misses them.
 
-    A peak the step reading misses by more than ``tolerance`` but whose 250 Hz phase band holds the
-    paper's number (within ``tolerance`` of an edge) is explained by where the output clock fell; the
+    A peak the step reading misses by more than ``tolerance`` but that at least :data:`PHASE_SHARE_MIN`
+    of the 250 Hz clock's phases read within ``tolerance`` is explained by where the output clock fell; the
     verdict is :data:`EXPLAINS` if every missed peak is, :data:`PARTLY` if some are, :data:`DOES_NOT`
     if none (or none is missed: nothing to explain). Sampling only lowers a peak (the band's top is the raw
     peak), so the phase can explain a paper number below our raw peak, never one above it. The evidence
@@ -72,7 +81,7 @@ def phase_mechanism(set_name: str, rows: Mapping[str, PaperComparison], study: s
     """
     peaks = [r for r in rows.values() if r.band is not None and math.isfinite(r.band.high)]
     missed = [r for r in peaks if not row_holds(r, "step", tolerance)]
-    explained = [r for r in missed if row_holds(r, "band", tolerance)]
+    explained = [r for r in missed if _phases_read(r, tolerance)]
     verdict = DOES_NOT if not explained else EXPLAINS if len(explained) == len(missed) else PARTLY
     axial = [(v, rows[k]) for v, k in AXIAL_PEAK_KEYS.items() if k in rows and rows[k].band is not None]
     bands = "; ".join(
@@ -90,7 +99,8 @@ def phase_mechanism(set_name: str, rows: Mapping[str, PaperComparison], study: s
     above = sum(abs(r.paper) > abs(r.step) for r in missed)
     evidence = (
         f"{len(missed)} of {len(peaks)} peaks missed by more than {tolerance:.0%} at step resolution, "
-        f"{len(explained)} of them held by the 250 Hz band over the sampling phase; {above} of the missed paper "
+        f"{len(explained)} of them read by at least {100 * PHASE_SHARE_MIN:.0f} % of the 250 Hz clock's phases; "
+        f"{above} of the missed paper "
         f"numbers lie above our raw peak, which no sampling phase reaches; axial: {bands}; {plateau}"
     )
     hypothesis = (
@@ -103,6 +113,10 @@ def phase_mechanism(set_name: str, rows: Mapping[str, PaperComparison], study: s
 #: [g] the paper's axial peaks of the centre of mass, Sec. 5.1 (1): "9.09 g, 19.63 g and 20.06 g"
 PAPER_AXIAL_G = {1.5: 9.09, 2.5: 19.63, 3.5: 20.06}
 STEP_AGREEMENT = 0.02  #: [-] a ladder's peak is converged where its two finest steps agree within this
+#: [-] the 250 Hz reading reproduces a number only where at least this share of the clock's phases reads it
+#: (one phase in ten): a band that reaches it at one phase in 200 says the paper could have read it, not that
+#: it would
+PHASE_SHARE_MIN = 0.1
 AXIAL_PEAK = "peak_axial_acc_com_g"  #: the summary's raw axial peak of the centre of mass [g]
 
 
@@ -194,10 +208,9 @@ def ladder_peaks(cases: Sequence[CaseAnalysis], tolerance: float = 0.25) -> list
 
 def _reading_holds(peak: LadderPeak, paper: float, tolerance: float) -> list[str]:
     """The readings of the finest step that reproduce the paper's number."""
-    held = [
-        name for name, value in (("raw", peak.raw[-1]), ("filtered", peak.filtered)) if within(value, paper, tolerance)
-    ]
-    if math.isfinite(peak.band_high) and peak.band_low * (1 - tolerance) <= paper <= peak.band_high * (1 + tolerance):
+    readings = (("raw", peak.raw[-1]), ("filtered", peak.filtered))
+    held = [name for name, value in readings if within(value, paper, tolerance)]
+    if math.isfinite(peak.paper_phase_share) and peak.paper_phase_share >= PHASE_SHARE_MIN:
         held.append("250 Hz band")
     return held
 
@@ -223,8 +236,10 @@ def impact_mechanism(
     Returns
     -------
     Mechanism
-        :data:`EXPLAINS` where every paper speed is converged and reproduced at some reading,
-        :data:`PARTLY` where some are, :data:`DOES_NOT` where none is; unconverged speeds never count.
+        :data:`EXPLAINS` where every paper speed is converged and reproduced at some reading (raw,
+        filtered, or at 250 Hz by at least :data:`PHASE_SHARE_MIN` of the clock's phases) and the growth
+        from 1.5 to 2.5 m/s is the paper's within ``tolerance``; :data:`PARTLY` where some speed or the
+        growth is; :data:`DOES_NOT` where none is. Unconverged speeds never count.
     """
     peaks = [p for p in ladder_peaks(cases, tolerance) if p.velocity in PAPER_AXIAL_G]
     table, reproduced = [], 0
@@ -246,8 +261,9 @@ def impact_mechanism(
                 "reproduced_by": held,
             }
         )
-    verdict = DOES_NOT if not reproduced else EXPLAINS if reproduced == len(PAPER_AXIAL_G) == len(peaks) else PARTLY
-    growth = _growth_text(peaks, exponent)
+    growth, growth_holds = _growth_text(peaks, exponent, tolerance)
+    every = reproduced == len(PAPER_AXIAL_G) == len(peaks)
+    verdict = EXPLAINS if every and growth_holds else PARTLY if reproduced or growth_holds else DOES_NOT
     rows = "; ".join(_ladder_text(p) for p in peaks)
     hypothesis = (
         "the paper's axial peaks are a stiff lip-on-bead impact under ADAMS View's default contact (IMPACT, "
@@ -266,7 +282,7 @@ def _ladder_text(p: LadderPeak) -> str:
         f"{p.velocity:g} m/s: raw {p.raw[-1]:.3g} g at {p.steps[-1]:.3g} s ({state}, finest two "
         f"{100 * p.agreement:.1f} % apart), filtered {p.filtered:.3g} g, 250 Hz {p.band_low:.3g}-{p.band_high:.3g} g "
         f"(median {p.band_median:.3g} g; {_share(p.paper_phase_share)} of the phases read the paper's "
-        f"{PAPER_AXIAL_G[p.velocity]:g} g within the tolerance)"
+        f"{PAPER_AXIAL_G[p.velocity]:g} g within the tolerance, {100 * PHASE_SHARE_MIN:.0f} % needed)"
     )
 
 
@@ -274,14 +290,21 @@ def _share(share: float) -> str:
     return "-" if not math.isfinite(share) else f"{100 * share:.0f} %"
 
 
-def _growth_text(peaks: Sequence[LadderPeak], exponent: float) -> str:
+def _growth_text(peaks: Sequence[LadderPeak], exponent: float, tolerance: float) -> tuple[str, bool]:
+    """The raw peak's growth from 1.5 to 2.5 m/s beside Hertz's and the paper's; whether it is the paper's."""
     by_speed = {p.velocity: p.raw[-1] for p in peaks}
     if 1.5 not in by_speed or 2.5 not in by_speed:
-        return "growth not measured (no 1.5 and 2.5 m/s ladders)"
+        return "growth not measured (no 1.5 and 2.5 m/s ladders)", False
     ours = by_speed[2.5] / by_speed[1.5]
     hertz = (2.5 / 1.5) ** hertz_growth_exponent(exponent)
     paper = PAPER_AXIAL_G[2.5] / PAPER_AXIAL_G[1.5]
-    return f"growth 1.5 -> 2.5 m/s: ours x{ours:.2f}, a Hertz-type impact x{hertz:.2f}, the paper x{paper:.2f}"
+    holds = within(ours, paper, tolerance)
+    verdict = "the paper's" if holds else "not the paper's"
+    text = (
+        f"growth 1.5 -> 2.5 m/s: ours x{ours:.2f} ({verdict} within {tolerance:.0%}), a Hertz-type impact "
+        f"x{hertz:.2f}, the paper x{paper:.2f}"
+    )
+    return text, holds
 
 
 JUMP_SHARE = 0.5  #: [-] a lip "jumps" the bead where its back face returns less than this of the front face's impulse

@@ -74,13 +74,19 @@ def test_the_phase_mechanism_explains_only_what_the_step_reading_misses_and_the_
     # below our raw peak, never one above it
     over = rows_of(peak("axial_peak_v1.5", 16.0, 3.0, 16.0), peak("axial_peak_v2.5", 30.0, 4.0, 30.0))
     m = phase_mechanism("s", over, "study", 0.25)
-    assert m.verdict == EXPLAINS and "2 of 2 peaks missed" in m.evidence and "2 of them held" in m.evidence
+    assert m.verdict == EXPLAINS and "2 of 2 peaks missed" in m.evidence and "2 of them read by" in m.evidence
     some = rows_of(peak("axial_peak_v1.5", 16.0, 3.0, 16.0), peak("axial_peak_v2.5", 5.0, 2.0, 5.0))
     assert phase_mechanism("s", some, "study", 0.25).verdict == PARTLY
     none = rows_of(peak("axial_peak_v1.5", 3.8, 3.3, 3.8))
     assert phase_mechanism("s", none, "study", 0.25).verdict == DOES_NOT
     held = rows_of(peak("axial_peak_v1.5", 9.0, 3.3, 9.0))  # nothing missed: nothing to explain
     assert phase_mechanism("s", held, "study", 0.25).verdict == DOES_NOT
+    # with the per-phase readings kept, one phase in 200 reaching the paper's 9.09 g does not explain it
+    pv = VALUES["axial_peak_v1.5"]
+    rare = PhaseBand(3.3, 3.6, 16.0, 3.3, 200, 250.0, (3.6,) * 199 + (9.1,))
+    spike = PaperComparison(pv, "peak |x|, record", "g", pv.value, 16.0, 3.3, math.nan, rare)
+    assert band_verdict(spike) == IN_BAND  # some phase could read it ...
+    assert phase_mechanism("s", rows_of(spike), "study", 0.25).verdict == DOES_NOT  # ... but hardly one does
 
 
 def test_the_plateau_is_judged_against_what_the_phase_alone_moves():

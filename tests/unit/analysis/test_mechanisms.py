@@ -27,7 +27,10 @@ def case(velocity: float, step: float, raw: float, filtered: float, band: tuple[
     return SimpleNamespace(
         entry=entry,
         filtered={"axial_com": flt},
-        phase_band=lambda key: PhaseBand(band[0], band[1], band[2], band[0], 320, 250.0),
+        # its phases read the band's low edge at half of them, the median at 4 in 10, the top at 1 in 10
+        phase_band=lambda key: PhaseBand(
+            band[0], band[1], band[2], band[0], 10, 250.0, (band[0],) * 5 + (band[1],) * 4 + (band[2],)
+        ),
     )
 
 
@@ -61,9 +64,19 @@ def test_only_converged_speeds_count_and_any_reading_may_reproduce():
     assert rows[1.5]["reproduced_by"] == ["filtered", "250 Hz band"] and rows[2.5]["converged"] is False
     assert rows[2.5]["reproduced_by"] == [] and "not converged" in m.evidence
     assert "a Hertz-type impact x2.02" in m.evidence  # (2.5/1.5)^1.375
-    allv = held + ladder(2.5, [19.4, 19.5], 19.6, (5, 9, 19.5)) + ladder(3.5, [20.0, 20.1], 20.0, (5, 9, 20.1))
+    # every speed reproduced, and the raw peak grows 9.2 -> 19.5 g (x2.1, the paper's x2.16)
+    slow = ladder(1.5, [9.1, 9.2], 9.0, (2.0, 8.0, 9.2))
+    allv = slow + ladder(2.5, [19.4, 19.5], 19.6, (5, 9, 19.5)) + ladder(3.5, [20.0, 20.1], 20.0, (5, 9, 20.1))
     assert impact_mechanism(allv, "ladder", 2.2, 0.25).verdict == EXPLAINS
+    # every speed reproduced through the filter, but the raw peak falls with speed: not the paper's growth
+    falls = held + ladder(2.5, [52.9, 53.0], 19.6, (2, 3, 53)) + ladder(3.5, [49.3, 49.6], 20.0, (2, 3, 49.6))
+    assert impact_mechanism(falls, "ladder", 2.2, 0.25).verdict == PARTLY
     assert impact_mechanism(missed, "ladder", 2.2, 0.25).verdict == DOES_NOT
+    # one phase in ten reading the paper's number just counts; a band that only reaches it does not
+    rare = ladder(1.5, [65.7, 65.9], 30.0, (3.3, 3.7, 9.5))  # only the top tenth is within 25 % of 9.09
+    assert impact_mechanism(rare, "ladder", 2.2, 0.25).table[0]["reproduced_by"] == ["250 Hz band"]
+    never = ladder(1.5, [65.7, 65.9], 30.0, (3.3, 3.7, 65.9))  # reaches 9.09 between 3.7 and 65.9: no phase reads it
+    assert impact_mechanism(never, "ladder", 2.2, 0.25).table[0]["reproduced_by"] == []
     assert math.isnan(ladder_peaks(ladder(1.5, [5.0], 1.0, (1, 2, 3)))[0].agreement)  # one step: no agreement
 
 
