@@ -38,10 +38,17 @@ from pig_exudyn.analysis.speed import SPEED_METRICS, event_prefix
 from pig_exudyn.config.specs import PARAMETER_SPECS
 from pig_exudyn.config.weld_reach import MISS_KINDS, round_up
 from pig_exudyn.results.files import write_file_atomic, write_text_atomic
-from pig_exudyn.results.layout import CONFIG_FILE, TABLE_CSV, TABLE_PARQUET, case_file
+from pig_exudyn.results.layout import CASE_FILE, CONFIG_FILE, TABLE_CSV, TABLE_PARQUET, case_file
 from pig_exudyn.results.records import SolverStatistics
 from pig_exudyn.results.study_folder import read_case_record
-from pig_exudyn.results.summary import CaseMetrics, CaseSummary, StudySummary, read_study_summary
+from pig_exudyn.results.summary import (
+    CASE_FILE_KEYS,
+    EVENT_PEAKS_IN,
+    CaseMetrics,
+    CaseSummary,
+    StudySummary,
+    read_study_summary,
+)
 
 #: unit of a metric or counter named ``..._<suffix>`` (longest suffix first)
 _SUFFIX_UNITS = (
@@ -110,6 +117,8 @@ def study_table(folder: Path, summary: StudySummary | None = None) -> StudyTable
     """The tidy table of a result folder (see the module docstring)."""
     folder = Path(folder)
     summary = summary or read_study_summary(folder)
+    # an oversize summary leaves its entries' nested records to each case.json: so does its table
+    left = CASE_FILE_KEYS if summary.extra.get(EVENT_PEAKS_IN) == CASE_FILE else ()
     configs = {c.name: _config_values(folder, c.name) for c in summary.cases}
     hashes = {c.name: _hash(folder, c.name) for c in summary.cases}
     columns = [
@@ -120,7 +129,7 @@ def study_table(folder: Path, summary: StudySummary | None = None) -> StudyTable
         Column("missed_weld", None, "case"),
         Column("config_hash", None, "case"),
         *_parameter_columns(configs.values()),
-        *_metric_columns(summary.cases),
+        *(c for c in _metric_columns(summary.cases) if c.key not in left),
         *(speed := _speed_columns(summary.cases)),
         *_statistic_columns(),
     ]

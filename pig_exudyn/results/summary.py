@@ -24,9 +24,10 @@ names none: :attr:`StudySummary.case_parameter_sets` reads the study's set then,
 same order; keys this module does not know are kept in ``extra`` and written back, so a round trip
 loses nothing. The file holds the study's keys one per line and each case entry compact on one
 line (so a diff shows which cases changed). Where the file would exceed :data:`SUMMARY_MAX_BYTES`
-(a sweep of a few hundred cases), the entries leave out their ``event_peaks`` (half of an entry),
-which stay in each case's ``case.json``; the top-level key ``event_peaks_in: case.json`` says so,
-and :func:`read_study_summary` fills them back in. A failed case has no statistics and no metrics;
+(a sweep of a few hundred cases), the entries leave out their nested records (:data:`CASE_FILE_KEYS`:
+the event peaks and the per-tip lift-off, over half of an entry), which stay in each case's
+``case.json``; the top-level key ``event_peaks_in: case.json`` says so, and :func:`read_study_summary`
+fills them back in where the case records are there. A failed case has no statistics and no metrics;
 a case whose worker process died has no parameters and no solver settings either. Missing optional
 keys read as None. A case's name must be a case folder name
 (:func:`pig_exudyn.config.names.name_problem`): a summary never leads a reader outside its folder.
@@ -521,20 +522,22 @@ def read_study_summary(folder: Path) -> StudySummary:
         raise ConfigError(f"damaged {SUMMARY_FILE}: {exc}", source=str(path)) from None
 
 
-SUMMARY_MAX_BYTES = 1_000_000  #: largest summary.json holding the case entries' event_peaks
-EVENT_PEAKS_IN = "event_peaks_in"  #: top-level key: where the entries' event_peaks are, when not in the file
+SUMMARY_MAX_BYTES = 1_000_000  #: largest summary.json holding the case entries' detail records
+EVENT_PEAKS_IN = "event_peaks_in"  #: top-level key: where the entries' detail records are, when not in the file
+#: the entry keys an oversize summary leaves to each case's case.json: nested records, the bulk of an entry
+CASE_FILE_KEYS = ("event_peaks", "front_disc_lift_off_by_tip", "rear_disc_lift_off_by_tip")
 
 
 def _with_event_peaks(folder: Path, entry: Any) -> Any:
-    """A summary entry with the ``event_peaks`` of its case's ``case.json`` (as written there), if any."""
+    """A summary entry with the :data:`CASE_FILE_KEYS` of its case's ``case.json`` (as written there), if any."""
     if not isinstance(entry, dict) or "event_peaks" in entry or name_problem(entry.get("name"), case=True):
         return entry
     try:
         record = json.loads((folder / entry["name"] / CASE_FILE).read_text(encoding="utf-8"))
-        peaks = record["summary"]["event_peaks"]
+        details = {k: record["summary"][k] for k in CASE_FILE_KEYS if k in record["summary"]}
     except (OSError, UnicodeDecodeError, ValueError, KeyError, TypeError):
-        return entry  # a case without its record reads without event peaks, as one that had none
-    return {**entry, "event_peaks": peaks}
+        return entry  # a case without its record reads without them, as one that had none
+    return {**entry, **details}
 
 
 def summary_text(data: Mapping[str, Any]) -> str:
@@ -556,7 +559,8 @@ def summary_text(data: Mapping[str, Any]) -> str:
 def write_study_summary(folder: Path, summary: StudySummary) -> Path:
     """Write ``summary`` atomically as ``folder/summary.json`` (:func:`summary_text`).
 
-    Above :data:`SUMMARY_MAX_BYTES` the entries' ``event_peaks`` are left to each case's ``case.json``.
+    Above :data:`SUMMARY_MAX_BYTES` the entries' nested records (:data:`CASE_FILE_KEYS`: event peaks,
+    per-tip lift-off) are left to each case's ``case.json``.
 
     Parameters
     ----------
@@ -575,7 +579,7 @@ def write_study_summary(folder: Path, summary: StudySummary) -> Path:
     data.pop(EVENT_PEAKS_IN, None)  # decided afresh from this summary's size
     text = summary_text(data)
     if len(text.encode("utf-8")) > SUMMARY_MAX_BYTES:
-        cases = [{k: v for k, v in case.items() if k != "event_peaks"} for case in data["cases"]]
+        cases = [{k: v for k, v in case.items() if k not in CASE_FILE_KEYS} for case in data["cases"]]
         text = summary_text({**data, "cases": cases, EVENT_PEAKS_IN: CASE_FILE})
     write_text_atomic(path, text)
     return path

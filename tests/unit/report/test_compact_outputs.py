@@ -86,3 +86,31 @@ def test_a_large_summary_leaves_event_peaks_to_the_case_records_and_reads_them_b
     assert back.cases == study.cases
     (tmp_path / "c000" / "case.json").unlink()  # a case without its record reads without event peaks
     assert read_study_summary(tmp_path).cases[0].metrics.event_peaks is None
+
+
+def test_a_large_summary_leaves_the_per_tip_lift_off_too_and_its_table_leaves_them_out(tmp_path, monkeypatch):
+    from dataclasses import replace
+
+    from pig_exudyn.report.study_table import study_table
+
+    tips = tuple(
+        {"tip": i, "angle_deg": 45.0 * i, "first_s": 0.28, "longest_s": 1e-3, "total_s": 2e-3} for i in range(8)
+    )
+    monkeypatch.setattr(summary_module, "SUMMARY_MAX_BYTES", 20_000)
+    study = StudySummary(
+        "s",
+        tuple(
+            replace(e, metrics=replace(e.metrics, front_disc_lift_off_by_tip=tips, rear_disc_lift_off_by_tip=tips))
+            for e in (entry(f"c{i:03d}", 10) for i in range(30))
+        ),
+    )
+    for case in study.cases:
+        (tmp_path / case.name).mkdir()
+        (tmp_path / case.name / "case.json").write_text(json.dumps({"config_hash": "x", "summary": case.to_dict()}))
+    summary_module.write_study_summary(tmp_path, study)
+    data = json.loads((tmp_path / "summary.json").read_text())
+    assert not {"event_peaks", "front_disc_lift_off_by_tip", "rear_disc_lift_off_by_tip"} & set(data["cases"][0])
+    assert read_study_summary(tmp_path).cases == study.cases  # filled back from each case.json
+    headers = [c.key for c in study_table(tmp_path).columns]
+    assert "front_disc_lift_off_by_tip" not in headers and "event_peaks" not in headers
+    assert "peak_axial_acc_com_g" in headers  # the scalars stay
