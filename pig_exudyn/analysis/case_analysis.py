@@ -41,7 +41,7 @@ from pig_exudyn.analysis.spectra import (
     power_spectral_density,
     spectral_peak,
 )
-from pig_exudyn.analysis.speed import VELOCITY_COLUMN, speed_metrics
+from pig_exudyn.analysis.speed import case_speed
 from pig_exudyn.errors import ConfigError, echo
 from pig_exudyn.results.summary import CaseSummary, finite
 from pig_exudyn.results.timeseries import TimeSeries, resample_signal
@@ -554,38 +554,6 @@ def analyse_case(entry: CaseSummary, series: TimeSeries, options: ReportOptions)
         case_speed(entry, series, windows),
         options.paper_output_rate_hz,
     )
-
-
-# ---------------------------------------------------------------- speed (analysis.speed)
-
-
-def case_speed(entry: CaseSummary, series: TimeSeries, windows: Mapping[str, tuple]) -> dict[str, Any]:
-    """The speed metrics of a case read from its series (pressure metrics too if it holds the flow columns).
-
-    Read afresh rather than from the entry, so result folders written before these metrics have them too.
-
-    Parameters
-    ----------
-    entry : CaseSummary
-        The case's summary entry: ``drive.velocity`` among its parameters is the steady speed.
-    series : TimeSeries
-        The case's series.
-    windows : mapping
-        Disc event -> (start, end) [s], the case's passages (:func:`event_windows`).
-
-    Returns
-    -------
-    dict
-        :func:`pig_exudyn.analysis.speed.speed_metrics`; empty without a velocity column or a positive
-        steady speed.
-    """
-    if not series.has(VELOCITY_COLUMN):
-        return {}
-    # drive.velocity is listed only where a study varies it; it is the body's initial velocity throughout
-    steady = entry.parameter("drive.velocity", float(series[VELOCITY_COLUMN][0]))
-    if not (isinstance(steady, (int, float)) and np.isfinite(steady) and steady > 0.0):
-        return {}
-    return speed_metrics(series, float(steady), dict(windows))
 
 
 def summary_peak(case: CaseAnalysis, quantity_key: str, default: float) -> float:

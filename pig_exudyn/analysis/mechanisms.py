@@ -21,8 +21,9 @@ import numpy as np
 
 from pig_exudyn.analysis.bead_faces import face_impulses
 from pig_exudyn.analysis.case_analysis import CaseAnalysis
-from pig_exudyn.analysis.fidelity import band_verdict, row_holds, within
+from pig_exudyn.analysis.fidelity import within
 from pig_exudyn.analysis.paper_values import PaperComparison
+from pig_exudyn.analysis.scoring import band_verdict, row_holds
 
 EXPLAINS, PARTLY, DOES_NOT = "explains", "partly", "does not"  #: a mechanism's verdict
 AXIAL_PEAK_KEYS = {v: f"axial_peak_v{v:g}|peak |x|, record" for v in (1.5, 2.5, 3.5)}  #: Sec. 5.1's axial peaks

@@ -90,13 +90,24 @@ class PhaseBand:
 
     @property
     def spread(self) -> float:
-        """high / low [-]: how far the phase alone moves the reading (inf where low is 0, NaN unknown)."""
+        """The ratio high / low [-]: how far the phase alone moves the reading (inf where low is 0, NaN unknown)."""
         if not (math.isfinite(self.low) and math.isfinite(self.high)):
             return math.nan
         return self.high / self.low if self.low > 0 else math.inf
 
     def text(self, digits: int = 3) -> str:
-        """``"4.6-11 (median 7.1)"``: the band as a report cell."""
+        """The band as a report cell, e.g. ``"4.6-11 (median 7.1)"``.
+
+        Parameters
+        ----------
+        digits : int
+            Significant digits of each number.
+
+        Returns
+        -------
+        str
+            Lowest-highest (median); ``"-"`` for an unknown band.
+        """
         if not math.isfinite(self.high):
             return "-"
         low, high, median = (format_value(v, digits) for v in (self.low, self.high, self.median))

@@ -17,11 +17,14 @@ and a sampled one to a fraction of a step. Pure numpy; no Exudyn.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from pig_exudyn.analysis.events import disc_event_windows
+from pig_exudyn.results.summary import CaseSummary
 from pig_exudyn.results.timeseries import TimeSeries
 
 #: [-] a PIG sliding slower than this share of its steady speed has stopped for inspection purposes
@@ -452,3 +455,32 @@ def speed_metrics(
             passage["largest_pressure_difference_pa"] = float(np.max(dp[mask]))
         record.update({event_prefix(event) + key: value for key, value in passage.items()})
     return record
+
+
+def case_speed(entry: CaseSummary, series: TimeSeries, windows: Mapping[str, tuple]) -> dict[str, Any]:
+    """The speed metrics of a case read from its series (pressure metrics too if it holds the flow columns).
+
+    Read afresh rather than from the entry, so result folders written before these metrics have them too.
+
+    Parameters
+    ----------
+    entry : CaseSummary
+        The case's summary entry: ``drive.velocity`` among its parameters is the steady speed.
+    series : TimeSeries
+        The case's series.
+    windows : mapping
+        Disc event -> (start, end) [s], the case's passages (:func:`pig_exudyn.analysis.case_analysis.event_windows`).
+
+    Returns
+    -------
+    dict
+        :func:`speed_metrics`; empty without a velocity column or a positive
+        steady speed.
+    """
+    if not series.has(VELOCITY_COLUMN):
+        return {}
+    # drive.velocity is listed only where a study varies it; it is the body's initial velocity throughout
+    steady = entry.parameter("drive.velocity", float(series[VELOCITY_COLUMN][0]))
+    if not (isinstance(steady, (int, float)) and np.isfinite(steady) and steady > 0.0):
+        return {}
+    return speed_metrics(series, float(steady), dict(windows))

@@ -21,19 +21,18 @@ from pig_exudyn.analysis.claims import ClaimResult
 from pig_exudyn.analysis.fidelity import (
     AxialShare,
     PaperRow,
-    Score,
     Screening,
     axial_share,
     claim_verdicts,
     paper_rows,
     ranking,
-    score,
     screen,
 )
 from pig_exudyn.analysis.mechanisms import Mechanism, impact_mechanism, jump_mechanism, phase_mechanism
 from pig_exudyn.analysis.modal import load_table2
 from pig_exudyn.analysis.paper_values import PaperComparison, PaperValue, load_paper_values
 from pig_exudyn.analysis.sampling_phase import PhaseBand
+from pig_exudyn.analysis.scoring import Score, score
 from pig_exudyn.config.design import Design, design_from_record
 from pig_exudyn.config.fidelity_spec import FidelitySpec, SetEvidence
 from pig_exudyn.report.study_report import analyse_study, load_result

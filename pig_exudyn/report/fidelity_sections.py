@@ -17,23 +17,17 @@ import numpy as np
 from pig_exudyn.analysis.claims import HOLDS
 from pig_exudyn.analysis.fidelity import (
     GROWTH,
-    IN_BAND,
-    NEAR_BAND,
-    OUTSIDE,
     PaperRow,
-    Score,
     Screening,
-    band_verdict,
-    frequency_holds,
     is_headline,
     joint_holds,
     ranking,
     relative_error,
-    row_holds,
     within,
 )
 from pig_exudyn.analysis.mechanisms import Mechanism
 from pig_exudyn.analysis.modal import load_table2
+from pig_exudyn.analysis.scoring import IN_BAND, NEAR_BAND, OUTSIDE, Score, band_verdict, frequency_holds, row_holds
 from pig_exudyn.config.fidelity_spec import FidelitySpec
 from pig_exudyn.report.fidelity_readings import SetReading, set_scores
 from pig_exudyn.results.formatting import format_value
@@ -362,6 +356,31 @@ def _clip(text: str, limit: int = 240) -> str:
     return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
+def _shares_section(sets: Sequence[SetReading]) -> list[str]:
+    """The axial peak of each set's cases split into the drive's push and what comes through the discs."""
+    lines = [
+        "",
+        "## The axial peak: the drive's push or the weld's",
+        "",
+        "The drive acts on the body; its force over the steady one, divided by the body mass, is its own part of "
+        "the body's axial acceleration. The rest reaches the body through the disc joints: the bead's contact "
+        "forces and the discs' ringing. Read at the instant of the peak (step resolution).",
+        "",
+        "| set | case | velocity [m/s] | centre of mass | axial peak [g] | at [s] | drive's part [g] | "
+        "through the discs [g] | drive's largest [g] |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for s in sets:
+        for share in sorted(s.shares, key=lambda x: (x.com != "middle", x.com, x.velocity)):
+            lines.append(
+                f"| {s.name} | {share.case} | {share.velocity:g} | {share.com} | "
+                f"{format_value(share.peak_g, 3)} | {share.peak_time_s:.4f} | "
+                f"{format_value(share.drive_g, 3)} | {format_value(share.through_discs_g, 3)} | "
+                f"{format_value(share.drive_max_g, 3)} |"
+            )
+    return lines
+
+
 def fidelity_markdown(
     spec: FidelitySpec,
     values,
@@ -421,26 +440,7 @@ def fidelity_markdown(
     ] + _paper_table(values, sets, tol)
     if "values" in figures:
         lines += ["", f"![Model over paper for every quoted peak]({figures['values']})"]
-    lines += [
-        "",
-        "## The axial peak: the drive's push or the weld's",
-        "",
-        "The drive acts on the body; its force over the steady one, divided by the body mass, is its own part of "
-        "the body's axial acceleration. The rest reaches the body through the disc joints: the bead's contact "
-        "forces and the discs' ringing. Read at the instant of the peak (step resolution).",
-        "",
-        "| set | case | velocity [m/s] | centre of mass | axial peak [g] | at [s] | drive's part [g] | "
-        "through the discs [g] | drive's largest [g] |",
-        "|---|---|---|---|---|---|---|---|---|",
-    ]
-    for s in sets:
-        for share in sorted(s.shares, key=lambda x: (x.com != "middle", x.com, x.velocity)):
-            lines.append(
-                f"| {s.name} | {share.case} | {share.velocity:g} | {share.com} | "
-                f"{format_value(share.peak_g, 3)} | {share.peak_time_s:.4f} | "
-                f"{format_value(share.drive_g, 3)} | {format_value(share.through_discs_g, 3)} | "
-                f"{format_value(share.drive_max_g, 3)} |"
-            )
+    lines += _shares_section(sets)
     lines += ["", "## Mechanisms", ""] + _mechanisms_section(mechanisms)
     lines += ["", "## The paper's claims", ""] + _claims_table(sets)
     if screening is not None:

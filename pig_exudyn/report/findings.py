@@ -18,8 +18,8 @@ from typing import Any
 from pig_exudyn.analysis.case_analysis import QUANTITY_BY_KEY, CaseAnalysis, ReportOptions, point_sampled_label
 from pig_exudyn.analysis.claims import ClaimResult, ReadingVerdict
 from pig_exudyn.analysis.comparison import Comparison
-from pig_exudyn.analysis.fidelity import IN_BAND, NEAR_BAND, OUTSIDE, band_verdict
 from pig_exudyn.analysis.paper_values import PaperComparison
+from pig_exudyn.analysis.scoring import IN_BAND, NEAR_BAND, OUTSIDE, band_verdict
 from pig_exudyn.report.tables import Table, tips_off_text
 from pig_exudyn.results.formatting import Cell, format_value
 from pig_exudyn.results.summary import DISCS, CaseSummary

@@ -21,9 +21,10 @@ import numpy as np
 from pig_exudyn.analysis.case_analysis import CaseAnalysis, ReportOptions, summary_peak
 from pig_exudyn.analysis.claims import ClaimResult
 from pig_exudyn.analysis.comparison import COMPARE_PEAKS, COMPARE_QUANTITIES, Comparison, LadderConvergence
-from pig_exudyn.analysis.fidelity import DEFAULT_TOLERANCE, band_verdict
+from pig_exudyn.analysis.fidelity import DEFAULT_TOLERANCE
 from pig_exudyn.analysis.metrics import PEAK_METRICS
 from pig_exudyn.analysis.paper_values import PaperComparison
+from pig_exudyn.analysis.scoring import band_verdict
 from pig_exudyn.analysis.spectra import EnergyBand
 from pig_exudyn.results.formatting import Cell, Percent, format_value
 from pig_exudyn.results.layout import SUMMARY_FILE

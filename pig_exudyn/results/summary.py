@@ -24,12 +24,10 @@ names none: :attr:`StudySummary.case_parameter_sets` reads the study's set then,
 same order; keys this module does not know are kept in ``extra`` and written back, so a round trip
 loses nothing. The file holds the study's keys one per line and each case entry compact on one
 line (so a diff shows which cases changed). Where the file would exceed :data:`SUMMARY_MAX_BYTES`
-(a sweep of a few hundred cases), the entries leave out their nested records (:data:`CASE_FILE_KEYS`:
-the event peaks and the per-tip lift-off, over half of an entry), which stay in each case's
-``case.json``; the top-level key ``event_peaks_in: case.json`` says so, and :func:`read_study_summary`
-fills them back in where the case records are there. A failed case has no statistics and no metrics;
-a case whose worker process died has no parameters and no solver settings either. Missing optional
-keys read as None. A case's name must be a case folder name
+(a sweep of a few hundred cases), the entries leave their nested records (:data:`CASE_FILE_KEYS`) to
+each case's ``case.json`` (``event_peaks_in: case.json``; :func:`read_study_summary` fills them in). A
+failed case has no statistics or metrics; one whose worker died no parameters or solver settings
+either. Missing optional keys read as None. A case's name must be a case folder name
 (:func:`pig_exudyn.config.names.name_problem`): a summary never leads a reader outside its folder.
 """
 

@@ -7,7 +7,10 @@ import math
 
 import pytest
 
-from pig_exudyn.analysis.fidelity import (
+from pig_exudyn.analysis.mechanisms import DOES_NOT, EXPLAINS, PARTLY, phase_mechanism
+from pig_exudyn.analysis.paper_values import PaperComparison, load_paper_values
+from pig_exudyn.analysis.sampling_phase import PhaseBand
+from pig_exudyn.analysis.scoring import (
     IN_BAND,
     NEAR_BAND,
     OUTSIDE,
@@ -16,9 +19,6 @@ from pig_exudyn.analysis.fidelity import (
     row_holds,
     score,
 )
-from pig_exudyn.analysis.mechanisms import DOES_NOT, EXPLAINS, PARTLY, phase_mechanism
-from pig_exudyn.analysis.paper_values import PaperComparison, load_paper_values
-from pig_exudyn.analysis.sampling_phase import PhaseBand
 
 VALUES = {v.id: v for v in load_paper_values()}
 AXIAL = {1.5: "axial_peak_v1.5", 2.5: "axial_peak_v2.5", 3.5: "axial_peak_v3.5"}
