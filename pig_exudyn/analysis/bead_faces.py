@@ -56,7 +56,8 @@ def face_impulses(series: TimeSeries) -> dict[str, FaceImpulse]:
     Returns
     -------
     dict of str to FaceImpulse
-        ``"front"`` and ``"rear"``, each where its column exists and holds numbers (a ring disc's does not).
+        ``"front"`` and ``"rear"``, each where its column exists (a ring disc's series has none) and holds
+        numbers.
     """
     out = {}
     time = np.asarray(series.time, dtype=float)

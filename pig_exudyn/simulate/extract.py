@@ -64,7 +64,7 @@ class ContactSeries:
     potential_energy: np.ndarray  #: [J] all tips
     dissipation_power: np.ndarray  #: [W] all tips
     #: [N] the bead normal force's axial component per disc (+x: its back face pushing the PIG forward);
-    #: NaN for a ring disc
+    #: None for a ring disc (its series has no such column)
     weld_axial_force_front: np.ndarray | None = None
     weld_axial_force_rear: np.ndarray | None = None
 
@@ -101,7 +101,7 @@ def contact_series(system: PigSystem, samples: MotionSamples) -> ContactSeries:
         state = ring_contact_series(mbs, ring)
         normal[ring.disc] += state.normal_force
         weld[ring.disc] += state.weld_normal_force
-        weld_axial[ring.disc] = np.full(n_samples, np.nan)  # not split on the ring's contact points
+        weld_axial[ring.disc] = None  # not split on the ring's contact points: no column
         energy += state.potential_energy
         power += state.dissipation_power
     return ContactSeries(
@@ -308,8 +308,6 @@ def collect_time_series(system: PigSystem) -> TimeSeries:
         "drive_force_n": drive_force,
         "normal_force_front_disc_n": contact.normal_force_front,
         "normal_force_rear_disc_n": contact.normal_force_rear,
-        "weld_axial_force_front_disc_n": contact.weld_axial_force_front,
-        "weld_axial_force_rear_disc_n": contact.weld_axial_force_rear,
         "kinetic_energy_j": energy.kinetic,
         "potential_energy_j": energy.potential,
         "dissipated_energy_j": energy.dissipated,
@@ -317,6 +315,9 @@ def collect_time_series(system: PigSystem) -> TimeSeries:
         "weld_force_front_disc_n": contact.weld_force_front,
         "weld_force_rear_disc_n": contact.weld_force_rear,
     }
+    for disc, force in (("front", contact.weld_axial_force_front), ("rear", contact.weld_axial_force_rear)):
+        if force is not None:
+            columns[f"weld_axial_force_{disc}_disc_n"] = force
     if system.drive_law.flow is not None:
         columns.update(flow_columns(system.drive_law.flow.history(time)))
     columns.update(attitude_columns(samples))
