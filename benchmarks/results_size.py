@@ -18,12 +18,17 @@ from pathlib import Path
 #: js 3.4, md 2.7, csv 2.0, gif 1.6 MB); 30.2 MB measured with them after every study was rerun with minimal
 #: coordinates (png 10.2, json 7.7, html 4.5, csv 2.4, md 1.9, gif 1.7, js 1.6). The rerun's own records grew:
 #: each case's config.json now holds every key with its source (220 files, 3.3 -> 4.1 MB) and summary.csv its
-#: trust columns. What a run writes (config.json, summary.json, summary.csv, the GIFs) is ~10 MB of it
-TOTAL_BUDGET = 30_500_000
-#: [bytes] the largest one committed file may be: 1 MB, plus room for a 36-case report.html written before its case
-#: tables were folded (step_convergence 1.08 MB; flow_convergence 1.00 -> 0.70 MB rebuilt), until the folders are
-#: rebuilt: then fidelity_screening/summary.csv (0.95 MB) is the largest
-FILE_BUDGET = 1_100_000
+#: trust columns. What a run writes (config.json, summary.json, summary.csv, the GIFs) is ~10 MB of it.
+#: 2026-12-21: 30.3 MB before the two mechanism studies of the fidelity review (adams_impact_convergence,
+#: lip_bead_jump: 3.1 MB with their 32 config.json and two reports), 33.5 MB with them. The next cuts, each a
+#: rebuild of every report: the first-screen picture only where the README shows one (1.6 MB of them),
+#: one shared copy of the chart library (1.8 MB of report_assets), the sources of config.json by reference
+#: to the parameter set (4.7 MB of config.json)
+TOTAL_BUDGET = 33_800_000
+#: [bytes] the largest one committed file may be: 1 MB. The screening's summary now leaves its per-tip
+#: records to the case files (1.30 -> 0.86 MB) and its table leaves them out (1.50 -> 0.37 MB); the largest
+#: file is flow_convergence/report.html (0.72 MB)
+FILE_BUDGET = 1_000_000
 
 
 def committed_sizes(root: Path) -> dict[str, int]:
