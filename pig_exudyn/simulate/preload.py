@@ -71,8 +71,10 @@ def find_steady_state(system: PigSystem) -> SteadyState:
     in the preload's phases (:func:`sliding_phase`), not changed.
     """
     cfg, mbs = system.config, system.mbs
+    unloaded_x = [float(p[0]) for p in tip_positions_now(system)]
     _precompress_discs(system)
     _solve_preload(system)
+    _refuse_folded_rods(system, unloaded_x)
     steady = _steady_state(system, sliding_phase(cfg))
     _make_initial(mbs)
     for pin in system.preload_constraints:
@@ -140,6 +142,35 @@ def _solve_preload(system: PigSystem) -> None:
             continue
         _make_initial(mbs)
         reached = stages.pop(0)
+
+
+FOLDED_LEAN_DEG = 60.0  #: [deg] a rod leaning back further than this from radial has folded: no sealing lip left
+#: [deg] a rod leaning forward more than this slides against its own friction: the other branch of the fold
+FORWARD_LEAN_DEG = 5.0
+
+
+def _refuse_folded_rods(system: PigSystem, unloaded_x: list[float]) -> None:
+    """Refuse an equilibrium whose rods have folded: back past :data:`FOLDED_LEAN_DEG`, or forward.
+
+    With the body pinned axially, a tip behind its unloaded place by dx leans its rod back by
+    asin(dx / l); sliding friction drags every tip back, so a steady sliding disc leans back. Past
+    fold-back a static solve can still find an equilibrium - the rods lying back, or folded forward
+    against their own friction (seen: 9 mm interference on 20 mm rods, 19 degrees forward) - which no
+    sealing disc is; halving the friction stages must not turn such a case into a result (checks.py
+    warns at input where the bead plus the interference fold the rods by more than 60 degrees).
+    """
+    length = system.config.disc.rod_length
+    back = [x0 - float(p[0]) for x0, p in zip(unloaded_x, tip_positions_now(system), strict=True)]
+    if not back:
+        return
+    leans = [math.degrees(math.asin(max(-1.0, min(1.0, b / length)))) for b in back]
+    if max(leans) > FOLDED_LEAN_DEG or min(leans) < -FORWARD_LEAN_DEG:
+        worst = max(leans, key=abs)
+        way = "back" if worst > 0 else "forward, against the sliding friction"
+        raise SimulationError(
+            f"preload (steady sliding): the rods fold (a rod leans {abs(worst):.0f} degrees {way}; upright discs "
+            f"lean back by less than {FOLDED_LEAN_DEG:g}){folding_hint(system.config)}"
+        )
 
 
 def folding_hint(cfg: PigConfig) -> str:

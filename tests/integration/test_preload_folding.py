@@ -50,3 +50,14 @@ def test_a_stage_that_cycles_is_halved_and_both_forms_reach_the_same_equilibrium
     # the same mechanism in other coordinates: the steady friction agrees to the static tolerance (1e-8)
     assert tree.friction_force_n == pytest.approx(joints.friction_force_n, rel=1e-7)
     assert tree.normal_force_front_n == pytest.approx(joints.normal_force_front_n, rel=1e-6)
+
+
+@pytest.mark.slow
+def test_an_equilibrium_with_the_rods_folded_forward_is_refused(paper_config):
+    # 9 mm interference on 20 mm rods against a 1e9 N/m lip: the halved friction stages reach an equilibrium
+    # whose rods lean ~19 degrees forward, against their own friction - no steady sliding disc
+    config = paper_config.replace(**{"contact.stiffness": 1e9, "disc.interference": 0.009})
+    with pytest.raises(SimulationError) as info:
+        preloaded_system(config)
+    message = str(info.value)
+    assert "the rods fold" in message and "forward" in message and "\n" not in message

@@ -52,7 +52,12 @@ def test_every_shipped_study_runs_shortened(study, tmp_path):
         series = TimeSeries.read(out / case["name"] / "timeseries.parquet")
         config = json.loads((out / case["name"] / "config.json").read_text())
         flow_driven = config["drive.mode"]["value"] == "flow"  # only the flow drive has the medium's columns
-        expected = [n for n in COLUMNS if flow_driven or n not in FLOW_COLUMNS]
+        ring = config["disc.model"]["value"] == "ancf_ring"  # a ring's contact points are not split by face
+        expected = [
+            n
+            for n in COLUMNS
+            if (flow_driven or n not in FLOW_COLUMNS) and not (ring and n.startswith("weld_axial_force_"))
+        ]
         assert list(series.columns)[: len(expected)] == expected
         assert all(n.startswith(TIP_COLUMN_PREFIX) for n in list(series.columns)[len(expected) :])
         # output.energy false (a screening) leaves the energy sensors out: their columns are NaN by design
