@@ -38,7 +38,7 @@ class FaceImpulse:
 
     @property
     def back_share(self) -> float:
-        """back face / |front face| [-]: ~1 where the back face returns what the front face took, ~0 where the
+        """back face / abs(front face) [-]: ~1 where the back face returns what the front face took, ~0 where the
         tips leave it (the lip jumps the bead); NaN where the bead never held the disc back."""
         if not self.front_face_n_s:
             return math.nan

@@ -156,7 +156,7 @@ class LadderPeak:
 
     @property
     def agreement(self) -> float:
-        """|finest - next| / finest of the raw peak [-]; NaN below two steps."""
+        """abs(finest - next) / finest of the raw peak [-]; NaN below two steps."""
         if len(self.raw) < 2 or not self.raw[-1]:
             return math.nan
         return abs(self.raw[-1] - self.raw[-2]) / abs(self.raw[-1])
@@ -318,7 +318,7 @@ class JumpPoint:
     velocity: float  #: [m/s]
     rod_mass: float  #: [kg]
     step: float  #: [s] the fine step
-    back_share: float  #: [-] mean over the discs of back face / |front face|
+    back_share: float  #: [-] mean over the discs of back face / abs(front face)
     raw_g: float  #: [g] the axial peak of the centre of mass, raw
     filtered_g: float  #: [g] through the report's filter
 
