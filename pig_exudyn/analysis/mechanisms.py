@@ -16,18 +16,18 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import numpy as np
 
 from pig_exudyn.analysis.bead_faces import face_impulses
 from pig_exudyn.analysis.case_analysis import CaseAnalysis
 from pig_exudyn.analysis.fidelity import within
-from pig_exudyn.analysis.paper_values import PaperComparison
+from pig_exudyn.analysis.paper_values import PaperComparison, load_paper_values
 from pig_exudyn.analysis.scoring import band_verdict, row_holds
 
 EXPLAINS, PARTLY, DOES_NOT = "explains", "partly", "does not"  #: a mechanism's verdict
 AXIAL_PEAK_KEYS = {v: f"axial_peak_v{v:g}|peak |x|, record" for v in (1.5, 2.5, 3.5)}  #: Sec. 5.1's axial peaks
-PAPER_PLATEAU = 20.06 / 19.63  #: [-] the paper's axial peak 3.5 over 2.5 m/s (Sec. 5.1 (1)): +2.2 %
 
 
 @dataclass(frozen=True)
@@ -42,6 +42,19 @@ class Mechanism:
     study: str  #: where the numbers come from
     #: the numbers behind the verdict, one mapping per row (velocity, readings, ...), JSON-ready
     table: tuple[dict, ...] = field(default_factory=tuple)
+
+
+@lru_cache(maxsize=1)
+def paper_axial_g() -> dict[float, float]:
+    """The paper's axial peaks of the centre of mass [g] by velocity [m/s] (Sec. 5.1 (1), ``paper_values.yaml``)."""
+    values = {v.id: v for v in load_paper_values()}
+    return {velocity: float(values[key.split("|")[0]].value) for velocity, key in AXIAL_PEAK_KEYS.items()}
+
+
+def paper_plateau() -> float:
+    """The paper's axial peak at 3.5 over 2.5 m/s [-] (9.09 -> 19.63 -> 20.06 g: x1.022)."""
+    peaks = paper_axial_g()
+    return peaks[3.5] / peaks[2.5]
 
 
 def _phases_read(row: PaperComparison, tolerance: float) -> bool:
@@ -91,8 +104,8 @@ def phase_mechanism(set_name: str, rows: Mapping[str, PaperComparison], study: s
     spreads = [r.band.spread for v, r in axial if v >= 2.5]
     plateau = (
         f"the phase alone moves the axial reading by x{min(spreads):.2f}-{max(spreads):.2f} at 2.5-3.5 m/s, more "
-        f"than the paper's x{PAPER_PLATEAU:.3f} from 2.5 to 3.5 m/s: that plateau is inside the reading's scatter"
-        if spreads and min(spreads) > PAPER_PLATEAU
+        f"than the paper's x{paper_plateau():.3f} from 2.5 to 3.5 m/s: that plateau is inside the reading's scatter"
+        if spreads and min(spreads) > paper_plateau()
         else "the phase moves the axial reading less than the paper's +2 % plateau"
         if spreads
         else "no axial band at 2.5-3.5 m/s"
@@ -111,8 +124,6 @@ def phase_mechanism(set_name: str, rows: Mapping[str, PaperComparison], study: s
     return Mechanism("250 Hz output phase", set_name, hypothesis, verdict, evidence, study)
 
 
-#: [g] the paper's axial peaks of the centre of mass, Sec. 5.1 (1): "9.09 g, 19.63 g and 20.06 g"
-PAPER_AXIAL_G = {1.5: 9.09, 2.5: 19.63, 3.5: 20.06}
 STEP_AGREEMENT = 0.02  #: [-] a ladder's peak is converged where its two finest steps agree within this
 #: [-] the 250 Hz reading reproduces a number only where at least this share of the clock's phases reads it
 #: (one phase in ten): a band that reaches it at one phase in 200 says the paper could have read it, not that
@@ -191,7 +202,7 @@ def ladder_peaks(cases: Sequence[CaseAnalysis], tolerance: float = 0.25) -> list
         finest = ladder[-1]
         filtered = finest.filtered.get("axial_com")
         band = finest.phase_band("axial_com")
-        paper = PAPER_AXIAL_G.get(velocity, math.nan)
+        paper = paper_axial_g().get(velocity, math.nan)
         peaks.append(
             LadderPeak(
                 velocity,
@@ -242,10 +253,10 @@ def impact_mechanism(
         from 1.5 to 2.5 m/s is the paper's within ``tolerance``; :data:`PARTLY` where some speed or the
         growth is; :data:`DOES_NOT` where none is. Unconverged speeds never count.
     """
-    peaks = [p for p in ladder_peaks(cases, tolerance) if p.velocity in PAPER_AXIAL_G]
+    peaks = [p for p in ladder_peaks(cases, tolerance) if p.velocity in paper_axial_g()]
     table, reproduced = [], 0
     for p in peaks:
-        paper = PAPER_AXIAL_G[p.velocity]
+        paper = paper_axial_g()[p.velocity]
         held = _reading_holds(p, paper, tolerance) if p.converged else []
         reproduced += bool(held)
         table.append(
@@ -263,16 +274,15 @@ def impact_mechanism(
             }
         )
     growth, growth_holds = _growth_text(peaks, exponent, tolerance)
-    every = reproduced == len(PAPER_AXIAL_G) == len(peaks)
+    every = reproduced == len(paper_axial_g()) == len(peaks)
     verdict = EXPLAINS if every and growth_holds else PARTLY if reproduced or growth_holds else DOES_NOT
     rows = "; ".join(_ladder_text(p) for p in peaks)
     hypothesis = (
         "the paper's axial peaks are a stiff lip-on-bead impact under ADAMS View's default contact (IMPACT, "
         f"e = {exponent:g}); such a peak grows as v^{hertz_growth_exponent(exponent):.3f}"
     )
-    evidence = (
-        f"{reproduced} of {len(PAPER_AXIAL_G)} speeds converged and reproduced within {tolerance:.0%}; {rows}; {growth}"
-    )
+    speeds = len(paper_axial_g())
+    evidence = f"{reproduced} of {speeds} speeds converged and reproduced within {tolerance:.0%}; {rows}; {growth}"
     name = "stiff lip-on-bead impact (ADAMS contact)"
     return Mechanism(name, set_name, hypothesis, verdict, evidence, study, tuple(table))
 
@@ -283,7 +293,7 @@ def _ladder_text(p: LadderPeak) -> str:
         f"{p.velocity:g} m/s: raw {p.raw[-1]:.3g} g at {p.steps[-1]:.3g} s ({state}, finest two "
         f"{100 * p.agreement:.1f} % apart), filtered {p.filtered:.3g} g, 250 Hz {p.band_low:.3g}-{p.band_high:.3g} g "
         f"(median {p.band_median:.3g} g; {_share(p.paper_phase_share)} of the phases read the paper's "
-        f"{PAPER_AXIAL_G[p.velocity]:g} g within the tolerance, {100 * PHASE_SHARE_MIN:.0f} % needed)"
+        f"{paper_axial_g()[p.velocity]:g} g within the tolerance, {100 * PHASE_SHARE_MIN:.0f} % needed)"
     )
 
 
@@ -298,7 +308,7 @@ def _growth_text(peaks: Sequence[LadderPeak], exponent: float, tolerance: float)
         return "growth not measured (no 1.5 and 2.5 m/s ladders)", False
     ours = by_speed[2.5] / by_speed[1.5]
     hertz = (2.5 / 1.5) ** hertz_growth_exponent(exponent)
-    paper = PAPER_AXIAL_G[2.5] / PAPER_AXIAL_G[1.5]
+    paper = paper_axial_g()[2.5] / paper_axial_g()[1.5]
     holds = within(ours, paper, tolerance)
     verdict = "the paper's" if holds else "not the paper's"
     text = (
