@@ -1,7 +1,9 @@
 """The ``dask`` kind of :mod:`pig_exudyn.workflows.executor`: tasks on a ``dask.distributed`` cluster.
 
 Each task runs in a fresh child process of the worker that takes it (:func:`run_isolated`), so a
-case that crashes kills its child, never the Dask worker.
+case that crashes kills its child, never the Dask worker. The child is forked from the worker's own
+warm server (:mod:`pig_exudyn.workflows.fork_server`, started at the worker's first task and ended
+with it), so a task pays no imports: :func:`run_on_worker`.
 
 **One task per worker thread.** Tasks go to the cluster only as worker threads free up; the others
 wait here, in submission order. A worker that dies thus holds only the task it was running: that
@@ -26,6 +28,7 @@ from __future__ import annotations
 
 import asyncio
 import concurrent.futures as cf
+import functools
 import logging
 import signal
 import threading
@@ -38,10 +41,38 @@ from typing import Any
 
 from pig_exudyn.errors import ConfigError, clip
 from pig_exudyn.workflows.executor import DaskUnavailable, TaskCancelled, WorkerLost, run_isolated
+from pig_exudyn.workflows.fork_server import ForkServer
 
 CONNECT_TIMEOUT_S = 10.0  #: [s] default limit of the scheduler's handshake (--connect-timeout)
 WORKER_TIMEOUT_S = 60.0  #: [s] default longest time without a worker while tasks are left (--worker-timeout)
 _POLL_S = 0.25  #: [s] how often the dispatcher counts the cluster's threads
+
+
+def run_on_worker(fn: Callable, args: tuple, kwargs: dict, *, timeout: float | None, task_name: str | None) -> Any:
+    """:func:`run_isolated` on a Dask worker, the child forked from the worker's warm server.
+
+    Parameters
+    ----------
+    fn, args, kwargs
+        The task (see :func:`run_isolated`).
+    timeout : float, optional
+        [s] its time limit.
+    task_name : str, optional
+        Its name on the child's command line.
+
+    Returns
+    -------
+    Any
+        What ``fn`` returned.
+    """
+    return run_isolated(fn, args, kwargs, timeout=timeout, task_name=task_name, server=_worker_server())
+
+
+@functools.cache
+def _worker_server() -> ForkServer:
+    """The fork server of this worker process: one, started at its first task, ended with the process
+    (the server exits when its stdin, held by this process, closes)."""
+    return ForkServer()
 
 
 @dataclass(eq=False)
@@ -181,7 +212,7 @@ class DaskExecutor:
                     continue  # cancelled while queued
                 key = f"{task.name or getattr(task.fn, '__name__', 'task')}-{uuid.uuid4().hex[:12]}"
                 task.remote = self.client.submit(
-                    run_isolated,
+                    run_on_worker,
                     task.fn,
                     task.args,
                     task.kwargs,

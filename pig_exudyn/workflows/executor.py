@@ -1,7 +1,8 @@
 """The one executor of the package: study cases and calibration points as ``concurrent.futures`` futures.
 
-Every task runs in a **fresh child process** (:func:`run_isolated`): a new Python interpreter per
-task, so no Exudyn state is shared between cases, and a task that crashes (abort, segmentation
+Every task runs in a **fresh child process** (:func:`run_isolated`): forked from a warm server that
+has imported the package once (:mod:`pig_exudyn.workflows.fork_server`; POSIX), else a new Python
+interpreter per task. Either way no Exudyn state is shared between cases, and a task that crashes (abort, segmentation
 fault, SIGKILL by the kernel's out-of-memory killer) or overruns its time limit takes only itself
 down. Its future then raises :class:`WorkerLost` or :class:`TaskTimeout` with the reason; the other
 tasks run on. Where the child processes run is the executor's kind:
@@ -48,6 +49,7 @@ from dataclasses import dataclass
 from typing import Any, ClassVar
 
 from pig_exudyn.errors import EXIT_BAD_INPUT, EXIT_INTERRUPTED, ConfigError, ExecutionError, Interrupted
+from pig_exudyn.workflows.fork_server import ForkServer
 
 log = logging.getLogger("pig_exudyn")
 
@@ -97,8 +99,9 @@ def run_isolated(
     progress: Callable[[Any], None] | None = None,
     cancelled: threading.Event | None = None,
     task_name: str | None = None,
+    server: ForkServer | None = None,
 ) -> Any:
-    """Call ``fn(*args, **kwargs)`` in a fresh child interpreter and return its result.
+    """Call ``fn(*args, **kwargs)`` in a fresh child process and return its result.
 
     Parameters
     ----------
@@ -115,6 +118,9 @@ def run_isolated(
         When set, the child is killed and :class:`TaskCancelled` raised.
     task_name : str, optional
         Appended to the child's command line (only shown there: ``ps`` names the case).
+    server : ForkServer, optional
+        Fork the child from this warm server (:mod:`pig_exudyn.workflows.fork_server`: no imports to
+        pay); without one, or where it cannot fork, the child is a fresh interpreter.
 
     Raises
     ------
@@ -130,7 +136,7 @@ def run_isolated(
     task = pickle.dumps((fn, tuple(args), dict(kwargs or {}), progress is not None), protocol=pickle.HIGHEST_PROTOCOL)
     payload = pickle.dumps((list(sys.path), task), protocol=pickle.HIGHEST_PROTOCOL)
     with tempfile.TemporaryFile() as stderr:
-        child = _start_child(stderr, task_name)
+        child = _forked_child(server, stderr, task_name) or _start_child(stderr, task_name)
         reader = _FrameReader(child.stdout, progress)
         reader.start()
         try:
@@ -147,6 +153,23 @@ def run_isolated(
     if isinstance(value, BaseException):
         raise value
     raise TaskFailed(text)
+
+
+def _forked_child(server: ForkServer | None, stderr, task_name: str | None):
+    """The task's child forked by ``server`` with fresh pipes (None: no server, or it cannot fork)."""
+    if server is None:
+        return None
+    stdin_r, stdin_w = os.pipe()
+    stdout_r, stdout_w = os.pipe()
+    child = server.start_task(stdin_r, stdout_w, stderr.fileno(), task_name)
+    os.close(stdin_r)  # the child's ends: the server passed them on
+    os.close(stdout_w)
+    if child is None:
+        os.close(stdin_w)
+        os.close(stdout_r)
+        return None
+    child.stdin, child.stdout = os.fdopen(stdin_w, "wb"), os.fdopen(stdout_r, "rb")
+    return child
 
 
 def _start_child(stderr, task_name: str | None = None) -> subprocess.Popen:
@@ -298,15 +321,20 @@ class LocalExecutor:
         Child processes at a time (>= 1).
     timeout : float, optional
         [s] limit of each task (see :func:`run_isolated`).
+    warm : bool
+        Fork each task's process from a server that has imported the package once
+        (:mod:`pig_exudyn.workflows.fork_server`; POSIX), instead of starting a fresh interpreter
+        that pays the imports again (about 4 s of an 8 s passage).
     """
 
     kind = "local"
 
-    def __init__(self, jobs: int = 1, timeout: float | None = None):
+    def __init__(self, jobs: int = 1, timeout: float | None = None, warm: bool = True):
         self.jobs = max(1, int(jobs))
         self.timeout = timeout
         self._cancel = threading.Event()
         self._threads = cf.ThreadPoolExecutor(max_workers=self.jobs, thread_name_prefix="pig-task")
+        self._server = ForkServer() if warm else None
 
     def submit(
         self,
@@ -326,6 +354,7 @@ class LocalExecutor:
             progress=progress,
             cancelled=self._cancel,
             task_name=task_name,
+            server=self._server,
         )
 
     def shutdown(self, cancel: bool = False) -> None:
@@ -333,9 +362,12 @@ class LocalExecutor:
         if cancel:
             self._cancel.set()
         self._threads.shutdown(wait=True, cancel_futures=cancel)
+        if self._server is not None:
+            self._server.close()
 
     def describe(self) -> str:
-        return f"local, {self.jobs} process(es)"
+        start = "forked from a warm server" if self._server is not None else "fresh interpreters"
+        return f"local, {self.jobs} process(es), {start}"
 
     def __enter__(self) -> LocalExecutor:
         return self

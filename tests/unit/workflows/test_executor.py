@@ -52,8 +52,9 @@ def sleep(seconds):
 
 
 def own_command_line():
+    """The command line as ``ps`` shows it: a fresh interpreter's arguments, or a forked child's title."""
     with open(f"/proc/{os.getpid()}/cmdline", "rb") as handle:
-        return handle.read().split(b"\0")[:-1]
+        return handle.read().replace(b"\0", b" ").strip()
 
 
 def raise_value_error(text):
@@ -72,10 +73,10 @@ def chatty(progress=None):
 
 @pytest.mark.skipif(not os.path.exists("/proc/self/cmdline"), reason="reads /proc")
 def test_the_child_command_line_ends_with_the_task_name_so_ps_shows_the_case():
-    assert run_isolated(own_command_line, task_name="front-weld 2.5")[-1] == b"front-weld 2.5"
-    assert run_isolated(own_command_line)[-1].endswith(b"worker_process")
-    with LocalExecutor(jobs=1) as pool:
-        assert pool.submit(own_command_line, task_name="case-b").result()[-1] == b"case-b"
+    assert run_isolated(own_command_line, task_name="front-weld 2.5").endswith(b"worker_process front-weld 2.5")
+    assert run_isolated(own_command_line).endswith(b"worker_process")
+    with LocalExecutor(jobs=1) as pool:  # forked from the warm server, named by its title
+        assert pool.submit(own_command_line, task_name="case-b").result().endswith(b"worker_process case-b")
 
 
 def test_a_task_runs_in_a_fresh_process_and_returns_its_value():
