@@ -40,6 +40,7 @@ from pig_exudyn.flow.media import (
     equation_of_state,
     medium_viscosity,
 )
+from pig_exudyn.flow.remap import remap_uniform
 from pig_exudyn.flow.steady import SteadyState, steady_columns
 
 INLETS = {"mass_flow": ck.INLET_MASS_FLOW, "pressure": ck.INLET_PRESSURE}
@@ -118,8 +119,8 @@ class PigFlowLine:
     upstream_cells, downstream_cells : int
         Cells per column (at least 2 each).
     pig_length : float
-        Length of the PIG [m]: no cell may be longer at the start (a grid coarser than the PIG's length);
-        the upstream cells grow as the PIG advances, which is not checked again.
+        Length of the PIG [m]: no cell may be longer at the start or after a :meth:`regrid` (a grid coarser
+        than the PIG's length); the upstream cells grow as the PIG advances, which is not checked again.
     reference_pressure : float
         p_ref [Pa] of the equation of state (a liquid's density holds at it).
     bypass_area : float
@@ -184,7 +185,7 @@ class PigFlowLine:
                 f"inlet ramp factor must be positive and ramp time >= 0, got {ramp_factor!r}, {ramp_time!r}"
             )
         self.pipe, self.medium, self.area = pipe, medium, pipe.area
-        self.pig_length = float(pig_length)
+        self.pig_length, self.resolve_pig = float(pig_length), bool(resolve_pig)
         self._eos = self.eos.parameters()
         rough_term = roughness_term(pipe.roughness / pipe.inner_diameter)
         self._geo = np.array(
@@ -204,6 +205,7 @@ class PigFlowLine:
         self.inflow_mass, self.outflow_mass = 0.0, 0.0
         self.coefficients: FaceCoefficients | None = None
         self.stable_step = 0.0  #: [s] largest stable flow step at the last flow level (CFL)
+        self.wall_velocity = 0.0  #: [m/s] the PIG's velocity over the last advance (or the steady start's)
         self.steady: SteadyState | None = None
 
     # --- start -----------------------------------------------------------------------------------
@@ -245,14 +247,63 @@ class PigFlowLine:
         self.time, self.displacement = 0.0, 0.0
         self.inflow_mass, self.outflow_mass = 0.0, 0.0
         self._refresh()
+        self.wall_velocity = float(pig_velocity)
+        self.stable_step = self._stable_step()
+        self.steady = state
+        return state
+
+    # --- the grid --------------------------------------------------------------------------------
+
+    def regrid(self, upstream_cells: int, downstream_cells: int) -> None:
+        """Move both columns onto uniform grids of the given cell counts over their present lengths.
+
+        The columns stretch with the PIG at a fixed cell count, so over a long run the upstream cells grow
+        and the downstream ones shrink (and with them the CFL step). This puts each column's density and
+        momentum density (the kernel's conserved cell averages ``rho`` and ``rho u``) on the new cells by
+        exact overlap integration of the piecewise-constant old cells (:func:`~pig_exudyn.flow.remap.
+        remap_uniform`): each column's mass and momentum are kept to round-off, a uniform column stays
+        uniform. The time, displacement and boundary masses are unchanged; the face coefficients and
+        :attr:`stable_step` are those of the new cells (the face cells' values are new averages), at the
+        last advance's PIG velocity :attr:`wall_velocity`.
+
+        Parameters
+        ----------
+        upstream_cells, downstream_cells : int
+            New cell counts [-] of the upstream (inlet to PIG) and downstream (PIG to outlet) column, at
+            least 2 each.
+
+        Raises
+        ------
+        ValueError
+            No state yet (:meth:`set_steady` first), a count below 2, or (``resolve_pig``) a new cell longer
+            than the PIG.
+        """
+        if self.coefficients is None:
+            raise ValueError("the flow has no state yet: call set_steady first")
+        lengths = self._geo[ck.GEO_L_UP] + self.displacement, self._geo[ck.GEO_L_DN] - self.displacement
+        for name, cells, length in zip(("upstream", "downstream"), (upstream_cells, downstream_cells), lengths):
+            if int(cells) != cells or cells < 2:
+                raise ValueError(f"{name} column needs at least 2 cells, got {cells!r}")
+            if self.resolve_pig and length / cells > self.pig_length:
+                raise ValueError(
+                    f"{name} cell length {length / cells:.6g} m is larger than the PIG length {self.pig_length!r} m"
+                )
+        nu, nd = int(upstream_cells), int(downstream_cells)
+        self._rho_u, self._mom_u = remap_uniform(self._rho_u, nu), remap_uniform(self._mom_u, nu)
+        self._rho_d, self._mom_d = remap_uniform(self._rho_d, nd), remap_uniform(self._mom_d, nd)
+        if self._scratch.shape[1] != max(nu, nd) + 1:
+            self._scratch = np.zeros((8, max(nu, nd) + 1))
+        self._refresh()
+        self.stable_step = self._stable_step()
+
+    def _stable_step(self) -> float:
+        """The CFL step [s] of the present cells at :attr:`wall_velocity` (as the kernel's advance forms it)."""
         nu, nd = self.upstream_cells, self.downstream_cells
         fastest = max(
             ck._states(self._rho_u, self._mom_u, self._eos, self._scratch[0, :nu], self._scratch[1, :nu]),
             ck._states(self._rho_d, self._mom_d, self._eos, self._scratch[4, :nd], self._scratch[5, :nd]),
         )
-        self.stable_step = float(ck.stable_step(fastest, self._geo, 0.0, pig_velocity, nu, nd))
-        self.steady = state
-        return state
+        return float(ck.stable_step(fastest, self._geo, self.displacement, self.wall_velocity, nu, nd))
 
     # --- the PIG's force at frozen faces -----------------------------------------------------------
 
@@ -288,7 +339,7 @@ class PigFlowLine:
         ahead = t - self.time
         if not ahead > 0.0:
             return self.face_coefficients()
-        dx_u, dx_d = self._cell_lengths()
+        dx_u, dx_d = self.cell_lengths()
         out = self._ahead
         ck.invariants_ahead(
             self._rho_u, self._mom_u, self._rho_d, self._mom_d, self._eos, self._geo, dx_u, dx_d, ahead, out
@@ -387,6 +438,7 @@ class PigFlowLine:
         self.last_face_pressures = (out[ck.OUT_P_REAR], out[ck.OUT_P_FRONT], out[ck.OUT_BYPASS])
         self.last_substeps = int(out[ck.OUT_SUBSTEPS])
         self.stable_step = float(out[ck.OUT_STABLE_STEP])
+        self.wall_velocity = (float(displacement) - self.displacement) / (float(t_new) - self.time)
         self.time, self.displacement = float(t_new), float(displacement)
         self._coefficients_from(out)
 
@@ -420,10 +472,17 @@ class PigFlowLine:
         float
             Mass [kg].
         """
-        dx_u, dx_d = self._cell_lengths()
+        dx_u, dx_d = self.cell_lengths()
         return float(self.area * (dx_u * self._rho_u.sum() + dx_d * self._rho_d.sum()))
 
-    def _cell_lengths(self) -> tuple[float, float]:
+    def cell_lengths(self) -> tuple[float, float]:
+        """The cell lengths [m] of the upstream and the downstream column now (they stretch with the PIG).
+
+        Returns
+        -------
+        tuple of float
+            Upstream and downstream cell length [m].
+        """
         s = self.displacement
         return (self._geo[ck.GEO_L_UP] + s) / self.upstream_cells, (self._geo[ck.GEO_L_DN] - s) / self.downstream_cells
 
@@ -435,7 +494,7 @@ class PigFlowLine:
         numpy.ndarray
             ``upstream_cells + downstream_cells`` positions [m], increasing.
         """
-        dx_u, dx_d = self._cell_lengths()
+        dx_u, dx_d = self.cell_lengths()
         x_pig = self._geo[ck.GEO_L_UP] + self.displacement
         upstream = (np.arange(self.upstream_cells) + 0.5) * dx_u
         return np.concatenate([upstream, x_pig + (np.arange(self.downstream_cells) + 0.5) * dx_d])

@@ -40,6 +40,8 @@ STANDARD_GRAVITY = 9.80665  #: [m/s^2] (only where a configuration gives none)
 REGULARISATION_SPEED = 1e-3  #: [m/s] v_reg of s(v): 1 mm/s, far below any speed the line reports
 STEPS_PER_WINDOW = 12  #: steps at least over a disc's contact window (the brake's work to ~1e-3)
 NEWTON_ITERATIONS = 8  #: of a step's implicit velocity before Brent's bracketing takes over
+#: [-] a column's cells may stretch this far from the target length (either way) before both are regridded
+REGRID_STRETCH = 1.5
 
 
 @dataclass(frozen=True)
@@ -93,6 +95,7 @@ class LineHistory:
     crossings: tuple[FeatureCrossing, ...] = ()
     arrival_time_s: float = math.nan  #: when the centre reached the line's end (NaN: it did not in the time)
     steps: int = 0
+    regrids: int = 0  #: times the flow's columns were put back on cells near the target length
 
 
 @dataclass
@@ -166,6 +169,7 @@ def run_line(
     max_time: float,
     record_every: float = 0.05,
     progress: Callable[[float], None] | None = None,
+    cell_length: float | None = None,
 ) -> LineHistory:
     """Run the PIG from the line's start to its end (or ``max_time``).
 
@@ -189,6 +193,12 @@ def run_line(
         [s] between recorded rows (every crossing is recorded in full regardless).
     progress : callable, optional
         Called with the share [-] of the line travelled, about every 1 %.
+    cell_length : float, optional
+        [m] the target cell length (the one the flow was built with): once either column's cells leave
+        [target / :data:`REGRID_STRETCH`, :data:`REGRID_STRETCH` target], both columns are regridded
+        (:meth:`PigFlowLine.regrid`) to ``max(2, round(column length / target))`` cells. Without it the
+        columns keep their cell counts and stretch with the PIG (the upstream cells grow, the downstream
+        ones shrink, and the CFL step with them).
 
     Returns
     -------
@@ -199,8 +209,10 @@ def run_line(
     crossings = {f.index: FeatureCrossing(f.index, f.kind, f.position) for f in features}
     finder = _Finder(features, drive)
     rows = [_row(flow, start_velocity)]
-    next_record, next_progress, steps = record_every, 0.01, 0
+    next_record, next_progress, steps, regrids = record_every, 0.01, 0, 0
     while flow.displacement < length and flow.time < max_time:
+        if cell_length is not None and _keep_cells(flow, cell_length):
+            regrids += 1  # the step below reads the new cells' stable step
         near = finder.near(flow.displacement)
         dt = _step_size(flow, near, pig.velocity)
         _set_brakes(drive, near, finder, crossings, work_law, flow, pig.velocity)
@@ -219,7 +231,24 @@ def run_line(
     arrival = flow.time if flow.displacement >= length else math.nan
     data = np.asarray(rows, dtype=float)
     reached = tuple(c for c in crossings.values() if not math.isnan(c.entry_time_s))
-    return LineHistory(*data.T, crossings=reached, arrival_time_s=arrival, steps=steps)
+    return LineHistory(*data.T, crossings=reached, arrival_time_s=arrival, steps=steps, regrids=regrids)
+
+
+def _keep_cells(flow: PigFlowLine, target: float) -> bool:
+    """Regrid both columns to cells near ``target`` [m] if either column's cells left the stretch band.
+
+    Both at once: the one regrid's smoothing of the state is paid for both columns, and the other column's
+    cells, which are inside the band, come back to the target too (the next regrid is further away).
+    """
+    lengths = flow.cell_lengths()
+    if all(target / REGRID_STRETCH <= dx <= REGRID_STRETCH * target for dx in lengths):
+        return False
+    now = (flow.upstream_cells, flow.downstream_cells)
+    cells = tuple(max(2, round(dx * n / target)) for dx, n in zip(lengths, now))
+    if cells == now:  # a column under 2 / 1.5 targets long is below the band on its 2 cells: nothing to gain
+        return False
+    flow.regrid(*cells)
+    return True
 
 
 def _implicit_velocity(pig: RigidPigLine, drive: LineDrive, dt: float) -> float:

@@ -212,7 +212,8 @@ def _run_line_case(study, case: StudyCase, points, folder: Path, options, force,
         readings.convergence["passage_step"] = _step_check(study, case, folder, passages, cases, options, force,
                                                            show_progress)  # fmt: skip
     clock.lap("checks_s")
-    readings.timing = {**clock.laps, "total_s": time.perf_counter() - started, "reduced_line_steps": history.steps}
+    readings.timing = {**clock.laps, "total_s": time.perf_counter() - started, "reduced_line_steps": history.steps,
+                       "reduced_line_regrids": history.regrids}  # fmt: skip
     write_json_atomic(folder / LINE_SUMMARY, readings.to_dict())
     return LineRun(case.name, folder, readings, time.perf_counter() - started)
 
@@ -375,7 +376,9 @@ def _reduced_line(cfg, spec, points, law, steady_friction: float) -> LineHistory
         mass, steady_friction, (cfg.disc.front_position, cfg.disc.rear_position), _inclination(spec), gravity
     )
     windows = [LineFeatureWindow(p.index, p.kind, p.position, p.reach) for p in points]
-    return run_line(flow, drive, windows, law, start_velocity=v0, length=spec.length, max_time=20.0 * spec.length / v0)
+    # the columns are kept near the grid's cells (the half-cell check regrids to its half cells)
+    return run_line(flow, drive, windows, law, start_velocity=v0, length=spec.length, max_time=20.0 * spec.length / v0,
+                    cell_length=spec.cell_length)  # fmt: skip
 
 
 def _inclination(spec):

@@ -92,3 +92,34 @@ def test_a_feature_the_drive_cannot_pay_holds_the_pig_until_the_pressure_builds_
     held = history.pressure_rear - history.pressure_front
     assert held.max() > 10.0 * FRICTION / PIPE.area
     assert crossing.exit_time_s > crossing.entry_time_s
+
+
+def test_regridding_keeps_the_cells_and_the_step_near_the_target():
+    length, margin, cell = 160.0, 20.0, 4.0  # [m]: the outlet's margin short, so the downstream cells would shrink 9x
+
+    def flow(target):
+        line = PigFlowLine(GAS, PIPE, upstream_length=margin, downstream_length=length + margin,
+                           upstream_cells=round(margin / target), downstream_cells=round((length + margin) / target),
+                           pig_length=0.2, reference_pressure=5e6, resolve_pig=False)  # fmt: skip
+        line.set_steady(V0, FRICTION / PIPE.area, 5e6)
+        return line
+
+    def run(target, regrid):
+        return run_line(flow(target), _drive(), [], lambda f, v: (0.0, 0.0), start_velocity=V0, length=length,
+                        max_time=10.0 * length / V0, cell_length=target if regrid else None)  # fmt: skip
+
+    start = flow(cell)
+    fastest = np.max(np.abs(start.velocities()) + start.eos.sound_speed(start.densities())) + V0  # |u| + c + |w|
+    regridded, fine, stretched = run(cell, True), run(0.5 * cell, True), run(cell, False)
+    # CFL: a step is cfl dx / (|u| + c + |w|); regridded, the smallest cells (downstream) shrink from the target
+    # to target / 1.5 between regrids, the mean of 1 / dx over that linear shrink is 1.5 ln(1.5) / (0.5 target)
+    # = 1.22 / target, so 1.3 / target bounds it
+    bound = 1.3 * regridded.arrival_time_s / (0.9 * cell / fastest)
+    change = abs(regridded.arrival_time_s / fine.arrival_time_s - 1.0)
+    print(f"regridded: {regridded.steps} steps (bound {bound:.0f}), {regridded.regrids} regrids, arrival "
+          f"{regridded.arrival_time_s:.6f} s; half cells {fine.arrival_time_s:.6f} s (change {change:.1e}); "
+          f"stretched: {stretched.steps} steps, arrival {stretched.arrival_time_s:.6f} s")  # fmt: skip
+    assert regridded.regrids > 0 and stretched.regrids == 0
+    assert change < 1e-4
+    assert regridded.steps <= bound
+    assert regridded.steps < 0.6 * stretched.steps
