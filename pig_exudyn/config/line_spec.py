@@ -33,8 +33,9 @@ No Exudyn.
 
 from __future__ import annotations
 
+import bisect
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -194,6 +195,31 @@ def inclination_at(spec: LineSpec, position: np.ndarray | float) -> np.ndarray:
     angles = np.array([a for _, a in spec.inclination])
     index = np.searchsorted(starts, np.asarray(position, dtype=float), side="right") - 1
     return angles[np.clip(index, 0, None)]
+
+
+def inclination_lookup(spec: LineSpec) -> Callable[[float], float]:
+    """:func:`inclination_at` for one position at a time, without numpy per call.
+
+    The reduced line asks for the inclination twice a step, over 10^5 steps and more a kilometre;
+    this lookup bisects plain lists (the same entries, the same answer).
+
+    Parameters
+    ----------
+    spec : LineSpec
+        The line.
+
+    Returns
+    -------
+    callable
+        ``at(position)`` [m] -> [rad] up the line.
+    """
+    starts = [float(p) for p, _ in spec.inclination]
+    angles = [float(a) for _, a in spec.inclination]
+
+    def at(position: float) -> float:
+        return angles[max(bisect.bisect_right(starts, position) - 1, 0)]
+
+    return at
 
 
 # ---------------------------------------------------------------- parsing

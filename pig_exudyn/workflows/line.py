@@ -382,9 +382,9 @@ def _reduced_line(cfg, spec, points, law, steady_friction: float) -> LineHistory
 
 
 def _inclination(spec):
-    from pig_exudyn.config.line_spec import inclination_at
+    from pig_exudyn.config.line_spec import inclination_lookup
 
-    return lambda x: float(inclination_at(spec, x))
+    return inclination_lookup(spec)
 
 
 def _corrected_law(law, takes: dict[int, PassageTake]):

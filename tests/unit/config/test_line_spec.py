@@ -12,6 +12,7 @@ from pig_exudyn.config.line_spec import (
     MAX_LINE_LENGTH,
     bead_heights,
     inclination_at,
+    inclination_lookup,
     parse_line,
     weld_positions,
 )
@@ -60,6 +61,13 @@ def test_the_inclination_holds_from_each_position_to_the_next():
     spec = parse_line(LINE)
     angles = inclination_at(spec, np.array([0.0, 399.9, 400.0, 999.0]))
     np.testing.assert_allclose(angles, [0.0, 0.0, math.radians(2.0), math.radians(2.0)])
+
+
+def test_the_scalar_lookup_gives_the_inclination_of_every_position():
+    spec = parse_line({**LINE, "inclination": [["0 m", "0 deg"], ["400 m", "2 deg"], ["700 m", "-1 deg"]]})
+    positions = np.linspace(-1.0, 1001.0, 2005)
+    at = inclination_lookup(spec)
+    assert [at(x) for x in positions] == list(inclination_at(spec, positions))
 
 
 @pytest.mark.parametrize(
