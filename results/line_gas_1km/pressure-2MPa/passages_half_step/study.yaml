@@ -13,16 +13,16 @@ cases:
 - name: f0016_girth_weld
   set:
     weld.height: 0.00159893143 m
-    drive.velocity: 2.00121237 m/s
-    flow.pressure: 1999251.07 Pa
-    solver.end_time: 0.389794023 s
+    drive.velocity: 2.00113512 m/s
+    flow.pressure: 1999251.59 Pa
+    solver.end_time: 0.389807139 s
     solver.step: 6.25e-06 s
     solver.coarse_step: 0.0001 s
 - name: f0029_girth_weld
   set:
     weld.height: 0.00144515403 m
-    drive.velocity: 2.00067342 m/s
-    flow.pressure: 1998681.46 Pa
-    solver.end_time: 0.389885557 s
+    drive.velocity: 2.00068581 m/s
+    flow.pressure: 1998681.99 Pa
+    solver.end_time: 0.389883453 s
     solver.step: 6.25e-06 s
     solver.coarse_step: 0.0001 s

@@ -31,57 +31,57 @@ cases:
 - name: f0009_girth_weld
   set:
     weld.height: 0.00111335205 m
-    drive.velocity: 2.00071489 m/s
+    drive.velocity: 2.00069377 m/s
     flow.pressure: 4998950.12 Pa
-    solver.end_time: 0.389878512 s
+    solver.end_time: 0.3898821 s
 - name: f0013_girth_weld
   set:
     weld.height: 0.00130666638 m
-    drive.velocity: 2.00109326 m/s
-    flow.pressure: 4998529.02 Pa
-    solver.end_time: 0.389814248 s
+    drive.velocity: 2.0010995 m/s
+    flow.pressure: 4998528.09 Pa
+    solver.end_time: 0.389813187 s
 - name: f0016_girth_weld
   set:
     weld.height: 0.00159893143 m
-    drive.velocity: 2.00070533 m/s
-    flow.pressure: 4998220.54 Pa
-    solver.end_time: 0.389880136 s
+    drive.velocity: 2.00067014 m/s
+    flow.pressure: 4998220.73 Pa
+    solver.end_time: 0.389886115 s
 - name: f0018_girth_weld
   set:
     weld.height: 0.000746955923 m
-    drive.velocity: 2.00064876 m/s
-    flow.pressure: 4998009.74 Pa
-    solver.end_time: 0.389889746 s
+    drive.velocity: 2.00061574 m/s
+    flow.pressure: 4998009.64 Pa
+    solver.end_time: 0.389895356 s
 - name: f0019_girth_weld
   set:
     weld.height: 0.00139161818 m
-    drive.velocity: 2.00050255 m/s
-    flow.pressure: 4997904.77 Pa
-    solver.end_time: 0.389914588 s
+    drive.velocity: 2.00050972 m/s
+    flow.pressure: 4997903.83 Pa
+    solver.end_time: 0.38991337 s
 - name: f0027_girth_weld
   set:
     weld.height: 0.000841924179 m
-    drive.velocity: 2.00059748 m/s
-    flow.pressure: 4997072.53 Pa
-    solver.end_time: 0.389898459 s
+    drive.velocity: 2.00049011 m/s
+    flow.pressure: 4997073.63 Pa
+    solver.end_time: 0.389916702 s
 - name: f0028_girth_weld
   set:
     weld.height: 0.00141205461 m
-    drive.velocity: 2.00079664 m/s
-    flow.pressure: 4996964.92 Pa
-    solver.end_time: 0.389864626 s
+    drive.velocity: 2.00073411 m/s
+    flow.pressure: 4996965.76 Pa
+    solver.end_time: 0.389875248 s
 - name: f0029_girth_weld
   set:
     weld.height: 0.00144515403 m
-    drive.velocity: 2.00086612 m/s
-    flow.pressure: 4996858.22 Pa
-    solver.end_time: 0.389852824 s
+    drive.velocity: 2.00087798 m/s
+    flow.pressure: 4996858.36 Pa
+    solver.end_time: 0.389850809 s
 - name: f0030_girth_weld
   set:
     weld.height: 0.000976921561 m
-    drive.velocity: 2.0008801 m/s
-    flow.pressure: 4996753.43 Pa
-    solver.end_time: 0.389850449 s
+    drive.velocity: 2.00085705 m/s
+    flow.pressure: 4996754.05 Pa
+    solver.end_time: 0.389854364 s
 - name: f0033_dent
   set:
     weld.height: 1e-05 m
@@ -91,72 +91,72 @@ cases:
     weld.hilo_end: 4.14159265 rad
     weld.hilo_ramp: 0.5 rad
     solver.schedule: fixed
-    drive.velocity: 2.00124963 m/s
-    flow.pressure: 4996462.94 Pa
-    solver.end_time: 0.389787696 s
+    drive.velocity: 2.00122383 m/s
+    flow.pressure: 4996463.92 Pa
+    solver.end_time: 0.389792076 s
 - name: f0036_girth_weld
   set:
     weld.height: 0.00105536866 m
-    drive.velocity: 2.00025166 m/s
-    flow.pressure: 4996236 Pa
-    solver.end_time: 0.389957224 s
+    drive.velocity: 2.00088507 m/s
+    flow.pressure: 4996231.04 Pa
+    solver.end_time: 0.389849605 s
 - name: f0046_girth_weld
   set:
     weld.height: 0.00106426551 m
-    drive.velocity: 2.00148928 m/s
-    flow.pressure: 4995176.5 Pa
-    solver.end_time: 0.38974701 s
+    drive.velocity: 2.00142246 m/s
+    flow.pressure: 4995173.67 Pa
+    solver.end_time: 0.389758353 s
 - name: f0054_girth_weld
   set:
     weld.height: 0.00141873055 m
-    drive.velocity: 2.00410802 m/s
-    flow.pressure: 4994341.32 Pa
-    solver.end_time: 0.389303068 s
+    drive.velocity: 2.00452454 m/s
+    flow.pressure: 4994347.29 Pa
+    solver.end_time: 0.389232565 s
 - name: f0055_girth_weld
   set:
     weld.height: 0.00133360416 m
-    drive.velocity: 2.00051102 m/s
-    flow.pressure: 4994229.92 Pa
-    solver.end_time: 0.389913148 s
+    drive.velocity: 2.00057315 m/s
+    flow.pressure: 4994231.67 Pa
+    solver.end_time: 0.389902593 s
 - name: f0060_girth_weld
   set:
     weld.height: 0.00120707478 m
-    drive.velocity: 2.00188789 m/s
-    flow.pressure: 4993707.01 Pa
-    solver.end_time: 0.389679362 s
+    drive.velocity: 2.00196751 m/s
+    flow.pressure: 4993710.33 Pa
+    solver.end_time: 0.389665852 s
 - name: f0061_girth_weld
   set:
     weld.height: 0.00132012481 m
-    drive.velocity: 2.0019929 m/s
-    flow.pressure: 4993601.15 Pa
-    solver.end_time: 0.389661544 s
+    drive.velocity: 2.00219863 m/s
+    flow.pressure: 4993605.3 Pa
+    solver.end_time: 0.389626644 s
 - name: f0063_girth_weld
   set:
     weld.height: 0.00115620468 m
-    drive.velocity: 2.00199174 m/s
-    flow.pressure: 4993387.8 Pa
-    solver.end_time: 0.389661741 s
+    drive.velocity: 2.00208015 m/s
+    flow.pressure: 4993388.84 Pa
+    solver.end_time: 0.389646741 s
 - name: f0064_girth_weld
   set:
     weld.height: 0.00117556276 m
-    drive.velocity: 2.00183535 m/s
-    flow.pressure: 4993282.05 Pa
-    solver.end_time: 0.389688277 s
+    drive.velocity: 2.00174735 m/s
+    flow.pressure: 4993280.53 Pa
+    solver.end_time: 0.38970321 s
 - name: f0067_girth_weld
   set:
     weld.height: 0.00101646692 m
-    drive.velocity: 2.00185913 m/s
-    flow.pressure: 4992967.87 Pa
-    solver.end_time: 0.389684242 s
+    drive.velocity: 2.00115465 m/s
+    flow.pressure: 4992958.27 Pa
+    solver.end_time: 0.389803823 s
 - name: f0068_girth_weld
   set:
     weld.height: 0.000967305565 m
-    drive.velocity: 2.00206296 m/s
-    flow.pressure: 4992867.17 Pa
-    solver.end_time: 0.389649657 s
+    drive.velocity: 2.00161103 m/s
+    flow.pressure: 4992861.83 Pa
+    solver.end_time: 0.389726345 s
 - name: f0072_girth_weld
   set:
     weld.height: 0.000901638387 m
-    drive.velocity: 2.00240124 m/s
-    flow.pressure: 4992448.13 Pa
-    solver.end_time: 0.38959228 s
+    drive.velocity: 2.0020631 m/s
+    flow.pressure: 4992442.13 Pa
+    solver.end_time: 0.389649635 s

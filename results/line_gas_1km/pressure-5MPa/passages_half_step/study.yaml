@@ -13,16 +13,16 @@ cases:
 - name: f0016_girth_weld
   set:
     weld.height: 0.00159893143 m
-    drive.velocity: 2.00070533 m/s
-    flow.pressure: 4998220.54 Pa
-    solver.end_time: 0.389880136 s
+    drive.velocity: 2.00067014 m/s
+    flow.pressure: 4998220.73 Pa
+    solver.end_time: 0.389886115 s
     solver.step: 6.25e-06 s
     solver.coarse_step: 0.0001 s
 - name: f0029_girth_weld
   set:
     weld.height: 0.00144515403 m
-    drive.velocity: 2.00086612 m/s
-    flow.pressure: 4996858.22 Pa
-    solver.end_time: 0.389852824 s
+    drive.velocity: 2.00087798 m/s
+    flow.pressure: 4996858.36 Pa
+    solver.end_time: 0.389850809 s
     solver.step: 6.25e-06 s
     solver.coarse_step: 0.0001 s
