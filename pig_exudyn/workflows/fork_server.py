@@ -250,11 +250,14 @@ class ForkServer:
 
     def _start(self) -> None:
         self._folder = tempfile.mkdtemp(prefix="pig-exudyn-fork-")
-        command = [sys.executable, "-m", "pig_exudyn.workflows.fork_server", self.path]
+        command = [sys.executable, "-m", "pig_exudyn.workflows.fork_server", self.path, _package_folder()]
+        # the server imports from this process's path, so its children run the package this process runs
+        path = os.pathsep.join(entry for entry in sys.path if entry)
+        environment = {**os.environ, "PYTHONPATH": path}
         posix = os.name == "posix"
         self._process = subprocess.Popen(
             command, stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
-            close_fds=True, start_new_session=posix,
+            close_fds=True, start_new_session=posix, env=environment,
         )  # fmt: skip
         ready, _, _ = select.select([self._process.stdout], [], [], self.start_timeout)
         if not ready or self._process.stdout.readline() != READY:
@@ -355,8 +358,17 @@ def _receive(connection: socket.socket, size: int) -> bytes:
     return data
 
 
+def _package_folder() -> str:
+    """The folder of the pig_exudyn package this process imported."""
+    import pig_exudyn
+
+    return os.path.dirname(os.path.abspath(pig_exudyn.__file__))
+
+
 def main() -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # a Ctrl-C is the executor's to handle
+    if len(sys.argv) > 2 and _package_folder() != sys.argv[2]:
+        sys.exit(3)  # another copy of the package than the executor's: no READY, its tasks start afresh
     preload()
     sys.stdout.flush()
     serve(sys.argv[1])

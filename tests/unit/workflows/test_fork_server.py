@@ -118,3 +118,15 @@ def _ends_within(pid: int, limit: float) -> bool:
             return True
         time.sleep(0.1)
     return False
+
+
+def test_a_server_of_another_copy_of_the_package_is_refused(monkeypatch):
+    import pig_exudyn.workflows.fork_server as fork_server
+
+    monkeypatch.setattr(fork_server, "_package_folder", lambda: "/nowhere/pig_exudyn")
+    server = ForkServer()  # the server finds its own package elsewhere than the executor's
+    try:
+        _, parent = run_isolated(loaded_at_start, server=server)
+    finally:
+        server.close()
+    assert parent == os.getpid()  # a fresh interpreter ran the task
