@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import math
 import time
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
@@ -205,12 +206,15 @@ def _run_line_case(study, case: StudyCase, points, folder: Path, options, force,
             break
     _write_series(folder / LINE_SERIES, history)
     readings = line_readings(spec, points, history, records, round_, cfg.disc.rod_length)
-    fine = _reduced_line(cfg, replace(spec, cell_length=0.5 * spec.cell_length), points, _corrected_law(law, takes),
-                         table.steady_friction)  # fmt: skip
-    readings.convergence["flow_grid"] = grid_check(history, fine, spec.cell_length)
-    if passages is not None:
-        readings.convergence["passage_step"] = _step_check(study, case, folder, passages, cases, options, force,
-                                                           show_progress)  # fmt: skip
+    # the two checks at once: the half-cell line in this process, the half-step passages in the executor's
+    with ThreadPoolExecutor(max_workers=1, thread_name_prefix="pig-line-check") as checks:
+        fine = checks.submit(_reduced_line, cfg, replace(spec, cell_length=0.5 * spec.cell_length), points,
+                             _corrected_law(law, takes), table.steady_friction)  # fmt: skip
+        step = None if passages is None else _step_check(study, case, folder, passages, cases, options, force,
+                                                         show_progress)  # fmt: skip
+        readings.convergence["flow_grid"] = grid_check(history, fine.result(), spec.cell_length)
+    if step is not None:
+        readings.convergence["passage_step"] = step
     clock.lap("checks_s")
     readings.timing = {**clock.laps, "total_s": time.perf_counter() - started, "reduced_line_steps": history.steps,
                        "reduced_line_regrids": history.regrids}  # fmt: skip

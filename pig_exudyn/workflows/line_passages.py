@@ -104,9 +104,7 @@ def _point(index: int, kind: str, position: float, values: dict, given: int | No
             "weld.hilo_start": start,
             "weld.hilo_end": start + width,
             "weld.hilo_ramp": 0.25 * width,
-            # a dent is touched over its whole length (150 mm, not a bead's ~10 mm): the fine step throughout
-            "solver.schedule": "fixed",
-        }
+        }  # the step planner's windows span the dent: a bead of its length is touched over its whole length
         reach = contact_reach(depth + DENT_BASE_HEIGHT, length, tip)
         return LinePoint(index, kind, position, reach, overrides, f"dent_{index:04d}", depth)
     raise ConfigError(
