@@ -93,7 +93,6 @@ cases:
     weld.hilo_start: 2.14159265 rad
     weld.hilo_end: 4.14159265 rad
     weld.hilo_ramp: 0.5 rad
-    solver.schedule: fixed
     drive.velocity: 1 m/s
     solver.end_time: 0.73 s
 - name: dent_0033_v1.5
@@ -104,7 +103,6 @@ cases:
     weld.hilo_start: 2.14159265 rad
     weld.hilo_end: 4.14159265 rad
     weld.hilo_ramp: 0.5 rad
-    solver.schedule: fixed
     drive.velocity: 1.5 m/s
     solver.end_time: 0.503333333 s
 - name: dent_0033_v2
@@ -115,7 +113,6 @@ cases:
     weld.hilo_start: 2.14159265 rad
     weld.hilo_end: 4.14159265 rad
     weld.hilo_ramp: 0.5 rad
-    solver.schedule: fixed
     drive.velocity: 2 m/s
     solver.end_time: 0.39 s
 - name: dent_0033_v2.5
@@ -126,7 +123,6 @@ cases:
     weld.hilo_start: 2.14159265 rad
     weld.hilo_end: 4.14159265 rad
     weld.hilo_ramp: 0.5 rad
-    solver.schedule: fixed
     drive.velocity: 2.5 m/s
     solver.end_time: 0.322 s
 - name: dent_0033_v3
@@ -137,6 +133,5 @@ cases:
     weld.hilo_start: 2.14159265 rad
     weld.hilo_end: 4.14159265 rad
     weld.hilo_ramp: 0.5 rad
-    solver.schedule: fixed
     drive.velocity: 3 m/s
     solver.end_time: 0.276666667 s

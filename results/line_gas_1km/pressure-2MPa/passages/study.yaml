@@ -90,16 +90,15 @@ cases:
     weld.hilo_start: 2.14159265 rad
     weld.hilo_end: 4.14159265 rad
     weld.hilo_ramp: 0.5 rad
-    solver.schedule: fixed
     drive.velocity: 2.00131662 m/s
     flow.pressure: 1998515.39 Pa
     solver.end_time: 0.389776322 s
 - name: f0036_girth_weld
   set:
     weld.height: 0.00105536866 m
-    drive.velocity: 2.00071057 m/s
+    drive.velocity: 2.00071056 m/s
     flow.pressure: 1998418.73 Pa
-    solver.end_time: 0.389879247 s
+    solver.end_time: 0.389879248 s
 - name: f0046_girth_weld
   set:
     weld.height: 0.00106426551 m

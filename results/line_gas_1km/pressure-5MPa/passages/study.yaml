@@ -90,7 +90,6 @@ cases:
     weld.hilo_start: 2.14159265 rad
     weld.hilo_end: 4.14159265 rad
     weld.hilo_ramp: 0.5 rad
-    solver.schedule: fixed
     drive.velocity: 2.00122383 m/s
     flow.pressure: 4996463.92 Pa
     solver.end_time: 0.389792076 s
