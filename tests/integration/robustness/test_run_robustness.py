@@ -73,8 +73,9 @@ def workers_of(pid: int, case: str | None = None) -> list:
     found = []
     for child in children:
         try:
-            command = child.cmdline()
-            if WORKER in " ".join(command) and (case is None or command[-1] == case):
+            # a fresh interpreter's arguments, or a forked child's title (one string, padded with empty parts)
+            line = " ".join(part for part in child.cmdline() if part)
+            if WORKER in line and (case is None or line.endswith(" " + case)):
                 found.append(child)
         except (psutil.NoSuchProcess, psutil.ZombieProcess, psutil.AccessDenied):
             continue
