@@ -298,11 +298,6 @@ class ForkedChild:
         """The exit code if the child has ended, else ``None``."""
         return self._settle(0.0)
 
-    @property
-    def ended(self) -> bool:
-        """The child has ended (its exit code may be unknown: ``returncode`` None after its server died)."""
-        return self._ended
-
     def wait(self, timeout: float | None = None) -> int | None:
         """Wait for the child's end; :class:`subprocess.TimeoutExpired` after ``timeout`` [s]."""
         code = self._settle(timeout)
