@@ -2,11 +2,11 @@
 
 Visualization only; nothing here changes a result. :func:`add_graphics` gives the bodies of a
 built system (:func:`pig_exudyn.model.builder.build_pig_system`) their shapes and draws the pipe
-with its weld bead (:func:`pipe_graphics`, the near half transparent), optionally with the tips'
-elastic contact forces as arrows (a ring disc's: one per sector, summed over its points, at the
-sector's middle point); a ring disc's cables are drawn by Exudyn itself as a tube of the rim's
-thickness, coloured like the rods; :func:`configure_visualization` sets up the side view used by the
-solution viewer, the mode viewer and the Exudyn frame renderer.
+with its weld beads (:func:`pipe_graphics`, the near half transparent; each bead of a train a ring of
+its own), optionally with the tips' elastic contact forces as arrows (a ring disc's: one per sector,
+summed over its points, at the sector's middle point); a ring disc's cables are drawn by Exudyn
+itself as a tube of the rim's thickness, coloured like the rods; :func:`configure_visualization`
+sets up the side view used by the solution viewer, the mode viewer and the Exudyn frame renderer.
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ import numpy as np
 
 from pig_exudyn.config.records import PigConfig
 from pig_exudyn.errors import ConfigError
-from pig_exudyn.geometry import WeldBead, sector_weights
+from pig_exudyn.geometry import WeldBead, sector_weights, weld_beads
 
 # Colours (RGBA) of the drawn PIG
 PIPE_COLOR = [0.7, 0.72, 0.75, 1.0]
@@ -161,23 +161,63 @@ def _segment_graphics(system) -> None:
         )
 
 
-def pipe_graphics(cfg: PigConfig, pipe_range: tuple[float, float]) -> list[dict]:
-    """The pipe's inner wall with the bead: the far half (+y) opaque, the near half (-y) transparent.
+def bead_heights(beads: tuple[WeldBead, ...], x: float | np.ndarray) -> float | np.ndarray:
+    """Height [m] of the wall's beads above the pipe wall at axial position(s) ``x`` [m].
 
-    The camera looks from -y, so the PIG is seen through the near half against the far one.
+    The sum of each bead's :meth:`~pig_exudyn.geometry.WeldBead.height_at`: the beads of a train never
+    overlap (:func:`pig_exudyn.config.checks.train_problems`), so at any ``x`` at most one of them counts.
+
+    Parameters
+    ----------
+    beads : tuple of WeldBead
+        At least one bead (:func:`pig_exudyn.geometry.weld_beads`).
+    x : float or numpy.ndarray
+        Axial position(s) [m].
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Height [m] at each position, 0 away from every bead; for one bead its own ``height_at(x)``.
+    """
+    # start from the first bead's heights, not from 0: one bead's values come out exactly as its own
+    return sum((bead.height_at(x) for bead in beads[1:]), beads[0].height_at(x))
+
+
+def pipe_graphics(cfg: PigConfig, pipe_range: tuple[float, float]) -> list[dict]:
+    """The pipe's inner wall with its beads: the far half (+y) opaque, the near half (-y) transparent.
+
+    The camera looks from -y, so the PIG is seen through the near half against the far one. Every bead
+    of :func:`pig_exudyn.geometry.weld_beads` that exists (height > 0) and lies wholly within
+    ``pipe_range`` is a ring of its own colour; the wall between the beads is drawn in one piece each.
+
+    Parameters
+    ----------
+    cfg : PigConfig
+        A resolved configuration (SI values).
+    pipe_range : (float, float)
+        [m] axial extent of the drawn pipe.
+
+    Returns
+    -------
+    list of dict
+        Exudyn graphics data: two items (far and near half) per piece of wall and per bead ring.
     """
     import exudyn.graphics as gr
 
-    w, r = cfg.weld, cfg.pipe.radius
-    bead = WeldBead.from_config(cfg)
+    beads, r = weld_beads(cfg), cfg.pipe.radius
     x0, x1 = pipe_range
-    parts = [(np.array([x0, x1]), PIPE_COLOR)]
-    if w.height > 0.0 and x0 < w.position - 0.5 * w.length and w.position + 0.5 * w.length < x1:
-        xb = np.linspace(w.position - 0.5 * w.length, w.position + 0.5 * w.length, 13)
-        parts = [(np.array([x0, xb[0]]), PIPE_COLOR), (xb, BEAD_COLOR), (np.array([xb[-1], x1]), PIPE_COLOR)]
+    parts, start = [], x0
+    for bead in beads:
+        foot, end = bead.position - 0.5 * bead.length, bead.position + 0.5 * bead.length
+        # a bead of no height would only add items, one not wholly drawn would be cut at the pipe's end
+        if bead.exists and start < foot and end < x1:
+            xb = np.linspace(foot, end, 13)
+            parts += [(np.array([start, xb[0]]), PIPE_COLOR), (xb, BEAD_COLOR)]
+            start = xb[-1]
+    parts.append((np.array([start, x1]), PIPE_COLOR))
     graphics = []
     for xs, color in parts:
-        radii = r - bead.height_at(xs)
+        radii = r - bead_heights(beads, xs)
         for phi_range, alpha in (((0.0, math.pi), 1.0), ((math.pi, 2.0 * math.pi), 0.18)):
             points, triangles = revolved_surface(xs, radii, phi_range)
             graphics.append(gr.FromPointsAndTrigs(points.tolist(), triangles.tolist(), color=color[:3] + [alpha]))

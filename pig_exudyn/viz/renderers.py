@@ -1,7 +1,7 @@
 """The matplotlib renderer of a replayed case's frames (always available; Agg, no display needed).
 
 :class:`MatplotlibRenderer` draws a side view of the section through the pipe axis that follows the
-PIG (radial deviations and the bead exaggerated), a true-scale zoom of one disc's top segment at the
+PIG (radial deviations and the beads exaggerated), a true-scale zoom of one disc's top segment at the
 bead, and the body's axial acceleration with a time cursor; the mode animation's renderer
 (:class:`pig_exudyn.viz.mode_animation.ModeRenderer`) extends it. A ring disc (``disc.model:
 ancf_ring``) is drawn by its rim: the contact points along it (grey where out of the section
@@ -30,8 +30,9 @@ from matplotlib.layout_engine import ConstrainedLayoutEngine
 from matplotlib.patches import Circle
 from matplotlib.ticker import MaxNLocator
 
-from pig_exudyn.geometry import WeldBead, sector_weights
+from pig_exudyn.geometry import WeldBead, sector_weights, weld_beads
 from pig_exudyn.results.timeseries import TimeSeries, read_case_series
+from pig_exudyn.viz.exudyn_graphics import bead_heights
 from pig_exudyn.viz.frames import FrameGeometry, exaggerate, geometry_from_points, point_positions, rim_section_points
 from pig_exudyn.viz.replay import ReplayCase, pipe_extent
 
@@ -119,6 +120,33 @@ def key_parameters(config) -> str:
     )
 
 
+def side_view_wall(config, extent: tuple[float, float]) -> tuple[tuple[WeldBead, ...], np.ndarray]:
+    """The beads the side view shows and the axial positions [m] its wall line is drawn at.
+
+    The wall is sampled evenly over ``extent`` and finely across each shown bead (over twice its
+    length: the 200 even samples alone, millimetres apart or more, would cut a bead's crest). A bead is shown when
+    that fine range reaches into ``extent``; one farther away would only widen the drawn pipe.
+
+    Parameters
+    ----------
+    config : pig_exudyn.config.records.PigConfig
+        The case's resolved configuration (SI).
+    extent : (float, float)
+        [m] axial range of the drawn pipe (:func:`pig_exudyn.viz.replay.pipe_extent`).
+
+    Returns
+    -------
+    beads : tuple of WeldBead
+        The shown beads of :func:`pig_exudyn.geometry.weld_beads`, by increasing position.
+    x : numpy.ndarray
+        Sorted axial positions [m] of the wall line.
+    """
+    lo, hi = extent
+    beads = tuple(b for b in weld_beads(config) if lo < b.position + b.length and b.position - b.length < hi)
+    fine = [np.linspace(b.position - b.length, b.position + b.length, 101) for b in beads]
+    return beads, np.union1d(np.linspace(lo, hi, 200), np.concatenate([np.empty(0), *fine]))
+
+
 class MatplotlibRenderer:
     """Draws frames of a case with matplotlib (Agg), reusing one figure; call :meth:`close` after use."""
 
@@ -203,15 +231,15 @@ class MatplotlibRenderer:
 
     def _static_side(self, n: int) -> None:
         ax, cfg, e = self.side_ax, self.case.config, self.options.exaggeration
-        r, w = cfg.pipe.radius, cfg.weld
-        lo, hi = pipe_extent(self.case)
-        x = np.union1d(np.linspace(lo, hi, 200), np.linspace(w.position - w.length, w.position + w.length, 101))
-        bead = e * WeldBead.from_config(cfg).height_at(x)
+        r = cfg.pipe.radius
+        shown, x = side_view_wall(cfg, pipe_extent(self.case))
+        bead = e * bead_heights(weld_beads(cfg), x)
         wall = 0.006
         for sign in (1.0, -1.0):
             ax.fill_between(x, sign * (r - bead), sign * (r + wall), color="0.6", lw=0)
             ax.plot(x, sign * (r - bead), color="0.3", lw=0.8)
-        ax.axvline(cfg.weld.position, color="tab:orange", lw=0.8, ls=":")
+        for b in shown:
+            ax.axvline(b.position, color="tab:orange", lw=0.8, ls=":")
         (self.body_line,) = ax.plot([], [], color="tab:blue", lw=1.6)
         self.hub_lines = [ax.plot([], [], color="tab:blue", lw=2.5)[0] for _ in range(2)]
         self.rod_lines = [
@@ -282,7 +310,7 @@ class MatplotlibRenderer:
         r, w = cfg.pipe.radius, cfg.weld
         half = max(2.0 * w.length, 0.02)
         x = np.linspace(w.position - half, w.position + half, 800)
-        surface = r - WeldBead.from_config(cfg).height_at(x)
+        surface = r - bead_heights(weld_beads(cfg), x)  # any bead of a train in the window too
         ax.fill_between(x, surface, r + 0.004, color="0.6", lw=0)
         ax.plot(x, surface, color="0.3", lw=0.8)
         (self.zoom_rod,) = ax.plot([], [], color="goldenrod", lw=3, solid_capstyle="round")

@@ -434,6 +434,62 @@ def test_title_and_labels_fit_a_640x480_frame(replay, case_dir, view):
         renderer.close()
 
 
+def wall_bumps(line, radius: float, scale: float = 1.0) -> list[tuple[float, float]]:
+    """(crest x [m], height [m]) of each bump of a drawn wall line ``radius - scale * height``."""
+    x, height = line.get_xdata(), (radius - line.get_ydata()) / scale
+    up = np.flatnonzero(np.diff(np.r_[0, (height > 1e-12).astype(int), 0]))
+    return [(x[a + np.argmax(height[a:b])], height[a:b].max()) for a, b in zip(up[::2], up[1::2])]
+
+
+def test_the_renderer_draws_every_bead_of_a_train(replay):
+    """Side view: a bump and a crest line at each bead in the drawn pipe (not the far one), none between;
+    zoom: both beads in its window. The stored run is drawn against the train's wall (drawing only)."""
+    import dataclasses
+
+    from pig_exudyn.viz.renderers import MatplotlibRenderer
+
+    train = ((0.1, 0.002), (0.116, 0.002), (0.3, 0.0025), (1.5, 0.002))
+    case = dataclasses.replace(replay, config=replay.config.replace(**{"weld.train": train}))
+    options = AnimationOptions(renderer="matplotlib", width=640, height=480)
+    renderer = MatplotlibRenderer(case, options, None, (0.012, 0.02))
+    try:
+        renderer.render(0.0188)
+        side, zoom, r = renderer.side_ax, renderer.zoom_ax, replay.config.pipe.radius
+        found = wall_bumps(side.lines[0], r, options.exaggeration)
+        assert [round(x, 4) for x, _ in found] == [0.1, 0.116, 0.3]  # 1.5 m lies past the drawn pipe
+        assert [h for _, h in found] == pytest.approx([0.002, 0.002, 0.0025], rel=1e-3)
+        crest_lines = sorted(line.get_xdata()[0] for line in side.lines if line.get_linestyle() == ":")
+        assert crest_lines == pytest.approx([0.1, 0.116, 0.3])
+        assert side.get_xlim()[1] < 1.0
+        assert [round(x, 3) for x, _ in wall_bumps(zoom.lines[0], r)] == [0.1, 0.116]
+    finally:
+        renderer.close()
+
+
+def test_the_renderer_draws_a_single_bead_as_before(replay):
+    """The one bead's wall lines: sampled and shaped as the one-bead drawing had them, value for value."""
+    from pig_exudyn.geometry import WeldBead
+    from pig_exudyn.viz.renderers import MatplotlibRenderer
+    from pig_exudyn.viz.replay import pipe_extent
+
+    options = AnimationOptions(renderer="matplotlib", width=640, height=480)
+    renderer = MatplotlibRenderer(replay, options, None, (0.012, 0.02))
+    try:
+        cfg, e = replay.config, options.exaggeration
+        w, r, bead = cfg.weld, cfg.pipe.radius, WeldBead.from_config(cfg)
+        lo, hi = pipe_extent(replay)
+        x = np.union1d(np.linspace(lo, hi, 200), np.linspace(w.position - w.length, w.position + w.length, 101))
+        side = renderer.side_ax.lines
+        assert np.array_equal(side[0].get_xdata(), x) and np.array_equal(side[0].get_ydata(), r - e * bead.height_at(x))
+        assert np.array_equal(side[1].get_ydata(), -(r - e * bead.height_at(x)))
+        assert [line.get_xdata()[0] for line in side if line.get_linestyle() == ":"] == [w.position]
+        half = max(2.0 * w.length, 0.02)
+        xz = np.linspace(w.position - half, w.position + half, 800)
+        assert np.array_equal(renderer.zoom_ax.lines[0].get_ydata(), r - bead.height_at(xz))
+    finally:
+        renderer.close()
+
+
 def test_still_and_clip_centred_on_the_front_disc_at_the_bead(case_dir, replay, tmp_path, capsys):
     entry = replay.summary
     touch, peak = entry["front_disc_bead_first_touch_s"], entry["front_disc_bead_peak_force_time_s"]
