@@ -45,7 +45,7 @@ def _force_column(series: TimeSeries) -> str:
 
 
 def passage_take(
-    series: TimeSeries, mass: float, steady_friction: float, rear_first_touch: float | None
+    series: TimeSeries, mass: float, steady_friction: float | np.ndarray, rear_first_touch: float | None
 ) -> PassageTake:
     """The impulse and work of the wall beyond steady friction over a case's record.
 
@@ -55,8 +55,8 @@ def passage_take(
         The case's series (``time_s``, ``axial_velocity_m_s``, the drive's force, the energies).
     mass : float
         M [kg], the PIG's whole mass.
-    steady_friction : float
-        F0 [N] of the preloaded steady state.
+    steady_friction : float or numpy.ndarray
+        F0 [N] of the preloaded steady state, or per sample (a bore step's, :meth:`StepFriction.at`).
     rear_first_touch : float or None
         [s] the rear disc's first bead touch (None: all the work is the front disc's).
 
@@ -78,3 +78,70 @@ def passage_take(
     else:
         front = float(np.interp(rear_first_touch, t, work_to))
     return PassageTake(impulse, work, front, work - front, float(v[0]), float(v[-1]), float(v.min()))
+
+
+#: [s] the record's last stretch whose mean normal forces are the discs' steady ones past a bore step
+#: (its settling time, PASSAGE_SETTLE = 50 ms, spans several periods of the discs' 50-190 Hz modes)
+AFTER_STEP_SPAN = 0.02
+
+
+@dataclass(frozen=True)
+class StepFriction:
+    """Each disc's steady friction before and past a bore step (SI), and when it changes in a record.
+
+    The friction of sliding tips is the friction law's coefficient times their normal force, the
+    same law at every tip: the preload's ratio ``kappa = F0 / (N_front + N_rear)`` turns a disc's
+    normal force into its friction, before the step (the preload's forces) and past it (the mean of the
+    record's last :data:`AFTER_STEP_SPAN`).
+    """
+
+    before_n: tuple[float, float]  #: [N] front, rear disc
+    after_n: tuple[float, float]  #: [N]
+    switch_s: tuple[float, float]  #: [s] when each disc's contact point crosses the step's window centre
+
+    @property
+    def change_n(self) -> tuple[float, float]:
+        """[N] per disc, the friction past the step less that before it."""
+        return tuple(a - b for a, b in zip(self.after_n, self.before_n, strict=True))
+
+    def at(self, time: np.ndarray) -> np.ndarray:
+        """F0(t) [N]: both discs' friction, each switched at its crossing."""
+        t = np.asarray(time, dtype=float)
+        return sum(np.where(t < s, b, a) for b, a, s in zip(self.before_n, self.after_n, self.switch_s, strict=True))
+
+
+def step_friction(
+    series: TimeSeries,
+    steady_friction: float,
+    steady_normals: tuple[float, float],
+    disc_positions: tuple[float, float],
+    centre: float,
+) -> StepFriction:
+    """The discs' friction about a bore step over a passage's record (see :class:`StepFriction`).
+
+    Parameters
+    ----------
+    series : TimeSeries
+        The passage (``time_s``, ``axial_position_m``, ``normal_force_{front,rear}_disc_n``).
+    steady_friction : float
+        F0 [N] of the preload, before the step.
+    steady_normals : (float, float)
+        [N] the preload's normal force of the front and the rear disc.
+    disc_positions : (float, float)
+        [m] the discs' contact points at t = 0 (their hinge planes).
+    centre : float
+        [m] the step's window centre, where the line switches the friction.
+
+    Returns
+    -------
+    StepFriction
+        Before, after and the switch times.
+    """
+    t = np.asarray(series["time_s"], dtype=float)
+    travel = np.asarray(series["axial_position_m"], dtype=float)
+    travel = np.maximum.accumulate(travel - travel[0])  # the furthest reached: a first crossing
+    kappa = steady_friction / sum(steady_normals)
+    last = t >= t[-1] - AFTER_STEP_SPAN
+    after = tuple(kappa * float(np.mean(series[f"normal_force_{d}_disc_n"][last])) for d in ("front", "rear"))
+    switch = tuple(float(np.interp(centre - x, travel, t)) for x in disc_positions)
+    return StepFriction(tuple(kappa * n for n in steady_normals), after, switch)

@@ -195,6 +195,10 @@ def cmd_validate(args: argparse.Namespace) -> int:
     if is_fidelity_file(args.study):
         return _validate_fidelity(args)
     study = load_study(args.study, parse_cli_overrides(args.overrides), parse_cli_sweep(args.sweeps), cases=args.cases)
+    if study.line is not None or any(c.line for c in study.cases):
+        from pig_exudyn.workflows.line import line_study_points
+
+        line_study_points(study)  # the features' rules, as run applies them
     print(f"{args.study}: valid, {len(study.cases)} case(s): {listed_names([c.name for c in study.cases])}")
     print_config_warnings(study)
     if args.show:

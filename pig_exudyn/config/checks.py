@@ -12,7 +12,7 @@ import math
 from pig_exudyn.config.records import PigConfig, SolverConfig
 from pig_exudyn.config.specs import MAX_STEPS, MIN_OUTPUT_ROWS
 from pig_exudyn.config.weld_reach import weld_reach
-from pig_exudyn.geometry import contact_reach
+from pig_exudyn.geometry import BoreStep, contact_reach
 
 
 def cross_field_problems(cfg: PigConfig):
@@ -71,6 +71,7 @@ def cross_field_problems(cfg: PigConfig):
         yield ("disc.front_position", "disc.rear_position"), "the front disc must lie ahead of the rear disc"
     yield from _geometry_problems(cfg)
     yield from _clock_wall_problems(cfg)
+    yield from bore_step_problems(cfg)
     yield from _inertia_problems(cfg)
     yield from _solver_problems(sol)
     if cfg.drive.mode == "flow":
@@ -136,6 +137,56 @@ def train_problems(cfg: PigConfig):
             f"bead {first[0]}'s near foot {first[1] - 0.5 * w.length:g} m must lie ahead of the front disc "
             f"at disc.front_position {d.front_position:g} m (a bead already passed is never met)",
         )
+
+
+def bore_step_problems(cfg: PigConfig):
+    """The rules of a bore step (``pipe.step``), as (keys, what is required); none without a step.
+
+    The step's wall is axisymmetric and the beads' contact sits on one radius per bead, so a step takes a
+    round bore, no hi-lo sector and no bead train; its taper lies ahead of the front disc (the run starts
+    before it) and clear of the bead; a widening step keeps the discs on the wall, a narrowing one
+    leaves them a lip (the ovality's 60-degree rule).
+    """
+    p, d, w = cfg.pipe, cfg.disc, cfg.weld
+    step = BoreStep.from_config(cfg)
+    if not step.exists:
+        return
+    for key, value in (("pipe.ovality", p.ovality), ("weld.hilo_height", w.hilo_height)):
+        if value != 0.0:
+            yield (
+                ("pipe.step", key),
+                f"a bore step is modelled in a round bore with axisymmetric beads; it needs {key} = 0",
+            )
+    if w.train:
+        yield ("pipe.step", "weld.train"), "a bore step is passed alone or beside one bead; it needs weld.train empty"
+    enter, leave = step.contact_span(cfg.contact.tip_radius)
+    if enter <= d.front_position:
+        yield (
+            ("pipe.step_position", "disc.front_position"),
+            f"the step's taper is first touched at {enter:g} m, which must lie ahead of the front disc at "
+            f"disc.front_position {d.front_position:g} m (the run starts with the PIG before the step)",
+        )
+    if p.step >= d.interference:
+        yield (
+            ("pipe.step", "disc.interference"),
+            f"a bore widening by pipe.step {p.step:g} m must stay below disc.interference {d.interference:g} m "
+            "(a wider step lifts the discs off the wall: nothing is left to model)",
+        )
+    if d.interference - p.step >= 0.5 * d.rod_length:
+        yield (
+            ("pipe.step", "disc.interference", "disc.rod_length"),
+            f"the narrowed bore squeezes the tips by disc.interference - pipe.step = {d.interference - p.step:g} m, "
+            f"which must stay below half of disc.rod_length {d.rod_length:g} m (a rod folded by 60 degrees or "
+            "more leaves no sealing lip)",
+        )
+    if w.height > 0.0:
+        reach = contact_reach(w.height, w.length, cfg.contact.tip_radius)
+        if w.position + reach >= enter and w.position - reach <= leave:
+            yield (
+                ("weld.position", "pipe.step_position"),
+                f"the bead's contact ({w.position - reach:g}-{w.position + reach:g} m) overlaps the step's taper "
+                f"({enter:g}-{leave:g} m); move one or set weld.height 0",
+            )
 
 
 def _clock_wall_problems(cfg: PigConfig):

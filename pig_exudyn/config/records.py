@@ -36,6 +36,7 @@ NEUTRAL_DEFAULTS = (
     ("weld.hilo_height", 0.0, ("weld.hilo_start", "weld.hilo_end", "weld.hilo_ramp")),
     ("pipe.ovality", 0.0, ("pipe.ovality_angle",)),
     ("weld.train", (), ()),
+    ("pipe.step", 0.0, ("pipe.step_position", "pipe.step_taper")),
 )
 #: keys that act only on a flow-driven case (``drive.mode: flow``); another drive's hash leaves them out,
 #: so the cases run before the flow drive existed keep their hash
@@ -65,6 +66,11 @@ class PipeConfig:
     youngs_modulus: float  #: [Pa] of the pipe wall (the liquid wave speed)
     ovality: float  #: [-] R(theta) = R0 (1 + ovality cos(2 (theta - ovality_angle))) (pig_exudyn.geometry)
     ovality_angle: float  #: [rad] clock angle of the widest radius (0 at the top, towards +y)
+    step: float = (
+        0.0  #: [m] a bore step's change of the inner radius, negative narrowing (pig_exudyn.geometry.BoreStep)
+    )
+    step_position: float = 0.0  #: [m] where the step's taper leaves the upstream wall
+    step_taper: float = math.radians(30.0)  #: [rad] the taper's angle to the axis
 
     @property
     def area(self) -> float:

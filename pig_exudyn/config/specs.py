@@ -158,6 +158,14 @@ PARAMETER_SPECS: dict[str, ParamSpec] = {
     ),
     "pipe.ovality": _q("", 0.0, 0.5),
     "pipe.ovality_angle": _q("rad"),
+    "pipe.step": _q(
+        "m",
+        low=-0.05,
+        high=0.05,
+        reason="a bore step is a change of wall thickness: millimetres, a few centimetres at most",
+    ),
+    "pipe.step_position": _q("m"),
+    "pipe.step_taper": _q("rad", positive=True, maximum=1.55),  # 1.55 rad = 88.8 deg: a taper, not a wall
     "weld.height": _q("m", 0.0),
     "weld.length": _q("m", positive=True),
     "weld.position": _q("m"),

@@ -17,6 +17,9 @@ prediction is that of the initial speed. A passage slows the PIG, so the later d
 later than predicted (4.5 ms at 1.5 m/s, :mod:`pig_exudyn.simulate.schedule`): the end time stated
 is a least one.
 
+A bore step (``pipe.step``) is judged by its taper's windows
+(:meth:`pig_exudyn.geometry.BoreStep.contact_window`) when it is passed after the bead or alone.
+
 With a bead train (``weld.train``) the run is judged at its last bead: a run that passes it has
 passed them all (the first lies ahead of the front disc, :func:`pig_exudyn.config.checks.train_problems`).
 """
@@ -28,7 +31,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from pig_exudyn.config.records import PigConfig
-from pig_exudyn.geometry import weld_beads
+from pig_exudyn.geometry import BoreStep, weld_beads
 
 #: what happens to a disc in a run: passes the bead, is on it when the run ends, never reaches it
 #: before the end, or starts on or past it (never meets it in any run)
@@ -157,14 +160,19 @@ def weld_reach(cfg: PigConfig) -> WeldReach:
     """
     beads = weld_beads(cfg)
     bead = next((b for b in reversed(beads) if b.exists), beads[-1])  # a train: its last bead, passed last
+    step = BoreStep.from_config(cfg)
     end, velocity = cfg.solver.end_time, cfg.drive.velocity
-    if not bead.exists:
+    if step.exists and (not bead.exists or step.start > bead.position):
+        feature, position = step, step.start  # a bore step passed after the bead (or alone) is the last feature
+    elif bead.exists:
+        feature, position = bead, bead.position
+    else:
         return WeldReach(end, velocity, bead.position, ())
     discs = []
     for disc, tip_x in (("front", cfg.disc.front_position), ("rear", cfg.disc.rear_position)):
-        enter, leave = bead.contact_window(tip_x, cfg.contact.tip_radius, velocity)
+        enter, leave = feature.contact_window(tip_x, cfg.contact.tip_radius, velocity)
         discs.append(DiscReach(disc, tip_x, enter, leave, end))
-    return WeldReach(end, velocity, bead.position, tuple(discs))
+    return WeldReach(end, velocity, position, tuple(discs))
 
 
 def _past_text(discs: list[DiscReach], weld_position: float) -> str:

@@ -29,7 +29,7 @@ import numba
 log = logging.getLogger("pig_exudyn")
 
 #: the package's parts a compiled kernel may call, relative to the package folder
-KERNEL_SOURCES = ("flow", "model", "geometry.py")
+KERNEL_SOURCES = ("flow", "model", "geometry")
 PACKAGE_ROOT = Path(__file__).resolve().parent.parent
 
 

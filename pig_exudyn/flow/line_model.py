@@ -8,7 +8,8 @@ solves, implicitly in the velocity at frozen face coefficients (:class:`~pig_exu
 
     M dv/dt = A (p_rear - p_front) - F0 s(v) - M g sin(theta(x)) - sum_d F_d(x) s(v),
 
-with ``F0`` the preloaded steady friction of the multibody model (its Coulomb law at the wall), ``s(v)``
+with ``F0`` the preloaded steady friction of the multibody model (its Coulomb law at the wall; past a
+bore step each disc's share changes to that of the bore the step leaves, ``LineDrive.friction_steps``), ``s(v)``
 the regularised sign ``tanh(v / v_reg)`` (a PIG held at rest is held by up to the force, not pushed
 back), ``theta`` the line's inclination (gravity along the pipe) and ``F_d`` a feature's brake on disc
 ``d`` while that disc's contact window lies over it.
@@ -123,6 +124,22 @@ class LineDrive:
     gravity: float = STANDARD_GRAVITY
     brakes: list[float] = field(default_factory=list)  #: [N] per disc, this step's feature brake
     position: float = 0.0  #: [m] this step's centre
+    #: bore steps: (position [m], per disc the change of its steady friction [N]) - a disc past a step's
+    #: window centre slides at the friction of the bore the step leaves (by position)
+    friction_steps: tuple[tuple[float, tuple[float, ...]], ...] = ()
+
+    def friction(self) -> float:
+        """The steady friction F0 at this step's position: the discs past a bore step at its bore's.
+
+        Returns
+        -------
+        float
+            [N] F0 plus each bore step's change for the discs past its window centre.
+        """
+        total = self.steady_friction
+        for place, changes in self.friction_steps:
+            total += sum(c for offset, c in zip(self.disc_offsets, changes) if self.position + offset >= place)
+        return total
 
     def resistance(self, v: float) -> float:
         """The friction, gravity and the features' brakes opposing the PIG.
@@ -139,7 +156,7 @@ class LineDrive:
         """
         sign = math.tanh(v / REGULARISATION_SPEED)
         slope = self.mass * self.gravity * math.sin(self.inclination(self.position))
-        return (self.steady_friction + sum(self.brakes)) * sign + slope
+        return (self.friction() + sum(self.brakes)) * sign + slope
 
     def resistance_slope(self, v: float) -> float:
         """The resistance's derivative by the velocity (the regularised sign's slope).
@@ -155,7 +172,7 @@ class LineDrive:
             [N s/m] d resistance / dv.
         """
         sech2 = 1.0 - math.tanh(v / REGULARISATION_SPEED) ** 2
-        return (self.steady_friction + sum(self.brakes)) * sech2 / REGULARISATION_SPEED
+        return (self.friction() + sum(self.brakes)) * sech2 / REGULARISATION_SPEED
 
 
 def run_line(

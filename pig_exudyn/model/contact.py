@@ -3,6 +3,9 @@
 Geometry (pipe axis = x, wall radius R):
 
 * wall: a cylinder; penetration ``rho + r_tip - R`` with ``rho = sqrt(y^2 + z^2)``.
+* a bore step (``pipe.step``): the wall's two cylinders and the taper between them, each face and
+  corner a contact of its own (:func:`pig_exudyn.geometry.bore_step_surfaces`); the taper's and the
+  corners' forces count as the feature's (the bead's) in the results.
 * weld: a ring bead of height h and length L, modelled as a sphere-line contact with its centre
   circle - the circle of radius ``R + R_w - h`` around the axis at ``x = x_w`` - and the bead
   radius ``R_w = (L^2/4 + h^2)/(2h)`` of the paper's Eq. 17, so that the bead stands h proud of the
@@ -52,7 +55,7 @@ import numpy as np
 from pig_exudyn.config.records import PigConfig
 from pig_exudyn.config.specs import CONTACT_LAWS, FRICTION_LAWS, registry
 from pig_exudyn.errors import ConfigError
-from pig_exudyn.geometry import WeldBead, clock_angle, clock_wall, weld_beads
+from pig_exudyn.geometry import BoreStep, WeldBead, bore_step_surfaces, clock_angle, clock_wall, weld_beads
 
 # ---------------------------------------------------------------- float-or-array helpers
 # The laws run on one tip's floats in the Exudyn user function (math is ~10x faster than numpy
@@ -274,11 +277,15 @@ class ContactLaw:
             if b.exists
         )
         self._train_x = tuple(x for x, _, _ in self.train)
-        bead = WeldBead.from_config(cfg)
+        bead, step = WeldBead.from_config(cfg), BoreStep.from_config(cfg)
         self.has_weld = bead.exists if not cfg.weld.train else bool(self.train)
         self.weld_x = bead.position
         self.weld_radius = bead.equivalent_radius if bead.exists else 0.0
-        self.weld_circle_radius = bead.centre_circle_radius(self.pipe_radius) if bead.exists else 0.0
+        # a bead past a bore step sits on the downstream wall (the checks keep it off the taper)
+        self.weld_circle_radius = bead.centre_circle_radius(step.radius_at(bead.position)) if bead.exists else 0.0
+        #: the bore step (pig_exudyn.geometry.BoreStep): the wall the tips meet is stepped where it exists
+        self.has_step = step.exists
+        self.step, self.step_position, self.step_taper = step.step, step.start, step.taper
         self.sliding_velocity_bias = phase.sliding_velocity_bias
         self.ovality, self.ovality_angle = cfg.pipe.ovality, cfg.pipe.ovality_angle
         w = cfg.weld
@@ -374,9 +381,16 @@ class ContactLaw:
     def _penetrated_surfaces(self, x: float, rho: float, ey: float, ez: float) -> list[tuple]:
         """(penetration [m], unit normal into the pipe (nx, ny, nz), is_weld) of each touched surface."""
         surfaces = []
-        pen_wall = rho + self.tip_radius - self.pipe_radius
-        if pen_wall > 0.0:
-            surfaces.append((pen_wall, 0.0, -ey, -ez, False))  # normal points from wall into the pipe
+        if self.has_step:  # the stepped wall: its faces and corners touched (a taper's or corner's is the feature's)
+            for pen, nx, nr, on_taper in bore_step_surfaces(
+                x, rho, self.tip_radius, self.pipe_radius, self.step, self.step_position, self.step_taper
+            ):
+                if pen > 0.0:
+                    surfaces.append((pen, nx, nr * ey, nr * ez, on_taper == 1.0))
+        else:
+            pen_wall = rho + self.tip_radius - self.pipe_radius
+            if pen_wall > 0.0:
+                surfaces.append((pen_wall, 0.0, -ey, -ez, False))  # normal points from wall into the pipe
         if self.has_weld:
             weld_x, weld_radius, weld_circle = self.bead_near(x)
             dx = x - weld_x

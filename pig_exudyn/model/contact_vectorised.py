@@ -46,6 +46,7 @@ import numpy as np
 from pig_exudyn import geometry
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.flow.jit import njit
+from pig_exudyn.geometry import bore_step
 from pig_exudyn.model.contact import ContactLaw
 
 #: Relative finite-difference increment of the Jacobian [-] and its floor [m, rad, m/s or rad/s]
@@ -64,9 +65,11 @@ _FRICTION_LAW, _MU_STATIC, _MU_DYNAMIC, _STRIBECK, _REGULARIZATION, _STICTION, _
 #: the clock-dependent wall (pig_exudyn.geometry.clock_wall); _CLOCK = 0 keeps the axisymmetric arithmetic
 _CLOCK, _OVALITY, _OVALITY_ANGLE, _WELD_HEIGHT, _WELD_LENGTH, _HILO_HEIGHT, _HILO_START, _HILO_WIDTH = range(20, 28)
 _HILO_RAMP = 28
+#: the bore step (pig_exudyn.geometry.BoreStep); _HAS_STEP = 0 keeps the plain wall's arithmetic
+_HAS_STEP, _STEP, _STEP_POSITION, _STEP_TAPER = range(29, 33)
 #: the bead train (ContactLaw.train): its bead count, then (crest x, R_w, centre circle radius) per bead from
 #: _TRAIN on; a count of 0 is the single bead of _WELD_X, _WELD_RADIUS, _WELD_CIRCLE (its arithmetic unchanged)
-_N_BEADS, _TRAIN = 29, 30
+_N_BEADS, _TRAIN = 33, 34
 #: fx, fy, fz, normal force, bead normal force, potential energy, dissipation power, and the bead normal
 #: force's axial component (+x: the bead's back face pushing the tip forward, -x: its front face holding it)
 _N_RESULTS = 8
@@ -121,6 +124,10 @@ def law_parameters(law: ContactLaw) -> np.ndarray:
             law.hilo_start,
             law.hilo_width,
             law.hilo_ramp,
+            1.0 if law.has_step else 0.0,
+            law.step,
+            law.step_position,
+            law.step_taper,
             float(len(law.train)),
             *(value for bead in law.train for value in bead),
         ]
@@ -197,6 +204,10 @@ _clock_wall = _compiled(
     hilo_share=_compiled(geometry.hilo_share),
     bead_equivalent_radius=_compiled(geometry.bead_equivalent_radius),
 )
+_corner = _compiled(bore_step._corner)
+_bore_step_surfaces = _compiled(
+    bore_step.bore_step_surfaces, _corner=_corner, _cone=_compiled(bore_step._cone, _corner=_corner)
+)
 
 
 @njit()
@@ -251,7 +262,10 @@ def _bead_near(px, prm):
 
 @njit()
 def _tip_contact(px, py, pz, vx, vy, vz, prm, out):
-    """Contact of one tip sphere at p with velocity v: fills ``out`` (``_N_RESULTS`` slots, see there)."""
+    """Contact of one tip sphere at p with velocity v: fills ``out`` (``_N_RESULTS`` slots, see there).
+
+    The surfaces in the order of :meth:`ContactLaw.evaluate`: the wall (or the bore step's faces), then the bead.
+    """
     rho = math.sqrt(py * py + pz * pz)
     if rho > 0.0:
         ey, ez = py / rho, pz / rho
@@ -259,53 +273,63 @@ def _tip_contact(px, py, pz, vx, vy, vz, prm, out):
         ey, ez = 0.0, 1.0
     for i in range(_N_RESULTS):
         out[i] = 0.0
-    clock = prm[_CLOCK] != 0.0
-    for surface in range(2):  # 0 = wall, 1 = bead, in the order of ContactLaw.evaluate
-        gradient = 1.0
-        if surface == 1 and prm[_HAS_WELD] == 0.0:
-            continue
-        if clock:
+    if prm[_CLOCK] != 0.0:
+        for surface in range(2):  # 0 = wall, 1 = bead
+            if surface == 1 and prm[_HAS_WELD] == 0.0:
+                continue
             pen, nx, ny, nz, gradient = _clock_surface(surface, px, py, pz, rho, ey, ez, prm)
-            if pen <= 0.0:
-                continue
-        elif surface == 0:
-            pen = rho + prm[_TIP_RADIUS] - prm[_PIPE_RADIUS]
-            if pen <= 0.0:
-                continue
-            nx, ny, nz = 0.0, -ey, -ez  # from the wall into the pipe
-        else:
-            weld_x, weld_radius, weld_circle = _bead_near(px, prm)
-            dx = px - weld_x
-            drho = rho - weld_circle
-            dist = math.sqrt(dx * dx + drho * drho)
-            pen = weld_radius + prm[_TIP_RADIUS] - dist
-            if pen <= 0.0 or dist <= 0.0:
-                continue
-            nx, ny, nz = dx / dist, drho / dist * ey, drho / dist * ez  # from the bead's centre circle to the tip
-        vn = vx * nx + vy * ny + vz * nz  # = -penetration rate (times the gradient, below)
-        if gradient == 1.0:
-            fn = _normal_force(pen, -vn, prm)
-            elastic = potential_force = prm[_STIFFNESS] * _positive_part(pen) ** prm[_EXPONENT]
-        else:  # the force of the potential k d^e grad(d), grad(d) = gradient x the unit normal
-            potential_force = prm[_STIFFNESS] * _positive_part(pen) ** prm[_EXPONENT]
-            fn = gradient * _normal_force(pen, -gradient * vn, prm)
-            elastic = gradient * potential_force
-        sx = vx + prm[_BIAS] - vn * nx
-        sy = vy - vn * ny
-        sz = vz - vn * nz
-        slip = math.sqrt(sx * sx + sy * sy + sz * sz)
-        ft_over_slip = 0.0
-        if slip > 0.0:
-            ft_over_slip = _friction_coefficient(slip, prm) * fn / slip
-        out[0] += fn * nx - ft_over_slip * sx
-        out[1] += fn * ny - ft_over_slip * sy
-        out[2] += fn * nz - ft_over_slip * sz
-        out[3] += fn
-        if surface == 1:
-            out[4] += fn
-            out[7] += fn * nx
-        out[5] += potential_force * pen / (prm[_EXPONENT] + 1.0)  # the elastic potential k d^(e+1) / (e+1)
-        out[6] += -(fn - elastic) * vn + ft_over_slip * slip * slip
+            if pen > 0.0:
+                _add_surface(pen, nx, ny, nz, gradient, surface == 1, vx, vy, vz, prm, out)
+        return
+    if prm[_HAS_STEP] != 0.0:
+        faces = _bore_step_surfaces(
+            px, rho, prm[_TIP_RADIUS], prm[_PIPE_RADIUS], prm[_STEP], prm[_STEP_POSITION], prm[_STEP_TAPER]
+        )
+        for pen, nx, nr, on_taper in faces:
+            if pen > 0.0:
+                _add_surface(pen, nx, nr * ey, nr * ez, 1.0, on_taper == 1.0, vx, vy, vz, prm, out)
+    else:
+        pen = rho + prm[_TIP_RADIUS] - prm[_PIPE_RADIUS]
+        if pen > 0.0:
+            _add_surface(pen, 0.0, -ey, -ez, 1.0, False, vx, vy, vz, prm, out)  # from the wall into the pipe
+    if prm[_HAS_WELD] == 0.0:
+        return
+    weld_x, weld_radius, weld_circle = _bead_near(px, prm)
+    dx = px - weld_x
+    drho = rho - weld_circle
+    dist = math.sqrt(dx * dx + drho * drho)
+    pen = weld_radius + prm[_TIP_RADIUS] - dist
+    if pen > 0.0 and dist > 0.0:  # the normal from the bead's centre circle to the tip
+        _add_surface(pen, dx / dist, drho / dist * ey, drho / dist * ez, 1.0, True, vx, vy, vz, prm, out)
+
+
+@njit()
+def _add_surface(pen, nx, ny, nz, gradient, is_feature, vx, vy, vz, prm, out):
+    """Add one touched surface's normal force, friction and energy terms to ``out``."""
+    vn = vx * nx + vy * ny + vz * nz  # = -penetration rate (times the gradient, below)
+    if gradient == 1.0:
+        fn = _normal_force(pen, -vn, prm)
+        elastic = potential_force = prm[_STIFFNESS] * _positive_part(pen) ** prm[_EXPONENT]
+    else:  # the force of the potential k d^e grad(d), grad(d) = gradient x the unit normal
+        potential_force = prm[_STIFFNESS] * _positive_part(pen) ** prm[_EXPONENT]
+        fn = gradient * _normal_force(pen, -gradient * vn, prm)
+        elastic = gradient * potential_force
+    sx = vx + prm[_BIAS] - vn * nx
+    sy = vy - vn * ny
+    sz = vz - vn * nz
+    slip = math.sqrt(sx * sx + sy * sy + sz * sz)
+    ft_over_slip = 0.0
+    if slip > 0.0:
+        ft_over_slip = _friction_coefficient(slip, prm) * fn / slip
+    out[0] += fn * nx - ft_over_slip * sx
+    out[1] += fn * ny - ft_over_slip * sy
+    out[2] += fn * nz - ft_over_slip * sz
+    out[3] += fn
+    if is_feature:
+        out[4] += fn
+        out[7] += fn * nx
+    out[5] += potential_force * pen / (prm[_EXPONENT] + 1.0)  # the elastic potential k d^(e+1) / (e+1)
+    out[6] += -(fn - elastic) * vn + ft_over_slip * slip * slip
 
 
 @njit()

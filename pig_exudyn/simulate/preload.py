@@ -27,7 +27,7 @@ import numpy as np
 
 from pig_exudyn.config.records import PigConfig
 from pig_exudyn.errors import SimulationError
-from pig_exudyn.geometry import WeldBead, weld_beads
+from pig_exudyn.geometry import BoreStep, WeldBead, weld_beads
 from pig_exudyn.model.ancf import precompress_ring, ring_states_now, ring_support_stiffness
 from pig_exudyn.model.builder import PigSystem, build_pig_system, radial_axis
 from pig_exudyn.model.contact import ContactPhase, support_compression
@@ -101,9 +101,13 @@ def _steady_state(system: PigSystem, phase: ContactPhase) -> SteadyState:
         forces[ring.disc].append(float(np.sum(state.normal_force)))
         tips_x[ring.disc].extend(points[:, 0])
     mean_x = {d: float(np.mean(tips_x[d])) for d in ("front", "rear")}
-    windows = tuple(
-        _weld_window(system.config, bead, mean_x[d]) for bead in weld_beads(system.config) for d in ("front", "rear")
-    )
+    cfg = system.config
+    windows = tuple(_weld_window(cfg, bead, mean_x[d]) for bead in weld_beads(cfg) for d in ("front", "rear"))
+    step = BoreStep.from_config(cfg)
+    if step.exists:  # the taper's windows after the bead's (the planner merges them by time)
+        windows += tuple(
+            step.contact_window(mean_x[d], cfg.contact.tip_radius, cfg.drive.velocity) for d in ("front", "rear")
+        )
     return SteadyState(
         friction,
         float(np.sum(forces["front"])),

@@ -21,7 +21,7 @@ from __future__ import annotations
 import math
 import time
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -29,7 +29,7 @@ import numpy as np
 
 from pig_exudyn.analysis.line_compare import method_comparison
 from pig_exudyn.analysis.line_readings import LineReadings, PassageRecord, line_readings, series_liftoff
-from pig_exudyn.analysis.passage_take import PassageTake, passage_take
+from pig_exudyn.analysis.passage_take import PassageTake, passage_take, step_friction
 from pig_exudyn.config.study import Study, StudyCase
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.flow.from_config import flow_line
@@ -50,6 +50,7 @@ from pig_exudyn.workflows.line_passages import (
     LinePoint,
     line_points,
     passage_end_time,
+    passage_step_centre,
     pig_mass,
     table_heights,
     write_sub_study,
@@ -78,6 +79,32 @@ class LineRun:
 def line_of(study: Study, case: StudyCase):
     """The line a case runs: its own (the study's with its ``line.*`` keys) or the study's."""
     return case.line or study.line
+
+
+def line_study_points(study: Study) -> dict[str, list[LinePoint]]:
+    """Each case's line features (:func:`line_points`), refusing what its method cannot pass (before anything runs).
+
+    Parameters
+    ----------
+    study : Study
+        A study with a ``line``.
+
+    Returns
+    -------
+    dict
+        Case name -> its features, by position.
+
+    Raises
+    ------
+    ConfigError
+        A bore step that leaves the discs off the wall or folds their rods, or a feature or an
+        inclination ``continuous`` cannot take, the key named.
+    """
+    points = {c.name: line_points(line_of(study, c), c.config) for c in study.cases}
+    for case in study.cases:
+        if line_of(study, case).method in ("continuous", "both"):
+            check_continuous(line_of(study, case), points[case.name], study.source)
+    return points
 
 
 def run_line_study(
@@ -130,10 +157,7 @@ def run_line_study(
     """
     if study.line is None and not any(c.line for c in study.cases):
         raise ConfigError("has no line: run it with pig-exudyn run", source=study.source, key="line")
-    points = {c.name: line_points(line_of(study, c), c.config) for c in study.cases}  # refuses what cannot pass
-    for case in study.cases:
-        if line_of(study, case).method in ("continuous", "both"):
-            check_continuous(line_of(study, case), points[case.name], study.source)
+    points = line_study_points(study)
     options = executor or ExecutorOptions(jobs=jobs)
     folders = {c.name: Path(out_dir) if study.kind == "base" else Path(out_dir) / c.name for c in study.cases}
     finished = [f for f in folders.values() if (f / LINE_SUMMARY).exists()]
@@ -182,7 +206,7 @@ def _run_line_case(study, case: StudyCase, points, folder: Path, options, force,
     table = _passage_table(study, case, folder, points, options, force, show_progress)
     clock.lap("passage_table_s")
     law = _table_law(table, points)
-    history = _reduced_line(cfg, spec, points, law, table.steady_friction)
+    history = _reduced_line(cfg, spec, points, law, table)
     clock.lap("reduced_line_s")
     say(f"{case.name}: reduced line arrives at {history.arrival_time_s:.4g} s ({history.steps} steps)")
     records: dict[int, PassageRecord] = {}
@@ -195,8 +219,8 @@ def _run_line_case(study, case: StudyCase, points, folder: Path, options, force,
             study, case, folder, chosen, history, cases, options, force and round_ == 1, show_progress
         )
         clock.lap("passages_s")
-        records, takes = _records(folder / "passages", passages, cfg, table.steady_friction)
-        corrected = _reduced_line(cfg, spec, points, _corrected_law(law, takes), table.steady_friction)
+        records, takes = _records(folder / "passages", passages, cfg, table.steady_friction, points)
+        corrected = _reduced_line(cfg, spec, points, _corrected_law(law, takes), table)
         clock.lap("reduced_line_s")
         change = abs(corrected.arrival_time_s - history.arrival_time_s) / history.arrival_time_s
         moved = _moved_entries(history, corrected)
@@ -209,7 +233,7 @@ def _run_line_case(study, case: StudyCase, points, folder: Path, options, force,
     # the two checks at once: the half-cell line in this process, the half-step passages in the executor's
     with ThreadPoolExecutor(max_workers=1, thread_name_prefix="pig-line-check") as checks:
         fine = checks.submit(_reduced_line, cfg, replace(spec, cell_length=0.5 * spec.cell_length), points,
-                             _corrected_law(law, takes), table.steady_friction)  # fmt: skip
+                             _corrected_law(law, takes), table)  # fmt: skip
         step = None if passages is None else _step_check(study, case, folder, passages, cases, options, force,
                                                          show_progress)  # fmt: skip
         readings.convergence["flow_grid"] = grid_check(history, fine.result(), spec.cell_length)
@@ -297,6 +321,8 @@ class PassageTable:
     rows: dict[str, np.ndarray]  #: table key -> (speeds, 2) front, rear work [J]
     heights: dict[str, float]  #: weld rows' bead height [m]
     steady_friction: float  #: [N] F0 of the preloaded steady state (the rows' mean)
+    #: bore-step rows' change of each disc's steady friction past the step [N] (front, rear; the speeds' mean)
+    friction_changes: dict[str, tuple[float, float]] = field(default_factory=dict)
 
 
 def _passage_table(study, case, folder, points, options, force, show_progress) -> PassageTable:
@@ -313,17 +339,22 @@ def _passage_table(study, case, folder, points, options, force, show_progress) -
     sub = write_sub_study(folder, "passage_table", study, case, cases, "the line's passage table")
     summary = run_study(sub, folder / "passage_table", resume=not force, force=force, executor=options,
                         show_progress=show_progress, report=False)  # fmt: skip
-    works, frictions = {}, []
+    works, frictions, changes = {}, [], {}
+    steps = {p.table_key: p for p in points if p.kind == "bore_step"}
     for key in rows:
-        values = []
+        values, moved = [], []
         for v in speeds:
             entry = _ok(summary, f"{key}_v{v:g}")
             frictions.append(entry.metrics.steady_friction_force_n)
-            take = _take_of(folder / "passage_table", entry, cfg, entry.metrics.steady_friction_force_n)
+            take, step = _take_of(folder / "passage_table", entry, cfg, entry.metrics.steady_friction_force_n,
+                                  steps.get(key))  # fmt: skip
             values.append((take.front_work_j, take.rear_work_j))
+            moved += [step.change_n] if step is not None else []
         works[key] = np.asarray(values)
+        if moved:
+            changes[key] = tuple(float(c) for c in np.mean(moved, axis=0))
     heights = {key: o["weld.height"] for key, o in rows.items() if key.startswith("weld_")}
-    return PassageTable(tuple(speeds), works, heights, float(np.mean(frictions)))
+    return PassageTable(tuple(speeds), works, heights, float(np.mean(frictions)), changes)
 
 
 def _ok(summary: StudySummary, name: str):
@@ -333,11 +364,20 @@ def _ok(summary: StudySummary, name: str):
     return entry
 
 
-def _take_of(folder: Path, entry, cfg, friction: float) -> PassageTake:
+def _take_of(folder: Path, entry, cfg, friction: float, point: LinePoint | None = None):
+    """The passage's take, and about a bore step (``point``) its discs' friction (else None)."""
     series = read_case_series(folder / entry.name)
     if series is None:
         raise RuntimeError(f"passage {entry.name} has no time series (output.timeseries: none?)")
-    return passage_take(series, pig_mass(cfg), friction, entry.metrics.rear_disc_bead_first_touch_s)
+    step = None
+    if point is not None and point.kind == "bore_step":
+        m = entry.metrics
+        normals = (m.steady_normal_force_front_disc_n, m.steady_normal_force_rear_disc_n)
+        discs = (cfg.disc.front_position, cfg.disc.rear_position)
+        step = step_friction(series, friction, normals, discs, passage_step_centre(cfg, point.height))
+        friction = step.at(series["time_s"])  # the work beyond the friction of the bore each disc is in
+    take = passage_take(series, pig_mass(cfg), friction, entry.metrics.rear_disc_bead_first_touch_s)
+    return take, step
 
 
 def _table_law(table: PassageTable, points: list[LinePoint]):
@@ -365,7 +405,7 @@ def _table_law(table: PassageTable, points: list[LinePoint]):
 # ---------------------------------------------------------------- (b) the reduced line
 
 
-def _reduced_line(cfg, spec, points, law, steady_friction: float) -> LineHistory:
+def _reduced_line(cfg, spec, points, law, table: PassageTable) -> LineHistory:
     flow = flow_line(
         cfg,
         upstream_length=cfg.flow.upstream_length,
@@ -375,10 +415,11 @@ def _reduced_line(cfg, spec, points, law, steady_friction: float) -> LineHistory
     mass, v0 = pig_mass(cfg), cfg.drive.velocity
     gravity = cfg.environment.gravity
     slope = mass * gravity * math.sin(float(np.asarray(_inclination(spec)(0.0))))
+    steady_friction = table.steady_friction
     flow.set_steady(v0, (steady_friction + slope) / flow.area, cfg.flow.pressure)
-    drive = LineDrive(
-        mass, steady_friction, (cfg.disc.front_position, cfg.disc.rear_position), _inclination(spec), gravity
-    )
+    steps = tuple((p.position, table.friction_changes[p.table_key]) for p in points if p.kind == "bore_step")
+    drive = LineDrive(mass, steady_friction, (cfg.disc.front_position, cfg.disc.rear_position), _inclination(spec),
+                      gravity, friction_steps=steps)  # fmt: skip
     windows = [LineFeatureWindow(p.index, p.kind, p.position, p.reach) for p in points]
     # the columns are kept near the grid's cells (the half-cell check regrids to its half cells)
     return run_line(flow, drive, windows, law, start_velocity=v0, length=spec.length, max_time=20.0 * spec.length / v0,
@@ -469,14 +510,14 @@ def _step_check(study, case, folder, passages, cases, options, force, show_progr
     return step_check(passages, again, liftoff)
 
 
-def _records(folder: Path, passages: StudySummary, cfg, friction: float):
+def _records(folder: Path, passages: StudySummary, cfg, friction: float, points):
     """Per feature index its passage record and what it took (the ok passages)."""
-    records, takes = {}, {}
+    records, takes, by_index = {}, {}, {p.index: p for p in points}
     for entry in passages.cases:
         if entry.ok and entry.metrics is not None:
             index = int(entry.name[1:5])
             series = read_case_series(folder / entry.name)
-            take = _take_of(folder, entry, cfg, entry.metrics.steady_friction_force_n or friction)
+            take, _ = _take_of(folder, entry, cfg, entry.metrics.steady_friction_force_n or friction, by_index[index])
             takes[index] = take
             records[index] = PassageRecord.of_case(entry, series, take.work_j, take.impulse_n_s)
     return records, takes

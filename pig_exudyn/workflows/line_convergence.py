@@ -59,10 +59,12 @@ def grid_check(coarse: LineHistory, fine: LineHistory, cell_length: float) -> di
 
 
 def step_check_cases(passages: StudySummary, chosen: int = STEP_CHECKS) -> list[str]:
-    """The passages to run again at half the step: those of the largest axial peaks."""
+    """The passages to run again at half the step: those of the largest axial peaks, and every listed
+    feature's (a dent, a bore step: each one of a kind, its peaks no girth weld's)."""
     ok = [e for e in passages.cases if e.ok and e.value("peak_axial_acc_com_g") is not None]
     ok.sort(key=lambda e: -float(e.value("peak_axial_acc_com_g")))
-    return [e.name for e in ok[:chosen]]
+    largest = [e.name for e in ok[:chosen]]
+    return largest + [e.name for e in ok if not e.name.endswith("girth_weld") and e.name not in largest]
 
 
 def halved_steps(config) -> dict[str, float]:

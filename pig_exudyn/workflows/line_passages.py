@@ -6,7 +6,12 @@ overrides of a multibody case: a girth weld its ``weld.height``; a dent a smooth
 depth and length over a clock sector (the clock-dependent wall's hi-lo sector of
 :func:`pig_exudyn.geometry.clock_wall` on a bead of negligible base height, :data:`DENT_BASE_HEIGHT`;
 the sector's width is the dent's length over the pipe radius - assumption: a round dent - and its
-edges ramp over a quarter of it).
+edges ramp over a quarter of it); a bore step the stepped wall of :class:`pig_exudyn.geometry.BoreStep`
+(``pipe.step``, its taper at ``weld.position``, no bead), its position on the line the centre of its
+taper's contact span. Every feature past a bore step is passed in the bore it left: its case's
+``disc.interference`` is the nominal one less the steps before it (a narrower bore squeezes the discs
+more); the medium's columns keep the nominal bore (assumption: a step of a millimetre changes a 150 mm
+bore's area by ~3 %).
 
 The passages run as ordinary studies in sub-folders of the line case (``passage_table/``,
 ``passages/``), each with its own ``summary.json`` and report, through the study executor: local
@@ -17,7 +22,7 @@ recomputed (:func:`pig_exudyn.workflows.study.run_study` with ``resume``).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -26,9 +31,10 @@ import yaml
 
 from pig_exudyn.config.line_spec import LineSpec, bead_heights, weld_positions
 from pig_exudyn.config.records import PigConfig
+from pig_exudyn.config.specs import PARAMETER_SPECS
 from pig_exudyn.config.study import Study, StudyCase, load_study
 from pig_exudyn.errors import ConfigError
-from pig_exudyn.geometry import contact_reach
+from pig_exudyn.geometry import BoreStep, contact_reach
 
 DENT_BASE_HEIGHT = 1e-5  #: [m] the bead a dent's sector sits on outside it: 10 um, a ~1e-3 of any dent
 PASSAGE_LEAD = 0.1  #: [m] travel past the rear disc's contact before a passage's record ends
@@ -40,12 +46,12 @@ class LinePoint:
     """A feature of the line and the multibody case that passes it."""
 
     index: int  #: by position along the line
-    kind: str  #: ``girth_weld`` or ``dent``
+    kind: str  #: ``girth_weld``, ``dent`` or ``bore_step``
     position: float  #: [m]
     reach: float  #: [m] a disc's contact window half-length
     overrides: dict[str, Any] = field(default_factory=dict)  #: dotted key -> SI value of its passage case
     table_key: str = ""  #: the passage-table row it reads (welds share rows by height)
-    height: float = 0.0  #: [m] bead height or dent depth
+    height: float = 0.0  #: [m] bead height, dent depth or bore step (negative narrowing)
 
     @property
     def label(self) -> str:
@@ -71,7 +77,7 @@ def line_points(spec: LineSpec, cfg: PigConfig) -> list[LinePoint]:
     Raises
     ------
     ConfigError
-        A feature the multibody model does not yet pass (a bore step), named by its key.
+        A bore step that leaves the discs off the wall or folds their rods, named by its key.
     """
     raw = []
     positions = weld_positions(spec)
@@ -80,9 +86,28 @@ def line_points(spec: LineSpec, cfg: PigConfig) -> list[LinePoint]:
     for i, feature in enumerate(spec.features):
         raw.append((feature.kind, feature.position, dict(feature.values), i))
     raw.sort(key=lambda item: item[1])
-    return [
-        _point(index, kind, position, values, given, cfg) for index, (kind, position, values, given) in enumerate(raw)
-    ]
+    points, narrowed = [], 0.0
+    for index, (kind, position, values, given) in enumerate(raw):
+        point = _point(index, kind, position, values, given, cfg)
+        if narrowed:  # past a bore step: the discs pass this feature in the bore the steps left
+            interference = cfg.disc.interference - narrowed
+            point = replace(point, overrides={**point.overrides, "disc.interference": interference})
+        if kind == "bore_step":
+            narrowed += values["step"]
+            _check_squeeze(cfg, cfg.disc.interference - narrowed, given)
+        points.append(point)
+    return points
+
+
+def _check_squeeze(cfg: PigConfig, interference: float, given: int) -> None:
+    """Refuse a bore step whose bore leaves the discs off the wall or folds their rods (the case's rules)."""
+    half_rod = 0.5 * cfg.disc.rod_length
+    if not 0.0 < interference < half_rod:
+        raise ConfigError(
+            f"past this step the discs' interference is {interference:g} m; it must stay in (0, disc.rod_length/2 = "
+            f"{half_rod:g} m): a wider bore lifts the discs off the wall, a rod folded by 60 degrees leaves no lip",
+            key=f"line.features[{given}].step",
+        )
 
 
 def _point(index: int, kind: str, position: float, values: dict, given: int | None, cfg: PigConfig) -> LinePoint:
@@ -107,10 +132,25 @@ def _point(index: int, kind: str, position: float, values: dict, given: int | No
         }  # the step planner's windows span the dent: a bead of its length is touched over its whole length
         reach = contact_reach(depth + DENT_BASE_HEIGHT, length, tip)
         return LinePoint(index, kind, position, reach, overrides, f"dent_{index:04d}", depth)
-    raise ConfigError(
-        f"a {kind} is not yet passed by the multibody model (girth welds and dents are)",
-        key=f"line.features[{given}].kind",
-    )
+    if kind == "bore_step":
+        step = _passage_step(cfg, values["step"])
+        enter, leave = step.contact_span(tip)
+        overrides = {"weld.height": 0.0, "pipe.step": step.step, "pipe.step_position": step.start}
+        centre = position + passage_step_centre(cfg, step.step) - step.start  # the window's centre: F0 changes
+        return LinePoint(index, kind, centre, max(0.5 * (leave - enter), 1e-4), overrides, f"step_{index:04d}",
+                         step.step)  # fmt: skip
+    raise ConfigError(f"a {kind} is not passed by the multibody model", key=f"line.features[{given}].kind")
+
+
+def _passage_step(cfg: PigConfig, step: float) -> BoreStep:
+    """A bore step's passage geometry: its taper from ``weld.position`` (the passage's feature place) on."""
+    return BoreStep(step, cfg.weld.position, cfg.pipe.step_taper, cfg.pipe.radius)
+
+
+def passage_step_centre(cfg: PigConfig, step: float) -> float:
+    """[m] the centre of a bore step's taper contact span in its passage case (a tip centre's x)."""
+    enter, leave = _passage_step(cfg, step).contact_span(cfg.contact.tip_radius)
+    return 0.5 * (enter + leave)
 
 
 def pig_mass(config: PigConfig) -> float:
@@ -178,22 +218,8 @@ def write_sub_study(
     return load_study(path)
 
 
-#: the SI unit a sub-study writes each generated key with (the loader wants the unit in the value)
-_UNITS = {
-    "drive.velocity": "m/s",
-    "solver.step": "s",
-    "solver.coarse_step": "s",
-    "flow.pressure": "Pa",
-    "solver.end_time": "s",
-    "weld.height": "m",
-    "weld.length": "m",
-    "weld.hilo_height": "m",
-    "weld.hilo_start": "rad",
-    "weld.hilo_end": "rad",
-    "weld.hilo_ramp": "rad",
-}
-
-
 def _si_text(key: str, value: Any) -> Any:
-    unit = _UNITS.get(key)
+    """A generated quantity as text with its SI unit (the loader wants the unit in the value)."""
+    spec = PARAMETER_SPECS.get(key)
+    unit = spec.unit if spec is not None and spec.kind == "quantity" and not spec.unit_power_key else ""
     return f"{float(value):.9g} {unit}" if unit else value

@@ -54,6 +54,7 @@ DOCTEST_MODULES = (
     "pig_exudyn.config.study",
     "pig_exudyn.config.study_cases",
     "pig_exudyn.geometry",
+    "pig_exudyn.geometry.bore_step",
     "pig_exudyn.errors",
     "pig_exudyn.analysis.filters",
     "pig_exudyn.analysis.spectra",

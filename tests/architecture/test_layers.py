@@ -35,7 +35,7 @@ BLOCK_EXUDYN = textwrap.dedent("""
 
 EXUDYN_FREE_LAYERS = ("config", "flow", "results", "analysis", "report")
 #: every subpackage of pig_exudyn; each must be named in the contracts
-LAYERS = ("cli", "workflows", "report", "viz", "analysis", "results", "simulate", "model", "flow", "config")
+LAYERS = ("cli", "workflows", "report", "viz", "analysis", "results", "simulate", "model", "flow", "config", "geometry")
 #: what the CLI must not import itself (it reaches these through workflows)
 PAST_WORKFLOWS = ("report", "analysis", "viz", "simulate", "model")
 

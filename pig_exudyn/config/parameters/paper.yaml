@@ -21,6 +21,9 @@ parameters:
     youngs_modulus: {value: 207 GPa, source: "carbon steel line pipe (API 5L); used by the flow drive's liquid wave speed only"}
     ovality: {value: 0, source: "Table 1 gives a round bore (150 mm); an ovalised section R(theta) = R0 (1 + ovality cos(2 (theta - ovality_angle))) is set by a study (studies/ring_obstacle.yaml)"}
     ovality_angle: {value: 0 deg, source: "assumption: the widest diameter vertical (clock angle 0 = top); acts only with ovality > 0"}
+    step: {value: 0 mm, source: "Table 1's pipe has one bore; a bore step (a change of wall thickness, negative narrowing) is set by a study or a line's bore_step feature"}
+    step_position: {value: 0.3 m, source: "assumption: where a step's taper begins, 0.3 m ahead of the body centre: at 1.5 m/s the front disc meets it at ~0.15 s and the rear at ~0.25 s, both before the weld at 0.5 m; acts only with step != 0"}
+    step_taper: {value: 30 deg, source: "ASME B31.4 Fig. 434.8.6-2 and B31.8 Appendix I Fig. I-5: a taper between unequal walls no steeper than 30 deg (nor flatter than 14 deg); the steepest allowed; acts only with step != 0"}
   weld:
     height: {value: 2 mm, source: "Table 1"}
     length: {value: 10 mm, source: "Table 1"}

@@ -60,3 +60,36 @@ def test_a_medium_that_pushes_harder_is_not_counted_as_the_walls():
     take = passage_take(series, MASS, F0, rear_first_touch=None)
     assert abs(take.impulse_n_s) < 1e-9 and abs(take.work_j) < 1e-6
     assert take.rear_work_j == 0.0
+
+
+def test_a_bore_steps_friction_switches_per_disc_where_its_contact_crosses_the_step():
+    """A PIG whose discs press 150 and 160 N before a step, 250 and 270 N past it (kappa = F0 / 310 N):
+    each disc switches where its contact point (0.08 and -0.08 m at t = 0) reaches the step's centre."""
+    from pig_exudyn.analysis.passage_take import step_friction
+
+    t = np.arange(0.0, 0.3, 1e-4)
+    x = V0 * t  # the body's travel at 2 m/s
+    centre, discs = 0.3, (0.08, -0.08)
+    switch = [(centre - d) / V0 for d in discs]  # 0.11 s and 0.19 s
+    front = np.where(t < switch[0], 150.0, 250.0)
+    rear = np.where(t < switch[1], 160.0, 270.0)
+    series = TimeSeries(
+        {"time_s": t, "axial_position_m": x, "normal_force_front_disc_n": front, "normal_force_rear_disc_n": rear}
+    )
+    found = step_friction(series, F0, (150.0, 160.0), discs, centre)
+    kappa = F0 / 310.0
+    assert found.switch_s == pytest.approx(switch, abs=1e-6)
+    assert found.before_n == pytest.approx((150.0 * kappa, 160.0 * kappa))
+    assert found.change_n == pytest.approx((100.0 * kappa, 110.0 * kappa))
+    assert found.at(np.array([0.05, 0.15, 0.25])) == pytest.approx([F0, F0 + 100.0 * kappa, F0 + 210.0 * kappa])
+    # a PIG pushed by exactly that friction takes nothing beyond it: the work against F0(t) is zero
+    flow = found.at(t)
+    columns = {"time_s": t, "axial_velocity_m_s": np.full_like(t, V0), "flow_force_n": flow}
+    steady = TimeSeries(
+        {**columns, "kinetic_energy_j": np.full_like(t, 0.5 * MASS * V0**2), "potential_energy_j": 0.0 * t}
+    )
+    take = passage_take(steady, MASS, found.at(t), rear_first_touch=None)
+    assert abs(take.work_j) < 1e-9 and abs(take.impulse_n_s) < 1e-9
+    assert passage_take(steady, MASS, F0, rear_first_touch=None).work_j == pytest.approx(
+        float(np.trapezoid((flow - F0) * V0, t))
+    )  # against the constant F0 the higher friction past the step would count as the wall's work

@@ -57,11 +57,13 @@ def test_bad_line_input_is_one_line_naming_the_key(tmp_path, capsys, line, key):
     assert err[0].startswith("pig-exudyn: error: ") and key in err[0], err[0]
 
 
-def test_a_feature_the_model_cannot_pass_is_refused_before_anything_runs(tmp_path, capsys):
-    path = _study(tmp_path, "line: {length: 100 m, features: [{kind: bore_step, position: 50 m, step: -2 mm}]}\n")
-    code = main(["run", str(path), "--out", str(tmp_path / "out"), "--no-progress"])
+@pytest.mark.parametrize("command", ["run", "validate"])
+def test_a_feature_the_model_cannot_pass_is_refused_before_anything_runs(tmp_path, capsys, command):
+    # a widening of 0.6 mm is wider than the paper set's 0.5 mm interference: the discs would leave the wall
+    path = _study(tmp_path, "line: {length: 100 m, features: [{kind: bore_step, position: 50 m, step: 0.6 mm}]}\n")
+    code = main([command, str(path)] + (["--out", str(tmp_path / "out"), "--no-progress"] if command == "run" else []))
     err = capsys.readouterr().err.splitlines()
-    assert code == 2 and len(err) == 1 and "line.features[0].kind" in err[0], err
+    assert code == 2 and len(err) == 1 and "line.features[0].step" in err[0], err
     assert not (tmp_path / "out").exists()  # refused before a folder was made
 
 

@@ -27,10 +27,13 @@ def test_a_change_to_any_callee_source_names_a_new_cache(tmp_path):
     root = copy_package(tmp_path)
     before = jit.kernel_source_hash(root)
     assert before == jit.kernel_source_hash(jit.PACKAGE_ROOT)  # the copy hashes as the package does
-    # the bead's geometry is compiled into the ring's and the tree's forces, whose own files do not change
-    geometry = root / "geometry.py"
-    geometry.write_text(geometry.read_text() + "\n# changed\n")
-    assert jit.kernel_source_hash(root) != before
+    # the bead's and the bore step's geometry are compiled into the ring's and the tree's forces, whose own
+    # files do not change
+    hashes = {before}
+    for geometry in (root / "geometry" / "__init__.py", root / "geometry" / "bore_step.py"):
+        geometry.write_text(geometry.read_text() + "\n# changed\n")
+        hashes.add(jit.kernel_source_hash(root))
+    assert len(hashes) == 3
     # a file outside the kernels' reach leaves the cache as it is
     changed = jit.kernel_source_hash(root)
     (root / "notes.txt").write_text("not a source")

@@ -123,3 +123,23 @@ def test_regridding_keeps_the_cells_and_the_step_near_the_target():
     assert change < 1e-4
     assert regridded.steps <= bound
     assert regridded.steps < 0.6 * stretched.steps
+
+
+def test_past_a_bore_step_each_disc_slides_at_its_new_friction_and_the_pressure_carries_it():
+    """A step adding 12 N to the front disc's friction and 18 N to the rear's at 20 m: each disc's share
+    changes as it passes the step's centre, and once the line has settled the PIG runs at the inlet's
+    speed again, pushed by the pressure difference of the new friction, (F0 + 30 N) / A."""
+    step = LineFeatureWindow(0, "bore_step", 20.0, 1e-3)
+    drive = LineDrive(MASS, FRICTION, OFFSETS, lambda x: 0.0, 9.81, friction_steps=((20.0, (12.0, 18.0)),))
+    for centre, friction in ((19.0, FRICTION), (19.95, FRICTION + 12.0), (20.1, FRICTION + 30.0)):
+        drive.position = centre
+        assert drive.friction() == pytest.approx(friction), centre
+    history = _run(100.0, [step], drive=drive)
+    slowest = float(np.min(history.velocity))
+    settled = history.position > 90.0
+    speed = float(np.mean(history.velocity[settled]))
+    push = float(np.mean((history.pressure_rear - history.pressure_front)[settled])) * PIPE.area
+    print(f"slowest {slowest:.4f} m/s past the step, settled {speed:.4f} m/s, push {push:.3f} N")
+    assert slowest < 0.97 * V0  # the higher friction first slows the PIG (the gas behind must compress)
+    assert speed == pytest.approx(V0, rel=0.01)
+    assert push == pytest.approx(FRICTION + 30.0, rel=0.01)

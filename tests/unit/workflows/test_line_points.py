@@ -49,9 +49,30 @@ def test_the_line_points_are_its_welds_and_features_in_order_with_their_passage_
     assert centre == pytest.approx(math.radians(355.0))
 
 
-def test_a_bore_step_is_refused_naming_its_key(cfg):
-    spec = parse_line({"length": "100 m", "features": [{"kind": "bore_step", "position": "50 m", "step": "-2 mm"}]})
-    with pytest.raises(ConfigError, match=r"line\.features\[0\]\.kind"):
+def test_a_bore_step_is_a_stepped_wall_passage_and_every_feature_past_it_is_passed_in_the_narrower_bore(cfg):
+    spec = parse_line({**LINE, "features": [{"kind": "bore_step", "position": "50 m", "step": "-0.8 mm"}]})
+    points = line_points(spec, cfg)
+    (step,) = [p for p in points if p.kind == "bore_step"]
+    assert step.overrides == {
+        "weld.height": 0.0, "pipe.step": pytest.approx(-8e-4), "pipe.step_position": pytest.approx(cfg.weld.position)
+    }  # fmt: skip
+    # its window: the taper's contact span (BoreStep.contact_span), centred within a millimetre of the step
+    taper = 8e-4 / math.tan(cfg.pipe.step_taper)
+    corner = cfg.contact.tip_radius * math.tan(0.5 * cfg.pipe.step_taper)
+    assert 2.0 * step.reach == pytest.approx(taper + corner)
+    assert step.position == pytest.approx(50.0 + 0.5 * (taper - corner))
+    for point in points:
+        squeezed = point.overrides.get("disc.interference")
+        if point.position > step.position:
+            assert squeezed == pytest.approx(cfg.disc.interference + 8e-4)
+        else:
+            assert squeezed is None
+
+
+@pytest.mark.parametrize("step", ["0.6 mm", "-10 mm"])
+def test_a_bore_step_that_lifts_the_discs_off_or_folds_their_rods_is_refused_naming_its_key(cfg, step):
+    spec = parse_line({"length": "100 m", "features": [{"kind": "bore_step", "position": "50 m", "step": step}]})
+    with pytest.raises(ConfigError, match=r"line\.features\[0\]\.step"):
         line_points(spec, cfg)
 
 

@@ -23,6 +23,12 @@ A ring disc's M contact points report to the n sectors of a segment disc's tips 
 A line's girth welds are a train of such beads (``weld.train``, :func:`weld_beads`), metres apart:
 a tip is in reach of one bead at a time, so every contact path evaluates the bead nearest to it.
 
+A bore step (:class:`BoreStep`, ``pipe.step``) changes the wall's radius from R0 to ``R0 + step`` over
+a conical taper of angle alpha, the transition ASME B31.4 (Fig. 434.8.6-2) and B31.8 (Appendix I,
+Fig. I-5) prescribe where pipes of unequal wall thickness meet: a taper no steeper than 30 degrees nor
+flatter than 14 degrees (:mod:`pig_exudyn.geometry.bore_step`; :func:`bore_step_surfaces` gives a tip
+sphere's contacts with that wall).
+
 Every function takes plain numbers, so the configuration, the contact law, the analytic theory and
 the graphics share one definition without importing each other.
 """
@@ -33,6 +39,9 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+
+from pig_exudyn.geometry.bore_step import BoreStep as BoreStep  # re-exported: one import for every feature
+from pig_exudyn.geometry.bore_step import bore_step_surfaces as bore_step_surfaces
 
 
 @dataclass(frozen=True)
