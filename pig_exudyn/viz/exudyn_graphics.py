@@ -3,11 +3,11 @@
 Visualization only; nothing here changes a result. :func:`add_graphics` gives the bodies of a
 built system (:func:`pig_exudyn.model.builder.build_pig_system`) their shapes and draws the pipe
 with its weld beads (:func:`pipe_graphics`, the near half transparent; each bead of a train a ring of
-its own), optionally with the tips' elastic contact forces as arrows (a ring disc's: one per sector,
-summed over its points, at the sector's middle point); a ring disc's cables are drawn by Exudyn
-itself as a tube of the rim's thickness, coloured like the rods; :func:`configure_visualization`
-sets up the side view used by the solution viewer, the mode viewer and the Exudyn frame renderer.
-"""
+its own; a bore step's taper a cone between the upstream and the downstream wall), optionally with
+the tips' elastic contact forces as arrows (a ring disc's: one per sector, summed over its points,
+at the sector's middle point); a ring disc's cables are drawn by Exudyn itself as a tube of the
+rim's thickness, coloured like the rods; :func:`configure_visualization` sets up the side view used
+by the solution viewer, the mode viewer and the Exudyn frame renderer."""
 
 from __future__ import annotations
 
@@ -19,7 +19,7 @@ import numpy as np
 
 from pig_exudyn.config.records import PigConfig
 from pig_exudyn.errors import ConfigError
-from pig_exudyn.geometry import WeldBead, sector_weights, weld_beads
+from pig_exudyn.geometry import BoreStep, WeldBead, sector_weights, weld_beads
 
 # Colours (RGBA) of the drawn PIG
 PIPE_COLOR = [0.7, 0.72, 0.75, 1.0]
@@ -183,12 +183,66 @@ def bead_heights(beads: tuple[WeldBead, ...], x: float | np.ndarray) -> float | 
     return sum((bead.height_at(x) for bead in beads[1:]), beads[0].height_at(x))
 
 
+def wall_radii(
+    step: BoreStep, beads: tuple[WeldBead, ...], x: float | np.ndarray, exaggeration: float = 1.0
+) -> float | np.ndarray:
+    """Inner radius [m] of the drawn wall at axial position(s) ``x``: the stepped bore less the beads.
+
+    The wall's deviations from R0 (the step's and the beads') are drawn ``exaggeration`` times larger,
+    as the side view draws the tips' radial deviations, so that a tip following the wall stays on it.
+
+    Parameters
+    ----------
+    step : BoreStep
+        The bore step (:meth:`pig_exudyn.geometry.BoreStep.from_config`; ``step = 0``: none).
+    beads : tuple of WeldBead
+        At least one bead (:func:`pig_exudyn.geometry.weld_beads`).
+    x : float or numpy.ndarray
+        Axial position(s) [m].
+    exaggeration : float
+        [-] scale on the deviations from R0 (1: true scale).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        ``R0 + E (radius_at(x) - R0) - E h(x)`` [m]; without a step ``R0 - E h(x)``.
+    """
+    bead = bead_heights(beads, x) if exaggeration == 1.0 else exaggeration * bead_heights(beads, x)
+    if not step.exists:  # the plain wall's arithmetic, so a case without a step draws as it always did
+        return step.radius - bead
+    return step.radius + exaggeration * (step.radius_at(x) - step.radius) - bead
+
+
+def wall_pieces(a: float, b: float, step: BoreStep) -> list[np.ndarray]:
+    """The stations [m] of the plain wall's pieces from ``a`` to ``b``: cut where the taper starts and ends.
+
+    Each piece is then one cylinder or the cone (its two ends' radii), never a surface bent at a corner.
+
+    Parameters
+    ----------
+    a, b : float
+        [m] the wall's axial extent, ``a < b``.
+    step : BoreStep
+        The bore step (``step = 0``: one piece).
+
+    Returns
+    -------
+    list of numpy.ndarray
+        Each piece's two end stations [m], by increasing x, together covering ``a`` to ``b``.
+    """
+    cuts = [x for x in (step.start, step.end) if step.exists and a < x < b]
+    ends = [a, *cuts, b]
+    return [np.array([lo, hi]) for lo, hi in zip(ends[:-1], ends[1:])]
+
+
 def pipe_graphics(cfg: PigConfig, pipe_range: tuple[float, float]) -> list[dict]:
     """The pipe's inner wall with its beads: the far half (+y) opaque, the near half (-y) transparent.
 
     The camera looks from -y, so the PIG is seen through the near half against the far one. Every bead
     of :func:`pig_exudyn.geometry.weld_beads` that exists (height > 0) and lies wholly within
-    ``pipe_range`` is a ring of its own colour; the wall between the beads is drawn in one piece each.
+    ``pipe_range`` is a ring of its own colour; the wall between the beads is drawn in one piece each,
+    except where a bore step (:class:`pig_exudyn.geometry.BoreStep`) lies in it: there the wall is the
+    upstream cylinder (R0), the taper's cone (R0 to ``R0 + step``) and the downstream cylinder.
 
     Parameters
     ----------
@@ -204,7 +258,7 @@ def pipe_graphics(cfg: PigConfig, pipe_range: tuple[float, float]) -> list[dict]
     """
     import exudyn.graphics as gr
 
-    beads, r = weld_beads(cfg), cfg.pipe.radius
+    beads, step = weld_beads(cfg), BoreStep.from_config(cfg)
     x0, x1 = pipe_range
     parts, start = [], x0
     for bead in beads:
@@ -212,12 +266,14 @@ def pipe_graphics(cfg: PigConfig, pipe_range: tuple[float, float]) -> list[dict]
         # a bead of no height would only add items, one not wholly drawn would be cut at the pipe's end
         if bead.exists and start < foot and end < x1:
             xb = np.linspace(foot, end, 13)
-            parts += [(np.array([start, xb[0]]), PIPE_COLOR), (xb, BEAD_COLOR)]
+            parts += [(xs, PIPE_COLOR) for xs in wall_pieces(start, xb[0], step)] + [(xb, BEAD_COLOR)]
             start = xb[-1]
-    parts.append((np.array([start, x1]), PIPE_COLOR))
+    parts += [(xs, PIPE_COLOR) for xs in wall_pieces(start, x1, step)]
     graphics = []
     for xs, color in parts:
-        radii = r - bead_heights(beads, xs)
+        # Exudyn's SolidOfRevolution and Cylinder close the full circle or keep one radius: the halves
+        # (opaque and transparent) of a cone are meshed here as every other piece
+        radii = wall_radii(step, beads, xs)
         for phi_range, alpha in (((0.0, math.pi), 1.0), ((math.pi, 2.0 * math.pi), 0.18)):
             points, triangles = revolved_surface(xs, radii, phi_range)
             graphics.append(gr.FromPointsAndTrigs(points.tolist(), triangles.tolist(), color=color[:3] + [alpha]))

@@ -1,7 +1,7 @@
 """The matplotlib renderer of a replayed case's frames (always available; Agg, no display needed).
 
 :class:`MatplotlibRenderer` draws a side view of the section through the pipe axis that follows the
-PIG (radial deviations and the beads exaggerated), a true-scale zoom of one disc's top segment at the
+PIG (radial deviations, the beads and a bore step exaggerated), a true-scale zoom of one disc's top segment at the
 bead, and the body's axial acceleration with a time cursor; the mode animation's renderer
 (:class:`pig_exudyn.viz.mode_animation.ModeRenderer`) extends it. A ring disc (``disc.model:
 ancf_ring``) is drawn by its rim: the contact points along it (grey where out of the section
@@ -30,9 +30,9 @@ from matplotlib.layout_engine import ConstrainedLayoutEngine
 from matplotlib.patches import Circle
 from matplotlib.ticker import MaxNLocator
 
-from pig_exudyn.geometry import WeldBead, sector_weights, weld_beads
+from pig_exudyn.geometry import BoreStep, WeldBead, sector_weights, weld_beads
 from pig_exudyn.results.timeseries import TimeSeries, read_case_series
-from pig_exudyn.viz.exudyn_graphics import bead_heights
+from pig_exudyn.viz.exudyn_graphics import wall_radii
 from pig_exudyn.viz.frames import FrameGeometry, exaggerate, geometry_from_points, point_positions, rim_section_points
 from pig_exudyn.viz.replay import ReplayCase, pipe_extent
 
@@ -120,12 +120,32 @@ def key_parameters(config) -> str:
     )
 
 
+def step_in_view(step: BoreStep, extent: tuple[float, float]) -> bool:
+    """Whether a bore step exists and its taper reaches into the axial range ``extent`` [m].
+
+    Parameters
+    ----------
+    step : BoreStep
+        The bore step (:meth:`pig_exudyn.geometry.BoreStep.from_config`).
+    extent : (float, float)
+        [m] an axial range of the drawing.
+
+    Returns
+    -------
+    bool
+        True when ``step != 0`` and ``[start, end]`` overlaps ``extent``.
+    """
+    return step.exists and extent[0] <= step.end and step.start <= extent[1]
+
+
 def side_view_wall(config, extent: tuple[float, float]) -> tuple[tuple[WeldBead, ...], np.ndarray]:
     """The beads the side view shows and the axial positions [m] its wall line is drawn at.
 
     The wall is sampled evenly over ``extent`` and finely across each shown bead (over twice its
     length: the 200 even samples alone, millimetres apart or more, would cut a bead's crest). A bead is shown when
-    that fine range reaches into ``extent``; one farther away would only widen the drawn pipe.
+    that fine range reaches into ``extent``; one farther away would only widen the drawn pipe. A bore
+    step's taper in ``extent`` is sampled across from its start to its end, both corners included
+    (a taper is a few millimetres long: the even samples would cut its corners too).
 
     Parameters
     ----------
@@ -139,12 +159,75 @@ def side_view_wall(config, extent: tuple[float, float]) -> tuple[tuple[WeldBead,
     beads : tuple of WeldBead
         The shown beads of :func:`pig_exudyn.geometry.weld_beads`, by increasing position.
     x : numpy.ndarray
-        Sorted axial positions [m] of the wall line.
+        Sorted axial positions [m] of the wall line, within ``extent``.
     """
     lo, hi = extent
     beads = tuple(b for b in weld_beads(config) if lo < b.position + b.length and b.position - b.length < hi)
     fine = [np.linspace(b.position - b.length, b.position + b.length, 101) for b in beads]
+    step = BoreStep.from_config(config)
+    if step_in_view(step, extent):
+        taper = np.linspace(step.start, step.end, 21)
+        fine.append(taper[(taper >= lo) & (taper <= hi)])
     return beads, np.union1d(np.linspace(lo, hi, 200), np.concatenate([np.empty(0), *fine]))
+
+
+def draw_side_wall(ax, config, extent: tuple[float, float], exaggeration: float) -> None:
+    """The side view's pipe wall (both sides of the axis), its beads' crests and a bore step's taper marked.
+
+    The wall line is :func:`pig_exudyn.viz.exudyn_graphics.wall_radii` at :func:`side_view_wall`'s
+    positions, its deviations from R0 drawn ``exaggeration`` times larger like the tips'; the wall
+    is filled out to 6 mm beyond R0 (or beyond a widened bore). A dotted line marks each shown
+    bead's crest and, when it lies in ``extent``, the taper's middle.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The side view's axes.
+    config : pig_exudyn.config.records.PigConfig
+        The case's resolved configuration (SI).
+    extent : (float, float)
+        [m] axial range of the drawn pipe.
+    exaggeration : float
+        [-] scale on the wall's radial deviations.
+    """
+    r, step = config.pipe.radius, BoreStep.from_config(config)
+    shown, x = side_view_wall(config, extent)
+    inner = wall_radii(step, weld_beads(config), x, exaggeration)
+    outer = r + max(exaggeration * step.step, 0.0) + 0.006  # the wall keeps a thickness past a widening
+    for sign in (1.0, -1.0):
+        ax.fill_between(x, sign * inner, sign * outer, color="0.6", lw=0)
+        ax.plot(x, sign * inner, color="0.3", lw=0.8)
+    for b in shown:
+        ax.axvline(b.position, color="tab:orange", lw=0.8, ls=":")
+    if step_in_view(step, extent):  # the taper is millimetres long: one line at its middle
+        ax.axvline(0.5 * (step.start + step.end), color="tab:purple", lw=0.8, ls=":")
+
+
+def draw_zoom_wall(ax, config, window: tuple[float, float]) -> None:
+    """The zoom's pipe wall at true scale over the axial ``window`` [m], a bore step's taper marked.
+
+    Every bead of a train in the window is drawn, on the stepped bore
+    (:func:`pig_exudyn.viz.exudyn_graphics.wall_radii`); the taper, when it reaches into the window, is
+    sampled from its start to its end and marked by a dotted line at its middle, as the side view does.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The zoom's axes.
+    config : pig_exudyn.config.records.PigConfig
+        The case's resolved configuration (SI).
+    window : (float, float)
+        [m] the zoom's axial range.
+    """
+    r, step = config.pipe.radius, BoreStep.from_config(config)
+    x = np.linspace(window[0], window[1], 800)
+    if step_in_view(step, window):  # the even samples, some 50 micrometres apart, would round the corners
+        x = np.union1d(x, np.clip(np.linspace(step.start, step.end, 21), *window))
+    surface = wall_radii(step, weld_beads(config), x)
+    ax.fill_between(x, surface, r + max(step.step, 0.0) + 0.004, color="0.6", lw=0)
+    ax.plot(x, surface, color="0.3", lw=0.8)
+    if step_in_view(step, window):
+        ax.axvline(0.5 * (step.start + step.end), color="tab:purple", lw=0.8, ls=":")
 
 
 class MatplotlibRenderer:
@@ -231,15 +314,8 @@ class MatplotlibRenderer:
 
     def _static_side(self, n: int) -> None:
         ax, cfg, e = self.side_ax, self.case.config, self.options.exaggeration
-        r = cfg.pipe.radius
-        shown, x = side_view_wall(cfg, pipe_extent(self.case))
-        bead = e * bead_heights(weld_beads(cfg), x)
-        wall = 0.006
-        for sign in (1.0, -1.0):
-            ax.fill_between(x, sign * (r - bead), sign * (r + wall), color="0.6", lw=0)
-            ax.plot(x, sign * (r - bead), color="0.3", lw=0.8)
-        for b in shown:
-            ax.axvline(b.position, color="tab:orange", lw=0.8, ls=":")
+        r, step = cfg.pipe.radius, BoreStep.from_config(cfg)
+        draw_side_wall(ax, cfg, pipe_extent(self.case), e)
         (self.body_line,) = ax.plot([], [], color="tab:blue", lw=1.6)
         self.hub_lines = [ax.plot([], [], color="tab:blue", lw=2.5)[0] for _ in range(2)]
         self.rod_lines = [
@@ -264,12 +340,13 @@ class MatplotlibRenderer:
             self.tip_patches.append(patch)
         self._static_rims(ax)
         ax.set_aspect("equal")
-        ax.set_ylim(-(r + 0.012), r + 0.012)
+        lim = r + max(e * step.step, 0.0) + 0.012  # a widened bore's wall stays in the frame
+        ax.set_ylim(-lim, lim)
         parts = " and rim" if self.case.system.rings else ""
         title = (
             "side view, section y = 0",
             f"(out-of-plane segments{parts} grey);",
-            f"radial deviations and bead x{e:g}",
+            f"radial deviations, bead and step x{e:g}" if step.exists else f"radial deviations and bead x{e:g}",
         )
         self.label(ax, "x along the pipe [m]", "z [m]", title, self._width(ax))
 
@@ -308,11 +385,8 @@ class MatplotlibRenderer:
     def _static_zoom(self) -> None:
         ax, cfg = self.zoom_ax, self.case.config
         r, w = cfg.pipe.radius, cfg.weld
-        half = max(2.0 * w.length, 0.02)
-        x = np.linspace(w.position - half, w.position + half, 800)
-        surface = r - bead_heights(weld_beads(cfg), x)  # any bead of a train in the window too
-        ax.fill_between(x, surface, r + 0.004, color="0.6", lw=0)
-        ax.plot(x, surface, color="0.3", lw=0.8)
+        half = max(2.0 * w.length, 0.02)  # the zoom stays at the bead; a step near it is drawn in its window
+        draw_zoom_wall(ax, cfg, (w.position - half, w.position + half))
         (self.zoom_rod,) = ax.plot([], [], color="goldenrod", lw=3, solid_capstyle="round")
         (self.zoom_block,) = ax.plot([], [], "s", color="0.35", ms=7)
         self.zoom_tip = Circle((0, 0), cfg.contact.tip_radius, color="tab:red", alpha=0.85, zorder=4)
@@ -331,7 +405,7 @@ class MatplotlibRenderer:
             bbox={"facecolor": "white", "alpha": 0.75, "linewidth": 0, "pad": 1.5},
         )
         ax.set_xlim(w.position - half, w.position + half)
-        ax.set_ylim(r - 0.03, r + 0.004)
+        ax.set_ylim(r - 0.03, r + max(cfg.pipe.step, 0.0) + 0.004)
         ax.set_aspect("equal")
         top = "top segment" if self.zoom_ring is None else "rim's top point"
         title = (f"{self.options.disc} disc,", f"{top} at the bead", "(true scale)")
@@ -405,7 +479,8 @@ class MatplotlibRenderer:
         scale = 4e-4  # [m/N] drawn arrow length
         self.zoom_force.xy = (tip[0] + scale * fx, rho(tip) + scale * fr)
         self.zoom_force.set_position((tip[0], rho(tip)))
-        pushed = (self.case.config.pipe.radius - self.case.config.contact.tip_radius) - rho(tip)
+        wall = BoreStep.from_config(self.case.config).radius_at(tip[0])  # the stepped bore's radius at the tip
+        pushed = (wall - self.case.config.contact.tip_radius) - rho(tip)
         what = ("tip", "") if self.zoom_ring is None else ("top point", ",\ntop sector")
         self.zoom_text.set_text(  # short lines: the zoom is narrow in a small frame
             f"{what[0]} pushed in {1e3 * pushed:.2f} mm\nfrom wall contact\n"
