@@ -3,16 +3,20 @@
 The passage law of the reduced line (:mod:`pig_exudyn.flow.line_model`). Over a flow-driven case's
 record the PIG's axial momentum and mechanical energy obey
 
-    M (v1 - v0)          = int (F_flow - F0) dt - J,
-    E_mech(1) - E_mech(0) = int (F_flow - F0) v dt - W,
+    M (v1 - v0)           = int (F_flow - F0) dt - J,
+    M (v1^2 - v0^2) / 2   = int (F_flow - F0) v dt - W,
 
 with ``F_flow`` the medium's force on the body, ``F0`` the preloaded steady friction and ``J``, ``W`` the
-impulse and work of every wall force beyond ``F0`` - the bead's normal forces and the extra friction
-they bring. Both are read off the series by these balances, so they need no estimate of which force
-is "the bead's"; ``E_mech`` is the series' kinetic plus potential energy (the discs' vibration is in
-it). The work is split between the discs at the rear disc's first bead touch: what the wall took
-before it is the front disc's passage (the rear disc then still slides at F0). ``M`` is the PIG's
-whole mass (body and disc segments), the mass the reduced line moves.
+impulse and the energy the passage takes from the PIG's motion beyond ``F0`` - the bead's normal
+forces, the extra friction they bring, and what the discs keep: their ringing at the record's end
+(under 1 mJ after a weld, measured) and, past a bore step, the elastic energy of their new
+compression (0.66 J for a 0.8 mm narrowing of the paper's PIG). Both are read off the series by these
+balances, so they need no estimate of which force is "the bead's". The energy is the rigid PIG's,
+``M v^2 / 2`` at the body's axial velocity, because the reduced line moves a rigid mass: energy stored
+in the discs does not move it. The work is split between the discs at the rear disc's first bead
+touch: what the wall took before it is the front disc's passage (the rear disc then still slides at
+F0). ``M`` is the PIG's whole mass (body and disc segments), the mass the reduced line moves. Past a
+bore step ``F0`` is each disc's friction in the bore it is in (:func:`step_friction`).
 
 Pure numpy on a :class:`~pig_exudyn.results.timeseries.TimeSeries`; no Exudyn.
 """
@@ -52,7 +56,7 @@ def passage_take(
     Parameters
     ----------
     series : TimeSeries
-        The case's series (``time_s``, ``axial_velocity_m_s``, the drive's force, the energies).
+        The case's series (``time_s``, ``axial_velocity_m_s``, the drive's force).
     mass : float
         M [kg], the PIG's whole mass.
     steady_friction : float or numpy.ndarray
@@ -68,7 +72,7 @@ def passage_take(
     t = np.asarray(series["time_s"], dtype=float)
     v = np.asarray(series["axial_velocity_m_s"], dtype=float)
     excess = np.asarray(series[_force_column(series)], dtype=float) - steady_friction
-    energy = np.asarray(series["kinetic_energy_j"], dtype=float) + np.asarray(series["potential_energy_j"], dtype=float)
+    energy = 0.5 * mass * v * v  # the rigid PIG's (module text): what the discs store does not move it
     impulse = float(np.trapezoid(excess, t)) - mass * float(v[-1] - v[0])
     power = excess * v
     work_to = np.concatenate(([0.0], np.cumsum(0.5 * (power[1:] + power[:-1]) * np.diff(t)))) - (energy - energy[0])

@@ -19,42 +19,42 @@ cases:
 - name: f0001_girth_weld
   set:
     weld.height: 0.000498643153 m
-    drive.velocity: 2.00159869 m/s
+    drive.velocity: 2.00159938 m/s
     flow.pressure: 4999838.69 Pa
-    solver.end_time: 0.389728439 s
+    solver.end_time: 0.389728322 s
 - name: f0002_girth_weld
   set:
     weld.height: 0.00109834265 m
-    drive.velocity: 2.00152455 m/s
-    flow.pressure: 4999705.31 Pa
-    solver.end_time: 0.389741023 s
+    drive.velocity: 2.00152541 m/s
+    flow.pressure: 4999705.32 Pa
+    solver.end_time: 0.389740878 s
 - name: f0003_girth_weld
   set:
     weld.height: 0.000995073354 m
-    drive.velocity: 2.00036847 m/s
+    drive.velocity: 2.00036871 m/s
     flow.pressure: 4999595.66 Pa
-    solver.end_time: 0.389937372 s
+    solver.end_time: 0.389937331 s
 - name: f0004_girth_weld
   set:
     weld.height: 0.00139887799 m
-    drive.velocity: 2.00015725 m/s
-    flow.pressure: 4999495.45 Pa
-    solver.end_time: 0.389973269 s
+    drive.velocity: 2.00015715 m/s
+    flow.pressure: 4999495.47 Pa
+    solver.end_time: 0.389973286 s
 - name: f0005_girth_weld
   set:
     weld.height: 0.00121430875 m
-    drive.velocity: 1.99919864 m/s
-    flow.pressure: 4999428.15 Pa
-    solver.end_time: 0.390136286 s
+    drive.velocity: 1.99919873 m/s
+    flow.pressure: 4999428.17 Pa
+    solver.end_time: 0.39013627 s
 - name: f0006_girth_weld
   set:
     weld.height: 0.000526741843 m
-    drive.velocity: 2.00005473 m/s
+    drive.velocity: 2.00005444 m/s
     flow.pressure: 4999286.05 Pa
-    solver.end_time: 0.389990696 s
+    solver.end_time: 0.389990746 s
 - name: f0007_girth_weld
   set:
     weld.height: 0.00138596929 m
-    drive.velocity: 1.99994186 m/s
+    drive.velocity: 1.99994189 m/s
     flow.pressure: 4999178.05 Pa
-    solver.end_time: 0.390009884 s
+    solver.end_time: 0.390009879 s

@@ -13,16 +13,16 @@ cases:
 - name: f0004_girth_weld
   set:
     weld.height: 0.00139887799 m
-    drive.velocity: 2.00015725 m/s
-    flow.pressure: 4999495.45 Pa
-    solver.end_time: 0.389973269 s
+    drive.velocity: 2.00015715 m/s
+    flow.pressure: 4999495.47 Pa
+    solver.end_time: 0.389973286 s
     solver.step: 6.25e-06 s
     solver.coarse_step: 0.0001 s
 - name: f0007_girth_weld
   set:
     weld.height: 0.00138596929 m
-    drive.velocity: 1.99994186 m/s
+    drive.velocity: 1.99994189 m/s
     flow.pressure: 4999178.05 Pa
-    solver.end_time: 0.390009884 s
+    solver.end_time: 0.390009879 s
     solver.step: 6.25e-06 s
     solver.coarse_step: 0.0001 s

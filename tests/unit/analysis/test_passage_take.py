@@ -93,3 +93,24 @@ def test_a_bore_steps_friction_switches_per_disc_where_its_contact_crosses_the_s
     assert passage_take(steady, MASS, F0, rear_first_touch=None).work_j == pytest.approx(
         float(np.trapezoid((flow - F0) * V0, t))
     )  # against the constant F0 the higher friction past the step would count as the wall's work
+
+
+def test_energy_the_discs_keep_is_taken_from_the_pigs_motion():
+    """A PIG at a steady 2 m/s whose medium pushes 5 N beyond F0 for 0.05 s (0.5 J) while its discs store
+    it all (their potential energy rises by 0.5 J, as past a bore step): the reduced line's rigid PIG must
+    lose those 0.5 J, so the passage took them - the series' own energy would have said 0."""
+    t = np.arange(0.0, 0.1, 1e-5)
+    push = np.where(t < 0.05, 5.0, 0.0)
+    stored = 0.5 * np.clip(t / 0.05, 0.0, 1.0)
+    series = TimeSeries(
+        {
+            "time_s": t,
+            "axial_velocity_m_s": np.full_like(t, V0),
+            "flow_force_n": F0 + push,
+            "kinetic_energy_j": np.full_like(t, 0.5 * MASS * V0**2),
+            "potential_energy_j": stored,
+        }
+    )
+    take = passage_take(series, MASS, F0, rear_first_touch=None)
+    assert take.work_j == pytest.approx(0.5, rel=1e-3)
+    assert take.impulse_n_s == pytest.approx(0.25, rel=1e-3)

@@ -13,16 +13,29 @@ cases:
 - name: f0016_girth_weld
   set:
     weld.height: 0.00159893143 m
-    drive.velocity: 2.00113512 m/s
+    drive.velocity: 2.00113504 m/s
     flow.pressure: 1999251.59 Pa
-    solver.end_time: 0.389807139 s
+    solver.end_time: 0.389807153 s
     solver.step: 6.25e-06 s
     solver.coarse_step: 0.0001 s
 - name: f0029_girth_weld
   set:
     weld.height: 0.00144515403 m
-    drive.velocity: 2.00068581 m/s
+    drive.velocity: 2.000686 m/s
     flow.pressure: 1998681.99 Pa
-    solver.end_time: 0.389883453 s
+    solver.end_time: 0.38988342 s
+    solver.step: 6.25e-06 s
+    solver.coarse_step: 0.0001 s
+- name: f0033_dent
+  set:
+    weld.height: 1e-05 m
+    weld.length: 0.15 m
+    weld.hilo_height: 0.003 m
+    weld.hilo_start: 2.14159265 rad
+    weld.hilo_end: 4.14159265 rad
+    weld.hilo_ramp: 0.5 rad
+    drive.velocity: 2.00131681 m/s
+    flow.pressure: 1998515.39 Pa
+    solver.end_time: 0.389776289 s
     solver.step: 6.25e-06 s
     solver.coarse_step: 0.0001 s

@@ -13,69 +13,69 @@ cases:
 - name: f0001_girth_weld
   set:
     weld.height: 0.000498643153 m
-    drive.velocity: 2.00002438 m/s
+    drive.velocity: 2.00002446 m/s
     flow.pressure: 4999802.99 Pa
-    solver.end_time: 0.389995855 s
+    solver.end_time: 0.389995841 s
 - name: f0003_girth_weld
   set:
     weld.height: 0.000995073354 m
-    drive.velocity: 1.99980688 m/s
-    flow.pressure: 4999595.9 Pa
-    solver.end_time: 0.390032833 s
+    drive.velocity: 1.99980747 m/s
+    flow.pressure: 4999595.89 Pa
+    solver.end_time: 0.390032734 s
 - name: f0004_girth_weld
   set:
     weld.height: 0.00139887799 m
-    drive.velocity: 2.00012222 m/s
+    drive.velocity: 2.00012228 m/s
     flow.pressure: 4999486.03 Pa
-    solver.end_time: 0.389979225 s
+    solver.end_time: 0.389979213 s
 - name: f0009_girth_weld
   set:
     weld.height: 0.00111335205 m
-    drive.velocity: 2.00069377 m/s
-    flow.pressure: 4998950.12 Pa
-    solver.end_time: 0.3898821 s
+    drive.velocity: 2.00069414 m/s
+    flow.pressure: 4998950.11 Pa
+    solver.end_time: 0.389882038 s
 - name: f0013_girth_weld
   set:
     weld.height: 0.00130666638 m
-    drive.velocity: 2.0010995 m/s
+    drive.velocity: 2.00109998 m/s
     flow.pressure: 4998528.09 Pa
-    solver.end_time: 0.389813187 s
+    solver.end_time: 0.389813106 s
 - name: f0016_girth_weld
   set:
     weld.height: 0.00159893143 m
-    drive.velocity: 2.00067014 m/s
+    drive.velocity: 2.00067002 m/s
     flow.pressure: 4998220.73 Pa
-    solver.end_time: 0.389886115 s
+    solver.end_time: 0.389886135 s
 - name: f0018_girth_weld
   set:
     weld.height: 0.000746955923 m
-    drive.velocity: 2.00061574 m/s
+    drive.velocity: 2.0006157 m/s
     flow.pressure: 4998009.64 Pa
-    solver.end_time: 0.389895356 s
+    solver.end_time: 0.389895363 s
 - name: f0019_girth_weld
   set:
     weld.height: 0.00139161818 m
-    drive.velocity: 2.00050972 m/s
-    flow.pressure: 4997903.83 Pa
-    solver.end_time: 0.38991337 s
+    drive.velocity: 2.00050959 m/s
+    flow.pressure: 4997903.84 Pa
+    solver.end_time: 0.389913391 s
 - name: f0027_girth_weld
   set:
     weld.height: 0.000841924179 m
-    drive.velocity: 2.00049011 m/s
+    drive.velocity: 2.00049003 m/s
     flow.pressure: 4997073.63 Pa
-    solver.end_time: 0.389916702 s
+    solver.end_time: 0.389916716 s
 - name: f0028_girth_weld
   set:
     weld.height: 0.00141205461 m
-    drive.velocity: 2.00073411 m/s
+    drive.velocity: 2.00073409 m/s
     flow.pressure: 4996965.76 Pa
-    solver.end_time: 0.389875248 s
+    solver.end_time: 0.389875251 s
 - name: f0029_girth_weld
   set:
     weld.height: 0.00144515403 m
-    drive.velocity: 2.00087798 m/s
+    drive.velocity: 2.000878 m/s
     flow.pressure: 4996858.36 Pa
-    solver.end_time: 0.389850809 s
+    solver.end_time: 0.389850806 s
 - name: f0030_girth_weld
   set:
     weld.height: 0.000976921561 m
@@ -90,72 +90,72 @@ cases:
     weld.hilo_start: 2.14159265 rad
     weld.hilo_end: 4.14159265 rad
     weld.hilo_ramp: 0.5 rad
-    drive.velocity: 2.00122383 m/s
+    drive.velocity: 2.00122397 m/s
     flow.pressure: 4996463.92 Pa
-    solver.end_time: 0.389792076 s
+    solver.end_time: 0.389792053 s
 - name: f0036_girth_weld
   set:
     weld.height: 0.00105536866 m
-    drive.velocity: 2.00088507 m/s
+    drive.velocity: 2.00088492 m/s
     flow.pressure: 4996231.04 Pa
-    solver.end_time: 0.389849605 s
+    solver.end_time: 0.38984963 s
 - name: f0046_girth_weld
   set:
     weld.height: 0.00106426551 m
-    drive.velocity: 2.00142246 m/s
+    drive.velocity: 2.00142237 m/s
     flow.pressure: 4995173.67 Pa
-    solver.end_time: 0.389758353 s
+    solver.end_time: 0.389758369 s
 - name: f0054_girth_weld
   set:
     weld.height: 0.00141873055 m
-    drive.velocity: 2.00452454 m/s
-    flow.pressure: 4994347.29 Pa
-    solver.end_time: 0.389232565 s
+    drive.velocity: 2.00451648 m/s
+    flow.pressure: 4994347.15 Pa
+    solver.end_time: 0.389233928 s
 - name: f0055_girth_weld
   set:
     weld.height: 0.00133360416 m
-    drive.velocity: 2.00057315 m/s
-    flow.pressure: 4994231.67 Pa
-    solver.end_time: 0.389902593 s
+    drive.velocity: 2.00057101 m/s
+    flow.pressure: 4994231.69 Pa
+    solver.end_time: 0.389902955 s
 - name: f0060_girth_weld
   set:
     weld.height: 0.00120707478 m
-    drive.velocity: 2.00196751 m/s
-    flow.pressure: 4993710.33 Pa
-    solver.end_time: 0.389665852 s
+    drive.velocity: 2.00196759 m/s
+    flow.pressure: 4993710.34 Pa
+    solver.end_time: 0.389665839 s
 - name: f0061_girth_weld
   set:
     weld.height: 0.00132012481 m
-    drive.velocity: 2.00219863 m/s
+    drive.velocity: 2.00219875 m/s
     flow.pressure: 4993605.3 Pa
-    solver.end_time: 0.389626644 s
+    solver.end_time: 0.389626623 s
 - name: f0063_girth_weld
   set:
     weld.height: 0.00115620468 m
-    drive.velocity: 2.00208015 m/s
+    drive.velocity: 2.00208025 m/s
     flow.pressure: 4993388.84 Pa
-    solver.end_time: 0.389646741 s
+    solver.end_time: 0.389646725 s
 - name: f0064_girth_weld
   set:
     weld.height: 0.00117556276 m
-    drive.velocity: 2.00174735 m/s
-    flow.pressure: 4993280.53 Pa
-    solver.end_time: 0.38970321 s
+    drive.velocity: 2.00174744 m/s
+    flow.pressure: 4993280.54 Pa
+    solver.end_time: 0.389703194 s
 - name: f0067_girth_weld
   set:
     weld.height: 0.00101646692 m
-    drive.velocity: 2.00115465 m/s
+    drive.velocity: 2.00115438 m/s
     flow.pressure: 4992958.27 Pa
-    solver.end_time: 0.389803823 s
+    solver.end_time: 0.389803868 s
 - name: f0068_girth_weld
   set:
     weld.height: 0.000967305565 m
-    drive.velocity: 2.00161103 m/s
-    flow.pressure: 4992861.83 Pa
-    solver.end_time: 0.389726345 s
+    drive.velocity: 2.0016107 m/s
+    flow.pressure: 4992861.82 Pa
+    solver.end_time: 0.389726401 s
 - name: f0072_girth_weld
   set:
     weld.height: 0.000901638387 m
-    drive.velocity: 2.0020631 m/s
+    drive.velocity: 2.00206293 m/s
     flow.pressure: 4992442.13 Pa
-    solver.end_time: 0.389649635 s
+    solver.end_time: 0.389649663 s

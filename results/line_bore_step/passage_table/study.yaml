@@ -1,0 +1,78 @@
+name: passage_table
+description: the line's passage table
+parameters: paper
+set:
+  drive.mode: flow
+  flow.medium: natural_gas
+  flow.pressure: 5 MPa
+  drive.velocity: 2 m/s
+  solver.type: generalized_alpha
+  solver.spectral_radius: 0.8
+  solver.window_margin: 20 ms
+cases:
+- name: weld_499um_v1.5
+  set:
+    weld.height: 0.000498643153 m
+    drive.velocity: 1.5 m/s
+    solver.end_time: 0.503333333 s
+- name: weld_499um_v2
+  set:
+    weld.height: 0.000498643153 m
+    drive.velocity: 2 m/s
+    solver.end_time: 0.39 s
+- name: weld_499um_v2.5
+  set:
+    weld.height: 0.000498643153 m
+    drive.velocity: 2.5 m/s
+    solver.end_time: 0.322 s
+- name: weld_949um_v1.5
+  set:
+    weld.height: 0.00094876057 m
+    drive.velocity: 1.5 m/s
+    solver.end_time: 0.503333333 s
+- name: weld_949um_v2
+  set:
+    weld.height: 0.00094876057 m
+    drive.velocity: 2 m/s
+    solver.end_time: 0.39 s
+- name: weld_949um_v2.5
+  set:
+    weld.height: 0.00094876057 m
+    drive.velocity: 2.5 m/s
+    solver.end_time: 0.322 s
+- name: weld_1399um_v1.5
+  set:
+    weld.height: 0.00139887799 m
+    drive.velocity: 1.5 m/s
+    solver.end_time: 0.503333333 s
+- name: weld_1399um_v2
+  set:
+    weld.height: 0.00139887799 m
+    drive.velocity: 2 m/s
+    solver.end_time: 0.39 s
+- name: weld_1399um_v2.5
+  set:
+    weld.height: 0.00139887799 m
+    drive.velocity: 2.5 m/s
+    solver.end_time: 0.322 s
+- name: step_0004_v1.5
+  set:
+    weld.height: 0 m
+    pipe.step: -0.0008 m
+    pipe.step_position: 0.5 m
+    drive.velocity: 1.5 m/s
+    solver.end_time: 0.503333333 s
+- name: step_0004_v2
+  set:
+    weld.height: 0 m
+    pipe.step: -0.0008 m
+    pipe.step_position: 0.5 m
+    drive.velocity: 2 m/s
+    solver.end_time: 0.39 s
+- name: step_0004_v2.5
+  set:
+    weld.height: 0 m
+    pipe.step: -0.0008 m
+    pipe.step_position: 0.5 m
+    drive.velocity: 2.5 m/s
+    solver.end_time: 0.322 s
