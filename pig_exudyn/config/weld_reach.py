@@ -77,8 +77,14 @@ class WeldReach:
 
     end_time_s: float  #: [s] solver.end_time
     velocity: float  #: [m/s] drive.velocity
-    weld_position: float  #: [m] weld.position (the bead's crest)
+    weld_position: float  #: [m] weld.position (the bead's crest), or pipe.step_position for a bore step
     discs: tuple[DiscReach, ...]  #: front, rear; empty without a bead (nothing to miss)
+    feature: str = "weld"  #: what the run is judged at: "weld" or "bore step"
+
+    @property
+    def part(self) -> str:
+        """What a disc touches of the feature: the bead of a weld, the taper of a bore step."""
+        return "bead" if self.feature == "weld" else "taper"
 
     @property
     def missed(self) -> tuple[str, ...]:
@@ -108,7 +114,7 @@ class WeldReach:
         if not self.kind:
             return ""
         past = [d for d in self.discs if d.state == "past"]
-        parts = [_past_text(past, self.weld_position)] if past else []
+        parts = [_past_text(past, self.weld_position, self.feature)] if past else []
         later = [d for d in self.discs if d.state in ("short", "cut")]
         if later:
             parts.append(self._later_text(later))
@@ -116,21 +122,23 @@ class WeldReach:
 
     def _later_text(self, later: list[DiscReach]) -> str:
         at = f"at drive.velocity {self.velocity:g} m/s"
-        times = ", ".join(f"the {d.disc} disc would meet the bead at {d.enter_s:.3g} s" for d in later)
+        feature, part = self.feature, self.part
+        times = ", ".join(f"the {d.disc} disc would meet the {part} at {d.enter_s:.3g} s" for d in later)
         if self.kind == "none":
-            head = f"no disc reaches the weld before solver.end_time {self.end_time_s:g} s ends the run ({at} {times})"
+            head = f"no disc reaches the {feature} before solver.end_time {self.end_time_s:g} s ends the run "
+            head += f"({at} {times})"
         elif self.kind == "rear":
             head = (
-                f"the front disc reaches the weld but the rear disc does not before solver.end_time "
+                f"the front disc reaches the {feature} but the rear disc does not before solver.end_time "
                 f"{self.end_time_s:g} s ({at} {times})"
             )
         else:
             which = " and ".join(f"{d.disc} disc" for d in later if d.state == "cut")
-            head = f"the run ends (solver.end_time {self.end_time_s:g} s) while the {which} is on the weld"
+            head = f"the run ends (solver.end_time {self.end_time_s:g} s) while the {which} is on the {feature}"
             if any(d.state == "short" for d in later):
                 head += f" ({at} {times})"
         need = self.needed_end_time_s
-        return f"{head}; lengthen solver.end_time to at least {round_up(need)} s (the last disc leaves the bead then)"
+        return f"{head}; lengthen solver.end_time to at least {round_up(need)} s (the last disc leaves the {part} then)"
 
     def record(self) -> dict[str, Any]:
         """The ``missed_weld`` entry of a case's summary (JSON types); {} when both discs pass."""
@@ -163,25 +171,26 @@ def weld_reach(cfg: PigConfig) -> WeldReach:
     step = BoreStep.from_config(cfg)
     end, velocity = cfg.solver.end_time, cfg.drive.velocity
     if step.exists and (not bead.exists or step.start > bead.position):
-        feature, position = step, step.start  # a bore step passed after the bead (or alone) is the last feature
+        feature, position, name = step, step.start, "bore step"  # passed after the bead (or alone): the last
     elif bead.exists:
-        feature, position = bead, bead.position
+        feature, position, name = bead, bead.position, "weld"
     else:
         return WeldReach(end, velocity, bead.position, ())
     discs = []
     for disc, tip_x in (("front", cfg.disc.front_position), ("rear", cfg.disc.rear_position)):
         enter, leave = feature.contact_window(tip_x, cfg.contact.tip_radius, velocity)
         discs.append(DiscReach(disc, tip_x, enter, leave, end))
-    return WeldReach(end, velocity, position, tuple(discs))
+    return WeldReach(end, velocity, position, tuple(discs), name)
 
 
-def _past_text(discs: list[DiscReach], weld_position: float) -> str:
+def _past_text(discs: list[DiscReach], position: float, feature: str = "weld") -> str:
     names = " and ".join(d.disc for d in discs) + (" discs" if len(discs) > 1 else " disc")
     keys = ", ".join(f"disc.{d.disc}_position {d.tip_x:g} m" for d in discs)
+    key, part = ("weld.position", "bead") if feature == "weld" else ("pipe.step_position", "taper")
     return (
-        f"the {names} ({keys}) start{'s' if len(discs) == 1 else ''} on or past the weld (weld.position "
-        f"{weld_position:g} m): {'it never meets' if len(discs) == 1 else 'they never meet'} the bead, whatever "
-        "solver.end_time; place the weld ahead of both discs"
+        f"the {names} ({keys}) start{'s' if len(discs) == 1 else ''} on or past the {feature} ({key} "
+        f"{position:g} m): {'it never meets' if len(discs) == 1 else 'they never meet'} the {part}, whatever "
+        f"solver.end_time; place the {feature} ahead of both discs"
     )
 
 

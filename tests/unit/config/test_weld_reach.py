@@ -119,3 +119,22 @@ def test_run_records_the_miss_in_the_case_entry(paper_config):
     assert slow.extra["missed_weld"]["needed_end_time_s"] is None and "kept moving" in slow.extra["warnings"][0]
     failed = CaseSummary("f", status="failed", error="Newton")
     assert missed_weld(failed, short) is failed
+
+
+def test_a_bore_step_passed_last_is_judged_at_its_taper_and_named_so():
+    """A narrowing of 1 mm at 0.3 m on a 30 degree taper, no bead: its taper spans the tip centre's
+    0.3 - 3 mm tan 15 deg = 0.29920 m to 0.3 + 1 mm / tan 30 deg = 0.30173 m (geometry.BoreStep), so at
+    1.5 m/s the rear disc (-80 mm) leaves it at 0.38173 / 1.5 = 0.2545 s: a run of 0.2 s misses it."""
+    from pig_exudyn.config.parameter_sets import load_parameter_set
+    from pig_exudyn.config.resolve import resolve_config
+
+    cfg = resolve_config(
+        load_parameter_set("paper"), {"pipe.step": "-1 mm", "weld.height": "0 mm", "solver.end_time": "0.2 s"}
+    )
+    reach = weld_reach(cfg)
+    assert reach.feature == "bore step" and reach.weld_position == pytest.approx(0.3)
+    front, rear = reach.discs
+    assert front.enter_s == pytest.approx((0.3 - 3e-3 * math.tan(math.radians(15.0)) - 0.08) / 1.5)
+    assert rear.leave_s == pytest.approx((0.3 + 1e-3 / math.tan(math.radians(30.0)) + 0.08) / 1.5)
+    assert reach.kind == "rear" and "bore step" in reach.message() and "taper" in reach.message()
+    assert "bead" not in reach.message() and "weld" not in reach.message()
