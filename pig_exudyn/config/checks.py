@@ -142,10 +142,10 @@ def train_problems(cfg: PigConfig):
 def bore_step_problems(cfg: PigConfig):
     """The rules of a bore step (``pipe.step``), as (keys, what is required); none without a step.
 
-    The step's wall is axisymmetric and the beads' contact sits on one radius per bead, so a step takes a
-    round bore, no hi-lo sector and no bead train; its taper lies ahead of the front disc (the run starts
-    before it) and clear of the bead; a widening step keeps the discs on the wall, a narrowing one
-    leaves them a lip (the ovality's 60-degree rule).
+    The step's wall is axisymmetric and each bead sits on the wall's radius at its crest, so a step takes
+    a round bore and no hi-lo sector; its taper lies ahead of the front disc (the run starts before it)
+    and clear of every bead; a widening step keeps the discs on the wall, a narrowing one leaves them a
+    lip (the ovality's 60-degree rule).
     """
     p, d, w = cfg.pipe, cfg.disc, cfg.weld
     step = BoreStep.from_config(cfg)
@@ -157,8 +157,6 @@ def bore_step_problems(cfg: PigConfig):
                 ("pipe.step", key),
                 f"a bore step is modelled in a round bore with axisymmetric beads; it needs {key} = 0",
             )
-    if w.train:
-        yield ("pipe.step", "weld.train"), "a bore step is passed alone or beside one bead; it needs weld.train empty"
     enter, leave = step.contact_span(cfg.contact.tip_radius)
     if enter <= d.front_position:
         yield (
@@ -179,13 +177,19 @@ def bore_step_problems(cfg: PigConfig):
             f"which must stay below half of disc.rod_length {d.rod_length:g} m (a rod folded by 60 degrees or "
             "more leaves no sealing lip)",
         )
-    if w.height > 0.0:
-        reach = contact_reach(w.height, w.length, cfg.contact.tip_radius)
-        if w.position + reach >= enter and w.position - reach <= leave:
+    beads = w.train or ((w.position, w.height),)
+    for k, (position, height) in enumerate(beads):
+        reach = contact_reach(height, w.length, cfg.contact.tip_radius)
+        if height > 0.0 and position + reach >= enter and position - reach <= leave:
+            bead, keys = (
+                (f"bead {k}", ("weld.train", "pipe.step_position"))
+                if w.train
+                else ("the bead", ("weld.position", "pipe.step_position"))
+            )
             yield (
-                ("weld.position", "pipe.step_position"),
-                f"the bead's contact ({w.position - reach:g}-{w.position + reach:g} m) overlaps the step's taper "
-                f"({enter:g}-{leave:g} m); move one or set weld.height 0",
+                keys,
+                f"{bead}'s contact ({position - reach:g}-{position + reach:g} m) overlaps the step's taper "
+                f"({enter:g}-{leave:g} m); move one or set its height 0",
             )
 
 

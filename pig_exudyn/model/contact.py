@@ -271,17 +271,17 @@ class ContactLaw:
         self._friction_coefficient = friction_law(c.friction)
         #: the bead train's beads that stand proud, (crest x [m], R_w [m], centre circle radius [m]) by x;
         #: empty without a train (the single bead below)
+        step = BoreStep.from_config(cfg)  # a bead past a bore step sits on the downstream wall (checks: off the taper)
         self.train = tuple(
-            (b.position, b.equivalent_radius, b.centre_circle_radius(self.pipe_radius))
+            (b.position, b.equivalent_radius, b.centre_circle_radius(step.radius_at(b.position)))
             for b in (weld_beads(cfg) if cfg.weld.train else ())
             if b.exists
         )
         self._train_x = tuple(x for x, _, _ in self.train)
-        bead, step = WeldBead.from_config(cfg), BoreStep.from_config(cfg)
+        bead = WeldBead.from_config(cfg)
         self.has_weld = bead.exists if not cfg.weld.train else bool(self.train)
         self.weld_x = bead.position
         self.weld_radius = bead.equivalent_radius if bead.exists else 0.0
-        # a bead past a bore step sits on the downstream wall (the checks keep it off the taper)
         self.weld_circle_radius = bead.centre_circle_radius(step.radius_at(bead.position)) if bead.exists else 0.0
         #: the bore step (pig_exudyn.geometry.BoreStep): the wall the tips meet is stepped where it exists
         self.has_step = step.exists

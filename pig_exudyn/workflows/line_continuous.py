@@ -9,8 +9,14 @@ disc's entry into the contact window (:data:`WINDOW_LEAD` before) to its rear di
 :data:`WINDOW_SETTLE`), its peaks are the case's metrics over that window, its lift-off and work
 those of :mod:`pig_exudyn.analysis.line_readings` and :mod:`pig_exudyn.analysis.passage_take`.
 
+A bore step is the case's stepped wall (``pipe.step``, its taper at the step's line position); the welds
+past it stand on the narrower bore. Each feature's work is counted beyond the friction of the bore
+the PIG is in: the preload's before the step, the step's own switch over its window
+(:func:`pig_exudyn.analysis.passage_take.step_friction`), the narrower bore's past it.
+
 What it cannot take yet is refused in one line naming the key: a dent (the train holds girth welds),
-an inclined line (the multibody model's gravity is vertical).
+more than one bore step (the case has one wall), an inclined line (the multibody model's gravity is
+vertical).
 """
 
 from __future__ import annotations
@@ -24,11 +30,11 @@ import numpy as np
 
 from pig_exudyn.analysis.line_readings import LineReadings, PassageRecord, line_readings
 from pig_exudyn.analysis.metrics import METRIC_BY_KEY, PEAK_KEYS, peak_abs
-from pig_exudyn.analysis.passage_take import passage_take
+from pig_exudyn.analysis.passage_take import passage_take, step_friction
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.results.summary import CaseSummary
 from pig_exudyn.results.timeseries import TimeSeries, read_case_series
-from pig_exudyn.workflows.line_passages import LinePoint, pig_mass, write_sub_study
+from pig_exudyn.workflows.line_passages import LinePoint, passage_step_centre, pig_mass, write_sub_study
 from pig_exudyn.workflows.study import run_study
 
 WINDOW_LEAD = 0.02  #: [s] a feature's window opens this long before its front disc's contact window
@@ -38,10 +44,12 @@ CONTINUOUS_CASE = "line"
 
 def check_continuous(spec, points: list[LinePoint], source: str | None = None) -> None:
     """Refuse, naming the key, what the continuous model cannot pass yet (before anything runs)."""
+    steps = 0
     for i, feature in enumerate(spec.features):
-        if feature.kind != "girth_weld":
+        steps += feature.kind == "bore_step"
+        if feature.kind not in ("girth_weld", "bore_step") or steps > 1:
             raise ConfigError(
-                f"a {feature.kind} is passed by two_scale only (continuous meets girth welds)",
+                f"a {feature.kind} is passed by two_scale only (continuous meets girth welds and one bore step)",
                 source=source,
                 key=f"line.features[{i}].kind",
             )
@@ -60,7 +68,11 @@ def continuous_config(config, spec, points: list[LinePoint]):
     end = spec.length / config.drive.velocity * 1.05 + 0.5  # the arrival with a margin for slow passages
     # a line without welds has no bead at all (an empty train would leave the study's single weld)
     weld = replace(config.weld, train=train) if train else replace(config.weld, height=0.0, train=())
-    return replace(config, weld=weld, flow=flow, solver=replace(config.solver, end_time=end))
+    pipe = config.pipe
+    for p in (p for p in points if p.kind == "bore_step"):  # its taper where the line lists it
+        start = p.position - (passage_step_centre(config, p.height) - config.weld.position)
+        pipe = replace(pipe, step=p.height, step_position=start)
+    return replace(config, weld=weld, pipe=pipe, flow=flow, solver=replace(config.solver, end_time=end))
 
 
 def run_continuous(study, case, points, folder: Path, options, force: bool, show_progress: bool, say) -> LineReadings:
@@ -146,6 +158,7 @@ def read_continuous(series: TimeSeries, config, points: list[LinePoint], entry: 
     pressure = series["pressure_downstream_pa"] if series.has("pressure_downstream_pa") else np.full_like(t, math.nan)
     crossings, records = [], {}
     friction = entry.metrics.steady_friction_force_n if entry.metrics else math.nan
+    m = entry.metrics  # the preload's normal forces: a bore step's friction before it
     for point in points:
         opens, closes = point.position - point.reach - front, point.position + point.reach - rear
         if x[-1] < closes:
@@ -156,7 +169,13 @@ def read_continuous(series: TimeSeries, config, points: list[LinePoint], entry: 
         window = TimeSeries({name: np.asarray(values)[mask] for name, values in series.columns.items()})
         peaks = {key: METRIC_BY_KEY[key].from_si(peak_abs(window[METRIC_BY_KEY[key].column])) for key in PEAK_KEYS}
         rear_touch = float(np.interp(point.position - point.reach - rear, x, t))
-        take = passage_take(window, pig_mass(config), friction, rear_touch)
+        resisted = friction
+        if point.kind == "bore_step":  # the switch over its window, then the narrower bore's friction
+            here = x[mask][0]  # the discs' contact points at the window's start, in line coordinates
+            normals = (m.steady_normal_force_front_disc_n, m.steady_normal_force_rear_disc_n)
+            step = step_friction(window, friction, normals, (front + here, rear + here), point.position)
+            resisted, friction = step.at(window["time_s"]), friction + sum(step.change_n)
+        take = passage_take(window, pig_mass(config), resisted, rear_touch)
         records[point.index] = PassageRecord(
             point.label, window, take.work_j, take.impulse_n_s, peaks, f"continuous/{CONTINUOUS_CASE}"
         )

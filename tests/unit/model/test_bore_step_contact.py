@@ -108,7 +108,7 @@ def test_a_case_without_a_step_keeps_the_hash_it_had_before_the_step_existed():
     ("overrides", "key"),
     [
         ({"pipe.step": "-1 mm", "pipe.ovality": 0.01}, "pipe.step"),
-        ({"pipe.step": "-1 mm", "weld.train": [["1 m", "1 mm"]]}, "pipe.step"),
+        ({"pipe.step": "-1 mm", "weld.train": [["0.3 m", "1 mm"]]}, "weld.train"),
         ({"pipe.step": "-1 mm", "pipe.step_position": "0.05 m"}, "pipe.step_position"),
         ({"pipe.step": "0.5 mm"}, "pipe.step"),
         ({"pipe.step": "-10 mm"}, "pipe.step"),
@@ -120,3 +120,17 @@ def test_a_step_the_model_cannot_take_is_refused_naming_its_key(overrides, key):
     with pytest.raises(ConfigError) as refused:
         resolve_config(PARAMETERS, overrides)
     assert refused.value.key == key, str(refused.value)
+
+
+def test_a_bead_past_the_step_stands_on_the_downstream_wall_in_every_contact_path():
+    """A train bead of 1 mm at 0.5 m past a 1 mm narrowing at 0.3 m: its crest is at R0 - 1 mm - 1 mm, so a
+    tip centre 0.1 mm inside the crest's reach, r_t from it, presses the bead by 0.1 mm, the bead alone."""
+    cfg = resolve_config(PARAMETERS, {"pipe.step": "-1 mm", "weld.train": [["0.2 m", "1 mm"], ["0.5 m", "1 mm"]]})
+    law, tip = ContactLaw(cfg), cfg.contact.tip_radius
+    for crest, wall in ((0.2, cfg.pipe.radius), (0.5, cfg.pipe.radius - 1e-3)):
+        centre = np.array([crest, 0.0, wall - 1e-3 - tip + 1e-4])
+        state = law.evaluate(*centre, 0.0, 0.0, 0.0)
+        compiled = evaluate_tips(law, centre[None, :], np.zeros((1, 3)))
+        assert state.weld_normal_force == pytest.approx(cfg.contact.stiffness * 1e-4, rel=1e-9), crest
+        assert state.normal_force == pytest.approx(state.weld_normal_force)  # off the wall: the bead alone
+        assert compiled.weld_normal_force[0] == pytest.approx(state.weld_normal_force, rel=1e-12)
