@@ -23,9 +23,9 @@ from pathlib import Path
 #: lip_bead_jump: 3.1 MB with their 32 config.json and two reports), 33.5 MB with them. The next cuts, each a
 #: rebuild of every report: the first-screen picture only where the README shows one (1.6 MB of them),
 #: one shared copy of the chart library (1.8 MB of report_assets), the sources of config.json by reference
-#: to the parameter set (4.7 MB of config.json). 33.6 MB before the bore-step line (line_bore_step: 0.65 MB -
-#: its line report, the passages' report and the sub-studies' summaries; its passage cases' records are left to
-#: the run), 34.2 MB with it
+#: to the parameter set (4.7 MB of config.json). 33.6 MB before the bore-step line (line_bore_step: 0.72 MB -
+#: its line report, the passages' report, the sub-studies' summaries and its continuous reference's records; its
+#: passage cases' records are left to the run), 34.3 MB with it
 TOTAL_BUDGET = 34_500_000
 #: [bytes] the largest one committed file may be: 1 MB. The screening's summary now leaves its per-tip
 #: records to the case files (1.30 -> 0.86 MB) and its table leaves them out (1.50 -> 0.37 MB); the largest
