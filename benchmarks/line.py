@@ -32,7 +32,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from pig_exudyn.config.study import load_study
-from pig_exudyn.workflows.line import _reduced_line
+from pig_exudyn.workflows.line import PassageTable, _reduced_line
 from pig_exudyn.workflows.line_passages import line_points
 
 WELDS_PER_KM = 1000.0 / 12.2  #: a 12.2 m joint
@@ -61,7 +61,8 @@ def reduced_line_cost(study_path: Path, case: str, scale: float) -> tuple[int, f
     config = study.cases[0].config
     points = line_points(spec, config)
     start = time.perf_counter()
-    history = _reduced_line(config, spec, points, lambda window, speed: (0.0, 0.0), 70.0)
+    table = PassageTable((), {}, {}, 70.0)  # the paper PIG's ~70 N steady friction; no rows are read
+    history = _reduced_line(config, spec, points, lambda window, speed: (0.0, 0.0), table)
     return history.steps, time.perf_counter() - start
 
 
