@@ -52,7 +52,7 @@ from pig_exudyn.workflows.line_passages import (
     passage_end_time,
     passage_step_centre,
     pig_mass,
-    table_heights,
+    weld_rows,
     write_sub_study,
 )
 from pig_exudyn.workflows.study import run_study
@@ -320,14 +320,17 @@ class PassageTable:
     speeds: tuple[float, ...]  #: [m/s]
     rows: dict[str, np.ndarray]  #: table key -> (speeds, 2) front, rear work [J]
     heights: dict[str, float]  #: weld rows' bead height [m]
-    steady_friction: float  #: [N] F0 of the preloaded steady state (the rows' mean)
+    steady_friction: float  #: [N] F0 of the preloaded steady state (the mean of the rows in the line's first bore)
     #: bore-step rows' change of each disc's steady friction past the step [N] (front, rear; the speeds' mean)
     friction_changes: dict[str, tuple[float, float]] = field(default_factory=dict)
+    #: weld rows' bore: the radius change [m] of the steps before the welds they stand for (absent: 0, nominal)
+    bores: dict[str, float] = field(default_factory=dict)
 
 
 def _passage_table(study, case, folder, points, options, force, show_progress) -> PassageTable:
     cfg, speeds = case.config, line_of(study, case).table_speeds
-    rows: dict[str, dict[str, Any]] = {f"weld_{1e6 * h:.0f}um": {"weld.height": h} for h in table_heights(points)}
+    welds = weld_rows(points, cfg)
+    rows: dict[str, dict[str, Any]] = {key: overrides for key, (_, _, overrides) in welds.items()}
     rows.update({p.table_key: p.overrides for p in points if p.kind != "girth_weld"})
     if not rows:  # a line without features: one plain slide at the set speed for the steady friction F0
         rows, speeds = {PLAIN_ROW: {"weld.height": 0.0}}, (cfg.drive.velocity,)
@@ -345,7 +348,8 @@ def _passage_table(study, case, folder, points, options, force, show_progress) -
         values, moved = [], []
         for v in speeds:
             entry = _ok(summary, f"{key}_v{v:g}")
-            frictions.append(entry.metrics.steady_friction_force_n)
+            if not welds.get(key, (0.0, 0.0))[1]:  # F0 is the line's start's: no row of a narrower bore
+                frictions.append(entry.metrics.steady_friction_force_n)
             take, step = _take_of(folder / "passage_table", entry, cfg, entry.metrics.steady_friction_force_n,
                                   steps.get(key))  # fmt: skip
             values.append((take.front_work_j, take.rear_work_j))
@@ -353,8 +357,9 @@ def _passage_table(study, case, folder, points, options, force, show_progress) -
         works[key] = np.asarray(values)
         if moved:
             changes[key] = tuple(float(c) for c in np.mean(moved, axis=0))
-    heights = {key: o["weld.height"] for key, o in rows.items() if key.startswith("weld_")}
-    return PassageTable(tuple(speeds), works, heights, float(np.mean(frictions)), changes)
+    heights = {key: height for key, (height, _, _) in welds.items()}
+    bores = {key: bore for key, (_, bore, _) in welds.items()}
+    return PassageTable(tuple(speeds), works, heights, float(np.mean(frictions)), changes, bores)
 
 
 def _ok(summary: StudySummary, name: str):
@@ -383,8 +388,9 @@ def _take_of(folder: Path, entry, cfg, friction: float, point: LinePoint | None 
 def _table_law(table: PassageTable, points: list[LinePoint]):
     """work_law(feature window, speed) -> (front, rear) [J]: the table interpolated in speed (and weld height)."""
     by_index = {p.index: p for p in points}
-    weld_keys = sorted(table.heights, key=table.heights.get)
-    weld_heights = np.array([table.heights[k] for k in weld_keys])
+    by_bore: dict[float, list[str]] = {}  # a weld reads the rows of the bore it is in, by height
+    for key in sorted(table.heights, key=table.heights.get):
+        by_bore.setdefault(table.bores.get(key, 0.0), []).append(key)
 
     def at_speed(key: str, speed: float) -> np.ndarray:
         values = table.rows[key]
@@ -394,10 +400,12 @@ def _table_law(table: PassageTable, points: list[LinePoint]):
         point = by_index[window.index]
         if point.kind != "girth_weld":
             return tuple(at_speed(point.table_key, speed))
+        weld_keys = by_bore[point.bore]
         if len(weld_keys) == 1:
             return tuple(at_speed(weld_keys[0], speed))
         per_height = np.array([at_speed(k, speed) for k in weld_keys])
-        return tuple(np.interp(point.height, weld_heights, per_height[:, d]) for d in (0, 1))
+        heights = np.array([table.heights[k] for k in weld_keys])
+        return tuple(np.interp(point.height, heights, per_height[:, d]) for d in (0, 1))
 
     return law
 

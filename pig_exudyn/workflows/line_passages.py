@@ -52,6 +52,7 @@ class LinePoint:
     overrides: dict[str, Any] = field(default_factory=dict)  #: dotted key -> SI value of its passage case
     table_key: str = ""  #: the passage-table row it reads (welds share rows by height)
     height: float = 0.0  #: [m] bead height, dent depth or bore step (negative narrowing)
+    bore: float = 0.0  #: [m] the change of the bore's radius the steps before it made (negative: narrower)
 
     @property
     def label(self) -> str:
@@ -91,7 +92,7 @@ def line_points(spec: LineSpec, cfg: PigConfig) -> list[LinePoint]:
         point = _point(index, kind, position, values, given, cfg)
         if narrowed:  # past a bore step: the discs pass this feature in the bore the steps left
             interference = cfg.disc.interference - narrowed
-            point = replace(point, overrides={**point.overrides, "disc.interference": interference})
+            point = replace(point, overrides={**point.overrides, "disc.interference": interference}, bore=narrowed)
         if kind == "bore_step":
             narrowed += values["step"]
             _check_squeeze(cfg, cfg.disc.interference - narrowed, given)
@@ -173,12 +174,25 @@ def table_rows(points: list[LinePoint]) -> dict[str, LinePoint]:
     return rows
 
 
-def table_heights(points: list[LinePoint], count: int = 3) -> list[float]:
-    """[m] the girth-weld heights the table holds: ``count`` from the lowest to the tallest drawn."""
-    heights = sorted({p.height for p in points if p.kind == "girth_weld"})
+def table_heights(points: list[LinePoint], count: int = 3, bore: float | None = None) -> list[float]:
+    """[m] the girth-weld heights the table holds: ``count`` from the lowest to the tallest drawn (of the
+    welds in the bore ``bore`` left by the steps before them, :attr:`LinePoint.bore`; None: of all)."""
+    heights = sorted({p.height for p in points if p.kind == "girth_weld" and bore in (None, p.bore)})
     if len(heights) <= count:
         return heights
     return [float(h) for h in np.linspace(heights[0], heights[-1], count)]
+
+
+def weld_rows(points: list[LinePoint], cfg: PigConfig) -> dict[str, tuple[float, float, dict[str, Any]]]:
+    """The passage table's girth-weld rows: per bore the welds meet (the nominal one, and the one past each
+    bore step), :func:`table_heights` of the welds in it - key -> (height [m], bore [m], case overrides)."""
+    rows = {}
+    for bore in sorted({p.bore for p in points if p.kind == "girth_weld"}, reverse=True):
+        tag = f"_in{1e6 * (cfg.disc.interference - bore):.0f}um" if bore else ""  # a narrower bore squeezes more
+        squeeze = {"disc.interference": cfg.disc.interference - bore} if bore else {}
+        for h in table_heights(points, bore=bore):
+            rows[f"weld_{1e6 * h:.0f}um{tag}"] = (h, bore, {"weld.height": h, **squeeze})
+    return rows
 
 
 def write_sub_study(

@@ -19,54 +19,54 @@ cases:
 - name: f0001_girth_weld
   set:
     weld.height: 0.000498643153 m
-    drive.velocity: 2.00159938 m/s
-    flow.pressure: 4999838.69 Pa
-    solver.end_time: 0.389728322 s
+    drive.velocity: 2.00159536 m/s
+    flow.pressure: 4999838.62 Pa
+    solver.end_time: 0.389729004 s
 - name: f0002_girth_weld
   set:
     weld.height: 0.00109834265 m
-    drive.velocity: 2.00152541 m/s
-    flow.pressure: 4999705.32 Pa
-    solver.end_time: 0.389740878 s
+    drive.velocity: 2.0015235 m/s
+    flow.pressure: 4999705.34 Pa
+    solver.end_time: 0.389741202 s
 - name: f0003_girth_weld
   set:
     weld.height: 0.000995073354 m
-    drive.velocity: 2.00036871 m/s
-    flow.pressure: 4999595.66 Pa
-    solver.end_time: 0.389937331 s
+    drive.velocity: 2.00036889 m/s
+    flow.pressure: 4999595.67 Pa
+    solver.end_time: 0.389937301 s
 - name: f0004_bore_step
   set:
     weld.height: 0 m
     pipe.step: -0.0008 m
     pipe.step_position: 0.5 m
-    drive.velocity: 2.00022832 m/s
-    flow.pressure: 4999599.61 Pa
-    solver.end_time: 0.389961189 s
+    drive.velocity: 2.00022867 m/s
+    flow.pressure: 4999599.63 Pa
+    solver.end_time: 0.38996113 s
 - name: f0005_girth_weld
   set:
     weld.height: 0.00139887799 m
     disc.interference: 0.0013 m
-    drive.velocity: 1.9393848 m/s
-    flow.pressure: 4998412.86 Pa
-    solver.end_time: 0.400626653 s
+    drive.velocity: 1.93938473 m/s
+    flow.pressure: 4998412.87 Pa
+    solver.end_time: 0.400626665 s
 - name: f0006_girth_weld
   set:
     weld.height: 0.00121430875 m
     disc.interference: 0.0013 m
-    drive.velocity: 1.96527569 m/s
-    flow.pressure: 4999900.48 Pa
-    solver.end_time: 0.396007434 s
+    drive.velocity: 1.96537528 m/s
+    flow.pressure: 4999895.54 Pa
+    solver.end_time: 0.395989902 s
 - name: f0007_girth_weld
   set:
     weld.height: 0.000526741843 m
     disc.interference: 0.0013 m
-    drive.velocity: 2.00969724 m/s
-    flow.pressure: 4999541.64 Pa
-    solver.end_time: 0.388359424 s
+    drive.velocity: 2.00970223 m/s
+    flow.pressure: 4999540.8 Pa
+    solver.end_time: 0.388358583 s
 - name: f0008_girth_weld
   set:
     weld.height: 0.00138596929 m
     disc.interference: 0.0013 m
-    drive.velocity: 2.01082408 m/s
-    flow.pressure: 4999127.92 Pa
-    solver.end_time: 0.388169812 s
+    drive.velocity: 2.01088684 m/s
+    flow.pressure: 4999126.68 Pa
+    solver.end_time: 0.388159257 s

@@ -14,18 +14,18 @@ cases:
   set:
     weld.height: 0.00138596929 m
     disc.interference: 0.0013 m
-    drive.velocity: 2.01082408 m/s
-    flow.pressure: 4999127.92 Pa
-    solver.end_time: 0.388169812 s
+    drive.velocity: 2.01088684 m/s
+    flow.pressure: 4999126.68 Pa
+    solver.end_time: 0.388159257 s
     solver.step: 6.25e-06 s
     solver.coarse_step: 0.0001 s
 - name: f0005_girth_weld
   set:
     weld.height: 0.00139887799 m
     disc.interference: 0.0013 m
-    drive.velocity: 1.9393848 m/s
-    flow.pressure: 4998412.86 Pa
-    solver.end_time: 0.400626653 s
+    drive.velocity: 1.93938473 m/s
+    flow.pressure: 4998412.87 Pa
+    solver.end_time: 0.400626665 s
     solver.step: 6.25e-06 s
     solver.coarse_step: 0.0001 s
 - name: f0004_bore_step
@@ -33,8 +33,8 @@ cases:
     weld.height: 0 m
     pipe.step: -0.0008 m
     pipe.step_position: 0.5 m
-    drive.velocity: 2.00022832 m/s
-    flow.pressure: 4999599.61 Pa
-    solver.end_time: 0.389961189 s
+    drive.velocity: 2.00022867 m/s
+    flow.pressure: 4999599.63 Pa
+    solver.end_time: 0.38996113 s
     solver.step: 6.25e-06 s
     solver.coarse_step: 0.0001 s

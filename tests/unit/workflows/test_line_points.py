@@ -109,3 +109,28 @@ def test_a_sample_of_passages_keeps_every_listed_feature_and_draws_the_welds_fro
     assert len(chosen) == 5 and [p.kind for p in chosen].count("dent") == 1
     assert [p.index for p in chosen] == [p.index for p in _sampled(points, spec)]  # the seed's, every time
     assert [p.index for p in chosen] == sorted(p.index for p in chosen)
+
+
+def test_the_welds_past_a_bore_step_read_table_rows_passed_in_the_narrower_bore(cfg):
+    from pig_exudyn.workflows.line_passages import weld_rows
+
+    spec = parse_line({**LINE, "features": [{"kind": "bore_step", "position": "50 m", "step": "-0.8 mm"}]})
+    points = line_points(spec, cfg)
+    rows = weld_rows(points, cfg)
+    narrower = {k: v for k, v in rows.items() if v[1] != 0.0}
+    assert len(rows) == 6 and len(narrower) == 3  # three heights in each bore
+    for key, (height, bore, overrides) in narrower.items():
+        assert bore == pytest.approx(-8e-4) and key.endswith("_in1300um")
+        assert overrides == {"weld.height": height, "disc.interference": pytest.approx(cfg.disc.interference + 8e-4)}
+        assert min(p.height for p in points if p.kind == "girth_weld" and p.position > 50.0) <= height
+    # rows of the nominal bore say 1 J per mm of bead, the narrower bore's 2 J: each weld reads its own bore's
+    speeds = (1.0, 3.0)
+    works = {k: np.full((2, 2), (2e3 if v[1] else 1e3) * v[0]) for k, v in rows.items()}
+    table = PassageTable(
+        speeds, works, {k: v[0] for k, v in rows.items()}, 70.0, {}, {k: v[1] for k, v in rows.items()}
+    )
+    law = _table_law(table, points)
+    for weld in (p for p in points if p.kind == "girth_weld"):
+        per_mm = 2e3 if weld.position > 50.0 else 1e3
+        front, _ = law(LineFeatureWindow(weld.index, weld.kind, weld.position, weld.reach), 2.0)
+        assert front == pytest.approx(per_mm * weld.height), weld.index
