@@ -226,6 +226,8 @@ class ContactPhase:
 
     friction_scale: float = 1.0  #: [-] factor on ``mu_static`` and ``mu_dynamic``
     sliding_velocity_bias: float = 0.0  #: [m/s] added to the tip's axial velocity in the friction law only
+    #: [m] the whole wall (and its beads) this much further out: a preload stage of less interference
+    wall_offset: float = 0.0
 
 
 DYNAMIC_PHASE = ContactPhase()  #: the law as configured: full friction, no slip bias
@@ -252,7 +254,7 @@ class ContactLaw:
         c = cfg.contact
         self._made_from = (cfg, weight)
         self.phase = phase
-        self.pipe_radius = cfg.pipe.radius
+        self.pipe_radius = cfg.pipe.radius + phase.wall_offset
         self.tip_radius = c.tip_radius
         self.law = c.law
         self.stiffness = c.stiffness * weight
@@ -273,7 +275,7 @@ class ContactLaw:
         #: empty without a train (the single bead below)
         step = BoreStep.from_config(cfg)  # a bead past a bore step sits on the downstream wall (checks: off the taper)
         self.train = tuple(
-            (b.position, b.equivalent_radius, b.centre_circle_radius(step.radius_at(b.position)))
+            (b.position, b.equivalent_radius, b.centre_circle_radius(step.radius_at(b.position) + phase.wall_offset))
             for b in (weld_beads(cfg) if cfg.weld.train else ())
             if b.exists
         )
@@ -282,7 +284,8 @@ class ContactLaw:
         self.has_weld = bead.exists if not cfg.weld.train else bool(self.train)
         self.weld_x = bead.position
         self.weld_radius = bead.equivalent_radius if bead.exists else 0.0
-        self.weld_circle_radius = bead.centre_circle_radius(step.radius_at(bead.position)) if bead.exists else 0.0
+        local = step.radius_at(bead.position) + phase.wall_offset
+        self.weld_circle_radius = bead.centre_circle_radius(local) if bead.exists else 0.0
         #: the bore step (pig_exudyn.geometry.BoreStep): the wall the tips meet is stepped where it exists
         self.has_step = step.exists
         self.step, self.step_position, self.step_taper = step.step, step.start, step.taper

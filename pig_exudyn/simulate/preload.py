@@ -21,6 +21,7 @@ it in the drive law once.
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import exudyn as exu
 import numpy as np
@@ -74,8 +75,14 @@ def find_steady_state(system: PigSystem) -> SteadyState:
     """
     cfg, mbs = system.config, system.mbs
     unloaded_x = [float(p[0]) for p in tip_positions_now(system)]
+    unloaded = np.array(mbs.systemData.GetODE2Coordinates(configuration=exu.ConfigurationType.Initial))
     _precompress_discs(system)
-    _solve_preload(system)
+    try:
+        _solve_preload(system)
+    except SimulationError:
+        if cfg.disc.interference <= 0.0:
+            raise
+        _ramp_interference(system, unloaded)  # the same equilibrium by another path (its docstring)
     _refuse_folded_rods(system, unloaded_x)
     steady = _steady_state(system, sliding_phase(cfg))
     _make_initial(mbs)
@@ -123,7 +130,49 @@ FRICTION_RAMP = (0.0, 0.25, 0.5, 0.75, 1.0)  #: friction fractions of the staged
 MIN_FRICTION_STAGE = 1.0 / 64.0
 
 
-def _solve_preload(system: PigSystem) -> None:
+#: shares of the interference of the preload's second path, each at full friction (the wall moved out by the rest)
+INTERFERENCE_RAMP = (0.25, 0.5, 0.75, 1.0)
+
+
+def _ramp_interference(system: PigSystem, unloaded: np.ndarray) -> None:
+    """The preload's second path: the interference in stages, the rods leaning back from the first.
+
+    A large interference loads each rod's tip past the column limit of its hinge spring, ``F l > k3``
+    (:func:`folding_hint`): upright, the rod has no stable equilibrium, and Newton from the upright
+    guess fails even at a little friction. The equilibrium a sliding disc reaches - its rods leaning
+    back, as the dynamic passage of a narrowing shows (2 mm more on the paper's disc: 25-28 degrees) -
+    is reached here along that branch: the wall first moved out so that a quarter of the interference
+    is left, the friction ramped in there (:func:`_solve_preload`), then the wall moved back in stages
+    (:data:`INTERFERENCE_RAMP`) at full friction, each from the last equilibrium, a failed stage halved
+    down to :data:`MIN_FRICTION_STAGE` of the interference.
+    """
+    cfg, mbs = system.config, system.mbs
+    interference = cfg.disc.interference
+    for configuration in (exu.ConfigurationType.Initial, exu.ConfigurationType.Current):
+        mbs.systemData.SetODE2Coordinates(unloaded, configuration=configuration)
+    _precompress_discs(system, INTERFERENCE_RAMP[0] * interference)
+    _solve_preload(system, (1.0 - INTERFERENCE_RAMP[0]) * interference)
+    settings = static_settings(cfg)
+    stages, reached = list(INTERFERENCE_RAMP[1:]), INTERFERENCE_RAMP[0]
+    while stages:
+        share = stages[0]
+        try:
+            with system.contact_phase(replace(sliding_phase(cfg), wall_offset=(1.0 - share) * interference)):
+                mbs.SolveStatic(settings)
+        except exu.ExudynError as exc:
+            half = reached + 0.5 * (share - reached)
+            if half - reached < MIN_FRICTION_STAGE:
+                raise SimulationError(
+                    f"preload (steady sliding) solve failed at {share:.0%} of the interference: {exc}"
+                    f"{folding_hint(cfg)}"
+                ) from None
+            stages.insert(0, half)
+            continue
+        _make_initial(mbs)
+        reached = stages.pop(0)
+
+
+def _solve_preload(system: PigSystem, wall_offset: float = 0.0) -> None:
     """Static solves with the friction ramped up, each starting from the previous equilibrium.
 
     The sliding friction leans the rods back; applied at once on a large interference, Newton
@@ -139,7 +188,8 @@ def _solve_preload(system: PigSystem) -> None:
     while stages:
         fraction = stages[0]
         try:
-            with system.contact_phase(sliding_phase(cfg, fraction)):
+            phase = sliding_phase(cfg, fraction)
+            with system.contact_phase(replace(phase, wall_offset=wall_offset) if wall_offset else phase):
                 mbs.SolveStatic(settings)
         except exu.ExudynError as exc:
             half = None if reached is None else reached + 0.5 * (fraction - reached)
@@ -202,7 +252,7 @@ def folding_hint(cfg: PigConfig) -> str:
     )
 
 
-def _precompress_discs(system: PigSystem) -> None:
+def _precompress_discs(system: PigSystem, interference: float | None = None) -> None:
     """Start Newton near the preloaded state: move every block and rod radially inward.
 
     The unloaded disc penetrates the wall by the interference; the share taken by the disc springs
@@ -214,7 +264,8 @@ def _precompress_discs(system: PigSystem) -> None:
     d = cfg.disc
     half_angle = math.pi / d.segments
     k_disc = d.k_radial + 4.0 * d.k_circumferential * math.sin(half_angle) ** 2
-    inward = support_compression(d.interference, k_disc, cfg.contact)
+    interference = d.interference if interference is None else interference
+    inward = support_compression(interference, k_disc, cfg.contact)
     q = mbs.systemData.GetODE2Coordinates(configuration=exu.ConfigurationType.Initial)
     if system.tree is not None:  # the tree's radial slides are its coordinates 6, 8, 10, ...
         first = mbs.GetNodeODE2Index(system.tree.node)
@@ -228,7 +279,7 @@ def _precompress_discs(system: PigSystem) -> None:
     mbs.systemData.SetODE2Coordinates(q, configuration=exu.ConfigurationType.Initial)
     mbs.systemData.SetODE2Coordinates(q, configuration=exu.ConfigurationType.Current)
     for ring in system.rings:  # a ring: suspension and hoop stiffness behind each point, in series with its contact
-        precompress_ring(mbs, ring, support_compression(d.interference, ring_support_stiffness(ring), ring.contact_law))
+        precompress_ring(mbs, ring, support_compression(interference, ring_support_stiffness(ring), ring.contact_law))
 
 
 def _make_initial(mbs: exu.MainSystem) -> None:

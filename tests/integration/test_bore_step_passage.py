@@ -69,3 +69,24 @@ def test_every_contact_path_gives_the_same_peaks_through_a_bore_step(passed):
         assert vectorised.peaks[key] == pytest.approx(reference.peaks[key], rel=1e-6), key
         assert tree.peaks[key] == pytest.approx(reference.peaks[key], rel=1e-4), key
     assert reference.energy_balance_residual < 0.01 and vectorised.energy_balance_residual < 0.01
+
+
+@pytest.mark.slow
+def test_past_a_2_mm_narrowing_the_discs_lean_back_as_the_preload_of_the_narrower_bore_does():
+    """2 mm more interference loads the paper's rods past their upright column limit (F l > k3): the
+    passage leans them back 25-28 degrees, and the preload reaches the same state by its interference
+    ramp - the same normal forces per disc within 0.5 % once the passage has rung down."""
+    short = {**SHORT, "pipe.step": "-2 mm", "drive.velocity": "1.5 m/s", "solver.end_time": "0.4 s"}
+    result, _ = solve(short)
+    s = result.series
+    settled = s.time >= s.time[-1] - SETTLED
+    narrower = resolve_config(
+        load_parameter_set("paper"),
+        {k: v for k, v in short.items() if k != "pipe.step"},
+        {"disc.interference": "2.5 mm"},
+    )
+    _, steady = preloaded_system(narrower)
+    assert np.mean(s["normal_force_front_disc_n"][settled]) == pytest.approx(steady.normal_force_front_n, rel=5e-3)
+    assert np.mean(s["normal_force_rear_disc_n"][settled]) == pytest.approx(steady.normal_force_rear_n, rel=5e-3)
+    lean = np.degrees(s["rod_lean_max_front_disc_rad"][settled])
+    assert 15.0 < np.mean(lean) < 45.0  # leaning back, far from folded (60 degrees)

@@ -1,10 +1,15 @@
-"""A disc whose rods fold under their preload: the failed preload says why (measured in the screening)."""
+"""A disc whose rods fold under their preload: the failed preload says why (measured in the screening); one
+past its rods' upright column limit preloads leaning back, as a passage leans them."""
 
 from __future__ import annotations
+
+import math
 
 import pytest
 
 from pig_exudyn.errors import SimulationError
+from pig_exudyn.model.builder import build_pig_system
+from pig_exudyn.simulate import preload
 from pig_exudyn.simulate.preload import folding_hint, preloaded_system
 
 #: morris-008 of the first screening draft: interference 1.5 mm, 30 mm rods, stiff tips -> preload failed
@@ -15,14 +20,21 @@ def test_the_paper_set_stands_upright(paper_config):
     assert folding_hint(paper_config) == ""  # ~15 N x 20 mm = 0.3 N*m against k3 = 1.15 N*m/rad
 
 
-def test_folding_rods_fail_the_preload_with_the_reason(paper_config):
+def test_rods_past_their_column_limit_preload_leaning_back_by_the_interference_ramp(paper_config):
+    """Upright, the rods have no equilibrium (F l > k3: the hint says so) and the friction ramp fails; the
+    interference ramp reaches the sliding disc's, its rods leaning back as a passage leans them."""
     config = paper_config.replace(**FOLDING)
     hint = folding_hint(config)
     assert "fold back" in hint and "disc.k_axial 1.15 N*m/rad" in hint
-    with pytest.raises(SimulationError) as info:
-        preloaded_system(config)
-    message = str(info.value)
-    assert "preload (steady sliding) solve failed" in message and "fold back" in message and "\n" not in message
+    with pytest.raises(SimulationError, match="failed at"):  # the first path alone fails ...
+        system = build_pig_system(config)
+        preload._precompress_discs(system)
+        preload._solve_preload(system)
+    _, steady = preloaded_system(config)  # ... the second reaches it
+    lean = math.degrees(math.asin((config.disc.front_position - steady.tip_axial_position_front_m) / 0.03))
+    print(f"leaning back {lean:.1f} deg, friction {steady.friction_force_n:.1f} N")
+    assert 5.0 < lean < preload.FOLDED_LEAN_DEG
+    assert steady.friction_force_n > 0.0 and steady.normal_force_front_n > 0.0
 
 
 #: morris-008-a0 of the screening (seed 14): stiff tips, heavy long rods near fold-back (F l ~ 0.9 k3). The
