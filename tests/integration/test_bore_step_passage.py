@@ -90,3 +90,22 @@ def test_past_a_2_mm_narrowing_the_discs_lean_back_as_the_preload_of_the_narrowe
     assert np.mean(s["normal_force_rear_disc_n"][settled]) == pytest.approx(steady.normal_force_rear_n, rel=5e-3)
     lean = np.degrees(s["rod_lean_max_front_disc_rad"][settled])
     assert 15.0 < np.mean(lean) < 45.0  # leaning back, far from folded (60 degrees)
+
+
+@pytest.mark.slow
+def test_an_ancf_ring_disc_through_a_narrowing_presses_as_its_preload_of_the_narrower_bore():
+    """The ring's contact points meet the stepped wall through the same compiled law: past 0.5 mm they
+    press as the ring's own preload at 0.5 mm more interference does (measured: within 0.2 %)."""
+    ring = {"disc.model": "ancf_ring", "model.coordinates": "redundant"}
+    result, _ = solve(SHORT, **ring)
+    s = result.series
+    settled = s.time >= s.time[-1] - SETTLED
+    narrower = resolve_config(
+        load_parameter_set("paper"),
+        {k: v for k, v in SHORT.items() if k != "pipe.step"},
+        {"disc.interference": "1 mm", **ring},
+    )
+    _, steady = preloaded_system(narrower)
+    assert np.mean(s["normal_force_front_disc_n"][settled]) == pytest.approx(steady.normal_force_front_n, rel=5e-3)
+    assert np.mean(s["normal_force_rear_disc_n"][settled]) == pytest.approx(steady.normal_force_rear_n, rel=5e-3)
+    assert s["weld_force_front_disc_n"].max() > 50.0 and np.all(s["weld_force_front_disc_n"][settled] == 0.0)
