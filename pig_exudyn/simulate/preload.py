@@ -152,24 +152,13 @@ def _ramp_interference(system: PigSystem, unloaded: np.ndarray) -> None:
         mbs.systemData.SetODE2Coordinates(unloaded, configuration=configuration)
     _precompress_discs(system, INTERFERENCE_RAMP[0] * interference)
     _solve_preload(system, (1.0 - INTERFERENCE_RAMP[0]) * interference)
-    settings = static_settings(cfg)
-    stages, reached = list(INTERFERENCE_RAMP[1:]), INTERFERENCE_RAMP[0]
-    while stages:
-        share = stages[0]
-        try:
-            with system.contact_phase(replace(sliding_phase(cfg), wall_offset=(1.0 - share) * interference)):
-                mbs.SolveStatic(settings)
-        except exu.ExudynError as exc:
-            half = reached + 0.5 * (share - reached)
-            if half - reached < MIN_FRICTION_STAGE:
-                raise SimulationError(
-                    f"preload (steady sliding) solve failed at {share:.0%} of the interference: {exc}"
-                    f"{folding_hint(cfg)}"
-                ) from None
-            stages.insert(0, half)
-            continue
-        _make_initial(mbs)
-        reached = stages.pop(0)
+    _staged_solves(
+        system,
+        INTERFERENCE_RAMP[1:],
+        lambda share: replace(sliding_phase(cfg), wall_offset=(1.0 - share) * interference),
+        lambda share: f"{share:.0%} of the interference",
+        reached=INTERFERENCE_RAMP[0],
+    )
 
 
 def _solve_preload(system: PigSystem, wall_offset: float = 0.0) -> None:
@@ -182,20 +171,33 @@ def _solve_preload(system: PigSystem, wall_offset: float = 0.0) -> None:
     down to :data:`MIN_FRICTION_STAGE`. The equilibrium does not depend on the path: the stages only
     give Newton a start near it, and a case that converges on the shipped ramp takes exactly it.
     """
+    cfg = system.config
+
+    def phase(fraction: float) -> ContactPhase:
+        sliding = sliding_phase(cfg, fraction)
+        return replace(sliding, wall_offset=wall_offset) if wall_offset else sliding
+
+    _staged_solves(system, FRICTION_RAMP, phase, lambda fraction: f"{fraction:.0%} friction")
+
+
+def _staged_solves(system: PigSystem, stages, phase_of, what, reached: float | None = None) -> None:
+    """Static solves over ``stages``, each in ``phase_of(stage)`` from the last equilibrium; a failed stage is
+    retried at half the step from the last one reached, down to :data:`MIN_FRICTION_STAGE` (the first
+    stage, with none reached, is not halved). ``what(stage)`` names a stage in the error.
+    """
     cfg, mbs = system.config, system.mbs
     settings = static_settings(cfg)
-    stages, reached = list(FRICTION_RAMP), None
+    stages = list(stages)
     while stages:
-        fraction = stages[0]
+        stage = stages[0]
         try:
-            phase = sliding_phase(cfg, fraction)
-            with system.contact_phase(replace(phase, wall_offset=wall_offset) if wall_offset else phase):
+            with system.contact_phase(phase_of(stage)):
                 mbs.SolveStatic(settings)
         except exu.ExudynError as exc:
-            half = None if reached is None else reached + 0.5 * (fraction - reached)
+            half = None if reached is None else reached + 0.5 * (stage - reached)
             if half is None or half - reached < MIN_FRICTION_STAGE:
                 raise SimulationError(
-                    f"preload (steady sliding) solve failed at {fraction:.0%} friction: {exc}{folding_hint(cfg)}"
+                    f"preload (steady sliding) solve failed at {what(stage)}: {exc}{folding_hint(cfg)}"
                 ) from None
             stages.insert(0, half)  # SolveStatic starts again from the initial state: the last equilibrium
             continue

@@ -50,8 +50,8 @@ from pig_exudyn.workflows.line_passages import (
     LinePoint,
     line_points,
     passage_end_time,
-    passage_step_centre,
     pig_mass,
+    taper_centre_offset,
     weld_rows,
     write_sub_study,
 )
@@ -379,7 +379,9 @@ def _take_of(folder: Path, entry, cfg, friction: float, point: LinePoint | None 
         m = entry.metrics
         normals = (m.steady_normal_force_front_disc_n, m.steady_normal_force_rear_disc_n)
         discs = (cfg.disc.front_position, cfg.disc.rear_position)
-        step = step_friction(series, friction, normals, discs, passage_step_centre(cfg, point.height))
+        step = step_friction(
+            series, friction, normals, discs, cfg.weld.position + taper_centre_offset(cfg, point.height)
+        )
         friction = step.at(series["time_s"])  # the work beyond the friction of the bore each disc is in
     take = passage_take(series, pig_mass(cfg), friction, entry.metrics.rear_disc_bead_first_touch_s)
     return take, step

@@ -34,7 +34,7 @@ from pig_exudyn.analysis.passage_take import passage_take, step_friction
 from pig_exudyn.errors import ConfigError
 from pig_exudyn.results.summary import CaseSummary
 from pig_exudyn.results.timeseries import TimeSeries, read_case_series
-from pig_exudyn.workflows.line_passages import LinePoint, passage_step_centre, pig_mass, write_sub_study
+from pig_exudyn.workflows.line_passages import LinePoint, pig_mass, taper_centre_offset, write_sub_study
 from pig_exudyn.workflows.study import run_study
 
 WINDOW_LEAD = 0.02  #: [s] a feature's window opens this long before its front disc's contact window
@@ -70,7 +70,7 @@ def continuous_config(config, spec, points: list[LinePoint]):
     weld = replace(config.weld, train=train) if train else replace(config.weld, height=0.0, train=())
     pipe = config.pipe
     for p in (p for p in points if p.kind == "bore_step"):  # its taper where the line lists it
-        start = p.position - (passage_step_centre(config, p.height) - config.weld.position)
+        start = p.position - taper_centre_offset(config, p.height)
         pipe = replace(pipe, step=p.height, step_position=start)
     return replace(config, weld=weld, pipe=pipe, flow=flow, solver=replace(config.solver, end_time=end))
 

@@ -134,23 +134,21 @@ def _point(index: int, kind: str, position: float, values: dict, given: int | No
         reach = contact_reach(depth + DENT_BASE_HEIGHT, length, tip)
         return LinePoint(index, kind, position, reach, overrides, f"dent_{index:04d}", depth)
     if kind == "bore_step":
-        step = _passage_step(cfg, values["step"])
+        step = BoreStep(
+            values["step"], cfg.weld.position, cfg.pipe.step_taper, cfg.pipe.radius
+        )  # at the passage's place
         enter, leave = step.contact_span(tip)
         overrides = {"weld.height": 0.0, "pipe.step": step.step, "pipe.step_position": step.start}
-        centre = position + passage_step_centre(cfg, step.step) - step.start  # the window's centre: F0 changes
+        centre = position + taper_centre_offset(cfg, step.step)  # the window's centre: F0 changes there
         return LinePoint(index, kind, centre, max(0.5 * (leave - enter), 1e-4), overrides, f"step_{index:04d}",
                          step.step)  # fmt: skip
     raise ConfigError(f"a {kind} is not passed by the multibody model", key=f"line.features[{given}].kind")
 
 
-def _passage_step(cfg: PigConfig, step: float) -> BoreStep:
-    """A bore step's passage geometry: its taper from ``weld.position`` (the passage's feature place) on."""
-    return BoreStep(step, cfg.weld.position, cfg.pipe.step_taper, cfg.pipe.radius)
-
-
-def passage_step_centre(cfg: PigConfig, step: float) -> float:
-    """[m] the centre of a bore step's taper contact span in its passage case (a tip centre's x)."""
-    enter, leave = _passage_step(cfg, step).contact_span(cfg.contact.tip_radius)
+def taper_centre_offset(cfg: PigConfig, step: float) -> float:
+    """[m] how far past the taper's start the centre of its contact span lies (a tip centre's x): where a
+    line puts a bore step's window, and where each disc's friction changes."""
+    enter, leave = BoreStep(step, 0.0, cfg.pipe.step_taper, cfg.pipe.radius).contact_span(cfg.contact.tip_radius)
     return 0.5 * (enter + leave)
 
 
